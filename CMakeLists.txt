@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.16)
+# C is required: VTK's MPI target (pulled in through PCL) fails to generate without it.
+project(pcl_terrain VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PCL_TERRAIN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PCL_TERRAIN_BUILD_BENCHMARKS "Build the Google Benchmark programs (not run by ctest)" ON)
+option(PCL_TERRAIN_BUILD_APPS "Build the command-line tools" ON)
+option(PCL_TERRAIN_BUILD_VIZ "Build the VTK rendering module" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(PclTerrainHelpers)
+include(PclTerrainDependencies)
+
+enable_testing()
+
+add_subdirectory(pcl_terrain)
+if(PCL_TERRAIN_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(PCL_TERRAIN_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+
+include(PclTerrainPackage)

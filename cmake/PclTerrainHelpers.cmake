@@ -1,0 +1,57 @@
+# Helpers that keep every module, test and benchmark declared the same way.
+
+# Warnings and floating-point rules shared by every target.
+# -ffp-contract=off: the fast voting kernels must give accumulators identical to the literal
+# reference, so no compiler may fuse a multiply and an add behind our back.
+# No -march=native: Debian's PCL is built without it and Eigen alignment would mismatch.
+set(PCL_TERRAIN_COMPILE_OPTIONS -Wall -Wextra -Wno-unused-parameter -ffp-contract=off)
+
+# pcl_terrain_add_module(NAME SOURCES ... DEPENDS ...)
+# Creates pcl_terrain_<NAME>, alias pcl_terrain::<NAME>, with include dir <NAME>/include.
+function(pcl_terrain_add_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPENDS;PRIVATE_DEPENDS" ${ARGN})
+  set(target pcl_terrain_${name})
+  add_library(${target} ${ARG_SOURCES})
+  add_library(pcl_terrain::${name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME pcl_terrain_${name})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_options(${target} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+  target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPENDS} PRIVATE ${ARG_PRIVATE_DEPENDS})
+  install(TARGETS ${target} EXPORT pcl_terrain-targets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  set_property(GLOBAL APPEND PROPERTY PCL_TERRAIN_COMPONENTS ${name})
+endfunction()
+
+# pcl_terrain_add_app(NAME SOURCES ... DEPENDS ...)
+function(pcl_terrain_add_app name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS})
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()
+
+# pcl_terrain_add_test(NAME SOURCES ... DEPENDS ... [LABELS ...])
+# One GoogleTest executable per module; every test case is registered with ctest.
+function(pcl_terrain_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} pcl_terrain_test_support GTest::gtest_main)
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS "${ARG_LABELS}" ENVIRONMENT "PCL_TERRAIN_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# pcl_terrain_add_benchmark(NAME SOURCES ... DEPENDS ...): built, never run by ctest.
+function(pcl_terrain_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} pcl_terrain_test_support benchmark::benchmark)
+endfunction()

@@ -1,0 +1,13 @@
+# Installs the CMake package so that downstream projects can write
+#   find_package(pcl_terrain REQUIRED COMPONENTS hough)
+#   target_link_libraries(app pcl_terrain::hough)
+include(CMakePackageConfigHelpers)
+get_property(PCL_TERRAIN_ALL_COMPONENTS GLOBAL PROPERTY PCL_TERRAIN_COMPONENTS)
+set(PCL_TERRAIN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_terrain)
+install(EXPORT pcl_terrain-targets NAMESPACE pcl_terrain:: DESTINATION ${PCL_TERRAIN_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/pcl_terrain-config.cmake.in
+  ${PROJECT_BINARY_DIR}/pcl_terrain-config.cmake INSTALL_DESTINATION ${PCL_TERRAIN_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/pcl_terrain-config-version.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/pcl_terrain-config.cmake
+  ${PROJECT_BINARY_DIR}/pcl_terrain-config-version.cmake DESTINATION ${PCL_TERRAIN_CMAKE_DIR})

@@ -1,0 +1,36 @@
+#pragma once
+/// \file terrain_class.h
+/// \brief The five terrain classes of the Hough classifier and the status of a classification.
+
+#include <optional>
+#include <string>
+
+namespace pcl_terrain {
+
+/// \brief Terrain type in front of the robot (seed 000, section 2.3.1).
+enum class TerrainClass {
+  Floor,     ///< flat horizontal ground at the robot's own level
+  Ramp,      ///< inclined ground: driving onto it changes only the robot's pitch/roll passively
+  Plateau,   ///< flat horizontal ground above the robot's level (a step up)
+  Canyon,    ///< flat horizontal ground below the robot's level (a step down)
+  Obstacle   ///< no single dominant plane: not drivable
+};
+
+/// \brief Whether a classification produced a class at all.
+enum class ClassificationStatus {
+  Ok,                ///< a terrain class was assigned
+  InsufficientData,  ///< too few meaningful points to decide (seed 000, table 3)
+  Error              ///< the input could not be processed (bad parameters, no cloud)
+};
+
+/// \brief Lower-case name of a class: "floor", "ramp", "plateau", "canyon", "obstacle".
+const char* toString(TerrainClass c);
+/// \brief Name of a status: "ok", "insufficient_data", "error".
+const char* toString(ClassificationStatus s);
+/// \brief Parses a class name as written by toString(); empty if unknown.
+std::optional<TerrainClass> terrainClassFromString(const std::string& name);
+
+/// \brief Number of terrain classes (for confusion matrices).
+constexpr int kNumTerrainClasses = 5;
+
+}  // namespace pcl_terrain

@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Synthetic scenes and helpers shared by the tests and benchmarks.
+add_library(pcl_terrain_test_support STATIC support/synthetic_clouds.cpp)
+target_include_directories(pcl_terrain_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pcl_terrain_test_support PUBLIC pcl_terrain::common)
+target_compile_options(pcl_terrain_test_support PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+
+foreach(dir common hough sim viz stepfield texton apps install)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(PCL_TERRAIN_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(benchmarks)
+endif()
