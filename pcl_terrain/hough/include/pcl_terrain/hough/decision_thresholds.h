@@ -1,0 +1,64 @@
+#pragma once
+/// \file decision_thresholds.h
+/// \brief The constants of the decision tree (seed 000, Algorithm 3) and of passability.
+
+#include <pcl_terrain/hough/hough_space_parameters.h>
+
+#include <string>
+
+namespace pcl_terrain {
+
+/// \brief Thresholds of Algorithm 3. Fractions are of the number of points voted (#PC).
+struct DecisionThresholds {
+  double t_m = 2.0 / 3.0;  ///< \brief a bin is a "peak" if it has more than t_m * hits(bin_max) [fraction]
+  double t_h = 1.0 / 3.0;  ///< \brief floor if hits(floor bin) > t_h * #PC [fraction]
+  int t_n = 7;             ///< \brief a single plane needs fewer than t_n peak bins [count]
+  double t_p = 1.0 / 5.0;  ///< \brief ... and hits(bin_max) > t_p * #PC [fraction]
+
+  /// \brief The seed's indoor/outdoor constants: 2/3, 1/3, 7, 1/5 (seed 000, section 2.4).
+  static DecisionThresholds paper() { return {}; }
+  /// \brief The planetary constants of seed 001: 0.667, 0.15, 6, 0.125.
+  static DecisionThresholds planetary() { return {0.667, 0.15, 6, 0.125}; }
+  /// \brief Throws std::invalid_argument if a fraction is outside [0, 1] or t_n < 1.
+  void validate() const;
+};
+
+/// \brief What the robot can drive: Rugbot limits by default (seed 000, section 2.3.1).
+struct PassabilityLimits {
+  double max_step = 0.2;                ///< \brief largest passable plateau/canyon step [m]
+  double max_incline = deg2rad(35.0);   ///< \brief largest passable combined ramp inclination [rad]
+  /// \brief Throws std::invalid_argument if a limit is negative or not finite.
+  void validate() const;
+};
+
+/// \brief Where the sensor sits on the robot. Points are rotated from the sensor frame into the
+/// levelled robot frame (x forward, y left, z up) with the origin kept at the sensor.
+struct SensorMount {
+  double height = 0.5;  ///< \brief sensor height above the robot's floor [m]
+  double pitch = 0.0;   ///< \brief REP-103 pitch, positive = looking down [rad]
+  double roll = 0.0;    ///< \brief REP-103 roll [rad]
+  /// \brief Throws std::invalid_argument if a value is not finite or |pitch|, |roll| >= 90 deg.
+  void validate() const;
+};
+
+/// \brief Minimum meaningful data before a class is assigned (seed 000, table 3 "excluded").
+struct DataRequirements {
+  std::size_t min_points = 100;    ///< \brief fewest finite points inside the region of interest [count]
+  double min_valid_fraction = 0.05;  ///< \brief organised clouds: fewest finite pixels [fraction]
+};
+
+/// \brief Every setting of the Hough classifier.
+struct HoughClassifierParameters {
+  HoughSpaceParameters space;      ///< \brief discretisation of the Hough space
+  DecisionThresholds thresholds;   ///< \brief Algorithm 3 constants
+  PassabilityLimits limits;        ///< \brief what is passable
+  SensorMount mount;               ///< \brief sensor height, pitch and roll
+  DataRequirements requirements;   ///< \brief when to report insufficient data
+
+  /// \brief "paper" (seed 000) or "planetary" (seed 001); throws std::invalid_argument otherwise.
+  static HoughClassifierParameters preset(const std::string& name);
+  /// \brief Validates every part; throws std::invalid_argument naming the bad value.
+  void validate() const;
+};
+
+}  // namespace pcl_terrain

@@ -1,0 +1,79 @@
+#pragma once
+/// \file hough_plane_classifier.h
+/// \brief Drivable-ground classification from one range snapshot (seed 000).
+
+#include <pcl_terrain/hough/decision_thresholds.h>
+#include <pcl_terrain/hough/terrain_classification.h>
+
+#include <pcl/pcl_base.h>
+#include <pcl/point_cloud.h>
+
+#include <Eigen/Geometry>
+
+namespace pcl_terrain {
+
+/// \brief Classifies the terrain in front of the robot as floor, ramp, plateau, canyon or obstacle.
+///
+/// Input: a cloud in the sensor frame (x forward, y left, z up, metres, origin at the sensor),
+/// organised or not, with optional indices. The points are rotated by the SensorMount's pitch and
+/// roll (or a full sensor-to-robot transform) into the levelled robot frame, vote in a
+/// PlaneHoughSpace, and Algorithm 3 decides on the bins:
+/// - floor if hits(floor bin) > t_h * #PC;
+/// - else type(bin_max) if fewer than t_n bins exceed t_m * hits(bin_max) and hits(bin_max) > t_p * #PC;
+/// - else obstacle.
+/// type(bin_max): horizontal at the floor's distance -> floor, horizontal above -> plateau, below ->
+/// canyon, inclined -> ramp.
+template <typename PointT>
+class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
+ public:
+  using Ptr = std::shared_ptr<HoughPlaneClassifier<PointT>>;
+  using ConstPtr = std::shared_ptr<const HoughPlaneClassifier<PointT>>;
+  using PointCloud = pcl::PointCloud<PointT>;
+
+  /// \brief Builds a classifier with the paper's parameters.
+  HoughPlaneClassifier();
+  /// \brief Builds a classifier with the given parameters; throws std::invalid_argument if impossible.
+  explicit HoughPlaneClassifier(const HoughClassifierParameters& parameters);
+
+  /// \brief Replaces all parameters; throws std::invalid_argument if impossible.
+  void setParameters(const HoughClassifierParameters& parameters);
+  /// \brief All parameters.
+  const HoughClassifierParameters& getParameters() const { return parameters_; }
+  /// \brief Sensor height above the robot's floor [m].
+  void setSensorHeight(double height);
+  /// \brief Sensor pitch (positive looking down) and roll [rad].
+  void setSensorAttitude(double pitch, double roll);
+  /// \brief Full sensor-to-robot transform: its rotation levels the points and its z translation is
+  /// the sensor height (x, y translation does not matter for the Hough origin, kept at the sensor).
+  void setSensorTransform(const Eigen::Affine3f& robot_from_sensor);
+  /// \brief Which voting kernel to use (all give the same result; Auto picks the fastest).
+  void setVoteKernel(VoteKernel kernel) { kernel_ = kernel; }
+
+  /// \brief Classifies the input cloud (and indices). Returns false and a result with status
+  /// Error or InsufficientData if no class could be assigned; never throws on bad data.
+  bool classify(TerrainClassification& result);
+
+  /// \brief Indices (into the input cloud) of the points within max_distance [m] of the result's
+  /// refined plane, measured in the robot frame. Empty if the result has no plane.
+  void planeInliers(const TerrainClassification& result, double max_distance, pcl::Indices& inliers);
+
+ protected:
+  using pcl::PCLBase<PointT>::input_;
+  using pcl::PCLBase<PointT>::indices_;
+  using pcl::PCLBase<PointT>::initCompute;
+  using pcl::PCLBase<PointT>::deinitCompute;
+  /// \brief Class name used in messages.
+  const std::string& getClassName() const { return class_name_; }
+
+ private:
+  HoughClassifierParameters parameters_;
+  Eigen::Matrix3f robot_from_sensor_ = Eigen::Matrix3f::Identity();
+  VoteKernel kernel_ = VoteKernel::Auto;
+  std::string class_name_ = "HoughPlaneClassifier";
+};
+
+}  // namespace pcl_terrain
+
+#ifdef PCL_NO_PRECOMPILE
+#include <pcl_terrain/hough/impl/hough_plane_classifier.hpp>
+#endif
