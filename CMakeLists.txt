@@ -13,7 +13,9 @@ endif()
 option(PCL_TERRAIN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PCL_TERRAIN_BUILD_BENCHMARKS "Build the Google Benchmark programs (not run by ctest)" ON)
 option(PCL_TERRAIN_BUILD_APPS "Build the command-line tools" ON)
-option(PCL_TERRAIN_BUILD_VIZ "Build the VTK rendering module" ON)
+# Optional modules (each with its tests and tools). Developers working on one module can
+# configure with e.g. -DPCL_TERRAIN_OPTIONAL_MODULES=sim to leave the others out of their build.
+set(PCL_TERRAIN_OPTIONAL_MODULES "sim;viz;stepfield;texton" CACHE STRING "Optional modules to build")
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -7,7 +7,7 @@ target_include_directories(pcl_terrain_test_support PUBLIC ${CMAKE_CURRENT_SOURC
 target_link_libraries(pcl_terrain_test_support PUBLIC pcl_terrain::common)
 target_compile_options(pcl_terrain_test_support PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
 
-foreach(dir common hough sim viz stepfield texton apps install)
+foreach(dir common hough ${PCL_TERRAIN_OPTIONAL_MODULES} apps install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
