@@ -1,0 +1,76 @@
+#pragma once
+/// \file cloud_io.h
+/// \brief Reading and writing point clouds for the command-line tools, safe on any input file.
+///
+/// PCL 1.13 crashes on random bytes or empty .pcd files, allocates ~11 GB for a header that
+/// claims 1e9 points and silently accepts clouds without x/y/z (../shared/reference/pcl-io-pitfalls.md).
+/// Everything here validates a file itself before PCL sees it, never throws, and reports a short
+/// readable reason ("truncated: ...", "no x/y/z fields (fields: a b c)") that the caller prefixes
+/// with the file name.
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace pcl_terrain {
+namespace io {
+
+/// \brief Largest point count any loader accepts (a header claiming more is rejected before allocation).
+constexpr std::uint64_t kMaxPoints = 200000000ULL;
+
+/// \brief Loads x, y, z of a cloud, choosing the reader by the (case-insensitive) file extension.
+///
+/// - `.pcd`: ascii, binary, binary_compressed; any fields as long as x, y, z (float32 or float64)
+///   exist; width/height and the sensor pose are kept, so organised clouds stay organised.
+/// - `.ply`: vertices with x, y, z properties (float or double).
+/// - `.bin`: KITTI Velodyne, little-endian float32 x, y, z, intensity (16 bytes per point).
+/// - `.pcd.bin`: nuScenes sweep, little-endian float32 x, y, z, intensity, ring (20 bytes per point).
+/// - `.npy`: NumPy v1/v2/v3, little-endian float32 or float64, C order, shape (N, >=3): columns 0-2.
+/// \param[in] path file to read
+/// \param[out] cloud the points [m]; cleared on failure
+/// \param[out] error the reason on failure, empty on success
+/// \return true on success; an empty cloud (0 points) is a success, the caller decides what it means
+/// \note NaN points are kept (organised no-returns); is_dense says whether there are any.
+bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
+
+/// \brief Loads a NumPy int32 array of shape (N), (N, 1) or (1, N), e.g. SemanticKITTI per-point labels.
+/// \param[out] values the N values in file order; cleared on failure
+/// \return false with a reason in \a error for anything but little-endian int32 ('<i4') C-order data
+bool loadNpyInt32(const std::string& path, std::vector<std::int32_t>& values, std::string& error);
+
+/// \brief Validates a PCD file's header against the file without reading the data, so it is safe
+///        to hand the file to pcl::io::loadPCDFile afterwards.
+///
+/// Checks: magic/keys, FIELDS/SIZE/TYPE/COUNT consistency, fields x, y, z present,
+/// WIDTH*HEIGHT == POINTS, POINTS <= kMaxPoints, and that the data section is large enough
+/// (binary: POINTS * point size; binary_compressed: the two size words; ascii: 2 bytes per value).
+/// \return true if the header is consistent; otherwise false with the reason in \a error
+bool checkPcdHeader(const std::string& path, std::string& error);
+
+/// \brief Finds a finite coordinate with magnitude above \a limit_m, or an infinite one.
+/// \param[in] limit_m largest plausible |x|, |y|, |z| [m], e.g. 1e6
+/// \param[out] reason e.g. "point 17 has |z| = 3.2e+07 m (limit 1e+06 m)" when true, empty otherwise
+/// \return true if some point is absurd; NaN points are ignored (they mean "no return")
+bool hasAbsurdCoordinates(const pcl::PointCloud<pcl::PointXYZ>& cloud, double limit_m,
+                          std::string& reason);
+
+/// \brief Writes a file through a temporary in the same directory and renames it into place, so
+///        readers never see a half-written \a path.
+/// \param[in] writer writes the whole content to the temporary path it is given; returns false on failure
+///            (exceptions are caught and count as failure)
+/// \return false with \a error set if the writer or the rename failed; the temporary is removed then
+bool writeFileAtomically(const std::string& path,
+                         const std::function<bool(const std::string& tmp_path)>& writer,
+                         std::string& error);
+
+/// \brief Saves a labelled cloud as a binary PCD through writeFileAtomically().
+/// \return false with the reason in \a error on failure; \a path is then left as it was
+bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZL>& cloud,
+                       std::string& error);
+
+}  // namespace io
+}  // namespace pcl_terrain

@@ -1,0 +1,69 @@
+/// \file atomic_write.cpp
+/// \brief Write-to-temporary-then-rename, so an interrupted or failed tool never leaves half a file.
+
+#include "pcl_terrain/common/cloud_io.h"
+
+#include <pcl/io/pcd_io.h>
+
+#include <atomic>
+#include <filesystem>
+#include <unistd.h>
+
+namespace pcl_terrain {
+namespace io {
+
+namespace fs = std::filesystem;
+
+bool writeFileAtomically(const std::string& path,
+                         const std::function<bool(const std::string& tmp_path)>& writer,
+                         std::string& error) {
+  error.clear();
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    error = "output directory '" + dir.string() + "' does not exist";
+    return false;
+  }
+  if (fs::is_directory(target, ec)) {
+    error = "output path is a directory";
+    return false;
+  }
+  // Same directory so rename() is atomic (same file system); pid + counter keep threads and
+  // concurrent processes apart; the leading dot and ".tmp" keep input scans from picking it up.
+  static std::atomic<unsigned> counter{0};
+  const fs::path tmp = dir / ("." + target.filename().string() + "." + std::to_string(::getpid()) + "." +
+                              std::to_string(counter++) + ".tmp");
+  bool ok = false;
+  try {
+    ok = writer(tmp.string());
+    if (!ok) error = "writing failed";
+  } catch (const std::exception& e) {
+    error = std::string("writing failed: ") + e.what();
+  } catch (...) {
+    error = "writing failed";
+  }
+  if (ok) {
+    fs::rename(tmp, target, ec);
+    if (ec) {
+      error = "cannot rename into place: " + ec.message();
+      ok = false;
+    }
+  }
+  if (!ok) fs::remove(tmp, ec);
+  return ok;
+}
+
+bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZL>& cloud,
+                       std::string& error) {
+  return writeFileAtomically(
+      path,
+      [&cloud](const std::string& tmp) {
+        pcl::PCDWriter writer;
+        return writer.writeBinary(tmp, cloud) == 0;
+      },
+      error);
+}
+
+}  // namespace io
+}  // namespace pcl_terrain

@@ -1,0 +1,174 @@
+/// \file cloud_io.cpp
+/// \brief loadCloud(): dispatch by extension, PCD loading after the header check, blob conversion.
+
+#include "pcl_terrain/common/cloud_io.h"
+
+#include "io_detail.h"
+
+#include <pcl/PCLPointField.h>
+#include <pcl/common/io.h>
+#include <pcl/io/pcd_io.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+namespace pcl_terrain {
+namespace io {
+namespace detail {
+
+bool blobToXYZ(const pcl::PCLPointCloud2& blob, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error) {
+  const std::uint64_t n = static_cast<std::uint64_t>(blob.width) * blob.height;
+  if (blob.data.size() < n * blob.point_step) {
+    error = "PCL returned " + std::to_string(blob.data.size()) + " data bytes for " + std::to_string(n) + " points";
+    return false;
+  }
+  const pcl::PCLPointField* axes[3] = {nullptr, nullptr, nullptr};
+  const char* names[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    const int idx = pcl::getFieldIndex(blob, names[a]);
+    if (idx < 0) {
+      std::string fields;
+      for (const auto& f : blob.fields) fields += (fields.empty() ? "" : " ") + f.name;
+      error = "no x/y/z fields (fields: " + fields + ")";
+      return false;
+    }
+    axes[a] = &blob.fields[static_cast<std::size_t>(idx)];
+    const bool f32 = axes[a]->datatype == pcl::PCLPointField::FLOAT32;
+    const bool f64 = axes[a]->datatype == pcl::PCLPointField::FLOAT64;
+    if ((!f32 && !f64) || axes[a]->offset + (f32 ? 4u : 8u) > blob.point_step) {
+      error = std::string("field ") + names[a] + " is not float32/float64";
+      return false;
+    }
+  }
+  cloud.resize(static_cast<std::size_t>(n));
+  bool dense = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t* p = blob.data.data() + i * blob.point_step;
+    float v[3];
+    for (int a = 0; a < 3; ++a) {
+      if (axes[a]->datatype == pcl::PCLPointField::FLOAT32) {
+        std::memcpy(&v[a], p + axes[a]->offset, 4);
+      } else {
+        double d;
+        std::memcpy(&d, p + axes[a]->offset, 8);
+        v[a] = static_cast<float>(d);
+      }
+    }
+    cloud[i].x = v[0];
+    cloud[i].y = v[1];
+    cloud[i].z = v[2];
+    dense = dense && std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+  }
+  // resize() made it unorganised; restore the file's organisation.
+  cloud.width = blob.width;
+  cloud.height = blob.height;
+  cloud.is_dense = dense;
+  return true;
+}
+
+namespace {
+
+bool loadPcd(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error) {
+  PcdHeader header;
+  if (!parsePcdHeader(path, header, error)) return false;
+  if (header.points == 0) {
+    // PCL's behaviour on a zero-point body is not worth trusting; nothing to read anyway.
+    cloud.clear();
+    cloud.width = static_cast<std::uint32_t>(header.width);
+    cloud.height = static_cast<std::uint32_t>(header.height);
+    return true;
+  }
+  pcl::PCLPointCloud2 blob;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0;
+  pcl::PCDReader reader;
+  if (reader.read(path, blob, origin, orientation, version) < 0) {
+    error = "PCL could not read the PCD data (corrupt or truncated)";
+    return false;
+  }
+  if (static_cast<std::uint64_t>(blob.width) * blob.height != header.points) {
+    error = "PCL read " + std::to_string(std::uint64_t{blob.width} * blob.height) + " points, header says " +
+            std::to_string(header.points);
+    return false;
+  }
+  if (!blobToXYZ(blob, cloud, error)) return false;
+  cloud.sensor_origin_ = origin;
+  cloud.sensor_orientation_ = orientation;
+  return true;
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+}  // namespace detail
+
+bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error) {
+  using namespace detail;
+  cloud.clear();
+  error.clear();
+  const std::string name = lower(std::filesystem::path(path).filename().string());
+  bool ok = false;
+  try {
+    std::uint64_t size = 0;
+    // Existence first: "file not found" beats "unsupported extension" for a mistyped path.
+    if (!regularFileSize(path, size, error)) return false;
+    if (endsWith(name, ".pcd.bin")) {
+      ok = loadFloatRecords(path, 5, "nuScenes .pcd.bin", cloud, error);
+    } else if (endsWith(name, ".pcd")) {
+      ok = loadPcd(path, cloud, error);
+    } else if (endsWith(name, ".bin")) {
+      ok = loadFloatRecords(path, 4, "KITTI .bin", cloud, error);
+    } else if (endsWith(name, ".ply")) {
+      ok = loadPlyCloud(path, cloud, error);
+    } else if (endsWith(name, ".npy")) {
+      ok = loadNpyCloud(path, cloud, error);
+    } else {
+      const std::string ext = std::filesystem::path(name).extension().string();
+      error = ext.empty() ? "no file extension (need .pcd, .ply, .bin, .pcd.bin or .npy)"
+                          : "unsupported extension '" + ext + "'";
+    }
+  } catch (const std::bad_alloc&) {
+    error = "out of memory";
+  } catch (const std::exception& e) {
+    error = std::string("read failed: ") + e.what();
+  }
+  if (!ok) cloud.clear();
+  return ok;
+}
+
+bool hasAbsurdCoordinates(const pcl::PointCloud<pcl::PointXYZ>& cloud, double limit_m, std::string& reason) {
+  reason.clear();
+  const char* names[3] = {"x", "y", "z"};
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const float v[3] = {cloud[i].x, cloud[i].y, cloud[i].z};
+    for (int a = 0; a < 3; ++a) {
+      if (std::isnan(v[a])) continue;
+      if (std::isinf(v[a])) {
+        reason = "point " + std::to_string(i) + " has an infinite " + names[a];
+        return true;
+      }
+      if (std::fabs(v[a]) > limit_m) {
+        char buf[128];
+        std::snprintf(buf, sizeof(buf), "point %zu has |%s| = %.3g m (limit %.3g m)", i, names[a],
+                      std::fabs(static_cast<double>(v[a])), limit_m);
+        reason = buf;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace io
+}  // namespace pcl_terrain

@@ -1,0 +1,61 @@
+/// \file float_records_reader.cpp
+/// \brief Headerless float32 record files: KITTI Velodyne .bin (x y z i) and nuScenes .pcd.bin (x y z i ring).
+
+#include "io_detail.h"
+#include "pcl_terrain/common/cloud_io.h"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+namespace pcl_terrain {
+namespace io {
+namespace detail {
+
+// The memcpy below takes the file's little-endian floats as they are.
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "float record reader assumes a little-endian host");
+
+bool loadFloatRecords(const std::string& path, std::size_t floats_per_point, const char* format_name,
+                      pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error) {
+  std::uint64_t size = 0;
+  if (!regularFileSize(path, size, error)) return false;
+  if (size == 0) {
+    error = "empty file";
+    return false;
+  }
+  const std::uint64_t record = floats_per_point * sizeof(float);
+  if (size % record != 0) {
+    error = "size " + std::to_string(size) + " bytes is not a multiple of " + std::to_string(record) +
+            " (" + format_name + ": " + std::to_string(floats_per_point) + " float32 per point)";
+    return false;
+  }
+  const std::uint64_t n = size / record;
+  if (n > kMaxPoints) {
+    error = "file of " + std::to_string(n) + " points exceeds the limit of " + std::to_string(kMaxPoints);
+    return false;
+  }
+  std::vector<float> raw(static_cast<std::size_t>(n * floats_per_point));
+  std::ifstream in(path, std::ios::binary);
+  in.read(reinterpret_cast<char*>(raw.data()), static_cast<std::streamsize>(size));
+  if (!in || static_cast<std::uint64_t>(in.gcount()) != size) {
+    error = "read error";
+    return false;
+  }
+  cloud.resize(static_cast<std::size_t>(n));
+  bool dense = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float* r = raw.data() + i * floats_per_point;
+    cloud[i].x = r[0];
+    cloud[i].y = r[1];
+    cloud[i].z = r[2];
+    dense = dense && std::isfinite(r[0]) && std::isfinite(r[1]) && std::isfinite(r[2]);
+  }
+  cloud.width = static_cast<std::uint32_t>(n);
+  cloud.height = 1;
+  cloud.is_dense = dense;
+  return true;
+}
+
+}  // namespace detail
+}  // namespace io
+}  // namespace pcl_terrain

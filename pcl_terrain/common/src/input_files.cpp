@@ -1,0 +1,102 @@
+/// \file input_files.cpp
+/// \brief expandInputs(), shard() and parseShard().
+
+#include "pcl_terrain/common/input_files.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <stdexcept>
+
+namespace pcl_terrain {
+namespace io {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool matches(const std::string& filename, const std::vector<std::string>& suffixes) {
+  const std::string name = lower(filename);
+  for (const auto& s : suffixes)
+    if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0) return true;
+  return false;
+}
+
+void expandDirectory(const std::string& arg, const std::vector<std::string>& suffixes, InputList& out) {
+  std::vector<std::string> found;
+  std::error_code ec;
+  fs::recursive_directory_iterator it(arg, fs::directory_options::skip_permission_denied, ec), end;
+  for (; !ec && it != end; it.increment(ec)) {
+    std::error_code fec;
+    if (it->is_regular_file(fec) && matches(it->path().filename().string(), suffixes))
+      found.push_back(it->path().string());
+  }
+  if (ec) {
+    out.errors.emplace_back(arg, "cannot read directory: " + ec.message());
+    return;
+  }
+  if (found.empty()) {
+    std::string list;
+    for (const auto& s : suffixes) list += (list.empty() ? "" : ", ") + s;
+    out.errors.emplace_back(arg, "no files with extension " + list + " in directory");
+    return;
+  }
+  std::sort(found.begin(), found.end());
+  out.files.insert(out.files.end(), found.begin(), found.end());
+}
+
+}  // namespace
+
+InputList expandInputs(const std::vector<std::string>& args, const std::vector<std::string>& extensions) {
+  std::vector<std::string> suffixes;
+  for (const auto& e : extensions)
+    if (!e.empty()) suffixes.push_back(lower(e[0] == '.' ? e : "." + e));
+  InputList out;
+  for (const auto& arg : args) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(arg, ec);
+    if (ec || !fs::exists(st)) {
+      out.errors.emplace_back(arg, "no such file or directory");
+    } else if (fs::is_directory(st)) {
+      expandDirectory(arg, suffixes, out);
+    } else {
+      out.files.push_back(arg);
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> shard(const std::vector<std::string>& files, int k, int n) {
+  if (n < 1 || k < 0 || k >= n)
+    throw std::invalid_argument("shard " + std::to_string(k) + "/" + std::to_string(n) +
+                                ": need 0 <= k < N");
+  std::vector<std::string> out;
+  for (std::size_t i = static_cast<std::size_t>(k); i < files.size(); i += static_cast<std::size_t>(n))
+    out.push_back(files[i]);
+  return out;
+}
+
+ShardSpec parseShard(const std::string& text) {
+  const auto fail = [&]() {
+    return std::invalid_argument("shard '" + text + "': need k/N with integers 0 <= k < N, e.g. 0/4");
+  };
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos) throw fail();
+  const std::string a = text.substr(0, slash), b = text.substr(slash + 1);
+  const auto digits = [](const std::string& s) {
+    return !s.empty() && s.size() <= 9 && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+  };
+  if (!digits(a) || !digits(b)) throw fail();
+  ShardSpec spec;
+  spec.index = std::stoi(a);
+  spec.count = std::stoi(b);
+  if (spec.count < 1 || spec.index >= spec.count) throw fail();
+  return spec;
+}
+
+}  // namespace io
+}  // namespace pcl_terrain

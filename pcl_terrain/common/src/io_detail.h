@@ -1,0 +1,57 @@
+#pragma once
+/// \file io_detail.h
+/// \brief Helpers shared by the reader files of cloud_io; not installed, not part of the API.
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pcl_terrain {
+namespace io {
+namespace detail {
+
+/// \brief What checkPcdHeader() learnt from a PCD header.
+struct PcdHeader {
+  std::vector<std::string> fields;  ///< field names in file order
+  std::uint64_t width = 0;          ///< points per row
+  std::uint64_t height = 0;         ///< rows (1 = unorganised)
+  std::uint64_t points = 0;         ///< WIDTH * HEIGHT
+  std::uint64_t point_size = 0;     ///< bytes per point in binary data
+  std::string data;                 ///< "ascii", "binary" or "binary_compressed"
+};
+
+/// \brief Parses and validates a PCD header against the file size (see checkPcdHeader()).
+bool parsePcdHeader(const std::string& path, PcdHeader& header, std::string& error);
+
+/// \brief Size of a regular file [bytes]; false with "file not found", "not a regular file" otherwise.
+bool regularFileSize(const std::string& path, std::uint64_t& size, std::string& error);
+
+/// \brief Reads up to \a max_bytes from the start of a file.
+bool readPrefix(const std::string& path, std::size_t max_bytes, std::string& bytes, std::string& error);
+
+/// \brief Copies x, y, z (float32 or float64) out of a PCL blob, keeping width and height.
+bool blobToXYZ(const pcl::PCLPointCloud2& blob, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
+
+/// \brief Reads a file of little-endian float32 records of \a floats_per_point values, x y z first.
+bool loadFloatRecords(const std::string& path, std::size_t floats_per_point, const char* format_name,
+                      pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
+
+/// \brief Loads a NumPy float32/float64 (N, >=3) array as a cloud.
+bool loadNpyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
+
+/// \brief Validates a PLY header (magic, vertex x/y/z, counts against the file size) and loads it.
+bool loadPlyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
+
+/// \brief Parses a whole string as an unsigned decimal integer; false on sign, junk or overflow.
+bool parseUnsigned(const std::string& text, std::uint64_t& value);
+
+/// \brief Splits on spaces, tabs and carriage returns, dropping empty tokens.
+std::vector<std::string> splitWords(const std::string& line);
+
+}  // namespace detail
+}  // namespace io
+}  // namespace pcl_terrain

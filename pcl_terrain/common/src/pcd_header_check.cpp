@@ -1,0 +1,244 @@
+/// \file pcd_header_check.cpp
+/// \brief Validates a PCD header against the file itself, because PCL 1.13 trusts it blindly
+///        (segfault on an empty header, ~11 GB allocation for POINTS 1e9).
+
+#include "io_detail.h"
+#include "pcl_terrain/common/cloud_io.h"
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+
+namespace pcl_terrain {
+namespace io {
+namespace detail {
+namespace {
+
+/// Longest header we accept [bytes]; real ones are a few hundred bytes.
+constexpr std::size_t kMaxHeaderBytes = 64 * 1024;
+/// Largest COUNT of one field and size of one point [bytes]: far above any real sensor format,
+/// small enough that POINTS * point_size cannot overflow 64 bits.
+constexpr std::uint64_t kMaxFieldCount = 1 << 20;
+constexpr std::uint64_t kMaxPointSize = 1 << 20;
+
+const char* const kKeys[] = {"VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT",
+                             "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+
+bool isKey(const std::string& word) {
+  return std::find_if(std::begin(kKeys), std::end(kKeys),
+                      [&](const char* k) { return word == k; }) != std::end(kKeys);
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string s;
+  for (const auto& w : words) s += (s.empty() ? "" : " ") + w;
+  return s;
+}
+
+std::uint32_t readLe32(const std::string& bytes, std::size_t at) {
+  const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + at);
+  return static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
+         (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
+}
+
+/// Checks SIZE/TYPE/COUNT against FIELDS and computes the point size and the value count.
+bool checkFieldLayout(const std::map<std::string, std::vector<std::string>>& keys, PcdHeader& h,
+                      std::uint64_t& values_per_point, std::string& error) {
+  const auto& sizes = keys.at("SIZE");
+  const auto& types = keys.at("TYPE");
+  std::vector<std::string> counts(h.fields.size(), "1");  // COUNT is optional, PCL defaults to 1
+  if (keys.count("COUNT")) counts = keys.at("COUNT");
+  if (sizes.size() != h.fields.size() || types.size() != h.fields.size() ||
+      counts.size() != h.fields.size()) {
+    error = "bad header: " + std::to_string(h.fields.size()) + " FIELDS but " +
+            std::to_string(sizes.size()) + " SIZE, " + std::to_string(types.size()) + " TYPE, " +
+            std::to_string(counts.size()) + " COUNT entries";
+    return false;
+  }
+  h.point_size = 0;
+  values_per_point = 0;
+  for (std::size_t i = 0; i < h.fields.size(); ++i) {
+    std::uint64_t size = 0, count = 0;
+    const std::string& type = types[i];
+    if (!parseUnsigned(sizes[i], size) || (size != 1 && size != 2 && size != 4 && size != 8) ||
+        (type != "F" && type != "I" && type != "U") || (type == "F" && size != 4 && size != 8)) {
+      error = "bad header: field '" + h.fields[i] + "' has SIZE " + sizes[i] + " TYPE " + type;
+      return false;
+    }
+    if (!parseUnsigned(counts[i], count) || count == 0 || count > kMaxFieldCount) {
+      error = "bad header: field '" + h.fields[i] + "' has COUNT " + counts[i];
+      return false;
+    }
+    h.point_size += size * count;
+    values_per_point += count;
+    if (h.point_size > kMaxPointSize) {
+      error = "bad header: point size above " + std::to_string(kMaxPointSize) + " bytes";
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Checks that the data section can hold what the header promises.
+bool checkDataSize(const PcdHeader& h, const std::string& prefix, std::size_t data_offset,
+                   std::uint64_t file_size, std::uint64_t values_per_point, std::string& error) {
+  const std::uint64_t have = file_size - data_offset;
+  const std::uint64_t need = h.points * h.point_size;
+  if (h.points == 0) return true;
+  if (h.data == "binary") {
+    if (have < need) {
+      error = "truncated: header promises " + std::to_string(h.points) + " points of " +
+              std::to_string(h.point_size) + " bytes, file has " + std::to_string(have) + " data bytes";
+      return false;
+    }
+  } else if (h.data == "binary_compressed") {
+    // Layout: uint32 compressed size, uint32 uncompressed size, then the LZF block.
+    if (have < 8 || prefix.size() < data_offset + 8) {
+      error = "truncated: binary_compressed data has no size words";
+      return false;
+    }
+    const std::uint64_t compressed = readLe32(prefix, data_offset);
+    const std::uint64_t uncompressed = readLe32(prefix, data_offset + 4);
+    if (uncompressed != need) {
+      error = "corrupt: header promises " + std::to_string(h.points) + " points of " +
+              std::to_string(h.point_size) + " bytes (" + std::to_string(need) +
+              " bytes), compressed block says " + std::to_string(uncompressed);
+      return false;
+    }
+    if (compressed == 0 || compressed > have - 8) {
+      error = "truncated: compressed block of " + std::to_string(compressed) + " bytes, file has " +
+              std::to_string(have - 8) + " bytes after the size words";
+      return false;
+    }
+  } else {
+    // ascii: every value takes at least one character and one separator (the last one may lack
+    // its newline), so this bound never rejects a valid file and stops PCL pre-allocating
+    // POINTS * point_size for a short body.
+    if (h.points * values_per_point * 2 > have + 1) {
+      error = "truncated: header promises " + std::to_string(h.points) + " points of " +
+              std::to_string(values_per_point) + " values, the ascii body has only " +
+              std::to_string(have) + " bytes";
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool parsePcdHeader(const std::string& path, PcdHeader& h, std::string& error) {
+  h = PcdHeader();
+  std::uint64_t file_size = 0;
+  if (!regularFileSize(path, file_size, error)) return false;
+  if (file_size == 0) {
+    error = "empty file";
+    return false;
+  }
+  std::string prefix;
+  if (!readPrefix(path, kMaxHeaderBytes, prefix, error)) return false;
+
+  std::map<std::string, std::vector<std::string>> keys;
+  std::size_t pos = 0;
+  std::size_t data_offset = 0;
+  while (data_offset == 0) {
+    const std::size_t eol = prefix.find('\n', pos);
+    if (eol == std::string::npos) {
+      error = keys.empty() ? "not a PCD file (bad header)" : "bad header: no DATA line";
+      return false;
+    }
+    const std::string line = prefix.substr(pos, eol - pos);
+    pos = eol + 1;
+    // A NUL in the header text means binary junk, not a PCD.
+    if (line.find('\0') != std::string::npos) {
+      error = "not a PCD file (bad header)";
+      return false;
+    }
+    const std::vector<std::string> words = splitWords(line);
+    if (words.empty() || words[0][0] == '#') continue;
+    if (!isKey(words[0])) {
+      error = keys.empty() ? "not a PCD file (bad header)"
+                           : "bad header: unknown key '" + words[0].substr(0, 32) + "'";
+      return false;
+    }
+    const std::string key = words[0] == "COLUMNS" ? "FIELDS" : words[0];
+    if (keys.count(key)) {
+      error = "bad header: duplicate " + key;
+      return false;
+    }
+    keys[key].assign(words.begin() + 1, words.end());
+    if (key == "DATA") data_offset = pos;
+  }
+
+  for (const char* required : {"FIELDS", "SIZE", "TYPE", "DATA"}) {
+    if (!keys.count(required)) {
+      error = std::string("bad header: no ") + required + " line";
+      return false;
+    }
+  }
+  h.fields = keys["FIELDS"];
+  if (h.fields.empty()) {
+    error = "bad header: no fields";
+    return false;
+  }
+  std::uint64_t values_per_point = 0;
+  if (!checkFieldLayout(keys, h, values_per_point, error)) return false;
+
+  const auto has = [&](const char* name) {
+    return std::find(h.fields.begin(), h.fields.end(), name) != h.fields.end();
+  };
+  if (!has("x") || !has("y") || !has("z")) {
+    error = "no x/y/z fields (fields: " + joined(h.fields) + ")";
+    return false;
+  }
+
+  const auto single = [&](const char* key, std::uint64_t& value, bool& present) {
+    present = keys.count(key) != 0;
+    if (!present) return true;
+    if (keys[key].size() != 1 || !parseUnsigned(keys[key][0], value)) {
+      error = std::string("bad header: ") + key + " '" + joined(keys[key]).substr(0, 32) + "'";
+      return false;
+    }
+    return true;
+  };
+  bool has_width = false, has_height = false, has_points = false;
+  if (!single("WIDTH", h.width, has_width) || !single("HEIGHT", h.height, has_height) ||
+      !single("POINTS", h.points, has_points))
+    return false;
+  if (!has_points && !has_width) {
+    error = "bad header: neither POINTS nor WIDTH";
+    return false;
+  }
+  // Same defaults as PCL: old files give only POINTS, some omit HEIGHT.
+  if (!has_width) h.width = h.points;
+  if (!has_height) h.height = 1;
+  if (h.width > kMaxPoints || h.height > kMaxPoints || h.points > kMaxPoints) {
+    error = "header claims " + std::to_string(std::max({h.width, h.height, h.points})) +
+            " points, more than the limit of " + std::to_string(kMaxPoints);
+    return false;
+  }
+  if (!has_points) h.points = h.width * h.height;
+  if (h.width * h.height != h.points) {
+    error = "bad header: WIDTH " + std::to_string(h.width) + " x HEIGHT " + std::to_string(h.height) +
+            " != POINTS " + std::to_string(h.points);
+    return false;
+  }
+
+  const auto& data = keys["DATA"];
+  if (data.size() != 1 || (data[0] != "ascii" && data[0] != "binary" && data[0] != "binary_compressed")) {
+    error = "bad header: DATA '" + joined(data).substr(0, 32) + "' (need ascii, binary or binary_compressed)";
+    return false;
+  }
+  h.data = data[0];
+  return checkDataSize(h, prefix, data_offset, file_size, values_per_point, error);
+}
+
+}  // namespace detail
+
+bool checkPcdHeader(const std::string& path, std::string& error) {
+  detail::PcdHeader header;
+  error.clear();
+  return detail::parsePcdHeader(path, header, error);
+}
+
+}  // namespace io
+}  // namespace pcl_terrain

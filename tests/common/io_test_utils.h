@@ -1,0 +1,72 @@
+#pragma once
+/// \file io_test_utils.h
+/// \brief A per-test temporary directory and byte-exact file writers for the io tests.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace pcl_terrain_test {
+
+/// \brief Fixture: a fresh empty directory per test, removed afterwards.
+class TempDirTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = std::filesystem::temp_directory_path() /
+           ("pcl_terrain_io_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+            std::to_string(std::random_device{}()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+  /// \brief Absolute path of \a name inside the temporary directory.
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  /// \brief Writes \a bytes exactly to \a name and returns its path.
+  std::string write(const std::string& name, const std::string& bytes) const {
+    const std::string p = path(name);
+    std::filesystem::create_directories(std::filesystem::path(p).parent_path());
+    std::ofstream out(p, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    return p;
+  }
+  std::filesystem::path dir_;
+};
+
+/// \brief Raw bytes of a vector of trivially copyable values (little-endian host).
+template <typename T>
+std::string bytesOf(const std::vector<T>& v) {
+  return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+
+/// \brief A NumPy file: magic, version, padded header dict as NumPy writes it, then \a data.
+inline std::string npyFile(const std::string& descr, const std::string& shape, const std::string& data,
+                           int major = 1, bool fortran = false) {
+  std::string dict = "{'descr': '" + descr + "', 'fortran_order': " + (fortran ? "True" : "False") +
+                     ", 'shape': " + shape + ", }";
+  const std::size_t prelude = major == 1 ? 10 : 12;
+  while ((prelude + dict.size() + 1) % 64 != 0) dict += ' ';
+  dict += '\n';
+  std::string f = "\x93NUMPY";
+  f += static_cast<char>(major);
+  f += '\0';
+  const std::uint32_t len = static_cast<std::uint32_t>(dict.size());
+  f += static_cast<char>(len & 0xff);
+  f += static_cast<char>((len >> 8) & 0xff);
+  if (major != 1) {
+    f += static_cast<char>((len >> 16) & 0xff);
+    f += static_cast<char>((len >> 24) & 0xff);
+  }
+  return f + dict + data;
+}
+
+}  // namespace pcl_terrain_test
