@@ -1,13 +1,19 @@
 pcl_terrain_add_module(hough
   SOURCES
     src/hough_space_parameters.cpp
+    src/decision_thresholds.cpp
+    src/terrain_classification.cpp
+    src/hough_decision.cpp
+    src/hough_plane_classifier.cpp
+    src/drivable_ground_filter.cpp
+    src/hough_plane_segmentation.cpp
     src/plane_hough_space.cpp
     src/vote_dispatch.cpp
     src/vote_reference.cpp
     src/vote_portable.cpp
     src/vote_avx2.cpp
     src/vote_avx512.cpp
-  PUBLIC_DEPENDS pcl_terrain::common)
+  PUBLIC_DEPENDS pcl_terrain::common ${PCL_FILTERS_LIBRARIES})
 # SIMD kernels are compiled for their instruction sets alone and chosen at run time.
 set_source_files_properties(src/vote_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mbmi2")
 set_source_files_properties(src/vote_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vl;-mavx2;-mbmi2")

@@ -59,17 +59,52 @@ PlaneHoughSpace::PlaneHoughSpace(const HoughSpaceParameters& parameters) : param
       normal_z_[k] = n.z();
     }
   }
-  geometry_.normal_x = normal_x_.data();
-  geometry_.normal_y = normal_y_.data();
-  geometry_.normal_z = normal_z_.data();
-  geometry_.rho_x = rho_x_f_.data();
-  geometry_.rho_y = rho_y_f_.data();
+  bindGeometry();
   geometry_.num_pairs = pairs;
   geometry_.padded_pairs = padded;
   geometry_.d_min = static_cast<float>(parameters_.d_min);
   geometry_.inv_d_resolution = static_cast<float>(1.0 / parameters_.d_resolution);
   geometry_.num_distance_bins = num_distance_bins_;
   counts_.assign(pairs * num_distance_bins_, 0u);
+}
+
+PlaneHoughSpace::PlaneHoughSpace(const PlaneHoughSpace& other)
+    : parameters_(other.parameters_),
+      rho_x_(other.rho_x_),
+      rho_y_(other.rho_y_),
+      num_distance_bins_(other.num_distance_bins_),
+      normal_x_(other.normal_x_),
+      normal_y_(other.normal_y_),
+      normal_z_(other.normal_z_),
+      rho_x_f_(other.rho_x_f_),
+      rho_y_f_(other.rho_y_f_),
+      geometry_(other.geometry_),
+      counts_(other.counts_) {
+  bindGeometry();
+}
+
+PlaneHoughSpace& PlaneHoughSpace::operator=(const PlaneHoughSpace& other) {
+  parameters_ = other.parameters_;
+  rho_x_ = other.rho_x_;
+  rho_y_ = other.rho_y_;
+  num_distance_bins_ = other.num_distance_bins_;
+  normal_x_ = other.normal_x_;
+  normal_y_ = other.normal_y_;
+  normal_z_ = other.normal_z_;
+  rho_x_f_ = other.rho_x_f_;
+  rho_y_f_ = other.rho_y_f_;
+  geometry_ = other.geometry_;
+  counts_ = other.counts_;
+  bindGeometry();
+  return *this;
+}
+
+void PlaneHoughSpace::bindGeometry() {
+  geometry_.normal_x = normal_x_.data();
+  geometry_.normal_y = normal_y_.data();
+  geometry_.normal_z = normal_z_.data();
+  geometry_.rho_x = rho_x_f_.data();
+  geometry_.rho_y = rho_y_f_.data();
 }
 
 int PlaneHoughSpace::rhoXIndex(double angle) const {

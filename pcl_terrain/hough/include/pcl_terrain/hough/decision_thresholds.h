@@ -54,6 +54,15 @@ struct HoughClassifierParameters {
   PassabilityLimits limits;        ///< \brief what is passable
   SensorMount mount;               ///< \brief sensor height, pitch and roll
   DataRequirements requirements;   ///< \brief when to report insufficient data
+  /// \brief Shift the distance grid by less than half a bin so that the floor (d = -height) lies at
+  /// a bin centre. The seed's fixed grid puts a floor that falls on a bin edge (a sensor 0.5 m up with
+  /// the default [-1, 2) m at 0.1 m) half into each of two bins, which halves its hits and breaks
+  /// the floor and peakedness tests; centring also centres every plateau and canyon whose step is a
+  /// multiple of the resolution. false gives the seed's grid exactly.
+  bool center_floor_bin = true;
+
+  /// \brief The Hough space actually used: space, shifted if center_floor_bin.
+  HoughSpaceParameters effectiveSpace() const;
 
   /// \brief "paper" (seed 000) or "planetary" (seed 001); throws std::invalid_argument otherwise.
   static HoughClassifierParameters preset(const std::string& name);

@@ -10,7 +10,16 @@
 
 #include <Eigen/Geometry>
 
+#include <vector>
+
 namespace pcl_terrain {
+
+/// \brief Finite points of a cloud rotated into the levelled robot frame, as coordinate arrays [m].
+struct LevelledPoints {
+  std::vector<float> x, y, z;  ///< \brief coordinates [m]
+  /// \brief View for the voting kernels.
+  VotePoints view() const { return VotePoints{x.data(), y.data(), z.data(), x.size()}; }
+};
 
 /// \brief Classifies the terrain in front of the robot as floor, ramp, plateau, canyon or obstacle.
 ///
@@ -46,6 +55,10 @@ class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
   /// \brief Full sensor-to-robot transform: its rotation levels the points and its z translation is
   /// the sensor height (x, y translation does not matter for the Hough origin, kept at the sensor).
   void setSensorTransform(const Eigen::Affine3f& robot_from_sensor);
+  /// \brief Rotation from the sensor frame into the levelled robot frame.
+  const Eigen::Matrix3f& getRobotFromSensorRotation() const { return robot_from_sensor_; }
+  /// \brief The finite input points (after indices) levelled into the robot frame.
+  void levelPoints(LevelledPoints& out);
   /// \brief Which voting kernel to use (all give the same result; Auto picks the fastest).
   void setVoteKernel(VoteKernel kernel) { kernel_ = kernel; }
 
@@ -67,6 +80,7 @@ class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
 
  private:
   HoughClassifierParameters parameters_;
+  PlaneHoughSpace::Ptr space_;  // reused between calls unless a result still holds it
   Eigen::Matrix3f robot_from_sensor_ = Eigen::Matrix3f::Identity();
   VoteKernel kernel_ = VoteKernel::Auto;
   std::string class_name_ = "HoughPlaneClassifier";

@@ -48,6 +48,10 @@ class PlaneHoughSpace {
 
   /// \brief Builds the axes and the normal table; throws std::invalid_argument on bad parameters.
   explicit PlaneHoughSpace(const HoughSpaceParameters& parameters = HoughSpaceParameters());
+  /// \brief Copies axes, normal table and counts (the kernel geometry points at the copy's own tables).
+  PlaneHoughSpace(const PlaneHoughSpace& other);
+  /// \brief See the copy constructor.
+  PlaneHoughSpace& operator=(const PlaneHoughSpace& other);
 
   /// \brief The discretisation this space was built with.
   const HoughSpaceParameters& parameters() const { return parameters_; }
@@ -112,6 +116,8 @@ class PlaneHoughSpace {
   const VoteGeometry& geometry() const { return geometry_; }
 
  private:
+  void bindGeometry();  // points geometry_ at this object's own tables
+
   HoughSpaceParameters parameters_;
   std::vector<double> rho_x_;
   std::vector<double> rho_y_;

@@ -1,0 +1,31 @@
+#pragma once
+/// \file hough_decision.h
+/// \brief Algorithm 3 and plane refinement on an already filled Hough space (no point type involved).
+
+#include <pcl_terrain/hough/decision_thresholds.h>
+#include <pcl_terrain/hough/terrain_classification.h>
+#include <pcl_terrain/hough/vote_kernel.h>
+
+namespace pcl_terrain {
+
+/// \brief Fills result (class, passable, planes, hits, peak bins) from a filled space.
+/// \param space the accumulator after voting with pts
+/// \param pts the points that voted, in the levelled robot frame [m]
+/// \param parameters thresholds, limits and sensor height
+/// \param result receives everything but time_ms and space
+void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
+                        const HoughClassifierParameters& parameters, TerrainClassification& result);
+
+/// \brief Least-squares plane through the points that voted for bin, refined once more from the
+/// points within band [m] of that fit. Returns the bin's own plane if fewer than 3 points voted.
+/// \param inliers receives the number of points of the final fit
+HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const VotePoints& pts,
+                       double band, std::size_t& inliers, double& mean_z);
+
+/// \brief The plane at the centre of a bin.
+HoughPlane binPlane(const PlaneHoughSpace& space, const HoughBin& bin);
+
+/// \brief Rotation from the sensor frame into the levelled robot frame for REP-103 pitch and roll [rad].
+Eigen::Matrix3f robotFromSensorRotation(double pitch, double roll);
+
+}  // namespace pcl_terrain

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <pcl_terrain/hough/drivable_ground_filter.h>
+#include <pcl_terrain/hough/impl/hough_plane_classifier.hpp>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace pcl_terrain {
+
+template <typename PointT>
+DrivableGroundFilter<PointT>::DrivableGroundFilter(bool extract_removed_indices)
+    : pcl::FilterIndices<PointT>(extract_removed_indices) {
+  filter_name_ = "DrivableGroundFilter";
+}
+
+template <typename PointT>
+void DrivableGroundFilter<PointT>::setDistanceThreshold(double distance) {
+  if (!std::isfinite(distance) || distance < 0.0)
+    throw std::invalid_argument("distance threshold must be a finite value >= 0 m");
+  distance_threshold_ = distance;
+}
+
+template <typename PointT>
+void DrivableGroundFilter<PointT>::applyFilter(pcl::Indices& indices) {
+  indices.clear();
+  if (removed_indices_) removed_indices_->clear();
+  classifier_.setInputCloud(input_);
+  classifier_.setIndices(indices_);
+  pcl::Indices on_plane;
+  if (classifier_.classify(classification_) && classification_.passable)
+    classifier_.planeInliers(classification_, distance_threshold_, on_plane);
+  // on_plane is a subsequence of indices_ in its order: split indices_ into kept and removed in one pass.
+  std::size_t j = 0;
+  for (const auto index : *indices_) {
+    const bool on = j < on_plane.size() && on_plane[j] == index;
+    if (on) ++j;
+    if (on != negative_) {
+      indices.push_back(index);
+    } else if (extract_removed_indices_) {
+      removed_indices_->push_back(index);
+    }
+  }
+}
+
+}  // namespace pcl_terrain

@@ -1,0 +1,138 @@
+#pragma once
+
+#include <pcl_terrain/hough/hough_decision.h>
+#include <pcl_terrain/hough/hough_plane_classifier.h>
+
+#include <pcl/console/print.h>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace pcl_terrain {
+
+template <typename PointT>
+HoughPlaneClassifier<PointT>::HoughPlaneClassifier() : HoughPlaneClassifier(HoughClassifierParameters()) {}
+
+template <typename PointT>
+HoughPlaneClassifier<PointT>::HoughPlaneClassifier(const HoughClassifierParameters& parameters) {
+  setParameters(parameters);
+}
+
+template <typename PointT>
+void HoughPlaneClassifier<PointT>::setParameters(const HoughClassifierParameters& parameters) {
+  parameters.validate();
+  parameters_ = parameters;
+  space_ = std::make_shared<PlaneHoughSpace>(parameters_.effectiveSpace());
+  robot_from_sensor_ = robotFromSensorRotation(parameters_.mount.pitch, parameters_.mount.roll);
+}
+
+template <typename PointT>
+void HoughPlaneClassifier<PointT>::setSensorHeight(double height) {
+  HoughClassifierParameters p = parameters_;
+  p.mount.height = height;
+  setParameters(p);
+}
+
+template <typename PointT>
+void HoughPlaneClassifier<PointT>::setSensorAttitude(double pitch, double roll) {
+  HoughClassifierParameters p = parameters_;
+  p.mount.pitch = pitch;
+  p.mount.roll = roll;
+  setParameters(p);
+}
+
+template <typename PointT>
+void HoughPlaneClassifier<PointT>::setSensorTransform(const Eigen::Affine3f& robot_from_sensor) {
+  if (!robot_from_sensor.matrix().allFinite())
+    throw std::invalid_argument("sensor transform must be finite");
+  HoughClassifierParameters p = parameters_;
+  p.mount.height = robot_from_sensor.translation().z();
+  p.mount.pitch = 0.0;
+  p.mount.roll = 0.0;
+  setParameters(p);
+  robot_from_sensor_ = robot_from_sensor.rotation();
+}
+
+template <typename PointT>
+void HoughPlaneClassifier<PointT>::levelPoints(LevelledPoints& out) {
+  out.x.clear();
+  out.y.clear();
+  out.z.clear();
+  if (!initCompute()) return;
+  out.x.reserve(indices_->size());
+  out.y.reserve(indices_->size());
+  out.z.reserve(indices_->size());
+  const Eigen::Matrix3f& R = robot_from_sensor_;
+  for (const auto index : *indices_) {
+    const PointT& p = (*input_)[index];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    const Eigen::Vector3f q = R * Eigen::Vector3f(p.x, p.y, p.z);
+    out.x.push_back(q.x());
+    out.y.push_back(q.y());
+    out.z.push_back(q.z());
+  }
+  deinitCompute();
+}
+
+template <typename PointT>
+bool HoughPlaneClassifier<PointT>::classify(TerrainClassification& result) {
+  result = TerrainClassification();
+  const auto start = std::chrono::steady_clock::now();
+  if (!initCompute()) {
+    result.error = "no input cloud";
+    PCL_ERROR("[pcl_terrain::%s::classify] No input cloud given.\n", getClassName().c_str());
+    return false;
+  }
+  LevelledPoints pts;
+  levelPoints(pts);
+  const std::vector<float>& xs = pts.x;
+  const DataRequirements& req = parameters_.requirements;
+  result.points = xs.size();
+  const bool whole_organized_cloud = input_->isOrganized() && indices_->size() == input_->size();
+  const double valid_fraction =
+      input_->empty() ? 0.0 : static_cast<double>(xs.size()) / static_cast<double>(input_->size());
+  if (xs.size() < req.min_points || (whole_organized_cloud && valid_fraction < req.min_valid_fraction)) {
+    result.status = ClassificationStatus::InsufficientData;
+    result.error = "insufficient data: " + std::to_string(xs.size()) + " finite points (need " +
+                   std::to_string(req.min_points) + ")";
+    if (whole_organized_cloud)
+      result.error += ", " + std::to_string(static_cast<int>(std::round(100.0 * valid_fraction))) +
+                      "% valid pixels (need " +
+                      std::to_string(static_cast<int>(std::round(100.0 * req.min_valid_fraction))) + "%)";
+    deinitCompute();
+    return false;
+  }
+
+  if (space_.use_count() > 1) space_ = std::make_shared<PlaneHoughSpace>(*space_);
+  space_->reset();
+  const PlaneHoughSpace::Ptr& space = space_;
+  space->vote(pts.x.data(), pts.y.data(), pts.z.data(), pts.x.size(), kernel_);
+  decideTerrainClass(*space, pts.view(), parameters_, result);
+  result.space = space;
+  result.time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  deinitCompute();
+  return true;
+}
+
+template <typename PointT>
+void HoughPlaneClassifier<PointT>::planeInliers(const TerrainClassification& result, double max_distance,
+                                                pcl::Indices& inliers) {
+  inliers.clear();
+  if (result.status != ClassificationStatus::Ok || !initCompute()) return;
+  const Eigen::Vector3f n = result.plane.normal().cast<float>();
+  // n_robot . (R p) = (R^T n_robot) . p: test in the input frame without levelling every point.
+  const Eigen::Vector3f n_sensor = robot_from_sensor_.transpose() * n;
+  const float d = static_cast<float>(result.plane.d);
+  const float tol = static_cast<float>(max_distance);
+  for (const auto index : *indices_) {
+    const PointT& p = (*input_)[index];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    if (std::abs(n_sensor.dot(Eigen::Vector3f(p.x, p.y, p.z)) - d) <= tol) inliers.push_back(index);
+  }
+  deinitCompute();
+}
+
+}  // namespace pcl_terrain

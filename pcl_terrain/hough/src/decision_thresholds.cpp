@@ -1,0 +1,69 @@
+#include "pcl_terrain/hough/decision_thresholds.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace pcl_terrain {
+
+namespace {
+void require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+bool isFraction(double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; }
+}  // namespace
+
+void DecisionThresholds::validate() const {
+  require(isFraction(t_m), "t_m must be in [0, 1]");
+  require(isFraction(t_h), "t_h must be in [0, 1]");
+  require(isFraction(t_p), "t_p must be in [0, 1]");
+  require(t_n >= 1, "t_n must be >= 1");
+}
+
+void PassabilityLimits::validate() const {
+  require(std::isfinite(max_step) && max_step >= 0.0, "max step must be a finite value >= 0 m");
+  require(std::isfinite(max_incline) && max_incline >= 0.0 && max_incline <= deg2rad(90.0),
+          "max incline must be in [0, 90] deg");
+}
+
+void SensorMount::validate() const {
+  require(std::isfinite(height), "sensor height must be finite");
+  require(std::isfinite(pitch) && std::abs(pitch) < deg2rad(90.0), "sensor pitch must be in (-90, 90) deg");
+  require(std::isfinite(roll) && std::abs(roll) < deg2rad(90.0), "sensor roll must be in (-90, 90) deg");
+}
+
+HoughClassifierParameters HoughClassifierParameters::preset(const std::string& name) {
+  HoughClassifierParameters p;
+  if (name == "paper") return p;
+  if (name == "planetary") {
+    p.thresholds = DecisionThresholds::planetary();
+    // Seed 001's clouds hold 800-1,700 points: keep the minimum well below that.
+    p.requirements.min_points = 50;
+    return p;
+  }
+  throw std::invalid_argument("unknown preset '" + name + "' (use paper or planetary)");
+}
+
+HoughSpaceParameters HoughClassifierParameters::effectiveSpace() const {
+  HoughSpaceParameters s = space;
+  if (!center_floor_bin) return s;
+  const double res = s.d_resolution;
+  const double bins = std::ceil((s.d_max - s.d_min) / res - 1e-9);
+  const double first_edge_below_floor = -mount.height - 0.5 * res;
+  // Nearest shift; a tie (the floor exactly on an edge) extends the range downward.
+  const double k = std::floor((first_edge_below_floor - s.d_min) / res + 0.5 + 1e-9);
+  s.d_min = first_edge_below_floor - k * res;
+  s.d_max = s.d_min + bins * res;
+  return s;
+}
+
+void HoughClassifierParameters::validate() const {
+  space.validate();
+  thresholds.validate();
+  limits.validate();
+  mount.validate();
+  require(std::isfinite(requirements.min_valid_fraction) && requirements.min_valid_fraction >= 0.0 &&
+              requirements.min_valid_fraction <= 1.0,
+          "minimum valid fraction must be in [0, 1]");
+}
+
+}  // namespace pcl_terrain

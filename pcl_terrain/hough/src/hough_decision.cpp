@@ -1,0 +1,152 @@
+// Algorithm 3 of seed 000 on a filled accumulator, and the refinement of the winning plane.
+#include "pcl_terrain/hough/hough_decision.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+namespace pcl_terrain {
+
+Eigen::Matrix3f robotFromSensorRotation(double pitch, double roll) {
+  return (Eigen::AngleAxisf(static_cast<float>(pitch), Eigen::Vector3f::UnitY()) *
+          Eigen::AngleAxisf(static_cast<float>(roll), Eigen::Vector3f::UnitX()))
+      .toRotationMatrix();
+}
+
+HoughPlane binPlane(const PlaneHoughSpace& space, const HoughBin& bin) {
+  HoughPlane plane;
+  if (!bin.valid()) return plane;
+  plane.rho_x = space.rhoX(bin.rho_x_index);
+  plane.rho_y = space.rhoY(bin.rho_y_index);
+  plane.d = space.distanceBinCenter(bin.distance_index);
+  return plane;
+}
+
+namespace {
+
+// Plane through the points selected by keep(i), by the smallest eigenvector of their covariance.
+template <typename Keep>
+bool fitPlane(const VotePoints& pts, Keep keep, HoughPlane& plane, std::size_t& used, double& mean_z) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  used = 0;
+  for (std::size_t i = 0; i < pts.size; ++i) {
+    if (!keep(i)) continue;
+    sum += Eigen::Vector3d(pts.x[i], pts.y[i], pts.z[i]);
+    ++used;
+  }
+  if (used < 3) return false;
+  const Eigen::Vector3d centroid = sum / static_cast<double>(used);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < pts.size; ++i) {
+    if (!keep(i)) continue;
+    const Eigen::Vector3d q = Eigen::Vector3d(pts.x[i], pts.y[i], pts.z[i]) - centroid;
+    cov += q * q.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+  Eigen::Vector3d n = solver.eigenvectors().col(0);
+  if (n.z() < 0) n = -n;
+  if (!(n.z() > 1e-6)) return false;  // vertical: not a plane of this parameter space
+  plane.rho_x = std::atan(n.x() / n.z());
+  plane.rho_y = std::atan(n.y() / n.z());
+  plane.d = plane.normal().dot(centroid);
+  mean_z = centroid.z();
+  return true;
+}
+
+}  // namespace
+
+HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const VotePoints& pts,
+                       double band, std::size_t& inliers, double& mean_z) {
+  HoughPlane plane = binPlane(space, bin);
+  mean_z = plane.d;
+  inliers = 0;
+  if (!bin.valid()) return plane;
+  // The voters, selected with exactly the kernels' float arithmetic.
+  const Eigen::Vector3f n = space.normal(bin.rho_x_index, bin.rho_y_index);
+  auto voted = [&](std::size_t i) {
+    const float d = (n.x() * pts.x[i] + n.y() * pts.y[i]) + n.z() * pts.z[i];
+    return space.distanceBin(d) == bin.distance_index;
+  };
+  HoughPlane fit;
+  std::size_t used = 0;
+  double z = 0;
+  if (!fitPlane(pts, voted, fit, used, z)) {
+    for (std::size_t i = 0; i < pts.size; ++i) inliers += voted(i) ? 1 : 0;
+    return plane;
+  }
+  // A bin is a slab of the plane's width: points of the real plane straddling the bin edge voted
+  // elsewhere, and clutter inside the slab voted here. One more fit to the band around the first
+  // fit fixes both.
+  const Eigen::Vector3d fn = fit.normal();
+  auto near = [&](std::size_t i) {
+    return std::abs(fn.x() * pts.x[i] + fn.y() * pts.y[i] + fn.z() * pts.z[i] - fit.d) <= band;
+  };
+  HoughPlane second;
+  std::size_t used2 = 0;
+  double z2 = 0;
+  if (fitPlane(pts, near, second, used2, z2)) {
+    inliers = used2;
+    mean_z = z2;
+    return second;
+  }
+  inliers = used;
+  mean_z = z;
+  return fit;
+}
+
+void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
+                        const HoughClassifierParameters& parameters, TerrainClassification& result) {
+  const DecisionThresholds& t = parameters.thresholds;
+  const double num_points = static_cast<double>(pts.size);
+  const double height = parameters.mount.height;
+
+  result.points = pts.size;
+  result.floor_bin = HoughBin{space.rhoXIndex(0.0), space.rhoYIndex(0.0),
+                              space.distanceBin(static_cast<float>(-height))};
+  result.floor_hits = result.floor_bin.valid() ? space.count(result.floor_bin) : 0;
+  result.max_bin = space.maxBin();
+  result.max_hits = result.max_bin.valid() ? space.count(result.max_bin) : 0;
+  result.peak_bins = space.binsAbove(t.t_m);
+  result.status = ClassificationStatus::Ok;
+
+  // Algorithm 3, in the seed's order; the first assignment wins.
+  HoughBin decisive = result.max_bin;
+  if (result.floor_hits > t.t_h * num_points) {
+    result.terrain_class = TerrainClass::Floor;
+    decisive = result.floor_bin;
+  } else if (result.max_bin.valid() && result.peak_bins < static_cast<std::size_t>(t.t_n) &&
+             result.max_hits > t.t_p * num_points) {
+    const bool horizontal = result.max_bin.rho_x_index == result.floor_bin.rho_x_index &&
+                            result.max_bin.rho_y_index == result.floor_bin.rho_y_index;
+    if (!horizontal) {
+      result.terrain_class = TerrainClass::Ramp;
+    } else if (result.floor_bin.valid() && result.max_bin.distance_index == result.floor_bin.distance_index) {
+      result.terrain_class = TerrainClass::Floor;
+    } else if (space.distanceBinCenter(result.max_bin.distance_index) > -height) {
+      result.terrain_class = TerrainClass::Plateau;  // larger d: a surface closer below the sensor
+    } else {
+      result.terrain_class = TerrainClass::Canyon;
+    }
+  } else {
+    result.terrain_class = TerrainClass::Obstacle;
+  }
+
+  result.bin_plane = binPlane(space, decisive);
+  double mean_z = 0.0;
+  const double band = 0.5 * space.parameters().d_resolution;
+  result.plane = refinePlane(space, decisive, pts, band, result.plane_inliers, mean_z);
+  result.inclination = result.plane.inclination();
+  result.step_height = mean_z + height;
+
+  const PassabilityLimits& lim = parameters.limits;
+  switch (result.terrain_class) {
+    case TerrainClass::Floor: result.passable = true; break;
+    case TerrainClass::Plateau:
+    case TerrainClass::Canyon: result.passable = std::abs(result.step_height) <= lim.max_step; break;
+    case TerrainClass::Ramp: result.passable = result.inclination <= lim.max_incline; break;
+    case TerrainClass::Obstacle: result.passable = false; break;
+  }
+}
+
+}  // namespace pcl_terrain

@@ -1,0 +1,104 @@
+#include <pcl_terrain/hough/drivable_ground_filter.h>
+
+#include "classifier_fixtures.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+using namespace pcl_terrain;
+using namespace pcl_terrain::test;
+namespace syn = pcl_terrain::synthetic;
+
+namespace {
+// A floor with one 0.4 m box standing on it 1.5 m ahead, rendered in the levelled robot frame.
+syn::HeightField floorWithBox() {
+  return [](float x, float y) { return (x > 1.5f && x < 2.0f && y > -0.3f && y < 0.3f) ? -0.1f : -0.5f; };
+}
+
+HoughClassifierParameters levelParams() {
+  HoughClassifierParameters p;
+  p.mount.height = 0.5;
+  return p;
+}
+}  // namespace
+
+TEST(DrivableGroundFilter, KeepsTheFloorPointsAndNothingElse) {
+  const syn::SensorSpec s = tofSensor();
+  auto cloud = syn::renderHeightField(floorWithBox(), s, kSeed, /*sensor_frame=*/false).makeShared();
+  DrivableGroundFilter<pcl::PointXYZ> filter(/*extract_removed_indices=*/true);
+  filter.setClassifierParameters(levelParams());
+  filter.setDistanceThreshold(0.1);
+  filter.setInputCloud(cloud);
+  pcl::Indices kept;
+  filter.filter(kept);
+  ASSERT_EQ(filter.getClassification().terrain_class, TerrainClass::Floor);
+
+  // Oracle: the finite points within 0.1 m of z = -0.5.
+  pcl::Indices expected;
+  for (int i = 0; i < static_cast<int>(cloud->size()); ++i) {
+    const auto& p = (*cloud)[i];
+    if (std::isfinite(p.z) && std::abs(p.z + 0.5f) <= 0.1f) expected.push_back(i);
+  }
+  // The refined plane is within a millimetre of the truth, so at most a handful of noisy
+  // points at the band's edge may differ.
+  std::vector<int> diff;
+  std::set_symmetric_difference(kept.begin(), kept.end(), expected.begin(), expected.end(),
+                                std::back_inserter(diff));
+  EXPECT_LT(diff.size(), expected.size() / 200) << "seed " << kSeed;
+  for (int i : kept) EXPECT_LT((*cloud)[i].z, -0.3f);  // no box-top point
+
+  // Removed = every other index, including the NaN pixels.
+  const auto removed = filter.getRemovedIndices();
+  EXPECT_EQ(kept.size() + removed->size(), cloud->size());
+}
+
+TEST(DrivableGroundFilter, NegativeGivesTheComplement) {
+  const syn::SensorSpec s = tofSensor();
+  auto cloud = syn::renderHeightField(floorWithBox(), s, kSeed, false).makeShared();
+  DrivableGroundFilter<pcl::PointXYZ> filter;
+  filter.setClassifierParameters(levelParams());
+  filter.setInputCloud(cloud);
+  pcl::Indices kept, rest;
+  filter.filter(kept);
+  filter.setNegative(true);
+  filter.filter(rest);
+  EXPECT_EQ(kept.size() + rest.size(), cloud->size());
+  std::vector<int> both;
+  std::set_intersection(kept.begin(), kept.end(), rest.begin(), rest.end(), std::back_inserter(both));
+  EXPECT_TRUE(both.empty());
+}
+
+TEST(DrivableGroundFilter, KeepsNothingInFrontOfAWall) {
+  const syn::SensorSpec s = tofSensor();
+  auto cloud = syn::renderHeightField(syn::wallScene(0.5f, 0.8f), s, kSeed, true).makeShared();
+  DrivableGroundFilter<pcl::PointXYZ> filter;
+  filter.setClassifierParameters(paramsFor(0.5f, 9.0));
+  filter.setInputCloud(cloud);
+  pcl::Indices kept;
+  filter.filter(kept);
+  EXPECT_EQ(filter.getClassification().terrain_class, TerrainClass::Obstacle);
+  EXPECT_TRUE(kept.empty());
+}
+
+TEST(DrivableGroundFilter, KeepOrganizedReplacesRemovedPointsWithNaN) {
+  const syn::SensorSpec s = tofSensor();
+  auto cloud = syn::renderHeightField(floorWithBox(), s, kSeed, false).makeShared();
+  DrivableGroundFilter<pcl::PointXYZ> filter;
+  filter.setClassifierParameters(levelParams());
+  filter.setKeepOrganized(true);
+  filter.setInputCloud(cloud);
+  pcl::PointCloud<pcl::PointXYZ> out;
+  filter.filter(out);
+  EXPECT_EQ(out.width, cloud->width);
+  EXPECT_EQ(out.height, cloud->height);
+  std::size_t finite = 0;
+  for (const auto& p : out) {
+    if (!std::isfinite(p.z)) continue;
+    ++finite;
+    EXPECT_NEAR(p.z, -0.5f, 0.1f + 0.002f);  // band + refined-plane error
+  }
+  EXPECT_GT(finite, cloud->size() / 2);
+  EXPECT_THROW(filter.setDistanceThreshold(-1.0), std::invalid_argument);
+}
