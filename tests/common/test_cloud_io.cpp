@@ -181,6 +181,12 @@ TEST_F(CloudIo, PcdHeaderInconsistencies) {
 TEST_F(CloudIo, PcdZeroPointsIsAnEmptySuccess) {
   const Cloud c = success(write("zero.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 0\nHEIGHT 1\nPOINTS 0\nDATA binary\n"));
   EXPECT_TRUE(c.empty());
+  // The last header line may lack its newline when there is no data.
+  EXPECT_TRUE(success(write("zero2.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 0\nPOINTS 0\nDATA ascii")).empty());
+  // An empty labelled cloud round-trips through savePcdAtomically.
+  std::string error;
+  ASSERT_TRUE(pcl_terrain::io::savePcdAtomically(path("empty_labels.pcd"), pcl::PointCloud<pcl::PointXYZL>(), error)) << error;
+  EXPECT_TRUE(success(path("empty_labels.pcd")).empty());
 }
 
 TEST_F(CloudIo, PlyValidBinaryAndAsciiDouble) {

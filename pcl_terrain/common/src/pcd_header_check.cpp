@@ -141,13 +141,16 @@ bool parsePcdHeader(const std::string& path, PcdHeader& h, std::string& error) {
   std::size_t pos = 0;
   std::size_t data_offset = 0;
   while (data_offset == 0) {
-    const std::size_t eol = prefix.find('\n', pos);
-    if (eol == std::string::npos) {
+    std::size_t eol = prefix.find('\n', pos);
+    // The whole file was read and its last line has no newline: still a line (an empty
+    // cloud written by PCL can end right after "DATA binary").
+    if (eol == std::string::npos && pos < prefix.size() && prefix.size() == file_size) eol = prefix.size();
+    if (eol == std::string::npos || pos >= prefix.size()) {
       error = keys.empty() ? "not a PCD file (bad header)" : "bad header: no DATA line";
       return false;
     }
     const std::string line = prefix.substr(pos, eol - pos);
-    pos = eol + 1;
+    pos = std::min(eol + 1, prefix.size());
     // A NUL in the header text means binary junk, not a PCD.
     if (line.find('\0') != std::string::npos) {
       error = "not a PCD file (bad header)";
