@@ -1,0 +1,30 @@
+# Texton terrain classifier (seed 002, chapters 5 and 6).
+# VTK is used only for PNG/JPEG reading and PNG writing: IO and data-model components, never
+# rendering, so the module runs without an X display.
+find_package(VTK REQUIRED COMPONENTS IOImage CommonCore CommonDataModel)
+find_package(ZLIB REQUIRED)  # PNG validation before VTK's reader (see src/png_check.h)
+
+pcl_terrain_add_module(texton
+  SOURCES
+    src/image_io.cpp
+    src/png_check.cpp
+    src/cloud_to_gray.cpp
+    src/preprocess.cpp
+    src/filter_kernel.cpp
+    src/filter_bank.cpp
+    src/convolution.cpp
+    src/kmeans.cpp
+    src/texton_dictionary.cpp
+    src/texton_histogram.cpp
+    src/histogram_distance.cpp
+    src/view_fusion.cpp
+    src/texton_params.cpp
+    src/texton_classifier.cpp
+    src/model_io.cpp
+    src/texton_map.cpp
+    src/lbp.cpp
+    src/confusion_matrix.cpp
+    src/dataset.cpp
+  PUBLIC_DEPENDS pcl_terrain::common
+  PRIVATE_DEPENDS FLANN::FLANN ZLIB::ZLIB VTK::IOImage VTK::CommonCore VTK::CommonDataModel)
+vtk_module_autoinit(TARGETS pcl_terrain_texton MODULES VTK::IOImage VTK::CommonCore VTK::CommonDataModel)

@@ -1,0 +1,60 @@
+#pragma once
+/// \file filter_bank.h
+/// \brief The four filter banks (seed 19x19/15, LM 48, Schmid 13, MR8 from RFS 38) and their
+/// per-pixel response vectors, with optional Weber contrast normalisation.
+
+#include <pcl_terrain/texton/convolution.h>
+#include <pcl_terrain/texton/filter_kernel.h>
+#include <pcl_terrain/texton/gray_image.h>
+
+#include <string>
+#include <vector>
+
+namespace pcl_terrain::texton {
+
+/// \brief Which bank.
+enum class BankType {
+  Seed15,  ///< 19x19 support, 15 filters: 6 orientations x {edge, bar} at sigma 1, Gaussian sigma 2, LoG sigma 1 and 2
+  LM,      ///< Leung-Malik (LML), 49x49, 48 filters
+  Schmid,  ///< Schmid, 49x49, 13 isotropic filters
+  MR8      ///< RFS 38 filters reduced to 8 maximum responses (rotation invariant)
+};
+
+/// \brief "seed15", "lm", "schmid", "mr8".
+std::string toString(BankType type);
+/// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
+BankType bankTypeFromString(const std::string& name);
+
+/// \brief A bank of 2-D filters and the reduction from filter outputs to the response vector.
+class FilterBank {
+ public:
+  /// \brief Builds the bank. mr8_abs_edge: take |edge| before the max over orientations (MR8 only),
+  /// which makes MR8 invariant to a 90 degree rotation; the VGG code does not.
+  explicit FilterBank(BankType type = BankType::Seed15, bool mr8_abs_edge = true);
+
+  /// \brief The bank's type.
+  BankType type() const { return type_; }
+  /// \brief Whether MR8 takes |edge| before the max.
+  bool mr8AbsEdge() const { return mr8_abs_edge_; }
+  /// \brief The filters as defined (unnormalised supports kept whole: 19 or 49 px).
+  const std::vector<Kernel>& kernels() const { return kernels_; }
+  /// \brief Length of a pixel's response vector: 15, 48, 13 or 8.
+  int responseCount() const;
+  /// \brief Largest filter support [px].
+  int support() const;
+
+  /// \brief Filters image (ideally already contrast-normalised) and returns the response vectors.
+  /// weber: F <- F log(1 + L / 0.03) / L with L = |F|_2 per pixel (VZ's im2filter_response).
+  ResponseImage apply(const GrayImage& image, bool weber) const;
+
+ private:
+  BankType type_ = BankType::Seed15;
+  bool mr8_abs_edge_ = true;
+  std::vector<Kernel> kernels_;
+  std::vector<ConvolutionPlan> plans_;
+};
+
+/// \brief Weber contrast normalisation of every pixel's response vector, in place (see FilterBank::apply).
+void weberNormalise(ResponseImage& responses);
+
+}  // namespace pcl_terrain::texton

@@ -1,0 +1,52 @@
+#include <pcl_terrain/texton/dataset.h>
+
+#include <pcl_terrain/texton/image_io.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace pcl_terrain::texton {
+
+std::vector<ImageEntry> scanClassDirectory(const std::string& dir, bool group_views,
+                                           std::vector<std::string>* empty_classes) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error(dir + ": not a directory");
+  std::vector<fs::path> classes;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.is_directory()) classes.push_back(e.path());
+  if (ec) throw std::runtime_error(dir + ": " + ec.message());
+  std::sort(classes.begin(), classes.end());
+  std::vector<ImageEntry> out;
+  for (const auto& c : classes) {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(c, ec))
+      if (e.is_regular_file() && hasImageExtension(e.path().string())) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    if (files.empty() && empty_classes) empty_classes->push_back(c.string());
+    for (const auto& f : files) {
+      std::string stem = f.stem().string();
+      if (group_views) {
+        const auto us = stem.find_last_of('_');
+        if (us != std::string::npos && us > 0) stem = stem.substr(0, us);
+      }
+      out.push_back({f.string(), c.filename().string(), stem});
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> listImages(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) return {path};
+  if (!fs::is_directory(path, ec)) throw std::runtime_error(path + ": no such file or directory");
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(path, ec))
+    if (e.is_regular_file() && hasImageExtension(e.path().string())) out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace pcl_terrain::texton

@@ -1,0 +1,141 @@
+#include <pcl_terrain/texton/filter_bank.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace pcl_terrain::texton {
+namespace {
+
+constexpr int kOrientations = 6;  // theta = k pi / 6, k = 0..5
+
+// Oriented edges then bars for each scale: index = scale * 12 + {0..5 edges, 6..11 bars}.
+void addOriented(std::vector<Kernel>& out, int support, const std::vector<double>& sigmas) {
+  for (double s : sigmas) {
+    for (int o = 0; o < kOrientations; ++o) out.push_back(orientedKernel(support, s, 1, M_PI * o / kOrientations));
+    for (int o = 0; o < kOrientations; ++o) out.push_back(orientedKernel(support, s, 2, M_PI * o / kOrientations));
+  }
+}
+
+std::vector<Kernel> makeBank(BankType type) {
+  std::vector<Kernel> k;
+  const double r2 = std::sqrt(2.0);
+  switch (type) {
+    case BankType::Seed15:
+      // The seed names only "a 19x19 filter bank" with 15 responses. This is the RFS/LM design
+      // shrunk to fit 19 px: the one scale whose 3-sigma elongated axis (3 * 3 sigma = 9 px) fits
+      // the half-support, plus three isotropic blob/smoothing filters.
+      addOriented(k, 19, {1.0});
+      k.push_back(gaussianKernel(19, 2.0));
+      k.push_back(logKernel(19, 1.0));
+      k.push_back(logKernel(19, 2.0));
+      break;
+    case BankType::LM:
+      addOriented(k, 49, {r2, 2.0, 2.0 * r2});
+      for (double s : {r2, 2.0, 2.0 * r2, 4.0}) {
+        k.push_back(logKernel(49, s));
+        k.push_back(logKernel(49, 3.0 * s));
+      }
+      for (double s : {r2, 2.0, 2.0 * r2, 4.0}) k.push_back(gaussianKernel(49, s));
+      break;
+    case BankType::Schmid: {
+      const double st[13][2] = {{2, 1}, {4, 1}, {4, 2}, {6, 1}, {6, 2}, {6, 3}, {8, 1},
+                                {8, 2}, {8, 3}, {10, 1}, {10, 2}, {10, 3}, {10, 4}};
+      for (const auto& p : st) k.push_back(schmidKernel(49, p[0], p[1]));
+      break;
+    }
+    case BankType::MR8:
+      addOriented(k, 49, {1.0, 2.0, 4.0});
+      k.push_back(gaussianKernel(49, 10.0));
+      k.push_back(logKernel(49, 10.0));
+      break;
+  }
+  return k;
+}
+
+}  // namespace
+
+std::string toString(BankType type) {
+  switch (type) {
+    case BankType::Seed15: return "seed15";
+    case BankType::LM: return "lm";
+    case BankType::Schmid: return "schmid";
+    case BankType::MR8: return "mr8";
+  }
+  return "?";
+}
+
+BankType bankTypeFromString(const std::string& name) {
+  for (BankType t : {BankType::Seed15, BankType::LM, BankType::Schmid, BankType::MR8})
+    if (toString(t) == name) return t;
+  throw std::invalid_argument("unknown filter bank '" + name + "' (seed15, lm, schmid, mr8)");
+}
+
+FilterBank::FilterBank(BankType type, bool mr8_abs_edge)
+    : type_(type), mr8_abs_edge_(mr8_abs_edge), kernels_(makeBank(type)) {
+  plans_.reserve(kernels_.size());
+  for (const auto& k : kernels_) plans_.emplace_back(k);
+}
+
+int FilterBank::responseCount() const {
+  return type_ == BankType::MR8 ? 8 : static_cast<int>(kernels_.size());
+}
+
+int FilterBank::support() const {
+  int s = 0;
+  for (const auto& k : kernels_) s = std::max({s, k.width, k.height});
+  return s;
+}
+
+ResponseImage FilterBank::apply(const GrayImage& image, bool weber) const {
+  ResponseImage r;
+  r.width = image.width;
+  r.height = image.height;
+  r.dims = responseCount();
+  r.data.assign(r.pixels() * r.dims, 0.0f);
+  const std::size_t n = r.pixels();
+  if (type_ != BankType::MR8) {
+    for (std::size_t f = 0; f < plans_.size(); ++f) {
+      const GrayImage out = plans_[f].apply(image);
+      for (std::size_t p = 0; p < n; ++p) r.data[p * r.dims + f] = out.data[p];
+    }
+  } else {
+    // MR8: per scale, max over the 6 orientations of edge and of bar; then Gaussian and LoG.
+    // Bars are even in theta + pi, so only the edge's polarity needs the absolute value.
+    std::vector<float> best(n);
+    for (int scale = 0; scale < 3; ++scale)
+      for (int kind = 0; kind < 2; ++kind) {
+        std::fill(best.begin(), best.end(), -std::numeric_limits<float>::infinity());
+        const bool use_abs = kind == 0 && mr8_abs_edge_;
+        for (int o = 0; o < kOrientations; ++o) {
+          const GrayImage out = plans_[scale * 12 + kind * 6 + o].apply(image);
+          for (std::size_t p = 0; p < n; ++p) best[p] = std::max(best[p], use_abs ? std::fabs(out.data[p]) : out.data[p]);
+        }
+        const int d = kind * 3 + scale;  // 3 edges, then 3 bars
+        for (std::size_t p = 0; p < n; ++p) r.data[p * 8 + d] = best[p];
+      }
+    for (int f = 0; f < 2; ++f) {
+      const GrayImage out = plans_[36 + f].apply(image);
+      for (std::size_t p = 0; p < n; ++p) r.data[p * 8 + 6 + f] = out.data[p];
+    }
+  }
+  if (weber) weberNormalise(r);
+  return r;
+}
+
+void weberNormalise(ResponseImage& responses) {
+  const std::size_t n = responses.pixels();
+  const int d = responses.dims;
+  for (std::size_t p = 0; p < n; ++p) {
+    float* f = responses.data.data() + p * d;
+    double l2 = 0.0;
+    for (int i = 0; i < d; ++i) l2 += static_cast<double>(f[i]) * f[i];
+    const double L = std::sqrt(l2);
+    if (L <= 0.0) continue;
+    const float scale = static_cast<float>(std::log1p(L / 0.03) / L);
+    for (int i = 0; i < d; ++i) f[i] *= scale;
+  }
+}
+
+}  // namespace pcl_terrain::texton

@@ -1,0 +1,101 @@
+#include <pcl_terrain/texton/preprocess.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace pcl_terrain::texton {
+namespace {
+
+// Mirror without repeating the edge pixel (…cb|abc|ba…); loops for kernels wider than the image.
+int reflect(int i, int n) {
+  if (n == 1) return 0;
+  while (i < 0 || i >= n) i = (i < 0) ? -i : 2 * n - 2 - i;
+  return i;
+}
+
+std::vector<float> gaussianTaps(double sigma) {
+  const int r = std::max(1, static_cast<int>(std::ceil(3.0 * sigma)));
+  std::vector<float> taps(2 * r + 1);
+  double sum = 0.0;
+  for (int i = -r; i <= r; ++i) sum += taps[i + r] = static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)));
+  for (auto& t : taps) t = static_cast<float>(t / sum);
+  return taps;
+}
+
+}  // namespace
+
+GrayImage gaussianBlur(const GrayImage& image, double sigma) {
+  if (sigma <= 0.0 || image.empty()) return image;
+  const std::vector<float> taps = gaussianTaps(sigma);
+  const int r = static_cast<int>(taps.size() / 2);
+  GrayImage tmp(image.width, image.height), out(image.width, image.height);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      float s = 0.0f;
+      for (int k = -r; k <= r; ++k) s += taps[k + r] * image.at(reflect(x + k, image.width), y);
+      tmp.at(x, y) = s;
+    }
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      float s = 0.0f;
+      for (int k = -r; k <= r; ++k) s += taps[k + r] * tmp.at(x, reflect(y + k, image.height));
+      out.at(x, y) = s;
+    }
+  return out;
+}
+
+GrayImage downsample(const GrayImage& image, double factor) {
+  if (!(factor >= 1.0)) throw std::invalid_argument("downsample factor must be >= 1");
+  if (factor == 1.0 || image.empty()) return image;
+  const GrayImage blurred = gaussianBlur(image, (factor - 1.0) / 2.0);
+  const int w = std::max(1, static_cast<int>(std::lround(image.width / factor)));
+  const int h = std::max(1, static_cast<int>(std::lround(image.height / factor)));
+  const double sx = static_cast<double>(image.width) / w, sy = static_cast<double>(image.height) / h;
+  GrayImage out(w, h);
+  for (int y = 0; y < h; ++y) {
+    const double fy = std::clamp((y + 0.5) * sy - 0.5, 0.0, image.height - 1.0);
+    const int y0 = static_cast<int>(fy), y1 = std::min(y0 + 1, image.height - 1);
+    const float ay = static_cast<float>(fy - y0);
+    for (int x = 0; x < w; ++x) {
+      const double fx = std::clamp((x + 0.5) * sx - 0.5, 0.0, image.width - 1.0);
+      const int x0 = static_cast<int>(fx), x1 = std::min(x0 + 1, image.width - 1);
+      const float ax = static_cast<float>(fx - x0);
+      const float top = (1 - ax) * blurred.at(x0, y0) + ax * blurred.at(x1, y0);
+      const float bot = (1 - ax) * blurred.at(x0, y1) + ax * blurred.at(x1, y1);
+      out.at(x, y) = (1 - ay) * top + ay * bot;
+    }
+  }
+  return out;
+}
+
+GrayImage normaliseContrast(const GrayImage& image) {
+  GrayImage out = image;
+  if (image.empty()) return out;
+  double mean = 0.0, sq = 0.0;
+  for (float v : image.data) mean += v;
+  mean /= image.size();
+  for (float v : image.data) sq += (v - mean) * (v - mean);
+  const double sd = std::sqrt(sq / image.size());
+  for (auto& v : out.data) v = sd > 1e-12 ? static_cast<float>((v - mean) / sd) : 0.0f;
+  return out;
+}
+
+GrayImage crop(const GrayImage& image, int x0, int y0, int w, int h) {
+  const int xa = std::clamp(x0, 0, image.width), ya = std::clamp(y0, 0, image.height);
+  const int xb = std::clamp(x0 + w, 0, image.width), yb = std::clamp(y0 + h, 0, image.height);
+  GrayImage out(xb - xa, yb - ya);
+  for (int y = ya; y < yb; ++y)
+    for (int x = xa; x < xb; ++x) out.at(x - xa, y - ya) = image.at(x, y);
+  return out;
+}
+
+std::vector<GrayImage> tiles(const GrayImage& image, int tile) {
+  std::vector<GrayImage> out;
+  if (tile <= 0) return out;
+  for (int y = 0; y + tile <= image.height; y += tile)
+    for (int x = 0; x + tile <= image.width; x += tile) out.push_back(crop(image, x, y, tile, tile));
+  return out;
+}
+
+}  // namespace pcl_terrain::texton

@@ -1,0 +1,171 @@
+#include <pcl_terrain/texton/texton_classifier.h>
+
+#include <pcl_terrain/texton/histogram_distance.h>
+#include <pcl_terrain/texton/kmeans.h>
+#include <pcl_terrain/texton/preprocess.h>
+#include <pcl_terrain/texton/texton_histogram.h>
+#include <pcl_terrain/texton/view_fusion.h>
+
+#include <pcl/console/print.h>
+
+#include <map>
+#include <random>
+#include <stdexcept>
+
+namespace pcl_terrain::texton {
+namespace {
+
+// Responses are cached between the k-means pass and the histogram pass only while they fit in
+// this many floats (1 GiB); beyond that they are recomputed rather than exhaust memory.
+constexpr std::size_t kResponseCacheFloats = 256u * 1024u * 1024u;
+
+}  // namespace
+
+TextonClassifier::TextonClassifier(const TextonParams& params)
+    : params_(params), bank_((params.validate(), params.bank), params.mr8_abs_edge) {}
+
+ResponseImage TextonClassifier::responses(const GrayImage& image) const {
+  GrayImage img = downsample(image, params_.downsample);
+  if (params_.normalise_contrast) img = normaliseContrast(img);
+  return bank_.apply(img, params_.weber);
+}
+
+bool TextonClassifier::train(const std::vector<TextonSample>& samples) {
+  dictionary_ = TextonDictionary();
+  histograms_.clear();
+  labels_.clear();
+  if (samples.empty()) {
+    PCL_ERROR("[pcl_terrain::%s::train] no training samples\n", getClassName().c_str());
+    return false;
+  }
+  // Pass 1: sample responses per class (the class split matters only for per-class dictionaries).
+  std::map<std::string, std::vector<float>> pool;
+  std::vector<std::vector<ResponseImage>> cache(samples.size());
+  std::size_t cached = 0;
+  std::mt19937 rng(params_.seed);
+  const int dims = bank_.responseCount();
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    if (samples[s].views.empty() || samples[s].label.empty()) {
+      PCL_ERROR("[pcl_terrain::%s::train] sample %zu has no view or no label\n", getClassName().c_str(), s);
+      return false;
+    }
+    auto& dst = pool[samples[s].label];
+    for (const auto& view : samples[s].views) {
+      if (view.empty()) {
+        PCL_ERROR("[pcl_terrain::%s::train] sample %zu has an empty view\n", getClassName().c_str(), s);
+        return false;
+      }
+      ResponseImage r = responses(view);
+      const std::size_t n = r.pixels();
+      for (int i = 0; i < params_.samples_per_image; ++i) {
+        const std::size_t p = rng() % n;
+        dst.insert(dst.end(), r.pixel(p), r.pixel(p) + dims);
+      }
+      if (cached + r.data.size() <= kResponseCacheFloats) {
+        cached += r.data.size();
+        cache[s].push_back(std::move(r));
+      }
+    }
+  }
+  // k-means: one shared dictionary, or one per class concatenated (sorted class order: std::map).
+  std::vector<float> centres;
+  KMeansParams km;
+  km.max_iterations = params_.kmeans_iterations;
+  km.seed = params_.seed;
+  if (params_.textons_per_class > 0) {
+    km.k = params_.textons_per_class;
+    for (const auto& [label, data] : pool) {
+      const std::vector<float> c = kmeans(data, dims, km);
+      centres.insert(centres.end(), c.begin(), c.end());
+    }
+  } else {
+    std::vector<float> all;
+    for (const auto& [label, data] : pool) all.insert(all.end(), data.begin(), data.end());
+    km.k = params_.textons;
+    centres = kmeans(all, dims, km);
+  }
+  dictionary_.setCentres(std::move(centres), dims);
+
+  // Pass 2: one fused histogram per sample.
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    std::vector<std::vector<float>> hs;
+    for (std::size_t v = 0; v < samples[s].views.size(); ++v) {
+      const ResponseImage r = v < cache[s].size() ? std::move(cache[s][v]) : responses(samples[s].views[v]);
+      hs.push_back(textonHistogram(dictionary_, r, params_.bins, params_.soft_neighbours));
+    }
+    histograms_.push_back(fuseViews(hs, params_.fusion));
+    labels_.push_back(samples[s].label);
+  }
+  return true;
+}
+
+std::vector<float> TextonClassifier::histogram(const std::vector<GrayImage>& views) const {
+  if (dictionary_.size() == 0 || views.empty()) return {};
+  std::vector<std::vector<float>> hs;
+  for (const auto& v : views) {
+    if (v.empty()) return {};
+    hs.push_back(textonHistogram(dictionary_, responses(v), params_.bins, params_.soft_neighbours));
+  }
+  return fuseViews(hs, params_.fusion);
+}
+
+TextonResult TextonClassifier::classifyHistogram(const std::vector<float>& h) const {
+  TextonResult res;
+  if (!trained() || h.size() != static_cast<std::size_t>(dictionary_.size())) {
+    PCL_ERROR("[pcl_terrain::%s::classify] not trained or histogram size mismatch\n", getClassName().c_str());
+    return res;
+  }
+  // Per-class minimum, so that "second" is the nearest *other* class, not a second sample of the same.
+  std::map<std::string, double> best;
+  for (std::size_t i = 0; i < histograms_.size(); ++i) {
+    const double d = histogramDistance(h, histograms_[i], params_.distance);
+    auto it = best.find(labels_[i]);
+    if (it == best.end() || d < it->second) best[labels_[i]] = d;
+  }
+  for (const auto& [label, d] : best) {
+    if (d < res.best_distance) {
+      res.second_label = res.label;
+      res.second_distance = res.best_distance;
+      res.label = label;
+      res.best_distance = d;
+    } else if (d < res.second_distance) {
+      res.second_label = label;
+      res.second_distance = d;
+    }
+  }
+  res.ok = true;
+  return res;
+}
+
+TextonResult TextonClassifier::classify(const std::vector<GrayImage>& views) const {
+  const std::vector<float> h = histogram(views);
+  if (h.empty()) {
+    PCL_ERROR("[pcl_terrain::%s::classify] no usable view\n", getClassName().c_str());
+    return {};
+  }
+  return classifyHistogram(h);
+}
+
+std::vector<int> TextonClassifier::textonMap(const GrayImage& image, int* width, int* height) const {
+  const ResponseImage r = responses(image);
+  if (width) *width = r.width;
+  if (height) *height = r.height;
+  return texton::textonMap(dictionary_, r);
+}
+
+void TextonClassifier::setModel(std::vector<float> textons, int dims, std::vector<std::vector<float>> histograms,
+                                std::vector<std::string> labels) {
+  if (dims != bank_.responseCount())
+    throw std::invalid_argument("texton dimension " + std::to_string(dims) + " does not match the bank's " +
+                                std::to_string(bank_.responseCount()));
+  if (histograms.size() != labels.size()) throw std::invalid_argument("histogram and label counts differ");
+  const std::size_t k = dims > 0 ? textons.size() / dims : 0;
+  if (k == 0 || textons.size() % dims != 0) throw std::invalid_argument("texton array size is not k * dims");
+  for (const auto& h : histograms)
+    if (h.size() != k) throw std::invalid_argument("a training histogram does not have one bin per texton");
+  dictionary_.setCentres(std::move(textons), dims);
+  histograms_ = std::move(histograms);
+  labels_ = std::move(labels);
+}
+
+}  // namespace pcl_terrain::texton

@@ -1,0 +1,90 @@
+// Model save/load: identical classifications after a round trip; bad model files named.
+#include <pcl_terrain/texton/model_io.h>
+
+#include "synthetic_textures.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace pcl_terrain::texton;
+namespace fs = std::filesystem;
+
+namespace {
+
+TextonClassifier trainedSmall() {
+  TextonParams p;
+  p.samples_per_image = 200;
+  p.textons_per_class = 5;
+  p.kmeans_iterations = 10;
+  p.bins = BinMode::Soft;  // soft bins exercise the distances' precision more than hard counts
+  TextonClassifier clf(p);
+  std::vector<TextonSample> train;
+  const auto classes = test::textureClasses();
+  for (std::size_t c = 0; c < 4; ++c)
+    for (int i = 0; i < 2; ++i) train.push_back({classes[c].name, {classes[c].make(40, static_cast<std::uint32_t>(c * 10 + i))}});
+  EXPECT_TRUE(clf.train(train));
+  return clf;
+}
+
+std::string modelError(const std::string& path) {
+  try {
+    loadModel(path);
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST(ModelIo, RoundTripGivesIdenticalClassifications) {
+  const TextonClassifier a = trainedSmall();
+  const fs::path p = fs::temp_directory_path() / ("texton_model_" + std::to_string(::getpid()) + ".json");
+  saveModel(a, p.string());
+  const TextonClassifier b = loadModel(p.string());
+  EXPECT_EQ(b.dictionary().centres(), a.dictionary().centres());
+  EXPECT_EQ(b.trainingHistograms(), a.trainingHistograms());
+  EXPECT_EQ(b.trainingLabels(), a.trainingLabels());
+  EXPECT_EQ(b.params().bins, BinMode::Soft);
+  const auto classes = test::textureClasses();
+  for (std::size_t c = 0; c < 4; ++c)
+    for (int i = 0; i < 3; ++i) {
+      const GrayImage img = classes[c].make(40, static_cast<std::uint32_t>(5000 + c * 10 + i));
+      const TextonResult ra = a.classify({img}), rb = b.classify({img});
+      EXPECT_EQ(ra.label, rb.label);
+      EXPECT_EQ(ra.best_distance, rb.best_distance);  // bit-identical, not merely close
+      EXPECT_EQ(ra.second_distance, rb.second_distance);
+    }
+  fs::remove(p);
+}
+
+TEST(ModelIo, TruncatedOtherVersionAndForeignFilesAreNamed) {
+  const TextonClassifier a = trainedSmall();
+  const fs::path d = fs::temp_directory_path();
+  const fs::path good = d / ("texton_good_" + std::to_string(::getpid()) + ".json");
+  saveModel(a, good.string());
+  std::string text;
+  {
+    std::ifstream in(good);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const fs::path trunc = d / ("texton_trunc_" + std::to_string(::getpid()) + ".json");
+  std::ofstream(trunc) << text.substr(0, text.size() / 2);
+  EXPECT_NE(modelError(trunc.string()).find(trunc.string() + ": truncated or corrupt"), std::string::npos);
+
+  const fs::path v2 = d / ("texton_v2_" + std::to_string(::getpid()) + ".json");
+  std::string other = text;
+  const auto pos = other.find("\"version\":1");
+  ASSERT_NE(pos, std::string::npos);
+  other.replace(pos, 11, "\"version\":2");
+  std::ofstream(v2) << other;
+  EXPECT_NE(modelError(v2.string()).find("version 2"), std::string::npos);
+
+  const fs::path foreign = d / ("texton_foreign_" + std::to_string(::getpid()) + ".json");
+  std::ofstream(foreign) << "{\"hello\": 1}";
+  EXPECT_NE(modelError(foreign.string()).find("not a pcl_terrain texton model"), std::string::npos);
+  EXPECT_NE(modelError((d / "no_such_model.json").string()).find("cannot open"), std::string::npos);
+  for (const auto& f : {good, trunc, v2, foreign}) fs::remove(f);
+}

@@ -1,0 +1,103 @@
+// Recognition of synthetic textures (single view and two views) with fixed seeds.
+#include <pcl_terrain/texton/texton_classifier.h>
+
+#include "synthetic_textures.h"
+
+#include <gtest/gtest.h>
+
+using namespace pcl_terrain::texton;
+
+namespace {
+
+constexpr int kSize = 48;          // small images keep the suite fast
+constexpr int kTrainPerClass = 3;
+constexpr int kTestPerClass = 10;
+
+std::vector<TextonSample> makeSamples(int first_seed, int per_class, int views = 1) {
+  std::vector<TextonSample> out;
+  const auto classes = test::textureClasses();
+  for (std::size_t c = 0; c < classes.size(); ++c)
+    for (int i = 0; i < per_class; ++i) {
+      TextonSample s;
+      s.label = classes[c].name;
+      for (int v = 0; v < views; ++v)
+        s.views.push_back(classes[c].make(kSize, static_cast<std::uint32_t>(first_seed + 1000 * c + 10 * i + v)));
+      out.push_back(std::move(s));
+    }
+  return out;
+}
+
+double recognitionRate(const TextonClassifier& clf, const std::vector<TextonSample>& test) {
+  int ok = 0;
+  for (const auto& s : test) {
+    const TextonResult r = clf.classify(s.views);
+    ok += r.ok && r.label == s.label;
+  }
+  return static_cast<double>(ok) / test.size();
+}
+
+TextonParams smallParams() {
+  TextonParams p;
+  p.samples_per_image = 300;
+  p.textons_per_class = 6;
+  p.kmeans_iterations = 15;
+  p.seed = 3;
+  return p;
+}
+
+}  // namespace
+
+TEST(TextonClassifier, SyntheticSingleViewDefaultPipelineAtLeast98Percent) {
+  TextonClassifier clf(smallParams());
+  ASSERT_TRUE(clf.train(makeSamples(1, kTrainPerClass)));
+  EXPECT_EQ(clf.dictionary().size(), 8 * 6);
+  const auto test = makeSamples(500000, kTestPerClass);
+  for (DistanceType d : {DistanceType::ChiSquared, DistanceType::Intersection, DistanceType::Euclidean}) {
+    clf.setDistance(d);
+    EXPECT_GE(recognitionRate(clf, test), 0.98) << toString(d) << ", train seeds from 1, test seeds from 500000";
+  }
+}
+
+// The thesis's recipe (no contrast normalisation, soft bins, one shared dictionary) measured
+// 91.25 % here when written (2026-12-13): it is kept as a preset, not as the default. The bound
+// guards against regressions without pretending it reaches the default's 98 %.
+TEST(TextonClassifier, SyntheticSeedRecipeSoftBinsSharedDictionary) {
+  TextonParams p = TextonParams::seedRecipe();
+  p.downsample = 1.0;  // the synthetic images are already small
+  p.samples_per_image = 300;
+  p.textons = 32;
+  p.kmeans_iterations = 15;
+  TextonClassifier clf(p);
+  ASSERT_TRUE(clf.train(makeSamples(1, kTrainPerClass)));
+  EXPECT_GE(recognitionRate(clf, makeSamples(500000, kTestPerClass)), 0.85);
+}
+
+TEST(TextonClassifier, SyntheticTwoViewsAverageFusion) {
+  TextonParams p = smallParams();
+  p.fusion = Fusion::Average;
+  TextonClassifier clf(p);
+  ASSERT_TRUE(clf.train(makeSamples(1, kTrainPerClass, 2)));
+  EXPECT_GE(recognitionRate(clf, makeSamples(700000, 5, 2)), 0.98);
+}
+
+TEST(TextonClassifier, ResultHasBestAndSecondClass) {
+  TextonClassifier clf(smallParams());
+  ASSERT_TRUE(clf.train(makeSamples(1, 2)));
+  const auto s = makeSamples(900000, 1);
+  const TextonResult r = clf.classify(s[0].views);
+  ASSERT_TRUE(r.ok);
+  EXPECT_NE(r.second_label, r.label);
+  EXPECT_FALSE(r.second_label.empty());
+  EXPECT_LE(r.best_distance, r.second_distance);
+}
+
+TEST(TextonClassifier, BadTrainingInputFailsCleanly) {
+  TextonClassifier clf(smallParams());
+  EXPECT_FALSE(clf.train({}));
+  EXPECT_FALSE(clf.train({TextonSample{"grass", {GrayImage()}}}));
+  EXPECT_FALSE(clf.trained());
+  EXPECT_FALSE(clf.classify({GrayImage(20, 20)}).ok);
+  TextonParams bad;
+  bad.downsample = 0.0;
+  EXPECT_THROW(TextonClassifier{bad}, std::invalid_argument);
+}
