@@ -1,0 +1,30 @@
+#pragma once
+// Writes one simulated snapshot: the PCD (XYZL) and its JSON sidecar.
+#include <pcl_terrain/sim/simulator.h>
+
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <string>
+
+namespace pcl_terrain::simulate {
+
+/// What produced a snapshot (goes into the sidecar and the manifest).
+struct SnapshotInfo {
+  std::string scene;
+  std::string sensor;
+  std::uint64_t seed = 0;
+  std::map<std::string, std::string> params;  // as given
+  sim::Mount mount;
+  sim::RobotPose pose;
+  bool robot_frame = true;
+  double sunlight = 0.0;
+};
+
+/// Truth of the snapshot as JSON: scene, sensor, seed, class, passable, params, mount, pose, ...
+nlohmann::json describe(const SnapshotInfo& info, const sim::Scene& scene, const sim::Snapshot& snap);
+
+/// Writes pcd_path (binary compressed XYZL) and the sidecar next to it (.json); throws std::runtime_error.
+void writeSnapshot(const std::string& pcd_path, const nlohmann::json& meta, const sim::Snapshot& snap, bool robot_frame);
+
+}  // namespace pcl_terrain::simulate
