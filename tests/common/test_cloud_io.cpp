@@ -178,6 +178,16 @@ TEST_F(CloudIo, PcdHeaderInconsistencies) {
               HasSubstr("PCL could not read"));
 }
 
+TEST_F(CloudIo, PcdIntegerCoordinatesAndCrlfHeader) {
+  // Integer x/y/z pass the header check (PCL can read them) but are not metres we can trust.
+  EXPECT_EQ(failure(write("int.pcd", "FIELDS x y z\nSIZE 2 2 2\nTYPE I I I\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n")),
+            "field x is not float32/float64");
+  const Cloud c = success(write("crlf.pcd", "VERSION 0.7\r\nFIELDS x y z\r\nSIZE 4 4 4\r\nTYPE F F F\r\n"
+                                            "WIDTH 2\r\nHEIGHT 1\r\nPOINTS 2\r\nDATA ascii\r\n1 2 3\r\n4 5 6\r\n"));
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_FLOAT_EQ(c[1].z, 6.0f);
+}
+
 TEST_F(CloudIo, PcdZeroPointsIsAnEmptySuccess) {
   const Cloud c = success(write("zero.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 0\nHEIGHT 1\nPOINTS 0\nDATA binary\n"));
   EXPECT_TRUE(c.empty());
