@@ -156,6 +156,9 @@ void BM_VoteAndPeaks45(benchmark::State& state) {
   const Frame& f = frame(static_cast<int>(state.range(0)));
   PlaneHoughSpace space(spaceAt(45.0));
   std::vector<float> x, y, z;
+  x.reserve(f.robot->size());
+  y.reserve(f.robot->size());
+  z.reserve(f.robot->size());
   for (auto _ : state) {
     x.clear();
     y.clear();
