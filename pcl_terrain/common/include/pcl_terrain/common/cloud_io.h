@@ -35,6 +35,10 @@ constexpr std::uint64_t kMaxPoints = 200000000ULL;
 /// \param[out] error the reason on failure, empty on success
 /// \return true on success; an empty cloud (0 points) is a success, the caller decides what it means
 /// \note NaN points are kept (organised no-returns); is_dense says whether there are any.
+/// \note A headerless `.bin` of other records (e.g. SUN RGB-D's 6 floats) whose size happens to be
+///       a multiple of 16 cannot be told from KITTI and is read as x, y, z, intensity.
+/// \note PCL may still print its own warnings to stderr for files that pass the checks but fail
+///       in PCL (e.g. fewer ascii rows than POINTS); the returned reason is what callers report.
 bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
 
 /// \brief Loads a NumPy int32 array of shape (N), (N, 1) or (1, N), e.g. SemanticKITTI per-point labels.
