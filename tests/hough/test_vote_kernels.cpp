@@ -251,7 +251,7 @@ TEST(VoteKernels, ExactBinEdges) {
 TEST(VoteKernels, PointCountsAroundBlockSizes) {
   const std::uint32_t seed = 41;
   const Soa pool = toSoa(synthetic::randomCloud(1100, seed, 2.f));
-  for (std::size_t n : {0u, 1u, 7u, 8u, 9u, 15u, 16u, 17u, 63u, 64u, 65u, 1000u + 7u}) {
+  for (std::size_t n : {0u, 1u, 7u, 8u, 9u, 15u, 16u, 17u, 63u, 64u, 65u, 127u, 128u, 129u, 1000u + 7u}) {
     Soa cloud;
     for (std::size_t i = 0; i < n; ++i) cloud.push(pool.x[i], pool.y[i], pool.z[i]);
     const auto want = expectAllKernelsMatch(atResolution(15.0), cloud, describe("prefix", seed, 15.0, n));

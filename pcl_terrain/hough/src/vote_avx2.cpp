@@ -12,7 +12,9 @@ namespace {
 struct Avx2Ops {
   using V = __m256i;
   static constexpr int kLanes = 8;
-  static constexpr int kTreeLevels = 4;  // 16 points per block: 16 ymm registers are scarce
+  // 128 points per tree: with 16 ymm registers the upper counter planes live on the stack, so the
+  // ripple into them must be rare (measured: 16 points 4.5, 64 points 5.1, 128 points 5.25 G votes/s).
+  static constexpr int kTreeLevels = 7;
 
   /// \brief Per-group constants kept in registers across all points.
   struct Lanes {

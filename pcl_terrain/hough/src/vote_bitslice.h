@@ -26,8 +26,8 @@ namespace pcl_terrain::detail::bitslice {
 
 /// \brief Bit planes per counter: a tile never holds more than 2^15 - 1 votes per cell.
 constexpr int kCounterPlanes = 15;
-/// \brief Points per tile: a multiple of every block size (64) and below 2^kCounterPlanes.
-constexpr std::size_t kTilePoints = (std::size_t{1} << kCounterPlanes) - 64;
+/// \brief Points per tile: a multiple of every block size (up to 128) and below 2^kCounterPlanes.
+constexpr std::size_t kTilePoints = (std::size_t{1} << kCounterPlanes) - 128;
 /// \brief Distance bins one pass can count: the bits of a 32-bit lane.
 constexpr int kBinsPerPass = 32;
 
@@ -91,6 +91,7 @@ template <class Ops, bool kShifted>
 void votePass(const VoteGeometry& g, const VotePoints& pts, std::uint32_t* counts, int offset) {
   using V = typename Ops::V;
   constexpr std::size_t kBlock = std::size_t{1} << Ops::kTreeLevels;
+  static_assert(kTilePoints % kBlock == 0, "tiles must hold whole blocks");
   const std::size_t n = pts.size;
   const std::size_t full = n / kBlock * kBlock;
   // The tail (< one block) is copied once and padded with NaN points, which vote nothing.
