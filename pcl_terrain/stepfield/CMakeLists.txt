@@ -1,0 +1,16 @@
+# Stepfield terrain model (seed 003, section III A-B): heightfield, masked Sobel edges,
+# grid Radon transform, block model, range-image preprocessing.
+# Templates are instantiated in two TUs only (heightfield.cpp, grid_radon_segmenter.cpp,
+# range_image_preprocessor.cpp): PCL headers are slow to compile on this machine.
+pcl_terrain_add_module(stepfield
+  SOURCES
+    src/heightfield.cpp
+    src/masked_sobel.cpp
+    src/grid_pose.cpp
+    src/grid_radon_transform.cpp
+    src/grid_regions.cpp
+    src/grid_radon_segmenter.cpp
+    src/block_terrain_model.cpp
+    src/height_levels.cpp
+    src/range_image_preprocessor.cpp
+  PUBLIC_DEPENDS pcl_terrain::common ${PCL_FILTERS_LIBRARIES})

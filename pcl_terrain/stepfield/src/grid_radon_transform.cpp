@@ -1,0 +1,99 @@
+#include <pcl_terrain/stepfield/grid_radon_transform.h>
+
+#include <pcl_terrain/stepfield/grid_pose.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace pcl_terrain {
+
+GridRadonTransform::GridRadonTransform(double cell, double step, double theta_step)
+    : cell_(cell), step_(step), theta_step_(theta_step) {
+  if (!(cell > 0.0) || !(step > 0.0) || !(theta_step > 0.0) || !std::isfinite(cell) ||
+      !std::isfinite(step) || !std::isfinite(theta_step))
+    throw std::invalid_argument("GridRadonTransform: cell [m], step [m] and theta step [rad] must be > 0");
+  const double ratio = cell / step;
+  if (std::abs(ratio - std::round(ratio)) > 1e-6 * ratio || std::round(ratio) < 1.0)
+    throw std::invalid_argument("GridRadonTransform: the grid cell must be a whole multiple of the heightfield step");
+  num_offsets_ = static_cast<int>(std::round(ratio));
+  num_theta_ = static_cast<int>(std::floor(0.5 * M_PI / theta_step + 1e-9));
+  if (num_theta_ < 1) throw std::invalid_argument("GridRadonTransform: theta step larger than 90 deg");
+  for (int it = 0; it < num_theta_; ++it) {
+    cos_.push_back(static_cast<float>(std::cos(theta(it))));
+    sin_.push_back(static_cast<float>(std::sin(theta(it))));
+  }
+  rows_.assign(static_cast<std::size_t>(num_theta_) * num_offsets_, 0u);
+  cols_.assign(rows_.size(), 0u);
+}
+
+Eigen::Vector2d GridRadonTransform::wrapped(const Eigen::Vector2f& p, int it) const {
+  const double x = cos_[it] * p.x() + sin_[it] * p.y();
+  const double y = -sin_[it] * p.x() + cos_[it] * p.y();
+  return {wrapPositive(x, cell_), wrapPositive(y, cell_)};
+}
+
+int GridRadonTransform::bin(double w) const {
+  const int b = static_cast<int>(std::floor(w / step_ + 1e-9));
+  return std::min(std::max(b, 0), num_offsets_ - 1);
+}
+
+void GridRadonTransform::compute(const std::vector<Eigen::Vector2f>& points) {
+  points_ = points;
+  std::fill(rows_.begin(), rows_.end(), 0u);
+  std::fill(cols_.begin(), cols_.end(), 0u);
+  for (int it = 0; it < num_theta_; ++it) {
+    std::uint32_t* row = rows_.data() + static_cast<std::size_t>(it) * num_offsets_;
+    std::uint32_t* col = cols_.data() + static_cast<std::size_t>(it) * num_offsets_;
+    for (const Eigen::Vector2f& p : points_) {
+      const Eigen::Vector2d w = wrapped(p, it);
+      ++row[bin(w.x())];
+      ++col[bin(w.y())];
+    }
+  }
+}
+
+std::vector<std::uint32_t> GridRadonTransform::slice(int it) const {
+  std::vector<std::uint32_t> s(static_cast<std::size_t>(num_offsets_) * num_offsets_);
+  for (int ix = 0; ix < num_offsets_; ++ix)
+    for (int iy = 0; iy < num_offsets_; ++iy) s[ix * num_offsets_ + iy] = count(it, ix, iy);
+  return s;
+}
+
+std::vector<std::uint32_t> GridRadonTransform::accumulator() const {
+  std::vector<std::uint32_t> a;
+  a.reserve(static_cast<std::size_t>(num_theta_) * num_offsets_ * num_offsets_);
+  for (int it = 0; it < num_theta_; ++it) {
+    const std::vector<std::uint32_t> s = slice(it);
+    a.insert(a.end(), s.begin(), s.end());
+  }
+  return a;
+}
+
+GridRadonPeak GridRadonTransform::peak() const {
+  GridRadonPeak best;
+  for (int it = 0; it < num_theta_; ++it) {
+    // The slice maximum is the sum of the two marginal maxima.
+    const std::uint32_t* row = rows_.data() + static_cast<std::size_t>(it) * num_offsets_;
+    const std::uint32_t* col = cols_.data() + static_cast<std::size_t>(it) * num_offsets_;
+    const int ix = static_cast<int>(std::max_element(row, row + num_offsets_) - row);
+    const int iy = static_cast<int>(std::max_element(col, col + num_offsets_) - col);
+    const std::uint32_t v = row[ix] + col[iy];
+    if (v > best.votes) best = {it, ix, iy, v};
+  }
+  return best;
+}
+
+std::vector<int> GridRadonTransform::voters(int it, int ix, int iy) const {
+  // Recomputed from the stored points rather than kept as 2 x 90 x 15 lists: the same answer
+  // at a fraction of the memory traffic of the voting loop.
+  std::vector<int> ids;
+  if (it < 0 || it >= num_theta_) return ids;
+  for (std::size_t k = 0; k < points_.size(); ++k) {
+    const Eigen::Vector2d w = wrapped(points_[k], it);
+    if (bin(w.x()) == ix || bin(w.y()) == iy) ids.push_back(static_cast<int>(k));
+  }
+  return ids;
+}
+
+}  // namespace pcl_terrain

@@ -1,0 +1,17 @@
+# Synthetic stepfields shared by the stepfield tests and the Table I evaluation.
+add_library(pcl_terrain_stepfield_scenes STATIC stepfield_scene.cpp)
+target_include_directories(pcl_terrain_stepfield_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pcl_terrain_stepfield_scenes PUBLIC pcl_terrain::stepfield pcl_terrain_test_support)
+target_compile_options(pcl_terrain_stepfield_scenes PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+
+pcl_terrain_add_test(test_stepfield
+  SOURCES
+    test_heightfield.cpp
+    test_masked_sobel.cpp
+    test_grid_radon_transform.cpp
+    test_grid_radon_segmenter.cpp
+    test_block_terrain_model.cpp
+    test_range_image_preprocessor.cpp
+  DEPENDS pcl_terrain::stepfield pcl_terrain_stepfield_scenes
+  LABELS stepfield)
+
