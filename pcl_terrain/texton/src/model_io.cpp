@@ -9,7 +9,7 @@ namespace {
 constexpr const char* kFormat = "pcl_terrain_texton_model";
 }
 
-void saveModel(const TextonClassifier& c, const std::string& path) {
+void saveModel(const TextonClassifier& c, const std::string& path, const nlohmann::json& tool) {
   if (!c.trained()) throw ModelError(path, "classifier is not trained");
   nlohmann::json j;
   j["format"] = kFormat;
@@ -19,13 +19,14 @@ void saveModel(const TextonClassifier& c, const std::string& path) {
   j["textons"] = c.dictionary().centres();
   j["labels"] = c.trainingLabels();
   j["histograms"] = c.trainingHistograms();
+  if (!tool.is_null()) j["tool"] = tool;
   std::ofstream out(path);
   if (!out) throw ModelError(path, "cannot open for writing");
   out << j.dump() << '\n';
   if (!out) throw ModelError(path, "write failed");
 }
 
-TextonClassifier loadModel(const std::string& path) {
+TextonClassifier loadModel(const std::string& path, nlohmann::json* tool) {
   std::ifstream in(path);
   if (!in) throw ModelError(path, "cannot open model file");
   nlohmann::json j;
@@ -44,6 +45,7 @@ TextonClassifier loadModel(const std::string& path) {
     TextonClassifier c(j.at("params").get<TextonParams>());
     c.setModel(j.at("textons").get<std::vector<float>>(), j.at("dims").get<int>(),
                j.at("histograms").get<std::vector<std::vector<float>>>(), j.at("labels").get<std::vector<std::string>>());
+    if (tool) *tool = j.value("tool", nlohmann::json::object());
     return c;
   } catch (const ModelError&) {
     throw;

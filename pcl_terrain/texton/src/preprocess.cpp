@@ -90,6 +90,21 @@ GrayImage crop(const GrayImage& image, int x0, int y0, int w, int h) {
   return out;
 }
 
+ResponseImage cropResponses(const ResponseImage& r, int x0, int y0, int w, int h) {
+  const int xa = std::clamp(x0, 0, r.width), ya = std::clamp(y0, 0, r.height);
+  const int xb = std::clamp(x0 + w, 0, r.width), yb = std::clamp(y0 + h, 0, r.height);
+  ResponseImage out;
+  out.width = xb - xa;
+  out.height = yb - ya;
+  out.dims = r.dims;
+  out.data.reserve(out.pixels() * r.dims);
+  for (int y = ya; y < yb; ++y) {
+    const float* row = r.data.data() + (static_cast<std::size_t>(y) * r.width + xa) * r.dims;
+    out.data.insert(out.data.end(), row, row + static_cast<std::size_t>(out.width) * r.dims);
+  }
+  return out;
+}
+
 std::vector<GrayImage> tiles(const GrayImage& image, int tile) {
   std::vector<GrayImage> out;
   if (tile <= 0) return out;

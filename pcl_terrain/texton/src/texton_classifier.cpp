@@ -13,13 +13,8 @@
 #include <stdexcept>
 
 namespace pcl_terrain::texton {
-namespace {
-
-// Responses are cached between the k-means pass and the histogram pass only while they fit in
-// this many floats (1 GiB); beyond that they are recomputed rather than exhaust memory.
-constexpr std::size_t kResponseCacheFloats = 256u * 1024u * 1024u;
-
-}  // namespace
+// Training holds every view's responses in memory (pixels x dims floats): that is what lets one
+// filtered photo serve many tiles without filtering it again.
 
 TextonClassifier::TextonClassifier(const TextonParams& params)
     : params_(params), bank_((params.validate(), params.bank), params.mr8_abs_edge) {}
@@ -31,39 +26,53 @@ ResponseImage TextonClassifier::responses(const GrayImage& image) const {
 }
 
 bool TextonClassifier::train(const std::vector<TextonSample>& samples) {
+  std::vector<std::vector<ResponseImage>> rs(samples.size());
+  std::vector<std::string> labels;
+  for (std::size_t s = 0; s < samples.size(); ++s) {
+    for (const auto& view : samples[s].views) {
+      if (view.empty()) {
+        PCL_ERROR("[pcl_terrain::%s::train] sample %zu has an empty view\n", getClassName().c_str(), s);
+        dictionary_ = TextonDictionary();
+        histograms_.clear();
+        labels_.clear();
+        return false;
+      }
+      rs[s].push_back(responses(view));
+    }
+    labels.push_back(samples[s].label);
+  }
+  return trainResponses(rs, labels);
+}
+
+bool TextonClassifier::trainResponses(const std::vector<std::vector<ResponseImage>>& samples,
+                                      const std::vector<std::string>& labels) {
   dictionary_ = TextonDictionary();
   histograms_.clear();
   labels_.clear();
-  if (samples.empty()) {
-    PCL_ERROR("[pcl_terrain::%s::train] no training samples\n", getClassName().c_str());
+  if (samples.empty() || samples.size() != labels.size()) {
+    PCL_ERROR("[pcl_terrain::%s::train] no training samples (or labels and samples differ in count)\n",
+              getClassName().c_str());
     return false;
   }
   // Pass 1: sample responses per class (the class split matters only for per-class dictionaries).
   std::map<std::string, std::vector<float>> pool;
-  std::vector<std::vector<ResponseImage>> cache(samples.size());
-  std::size_t cached = 0;
   std::mt19937 rng(params_.seed);
   const int dims = bank_.responseCount();
   for (std::size_t s = 0; s < samples.size(); ++s) {
-    if (samples[s].views.empty() || samples[s].label.empty()) {
+    if (samples[s].empty() || labels[s].empty()) {
       PCL_ERROR("[pcl_terrain::%s::train] sample %zu has no view or no label\n", getClassName().c_str(), s);
       return false;
     }
-    auto& dst = pool[samples[s].label];
-    for (const auto& view : samples[s].views) {
-      if (view.empty()) {
-        PCL_ERROR("[pcl_terrain::%s::train] sample %zu has an empty view\n", getClassName().c_str(), s);
+    auto& dst = pool[labels[s]];
+    for (const auto& r : samples[s]) {
+      if (r.pixels() == 0 || r.dims != dims) {
+        PCL_ERROR("[pcl_terrain::%s::train] sample %zu has an empty or foreign view\n", getClassName().c_str(), s);
         return false;
       }
-      ResponseImage r = responses(view);
       const std::size_t n = r.pixels();
       for (int i = 0; i < params_.samples_per_image; ++i) {
         const std::size_t p = rng() % n;
         dst.insert(dst.end(), r.pixel(p), r.pixel(p) + dims);
-      }
-      if (cached + r.data.size() <= kResponseCacheFloats) {
-        cached += r.data.size();
-        cache[s].push_back(std::move(r));
       }
     }
   }
@@ -88,25 +97,30 @@ bool TextonClassifier::train(const std::vector<TextonSample>& samples) {
 
   // Pass 2: one fused histogram per sample.
   for (std::size_t s = 0; s < samples.size(); ++s) {
-    std::vector<std::vector<float>> hs;
-    for (std::size_t v = 0; v < samples[s].views.size(); ++v) {
-      const ResponseImage r = v < cache[s].size() ? std::move(cache[s][v]) : responses(samples[s].views[v]);
-      hs.push_back(textonHistogram(dictionary_, r, params_.bins, params_.soft_neighbours));
-    }
-    histograms_.push_back(fuseViews(hs, params_.fusion));
-    labels_.push_back(samples[s].label);
+    histograms_.push_back(histogramOfResponses(samples[s]));
+    labels_.push_back(labels[s]);
   }
   return true;
 }
 
-std::vector<float> TextonClassifier::histogram(const std::vector<GrayImage>& views) const {
+std::vector<float> TextonClassifier::histogramOfResponses(const std::vector<ResponseImage>& views) const {
   if (dictionary_.size() == 0 || views.empty()) return {};
   std::vector<std::vector<float>> hs;
-  for (const auto& v : views) {
-    if (v.empty()) return {};
-    hs.push_back(textonHistogram(dictionary_, responses(v), params_.bins, params_.soft_neighbours));
+  for (const auto& r : views) {
+    hs.push_back(textonHistogram(dictionary_, r, params_.bins, params_.soft_neighbours));
+    if (hs.back().empty()) return {};
   }
   return fuseViews(hs, params_.fusion);
+}
+
+std::vector<float> TextonClassifier::histogram(const std::vector<GrayImage>& views) const {
+  if (dictionary_.size() == 0 || views.empty()) return {};
+  std::vector<ResponseImage> rs;
+  for (const auto& v : views) {
+    if (v.empty()) return {};
+    rs.push_back(responses(v));
+  }
+  return histogramOfResponses(rs);
 }
 
 TextonResult TextonClassifier::classifyHistogram(const std::vector<float>& h) const {

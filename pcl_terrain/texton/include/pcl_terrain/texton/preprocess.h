@@ -26,6 +26,9 @@ GrayImage normaliseContrast(const GrayImage& image);
 /// \brief The rectangle [x0, x0 + w) x [y0, y0 + h) [px], clipped to the image.
 GrayImage crop(const GrayImage& image, int x0, int y0, int w, int h);
 
+/// \brief The rectangle [x0, x0 + w) x [y0, y0 + h) [px] of a response image, clipped.
+ResponseImage cropResponses(const ResponseImage& responses, int x0, int y0, int w, int h);
+
 /// \brief Non-overlapping tiles of tile x tile [px], row by row; the remainder at the right and
 /// bottom edges is dropped. Returns no tile when the image is smaller than one tile.
 std::vector<GrayImage> tiles(const GrayImage& image, int tile);

@@ -49,10 +49,16 @@ class TextonClassifier {
   /// \return false (with PCL_ERROR) for no samples, an empty view, or a class with no sample.
   bool train(const std::vector<TextonSample>& samples);
 
+  /// \brief The same from precomputed responses (one vector of views per sample), e.g. tiles cut
+  /// from one filtered photo so that each photo is filtered once. \return false as train() does.
+  bool trainResponses(const std::vector<std::vector<ResponseImage>>& samples, const std::vector<std::string>& labels);
+
   /// \brief Responses of one image after the params' preprocessing (downsample, contrast, bank, Weber).
   ResponseImage responses(const GrayImage& image) const;
   /// \brief Fused texton histogram of a sample's views; empty before training or for an empty view.
   std::vector<float> histogram(const std::vector<GrayImage>& views) const;
+  /// \brief Fused texton histogram of precomputed view responses; empty before training.
+  std::vector<float> histogramOfResponses(const std::vector<ResponseImage>& views) const;
   /// \brief Labels a histogram by its nearest training histogram.
   TextonResult classifyHistogram(const std::vector<float>& histogram) const;
   /// \brief Labels a sample (views fused with params().fusion).

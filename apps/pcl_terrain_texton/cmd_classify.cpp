@@ -1,0 +1,94 @@
+#include "commands.h"
+#include "sample_sets.h"
+
+#include <pcl_terrain/texton/dataset.h>
+#include <pcl_terrain/texton/image_io.h>
+#include <pcl_terrain/texton/model_io.h>
+#include <pcl_terrain/texton/preprocess.h>
+#include <pcl_terrain/texton/texton_map.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+namespace pcl_terrain::texton::app {
+namespace {
+
+nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+int runClassify(const ClassifyArgs& a) {
+  nlohmann::json tool;
+  TextonClassifier clf = loadModel(a.model, &tool);
+  if (!a.distance.empty()) clf.setDistance(distanceTypeFromString(a.distance));
+  const InputOptions in = inputFromJson(tool);
+  int failures = 0;
+  std::vector<std::string> files;
+  for (const auto& input : a.inputs) {
+    try {
+      const auto list = listImages(input);
+      if (list.empty()) {
+        std::cerr << "error: " << input << ": no PNG/JPEG image in directory\n";
+        ++failures;
+      }
+      files.insert(files.end(), list.begin(), list.end());
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << '\n';
+      ++failures;
+    }
+  }
+  for (const auto& f : files) {
+    const double t0 = nowMs();
+    GrayImage img;
+    try {
+      img = loadGrayImage(f);
+    } catch (const ImageError& e) {
+      ++failures;
+      if (a.json) std::cout << nlohmann::json{{"file", f}, {"error", e.what()}}.dump() << '\n';
+      else std::cerr << "error: " << e.what() << '\n';
+      continue;
+    }
+    const int longest = std::max(img.width, img.height);
+    if (in.max_side > 0 && longest > in.max_side) img = downsample(img, static_cast<double>(longest) / in.max_side);
+    const TextonResult r = clf.classify({img});
+    if (!r.ok) {
+      ++failures;
+      std::cerr << "error: " << f << ": could not be classified\n";
+      continue;
+    }
+    if (!a.texton_maps.empty()) {
+      int w = 0, h = 0;
+      const auto map = clf.textonMap(img, &w, &h);
+      const auto out = std::filesystem::path(a.texton_maps) / (std::filesystem::path(f).stem().string() + ".textons.png");
+      try {
+        writeTextonMapPng(out.string(), map, w, h);
+      } catch (const ImageError& e) {
+        std::cerr << "error: " << e.what() << '\n';
+        ++failures;
+      }
+    }
+    if (a.json) {
+      std::cout << nlohmann::json{{"file", f},
+                                  {"label", r.label},
+                                  {"best_distance", finiteOrNull(r.best_distance)},
+                                  {"second_label", r.second_label},
+                                  {"second_distance", finiteOrNull(r.second_distance)},
+                                  {"distance", toString(clf.params().distance)},
+                                  {"ms", nowMs() - t0}}
+                       .dump()
+                << '\n';
+    } else {
+      std::printf("%s: %s (%s %.4f; next %s %.4f) [done, %.1f ms : %dx%d px]\n", f.c_str(), r.label.c_str(),
+                  toString(clf.params().distance).c_str(), r.best_distance,
+                  r.second_label.empty() ? "-" : r.second_label.c_str(), r.second_distance, nowMs() - t0, img.width,
+                  img.height);
+    }
+  }
+  return failures > 0 ? 1 : 0;
+}
+
+}  // namespace pcl_terrain::texton::app

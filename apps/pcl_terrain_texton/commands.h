@@ -1,0 +1,35 @@
+#pragma once
+// The three sub-commands. Each returns the process exit code: 0 all good, 1 some inputs failed.
+#include "pipeline_options.h"
+
+#include <string>
+#include <vector>
+
+namespace pcl_terrain::texton::app {
+
+struct TrainArgs {
+  std::string dir, model;
+  PipelineOptions pipeline;
+  InputOptions input;
+};
+int runTrain(const TrainArgs& a);
+
+struct ClassifyArgs {
+  std::string model, distance, texton_maps;
+  bool json = false;
+  std::vector<std::string> inputs;
+};
+int runClassify(const ClassifyArgs& a);
+
+struct EvalArgs {
+  std::string dir, model, split, csv, markdown, banks = "seed15,lm,schmid,mr8";
+  bool json = false, sweep = false, lbp = false;
+  PipelineOptions pipeline;
+  InputOptions input;
+};
+int runEval(const EvalArgs& a);
+
+/// Milliseconds since an arbitrary epoch, for PCL-style "[done, 3.2 ms : ...]" lines.
+double nowMs();
+
+}  // namespace pcl_terrain::texton::app

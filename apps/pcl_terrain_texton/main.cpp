@@ -1,0 +1,82 @@
+// pcl_terrain_texton: train, classify and evaluate texton terrain classifiers (seed 002, ch. 5-6).
+// Thin: parse the command line, call pcl_terrain::texton, print. Exit 0 all good, 1 some inputs
+// failed (each named with its reason, the rest still processed), 2 usage error.
+#include "commands.h"
+
+#include <pcl_terrain/texton/model_io.h>
+
+#include <CLI/CLI.hpp>
+#include <pcl/console/print.h>
+
+#include <iostream>
+
+using namespace pcl_terrain::texton;
+using namespace pcl_terrain::texton::app;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Texton terrain classifier: learn textons from labelled photos, classify images, evaluate."};
+  app.require_subcommand(1);
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose, "print PCL warnings and debug output");
+
+  TrainArgs ta;
+  auto* train = app.add_subcommand("train", "learn a model from DIR, whose sub-folders are the class names");
+  train->add_option("DIR", ta.dir, "training directory: DIR/<class>/*.png|jpg")->required()->check(CLI::ExistingDirectory);
+  train->add_option("-o,--output", ta.model, "model file to write (JSON)")->required();
+  addPipelineOptions(train, ta.pipeline);
+  addInputOptions(train, ta.input);
+
+  ClassifyArgs ca;
+  auto* classify = app.add_subcommand("classify", "label images with a trained model");
+  classify->add_option("-m,--model", ca.model, "model file from train")->required();
+  classify->add_option("INPUTS", ca.inputs, "image files or directories (searched recursively)")->required();
+  classify->add_flag("--json", ca.json, "JSON Lines: file, label, best_distance, second_label, second_distance");
+  classify->add_option("--distance", ca.distance, "override the model's distance: euclidean, intersection, chi2")
+      ->check(CLI::IsMember({"euclidean", "intersection", "chi2"}));
+  classify->add_option("--texton-map", ca.texton_maps, "write each input's texton map as <DIR>/<stem>.textons.png")
+      ->check(CLI::ExistingDirectory);
+
+  EvalArgs ea;
+  auto* eval = app.add_subcommand("eval", "recognition rate, per-class rates and confusion matrix on DIR/<class>/...");
+  eval->add_option("DIR", ea.dir, "labelled directory: DIR/<class>/*.png|jpg")->required()->check(CLI::ExistingDirectory);
+  auto* model_opt = eval->add_option("-m,--model", ea.model, "evaluate this model on every image of DIR");
+  auto* split_opt = eval->add_option("--split", ea.split,
+                                     "train and test on DIR: half (the seed's: right halves train, left halves test) or "
+                                     "alternate (even-numbered samples of each class train, odd test)")
+                        ->check(CLI::IsMember({"half", "alternate"}));
+  model_opt->excludes(split_opt);
+  eval->add_flag("--sweep", ea.sweep, "with --split: table of every bank x hard/soft x distance (x fusion with views), ablations towards the seed's recipe")
+      ->needs(split_opt);
+  eval->add_option("--banks", ea.banks, "banks for --sweep, comma-separated")->capture_default_str();
+  eval->add_flag("--lbp", ea.lbp, "with --sweep: add the uniform LBP baseline (radii 1-3, chi-squared)");
+  eval->add_flag("--json", ea.json, "print the summary as one JSON line");
+  eval->add_option("--csv", ea.csv, "write the confusion matrix as CSV to this file");
+  eval->add_option("--markdown", ea.markdown, "write the confusion matrix as Markdown to this file");
+  addPipelineOptions(eval, ea.pipeline);
+  addInputOptions(eval, ea.input);
+
+  try {
+    app.parse(argc, argv);
+    if (eval->parsed() && ea.model.empty() && ea.split.empty())
+      throw CLI::ValidationError("eval", "give -m MODEL or --split half|alternate");
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  if (!verbose) pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
+  try {
+    if (train->parsed()) return runTrain(ta);
+    if (classify->parsed()) return runClassify(ca);
+    return runEval(ea);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 1;
+  }
+}

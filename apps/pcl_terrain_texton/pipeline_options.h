@@ -1,0 +1,40 @@
+#pragma once
+// Command-line options shared by train and eval: the pipeline settings and the input protocol.
+#include <pcl_terrain/texton/texton_params.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace pcl_terrain::texton::app {
+
+/// How files become samples (stored in the model's "tool" block so classify repeats it).
+struct InputOptions {
+  int max_side = 0;          // [px] shrink each photo so its longer side is at most this; 0 = off
+  int tile = 0;              // [px] cut each (filtered) image into tile x tile samples; 0 = whole image
+  bool views = false;        // files <stem>_<n>.* of one folder are views of one sample
+  bool pair_tiles = false;   // consecutive tiles of one image form a two-view sample (pseudo-views)
+};
+
+/// Pipeline options as strings/values before validation.
+struct PipelineOptions {
+  std::string preset = "default";
+  std::string bank, bins, distance, fusion;
+  double downsample = -1;
+  int samples = -1, textons = -1, textons_per_class = -1, iterations = -1, soft_neighbours = -1;
+  long long seed = -1;
+  std::string weber, contrast, mr8_abs;  // "on"/"off" or empty = preset's
+};
+
+/// Adds --preset, --bank, ... to cmd.
+void addPipelineOptions(CLI::App* cmd, PipelineOptions& o);
+/// Adds --max-side, --tile, --views, --pair-tiles to cmd.
+void addInputOptions(CLI::App* cmd, InputOptions& in);
+/// The preset with the explicit options applied. Throws std::invalid_argument naming the option.
+TextonParams resolveParams(const PipelineOptions& o);
+
+nlohmann::json toJson(const InputOptions& in);
+InputOptions inputFromJson(const nlohmann::json& j);
+
+}  // namespace pcl_terrain::texton::app
