@@ -5,7 +5,12 @@ include(GoogleTest)
 add_library(pcl_terrain_test_support STATIC support/synthetic_clouds.cpp)
 target_include_directories(pcl_terrain_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pcl_terrain_test_support PUBLIC pcl_terrain::common)
+# Tests that run the tools need them built first.
 target_compile_options(pcl_terrain_test_support PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+
+# Regenerates samples/classify/*.pcd (not run by the build).
+add_executable(make_classify_samples support/make_classify_samples.cpp)
+target_link_libraries(make_classify_samples PRIVATE pcl_terrain_test_support ${PCL_IO_LIBRARIES})
 
 foreach(dir common hough ${PCL_TERRAIN_OPTIONAL_MODULES} apps install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -111,33 +111,43 @@ void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
   result.status = ClassificationStatus::Ok;
 
   // Algorithm 3, in the seed's order; the first assignment wins.
-  HoughBin decisive = result.max_bin;
+  const double band = 0.5 * space.parameters().d_resolution;
+  double mean_z = 0.0;
+  auto refineAt = [&](const HoughBin& bin) {
+    result.bin_plane = binPlane(space, bin);
+    result.plane = refinePlane(space, bin, pts, band, result.plane_inliers, mean_z);
+  };
+  // Height of the refined plane under the robot, relative to the robot's floor [m].
+  auto stepUnderRobot = [&] {
+    const Eigen::Vector3d n = result.plane.normal();
+    return n.z() > 1e-9 ? result.plane.d / n.z() + height : mean_z + height;
+  };
   if (result.floor_hits > t.t_h * num_points) {
     result.terrain_class = TerrainClass::Floor;
-    decisive = result.floor_bin;
+    refineAt(result.floor_bin);
   } else if (result.max_bin.valid() && result.peak_bins < static_cast<std::size_t>(t.t_n) &&
              result.max_hits > t.t_p * num_points) {
+    refineAt(result.max_bin);
     const bool horizontal = result.max_bin.rho_x_index == result.floor_bin.rho_x_index &&
                             result.max_bin.rho_y_index == result.floor_bin.rho_y_index;
+    // type(bin_max). Departure from the seed: a horizontal bin's level is judged from the refined
+    // plane's height under the robot, not from the bin's d. Ground that rises or falls slightly
+    // ahead (1.4 deg on SemanticKITTI scan 000750) spreads over several d bins and its densest one
+    // is not the one under the robot, which the seed would call a plateau or canyon.
+    const double step = stepUnderRobot();
     if (!horizontal) {
       result.terrain_class = TerrainClass::Ramp;
-    } else if (result.floor_bin.valid() && result.max_bin.distance_index == result.floor_bin.distance_index) {
+    } else if (std::abs(step) < band) {
       result.terrain_class = TerrainClass::Floor;
-    } else if (space.distanceBinCenter(result.max_bin.distance_index) > -height) {
-      result.terrain_class = TerrainClass::Plateau;  // larger d: a surface closer below the sensor
     } else {
-      result.terrain_class = TerrainClass::Canyon;
+      result.terrain_class = step > 0 ? TerrainClass::Plateau : TerrainClass::Canyon;
     }
   } else {
     result.terrain_class = TerrainClass::Obstacle;
+    refineAt(result.max_bin);
   }
-
-  result.bin_plane = binPlane(space, decisive);
-  double mean_z = 0.0;
-  const double band = 0.5 * space.parameters().d_resolution;
-  result.plane = refinePlane(space, decisive, pts, band, result.plane_inliers, mean_z);
   result.inclination = result.plane.inclination();
-  result.step_height = mean_z + height;
+  result.step_height = stepUnderRobot();
 
   const PassabilityLimits& lim = parameters.limits;
   switch (result.terrain_class) {

@@ -40,7 +40,7 @@ struct TerrainClassification {
   std::size_t peak_bins = 0;           ///< \brief bins with more than t_m * max_hits [count]
   std::size_t points = 0;              ///< \brief finite points that voted (#PC) [count]
   std::size_t plane_inliers = 0;       ///< \brief points that voted for bin_max [count]
-  double step_height = 0.0;            ///< \brief plateau (> 0) or canyon (< 0) step, from the refined plane [m]
+  double step_height = 0.0;            ///< \brief height of the refined plane under the robot above its floor: plateau > 0, canyon < 0 [m]
   double inclination = 0.0;            ///< \brief combined inclination of the refined plane [rad]
   double time_ms = 0.0;                ///< \brief voting plus decision, not loading [ms]
   PlaneHoughSpace::ConstPtr space;     ///< \brief the accumulator, for viewing

@@ -1,0 +1,20 @@
+#pragma once
+/// \file batch_runner.h
+/// \brief Runs one job per input on N threads and hands the results over in input order.
+
+#include <cstddef>
+#include <functional>
+#include <string>
+
+namespace pcl_terrain::apps {
+
+/// \brief Calls work(i) for i in [0, count) on up to threads workers and emit(i, output) strictly in
+/// increasing i, as soon as every earlier job is done. Output is the string work returned.
+/// Results are therefore identical and identically ordered for any thread count.
+/// \param threads number of workers; 0 or 1 runs everything on the calling thread
+/// \param done optional callback after each finished job with the number finished so far
+void runOrdered(std::size_t count, unsigned threads, const std::function<std::string(std::size_t)>& work,
+                const std::function<void(std::size_t, const std::string&)>& emit,
+                const std::function<void(std::size_t)>& done = {});
+
+}  // namespace pcl_terrain::apps

@@ -1,0 +1,38 @@
+#pragma once
+/// \file classifier_options.h
+/// \brief The Hough classifier's command-line options, shared by every tool that classifies.
+
+#include <pcl_terrain/hough/decision_thresholds.h>
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+namespace pcl_terrain::apps {
+
+/// \brief Raw option values as typed (angles in degrees); unset ones keep the preset's value.
+struct ClassifierOptions {
+  std::string preset = "paper";
+  std::optional<double> angle_resolution_deg, d_min, d_max, d_resolution;
+  std::string rho_x_range, rho_y_range;  // "MIN,MAX" in degrees
+  std::optional<double> t_m, t_h, t_p;
+  std::optional<int> t_n;
+  std::optional<double> max_step, max_incline_deg;
+  std::optional<double> sensor_height, sensor_pitch_deg, sensor_roll_deg;
+  std::optional<std::size_t> min_points;
+  std::optional<double> min_valid_fraction;
+  bool seed_distance_grid = false;
+};
+
+/// \brief Registers --preset, --angle-resolution, --rho-x-range, ... on app, writing into options.
+void addClassifierOptions(CLI::App& app, ClassifierOptions& options);
+
+/// \brief Turns the typed options into parameters; throws std::invalid_argument with a message
+/// naming the option if a value is malformed or impossible.
+HoughClassifierParameters toParameters(const ClassifierOptions& options);
+
+/// \brief Parses "A,B" into two finite numbers with A <= B; throws std::invalid_argument naming option.
+std::pair<double, double> parseRange(const std::string& text, const std::string& option);
+
+}  // namespace pcl_terrain::apps

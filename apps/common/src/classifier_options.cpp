@@ -1,0 +1,94 @@
+#include "pcl_terrain/apps/classifier_options.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace pcl_terrain::apps {
+
+void addClassifierOptions(CLI::App& app, ClassifierOptions& o) {
+  const HoughClassifierParameters d;  // the defaults, for the help text
+  auto deg = [](double rad) {
+    std::ostringstream s;
+    s << rad2deg(rad);
+    return s.str();
+  };
+  app.add_option("--preset", o.preset, "Decision-tree constants: paper (seed 000: tm 2/3, th 1/3, tn 7, tp 1/5) "
+                                      "or planetary (seed 001: tm 0.667, th 0.15, tn 6, tp 0.125)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"paper", "planetary"}));
+  app.add_option("--angle-resolution", o.angle_resolution_deg,
+                 "Angular bin size of rho_x and rho_y [deg] (seed: 45, 15 or 9; default " +
+                     deg(d.space.angular_resolution) + ")");
+  app.add_option("--rho-x-range", o.rho_x_range,
+                 "rho_x range MIN,MAX [deg], > 0 is ground falling away ahead (default " +
+                     deg(d.space.rho_x_min) + "," + deg(d.space.rho_x_max) + ")");
+  app.add_option("--rho-y-range", o.rho_y_range,
+                 "rho_y range MIN,MAX [deg] (default " + deg(d.space.rho_y_min) + "," + deg(d.space.rho_y_max) + ")");
+  app.add_option("--d-min", o.d_min, "Lower edge of the distance axis [m] (default -1; the floor is at -sensor height)");
+  app.add_option("--d-max", o.d_max, "Upper edge of the distance axis [m] (default 2)");
+  app.add_option("--d-resolution", o.d_resolution, "Distance bin size [m] (default 0.1)");
+  app.add_flag("--seed-distance-grid", o.seed_distance_grid,
+                 "Keep the distance bins exactly on [d-min, d-max) instead of shifting them by up to half "
+                 "a bin so that the floor lies at a bin centre");
+  app.add_option("--tm", o.t_m, "Peak fraction: bins above tm * max count as peaks (default per preset)");
+  app.add_option("--th", o.t_h, "Floor fraction: floor if floor-bin hits > th * points (default per preset)");
+  app.add_option("--tn", o.t_n, "A single plane needs fewer than tn peak bins (default per preset)");
+  app.add_option("--tp", o.t_p, "Plane fraction: max-bin hits must exceed tp * points (default per preset)");
+  app.add_option("--max-step", o.max_step, "Largest passable plateau/canyon step [m] (default 0.2)");
+  app.add_option("--max-incline", o.max_incline_deg, "Largest passable ramp inclination [deg] (default 35)");
+  app.add_option("--sensor-height", o.sensor_height, "Sensor height above the robot's floor [m] (default " +
+                                                         std::to_string(d.mount.height).substr(0, 4) + ")");
+  app.add_option("--sensor-pitch", o.sensor_pitch_deg, "Sensor pitch, positive looking down [deg] (default 0)");
+  app.add_option("--sensor-roll", o.sensor_roll_deg, "Sensor roll [deg] (default 0)");
+  app.add_option("--min-points", o.min_points,
+                 "Fewest finite points to classify, else insufficient_data (default " +
+                     std::to_string(d.requirements.min_points) + ")");
+  app.add_option("--min-valid-fraction", o.min_valid_fraction,
+                 "Organised clouds: fewest finite pixels as a fraction, else insufficient_data (default 0.05)");
+}
+
+std::pair<double, double> parseRange(const std::string& text, const std::string& option) {
+  std::istringstream in(text);
+  double a = 0, b = 0;
+  char comma = 0;
+  if (!(in >> a >> comma >> b) || comma != ',' || !(in >> std::ws).eof() || !std::isfinite(a) ||
+      !std::isfinite(b))
+    throw std::invalid_argument(option + ": expected MIN,MAX, got '" + text + "'");
+  if (a > b) throw std::invalid_argument(option + ": MIN must not exceed MAX in '" + text + "'");
+  return {a, b};
+}
+
+HoughClassifierParameters toParameters(const ClassifierOptions& o) {
+  HoughClassifierParameters p = HoughClassifierParameters::preset(o.preset);
+  if (o.angle_resolution_deg) p.space.angular_resolution = deg2rad(*o.angle_resolution_deg);
+  if (!o.rho_x_range.empty()) {
+    const auto [lo, hi] = parseRange(o.rho_x_range, "--rho-x-range");
+    p.space.rho_x_min = deg2rad(lo);
+    p.space.rho_x_max = deg2rad(hi);
+  }
+  if (!o.rho_y_range.empty()) {
+    const auto [lo, hi] = parseRange(o.rho_y_range, "--rho-y-range");
+    p.space.rho_y_min = deg2rad(lo);
+    p.space.rho_y_max = deg2rad(hi);
+  }
+  if (o.d_min) p.space.d_min = *o.d_min;
+  if (o.d_max) p.space.d_max = *o.d_max;
+  if (o.d_resolution) p.space.d_resolution = *o.d_resolution;
+  if (o.t_m) p.thresholds.t_m = *o.t_m;
+  if (o.t_h) p.thresholds.t_h = *o.t_h;
+  if (o.t_n) p.thresholds.t_n = *o.t_n;
+  if (o.t_p) p.thresholds.t_p = *o.t_p;
+  if (o.max_step) p.limits.max_step = *o.max_step;
+  if (o.max_incline_deg) p.limits.max_incline = deg2rad(*o.max_incline_deg);
+  if (o.sensor_height) p.mount.height = *o.sensor_height;
+  if (o.sensor_pitch_deg) p.mount.pitch = deg2rad(*o.sensor_pitch_deg);
+  if (o.sensor_roll_deg) p.mount.roll = deg2rad(*o.sensor_roll_deg);
+  if (o.min_points) p.requirements.min_points = *o.min_points;
+  if (o.min_valid_fraction) p.requirements.min_valid_fraction = *o.min_valid_fraction;
+  p.center_floor_bin = !o.seed_distance_grid;
+  p.validate();  // throws std::invalid_argument naming the value
+  return p;
+}
+
+}  // namespace pcl_terrain::apps

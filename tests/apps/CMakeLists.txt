@@ -1,0 +1,14 @@
+# The command-line tools, run as a user runs them.
+pcl_terrain_add_test(test_classify_tool
+  SOURCES test_classify_tool.cpp tool_runner.cpp
+  DEPENDS pcl_terrain::common nlohmann_json::nlohmann_json
+  LABELS apps)
+target_compile_definitions(test_classify_tool PRIVATE
+  PCL_TERRAIN_CLASSIFY_TOOL="$<TARGET_FILE:pcl_terrain_classify>")
+add_dependencies(test_classify_tool pcl_terrain_classify)
+
+# End-to-end on real LiDAR scans from ../shared/data (skipped when the folder is absent).
+pcl_terrain_add_test(test_real_data
+  SOURCES test_real_data.cpp
+  DEPENDS pcl_terrain::hough
+  LABELS apps real_data)
