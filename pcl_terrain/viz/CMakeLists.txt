@@ -1,0 +1,27 @@
+# viz: the only module that links VTK, so core users never inherit VTK or X11.
+# Component names as Debian's vtk-9.1 spells them. RenderingFreeType draws text into memory (no GL);
+# RenderingOpenGL2 + GL2PSOpenGL2 are the GLX back end the volumetric view needs.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel
+  FiltersCore FiltersGeneral FiltersGeometry FiltersModeling FiltersSources
+  ImagingCore IOImage IOXML
+  RenderingCore RenderingFreeType RenderingAnnotation RenderingOpenGL2)
+find_package(X11 REQUIRED)
+
+pcl_terrain_add_module(viz
+  SOURCES
+    src/canvas.cpp
+    src/axis_ticks.cpp
+    src/image_io.cpp
+    src/display.cpp
+    src/view_options.cpp
+    src/decision_overlay.cpp
+    src/histogram_view.cpp
+    src/sorted_bins_view.cpp
+    src/cloud_view.cpp
+    src/volume_view.cpp
+    src/accumulator_export.cpp
+  PUBLIC_DEPENDS pcl_terrain::hough ${VTK_LIBRARIES}
+  PRIVATE_DEPENDS X11::X11)
+# Registers the FreeType text renderer and the OpenGL factories VTK's object factories need.
+vtk_module_autoinit(TARGETS pcl_terrain_viz MODULES ${VTK_LIBRARIES})

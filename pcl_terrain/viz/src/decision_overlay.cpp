@@ -1,0 +1,76 @@
+#include <pcl_terrain/viz/decision_overlay.h>
+#include <pcl_terrain/viz/palette.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace pcl_terrain::viz {
+namespace {
+
+constexpr int kTitleSize = 16, kSubtitleSize = 12, kOverlaySize = 12, kPad = 8;
+
+std::string fmt(const char* f, double a, double b) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, f, a, b);
+  return buf;
+}
+
+TextStyle overlayStyle(bool holds) {
+  TextStyle s;
+  s.size = kOverlaySize;
+  s.mono = true;
+  s.bold = true;
+  s.color = holds ? palette::kPass : palette::kFail;
+  return s;
+}
+
+}  // namespace
+
+std::vector<OverlayLine> overlayLines(const DecisionSummary& d) {
+  std::vector<OverlayLine> lines;
+  if (d.status != "ok") {
+    lines.push_back({"status: " + d.status + " (no class)", false});
+  } else {
+    lines.push_back({"class: " + d.terrain_class + "   passable: " + (d.passable ? "yes" : "no"), d.passable});
+  }
+  const bool floor_ok = d.floor_fraction > d.t_h;
+  lines.push_back({fmt("floor hits/#PC %.3f ", d.floor_fraction, 0) + (floor_ok ? "> " : "<=") +
+                       fmt(" t_h %.3f", d.t_h, 0), floor_ok});
+  const bool peaks_ok = static_cast<double>(d.peak_bins) < d.t_n;
+  lines.push_back({fmt("peak bins      %5.0f ", static_cast<double>(d.peak_bins), 0) +
+                       (peaks_ok ? "< " : ">=") + fmt(" t_n %.0f", d.t_n, 0), peaks_ok});
+  const bool max_ok = d.max_fraction > d.t_p;
+  lines.push_back({fmt("max hits/#PC   %.3f ", d.max_fraction, 0) + (max_ok ? "> " : "<=") +
+                       fmt(" t_p %.3f", d.t_p, 0), max_ok});
+  return lines;
+}
+
+int headerHeight(const ViewOptions& o) {
+  const int titles = kPad + kTitleSize + 6 + kSubtitleSize + kPad;
+  if (!o.decision) return titles;
+  const int overlay = kPad + static_cast<int>(overlayLines(*o.decision).size()) * (kOverlaySize + 4) + kPad;
+  return std::max(titles, overlay);
+}
+
+Rect drawHeader(Canvas& c, const ViewOptions& o, const std::string& view_name, const std::string& subtitle) {
+  const Rect band{0, 0, c.width(), headerHeight(o)};
+  TextStyle title;
+  title.size = kTitleSize;
+  title.bold = true;
+  title.color = palette::kInk;
+  c.text(view_name + (o.title.empty() ? "" : " - " + o.title), kPad, kPad, title);
+  TextStyle sub;
+  sub.size = kSubtitleSize;
+  sub.color = palette::kInk;
+  c.text(subtitle, kPad, kPad + kTitleSize + 6, sub);
+  if (o.decision) {
+    int y = kPad;
+    for (const OverlayLine& l : overlayLines(*o.decision)) {
+      c.text(l.text, c.width() - kPad, y, overlayStyle(l.holds), HAlign::Right);
+      y += kOverlaySize + 4;
+    }
+  }
+  return band;
+}
+
+}  // namespace pcl_terrain::viz
