@@ -1,0 +1,9 @@
+# Installs the build into a temporary prefix and builds a tiny downstream project against it,
+# exactly as a user would: find_package(pcl_terrain COMPONENTS hough) + pcl_terrain::hough.
+add_test(NAME install_and_build_downstream
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+    -DDOWNSTREAM_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/downstream
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
+set_tests_properties(install_and_build_downstream PROPERTIES LABELS install TIMEOUT 600)

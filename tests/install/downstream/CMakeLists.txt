@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.16)
+project(downstream LANGUAGES C CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(pcl_terrain REQUIRED COMPONENTS hough)
+add_executable(downstream_classify main.cpp)
+target_link_libraries(downstream_classify PRIVATE pcl_terrain::hough)
