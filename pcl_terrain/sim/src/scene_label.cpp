@@ -17,6 +17,9 @@ SceneLabel computeSceneLabel(std::vector<VisibleFace> faces, double sensor_heigh
   std::size_t total = 0, obstacle = 0;
   std::vector<VisibleFace> terrain;
   for (const auto& f : faces) {
+    // The riser of a curb or a post is part of that terrain, not an obstacle, and no plane a
+    // plane detector would drive on: it counts nowhere.
+    if (f.neutral) continue;
     total += f.count;
     if (f.obstacle || inclineOf(f) > rules.max_terrain_incline) obstacle += f.count;
     else terrain.push_back(f);

@@ -32,9 +32,18 @@ bool drivableHit(const Scene& scene, const Primitive& p, const Hit& h, const Rob
     const auto& f = scene.stepfields[static_cast<std::size_t>(p.post_grid)];
     const int cell = static_cast<int>(h.face / 6);
     const int i = cell % f.nx, j = cell / f.nx;
-    return f.height(i, j) <= lim.max_step && f.maxNeighbourStep(i, j) <= lim.max_step;
+    // 1 um slack: heights are floats, and a 0.2 m post must pass a 0.2 m limit
+    return f.height(i, j) <= lim.max_step + 1e-6 && f.maxNeighbourStep(i, j) <= lim.max_step + 1e-6;
   }
-  return p.step <= lim.max_step;
+  return p.step <= lim.max_step + 1e-6;
+}
+
+// Height of the slab a face belongs to above its surroundings [m].
+double stepOf(const Scene& scene, const Primitive& p, const Hit& h) {
+  if (p.shape != Shape::PostGrid) return p.step;
+  const auto& f = scene.stepfields[static_cast<std::size_t>(p.post_grid)];
+  const int cell = static_cast<int>(h.face / 6);
+  return f.maxNeighbourStep(cell % f.nx, cell / f.nx);
 }
 
 }  // namespace
@@ -149,8 +158,11 @@ Snapshot Simulator::render(const Scene& scene, const Mount& mount, const RobotPo
         for (const auto& o : nb) {
           const int uu = u + o[0], vv = v + o[1];
           if (uu < 0 || vv < 0 || uu >= W || vv >= H) continue;
-          const float rn = px[static_cast<std::size_t>(vv) * W + uu].range;
-          if (std::isfinite(rn) && std::abs(rn - px[k].range) > sensor_.mixed_pixel_jump && rn > px[k].range) { other = rn; break; }
+          const PixelHit& n = px[static_cast<std::size_t>(vv) * W + uu];
+          // An occlusion edge: another surface behind. (A grazing floor changes range fast too, but
+          // stays one surface, so its pixels average it and do not fly.)
+          const bool other_surface = n.prim != px[k].prim || n.hit.face != px[k].hit.face;
+          if (std::isfinite(n.range) && other_surface && n.range - px[k].range > sensor_.mixed_pixel_jump) { other = n.range; break; }
         }
         if (!std::isfinite(other)) continue;
         Rng rng(seed, kMixed, k);
@@ -206,6 +218,8 @@ Snapshot Simulator::render(const Scene& scene, const Mount& mount, const RobotPo
         f.nx = n.x(); f.ny = n.y(); f.nz = n.z();
         f.d = n.dot(p_clean);
         f.obstacle = !h.planar || !prim.walkable;
+        const bool steep = std::abs(n.z()) < std::cos(rules_.max_terrain_incline);
+        f.neutral = h.planar && prim.walkable && steep && stepOf(scene, prim, h) <= 2.0 * limits_.max_step;
       }
       ++f.count;
     }

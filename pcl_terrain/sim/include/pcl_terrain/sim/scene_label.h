@@ -34,6 +34,7 @@ struct VisibleFace {
   double d = 0;                   ///< \brief plane offset: n . p = d [m]
   std::size_t count = 0;          ///< \brief points on it [count]
   bool obstacle = false;          ///< \brief non-planar or not terrain (vegetation, rock, cylinder, cloth)
+  bool neutral = false;           ///< \brief riser of a low terrain slab (curb edge, post side): counted nowhere
 };
 
 /// \brief The result: a class, passability and why.
@@ -48,7 +49,7 @@ struct SceneLabel {
   std::size_t points = 0;                    ///< \brief clean returns used [count]
 };
 
-/// \brief Merges coplanar faces and decides: obstacle if obstacle surface > max_obstacle_share or the
+/// \brief Ignores neutral faces, merges coplanar faces and decides: obstacle if obstacle surface > max_obstacle_share or the
 /// dominant terrain plane < min_dominant_share; else ramp if inclined, floor/plateau/canyon by height.
 /// sensor_height [m] puts the robot's ground at z = -sensor_height.
 SceneLabel computeSceneLabel(std::vector<VisibleFace> faces, double sensor_height, const RobotLimits& limits,

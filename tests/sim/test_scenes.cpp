@@ -1,0 +1,85 @@
+// Scene library: parameters, bad input, and the class each canonical view gets from its geometry.
+#include "sim_test_util.h"
+
+#include <gtest/gtest.h>
+
+namespace pcl_terrain::sim {
+namespace {
+
+using test::mount;
+using test::render;
+
+TEST(SimScenes, EveryKindBuildsAndRenders) {
+  const Simulator sim(makeSensor("usarsim_tof"));
+  for (const auto& k : sceneKinds()) {
+    const Scene s = makeScene(k.name, {}, 1);
+    EXPECT_EQ(s.name, k.name);
+    EXPECT_FALSE(s.primitives.empty()) << k.name;
+    const Snapshot snap = sim.render(s, mount(0.45, 15), s.nominal_pose, 1);
+    EXPECT_TRUE(snap.label.valid) << k.name;
+  }
+  EXPECT_GE(sceneKinds().size(), 21u);
+}
+
+TEST(SimScenes, BadParametersNameTheItem) {
+  auto message = [](const std::string& scene, std::map<std::string, std::string> p) {
+    try {
+      makeScene(scene, p, 1);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("volcano", {}).find("unknown scene 'volcano'"), std::string::npos);
+  EXPECT_NE(message("ramp", {{"slant", "3"}}).find("unknown parameter 'slant'"), std::string::npos);
+  EXPECT_NE(message("ramp", {{"width", "-2"}}).find("'width'"), std::string::npos);
+  EXPECT_NE(message("ramp", {{"angle", "abc"}}).find("not a number"), std::string::npos);
+  EXPECT_NE(message("stepfield", {{"levels", "0.1,-0.2"}}).find("'levels'"), std::string::npos);
+  EXPECT_NE(message("stepfield", {{"cell", "0"}}).find("'cell'"), std::string::npos);
+}
+
+struct Case {
+  const char* scene;
+  std::map<std::string, std::string> params;
+  TerrainClass expected;
+  bool passable;
+};
+
+TEST(SimScenes, CanonicalViewsGetTheirClassFromGeometry) {
+  const std::vector<Case> cases = {
+      {"lab_floor", {}, TerrainClass::Floor, true},
+      {"grass", {}, TerrainClass::Floor, true},
+      {"wall", {}, TerrainClass::Obstacle, false},
+      {"boxes", {}, TerrainClass::Obstacle, false},
+      {"bush", {}, TerrainClass::Obstacle, false},
+      {"ramp", {{"angle", "20"}, {"distance", "0.6"}}, TerrainClass::Ramp, true},
+      {"ramp", {{"angle", "40"}, {"distance", "0.6"}}, TerrainClass::Ramp, false},
+      {"plateau", {{"height", "0.1"}, {"distance", "0.6"}}, TerrainClass::Plateau, true},
+      {"plateau", {{"height", "0.3"}, {"distance", "0.6"}}, TerrainClass::Plateau, false},
+      {"canyon", {{"height", "0.15"}, {"distance", "0.6"}}, TerrainClass::Canyon, true},
+      {"stepfield", {}, TerrainClass::Obstacle, false},
+      {"regolith", {}, TerrainClass::Floor, true},
+      {"rocks", {}, TerrainClass::Obstacle, false},
+  };
+  for (const auto& c : cases) {
+    const Snapshot s = render(c.scene, c.params, makeSensor("sr3000"), mount(0.45, 15), 7);
+    ASSERT_TRUE(s.label.valid) << c.scene;
+    EXPECT_EQ(s.label.terrain_class, c.expected)
+        << c.scene << " got " << toString(s.label.terrain_class) << " dominant " << s.label.dominant_share
+        << " obstacle " << s.label.obstacle_share << " seed 7";
+    EXPECT_EQ(s.label.passable, c.passable) << c.scene;
+  }
+}
+
+TEST(SimScenes, PoseSamplingIsDeterministicAndInRange) {
+  const Scene s = makeScene("grass", {}, 1);
+  for (std::uint64_t i = 0; i < 50; ++i) {
+    const RobotPose a = samplePose(s.pose_range, 9, i), b = samplePose(s.pose_range, 9, i);
+    EXPECT_EQ(a.x, b.x); EXPECT_EQ(a.yaw, b.yaw);
+    EXPECT_GE(a.x, s.pose_range.x_min); EXPECT_LE(a.x, s.pose_range.x_max);
+    EXPECT_GE(a.yaw, s.pose_range.yaw_min); EXPECT_LE(a.yaw, s.pose_range.yaw_max);
+  }
+}
+
+}  // namespace
+}  // namespace pcl_terrain::sim
