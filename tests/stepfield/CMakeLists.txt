@@ -15,3 +15,7 @@ pcl_terrain_add_test(test_stepfield
   DEPENDS pcl_terrain::stepfield pcl_terrain_stepfield_scenes
   LABELS stepfield)
 
+# Table I and grid-recovery evaluation over many simulated frames (not a ctest test).
+add_executable(eval_stepfield eval_stepfield.cpp)
+target_compile_options(eval_stepfield PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+target_link_libraries(eval_stepfield PRIVATE pcl_terrain_stepfield_scenes)

@@ -1,0 +1,119 @@
+// Table I and grid-recovery evaluation of the stepfield pipeline on simulated SR-3000-class
+// frames of random stepfields (tests/stepfield/stepfield_scene.h). Prints one Table I row per
+// frame ("set"), the sum, the grid-recovery rate and the time per stage.
+//   eval_stepfield [frames=40] [seed=1] [attitude_error_deg=0.2] [noise=0.005] [pcd_dir]
+// With pcd_dir, each raw frame (organised, sensor frame) is also written there as set_NNN.pcd
+// with the robot level (sensor pitch 45 deg, roll 0, 0.75 m up) for trying pcl_terrain_stepfield.
+#include "stepfield_scene.h"
+
+#include <pcl_terrain/stepfield/block_terrain_model.h>
+#include <pcl_terrain/stepfield/grid_radon_segmenter.h>
+#include <pcl_terrain/stepfield/height_levels.h>
+#include <pcl_terrain/stepfield/range_image_preprocessor.h>
+
+#include <pcl/console/print.h>
+#include <pcl/io/pcd_io.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+
+using namespace pcl_terrain;
+using namespace pcl_terrain::stepfield_test;
+
+int main(int argc, char** argv) {
+  const int frames = argc > 1 ? std::atoi(argv[1]) : 40;
+  const std::uint32_t seed = argc > 2 ? static_cast<std::uint32_t>(std::atoi(argv[2])) : 1u;
+  const double att_err = (argc > 3 ? std::atof(argv[3]) : 0.2) * M_PI / 180.0;
+  const double noise = argc > 4 ? std::atof(argv[4]) : 0.005;
+  const std::string pcd_dir = argc > 5 ? argv[5] : "";
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  constexpr double kDeg = M_PI / 180.0;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const HeightLevels levels;
+  LevelScore total;
+  int recovered = 0, found = 0;
+  double t_pre = 0, t_seg = 0, t_blk = 0;
+  std::printf("| set | blocks | correct | 50 as 100 | other | theta err [deg] | offset err [mm] |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (int f = 0; f < frames; ++f) {
+    Scene scene;
+    Patch patch;
+    patch.grid = GridPose{u01(rng) * 0.5 * M_PI, u01(rng) * 0.09, u01(rng) * 0.09, 0.09};
+    fillRandomHeights(patch, seed * 1000 + f);
+    scene.patches.push_back(patch);
+    SensorSetup ss;
+    ss.noise_sigma = noise;
+    // Robot attitude on the field: a few degrees of pitch and roll, measured with an error.
+    double robot_pitch = (u01(rng) - 0.5) * 10.0, robot_roll = (u01(rng) - 0.5) * 10.0;
+    if (!pcd_dir.empty()) robot_pitch = robot_roll = 0.0;
+    ss.pitch_deg = 45.0 + robot_pitch;
+    ss.roll_deg = robot_roll;
+    auto raw = renderSensorView(scene, ss, seed * 7919 + f).makeShared();
+    if (!pcd_dir.empty()) {
+      char name[64];
+      std::snprintf(name, sizeof name, "/set_%03d.pcd", f + 1);
+      pcl::io::savePCDFileBinary(pcd_dir + name, *raw);
+      std::printf("wrote %s%s: theta %.2f deg, offsets %.1f %.1f mm\n", pcd_dir.c_str(), name,
+                  patch.grid.theta / kDeg, patch.grid.offset_x * 1000, patch.grid.offset_y * 1000);
+    }
+
+    const auto t0 = std::chrono::steady_clock::now();
+    RangeImagePreprocessor<pcl::PointXYZ> pre;
+    pre.setInputCloud(raw);
+    pre.setAttitude(ss.roll_deg * kDeg + att_err * gauss(rng), ss.pitch_deg * kDeg + att_err * gauss(rng));
+    auto level = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    pre.filter(*level);
+    for (auto& p : *level) p.z += static_cast<float>(ss.sensor_height);  // ground at z = 0
+    const auto t1 = std::chrono::steady_clock::now();
+    GridRadonSegmenter<pcl::PointXYZ> seg;
+    seg.setInputCloud(level);
+    std::vector<pcl::PointIndices> regions;
+    const bool ok = seg.segment(regions);
+    const auto t2 = std::chrono::steady_clock::now();
+    std::vector<Block> blocks;
+    BlockTerrainModel model;
+    for (std::size_t g = 0; ok && g < seg.getGrids().size(); ++g)
+      model.compute(seg.getHeightfield(), seg.getGrids()[g].pose, &seg.getCellLabels(), int(g), blocks);
+    const auto t3 = std::chrono::steady_clock::now();
+    t_pre += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    t_seg += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    t_blk += std::chrono::duration<double, std::milli>(t3 - t2).count();
+
+    double theta_err = NAN, off_err = NAN;
+    if (ok) {
+      ++found;
+      // Compare where the data is: the centroid of the levelled points.
+      Eigen::Vector2d c = Eigen::Vector2d::Zero();
+      int n = 0;
+      for (const auto& p : *level)
+        if (std::isfinite(p.x)) { c += Eigen::Vector2d(p.x, p.y); ++n; }
+      c /= std::max(n, 1);
+      const GridPoseError e = compareGrids(seg.getGrids()[0].pose, patch.grid, c);
+      theta_err = e.theta / kDeg;
+      off_err = e.offset * 1000.0;
+      recovered += e.theta <= 1.0 * kDeg && e.offset <= 0.006;
+    }
+    std::vector<double> est, truth;
+    for (const Block& b : blocks) {
+      est.push_back(b.height);
+      truth.push_back(scene.heightAt(b.centre.x(), b.centre.y()));
+    }
+    const LevelScore s = scoreLevels(levels, est, truth);
+    total += s;
+    auto pct = [](std::size_t a, std::size_t b) { return b ? 100.0 * a / b : 0.0; };
+    std::printf("| %d | %zu | %.1f%% | %.1f%% | %.1f%% | %.2f | %.1f |\n", f + 1, s.blocks, pct(s.correct, s.blocks),
+                pct(s.lowest_as_next, s.blocks), pct(s.other, s.blocks), theta_err, off_err);
+  }
+  auto pct = [](std::size_t a, std::size_t b) { return b ? 100.0 * a / b : 0.0; };
+  std::printf("| sum | %zu | %.1f%% | %.1f%% | %.1f%% | | |\n", total.blocks, pct(total.correct, total.blocks),
+              pct(total.lowest_as_next, total.blocks), pct(total.other, total.blocks));
+  std::printf("grid found in %d / %d frames; recovered (theta <= 1 deg, offsets <= 6 mm at the data centroid) in %d / %d = %.1f%%\n",
+              found, frames, recovered, frames, 100.0 * recovered / frames);
+  std::printf("time per frame [ms]: preprocess %.2f, heightfield+edges+radon+regions %.2f, blocks %.2f, total %.2f\n",
+              t_pre / frames, t_seg / frames, t_blk / frames, (t_pre + t_seg + t_blk) / frames);
+  return 0;
+}
