@@ -19,19 +19,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Run {
+struct ToolRun {
   int code = -1;
   std::string out, err;
 };
 
 // env is prepended to the command, e.g. "env -u DISPLAY".
-Run run(const std::string& args, const std::string& env = "") {
+ToolRun run(const std::string& args, const std::string& env = "") {
   const fs::path dir = fs::temp_directory_path() / "pcl_terrain_test_render_app";
   fs::create_directories(dir);
   const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
   const std::string cmd = env + " " + PCL_TERRAIN_RENDER_EXE + " " + args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
-  Run r;
+  ToolRun r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   const auto slurp = [](const std::string& p) {
     std::ifstream in(p);
@@ -58,7 +58,7 @@ class RenderApp : public ::testing::Test {
 };
 
 TEST_F(RenderApp, HelpListsEveryOption) {
-  const Run r = run("--help");
+  const ToolRun r = run("--help");
   EXPECT_EQ(r.code, 0);
   for (const char* o : {"--all", "--histogram", "--volume", "--sorted", "--cloud", "--export-vti", "--export-csv",
                         "--classify", "--size", "--preset", "--angle-resolution", "--rho-x-range", "--rho-y-range",
@@ -70,7 +70,7 @@ TEST_F(RenderApp, HelpListsEveryOption) {
 TEST_F(RenderApp, UsageErrorsExitTwo) {
   EXPECT_EQ(run(path("floor.pcd") + " --histogram").code, 2) << "no -o";
   EXPECT_EQ(run(path("floor.pcd") + " -o " + path("out")).code, 2) << "nothing to write";
-  const Run r = run(path("floor.pcd") + " --histogram --size 12x5 -o " + path("out"));
+  const ToolRun r = run(path("floor.pcd") + " --histogram --size 12x5 -o " + path("out"));
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
   EXPECT_EQ(run(path("floor.pcd") + " --histogram --tm 3 -o " + path("out")).code, 2);
@@ -78,7 +78,7 @@ TEST_F(RenderApp, UsageErrorsExitTwo) {
 }
 
 TEST_F(RenderApp, BadFileIsNamedOnceTheRestContinue) {
-  const Run r = run(path("junk.pcd") + " " + path("floor.pcd") + " --histogram --sorted --cloud --export-csv "
+  const ToolRun r = run(path("junk.pcd") + " " + path("floor.pcd") + " --histogram --sorted --cloud --export-csv "
                     "--export-vti --classify --size 800x500 -o " + path("out"), "env -u DISPLAY");
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -97,7 +97,7 @@ TEST_F(RenderApp, BadFileIsNamedOnceTheRestContinue) {
 }
 
 TEST_F(RenderApp, VolumeWithoutDisplaySaysSoAndExitsTwo) {
-  Run r = run(path("floor.pcd") + " --volume -o " + path("out"), "env -u DISPLAY");
+  ToolRun r = run(path("floor.pcd") + " --volume -o " + path("out"), "env -u DISPLAY");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("no X display: run under xvfb-run -a"), std::string::npos) << r.err;
   // With other views the display-free ones are still written.
@@ -113,7 +113,7 @@ TEST_F(RenderApp, VolumeWithoutDisplaySaysSoAndExitsTwo) {
 
 TEST_F(RenderApp, AllViewsWithADisplay) {
   if (!std::getenv("DISPLAY")) GTEST_SKIP() << "needs OpenGL: run under xvfb-run -a";
-  const Run r = run(path("floor.pcd") + " --all --classify --size 640x480 -o " + path("out"));
+  const ToolRun r = run(path("floor.pcd") + " --all --classify --size 640x480 -o " + path("out"));
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"floor_histogram.png", "floor_volume.png", "floor_sorted.png", "floor_cloud.png"})
     EXPECT_TRUE(fs::exists(root_ / "out" / f)) << f;

@@ -104,6 +104,10 @@ void addSlice(vtkRenderer* ren, const PlaneHoughSpace& s, const World& w, int id
   vtkNew<vtkActor> fill;
   fill->SetMapper(fill_mapper);
   fill->GetProperty()->SetOpacity(0.6);
+  // Blended in the opaque pass, in draw order: planes are added from low d up and the camera looks
+  // down, so far planes are drawn first. This skips VTK's order-independent translucency pass,
+  // which costs extra framebuffers and shader compiles on Mesa's llvmpipe.
+  fill->SetForceOpaque(true);
   fill->GetProperty()->LightingOff();
   ren->AddActor(fill);
   vtkNew<vtkPolyDataMapper> edge_mapper;
@@ -213,7 +217,7 @@ vtkSmartPointer<vtkImageData> renderVolume(const PlaneHoughSpace& s, const ViewO
   // Three renderers: the 3-D scene on the left 86 % below the title band, a marker layer on top
   // of it (bin_max and the floor bin must never vanish behind a translucent plane), and a full
   // window 2-D layer for the title, overlay and legend.
-  const double vp[4] = {0.0, 0.0, 0.86, 0.9};
+  const double vp[4] = {0.0, 0.03, 0.86, 0.9};
   vtkNew<vtkRenderer> page;
   page->SetBackground(1, 1, 1);
   vtkNew<vtkRenderer> ren;
@@ -240,7 +244,7 @@ vtkSmartPointer<vtkImageData> renderVolume(const PlaneHoughSpace& s, const ViewO
   axes->SetYLabelFormat("%.0f");
   axes->SetZLabelFormat("%.1f");
   axes->SetCamera(ren->GetActiveCamera());
-  axes->SetFlyModeToStaticTriad();
+  axes->SetFlyModeToOuterEdges();
   axes->XAxisMinorTickVisibilityOff();
   axes->YAxisMinorTickVisibilityOff();
   axes->ZAxisMinorTickVisibilityOff();
@@ -292,7 +296,7 @@ vtkSmartPointer<vtkImageData> renderVolume(const PlaneHoughSpace& s, const ViewO
   cam->SetPosition(cx + 1.0, cy - 1.3, cz + 0.7);
   cam->SetViewUp(0, 0, 1);
   ren->ResetCamera(w.x0, w.x1, w.y0, w.y1, 0.0, w.z(w.d1));
-  cam->Zoom(1.25);  // ResetCamera fits the bounding sphere, which leaves a wide empty border
+  cam->Zoom(0.95);  // ResetCamera fits the bounding sphere only; the axis labels need a margin
 
   vtkNew<vtkRenderWindow> win;
   win->SetOffScreenRendering(1);

@@ -1,0 +1,118 @@
+#include "render_job.h"
+
+#include <pcl_terrain/common/cloud_io.h>
+#include <pcl_terrain/hough/hough_plane_classifier.h>
+#include <pcl_terrain/viz/accumulator_export.h>
+#include <pcl_terrain/viz/cloud_view.h>
+#include <pcl_terrain/viz/histogram_view.h>
+#include <pcl_terrain/viz/image_io.h>
+#include <pcl_terrain/viz/sorted_bins_view.h>
+#include <pcl_terrain/viz/volume_view.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+namespace pcl_terrain::render_app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// The cloud with label 1 on the classifier's refined plane (within half a distance bin), in the
+// sensor frame as loaded: the cloud view looks from the sensor.
+pcl::PointCloud<pcl::PointXYZL> labelled(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                         HoughPlaneClassifier<pcl::PointXYZ>& classifier,
+                                         const TerrainClassification& result, double d_resolution) {
+  pcl::PointCloud<pcl::PointXYZL> out;
+  out.resize(cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    out[i].x = cloud[i].x;
+    out[i].y = cloud[i].y;
+    out[i].z = cloud[i].z;
+    out[i].label = viz::kLabelOther;
+  }
+  pcl::Indices inliers;
+  classifier.planeInliers(result, std::max(0.02, 0.5 * d_resolution), inliers);
+  for (const auto i : inliers) out[i].label = viz::kLabelPlane;
+  return out;
+}
+
+}  // namespace
+
+JobReport renderOne(const std::string& path, const std::string& stem, const RenderRequest& r, bool volume_allowed) {
+  JobReport rep;
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  if (!io::loadCloud(path, *cloud, rep.error)) return rep;
+
+  const auto t0 = Clock::now();
+  HoughPlaneClassifier<pcl::PointXYZ> classifier(r.parameters);
+  classifier.setInputCloud(cloud);
+  TerrainClassification result;
+  classifier.classify(result);
+  rep.classify_ms = msSince(t0);
+  rep.points = result.points;
+  if (!result.space) {
+    rep.error = "nothing to draw: " + (result.error.empty() ? std::string(toString(result.status)) : result.error);
+    return rep;
+  }
+  rep.summary = result.status == ClassificationStatus::Ok
+                    ? std::string(toString(result.terrain_class)) + (result.passable ? " passable" : " not passable")
+                    : std::string(toString(result.status));
+
+  const auto t1 = Clock::now();
+  viz::ViewOptions o;
+  o.width = r.width;
+  o.height = r.height;
+  o.title = std::filesystem::path(path).filename().string();
+  o.thresholds = r.parameters.thresholds;
+  o.floor_bin = result.floor_bin;
+  if (r.classify) o.decision = viz::summarize(result, r.parameters.thresholds);
+  const PlaneHoughSpace& space = *result.space;
+  const std::string base = (std::filesystem::path(r.out_dir) / stem).string();
+  std::vector<std::string> failures;
+  auto stage = Clock::now();
+  const auto keep = [&](bool ok, const std::string& file, const std::string& why) {
+    rep.stage_ms.emplace_back(std::filesystem::path(file).filename().string(), msSince(stage));
+    stage = Clock::now();
+    if (ok) rep.written.push_back(file);
+    else failures.push_back(file + ": " + why);
+  };
+  std::string why;
+  try {
+    if (r.histogram) {
+      const std::string f = base + "_histogram.png";
+      keep(viz::writePng(viz::renderHistogram(space, o).image(), f, &why), f, why);
+    }
+    if (r.sorted) {
+      const std::string f = base + "_sorted.png";
+      keep(viz::writePng(viz::renderSortedBins(space, o).image(), f, &why), f, why);
+    }
+    if (r.cloud) {
+      const std::string f = base + "_cloud.png";
+      const auto lab = labelled(*cloud, classifier, result, r.parameters.space.d_resolution);
+      keep(viz::writePng(viz::renderCloudView(lab, o, result.passable).image(), f, &why), f, why);
+    }
+    if (r.volume && volume_allowed) {
+      const std::string f = base + "_volume.png";
+      vtkSmartPointer<vtkImageData> img = viz::renderVolume(space, o, &why);
+      keep(img && viz::writePng(img, f, &why), f, why);
+    }
+    if (r.export_vti) {
+      const std::string f = base + "_hough.vti";
+      keep(viz::writeAccumulatorVti(space, f, &why), f, why);
+    }
+    if (r.export_csv) {
+      const std::string f = base + "_hough.csv";
+      keep(viz::writeAccumulatorCsv(space, f, &why), f, why);
+    }
+  } catch (const std::exception& e) {
+    failures.push_back(e.what());
+  }
+  rep.render_ms = msSince(t1);
+  rep.ok = failures.empty();
+  if (!rep.ok) rep.error = failures.front() + (failures.size() > 1 ? " (and " + std::to_string(failures.size() - 1) + " more)" : "");
+  return rep;
+}
+
+}  // namespace pcl_terrain::render_app

@@ -1,0 +1,27 @@
+#pragma once
+// One input file through the tool: load, classify, draw the requested views, write the files.
+#include "render_cli.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pcl_terrain::render_app {
+
+/// What happened to one input.
+struct JobReport {
+  bool ok = false;
+  std::string error;                 // one line, without the file name
+  std::string summary;               // class and passability, for the stdout line
+  std::vector<std::string> written;  // paths of the files written
+  std::size_t points = 0;            // finite points classified [count]
+  double classify_ms = 0.0, render_ms = 0.0;  // [ms]
+  std::vector<std::pair<std::string, double>> stage_ms;  // per view/export [ms], for --verbose
+};
+
+/// Processes one input file. stem names the outputs (OUT_DIR/<stem>_<view>.png ...);
+/// volume_allowed is false when no X display answers (then --volume is skipped, not attempted).
+JobReport renderOne(const std::string& path, const std::string& stem, const RenderRequest& request,
+                    bool volume_allowed);
+
+}  // namespace pcl_terrain::render_app
