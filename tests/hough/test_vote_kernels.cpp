@@ -6,9 +6,13 @@
 #include "support/synthetic_clouds.h"
 
 #include <gtest/gtest.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iostream>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -323,5 +327,62 @@ TEST(VoteKernels, VotesAddUpOverCalls) {
     space.vote(cloud.x.data(), cloud.y.data(), cloud.z.data(), 300, k);
     space.vote(cloud.x.data() + 300, cloud.y.data() + 300, cloud.z.data() + 300, cloud.size() - 300, k);
     EXPECT_TRUE(sameCounts(space.counts(), whole)) << toString(k) << ", seed " << seed;
+  }
+}
+
+/// \brief n counters ending exactly where an inaccessible page begins: any access past the end of
+/// the accumulator, even one that adds zero, crashes the test instead of passing unseen.
+class GuardedCounts {
+ public:
+  explicit GuardedCounts(std::size_t n) : n_(n) {
+    const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+    const std::size_t bytes = n * sizeof(std::uint32_t);
+    data_pages_ = (bytes + page - 1) / page;
+    size_ = (data_pages_ + 1) * page;
+    void* m = mmap(nullptr, size_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (m == MAP_FAILED) return;
+    base_ = static_cast<char*>(m);
+    mprotect(base_ + data_pages_ * page, page, PROT_NONE);
+    counts_ = reinterpret_cast<std::uint32_t*>(base_ + data_pages_ * page - bytes);
+    std::fill(counts_, counts_ + n_, 0u);
+  }
+  ~GuardedCounts() {
+    if (base_) munmap(base_, size_);
+  }
+  GuardedCounts(const GuardedCounts&) = delete;
+  GuardedCounts& operator=(const GuardedCounts&) = delete;
+  std::uint32_t* data() { return counts_; }
+  std::vector<std::uint32_t> copy() const { return {counts_, counts_ + n_}; }
+
+ private:
+  std::size_t n_ = 0, data_pages_ = 0, size_ = 0;
+  char* base_ = nullptr;
+  std::uint32_t* counts_ = nullptr;
+};
+
+TEST(VoteKernels, NeverTouchMemoryPastTheAccumulator) {
+  // Padded lanes (NaN normals) and the bits above the last distance bin must never reach memory.
+  const std::uint32_t seed = 91;
+  const Soa cloud = toSoa(synthetic::randomCloud(200, seed, 2.f));
+  const VotePoints pts{cloud.x.data(), cloud.y.data(), cloud.z.data(), cloud.size()};
+  for (int pairs : {1, 7, 17}) {
+    for (double d_max : {2.0, 2.3}) {  // 30 and 33 distance bins
+      HoughSpaceParameters p;
+      p.angular_resolution = deg2rad(5.0);
+      p.rho_x_min = p.rho_x_max = 0.0;
+      p.rho_y_min = 0.0;
+      p.rho_y_max = deg2rad(5.0 * (pairs - 1));
+      p.d_max = d_max;
+      const PlaneHoughSpace space(p);
+      const auto want = countsWith(VoteKernel::Reference, p, cloud);
+      for (VoteKernel k : kFastKernels) {
+        if (!voteKernelSupported(k)) continue;
+        GuardedCounts counts(space.numBins());
+        ASSERT_NE(counts.data(), nullptr) << "mmap failed";
+        detail::vote(k, space.geometry(), pts, counts.data());
+        EXPECT_TRUE(sameCounts(counts.copy(), want))
+            << toString(k) << ", " << pairs << " pairs, " << space.numDistanceBins() << " bins, seed " << seed;
+      }
+    }
   }
 }
