@@ -19,6 +19,8 @@
 #include <pcl_terrain/hough/hough_plane_classifier.h>
 #endif
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <map>
 #include <string>
@@ -150,33 +152,34 @@ void BM_Classify45(benchmark::State& state) {
 BENCHMARK(BM_Classify45)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 #endif
 
-/// \brief Without the classifier: the decision's inputs at 45 deg, i.e. finite-point extraction
-/// from the PCL cloud, vote (Auto kernel), maxBin and binsAbove(t_m). arg: scene.
-void BM_VoteAndPeaks45(benchmark::State& state) {
+/// \brief classify() without the plane refinement: level the sensor-frame organised cloud (the
+/// mount's pitch, finite points only), vote (Auto kernel), maxBin and binsAbove(t_m). arg: scene.
+void BM_LevelVotePeaks45(benchmark::State& state) {
   const Frame& f = frame(static_cast<int>(state.range(0)));
   PlaneHoughSpace space(spaceAt(45.0));
-  std::vector<float> x, y, z;
-  x.reserve(f.robot->size());
-  y.reserve(f.robot->size());
-  z.reserve(f.robot->size());
+  const Eigen::Matrix3f robot_from_sensor =
+      Eigen::AngleAxisf(static_cast<float>(deg2rad(frameSensor().pitch_deg)), Eigen::Vector3f::UnitY())
+          .toRotationMatrix();
+  std::vector<float> x(f.sensor->size()), y(f.sensor->size()), z(f.sensor->size());
+  std::size_t n = 0;
   for (auto _ : state) {
-    x.clear();
-    y.clear();
-    z.clear();
-    for (const auto& p : *f.robot) {
+    n = 0;
+    for (const auto& p : *f.sensor) {
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-      x.push_back(p.x);
-      y.push_back(p.y);
-      z.push_back(p.z);
+      const Eigen::Vector3f q = robot_from_sensor * Eigen::Vector3f(p.x, p.y, p.z);
+      x[n] = q.x();
+      y[n] = q.y();
+      z[n] = q.z();
+      ++n;
     }
     space.reset();
-    space.vote(x.data(), y.data(), z.data(), x.size());
+    space.vote(x.data(), y.data(), z.data(), n);
     const HoughBin top = space.maxBin();
     const std::size_t peaks = space.binsAbove(2.0 / 3.0);
     benchmark::DoNotOptimize(top);
     benchmark::DoNotOptimize(peaks);
   }
-  state.counters["points"] = static_cast<double>(x.size());
+  state.counters["points"] = static_cast<double>(n);
   state.SetLabel(state.range(0) == 0 ? "floor" : "clutter");
 }
 
@@ -199,7 +202,7 @@ BENCHMARK(BM_Vote)->Args({static_cast<int>(VoteKernel::Reference), 45, 0})
 BENCHMARK(BM_Vote)->Args({static_cast<int>(VoteKernel::Reference), 1, 0})
     ->ArgNames({"kernel", "deg", "scene"})->Iterations(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Vote)->Apply(voteArgs)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_VoteAndPeaks45)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_LevelVotePeaks45)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RansacPlane)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
