@@ -1,0 +1,114 @@
+// pcl_terrain_eval: turn simulated ground truth plus classifier output into the seeds' tables.
+#include "manifest.h"
+#include "methods.h"
+#include "report.h"
+
+#include <pcl/io/pcd_io.h>
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <unistd.h>
+
+namespace {
+
+bool writeText(const std::string& path, const std::string& text, std::vector<std::string>& errors) {
+  std::ofstream out(path);
+  if (!out) { errors.push_back(path + ": cannot write"); return false; }
+  out << text;
+  return true;
+}
+
+std::string resolutionName(double r) {
+  char b[32];
+  std::snprintf(b, sizeof b, "hough@%g", r);
+  return b;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace pcl_terrain::eval;
+  CLI::App app{"Evaluate terrain classification on simulated datasets: seed 000 Tables 4/7/8, seed 001 Table 1, confusion matrices"};
+  std::vector<std::string> manifests;
+  std::string results, json_path, csv_path, md_path, preset = "auto";
+  std::vector<double> resolutions = {45, 15, 9};
+  bool run = false, no_baseline = false;
+  std::size_t every = 1;
+  app.add_option("manifests", manifests, "manifest.jsonl files written by pcl_terrain_simulate --dataset")->required();
+  app.add_option("--results", results, "classifier JSON lines (pcl_terrain_classify --json) to evaluate");
+  app.add_flag("--run", run, "run HoughPlaneClassifier (and the RANSAC baseline) on every snapshot");
+  app.add_option("--angle-resolution", resolutions, "--run: angular resolutions [deg], comma-separated")
+      ->delimiter(',')->capture_default_str();
+  app.add_option("--preset", preset, "--run: thresholds paper|planetary|auto (auto: planetary for regolith/rocks/crater_rim)")
+      ->check(CLI::IsMember({"paper", "planetary", "auto"}))->capture_default_str();
+  app.add_flag("--no-baseline", no_baseline, "--run: skip the RANSAC-plane baseline");
+  app.add_option("--every", every, "evaluate every k-th snapshot only (quick runs)")->capture_default_str();
+  app.add_option("--json", json_path, "write every table as JSON here");
+  app.add_option("--csv", csv_path, "write one row per snapshot and method here");
+  app.add_option("--markdown", md_path, "write the Markdown tables here (default: stdout)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (run == !results.empty()) {
+    std::fprintf(stderr, "pcl_terrain_eval: error: give exactly one of --run or --results FILE\n");
+    return 2;
+  }
+  if (every == 0 || resolutions.empty()) {
+    std::fprintf(stderr, "pcl_terrain_eval: error: --every must be >= 1 and --angle-resolution non-empty\n");
+    return 2;
+  }
+  for (double r : resolutions)
+    if (!(r > 0 && r < 90)) {
+      std::fprintf(stderr, "pcl_terrain_eval: error: angle resolution %g deg outside (0, 90)\n", r);
+      return 2;
+    }
+  std::vector<std::string> errors;
+  std::vector<Record> records;
+  for (const auto& m : manifests) {
+    auto part = readManifest(m, errors);
+    for (std::size_t i = 0; i < part.size(); i += every) records.push_back(std::move(part[i]));
+  }
+  ReportSpec spec;
+  if (!results.empty()) {
+    readClassifierResults(results, records, errors);
+    spec.methods = {"given"};
+    spec.drive_method = spec.fine_method = "given";
+  } else {
+    for (double r : resolutions) spec.methods.push_back(resolutionName(r));
+    // The seed decides drivability at its coarsest setting (45 deg) and classes at its finest.
+    spec.drive_method = resolutionName(*std::max_element(resolutions.begin(), resolutions.end()));
+    spec.fine_method = resolutionName(*std::min_element(resolutions.begin(), resolutions.end()));
+    if (!no_baseline) { spec.baseline = "ransac"; spec.methods.push_back("ransac"); }
+    const bool tty = isatty(fileno(stderr));
+    const RansacRule rule;
+    for (std::size_t i = 0; i < records.size(); ++i) {
+      Record& r = records[i];
+      auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+      if (!std::filesystem::exists(r.truth.path) || pcl::io::loadPCDFile(r.truth.path, *cloud) < 0) {
+        errors.push_back(r.truth.path + ": cannot load the snapshot");
+        continue;
+      }
+      const bool planetary = r.truth.scene == "regolith" || r.truth.scene == "rocks" || r.truth.scene == "crater_rim";
+      const std::string p = preset == "auto" ? (planetary ? "planetary" : "paper") : preset;
+      for (double res : resolutions) r.predictions[resolutionName(res)] = runHough(cloud, r.truth, p, res);
+      if (!no_baseline) r.predictions["ransac"] = runRansac(cloud, r.truth, rule);
+      if (tty && (i % 20 == 0 || i + 1 == records.size()))
+        std::fprintf(stderr, "\r[%zu/%zu] %s", i + 1, records.size(), r.truth.dataset.c_str());
+    }
+    if (tty) std::fprintf(stderr, "\n");
+  }
+  const auto report = buildReport(records, spec);
+  const std::string md = toMarkdown(report);
+  if (md_path.empty()) std::cout << md;
+  else writeText(md_path, md, errors);
+  if (!json_path.empty()) writeText(json_path, report.dump(1) + "\n", errors);
+  if (!csv_path.empty()) writeText(csv_path, toCsv(records, spec), errors);
+  for (const auto& e : errors) std::fprintf(stderr, "pcl_terrain_eval: error: %s\n", e.c_str());
+  return errors.empty() ? 0 : 1;
+}

@@ -1,0 +1,97 @@
+#include "manifest.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+namespace pcl_terrain::eval {
+namespace fs = std::filesystem;
+
+std::vector<Record> readManifest(const std::string& path, std::vector<std::string>& errors) {
+  std::vector<Record> out;
+  std::ifstream in(path);
+  if (!in) {
+    errors.push_back(path + ": cannot read manifest");
+    return out;
+  }
+  const fs::path dir = fs::path(path).parent_path();
+  std::string line;
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = path + ":" + std::to_string(n) + ": ";
+    try {
+      const auto j = nlohmann::json::parse(line);
+      Record r;
+      Truth& t = r.truth;
+      t.file = j.at("file").get<std::string>();
+      t.path = fs::path(t.file).is_absolute() ? t.file : (dir / t.file).string();
+      t.dataset = j.value("dataset", "");
+      t.scene = j.value("scene", "");
+      t.tag = j.value("tag", t.scene);
+      t.sensor = j.value("sensor", "");
+      t.valid = j.value("valid", true);
+      const std::string cls = j.at("class").get<std::string>();
+      const auto c = terrainClassFromString(cls);
+      if (t.valid && !c) throw std::runtime_error("unknown class '" + cls + "'");
+      if (c) t.terrain_class = *c;
+      t.passable = j.at("passable").get<bool>();
+      t.sensor_height = j.value("sensor_height_m", 0.45);
+      t.pitch_deg = j.value("pitch_deg", 0.0);
+      t.roll_deg = j.value("roll_deg", 0.0);
+      t.robot_frame = j.value("frame", "robot") == "robot";
+      out.push_back(std::move(r));
+    } catch (const std::exception& e) {
+      errors.push_back(where + e.what());
+    }
+  }
+  return out;
+}
+
+void readClassifierResults(const std::string& path, std::vector<Record>& records, std::vector<std::string>& errors) {
+  std::ifstream in(path);
+  if (!in) {
+    errors.push_back(path + ": cannot read classifier results");
+    return;
+  }
+  std::map<std::string, std::size_t> by_path;
+  for (std::size_t i = 0; i < records.size(); ++i)
+    by_path[fs::weakly_canonical(records[i].truth.path).string()] = i;
+  std::string line;
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = path + ":" + std::to_string(n) + ": ";
+    try {
+      const auto j = nlohmann::json::parse(line);
+      const std::string file = j.at("file").get<std::string>();
+      std::size_t index = records.size();
+      const auto it = by_path.find(fs::weakly_canonical(file).string());
+      if (it != by_path.end()) index = it->second;
+      else
+        for (std::size_t i = 0; i < records.size(); ++i) {  // written from another directory: match the tail
+          const std::string& rel = records[i].truth.file;
+          if (file.size() >= rel.size() && file.compare(file.size() - rel.size(), rel.size(), rel) == 0) { index = i; break; }
+        }
+      if (index == records.size()) throw std::runtime_error("'" + file + "' is not in the manifest");
+      Prediction p;
+      p.status = j.at("status").get<std::string>();
+      if (p.ok()) {
+        const std::string cls = j.at("class").get<std::string>();
+        const auto c = terrainClassFromString(cls);
+        if (!c) throw std::runtime_error("unknown class '" + cls + "'");
+        p.terrain_class = *c;
+        p.passable = j.at("passable").get<bool>();
+      }
+      p.time_ms = j.value("time_ms", 0.0);
+      p.points = j.value("points", std::size_t{0});
+      p.error = j.value("error", "");
+      records[index].predictions["given"] = p;
+    } catch (const std::exception& e) {
+      errors.push_back(where + e.what());
+    }
+  }
+  for (const auto& r : records)
+    if (!r.predictions.count("given")) errors.push_back(r.truth.file + ": no classifier result");
+}
+
+}  // namespace pcl_terrain::eval

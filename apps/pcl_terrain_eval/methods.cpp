@@ -1,0 +1,101 @@
+#include "methods.h"
+
+#include <pcl_terrain/hough/hough_plane_classifier.h>
+
+#include <pcl/ModelCoefficients.h>
+#include <pcl/PointIndices.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <Eigen/Geometry>
+
+#include <chrono>
+#include <cmath>
+
+namespace pcl_terrain::eval {
+
+Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
+                    const std::string& preset, double resolution_deg) {
+  Prediction p;
+  try {
+    HoughClassifierParameters params = HoughClassifierParameters::preset(preset);
+    params.space.angular_resolution = deg2rad(resolution_deg);
+    params.mount.height = truth.sensor_height;
+    params.mount.pitch = truth.robot_frame ? 0.0 : deg2rad(truth.pitch_deg);
+    params.mount.roll = truth.robot_frame ? 0.0 : deg2rad(truth.roll_deg);
+    HoughPlaneClassifier<pcl::PointXYZ> classifier(params);
+    classifier.setInputCloud(cloud);
+    TerrainClassification result;
+    classifier.classify(result);
+    p.status = toString(result.status);
+    p.terrain_class = result.terrain_class;
+    p.passable = result.passable;
+    p.time_ms = result.time_ms;
+    p.points = result.points;
+    p.error = result.error;
+  } catch (const std::exception& e) {
+    p.status = "error";
+    p.error = e.what();
+  }
+  return p;
+}
+
+Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth, const RansacRule& rule) {
+  Prediction p;
+  // Finite points, levelled into the robot frame (the manifest says how the sensor was mounted).
+  const Eigen::Matrix3f R = truth.robot_frame
+                                ? Eigen::Matrix3f::Identity()
+                                : (Eigen::AngleAxisf(static_cast<float>(deg2rad(truth.pitch_deg)), Eigen::Vector3f::UnitY()) *
+                                   Eigen::AngleAxisf(static_cast<float>(deg2rad(truth.roll_deg)), Eigen::Vector3f::UnitX()))
+                                      .toRotationMatrix();
+  auto pts = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  pts->reserve(cloud->size());
+  for (const auto& q : *cloud)
+    if (std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z)) {
+      const Eigen::Vector3f r = R * q.getVector3fMap();
+      pts->push_back(pcl::PointXYZ(r.x(), r.y(), r.z()));
+    }
+  p.points = pts->size();
+  if (pts->size() < 100) {
+    p.status = "insufficient_data";
+    return p;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  pcl::SACSegmentation<pcl::PointXYZ> seg;
+  seg.setOptimizeCoefficients(true);
+  seg.setModelType(pcl::SACMODEL_PLANE);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setDistanceThreshold(rule.distance);
+  seg.setMaxIterations(rule.iterations);
+  seg.setInputCloud(pts);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coeff;
+  seg.segment(inliers, coeff);
+  p.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  p.status = "ok";
+  p.terrain_class = TerrainClass::Obstacle;
+  p.passable = false;
+  if (coeff.values.size() != 4) return p;  // no plane at all: obstacle
+  double a = coeff.values[0], b = coeff.values[1], c = coeff.values[2], d = coeff.values[3];
+  if (c < 0) { a = -a; b = -b; c = -c; d = -d; }
+  const double share = static_cast<double>(inliers.indices.size()) / static_cast<double>(pts->size());
+  const double incline = std::acos(std::min(1.0, c / std::sqrt(a * a + b * b + c * c))) * 180.0 / M_PI;
+  if (share < rule.min_share || incline > rule.max_plane_incline_deg) return p;
+  if (incline >= rule.ramp_incline_deg) {
+    p.terrain_class = TerrainClass::Ramp;
+    p.passable = incline <= rule.max_incline_deg;
+    return p;
+  }
+  const double step = -d / c + truth.sensor_height;  // plane height under the sensor above the robot's ground
+  if (std::abs(step) <= rule.floor_tolerance) {
+    p.terrain_class = TerrainClass::Floor;
+    p.passable = true;
+  } else {
+    p.terrain_class = step > 0 ? TerrainClass::Plateau : TerrainClass::Canyon;
+    p.passable = std::abs(step) <= rule.max_step;
+  }
+  return p;
+}
+
+}  // namespace pcl_terrain::eval

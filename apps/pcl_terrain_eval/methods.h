@@ -1,0 +1,31 @@
+#pragma once
+// The methods compared on each snapshot: the Hough classifier (seed 000) and a RANSAC-plane baseline.
+#include "manifest.h"
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <string>
+
+namespace pcl_terrain::eval {
+
+/// HoughPlaneClassifier with a preset ("paper", "planetary") at an angular resolution [deg].
+Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
+                    const std::string& preset, double resolution_deg);
+
+/// Thresholds of the RANSAC baseline: what a PCL user would write instead.
+struct RansacRule {
+  double distance = 0.05;       // inlier band [m]
+  int iterations = 1000;        // RANSAC iterations
+  double min_share = 0.5;       // the largest plane must hold this share of the points, else obstacle
+  double ramp_incline_deg = 5;  // steeper: ramp
+  double floor_tolerance = 0.05;  // |plane height - ground| for floor [m]
+  double max_step = 0.2;        // passable plateau/canyon [m]
+  double max_incline_deg = 35;  // passable ramp [deg]
+  double max_plane_incline_deg = 45;  // a steeper largest plane is a wall: obstacle
+};
+
+/// pcl::SACSegmentation plane: the largest plane's inlier share, incline and height decide.
+Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth, const RansacRule& rule);
+
+}  // namespace pcl_terrain::eval
