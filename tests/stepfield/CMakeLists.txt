@@ -19,3 +19,10 @@ pcl_terrain_add_test(test_stepfield
 add_executable(eval_stepfield eval_stepfield.cpp)
 target_compile_options(eval_stepfield PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
 target_link_libraries(eval_stepfield PRIVATE pcl_terrain_stepfield_scenes)
+
+# The same evaluation on the sim module's stepfield scene and SR-3000 model, when sim is built.
+if(TARGET pcl_terrain_sim)
+  add_executable(eval_sim_stepfield eval_sim_stepfield.cpp)
+  target_compile_options(eval_sim_stepfield PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+  target_link_libraries(eval_sim_stepfield PRIVATE pcl_terrain::stepfield pcl_terrain::sim)
+endif()

@@ -14,6 +14,11 @@ void BlockTerrainModel::setMaxSpread(double spread) {
   max_spread_ = spread;
 }
 
+void BlockTerrainModel::setMinWeightFraction(double f) {
+  if (!(f >= 0.0 && f <= 1.0)) throw std::invalid_argument("BlockTerrainModel: min weight fraction must be in [0, 1]");
+  min_weight_fraction_ = f;
+}
+
 void BlockTerrainModel::setEdgeWeight(double e) {
   if (!(e >= 0.0 && e <= 1.0)) throw std::invalid_argument("BlockTerrainModel: edge weight must be in [0, 1]");
   edge_weight_ = e;
@@ -45,10 +50,14 @@ std::size_t BlockTerrainModel::compute(const Heightfield& field, const GridPose&
       ++s.n;
     }
   }
+  // Weight of a fully observed block: cells per block times the mean weight per axis, squared.
+  const double per_axis = grid.cell / field.getResolution();
+  const double mean_w = edge_weight_ + (1.0 - edge_weight_) * 0.5;
+  const double full_weight = per_axis * per_axis * mean_w * mean_w;
   std::size_t added = 0;
   for (const auto& kv : cells) {
     const Sums& s = kv.second;
-    if (s.n < min_support_ || s.w <= 0.0) continue;
+    if (s.n < min_support_ || s.w <= 0.0 || s.w < min_weight_fraction_ * full_weight) continue;
     const double mean = s.wh / s.w;
     const double spread = std::sqrt(std::max(0.0, s.whh / s.w - mean * mean));
     if (spread > max_spread_) continue;

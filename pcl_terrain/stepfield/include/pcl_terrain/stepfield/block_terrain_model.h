@@ -37,6 +37,12 @@ class BlockTerrainModel {
   void setMinSupport(std::size_t n) { min_support_ = n; }
   /// \brief Fewest observed heightfield cells a block needs.
   std::size_t getMinSupport() const { return min_support_; }
+  /// \brief Fewest centre weight a block needs, as a fraction of a fully observed block's (default
+  /// 0.25); throws outside [0, 1]. Rejects cells seen only along a border, such as the visible
+  /// front face of a post whose top is out of view: many cells, but none near the centre.
+  void setMinWeightFraction(double f);
+  /// \brief Fewest centre weight a block needs, as a fraction of a fully observed block's.
+  double getMinWeightFraction() const { return min_weight_fraction_; }
   /// \brief Largest weighted height spread of a block [m] (default 0.03); throws unless finite and >= 0.
   void setMaxSpread(double spread);
   /// \brief Largest weighted height spread of a block [m].
@@ -59,6 +65,7 @@ class BlockTerrainModel {
  private:
   std::size_t min_support_ = 40;
   double max_spread_ = 0.03;
+  double min_weight_fraction_ = 0.25;
   double edge_weight_ = 0.0;
   CellStatistic statistic_ = CellStatistic::Mean;
 };
