@@ -15,3 +15,7 @@ pcl_terrain_add_benchmark(bench_hough_voting
 target_include_directories(bench_hough_voting PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(bench_hough_voting PRIVATE
   PCL_TERRAIN_BENCH_CLASSIFIER=${_bench_hough_classifier})
+# Simulator frame time per sensor and scene (issue 3).
+if(TARGET pcl_terrain_sim)
+  pcl_terrain_add_benchmark(bench_sim SOURCES bench_sim.cpp DEPENDS pcl_terrain::sim)
+endif()
