@@ -45,6 +45,23 @@ Canvas::Canvas(int width, int height, Rgb background) : width_(width), height_(h
   }
 }
 
+Canvas Canvas::fromImage(vtkImageData* image) {
+  int dims[3] = {0, 0, 0};
+  image->GetDimensions(dims);
+  Canvas c(dims[0], dims[1]);
+  const int comps = image->GetNumberOfScalarComponents();
+  if (image->GetScalarType() != VTK_UNSIGNED_CHAR || comps < 3)
+    throw std::invalid_argument("Canvas::fromImage: need an unsigned-char RGB(A) image");
+  int ext[6];
+  image->GetExtent(ext);
+  for (int y = 0; y < dims[1]; ++y)
+    for (int x = 0; x < dims[0]; ++x) {
+      const auto* p = static_cast<const std::uint8_t*>(image->GetScalarPointer(ext[0] + x, ext[2] + dims[1] - 1 - y, ext[4]));
+      c.set(x, y, {p[0], p[1], p[2]});
+    }
+  return c;
+}
+
 Rgb Canvas::pixel(int x, int y) const {
   if (x < 0 || y < 0 || x >= width_ || y >= height_) return {};
   const std::uint8_t* p = &rgb_[(static_cast<std::size_t>(y) * width_ + x) * 3];

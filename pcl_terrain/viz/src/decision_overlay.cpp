@@ -52,24 +52,41 @@ int headerHeight(const ViewOptions& o) {
   return std::max(titles, overlay);
 }
 
+namespace {
+
+// Shrinks the font (down to 8 px), then cuts the text, so that it fits in max_width [px].
+void fitText(const Canvas& c, std::string& text, TextStyle& style, int max_width) {
+  while (style.size > 8 && c.measure(text, style).width() > max_width) --style.size;
+  while (text.size() > 4 && c.measure(text, style).width() > max_width) text = text.substr(0, text.size() - 4) + "...";
+}
+
+}  // namespace
+
 Rect drawHeader(Canvas& c, const ViewOptions& o, const std::string& view_name, const std::string& subtitle) {
   const Rect band{0, 0, c.width(), headerHeight(o)};
+  int overlay_width = 0;
+  if (o.decision) {
+    int y = kPad;
+    for (const OverlayLine& l : overlayLines(*o.decision)) {
+      overlay_width = std::max(overlay_width, c.text(l.text, c.width() - kPad, y, overlayStyle(l.holds), HAlign::Right).width());
+      y += kOverlaySize + 4;
+    }
+  }
+  // Title and subtitle keep clear of the overlay whatever the image width.
+  const int room = c.width() - 3 * kPad - overlay_width;
   TextStyle title;
   title.size = kTitleSize;
   title.bold = true;
   title.color = palette::kInk;
-  c.text(view_name + (o.title.empty() ? "" : " - " + o.title), kPad, kPad, title);
+  std::string t = view_name + (o.title.empty() ? "" : " - " + o.title);
+  fitText(c, t, title, room);
+  c.text(t, kPad, kPad, title);
   TextStyle sub;
   sub.size = kSubtitleSize;
   sub.color = palette::kInk;
-  c.text(subtitle, kPad, kPad + kTitleSize + 6, sub);
-  if (o.decision) {
-    int y = kPad;
-    for (const OverlayLine& l : overlayLines(*o.decision)) {
-      c.text(l.text, c.width() - kPad, y, overlayStyle(l.holds), HAlign::Right);
-      y += kOverlaySize + 4;
-    }
-  }
+  std::string st = subtitle;
+  fitText(c, st, sub, room);
+  c.text(st, kPad, kPad + kTitleSize + 6, sub);
   return band;
 }
 

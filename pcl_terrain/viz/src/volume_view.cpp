@@ -1,5 +1,6 @@
 #include <pcl_terrain/viz/volume_view.h>
 
+#include <pcl_terrain/viz/canvas.h>
 #include <pcl_terrain/viz/decision_overlay.h>
 #include <pcl_terrain/viz/display.h>
 #include <pcl_terrain/viz/palette.h>
@@ -24,7 +25,6 @@
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
 #include <vtkSphereSource.h>
-#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
 
@@ -36,7 +36,7 @@ namespace pcl_terrain::viz {
 namespace {
 
 // World coordinates: x = rho_x [deg], y = rho_y [deg], z = d [m] * z_scale, so the box is
-// roughly cubic whatever the units; the axes actor labels the true ranges.
+// a near-cubic box whatever the units; the axes actor labels the true ranges.
 struct World {
   double x0, x1, y0, y1, d0, d1, z_scale;
   double z(double d) const { return (d - d0) * z_scale; }
@@ -50,7 +50,7 @@ World worldOf(const PlaneHoughSpace& s) {
   w.y1 = rad2deg(s.rhoY(s.numRhoY() - 1));
   w.d0 = s.distanceBinLower(0);
   w.d1 = s.distanceBinLower(s.numDistanceBins());
-  w.z_scale = std::max({w.x1 - w.x0, w.y1 - w.y0, 1.0}) / (w.d1 - w.d0);
+  w.z_scale = 0.9 * std::max({w.x1 - w.x0, w.y1 - w.y0, 1.0}) / (w.d1 - w.d0);  // slightly flat: the planes stay apart
   return w;
 }
 
@@ -158,22 +158,6 @@ void addBinMarker(vtkRenderer* ren, const PlaneHoughSpace& s, const World& w, co
   ren->AddActor(a);
 }
 
-void addText(vtkRenderer* ren, const std::string& text, double x, double y, int size, Rgb colour, bool right,
-             bool mono = false, bool bold = false) {
-  vtkNew<vtkTextActor> t;
-  t->SetInput(text.c_str());
-  t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
-  t->SetPosition(x, y);
-  vtkTextProperty* p = t->GetTextProperty();
-  p->SetFontSize(size);
-  p->SetColor(colour.r / 255.0, colour.g / 255.0, colour.b / 255.0);
-  p->SetFontFamily(mono ? VTK_COURIER : VTK_ARIAL);
-  p->SetBold(bold);
-  p->SetJustification(right ? VTK_TEXT_RIGHT : VTK_TEXT_LEFT);
-  p->SetVerticalJustificationToTop();
-  ren->AddActor2D(t);
-}
-
 }  // namespace
 
 std::vector<int> volumeSlices(const PlaneHoughSpace& s, int max_planes) {
@@ -217,7 +201,9 @@ vtkSmartPointer<vtkImageData> renderVolume(const PlaneHoughSpace& s, const ViewO
   // Three renderers: the 3-D scene on the left 86 % below the title band, a marker layer on top
   // of it (bin_max and the floor bin must never vanish behind a translucent plane), and a full
   // window 2-D layer for the title, overlay and legend.
-  const double vp[4] = {0.0, 0.03, 0.86, 0.9};
+  // The header band has the 2-D views' height, so the overlay never lands on the scene.
+  const double top = 1.0 - (headerHeight(o) + 8.0) / o.height;
+  const double vp[4] = {0.0, 0.1, 0.86, top};  // the lower margin holds the front axis labels
   vtkNew<vtkRenderer> page;
   page->SetBackground(1, 1, 1);
   vtkNew<vtkRenderer> ren;
@@ -275,28 +261,14 @@ vtkSmartPointer<vtkImageData> renderVolume(const PlaneHoughSpace& s, const ViewO
   bar->SetHeight(0.6);
   page->AddActor2D(bar);
 
-  addText(page, "Hough space, iso-contours on planes normal to d" + (o.title.empty() ? "" : " - " + o.title),
-          0.01, 0.99, 16, palette::kInk, false, false, true);
-  char sub[200];
-  std::snprintf(sub, sizeof sub, "red box: floor bin   orange ball: bin_max (%.0f hits)   darker = more hits",
-                max_hits);
-  addText(page, sub, 0.01, 0.99 - 24.0 / o.height, 12, palette::kInk, false);
-  if (o.decision) {
-    double y = 0.99;
-    for (const OverlayLine& l : overlayLines(*o.decision)) {
-      addText(page, l.text, 0.99, y, 12, l.holds ? palette::kPass : palette::kFail, true, true, true);
-      y -= 16.0 / o.height;
-    }
-  }
-
   // Oblique camera: from the high-rho_x, low-rho_y corner, above, d vertical.
   vtkCamera* cam = ren->GetActiveCamera();
   const double cx = 0.5 * (w.x0 + w.x1), cy = 0.5 * (w.y0 + w.y1), cz = 0.5 * w.z(w.d1);
   cam->SetFocalPoint(cx, cy, cz);
-  cam->SetPosition(cx + 1.0, cy - 1.3, cz + 0.7);
+  cam->SetPosition(cx + 1.0, cy - 1.3, cz + 0.55);
   cam->SetViewUp(0, 0, 1);
   ren->ResetCamera(w.x0, w.x1, w.y0, w.y1, 0.0, w.z(w.d1));
-  cam->Zoom(0.95);  // ResetCamera fits the bounding sphere only; the axis labels need a margin
+  cam->Zoom(1.05);  // ResetCamera fits the bounding sphere only; the axis labels need a margin
 
   vtkNew<vtkRenderWindow> win;
   win->SetOffScreenRendering(1);
@@ -312,9 +284,13 @@ vtkSmartPointer<vtkImageData> renderVolume(const PlaneHoughSpace& s, const ViewO
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
   grab->Update();
-  auto out = vtkSmartPointer<vtkImageData>::New();
-  out->DeepCopy(grab->GetOutput());
-  return out;
+  // Title, subtitle and overlay drawn exactly as on the 2-D views, over the rendering.
+  Canvas c = Canvas::fromImage(grab->GetOutput());
+  char sub[200];
+  std::snprintf(sub, sizeof sub, "iso-contours on planes normal to d, darker = more hits; red box: floor bin, "
+                "orange ball: bin_max (%.0f hits)", max_hits);
+  drawHeader(c, o, "Hough volume", sub);
+  return c.image();
 }
 
 }  // namespace pcl_terrain::viz

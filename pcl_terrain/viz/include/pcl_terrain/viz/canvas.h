@@ -53,6 +53,10 @@ class Canvas {
   /// \brief Creates a width x height [px] canvas filled with background; throws std::invalid_argument if not positive.
   Canvas(int width, int height, Rgb background = {255, 255, 255});
 
+  /// \brief A canvas holding the pixels of a 3- or 4-component unsigned-char image (VTK rows,
+  /// bottom-up), e.g. an OpenGL rendering to draw 2-D annotations over.
+  static Canvas fromImage(vtkImageData* image);
+
   int width() const { return width_; }    ///< \brief [px]
   int height() const { return height_; }  ///< \brief [px]
 
