@@ -1,8 +1,8 @@
 # Google Benchmark programs: built with PCL_TERRAIN_BUILD_BENCHMARKS, never run by ctest.
 # bench_hough_voting also times PCL's RANSAC plane fit as the baseline, hence the PCL libraries.
 set(_bench_hough_deps pcl_terrain::hough ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES})
-# HoughPlaneClassifier::classify is benchmarked only once the hough library compiles its
-# instantiation; until then the benchmark times vote + maxBin + binsAbove at 45 deg alone.
+# HoughPlaneClassifier::classify is benchmarked only when the hough library compiles its
+# instantiation; the level + vote + peaks breakdown at 45 deg is always there.
 get_target_property(_hough_sources pcl_terrain_hough SOURCES)
 if("src/hough_plane_classifier.cpp" IN_LIST _hough_sources)
   set(_bench_hough_classifier 1)
