@@ -2,6 +2,9 @@
 #include "manifest.h"
 #include "methods.h"
 #include "report.h"
+#include "threshold_fit.h"
+
+#include <pcl_terrain/sim/random.h>
 
 #include <pcl/io/pcd_io.h>
 
@@ -36,7 +39,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> manifests;
   std::string results, json_path, csv_path, md_path, preset = "auto";
   std::vector<double> resolutions = {45, 15, 9};
-  bool run = false, no_baseline = false;
+  bool run = false, no_baseline = false, fit = false;
   std::size_t every = 1;
   app.add_option("manifests", manifests, "manifest.jsonl files written by pcl_terrain_simulate --dataset")->required();
   app.add_option("--results", results, "classifier JSON lines (pcl_terrain_classify --json) to evaluate");
@@ -46,6 +49,7 @@ int main(int argc, char** argv) {
   app.add_option("--preset", preset, "--run: thresholds paper|planetary|auto (auto: planetary for regolith/rocks/crater_rim)")
       ->check(CLI::IsMember({"paper", "planetary", "auto"}))->capture_default_str();
   app.add_flag("--no-baseline", no_baseline, "--run: skip the RANSAC-plane baseline");
+  app.add_flag("--fit", fit, "--run: search t_m, t_h, t_n, t_p at the finest resolution on a train split (even hash), report the test split");
   app.add_option("--every", every, "evaluate every k-th snapshot only (quick runs)")->capture_default_str();
   app.add_option("--json", json_path, "write every table as JSON here");
   app.add_option("--csv", csv_path, "write one row per snapshot and method here");
@@ -75,6 +79,7 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < part.size(); i += every) records.push_back(std::move(part[i]));
   }
   ReportSpec spec;
+  nlohmann::json fit_result;
   if (!results.empty()) {
     readClassifierResults(results, records, errors);
     spec.methods = {"given"};
@@ -87,6 +92,8 @@ int main(int argc, char** argv) {
     if (!no_baseline) { spec.baseline = "ransac"; spec.methods.push_back("ransac"); }
     const bool tty = isatty(fileno(stderr));
     const RansacRule rule;
+    ThresholdFit fitter;
+    const double finest = *std::min_element(resolutions.begin(), resolutions.end());
     for (std::size_t i = 0; i < records.size(); ++i) {
       Record& r = records[i];
       auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
@@ -98,12 +105,16 @@ int main(int argc, char** argv) {
       const std::string p = preset == "auto" ? (planetary ? "planetary" : "paper") : preset;
       for (double res : resolutions) r.predictions[resolutionName(res)] = runHough(cloud, r.truth, p, res);
       if (!no_baseline) r.predictions["ransac"] = runRansac(cloud, r.truth, rule);
+      // Split by a hash of the file name: stable whatever the order or --every.
+      if (fit) fitter.add(cloud, r.truth, p, finest, pcl_terrain::sim::mix64(std::hash<std::string>{}(r.truth.file)) % 2 == 0);
       if (tty && (i % 20 == 0 || i + 1 == records.size()))
         std::fprintf(stderr, "\r[%zu/%zu] %s", i + 1, records.size(), r.truth.dataset.c_str());
     }
     if (tty) std::fprintf(stderr, "\n");
+    if (fit) fit_result = fitter.result();
   }
-  const auto report = buildReport(records, spec);
+  auto report = buildReport(records, spec);
+  if (!fit_result.is_null()) report["fit"] = fit_result;
   const std::string md = toMarkdown(report);
   if (md_path.empty()) std::cout << md;
   else writeText(md_path, md, errors);

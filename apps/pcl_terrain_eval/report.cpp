@@ -214,6 +214,18 @@ std::string toMarkdown(const json& rep) {
       o << "\n";
     }
   }
+  if (rep.contains("fit")) {
+    const auto& f = rep["fit"];
+    o << "\n## --fit: thresholds searched on the train split (" << f["combinations"] << " combinations, "
+      << num(f["resolution_deg"], "%g") << " deg)\n\n| thresholds | t_m | t_h | t_n | t_p | train 5-class | test 5-class | test drivability | test n |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const char* k : {"paper", "fitted"}) {
+      if (!f.contains(k)) continue;
+      const auto& c = f[k];
+      o << "| " << k << " | " << num(c["t_m"], "%.3f") << " | " << num(c["t_h"], "%.3f") << " | " << c["t_n"] << " | "
+        << num(c["t_p"], "%.3f") << " | " << pct(c["train_class_accuracy"]) << " | " << pct(c["test_class_accuracy"]) << " | "
+        << pct(c["test_drivability"]) << " | " << c["test_snapshots"] << " |\n";
+    }
+  }
   for (const auto& c : rep["confusion"]) {
     o << "\n## Confusion matrix, " << c["method"].get<std::string>()
       << " (rows: truth, columns: predicted)\n\n| truth | floor | ramp | plateau | canyon | obstacle | excluded |\n|---|---|---|---|---|---|---|\n";
