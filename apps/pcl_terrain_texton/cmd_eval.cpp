@@ -130,11 +130,10 @@ int runSweep(const EvalArgs& a, const std::vector<ImageSet>& train, const std::v
   p.weber = false;
   run(p, toString(p.bank) + ", no Weber");
   p = base;
-  p.textons_per_class = 0;
-  p.textons = 100;
+  p.textons_per_class = 10;  // VZ's per-class dictionaries instead of one shared
   for (BinMode m : {BinMode::Hard, BinMode::Soft}) {
     p.bins = m;
-    run(p, toString(p.bank) + ", 100 shared textons, " + toString(m));
+    run(p, toString(p.bank) + ", 10 textons per class, " + toString(m));
   }
   p = TextonParams::seedRecipe();
   p.downsample = base.downsample;  // --max-side / --downsample already fix the scale

@@ -16,7 +16,7 @@ bool onOff(const std::string& v, const char* name) {
 void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
   const TextonParams d;
   cmd->add_option("--preset", o.preset,
-                  "default (best measured: seed15, contrast+Weber, 10 textons/class, hard, chi2) or seed "
+                  "default (best measured: seed15, contrast+Weber, 100 shared textons, hard, intersection) or seed "
                   "(the thesis: seed15, no normalisation, downsample 4, 100 shared textons, soft bins, intersection)")
       ->check(CLI::IsMember({"default", "seed"}))
       ->capture_default_str();
@@ -31,7 +31,7 @@ void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
   cmd->add_option("--downsample", o.downsample, "anti-aliased shrink factor >= 1 applied before filtering [preset: 1, seed: 4]");
   cmd->add_option("--samples", o.samples, "random pixels per training image for k-means [1000]");
   cmd->add_option("--textons", o.textons, "shared dictionary size (used when --textons-per-class 0) [100]");
-  cmd->add_option("--textons-per-class", o.textons_per_class, "k-means per class, concatenated; 0 = one shared dictionary [preset: 10, seed: 0]");
+  cmd->add_option("--textons-per-class", o.textons_per_class, "k-means per class, concatenated; 0 = one shared dictionary of --textons [0]");
   cmd->add_option("--iterations", o.iterations, "k-means iteration cap [30]");
   cmd->add_option("--soft-neighbours", o.soft_neighbours, "nearest textons sharing a pixel's soft vote [8]");
   cmd->add_option("--seed", o.seed, "seed of pixel sampling and k-means++ [1]");
