@@ -25,32 +25,40 @@ HoughPlane binPlane(const PlaneHoughSpace& space, const HoughBin& bin) {
 
 namespace {
 
-// Plane through the points selected by keep(i), by the smallest eigenvector of their covariance.
-template <typename Keep>
-bool fitPlane(const VotePoints& pts, Keep keep, HoughPlane& plane, std::size_t& used, double& mean_z) {
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  used = 0;
-  for (std::size_t i = 0; i < pts.size; ++i) {
-    if (!keep(i)) continue;
-    sum += Eigen::Vector3d(pts.x[i], pts.y[i], pts.z[i]);
-    ++used;
+constexpr std::size_t kFirstFitSamples = 4096;   // points examined for the voters' fit
+constexpr std::size_t kSecondFitSamples = 8192;  // points examined for the band fit
+
+// First and second moments of a point set, accumulated in one pass (double: coordinates of a few
+// metres squared and summed over 10^5 points keep ~10 significant digits).
+struct Moments {
+  double n = 0, x = 0, y = 0, z = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  void add(double px, double py, double pz) {
+    n += 1;
+    x += px; y += py; z += pz;
+    xx += px * px; xy += px * py; xz += px * pz;
+    yy += py * py; yz += py * pz; zz += pz * pz;
   }
-  if (used < 3) return false;
-  const Eigen::Vector3d centroid = sum / static_cast<double>(used);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < pts.size; ++i) {
-    if (!keep(i)) continue;
-    const Eigen::Vector3d q = Eigen::Vector3d(pts.x[i], pts.y[i], pts.z[i]) - centroid;
-    cov += q * q.transpose();
-  }
+};
+
+// Least-squares plane of the moments: the smallest eigenvector of the covariance.
+bool fitPlane(const Moments& m, HoughPlane& plane, double& mean_z) {
+  if (m.n < 3) return false;
+  const Eigen::Vector3d c(m.x / m.n, m.y / m.n, m.z / m.n);
+  Eigen::Matrix3d cov;
+  cov << m.xx / m.n - c.x() * c.x(), m.xy / m.n - c.x() * c.y(), m.xz / m.n - c.x() * c.z(),
+         0, m.yy / m.n - c.y() * c.y(), m.yz / m.n - c.y() * c.z(),
+         0, 0, m.zz / m.n - c.z() * c.z();
+  cov(1, 0) = cov(0, 1);
+  cov(2, 0) = cov(0, 2);
+  cov(2, 1) = cov(1, 2);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
   Eigen::Vector3d n = solver.eigenvectors().col(0);
   if (n.z() < 0) n = -n;
   if (!(n.z() > 1e-6)) return false;  // vertical: not a plane of this parameter space
   plane.rho_x = std::atan(n.x() / n.z());
   plane.rho_y = std::atan(n.y() / n.z());
-  plane.d = plane.normal().dot(centroid);
-  mean_z = centroid.z();
+  plane.d = plane.normal().dot(c);
+  mean_z = c.z();
   return true;
 }
 
@@ -62,35 +70,43 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
   mean_z = plane.d;
   inliers = 0;
   if (!bin.valid()) return plane;
-  // The voters, selected with exactly the kernels' float arithmetic.
+  // The voters, selected with exactly the kernels' float arithmetic (see vote_kernel.h).
   const Eigen::Vector3f n = space.normal(bin.rho_x_index, bin.rho_y_index);
-  auto voted = [&](std::size_t i) {
+  const VoteGeometry& g = space.geometry();
+  const float target = static_cast<float>(bin.distance_index);
+  // A plane fit needs thousands of points, not all of a frame: each pass looks at an evenly
+  // strided, deterministic sample (every point of clouds up to the sample size), which keeps the
+  // refinement from costing more than the vote itself on large frames.
+  const std::size_t first_stride = (pts.size + kFirstFitSamples - 1) / kFirstFitSamples;
+  const std::size_t second_stride = (pts.size + kSecondFitSamples - 1) / kSecondFitSamples;
+  Moments voters;
+  for (std::size_t i = 0; i < pts.size; i += first_stride) {
     const float d = (n.x() * pts.x[i] + n.y() * pts.y[i]) + n.z() * pts.z[i];
-    return space.distanceBin(d) == bin.distance_index;
-  };
+    if (std::floor((d - g.d_min) * g.inv_d_resolution) == target) voters.add(pts.x[i], pts.y[i], pts.z[i]);
+  }
   HoughPlane fit;
-  std::size_t used = 0;
   double z = 0;
-  if (!fitPlane(pts, voted, fit, used, z)) {
-    for (std::size_t i = 0; i < pts.size; ++i) inliers += voted(i) ? 1 : 0;
+  if (!fitPlane(voters, fit, z)) {
+    inliers = static_cast<std::size_t>(voters.n) * first_stride;
     return plane;
   }
   // A bin is a slab of the plane's width: points of the real plane straddling the bin edge voted
   // elsewhere, and clutter inside the slab voted here. One more fit to the band around the first
   // fit fixes both.
   const Eigen::Vector3d fn = fit.normal();
-  auto near = [&](std::size_t i) {
-    return std::abs(fn.x() * pts.x[i] + fn.y() * pts.y[i] + fn.z() * pts.z[i] - fit.d) <= band;
-  };
+  Moments near;
+  for (std::size_t i = 0; i < pts.size; i += second_stride) {
+    const double px = pts.x[i], py = pts.y[i], pz = pts.z[i];
+    if (std::abs(fn.x() * px + fn.y() * py + fn.z() * pz - fit.d) <= band) near.add(px, py, pz);
+  }
   HoughPlane second;
-  std::size_t used2 = 0;
   double z2 = 0;
-  if (fitPlane(pts, near, second, used2, z2)) {
-    inliers = used2;
+  if (fitPlane(near, second, z2)) {
+    inliers = static_cast<std::size_t>(near.n) * second_stride;
     mean_z = z2;
     return second;
   }
-  inliers = used;
+  inliers = static_cast<std::size_t>(voters.n) * first_stride;
   mean_z = z;
   return fit;
 }

@@ -18,7 +18,9 @@ void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
 
 /// \brief Least-squares plane through the points that voted for bin, refined once more from the
 /// points within band [m] of that fit. Returns the bin's own plane if fewer than 3 points voted.
-/// \param inliers receives the number of points of the final fit
+/// Each pass examines an evenly strided sample of at most a few thousand points (all points of
+/// smaller clouds), so the cost does not grow with the frame.
+/// \param inliers receives the number of points of the final fit, scaled up from the sample
 HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const VotePoints& pts,
                        double band, std::size_t& inliers, double& mean_z);
 

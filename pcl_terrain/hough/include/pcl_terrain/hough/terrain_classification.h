@@ -39,7 +39,7 @@ struct TerrainClassification {
   std::size_t max_hits = 0;            ///< \brief hits of bin_max [count]
   std::size_t peak_bins = 0;           ///< \brief bins with more than t_m * max_hits [count]
   std::size_t points = 0;              ///< \brief finite points that voted (#PC) [count]
-  std::size_t plane_inliers = 0;       ///< \brief points that voted for bin_max [count]
+  std::size_t plane_inliers = 0;       ///< \brief points near the refined plane, estimated from the refinement's sample [count]
   double step_height = 0.0;            ///< \brief height of the refined plane under the robot above its floor: plateau > 0, canyon < 0 [m]
   double inclination = 0.0;            ///< \brief combined inclination of the refined plane [rad]
   double time_ms = 0.0;                ///< \brief voting plus decision, not loading [ms]

@@ -61,18 +61,32 @@ void HoughPlaneClassifier<PointT>::levelPoints(LevelledPoints& out) {
   out.y.clear();
   out.z.clear();
   if (!initCompute()) return;
-  out.x.reserve(indices_->size());
-  out.y.reserve(indices_->size());
-  out.z.reserve(indices_->size());
+  // Sized once and trimmed at the end: this runs on every point of every frame.
+  out.x.resize(indices_->size());
+  out.y.resize(indices_->size());
+  out.z.resize(indices_->size());
+  float* xs = out.x.data();
+  float* ys = out.y.data();
+  float* zs = out.z.data();
   const Eigen::Matrix3f& R = robot_from_sensor_;
-  for (const auto index : *indices_) {
-    const PointT& p = (*input_)[index];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-    const Eigen::Vector3f q = R * Eigen::Vector3f(p.x, p.y, p.z);
-    out.x.push_back(q.x());
-    out.y.push_back(q.y());
-    out.z.push_back(q.z());
+  std::size_t n = 0;
+  // Branch-free: every point is written at slot n and n advances only for finite ones, so the
+  // loop has no unpredictable branch on clouds with scattered no-returns.
+  auto level = [&](const PointT& p) {
+    const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+    xs[n] = R(0, 0) * p.x + R(0, 1) * p.y + R(0, 2) * p.z;
+    ys[n] = R(1, 0) * p.x + R(1, 1) * p.y + R(1, 2) * p.z;
+    zs[n] = R(2, 0) * p.x + R(2, 1) * p.y + R(2, 2) * p.z;
+    n += finite ? 1 : 0;
+  };
+  if (indices_->size() == input_->size()) {
+    for (const PointT& p : *input_) level(p);  // no indices given: skip the indirection
+  } else {
+    for (const auto index : *indices_) level((*input_)[index]);
   }
+  out.x.resize(n);
+  out.y.resize(n);
+  out.z.resize(n);
   deinitCompute();
 }
 
