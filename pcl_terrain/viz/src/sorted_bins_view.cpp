@@ -42,8 +42,15 @@ SortedBinsLayout sortedBinsLayout(const PlaneHoughSpace& space, const ViewOption
   const int top = headerHeight(o) + kTopGap;
   const int w = o.width - kLeft - kRight, h = o.height - top - kBottom;
   if (w < 40 || h < 40) throw std::invalid_argument("sorted-bins view: image too small (needs about 200x200 px)");
-  // By default show ranks well past t_n, so the mark sits in the first fifth of the axis.
-  int bars = max_bars > 0 ? max_bars : std::max(5 * o.thresholds.t_n, 40);
+  // By default show ranks well past t_n (the mark sits in the first fifth of the axis) and past
+  // the last peak, so the end of the peaks is visible; at most one bar per 2 px.
+  int bars = max_bars;
+  if (bars <= 0) {
+    const HoughBin m = space.maxBin();
+    const int peaks = m.valid() ? static_cast<int>(space.binsAbove(o.thresholds.t_m)) : 0;
+    bars = std::max({5 * o.thresholds.t_n, 40, peaks + peaks / 4 + 1});
+    bars = std::min(bars, std::max(1, w / 2));
+  }
   bars = std::min({bars, static_cast<int>(space.numBins()), w});
   L.bars = std::max(1, bars);
   L.plot = {kLeft, top, kLeft + (w / L.bars) * L.bars, top + h};
@@ -101,7 +108,11 @@ Canvas renderSortedBins(const PlaneHoughSpace& s, const ViewOptions& o, int max_
     const int y = L.rowOf(level);
     c.line(L.plot.x0, y, L.plot.x1, y, palette::kThreshold, 1, 6);
     std::snprintf(buf, sizeof buf, "t_m * max = %.3g * %.0f = %.1f", o.thresholds.t_m, L.max_hits, level);
-    c.text(buf, L.plot.x1 - 4, y - 3, {11, palette::kThreshold, true}, HAlign::Right, VAlign::Bottom);
+    const TextStyle st{11, palette::kThreshold, true};
+    const Rect box = c.measure(buf, st);
+    // On a light box: the label often sits over the bars.
+    c.fill({L.plot.x1 - 8 - box.width(), y - 6 - box.height(), L.plot.x1 - 1, y - 1}, palette::kBackground, 0.85);
+    c.text(buf, L.plot.x1 - 4, y - 3, st, HAlign::Right, VAlign::Bottom);
   }
   if (o.thresholds.t_n >= 1 && o.thresholds.t_n <= L.bars) {
     const int x = L.bar(o.thresholds.t_n - 1).cx();
@@ -111,6 +122,7 @@ Canvas renderSortedBins(const PlaneHoughSpace& s, const ViewOptions& o, int max_
   // Legend of the bar colours, top-right inside the plot where the sorted bars are lowest.
   const std::size_t peaks = L.max_hits > 0 ? s.binsAbove(o.thresholds.t_m) : 0;
   const int lx = L.plot.x1 - 230, ly = L.plot.y0 + 24;
+  c.fill({lx - 6, ly - 6, lx + 200, ly + 38}, palette::kBackground, 0.85);
   c.fill({lx, ly, lx + 14, ly + 12}, kPeakBar);
   std::snprintf(buf, sizeof buf, "bins > t_m * max (%zu)", peaks);
   c.text(buf, lx + 20, ly + 6, tick, HAlign::Left, VAlign::Center);
