@@ -16,3 +16,13 @@ pcl_terrain_add_test(test_texton
   DEPENDS pcl_terrain::texton FLANN::FLANN VTK::IOImage VTK::CommonCore VTK::CommonDataModel
   LABELS texton)
 vtk_module_autoinit(TARGETS test_texton MODULES VTK::IOImage VTK::CommonCore VTK::CommonDataModel)
+
+# The command-line tool, run as a user would: exit codes, JSON lines, named errors.
+if(TARGET pcl_terrain_texton_tool)
+  pcl_terrain_add_test(test_texton_tool
+    SOURCES test_texton_tool.cpp synthetic_textures.cpp
+    DEPENDS pcl_terrain::texton
+    LABELS texton)
+  target_compile_definitions(test_texton_tool PRIVATE TEXTON_TOOL="$<TARGET_FILE:pcl_terrain_texton_tool>")
+  add_dependencies(test_texton_tool pcl_terrain_texton_tool)
+endif()

@@ -30,7 +30,7 @@ double histogramDistance(const std::vector<float>& a, const std::vector<float>& 
       return std::sqrt(s);
     case DistanceType::Intersection:
       for (std::size_t i = 0; i < a.size(); ++i) s += std::min(a[i], b[i]);
-      return 1.0 - s;
+      return std::max(0.0, 1.0 - s);  // float sums of a histogram with itself can exceed 1 by an ulp
     case DistanceType::ChiSquared:
       for (std::size_t i = 0; i < a.size(); ++i) {
         const double sum = static_cast<double>(a[i]) + b[i];

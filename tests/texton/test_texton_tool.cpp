@@ -1,0 +1,121 @@
+// pcl_terrain_texton end to end on synthetic PNGs: train, classify --json, eval, bad inputs.
+#include <pcl_terrain/texton/image_io.h>
+
+#include "synthetic_textures.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <algorithm>
+#include <sys/wait.h>
+
+using namespace pcl_terrain::texton;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct ToolRun {
+  int code = -1;
+  std::string out;
+};
+
+// Runs the tool with stderr folded into stdout.
+ToolRun run(const std::string& args) {
+  ToolRun r;
+  FILE* p = ::popen((std::string(TEXTON_TOOL) + " " + args + " 2>&1").c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
+  const int status = ::pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+void writeGray(const fs::path& path, const GrayImage& g) {
+  std::vector<std::uint8_t> rgb(g.size() * 3);
+  for (std::size_t i = 0; i < g.size(); ++i)
+    rgb[i * 3] = rgb[i * 3 + 1] = rgb[i * 3 + 2] =
+        static_cast<std::uint8_t>(std::lround(std::clamp(g.data[i], 0.0f, 1.0f) * 255.0f));
+  writeRgbPng(path.string(), g.width, g.height, rgb);
+}
+
+class TextonTool : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("texton_tool_" + std::to_string(::getpid()));
+    const auto classes = test::textureClasses();
+    for (std::size_t c = 0; c < 4; ++c)
+      for (int i = 0; i < 4; ++i) {
+        fs::create_directories(dir_ / "train" / classes[c].name);
+        fs::create_directories(dir_ / "test" / classes[c].name);
+        writeGray(dir_ / "train" / classes[c].name / (std::to_string(i) + ".png"), classes[c].make(48, 100 * c + i));
+        writeGray(dir_ / "test" / classes[c].name / (std::to_string(i) + ".png"), classes[c].make(48, 9000 + 100 * c + i));
+      }
+    model_ = (dir_ / "model.json").string();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+  std::string model_;
+};
+
+}  // namespace
+
+TEST_F(TextonTool, TrainClassifyEval) {
+  const ToolRun t = run("train " + (dir_ / "train").string() + " -o " + model_ + " --samples 200 --textons 24");
+  ASSERT_EQ(t.code, 0) << t.out;
+  const ToolRun c = run("classify -m " + model_ + " --json " + (dir_ / "test").string());
+  ASSERT_EQ(c.code, 0) << c.out;
+  std::istringstream lines(c.out);
+  int n = 0, ok = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const auto j = nlohmann::json::parse(line);
+    ++n;
+    const std::string truth = fs::path(j.at("file").get<std::string>()).parent_path().filename().string();
+    ok += j.at("label") == truth;
+    EXPECT_LE(j.at("best_distance").get<double>(), j.at("second_distance").get<double>());
+  }
+  EXPECT_EQ(n, 16);
+  EXPECT_GE(ok, 15) << c.out;
+  const std::string csv = (dir_ / "cm.csv").string();
+  const ToolRun e = run("eval -m " + model_ + " " + (dir_ / "test").string() + " --csv " + csv);
+  EXPECT_EQ(e.code, 0) << e.out;
+  EXPECT_NE(e.out.find("recognition rate"), std::string::npos);
+  EXPECT_TRUE(fs::exists(csv));
+}
+
+TEST_F(TextonTool, BadInputsAreNamedAndTheRestProcessed) {
+  ASSERT_EQ(run("train " + (dir_ / "train").string() + " -o " + model_ + " --samples 100 --textons 8").code, 0);
+  const fs::path bad = dir_ / "test" / "stripes0_p6" / "broken.png";
+  std::ofstream(bad) << "not a png";
+  const ToolRun c = run("classify -m " + model_ + " " + (dir_ / "test").string());
+  EXPECT_EQ(c.code, 1);
+  EXPECT_NE(c.out.find("broken.png: not a PNG or JPEG"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("3.png:"), std::string::npos);  // the good files still classified
+
+  fs::create_directories(dir_ / "train" / "empty_class");
+  const ToolRun t = run("train " + (dir_ / "train").string() + " -o " + (dir_ / "m2.json").string() + " --samples 100 --textons 8");
+  EXPECT_EQ(t.code, 1);
+  EXPECT_NE(t.out.find("empty_class: class folder has no PNG/JPEG image"), std::string::npos) << t.out;
+
+  std::ofstream(dir_ / "trunc.json") << "{\"format\": \"pcl_terrain_texton_model\", \"vers";
+  const ToolRun m = run("classify -m " + (dir_ / "trunc.json").string() + " " + bad.string());
+  EXPECT_EQ(m.code, 1);
+  EXPECT_NE(m.out.find("trunc.json: truncated or corrupt"), std::string::npos) << m.out;
+}
+
+TEST_F(TextonTool, UsageErrorsExitTwoAndHelpExitsZero) {
+  EXPECT_EQ(run("").code, 2);
+  EXPECT_EQ(run("classify").code, 2);
+  EXPECT_EQ(run("eval " + (dir_ / "test").string()).code, 2);  // neither -m nor --split
+  EXPECT_EQ(run("train " + (dir_ / "train").string() + " -o x.json --bank gabor").code, 2);
+  const ToolRun h = run("train --help");
+  EXPECT_EQ(h.code, 0);
+  for (const char* opt : {"--bank", "--bins", "--distance", "--fusion", "--weber", "--views", "--tile", "--preset"})
+    EXPECT_NE(h.out.find(opt), std::string::npos) << opt;
+}
