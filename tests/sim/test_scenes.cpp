@@ -50,6 +50,7 @@ TEST(SimScenes, CanonicalViewsGetTheirClassFromGeometry) {
       {"lab_floor", {}, TerrainClass::Floor, true},
       {"grass", {}, TerrainClass::Floor, true},
       {"wall", {}, TerrainClass::Obstacle, false},
+      {"wall", {{"distance", "5"}}, TerrainClass::Floor, true},  // beyond the 4 m look-ahead
       {"boxes", {}, TerrainClass::Obstacle, false},
       {"bush", {}, TerrainClass::Obstacle, false},
       {"ramp", {{"angle", "20"}, {"distance", "0.6"}}, TerrainClass::Ramp, true},

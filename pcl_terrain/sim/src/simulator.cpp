@@ -207,14 +207,20 @@ Snapshot Simulator::render(const Scene& scene, const Mount& mount, const RobotPo
     const Eigen::Vector3f r = R_mount * s;
     std::uint32_t label = flags[k];
     const bool clean = flags[k] == 0 && std::isfinite(px[k].range);
+    const Eigen::Vector3f r_clean = R_mount * (px[k].range * ds);
+    const bool in_region = clean && r_clean.head<2>().norm() <= rules_.max_distance;
     if (clean) {
       const Primitive& prim = scene.primitives[static_cast<std::size_t>(px[k].prim)];
       const Hit& h = px[k].hit;
       label |= makeLabel(static_cast<std::uint32_t>(px[k].prim + 1), prim.kind, drivableHit(scene, prim, h, limits_));
+    }
+    if (in_region) {
+      const Primitive& prim = scene.primitives[static_cast<std::size_t>(px[k].prim)];
+      const Hit& h = px[k].hit;
       VisibleFace& f = faces[{h.planar ? px[k].prim : -1 - px[k].prim, h.planar ? h.face : 0u}];
       if (f.count == 0) {
         const Eigen::Vector3f n = R_yaw_t * h.normal;  // robot frame is levelled: only yaw differs from world
-        const Eigen::Vector3f p_clean = R_mount * (px[k].range * ds);
+        const Eigen::Vector3f& p_clean = r_clean;
         f.nx = n.x(); f.ny = n.y(); f.nz = n.z();
         f.d = n.dot(p_clean);
         f.obstacle = !h.planar || !prim.walkable;

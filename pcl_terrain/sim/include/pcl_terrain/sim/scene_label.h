@@ -26,6 +26,9 @@ struct SceneLabelRules {
   double coplanar_angle = 2.0 * M_PI / 180;  ///< \brief faces merge into one surface within this angle [rad]
   double coplanar_offset = 0.03;     ///< \brief ... and this offset [m]
   std::size_t min_points = 50;       ///< \brief fewer clean returns -> label not valid [count]
+  /// \brief only surfaces within this horizontal distance of the sensor count: the question is
+  /// whether the ground ahead is drivable, and a building 10 m away does not block it [m]
+  double max_distance = 4.0;
 };
 
 /// \brief The visible points of one planar face, in the robot frame (origin at the sensor, levelled).
