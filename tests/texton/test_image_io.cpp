@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkJPEGWriter.h>
 #include <vtkPNGWriter.h>
 
 #include <filesystem>
@@ -140,4 +141,29 @@ TEST(Preprocess, DownsampleSizeAndMean) {
   const GrayImage dc = downsample(chk, 4.0);
   for (float v : dc.data) EXPECT_NEAR(v, 0.5f, 0.02f);
   EXPECT_THROW(downsample(img, 0.5), std::invalid_argument);
+}
+
+TEST(ImageIo, TruncatedAndGarbledJpegNamed) {
+  const fs::path d = tempDir();
+  const fs::path good = d / "good.jpg";
+  vtkNew<vtkImageData> img;
+  img->SetDimensions(64, 64, 1);
+  img->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* px = static_cast<unsigned char*>(img->GetScalarPointer());
+  for (int i = 0; i < 64 * 64 * 3; ++i) px[i] = static_cast<unsigned char>((i * 131) % 251);
+  vtkNew<vtkJPEGWriter> w;
+  w->SetFileName(good.string().c_str());
+  w->SetInputData(img);
+  w->Write();
+  ASSERT_EQ(loadGrayImage(good.string()).width, 64);
+  const auto size = fs::file_size(good);
+  std::vector<char> bytes(size);
+  std::ifstream(good, std::ios::binary).read(bytes.data(), static_cast<std::streamsize>(size));
+  const fs::path trunc = d / "truncated.jpg";
+  std::ofstream(trunc, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(size / 3));
+  EXPECT_NE(expectImageError(trunc.string()).find("truncated.jpg: "), std::string::npos);
+  for (std::size_t i = 200; i < size; ++i) bytes[i] = static_cast<char>(i * 7);
+  const fs::path garbled = d / "garbled.jpg";
+  std::ofstream(garbled, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(size));
+  EXPECT_NE(expectImageError(garbled.string()).find("garbled.jpg: "), std::string::npos);
 }
