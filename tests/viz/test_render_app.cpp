@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -26,7 +27,8 @@ struct ToolRun {
 
 // env is prepended to the command, e.g. "env -u DISPLAY".
 ToolRun run(const std::string& args, const std::string& env = "") {
-  const fs::path dir = fs::temp_directory_path() / "pcl_terrain_test_render_app";
+  // Per process: ctest -j runs the cases of this file in parallel processes.
+  const fs::path dir = fs::temp_directory_path() / "pcl_terrain_test_render_app" / std::to_string(::getpid());
   fs::create_directories(dir);
   const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
   const std::string cmd = env + " " + PCL_TERRAIN_RENDER_EXE + " " + args + " >" + out + " 2>" + err;

@@ -28,6 +28,8 @@
 #include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <X11/Xlib.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -158,6 +160,16 @@ void addBinMarker(vtkRenderer* ren, const PlaneHoughSpace& s, const World& w, co
   ren->AddActor(a);
 }
 
+// Our own X connection, handed to VTK: VTK 9.1 aborts the process when its own XOpenDisplay fails,
+// and a server can vanish between a check and VTK's connect (two `xvfb-run -a` racing for :99).
+// Declared before the window so that it closes after the window is gone.
+struct XConnection {
+  Display* display = XOpenDisplay(nullptr);
+  ~XConnection() {
+    if (display) XCloseDisplay(display);
+  }
+};
+
 }  // namespace
 
 std::vector<int> volumeSlices(const PlaneHoughSpace& s, int max_planes) {
@@ -191,6 +203,11 @@ vtkSmartPointer<vtkImageData> renderVolume(const PlaneHoughSpace& s, const ViewO
   std::string why;
   if (!openGlAvailable(&why)) {
     if (error) *error = std::string(kNoDisplayMessage) + " (" + why + ")";
+    return nullptr;
+  }
+  XConnection x;
+  if (!x.display) {
+    if (error) *error = std::string(kNoDisplayMessage) + " (the X server stopped answering)";
     return nullptr;
   }
   const World w = worldOf(s);
@@ -271,6 +288,7 @@ vtkSmartPointer<vtkImageData> renderVolume(const PlaneHoughSpace& s, const ViewO
   cam->Zoom(1.05);  // ResetCamera fits the bounding sphere only; the axis labels need a margin
 
   vtkNew<vtkRenderWindow> win;
+  win->SetDisplayId(x.display);
   win->SetOffScreenRendering(1);
   win->SetMultiSamples(0);  // llvmpipe under Xvfb pays dearly for MSAA; lines stay 1 px anyway
   win->SetNumberOfLayers(2);
