@@ -1,5 +1,7 @@
 // Model save/load: identical classifications after a round trip; bad model files named.
+#include <pcl_terrain/texton/image_io.h>
 #include <pcl_terrain/texton/model_io.h>
+#include <pcl_terrain/texton/texton_map.h>
 
 #include "synthetic_textures.h"
 
@@ -87,4 +89,28 @@ TEST(ModelIo, TruncatedOtherVersionAndForeignFilesAreNamed) {
   EXPECT_NE(modelError(foreign.string()).find("not a pcl_terrain texton model"), std::string::npos);
   EXPECT_NE(modelError((d / "no_such_model.json").string()).find("cannot open"), std::string::npos);
   for (const auto& f : {good, trunc, v2, foreign}) fs::remove(f);
+}
+
+TEST(TextonMap, RendersOneColourPerTextonAsPng) {
+  const TextonClassifier clf = trainedSmall();
+  const GrayImage img = test::textureClasses()[0].make(40, 77);
+  int w = 0, h = 0;
+  const std::vector<int> map = clf.textonMap(img, &w, &h);
+  ASSERT_EQ(w, 40);
+  ASSERT_EQ(h, 40);
+  ASSERT_EQ(map.size(), 1600u);
+  for (int t : map) {
+    EXPECT_GE(t, 0);
+    EXPECT_LT(t, clf.dictionary().size());
+  }
+  const fs::path p = fs::temp_directory_path() / ("texton_map_" + std::to_string(::getpid()) + ".png");
+  writeTextonMapPng(p.string(), map, w, h);
+  const GrayImage back = loadGrayImage(p.string());
+  EXPECT_EQ(back.width, 40);
+  EXPECT_EQ(back.height, 40);
+  // Pixels with the same texton have the same colour, hence the same gray.
+  std::uint8_t rgb[3];
+  textonColour(map[0], rgb);
+  EXPECT_NEAR(back.data[0], (rgb[0] + rgb[1] + rgb[2]) / (3.0f * 255.0f), 1e-6);
+  fs::remove(p);
 }
