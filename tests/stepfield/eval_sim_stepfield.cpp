@@ -1,7 +1,9 @@
 // Table I and grid recovery on the sim module's stepfield scene seen by its SR-3000 model
 // (pcl_terrain/sim, public headers only): random grid angle and lateral offset per frame,
 // robot poses drawn from the scene's pose range, sensor 0.75 m up pitched 40 deg down.
-//   eval_sim_stepfield [frames=40] [seed=1]
+//   eval_sim_stepfield [frames=40] [seed=1] [attitude_error_deg=0] [noise_scale=1]
+// attitude_error_deg: Gaussian error of the pitch and roll handed to the levelling;
+// noise_scale multiplies the SR-3000 model's range noise.
 #include <pcl_terrain/sim/scene_library.h>
 #include <pcl_terrain/sim/simulator.h>
 #include <pcl_terrain/stepfield/block_terrain_model.h>
@@ -27,7 +29,15 @@ int main(int argc, char** argv) {
   constexpr double kDeg = M_PI / 180.0;
   std::mt19937 rng(static_cast<std::uint32_t>(seed));
   std::uniform_real_distribution<double> u01(0.0, 1.0);
-  const sim::Simulator simulator(sim::makeSensor("sr3000"));
+  const double att_err = (argc > 3 ? std::atof(argv[3]) : 0.0) * M_PI / 180.0;
+  const double noise_scale = argc > 4 ? std::atof(argv[4]) : 1.0;
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  // Attitude errors from their own stream, so every setting sees the same scenes.
+  std::mt19937 att_rng(static_cast<std::uint32_t>(seed) + 17u);
+  sim::SensorModel sensor = sim::makeSensor("sr3000");
+  sensor.noise_base *= noise_scale;
+  sensor.noise_linear *= noise_scale;
+  const sim::Simulator simulator(sensor);
   sim::Mount mount;
   mount.height = 0.75;
   mount.pitch = 40.0 * kDeg;
@@ -52,7 +62,7 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     RangeImagePreprocessor<pcl::PointXYZ> pre;
     pre.setInputCloud(raw);
-    pre.setAttitude(mount.roll, mount.pitch);
+    pre.setAttitude(mount.roll + att_err * gauss(att_rng), mount.pitch + att_err * gauss(att_rng));
     auto level = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     pre.filter(*level);
     // Robot base frame: the sensor is `forward` ahead of the base and `height` above its ground.

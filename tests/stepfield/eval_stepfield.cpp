@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   std::normal_distribution<double> gauss(0.0, 1.0);
+  // Attitude errors from their own stream, so every setting sees the same scenes.
+  std::mt19937 att_rng(static_cast<std::uint32_t>(seed) + 17u);
   const HeightLevels levels;
   LevelScore total;
   int recovered = 0, found = 0;
@@ -64,7 +66,7 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     RangeImagePreprocessor<pcl::PointXYZ> pre;
     pre.setInputCloud(raw);
-    pre.setAttitude(ss.roll_deg * kDeg + att_err * gauss(rng), ss.pitch_deg * kDeg + att_err * gauss(rng));
+    pre.setAttitude(ss.roll_deg * kDeg + att_err * gauss(att_rng), ss.pitch_deg * kDeg + att_err * gauss(att_rng));
     auto level = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     pre.filter(*level);
     for (auto& p : *level) p.z += static_cast<float>(ss.sensor_height);  // ground at z = 0

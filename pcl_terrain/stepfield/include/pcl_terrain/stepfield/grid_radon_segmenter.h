@@ -61,6 +61,10 @@ class GridRadonSegmenter : public pcl::PCLBase<PointT> {
   void setEdgeThreshold(double t) { sobel_.setThreshold(t); }
   /// \brief Minimum Sobel strength of an edge cell [m].
   double getEdgeThreshold() const { return sobel_.getThreshold(); }
+  /// \brief Heightfield statistic the edges are found on (default Max, see MaskedSobel).
+  void setEdgeStatistic(CellStatistic s) { sobel_.setStatistic(s); }
+  /// \brief Heightfield statistic the edges are found on.
+  CellStatistic getEdgeStatistic() const { return sobel_.getStatistic(); }
   /// \brief Most grids to look for (default 3); throws unless >= 1.
   void setMaxGrids(int n);
   /// \brief Most grids to look for.
