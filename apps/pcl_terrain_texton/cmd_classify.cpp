@@ -41,6 +41,37 @@ int runClassify(const ClassifyArgs& a) {
       ++failures;
     }
   }
+  if (in.views) {
+    // The model was trained on view sets: group <dir>/<sample>_<view>.* the same way and classify
+    // each group as one fused sample.
+    std::vector<ImageEntry> entries;
+    for (const auto& f : files) {
+      const std::filesystem::path p(f);
+      std::string stem = p.stem().string();
+      const auto us = stem.find_last_of('_');
+      if (us != std::string::npos && us > 0) stem = stem.substr(0, us);
+      entries.push_back({f, p.parent_path().string(), (p.parent_path() / stem).string()});
+    }
+    for (const auto& set : loadImageSets(entries, in, failures)) {
+      const TextonResult r = clf.classify(set.views);
+      if (!r.ok) {
+        ++failures;
+        std::cerr << "error: " << set.name << ": could not be classified\n";
+        continue;
+      }
+      if (a.json)
+        std::cout << nlohmann::json{{"sample", set.name}, {"views", set.views.size()}, {"label", r.label},
+                                    {"best_distance", finiteOrNull(r.best_distance)}, {"second_label", r.second_label},
+                                    {"second_distance", finiteOrNull(r.second_distance)},
+                                    {"distance", toString(clf.params().distance)}}.dump()
+                  << '\n';
+      else
+        std::printf("%s (%zu views): %s (%s %.4f; next %s %.4f)\n", set.name.c_str(), set.views.size(), r.label.c_str(),
+                    toString(clf.params().distance).c_str(), r.best_distance,
+                    r.second_label.empty() ? "-" : r.second_label.c_str(), r.second_distance);
+    }
+    return failures > 0 ? 1 : 0;
+  }
   for (const auto& f : files) {
     const double t0 = nowMs();
     GrayImage img;

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   auto* classify = app.add_subcommand("classify", "label images with a trained model");
   classify->add_option("-m,--model", ca.model, "model file from train")->required();
   classify->add_option("INPUTS", ca.inputs, "image files or directories (searched recursively)")->required();
-  classify->add_flag("--json", ca.json, "JSON Lines: file, label, best_distance, second_label, second_distance");
+  classify->add_flag("--json", ca.json, "JSON Lines: file (or sample and views when the model was trained with --views), label, best_distance, second_label, second_distance");
   classify->add_option("--distance", ca.distance, "override the model's distance: euclidean, intersection, chi2")
       ->check(CLI::IsMember({"euclidean", "intersection", "chi2"}));
   classify->add_option("--texton-map", ca.texton_maps, "write each input's texton map as <DIR>/<stem>.textons.png")

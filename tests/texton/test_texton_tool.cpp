@@ -119,3 +119,33 @@ TEST_F(TextonTool, UsageErrorsExitTwoAndHelpExitsZero) {
   for (const char* opt : {"--bank", "--bins", "--distance", "--fusion", "--weber", "--views", "--tile", "--preset"})
     EXPECT_NE(h.out.find(opt), std::string::npos) << opt;
 }
+
+TEST_F(TextonTool, ViewsAreGroupedInTrainAndClassify) {
+  const auto classes = test::textureClasses();
+  const fs::path vd = dir_ / "views";
+  for (std::size_t c = 0; c < 3; ++c) {
+    fs::create_directories(vd / "train" / classes[c].name);
+    fs::create_directories(vd / "test" / classes[c].name);
+    for (int s = 0; s < 2; ++s)
+      for (int v = 0; v < 2; ++v) {
+        const std::string f = "s" + std::to_string(s) + "_" + std::to_string(v) + ".png";
+        writeGray(vd / "train" / classes[c].name / f, classes[c].make(48, 500 + 100 * c + 10 * s + v));
+        writeGray(vd / "test" / classes[c].name / f, classes[c].make(48, 7000 + 100 * c + 10 * s + v));
+      }
+  }
+  const std::string m = (vd / "m.json").string();
+  ASSERT_EQ(run("train " + (vd / "train").string() + " --views -o " + m + " --samples 200 --textons 16").code, 0);
+  const ToolRun c = run("classify -m " + m + " --json " + (vd / "test").string());
+  ASSERT_EQ(c.code, 0) << c.out;
+  std::istringstream lines(c.out);
+  int n = 0, ok = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const auto j = nlohmann::json::parse(line);
+    EXPECT_EQ(j.at("views").get<int>(), 2);
+    const std::string truth = fs::path(j.at("sample").get<std::string>()).parent_path().filename().string();
+    ok += j.at("label") == truth;
+    ++n;
+  }
+  EXPECT_EQ(n, 6);  // 3 classes x 2 samples, each of 2 views
+  EXPECT_GE(ok, 6) << c.out;
+}
