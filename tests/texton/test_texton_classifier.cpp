@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 using namespace pcl_terrain::texton;
 
 namespace {
@@ -27,15 +29,20 @@ std::vector<TextonSample> makeSamples(int first_seed, int per_class, int views =
   return out;
 }
 
+// Prints the measured rate so that the documented numbers come from a test run.
 double recognitionRate(const TextonClassifier& clf, const std::vector<TextonSample>& test) {
   int ok = 0;
   for (const auto& s : test) {
     const TextonResult r = clf.classify(s.views);
     ok += r.ok && r.label == s.label;
   }
-  return static_cast<double>(ok) / test.size();
+  const double rate = static_cast<double>(ok) / test.size();
+  std::printf("[ rate     ] %s %s: %d / %zu = %.2f %%\n", ::testing::UnitTest::GetInstance()->current_test_info()->name(),
+              toString(clf.params().distance).c_str(), ok, test.size(), 100.0 * rate);
+  return rate;
 }
 
+// The default pipeline with a smaller dictionary and sample so that the suite stays fast.
 TextonParams smallParams() {
   TextonParams p;
   p.samples_per_image = 300;
@@ -61,6 +68,15 @@ TEST(TextonClassifier, SyntheticSingleViewDefaultPipelineAtLeast98Percent) {
 // The thesis's recipe (no contrast normalisation, soft bins, one shared dictionary) measured
 // 91.25 % here when written (2026-12-13): it is kept as a preset, not as the default. The bound
 // guards against regressions without pretending it reaches the default's 98 %.
+TEST(TextonClassifier, SyntheticSingleViewSharedDictionaryAtLeast98Percent) {
+  TextonParams p = smallParams();
+  p.textons_per_class = 0;  // the default's one shared dictionary of 100 textons
+  p.textons = 100;
+  TextonClassifier clf(p);
+  ASSERT_TRUE(clf.train(makeSamples(1, kTrainPerClass)));
+  EXPECT_GE(recognitionRate(clf, makeSamples(500000, kTestPerClass)), 0.98);
+}
+
 TEST(TextonClassifier, SyntheticSeedRecipeSoftBinsSharedDictionary) {
   TextonParams p = TextonParams::seedRecipe();
   p.downsample = 1.0;  // the synthetic images are already small
