@@ -8,6 +8,9 @@
 
 #include <pcl/console/print.h>
 
+#include <nlohmann/json.hpp>
+
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -25,6 +28,27 @@ std::string uniqueStem(const std::string& path, std::map<std::string, int>& seen
   if (dot != std::string::npos && dot > 0) stem.resize(dot);
   const int n = ++seen[stem];
   return n == 1 ? stem : stem + "_" + std::to_string(n);
+}
+
+// One JSON Lines object; keys follow pcl_terrain_classify's where they mean the same.
+std::string jsonLine(const std::string& file, const render_app::JobReport& rep) {
+  nlohmann::json j;
+  j["file"] = file;
+  j["ok"] = rep.ok;
+  if (!rep.ok) j["error"] = rep.error;
+  if (!rep.status.empty()) {
+    j["status"] = rep.status;
+    j["class"] = rep.terrain_class.empty() ? nlohmann::json(nullptr) : nlohmann::json(rep.terrain_class);
+    j["passable"] = rep.passable;
+    j["points"] = rep.points;
+  }
+  j["written"] = rep.written;
+  nlohmann::json stages = nlohmann::json::object();
+  for (const auto& [name, ms] : rep.stage_ms) stages[name] = std::round(ms * 1000.0) / 1000.0;
+  j["time_ms"] = {{"classify", std::round(rep.classify_ms * 1000.0) / 1000.0},
+                  {"render", std::round(rep.render_ms * 1000.0) / 1000.0},
+                  {"files", stages}};
+  return j.dump();
 }
 
 }  // namespace
@@ -56,6 +80,7 @@ int main(int argc, char** argv) {
   bool failed = false;
   for (const auto& [arg, why] : inputs.errors) {
     std::cerr << "pcl_terrain_render: " << arg << ": " << why << "\n";
+    if (request.json) std::cout << nlohmann::json{{"file", arg}, {"ok", false}, {"error", why}}.dump() << std::endl;
     failed = true;
   }
   std::map<std::string, int> stems;
@@ -64,8 +89,12 @@ int main(int argc, char** argv) {
     if (!rep.ok) {
       std::cerr << "pcl_terrain_render: " << file << ": " << rep.error << "\n";
       failed = true;
+    }
+    if (request.json) {
+      std::cout << jsonLine(file, rep) << std::endl;
       continue;
     }
+    if (!rep.ok) continue;
     if (!request.quiet) {
       std::printf("%s: %s, %zu files [done, %.1f ms classify + %.1f ms render : %zu points]\n", file.c_str(),
                   rep.summary.c_str(), rep.written.size(), rep.classify_ms, rep.render_ms, rep.points);

@@ -49,6 +49,7 @@ ParseResult parseCommandLine(int argc, char** argv, RenderRequest& r) {
   app.add_option("--size", size, "image size WxH [px]")->capture_default_str();
   app.add_flag("-q,--quiet", r.quiet, "no per-file line on stdout (errors still go to stderr)");
   app.add_flag("-v,--verbose", r.verbose, "also print the time of every view and export");
+  app.add_flag("--json", r.json, "JSON Lines on stdout, one object per input (failed ones too)");
   // The classifier's options come from the shared CLI piece, so names, help and meaning are
   // exactly pcl_terrain_classify's.
   apps::ClassifierOptions classifier;

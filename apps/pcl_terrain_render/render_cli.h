@@ -17,6 +17,7 @@ struct RenderRequest {
   bool classify = false;             // overlay the decision in a corner of every view
   bool quiet = false;                // no per-file line on stdout
   bool verbose = false;              // time of every view on stdout
+  bool json = false;                 // JSON Lines on stdout, one object per input
   int width = 1024, height = 640;    // [px]
   HoughClassifierParameters parameters;  // preset + overrides, validated
 };

@@ -56,6 +56,9 @@ JobReport renderOne(const std::string& path, const std::string& stem, const Rend
     rep.error = "nothing to draw: " + (result.error.empty() ? std::string(toString(result.status)) : result.error);
     return rep;
   }
+  rep.status = toString(result.status);
+  if (result.status == ClassificationStatus::Ok) rep.terrain_class = toString(result.terrain_class);
+  rep.passable = result.passable;
   rep.summary = result.status == ClassificationStatus::Ok
                     ? std::string(toString(result.terrain_class)) + (result.passable ? " passable" : " not passable")
                     : std::string(toString(result.status));

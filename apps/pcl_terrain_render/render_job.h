@@ -13,6 +13,9 @@ struct JobReport {
   bool ok = false;
   std::string error;                 // one line, without the file name
   std::string summary;               // class and passability, for the stdout line
+  std::string status;                // "ok", "insufficient_data", "error" (classification)
+  std::string terrain_class;         // class name when status is ok
+  bool passable = false;
   std::vector<std::string> written;  // paths of the files written
   std::size_t points = 0;            // finite points classified [count]
   double classify_ms = 0.0, render_ms = 0.0;  // [ms]

@@ -65,7 +65,7 @@ TEST_F(RenderApp, HelpListsEveryOption) {
   for (const char* o : {"--all", "--histogram", "--volume", "--sorted", "--cloud", "--export-vti", "--export-csv",
                         "--classify", "--size", "--preset", "--angle-resolution", "--rho-x-range", "--rho-y-range",
                         "--d-min", "--d-max", "--d-resolution", "--tm", "--th", "--tn", "--tp", "--max-step",
-                        "--max-incline", "--sensor-height", "--sensor-pitch", "--sensor-roll", "xvfb-run -a"})
+                        "--max-incline", "--sensor-height", "--sensor-pitch", "--sensor-roll", "--json", "xvfb-run -a"})
     EXPECT_NE(r.out.find(o), std::string::npos) << o;
 }
 
@@ -96,6 +96,18 @@ TEST_F(RenderApp, BadFileIsNamedOnceTheRestContinue) {
   // Nothing half-written stays: no temp files in the output directory.
   for (const auto& e : fs::directory_iterator(root_ / "out"))
     EXPECT_NE(e.path().filename().string().front(), '.') << e.path();
+}
+
+TEST_F(RenderApp, JsonLinesOnePerInputFailedOnesToo) {
+  const ToolRun r = run(path("junk.pcd") + " " + path("floor.pcd") + " --histogram --export-csv --json -o " +
+                        path("out"), "env -u DISPLAY");
+  EXPECT_EQ(r.code, 1);
+  ASSERT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2) << r.out;
+  const std::string first = r.out.substr(0, r.out.find('\n')), second = r.out.substr(r.out.find('\n') + 1);
+  EXPECT_NE(first.find("\"ok\":false"), std::string::npos) << first;
+  EXPECT_NE(first.find("junk.pcd"), std::string::npos) << first;
+  EXPECT_NE(second.find("\"ok\":true"), std::string::npos) << second;
+  EXPECT_NE(second.find("floor_hough.csv"), std::string::npos) << second;
 }
 
 TEST_F(RenderApp, VolumeWithoutDisplaySaysSoAndExitsTwo) {
