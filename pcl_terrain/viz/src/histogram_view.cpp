@@ -70,6 +70,7 @@ void drawBottomAxis(Canvas& c, const PlaneHoughSpace& s, const HistogramLayout& 
       used.push_back(r);
       c.text(label, x, y_axis + 4, small, HAlign::Center);
     }
+  int last_block_label_end = -1000000;
   for (int iy = 0; iy < ny; ++iy) {
     const int bx0 = edge(L.plot.x0, L.plot.width(), L.columns, iy * nx);
     const int bx1 = edge(L.plot.x0, L.plot.width(), L.columns, (iy + 1) * nx);
@@ -78,10 +79,22 @@ void drawBottomAxis(Canvas& c, const PlaneHoughSpace& s, const HistogramLayout& 
     if (bx1 - bx0 >= 3 * nx)
       for (int ix = 0; ix < nx; ++ix) c.line(column_x(iy * nx + ix), y_axis, column_x(iy * nx + ix), y_axis + 3, palette::kFaint);
     const std::string name = degrees(s.rhoY(iy));
-    if (c.measure(name, block).width() < bx1 - bx0 - 2)
+    if (c.measure(name, block).width() < bx1 - bx0 - 2) {
       c.text(name, (bx0 + bx1) / 2, y_axis + 18, block, HAlign::Center);
-    else if (c.measure(name.substr(0, name.size() - 4), block).width() < bx1 - bx0 - 2)
-      c.text(name.substr(0, name.size() - 4), (bx0 + bx1) / 2, y_axis + 18, block, HAlign::Center);
+      continue;
+    }
+    // Narrow blocks (fine angle grids): label only rho_y at "nice" multiples, and only where the
+    // label does not run into the previous one.
+    const double deg = rad2deg(s.rhoY(iy));
+    const std::vector<double> nice = niceTicks(rad2deg(s.rhoY(0)), rad2deg(s.rhoY(ny - 1)), std::max(2, L.plot.width() / 70));
+    const double step = nice.size() > 1 ? nice[1] - nice[0] : 0.0;
+    if (step <= 0 || std::abs(deg / step - std::round(deg / step)) > 1e-6) continue;
+    const std::string shortname = std::to_string(static_cast<int>(std::lround(deg)));
+    const int half = c.measure(shortname, block).width() / 2 + 3;
+    const int x = (bx0 + bx1) / 2;
+    if (x - half < last_block_label_end) continue;
+    c.text(shortname, x, y_axis + 18, block, HAlign::Center);
+    last_block_label_end = x + half;
   }
   TextStyle title;
   title.size = 12;

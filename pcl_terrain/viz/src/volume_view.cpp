@@ -88,7 +88,10 @@ void addSlice(vtkRenderer* ren, const PlaneHoughSpace& s, const World& w, int id
   up->SetInputData(slice);
   up->SetInterpolator(linear);
   up->SetResizeMethodToOutputDimensions();
-  up->SetOutputDimensions((nx - 1) * 6 + 1, (ny - 1) * 6 + 1, 1);
+  // At most ~150 samples a side: fine angle grids (1 deg: 64 x 91) are smooth already and would
+  // make the banded contour filter the slowest part of the picture.
+  const auto factor = [](int n) { return std::clamp(150 / std::max(1, n - 1), 1, 6); };
+  up->SetOutputDimensions((nx - 1) * factor(nx) + 1, (ny - 1) * factor(ny) + 1, 1);
   vtkNew<vtkImageDataGeometryFilter> geom;
   geom->SetInputConnection(up->GetOutputPort());
   vtkNew<vtkBandedPolyDataContourFilter> bands;
