@@ -1,6 +1,6 @@
 # viz: the only module that links VTK, so core users never inherit VTK or X11.
 # Component names as Debian's vtk-9.1 spells them. RenderingFreeType draws text into memory (no GL);
-# RenderingOpenGL2 + GL2PSOpenGL2 are the GLX back end the volumetric view needs.
+# RenderingOpenGL2 is the GLX back end the volumetric view needs.
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel
   FiltersCore FiltersGeneral FiltersGeometry FiltersModeling FiltersSources
@@ -22,6 +22,9 @@ pcl_terrain_add_module(viz
     src/volume_view.cpp
     src/accumulator_export.cpp
   PUBLIC_DEPENDS pcl_terrain::hough ${VTK_LIBRARIES}
-  PRIVATE_DEPENDS X11::X11)
+  # A plain library path, not the X11::X11 target: the static library's link interface is exported,
+  # and a path needs no find_dependency(X11) in pcl_terrain-config.cmake.
+  PRIVATE_DEPENDS ${X11_X11_LIB})
+target_include_directories(pcl_terrain_viz SYSTEM PRIVATE ${X11_X11_INCLUDE_PATH})
 # Registers the FreeType text renderer and the OpenGL factories VTK's object factories need.
 vtk_module_autoinit(TARGETS pcl_terrain_viz MODULES ${VTK_LIBRARIES})
