@@ -3,7 +3,9 @@
 // robot poses drawn from the scene's pose range, sensor 0.75 m up pitched 40 deg down.
 //   eval_sim_stepfield [frames=40] [seed=1] [attitude_error_deg=0] [noise_scale=1]
 // attitude_error_deg: Gaussian error of the pitch and roll handed to the levelling;
-// noise_scale multiplies the SR-3000 model's range noise.
+// noise_scale multiplies the SR-3000 model's range noise. Environment: EVAL_VERBOSE=1 prints every
+// misclassified block and frames without a grid; EVAL_BIAS=1 prints each frame's signed grid shift
+// (x, y) [mm] against the truth; EVAL_EDGE_STAT=x|e|n|m finds edges on Max|Mean|Min|MidRange.
 #include <pcl_terrain/sim/scene_library.h>
 #include <pcl_terrain/sim/simulator.h>
 #include <pcl_terrain/stepfield/block_terrain_model.h>
@@ -72,6 +74,7 @@ int main(int argc, char** argv) {
     }
     GridRadonSegmenter<pcl::PointXYZ> seg;
     seg.setInputCloud(level);
+    if (const char* st = std::getenv("EVAL_EDGE_STAT")) seg.setEdgeStatistic(st[0] == 'n' ? CellStatistic::Min : st[0] == 'm' ? CellStatistic::MidRange : st[0] == 'e' ? CellStatistic::Mean : CellStatistic::Max);
     std::vector<pcl::PointIndices> regions;
     if (std::getenv("EVAL_VERBOSE")) pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
     const bool ok = seg.segment(regions);
@@ -108,6 +111,25 @@ int main(int argc, char** argv) {
         if (std::isfinite(p.x)) { c += Eigen::Vector2d(p.x, p.y); ++n; }
       c /= std::max(n, 1);
       const GridPoseError e = compareGrids(seg.getGrids()[0].pose, tg, c);
+      if (std::getenv("EVAL_BIAS")) {
+        // Signed shift of the found lines from the true ones near c, as an (x, y) translation.
+        GridPose fg = seg.getGrids()[0].pose;
+        double best = 1e9;
+        Eigen::Vector2d shift(0, 0);
+        for (int q = 0; q < 4; ++q) {
+          const GridPose t = GridPose{tg.theta + q * 0.5 * M_PI, tg.offset_x, tg.offset_y, tg.cell};
+          GridPose tq = t;  // re-express truth at angle theta + q*90 with the same lines
+          for (int k = 0; k < q; ++k) { const double ox = tq.offset_x; tq.offset_x = tq.offset_y; tq.offset_y = -ox; }
+          tq.theta = tg.theta + q * 0.5 * M_PI;
+          const GridPose a = fg.shiftedOrigin(c), b = tq.shiftedOrigin(c);
+          const double dth = std::remainder(a.theta - b.theta, 2 * M_PI);
+          if (std::abs(dth) > 0.1) continue;
+          auto sw = [&](double d) { return std::remainder(d, a.cell); };
+          const double du = sw(a.offset_x - b.offset_x), dv = sw(a.offset_y - b.offset_y);
+          if (std::abs(dth) < best) { best = std::abs(dth); shift = a.fromGrid({du, dv}); }
+        }
+        std::printf("  shift %.1f %.1f mm\n", shift.x() * 1000, shift.y() * 1000);
+      }
       theta_err = e.theta / kDeg;
       off_err = e.offset * 1000.0;
       recovered += e.theta <= 1.0 * kDeg && e.offset <= 0.006;

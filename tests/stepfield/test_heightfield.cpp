@@ -30,6 +30,8 @@ TEST(Heightfield, PerCellMaxMeanCountAndMask) {
   EXPECT_EQ(hf.count(c00), 3u);
   EXPECT_NEAR(hf.maxHeight(c00), 0.30f, 1e-6);
   EXPECT_NEAR(hf.meanHeight(c00), 0.20f, 1e-6);
+  EXPECT_NEAR(hf.minHeight(c00), 0.10f, 1e-6);
+  EXPECT_NEAR(hf.height(c00, CellStatistic::MidRange), 0.20f, 1e-6);
   EXPECT_EQ(hf.count(c21), 1u);
   EXPECT_NEAR(hf.height(c21, CellStatistic::Max), -0.05f, 1e-6);
   EXPECT_EQ(hf.numObserved(), 2u);

@@ -34,6 +34,8 @@ void Heightfield::clear() {
   count_.clear();
   max_.clear();
   mean_.clear();
+  min_.clear();
+  mid_.clear();
   point_cell_.clear();
 }
 
@@ -61,6 +63,8 @@ bool Heightfield::allocate(double min_x, double min_y, double max_x, double max_
   const float nan = std::numeric_limits<float>::quiet_NaN();
   max_.assign(n, nan);
   mean_.assign(n, nan);
+  min_.assign(n, nan);
+  mid_.assign(n, nan);
   return true;
 }
 

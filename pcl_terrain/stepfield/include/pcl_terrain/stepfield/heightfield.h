@@ -15,7 +15,9 @@
 namespace pcl_terrain {
 
 /// \brief Which per-cell height a consumer reads from a Heightfield.
-enum class CellStatistic { Max, Mean };
+/// Max: highest point (vertical occupancy); Mean: average; Min: lowest; MidRange: (max + min) / 2,
+/// which puts a cell holding a vertical face halfway up it, so a step's edge centres on the face.
+enum class CellStatistic { Max, Mean, Min, MidRange };
 
 /// \brief Square-cell height grid built from a levelled cloud.
 ///
@@ -82,10 +84,14 @@ class Heightfield {
   float maxHeight(std::size_t i) const { return max_[i]; }
   /// \brief Mean z in cell i [m]; NaN if unobserved.
   float meanHeight(std::size_t i) const { return mean_[i]; }
+  /// \brief Lowest z in cell i [m]; NaN if unobserved.
+  float minHeight(std::size_t i) const { return min_[i]; }
   /// \brief Height of cell i by statistic s [m]; NaN if unobserved.
-  float height(std::size_t i, CellStatistic s) const { return s == CellStatistic::Max ? max_[i] : mean_[i]; }
+  float height(std::size_t i, CellStatistic s) const { return heights(s)[i]; }
   /// \brief All heights by statistic s [m], row-major, NaN where unobserved.
-  const std::vector<float>& heights(CellStatistic s) const { return s == CellStatistic::Max ? max_ : mean_; }
+  const std::vector<float>& heights(CellStatistic s) const {
+    return s == CellStatistic::Max ? max_ : s == CellStatistic::Min ? min_ : s == CellStatistic::MidRange ? mid_ : mean_;
+  }
   /// \brief Per-cell point counts, row-major.
   const std::vector<std::uint32_t>& counts() const { return count_; }
   /// \brief Number of observed cells.
@@ -108,7 +114,7 @@ class Heightfield {
   int cols_ = 0, rows_ = 0;
   std::size_t num_observed_ = 0;
   std::vector<std::uint32_t> count_;
-  std::vector<float> max_, mean_;
+  std::vector<float> max_, mean_, min_, mid_;
   std::vector<int> point_cell_;
 };
 

@@ -49,14 +49,19 @@ bool Heightfield::compute(const pcl::PointCloud<PointT>& cloud, const pcl::Indic
     if (!cellOf(cloud[i].x, cloud[i].y, ix, iy)) continue;
     const std::size_t c = index(ix, iy);
     point_cell_[i] = static_cast<int>(c);
-    if (count_[c]++ == 0) max_[c] = cloud[i].z;
-    else max_[c] = std::max(max_[c], cloud[i].z);
+    if (count_[c]++ == 0) {
+      max_[c] = min_[c] = cloud[i].z;
+    } else {
+      max_[c] = std::max(max_[c], cloud[i].z);
+      min_[c] = std::min(min_[c], cloud[i].z);
+    }
     sum[c] += cloud[i].z;
   }
   for (std::size_t c = 0; c < count_.size(); ++c) {
     if (count_[c] == 0) continue;
     ++num_observed_;
     mean_[c] = static_cast<float>(sum[c] / count_[c]);
+    mid_[c] = 0.5f * (max_[c] + min_[c]);
   }
   if (num_observed_ == 0) {
     PCL_ERROR("[pcl_terrain::Heightfield::compute] no finite point falls inside the extent\n");
