@@ -1,5 +1,6 @@
 // The fast ConvolutionPlan (crop + separable terms) against the literal 2-D correlation.
 #include <pcl_terrain/texton/convolution.h>
+#include <pcl_terrain/texton/fft_correlation.h>
 #include <pcl_terrain/texton/filter_bank.h>
 
 #include <gtest/gtest.h>
@@ -69,4 +70,26 @@ TEST(Convolution, AsymmetricKernelIsCorrelationNotConvolution) {
   EXPECT_FLOAT_EQ(out.at(4, 0), 3.0f);  // mirrored border without repeating the edge pixel
   const GrayImage fast = ConvolutionPlan(k, 0.0, 0.0).apply(img);
   for (int x = 0; x < 5; ++x) EXPECT_FLOAT_EQ(fast.at(x, 0), out.at(x, 0));
+}
+
+TEST(Convolution, FftMatchesDirectIncludingOddSizesAndPairs) {
+  const GrayImage img = randomImage(37, 29, 12);  // smaller than the 49 px support
+  const Kernel a = orientedKernel(49, 4.0, 1, M_PI / 6), b = orientedKernel(49, 2.0, 2, 2 * M_PI / 3);
+  const FftCorrelator corr(img, 24);
+  GrayImage oa, ob, oc;
+  corr.correlatePair(a, &b, oa, &ob);
+  corr.correlatePair(a, nullptr, oc, nullptr);
+  EXPECT_LT(maxAbsDiff(oa, correlateDirect(img, a)), 1e-5f);
+  EXPECT_LT(maxAbsDiff(ob, correlateDirect(img, b)), 1e-5f);
+  EXPECT_LT(maxAbsDiff(oc, correlateDirect(img, a)), 1e-5f);
+  EXPECT_EQ(FftCorrelator::fastSize(85), 90);
+  EXPECT_EQ(FftCorrelator::fastSize(548), 576);
+}
+
+TEST(Convolution, BankOutputsMatchDirectWhicheverPathIsUsed) {
+  const GrayImage img = randomImage(40, 33, 13);
+  const FilterBank bank(BankType::MR8);
+  const auto outs = bank.filterAll(img);
+  for (std::size_t i : {std::size_t{0}, std::size_t{9}, std::size_t{30}, std::size_t{37}})
+    EXPECT_LT(maxAbsDiff(outs[i], correlateDirect(img, bank.kernels()[i])), 1.2e-4f) << bank.kernels()[i].name;
 }

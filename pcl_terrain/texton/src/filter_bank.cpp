@@ -1,5 +1,7 @@
 #include <pcl_terrain/texton/filter_bank.h>
 
+#include <pcl_terrain/texton/fft_correlation.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -88,6 +90,29 @@ int FilterBank::support() const {
   return s;
 }
 
+std::vector<GrayImage> FilterBank::filterAll(const GrayImage& image) const {
+  std::vector<GrayImage> out(kernels_.size());
+  std::vector<std::size_t> fft;
+  int radius = 0;
+  for (std::size_t f = 0; f < plans_.size(); ++f) {
+    if (plans_[f].costPerPixel() > kFftThreshold) {
+      fft.push_back(f);
+      radius = std::max({radius, kernels_[f].width / 2, kernels_[f].height / 2});
+    } else {
+      out[f] = plans_[f].apply(image);
+    }
+  }
+  if (!fft.empty() && !image.empty()) {
+    const FftCorrelator corr(image, radius);
+    for (std::size_t i = 0; i < fft.size(); i += 2) {
+      const bool two = i + 1 < fft.size();
+      corr.correlatePair(kernels_[fft[i]], two ? &kernels_[fft[i + 1]] : nullptr, out[fft[i]],
+                         two ? &out[fft[i + 1]] : nullptr);
+    }
+  }
+  return out;
+}
+
 ResponseImage FilterBank::apply(const GrayImage& image, bool weber) const {
   ResponseImage r;
   r.width = image.width;
@@ -95,11 +120,10 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber) const {
   r.dims = responseCount();
   r.data.assign(r.pixels() * r.dims, 0.0f);
   const std::size_t n = r.pixels();
+  const std::vector<GrayImage> outs = filterAll(image);
   if (type_ != BankType::MR8) {
-    for (std::size_t f = 0; f < plans_.size(); ++f) {
-      const GrayImage out = plans_[f].apply(image);
-      for (std::size_t p = 0; p < n; ++p) r.data[p * r.dims + f] = out.data[p];
-    }
+    for (std::size_t f = 0; f < outs.size(); ++f)
+      for (std::size_t p = 0; p < n; ++p) r.data[p * r.dims + f] = outs[f].data[p];
   } else {
     // MR8: per scale, max over the 6 orientations of edge and of bar; then Gaussian and LoG.
     // Bars are even in theta + pi, so only the edge's polarity needs the absolute value.
@@ -109,16 +133,14 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber) const {
         std::fill(best.begin(), best.end(), -std::numeric_limits<float>::infinity());
         const bool use_abs = kind == 0 && mr8_abs_edge_;
         for (int o = 0; o < kOrientations; ++o) {
-          const GrayImage out = plans_[scale * 12 + kind * 6 + o].apply(image);
+          const GrayImage& out = outs[scale * 12 + kind * 6 + o];
           for (std::size_t p = 0; p < n; ++p) best[p] = std::max(best[p], use_abs ? std::fabs(out.data[p]) : out.data[p]);
         }
         const int d = kind * 3 + scale;  // 3 edges, then 3 bars
         for (std::size_t p = 0; p < n; ++p) r.data[p * 8 + d] = best[p];
       }
-    for (int f = 0; f < 2; ++f) {
-      const GrayImage out = plans_[36 + f].apply(image);
-      for (std::size_t p = 0; p < n; ++p) r.data[p * 8 + 6 + f] = out.data[p];
-    }
+    for (int f = 0; f < 2; ++f)
+      for (std::size_t p = 0; p < n; ++p) r.data[p * 8 + 6 + f] = outs[36 + f].data[p];
   }
   if (weber) weberNormalise(r);
   return r;

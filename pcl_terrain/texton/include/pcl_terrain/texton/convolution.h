@@ -33,6 +33,8 @@ class ConvolutionPlan {
 
   /// \brief Number of rank-1 terms used, 0 when the plan is a direct 2-D correlation.
   int rank() const { return separable_ ? static_cast<int>(cols_.size()) : 0; }
+  /// \brief Multiply-adds per output pixel of apply().
+  int costPerPixel() const { return separable_ ? rank() * (width_ + height_) : width_ * height_; }
   /// \brief Width of the cropped kernel [px].
   int width() const { return width_; }
   /// \brief Height of the cropped kernel [px].

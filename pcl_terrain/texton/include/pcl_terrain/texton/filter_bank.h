@@ -47,6 +47,14 @@ class FilterBank {
   /// weber: F <- F log(1 + L / 0.03) / L with L = |F|_2 per pixel (VZ's im2filter_response).
   ResponseImage apply(const GrayImage& image, bool weber) const;
 
+  /// \brief Every filter's raw output, in kernels() order. Filters whose plan costs more than
+  /// kFftThreshold multiply-adds per pixel go through the FFT (exact, uncropped), the rest
+  /// through their ConvolutionPlan.
+  std::vector<GrayImage> filterAll(const GrayImage& image) const;
+
+  /// \brief Per-pixel cost [multiply-adds] above which a filter is applied through the FFT.
+  static constexpr int kFftThreshold = 256;
+
  private:
   BankType type_ = BankType::Seed15;
   bool mr8_abs_edge_ = true;
