@@ -1,4 +1,5 @@
-# The command-line tools, run as a user runs them.
+# The command-line tools, run as a user runs them (only when the tools are built).
+if(TARGET pcl_terrain_classify)
 pcl_terrain_add_test(test_classify_tool
   SOURCES test_classify_tool.cpp tool_runner.cpp
   DEPENDS pcl_terrain::common nlohmann_json::nlohmann_json
@@ -6,6 +7,7 @@ pcl_terrain_add_test(test_classify_tool
 target_compile_definitions(test_classify_tool PRIVATE
   PCL_TERRAIN_CLASSIFY_TOOL="$<TARGET_FILE:pcl_terrain_classify>")
 add_dependencies(test_classify_tool pcl_terrain_classify)
+endif()
 
 # End-to-end on real LiDAR scans from ../shared/data (skipped when the folder is absent).
 pcl_terrain_add_test(test_real_data

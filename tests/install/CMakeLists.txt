@@ -1,5 +1,9 @@
 # Installs the build into a temporary prefix and builds a tiny downstream project against it,
-# exactly as a user would: find_package(pcl_terrain COMPONENTS hough) + pcl_terrain::hough.
+# exactly as a user would (it checks the installed tool too, so it needs the apps).
+if(NOT TARGET pcl_terrain_classify)
+  return()
+endif()
+# find_package(pcl_terrain COMPONENTS hough) + pcl_terrain::hough.
 add_test(NAME install_and_build_downstream
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
