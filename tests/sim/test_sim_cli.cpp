@@ -1,0 +1,120 @@
+// pcl_terrain_simulate and pcl_terrain_eval end to end: outputs, exit codes, errors that name the item.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ToolRun {
+  int code = -1;
+  std::string out;  // stdout and stderr together
+};
+
+ToolRun run(const std::string& args) {
+  ToolRun r;
+  const std::string cmd = args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("pcl_terrain_sim_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+const std::string kSim = SIMULATE_EXE;
+const std::string kEval = EVAL_EXE;
+
+TEST(SimCli, SingleSceneWritesPcdAndSidecar) {
+  const fs::path d = tempDir("single");
+  const ToolRun r = run(kSim + " --scene ramp --param angle=20 --param distance=0.6 --sensor sr3000 --seed 7 -o " +
+                    (d / "ramp.pcd").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_TRUE(fs::exists(d / "ramp.pcd"));
+  std::ifstream in(d / "ramp.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["scene"], "ramp");
+  EXPECT_EQ(j["sensor"], "sr3000");
+  EXPECT_EQ(j["seed"], 7);
+  EXPECT_EQ(j["class"], "ramp");
+  EXPECT_EQ(j["passable"], true);
+  EXPECT_EQ(j["params"]["angle"], "20");
+  EXPECT_EQ(j["width"], 176);
+  EXPECT_EQ(j["height"], 144);
+  fs::remove_all(d);
+}
+
+TEST(SimCli, BadInputNamesTheItemAndExits2) {
+  const fs::path d = tempDir("bad");
+  const std::string o = " -o " + (d / "x.pcd").string();
+  struct Case { std::string args, message; };
+  for (const Case& c : {Case{"--scene volcano", "unknown scene 'volcano'"},
+                        Case{"--scene ramp --sensor kinect", "unknown sensor 'kinect'"},
+                        Case{"--scene ramp --param width=-1", "'width'"},
+                        Case{"--scene ramp --param angle", "not name=value"},
+                        Case{"--scene ramp --sensor-height -0.2", "height"}}) {
+    const ToolRun r = run(kSim + " " + c.args + o);
+    EXPECT_EQ(r.code, 2) << c.args << ": " << r.out;
+    EXPECT_NE(r.out.find(c.message), std::string::npos) << c.args << ": " << r.out;
+  }
+  std::ofstream(d / "spec.json") << R"({"datasets":[{"name":"a","sensor":"usarsim_tof","scenes":[{"scene":"moon","count":2}]}]})";
+  const ToolRun r = run(kSim + " --dataset " + (d / "spec.json").string() + " -o " + (d / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("unknown scene 'moon'"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "out" / "manifest.jsonl"));  // validated before anything is written
+  fs::remove_all(d);
+}
+
+TEST(SimCli, DatasetManifestAndEvaluationWithAMissingFile) {
+  const fs::path d = tempDir("dataset");
+  std::ofstream(d / "spec.json") << R"({"seed": 3, "datasets":[{"name":"p","sensor":"usarsim_tof",
+      "scenes":[{"scene":"regolith","tag":"A","count":3},{"scene":"wall","tag":"W","count":2}]}]})";
+  const ToolRun r = run(kSim + " -q --dataset " + (d / "spec.json").string() + " -o " + (d / "out").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  std::ifstream in(d / "out" / "manifest.jsonl");
+  std::string line;
+  std::vector<nlohmann::json> lines;
+  while (std::getline(in, line)) lines.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(lines.size(), 5u);
+  for (const auto& j : lines) {
+    for (const char* key : {"file", "dataset", "scene", "class", "passable", "sensor"}) EXPECT_TRUE(j.contains(key)) << key;
+    EXPECT_TRUE(fs::exists(d / "out" / j["file"].get<std::string>()));
+  }
+  EXPECT_EQ(lines[0]["class"], "floor");
+  EXPECT_EQ(lines[4]["class"], "obstacle");
+  // One line points at a missing file, one does not parse: both named, the rest evaluated, exit 1.
+  {
+    std::ofstream app(d / "out" / "manifest.jsonl", std::ios::app);
+    app << R"({"file":"p/gone.pcd","dataset":"p","scene":"regolith","class":"floor","passable":true})" << "\n"
+        << "this is not json\n";
+  }
+  const ToolRun e = run(kEval + " " + (d / "out" / "manifest.jsonl").string() + " --run --angle-resolution 15 --json " +
+                    (d / "eval.json").string());
+  EXPECT_EQ(e.code, 1) << e.out;
+  EXPECT_NE(e.out.find("gone.pcd"), std::string::npos) << e.out;
+  EXPECT_NE(e.out.find("manifest.jsonl:7"), std::string::npos) << e.out;
+  std::ifstream ej(d / "eval.json");
+  const auto rep = nlohmann::json::parse(ej);
+  EXPECT_EQ(rep["overall"]["hough@15"]["evaluated"], 5);  // the five good snapshots
+  EXPECT_EQ(rep["overall"]["hough@15"]["excluded"], 1);   // the missing one
+  fs::remove_all(d);
+}
+
+}  // namespace
