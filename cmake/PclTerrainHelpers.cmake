@@ -40,6 +40,9 @@ endfunction()
 function(pcl_terrain_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  # Test files each parse GoogleTest and PCL headers; compiling them in batches (a unity build)
+  # parses those once per batch and keeps the clean build plus tests within budget on 2 cores.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${PCL_TERRAIN_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 8)
   target_compile_options(${name} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} pcl_terrain_test_support GTest::gtest_main)
   gtest_discover_tests(${name}

@@ -9,10 +9,14 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
 namespace pcl_terrain::stepfield_test {
+
+/// Degrees to radians (shared: the test files are compiled together in a unity build).
+inline constexpr double kDeg = M_PI / 180.0;
 
 /// One patch of posts: cells (a, b) with a in [a0, a0 + na), b in [b0, b0 + nb) of `grid`,
 /// clipped to the axis-aligned box [x_min, x_max) x [y_min, y_max).

@@ -10,7 +10,6 @@ using namespace pcl_terrain;
 using namespace pcl_terrain::stepfield_test;
 
 namespace {
-constexpr double kDeg = M_PI / 180.0;
 }
 
 TEST(HeightLevels, NearestLevelAndTableIScoring) {

@@ -10,7 +10,7 @@
 using namespace pcl_terrain;
 
 namespace {
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kStepDeg = M_PI / 180.0;  // named apart from stepfield_test::kDeg (unity build)
 constexpr double kStep = 0.006, kCell = 0.09;
 
 // Edge cells of a grid drawn on a 6 mm raster over [0, size)^2 (origin at the lower-left
@@ -46,7 +46,7 @@ TEST(GridRadonTransform, SeedAccumulatorShapeAndBadParameters) {
   EXPECT_THROW(GridRadonTransform(0.09, 0.007), std::invalid_argument);  // 90 / 7 does not divide
   EXPECT_THROW(GridRadonTransform(0.09, 0.0), std::invalid_argument);
   EXPECT_THROW(GridRadonTransform(0.09, 0.006, 2.0), std::invalid_argument);
-  EXPECT_NO_THROW(GridRadonTransform(0.1, 0.005, 0.5 * kDeg));
+  EXPECT_NO_THROW(GridRadonTransform(0.1, 0.005, 0.5 * kStepDeg));
 }
 
 TEST(GridRadonTransform, EqualsTheSeedsLiteralRowAndColumnVoting) {
@@ -60,7 +60,7 @@ TEST(GridRadonTransform, EqualsTheSeedsLiteralRowAndColumnVoting) {
   std::vector<std::uint32_t> literal(90 * 15 * 15, 0);
   for (const auto& p : pts)
     for (int it = 0; it < 90; ++it) {
-      const double th = it * kDeg;
+      const double th = it * kStepDeg;
       const double y = -p.x() * std::sin(th) + p.y() * std::cos(th);
       const double x = p.x() * std::cos(th) + p.y() * std::sin(th);
       const int Y = std::min(14, int(std::floor(wrapPositive(y, kCell) / kStep + 1e-9)));
@@ -76,7 +76,7 @@ TEST(GridRadonTransform, EqualsTheSeedsLiteralRowAndColumnVoting) {
 }
 
 TEST(GridRadonTransform, VotersAreTheRowAndColumnMembers) {
-  const GridPose truth{25 * kDeg, 0.072, 0.078, kCell};  // the seed's Fig. 5 maximum
+  const GridPose truth{25 * kStepDeg, 0.072, 0.078, kCell};  // the seed's Fig. 5 maximum
   const auto pts = rasterGrid(truth, 1.2, 300, 3);
   GridRadonTransform t;
   t.compute(pts);
@@ -101,7 +101,7 @@ TEST(GridRadonTransform, RecoversAngleWithinOneDegreeAndOffsetsWithinOneCell) {
   for (double a : angles)
     for (const auto& o : offsets) {
       ++trial;
-      const GridPose truth{a * kDeg, o[0], o[1], kCell};
+      const GridPose truth{a * kStepDeg, o[0], o[1], kCell};
       GridRadonTransform t;
       t.compute(rasterGrid(truth, 1.2, 400, trial));
       const GridRadonPeak p = t.peak();
@@ -110,22 +110,22 @@ TEST(GridRadonTransform, RecoversAngleWithinOneDegreeAndOffsetsWithinOneCell) {
       const Eigen::Vector2d off = refineOffsets(t, p, theta);
       // Offsets compared at the centre of the 1.2 m field, where the data is.
       const GridPoseError e = compareGrids(GridPose{theta, off.x(), off.y(), kCell}, truth, {0.6, 0.6});
-      const bool good = e.theta <= 1.0 * kDeg && e.offset <= kStep;
+      const bool good = e.theta <= 1.0 * kStepDeg && e.offset <= kStep;
       ok += good;
       EXPECT_TRUE(good) << "theta " << a << " deg, offsets " << o[0] << ", " << o[1]
-                        << ": error " << e.theta / kDeg << " deg, " << e.offset * 1000 << " mm";
+                        << ": error " << e.theta / kStepDeg << " deg, " << e.offset * 1000 << " mm";
     }
   EXPECT_EQ(ok, trial);
 }
 
 TEST(GridPose, SymmetriesAndOriginShift) {
-  const GridPose g{30 * kDeg, 0.01, 0.02, kCell};
+  const GridPose g{30 * kStepDeg, 0.01, 0.02, kCell};
   // A quarter turn with (ox, oy) -> (oy, -ox) and a whole-cell shift describe the same grid.
-  const GridPose turned{120 * kDeg, 0.02, 0.08, kCell};
+  const GridPose turned{120 * kStepDeg, 0.02, 0.08, kCell};
   EXPECT_NEAR(compareGrids(g, turned).theta, 0.0, 1e-9);
   EXPECT_NEAR(compareGrids(g, turned).offset, 0.0, 1e-9);
-  const GridPose near0{0.2 * kDeg, 0.0, 0.0, kCell}, near90{89.9 * kDeg, 0.0, 0.0, kCell};
-  EXPECT_NEAR(compareGrids(near0, near90).theta, 0.3 * kDeg, 1e-9);
+  const GridPose near0{0.2 * kStepDeg, 0.0, 0.0, kCell}, near90{89.9 * kStepDeg, 0.0, 0.0, kCell};
+  EXPECT_NEAR(compareGrids(near0, near90).theta, 0.3 * kStepDeg, 1e-9);
   // Cell centres are the same physical points in both frames.
   const Eigen::Vector2d origin(0.37, -0.81);
   const GridPose shifted = g.shiftedOrigin(origin);

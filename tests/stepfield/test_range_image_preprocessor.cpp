@@ -11,7 +11,6 @@ using namespace pcl_terrain;
 using namespace pcl_terrain::stepfield_test;
 
 namespace {
-constexpr double kDeg = M_PI / 180.0;
 
 bool valid(const pcl::PointXYZ& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
