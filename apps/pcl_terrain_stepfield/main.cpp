@@ -2,6 +2,9 @@
 // Thin by design: parse options, expand inputs, run each file, print in input order.
 // Exit 0 all good, 1 some input failed (each named with its reason), 2 usage error.
 #include "stepfield_job.h"
+#ifdef PCL_TERRAIN_STEPFIELD_PNG
+#include "stepfield_png.h"
+#endif
 
 #include <pcl_terrain/common/input_files.h>
 
@@ -9,7 +12,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 using namespace pcl_terrain;
@@ -77,6 +82,14 @@ int main(int argc, char** argv) {
   app.add_option("--max-grids", job.max_grids, "Most grid patches to look for (default 3)");
   app.add_option("--min-block-support", job.min_block_support, "Fewest observed heightfield cells per block (default 40)");
   app.add_option("--max-spread", job.max_spread, "Largest height spread inside a block [m] (default 0.03)");
+  std::string png_dir;
+#ifdef PCL_TERRAIN_STEPFIELD_PNG
+  app.add_option("--png", png_dir,
+                 "Also write DIR/<name>.heightfield.png, .edges.png, .accumulator.png (Radon slices) and .blocks.png "
+                 "(top view) per input, <name> the file name without extension; no X display needed");
+#else
+  app.add_option("--png", png_dir, "Unavailable: this build has no viz module (pictures need it)");
+#endif
   app.add_option("--levels", levels_text, "Block height levels L1,L2,... [m] (default 0.05,0.1,0.2,0.3,0.4)");
   try {
     app.parse(argc, argv);
@@ -86,6 +99,10 @@ int main(int argc, char** argv) {
     app.exit(e);
     return 2;
   }
+#ifndef PCL_TERRAIN_STEPFIELD_PNG
+  if (!png_dir.empty()) return usageError("--png is unavailable: pcl_terrain was built without the viz module");
+#endif
+  job.keep_maps = !png_dir.empty();
   try {
     job.pitch = pitch_deg * kDeg;
     job.roll = roll_deg * kDeg;
@@ -120,8 +137,21 @@ int main(int argc, char** argv) {
     if (json) std::cout << nlohmann::json{{"file", arg}, {"status", "error"}, {"error", reason}}.dump() << "\n";
     else std::cerr << kTool << ": " << arg << ": " << reason << "\n";
   }
+#ifdef PCL_TERRAIN_STEPFIELD_PNG
+  std::set<std::string> names;  // a repeated stem gets _2, _3, ... so no picture overwrites another
+#endif
   for (const std::string& file : list.files) {
-    const StepfieldOutcome o = runStepfield(file, job);
+    StepfieldOutcome o = runStepfield(file, job);
+#ifdef PCL_TERRAIN_STEPFIELD_PNG
+    if (!png_dir.empty() && o.status != "error") {
+      std::string name = std::filesystem::path(file).stem().string(), reason;
+      for (int k = 2; !names.insert(name).second; ++k) name = std::filesystem::path(file).stem().string() + "_" + std::to_string(k);
+      if (!writeStepfieldPngs(o, job, png_dir, name, reason)) {
+        o.status = "error";
+        o.error = "--png: " + reason;
+      }
+    }
+#endif
     const bool error = o.status == "error";
     failed |= error;
     if (json) std::cout << toJson(o, job).dump() << "\n";

@@ -54,7 +54,14 @@ StepfieldOutcome runStepfield(const std::string& file, const StepfieldJob& job) 
   seg.setMaxGrids(job.max_grids);
   seg.setInputCloud(level);
   std::vector<pcl::PointIndices> regions;
-  if (seg.segment(regions)) {
+  const bool found = seg.segment(regions);
+  if (job.keep_maps) {
+    // Copies: the segmenter dies with this function, the pictures are drawn later.
+    if (!seg.getHeightfield().empty()) out.heightfield = std::make_shared<Heightfield>(seg.getHeightfield());
+    if (!seg.getEdges().strength.empty()) out.edges = std::make_shared<EdgeImage>(seg.getEdges());
+    out.transform = seg.getTransform();
+  }
+  if (found) {
     out.grids = seg.getGrids();
     BlockTerrainModel model;
     model.setMinSupport(job.min_block_support);
@@ -89,6 +96,10 @@ nlohmann::json toJson(const StepfieldOutcome& o, const StepfieldJob& job) {
                            {"level_m", job.levels.level(b.height)}, {"support", b.support},
                            {"spread_m", b.spread}, {"grid", b.grid}});
   j["time_ms"] = o.ms;
+  if (!o.pngs.empty()) {
+    j["png"] = o.pngs;
+    j["png_ms"] = o.png_ms;
+  }
   return j;
 }
 

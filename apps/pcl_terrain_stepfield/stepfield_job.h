@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,7 @@ struct StepfieldJob {
   std::size_t min_block_support = 40;      // heightfield cells
   double max_spread = 0.03;                // [m]
   HeightLevels levels;
+  bool keep_maps = false;                  // keep heightfield, edges and accumulator for --png
 };
 
 /// What one file gave; status "ok", "no_grid" (well-formed, empty) or "error".
@@ -35,6 +38,12 @@ struct StepfieldOutcome {
   std::vector<GridHypothesis> grids;
   std::vector<Block> blocks;
   double ms = 0.0;
+  // With keep_maps: what the pictures are drawn from (null when the pipeline stopped before them).
+  std::shared_ptr<const Heightfield> heightfield;
+  std::shared_ptr<const EdgeImage> edges;
+  GridRadonTransform::ConstPtr transform;
+  std::vector<std::string> pngs;           // written pictures, in view order
+  std::map<std::string, double> png_ms;    // [ms] per view, drawing and writing
 };
 
 StepfieldOutcome runStepfield(const std::string& file, const StepfieldJob& job);

@@ -16,6 +16,7 @@ pcl_terrain_add_module(viz
     src/display.cpp
     src/view_options.cpp
     src/decision_overlay.cpp
+    src/color_bar.cpp
     src/histogram_view.cpp
     src/sorted_bins_view.cpp
     src/cloud_view.cpp
@@ -28,3 +29,11 @@ pcl_terrain_add_module(viz
 target_include_directories(pcl_terrain_viz SYSTEM PRIVATE ${X11_X11_INCLUDE_PATH})
 # Registers the FreeType text renderer and the OpenGL factories VTK's object factories need.
 vtk_module_autoinit(TARGETS pcl_terrain_viz MODULES ${VTK_LIBRARIES})
+
+# The stepfield pictures (seed 003) only when that module is built: it is optional, and viz must
+# build without it. PCL_TERRAIN_OPTIONAL_MODULES lists stepfield before viz so the target exists here.
+if(TARGET pcl_terrain_stepfield)
+  target_sources(pcl_terrain_viz PRIVATE src/grid_map_layout.cpp src/stepfield_map_views.cpp src/accumulator_view.cpp)
+  target_link_libraries(pcl_terrain_viz PUBLIC pcl_terrain::stepfield)
+  target_compile_definitions(pcl_terrain_viz PUBLIC PCL_TERRAIN_VIZ_HAS_STEPFIELD)
+endif()

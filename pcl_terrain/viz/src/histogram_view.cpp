@@ -1,6 +1,7 @@
 #include <pcl_terrain/viz/histogram_view.h>
 
 #include <pcl_terrain/viz/axis_ticks.h>
+#include <pcl_terrain/viz/color_bar.h>
 #include <pcl_terrain/viz/decision_overlay.h>
 #include <pcl_terrain/viz/palette.h>
 
@@ -104,24 +105,9 @@ void drawBottomAxis(Canvas& c, const PlaneHoughSpace& s, const HistogramLayout& 
 
 void drawLegend(Canvas& c, const HistogramLayout& L, double peak_level, std::size_t peaks, double t_m) {
   const Rect bar = L.color_bar;
-  for (int y = bar.y0; y < bar.y1; ++y) {
-    const double hits = peak_level * (bar.y1 - 1 - y) / std::max(1, bar.height() - 1);
-    c.fill({bar.x0, y, bar.x1, y + 1}, palette::binGrey(hits, peak_level));
-  }
-  c.frame(bar, palette::kInk);
-  TextStyle tick;
-  tick.size = 10;
-  const std::vector<double> ticks = niceTicks(0.0, std::max(1.0, peak_level), std::max(2, bar.height() / 40));
-  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
-  for (double v : ticks) {
-    if (v > peak_level) continue;
-    const int y = bar.y1 - 1 - static_cast<int>(std::lround(v / std::max(1.0, peak_level) * (bar.height() - 1)));
-    c.line(bar.x1, y, bar.x1 + 4, y, palette::kInk);
-    c.text(formatTick(v, step), bar.x1 + 6, y, tick, HAlign::Left, VAlign::Center);
-  }
+  drawColorBar(c, bar, 0.0, peak_level, [peak_level](double v) { return palette::binGrey(v, peak_level); }, "hits");
   TextStyle label;
   label.size = 11;
-  c.text("hits", bar.x0, bar.y1 + 6, label);
   // Swatches above the bar: white peaks, the floor frame, the bin_max arrow.
   int y = L.plot.y0;
   const Rect white{bar.x0, y, bar.x1, y + 14};

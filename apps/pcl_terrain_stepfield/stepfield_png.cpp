@@ -1,0 +1,46 @@
+#include "stepfield_png.h"
+
+#include <pcl_terrain/viz/image_io.h>
+#include <pcl_terrain/viz/stepfield_views.h>
+
+#include <chrono>
+#include <filesystem>
+#include <functional>
+
+namespace pcl_terrain::apps {
+
+bool writeStepfieldPngs(StepfieldOutcome& o, const StepfieldJob& job, const std::string& dir,
+                        const std::string& name, std::string& error) {
+  if (!o.heightfield) {
+    error = "no heightfield to draw (" + (o.error.empty() ? o.status : o.error) + ")";
+    return false;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  viz::ViewOptions opt;
+  opt.title = std::filesystem::path(o.file).filename().string();
+  const viz::ViewOptions map_opt = viz::sizedForField(opt, *o.heightfield);
+  viz::ViewOptions acc_opt = opt;
+  acc_opt.width = 1280;  // 90 slices of 15 x 15 at 4 px per entry, 15 slices per row
+  acc_opt.height = 640;
+  const auto emit = [&](const std::string& view, const std::function<viz::Canvas()>& draw) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string path = (std::filesystem::path(dir) / (name + "." + view + ".png")).string();
+    try {
+      if (!viz::writePng(draw().image(), path, &error)) return false;
+    } catch (const std::exception& e) {
+      error = view + " view: " + e.what();
+      return false;
+    }
+    o.pngs.push_back(path);
+    o.png_ms[view] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return true;
+  };
+  const Heightfield& f = *o.heightfield;
+  if (!emit("heightfield", [&] { return viz::renderHeightfield(f, map_opt); })) return false;
+  if (o.edges && !emit("edges", [&] { return viz::renderEdges(f, *o.edges, job.edge_threshold, map_opt); })) return false;
+  if (o.transform && !emit("accumulator", [&] { return viz::renderAccumulator(*o.transform, acc_opt); })) return false;
+  return emit("blocks", [&] { return viz::renderBlocks(f, o.blocks, job.levels, map_opt); });
+}
+
+}  // namespace pcl_terrain::apps
