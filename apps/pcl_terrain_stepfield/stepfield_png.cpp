@@ -27,7 +27,9 @@ bool writeStepfieldPngs(StepfieldOutcome& o, const StepfieldJob& job, const std:
     const auto t0 = std::chrono::steady_clock::now();
     const std::string path = (std::filesystem::path(dir) / (name + "." + view + ".png")).string();
     try {
-      if (!viz::writePng(draw().image(), path, &error)) return false;
+      const viz::Canvas canvas = draw();
+      o.png_ms[view + "_draw"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      if (!viz::writePng(canvas.image(), path, &error)) return false;
     } catch (const std::exception& e) {
       error = view + " view: " + e.what();
       return false;

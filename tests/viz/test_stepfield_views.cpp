@@ -288,4 +288,39 @@ TEST(StepfieldTool, PngWritesTheFourPictures) {
   for (const auto& e : fs::directory_iterator(root / "png"))
     EXPECT_NE(e.path().filename().string()[0], '.') << "temporary left behind: " << e.path();
 }
+
+TEST(StepfieldTool, PngOfAnOrganisedSensorView) {
+  // A 176 x 144 SR-3000-like frame (45 deg down, 0.75 m up): the preprocessing path, a sparse field.
+  const fs::path root = fs::temp_directory_path() / "pcl_terrain_test_stepfield_png" / ("sensor" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  stepfield_test::Scene scene;
+  stepfield_test::Patch p;
+  p.grid = GridPose{30 * kDeg, 0.02, 0.05, 0.09};
+  stepfield_test::fillRandomHeights(p, 5);
+  scene.patches.push_back(p);
+  const auto cloud = stepfield_test::renderSensorView(scene, stepfield_test::SensorSetup(), 6);
+  ASSERT_TRUE(cloud.isOrganized());
+  pcl::io::savePCDFileBinary((root / "sensor.pcd").string(), cloud);
+  const ToolRun r = runTool((root / "sensor.pcd").string() + " --json --sensor-pitch 45 --sensor-height 0.75 --png " +
+                        (root / "png").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "ok") << r.out;
+  EXPECT_EQ(j["png"].size(), 4u) << r.out;
+  for (const char* view : {"heightfield", "edges", "accumulator", "blocks"})
+    EXPECT_TRUE(readPng((root / "png" / (std::string("sensor.") + view + ".png")).string())) << view;
+}
+
+TEST(StepfieldTool, PngIntoAFileIsAnErrorNamingTheInput) {
+  const fs::path root = fs::temp_directory_path() / "pcl_terrain_test_stepfield_png" / ("bad" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  pcl::io::savePCDFileBinary((root / "field.pcd").string(), *stepfield().cloud);
+  std::ofstream(root / "not_a_dir") << "x";
+  const ToolRun r = runTool((root / "field.pcd").string() + " --png " + (root / "not_a_dir").string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("field.pcd"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--png"), std::string::npos) << r.err;
+}
 #endif

@@ -46,8 +46,14 @@ void drawMetricAxes(Canvas& c, const GridMapLayout& L) {
   c.text("y [m] (left)", 8, L.plot.cy(), title, HAlign::Left, VAlign::Center);
 }
 
-// One pass over the map's pixels (not cells), so fields with more cells than pixels still draw.
+// Whole pixels per cell: one colour per cell, filled as a square (30x fewer colour look-ups at
+// 5 px per cell). Otherwise one pass over the pixels, so fields with more cells than pixels draw.
 void paintCells(Canvas& c, const GridMapLayout& L, const std::function<Rgb(std::size_t)>& colour) {
+  if (L.px_per_cell >= 1.0) {
+    for (int iy = 0; iy < L.rows; ++iy)
+      for (int ix = 0; ix < L.cols; ++ix) c.fill(L.cell(ix, iy), colour(static_cast<std::size_t>(iy) * L.cols + ix));
+    return;
+  }
   const double s = L.px_per_cell;
   for (int y = L.plot.y0; y < L.plot.y1; ++y) {
     const int iy = L.rows - 1 - std::min(L.rows - 1, static_cast<int>((y - L.plot.y0) / s));
