@@ -14,6 +14,7 @@ pcl_terrain_add_module(texton
     src/filter_bank.cpp
     src/convolution.cpp
     src/fft_correlation.cpp
+    src/spectral_pairs.cpp
     src/kmeans.cpp
     src/texton_dictionary.cpp
     src/texton_histogram.cpp

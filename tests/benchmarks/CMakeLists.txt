@@ -19,3 +19,7 @@ target_compile_definitions(bench_hough_voting PRIVATE
 if(TARGET pcl_terrain_sim)
   pcl_terrain_add_benchmark(bench_sim SOURCES bench_sim.cpp DEPENDS pcl_terrain::sim)
 endif()
+# Texton classifier: image -> histogram and training time (issue 7).
+if(TARGET pcl_terrain_texton)
+  pcl_terrain_add_benchmark(bench_texton SOURCES bench_texton.cpp DEPENDS pcl_terrain::texton)
+endif()

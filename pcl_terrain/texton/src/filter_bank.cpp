@@ -2,9 +2,12 @@
 
 #include <pcl_terrain/texton/fft_correlation.h>
 
+#include "spectral_pairs.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 
 namespace pcl_terrain::texton {
@@ -74,8 +77,15 @@ BankType bankTypeFromString(const std::string& name) {
   throw std::invalid_argument("unknown filter bank '" + name + "' (seed15, lm, schmid, mr8)");
 }
 
+// Most recently used first; a miss costs one forward transform per kernel pair, i.e. what
+// FftCorrelator pays for every image, so alternating between many sizes is no slower than before.
+struct FilterBank::SpectrumCache {
+  std::mutex mutex;
+  std::vector<std::shared_ptr<const SpectralPairs>> entries;
+};
+
 FilterBank::FilterBank(BankType type, bool mr8_abs_edge)
-    : type_(type), mr8_abs_edge_(mr8_abs_edge), kernels_(makeBank(type)) {
+    : type_(type), mr8_abs_edge_(mr8_abs_edge), kernels_(makeBank(type)), cache_(std::make_shared<SpectrumCache>()) {
   plans_.reserve(kernels_.size());
   for (const auto& k : kernels_) plans_.emplace_back(k);
 }
@@ -114,6 +124,80 @@ std::vector<GrayImage> FilterBank::filterAll(const GrayImage& image) const {
 }
 
 ResponseImage FilterBank::apply(const GrayImage& image, bool weber) const {
+  ResponseImage r;
+  r.width = image.width;
+  r.height = image.height;
+  r.dims = responseCount();
+  const std::size_t n = r.pixels();
+  r.data.assign(n * r.dims, 0.0f);
+  if (n == 0) return r;
+  const bool mr8 = type_ == BankType::MR8;
+  // MR8: six running maxima (3 edge scales, 3 bar scales), as in applyLegacy but without keeping
+  // the 36 oriented outputs.
+  std::vector<float> best(mr8 ? 6 * n : 0, -std::numeric_limits<float>::infinity());
+  auto consume = [&](std::size_t f, const float* out) {
+    if (!mr8 || f >= 36) {
+      const int d = mr8 ? static_cast<int>(f) - 30 : static_cast<int>(f);  // MR8: 36, 37 -> 6, 7
+      float* dst = r.data.data() + d;
+      for (std::size_t p = 0; p < n; ++p) dst[p * r.dims] = out[p];
+      return;
+    }
+    const int scale = static_cast<int>(f) / 12, kind = (static_cast<int>(f) % 12) / 6;
+    float* b = best.data() + static_cast<std::size_t>(kind * 3 + scale) * n;
+    if (kind == 0 && mr8_abs_edge_)
+      for (std::size_t p = 0; p < n; ++p) b[p] = std::max(b[p], std::fabs(out[p]));
+    else
+      for (std::size_t p = 0; p < n; ++p) b[p] = std::max(b[p], out[p]);
+  };
+
+  std::vector<SpectralPairs::Pair> pairs;
+  std::vector<std::size_t> fft;
+  int radius = 0;
+  for (std::size_t f = 0; f < plans_.size(); ++f) {
+    if (plans_[f].costPerPixel() > kFftThreshold) {
+      fft.push_back(f);
+      radius = std::max({radius, kernels_[f].width / 2, kernels_[f].height / 2});
+    } else {
+      consume(f, plans_[f].apply(image).data.data());
+    }
+  }
+  if (!fft.empty()) {
+    std::shared_ptr<const SpectralPairs> sp;
+    {
+      std::lock_guard<std::mutex> lock(cache_->mutex);
+      auto& e = cache_->entries;
+      auto it = std::find_if(e.begin(), e.end(), [&](const auto& c) { return c->width() == image.width && c->height() == image.height; });
+      if (it != e.end()) {
+        sp = *it;
+        e.erase(it);
+      }
+    }
+    if (!sp) {  // built outside the lock: a few forward transforms
+      for (std::size_t i = 0; i < fft.size(); i += 2)
+        pairs.emplace_back(&kernels_[fft[i]], i + 1 < fft.size() ? &kernels_[fft[i + 1]] : nullptr);
+      sp = std::make_shared<const SpectralPairs>(image.width, image.height, radius, pairs);
+    }
+    {
+      std::lock_guard<std::mutex> lock(cache_->mutex);
+      auto& e = cache_->entries;
+      e.insert(e.begin(), sp);
+      if (e.size() > static_cast<std::size_t>(kCachedSizes)) e.pop_back();
+    }
+    sp->apply(image, [&](std::size_t i, const float* a, const float* b) {
+      consume(fft[2 * i], a);
+      if (b) consume(fft[2 * i + 1], b);
+    });
+  }
+  if (mr8)
+    for (int d = 0; d < 6; ++d) {
+      const float* b = best.data() + static_cast<std::size_t>(d) * n;
+      for (std::size_t p = 0; p < n; ++p) r.data[p * 8 + d] = b[p];
+    }
+  if (weber) weberNormalise(r);
+  return r;
+}
+
+ResponseImage FilterBank::applyLegacy(const GrayImage& image, bool weber) const {
   ResponseImage r;
   r.width = image.width;
   r.height = image.height;

@@ -7,6 +7,7 @@
 #include <pcl_terrain/texton/filter_kernel.h>
 #include <pcl_terrain/texton/gray_image.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -45,7 +46,16 @@ class FilterBank {
 
   /// \brief Filters image (ideally already contrast-normalised) and returns the response vectors.
   /// weber: F <- F log(1 + L / 0.03) / L with L = |F|_2 per pixel (VZ's im2filter_response).
+  /// The FFT filters' spectra are cached per image size (the last kCachedSizes sizes; copies of
+  /// the bank share the cache, which is thread-safe); each filter output is reduced into the
+  /// response vector as soon as it exists (MR8's max over orientations included) instead of
+  /// keeping every output image.
   ResponseImage apply(const GrayImage& image, bool weber) const;
+
+  /// \brief The same responses by the path before the speed work (filterAll(): every filter's
+  /// output kept, one kernel transform per FFT pair). Kept as the benchmark baseline and the
+  /// tests' reference for apply(); equal to it within float rounding.
+  ResponseImage applyLegacy(const GrayImage& image, bool weber) const;
 
   /// \brief Every filter's raw output, in kernels() order. Filters whose plan costs more than
   /// kFftThreshold multiply-adds per pixel go through the FFT (exact, uncropped), the rest
@@ -54,12 +64,16 @@ class FilterBank {
 
   /// \brief Per-pixel cost [multiply-adds] above which a filter is applied through the FFT.
   static constexpr int kFftThreshold = 256;
+  /// \brief Image sizes whose FFT kernel spectra apply() keeps (32 MB per size for MR8 at 500x500).
+  static constexpr int kCachedSizes = 2;
 
  private:
   BankType type_ = BankType::Seed15;
   bool mr8_abs_edge_ = true;
   std::vector<Kernel> kernels_;
   std::vector<ConvolutionPlan> plans_;
+  struct SpectrumCache;
+  std::shared_ptr<SpectrumCache> cache_;
 };
 
 /// \brief Weber contrast normalisation of every pixel's response vector, in place (see FilterBank::apply).

@@ -29,12 +29,24 @@ class TextonDictionary {
   int size() const { return dims_ > 0 ? static_cast<int>(centres_.size() / dims_) : 0; }
 
   /// \brief For each pixel the knn nearest textons, nearest first: indices and squared Euclidean
-  /// distances (eq. 5.1), each pixels() * knn long. knn is clipped to size().
+  /// distances (eq. 5.1), each pixels() * knn long. knn is clipped to size(). Exact brute force
+  /// (why: for 100 textons of 8-15 dims a k-d tree visits most leaves anyway, and a loop over
+  /// the textons in blocks of kBlock vectorises); ties go to the lower index.
   void nearest(const ResponseImage& responses, int knn, std::vector<int>& indices, std::vector<float>& squared_distances) const;
+  /// \brief The same through FLANN's exact k-d tree (the path before the speed work; the
+  /// benchmark baseline and the tests' reference for nearest()).
+  void nearestFlann(const ResponseImage& responses, int knn, std::vector<int>& indices,
+                    std::vector<float>& squared_distances) const;
 
  private:
+  /// \brief Textons per block of the brute-force loop (a multiple of every SIMD width).
+  static constexpr int kBlock = 16;
+  // knn == 1 (hard bins, texton maps), vectorised across pixels.
+  void nearestOne(const ResponseImage& responses, int* indices, float* squared_distances) const;
   struct Index;
   std::vector<float> centres_;
+  std::vector<float> transposed_;  // dims x padded_, textons beyond size() far away
+  int padded_ = 0;
   int dims_ = 0;
   std::unique_ptr<Index> index_;
 };
