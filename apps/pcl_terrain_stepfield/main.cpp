@@ -86,9 +86,10 @@ int main(int argc, char** argv) {
 #ifdef PCL_TERRAIN_STEPFIELD_PNG
   app.add_option("--png", png_dir,
                  "Also write DIR/<name>.heightfield.png, .edges.png, .accumulator.png (Radon slices) and .blocks.png "
-                 "(top view) per input, <name> the file name without extension; no X display needed");
+                 "(top view) per input, <name> the file name without extension; no X display needed")
+      ->type_name("DIR");
 #else
-  app.add_option("--png", png_dir, "Unavailable: this build has no viz module (pictures need it)");
+  app.add_option("--png", png_dir, "Unavailable: this build has no viz module (pictures need it)")->type_name("DIR");
 #endif
   app.add_option("--levels", levels_text, "Block height levels L1,L2,... [m] (default 0.05,0.1,0.2,0.3,0.4)");
   try {

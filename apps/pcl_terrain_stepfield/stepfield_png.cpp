@@ -22,7 +22,7 @@ bool writeStepfieldPngs(StepfieldOutcome& o, const StepfieldJob& job, const std:
   const viz::ViewOptions map_opt = viz::sizedForField(opt, *o.heightfield);
   viz::ViewOptions acc_opt = opt;
   acc_opt.width = 1280;  // 90 slices of 15 x 15 at 4 px per entry, 15 slices per row
-  acc_opt.height = 640;
+  acc_opt.height = 580;
   const auto emit = [&](const std::string& view, const std::function<viz::Canvas()>& draw) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::string path = (std::filesystem::path(dir) / (name + "." + view + ".png")).string();
