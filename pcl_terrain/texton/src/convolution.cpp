@@ -14,15 +14,17 @@ int reflect(int i, int n) {
 }
 
 // The image with mirrored margins so that the inner loops run without branches (and vectorise).
-std::vector<float> pad(const GrayImage& in, int rx, int ry, int& pw) {
+void pad(const GrayImage& in, int rx, int ry, int& pw, std::vector<float>& p) {
   pw = in.width + 2 * rx;
   const int ph = in.height + 2 * ry;
-  std::vector<float> p(static_cast<std::size_t>(pw) * ph);
+  p.resize(static_cast<std::size_t>(pw) * ph);
   for (int y = 0; y < ph; ++y) {
-    const int sy = reflect(y - ry, in.height);
-    for (int x = 0; x < pw; ++x) p[static_cast<std::size_t>(y) * pw + x] = in.at(reflect(x - rx, in.width), sy);
+    const float* src = in.data.data() + static_cast<std::size_t>(reflect(y - ry, in.height)) * in.width;
+    float* dst = p.data() + static_cast<std::size_t>(y) * pw;
+    for (int x = 0; x < rx; ++x) dst[x] = src[reflect(x - rx, in.width)];
+    std::copy(src, src + in.width, dst + rx);
+    for (int x = rx + in.width; x < pw; ++x) dst[x] = src[reflect(x - rx, in.width)];
   }
-  return p;
 }
 
 }  // namespace
@@ -93,11 +95,19 @@ ConvolutionPlan::ConvolutionPlan(const Kernel& kernel, double crop_tolerance, do
 
 GrayImage ConvolutionPlan::apply(const GrayImage& image) const {
   GrayImage out(image.width, image.height);
-  if (image.empty()) return out;
+  if (!image.empty()) applyTo(image, out.data.data());
+  return out;
+}
+
+void ConvolutionPlan::applyTo(const GrayImage& image, float* o) const {
+  if (image.empty()) return;
   const int rx = width_ / 2, ry = height_ / 2, W = image.width, H = image.height;
+  std::fill(o, o + image.size(), 0.0f);
+  // Per-thread scratch: a bank applies 8-48 plans per image, and fresh multi-megabyte buffers
+  // each time cost page faults and zeroing (measured about a tenth of MR8's filter time).
+  thread_local std::vector<float> p, tmp;
   int pw = 0;
-  const std::vector<float> p = pad(image, rx, ry, pw);
-  float* o = out.data.data();
+  pad(image, rx, ry, pw, p);
   if (!separable_) {
     for (int ky = 0; ky < height_; ++ky)
       for (int kx = 0; kx < width_; ++kx) {
@@ -109,10 +119,10 @@ GrayImage ConvolutionPlan::apply(const GrayImage& image) const {
           for (int x = 0; x < W; ++x) dst[x] += kv * src[x];
         }
       }
-    return out;
+    return;
   }
   const int ph = H + 2 * ry;
-  std::vector<float> tmp(static_cast<std::size_t>(ph) * W);
+  tmp.resize(static_cast<std::size_t>(ph) * W);
   for (std::size_t t = 0; t < rows_.size(); ++t) {
     std::fill(tmp.begin(), tmp.end(), 0.0f);
     for (int kx = 0; kx < width_; ++kx) {
@@ -132,7 +142,6 @@ GrayImage ConvolutionPlan::apply(const GrayImage& image) const {
       }
     }
   }
-  return out;
 }
 
 }  // namespace pcl_terrain::texton

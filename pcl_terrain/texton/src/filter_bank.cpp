@@ -150,6 +150,8 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber) const {
       for (std::size_t p = 0; p < n; ++p) b[p] = std::max(b[p], out[p]);
   };
 
+  thread_local std::vector<float> plan_out;  // reused: see ConvolutionPlan::applyTo
+  plan_out.resize(n);
   std::vector<SpectralPairs::Pair> pairs;
   std::vector<std::size_t> fft;
   int radius = 0;
@@ -158,7 +160,8 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber) const {
       fft.push_back(f);
       radius = std::max({radius, kernels_[f].width / 2, kernels_[f].height / 2});
     } else {
-      consume(f, plans_[f].apply(image).data.data());
+      plans_[f].applyTo(image, plan_out.data());
+      consume(f, plan_out.data());
     }
   }
   if (!fft.empty()) {

@@ -41,7 +41,7 @@ Eigen::FFT<float> makeFft() {
 void SpectralPairs::forward(std::vector<Cf>& grid, int used_rows, std::vector<Cf>& buf) const {
   Eigen::FFT<float> fft = makeFft();
   // Rows: only the used ones (the transform of a zero row is zero).
-  std::fill(buf.begin(), buf.end(), Cf(0.0f, 0.0f));
+  std::fill(buf.begin() + static_cast<std::size_t>(used_rows) * nx_, buf.end(), Cf(0.0f, 0.0f));
   for (int y = 0; y < used_rows; ++y)
     fft.fwd(buf.data() + static_cast<std::size_t>(y) * nx_, grid.data() + static_cast<std::size_t>(y) * nx_, nx_);
   transpose(buf.data(), ny_, nx_, nx_, grid.data(), ny_);
@@ -86,20 +86,28 @@ void SpectralPairs::apply(const GrayImage& image, const Sink& sink) const {
     throw std::invalid_argument("SpectralPairs: image size differs from the prepared one");
   const std::size_t n = static_cast<std::size_t>(nx_) * ny_;
   const int pw = width_ + 2 * radius_, ph = height_ + 2 * radius_;
+  // Scratch kept per thread: three transforms' worth (7.6 MB at 576 x 576) that would otherwise
+  // be allocated, page-faulted and zeroed for every image (measured: about a tenth of the time).
+  thread_local std::vector<Cf> s, buf, q;
+  thread_local std::vector<float> out_a, out_b;
+  s.resize(n);
+  buf.resize(n);
+  q.resize(n);
   // Mirrored padding of exactly radius, zeros beyond (never reach an output pixel).
-  std::vector<Cf> s(n, Cf(0.0f, 0.0f)), buf(n), q(n);
   std::vector<int> xs(pw);
   for (int x = 0; x < pw; ++x) xs[x] = reflect(x - radius_, width_);
   for (int y = 0; y < ph; ++y) {
     const float* src = image.data.data() + static_cast<std::size_t>(reflect(y - radius_, height_)) * width_;
     Cf* dst = s.data() + static_cast<std::size_t>(y) * nx_;
     for (int x = 0; x < pw; ++x) dst[x] = Cf(src[xs[x]], 0.0f);
+    std::fill(dst + pw, dst + nx_, Cf(0.0f, 0.0f));
   }
   forward(s, ph, buf);
 
   Eigen::FFT<float> fft = makeFft();
   const std::size_t out_n = static_cast<std::size_t>(width_) * height_;
-  std::vector<float> out_a(out_n), out_b(out_n);
+  out_a.resize(out_n);
+  out_b.resize(out_n);
   for (std::size_t i = 0; i < spectra_.size(); ++i) {
     const Cf* k = spectra_[i].data();
     for (std::size_t j = 0; j < n; ++j) q[j] = s[j] * k[j];

@@ -42,8 +42,8 @@ class SpectralPairs {
 
  private:
   using Cf = std::complex<float>;
-  // Forward 2-D transform of a row-major ny x nx grid whose rows >= used_rows are zero; the
-  // result is transposed (nx x ny). buf is scratch of the same size.
+  // Forward 2-D transform of a row-major ny x nx grid whose rows >= used_rows are taken as zero
+  // (never read); the result is transposed (nx x ny). buf is scratch of the same size.
   void forward(std::vector<Cf>& grid, int used_rows, std::vector<Cf>& buf) const;
 
   int width_ = 0, height_ = 0, radius_ = 0, nx_ = 0, ny_ = 0;

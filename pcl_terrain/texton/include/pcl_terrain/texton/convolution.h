@@ -30,6 +30,8 @@ class ConvolutionPlan {
 
   /// \brief Filters image; the output has the input's size.
   GrayImage apply(const GrayImage& image) const;
+  /// \brief The same into out (image.size() floats, overwritten), without allocating per call.
+  void applyTo(const GrayImage& image, float* out) const;
 
   /// \brief Number of rank-1 terms used, 0 when the plan is a direct 2-D correlation.
   int rank() const { return separable_ ? static_cast<int>(cols_.size()) : 0; }
