@@ -11,10 +11,9 @@ namespace pcl_terrain::apps {
 
 bool writeStepfieldPngs(StepfieldOutcome& o, const StepfieldJob& job, const std::string& dir,
                         const std::string& name, std::string& error) {
-  if (!o.heightfield) {
-    error = "no heightfield to draw (" + (o.error.empty() ? o.status : o.error) + ")";
-    return false;
-  }
+  // No finite point in the heightfield: a well-formed empty result ("no_grid"), nothing to draw.
+  // Not an error, so --png never changes the exit code of an input that has no pictures.
+  if (!o.heightfield) return true;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   viz::ViewOptions opt;

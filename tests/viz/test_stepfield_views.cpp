@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -322,5 +323,23 @@ TEST(StepfieldTool, PngIntoAFileIsAnErrorNamingTheInput) {
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("field.pcd"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("--png"), std::string::npos) << r.err;
+}
+#endif
+
+#ifdef PCL_TERRAIN_STEPFIELD_EXE
+TEST(StepfieldTool, PngLeavesAWellFormedEmptyResultAlone) {
+  // No finite point: status no_grid and exit 0 as without --png, and no picture to draw.
+  const fs::path root = fs::temp_directory_path() / "pcl_terrain_test_stepfield_png" / ("nan" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  pcl::PointCloud<pcl::PointXYZ> nan(4, 1);
+  for (auto& p : nan) p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
+  nan.is_dense = false;
+  pcl::io::savePCDFileBinary((root / "nan.pcd").string(), nan);
+  const ToolRun r = runTool((root / "nan.pcd").string() + " --json --png " + (root / "png").string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "no_grid") << r.out;
+  EXPECT_FALSE(j.contains("png")) << r.out;
 }
 #endif
