@@ -47,7 +47,9 @@ ToolRun run(const std::string& args, const std::string& env = "") {
 class RenderApp : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / "pcl_terrain_test_render_app" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    // Per process too: two test runs at once (two builds, or ctest -j) must not share a directory.
+    root_ = fs::temp_directory_path() / "pcl_terrain_test_render_app" / std::to_string(::getpid()) /
+            ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(root_);
     fs::create_directories(root_);
     // A sensor-frame-equal robot-frame floor (the synthetic scenes are levelled): pitch 0 is right.
@@ -55,6 +57,7 @@ class RenderApp : public ::testing::Test {
     pcl::io::savePCDFileBinary((root_ / "floor.pcd").string(), cloud);
     std::ofstream(root_ / "junk.pcd") << "not a point cloud\n";
   }
+  void TearDown() override { fs::remove_all(root_); }
   std::string path(const std::string& name) const { return (root_ / name).string(); }
   fs::path root_;
 };
