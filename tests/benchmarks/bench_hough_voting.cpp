@@ -133,10 +133,11 @@ void BM_RansacPlane(benchmark::State& state) {
 
 #if PCL_TERRAIN_BENCH_CLASSIFIER
 /// \brief The full HoughPlaneClassifier::classify at 45 deg on the sensor-frame frame. arg: scene.
-void BM_Classify45(benchmark::State& state) {
+/// \brief The whole classify() (level, vote, Algorithm 3, plane refinement) at resolution_deg.
+void classifyAt(benchmark::State& state, double resolution_deg) {
   const Frame& f = frame(static_cast<int>(state.range(0)));
   HoughClassifierParameters params = HoughClassifierParameters::preset("paper");
-  params.space = spaceAt(45.0);
+  params.space = spaceAt(resolution_deg);
   params.mount.height = 0.5;
   params.mount.pitch = deg2rad(frameSensor().pitch_deg);
   HoughPlaneClassifier<pcl::PointXYZ> classifier(params);
@@ -149,7 +150,12 @@ void BM_Classify45(benchmark::State& state) {
   state.counters["points"] = static_cast<double>(f.x.size());
   state.SetLabel(state.range(0) == 0 ? "floor" : "clutter");
 }
+/// \brief The seed's drivability setting, compared with RANSAC (issue 2: at least 10x faster).
+void BM_Classify45(benchmark::State& state) { classifyAt(state, 45.0); }
 BENCHMARK(BM_Classify45)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+/// \brief The seed's finest resolution (its Table 8: 158 ms per frame; issue 2: at most 0.5 ms).
+void BM_Classify9(benchmark::State& state) { classifyAt(state, 9.0); }
+BENCHMARK(BM_Classify9)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 #endif
 
 /// \brief classify() without the plane refinement: level the sensor-frame organised cloud (the
