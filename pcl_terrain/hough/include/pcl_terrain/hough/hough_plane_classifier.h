@@ -81,6 +81,7 @@ class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
  private:
   HoughClassifierParameters parameters_;
   PlaneHoughSpace::Ptr space_;  // reused between calls unless a result still holds it
+  LevelledPoints levelled_;     // reused between calls: no allocation or zeroing per frame
   Eigen::Matrix3f robot_from_sensor_ = Eigen::Matrix3f::Identity();
   VoteKernel kernel_ = VoteKernel::Auto;
   std::string class_name_ = "HoughPlaneClassifier";

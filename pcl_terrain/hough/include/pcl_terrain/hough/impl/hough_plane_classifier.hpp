@@ -57,10 +57,12 @@ void HoughPlaneClassifier<PointT>::setSensorTransform(const Eigen::Affine3f& rob
 
 template <typename PointT>
 void HoughPlaneClassifier<PointT>::levelPoints(LevelledPoints& out) {
-  out.x.clear();
-  out.y.clear();
-  out.z.clear();
-  if (!initCompute()) return;
+  if (!initCompute()) {
+    out.x.clear();
+    out.y.clear();
+    out.z.clear();
+    return;
+  }
   // Sized once and trimmed at the end: this runs on every point of every frame.
   out.x.resize(indices_->size());
   out.y.resize(indices_->size());
@@ -99,7 +101,7 @@ bool HoughPlaneClassifier<PointT>::classify(TerrainClassification& result) {
     PCL_ERROR("[pcl_terrain::%s::classify] No input cloud given.\n", getClassName().c_str());
     return false;
   }
-  LevelledPoints pts;
+  LevelledPoints& pts = levelled_;
   levelPoints(pts);
   const std::vector<float>& xs = pts.x;
   const DataRequirements& req = parameters_.requirements;
