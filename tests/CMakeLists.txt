@@ -12,7 +12,11 @@ target_compile_options(pcl_terrain_test_support PRIVATE ${PCL_TERRAIN_COMPILE_OP
 add_executable(make_classify_samples support/make_classify_samples.cpp)
 target_link_libraries(make_classify_samples PRIVATE pcl_terrain_test_support ${PCL_IO_LIBRARIES})
 
-foreach(dir common hough ${PCL_TERRAIN_OPTIONAL_MODULES} apps install)
+foreach(dir common hough sim stepfield viz texton apps install)
+  set(_optional sim stepfield viz texton)
+  if(dir IN_LIST _optional AND NOT dir IN_LIST PCL_TERRAIN_OPTIONAL_MODULES)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
