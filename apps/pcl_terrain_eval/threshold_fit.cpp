@@ -36,7 +36,7 @@ void ThresholdFit::add(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, co
     HoughClassifierParameters p = params;
     p.thresholds = {c.t_m, c.t_h, c.t_n, c.t_p};
     TerrainClassification r;
-    decideTerrainClass(*first.space, pts.view(), p, r);
+    decideTerrainClass(*first.space, pts.view(), p, r, pts.finite);
     ++c.n[split];
     c.cls[split] += r.terrain_class == truth.terrain_class;
     c.drive[split] += r.passable == truth.passable;

@@ -25,7 +25,7 @@ HoughPlane binPlane(const PlaneHoughSpace& space, const HoughBin& bin) {
 
 namespace {
 
-constexpr std::size_t kFirstFitSamples = 4096;   // points examined for the voters' fit
+constexpr std::size_t kFirstFitSamples = 2048;   // points examined for the voters' fit
 constexpr std::size_t kSecondFitSamples = 8192;  // points examined for the band fit
 
 // First and second moments of a point set, accumulated in one pass (double: coordinates of a few
@@ -112,12 +112,14 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
 }
 
 void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
-                        const HoughClassifierParameters& parameters, TerrainClassification& result) {
+                        const HoughClassifierParameters& parameters, TerrainClassification& result,
+                        std::size_t finite_points) {
   const DecisionThresholds& t = parameters.thresholds;
-  const double num_points = static_cast<double>(pts.size);
+  if (finite_points == static_cast<std::size_t>(-1)) finite_points = pts.size;
+  const double num_points = static_cast<double>(finite_points);
   const double height = parameters.mount.height;
 
-  result.points = pts.size;
+  result.points = finite_points;
   result.floor_bin = HoughBin{space.rhoXIndex(0.0), space.rhoYIndex(0.0),
                               space.distanceBin(static_cast<float>(-height))};
   result.floor_hits = result.floor_bin.valid() ? space.count(result.floor_bin) : 0;

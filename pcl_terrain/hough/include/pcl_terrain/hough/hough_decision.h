@@ -13,8 +13,10 @@ namespace pcl_terrain {
 /// \param pts the points that voted, in the levelled robot frame [m]
 /// \param parameters thresholds, limits and sensor height
 /// \param result receives everything but time_ms and space
+/// \param num_points #PC, the finite points among pts (default: all of pts)
 void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
-                        const HoughClassifierParameters& parameters, TerrainClassification& result);
+                        const HoughClassifierParameters& parameters, TerrainClassification& result,
+                        std::size_t num_points = static_cast<std::size_t>(-1));
 
 /// \brief Least-squares plane through the points that voted for bin, refined once more from the
 /// points within band [m] of that fit. Returns the bin's own plane if fewer than 3 points voted.

@@ -14,9 +14,14 @@
 
 namespace pcl_terrain {
 
-/// \brief Finite points of a cloud rotated into the levelled robot frame, as coordinate arrays [m].
+/// \brief Input points rotated into the levelled robot frame, as coordinate arrays [m].
+///
+/// Without indices every point of the cloud is kept in order, non-finite ones included: they cast
+/// no vote and no refinement uses them, and skipping the compaction lets the rotation vectorise.
+/// With indices only the finite indexed points are kept. finite counts the finite ones (#PC).
 struct LevelledPoints {
   std::vector<float> x, y, z;  ///< \brief coordinates [m]
+  std::size_t finite = 0;      ///< \brief how many of them are finite [count]
   /// \brief View for the voting kernels.
   VotePoints view() const { return VotePoints{x.data(), y.data(), z.data(), x.size()}; }
 };
@@ -57,7 +62,7 @@ class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
   void setSensorTransform(const Eigen::Affine3f& robot_from_sensor);
   /// \brief Rotation from the sensor frame into the levelled robot frame.
   const Eigen::Matrix3f& getRobotFromSensorRotation() const { return robot_from_sensor_; }
-  /// \brief The finite input points (after indices) levelled into the robot frame.
+  /// \brief The input points (after indices) levelled into the robot frame (see LevelledPoints).
   void levelPoints(LevelledPoints& out);
   /// \brief Which voting kernel to use (all give the same result; Auto picks the fastest).
   void setVoteKernel(VoteKernel kernel) { kernel_ = kernel; }

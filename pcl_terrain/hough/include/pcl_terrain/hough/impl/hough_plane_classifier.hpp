@@ -71,21 +71,34 @@ void HoughPlaneClassifier<PointT>::levelPoints(LevelledPoints& out) {
   float* ys = out.y.data();
   float* zs = out.z.data();
   const Eigen::Matrix3f& R = robot_from_sensor_;
-  std::size_t n = 0;
-  // Branch-free: every point is written at slot n and n advances only for finite ones, so the
-  // loop has no unpredictable branch on clouds with scattered no-returns.
-  auto level = [&](const PointT& p) {
-    const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-    xs[n] = R(0, 0) * p.x + R(0, 1) * p.y + R(0, 2) * p.z;
-    ys[n] = R(1, 0) * p.x + R(1, 1) * p.y + R(1, 2) * p.z;
-    zs[n] = R(2, 0) * p.x + R(2, 1) * p.y + R(2, 2) * p.z;
-    n += finite ? 1 : 0;
-  };
+  std::size_t n = 0, finite = 0;
   if (indices_->size() == input_->size()) {
-    for (const PointT& p : *input_) level(p);  // no indices given: skip the indirection
+    // No indices: rotate every point in place order. No compaction, so the loop vectorises;
+    // non-finite points stay non-finite and cast no vote.
+    const PointT* points = input_->data();
+    for (std::size_t i = 0; i < indices_->size(); ++i) {
+      const PointT& p = points[i];
+      xs[i] = R(0, 0) * p.x + R(0, 1) * p.y + R(0, 2) * p.z;
+      ys[i] = R(1, 0) * p.x + R(1, 1) * p.y + R(1, 2) * p.z;
+      zs[i] = R(2, 0) * p.x + R(2, 1) * p.y + R(2, 2) * p.z;
+    }
+    for (std::size_t i = 0; i < indices_->size(); ++i) {
+      const PointT& p = points[i];
+      finite += (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) ? 1 : 0;
+    }
+    n = indices_->size();
   } else {
-    for (const auto index : *indices_) level((*input_)[index]);
+    for (const auto index : *indices_) {
+      const PointT& p = (*input_)[index];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+      xs[n] = R(0, 0) * p.x + R(0, 1) * p.y + R(0, 2) * p.z;
+      ys[n] = R(1, 0) * p.x + R(1, 1) * p.y + R(1, 2) * p.z;
+      zs[n] = R(2, 0) * p.x + R(2, 1) * p.y + R(2, 2) * p.z;
+      ++n;
+    }
+    finite = n;
   }
+  out.finite = finite;
   out.x.resize(n);
   out.y.resize(n);
   out.z.resize(n);
@@ -103,15 +116,15 @@ bool HoughPlaneClassifier<PointT>::classify(TerrainClassification& result) {
   }
   LevelledPoints& pts = levelled_;
   levelPoints(pts);
-  const std::vector<float>& xs = pts.x;
+  const std::size_t finite = pts.finite;
   const DataRequirements& req = parameters_.requirements;
-  result.points = xs.size();
+  result.points = finite;
   const bool whole_organized_cloud = input_->isOrganized() && indices_->size() == input_->size();
   const double valid_fraction =
-      input_->empty() ? 0.0 : static_cast<double>(xs.size()) / static_cast<double>(input_->size());
-  if (xs.size() < req.min_points || (whole_organized_cloud && valid_fraction < req.min_valid_fraction)) {
+      input_->empty() ? 0.0 : static_cast<double>(finite) / static_cast<double>(input_->size());
+  if (finite < req.min_points || (whole_organized_cloud && valid_fraction < req.min_valid_fraction)) {
     result.status = ClassificationStatus::InsufficientData;
-    result.error = "insufficient data: " + std::to_string(xs.size()) + " finite points (need " +
+    result.error = "insufficient data: " + std::to_string(finite) + " finite points (need " +
                    std::to_string(req.min_points) + ")";
     if (whole_organized_cloud)
       result.error += ", " + std::to_string(static_cast<int>(std::round(100.0 * valid_fraction))) +
@@ -125,7 +138,7 @@ bool HoughPlaneClassifier<PointT>::classify(TerrainClassification& result) {
   space_->reset();
   const PlaneHoughSpace::Ptr& space = space_;
   space->vote(pts.x.data(), pts.y.data(), pts.z.data(), pts.x.size(), kernel_);
-  decideTerrainClass(*space, pts.view(), parameters_, result);
+  decideTerrainClass(*space, pts.view(), parameters_, result, pts.finite);
   result.space = space;
   result.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
