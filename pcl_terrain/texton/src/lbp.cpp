@@ -72,28 +72,9 @@ std::vector<float> LbpClassifier::histogram(const std::vector<GrayImage>& views)
 }
 
 TextonResult LbpClassifier::classify(const std::vector<GrayImage>& views) const {
-  TextonResult res;
   const std::vector<float> h = histogram(views);
-  if (h.empty() || histograms_.empty()) return res;
-  std::map<std::string, double> best;
-  for (std::size_t i = 0; i < histograms_.size(); ++i) {
-    const double d = histogramDistance(h, histograms_[i], DistanceType::ChiSquared);
-    auto it = best.find(labels_[i]);
-    if (it == best.end() || d < it->second) best[labels_[i]] = d;
-  }
-  for (const auto& [label, d] : best) {
-    if (d < res.best_distance) {
-      res.second_label = res.label;
-      res.second_distance = res.best_distance;
-      res.label = label;
-      res.best_distance = d;
-    } else if (d < res.second_distance) {
-      res.second_label = label;
-      res.second_distance = d;
-    }
-  }
-  res.ok = true;
-  return res;
+  if (h.empty() || histograms_.empty()) return {};
+  return nearestClasses(h, histograms_, labels_, DistanceType::ChiSquared);
 }
 
 }  // namespace pcl_terrain::texton

@@ -123,18 +123,15 @@ std::vector<float> TextonClassifier::histogram(const std::vector<GrayImage>& vie
   return histogramOfResponses(rs);
 }
 
-TextonResult TextonClassifier::classifyHistogram(const std::vector<float>& h) const {
+TextonResult nearestClasses(const std::vector<float>& h, const std::vector<std::vector<float>>& histograms,
+                            const std::vector<std::string>& labels, DistanceType distance) {
   TextonResult res;
-  if (!trained() || h.size() != static_cast<std::size_t>(dictionary_.size())) {
-    PCL_ERROR("[pcl_terrain::%s::classify] not trained or histogram size mismatch\n", getClassName().c_str());
-    return res;
-  }
-  // Per-class minimum, so that "second" is the nearest *other* class, not a second sample of the same.
+  if (histograms.empty()) return res;
   std::map<std::string, double> best;
-  for (std::size_t i = 0; i < histograms_.size(); ++i) {
-    const double d = histogramDistance(h, histograms_[i], params_.distance);
-    auto it = best.find(labels_[i]);
-    if (it == best.end() || d < it->second) best[labels_[i]] = d;
+  for (std::size_t i = 0; i < histograms.size(); ++i) {
+    const double d = histogramDistance(h, histograms[i], distance);
+    auto it = best.find(labels[i]);
+    if (it == best.end() || d < it->second) best[labels[i]] = d;
   }
   for (const auto& [label, d] : best) {
     if (d < res.best_distance) {
@@ -149,6 +146,15 @@ TextonResult TextonClassifier::classifyHistogram(const std::vector<float>& h) co
   }
   res.ok = true;
   return res;
+}
+
+TextonResult TextonClassifier::classifyHistogram(const std::vector<float>& h) const {
+  TextonResult res;
+  if (!trained() || h.size() != static_cast<std::size_t>(dictionary_.size())) {
+    PCL_ERROR("[pcl_terrain::%s::classify] not trained or histogram size mismatch\n", getClassName().c_str());
+    return res;
+  }
+  return nearestClasses(h, histograms_, labels_, params_.distance);
 }
 
 TextonResult TextonClassifier::classify(const std::vector<GrayImage>& views) const {

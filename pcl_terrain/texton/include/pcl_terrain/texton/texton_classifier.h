@@ -30,6 +30,12 @@ struct TextonResult {
   double second_distance = std::numeric_limits<double>::infinity();  ///< \brief distance to the nearest histogram of another class
 };
 
+/// \brief Nearest and second-nearest class of histogram h among labelled training histograms.
+/// Distances are per-class minima, so "second" is the nearest *other* class, not a second sample
+/// of the same one. Shared by the texton classifier and the LBP baseline.
+TextonResult nearestClasses(const std::vector<float>& h, const std::vector<std::vector<float>>& histograms,
+                            const std::vector<std::string>& labels, DistanceType distance);
+
 /// \brief Texton dictionary + nearest-neighbour classifier over training histograms.
 class TextonClassifier {
  public:
