@@ -15,16 +15,20 @@
 
 namespace pcl_terrain::eval {
 
+HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset, double resolution_deg) {
+  HoughClassifierParameters params = HoughClassifierParameters::preset(preset);
+  params.space.angular_resolution = deg2rad(resolution_deg);
+  params.mount.height = truth.sensor_height;
+  params.mount.pitch = truth.robot_frame ? 0.0 : deg2rad(truth.pitch_deg);
+  params.mount.roll = truth.robot_frame ? 0.0 : deg2rad(truth.roll_deg);
+  return params;
+}
+
 Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
                     const std::string& preset, double resolution_deg) {
   Prediction p;
   try {
-    HoughClassifierParameters params = HoughClassifierParameters::preset(preset);
-    params.space.angular_resolution = deg2rad(resolution_deg);
-    params.mount.height = truth.sensor_height;
-    params.mount.pitch = truth.robot_frame ? 0.0 : deg2rad(truth.pitch_deg);
-    params.mount.roll = truth.robot_frame ? 0.0 : deg2rad(truth.roll_deg);
-    HoughPlaneClassifier<pcl::PointXYZ> classifier(params);
+    HoughPlaneClassifier<pcl::PointXYZ> classifier(houghParametersFor(truth, preset, resolution_deg));
     classifier.setInputCloud(cloud);
     TerrainClassification result;
     classifier.classify(result);

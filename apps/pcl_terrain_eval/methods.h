@@ -2,6 +2,8 @@
 // The methods compared on each snapshot: the Hough classifier (seed 000) and a RANSAC-plane baseline.
 #include "manifest.h"
 
+#include <pcl_terrain/hough/decision_thresholds.h>
+
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -10,6 +12,10 @@
 namespace pcl_terrain::eval {
 
 /// HoughPlaneClassifier with a preset ("paper", "planetary") at an angular resolution [deg].
+/// The classifier settings for one snapshot: the preset, the angular resolution [deg] and the
+/// snapshot's sensor mount (no attitude when the cloud is already in the levelled robot frame).
+HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset, double resolution_deg);
+
 Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
                     const std::string& preset, double resolution_deg);
 

@@ -1,4 +1,5 @@
 #include "threshold_fit.h"
+#include "methods.h"
 
 #include <pcl_terrain/hough/hough_decision.h>
 #include <pcl_terrain/hough/hough_plane_classifier.h>
@@ -20,11 +21,7 @@ void ThresholdFit::add(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, co
                        const std::string& preset, double resolution_deg, bool train) {
   if (!truth.valid) return;
   resolution_deg_ = resolution_deg;
-  HoughClassifierParameters params = HoughClassifierParameters::preset(preset);
-  params.space.angular_resolution = deg2rad(resolution_deg);
-  params.mount.height = truth.sensor_height;
-  params.mount.pitch = truth.robot_frame ? 0.0 : deg2rad(truth.pitch_deg);
-  params.mount.roll = truth.robot_frame ? 0.0 : deg2rad(truth.roll_deg);
+  const HoughClassifierParameters params = houghParametersFor(truth, preset, resolution_deg);
   HoughPlaneClassifier<pcl::PointXYZ> classifier(params);
   classifier.setInputCloud(cloud);
   TerrainClassification first;
