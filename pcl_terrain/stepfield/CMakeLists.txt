@@ -1,5 +1,5 @@
 # Stepfield terrain model (seed 003, section III A-B): heightfield, masked Sobel edges,
-# grid Radon transform, block model, range-image preprocessing.
+# grid Radon transform, block model, range-image preprocessing, block matching and the block map.
 # Templates are instantiated in two TUs only (heightfield.cpp, grid_radon_segmenter.cpp,
 # range_image_preprocessor.cpp): PCL headers are slow to compile on this machine.
 pcl_terrain_add_module(stepfield
@@ -13,4 +13,8 @@ pcl_terrain_add_module(stepfield
     src/block_terrain_model.cpp
     src/height_levels.cpp
     src/range_image_preprocessor.cpp
+    src/planar_pose.cpp
+    src/block_matcher.cpp
+    src/block_terrain_map.cpp
+    src/block_terrain_extractor.cpp
   PUBLIC_DEPENDS pcl_terrain::common ${PCL_FILTERS_LIBRARIES})

@@ -1,0 +1,118 @@
+#pragma once
+/// \file block_terrain_map.h
+/// \brief A map of stepfield blocks merged from many frames, and the robot's motion from matching (seed 003, III B).
+
+#include <pcl_terrain/stepfield/block_matcher.h>
+#include <pcl_terrain/stepfield/block_terrain_model.h>
+#include <pcl_terrain/stepfield/grid_pose.h>
+#include <pcl_terrain/stepfield/planar_pose.h>
+
+#include <cstddef>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace pcl_terrain {
+
+/// \brief A map block with how much to trust it.
+struct MapBlock {
+  Block block;              ///< \brief centre, height, cell, theta, (a, b) in the frame asked for
+  double confidence = 0.0;  ///< \brief agreeing / observations * min(1, observations / 3), in [0, 1]
+  int observations = 0;     ///< \brief frames that saw the block
+  int agreeing = 0;         ///< \brief of those, frames within the agreement tolerance of the estimate
+  int last_seen = 0;        ///< \brief index of the last frame that saw it (0 = first update)
+};
+
+/// \brief What one update did.
+enum class MapUpdateStatus {
+  Initialised,  ///< first frame with blocks: the map starts in its robot frame
+  Merged,       ///< matched and merged; motion known
+  NoBlocks,     ///< the frame had no blocks of the grid: no motion estimate, map unchanged
+  NoOverlap,    ///< no placement reached the minimum overlap: no motion estimate, map unchanged
+  Poor,         ///< best score above the limit: flagged, map unchanged
+  Ambiguous     ///< margin to the second best below the limit: flagged, map unchanged
+};
+
+/// \brief Name of the status ("initialised", "merged", "no_blocks", "no_overlap", "poor", "ambiguous").
+const char* toString(MapUpdateStatus status);
+
+/// \brief Result of BlockTerrainMap::update().
+struct MapUpdate {
+  MapUpdateStatus status = MapUpdateStatus::NoBlocks;  ///< \brief what happened
+  bool motion_known = false;  ///< \brief true for Initialised and Merged
+  PlanarPose motion;          ///< \brief new robot frame in the robot frame of the last frame with a known pose [m, rad]
+  PlanarPose pose;            ///< \brief robot pose in the map frame (the last known one unless motion_known)
+  BlockMatch match;           ///< \brief the match's figures (valid false for Initialised and NoBlocks)
+  std::size_t merged = 0;     ///< \brief frame blocks merged into existing map blocks
+  std::size_t added = 0;      ///< \brief frame blocks that created map blocks
+  int frame = 0;              ///< \brief index of this update (0 = first call)
+};
+
+/// \brief Limits of BlockTerrainMap.
+struct BlockTerrainMapSettings {
+  double agreement_tolerance = 0.025;  ///< \brief |observation - estimate| counted as agreeing [m] (half the 50 mm level gap)
+  double max_score = 0.03;             ///< \brief largest match score accepted [m]
+  double min_margin = 0.005;           ///< \brief smallest margin to the second best placement accepted [m]
+};
+
+/// \brief Block terrain map in the map frame (the robot frame of the first frame with blocks).
+///
+/// Every frame's blocks are matched against the whole map (not the previous frame), so the pose
+/// error is each frame's grid detection error and does not accumulate while the map is in view.
+/// Merged heights are support-weighted running means of the observations after the match's
+/// height offset; blocks out of view (including under the robot) stay in the map.
+class BlockTerrainMap {
+ public:
+  /// \brief Empty map; throws std::invalid_argument for negative or non-finite limits.
+  explicit BlockTerrainMap(const BlockTerrainMapSettings& settings = BlockTerrainMapSettings{});
+  /// \brief The limits.
+  const BlockTerrainMapSettings& settings() const { return settings_; }
+  /// \brief The matcher (set its prior and overlap limits here).
+  BlockMatcher& matcher() { return matcher_; }
+  /// \brief The matcher.
+  const BlockMatcher& matcher() const { return matcher_; }
+
+  /// \brief Match the blocks of grid `grid_index` (Block::grid) of a new frame, whose pose in the
+  /// frame's robot frame is `grid`, against the map, and merge them if the match is accepted.
+  MapUpdate update(const std::vector<Block>& blocks, const GridPose& grid, int grid_index = 0);
+
+  /// \brief All map blocks expressed in the current robot frame (centre, theta, (a, b) of the map
+  /// grid as seen from the robot), sorted by (a, b).
+  std::vector<MapBlock> blocksInRobotFrame() const;
+  /// \brief All map blocks in the map frame, sorted by (a, b).
+  std::vector<MapBlock> blocksInMapFrame() const;
+  /// \brief Current robot pose in the map frame (identity before the first frame).
+  const PlanarPose& pose() const { return pose_; }
+  /// \brief The map's grid in the map frame.
+  const GridPose& grid() const { return grid_; }
+  /// \brief Number of map blocks.
+  std::size_t size() const { return cells_.size(); }
+  /// \brief True before the first frame with blocks.
+  bool empty() const { return cells_.empty(); }
+  /// \brief Updates so far (frames given to update()).
+  int frames() const { return frames_; }
+  /// \brief Forget everything.
+  void clear();
+
+ private:
+  struct Cell {
+    double weight = 0.0;    // sum of observation weights (heightfield support)
+    double height = 0.0;    // weighted mean [m], map frame
+    double spread = 0.0;    // of the last observation [m]
+    std::size_t support = 0;
+    int observations = 0, agreeing = 0, last_seen = 0;
+  };
+  void merge(const std::vector<Block>& blocks, int grid_index, int rotation, const Eigen::Vector2i& shift,
+             double height_offset, MapUpdate& result);
+  std::vector<Block> mapBlocks() const;
+  MapBlock toMapBlock(const Cell& c, const Eigen::Vector2d& centre, const GridPose& grid, const Eigen::Vector2i& ab) const;
+
+  BlockTerrainMapSettings settings_;
+  BlockMatcher matcher_;
+  GridPose grid_;
+  PlanarPose pose_;
+  std::map<std::pair<int, int>, Cell> cells_;
+  int frames_ = 0;
+};
+
+}  // namespace pcl_terrain

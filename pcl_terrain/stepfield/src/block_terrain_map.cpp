@@ -1,0 +1,176 @@
+#include <pcl_terrain/stepfield/block_terrain_map.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace pcl_terrain {
+
+const char* toString(MapUpdateStatus status) {
+  switch (status) {
+    case MapUpdateStatus::Initialised: return "initialised";
+    case MapUpdateStatus::Merged: return "merged";
+    case MapUpdateStatus::NoBlocks: return "no_blocks";
+    case MapUpdateStatus::NoOverlap: return "no_overlap";
+    case MapUpdateStatus::Poor: return "poor";
+    case MapUpdateStatus::Ambiguous: return "ambiguous";
+  }
+  return "unknown";
+}
+
+BlockTerrainMap::BlockTerrainMap(const BlockTerrainMapSettings& settings) : settings_(settings) {
+  auto check = [](double v, const char* name) {
+    if (!std::isfinite(v) || v < 0.0)
+      throw std::invalid_argument(std::string("BlockTerrainMap: ") + name + " must be finite and >= 0 [m]");
+  };
+  check(settings.agreement_tolerance, "agreement_tolerance");
+  check(settings.max_score, "max_score");
+  check(settings.min_margin, "min_margin");
+}
+
+void BlockTerrainMap::clear() {
+  cells_.clear();
+  grid_ = GridPose{};
+  pose_ = PlanarPose{};
+  frames_ = 0;
+}
+
+std::vector<Block> BlockTerrainMap::mapBlocks() const {
+  std::vector<Block> out;
+  out.reserve(cells_.size());
+  for (const auto& kv : cells_) {
+    Block b;
+    b.a = kv.first.first;
+    b.b = kv.first.second;
+    b.height = kv.second.height;
+    out.push_back(b);
+  }
+  return out;
+}
+
+void BlockTerrainMap::merge(const std::vector<Block>& blocks, int grid_index, int rotation,
+                            const Eigen::Vector2i& shift, double height_offset, MapUpdate& result) {
+  for (const Block& blk : blocks) {
+    if (blk.grid != grid_index) continue;
+    const Eigen::Vector2i ab = rotateCell(blk.a, blk.b, rotation) + shift;
+    const double h = blk.height + height_offset;
+    // Weight by support: a block seen over more heightfield cells has a better mean.
+    const double w = std::max<double>(1.0, static_cast<double>(blk.support));
+    auto it = cells_.find({ab.x(), ab.y()});
+    if (it == cells_.end()) {
+      Cell c;
+      c.weight = w;
+      c.height = h;
+      c.spread = blk.spread;
+      c.support = blk.support;
+      c.observations = c.agreeing = 1;
+      c.last_seen = frames_;
+      cells_.emplace(std::make_pair(ab.x(), ab.y()), c);
+      ++result.added;
+      continue;
+    }
+    Cell& c = it->second;
+    ++c.observations;
+    if (std::abs(h - c.height) <= settings_.agreement_tolerance) ++c.agreeing;
+    c.height = (c.weight * c.height + w * h) / (c.weight + w);
+    c.weight += w;
+    c.spread = blk.spread;
+    c.support = blk.support;
+    c.last_seen = frames_;
+    ++result.merged;
+  }
+}
+
+MapUpdate BlockTerrainMap::update(const std::vector<Block>& blocks, const GridPose& grid, int grid_index) {
+  MapUpdate r;
+  r.frame = frames_;
+  r.pose = pose_;
+  std::vector<Block> own;
+  for (const Block& b : blocks)
+    if (b.grid == grid_index) own.push_back(b);
+  if (own.empty()) {
+    r.status = MapUpdateStatus::NoBlocks;
+    ++frames_;
+    return r;
+  }
+  if (cells_.empty()) {
+    // The first frame with blocks defines the map frame: its robot frame and its grid.
+    grid_ = grid;
+    pose_ = PlanarPose{};
+    r.status = MapUpdateStatus::Initialised;
+    r.motion_known = true;
+    r.pose = pose_;
+    merge(own, grid_index, 0, Eigen::Vector2i::Zero(), 0.0, r);
+    ++frames_;
+    return r;
+  }
+  r.match = matcher_.match(mapBlocks(), grid_, own, grid, pose_);
+  if (!r.match.valid) {
+    r.status = MapUpdateStatus::NoOverlap;
+  } else if (r.match.score > settings_.max_score) {
+    r.status = MapUpdateStatus::Poor;
+  } else if (r.match.margin < settings_.min_margin) {
+    r.status = MapUpdateStatus::Ambiguous;
+  } else {
+    r.status = MapUpdateStatus::Merged;
+    r.motion_known = true;
+    r.motion = r.match.motion;
+    pose_ = r.match.pose;
+    r.pose = pose_;
+    merge(own, grid_index, r.match.rotation, r.match.shift, r.match.height_offset, r);
+  }
+  ++frames_;
+  return r;
+}
+
+MapBlock BlockTerrainMap::toMapBlock(const Cell& c, const Eigen::Vector2d& centre, const GridPose& grid,
+                                     const Eigen::Vector2i& ab) const {
+  MapBlock m;
+  m.block.centre = centre;
+  m.block.height = c.height;
+  m.block.theta = grid.theta;
+  m.block.cell = grid.cell;
+  m.block.support = c.support;
+  m.block.spread = c.spread;
+  m.block.grid = 0;
+  m.block.a = ab.x();
+  m.block.b = ab.y();
+  m.observations = c.observations;
+  m.agreeing = c.agreeing;
+  m.last_seen = c.last_seen;
+  m.confidence = double(c.agreeing) / c.observations * std::min(1.0, c.observations / 3.0);
+  return m;
+}
+
+std::vector<MapBlock> BlockTerrainMap::blocksInMapFrame() const {
+  std::vector<MapBlock> out;
+  out.reserve(cells_.size());
+  for (const auto& kv : cells_)
+    out.push_back(toMapBlock(kv.second, grid_.cellCentre(kv.first.first, kv.first.second), grid_,
+                             {kv.first.first, kv.first.second}));
+  return out;
+}
+
+std::vector<MapBlock> BlockTerrainMap::blocksInRobotFrame() const {
+  // The map grid seen from the robot: angle theta_map - yaw, lines moved by the robot's position
+  // in the map grid's (u, v); normalised so theta is in [0, 90 deg) as the segmenter reports it.
+  const Eigen::Vector2d t = grid_.toGrid({pose_.x, pose_.y});
+  GridPose g = grid_;
+  g.theta = grid_.theta - pose_.yaw;
+  g.offset_x = grid_.offset_x - t.x();
+  g.offset_y = grid_.offset_y - t.y();
+  g = g.normalised();
+  const PlanarPose to_robot = pose_.inverse();
+  std::vector<MapBlock> out;
+  out.reserve(cells_.size());
+  for (const auto& kv : cells_) {
+    const Eigen::Vector2d centre = to_robot.apply(grid_.cellCentre(kv.first.first, kv.first.second));
+    out.push_back(toMapBlock(kv.second, centre, g, g.cellOf(centre)));
+  }
+  std::sort(out.begin(), out.end(), [](const MapBlock& x, const MapBlock& y) {
+    return x.block.a != y.block.a ? x.block.a < y.block.a : x.block.b < y.block.b;
+  });
+  return out;
+}
+
+}  // namespace pcl_terrain
