@@ -2,8 +2,6 @@
 
 #include <pcl_terrain/common/cloud_io.h>
 
-#include <Eigen/Geometry>
-
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -29,52 +27,16 @@ StepfieldOutcome runStepfield(const std::string& file, const StepfieldJob& job) 
     out.error = "no points";
     return out;
   }
-  // Level (and clean, for organised clouds) into the robot frame, then put the ground at z = 0.
-  auto level = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  if (out.organised && job.preprocess) {
-    RangeImagePreprocessor<pcl::PointXYZ> pre;
-    for (const PixelRect& m : job.masks) pre.addMaskRegion(m);
-    pre.setSmoothingKernel(job.smoothing);
-    pre.setAttitude(job.roll, job.pitch);
-    pre.setInputCloud(cloud);
-    pre.filter(*level);
-  } else {
-    const Eigen::Matrix3f r = (Eigen::AngleAxisf(float(job.pitch), Eigen::Vector3f::UnitY()) *
-                               Eigen::AngleAxisf(float(job.roll), Eigen::Vector3f::UnitX())).toRotationMatrix();
-    *level = *cloud;
-    for (auto& p : *level) p.getVector3fMap() = r * p.getVector3fMap();
-  }
-  for (auto& p : *level) p.z += static_cast<float>(job.sensor_height);
-
-  GridRadonSegmenter<pcl::PointXYZ> seg;
-  seg.setHeightfieldResolution(job.heightfield_cell);
-  seg.setGridCellSize(job.grid_cell);
-  seg.setThetaStep(job.theta_step);
-  seg.setEdgeThreshold(job.edge_threshold);
-  seg.setMaxGrids(job.max_grids);
-  seg.setInputCloud(level);
-  std::vector<pcl::PointIndices> regions;
-  const bool found = seg.segment(regions);
-  if (job.keep_maps) {
-    // Copies: the segmenter dies with this function, the pictures are drawn later.
-    if (!seg.getHeightfield().empty()) out.heightfield = std::make_shared<Heightfield>(seg.getHeightfield());
-    if (!seg.getEdges().strength.empty()) out.edges = std::make_shared<EdgeImage>(seg.getEdges());
-    out.transform = seg.getTransform();
-  }
-  if (found) {
-    out.grids = seg.getGrids();
-    BlockTerrainModel model;
-    model.setMinSupport(job.min_block_support);
-    model.setMaxSpread(job.max_spread);
-    for (std::size_t g = 0; g < out.grids.size(); ++g)
-      model.compute(seg.getHeightfield(), out.grids[g].pose, &seg.getCellLabels(), int(g), out.blocks);
-    out.status = "ok";
-  } else {
-    out.status = "no_grid";
-    out.error = seg.getHeightfield().empty() ? "no finite points"
-                : seg.getEdges().edge_cells.empty() ? "no edges in the heightfield"
-                                                    : "no grid found";
-  }
+  BlockTerrainExtractor extractor(job);
+  extractor.setKeepMaps(job.keep_maps);
+  BlockExtraction ex = extractor.extract(cloud);
+  out.heightfield = std::move(ex.heightfield);
+  out.edges = std::move(ex.edges);
+  out.transform = std::move(ex.transform);
+  out.grids = std::move(ex.grids);
+  out.blocks = std::move(ex.blocks);
+  out.status = ex.found ? "ok" : "no_grid";
+  out.error = ex.reason;
   out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

@@ -1,9 +1,8 @@
 #pragma once
-// One input file through the stepfield pipeline: load, level, preprocess, segment, blocks.
-#include <pcl_terrain/stepfield/block_terrain_model.h>
-#include <pcl_terrain/stepfield/grid_radon_segmenter.h>
+// One input file through the stepfield pipeline: load, then BlockTerrainExtractor (level, preprocess,
+// segment, blocks).
+#include <pcl_terrain/stepfield/block_terrain_extractor.h>
 #include <pcl_terrain/stepfield/height_levels.h>
-#include <pcl_terrain/stepfield/range_image_preprocessor.h>
 
 #include <nlohmann/json.hpp>
 
@@ -14,18 +13,9 @@
 
 namespace pcl_terrain::apps {
 
-/// Settings shared by every file of a run (units as in the option help).
-struct StepfieldJob {
-  double sensor_height = 0.0;              // [m] added to z after levelling
-  double pitch = 0.0, roll = 0.0;          // [rad] sensor attitude, pitch positive looking down
-  bool preprocess = true;                  // mask / mixed pixels / smoothing on organised clouds
-  std::vector<PixelRect> masks;
-  int smoothing = 3;                       // [px]
-  double heightfield_cell = 0.006, grid_cell = 0.09, theta_step = M_PI / 180.0;  // [m, m, rad]
-  double edge_threshold = 0.025;           // [m]
-  int max_grids = 3;
-  std::size_t min_block_support = 40;      // heightfield cells
-  double max_spread = 0.03;                // [m]
+/// Settings shared by every file of a run (units as in the option help): the extraction settings
+/// (a base, so the options bind to its fields directly), the levels and whether to keep the maps.
+struct StepfieldJob : BlockExtractionSettings {
   HeightLevels levels;
   bool keep_maps = false;                  // keep heightfield, edges and accumulator for --png
 };
