@@ -16,7 +16,7 @@ option(PCL_TERRAIN_UNITY_TESTS "Compile each test executable's files in batches 
 option(PCL_TERRAIN_BUILD_APPS "Build the command-line tools" ON)
 # Optional modules (each with its tests and tools). Developers working on one module can
 # configure with e.g. -DPCL_TERRAIN_OPTIONAL_MODULES=sim to leave the others out of their build.
-set(PCL_TERRAIN_OPTIONAL_MODULES "sim;stepfield;viz;texton" CACHE STRING "Optional modules to build")
+set(PCL_TERRAIN_OPTIONAL_MODULES "sim;stepfield;driving;viz;texton" CACHE STRING "Optional modules to build")
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

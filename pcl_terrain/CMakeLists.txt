@@ -1,8 +1,8 @@
 # One folder per module; order follows the dependency graph.
 add_subdirectory(common)
 add_subdirectory(hough)
-# In dependency order whatever order the user listed them in (viz draws stepfield views).
-foreach(module sim stepfield viz texton)
+# In dependency order whatever order the user listed them in (viz draws stepfield views; driving uses stepfield blocks).
+foreach(module sim stepfield driving viz texton)
   if(module IN_LIST PCL_TERRAIN_OPTIONAL_MODULES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -1,0 +1,75 @@
+/// \file json_file.cpp
+/// \brief JSON file reading with line/column errors, atomic writing through common's helper.
+
+#include "json_file.h"
+
+#include <pcl_terrain/common/cloud_io.h>
+#include <pcl_terrain/driving/driving_errors.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+namespace pcl_terrain {
+namespace driving_detail {
+
+nlohmann::json readJsonFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DrivingFileError(path + ": cannot open");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // nlohmann reports a byte offset; operators read lines.
+    const std::size_t at = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
+    const auto line = 1 + std::count(text.begin(), text.begin() + at, '\n');
+    const std::size_t start = text.rfind('\n', at == 0 ? 0 : at - 1);
+    const std::size_t column = at - (start == std::string::npos || at == 0 ? 0 : start + 1) + 1;
+    std::string reason = e.what();
+    const std::size_t colon = reason.find(": ", reason.find("parse error"));
+    if (colon != std::string::npos) reason = reason.substr(colon + 2);
+    throw DrivingFileError(path + ": line " + std::to_string(line) + ", column " + std::to_string(column) +
+                           ": not valid JSON (" + reason + ")");
+  }
+}
+
+void writeJsonFile(const std::string& path, const nlohmann::json& j) {
+  const std::string text = j.dump(2) + "\n";
+  std::string error;
+  const bool ok = io::writeFileAtomically(
+      path,
+      [&text](const std::string& tmp) {
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        out.close();
+        return static_cast<bool>(out);
+      },
+      error);
+  if (!ok) throw DrivingFileError(path + ": " + error);
+}
+
+void checkKeys(const nlohmann::json& j, const std::vector<std::string>& allowed, const std::string& where) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const std::string& k) { return it.key() == k; });
+    if (known) continue;
+    std::string list;
+    for (const std::string& k : allowed) list += (list.empty() ? "" : ", ") + k;
+    throw DrivingFileError(where + ": unknown key '" + it.key() + "' (allowed: " + list + ")");
+  }
+}
+
+void checkFormat(const nlohmann::json& j, const std::string& format, int version, const std::string& source) {
+  if (!j.is_object()) throw DrivingFileError(source + ": the top level must be a JSON object");
+  if (!j.contains("format") || !j["format"].is_string() || j["format"].get<std::string>() != format)
+    throw DrivingFileError(source + ": key 'format' must be \"" + format + "\"");
+  if (!j.contains("version") || !j["version"].is_number_integer())
+    throw DrivingFileError(source + ": key 'version' must be an integer");
+  const auto v = j["version"].get<long long>();
+  if (v != version)
+    throw DrivingFileError(source + ": unsupported version " + std::to_string(v) + " (this build reads version " +
+                           std::to_string(version) + ")");
+}
+
+}  // namespace driving_detail
+}  // namespace pcl_terrain
