@@ -1,7 +1,7 @@
 # The target cannot be called pcl_terrain_stepfield: that is the stepfield module's library
 # target (pcl_terrain_add_module names it pcl_terrain_<module>). The installed binary keeps the name.
 set(_sources main.cpp stepfield_job.cpp)
-set(_depends pcl_terrain::stepfield CLI11::CLI11 nlohmann_json::nlohmann_json)
+set(_depends pcl_terrain_cli pcl_terrain_cli_stepfield pcl_terrain::stepfield CLI11::CLI11 nlohmann_json::nlohmann_json)
 # --png needs the viz module built with its stepfield views; without it the option says so.
 set(_with_png OFF)
 if(TARGET pcl_terrain_viz AND TARGET pcl_terrain_stepfield)

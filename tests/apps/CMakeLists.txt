@@ -9,6 +9,15 @@ target_compile_definitions(test_classify_tool PRIVATE
 add_dependencies(test_classify_tool pcl_terrain_classify)
 endif()
 
+if(TARGET pcl_terrain_map)
+pcl_terrain_add_test(test_map_tool
+  SOURCES test_map_tool.cpp tool_runner.cpp
+  DEPENDS pcl_terrain::common nlohmann_json::nlohmann_json
+  LABELS apps)
+target_compile_definitions(test_map_tool PRIVATE PCL_TERRAIN_MAP_TOOL="$<TARGET_FILE:pcl_terrain_map>")
+add_dependencies(test_map_tool pcl_terrain_map)
+endif()
+
 # End-to-end on real LiDAR scans from ../shared/data (skipped when the folder is absent).
 pcl_terrain_add_test(test_real_data
   SOURCES test_real_data.cpp

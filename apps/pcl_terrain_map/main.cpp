@@ -1,0 +1,220 @@
+// pcl_terrain_map: a drive over a stepfield, frame by frame (seed 003, III B-C): blocks, the block
+// map and the robot's motion, the block features around the robot and the driving action the
+// Ripple-Down Rules give, with the rules that fired; --train grows the rules from an operator's
+// corrections. Exit 0 all good, 1 a frame or a correction failed (each named), 2 usage or
+// configuration error (options, detector, rule, attitude or train file).
+#include "condition_text.h"
+#include "frame_report.h"
+#include "map_session.h"
+#include "operator_files.h"
+
+#include <pcl_terrain/apps/stepfield_options.h>
+#include <pcl_terrain/apps/tool_main.h>
+#include <pcl_terrain/common/input_files.h>
+#include <pcl_terrain/driving/driving_data.h>
+
+#include <pcl/console/print.h>
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <map>
+#include <set>
+
+using namespace pcl_terrain;
+using namespace pcl_terrain::apps;
+
+namespace {
+constexpr const char* kTool = "pcl_terrain_map";
+
+int usageError(const std::string& message) {
+  std::cerr << kTool << ": " << message << "\nRun with --help for the options.\n";
+  return 2;
+}
+
+int configError(const std::string& message) {
+  std::cerr << kTool << ": " << message << "\n";
+  return 2;
+}
+
+// The operator's correction for one frame, applied to the rules (which are unchanged if it fails).
+TrainingOutcome train(RippleDownRules& rules, const FrameReport& frame, const OperatorAction& correct,
+                      std::map<int, std::string>& cornerstone_frames) {
+  TrainingOutcome t;
+  t.expected = correct.action;
+  if (frame.inference.conclusion == correct.action) return t;
+  t.corrected = true;
+  t.checked_against = frame.inference.concluding_rule;
+  if (auto it = cornerstone_frames.find(t.checked_against); it != cornerstone_frames.end()) t.cornerstone_from = it->second;
+  const std::string where = "train file line " + std::to_string(correct.line) + ": ";
+  try {
+    std::vector<RdrCondition> conditions;
+    for (const std::string& text : correct.conditions) conditions.push_back(parseCondition(text));
+    if (conditions.empty()) {
+      // No conditions given: the scripted operator takes the first candidate of the difference list.
+      const std::vector<RdrCondition> candidates = rules.candidateConditions(frame.rule_case);
+      if (candidates.empty())
+        throw RuleRejectedError("no condition tells this frame from the cornerstone of rule " +
+                                std::to_string(t.checked_against) + "; give \"conditions\" or a new detector");
+      conditions.push_back(candidates.front());
+    }
+    const int id = rules.addRule(frame.rule_case, correct.action, conditions);
+    const RdrRule& rule = rules.rule(id);
+    t.rule_added = id;
+    t.rule_text = "IF " + conditionsToString(rule.conditions) + " THEN " + rule.conclusion;
+    t.attached_to = rule.parent;
+    t.branch = rules.rule(rule.parent).except_child == id ? "except" : "if_not";
+    cornerstone_frames[id] = frame.file;
+  } catch (const std::invalid_argument& e) {  // RuleRejectedError, UnknownFeatureError, a bad condition
+    t.error = where + e.what();
+  }
+  return t;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Runs a sequence of range frames of a stepfield (a directory in name order, or files in the order given)\n"
+      "through the block terrain model, the block map (motion between frames by brute-force block matching, the\n"
+      "map merged with per-block confidence, including the ground under the robot), the block feature detectors\n"
+      "and Ripple-Down Rules for the driving action (Kadous et al., seed 003). Frames are in the sensor frame\n"
+      "(x forward, y left, z up, metres). Prints per frame the motion, the features present and the action with\n"
+      "the rules that fired.",
+      kTool};
+  std::vector<std::string> inputs;
+  bool json = false, print_rules = false;
+  std::string detectors_path = drivingDataPath("detectors.json");
+  std::string rules_path = drivingDataPath("rules_seed_example.json");
+  std::string default_action, attitude_path, train_path, save_rules_path;
+  BlockExtractionOptions extraction;
+  BlockTerrainMapSettings map_settings;
+  std::size_t min_overlap = 12;
+  std::string motion_cost_text = "0.01,0.01";
+  app.add_option("inputs", inputs, "PCD, PLY, KITTI .bin or NumPy .npy frames, or directories (searched recursively, in name order)")
+      ->required();
+  app.add_flag("--json", json, "Print one JSON object per frame (JSON Lines) instead of readable lines");
+  auto* rules_opt = app.add_option("--rules", rules_path, "Rule file (JSON, docs/DRIVING.md); default: the seed's example tree");
+  app.add_option("--default-action", default_action,
+                 "Start from an empty tree whose default rule concludes this action, instead of --rules")
+      ->excludes(rules_opt);
+  app.add_option("--detectors", detectors_path, "Block feature detector file (JSON, docs/DRIVING.md); default: the shipped set");
+  app.add_option("--attitude", attitude_path,
+                 "Robot attitude per frame, JSON Lines {\"file\", \"roll_deg\", \"pitch_deg\"} [deg]: added to the "
+                 "sensor's mount angles for levelling and given to the rules as roll_deg, pitch_deg (default 0)");
+  app.add_option("--train", train_path,
+                 "Operator's correct actions, JSON Lines {\"file\", \"action\", optional \"conditions\": [\"feature\", "
+                 "\"not feature\", \"pitch_deg > 10\"]}: where the rules conclude otherwise, a rule is added (without "
+                 "conditions: the first of the difference list against the cornerstone) and the grown rules are saved");
+  app.add_option("--save-rules", save_rules_path,
+                 "Where --train writes the grown rules (default: the --rules file); written once, at the end, through a "
+                 "temporary file");
+  app.add_flag("--print-rules", print_rules, "Print the final rule tree in the seed's IF / EXCEPT / ELSE layout");
+  addBlockExtractionOptions(app, extraction);
+  app.add_option("--max-score", map_settings.max_score, "Largest match score accepted [m] (default 0.03)");
+  app.add_option("--min-margin", map_settings.min_margin,
+                 "Smallest cost margin to the second best placement accepted [m] (default 0.005)");
+  app.add_option("--agreement-tolerance", map_settings.agreement_tolerance,
+                 "A block observation within this of the map height agrees with it [m] (default 0.025)");
+  app.add_option("--min-overlap", min_overlap, "Fewest blocks a placement must share with the map (default 12)");
+  app.add_option("--motion-cost", motion_cost_text,
+                 "The seed's motion weighting: penalty per metre and per radian of implied motion, M_PER_M,M_PER_RAD "
+                 "[m/m, m/rad] (default 0.01,0.01)");
+  if (const std::optional<int> exit_code = parseCommandLine(app, argc, argv)) return *exit_code;
+  const bool rules_given = rules_opt->count() > 0;
+  if (!train_path.empty() && save_rules_path.empty()) {
+    if (!rules_given) return usageError("--train needs --save-rules FILE (or an explicit --rules FILE to grow)");
+    save_rules_path = rules_path;
+  }
+  if (!save_rules_path.empty() && train_path.empty()) return usageError("--save-rules is only used with --train");
+  BlockExtractionSettings settings;
+  std::vector<double> motion_cost;
+  try {
+    settings = toBlockExtractionSettings(extraction);
+    motion_cost = parseNumberList(motion_cost_text, "--motion-cost");
+    if (motion_cost.size() != 2 || motion_cost[0] < 0 || motion_cost[1] < 0)
+      throw std::invalid_argument("--motion-cost: expected two numbers >= 0, M_PER_M,M_PER_RAD");
+    if (min_overlap < 1) throw std::invalid_argument("--min-overlap must be >= 1");
+  } catch (const std::invalid_argument& e) {
+    return usageError(e.what());
+  }
+
+  // Configuration files: any error stops the run before a frame is read.
+  DetectorSet detectors;
+  std::optional<RippleDownRules> rules;
+  std::map<std::string, FrameAttitude> attitudes;
+  std::map<std::string, OperatorAction> corrections;
+  try {
+    detectors = DetectorSet::load(detectors_path);
+    if (!default_action.empty()) {
+      rules.emplace(default_action);
+      rules->setVocabulary(detectors.vocabulary());
+    } else {
+      rules.emplace(RippleDownRules::load(rules_path, detectors.vocabulary()));
+    }
+    if (!attitude_path.empty()) attitudes = readAttitudeFile(attitude_path);
+    if (!train_path.empty()) corrections = readTrainFile(train_path);
+  } catch (const UnknownFeatureError& e) {
+    return configError((default_action.empty() ? rules_path + ": " : std::string()) + e.what() +
+                       " (detectors: " + detectors_path + ")");
+  } catch (const std::exception& e) {  // DrivingFileError, side-file errors, impossible values
+    return configError(e.what());
+  }
+
+  std::optional<MapSession> session;
+  try {
+    session.emplace(settings, map_settings, detectors, *rules);
+    session->matcher().setMinOverlap(min_overlap);
+    session->matcher().setPrior(amountOfMotionPrior(motion_cost[0], motion_cost[1]));
+  } catch (const std::invalid_argument& e) {
+    return usageError(e.what());
+  }
+  // Results carry the reasons; PCL's own console chatter would duplicate them.
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+
+  const io::InputList list = io::expandInputs(inputs, {".pcd", ".ply", ".bin", ".npy"});
+  bool failed = reportInputErrors(list, json, kTool);
+  std::set<std::string> used_attitudes, used_corrections;
+  std::map<int, std::string> cornerstone_frames;
+  for (const std::string& file : list.files) {
+    const std::optional<std::string> attitude_key = keyFor(attitudes, file);
+    const std::optional<std::string> correct_key = keyFor(corrections, file);
+    if (attitude_key) used_attitudes.insert(*attitude_key);
+    if (correct_key) used_corrections.insert(*correct_key);
+    const std::optional<OperatorAction> correct =
+        correct_key ? std::optional<OperatorAction>(corrections.at(*correct_key)) : std::nullopt;
+    const FrameReport report =
+        session->process(file, attitude_key ? attitudes.at(*attitude_key) : FrameAttitude{});
+    std::optional<TrainingOutcome> training;
+    if (correct && report.status == "ok") {
+      training = train(*rules, report, *correct, cornerstone_frames);
+      failed |= !training->error.empty();
+    }
+    const bool error = report.status == "error";
+    failed |= error;
+    if (json) std::cout << toJson(report, map_settings, training).dump() << "\n";
+    else (error ? std::cerr : std::cout) << (error ? std::string(kTool) + ": " : std::string())
+                                         << toLine(report, map_settings, training) << "\n";
+  }
+  // A side-file entry that names no frame of the sequence is a typo or a wrong folder: say so.
+  for (const auto& entry : attitudes)
+    if (!used_attitudes.count(entry.first)) {
+      std::cerr << kTool << ": " << attitude_path << ": frame '" << entry.first << "' is not in the sequence\n";
+      failed = true;
+    }
+  for (const auto& [name, action] : corrections)
+    if (!used_corrections.count(name)) {
+      std::cerr << kTool << ": " << train_path << ":" << action.line << ": frame '" << name << "' is not in the sequence\n";
+      failed = true;
+    }
+  if (!train_path.empty()) {
+    try {
+      rules->save(save_rules_path);
+    } catch (const std::exception& e) {
+      std::cerr << kTool << ": " << e.what() << "\n";
+      failed = true;
+    }
+  }
+  if (print_rules) std::cout << rules->toText();
+  std::cout.flush();
+  return failed ? 1 : 0;
+}

@@ -1,0 +1,39 @@
+#pragma once
+// The per-frame side files of pcl_terrain_map, JSON Lines with one object per frame:
+//   --attitude: {"file": "f03.pcd", "roll_deg": 1.5, "pitch_deg": -4.0}  (the robot's heading-attitude sensor)
+//   --train:    {"file": "f03.pcd", "action": "go left", "conditions": ["obstacle_front", "pitch_deg > 10"]}
+// "file" matches a frame by its path as listed or by its file name. Blank lines and lines starting
+// with '#' are skipped.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pcl_terrain::apps {
+
+/// The robot's attitude for one frame [deg].
+struct FrameAttitude {
+  double roll_deg = 0.0;   // positive: left side up
+  double pitch_deg = 0.0;  // positive: nose down (the sensor pitch convention)
+};
+
+/// What the operator says the robot should have done for one frame.
+struct OperatorAction {
+  std::string file;                     // frame, as written in the file
+  std::string action;                   // the correct action
+  std::vector<std::string> conditions;  // the new rule's conditions (text); empty: the tool picks one
+  int line = 0;                         // line in the train file (1-based), for messages
+};
+
+/// Side-file entries keyed by the "file" value. Throws std::runtime_error "FILE:LINE: reason" for
+/// an unreadable file, a line that is not a JSON object, a missing or mistyped key, an unknown
+/// key, a non-finite or absurd (|angle| >= 90 deg) value, or a frame listed twice.
+std::map<std::string, FrameAttitude> readAttitudeFile(const std::string& path);
+/// As readAttitudeFile(), for the train file (action non-empty; conditions an array of strings).
+std::map<std::string, OperatorAction> readTrainFile(const std::string& path);
+
+/// The key of a frame's entry: its path as listed, else its file name; nullopt if neither is there.
+template <typename T>
+std::optional<std::string> keyFor(const std::map<std::string, T>& entries, const std::string& frame);
+
+}  // namespace pcl_terrain::apps
