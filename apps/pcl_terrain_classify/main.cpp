@@ -7,6 +7,7 @@
 #include <pcl_terrain/apps/batch_runner.h>
 #include <pcl_terrain/apps/classifier_options.h>
 #include <pcl_terrain/apps/progress_bar.h>
+#include <pcl_terrain/apps/tool_main.h>
 #include <pcl_terrain/common/input_files.h>
 
 #include <pcl/console/print.h>
@@ -68,14 +69,7 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "No progress bar");
   addClassifierOptions(app, classifier_options);
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
-  }
+  if (const std::optional<int> exit_code = parseCommandLine(app, argc, argv)) return *exit_code;
 
   ClassifyJob job;
   ShardSpec shard_spec;
