@@ -6,7 +6,10 @@
 namespace pcl_terrain {
 
 bool BlockRegion::contains(double x, double y, double cell) const {
-  const double f = x / cell, l = y / cell;
+  // Centres computed as k * cell come back from the division a few ulps off k: shift every
+  // coordinate by the same tiny amount so a centre on a bound is in at the min and out at the max.
+  constexpr double kTolerance = 1e-9;  // [cells]
+  const double f = x / cell + kTolerance, l = y / cell + kTolerance;
   return f >= forward_min && f < forward_max && l >= left_min && l < left_max;
 }
 

@@ -6,7 +6,7 @@
 #include <pcl_terrain/driving/detector_set.h>
 
 #include <cmath>
-#include <initializer_list>
+#include <limits>
 #include <set>
 
 namespace pcl_terrain {

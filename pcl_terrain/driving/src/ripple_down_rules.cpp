@@ -112,8 +112,14 @@ std::vector<RdrCondition> RippleDownRules::differenceList(const RdrCase& c, cons
 std::vector<RdrCondition> RippleDownRules::candidateConditions(const RdrCase& c) const {
   const RdrRule& last = rules_[infer(c).concluding_rule];
   if (last.cornerstone) return differenceList(c, *last.cornerstone);
-  // No cornerstone to tell apart (the root): every feature of the case, present ones first.
-  return differenceList(c, RdrCase{});
+  // No cornerstone to tell apart (the default root): whatever holds for the case. Numbers are
+  // offered as "at least this far from 0" (attitude is 0 when level), the operator may edit them.
+  std::vector<RdrCondition> out = differenceList(c, RdrCase{});
+  for (const auto& [name, on] : c.features)
+    if (!on) out.push_back(RdrCondition::absent(name));
+  for (const auto& [name, v] : c.numbers)
+    if (std::isfinite(v)) out.push_back(RdrCondition::number(name, v >= 0.0 ? RdrOp::GreaterEqual : RdrOp::LessEqual, v));
+  return out;
 }
 
 }  // namespace pcl_terrain

@@ -24,7 +24,8 @@ struct BlockRegion {
   double left_min = 0.0;     ///< \brief rightmost y (negative = right of the robot) [cells]
   double left_max = 0.0;     ///< \brief leftmost y (exclusive) [cells]
 
-  /// \brief Whether a point (x, y) [m] lies in the region for cells of side `cell` [m].
+  /// \brief Whether a point (x, y) [m] lies in the region for cells of side `cell` [m]; a point
+  /// within 1e-9 cells of a bound counts as on it (in at the min, out at the max).
   bool contains(double x, double y, double cell) const;
   /// \brief Area of the region [cells^2]: the number of block positions it holds on an aligned grid.
   double area() const { return (forward_max - forward_min) * (left_max - left_min); }

@@ -81,8 +81,9 @@ class RippleDownRules {
   /// (`name > m` or `name < m`, m the midpoint), sorted by name. Each candidate alone passes
   /// the cornerstone check. Empty if the two cases cannot be told apart.
   static std::vector<RdrCondition> differenceList(const RdrCase& c, const RdrCase& cornerstone);
-  /// \brief differenceList(c, cornerstone of the rule that concludes for c), or the features
-  /// present in c when that rule has no cornerstone (the default root).
+  /// \brief differenceList(c, cornerstone of the rule that concludes for c); when that rule has
+  /// no cornerstone (the default root): the features present in c, then `not f` for the features
+  /// c lists as absent, then `name >= v` (v >= 0) or `name <= v` (v < 0) per finite number.
   std::vector<RdrCondition> candidateConditions(const RdrCase& c) const;
 
   /// \brief All rules, indexed by id; rules()[0] is the default root.

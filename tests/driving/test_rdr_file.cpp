@@ -1,0 +1,176 @@
+#include "rdr_test_cases.h"
+
+#include <pcl_terrain/driving/driving_data.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+using namespace pcl_terrain;
+using namespace pcl_terrain::rdr_test;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// A fresh directory per test under the system temp dir.
+fs::path rdrFileTempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("pcl_terrain_rdr_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string rdrFileRead(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void rdrFileWrite(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+/// Expects load() to throw E with every fragment in the message.
+template <typename E>
+void rdrFileExpectLoadError(const fs::path& p, const std::vector<std::string>& fragments,
+                            const RdrVocabulary& vocabulary = {}) {
+  try {
+    RippleDownRules::load(p.string(), vocabulary);
+    ADD_FAILURE() << "expected an error loading " << p;
+  } catch (const E& e) {
+    for (const std::string& f : fragments) EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+  }
+}
+
+std::string seedExamplePath() { return sourceDir() + "/pcl_terrain/driving/data/rules_seed_example.json"; }
+
+}  // namespace
+
+TEST(RdrFile, SaveLoadRoundTripIsByteStable) {
+  const fs::path dir = rdrFileTempDir("roundtrip");
+  RippleDownRules t = seedTree();
+  t.addRule(seedCase(true, false, false, 31.7), "stop", {RdrCondition::number("pitch_deg", RdrOp::Greater, 0.1 + 0.2)});
+  t.addRule(seedCase(false, false, false, -1e-7), "creep", {RdrCondition::number("pitch_deg", RdrOp::LessEqual, -1e-8)});
+  const fs::path a = dir / "a.json", b = dir / "b.json";
+  t.save(a.string());
+  const RippleDownRules back = RippleDownRules::load(a.string());
+  back.save(b.string());
+  EXPECT_EQ(rdrFileRead(a), rdrFileRead(b));
+  EXPECT_EQ(back.toJson(), t.toJson());
+  EXPECT_EQ(back.toText(), t.toText());
+  EXPECT_EQ(back.rule(4).conditions[0].threshold, 0.1 + 0.2);  // doubles survive exactly
+  for (const RdrCase& c : {seedCase(true, false, false, 31.7), seedCase(false, false, false, -1e-7),
+                           seedCase(false, false, true), seedCase(true, true, false)})
+    EXPECT_EQ(back.infer(c).fired, t.infer(c).fired);
+  // Only the file itself is left: the temporary was renamed into place.
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file() ? 1 : 0;
+  EXPECT_EQ(files, 2u);
+  fs::remove_all(dir);
+}
+
+TEST(RdrFile, ShippedSeedExampleIsTheSeedTreeAndRewritesItselfByteForByte) {
+  const RippleDownRules t = RippleDownRules::load(seedExamplePath());
+  EXPECT_EQ(t.toText(), seedTree().toText());
+  for (int m = 0; m < 8; ++m) {
+    const RdrCase c = seedCase(m & 1, m & 2, m & 4);
+    EXPECT_EQ(t.infer(c).fired, seedTree().infer(c).fired) << m;
+  }
+  EXPECT_EQ(t.toJson().dump(2) + "\n", rdrFileRead(seedExamplePath()));
+  EXPECT_EQ(drivingDataPath("no_such_file.json").find("no_such_file.json") != std::string::npos, true);
+}
+
+TEST(RdrFile, ParseErrorsNameTheFileAndLine) {
+  const fs::path dir = rdrFileTempDir("corrupt");
+  const fs::path p = dir / "rules.json";
+  rdrFileWrite(p, "{\n  \"format\": \"pcl_terrain.rdr\",\n  \"version\": 1,,\n  \"rules\": []\n}\n");
+  rdrFileExpectLoadError<DrivingFileError>(p, {p.string(), "line 3", "not valid JSON"});
+  // Truncated half-way through a valid file.
+  const std::string full = rdrFileRead(seedExamplePath());
+  rdrFileWrite(p, full.substr(0, full.size() / 2));
+  rdrFileExpectLoadError<DrivingFileError>(p, {p.string(), "line ", "not valid JSON"});
+  rdrFileExpectLoadError<DrivingFileError>(dir / "missing.json", {"missing.json: cannot open"});
+  fs::remove_all(dir);
+}
+
+TEST(RdrFile, RefusesUnknownVersionsAndFormats) {
+  const fs::path dir = rdrFileTempDir("version");
+  const fs::path p = dir / "rules.json";
+  nlohmann::json j = seedTree().toJson();
+  j["version"] = 2;
+  rdrFileWrite(p, j.dump(2));
+  rdrFileExpectLoadError<DrivingFileError>(p, {p.string(), "unsupported version 2 (this build reads version 1)"});
+  j.erase("version");
+  rdrFileWrite(p, j.dump(2));
+  rdrFileExpectLoadError<DrivingFileError>(p, {"key 'version' must be an integer"});
+  j = seedTree().toJson();
+  j["format"] = "pcl_terrain.detectors";
+  rdrFileWrite(p, j.dump(2));
+  rdrFileExpectLoadError<DrivingFileError>(p, {"key 'format' must be \"pcl_terrain.rdr\""});
+  fs::remove_all(dir);
+}
+
+TEST(RdrFile, UnknownFeatureNamesTheRule) {
+  const fs::path dir = rdrFileTempDir("vocab");
+  const fs::path p = dir / "rules.json";
+  nlohmann::json j = seedTree().toJson();
+  j["rules"][3]["conditions"][0]["feature"] = "hole_in_front";
+  j["rules"][3]["cornerstone"]["features"]["hole_in_front"] = true;
+  rdrFileWrite(p, j.dump(2));
+  RdrVocabulary v;
+  v.features = {"obstacle_front", "obstacle_left", "hole_front"};
+  rdrFileExpectLoadError<UnknownFeatureError>(p, {p.string(), "rule 3", "unknown feature 'hole_in_front'"}, v);
+  EXPECT_NO_THROW(RippleDownRules::load(p.string()));  // no vocabulary, no check
+  fs::remove_all(dir);
+}
+
+TEST(RdrFile, StructuralErrorsNameTheRule) {
+  const fs::path dir = rdrFileTempDir("structure");
+  const fs::path p = dir / "rules.json";
+  const nlohmann::json good = seedTree().toJson();
+  const auto expectBroken = [&](const std::function<void(nlohmann::json&)>& breakIt, const std::string& fragment) {
+    nlohmann::json j = good;
+    breakIt(j);
+    rdrFileWrite(p, j.dump(2));
+    rdrFileExpectLoadError<DrivingFileError>(p, {p.string(), fragment});
+  };
+  expectBroken([](nlohmann::json& j) { j["rules"][2]["cornerstone"]["features"]["obstacle_left"] = false; },
+               "rule 2: contradicts its cornerstone: condition 'obstacle_left' does not hold for it");
+  expectBroken([](nlohmann::json& j) { j["rules"][1]["if_not"] = 7; }, "rule 1: 'if_not' names rule 7");
+  expectBroken([](nlohmann::json& j) { j["rules"][3]["except"] = 2; }, "rule 2 hangs on two branches (rules 1 and 3)");
+  expectBroken([](nlohmann::json& j) { j["rules"][1]["if_not"] = nullptr; }, "rule 3 is not reachable from rule 0");
+  expectBroken([](nlohmann::json& j) { j["rules"][2]["id"] = 5; }, "rule 2: 'id' must be 2");
+  expectBroken([](nlohmann::json& j) { j["rules"][0]["conditions"] = j["rules"][1]["conditions"]; },
+               "rule 0: the default rule must have no conditions");
+  expectBroken([](nlohmann::json& j) { j["rules"][1]["conditions"][0]["op"] = ">"; }, "rule 1: condition 0: unknown key 'op'");
+  expectBroken([](nlohmann::json& j) { j["rules"][1]["cornerstone"] = nullptr; }, "rule 1: 'cornerstone' is missing");
+  expectBroken([](nlohmann::json& j) { j["rules"][1]["conclusion"] = 3; }, "rule 1: 'conclusion' must be a non-empty string");
+  expectBroken([](nlohmann::json& j) { j["rules"][1]["then"] = "go left"; }, "rule 1: unknown key 'then'");
+  expectBroken([](nlohmann::json& j) { j["rules"] = nlohmann::json::array(); }, "'rules' must be a non-empty array");
+  expectBroken(
+      [](nlohmann::json& j) {
+        j["rules"][2]["conditions"][0] = {{"number", "pitch_deg"}, {"op", "=="}, {"value", 3}};
+      },
+      "rule 2: condition 0: unknown operator '=='");
+  fs::remove_all(dir);
+}
+
+TEST(RdrFile, FailedSaveNamesTheFileAndLeavesTheOldOneAlone) {
+  const fs::path dir = rdrFileTempDir("atomic");
+  const fs::path p = dir / "rules.json";
+  seedTree().save(p.string());
+  const std::string before = rdrFileRead(p);
+  try {
+    RippleDownRules("stop").save((dir / "no_dir" / "rules.json").string());
+    FAIL() << "expected DrivingFileError";
+  } catch (const DrivingFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_dir/rules.json: output directory"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(RippleDownRules("stop").save(dir.string()), DrivingFileError);  // a directory
+  EXPECT_EQ(rdrFileRead(p), before);
+  fs::remove_all(dir);
+}
