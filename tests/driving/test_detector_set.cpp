@@ -28,7 +28,7 @@ nlohmann::json detectorSetMinimal() {
       {"name": "obstacle_front", "pattern": "tall_block", "region": {"forward": [2.5, 5.5], "left": [-1.5, 1.5]},
        "min_rise": 0.1, "min_neighbours": 3},
       {"name": "gap_front", "pattern": "gap", "region": {"forward": [2.5, 8.5], "left": [-0.5, 0.5]},
-       "axis": "forward", "max_cells": 3}
+       "axis": "forward", "low_height": -0.05, "min_cells": 1, "max_cells": 3, "missing_is_low": true}
     ]})");
 }
 
@@ -58,7 +58,9 @@ TEST(DetectorSet, ParsesEveryKeyOfTheMinimalFile) {
   EXPECT_DOUBLE_EQ(s.detectors()[0].region.left_max, 1.5);
   EXPECT_EQ(s.detectors()[1].pattern, BlockPattern::Gap);
   EXPECT_EQ(s.detectors()[1].max_cells, 3);
-  EXPECT_EQ(s.detectors()[1].min_cells, 1);  // default
+  EXPECT_EQ(s.detectors()[1].min_cells, 1);
+  EXPECT_DOUBLE_EQ(s.detectors()[1].low_height, -0.05);
+  EXPECT_TRUE(s.detectors()[1].missing_is_low);
   EXPECT_DOUBLE_EQ(s.getMinConfidence(), 0.5);
   EXPECT_DOUBLE_EQ(s.getFootprint().length_cells, 5.0);
   EXPECT_DOUBLE_EQ(s.getFootprint().centre_forward_cells, 0.0);
@@ -110,6 +112,24 @@ TEST(DetectorSet, ErrorsNameTheFileDetectorAndKey) {
                          "detector 0 ('obstacle_front'): key 'region.forward' is [5.5,2.5], needs min < max");
   detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["region"].erase("left"); },
                          "key 'region.left' is missing");
+  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1]["region"]["left"] = {-0.5, 0.5, 1.0}; },
+                         "detector 1 ('gap_front'): key 'region.left' must be [min, max] in cells");
+  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1]["region"] = {-0.5, 0.5}; },
+                         "detector 1 ('gap_front'): key 'region' must be {\"forward\": [min, max]");
+  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["region"]["up"] = {0, 1}; },
+                         "detector 0 ('obstacle_front'): region: unknown key 'up'");
+  // Every threshold the pattern reads must be in the file.
+  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0].erase("min_rise"); },
+                         "detector 0 ('obstacle_front'): key 'min_rise' is missing (pattern tall_block needs "
+                         "min_rise, min_neighbours)");
+  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1].erase("missing_is_low"); },
+                         "detector 1 ('gap_front'): key 'missing_is_low' is missing (pattern gap needs axis, "
+                         "low_height, min_cells, max_cells, missing_is_low)");
+  detectorSetExpectError(
+      [](nlohmann::json& j) {
+        j["detectors"][1] = {{"name", "side"}, {"pattern", "high_block"}, {"region", j["detectors"][0]["region"]}};
+      },
+      "detector 1 ('side'): key 'min_height' is missing (pattern high_block needs min_height)");
   detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1]["axis"] = "up"; }, "key 'axis' is 'up'");
   detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1]["min_cells"] = 4; },
                          "key 'max_cells' is smaller than min_cells");
@@ -154,9 +174,21 @@ TEST(DetectorSet, ShippedFilesLoadAndAgree) {
   EXPECT_EQ(patterns.size(), 9u);  // every pattern type is shown in the default file
   const RdrVocabulary v = s.vocabulary();
   EXPECT_EQ(v.numbers, std::set<std::string>({"pitch_deg", "roll_deg"}));
-  // The seed's rules use only names the default detectors define.
+  EXPECT_EQ(v.features, std::set<std::string>({"obstacle_front", "obstacle_left", "obstacle_right", "hole_front",
+                                                "gap_front", "ridge_along", "rut_along", "block_left_side",
+                                                "block_right_side", "step_up_front", "step_down_front",
+                                                "unobserved_front"}));
+  // The seed's rules use only names the default detectors define ...
   const RippleDownRules rules = RippleDownRules::load(shippedPath("rules_seed_example.json"), v);
   EXPECT_EQ(rules.rules().size(), 4u);
+  std::set<std::string> used;
+  for (const RdrRule& r : rules.rules())
+    for (const RdrCondition& k : r.conditions) used.insert(k.name);
+  EXPECT_EQ(used, std::set<std::string>({"obstacle_front", "obstacle_left", "hole_front"}));
+  // ... so a detector file without one of them cannot run the seed's rules.
+  RdrVocabulary without = v;
+  without.features.erase("hole_front");
+  EXPECT_THROW(RippleDownRules::load(shippedPath("rules_seed_example.json"), without), UnknownFeatureError);
 }
 
 TEST(DetectorSet, BlocksToActionThroughTheShippedFiles) {
@@ -175,4 +207,113 @@ TEST(DetectorSet, BlocksToActionThroughTheShippedFiles) {
   setHeight(blocks, 2, 3, 0.0);
   setHeight(blocks, 3, -1, -0.2);  // a hole in front
   EXPECT_EQ(act(blocks), "reverse");
+}
+
+namespace {
+
+/// Names of the features present, sorted.
+std::set<std::string> detectorSetPresent(const std::vector<BlockFeature>& features) {
+  std::set<std::string> names;
+  for (const BlockFeature& f : features)
+    if (f.present) names.insert(f.name);
+  return names;
+}
+
+const BlockFeature& detectorSetFeature(const std::vector<BlockFeature>& features, const std::string& name) {
+  for (const BlockFeature& f : features)
+    if (f.name == name) return f;
+  throw std::out_of_range("no feature " + name);
+}
+
+}  // namespace
+
+// The seed's examples through the shipped detectors (robot 5 x 4 cells centred at the origin,
+// block (a, b) centred at (a, b) cells): exactly which features appear and which blocks did it.
+
+TEST(DetectorSetSeedExamples, TallBlockInFrontSurroundedByLowerBlocks) {
+  const DetectorSet s = DetectorSet::load(shippedPath("detectors.json"));
+  std::vector<Block> blocks = flatField(-3, 9, -6, 6);
+  EXPECT_TRUE(detectorSetPresent(s.detect(blocks, kCell)).empty());  // flat ground: nothing
+  setHeight(blocks, 4, 0, 0.3);
+  const auto f = s.detect(blocks, kCell);
+  EXPECT_EQ(detectorSetPresent(f), std::set<std::string>({"obstacle_front"}));
+  EXPECT_EQ(detectorSetFeature(f, "obstacle_front").blocks, indicesOf(blocks, {{4, 0}}));
+  // Two tall blocks side by side: neither is above all its neighbours, so no "obstacle" post.
+  setHeight(blocks, 4, 1, 0.3);
+  EXPECT_FALSE(detectorSetFeature(s.detect(blocks, kCell), "obstacle_front").present);
+}
+
+TEST(DetectorSetSeedExamples, GapSmallerThanTheRobotInFront) {
+  const DetectorSet s = DetectorSet::load(shippedPath("detectors.json"));
+  std::vector<Block> blocks = flatField(-3, 9, -6, 6);
+  std::vector<std::pair<int, int>> gap;
+  for (int b = -2; b <= 1; ++b) {  // a trench two cells long across the robot's whole width
+    setHeight(blocks, 5, b, -0.2);
+    setHeight(blocks, 6, b, -0.2);
+    for (int a = 4; a <= 7; ++a) gap.push_back({a, b});
+  }
+  const auto f = s.detect(blocks, kCell);
+  EXPECT_EQ(detectorSetPresent(f), std::set<std::string>({"gap_front"}));
+  EXPECT_EQ(detectorSetFeature(f, "gap_front").blocks, indicesOf(blocks, gap));
+  // Unseen instead of low (the robot cannot see into a trench): still a gap (missing_is_low).
+  std::vector<Block> unseen = flatField(-3, 9, -6, 6);
+  for (int b = -2; b <= 1; ++b) {
+    removeBlock(unseen, 5, b);
+    removeBlock(unseen, 6, b);
+  }
+  std::vector<std::pair<int, int>> rims;
+  for (int b = -2; b <= 1; ++b) rims.insert(rims.end(), {{4, b}, {7, b}});
+  const auto g = s.detect(unseen, kCell);
+  EXPECT_EQ(detectorSetPresent(g), std::set<std::string>({"gap_front"}));
+  EXPECT_EQ(detectorSetFeature(g, "gap_front").blocks, indicesOf(unseen, rims));
+}
+
+TEST(DetectorSetSeedExamples, RidgeAlongTheDirectionOfTravelButNotAcrossIt) {
+  const DetectorSet s = DetectorSet::load(shippedPath("detectors.json"));
+  std::vector<Block> blocks = flatField(-3, 9, -6, 6);
+  for (int a = 0; a <= 4; ++a) setHeight(blocks, a, 0, 0.1);
+  const auto f = s.detect(blocks, kCell);
+  EXPECT_EQ(detectorSetPresent(f), std::set<std::string>({"ridge_along"}));
+  EXPECT_EQ(detectorSetFeature(f, "ridge_along").blocks, indicesOf(blocks, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}));
+  // The same ridge across the direction of travel is not dangerous in this way: nothing fires.
+  std::vector<Block> across = flatField(-3, 9, -6, 6);
+  for (int b = -2; b <= 2; ++b) setHeight(across, 3, b, 0.1);
+  EXPECT_TRUE(detectorSetPresent(s.detect(across, kCell)).empty());
+}
+
+TEST(DetectorSetSeedExamples, BlockAboutToHitTheSide) {
+  const DetectorSet s = DetectorSet::load(shippedPath("detectors.json"));
+  std::vector<Block> blocks = flatField(-3, 9, -6, 6);
+  for (int a = -1; a <= 1; ++a) setHeight(blocks, a, 2, 0.2);  // a wall along the left side
+  setHeight(blocks, -2, 2, 0.1);                                // too low to hit anything
+  const auto f = s.detect(blocks, kCell);
+  EXPECT_EQ(detectorSetPresent(f), std::set<std::string>({"block_left_side"}));
+  EXPECT_EQ(detectorSetFeature(f, "block_left_side").blocks, indicesOf(blocks, {{-1, 2}, {0, 2}, {1, 2}}));
+  // Mirrored to the right side (the region y in [-3, -2) cells holds b = -3).
+  std::vector<Block> right = flatField(-3, 9, -6, 6);
+  for (int a = -1; a <= 1; ++a) setHeight(right, a, -3, 0.2);
+  const auto g = s.detect(right, kCell);
+  EXPECT_EQ(detectorSetPresent(g), std::set<std::string>({"block_right_side"}));
+  EXPECT_EQ(detectorSetFeature(g, "block_right_side").blocks, indicesOf(right, {{-1, -3}, {0, -3}, {1, -3}}));
+  // A single post there is also a tall block ahead on the right.
+  std::vector<Block> post = flatField(-3, 9, -6, 6);
+  setHeight(post, 0, -3, 0.2);
+  EXPECT_EQ(detectorSetPresent(s.detect(post, kCell)), std::set<std::string>({"block_right_side", "obstacle_right"}));
+}
+
+TEST(DetectorSetSeedExamples, LowConfidenceBlocksAreUnobserved) {
+  DetectorSet s = DetectorSet::load(shippedPath("detectors.json"));
+  s.setMinConfidence(0.5);
+  std::vector<Block> blocks = flatField(-3, 9, -6, 6);
+  setHeight(blocks, 4, 0, 0.3);
+  std::vector<double> confidence(blocks.size(), 0.9);
+  // The front region (a = 3..5, b = -2..1) seen with low confidence: the post vanishes and most
+  // of the region counts as unseen (7 of its 12 positions).
+  for (const auto& ab : std::vector<std::pair<int, int>>{{3, -2}, {3, -1}, {3, 0}, {3, 1}, {4, -2}, {4, -1}, {4, 0}})
+    confidence[indexOf(blocks, ab.first, ab.second)] = 0.3;
+  const auto f = s.detect(blocks, kCell, &confidence);
+  EXPECT_EQ(detectorSetPresent(f), std::set<std::string>({"unobserved_front"}));
+  confidence[indexOf(blocks, 4, 0)] = 0.5;  // at the threshold: used
+  EXPECT_EQ(detectorSetPresent(s.detect(blocks, kCell, &confidence)),
+            std::set<std::string>({"obstacle_front", "unobserved_front"}));
 }

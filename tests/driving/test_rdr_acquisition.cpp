@@ -6,6 +6,7 @@
 #include <cmath>
 #include <map>
 #include <iostream>
+#include <random>
 #include <set>
 
 using namespace pcl_terrain;
@@ -180,4 +181,176 @@ TEST(RdrAcquisition, ScriptedOperatorTrainsATreeToZeroErrors) {
   // Five actions need at least four rules; generalising means far fewer rules than cases.
   EXPECT_GE(t.rules().size(), 5u);
   EXPECT_LE(t.rules().size(), 12u) << t.toText();
+}
+
+// ---- A scripted operator with a hidden policy trains a tree case by case on random cases.
+
+namespace {
+
+/// One random situation: eight features (three of them distractors the policy ignores) and attitude.
+RdrCase operatorRandomCase(std::mt19937& rng) {
+  std::bernoulli_distribution on(0.25);
+  std::uniform_real_distribution<double> pitch(-10.0, 30.0), roll(-25.0, 25.0);
+  RdrCase c;
+  for (const char* f : {"obstacle_front", "obstacle_left", "hole_front", "block_left_side", "ridge_along",
+                        "gap_front", "unobserved_front", "rut_along"})
+    c.features[f] = on(rng);
+  c.numbers["pitch_deg"] = pitch(rng);
+  c.numbers["roll_deg"] = roll(rng);
+  return c;
+}
+
+/// The operator's answer for a case: the action, the short reason it states first and a full
+/// reason (conditions that imply the action under the policy whatever else holds).
+struct OperatorAnswer {
+  std::string action;
+  std::vector<RdrCondition> short_reason;
+  std::vector<RdrCondition> full_reason;
+};
+
+/// The hidden policy, a decision list: steep -> stop; obstacle in front -> left, or right when the
+/// left is blocked too; hole -> reverse; block at the left side -> veer right; else forward.
+OperatorAnswer operatorPolicy(const RdrCase& c) {
+  using K = RdrCondition;
+  const double pitch = c.numbers.at("pitch_deg"), roll = c.numbers.at("roll_deg");
+  if (pitch > 25.0) return {"stop", {K::number("pitch_deg", RdrOp::Greater, 25.0)}, {K::number("pitch_deg", RdrOp::Greater, 25.0)}};
+  if (roll > 20.0) return {"stop", {K::number("roll_deg", RdrOp::Greater, 20.0)}, {K::number("roll_deg", RdrOp::Greater, 20.0)}};
+  if (roll < -20.0) return {"stop", {K::number("roll_deg", RdrOp::Less, -20.0)}, {K::number("roll_deg", RdrOp::Less, -20.0)}};
+  std::vector<RdrCondition> level = {K::number("pitch_deg", RdrOp::LessEqual, 25.0),
+                                     K::number("roll_deg", RdrOp::LessEqual, 20.0),
+                                     K::number("roll_deg", RdrOp::GreaterEqual, -20.0)};
+  const auto with = [&level](std::vector<RdrCondition> more) {
+    more.insert(more.begin(), level.begin(), level.end());
+    return more;
+  };
+  if (c.has("obstacle_front") && c.has("obstacle_left"))
+    return {"go right", {K::present("obstacle_left")}, with({K::present("obstacle_front"), K::present("obstacle_left")})};
+  if (c.has("obstacle_front"))
+    return {"go left", {K::present("obstacle_front")}, with({K::present("obstacle_front"), K::absent("obstacle_left")})};
+  if (c.has("hole_front"))
+    return {"reverse", {K::present("hole_front")}, with({K::absent("obstacle_front"), K::present("hole_front")})};
+  if (c.has("block_left_side"))
+    return {"veer right", {K::present("block_left_side")},
+            with({K::absent("obstacle_front"), K::absent("hole_front"), K::present("block_left_side")})};
+  const std::vector<RdrCondition> forward =
+      with({K::absent("obstacle_front"), K::absent("hole_front"), K::absent("block_left_side")});
+  return {"go forward", forward, forward};
+}
+
+/// The operator corrects one wrong decision: its short reason first; if the engine refuses it
+/// (it fits the cornerstone it must be told apart from), the full reason, which must be accepted.
+/// With `engine_thresholds` the operator does not know the policy's thresholds and takes, for a
+/// number test of its short reason, the engine's candidate on that number (same direction).
+void operatorTeach(RippleDownRules& t, const RdrCase& c, int& full_reasons, bool engine_thresholds = false) {
+  const OperatorAnswer a = operatorPolicy(c);
+  std::vector<RdrCondition> reason = a.short_reason;
+  if (engine_thresholds) {
+    const std::vector<RdrCondition> candidates = t.candidateConditions(c);
+    for (RdrCondition& k : reason) {
+      if (k.isFeatureTest()) continue;
+      const bool up = k.op == RdrOp::Greater || k.op == RdrOp::GreaterEqual;
+      for (const RdrCondition& e : candidates)
+        if (e.name == k.name && !e.isFeatureTest() && up == (e.op == RdrOp::Greater || e.op == RdrOp::GreaterEqual)) {
+          k = e;
+          break;
+        }
+    }
+  }
+  try {
+    t.addRule(c, a.action, reason);
+    return;
+  } catch (const RuleRejectedError&) {
+    ++full_reasons;
+  }
+  ASSERT_NO_THROW(t.addRule(c, a.action, a.full_reason)) << conditionsToString(a.full_reason);
+}
+
+double operatorAgreement(const RippleDownRules& t, const std::vector<RdrCase>& cases) {
+  std::size_t agree = 0;
+  for (const RdrCase& c : cases) agree += t.infer(c).conclusion == operatorPolicy(c).action ? 1 : 0;
+  return static_cast<double>(agree) / static_cast<double>(cases.size());
+}
+
+/// Runs the training cases past the tree in order, the operator correcting each mistake, until
+/// a whole pass needs no correction (later rules can change an earlier non-cornerstone case).
+void operatorTrain(RippleDownRules& t, const std::vector<RdrCase>& train, bool engine_thresholds, int& passes,
+                   int& errors, int& full_reasons) {
+  passes = 0;
+  do {
+    errors = 0;
+    for (const RdrCase& c : train) {
+      if (t.infer(c).conclusion == operatorPolicy(c).action) continue;
+      ++errors;
+      operatorTeach(t, c, full_reasons, engine_thresholds);
+      if (::testing::Test::HasFatalFailure()) return;
+      ASSERT_EQ(t.infer(c).conclusion, operatorPolicy(c).action);
+    }
+    ++passes;
+  } while (errors > 0 && passes < 10);
+}
+
+/// 300 training and 2000 held-out cases from one fixed-seed generator.
+void operatorCases(std::vector<RdrCase>& train, std::vector<RdrCase>& held_out) {
+  std::mt19937 rng(20261217);
+  for (int i = 0; i < 300; ++i) train.push_back(operatorRandomCase(rng));
+  for (int i = 0; i < 2000; ++i) held_out.push_back(operatorRandomCase(rng));
+}
+
+}  // namespace
+
+TEST(RdrAcquisition, ScriptedOperatorWithAHiddenPolicyGeneralisesToHeldOutCases) {
+  std::vector<RdrCase> train, held_out;
+  operatorCases(train, held_out);
+  RippleDownRules t("go forward");
+  RdrVocabulary v;
+  v.features = {"obstacle_front", "obstacle_left", "hole_front", "block_left_side", "ridge_along",
+                "gap_front",      "unobserved_front", "rut_along"};
+  v.numbers = {"pitch_deg", "roll_deg"};
+  t.setVocabulary(v);
+  // Case by case, as the robot drives: the operator only acts when the tree is wrong.
+  int passes = 0, errors = 0, full_reasons = 0;
+  const double before = operatorAgreement(t, held_out);
+  operatorTrain(t, train, false, passes, errors, full_reasons);
+  if (HasFatalFailure()) return;
+  const double train_rate = operatorAgreement(t, train), held_out_rate = operatorAgreement(t, held_out);
+  std::cout << "hidden-policy operator: " << t.rules().size() << " rules, " << passes << " passes, " << full_reasons
+            << " full reasons; agreement: default tree " << before << ", training " << train_rate << ", held-out "
+            << held_out_rate << "\n";
+  EXPECT_EQ(errors, 0) << "after " << passes << " passes";
+  EXPECT_EQ(train_rate, 1.0);
+  EXPECT_GE(held_out_rate, 0.95);
+  EXPECT_LT(before, 0.5);  // the policy is far from "always forward": the rules did the work
+  // Every cornerstone is still decided by the rule it was made for.
+  for (const RdrRule& r : t.rules()) {
+    if (r.cornerstone) {
+      EXPECT_EQ(t.infer(*r.cornerstone).concluding_rule, r.id) << "rule " << r.id;
+    }
+  }
+  // The distractors never enter a rule: the operator states only what the policy is about.
+  for (const RdrRule& r : t.rules())
+    for (const RdrCondition& k : r.conditions)
+      EXPECT_TRUE(k.name != "ridge_along" && k.name != "gap_front" && k.name != "unobserved_front" &&
+                  k.name != "rut_along")
+          << "rule " << r.id << ": " << k.toString();
+}
+
+TEST(RdrAcquisition, ScriptedOperatorUsingTheEnginesThresholdsStillGeneralises) {
+  // The operator names the features but takes the numbers' thresholds from the engine's
+  // difference list (midpoints to the cornerstone, or the case's own value under the default
+  // rule): steepness limits are then learnt from the cases, so a few held-out cases near
+  // 25 deg pitch / 20 deg roll go wrong. Measured 2026-12-17: see the report; we assert >= 95 %.
+  std::vector<RdrCase> train, held_out;
+  operatorCases(train, held_out);
+  RippleDownRules t("go forward");
+  int passes = 0, errors = 0, full_reasons = 0;
+  operatorTrain(t, train, true, passes, errors, full_reasons);
+  if (HasFatalFailure()) return;
+  const double train_rate = operatorAgreement(t, train), held_out_rate = operatorAgreement(t, held_out);
+  std::cout << "engine-threshold operator: " << t.rules().size() << " rules, " << passes << " passes, "
+            << full_reasons << " full reasons; agreement: training " << train_rate << ", held-out " << held_out_rate
+            << "\n";
+  EXPECT_EQ(errors, 0) << "after " << passes << " passes";
+  EXPECT_EQ(train_rate, 1.0);
+  EXPECT_GE(held_out_rate, 0.95);
+  EXPECT_LT(held_out_rate, 1.0);  // the learnt limits are not the policy's exactly
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <fstream>
@@ -143,7 +144,19 @@ TEST(RdrFile, StructuralErrorsNameTheRule) {
   expectBroken([](nlohmann::json& j) { j["rules"][1]["if_not"] = 7; }, "rule 1: 'if_not' names rule 7");
   expectBroken([](nlohmann::json& j) { j["rules"][3]["except"] = 2; }, "rule 2 hangs on two branches (rules 1 and 3)");
   expectBroken([](nlohmann::json& j) { j["rules"][1]["if_not"] = nullptr; }, "rule 3 is not reachable from rule 0");
-  expectBroken([](nlohmann::json& j) { j["rules"][2]["id"] = 5; }, "rule 2: 'id' must be 2");
+  expectBroken([](nlohmann::json& j) { j["rules"][2]["id"] = 5; }, "rule 2: 'id' is 5, must be 2");
+  expectBroken([](nlohmann::json& j) { j["rules"][2]["id"] = 1; }, "rule 2: duplicate id 1 (rule 1 already has it");
+  expectBroken([](nlohmann::json& j) { j["rules"][3].erase("id"); }, "rule 3: 'id' is missing");
+  expectBroken([](nlohmann::json& j) { j["rules"][1].erase("conclusion"); }, "rule 1: 'conclusion' is missing");
+  expectBroken([](nlohmann::json& j) { j["rules"][2].erase("conditions"); }, "rule 2: 'conditions' is missing");
+  expectBroken([](nlohmann::json& j) { j["rules"][2]["except"] = 4; },
+               "rule 2: 'except' names rule 4, which is not another rule of the file (ids 1..3)");
+  expectBroken([](nlohmann::json& j) { j["rules"][2]["except"] = 2; }, "rule 2: 'except' names rule 2");
+  // Rule 1's cornerstone edited to have an obstacle at left: rule 2 now decides it.
+  expectBroken([](nlohmann::json& j) { j["rules"][1]["cornerstone"]["features"]["obstacle_left"] = true; },
+               "rule 1: its cornerstone case is decided by rule 2 ('go right'), not by rule 1 ('go left')");
+  expectBroken([](nlohmann::json& j) { j["rules"][3]["cornerstone"]["numbers"]["pitch_deg"] = "flat"; },
+               "rule 3: cornerstone number 'pitch_deg' must be a number");
   expectBroken([](nlohmann::json& j) { j["rules"][0]["conditions"] = j["rules"][1]["conditions"]; },
                "rule 0: the default rule must have no conditions");
   expectBroken([](nlohmann::json& j) { j["rules"][1]["conditions"][0]["op"] = ">"; }, "rule 1: condition 0: unknown key 'op'");
@@ -159,6 +172,18 @@ TEST(RdrFile, StructuralErrorsNameTheRule) {
   fs::remove_all(dir);
 }
 
+namespace {
+
+/// The names in a directory, sorted (to see that no temporary file was left behind).
+std::vector<std::string> rdrFileListing(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace
+
 TEST(RdrFile, FailedSaveNamesTheFileAndLeavesTheOldOneAlone) {
   const fs::path dir = rdrFileTempDir("atomic");
   const fs::path p = dir / "rules.json";
@@ -170,7 +195,46 @@ TEST(RdrFile, FailedSaveNamesTheFileAndLeavesTheOldOneAlone) {
   } catch (const DrivingFileError& e) {
     EXPECT_NE(std::string(e.what()).find("no_dir/rules.json: output directory"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(RippleDownRules("stop").save(dir.string()), DrivingFileError);  // a directory
+  // The target is a directory (a rename would fail): refused, the directory and its content stay.
+  const fs::path target_dir = dir / "taken";
+  fs::create_directories(target_dir);
+  rdrFileWrite(target_dir / "inside.txt", "keep");
+  try {
+    RippleDownRules("stop").save(target_dir.string());
+    FAIL() << "expected DrivingFileError";
+  } catch (const DrivingFileError& e) {
+    EXPECT_NE(std::string(e.what()).find(target_dir.string() + ": output path is a directory"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(rdrFileRead(target_dir / "inside.txt"), "keep");
   EXPECT_EQ(rdrFileRead(p), before);
+  EXPECT_EQ(rdrFileListing(dir), std::vector<std::string>({"rules.json", "taken"}));
+  fs::remove_all(dir);
+}
+
+TEST(RdrFile, SaveIntoADirectoryThatTakesNoFilesLeavesNothing) {
+  // /proc takes no new files even for root: the temporary cannot be created.
+  const std::string p = "/proc/pcl_terrain_rdr_" + std::to_string(::getpid()) + ".json";
+  try {
+    seedTree().save(p);
+    FAIL() << "expected DrivingFileError";
+  } catch (const DrivingFileError& e) {
+    EXPECT_NE(std::string(e.what()).find(p + ": writing failed: cannot create the temporary file"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(fs::exists(p));
+}
+
+TEST(RdrFile, SaveIntoAReadOnlyDirectoryKeepsTheOldFile) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only directories; covered by the /proc test";
+  const fs::path dir = rdrFileTempDir("readonly");
+  const fs::path p = dir / "rules.json";
+  seedTree().save(p.string());
+  const std::string before = rdrFileRead(p);
+  fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
+  EXPECT_THROW(RippleDownRules("stop").save(p.string()), DrivingFileError);
+  fs::permissions(dir, fs::perms::owner_all);
+  EXPECT_EQ(rdrFileRead(p), before);
+  EXPECT_EQ(rdrFileListing(dir), std::vector<std::string>({"rules.json"}));
   fs::remove_all(dir);
 }

@@ -85,26 +85,42 @@ BlockPattern patternFromName(const std::string& name, const KeyReader& keys) {
                            "', not one of tall_block, hole, gap, ridge, rut, high_block, step_up, step_down, unobserved");
 }
 
-/// The thresholds a pattern reads (any other key is a mistake worth reporting).
-std::vector<std::string> patternKeys(BlockPattern p) {
+/// The thresholds a pattern reads. All are required: a detector file states every number its
+/// detectors use, so a file means the same whatever defaults a later build has.
+std::vector<std::string> patternThresholds(BlockPattern p) {
   switch (p) {
     case BlockPattern::TallBlock:
     case BlockPattern::Hole:
-      return {"name", "pattern", "region", "comment", "min_rise", "min_neighbours"};
+      return {"min_rise", "min_neighbours"};
     case BlockPattern::Gap:
-      return {"name", "pattern", "region", "comment", "axis", "low_height", "min_cells", "max_cells", "missing_is_low"};
+      return {"axis", "low_height", "min_cells", "max_cells", "missing_is_low"};
     case BlockPattern::Ridge:
     case BlockPattern::Rut:
-      return {"name", "pattern", "region", "comment", "min_rise", "min_length", "max_angle_deg"};
+      return {"min_rise", "min_length", "max_angle_deg"};
     case BlockPattern::HighBlock:
-      return {"name", "pattern", "region", "comment", "min_height"};
+      return {"min_height"};
     case BlockPattern::StepUp:
     case BlockPattern::StepDown:
-      return {"name", "pattern", "region", "comment", "min_step", "min_blocks"};
+      return {"min_step", "min_blocks"};
     case BlockPattern::Unobserved:
-      return {"name", "pattern", "region", "comment", "min_share"};
+      return {"min_share"};
   }
   return {};
+}
+
+/// Every key a detector of the pattern may have (any other is a mistake worth reporting).
+std::vector<std::string> patternKeys(BlockPattern p) {
+  std::vector<std::string> keys = {"name", "pattern", "region", "comment"};
+  for (const std::string& k : patternThresholds(p)) keys.push_back(k);
+  return keys;
+}
+
+void checkThresholdsPresent(const json& j, BlockPattern p, const KeyReader& keys) {
+  const std::vector<std::string> needed = patternThresholds(p);
+  std::string list;
+  for (const std::string& k : needed) list += (list.empty() ? "" : ", ") + k;
+  for (const std::string& k : needed)
+    if (!j.contains(k)) keys.fail(k, "is missing (pattern " + blockPatternName(p) + " needs " + list + ")");
 }
 
 BlockFeatureDetector detectorFromJson(const json& j, const std::string& where) {
@@ -116,6 +132,7 @@ BlockFeatureDetector detectorFromJson(const json& j, const std::string& where) {
   const KeyReader named(j, at);
   d.pattern = patternFromName(named.string("pattern"), named);
   driving_detail::checkKeys(j, patternKeys(d.pattern), at + " (pattern " + blockPatternName(d.pattern) + ")");
+  checkThresholdsPresent(j, d.pattern, named);
   if (j.contains("comment") && !j["comment"].is_string()) named.fail("comment", "must be a string");
   if (!j.contains("region") || !j["region"].is_object()) named.fail("region", "must be {\"forward\": [min, max], \"left\": [min, max]}");
   driving_detail::checkKeys(j["region"], {"forward", "left"}, at + ": region");

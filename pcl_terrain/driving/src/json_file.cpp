@@ -7,9 +7,12 @@
 #include <pcl_terrain/driving/driving_errors.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <stdexcept>
 
 namespace pcl_terrain {
 namespace driving_detail {
@@ -41,9 +44,12 @@ void writeJsonFile(const std::string& path, const nlohmann::json& j) {
       path,
       [&text](const std::string& tmp) {
         std::ofstream out(tmp, std::ios::binary);
+        // Thrown messages reach the caller's error (writeFileAtomically catches and removes tmp).
+        if (!out) throw std::runtime_error("cannot create the temporary file '" + tmp + "' (" + std::strerror(errno) + ")");
         out << text;
         out.close();
-        return static_cast<bool>(out);
+        if (!out) throw std::runtime_error("cannot write the temporary file '" + tmp + "' (" + std::strerror(errno) + ")");
+        return true;
       },
       error);
   if (!ok) throw DrivingFileError(path + ": " + error);

@@ -115,15 +115,24 @@ RippleDownRules RippleDownRules::fromJson(const json& j, const std::string& sour
     const std::string where = source + ": rule " + std::to_string(i);
     if (!r.is_object()) throw DrivingFileError(where + ": must be an object");
     driving_detail::checkKeys(r, {"id", "conditions", "conclusion", "cornerstone", "except", "if_not"}, where);
-    if (!r.contains("id") || !r["id"].is_number_integer() || r["id"].get<long long>() != i)
-      throw DrivingFileError(where + ": 'id' must be " + std::to_string(i) + " (ids are the rules' positions)");
+    if (!r.contains("id")) throw DrivingFileError(where + ": 'id' is missing");
+    if (!r["id"].is_number_integer()) throw DrivingFileError(where + ": 'id' must be an integer");
+    const long long id = r["id"].get<long long>();
+    // Name a repeated id as such: it is the usual result of copying a rule by hand.
+    if (id >= 0 && id < i)
+      throw DrivingFileError(where + ": duplicate id " + std::to_string(id) + " (rule " + std::to_string(id) +
+                             " already has it; ids are the rules' positions)");
+    if (id != i)
+      throw DrivingFileError(where + ": 'id' is " + std::to_string(id) + ", must be " + std::to_string(i) +
+                             " (ids are the rules' positions)");
     RdrRule& rule = rules[i];
     rule.id = i;
-    if (!r.contains("conclusion") || !r["conclusion"].is_string() || r["conclusion"].get<std::string>().empty())
+    if (!r.contains("conclusion")) throw DrivingFileError(where + ": 'conclusion' is missing");
+    if (!r["conclusion"].is_string() || r["conclusion"].get<std::string>().empty())
       throw DrivingFileError(where + ": 'conclusion' must be a non-empty string");
     rule.conclusion = r["conclusion"].get<std::string>();
-    if (!r.contains("conditions") || !r["conditions"].is_array())
-      throw DrivingFileError(where + ": 'conditions' must be an array");
+    if (!r.contains("conditions")) throw DrivingFileError(where + ": 'conditions' is missing");
+    if (!r["conditions"].is_array()) throw DrivingFileError(where + ": 'conditions' must be an array");
     for (std::size_t k = 0; k < r["conditions"].size(); ++k)
       rule.conditions.push_back(conditionFromJson(r["conditions"][k], where + ": condition " + std::to_string(k)));
     if (i == 0 && !rule.conditions.empty())
@@ -163,6 +172,16 @@ RippleDownRules RippleDownRules::fromJson(const json& j, const std::string& sour
   RippleDownRules tree(rules[0].conclusion);
   tree.rules_ = std::move(rules);
   tree.vocabulary_ = vocabulary;
+  // Acquisition keeps every cornerstone decided by its own rule; a hand-edited file that breaks
+  // this would silently change the answers the operator taught.
+  for (const RdrRule& r : tree.rules_) {
+    if (!r.cornerstone) continue;
+    const int by = tree.infer(*r.cornerstone).concluding_rule;
+    if (by != r.id)
+      throw DrivingFileError(source + ": rule " + std::to_string(r.id) + ": its cornerstone case is decided by rule " +
+                             std::to_string(by) + " ('" + tree.rules_[by].conclusion + "'), not by rule " +
+                             std::to_string(r.id) + " ('" + r.conclusion + "')");
+  }
   return tree;
 }
 

@@ -96,7 +96,7 @@ class RippleDownRules {
   /// \brief Tree from rule file content. Throws DrivingFileError with `source` (a file name)
   /// and the rule id for any structural error: wrong format/version, missing or mistyped keys,
   /// bad child ids, a node reachable twice or never, a rule whose conditions do not hold for its
-  /// own cornerstone; throws UnknownFeatureError if `vocabulary` is not empty and a rule names
+  /// own cornerstone, a cornerstone that the tree no longer decides by its own rule; throws UnknownFeatureError if `vocabulary` is not empty and a rule names
   /// something outside it.
   static RippleDownRules fromJson(const nlohmann::json& j, const std::string& source = "rules",
                                   const RdrVocabulary& vocabulary = {});
