@@ -301,6 +301,14 @@ TEST(DetectorSetSeedExamples, BlockAboutToHitTheSide) {
   EXPECT_EQ(detectorSetPresent(s.detect(post, kCell)), std::set<std::string>({"block_right_side", "obstacle_right"}));
 }
 
+TEST(DetectorSetSeedExamples, AFrameWithoutBlocksIsUnobservedAndNothingElse) {
+  const DetectorSet s = DetectorSet::load(shippedPath("detectors.json"));
+  const auto f = s.detect({}, kCell);
+  ASSERT_EQ(f.size(), 12u);
+  EXPECT_EQ(detectorSetPresent(f), std::set<std::string>({"unobserved_front"}));
+  for (const BlockFeature& k : f) EXPECT_TRUE(k.blocks.empty()) << k.name;
+}
+
 TEST(DetectorSetSeedExamples, LowConfidenceBlocksAreUnobserved) {
   DetectorSet s = DetectorSet::load(shippedPath("detectors.json"));
   s.setMinConfidence(0.5);

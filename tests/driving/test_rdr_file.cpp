@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <functional>
+#include <limits>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -71,6 +73,23 @@ TEST(RdrFile, SaveLoadRoundTripIsByteStable) {
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file() ? 1 : 0;
   EXPECT_EQ(files, 2u);
+  fs::remove_all(dir);
+}
+
+TEST(RdrFile, UnknownAttitudeIsNotStoredSoTheFileLoads) {
+  // Attitude missing for a frame (NaN): the cornerstone keeps only known numbers, the file loads
+  // and the tree decides the same.
+  const fs::path dir = rdrFileTempDir("nan");
+  RippleDownRules t("go forward");
+  RdrCase c = seedCase(true, false, false);
+  c.numbers["pitch_deg"] = std::nan("");
+  c.numbers["roll_deg"] = std::numeric_limits<double>::infinity();
+  t.addRule(c, "go left", {RdrCondition::present("obstacle_front")});
+  EXPECT_TRUE(t.rule(1).cornerstone->numbers.empty());
+  t.save((dir / "r.json").string());
+  const RippleDownRules back = RippleDownRules::load((dir / "r.json").string());
+  EXPECT_EQ(back.toJson(), t.toJson());
+  EXPECT_EQ(back.infer(c).fired, std::vector<int>({0, 1}));
   fs::remove_all(dir);
 }
 

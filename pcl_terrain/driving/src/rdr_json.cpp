@@ -17,7 +17,10 @@ constexpr const char* kFormat = "pcl_terrain.rdr";
 json caseToJson(const RdrCase& c) {
   json features = json::object(), numbers = json::object();
   for (const auto& [name, on] : c.features) features[name] = on;
-  for (const auto& [name, v] : c.numbers) numbers[name] = v;
+  // Not-finite numbers are unknown, exactly as missing ones (RdrCondition::holds), and JSON has no
+  // literal for them: leave them out rather than write a null that load() refuses.
+  for (const auto& [name, v] : c.numbers)
+    if (std::isfinite(v)) numbers[name] = v;
   return {{"features", features}, {"numbers", numbers}};
 }
 

@@ -4,6 +4,7 @@
 #include <pcl_terrain/driving/ripple_down_rules.h>
 
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 namespace pcl_terrain {
@@ -80,7 +81,12 @@ int RippleDownRules::addRule(const RdrCase& c, const std::string& conclusion,
   r.id = static_cast<int>(rules_.size());
   r.conditions = conditions;
   r.conclusion = conclusion;
-  r.cornerstone = c;
+  // A number that is not finite is unknown (no test on it holds, as for a missing one); JSON
+  // cannot hold it, so the cornerstone keeps only the known numbers and saves as it behaves.
+  RdrCase stored = c;
+  for (auto it = stored.numbers.begin(); it != stored.numbers.end();)
+    it = std::isfinite(it->second) ? std::next(it) : stored.numbers.erase(it);
+  r.cornerstone = std::move(stored);
   r.parent = inference.stopped_at;
   RdrRule& at = rules_[inference.stopped_at];
   (inference.stopped_branch == RdrBranch::Except ? at.except_child : at.if_not_child) = r.id;

@@ -67,7 +67,8 @@ class RippleDownRules {
 
   /// \brief Knowledge acquisition: the operator says the conclusion for `c` should be
   /// `conclusion` because of `conditions` (ANDed). Attaches a new rule at the null branch where
-  /// infer(c) stopped, with `c` as its cornerstone, and returns its id.
+  /// infer(c) stopped, with `c` as its cornerstone (without its non-finite numbers, which are
+  /// unknown either way), and returns its id.
   /// Throws RuleRejectedError if: conditions are empty; the tree already concludes `conclusion`
   /// for `c`; a condition does not hold for `c` ("condition 'x' does not hold for the new case");
   /// or all conditions hold for the cornerstone of the last satisfied rule ("... hold for the
