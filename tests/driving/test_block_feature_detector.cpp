@@ -193,3 +193,20 @@ TEST(BlockFeatureDetector, HiddenBlocksCountAsMissing) {
   use[indexOf(blocks, 4, 1)] = false;
   EXPECT_EQ(d.detect(blocks, use, kCell, RobotFootprint{}).blocks, indicesOf(blocks, {{4, 0}}));
 }
+
+TEST(BlockFeatureDetector, NeighboursAreTakenFromTheBlocksOwnGridOnly) {
+  // A second grid (e.g. a turned patch) overlapping the region: its blocks are no neighbours of
+  // grid 0's blocks even where their indices match, so they neither spoil nor make a tall block.
+  std::vector<Block> blocks = flatField();
+  setHeight(blocks, 4, 0, 0.2);
+  Block other = blocks[indexOf(blocks, 4, 1)];
+  other.grid = 1;
+  other.height = 0.5;
+  blocks.push_back(other);
+  const BlockFeatureDetector d = detectorFor(BlockPattern::TallBlock, 2.5, 5.5, -1.5, 1.5);
+  EXPECT_EQ(runDetector(d, blocks).blocks, indicesOf(blocks, {{4, 0}}));  // indexOf finds grid 0's (4, 1) first
+  // The lone grid-1 block has no observed neighbours in its grid: never a tall block either.
+  BlockFeatureDetector one = d;
+  one.min_neighbours = 1;
+  EXPECT_EQ(runDetector(one, blocks).blocks, indicesOf(blocks, {{4, 0}}));
+}

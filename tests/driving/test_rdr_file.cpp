@@ -114,6 +114,9 @@ TEST(RdrFile, ParseErrorsNameTheFileAndLine) {
   rdrFileWrite(p, full.substr(0, full.size() / 2));
   rdrFileExpectLoadError<DrivingFileError>(p, {p.string(), "line ", "not valid JSON"});
   rdrFileExpectLoadError<DrivingFileError>(dir / "missing.json", {"missing.json: cannot open"});
+  rdrFileExpectLoadError<DrivingFileError>(dir, {dir.string() + ": is a directory, not a file"});
+  rdrFileWrite(p, "");
+  rdrFileExpectLoadError<DrivingFileError>(p, {p.string() + ": line 1, column 1: not valid JSON"});
   fs::remove_all(dir);
 }
 
@@ -174,6 +177,13 @@ TEST(RdrFile, StructuralErrorsNameTheRule) {
   // Rule 1's cornerstone edited to have an obstacle at left: rule 2 now decides it.
   expectBroken([](nlohmann::json& j) { j["rules"][1]["cornerstone"]["features"]["obstacle_left"] = true; },
                "rule 1: its cornerstone case is decided by rule 2 ('go right'), not by rule 1 ('go left')");
+  // Hung on the default rule's if-not branch, which is never taken (the default always holds).
+  expectBroken(
+      [](nlohmann::json& j) {
+        j["rules"][1]["if_not"] = nullptr;
+        j["rules"][0]["if_not"] = 3;
+      },
+      "rule 3: its cornerstone case is decided by rule 0 ('go forward'), not by rule 3 ('reverse')");
   expectBroken([](nlohmann::json& j) { j["rules"][3]["cornerstone"]["numbers"]["pitch_deg"] = "flat"; },
                "rule 3: cornerstone number 'pitch_deg' must be a number");
   expectBroken([](nlohmann::json& j) { j["rules"][0]["conditions"] = j["rules"][1]["conditions"]; },

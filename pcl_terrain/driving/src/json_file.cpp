@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -18,6 +19,9 @@ namespace pcl_terrain {
 namespace driving_detail {
 
 nlohmann::json readJsonFile(const std::string& path) {
+  std::error_code ec;
+  // A directory opens as an empty stream on Linux; say what it is instead of "line 1: not JSON".
+  if (std::filesystem::is_directory(path, ec)) throw DrivingFileError(path + ": is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DrivingFileError(path + ": cannot open");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
