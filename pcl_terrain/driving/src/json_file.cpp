@@ -7,14 +7,21 @@
 #include <pcl_terrain/driving/driving_errors.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <stdexcept>
 
 namespace pcl_terrain {
 namespace driving_detail {
 
 nlohmann::json readJsonFile(const std::string& path) {
+  std::error_code ec;
+  // A directory opens as an empty stream on Linux; say what it is instead of "line 1: not JSON".
+  if (std::filesystem::is_directory(path, ec)) throw DrivingFileError(path + ": is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DrivingFileError(path + ": cannot open");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -41,9 +48,12 @@ void writeJsonFile(const std::string& path, const nlohmann::json& j) {
       path,
       [&text](const std::string& tmp) {
         std::ofstream out(tmp, std::ios::binary);
+        // Thrown messages reach the caller's error (writeFileAtomically catches and removes tmp).
+        if (!out) throw std::runtime_error("cannot create the temporary file '" + tmp + "' (" + std::strerror(errno) + ")");
         out << text;
         out.close();
-        return static_cast<bool>(out);
+        if (!out) throw std::runtime_error("cannot write the temporary file '" + tmp + "' (" + std::strerror(errno) + ")");
+        return true;
       },
       error);
   if (!ok) throw DrivingFileError(path + ": " + error);

@@ -4,6 +4,7 @@
 #include <pcl_terrain/driving/ripple_down_rules.h>
 
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 
 namespace pcl_terrain {
@@ -80,7 +81,12 @@ int RippleDownRules::addRule(const RdrCase& c, const std::string& conclusion,
   r.id = static_cast<int>(rules_.size());
   r.conditions = conditions;
   r.conclusion = conclusion;
-  r.cornerstone = c;
+  // A number that is not finite is unknown (no test on it holds, as for a missing one); JSON
+  // cannot hold it, so the cornerstone keeps only the known numbers and saves as it behaves.
+  RdrCase stored = c;
+  for (auto it = stored.numbers.begin(); it != stored.numbers.end();)
+    it = std::isfinite(it->second) ? std::next(it) : stored.numbers.erase(it);
+  r.cornerstone = std::move(stored);
   r.parent = inference.stopped_at;
   RdrRule& at = rules_[inference.stopped_at];
   (inference.stopped_branch == RdrBranch::Except ? at.except_child : at.if_not_child) = r.id;
@@ -112,8 +118,14 @@ std::vector<RdrCondition> RippleDownRules::differenceList(const RdrCase& c, cons
 std::vector<RdrCondition> RippleDownRules::candidateConditions(const RdrCase& c) const {
   const RdrRule& last = rules_[infer(c).concluding_rule];
   if (last.cornerstone) return differenceList(c, *last.cornerstone);
-  // No cornerstone to tell apart (the root): every feature of the case, present ones first.
-  return differenceList(c, RdrCase{});
+  // No cornerstone to tell apart (the default root): whatever holds for the case. Numbers are
+  // offered as "at least this far from 0" (attitude is 0 when level), the operator may edit them.
+  std::vector<RdrCondition> out = differenceList(c, RdrCase{});
+  for (const auto& [name, on] : c.features)
+    if (!on) out.push_back(RdrCondition::absent(name));
+  for (const auto& [name, v] : c.numbers)
+    if (std::isfinite(v)) out.push_back(RdrCondition::number(name, v >= 0.0 ? RdrOp::GreaterEqual : RdrOp::LessEqual, v));
+  return out;
 }
 
 }  // namespace pcl_terrain

@@ -67,7 +67,8 @@ class RippleDownRules {
 
   /// \brief Knowledge acquisition: the operator says the conclusion for `c` should be
   /// `conclusion` because of `conditions` (ANDed). Attaches a new rule at the null branch where
-  /// infer(c) stopped, with `c` as its cornerstone, and returns its id.
+  /// infer(c) stopped, with `c` as its cornerstone (without its non-finite numbers, which are
+  /// unknown either way), and returns its id.
   /// Throws RuleRejectedError if: conditions are empty; the tree already concludes `conclusion`
   /// for `c`; a condition does not hold for `c` ("condition 'x' does not hold for the new case");
   /// or all conditions hold for the cornerstone of the last satisfied rule ("... hold for the
@@ -81,8 +82,9 @@ class RippleDownRules {
   /// (`name > m` or `name < m`, m the midpoint), sorted by name. Each candidate alone passes
   /// the cornerstone check. Empty if the two cases cannot be told apart.
   static std::vector<RdrCondition> differenceList(const RdrCase& c, const RdrCase& cornerstone);
-  /// \brief differenceList(c, cornerstone of the rule that concludes for c), or the features
-  /// present in c when that rule has no cornerstone (the default root).
+  /// \brief differenceList(c, cornerstone of the rule that concludes for c); when that rule has
+  /// no cornerstone (the default root): the features present in c, then `not f` for the features
+  /// c lists as absent, then `name >= v` (v >= 0) or `name <= v` (v < 0) per finite number.
   std::vector<RdrCondition> candidateConditions(const RdrCase& c) const;
 
   /// \brief All rules, indexed by id; rules()[0] is the default root.
@@ -95,7 +97,7 @@ class RippleDownRules {
   /// \brief Tree from rule file content. Throws DrivingFileError with `source` (a file name)
   /// and the rule id for any structural error: wrong format/version, missing or mistyped keys,
   /// bad child ids, a node reachable twice or never, a rule whose conditions do not hold for its
-  /// own cornerstone; throws UnknownFeatureError if `vocabulary` is not empty and a rule names
+  /// own cornerstone, a cornerstone that the tree no longer decides by its own rule; throws UnknownFeatureError if `vocabulary` is not empty and a rule names
   /// something outside it.
   static RippleDownRules fromJson(const nlohmann::json& j, const std::string& source = "rules",
                                   const RdrVocabulary& vocabulary = {});
