@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # One command on a fresh Debian 12 machine: installs what is missing, builds the tools and
 # classifies every bundled sample (samples/classify: SR-3000-like frames, sensor 0.5 m up,
-# pitched 20 deg down).
+# pitched 20 deg down) and runs the bundled stepfield drive (samples/map) through pcl_terrain_map.
 set -euo pipefail
 cd "$(dirname "$0")"
 scripts/setup.sh
-cmake --build build -j "$(nproc)" --target pcl_terrain_classify
+cmake --build build -j "$(nproc)" --target pcl_terrain_classify pcl_terrain_map
 echo
 echo "== pcl_terrain_classify on samples/classify (sensor 0.5 m up, pitched 20 deg down, 9 deg bins)"
 build/apps/pcl_terrain_classify/pcl_terrain_classify --sensor-height 0.5 --sensor-pitch 20 samples/classify
+echo
+echo "== pcl_terrain_map on samples/map (a drive onto a stepfield: sensor 0.75 m up, pitched 40 deg down)"
+build/apps/pcl_terrain_map/pcl_terrain_map --sensor-height 0.75 --sensor-pitch 40 samples/map
