@@ -12,6 +12,7 @@ pcl_terrain_add_test(test_stepfield
     test_grid_radon_segmenter.cpp
     test_block_terrain_model.cpp
     test_range_image_preprocessor.cpp
+    test_block_matcher.cpp
   DEPENDS pcl_terrain::stepfield pcl_terrain_stepfield_scenes
   LABELS stepfield)
 
@@ -25,4 +26,12 @@ if(TARGET pcl_terrain_sim)
   add_executable(eval_sim_stepfield eval_sim_stepfield.cpp)
   target_compile_options(eval_sim_stepfield PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
   target_link_libraries(eval_sim_stepfield PRIVATE pcl_terrain::stepfield pcl_terrain::sim)
+endif()
+
+# The issue #6 traverse: BlockTerrainExtractor + BlockTerrainMap over frames of the sim module.
+if(TARGET pcl_terrain_sim)
+  pcl_terrain_add_test(test_stepfield_sim
+    SOURCES test_block_map_traverse.cpp
+    DEPENDS pcl_terrain::stepfield pcl_terrain::sim
+    LABELS stepfield)
 endif()

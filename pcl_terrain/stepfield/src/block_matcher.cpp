@@ -41,6 +41,35 @@ PlanarPose poseFromPlacement(const GridPose& old_grid, const GridPose& new_grid,
   return {t.x(), t.y(), wrapAngle(old_grid.theta + q * 0.5 * M_PI - new_grid.theta)};
 }
 
+namespace {
+
+/// Heights of a model's blocks, indices turned by `quarter_turns`, on a dense array over their
+/// bounding box (NaN = no block): one lookup per cell pair, rows contiguous along a.
+struct DenseHeights {
+  int a0 = 0, b0 = 0, na = 0, nb = 0;
+  std::vector<double> heights;
+
+  DenseHeights(const std::vector<Block>& blocks, int quarter_turns) {
+    std::vector<Eigen::Vector2i> cells(blocks.size());
+    int a1 = std::numeric_limits<int>::min(), b1 = a1;
+    a0 = b0 = std::numeric_limits<int>::max();
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      cells[i] = rotateCell(blocks[i].a, blocks[i].b, quarter_turns);
+      a0 = std::min(a0, cells[i].x()); a1 = std::max(a1, cells[i].x());
+      b0 = std::min(b0, cells[i].y()); b1 = std::max(b1, cells[i].y());
+    }
+    na = a1 - a0 + 1;
+    nb = b1 - b0 + 1;
+    heights.assign(static_cast<std::size_t>(na) * nb, std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t i = 0; i < blocks.size(); ++i)
+      heights[static_cast<std::size_t>(cells[i].y() - b0) * na + (cells[i].x() - a0)] = blocks[i].height;
+  }
+  /// First cell of row b (b in [b0, b0 + nb)).
+  const double* row(int b) const { return heights.data() + static_cast<std::size_t>(b - b0) * na; }
+};
+
+}  // namespace
+
 BlockMatcher::BlockMatcher() : prior_(amountOfMotionPrior()) {}
 
 void BlockMatcher::setMinOverlap(std::size_t n) {
@@ -67,51 +96,46 @@ BlockMatch BlockMatcher::match(const std::vector<Block>& old_blocks, const GridP
   const std::size_t need = std::max<std::size_t>(
       min_overlap_, static_cast<std::size_t>(std::ceil(min_overlap_fraction_ * std::min(old_blocks.size(), new_blocks.size()))));
 
-  // Old heights on a dense array over their bounding box (NaN = no block): one lookup per pair.
-  int a0 = old_blocks[0].a, a1 = a0, b0 = old_blocks[0].b, b1 = b0;
-  for (const Block& o : old_blocks) {
-    a0 = std::min(a0, o.a); a1 = std::max(a1, o.a);
-    b0 = std::min(b0, o.b); b1 = std::max(b1, o.b);
-  }
-  const int na = a1 - a0 + 1, nb = b1 - b0 + 1;
-  std::vector<double> dense(static_cast<std::size_t>(na) * nb, std::numeric_limits<double>::quiet_NaN());
-  for (const Block& o : old_blocks) dense[static_cast<std::size_t>(o.b - b0) * na + (o.a - a0)] = o.height;
-
+  const DenseHeights old_dense(old_blocks, 0);
   const PlanarPose to_reference = reference.inverse();
-  const double inf = std::numeric_limits<double>::infinity();
-  double second = inf;
-  std::vector<Eigen::Vector2i> cells(new_blocks.size());
+  double second = std::numeric_limits<double>::infinity();
+  // A placement pairs at most min(old, new) blocks, but the loop writes one slot per box cell.
   std::vector<double> diffs;
-  diffs.reserve(new_blocks.size());
   for (int q = 0; q < 4; ++q) {
-    int ra0 = std::numeric_limits<int>::max(), ra1 = std::numeric_limits<int>::min(), rb0 = ra0, rb1 = ra1;
-    for (std::size_t i = 0; i < new_blocks.size(); ++i) {
-      cells[i] = rotateCell(new_blocks[i].a, new_blocks[i].b, q);
-      ra0 = std::min(ra0, cells[i].x()); ra1 = std::max(ra1, cells[i].x());
-      rb0 = std::min(rb0, cells[i].y()); rb1 = std::max(rb1, cells[i].y());
-    }
-    for (int sb = b0 - rb1; sb <= b1 - rb0; ++sb) {
-      const int ov_b = std::min(b1, rb1 + sb) - std::max(b0, rb0 + sb) + 1;
-      for (int sa = a0 - ra1; sa <= a1 - ra0; ++sa) {
-        // Bounding boxes overlapping by fewer cells than needed cannot hold enough pairs.
-        const int ov_a = std::min(a1, ra1 + sa) - std::max(a0, ra0 + sa) + 1;
-        if (static_cast<std::size_t>(ov_a) * static_cast<std::size_t>(ov_b) < need) continue;
-        diffs.clear();
+    const DenseHeights new_dense(new_blocks, q);
+    const DenseHeights& o = old_dense;
+    const DenseHeights& n = new_dense;
+    diffs.resize(static_cast<std::size_t>(std::min(o.na, n.na)) * std::min(o.nb, n.nb) + 1);
+    // Shift (sa, sb) puts new cell (a, b) on old cell (a + sa, b + sb): every shift whose boxes meet.
+    for (int sb = o.b0 - (n.b0 + n.nb - 1); sb <= o.b0 + o.nb - 1 - n.b0; ++sb) {
+      const int lo_b = std::max(o.b0, n.b0 + sb), hi_b = std::min(o.b0 + o.nb, n.b0 + n.nb + sb);
+      for (int sa = o.a0 - (n.a0 + n.na - 1); sa <= o.a0 + o.na - 1 - n.a0; ++sa) {
+        const int lo_a = std::max(o.a0, n.a0 + sa), hi_a = std::min(o.a0 + o.na, n.a0 + n.na + sa);
+        // Boxes meeting in fewer cells than needed cannot hold enough pairs.
+        if (static_cast<std::size_t>(hi_a - lo_a) * static_cast<std::size_t>(hi_b - lo_b) < need) continue;
+        // Branch-free: every difference is written, only those of two blocks (not NaN) are kept.
+        std::size_t count = 0;
         double sum = 0.0;
-        for (std::size_t i = 0; i < new_blocks.size(); ++i) {
-          const int ia = cells[i].x() + sa - a0, ib = cells[i].y() + sb - b0;
-          if (ia < 0 || ia >= na || ib < 0 || ib >= nb) continue;
-          const double h = dense[static_cast<std::size_t>(ib) * na + ia];
-          if (std::isnan(h)) continue;
-          diffs.push_back(new_blocks[i].height - h);
-          sum += diffs.back();
+        for (int bb = lo_b; bb < hi_b; ++bb) {
+          const double* oh = o.row(bb) + (lo_a - o.a0);
+          const double* nh = n.row(bb - sb) + (lo_a - sa - n.a0);
+          for (int k = 0; k < hi_a - lo_a; ++k) {
+            const double d = nh[k] - oh[k];
+            const bool pair = d == d;
+            diffs[count] = d;
+            count += pair;
+            sum += pair ? d : 0.0;
+          }
         }
-        if (diffs.size() < need) continue;
+        if (count < need) continue;
         // (h_new - mean_new) - (h_old - mean_old) = d - mean(d), d = h_new - h_old.
-        const double mean = sum / diffs.size();
+        const double mean = sum / count;
         double abs_sum = 0.0;
-        for (double d : diffs) abs_sum += std::abs(d - mean);
-        const double score = abs_sum / diffs.size();
+        for (std::size_t k = 0; k < count; ++k) abs_sum += std::abs(diffs[k] - mean);
+        const double score = abs_sum / count;
+        ++best.placements;
+        // The penalty is >= 0: a score no better than the second best cost changes neither.
+        if (best.valid && score >= second) continue;
         const Eigen::Vector2i shift(sa, sb);
         const PlanarPose pose = poseFromPlacement(old_grid, new_grid, q, shift);
         const PlanarPose motion = to_reference.compose(pose);
@@ -121,7 +145,6 @@ BlockMatch BlockMatcher::match(const std::vector<Block>& old_blocks, const GridP
                                    " (must be finite and >= 0) for motion (" + std::to_string(motion.x) + ", " +
                                    std::to_string(motion.y) + ", " + std::to_string(motion.yaw) + ")");
         const double cost = score + penalty;
-        ++best.placements;
         if (!best.valid || cost < best.cost) {
           if (best.valid) second = best.cost;
           best.valid = true;
@@ -130,7 +153,7 @@ BlockMatch BlockMatcher::match(const std::vector<Block>& old_blocks, const GridP
           best.score = score;
           best.cost = cost;
           best.height_offset = -mean;
-          best.overlap = diffs.size();
+          best.overlap = count;
           best.pose = pose;
           best.motion = motion;
         } else if (cost < second) {

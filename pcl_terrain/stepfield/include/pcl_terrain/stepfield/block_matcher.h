@@ -60,7 +60,10 @@ class BlockMatcher {
  public:
   /// \brief Matcher with amountOfMotionPrior() and the default overlap limits.
   BlockMatcher();
-  /// \brief Fewest overlapping blocks a placement needs (default 12); throws if 0.
+  /// \brief Fewest overlapping blocks a placement needs (default 8); throws if 0. An SR-3000 frame
+  /// of a Red stepfield keeps only 13-25 blocks (tall posts hide the rest), so consecutive frames
+  /// share 9-20; a wrong placement on a 5-level random field matches 8 blocks by chance with
+  /// odds of about (1/5)^7 each.
   void setMinOverlap(std::size_t n);
   /// \brief Fewest overlapping blocks a placement needs.
   std::size_t getMinOverlap() const { return min_overlap_; }
@@ -83,7 +86,7 @@ class BlockMatcher {
                    const PlanarPose& reference = PlanarPose{}) const;
 
  private:
-  std::size_t min_overlap_ = 12;
+  std::size_t min_overlap_ = 8;
   double min_overlap_fraction_ = 0.3;
   MotionPrior prior_;
 };
