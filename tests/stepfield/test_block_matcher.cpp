@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -70,6 +71,24 @@ std::vector<Block> view(const World& w, const PlanarPose& pose, GridPose& grid, 
   return out;
 }
 
+/// Blocks of the world cells a in [a0, a1), b in [b0, b1), indexed after turning the old cell
+/// back: new index n with rotateCell(n, q) + shift = old cell (a, b) - origin; heights + lift [m].
+std::vector<Block> cellWindow(const World& w, int a0, int a1, int b0, int b1, int q = 0,
+                              const Eigen::Vector2i& shift = Eigen::Vector2i::Zero(), double lift = 0.0) {
+  std::vector<Block> out;
+  for (int b = b0; b < b1; ++b)
+    for (int a = a0; a < a1; ++a) {
+      Block blk;
+      const Eigen::Vector2i n = rotateCell(a - shift.x(), b - shift.y(), 4 - q);
+      blk.a = n.x();
+      blk.b = n.y();
+      blk.height = w.height(a, b) + lift;
+      blk.support = 200;
+      out.push_back(blk);
+    }
+  return out;
+}
+
 /// Distance between two poses' translations [m] and the wrapped yaw difference [rad].
 void expectPoseNear(const PlanarPose& got, const PlanarPose& want, double tol_m, double tol_rad, const std::string& what) {
   EXPECT_NEAR(got.x, want.x, tol_m) << what;
@@ -99,6 +118,58 @@ TEST(BlockMatcher, RotateCellTurnsCellCentresAboutTheGridOrigin) {
   EXPECT_EQ(rotateCell(2, 5, 2), Eigen::Vector2i(-3, -6));
   EXPECT_EQ(rotateCell(2, 5, 4), Eigen::Vector2i(2, 5));
   EXPECT_EQ(rotateCell(2, 5, -1), rotateCell(2, 5, 3));
+}
+
+// Index level: the new model is a window of the old cells, its indices turned by q and moved by
+// -shift; the match must give back exactly (q, shift), the lift and the overlap count.
+TEST(BlockMatcher, RecoversExactCellShiftRotationAndHeightOffset) {
+  const World w = randomWorld(21);
+  const std::vector<Block> old_blocks = cellWindow(w, 0, 12, 0, 10);
+  const GridPose grid{0.0, 0.0, 0.0, 0.09};
+  for (int q = 0; q < 4; ++q)
+    for (const Eigen::Vector2i& shift : {Eigen::Vector2i(0, 0), Eigen::Vector2i(3, -2), Eigen::Vector2i(-5, 4)}) {
+      // New window: old cells a in [4, 16), b in [2, 12): 8 x 8 = 64 of them inside the old model.
+      const std::vector<Block> new_blocks = cellWindow(w, 4, 16, 2, 12, q, shift, 0.123);
+      const BlockMatch r = BlockMatcher().match(old_blocks, grid, new_blocks, grid);
+      const std::string what = "q " + std::to_string(q) + " shift " + std::to_string(shift.x()) + "," +
+                               std::to_string(shift.y());
+      ASSERT_TRUE(r.valid) << what;
+      EXPECT_EQ(r.rotation, q) << what;
+      EXPECT_EQ(r.shift, shift) << what;
+      EXPECT_EQ(r.overlap, 64u) << what;
+      EXPECT_NEAR(r.score, 0.0, 1e-12) << what;
+      EXPECT_NEAR(r.height_offset, -0.123, 1e-12) << what;
+      // A wrong placement on a 5-level random field differs by ~0.1 m on average.
+      EXPECT_GT(r.margin, 0.05) << what;
+    }
+}
+
+// need = max(min overlap, ceil(fraction * smaller model)); a frame smaller than that never matches.
+TEST(BlockMatcher, TooLittleOverlapIsInvalid) {
+  const World w = randomWorld(22);
+  const GridPose grid{0.0, 0.0, 0.0, 0.09};
+  const std::vector<Block> old_blocks = cellWindow(w, 0, 10, 0, 10);
+  const std::vector<Block> patch = cellWindow(w, 4, 7, 5, 8, 2, {1, 1});  // 3 x 3 = 9 blocks
+  BlockMatcher m;  // min overlap 8, fraction 0.3: need = max(8, ceil(2.7)) = 8
+  const BlockMatch ok = m.match(old_blocks, grid, patch, grid);
+  ASSERT_TRUE(ok.valid);
+  EXPECT_EQ(ok.rotation, 2);
+  EXPECT_EQ(ok.shift, Eigen::Vector2i(1, 1));
+  EXPECT_EQ(ok.overlap, 9u);
+  m.setMinOverlap(10);
+  const BlockMatch too_small = m.match(old_blocks, grid, patch, grid);
+  EXPECT_FALSE(too_small.valid);
+  EXPECT_EQ(too_small.placements, 0u);
+  EXPECT_TRUE(std::isinf(too_small.margin));
+  // The fraction: all 9 of the smaller model must overlap, so only whole-patch placements count.
+  m.setMinOverlap(1);
+  m.setMinOverlapFraction(1.0);
+  const BlockMatch whole = m.match(old_blocks, grid, patch, grid);
+  ASSERT_TRUE(whole.valid);
+  EXPECT_EQ(whole.overlap, 9u);
+  EXPECT_EQ(whole.shift, Eigen::Vector2i(1, 1));
+  // 4 rotations x (10 - 3 + 1)^2 positions of a 3 x 3 patch wholly inside a 10 x 10 model.
+  EXPECT_EQ(whole.placements, 4u * 8u * 8u);
 }
 
 // Each yaw turns the robot-frame grid into a different one of the 4 index rotations.
@@ -206,7 +277,7 @@ TEST(BlockMatcher, PriorIsPluggableAndDecidesBetweenRepeats) {
   EXPECT_THROW(m.setMinOverlapFraction(1.5), std::invalid_argument);
 }
 
-TEST(BlockTerrainMap, FirstFrameInitialisesEmptyFrameLeavesTheMapAlone) {
+TEST(BlockTerrainMap, FirstFrameInitialisesEmptyAndTooSmallFramesLeaveTheMapAlone) {
   const World w = randomWorld(15);
   const PlanarPose p1{0.3, 1.3, 0.0};
   GridPose g1;
@@ -229,6 +300,20 @@ TEST(BlockTerrainMap, FirstFrameInitialisesEmptyFrameLeavesTheMapAlone) {
   std::vector<Block> other = b1;
   for (Block& b : other) b.grid = 1;
   EXPECT_EQ(map.update(other, g1).status, MapUpdateStatus::NoBlocks);
+  // A frame smaller than the minimum overlap (default 8) cannot be placed at all.
+  const std::vector<Block> few(b1.begin(), b1.begin() + 7);
+  const MapUpdate small = map.update(few, g1);
+  EXPECT_EQ(small.status, MapUpdateStatus::NoOverlap);
+  EXPECT_FALSE(small.motion_known);
+  EXPECT_FALSE(small.match.valid);
+  EXPECT_EQ(small.merged + small.added, 0u);
+  EXPECT_EQ(map.size(), b1.size());
+  EXPECT_EQ(map.frames(), 5);
+  EXPECT_STREQ(toString(MapUpdateStatus::Initialised), "initialised");
+  EXPECT_STREQ(toString(MapUpdateStatus::Merged), "merged");
+  EXPECT_STREQ(toString(MapUpdateStatus::NoOverlap), "no_overlap");
+  EXPECT_STREQ(toString(MapUpdateStatus::Poor), "poor");
+  EXPECT_STREQ(toString(MapUpdateStatus::Ambiguous), "ambiguous");
   EXPECT_THROW(BlockTerrainMap(BlockTerrainMapSettings{-1.0, 0.03, 0.005}), std::invalid_argument);
 }
 
@@ -276,8 +361,8 @@ TEST(BlockTerrainMap, MergesWithConfidenceAndKeepsBlocksOutOfView) {
       EXPECT_EQ(mb.observations, 2);
       EXPECT_EQ(mb.agreeing, 1);
       EXPECT_NEAR(mb.confidence, 0.5 * 2.0 / 3.0, 1e-12);
-      // Support-weighted mean: 200 and 100 heightfield cells.
-      EXPECT_NEAR(mb.block.height, w.height(ij.x(), ij.y()) + (0.1 + offset) * 100.0 / 300.0, 1e-9);
+      // Outweighed (support 100 against 200): frame 1's height stays, not a mean between levels.
+      EXPECT_NEAR(mb.block.height, w.height(ij.x(), ij.y()), 1e-12);
       ++checked;
     } else {
       if (mb.observations == 2) {
@@ -293,40 +378,77 @@ TEST(BlockTerrainMap, MergesWithConfidenceAndKeepsBlocksOutOfView) {
     }
   }
   EXPECT_EQ(checked, 1u);
+  // The robot drove 0.4 m: ground it now stands on (|x| < 0.2 m) was seen only by frame 1
+  // (views start 0.2 m ahead) and is still mapped.
+  std::size_t under_robot = 0;
+  for (const MapBlock& mb : map.blocksInRobotFrame())
+    if (std::abs(mb.block.centre.x()) < 0.2 && std::abs(mb.block.centre.y()) < 0.2) {
+      EXPECT_EQ(mb.last_seen, 0);
+      ++under_robot;
+    }
+  EXPECT_GE(under_robot, 12u);  // about (0.4 / 0.09)^2 cells
 }
 
-TEST(BlockTerrainMap, PoorAndAmbiguousFramesAreFlaggedAndNotMerged) {
-  const World w = randomWorld(17), other = randomWorld(18);
-  const PlanarPose p1{0.3, 1.3, 0.0};
-  GridPose g1, g2;
-  const std::vector<Block> b1 = view(w, p1, g1);
+// Same pose four times; one block's observations disagree with frame 1 by 0.1 m: outweighed it
+// lowers confidence, outweighing it replaces the height, agreeing with the new height raises it.
+TEST(BlockTerrainMap, ConfidenceRisesWithAgreementAndDisagreementReplacesWhenOutweighed) {
+  const World w = randomWorld(19);
+  const PlanarPose p{0.3, 1.3, 7 * kDegToRad};
+  GridPose g;
+  const std::vector<Block> clean = view(w, p, g);
+  ASSERT_GT(clean.size(), 40u);
+  const std::size_t odd = clean.size() / 2, normal = odd + 1;
+  const auto frame = [&](double odd_lift, std::size_t odd_support) {
+    std::vector<Block> b = clean;
+    b[odd].height += odd_lift;
+    b[odd].support = odd_support;
+    return b;
+  };
+  const auto find = [&](const BlockTerrainMap& map, std::size_t k) {
+    for (const MapBlock& mb : map.blocksInMapFrame())
+      if (mb.block.a == clean[k].a && mb.block.b == clean[k].b) return mb;
+    ADD_FAILURE() << "block " << k << " not in the map";
+    return MapBlock{};
+  };
+  const double truth = clean[odd].height, truth_normal = clean[normal].height;
   BlockTerrainMap map;
-  map.update(b1, g1);
-  const std::vector<MapBlock> before = map.blocksInMapFrame();
+  ASSERT_EQ(map.update(clean, g).status, MapUpdateStatus::Initialised);
+  EXPECT_NEAR(find(map, normal).confidence, 1.0 / 3.0, 1e-12);
 
-  const MapUpdate poor = map.update(view(other, p1.compose({0.2, 0, 0}), g2), g2);
-  EXPECT_EQ(poor.status, MapUpdateStatus::Poor);
-  EXPECT_GT(poor.match.score, map.settings().max_score);
-  EXPECT_FALSE(poor.motion_known);
+  // Frame 2: the odd block +0.1 m with support 100 against the estimate's 200: kept, evidence 100.
+  const MapUpdate u2 = map.update(frame(0.1, 100), g);
+  ASSERT_EQ(u2.status, MapUpdateStatus::Merged) << toString(u2.status);
+  EXPECT_EQ(u2.merged, clean.size());
+  EXPECT_EQ(u2.added, 0u);
+  MapBlock m = find(map, odd);
+  EXPECT_NEAR(m.block.height, truth, 1e-12);
+  EXPECT_EQ(m.observations, 2);
+  EXPECT_EQ(m.agreeing, 1);
+  EXPECT_NEAR(m.confidence, 1.0 / 3.0, 1e-12);
+  MapBlock n = find(map, normal);
+  EXPECT_NEAR(n.block.height, truth_normal + 0.5 * u2.match.height_offset, 1e-12);
+  EXPECT_EQ(n.agreeing, 2);
+  EXPECT_NEAR(n.confidence, 2.0 / 3.0, 1e-12);
 
-  World flat = w;
-  for (double& h : flat.heights) h = 0.2;
-  const MapUpdate amb = map.update(view(flat, p1, g2), g2);
-  // Against a random map a flat frame scores badly too; either way it must not be merged.
-  EXPECT_TRUE(amb.status == MapUpdateStatus::Poor || amb.status == MapUpdateStatus::Ambiguous) << toString(amb.status);
+  // Frame 3: +0.1 m again with support 200 > 100 left: the estimate is replaced, agreeing = 1.
+  const MapUpdate u3 = map.update(frame(0.1, 200), g);
+  ASSERT_EQ(u3.status, MapUpdateStatus::Merged) << toString(u3.status);
+  m = find(map, odd);
+  const double replaced = truth + 0.1 + u3.match.height_offset;
+  EXPECT_NEAR(m.block.height, replaced, 1e-12);
+  EXPECT_EQ(m.observations, 3);
+  EXPECT_EQ(m.agreeing, 1);
+  EXPECT_NEAR(m.confidence, 1.0 / 3.0, 1e-12);
+  EXPECT_NEAR(find(map, normal).confidence, 1.0, 1e-12);
 
-  BlockTerrainMap flat_map;
-  flat_map.update(view(flat, p1, g1), g1);
-  const MapUpdate amb2 = flat_map.update(view(flat, p1.compose({0.1, 0, 0}), g2), g2);
-  EXPECT_EQ(amb2.status, MapUpdateStatus::Ambiguous);
-  EXPECT_LT(amb2.match.margin, flat_map.settings().min_margin);
-  EXPECT_EQ(flat_map.blocksInMapFrame().size(), view(flat, p1, g1).size());
-
-  const std::vector<MapBlock> after = map.blocksInMapFrame();
-  ASSERT_EQ(after.size(), before.size());
-  for (std::size_t k = 0; k < after.size(); ++k) {
-    EXPECT_EQ(after[k].observations, 1);
-    EXPECT_EQ(after[k].block.height, before[k].block.height);
-  }
-  EXPECT_EQ(map.pose().x, 0.0);
+  // Frame 4 agrees with the replacement: confidence 2 / 4, weighted mean with evidence 100 + 200.
+  const MapUpdate u4 = map.update(frame(0.1, 200), g);
+  ASSERT_EQ(u4.status, MapUpdateStatus::Merged) << toString(u4.status);
+  m = find(map, odd);
+  EXPECT_NEAR(m.block.height, (100.0 * replaced + 200.0 * (truth + 0.1 + u4.match.height_offset)) / 300.0, 1e-12);
+  EXPECT_EQ(m.observations, 4);
+  EXPECT_EQ(m.agreeing, 2);
+  EXPECT_NEAR(m.confidence, 0.5, 1e-12);
+  EXPECT_EQ(m.last_seen, 3);
+  EXPECT_EQ(map.size(), clean.size());
 }

@@ -71,13 +71,27 @@ void BlockTerrainMap::merge(const std::vector<Block>& blocks, int grid_index, in
     }
     Cell& c = it->second;
     ++c.observations;
-    if (std::abs(h - c.height) <= settings_.agreement_tolerance) ++c.agreeing;
-    c.height = (c.weight * c.height + w * h) / (c.weight + w);
-    c.weight += w;
-    c.spread = blk.spread;
-    c.support = blk.support;
     c.last_seen = frames_;
     ++result.merged;
+    if (std::abs(h - c.height) <= settings_.agreement_tolerance) {
+      // Agreeing: refine the estimate.
+      ++c.agreeing;
+      c.height = (c.weight * c.height + w * h) / (c.weight + w);
+      c.weight += w;
+      c.spread = blk.spread;
+      c.support = blk.support;
+    } else if (w <= c.weight) {
+      // Disagreeing but outweighed: averaging a different level in would give a height that no
+      // observation saw, so the estimate stays and the evidence for it shrinks (weighted majority vote).
+      c.weight -= w;
+    } else {
+      // Outweighs all the evidence left for the estimate: the observation becomes the estimate.
+      c.height = h;
+      c.weight = w - c.weight;
+      c.agreeing = 1;
+      c.spread = blk.spread;
+      c.support = blk.support;
+    }
   }
 }
 

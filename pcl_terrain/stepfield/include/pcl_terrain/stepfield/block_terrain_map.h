@@ -19,7 +19,8 @@ struct MapBlock {
   Block block;              ///< \brief centre, height, cell, theta, (a, b) in the frame asked for
   double confidence = 0.0;  ///< \brief agreeing / observations * min(1, observations / 3), in [0, 1]
   int observations = 0;     ///< \brief frames that saw the block
-  int agreeing = 0;         ///< \brief of those, frames within the agreement tolerance of the estimate
+  int agreeing = 0;         ///< \brief of those, frames that agreed (within the tolerance) with the current estimate
+                            ///< (reset to 1 when a disagreeing observation replaced the estimate)
   int last_seen = 0;        ///< \brief index of the last frame that saw it (0 = first update)
 };
 
@@ -59,8 +60,11 @@ struct BlockTerrainMapSettings {
 ///
 /// Every frame's blocks are matched against the whole map (not the previous frame), so the pose
 /// error is each frame's grid detection error and does not accumulate while the map is in view.
-/// Merged heights are support-weighted running means of the observations after the match's
-/// height offset; blocks out of view (including under the robot) stay in the map.
+/// Merge, per block, with the observation's height after the match's height offset and its
+/// heightfield support as weight: an observation within agreement_tolerance refines the
+/// support-weighted mean; a disagreeing one subtracts its weight from the estimate's and, if it
+/// outweighs what is left, replaces the estimate (a weighted majority vote, so one bad frame never
+/// leaves a height between two levels). Blocks out of view (including under the robot) stay.
 class BlockTerrainMap {
  public:
   /// \brief Empty map; throws std::invalid_argument for negative or non-finite limits.
@@ -96,7 +100,7 @@ class BlockTerrainMap {
 
  private:
   struct Cell {
-    double weight = 0.0;    // sum of observation weights (heightfield support)
+    double weight = 0.0;    // evidence for the estimate: agreeing supports minus disagreeing ones
     double height = 0.0;    // weighted mean [m], map frame
     double spread = 0.0;    // of the last observation [m]
     std::size_t support = 0;
