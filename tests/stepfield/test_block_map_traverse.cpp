@@ -11,8 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <random>
 
@@ -38,9 +40,15 @@ using namespace block_traverse_test;
 
 /// One traverse: the scene and motion seed, and the grid angle [deg] (near 0 the found grid angle
 /// wraps between 0 and 90 deg as the robot yaws, which the quarter-turn search must absorb).
+/// offset: the field's lateral offset [m] (the sim turns the field about its right-hand near
+/// corner, so at larger angles it must be moved right to stay under the robot's path).
+/// climb: the robot stands on the post under its reference point (ground z jumps by up to 0.4 m
+/// between frames, so every frame's heights are offset and the match's height offset must undo it).
 struct Traverse {
   std::uint64_t seed;
   const char* grid_angle_deg;
+  const char* offset = "0.02";
+  bool climb = false;
 };
 
 class BlockTerrainMapTraverse : public ::testing::TestWithParam<Traverse> {};
@@ -50,7 +58,7 @@ TEST_P(BlockTerrainMapTraverse, SimulatedRobotOverARandomStepfield) {
   const std::uint64_t seed = GetParam().seed;
   const sim::Scene scene = sim::makeScene("stepfield",
                                           {{"grid_angle", GetParam().grid_angle_deg}, {"distance", "0.3"}, {"nx", "40"},
-                                           {"ny", "24"}, {"offset", "0.02"}},
+                                           {"ny", "24"}, {"offset", GetParam().offset}},
                                           seed);
   const sim::Stepfield& field = scene.stepfields.at(0);
   const sim::Simulator simulator(sim::makeSensor("sr3000"));
@@ -71,6 +79,7 @@ TEST_P(BlockTerrainMapTraverse, SimulatedRobotOverARandomStepfield) {
   sim::RobotPose pose;  // on the floor (z = 0), the field's near edge 0.3 m ahead
   const int frames = 21;
   PlanarPose first, last_known;
+  double first_z = 0.0;  // map heights are above the first frame's ground [m]
   int merged = 0;
   double worst_step_m = 0, worst_step_deg = 0;
   for (int f = 0; f < frames; ++f) {
@@ -80,17 +89,27 @@ TEST_P(BlockTerrainMapTraverse, SimulatedRobotOverARandomStepfield) {
       pose.x = static_cast<float>(next.x);
       pose.y = static_cast<float>(next.y);
       pose.yaw = static_cast<float>(next.yaw);
+      if (GetParam().climb) pose.z = static_cast<float>(trueHeight(field, {next.x, next.y}));
     }
     const sim::Snapshot snap = simulator.render(scene, mount, pose, seed * 7919 + f);
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     pcl::copyPointCloud(snap.sensor_cloud, *cloud);
     const BlockExtraction ex = extractor.extract(cloud);
+    if (std::getenv("TRAVERSE_DEBUG")) {
+      const double true_theta = wrapPositive(field.yaw - pose.yaw, M_PI / 2);
+      std::printf("frame %2d pose (%.3f %.3f %.1f deg z %.2f) points %zu grids %zu", f, pose.x, pose.y, pose.yaw / kDeg,
+                  pose.z, cloud->size(), ex.grids.size());
+      for (const GridHypothesis& g : ex.grids)
+        std::printf(" [theta %.2f (true %.2f) support %zu]", g.pose.theta / kDeg, true_theta / kDeg, g.support);
+      std::printf("\n");
+    }
     ASSERT_TRUE(ex.found) << "frame " << f << ": " << ex.reason;
     const PlanarPose truth = toPlanar(pose);
     const MapUpdate u = map.update(ex.blocks, ex.grids.at(0).pose);
     if (f == 0) {
       ASSERT_EQ(u.status, MapUpdateStatus::Initialised);
       first = last_known = truth;
+      first_z = pose.z;
       continue;
     }
     std::printf("frame %2d: %-9s blocks %3zu overlap %3zu score %.4f margin %.4f", f, toString(u.status),
@@ -125,22 +144,29 @@ TEST_P(BlockTerrainMapTraverse, SimulatedRobotOverARandomStepfield) {
   // first pose), and the ground under the robot still in the map.
   std::size_t correct = 0, under_robot = 0;
   const std::vector<MapBlock> blocks = map.blocksInMapFrame();
-  for (const MapBlock& b : blocks)
-    correct += std::abs(b.block.height - trueHeight(field, first.apply(b.block.centre))) <= kHeightTolerance;
+  double sum_err = 0.0, max_err = 0.0;
+  for (const MapBlock& b : blocks) {
+    const double err = std::abs(b.block.height - trueHeight(field, first.apply(b.block.centre)) + first_z);
+    correct += err <= kHeightTolerance;
+    sum_err += err;
+    max_err = std::max(max_err, err);
+  }
   for (const MapBlock& b : map.blocksInRobotFrame())
     under_robot += std::abs(b.block.centre.x()) < 0.2 && std::abs(b.block.centre.y()) < 0.2;
   const double rate = blocks.empty() ? 0.0 : double(correct) / blocks.size();
   std::printf("merged %d / %d; worst step error %.1f mm %.2f deg; drift %.1f mm %.2f deg; %zu / %zu blocks within %.0f mm "
-              "(%.1f%%); %zu under the robot\n",
+              "(%.1f%%, mean |error| %.1f mm, max %.1f mm); %zu under the robot\n",
               merged, frames - 1, worst_step_m * 1000, worst_step_deg, drift_m * 1000, drift_deg, correct,
-              blocks.size(), kHeightTolerance * 1000, 100 * rate, under_robot);
+              blocks.size(), kHeightTolerance * 1000, 100 * rate, blocks.empty() ? 0.0 : 1000 * sum_err / blocks.size(),
+              1000 * max_err, under_robot);
   EXPECT_GE(rate, 0.95);
   EXPECT_GT(blocks.size(), 100u);  // 13-25 blocks a frame, about 1.2 new cells of depth a step
   EXPECT_GT(under_robot, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, BlockTerrainMapTraverse,
-                         ::testing::Values(Traverse{6, "17"}, Traverse{7, "1.5"}, Traverse{8, "-10"}),
+                         ::testing::Values(Traverse{6, "17"}, Traverse{7, "1.5"}, Traverse{8, "-10"},
+                                           Traverse{9, "25", "-0.6", true}),
                          [](const ::testing::TestParamInfo<Traverse>& info) {
-                           return "seed" + std::to_string(info.param.seed);
+                           return "seed" + std::to_string(info.param.seed) + (info.param.climb ? "_climbing" : "");
                          });
