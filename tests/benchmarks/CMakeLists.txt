@@ -23,3 +23,7 @@ endif()
 if(TARGET pcl_terrain_texton)
   pcl_terrain_add_benchmark(bench_texton SOURCES bench_texton.cpp DEPENDS pcl_terrain::texton)
 endif()
+# Block terrain map: brute-force matching of two 20x20 block models plus merge (issue 6).
+if(TARGET pcl_terrain_stepfield)
+  pcl_terrain_add_benchmark(bench_block_map SOURCES bench_block_map.cpp DEPENDS pcl_terrain::stepfield)
+endif()
