@@ -6,6 +6,7 @@
 // straightforwardly: every rotation and every shift of the full range, the old block under each new
 // block looked up in a std::map, the two centroids in one pass and the mean |difference| in a
 // second, the amount of motion as the weight, then a running-mean merge into the std::map.
+// BM_MatchAndMergeLargeMap: the same frame into a 120 x 120 map, with and without match_radius.
 // Argument: the minimum overlap fraction in percent (30 = the default; 0 = only the 8-block
 // minimum, so nearly every placement is scored: the worst case). Both sides use the same rule.
 #include <pcl_terrain/stepfield/block_matcher.h>
@@ -136,6 +137,38 @@ void BM_MatchAndMerge(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MatchAndMerge)->Arg(30)->Arg(0)->Unit(benchmark::kMillisecond);
+
+// A 20x20 frame into a map of about 120 x 120 blocks (10.8 m square, robot at its corner; the
+// 26 x 26 corner holds only the old model's 20 x 20, as the frame reaches past it): arg 1 matches
+// only the map blocks within the default match_radius (4 m), arg 0 the whole map.
+void BM_MatchAndMergeLargeMap(benchmark::State& state) {
+  const Models m = makeModels();
+  std::mt19937 rng(43);
+  std::uniform_real_distribution<double> level(0.0, 0.4);
+  std::vector<Block> big = m.old_blocks;  // keeps the 20 x 20 corner the frame matches
+  for (int b = 0; b < 120; ++b)
+    for (int a = 0; a < 120; ++a)
+      if (a >= kField || b >= kField) {  // the frame's cells beyond the 20 x 20 corner stay unmapped
+        Block o;
+        o.a = a;
+        o.b = b;
+        o.height = level(rng);
+        o.support = 200;
+        big.push_back(o);
+      }
+  BlockTerrainMapSettings settings;
+  if (state.range(0) == 0) settings.match_radius = 0.0;
+  BlockTerrainMap initial(settings);
+  initial.update(big, m.old_grid);
+  for (auto _ : state) {
+    BlockTerrainMap map = initial;
+    const MapUpdate u = map.update(m.new_blocks, m.new_grid);
+    if (u.status != MapUpdateStatus::Merged || u.match.rotation != 1 || u.match.shift != Eigen::Vector2i(3, 2))
+      state.SkipWithError("wrong match");
+    benchmark::DoNotOptimize(u);
+  }
+}
+BENCHMARK(BM_MatchAndMergeLargeMap)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 void BM_Match(benchmark::State& state) {
   const Models m = makeModels();

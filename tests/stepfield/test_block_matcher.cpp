@@ -315,6 +315,7 @@ TEST(BlockTerrainMap, FirstFrameInitialisesEmptyAndTooSmallFramesLeaveTheMapAlon
   EXPECT_STREQ(toString(MapUpdateStatus::Poor), "poor");
   EXPECT_STREQ(toString(MapUpdateStatus::Ambiguous), "ambiguous");
   EXPECT_THROW(BlockTerrainMap(BlockTerrainMapSettings{-1.0, 0.03, 0.005}), std::invalid_argument);
+  EXPECT_THROW(BlockTerrainMap(BlockTerrainMapSettings{0.025, 0.03, 0.005, -1.0}), std::invalid_argument);
 }
 
 TEST(BlockTerrainMap, MergesWithConfidenceAndKeepsBlocksOutOfView) {
@@ -451,4 +452,61 @@ TEST(BlockTerrainMap, ConfidenceRisesWithAgreementAndDisagreementReplacesWhenOut
   EXPECT_NEAR(m.confidence, 0.5, 1e-12);
   EXPECT_EQ(m.last_seen, 3);
   EXPECT_EQ(map.size(), clean.size());
+}
+
+// Only map blocks within match_radius of the last known pose take part in the matching.
+TEST(BlockTerrainMap, MatchRadiusLimitsTheMapBlocksMatched) {
+  const World w = randomWorld(23);
+  const PlanarPose p1{0.3, 1.3, 4 * kDegToRad}, p2 = p1.compose({0.3, 0.02, 2 * kDegToRad});
+  GridPose g1, g2;
+  const std::vector<Block> b1 = view(w, p1, g1), b2 = view(w, p2, g2);
+  std::size_t near = 0;  // frame-1 blocks within 0.3 m of the robot (views start 0.2 m ahead)
+  for (const Block& b : b1) near += b.centre.norm() <= 0.3;
+  ASSERT_LT(near, 8u);  // fewer than the minimum overlap
+  BlockTerrainMapSettings s;
+  s.match_radius = 0.3;
+  BlockTerrainMap narrow(s), wide;
+  narrow.update(b1, g1);
+  wide.update(b1, g1);
+  EXPECT_EQ(narrow.update(b2, g2).status, MapUpdateStatus::NoOverlap);
+  const MapUpdate u = wide.update(b2, g2);
+  ASSERT_EQ(u.status, MapUpdateStatus::Merged) << toString(u.status);
+  expectPoseNear(u.pose, p1.inverse().compose(p2), 1e-9, 1e-9, "wide");
+  EXPECT_EQ(narrow.size(), b1.size());  // blocks outside the radius are kept, only not matched
+}
+
+TEST(BlockTerrainMap, PoorAndAmbiguousFramesAreFlaggedAndNotMerged) {
+  const World w = randomWorld(17), other = randomWorld(18);
+  const PlanarPose p1{0.3, 1.3, 0.0};
+  GridPose g1, g2;
+  const std::vector<Block> b1 = view(w, p1, g1);
+  BlockTerrainMap map;
+  map.update(b1, g1);
+  const std::vector<MapBlock> before = map.blocksInMapFrame();
+
+  const MapUpdate poor = map.update(view(other, p1.compose({0.2, 0, 0}), g2), g2);
+  EXPECT_EQ(poor.status, MapUpdateStatus::Poor);
+  EXPECT_GT(poor.match.score, map.settings().max_score);
+  EXPECT_FALSE(poor.motion_known);
+
+  World flat = w;
+  for (double& h : flat.heights) h = 0.2;
+  const MapUpdate amb = map.update(view(flat, p1, g2), g2);
+  // Against a random map a flat frame scores badly too; either way it must not be merged.
+  EXPECT_TRUE(amb.status == MapUpdateStatus::Poor || amb.status == MapUpdateStatus::Ambiguous) << toString(amb.status);
+
+  BlockTerrainMap flat_map;
+  flat_map.update(view(flat, p1, g1), g1);
+  const MapUpdate amb2 = flat_map.update(view(flat, p1.compose({0.1, 0, 0}), g2), g2);
+  EXPECT_EQ(amb2.status, MapUpdateStatus::Ambiguous);
+  EXPECT_LT(amb2.match.margin, flat_map.settings().min_margin);
+  EXPECT_EQ(flat_map.blocksInMapFrame().size(), view(flat, p1, g1).size());
+
+  const std::vector<MapBlock> after = map.blocksInMapFrame();
+  ASSERT_EQ(after.size(), before.size());
+  for (std::size_t k = 0; k < after.size(); ++k) {
+    EXPECT_EQ(after[k].observations, 1);
+    EXPECT_EQ(after[k].block.height, before[k].block.height);
+  }
+  EXPECT_EQ(map.pose().x, 0.0);
 }

@@ -26,6 +26,7 @@ BlockTerrainMap::BlockTerrainMap(const BlockTerrainMapSettings& settings) : sett
   check(settings.agreement_tolerance, "agreement_tolerance");
   check(settings.max_score, "max_score");
   check(settings.min_margin, "min_margin");
+  check(settings.match_radius, "match_radius");
 }
 
 void BlockTerrainMap::clear() {
@@ -35,10 +36,12 @@ void BlockTerrainMap::clear() {
   frames_ = 0;
 }
 
-std::vector<Block> BlockTerrainMap::mapBlocks() const {
+std::vector<Block> BlockTerrainMap::mapBlocks(double radius) const {
   std::vector<Block> out;
   out.reserve(cells_.size());
+  const Eigen::Vector2d robot(pose_.x, pose_.y);
   for (const auto& kv : cells_) {
+    if (radius > 0.0 && (grid_.cellCentre(kv.first.first, kv.first.second) - robot).norm() > radius) continue;
     Block b;
     b.a = kv.first.first;
     b.b = kv.first.second;
@@ -118,7 +121,7 @@ MapUpdate BlockTerrainMap::update(const std::vector<Block>& blocks, const GridPo
     ++frames_;
     return r;
   }
-  r.match = matcher_.match(mapBlocks(), grid_, own, grid, pose_);
+  r.match = matcher_.match(mapBlocks(settings_.match_radius), grid_, own, grid, pose_);
   if (!r.match.valid) {
     r.status = MapUpdateStatus::NoOverlap;
   } else if (r.match.score > settings_.max_score) {

@@ -54,6 +54,10 @@ struct BlockTerrainMapSettings {
   double agreement_tolerance = 0.025;  ///< \brief |observation - estimate| counted as agreeing [m] (half the 50 mm level gap)
   double max_score = 0.03;             ///< \brief largest match score accepted [m]
   double min_margin = 0.005;           ///< \brief smallest margin to the second best placement accepted [m]
+  /// \brief Only map blocks within this distance of the last known robot pose are matched [m]; 0 = all.
+  /// Keeps the matching cost bounded as the map grows (the SR-3000 sees < 2.5 m ahead) and far
+  /// ground out of the search for repeats; the blocks stay in the map.
+  double match_radius = 4.0;
 };
 
 /// \brief Block terrain map in the map frame (the robot frame of the first frame with blocks).
@@ -108,7 +112,7 @@ class BlockTerrainMap {
   };
   void merge(const std::vector<Block>& blocks, int grid_index, int rotation, const Eigen::Vector2i& shift,
              double height_offset, MapUpdate& result);
-  std::vector<Block> mapBlocks() const;
+  std::vector<Block> mapBlocks(double radius) const;
   MapBlock toMapBlock(const Cell& c, const Eigen::Vector2d& centre, const GridPose& grid, const Eigen::Vector2i& ab) const;
 
   BlockTerrainMapSettings settings_;
