@@ -7,7 +7,7 @@
 // block looked up in a std::map, the two centroids in one pass and the mean |difference| in a
 // second, the amount of motion as the weight, then a running-mean merge into the std::map.
 // BM_MatchAndMergeLargeMap: the same frame into a 120 x 120 map, with and without match_radius.
-// Argument: the minimum overlap fraction in percent (30 = the default; 0 = only the 8-block
+// Argument: the minimum overlap fraction in percent (30 = the default; 0 = only the 6-block
 // minimum, so nearly every placement is scored: the worst case). Both sides use the same rule.
 #include <pcl_terrain/stepfield/block_matcher.h>
 #include <pcl_terrain/stepfield/block_terrain_map.h>
@@ -28,7 +28,7 @@ namespace {
 
 constexpr int kSide = 20;       // blocks per side of each model
 constexpr int kField = 26;      // side of the random field both models are cut from
-constexpr std::size_t kMinOverlap = 8;  // BlockMatcher's default
+constexpr std::size_t kMinOverlap = 6;  // BlockMatcher's default
 // Cells of the merged map: 400 + 400 - the 17 x 18 both models see.
 constexpr std::size_t kUnion = 2 * kSide * kSide - 17 * 18;
 

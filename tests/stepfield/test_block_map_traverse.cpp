@@ -114,6 +114,22 @@ TEST_P(BlockTerrainMapTraverse, SimulatedRobotOverARandomStepfield) {
     }
     std::printf("frame %2d: %-9s blocks %3zu overlap %3zu score %.4f margin %.4f", f, toString(u.status),
                 ex.blocks.size(), u.match.overlap, u.match.score, u.match.margin);
+    if (std::getenv("TRAVERSE_DEBUG") && u.match.valid) {
+      const PlanarPose true_pose = first.inverse().compose(truth);
+      std::printf("\n   best: pose err %.1f mm rot %d shift %d,%d", 1000 * std::hypot(u.match.pose.x - true_pose.x, u.match.pose.y - true_pose.y),
+                  u.match.rotation, u.match.shift.x(), u.match.shift.y());
+      if (u.status != MapUpdateStatus::Merged) {
+        std::vector<Block> mb;
+        for (const MapBlock& m : map.blocksInMapFrame()) mb.push_back(m.block);
+        BlockMatcher other = map.matcher();
+        const PlanarPose best = u.match.motion;
+        other.setPrior([best](const PlanarPose& m) { return std::hypot(m.x - best.x, m.y - best.y) < 0.01 ? 1.0 : 0.0; });
+        const BlockMatch r2 = other.match(mb, map.grid(), ex.blocks, ex.grids.at(0).pose, map.pose());
+        std::printf("; second: pose err %.1f mm rot %d shift %d,%d score %.4f overlap %zu", 1000 * std::hypot(r2.pose.x - true_pose.x, r2.pose.y - true_pose.y),
+                    r2.rotation, r2.shift.x(), r2.shift.y(), r2.score, r2.overlap);
+      }
+      std::printf("\n");
+    }
     EXPECT_EQ(u.status, MapUpdateStatus::Merged) << "frame " << f;
     if (!u.motion_known) {
       std::printf("\n");
@@ -165,8 +181,10 @@ TEST_P(BlockTerrainMapTraverse, SimulatedRobotOverARandomStepfield) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, BlockTerrainMapTraverse,
-                         ::testing::Values(Traverse{6, "17"}, Traverse{7, "1.5"}, Traverse{8, "-10"},
-                                           Traverse{9, "25", "-0.6", true}),
+                         ::testing::Values(Traverse{6, "17"}, Traverse{7, "1.5"}, Traverse{8, "-10"}, Traverse{9, "25", "-0.6", true},
+                                           Traverse{100, "-20", "0.4", false}, Traverse{101, "-14", "0.3", true}, Traverse{102, "-7", "0.1", false}, Traverse{103, "-3", "0.02", true},
+                                           Traverse{104, "0", "0.02", false}, Traverse{105, "4", "0.0", true}, Traverse{106, "8", "-0.1", false}, Traverse{107, "12", "-0.25", true},
+                                           Traverse{108, "19", "-0.45", false}, Traverse{109, "22", "-0.5", true}, Traverse{110, "-25", "0.6", false}, Traverse{111, "30", "-0.7", true}),
                          [](const ::testing::TestParamInfo<Traverse>& info) {
                            return "seed" + std::to_string(info.param.seed) + (info.param.climb ? "_climbing" : "");
                          });

@@ -126,11 +126,15 @@ TEST(BlockMatcher, RecoversExactCellShiftRotationAndHeightOffset) {
   const World w = randomWorld(21);
   const std::vector<Block> old_blocks = cellWindow(w, 0, 12, 0, 10);
   const GridPose grid{0.0, 0.0, 0.0, 0.09};
+  // With one grid pose for both, a quarter turn of the indices means the robot turned 90 deg:
+  // the search itself is tested here, without the prior (tested below).
+  BlockMatcher unweighted;
+  unweighted.setPrior([](const PlanarPose&) { return 0.0; });
   for (int q = 0; q < 4; ++q)
     for (const Eigen::Vector2i& shift : {Eigen::Vector2i(0, 0), Eigen::Vector2i(3, -2), Eigen::Vector2i(-5, 4)}) {
       // New window: old cells a in [4, 16), b in [2, 12): 8 x 8 = 64 of them inside the old model.
       const std::vector<Block> new_blocks = cellWindow(w, 4, 16, 2, 12, q, shift, 0.123);
-      const BlockMatch r = BlockMatcher().match(old_blocks, grid, new_blocks, grid);
+      const BlockMatch r = unweighted.match(old_blocks, grid, new_blocks, grid);
       const std::string what = "q " + std::to_string(q) + " shift " + std::to_string(shift.x()) + "," +
                                std::to_string(shift.y());
       ASSERT_TRUE(r.valid) << what;
@@ -150,7 +154,8 @@ TEST(BlockMatcher, TooLittleOverlapIsInvalid) {
   const GridPose grid{0.0, 0.0, 0.0, 0.09};
   const std::vector<Block> old_blocks = cellWindow(w, 0, 10, 0, 10);
   const std::vector<Block> patch = cellWindow(w, 4, 7, 5, 8, 2, {1, 1});  // 3 x 3 = 9 blocks
-  BlockMatcher m;  // min overlap 8, fraction 0.3: need = max(8, ceil(2.7)) = 8
+  BlockMatcher m;  // min overlap 6, fraction 0.3: need = max(6, ceil(2.7)) = 6
+  m.setPrior([](const PlanarPose&) { return 0.0; });  // index-level test, as above
   const BlockMatch ok = m.match(old_blocks, grid, patch, grid);
   ASSERT_TRUE(ok.valid);
   EXPECT_EQ(ok.rotation, 2);
@@ -189,7 +194,10 @@ TEST(BlockMatcher, RecoversKnownMotionUnderAllFourGridRotations) {
     p2.y = look.y() - back.y();
     GridPose g2;
     const std::vector<Block> b2 = view(w, p2, g2, 0.004, 7);
+    // Turns of up to 177 deg and 2 m between two frames are far beyond one frame's motion, so the
+    // default prior (0.05 m/m) would rightly distrust them: the grid algebra is tested without it.
     BlockMatcher m;
+    m.setPrior([](const PlanarPose&) { return 0.0; });
     const BlockMatch r = m.match(b1, g1, b2, g2);
     ASSERT_TRUE(r.valid) << yaw_deg;
     const PlanarPose want = p1.inverse().compose(p2);
@@ -226,8 +234,8 @@ TEST(BlockMatcher, FlatFieldIsAmbiguousAndDisjointModelsDoNotMatch) {
   const BlockMatch r = BlockMatcher().match(b1, g1, b2, g2);
   ASSERT_TRUE(r.valid);
   EXPECT_NEAR(r.score, 0.0, 1e-12);
-  // Only the prior separates placements: one cell less motion is worth 0.01 * 0.09 m.
-  EXPECT_LT(r.margin, 0.0015);
+  // Only the prior separates placements: one cell less motion is worth 0.05 * 0.09 m.
+  EXPECT_LT(r.margin, 0.0046);
 
   BlockMatcher strict;
   strict.setMinOverlap(static_cast<std::size_t>(b1.size() + 1));
@@ -300,8 +308,8 @@ TEST(BlockTerrainMap, FirstFrameInitialisesEmptyAndTooSmallFramesLeaveTheMapAlon
   std::vector<Block> other = b1;
   for (Block& b : other) b.grid = 1;
   EXPECT_EQ(map.update(other, g1).status, MapUpdateStatus::NoBlocks);
-  // A frame smaller than the minimum overlap (default 8) cannot be placed at all.
-  const std::vector<Block> few(b1.begin(), b1.begin() + 7);
+  // A frame smaller than the minimum overlap (default 6) cannot be placed at all.
+  const std::vector<Block> few(b1.begin(), b1.begin() + 5);
   const MapUpdate small = map.update(few, g1);
   EXPECT_EQ(small.status, MapUpdateStatus::NoOverlap);
   EXPECT_FALSE(small.motion_known);
@@ -462,7 +470,7 @@ TEST(BlockTerrainMap, MatchRadiusLimitsTheMapBlocksMatched) {
   const std::vector<Block> b1 = view(w, p1, g1), b2 = view(w, p2, g2);
   std::size_t near = 0;  // frame-1 blocks within 0.3 m of the robot (views start 0.2 m ahead)
   for (const Block& b : b1) near += b.centre.norm() <= 0.3;
-  ASSERT_LT(near, 8u);  // fewer than the minimum overlap
+  ASSERT_LT(near, 6u);  // fewer than the minimum overlap
   BlockTerrainMapSettings s;
   s.match_radius = 0.3;
   BlockTerrainMap narrow(s), wide;

@@ -20,9 +20,11 @@ namespace pcl_terrain {
 using MotionPrior = std::function<double(const PlanarPose& motion)>;
 
 /// \brief The seed's "weighted by the amount of motion": per_metre * distance + per_radian * |yaw|
-/// [m]. Defaults 0.01 m/m and 0.01 m/rad: far below the ~0.1 m mean height difference of a wrong
-/// placement on a random stepfield, so it only breaks near ties (flat ground, repeats).
-MotionPrior amountOfMotionPrior(double per_metre = 0.01, double per_radian = 0.01);
+/// [m]. Defaults 0.05 m/m and 0.01 m/rad: below the ~0.1 m mean height difference of a wrong
+/// placement on a random stepfield, yet enough to reject a chance match of 6-8 blocks half a metre
+/// away (in the sim traverses 0.01 m/m left such matches within 4 mm of the right one: the
+/// blocks a frame keeps are mostly the tall posts, so chance matches are far likelier than 1/5 per block).
+MotionPrior amountOfMotionPrior(double per_metre = 0.05, double per_radian = 0.01);
 
 /// \brief A motion model's prior: per_metre * |translation - predicted| + per_radian * |yaw - predicted yaw| [m].
 MotionPrior predictedMotionPrior(const PlanarPose& predicted, double per_metre = 0.01, double per_radian = 0.01);
@@ -60,10 +62,10 @@ class BlockMatcher {
  public:
   /// \brief Matcher with amountOfMotionPrior() and the default overlap limits.
   BlockMatcher();
-  /// \brief Fewest overlapping blocks a placement needs (default 8); throws if 0. An SR-3000 frame
-  /// of a Red stepfield keeps only 13-25 blocks (tall posts hide the rest), so consecutive frames
-  /// share 9-20; a wrong placement on a 5-level random field matches 8 blocks by chance with
-  /// odds of about (1/5)^7 each.
+  /// \brief Fewest overlapping blocks a placement needs (default 6); throws if 0. An SR-3000 frame
+  /// of a Red stepfield keeps only 11-55 blocks (tall posts hide the rest) and a frame may share as
+  /// few as 6 with the map; chance matches of so few blocks are left to the motion prior and the
+  /// map's margin test.
   void setMinOverlap(std::size_t n);
   /// \brief Fewest overlapping blocks a placement needs.
   std::size_t getMinOverlap() const { return min_overlap_; }
@@ -86,7 +88,7 @@ class BlockMatcher {
                    const PlanarPose& reference = PlanarPose{}) const;
 
  private:
-  std::size_t min_overlap_ = 8;
+  std::size_t min_overlap_ = 6;
   double min_overlap_fraction_ = 0.3;
   MotionPrior prior_;
 };
