@@ -19,7 +19,8 @@ struct MapBlock {
   Block block;              ///< \brief centre, height, cell, theta, (a, b) in the frame asked for
   double confidence = 0.0;  ///< \brief agreeing / observations * min(1, observations / 3), in [0, 1]
   int observations = 0;     ///< \brief frames that saw the block
-  int agreeing = 0;         ///< \brief of those, frames within the agreement tolerance of the estimate
+  int agreeing = 0;         ///< \brief of those, frames that agreed (within the tolerance) with the current estimate
+                            ///< (reset to 1 when a disagreeing observation replaced the estimate)
   int last_seen = 0;        ///< \brief index of the last frame that saw it (0 = first update)
 };
 
@@ -53,14 +54,21 @@ struct BlockTerrainMapSettings {
   double agreement_tolerance = 0.025;  ///< \brief |observation - estimate| counted as agreeing [m] (half the 50 mm level gap)
   double max_score = 0.03;             ///< \brief largest match score accepted [m]
   double min_margin = 0.005;           ///< \brief smallest margin to the second best placement accepted [m]
+  /// \brief Only map blocks within this distance of the last known robot pose are matched [m]; 0 = all.
+  /// Keeps the matching cost bounded as the map grows (the SR-3000 sees < 2.5 m ahead) and far
+  /// ground out of the search for repeats; the blocks stay in the map.
+  double match_radius = 4.0;
 };
 
 /// \brief Block terrain map in the map frame (the robot frame of the first frame with blocks).
 ///
 /// Every frame's blocks are matched against the whole map (not the previous frame), so the pose
 /// error is each frame's grid detection error and does not accumulate while the map is in view.
-/// Merged heights are support-weighted running means of the observations after the match's
-/// height offset; blocks out of view (including under the robot) stay in the map.
+/// Merge, per block, with the observation's height after the match's height offset and its
+/// heightfield support as weight: an observation within agreement_tolerance refines the
+/// support-weighted mean; a disagreeing one subtracts its weight from the estimate's and, if it
+/// outweighs what is left, replaces the estimate (a weighted majority vote, so one bad frame never
+/// leaves a height between two levels). Blocks out of view (including under the robot) stay.
 class BlockTerrainMap {
  public:
   /// \brief Empty map; throws std::invalid_argument for negative or non-finite limits.
@@ -96,7 +104,7 @@ class BlockTerrainMap {
 
  private:
   struct Cell {
-    double weight = 0.0;    // sum of observation weights (heightfield support)
+    double weight = 0.0;    // evidence for the estimate: agreeing supports minus disagreeing ones
     double height = 0.0;    // weighted mean [m], map frame
     double spread = 0.0;    // of the last observation [m]
     std::size_t support = 0;
@@ -104,7 +112,7 @@ class BlockTerrainMap {
   };
   void merge(const std::vector<Block>& blocks, int grid_index, int rotation, const Eigen::Vector2i& shift,
              double height_offset, MapUpdate& result);
-  std::vector<Block> mapBlocks() const;
+  std::vector<Block> mapBlocks(double radius) const;
   MapBlock toMapBlock(const Cell& c, const Eigen::Vector2d& centre, const GridPose& grid, const Eigen::Vector2i& ab) const;
 
   BlockTerrainMapSettings settings_;
