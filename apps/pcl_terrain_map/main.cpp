@@ -17,9 +17,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <set>
+#include <sstream>
 
 using namespace pcl_terrain;
 using namespace pcl_terrain::apps;
@@ -30,6 +32,13 @@ constexpr const char* kTool = "pcl_terrain_map";
 int usageError(const std::string& message) {
   std::cerr << kTool << ": " << message << "\nRun with --help for the options.\n";
   return 2;
+}
+
+// Shortest text that reads back as `v` (for defaults shown in --help).
+std::string formatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
 }
 
 int configError(const std::string& message) {
@@ -88,8 +97,9 @@ int main(int argc, char** argv) {
   std::string default_action, attitude_path, train_path, save_rules_path;
   BlockExtractionOptions extraction;
   BlockTerrainMapSettings map_settings;
-  std::size_t min_overlap = 12;
-  std::string motion_cost_text = "0.01,0.01";
+  // Defaults are the library's, so the tool and a BlockTerrainMap in user code agree.
+  std::size_t min_overlap = BlockMatcher().getMinOverlap();
+  std::string motion_cost_text = formatNumber(kDefaultMotionCostPerMetre) + "," + formatNumber(kDefaultMotionCostPerRadian);
   app.add_option("inputs", inputs, "PCD, PLY, KITTI .bin or NumPy .npy frames, or directories (searched recursively, in name order)")
       ->required();
   app.add_flag("--json", json, "Print one JSON object per frame (JSON Lines) instead of readable lines");
@@ -110,15 +120,21 @@ int main(int argc, char** argv) {
                  "temporary file");
   app.add_flag("--print-rules", print_rules, "Print the final rule tree in the seed's IF / EXCEPT / ELSE layout");
   addBlockExtractionOptions(app, extraction);
-  app.add_option("--max-score", map_settings.max_score, "Largest match score accepted [m] (default 0.03)");
-  app.add_option("--min-margin", map_settings.min_margin,
-                 "Smallest cost margin to the second best placement accepted [m] (default 0.005)");
+  // Defaults shown from the bound values (the library's), not retyped.
+  app.add_option("--max-score", map_settings.max_score, "Largest match score accepted [m]")->capture_default_str();
+  app.add_option("--min-margin", map_settings.min_margin, "Smallest cost margin to the second best placement accepted [m]")
+      ->capture_default_str();
   app.add_option("--agreement-tolerance", map_settings.agreement_tolerance,
-                 "A block observation within this of the map height agrees with it [m] (default 0.025)");
-  app.add_option("--min-overlap", min_overlap, "Fewest blocks a placement must share with the map (default 12)");
+                 "A block observation within this of the map height agrees with it [m]")
+      ->capture_default_str();
+  app.add_option("--match-radius", map_settings.match_radius,
+                 "Only map blocks within this of the last known pose are matched [m]; 0 = the whole map")
+      ->capture_default_str();
+  app.add_option("--min-overlap", min_overlap, "Fewest blocks a placement must share with the map")->capture_default_str();
   app.add_option("--motion-cost", motion_cost_text,
                  "The seed's motion weighting: penalty per metre and per radian of implied motion, M_PER_M,M_PER_RAD "
-                 "[m/m, m/rad] (default 0.01,0.01)");
+                 "[m/m, m/rad]")
+      ->capture_default_str();
   if (const std::optional<int> exit_code = parseCommandLine(app, argc, argv)) return *exit_code;
   const bool rules_given = rules_opt->count() > 0;
   if (!train_path.empty() && save_rules_path.empty()) {
@@ -134,6 +150,11 @@ int main(int argc, char** argv) {
     if (motion_cost.size() != 2 || motion_cost[0] < 0 || motion_cost[1] < 0)
       throw std::invalid_argument("--motion-cost: expected two numbers >= 0, M_PER_M,M_PER_RAD");
     if (min_overlap < 1) throw std::invalid_argument("--min-overlap must be >= 1");
+    for (const auto& [name, value] : {std::pair<const char*, double>{"--max-score", map_settings.max_score},
+                                      {"--min-margin", map_settings.min_margin},
+                                      {"--agreement-tolerance", map_settings.agreement_tolerance},
+                                      {"--match-radius", map_settings.match_radius}})
+      if (!(value >= 0) || !std::isfinite(value)) throw std::invalid_argument(std::string(name) + " must be finite and >= 0");
   } catch (const std::invalid_argument& e) {
     return usageError(e.what());
   }

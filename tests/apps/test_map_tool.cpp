@@ -74,7 +74,7 @@ TEST(MapTool, HelpDocumentsEveryOption) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   for (const char* option : {"--json", "--rules", "--default-action", "--detectors", "--attitude", "--train",
                              "--save-rules", "--print-rules", "--sensor-height", "--sensor-pitch", "--max-score",
-                             "--min-margin", "--agreement-tolerance", "--min-overlap", "--motion-cost"})
+                             "--min-margin", "--agreement-tolerance", "--match-radius", "--min-overlap", "--motion-cost"})
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
 }
 
@@ -232,6 +232,7 @@ TEST_F(MapToolTest, DetectorFileErrorsNameTheDetector) {
 TEST_F(MapToolTest, BadOptionsAreUsageErrors) {
   EXPECT_EQ(runTool(kMapTool, mapArgs({"--motion-cost", "0.01", mapSample(0)})).exit_code, 2);
   EXPECT_EQ(runTool(kMapTool, mapArgs({"--min-overlap", "0", mapSample(0)})).exit_code, 2);
+  EXPECT_EQ(runTool(kMapTool, mapArgs({"--max-score", "-0.1", mapSample(0)})).exit_code, 2);
   EXPECT_EQ(runTool(kMapTool, mapArgs({"--sensor-height", "-1", mapSample(0)})).exit_code, 2);
   const ToolRun run = runTool(kMapTool, mapArgs({"--train", path("t.jsonl"), mapSample(0)}));
   EXPECT_EQ(run.exit_code, 2);

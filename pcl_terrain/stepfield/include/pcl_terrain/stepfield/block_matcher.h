@@ -19,12 +19,18 @@ namespace pcl_terrain {
 /// smaller is more plausible.
 using MotionPrior = std::function<double(const PlanarPose& motion)>;
 
+/// \brief Default penalty of amountOfMotionPrior() per metre of implied translation [m/m].
+constexpr double kDefaultMotionCostPerMetre = 0.05;
+/// \brief Default penalty of amountOfMotionPrior() per radian of implied yaw [m/rad].
+constexpr double kDefaultMotionCostPerRadian = 0.01;
+
 /// \brief The seed's "weighted by the amount of motion": per_metre * distance + per_radian * |yaw|
 /// [m]. Defaults 0.05 m/m and 0.01 m/rad: below the ~0.1 m mean height difference of a wrong
 /// placement on a random stepfield, yet enough to reject a chance match of 6-8 blocks half a metre
 /// away (in the sim traverses 0.01 m/m left such matches within 4 mm of the right one: the
 /// blocks a frame keeps are mostly the tall posts, so chance matches are far likelier than 1/5 per block).
-MotionPrior amountOfMotionPrior(double per_metre = 0.05, double per_radian = 0.01);
+MotionPrior amountOfMotionPrior(double per_metre = kDefaultMotionCostPerMetre,
+                                double per_radian = kDefaultMotionCostPerRadian);
 
 /// \brief A motion model's prior: per_metre * |translation - predicted| + per_radian * |yaw - predicted yaw| [m].
 MotionPrior predictedMotionPrior(const PlanarPose& predicted, double per_metre = 0.01, double per_radian = 0.01);
