@@ -15,6 +15,14 @@ pcl_terrain_add_module(texton
     src/convolution.cpp
     src/fft_correlation.cpp
     src/spectral_pairs.cpp
+    src/texton_kernel.cpp
+    src/batch_fft.cpp
+    src/batch_fft_portable.cpp
+    src/batch_fft_avx2.cpp
+    src/nearest_portable.cpp
+    src/nearest_avx2.cpp
+    src/convolution_portable.cpp
+    src/convolution_avx2.cpp
     src/kmeans.cpp
     src/texton_dictionary.cpp
     src/texton_histogram.cpp
@@ -29,4 +37,8 @@ pcl_terrain_add_module(texton
     src/dataset.cpp
   PUBLIC_DEPENDS pcl_terrain::common
   PRIVATE_DEPENDS FLANN::FLANN ZLIB::ZLIB VTK::IOImage VTK::CommonCore VTK::CommonDataModel)
+# The AVX2 kernels are compiled for AVX2 in their own files and called only after a run-time CPU
+# check (texton_kernel.cpp); everything else stays at the baseline ISA (no -march flags).
+set_source_files_properties(src/batch_fft_avx2.cpp src/nearest_avx2.cpp src/convolution_avx2.cpp
+  PROPERTIES COMPILE_OPTIONS "-mavx2")
 vtk_module_autoinit(TARGETS pcl_terrain_texton MODULES VTK::IOImage VTK::CommonCore VTK::CommonDataModel)

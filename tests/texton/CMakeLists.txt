@@ -5,6 +5,7 @@ pcl_terrain_add_test(test_texton
     test_filter_bank.cpp
     test_convolution.cpp
     test_fast_paths.cpp
+    test_batch_fft.cpp
     test_kmeans.cpp
     test_texton_histogram.cpp
     test_histogram_distance.cpp

@@ -1,5 +1,6 @@
 // The fast image -> histogram path (cached FFT spectra, fused MR8 max, brute-force nearest
 // texton) against the path it replaced (applyLegacy, nearestFlann), which stays callable.
+#include <pcl_terrain/texton/convolution.h>
 #include <pcl_terrain/texton/filter_bank.h>
 #include <pcl_terrain/texton/kmeans.h>
 #include <pcl_terrain/texton/preprocess.h>
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 using namespace pcl_terrain::texton;
@@ -106,4 +108,84 @@ TEST(FastPaths, HistogramEqualsLegacyPath) {
   float l1 = 0.0f;
   for (std::size_t i = 0; i < old.size(); ++i) l1 += std::fabs(old[i] - fast[i]);
   EXPECT_LE(l1, 2.0f / static_cast<float>(idx.size()));  // at most one pixel moved bins
+}
+
+namespace {
+
+std::vector<TextonKernel> fastPathKernels() {
+  std::vector<TextonKernel> k{TextonKernel::Portable};
+  if (textonKernelSupported(TextonKernel::Avx2)) k.push_back(TextonKernel::Avx2);
+  return k;
+}
+
+}  // namespace
+
+// The register-blocked plan loops add the same taps in the same order as the plain ones: equal
+// bits, for every bank filter (dense and separable plans), on odd sizes and widths that are not a
+// multiple of 4 or 8 (the vector tails), 1-pixel images included.
+TEST(FastPaths, PlanKernelsEqualThePlainLoopsBitForBit) {
+  for (BankType t : {BankType::Seed15, BankType::MR8}) {
+    const FilterBank bank(t);
+    for (const auto& [w, h] : {std::pair{37, 29}, std::pair{1, 1}, std::pair{8, 3}, std::pair{45, 50}}) {
+      const GrayImage img = normaliseContrast(smoothRandomImage(w, h, 13u + w));
+      for (const Kernel& k : bank.kernels()) {
+        const ConvolutionPlan plan(k);
+        const GrayImage plain = plan.apply(img);
+        for (TextonKernel kernel : fastPathKernels()) {
+          std::vector<float> out(img.size(), -1.0f);
+          plan.applyTo(img, out.data(), kernel);
+          ASSERT_EQ(out, plain.data) << toString(t) << " " << w << "x" << h << " rank " << plan.rank() << " "
+                                     << toString(kernel);
+        }
+      }
+    }
+  }
+}
+
+// Every kernel gives the same responses (FFT lanes are independent) and the same nearest textons.
+TEST(FastPaths, PortableAndDispatchedKernelsAgreeBitForBit) {
+  const FilterBank bank(BankType::MR8);
+  for (const auto& [w, h] : {std::pair{61, 47}, std::pair{33, 9}}) {
+    const GrayImage img = normaliseContrast(smoothRandomImage(w, h, 21u + w));
+    const ResponseImage portable = bank.apply(img, true, TextonKernel::Portable);
+    EXPECT_LT(maxResponseDiff(portable, bank.applyLegacy(img, true)), 2e-5f);
+    const TextonDictionary dict = fastPathDictionary(portable, 37);  // 37 textons: not a multiple of any width
+    std::vector<int> pi, ai;
+    std::vector<float> pd, ad;
+    dict.nearest(portable, 1, pi, pd, TextonKernel::Portable);
+    for (TextonKernel kernel : fastPathKernels()) {
+      EXPECT_EQ(bank.apply(img, true, kernel).data, portable.data) << w << "x" << h << " " << toString(kernel);
+      dict.nearest(portable, 1, ai, ad, kernel);
+      EXPECT_EQ(ai, pi) << toString(kernel);
+      EXPECT_EQ(ad, pd) << toString(kernel);
+    }
+  }
+}
+
+// The pruned nearest search is exact: against a literal argmin (first index on ties) over every
+// texton, on pixel counts that leave a partial last vector, for every kernel.
+TEST(FastPaths, PrunedNearestEqualsLiteralArgmin) {
+  const FilterBank bank(BankType::Seed15);
+  const ResponseImage r = bank.apply(normaliseContrast(smoothRandomImage(23, 7, 31)), true);  // 161 px, 15 dims
+  const TextonDictionary dict = fastPathDictionary(r, 19);
+  for (TextonKernel kernel : fastPathKernels()) {
+    std::vector<int> idx;
+    std::vector<float> d2;
+    dict.nearest(r, 1, idx, d2, kernel);
+    ASSERT_EQ(idx.size(), r.pixels());
+    for (std::size_t p = 0; p < r.pixels(); ++p) {
+      int best = 0;
+      float bd = std::numeric_limits<float>::infinity();
+      for (int j = 0; j < dict.size(); ++j) {
+        float s = 0.0f;
+        for (int d = 0; d < r.dims; ++d) {
+          const float t = r.pixel(p)[d] - dict.centres()[static_cast<std::size_t>(j) * r.dims + d];
+          s += t * t;
+        }
+        if (s < bd) { bd = s; best = j; }
+      }
+      ASSERT_EQ(idx[p], best) << "pixel " << p << " " << toString(kernel);
+      ASSERT_EQ(d2[p], bd) << "pixel " << p;
+    }
+  }
 }

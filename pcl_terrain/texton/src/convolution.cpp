@@ -2,6 +2,8 @@
 
 #include <Eigen/SVD>
 
+#include "simd_kernels.h"
+
 #include <cmath>
 
 namespace pcl_terrain::texton {
@@ -95,11 +97,38 @@ ConvolutionPlan::ConvolutionPlan(const Kernel& kernel, double crop_tolerance, do
 
 GrayImage ConvolutionPlan::apply(const GrayImage& image) const {
   GrayImage out(image.width, image.height);
-  if (!image.empty()) applyTo(image, out.data.data());
+  if (!image.empty()) applyPlain(image, out.data.data());
   return out;
 }
 
-void ConvolutionPlan::applyTo(const GrayImage& image, float* o) const {
+void ConvolutionPlan::applyTo(const GrayImage& image, float* out, TextonKernel kernel) const {
+  if (image.empty()) return;
+  const int rx = width_ / 2, ry = height_ / 2;
+  thread_local std::vector<float> p, tmp;  // see applyPlain
+  int pw = 0;
+  pad(image, rx, ry, pw, p);
+  if (separable_) tmp.resize(static_cast<std::size_t>(image.height + 2 * ry) * image.width);
+  detail::PlanTaps taps;
+  taps.width = width_;
+  taps.height = height_;
+  taps.separable = separable_;
+  taps.dense = dense_.data();
+  // Pointers made per call, not stored: a copied plan would point into the original's terms.
+  std::vector<const float*> row_ptrs, col_ptrs;
+  for (std::size_t t = 0; t < rows_.size(); ++t) {
+    row_ptrs.push_back(rows_[t].data());
+    col_ptrs.push_back(cols_[t].data());
+  }
+  taps.terms = static_cast<int>(rows_.size());
+  taps.rows = row_ptrs.data();
+  taps.cols = col_ptrs.data();
+  if (resolveTextonKernel(kernel) == TextonKernel::Avx2)
+    detail::convolveAvx2(taps, p.data(), pw, image.width, image.height, tmp.data(), out);
+  else
+    detail::convolvePortable(taps, p.data(), pw, image.width, image.height, tmp.data(), out);
+}
+
+void ConvolutionPlan::applyPlain(const GrayImage& image, float* o) const {
   if (image.empty()) return;
   const int rx = width_ / 2, ry = height_ / 2, W = image.width, H = image.height;
   std::fill(o, o + image.size(), 0.0f);

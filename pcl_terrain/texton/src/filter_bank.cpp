@@ -123,7 +123,7 @@ std::vector<GrayImage> FilterBank::filterAll(const GrayImage& image) const {
   return out;
 }
 
-ResponseImage FilterBank::apply(const GrayImage& image, bool weber) const {
+ResponseImage FilterBank::apply(const GrayImage& image, bool weber, TextonKernel kernel) const {
   ResponseImage r;
   r.width = image.width;
   r.height = image.height;
@@ -160,7 +160,7 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber) const {
       fft.push_back(f);
       radius = std::max({radius, kernels_[f].width / 2, kernels_[f].height / 2});
     } else {
-      plans_[f].applyTo(image, plan_out.data());
+      plans_[f].applyTo(image, plan_out.data(), kernel);
       consume(f, plan_out.data());
     }
   }
@@ -189,7 +189,7 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber) const {
     sp->apply(image, [&](std::size_t i, const float* a, const float* b) {
       consume(fft[2 * i], a);
       if (b) consume(fft[2 * i + 1], b);
-    });
+    }, kernel);
   }
   if (mr8)
     for (int d = 0; d < 6; ++d) {

@@ -3,10 +3,11 @@
 /// \brief FFT correlation of one image with a fixed list of kernel pairs whose spectra are
 /// computed once per image size (private to the module; FilterBank caches one per size).
 
+#include <pcl_terrain/texton/batch_fft.h>
 #include <pcl_terrain/texton/filter_kernel.h>
 #include <pcl_terrain/texton/gray_image.h>
+#include <pcl_terrain/texton/texton_kernel.h>
 
-#include <complex>
 #include <functional>
 #include <vector>
 
@@ -14,13 +15,14 @@ namespace pcl_terrain::texton {
 
 /// \brief Same definition, borders and transform size as FftCorrelator, restructured for speed.
 ///
-/// Why: FftCorrelator transforms both kernels of a pair for every image, and its column passes
-/// gather with a stride of a whole row. Here (1) the pair spectra are made once per image size,
-/// pre-scaled by 1 / (nx ny) so the inverse needs no scaling pass; (2) spectra are kept
-/// transposed ([kx][ky]) so that every 1-D transform runs over contiguous memory, with one blocked
-/// transpose per 2-D transform; (3) rows that are all zero are not transformed, and the inverse's
-/// second pass runs only over the output rows. Each inverse still returns two real filters (real
-/// and imaginary part), as in FftCorrelator.
+/// Why: FftCorrelator transforms both kernels of a pair for every image, one scalar kissfft at a
+/// time with strided column gathers. Here (1) the pair spectra are made once per image size,
+/// pre-scaled by 1 / (nx ny) so the inverse needs no scaling pass; (2) every 1-D pass is a
+/// batchFft, vectorised across transforms, on split real/imaginary planes; (3) zero padding is never
+/// stored or read, the spectrum product is fused into the inverse's first read, and the inverse
+/// computes only the output columns' second pass and writes only output pixels, straight into
+/// the two output images. Each inverse still returns two real filters (real and imaginary part).
+/// Layouts: image spectrum and kernel spectra [kx][ky] (ky contiguous).
 class SpectralPairs {
  public:
   /// \brief One pair: a, and b or nullptr.
@@ -33,7 +35,7 @@ class SpectralPairs {
   SpectralPairs(int width, int height, int radius, const std::vector<Pair>& pairs);
 
   /// \brief Correlates image (of the prepared size) with every pair, in order.
-  void apply(const GrayImage& image, const Sink& sink) const;
+  void apply(const GrayImage& image, const Sink& sink, TextonKernel kernel = TextonKernel::Auto) const;
 
   /// \brief Image width [px] the spectra are for.
   int width() const { return width_; }
@@ -41,13 +43,15 @@ class SpectralPairs {
   int height() const { return height_; }
 
  private:
-  using Cf = std::complex<float>;
-  // Forward 2-D transform of a row-major ny x nx grid whose rows >= used_rows are taken as zero
-  // (never read); the result is transposed (nx x ny). buf is scratch of the same size.
-  void forward(std::vector<Cf>& grid, int used_rows, std::vector<Cf>& buf) const;
+  // 2-D forward transform of a rows x cols grid (row-major, stride cols; im may be null = real)
+  // whose zero padding up to ny_ x nx_ is implicit; result [kx][ky] into out_re / out_im.
+  // tmp_re / tmp_im: scratch of nx_ * ny_ floats each.
+  void forward(const float* re, const float* im, int rows, int cols, float* tmp_re, float* tmp_im, float* out_re,
+               float* out_im, TextonKernel kernel) const;
 
   int width_ = 0, height_ = 0, radius_ = 0, nx_ = 0, ny_ = 0;
-  std::vector<std::vector<Cf>> spectra_;  // one per pair, transposed, scaled by 1 / (nx ny)
+  BatchFftPlan plan_x_, plan_y_;
+  std::vector<std::vector<float>> spectra_re_, spectra_im_;  // one per pair, [kx][ky], scaled by 1 / (nx ny)
   std::vector<bool> has_b_;
 };
 

@@ -2,6 +2,8 @@
 
 #include <flann/flann.hpp>
 
+#include "simd_kernels.h"
+
 #include <algorithm>
 #include <limits>
 #include <stdexcept>
@@ -45,7 +47,7 @@ void TextonDictionary::setCentres(std::vector<float> centres, int dims) {
 }
 
 void TextonDictionary::nearest(const ResponseImage& responses, int knn, std::vector<int>& indices,
-                               std::vector<float>& squared_distances) const {
+                               std::vector<float>& squared_distances, TextonKernel kernel) const {
   indices.clear();
   squared_distances.clear();
   if (!index_ || responses.dims != dims_ || responses.pixels() == 0) return;
@@ -54,7 +56,7 @@ void TextonDictionary::nearest(const ResponseImage& responses, int knn, std::vec
   indices.resize(n * knn);
   squared_distances.resize(n * knn);
   if (knn == 1) {
-    nearestOne(responses, indices.data(), squared_distances.data());
+    nearestOne(responses, indices.data(), squared_distances.data(), kernel);
     return;
   }
   const int k = size(), blocks = padded_ / kBlock;
@@ -93,65 +95,16 @@ void TextonDictionary::nearest(const ResponseImage& responses, int knn, std::vec
   }
 }
 
-namespace {
-
-// Nearest of k textons (row-major c, D dims) for kBlock pixels transposed in x (D x kBlock).
-// Lanes are pixels, so the distance sums, the running minimum and its index all vectorise
-// across pixels (no horizontal argmin). DIMS > 0 fixes the dimension at compile time.
-template <int DIMS, int kBlock>
-void nearestBlock(const float* x, const float* c, int k, int dims, float* best_out, int* best_j_out) {
-  const int D = DIMS > 0 ? DIMS : dims;
-  // Local arrays: no aliasing with x or c, so the selects below if-convert and vectorise.
-  float best[kBlock];
-  int best_j[kBlock];
-  for (int l = 0; l < kBlock; ++l) {
-    best[l] = std::numeric_limits<float>::infinity();
-    best_j[l] = 0;
-  }
-  for (int j = 0; j < k; ++j, c += D) {
-    float acc[kBlock] = {};
-    for (int d = 0; d < D; ++d) {
-      const float cd = c[d];
-      const float* xd = x + d * kBlock;
-      // No complete unrolling: otherwise GCC vectorises across d (measured slower) instead of lanes.
-#pragma GCC unroll 1
-      for (int l = 0; l < kBlock; ++l) {
-        const float t = xd[l] - cd;
-        acc[l] += t * t;
-      }
-    }
-    for (int l = 0; l < kBlock; ++l) {
-      const bool closer = acc[l] < best[l];  // strict: ties keep the lower index
-      best[l] = closer ? acc[l] : best[l];
-      best_j[l] = closer ? j : best_j[l];
-    }
-  }
-  std::copy(best, best + kBlock, best_out);
-  std::copy(best_j, best_j + kBlock, best_j_out);
-}
-
-}  // namespace
-
-void TextonDictionary::nearestOne(const ResponseImage& responses, int* indices, float* squared_distances) const {
-  const std::size_t n = responses.pixels();
-  const int k = size(), dims = dims_;
-  auto block = dims == 8 ? &nearestBlock<8, kBlock> : dims == 15 ? &nearestBlock<15, kBlock>
-             : dims == 13 ? &nearestBlock<13, kBlock> : &nearestBlock<0, kBlock>;
-  std::vector<float> x(static_cast<std::size_t>(dims) * kBlock);
-  float best[kBlock];
-  int best_j[kBlock];
-  for (std::size_t p0 = 0; p0 < n; p0 += kBlock) {
-    const int lanes = static_cast<int>(std::min<std::size_t>(kBlock, n - p0));
-    for (int l = 0; l < kBlock; ++l) {
-      const float* src = responses.pixel(p0 + std::min(l, lanes - 1));  // tail lanes repeat the last pixel
-      for (int d = 0; d < dims; ++d) x[static_cast<std::size_t>(d) * kBlock + l] = src[d];
-    }
-    block(x.data(), centres_.data(), k, dims, best, best_j);
-    for (int l = 0; l < lanes; ++l) {
-      indices[p0 + l] = best_j[l];
-      squared_distances[p0 + l] = best[l];
-    }
-  }
+void TextonDictionary::nearestOne(const ResponseImage& responses, int* indices, float* squared_distances,
+                                   TextonKernel kernel) const {
+  thread_local std::vector<float> scratch;  // kept here: the AVX2 unit must not instantiate std::vector
+  scratch.resize(static_cast<std::size_t>(dims_) * 8);
+  const long n = static_cast<long>(responses.pixels());
+  if (resolveTextonKernel(kernel) == TextonKernel::Avx2)
+    detail::nearestAvx2(responses.data.data(), n, dims_, centres_.data(), size(), indices, squared_distances, scratch.data());
+  else
+    detail::nearestPortable(responses.data.data(), n, dims_, centres_.data(), size(), indices, squared_distances,
+                            scratch.data());
 }
 
 void TextonDictionary::nearestFlann(const ResponseImage& responses, int knn, std::vector<int>& indices,

@@ -5,6 +5,7 @@
 
 #include <pcl_terrain/texton/filter_kernel.h>
 #include <pcl_terrain/texton/gray_image.h>
+#include <pcl_terrain/texton/texton_kernel.h>
 
 #include <vector>
 
@@ -28,10 +29,12 @@ class ConvolutionPlan {
   /// \brief Plan for kernel with the stated relative L1 tolerances (dimensionless).
   explicit ConvolutionPlan(const Kernel& kernel, double crop_tolerance = 1e-5, double rank_tolerance = 1e-4);
 
-  /// \brief Filters image; the output has the input's size.
+  /// \brief Filters image; the output has the input's size. Plain loops, one pass over the output
+  /// per tap: the path before the speed work (FilterBank::applyLegacy) and the reference for applyTo.
   GrayImage apply(const GrayImage& image) const;
-  /// \brief The same into out (image.size() floats, overwritten), without allocating per call.
-  void applyTo(const GrayImage& image, float* out) const;
+  /// \brief The same into out (image.size() floats, overwritten), without allocating per call, with
+  /// the sums in SIMD registers (kernel chooses the instruction set); bit-identical to apply().
+  void applyTo(const GrayImage& image, float* out, TextonKernel kernel = TextonKernel::Auto) const;
 
   /// \brief Number of rank-1 terms used, 0 when the plan is a direct 2-D correlation.
   int rank() const { return separable_ ? static_cast<int>(cols_.size()) : 0; }
@@ -47,6 +50,7 @@ class ConvolutionPlan {
   bool separable_ = false;
   std::vector<float> dense_;                   // cropped kernel, row-major
   std::vector<std::vector<float>> rows_, cols_;  // rank-1 terms: k ~ sum cols_[i] rows_[i]^T
+  void applyPlain(const GrayImage& image, float* out) const;
 };
 
 }  // namespace pcl_terrain::texton

@@ -6,6 +6,7 @@
 #include <pcl_terrain/texton/convolution.h>
 #include <pcl_terrain/texton/filter_kernel.h>
 #include <pcl_terrain/texton/gray_image.h>
+#include <pcl_terrain/texton/texton_kernel.h>
 
 #include <memory>
 #include <string>
@@ -49,8 +50,8 @@ class FilterBank {
   /// The FFT filters' spectra are cached per image size (the last kCachedSizes sizes; copies of
   /// the bank share the cache, which is thread-safe); each filter output is reduced into the
   /// response vector as soon as it exists (MR8's max over orientations included) instead of
-  /// keeping every output image.
-  ResponseImage apply(const GrayImage& image, bool weber) const;
+  /// keeping every output image. kernel: the SIMD implementation (results are bit-identical for all).
+  ResponseImage apply(const GrayImage& image, bool weber, TextonKernel kernel = TextonKernel::Auto) const;
 
   /// \brief The same responses by the path before the speed work (filterAll(): every filter's
   /// output kept, one kernel transform per FFT pair). Kept as the benchmark baseline and the

@@ -3,6 +3,7 @@
 /// \brief The texton dictionary (k-means centres in response space) and nearest-texton queries by FLANN.
 
 #include <pcl_terrain/texton/gray_image.h>
+#include <pcl_terrain/texton/texton_kernel.h>
 
 #include <memory>
 #include <vector>
@@ -31,8 +32,10 @@ class TextonDictionary {
   /// \brief For each pixel the knn nearest textons, nearest first: indices and squared Euclidean
   /// distances (eq. 5.1), each pixels() * knn long. knn is clipped to size(). Exact brute force
   /// (why: for 100 textons of 8-15 dims a k-d tree visits most leaves anyway, and a loop over
-  /// the textons in blocks of kBlock vectorises); ties go to the lower index.
-  void nearest(const ResponseImage& responses, int knn, std::vector<int>& indices, std::vector<float>& squared_distances) const;
+  /// the textons in blocks of kBlock vectorises); ties go to the lower index. knn == 1 runs the
+  /// SIMD kernel `kernel` (lanes = pixels, exact partial-distance pruning; same result for every kernel).
+  void nearest(const ResponseImage& responses, int knn, std::vector<int>& indices, std::vector<float>& squared_distances,
+               TextonKernel kernel = TextonKernel::Auto) const;
   /// \brief The same through FLANN's exact k-d tree (the path before the speed work; the
   /// benchmark baseline and the tests' reference for nearest()).
   void nearestFlann(const ResponseImage& responses, int knn, std::vector<int>& indices,
@@ -41,8 +44,8 @@ class TextonDictionary {
  private:
   /// \brief Textons per block of the brute-force loop (a multiple of every SIMD width).
   static constexpr int kBlock = 16;
-  // knn == 1 (hard bins, texton maps), vectorised across pixels.
-  void nearestOne(const ResponseImage& responses, int* indices, float* squared_distances) const;
+  // knn == 1 (hard bins, texton maps): src/nearest_kernel.h, vectorised across pixels.
+  void nearestOne(const ResponseImage& responses, int* indices, float* squared_distances, TextonKernel kernel) const;
   struct Index;
   std::vector<float> centres_;
   std::vector<float> transposed_;  // dims x padded_, textons beyond size() far away

@@ -1,0 +1,26 @@
+#pragma once
+/// \file texton_kernel.h
+/// \brief Which SIMD implementation the texton module's hot loops (batched FFT, nearest texton)
+/// use, chosen at run time by CPU feature (the library itself is built without -march flags).
+
+namespace pcl_terrain::texton {
+
+/// \brief Implementation of the batched FFT and the nearest-texton search.
+///
+/// Every kernel does the same float operations in the same order on each lane (the project builds
+/// with -ffp-contract=off), so Portable and Avx2 give bit-identical results; they differ only in
+/// how many independent transforms / pixels one instruction handles (4 or 8).
+enum class TextonKernel {
+  Auto,      ///< the fastest one this CPU supports
+  Portable,  ///< GCC vector extensions at the baseline ISA (SSE2 on x86-64), 4 lanes
+  Avx2       ///< the same code compiled for AVX2, 8 lanes
+};
+
+/// \brief "auto", "portable", "avx2".
+const char* toString(TextonKernel k);
+/// \brief True if this CPU can run k (Auto and Portable always can).
+bool textonKernelSupported(TextonKernel k);
+/// \brief What Auto means here; an unsupported k falls back to Portable.
+TextonKernel resolveTextonKernel(TextonKernel k);
+
+}  // namespace pcl_terrain::texton

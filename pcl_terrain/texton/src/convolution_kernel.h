@@ -1,0 +1,93 @@
+#pragma once
+/// \file convolution_kernel.h
+/// \brief ConvolutionPlan's loops with the accumulators in registers, W pixels per vector,
+/// templated on W and included by one translation unit per instruction set. Internal linkage.
+///
+/// Why: the plain loops add one tap at a time into the whole output image (one pass over memory
+/// per tap, 100-200 taps per filter). Here each group of 4 W output pixels sums all its taps in
+/// registers and is stored once. The taps are added in the same order, starting from the same
+/// value, as in the plain loops, so the results are bit-identical to them (and to each other).
+
+#include "simd_kernels.h"
+#include "simd_lanes.h"
+
+namespace pcl_terrain::texton {
+namespace {
+
+template <int W>
+struct ConvolutionKernel {
+  using L = Lanes<W>;
+  using V = typename L::V;
+
+  // out[x] = init[x] + sum_t k[t] * src[x + t * step] for x in [0, count): init may be null (zero).
+  // k[t] == 0 taps are skipped when skip_zero (the dense loop did; the separable ones did not).
+  static void taps(const float* src, long step, const float* k, int n_taps, bool skip_zero, const float* init,
+                   float* out, int count) {
+    int x = 0;
+    for (; x + 4 * W <= count; x += 4 * W) {
+      V a0 = init ? L::load(init + x) : V{}, a1 = init ? L::load(init + x + W) : V{};
+      V a2 = init ? L::load(init + x + 2 * W) : V{}, a3 = init ? L::load(init + x + 3 * W) : V{};
+      const float* s = src + x;
+      for (int t = 0; t < n_taps; ++t, s += step) {
+        const float kv = k[t];
+        if (skip_zero && kv == 0.0f) continue;
+        a0 += L::load(s) * kv;
+        a1 += L::load(s + W) * kv;
+        a2 += L::load(s + 2 * W) * kv;
+        a3 += L::load(s + 3 * W) * kv;
+      }
+      L::store(out + x, a0);
+      L::store(out + x + W, a1);
+      L::store(out + x + 2 * W, a2);
+      L::store(out + x + 3 * W, a3);
+    }
+    for (; x + W <= count; x += W) {
+      V a = init ? L::load(init + x) : V{};
+      const float* s = src + x;
+      for (int t = 0; t < n_taps; ++t, s += step) {
+        const float kv = k[t];
+        if (skip_zero && kv == 0.0f) continue;
+        a += L::load(s) * kv;
+      }
+      L::store(out + x, a);
+    }
+    for (; x < count; ++x) {
+      float a = init ? init[x] : 0.0f;
+      const float* s = src + x;
+      for (int t = 0; t < n_taps; ++t, s += step) {
+        const float kv = k[t];
+        if (skip_zero && kv == 0.0f) continue;
+        a += *s * kv;
+      }
+      out[x] = a;
+    }
+  }
+
+  static void run(const detail::PlanTaps& plan, const float* padded, int pw, int width, int height, float* tmp,
+                  float* out) {
+    if (!plan.separable) {
+      // Dense: row by row of the kernel, each row a run of taps along x; rows accumulate in out.
+      for (int y = 0; y < height; ++y) {
+        float* o = out + static_cast<long>(y) * width;
+        for (int ky = 0; ky < plan.height; ++ky) {
+          const float* src = padded + static_cast<long>(y + ky) * pw;
+          taps(src, 1, plan.dense + static_cast<long>(ky) * plan.width, plan.width, true, ky == 0 ? nullptr : o, o, width);
+        }
+      }
+      return;
+    }
+    const int ph = height + plan.height - 1;
+    for (int t = 0; t < plan.terms; ++t) {
+      for (int y = 0; y < ph; ++y)
+        taps(padded + static_cast<long>(y) * pw, 1, plan.rows[t], plan.width, false, nullptr, tmp + static_cast<long>(y) * width,
+             width);
+      for (int y = 0; y < height; ++y) {
+        float* o = out + static_cast<long>(y) * width;
+        taps(tmp + static_cast<long>(y) * width, width, plan.cols[t], plan.height, false, t == 0 ? nullptr : o, o, width);
+      }
+    }
+  }
+};
+
+}  // namespace
+}  // namespace pcl_terrain::texton

@@ -1,0 +1,23 @@
+#include <pcl_terrain/texton/texton_kernel.h>
+
+namespace pcl_terrain::texton {
+
+const char* toString(TextonKernel k) {
+  switch (k) {
+    case TextonKernel::Auto: return "auto";
+    case TextonKernel::Portable: return "portable";
+    case TextonKernel::Avx2: return "avx2";
+  }
+  return "auto";
+}
+
+bool textonKernelSupported(TextonKernel k) {
+  return k != TextonKernel::Avx2 || __builtin_cpu_supports("avx2");
+}
+
+TextonKernel resolveTextonKernel(TextonKernel k) {
+  if (k == TextonKernel::Auto) k = TextonKernel::Avx2;
+  return textonKernelSupported(k) ? k : TextonKernel::Portable;
+}
+
+}  // namespace pcl_terrain::texton
