@@ -59,6 +59,32 @@ std::vector<Kernel> makeBank(BankType type) {
   return k;
 }
 
+// weberNormalise in float (the fast path): the double version's log1p per pixel was a tenth of
+// MR8's filter time. Differs from it by float rounding only (about 1e-6 relative).
+void weberNormaliseFloat(ResponseImage& responses) {
+  const std::size_t n = responses.pixels();
+  const int d = responses.dims;
+  for (std::size_t p = 0; p < n; ++p) {
+    float* f = responses.data.data() + p * d;
+    float l2 = 0.0f;
+    for (int i = 0; i < d; ++i) l2 += f[i] * f[i];
+    if (!(l2 > 0.0f)) continue;
+    float scale;
+    if (l2 < 1e30f) {
+      // log(1 + u) rather than log1p: glibc's float log1p is several times slower than its log,
+      // and the absolute error of log(1 + u) in float (about 6e-8) is what matters here.
+      const float L = std::sqrt(l2);
+      scale = std::log(1.0f + L / 0.03f) / L;
+    } else {  // a float square sum could overflow: the double formula
+      double dl2 = 0.0;
+      for (int i = 0; i < d; ++i) dl2 += static_cast<double>(f[i]) * f[i];
+      const double L = std::sqrt(dl2);
+      scale = static_cast<float>(std::log1p(L / 0.03) / L);
+    }
+    for (int i = 0; i < d; ++i) f[i] *= scale;
+  }
+}
+
 }  // namespace
 
 std::string toString(BankType type) {
@@ -155,9 +181,20 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber, TextonKernel
   std::vector<SpectralPairs::Pair> pairs;
   std::vector<std::size_t> fft;
   int radius = 0;
+  for (std::size_t f = 0; f < plans_.size(); ++f)
+    if (plans_[f].costPerPixel() > kFftThreshold) fft.push_back(f);
+  // An odd FFT count leaves the imaginary half of the last pair's transform unused: the costliest
+  // direct filter takes it for free (MR8: the sigma-10 Gaussian joins the LoG).
+  if (fft.size() % 2 == 1) {
+    std::size_t extra = plans_.size();
+    for (std::size_t f = 0; f < plans_.size(); ++f)
+      if (plans_[f].costPerPixel() <= kFftThreshold &&
+          (extra == plans_.size() || plans_[f].costPerPixel() > plans_[extra].costPerPixel()))
+        extra = f;
+    if (extra < plans_.size()) fft.push_back(extra);
+  }
   for (std::size_t f = 0; f < plans_.size(); ++f) {
-    if (plans_[f].costPerPixel() > kFftThreshold) {
-      fft.push_back(f);
+    if (std::find(fft.begin(), fft.end(), f) != fft.end()) {
       radius = std::max({radius, kernels_[f].width / 2, kernels_[f].height / 2});
     } else {
       plans_[f].applyTo(image, plan_out.data(), kernel);
@@ -196,7 +233,7 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber, TextonKernel
       const float* b = best.data() + static_cast<std::size_t>(d) * n;
       for (std::size_t p = 0; p < n; ++p) r.data[p * 8 + d] = b[p];
     }
-  if (weber) weberNormalise(r);
+  if (weber) weberNormaliseFloat(r);
   return r;
 }
 

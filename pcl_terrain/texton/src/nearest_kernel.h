@@ -5,8 +5,8 @@
 ///
 /// Exact pruning, no approximation: (1) each lane starts from the texton its lane chose in the
 /// previous block (neighbouring pixels usually share textons), so the running minimum is tight
-/// from the start; (2) after the first half of the dimensions, a texton whose partial sum already
-/// exceeds every lane's minimum is skipped. Partial sums of non-negative float terms never exceed
+/// from the start; (2) after the first half of the dimensions, a group of four textons whose partial sums
+/// already exceed every lane's minimum is skipped. Partial sums of non-negative float terms never exceed
 /// the full sum (rounding is monotone), so nothing that could win is skipped. Every distance that
 /// is kept is summed in dimension order, as the brute force did; ties go to the lower index.
 
@@ -30,6 +30,14 @@ struct NearestKernel {
       if (!m[l]) return false;
     return true;
 #endif
+  }
+
+  // Takes texton j where it is closer, or as close with a lower index (ties go to the lower index).
+  __attribute__((always_inline)) static inline void update(V acc, int j, V& best, I& best_j) {
+    const I jv = I{} + j;
+    const I closer = (acc < best) | ((acc == best) & (jv < best_j));
+    best = closer ? acc : best;
+    best_j = closer ? jv : best_j;
   }
 
   static float distance(const float* x, int lane, const float* c, int dims) {
@@ -63,22 +71,43 @@ struct NearestKernel {
       I best_j;
       __builtin_memcpy(&best, best0, sizeof best);
       __builtin_memcpy(&best_j, best_j0, sizeof best_j);
-      const float* c = centres;
-      for (int j = 0; j < k; ++j, c += dims) {
-        V acc{};
+      // Four textons at a time: four independent accumulator chains (one chain alone waits on
+      // the add latency every dimension); each distance is still summed in dimension order.
+      int j = 0;
+      for (; j + 4 <= k; j += 4) {
+        const float* c0 = centres + static_cast<long>(j) * dims;
+        const float *c1 = c0 + dims, *c2 = c1 + dims, *c3 = c2 + dims;
+        V a0{}, a1{}, a2{}, a3{};
         for (int d = 0; d < half; ++d) {
-          const V t = L::load(x + d * W) - c[d];
-          acc += t * t;
+          const V xd = L::load(x + d * W);
+          const V t0 = xd - c0[d], t1 = xd - c1[d], t2 = xd - c2[d], t3 = xd - c3[d];
+          a0 += t0 * t0;
+          a1 += t1 * t1;
+          a2 += t2 * t2;
+          a3 += t3 * t3;
         }
-        if (allTrue(acc > best)) continue;
+        if (allTrue((a0 > best) & (a1 > best) & (a2 > best) & (a3 > best))) continue;
         for (int d = half; d < dims; ++d) {
+          const V xd = L::load(x + d * W);
+          const V t0 = xd - c0[d], t1 = xd - c1[d], t2 = xd - c2[d], t3 = xd - c3[d];
+          a0 += t0 * t0;
+          a1 += t1 * t1;
+          a2 += t2 * t2;
+          a3 += t3 * t3;
+        }
+        update(a0, j, best, best_j);
+        update(a1, j + 1, best, best_j);
+        update(a2, j + 2, best, best_j);
+        update(a3, j + 3, best, best_j);
+      }
+      for (; j < k; ++j) {
+        const float* c = centres + static_cast<long>(j) * dims;
+        V acc{};
+        for (int d = 0; d < dims; ++d) {
           const V t = L::load(x + d * W) - c[d];
           acc += t * t;
         }
-        const I jv = I{} + j;
-        const I closer = (acc < best) | ((acc == best) & (jv < best_j));
-        best = closer ? acc : best;
-        best_j = closer ? jv : best_j;
+        update(acc, j, best, best_j);
       }
       __builtin_memcpy(best0, &best, sizeof best);
       __builtin_memcpy(best_j0, &best_j, sizeof best_j);
