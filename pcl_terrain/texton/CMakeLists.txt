@@ -37,8 +37,8 @@ pcl_terrain_add_module(texton
     src/dataset.cpp
   PUBLIC_DEPENDS pcl_terrain::common
   PRIVATE_DEPENDS FLANN::FLANN ZLIB::ZLIB VTK::IOImage VTK::CommonCore VTK::CommonDataModel)
-# The AVX2 kernels are compiled for AVX2 in their own files and called only after a run-time CPU
+# The AVX2 kernels are compiled for AVX2 and FMA in their own files and called only after a run-time CPU
 # check (texton_kernel.cpp); everything else stays at the baseline ISA (no -march flags).
 set_source_files_properties(src/batch_fft_avx2.cpp src/nearest_avx2.cpp src/convolution_avx2.cpp
-  PROPERTIES COMPILE_OPTIONS "-mavx2")
+  PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
 vtk_module_autoinit(TARGETS pcl_terrain_texton MODULES VTK::IOImage VTK::CommonCore VTK::CommonDataModel)

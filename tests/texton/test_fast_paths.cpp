@@ -112,6 +112,21 @@ TEST(FastPaths, HistogramEqualsLegacyPath) {
 
 namespace {
 
+// The literal argmin over every texton (first index on ties, nothing for a NaN): the reference.
+std::pair<int, float> literalNearestTexton(const ResponseImage& r, const TextonDictionary& dict, std::size_t p) {
+  int best = 0;
+  float bd = std::numeric_limits<float>::infinity();
+  for (int j = 0; j < dict.size(); ++j) {
+    float s = 0.0f;
+    for (int d = 0; d < r.dims; ++d) {
+      const float t = r.pixel(p)[d] - dict.centres()[static_cast<std::size_t>(j) * r.dims + d];
+      s += t * t;
+    }
+    if (s < bd) { bd = s; best = j; }
+  }
+  return {best, bd};
+}
+
 std::vector<TextonKernel> fastPathKernels() {
   std::vector<TextonKernel> k{TextonKernel::Portable};
   if (textonKernelSupported(TextonKernel::Avx2)) k.push_back(TextonKernel::Avx2);
@@ -174,18 +189,51 @@ TEST(FastPaths, PrunedNearestEqualsLiteralArgmin) {
     dict.nearest(r, 1, idx, d2, kernel);
     ASSERT_EQ(idx.size(), r.pixels());
     for (std::size_t p = 0; p < r.pixels(); ++p) {
-      int best = 0;
-      float bd = std::numeric_limits<float>::infinity();
-      for (int j = 0; j < dict.size(); ++j) {
-        float s = 0.0f;
-        for (int d = 0; d < r.dims; ++d) {
-          const float t = r.pixel(p)[d] - dict.centres()[static_cast<std::size_t>(j) * r.dims + d];
-          s += t * t;
-        }
-        if (s < bd) { bd = s; best = j; }
-      }
+      const auto [best, bd] = literalNearestTexton(r, dict, p);
       ASSERT_EQ(idx[p], best) << "pixel " << p << " " << toString(kernel);
       ASSERT_EQ(d2[p], bd) << "pixel " << p;
+    }
+  }
+}
+
+// The screen (|c|^2 - 2 x.c, fused on AVX2) must hand near ties and non-finite pixels to the
+// literal loop: exact duplicate textons (the lower index wins), pixels on textons (distance 0),
+// pixels halfway between two textons, NaN and infinite responses; 8 dims, 37 pixels.
+TEST(FastPaths, ScreenedNearestKeepsTiesAndNonFinitePixelsExact) {
+  std::mt19937 rng(3);
+  std::normal_distribution<float> g(0.0f, 1.0f);
+  const int dims = 8, k = 10;
+  std::vector<float> c(static_cast<std::size_t>(k) * dims);
+  for (auto& v : c) v = g(rng);
+  std::copy(c.begin() + 2 * dims, c.begin() + 3 * dims, c.begin() + 6 * dims);  // texton 6 == texton 2
+  TextonDictionary dict;
+  dict.setCentres(c, dims);
+  ResponseImage r;
+  r.width = 37;
+  r.height = 1;
+  r.dims = dims;
+  for (int j = 0; j < k; ++j) r.data.insert(r.data.end(), c.begin() + j * dims, c.begin() + (j + 1) * dims);
+  for (int j = 0; j + 1 < k; ++j)
+    for (int d = 0; d < dims; ++d) r.data.push_back(0.5f * (c[j * dims + d] + c[(j + 1) * dims + d]));
+  std::vector<float> bad(dims, 0.5f);
+  bad[3] = std::numeric_limits<float>::quiet_NaN();
+  r.data.insert(r.data.end(), bad.begin(), bad.end());
+  bad[3] = std::numeric_limits<float>::infinity();
+  r.data.insert(r.data.end(), bad.begin(), bad.end());
+  while (r.data.size() < r.pixels() * dims) r.data.push_back(g(rng));
+  for (TextonKernel kernel : fastPathKernels()) {
+    std::vector<int> idx;
+    std::vector<float> d2;
+    dict.nearest(r, 1, idx, d2, kernel);
+    ASSERT_EQ(idx.size(), r.pixels());
+    EXPECT_EQ(idx[6], 2) << toString(kernel);  // the duplicate's lower index
+    EXPECT_EQ(d2[6], 0.0f) << toString(kernel);
+    EXPECT_EQ(idx[19], 0) << toString(kernel);  // NaN matches nothing
+    EXPECT_EQ(d2[19], std::numeric_limits<float>::infinity()) << toString(kernel);
+    for (std::size_t p = 0; p < r.pixels(); ++p) {
+      const auto [best, bd] = literalNearestTexton(r, dict, p);
+      ASSERT_EQ(idx[p], best) << "pixel " << p << " " << toString(kernel);
+      ASSERT_EQ(d2[p], bd) << "pixel " << p << " " << toString(kernel);
     }
   }
 }

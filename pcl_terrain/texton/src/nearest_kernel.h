@@ -3,12 +3,17 @@
 /// \brief Exact nearest texton for every pixel, W pixels per vector (lanes = pixels), templated on
 /// W and included by one translation unit per instruction set. Internal linkage throughout.
 ///
-/// Exact pruning, no approximation: (1) each lane starts from the texton its lane chose in the
-/// previous block (neighbouring pixels usually share textons), so the running minimum is tight
-/// from the start; (2) after the first half of the dimensions, a group of four textons whose partial sums
-/// already exceed every lane's minimum is skipped. Partial sums of non-negative float terms never exceed
-/// the full sum (rounding is monotone), so nothing that could win is skipped. Every distance that
-/// is kept is summed in dimension order, as the brute force did; ties go to the lower index.
+/// Screen, then verify, so the result equals the literal brute force bit for bit:
+/// (1) screen every texton by a_j = |c_j|^2 - 2 x.c_j (|x - c_j|^2 minus |x|^2: one multiply-add
+///     per dimension, fused on AVX2+FMA, instead of a subtract, a multiply and an add), keeping each
+///     lane's smallest and second smallest a_j;
+/// (2) if the gap between them exceeds the rounding bound M below, the smallest is the brute
+///     force's winner: its distance is then summed exactly as the brute force does, (x_d - c_d)^2
+///     in dimension order;
+/// (3) otherwise (near ties, non-finite input) that pixel runs the literal brute force.
+/// Bound: |a^_j - a_j| <= delta = (D + 3.1) u (|x|^2 + max|c|^2) and the brute force's own rounding
+/// |d^_j - d_j| <= eta = 2 (D + 3.1) u (|x|^2 + max|c|^2) (u = 2^-24, D dims); a gap above
+/// 2 delta + 2 eta makes the screened winner's d^ strictly the smallest. M = 16 (D + 4) u (...) > that.
 
 #include "simd_lanes.h"
 
@@ -21,25 +26,7 @@ struct NearestKernel {
   using V = typename L::V;
   using I = typename L::I;
 
-  __attribute__((always_inline)) static inline bool allTrue(I m) {
-#if defined(__x86_64__) || defined(__i386__)
-    if constexpr (W == 8) return __builtin_ia32_movmskps256(reinterpret_cast<V>(m)) == 0xff;
-    else return __builtin_ia32_movmskps(reinterpret_cast<V>(m)) == 0xf;
-#else
-    for (int l = 0; l < W; ++l)
-      if (!m[l]) return false;
-    return true;
-#endif
-  }
-
-  // Takes texton j where it is closer, or as close with a lower index (ties go to the lower index).
-  __attribute__((always_inline)) static inline void update(V acc, int j, V& best, I& best_j) {
-    const I jv = I{} + j;
-    const I closer = (acc < best) | ((acc == best) & (jv < best_j));
-    best = closer ? acc : best;
-    best_j = closer ? jv : best_j;
-  }
-
+  // The brute force's distance for one lane: (x_d - c_d)^2 summed in dimension order.
   static float distance(const float* x, int lane, const float* c, int dims) {
     float acc = 0.0f;
     for (int d = 0; d < dims; ++d) {
@@ -49,75 +36,94 @@ struct NearestKernel {
     return acc;
   }
 
-  // responses: n pixels x dims (pixel-major); centres: k x dims; x: dims * W floats of scratch.
+  // The literal brute force for one lane (ties to the lower index; NaN matches nothing: texton 0 at
+  // infinity, as the plain loop gave).
+  static void bruteForce(const float* x, int lane, const float* centres, int k, int dims, int& index, float& d2) {
+    index = 0;
+    d2 = __builtin_inff();
+    for (int j = 0; j < k; ++j) {
+      const float s = distance(x, lane, centres + static_cast<long>(j) * dims, dims);
+      if (s < d2) {
+        d2 = s;
+        index = j;
+      }
+    }
+  }
+
+  __attribute__((always_inline)) static inline void screen(V a, int j, V& best, V& second, I& best_j) {
+    const I closer = a < best;
+    second = closer ? best : (a < second ? a : second);
+    best = closer ? a : best;
+    best_j = closer ? I{} + j : best_j;
+  }
+
+  // responses: n pixels x dims (pixel-major); centres: k x dims; scratch: dims * W + k floats.
   static void run(const float* responses, long n, int dims, const float* centres, int k, int* indices,
-                  float* squared_distances, float* x) {
-    const int half = dims / 2;
-    int guess[W];
-    for (int l = 0; l < W; ++l) guess[l] = 0;
+                  float* squared_distances, float* scratch) {
+    float* x = scratch;
+    float* cc = scratch + dims * W;
+    float cc_max = 0.0f;
+    for (int j = 0; j < k; ++j) {
+      const float* c = centres + static_cast<long>(j) * dims;
+      double s = 0.0;
+      for (int d = 0; d < dims; ++d) s += static_cast<double>(c[d]) * c[d];
+      cc[j] = static_cast<float>(s);
+      cc_max = cc[j] > cc_max ? cc[j] : cc_max;
+    }
+    const float margin_factor = 16.0f * static_cast<float>(dims + 4) * 5.9604645e-8f;
+    const V two = L::splat(2.0f);
     for (long p0 = 0; p0 < n; p0 += W) {
       const int lanes = n - p0 < W ? static_cast<int>(n - p0) : W;
       for (int l = 0; l < W; ++l) {
         const float* src = responses + (p0 + (l < lanes ? l : lanes - 1)) * dims;  // tail lanes repeat the last pixel
         for (int d = 0; d < dims; ++d) x[d * W + l] = src[d];
       }
-      float best0[W];
-      int best_j0[W];
-      for (int l = 0; l < W; ++l) {
-        best_j0[l] = guess[l];
-        best0[l] = distance(x, l, centres + static_cast<long>(guess[l]) * dims, dims);
+      V xx{};
+      for (int d = 0; d < dims; ++d) {
+        const V xd = L::load(x + d * W);
+        xx += xd * xd;
       }
-      V best;
-      I best_j;
-      __builtin_memcpy(&best, best0, sizeof best);
-      __builtin_memcpy(&best_j, best_j0, sizeof best_j);
-      // Four textons at a time: four independent accumulator chains (one chain alone waits on
-      // the add latency every dimension); each distance is still summed in dimension order.
+      V best = L::splat(__builtin_inff()), second = best;
+      I best_j{};
+      // Four textons at a time: four independent accumulator chains.
       int j = 0;
       for (; j + 4 <= k; j += 4) {
         const float* c0 = centres + static_cast<long>(j) * dims;
         const float *c1 = c0 + dims, *c2 = c1 + dims, *c3 = c2 + dims;
-        V a0{}, a1{}, a2{}, a3{};
-        for (int d = 0; d < half; ++d) {
+        V s0{}, s1{}, s2{}, s3{};
+        for (int d = 0; d < dims; ++d) {
           const V xd = L::load(x + d * W);
-          const V t0 = xd - c0[d], t1 = xd - c1[d], t2 = xd - c2[d], t3 = xd - c3[d];
-          a0 += t0 * t0;
-          a1 += t1 * t1;
-          a2 += t2 * t2;
-          a3 += t3 * t3;
+          s0 = L::fma(xd, L::splat(c0[d]), s0);
+          s1 = L::fma(xd, L::splat(c1[d]), s1);
+          s2 = L::fma(xd, L::splat(c2[d]), s2);
+          s3 = L::fma(xd, L::splat(c3[d]), s3);
         }
-        if (allTrue((a0 > best) & (a1 > best) & (a2 > best) & (a3 > best))) continue;
-        for (int d = half; d < dims; ++d) {
-          const V xd = L::load(x + d * W);
-          const V t0 = xd - c0[d], t1 = xd - c1[d], t2 = xd - c2[d], t3 = xd - c3[d];
-          a0 += t0 * t0;
-          a1 += t1 * t1;
-          a2 += t2 * t2;
-          a3 += t3 * t3;
-        }
-        update(a0, j, best, best_j);
-        update(a1, j + 1, best, best_j);
-        update(a2, j + 2, best, best_j);
-        update(a3, j + 3, best, best_j);
+        screen(L::fma(-two, s0, L::splat(cc[j])), j, best, second, best_j);
+        screen(L::fma(-two, s1, L::splat(cc[j + 1])), j + 1, best, second, best_j);
+        screen(L::fma(-two, s2, L::splat(cc[j + 2])), j + 2, best, second, best_j);
+        screen(L::fma(-two, s3, L::splat(cc[j + 3])), j + 3, best, second, best_j);
       }
       for (; j < k; ++j) {
         const float* c = centres + static_cast<long>(j) * dims;
-        V acc{};
-        for (int d = 0; d < dims; ++d) {
-          const V t = L::load(x + d * W) - c[d];
-          acc += t * t;
-        }
-        update(acc, j, best, best_j);
+        V s{};
+        for (int d = 0; d < dims; ++d) s = L::fma(L::load(x + d * W), L::splat(c[d]), s);
+        screen(L::fma(-two, s, L::splat(cc[j])), j, best, second, best_j);
       }
-      __builtin_memcpy(best0, &best, sizeof best);
-      __builtin_memcpy(best_j0, &best_j, sizeof best_j);
+      float b[W], s2[W], xx_l[W];
+      int bj[W];
+      __builtin_memcpy(b, &best, sizeof b);
+      __builtin_memcpy(s2, &second, sizeof s2);
+      __builtin_memcpy(xx_l, &xx, sizeof xx_l);
+      __builtin_memcpy(bj, &best_j, sizeof bj);
       for (int l = 0; l < lanes; ++l) {
-        // A non-finite response matches nothing: texton 0 at infinity, as the plain loop gave.
-        const bool nan = !(best0[l] == best0[l]);
-        indices[p0 + l] = nan ? 0 : best_j0[l];
-        squared_distances[p0 + l] = nan ? __builtin_inff() : best0[l];
+        const float margin = margin_factor * (xx_l[l] * 1.01f + cc_max);
+        if (s2[l] - b[l] > margin) {  // false for NaN / infinite inputs too
+          indices[p0 + l] = bj[l];
+          squared_distances[p0 + l] = distance(x, l, centres + static_cast<long>(bj[l]) * dims, dims);
+        } else {
+          bruteForce(x, l, centres, k, dims, indices[p0 + l], squared_distances[p0 + l]);
+        }
       }
-      for (int l = 0; l < W; ++l) guess[l] = best0[l] == best0[l] ? best_j0[l] : 0;
     }
   }
 };

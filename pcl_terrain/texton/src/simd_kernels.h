@@ -21,10 +21,10 @@ void convolvePortable(const PlanTaps& plan, const float* padded, int pw, int wid
 /// \brief The same with AVX2 (bit-identical).
 void convolveAvx2(const PlanTaps& plan, const float* padded, int pw, int width, int height, float* tmp, float* out);
 
-/// \brief Nearest of k textons (k x dims) for n pixels (n x dims); scratch: dims * 8 floats.
+/// \brief Nearest of k textons (k x dims) for n pixels (n x dims); scratch: dims * 8 + k floats.
 void nearestPortable(const float* responses, long n, int dims, const float* centres, int k, int* indices,
                      float* squared_distances, float* scratch);
-/// \brief The same, 8 pixels per AVX2 register (same results).
+/// \brief The same, 8 pixels per AVX2 register, screening with FMA (same results, see nearest_kernel.h).
 void nearestAvx2(const float* responses, long n, int dims, const float* centres, int k, int* indices,
                  float* squared_distances, float* scratch);
 

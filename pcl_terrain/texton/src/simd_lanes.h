@@ -9,6 +9,9 @@
 namespace pcl_terrain::texton {
 namespace {
 
+typedef float Float8 __attribute__((vector_size(32)));
+typedef float Float4 __attribute__((vector_size(16)));
+
 template <int W>
 struct Lanes {
   typedef float V __attribute__((vector_size(4 * W)));
@@ -21,6 +24,17 @@ struct Lanes {
   }
   __attribute__((always_inline)) static inline void store(float* p, V v) { __builtin_memcpy(p, &v, sizeof v); }
   __attribute__((always_inline)) static inline V splat(float s) { return V{} + s; }
+  /// a * b + c: one fused rounding where the unit is compiled with FMA (the AVX2 kernels), else two.
+  /// Only for code whose result is verified exactly afterwards (the nearest-texton screen):
+  /// everything else must round the same in every kernel.
+  template <class T>
+  __attribute__((always_inline)) static inline T fma(T a, T b, T c) {
+#if defined(__FMA__)
+    if constexpr (sizeof(T) == 32) return (T)__builtin_ia32_vfmaddps256((Float8)a, (Float8)b, (Float8)c);
+    if constexpr (sizeof(T) == 16) return (T)__builtin_ia32_vfmaddps((Float4)a, (Float4)b, (Float4)c);
+#endif
+    return a * b + c;
+  }
 };
 
 }  // namespace

@@ -98,7 +98,7 @@ void TextonDictionary::nearest(const ResponseImage& responses, int knn, std::vec
 void TextonDictionary::nearestOne(const ResponseImage& responses, int* indices, float* squared_distances,
                                    TextonKernel kernel) const {
   thread_local std::vector<float> scratch;  // kept here: the AVX2 unit must not instantiate std::vector
-  scratch.resize(static_cast<std::size_t>(dims_) * 8);
+  scratch.resize(static_cast<std::size_t>(dims_) * 8 + size());
   const long n = static_cast<long>(responses.pixels());
   if (resolveTextonKernel(kernel) == TextonKernel::Avx2)
     detail::nearestAvx2(responses.data.data(), n, dims_, centres_.data(), size(), indices, squared_distances, scratch.data());

@@ -12,7 +12,7 @@ const char* toString(TextonKernel k) {
 }
 
 bool textonKernelSupported(TextonKernel k) {
-  return k != TextonKernel::Avx2 || __builtin_cpu_supports("avx2");
+  return k != TextonKernel::Avx2 || (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
 }
 
 TextonKernel resolveTextonKernel(TextonKernel k) {
