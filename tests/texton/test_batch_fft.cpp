@@ -132,3 +132,54 @@ TEST(BatchFft, RefusesElementRangesOutsideTheTransform) {
   io.out_first = 1;
   EXPECT_THROW(batchFft(plan, false, io), std::invalid_argument);
 }
+
+// Blocked layouts ([t / 8][i][t % 8], the spectra's) read and write the same numbers as the plain
+// element-major layout [i][t], for a transform count that leaves the last block partial.
+TEST(BatchFft, BlockedLayoutsMatchThePlainOnes) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  const int n = 12, transforms = 20, blocks = 3;
+  std::vector<float> re(static_cast<std::size_t>(n) * transforms), im(re.size());
+  for (auto& v : re) v = u(rng);
+  for (auto& v : im) v = u(rng);
+  std::vector<float> bre(static_cast<std::size_t>(blocks) * 8 * n, 0.0f), bim(bre.size(), 0.0f);
+  for (int t = 0; t < transforms; ++t)
+    for (int i = 0; i < n; ++i) {
+      bre[(t / 8) * 8 * n + i * 8 + t % 8] = re[i * transforms + t];
+      bim[(t / 8) * 8 * n + i * 8 + t % 8] = im[i * transforms + t];
+    }
+  const BatchFftPlan plan(n);
+  for (TextonKernel k : batchFftKernels()) {
+    std::vector<float> pre(re.size(), -7.0f), pim(re.size(), -7.0f);
+    BatchFftIo plain = BatchFftIo::reading(transforms, re.data(), im.data(), 1, transforms, n);
+    plain.writing(pre.data(), pim.data(), 1, transforms, 0, n);
+    batchFft(plan, false, plain, k);
+    // Blocked in, plain out.
+    std::vector<float> qre(re.size(), -7.0f), qim(re.size(), -7.0f);
+    BatchFftIo in = BatchFftIo::reading(transforms, bre.data(), bim.data(), 1, 8, n);
+    in.in_block = 8;
+    in.in_block_stride = 8 * n;
+    in.writing(qre.data(), qim.data(), 1, transforms, 0, n);
+    batchFft(plan, false, in, k);
+    EXPECT_EQ(qre, pre) << toString(k);
+    EXPECT_EQ(qim, pim) << toString(k);
+    // Plain in, blocked out.
+    std::vector<float> ore(bre.size(), -7.0f), oim(bre.size(), -7.0f);
+    BatchFftIo out = BatchFftIo::reading(transforms, re.data(), im.data(), 1, transforms, n);
+    out.writing(ore.data(), oim.data(), 1, 8, 0, n);
+    out.out_block = 8;
+    out.out_block_stride = 8 * n;
+    batchFft(plan, false, out, k);
+    for (int t = 0; t < transforms; ++t)
+      for (int i = 0; i < n; ++i) {
+        ASSERT_EQ(ore[(t / 8) * 8 * n + i * 8 + t % 8], pre[i * transforms + t]) << "t " << t << " i " << i;
+        ASSERT_EQ(oim[(t / 8) * 8 * n + i * 8 + t % 8], pim[i * transforms + t]) << "t " << t << " i " << i;
+      }
+    EXPECT_EQ(ore[2 * 8 * n + 5], -7.0f) << "padding lanes of the last block are not written";
+  }
+  BatchFftIo bad = BatchFftIo::reading(transforms, re.data(), im.data(), 1, transforms, n);
+  bad.writing(bre.data(), bim.data(), 1, 4, 0, n);
+  bad.out_block = 4;
+  bad.out_block_stride = 4 * n;
+  EXPECT_THROW(batchFft(plan, false, bad), std::invalid_argument);
+}

@@ -42,6 +42,8 @@ void batchFft(const BatchFftPlan& plan, bool inverse, const BatchFftIo& io, Text
   if (io.transforms < 0 || io.in_count < 0 || io.in_count > n || io.out_first < 0 || io.out_count < 0 ||
       io.out_first + io.out_count > n)
     throw std::invalid_argument("batchFft: element range outside the transform of length " + std::to_string(n));
+  if (io.in_block % 8 != 0 || io.out_block % 8 != 0 || io.in_block < 0 || io.out_block < 0)
+    throw std::invalid_argument("batchFft: blocks must hold a multiple of 8 transforms");
   if (io.transforms == 0) return;
   // Scratch lives here, in the portable translation unit: the AVX2 unit must not instantiate
   // std::vector code the linker could share with portable callers.

@@ -19,6 +19,7 @@ template <int W>
 struct BatchFftKernel {
   using L = Lanes<W>;
   using V = typename L::V;
+  using I = typename L::I;
 
   // (a + ib)(c + id) written out, so every kernel rounds identically.
   __attribute__((always_inline)) static inline void cmul(V& re, V& im, V cr, V ci) {
@@ -136,19 +137,31 @@ struct BatchFftKernel {
   // Copies transforms t0 .. t0 + lanes - 1 into the scratch (element-major, W floats per element),
   // zero beyond in_count and in unused lanes, multiplying by the factor if there is one.
   static void gather(const BatchFftIo& io, int n, int t0, int lanes, float* re, float* im) {
-    const bool contiguous = io.in_lane == 1 && lanes == W;
+    const bool contiguous = io.in_lane == 1 && lanes == W && io.in_block % W == 0;
     const int count = io.in_count;
     for (int i = count; i < n; ++i) {
       L::store(re + static_cast<std::ptrdiff_t>(i) * W, V{});
       L::store(im + static_cast<std::ptrdiff_t>(i) * W, V{});
     }
     if (contiguous) {
-      for (int i = 0; i < count; ++i) {
-        const std::ptrdiff_t o = t0 + i * io.in_elem;
-        V r = L::load(io.in_re + o), m = io.in_im ? L::load(io.in_im + o) : V{};
-        if (io.mul_re) cmul(r, m, L::load(io.mul_re + o), L::load(io.mul_im + o));
-        L::store(re + static_cast<std::ptrdiff_t>(i) * W, r);
-        L::store(im + static_cast<std::ptrdiff_t>(i) * W, m);
+      // Pointers in locals: the stores below could alias io's fields otherwise.
+      const float *in_re = io.in_re + io.inOffset(t0), *in_im = io.in_im ? io.in_im + io.inOffset(t0) : nullptr;
+      const float *mul_re = io.mul_re ? io.mul_re + io.inOffset(t0) : nullptr, *mul_im = mul_re ? io.mul_im + io.inOffset(t0) : nullptr;
+      const std::ptrdiff_t elem = io.in_elem;
+      if (mul_re && in_im) {
+        for (int i = 0; i < count; ++i) {
+          V r = L::load(in_re + i * elem), m = L::load(in_im + i * elem);
+          cmul(r, m, L::load(mul_re + i * elem), L::load(mul_im + i * elem));
+          L::store(re + static_cast<std::ptrdiff_t>(i) * W, r);
+          L::store(im + static_cast<std::ptrdiff_t>(i) * W, m);
+        }
+      } else {
+        for (int i = 0; i < count; ++i) {
+          V r = L::load(in_re + i * elem), m = in_im ? L::load(in_im + i * elem) : V{};
+          if (mul_re) cmul(r, m, L::load(mul_re + i * elem), L::load(mul_im + i * elem));
+          L::store(re + static_cast<std::ptrdiff_t>(i) * W, r);
+          L::store(im + static_cast<std::ptrdiff_t>(i) * W, m);
+        }
       }
       return;
     }
@@ -158,7 +171,7 @@ struct BatchFftKernel {
         for (int i = 0; i < count; ++i) re[i * W + l] = im[i * W + l] = 0.0f;
         continue;
       }
-      const std::ptrdiff_t base = static_cast<std::ptrdiff_t>(t0 + l) * io.in_lane;
+      const std::ptrdiff_t base = io.inOffset(t0 + l);
       for (int i = 0; i < count; ++i) {
         const std::ptrdiff_t o = base + i * io.in_elem;
         float r = io.in_re[o], m = io.in_im ? io.in_im[o] : 0.0f;
@@ -174,19 +187,67 @@ struct BatchFftKernel {
     }
   }
 
+  // src: W vectors (element e at src + e W, one float per lane); writes lane l's W elements to
+  // out + base[l] + i.
+  static void transposeStore(const float* src, float* out, const std::ptrdiff_t* base, int i) {
+    V r[W];
+    for (int e = 0; e < W; ++e) r[e] = L::load(src + e * W);
+    if constexpr (W == 8) {
+      const I lo{0, 8, 1, 9, 4, 12, 5, 13}, hi{2, 10, 3, 11, 6, 14, 7, 15};
+      const I a{0, 1, 8, 9, 4, 5, 12, 13}, b{2, 3, 10, 11, 6, 7, 14, 15};
+      const I low{0, 1, 2, 3, 8, 9, 10, 11}, high{4, 5, 6, 7, 12, 13, 14, 15};
+      const V t0 = __builtin_shuffle(r[0], r[1], lo), t1 = __builtin_shuffle(r[0], r[1], hi);
+      const V t2 = __builtin_shuffle(r[2], r[3], lo), t3 = __builtin_shuffle(r[2], r[3], hi);
+      const V t4 = __builtin_shuffle(r[4], r[5], lo), t5 = __builtin_shuffle(r[4], r[5], hi);
+      const V t6 = __builtin_shuffle(r[6], r[7], lo), t7 = __builtin_shuffle(r[6], r[7], hi);
+      const V u0 = __builtin_shuffle(t0, t2, a), u1 = __builtin_shuffle(t0, t2, b);
+      const V u2 = __builtin_shuffle(t1, t3, a), u3 = __builtin_shuffle(t1, t3, b);
+      const V u4 = __builtin_shuffle(t4, t6, a), u5 = __builtin_shuffle(t4, t6, b);
+      const V u6 = __builtin_shuffle(t5, t7, a), u7 = __builtin_shuffle(t5, t7, b);
+      L::store(out + base[0] + i, __builtin_shuffle(u0, u4, low));
+      L::store(out + base[1] + i, __builtin_shuffle(u1, u5, low));
+      L::store(out + base[2] + i, __builtin_shuffle(u2, u6, low));
+      L::store(out + base[3] + i, __builtin_shuffle(u3, u7, low));
+      L::store(out + base[4] + i, __builtin_shuffle(u0, u4, high));
+      L::store(out + base[5] + i, __builtin_shuffle(u1, u5, high));
+      L::store(out + base[6] + i, __builtin_shuffle(u2, u6, high));
+      L::store(out + base[7] + i, __builtin_shuffle(u3, u7, high));
+    } else {
+      static_assert(W == 4, "4 or 8 lanes");
+      const I lo{0, 4, 1, 5}, hi{2, 6, 3, 7}, a{0, 1, 4, 5}, b{2, 3, 6, 7};
+      const V t0 = __builtin_shuffle(r[0], r[1], lo), t1 = __builtin_shuffle(r[0], r[1], hi);
+      const V t2 = __builtin_shuffle(r[2], r[3], lo), t3 = __builtin_shuffle(r[2], r[3], hi);
+      L::store(out + base[0] + i, __builtin_shuffle(t0, t2, a));
+      L::store(out + base[1] + i, __builtin_shuffle(t0, t2, b));
+      L::store(out + base[2] + i, __builtin_shuffle(t1, t3, a));
+      L::store(out + base[3] + i, __builtin_shuffle(t1, t3, b));
+    }
+  }
+
   static void scatter(const BatchFftIo& io, int t0, int lanes, const float* re, const float* im) {
     const int first = io.out_first, count = io.out_count;
-    if (io.out_lane == 1 && lanes == W) {
-      for (int i = 0; i < count; ++i) {
-        const std::ptrdiff_t o = t0 + i * io.out_elem, s = static_cast<std::ptrdiff_t>(first + i) * W;
-        L::store(io.out_re + o, L::load(re + s));
-        if (io.out_im) L::store(io.out_im + o, L::load(im + s));
-      }
+    if (io.out_lane == 1 && lanes == W && io.out_block % W == 0) {
+      float* out_re = io.out_re + io.outOffset(t0);
+      float* out_im = io.out_im ? io.out_im + io.outOffset(t0) : nullptr;
+      const std::ptrdiff_t elem = io.out_elem;
+      for (int i = 0; i < count; ++i) L::store(out_re + i * elem, L::load(re + static_cast<std::ptrdiff_t>(first + i) * W));
+      if (out_im)
+        for (int i = 0; i < count; ++i) L::store(out_im + i * elem, L::load(im + static_cast<std::ptrdiff_t>(first + i) * W));
       return;
     }
+    int done = 0;
+    if (io.out_elem == 1 && lanes == W) {
+      // Transposing write, W x W floats at a time in registers (the inverse's first pass).
+      std::ptrdiff_t base[W];
+      for (int l = 0; l < W; ++l) base[l] = io.outOffset(t0 + l);
+      for (; done + W <= count; done += W) {
+        transposeStore(re + static_cast<std::ptrdiff_t>(first + done) * W, io.out_re, base, done);
+        if (io.out_im) transposeStore(im + static_cast<std::ptrdiff_t>(first + done) * W, io.out_im, base, done);
+      }
+    }
     for (int l = 0; l < lanes; ++l) {
-      const std::ptrdiff_t base = static_cast<std::ptrdiff_t>(t0 + l) * io.out_lane;
-      for (int i = 0; i < count; ++i) {
+      const std::ptrdiff_t base = io.outOffset(t0 + l);
+      for (int i = done; i < count; ++i) {
         const std::ptrdiff_t o = base + i * io.out_elem;
         io.out_re[o] = re[(first + i) * W + l];
         if (io.out_im) io.out_im[o] = im[(first + i) * W + l];

@@ -22,9 +22,11 @@ void SpectralPairs::forward(const float* re, const float* im, int rows, int cols
   BatchFftIo a = BatchFftIo::reading(cols, re, im, 1, cols, rows);
   a.writing(tmp_re, tmp_im, ny_, 1, 0, ny_);
   batchFft(plan_y_, false, a, kernel);
-  // Along x for each ky (lanes = ky, contiguous), into out[kx][ky].
+  // Along x for each ky (lanes = ky, contiguous), into out[ky / 8][kx][ky % 8].
   BatchFftIo b = BatchFftIo::reading(ny_, tmp_re, tmp_im, 1, ny_, cols);
-  b.writing(out_re, out_im, 1, ny_, 0, nx_);
+  b.writing(out_re, out_im, 1, kBlock, 0, nx_);
+  b.out_block = kBlock;
+  b.out_block_stride = static_cast<std::ptrdiff_t>(kBlock) * nx_;
   batchFft(plan_x_, false, b, kernel);
 }
 
@@ -39,6 +41,7 @@ SpectralPairs::SpectralPairs(int width, int height, int radius, const std::vecto
   const std::size_t n = static_cast<std::size_t>(nx_) * ny_;
   const float scale = 1.0f / static_cast<float>(n);
   std::vector<float> q_re(n), q_im(n), t_re(n), t_im(n);
+  const std::size_t spectrum = spectrumSize();
   for (const auto& [a, b] : pairs) {
     for (const Kernel* k : {a, b})
       if (k && (k->width > 2 * radius_ + 1 || k->height > 2 * radius_ + 1))
@@ -57,7 +60,7 @@ SpectralPairs::SpectralPairs(int width, int height, int radius, const std::vecto
     };
     place(*a, q_re);
     if (b) place(*b, q_im);
-    std::vector<float> s_re(n), s_im(n);
+    std::vector<float> s_re(spectrum), s_im(spectrum);
     forward(q_re.data(), q_im.data(), ny_, nx_, t_re.data(), t_im.data(), s_re.data(), s_im.data(), TextonKernel::Auto);
     spectra_re_.push_back(std::move(s_re));
     spectra_im_.push_back(std::move(s_im));
@@ -76,8 +79,8 @@ void SpectralPairs::apply(const GrayImage& image, const Sink& sink, TextonKernel
   padded.resize(static_cast<std::size_t>(pw) * ph);
   t_re.resize(n);
   t_im.resize(n);
-  s_re.resize(n);
-  s_im.resize(n);
+  s_re.resize(spectrumSize());
+  s_im.resize(spectrumSize());
   // Mirrored padding of exactly radius; zeros beyond are implicit (they never reach an output pixel).
   std::vector<int> xs(pw);
   for (int x = 0; x < pw; ++x) xs[x] = reflect(x - radius_, width_);
@@ -96,7 +99,9 @@ void SpectralPairs::apply(const GrayImage& image, const Sink& sink, TextonKernel
   for (std::size_t i = 0; i < spectra_re_.size(); ++i) {
     // Inverse along kx for every ky (lanes = ky), the product with the kernel spectrum taken as it
     // is read; keep only the output columns x in [radius, radius + width), as p[ky][x - radius].
-    BatchFftIo a = BatchFftIo::reading(ny_, s_re.data(), s_im.data(), 1, ny_, nx_);
+    BatchFftIo a = BatchFftIo::reading(ny_, s_re.data(), s_im.data(), 1, kBlock, nx_);
+    a.in_block = kBlock;
+    a.in_block_stride = static_cast<std::ptrdiff_t>(kBlock) * nx_;
     a.mul_re = spectra_re_[i].data();
     a.mul_im = spectra_im_[i].data();
     a.writing(p_re.data(), p_im.data(), width_, 1, radius_, width_);

@@ -22,7 +22,8 @@ namespace pcl_terrain::texton {
 /// stored or read, the spectrum product is fused into the inverse's first read, and the inverse
 /// computes only the output columns' second pass and writes only output pixels, straight into
 /// the two output images. Each inverse still returns two real filters (real and imaginary part).
-/// Layouts: image spectrum and kernel spectra [kx][ky] (ky contiguous).
+/// Layouts: image spectrum and kernel spectra [ky / 8][kx][ky % 8] (blocks of 8 ky, so each
+/// batch of the inverse's first pass reads them as one sequential stream; see BatchFftIo).
 class SpectralPairs {
  public:
   /// \brief One pair: a, and b or nullptr.
@@ -44,14 +45,18 @@ class SpectralPairs {
 
  private:
   // 2-D forward transform of a rows x cols grid (row-major, stride cols; im may be null = real)
-  // whose zero padding up to ny_ x nx_ is implicit; result [kx][ky] into out_re / out_im.
+  // whose zero padding up to ny_ x nx_ is implicit; result [ky / 8][kx][ky % 8] into out_re / out_im (spectrumSize() floats each).
   // tmp_re / tmp_im: scratch of nx_ * ny_ floats each.
   void forward(const float* re, const float* im, int rows, int cols, float* tmp_re, float* tmp_im, float* out_re,
                float* out_im, TextonKernel kernel) const;
 
+  // ky per spectrum block; floats per blocked spectrum plane (the last block padded to kBlock ky).
+  static constexpr int kBlock = 8;
+  std::size_t spectrumSize() const { return static_cast<std::size_t>((ny_ + kBlock - 1) / kBlock) * kBlock * nx_; }
+
   int width_ = 0, height_ = 0, radius_ = 0, nx_ = 0, ny_ = 0;
   BatchFftPlan plan_x_, plan_y_;
-  std::vector<std::vector<float>> spectra_re_, spectra_im_;  // one per pair, [kx][ky], scaled by 1 / (nx ny)
+  std::vector<std::vector<float>> spectra_re_, spectra_im_;  // one per pair, blocked as above, scaled by 1 / (nx ny)
   std::vector<bool> has_b_;
 };
 

@@ -47,7 +47,13 @@ class BatchFftPlan {
 };
 
 /// \brief Where a batch of transforms reads and writes. Element i of transform t lives at
-/// base[t * lane + i * elem] (strides in floats); real and imaginary parts in separate arrays.
+/// base[lane_offset(t) + i * elem] (strides in floats), lane_offset(t) = t * lane, or with
+/// blocks of B transforms (in_block / out_block = B > 0) (t / B) * block_stride + (t % B) * lane;
+/// real and imaginary parts in separate arrays.
+///
+/// Why blocks: a 2-D spectrum stored [kx][8 ky] per block of 8 ky makes each batch's read one
+/// sequential stream instead of nx strided 32-byte pieces (the inverse's first pass reads the
+/// image spectrum and one kernel spectrum per pair, 2.6 MB each at 576 x 576).
 struct BatchFftIo {
   int transforms = 0;              ///< \brief number of independent transforms
   const float* in_re = nullptr;    ///< \brief input real parts
@@ -63,6 +69,19 @@ struct BatchFftIo {
   std::ptrdiff_t out_elem = 0;     ///< \brief output stride between written elements [floats]
   int out_first = 0;               ///< \brief first element written; element i goes to (i - out_first) * out_elem
   int out_count = 0;               ///< \brief number of elements written
+  int in_block = 0;                ///< \brief transforms per input block (a multiple of 8), 0: no blocks
+  std::ptrdiff_t in_block_stride = 0;   ///< \brief input stride between blocks [floats]
+  int out_block = 0;               ///< \brief transforms per output block (a multiple of 8), 0: no blocks
+  std::ptrdiff_t out_block_stride = 0;  ///< \brief output stride between blocks [floats]
+
+  /// \brief Offset of transform t's element 0 in the input [floats].
+  std::ptrdiff_t inOffset(int t) const {
+    return in_block ? (t / in_block) * in_block_stride + (t % in_block) * in_lane : t * in_lane;
+  }
+  /// \brief Offset of transform t's element 0 in the output [floats].
+  std::ptrdiff_t outOffset(int t) const {
+    return out_block ? (t / out_block) * out_block_stride + (t % out_block) * out_lane : t * out_lane;
+  }
 
   /// \brief A batch reading transforms x count elements of (re, im) at the given strides [floats].
   static BatchFftIo reading(int transforms, const float* re, const float* im, std::ptrdiff_t lane, std::ptrdiff_t elem,
