@@ -23,7 +23,9 @@ struct Lanes {
     return v;
   }
   __attribute__((always_inline)) static inline void store(float* p, V v) { __builtin_memcpy(p, &v, sizeof v); }
-  __attribute__((always_inline)) static inline V splat(float s) { return V{} + s; }
+  // s - 0, not 0 + s: x - (+0) == x for every x (so it folds to a bare broadcast), whereas 0 + s
+  // must turn -0 into +0 and costs a scalar add before every broadcast.
+  __attribute__((always_inline)) static inline V splat(float s) { return s - V{}; }
   /// a * b + c: one fused rounding where the unit is compiled with FMA (the AVX2 kernels), else two.
   /// Only for code whose result is verified exactly afterwards (the nearest-texton screen):
   /// everything else must round the same in every kernel.
