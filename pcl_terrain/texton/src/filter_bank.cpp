@@ -59,28 +59,31 @@ std::vector<Kernel> makeBank(BankType type) {
   return k;
 }
 
-// weberNormalise in float (the fast path): the double version's log1p per pixel was a tenth of
-// MR8's filter time. Differs from it by float rounding only (about 1e-6 relative).
+// weberNormalise's factor log(1 + L / 0.03) / L (L = |f|, d values) in float, for the fast path:
+// the double version's log1p per pixel was a tenth of MR8's filter time. 1 for L = 0 (and NaN).
+// Differs from the double formula by float rounding only (about 1e-6 relative).
+float weberScaleFloat(const float* f, int d) {
+  float l2 = 0.0f;
+  for (int i = 0; i < d; ++i) l2 += f[i] * f[i];
+  if (!(l2 > 0.0f)) return 1.0f;
+  if (l2 < 1e30f) {
+    // log(1 + u) rather than log1p: glibc's float log1p is several times slower than its log,
+    // and the absolute error of log(1 + u) in float (about 6e-8) is what matters here.
+    const float L = std::sqrt(l2);
+    return std::log(1.0f + L / 0.03f) / L;
+  }
+  double dl2 = 0.0;  // a float square sum could overflow: the double formula
+  for (int i = 0; i < d; ++i) dl2 += static_cast<double>(f[i]) * f[i];
+  const double L = std::sqrt(dl2);
+  return static_cast<float>(std::log1p(L / 0.03) / L);
+}
+
 void weberNormaliseFloat(ResponseImage& responses) {
   const std::size_t n = responses.pixels();
   const int d = responses.dims;
   for (std::size_t p = 0; p < n; ++p) {
     float* f = responses.data.data() + p * d;
-    float l2 = 0.0f;
-    for (int i = 0; i < d; ++i) l2 += f[i] * f[i];
-    if (!(l2 > 0.0f)) continue;
-    float scale;
-    if (l2 < 1e30f) {
-      // log(1 + u) rather than log1p: glibc's float log1p is several times slower than its log,
-      // and the absolute error of log(1 + u) in float (about 6e-8) is what matters here.
-      const float L = std::sqrt(l2);
-      scale = std::log(1.0f + L / 0.03f) / L;
-    } else {  // a float square sum could overflow: the double formula
-      double dl2 = 0.0;
-      for (int i = 0; i < d; ++i) dl2 += static_cast<double>(f[i]) * f[i];
-      const double L = std::sqrt(dl2);
-      scale = static_cast<float>(std::log1p(L / 0.03) / L);
-    }
+    const float scale = weberScaleFloat(f, d);
     for (int i = 0; i < d; ++i) f[i] *= scale;
   }
 }
@@ -159,8 +162,12 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber, TextonKernel
   if (n == 0) return r;
   const bool mr8 = type_ == BankType::MR8;
   // MR8: six running maxima (3 edge scales, 3 bar scales), as in applyLegacy but without keeping
-  // the 36 oriented outputs.
-  std::vector<float> best(mr8 ? 6 * n : 0, -std::numeric_limits<float>::infinity());
+  // the 36 oriented outputs. Each maximum starts as a copy of its first output (no -inf fill) and
+  // the two outputs of an FFT pair, which always share a maximum, are folded in one pass.
+  thread_local std::vector<float> best;
+  if (mr8) best.resize(6 * n);
+  bool started[6] = {false, false, false, false, false, false};
+  auto slot = [&](std::size_t f) { return static_cast<int>(f % 12) / 6 * 3 + static_cast<int>(f) / 12; };
   auto consume = [&](std::size_t f, const float* out) {
     if (!mr8 || f >= 36) {
       const int d = mr8 ? static_cast<int>(f) - 30 : static_cast<int>(f);  // MR8: 36, 37 -> 6, 7
@@ -168,12 +175,30 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber, TextonKernel
       for (std::size_t p = 0; p < n; ++p) dst[p * r.dims] = out[p];
       return;
     }
-    const int scale = static_cast<int>(f) / 12, kind = (static_cast<int>(f) % 12) / 6;
-    float* b = best.data() + static_cast<std::size_t>(kind * 3 + scale) * n;
-    if (kind == 0 && mr8_abs_edge_)
+    const int s = slot(f);
+    float* b = best.data() + static_cast<std::size_t>(s) * n;
+    const bool use_abs = s < 3 && mr8_abs_edge_, first = !started[s];
+    started[s] = true;
+    if (use_abs && first)
+      for (std::size_t p = 0; p < n; ++p) b[p] = std::fabs(out[p]);
+    else if (use_abs)
       for (std::size_t p = 0; p < n; ++p) b[p] = std::max(b[p], std::fabs(out[p]));
+    else if (first)
+      std::copy(out, out + n, b);
     else
       for (std::size_t p = 0; p < n; ++p) b[p] = std::max(b[p], out[p]);
+  };
+  auto consumePair = [&](std::size_t fa, const float* a, std::size_t fb, const float* b2) {
+    if (!mr8 || fa >= 36 || fb >= 36 || slot(fa) != slot(fb) || !started[slot(fa)]) {
+      consume(fa, a);
+      consume(fb, b2);
+      return;
+    }
+    float* b = best.data() + static_cast<std::size_t>(slot(fa)) * n;
+    if (slot(fa) < 3 && mr8_abs_edge_)
+      for (std::size_t p = 0; p < n; ++p) b[p] = std::max(b[p], std::max(std::fabs(a[p]), std::fabs(b2[p])));
+    else
+      for (std::size_t p = 0; p < n; ++p) b[p] = std::max(b[p], std::max(a[p], b2[p]));
   };
 
   thread_local std::vector<float> plan_out;  // reused: see ConvolutionPlan::applyTo
@@ -224,16 +249,23 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber, TextonKernel
       if (e.size() > static_cast<std::size_t>(kCachedSizes)) e.pop_back();
     }
     sp->apply(image, [&](std::size_t i, const float* a, const float* b) {
-      consume(fft[2 * i], a);
-      if (b) consume(fft[2 * i + 1], b);
+      if (b) consumePair(fft[2 * i], a, fft[2 * i + 1], b);
+      else consume(fft[2 * i], a);
     }, kernel);
   }
-  if (mr8)
-    for (int d = 0; d < 6; ++d) {
-      const float* b = best.data() + static_cast<std::size_t>(d) * n;
-      for (std::size_t p = 0; p < n; ++p) r.data[p * 8 + d] = b[p];
+  if (mr8) {
+    // The six maxima into the response vectors, with Weber in the same pass.
+    for (std::size_t p = 0; p < n; ++p) {
+      float* f = r.data.data() + p * 8;
+      for (int d = 0; d < 6; ++d) f[d] = best[static_cast<std::size_t>(d) * n + p];
+      if (weber) {
+        const float scale = weberScaleFloat(f, 8);
+        for (int d = 0; d < 8; ++d) f[d] *= scale;
+      }
     }
-  if (weber) weberNormaliseFloat(r);
+  } else if (weber) {
+    weberNormaliseFloat(r);
+  }
   return r;
 }
 
