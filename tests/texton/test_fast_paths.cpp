@@ -135,30 +135,41 @@ std::vector<TextonKernel> fastPathKernels() {
 
 }  // namespace
 
-// The register-blocked plan loops add the same taps in the same order as the plain ones: equal
-// bits, for every bank filter (dense and separable plans), on odd sizes and widths that are not a
-// multiple of 4 or 8 (the vector tails), 1-pixel images included.
-TEST(FastPaths, PlanKernelsEqualThePlainLoopsBitForBit) {
+// The register-blocked plan loops add the same taps in the same order as the plain ones: the
+// portable kernel gives equal bits; the AVX2 kernel fuses each multiply-add (one rounding instead
+// of two), so it is held to 1e-5 x max |input| (a float rounding per tap of an L1-normalised
+// kernel). Every bank filter (dense and separable plans), odd sizes and widths
+// that are not a multiple of 4 or 8 (the vector tails), 1-pixel images included.
+TEST(FastPaths, PlanKernelsMatchThePlainLoops) {
   for (BankType t : {BankType::Seed15, BankType::MR8}) {
     const FilterBank bank(t);
     for (const auto& [w, h] : {std::pair{37, 29}, std::pair{1, 1}, std::pair{8, 3}, std::pair{45, 50}}) {
       const GrayImage img = normaliseContrast(smoothRandomImage(w, h, 13u + w));
+      float max_in = 0.0f;
+      for (float v : img.data) max_in = std::max(max_in, std::fabs(v));
       for (const Kernel& k : bank.kernels()) {
         const ConvolutionPlan plan(k);
         const GrayImage plain = plan.apply(img);
         for (TextonKernel kernel : fastPathKernels()) {
           std::vector<float> out(img.size(), -1.0f);
           plan.applyTo(img, out.data(), kernel);
-          ASSERT_EQ(out, plain.data) << toString(t) << " " << w << "x" << h << " rank " << plan.rank() << " "
-                                     << toString(kernel);
+          if (kernel == TextonKernel::Portable) {
+            ASSERT_EQ(out, plain.data) << toString(t) << " " << w << "x" << h << " rank " << plan.rank();
+          } else {
+            for (std::size_t i = 0; i < out.size(); ++i)
+              ASSERT_NEAR(out[i], plain.data[i], 1e-5f * max_in)
+                  << toString(t) << " " << w << "x" << h << " rank " << plan.rank() << " " << toString(kernel) << " px " << i;
+          }
         }
       }
     }
   }
 }
 
-// Every kernel gives the same responses (FFT lanes are independent) and the same nearest textons.
-TEST(FastPaths, PortableAndDispatchedKernelsAgreeBitForBit) {
+// The kernels agree: responses within the plan loops' FMA tolerance above (the FFT lanes are
+// bit-identical), and on the same responses the same nearest textons, bit for bit (the nearest
+// search re-checks its FMA screen exactly).
+TEST(FastPaths, PortableAndDispatchedKernelsAgree) {
   const FilterBank bank(BankType::MR8);
   for (const auto& [w, h] : {std::pair{61, 47}, std::pair{33, 9}}) {
     const GrayImage img = normaliseContrast(smoothRandomImage(w, h, 21u + w));
@@ -169,7 +180,8 @@ TEST(FastPaths, PortableAndDispatchedKernelsAgreeBitForBit) {
     std::vector<float> pd, ad;
     dict.nearest(portable, 1, pi, pd, TextonKernel::Portable);
     for (TextonKernel kernel : fastPathKernels()) {
-      EXPECT_EQ(bank.apply(img, true, kernel).data, portable.data) << w << "x" << h << " " << toString(kernel);
+      const ResponseImage r = bank.apply(img, true, kernel);
+      EXPECT_LT(maxResponseDiff(r, portable), 2e-5f) << w << "x" << h << " " << toString(kernel);
       dict.nearest(portable, 1, ai, ad, kernel);
       EXPECT_EQ(ai, pi) << toString(kernel);
       EXPECT_EQ(ad, pd) << toString(kernel);

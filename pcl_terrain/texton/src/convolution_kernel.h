@@ -6,7 +6,10 @@
 /// Why: the plain loops add one tap at a time into the whole output image (one pass over memory
 /// per tap, 100-200 taps per filter). Here each group of 4 W output pixels sums all its taps in
 /// registers and is stored once. The taps are added in the same order, starting from the same
-/// value, as in the plain loops, so the results are bit-identical to them (and to each other).
+/// value, as in the plain loops: the portable kernel is bit-identical to them; the AVX2 kernel
+/// fuses each multiply-add (FMA, one rounding instead of two: twice the taps per cycle), so it
+/// differs from them by rounding only (tested: within 1e-5 of max |input|). The scalar tail
+/// (widths that are not a multiple of W) stays unfused.
 
 #include "simd_kernels.h"
 #include "simd_lanes.h"
@@ -31,10 +34,11 @@ struct ConvolutionKernel {
       for (int t = 0; t < n_taps; ++t, s += step) {
         const float kv = k[t];
         if (skip_zero && kv == 0.0f) continue;
-        a0 += L::load(s) * kv;
-        a1 += L::load(s + W) * kv;
-        a2 += L::load(s + 2 * W) * kv;
-        a3 += L::load(s + 3 * W) * kv;
+        const V kvv = L::splat(kv);
+        a0 = L::fma(L::load(s), kvv, a0);
+        a1 = L::fma(L::load(s + W), kvv, a1);
+        a2 = L::fma(L::load(s + 2 * W), kvv, a2);
+        a3 = L::fma(L::load(s + 3 * W), kvv, a3);
       }
       L::store(out + x, a0);
       L::store(out + x + W, a1);
@@ -47,7 +51,7 @@ struct ConvolutionKernel {
       for (int t = 0; t < n_taps; ++t, s += step) {
         const float kv = k[t];
         if (skip_zero && kv == 0.0f) continue;
-        a += L::load(s) * kv;
+        a = L::fma(L::load(s), L::splat(kv), a);
       }
       L::store(out + x, a);
     }
