@@ -1,5 +1,6 @@
 // Texton classifier speed (issue 7 targets: one 500x500 image to its histogram in at most 50 ms
 // with MR8 on one core; training on 200 images under a minute). Single-threaded throughout.
+// Kernels: TextonKernel::Auto (AVX2+FMA on this machine; the portable kernels are tested, not timed).
 //
 // Inputs are synthetic and fixed-seed: a 500x500 mix of low-pass noise and oriented stripes
 // (so every filter of every bank responds), and 200 training images of 128x128 px in 4 classes.
@@ -147,6 +148,19 @@ void train200(benchmark::State& state) {
   state.SetLabel(toString(bankArg(state)) + ", 200 x 128x128");
 }
 
+// The same at the seed's working size: 200 images of 500x500 px (MR8: 1.6 GB of responses held
+// during training), 1000 pixels each, 100 textons.
+void train200Large(benchmark::State& state) {
+  const std::vector<TextonSample> set = trainingSet(200, 500);
+  TextonParams p;
+  p.bank = bankArg(state);
+  for (auto _ : state) {
+    TextonClassifier c(p);
+    benchmark::DoNotOptimize(c.train(set));
+  }
+  state.SetLabel(toString(bankArg(state)) + ", 200 x 500x500");
+}
+
 constexpr int kSeed15 = static_cast<int>(BankType::Seed15), kMr8 = static_cast<int>(BankType::MR8);
 
 BENCHMARK(imageToHistogram)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kMillisecond);
@@ -155,6 +169,7 @@ BENCHMARK(filters)->Args({kMr8, 0})->Args({kMr8, 1})->Args({kSeed15, 0})->Args({
 BENCHMARK(filtersColdCache)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kMillisecond);
 BENCHMARK(assignment)->Args({kMr8, 0})->Args({kMr8, 1})->Args({kSeed15, 0})->Args({kSeed15, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK(train200)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(train200Large)->Arg(kMr8)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 
