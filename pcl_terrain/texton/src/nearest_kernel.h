@@ -60,6 +60,16 @@ struct NearestKernel {
   // responses: n pixels x dims (pixel-major); centres: k x dims; scratch: dims * W + k floats.
   static void run(const float* responses, long n, int dims, const float* centres, int k, int* indices,
                   float* squared_distances, float* scratch) {
+    // MR8's 8 dimensions fixed at compile time: the dimension loops unroll and the pixel block
+    // stays in registers.
+    if (dims == 8) runDims<8>(responses, n, dims, centres, k, indices, squared_distances, scratch);
+    else runDims<0>(responses, n, dims, centres, k, indices, squared_distances, scratch);
+  }
+
+  template <int DIMS>
+  static void runDims(const float* responses, long n, int dims_runtime, const float* centres, int k, int* indices,
+                      float* squared_distances, float* scratch) {
+    const int dims = DIMS > 0 ? DIMS : dims_runtime;
     float* x = scratch;
     float* cc = scratch + dims * W;
     float cc_max = 0.0f;
