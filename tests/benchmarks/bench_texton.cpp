@@ -1,6 +1,6 @@
 // Texton classifier speed (issue 7 targets: one 500x500 image to its histogram in at most 50 ms
 // with MR8 on one core; training on 200 images under a minute). Single-threaded throughout.
-// Kernels: TextonKernel::Auto (AVX2+FMA on this machine; the portable kernels are tested, not timed).
+// Kernels: TextonKernel::Auto (AVX2+FMA on this machine) except imageToHistogramPortable.
 //
 // Inputs are synthetic and fixed-seed: a 500x500 mix of low-pass noise and oriented stripes
 // (so every filter of every bank responds), and 200 training images of 128x128 px in 4 classes.
@@ -96,6 +96,23 @@ void imageToHistogramLegacy(benchmark::State& state) {
   state.SetLabel(toString(bankArg(state)) + " legacy");
 }
 
+// The fast path with the portable kernels forced (what a CPU without AVX2/FMA runs).
+void imageToHistogramPortable(benchmark::State& state) {
+  const TextonClassifier& c = model(bankArg(state));
+  const FilterBank bank(bankArg(state));
+  benchmark::DoNotOptimize(bank.apply(normaliseContrast(image500()), true).data.data());  // fills the spectrum cache
+  for (auto _ : state) {
+    const ResponseImage r = bank.apply(normaliseContrast(image500()), true, TextonKernel::Portable);
+    std::vector<int> idx;
+    std::vector<float> d2;
+    c.dictionary().nearest(r, 1, idx, d2, TextonKernel::Portable);
+    std::vector<float> h(c.dictionary().size(), 0.0f);
+    for (int i : idx) h[i] += 1.0f / static_cast<float>(idx.size());
+    benchmark::DoNotOptimize(h.data());
+  }
+  state.SetLabel(toString(bankArg(state)) + " portable kernels");
+}
+
 // Filter bank alone (with Weber), fast and legacy.
 void filters(benchmark::State& state) {
   const FilterBank bank(bankArg(state));
@@ -165,6 +182,7 @@ constexpr int kSeed15 = static_cast<int>(BankType::Seed15), kMr8 = static_cast<i
 
 BENCHMARK(imageToHistogram)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kMillisecond);
 BENCHMARK(imageToHistogramLegacy)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kMillisecond);
+BENCHMARK(imageToHistogramPortable)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kMillisecond);
 BENCHMARK(filters)->Args({kMr8, 0})->Args({kMr8, 1})->Args({kSeed15, 0})->Args({kSeed15, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK(filtersColdCache)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kMillisecond);
 BENCHMARK(assignment)->Args({kMr8, 0})->Args({kMr8, 1})->Args({kSeed15, 0})->Args({kSeed15, 1})->Unit(benchmark::kMillisecond);
