@@ -50,6 +50,26 @@ struct NearestKernel {
     }
   }
 
+  __attribute__((always_inline)) static inline V vmin(V a, V b) { return a < b ? a : b; }
+
+  // Per lane: the smallest screened value, the second smallest, the index of the smallest.
+  struct Screen {
+    V best, second;
+    I best_j;
+  };
+
+  // The smallest two of a and b's four values; ties keep a's index (a holds the lower indices).
+  __attribute__((always_inline)) static inline Screen merge(const Screen& a, const Screen& b) {
+    const I closer = b.best < a.best;
+    return {closer ? b.best : a.best, closer ? vmin(a.best, b.second) : vmin(a.second, b.best),
+            closer ? b.best_j : a.best_j};
+  }
+
+  __attribute__((always_inline)) static inline Screen pair(V a0, V a1, int j) {
+    const I closer = a1 < a0;
+    return {closer ? a1 : a0, closer ? a0 : a1, closer ? I{} + (j + 1) : I{} + j};
+  }
+
   __attribute__((always_inline)) static inline void screen(V a, int j, V& best, V& second, I& best_j) {
     const I closer = a < best;
     second = closer ? best : (a < second ? a : second);
@@ -108,10 +128,13 @@ struct NearestKernel {
           s2 = L::fma(xd, L::splat(c2[d]), s2);
           s3 = L::fma(xd, L::splat(c3[d]), s3);
         }
-        screen(L::fma(-two, s0, L::splat(cc[j])), j, best, second, best_j);
-        screen(L::fma(-two, s1, L::splat(cc[j + 1])), j + 1, best, second, best_j);
-        screen(L::fma(-two, s2, L::splat(cc[j + 2])), j + 2, best, second, best_j);
-        screen(L::fma(-two, s3, L::splat(cc[j + 3])), j + 3, best, second, best_j);
+        // The four textons' smallest two first, then one step of the running (serial) minimum.
+        const Screen q = merge(pair(L::fma(-two, s0, L::splat(cc[j])), L::fma(-two, s1, L::splat(cc[j + 1])), j),
+                               pair(L::fma(-two, s2, L::splat(cc[j + 2])), L::fma(-two, s3, L::splat(cc[j + 3])), j + 2));
+        const Screen t = merge({best, second, best_j}, q);
+        best = t.best;
+        second = t.second;
+        best_j = t.best_j;
       }
       for (; j < k; ++j) {
         const float* c = centres + static_cast<long>(j) * dims;
