@@ -4,7 +4,7 @@
 /// templated on W and included by one translation unit per instruction set. Internal linkage.
 ///
 /// Why: the plain loops add one tap at a time into the whole output image (one pass over memory
-/// per tap, 100-200 taps per filter). Here each group of 4 W output pixels sums all its taps in
+/// per tap, 100-200 taps per filter). Here each group of 8 W output pixels sums all its taps in
 /// registers and is stored once. The taps are added in the same order, starting from the same
 /// value, as in the plain loops: the portable kernel is bit-identical to them; the AVX2 kernel
 /// fuses each multiply-add (FMA, one rounding instead of two: twice the taps per cycle), so it
@@ -22,39 +22,31 @@ struct ConvolutionKernel {
   using L = Lanes<W>;
   using V = typename L::V;
 
+  // NA accumulators of W pixels each, x in [x0, x0 + NA W): NA independent multiply-add chains
+  // (8 keep both FMA pipes busy through the 4-cycle latency; 1 would use a quarter of one).
+  template <int NA>
+  __attribute__((always_inline)) static inline void block(const float* src, long step, const float* k, int n_taps,
+                                                          bool skip_zero, const float* init, float* out, int x0) {
+    V a[NA];
+    for (int i = 0; i < NA; ++i) a[i] = init ? L::load(init + x0 + i * W) : V{};
+    const float* s = src + x0;
+    for (int t = 0; t < n_taps; ++t, s += step) {
+      const float kv = k[t];
+      if (skip_zero && kv == 0.0f) continue;
+      const V kvv = L::splat(kv);
+      for (int i = 0; i < NA; ++i) a[i] = L::fma(L::load(s + i * W), kvv, a[i]);
+    }
+    for (int i = 0; i < NA; ++i) L::store(out + x0 + i * W, a[i]);
+  }
+
   // out[x] = init[x] + sum_t k[t] * src[x + t * step] for x in [0, count): init may be null (zero).
   // k[t] == 0 taps are skipped when skip_zero (the dense loop did; the separable ones did not).
   static void taps(const float* src, long step, const float* k, int n_taps, bool skip_zero, const float* init,
                    float* out, int count) {
     int x = 0;
-    for (; x + 4 * W <= count; x += 4 * W) {
-      V a0 = init ? L::load(init + x) : V{}, a1 = init ? L::load(init + x + W) : V{};
-      V a2 = init ? L::load(init + x + 2 * W) : V{}, a3 = init ? L::load(init + x + 3 * W) : V{};
-      const float* s = src + x;
-      for (int t = 0; t < n_taps; ++t, s += step) {
-        const float kv = k[t];
-        if (skip_zero && kv == 0.0f) continue;
-        const V kvv = L::splat(kv);
-        a0 = L::fma(L::load(s), kvv, a0);
-        a1 = L::fma(L::load(s + W), kvv, a1);
-        a2 = L::fma(L::load(s + 2 * W), kvv, a2);
-        a3 = L::fma(L::load(s + 3 * W), kvv, a3);
-      }
-      L::store(out + x, a0);
-      L::store(out + x + W, a1);
-      L::store(out + x + 2 * W, a2);
-      L::store(out + x + 3 * W, a3);
-    }
-    for (; x + W <= count; x += W) {
-      V a = init ? L::load(init + x) : V{};
-      const float* s = src + x;
-      for (int t = 0; t < n_taps; ++t, s += step) {
-        const float kv = k[t];
-        if (skip_zero && kv == 0.0f) continue;
-        a = L::fma(L::load(s), L::splat(kv), a);
-      }
-      L::store(out + x, a);
-    }
+    for (; x + 8 * W <= count; x += 8 * W) block<8>(src, step, k, n_taps, skip_zero, init, out, x);
+    for (; x + 4 * W <= count; x += 4 * W) block<4>(src, step, k, n_taps, skip_zero, init, out, x);
+    for (; x + W <= count; x += W) block<1>(src, step, k, n_taps, skip_zero, init, out, x);
     for (; x < count; ++x) {
       float a = init ? init[x] : 0.0f;
       const float* s = src + x;
