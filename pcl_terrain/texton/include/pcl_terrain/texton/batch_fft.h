@@ -113,8 +113,9 @@ struct BatchFftIo {
 void batchFft(const BatchFftPlan& plan, bool inverse, const BatchFftIo& io, TextonKernel kernel = TextonKernel::Auto);
 
 namespace detail {
-/// \brief The kernels behind batchFft; scratch holds 4 * plan.size() * lanes floats (4 or 8 lanes).
+/// \brief The portable kernel behind batchFft (4 lanes); scratch holds 4 * plan.size() * 4 floats.
 void batchFftPortable(const BatchFftPlan& plan, bool inverse, const BatchFftIo& io, float* scratch);
+/// \brief The AVX2 kernel behind batchFft (8 lanes); scratch holds 4 * plan.size() * 8 floats.
 void batchFftAvx2(const BatchFftPlan& plan, bool inverse, const BatchFftIo& io, float* scratch);
 }  // namespace detail
 
