@@ -9,16 +9,13 @@
 
 using namespace pcl_terrain::texton;
 
-namespace {
-
+// Outside the anonymous namespace: a test fixture's base may not use an internal-linkage type.
 struct BankExpectation {
   BankType type;
   int filters, responses, support;
 };
 
 class BankDefinition : public ::testing::TestWithParam<BankExpectation> {};
-
-}  // namespace
 
 TEST_P(BankDefinition, CountsSupportsZeroMeanUnitL1) {
   const auto e = GetParam();
