@@ -40,6 +40,8 @@ nlohmann::json toJson(const FileOutcome& o) {
   j["floor_hits"] = r.floor_hits;
   j["max_hits"] = r.max_hits;
   j["peak_bins"] = r.peak_bins;
+  j["off_plane_share"] = round6(r.off_plane_share);
+  j["obstacle_by_check"] = r.obstacle_by_check;
   j["time_ms"] = round6(r.time_ms);
   if (!o.labels_file.empty()) {
     j["labels_file"] = o.labels_file;
@@ -59,7 +61,13 @@ std::string toLine(const FileOutcome& o) {
                 toString(r.terrain_class), r.passable ? "passable" : "not passable",
                 rad2deg(r.plane.rho_x), rad2deg(r.plane.rho_y), r.plane.d, r.floor_hits, r.max_hits,
                 r.points, r.peak_bins, r.time_ms, r.points);
-  return o.file + ": " + buf;
+  std::string line = o.file + ": " + buf;
+  if (r.obstacle_by_check) {
+    std::snprintf(buf, sizeof(buf), " (obstacle check: %.0f%% of the look-ahead stands off the planes)",
+                  100.0 * r.off_plane_share);
+    line += buf;
+  }
+  return line;
 }
 
 }  // namespace pcl_terrain::apps

@@ -4,6 +4,7 @@
 #include "report.h"
 #include "threshold_fit.h"
 
+#include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/sim/random.h>
 
 #include <pcl/io/pcd_io.h>
@@ -18,11 +19,19 @@
 
 namespace {
 
+// Temporary file + rename: an interrupted run never leaves half a report.
 bool writeText(const std::string& path, const std::string& text, std::vector<std::string>& errors) {
-  std::ofstream out(path);
-  if (!out) { errors.push_back(path + ": cannot write"); return false; }
-  out << text;
-  return true;
+  std::string error;
+  const bool ok = pcl_terrain::io::writeFileAtomically(
+      path,
+      [&](const std::string& tmp) {
+        std::ofstream out(tmp);
+        out << text;
+        return static_cast<bool>(out.flush());
+      },
+      error);
+  if (!ok) errors.push_back(path + ": cannot write (" + error + ")");
+  return ok;
 }
 
 std::string resolutionName(double r) {
@@ -39,15 +48,19 @@ int main(int argc, char** argv) {
   std::vector<std::string> manifests;
   std::string results, json_path, csv_path, md_path, preset = "auto";
   std::vector<double> resolutions = {45, 15, 9};
-  bool run = false, no_baseline = false, fit = false;
+  bool run = false, no_baseline = false, fit = false, extensions = false;
   std::size_t every = 1;
   app.add_option("manifests", manifests, "manifest.jsonl files written by pcl_terrain_simulate --dataset")->required();
   app.add_option("--results", results, "classifier JSON lines (pcl_terrain_classify --json) to evaluate");
   app.add_flag("--run", run, "run HoughPlaneClassifier (and the RANSAC baseline) on every snapshot");
   app.add_option("--angle-resolution", resolutions, "--run: angular resolutions [deg], comma-separated")
       ->delimiter(',')->capture_default_str();
-  app.add_option("--preset", preset, "--run: thresholds paper|planetary|auto (auto: planetary for regolith/rocks/crater_rim)")
-      ->check(CLI::IsMember({"paper", "planetary", "auto"}))->capture_default_str();
+  app.add_option("--preset", preset,
+                 "--run: paper|planetary|extended|auto (auto: planetary for regolith/rocks/crater_rim, else paper; "
+                 "extended: paper plus the obstacle check and ramps from the refined plane)")
+      ->check(CLI::IsMember({"paper", "planetary", "extended", "auto"}))->capture_default_str();
+  app.add_flag("--extensions", extensions,
+               "--run: add the departures from the seed (obstacle check, ramps from the refined plane) to any preset");
   app.add_flag("--no-baseline", no_baseline, "--run: skip the RANSAC-plane baseline");
   app.add_flag("--fit", fit, "--run: search t_m, t_h, t_n, t_p at the finest resolution on a train split (even hash), report the test split");
   app.add_option("--every", every, "evaluate every k-th snapshot only (quick runs)")->capture_default_str();
@@ -103,10 +116,10 @@ int main(int argc, char** argv) {
       }
       const bool planetary = r.truth.scene == "regolith" || r.truth.scene == "rocks" || r.truth.scene == "crater_rim";
       const std::string p = preset == "auto" ? (planetary ? "planetary" : "paper") : preset;
-      for (double res : resolutions) r.predictions[resolutionName(res)] = runHough(cloud, r.truth, p, res);
+      for (double res : resolutions) r.predictions[resolutionName(res)] = runHough(cloud, r.truth, p, res, extensions);
       if (!no_baseline) r.predictions["ransac"] = runRansac(cloud, r.truth, rule);
       // Split by a hash of the file name: stable whatever the order or --every.
-      if (fit) fitter.add(cloud, r.truth, p, finest, pcl_terrain::sim::mix64(std::hash<std::string>{}(r.truth.file)) % 2 == 0);
+      if (fit) fitter.add(cloud, r.truth, p, finest, extensions || p == "extended", pcl_terrain::sim::mix64(std::hash<std::string>{}(r.truth.file)) % 2 == 0);
       if (tty && (i % 20 == 0 || i + 1 == records.size()))
         std::fprintf(stderr, "\r[%zu/%zu] %s", i + 1, records.size(), r.truth.dataset.c_str());
     }

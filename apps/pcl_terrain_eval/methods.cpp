@@ -15,8 +15,15 @@
 
 namespace pcl_terrain::eval {
 
-HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset, double resolution_deg) {
+HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset, double resolution_deg,
+                                             bool extensions) {
   HoughClassifierParameters params = HoughClassifierParameters::preset(preset);
+  if (extensions) {
+    const HoughClassifierParameters extended = HoughClassifierParameters::preset("extended");
+    params.obstacle_check = extended.obstacle_check;
+    params.ramp_from_refined_plane = extended.ramp_from_refined_plane;
+    params.ramp_min_incline = extended.ramp_min_incline;
+  }
   params.space.angular_resolution = deg2rad(resolution_deg);
   params.mount.height = truth.sensor_height;
   params.mount.pitch = truth.robot_frame ? 0.0 : deg2rad(truth.pitch_deg);
@@ -25,10 +32,10 @@ HoughClassifierParameters houghParametersFor(const Truth& truth, const std::stri
 }
 
 Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
-                    const std::string& preset, double resolution_deg) {
+                    const std::string& preset, double resolution_deg, bool extensions) {
   Prediction p;
   try {
-    HoughPlaneClassifier<pcl::PointXYZ> classifier(houghParametersFor(truth, preset, resolution_deg));
+    HoughPlaneClassifier<pcl::PointXYZ> classifier(houghParametersFor(truth, preset, resolution_deg, extensions));
     classifier.setInputCloud(cloud);
     TerrainClassification result;
     classifier.classify(result);

@@ -11,13 +11,16 @@
 
 namespace pcl_terrain::eval {
 
-/// HoughPlaneClassifier with a preset ("paper", "planetary") at an angular resolution [deg].
-/// The classifier settings for one snapshot: the preset, the angular resolution [deg] and the
-/// snapshot's sensor mount (no attitude when the cloud is already in the levelled robot frame).
-HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset, double resolution_deg);
+/// The classifier settings for one snapshot: the preset ("paper", "planetary", "extended"), the
+/// angular resolution [deg], the departures from the seed if extensions (the obstacle check and
+/// ramps from the refined plane, see HoughClassifierParameters) and the snapshot's sensor mount
+/// (no attitude when the cloud is already in the levelled robot frame).
+HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset, double resolution_deg,
+                                             bool extensions);
 
+/// HoughPlaneClassifier with houghParametersFor's settings on one snapshot.
 Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
-                    const std::string& preset, double resolution_deg);
+                    const std::string& preset, double resolution_deg, bool extensions);
 
 /// Thresholds of the RANSAC baseline: what a PCL user would write instead.
 struct RansacRule {

@@ -217,12 +217,15 @@ std::string toMarkdown(const json& rep) {
   if (rep.contains("fit")) {
     const auto& f = rep["fit"];
     o << "\n## --fit: thresholds searched on the train split (" << f["combinations"] << " combinations, "
-      << num(f["resolution_deg"], "%g") << " deg)\n\n| thresholds | t_m | t_h | t_n | t_p | train 5-class | test 5-class | test drivability | test n |\n|---|---|---|---|---|---|---|---|---|\n";
-    for (const char* k : {"paper", "fitted"}) {
+      << num(f["resolution_deg"], "%g") << " deg"
+      << (f.value("extensions", false) ? ", ramps typed by the refined plane" : "")
+      << ")\n\n| thresholds | t_m | t_h | t_n | t_p | obstacle check share | train 5-class | train drivability | test 5-class | test drivability | test n |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const char* k : {"paper", "extended", "fitted"}) {
       if (!f.contains(k)) continue;
       const auto& c = f[k];
       o << "| " << k << " | " << num(c["t_m"], "%.3f") << " | " << num(c["t_h"], "%.3f") << " | " << c["t_n"] << " | "
-        << num(c["t_p"], "%.3f") << " | " << pct(c["train_class_accuracy"]) << " | " << pct(c["test_class_accuracy"]) << " | "
+        << num(c["t_p"], "%.3f") << " | " << (c["obstacle_share"].is_null() ? std::string("off") : num(c["obstacle_share"], "%.2f"))
+        << " | " << pct(c["train_class_accuracy"]) << " | " << pct(c["train_drivability"]) << " | " << pct(c["test_class_accuracy"]) << " | "
         << pct(c["test_drivability"]) << " | " << c["test_snapshots"] << " |\n";
     }
   }

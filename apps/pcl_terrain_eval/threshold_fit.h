@@ -1,7 +1,8 @@
 #pragma once
-// --fit: the seed's future work. Searches t_m, t_h, t_n, t_p on a training split and reports the
-// test-split accuracy next to the paper's constants. Streams: one vote per snapshot, then Algorithm 3
-// re-decided on the same accumulator for every threshold combination, so nothing is kept in memory.
+// --fit: the seed's future work. Searches t_m, t_h, t_n, t_p and the obstacle check's share on a
+// training split and reports the test-split accuracy next to the paper's constants. Streams: one vote
+// per snapshot, then Algorithm 3 re-decided on the same accumulator for every threshold combination
+// (and the check's verdict for every share), so nothing is kept in memory.
 #include "manifest.h"
 
 #include <pcl/point_cloud.h>
@@ -17,24 +18,30 @@ namespace pcl_terrain::eval {
 
 class ThresholdFit {
  public:
-  /// Grid of candidate thresholds; the paper's (2/3, 1/3, 7, 1/5) and planetary sets are always included.
+  /// Grid of candidate thresholds; the paper's (2/3, 1/3, 7, 1/5) and planetary sets are always
+  /// included, each without the obstacle check and with it at several shares.
   ThresholdFit();
   /// Votes the snapshot at resolution_deg and scores every combination; train decides the split.
+  /// extensions: ramps typed by the refined plane (as the run's classifier).
   void add(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth, const std::string& preset,
-           double resolution_deg, bool train);
+           double resolution_deg, bool extensions, bool train);
   /// Best combination on train (by five-class accuracy, ties by drivability), with test accuracies,
-  /// and the paper's constants on the same test split.
+  /// the paper's constants without the check and (if the run had extensions) with the default check.
   nlohmann::json result() const;
 
  private:
+  struct Score {
+    std::array<std::size_t, 2> n{}, cls{}, drive{};  // [train, test]
+  };
   struct Combo {
     double t_m, t_h;
     int t_n;
     double t_p;
-    std::array<std::size_t, 2> n{}, cls{}, drive{};  // [train, test]
+    std::vector<Score> by_share;  // [0]: no obstacle check; [k]: check with kShares[k - 1]
   };
   std::vector<Combo> combos_;
   double resolution_deg_ = 0;
+  bool extensions_ = false;
 };
 
 }  // namespace pcl_terrain::eval

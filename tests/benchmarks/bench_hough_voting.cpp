@@ -132,11 +132,11 @@ void BM_RansacPlane(benchmark::State& state) {
 }
 
 #if PCL_TERRAIN_BENCH_CLASSIFIER
-/// \brief The full HoughPlaneClassifier::classify at 45 deg on the sensor-frame frame. arg: scene.
-/// \brief The whole classify() (level, vote, Algorithm 3, plane refinement) at resolution_deg.
-void classifyAt(benchmark::State& state, double resolution_deg) {
+/// \brief The whole classify() (level, vote, Algorithm 3, plane refinement) at resolution_deg with
+/// a preset ("paper": the seed's tree; "extended": plus the obstacle check and ramp typing).
+void classifyAt(benchmark::State& state, double resolution_deg, const char* preset = "paper") {
   const Frame& f = frame(static_cast<int>(state.range(0)));
-  HoughClassifierParameters params = HoughClassifierParameters::preset("paper");
+  HoughClassifierParameters params = HoughClassifierParameters::preset(preset);
   params.space = spaceAt(resolution_deg);
   params.mount.height = 0.5;
   params.mount.pitch = deg2rad(frameSensor().pitch_deg);
@@ -156,6 +156,12 @@ BENCHMARK(BM_Classify45)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMic
 /// \brief The seed's finest resolution (its Table 8: 158 ms per frame; issue 2: at most 0.5 ms).
 void BM_Classify9(benchmark::State& state) { classifyAt(state, 9.0); }
 BENCHMARK(BM_Classify9)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+/// \brief The extended preset at 45 deg: what the obstacle check costs on top of BM_Classify45.
+void BM_Classify45Extended(benchmark::State& state) { classifyAt(state, 45.0, "extended"); }
+BENCHMARK(BM_Classify45Extended)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+/// \brief The extended preset at 9 deg, beside BM_Classify9.
+void BM_Classify9Extended(benchmark::State& state) { classifyAt(state, 9.0, "extended"); }
+BENCHMARK(BM_Classify9Extended)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 #endif
 
 /// \brief classify() without the plane refinement: level the sensor-frame organised cloud (the

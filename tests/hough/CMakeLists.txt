@@ -3,6 +3,7 @@ pcl_terrain_add_test(test_hough
     test_plane_hough_space.cpp
     test_vote_kernels.cpp
     test_hough_plane_classifier.cpp
+    test_decision_extensions.cpp
     test_drivable_ground_filter.cpp
     test_hough_plane_segmentation.cpp
   DEPENDS pcl_terrain::hough ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}

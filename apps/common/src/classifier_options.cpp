@@ -13,10 +13,11 @@ void addClassifierOptions(CLI::App& app, ClassifierOptions& o) {
     s << rad2deg(rad);
     return s.str();
   };
-  app.add_option("--preset", o.preset, "Decision-tree constants: paper (seed 000: tm 2/3, th 1/3, tn 7, tp 1/5) "
-                                      "or planetary (seed 001: tm 0.667, th 0.15, tn 6, tp 0.125)")
+  app.add_option("--preset", o.preset, "Decision-tree constants: paper (seed 000's Algorithm 3: tm 2/3, th 1/3, tn 7, "
+                                      "tp 1/5), planetary (seed 001: tm 0.667, th 0.15, tn 6, tp 0.125) or extended "
+                                      "(paper plus the obstacle check and ramps from the refined plane)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"paper", "planetary"}));
+      ->check(CLI::IsMember({"paper", "planetary", "extended"}));
   app.add_option("--angle-resolution", o.angle_resolution_deg,
                  "Angular bin size of rho_x and rho_y [deg] (seed: 45, 15 or 9; default " +
                      deg(d.space.angular_resolution) + ")");
@@ -41,6 +42,18 @@ void addClassifierOptions(CLI::App& app, ClassifierOptions& o) {
                                                          std::to_string(d.mount.height).substr(0, 4) + ")");
   app.add_option("--sensor-pitch", o.sensor_pitch_deg, "Sensor pitch, positive looking down [deg] (default 0)");
   app.add_option("--sensor-roll", o.sensor_roll_deg, "Sensor roll [deg] (default 0)");
+  app.add_option("--obstacle-share", o.obstacle_share,
+                 "Obstacle check (not in the seed; turns it on): obstacle if more than this share of the points within "
+                 "the look-ahead stand off both the floor and the winning plane (default " +
+                     std::to_string(d.obstacle_check.max_share).substr(0, 4) + " in the extended preset)");
+  app.add_option("--look-ahead", o.look_ahead, "Obstacle check: horizontal reach from the sensor [m] (default " +
+                                                   std::to_string(d.obstacle_check.look_ahead).substr(0, 3) + ")");
+  app.add_option("--obstacle-height", o.obstacle_height,
+                 "Obstacle check: a point farther than this from both planes stands off [m] (default " +
+                     std::to_string(d.obstacle_check.min_height).substr(0, 3) + ")");
+  app.add_option("--ramp-from-plane", o.ramp_from_plane,
+                 "true/false: a horizontal winning bin whose refined plane is inclined >= 5 deg is a ramp (not in "
+                 "the seed; true in the extended preset)");
   app.add_option("--min-points", o.min_points,
                  "Fewest finite points to classify, else insufficient_data (default " +
                      std::to_string(d.requirements.min_points) + ")");
@@ -87,6 +100,13 @@ HoughClassifierParameters toParameters(const ClassifierOptions& o) {
   if (o.min_points) p.requirements.min_points = *o.min_points;
   if (o.min_valid_fraction) p.requirements.min_valid_fraction = *o.min_valid_fraction;
   p.center_floor_bin = !o.seed_distance_grid;
+  if (o.obstacle_share) {
+    p.obstacle_check.enabled = true;
+    p.obstacle_check.max_share = *o.obstacle_share;
+  }
+  if (o.look_ahead) p.obstacle_check.look_ahead = *o.look_ahead;
+  if (o.obstacle_height) p.obstacle_check.min_height = *o.obstacle_height;
+  if (o.ramp_from_plane) p.ramp_from_refined_plane = *o.ramp_from_plane;
   p.validate();  // throws std::invalid_argument naming the value
   return p;
 }

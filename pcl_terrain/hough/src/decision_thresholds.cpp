@@ -25,6 +25,14 @@ void PassabilityLimits::validate() const {
           "max incline must be in [0, 90] deg");
 }
 
+void ObstacleCheck::validate() const {
+  require(std::isfinite(look_ahead) && look_ahead > 0.0, "obstacle check look-ahead must be a finite value > 0 m");
+  require(std::isfinite(min_height) && min_height >= 0.0, "obstacle check height must be a finite value >= 0 m");
+  require(isFraction(max_share), "obstacle check share must be in [0, 1]");
+  require(std::isfinite(max_support_incline) && max_support_incline >= 0.0 && max_support_incline <= deg2rad(90.0),
+          "obstacle check support incline must be in [0, 90] deg");
+}
+
 void SensorMount::validate() const {
   require(std::isfinite(height), "sensor height must be finite");
   require(std::isfinite(pitch) && std::abs(pitch) < deg2rad(90.0), "sensor pitch must be in (-90, 90) deg");
@@ -40,7 +48,12 @@ HoughClassifierParameters HoughClassifierParameters::preset(const std::string& n
     p.requirements.min_points = 50;
     return p;
   }
-  throw std::invalid_argument("unknown preset '" + name + "' (use paper or planetary)");
+  if (name == "extended") {
+    p.obstacle_check.enabled = true;
+    p.ramp_from_refined_plane = true;
+    return p;
+  }
+  throw std::invalid_argument("unknown preset '" + name + "' (use paper, planetary or extended)");
 }
 
 HoughSpaceParameters HoughClassifierParameters::effectiveSpace() const {
@@ -61,6 +74,9 @@ void HoughClassifierParameters::validate() const {
   thresholds.validate();
   limits.validate();
   mount.validate();
+  obstacle_check.validate();
+  require(std::isfinite(ramp_min_incline) && ramp_min_incline >= 0.0 && ramp_min_incline <= deg2rad(90.0),
+          "ramp minimum incline must be in [0, 90] deg");
   require(std::isfinite(requirements.min_valid_fraction) && requirements.min_valid_fraction >= 0.0 &&
               requirements.min_valid_fraction <= 1.0,
           "minimum valid fraction must be in [0, 1]");

@@ -27,6 +27,7 @@ namespace {
 
 constexpr std::size_t kFirstFitSamples = 2048;   // points examined for the voters' fit
 constexpr std::size_t kSecondFitSamples = 8192;  // points examined for the band fit
+constexpr std::size_t kCheckSamples = 8192;      // points examined by the obstacle check
 
 // First and second moments of a point set, accumulated in one pass (double: coordinates of a few
 // metres squared and summed over 10^5 points keep ~10 significant digits).
@@ -111,6 +112,42 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
   return fit;
 }
 
+double offPlaneShare(const VotePoints& pts, const HoughPlane& plane, double sensor_height, const ObstacleCheck& check) {
+  const std::size_t stride = (pts.size + kCheckSamples - 1) / kCheckSamples;
+  // A plane steeper than the check's limit (a wall the refinement locked onto) supports nothing:
+  // the floor is then the only support.
+  const bool plane_supports = plane.inclination() <= check.max_support_incline;
+  const Eigen::Vector3f n = plane_supports ? Eigen::Vector3f(plane.normal().cast<float>()) : Eigen::Vector3f::UnitZ();
+  const float d = plane_supports ? static_cast<float>(plane.d) : static_cast<float>(-sensor_height);
+  const float floor_z = static_cast<float>(-sensor_height);
+  const float reach2 = static_cast<float>(check.look_ahead * check.look_ahead);
+  const float off = static_cast<float>(check.min_height);
+  std::size_t in_reach = 0, standing_off = 0;
+  for (std::size_t i = 0; i < pts.size; i += stride) {
+    const float x = pts.x[i], y = pts.y[i], z = pts.z[i];
+    // Non-finite points fail this comparison and are skipped.
+    if (!(x * x + y * y <= reach2) || !std::isfinite(z)) continue;
+    ++in_reach;
+    // Signed heights above the floor and above the plane (both normals point up). A point between
+    // the two (the flat top beyond a ramp, the face of a curb) is terrain; one above both or below
+    // both by more than the step limit stands off the ground.
+    const float above_floor = z - floor_z;
+    const float above_plane = (n.x() * x + n.y() * y) + n.z() * z - d;
+    const bool above_both = above_floor > off && above_plane > off;
+    const bool below_both = above_floor < -off && above_plane < -off;
+    standing_off += (above_both || below_both) ? 1 : 0;
+  }
+  return in_reach ? static_cast<double>(standing_off) / static_cast<double>(in_reach) : 0.0;
+}
+
+bool applyObstacleCheck(TerrainClassification& result, double max_share) {
+  if (result.terrain_class == TerrainClass::Obstacle || !(result.off_plane_share > max_share)) return false;
+  result.terrain_class = TerrainClass::Obstacle;
+  result.passable = false;
+  result.obstacle_by_check = true;
+  return true;
+}
+
 void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
                         const HoughClassifierParameters& parameters, TerrainClassification& result,
                         std::size_t finite_points) {
@@ -166,6 +203,10 @@ void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
   }
   result.inclination = result.plane.inclination();
   result.step_height = stepUnderRobot();
+  // Departure (optional): a horizontal bin whose voters lie on an inclined plane is that ramp.
+  if (parameters.ramp_from_refined_plane && result.terrain_class != TerrainClass::Obstacle &&
+      result.inclination >= parameters.ramp_min_incline)
+    result.terrain_class = TerrainClass::Ramp;
 
   const PassabilityLimits& lim = parameters.limits;
   switch (result.terrain_class) {
@@ -174,6 +215,11 @@ void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
     case TerrainClass::Canyon: result.passable = std::abs(result.step_height) <= lim.max_step; break;
     case TerrainClass::Ramp: result.passable = result.inclination <= lim.max_incline; break;
     case TerrainClass::Obstacle: result.passable = false; break;
+  }
+  // Departure (optional): obstacles standing on the ground the tree called drivable.
+  if (parameters.obstacle_check.enabled && result.terrain_class != TerrainClass::Obstacle) {
+    result.off_plane_share = offPlaneShare(pts, result.plane, height, parameters.obstacle_check);
+    applyObstacleCheck(result, parameters.obstacle_check.max_share);
   }
 }
 

@@ -23,6 +23,8 @@ struct ClassifierOptions {
   std::optional<std::size_t> min_points;
   std::optional<double> min_valid_fraction;
   bool seed_distance_grid = false;
+  std::optional<double> obstacle_share, look_ahead, obstacle_height;  // obstacle check (not in the seed)
+  std::optional<bool> ramp_from_plane;                                // ramp typing (not in the seed)
 };
 
 /// \brief Registers --preset, --angle-resolution, --rho-x-range, ... on app, writing into options.

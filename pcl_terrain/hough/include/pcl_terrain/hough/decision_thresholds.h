@@ -47,6 +47,26 @@ struct DataRequirements {
   double min_valid_fraction = 0.05;  ///< \brief organised clouds: fewest finite pixels [fraction]
 };
 
+/// \brief Not in the seed: a check after Algorithm 3 for obstacles standing on the ground.
+///
+/// Algorithm 3 stops at "floor" as soon as the robot's floor bin holds more than t_h of the points,
+/// even when a bush, tree or wall fills the rest of the view; seed 000's human labels call such
+/// scenes obstacles. The check counts, among the points within look_ahead of the sensor, those
+/// more than min_height above both supporting planes (the robot's floor and the winning refined
+/// plane) or more than min_height below both: things the robot could not drive over or into. Points
+/// between the two planes (the top beyond a ramp, a curb face) are terrain. More than max_share of
+/// them turns any class into obstacle.
+struct ObstacleCheck {
+  bool enabled = false;       ///< \brief run the check (off in the seed's presets "paper" and "planetary")
+  double look_ahead = 4.0;    ///< \brief only points within this horizontal distance of the sensor count [m]
+  double min_height = 0.2;    ///< \brief a point stands off a plane if farther from it than this (the step limit) [m]
+  double max_share = 0.25;    ///< \brief obstacle if more than this share of the look-ahead points stand off [fraction]
+  /// \brief a winning plane steeper than this (a wall) is no support: only the floor is [rad]
+  double max_support_incline = deg2rad(45.0);
+  /// \brief Throws std::invalid_argument if a value is negative, not finite or the share is outside [0, 1].
+  void validate() const;
+};
+
 /// \brief Every setting of the Hough classifier.
 struct HoughClassifierParameters {
   HoughSpaceParameters space;      ///< \brief discretisation of the Hough space
@@ -60,11 +80,22 @@ struct HoughClassifierParameters {
   /// the floor and peakedness tests; centring also centres every plateau and canyon whose step is a
   /// multiple of the resolution. false gives the seed's grid exactly.
   bool center_floor_bin = true;
+  /// \brief Not in the seed: the obstacle check after Algorithm 3 (see ObstacleCheck).
+  ObstacleCheck obstacle_check;
+  /// \brief Not in the seed: a horizontal decisive bin whose refined plane is inclined by at least
+  /// ramp_min_incline is a ramp. At 45 deg the space has no sample between 0 and -45 deg, so a 20 deg
+  /// ramp wins a horizontal bin, whose refined plane is the ramp itself; the seed then calls it floor
+  /// or (its extension under the robot lying below the floor) canyon. false: the seed's typing by bin.
+  bool ramp_from_refined_plane = false;
+  /// \brief Smallest refined inclination typed as ramp when ramp_from_refined_plane [rad].
+  double ramp_min_incline = deg2rad(5.0);
 
   /// \brief The Hough space actually used: space, shifted if center_floor_bin.
   HoughSpaceParameters effectiveSpace() const;
 
-  /// \brief "paper" (seed 000) or "planetary" (seed 001); throws std::invalid_argument otherwise.
+  /// \brief "paper" (seed 000's Algorithm 3 exactly), "planetary" (seed 001's constants) or
+  /// "extended" (paper plus the obstacle check and ramps from the refined plane); throws
+  /// std::invalid_argument otherwise.
   static HoughClassifierParameters preset(const std::string& name);
   /// \brief Validates every part; throws std::invalid_argument naming the bad value.
   void validate() const;

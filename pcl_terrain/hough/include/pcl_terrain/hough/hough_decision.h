@@ -26,6 +26,17 @@ void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
 HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const VotePoints& pts,
                        double band, std::size_t& inliers, double& mean_z);
 
+/// \brief Share of the points within check.look_ahead [m] (horizontal) of the sensor that lie more
+/// than check.min_height [m] above both, or below both, the robot's floor (z = -sensor_height [m]) and
+/// plane (ignored if steeper than check.max_support_incline).
+/// Examines an evenly strided sample of at most a few thousand points; 0 if none is in reach.
+double offPlaneShare(const VotePoints& pts, const HoughPlane& plane, double sensor_height, const ObstacleCheck& check);
+
+/// \brief The obstacle check's verdict: if result's class is not obstacle and result.off_plane_share
+/// exceeds max_share [fraction], the class becomes obstacle, not passable, obstacle_by_check. Returns
+/// whether it fired.
+bool applyObstacleCheck(TerrainClassification& result, double max_share);
+
 /// \brief The plane at the centre of a bin.
 HoughPlane binPlane(const PlaneHoughSpace& space, const HoughBin& bin);
 

@@ -37,6 +37,8 @@ struct LevelledPoints {
 /// - else obstacle.
 /// type(bin_max): horizontal at the floor's distance -> floor, horizontal above -> plateau, below ->
 /// canyon, inclined -> ramp.
+/// Two optional departures (the "extended" preset, off in "paper" and "planetary"): ramps typed by
+/// the refined plane (setRampFromRefinedPlane) and the obstacle check (setObstacleCheck).
 template <typename PointT>
 class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
  public:
@@ -60,6 +62,16 @@ class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
   /// \brief Full sensor-to-robot transform: its rotation levels the points and its z translation is
   /// the sensor height (x, y translation does not matter for the Hough origin, kept at the sensor).
   void setSensorTransform(const Eigen::Affine3f& robot_from_sensor);
+  /// \brief Not in the seed: the obstacle check after Algorithm 3 (see ObstacleCheck); throws
+  /// std::invalid_argument if a value is impossible.
+  void setObstacleCheck(const ObstacleCheck& check);
+  /// \brief The obstacle check's settings (look-ahead [m], height [m], share [fraction]).
+  const ObstacleCheck& getObstacleCheck() const { return parameters_.obstacle_check; }
+  /// \brief Not in the seed: a horizontal decisive bin whose refined plane is inclined by at least
+  /// min_incline [rad] is typed ramp; throws std::invalid_argument if min_incline is outside [0, pi/2].
+  void setRampFromRefinedPlane(bool enabled, double min_incline = deg2rad(5.0));
+  /// \brief Whether horizontal bins are typed by their refined plane's inclination.
+  bool getRampFromRefinedPlane() const { return parameters_.ramp_from_refined_plane; }
   /// \brief Rotation from the sensor frame into the levelled robot frame.
   const Eigen::Matrix3f& getRobotFromSensorRotation() const { return robot_from_sensor_; }
   /// \brief The input points (after indices) levelled into the robot frame (see LevelledPoints).
@@ -84,6 +96,9 @@ class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
   const std::string& getClassName() const { return class_name_; }
 
  private:
+  /// \brief setParameters for decision settings: keeps the levelling rotation of setSensorTransform.
+  void setParametersKeepingRotation(const HoughClassifierParameters& parameters);
+
   HoughClassifierParameters parameters_;
   PlaneHoughSpace::Ptr space_;  // reused between calls unless a result still holds it
   LevelledPoints levelled_;     // reused between calls: no allocation or zeroing per frame

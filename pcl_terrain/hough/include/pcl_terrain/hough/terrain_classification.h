@@ -42,6 +42,8 @@ struct TerrainClassification {
   std::size_t plane_inliers = 0;       ///< \brief points near the refined plane, estimated from the refinement's sample [count]
   double step_height = 0.0;            ///< \brief height of the refined plane under the robot above its floor: plateau > 0, canyon < 0 [m]
   double inclination = 0.0;            ///< \brief combined inclination of the refined plane [rad]
+  double off_plane_share = 0.0;        ///< \brief obstacle check: share of look-ahead points off both support planes (0 if not run) [fraction]
+  bool obstacle_by_check = false;      ///< \brief the obstacle check overrode Algorithm 3's class
   double time_ms = 0.0;                ///< \brief voting plus decision, not loading [ms]
   PlaneHoughSpace::ConstPtr space;     ///< \brief the accumulator, for viewing
 };

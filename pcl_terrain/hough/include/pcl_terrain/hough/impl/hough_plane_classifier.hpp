@@ -44,6 +44,28 @@ void HoughPlaneClassifier<PointT>::setSensorAttitude(double pitch, double roll) 
 }
 
 template <typename PointT>
+void HoughPlaneClassifier<PointT>::setObstacleCheck(const ObstacleCheck& check) {
+  HoughClassifierParameters p = parameters_;
+  p.obstacle_check = check;
+  setParametersKeepingRotation(p);
+}
+
+template <typename PointT>
+void HoughPlaneClassifier<PointT>::setRampFromRefinedPlane(bool enabled, double min_incline) {
+  HoughClassifierParameters p = parameters_;
+  p.ramp_from_refined_plane = enabled;
+  p.ramp_min_incline = min_incline;
+  setParametersKeepingRotation(p);
+}
+
+template <typename PointT>
+void HoughPlaneClassifier<PointT>::setParametersKeepingRotation(const HoughClassifierParameters& parameters) {
+  const Eigen::Matrix3f rotation = robot_from_sensor_;  // a full transform given before stays in force
+  setParameters(parameters);
+  robot_from_sensor_ = rotation;
+}
+
+template <typename PointT>
 void HoughPlaneClassifier<PointT>::setSensorTransform(const Eigen::Affine3f& robot_from_sensor) {
   if (!robot_from_sensor.matrix().allFinite())
     throw std::invalid_argument("sensor transform must be finite");

@@ -1,0 +1,183 @@
+// The departures from seed 000's Algorithm 3 (the "extended" preset): the obstacle check and ramps
+// typed by the refined plane. Each test shows a frame where the seed's tree and the extension differ.
+#include "classifier_fixtures.h"
+
+#include <pcl_terrain/hough/hough_decision.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace pcl_terrain;
+using namespace pcl_terrain::test;
+namespace syn = pcl_terrain::synthetic;
+
+namespace extensions_test {
+
+constexpr float kHeight = 0.5f;  // sensor height [m]
+
+// Floor with a box of box_height [m] standing on it, x in [x0, x0 + 0.8] m, |y| < half_width m.
+syn::HeightField boxOnFloor(float box_height, float x0, float half_width) {
+  return [=](float x, float y) {
+    return (x >= x0 && x <= x0 + 0.8f && std::abs(y) < half_width) ? -kHeight + box_height : -kHeight;
+  };
+}
+
+TerrainClassification classifyWith(const syn::HeightField& scene, const std::string& preset, double resolution_deg,
+                                   const ObstacleCheck* check = nullptr) {
+  const syn::SensorSpec s = tofSensor();
+  auto cloud = syn::renderHeightField(scene, s, kSeed, /*sensor_frame=*/true).makeShared();
+  HoughClassifierParameters p = HoughClassifierParameters::preset(preset);
+  p.space.angular_resolution = deg2rad(resolution_deg);
+  p.mount.height = kHeight;
+  p.mount.pitch = deg2rad(s.pitch_deg);
+  HoughPlaneClassifier<pcl::PointXYZ> classifier(p);
+  if (check) classifier.setObstacleCheck(*check);
+  classifier.setInputCloud(cloud);
+  TerrainClassification r;
+  classifier.classify(r);
+  return r;
+}
+
+// The oracle: in the rendered robot-frame cloud, the share of points within reach [m] that stand
+// more than height [m] above the floor (the box top and front face; nothing lies below the floor).
+double shareAboveFloor(const syn::HeightField& scene, double reach, double height) {
+  const auto cloud = syn::renderHeightField(scene, tofSensor(), kSeed, /*sensor_frame=*/false);
+  std::size_t near = 0, above = 0;
+  for (const auto& p : cloud) {
+    if (!std::isfinite(p.x) || std::hypot(p.x, p.y) > reach) continue;
+    ++near;
+    above += p.z > -kHeight + height;
+  }
+  return near ? static_cast<double>(above) / static_cast<double>(near) : 0.0;
+}
+
+}  // namespace extensions_test
+
+using namespace extensions_test;
+
+TEST(ObstacleCheck, BoxOnTheFloorIsFloorForThePaperAndObstacleForTheCheck) {
+  const syn::HeightField scene = boxOnFloor(0.6f, 1.4f, 0.6f);
+  const double expected_share = shareAboveFloor(scene, 4.0, 0.2);
+  ASSERT_GT(expected_share, 0.3) << "the box must cover a good part of the view, seed " << kSeed;
+  for (double res : {45.0, 9.0}) {
+    const TerrainClassification paper = classifyWith(scene, "paper", res);
+    ASSERT_EQ(paper.status, ClassificationStatus::Ok) << paper.error;
+    // Precondition: the floor still holds more than t_h = 1/3, so Algorithm 3 stops at floor.
+    EXPECT_GT(paper.floor_hits, paper.points / 3) << res;
+    EXPECT_EQ(paper.terrain_class, TerrainClass::Floor) << res;
+    EXPECT_DOUBLE_EQ(paper.off_plane_share, 0.0);  // the check does not run in the paper preset
+    const TerrainClassification ext = classifyWith(scene, "extended", res);
+    EXPECT_EQ(ext.terrain_class, TerrainClass::Obstacle) << res;
+    EXPECT_FALSE(ext.passable);
+    EXPECT_TRUE(ext.obstacle_by_check);
+    // Sampled every few points: within 2 points of percentage of the full count.
+    EXPECT_NEAR(ext.off_plane_share, expected_share, 0.02) << res;
+  }
+}
+
+TEST(ObstacleCheck, ABoxLowerThanTheStepLimitStaysFloor) {
+  const TerrainClassification r = classifyWith(boxOnFloor(0.1f, 1.4f, 0.6f), "extended", 9.0);
+  ASSERT_EQ(r.status, ClassificationStatus::Ok) << r.error;
+  EXPECT_EQ(r.terrain_class, TerrainClass::Floor);
+  EXPECT_TRUE(r.passable);
+  EXPECT_FALSE(r.obstacle_by_check);
+  EXPECT_LT(r.off_plane_share, 0.01);  // noise (1 cm at 1 m) never reaches 0.2 m
+}
+
+TEST(ObstacleCheck, PointsBeyondTheLookAheadDoNotCount) {
+  const syn::HeightField scene = boxOnFloor(0.6f, 1.4f, 0.6f);
+  ObstacleCheck check = HoughClassifierParameters::preset("extended").obstacle_check;
+  check.look_ahead = 1.3;  // ends before the box (1.4 m ahead)
+  const TerrainClassification near = classifyWith(scene, "extended", 9.0, &check);
+  EXPECT_EQ(near.terrain_class, TerrainClass::Floor);
+  EXPECT_DOUBLE_EQ(near.off_plane_share, 0.0);
+  check.look_ahead = 4.0;
+  check.max_share = 0.95;  // the box is there, but the share threshold is not reached
+  const TerrainClassification lenient = classifyWith(scene, "extended", 9.0, &check);
+  EXPECT_EQ(lenient.terrain_class, TerrainClass::Floor);
+  EXPECT_GT(lenient.off_plane_share, 0.25);
+}
+
+TEST(ObstacleCheck, TerrainPlanesAreNotObstacles) {
+  // Plateau and canyon 0.3 m (beyond the step limit): their points lie on the winning plane.
+  for (float step : {0.3f, -0.3f}) {
+    const TerrainClassification r = classifyWith(syn::stepScene(kHeight, 0.7f, step), "extended", 9.0);
+    ASSERT_EQ(r.status, ClassificationStatus::Ok) << r.error;
+    EXPECT_EQ(r.terrain_class, step > 0 ? TerrainClass::Plateau : TerrainClass::Canyon) << step;
+    EXPECT_LT(r.off_plane_share, 0.02) << step;
+  }
+  // A ramp rising 18 deg from 0.3 m ahead: every point is on the ramp or on the floor.
+  const TerrainClassification ramp = classifyWith(syn::rampScene(kHeight, 0.3f, 18.f), "extended", 9.0);
+  EXPECT_EQ(ramp.terrain_class, TerrainClass::Ramp);
+  EXPECT_LT(ramp.off_plane_share, 0.02);
+}
+
+TEST(ObstacleCheck, VerdictFiresOnlyAboveTheShareAndNeverUndoesAnObstacle) {
+  TerrainClassification r;
+  r.terrain_class = TerrainClass::Floor;
+  r.passable = true;
+  r.off_plane_share = 0.25;
+  EXPECT_FALSE(applyObstacleCheck(r, 0.25));  // strictly more than the share
+  EXPECT_EQ(r.terrain_class, TerrainClass::Floor);
+  EXPECT_TRUE(applyObstacleCheck(r, 0.2));
+  EXPECT_EQ(r.terrain_class, TerrainClass::Obstacle);
+  EXPECT_FALSE(r.passable);
+  EXPECT_TRUE(r.obstacle_by_check);
+  TerrainClassification o;
+  o.terrain_class = TerrainClass::Obstacle;
+  o.off_plane_share = 0.9;
+  EXPECT_FALSE(applyObstacleCheck(o, 0.1));
+  EXPECT_FALSE(o.obstacle_by_check);
+}
+
+TEST(ObstacleCheck, RejectsImpossibleSettings) {
+  HoughPlaneClassifier<pcl::PointXYZ> classifier;
+  ObstacleCheck bad;
+  bad.look_ahead = 0.0;
+  EXPECT_THROW(classifier.setObstacleCheck(bad), std::invalid_argument);
+  bad = ObstacleCheck{};
+  bad.max_share = 1.5;
+  EXPECT_THROW(classifier.setObstacleCheck(bad), std::invalid_argument);
+  bad = ObstacleCheck{};
+  bad.min_height = -0.1;
+  EXPECT_THROW(classifier.setObstacleCheck(bad), std::invalid_argument);
+  EXPECT_THROW(classifier.setRampFromRefinedPlane(true, deg2rad(95.0)), std::invalid_argument);
+  EXPECT_FALSE(classifier.getObstacleCheck().enabled);  // a rejected setting changes nothing
+}
+
+TEST(ObstacleCheck, SettersKeepAFullSensorTransform) {
+  HoughPlaneClassifier<pcl::PointXYZ> classifier;
+  Eigen::Affine3f robot_from_sensor = Eigen::Affine3f::Identity();
+  robot_from_sensor.rotate(Eigen::AngleAxisf(0.3f, Eigen::Vector3f::UnitY()));
+  robot_from_sensor.translation().z() = 0.7f;
+  classifier.setSensorTransform(robot_from_sensor);
+  ObstacleCheck check;
+  check.enabled = true;
+  classifier.setObstacleCheck(check);
+  classifier.setRampFromRefinedPlane(true);
+  EXPECT_TRUE(classifier.getRobotFromSensorRotation().isApprox(robot_from_sensor.rotation()));
+  EXPECT_TRUE(classifier.getObstacleCheck().enabled);
+  EXPECT_TRUE(classifier.getRampFromRefinedPlane());
+  EXPECT_NEAR(classifier.getParameters().mount.height, 0.7, 1e-6);
+}
+
+TEST(RampFromRefinedPlane, A20DegreeRampAt45DegreesIsARamp) {
+  // At 45 deg the space samples rho_x at -45 and 0 only: the 20 deg ramp wins a horizontal bin.
+  const syn::HeightField scene = syn::rampScene(kHeight, 0.3f, 20.f);
+  const TerrainClassification paper = classifyWith(scene, "paper", 45.0);
+  ASSERT_EQ(paper.status, ClassificationStatus::Ok) << paper.error;
+  EXPECT_NE(paper.terrain_class, TerrainClass::Ramp);
+  EXPECT_NEAR(rad2deg(paper.bin_plane.rho_x), 0.0, 1e-9);  // a horizontal bin decided
+  const TerrainClassification ext = classifyWith(scene, "extended", 45.0);
+  EXPECT_EQ(ext.terrain_class, TerrainClass::Ramp);
+  EXPECT_TRUE(ext.passable);
+  EXPECT_NEAR(rad2deg(ext.inclination), 20.0, 1.0);
+}
+
+TEST(RampFromRefinedPlane, FloorsAndStepsKeepTheirClassAt45Degrees) {
+  EXPECT_EQ(classifyWith(syn::floorScene(kHeight), "extended", 45.0).terrain_class, TerrainClass::Floor);
+  EXPECT_EQ(classifyWith(syn::stepScene(kHeight, 0.7f, -0.3f), "extended", 45.0).terrain_class, TerrainClass::Canyon);
+  // A 40 deg ramp is never passable (> 35 deg) whichever bin wins.
+  EXPECT_FALSE(classifyWith(syn::rampScene(kHeight, 0.3f, 40.f), "extended", 45.0).passable);
+}
