@@ -34,6 +34,12 @@ bool writeText(const std::string& path, const std::string& text, std::vector<std
   return ok;
 }
 
+// The train/test halves of --fit and --split: a hash of the manifest's file name, so stable
+// whatever the order of the records or --every.
+bool inTrainSplit(const std::string& file) {
+  return pcl_terrain::sim::mix64(std::hash<std::string>{}(file)) % 2 == 0;
+}
+
 std::string resolutionName(double r) {
   char b[32];
   std::snprintf(b, sizeof b, "hough@%g", r);
@@ -46,7 +52,7 @@ int main(int argc, char** argv) {
   using namespace pcl_terrain::eval;
   CLI::App app{"Evaluate terrain classification on simulated datasets: seed 000 Tables 4/7/8, seed 001 Table 1, confusion matrices"};
   std::vector<std::string> manifests;
-  std::string results, json_path, csv_path, md_path, preset = "auto";
+  std::string results, json_path, csv_path, md_path, preset = "auto", split = "all";
   std::vector<double> resolutions = {45, 15, 9};
   bool run = false, no_baseline = false, fit = false, extensions = false;
   std::size_t every = 1;
@@ -61,8 +67,18 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"paper", "planetary", "extended", "auto"}))->capture_default_str();
   app.add_flag("--extensions", extensions,
                "--run: add the departures from the seed (obstacle check, ramps from the refined plane) to any preset");
+  pcl_terrain::eval::HoughVariant variant;
+  app.add_option("--max-range", variant.max_range, "--run: only points within this horizontal distance vote [m] (0: all)");
+  app.add_option("--obstacle-share", variant.obstacle_share, "--run: obstacle check on, with this share [fraction]");
+  app.add_option("--obstacle-height", variant.obstacle_height, "--run: obstacle check height [m]");
+  app.add_option("--dominant-share", variant.dominant_share, "--run: bin_max above this share is one plane [fraction] (0: off)");
+  app.add_option("--floor-must-lead", variant.floor_must_lead, "--run: true/false, the floor test needs the floor bin to be bin_max");
   app.add_flag("--no-baseline", no_baseline, "--run: skip the RANSAC-plane baseline");
   app.add_flag("--fit", fit, "--run: search t_m, t_h, t_n, t_p at the finest resolution on a train split (even hash), report the test split");
+  app.add_option("--split", split,
+                 "evaluate only this half of the snapshots (the --fit halves, by file hash): all, train or test; "
+                 "report the test half for settings chosen on the train half")
+      ->check(CLI::IsMember({"all", "train", "test"}))->capture_default_str();
   app.add_option("--every", every, "evaluate every k-th snapshot only (quick runs)")->capture_default_str();
   app.add_option("--json", json_path, "write every table as JSON here");
   app.add_option("--csv", csv_path, "write one row per snapshot and method here");
@@ -76,6 +92,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "pcl_terrain_eval: error: give exactly one of --run or --results FILE\n");
     return 2;
   }
+  variant.extensions = extensions;
   if (every == 0 || resolutions.empty()) {
     std::fprintf(stderr, "pcl_terrain_eval: error: --every must be >= 1 and --angle-resolution non-empty\n");
     return 2;
@@ -89,7 +106,8 @@ int main(int argc, char** argv) {
   std::vector<Record> records;
   for (const auto& m : manifests) {
     auto part = readManifest(m, errors);
-    for (std::size_t i = 0; i < part.size(); i += every) records.push_back(std::move(part[i]));
+    for (std::size_t i = 0; i < part.size(); i += every)
+      if (split == "all" || inTrainSplit(part[i].truth.file) == (split == "train")) records.push_back(std::move(part[i]));
   }
   ReportSpec spec;
   nlohmann::json fit_result;
@@ -116,10 +134,9 @@ int main(int argc, char** argv) {
       }
       const bool planetary = r.truth.scene == "regolith" || r.truth.scene == "rocks" || r.truth.scene == "crater_rim";
       const std::string p = preset == "auto" ? (planetary ? "planetary" : "paper") : preset;
-      for (double res : resolutions) r.predictions[resolutionName(res)] = runHough(cloud, r.truth, p, res, extensions);
+      for (double res : resolutions) r.predictions[resolutionName(res)] = runHough(cloud, r.truth, p, res, variant);
       if (!no_baseline) r.predictions["ransac"] = runRansac(cloud, r.truth, rule);
-      // Split by a hash of the file name: stable whatever the order or --every.
-      if (fit) fitter.add(cloud, r.truth, p, finest, extensions || p == "extended", pcl_terrain::sim::mix64(std::hash<std::string>{}(r.truth.file)) % 2 == 0);
+      if (fit) fitter.add(cloud, r.truth, p, finest, variant, inTrainSplit(r.truth.file));
       if (tty && (i % 20 == 0 || i + 1 == records.size()))
         std::fprintf(stderr, "\r[%zu/%zu] %s", i + 1, records.size(), r.truth.dataset.c_str());
     }

@@ -29,6 +29,12 @@ struct Prediction {
   bool passable = false;
   double time_ms = 0.0;
   std::size_t points = 0;
+  // Hough only (0 otherwise), for reading failures in the CSV: the floor bin's and bin_max's share
+  // of the points, bins above t_m, the refined plane, the obstacle check's share and verdict.
+  double floor_share = 0.0, max_share = 0.0;
+  std::size_t peak_bins = 0;
+  double inclination_deg = 0.0, step_m = 0.0, off_plane_share = 0.0;
+  bool by_check = false;
   std::string error;
   bool ok() const { return status == "ok"; }
 };

@@ -15,15 +15,31 @@
 
 namespace pcl_terrain::eval {
 
+bool HoughVariant::departs(const std::string& preset) const {
+  return extensions || preset == "extended" || max_range || obstacle_share || obstacle_height || dominant_share ||
+         floor_must_lead;
+}
+
 HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset, double resolution_deg,
-                                             bool extensions) {
+                                             const HoughVariant& variant) {
   HoughClassifierParameters params = HoughClassifierParameters::preset(preset);
-  if (extensions) {
+  if (variant.extensions) {
     const HoughClassifierParameters extended = HoughClassifierParameters::preset("extended");
     params.obstacle_check = extended.obstacle_check;
     params.ramp_from_refined_plane = extended.ramp_from_refined_plane;
     params.ramp_min_incline = extended.ramp_min_incline;
+    params.max_range = extended.max_range;
+    params.floor_must_lead = extended.floor_must_lead;
+    params.dominant_share = extended.dominant_share;
   }
+  if (variant.max_range) params.max_range = *variant.max_range;
+  if (variant.obstacle_share) {
+    params.obstacle_check.enabled = true;
+    params.obstacle_check.max_share = *variant.obstacle_share;
+  }
+  if (variant.obstacle_height) params.obstacle_check.min_height = *variant.obstacle_height;
+  if (variant.dominant_share) params.dominant_share = *variant.dominant_share;
+  if (variant.floor_must_lead) params.floor_must_lead = *variant.floor_must_lead;
   params.space.angular_resolution = deg2rad(resolution_deg);
   params.mount.height = truth.sensor_height;
   params.mount.pitch = truth.robot_frame ? 0.0 : deg2rad(truth.pitch_deg);
@@ -32,10 +48,10 @@ HoughClassifierParameters houghParametersFor(const Truth& truth, const std::stri
 }
 
 Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
-                    const std::string& preset, double resolution_deg, bool extensions) {
+                    const std::string& preset, double resolution_deg, const HoughVariant& variant) {
   Prediction p;
   try {
-    HoughPlaneClassifier<pcl::PointXYZ> classifier(houghParametersFor(truth, preset, resolution_deg, extensions));
+    HoughPlaneClassifier<pcl::PointXYZ> classifier(houghParametersFor(truth, preset, resolution_deg, variant));
     classifier.setInputCloud(cloud);
     TerrainClassification result;
     classifier.classify(result);
@@ -45,6 +61,14 @@ Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const
     p.time_ms = result.time_ms;
     p.points = result.points;
     p.error = result.error;
+    const double n = result.points ? static_cast<double>(result.points) : 1.0;
+    p.floor_share = static_cast<double>(result.floor_hits) / n;
+    p.max_share = static_cast<double>(result.max_hits) / n;
+    p.peak_bins = result.peak_bins;
+    p.inclination_deg = rad2deg(result.inclination);
+    p.step_m = result.step_height;
+    p.off_plane_share = result.off_plane_share;
+    p.by_check = result.obstacle_by_check;
   } catch (const std::exception& e) {
     p.status = "error";
     p.error = e.what();

@@ -7,20 +7,33 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <optional>
 #include <string>
 
 namespace pcl_terrain::eval {
 
+/// Departures from the seed to evaluate on top of a preset: all of the "extended" preset's if
+/// extensions, then any single setting given (unset: the preset's value).
+struct HoughVariant {
+  bool extensions = false;
+  std::optional<double> max_range;        // [m], 0: every point votes
+  std::optional<double> obstacle_share;   // [fraction], turns the obstacle check on
+  std::optional<double> obstacle_height;  // [m]
+  std::optional<double> dominant_share;   // [fraction], 0: the seed's peak test only
+  std::optional<bool> floor_must_lead;
+  /// Whether any departure is in force for this preset.
+  bool departs(const std::string& preset) const;
+};
+
 /// The classifier settings for one snapshot: the preset ("paper", "planetary", "extended"), the
-/// angular resolution [deg], the departures from the seed if extensions (the obstacle check and
-/// ramps from the refined plane, see HoughClassifierParameters) and the snapshot's sensor mount
-/// (no attitude when the cloud is already in the levelled robot frame).
+/// angular resolution [deg], the variant's departures and the snapshot's sensor mount (no attitude
+/// when the cloud is already in the levelled robot frame).
 HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset, double resolution_deg,
-                                             bool extensions);
+                                             const HoughVariant& variant);
 
 /// HoughPlaneClassifier with houghParametersFor's settings on one snapshot.
 Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
-                    const std::string& preset, double resolution_deg, bool extensions);
+                    const std::string& preset, double resolution_deg, const HoughVariant& variant);
 
 /// Thresholds of the RANSAC baseline: what a PCL user would write instead.
 struct RansacRule {

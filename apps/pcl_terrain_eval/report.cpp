@@ -218,7 +218,7 @@ std::string toMarkdown(const json& rep) {
     const auto& f = rep["fit"];
     o << "\n## --fit: thresholds searched on the train split (" << f["combinations"] << " combinations, "
       << num(f["resolution_deg"], "%g") << " deg"
-      << (f.value("extensions", false) ? ", ramps typed by the refined plane" : "")
+      << (f.value("extensions", false) ? ", with the run's departures from the seed" : "")
       << ")\n\n| thresholds | t_m | t_h | t_n | t_p | obstacle check share | train 5-class | train drivability | test 5-class | test drivability | test n |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const char* k : {"paper", "extended", "fitted"}) {
       if (!f.contains(k)) continue;
@@ -241,7 +241,8 @@ std::string toMarkdown(const json& rep) {
 
 std::string toCsv(const std::vector<Record>& records, const ReportSpec& spec) {
   std::ostringstream o;
-  o << "file,dataset,scene,tag,sensor,truth_valid,truth_class,truth_passable,method,status,class,passable,time_ms,points\n";
+  o << "file,dataset,scene,tag,sensor,truth_valid,truth_class,truth_passable,method,status,class,passable,time_ms,points,"
+       "floor_share,max_share,peak_bins,inclination_deg,step_m,off_plane_share,by_check\n";
   for (const auto& r : records)
     for (const auto& m : spec.methods) {
       const auto it = r.predictions.find(m);
@@ -249,7 +250,8 @@ std::string toCsv(const std::vector<Record>& records, const ReportSpec& spec) {
       o << r.truth.file << "," << r.truth.dataset << "," << r.truth.scene << ",\"" << r.truth.tag << "\"," << r.truth.sensor
         << "," << r.truth.valid << "," << toString(r.truth.terrain_class) << "," << r.truth.passable << "," << m << ","
         << p.status << "," << (p.ok() ? toString(p.terrain_class) : "") << "," << p.passable << "," << p.time_ms << ","
-        << p.points << "\n";
+        << p.points << "," << p.floor_share << "," << p.max_share << "," << p.peak_bins << ","
+        << p.inclination_deg << "," << p.step_m << "," << p.off_plane_share << "," << p.by_check << "\n";
     }
   return o.str();
 }

@@ -25,11 +25,11 @@ ThresholdFit::ThresholdFit() {
 }
 
 void ThresholdFit::add(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
-                       const std::string& preset, double resolution_deg, bool extensions, bool train) {
+                       const std::string& preset, double resolution_deg, const HoughVariant& variant, bool train) {
   if (!truth.valid) return;
   resolution_deg_ = resolution_deg;
-  extensions_ = extensions;
-  HoughClassifierParameters params = houghParametersFor(truth, preset, resolution_deg, extensions);
+  extensions_ = variant.departs(preset);
+  HoughClassifierParameters params = houghParametersFor(truth, preset, resolution_deg, variant);
   // The check runs on every non-obstacle verdict but never fires (share > 1 is impossible): its
   // share is kept and each candidate share is applied below.
   params.obstacle_check.enabled = true;

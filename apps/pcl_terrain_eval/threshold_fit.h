@@ -4,6 +4,7 @@
 // per snapshot, then Algorithm 3 re-decided on the same accumulator for every threshold combination
 // (and the check's verdict for every share), so nothing is kept in memory.
 #include "manifest.h"
+#include "methods.h"
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -22,9 +23,9 @@ class ThresholdFit {
   /// included, each without the obstacle check and with it at several shares.
   ThresholdFit();
   /// Votes the snapshot at resolution_deg and scores every combination; train decides the split.
-  /// extensions: ramps typed by the refined plane (as the run's classifier).
+  /// variant: the run's departures from the seed (the obstacle check's share is searched here).
   void add(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth, const std::string& preset,
-           double resolution_deg, bool extensions, bool train);
+           double resolution_deg, const HoughVariant& variant, bool train);
   /// Best combination on train (by five-class accuracy, ties by drivability), with test accuracies,
   /// the paper's constants without the check and (if the run had extensions) with the default check.
   nlohmann::json result() const;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 using namespace pcl_terrain;
 using namespace pcl_terrain::test;
@@ -180,4 +181,144 @@ TEST(RampFromRefinedPlane, FloorsAndStepsKeepTheirClassAt45Degrees) {
   EXPECT_EQ(classifyWith(syn::stepScene(kHeight, 0.7f, -0.3f), "extended", 45.0).terrain_class, TerrainClass::Canyon);
   // A 40 deg ramp is never passable (> 35 deg) whichever bin wins.
   EXPECT_FALSE(classifyWith(syn::rampScene(kHeight, 0.3f, 40.f), "extended", 45.0).passable);
+}
+
+namespace extensions_test {
+
+// Paper constants at resolution_deg with the test sensor's mount; the caller switches departures on.
+HoughClassifierParameters paperAt(double resolution_deg) {
+  HoughClassifierParameters p = HoughClassifierParameters::preset("paper");
+  p.space.angular_resolution = deg2rad(resolution_deg);
+  p.mount.height = kHeight;
+  p.mount.pitch = deg2rad(tofSensor().pitch_deg);
+  return p;
+}
+
+TerrainClassification classifyWithParams(const syn::HeightField& scene, const HoughClassifierParameters& p) {
+  auto cloud = syn::renderHeightField(scene, tofSensor(), kSeed, /*sensor_frame=*/true).makeShared();
+  HoughPlaneClassifier<pcl::PointXYZ> classifier(p);
+  classifier.setInputCloud(cloud);
+  TerrainClassification r;
+  classifier.classify(r);
+  return r;
+}
+
+// The oracle for max_range: rendered robot-frame points within reach [m] horizontally.
+std::size_t pointsWithin(const syn::HeightField& scene, double reach) {
+  const auto cloud = syn::renderHeightField(scene, tofSensor(), kSeed, /*sensor_frame=*/false);
+  std::size_t n = 0;
+  for (const auto& p : cloud) n += std::isfinite(p.x) && std::hypot(p.x, p.y) <= reach;
+  return n;
+}
+
+}  // namespace extensions_test
+
+TEST(ExtendedPreset, PaperAndPlanetaryKeepTheSeedsTreeExactly) {
+  for (const char* name : {"paper", "planetary"}) {
+    const HoughClassifierParameters p = HoughClassifierParameters::preset(name);
+    EXPECT_FALSE(p.obstacle_check.enabled) << name;
+    EXPECT_FALSE(p.ramp_from_refined_plane) << name;
+    EXPECT_DOUBLE_EQ(p.max_range, 0.0) << name;
+    EXPECT_FALSE(p.floor_must_lead) << name;
+    EXPECT_DOUBLE_EQ(p.dominant_share, 0.0) << name;
+  }
+  const HoughClassifierParameters e = HoughClassifierParameters::preset("extended");
+  EXPECT_TRUE(e.obstacle_check.enabled);
+  EXPECT_TRUE(e.ramp_from_refined_plane);
+  EXPECT_DOUBLE_EQ(e.max_range, 4.0);
+  EXPECT_TRUE(e.floor_must_lead);
+  EXPECT_DOUBLE_EQ(e.dominant_share, 0.4);
+  // The extended preset keeps the paper's thresholds: only the departures differ.
+  EXPECT_DOUBLE_EQ(e.thresholds.t_h, 1.0 / 3.0);
+  EXPECT_EQ(e.thresholds.t_n, 7);
+}
+
+TEST(MaxRange, OnlyPointsWithinTheRangeVote) {
+  // Floor with a 3 m wall at 5 m: beyond 4 m nothing votes.
+  const syn::HeightField scene = syn::wallScene(kHeight, 5.0f);
+  HoughClassifierParameters p = paperAt(9.0);
+  const TerrainClassification all = classifyWithParams(scene, p);
+  p.max_range = 4.0;
+  const TerrainClassification near = classifyWithParams(scene, p);
+  ASSERT_EQ(near.status, ClassificationStatus::Ok) << near.error;
+  const std::size_t expected = pointsWithin(scene, 4.0);
+  ASSERT_LT(expected, all.points) << "the wall must lie partly beyond 4 m, seed " << kSeed;
+  // Levelling in float vs the renderer's robot frame: a point or two may fall either side of 4 m.
+  EXPECT_NEAR(static_cast<double>(near.points), static_cast<double>(expected), 2.0);
+  EXPECT_EQ(near.terrain_class, TerrainClass::Floor);
+}
+
+TEST(MaxRange, FewPointsInRangeStillPassTheValidPixelTest) {
+  // 1 m range: few of the frame's pixels vote, but the sensor saw a valid frame (all pixels finite).
+  HoughClassifierParameters p = paperAt(9.0);
+  p.max_range = 1.0;
+  p.requirements.min_valid_fraction = 0.5;
+  const std::size_t expected = pointsWithin(syn::floorScene(kHeight), 1.0);
+  ASSERT_LT(static_cast<double>(expected), 0.5 * 176 * 144) << "precondition: under half the pixels within 1 m";
+  const TerrainClassification r = classifyWithParams(syn::floorScene(kHeight), p);
+  ASSERT_EQ(r.status, ClassificationStatus::Ok) << r.error;
+  EXPECT_NEAR(static_cast<double>(r.points), static_cast<double>(expected), 2.0);
+  EXPECT_EQ(r.terrain_class, TerrainClass::Floor);
+}
+
+TEST(FloorMustLead, ARampCoveringMostOfTheViewIsARampNotFloor) {
+  // An 18 deg ramp from 1.0-1.1 m: the robot's floor still holds more than t_h = 1/3 of the points,
+  // but the ramp's bin holds more. The paper's floor test fires first; floor_must_lead types bin_max.
+  int checked = 0;
+  for (float x0 : {1.0f, 1.05f, 1.1f}) {
+    const syn::HeightField scene = syn::rampScene(kHeight, x0, 18.f);
+    HoughClassifierParameters p = paperAt(9.0);
+    const TerrainClassification paper = classifyWithParams(scene, p);
+    ASSERT_EQ(paper.status, ClassificationStatus::Ok) << paper.error;
+    if (!(paper.floor_hits > paper.points / 3 && paper.max_hits > paper.floor_hits)) continue;  // not this case
+    ++checked;
+    EXPECT_EQ(paper.terrain_class, TerrainClass::Floor) << x0;
+    p.floor_must_lead = true;
+    const TerrainClassification led = classifyWithParams(scene, p);
+    EXPECT_NE(led.terrain_class, TerrainClass::Floor) << x0;
+    // With the dominant-share rule as in the extended preset, bin_max is typed: the ramp.
+    p.dominant_share = 0.4;
+    const TerrainClassification typed = classifyWithParams(scene, p);
+    EXPECT_EQ(typed.terrain_class, TerrainClass::Ramp) << x0;
+    EXPECT_NEAR(rad2deg(typed.inclination), 18.0, 1.5) << x0;
+    EXPECT_TRUE(typed.passable) << x0;
+  }
+  EXPECT_GE(checked, 1) << "no ramp start gave floor > 1/3 with a larger ramp bin, seed " << kSeed;
+}
+
+TEST(FloorMustLead, APlainFloorStaysFloor) {
+  HoughClassifierParameters p = paperAt(9.0);
+  p.floor_must_lead = true;
+  const TerrainClassification r = classifyWithParams(syn::floorScene(kHeight), p);
+  ASSERT_EQ(r.status, ClassificationStatus::Ok) << r.error;
+  EXPECT_EQ(r.max_hits, r.floor_hits);  // the floor bin is bin_max
+  EXPECT_EQ(r.terrain_class, TerrainClass::Floor);
+}
+
+TEST(DominantShare, ADominantBinIsOnePlaneWhateverThePeakCount) {
+  // t_n = 1 makes the seed's peak test fail always (bin_max itself is a peak): obstacle. A bin_max
+  // holding more than the dominant share is one plane: the ramp.
+  const syn::HeightField scene = syn::rampScene(kHeight, 0.3f, 18.f);
+  HoughClassifierParameters p = paperAt(9.0);
+  p.thresholds.t_n = 1;
+  const TerrainClassification seed_rule = classifyWithParams(scene, p);
+  ASSERT_EQ(seed_rule.status, ClassificationStatus::Ok) << seed_rule.error;
+  ASSERT_GT(seed_rule.max_hits, 0.4 * static_cast<double>(seed_rule.points)) << "precondition: a dominant ramp bin";
+  EXPECT_EQ(seed_rule.terrain_class, TerrainClass::Obstacle);
+  p.dominant_share = 0.4;
+  const TerrainClassification dominant = classifyWithParams(scene, p);
+  EXPECT_EQ(dominant.terrain_class, TerrainClass::Ramp);
+  p.dominant_share = 1.0;  // no bin holds more than every point: the seed's verdict again
+  EXPECT_EQ(classifyWithParams(scene, p).terrain_class, TerrainClass::Obstacle);
+}
+
+TEST(ExtendedPreset, RejectsImpossibleDepartures) {
+  HoughClassifierParameters p = HoughClassifierParameters::preset("extended");
+  p.dominant_share = 1.5;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p = HoughClassifierParameters::preset("extended");
+  p.max_range = -1.0;
+  EXPECT_THROW(p.validate(), std::invalid_argument);
+  p.max_range = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(p.validate(), std::invalid_argument);
 }

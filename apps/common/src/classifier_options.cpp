@@ -54,6 +54,15 @@ void addClassifierOptions(CLI::App& app, ClassifierOptions& o) {
   app.add_option("--ramp-from-plane", o.ramp_from_plane,
                  "true/false: a horizontal winning bin whose refined plane is inclined >= 5 deg is a ramp (not in "
                  "the seed; true in the extended preset)");
+  app.add_option("--max-range", o.max_range,
+                 "Only points within this horizontal distance of the sensor vote [m] (not in the seed; 0: all; 4 in "
+                 "the extended preset)");
+  app.add_option("--dominant-share", o.dominant_share,
+                 "bin_max holding more than this share is one plane whatever t_n (not in the seed; 0: off; 0.4 in "
+                 "the extended preset)");
+  app.add_option("--floor-must-lead", o.floor_must_lead,
+                 "true/false: the floor test needs the floor bin to be bin_max (not in the seed; true in the extended "
+                 "preset)");
   app.add_option("--min-points", o.min_points,
                  "Fewest finite points to classify, else insufficient_data (default " +
                      std::to_string(d.requirements.min_points) + ")");
@@ -107,6 +116,9 @@ HoughClassifierParameters toParameters(const ClassifierOptions& o) {
   if (o.look_ahead) p.obstacle_check.look_ahead = *o.look_ahead;
   if (o.obstacle_height) p.obstacle_check.min_height = *o.obstacle_height;
   if (o.ramp_from_plane) p.ramp_from_refined_plane = *o.ramp_from_plane;
+  if (o.max_range) p.max_range = *o.max_range;
+  if (o.dominant_share) p.dominant_share = *o.dominant_share;
+  if (o.floor_must_lead) p.floor_must_lead = *o.floor_must_lead;
   p.validate();  // throws std::invalid_argument naming the value
   return p;
 }

@@ -51,6 +51,10 @@ HoughClassifierParameters HoughClassifierParameters::preset(const std::string& n
   if (name == "extended") {
     p.obstacle_check.enabled = true;
     p.ramp_from_refined_plane = true;
+    // The robot's look-ahead, as the obstacle check's: the ground ahead decides, not a far backdrop.
+    p.max_range = p.obstacle_check.look_ahead;
+    p.floor_must_lead = true;
+    p.dominant_share = 0.4;
     return p;
   }
   throw std::invalid_argument("unknown preset '" + name + "' (use paper, planetary or extended)");
@@ -75,6 +79,8 @@ void HoughClassifierParameters::validate() const {
   limits.validate();
   mount.validate();
   obstacle_check.validate();
+  require(isFraction(dominant_share), "dominant share must be in [0, 1] (0: the seed's peak test only)");
+  require(std::isfinite(max_range) && max_range >= 0.0, "maximum range must be a finite value >= 0 m (0: no limit)");
   require(std::isfinite(ramp_min_incline) && ramp_min_incline >= 0.0 && ramp_min_incline <= deg2rad(90.0),
           "ramp minimum incline must be in [0, 90] deg");
   require(std::isfinite(requirements.min_valid_fraction) && requirements.min_valid_fraction >= 0.0 &&

@@ -177,10 +177,14 @@ void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
     const Eigen::Vector3d n = result.plane.normal();
     return n.z() > 1e-9 ? result.plane.d / n.z() + height : mean_z + height;
   };
-  if (result.floor_hits > t.t_h * num_points) {
+  // Departures (optional, see HoughClassifierParameters): the floor must also be bin_max; a bin_max
+  // holding a dominant share is one plane whatever the number of peaks.
+  const bool floor_leads = !parameters.floor_must_lead || result.floor_hits >= result.max_hits;
+  const bool dominant = parameters.dominant_share > 0.0 && result.max_hits > parameters.dominant_share * num_points;
+  if (floor_leads && result.floor_hits > t.t_h * num_points) {
     result.terrain_class = TerrainClass::Floor;
     refineAt(result.floor_bin);
-  } else if (result.max_bin.valid() && result.peak_bins < static_cast<std::size_t>(t.t_n) &&
+  } else if (result.max_bin.valid() && (result.peak_bins < static_cast<std::size_t>(t.t_n) || dominant) &&
              result.max_hits > t.t_p * num_points) {
     refineAt(result.max_bin);
     const bool horizontal = result.max_bin.rho_x_index == result.floor_bin.rho_x_index &&

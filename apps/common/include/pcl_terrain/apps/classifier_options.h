@@ -25,6 +25,8 @@ struct ClassifierOptions {
   bool seed_distance_grid = false;
   std::optional<double> obstacle_share, look_ahead, obstacle_height;  // obstacle check (not in the seed)
   std::optional<bool> ramp_from_plane;                                // ramp typing (not in the seed)
+  std::optional<double> max_range, dominant_share;                    // voting range, dominant plane (not in the seed)
+  std::optional<bool> floor_must_lead;                                // floor test needs bin_max (not in the seed)
 };
 
 /// \brief Registers --preset, --angle-resolution, --rho-x-range, ... on app, writing into options.

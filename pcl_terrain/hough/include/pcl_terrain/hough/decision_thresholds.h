@@ -89,13 +89,25 @@ struct HoughClassifierParameters {
   bool ramp_from_refined_plane = false;
   /// \brief Smallest refined inclination typed as ramp when ramp_from_refined_plane [rad].
   double ramp_min_incline = deg2rad(5.0);
+  /// \brief Not in the seed: only points within this horizontal distance of the sensor vote and
+  /// count in #PC; 0 keeps every point (the seed) [m]. The question is the ground ahead: a far
+  /// backdrop or a building 10 m away otherwise dilutes the bush in front of the robot.
+  double max_range = 0.0;
+  /// \brief Not in the seed: the floor test needs the floor bin to be bin_max as well (hits(floor) >=
+  /// hits(bin_max)). With the sensor pitched down the robot's floor holds a third of a frame whose
+  /// larger part is a ramp or a plateau ahead; the seed then says floor, this says type(bin_max).
+  bool floor_must_lead = false;
+  /// \brief Not in the seed: bin_max holding more than this share of #PC is a single plane whatever
+  /// the number of peak bins (t_n); 0 is the seed's test [fraction]. At 9 deg a curved or rough ramp
+  /// spreads over more than t_n = 7 neighbouring bins although one bin holds half the points.
+  double dominant_share = 0.0;
 
   /// \brief The Hough space actually used: space, shifted if center_floor_bin.
   HoughSpaceParameters effectiveSpace() const;
 
   /// \brief "paper" (seed 000's Algorithm 3 exactly), "planetary" (seed 001's constants) or
-  /// "extended" (paper plus the obstacle check and ramps from the refined plane); throws
-  /// std::invalid_argument otherwise.
+  /// "extended" (the paper's constants plus every departure above: obstacle check, ramps from the
+  /// refined plane, 4 m range, floor must lead, dominant share 0.4); throws std::invalid_argument otherwise.
   static HoughClassifierParameters preset(const std::string& name);
   /// \brief Validates every part; throws std::invalid_argument naming the bad value.
   void validate() const;

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -93,7 +94,10 @@ void HoughPlaneClassifier<PointT>::levelPoints(LevelledPoints& out) {
   float* ys = out.y.data();
   float* zs = out.z.data();
   const Eigen::Matrix3f& R = robot_from_sensor_;
-  std::size_t n = 0, finite = 0;
+  // max_range (not in the seed): horizontal reach in the levelled frame; 0 keeps every point.
+  const float range2 = static_cast<float>(parameters_.max_range * parameters_.max_range);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::size_t n = 0, finite = 0, all_finite = 0;
   if (indices_->size() == input_->size()) {
     // No indices: rotate every point in place order. No compaction, so the loop vectorises;
     // non-finite points stay non-finite and cast no vote.
@@ -104,9 +108,21 @@ void HoughPlaneClassifier<PointT>::levelPoints(LevelledPoints& out) {
       ys[i] = R(1, 0) * p.x + R(1, 1) * p.y + R(1, 2) * p.z;
       zs[i] = R(2, 0) * p.x + R(2, 1) * p.y + R(2, 2) * p.z;
     }
-    for (std::size_t i = 0; i < indices_->size(); ++i) {
-      const PointT& p = points[i];
-      finite += (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) ? 1 : 0;
+    if (range2 > 0.0f) {
+      // Points beyond the range become non-finite: they cast no vote and count nowhere.
+      for (std::size_t i = 0; i < indices_->size(); ++i) {
+        const bool is_finite = std::isfinite(xs[i]) && std::isfinite(ys[i]) && std::isfinite(zs[i]);
+        const bool keep = is_finite && xs[i] * xs[i] + ys[i] * ys[i] <= range2;
+        all_finite += is_finite ? 1 : 0;
+        finite += keep ? 1 : 0;
+        if (!keep) xs[i] = ys[i] = zs[i] = nan;
+      }
+    } else {
+      for (std::size_t i = 0; i < indices_->size(); ++i) {
+        const PointT& p = points[i];
+        finite += (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) ? 1 : 0;
+      }
+      all_finite = finite;
     }
     n = indices_->size();
   } else {
@@ -116,11 +132,14 @@ void HoughPlaneClassifier<PointT>::levelPoints(LevelledPoints& out) {
       xs[n] = R(0, 0) * p.x + R(0, 1) * p.y + R(0, 2) * p.z;
       ys[n] = R(1, 0) * p.x + R(1, 1) * p.y + R(1, 2) * p.z;
       zs[n] = R(2, 0) * p.x + R(2, 1) * p.y + R(2, 2) * p.z;
+      ++all_finite;
+      if (range2 > 0.0f && !(xs[n] * xs[n] + ys[n] * ys[n] <= range2)) continue;
       ++n;
     }
     finite = n;
   }
   out.finite = finite;
+  out.finite_any_range = all_finite;
   out.x.resize(n);
   out.y.resize(n);
   out.z.resize(n);
@@ -142,8 +161,9 @@ bool HoughPlaneClassifier<PointT>::classify(TerrainClassification& result) {
   const DataRequirements& req = parameters_.requirements;
   result.points = finite;
   const bool whole_organized_cloud = input_->isOrganized() && indices_->size() == input_->size();
+  // Valid pixels of the sensor, wherever they lie: max_range decides which vote, not whether the frame is usable.
   const double valid_fraction =
-      input_->empty() ? 0.0 : static_cast<double>(finite) / static_cast<double>(input_->size());
+      input_->empty() ? 0.0 : static_cast<double>(pts.finite_any_range) / static_cast<double>(input_->size());
   if (finite < req.min_points || (whole_organized_cloud && valid_fraction < req.min_valid_fraction)) {
     result.status = ClassificationStatus::InsufficientData;
     result.error = "insufficient data: " + std::to_string(finite) + " finite points (need " +
