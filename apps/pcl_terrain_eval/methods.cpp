@@ -16,7 +16,7 @@
 namespace pcl_terrain::eval {
 
 bool HoughVariant::departs(const std::string& preset) const {
-  return extensions || preset == "extended" || max_range || obstacle_share || obstacle_height || dominant_share ||
+  return extensions || preset == "extended" || max_range || obstacle_share || obstacle_height || terrain_rms || dominant_share ||
          floor_must_lead;
 }
 
@@ -38,6 +38,7 @@ HoughClassifierParameters houghParametersFor(const Truth& truth, const std::stri
     params.obstacle_check.max_share = *variant.obstacle_share;
   }
   if (variant.obstacle_height) params.obstacle_check.min_height = *variant.obstacle_height;
+  if (variant.terrain_rms) params.obstacle_check.max_terrain_rms = *variant.terrain_rms;
   if (variant.dominant_share) params.dominant_share = *variant.dominant_share;
   if (variant.floor_must_lead) params.floor_must_lead = *variant.floor_must_lead;
   params.space.angular_resolution = deg2rad(resolution_deg);

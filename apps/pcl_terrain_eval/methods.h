@@ -19,6 +19,7 @@ struct HoughVariant {
   std::optional<double> max_range;        // [m], 0: every point votes
   std::optional<double> obstacle_share;   // [fraction], turns the obstacle check on
   std::optional<double> obstacle_height;  // [m]
+  std::optional<double> terrain_rms;      // [m], 0: standing-off points are never terrain
   std::optional<double> dominant_share;   // [fraction], 0: the seed's peak test only
   std::optional<bool> floor_must_lead;
   /// Whether any departure is in force for this preset.

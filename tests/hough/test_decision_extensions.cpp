@@ -322,3 +322,49 @@ TEST(ExtendedPreset, RejectsImpossibleDepartures) {
   p.max_range = std::numeric_limits<double>::infinity();
   EXPECT_THROW(p.validate(), std::invalid_argument);
 }
+
+TEST(ObstacleCheck, ACurbTopBeyondTheFloorIsTerrainNotAnObstacle) {
+  // A 0.15 m curb (passable) from 1.2 m at 45 deg, check height 0.1 m: the floor wins the tree and
+  // the curb top stands 0.15 m off it. Without the plane test those points make an obstacle; they
+  // fit one horizontal plane (noise 1 cm at 1 m), so with it they are terrain.
+  const syn::HeightField scene = syn::stepScene(kHeight, 1.2f, 0.15f);
+  HoughClassifierParameters p = paperAt(45.0);
+  p.obstacle_check.enabled = true;
+  p.obstacle_check.min_height = 0.1;
+  const TerrainClassification plain = classifyWithParams(scene, p);
+  ASSERT_EQ(plain.status, ClassificationStatus::Ok) << plain.error;
+  ASSERT_GT(plain.off_plane_share, p.obstacle_check.max_share) << "precondition: the curb top counts, seed " << kSeed;
+  EXPECT_EQ(plain.terrain_class, TerrainClass::Obstacle);
+  EXPECT_TRUE(plain.obstacle_by_check);
+  EXPECT_FALSE(plain.off_plane_is_terrain);  // the plane test is off (rms 0)
+  p.obstacle_check.max_terrain_rms = 0.03;
+  const TerrainClassification tested = classifyWithParams(scene, p);
+  EXPECT_TRUE(tested.off_plane_is_terrain);
+  EXPECT_FALSE(tested.obstacle_by_check);
+  EXPECT_NE(tested.terrain_class, TerrainClass::Obstacle);
+  EXPECT_TRUE(tested.passable);
+  EXPECT_NEAR(tested.off_plane_share, plain.off_plane_share, 1e-12);  // the share is measured alike
+}
+
+TEST(ObstacleCheck, AWallIsNoTerrainPlaneEvenIfFlat) {
+  // A wall at 1.5 m: its points fit one plane perfectly, but vertical, steeper than the 35 deg limit.
+  HoughClassifierParameters p = paperAt(9.0);
+  p.obstacle_check.enabled = true;
+  p.obstacle_check.max_terrain_rms = 0.03;
+  const TerrainClassification r = classifyWithParams(syn::wallScene(kHeight, 1.5f), p);
+  ASSERT_EQ(r.status, ClassificationStatus::Ok) << r.error;
+  EXPECT_FALSE(r.off_plane_is_terrain);
+  EXPECT_EQ(r.terrain_class, TerrainClass::Obstacle);
+  EXPECT_FALSE(r.passable);
+}
+
+TEST(ObstacleCheck, VerdictRespectsATerrainPlane) {
+  TerrainClassification r;
+  r.terrain_class = TerrainClass::Floor;
+  r.passable = true;
+  r.off_plane_share = 0.9;
+  r.off_plane_is_terrain = true;
+  EXPECT_FALSE(applyObstacleCheck(r, 0.1));
+  EXPECT_EQ(r.terrain_class, TerrainClass::Floor);
+  EXPECT_TRUE(r.passable);
+}

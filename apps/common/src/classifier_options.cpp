@@ -51,6 +51,9 @@ void addClassifierOptions(CLI::App& app, ClassifierOptions& o) {
   app.add_option("--obstacle-height", o.obstacle_height,
                  "Obstacle check: a point farther than this from both planes stands off [m] (default " +
                      std::to_string(d.obstacle_check.min_height).substr(0, 3) + ")");
+  app.add_option("--terrain-rms", o.terrain_rms,
+                 "Obstacle check: standing-off points within this rms of one drivable plane are terrain, not an "
+                 "obstacle [m] (0: off; 0.03 in the extended preset)");
   app.add_option("--ramp-from-plane", o.ramp_from_plane,
                  "true/false: a horizontal winning bin whose refined plane is inclined >= 5 deg is a ramp (not in "
                  "the seed; true in the extended preset)");
@@ -115,6 +118,7 @@ HoughClassifierParameters toParameters(const ClassifierOptions& o) {
   }
   if (o.look_ahead) p.obstacle_check.look_ahead = *o.look_ahead;
   if (o.obstacle_height) p.obstacle_check.min_height = *o.obstacle_height;
+  if (o.terrain_rms) p.obstacle_check.max_terrain_rms = *o.terrain_rms;
   if (o.ramp_from_plane) p.ramp_from_refined_plane = *o.ramp_from_plane;
   if (o.max_range) p.max_range = *o.max_range;
   if (o.dominant_share) p.dominant_share = *o.dominant_share;

@@ -29,6 +29,7 @@ void ObstacleCheck::validate() const {
   require(std::isfinite(look_ahead) && look_ahead > 0.0, "obstacle check look-ahead must be a finite value > 0 m");
   require(std::isfinite(min_height) && min_height >= 0.0, "obstacle check height must be a finite value >= 0 m");
   require(isFraction(max_share), "obstacle check share must be in [0, 1]");
+  require(std::isfinite(max_terrain_rms) && max_terrain_rms >= 0.0, "obstacle check terrain rms must be a finite value >= 0 m");
   require(std::isfinite(max_support_incline) && max_support_incline >= 0.0 && max_support_incline <= deg2rad(90.0),
           "obstacle check support incline must be in [0, 90] deg");
 }
@@ -55,6 +56,7 @@ HoughClassifierParameters HoughClassifierParameters::preset(const std::string& n
     p.max_range = p.obstacle_check.look_ahead;
     p.floor_must_lead = true;
     p.dominant_share = 0.4;
+    p.obstacle_check.max_terrain_rms = 0.03;  // ToF noise at 2-3 m is 2-3 cm: a ramp fits within it
     return p;
   }
   throw std::invalid_argument("unknown preset '" + name + "' (use paper, planetary or extended)");

@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 
 namespace pcl_terrain {
@@ -113,6 +114,11 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
 }
 
 double offPlaneShare(const VotePoints& pts, const HoughPlane& plane, double sensor_height, const ObstacleCheck& check) {
+  return offPlaneStats(pts, plane, sensor_height, check, deg2rad(90.0)).share;
+}
+
+OffPlaneStats offPlaneStats(const VotePoints& pts, const HoughPlane& plane, double sensor_height,
+                            const ObstacleCheck& check, double max_incline) {
   const std::size_t stride = (pts.size + kCheckSamples - 1) / kCheckSamples;
   // A plane steeper than the check's limit (a wall the refinement locked onto) supports nothing:
   // the floor is then the only support.
@@ -123,6 +129,7 @@ double offPlaneShare(const VotePoints& pts, const HoughPlane& plane, double sens
   const float reach2 = static_cast<float>(check.look_ahead * check.look_ahead);
   const float off = static_cast<float>(check.min_height);
   std::size_t in_reach = 0, standing_off = 0;
+  Moments standing;  // of the standing-off points, for the terrain-plane test
   for (std::size_t i = 0; i < pts.size; i += stride) {
     const float x = pts.x[i], y = pts.y[i], z = pts.z[i];
     // Non-finite points fail this comparison and are skipped.
@@ -135,13 +142,37 @@ double offPlaneShare(const VotePoints& pts, const HoughPlane& plane, double sens
     const float above_plane = (n.x() * x + n.y() * y) + n.z() * z - d;
     const bool above_both = above_floor > off && above_plane > off;
     const bool below_both = above_floor < -off && above_plane < -off;
-    standing_off += (above_both || below_both) ? 1 : 0;
+    if (above_both || below_both) {
+      ++standing_off;
+      standing.add(x, y, z);
+    }
   }
-  return in_reach ? static_cast<double>(standing_off) / static_cast<double>(in_reach) : 0.0;
+  OffPlaneStats stats;
+  stats.share = in_reach ? static_cast<double>(standing_off) / static_cast<double>(in_reach) : 0.0;
+  // One plane through the standing-off points (smallest eigenvalue of their covariance = variance
+  // along its normal): a ramp or a curb top beyond the floor is terrain; a box front, a post, a bush
+  // or scattered rubble is not.
+  if (check.max_terrain_rms > 0.0 && standing.n >= 30) {
+    const Eigen::Vector3d c(standing.x / standing.n, standing.y / standing.n, standing.z / standing.n);
+    Eigen::Matrix3d cov;
+    cov << standing.xx / standing.n - c.x() * c.x(), standing.xy / standing.n - c.x() * c.y(), standing.xz / standing.n - c.x() * c.z(),
+           0, standing.yy / standing.n - c.y() * c.y(), standing.yz / standing.n - c.y() * c.z(),
+           0, 0, standing.zz / standing.n - c.z() * c.z();
+    cov(1, 0) = cov(0, 1);
+    cov(2, 0) = cov(0, 2);
+    cov(2, 1) = cov(1, 2);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+    stats.rms = std::sqrt(std::max(0.0, solver.eigenvalues()(0)));
+    stats.inclination = std::acos(std::min(1.0, std::abs(solver.eigenvectors().col(0).z())));
+    stats.one_terrain_plane = stats.rms <= check.max_terrain_rms && stats.inclination <= max_incline;
+  }
+  return stats;
 }
 
 bool applyObstacleCheck(TerrainClassification& result, double max_share) {
-  if (result.terrain_class == TerrainClass::Obstacle || !(result.off_plane_share > max_share)) return false;
+  if (result.terrain_class == TerrainClass::Obstacle || result.off_plane_is_terrain ||
+      !(result.off_plane_share > max_share))
+    return false;
   result.terrain_class = TerrainClass::Obstacle;
   result.passable = false;
   result.obstacle_by_check = true;
@@ -222,7 +253,9 @@ void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
   }
   // Departure (optional): obstacles standing on the ground the tree called drivable.
   if (parameters.obstacle_check.enabled && result.terrain_class != TerrainClass::Obstacle) {
-    result.off_plane_share = offPlaneShare(pts, result.plane, height, parameters.obstacle_check);
+    const OffPlaneStats stats = offPlaneStats(pts, result.plane, height, parameters.obstacle_check, lim.max_incline);
+    result.off_plane_share = stats.share;
+    result.off_plane_is_terrain = stats.one_terrain_plane;
     applyObstacleCheck(result, parameters.obstacle_check.max_share);
   }
 }

@@ -23,7 +23,7 @@ struct ClassifierOptions {
   std::optional<std::size_t> min_points;
   std::optional<double> min_valid_fraction;
   bool seed_distance_grid = false;
-  std::optional<double> obstacle_share, look_ahead, obstacle_height;  // obstacle check (not in the seed)
+  std::optional<double> obstacle_share, look_ahead, obstacle_height, terrain_rms;  // obstacle check (not in the seed)
   std::optional<bool> ramp_from_plane;                                // ramp typing (not in the seed)
   std::optional<double> max_range, dominant_share;                    // voting range, dominant plane (not in the seed)
   std::optional<bool> floor_must_lead;                                // floor test needs bin_max (not in the seed)

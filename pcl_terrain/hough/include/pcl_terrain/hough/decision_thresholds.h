@@ -63,6 +63,10 @@ struct ObstacleCheck {
   double max_share = 0.25;    ///< \brief obstacle if more than this share of the look-ahead points stand off [fraction]
   /// \brief a winning plane steeper than this (a wall) is no support: only the floor is [rad]
   double max_support_incline = deg2rad(45.0);
+  /// \brief The standing-off points are terrain, not an obstacle, if they fit one plane within this rms
+  /// distance and no steeper than the passable incline: the ramp or curb top beyond a floor that won
+  /// the tree (at 45 deg the space has no ramp bin); 0 turns this off [m].
+  double max_terrain_rms = 0.0;
   /// \brief Throws std::invalid_argument if a value is negative, not finite or the share is outside [0, 1].
   void validate() const;
 };

@@ -32,9 +32,21 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
 /// Examines an evenly strided sample of at most a few thousand points; 0 if none is in reach.
 double offPlaneShare(const VotePoints& pts, const HoughPlane& plane, double sensor_height, const ObstacleCheck& check);
 
-/// \brief The obstacle check's verdict: if result's class is not obstacle and result.off_plane_share
-/// exceeds max_share [fraction], the class becomes obstacle, not passable, obstacle_by_check. Returns
-/// whether it fired.
+/// \brief What the obstacle check measured: the share of offPlaneShare and whether the standing-off
+/// points fit one plane within check.max_terrain_rms [m] inclined at most max_incline [rad].
+struct OffPlaneStats {
+  double share = 0.0;              ///< \brief as offPlaneShare [fraction]
+  bool one_terrain_plane = false;  ///< \brief the standing-off points are one drivable plane
+  double rms = 0.0;                ///< \brief their rms distance from their least-squares plane [m]
+  double inclination = 0.0;        ///< \brief that plane's inclination [rad]
+};
+/// \brief offPlaneShare plus the plane test of the standing-off points (needs at least 30 of them).
+OffPlaneStats offPlaneStats(const VotePoints& pts, const HoughPlane& plane, double sensor_height,
+                            const ObstacleCheck& check, double max_incline);
+
+/// \brief The obstacle check's verdict: if result's class is not obstacle, result.off_plane_is_terrain
+/// is false and result.off_plane_share exceeds max_share [fraction], the class becomes obstacle, not
+/// passable, obstacle_by_check. Returns whether it fired.
 bool applyObstacleCheck(TerrainClassification& result, double max_share);
 
 /// \brief The plane at the centre of a bin.

@@ -44,6 +44,7 @@ struct TerrainClassification {
   double inclination = 0.0;            ///< \brief combined inclination of the refined plane [rad]
   double off_plane_share = 0.0;        ///< \brief obstacle check: share of look-ahead points off both support planes (0 if not run) [fraction]
   bool obstacle_by_check = false;      ///< \brief the obstacle check overrode Algorithm 3's class
+  bool off_plane_is_terrain = false;   ///< \brief obstacle check: the standing-off points form one drivable plane, so the check cannot fire
   double time_ms = 0.0;                ///< \brief voting plus decision, not loading [ms]
   PlaneHoughSpace::ConstPtr space;     ///< \brief the accumulator, for viewing
 };
