@@ -59,7 +59,8 @@ using namespace extensions_test;
 
 TEST(ObstacleCheck, BoxOnTheFloorIsFloorForThePaperAndObstacleForTheCheck) {
   const syn::HeightField scene = boxOnFloor(0.6f, 1.4f, 0.6f);
-  const double expected_share = shareAboveFloor(scene, 4.0, 0.2);
+  const ObstacleCheck extended_check = HoughClassifierParameters::preset("extended").obstacle_check;
+  const double expected_share = shareAboveFloor(scene, extended_check.look_ahead, extended_check.min_height);
   ASSERT_GT(expected_share, 0.3) << "the box must cover a good part of the view, seed " << kSeed;
   for (double res : {45.0, 9.0}) {
     const TerrainClassification paper = classifyWith(scene, "paper", res);
@@ -77,13 +78,14 @@ TEST(ObstacleCheck, BoxOnTheFloorIsFloorForThePaperAndObstacleForTheCheck) {
   }
 }
 
-TEST(ObstacleCheck, ABoxLowerThanTheStepLimitStaysFloor) {
-  const TerrainClassification r = classifyWith(boxOnFloor(0.1f, 1.4f, 0.6f), "extended", 9.0);
+TEST(ObstacleCheck, ABoxLowerThanTheCheckHeightStaysFloor) {
+  // 5 cm, under the extended check's 0.1 m.
+  const TerrainClassification r = classifyWith(boxOnFloor(0.05f, 1.4f, 0.6f), "extended", 9.0);
   ASSERT_EQ(r.status, ClassificationStatus::Ok) << r.error;
   EXPECT_EQ(r.terrain_class, TerrainClass::Floor);
   EXPECT_TRUE(r.passable);
   EXPECT_FALSE(r.obstacle_by_check);
-  EXPECT_LT(r.off_plane_share, 0.01);  // noise (1 cm at 1 m) never reaches 0.2 m
+  EXPECT_LT(r.off_plane_share, 0.01);  // noise (1 cm at 1 m) on a 5 cm box top rarely reaches 0.1 m
 }
 
 TEST(ObstacleCheck, PointsBeyondTheLookAheadDoNotCount) {
@@ -228,6 +230,9 @@ TEST(ExtendedPreset, PaperAndPlanetaryKeepTheSeedsTreeExactly) {
   EXPECT_DOUBLE_EQ(e.max_range, 4.0);
   EXPECT_TRUE(e.floor_must_lead);
   EXPECT_DOUBLE_EQ(e.dominant_share, 0.4);
+  EXPECT_DOUBLE_EQ(e.obstacle_check.min_height, 0.1);
+  EXPECT_DOUBLE_EQ(e.obstacle_check.max_share, 0.2);
+  EXPECT_DOUBLE_EQ(e.obstacle_check.max_terrain_rms, 0.03);
   // The extended preset keeps the paper's thresholds: only the departures differ.
   EXPECT_DOUBLE_EQ(e.thresholds.t_h, 1.0 / 3.0);
   EXPECT_EQ(e.thresholds.t_n, 7);
