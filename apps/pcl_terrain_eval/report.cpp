@@ -223,7 +223,9 @@ std::string toMarkdown(const json& rep) {
     for (const char* k : {"paper", "extended", "fitted"}) {
       if (!f.contains(k)) continue;
       const auto& c = f[k];
-      o << "| " << k << " | " << num(c["t_m"], "%.3f") << " | " << num(c["t_h"], "%.3f") << " | " << c["t_n"] << " | "
+      // With departures the "paper" row is the paper's thresholds with them, but without the check.
+      const std::string name = std::string(k) == "paper" && f.value("extensions", false) ? "paper thresholds, no check" : k;
+      o << "| " << name << " | " << num(c["t_m"], "%.3f") << " | " << num(c["t_h"], "%.3f") << " | " << c["t_n"] << " | "
         << num(c["t_p"], "%.3f") << " | " << (c["obstacle_share"].is_null() ? std::string("off") : num(c["obstacle_share"], "%.2f"))
         << " | " << pct(c["train_class_accuracy"]) << " | " << pct(c["train_drivability"]) << " | " << pct(c["test_class_accuracy"]) << " | "
         << pct(c["test_drivability"]) << " | " << c["test_snapshots"] << " |\n";

@@ -9,9 +9,15 @@
 namespace pcl_terrain::eval {
 
 namespace {
-// Obstacle-check shares searched (index k + 1 in Combo::by_share); the default check is 0.25.
+// Obstacle-check shares searched (index k + 1 in Combo::by_share); the extended preset uses 0.2.
 constexpr std::array<double, 8> kShares = {0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5};
-constexpr std::size_t kDefaultShareIndex = 5;  // by_share index of 0.25
+// by_share index of the extended preset's share (the row "extended" of the result).
+std::size_t extendedShareIndex() {
+  const double share = HoughClassifierParameters::preset("extended").obstacle_check.max_share;
+  for (std::size_t k = 0; k < kShares.size(); ++k)
+    if (std::abs(kShares[k] - share) < 1e-9) return k + 1;
+  return 0;  // not on the grid: the row shows the check off
+}
 }  // namespace
 
 ThresholdFit::ThresholdFit() {
@@ -87,7 +93,7 @@ nlohmann::json ThresholdFit::result() const {
   if (best) j["fitted"] = describe(*best, best_k);
   if (paper) {
     j["paper"] = describe(*paper, 0);
-    if (extensions_) j["extended"] = describe(*paper, kDefaultShareIndex);
+    if (extensions_) j["extended"] = describe(*paper, extendedShareIndex());
   }
   return j;
 }
