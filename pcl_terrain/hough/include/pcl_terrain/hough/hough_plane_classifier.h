@@ -38,8 +38,9 @@ struct LevelledPoints {
 /// - else obstacle.
 /// type(bin_max): horizontal at the floor's distance -> floor, horizontal above -> plateau, below ->
 /// canyon, inclined -> ramp.
-/// Two optional departures (the "extended" preset, off in "paper" and "planetary"): ramps typed by
-/// the refined plane (setRampFromRefinedPlane) and the obstacle check (setObstacleCheck).
+/// Optional departures (the "extended" preset, all off in "paper" and "planetary"; docs/HOUGH.md):
+/// voting range, floor must lead, dominant share (HoughClassifierParameters), ramps typed by the
+/// refined plane (setRampFromRefinedPlane) and the obstacle check (setObstacleCheck).
 template <typename PointT>
 class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
  public:
