@@ -58,7 +58,7 @@ HoughClassifierParameters HoughClassifierParameters::preset(const std::string& n
     p.dominant_share = 0.4;
     p.obstacle_check.max_terrain_rms = 0.03;  // ToF noise at 2-3 m is 2-3 cm: a ramp fits within it
     // Chosen on the train half of the simulated seven datasets (docs/SIMULATION_EVAL.md): rubble
-    // and a railing's lower bar stand 0.08-0.25 m high, under the 0.2 m step limit.
+    // pieces stand 0.06-0.25 m high and a railing's lower bar 0.08-0.13 m, under the 0.2 m step limit.
     p.obstacle_check.min_height = 0.1;
     p.obstacle_check.max_share = 0.2;
     return p;
