@@ -42,6 +42,7 @@ nlohmann::json toJson(const FileOutcome& o) {
   j["peak_bins"] = r.peak_bins;
   j["off_plane_share"] = round6(r.off_plane_share);
   j["obstacle_by_check"] = r.obstacle_by_check;
+  j["off_plane_is_terrain"] = r.off_plane_is_terrain;
   j["time_ms"] = round6(r.time_ms);
   if (!o.labels_file.empty()) {
     j["labels_file"] = o.labels_file;
