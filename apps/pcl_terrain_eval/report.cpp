@@ -217,12 +217,17 @@ std::string toMarkdown(const json& rep) {
   if (rep.contains("fit")) {
     const auto& f = rep["fit"];
     o << "\n## --fit: thresholds searched on the train split (" << f["combinations"] << " combinations, "
-      << num(f["resolution_deg"], "%g") << " deg)\n\n| thresholds | t_m | t_h | t_n | t_p | train 5-class | test 5-class | test drivability | test n |\n|---|---|---|---|---|---|---|---|---|\n";
-    for (const char* k : {"paper", "fitted"}) {
+      << num(f["resolution_deg"], "%g") << " deg"
+      << (f.value("extensions", false) ? ", with the run's departures from the seed" : "")
+      << ")\n\n| thresholds | t_m | t_h | t_n | t_p | obstacle check share | train 5-class | train drivability | test 5-class | test drivability | test n |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const char* k : {"paper", "extended", "fitted"}) {
       if (!f.contains(k)) continue;
       const auto& c = f[k];
-      o << "| " << k << " | " << num(c["t_m"], "%.3f") << " | " << num(c["t_h"], "%.3f") << " | " << c["t_n"] << " | "
-        << num(c["t_p"], "%.3f") << " | " << pct(c["train_class_accuracy"]) << " | " << pct(c["test_class_accuracy"]) << " | "
+      // With departures the "paper" row is the paper's thresholds with them, but without the check.
+      const std::string name = std::string(k) == "paper" && f.value("extensions", false) ? "paper thresholds, no check" : k;
+      o << "| " << name << " | " << num(c["t_m"], "%.3f") << " | " << num(c["t_h"], "%.3f") << " | " << c["t_n"] << " | "
+        << num(c["t_p"], "%.3f") << " | " << (c["obstacle_share"].is_null() ? std::string("off") : num(c["obstacle_share"], "%.2f"))
+        << " | " << pct(c["train_class_accuracy"]) << " | " << pct(c["train_drivability"]) << " | " << pct(c["test_class_accuracy"]) << " | "
         << pct(c["test_drivability"]) << " | " << c["test_snapshots"] << " |\n";
     }
   }
@@ -238,7 +243,8 @@ std::string toMarkdown(const json& rep) {
 
 std::string toCsv(const std::vector<Record>& records, const ReportSpec& spec) {
   std::ostringstream o;
-  o << "file,dataset,scene,tag,sensor,truth_valid,truth_class,truth_passable,method,status,class,passable,time_ms,points\n";
+  o << "file,dataset,scene,tag,sensor,truth_valid,truth_class,truth_passable,method,status,class,passable,time_ms,points,"
+       "floor_share,max_share,peak_bins,inclination_deg,step_m,off_plane_share,by_check\n";
   for (const auto& r : records)
     for (const auto& m : spec.methods) {
       const auto it = r.predictions.find(m);
@@ -246,7 +252,8 @@ std::string toCsv(const std::vector<Record>& records, const ReportSpec& spec) {
       o << r.truth.file << "," << r.truth.dataset << "," << r.truth.scene << ",\"" << r.truth.tag << "\"," << r.truth.sensor
         << "," << r.truth.valid << "," << toString(r.truth.terrain_class) << "," << r.truth.passable << "," << m << ","
         << p.status << "," << (p.ok() ? toString(p.terrain_class) : "") << "," << p.passable << "," << p.time_ms << ","
-        << p.points << "\n";
+        << p.points << "," << p.floor_share << "," << p.max_share << "," << p.peak_bins << ","
+        << p.inclination_deg << "," << p.step_m << "," << p.off_plane_share << "," << p.by_check << "\n";
     }
   return o.str();
 }

@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 
 namespace pcl_terrain {
@@ -27,6 +28,7 @@ namespace {
 
 constexpr std::size_t kFirstFitSamples = 2048;   // points examined for the voters' fit
 constexpr std::size_t kSecondFitSamples = 8192;  // points examined for the band fit
+constexpr std::size_t kCheckSamples = 8192;      // points examined by the obstacle check
 
 // First and second moments of a point set, accumulated in one pass (double: coordinates of a few
 // metres squared and summed over 10^5 points keep ~10 significant digits).
@@ -111,6 +113,72 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
   return fit;
 }
 
+double offPlaneShare(const VotePoints& pts, const HoughPlane& plane, double sensor_height, const ObstacleCheck& check) {
+  return offPlaneStats(pts, plane, sensor_height, check, deg2rad(90.0)).share;
+}
+
+OffPlaneStats offPlaneStats(const VotePoints& pts, const HoughPlane& plane, double sensor_height,
+                            const ObstacleCheck& check, double max_incline) {
+  const std::size_t stride = (pts.size + kCheckSamples - 1) / kCheckSamples;
+  // A plane steeper than the check's limit (a wall the refinement locked onto) supports nothing:
+  // the floor is then the only support.
+  const bool plane_supports = plane.inclination() <= check.max_support_incline;
+  const Eigen::Vector3f n = plane_supports ? Eigen::Vector3f(plane.normal().cast<float>()) : Eigen::Vector3f::UnitZ();
+  const float d = plane_supports ? static_cast<float>(plane.d) : static_cast<float>(-sensor_height);
+  const float floor_z = static_cast<float>(-sensor_height);
+  const float reach2 = static_cast<float>(check.look_ahead * check.look_ahead);
+  const float off = static_cast<float>(check.min_height);
+  std::size_t in_reach = 0, standing_off = 0;
+  Moments standing;  // of the standing-off points, for the terrain-plane test
+  for (std::size_t i = 0; i < pts.size; i += stride) {
+    const float x = pts.x[i], y = pts.y[i], z = pts.z[i];
+    // Non-finite points fail this comparison and are skipped.
+    if (!(x * x + y * y <= reach2) || !std::isfinite(z)) continue;
+    ++in_reach;
+    // Signed heights above the floor and above the plane (both normals point up). A point between
+    // the two (the flat top beyond a ramp, the face of a curb) is terrain; one above both or below
+    // both by more than the step limit stands off the ground.
+    const float above_floor = z - floor_z;
+    const float above_plane = (n.x() * x + n.y() * y) + n.z() * z - d;
+    const bool above_both = above_floor > off && above_plane > off;
+    const bool below_both = above_floor < -off && above_plane < -off;
+    if (above_both || below_both) {
+      ++standing_off;
+      standing.add(x, y, z);
+    }
+  }
+  OffPlaneStats stats;
+  stats.share = in_reach ? static_cast<double>(standing_off) / static_cast<double>(in_reach) : 0.0;
+  // One plane through the standing-off points (smallest eigenvalue of their covariance = variance
+  // along its normal): a ramp or a curb top beyond the floor is terrain; a box front, a post, a bush
+  // or scattered rubble is not.
+  if (check.max_terrain_rms > 0.0 && standing.n >= 30) {
+    const Eigen::Vector3d c(standing.x / standing.n, standing.y / standing.n, standing.z / standing.n);
+    Eigen::Matrix3d cov;
+    cov << standing.xx / standing.n - c.x() * c.x(), standing.xy / standing.n - c.x() * c.y(), standing.xz / standing.n - c.x() * c.z(),
+           0, standing.yy / standing.n - c.y() * c.y(), standing.yz / standing.n - c.y() * c.z(),
+           0, 0, standing.zz / standing.n - c.z() * c.z();
+    cov(1, 0) = cov(0, 1);
+    cov(2, 0) = cov(0, 2);
+    cov(2, 1) = cov(1, 2);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+    stats.rms = std::sqrt(std::max(0.0, solver.eigenvalues()(0)));
+    stats.inclination = std::acos(std::min(1.0, std::abs(solver.eigenvectors().col(0).z())));
+    stats.one_terrain_plane = stats.rms <= check.max_terrain_rms && stats.inclination <= max_incline;
+  }
+  return stats;
+}
+
+bool applyObstacleCheck(TerrainClassification& result, double max_share) {
+  if (result.terrain_class == TerrainClass::Obstacle || result.off_plane_is_terrain ||
+      !(result.off_plane_share > max_share))
+    return false;
+  result.terrain_class = TerrainClass::Obstacle;
+  result.passable = false;
+  result.obstacle_by_check = true;
+  return true;
+}
+
 void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
                         const HoughClassifierParameters& parameters, TerrainClassification& result,
                         std::size_t finite_points) {
@@ -140,10 +208,14 @@ void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
     const Eigen::Vector3d n = result.plane.normal();
     return n.z() > 1e-9 ? result.plane.d / n.z() + height : mean_z + height;
   };
-  if (result.floor_hits > t.t_h * num_points) {
+  // Departures (optional, see HoughClassifierParameters): the floor must also be bin_max; a bin_max
+  // holding a dominant share is one plane whatever the number of peaks.
+  const bool floor_leads = !parameters.floor_must_lead || result.floor_hits >= result.max_hits;
+  const bool dominant = parameters.dominant_share > 0.0 && result.max_hits > parameters.dominant_share * num_points;
+  if (floor_leads && result.floor_hits > t.t_h * num_points) {
     result.terrain_class = TerrainClass::Floor;
     refineAt(result.floor_bin);
-  } else if (result.max_bin.valid() && result.peak_bins < static_cast<std::size_t>(t.t_n) &&
+  } else if (result.max_bin.valid() && (result.peak_bins < static_cast<std::size_t>(t.t_n) || dominant) &&
              result.max_hits > t.t_p * num_points) {
     refineAt(result.max_bin);
     const bool horizontal = result.max_bin.rho_x_index == result.floor_bin.rho_x_index &&
@@ -166,6 +238,10 @@ void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
   }
   result.inclination = result.plane.inclination();
   result.step_height = stepUnderRobot();
+  // Departure (optional): a horizontal bin whose voters lie on an inclined plane is that ramp.
+  if (parameters.ramp_from_refined_plane && result.terrain_class != TerrainClass::Obstacle &&
+      result.inclination >= parameters.ramp_min_incline)
+    result.terrain_class = TerrainClass::Ramp;
 
   const PassabilityLimits& lim = parameters.limits;
   switch (result.terrain_class) {
@@ -174,6 +250,13 @@ void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
     case TerrainClass::Canyon: result.passable = std::abs(result.step_height) <= lim.max_step; break;
     case TerrainClass::Ramp: result.passable = result.inclination <= lim.max_incline; break;
     case TerrainClass::Obstacle: result.passable = false; break;
+  }
+  // Departure (optional): obstacles standing on the ground the tree called drivable.
+  if (parameters.obstacle_check.enabled && result.terrain_class != TerrainClass::Obstacle) {
+    const OffPlaneStats stats = offPlaneStats(pts, result.plane, height, parameters.obstacle_check, lim.max_incline);
+    result.off_plane_share = stats.share;
+    result.off_plane_is_terrain = stats.one_terrain_plane;
+    applyObstacleCheck(result, parameters.obstacle_check.max_share);
   }
 }
 

@@ -21,7 +21,8 @@ namespace pcl_terrain {
 /// With indices only the finite indexed points are kept. finite counts the finite ones (#PC).
 struct LevelledPoints {
   std::vector<float> x, y, z;  ///< \brief coordinates [m]
-  std::size_t finite = 0;      ///< \brief how many of them are finite [count]
+  std::size_t finite = 0;      ///< \brief how many of them are finite and within max_range (#PC) [count]
+  std::size_t finite_any_range = 0;  ///< \brief finite ones wherever they lie (the valid-pixel test) [count]
   /// \brief View for the voting kernels.
   VotePoints view() const { return VotePoints{x.data(), y.data(), z.data(), x.size()}; }
 };
@@ -37,6 +38,9 @@ struct LevelledPoints {
 /// - else obstacle.
 /// type(bin_max): horizontal at the floor's distance -> floor, horizontal above -> plateau, below ->
 /// canyon, inclined -> ramp.
+/// Optional departures (the "extended" preset, all off in "paper" and "planetary"; docs/HOUGH.md):
+/// voting range, floor must lead, dominant share (HoughClassifierParameters), ramps typed by the
+/// refined plane (setRampFromRefinedPlane) and the obstacle check (setObstacleCheck).
 template <typename PointT>
 class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
  public:
@@ -60,6 +64,16 @@ class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
   /// \brief Full sensor-to-robot transform: its rotation levels the points and its z translation is
   /// the sensor height (x, y translation does not matter for the Hough origin, kept at the sensor).
   void setSensorTransform(const Eigen::Affine3f& robot_from_sensor);
+  /// \brief Not in the seed: the obstacle check after Algorithm 3 (see ObstacleCheck); throws
+  /// std::invalid_argument if a value is impossible.
+  void setObstacleCheck(const ObstacleCheck& check);
+  /// \brief The obstacle check's settings (look-ahead [m], height [m], share [fraction]).
+  const ObstacleCheck& getObstacleCheck() const { return parameters_.obstacle_check; }
+  /// \brief Not in the seed: a horizontal decisive bin whose refined plane is inclined by at least
+  /// min_incline [rad] is typed ramp; throws std::invalid_argument if min_incline is outside [0, pi/2].
+  void setRampFromRefinedPlane(bool enabled, double min_incline = deg2rad(5.0));
+  /// \brief Whether horizontal bins are typed by their refined plane's inclination.
+  bool getRampFromRefinedPlane() const { return parameters_.ramp_from_refined_plane; }
   /// \brief Rotation from the sensor frame into the levelled robot frame.
   const Eigen::Matrix3f& getRobotFromSensorRotation() const { return robot_from_sensor_; }
   /// \brief The input points (after indices) levelled into the robot frame (see LevelledPoints).
@@ -84,6 +98,9 @@ class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
   const std::string& getClassName() const { return class_name_; }
 
  private:
+  /// \brief setParameters for decision settings: keeps the levelling rotation of setSensorTransform.
+  void setParametersKeepingRotation(const HoughClassifierParameters& parameters);
+
   HoughClassifierParameters parameters_;
   PlaneHoughSpace::Ptr space_;  // reused between calls unless a result still holds it
   LevelledPoints levelled_;     // reused between calls: no allocation or zeroing per frame
