@@ -104,7 +104,7 @@ int main(int argc, char** argv) {
       ->required();
   app.add_flag("--json", json, "Print one JSON object per frame (JSON Lines) instead of readable lines");
   auto* rules_opt = app.add_option("--rules", rules_path, "Rule file (JSON, docs/DRIVING.md); default: the seed's example tree");
-  app.add_option("--default-action", default_action,
+  auto* default_action_opt = app.add_option("--default-action", default_action,
                  "Start from an empty tree whose default rule concludes this action, instead of --rules")
       ->excludes(rules_opt);
   app.add_option("--detectors", detectors_path, "Block feature detector file (JSON, docs/DRIVING.md); default: the shipped set");
@@ -137,6 +137,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   if (const std::optional<int> exit_code = parseCommandLine(app, argc, argv)) return *exit_code;
   const bool rules_given = rules_opt->count() > 0;
+  if (default_action_opt->count() > 0 && default_action.find_first_not_of(" \t") == std::string::npos)
+    return usageError("--default-action: the action must not be empty");
   if (!train_path.empty() && save_rules_path.empty()) {
     if (!rules_given) return usageError("--train needs --save-rules FILE (or an explicit --rules FILE to grow)");
     save_rules_path = rules_path;

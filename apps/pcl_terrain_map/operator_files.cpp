@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <set>
@@ -15,8 +17,9 @@ namespace {
 
 // Calls parse(object, line) for every non-blank, non-comment line; errors name FILE:LINE.
 void forEachJsonLine(const std::string& path, const std::function<void(const nlohmann::json&, int)>& parse) {
+  errno = 0;
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+  if (!in) throw std::runtime_error(path + ": cannot open" + (errno ? std::string(" (") + std::strerror(errno) + ")" : std::string()));
   std::string text;
   int line = 0;
   while (std::getline(in, text)) {

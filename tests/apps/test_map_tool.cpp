@@ -233,6 +233,9 @@ TEST_F(MapToolTest, BadOptionsAreUsageErrors) {
   EXPECT_EQ(runTool(kMapTool, mapArgs({"--motion-cost", "0.01", mapSample(0)})).exit_code, 2);
   EXPECT_EQ(runTool(kMapTool, mapArgs({"--min-overlap", "0", mapSample(0)})).exit_code, 2);
   EXPECT_EQ(runTool(kMapTool, mapArgs({"--max-score", "-0.1", mapSample(0)})).exit_code, 2);
+  const ToolRun empty_action = runTool(kMapTool, mapArgs({"--default-action", "", mapSample(0)}));
+  EXPECT_EQ(empty_action.exit_code, 2);
+  EXPECT_NE(empty_action.err.find("--default-action"), std::string::npos) << empty_action.err;
   EXPECT_EQ(runTool(kMapTool, mapArgs({"--sensor-height", "-1", mapSample(0)})).exit_code, 2);
   const ToolRun run = runTool(kMapTool, mapArgs({"--train", path("t.jsonl"), mapSample(0)}));
   EXPECT_EQ(run.exit_code, 2);

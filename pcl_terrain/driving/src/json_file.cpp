@@ -10,6 +10,8 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -22,8 +24,9 @@ nlohmann::json readJsonFile(const std::string& path) {
   std::error_code ec;
   // A directory opens as an empty stream on Linux; say what it is instead of "line 1: not JSON".
   if (std::filesystem::is_directory(path, ec)) throw DrivingFileError(path + ": is a directory, not a file");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw DrivingFileError(path + ": cannot open");
+  if (!in) throw DrivingFileError(path + ": cannot open" + (errno ? std::string(" (") + std::strerror(errno) + ")" : std::string()));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   try {
     return nlohmann::json::parse(text);
