@@ -2,10 +2,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cmath>
-#include <filesystem>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <set>
