@@ -3,11 +3,13 @@
 if(NOT TARGET pcl_terrain_classify)
   return()
 endif()
-# find_package(pcl_terrain COMPONENTS hough) + pcl_terrain::hough.
+# find_package(pcl_terrain COMPONENTS hough) + pcl_terrain::hough; with the driving module also
+# pcl_terrain::driving and its installed data files.
 add_test(NAME install_and_build_downstream
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
     -DDOWNSTREAM_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/downstream
+    -DWITH_DRIVING=$<IF:$<TARGET_EXISTS:pcl_terrain_driving>,ON,OFF>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
 set_tests_properties(install_and_build_downstream PROPERTIES LABELS install TIMEOUT 600)
