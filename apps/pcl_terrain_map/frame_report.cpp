@@ -54,6 +54,7 @@ nlohmann::json toJson(const FrameReport& r, const BlockTerrainMapSettings& map_s
   j["motion"] = motion;
   j["pose"] = {{"x", round6(u.pose.x)}, {"y", round6(u.pose.y)}, {"yaw_deg", round6(u.pose.yaw * kRadToDeg)}};
   j["attitude"] = {{"roll_deg", r.attitude.roll_deg}, {"pitch_deg", r.attitude.pitch_deg}};
+  if (r.odometry) j["odometry"] = {{"dx", r.odometry->dx}, {"dy", r.odometry->dy}, {"dyaw_deg", r.odometry->dyaw_deg}};
   j["features"] = presentFeatures(r);
   nlohmann::json where = nlohmann::json::object();
   for (std::size_t k = 0; k < r.features.size(); ++k) {

@@ -94,12 +94,13 @@ int main(int argc, char** argv) {
   bool json = false, print_rules = false;
   std::string detectors_path = drivingDataPath("detectors.json");
   std::string rules_path = drivingDataPath("rules_seed_example.json");
-  std::string default_action, attitude_path, train_path, save_rules_path;
+  std::string default_action, attitude_path, train_path, save_rules_path, odometry_path;
   BlockExtractionOptions extraction;
   BlockTerrainMapSettings map_settings;
   // Defaults are the library's, so the tool and a BlockTerrainMap in user code agree.
   std::size_t min_overlap = BlockMatcher().getMinOverlap();
   std::string motion_cost_text = formatNumber(kDefaultMotionCostPerMetre) + "," + formatNumber(kDefaultMotionCostPerRadian);
+  std::string odometry_cost_text = "0.01,0.01";
   app.add_option("inputs", inputs, "PCD, PLY, KITTI .bin or NumPy .npy frames, or directories (searched recursively, in name order)")
       ->required();
   app.add_flag("--json", json, "Print one JSON object per frame (JSON Lines) instead of readable lines");
@@ -111,6 +112,13 @@ int main(int argc, char** argv) {
   app.add_option("--attitude", attitude_path,
                  "Robot attitude per frame, JSON Lines {\"file\", \"roll_deg\", \"pitch_deg\"} [deg]: added to the "
                  "sensor's mount angles for levelling and given to the rules as roll_deg, pitch_deg (default 0)");
+  app.add_option("--odometry", odometry_path,
+                 "The robot's own motion per frame, JSON Lines {\"file\", \"dx\", \"dy\" [m], \"dyaw_deg\" [deg]} since the "
+                 "previous frame, in its robot frame: replaces the amount-of-motion prior of that frame's match by the "
+                 "distance to this prediction (--odometry-cost)");
+  app.add_option("--odometry-cost", odometry_cost_text,
+                 "Penalty per metre and per radian of distance to the odometry's prediction, M_PER_M,M_PER_RAD [m/m, m/rad]")
+      ->capture_default_str();
   app.add_option("--train", train_path,
                  "Operator's correct actions, JSON Lines {\"file\", \"action\", optional \"conditions\": [\"feature\", "
                  "\"not feature\", \"pitch_deg > 10\"]}: where the rules conclude otherwise, a rule is added (without "
@@ -145,12 +153,15 @@ int main(int argc, char** argv) {
   }
   if (!save_rules_path.empty() && train_path.empty()) return usageError("--save-rules is only used with --train");
   BlockExtractionSettings settings;
-  std::vector<double> motion_cost;
+  std::vector<double> motion_cost, odometry_cost;
   try {
     settings = toBlockExtractionSettings(extraction);
     motion_cost = parseNumberList(motion_cost_text, "--motion-cost");
     if (motion_cost.size() != 2 || motion_cost[0] < 0 || motion_cost[1] < 0)
       throw std::invalid_argument("--motion-cost: expected two numbers >= 0, M_PER_M,M_PER_RAD");
+    odometry_cost = parseNumberList(odometry_cost_text, "--odometry-cost");
+    if (odometry_cost.size() != 2 || odometry_cost[0] < 0 || odometry_cost[1] < 0)
+      throw std::invalid_argument("--odometry-cost: expected two numbers >= 0, M_PER_M,M_PER_RAD");
     if (min_overlap < 1) throw std::invalid_argument("--min-overlap must be >= 1");
     for (const auto& [name, value] : {std::pair<const char*, double>{"--max-score", map_settings.max_score},
                                       {"--min-margin", map_settings.min_margin},
@@ -165,6 +176,7 @@ int main(int argc, char** argv) {
   DetectorSet detectors;
   std::optional<RippleDownRules> rules;
   std::map<std::string, FrameAttitude> attitudes;
+  std::map<std::string, FrameOdometry> odometries;
   std::map<std::string, OperatorAction> corrections;
   try {
     detectors = DetectorSet::load(detectors_path);
@@ -175,6 +187,7 @@ int main(int argc, char** argv) {
       rules.emplace(RippleDownRules::load(rules_path, detectors.vocabulary()));
     }
     if (!attitude_path.empty()) attitudes = readAttitudeFile(attitude_path);
+    if (!odometry_path.empty()) odometries = readOdometryFile(odometry_path);
     if (!train_path.empty()) corrections = readTrainFile(train_path);
   } catch (const UnknownFeatureError& e) {
     return configError((default_action.empty() ? rules_path + ": " : std::string()) + e.what() +
@@ -187,7 +200,7 @@ int main(int argc, char** argv) {
   try {
     session.emplace(settings, map_settings, detectors, *rules);
     session->matcher().setMinOverlap(min_overlap);
-    session->matcher().setPrior(amountOfMotionPrior(motion_cost[0], motion_cost[1]));
+    session->setPriors(amountOfMotionPrior(motion_cost[0], motion_cost[1]), odometry_cost[0], odometry_cost[1]);
   } catch (const std::invalid_argument& e) {
     return usageError(e.what());
   }
@@ -196,17 +209,20 @@ int main(int argc, char** argv) {
 
   const io::InputList list = io::expandInputs(inputs, {".pcd", ".ply", ".bin", ".npy"});
   bool failed = reportInputErrors(list, json, kTool);
-  std::set<std::string> used_attitudes, used_corrections;
+  std::set<std::string> used_attitudes, used_corrections, used_odometries;
   std::map<int, std::string> cornerstone_frames;
   for (const std::string& file : list.files) {
     const std::optional<std::string> attitude_key = keyFor(attitudes, file);
     const std::optional<std::string> correct_key = keyFor(corrections, file);
+    const std::optional<std::string> odometry_key = keyFor(odometries, file);
     if (attitude_key) used_attitudes.insert(*attitude_key);
+    if (odometry_key) used_odometries.insert(*odometry_key);
     if (correct_key) used_corrections.insert(*correct_key);
     const std::optional<OperatorAction> correct =
         correct_key ? std::optional<OperatorAction>(corrections.at(*correct_key)) : std::nullopt;
     const FrameReport report =
-        session->process(file, attitude_key ? attitudes.at(*attitude_key) : FrameAttitude{});
+        session->process(file, attitude_key ? attitudes.at(*attitude_key) : FrameAttitude{},
+                         odometry_key ? std::optional<FrameOdometry>(odometries.at(*odometry_key)) : std::nullopt);
     std::optional<TrainingOutcome> training;
     if (correct && report.status == "ok") {
       training = train(*rules, report, *correct, cornerstone_frames);
@@ -222,6 +238,11 @@ int main(int argc, char** argv) {
   for (const auto& entry : attitudes)
     if (!used_attitudes.count(entry.first)) {
       std::cerr << kTool << ": " << attitude_path << ": frame '" << entry.first << "' is not in the sequence\n";
+      failed = true;
+    }
+  for (const auto& entry : odometries)
+    if (!used_odometries.count(entry.first)) {
+      std::cerr << kTool << ": " << odometry_path << ": frame '" << entry.first << "' is not in the sequence\n";
       failed = true;
     }
   for (const auto& [name, action] : corrections)

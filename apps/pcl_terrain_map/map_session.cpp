@@ -29,10 +29,18 @@ MapSession::MapSession(const BlockExtractionSettings& extraction, const BlockTer
   BlockTerrainExtractor check(extraction_);  // throws std::invalid_argument for impossible settings
 }
 
-FrameReport MapSession::process(const std::string& file, const FrameAttitude& attitude) {
+void MapSession::setPriors(MotionPrior without_odometry, double odometry_per_metre, double odometry_per_radian) {
+  prior_ = std::move(without_odometry);
+  odometry_per_metre_ = odometry_per_metre;
+  odometry_per_radian_ = odometry_per_radian;
+}
+
+FrameReport MapSession::process(const std::string& file, const FrameAttitude& attitude,
+                                const std::optional<FrameOdometry>& odometry) {
   FrameReport r;
   r.file = file;
   r.attitude = attitude;
+  r.odometry = odometry;
   const auto t0 = std::chrono::steady_clock::now();
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   std::string error;
@@ -56,6 +64,10 @@ FrameReport MapSession::process(const std::string& file, const FrameAttitude& at
   if (ex.found)
     std::copy_if(ex.blocks.begin(), ex.blocks.end(), std::back_inserter(blocks), [](const Block& b) { return b.grid == 0; });
   r.frame_blocks = blocks.size();
+  // A motion model's estimate, where there is one, decides between equally good placements.
+  map_.matcher().setPrior(odometry ? predictedMotionPrior(PlanarPose{odometry->dx, odometry->dy, odometry->dyaw_deg * kDeg},
+                                                          odometry_per_metre_, odometry_per_radian_)
+                                   : prior_);
   r.update = map_.update(blocks, ex.found ? ex.grids.front().pose : GridPose{}, 0);
   r.map_blocks = map_.size();
 

@@ -23,6 +23,7 @@ struct FrameReport {
   std::size_t frame_blocks = 0;       // blocks of the frame's strongest grid
   std::size_t map_blocks = 0;         // blocks in the map after the update
   FrameAttitude attitude;             // [deg] as used for levelling and as rule numbers
+  std::optional<FrameOdometry> odometry;  // the robot's own motion estimate, when given
   MapUpdate update;                   // motion, pose, match figures
   std::vector<BlockFeature> features; // every detector, present or not
   std::vector<std::vector<Eigen::Vector2d>> trigger_centres;  // per feature, its blocks' centres (robot frame) [m]
@@ -39,8 +40,13 @@ class MapSession {
   MapSession(const BlockExtractionSettings& extraction, const BlockTerrainMapSettings& map_settings,
              const DetectorSet& detectors, const RippleDownRules& rules);
 
-  /// Runs one frame.
-  FrameReport process(const std::string& file, const FrameAttitude& attitude);
+  /// The matcher's priors: `without_odometry` for frames with no odometry entry, and for the others
+  /// predictedMotionPrior(odometry, per_metre, per_radian) [m/m, m/rad].
+  void setPriors(MotionPrior without_odometry, double odometry_per_metre, double odometry_per_radian);
+
+  /// Runs one frame; `odometry` (motion since the previous frame) replaces the prior for its match.
+  FrameReport process(const std::string& file, const FrameAttitude& attitude,
+                      const std::optional<FrameOdometry>& odometry = std::nullopt);
 
   /// The map so far.
   const BlockTerrainMap& map() const { return map_; }
@@ -50,6 +56,8 @@ class MapSession {
  private:
   BlockExtractionSettings extraction_;
   BlockTerrainMap map_;
+  MotionPrior prior_ = amountOfMotionPrior();
+  double odometry_per_metre_ = 0.01, odometry_per_radian_ = 0.01;
   const DetectorSet& detectors_;
   const RippleDownRules& rules_;
 };

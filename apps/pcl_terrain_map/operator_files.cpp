@@ -9,6 +9,7 @@
 #include <fstream>
 #include <functional>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 namespace pcl_terrain::apps {
@@ -53,14 +54,20 @@ std::string fileKey(const nlohmann::json& j) {
   return j["file"].get<std::string>();
 }
 
-double angle(const nlohmann::json& j, const char* key) {
+// A number in (-limit, limit); 0 when the key is absent.
+double bounded(const nlohmann::json& j, const char* key, double limit, const char* unit) {
   if (!j.contains(key)) return 0.0;
   if (!j[key].is_number()) throw std::invalid_argument(std::string("\"") + key + "\" must be a number");
   const double v = j[key].get<double>();
-  if (!std::isfinite(v) || std::abs(v) >= 90)
-    throw std::invalid_argument(std::string("\"") + key + "\" must be finite and within (-90, 90) deg");
+  if (!std::isfinite(v) || std::abs(v) >= limit) {
+    std::ostringstream s;
+    s << "\"" << key << "\" must be finite and within (-" << limit << ", " << limit << ") " << unit;
+    throw std::invalid_argument(s.str());
+  }
   return v;
 }
+
+double angle(const nlohmann::json& j, const char* key) { return bounded(j, key, 90, "deg"); }
 
 template <typename T>
 void insertOnce(std::map<std::string, T>& entries, const std::string& key, T value) {
@@ -101,6 +108,16 @@ std::map<std::string, OperatorAction> readTrainFile(const std::string& path) {
   return out;
 }
 
+std::map<std::string, FrameOdometry> readOdometryFile(const std::string& path) {
+  std::map<std::string, FrameOdometry> out;
+  forEachJsonLine(path, [&](const nlohmann::json& j, int) {
+    checkKeys(j, {"file", "dx", "dy", "dyaw_deg"});
+    insertOnce(out, fileKey(j), FrameOdometry{bounded(j, "dx", 100, "m"), bounded(j, "dy", 100, "m"),
+                                              bounded(j, "dyaw_deg", 180, "deg")});
+  });
+  return out;
+}
+
 template <typename T>
 std::optional<std::string> keyFor(const std::map<std::string, T>& entries, const std::string& frame) {
   if (entries.count(frame)) return frame;
@@ -110,6 +127,7 @@ std::optional<std::string> keyFor(const std::map<std::string, T>& entries, const
 }
 
 template std::optional<std::string> keyFor(const std::map<std::string, FrameAttitude>&, const std::string&);
+template std::optional<std::string> keyFor(const std::map<std::string, FrameOdometry>&, const std::string&);
 template std::optional<std::string> keyFor(const std::map<std::string, OperatorAction>&, const std::string&);
 
 }  // namespace pcl_terrain::apps

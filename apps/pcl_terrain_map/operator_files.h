@@ -2,6 +2,7 @@
 // The per-frame side files of pcl_terrain_map, JSON Lines with one object per frame:
 //   --attitude: {"file": "f03.pcd", "roll_deg": 1.5, "pitch_deg": -4.0}  (the robot's heading-attitude sensor)
 //   --train:    {"file": "f03.pcd", "action": "go left", "conditions": ["obstacle_front", "pitch_deg > 10"]}
+//   --odometry: {"file": "f03.pcd", "dx": 0.1, "dy": 0.0, "dyaw_deg": 1.0}  (motion since the previous frame)
 // "file" matches a frame by its path as listed or by its file name. Blank lines and lines starting
 // with '#' are skipped.
 #include <map>
@@ -15,6 +16,13 @@ namespace pcl_terrain::apps {
 struct FrameAttitude {
   double roll_deg = 0.0;   // positive: left side up
   double pitch_deg = 0.0;  // positive: nose down (the sensor pitch convention)
+};
+
+/// The robot's own estimate of its motion since the previous frame, in the previous robot frame.
+struct FrameOdometry {
+  double dx = 0.0;        // [m] forward
+  double dy = 0.0;        // [m] left
+  double dyaw_deg = 0.0;  // [deg] counter-clockwise
 };
 
 /// What the operator says the robot should have done for one frame.
@@ -31,6 +39,8 @@ struct OperatorAction {
 std::map<std::string, FrameAttitude> readAttitudeFile(const std::string& path);
 /// As readAttitudeFile(), for the train file (action non-empty; conditions an array of strings).
 std::map<std::string, OperatorAction> readTrainFile(const std::string& path);
+/// As readAttitudeFile(), for the odometry file (dx, dy within +-100 m, |dyaw_deg| < 180; missing keys 0).
+std::map<std::string, FrameOdometry> readOdometryFile(const std::string& path);
 
 /// The key of a frame's entry: its path as listed, else its file name; nullopt if neither is there.
 template <typename T>

@@ -72,7 +72,7 @@ class MapToolTest : public ::testing::Test {
 TEST(MapTool, HelpDocumentsEveryOption) {
   const ToolRun run = runTool(kMapTool, {"--help"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  for (const char* option : {"--json", "--rules", "--default-action", "--detectors", "--attitude", "--train",
+  for (const char* option : {"--json", "--rules", "--default-action", "--detectors", "--attitude", "--odometry", "--odometry-cost", "--train",
                              "--save-rules", "--print-rules", "--sensor-height", "--sensor-pitch", "--max-score",
                              "--min-margin", "--agreement-tolerance", "--match-radius", "--min-overlap", "--motion-cost"})
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
@@ -346,4 +346,42 @@ TEST_F(MapToolTest, AttitudeReachesTheRules) {
   EXPECT_EQ(frames[0]["action"], "go forward");
   EXPECT_EQ(frames[1]["action"], "stop");
   EXPECT_EQ(frames[1]["attitude"]["pitch_deg"], 25.0);
+}
+
+// Odometry replaces the amount-of-motion prior of its frame's match: a right prediction widens the
+// margin to the second best placement and keeps the motion; a wrong one (two cells too far) with a
+// high cost pulls the match onto a wrong placement, which the score then rejects.
+TEST_F(MapToolTest, OdometryReachesTheMatcher) {
+  writeText(path("right.jsonl"), "{\"file\": \"frame_01.pcd\", \"dx\": 0.1, \"dy\": 0, \"dyaw_deg\": 1}\n");
+  writeText(path("wrong.jsonl"), "{\"file\": \"frame_01.pcd\", \"dx\": 0.28, \"dy\": 0, \"dyaw_deg\": 0}\n");
+  auto second = [&](std::vector<std::string> extra) {
+    extra.push_back(mapSample(0));
+    extra.push_back(mapSample(1));
+    const ToolRun run = runTool(kMapTool, mapArgs(extra));
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    return jsonLines(run).at(1);
+  };
+  const json plain = second({});
+  const json right = second({"--odometry", path("right.jsonl"), "--odometry-cost", "2,2"});
+  const json wrong = second({"--odometry", path("wrong.jsonl"), "--odometry-cost", "2,2"});
+  ASSERT_EQ(plain["motion"]["status"], "merged");
+  ASSERT_EQ(right["motion"]["status"], "merged") << right.dump();
+  EXPECT_NEAR(right["motion"]["dx"].get<double>(), plain["motion"]["dx"].get<double>(), 1e-6);
+  EXPECT_GT(right["motion"]["margin_m"].get<double>(), plain["motion"]["margin_m"].get<double>() + 0.1);
+  EXPECT_EQ(right["odometry"]["dx"], 0.1);
+  EXPECT_EQ(wrong["motion"]["status"], "poor") << wrong.dump();
+  EXPECT_TRUE(wrong["motion"]["dx"].is_null());
+}
+
+TEST_F(MapToolTest, OdometryFileErrorsNameTheLine) {
+  writeText(path("odo.jsonl"), "# odometry\n{\"file\": \"frame_01.pcd\", \"dyaw_deg\": 400}\n");
+  const ToolRun run = runTool(kMapTool, mapArgs({"--odometry", path("odo.jsonl"), mapSample(0)}));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find(path("odo.jsonl") + ":2"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("dyaw_deg"), std::string::npos) << run.err;
+  EXPECT_TRUE(run.out.empty());
+  writeText(path("odo2.jsonl"), "{\"file\": \"frame_09.pcd\", \"dx\": 0.1}\n");
+  const ToolRun stray = runTool(kMapTool, mapArgs({"--odometry", path("odo2.jsonl"), mapSample(0)}));
+  EXPECT_EQ(stray.exit_code, 1);
+  EXPECT_NE(stray.err.find("frame_09.pcd' is not in the sequence"), std::string::npos) << stray.err;
 }
