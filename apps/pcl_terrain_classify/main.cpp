@@ -32,11 +32,6 @@ VoteKernel parseKernel(const std::string& name) {
     if (name == toString(k)) return k;
   throw std::invalid_argument("--kernel: unknown kernel '" + name + "'");
 }
-
-int usageError(const std::string& message) {
-  std::cerr << kTool << ": " << message << "\nRun with --help for the options.\n";
-  return 2;
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -91,14 +86,14 @@ int main(int argc, char** argv) {
       throw std::invalid_argument("--inlier-distance must be >= 0");
     if (!shard_text.empty()) shard_spec = parseShard(shard_text);
   } catch (const std::invalid_argument& e) {
-    return usageError(e.what());
+    return usageError(kTool, e.what());
   }
   if (threads == 0) threads = 1;
   job.labels_dir = labels_dir;
   if (!labels_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(labels_dir, ec);
-    if (ec) return usageError("--labels: cannot create directory '" + labels_dir + "': " + ec.message());
+    if (ec) return usageError(kTool, "--labels: cannot create directory '" + labels_dir + "': " + ec.message());
   }
   // The library reports bad data through results; PCL's own console chatter would duplicate it.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);

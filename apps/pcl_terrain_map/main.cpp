@@ -29,11 +29,6 @@ using namespace pcl_terrain::apps;
 namespace {
 constexpr const char* kTool = "pcl_terrain_map";
 
-int usageError(const std::string& message) {
-  std::cerr << kTool << ": " << message << "\nRun with --help for the options.\n";
-  return 2;
-}
-
 // Shortest text that reads back as `v` (for defaults shown in --help).
 std::string formatNumber(double v) {
   std::ostringstream s;
@@ -146,12 +141,12 @@ int main(int argc, char** argv) {
   if (const std::optional<int> exit_code = parseCommandLine(app, argc, argv)) return *exit_code;
   const bool rules_given = rules_opt->count() > 0;
   if (default_action_opt->count() > 0 && default_action.find_first_not_of(" \t") == std::string::npos)
-    return usageError("--default-action: the action must not be empty");
+    return usageError(kTool, "--default-action: the action must not be empty");
   if (!train_path.empty() && save_rules_path.empty()) {
-    if (!rules_given) return usageError("--train needs --save-rules FILE (or an explicit --rules FILE to grow)");
+    if (!rules_given) return usageError(kTool, "--train needs --save-rules FILE (or an explicit --rules FILE to grow)");
     save_rules_path = rules_path;
   }
-  if (!save_rules_path.empty() && train_path.empty()) return usageError("--save-rules is only used with --train");
+  if (!save_rules_path.empty() && train_path.empty()) return usageError(kTool, "--save-rules is only used with --train");
   BlockExtractionSettings settings;
   std::vector<double> motion_cost, odometry_cost;
   try {
@@ -169,7 +164,7 @@ int main(int argc, char** argv) {
                                       {"--match-radius", map_settings.match_radius}})
       if (!(value >= 0) || !std::isfinite(value)) throw std::invalid_argument(std::string(name) + " must be finite and >= 0");
   } catch (const std::invalid_argument& e) {
-    return usageError(e.what());
+    return usageError(kTool, e.what());
   }
 
   // Configuration files: any error stops the run before a frame is read.
@@ -202,7 +197,7 @@ int main(int argc, char** argv) {
     session->matcher().setMinOverlap(min_overlap);
     session->setPriors(amountOfMotionPrior(motion_cost[0], motion_cost[1]), odometry_cost[0], odometry_cost[1]);
   } catch (const std::invalid_argument& e) {
-    return usageError(e.what());
+    return usageError(kTool, e.what());
   }
   // Results carry the reasons; PCL's own console chatter would duplicate them.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);

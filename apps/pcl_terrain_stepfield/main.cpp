@@ -23,11 +23,6 @@ using namespace pcl_terrain::apps;
 
 namespace {
 constexpr const char* kTool = "pcl_terrain_stepfield";
-
-int usageError(const std::string& message) {
-  std::cerr << kTool << ": " << message << "\nRun with --help for the options.\n";
-  return 2;
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -58,14 +53,14 @@ int main(int argc, char** argv) {
   app.add_option("--levels", levels_text, "Block height levels L1,L2,... [m] (default 0.05,0.1,0.2,0.3,0.4)");
   if (const std::optional<int> exit_code = parseCommandLine(app, argc, argv)) return *exit_code;
 #ifndef PCL_TERRAIN_STEPFIELD_PNG
-  if (!png_dir.empty()) return usageError("--png is unavailable: pcl_terrain was built without the viz module");
+  if (!png_dir.empty()) return usageError(kTool, "--png is unavailable: pcl_terrain was built without the viz module");
 #endif
   job.keep_maps = !png_dir.empty();
   try {
     static_cast<BlockExtractionSettings&>(job) = toBlockExtractionSettings(extraction);
     job.levels = HeightLevels(parseNumberList(levels_text, "--levels"));
   } catch (const std::invalid_argument& e) {
-    return usageError(e.what());
+    return usageError(kTool, e.what());
   }
   // Results carry the reasons; PCL's own console chatter would duplicate them.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);

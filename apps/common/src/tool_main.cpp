@@ -18,6 +18,11 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
   return std::nullopt;
 }
 
+int usageError(const std::string& tool, const std::string& message) {
+  std::cerr << tool << ": " << message << "\nRun with --help for the options.\n";
+  return 2;
+}
+
 bool reportInputErrors(const io::InputList& list, bool json, const std::string& tool) {
   for (const auto& [arg, reason] : list.errors) {
     if (json) std::cout << nlohmann::json{{"file", arg}, {"status", "error"}, {"error", reason}}.dump() << "\n";
