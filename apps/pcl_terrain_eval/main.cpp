@@ -68,12 +68,7 @@ int main(int argc, char** argv) {
   app.add_flag("--extensions", extensions,
                "--run: add the departures from the seed (obstacle check, ramps from the refined plane) to any preset");
   pcl_terrain::eval::HoughVariant variant;
-  app.add_option("--max-range", variant.max_range, "--run: only points within this horizontal distance vote [m] (0: all)");
-  app.add_option("--obstacle-share", variant.obstacle_share, "--run: obstacle check on, with this share [fraction]");
-  app.add_option("--obstacle-height", variant.obstacle_height, "--run: obstacle check height [m]");
-  app.add_option("--terrain-rms", variant.terrain_rms, "--run: standing-off points within this rms of one plane are terrain [m] (0: off)");
-  app.add_option("--dominant-share", variant.dominant_share, "--run: bin_max above this share is one plane [fraction] (0: off)");
-  app.add_option("--floor-must-lead", variant.floor_must_lead, "--run: true/false, the floor test needs the floor bin to be bin_max");
+  pcl_terrain::apps::addDepartureOptions(app, variant.departures, "--run: ");
   app.add_flag("--no-baseline", no_baseline, "--run: skip the RANSAC-plane baseline");
   app.add_flag("--fit", fit, "--run: search t_m, t_h, t_n, t_p at the finest resolution on a train split (even hash), report the test split");
   app.add_option("--split", split,

@@ -16,8 +16,7 @@
 namespace pcl_terrain::eval {
 
 bool HoughVariant::departs(const std::string& preset) const {
-  return extensions || preset == "extended" || max_range || obstacle_share || obstacle_height || terrain_rms || dominant_share ||
-         floor_must_lead;
+  return extensions || preset == "extended" || departures.any();
 }
 
 HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset, double resolution_deg,
@@ -32,15 +31,7 @@ HoughClassifierParameters houghParametersFor(const Truth& truth, const std::stri
     params.floor_must_lead = extended.floor_must_lead;
     params.dominant_share = extended.dominant_share;
   }
-  if (variant.max_range) params.max_range = *variant.max_range;
-  if (variant.obstacle_share) {
-    params.obstacle_check.enabled = true;
-    params.obstacle_check.max_share = *variant.obstacle_share;
-  }
-  if (variant.obstacle_height) params.obstacle_check.min_height = *variant.obstacle_height;
-  if (variant.terrain_rms) params.obstacle_check.max_terrain_rms = *variant.terrain_rms;
-  if (variant.dominant_share) params.dominant_share = *variant.dominant_share;
-  if (variant.floor_must_lead) params.floor_must_lead = *variant.floor_must_lead;
+  variant.departures.applyTo(params);
   params.space.angular_resolution = deg2rad(resolution_deg);
   params.mount.height = truth.sensor_height;
   params.mount.pitch = truth.robot_frame ? 0.0 : deg2rad(truth.pitch_deg);

@@ -2,12 +2,12 @@
 // The methods compared on each snapshot: the Hough classifier (seed 000) and a RANSAC-plane baseline.
 #include "manifest.h"
 
+#include <pcl_terrain/apps/classifier_options.h>
 #include <pcl_terrain/hough/decision_thresholds.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
-#include <optional>
 #include <string>
 
 namespace pcl_terrain::eval {
@@ -16,12 +16,7 @@ namespace pcl_terrain::eval {
 /// extensions, then any single setting given (unset: the preset's value).
 struct HoughVariant {
   bool extensions = false;
-  std::optional<double> max_range;        // [m], 0: every point votes
-  std::optional<double> obstacle_share;   // [fraction], turns the obstacle check on
-  std::optional<double> obstacle_height;  // [m]
-  std::optional<double> terrain_rms;      // [m], 0: standing-off points are never terrain
-  std::optional<double> dominant_share;   // [fraction], 0: the seed's peak test only
-  std::optional<bool> floor_must_lead;
+  apps::DepartureOptions departures;  // single departures set on the command line
   /// Whether any departure is in force for this preset.
   bool departs(const std::string& preset) const;
 };

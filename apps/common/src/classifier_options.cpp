@@ -42,35 +42,56 @@ void addClassifierOptions(CLI::App& app, ClassifierOptions& o) {
                                                          std::to_string(d.mount.height).substr(0, 4) + ")");
   app.add_option("--sensor-pitch", o.sensor_pitch_deg, "Sensor pitch, positive looking down [deg] (default 0)");
   app.add_option("--sensor-roll", o.sensor_roll_deg, "Sensor roll [deg] (default 0)");
-  app.add_option("--obstacle-share", o.obstacle_share,
-                 "Obstacle check (not in the seed; turns it on): obstacle if more than this share of the points within "
-                 "the look-ahead stand off both the floor and the winning plane (default " +
-                     std::to_string(d.obstacle_check.max_share).substr(0, 4) + " in the extended preset)");
   app.add_option("--look-ahead", o.look_ahead, "Obstacle check: horizontal reach from the sensor [m] (default " +
                                                    std::to_string(d.obstacle_check.look_ahead).substr(0, 3) + ")");
-  app.add_option("--obstacle-height", o.obstacle_height,
-                 "Obstacle check: a point farther than this from both planes stands off [m] (default " +
-                     std::to_string(d.obstacle_check.min_height).substr(0, 3) + ")");
-  app.add_option("--terrain-rms", o.terrain_rms,
-                 "Obstacle check: standing-off points within this rms of one drivable plane are terrain, not an "
-                 "obstacle [m] (0: off; 0.03 in the extended preset)");
   app.add_option("--ramp-from-plane", o.ramp_from_plane,
                  "true/false: a horizontal winning bin whose refined plane is inclined >= 5 deg is a ramp (not in "
                  "the seed; true in the extended preset)");
-  app.add_option("--max-range", o.max_range,
-                 "Only points within this horizontal distance of the sensor vote [m] (not in the seed; 0: all; 4 in "
-                 "the extended preset)");
-  app.add_option("--dominant-share", o.dominant_share,
-                 "bin_max holding more than this share is one plane whatever t_n (not in the seed; 0: off; 0.4 in "
-                 "the extended preset)");
-  app.add_option("--floor-must-lead", o.floor_must_lead,
-                 "true/false: the floor test needs the floor bin to be bin_max (not in the seed; true in the extended "
-                 "preset)");
+  addDepartureOptions(app, o.departures);
   app.add_option("--min-points", o.min_points,
                  "Fewest finite points to classify, else insufficient_data (default " +
                      std::to_string(d.requirements.min_points) + ")");
   app.add_option("--min-valid-fraction", o.min_valid_fraction,
                  "Organised clouds: fewest finite pixels as a fraction, else insufficient_data (default 0.05)");
+}
+
+bool DepartureOptions::any() const {
+  return max_range || obstacle_share || obstacle_height || terrain_rms || dominant_share || floor_must_lead;
+}
+
+void DepartureOptions::applyTo(HoughClassifierParameters& p) const {
+  if (max_range) p.max_range = *max_range;
+  if (obstacle_share) {
+    p.obstacle_check.enabled = true;
+    p.obstacle_check.max_share = *obstacle_share;
+  }
+  if (obstacle_height) p.obstacle_check.min_height = *obstacle_height;
+  if (terrain_rms) p.obstacle_check.max_terrain_rms = *terrain_rms;
+  if (dominant_share) p.dominant_share = *dominant_share;
+  if (floor_must_lead) p.floor_must_lead = *floor_must_lead;
+}
+
+void addDepartureOptions(CLI::App& app, DepartureOptions& o, const std::string& prefix) {
+  const HoughClassifierParameters d;  // the defaults, for the help text
+  app.add_option("--obstacle-share", o.obstacle_share,
+                 prefix + "Obstacle check (not in the seed; turns it on): obstacle if more than this share of the "
+                          "points within the look-ahead stand off both the floor and the winning plane (default " +
+                     std::to_string(d.obstacle_check.max_share).substr(0, 4) + " in the extended preset)");
+  app.add_option("--obstacle-height", o.obstacle_height,
+                 prefix + "Obstacle check: a point farther than this from both planes stands off [m] (default " +
+                     std::to_string(d.obstacle_check.min_height).substr(0, 3) + ")");
+  app.add_option("--terrain-rms", o.terrain_rms,
+                 prefix + "Obstacle check: standing-off points within this rms of one drivable plane are terrain, "
+                          "not an obstacle [m] (0: off; 0.03 in the extended preset)");
+  app.add_option("--max-range", o.max_range,
+                 prefix + "Only points within this horizontal distance of the sensor vote [m] (not in the seed; 0: "
+                          "all; 4 in the extended preset)");
+  app.add_option("--dominant-share", o.dominant_share,
+                 prefix + "bin_max holding more than this share is one plane whatever t_n (not in the seed; 0: off; "
+                          "0.4 in the extended preset)");
+  app.add_option("--floor-must-lead", o.floor_must_lead,
+                 prefix + "true/false: the floor test needs the floor bin to be bin_max (not in the seed; true in the "
+                          "extended preset)");
 }
 
 std::pair<double, double> parseRange(const std::string& text, const std::string& option) {
@@ -112,17 +133,9 @@ HoughClassifierParameters toParameters(const ClassifierOptions& o) {
   if (o.min_points) p.requirements.min_points = *o.min_points;
   if (o.min_valid_fraction) p.requirements.min_valid_fraction = *o.min_valid_fraction;
   p.center_floor_bin = !o.seed_distance_grid;
-  if (o.obstacle_share) {
-    p.obstacle_check.enabled = true;
-    p.obstacle_check.max_share = *o.obstacle_share;
-  }
   if (o.look_ahead) p.obstacle_check.look_ahead = *o.look_ahead;
-  if (o.obstacle_height) p.obstacle_check.min_height = *o.obstacle_height;
-  if (o.terrain_rms) p.obstacle_check.max_terrain_rms = *o.terrain_rms;
   if (o.ramp_from_plane) p.ramp_from_refined_plane = *o.ramp_from_plane;
-  if (o.max_range) p.max_range = *o.max_range;
-  if (o.dominant_share) p.dominant_share = *o.dominant_share;
-  if (o.floor_must_lead) p.floor_must_lead = *o.floor_must_lead;
+  o.departures.applyTo(p);
   p.validate();  // throws std::invalid_argument naming the value
   return p;
 }
