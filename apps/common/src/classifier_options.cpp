@@ -72,26 +72,34 @@ void DepartureOptions::applyTo(HoughClassifierParameters& p) const {
 }
 
 void addDepartureOptions(CLI::App& app, DepartureOptions& o, const std::string& prefix) {
-  const HoughClassifierParameters d;  // the defaults, for the help text
+  // Help values read from the presets, so the text cannot drift from what the presets do.
+  const HoughClassifierParameters d;
+  const HoughClassifierParameters e = HoughClassifierParameters::preset("extended");
+  auto num = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  const std::string in_extended = " in the extended preset)";
   app.add_option("--obstacle-share", o.obstacle_share,
                  prefix + "Obstacle check (not in the seed; turns it on): obstacle if more than this share of the "
-                          "points within the look-ahead stand off both the floor and the winning plane (default " +
-                     std::to_string(d.obstacle_check.max_share).substr(0, 4) + " in the extended preset)");
+                          "points within the look-ahead stand off both the floor and the winning plane (" +
+                     num(e.obstacle_check.max_share) + in_extended);
   app.add_option("--obstacle-height", o.obstacle_height,
                  prefix + "Obstacle check: a point farther than this from both planes stands off [m] (default " +
-                     std::to_string(d.obstacle_check.min_height).substr(0, 3) + ")");
+                     num(d.obstacle_check.min_height) + ", " + num(e.obstacle_check.min_height) + in_extended);
   app.add_option("--terrain-rms", o.terrain_rms,
                  prefix + "Obstacle check: standing-off points within this rms of one drivable plane are terrain, "
-                          "not an obstacle [m] (0: off; 0.03 in the extended preset)");
+                          "not an obstacle [m] (0: off; " + num(e.obstacle_check.max_terrain_rms) + in_extended);
   app.add_option("--max-range", o.max_range,
                  prefix + "Only points within this horizontal distance of the sensor vote [m] (not in the seed; 0: "
-                          "all; 4 in the extended preset)");
+                          "all; " + num(e.max_range) + in_extended);
   app.add_option("--dominant-share", o.dominant_share,
-                 prefix + "bin_max holding more than this share is one plane whatever t_n (not in the seed; 0: off; "
-                          "0.4 in the extended preset)");
+                 prefix + "bin_max holding more than this share is one plane whatever t_n (not in the seed; 0: off; " +
+                     num(e.dominant_share) + in_extended);
   app.add_option("--floor-must-lead", o.floor_must_lead,
-                 prefix + "true/false: the floor test needs the floor bin to be bin_max (not in the seed; true in the "
-                          "extended preset)");
+                 prefix + "true/false: the floor test needs the floor bin to be bin_max (not in the seed; " +
+                     (e.floor_must_lead ? "true" : "false") + in_extended);
 }
 
 std::pair<double, double> parseRange(const std::string& text, const std::string& option) {
