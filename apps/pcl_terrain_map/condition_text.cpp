@@ -1,6 +1,7 @@
 #include "condition_text.h"
 
-#include <cmath>
+#include <pcl_terrain/common/number_text.h>
+
 #include <regex>
 #include <stdexcept>
 
@@ -13,16 +14,9 @@ RdrCondition parseCondition(const std::string& text) {
   if (std::regex_match(text, m, feature))
     return m[1].matched ? RdrCondition::absent(m[2].str()) : RdrCondition::present(m[2].str());
   if (std::regex_match(text, m, number)) {
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(m[3].str(), &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != static_cast<std::size_t>(m[3].length()) || !std::isfinite(v))
-      throw std::invalid_argument("condition '" + text + "': '" + m[3].str() + "' is not a finite number");
-    return RdrCondition::number(m[1].str(), rdrOpFromSymbol(m[2].str()), v);
+    const std::optional<double> v = parseFiniteNumber(m[3].str());
+    if (!v) throw std::invalid_argument("condition '" + text + "': '" + m[3].str() + "' is not a finite number");
+    return RdrCondition::number(m[1].str(), rdrOpFromSymbol(m[2].str()), *v);
   }
   throw std::invalid_argument("condition '" + text +
                               "' is not 'feature', 'not feature' or 'number <|<=|>|>= value' (names: a-z, 0-9, _)");

@@ -1,4 +1,5 @@
 #include <pcl_terrain/apps/stepfield_options.h>
+#include <pcl_terrain/common/number_text.h>
 
 #include <cmath>
 #include <sstream>
@@ -15,16 +16,9 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
   std::istringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    double x = 0;
-    try {
-      x = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size() || !std::isfinite(x))
-      throw std::invalid_argument(option + ": not a number list: '" + text + "'");
-    v.push_back(x);
+    const std::optional<double> x = parseFiniteNumber(item);
+    if (!x) throw std::invalid_argument(option + ": not a number list: '" + text + "'");
+    v.push_back(*x);
   }
   if (v.empty()) throw std::invalid_argument(option + ": empty list");
   return v;

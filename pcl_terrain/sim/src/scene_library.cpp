@@ -3,7 +3,8 @@
 
 #include "scene_builders.h"
 
-#include <cmath>
+#include <pcl_terrain/common/number_text.h>
+
 #include <sstream>
 #include <stdexcept>
 
@@ -16,16 +17,9 @@ const std::vector<detail::BuilderEntry>& registry() {
 }
 
 double parseNumber(const std::string& scene, const std::string& key, const std::string& text) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(v))
-    throw std::invalid_argument("scene '" + scene + "': parameter '" + key + "' is not a number: '" + text + "'");
-  return v;
+  const std::optional<double> v = parseFiniteNumber(text);
+  if (!v) throw std::invalid_argument("scene '" + scene + "': parameter '" + key + "' is not a number: '" + text + "'");
+  return *v;
 }
 
 }  // namespace
