@@ -26,26 +26,30 @@ std::vector<double> parseNumberList(const std::string& text, const std::string& 
 
 void addBlockExtractionOptions(CLI::App& app, BlockExtractionOptions& o) {
   BlockExtractionSettings& s = o.settings;
+  // Defaults shown from the bound values (BlockExtractionSettings'), not retyped.
   app.add_option("--sensor-height", s.sensor_height,
                  "Sensor height above the robot's ground [m], added to z after levelling so that heights are above "
-                 "the ground (default 0: the cloud's z = 0 is the ground)");
-  app.add_option("--sensor-pitch", o.pitch_deg, "Sensor pitch, positive looking down [deg] (default 0)");
-  app.add_option("--sensor-roll", o.roll_deg, "Sensor roll [deg] (default 0)");
-  app.add_option("--sensor-forward", s.sensor_forward,
-                 "Sensor ahead of the robot's reference point [m], added to x (default 0)");
+                 "the ground (0: the cloud's z = 0 is the ground)")
+      ->capture_default_str();
+  app.add_option("--sensor-pitch", o.pitch_deg, "Sensor pitch, positive looking down [deg]")->capture_default_str();
+  app.add_option("--sensor-roll", o.roll_deg, "Sensor roll [deg]")->capture_default_str();
+  app.add_option("--sensor-forward", s.sensor_forward, "Sensor ahead of the robot's reference point [m], added to x")
+      ->capture_default_str();
   app.add_flag("--no-preprocess", o.no_preprocess,
                "Organised clouds: skip masking, mixed-pixel removal and smoothing (levelling still applies)");
   app.add_option("--mask", o.mask_texts, "Image rectangle COL,ROW,WIDTH,HEIGHT [px] to drop (the robot body); repeatable")
       ->allow_extra_args(false);
-  app.add_option("--smoothing", s.smoothing, "Range smoothing kernel, odd [px]; 1 disables (default 3)");
-  app.add_option("--heightfield-cell", s.heightfield_cell, "Heightfield cell [m] (default 0.006)");
-  app.add_option("--grid-cell", s.grid_cell,
-                 "Stepfield block size, a whole multiple of the heightfield cell [m] (default 0.09)");
-  app.add_option("--theta-step", o.theta_step_deg, "Radon angle step [deg] (default 1)");
-  app.add_option("--edge-threshold", s.edge_threshold, "Smallest height step that makes an edge [m] (default 0.025)");
-  app.add_option("--max-grids", s.max_grids, "Most grid patches to look for (default 3)");
-  app.add_option("--min-block-support", s.min_block_support, "Fewest observed heightfield cells per block (default 40)");
-  app.add_option("--max-spread", s.max_spread, "Largest height spread inside a block [m] (default 0.03)");
+  app.add_option("--smoothing", s.smoothing, "Range smoothing kernel, odd [px]; 1 disables")->capture_default_str();
+  app.add_option("--heightfield-cell", s.heightfield_cell, "Heightfield cell [m]")->capture_default_str();
+  app.add_option("--grid-cell", s.grid_cell, "Stepfield block size, a whole multiple of the heightfield cell [m]")
+      ->capture_default_str();
+  app.add_option("--theta-step", o.theta_step_deg, "Radon angle step [deg]")->capture_default_str();
+  app.add_option("--edge-threshold", s.edge_threshold, "Smallest height step that makes an edge [m]")
+      ->capture_default_str();
+  app.add_option("--max-grids", s.max_grids, "Most grid patches to look for")->capture_default_str();
+  app.add_option("--min-block-support", s.min_block_support, "Fewest observed heightfield cells per block")
+      ->capture_default_str();
+  app.add_option("--max-spread", s.max_spread, "Largest height spread inside a block [m]")->capture_default_str();
 }
 
 BlockExtractionSettings toBlockExtractionSettings(const BlockExtractionOptions& o) {

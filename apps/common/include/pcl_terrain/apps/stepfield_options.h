@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -13,9 +14,9 @@ namespace pcl_terrain::apps {
 /// The options as typed (degrees, text lists), before conversion into BlockExtractionSettings.
 struct BlockExtractionOptions {
   BlockExtractionSettings settings;      // fields bound directly where the units already agree
-  double pitch_deg = 0.0;                // [deg], positive looking down
-  double roll_deg = 0.0;                 // [deg]
-  double theta_step_deg = 1.0;           // [deg]
+  double pitch_deg = settings.pitch * 180.0 / M_PI;            // [deg], positive looking down
+  double roll_deg = settings.roll * 180.0 / M_PI;              // [deg]
+  double theta_step_deg = settings.theta_step * 180.0 / M_PI;  // [deg]
   bool no_preprocess = false;
   std::vector<std::string> mask_texts;   // COL,ROW,WIDTH,HEIGHT [px]
 };
