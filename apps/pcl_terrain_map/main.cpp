@@ -20,8 +20,8 @@
 #include <cmath>
 #include <iostream>
 #include <map>
-#include <set>
 #include <sstream>
+#include <utility>
 
 using namespace pcl_terrain;
 using namespace pcl_terrain::apps;
@@ -34,6 +34,15 @@ std::string formatNumber(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
+}
+
+// "M_PER_M,M_PER_RAD": the two penalties of a motion prior, >= 0 [m/m, m/rad]; throws
+// std::invalid_argument naming the option.
+std::pair<double, double> parseCosts(const std::string& text, const std::string& option) {
+  const std::vector<double> v = parseNumberList(text, option);
+  if (v.size() != 2 || v[0] < 0 || v[1] < 0)
+    throw std::invalid_argument(option + ": expected two numbers >= 0, M_PER_M,M_PER_RAD");
+  return {v[0], v[1]};
 }
 
 int configError(const std::string& message) {
@@ -148,15 +157,11 @@ int main(int argc, char** argv) {
   }
   if (!save_rules_path.empty() && train_path.empty()) return usageError(kTool, "--save-rules is only used with --train");
   BlockExtractionSettings settings;
-  std::vector<double> motion_cost, odometry_cost;
+  std::pair<double, double> motion_cost, odometry_cost;
   try {
     settings = toBlockExtractionSettings(extraction);
-    motion_cost = parseNumberList(motion_cost_text, "--motion-cost");
-    if (motion_cost.size() != 2 || motion_cost[0] < 0 || motion_cost[1] < 0)
-      throw std::invalid_argument("--motion-cost: expected two numbers >= 0, M_PER_M,M_PER_RAD");
-    odometry_cost = parseNumberList(odometry_cost_text, "--odometry-cost");
-    if (odometry_cost.size() != 2 || odometry_cost[0] < 0 || odometry_cost[1] < 0)
-      throw std::invalid_argument("--odometry-cost: expected two numbers >= 0, M_PER_M,M_PER_RAD");
+    motion_cost = parseCosts(motion_cost_text, "--motion-cost");
+    odometry_cost = parseCosts(odometry_cost_text, "--odometry-cost");
     if (min_overlap < 1) throw std::invalid_argument("--min-overlap must be >= 1");
     for (const auto& [name, value] : {std::pair<const char*, double>{"--max-score", map_settings.max_score},
                                       {"--min-margin", map_settings.min_margin},
@@ -170,9 +175,9 @@ int main(int argc, char** argv) {
   // Configuration files: any error stops the run before a frame is read.
   DetectorSet detectors;
   std::optional<RippleDownRules> rules;
-  std::map<std::string, FrameAttitude> attitudes;
-  std::map<std::string, FrameOdometry> odometries;
-  std::map<std::string, OperatorAction> corrections;
+  SideEntries<FrameAttitude> attitudes;
+  SideEntries<FrameOdometry> odometries;
+  SideEntries<OperatorAction> corrections;
   try {
     detectors = DetectorSet::load(detectors_path);
     if (!default_action.empty()) {
@@ -181,9 +186,9 @@ int main(int argc, char** argv) {
     } else {
       rules.emplace(RippleDownRules::load(rules_path, detectors.vocabulary()));
     }
-    if (!attitude_path.empty()) attitudes = readAttitudeFile(attitude_path);
-    if (!odometry_path.empty()) odometries = readOdometryFile(odometry_path);
-    if (!train_path.empty()) corrections = readTrainFile(train_path);
+    if (!attitude_path.empty()) attitudes = {attitude_path, readAttitudeFile(attitude_path)};
+    if (!odometry_path.empty()) odometries = {odometry_path, readOdometryFile(odometry_path)};
+    if (!train_path.empty()) corrections = {train_path, readTrainFile(train_path)};
   } catch (const UnknownFeatureError& e) {
     return configError((default_action.empty() ? rules_path + ": " : std::string()) + e.what() +
                        " (detectors: " + detectors_path + ")");
@@ -195,7 +200,8 @@ int main(int argc, char** argv) {
   try {
     session.emplace(settings, map_settings, detectors, *rules);
     session->matcher().setMinOverlap(min_overlap);
-    session->setPriors(amountOfMotionPrior(motion_cost[0], motion_cost[1]), odometry_cost[0], odometry_cost[1]);
+    session->setPriors(amountOfMotionPrior(motion_cost.first, motion_cost.second), odometry_cost.first,
+                       odometry_cost.second);
   } catch (const std::invalid_argument& e) {
     return usageError(kTool, e.what());
   }
@@ -204,20 +210,10 @@ int main(int argc, char** argv) {
 
   const io::InputList list = io::expandInputs(inputs, {".pcd", ".ply", ".bin", ".npy"});
   bool failed = reportInputErrors(list, json, kTool);
-  std::set<std::string> used_attitudes, used_corrections, used_odometries;
   std::map<int, std::string> cornerstone_frames;
   for (const std::string& file : list.files) {
-    const std::optional<std::string> attitude_key = keyFor(attitudes, file);
-    const std::optional<std::string> correct_key = keyFor(corrections, file);
-    const std::optional<std::string> odometry_key = keyFor(odometries, file);
-    if (attitude_key) used_attitudes.insert(*attitude_key);
-    if (odometry_key) used_odometries.insert(*odometry_key);
-    if (correct_key) used_corrections.insert(*correct_key);
-    const std::optional<OperatorAction> correct =
-        correct_key ? std::optional<OperatorAction>(corrections.at(*correct_key)) : std::nullopt;
-    const FrameReport report =
-        session->process(file, attitude_key ? attitudes.at(*attitude_key) : FrameAttitude{},
-                         odometry_key ? std::optional<FrameOdometry>(odometries.at(*odometry_key)) : std::nullopt);
+    const std::optional<OperatorAction> correct = corrections.take(file);
+    const FrameReport report = session->process(file, attitudes.take(file).value_or(FrameAttitude{}), odometries.take(file));
     std::optional<TrainingOutcome> training;
     if (correct && report.status == "ok") {
       training = train(*rules, report, *correct, cornerstone_frames);
@@ -230,21 +226,9 @@ int main(int argc, char** argv) {
                                          << toLine(report, map_settings, training) << "\n";
   }
   // A side-file entry that names no frame of the sequence is a typo or a wrong folder: say so.
-  for (const auto& entry : attitudes)
-    if (!used_attitudes.count(entry.first)) {
-      std::cerr << kTool << ": " << attitude_path << ": frame '" << entry.first << "' is not in the sequence\n";
-      failed = true;
-    }
-  for (const auto& entry : odometries)
-    if (!used_odometries.count(entry.first)) {
-      std::cerr << kTool << ": " << odometry_path << ": frame '" << entry.first << "' is not in the sequence\n";
-      failed = true;
-    }
-  for (const auto& [name, action] : corrections)
-    if (!used_corrections.count(name)) {
-      std::cerr << kTool << ": " << train_path << ":" << action.line << ": frame '" << name << "' is not in the sequence\n";
-      failed = true;
-    }
+  failed |= attitudes.reportUntaken(kTool);
+  failed |= odometries.reportUntaken(kTool);
+  failed |= corrections.reportUntaken(kTool);
   if (!train_path.empty()) {
     try {
       rules->save(save_rules_path);

@@ -79,9 +79,9 @@ void insertOnce(std::map<std::string, T>& entries, const std::string& key, T val
 
 std::map<std::string, FrameAttitude> readAttitudeFile(const std::string& path) {
   std::map<std::string, FrameAttitude> out;
-  forEachJsonLine(path, [&](const nlohmann::json& j, int) {
+  forEachJsonLine(path, [&](const nlohmann::json& j, int line) {
     checkKeys(j, {"file", "roll_deg", "pitch_deg"});
-    insertOnce(out, fileKey(j), FrameAttitude{angle(j, "roll_deg"), angle(j, "pitch_deg")});
+    insertOnce(out, fileKey(j), FrameAttitude{angle(j, "roll_deg"), angle(j, "pitch_deg"), line});
   });
   return out;
 }
@@ -110,10 +110,10 @@ std::map<std::string, OperatorAction> readTrainFile(const std::string& path) {
 
 std::map<std::string, FrameOdometry> readOdometryFile(const std::string& path) {
   std::map<std::string, FrameOdometry> out;
-  forEachJsonLine(path, [&](const nlohmann::json& j, int) {
+  forEachJsonLine(path, [&](const nlohmann::json& j, int line) {
     checkKeys(j, {"file", "dx", "dy", "dyaw_deg"});
     insertOnce(out, fileKey(j), FrameOdometry{bounded(j, "dx", 100, "m"), bounded(j, "dy", 100, "m"),
-                                              bounded(j, "dyaw_deg", 180, "deg")});
+                                              bounded(j, "dyaw_deg", 180, "deg"), line});
   });
   return out;
 }
