@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.16)
 # C is required: VTK's MPI target (pulled in through PCL) fails to generate without it.
-project(pcl_terrain VERSION 0.1.0 LANGUAGES C CXX)
+project(pcl_terrain VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -22,7 +22,7 @@ function(pcl_terrain_add_module name)
   install(TARGETS ${target} EXPORT pcl_terrain-targets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "*.in" EXCLUDE)
   set_property(GLOBAL APPEND PROPERTY PCL_TERRAIN_COMPONENTS ${name})
 endfunction()
 

@@ -1,5 +1,5 @@
 #pragma once
-// How pcl_terrain_classify prints one outcome: a readable line or a JSON object.
+// How pcl_terrain_classify prints one outcome: a readable line or its classify/1 record.
 #include "classify_job.h"
 
 #include <nlohmann/json.hpp>
@@ -8,11 +8,10 @@
 
 namespace pcl_terrain::apps {
 
-/// JSON object with file, status, class, passable, plane, floor_hits, max_hits, peak_bins, points,
-/// time_ms (and error when failed). Keys are documented in the README.
-nlohmann::json toJson(const FileOutcome& outcome);
+/// The classify/1 record (pcl_terrain/hough/classification_record.h) plus labels_file when written.
+nlohmann::json toJson(const FileOutcome& outcome, const SensorMount& mount);
 
-/// "file: floor, passable, plane rho_x 0.0 deg rho_y 0.0 deg d -0.50 m, hits 22986/22986, 0.4 ms"
+/// "file: floor, passable, plane rho_x 0.0 deg rho_y 0.0 deg d -0.50 m, hits ... [done, 0.4 ms : N points]"
 std::string toLine(const FileOutcome& outcome);
 
 }  // namespace pcl_terrain::apps

@@ -4,35 +4,18 @@
 #include "report.h"
 #include "threshold_fit.h"
 
+#include <pcl_terrain/apps/tool_shell.h>
+#include <pcl_terrain/common/atomic_write.h>
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/sim/random.h>
 
-#include <pcl/io/pcd_io.h>
-
-#include <CLI/CLI.hpp>
+#include <pcl/console/print.h>
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <unistd.h>
 
 namespace {
-
-// Temporary file + rename: an interrupted run never leaves half a report.
-bool writeText(const std::string& path, const std::string& text, std::vector<std::string>& errors) {
-  std::string error;
-  const bool ok = pcl_terrain::io::writeFileAtomically(
-      path,
-      [&](const std::string& tmp) {
-        std::ofstream out(tmp);
-        out << text;
-        return static_cast<bool>(out.flush());
-      },
-      error);
-  if (!ok) errors.push_back(path + ": cannot write (" + error + ")");
-  return ok;
-}
+constexpr const char* kTool = "pcl_terrain_eval";
 
 // The train/test halves of --fit and --split: a hash of the manifest's file name, so stable
 // whatever the order of the records or --every.
@@ -46,11 +29,14 @@ std::string resolutionName(double r) {
   return b;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  using namespace pcl_terrain::eval;
-  CLI::App app{"Evaluate terrain classification on simulated datasets: seed 000 Tables 4/7/8, seed 001 Table 1, confusion matrices"};
+int runEval(int argc, char** argv) {
+  using namespace pcl_terrain;
+  using namespace pcl_terrain::apps;
+  ToolShell shell(kTool,
+                  "Evaluate terrain classification on simulated datasets: seed 000 Tables 4/7/8, seed 001 Table 1,\n"
+                  "confusion matrices. Prints the Markdown tables (or, with --json, the report as one JSON object).",
+                  "eval/1");
+  CLI::App& app = shell.app();
   std::vector<std::string> manifests;
   std::string results, json_path, csv_path, md_path, preset = "auto", split = "all";
   std::vector<double> resolutions = {45, 15, 9};
@@ -60,15 +46,17 @@ int main(int argc, char** argv) {
   app.add_option("--results", results, "classifier JSON lines (pcl_terrain_classify --json) to evaluate");
   app.add_flag("--run", run, "run HoughPlaneClassifier (and the RANSAC baseline) on every snapshot");
   app.add_option("--angle-resolution", resolutions, "--run: angular resolutions [deg], comma-separated")
-      ->delimiter(',')->capture_default_str();
+      ->delimiter(',')
+      ->allow_extra_args(false)
+      ->capture_default_str();
   app.add_option("--preset", preset,
                  "--run: paper|planetary|extended|auto (auto: planetary for regolith/rocks/crater_rim, else paper; "
                  "extended: paper plus the obstacle check and ramps from the refined plane)")
       ->check(CLI::IsMember({"paper", "planetary", "extended", "auto"}))->capture_default_str();
   app.add_flag("--extensions", extensions,
                "--run: add the departures from the seed (obstacle check, ramps from the refined plane) to any preset");
-  pcl_terrain::eval::HoughVariant variant;
-  pcl_terrain::apps::addDepartureOptions(app, variant.departures, "--run: ");
+  HoughVariant variant;
+  addDepartureOptions(app, variant.departures, "--run: ");
   app.add_flag("--no-baseline", no_baseline, "--run: skip the RANSAC-plane baseline");
   app.add_flag("--fit", fit, "--run: search t_m, t_h, t_n, t_p at the finest resolution on a train split (even hash), report the test split");
   app.add_option("--split", split,
@@ -76,28 +64,19 @@ int main(int argc, char** argv) {
                  "report the test half for settings chosen on the train half")
       ->check(CLI::IsMember({"all", "train", "test"}))->capture_default_str();
   app.add_option("--every", every, "evaluate every k-th snapshot only (quick runs)")->capture_default_str();
-  app.add_option("--json", json_path, "write every table as JSON here");
-  app.add_option("--csv", csv_path, "write one row per snapshot and method here");
-  app.add_option("--markdown", md_path, "write the Markdown tables here (default: stdout)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
-  if (run == !results.empty()) {
-    std::fprintf(stderr, "pcl_terrain_eval: error: give exactly one of --run or --results FILE\n");
-    return 2;
-  }
+  shell.addJsonFlag("the whole report (every table) as one eval/1 record instead of the Markdown tables");
+  shell.addQuietFlag();
+  app.add_option("--json-file", json_path, "also write the report as JSON to this file");
+  app.add_option("--csv", csv_path, "write one row per snapshot and method to this file");
+  app.add_option("--markdown", md_path, "write the Markdown tables to this file instead of stdout");
+  if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
+  if (run == !results.empty()) return shell.usageError("give exactly one of --run or --results FILE");
   variant.extensions = extensions;
-  if (every == 0 || resolutions.empty()) {
-    std::fprintf(stderr, "pcl_terrain_eval: error: --every must be >= 1 and --angle-resolution non-empty\n");
-    return 2;
-  }
+  if (every == 0 || resolutions.empty())
+    return shell.usageError("--every must be >= 1 and --angle-resolution non-empty");
   for (double r : resolutions)
-    if (!(r > 0 && r < 90)) {
-      std::fprintf(stderr, "pcl_terrain_eval: error: angle resolution %g deg outside (0, 90)\n", r);
-      return 2;
-    }
+    if (!(r > 0 && r < 90)) return shell.usageError("angle resolution " + std::to_string(r) + " deg outside (0, 90)");
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   std::vector<std::string> errors;
   std::vector<Record> records;
   for (const auto& m : manifests) {
@@ -117,15 +96,17 @@ int main(int argc, char** argv) {
     spec.drive_method = resolutionName(*std::max_element(resolutions.begin(), resolutions.end()));
     spec.fine_method = resolutionName(*std::min_element(resolutions.begin(), resolutions.end()));
     if (!no_baseline) { spec.baseline = "ransac"; spec.methods.push_back("ransac"); }
-    const bool tty = isatty(fileno(stderr));
+    const auto progress = shell.progress(records.size());
     const RansacRule rule;
     ThresholdFit fitter;
     const double finest = *std::min_element(resolutions.begin(), resolutions.end());
     for (std::size_t i = 0; i < records.size(); ++i) {
       Record& r = records[i];
       auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-      if (!std::filesystem::exists(r.truth.path) || pcl::io::loadPCDFile(r.truth.path, *cloud) < 0) {
-        errors.push_back(r.truth.path + ": cannot load the snapshot");
+      std::string error;
+      progress->update(i + 1);
+      if (!io::loadCloud(r.truth.path, *cloud, error)) {
+        errors.push_back(r.truth.path + ": cannot load the snapshot: " + error);
         continue;
       }
       const bool planetary = r.truth.scene == "regolith" || r.truth.scene == "rocks" || r.truth.scene == "crater_rim";
@@ -133,19 +114,33 @@ int main(int argc, char** argv) {
       for (double res : resolutions) r.predictions[resolutionName(res)] = runHough(cloud, r.truth, p, res, variant);
       if (!no_baseline) r.predictions["ransac"] = runRansac(cloud, r.truth, rule);
       if (fit) fitter.add(cloud, r.truth, p, finest, variant, inTrainSplit(r.truth.file));
-      if (tty && (i % 20 == 0 || i + 1 == records.size()))
-        std::fprintf(stderr, "\r[%zu/%zu] %s", i + 1, records.size(), r.truth.dataset.c_str());
     }
-    if (tty) std::fprintf(stderr, "\n");
+    progress->clear();
     if (fit) fit_result = fitter.result();
   }
   auto report = buildReport(records, spec);
   if (!fit_result.is_null()) report["fit"] = fit_result;
+  // Every file through a temporary and a rename: an interrupted run never leaves half a report.
+  const auto write = [&](const std::string& path, const std::string& text) {
+    std::string error;
+    if (!io::writeTextAtomically(path, text, error)) errors.push_back(path + ": cannot write (" + error + ")");
+  };
   const std::string md = toMarkdown(report);
-  if (md_path.empty()) std::cout << md;
-  else writeText(md_path, md, errors);
-  if (!json_path.empty()) writeText(json_path, report.dump(1) + "\n", errors);
-  if (!csv_path.empty()) writeText(csv_path, toCsv(records, spec), errors);
-  for (const auto& e : errors) std::fprintf(stderr, "pcl_terrain_eval: error: %s\n", e.c_str());
+  if (!md_path.empty()) write(md_path, md);
+  if (shell.json()) {
+    nlohmann::json record = shell.record();
+    record.update(report);
+    shell.emit(record);
+  } else if (md_path.empty()) {
+    std::cout << md;
+  }
+  if (!json_path.empty()) write(json_path, report.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  if (!csv_path.empty()) write(csv_path, toCsv(records, spec));
+  for (const auto& e : errors) shell.note(e);
   return errors.empty() ? 0 : 1;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return pcl_terrain::apps::runGuarded(kTool, [&] { return runEval(argc, argv); });
 }

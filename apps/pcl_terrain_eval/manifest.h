@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace pcl_terrain::eval {
+namespace pcl_terrain::apps {
 
 /// One snapshot's truth, as the manifest line gives it.
 struct Truth {
@@ -17,8 +17,9 @@ struct Truth {
   bool valid = false;      // the simulator saw enough to label it
   TerrainClass terrain_class = TerrainClass::Obstacle;
   bool passable = false;
-  double sensor_height = 0.45;  // [m]
-  double pitch_deg = 0.0, roll_deg = 0.0;
+  double sensor_height = 0.5;   // [m]
+  double sensor_forward = 0.0;  // [m]
+  double pitch_deg = 0.0, roll_deg = 0.0, yaw_deg = 0.0;
   bool robot_frame = true;
 };
 
@@ -53,4 +54,4 @@ std::vector<Record> readManifest(const std::string& path, std::vector<std::strin
 /// snapshots without a result.
 void readClassifierResults(const std::string& path, std::vector<Record>& records, std::vector<std::string>& errors);
 
-}  // namespace pcl_terrain::eval
+}  // namespace pcl_terrain::apps

@@ -13,7 +13,7 @@
 #include <chrono>
 #include <cmath>
 
-namespace pcl_terrain::eval {
+namespace pcl_terrain::apps {
 
 bool HoughVariant::departs(const std::string& preset) const {
   return extensions || preset == "extended" || departures.any();
@@ -33,17 +33,28 @@ HoughClassifierParameters houghParametersFor(const Truth& truth, const std::stri
   }
   variant.departures.applyTo(params);
   params.space.angular_resolution = deg2rad(resolution_deg);
-  params.mount.height = truth.sensor_height;
-  params.mount.pitch = truth.robot_frame ? 0.0 : deg2rad(truth.pitch_deg);
-  params.mount.roll = truth.robot_frame ? 0.0 : deg2rad(truth.roll_deg);
+  params.mount = truthMount(truth);
   return params;
 }
+
+SensorMount truthMount(const Truth& truth) {
+  SensorMount mount;
+  mount.height = truth.sensor_height;
+  mount.forward = truth.sensor_forward;
+  mount.pitch = deg2rad(truth.pitch_deg);
+  mount.roll = deg2rad(truth.roll_deg);
+  mount.yaw = deg2rad(truth.yaw_deg);
+  return mount;
+}
+
+CloudFrame truthFrame(const Truth& truth) { return truth.robot_frame ? CloudFrame::Robot : CloudFrame::Sensor; }
 
 Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
                     const std::string& preset, double resolution_deg, const HoughVariant& variant) {
   Prediction p;
   try {
     HoughPlaneClassifier<pcl::PointXYZ> classifier(houghParametersFor(truth, preset, resolution_deg, variant));
+    classifier.setInputFrame(truthFrame(truth));
     classifier.setInputCloud(cloud);
     TerrainClassification result;
     classifier.classify(result);
@@ -70,17 +81,13 @@ Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const
 
 Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth, const RansacRule& rule) {
   Prediction p;
-  // Finite points, levelled into the robot frame (the manifest says how the sensor was mounted).
-  const Eigen::Matrix3f R = truth.robot_frame
-                                ? Eigen::Matrix3f::Identity()
-                                : (Eigen::AngleAxisf(static_cast<float>(deg2rad(truth.pitch_deg)), Eigen::Vector3f::UnitY()) *
-                                   Eigen::AngleAxisf(static_cast<float>(deg2rad(truth.roll_deg)), Eigen::Vector3f::UnitX()))
-                                      .toRotationMatrix();
+  // Finite points in the robot frame, the floor at z = 0 (the manifest says how the sensor was mounted).
+  const Eigen::Affine3f robot_from_input(truthMount(truth).robotFromInput(truthFrame(truth)).matrix().cast<float>());
   auto pts = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   pts->reserve(cloud->size());
   for (const auto& q : *cloud)
     if (std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z)) {
-      const Eigen::Vector3f r = R * q.getVector3fMap();
+      const Eigen::Vector3f r = robot_from_input * q.getVector3fMap();
       pts->push_back(pcl::PointXYZ(r.x(), r.y(), r.z()));
     }
   p.points = pts->size();
@@ -107,14 +114,14 @@ Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, cons
   double a = coeff.values[0], b = coeff.values[1], c = coeff.values[2], d = coeff.values[3];
   if (c < 0) { a = -a; b = -b; c = -c; d = -d; }
   const double share = static_cast<double>(inliers.indices.size()) / static_cast<double>(pts->size());
-  const double incline = std::acos(std::min(1.0, c / std::sqrt(a * a + b * b + c * c))) * 180.0 / M_PI;
+  const double incline = rad2deg(std::acos(std::min(1.0, c / std::sqrt(a * a + b * b + c * c))));
   if (share < rule.min_share || incline > rule.max_plane_incline_deg) return p;
   if (incline >= rule.ramp_incline_deg) {
     p.terrain_class = TerrainClass::Ramp;
     p.passable = incline <= rule.max_incline_deg;
     return p;
   }
-  const double step = -d / c + truth.sensor_height;  // plane height under the sensor above the robot's ground
+  const double step = -d / c;  // plane height at the robot's reference point above its floor
   if (std::abs(step) <= rule.floor_tolerance) {
     p.terrain_class = TerrainClass::Floor;
     p.passable = true;
@@ -125,4 +132,4 @@ Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, cons
   return p;
 }
 
-}  // namespace pcl_terrain::eval
+}  // namespace pcl_terrain::apps

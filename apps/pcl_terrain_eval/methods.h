@@ -10,13 +10,13 @@
 
 #include <string>
 
-namespace pcl_terrain::eval {
+namespace pcl_terrain::apps {
 
 /// Departures from the seed to evaluate on top of a preset: all of the "extended" preset's if
 /// extensions, then any single setting given (unset: the preset's value).
 struct HoughVariant {
   bool extensions = false;
-  apps::DepartureOptions departures;  // single departures set on the command line
+  DepartureOptions departures;  // single departures set on the command line
   /// Whether any departure is in force for this preset.
   bool departs(const std::string& preset) const;
 };
@@ -26,6 +26,11 @@ struct HoughVariant {
 /// when the cloud is already in the levelled robot frame).
 HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset, double resolution_deg,
                                              const HoughVariant& variant);
+
+/// The snapshot's sensor mount (height, pitch and roll from the manifest).
+SensorMount truthMount(const Truth& truth);
+/// The frame the snapshot's points are in (the manifest's "frame").
+CloudFrame truthFrame(const Truth& truth);
 
 /// HoughPlaneClassifier with houghParametersFor's settings on one snapshot.
 Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
@@ -46,4 +51,4 @@ struct RansacRule {
 /// pcl::SACSegmentation plane: the largest plane's inlier share, incline and height decide.
 Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth, const RansacRule& rule);
 
-}  // namespace pcl_terrain::eval
+}  // namespace pcl_terrain::apps

@@ -5,7 +5,7 @@
 #include <map>
 #include <sstream>
 
-namespace pcl_terrain::eval {
+namespace pcl_terrain::apps {
 namespace {
 
 using nlohmann::json;
@@ -258,4 +258,4 @@ std::string toCsv(const std::vector<Record>& records, const ReportSpec& spec) {
   return o.str();
 }
 
-}  // namespace pcl_terrain::eval
+}  // namespace pcl_terrain::apps

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace pcl_terrain::eval {
+namespace pcl_terrain::apps {
 
 /// Which methods to report and their roles.
 struct ReportSpec {
@@ -25,4 +25,4 @@ std::string toMarkdown(const nlohmann::json& report);
 /// One CSV row per snapshot and method.
 std::string toCsv(const std::vector<Record>& records, const ReportSpec& spec);
 
-}  // namespace pcl_terrain::eval
+}  // namespace pcl_terrain::apps

@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-namespace pcl_terrain::eval {
+namespace pcl_terrain::apps {
 
 namespace {
 // Obstacle-check shares searched (index k + 1 in Combo::by_share); the extended preset uses 0.2.
@@ -41,6 +41,7 @@ void ThresholdFit::add(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, co
   params.obstacle_check.enabled = true;
   params.obstacle_check.max_share = 1.0;
   HoughPlaneClassifier<pcl::PointXYZ> classifier(params);
+  classifier.setInputFrame(truthFrame(truth));
   classifier.setInputCloud(cloud);
   TerrainClassification first;
   if (!classifier.classify(first) || !first.space) return;  // insufficient data: excluded as in the tables
@@ -98,4 +99,4 @@ nlohmann::json ThresholdFit::result() const {
   return j;
 }
 
-}  // namespace pcl_terrain::eval
+}  // namespace pcl_terrain::apps

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace pcl_terrain::eval {
+namespace pcl_terrain::apps {
 
 class ThresholdFit {
  public:
@@ -45,4 +45,4 @@ class ThresholdFit {
   bool extensions_ = false;
 };
 
-}  // namespace pcl_terrain::eval
+}  // namespace pcl_terrain::apps

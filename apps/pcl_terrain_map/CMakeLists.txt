@@ -1,4 +1,5 @@
-# pcl_terrain_map: block map, features and Ripple-Down Rules over a sequence of frames (issue #6).
+# pcl_terrain_map: block map, features and Ripple-Down Rules over a sequence of frames (issue #6),
+# through pcl_terrain::DrivingSession.
 pcl_terrain_add_app(pcl_terrain_map
-  SOURCES main.cpp map_session.cpp frame_report.cpp operator_files.cpp condition_text.cpp
+  SOURCES main.cpp frame_report.cpp operator_files.cpp
   DEPENDS pcl_terrain_cli pcl_terrain_cli_stepfield pcl_terrain::driving pcl_terrain::stepfield CLI11::CLI11 nlohmann_json::nlohmann_json)

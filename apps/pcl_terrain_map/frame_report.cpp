@@ -1,5 +1,7 @@
 #include "frame_report.h"
 
+#include <pcl_terrain/common/angles.h>
+
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -7,12 +9,10 @@
 namespace pcl_terrain::apps {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
-
 // Rounded for printing: JSON output is compared across runs and machines by users.
 double round6(double v) { return std::round(v * 1e6) / 1e6; }
 
-std::vector<std::string> presentFeatures(const FrameReport& r) {
+std::vector<std::string> presentFeatures(const DrivingFrame& r) {
   std::vector<std::string> names;
   for (const BlockFeature& f : r.features)
     if (f.present) names.push_back(f.name);
@@ -26,12 +26,13 @@ std::string rulePath(const std::vector<int>& fired) {
 }
 }  // namespace
 
-nlohmann::json toJson(const FrameReport& r, const BlockTerrainMapSettings& map_settings,
-                      const std::optional<TrainingOutcome>& training) {
-  nlohmann::json j{{"file", r.file}, {"status", r.status}};
-  if (r.status == "error") {
+void fillJson(nlohmann::json& j, const std::string& file, const DrivingFrame& r,
+              const BlockTerrainMapSettings& map_settings, const std::optional<RuleCorrection>& training) {
+  j["file"] = file;
+  j["status"] = toString(r.status);
+  if (r.status != Status::Ok) {
     j["error"] = r.error;
-    return j;
+    return;
   }
   const MapUpdate& u = r.update;
   j["points"] = r.points;
@@ -42,7 +43,7 @@ nlohmann::json toJson(const FrameReport& r, const BlockTerrainMapSettings& map_s
   if (u.motion_known) {
     motion["dx"] = round6(u.motion.x);
     motion["dy"] = round6(u.motion.y);
-    motion["dyaw_deg"] = round6(u.motion.yaw * kRadToDeg);
+    motion["dyaw_deg"] = round6(rad2deg(u.motion.yaw));
   } else {
     motion["dx"] = motion["dy"] = motion["dyaw_deg"] = nullptr;
   }
@@ -52,9 +53,10 @@ nlohmann::json toJson(const FrameReport& r, const BlockTerrainMapSettings& map_s
     motion["overlap"] = u.match.overlap;
   }
   j["motion"] = motion;
-  j["pose"] = {{"x", round6(u.pose.x)}, {"y", round6(u.pose.y)}, {"yaw_deg", round6(u.pose.yaw * kRadToDeg)}};
-  j["attitude"] = {{"roll_deg", r.attitude.roll_deg}, {"pitch_deg", r.attitude.pitch_deg}};
-  if (r.odometry) j["odometry"] = {{"dx", r.odometry->dx}, {"dy", r.odometry->dy}, {"dyaw_deg", r.odometry->dyaw_deg}};
+  j["pose"] = {{"x", round6(u.pose.x)}, {"y", round6(u.pose.y)}, {"yaw_deg", round6(rad2deg(u.pose.yaw))}};
+  j["attitude"] = {{"roll_deg", round6(rad2deg(r.attitude.roll))}, {"pitch_deg", round6(rad2deg(r.attitude.pitch))}};
+  if (r.odometry)
+    j["odometry"] = {{"dx", round6(r.odometry->x)}, {"dy", round6(r.odometry->y)}, {"dyaw_deg", round6(rad2deg(r.odometry->yaw))}};
   j["features"] = presentFeatures(r);
   nlohmann::json where = nlohmann::json::object();
   for (std::size_t k = 0; k < r.features.size(); ++k) {
@@ -66,7 +68,7 @@ nlohmann::json toJson(const FrameReport& r, const BlockTerrainMapSettings& map_s
   j["feature_blocks"] = where;
   j["action"] = r.inference.conclusion;
   j["rule_path"] = r.inference.fired;
-  j["time_ms"] = std::round(r.ms * 1000) / 1000;
+  j["time_ms"] = std::round(r.time_ms * 1000) / 1000;
   if (training) {
     nlohmann::json t{{"expected", training->expected}, {"corrected", training->corrected}};
     if (training->rule_added >= 0) {
@@ -80,24 +82,19 @@ nlohmann::json toJson(const FrameReport& r, const BlockTerrainMapSettings& map_s
     if (!training->error.empty()) t["error"] = training->error;
     j["training"] = t;
   }
-  return j;
 }
 
-std::string toLine(const FrameReport& r, const BlockTerrainMapSettings& map_settings,
-                   const std::optional<TrainingOutcome>& training) {
+std::string toLine(const std::string& file, const DrivingFrame& r, const BlockTerrainMapSettings& map_settings,
+                   const std::optional<RuleCorrection>& training) {
   std::ostringstream s;
-  s << r.file << ": ";
-  if (r.status == "error") {
-    s << "error: " << r.error;
-    return s.str();
-  }
+  s << file << ": ";
   const MapUpdate& u = r.update;
   char buf[256];
   std::snprintf(buf, sizeof buf, "%zu blocks, map %zu; ", r.frame_blocks, r.map_blocks);
   s << buf;
   if (u.motion_known) {
     std::snprintf(buf, sizeof buf, "motion dx %+.3f dy %+.3f m dyaw %+.1f deg (%s, quality %.2f", u.motion.x, u.motion.y,
-                  u.motion.yaw * kRadToDeg, toString(u.status), motionQuality(u, map_settings));
+                  rad2deg(u.motion.yaw), toString(u.status), motionQuality(u, map_settings));
     s << buf;
     if (u.match.valid) {
       std::snprintf(buf, sizeof buf, ", score %.3f m, %zu overlap", u.match.score, u.match.overlap);
@@ -114,7 +111,7 @@ std::string toLine(const FrameReport& r, const BlockTerrainMapSettings& map_sett
   if (names.empty()) s << " none";
   for (const std::string& n : names) s << " " << n;
   s << "; action: " << r.inference.conclusion << " [rules " << rulePath(r.inference.fired) << "]";
-  std::snprintf(buf, sizeof buf, " [done, %.1f ms : %zu points]", r.ms, r.points);
+  std::snprintf(buf, sizeof buf, " [done, %.1f ms : %zu points]", r.time_ms, r.points);
   s << buf;
   if (training) {
     s << "\n  operator: " << training->expected;

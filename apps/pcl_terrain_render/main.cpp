@@ -1,5 +1,5 @@
 // pcl_terrain_render: pictures of the Hough classifier's parameter space, one set per input cloud.
-// Thin: parse, expand inputs, hand each to renderOne(), print one line per file.
+// Thin: parse, expand inputs, hand each to renderOne(), print one line (or record) per file.
 #include "render_cli.h"
 #include "render_job.h"
 
@@ -8,101 +8,86 @@
 
 #include <pcl/console/print.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <system_error>
 
 using namespace pcl_terrain;
+using namespace pcl_terrain::apps;
 
 namespace {
+constexpr const char* kTool = "pcl_terrain_render";
 
-// "scan_01.pcd" -> "scan_01", "a.pcd.bin" -> "a"; a repeated stem gets "_2", "_3", ...
-std::string uniqueStem(const std::string& path, std::map<std::string, int>& seen) {
-  std::string stem = std::filesystem::path(path).filename().string();
-  const auto dot = stem.find('.');
-  if (dot != std::string::npos && dot > 0) stem.resize(dot);
-  const int n = ++seen[stem];
-  return n == 1 ? stem : stem + "_" + std::to_string(n);
-}
+double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
 
-// One JSON Lines object; keys follow pcl_terrain_classify's where they mean the same.
-std::string jsonLine(const std::string& file, const render_app::JobReport& rep) {
-  nlohmann::json j;
+// The render/1 record; keys follow pcl_terrain_classify's where they mean the same.
+nlohmann::json toJson(nlohmann::json j, const std::string& file, const JobReport& rep) {
   j["file"] = file;
-  j["ok"] = rep.ok;
+  j["status"] = rep.ok ? "ok" : "error";
   if (!rep.ok) j["error"] = rep.error;
-  if (!rep.status.empty()) {
-    j["status"] = rep.status;
+  if (rep.classify_ms > 0.0) {
     j["class"] = rep.terrain_class.empty() ? nlohmann::json(nullptr) : nlohmann::json(rep.terrain_class);
     j["passable"] = rep.passable;
     j["points"] = rep.points;
   }
   j["written"] = rep.written;
   nlohmann::json stages = nlohmann::json::object();
-  for (const auto& [name, ms] : rep.stage_ms) stages[name] = std::round(ms * 1000.0) / 1000.0;
-  j["time_ms"] = {{"classify", std::round(rep.classify_ms * 1000.0) / 1000.0},
-                  {"render", std::round(rep.render_ms * 1000.0) / 1000.0},
-                  {"files", stages}};
-  return j.dump();
+  for (const auto& [name, ms] : rep.stage_ms) stages[name] = round3(ms);
+  j["time_ms"] = {{"classify", round3(rep.classify_ms)}, {"render", round3(rep.render_ms)}, {"files", stages}};
+  return j;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  render_app::RenderRequest request;
-  const render_app::ParseResult parsed = render_app::parseCommandLine(argc, argv, request);
-  if (!parsed.run) return parsed.exit_code;
+int runRender(int argc, char** argv) {
+  ToolShell shell(kTool, "", "render/1");
+  RenderRequest request;
+  if (const std::optional<int> exit_code = parseCommandLine(shell, argc, argv, request)) return *exit_code;
   // Our own checks name every bad file in one line; PCL's warnings would only repeat them.
   pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
 
   // Checked before any work: VTK aborts the process on a failed X connection, we never try.
   bool display_missing = false;
   if (request.volume && !viz::openGlAvailable()) {
-    std::cerr << "pcl_terrain_render: " << viz::kNoDisplayMessage << " (--volume needs OpenGL)\n";
+    shell.note(std::string(viz::kNoDisplayMessage) + " (--volume needs OpenGL)");
     display_missing = true;
     if (!request.histogram && !request.sorted && !request.cloud && !request.export_vti && !request.export_csv)
       return 2;
   }
   std::error_code ec;
   std::filesystem::create_directories(request.out_dir, ec);
-  if (!std::filesystem::is_directory(request.out_dir)) {
-    std::cerr << "pcl_terrain_render: output directory '" << request.out_dir << "' cannot be created"
-              << (ec ? ": " + ec.message() : std::string()) << "\n";
-    return 2;
-  }
+  if (!std::filesystem::is_directory(request.out_dir))
+    return shell.usageError("output directory '" + request.out_dir + "' cannot be created" +
+                            (ec ? ": " + ec.message() : std::string()));
 
   const io::InputList inputs = io::expandInputs(request.inputs, {".pcd", ".ply", ".bin", ".npy"});
-  bool failed = false;
-  for (const auto& [arg, why] : inputs.errors) {
-    std::cerr << "pcl_terrain_render: " << arg << ": " << why << "\n";
-    if (request.json) std::cout << nlohmann::json{{"file", arg}, {"ok", false}, {"error", why}}.dump() << std::endl;
-    failed = true;
-  }
-  std::map<std::string, int> stems;
-  for (const std::string& file : inputs.files) {
-    const render_app::JobReport rep = render_app::renderOne(file, uniqueStem(file, stems), request, !display_missing);
-    if (!rep.ok) {
-      std::cerr << "pcl_terrain_render: " << file << ": " << rep.error << "\n";
-      failed = true;
-    }
-    if (request.json) {
-      std::cout << jsonLine(file, rep) << std::endl;
-      continue;
-    }
-    if (!rep.ok) continue;
-    if (!request.quiet) {
+  shell.reportInputErrors(inputs);
+  OutputNames names;
+  const auto progress = shell.progress(inputs.files.size());
+  for (std::size_t i = 0; i < inputs.files.size(); ++i) {
+    const std::string& file = inputs.files[i];
+    const JobReport rep = renderOne(file, names.claim(file), request, !display_missing);
+    progress->clear();
+    if (shell.json()) {
+      if (!rep.ok) shell.markFailed();
+      shell.emit(toJson(shell.record(), file, rep));
+    } else if (!rep.ok) {
+      shell.reportFailure(file, rep.error);
+    } else if (!shell.quiet()) {
       std::printf("%s: %s, %zu files [done, %.1f ms classify + %.1f ms render : %zu points]\n", file.c_str(),
                   rep.summary.c_str(), rep.written.size(), rep.classify_ms, rep.render_ms, rep.points);
       if (request.verbose)
         for (const auto& [name, ms] : rep.stage_ms) std::printf("  %s [done, %.1f ms]\n", name.c_str(), ms);
-      std::fflush(stdout);
     }
+    std::fflush(stdout);
+    progress->update(i + 1);
   }
+  progress->clear();
   if (display_missing) return 2;
-  return failed ? 1 : 0;
+  return shell.exitCode();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return runGuarded(kTool, [&] { return runRender(argc, argv); });
 }

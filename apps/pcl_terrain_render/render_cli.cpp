@@ -1,6 +1,7 @@
 #include "render_cli.h"
 
 #include <pcl_terrain/apps/classifier_options.h>
+#include <pcl_terrain/apps/mount_options.h>
 
 #include <CLI/CLI.hpp>
 
@@ -8,34 +9,19 @@
 #include <iostream>
 #include <stdexcept>
 
-namespace pcl_terrain::render_app {
-namespace {
-
-void parseSize(const std::string& text, int& w, int& h) {
-  int a = 0, b = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &a, &x, &b, &extra) != 3 || (x != 'x' && x != 'X'))
-    throw std::invalid_argument("--size '" + text + "': expected WxH in pixels, e.g. 1024x640");
-  if (a < 320 || b < 240 || a > 8192 || b > 8192)
-    throw std::invalid_argument("--size '" + text + "': each side must be 320..8192 x 240..8192 px");
-  w = a;
-  h = b;
-}
-
-}  // namespace
-
-ParseResult parseCommandLine(int argc, char** argv, RenderRequest& r) {
-  CLI::App app{
+namespace pcl_terrain::apps {
+std::optional<int> parseCommandLine(ToolShell& shell, int argc, char** argv, RenderRequest& r) {
+  CLI::App& app = shell.app();
+  app.description(
       "pcl_terrain_render: off-screen pictures of the Hough plane classifier's parameter space.\n"
       "Views: --histogram (flattened histogram, seed 000 Fig. 9), --volume (iso-contours on planes\n"
       "normal to d, Fig. 10/11; needs OpenGL, so an X display: run under xvfb-run -a), --sorted (bins\n"
       "sorted by hits, seed 001 Fig. 6), --cloud (points by label from the sensor). The other views\n"
       "and the exports need no display. Files: OUT_DIR/<input stem>_<view>.png, _hough.vti, _hough.csv.\n"
-      "Exit: 0 all good, 1 some inputs failed (each named), 2 usage error or no display for --volume.",
-      "pcl_terrain_render"};
+      "Exit: 0 all good, 1 some inputs failed (each named), 2 usage error or no display for --volume.");
   app.get_formatter()->column_width(34);
   bool all = false;
-  std::string size = "1024x640";
+  std::vector<int> size{r.width, r.height};
   app.add_option("inputs", r.inputs, "point clouds (.pcd .ply .bin .npy) or directories of them")->required();
   app.add_option("-o,--output", r.out_dir, "output directory (created if missing)")->required();
   app.add_flag("--all", all, "all four views");
@@ -46,34 +32,34 @@ ParseResult parseCommandLine(int argc, char** argv, RenderRequest& r) {
   app.add_flag("--export-vti", r.export_vti, "write the raw accumulator as VTK image data (.vti)");
   app.add_flag("--export-csv", r.export_csv, "write the raw accumulator as CSV (rho_x_deg,rho_y_deg,d_m,count)");
   app.add_flag("--classify", r.classify, "overlay class, passable and the three tests in a corner");
-  app.add_option("--size", size, "image size WxH [px]")->capture_default_str();
-  app.add_flag("-q,--quiet", r.quiet, "no per-file line on stdout (errors still go to stderr)");
+  app.add_option("--size", size, "image size WxH [px], each side 320..8192 x 240..8192")
+      ->delimiter('x')
+      ->expected(2)
+      ->allow_extra_args(false)
+      ->default_str("1024x640");
+  shell.addQuietFlag();
   app.add_flag("-v,--verbose", r.verbose, "also print the time of every view and export");
-  app.add_flag("--json", r.json, "JSON Lines on stdout, one object per input (failed ones too)");
+  shell.addJsonFlag("one render/1 record per input (class, passable, points, written files, time_ms per stage)");
   // The classifier's options come from the shared CLI piece, so names, help and meaning are
   // exactly pcl_terrain_classify's.
-  apps::ClassifierOptions classifier;
-  apps::addClassifierOptions(app, classifier);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    std::cout << app.help();
-    return {false, 0};
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "pcl_terrain_render: " << e.what() << " (see --help)\n";
-    return {false, 2};
-  }
+  ClassifierOptions classifier;
+  MountOptions mount;
+  addMountOptions(app, mount);
+  addClassifierOptions(app, classifier);
+  if (const std::optional<int> exit_code = shell.parse(argc, argv)) return exit_code;
   try {
     if (all) r.histogram = r.volume = r.sorted = r.cloud = true;
     if (!r.histogram && !r.volume && !r.sorted && !r.cloud && !r.export_vti && !r.export_csv)
       throw std::invalid_argument("nothing to write: give --all, a view flag or --export-vti/--export-csv");
-    parseSize(size, r.width, r.height);
-    r.parameters = apps::toParameters(classifier);  // validates, naming the bad option
+    if (size[0] < 320 || size[1] < 240 || size[0] > 8192 || size[1] > 8192)
+      throw std::invalid_argument("--size: each side must be 320..8192 x 240..8192 px");
+    r.width = size[0];
+    r.height = size[1];
+    r.parameters = toParameters(classifier, mount.toMount());  // validates, naming the bad value
   } catch (const std::invalid_argument& e) {
-    std::cerr << "pcl_terrain_render: " << e.what() << " (see --help)\n";
-    return {false, 2};
+    return shell.usageError(e.what());
   }
-  return {true, 0};
+  return std::nullopt;
 }
 
-}  // namespace pcl_terrain::render_app
+}  // namespace pcl_terrain::apps

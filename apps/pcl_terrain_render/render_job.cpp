@@ -2,6 +2,7 @@
 
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/hough/hough_plane_classifier.h>
+#include <pcl_terrain/hough/hough_terrain_pipeline.h>
 #include <pcl_terrain/viz/accumulator_export.h>
 #include <pcl_terrain/viz/cloud_view.h>
 #include <pcl_terrain/viz/histogram_view.h>
@@ -13,29 +14,21 @@
 #include <chrono>
 #include <filesystem>
 
-namespace pcl_terrain::render_app {
+namespace pcl_terrain::apps {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-// The cloud with label 1 on the classifier's refined plane (within half a distance bin), in the
-// sensor frame as loaded: the cloud view looks from the sensor.
+// The cloud with label 1 (viz::kLabelPlane) on the classifier's refined plane (within half a distance
+// bin), in the sensor frame as loaded: the cloud view looks from the sensor.
 pcl::PointCloud<pcl::PointXYZL> labelled(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                          HoughPlaneClassifier<pcl::PointXYZ>& classifier,
                                          const TerrainClassification& result, double d_resolution) {
-  pcl::PointCloud<pcl::PointXYZL> out;
-  out.resize(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    out[i].x = cloud[i].x;
-    out[i].y = cloud[i].y;
-    out[i].z = cloud[i].z;
-    out[i].label = viz::kLabelOther;
-  }
+  static_assert(viz::kLabelPlane == 1 && viz::kLabelOther == 0, "labelCloud writes 1 on the plane, 0 elsewhere");
   pcl::Indices inliers;
   classifier.planeInliers(result, std::max(0.02, 0.5 * d_resolution), inliers);
-  for (const auto i : inliers) out[i].label = viz::kLabelPlane;
-  return out;
+  return HoughTerrainPipeline<pcl::PointXYZ>::labelCloud(cloud, inliers);
 }
 
 }  // namespace
@@ -56,10 +49,9 @@ JobReport renderOne(const std::string& path, const std::string& stem, const Rend
     rep.error = "nothing to draw: " + (result.error.empty() ? std::string(toString(result.status)) : result.error);
     return rep;
   }
-  rep.status = toString(result.status);
-  if (result.status == ClassificationStatus::Ok) rep.terrain_class = toString(result.terrain_class);
+  if (result.status == Status::Ok) rep.terrain_class = toString(result.terrain_class);
   rep.passable = result.passable;
-  rep.summary = result.status == ClassificationStatus::Ok
+  rep.summary = result.status == Status::Ok
                     ? std::string(toString(result.terrain_class)) + (result.passable ? " passable" : " not passable")
                     : std::string(toString(result.status));
 
@@ -118,4 +110,4 @@ JobReport renderOne(const std::string& path, const std::string& stem, const Rend
   return rep;
 }
 
-}  // namespace pcl_terrain::render_app
+}  // namespace pcl_terrain::apps

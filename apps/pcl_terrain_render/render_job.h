@@ -6,15 +6,14 @@
 #include <utility>
 #include <vector>
 
-namespace pcl_terrain::render_app {
+namespace pcl_terrain::apps {
 
 /// What happened to one input.
 struct JobReport {
-  bool ok = false;
+  bool ok = false;                   // every requested file was written
   std::string error;                 // one line, without the file name
   std::string summary;               // class and passability, for the stdout line
-  std::string status;                // "ok", "insufficient_data", "error" (classification)
-  std::string terrain_class;         // class name when status is ok
+  std::string terrain_class;         // class name when the classification is ok
   bool passable = false;
   std::vector<std::string> written;  // paths of the files written
   std::size_t points = 0;            // finite points classified [count]
@@ -27,4 +26,4 @@ struct JobReport {
 JobReport renderOne(const std::string& path, const std::string& stem, const RenderRequest& request,
                     bool volume_allowed);
 
-}  // namespace pcl_terrain::render_app
+}  // namespace pcl_terrain::apps

@@ -2,6 +2,10 @@
 
 #include "snapshot_writer.h"
 
+#include <pcl_terrain/common/angles.h>
+#include <pcl_terrain/common/atomic_write.h>
+#include <pcl_terrain/common/json_lines.h>
+#include <pcl_terrain/common/text_file.h>
 #include <pcl_terrain/sim/random.h>
 #include <pcl_terrain/sim/scene_library.h>
 
@@ -12,9 +16,8 @@
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
-#include <unistd.h>
 
-namespace pcl_terrain::simulate {
+namespace pcl_terrain::apps {
 namespace {
 
 using nlohmann::json;
@@ -45,7 +48,7 @@ struct SceneEntry {
 
 struct DatasetEntry {
   std::string name, sensor, description;
-  sim::Mount mount;
+  SensorMount mount;
   double sun_probability = 0.0, sun_min = 0.0, sun_max = 0.0;
   std::vector<SceneEntry> scenes;
 };
@@ -61,14 +64,22 @@ std::vector<DatasetEntry> parseSpec(const json& spec, double scale, std::uint64_
     if (!d.contains("name") || !d["name"].is_string()) throw std::invalid_argument(where + ": needs a 'name'");
     DatasetEntry e;
     e.name = d["name"];
+    // The name is a folder under -o: it must not climb out of it or hide in it.
+    if (e.name.empty() || e.name.size() > 100 || e.name[0] == '.' ||
+        e.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") != std::string::npos)
+      throw std::invalid_argument(where + ": name '" + e.name +
+                                  "' must be 1-100 characters of letters, digits, '_', '-' or '.', not starting with '.'");
     const std::string w = "spec: dataset '" + e.name + "'";
     e.sensor = d.value("sensor", "sr3000");
     sim::makeSensor(e.sensor);  // throws naming an unknown sensor
     e.description = d.value("description", "");
     const json m = d.value("mount", json::object());
-    e.mount.height = numberOr(m, "height_m", 0.45, w + " mount");
-    e.mount.pitch = numberOr(m, "pitch_deg", 15.0, w + " mount") * M_PI / 180.0;
-    e.mount.roll = numberOr(m, "roll_deg", 0.0, w + " mount") * M_PI / 180.0;
+    const SensorMount defaults;
+    e.mount.height = numberOr(m, "height_m", defaults.height, w + " mount");
+    e.mount.forward = numberOr(m, "forward_m", defaults.forward, w + " mount");
+    e.mount.pitch = deg2rad(numberOr(m, "pitch_deg", rad2deg(defaults.pitch), w + " mount"));
+    e.mount.roll = deg2rad(numberOr(m, "roll_deg", rad2deg(defaults.roll), w + " mount"));
+    e.mount.yaw = deg2rad(numberOr(m, "yaw_deg", rad2deg(defaults.yaw), w + " mount"));
     try {
       e.mount.validate();
     } catch (const std::invalid_argument& ex) {
@@ -89,7 +100,7 @@ std::vector<DatasetEntry> parseSpec(const json& spec, double scale, std::uint64_
       se.scene = s["scene"];
       se.tag = s.value("tag", se.scene);
       const double c = numberOr(s, "count", 1, ws);
-      if (c < 0) throw std::invalid_argument(ws + ": negative count");
+      if (!(c >= 0) || c * scale > 1e6) throw std::invalid_argument(ws + ": count must be in [0, 1e6] (after --scale)");
       se.count = static_cast<std::size_t>(std::max(1.0, std::round(c * scale)));
       se.params = s.value("params", json::object());
       if (!se.params.is_object()) throw std::invalid_argument(ws + ": 'params' must be an object");
@@ -109,14 +120,25 @@ std::vector<DatasetEntry> parseSpec(const json& spec, double scale, std::uint64_
   return out;
 }
 
+// The manifest line of a snapshot: what pcl_terrain_eval reads as its truth.
+json manifestLine(const std::string& name, const json& meta) {
+  return {{"file", name}, {"dataset", meta["dataset"]}, {"scene", meta["scene"]}, {"tag", meta["tag"]},
+          {"class", meta["class"]}, {"passable", meta["passable"]}, {"valid", meta["valid"]},
+          {"sensor", meta["sensor"]}, {"frame", meta["frame"]}, {"sensor_height_m", meta["mount"]["height_m"]},
+          {"sensor_forward_m", meta["mount"]["forward_m"]}, {"pitch_deg", meta["mount"]["pitch_deg"]},
+          {"roll_deg", meta["mount"]["roll_deg"]}, {"yaw_deg", meta["mount"]["yaw_deg"]},
+          {"points", meta["points"]}, {"seed", meta["seed"]}, {"sunlight", meta["sunlight"]}};
+}
+
 }  // namespace
 
-std::size_t runDataset(const DatasetOptions& options) {
-  std::ifstream in(options.spec_path);
-  if (!in) throw std::invalid_argument("cannot read dataset spec '" + options.spec_path + "'");
+std::size_t runDataset(const DatasetOptions& options, const ToolShell& shell) {
+  std::string text, error;
+  if (!io::readTextFile(options.spec_path, text, error))
+    throw std::invalid_argument("cannot read dataset spec '" + options.spec_path + "': " + error);
   json spec;
   try {
-    spec = json::parse(in);
+    spec = json::parse(text);
   } catch (const std::exception& ex) {
     throw std::invalid_argument("dataset spec '" + options.spec_path + "' is not valid JSON: " + ex.what());
   }
@@ -124,12 +146,11 @@ std::size_t runDataset(const DatasetOptions& options) {
   const auto datasets = parseSpec(spec, options.scale, seed);
   std::filesystem::create_directories(options.out_dir);
   const std::filesystem::path root(options.out_dir);
-  std::ofstream manifest(root / "manifest.jsonl");
-  if (!manifest) throw std::runtime_error("cannot write manifest in '" + options.out_dir + "'");
-  const bool tty = isatty(fileno(stderr)) && !options.quiet;
+  std::string manifest;
   std::size_t total = 0, written = 0;
   for (const auto& d : datasets)
     for (const auto& s : d.scenes) total += s.count;
+  const auto progress = shell.progress(total);
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t di = 0; di < datasets.size(); ++di) {
     const auto& d = datasets[di];
@@ -163,24 +184,29 @@ std::size_t runDataset(const DatasetOptions& options) {
         meta["dataset"] = d.name;
         meta["tag"] = s.tag;
         writeSnapshot((root / name).string(), meta, snap, options.robot_frame);
-        json line = {{"file", name}, {"dataset", d.name}, {"scene", s.scene}, {"tag", s.tag},
-                     {"class", meta["class"]}, {"passable", meta["passable"]}, {"valid", meta["valid"]},
-                     {"sensor", d.sensor}, {"frame", meta["frame"]}, {"sensor_height_m", d.mount.height},
-                     {"pitch_deg", meta["mount"]["pitch_deg"]}, {"roll_deg", meta["mount"]["roll_deg"]},
-                     {"points", meta["points"]}, {"seed", snap_seed}, {"sunlight", info.sunlight}};
-        manifest << line.dump() << "\n";
-        ++written;
-        if (tty && (written % 10 == 0 || written == total))
-          std::fprintf(stderr, "\r[%zu/%zu] %s", written, total, d.name.c_str());
+        const json line = manifestLine(name, meta);
+        manifest += io::toJsonLine(line) + "\n";
+        if (shell.json()) {
+          json record = shell.record();
+          record.update(line);
+          record["file"] = (root / name).string();
+          record["status"] = "ok";
+          progress->clear();
+          shell.emit(record);
+        }
+        progress->update(++written);
       }
     }
   }
-  if (tty) std::fprintf(stderr, "\n");
+  progress->clear();
+  const std::string manifest_path = (root / "manifest.jsonl").string();
+  if (!io::writeTextAtomically(manifest_path, manifest, error))
+    throw std::runtime_error("cannot write '" + manifest_path + "': " + error);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!options.quiet)
+  if (!shell.quiet() && !shell.json())
     std::printf("[done, %.1f s : %zu snapshots in %zu datasets] manifest: %s\n", s, written, datasets.size(),
-                (root / "manifest.jsonl").c_str());
+                manifest_path.c_str());
   return written;
 }
 
-}  // namespace pcl_terrain::simulate
+}  // namespace pcl_terrain::apps

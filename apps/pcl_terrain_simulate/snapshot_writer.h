@@ -7,7 +7,7 @@
 #include <map>
 #include <string>
 
-namespace pcl_terrain::simulate {
+namespace pcl_terrain::apps {
 
 /// What produced a snapshot (goes into the sidecar and the manifest).
 struct SnapshotInfo {
@@ -15,7 +15,7 @@ struct SnapshotInfo {
   std::string sensor;
   std::uint64_t seed = 0;
   std::map<std::string, std::string> params;  // as given
-  sim::Mount mount;
+  SensorMount mount;
   sim::RobotPose pose;
   bool robot_frame = true;
   double sunlight = 0.0;
@@ -24,7 +24,8 @@ struct SnapshotInfo {
 /// Truth of the snapshot as JSON: scene, sensor, seed, class, passable, params, mount, pose, ...
 nlohmann::json describe(const SnapshotInfo& info, const sim::Scene& scene, const sim::Snapshot& snap);
 
-/// Writes pcd_path (binary compressed XYZL) and the sidecar next to it (.json); throws std::runtime_error.
+/// Writes pcd_path (binary compressed XYZL) and the sidecar next to it (.json), each through a temporary
+/// file and a rename (never half a file); throws std::runtime_error naming the file.
 void writeSnapshot(const std::string& pcd_path, const nlohmann::json& meta, const sim::Snapshot& snap, bool robot_frame);
 
-}  // namespace pcl_terrain::simulate
+}  // namespace pcl_terrain::apps

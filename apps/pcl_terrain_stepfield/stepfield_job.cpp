@@ -1,5 +1,6 @@
 #include "stepfield_job.h"
 
+#include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/common/cloud_io.h>
 
 #include <chrono>
@@ -16,40 +17,45 @@ StepfieldOutcome runStepfield(const std::string& file, const StepfieldJob& job) 
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   std::string error;
   if (!io::loadCloud(file, *cloud, error)) {
-    out.status = "error";
     out.error = error;
     return out;
   }
   out.points = cloud->size();
   out.organised = cloud->isOrganized();
   if (cloud->empty()) {
-    out.status = "error";
     out.error = "no points";
     return out;
   }
-  BlockTerrainExtractor extractor(job);
-  extractor.setKeepMaps(job.keep_maps);
-  BlockExtraction ex = extractor.extract(cloud);
+  BlockExtraction ex;
+  try {
+    BlockTerrainExtractor extractor(job);
+    extractor.setKeepMaps(job.keep_maps);
+    ex = extractor.extract(cloud);
+  } catch (const std::exception& e) {
+    out.error = std::string("internal error: ") + e.what();
+    return out;
+  }
   out.heightfield = std::move(ex.heightfield);
   out.edges = std::move(ex.edges);
   out.transform = std::move(ex.transform);
   out.grids = std::move(ex.grids);
   out.blocks = std::move(ex.blocks);
-  out.status = ex.found ? "ok" : "no_grid";
+  out.status = ex.found() ? Status::Ok : Status::InsufficientData;
   out.error = ex.reason;
   out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
 
-nlohmann::json toJson(const StepfieldOutcome& o, const StepfieldJob& job) {
-  nlohmann::json j{{"file", o.file}, {"status", o.status}};
+void fillJson(nlohmann::json& j, const StepfieldOutcome& o, const StepfieldJob& job) {
+  j["file"] = o.file;
+  j["status"] = toString(o.status);
   if (!o.error.empty()) j["error"] = o.error;
-  if (o.status == "error") return j;
+  if (o.status == Status::Error) return;
   j["points"] = o.points;
   j["organised"] = o.organised;
   j["grids"] = nlohmann::json::array();
   for (const GridHypothesis& g : o.grids)
-    j["grids"].push_back({{"theta_deg", g.pose.theta * 180.0 / M_PI}, {"offset_x_m", g.pose.offset_x},
+    j["grids"].push_back({{"theta_deg", rad2deg(g.pose.theta)}, {"offset_x_m", g.pose.offset_x},
                           {"offset_y_m", g.pose.offset_y}, {"cell_m", g.pose.cell}, {"support", g.support},
                           {"region_cells", g.region_cells}});
   j["blocks"] = nlohmann::json::array();
@@ -62,23 +68,22 @@ nlohmann::json toJson(const StepfieldOutcome& o, const StepfieldJob& job) {
     j["png"] = o.pngs;
     j["png_ms"] = o.png_ms;
   }
-  return j;
 }
 
 std::string toLine(const StepfieldOutcome& o, const StepfieldJob& job) {
   std::ostringstream s;
   s << o.file << ": ";
-  if (o.status == "error") {
-    s << "error: " << o.error;
+  if (o.status == Status::Error) {
+    s << o.error;
     return s.str();
   }
-  if (o.status == "no_grid") {
+  if (o.status == Status::InsufficientData) {
     s << "no grid (" << o.error << ")";
   } else {
     s << o.grids.size() << (o.grids.size() == 1 ? " grid" : " grids");
     for (const GridHypothesis& g : o.grids) {
       char buf[128];
-      std::snprintf(buf, sizeof buf, " [theta %.1f deg, offsets %.1f, %.1f mm, %zu edges]", g.pose.theta * 180 / M_PI,
+      std::snprintf(buf, sizeof buf, " [theta %.1f deg, offsets %.1f, %.1f mm, %zu edges]", rad2deg(g.pose.theta),
                     g.pose.offset_x * 1000, g.pose.offset_y * 1000, g.support);
       s << buf;
     }

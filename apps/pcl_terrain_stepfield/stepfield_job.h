@@ -1,6 +1,7 @@
 #pragma once
 // One input file through the stepfield pipeline: load, then BlockTerrainExtractor (level, preprocess,
 // segment, blocks).
+#include <pcl_terrain/common/status.h>
 #include <pcl_terrain/stepfield/block_terrain_extractor.h>
 #include <pcl_terrain/stepfield/height_levels.h>
 
@@ -20,9 +21,10 @@ struct StepfieldJob : BlockExtractionSettings {
   bool keep_maps = false;                  // keep heightfield, edges and accumulator for --png
 };
 
-/// What one file gave; status "ok", "no_grid" (well-formed, empty) or "error".
+/// What one file gave; status Ok, InsufficientData (well-formed, no grid; error says why) or Error.
 struct StepfieldOutcome {
-  std::string file, status, error;
+  std::string file, error;
+  Status status = Status::Error;
   std::size_t points = 0;
   bool organised = false;
   std::vector<GridHypothesis> grids;
@@ -36,8 +38,11 @@ struct StepfieldOutcome {
   std::map<std::string, double> png_ms;    // [ms] per view, drawing and writing
 };
 
+/// Loads one file and extracts its blocks; never throws.
 StepfieldOutcome runStepfield(const std::string& file, const StepfieldJob& job);
-nlohmann::json toJson(const StepfieldOutcome& o, const StepfieldJob& job);
+/// The stepfield/1 record of an outcome into `record` (which holds the schema).
+void fillJson(nlohmann::json& record, const StepfieldOutcome& o, const StepfieldJob& job);
+/// One readable line.
 std::string toLine(const StepfieldOutcome& o, const StepfieldJob& job);
 
 }  // namespace pcl_terrain::apps

@@ -10,5 +10,15 @@ pcl_terrain_add_module(common
     src/io_util.cpp
     src/input_files.cpp
     src/number_text.cpp
-  PUBLIC_DEPENDS ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} Eigen3::Eigen nlohmann_json::nlohmann_json)
+    src/status.cpp
+    src/sensor_mount.cpp
+    src/robot_region.cpp
+    src/range_image_preprocessor.cpp
+    src/json_lines.cpp
+    src/text_file.cpp
+  PUBLIC_DEPENDS ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} ${PCL_FILTERS_LIBRARIES} Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_include_directories(pcl_terrain_common SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+# The version header from project(VERSION): tools print it with --version.
+configure_file(include/pcl_terrain/common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/pcl_terrain/common/version.h @ONLY)
+target_include_directories(pcl_terrain_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/pcl_terrain/common/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcl_terrain/common)

@@ -12,6 +12,8 @@ pcl_terrain_add_module(driving
     src/detector_set.cpp
     src/detector_set_json.cpp
     src/driving_data.cpp
+    src/condition_text.cpp
+    src/driving_session.cpp
   PUBLIC_DEPENDS pcl_terrain::stepfield nlohmann_json::nlohmann_json)
 # The default detectors and the seed's example rules: the map tool reads them from here when
 # installed (share/pcl_terrain/driving) and tests read them from the source tree.

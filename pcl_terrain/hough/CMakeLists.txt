@@ -7,6 +7,8 @@ pcl_terrain_add_module(hough
     src/hough_plane_classifier.cpp
     src/drivable_ground_filter.cpp
     src/hough_plane_segmentation.cpp
+    src/hough_terrain_pipeline.cpp
+    src/classification_record.cpp
     src/plane_hough_space.cpp
     src/vote_dispatch.cpp
     src/vote_reference.cpp

@@ -12,7 +12,6 @@ pcl_terrain_add_module(stepfield
     src/grid_radon_segmenter.cpp
     src/block_terrain_model.cpp
     src/height_levels.cpp
-    src/range_image_preprocessor.cpp
     src/planar_pose.cpp
     src/block_matcher.cpp
     src/block_terrain_map.cpp

@@ -1,4 +1,5 @@
 // Simulation speed of one frame per sensor and scene (issue 3: a 176x144 frame well under 50 ms).
+#include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/sim/scene_library.h>
 #include <pcl_terrain/sim/simulator.h>
 
@@ -13,9 +14,9 @@ using namespace pcl_terrain::sim;
 void render(benchmark::State& state, const char* scene_name, const char* sensor_name) {
   const Scene scene = makeScene(scene_name, {}, 1);
   const Simulator sim(makeSensor(sensor_name));
-  Mount m;
+  pcl_terrain::SensorMount m;
   m.height = 0.45;
-  m.pitch = 15.0 * M_PI / 180.0;
+  m.pitch = pcl_terrain::deg2rad(15.0);
   std::uint64_t seed = 1;
   for (auto _ : state) {
     Snapshot s = sim.render(scene, m, scene.nominal_pose, seed++);

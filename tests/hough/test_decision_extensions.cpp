@@ -64,7 +64,7 @@ TEST(ObstacleCheck, BoxOnTheFloorIsFloorForThePaperAndObstacleForTheCheck) {
   ASSERT_GT(expected_share, 0.3) << "the box must cover a good part of the view, seed " << kSeed;
   for (double res : {45.0, 9.0}) {
     const TerrainClassification paper = classifyWith(scene, "paper", res);
-    ASSERT_EQ(paper.status, ClassificationStatus::Ok) << paper.error;
+    ASSERT_EQ(paper.status, Status::Ok) << paper.error;
     // Precondition: the floor still holds more than t_h = 1/3, so Algorithm 3 stops at floor.
     EXPECT_GT(paper.floor_hits, paper.points / 3) << res;
     EXPECT_EQ(paper.terrain_class, TerrainClass::Floor) << res;
@@ -81,7 +81,7 @@ TEST(ObstacleCheck, BoxOnTheFloorIsFloorForThePaperAndObstacleForTheCheck) {
 TEST(ObstacleCheck, ABoxLowerThanTheCheckHeightStaysFloor) {
   // 5 cm, under the extended check's 0.1 m.
   const TerrainClassification r = classifyWith(boxOnFloor(0.05f, 1.4f, 0.6f), "extended", 9.0);
-  ASSERT_EQ(r.status, ClassificationStatus::Ok) << r.error;
+  ASSERT_EQ(r.status, Status::Ok) << r.error;
   EXPECT_EQ(r.terrain_class, TerrainClass::Floor);
   EXPECT_TRUE(r.passable);
   EXPECT_FALSE(r.obstacle_by_check);
@@ -106,7 +106,7 @@ TEST(ObstacleCheck, TerrainPlanesAreNotObstacles) {
   // Plateau and canyon 0.3 m (beyond the step limit): their points lie on the winning plane.
   for (float step : {0.3f, -0.3f}) {
     const TerrainClassification r = classifyWith(syn::stepScene(kHeight, 0.7f, step), "extended", 9.0);
-    ASSERT_EQ(r.status, ClassificationStatus::Ok) << r.error;
+    ASSERT_EQ(r.status, Status::Ok) << r.error;
     EXPECT_EQ(r.terrain_class, step > 0 ? TerrainClass::Plateau : TerrainClass::Canyon) << step;
     EXPECT_LT(r.off_plane_share, 0.02) << step;
   }
@@ -159,7 +159,7 @@ TEST(ObstacleCheck, SettersKeepAFullSensorTransform) {
   check.enabled = true;
   classifier.setObstacleCheck(check);
   classifier.setRampFromRefinedPlane(true);
-  EXPECT_TRUE(classifier.getRobotFromSensorRotation().isApprox(robot_from_sensor.rotation()));
+  EXPECT_TRUE(classifier.getVotingTransform().linear().isApprox(robot_from_sensor.rotation()));
   EXPECT_TRUE(classifier.getObstacleCheck().enabled);
   EXPECT_TRUE(classifier.getRampFromRefinedPlane());
   EXPECT_NEAR(classifier.getParameters().mount.height, 0.7, 1e-6);
@@ -169,7 +169,7 @@ TEST(RampFromRefinedPlane, A20DegreeRampAt45DegreesIsARamp) {
   // At 45 deg the space samples rho_x at -45 and 0 only: the 20 deg ramp wins a horizontal bin.
   const syn::HeightField scene = syn::rampScene(kHeight, 0.3f, 20.f);
   const TerrainClassification paper = classifyWith(scene, "paper", 45.0);
-  ASSERT_EQ(paper.status, ClassificationStatus::Ok) << paper.error;
+  ASSERT_EQ(paper.status, Status::Ok) << paper.error;
   EXPECT_NE(paper.terrain_class, TerrainClass::Ramp);
   EXPECT_NEAR(rad2deg(paper.bin_plane.rho_x), 0.0, 1e-9);  // a horizontal bin decided
   const TerrainClassification ext = classifyWith(scene, "extended", 45.0);
@@ -245,7 +245,7 @@ TEST(MaxRange, OnlyPointsWithinTheRangeVote) {
   const TerrainClassification all = classifyWithParams(scene, p);
   p.max_range = 4.0;
   const TerrainClassification near = classifyWithParams(scene, p);
-  ASSERT_EQ(near.status, ClassificationStatus::Ok) << near.error;
+  ASSERT_EQ(near.status, Status::Ok) << near.error;
   const std::size_t expected = pointsWithin(scene, 4.0);
   ASSERT_LT(expected, all.points) << "the wall must lie partly beyond 4 m, seed " << kSeed;
   // Levelling in float vs the renderer's robot frame: a point or two may fall either side of 4 m.
@@ -261,7 +261,7 @@ TEST(MaxRange, FewPointsInRangeStillPassTheValidPixelTest) {
   const std::size_t expected = pointsWithin(syn::floorScene(kHeight), 1.0);
   ASSERT_LT(static_cast<double>(expected), 0.5 * 176 * 144) << "precondition: under half the pixels within 1 m";
   const TerrainClassification r = classifyWithParams(syn::floorScene(kHeight), p);
-  ASSERT_EQ(r.status, ClassificationStatus::Ok) << r.error;
+  ASSERT_EQ(r.status, Status::Ok) << r.error;
   EXPECT_NEAR(static_cast<double>(r.points), static_cast<double>(expected), 2.0);
   EXPECT_EQ(r.terrain_class, TerrainClass::Floor);
 }
@@ -274,7 +274,7 @@ TEST(FloorMustLead, ARampCoveringMostOfTheViewIsARampNotFloor) {
     const syn::HeightField scene = syn::rampScene(kHeight, x0, 18.f);
     HoughClassifierParameters p = paperAt(9.0);
     const TerrainClassification paper = classifyWithParams(scene, p);
-    ASSERT_EQ(paper.status, ClassificationStatus::Ok) << paper.error;
+    ASSERT_EQ(paper.status, Status::Ok) << paper.error;
     if (!(paper.floor_hits > paper.points / 3 && paper.max_hits > paper.floor_hits)) continue;  // not this case
     ++checked;
     EXPECT_EQ(paper.terrain_class, TerrainClass::Floor) << x0;
@@ -295,7 +295,7 @@ TEST(FloorMustLead, APlainFloorStaysFloor) {
   HoughClassifierParameters p = paperAt(9.0);
   p.floor_must_lead = true;
   const TerrainClassification r = classifyWithParams(syn::floorScene(kHeight), p);
-  ASSERT_EQ(r.status, ClassificationStatus::Ok) << r.error;
+  ASSERT_EQ(r.status, Status::Ok) << r.error;
   EXPECT_EQ(r.max_hits, r.floor_hits);  // the floor bin is bin_max
   EXPECT_EQ(r.terrain_class, TerrainClass::Floor);
 }
@@ -307,7 +307,7 @@ TEST(DominantShare, ADominantBinIsOnePlaneWhateverThePeakCount) {
   HoughClassifierParameters p = paperAt(9.0);
   p.thresholds.t_n = 1;
   const TerrainClassification seed_rule = classifyWithParams(scene, p);
-  ASSERT_EQ(seed_rule.status, ClassificationStatus::Ok) << seed_rule.error;
+  ASSERT_EQ(seed_rule.status, Status::Ok) << seed_rule.error;
   ASSERT_GT(seed_rule.max_hits, 0.4 * static_cast<double>(seed_rule.points)) << "precondition: a dominant ramp bin";
   EXPECT_EQ(seed_rule.terrain_class, TerrainClass::Obstacle);
   p.dominant_share = 0.4;
@@ -337,7 +337,7 @@ TEST(ObstacleCheck, ACurbTopBeyondTheFloorIsTerrainNotAnObstacle) {
   p.obstacle_check.enabled = true;
   p.obstacle_check.min_height = 0.1;
   const TerrainClassification plain = classifyWithParams(scene, p);
-  ASSERT_EQ(plain.status, ClassificationStatus::Ok) << plain.error;
+  ASSERT_EQ(plain.status, Status::Ok) << plain.error;
   ASSERT_GT(plain.off_plane_share, p.obstacle_check.max_share) << "precondition: the curb top counts, seed " << kSeed;
   EXPECT_EQ(plain.terrain_class, TerrainClass::Obstacle);
   EXPECT_TRUE(plain.obstacle_by_check);
@@ -357,7 +357,7 @@ TEST(ObstacleCheck, AWallIsNoTerrainPlaneEvenIfFlat) {
   p.obstacle_check.enabled = true;
   p.obstacle_check.max_terrain_rms = 0.03;
   const TerrainClassification r = classifyWithParams(syn::wallScene(kHeight, 1.5f), p);
-  ASSERT_EQ(r.status, ClassificationStatus::Ok) << r.error;
+  ASSERT_EQ(r.status, Status::Ok) << r.error;
   EXPECT_FALSE(r.off_plane_is_terrain);
   EXPECT_EQ(r.terrain_class, TerrainClass::Obstacle);
   EXPECT_FALSE(r.passable);

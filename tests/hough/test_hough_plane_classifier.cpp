@@ -15,7 +15,7 @@ class FloorAtHeight : public ::testing::TestWithParam<std::tuple<float, double>>
 TEST_P(FloorAtHeight, IsPassableFloorWithTheFloorPlane) {
   const auto [h, res] = GetParam();
   const TerrainClassification r = classifyScene(syn::floorScene(h), h, res);
-  ASSERT_EQ(r.status, ClassificationStatus::Ok) << r.error;
+  ASSERT_EQ(r.status, Status::Ok) << r.error;
   EXPECT_EQ(r.terrain_class, TerrainClass::Floor) << "h=" << h << " res=" << res << " seed " << kSeed;
   EXPECT_TRUE(r.passable);
   EXPECT_EQ(r.max_bin, r.floor_bin);
@@ -44,7 +44,7 @@ TEST_P(RampAhead, IsARampWithItsInclination) {
   const RampCase c = GetParam();
   // The ramp starts under the robot (before the first visible point), so it fills the view.
   const TerrainClassification r = classifyScene(syn::rampScene(0.5f, 0.3f, c.angle_deg), 0.5f, c.res_deg);
-  ASSERT_EQ(r.status, ClassificationStatus::Ok) << r.error;
+  ASSERT_EQ(r.status, Status::Ok) << r.error;
   EXPECT_EQ(r.terrain_class, TerrainClass::Ramp) << c.angle_deg << " deg at " << c.res_deg;
   EXPECT_EQ(r.passable, c.passable);
   // The winning bin is the sample nearest the true angle (rising ground = negative rho_x) ...
@@ -74,7 +74,7 @@ class StepAhead : public ::testing::TestWithParam<StepCase> {};
 TEST_P(StepAhead, IsAPlateauOrCanyonWithItsStep) {
   const StepCase c = GetParam();
   const TerrainClassification r = classifyScene(syn::stepScene(c.height, c.x0, c.step), c.height, c.res_deg);
-  ASSERT_EQ(r.status, ClassificationStatus::Ok) << r.error;
+  ASSERT_EQ(r.status, Status::Ok) << r.error;
   EXPECT_EQ(r.terrain_class, c.expected) << "step " << c.step << " at " << c.res_deg;
   EXPECT_EQ(r.passable, c.passable);
   EXPECT_NEAR(r.step_height, c.step, 0.02);
@@ -93,7 +93,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(HoughPlaneClassifier, NearWallIsAnObstacle) {
   for (double res : {15.0, 9.0}) {
     const TerrainClassification r = classifyScene(syn::wallScene(0.5f, 0.8f), 0.5f, res);
-    ASSERT_EQ(r.status, ClassificationStatus::Ok);
+    ASSERT_EQ(r.status, Status::Ok);
     EXPECT_EQ(r.terrain_class, TerrainClass::Obstacle) << res;
     EXPECT_FALSE(r.passable);
   }
@@ -289,18 +289,18 @@ TEST(HoughPlaneClassifier, InsufficientData) {
   HoughPlaneClassifier<pcl::PointXYZ> classifier;
   TerrainClassification r;
   EXPECT_FALSE(classifier.classify(r));  // no input at all
-  EXPECT_EQ(r.status, ClassificationStatus::Error);
+  EXPECT_EQ(r.status, Status::Error);
 
   auto empty = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   classifier.setInputCloud(empty);
   EXPECT_FALSE(classifier.classify(r));
-  EXPECT_EQ(r.status, ClassificationStatus::InsufficientData);
+  EXPECT_EQ(r.status, Status::InsufficientData);
 
   const float nan = std::numeric_limits<float>::quiet_NaN();
   auto all_nan = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(176, 144, pcl::PointXYZ(nan, nan, nan));
   classifier.setInputCloud(all_nan);
   EXPECT_FALSE(classifier.classify(r));
-  EXPECT_EQ(r.status, ClassificationStatus::InsufficientData);
+  EXPECT_EQ(r.status, Status::InsufficientData);
   EXPECT_EQ(r.points, 0u);
 
   // 500 valid pixels of 25,344 is 2 %: enough points, too sparse a frame.
@@ -308,7 +308,7 @@ TEST(HoughPlaneClassifier, InsufficientData) {
   for (int i = 0; i < 500; ++i) (*sparse)[i * 50] = pcl::PointXYZ(1.f + 0.01f * i, 0.f, -0.5f);
   classifier.setInputCloud(sparse);
   EXPECT_FALSE(classifier.classify(r));
-  EXPECT_EQ(r.status, ClassificationStatus::InsufficientData);
+  EXPECT_EQ(r.status, Status::InsufficientData);
   EXPECT_NE(r.error.find("2% valid pixels"), std::string::npos) << r.error;
 
   auto few = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();

@@ -1,5 +1,6 @@
 #pragma once
 // Helpers shared by the sim tests.
+#include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/sim/scene_library.h>
 #include <pcl_terrain/sim/simulator.h>
 
@@ -20,16 +21,16 @@ inline SensorModel cleanSensor(const std::string& name) {
   return s;
 }
 
-inline Mount mount(double height, double pitch_deg, double roll_deg = 0.0) {
-  Mount m;
+inline SensorMount mount(double height, double pitch_deg, double roll_deg = 0.0) {
+  SensorMount m;
   m.height = height;
-  m.pitch = pitch_deg * M_PI / 180.0;
-  m.roll = roll_deg * M_PI / 180.0;
+  m.pitch = deg2rad(pitch_deg);
+  m.roll = deg2rad(roll_deg);
   return m;
 }
 
 inline Snapshot render(const std::string& scene, const std::map<std::string, std::string>& params,
-                       const SensorModel& sensor, const Mount& m, std::uint64_t seed, RobotPose pose = {}) {
+                       const SensorModel& sensor, const SensorMount& m, std::uint64_t seed, RobotPose pose = {}) {
   return Simulator(sensor).render(makeScene(scene, params, seed), m, pose, seed);
 }
 

@@ -51,7 +51,7 @@ TEST(SimLabel, FloorIsDrivableGroundWallIsNot) {
       ++ground;
       EXPECT_EQ(labelInstance(p.label), 1u);  // the first primitive
       EXPECT_TRUE(labelDrivable(p.label));
-      EXPECT_NEAR(p.z, -0.45, 1e-3);
+      EXPECT_NEAR(p.z, 0.0, 1e-3);
     } else {
       ASSERT_EQ(labelKind(p.label), SurfaceKind::Wall);
       ++wall;
@@ -68,7 +68,7 @@ TEST(SimLabel, StepTopsDrivableOnlyUpToMaxStep) {
     const auto s = render("plateau", {{"height", height}, {"distance", "1.0"}}, cleanSensor("sr3000"), mount(0.45, 15), 1);
     std::size_t top = 0;
     for (const auto& p : s.robot_cloud)
-      if (std::isfinite(p.x) && labelKind(p.label) == SurfaceKind::Platform && std::abs(p.z - (-0.45 + std::stod(height))) < 1e-3) {
+      if (std::isfinite(p.x) && labelKind(p.label) == SurfaceKind::Platform && std::abs(p.z - std::stod(height)) < 1e-3) {
         ++top;
         ASSERT_EQ(labelDrivable(p.label), drivable) << "plateau " << height;
       }
@@ -84,8 +84,8 @@ TEST(SimLabel, RampDrivableUpTo35Degrees) {
       if (std::isfinite(p.x) && labelKind(p.label) == SurfaceKind::Ramp) {
         ++n;
         ASSERT_EQ(labelDrivable(p.label), drivable) << "ramp " << angle;
-        // on the ramp plane: z = -h + (x - 1) tan(angle)
-        ASSERT_NEAR(p.z, -0.45 + (p.x - 1.0) * std::tan(std::stod(angle) * M_PI / 180), 2e-3);
+        // on the ramp plane, robot frame (floor at z = 0): z = (x - 1) tan(angle)
+        ASSERT_NEAR(p.z, (p.x - 1.0) * std::tan(std::stod(angle) * M_PI / 180), 2e-3);
       }
     EXPECT_GT(n, 2000u) << angle;
   }
@@ -135,12 +135,12 @@ TEST(SimLabel, StepfieldPostTopsMatchTheGroundTruthHeights) {
       ASSERT_TRUE(ij.has_value());
       EXPECT_EQ(ij->first, i); EXPECT_EQ(ij->second, j);
     }
-  const Mount m = mount(0.6, 35);
+  const SensorMount m = mount(0.6, 35);
   const Snapshot s = Simulator(cleanSensor("sr3000")).render(scene, m, RobotPose{}, 21);
   std::size_t tops = 0, outer = 0;
   for (const auto& p : s.robot_cloud) {
     if (!std::isfinite(p.x) || labelKind(p.label) != SurfaceKind::Post) continue;
-    const float wz = p.z + 0.6f;  // world z: the sensor is at (0, 0, 0.6), pose at the origin
+    const float wz = p.z;  // world z: the robot frame's floor is the world's, pose at the origin
     // grid-local coordinates, to keep away from the ambiguous shared cell borders
     const float c = std::cos(f.yaw), sn = std::sin(f.yaw);
     const float lx = c * (p.x - f.origin.x()) + sn * (p.y - f.origin.y());

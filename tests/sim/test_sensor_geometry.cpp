@@ -26,7 +26,7 @@ TEST(SimSensor, OrganisedSizeOfEachSensor) {
   }
 }
 
-TEST(SimSensor, FloorAtSensorHeightIsMinusHInRobotFrame) {
+TEST(SimSensor, FloorIsZeroInRobotFrameWhateverTheMount) {
   for (double h : {0.3, 0.45, 0.8}) {
     for (double pitch : {0.0, 15.0, 30.0}) {
       const Snapshot s = render("lab_floor", {{"background", "0"}}, cleanSensor("sr3000"), mount(h, pitch), 3);
@@ -34,7 +34,7 @@ TEST(SimSensor, FloorAtSensorHeightIsMinusHInRobotFrame) {
       for (const auto& p : s.robot_cloud) {
         if (!std::isfinite(p.z)) continue;
         ++n;
-        ASSERT_NEAR(p.z, -h, 1e-3) << "h=" << h << " pitch=" << pitch << " seed 3";
+        ASSERT_NEAR(p.z, 0.0, 1e-3) << "h=" << h << " pitch=" << pitch << " seed 3";
       }
       EXPECT_GT(n, 1000u) << "h=" << h << " pitch=" << pitch;
     }
@@ -52,7 +52,7 @@ TEST(SimSensor, NoisyFloorStaysWithinNoise) {
   }
   ASSERT_GT(n, 5000u);
   const double mean = sum / n, sd = std::sqrt(sq / n - mean * mean);
-  EXPECT_NEAR(mean, -0.45, 0.01) << "seed 11";
+  EXPECT_NEAR(mean, 0.0, 0.01) << "seed 11";
   EXPECT_LT(sd, 0.05);
   EXPECT_GT(sd, 0.002);  // there is noise at all
 }
@@ -122,15 +122,17 @@ TEST(SimSensor, StereoReturnsNothingOnTexturelessFloor) {
   EXPECT_NEAR(count("0.5") / count("1"), 0.5, 0.02);  // texture = chance of a disparity
 }
 
-TEST(SimSensor, SensorAndRobotFramesDifferByMountRotation) {
-  const Mount m = mount(0.45, 20, 5);
+TEST(SimSensor, SensorAndRobotFramesDifferByTheMount) {
+  const SensorMount m = mount(0.45, 20, 5);
   const Snapshot s = render("lab_floor", {}, cleanSensor("sr3000"), m, 8);
+  // Independent of SensorMount's own code: REP-103 pitch about y, then roll about x, sensor 0.45 m up.
   const Eigen::Matrix3f R = rotY(static_cast<float>(m.pitch)) * rotX(static_cast<float>(m.roll));
+  const Eigen::Vector3f t(0.f, 0.f, 0.45f);
   for (std::size_t k = 0; k < s.robot_cloud.size(); k += 97) {
     const auto& a = s.sensor_cloud[k];
     const auto& b = s.robot_cloud[k];
     if (!std::isfinite(a.x)) continue;
-    const Eigen::Vector3f r = R * Eigen::Vector3f(a.x, a.y, a.z);
+    const Eigen::Vector3f r = R * Eigen::Vector3f(a.x, a.y, a.z) + t;
     EXPECT_NEAR(r.x(), b.x, 1e-5); EXPECT_NEAR(r.y(), b.y, 1e-5); EXPECT_NEAR(r.z(), b.z, 1e-5);
     EXPECT_EQ(a.label, b.label);
   }
@@ -141,7 +143,7 @@ TEST(SimSensor, LidarSeesGroundAllAround) {
   std::size_t behind = 0, ahead = 0;
   for (const auto& p : s.robot_cloud) {
     if (!std::isfinite(p.x)) continue;
-    ASSERT_NEAR(p.z, -1.73, 1e-3);
+    ASSERT_NEAR(p.z, 0.0, 1e-3);
     (p.x < 0 ? behind : ahead)++;
   }
   EXPECT_GT(behind, 10000u);
@@ -159,8 +161,11 @@ TEST(SimSensor, ImpossibleSensorsAreRejected) {
   s.min_range = 8.0;  // above max_range
   EXPECT_THROW(s.validate(), std::invalid_argument);
   EXPECT_THROW(makeSensor("kinect"), std::invalid_argument);
-  Mount m; m.height = -0.1;
-  EXPECT_THROW(m.validate(), std::invalid_argument);
+  SensorMount m;
+  m.height = -0.1;  // valid for the library, but the simulated sensor would be under the floor
+  EXPECT_NO_THROW(m.validate());
+  EXPECT_THROW(Simulator(makeSensor("sr3000")).render(makeScene("lab_floor", {}, 1), m, RobotPose{}, 1),
+               std::invalid_argument);
 }
 
 }  // namespace

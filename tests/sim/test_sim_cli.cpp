@@ -105,7 +105,7 @@ TEST(SimCli, DatasetManifestAndEvaluationWithAMissingFile) {
     app << R"({"file":"p/gone.pcd","dataset":"p","scene":"regolith","class":"floor","passable":true})" << "\n"
         << "this is not json\n";
   }
-  const ToolRun e = run(kEval + " " + (d / "out" / "manifest.jsonl").string() + " --run --angle-resolution 15 --json " +
+  const ToolRun e = run(kEval + " " + (d / "out" / "manifest.jsonl").string() + " --run --angle-resolution 15 --json-file " +
                     (d / "eval.json").string());
   EXPECT_EQ(e.code, 1) << e.out;
   EXPECT_NE(e.out.find("gone.pcd"), std::string::npos) << e.out;

@@ -11,7 +11,7 @@
 #include <pcl_terrain/stepfield/block_terrain_model.h>
 #include <pcl_terrain/stepfield/grid_radon_segmenter.h>
 #include <pcl_terrain/stepfield/height_levels.h>
-#include <pcl_terrain/stepfield/range_image_preprocessor.h>
+#include <pcl_terrain/common/range_image_preprocessor.h>
 
 #include <pcl/common/io.h>
 #include <pcl/console/print.h>
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   sensor.noise_base *= noise_scale;
   sensor.noise_linear *= noise_scale;
   const sim::Simulator simulator(sensor);
-  sim::Mount mount;
+  SensorMount mount;
   mount.height = 0.75;
   mount.pitch = 40.0 * kDeg;
   const HeightLevels levels;
@@ -64,14 +64,11 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     RangeImagePreprocessor<pcl::PointXYZ> pre;
     pre.setInputCloud(raw);
-    pre.setAttitude(mount.roll + att_err * gauss(att_rng), mount.pitch + att_err * gauss(att_rng));
+    const double roll_error = att_err * gauss(att_rng);
+    pre.setSensorMount(mount.tilted(att_err * gauss(att_rng), roll_error));  // robot frame, floor at z = 0
     auto level = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     pre.filter(*level);
-    // Robot base frame: the sensor is `forward` ahead of the base and `height` above its ground.
-    for (auto& p : *level) {
-      p.x += static_cast<float>(mount.forward);
-      p.z += static_cast<float>(mount.height) - truth.base_z;
-    }
+    for (auto& p : *level) p.z -= truth.base_z;  // heights above the field's base
     GridRadonSegmenter<pcl::PointXYZ> seg;
     seg.setInputCloud(level);
     if (const char* st = std::getenv("EVAL_EDGE_STAT")) seg.setEdgeStatistic(st[0] == 'n' ? CellStatistic::Min : st[0] == 'm' ? CellStatistic::MidRange : st[0] == 'e' ? CellStatistic::Mean : CellStatistic::Max);

@@ -9,7 +9,7 @@
 #include <pcl_terrain/stepfield/block_terrain_model.h>
 #include <pcl_terrain/stepfield/grid_radon_segmenter.h>
 #include <pcl_terrain/stepfield/height_levels.h>
-#include <pcl_terrain/stepfield/range_image_preprocessor.h>
+#include <pcl_terrain/common/range_image_preprocessor.h>
 
 #include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
@@ -66,10 +66,13 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     RangeImagePreprocessor<pcl::PointXYZ> pre;
     pre.setInputCloud(raw);
-    pre.setAttitude(ss.roll_deg * kDeg + att_err * gauss(att_rng), ss.pitch_deg * kDeg + att_err * gauss(att_rng));
+    SensorMount mount;
+    mount.height = ss.sensor_height;
+    mount.roll = ss.roll_deg * kDeg + att_err * gauss(att_rng);
+    mount.pitch = ss.pitch_deg * kDeg + att_err * gauss(att_rng);
+    pre.setSensorMount(mount);  // robot frame: ground at z = 0
     auto level = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     pre.filter(*level);
-    for (auto& p : *level) p.z += static_cast<float>(ss.sensor_height);  // ground at z = 0
     const auto t1 = std::chrono::steady_clock::now();
     GridRadonSegmenter<pcl::PointXYZ> seg;
     seg.setInputCloud(level);

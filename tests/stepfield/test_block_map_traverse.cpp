@@ -62,14 +62,11 @@ TEST_P(BlockTerrainMapTraverse, SimulatedRobotOverARandomStepfield) {
                                           seed);
   const sim::Stepfield& field = scene.stepfields.at(0);
   const sim::Simulator simulator(sim::makeSensor("sr3000"));
-  sim::Mount mount;
+  SensorMount mount;
   mount.height = 0.75;
   mount.pitch = 40.0 * kDeg;
   BlockExtractionSettings settings;
-  settings.sensor_height = mount.height;
-  settings.sensor_forward = mount.forward;
-  settings.pitch = mount.pitch;
-  settings.roll = mount.roll;
+  settings.mount = mount;
   const BlockTerrainExtractor extractor(settings);
   BlockTerrainMap map;
 
@@ -103,7 +100,7 @@ TEST_P(BlockTerrainMapTraverse, SimulatedRobotOverARandomStepfield) {
         std::printf(" [theta %.2f (true %.2f) support %zu]", g.pose.theta / kDeg, true_theta / kDeg, g.support);
       std::printf("\n");
     }
-    ASSERT_TRUE(ex.found) << "frame " << f << ": " << ex.reason;
+    ASSERT_TRUE(ex.found()) << "frame " << f << ": " << ex.reason;
     const PlanarPose truth = toPlanar(pose);
     const MapUpdate u = map.update(ex.blocks, ex.grids.at(0).pose);
     if (f == 0) {

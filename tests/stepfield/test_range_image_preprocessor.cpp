@@ -1,6 +1,6 @@
 #include "stepfield_scene.h"
 
-#include <pcl_terrain/stepfield/range_image_preprocessor.h>
+#include <pcl_terrain/common/range_image_preprocessor.h>
 
 #include <gtest/gtest.h>
 
@@ -61,7 +61,7 @@ TEST(RangeImagePreprocessor, KeepsOrganisationAndRemovesMixedPixels) {
   EXPECT_EQ(pre.getNumMixedRemoved(), removed_mixed + removed_clean);
 }
 
-TEST(RangeImagePreprocessor, LevelsByPitchAndRollAndSmooths) {
+TEST(RangeImagePreprocessor, PutsTheFloorAtZeroByTheMountAndSmooths) {
   SensorSetup ss;
   ss.pitch_deg = 40;
   ss.roll_deg = 3;
@@ -70,7 +70,11 @@ TEST(RangeImagePreprocessor, LevelsByPitchAndRollAndSmooths) {
   auto cloud = renderSensorView(Scene(), ss, 5).makeShared();  // flat floor 0.75 m below
   RangeImagePreprocessor<pcl::PointXYZ> pre;
   pre.setInputCloud(cloud);
-  pre.setAttitude(3 * kDeg, 40 * kDeg);
+  SensorMount mount;
+  mount.height = ss.sensor_height;
+  mount.pitch = 40 * kDeg;
+  mount.roll = 3 * kDeg;
+  pre.setSensorMount(mount);
   pre.setSmoothingKernel(1);
   pcl::PointCloud<pcl::PointXYZ> raw, smooth;
   pre.filter(raw);
@@ -81,8 +85,8 @@ TEST(RangeImagePreprocessor, LevelsByPitchAndRollAndSmooths) {
   for (const auto& p : raw)
     if (valid(p)) { sum += p.z; ++n; }
   ASSERT_GT(n, 20000);
-  EXPECT_NEAR(sum / n, -0.75, 0.005);  // levelled: the floor is horizontal at the sensor height
-  const double raw_std = zStd(raw, -0.75), smooth_std = zStd(smooth, -0.75);
+  EXPECT_NEAR(sum / n, 0.0, 0.005);  // robot frame: the floor is horizontal at z = 0
+  const double raw_std = zStd(raw, 0.0), smooth_std = zStd(smooth, 0.0);
   EXPECT_LT(raw_std, 0.02);
   EXPECT_LT(smooth_std, 0.6 * raw_std) << raw_std << " -> " << smooth_std;
 }

@@ -8,6 +8,7 @@
 #include <vtkImageData.h>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <cstdlib>
@@ -107,9 +108,14 @@ TEST_F(RenderApp, JsonLinesOnePerInputFailedOnesToo) {
   EXPECT_EQ(r.code, 1);
   ASSERT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2) << r.out;
   const std::string first = r.out.substr(0, r.out.find('\n')), second = r.out.substr(r.out.find('\n') + 1);
-  EXPECT_NE(first.find("\"ok\":false"), std::string::npos) << first;
-  EXPECT_NE(first.find("junk.pcd"), std::string::npos) << first;
-  EXPECT_NE(second.find("\"ok\":true"), std::string::npos) << second;
+  const nlohmann::json failed = nlohmann::json::parse(first), ok = nlohmann::json::parse(second);
+  // The one failure shape of every tool: schema, file, status "error", error.
+  EXPECT_EQ(failed["schema"], "render/1") << first;
+  EXPECT_EQ(failed["status"], "error") << first;
+  EXPECT_NE(failed["file"].get<std::string>().find("junk.pcd"), std::string::npos) << first;
+  EXPECT_NE(failed["error"].get<std::string>().find("not a PCD file"), std::string::npos) << first;
+  EXPECT_EQ(ok["status"], "ok") << second;
+  EXPECT_EQ(ok["class"], "floor") << second;
   EXPECT_NE(second.find("floor_hough.csv"), std::string::npos) << second;
 }
 

@@ -328,7 +328,7 @@ TEST(StepfieldTool, PngIntoAFileIsAnErrorNamingTheInput) {
 
 #ifdef PCL_TERRAIN_STEPFIELD_EXE
 TEST(StepfieldTool, PngLeavesAWellFormedEmptyResultAlone) {
-  // No finite point: status no_grid and exit 0 as without --png, and no picture to draw.
+  // No finite point: status insufficient_data and exit 0 as without --png, and no picture to draw.
   const fs::path root = fs::temp_directory_path() / "pcl_terrain_test_stepfield_png" / ("nan" + std::to_string(::getpid()));
   fs::remove_all(root);
   fs::create_directories(root);
@@ -339,7 +339,8 @@ TEST(StepfieldTool, PngLeavesAWellFormedEmptyResultAlone) {
   const ToolRun r = runTool((root / "nan.pcd").string() + " --json --png " + (root / "png").string());
   EXPECT_EQ(r.code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["status"], "no_grid") << r.out;
+  EXPECT_EQ(j["status"], "insufficient_data") << r.out;
+  EXPECT_EQ(j["error"], "no finite points") << r.out;
   EXPECT_FALSE(j.contains("png")) << r.out;
 }
 #endif

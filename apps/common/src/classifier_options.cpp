@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <string>
 #include <stdexcept>
 
 namespace pcl_terrain::apps {
@@ -23,9 +24,15 @@ void addClassifierOptions(CLI::App& app, ClassifierOptions& o) {
                      deg(d.space.angular_resolution) + ")");
   app.add_option("--rho-x-range", o.rho_x_range,
                  "rho_x range MIN,MAX [deg], > 0 is ground falling away ahead (default " +
-                     deg(d.space.rho_x_min) + "," + deg(d.space.rho_x_max) + ")");
+                     deg(d.space.rho_x_min) + "," + deg(d.space.rho_x_max) + ")")
+      ->delimiter(',')
+      ->expected(2)
+      ->allow_extra_args(false);
   app.add_option("--rho-y-range", o.rho_y_range,
-                 "rho_y range MIN,MAX [deg] (default " + deg(d.space.rho_y_min) + "," + deg(d.space.rho_y_max) + ")");
+                 "rho_y range MIN,MAX [deg] (default " + deg(d.space.rho_y_min) + "," + deg(d.space.rho_y_max) + ")")
+      ->delimiter(',')
+      ->expected(2)
+      ->allow_extra_args(false);
   app.add_option("--d-min", o.d_min, "Lower edge of the distance axis [m] (default -1; the floor is at -sensor height)");
   app.add_option("--d-max", o.d_max, "Upper edge of the distance axis [m] (default 2)");
   app.add_option("--d-resolution", o.d_resolution, "Distance bin size [m] (default 0.1)");
@@ -38,10 +45,6 @@ void addClassifierOptions(CLI::App& app, ClassifierOptions& o) {
   app.add_option("--tp", o.t_p, "Plane fraction: max-bin hits must exceed tp * points (default per preset)");
   app.add_option("--max-step", o.max_step, "Largest passable plateau/canyon step [m] (default 0.2)");
   app.add_option("--max-incline", o.max_incline_deg, "Largest passable ramp inclination [deg] (default 35)");
-  app.add_option("--sensor-height", o.sensor_height, "Sensor height above the robot's floor [m] (default " +
-                                                         std::to_string(d.mount.height).substr(0, 4) + ")");
-  app.add_option("--sensor-pitch", o.sensor_pitch_deg, "Sensor pitch, positive looking down [deg] (default 0)");
-  app.add_option("--sensor-roll", o.sensor_roll_deg, "Sensor roll [deg] (default 0)");
   app.add_option("--look-ahead", o.look_ahead, "Obstacle check: horizontal reach from the sensor [m] (default " +
                                                    std::to_string(d.obstacle_check.look_ahead).substr(0, 3) + ")");
   app.add_option("--ramp-from-plane", o.ramp_from_plane,
@@ -102,29 +105,16 @@ void addDepartureOptions(CLI::App& app, DepartureOptions& o, const std::string& 
                      (e.floor_must_lead ? "true" : "false") + in_extended);
 }
 
-std::pair<double, double> parseRange(const std::string& text, const std::string& option) {
-  std::istringstream in(text);
-  double a = 0, b = 0;
-  char comma = 0;
-  if (!(in >> a >> comma >> b) || comma != ',' || !(in >> std::ws).eof() || !std::isfinite(a) ||
-      !std::isfinite(b))
-    throw std::invalid_argument(option + ": expected MIN,MAX, got '" + text + "'");
-  if (a > b) throw std::invalid_argument(option + ": MIN must not exceed MAX in '" + text + "'");
-  return {a, b};
-}
-
-HoughClassifierParameters toParameters(const ClassifierOptions& o) {
+HoughClassifierParameters toParameters(const ClassifierOptions& o, const SensorMount& mount) {
   HoughClassifierParameters p = HoughClassifierParameters::preset(o.preset);
   if (o.angle_resolution_deg) p.space.angular_resolution = deg2rad(*o.angle_resolution_deg);
   if (!o.rho_x_range.empty()) {
-    const auto [lo, hi] = parseRange(o.rho_x_range, "--rho-x-range");
-    p.space.rho_x_min = deg2rad(lo);
-    p.space.rho_x_max = deg2rad(hi);
+    p.space.rho_x_min = deg2rad(o.rho_x_range[0]);
+    p.space.rho_x_max = deg2rad(o.rho_x_range[1]);
   }
   if (!o.rho_y_range.empty()) {
-    const auto [lo, hi] = parseRange(o.rho_y_range, "--rho-y-range");
-    p.space.rho_y_min = deg2rad(lo);
-    p.space.rho_y_max = deg2rad(hi);
+    p.space.rho_y_min = deg2rad(o.rho_y_range[0]);
+    p.space.rho_y_max = deg2rad(o.rho_y_range[1]);
   }
   if (o.d_min) p.space.d_min = *o.d_min;
   if (o.d_max) p.space.d_max = *o.d_max;
@@ -135,9 +125,7 @@ HoughClassifierParameters toParameters(const ClassifierOptions& o) {
   if (o.t_p) p.thresholds.t_p = *o.t_p;
   if (o.max_step) p.limits.max_step = *o.max_step;
   if (o.max_incline_deg) p.limits.max_incline = deg2rad(*o.max_incline_deg);
-  if (o.sensor_height) p.mount.height = *o.sensor_height;
-  if (o.sensor_pitch_deg) p.mount.pitch = deg2rad(*o.sensor_pitch_deg);
-  if (o.sensor_roll_deg) p.mount.roll = deg2rad(*o.sensor_roll_deg);
+  p.mount = mount;
   if (o.min_points) p.requirements.min_points = *o.min_points;
   if (o.min_valid_fraction) p.requirements.min_valid_fraction = *o.min_valid_fraction;
   p.center_floor_bin = !o.seed_distance_grid;

@@ -1,12 +1,13 @@
 /// \file atomic_write.cpp
 /// \brief Write-to-temporary-then-rename, so an interrupted or failed tool never leaves half a file.
 
-#include "pcl_terrain/common/cloud_io.h"
+#include "pcl_terrain/common/atomic_write.h"
 
 #include <pcl/io/pcd_io.h>
 
 #include <atomic>
 #include <filesystem>
+#include <fstream>
 #include <unistd.h>
 
 namespace pcl_terrain {
@@ -52,6 +53,17 @@ bool writeFileAtomically(const std::string& path,
   }
   if (!ok) fs::remove(tmp, ec);
   return ok;
+}
+
+bool writeTextAtomically(const std::string& path, const std::string& text, std::string& error) {
+  return writeFileAtomically(
+      path,
+      [&text](const std::string& tmp) {
+        std::ofstream out(tmp, std::ios::binary);
+        out << text;
+        return static_cast<bool>(out.flush());
+      },
+      error);
 }
 
 bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZL>& cloud,

@@ -13,15 +13,6 @@ const char* toString(TerrainClass c) {
   return "obstacle";
 }
 
-const char* toString(ClassificationStatus s) {
-  switch (s) {
-    case ClassificationStatus::Ok: return "ok";
-    case ClassificationStatus::InsufficientData: return "insufficient_data";
-    case ClassificationStatus::Error: return "error";
-  }
-  return "error";
-}
-
 std::optional<TerrainClass> terrainClassFromString(const std::string& name) {
   for (TerrainClass c : {TerrainClass::Floor, TerrainClass::Ramp, TerrainClass::Plateau,
                          TerrainClass::Canyon, TerrainClass::Obstacle}) {

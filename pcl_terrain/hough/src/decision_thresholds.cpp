@@ -34,12 +34,6 @@ void ObstacleCheck::validate() const {
           "obstacle check support incline must be in [0, 90] deg");
 }
 
-void SensorMount::validate() const {
-  require(std::isfinite(height), "sensor height must be finite");
-  require(std::isfinite(pitch) && std::abs(pitch) < deg2rad(90.0), "sensor pitch must be in (-90, 90) deg");
-  require(std::isfinite(roll) && std::abs(roll) < deg2rad(90.0), "sensor roll must be in (-90, 90) deg");
-}
-
 HoughClassifierParameters HoughClassifierParameters::preset(const std::string& name) {
   HoughClassifierParameters p;
   if (name == "paper") return p;
@@ -71,7 +65,7 @@ HoughSpaceParameters HoughClassifierParameters::effectiveSpace() const {
   if (!center_floor_bin) return s;
   const double res = s.d_resolution;
   const double bins = std::ceil((s.d_max - s.d_min) / res - 1e-9);
-  const double first_edge_below_floor = -mount.height - 0.5 * res;
+  const double first_edge_below_floor = -mount.sensorHeight() - 0.5 * res;
   // Nearest shift; a tie (the floor exactly on an edge) extends the range downward.
   const double k = std::floor((first_edge_below_floor - s.d_min) / res + 0.5 + 1e-9);
   s.d_min = first_edge_below_floor - k * res;

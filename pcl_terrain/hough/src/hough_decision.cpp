@@ -9,12 +9,6 @@
 
 namespace pcl_terrain {
 
-Eigen::Matrix3f robotFromSensorRotation(double pitch, double roll) {
-  return (Eigen::AngleAxisf(static_cast<float>(pitch), Eigen::Vector3f::UnitY()) *
-          Eigen::AngleAxisf(static_cast<float>(roll), Eigen::Vector3f::UnitX()))
-      .toRotationMatrix();
-}
-
 HoughPlane binPlane(const PlaneHoughSpace& space, const HoughBin& bin) {
   HoughPlane plane;
   if (!bin.valid()) return plane;
@@ -185,7 +179,7 @@ void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
   const DecisionThresholds& t = parameters.thresholds;
   if (finite_points == static_cast<std::size_t>(-1)) finite_points = pts.size;
   const double num_points = static_cast<double>(finite_points);
-  const double height = parameters.mount.height;
+  const double height = parameters.mount.sensorHeight();
 
   result.points = finite_points;
   result.floor_bin = HoughBin{space.rhoXIndex(0.0), space.rhoYIndex(0.0),
@@ -194,7 +188,7 @@ void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
   result.max_bin = space.maxBin();
   result.max_hits = result.max_bin.valid() ? space.count(result.max_bin) : 0;
   result.peak_bins = space.binsAbove(t.t_m);
-  result.status = ClassificationStatus::Ok;
+  result.status = Status::Ok;
 
   // Algorithm 3, in the seed's order; the first assignment wins.
   const double band = 0.5 * space.parameters().d_resolution;

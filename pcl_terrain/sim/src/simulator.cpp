@@ -48,13 +48,6 @@ double stepOf(const Scene& scene, const Primitive& p, const Hit& h) {
 
 }  // namespace
 
-void Mount::validate() const {
-  if (!(height > 0.0) || !std::isfinite(height)) throw std::invalid_argument("mount: height must be > 0 m");
-  if (!(std::abs(pitch) < M_PI / 2) || !(std::abs(roll) < M_PI / 2))
-    throw std::invalid_argument("mount: |pitch| and |roll| must be below 90 deg");
-  if (!std::isfinite(forward)) throw std::invalid_argument("mount: forward offset not finite");
-}
-
 Simulator::Simulator(const SensorModel& sensor) : sensor_(sensor) {
   sensor_.validate();
   const int W = sensor_.width, H = sensor_.height;
@@ -84,17 +77,17 @@ Simulator::Simulator(const SensorModel& sensor) : sensor_(sensor) {
   }
 }
 
-Snapshot Simulator::render(const Scene& scene, const Mount& mount, const RobotPose& pose, std::uint64_t seed) const {
+Snapshot Simulator::render(const Scene& scene, const SensorMount& mount, const RobotPose& pose, std::uint64_t seed) const {
   mount.validate();
+  if (!(mount.sensorHeight() > 0.0)) throw std::invalid_argument("sensor mount: the simulated sensor needs a height > 0 m");
   const auto t_start = std::chrono::steady_clock::now();
   const int W = sensor_.width, H = sensor_.height;
   const std::size_t N = sensor_.size();
-  const Eigen::Matrix3f R_mount = rotY(static_cast<float>(mount.pitch)) * rotX(static_cast<float>(mount.roll));
+  const Eigen::Matrix3f R_mount = mount.levellingRotation().cast<float>();  // robot <- sensor
+  const Eigen::Vector3f sensor_position = mount.sensorPosition().cast<float>();
   const Eigen::Matrix3f R_yaw = rotZ(pose.yaw);
   const Eigen::Matrix3f R_ws = R_yaw * R_mount;  // world <- sensor
-  const Eigen::Vector3f origin =
-      Eigen::Vector3f(pose.x, pose.y, pose.z) + R_yaw * Eigen::Vector3f(static_cast<float>(mount.forward), 0.f,
-                                                                        static_cast<float>(mount.height));
+  const Eigen::Vector3f origin = Eigen::Vector3f(pose.x, pose.y, pose.z) + R_yaw * sensor_position;
   const double cos_cutoff = std::cos(sensor_.incidence_cutoff_deg * kDeg);
 
   // 1. Cast every ray; keep the clean range and what was hit.
@@ -204,9 +197,10 @@ Snapshot Simulator::render(const Scene& scene, const Mount& mount, const RobotPo
     }
     const Eigen::Vector3f ds(dirs_[3 * k], dirs_[3 * k + 1], dirs_[3 * k + 2]);
     const Eigen::Vector3f s = meas[k] * ds;
-    const Eigen::Vector3f r = R_mount * s;
+    const Eigen::Vector3f r = R_mount * s + sensor_position;  // robot frame: the floor at z = 0
     std::uint32_t label = flags[k];
     const bool clean = flags[k] == 0 && std::isfinite(px[k].range);
+    // Levelled, origin at the sensor: the frame the scene label's planes are measured in.
     const Eigen::Vector3f r_clean = R_mount * (px[k].range * ds);
     const bool in_region = clean && r_clean.head<2>().norm() <= rules_.max_distance;
     if (clean) {
@@ -235,7 +229,7 @@ Snapshot Simulator::render(const Scene& scene, const Mount& mount, const RobotPo
   std::vector<VisibleFace> face_list;
   face_list.reserve(faces.size());
   for (const auto& kv : faces) face_list.push_back(kv.second);
-  snap.label = computeSceneLabel(std::move(face_list), mount.height, limits_, rules_);
+  snap.label = computeSceneLabel(std::move(face_list), mount.sensorHeight(), limits_, rules_);
   snap.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
   return snap;
 }

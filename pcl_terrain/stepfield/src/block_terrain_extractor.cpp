@@ -8,25 +8,32 @@
 
 namespace pcl_terrain {
 
-BlockTerrainExtractor::BlockTerrainExtractor(const BlockExtractionSettings& settings) : settings_(settings) {
+void BlockExtractionSettings::validate() const {
   auto finite = [](double v, const char* name) {
-    if (!std::isfinite(v)) throw std::invalid_argument(std::string("BlockTerrainExtractor: ") + name + " must be finite");
+    if (!std::isfinite(v)) throw std::invalid_argument(std::string("block extraction: ") + name + " must be finite");
   };
   auto positive = [&](double v, const char* name) {
     finite(v, name);
-    if (v <= 0.0) throw std::invalid_argument(std::string("BlockTerrainExtractor: ") + name + " must be > 0");
+    if (v <= 0.0) throw std::invalid_argument(std::string("block extraction: ") + name + " must be > 0");
   };
-  finite(settings.sensor_height, "sensor_height [m]");
-  finite(settings.sensor_forward, "sensor_forward [m]");
-  finite(settings.pitch, "pitch [rad]");
-  finite(settings.roll, "roll [rad]");
-  positive(settings.heightfield_cell, "heightfield_cell [m]");
-  positive(settings.grid_cell, "grid_cell [m]");
-  positive(settings.theta_step, "theta_step [rad]");
-  finite(settings.edge_threshold, "edge_threshold [m]");
-  finite(settings.max_spread, "max_spread [m]");
-  if (settings.max_grids < 1) throw std::invalid_argument("BlockTerrainExtractor: max_grids must be >= 1");
-  if (settings.smoothing < 0) throw std::invalid_argument("BlockTerrainExtractor: smoothing must be >= 0 [px]");
+  mount.validate();
+  range_image.validate();
+  positive(heightfield_cell, "heightfield_cell [m]");
+  positive(grid_cell, "grid_cell [m]");
+  positive(theta_step, "theta_step [rad]");
+  if (theta_step > deg2rad(90.0)) throw std::invalid_argument("block extraction: theta_step must be <= 90 deg");
+  const double ratio = grid_cell / heightfield_cell;
+  if (std::abs(ratio - std::round(ratio)) > 1e-6 * ratio)
+    throw std::invalid_argument("block extraction: grid_cell must be a whole multiple of heightfield_cell");
+  finite(edge_threshold, "edge_threshold [m]");
+  if (edge_threshold < 0.0) throw std::invalid_argument("block extraction: edge_threshold must be >= 0 [m]");
+  finite(max_spread, "max_spread [m]");
+  if (max_spread < 0.0) throw std::invalid_argument("block extraction: max_spread must be >= 0 [m]");
+  if (max_grids < 1) throw std::invalid_argument("block extraction: max_grids must be >= 1");
+}
+
+BlockTerrainExtractor::BlockTerrainExtractor(const BlockExtractionSettings& settings) : settings_(settings) {
+  settings_.validate();
 }
 
 BlockExtraction BlockTerrainExtractor::extract(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud) const {
@@ -36,24 +43,18 @@ BlockExtraction BlockTerrainExtractor::extract(const pcl::PointCloud<pcl::PointX
     return out;
   }
   const BlockExtractionSettings& s = settings_;
-  // Level (and clean, for organised clouds) into the robot frame, then put the ground at z = 0.
+  // Into the robot frame, the floor at z = 0 (and cleaned first, for organised clouds).
   auto level = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   if (cloud->isOrganized() && s.preprocess) {
     RangeImagePreprocessor<pcl::PointXYZ> pre;
-    for (const PixelRect& m : s.masks) pre.addMaskRegion(m);
-    pre.setSmoothingKernel(s.smoothing);
-    pre.setAttitude(s.roll, s.pitch);
+    pre.setSettings(s.range_image);
+    pre.setSensorMount(s.mount);
     pre.setInputCloud(cloud);
     pre.filter(*level);
   } else {
-    const Eigen::Matrix3f r = (Eigen::AngleAxisf(float(s.pitch), Eigen::Vector3f::UnitY()) *
-                               Eigen::AngleAxisf(float(s.roll), Eigen::Vector3f::UnitX())).toRotationMatrix();
+    const Eigen::Affine3f robot_from_sensor(s.mount.robotFromSensor().matrix().cast<float>());
     *level = *cloud;
-    for (auto& p : *level) p.getVector3fMap() = r * p.getVector3fMap();
-  }
-  for (auto& p : *level) {
-    p.x += static_cast<float>(s.sensor_forward);
-    p.z += static_cast<float>(s.sensor_height);
+    for (auto& p : *level) p.getVector3fMap() = robot_from_sensor * p.getVector3fMap();
   }
 
   GridRadonSegmenter<pcl::PointXYZ> seg;
@@ -64,14 +65,14 @@ BlockExtraction BlockTerrainExtractor::extract(const pcl::PointCloud<pcl::PointX
   seg.setMaxGrids(s.max_grids);
   seg.setInputCloud(level);
   std::vector<pcl::PointIndices> regions;
-  out.found = seg.segment(regions);
+  out.status = seg.segment(regions) ? Status::Ok : Status::InsufficientData;
   if (keep_maps_) {
     // Copies: the segmenter dies with this function, the pictures are drawn later.
     if (!seg.getHeightfield().empty()) out.heightfield = std::make_shared<Heightfield>(seg.getHeightfield());
     if (!seg.getEdges().strength.empty()) out.edges = std::make_shared<EdgeImage>(seg.getEdges());
     out.transform = seg.getTransform();
   }
-  if (!out.found) {
+  if (!out.found()) {
     out.reason = seg.getHeightfield().empty() ? "no finite points"
                  : seg.getEdges().edge_cells.empty() ? "no edges in the heightfield"
                                                      : "no grid found";

@@ -18,16 +18,18 @@ const char* toString(MapUpdateStatus status) {
   return "unknown";
 }
 
-BlockTerrainMap::BlockTerrainMap(const BlockTerrainMapSettings& settings) : settings_(settings) {
+void BlockTerrainMapSettings::validate() const {
   auto check = [](double v, const char* name) {
     if (!std::isfinite(v) || v < 0.0)
-      throw std::invalid_argument(std::string("BlockTerrainMap: ") + name + " must be finite and >= 0 [m]");
+      throw std::invalid_argument(std::string("block map: ") + name + " must be finite and >= 0 [m]");
   };
-  check(settings.agreement_tolerance, "agreement_tolerance");
-  check(settings.max_score, "max_score");
-  check(settings.min_margin, "min_margin");
-  check(settings.match_radius, "match_radius");
+  check(agreement_tolerance, "agreement_tolerance");
+  check(max_score, "max_score");
+  check(min_margin, "min_margin");
+  check(match_radius, "match_radius");
 }
+
+BlockTerrainMap::BlockTerrainMap(const BlockTerrainMapSettings& settings) : settings_(settings) { settings_.validate(); }
 
 void BlockTerrainMap::clear() {
   cells_.clear();

@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace pcl_terrain::apps {
 
@@ -32,14 +33,13 @@ struct DepartureOptions {
 void addDepartureOptions(CLI::App& app, DepartureOptions& options, const std::string& help_prefix = "");
 
 /// \brief Raw option values as typed (angles in degrees); unset ones keep the preset's value.
-struct ClassifierOptions {
+struct ClassifierOptions {  // NOLINT: plain option storage, documented by addClassifierOptions' help
   std::string preset = "paper";
   std::optional<double> angle_resolution_deg, d_min, d_max, d_resolution;
-  std::string rho_x_range, rho_y_range;  // "MIN,MAX" in degrees
+  std::vector<double> rho_x_range, rho_y_range;  // MIN,MAX [deg]
   std::optional<double> t_m, t_h, t_p;
   std::optional<int> t_n;
   std::optional<double> max_step, max_incline_deg;
-  std::optional<double> sensor_height, sensor_pitch_deg, sensor_roll_deg;
   std::optional<std::size_t> min_points;
   std::optional<double> min_valid_fraction;
   bool seed_distance_grid = false;
@@ -48,14 +48,12 @@ struct ClassifierOptions {
   DepartureOptions departures;           // the other departures (not in the seed)
 };
 
-/// \brief Registers --preset, --angle-resolution, --rho-x-range, ... on app, writing into options.
+/// \brief Registers --preset, --angle-resolution, --rho-x-range, ... on app, writing into options
+/// (the sensor mount has its own options: mount_options.h).
 void addClassifierOptions(CLI::App& app, ClassifierOptions& options);
 
-/// \brief Turns the typed options into parameters; throws std::invalid_argument with a message
-/// naming the option if a value is malformed or impossible.
-HoughClassifierParameters toParameters(const ClassifierOptions& options);
-
-/// \brief Parses "A,B" into two finite numbers with A <= B; throws std::invalid_argument naming option.
-std::pair<double, double> parseRange(const std::string& text, const std::string& option);
+/// \brief Turns the typed options and the mount into parameters; throws std::invalid_argument with a
+/// message naming the option if a value is malformed or impossible.
+HoughClassifierParameters toParameters(const ClassifierOptions& options, const SensorMount& mount);
 
 }  // namespace pcl_terrain::apps

@@ -8,6 +8,8 @@
 /// readable reason ("truncated: ...", "no x/y/z fields (fields: a b c)") that the caller prefixes
 /// with the file name.
 
+#include <pcl_terrain/common/atomic_write.h>
+
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -61,20 +63,6 @@ bool checkPcdHeader(const std::string& path, std::string& error);
 /// \return true if some point is absurd; NaN points are ignored (they mean "no return")
 bool hasAbsurdCoordinates(const pcl::PointCloud<pcl::PointXYZ>& cloud, double limit_m,
                           std::string& reason);
-
-/// \brief Writes a file through a temporary in the same directory and renames it into place, so
-///        readers never see a half-written \a path.
-/// \param[in] writer writes the whole content to the temporary path it is given; returns false on failure
-///            (exceptions are caught and count as failure)
-/// \return false with \a error set if the writer or the rename failed; the temporary is removed then
-bool writeFileAtomically(const std::string& path,
-                         const std::function<bool(const std::string& tmp_path)>& writer,
-                         std::string& error);
-
-/// \brief Saves a labelled cloud as a binary PCD through writeFileAtomically().
-/// \return false with the reason in \a error on failure; \a path is then left as it was
-bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZL>& cloud,
-                       std::string& error);
 
 }  // namespace io
 }  // namespace pcl_terrain

@@ -1,6 +1,8 @@
 #pragma once
 /// \file terrain_class.h
-/// \brief The five terrain classes of the Hough classifier and the status of a classification.
+/// \brief The five terrain classes of the Hough classifier.
+
+#include <pcl_terrain/common/status.h>
 
 #include <optional>
 #include <string>
@@ -16,17 +18,8 @@ enum class TerrainClass {
   Obstacle   ///< no single dominant plane: not drivable
 };
 
-/// \brief Whether a classification produced a class at all.
-enum class ClassificationStatus {
-  Ok,                ///< a terrain class was assigned
-  InsufficientData,  ///< too few meaningful points to decide (seed 000, table 3)
-  Error              ///< the input could not be processed (bad parameters, no cloud)
-};
-
 /// \brief Lower-case name of a class: "floor", "ramp", "plateau", "canyon", "obstacle".
 const char* toString(TerrainClass c);
-/// \brief Name of a status: "ok", "insufficient_data", "error".
-const char* toString(ClassificationStatus s);
 /// \brief Parses a class name as written by toString(); empty if unknown.
 std::optional<TerrainClass> terrainClassFromString(const std::string& name);
 

@@ -2,6 +2,7 @@
 /// \file decision_thresholds.h
 /// \brief The constants of the decision tree (seed 000, Algorithm 3) and of passability.
 
+#include <pcl_terrain/common/sensor_mount.h>
 #include <pcl_terrain/hough/hough_space_parameters.h>
 
 #include <string>
@@ -28,16 +29,6 @@ struct PassabilityLimits {
   double max_step = 0.2;                ///< \brief largest passable plateau/canyon step [m]
   double max_incline = deg2rad(35.0);   ///< \brief largest passable combined ramp inclination [rad]
   /// \brief Throws std::invalid_argument if a limit is negative or not finite.
-  void validate() const;
-};
-
-/// \brief Where the sensor sits on the robot. Points are rotated from the sensor frame into the
-/// levelled robot frame (x forward, y left, z up) with the origin kept at the sensor.
-struct SensorMount {
-  double height = 0.5;  ///< \brief sensor height above the robot's floor [m]
-  double pitch = 0.0;   ///< \brief REP-103 pitch, positive = looking down [rad]
-  double roll = 0.0;    ///< \brief REP-103 roll [rad]
-  /// \brief Throws std::invalid_argument if a value is not finite or |pitch|, |roll| >= 90 deg.
   void validate() const;
 };
 
@@ -76,7 +67,7 @@ struct HoughClassifierParameters {
   HoughSpaceParameters space;      ///< \brief discretisation of the Hough space
   DecisionThresholds thresholds;   ///< \brief Algorithm 3 constants
   PassabilityLimits limits;        ///< \brief what is passable
-  SensorMount mount;               ///< \brief sensor height, pitch and roll
+  SensorMount mount;               ///< \brief where the sensor sits on the robot (common/sensor_mount.h)
   DataRequirements requirements;   ///< \brief when to report insufficient data
   /// \brief Shift the distance grid by less than half a bin so that the floor (d = -height) lies at
   /// a bin centre. The seed's fixed grid puts a floor that falls on a bin edge (a sensor 0.5 m up with

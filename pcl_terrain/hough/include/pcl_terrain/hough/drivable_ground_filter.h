@@ -11,7 +11,7 @@ namespace pcl_terrain {
 /// \brief Keeps the points within a distance of the drivable plane (floor, passable ramp,
 /// plateau or canyon); keeps none if the terrain is an obstacle or not passable.
 /// setNegative(true) gives the rest; getRemovedIndices() works as in every PCL FilterIndices.
-/// Input frame: the sensor frame of the classifier's SensorMount.
+/// Input frame: the sensor frame of the SensorMount (or the robot frame, see setInputFrame()).
 template <typename PointT>
 class DrivableGroundFilter : public pcl::FilterIndices<PointT> {
  public:
@@ -25,6 +25,21 @@ class DrivableGroundFilter : public pcl::FilterIndices<PointT> {
   void setClassifierParameters(const HoughClassifierParameters& parameters) { classifier_.setParameters(parameters); }
   /// \brief Classifier settings.
   const HoughClassifierParameters& getClassifierParameters() const { return classifier_.getParameters(); }
+  /// \brief Where the sensor sits on the robot (height [m], pitch, roll, yaw [rad]); without it the
+  /// filter assumes SensorMount{} (0.5 m, level). Throws std::invalid_argument if impossible.
+  void setSensorMount(const SensorMount& mount) { classifier_.setSensorMount(mount); }
+  /// \brief Where the sensor sits on the robot.
+  const SensorMount& getSensorMount() const { return classifier_.getSensorMount(); }
+  /// \brief Sensor height above the robot's floor [m]; throws std::invalid_argument if not finite.
+  void setSensorHeight(double height) { classifier_.setSensorHeight(height); }
+  /// \brief Sensor pitch (positive looking down) and roll [rad]; throws std::invalid_argument beyond 90 deg.
+  void setSensorAttitude(double pitch, double roll) { classifier_.setSensorAttitude(pitch, roll); }
+  /// \brief Which frame the input cloud is in (default CloudFrame::Sensor).
+  void setInputFrame(CloudFrame frame) { classifier_.setInputFrame(frame); }
+  /// \brief Only points inside this rectangle of the robot frame [m] are classified and kept (unset: all).
+  void setRegionOfInterest(const std::optional<RobotRegion>& region) { classifier_.setRegionOfInterest(region); }
+  /// \brief Which voting kernel the classifier uses (all give the same result).
+  void setVoteKernel(VoteKernel kernel) { classifier_.setVoteKernel(kernel); }
   /// \brief Largest distance of a kept point from the refined plane [m] (default 0.1).
   void setDistanceThreshold(double distance);
   /// \brief Largest distance of a kept point from the refined plane [m].
@@ -35,6 +50,7 @@ class DrivableGroundFilter : public pcl::FilterIndices<PointT> {
  protected:
   using pcl::FilterIndices<PointT>::input_;
   using pcl::FilterIndices<PointT>::indices_;
+  using pcl::FilterIndices<PointT>::fake_indices_;
   using pcl::FilterIndices<PointT>::negative_;
   using pcl::FilterIndices<PointT>::extract_removed_indices_;
   using pcl::FilterIndices<PointT>::removed_indices_;

@@ -52,7 +52,4 @@ bool applyObstacleCheck(TerrainClassification& result, double max_share);
 /// \brief The plane at the centre of a bin.
 HoughPlane binPlane(const PlaneHoughSpace& space, const HoughBin& bin);
 
-/// \brief Rotation from the sensor frame into the levelled robot frame for REP-103 pitch and roll [rad].
-Eigen::Matrix3f robotFromSensorRotation(double pitch, double roll);
-
 }  // namespace pcl_terrain

@@ -2,14 +2,9 @@
 /// \file hough_space_parameters.h
 /// \brief Discretisation of the plane parameter space (rho_x, rho_y, d) of seed 000, section 2.4.
 
-#include <cmath>
+#include <pcl_terrain/common/angles.h>
 
 namespace pcl_terrain {
-
-/// \brief Degrees to radians.
-constexpr double deg2rad(double deg) { return deg * M_PI / 180.0; }
-/// \brief Radians to degrees.
-constexpr double rad2deg(double rad) { return rad * 180.0 / M_PI; }
 
 /// \brief Minimum, maximum and resolution of the three Hough axes. Defaults are the seed's.
 ///

@@ -27,7 +27,7 @@ struct HoughPlane {
 
 /// \brief Everything Algorithm 3 decided and why.
 struct TerrainClassification {
-  ClassificationStatus status = ClassificationStatus::Error;  ///< \brief ok / insufficient data / error
+  Status status = Status::Error;  ///< \brief ok / insufficient data / error
   std::string error;                   ///< \brief why status is not ok (empty when ok)
   TerrainClass terrain_class = TerrainClass::Obstacle;  ///< \brief meaningful only when status is ok
   bool passable = false;               ///< \brief drivable under the PassabilityLimits

@@ -2,6 +2,7 @@
 /// \file simulator.h
 /// \brief Ray-casts a sensor mounted on a robot into a scene: organised, labelled clouds.
 
+#include <pcl_terrain/common/sensor_mount.h>
 #include <pcl_terrain/sim/scene.h>
 #include <pcl_terrain/sim/scene_label.h>
 #include <pcl_terrain/sim/sensor_model.h>
@@ -13,23 +14,10 @@
 
 namespace pcl_terrain::sim {
 
-/// \brief Where the sensor sits on the robot (REP-103; pitch positive looks down).
-///
-/// robot frame (as the classifier uses it): levelled, x forward, y left, z up, origin at the sensor;
-/// p_robot = Ry(pitch) * Rx(roll) * p_sensor. The ground under the robot is z = -height there.
-struct Mount {
-  double height = 0.45;  ///< \brief sensor height above the robot's ground [m]
-  double pitch = 0.0;    ///< \brief [rad], positive looks down
-  double roll = 0.0;     ///< \brief [rad]
-  double forward = 0.0;  ///< \brief sensor ahead of the robot's reference point [m]
-  /// \brief Throws std::invalid_argument if height <= 0 or |pitch|, |roll| >= 90 deg.
-  void validate() const;
-};
-
 /// \brief One simulated frame.
 struct Snapshot {
   pcl::PointCloud<pcl::PointXYZL> sensor_cloud;  ///< \brief organised, sensor frame, NaN = no return
-  pcl::PointCloud<pcl::PointXYZL> robot_cloud;   ///< \brief same pixels in the robot frame
+  pcl::PointCloud<pcl::PointXYZL> robot_cloud;   ///< \brief same pixels in the robot frame (floor at z = 0)
   SceneLabel label;                              ///< \brief scene class computed from the visible geometry
   double time_ms = 0.0;                          ///< \brief simulation time [ms]
 };
@@ -46,8 +34,9 @@ class Simulator {
   /// \brief The sensor.
   const SensorModel& sensor() const { return sensor_; }
 
-  /// \brief Renders one frame; throws std::invalid_argument if the mount is impossible.
-  Snapshot render(const Scene& scene, const Mount& mount, const RobotPose& pose, std::uint64_t seed) const;
+  /// \brief Renders one frame; throws std::invalid_argument if the mount is impossible or puts the
+  /// sensor at or below the robot's floor.
+  Snapshot render(const Scene& scene, const SensorMount& mount, const RobotPose& pose, std::uint64_t seed) const;
 
  private:
   SensorModel sensor_;

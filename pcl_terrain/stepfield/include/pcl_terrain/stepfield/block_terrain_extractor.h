@@ -2,9 +2,13 @@
 /// \file block_terrain_extractor.h
 /// \brief One range frame to a block terrain model: level, preprocess, find grids, blocks (seed 003, III A-B).
 
+#include <pcl_terrain/common/angles.h>
+#include <pcl_terrain/common/range_image_preprocessor.h>
+#include <pcl_terrain/common/sensor_mount.h>
+#include <pcl_terrain/common/status.h>
 #include <pcl_terrain/stepfield/block_terrain_model.h>
 #include <pcl_terrain/stepfield/grid_radon_segmenter.h>
-#include <pcl_terrain/stepfield/range_image_preprocessor.h>
+
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -17,28 +21,30 @@ namespace pcl_terrain {
 
 /// \brief Settings of the frame -> blocks step (defaults: the seed's 6 mm heightfield, 90 mm blocks).
 struct BlockExtractionSettings {
-  double sensor_height = 0.0;    ///< \brief sensor above the robot's ground [m], added to z after levelling
-  double sensor_forward = 0.0;   ///< \brief sensor ahead of the robot's reference point [m], added to x
-  double pitch = 0.0;            ///< \brief sensor pitch [rad], positive looking down
-  double roll = 0.0;             ///< \brief sensor roll [rad]
+  SensorMount mount;             ///< \brief where the sensor sits on the robot (common/sensor_mount.h)
   bool preprocess = true;        ///< \brief mask / mixed pixels / smoothing on organised clouds
-  std::vector<PixelRect> masks;  ///< \brief pixel rectangles removed before levelling (organised clouds)
-  int smoothing = 3;             ///< \brief smoothing kernel [px]
+  RangeImageSettings range_image;       ///< \brief the clean-up of organised clouds
   double heightfield_cell = 0.006;      ///< \brief heightfield cell [m]
   double grid_cell = 0.09;              ///< \brief block side [m]
-  double theta_step = M_PI / 180.0;     ///< \brief grid angle step [rad]
+  double theta_step = deg2rad(1.0);     ///< \brief grid angle step [rad]
   double edge_threshold = 0.025;        ///< \brief minimum Sobel strength of an edge [m]
   int max_grids = 3;                    ///< \brief most grids to look for
   std::size_t min_block_support = 40;   ///< \brief fewest observed heightfield cells per block
   double max_spread = 0.03;             ///< \brief largest height spread of a block [m]
+  /// \brief Throws std::invalid_argument naming the setting: an impossible mount or clean-up
+  /// (their own validate()), non-finite or non-positive cells and step, non-finite thresholds,
+  /// max_grids < 1.
+  void validate() const;
 };
 
-/// \brief What one frame gave. found is false (with a reason) when no grid was found; then
-/// grids and blocks are empty. Blocks are in the robot frame (x forward, y left, z up, heights
+/// \brief What one frame gave. status is InsufficientData (with a reason) when no grid was found;
+/// then grids and blocks are empty. Blocks are in the robot frame (x forward, y left, z up, heights
 /// above the robot's ground), sorted by (grid, a, b).
 struct BlockExtraction {
-  bool found = false;                   ///< \brief at least one grid found
-  std::string reason;                   ///< \brief why not found: "no finite points", "no edges in the heightfield", "no grid found"
+  Status status = Status::InsufficientData;  ///< \brief Ok: at least one grid found
+  std::string reason;                   ///< \brief why not: "no finite points", "no edges in the heightfield", "no grid found"
+  /// \brief At least one grid was found.
+  bool found() const { return status == Status::Ok; }
   std::vector<GridHypothesis> grids;    ///< \brief grids in the robot frame, strongest first
   std::vector<Block> blocks;            ///< \brief blocks of every grid (Block::grid indexes grids)
   // With keepMaps(true): what the pictures are drawn from (null when the pipeline stopped before them).
@@ -50,15 +56,15 @@ struct BlockExtraction {
 /// \brief The frame -> blocks pipeline shared by pcl_terrain_stepfield, pcl_terrain_map and the tests.
 ///
 /// Input: a cloud in the sensor frame (organised or not). Organised clouds go through
-/// RangeImagePreprocessor (which also levels them) when preprocess is set; others are only
-/// rotated by pitch and roll. Then x += sensor_forward, z += sensor_height (robot frame, ground at
-/// z = 0), GridRadonSegmenter, and BlockTerrainModel per grid.
+/// RangeImagePreprocessor (which also puts them into the robot frame) when preprocess is set; others
+/// are only transformed by the mount into the robot frame (the floor at z = 0). Then
+/// GridRadonSegmenter, and BlockTerrainModel per grid.
 class BlockTerrainExtractor {
  public:
   /// \brief Extractor with default settings.
   BlockTerrainExtractor() = default;
   /// \brief Extractor with the given settings; throws std::invalid_argument for impossible ones
-  /// (non-finite or non-positive cells, max_grids < 1, ...), naming the setting.
+  /// (BlockExtractionSettings::validate()).
   explicit BlockTerrainExtractor(const BlockExtractionSettings& settings);
   /// \brief The settings.
   const BlockExtractionSettings& settings() const { return settings_; }
@@ -67,7 +73,7 @@ class BlockTerrainExtractor {
   /// \brief True if the maps are kept.
   bool getKeepMaps() const { return keep_maps_; }
 
-  /// \brief Run the pipeline on one frame. An empty or all-NaN cloud gives found = false with a
+  /// \brief Run the pipeline on one frame. An empty or all-NaN cloud gives InsufficientData with a
   /// reason (no exception).
   BlockExtraction extract(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud) const;
 

@@ -58,6 +58,8 @@ struct BlockTerrainMapSettings {
   /// Keeps the matching cost bounded as the map grows (the SR-3000 sees < 2.5 m ahead) and far
   /// ground out of the search for repeats; the blocks stay in the map.
   double match_radius = 4.0;
+  /// \brief Throws std::invalid_argument naming a limit that is negative or not finite.
+  void validate() const;
 };
 
 /// \brief Block terrain map in the map frame (the robot frame of the first frame with blocks).
@@ -71,7 +73,7 @@ struct BlockTerrainMapSettings {
 /// leaves a height between two levels). Blocks out of view (including under the robot) stay.
 class BlockTerrainMap {
  public:
-  /// \brief Empty map; throws std::invalid_argument for negative or non-finite limits.
+  /// \brief Empty map; throws std::invalid_argument for impossible limits (BlockTerrainMapSettings::validate()).
   explicit BlockTerrainMap(const BlockTerrainMapSettings& settings = BlockTerrainMapSettings{});
   /// \brief The limits.
   const BlockTerrainMapSettings& settings() const { return settings_; }

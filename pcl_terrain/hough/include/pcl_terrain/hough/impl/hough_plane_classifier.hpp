@@ -26,29 +26,64 @@ void HoughPlaneClassifier<PointT>::setParameters(const HoughClassifierParameters
   parameters.validate();
   parameters_ = parameters;
   space_ = std::make_shared<PlaneHoughSpace>(parameters_.effectiveSpace());
-  robot_from_sensor_ = robotFromSensorRotation(parameters_.mount.pitch, parameters_.mount.roll);
+  updateVotingTransform();
+}
+
+template <typename PointT>
+void HoughPlaneClassifier<PointT>::updateVotingTransform() {
+  // q = robot_from_input p - sensor position: the robot frame's axes, origin at the sensor.
+  Eigen::Isometry3d t = parameters_.mount.robotFromInput(input_frame_);
+  t.translation() -= parameters_.mount.sensorPosition();
+  voting_from_input_ = Eigen::Affine3f(t.matrix().cast<float>());
+}
+
+template <typename PointT>
+void HoughPlaneClassifier<PointT>::setSensorMount(const SensorMount& mount) {
+  HoughClassifierParameters p = parameters_;
+  p.mount = mount;
+  setParameters(p);
 }
 
 template <typename PointT>
 void HoughPlaneClassifier<PointT>::setSensorHeight(double height) {
-  HoughClassifierParameters p = parameters_;
-  p.mount.height = height;
-  setParameters(p);
+  SensorMount m = parameters_.mount;
+  m.transform.reset();
+  m.height = height;
+  setSensorMount(m);
 }
 
 template <typename PointT>
 void HoughPlaneClassifier<PointT>::setSensorAttitude(double pitch, double roll) {
-  HoughClassifierParameters p = parameters_;
-  p.mount.pitch = pitch;
-  p.mount.roll = roll;
-  setParameters(p);
+  SensorMount m = parameters_.mount;
+  m.transform.reset();
+  m.pitch = pitch;
+  m.roll = roll;
+  setSensorMount(m);
+}
+
+template <typename PointT>
+void HoughPlaneClassifier<PointT>::setSensorTransform(const Eigen::Affine3f& robot_from_sensor) {
+  if (!robot_from_sensor.matrix().allFinite()) throw std::invalid_argument("sensor transform must be finite");
+  setSensorMount(SensorMount::fromTransform(Eigen::Isometry3d(robot_from_sensor.matrix().cast<double>())));
+}
+
+template <typename PointT>
+void HoughPlaneClassifier<PointT>::setInputFrame(CloudFrame frame) {
+  input_frame_ = frame;
+  updateVotingTransform();
+}
+
+template <typename PointT>
+void HoughPlaneClassifier<PointT>::setRegionOfInterest(const std::optional<RobotRegion>& region) {
+  if (region) region->validate();
+  roi_ = region;
 }
 
 template <typename PointT>
 void HoughPlaneClassifier<PointT>::setObstacleCheck(const ObstacleCheck& check) {
   HoughClassifierParameters p = parameters_;
   p.obstacle_check = check;
-  setParametersKeepingRotation(p);
+  setParameters(p);
 }
 
 template <typename PointT>
@@ -56,26 +91,7 @@ void HoughPlaneClassifier<PointT>::setRampFromRefinedPlane(bool enabled, double 
   HoughClassifierParameters p = parameters_;
   p.ramp_from_refined_plane = enabled;
   p.ramp_min_incline = min_incline;
-  setParametersKeepingRotation(p);
-}
-
-template <typename PointT>
-void HoughPlaneClassifier<PointT>::setParametersKeepingRotation(const HoughClassifierParameters& parameters) {
-  const Eigen::Matrix3f rotation = robot_from_sensor_;  // a full transform given before stays in force
-  setParameters(parameters);
-  robot_from_sensor_ = rotation;
-}
-
-template <typename PointT>
-void HoughPlaneClassifier<PointT>::setSensorTransform(const Eigen::Affine3f& robot_from_sensor) {
-  if (!robot_from_sensor.matrix().allFinite())
-    throw std::invalid_argument("sensor transform must be finite");
-  HoughClassifierParameters p = parameters_;
-  p.mount.height = robot_from_sensor.translation().z();
-  p.mount.pitch = 0.0;
-  p.mount.roll = 0.0;
   setParameters(p);
-  robot_from_sensor_ = robot_from_sensor.rotation();
 }
 
 template <typename PointT>
@@ -93,20 +109,28 @@ void HoughPlaneClassifier<PointT>::levelPoints(LevelledPoints& out) {
   float* xs = out.x.data();
   float* ys = out.y.data();
   float* zs = out.z.data();
-  const Eigen::Matrix3f& R = robot_from_sensor_;
-  // max_range (not in the seed): horizontal reach in the levelled frame; 0 keeps every point.
+  const Eigen::Matrix3f R = voting_from_input_.linear();
+  const Eigen::Vector3f b = voting_from_input_.translation();
+  // max_range (not in the seed): horizontal reach from the sensor in the Hough frame; 0 keeps every point.
   const float range2 = static_cast<float>(parameters_.max_range * parameters_.max_range);
+  // The region of interest is in the robot frame, whose x, y are the Hough frame's plus the sensor's.
+  const Eigen::Vector3d sensor = parameters_.mount.sensorPosition();
+  const bool has_roi = roi_.has_value();
+  const float rx0 = has_roi ? static_cast<float>(roi_->x_min - sensor.x()) : 0.0f;
+  const float rx1 = has_roi ? static_cast<float>(roi_->x_max - sensor.x()) : 0.0f;
+  const float ry0 = has_roi ? static_cast<float>(roi_->y_min - sensor.y()) : 0.0f;
+  const float ry1 = has_roi ? static_cast<float>(roi_->y_max - sensor.y()) : 0.0f;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   std::size_t n = 0, finite = 0, all_finite = 0;
-  if (indices_->size() == input_->size()) {
-    // No indices: rotate every point in place order. No compaction, so the loop vectorises;
+  if (fake_indices_ && !has_roi) {
+    // No indices: level every point in place order. No compaction, so the loop vectorises;
     // non-finite points stay non-finite and cast no vote.
     const PointT* points = input_->data();
     for (std::size_t i = 0; i < indices_->size(); ++i) {
       const PointT& p = points[i];
-      xs[i] = R(0, 0) * p.x + R(0, 1) * p.y + R(0, 2) * p.z;
-      ys[i] = R(1, 0) * p.x + R(1, 1) * p.y + R(1, 2) * p.z;
-      zs[i] = R(2, 0) * p.x + R(2, 1) * p.y + R(2, 2) * p.z;
+      xs[i] = R(0, 0) * p.x + R(0, 1) * p.y + R(0, 2) * p.z + b.x();
+      ys[i] = R(1, 0) * p.x + R(1, 1) * p.y + R(1, 2) * p.z + b.y();
+      zs[i] = R(2, 0) * p.x + R(2, 1) * p.y + R(2, 2) * p.z + b.z();
     }
     if (range2 > 0.0f) {
       // Points beyond the range become non-finite: they cast no vote and count nowhere.
@@ -129,9 +153,10 @@ void HoughPlaneClassifier<PointT>::levelPoints(LevelledPoints& out) {
     for (const auto index : *indices_) {
       const PointT& p = (*input_)[index];
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-      xs[n] = R(0, 0) * p.x + R(0, 1) * p.y + R(0, 2) * p.z;
-      ys[n] = R(1, 0) * p.x + R(1, 1) * p.y + R(1, 2) * p.z;
-      zs[n] = R(2, 0) * p.x + R(2, 1) * p.y + R(2, 2) * p.z;
+      xs[n] = R(0, 0) * p.x + R(0, 1) * p.y + R(0, 2) * p.z + b.x();
+      ys[n] = R(1, 0) * p.x + R(1, 1) * p.y + R(1, 2) * p.z + b.y();
+      zs[n] = R(2, 0) * p.x + R(2, 1) * p.y + R(2, 2) * p.z + b.z();
+      if (has_roi && !(xs[n] >= rx0 && xs[n] <= rx1 && ys[n] >= ry0 && ys[n] <= ry1)) continue;
       ++all_finite;
       if (range2 > 0.0f && !(xs[n] * xs[n] + ys[n] * ys[n] <= range2)) continue;
       ++n;
@@ -160,12 +185,12 @@ bool HoughPlaneClassifier<PointT>::classify(TerrainClassification& result) {
   const std::size_t finite = pts.finite;
   const DataRequirements& req = parameters_.requirements;
   result.points = finite;
-  const bool whole_organized_cloud = input_->isOrganized() && indices_->size() == input_->size();
+  const bool whole_organized_cloud = input_->isOrganized() && fake_indices_ && !roi_;
   // Valid pixels of the sensor, wherever they lie: max_range decides which vote, not whether the frame is usable.
   const double valid_fraction =
       input_->empty() ? 0.0 : static_cast<double>(pts.finite_any_range) / static_cast<double>(input_->size());
   if (finite < req.min_points || (whole_organized_cloud && valid_fraction < req.min_valid_fraction)) {
-    result.status = ClassificationStatus::InsufficientData;
+    result.status = Status::InsufficientData;
     result.error = "insufficient data: " + std::to_string(finite) + " finite points (need " +
                    std::to_string(req.min_points) + ")";
     if (whole_organized_cloud)
@@ -192,16 +217,23 @@ template <typename PointT>
 void HoughPlaneClassifier<PointT>::planeInliers(const TerrainClassification& result, double max_distance,
                                                 pcl::Indices& inliers) {
   inliers.clear();
-  if (result.status != ClassificationStatus::Ok || !initCompute()) return;
+  if (result.status != Status::Ok || !initCompute()) return;
+  // n . (A p + b) = d  <=>  (A^T n) . p = d - n . b: test in the input frame without levelling every point.
   const Eigen::Vector3f n = result.plane.normal().cast<float>();
-  // n_robot . (R p) = (R^T n_robot) . p: test in the input frame without levelling every point.
-  const Eigen::Vector3f n_sensor = robot_from_sensor_.transpose() * n;
-  const float d = static_cast<float>(result.plane.d);
+  const Eigen::Vector3f n_input = voting_from_input_.linear().transpose() * n;
+  const float d = static_cast<float>(result.plane.d) - n.dot(voting_from_input_.translation());
   const float tol = static_cast<float>(max_distance);
+  const Eigen::Vector3d sensor = parameters_.mount.sensorPosition();
   for (const auto index : *indices_) {
     const PointT& p = (*input_)[index];
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-    if (std::abs(n_sensor.dot(Eigen::Vector3f(p.x, p.y, p.z)) - d) <= tol) inliers.push_back(index);
+    const Eigen::Vector3f q(p.x, p.y, p.z);
+    if (!(std::abs(n_input.dot(q) - d) <= tol)) continue;
+    if (roi_) {
+      const Eigen::Vector3f v = voting_from_input_ * q;
+      if (!roi_->contains(v.x() + sensor.x(), v.y() + sensor.y())) continue;
+    }
+    inliers.push_back(index);
   }
   deinitCompute();
 }

@@ -17,7 +17,7 @@ void HoughPlaneSegmentation<PointT>::segment(pcl::PointIndices& inliers,
   }
   inliers.header = model_coefficients.header = input_->header;
   classifier_.setInputCloud(input_);
-  classifier_.setIndices(indices_);
+  classifier_.setIndices(fake_indices_ ? pcl::IndicesPtr() : indices_);
   if (!classifier_.classify(classification_) || !classification_.max_bin.valid()) {
     deinitCompute();
     return;
@@ -35,9 +35,12 @@ void HoughPlaneSegmentation<PointT>::segment(pcl::PointIndices& inliers,
                                  dominant.plane_inliers, mean_z);
   }
   classifier_.planeInliers(dominant, threshold_, inliers.indices);
-  const Eigen::Vector3f n =
-      classifier_.getRobotFromSensorRotation().transpose() * dominant.plane.normal().cast<float>();
-  model_coefficients.values = {n.x(), n.y(), n.z(), static_cast<float>(-dominant.plane.d)};
+  // n . (A p + b) = d in the Hough frame is (A^T n) . p - (d - n . b) = 0 in the input frame.
+  const Eigen::Affine3f& A = classifier_.getVotingTransform();
+  const Eigen::Vector3f n_hough = dominant.plane.normal().cast<float>();
+  const Eigen::Vector3f n = A.linear().transpose() * n_hough;
+  const float d = static_cast<float>(dominant.plane.d) - n_hough.dot(A.translation());
+  model_coefficients.values = {n.x(), n.y(), n.z(), -d};
   deinitCompute();
 }
 

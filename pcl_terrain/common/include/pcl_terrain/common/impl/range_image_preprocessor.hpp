@@ -2,7 +2,7 @@
 /// \file range_image_preprocessor.hpp
 /// \brief Template body of RangeImagePreprocessor.
 
-#include <pcl_terrain/stepfield/range_image_preprocessor.h>
+#include <pcl_terrain/common/range_image_preprocessor.h>
 
 #include <pcl/console/print.h>
 
@@ -15,39 +15,44 @@
 namespace pcl_terrain {
 
 template <typename PointT>
+void RangeImagePreprocessor<PointT>::setSettings(const RangeImageSettings& settings) {
+  settings.validate();
+  settings_ = settings;
+}
+
+template <typename PointT>
 void RangeImagePreprocessor<PointT>::addMaskRegion(const PixelRect& rect) {
-  if (rect.width < 0 || rect.height < 0)
-    throw std::invalid_argument("RangeImagePreprocessor: mask rectangle sizes must be >= 0 [px]");
-  mask_rects_.push_back(rect);
+  RangeImageSettings s = settings_;
+  s.masks.push_back(rect);
+  setSettings(s);
 }
 
 template <typename PointT>
 void RangeImagePreprocessor<PointT>::setJumpThreshold(double absolute, double relative) {
-  if (!std::isfinite(absolute) || !std::isfinite(relative) || absolute < 0 || relative < 0)
-    throw std::invalid_argument("RangeImagePreprocessor: jump threshold parts must be finite and >= 0");
-  jump_abs_ = absolute;
-  jump_rel_ = relative;
+  RangeImageSettings s = settings_;
+  s.jump_absolute = absolute;
+  s.jump_relative = relative;
+  setSettings(s);
 }
 
 template <typename PointT>
 void RangeImagePreprocessor<PointT>::setMixedMargin(double fraction) {
-  if (!(fraction >= 0.0 && fraction <= 1.0))
-    throw std::invalid_argument("RangeImagePreprocessor: mixed margin must be in [0, 1]");
-  mixed_margin_ = fraction;
+  RangeImageSettings s = settings_;
+  s.mixed_margin = fraction;
+  setSettings(s);
 }
 
 template <typename PointT>
 void RangeImagePreprocessor<PointT>::setSmoothingKernel(int size) {
-  if (size < 1 || size % 2 == 0)
-    throw std::invalid_argument("RangeImagePreprocessor: smoothing kernel must be odd and >= 1 [px]");
-  kernel_ = size;
+  RangeImageSettings s = settings_;
+  s.smoothing = size;
+  setSettings(s);
 }
 
 template <typename PointT>
-void RangeImagePreprocessor<PointT>::setAttitude(double roll, double pitch) {
-  rotation_ = (Eigen::AngleAxisf(static_cast<float>(pitch), Eigen::Vector3f::UnitY()) *
-               Eigen::AngleAxisf(static_cast<float>(roll), Eigen::Vector3f::UnitX()))
-                  .toRotationMatrix();
+void RangeImagePreprocessor<PointT>::setSensorMount(const SensorMount& mount) {
+  mount.validate();
+  mount_ = mount;
 }
 
 template <typename PointT>
@@ -71,7 +76,7 @@ void RangeImagePreprocessor<PointT>::applyFilter(PointCloud& output) {
       if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
         r[v * W + u] = std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
     }
-  for (const PixelRect& m : mask_rects_)
+  for (const PixelRect& m : settings_.masks)
     for (int v = std::max(0, m.row); v < std::min(H, m.row + m.height); ++v)
       for (int u = std::max(0, m.col); u < std::min(W, m.col + m.width); ++u)
         if (std::isfinite(r[v * W + u])) {
@@ -79,7 +84,8 @@ void RangeImagePreprocessor<PointT>::applyFilter(PointCloud& output) {
           ++num_masked_;
         }
 
-  auto jump = [this](float range) { return static_cast<float>(jump_abs_ + jump_rel_ * range); };
+  const double jump_abs = settings_.jump_absolute, jump_rel = settings_.jump_relative;
+  auto jump = [=](float range) { return static_cast<float>(jump_abs + jump_rel * range); };
   auto at = [&](const std::vector<float>& img, int u, int v) {
     return (u < 0 || v < 0 || u >= W || v >= H) ? nan : img[v * W + u];
   };
@@ -89,7 +95,7 @@ void RangeImagePreprocessor<PointT>::applyFilter(PointCloud& output) {
     for (int u = 0; u < W; ++u) {
       const float rc = r[v * W + u];
       if (!std::isfinite(rc)) continue;
-      const float j = jump(rc), margin = static_cast<float>(mixed_margin_) * j;
+      const float j = jump(rc), margin = static_cast<float>(settings_.mixed_margin) * j;
       auto between = [&](float a, float b) {
         if (!std::isfinite(a) || !std::isfinite(b) || std::abs(a - b) <= j) return false;
         const float lo = std::min(a, b), hi = std::max(a, b);
@@ -103,7 +109,7 @@ void RangeImagePreprocessor<PointT>::applyFilter(PointCloud& output) {
     }
   // Edge-preserving mean: only neighbours on the same surface (within the jump) take part.
   std::vector<float> smooth = clean;
-  const int k = kernel_ / 2;
+  const int k = settings_.smoothing / 2;
   if (k > 0)
     for (int v = 0; v < H; ++v)
       for (int u = 0; u < W; ++u) {
@@ -123,6 +129,7 @@ void RangeImagePreprocessor<PointT>::applyFilter(PointCloud& output) {
         smooth[v * W + u] = static_cast<float>(sum / n);
       }
 
+  const Eigen::Affine3f robot_from_sensor(mount_.robotFromSensor().matrix().cast<float>());
   output.points.resize(input_->size());
   output.width = input_->width;
   output.height = input_->height;
@@ -133,7 +140,7 @@ void RangeImagePreprocessor<PointT>::applyFilter(PointCloud& output) {
       p.x = p.y = p.z = nan;
     } else {
       const Eigen::Vector3f ray = Eigen::Vector3f(p.x, p.y, p.z) * (smooth[i] / r[i]);
-      const Eigen::Vector3f q = rotation_ * ray;
+      const Eigen::Vector3f q = robot_from_sensor * ray;
       p.x = q.x();
       p.y = q.y();
       p.z = q.z();

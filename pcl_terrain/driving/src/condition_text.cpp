@@ -1,11 +1,11 @@
-#include "condition_text.h"
+#include <pcl_terrain/driving/condition_text.h>
 
 #include <pcl_terrain/common/number_text.h>
 
 #include <regex>
 #include <stdexcept>
 
-namespace pcl_terrain::apps {
+namespace pcl_terrain {
 
 RdrCondition parseCondition(const std::string& text) {
   static const std::regex feature(R"(^\s*(not\s+|!\s*)?([a-z0-9_]+)\s*$)");
@@ -22,4 +22,4 @@ RdrCondition parseCondition(const std::string& text) {
                               "' is not 'feature', 'not feature' or 'number <|<=|>|>= value' (names: a-z, 0-9, _)");
 }
 
-}  // namespace pcl_terrain::apps
+}  // namespace pcl_terrain

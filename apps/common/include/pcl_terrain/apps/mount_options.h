@@ -1,0 +1,26 @@
+#pragma once
+/// \file mount_options.h
+/// \brief The sensor mount as every tool takes it: --sensor-height, --sensor-forward, --sensor-pitch,
+/// --sensor-roll, --sensor-yaw, with SensorMount's own defaults.
+
+#include <pcl_terrain/common/sensor_mount.h>
+
+#include <CLI/CLI.hpp>
+
+namespace pcl_terrain::apps {
+
+/// \brief The mount as typed: metres and degrees.
+struct MountOptions {
+  double height_m = SensorMount().height;    ///< \brief --sensor-height [m]
+  double forward_m = SensorMount().forward;  ///< \brief --sensor-forward [m]
+  double pitch_deg = 0.0;                    ///< \brief --sensor-pitch, positive looking down [deg]
+  double roll_deg = 0.0;                     ///< \brief --sensor-roll [deg]
+  double yaw_deg = 0.0;                      ///< \brief --sensor-yaw, positive looking left [deg]
+  /// \brief The mount in the library's units; throws std::invalid_argument naming the option.
+  SensorMount toMount() const;
+};
+
+/// \brief Registers the five mount options on app, bound to options, defaults shown.
+void addMountOptions(CLI::App& app, MountOptions& options);
+
+}  // namespace pcl_terrain::apps

@@ -1,0 +1,33 @@
+#include <pcl_terrain/apps/mount_options.h>
+
+#include <pcl_terrain/common/angles.h>
+
+#include <stdexcept>
+
+namespace pcl_terrain::apps {
+
+void addMountOptions(CLI::App& app, MountOptions& o) {
+  app.add_option("--sensor-height", o.height_m, "Sensor height above the robot's floor [m]")->capture_default_str();
+  app.add_option("--sensor-forward", o.forward_m, "Sensor ahead of the robot's reference point [m]")
+      ->capture_default_str();
+  app.add_option("--sensor-pitch", o.pitch_deg, "Sensor pitch, positive looking down [deg]")->capture_default_str();
+  app.add_option("--sensor-roll", o.roll_deg, "Sensor roll, positive left side down [deg]")->capture_default_str();
+  app.add_option("--sensor-yaw", o.yaw_deg, "Sensor yaw, positive looking left [deg]")->capture_default_str();
+}
+
+SensorMount MountOptions::toMount() const {
+  SensorMount m;
+  m.height = height_m;
+  m.forward = forward_m;
+  m.pitch = deg2rad(pitch_deg);
+  m.roll = deg2rad(roll_deg);
+  m.yaw = deg2rad(yaw_deg);
+  try {
+    m.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--sensor-*: ") + e.what());
+  }
+  return m;
+}
+
+}  // namespace pcl_terrain::apps

@@ -1,0 +1,115 @@
+#include <pcl_terrain/apps/tool_shell.h>
+
+#include <pcl_terrain/common/json_lines.h>
+#include <pcl_terrain/common/version.h>
+
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+
+namespace pcl_terrain::apps {
+
+ToolShell::ToolShell(std::string name, const std::string& description, std::string schema)
+    : app_(description, name), name_(std::move(name)), schema_(std::move(schema)) {
+  app_.set_version_flag("--version", name_ + " " + PCL_TERRAIN_VERSION, "Print the version and exit");
+}
+
+void ToolShell::addJsonFlag(const std::string& help) {
+  app_.add_flag("--json", json_, "JSON Lines on stdout: " + help + "; a failed input is {\"file\", \"status\": "
+                                 "\"error\", \"error\"}");
+}
+
+void ToolShell::addQuietFlag() {
+  app_.add_flag("-q,--quiet", quiet_, "No progress bar and no summary lines (results and failures still print)");
+}
+
+void ToolShell::addBatchOptions() {
+  app_.add_option("--threads", threads_, "Inputs processed in parallel (results identical to one thread, printed "
+                                         "in input order)")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 256u));
+  app_.add_option("--shard", shard_text_,
+                  "Take every N-th input starting at the k-th (0-based), as k/N, for job arrays (Slurm: "
+                  "--shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT)");
+}
+
+std::optional<int> ToolShell::parse(int argc, char** argv) {
+  try {
+    app_.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app_.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app_.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app_.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app_.exit(e);
+    return 2;  // CLI11 has its own codes; every pcl_terrain tool says 2 for a usage error
+  }
+  if (!shard_text_.empty()) {
+    try {
+      shard_spec_ = io::parseShard(shard_text_);
+    } catch (const std::invalid_argument& e) {
+      return usageError(std::string("--shard: ") + e.what());
+    }
+  }
+  return std::nullopt;
+}
+
+int ToolShell::usageError(const std::string& message) const {
+  std::cerr << name_ << ": " << message << "\nRun with --help for the options.\n";
+  return 2;
+}
+
+void ToolShell::note(const std::string& message) const { std::cerr << name_ << ": " << message << "\n"; }
+
+nlohmann::json ToolShell::record() const { return io::newRecord(schema_); }
+
+void ToolShell::emit(const nlohmann::json& record) const { std::cout << io::toJsonLine(record) << "\n"; }
+
+void ToolShell::reportFailure(const std::string& file, const std::string& error) {
+  failed_ = true;
+  if (json_) emit(io::failureRecord(schema_, file, error));
+  else std::cerr << name_ << ": " << file << ": " << error << "\n";
+}
+
+bool ToolShell::reportInputErrors(const io::InputList& list) {
+  for (const auto& [arg, reason] : list.errors) reportFailure(arg, reason);
+  return !list.errors.empty();
+}
+
+std::unique_ptr<ProgressBar> ToolShell::progress(std::size_t total) const {
+  return std::make_unique<ProgressBar>(total, !quiet_);
+}
+
+std::string inputStem(const std::string& path) {
+  std::string name = std::filesystem::path(path).filename().string();
+  for (const char* ext : {".pcd.bin", ".pcd", ".ply", ".bin", ".npy", ".png", ".jpg", ".jpeg"}) {
+    const std::string e(ext);
+    if (name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0) return name.substr(0, name.size() - e.size());
+  }
+  const auto dot = name.rfind('.');
+  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+std::string OutputNames::claim(const std::string& path) {
+  const std::string stem = inputStem(path);
+  for (int n = ++seen_[stem];; n = ++seen_[stem]) {
+    const std::string name = n == 1 ? stem : stem + "_" + std::to_string(n);
+    // "scan_2" may itself be an input's stem: take it only if nobody has it yet.
+    if (n == 1 || seen_.emplace(name, 1).second) return name;
+  }
+}
+
+int runGuarded(const std::string& tool, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    std::cerr << tool << ": internal error: " << e.what() << "\n";
+  } catch (...) {
+    std::cerr << tool << ": internal error (unknown exception)\n";
+  }
+  return 1;
+}
+
+}  // namespace pcl_terrain::apps

@@ -1,0 +1,27 @@
+#pragma once
+/// \file status.h
+/// \brief The one status every compute path of the library reports with its result.
+///
+/// Error style of the whole library: compute paths never throw on bad data; they return false (or
+/// a result whose status is not Ok) with a reason and say it once through PCL_ERROR. Exceptions
+/// (std::invalid_argument naming the setting) are only for impossible settings, thrown by the
+/// settings struct's validate() and by constructors and setters that call it.
+
+#include <optional>
+#include <string>
+
+namespace pcl_terrain {
+
+/// \brief Whether a compute call produced a result.
+enum class Status {
+  Ok,                ///< a result was produced
+  InsufficientData,  ///< the input is well formed but holds too little to decide (too few points, no grid)
+  Error              ///< the input could not be processed (no cloud, unreadable, impossible data)
+};
+
+/// \brief "ok", "insufficient_data" or "error", the spelling of every JSON output.
+const char* toString(Status status);
+/// \brief Parses a name written by toString(Status); nullopt if unknown.
+std::optional<Status> statusFromString(const std::string& name);
+
+}  // namespace pcl_terrain
