@@ -65,6 +65,7 @@ int runClassify(int argc, char** argv) {
   ClassifyJob job;
   try {
     settings.classifier = toParameters(classifier_options, mount_options.toMount());
+    settings.input_frame = mount_options.frame();
     settings.kernel = parseKernel(kernel_name);
     if (!roi.empty()) settings.region = RobotRegion{roi[0], roi[1], roi[2], roi[3]};
     settings.validate();  // the library's one check, naming the value

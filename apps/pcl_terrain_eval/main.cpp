@@ -77,7 +77,7 @@ int runEval(int argc, char** argv) {
   for (double r : resolutions)
     if (!(r > 0 && r < 90)) return shell.usageError("angle resolution " + std::to_string(r) + " deg outside (0, 90)");
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
-  std::vector<std::string> errors;
+  std::vector<InputError> errors;
   std::vector<Record> records;
   for (const auto& m : manifests) {
     auto part = readManifest(m, errors);
@@ -106,7 +106,7 @@ int runEval(int argc, char** argv) {
       std::string error;
       progress->update(i + 1);
       if (!io::loadCloud(r.truth.path, *cloud, error)) {
-        errors.push_back(r.truth.path + ": cannot load the snapshot: " + error);
+        errors.push_back({r.truth.path, "cannot load the snapshot: " + error});
         continue;
       }
       const bool planetary = r.truth.scene == "regolith" || r.truth.scene == "rocks" || r.truth.scene == "crater_rim";
@@ -123,12 +123,13 @@ int runEval(int argc, char** argv) {
   // Every file through a temporary and a rename: an interrupted run never leaves half a report.
   const auto write = [&](const std::string& path, const std::string& text) {
     std::string error;
-    if (!io::writeTextAtomically(path, text, error)) errors.push_back(path + ": cannot write (" + error + ")");
+    if (!io::writeTextAtomically(path, text, error)) errors.push_back({path, "cannot write (" + error + ")"});
   };
   const std::string md = toMarkdown(report);
   if (!md_path.empty()) write(md_path, md);
   if (shell.json()) {
     nlohmann::json record = shell.record();
+    record["status"] = "ok";  // the failures, if any, came before as their own records
     record.update(report);
     shell.emit(record);
   } else if (md_path.empty()) {
@@ -136,8 +137,8 @@ int runEval(int argc, char** argv) {
   }
   if (!json_path.empty()) write(json_path, report.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   if (!csv_path.empty()) write(csv_path, toCsv(records, spec));
-  for (const auto& e : errors) shell.note(e);
-  return errors.empty() ? 0 : 1;
+  for (const auto& e : errors) shell.reportFailure(e.file, e.reason);
+  return shell.exitCode();
 }
 }  // namespace
 

@@ -12,11 +12,11 @@
 namespace pcl_terrain::apps {
 namespace fs = std::filesystem;
 
-std::vector<Record> readManifest(const std::string& path, std::vector<std::string>& errors) {
+std::vector<Record> readManifest(const std::string& path, std::vector<InputError>& errors) {
   std::vector<Record> out;
   std::string text, error;
   if (!io::readTextFile(path, text, error)) {
-    errors.push_back(path + ": cannot read manifest: " + error);
+    errors.push_back({path, "cannot read manifest: " + error});
     return out;
   }
   std::istringstream in(text);
@@ -24,7 +24,7 @@ std::vector<Record> readManifest(const std::string& path, std::vector<std::strin
   std::string line;
   for (std::size_t n = 1; std::getline(in, line); ++n) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = path + ":" + std::to_string(n) + ": ";
+    const std::string where = path + ":" + std::to_string(n);
     try {
       const auto j = nlohmann::json::parse(line);
       Record r;
@@ -50,16 +50,16 @@ std::vector<Record> readManifest(const std::string& path, std::vector<std::strin
       t.robot_frame = j.value("frame", "robot") == "robot";
       out.push_back(std::move(r));
     } catch (const std::exception& e) {
-      errors.push_back(where + e.what());
+      errors.push_back({where, e.what()});
     }
   }
   return out;
 }
 
-void readClassifierResults(const std::string& path, std::vector<Record>& records, std::vector<std::string>& errors) {
+void readClassifierResults(const std::string& path, std::vector<Record>& records, std::vector<InputError>& errors) {
   std::string text, error;
   if (!io::readTextFile(path, text, error)) {
-    errors.push_back(path + ": cannot read classifier results: " + error);
+    errors.push_back({path, "cannot read classifier results: " + error});
     return;
   }
   std::istringstream in(text);
@@ -69,7 +69,7 @@ void readClassifierResults(const std::string& path, std::vector<Record>& records
   std::string line;
   for (std::size_t n = 1; std::getline(in, line); ++n) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = path + ":" + std::to_string(n) + ": ";
+    const std::string where = path + ":" + std::to_string(n);
     try {
       const ClassificationRecord given = fromClassifyRecord(nlohmann::json::parse(line));
       const std::string& file = given.file;
@@ -91,11 +91,11 @@ void readClassifierResults(const std::string& path, std::vector<Record>& records
       p.error = given.error;
       records[index].predictions["given"] = p;
     } catch (const std::exception& e) {
-      errors.push_back(where + e.what());
+      errors.push_back({where, e.what()});
     }
   }
   for (const auto& r : records)
-    if (!r.predictions.count("given")) errors.push_back(r.truth.file + ": no classifier result");
+    if (!r.predictions.count("given")) errors.push_back({r.truth.file, "no classifier result"});
 }
 
 }  // namespace pcl_terrain::apps

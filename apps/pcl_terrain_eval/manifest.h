@@ -46,12 +46,17 @@ struct Record {
   std::map<std::string, Prediction> predictions;
 };
 
-/// Reads manifest lines; appends "manifest:LINE: reason" to errors for lines that do not parse.
-std::vector<Record> readManifest(const std::string& path, std::vector<std::string>& errors);
+/// A failed input: what (a file, or "file:LINE") and why.
+struct InputError {
+  std::string file, reason;
+};
+
+/// Reads manifest lines; appends {"manifest:LINE", reason} to errors for lines that do not parse.
+std::vector<Record> readManifest(const std::string& path, std::vector<InputError>& errors);
 
 /// Reads `pcl_terrain_classify --json` lines into records[*].predictions["given"], matching by file
 /// path (as given, or by the manifest's relative path as a suffix); errors name bad lines and
 /// snapshots without a result.
-void readClassifierResults(const std::string& path, std::vector<Record>& records, std::vector<std::string>& errors);
+void readClassifierResults(const std::string& path, std::vector<Record>& records, std::vector<InputError>& errors);
 
 }  // namespace pcl_terrain::apps

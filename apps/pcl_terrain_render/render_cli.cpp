@@ -56,6 +56,7 @@ std::optional<int> parseCommandLine(ToolShell& shell, int argc, char** argv, Ren
     r.width = size[0];
     r.height = size[1];
     r.parameters = toParameters(classifier, mount.toMount());  // validates, naming the bad value
+    r.input_frame = mount.frame();
   } catch (const std::invalid_argument& e) {
     return shell.usageError(e.what());
   }

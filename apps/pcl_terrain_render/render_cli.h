@@ -20,6 +20,7 @@ struct RenderRequest {
   bool verbose = false;              // time of every view on stdout
   int width = 1024, height = 640;    // [px]
   HoughClassifierParameters parameters;  // preset + overrides, validated
+  CloudFrame input_frame = CloudFrame::Sensor;
 };
 
 /// Registers the tool's options on shell and parses argv into request: nullopt to go on, else the

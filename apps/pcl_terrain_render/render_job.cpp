@@ -40,6 +40,7 @@ JobReport renderOne(const std::string& path, const std::string& stem, const Rend
 
   const auto t0 = Clock::now();
   HoughPlaneClassifier<pcl::PointXYZ> classifier(r.parameters);
+  classifier.setInputFrame(r.input_frame);
   classifier.setInputCloud(cloud);
   TerrainClassification result;
   classifier.classify(result);

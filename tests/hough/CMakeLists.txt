@@ -8,3 +8,9 @@ pcl_terrain_add_test(test_hough
     test_hough_plane_segmentation.cpp
   DEPENDS pcl_terrain::hough ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
   LABELS hough)
+
+# End to end on real LiDAR scans from ../shared/data (skipped when the folder is absent).
+pcl_terrain_add_test(test_real_data
+  SOURCES test_real_data.cpp
+  DEPENDS pcl_terrain::hough
+  LABELS hough real_data)

@@ -1,6 +1,6 @@
 // The stepfield pictures (seed 003) by content, not bytes: sizes, colours that mean something
-// counted against the data (unobserved cells, edge cells, blocks), the framed accumulator maximum,
-// and pcl_terrain_stepfield --png end to end on a synthetic stepfield.
+// counted against the data (unobserved cells, edge cells, blocks), the framed accumulator maximum.
+// The tool's --png end to end is in tests/tools/test_stepfield_tool.cpp.
 #include "stepfield_scene.h"
 
 #include <pcl_terrain/stepfield/grid_radon_segmenter.h>
@@ -15,13 +15,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <set>
-#include <sys/wait.h>
-#include <unistd.h>
 
 using namespace pcl_terrain;
 using namespace pcl_terrain::viz;
@@ -234,113 +230,3 @@ TEST(StepfieldViews, TooSmallOrEmptyInputsThrow) {
   const AccumulatorLayout L = accumulatorLayout(empty, o);
   EXPECT_TRUE(boundingBox(c, L.plot, palette::kWinnerCell).empty());
 }
-
-#ifdef PCL_TERRAIN_STEPFIELD_EXE
-namespace {
-struct ToolRun {
-  int code = -1;
-  std::string out, err;
-};
-ToolRun runTool(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / "pcl_terrain_test_stepfield_png" / std::to_string(::getpid());
-  fs::create_directories(dir);
-  const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
-  const int status = std::system((std::string(PCL_TERRAIN_STEPFIELD_EXE) + " " + args + " >" + out + " 2>" + err).c_str());
-  ToolRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  const auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-}  // namespace
-
-TEST(StepfieldTool, PngWritesTheFourPictures) {
-  const fs::path root = fs::temp_directory_path() / "pcl_terrain_test_stepfield_png" / ("run" + std::to_string(::getpid()));
-  fs::remove_all(root);
-  fs::create_directories(root);
-  pcl::io::savePCDFileBinary((root / "field.pcd").string(), *stepfield().cloud);
-  const ToolRun help = runTool("--help");
-  EXPECT_EQ(help.code, 0);
-  EXPECT_NE(help.out.find("--png"), std::string::npos);
-  const ToolRun r = runTool((root / "field.pcd").string() + " --json --png " + (root / "png").string());
-  ASSERT_EQ(r.code, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["status"], "ok");
-  ASSERT_EQ(j["png"].size(), 4u);
-  for (const char* view : {"heightfield", "edges", "accumulator", "blocks"}) {
-    const fs::path png = root / "png" / (std::string("field.") + view + ".png");
-    EXPECT_TRUE(fs::exists(png)) << png;
-    vtkSmartPointer<vtkImageData> img = readPng(png.string());
-    ASSERT_TRUE(img) << png;
-    int dims[3];
-    img->GetDimensions(dims);
-    EXPECT_GE(dims[0], 640) << view;
-    EXPECT_GE(dims[1], 400) << view;
-    const Canvas c = Canvas::fromImage(img);
-    EXPECT_GT(distinctColours(c), 10u) << view;
-    EXPECT_TRUE(j["png_ms"].contains(view)) << view;
-  }
-  // Same blocks as the library gives on the same cloud: the tool's top view shows them all.
-  EXPECT_EQ(j["blocks"].size(), stepfield().blocks.size());
-  for (const auto& e : fs::directory_iterator(root / "png"))
-    EXPECT_NE(e.path().filename().string()[0], '.') << "temporary left behind: " << e.path();
-}
-
-TEST(StepfieldTool, PngOfAnOrganisedSensorView) {
-  // A 176 x 144 SR-3000-like frame (45 deg down, 0.75 m up): the preprocessing path, a sparse field.
-  const fs::path root = fs::temp_directory_path() / "pcl_terrain_test_stepfield_png" / ("sensor" + std::to_string(::getpid()));
-  fs::remove_all(root);
-  fs::create_directories(root);
-  stepfield_test::Scene scene;
-  stepfield_test::Patch p;
-  p.grid = GridPose{30 * kDeg, 0.02, 0.05, 0.09};
-  stepfield_test::fillRandomHeights(p, 5);
-  scene.patches.push_back(p);
-  const auto cloud = stepfield_test::renderSensorView(scene, stepfield_test::SensorSetup(), 6);
-  ASSERT_TRUE(cloud.isOrganized());
-  pcl::io::savePCDFileBinary((root / "sensor.pcd").string(), cloud);
-  const ToolRun r = runTool((root / "sensor.pcd").string() + " --json --sensor-pitch 45 --sensor-height 0.75 --png " +
-                        (root / "png").string());
-  ASSERT_EQ(r.code, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["status"], "ok") << r.out;
-  EXPECT_EQ(j["png"].size(), 4u) << r.out;
-  for (const char* view : {"heightfield", "edges", "accumulator", "blocks"})
-    EXPECT_TRUE(readPng((root / "png" / (std::string("sensor.") + view + ".png")).string())) << view;
-}
-
-TEST(StepfieldTool, PngIntoAFileIsAnErrorNamingTheInput) {
-  const fs::path root = fs::temp_directory_path() / "pcl_terrain_test_stepfield_png" / ("bad" + std::to_string(::getpid()));
-  fs::remove_all(root);
-  fs::create_directories(root);
-  pcl::io::savePCDFileBinary((root / "field.pcd").string(), *stepfield().cloud);
-  std::ofstream(root / "not_a_dir") << "x";
-  const ToolRun r = runTool((root / "field.pcd").string() + " --png " + (root / "not_a_dir").string());
-  EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.err.find("field.pcd"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("--png"), std::string::npos) << r.err;
-}
-#endif
-
-#ifdef PCL_TERRAIN_STEPFIELD_EXE
-TEST(StepfieldTool, PngLeavesAWellFormedEmptyResultAlone) {
-  // No finite point: status insufficient_data and exit 0 as without --png, and no picture to draw.
-  const fs::path root = fs::temp_directory_path() / "pcl_terrain_test_stepfield_png" / ("nan" + std::to_string(::getpid()));
-  fs::remove_all(root);
-  fs::create_directories(root);
-  pcl::PointCloud<pcl::PointXYZ> nan(4, 1);
-  for (auto& p : nan) p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
-  nan.is_dense = false;
-  pcl::io::savePCDFileBinary((root / "nan.pcd").string(), nan);
-  const ToolRun r = runTool((root / "nan.pcd").string() + " --json --png " + (root / "png").string());
-  EXPECT_EQ(r.code, 0) << r.err;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["status"], "insufficient_data") << r.out;
-  EXPECT_EQ(j["error"], "no finite points") << r.out;
-  EXPECT_FALSE(j.contains("png")) << r.out;
-}
-#endif

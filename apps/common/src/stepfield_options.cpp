@@ -30,6 +30,7 @@ void addBlockExtractionOptions(CLI::App& app, BlockExtractionOptions& o) {
 BlockExtractionSettings toBlockExtractionSettings(const BlockExtractionOptions& o) {
   BlockExtractionSettings s = o.settings;
   s.mount = o.mount.toMount();
+  s.input_frame = o.mount.frame();
   s.theta_step = deg2rad(o.theta_step_deg);
   s.preprocess = !o.no_preprocess;
   for (const auto& m : o.masks) s.range_image.masks.push_back({m[0], m[1], m[2], m[3]});

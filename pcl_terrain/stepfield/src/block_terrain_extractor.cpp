@@ -45,7 +45,9 @@ BlockExtraction BlockTerrainExtractor::extract(const pcl::PointCloud<pcl::PointX
   const BlockExtractionSettings& s = settings_;
   // Into the robot frame, the floor at z = 0 (and cleaned first, for organised clouds).
   auto level = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  if (cloud->isOrganized() && s.preprocess) {
+  if (s.input_frame == CloudFrame::Robot) {
+    *level = *cloud;
+  } else if (cloud->isOrganized() && s.preprocess) {
     RangeImagePreprocessor<pcl::PointXYZ> pre;
     pre.setSettings(s.range_image);
     pre.setSensorMount(s.mount);

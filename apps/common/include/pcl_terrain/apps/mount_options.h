@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+
 namespace pcl_terrain::apps {
 
 /// \brief The mount as typed: metres and degrees.
@@ -16,11 +18,14 @@ struct MountOptions {
   double pitch_deg = 0.0;                    ///< \brief --sensor-pitch, positive looking down [deg]
   double roll_deg = 0.0;                     ///< \brief --sensor-roll [deg]
   double yaw_deg = 0.0;                      ///< \brief --sensor-yaw, positive looking left [deg]
+  std::string input_frame = "sensor";        ///< \brief --input-frame: sensor or robot
   /// \brief The mount in the library's units; throws std::invalid_argument naming the option.
   SensorMount toMount() const;
+  /// \brief The frame the input clouds are in.
+  CloudFrame frame() const { return input_frame == "robot" ? CloudFrame::Robot : CloudFrame::Sensor; }
 };
 
-/// \brief Registers the five mount options on app, bound to options, defaults shown.
+/// \brief Registers the five mount options and --input-frame on app, bound to options, defaults shown.
 void addMountOptions(CLI::App& app, MountOptions& options);
 
 }  // namespace pcl_terrain::apps

@@ -22,6 +22,7 @@ namespace pcl_terrain {
 /// \brief Settings of the frame -> blocks step (defaults: the seed's 6 mm heightfield, 90 mm blocks).
 struct BlockExtractionSettings {
   SensorMount mount;             ///< \brief where the sensor sits on the robot (common/sensor_mount.h)
+  CloudFrame input_frame = CloudFrame::Sensor;  ///< \brief Robot: the cloud is already levelled, floor at z = 0
   bool preprocess = true;        ///< \brief mask / mixed pixels / smoothing on organised clouds
   RangeImageSettings range_image;       ///< \brief the clean-up of organised clouds
   double heightfield_cell = 0.006;      ///< \brief heightfield cell [m]
@@ -57,8 +58,9 @@ struct BlockExtraction {
 ///
 /// Input: a cloud in the sensor frame (organised or not). Organised clouds go through
 /// RangeImagePreprocessor (which also puts them into the robot frame) when preprocess is set; others
-/// are only transformed by the mount into the robot frame (the floor at z = 0). Then
-/// GridRadonSegmenter, and BlockTerrainModel per grid.
+/// are only transformed by the mount into the robot frame (the floor at z = 0). A cloud given in the
+/// robot frame (input_frame) is used as it is: the clean-up works along the sensor's rays, which a
+/// levelled cloud no longer has. Then GridRadonSegmenter, and BlockTerrainModel per grid.
 class BlockTerrainExtractor {
  public:
   /// \brief Extractor with default settings.

@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-const std::string kMapTool = PCL_TERRAIN_MAP_TOOL;
+const std::string kMapTool = toolPath("pcl_terrain_map");
 constexpr double kCell = 0.09;  // [m] the samples' post width
 constexpr double kPi = 3.14159265358979323846;
 

@@ -1,9 +1,13 @@
 // The pcl_terrain_render tool end to end: exit codes, one line per bad file, atomic outputs,
-// the no-display message. Runs the built binary (PCL_TERRAIN_RENDER_EXE) through /bin/sh.
-#include "viz_test_scenes.h"
+// the no-display message, on a simulated floor.
+#include "tool_runner.h"
+
+#include <pcl_terrain/sim/scene_library.h>
+#include <pcl_terrain/sim/simulator.h>
 
 #include <pcl_terrain/viz/image_io.h>
 
+#include <pcl/common/io.h>
 #include <pcl/io/pcd_io.h>
 #include <vtkImageData.h>
 
@@ -11,50 +15,37 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct ToolRun {
-  int code = -1;
-  std::string out, err;
-};
+const std::string kRenderTool = pcl_terrain::test::toolPath("pcl_terrain_render");
 
-// env is prepended to the command, e.g. "env -u DISPLAY".
-ToolRun run(const std::string& args, const std::string& env = "") {
-  // Per process: ctest -j runs the cases of this file in parallel processes.
-  const fs::path dir = fs::temp_directory_path() / "pcl_terrain_test_render_app" / std::to_string(::getpid());
-  fs::create_directories(dir);
-  const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
-  const std::string cmd = env + " " + PCL_TERRAIN_RENDER_EXE + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  ToolRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  const auto slurp = [](const std::string& p) {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+// env: "-DISPLAY" removes DISPLAY, "DISPLAY=:7777" sets it.
+pcl_terrain::test::ToolRun runRender(const std::string& args, const std::string& env = "") {
+  pcl_terrain::test::RunOptions o;
+  if (env == "-DISPLAY") o.unset_env.push_back("DISPLAY");
+  else if (!env.empty()) o.set_env.push_back(env);
+  return pcl_terrain::test::runTool(kRenderTool, pcl_terrain::test::words(args), o);
 }
 
-class RenderApp : public ::testing::Test {
+class RenderTool : public ::testing::Test {
  protected:
   void SetUp() override {
     // Per process too: two test runs at once (two builds, or ctest -j) must not share a directory.
-    root_ = fs::temp_directory_path() / "pcl_terrain_test_render_app" / std::to_string(::getpid()) /
+    root_ = fs::temp_directory_path() / "pcl_terrain_test_render_tool" / std::to_string(::getpid()) /
             ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(root_);
     fs::create_directories(root_);
-    // A sensor-frame-equal robot-frame floor (the synthetic scenes are levelled): pitch 0 is right.
-    const auto cloud = pcl_terrain::viz::test::sceneCloud("floor");
+    // The simulator's SR-3000 over a floor, 0.5 m up and level: the tool's default mount is right.
+    const pcl_terrain::sim::Snapshot snap = pcl_terrain::sim::Simulator(pcl_terrain::sim::makeSensor("sr3000"))
+                                                .render(pcl_terrain::sim::makeScene("lab_floor", {{"background", "0"}}, 1), pcl_terrain::SensorMount(), {}, 2);
+    pcl::PointCloud<pcl::PointXYZ> cloud;
+    pcl::copyPointCloud(snap.sensor_cloud, cloud);
     pcl::io::savePCDFileBinary((root_ / "floor.pcd").string(), cloud);
     std::ofstream(root_ / "junk.pcd") << "not a point cloud\n";
   }
@@ -63,9 +54,9 @@ class RenderApp : public ::testing::Test {
   fs::path root_;
 };
 
-TEST_F(RenderApp, HelpListsEveryOption) {
-  const ToolRun r = run("--help");
-  EXPECT_EQ(r.code, 0);
+TEST_F(RenderTool, HelpListsEveryOption) {
+  const pcl_terrain::test::ToolRun r = runRender("--help");
+  EXPECT_EQ(r.exit_code, 0);
   for (const char* o : {"--all", "--histogram", "--volume", "--sorted", "--cloud", "--export-vti", "--export-csv",
                         "--classify", "--size", "--preset", "--angle-resolution", "--rho-x-range", "--rho-y-range",
                         "--d-min", "--d-max", "--d-resolution", "--tm", "--th", "--tn", "--tp", "--max-step",
@@ -73,20 +64,20 @@ TEST_F(RenderApp, HelpListsEveryOption) {
     EXPECT_NE(r.out.find(o), std::string::npos) << o;
 }
 
-TEST_F(RenderApp, UsageErrorsExitTwo) {
-  EXPECT_EQ(run(path("floor.pcd") + " --histogram").code, 2) << "no -o";
-  EXPECT_EQ(run(path("floor.pcd") + " -o " + path("out")).code, 2) << "nothing to write";
-  const ToolRun r = run(path("floor.pcd") + " --histogram --size 12x5 -o " + path("out"));
-  EXPECT_EQ(r.code, 2);
+TEST_F(RenderTool, UsageErrorsExitTwo) {
+  EXPECT_EQ(runRender(path("floor.pcd") + " --histogram").exit_code, 2) << "no -o";
+  EXPECT_EQ(runRender(path("floor.pcd") + " -o " + path("out")).exit_code, 2) << "nothing to write";
+  const pcl_terrain::test::ToolRun r = runRender(path("floor.pcd") + " --histogram --size 12x5 -o " + path("out"));
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
-  EXPECT_EQ(run(path("floor.pcd") + " --histogram --tm 3 -o " + path("out")).code, 2);
-  EXPECT_EQ(run(path("floor.pcd") + " --histogram --rho-x-range 5 -o " + path("out")).code, 2);
+  EXPECT_EQ(runRender(path("floor.pcd") + " --histogram --tm 3 -o " + path("out")).exit_code, 2);
+  EXPECT_EQ(runRender(path("floor.pcd") + " --histogram --rho-x-range 5 -o " + path("out")).exit_code, 2);
 }
 
-TEST_F(RenderApp, BadFileIsNamedOnceTheRestContinue) {
-  const ToolRun r = run(path("junk.pcd") + " " + path("floor.pcd") + " --histogram --sorted --cloud --export-csv "
-                    "--export-vti --classify --size 800x500 -o " + path("out"), "env -u DISPLAY");
-  EXPECT_EQ(r.code, 1) << r.err;
+TEST_F(RenderTool, BadFileIsNamedOnceTheRestContinue) {
+  const pcl_terrain::test::ToolRun r = runRender(path("junk.pcd") + " " + path("floor.pcd") + " --histogram --sorted --cloud --export-csv "
+                    "--export-vti --classify --size 800x500 -o " + path("out"), "-DISPLAY");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("junk.pcd"), std::string::npos) << r.err;
   for (const char* f : {"floor_histogram.png", "floor_sorted.png", "floor_cloud.png", "floor_hough.csv", "floor_hough.vti"})
@@ -102,10 +93,10 @@ TEST_F(RenderApp, BadFileIsNamedOnceTheRestContinue) {
     EXPECT_NE(e.path().filename().string().front(), '.') << e.path();
 }
 
-TEST_F(RenderApp, JsonLinesOnePerInputFailedOnesToo) {
-  const ToolRun r = run(path("junk.pcd") + " " + path("floor.pcd") + " --histogram --export-csv --json -o " +
-                        path("out"), "env -u DISPLAY");
-  EXPECT_EQ(r.code, 1);
+TEST_F(RenderTool, JsonLinesOnePerInputFailedOnesToo) {
+  const pcl_terrain::test::ToolRun r = runRender(path("junk.pcd") + " " + path("floor.pcd") + " --histogram --export-csv --json -o " +
+                        path("out"), "-DISPLAY");
+  EXPECT_EQ(r.exit_code, 1);
   ASSERT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2) << r.out;
   const std::string first = r.out.substr(0, r.out.find('\n')), second = r.out.substr(r.out.find('\n') + 1);
   const nlohmann::json failed = nlohmann::json::parse(first), ok = nlohmann::json::parse(second);
@@ -119,25 +110,25 @@ TEST_F(RenderApp, JsonLinesOnePerInputFailedOnesToo) {
   EXPECT_NE(second.find("floor_hough.csv"), std::string::npos) << second;
 }
 
-TEST_F(RenderApp, VolumeWithoutDisplaySaysSoAndExitsTwo) {
-  ToolRun r = run(path("floor.pcd") + " --volume -o " + path("out"), "env -u DISPLAY");
-  EXPECT_EQ(r.code, 2);
+TEST_F(RenderTool, VolumeWithoutDisplaySaysSoAndExitsTwo) {
+  pcl_terrain::test::ToolRun r = runRender(path("floor.pcd") + " --volume -o " + path("out"), "-DISPLAY");
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no X display: run under xvfb-run -a"), std::string::npos) << r.err;
   // With other views the display-free ones are still written.
-  r = run(path("floor.pcd") + " --all -o " + path("out"), "env -u DISPLAY");
-  EXPECT_EQ(r.code, 2);
+  r = runRender(path("floor.pcd") + " --all -o " + path("out"), "-DISPLAY");
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(fs::exists(root_ / "out" / "floor_histogram.png"));
   EXPECT_FALSE(fs::exists(root_ / "out" / "floor_volume.png"));
   // A DISPLAY that no server answers is the same message, not a crash.
-  r = run(path("floor.pcd") + " --volume -o " + path("out"), "env DISPLAY=:7777");
-  EXPECT_EQ(r.code, 2);
+  r = runRender(path("floor.pcd") + " --volume -o " + path("out"), "DISPLAY=:7777");
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no X display"), std::string::npos) << r.err;
 }
 
-TEST_F(RenderApp, AllViewsWithADisplay) {
+TEST_F(RenderTool, AllViewsWithADisplay) {
   if (!std::getenv("DISPLAY")) GTEST_SKIP() << "needs OpenGL: run under xvfb-run -a";
-  const ToolRun r = run(path("floor.pcd") + " --all --classify --size 640x480 -o " + path("out"));
-  ASSERT_EQ(r.code, 0) << r.err;
+  const pcl_terrain::test::ToolRun r = runRender(path("floor.pcd") + " --all --classify --size 640x480 -o " + path("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"floor_histogram.png", "floor_volume.png", "floor_sorted.png", "floor_cloud.png"})
     EXPECT_TRUE(fs::exists(root_ / "out" / f)) << f;
   EXPECT_NE(r.out.find("floor"), std::string::npos) << r.out;

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-const std::string kTool = PCL_TERRAIN_CLASSIFY_TOOL;
+const std::string kTool = toolPath("pcl_terrain_classify");
 
 std::string samplesDir() {
   const char* src = std::getenv("PCL_TERRAIN_SOURCE_DIR");

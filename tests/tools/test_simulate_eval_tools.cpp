@@ -1,35 +1,30 @@
 // pcl_terrain_simulate and pcl_terrain_eval end to end: outputs, exit codes, errors that name the item.
+#include "tool_runner.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct ToolRun {
+// stdout and stderr together: these tests look for a name in whichever the tool used.
+struct MergedRun {
   int code = -1;
-  std::string out;  // stdout and stderr together
+  std::string out;
 };
-
-ToolRun run(const std::string& args) {
-  ToolRun r;
-  const std::string cmd = args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+MergedRun runMerged(const std::string& command) {
+  const std::vector<std::string> w = pcl_terrain::test::words(command);
+  const pcl_terrain::test::ToolRun r =
+      pcl_terrain::test::runTool(w.front(), std::vector<std::string>(w.begin() + 1, w.end()));
+  return {r.exit_code, r.out + r.err};
 }
 
 fs::path tempDir(const std::string& name) {
@@ -39,12 +34,12 @@ fs::path tempDir(const std::string& name) {
   return d;
 }
 
-const std::string kSim = SIMULATE_EXE;
-const std::string kEval = EVAL_EXE;
+const std::string kSim = pcl_terrain::test::toolPath("pcl_terrain_simulate");
+const std::string kEval = pcl_terrain::test::toolPath("pcl_terrain_eval");
 
 TEST(SimCli, SingleSceneWritesPcdAndSidecar) {
   const fs::path d = tempDir("single");
-  const ToolRun r = run(kSim + " --scene ramp --param angle=20 --param distance=0.6 --sensor sr3000 --seed 7 -o " +
+  const MergedRun r = runMerged(kSim + " --scene ramp --param angle=20 --param distance=0.6 --sensor sr3000 --seed 7 -o " +
                     (d / "ramp.pcd").string());
   ASSERT_EQ(r.code, 0) << r.out;
   ASSERT_TRUE(fs::exists(d / "ramp.pcd"));
@@ -70,12 +65,12 @@ TEST(SimCli, BadInputNamesTheItemAndExits2) {
                         Case{"--scene ramp --param width=-1", "'width'"},
                         Case{"--scene ramp --param angle", "not name=value"},
                         Case{"--scene ramp --sensor-height -0.2", "height"}}) {
-    const ToolRun r = run(kSim + " " + c.args + o);
+    const MergedRun r = runMerged(kSim + " " + c.args + o);
     EXPECT_EQ(r.code, 2) << c.args << ": " << r.out;
     EXPECT_NE(r.out.find(c.message), std::string::npos) << c.args << ": " << r.out;
   }
   std::ofstream(d / "spec.json") << R"({"datasets":[{"name":"a","sensor":"usarsim_tof","scenes":[{"scene":"moon","count":2}]}]})";
-  const ToolRun r = run(kSim + " --dataset " + (d / "spec.json").string() + " -o " + (d / "out").string());
+  const MergedRun r = runMerged(kSim + " --dataset " + (d / "spec.json").string() + " -o " + (d / "out").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("unknown scene 'moon'"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(d / "out" / "manifest.jsonl"));  // validated before anything is written
@@ -86,7 +81,7 @@ TEST(SimCli, DatasetManifestAndEvaluationWithAMissingFile) {
   const fs::path d = tempDir("dataset");
   std::ofstream(d / "spec.json") << R"({"seed": 3, "datasets":[{"name":"p","sensor":"usarsim_tof",
       "scenes":[{"scene":"regolith","tag":"A","count":3},{"scene":"wall","tag":"W","count":2}]}]})";
-  const ToolRun r = run(kSim + " -q --dataset " + (d / "spec.json").string() + " -o " + (d / "out").string());
+  const MergedRun r = runMerged(kSim + " -q --dataset " + (d / "spec.json").string() + " -o " + (d / "out").string());
   ASSERT_EQ(r.code, 0) << r.out;
   std::ifstream in(d / "out" / "manifest.jsonl");
   std::string line;
@@ -105,7 +100,7 @@ TEST(SimCli, DatasetManifestAndEvaluationWithAMissingFile) {
     app << R"({"file":"p/gone.pcd","dataset":"p","scene":"regolith","class":"floor","passable":true})" << "\n"
         << "this is not json\n";
   }
-  const ToolRun e = run(kEval + " " + (d / "out" / "manifest.jsonl").string() + " --run --angle-resolution 15 --json-file " +
+  const MergedRun e = runMerged(kEval + " " + (d / "out" / "manifest.jsonl").string() + " --run --angle-resolution 15 --json-file " +
                     (d / "eval.json").string());
   EXPECT_EQ(e.code, 1) << e.out;
   EXPECT_NE(e.out.find("gone.pcd"), std::string::npos) << e.out;

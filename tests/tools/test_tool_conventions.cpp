@@ -1,0 +1,188 @@
+// The conventions every tool shares (apps/common/tool_shell.h), checked on each built tool:
+// --version, --help, exit 2 for a usage error, the one failure shape for bad inputs with the batch
+// going on, and the same output on every run and for any --threads.
+#include "tool_runner.h"
+
+#include <pcl_terrain/common/angles.h>
+#include <pcl_terrain/common/version.h>
+#include <pcl_terrain/sim/scene_library.h>
+#include <pcl_terrain/sim/simulator.h>
+
+#include <pcl/common/io.h>
+#include <pcl/io/pcd_io.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace pcl_terrain;
+using namespace pcl_terrain::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// What a tool needs around its inputs, and what it promises.
+struct ToolCase {
+  std::string tool;                      // binary name
+  std::string schema;                    // its records' "schema"
+  std::vector<std::string> options;      // what it needs besides inputs (placeholders {dir})
+  bool takes_cloud_inputs = true;        // positional point-cloud inputs
+  bool has_threads = false;              // --threads / --shard
+};
+
+std::vector<ToolCase> cases() {
+  return {{"pcl_terrain_classify", "classify/1", {"--sensor-pitch", "20"}, true, true},
+          {"pcl_terrain_stepfield", "stepfield/1", {"--sensor-height", "0.75", "--sensor-pitch", "40"}, true, true},
+          {"pcl_terrain_map", "map/1", {"--sensor-height", "0.75", "--sensor-pitch", "40"}, true, false},
+          {"pcl_terrain_render", "render/1", {"--histogram", "--export-csv", "-o", "{dir}/views"}, true, false},
+          {"pcl_terrain_simulate", "simulate/1", {"--scene", "lab_floor", "-o", "{dir}/sim.pcd"}, false, false},
+          {"pcl_terrain_eval", "eval/1", {"--run", "--angle-resolution", "45"}, false, false}};
+}
+
+std::vector<std::string> expand(std::vector<std::string> args, const std::string& dir) {
+  for (std::string& a : args)
+    if (a.rfind("{dir}", 0) == 0) a = dir + a.substr(5);
+  return args;
+}
+
+// Records without the fields that measure time, for comparing runs.
+nlohmann::json withoutTimes(nlohmann::json j) {
+  if (j.is_object()) {
+    nlohmann::json out = nlohmann::json::object();
+    for (auto& [key, value] : j.items()) {
+      const bool time = key == "ms" || (key.size() > 3 && key.compare(key.size() - 3, 3, "_ms") == 0);
+      if (!time) out[key] = withoutTimes(value);
+    }
+    return out;
+  } else if (j.is_array()) {
+    for (auto& v : j) v = withoutTimes(v);
+  }
+  return j;
+}
+
+class ToolConventions : public ::testing::TestWithParam<ToolCase> {
+ protected:
+  void SetUp() override {
+    if (toolPath(GetParam().tool).empty()) GTEST_SKIP() << GetParam().tool << " is not built";
+    tool_ = toolPath(GetParam().tool);
+    dir_ = makeTempDir("conventions");
+    // A level SR-3000 0.5 m over a floor with a post field ahead: every cloud tool has work to do.
+    SensorMount mount;
+    mount.height = 0.75;
+    mount.pitch = deg2rad(40.0);
+    const sim::Snapshot snap = sim::Simulator(sim::makeSensor("sr3000"))
+                                   .render(sim::makeScene("stepfield", {{"distance", "0.3"}}, 3), mount, {}, 4);
+    pcl::PointCloud<pcl::PointXYZ> cloud;
+    pcl::copyPointCloud(snap.sensor_cloud, cloud);
+    pcl::io::savePCDFileBinary(path("a.pcd"), cloud);
+    pcl::io::savePCDFileBinary(path("b.pcd"), cloud);
+    std::ofstream(path("garbage.pcd")) << "this is not a point cloud\n";
+  }
+  void TearDown() override {
+    if (!dir_.empty()) fs::remove_all(dir_);
+  }
+  std::string path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
+  // The tool's options plus the given inputs (or, for tools without cloud inputs, their own).
+  std::vector<std::string> args(const std::vector<std::string>& inputs, const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> a = expand(GetParam().options, dir_);
+    if (GetParam().tool == "pcl_terrain_eval") a.push_back(manifest(inputs));
+    else if (GetParam().takes_cloud_inputs) a.insert(a.end(), inputs.begin(), inputs.end());
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  }
+  // A manifest naming the inputs as snapshots (floor truth; eval only needs them to load).
+  std::string manifest(const std::vector<std::string>& inputs) {
+    std::ofstream m(path("manifest.jsonl"));
+    for (const std::string& f : inputs)
+      m << nlohmann::json{{"file", f},         {"dataset", "d"},      {"scene", "stepfield"}, {"class", "obstacle"},
+                          {"passable", false}, {"frame", "sensor"},   {"sensor_height_m", 0.75},
+                          {"pitch_deg", 40.0}, {"sensor", "sr3000"}}
+               .dump()
+        << "\n";
+    return path("manifest.jsonl");
+  }
+  std::string tool_, dir_;
+};
+
+TEST_P(ToolConventions, VersionPrintsTheProjectVersion) {
+  const ToolRun r = runTool(tool_, {"--version"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, GetParam().tool + " " + PCL_TERRAIN_VERSION + "\n");
+}
+
+TEST_P(ToolConventions, HelpListsTheSharedOptions) {
+  const ToolRun r = runTool(tool_, {"--help"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for (const char* option : {"--help", "--version", "--json", "--quiet"}) EXPECT_NE(r.out.find(option), std::string::npos) << option;
+  if (GetParam().has_threads)
+    for (const char* option : {"--threads", "--shard"}) EXPECT_NE(r.out.find(option), std::string::npos) << option;
+}
+
+TEST_P(ToolConventions, UsageErrorsExitTwoAndPointToHelp) {
+  const ToolRun r = runTool(tool_, args({path("a.pcd")}, {"--no-such-option"}));
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.err.find("--help"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST_P(ToolConventions, BadInputsGetTheOneFailureShapeAndTheBatchGoesOn) {
+  if (GetParam().tool == "pcl_terrain_simulate") {
+    // Its input is a scene, not a file: a destination it cannot write is its bad input.
+    const std::string inside_a_file = path("garbage.pcd") + "/x.pcd";
+    const ToolRun r = runTool(tool_, {"--scene", "lab_floor", "-o", inside_a_file, "--json"});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    const auto lines = r.jsonLines();
+    ASSERT_EQ(lines.size(), 1u) << r.out;
+    EXPECT_EQ(lines[0]["schema"], "simulate/1");
+    EXPECT_EQ(lines[0]["status"], "error");
+    EXPECT_EQ(lines[0]["file"], inside_a_file);
+    EXPECT_NE(lines[0]["error"].get<std::string>().find("Not a directory"), std::string::npos) << r.out;
+    return;
+  }
+  const ToolRun r = runTool(tool_, args({path("missing.pcd"), path("garbage.pcd"), path("a.pcd")}, {"--json"}));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  std::size_t failures = 0, others = 0;
+  for (const nlohmann::json& j : r.jsonLines()) {
+    EXPECT_EQ(j["schema"], GetParam().schema) << j;
+    if (j["status"] == "error") {
+      ++failures;
+      ASSERT_TRUE(j.contains("file") && j["file"].is_string()) << j;
+      ASSERT_TRUE(j.contains("error") && j["error"].is_string() && !j["error"].get<std::string>().empty()) << j;
+      const std::string file = j["file"];
+      EXPECT_TRUE(file.find("missing.pcd") != std::string::npos || file.find("garbage.pcd") != std::string::npos) << j;
+    } else {
+      ++others;
+    }
+  }
+  EXPECT_EQ(failures, 2u) << r.out;
+  EXPECT_GE(others, 1u) << "the good input is still processed: " << r.out;
+}
+
+TEST_P(ToolConventions, SameOutputOnEveryRunAndForAnyThreads) {
+  const std::vector<std::string> inputs{path("a.pcd"), path("b.pcd")};
+  std::vector<nlohmann::json> runs;
+  std::vector<std::vector<std::string>> variants{args(inputs, {"--json"}), args(inputs, {"--json"})};
+  if (GetParam().has_threads) variants.push_back(args(inputs, {"--json", "--threads", "2"}));
+  for (const auto& a : variants) {
+    const ToolRun r = runTool(tool_, a);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    nlohmann::json all = nlohmann::json::array();
+    for (const nlohmann::json& j : r.jsonLines()) all.push_back(withoutTimes(j));
+    ASSERT_FALSE(all.empty()) << r.out;
+    runs.push_back(all);
+  }
+  for (std::size_t i = 1; i < runs.size(); ++i) EXPECT_EQ(runs[i], runs[0]) << "run " << i;
+}
+
+std::string caseName(const ::testing::TestParamInfo<ToolCase>& info) { return info.param.tool; }
+
+}  // namespace
+
+// Names the case in ctest's list instead of its bytes.
+namespace {
+void PrintTo(const ToolCase& c, std::ostream* os) { *os << c.tool; }
+
+INSTANTIATE_TEST_SUITE_P(EveryTool, ToolConventions, ::testing::ValuesIn(cases()), caseName);
+
+}  // namespace
