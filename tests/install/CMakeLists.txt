@@ -10,6 +10,7 @@ add_test(NAME install_and_build_downstream
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
     -DDOWNSTREAM_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/downstream
+    -DSAMPLES=${PROJECT_SOURCE_DIR}/samples
     -DWITH_DRIVING=$<IF:$<TARGET_EXISTS:pcl_terrain_driving>,ON,OFF>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
 set_tests_properties(install_and_build_downstream PROPERTIES LABELS install TIMEOUT 600)
