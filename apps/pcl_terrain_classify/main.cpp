@@ -92,27 +92,11 @@ int runClassify(int argc, char** argv) {
   std::vector<std::string> stems;
   for (const std::string& f : files) stems.push_back(names.claim(f));
 
-  std::vector<FileOutcome> outcomes(files.size());
-  const auto progress = shell.progress(files.size());
-  runOrdered(
-      files.size(), shell.threads(),
-      [&](std::size_t i) {
-        outcomes[i] = classifyFile(files[i], stems[i], job);
-        return shell.json() ? io::toJsonLine(toJson(outcomes[i], settings.classifier.mount)) : toLine(outcomes[i]);
-      },
-      [&](std::size_t i, const std::string& line) {
-        progress->clear();
-        if (outcomes[i].result.status == Status::Error) {
-          shell.markFailed();
-          (shell.json() ? std::cout : std::cerr) << (shell.json() ? "" : std::string(kTool) + ": ") << line << "\n";
-        } else {
-          std::cout << line << "\n";
-        }
-        outcomes[i] = FileOutcome();  // printed: release it
-      },
-      [&](std::size_t done) { progress->update(done); });
-  progress->clear();
-  std::cout.flush();
+  runBatch(shell, files.size(), [&](std::size_t i) {
+    const FileOutcome outcome = classifyFile(files[i], stems[i], job);
+    return BatchLine{shell.json() ? io::toJsonLine(toJson(outcome, settings.classifier.mount)) : toLine(outcome),
+                     outcome.result.status == Status::Error};
+  });
   return shell.exitCode();
 }
 }  // namespace

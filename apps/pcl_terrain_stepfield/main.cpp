@@ -76,35 +76,20 @@ int runStepfieldTool(int argc, char** argv) {
   OutputNames names;  // fixed in input order, so pictures never overwrite each other and runs agree
   std::vector<std::string> stems;
   for (const std::string& f : files) stems.push_back(names.claim(f));
-  std::vector<Status> statuses(files.size());
-  const auto progress = shell.progress(files.size());
-  runOrdered(
-      files.size(), shell.threads(),
-      [&](std::size_t i) {
-        StepfieldOutcome o = runStepfield(files[i], job);
+  runBatch(shell, files.size(), [&](std::size_t i) {
+    StepfieldOutcome o = runStepfield(files[i], job);
 #ifdef PCL_TERRAIN_STEPFIELD_PNG
-        std::string reason;
-        if (!png_dir.empty() && o.status != Status::Error && !writeStepfieldPngs(o, job, png_dir, stems[i], reason)) {
-          o.status = Status::Error;
-          o.error = "--png: " + reason;
-        }
+    std::string reason;
+    if (!png_dir.empty() && o.status != Status::Error && !writeStepfieldPngs(o, job, png_dir, stems[i], reason)) {
+      o.status = Status::Error;
+      o.error = "--png: " + reason;
+    }
 #endif
-        statuses[i] = o.status;
-        if (!shell.json()) return toLine(o, job);
-        nlohmann::json record = shell.record();
-        fillJson(record, o, job);
-        return io::toJsonLine(record);
-      },
-      [&](std::size_t i, const std::string& line) {
-        progress->clear();
-        const bool error = statuses[i] == Status::Error;
-        if (error) shell.markFailed();
-        if (error && !shell.json()) std::cerr << kTool << ": " << line << "\n";
-        else std::cout << line << "\n";
-      },
-      [&](std::size_t done) { progress->update(done); });
-  progress->clear();
-  std::cout.flush();
+    if (!shell.json()) return BatchLine{toLine(o, job), o.status == Status::Error};
+    nlohmann::json record = shell.record();
+    fillJson(record, o, job);
+    return BatchLine{io::toJsonLine(record), o.status == Status::Error};
+  });
   return shell.exitCode();
 }
 }  // namespace

@@ -1,5 +1,9 @@
 #include "pcl_terrain/apps/batch_runner.h"
 
+#include "pcl_terrain/apps/tool_shell.h"
+
+#include <iostream>
+
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
@@ -47,6 +51,27 @@ void runOrdered(std::size_t count, unsigned threads, const std::function<std::st
     if (done) done(finished_now);
   }
   for (auto& t : pool) t.join();
+}
+
+void runBatch(ToolShell& shell, std::size_t count, const std::function<BatchLine(std::size_t)>& work) {
+  std::vector<char> failed(count, 0);
+  const auto progress = shell.progress(count);
+  runOrdered(
+      count, shell.threads(),
+      [&](std::size_t i) {
+        BatchLine line = work(i);
+        failed[i] = line.failed ? 1 : 0;
+        return std::move(line.text);
+      },
+      [&](std::size_t i, const std::string& text) {
+        progress->clear();
+        if (failed[i]) shell.markFailed();
+        if (failed[i] && !shell.json()) std::cerr << shell.name() << ": " << text << "\n";
+        else std::cout << text << "\n";
+      },
+      [&](std::size_t done) { progress->update(done); });
+  progress->clear();
+  std::cout.flush();
 }
 
 }  // namespace pcl_terrain::apps

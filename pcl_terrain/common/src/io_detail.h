@@ -33,6 +33,10 @@ bool regularFileSize(const std::string& path, std::uint64_t& size, std::string& 
 /// \brief Reads up to \a max_bytes from the start of a file.
 bool readPrefix(const std::string& path, std::size_t max_bytes, std::string& bytes, std::string& error);
 
+/// \brief The first step of every reader: a regular, non-empty file; its size and first \a max_bytes.
+bool readHeaderPrefix(const std::string& path, std::size_t max_bytes, std::uint64_t& file_size, std::string& prefix,
+                      std::string& error);
+
 /// \brief Copies x, y, z (float32 or float64) out of a PCL blob, keeping width and height.
 bool blobToXYZ(const pcl::PCLPointCloud2& blob, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
 

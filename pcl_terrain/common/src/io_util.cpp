@@ -36,6 +36,16 @@ bool regularFileSize(const std::string& path, std::uint64_t& size, std::string& 
   return true;
 }
 
+bool readHeaderPrefix(const std::string& path, std::size_t max_bytes, std::uint64_t& file_size, std::string& prefix,
+                      std::string& error) {
+  if (!regularFileSize(path, file_size, error)) return false;
+  if (file_size == 0) {
+    error = "empty file";
+    return false;
+  }
+  return readPrefix(path, max_bytes, prefix, error);
+}
+
 bool readPrefix(const std::string& path, std::size_t max_bytes, std::string& bytes, std::string& error) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {

@@ -87,13 +87,8 @@ bool parseDict(const std::string& dict, NpyArray& a, std::string& error) {
 
 bool readNpyHeader(const std::string& path, NpyArray& a, std::string& error) {
   std::uint64_t file_size = 0;
-  if (!regularFileSize(path, file_size, error)) return false;
-  if (file_size == 0) {
-    error = "empty file";
-    return false;
-  }
   std::string prefix;
-  if (!readPrefix(path, 12 + kMaxNpyHeader, prefix, error)) return false;
+  if (!readHeaderPrefix(path, 12 + kMaxNpyHeader, file_size, prefix, error)) return false;
   if (prefix.size() < 10 || prefix.compare(0, 6, "\x93NUMPY") != 0) {
     error = "not a .npy file (bad magic)";
     return false;

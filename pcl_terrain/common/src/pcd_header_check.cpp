@@ -129,13 +129,8 @@ bool checkDataSize(const PcdHeader& h, const std::string& prefix, std::size_t da
 bool parsePcdHeader(const std::string& path, PcdHeader& h, std::string& error) {
   h = PcdHeader();
   std::uint64_t file_size = 0;
-  if (!regularFileSize(path, file_size, error)) return false;
-  if (file_size == 0) {
-    error = "empty file";
-    return false;
-  }
   std::string prefix;
-  if (!readPrefix(path, kMaxHeaderBytes, prefix, error)) return false;
+  if (!readHeaderPrefix(path, kMaxHeaderBytes, file_size, prefix, error)) return false;
 
   std::map<std::string, std::vector<std::string>> keys;
   std::size_t pos = 0;

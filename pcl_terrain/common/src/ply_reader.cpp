@@ -37,13 +37,8 @@ struct PlyElement {
 
 bool checkPlyHeader(const std::string& path, std::uint64_t& vertices, std::string& error) {
   std::uint64_t file_size = 0;
-  if (!regularFileSize(path, file_size, error)) return false;
-  if (file_size == 0) {
-    error = "empty file";
-    return false;
-  }
   std::string prefix;
-  if (!readPrefix(path, kMaxPlyHeader, prefix, error)) return false;
+  if (!readHeaderPrefix(path, kMaxPlyHeader, file_size, prefix, error)) return false;
   if (prefix.compare(0, 4, "ply\n") != 0 && prefix.compare(0, 5, "ply\r\n") != 0) {
     error = "not a PLY file (bad magic)";
     return false;

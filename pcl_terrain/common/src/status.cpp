@@ -1,14 +1,14 @@
 #include "pcl_terrain/common/status.h"
 
+#include <cstddef>
+#include <iterator>
+
 namespace pcl_terrain {
 
 const char* toString(Status status) {
-  switch (status) {
-    case Status::Ok: return "ok";
-    case Status::InsufficientData: return "insufficient_data";
-    case Status::Error: return "error";
-  }
-  return "error";
+  static constexpr const char* kNames[] = {"ok", "insufficient_data", "error"};  // in enum order
+  const auto i = static_cast<std::size_t>(status);
+  return i < std::size(kNames) ? kNames[i] : "error";
 }
 
 std::optional<Status> statusFromString(const std::string& name) {

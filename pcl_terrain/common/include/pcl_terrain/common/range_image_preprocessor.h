@@ -88,6 +88,14 @@ class RangeImagePreprocessor : public pcl::Filter<PointT> {
   void applyFilter(PointCloud& output) override;
 
  private:
+  /// \brief Applies edit to a copy of the settings, then setSettings() (validated).
+  template <typename Edit>
+  void editSettings(const Edit& edit) {
+    RangeImageSettings s = settings_;
+    edit(s);
+    setSettings(s);
+  }
+
   RangeImageSettings settings_;
   SensorMount mount_;
   std::size_t num_mixed_ = 0, num_masked_ = 0;

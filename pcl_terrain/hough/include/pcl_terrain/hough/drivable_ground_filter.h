@@ -50,7 +50,6 @@ class DrivableGroundFilter : public pcl::FilterIndices<PointT> {
  protected:
   using pcl::FilterIndices<PointT>::input_;
   using pcl::FilterIndices<PointT>::indices_;
-  using pcl::FilterIndices<PointT>::fake_indices_;
   using pcl::FilterIndices<PointT>::negative_;
   using pcl::FilterIndices<PointT>::extract_removed_indices_;
   using pcl::FilterIndices<PointT>::removed_indices_;

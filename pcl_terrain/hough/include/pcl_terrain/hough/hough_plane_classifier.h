@@ -111,13 +111,19 @@ class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
  protected:
   using pcl::PCLBase<PointT>::input_;
   using pcl::PCLBase<PointT>::indices_;
-  using pcl::PCLBase<PointT>::fake_indices_;
   using pcl::PCLBase<PointT>::initCompute;
   using pcl::PCLBase<PointT>::deinitCompute;
   /// \brief Class name used in messages.
   const std::string& getClassName() const { return class_name_; }
 
  private:
+  /// \brief Applies edit to a copy of the parameters, then setParameters() (validated, space rebuilt).
+  template <typename Edit>
+  void editParameters(const Edit& edit) {
+    HoughClassifierParameters p = parameters_;
+    edit(p);
+    setParameters(p);
+  }
   /// \brief Recomputes voting_from_input_ from the mount and the input frame.
   void updateVotingTransform();
 

@@ -42,7 +42,6 @@ class HoughPlaneSegmentation : public pcl::PCLBase<PointT> {
  protected:
   using pcl::PCLBase<PointT>::input_;
   using pcl::PCLBase<PointT>::indices_;
-  using pcl::PCLBase<PointT>::fake_indices_;
   using pcl::PCLBase<PointT>::initCompute;
   using pcl::PCLBase<PointT>::deinitCompute;
 

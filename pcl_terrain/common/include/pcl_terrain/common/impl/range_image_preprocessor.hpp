@@ -22,31 +22,25 @@ void RangeImagePreprocessor<PointT>::setSettings(const RangeImageSettings& setti
 
 template <typename PointT>
 void RangeImagePreprocessor<PointT>::addMaskRegion(const PixelRect& rect) {
-  RangeImageSettings s = settings_;
-  s.masks.push_back(rect);
-  setSettings(s);
+  editSettings([&](RangeImageSettings& s) { s.masks.push_back(rect); });
 }
 
 template <typename PointT>
 void RangeImagePreprocessor<PointT>::setJumpThreshold(double absolute, double relative) {
-  RangeImageSettings s = settings_;
-  s.jump_absolute = absolute;
-  s.jump_relative = relative;
-  setSettings(s);
+  editSettings([&](RangeImageSettings& s) {
+    s.jump_absolute = absolute;
+    s.jump_relative = relative;
+  });
 }
 
 template <typename PointT>
 void RangeImagePreprocessor<PointT>::setMixedMargin(double fraction) {
-  RangeImageSettings s = settings_;
-  s.mixed_margin = fraction;
-  setSettings(s);
+  editSettings([&](RangeImageSettings& s) { s.mixed_margin = fraction; });
 }
 
 template <typename PointT>
 void RangeImagePreprocessor<PointT>::setSmoothingKernel(int size) {
-  RangeImageSettings s = settings_;
-  s.smoothing = size;
-  setSettings(s);
+  editSettings([&](RangeImageSettings& s) { s.smoothing = size; });
 }
 
 template <typename PointT>

@@ -27,7 +27,7 @@ void DrivableGroundFilter<PointT>::applyFilter(pcl::Indices& indices) {
   if (removed_indices_) removed_indices_->clear();
   classifier_.setInputCloud(input_);
   // No indices given: let the classifier take the whole cloud (its fast path, and the valid-pixel test).
-  classifier_.setIndices(fake_indices_ ? pcl::IndicesPtr() : indices_);
+  classifier_.setIndices(this->fake_indices_ ? pcl::IndicesPtr() : indices_);
   pcl::Indices on_plane;
   if (classifier_.classify(classification_) && classification_.passable)
     classifier_.planeInliers(classification_, distance_threshold_, on_plane);

@@ -39,26 +39,24 @@ void HoughPlaneClassifier<PointT>::updateVotingTransform() {
 
 template <typename PointT>
 void HoughPlaneClassifier<PointT>::setSensorMount(const SensorMount& mount) {
-  HoughClassifierParameters p = parameters_;
-  p.mount = mount;
-  setParameters(p);
+  editParameters([&](HoughClassifierParameters& p) { p.mount = mount; });
 }
 
 template <typename PointT>
 void HoughPlaneClassifier<PointT>::setSensorHeight(double height) {
-  SensorMount m = parameters_.mount;
-  m.transform.reset();
-  m.height = height;
-  setSensorMount(m);
+  editParameters([&](HoughClassifierParameters& p) {
+    p.mount.transform.reset();
+    p.mount.height = height;
+  });
 }
 
 template <typename PointT>
 void HoughPlaneClassifier<PointT>::setSensorAttitude(double pitch, double roll) {
-  SensorMount m = parameters_.mount;
-  m.transform.reset();
-  m.pitch = pitch;
-  m.roll = roll;
-  setSensorMount(m);
+  editParameters([&](HoughClassifierParameters& p) {
+    p.mount.transform.reset();
+    p.mount.pitch = pitch;
+    p.mount.roll = roll;
+  });
 }
 
 template <typename PointT>
@@ -81,17 +79,15 @@ void HoughPlaneClassifier<PointT>::setRegionOfInterest(const std::optional<Robot
 
 template <typename PointT>
 void HoughPlaneClassifier<PointT>::setObstacleCheck(const ObstacleCheck& check) {
-  HoughClassifierParameters p = parameters_;
-  p.obstacle_check = check;
-  setParameters(p);
+  editParameters([&](HoughClassifierParameters& p) { p.obstacle_check = check; });
 }
 
 template <typename PointT>
 void HoughPlaneClassifier<PointT>::setRampFromRefinedPlane(bool enabled, double min_incline) {
-  HoughClassifierParameters p = parameters_;
-  p.ramp_from_refined_plane = enabled;
-  p.ramp_min_incline = min_incline;
-  setParameters(p);
+  editParameters([&](HoughClassifierParameters& p) {
+    p.ramp_from_refined_plane = enabled;
+    p.ramp_min_incline = min_incline;
+  });
 }
 
 template <typename PointT>
@@ -122,7 +118,7 @@ void HoughPlaneClassifier<PointT>::levelPoints(LevelledPoints& out) {
   const float ry1 = has_roi ? static_cast<float>(roi_->y_max - sensor.y()) : 0.0f;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   std::size_t n = 0, finite = 0, all_finite = 0;
-  if (fake_indices_ && !has_roi) {
+  if (this->fake_indices_ && !has_roi) {
     // No indices: level every point in place order. No compaction, so the loop vectorises;
     // non-finite points stay non-finite and cast no vote.
     const PointT* points = input_->data();
@@ -185,7 +181,7 @@ bool HoughPlaneClassifier<PointT>::classify(TerrainClassification& result) {
   const std::size_t finite = pts.finite;
   const DataRequirements& req = parameters_.requirements;
   result.points = finite;
-  const bool whole_organized_cloud = input_->isOrganized() && fake_indices_ && !roi_;
+  const bool whole_organized_cloud = input_->isOrganized() && this->fake_indices_ && !roi_;
   // Valid pixels of the sensor, wherever they lie: max_range decides which vote, not whether the frame is usable.
   const double valid_fraction =
       input_->empty() ? 0.0 : static_cast<double>(pts.finite_any_range) / static_cast<double>(input_->size());

@@ -17,7 +17,7 @@ void HoughPlaneSegmentation<PointT>::segment(pcl::PointIndices& inliers,
   }
   inliers.header = model_coefficients.header = input_->header;
   classifier_.setInputCloud(input_);
-  classifier_.setIndices(fake_indices_ ? pcl::IndicesPtr() : indices_);
+  classifier_.setIndices(this->fake_indices_ ? pcl::IndicesPtr() : indices_);
   if (!classifier_.classify(classification_) || !classification_.max_bin.valid()) {
     deinitCompute();
     return;
