@@ -92,14 +92,6 @@ TEST_P(BlockTerrainMapTraverse, SimulatedRobotOverARandomStepfield) {
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     pcl::copyPointCloud(snap.sensor_cloud, *cloud);
     const BlockExtraction ex = extractor.extract(cloud);
-    if (std::getenv("TRAVERSE_DEBUG")) {
-      const double true_theta = wrapPositive(field.yaw - pose.yaw, M_PI / 2);
-      std::printf("frame %2d pose (%.3f %.3f %.1f deg z %.2f) points %zu grids %zu", f, pose.x, pose.y, pose.yaw / kDeg,
-                  pose.z, cloud->size(), ex.grids.size());
-      for (const GridHypothesis& g : ex.grids)
-        std::printf(" [theta %.2f (true %.2f) support %zu]", g.pose.theta / kDeg, true_theta / kDeg, g.support);
-      std::printf("\n");
-    }
     ASSERT_TRUE(ex.found()) << "frame " << f << ": " << ex.reason;
     const PlanarPose truth = toPlanar(pose);
     const MapUpdate u = map.update(ex.blocks, ex.grids.at(0).pose);
@@ -111,22 +103,6 @@ TEST_P(BlockTerrainMapTraverse, SimulatedRobotOverARandomStepfield) {
     }
     std::printf("frame %2d: %-9s blocks %3zu overlap %3zu score %.4f margin %.4f", f, toString(u.status),
                 ex.blocks.size(), u.match.overlap, u.match.score, u.match.margin);
-    if (std::getenv("TRAVERSE_DEBUG") && u.match.valid) {
-      const PlanarPose true_pose = first.inverse().compose(truth);
-      std::printf("\n   best: pose err %.1f mm rot %d shift %d,%d", 1000 * std::hypot(u.match.pose.x - true_pose.x, u.match.pose.y - true_pose.y),
-                  u.match.rotation, u.match.shift.x(), u.match.shift.y());
-      if (u.status != MapUpdateStatus::Merged) {
-        std::vector<Block> mb;
-        for (const MapBlock& m : map.blocksInMapFrame()) mb.push_back(m.block);
-        BlockMatcher other = map.matcher();
-        const PlanarPose best = u.match.motion;
-        other.setPrior([best](const PlanarPose& m) { return std::hypot(m.x - best.x, m.y - best.y) < 0.01 ? 1.0 : 0.0; });
-        const BlockMatch r2 = other.match(mb, map.grid(), ex.blocks, ex.grids.at(0).pose, map.pose());
-        std::printf("; second: pose err %.1f mm rot %d shift %d,%d score %.4f overlap %zu", 1000 * std::hypot(r2.pose.x - true_pose.x, r2.pose.y - true_pose.y),
-                    r2.rotation, r2.shift.x(), r2.shift.y(), r2.score, r2.overlap);
-      }
-      std::printf("\n");
-    }
     EXPECT_EQ(u.status, MapUpdateStatus::Merged) << "frame " << f;
     if (!u.motion_known) {
       std::printf("\n");
