@@ -10,6 +10,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Shared libraries by default, as Debian's PCL packages are; -DBUILD_SHARED_LIBS=OFF builds static ones.
+option(BUILD_SHARED_LIBS "Build the pcl_terrain modules as shared libraries" ON)
 option(PCL_TERRAIN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PCL_TERRAIN_BUILD_BENCHMARKS "Build the Google Benchmark programs (not run by ctest)" ON)
 option(PCL_TERRAIN_UNITY_TESTS "Compile each test executable's files in batches (faster clean builds)" ON)
@@ -25,6 +27,8 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
+# The installed tools find the installed libraries wherever the prefix is.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(PclTerrainHelpers)
 include(PclTerrainDependencies)
 

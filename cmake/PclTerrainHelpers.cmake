@@ -6,14 +6,19 @@
 # No -march=native: Debian's PCL is built without it and Eigen alignment would mismatch.
 set(PCL_TERRAIN_COMPILE_OPTIONS -Wall -Wextra -Wno-unused-parameter -ffp-contract=off)
 
-# pcl_terrain_add_module(NAME SOURCES ... DEPENDS ...)
-# Creates pcl_terrain_<NAME>, alias pcl_terrain::<NAME>, with include dir <NAME>/include.
+# pcl_terrain_add_module(NAME SOURCES ... PUBLIC_DEPENDS ... PRIVATE_DEPENDS ... PKGCONFIG_REQUIRES ...)
+# Creates pcl_terrain_<NAME>, alias pcl_terrain::<NAME>, with include dir <NAME>/include; shared or
+# static as BUILD_SHARED_LIBS says (SONAME libpcl_terrain_<NAME>.so.MAJOR.MINOR: before 1.0 every
+# minor version may change the ABI), and a pkg-config file pcl_terrain_<NAME>.pc whose Requires are
+# PKGCONFIG_REQUIRES (the public dependencies' pkg-config names) and whose extra flags are
+# PKGCONFIG_CFLAGS / PKGCONFIG_LIBS (for dependencies without a .pc file, VTK 9).
 function(pcl_terrain_add_module name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPENDS;PRIVATE_DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPENDS;PRIVATE_DEPENDS;PKGCONFIG_REQUIRES;PKGCONFIG_CFLAGS;PKGCONFIG_LIBS" ${ARGN})
   set(target pcl_terrain_${name})
   add_library(${target} ${ARG_SOURCES})
   add_library(pcl_terrain::${name} ALIAS ${target})
-  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME pcl_terrain_${name})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME pcl_terrain_${name}
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -24,6 +29,19 @@ function(pcl_terrain_add_module name)
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "*.in" EXCLUDE)
   set_property(GLOBAL APPEND PROPERTY PCL_TERRAIN_COMPONENTS ${name})
+  # pkg-config: for a static library its private dependencies must be named too.
+  string(REPLACE ";" " " PC_REQUIRES "${ARG_PKGCONFIG_REQUIRES}")
+  string(REPLACE ";" " " PC_CFLAGS "${ARG_PKGCONFIG_CFLAGS}")
+  string(REPLACE ";" " " PC_LIBS "${ARG_PKGCONFIG_LIBS}")
+  set(PC_NAME ${target})
+  file(RELATIVE_PATH PC_UP_TO_PREFIX /prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /prefix)
+  set(PC_DESCRIPTION "pcl_terrain ${name} module (terrain classification for PCL)")
+  set(PC_LIBS_PRIVATE "")
+  if(NOT BUILD_SHARED_LIBS)
+    set(PC_LIBS_PRIVATE "Libs.private: -lstdc++ -lm")
+  endif()
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/pcl_terrain_module.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/${target}.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/${target}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endfunction()
 
 # pcl_terrain_add_app(NAME SOURCES ... DEPENDS ...)

@@ -16,7 +16,8 @@ pcl_terrain_add_module(common
     src/range_image_preprocessor.cpp
     src/json_lines.cpp
     src/text_file.cpp
-  PUBLIC_DEPENDS ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} ${PCL_FILTERS_LIBRARIES} Eigen3::Eigen nlohmann_json::nlohmann_json)
+  PUBLIC_DEPENDS ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} ${PCL_FILTERS_LIBRARIES} Eigen3::Eigen nlohmann_json::nlohmann_json
+  PKGCONFIG_REQUIRES pcl_common pcl_io pcl_filters eigen3 nlohmann_json)
 target_include_directories(pcl_terrain_common SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 # The version header from project(VERSION): tools print it with --version.
 configure_file(include/pcl_terrain/common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/pcl_terrain/common/version.h @ONLY)

@@ -15,7 +15,8 @@ pcl_terrain_add_module(hough
     src/vote_portable.cpp
     src/vote_avx2.cpp
     src/vote_avx512.cpp
-  PUBLIC_DEPENDS pcl_terrain::common ${PCL_FILTERS_LIBRARIES})
+  PUBLIC_DEPENDS pcl_terrain::common ${PCL_FILTERS_LIBRARIES}
+  PKGCONFIG_REQUIRES pcl_terrain_common pcl_filters)
 # SIMD kernels are compiled for their instruction sets alone and chosen at run time.
 set_source_files_properties(src/vote_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mbmi2")
 set_source_files_properties(src/vote_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vl;-mavx2;-mbmi2")

@@ -12,4 +12,5 @@ pcl_terrain_add_module(sim
     src/sensor_model.cpp
     src/simulator.cpp
     src/stepfield.cpp
-  PUBLIC_DEPENDS pcl_terrain::common)
+  PUBLIC_DEPENDS pcl_terrain::common
+  PKGCONFIG_REQUIRES pcl_terrain_common)

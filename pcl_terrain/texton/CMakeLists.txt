@@ -36,7 +36,8 @@ pcl_terrain_add_module(texton
     src/confusion_matrix.cpp
     src/dataset.cpp
   PUBLIC_DEPENDS pcl_terrain::common
-  PRIVATE_DEPENDS FLANN::FLANN ZLIB::ZLIB VTK::IOImage VTK::CommonCore VTK::CommonDataModel)
+  PRIVATE_DEPENDS FLANN::FLANN ZLIB::ZLIB VTK::IOImage VTK::CommonCore VTK::CommonDataModel
+  PKGCONFIG_REQUIRES pcl_terrain_common)
 # The AVX2 kernels are compiled for AVX2 and FMA in their own files and called only after a run-time CPU
 # check (texton_kernel.cpp); everything else stays at the baseline ISA (no -march flags).
 set_source_files_properties(src/batch_fft_avx2.cpp src/nearest_avx2.cpp src/convolution_avx2.cpp

@@ -7,6 +7,16 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   ImagingCore IOImage IOXML
   RenderingCore RenderingFreeType RenderingAnnotation RenderingOpenGL2)
 find_package(X11 REQUIRED)
+# VTK 9 ships no pkg-config files: the viz .pc names VTK's include directory and libraries itself.
+set(PCL_TERRAIN_VIZ_VTK_LIBS "")
+foreach(l ${VTK_LIBRARIES})
+  string(REGEX REPLACE "^VTK::" "-lvtk" l ${l})
+  list(APPEND PCL_TERRAIN_VIZ_VTK_LIBS ${l}-${VTK_MAJOR_VERSION}.${VTK_MINOR_VERSION})
+endforeach()
+set(_viz_pc_requires pcl_terrain_hough)
+if(TARGET pcl_terrain_stepfield)
+  list(APPEND _viz_pc_requires pcl_terrain_stepfield)
+endif()
 
 pcl_terrain_add_module(viz
   SOURCES
@@ -25,7 +35,10 @@ pcl_terrain_add_module(viz
   PUBLIC_DEPENDS pcl_terrain::hough ${VTK_LIBRARIES}
   # A plain library path, not the X11::X11 target: the static library's link interface is exported,
   # and a path needs no find_dependency(X11) in pcl_terrain-config.cmake.
-  PRIVATE_DEPENDS ${X11_X11_LIB})
+  PRIVATE_DEPENDS ${X11_X11_LIB}
+  PKGCONFIG_REQUIRES ${_viz_pc_requires}
+  PKGCONFIG_CFLAGS -I${VTK_PREFIX_PATH}/include/vtk-${VTK_MAJOR_VERSION}.${VTK_MINOR_VERSION}
+  PKGCONFIG_LIBS ${PCL_TERRAIN_VIZ_VTK_LIBS})
 target_include_directories(pcl_terrain_viz SYSTEM PRIVATE ${X11_X11_INCLUDE_PATH})
 # Registers the FreeType text renderer and the OpenGL factories VTK's object factories need.
 vtk_module_autoinit(TARGETS pcl_terrain_viz MODULES ${VTK_LIBRARIES})

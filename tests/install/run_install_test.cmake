@@ -24,6 +24,22 @@ if(NOT last_output MATCHES "class=floor passable=1")
 endif()
 message(STATUS "downstream: ${last_output}")
 
+# The same program built with pkg-config instead of CMake, against the installed .pc files.
+find_program(PKG_CONFIG pkg-config REQUIRED)
+file(GLOB pc_dirs ${prefix}/lib*/pkgconfig ${prefix}/lib/*/pkgconfig)
+string(REPLACE ";" ":" pc_path "${pc_dirs}")
+run(${CMAKE_COMMAND} -E env PKG_CONFIG_PATH=${pc_path} ${PKG_CONFIG} --cflags --libs pcl_terrain_hough)
+string(STRIP "${last_output}" pc_flags)
+separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
+run(c++ -std=c++17 -O1 ${DOWNSTREAM_SOURCE}/main.cpp ${pc_flags} -o ${WORK_DIR}/downstream_pkgconfig)
+file(GLOB lib_dirs ${prefix}/lib ${prefix}/lib/*)
+string(REPLACE ";" ":" lib_path "${lib_dirs}")
+run(${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${lib_path} ${WORK_DIR}/downstream_pkgconfig)
+if(NOT last_output MATCHES "class=floor passable=1")
+  message(FATAL_ERROR "pkg-config downstream program printed: ${last_output}")
+endif()
+message(STATUS "downstream (pkg-config): ${last_output}")
+
 # The library pipeline gives what the installed tool gives: class, drivable count, labels file.
 set(ramp ${SAMPLES}/classify/ramp.pcd)
 run(${prefix}/bin/pcl_terrain_classify --sensor-pitch 20 --roi 0,3,-1,1 --labels ${WORK_DIR}/tool_labels --json ${ramp})
