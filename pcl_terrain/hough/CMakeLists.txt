@@ -8,6 +8,9 @@ pcl_terrain_add_module(hough
     src/drivable_ground_filter.cpp
     src/hough_plane_segmentation.cpp
     src/hough_terrain_pipeline.cpp
+    src/dominant_plane.cpp
+    src/hough_sample_consensus.cpp
+    src/terrain_feature_estimation.cpp
     src/classification_record.cpp
     src/plane_hough_space.cpp
     src/vote_dispatch.cpp
@@ -15,8 +18,8 @@ pcl_terrain_add_module(hough
     src/vote_portable.cpp
     src/vote_avx2.cpp
     src/vote_avx512.cpp
-  PUBLIC_DEPENDS pcl_terrain::common ${PCL_FILTERS_LIBRARIES}
-  PKGCONFIG_REQUIRES pcl_terrain_common pcl_filters)
+  PUBLIC_DEPENDS pcl_terrain::common ${PCL_FILTERS_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_FEATURES_LIBRARIES}
+  PKGCONFIG_REQUIRES pcl_terrain_common pcl_filters pcl_sample_consensus pcl_features)
 # SIMD kernels are compiled for their instruction sets alone and chosen at run time.
 set_source_files_properties(src/vote_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mbmi2")
 set_source_files_properties(src/vote_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vl;-mavx2;-mbmi2")

@@ -22,18 +22,30 @@ class DrivableGroundFilter : public pcl::FilterIndices<PointT> {
   explicit DrivableGroundFilter(bool extract_removed_indices = false);
 
   /// \brief Classifier settings; throws std::invalid_argument if impossible.
-  void setClassifierParameters(const HoughClassifierParameters& parameters) { classifier_.setParameters(parameters); }
+  void setClassifierParameters(const HoughClassifierParameters& parameters) {
+    classifier_.setParameters(parameters);
+    mount_given_ = true;
+  }
   /// \brief Classifier settings.
   const HoughClassifierParameters& getClassifierParameters() const { return classifier_.getParameters(); }
   /// \brief Where the sensor sits on the robot (height [m], pitch, roll, yaw [rad]); without it the
   /// filter assumes SensorMount{} (0.5 m, level). Throws std::invalid_argument if impossible.
-  void setSensorMount(const SensorMount& mount) { classifier_.setSensorMount(mount); }
+  void setSensorMount(const SensorMount& mount) {
+    classifier_.setSensorMount(mount);
+    mount_given_ = true;
+  }
   /// \brief Where the sensor sits on the robot.
   const SensorMount& getSensorMount() const { return classifier_.getSensorMount(); }
   /// \brief Sensor height above the robot's floor [m]; throws std::invalid_argument if not finite.
-  void setSensorHeight(double height) { classifier_.setSensorHeight(height); }
+  void setSensorHeight(double height) {
+    classifier_.setSensorHeight(height);
+    mount_given_ = true;
+  }
   /// \brief Sensor pitch (positive looking down) and roll [rad]; throws std::invalid_argument beyond 90 deg.
-  void setSensorAttitude(double pitch, double roll) { classifier_.setSensorAttitude(pitch, roll); }
+  void setSensorAttitude(double pitch, double roll) {
+    classifier_.setSensorAttitude(pitch, roll);
+    mount_given_ = true;
+  }
   /// \brief Which frame the input cloud is in (default CloudFrame::Sensor).
   void setInputFrame(CloudFrame frame) { classifier_.setInputFrame(frame); }
   /// \brief Only points inside this rectangle of the robot frame [m] are classified and kept (unset: all).
@@ -59,7 +71,12 @@ class DrivableGroundFilter : public pcl::FilterIndices<PointT> {
   void applyFilter(pcl::Indices& indices) override;
 
  private:
+  /// \brief Says once, through PCL_WARN, when no mount was given and the cloud looks tilted.
+  void warnIfMountLooksMissing();
+
   HoughPlaneClassifier<PointT> classifier_;
+  bool mount_given_ = false;   // a mount (or parameters holding one) was set
+  bool warned_ = false;        // the missing-mount warning was given
   double distance_threshold_ = 0.1;
   TerrainClassification classification_;
 };

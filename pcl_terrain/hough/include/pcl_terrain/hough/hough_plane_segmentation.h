@@ -2,41 +2,96 @@
 /// \file hough_plane_segmentation.h
 /// \brief The dominant plane by Hough voting, with pcl::SACSegmentation's interface.
 
+#include <pcl_terrain/hough/dominant_plane.h>
 #include <pcl_terrain/hough/hough_plane_classifier.h>
 
 #include <pcl/ModelCoefficients.h>
 #include <pcl/PointIndices.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+
+#include <optional>
 
 namespace pcl_terrain {
 
-/// \brief Drop-in for pcl::SACSegmentation<PointT> with SACMODEL_PLANE: finds the bin with most
-/// hits (bin_max), refines its plane from its voters and returns the inliers within the distance
-/// threshold and the plane as a x + b y + c z + d = 0 in the input frame.
+/// \brief Drop-in for pcl::SACSegmentation<PointT> on plane models: PCL's tutorial code compiles and
+/// runs with only the type changed. Deterministic, and its cost does not depend on the inlier ratio.
 ///
-/// Unlike RANSAC it is deterministic and its cost does not depend on the inlier ratio; it only finds
-/// planes inside the Hough space's angle and distance ranges (set them with setParameters; the
-/// defaults are the seed's, for a sensor about 0.5 m above a floor).
+/// - SACMODEL_PLANE: any plane (votes around three ups, findDominantPlane), inliers within the
+///   distance threshold, coefficients {a, b, c, d} (a x + b y + c z + d = 0, unit normal) in the input
+///   frame, as SACSegmentation gives them.
+/// - SACMODEL_PERPENDICULAR_PLANE: planes whose normal is within setEpsAngle() of setAxis() (PCL's
+///   meaning: the plane is perpendicular to the axis); SACMODEL_PARALLEL_PLANE: planes parallel to it.
+/// - With a sensor mount (setSensorMount/Height/Attitude or setParameters): the ground-plane search of
+///   the Hough classifier instead (the seed's ranges around the levelled robot's up), for a robot's
+///   floor: the plane with most votes in that space, refined.
+/// The method is always the Hough transform: setMethodType() accepts any of PCL's methods and
+/// records it; setMaxIterations()/setProbability() are accepted and ignored (there are no random
+/// samples). Other model types are refused with PCL_ERROR and an empty result.
 template <typename PointT>
 class HoughPlaneSegmentation : public pcl::PCLBase<PointT> {
  public:
   using Ptr = std::shared_ptr<HoughPlaneSegmentation<PointT>>;
   using ConstPtr = std::shared_ptr<const HoughPlaneSegmentation<PointT>>;
 
-  /// \brief Segmentation with the paper's Hough space.
+  /// \brief Segmentation of SACMODEL_PLANE, any orientation, threshold 0.05 m.
   HoughPlaneSegmentation() = default;
 
-  /// \brief Hough space and sensor mount; throws std::invalid_argument if impossible.
-  void setParameters(const HoughClassifierParameters& parameters) { classifier_.setParameters(parameters); }
-  /// \brief Hough space and sensor mount.
-  const HoughClassifierParameters& getParameters() const { return classifier_.getParameters(); }
-  /// \brief Largest distance of an inlier from the plane [m], as in SACSegmentation.
-  void setDistanceThreshold(double threshold) { threshold_ = threshold; }
+  /// \brief pcl::SacModel to find: SACMODEL_PLANE, SACMODEL_PERPENDICULAR_PLANE or SACMODEL_PARALLEL_PLANE.
+  void setModelType(int model) { model_type_ = model; }
+  /// \brief The model type.
+  int getModelType() const { return model_type_; }
+  /// \brief Accepted for pcl::SACSegmentation compatibility and recorded; the method is the Hough transform.
+  void setMethodType(int method) { method_type_ = method; }
+  /// \brief The method type as set (the computation is the Hough transform whatever it says).
+  int getMethodType() const { return method_type_; }
+  /// \brief Largest distance of an inlier from the plane [m]; throws std::invalid_argument unless finite and > 0.
+  void setDistanceThreshold(double threshold);
   /// \brief Largest distance of an inlier from the plane [m].
   double getDistanceThreshold() const { return threshold_; }
-  /// \brief The classification computed by the last segment() call.
+  /// \brief true: the coefficients are the least-squares plane of the final inliers; false: the plane of
+  /// the refinement before that last fit (both are refined; there is no unrefined sample plane).
+  void setOptimizeCoefficients(bool optimize) { optimize_ = optimize; }
+  /// \brief Whether the final least-squares fit runs.
+  bool getOptimizeCoefficients() const { return optimize_; }
+  /// \brief Accepted and ignored (no random samples are drawn).
+  void setMaxIterations(int iterations) { max_iterations_ = iterations; }
+  /// \brief As set.
+  int getMaxIterations() const { return max_iterations_; }
+  /// \brief Accepted and ignored (the result is deterministic).
+  void setProbability(double probability) { probability_ = probability; }
+  /// \brief As set.
+  double getProbability() const { return probability_; }
+  /// \brief The axis of the perpendicular and parallel plane models (input frame; need not be unit).
+  void setAxis(const Eigen::Vector3f& axis) { axis_ = axis; }
+  /// \brief The axis.
+  Eigen::Vector3f getAxis() const { return axis_; }
+  /// \brief Largest angle between the plane and the axis constraint [rad]; throws unless in (0, 89] deg.
+  void setEpsAngle(double eps);
+  /// \brief The angle tolerance [rad].
+  double getEpsAngle() const { return eps_angle_; }
+  /// \brief Angle step of the votes [rad] (default 5 deg; the refinement makes the plane exact).
+  void setAngularResolution(double resolution);
+  /// \brief Angle step of the votes [rad].
+  double getAngularResolution() const { return angular_resolution_; }
+
+  /// \brief Ground-plane mode: Hough space and sensor mount of the classifier; throws std::invalid_argument if impossible.
+  void setParameters(const HoughClassifierParameters& parameters);
+  /// \brief The classifier's parameters (used in ground-plane mode).
+  const HoughClassifierParameters& getParameters() const { return classifier_.getParameters(); }
+  /// \brief Ground-plane mode with this mount (height [m], pitch, roll, yaw [rad]).
+  void setSensorMount(const SensorMount& mount);
+  /// \brief Ground-plane mode with a sensor this high above the robot's floor [m].
+  void setSensorHeight(double height);
+  /// \brief Ground-plane mode with this sensor pitch (positive looking down) and roll [rad].
+  void setSensorAttitude(double pitch, double roll);
+  /// \brief Whether segment() searches the robot's ground plane (a mount or parameters were set).
+  bool isGroundPlaneMode() const { return ground_mode_; }
+  /// \brief The classification computed by the last ground-plane segment() call.
   const TerrainClassification& getClassification() const { return classification_; }
 
-  /// \brief Inliers of the dominant plane and its coefficients; both empty if none was found.
+  /// \brief Inliers of the dominant plane and its coefficients in the input frame; both empty (with
+  /// PCL_ERROR) if none was found or the model type is not a plane model.
   void segment(pcl::PointIndices& inliers, pcl::ModelCoefficients& model_coefficients);
 
  protected:
@@ -46,8 +101,22 @@ class HoughPlaneSegmentation : public pcl::PCLBase<PointT> {
   using pcl::PCLBase<PointT>::deinitCompute;
 
  private:
-  HoughPlaneClassifier<PointT> classifier_;
+  /// \brief The classifier's ground search (the behaviour before the general search existed).
+  void segmentGround(pcl::PointIndices& inliers, pcl::ModelCoefficients& model_coefficients);
+  /// \brief The search of the model type; nullopt (with PCL_ERROR) if the type is not a plane model.
+  std::optional<PlaneSearch> searchForModel() const;
+
+  int model_type_ = pcl::SACMODEL_PLANE;
+  int method_type_ = pcl::SAC_RANSAC;
   double threshold_ = 0.05;
+  bool optimize_ = true;
+  int max_iterations_ = 50;
+  double probability_ = 0.99;
+  Eigen::Vector3f axis_ = Eigen::Vector3f::UnitZ();
+  double eps_angle_ = 0.1;
+  double angular_resolution_ = deg2rad(5.0);
+  bool ground_mode_ = false;
+  HoughPlaneClassifier<PointT> classifier_;
   TerrainClassification classification_;
 };
 

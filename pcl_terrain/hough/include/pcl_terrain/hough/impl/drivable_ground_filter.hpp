@@ -31,6 +31,7 @@ void DrivableGroundFilter<PointT>::applyFilter(pcl::Indices& indices) {
   pcl::Indices on_plane;
   if (classifier_.classify(classification_) && classification_.passable)
     classifier_.planeInliers(classification_, distance_threshold_, on_plane);
+  warnIfMountLooksMissing();
   // on_plane is a subsequence of indices_ in its order: split indices_ into kept and removed in one pass.
   std::size_t j = 0;
   for (const auto index : *indices_) {
@@ -41,6 +42,22 @@ void DrivableGroundFilter<PointT>::applyFilter(pcl::Indices& indices) {
     } else if (extract_removed_indices_) {
       removed_indices_->push_back(index);
     }
+  }
+}
+
+template <typename PointT>
+void DrivableGroundFilter<PointT>::warnIfMountLooksMissing() {
+  if (mount_given_ || warned_ || classification_.status != Status::Ok) return;
+  // A level sensor's own floor leaves most points in the floor bin. With none there and one clearly
+  // inclined plane holding most of the points, the usual cause is a tilted sensor nobody described.
+  const TerrainClassification& r = classification_;
+  const bool dominant = r.points > 0 && r.max_hits * 2 > r.points;
+  if (r.floor_hits * 10 < r.points && dominant && r.inclination > deg2rad(10.0)) {
+    PCL_WARN("[pcl_terrain::%s::filter] No sensor mount was set and the dominant plane is inclined %.1f deg: if the "
+             "sensor is tilted, call setSensorMount() (height, pitch, roll); the cloud is classified as seen by a "
+             "level sensor %.2f m above the floor.\n",
+             filter_name_.c_str(), rad2deg(r.inclination), classifier_.getSensorMount().sensorHeight());
+    warned_ = true;
   }
 }
 
