@@ -3,6 +3,7 @@
 #include <pcl_terrain/common/cloud_io.h>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <filesystem>
 
@@ -43,6 +44,26 @@ FileOutcome classifyFile(const std::string& path, const std::string& output_stem
                                  error)) {
         outcome.labels_file.clear();
         return fail(outcome, "cannot write labels: " + error);
+      }
+    }
+    if (!job.split_dir.empty() && outcome.result.status != Status::Error) {
+      // As pcl_sac_segmentation_plane: the drivable plane's points and the rest, in input order.
+      pcl::PointCloud<pcl::PointXYZ> ground, rest;
+      std::vector<bool> on(cloud->size(), false);
+      for (const auto i : r.drivable) on[static_cast<std::size_t>(i)] = true;
+      for (std::size_t i = 0; i < cloud->size(); ++i) {
+        const pcl::PointXYZ& p = (*cloud)[i];
+        if (on[i]) ground.push_back(p);
+        else if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) rest.push_back(p);
+      }
+      const auto base = std::filesystem::path(job.split_dir) / output_stem;
+      outcome.ground_file = base.string() + ".ground.pcd";
+      outcome.nonground_file = base.string() + ".nonground.pcd";
+      if (!io::savePcdAtomically(outcome.ground_file, ground, error) ||
+          !io::savePcdAtomically(outcome.nonground_file, rest, error)) {
+        outcome.ground_file.clear();
+        outcome.nonground_file.clear();
+        return fail(outcome, "cannot write --split clouds: " + error);
       }
     }
   } catch (const std::exception& e) {

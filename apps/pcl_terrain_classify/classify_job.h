@@ -11,6 +11,7 @@ namespace pcl_terrain::apps {
 struct ClassifyJob {
   HoughTerrainSettings pipeline;  // classifier, mount, region of interest, inlier band, kernel
   std::string labels_dir;         // empty: no label clouds
+  std::string split_dir;          // empty: no ground / nonground clouds
 };
 
 /// What happened to one file.
@@ -19,10 +20,11 @@ struct FileOutcome {
   TerrainClassification result;  // status Error with result.error set when the file failed
   std::size_t drivable_points = 0;
   std::string labels_file;       // written label cloud, if any
+  std::string ground_file, nonground_file;  // written --split clouds, if any
 };
 
 /// One file; never throws: every failure becomes status Error with a reason. output_stem names the
-/// label file (DIR/<output_stem>.labels.pcd), unique within the batch.
+/// label and split files (DIR/<output_stem>.labels.pcd, .ground.pcd, .nonground.pcd), unique within the batch.
 FileOutcome classifyFile(const std::string& path, const std::string& output_stem, const ClassifyJob& job);
 
 }  // namespace pcl_terrain::apps

@@ -39,7 +39,7 @@ int runClassify(int argc, char** argv) {
                   kClassifySchema);
   CLI::App& app = shell.app();
   std::vector<std::string> inputs;
-  std::string labels_dir, kernel_name = "auto";
+  std::string labels_dir, split_dir, kernel_name = "auto";
   std::vector<double> roi;
   HoughTerrainSettings settings;
   ClassifierOptions classifier_options;
@@ -53,7 +53,10 @@ int runClassify(int argc, char** argv) {
   app.add_option("--labels", labels_dir,
                  "Write DIR/<name>.labels.pcd per input: pcl::PointXYZL in the input's order and layout, label 1 on the "
                  "drivable plane (within --inlier-distance), 0 elsewhere; repeated names get _2, _3, ...");
-  app.add_option("--inlier-distance", settings.inlier_distance, "Band around the drivable plane for --labels [m]")
+  app.add_option("--split", split_dir,
+                 "Write DIR/<name>.ground.pcd (the points of --labels' label 1) and DIR/<name>.nonground.pcd (the "
+                 "other finite points), as pcl_sac_segmentation_plane does");
+  app.add_option("--inlier-distance", settings.inlier_distance, "Band around the drivable plane for --labels and --split [m]")
       ->capture_default_str();
   app.add_option("--roi", roi, "Crop to XMIN,XMAX,YMIN,YMAX [m] in the robot frame first")->delimiter(',')->expected(4)->allow_extra_args(false);
   app.add_option("--kernel", kernel_name, "Voting implementation: auto, reference, portable, avx2, avx512")
@@ -74,11 +77,13 @@ int runClassify(int argc, char** argv) {
   }
   job.pipeline = settings;
   job.labels_dir = labels_dir;
-  if (!labels_dir.empty()) {
+  job.split_dir = split_dir;
+  for (const auto& [option, dir] : {std::pair<const char*, std::string>{"--labels", labels_dir}, {"--split", split_dir}}) {
+    if (dir.empty()) continue;
     std::error_code ec;
-    std::filesystem::create_directories(labels_dir, ec);
-    if (ec || !std::filesystem::is_directory(labels_dir))
-      return shell.usageError("--labels: cannot create directory '" + labels_dir + "'" +
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir))
+      return shell.usageError(std::string(option) + ": cannot create directory '" + dir + "'" +
                               (ec ? ": " + ec.message() : std::string()));
   }
   // The library reports bad data through results; PCL's own console chatter would duplicate it.

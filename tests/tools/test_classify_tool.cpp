@@ -152,6 +152,55 @@ TEST(ClassifyTool, LabelsMarkTheDrivablePlane) {
   fs::remove_all(out);
 }
 
+TEST(ClassifyTool, SplitWritesGroundAndTheRest) {
+  const std::string out = makeTempDir("split");
+  const ToolRun run = runTool(kTool, sampleArgs({samplesDir() + "/ramp.pcd", "--split", out}));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto lines = parseLines(run);
+  ASSERT_EQ(lines.size(), 1u);
+  pcl::PointCloud<pcl::PointXYZ> ground, rest, all;
+  ASSERT_EQ(pcl::io::loadPCDFile(out + "/ramp.ground.pcd", ground), 0);
+  ASSERT_EQ(pcl::io::loadPCDFile(out + "/ramp.nonground.pcd", rest), 0);
+  ASSERT_EQ(pcl::io::loadPCDFile(samplesDir() + "/ramp.pcd", all), 0);
+  EXPECT_EQ(ground.size(), lines[0]["drivable_points"].get<std::size_t>());
+  const auto finite = std::count_if(all.begin(), all.end(), [](const pcl::PointXYZ& p) { return std::isfinite(p.z); });
+  EXPECT_EQ(ground.size() + rest.size(), static_cast<std::size_t>(finite));  // every finite point, once
+  EXPECT_GT(ground.size(), 0u);
+  EXPECT_EQ(lines[0]["ground_file"], out + "/ramp.ground.pcd");
+  fs::remove_all(out);
+}
+
+TEST(ClassifyTool, InlierDistanceIsTheLabelsBand) {
+  // The band reaches the tool: a narrower one labels fewer points of a noisy frame (it was once
+  // parsed and then ignored, so every band gave the 0.1 m labels).
+  const ToolRun narrow = runTool(kTool, sampleArgs({samplesDir() + "/floor.pcd", "--inlier-distance", "0.0005"}));
+  const ToolRun wide = runTool(kTool, sampleArgs({samplesDir() + "/floor.pcd", "--inlier-distance", "0.1"}));
+  const std::size_t n = parseLines(narrow).at(0)["drivable_points"], w = parseLines(wide).at(0)["drivable_points"];
+  EXPECT_LT(n, w) << "0.5 mm keeps fewer floor points than 0.1 m";
+  EXPECT_GT(w, 20000u);
+}
+
+TEST(ClassifyTool, InputsWithTheSameNameGetTheirOwnLabels) {
+  const std::string dir = makeTempDir("same_name"), out = makeTempDir("same_name_out");
+  fs::create_directories(dir + "/a");
+  fs::create_directories(dir + "/b");
+  fs::copy_file(samplesDir() + "/floor.pcd", dir + "/a/scan.pcd");
+  fs::copy_file(samplesDir() + "/obstacle.pcd", dir + "/b/scan.pcd");
+  const ToolRun run = runTool(kTool, sampleArgs({dir + "/a/scan.pcd", dir + "/b/scan.pcd", "--labels", out}));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto lines = parseLines(run);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0]["labels_file"], out + "/scan.labels.pcd");
+  EXPECT_EQ(lines[1]["labels_file"], out + "/scan_2.labels.pcd");
+  pcl::PointCloud<pcl::PointXYZL> first;
+  ASSERT_EQ(pcl::io::loadPCDFile(out + "/scan.labels.pcd", first), 0);
+  std::size_t drivable = 0;
+  for (const auto& p : first) drivable += p.label == 1;
+  EXPECT_EQ(drivable, lines[0]["drivable_points"].get<std::size_t>());  // the floor's, not overwritten
+  fs::remove_all(dir);
+  fs::remove_all(out);
+}
+
 TEST(ClassifyTool, OtherFormatsAndRoi) {
   const std::string dir = makeTempDir("formats");
   // A KITTI .bin and a .npy floor, 0.5 m below the sensor, on a 2 cm grid from 1 to 3 m ahead.

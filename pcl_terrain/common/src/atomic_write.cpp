@@ -66,8 +66,9 @@ bool writeTextAtomically(const std::string& path, const std::string& text, std::
       error);
 }
 
-bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZL>& cloud,
-                       std::string& error) {
+namespace {
+template <typename PointT>
+bool saveBinaryPcd(const std::string& path, const pcl::PointCloud<PointT>& cloud, std::string& error) {
   return writeFileAtomically(
       path,
       [&cloud](const std::string& tmp) {
@@ -75,6 +76,15 @@ bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::Point
         return writer.writeBinary(tmp, cloud) == 0;
       },
       error);
+}
+}  // namespace
+
+bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZL>& cloud, std::string& error) {
+  return saveBinaryPcd(path, cloud, error);
+}
+
+bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error) {
+  return saveBinaryPcd(path, cloud, error);
 }
 
 }  // namespace io

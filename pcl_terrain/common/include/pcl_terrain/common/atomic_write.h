@@ -30,6 +30,8 @@ bool writeTextAtomically(const std::string& path, const std::string& text, std::
 /// \return false with the reason in \a error on failure; \a path is then left as it was
 bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZL>& cloud,
                        std::string& error);
+/// \brief Saves an xyz cloud as a binary PCD through writeFileAtomically().
+bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
 
 }  // namespace io
 }  // namespace pcl_terrain
