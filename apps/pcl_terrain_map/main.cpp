@@ -5,6 +5,7 @@
 // Exit 0 all good, 1 a frame or a correction failed (each named), 2 usage or configuration error
 // (options, detector, rule, attitude or train file).
 #include "frame_report.h"
+#include "map_output.h"
 #include "operator_files.h"
 
 #include <pcl_terrain/apps/stepfield_options.h>
@@ -63,7 +64,8 @@ int runMap(int argc, char** argv) {
   bool print_rules = false;
   std::string detectors_path = drivingDataPath("detectors.json");
   std::string rules_path = drivingDataPath("rules_seed_example.json");
-  std::string default_action, attitude_path, train_path, save_rules_path, odometry_path;
+  std::string default_action, attitude_path, train_path, save_rules_path, odometry_path, map_dir;
+  std::vector<double> levels{0.05, 0.1, 0.2, 0.3, 0.4};
   BlockExtractionOptions extraction;
   // Defaults are the library's, so the tool and a DrivingSession in user code agree.
   DrivingSessionSettings settings;
@@ -100,6 +102,15 @@ int runMap(int argc, char** argv) {
                  "Where --train writes the grown rules (default: the --rules file); written once, at the end, through a "
                  "temporary file");
   app.add_flag("--print-rules", print_rules, "Print the final rule tree in the seed's IF / EXCEPT / ELSE layout");
+  app.add_option("--map", map_dir,
+                 "Write the merged block map at the end: DIR/map.pcd (block centres in the map frame, z = height, with "
+                 "height, level, confidence, observations, last_seen fields) and, with the viz module, DIR/map.png "
+                 "(top view with the robot's path)")
+      ->type_name("DIR");
+  app.add_option("--levels", levels, "Block height levels of the map files L1,L2,... [m]")
+      ->delimiter(',')
+      ->allow_extra_args(false)
+      ->capture_default_str();
   addBlockExtractionOptions(app, extraction);
   // Defaults shown from the bound values (the library's), not retyped.
   app.add_option("--max-score", map_settings.max_score, "Largest match score accepted [m]")->capture_default_str();
@@ -165,7 +176,14 @@ int runMap(int argc, char** argv) {
     shell.note(e.what());
     return 2;
   }
+  HeightLevels height_levels;
+  try {
+    height_levels = HeightLevels(levels);
+  } catch (const std::invalid_argument& e) {
+    return shell.usageError(std::string("--levels: ") + e.what());
+  }
   DrivingSession session(settings, std::move(detectors), std::move(*rules));
+  std::vector<Eigen::Vector3d> path;  // the robot's pose per frame in the map frame: x, y [m], yaw [rad]
   // Results carry the reasons; PCL's own console chatter would duplicate them.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
 
@@ -189,6 +207,8 @@ int runMap(int argc, char** argv) {
     if (odometry) motion = PlanarPose{odometry->dx, odometry->dy, deg2rad(odometry->dyaw_deg)};
     const DrivingFrame frame =
         session.process(cloud, RobotAttitude{deg2rad(attitude.roll_deg), deg2rad(attitude.pitch_deg)}, motion);
+    if (frame.update.motion_known || frame.update.status == MapUpdateStatus::Initialised)
+      path.emplace_back(frame.update.pose.x, frame.update.pose.y, frame.update.pose.yaw);
     std::optional<RuleCorrection> training;
     if (correct) {
       training = trainFrame(session, frame, *correct, file);
@@ -214,6 +234,16 @@ int runMap(int argc, char** argv) {
     } catch (const std::exception& e) {
       shell.note(e.what());
       shell.markFailed();
+    }
+  }
+  if (!map_dir.empty()) {
+    std::vector<std::string> written;
+    std::string error;
+    if (!writeMapFiles(session.map(), height_levels, path, map_dir, written, error)) {
+      shell.note("--map " + map_dir + ": " + error);
+      shell.markFailed();
+    } else if (!shell.quiet() && !shell.json()) {
+      for (const std::string& f : written) std::cout << "map: " << f << "\n";
     }
   }
   if (print_rules) std::cout << session.rules().toText();

@@ -2,6 +2,11 @@
 // in the sidecars), training the rules from an operator's file, and every kind of bad input.
 #include "tool_runner.h"
 
+#include <pcl_terrain/stepfield/map_block_point.h>
+
+#include <pcl/io/impl/pcd_io.hpp>
+#include <pcl/io/pcd_io.h>
+
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
@@ -384,4 +389,28 @@ TEST_F(MapToolTest, OdometryFileErrorsNameTheLine) {
   const ToolRun stray = runTool(kMapTool, mapArgs({"--odometry", path("odo2.jsonl"), mapSample(0)}));
   EXPECT_EQ(stray.exit_code, 1);
   EXPECT_NE(stray.err.find("frame_09.pcd' is not in the sequence"), std::string::npos) << stray.err;
+}
+
+TEST_F(MapToolTest, MapFilesHoldTheMergedBlocksAndThePath) {
+  const ToolRun run = runTool(kMapTool, mapArgs({mapSamples(), "--map", path("out")}));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::vector<json> frames = jsonLines(run);
+  ASSERT_EQ(frames.size(), 6u);
+  pcl::PointCloud<MapBlockPoint> map;
+  ASSERT_EQ(pcl::io::loadPCDFile(path("out/map.pcd"), map), 0);
+  // As many blocks as the last frame says the map holds, each seen at least once, levels of the set.
+  EXPECT_EQ(map.size(), frames.back()["map_blocks"].get<std::size_t>());
+  const std::vector<double> levels{0.05, 0.1, 0.2, 0.3, 0.4};
+  for (const MapBlockPoint& p : map) {
+    EXPECT_GE(p.observations, 1u);
+    EXPECT_GE(p.confidence, 0.0f);
+    EXPECT_LE(p.confidence, 1.0f);
+    EXPECT_FLOAT_EQ(p.z, p.height);
+    EXPECT_NE(std::find_if(levels.begin(), levels.end(), [&](double l) { return std::abs(l - p.level) < 1e-6; }), levels.end());
+  }
+#ifdef PCL_TERRAIN_MAP_PNG_TEST
+  EXPECT_GT(fs::file_size(path("out/map.png")), 2000u);
+#endif
+  for (const auto& e : fs::directory_iterator(path("out")))
+    EXPECT_NE(e.path().filename().string()[0], '.') << "temporary left behind: " << e.path();
 }

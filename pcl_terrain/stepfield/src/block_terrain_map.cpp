@@ -192,4 +192,20 @@ std::vector<MapBlock> BlockTerrainMap::blocksInRobotFrame() const {
   return out;
 }
 
+pcl::PointCloud<MapBlockPoint> BlockTerrainMap::toCloud(const HeightLevels& levels) const {
+  pcl::PointCloud<MapBlockPoint> cloud;
+  for (const MapBlock& m : blocksInMapFrame()) {
+    MapBlockPoint p;
+    p.x = static_cast<float>(m.block.centre.x());
+    p.y = static_cast<float>(m.block.centre.y());
+    p.z = p.height = static_cast<float>(m.block.height);
+    p.level = static_cast<float>(levels.level(m.block.height));
+    p.confidence = static_cast<float>(m.confidence);
+    p.observations = static_cast<std::uint32_t>(m.observations);
+    p.last_seen = static_cast<std::uint32_t>(m.last_seen);
+    cloud.push_back(p);
+  }
+  return cloud;
+}
+
 }  // namespace pcl_terrain

@@ -24,12 +24,17 @@ Eigen::Vector2d GridMapLayout::toPixel(double x, double y) const {
 
 GridMapLayout gridMapLayout(const Heightfield& field, const ViewOptions& o) {
   if (field.empty()) throw std::invalid_argument("stepfield view: empty heightfield");
+  return gridMapLayout(field.originX(), field.originY(), field.cols(), field.rows(), field.getResolution(), o);
+}
+
+GridMapLayout gridMapLayout(double origin_x, double origin_y, int cols, int rows, double resolution, const ViewOptions& o) {
+  if (cols < 1 || rows < 1 || !(resolution > 0)) throw std::invalid_argument("stepfield view: empty map extent");
   GridMapLayout L;
-  L.cols = field.cols();
-  L.rows = field.rows();
-  L.origin_x = field.originX();
-  L.origin_y = field.originY();
-  L.resolution = field.getResolution();
+  L.cols = cols;
+  L.rows = rows;
+  L.origin_x = origin_x;
+  L.origin_y = origin_y;
+  L.resolution = resolution;
   const int top = headerHeight(o) + kTopGap;
   const int w = o.width - kLeft - kRight, h = o.height - top - kBottom;
   if (w < 40 || h < 40) throw std::invalid_argument("stepfield view: image too small (needs about 320x220 px)");

@@ -144,15 +144,13 @@ Canvas renderEdges(const Heightfield& f, const EdgeImage& e, double threshold, c
   return c;
 }
 
-Canvas renderBlocks(const Heightfield& f, const std::vector<Block>& blocks, const HeightLevels& levels,
-                    const ViewOptions& o) {
-  const GridMapLayout L = gridMapLayout(f, o);
-  Canvas c(o.width, o.height, palette::kBackground);
-  // Observed cells as a faint backdrop: where the sensor saw, and so where blocks could be.
-  paintCells(c, L, [&](std::size_t i) { return f.observed(i) ? palette::kObserved : palette::kBackground; });
+namespace {
+
+// The blocks as rotated squares coloured by their nearest level; returns the count per level.
+std::vector<std::size_t> drawBlocks(Canvas& c, const GridMapLayout& L, const std::vector<Block>& blocks,
+                                    const HeightLevels& levels, std::set<int>& grids) {
   const int n = static_cast<int>(levels.levels().size());
   std::vector<std::size_t> per_level(n, 0);
-  std::set<int> grids;
   const double px_per_m = L.px_per_cell / L.resolution;
   for (const Block& b : blocks) {
     const int li = levels.classify(b.height);
@@ -167,19 +165,89 @@ Canvas renderBlocks(const Heightfield& f, const std::vector<Block>& blocks, cons
     const Eigen::Vector2d corners[4] = {m + r * (-u - v), m + r * (u - v), m + r * (u + v), m + r * (-u + v)};
     fillQuad(c, corners, palette::levelColour(li, n), L.plot);
   }
-  drawMetricAxes(c, L);
+  return per_level;
+}
+
+// The level legend with the block counts, highest on top like the colour bars; returns the next y.
+int drawLevelLegend(Canvas& c, const GridMapLayout& L, const HeightLevels& levels, const std::vector<std::size_t>& per_level) {
   TextStyle head;
   head.size = 11;
   head.bold = true;
   c.text("level: blocks", L.legend.x0, L.legend.y0, head);
+  const int n = static_cast<int>(levels.levels().size());
   int y = L.legend.y0 + 22;
-  for (int i = n - 1; i >= 0; --i)  // highest on top, like the colour bars
+  for (int i = n - 1; i >= 0; --i)
     y = drawSwatch(c, L.legend.x0, y, palette::levelColour(i, n), mm(levels.levels()[i]) + ": " + std::to_string(per_level[i]));
+  return y;
+}
+
+}  // namespace
+
+Canvas renderBlocks(const Heightfield& f, const std::vector<Block>& blocks, const HeightLevels& levels,
+                    const ViewOptions& o) {
+  const GridMapLayout L = gridMapLayout(f, o);
+  Canvas c(o.width, o.height, palette::kBackground);
+  // Observed cells as a faint backdrop: where the sensor saw, and so where blocks could be.
+  paintCells(c, L, [&](std::size_t i) { return f.observed(i) ? palette::kObserved : palette::kBackground; });
+  std::set<int> grids;
+  const std::vector<std::size_t> per_level = drawBlocks(c, L, blocks, levels, grids);
+  drawMetricAxes(c, L);
+  const int y = drawLevelLegend(c, L, levels, per_level);
   drawSwatch(c, L.legend.x0, y + 8, palette::kObserved, "observed cells");
   char sub[256];
   std::snprintf(sub, sizeof sub, "%zu blocks on %zu grid%s, each a %s square at its grid's theta, coloured by nearest level",
                 blocks.size(), grids.size(), grids.size() == 1 ? "" : "s", blocks.empty() ? "-" : mm(blocks.front().cell).c_str());
   drawHeader(c, o, "Block model (top view)", sub);
+  return c;
+}
+
+Canvas renderBlockMap(const std::vector<Block>& blocks, const HeightLevels& levels,
+                      const std::vector<Eigen::Vector3d>& path, const ViewOptions& o) {
+  // The extent of the blocks and the path, a block's side around them, on a tenth-of-a-block grid.
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0, cell = 0.09;
+  bool any = false;
+  const auto extend = [&](double x, double y, double r) {
+    if (!any) x0 = x1 = x, y0 = y1 = y, any = true;
+    x0 = std::min(x0, x - r), x1 = std::max(x1, x + r), y0 = std::min(y0, y - r), y1 = std::max(y1, y + r);
+  };
+  for (const Block& b : blocks) {
+    cell = b.cell;
+    extend(b.centre.x(), b.centre.y(), b.cell);
+  }
+  for (const Eigen::Vector3d& p : path) extend(p.x(), p.y(), cell);
+  if (!any) extend(0.0, 0.0, cell);
+  const double res = cell / 10.0;
+  const GridMapLayout L = gridMapLayout(x0, y0, static_cast<int>(std::ceil((x1 - x0) / res)),
+                                        static_cast<int>(std::ceil((y1 - y0) / res)), res, o);
+  Canvas c(o.width, o.height, palette::kBackground);
+  std::set<int> grids;
+  const std::vector<std::size_t> per_level = drawBlocks(c, L, blocks, levels, grids);
+  // The path: one segment per motion, a dot per frame, the last pose as an arrow along its heading.
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Eigen::Vector2d p = L.toPixel(path[i].x(), path[i].y());
+    if (i > 0) {
+      const Eigen::Vector2d q = L.toPixel(path[i - 1].x(), path[i - 1].y());
+      c.line(q.x(), q.y(), p.x(), p.y(), palette::kPath, 2);
+    }
+    c.fill({static_cast<int>(p.x()) - 2, static_cast<int>(p.y()) - 2, static_cast<int>(p.x()) + 3, static_cast<int>(p.y()) + 3},
+           palette::kPath);
+  }
+  if (!path.empty()) {
+    const Eigen::Vector3d& last = path.back();
+    const Eigen::Vector2d p = L.toPixel(last.x(), last.y());
+    const Eigen::Vector2d f(std::cos(last.z()), -std::sin(last.z())), s(-f.y(), f.x());
+    const double a = 14.0;
+    c.triangle(p.x() + a * f.x(), p.y() + a * f.y(), p.x() - 0.5 * a * f.x() + 0.5 * a * s.x(),
+               p.y() - 0.5 * a * f.y() + 0.5 * a * s.y(), p.x() - 0.5 * a * f.x() - 0.5 * a * s.x(),
+               p.y() - 0.5 * a * f.y() - 0.5 * a * s.y(), palette::kPath);
+  }
+  drawMetricAxes(c, L);
+  const int y = drawLevelLegend(c, L, levels, per_level);
+  drawSwatch(c, L.legend.x0, y + 8, palette::kPath, "robot path (" + std::to_string(path.size()) + " frames)");
+  char sub[256];
+  std::snprintf(sub, sizeof sub, "%zu blocks in the map frame (the first frame's robot frame), coloured by nearest level",
+                blocks.size());
+  drawHeader(c, o, "Block map and path (top view)", sub);
   return c;
 }
 

@@ -3,6 +3,10 @@
 /// \brief A map of stepfield blocks merged from many frames, and the robot's motion from matching (seed 003, III B).
 
 #include <pcl_terrain/stepfield/block_matcher.h>
+#include <pcl_terrain/stepfield/height_levels.h>
+#include <pcl_terrain/stepfield/map_block_point.h>
+
+#include <pcl/point_cloud.h>
 #include <pcl_terrain/stepfield/block_terrain_model.h>
 #include <pcl_terrain/stepfield/grid_pose.h>
 #include <pcl_terrain/stepfield/planar_pose.h>
@@ -91,6 +95,9 @@ class BlockTerrainMap {
   std::vector<MapBlock> blocksInRobotFrame() const;
   /// \brief All map blocks in the map frame, sorted by (a, b).
   std::vector<MapBlock> blocksInMapFrame() const;
+  /// \brief The map as a cloud of block centres (map frame, z = height) with height, nearest level,
+  /// confidence and observations; sorted like blocksInMapFrame().
+  pcl::PointCloud<MapBlockPoint> toCloud(const HeightLevels& levels) const;
   /// \brief Current robot pose in the map frame (identity before the first frame).
   const PlanarPose& pose() const { return pose_; }
   /// \brief The map's grid in the map frame.

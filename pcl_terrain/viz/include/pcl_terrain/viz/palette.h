@@ -23,6 +23,7 @@ constexpr Rgb kFail{200, 30, 30};          ///< \brief a test that fails
 
 constexpr Rgb kUnobserved{250, 190, 215};  ///< \brief heightfield cell with no point (pink: in no ramp)
 constexpr Rgb kObserved{232, 232, 232};    ///< \brief backdrop of observed cells under the blocks
+constexpr Rgb kPath{200, 30, 30};          ///< \brief the robot's path over a block map
 constexpr Rgb kWinnerSlice{255, 140, 0};   ///< \brief frame of the accumulator slice holding the maximum
 constexpr Rgb kWinnerCell{230, 30, 30};    ///< \brief frame of the accumulator entry holding the maximum
 

@@ -38,6 +38,9 @@ struct GridMapLayout {
 /// \brief Layout of a map of the field's grid; throws std::invalid_argument on an empty field or
 /// an image too small for the axes.
 GridMapLayout gridMapLayout(const Heightfield& field, const ViewOptions& options);
+/// \brief Layout of a map of cols x rows cells of resolution [m] from (origin_x, origin_y) [m].
+GridMapLayout gridMapLayout(double origin_x, double origin_y, int cols, int rows, double resolution,
+                            const ViewOptions& options);
 /// \brief Options sized so that the map gets a whole number of pixels per cell and at most about
 /// max_plot_px pixels along its longer side (the tool's default image size).
 ViewOptions sizedForField(ViewOptions options, const Heightfield& field, int max_plot_px = 900);
@@ -81,5 +84,11 @@ Canvas renderAccumulator(const GridRadonTransform& transform, const ViewOptions&
 /// pixel short of their side so that neighbours stay apart.
 Canvas renderBlocks(const Heightfield& field, const std::vector<Block>& blocks, const HeightLevels& levels,
                     const ViewOptions& options);
+
+/// \brief Top view of a block map (pcl_terrain_map --map): the map's blocks (map frame) coloured by
+/// their nearest level as in renderBlocks, the robot's path through the frames as a line with a dot
+/// per frame and the last pose as an arrow, a legend of the levels with their block counts.
+Canvas renderBlockMap(const std::vector<Block>& blocks, const HeightLevels& levels,
+                      const std::vector<Eigen::Vector3d>& path, const ViewOptions& options);
 
 }  // namespace pcl_terrain::viz
