@@ -40,6 +40,20 @@ if(NOT last_output MATCHES "class=floor passable=1")
 endif()
 message(STATUS "downstream (pkg-config): ${last_output}")
 
+# The README's programs (samples/snippets), built as a reader would against the installed package.
+run(${CMAKE_COMMAND} -S ${SAMPLES}/snippets -B ${WORK_DIR}/snippets -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/snippets -j 2)
+run(${WORK_DIR}/snippets/ground_in_a_pipeline ${SAMPLES}/classify/ramp.pcd)
+if(NOT last_output MATCHES "^ramp passable [0-9]+ drivable points")
+  message(FATAL_ERROR "README snippet ground_in_a_pipeline printed: ${last_output}")
+endif()
+message(STATUS "README snippet: ${last_output}")
+run(${WORK_DIR}/snippets/ransac_swap ${SAMPLES}/classify/floor.pcd)
+if(NOT last_output MATCHES "^plane .* [0-9]+ inliers")
+  message(FATAL_ERROR "README snippet ransac_swap printed: ${last_output}")
+endif()
+message(STATUS "README snippet: ${last_output}")
+
 # The library pipeline gives what the installed tool gives: class, drivable count, labels file.
 set(ramp ${SAMPLES}/classify/ramp.pcd)
 run(${prefix}/bin/pcl_terrain_classify --sensor-pitch 20 --roi 0,3,-1,1 --labels ${WORK_DIR}/tool_labels --json ${ramp})
