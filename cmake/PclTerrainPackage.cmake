@@ -25,3 +25,20 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/pcl_terrain-config-versio
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/pcl_terrain-config.cmake
   ${PROJECT_BINARY_DIR}/pcl_terrain-config-version.cmake DESTINATION ${PCL_TERRAIN_CMAKE_DIR})
+
+# Debian package: `cpack -G DEB` in the build directory (tests/install/run_deb_test.cmake installs it
+# and builds a downstream project against it). One package with the libraries, headers, CMake and
+# pkg-config files, tools and the driving data; its dependencies are Debian 12's development packages.
+set(CPACK_PACKAGE_NAME "pcl-terrain")
+set(CPACK_PACKAGE_VENDOR "pcl_terrain authors")
+set(CPACK_PACKAGE_CONTACT "pcl_terrain authors <pcl-terrain@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Terrain classification for the Point Cloud Library")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "libpcl-dev (>= 1.13), libeigen3-dev, libflann-dev, nlohmann-json3-dev, libvtk9-dev, libboost-dev")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+include(CPack)

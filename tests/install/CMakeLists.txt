@@ -14,3 +14,15 @@ add_test(NAME install_and_build_downstream
     -DWITH_DRIVING=$<IF:$<TARGET_EXISTS:pcl_terrain_driving>,ON,OFF>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
 set_tests_properties(install_and_build_downstream PROPERTIES LABELS install TIMEOUT 600)
+
+# The Debian package (cpack -G DEB) installs with dpkg and a downstream project builds against it.
+add_test(NAME deb_package_installs_and_builds_downstream
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/deb_test
+    -DDOWNSTREAM_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/downstream
+    -DWITH_DRIVING=$<IF:$<TARGET_EXISTS:pcl_terrain_driving>,ON,OFF>
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_deb_test.cmake)
+# Not at the same time as the prefix install test: both install the build tree.
+set_tests_properties(deb_package_installs_and_builds_downstream PROPERTIES LABELS install TIMEOUT 900
+  SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
