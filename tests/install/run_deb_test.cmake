@@ -1,5 +1,5 @@
 # cmake -P script: build the Debian package, install it with dpkg, build the downstream project
-# against the system install (no prefix given), run it, remove the package. Skipped (exit 77) when not
+# against the system install (no prefix given), run it, purge the package. Skipped (exit 77) when not
 # root or without dpkg, as it changes the machine's /usr.
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -37,7 +37,7 @@ endif()
 if(rc EQUAL 0)
   execute_process(COMMAND pcl_terrain_classify --version RESULT_VARIABLE rc OUTPUT_VARIABLE version ERROR_VARIABLE err)
 endif()
-execute_process(COMMAND dpkg -r pcl-terrain OUTPUT_QUIET ERROR_QUIET)
+execute_process(COMMAND dpkg -P pcl-terrain OUTPUT_QUIET ERROR_QUIET)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "class=floor passable=1" OR NOT version MATCHES "^pcl_terrain_classify [0-9]")
   message(FATAL_ERROR "downstream build against the installed .deb failed (${rc}): ${out}\n${err}\n${version}")
 endif()
