@@ -7,3 +7,6 @@ foreach(module sim stepfield driving viz texton)
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# The Python module needs the tools' shared option parsers (apps/common) and the stepfield/driving
+# modules; it is added from the top level after apps/ (see CMakeLists.txt).

@@ -4,6 +4,8 @@
 add_library(pcl_terrain_cli STATIC
   src/tool_shell.cpp
   src/mount_options.cpp
+  src/terrain_options.cpp
+  src/keyword_options.cpp
   src/classifier_options.cpp
   src/batch_runner.cpp
   src/progress_bar.cpp)

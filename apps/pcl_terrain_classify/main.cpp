@@ -5,8 +5,7 @@
 #include "result_format.h"
 
 #include <pcl_terrain/apps/batch_runner.h>
-#include <pcl_terrain/apps/classifier_options.h>
-#include <pcl_terrain/apps/mount_options.h>
+#include <pcl_terrain/apps/terrain_options.h>
 #include <pcl_terrain/apps/tool_shell.h>
 #include <pcl_terrain/common/input_files.h>
 #include <pcl_terrain/common/json_lines.h>
@@ -23,13 +22,6 @@ using namespace pcl_terrain::apps;
 namespace {
 constexpr const char* kTool = "pcl_terrain_classify";
 
-VoteKernel parseKernel(const std::string& name) {
-  for (VoteKernel k : {VoteKernel::Auto, VoteKernel::Reference, VoteKernel::Portable, VoteKernel::Avx2,
-                       VoteKernel::Avx512})
-    if (name == toString(k)) return k;
-  throw std::invalid_argument("--kernel: unknown kernel '" + name + "'");
-}
-
 int runClassify(int argc, char** argv) {
   ToolShell shell(kTool,
                   "Classifies the terrain in front of a robot in each point cloud as floor, ramp, plateau, canyon or\n"
@@ -39,11 +31,9 @@ int runClassify(int argc, char** argv) {
                   kClassifySchema);
   CLI::App& app = shell.app();
   std::vector<std::string> inputs;
-  std::string labels_dir, split_dir, kernel_name = "auto";
-  std::vector<double> roi;
+  std::string labels_dir, split_dir;
+  HoughTerrainOptions terrain_options;
   HoughTerrainSettings settings;
-  ClassifierOptions classifier_options;
-  MountOptions mount_options;
   app.add_option("inputs", inputs, "PCD, PLY, KITTI .bin, nuScenes .pcd.bin or NumPy .npy files, or directories "
                                    "(searched recursively, in name order)")
       ->required();
@@ -56,22 +46,12 @@ int runClassify(int argc, char** argv) {
   app.add_option("--split", split_dir,
                  "Write DIR/<name>.ground.pcd (the points of --labels' label 1) and DIR/<name>.nonground.pcd (the "
                  "other finite points), as pcl_sac_segmentation_plane does");
-  app.add_option("--inlier-distance", settings.inlier_distance, "Band around the drivable plane for --labels and --split [m]")
-      ->capture_default_str();
-  app.add_option("--roi", roi, "Crop to XMIN,XMAX,YMIN,YMAX [m] in the robot frame first")->delimiter(',')->expected(4)->allow_extra_args(false);
-  app.add_option("--kernel", kernel_name, "Voting implementation: auto, reference, portable, avx2, avx512")
-      ->capture_default_str();
-  addMountOptions(app, mount_options);
-  addClassifierOptions(app, classifier_options);
+  addHoughTerrainOptions(app, terrain_options);
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
 
   ClassifyJob job;
   try {
-    settings.classifier = toParameters(classifier_options, mount_options.toMount());
-    settings.input_frame = mount_options.frame();
-    settings.kernel = parseKernel(kernel_name);
-    if (!roi.empty()) settings.region = RobotRegion{roi[0], roi[1], roi[2], roi[3]};
-    settings.validate();  // the library's one check, naming the value
+    settings = terrain_options.toSettings();
   } catch (const std::invalid_argument& e) {
     return shell.usageError(e.what());
   }

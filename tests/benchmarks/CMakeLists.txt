@@ -27,3 +27,5 @@ endif()
 if(TARGET pcl_terrain_stepfield)
   pcl_terrain_add_benchmark(bench_block_map SOURCES bench_block_map.cpp DEPENDS pcl_terrain::stepfield)
 endif()
+# The C++ half of the Python overhead measurement (bench_python_call.py runs it beside the Python call).
+pcl_terrain_add_benchmark(bench_python_call SOURCES bench_python_call.cpp DEPENDS pcl_terrain::hough)

@@ -1,5 +1,6 @@
 #include <pcl_terrain/apps/stepfield_options.h>
 
+#include <pcl_terrain/apps/keyword_options.h>
 #include <pcl_terrain/common/angles.h>
 
 namespace pcl_terrain::apps {
@@ -36,6 +37,14 @@ BlockExtractionSettings toBlockExtractionSettings(const BlockExtractionOptions& 
   for (const auto& m : o.masks) s.range_image.masks.push_back({m[0], m[1], m[2], m[3]});
   s.validate();  // the library's one check; its message names the setting
   return s;
+}
+
+BlockExtractionSettings blockExtractionSettingsFromKeywords(const std::vector<std::pair<std::string, std::string>>& keywords) {
+  CLI::App app("options");
+  BlockExtractionOptions options;
+  addBlockExtractionOptions(app, options);
+  parseKeywords(app, keywords);
+  return toBlockExtractionSettings(options);
 }
 
 }  // namespace pcl_terrain::apps

@@ -9,6 +9,8 @@
 #include <CLI/CLI.hpp>
 
 #include <array>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace pcl_terrain::apps {
@@ -29,5 +31,9 @@ void addBlockExtractionOptions(CLI::App& app, BlockExtractionOptions& options);
 /// \brief Converts units and validates with BlockExtractionSettings::validate(); throws
 /// std::invalid_argument with its message.
 BlockExtractionSettings toBlockExtractionSettings(const BlockExtractionOptions& options);
+
+/// \brief The settings from (option name, value) pairs (keyword_options.h), as pcl_terrain_stepfield
+/// takes them; throws std::invalid_argument with the tool's message.
+BlockExtractionSettings blockExtractionSettingsFromKeywords(const std::vector<std::pair<std::string, std::string>>& keywords);
 
 }  // namespace pcl_terrain::apps

@@ -1,0 +1,49 @@
+#include <pcl_terrain/apps/terrain_options.h>
+
+#include <pcl_terrain/apps/keyword_options.h>
+
+#include <stdexcept>
+
+namespace pcl_terrain::apps {
+
+namespace {
+VoteKernel parseKernel(const std::string& name) {
+  for (VoteKernel k : {VoteKernel::Auto, VoteKernel::Reference, VoteKernel::Portable, VoteKernel::Avx2, VoteKernel::Avx512})
+    if (name == toString(k)) return k;
+  throw std::invalid_argument("--kernel: unknown kernel '" + name + "'");
+}
+}  // namespace
+
+void addHoughTerrainOptions(CLI::App& app, HoughTerrainOptions& o) {
+  app.add_option("--inlier-distance", o.inlier_distance, "Band around the drivable plane for --labels and --split [m]")
+      ->capture_default_str();
+  app.add_option("--roi", o.roi, "Crop to XMIN,XMAX,YMIN,YMAX [m] in the robot frame first")
+      ->delimiter(',')
+      ->expected(4)
+      ->allow_extra_args(false);
+  app.add_option("--kernel", o.kernel, "Voting implementation: auto, reference, portable, avx2, avx512")
+      ->capture_default_str();
+  addMountOptions(app, o.mount);
+  addClassifierOptions(app, o.classifier);
+}
+
+HoughTerrainSettings HoughTerrainOptions::toSettings() const {
+  HoughTerrainSettings s;
+  s.classifier = toParameters(classifier, mount.toMount());
+  s.input_frame = mount.frame();
+  s.kernel = parseKernel(kernel);
+  s.inlier_distance = inlier_distance;
+  if (!roi.empty()) s.region = RobotRegion{roi[0], roi[1], roi[2], roi[3]};
+  s.validate();  // the library's one check, naming the value
+  return s;
+}
+
+HoughTerrainSettings terrainSettingsFromKeywords(const std::vector<std::pair<std::string, std::string>>& keywords) {
+  CLI::App app("options");
+  HoughTerrainOptions options;
+  addHoughTerrainOptions(app, options);
+  parseKeywords(app, keywords);
+  return options.toSettings();
+}
+
+}  // namespace pcl_terrain::apps

@@ -1,0 +1,27 @@
+# The Python module pcl_terrain (pybind11 from Debian): the library's pipelines on NumPy arrays.
+# Built into ${build}/python/pcl_terrain (importable with PYTHONPATH=${build}/python), installed into
+# ${prefix}/lib/python3/dist-packages/pcl_terrain (Debian's site directory layout).
+set(_extension _pcl_terrain)
+pybind11_add_module(${_extension}
+  src/module.cpp
+  src/arrays.cpp
+  src/keywords.cpp
+  src/bind_io.cpp
+  src/bind_hough.cpp
+  src/bind_stepfield.cpp)
+target_compile_options(${_extension} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+target_link_libraries(${_extension} PRIVATE pcl_terrain_cli pcl_terrain_cli_stepfield pcl_terrain::hough
+                      pcl_terrain::stepfield pcl_terrain::driving)
+set(_package_dir ${PROJECT_BINARY_DIR}/python/pcl_terrain)
+set_target_properties(${_extension} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_package_dir})
+foreach(f __init__.py __init__.pyi py.typed)
+  configure_file(pcl_terrain/${f} ${_package_dir}/${f} COPYONLY)
+endforeach()
+set(PCL_TERRAIN_PYTHON_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE STRING
+    "Where the pcl_terrain Python package is installed, relative to the prefix")
+# The installed extension finds the installed libraries from its own place.
+file(RELATIVE_PATH _to_lib /prefix/${PCL_TERRAIN_PYTHON_DIR}/pcl_terrain /prefix/${CMAKE_INSTALL_LIBDIR})
+set_target_properties(${_extension} PROPERTIES INSTALL_RPATH "$ORIGIN/${_to_lib}")
+install(TARGETS ${_extension} LIBRARY DESTINATION ${PCL_TERRAIN_PYTHON_DIR}/pcl_terrain)
+install(FILES pcl_terrain/__init__.py pcl_terrain/__init__.pyi pcl_terrain/py.typed
+        DESTINATION ${PCL_TERRAIN_PYTHON_DIR}/pcl_terrain)

@@ -1,0 +1,61 @@
+"""pcl_terrain on NumPy arrays: the Hough drivable-ground classifier, stepfield blocks, the block map
+and Ripple-Down Rules, and the tools' readers. Units as in the C++ library and the tools: metres,
+degrees for the options (as the tools take them).
+
+    import pcl_terrain
+    points = pcl_terrain.load("samples/classify/ramp.pcd")          # (H, W, 3) float32
+    record = pcl_terrain.classify(points, sensor_height=0.5, sensor_pitch=20)
+    record["class"], record["passable"], record["plane"]["coefficients"]
+"""
+from dataclasses import dataclass, field
+from typing import Any, Dict, Optional
+
+from ._pcl_terrain import (  # noqa: F401
+    DrivingSession,
+    HoughClassifier,
+    __version__,
+    classify,
+    classify_file,
+    expand_inputs,
+    extract_blocks,
+    failure_line,
+    load,
+    load_labels,
+    shard,
+)
+
+
+@dataclass
+class Classification:
+    """A classify/1 record as an object: the same fields as pcl_terrain_classify --json.
+
+    plane["coefficients"] is a x + b y + c z + d = 0 in the robot frame (the floor is 0 0 1 0);
+    accumulator (when made by HoughClassifier) is the Hough space, shape (rho_y, rho_x, d).
+    """
+
+    status: str
+    points: int = 0
+    time_ms: float = 0.0
+    error: Optional[str] = None
+    terrain_class: Optional[str] = None
+    passable: bool = False
+    plane: Optional[Dict[str, Any]] = None
+    bin: Optional[Dict[str, Any]] = None
+    step_m: Optional[float] = None
+    inclination_deg: Optional[float] = None
+    floor_hits: Optional[int] = None
+    max_hits: Optional[int] = None
+    peak_bins: Optional[int] = None
+    off_plane_share: Optional[float] = None
+    obstacle_by_check: Optional[bool] = None
+    off_plane_is_terrain: Optional[bool] = None
+    drivable_points: Optional[int] = None
+    accumulator: Any = field(default=None, repr=False)
+    record: Dict[str, Any] = field(default_factory=dict, repr=False)
+
+    @classmethod
+    def from_record(cls, record: Dict[str, Any]) -> "Classification":
+        """Wraps a dict from classify() or HoughClassifier.classify()."""
+        known = {k: v for k, v in record.items() if k in cls.__dataclass_fields__ and k != "record"}
+        known.pop("class", None)
+        return cls(terrain_class=record.get("class"), record=dict(record), **known)

@@ -1,0 +1,65 @@
+# Type stubs of the pcl_terrain module. Units: metres; options in the tools' units (degrees for angles).
+from dataclasses import dataclass
+from typing import Any, Dict, List, Optional, Sequence, Tuple
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+def load(path: str) -> npt.NDArray[np.float32]:
+    """(N, 3) float32 points [m], or (H, W, 3) for an organised cloud; ValueError('FILE: reason')."""
+def load_labels(path: str) -> npt.NDArray[np.int32]:
+    """A NumPy int32 label file as an int32 array."""
+def expand_inputs(inputs: Sequence[str], extensions: Sequence[str] = ...) -> Tuple[List[str], List[Tuple[str, str]]]:
+    """(files, [(argument, reason)]), directories recursively in name order, as the tools expand them."""
+def failure_line(file: str, error: str, schema: str = ...) -> str:
+    """{"schema", "file", "status": "error", "error"} as the JSON line every tool prints."""
+def shard(files: Sequence[str], spec: str) -> List[str]:
+    """The files of shard 'k/N' (files k, k+N, ...), as --shard k/N."""
+def classify(points: npt.NDArray[Any], **options: Any) -> Dict[str, Any]:
+    """The classify/1 record of an (N, 3)/(N, 4)/(H, W, 3) float32/float64 array (sensor frame [m]).
+    options: the tool's long options with '-' as '_' (sensor_height=0.5 [m], sensor_pitch=20 [deg], ...)."""
+def classify_file(path: str, **options: Any) -> str:
+    """The exact JSON line pcl_terrain_classify --json prints for the file."""
+def extract_blocks(points: npt.NDArray[Any], **options: Any) -> Dict[str, Any]:
+    """Stepfield grids, blocks (robot frame [m]) and heightfield, with pcl_terrain_stepfield's options."""
+
+class HoughClassifier:
+    def __init__(self, **options: Any) -> None: ...
+    def classify(self, points: npt.NDArray[Any]) -> Dict[str, Any]:
+        """classify/1 record plus 'accumulator' (uint32 (rho_y, rho_x, d), a view) and its axes [deg, m]."""
+    def plane_inliers(self, points: npt.NDArray[Any], max_distance: float = ...) -> npt.NDArray[np.int64]:
+        """Indices within max_distance [m] of the refined winning plane."""
+
+class DrivingSession:
+    def __init__(self, detectors: str = ..., rules: str = ..., **options: Any) -> None: ...
+    def process(self, points: npt.NDArray[Any], roll_deg: float = ..., pitch_deg: float = ...) -> Dict[str, Any]:
+        """action, rule_path, features, blocks, map_blocks, motion (dx, dy [m], dyaw [deg]), motion_status."""
+    @property
+    def map_blocks(self) -> List[Dict[str, Any]]: ...
+    def rules_text(self) -> str: ...
+
+@dataclass
+class Classification:
+    status: str
+    points: int
+    time_ms: float
+    error: Optional[str]
+    terrain_class: Optional[str]
+    passable: bool
+    plane: Optional[Dict[str, Any]]
+    bin: Optional[Dict[str, Any]]
+    step_m: Optional[float]
+    inclination_deg: Optional[float]
+    floor_hits: Optional[int]
+    max_hits: Optional[int]
+    peak_bins: Optional[int]
+    off_plane_share: Optional[float]
+    obstacle_by_check: Optional[bool]
+    off_plane_is_terrain: Optional[bool]
+    drivable_points: Optional[int]
+    accumulator: Any
+    record: Dict[str, Any]
+    @classmethod
+    def from_record(cls, record: Dict[str, Any]) -> "Classification": ...

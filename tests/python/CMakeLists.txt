@@ -1,0 +1,21 @@
+# pytest (Debian's python3-pytest) on the Python module, one ctest entry per file.
+if(NOT TARGET _pcl_terrain)
+  return()
+endif()
+set(_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "PCL_TERRAIN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+foreach(pair "pcl_terrain_classify:pcl_terrain_classify" "pcl_terrain_stepfield_tool:pcl_terrain_stepfield"
+             "pcl_terrain_map:pcl_terrain_map")
+  string(REPLACE ":" ";" pair "${pair}")
+  list(GET pair 0 target)
+  list(GET pair 1 name)
+  if(TARGET ${target})
+    string(TOUPPER ${name} upper)
+    list(APPEND _env "PCL_TERRAIN_TOOL_${upper}=$<TARGET_FILE:${target}>")
+  endif()
+endforeach()
+foreach(file test_classify test_stepfield_driving test_batch)
+  add_test(NAME python_${file}
+    COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${file}.py
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(python_${file} PROPERTIES LABELS python ENVIRONMENT "${_env}" TIMEOUT 300)
+endforeach()
