@@ -40,6 +40,21 @@ if(NOT last_output MATCHES "class=floor passable=1")
 endif()
 message(STATUS "downstream (pkg-config): ${last_output}")
 
+# The installed Python module imports from the prefix's site directory and finds its libraries.
+file(GLOB python_dirs ${prefix}/lib*/python3/dist-packages ${prefix}/lib/*/python3/dist-packages)
+if(python_dirs AND EXISTS /usr/bin/python3)
+  list(GET python_dirs 0 python_dir)
+  # A script file: CMake would split a -c argument at its semicolons.
+  file(WRITE ${WORK_DIR}/use_module.py "import pcl_terrain\n"
+       "r = pcl_terrain.classify(pcl_terrain.load('${SAMPLES}/classify/ramp.pcd'), sensor_pitch=20)\n"
+       "print(pcl_terrain.__version__, r['class'])\n")
+  run(${CMAKE_COMMAND} -E env PYTHONPATH=${python_dir} /usr/bin/python3 ${WORK_DIR}/use_module.py)
+  if(NOT last_output MATCHES "[0-9.]+ ramp")
+    message(FATAL_ERROR "installed Python module printed: ${last_output}")
+  endif()
+  message(STATUS "installed Python module: ${last_output}")
+endif()
+
 # The README's programs (samples/snippets), built as a reader would against the installed package.
 run(${CMAKE_COMMAND} -S ${SAMPLES}/snippets -B ${WORK_DIR}/snippets -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/snippets -j 2)
