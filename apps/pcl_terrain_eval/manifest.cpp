@@ -1,5 +1,6 @@
 #include "manifest.h"
 
+#include <pcl_terrain/common/json_input.h>
 #include <pcl_terrain/common/sensor_mount.h>
 #include <pcl_terrain/common/text_file.h>
 #include <pcl_terrain/hough/classification_record.h>
@@ -26,7 +27,7 @@ std::vector<Record> readManifest(const std::string& path, std::vector<InputError
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::string where = path + ":" + std::to_string(n);
     try {
-      const auto j = nlohmann::json::parse(line);
+      const auto j = io::parseJson(line);
       Record r;
       Truth& t = r.truth;
       t.file = j.at("file").get<std::string>();
@@ -71,7 +72,7 @@ void readClassifierResults(const std::string& path, std::vector<Record>& records
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::string where = path + ":" + std::to_string(n);
     try {
-      const ClassificationRecord given = fromClassifyRecord(nlohmann::json::parse(line));
+      const ClassificationRecord given = fromClassifyRecord(io::parseJson(line));
       const std::string& file = given.file;
       std::size_t index = records.size();
       const auto it = by_path.find(fs::weakly_canonical(file).string());

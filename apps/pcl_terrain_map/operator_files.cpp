@@ -1,5 +1,8 @@
 #include "operator_files.h"
 
+#include <pcl_terrain/common/json_input.h>
+#include <pcl_terrain/common/text_file.h>
+
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
@@ -18,9 +21,10 @@ namespace {
 
 // Calls parse(object, line) for every non-blank, non-comment line; errors name FILE:LINE.
 void forEachJsonLine(const std::string& path, const std::function<void(const nlohmann::json&, int)>& parse) {
-  errno = 0;
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open" + (errno ? std::string(" (") + std::strerror(errno) + ")" : std::string()));
+  // Regular files only (a FIFO given here would block forever), bounded in size.
+  std::string all, error;
+  if (!io::readTextFile(path, all, error)) throw std::runtime_error(path + ": cannot open (" + error + ")");
+  std::istringstream in(all);
   std::string text;
   int line = 0;
   while (std::getline(in, text)) {
@@ -29,9 +33,9 @@ void forEachJsonLine(const std::string& path, const std::function<void(const nlo
     if (first == std::string::npos || text[first] == '#') continue;
     nlohmann::json j;
     try {
-      j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw std::runtime_error(path + ":" + std::to_string(line) + ": not JSON (" + e.what() + ")");
+      j = io::parseJson(text);
+    } catch (const io::JsonInputError& e) {
+      throw std::runtime_error(path + ":" + std::to_string(line) + ": " + e.what());
     }
     if (!j.is_object()) throw std::runtime_error(path + ":" + std::to_string(line) + ": expected a JSON object");
     try {

@@ -4,6 +4,7 @@
 
 #include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/common/atomic_write.h>
+#include <pcl_terrain/common/json_input.h>
 #include <pcl_terrain/common/json_lines.h>
 #include <pcl_terrain/common/text_file.h>
 #include <pcl_terrain/sim/random.h>
@@ -138,7 +139,7 @@ std::size_t runDataset(const DatasetOptions& options, const ToolShell& shell) {
     throw std::invalid_argument("cannot read dataset spec '" + options.spec_path + "': " + error);
   json spec;
   try {
-    spec = json::parse(text);
+    spec = io::parseJson(text);
   } catch (const std::exception& ex) {
     throw std::invalid_argument("dataset spec '" + options.spec_path + "' is not valid JSON: " + ex.what());
   }

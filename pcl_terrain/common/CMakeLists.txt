@@ -15,6 +15,7 @@ pcl_terrain_add_module(common
     src/robot_region.cpp
     src/range_image_preprocessor.cpp
     src/json_lines.cpp
+    src/json_input.cpp
     src/text_file.cpp
   PUBLIC_DEPENDS ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} ${PCL_FILTERS_LIBRARIES} Eigen3::Eigen nlohmann_json::nlohmann_json
   PKGCONFIG_REQUIRES pcl_common pcl_io pcl_filters eigen3 nlohmann_json)

@@ -8,12 +8,37 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
 
 namespace pcl_terrain {
 namespace io {
 
 namespace fs = std::filesystem;
+
+namespace {
+// A writer killed mid-write (kill -9, a crash) leaves its ".NAME.PID.N.tmp" behind: the next write of
+// NAME removes those whose process no longer exists, so no partial file outlives a later run.
+void removeStaleTemporaries(const fs::path& dir, const std::string& name) {
+  const std::string prefix = "." + name + ".";
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string f = entry.path().filename().string();
+    if (f.size() <= prefix.size() + 4 || f.compare(0, prefix.size(), prefix) != 0 || f.compare(f.size() - 4, 4, ".tmp") != 0)
+      continue;
+    const std::string rest = f.substr(prefix.size(), f.size() - prefix.size() - 4);  // "PID.N"
+    const auto dot = rest.find('.');
+    if (dot == std::string::npos || dot == 0) continue;
+    char* end = nullptr;
+    const long pid = std::strtol(rest.c_str(), &end, 10);
+    if (end != rest.c_str() + dot || pid <= 0) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == -1 && errno == ESRCH) fs::remove(entry.path(), ec);
+  }
+}
+}  // namespace
 
 bool writeFileAtomically(const std::string& path,
                          const std::function<bool(const std::string& tmp_path)>& writer,
@@ -30,6 +55,7 @@ bool writeFileAtomically(const std::string& path,
     error = "output path is a directory";
     return false;
   }
+  removeStaleTemporaries(dir, target.filename().string());
   // Same directory so rename() is atomic (same file system); pid + counter keep threads and
   // concurrent processes apart; the leading dot and ".tmp" keep input scans from picking it up.
   static std::atomic<unsigned> counter{0};

@@ -3,7 +3,11 @@
 
 #include "pcl_terrain/common/input_files.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <set>
+#include <utility>
 #include <cctype>
 #include <filesystem>
 #include <stdexcept>
@@ -29,12 +33,44 @@ bool matches(const std::string& filename, const std::vector<std::string>& suffix
 void expandDirectory(const std::string& arg, const std::vector<std::string>& suffixes, InputList& out) {
   std::vector<std::string> found;
   std::error_code ec;
-  fs::recursive_directory_iterator it(arg, fs::directory_options::skip_permission_denied, ec), end;
+  // Symlinked directories are followed, except into a directory that is already one of the current
+  // path's ancestors (same device and inode: a loop). Files reached through several links are then
+  // listed once, under their shortest path (then the first in name order), the same on every run.
+  using Id = std::pair<dev_t, ino_t>;
+  const auto identity = [](const fs::path& p, Id& id) {
+    struct stat st {};
+    if (::stat(p.c_str(), &st) != 0) return false;
+    id = {st.st_dev, st.st_ino};
+    return true;
+  };
+  std::vector<Id> ancestors(1);
+  if (!identity(arg, ancestors[0])) ancestors.clear();
+  std::vector<std::pair<std::string, Id>> candidates;
+  fs::recursive_directory_iterator it(
+      arg, fs::directory_options::skip_permission_denied | fs::directory_options::follow_directory_symlink, ec), end;
   for (; !ec && it != end; it.increment(ec)) {
     std::error_code fec;
-    if (it->is_regular_file(fec) && matches(it->path().filename().string(), suffixes))
-      found.push_back(it->path().string());
+    Id id;
+    ancestors.resize(static_cast<std::size_t>(it.depth()) + 1);  // the walk's current path, this entry aside
+    if (it->is_directory(fec)) {
+      if (!identity(it->path(), id) || std::find(ancestors.begin(), ancestors.end(), id) != ancestors.end())
+        it.disable_recursion_pending();  // a loop: do not enter
+      else
+        ancestors.push_back(id);
+      continue;
+    }
+    if (it->is_regular_file(fec) && matches(it->path().filename().string(), suffixes) && identity(it->path(), id))
+      candidates.emplace_back(it->path().string(), id);
   }
+  // Of a file's paths the shortest (fewest components), then the first in name order.
+  const auto depth = [](const std::string& p) { return std::count(p.begin(), p.end(), '/'); };
+  std::sort(candidates.begin(), candidates.end(), [&](const auto& a, const auto& b) {
+    const auto da = depth(a.first), db = depth(b.first);
+    return da != db ? da < db : a.first < b.first;
+  });
+  std::set<Id> listed;
+  for (const auto& [path, id] : candidates)
+    if (listed.insert(id).second) found.push_back(path);
   if (ec) {
     out.errors.emplace_back(arg, "cannot read directory: " + ec.message());
     return;

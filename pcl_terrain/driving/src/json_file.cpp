@@ -4,6 +4,8 @@
 #include "json_file.h"
 
 #include <pcl_terrain/common/cloud_io.h>
+#include <pcl_terrain/common/json_input.h>
+#include <pcl_terrain/common/text_file.h>
 #include <pcl_terrain/driving/driving_errors.h>
 
 #include <algorithm>
@@ -19,26 +21,14 @@ namespace pcl_terrain {
 namespace driving_detail {
 
 nlohmann::json readJsonFile(const std::string& path) {
-  std::error_code ec;
-  // A directory opens as an empty stream on Linux; say what it is instead of "line 1: not JSON".
-  if (std::filesystem::is_directory(path, ec)) throw DrivingFileError(path + ": is a directory, not a file");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DrivingFileError(path + ": cannot open" + (errno ? std::string(" (") + std::strerror(errno) + ")" : std::string()));
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Regular files only (a FIFO would block), bounded in size, nesting and repeated keys.
+  std::string text, error;
+  if (!io::readTextFile(path, text, error))
+    throw DrivingFileError(path + (error == "is a directory" ? ": is a directory, not a file" : ": cannot open (" + error + ")"));
   try {
-    return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // nlohmann reports a byte offset; operators read lines.
-    const std::size_t at = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    const auto line = 1 + std::count(text.begin(), text.begin() + at, '\n');
-    const std::size_t start = text.rfind('\n', at == 0 ? 0 : at - 1);
-    const std::size_t column = at - (start == std::string::npos || at == 0 ? 0 : start + 1) + 1;
-    std::string reason = e.what();
-    const std::size_t colon = reason.find(": ", reason.find("parse error"));
-    if (colon != std::string::npos) reason = reason.substr(colon + 2);
-    throw DrivingFileError(path + ": line " + std::to_string(line) + ", column " + std::to_string(column) +
-                           ": not valid JSON (" + reason + ")");
+    return io::parseJson(text);
+  } catch (const io::JsonInputError& e) {
+    throw DrivingFileError(path + ": " + e.what());
   }
 }
 

@@ -18,6 +18,7 @@ namespace io {
 /// \param[in] writer writes the whole content to the temporary path it is given; returns false on failure
 ///            (exceptions are caught and count as failure)
 /// \return false with \a error set if the writer or the rename failed; the temporary is removed then
+/// \note Temporaries of \a path left by a writer that was killed (its process gone) are removed first.
 bool writeFileAtomically(const std::string& path,
                          const std::function<bool(const std::string& tmp_path)>& writer,
                          std::string& error);

@@ -21,7 +21,9 @@ struct InputList {
 /// A file argument is taken as given, whatever its extension (the loader then reports an
 /// unsupported one). A directory is searched recursively for regular files whose name ends in one
 /// of \a extensions (case-insensitive, e.g. ".pcd", ".pcd.bin"); its files are sorted by path, so
-/// every run and every shard sees the same order. Directory symlinks are not followed (no loops).
+/// every run and every shard sees the same order. Directory symlinks are followed, but never into one
+/// of the current path's own ancestors (same device and inode), so a link loop ends; a file reached
+/// through several links is listed once, under its shortest path (then the first in name order).
 /// Errors: a missing path gives "no such file or directory"; a directory without matching files
 /// gives "no files with extension ..." so an empty batch is never silent.
 /// \param[in] args paths as typed by the user

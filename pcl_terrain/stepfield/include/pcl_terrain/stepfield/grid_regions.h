@@ -18,7 +18,9 @@ using GridCellCounts = std::unordered_map<std::int64_t, int>;
 
 /// \brief Key of grid cell (a, b) in a GridCellCounts.
 inline std::int64_t packCell(int a, int b) {
-  return (static_cast<std::int64_t>(a) << 32) ^ static_cast<std::uint32_t>(b);
+  // Through the unsigned type: shifting a negative int64 left is undefined behaviour (UBSan flagged it).
+  return static_cast<std::int64_t>((static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+                                   static_cast<std::uint32_t>(b));
 }
 
 /// \brief Indices of the points lying within tolerance [m] of a line of grid g (same frame as g).
