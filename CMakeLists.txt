@@ -16,6 +16,9 @@ option(PCL_TERRAIN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PCL_TERRAIN_BUILD_BENCHMARKS "Build the Google Benchmark programs (not run by ctest)" ON)
 option(PCL_TERRAIN_UNITY_TESTS "Compile each test executable's files in batches (faster clean builds)" ON)
 option(PCL_TERRAIN_BUILD_APPS "Build the command-line tools" ON)
+# Hostile-input builds (docs/RELIABILITY.md): sanitizers over everything, libFuzzer harnesses (clang).
+set(PCL_TERRAIN_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (scripts/sanitize.sh)")
+option(PCL_TERRAIN_FUZZ "Build the libFuzzer harnesses in tests/fuzz (needs clang; scripts/fuzz.sh)" OFF)
 option(PCL_TERRAIN_BUILD_PYTHON "Build the Python module (needs pybind11-dev, python3-dev, python3-numpy)" ON)
 # Optional modules (each with its tests and tools). Developers working on one module can
 # configure with e.g. -DPCL_TERRAIN_OPTIONAL_MODULES=sim to leave the others out of their build.
@@ -24,6 +27,20 @@ set(PCL_TERRAIN_OPTIONAL_MODULES "sim;stepfield;driving;viz;texton" CACHE STRING
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+if(PCL_TERRAIN_SANITIZE OR PCL_TERRAIN_FUZZ)
+  if(PCL_TERRAIN_FUZZ AND NOT PCL_TERRAIN_SANITIZE)
+    set(PCL_TERRAIN_SANITIZE address,undefined)
+  endif()
+  # Debian's PCL and Eigen are built without sanitizers: with ASan's allocator, Eigen's own aligned
+  # free of memory PCL allocated mismatches unless Eigen trusts malloc's alignment.
+  add_compile_options(-fsanitize=${PCL_TERRAIN_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
+  add_link_options(-fsanitize=${PCL_TERRAIN_SANITIZE})
+  if(PCL_TERRAIN_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

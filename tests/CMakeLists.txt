@@ -12,7 +12,7 @@ target_compile_options(pcl_terrain_test_support PRIVATE ${PCL_TERRAIN_COMPILE_OP
 add_executable(make_classify_samples support/make_classify_samples.cpp)
 target_link_libraries(make_classify_samples PRIVATE pcl_terrain_test_support ${PCL_IO_LIBRARIES})
 
-foreach(dir common hough sim stepfield driving viz texton tools install docs python)
+foreach(dir common hough sim stepfield driving viz texton tools install docs python fuzz)
   set(_optional sim stepfield driving viz texton)
   if(dir IN_LIST _optional AND NOT dir IN_LIST PCL_TERRAIN_OPTIONAL_MODULES)
     continue()

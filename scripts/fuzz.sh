@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (clang, ASan + UBSan) in build-fuzz/ and runs each one.
+#   scripts/fuzz.sh                 every harness for 60 s
+#   scripts/fuzz.sh -runs=1000000   every harness for a million executions
+#   scripts/fuzz.sh -max_total_time=1800 fuzz_pcd fuzz_rules
+# Per harness it prints the executions, the rate and the result; a finding (crash, leak, timeout)
+# is written to build-fuzz/findings/<harness>/ and the script exits 1. Findings become regression
+# inputs of tests/tools/test_hostile_inputs.cpp.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+limit="-max_total_time=60"
+harnesses=()
+for a in "$@"; do
+  case "$a" in
+    -*) limit="$a" ;;
+    *) harnesses+=("$a") ;;
+  esac
+done
+command -v clang++ >/dev/null || { echo "fuzz.sh: needs clang (apt-get install clang libclang-rt-14-dev)"; exit 2; }
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPCL_TERRAIN_FUZZ=ON \
+  -DPCL_TERRAIN_BUILD_TESTS=ON -DPCL_TERRAIN_BUILD_BENCHMARKS=OFF -DPCL_TERRAIN_BUILD_APPS=OFF \
+  -DPCL_TERRAIN_BUILD_PYTHON=OFF -DPCL_TERRAIN_OPTIONAL_MODULES="sim;stepfield;driving" >/dev/null
+if [ ${#harnesses[@]} -eq 0 ]; then
+  mapfile -t harnesses < <(ls tests/fuzz/corpus)
+fi
+cmake --build build-fuzz -j "$(nproc)" --target "${harnesses[@]}"
+status=0
+export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+for h in "${harnesses[@]}"; do
+  work=build-fuzz/corpus/$h findings=build-fuzz/findings/$h
+  mkdir -p "$work" "$findings"
+  log=build-fuzz/$h.log
+  # -rss_limit_mb: a reader that balloons is a finding too (the tools promise 256 MB for small files).
+  if build-fuzz/tests/fuzz/$h "$work" tests/fuzz/corpus/$h "$limit" -rss_limit_mb=512 -timeout=20 \
+      -artifact_prefix="$findings/" -print_final_stats=1 >"$log" 2>&1; then
+    result=clean
+  else
+    result="FINDING (see $findings, $log)"
+    status=1
+  fi
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  secs=$(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | grep -o 'in [0-9]*' | grep -o '[0-9]*' || echo 0)
+  rate=$(( secs > 0 ? runs / secs : runs ))
+  printf '%-22s %12s executions  %8s exec/s  %s\n' "$h" "$runs" "$rate" "$result"
+done
+exit $status

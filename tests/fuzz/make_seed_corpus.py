@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""Writes the fuzzers' seed corpora into tests/fuzz/corpus/<harness>/: a few small valid inputs per
+reader (libFuzzer mutates from them). Deterministic; run from anywhere:
+
+    /usr/bin/python3 tests/fuzz/make_seed_corpus.py
+"""
+import json
+import shutil
+import struct
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+OUT = HERE / "corpus"
+
+# A 6 x 4 floor patch 0.5 m below the sensor, 1-2 m ahead: enough points to classify.
+POINTS = [(1.0 + 0.2 * i, -0.3 + 0.2 * j, -0.5) for i in range(6) for j in range(4)]
+
+
+def pcd_ascii():
+    header = ("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+              f"WIDTH {len(POINTS)}\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS {len(POINTS)}\nDATA ascii\n")
+    return (header + "".join(f"{x:g} {y:g} {z:g}\n" for x, y, z in POINTS)).encode()
+
+
+def pcd_binary(organised=False):
+    w, h = (6, 4) if organised else (len(POINTS), 1)
+    header = ("VERSION 0.7\nFIELDS x y z _ label\nSIZE 4 4 4 1 4\nTYPE F F F U U\nCOUNT 1 1 1 4 1\n"
+              f"WIDTH {w}\nHEIGHT {h}\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS {len(POINTS)}\nDATA binary\n")
+    body = b"".join(struct.pack("<fff4xI", x, y, z, 1) for x, y, z in POINTS)
+    return header.encode() + body
+
+
+def ply():
+    header = f"ply\nformat binary_little_endian 1.0\nelement vertex {len(POINTS)}\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+    return header.encode() + b"".join(struct.pack("<fff", *p) for p in POINTS)
+
+
+def ply_ascii():
+    header = f"ply\nformat ascii 1.0\nelement vertex {len(POINTS)}\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+    return (header + "".join(f"{x:g} {y:g} {z:g}\n" for x, y, z in POINTS)).encode()
+
+
+def kitti_bin():
+    return b"".join(struct.pack("<ffff", x, y, z, 0.5) for x, y, z in POINTS)
+
+
+def npy(dtype="<f4", columns=3):
+    header = "{'descr': '%s', 'fortran_order': False, 'shape': (%d, %d), }" % (dtype, len(POINTS), columns)
+    header += " " * (64 - (10 + len(header) + 1) % 64) + "\n"
+    fmt = "<" + ("f" if dtype == "<f4" else "d") * columns
+    rows = b"".join(struct.pack(fmt, *(list(p) + [1.0] * (columns - 3))) for p in POINTS)
+    return b"\x93NUMPY\x01\x00" + struct.pack("<H", len(header)) + header.encode() + rows
+
+
+def write(harness, name, data):
+    d = OUT / harness
+    d.mkdir(parents=True, exist_ok=True)
+    (d / name).write_bytes(data if isinstance(data, bytes) else data.encode())
+
+
+def main():
+    shutil.rmtree(OUT, ignore_errors=True)
+    write("fuzz_pcd", "ascii.pcd", pcd_ascii())
+    write("fuzz_pcd", "binary_padding.pcd", pcd_binary())
+    write("fuzz_pcd", "binary_organised.pcd", pcd_binary(organised=True))
+    write("fuzz_ply", "binary.ply", ply())
+    write("fuzz_ply", "ascii.ply", ply_ascii())
+    write("fuzz_bin", "kitti.bin", kitti_bin())
+    write("fuzz_npy", "f4.npy", npy())
+    write("fuzz_npy", "f8x4.npy", npy("<f8", 4))
+    data = ROOT / "pcl_terrain" / "driving" / "data"
+    write("fuzz_rules", "seed_example.json", (data / "rules_seed_example.json").read_text())
+    write("fuzz_detectors", "detectors.json", (data / "detectors.json").read_text())
+    write("fuzz_side_files", "attitude.jsonl", '{"file": "frame_00.pcd", "roll_deg": 1.5, "pitch_deg": -4.0}\n'
+          '# a comment\n{"file": "frame_01.pcd", "roll_deg": 0, "pitch_deg": 2}\n')
+    write("fuzz_side_files", "train.jsonl", '{"file": "f.pcd", "action": "go left", "conditions": ["obstacle_front", "pitch_deg > 10"]}\n')
+    write("fuzz_side_files", "odometry.jsonl", '{"file": "f.pcd", "dx": 0.1, "dy": 0.0, "dyaw_deg": 1.0}\n')
+    manifest = (ROOT / "samples" / "sim" / "manifest.jsonl").read_text().splitlines()[:2]
+    write("fuzz_manifest", "manifest.jsonl", "\n".join(manifest) + "\n")
+    record = {"schema": "classify/1", "file": "a.pcd", "status": "ok", "class": "floor", "passable": True,
+              "points": 100, "time_ms": 0.5}
+    write("fuzz_classify_record", "ok.json", json.dumps(record))
+    write("fuzz_classify_record", "error.json", json.dumps({"schema": "classify/1", "file": "b.pcd", "status": "error",
+                                                            "error": "file not found"}))
+    write("fuzz_dataset_spec", "smoke.json", (ROOT / "samples" / "datasets" / "smoke.json").read_text())
+    print(f"seed corpora written to {OUT}")
+
+
+if __name__ == "__main__":
+    main()
