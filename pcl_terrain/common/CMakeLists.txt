@@ -3,6 +3,8 @@ pcl_terrain_add_module(common
     src/terrain_class.cpp
     src/cloud_io.cpp
     src/pcd_header_check.cpp
+    src/pcd_body_reader.cpp
+    src/lzf_decompress.cpp
     src/npy_reader.cpp
     src/float_records_reader.cpp
     src/ply_reader.cpp

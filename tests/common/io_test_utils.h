@@ -5,6 +5,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <pcl_terrain/common/cloud_io.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +45,29 @@ class TempDirTest : public ::testing::Test {
     return p;
   }
   std::filesystem::path dir_;
+};
+
+/// \brief Fixture: TempDirTest plus loadCloud expectations for the reader tests.
+class CloudLoadTest : public TempDirTest {
+ protected:
+  using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+  /// \brief Loads \a file expecting failure (empty cloud, non-empty reason); returns the reason.
+  std::string failure(const std::string& file) {
+    Cloud cloud;
+    std::string error;
+    EXPECT_FALSE(pcl_terrain::io::loadCloud(file, cloud, error)) << file;
+    EXPECT_TRUE(cloud.empty());
+    EXPECT_FALSE(error.empty());
+    return error;
+  }
+  /// \brief Loads \a file expecting success with no reason; returns the cloud.
+  Cloud success(const std::string& file) {
+    Cloud cloud;
+    std::string error;
+    EXPECT_TRUE(pcl_terrain::io::loadCloud(file, cloud, error)) << file << ": " << error;
+    EXPECT_TRUE(error.empty()) << error;
+    return cloud;
+  }
 };
 
 /// \brief Raw bytes of a vector of trivially copyable values (little-endian host).

@@ -22,26 +22,7 @@ using ::testing::HasSubstr;
 
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
-class CloudIo : public pcl_terrain_test::TempDirTest {
- protected:
-  /// Loads and expects failure; returns the reason.
-  std::string failure(const std::string& file) {
-    Cloud cloud;
-    std::string error;
-    EXPECT_FALSE(loadCloud(file, cloud, error)) << file;
-    EXPECT_TRUE(cloud.empty());
-    EXPECT_FALSE(error.empty());
-    return error;
-  }
-  /// Loads and expects success.
-  Cloud success(const std::string& file) {
-    Cloud cloud;
-    std::string error;
-    EXPECT_TRUE(loadCloud(file, cloud, error)) << file << ": " << error;
-    EXPECT_TRUE(error.empty()) << error;
-    return cloud;
-  }
-};
+using CloudIo = pcl_terrain_test::CloudLoadTest;
 
 /// A 4 x 3 organised cloud with point k = (k, 2k, -k) and a NaN at index 5.
 template <typename PointT>
@@ -173,9 +154,9 @@ TEST_F(CloudIo, PcdHeaderInconsistencies) {
               HasSubstr("no DATA line"));
   EXPECT_THAT(failure(write("neg.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH -1\nPOINTS 1\nDATA ascii\n1 2 3\n")),
               HasSubstr("WIDTH '-1'"));
-  // Fewer ascii rows than POINTS passes the byte bound but PCL's row count catches it.
+  // Fewer ascii rows than POINTS passes the byte bound but the reader's row count catches it.
   EXPECT_THAT(failure(write("rows.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 3\nPOINTS 3\nDATA ascii\n1.000 2.000 3.000\n")),
-              HasSubstr("PCL could not read"));
+              HasSubstr("truncated: the ascii data has 1 rows"));
 }
 
 TEST_F(CloudIo, PcdIntegerCoordinatesAndCrlfHeader) {

@@ -1,5 +1,5 @@
 /// \file cloud_io.cpp
-/// \brief loadCloud(): dispatch by extension, PCD loading after the header check, blob conversion.
+/// \brief loadCloud(): dispatch by extension, PCD loading (our header check and body reader), blob conversion.
 
 #include "pcl_terrain/common/cloud_io.h"
 
@@ -7,7 +7,6 @@
 
 #include <pcl/PCLPointField.h>
 #include <pcl/common/io.h>
-#include <pcl/io/pcd_io.h>
 
 #include <algorithm>
 #include <cctype>
@@ -75,29 +74,19 @@ bool loadPcd(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std
   PcdHeader header;
   if (!parsePcdHeader(path, header, error)) return false;
   if (header.points == 0) {
-    // PCL's behaviour on a zero-point body is not worth trusting; nothing to read anyway.
+    // Nothing to read; keep the organisation the header gives.
     cloud.clear();
     cloud.width = static_cast<std::uint32_t>(header.width);
     cloud.height = static_cast<std::uint32_t>(header.height);
     return true;
   }
   pcl::PCLPointCloud2 blob;
-  Eigen::Vector4f origin;
-  Eigen::Quaternionf orientation;
-  int version = 0;
-  pcl::PCDReader reader;
-  if (reader.read(path, blob, origin, orientation, version) < 0) {
-    error = "PCL could not read the PCD data (corrupt or truncated)";
-    return false;
-  }
-  if (static_cast<std::uint64_t>(blob.width) * blob.height != header.points) {
-    error = "PCL read " + std::to_string(std::uint64_t{blob.width} * blob.height) + " points, header says " +
-            std::to_string(header.points);
-    return false;
-  }
+  if (!readPcdBody(path, header, blob, error)) return false;
   if (!blobToXYZ(blob, cloud, error)) return false;
-  cloud.sensor_origin_ = origin;
-  cloud.sensor_orientation_ = orientation;
+  const double* v = header.viewpoint;
+  cloud.sensor_origin_ = Eigen::Vector4f(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 0.0f);
+  cloud.sensor_orientation_ = Eigen::Quaternionf(static_cast<float>(v[3]), static_cast<float>(v[4]),
+                                                 static_cast<float>(v[5]), static_cast<float>(v[6]));
   return true;
 }
 

@@ -14,15 +14,43 @@ namespace pcl_terrain {
 namespace io {
 namespace detail {
 
+/// \brief One FIELDS entry of a PCD header with its place in a binary point.
+struct PcdField {
+  std::string name;         ///< field name; "_" is padding
+  std::uint32_t size = 0;   ///< bytes per value: 1, 2, 4 or 8
+  char type = 'F';          ///< 'F' float, 'I' signed, 'U' unsigned integer
+  std::uint32_t count = 1;  ///< values per point
+  std::uint32_t offset = 0; ///< byte offset inside a binary point
+};
+
 /// \brief What checkPcdHeader() learnt from a PCD header.
 struct PcdHeader {
   std::vector<std::string> fields;  ///< field names in file order
+  std::vector<PcdField> layout;     ///< the fields with sizes, types, counts and offsets
   std::uint64_t width = 0;          ///< points per row
   std::uint64_t height = 0;         ///< rows (1 = unorganised)
   std::uint64_t points = 0;         ///< WIDTH * HEIGHT
   std::uint64_t point_size = 0;     ///< bytes per point in binary data
   std::string data;                 ///< "ascii", "binary" or "binary_compressed"
+  std::uint64_t data_offset = 0;    ///< byte offset of the data section in the file
+  std::uint64_t file_size = 0;      ///< bytes
+  std::uint64_t values_per_point = 0;  ///< sum of COUNT over the fields
+  double viewpoint[7] = {0, 0, 0, 1, 0, 0, 0};  ///< VIEWPOINT tx ty tz qw qx qy qz
 };
+
+/// \brief Reads the data section of a PCD whose header parsePcdHeader() accepted into a blob
+///        (fields in file order, point_step = header.point_size), never trusting the data:
+///        ascii values are parsed strictly, LZF blocks are bounds-checked.
+bool readPcdBody(const std::string& path, const PcdHeader& header, pcl::PCLPointCloud2& blob, std::string& error);
+
+/// \brief Most bytes one LZF byte can expand to (a 3-byte back-reference copies 264 bytes).
+constexpr std::uint64_t kMaxLzfExpansion = 88;
+
+/// \brief Decompresses an LZF block into exactly \a out_size bytes.
+/// \return false with the reason ("back-reference before the start", "ends inside a literal",
+///         "expands beyond ...", "yields N bytes") on any malformed stream
+bool lzfDecompress(const std::uint8_t* in, std::size_t in_size, std::uint8_t* out, std::size_t out_size,
+                   std::string& error);
 
 /// \brief Parses and validates a PCD header against the file size (see checkPcdHeader()).
 bool parsePcdHeader(const std::string& path, PcdHeader& header, std::string& error);
@@ -52,6 +80,9 @@ bool loadPlyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud
 
 /// \brief Parses a whole string as an unsigned decimal integer; false on sign, junk or overflow.
 bool parseUnsigned(const std::string& text, std::uint64_t& value);
+
+/// \brief True for the PCD header keywords (VERSION, FIELDS, ..., DATA).
+bool isKey(const std::string& word);
 
 /// \brief Splits on spaces, tabs and carriage returns, dropping empty tokens.
 std::vector<std::string> splitWords(const std::string& line);

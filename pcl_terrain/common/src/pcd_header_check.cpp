@@ -1,9 +1,11 @@
 /// \file pcd_header_check.cpp
 /// \brief Validates a PCD header against the file itself, because PCL 1.13 trusts it blindly
-///        (segfault on an empty header, ~11 GB allocation for POINTS 1e9).
+///        (segfault on an empty header, ~11 GB allocation for POINTS 1e9, header lines read
+///        from binary data after DATA); the header stops at the DATA line.
 
 #include "io_detail.h"
 #include "pcl_terrain/common/cloud_io.h"
+#include "pcl_terrain/common/number_text.h"
 
 #include <algorithm>
 #include <cstring>
@@ -24,10 +26,14 @@ constexpr std::uint64_t kMaxPointSize = 1 << 20;
 const char* const kKeys[] = {"VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT",
                              "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
 
+}  // namespace
+
 bool isKey(const std::string& word) {
   return std::find_if(std::begin(kKeys), std::end(kKeys),
                       [&](const char* k) { return word == k; }) != std::end(kKeys);
 }
+
+namespace {
 
 std::string joined(const std::vector<std::string>& words) {
   std::string s;
@@ -69,6 +75,13 @@ bool checkFieldLayout(const std::map<std::string, std::vector<std::string>>& key
       error = "bad header: field '" + h.fields[i] + "' has COUNT " + counts[i];
       return false;
     }
+    PcdField field;
+    field.name = h.fields[i];
+    field.size = static_cast<std::uint32_t>(size);
+    field.type = type[0];
+    field.count = static_cast<std::uint32_t>(count);
+    field.offset = static_cast<std::uint32_t>(h.point_size);
+    h.layout.push_back(field);
     h.point_size += size * count;
     values_per_point += count;
     if (h.point_size > kMaxPointSize) {
@@ -99,7 +112,12 @@ bool checkDataSize(const PcdHeader& h, const std::string& prefix, std::size_t da
     }
     const std::uint64_t compressed = readLe32(prefix, data_offset);
     const std::uint64_t uncompressed = readLe32(prefix, data_offset + 4);
-    if (uncompressed != need) {
+    // PCL's writers leave "_" padding out of the compressed planes; a block holding them too is
+    // accepted as well (readPcdBody tells the two apart by this size).
+    std::uint64_t unpadded = 0;
+    for (const PcdField& f : h.layout)
+      if (f.name != "_") unpadded += std::uint64_t{f.size} * f.count;
+    if (uncompressed != need && uncompressed != h.points * unpadded) {
       error = "corrupt: header promises " + std::to_string(h.points) + " points of " +
               std::to_string(h.point_size) + " bytes (" + std::to_string(need) +
               " bytes), compressed block says " + std::to_string(uncompressed);
@@ -108,6 +126,14 @@ bool checkDataSize(const PcdHeader& h, const std::string& prefix, std::size_t da
     if (compressed == 0 || compressed > have - 8) {
       error = "truncated: compressed block of " + std::to_string(compressed) + " bytes, file has " +
               std::to_string(have - 8) + " bytes after the size words";
+      return false;
+    }
+    // The memory budget before any allocation: no LZF stream expands more than this, so a
+    // 100-byte file cannot make us reserve gigabytes.
+    if (uncompressed > compressed * kMaxLzfExpansion + 264) {
+      error = "corrupt: " + std::to_string(compressed) + " compressed bytes cannot expand to " +
+              std::to_string(uncompressed) + " bytes (LZF expands at most " +
+              std::to_string(kMaxLzfExpansion) + "x)";
       return false;
     }
   } else {
@@ -122,6 +148,18 @@ bool checkDataSize(const PcdHeader& h, const std::string& prefix, std::size_t da
     }
   }
   return true;
+}
+
+/// VIEWPOINT tx ty tz qw qx qy qz: seven finite numbers.
+bool parseViewpoint(const std::vector<std::string>& words, double* viewpoint, std::string& error) {
+  bool ok = words.size() == 7;
+  for (std::size_t i = 0; ok && i < 7; ++i) {
+    const std::optional<double> v = parseFiniteNumber(words[i]);
+    ok = v.has_value();
+    if (ok) viewpoint[i] = *v;
+  }
+  if (!ok) error = "bad header: VIEWPOINT needs 7 finite numbers (tx ty tz qw qx qy qz)";
+  return ok;
 }
 
 }  // namespace
@@ -227,6 +265,10 @@ bool parsePcdHeader(const std::string& path, PcdHeader& h, std::string& error) {
     return false;
   }
   h.data = data[0];
+  if (keys.count("VIEWPOINT") && !parseViewpoint(keys["VIEWPOINT"], h.viewpoint, error)) return false;
+  h.data_offset = data_offset;
+  h.file_size = file_size;
+  h.values_per_point = values_per_point;
   return checkDataSize(h, prefix, data_offset, file_size, values_per_point, error);
 }
 
@@ -235,7 +277,21 @@ bool parsePcdHeader(const std::string& path, PcdHeader& h, std::string& error) {
 bool checkPcdHeader(const std::string& path, std::string& error) {
   detail::PcdHeader header;
   error.clear();
-  return detail::parsePcdHeader(path, header, error);
+  if (!detail::parsePcdHeader(path, header, error)) return false;
+  // PCL 1.13's reader keeps taking lines after DATA for header lines, so binary data that
+  // begins with a header keyword crashes it (an empty field list); loadCloud() reads such a
+  // file correctly, pcl::io::loadPCDFile() does not.
+  std::string first;
+  if (header.points == 0 || header.data == "ascii" ||
+      !detail::readPrefix(path, static_cast<std::size_t>(header.data_offset) + 32, first, error))
+    return error.empty();
+  const std::vector<std::string> words =
+      detail::splitWords(first.substr(static_cast<std::size_t>(header.data_offset)));
+  if (!words.empty() && detail::isKey(words[0])) {
+    error = "binary data begins with the header keyword '" + words[0] + "' (PCL would read it as a header line)";
+    return false;
+  }
+  return true;
 }
 
 }  // namespace io

@@ -3,10 +3,12 @@
 /// \brief Reading and writing point clouds for the command-line tools, safe on any input file.
 ///
 /// PCL 1.13 crashes on random bytes or empty .pcd files, allocates ~11 GB for a header that
-/// claims 1e9 points and silently accepts clouds without x/y/z (../shared/reference/pcl-io-pitfalls.md).
-/// Everything here validates a file itself before PCL sees it, never throws, and reports a short
-/// readable reason ("truncated: ...", "no x/y/z fields (fields: a b c)") that the caller prefixes
-/// with the file name.
+/// claims 1e9 points, silently accepts clouds without x/y/z (../shared/reference/pcl-io-pitfalls.md),
+/// takes binary data starting with "FIELDS" for header lines (segfault), reads compressed clouds
+/// with a "_" padding field at the wrong stride and ascii words as zeros. So PCD files are read
+/// here by our own header check and body reader; everything validates the file itself, never
+/// throws, bounds every allocation by the file's size, and reports a short readable reason
+/// ("truncated: ...", "no x/y/z fields (fields: a b c)") that the caller prefixes with the file name.
 
 #include <pcl_terrain/common/atomic_write.h>
 
@@ -39,8 +41,9 @@ constexpr std::uint64_t kMaxPoints = 200000000ULL;
 /// \note NaN points are kept (organised no-returns); is_dense says whether there are any.
 /// \note A headerless `.bin` of other records (e.g. SUN RGB-D's 6 floats) whose size happens to be
 ///       a multiple of 16 cannot be told from KITTI and is read as x, y, z, intensity.
-/// \note PCL may still print its own warnings to stderr for files that pass the checks but fail
-///       in PCL (e.g. fewer ascii rows than POINTS); the returned reason is what callers report.
+/// \note A binary_compressed block may claim at most 88 times its compressed size (LZF's own
+///       limit), so a small file cannot reserve gigabytes; ascii values must be numbers that fit
+///       their field's type, and the row count must equal POINTS.
 bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
 
 /// \brief Loads a NumPy int32 array of shape (N), (N, 1) or (1, N), e.g. SemanticKITTI per-point labels.
@@ -53,7 +56,9 @@ bool loadNpyInt32(const std::string& path, std::vector<std::int32_t>& values, st
 ///
 /// Checks: magic/keys, FIELDS/SIZE/TYPE/COUNT consistency, fields x, y, z present,
 /// WIDTH*HEIGHT == POINTS, POINTS <= kMaxPoints, and that the data section is large enough
-/// (binary: POINTS * point size; binary_compressed: the two size words; ascii: 2 bytes per value).
+/// (binary: POINTS * point size; binary_compressed: the two size words and at most 88x
+/// expansion; ascii: 2 bytes per value), and that binary data does not begin with a header
+/// keyword (PCL would crash on it). It does not parse the values: loadCloud() does.
 /// \return true if the header is consistent; otherwise false with the reason in \a error
 bool checkPcdHeader(const std::string& path, std::string& error);
 
