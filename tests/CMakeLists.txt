@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Synthetic scenes and helpers shared by the tests and benchmarks.
-add_library(pcl_terrain_test_support STATIC support/synthetic_clouds.cpp)
+add_library(pcl_terrain_test_support STATIC support/synthetic_clouds.cpp support/ground_scoring.cpp)
 target_include_directories(pcl_terrain_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pcl_terrain_test_support PUBLIC pcl_terrain::common)
 # Tests that run the tools need them built first.

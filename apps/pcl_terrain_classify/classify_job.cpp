@@ -9,8 +9,6 @@
 namespace pcl_terrain::apps {
 
 namespace {
-constexpr double kAbsurdCoordinate = 1e5;  // [m]: beyond any range sensor, a corrupt file
-
 FileOutcome fail(FileOutcome o, const std::string& reason) {
   o.result.status = Status::Error;
   o.result.error = reason;
@@ -24,14 +22,9 @@ FileOutcome classifyFile(const std::string& path, const std::string& output_stem
   try {
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     std::string error;
-    if (!io::loadCloud(path, *cloud, error)) return fail(outcome, error);
-    if (io::hasAbsurdCoordinates(*cloud, kAbsurdCoordinate, error))
-      return fail(outcome, "absurd coordinates: " + error);
-    if (cloud->empty()) return fail(outcome, "empty cloud (0 points)");
-    if (std::none_of(cloud->begin(), cloud->end(), [](const pcl::PointXYZ& p) {
-          return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-        }))
-      return fail(outcome, "no finite point (all " + std::to_string(cloud->size()) + " are NaN/inf)");
+    // Georeferenced clouds are re-centred, corrupt ones refused (common/coordinate_range.h).
+    Eigen::Vector3d offset;
+    if (!io::loadCheckedCloud(path, *cloud, offset, error)) return fail(outcome, error);
 
     HoughTerrainPipeline<pcl::PointXYZ> pipeline(job.pipeline);
     const HoughTerrainResult r = pipeline.process(cloud);

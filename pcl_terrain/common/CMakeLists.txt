@@ -2,6 +2,7 @@ pcl_terrain_add_module(common
   SOURCES
     src/terrain_class.cpp
     src/cloud_io.cpp
+    src/coordinate_range.cpp
     src/pcd_header_check.cpp
     src/npy_reader.cpp
     src/float_records_reader.cpp

@@ -23,3 +23,9 @@ pcl_terrain_add_test(test_real_data
   SOURCES test_real_data.cpp
   DEPENDS pcl_terrain::hough
   LABELS apps real_data)
+
+# HoughGroundSegmentation on the real scans of ../shared/data (skipped when the folder is absent).
+pcl_terrain_add_test(test_ground_real_data
+  SOURCES test_ground_real_data.cpp
+  DEPENDS pcl_terrain::hough
+  LABELS apps real_data)

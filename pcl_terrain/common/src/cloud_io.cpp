@@ -19,7 +19,8 @@ namespace pcl_terrain {
 namespace io {
 namespace detail {
 
-bool blobToXYZ(const pcl::PCLPointCloud2& blob, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error) {
+bool blobToXYZ(const pcl::PCLPointCloud2& blob, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
+               Eigen::Vector3d* offset) {
   const std::uint64_t n = static_cast<std::uint64_t>(blob.width) * blob.height;
   if (blob.data.size() < n * blob.point_step) {
     error = "PCL returned " + std::to_string(blob.data.size()) + " data bytes for " + std::to_string(n) + " points";
@@ -43,35 +44,29 @@ bool blobToXYZ(const pcl::PCLPointCloud2& blob, pcl::PointCloud<pcl::PointXYZ>& 
       return false;
     }
   }
-  cloud.resize(static_cast<std::size_t>(n));
-  bool dense = true;
-  for (std::size_t i = 0; i < n; ++i) {
+  const auto get = [&](std::size_t i, double* v) {
     const std::uint8_t* p = blob.data.data() + i * blob.point_step;
-    float v[3];
     for (int a = 0; a < 3; ++a) {
       if (axes[a]->datatype == pcl::PCLPointField::FLOAT32) {
-        std::memcpy(&v[a], p + axes[a]->offset, 4);
+        float f;
+        std::memcpy(&f, p + axes[a]->offset, 4);
+        v[a] = f;
       } else {
-        double d;
-        std::memcpy(&d, p + axes[a]->offset, 8);
-        v[a] = static_cast<float>(d);
+        std::memcpy(&v[a], p + axes[a]->offset, 8);
       }
     }
-    cloud[i].x = v[0];
-    cloud[i].y = v[1];
-    cloud[i].z = v[2];
-    dense = dense && std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
-  }
+  };
+  storeXYZ(static_cast<std::size_t>(n), get, cloud, offset);
   // resize() made it unorganised; restore the file's organisation.
   cloud.width = blob.width;
   cloud.height = blob.height;
-  cloud.is_dense = dense;
   return true;
 }
 
 namespace {
 
-bool loadPcd(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error) {
+bool loadPcd(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
+             Eigen::Vector3d* offset) {
   PcdHeader header;
   if (!parsePcdHeader(path, header, error)) return false;
   if (header.points == 0) {
@@ -95,7 +90,7 @@ bool loadPcd(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std
             std::to_string(header.points);
     return false;
   }
-  if (!blobToXYZ(blob, cloud, error)) return false;
+  if (!blobToXYZ(blob, cloud, error, offset)) return false;
   cloud.sensor_origin_ = origin;
   cloud.sensor_orientation_ = orientation;
   return true;
@@ -114,8 +109,14 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 }  // namespace detail
 
 bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error) {
+  return loadCloud(path, cloud, error, nullptr);
+}
+
+bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
+               Eigen::Vector3d* offset) {
   using namespace detail;
   cloud.clear();
+  if (offset) offset->setZero();
   error.clear();
   const std::string name = lower(std::filesystem::path(path).filename().string());
   bool ok = false;
@@ -124,15 +125,15 @@ bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, s
     // Existence first: "file not found" beats "unsupported extension" for a mistyped path.
     if (!regularFileSize(path, size, error)) return false;
     if (endsWith(name, ".pcd.bin")) {
-      ok = loadFloatRecords(path, 5, "nuScenes .pcd.bin", cloud, error);
+      ok = loadFloatRecords(path, 5, "nuScenes .pcd.bin", cloud, error, offset);
     } else if (endsWith(name, ".pcd")) {
-      ok = loadPcd(path, cloud, error);
+      ok = loadPcd(path, cloud, error, offset);
     } else if (endsWith(name, ".bin")) {
-      ok = loadFloatRecords(path, 4, "KITTI .bin", cloud, error);
+      ok = loadFloatRecords(path, 4, "KITTI .bin", cloud, error, offset);
     } else if (endsWith(name, ".ply")) {
-      ok = loadPlyCloud(path, cloud, error);
+      ok = loadPlyCloud(path, cloud, error, offset);
     } else if (endsWith(name, ".npy")) {
-      ok = loadNpyCloud(path, cloud, error);
+      ok = loadNpyCloud(path, cloud, error, offset);
     } else {
       const std::string ext = std::filesystem::path(name).extension().string();
       error = ext.empty() ? "no file extension (need .pcd, .ply, .bin, .pcd.bin or .npy)"
@@ -145,6 +146,20 @@ bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, s
   }
   if (!ok) cloud.clear();
   return ok;
+}
+
+bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, Eigen::Vector3d& offset,
+                      std::string& error) {
+  if (!loadCloud(path, cloud, error, &offset)) return false;
+  CoordinateRange world;  // the file's own coordinates: a re-centred cloud may still lie beyond the Earth
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    world.add(i, cloud[i].x + offset.x(), cloud[i].y + offset.y(), cloud[i].z + offset.z());
+  std::string reason;
+  if (world.absurd(reason)) error = "absurd coordinates: " + reason;
+  else if (cloud.empty()) error = "empty cloud (0 points)";
+  else if (world.empty()) error = "no finite point (all " + std::to_string(cloud.size()) + " are NaN/inf)";
+  if (!error.empty()) cloud.clear();
+  return error.empty();
 }
 
 bool hasAbsurdCoordinates(const pcl::PointCloud<pcl::PointXYZ>& cloud, double limit_m, std::string& reason) {

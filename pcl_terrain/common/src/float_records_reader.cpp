@@ -16,7 +16,7 @@ namespace detail {
 static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "float record reader assumes a little-endian host");
 
 bool loadFloatRecords(const std::string& path, std::size_t floats_per_point, const char* format_name,
-                      pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error) {
+                      pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error, Eigen::Vector3d* offset) {
   std::uint64_t size = 0;
   if (!regularFileSize(path, size, error)) return false;
   if (size == 0) {
@@ -41,18 +41,15 @@ bool loadFloatRecords(const std::string& path, std::size_t floats_per_point, con
     error = "read error";
     return false;
   }
-  cloud.resize(static_cast<std::size_t>(n));
-  bool dense = true;
-  for (std::size_t i = 0; i < n; ++i) {
+  const auto get = [&](std::size_t i, double* v) {
     const float* r = raw.data() + i * floats_per_point;
-    cloud[i].x = r[0];
-    cloud[i].y = r[1];
-    cloud[i].z = r[2];
-    dense = dense && std::isfinite(r[0]) && std::isfinite(r[1]) && std::isfinite(r[2]);
-  }
+    v[0] = r[0];
+    v[1] = r[1];
+    v[2] = r[2];
+  };
+  storeXYZ(static_cast<std::size_t>(n), get, cloud, offset);
   cloud.width = static_cast<std::uint32_t>(n);
   cloud.height = 1;
-  cloud.is_dense = dense;
   return true;
 }
 

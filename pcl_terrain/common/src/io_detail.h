@@ -2,10 +2,13 @@
 /// \file io_detail.h
 /// \brief Helpers shared by the reader files of cloud_io; not installed, not part of the API.
 
+#include <pcl_terrain/common/coordinate_range.h>
+
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -33,18 +36,51 @@ bool regularFileSize(const std::string& path, std::uint64_t& size, std::string& 
 /// \brief Reads up to \a max_bytes from the start of a file.
 bool readPrefix(const std::string& path, std::size_t max_bytes, std::string& bytes, std::string& error);
 
-/// \brief Copies x, y, z (float32 or float64) out of a PCL blob, keeping width and height.
-bool blobToXYZ(const pcl::PCLPointCloud2& blob, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
+/// \brief Stores n points, read in double precision by get(i, xyz), into cloud (resized; width and
+/// height are the caller's). With offset given, large coordinates are re-centred before the cast to
+/// float (CoordinateRange::recentringOffset(), written to *offset); without, they are stored as read.
+template <class Get>
+void storeXYZ(std::size_t n, const Get& get, pcl::PointCloud<pcl::PointXYZ>& cloud, Eigen::Vector3d* offset) {
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+  if (offset) {
+    CoordinateRange range;
+    double v[3];
+    for (std::size_t i = 0; i < n; ++i) {
+      get(i, v);
+      range.add(i, v[0], v[1], v[2]);
+    }
+    shift = range.recentringOffset();
+    *offset = shift;
+  }
+  cloud.resize(n);
+  bool dense = true;
+  double v[3];
+  for (std::size_t i = 0; i < n; ++i) {
+    get(i, v);
+    pcl::PointXYZ& p = cloud[i];
+    p.x = static_cast<float>(v[0] - shift.x());
+    p.y = static_cast<float>(v[1] - shift.y());
+    p.z = static_cast<float>(v[2] - shift.z());
+    dense = dense && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+  }
+  cloud.is_dense = dense;
+}
+
+/// \brief Copies x, y, z (float32 or float64) out of a PCL blob, keeping width and height (offset: see storeXYZ).
+bool blobToXYZ(const pcl::PCLPointCloud2& blob, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
+               Eigen::Vector3d* offset = nullptr);
 
 /// \brief Reads a file of little-endian float32 records of \a floats_per_point values, x y z first.
 bool loadFloatRecords(const std::string& path, std::size_t floats_per_point, const char* format_name,
-                      pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
+                      pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error, Eigen::Vector3d* offset = nullptr);
 
 /// \brief Loads a NumPy float32/float64 (N, >=3) array as a cloud.
-bool loadNpyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
+bool loadNpyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
+                  Eigen::Vector3d* offset = nullptr);
 
 /// \brief Validates a PLY header (magic, vertex x/y/z, counts against the file size) and loads it.
-bool loadPlyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
+bool loadPlyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
+                  Eigen::Vector3d* offset = nullptr);
 
 /// \brief Parses a whole string as an unsigned decimal integer; false on sign, junk or overflow.
 bool parseUnsigned(const std::string& text, std::uint64_t& value);

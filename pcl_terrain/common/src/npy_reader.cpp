@@ -151,7 +151,8 @@ bool readData(const std::string& path, const NpyArray& a, std::uint64_t bytes, v
 
 }  // namespace
 
-bool loadNpyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error) {
+bool loadNpyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
+                  Eigen::Vector3d* offset) {
   NpyArray a;
   if (!readNpyHeader(path, a, error)) return false;
   if (a.descr != "<f4" && a.descr != "<f8") {
@@ -173,28 +174,21 @@ bool loadNpyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud
   std::vector<unsigned char> raw(static_cast<std::size_t>(n * cols * item));
   if (!readData(path, a, raw.size(), raw.data(), error)) return false;
 
-  cloud.resize(static_cast<std::size_t>(n));
-  bool dense = true;
-  for (std::size_t i = 0; i < n; ++i) {
-    float v[3];
+  const auto get = [&](std::size_t i, double* v) {
     for (int c = 0; c < 3; ++c) {
       const unsigned char* p = raw.data() + (i * cols + c) * item;
       if (item == 4) {
-        std::memcpy(&v[c], p, 4);
+        float f;
+        std::memcpy(&f, p, 4);
+        v[c] = f;
       } else {
-        double d;
-        std::memcpy(&d, p, 8);
-        v[c] = static_cast<float>(d);
+        std::memcpy(&v[c], p, 8);
       }
     }
-    cloud[i].x = v[0];
-    cloud[i].y = v[1];
-    cloud[i].z = v[2];
-    dense = dense && std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
-  }
+  };
+  storeXYZ(static_cast<std::size_t>(n), get, cloud, offset);
   cloud.width = static_cast<std::uint32_t>(n);
   cloud.height = 1;
-  cloud.is_dense = dense;
   return true;
 }
 

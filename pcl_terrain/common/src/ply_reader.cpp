@@ -119,7 +119,8 @@ bool checkPlyHeader(const std::string& path, std::uint64_t& vertices, std::strin
 
 }  // namespace
 
-bool loadPlyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error) {
+bool loadPlyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
+                  Eigen::Vector3d* offset) {
   std::uint64_t vertices = 0;
   if (!checkPlyHeader(path, vertices, error)) return false;
   if (vertices == 0) {
@@ -131,7 +132,7 @@ bool loadPlyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud
     error = "PCL could not parse the PLY data";
     return false;
   }
-  return blobToXYZ(blob, cloud, error);
+  return blobToXYZ(blob, cloud, error, offset);
 }
 
 }  // namespace detail

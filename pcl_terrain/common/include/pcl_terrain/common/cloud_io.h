@@ -9,6 +9,7 @@
 /// with the file name.
 
 #include <pcl_terrain/common/atomic_write.h>
+#include <pcl_terrain/common/coordinate_range.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -42,6 +43,19 @@ constexpr std::uint64_t kMaxPoints = 200000000ULL;
 /// \note PCL may still print its own warnings to stderr for files that pass the checks but fail
 ///       in PCL (e.g. fewer ascii rows than POINTS); the returned reason is what callers report.
 bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
+
+/// \brief loadCloud() that re-centres georeferenced clouds: if a finite coordinate exceeds
+/// kLargeCoordinate (UTM, ECEF-like offsets), the bounding-box centre is subtracted in double precision
+/// before the values become float32 (coordinate_range.h). offset receives what was subtracted (zero if
+/// nothing was); world coordinates are cloud + offset.
+bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
+               Eigen::Vector3d* offset);
+
+/// \brief The load every tool does: loadCloud() with re-centring, then false with a reason for an
+/// empty cloud, one without a finite point, or an infinite or absurd (beyond kAbsurdCoordinate, in
+/// world coordinates) coordinate.
+bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, Eigen::Vector3d& offset,
+                      std::string& error);
 
 /// \brief Loads a NumPy int32 array of shape (N), (N, 1) or (1, N), e.g. SemanticKITTI per-point labels.
 /// \param[out] values the N values in file order; cleared on failure

@@ -2,6 +2,7 @@
 
 #include <pcl_terrain/hough/hough_terrain_pipeline.h>
 #include <pcl_terrain/hough/impl/drivable_ground_filter.hpp>
+#include <pcl_terrain/hough/label_cloud.h>
 
 namespace pcl_terrain {
 
@@ -32,22 +33,7 @@ HoughTerrainResult HoughTerrainPipeline<PointT>::process(const typename PointClo
 template <typename PointT>
 pcl::PointCloud<pcl::PointXYZL> HoughTerrainPipeline<PointT>::labelCloud(const PointCloud& cloud,
                                                                         const pcl::Indices& drivable) {
-  pcl::PointCloud<pcl::PointXYZL> labels;
-  labels.resize(cloud.size());
-  labels.width = cloud.width;
-  labels.height = cloud.height;
-  labels.is_dense = cloud.is_dense;
-  labels.header = cloud.header;
-  labels.sensor_origin_ = cloud.sensor_origin_;
-  labels.sensor_orientation_ = cloud.sensor_orientation_;
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    labels[i].x = cloud[i].x;
-    labels[i].y = cloud[i].y;
-    labels[i].z = cloud[i].z;
-    labels[i].label = 0;
-  }
-  for (const auto i : drivable) labels[i].label = 1;
-  return labels;
+  return pcl_terrain::labelCloud(cloud, drivable);
 }
 
 }  // namespace pcl_terrain

@@ -1,0 +1,84 @@
+// After every cell has its surface: neighbours compared at their shared boundary (isolated raised
+// surfaces are not ground, height changes are steps), then each cell's class and passability.
+#include "pcl_terrain/hough/ground_segmenter.h"
+
+#include <cmath>
+
+namespace pcl_terrain {
+
+namespace {
+// Height difference of two cells' planes at the midpoint of their centres (on their boundary) [m].
+double stepBetween(const PolarZoneLayout& layout, const GroundCell& a, std::uint32_t ca, const GroundCell& b,
+                   std::uint32_t cb) {
+  const Eigen::Vector2d m = 0.5 * (layout.centre(ca) + layout.centre(cb));
+  return a.plane.at(m.x(), m.y()) - b.plane.at(m.x(), m.y());
+}
+}  // namespace
+
+void GroundSegmenter::checkNeighbours() {
+  const double max_jump = settings_.decision.max_jump;
+  // Decide first, apply after: the verdict on one cell must not depend on the order of the others.
+  rejected_.clear();
+  for (std::uint32_t c = 0; c < layout_.numCells(); ++c) {
+    const GroundCell& g = grid_.cells[c];
+    if (!g.observed) continue;
+    layout_.neighbours(c, neighbour_scratch_);
+    int seen = 0, lower = 0;
+    for (const std::uint32_t k : neighbour_scratch_) {
+      const GroundCell& o = grid_.cells[k];
+      if (!o.observed) continue;
+      ++seen;
+      lower += stepBetween(layout_, g, c, o, k) > max_jump;
+    }
+    // Higher than every neighbour that has ground: a roof, a wall top, a car's bonnet.
+    if (seen >= 2 && lower == seen) rejected_.push_back(c);
+  }
+  for (const std::uint32_t c : rejected_) {
+    GroundCell& g = grid_.cells[c];
+    g.observed = false;
+    g.has_plane = false;
+  }
+}
+
+void GroundSegmenter::classifyCells() {
+  const GroundDecisionSettings& dec = settings_.decision;
+  for (std::uint32_t c = 0; c < layout_.numCells(); ++c) {
+    GroundCell& g = grid_.cells[c];
+    g.step = 0.0;
+    g.incline = g.observed ? g.plane.incline() : 0.0;
+    if (g.observed) {
+      layout_.neighbours(c, neighbour_scratch_);
+      for (const std::uint32_t k : neighbour_scratch_) {
+        const GroundCell& o = grid_.cells[k];
+        if (!o.observed) continue;
+        const double step = stepBetween(layout_, g, c, o, k);
+        if (std::abs(step) > std::abs(g.step)) g.step = step;
+      }
+    }
+    if (g.points < dec.min_points) {
+      g.cell_class = GroundCellClass::Unknown;
+      g.passable = false;
+    } else if (!g.observed || g.blocking_points >= dec.obstacle_points) {
+      g.cell_class = GroundCellClass::Obstacle;
+      g.passable = false;
+    } else if (std::abs(g.step) > dec.step_min) {
+      g.cell_class = GroundCellClass::Step;
+      g.passable = std::abs(g.step) <= dec.limits.max_step && g.incline <= dec.limits.max_incline;
+    } else if (g.incline >= dec.ramp_min_incline) {
+      g.cell_class = GroundCellClass::Ramp;
+      g.passable = g.incline <= dec.limits.max_incline;
+    } else {
+      g.cell_class = GroundCellClass::Floor;
+      g.passable = true;
+    }
+  }
+}
+
+void GroundSegmenter::planesToRobotFrame() {
+  // Levelled frame (origin at the sensor) -> robot frame (the ground under the sensor at z = 0):
+  // z_r = z + h, x_r = x + forward, so c_r = c + h - a forward.
+  const double forward = settings_.mount.forward;
+  for (GroundCell& g : grid_.cells) g.plane.c += sensor_height_ - g.plane.a * forward;
+}
+
+}  // namespace pcl_terrain

@@ -1,0 +1,75 @@
+#include "pcl_terrain/hough/ground_segmentation_settings.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace pcl_terrain {
+
+namespace {
+void require(bool ok, const std::string& message) {
+  if (!ok) throw std::invalid_argument(message);
+}
+bool finite(double v) { return std::isfinite(v); }
+}  // namespace
+
+void GroundZoneSettings::validate() const {
+  require(finite(min_range) && min_range >= 0.0, "zones.min_range must be a finite value >= 0 m");
+  require(finite(max_range) && max_range > min_range && max_range <= 1e5,
+          "zones.max_range must be finite, above min_range and at most 1e5 m");
+  require(finite(cell_size) && cell_size >= 0.05 && cell_size <= max_range, "zones.cell_size must be in [0.05 m, max_range]");
+  require(finite(growth) && growth >= 0.0 && growth <= 1.0, "zones.growth must be in [0, 1]");
+  require(min_sectors >= 1 && max_sectors >= min_sectors && max_sectors <= 4096,
+          "zones.min_sectors/max_sectors must satisfy 1 <= min <= max <= 4096");
+  // A cell index is 32 bits and the ring table must stay small.
+  require((max_range - min_range) / cell_size <= 100000, "zones.cell_size is too small for max_range (over 1e5 rings)");
+}
+
+void GroundCellVoteSettings::validate() const {
+  require(finite(angle_step) && angle_step > 0.0 && angle_step <= deg2rad(45.0), "vote.angle_step must be in (0, 45] deg");
+  require(finite(angle_range) && angle_range >= 0.0 && angle_range <= deg2rad(45.0), "vote.angle_range must be in [0, 45] deg");
+  require(angle_range / angle_step <= 8.0, "vote.angle_range / vote.angle_step must be at most 8 (289 angle pairs)");
+  require(finite(bin_size) && bin_size >= 0.01 && bin_size <= 1.0, "vote.bin_size must be in [0.01, 1] m");
+  require(finite(below) && below >= bin_size && below < 22 * bin_size,
+          "vote.below must be in [bin_size, 22 x bin_size) (the window holds 24 bins)");
+}
+
+void GroundSeedSettings::validate() const {
+  require(finite(range) && range > 0.0, "seed.range must be a finite value > 0 m");
+  require(finite(angle_step) && angle_step > 0.0 && angle_step <= deg2rad(45.0), "seed.angle_step must be in (0, 45] deg");
+  require(finite(angle_range) && angle_range >= 0.0 && angle_range <= deg2rad(45.0), "seed.angle_range must be in [0, 45] deg");
+  require(angle_range / angle_step <= 12.0, "seed.angle_range / seed.angle_step must be at most 12 (625 angle pairs)");
+  require(finite(height_window) && height_window >= 0.2 && height_window <= 12.8,
+          "seed.height_window must be in [0.2, 12.8] m");
+  require(finite(max_height) && max_height > 0.0 && max_height <= 1e4, "seed.max_height must be in (0, 1e4] m");
+}
+
+void GroundDecisionSettings::validate() const {
+  require(min_points >= 1, "decision.min_points must be at least 1");
+  require(min_support >= 3, "decision.min_support must be at least 3 (a plane)");
+  require(finite(support_share) && support_share >= 0.0 && support_share <= 1.0, "decision.support_share must be in [0, 1]");
+  for (const auto& [value, name] : {std::pair{above, "above"}, {max_roughness, "max_roughness"}, {band_above, "band_above"},
+                                    {band_below, "band_below"}, {fit_band, "fit_band"}, {step_min, "step_min"},
+                                    {max_jump, "max_jump"}, {obstacle_height, "obstacle_height"}, {clearance, "clearance"},
+                                    {column_height, "column_height"}, {column_extent, "column_extent"},
+                                    {column_layer, "column_layer"}, {wall_rms, "wall_rms"}, {wall_band, "wall_band"}})
+    require(finite(value) && value >= 0.0, std::string("decision.") + name + " must be a finite value >= 0 m");
+  require(fit_band > 0.0, "decision.fit_band must be > 0 m");
+  require(finite(column_size) && column_size >= 0.01, "decision.column_size must be a finite value >= 0.01 m");
+  require(clearance > obstacle_height, "decision.clearance must be above decision.obstacle_height");
+  require(finite(ramp_min_incline) && ramp_min_incline >= 0.0 && ramp_min_incline < deg2rad(90.0),
+          "decision.ramp_min_incline must be in [0, 90) deg");
+  limits.validate();
+}
+
+void GroundSegmentationSettings::validate() const {
+  mount.validate();
+  zones.validate();
+  vote.validate();
+  seed.validate();
+  decision.validate();
+  require(decision.above + vote.below < 22 * vote.bin_size,
+          "decision.above + vote.below must fit in the 24 height bins of the cell space");
+}
+
+}  // namespace pcl_terrain

@@ -1,0 +1,100 @@
+// HoughGroundSegmentation on the real scans of ../shared/data (read in place, never copied; every
+// test skips when the folder is absent): SemanticKITTI under both scoring protocols, level and tilted
+// by +-10 degrees with the attitude not given (docs/GROUND.md).
+#include <pcl_terrain/common/cloud_io.h>
+#include <pcl_terrain/hough/hough_ground_segmentation.h>
+
+#include "support/ground_scoring.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+using namespace pcl_terrain;
+using namespace pcl_terrain::test;
+
+struct KittiScan {
+  const char* name;
+  float offset_x, offset_y;  // subtracted to put the sensor at the origin [m] (tests/apps/test_real_data.cpp)
+};
+
+namespace {
+std::string sharedData() {
+  const char* src = std::getenv("PCL_TERRAIN_SOURCE_DIR");
+  return std::string(src ? src : ".") + "/../shared/data/pointclouds";
+}
+
+const KittiScan kKitti[] = {{"000750", 0.f, 0.f}, {"000700", 1.5f, -99.75f}};
+
+GroundSegmentationSettings kittiSettings() {
+  GroundSegmentationSettings s;
+  s.mount.height = 1.73;  // KITTI's Velodyne; the attitude is left to the segmentation
+  s.zones.min_range = 2.7;
+  s.zones.max_range = 80.0;
+  return s;
+}
+
+bool loadKitti(const KittiScan& scan, pcl::PointCloud<pcl::PointXYZ>& cloud, std::vector<std::int32_t>& truth) {
+  const std::string dir = sharedData() + "/semantickitti_open3dml_demo";
+  std::string error;
+  if (!io::loadCloud(dir + "/points/" + scan.name + ".npy", cloud, error)) return false;
+  if (!io::loadNpyInt32(dir + "/labels/" + scan.name + ".npy", truth, error)) return false;
+  for (auto& p : cloud) {
+    p.x -= scan.offset_x;
+    p.y -= scan.offset_y;
+  }
+  return truth.size() == cloud.size();
+}
+
+std::vector<std::uint8_t> segmentLabels(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud,
+                                        const GroundSegmentationSettings& settings, GroundSegmentationResult& r) {
+  HoughGroundSegmentation<pcl::PointXYZ> seg(settings);
+  seg.setInputCloud(cloud);
+  pcl::PointCloud<pcl::PointXYZL> labels;
+  seg.segment(labels, r);
+  std::vector<std::uint8_t> out(labels.size());
+  for (std::size_t i = 0; i < labels.size(); ++i) out[i] = static_cast<std::uint8_t>(labels[i].label);
+  return out;
+}
+}  // namespace
+
+class GroundKitti : public ::testing::TestWithParam<KittiScan> {};
+
+TEST_P(GroundKitti, BothProtocolsLevelAndTilted) {
+  const KittiScan scan = GetParam();
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  std::vector<std::int32_t> truth;
+  if (!loadKitti(scan, *cloud, truth)) GTEST_SKIP() << "SemanticKITTI scans not present under " << sharedData();
+  GroundSegmentationResult r;
+  const auto level = segmentLabels(cloud, kittiSettings(), r);
+  ASSERT_EQ(r.status, Status::Ok) << r.error;
+  const GroundScore a = scoreKitti(truth, level, KittiProtocol::PaperA);
+  const GroundScore b = scoreKitti(truth, level, KittiProtocol::StrictB);
+  std::cout << "[ ground ] " << scan.name << " level: (a) " << a.text() << "  (b) " << b.text() << "  ("
+            << r.time_ms << " ms, height " << r.sensor_height << " m)\n";
+  EXPECT_GE(a.f1(), 0.99) << scan.name;
+  EXPECT_GE(b.f1(), 0.97) << scan.name;
+  // The same scan rotated about the sensor by +-10 deg about x and about y; the attitude is not given.
+  const struct { const char* axis; double deg; } tilts[] = {{"x", 10}, {"x", -10}, {"y", 10}, {"y", -10}};
+  for (const auto& t : tilts) {
+    const Eigen::Vector3f axis = t.axis[0] == 'x' ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitY();
+    const Eigen::Matrix3f R = Eigen::AngleAxisf(static_cast<float>(t.deg * M_PI / 180.0), axis).toRotationMatrix();
+    auto tilted = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(*cloud);
+    for (auto& p : *tilted) p.getVector3fMap() = R * p.getVector3fMap();
+    GroundSegmentationResult rt;
+    const auto labels = segmentLabels(tilted, kittiSettings(), rt);
+    const GroundScore ta = scoreKitti(truth, labels, KittiProtocol::PaperA);
+    const GroundScore tb = scoreKitti(truth, labels, KittiProtocol::StrictB);
+    std::cout << "[ ground ] " << scan.name << " tilted " << t.deg << " deg about " << t.axis << ": (a) " << ta.text()
+              << "  (b) " << tb.text() << "\n";
+    EXPECT_GE(ta.f1(), a.f1() - 0.01) << scan.name << " tilted about " << t.axis << " by " << t.deg;
+    EXPECT_GE(tb.f1(), b.f1() - 0.01) << scan.name << " tilted about " << t.axis << " by " << t.deg;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(SemanticKitti, GroundKitti, ::testing::ValuesIn(kKitti),
+                         [](const auto& info) { return std::string("scan_") + info.param.name; });
