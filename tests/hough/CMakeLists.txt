@@ -8,3 +8,11 @@ pcl_terrain_add_test(test_hough
     test_hough_plane_segmentation.cpp
   DEPENDS pcl_terrain::hough ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
   LABELS hough)
+
+# HoughGroundSegmentation on synthetic lidar64 scans (needs the simulator).
+if(TARGET pcl_terrain_sim)
+  pcl_terrain_add_test(test_ground_segmentation
+    SOURCES test_hough_ground_segmentation.cpp ground_scenes.cpp
+    DEPENDS pcl_terrain::hough pcl_terrain::sim
+    LABELS hough)
+endif()

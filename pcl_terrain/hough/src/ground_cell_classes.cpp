@@ -7,6 +7,8 @@
 namespace pcl_terrain {
 
 namespace {
+constexpr int kShadowRings = 3;  // empty rings a step to the next ground may cross
+
 // Height difference of two cells' planes at the midpoint of their centres (on their boundary) [m].
 double stepBetween(const PolarZoneLayout& layout, const GroundCell& a, std::uint32_t ca, const GroundCell& b,
                    std::uint32_t cb) {
@@ -52,6 +54,18 @@ void GroundSegmenter::classifyCells() {
         const GroundCell& o = grid_.cells[k];
         if (!o.observed) continue;
         const double step = stepBetween(layout_, g, c, o, k);
+        if (std::abs(step) > std::abs(g.step)) g.step = step;
+      }
+      // A drop hides the ground right beyond it (no returns): the step is to the next ground seen
+      // across the shadow, outward or inward, a few rings at most.
+      for (const bool outward : {true, false}) {
+        std::uint32_t k = c;
+        for (int hop = 0; hop < kShadowRings; ++hop) {
+          k = outward ? layout_.outerNeighbour(k) : layout_.innerNeighbour(k);
+          if (k == PolarZoneLayout::kNoCell || grid_.cells[k].points > 0) break;
+        }
+        if (k == PolarZoneLayout::kNoCell || k == c || !grid_.cells[k].observed) continue;
+        const double step = stepBetween(layout_, g, c, grid_.cells[k], k);
         if (std::abs(step) > std::abs(g.step)) g.step = step;
       }
     }

@@ -36,6 +36,7 @@ void GroundSegmenter::fitCells() {
 
 void GroundSegmenter::predictCell(std::uint32_t c) {
   CellState& s = state_[c];
+  s.source = PolarZoneLayout::kNoCell;
   const std::uint32_t inner = layout_.innerNeighbour(c);
   if (inner == PolarZoneLayout::kNoCell) {
     // The first ring: the seed, the ground around the sensor.
@@ -57,6 +58,7 @@ void GroundSegmenter::predictCell(std::uint32_t c) {
         best_support = support;
       }
     }
+    s.source = best;
     if (best != PolarZoneLayout::kNoCell) {
       s.prediction = grid_.cells[best].plane;
       s.age = 0;
@@ -123,9 +125,14 @@ void GroundSegmenter::fitCell(std::uint32_t c) {
   // Vegetation: a lowest "surface" whose points scatter about it is foliage, not the ground.
   if (fit.rms > dec.max_roughness) return;
   // Back to the levelled frame: z = prediction(x, y) + alpha u + beta v + gamma.
-  g.plane.a = p.a + fit.alpha;
-  g.plane.b = p.b + fit.beta;
-  g.plane.c = p.c + fit.gamma - fit.alpha * centre.x() - fit.beta * centre.y();
+  HeightPlane plane{p.a + fit.alpha, p.b + fit.beta, p.c + fit.gamma - fit.alpha * centre.x() - fit.beta * centre.y()};
+  // Ground continues the ground it was predicted from: at their boundary it may rise by a curb, not
+  // by the foot of a car's side or a wall that the slab happened to cut.
+  if (s.source != PolarZoneLayout::kNoCell) {
+    const Eigen::Vector2d m = 0.5 * (centre + layout_.centre(s.source));
+    if (plane.at(m.x(), m.y()) - p.at(m.x(), m.y()) > dec.max_rise) return;
+  }
+  g.plane = plane;
   g.has_plane = true;
   g.observed = true;
   g.ground_points = static_cast<std::uint32_t>(fit.inliers);  // recounted in labelPoints()

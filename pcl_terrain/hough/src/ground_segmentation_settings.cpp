@@ -48,7 +48,7 @@ void GroundDecisionSettings::validate() const {
   require(min_points >= 1, "decision.min_points must be at least 1");
   require(min_support >= 3, "decision.min_support must be at least 3 (a plane)");
   require(finite(support_share) && support_share >= 0.0 && support_share <= 1.0, "decision.support_share must be in [0, 1]");
-  for (const auto& [value, name] : {std::pair{above, "above"}, {max_roughness, "max_roughness"}, {band_above, "band_above"},
+  for (const auto& [value, name] : {std::pair{above, "above"}, {max_rise, "max_rise"}, {max_roughness, "max_roughness"}, {band_above, "band_above"},
                                     {band_below, "band_below"}, {fit_band, "fit_band"}, {step_min, "step_min"},
                                     {max_jump, "max_jump"}, {obstacle_height, "obstacle_height"}, {clearance, "clearance"},
                                     {column_height, "column_height"}, {column_extent, "column_extent"},

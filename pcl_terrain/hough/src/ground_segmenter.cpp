@@ -73,6 +73,15 @@ void GroundSegmenter::setSettings(const GroundSegmentationSettings& settings) {
   resetPriors();
 }
 
+void GroundSegmenter::reserve(std::size_t n) {
+  // resize, not reserve: the pages are touched here, not in the first timed scan.
+  for (auto* v : {&lx_, &ly_, &lz_, &range_, &azimuth_, &sx_, &sy_, &sz_, &res_})
+    if (v->size() < n) v->resize(n);
+  for (auto* v : {&cell_of_, &point_column_, &sidx_, &column_of_})
+    if (v->size() < n) v->resize(n);
+  if (labels_.size() < n) labels_.resize(n);
+}
+
 void GroundSegmenter::resetPriors() {
   prior_planes_.assign(layout_.numCells(), HeightPlane());
   prior_valid_.assign(layout_.numCells(), 0);

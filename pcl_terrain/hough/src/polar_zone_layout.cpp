@@ -72,6 +72,14 @@ std::uint32_t PolarZoneLayout::innerNeighbour(std::uint32_t c) const {
   return cell(ring - 1, static_cast<int>(std::floor(a)));
 }
 
+std::uint32_t PolarZoneLayout::outerNeighbour(std::uint32_t c) const {
+  const int ring = ring_of_cell_[c];
+  if (ring + 1 >= numRings()) return kNoCell;
+  const int n = sectors_[ring + 1];
+  const double a = (midAzimuth(c) + M_PI) * n / kTwoPi;
+  return cell(ring + 1, static_cast<int>(std::floor(a)));
+}
+
 void PolarZoneLayout::neighbours(std::uint32_t c, std::vector<std::uint32_t>& out) const {
   out.clear();
   const int ring = ring_of_cell_[c];

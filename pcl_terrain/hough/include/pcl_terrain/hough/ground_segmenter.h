@@ -33,7 +33,7 @@ struct GroundSegmentationResult {
   double attitude_pitch = 0.0;    ///< \brief pitch the scan was levelled by, mount plus estimate (positive looking down) [rad]
   double attitude_roll = 0.0;     ///< \brief roll the scan was levelled by, mount plus estimate [rad]
   Eigen::Vector3d origin_offset = Eigen::Vector3d::Zero();  ///< \brief subtracted from large input coordinates [m]
-  double time_ms = 0.0;           ///< \brief segmentation time, not loading [ms]
+  double time_ms = 0.0;           ///< \brief segmentation time, not loading nor growing buffers to a larger scan [ms]
 };
 
 /// \brief A square grid over the rings, centred on the sensor; clamped at its border.
@@ -76,6 +76,10 @@ class GroundSegmenter {
   ///         are then all non-ground
   bool segment(const float* x, const float* y, const float* z, std::size_t n, GroundSegmentationResult& result);
 
+  /// \brief Sizes every per-point buffer for scans of up to n points, so that segment() allocates
+  /// nothing (and touches no fresh page) for them; segment() grows the buffers itself when needed.
+  void reserve(std::size_t n);
+
   /// \brief Per input point, kGroundLabel or 0, from the last segment().
   const std::vector<std::uint8_t>& labels() const { return labels_; }
   /// \brief The traversability grid of the last segment() (robot frame).
@@ -88,6 +92,7 @@ class GroundSegmenter {
   struct CellState {
     HeightPlane prediction;  // predicted ground, levelled frame [m]
     int age = 0;             // rings since that ground was last seen [count]
+    std::uint32_t source = PolarZoneLayout::kNoCell;  // the observed cell it comes from (age 0)
   };
   struct Seed {
     bool found = false;

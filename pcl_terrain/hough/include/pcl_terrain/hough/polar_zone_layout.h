@@ -81,6 +81,8 @@ class PolarZoneLayout {
   double midAzimuth(std::uint32_t cell) const;
   /// \brief The cell of ring - 1 under the cell's mid azimuth (kNoCell in the first ring).
   std::uint32_t innerNeighbour(std::uint32_t cell) const;
+  /// \brief The cell of ring + 1 under the cell's mid azimuth (kNoCell in the last ring).
+  std::uint32_t outerNeighbour(std::uint32_t cell) const;
   /// \brief The cells sharing an edge with cell: both lateral ones, the inner and outer ones its azimuth span overlaps.
   void neighbours(std::uint32_t cell, std::vector<std::uint32_t>& out) const;
   /// \brief Radial width of a cell's ring [m].

@@ -1,0 +1,376 @@
+// HoughGroundSegmentation on synthetic 360-degree lidar64 scans with known ground: per-point F1 per
+// scene, cell classes, a tilted sensor whose attitude is not given, the FilterIndices interface, label
+// order, re-centring of georeferenced coordinates, no-returns at the origin and priors.
+#include <pcl_terrain/hough/hough_ground_segmentation.h>
+#include <pcl_terrain/sim/label.h>
+
+#include "ground_scenes.h"
+#include "support/ground_scoring.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+using namespace pcl_terrain;
+using namespace pcl_terrain::test;
+
+namespace {
+constexpr double kHeight = 1.73;  // the sensor above the ground [m], as on KITTI's car
+
+GroundSegmentationSettings lidarSettings() {
+  GroundSegmentationSettings s;
+  s.mount.height = kHeight;
+  return s;
+}
+
+// Per-point scores against the simulator's truth (points without return are not scored).
+GroundScore score(const LabelledScan& scan, const pcl::PointCloud<pcl::PointXYZL>& labels) {
+  GroundScore s;
+  for (std::size_t i = 0; i < scan.truth.size(); ++i) {
+    if (scan.truth[i] == 255) continue;
+    const bool g = scan.truth[i] == 1, p = labels[i].label == 1;
+    s.tp += g && p;
+    s.fp += !g && p;
+    s.fn += g && !p;
+    s.tn += !g && !p;
+  }
+  return s;
+}
+
+struct Segmented {
+  pcl::PointCloud<pcl::PointXYZL> labels;
+  GroundSegmentationResult result;
+  TraversabilityGrid grid;
+};
+
+Segmented segment(const LabelledScan& scan, const GroundSegmentationSettings& settings = lidarSettings()) {
+  HoughGroundSegmentation<pcl::PointXYZ> seg(settings);
+  seg.setInputCloud(scan.cloud);
+  Segmented out;
+  seg.segment(out.labels, out.result);
+  out.grid = seg.getGrid();
+  return out;
+}
+
+const LabelledScan& scanOf(GroundScene scene, std::uint64_t seed = 101) {
+  static std::map<std::pair<int, std::uint64_t>, LabelledScan> cache;
+  const auto key = std::make_pair(static_cast<int>(scene), seed);
+  auto it = cache.find(key);
+  if (it == cache.end())
+    it = cache.emplace(key, renderScan(makeGroundScene(scene, seed), lidar64(), kHeight, 0.0, 0.0, seed)).first;
+  return it->second;
+}
+
+struct SceneCase {
+  GroundScene scene;
+  double min_f1;  // stated tolerance per scene
+};
+}  // namespace
+
+class GroundSyntheticScene : public ::testing::TestWithParam<SceneCase> {};
+
+TEST_P(GroundSyntheticScene, PerPointF1) {
+  const SceneCase c = GetParam();
+  const LabelledScan& scan = scanOf(c.scene);
+  const Segmented s = segment(scan);
+  ASSERT_EQ(s.result.status, Status::Ok) << s.result.error;
+  const GroundScore sc = score(scan, s.labels);
+  std::cout << "[ ground ] " << toString(c.scene) << ": " << sc.text() << " (" << s.result.voted_points << " points, "
+            << s.result.time_ms << " ms)\n";
+  EXPECT_GE(sc.f1(), c.min_f1) << toString(c.scene) << " seed 101";
+}
+
+INSTANTIATE_TEST_SUITE_P(Lidar64, GroundSyntheticScene,
+                         ::testing::Values(SceneCase{GroundScene::Flat, 0.99}, SceneCase{GroundScene::Slope, 0.99},
+                                           SceneCase{GroundScene::CrownedRoad, 0.99}, SceneCase{GroundScene::Ramp, 0.99},
+                                           SceneCase{GroundScene::Walls, 0.99}, SceneCase{GroundScene::Cars, 0.99},
+                                           SceneCase{GroundScene::Vegetation, 0.98},
+                                           SceneCase{GroundScene::NegativeStep, 0.99},
+                                           SceneCase{GroundScene::Street, 0.98}),
+                         [](const auto& info) { return toString(info.param.scene); });
+
+namespace {
+// The cell of a robot-frame position, which must exist and hold points.
+const GroundCell& cellAt(const TraversabilityGrid& grid, double x, double y) {
+  const std::uint32_t c = grid.cellAt(x, y);
+  EXPECT_NE(c, PolarZoneLayout::kNoCell) << "(" << x << ", " << y << ")";
+  static const GroundCell none;
+  return c == PolarZoneLayout::kNoCell ? none : grid.cells[c];
+}
+}  // namespace
+
+TEST(GroundCells, FlatGroundIsPassableFloorAtZero) {
+  const Segmented s = segment(scanOf(GroundScene::Flat));
+  std::size_t floor = 0, observed = 0;
+  for (std::uint32_t c = 0; c < s.grid.cells.size(); ++c) {
+    const GroundCell& g = s.grid.cells[c];
+    if (g.points < 5 || s.grid.cellCentre(c).head<2>().norm() > 30.0) continue;
+    ++observed;
+    floor += g.cell_class == GroundCellClass::Floor && g.passable;
+    EXPECT_NEAR(s.grid.cellCentre(c).z(), 0.0, 0.03) << "cell " << c;  // robot frame: the ground at z = 0
+  }
+  ASSERT_GT(observed, 200u);
+  EXPECT_EQ(floor, observed);
+  EXPECT_NEAR(s.result.sensor_height, kHeight, 0.03);
+}
+
+TEST(GroundCells, HillIsAPassableRampOfItsIncline) {
+  const Segmented s = segment(scanOf(GroundScene::Slope));
+  for (const double x : {18.0, 24.0, 30.0}) {  // the top beam (+2 deg) meets the hill at 32 m
+    for (const double y : {-6.0, 0.0, 6.0}) {
+      const GroundCell& g = cellAt(s.grid, x, y);
+      EXPECT_EQ(g.cell_class, GroundCellClass::Ramp) << x << ", " << y;
+      EXPECT_NEAR(rad2deg(g.incline), 8.0, 1.0) << x << ", " << y;
+      EXPECT_TRUE(g.passable);
+    }
+  }
+}
+
+TEST(GroundCells, RampIsFollowedUpToItsPlateau) {
+  const Segmented s = segment(scanOf(GroundScene::Ramp));
+  for (const double x : {11.0, 13.0}) {
+    const GroundCell& g = cellAt(s.grid, x, 0.0);
+    EXPECT_TRUE(g.observed) << x;
+    EXPECT_NEAR(rad2deg(g.incline), 10.0, 2.0) << x;
+    EXPECT_TRUE(g.passable) << x;
+  }
+  // The plateau's points are ground at 0.87 m.
+  const LabelledScan& scan = scanOf(GroundScene::Ramp);
+  std::size_t plateau = 0, labelled = 0;
+  for (std::size_t i = 0; i < scan.truth.size(); ++i) {
+    const auto& p = (*scan.cloud)[i];
+    if (scan.truth[i] != 1 || !(p.x > 16.f)) continue;
+    ++plateau;
+    labelled += s.labels[i].label == 1;
+  }
+  ASSERT_GT(plateau, 100u);
+  EXPECT_GE(labelled, 0.98 * plateau);
+}
+
+TEST(GroundCells, CurbIsAPassableStepBetweenTwoDrivablePlanes) {
+  const Segmented s = segment(scanOf(GroundScene::CrownedRoad));
+  // The robot stands on the crown, 0.12 m above the road's edges: the robot frame's z = 0 is there,
+  // and the sidewalks (0.15 m above the edges) lie 0.03 m above it.
+  EXPECT_NEAR(s.grid.cellCentre(s.grid.cellAt(12.0, 0.0)).z(), 0.0, 0.03);
+  EXPECT_NEAR(s.grid.cellCentre(s.grid.cellAt(12.0, 5.5)).z(), 0.03, 0.03);
+  std::size_t steps = 0, curb_cells = 0;
+  for (double x = -20.0; x <= 20.0; x += 2.0) {
+    for (const double y : {-4.0, 4.0}) {
+      const GroundCell& g = cellAt(s.grid, x, y);
+      if (g.points < 5) continue;
+      ++curb_cells;
+      if (g.cell_class != GroundCellClass::Step) continue;
+      ++steps;
+      EXPECT_TRUE(g.passable) << x << ", " << y;
+      EXPECT_NEAR(std::abs(g.step), 0.15, 0.07) << x << ", " << y;
+    }
+  }
+  // Cells that straddle the curb fit one plane through both sides (0.15 m is within a 0.2 m slab)
+  // and see a smaller step: a third of the cells on the line is what this layout gives.
+  ASSERT_GT(curb_cells, 15u);
+  EXPECT_GE(3 * steps, curb_cells) << "cells on the curb line that see the step";
+}
+
+TEST(GroundCells, DropIsAnImpassableNegativeStep) {
+  const Segmented s = segment(scanOf(GroundScene::NegativeStep));
+  const GroundCell& edge = cellAt(s.grid, 14.0, 0.0);
+  EXPECT_EQ(edge.cell_class, GroundCellClass::Step);
+  EXPECT_NEAR(edge.step, 0.5, 0.05);
+  EXPECT_FALSE(edge.passable);
+  const std::uint32_t below = s.grid.cellAt(24.0, 0.0);
+  EXPECT_TRUE(s.grid.cells[below].observed);
+  EXPECT_NEAR(s.grid.cellCentre(below).z(), -0.5, 0.03);
+}
+
+TEST(GroundCells, CarsAndWallsBlockTheirCells) {
+  const Segmented walls = segment(scanOf(GroundScene::Walls));
+  for (double x = -12.0; x <= 12.0; x += 4.0) {
+    EXPECT_EQ(cellAt(walls.grid, x, 7.9).cell_class, GroundCellClass::Obstacle) << x;  // the face is at y = 8
+    EXPECT_FALSE(cellAt(walls.grid, x, 7.9).passable);
+  }
+  EXPECT_EQ(cellAt(walls.grid, 29.9, 0.0).cell_class, GroundCellClass::Obstacle);
+  // Every cell holding a car's side is blocked (the cell under a car's centre sees only the ground
+  // through its 0.3 m clearance, or nothing).
+  const LabelledScan& scan = scanOf(GroundScene::Cars);
+  const Segmented cars = segment(scan);
+  std::map<std::uint32_t, int> car_points;
+  for (std::size_t i = 0; i < scan.labels.size(); ++i) {
+    const auto& p = (*scan.cloud)[i];
+    if (std::isfinite(p.x) && sim::labelKind(scan.labels[i]) == sim::SurfaceKind::Vehicle)
+      ++car_points[cars.grid.cellAt(p.x, p.y)];
+  }
+  int checked = 0;
+  for (const auto& [cell, count] : car_points) {
+    if (cell == PolarZoneLayout::kNoCell || count < 20) continue;
+    ++checked;
+    EXPECT_EQ(cars.grid.cells[cell].cell_class, GroundCellClass::Obstacle) << "cell " << cell << ", " << count
+                                                                           << " car points";
+    EXPECT_FALSE(cars.grid.cells[cell].passable);
+  }
+  EXPECT_GE(checked, 10);
+}
+
+TEST(GroundSegmentationTilt, AttitudeNotGivenLosesAtMostOneF1Point) {
+  // The street scanned by a sensor pitched and rolled by 10 deg; the segmentation is told only the height.
+  const sim::Scene street = makeGroundScene(GroundScene::Street, 202);
+  const double level = score(renderScan(street, lidar64(), kHeight, 0, 0, 202),
+                             segment(renderScan(street, lidar64(), kHeight, 0, 0, 202)).labels).f1();
+  for (const auto& [pitch, roll] : {std::pair{10.0, 0.0}, {-10.0, 0.0}, {0.0, 10.0}, {0.0, -10.0}}) {
+    const LabelledScan tilted = renderScan(street, lidar64(), kHeight, pitch, roll, 202);
+    const Segmented s = segment(tilted);
+    const double f1 = score(tilted, s.labels).f1();
+    EXPECT_GE(f1, level - 0.01) << "pitch " << pitch << " roll " << roll;
+    // The estimated attitude is the mount's tilt.
+    EXPECT_NEAR(rad2deg(s.result.attitude_pitch), pitch, 1.0);
+    EXPECT_NEAR(rad2deg(s.result.attitude_roll), roll, 1.0);
+  }
+}
+
+TEST(GroundSegmentationFilter, NegativeAndKeepOrganizedFollowPcl) {
+  const LabelledScan& scan = scanOf(GroundScene::Street);
+  HoughGroundSegmentation<pcl::PointXYZ> seg(lidarSettings(), /*extract_removed_indices=*/true);
+  seg.setInputCloud(scan.cloud);
+  pcl::Indices ground, rest;
+  seg.filter(ground);
+  const pcl::Indices removed = *seg.getRemovedIndices();  // a copy: the next filter() overwrites it
+  seg.setNegative(true);
+  seg.filter(rest);
+  EXPECT_EQ(ground.size() + rest.size(), scan.cloud->size());
+  EXPECT_EQ(removed, rest);
+  EXPECT_EQ(ground.size(), seg.getResult().ground_points);
+  // The labels agree with the indices, in the input's order and organised layout.
+  pcl::PointCloud<pcl::PointXYZL> labels;
+  GroundSegmentationResult r;
+  seg.segment(labels, r);
+  ASSERT_EQ(labels.size(), scan.cloud->size());
+  EXPECT_EQ(labels.width, scan.cloud->width);
+  EXPECT_EQ(labels.height, scan.cloud->height);
+  for (const auto i : ground) EXPECT_EQ(labels[i].label, 1u);
+  for (const auto i : rest) ASSERT_EQ(labels[i].label, 0u);
+  for (std::size_t i = 0; i < labels.size(); i += 997) {
+    if (std::isfinite(labels[i].x)) EXPECT_EQ(labels[i].x, (*scan.cloud)[i].x) << i;
+  }
+  // keep organised: the non-ground points become NaN, the layout stays.
+  seg.setNegative(false);
+  seg.setKeepOrganized(true);
+  pcl::PointCloud<pcl::PointXYZ> organised;
+  seg.filter(organised);
+  EXPECT_EQ(organised.width, scan.cloud->width);
+  EXPECT_EQ(organised.height, scan.cloud->height);
+  std::size_t finite = 0;
+  for (const auto& p : organised) finite += std::isfinite(p.x);
+  EXPECT_EQ(finite, ground.size());
+}
+
+TEST(GroundSegmentationFilter, IndicesRestrictTheInput) {
+  const LabelledScan& scan = scanOf(GroundScene::Flat);
+  auto half = std::make_shared<pcl::Indices>();
+  for (int i = 0; i < static_cast<int>(scan.cloud->size()); i += 2) half->push_back(i);
+  HoughGroundSegmentation<pcl::PointXYZ> seg(lidarSettings());
+  seg.setInputCloud(scan.cloud);
+  seg.setIndices(half);
+  pcl::PointCloud<pcl::PointXYZL> labels;
+  GroundSegmentationResult r;
+  ASSERT_TRUE(seg.segment(labels, r));
+  std::size_t ground_in = 0;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    if (i % 2) EXPECT_EQ(labels[i].label, 0u) << "outside the indices";
+    else ground_in += labels[i].label;
+  }
+  EXPECT_EQ(ground_in, r.ground_points);
+  EXPECT_GT(ground_in, 30000u);
+}
+
+TEST(GroundSegmentationInput, NoReturnsAtTheOriginNeverVote) {
+  // An Ouster-like scan: 14 % of the pixels are (0, 0, 0).
+  LabelledScan scan = scanOf(GroundScene::Street);
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(*scan.cloud);
+  std::size_t zeros = 0;
+  for (std::size_t i = 0; i < cloud->size(); i += 7) {
+    (*cloud)[i] = pcl::PointXYZ(0.f, 0.f, 0.f);
+    scan.truth[i] = 255;
+    ++zeros;
+  }
+  scan.cloud = cloud;
+  GroundSegmentationSettings s = lidarSettings();
+  s.zones.min_range = 0.0;  // even with no minimum range
+  const Segmented out = segment(scan, s);
+  for (std::size_t i = 0; i < cloud->size(); i += 7) ASSERT_EQ(out.labels[i].label, 0u) << i;
+  EXPECT_GT(score(scan, out.labels).f1(), 0.98);
+  EXPECT_NEAR(out.result.sensor_height, kHeight, 0.15);  // the crowned street's ground under the sensor
+  EXPECT_EQ(out.result.voted_points + zeros <= cloud->size(), true);
+}
+
+TEST(GroundSegmentationInput, GeoreferencedCoordinatesAreRecentred) {
+  // The flat scene as a survey cloud would hold it: UTM-like x, y and an ellipsoidal height.
+  const LabelledScan& scan = scanOf(GroundScene::Flat);
+  auto utm = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(*scan.cloud);
+  const Eigen::Vector3d offset(512345.0, 5401234.0, 250.0);
+  // Only exactly representable shifts keep the test exact: the points are floats already.
+  for (auto& p : *utm) {
+    p.x = static_cast<float>(p.x + offset.x());
+    p.y = static_cast<float>(p.y + offset.y());
+    p.z = static_cast<float>(p.z + offset.z());
+  }
+  HoughGroundSegmentation<pcl::PointXYZ> seg(lidarSettings());
+  seg.setInputCloud(utm);
+  pcl::PointCloud<pcl::PointXYZL> labels;
+  GroundSegmentationResult r;
+  ASSERT_TRUE(seg.segment(labels, r)) << r.error;
+  EXPECT_GT(r.origin_offset.norm(), 1e6);
+  // The sensor is no longer at the origin, so the rings are centred elsewhere; the ground is still
+  // found (float32 UTM holds y to 0.5 m, so only ground vs. building is asked).
+  EXPECT_GT(score(scan, labels).f1(), 0.9);
+}
+
+TEST(GroundSegmentationSequence, PriorsCarryCellPlanesOver) {
+  GroundSegmentationSettings s = lidarSettings();
+  s.use_priors = true;
+  HoughGroundSegmentation<pcl::PointXYZ> seg(s);
+  const LabelledScan& first = scanOf(GroundScene::Street, 301);
+  const LabelledScan& second = scanOf(GroundScene::Street, 302);
+  pcl::PointCloud<pcl::PointXYZL> a, b, c;
+  GroundSegmentationResult r;
+  seg.setInputCloud(first.cloud);
+  seg.segment(a, r);
+  seg.setInputCloud(second.cloud);
+  seg.segment(b, r);
+  const double with_prior = score(second, b).f1();
+  seg.resetPriors();
+  seg.segment(c, r);
+  const double without = score(second, c).f1();
+  EXPECT_GT(with_prior, 0.98);
+  EXPECT_GE(with_prior, without - 0.002);
+}
+
+TEST(GroundSegmentationSettingsTest, ValidateNamesTheField) {
+  GroundSegmentationSettings s;
+  s.zones.max_range = 0.5;
+  EXPECT_THROW({ try { s.validate(); } catch (const std::invalid_argument& e) {
+                   EXPECT_NE(std::string(e.what()).find("zones.max_range"), std::string::npos) << e.what(); throw; } },
+               std::invalid_argument);
+  s = GroundSegmentationSettings();
+  s.decision.band_above = -1.0;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s = GroundSegmentationSettings();
+  s.vote.angle_step = 0.0;
+  EXPECT_THROW(HoughGroundSegmentation<pcl::PointXYZ>{s}, std::invalid_argument);
+  EXPECT_NO_THROW(GroundSegmentationSettings().validate());
+}
+
+TEST(GroundSegmentationInput, EmptyAndAllNanCloudsReportInsufficientData) {
+  HoughGroundSegmentation<pcl::PointXYZ> seg;
+  auto empty = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  seg.setInputCloud(empty);
+  GroundSegmentationResult r;
+  EXPECT_FALSE(seg.segment(r));
+  auto nan = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  nan->resize(100, pcl::PointXYZ(NAN, NAN, NAN));
+  seg.setInputCloud(nan);
+  pcl::PointCloud<pcl::PointXYZL> labels;
+  EXPECT_FALSE(seg.segment(labels, r));
+  EXPECT_EQ(r.status, Status::InsufficientData);
+  ASSERT_EQ(labels.size(), 100u);
+  for (const auto& p : labels) EXPECT_EQ(p.label, 0u);
+}
