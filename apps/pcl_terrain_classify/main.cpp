@@ -24,9 +24,7 @@ namespace {
 constexpr const char* kTool = "pcl_terrain_classify";
 
 VoteKernel parseKernel(const std::string& name) {
-  for (VoteKernel k : {VoteKernel::Auto, VoteKernel::Reference, VoteKernel::Portable, VoteKernel::Avx2,
-                       VoteKernel::Avx512})
-    if (name == toString(k)) return k;
+  if (const std::optional<VoteKernel> k = voteKernelFromString(name)) return *k;
   throw std::invalid_argument("--kernel: unknown kernel '" + name + "'");
 }
 

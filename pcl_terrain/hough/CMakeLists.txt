@@ -19,6 +19,7 @@ pcl_terrain_add_module(hough
     src/ground_cell_classes.cpp
     src/ground_segmenter.cpp
     src/hough_ground_segmentation.cpp
+    src/ground_record.cpp
     src/plane_hough_space.cpp
     src/vote_dispatch.cpp
     src/vote_reference.cpp

@@ -29,3 +29,12 @@ pcl_terrain_add_test(test_ground_real_data
   SOURCES test_ground_real_data.cpp
   DEPENDS pcl_terrain::hough
   LABELS apps real_data)
+
+if(TARGET pcl_terrain_ground)
+pcl_terrain_add_test(test_ground_tool
+  SOURCES test_ground_tool.cpp tool_runner.cpp
+  DEPENDS pcl_terrain::common nlohmann_json::nlohmann_json
+  LABELS apps)
+target_compile_definitions(test_ground_tool PRIVATE PCL_TERRAIN_GROUND_TOOL="$<TARGET_FILE:pcl_terrain_ground>")
+add_dependencies(test_ground_tool pcl_terrain_ground)
+endif()

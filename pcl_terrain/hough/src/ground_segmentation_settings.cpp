@@ -72,4 +72,34 @@ void GroundSegmentationSettings::validate() const {
           "decision.above + vote.below must fit in the 24 height bins of the cell space");
 }
 
+GroundSegmentationSettings GroundSegmentationSettings::preset(const std::string& name) {
+  GroundSegmentationSettings s;
+  if (name == "lidar") return s;
+  if (name == "survey") {
+    // Airborne and mapping clouds are levelled and have no vehicle; the "sensor" is the re-centred
+    // cloud's centre, so the height is searched for and the rings start at it. About 1 point per m^2:
+    // cells of 5 m hold tens of points at every range, and buildings are larger than the seed's reach.
+    s.seed.estimate_attitude = false;
+    s.seed.estimate_height = true;
+    s.seed.range = 40.0;
+    s.zones.min_range = 0.0;
+    s.zones.max_range = 1000.0;
+    s.zones.cell_size = 5.0;
+    s.zones.growth = 0.0;
+    s.zones.max_sectors = 1024;
+    return s;
+  }
+  if (name == "indoor") {
+    // Room scans and RGB-D frames: the floor within a few metres, dense, the height not known.
+    s.seed.estimate_height = true;
+    s.seed.range = 6.0;
+    s.zones.min_range = 0.2;
+    s.zones.max_range = 20.0;
+    s.zones.cell_size = 0.5;
+    s.zones.growth = 0.05;
+    return s;
+  }
+  throw std::invalid_argument("unknown ground preset '" + name + "' (known: lidar, survey, indoor)");
+}
+
 }  // namespace pcl_terrain

@@ -16,6 +16,13 @@ const char* toString(VoteKernel k) {
   return "auto";
 }
 
+std::optional<VoteKernel> voteKernelFromString(const std::string& name) {
+  for (const VoteKernel k : {VoteKernel::Auto, VoteKernel::Reference, VoteKernel::Portable, VoteKernel::Avx2,
+                             VoteKernel::Avx512})
+    if (name == toString(k)) return k;
+  return std::nullopt;
+}
+
 bool voteKernelSupported(VoteKernel k) {
   switch (k) {
     case VoteKernel::Avx2: return __builtin_cpu_supports("avx2");

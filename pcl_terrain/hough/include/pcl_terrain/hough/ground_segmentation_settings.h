@@ -6,6 +6,8 @@
 #include <pcl_terrain/hough/decision_thresholds.h>
 #include <pcl_terrain/hough/vote_kernel.h>
 
+#include <string>
+
 namespace pcl_terrain {
 
 /// \brief The polar cells around the sensor: rings whose width grows with range, each cut into
@@ -91,6 +93,12 @@ struct GroundSegmentationSettings {
   bool use_priors = false;                      ///< \brief carry cell planes over to the next scan (a sequence)
   /// \brief Throws std::invalid_argument naming the first impossible field.
   void validate() const;
+
+  /// \brief Settings for a kind of data: "lidar" (the defaults: a spinning LiDAR on a vehicle),
+  /// "survey" (georeferenced airborne or mapping clouds: levelled, no vehicle, the ground height
+  /// unknown, uniform cells) or "indoor" (room scans and RGB-D frames: small cells, short range, the
+  /// height unknown). Throws std::invalid_argument for another name.
+  static GroundSegmentationSettings preset(const std::string& name);
 };
 
 }  // namespace pcl_terrain

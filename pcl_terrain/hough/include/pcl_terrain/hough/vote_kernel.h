@@ -10,6 +10,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string>
 
 namespace pcl_terrain {
 
@@ -24,6 +26,8 @@ enum class VoteKernel {
 
 /// \brief Name of a kernel: "auto", "reference", "portable", "avx2", "avx512".
 const char* toString(VoteKernel k);
+/// \brief The kernel named by toString(); nullopt for another name.
+std::optional<VoteKernel> voteKernelFromString(const std::string& name);
 /// \brief True if this CPU can run kernel k (Auto, Reference and Portable always can).
 bool voteKernelSupported(VoteKernel k);
 /// \brief The kernel Auto resolves to on this CPU.

@@ -1,0 +1,34 @@
+#pragma once
+// One input file through pcl_terrain::HoughGroundSegmentation: load (re-centring georeferenced
+// clouds), segment, and write the label, split and grid files asked for.
+#include <pcl_terrain/hough/hough_ground_segmentation.h>
+
+#include <string>
+#include <vector>
+
+namespace pcl_terrain::apps {
+
+/// Settings shared by every file of a batch.
+struct GroundJob {
+  GroundSegmentationSettings settings;  // library settings (mount, zones, decision)
+  bool fit_range_to_cloud = false;      // survey clouds: max_range grows to the cloud's extent
+  std::string labels_dir;               // empty: no DIR/<name>.labels.pcd
+  std::string split_dir;                // empty: no DIR/<name>.ground.pcd and .nonground.pcd
+  std::string grid_dir;                 // empty: no DIR/<name>.grid.{pcd,csv,png}
+  bool grid_png = false;                // the grid's PNG too (needs the viz module)
+  bool sequence = false;                // one segmentation for all files, priors carried over
+};
+
+/// What happened to one file.
+struct GroundOutcome {
+  std::string file;
+  GroundSegmentationResult result;  // status Error with result.error set when the file failed
+  std::vector<std::string> written; // output files, in the order written
+};
+
+/// One file; never throws: every failure becomes status Error with a reason. output_stem names the
+/// output files (unique within the batch). Each thread keeps its own segmentation between files, so
+/// a batch allocates once per thread; with job.sequence the caller must use one thread.
+GroundOutcome segmentFile(const std::string& path, const std::string& output_stem, const GroundJob& job);
+
+}  // namespace pcl_terrain::apps

@@ -1,0 +1,37 @@
+#include "pcl_terrain/hough/ground_record.h"
+
+#include <pcl_terrain/common/angles.h>
+#include <pcl_terrain/common/json_lines.h>
+
+#include <cmath>
+
+namespace pcl_terrain {
+
+namespace {
+double round6(double v) { return std::round(v * 1e6) / 1e6; }  // the same figures on every machine
+}  // namespace
+
+nlohmann::json toGroundRecord(const std::string& file, const GroundSegmentationResult& r) {
+  nlohmann::json j = io::newRecord(kGroundSchema);
+  j["file"] = file;
+  j["status"] = toString(r.status);
+  if (r.status == Status::Error) {
+    j["error"] = r.error;
+    return j;
+  }
+  j["points"] = r.points;
+  j["ground_points"] = r.ground_points;
+  j["voted_points"] = r.voted_points;
+  j["cells"] = r.cells;
+  j["passable_cells"] = r.passable_cells;
+  j["time_ms"] = round6(r.time_ms);
+  j["sensor_height_m"] = round6(r.sensor_height);
+  j["attitude"] = {{"pitch_deg", round6(rad2deg(r.attitude_pitch))}, {"roll_deg", round6(rad2deg(r.attitude_roll))}};
+  j["seed_found"] = r.seed_found;
+  if (!r.origin_offset.isZero())
+    j["origin_offset"] = {r.origin_offset.x(), r.origin_offset.y(), r.origin_offset.z()};
+  if (r.status == Status::InsufficientData) j["error"] = r.error;
+  return j;
+}
+
+}  // namespace pcl_terrain

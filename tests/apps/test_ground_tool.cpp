@@ -1,0 +1,313 @@
+// pcl_terrain_ground as a user runs it: records, label / split / grid files, threads, shards,
+// sequences, georeferenced input, and every kind of bad input named with its reason.
+#include "tool_runner.h"
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/common/io.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+using namespace pcl_terrain::test;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+const std::string kTool = PCL_TERRAIN_GROUND_TOOL;
+constexpr float kHeight = 1.7f;  // sensor above the ground [m]
+
+// A 32-beam spinning scan, organised 720 x 32 (beam rows), of level ground z = -kHeight with a wall
+// across x = 12 m from y = -4 to 4 m and 3 m tall; shift (e.g. UTM) added to every point. label:
+// 1 ground, 0 wall; rays that hit nothing within 60 m are NaN.
+pcl::PointCloud<pcl::PointXYZL> syntheticScan(const Eigen::Vector3d& shift = Eigen::Vector3d::Zero()) {
+  pcl::PointCloud<pcl::PointXYZL> cloud(720, 32);
+  for (int row = 0; row < 32; ++row) {
+    const double el = (-25.0 + 26.0 * row / 31.0) * M_PI / 180.0;
+    for (int col = 0; col < 720; ++col) {
+      const double az = -M_PI + 2.0 * M_PI * (col + 0.5) / 720.0;
+      const Eigen::Vector3d d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+      double t = std::numeric_limits<double>::infinity();
+      std::uint32_t label = 0;
+      if (d.z() < 0) {
+        t = kHeight / -d.z();
+        label = 1;
+      }
+      if (d.x() > 0) {  // the wall
+        const double tw = 12.0 / d.x();
+        const Eigen::Vector3d p = tw * d;
+        if (tw < t && std::abs(p.y()) < 4.0 && p.z() > -kHeight && p.z() < 3.0 - kHeight) {
+          t = tw;
+          label = 0;
+        }
+      }
+      pcl::PointXYZL& q = cloud.at(col, row);
+      if (!(t < 60.0)) {
+        q.x = q.y = q.z = NAN;
+        q.label = 0;
+        continue;
+      }
+      const Eigen::Vector3d p = t * d + shift;
+      q.x = static_cast<float>(p.x());
+      q.y = static_cast<float>(p.y());
+      q.z = static_cast<float>(p.z());
+      q.label = label;
+    }
+  }
+  cloud.is_dense = false;
+  return cloud;
+}
+
+std::string writeScan(const std::string& path, const Eigen::Vector3d& shift = Eigen::Vector3d::Zero()) {
+  pcl::PointCloud<pcl::PointXYZ> xyz;
+  pcl::copyPointCloud(syntheticScan(shift), xyz);
+  pcl::io::savePCDFileBinary(path, xyz);
+  return path;
+}
+
+std::vector<json> parseLines(const ToolRun& run) {
+  std::vector<json> out;
+  for (const auto& line : run.outLines()) out.push_back(json::parse(line));
+  return out;
+}
+
+std::vector<std::string> args(std::vector<std::string> more) {
+  std::vector<std::string> a = {"--json", "--sensor-height", "1.7"};
+  a.insert(a.end(), more.begin(), more.end());
+  return a;
+}
+
+void writeBytes(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+
+class GroundTool : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = makeTempDir("ground_tool"); }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return dir_ + "/" + name; }
+  std::string dir_;
+};
+}  // namespace
+
+TEST_F(GroundTool, RecordLabelsSplitAndGrid) {
+  const std::string scan = writeScan(path("scan.pcd"));
+  const std::string out = path("out");
+  const ToolRun run = runTool(kTool, args({scan, "--labels", out, "--split", out, "--grid", out}));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  ASSERT_EQ(run.outLines().size(), 1u);
+  EXPECT_EQ(run.outLines()[0].rfind("{\"schema\":\"ground/1\",", 0), 0u) << "schema first: " << run.outLines()[0];
+  const json j = parseLines(run)[0];
+  EXPECT_EQ(j["status"], "ok");
+  const pcl::PointCloud<pcl::PointXYZL> truth = syntheticScan();
+  EXPECT_EQ(j["points"], truth.size());
+  EXPECT_GT(j["cells"].get<int>(), 50);
+  EXPECT_GT(j["passable_cells"].get<int>(), 30);
+  EXPECT_GT(j["time_ms"].get<double>(), 0.0);
+  EXPECT_NEAR(j["sensor_height_m"].get<double>(), kHeight, 0.02);
+
+  // Labels: the input's order and organised layout, label 1 on the ground, 0 on the wall.
+  pcl::PointCloud<pcl::PointXYZL> labels;
+  ASSERT_EQ(pcl::io::loadPCDFile(out + "/scan.labels.pcd", labels), 0);
+  ASSERT_EQ(labels.width, truth.width);
+  ASSERT_EQ(labels.height, truth.height);
+  std::size_t ground = 0, correct = 0, scored = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (!std::isfinite(truth[i].x)) {
+      EXPECT_EQ(labels[i].label, 0u);
+      continue;
+    }
+    ASSERT_FLOAT_EQ(labels[i].x, truth[i].x) << i;  // the same point at the same index
+    ground += labels[i].label;
+    ++scored;
+    correct += labels[i].label == truth[i].label;
+  }
+  EXPECT_EQ(ground, j["ground_points"].get<std::size_t>());
+  EXPECT_GE(correct, 0.99 * scored);
+
+  // Split: every finite point once, the ground file holding the labelled ground.
+  pcl::PointCloud<pcl::PointXYZ> g, rest;
+  ASSERT_EQ(pcl::io::loadPCDFile(out + "/scan.ground.pcd", g), 0);
+  ASSERT_EQ(pcl::io::loadPCDFile(out + "/scan.nonground.pcd", rest), 0);
+  EXPECT_EQ(g.size(), ground);
+  EXPECT_EQ(g.size() + rest.size(), scored);
+
+  // Grid: cell centres with the documented fields, the same cells in the CSV.
+  pcl::PCLPointCloud2 cells;
+  ASSERT_EQ(pcl::io::loadPCDFile(out + "/scan.grid.pcd", cells), 0);
+  for (const char* field : {"x", "y", "z", "class", "passable", "step", "incline", "roughness", "points"})
+    EXPECT_GE(pcl::getFieldIndex(cells, field), 0) << field;
+  EXPECT_EQ(cells.width, j["cells"].get<std::uint32_t>());
+  std::ifstream csv(out + "/scan.grid.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("ring,sector,x_m,y_m,z_m,class,passable,step_m,incline_deg,roughness_m", 0), 0u) << header;
+  std::size_t rows = 0;
+  for (std::string line; std::getline(csv, line);) rows += !line.empty();
+  EXPECT_EQ(rows, cells.width);
+  // The picture, when this build draws one, is listed with the other outputs.
+  const std::vector<std::string> outputs = j["outputs"];
+  EXPECT_GE(outputs.size(), 5u);
+  if (outputs.size() == 6u) {
+    EXPECT_EQ(outputs.back(), out + "/scan.grid.png");
+    EXPECT_GT(fs::file_size(out + "/scan.grid.png"), 1000u);
+  }
+}
+
+TEST_F(GroundTool, ThreadsGiveIdenticalOutput) {
+  std::vector<std::string> inputs;
+  for (int k = 0; k < 4; ++k) {
+    // Different scans: each shifted a little, so that the files' results differ.
+    inputs.push_back(writeScan(path("scan" + std::to_string(k) + ".pcd"), Eigen::Vector3d(0.3 * k, -0.2 * k, 0.0)));
+  }
+  auto runWith = [&](const std::string& threads) {
+    std::vector<std::string> a = args({"--threads", threads, "--labels", path("labels" + threads)});
+    a.insert(a.end(), inputs.begin(), inputs.end());
+    ToolRun run = runTool(kTool, a);
+    // time_ms is the one field that may differ.
+    return std::regex_replace(run.out, std::regex("\"time_ms\":[0-9.e+-]+"), "\"time_ms\":0") +
+           std::to_string(run.exit_code);
+  };
+  const std::string one = runWith("1"), two = runWith("2");
+  EXPECT_EQ(std::regex_replace(one, std::regex("labels1"), "labelsN"), std::regex_replace(two, std::regex("labels2"), "labelsN"));
+  for (int k = 0; k < 4; ++k) {
+    std::ifstream a(path("labels1/scan" + std::to_string(k) + ".labels.pcd"), std::ios::binary),
+        b(path("labels2/scan" + std::to_string(k) + ".labels.pcd"), std::ios::binary);
+    const std::string sa((std::istreambuf_iterator<char>(a)), {}), sb((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_FALSE(sa.empty());
+    EXPECT_EQ(sa, sb) << "labels of scan " << k;
+  }
+  // --shard 1/2 takes inputs 1 and 3.
+  std::vector<std::string> a = args({"--shard", "1/2"});
+  a.insert(a.end(), inputs.begin(), inputs.end());
+  const auto lines = parseLines(runTool(kTool, a));
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0]["file"], inputs[1]);
+  EXPECT_EQ(lines[1]["file"], inputs[3]);
+  // A sequence (priors carried over) runs too, in order.
+  std::vector<std::string> seq = args({"--sequence", "--threads", "2"});
+  seq.insert(seq.end(), inputs.begin(), inputs.end());
+  const ToolRun run = runTool(kTool, seq);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(parseLines(run).size(), 4u);
+}
+
+TEST_F(GroundTool, GeoreferencedCloudIsRecentredNotRefused) {
+  // UTM-like coordinates, exactly representable in float32 (multiples of 0.5 m).
+  const Eigen::Vector3d utm(512345.0, 5401234.0, 250.0);
+  const std::string scan = writeScan(path("utm.pcd"), utm);
+  const ToolRun run = runTool(kTool, args({scan, "--labels", path("out")}));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const json j = parseLines(run).at(0);
+  ASSERT_EQ(j["status"], "ok") << j.dump();
+  ASSERT_TRUE(j.contains("origin_offset"));
+  EXPECT_GT(j["ground_points"].get<int>(), 5000);
+  pcl::PointCloud<pcl::PointXYZ> input;
+  pcl::PointCloud<pcl::PointXYZL> labels;
+  ASSERT_EQ(pcl::io::loadPCDFile(scan, input), 0);
+  ASSERT_EQ(pcl::io::loadPCDFile(path("out/utm.labels.pcd"), labels), 0);
+  for (std::size_t i = 0; i < input.size(); i += 101) {
+    if (!std::isfinite(input[i].x)) continue;
+    EXPECT_EQ(labels[i].x, input[i].x) << "the file's own coordinates, point " << i;
+    EXPECT_EQ(labels[i].y, input[i].y) << i;
+  }
+}
+
+TEST_F(GroundTool, NoReturnsAtTheOriginAreNeverGround) {
+  pcl::PointCloud<pcl::PointXYZ> xyz;
+  pcl::copyPointCloud(syntheticScan(), xyz);
+  for (std::size_t i = 0; i < xyz.size(); i += 7) xyz[i] = pcl::PointXYZ(0.f, 0.f, 0.f);
+  pcl::io::savePCDFileBinary(path("zeros.pcd"), xyz);
+  const ToolRun run = runTool(kTool, args({path("zeros.pcd"), "--min-range", "0", "--labels", path("out")}));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  pcl::PointCloud<pcl::PointXYZL> labels;
+  ASSERT_EQ(pcl::io::loadPCDFile(path("out/zeros.labels.pcd"), labels), 0);
+  for (std::size_t i = 0; i < xyz.size(); i += 7) ASSERT_EQ(labels[i].label, 0u) << i;
+  EXPECT_NEAR(parseLines(run).at(0)["sensor_height_m"].get<double>(), kHeight, 0.02) << "the zeros pulled no plane";
+}
+
+TEST_F(GroundTool, CameraFrameFloorIsGround) {
+  // The same scan seen in a camera's optical frame (x right, y down, z forward).
+  pcl::PointCloud<pcl::PointXYZ> xyz;
+  for (const auto& p : syntheticScan())
+    if (std::isfinite(p.x) && p.x > 0.5f) xyz.push_back(pcl::PointXYZ(-p.y, -p.z, p.x));
+  pcl::io::savePCDFileBinary(path("camera.pcd"), xyz);
+  const json j = parseLines(runTool(kTool, args({path("camera.pcd"), "--camera-frame"}))).at(0);
+  ASSERT_EQ(j["status"], "ok") << j.dump();
+  EXPECT_NEAR(j["sensor_height_m"].get<double>(), kHeight, 0.02);
+  EXPECT_GT(j["ground_points"].get<double>(), 0.9 * static_cast<double>(xyz.size()) - 2000.0);
+}
+
+TEST_F(GroundTool, EveryBadInputIsNamedAndTheBatchGoesOn) {
+  const std::string good = writeScan(path("good.pcd"));
+  std::string junk;
+  for (int i = 0; i < 4096; ++i) junk += static_cast<char>((i * 7919) & 0xff);
+  writeBytes(path("junk.pcd"), junk);
+  writeBytes(path("empty.pcd"), "");
+  writeBytes(path("abc.pcd"),
+             "# .PCD v0.7\nVERSION 0.7\nFIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\n"
+             "HEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
+  writeBytes(path("none.pcd"),
+             "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\n"
+             "HEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\nDATA ascii\n");
+  pcl::PointCloud<pcl::PointXYZ> nan(10, 10, pcl::PointXYZ(NAN, NAN, NAN));
+  nan.is_dense = false;
+  pcl::io::savePCDFileBinary(path("nan.pcd"), nan);
+  pcl::PointCloud<pcl::PointXYZ> far;
+  for (int i = 0; i < 200; ++i) far.push_back(pcl::PointXYZ(1.f, 0.01f * i, -0.5f));
+  far.push_back(pcl::PointXYZ(3e7f, 0.f, 0.f));
+  pcl::io::savePCDFileBinary(path("far.pcd"), far);
+  pcl::PointCloud<pcl::PointXYZ> inf = far;
+  inf.back() = pcl::PointXYZ(INFINITY, 0.f, 0.f);
+  pcl::io::savePCDFileBinary(path("inf.pcd"), inf);
+  writeBytes(path("cloud.xyz"), "1 2 3\n");
+  std::ifstream in(good, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  writeBytes(path("cut.pcd"), bytes.substr(0, bytes.size() / 2));
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {path("missing.pcd"), "no such file"}, {path("junk.pcd"), "PCD"},        {path("empty.pcd"), "empty"},
+      {path("abc.pcd"), "no x/y/z"},         {path("none.pcd"), "empty cloud"}, {path("nan.pcd"), "no finite point"},
+      {path("far.pcd"), "absurd"},           {path("inf.pcd"), "infinite"},     {path("cut.pcd"), "truncated"},
+      {path("cloud.xyz"), "unsupported"}};
+  std::vector<std::string> a = args({});
+  for (const auto& [file, reason] : bad) a.push_back(file);
+  a.push_back(good);
+  const ToolRun run = runTool(kTool, a);
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  const auto lines = parseLines(run);
+  ASSERT_EQ(lines.size(), bad.size() + 1);
+  for (std::size_t k = 0; k < bad.size(); ++k) {
+    EXPECT_EQ(lines[k]["file"], bad[k].first);
+    EXPECT_EQ(lines[k]["status"], "error") << bad[k].first;
+    EXPECT_NE(lines[k]["error"].get<std::string>().find(bad[k].second), std::string::npos) << lines[k].dump();
+  }
+  EXPECT_EQ(lines.back()["status"], "ok");
+  // Without --json the failures go to stderr, one line each naming the file.
+  std::vector<std::string> plain = {"--sensor-height", "1.7", path("missing.pcd"), good};
+  const ToolRun text = runTool(kTool, plain);
+  EXPECT_EQ(text.exit_code, 1);
+  EXPECT_NE(text.err.find("pcl_terrain_ground: " + path("missing.pcd") + ": "), std::string::npos) << text.err;
+  EXPECT_NE(text.out.find(good + ": "), std::string::npos) << text.out;
+}
+
+TEST_F(GroundTool, UsageErrorsExitTwo) {
+  const std::string scan = writeScan(path("scan.pcd"));
+  for (const std::vector<std::string>& bad :
+       {std::vector<std::string>{"--attitude", "sideways", scan}, {"--min-range", "-1", scan},
+        {"--min-range", "50", "--max-range", "10", scan}, {"--cell-size", "0", scan}, {"--preset", "mars", scan},
+        {"--sensor-pitch", "95", scan}, {"--threads", "0", scan}, {"--shard", "3/2", scan}, {"--bogus", scan}, {}}) {
+    const ToolRun run = runTool(kTool, bad);
+    EXPECT_EQ(run.exit_code, 2) << ::testing::PrintToString(bad) << "\n" << run.err;
+    EXPECT_FALSE(run.err.empty());
+  }
+  const ToolRun help = runTool(kTool, {"--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* option : {"--sensor-height", "--sensor-pitch", "--sensor-roll", "--min-range", "--max-range",
+                             "--cell-size", "--labels", "--split", "--grid", "--json", "--threads", "--shard"})
+    EXPECT_NE(help.out.find(option), std::string::npos) << option;
+}
