@@ -21,6 +21,8 @@ struct KittiScan {
   const char* name;
   float offset_x, offset_y;  // subtracted to put the sensor at the origin [m] (tests/apps/test_real_data.cpp)
 };
+// A stable name for ctest (the default prints the bytes, pointer included).
+void PrintTo(const KittiScan& scan, std::ostream* os) { *os << scan.name; }
 
 namespace {
 std::string sharedData() {

@@ -27,3 +27,10 @@ endif()
 if(TARGET pcl_terrain_stepfield)
   pcl_terrain_add_benchmark(bench_block_map SOURCES bench_block_map.cpp DEPENDS pcl_terrain::stepfield)
 endif()
+# Whole-scan ground segmentation against PCL's ProgressiveMorphologicalFilter and RANSAC plane (issue 12).
+if(TARGET pcl_terrain_sim)
+  pcl_terrain_add_benchmark(bench_ground
+    SOURCES bench_ground.cpp ../hough/ground_scenes.cpp
+    DEPENDS pcl_terrain::hough pcl_terrain::sim ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES})
+  target_include_directories(bench_ground PRIVATE ${PCL_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR}/..)
+endif()

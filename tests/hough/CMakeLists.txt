@@ -6,6 +6,7 @@ pcl_terrain_add_test(test_hough
     test_decision_extensions.cpp
     test_drivable_ground_filter.cpp
     test_hough_plane_segmentation.cpp
+    test_plane_refinement.cpp
   DEPENDS pcl_terrain::hough ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
   LABELS hough)
 

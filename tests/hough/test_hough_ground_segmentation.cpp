@@ -62,11 +62,13 @@ const LabelledScan& scanOf(GroundScene scene, std::uint64_t seed = 101) {
   return it->second;
 }
 
+}  // namespace
+
 struct SceneCase {
   GroundScene scene;
   double min_f1;  // stated tolerance per scene
 };
-}  // namespace
+void PrintTo(const SceneCase& c, std::ostream* os) { *os << toString(c.scene); }
 
 class GroundSyntheticScene : public ::testing::TestWithParam<SceneCase> {};
 

@@ -1,6 +1,8 @@
 // Algorithm 3 of seed 000 on a filled accumulator, and the refinement of the winning plane.
 #include "pcl_terrain/hough/hough_decision.h"
 
+#include "plane_moments.h"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
@@ -21,47 +23,40 @@ HoughPlane binPlane(const PlaneHoughSpace& space, const HoughBin& bin) {
 namespace {
 
 constexpr std::size_t kFirstFitSamples = 2048;   // points examined for the voters' fit
-constexpr std::size_t kSecondFitSamples = 8192;  // points examined for the band fit
+constexpr std::size_t kSecondFitSamples = 8192;  // points examined for the band fits
 constexpr std::size_t kCheckSamples = 8192;      // points examined by the obstacle check
+constexpr int kWalkPasses = 8;                   // further passes of the band, at most
+constexpr double kWalkGain = 1.1;                // the walked plane must hold 10 % more points in the band
 
-// First and second moments of a point set, accumulated in one pass (double: coordinates of a few
-// metres squared and summed over 10^5 points keep ~10 significant digits).
-struct Moments {
-  double n = 0, x = 0, y = 0, z = 0, xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-  void add(double px, double py, double pz) {
-    n += 1;
-    x += px; y += py; z += pz;
-    xx += px * px; xy += px * py; xz += px * pz;
-    yy += py * py; yz += py * pz; zz += pz * pz;
-  }
-};
+using detail::Moments;
 
-// Least-squares plane of the moments: the smallest eigenvector of the covariance.
+// Least-squares plane of the moments in the seed's parameters: the smallest eigenvector of the covariance.
 bool fitPlane(const Moments& m, HoughPlane& plane, double& mean_z) {
-  if (m.n < 3) return false;
-  const Eigen::Vector3d c(m.x / m.n, m.y / m.n, m.z / m.n);
-  Eigen::Matrix3d cov;
-  cov << m.xx / m.n - c.x() * c.x(), m.xy / m.n - c.x() * c.y(), m.xz / m.n - c.x() * c.z(),
-         0, m.yy / m.n - c.y() * c.y(), m.yz / m.n - c.y() * c.z(),
-         0, 0, m.zz / m.n - c.z() * c.z();
-  cov(1, 0) = cov(0, 1);
-  cov(2, 0) = cov(0, 2);
-  cov(2, 1) = cov(1, 2);
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
-  Eigen::Vector3d n = solver.eigenvectors().col(0);
-  if (n.z() < 0) n = -n;
-  if (!(n.z() > 1e-6)) return false;  // vertical: not a plane of this parameter space
+  detail::MomentPlane fit;
+  if (!detail::fitMomentPlane(m, fit)) return false;  // fewer than 3 points, or vertical
+  const Eigen::Vector3d& n = fit.normal;
   plane.rho_x = std::atan(n.x() / n.z());
   plane.rho_y = std::atan(n.y() / n.z());
-  plane.d = plane.normal().dot(c);
-  mean_z = c.z();
+  plane.d = plane.normal().dot(fit.mean);
+  mean_z = fit.mean.z();
   return true;
+}
+
+// The points of a strided sample within band [m] of plane.
+Moments band(const VotePoints& pts, std::size_t stride, const HoughPlane& plane, double band) {
+  const Eigen::Vector3d fn = plane.normal();
+  Moments near;
+  for (std::size_t i = 0; i < pts.size; i += stride) {
+    const double px = pts.x[i], py = pts.y[i], pz = pts.z[i];
+    if (std::abs(fn.x() * px + fn.y() * py + fn.z() * pz - plane.d) <= band) near.add(px, py, pz);
+  }
+  return near;
 }
 
 }  // namespace
 
 HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const VotePoints& pts,
-                       double band, std::size_t& inliers, double& mean_z) {
+                       double band_width, std::size_t& inliers, double& mean_z) {
   HoughPlane plane = binPlane(space, bin);
   mean_z = plane.d;
   inliers = 0;
@@ -86,25 +81,47 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
     inliers = static_cast<std::size_t>(voters.n) * first_stride;
     return plane;
   }
-  // A bin is a slab of the plane's width: points of the real plane straddling the bin edge voted
-  // elsewhere, and clutter inside the slab voted here. One more fit to the band around the first
-  // fit fixes both.
-  const Eigen::Vector3d fn = fit.normal();
-  Moments near;
-  for (std::size_t i = 0; i < pts.size; i += second_stride) {
-    const double px = pts.x[i], py = pts.y[i], pz = pts.z[i];
-    if (std::abs(fn.x() * px + fn.y() * py + fn.z() * pz - fit.d) <= band) near.add(px, py, pz);
-  }
-  HoughPlane second;
-  double z2 = 0;
-  if (fitPlane(near, second, z2)) {
-    inliers = static_cast<std::size_t>(near.n) * second_stride;
-    mean_z = z2;
-    return second;
-  }
   inliers = static_cast<std::size_t>(voters.n) * first_stride;
   mean_z = z;
-  return fit;
+  // A bin is a slab of the plane's width: points of the real plane straddling the bin edge voted
+  // elsewhere, and clutter inside the slab voted here. One more fit to the band around the first fit
+  // fixes both (the seed's refinement).
+  HoughPlane narrow;
+  double narrow_z = 0;
+  const Moments near = band(pts, second_stride, fit, band_width);
+  if (!fitPlane(near, narrow, narrow_z)) return fit;
+  // Departure: more passes of the same band. A slab that cuts a gently tilted road holds a strip of
+  // it, and one band around the strip's fit reaches only a little beyond the strip: the seed's single
+  // refit left the 1.6-2.6 deg roads of the SemanticKITTI scans at 70-80 % of their tilt. Each further
+  // pass extends the band along the plane, so the fit walks over the surface it started on. Walking
+  // also drifts where two surfaces meet (a floor onto a ramp's foot, a ramp onto a wall), so the
+  // walked plane replaces the seed's only if it holds clearly more points in the same band and is
+  // still the winning bin's plane, within half an angle step of its orientation.
+  const Moments seed_band = band(pts, second_stride, narrow, band_width);
+  HoughPlane walked = narrow;
+  for (int pass = 0; pass < kWalkPasses; ++pass) {
+    HoughPlane next;
+    double unused = 0;
+    if (!fitPlane(band(pts, second_stride, walked, band_width), next, unused)) break;
+    const bool settled = std::abs(next.rho_x - walked.rho_x) + std::abs(next.rho_y - walked.rho_y) < 1e-4 &&
+                         std::abs(next.d - walked.d) < 1e-4;
+    walked = next;
+    if (settled) break;
+  }
+  const Moments walked_band = band(pts, second_stride, walked, band_width);
+  const double half_step = 0.5 * space.parameters().angular_resolution + 1e-9;
+  const bool same_bin = std::abs(walked.rho_x - space.rhoX(bin.rho_x_index)) <= half_step &&
+                        std::abs(walked.rho_y - space.rhoY(bin.rho_y_index)) <= half_step;
+  HoughPlane final_plane;
+  double final_z = 0;
+  if (!same_bin || walked_band.n < kWalkGain * seed_band.n || !fitPlane(walked_band, final_plane, final_z)) {
+    inliers = static_cast<std::size_t>(near.n) * second_stride;
+    mean_z = narrow_z;
+    return narrow;
+  }
+  inliers = static_cast<std::size_t>(walked_band.n) * second_stride;
+  mean_z = final_z;
+  return final_plane;
 }
 
 double offPlaneShare(const VotePoints& pts, const HoughPlane& plane, double sensor_height, const ObstacleCheck& check) {
@@ -147,15 +164,7 @@ OffPlaneStats offPlaneStats(const VotePoints& pts, const HoughPlane& plane, doub
   // along its normal): a ramp or a curb top beyond the floor is terrain; a box front, a post, a bush
   // or scattered rubble is not.
   if (check.max_terrain_rms > 0.0 && standing.n >= 30) {
-    const Eigen::Vector3d c(standing.x / standing.n, standing.y / standing.n, standing.z / standing.n);
-    Eigen::Matrix3d cov;
-    cov << standing.xx / standing.n - c.x() * c.x(), standing.xy / standing.n - c.x() * c.y(), standing.xz / standing.n - c.x() * c.z(),
-           0, standing.yy / standing.n - c.y() * c.y(), standing.yz / standing.n - c.y() * c.z(),
-           0, 0, standing.zz / standing.n - c.z() * c.z();
-    cov(1, 0) = cov(0, 1);
-    cov(2, 0) = cov(0, 2);
-    cov(2, 1) = cov(1, 2);
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(cov);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(standing.covariance());
     stats.rms = std::sqrt(std::max(0.0, solver.eigenvalues()(0)));
     stats.inclination = std::acos(std::min(1.0, std::abs(solver.eigenvectors().col(0).z())));
     stats.one_terrain_plane = stats.rms <= check.max_terrain_rms && stats.inclination <= max_incline;
