@@ -251,7 +251,9 @@ TEST(GroundSegmentationFilter, NegativeAndKeepOrganizedFollowPcl) {
   for (const auto i : ground) EXPECT_EQ(labels[i].label, 1u);
   for (const auto i : rest) ASSERT_EQ(labels[i].label, 0u);
   for (std::size_t i = 0; i < labels.size(); i += 997) {
-    if (std::isfinite(labels[i].x)) EXPECT_EQ(labels[i].x, (*scan.cloud)[i].x) << i;
+    if (std::isfinite(labels[i].x)) {
+      EXPECT_EQ(labels[i].x, (*scan.cloud)[i].x) << i;
+    }
   }
   // keep organised: the non-ground points become NaN, the layout stays.
   seg.setNegative(false);
