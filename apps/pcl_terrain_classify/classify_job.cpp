@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <exception>
 #include <filesystem>
+#include <memory>
 
 namespace pcl_terrain::apps {
 
@@ -13,6 +14,20 @@ FileOutcome fail(FileOutcome o, const std::string& reason) {
   o.result.status = Status::Error;
   o.result.error = reason;
   return o;
+}
+
+// The pipeline of this thread, built for the job on first use and kept. A pipeline per file gave its
+// classifier fresh buffers for every frame: time_ms then counted the page faults of growing them
+// (2-3x, up to 5x the classifier's benchmark on a 124k-point scan); kept, only a thread's first file
+// grows them.
+HoughTerrainPipeline<pcl::PointXYZ>& pipelineFor(const ClassifyJob& job) {
+  thread_local const ClassifyJob* owner = nullptr;
+  thread_local std::unique_ptr<HoughTerrainPipeline<pcl::PointXYZ>> pipeline;
+  if (!pipeline || owner != &job) {
+    pipeline = std::make_unique<HoughTerrainPipeline<pcl::PointXYZ>>(job.pipeline);
+    owner = &job;
+  }
+  return *pipeline;
 }
 }  // namespace
 
@@ -26,8 +41,7 @@ FileOutcome classifyFile(const std::string& path, const std::string& output_stem
     Eigen::Vector3d offset;
     if (!io::loadCheckedCloud(path, *cloud, offset, error)) return fail(outcome, error);
 
-    HoughTerrainPipeline<pcl::PointXYZ> pipeline(job.pipeline);
-    const HoughTerrainResult r = pipeline.process(cloud);
+    const HoughTerrainResult r = pipelineFor(job).process(cloud);
     outcome.result = r.classification;
     outcome.drivable_points = r.drivable.size();
     if (!job.labels_dir.empty() && outcome.result.status != Status::Error) {

@@ -25,6 +25,7 @@ nlohmann::json toGroundRecord(const std::string& file, const GroundSegmentationR
   j["cells"] = r.cells;
   j["passable_cells"] = r.passable_cells;
   j["time_ms"] = round6(r.time_ms);
+  j["wall_ms"] = round6(r.wall_ms);
   j["sensor_height_m"] = round6(r.sensor_height);
   j["attitude"] = {{"pitch_deg", round6(rad2deg(r.attitude_pitch))}, {"roll_deg", round6(rad2deg(r.attitude_roll))}};
   j["seed_found"] = r.seed_found;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <limits>
 
@@ -51,6 +52,12 @@ void levelPoints(const float* x, const float* y, const float* z, std::size_t n, 
 }
 
 }  // namespace
+
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
 
 GroundSegmenter::GroundSegmenter(const GroundSegmentationSettings& settings)
     : cell_space_(detail::cellSpaceParameters(settings.vote)),
@@ -269,6 +276,7 @@ void GroundSegmenter::labelPoints() {
 bool GroundSegmenter::segment(const float* x, const float* y, const float* z, std::size_t n,
                               GroundSegmentationResult& result) {
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = threadCpuMs();
   const Eigen::Vector3d offset = result.origin_offset;  // set by the caller that re-centred the input
   result = GroundSegmentationResult();
   result.origin_offset = offset;
@@ -334,7 +342,8 @@ bool GroundSegmenter::segment(const float* x, const float* y, const float* z, st
   grid_.sensor_position = Eigen::Vector3d(mount.forward, 0.0, sensor_height_);
   result.cells = grid_.observedCells();
   result.passable_cells = grid_.passableCells();
-  result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  result.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  result.time_ms = threadCpuMs() - cpu_start;
   return result.status == Status::Ok;
 }
 

@@ -33,7 +33,10 @@ struct GroundSegmentationResult {
   double attitude_pitch = 0.0;    ///< \brief pitch the scan was levelled by, mount plus estimate (positive looking down) [rad]
   double attitude_roll = 0.0;     ///< \brief roll the scan was levelled by, mount plus estimate [rad]
   Eigen::Vector3d origin_offset = Eigen::Vector3d::Zero();  ///< \brief subtracted from large input coordinates [m]
-  double time_ms = 0.0;           ///< \brief segmentation time, not loading nor growing buffers to a larger scan [ms]
+  /// \brief CPU time of the segmentation on its thread, not loading nor growing buffers to a larger
+  /// scan: the figure the benchmarks report, equal to wall_ms on a core nobody else uses [ms]
+  double time_ms = 0.0;
+  double wall_ms = 0.0;           ///< \brief the same as elapsed time, which a shared machine stretches [ms]
 };
 
 /// \brief A square grid over the rings, centred on the sensor; clamped at its border.
@@ -48,6 +51,9 @@ struct ColumnGrid {
     return static_cast<std::uint32_t>(j * side + i);
   }
 };
+
+/// \brief CPU time used by the calling thread so far [ms] (CLOCK_THREAD_CPUTIME_ID).
+double threadCpuMs();
 
 /// \brief Label of a ground point in labels() and in the label clouds.
 constexpr std::uint8_t kGroundLabel = 1;

@@ -104,12 +104,14 @@ bool HoughGroundSegmentation<PointT>::run(GroundSegmentationResult& result) {
   }
   core_.reserve(n);
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = threadCpuMs();
   result = GroundSegmentationResult();
   gatherPoints(result);
   const bool ok = core_.segment(x_.data(), y_.data(), z_.data(), x_.size(), result);
   if (!ok)
     PCL_ERROR("[pcl_terrain::%s::segment] %s\n", filter_name_.c_str(), result.error.c_str());
-  result.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  result.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  result.time_ms = threadCpuMs() - cpu_start;
   result_ = result;
   return ok;
 }
