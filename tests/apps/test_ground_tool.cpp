@@ -169,8 +169,8 @@ TEST_F(GroundTool, ThreadsGiveIdenticalOutput) {
     std::vector<std::string> a = args({"--threads", threads, "--labels", path("labels" + threads)});
     a.insert(a.end(), inputs.begin(), inputs.end());
     ToolRun run = runTool(kTool, a);
-    // time_ms is the one field that may differ.
-    return std::regex_replace(run.out, std::regex("\"time_ms\":[0-9.e+-]+"), "\"time_ms\":0") +
+    // time_ms and wall_ms are the fields that may differ.
+    return std::regex_replace(run.out, std::regex("\"(time|wall)_ms\":[0-9.e+-]+"), "\"$1_ms\":0") +
            std::to_string(run.exit_code);
   };
   const std::string one = runWith("1"), two = runWith("2");
