@@ -34,17 +34,6 @@ HoughGroundSegmentation<pcl::PointXYZ>& segmentation(const GroundJob& job) {
   return *seg;
 }
 
-// Survey clouds: the rings must reach every point of the (re-centred) cloud.
-void fitRange(HoughGroundSegmentation<pcl::PointXYZ>& seg, const GroundJob& job,
-              const pcl::PointCloud<pcl::PointXYZ>& cloud) {
-  double reach = 0.0;
-  for (const auto& p : cloud)
-    if (std::isfinite(p.x) && std::isfinite(p.y)) reach = std::max(reach, std::hypot(double(p.x), double(p.y)));
-  GroundSegmentationSettings s = job.settings;
-  s.zones.max_range = std::max(s.zones.min_range + s.zones.cell_size, std::ceil(reach) + 1.0);
-  if (seg.getSettings().zones.max_range != s.zones.max_range) seg.setSettings(s);
-}
-
 // The cloud's points (in the file's coordinates: the offset added back) at the given indices.
 pcl::PointCloud<pcl::PointXYZ> subset(const pcl::PointCloud<pcl::PointXYZ>& cloud, const pcl::Indices& indices,
                                       const Eigen::Vector3d& offset) {
@@ -74,7 +63,6 @@ GroundOutcome segmentFile(const std::string& path, const std::string& stem, cons
     if (!io::loadCheckedCloud(path, *cloud, offset, error)) return fail(o, error);
     HoughGroundSegmentation<pcl::PointXYZ>& seg = segmentation(job);
     if (!job.sequence) seg.resetPriors();
-    if (job.fit_range_to_cloud) fitRange(seg, job, *cloud);
     seg.setInputCloud(cloud);
     pcl::Indices ground;
     seg.filter(ground);

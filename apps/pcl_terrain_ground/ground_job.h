@@ -11,7 +11,6 @@ namespace pcl_terrain::apps {
 /// Settings shared by every file of a batch.
 struct GroundJob {
   GroundSegmentationSettings settings;  // library settings (mount, zones, decision)
-  bool fit_range_to_cloud = false;      // survey clouds: max_range grows to the cloud's extent
   std::string labels_dir;               // empty: no DIR/<name>.labels.pcd
   std::string split_dir;                // empty: no DIR/<name>.ground.pcd and .nonground.pcd
   std::string grid_dir;                 // empty: no DIR/<name>.grid.{pcd,csv,png}

@@ -130,7 +130,7 @@ int runGround(int argc, char** argv) {
     if (max_incline_deg) s.decision.limits.max_incline = deg2rad(*max_incline_deg);
     s.vote.kernel = parseKernel(kernel_name);
     s.use_priors = job.sequence;
-    job.fit_range_to_cloud = preset == "survey" && !max_range;
+    if (max_range || cell_size) s.zones.fit_to_cloud = false;  // the user's layout, not the cloud's
     s.validate();  // the library's one check, naming the field
   } catch (const std::invalid_argument& e) {
     return shell.usageError(e.what());

@@ -12,6 +12,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <cstdio>
 #include <iostream>
 
 using namespace pcl_terrain;
@@ -100,3 +101,39 @@ TEST_P(GroundKitti, BothProtocolsLevelAndTilted) {
 
 INSTANTIATE_TEST_SUITE_P(SemanticKitti, GroundKitti, ::testing::ValuesIn(kKitti),
                          [](const auto& info) { return std::string("scan_") + info.param.name; });
+
+namespace {
+const char* const kIsprsSamples[] = {"11", "12", "21", "22", "23", "24", "31", "41",
+                                     "42", "51", "52", "53", "54", "61", "71"};
+}  // namespace
+
+TEST(GroundIsprs, AirborneSamplesAreAcceptedAndSegmented) {
+  // The 15 ISPRS filter-test samples (UTM, float32): every one of the 30 files loads (re-centred, not
+  // refused as absurd), and the survey preset's errors stay at what docs/GROUND.md reports.
+  const std::string dir = sharedData() + "/isprs_filtertest_pcd/samp";
+  if (!std::filesystem::exists(dir + "11-utm.pcd")) GTEST_SKIP() << "ISPRS samples not present under " << sharedData();
+  double total = 0.0;
+  for (const char* s : kIsprsSamples) {
+    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    pcl::PointCloud<pcl::PointXYZ> ground;
+    Eigen::Vector3d offset, ground_offset;
+    std::string error;
+    ASSERT_TRUE(io::loadCheckedCloud(dir + s + "-utm.pcd", *cloud, offset, error)) << s << ": " << error;
+    ASSERT_TRUE(io::loadCheckedCloud(dir + s + "-utm-ground.pcd", ground, ground_offset, error)) << s << ": " << error;
+    EXPECT_GT(offset.y(), 5e6) << "UTM northing re-centred";
+    // The first N_ground points of a sample are its ground file (SOURCE.md).
+    std::vector<std::uint8_t> truth(cloud->size(), 0);
+    std::fill(truth.begin(), truth.begin() + static_cast<long>(ground.size()), 1);
+    GroundSegmentationResult r;
+    const auto labels = segmentLabels(cloud, GroundSegmentationSettings::preset("survey"), r);
+    ASSERT_EQ(r.status, Status::Ok) << s << ": " << r.error;
+    const IsprsErrors e = isprsErrors(truth, labels);
+    std::printf("[ ground ] ISPRS samp%s: type I %.2f %% type II %.2f %% total %.2f %% (%zu points, %.1f ms)\n", s,
+                100 * e.type1, 100 * e.type2, 100 * e.total, cloud->size(), r.time_ms);
+    EXPECT_LT(e.total, 0.35) << "samp" << s;
+    total += e.total;
+  }
+  const double mean = total / std::size(kIsprsSamples);
+  std::printf("[ ground ] ISPRS mean total error %.2f %%\n", 100 * mean);
+  EXPECT_LT(mean, 0.14) << "the survey preset's measured level (13.4 %; PCL's PMF: 8.3 %, docs/GROUND.md)";
+}

@@ -34,3 +34,8 @@ if(TARGET pcl_terrain_sim)
     DEPENDS pcl_terrain::hough pcl_terrain::sim ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES})
   target_include_directories(bench_ground PRIVATE ${PCL_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 endif()
+# The ISPRS airborne samples: the survey preset beside PCL's ProgressiveMorphologicalFilter (issue 12).
+pcl_terrain_add_benchmark(bench_ground_isprs
+  SOURCES bench_ground_isprs.cpp
+  DEPENDS pcl_terrain::hough ${PCL_SEGMENTATION_LIBRARIES})
+target_include_directories(bench_ground_isprs PRIVATE ${PCL_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -152,10 +152,12 @@ TEST(GroundCells, RampIsFollowedUpToItsPlateau) {
 
 TEST(GroundCells, CurbIsAPassableStepBetweenTwoDrivablePlanes) {
   const Segmented s = segment(scanOf(GroundScene::CrownedRoad));
-  // The robot stands on the crown, 0.12 m above the road's edges: the robot frame's z = 0 is there,
-  // and the sidewalks (0.15 m above the edges) lie 0.03 m above it.
-  EXPECT_NEAR(s.grid.cellCentre(s.grid.cellAt(12.0, 0.0)).z(), 0.0, 0.03);
-  EXPECT_NEAR(s.grid.cellCentre(s.grid.cellAt(12.0, 5.5)).z(), 0.03, 0.03);
+  // The sidewalks lie 0.15 m above the road's edges, 0.03 m above its crown; both are ground. The
+  // robot frame's z = 0 is the seed plane, a fit to the crown, the sidewalks and the verge around the
+  // sensor, within 0.1 m of the crown the robot stands on.
+  const double crown = s.grid.cellCentre(s.grid.cellAt(12.0, 0.0)).z();
+  EXPECT_NEAR(crown, 0.0, 0.1);
+  EXPECT_NEAR(s.grid.cellCentre(s.grid.cellAt(12.0, 5.5)).z() - crown, 0.03, 0.04);
   std::size_t steps = 0, curb_cells = 0;
   for (double x = -20.0; x <= 20.0; x += 2.0) {
     for (const double y : {-4.0, 4.0}) {

@@ -74,6 +74,23 @@ void GroundSegmenter::predictCell(std::uint32_t c) {
   }
 }
 
+float GroundSegmenter::lowerSurface(std::size_t n) {
+  const GroundDecisionSettings& dec = settings_.decision;
+  if (dec.reanchor_share <= 0.0) return 0.f;
+  const float bottom = static_cast<float>(-settings_.vote.below);
+  below_.clear();
+  for (std::size_t i = 0; i < n; ++i)
+    if (uz_[i] < bottom) below_.push_back(uz_[i]);
+  const std::size_t m = std::max<std::size_t>(dec.min_support, 1);
+  if (below_.size() < m || static_cast<double>(below_.size()) < dec.reanchor_share * static_cast<double>(n)) return 0.f;
+  // The lowest m points within one slab (two bins) of each other: a surface, not a stray return.
+  std::sort(below_.begin(), below_.end());
+  const float slab = static_cast<float>(2.0 * settings_.vote.bin_size);
+  for (std::size_t i = 0; i + m <= below_.size(); ++i)
+    if (below_[i + m - 1] - below_[i] <= slab) return below_[i];
+  return 0.f;
+}
+
 void GroundSegmenter::fitCell(std::uint32_t c) {
   const GroundDecisionSettings& dec = settings_.decision;
   const CellState& s = state_[c];
@@ -92,7 +109,7 @@ void GroundSegmenter::fitCell(std::uint32_t c) {
   // Local coordinates: horizontal from the cell centre, vertical from the predicted ground.
   const Eigen::Vector2d centre = layout_.centre(c);
   const float cx = static_cast<float>(centre.x()), cy = static_cast<float>(centre.y());
-  const HeightPlane& p = s.prediction;
+  HeightPlane p = s.prediction;
   const float pa = static_cast<float>(p.a), pb = static_cast<float>(p.b);
   const float pc = static_cast<float>(p.a * centre.x() + p.b * centre.y() + p.c);
   ux_.resize(n);
@@ -103,6 +120,13 @@ void GroundSegmenter::fitCell(std::uint32_t c) {
     ux_[i] = u;
     uy_[i] = v;
     uz_[i] = sz_[begin + i] - (pa * u + pb * v + pc);
+  }
+  // The ground is never above a well-supported surface below it: a prediction carried onto a roof
+  // or a canopy (its ground hidden for a few cells) drops to the lowest dense level beneath it.
+  const float drop = lowerSurface(n);
+  if (drop < 0.f) {
+    for (std::size_t i = 0; i < n; ++i) uz_[i] -= drop;
+    p.c += drop;
   }
   std::fill(counts_.begin(), counts_.end(), 0u);
   // Every kernel gives the same counts. The bit-sliced ones cost a fixed flush per call, which a
@@ -124,7 +148,8 @@ void GroundSegmenter::fitCell(std::uint32_t c) {
   g.roughness = fit.rms;
   // Vegetation: a lowest "surface" whose points scatter about it is foliage, not the ground.
   if (fit.rms > dec.max_roughness) return;
-  // Back to the levelled frame: z = prediction(x, y) + alpha u + beta v + gamma.
+  // Back to the levelled frame: z = prediction(x, y) + alpha u + beta v + gamma (the prediction as
+  // dropped above, if it was).
   HeightPlane plane{p.a + fit.alpha, p.b + fit.beta, p.c + fit.gamma - fit.alpha * centre.x() - fit.beta * centre.y()};
   // Ground continues the ground it was predicted from: at their boundary it may rise by a curb, not
   // by the foot of a car's side or a wall that the slab happened to cut.

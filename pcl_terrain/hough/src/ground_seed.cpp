@@ -65,21 +65,38 @@ GroundSegmenter::Seed GroundSegmenter::estimateSeed(const float* x, const float*
   const GroundSeedSettings& s = settings_.seed;
   Seed seed;
   const float r_min2 = static_cast<float>(settings_.zones.min_range * settings_.zones.min_range);
-  const float r_max = static_cast<float>(std::min(s.range, settings_.zones.max_range));
-  const float r_max2 = r_max * r_max;
-  // An evenly strided sample, deterministic: every point of scans up to 2 x kMaxSeedPoints.
+  // An evenly strided sample, deterministic: every point of scans up to 2 x kMaxSeedPoints. Where the
+  // sensor's surroundings hold too few points (a survey cloud whose centre is a gap between strips),
+  // the reach doubles until they do.
   const std::size_t stride = std::max<std::size_t>(1, n / (2 * detail::kMaxSeedPoints));
-  seed_x_.clear();
-  seed_y_.clear();
-  seed_z_.clear();
-  for (std::size_t i = 0; i < n && seed_x_.size() < detail::kMaxSeedPoints; i += stride) {
-    if (x[i] == 0.f && y[i] == 0.f && z[i] == 0.f) continue;  // no-return
-    const Eigen::Vector3f q = T * Eigen::Vector3f(x[i], y[i], z[i]);
-    const float r2 = q.x() * q.x() + q.y() * q.y();
-    if (!q.allFinite() || r2 < r_min2 || r2 > r_max2) continue;
-    seed_x_.push_back(q.x());
-    seed_y_.push_back(q.y());
-    seed_z_.push_back(q.z());
+  for (double reach = std::min(s.range, settings_.zones.max_range);; reach *= 2.0) {
+    const float r_max2 = static_cast<float>(reach * reach);
+    seed_x_.clear();
+    seed_y_.clear();
+    seed_z_.clear();
+    for (std::size_t i = 0; i < n; i += stride) {
+      if (x[i] == 0.f && y[i] == 0.f && z[i] == 0.f) continue;  // no-return
+      const Eigen::Vector3f q = T * Eigen::Vector3f(x[i], y[i], z[i]);
+      const float r2 = q.x() * q.x() + q.y() * q.y();
+      if (!q.allFinite() || r2 < r_min2 || r2 > r_max2) continue;
+      seed_x_.push_back(q.x());
+      seed_y_.push_back(q.y());
+      seed_z_.push_back(q.z());
+    }
+    if (seed_x_.size() >= detail::kMinSeedSupport || reach >= settings_.zones.max_range) break;
+  }
+  // Thinned evenly to kMaxSeedPoints: all azimuths, not the first ones found.
+  if (seed_x_.size() > detail::kMaxSeedPoints) {
+    const std::size_t keep = (seed_x_.size() + detail::kMaxSeedPoints - 1) / detail::kMaxSeedPoints;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < seed_x_.size(); i += keep, ++k) {
+      seed_x_[k] = seed_x_[i];
+      seed_y_[k] = seed_y_[i];
+      seed_z_[k] = seed_z_[i];
+    }
+    seed_x_.resize(k);
+    seed_y_.resize(k);
+    seed_z_.resize(k);
   }
   const bool use_prior = settings_.use_priors && has_prior_seed_;
   if (seed_x_.size() < detail::kMinSeedSupport) return use_prior ? prior_seed_ : seed;

@@ -19,6 +19,7 @@ void GroundZoneSettings::validate() const {
           "zones.max_range must be finite, above min_range and at most 1e5 m");
   require(finite(cell_size) && cell_size >= 0.05 && cell_size <= max_range, "zones.cell_size must be in [0.05 m, max_range]");
   require(finite(growth) && growth >= 0.0 && growth <= 1.0, "zones.growth must be in [0, 1]");
+  require(finite(points_per_cell) && points_per_cell >= 3.0, "zones.points_per_cell must be at least 3");
   require(min_sectors >= 1 && max_sectors >= min_sectors && max_sectors <= 4096,
           "zones.min_sectors/max_sectors must satisfy 1 <= min <= max <= 4096");
   // A cell index is 32 bits and the ring table must stay small.
@@ -39,6 +40,7 @@ void GroundSeedSettings::validate() const {
   require(finite(angle_step) && angle_step > 0.0 && angle_step <= deg2rad(45.0), "seed.angle_step must be in (0, 45] deg");
   require(finite(angle_range) && angle_range >= 0.0 && angle_range <= deg2rad(45.0), "seed.angle_range must be in [0, 45] deg");
   require(angle_range / angle_step <= 12.0, "seed.angle_range / seed.angle_step must be at most 12 (625 angle pairs)");
+  require(finite(min_tilt) && min_tilt >= 0.0 && min_tilt < deg2rad(45.0), "seed.min_tilt must be in [0, 45) deg");
   require(finite(height_window) && height_window >= 0.2 && height_window <= 12.8,
           "seed.height_window must be in [0.2, 12.8] m");
   require(finite(max_height) && max_height > 0.0 && max_height <= 1e4, "seed.max_height must be in (0, 1e4] m");
@@ -48,6 +50,7 @@ void GroundDecisionSettings::validate() const {
   require(min_points >= 1, "decision.min_points must be at least 1");
   require(min_support >= 3, "decision.min_support must be at least 3 (a plane)");
   require(finite(support_share) && support_share >= 0.0 && support_share <= 1.0, "decision.support_share must be in [0, 1]");
+  require(finite(reanchor_share) && reanchor_share >= 0.0 && reanchor_share <= 1.0, "decision.reanchor_share must be in [0, 1]");
   for (const auto& [value, name] : {std::pair{above, "above"}, {max_rise, "max_rise"}, {max_roughness, "max_roughness"}, {band_above, "band_above"},
                                     {band_below, "band_below"}, {fit_band, "fit_band"}, {step_min, "step_min"},
                                     {max_jump, "max_jump"}, {obstacle_height, "obstacle_height"}, {clearance, "clearance"},
@@ -87,6 +90,23 @@ GroundSegmentationSettings GroundSegmentationSettings::preset(const std::string&
     s.zones.cell_size = 5.0;
     s.zones.growth = 0.0;
     s.zones.max_sectors = 1024;
+    s.zones.fit_to_cloud = true;
+    s.zones.points_per_cell = 25.0;
+    // Terrain, not roads: cells of 10-20 m on hills change slope and height by metres from one to
+    // the next, and airborne heights are noisier (decimetres), so the cell space is steeper and
+    // taller, the bands wider. Chosen on the 15 ISPRS samples themselves (docs/GROUND.md).
+    s.vote.angle_range = deg2rad(36.0);
+    s.vote.angle_step = deg2rad(6.0);
+    s.vote.bin_size = 0.4;
+    s.vote.below = 3.0;
+    s.decision.above = 4.0;
+    s.decision.max_rise = 4.0;
+    s.decision.band_above = 1.0;
+    s.decision.fit_band = 0.6;
+    s.decision.max_roughness = 1.0;
+    // No wall feet or bush columns to cut: from above, walls are not seen and trees stand over ground.
+    s.decision.column_height = 0.0;
+    s.decision.wall_rms = 0.0;
     return s;
   }
   if (name == "indoor") {

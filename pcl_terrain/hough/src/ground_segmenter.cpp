@@ -68,16 +68,47 @@ GroundSegmenter::GroundSegmenter(const GroundSegmentationSettings& settings)
 void GroundSegmenter::setSettings(const GroundSegmentationSettings& settings) {
   settings.validate();
   settings_ = settings;
-  layout_ = PolarZoneLayout(settings_.zones);
   cell_space_ = PlaneHoughSpace(detail::cellSpaceParameters(settings_.vote));
   seed_space_ = PlaneHoughSpace(detail::seedSpaceParameters(settings_.seed));
+  counts_.assign(cell_space_.numBins(), 0);
+  buildLayout(settings_.zones);
+}
+
+void GroundSegmenter::buildLayout(const GroundZoneSettings& zones) {
+  layout_ = PolarZoneLayout(zones);
   grid_.layout = layout_;
   grid_.cells.assign(layout_.numCells(), GroundCell());
   state_.assign(layout_.numCells(), CellState());
   cell_begin_.assign(layout_.numCells() + 1, 0);
-  counts_.assign(cell_space_.numBins(), 0);
   setupColumns();
   resetPriors();
+}
+
+void GroundSegmenter::fitZonesToCloud(const float* x, const float* y, const float* z, std::size_t n,
+                                      const Eigen::Affine3f& T) {
+  // Survey clouds: the rings reach the farthest point, and cells are sized to the density (the
+  // bounding box's area over the points), so that each holds about points_per_cell.
+  float reach = 0.f, x0 = 1e30f, x1 = -1e30f, y0 = 1e30f, y1 = -1e30f;
+  std::size_t finite = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f q = T * Eigen::Vector3f(x[i], y[i], z[i]);
+    if (!q.allFinite()) continue;
+    ++finite;
+    reach = std::max(reach, std::hypot(q.x(), q.y()));
+    x0 = std::min(x0, q.x());
+    x1 = std::max(x1, q.x());
+    y0 = std::min(y0, q.y());
+    y1 = std::max(y1, q.y());
+  }
+  if (finite < 100) return;
+  GroundZoneSettings zones = settings_.zones;
+  const double area = std::max(1.0, static_cast<double>(x1 - x0) * static_cast<double>(y1 - y0));
+  zones.cell_size = std::clamp(std::sqrt(zones.points_per_cell * area / static_cast<double>(finite)), 0.5, 50.0);
+  zones.max_range = std::max(zones.min_range + zones.cell_size, std::ceil(static_cast<double>(reach)) + 1.0);
+  const GroundZoneSettings& now = layout_.settings();
+  if (std::abs(zones.cell_size - now.cell_size) > 0.05 * now.cell_size ||
+      std::abs(zones.max_range - now.max_range) > now.cell_size)
+    buildLayout(zones);
 }
 
 void GroundSegmenter::reserve(std::size_t n) {
@@ -290,10 +321,12 @@ bool GroundSegmenter::segment(const float* x, const float* y, const float* z, st
   T.translation() -= mount.sensorPosition();
   Eigen::Affine3f voting(T.matrix().cast<float>());
 
+  if (settings_.zones.fit_to_cloud) fitZonesToCloud(x, y, z, n, voting);
   const Seed seed = estimateSeed(x, y, z, n, voting);
   result.seed_found = seed.found;
   Eigen::Matrix3f correction = Eigen::Matrix3f::Identity();
-  if (seed.found && settings_.seed.estimate_attitude) {
+  const double tilt = std::acos(std::clamp(seed.normal.z(), -1.0, 1.0));
+  if (seed.found && settings_.seed.estimate_attitude && tilt > settings_.seed.min_tilt) {
     // Level the scan by the ground around the sensor: the seed's normal becomes the z axis.
     const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(seed.normal, Eigen::Vector3d::UnitZ());
     correction = q.toRotationMatrix().cast<float>();

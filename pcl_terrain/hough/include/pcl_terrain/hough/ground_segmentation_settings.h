@@ -20,6 +20,10 @@ struct GroundZoneSettings {
   double growth = 0.1;       ///< \brief cells widen to growth x range when that is larger than cell_size [fraction]
   int min_sectors = 8;       ///< \brief fewest sectors of a ring [count]
   int max_sectors = 256;     ///< \brief most sectors of a ring [count]
+  /// \brief Survey clouds: per scan, max_range grows to the farthest point and cell_size follows the
+  /// density (cells of about points_per_cell points); the two values above are then only the start.
+  bool fit_to_cloud = false;
+  double points_per_cell = 40.0;  ///< \brief with fit_to_cloud [count]
   /// \brief Throws std::invalid_argument naming the field.
   void validate() const;
 };
@@ -43,6 +47,9 @@ struct GroundSeedSettings {
   double angle_step = deg2rad(2.5);     ///< \brief angle sample step [rad]
   double height_window = 1.6;           ///< \brief searched +-this around the expected ground height [m]
   bool estimate_attitude = true;        ///< \brief level the scan by the seed plane (the attitude is then not needed)
+  /// \brief ... when it is tilted by more than this from the mount's level: a crowned road between
+  /// curbs tilts a plane fit by a fraction of a degree, which the cells follow anyway [rad]
+  double min_tilt = deg2rad(1.0);
   bool estimate_height = false;         ///< \brief take the sensor height from the scan, not from the mount
   double max_height = 100.0;            ///< \brief estimate_height: largest height searched [m]
   /// \brief Throws std::invalid_argument naming the field.
@@ -56,6 +63,9 @@ struct GroundDecisionSettings {
   double support_share = 0.2;       ///< \brief a lower surface needs this share of the best surface's points [fraction]
   double above = 0.5;               ///< \brief ground may rise this far above its prediction within a cell [m]
   double max_rise = 0.3;            ///< \brief ... and this far at the boundary with the cell it is predicted from [m]
+  /// \brief When this share of a cell's points lies below its vote window and they form a surface,
+  /// the prediction drops to it (a prediction carried onto a roof); 0 turns this off [fraction]
+  double reanchor_share = 0.1;
   double max_roughness = 0.05;      ///< \brief rms distance of a ground surface's points from its plane (vegetation is rougher) [m]
   double band_above = 0.15;         ///< \brief points up to this far above the cell's ground plane are ground [m]
   double band_below = 0.5;          ///< \brief points up to this far below it are ground [m]

@@ -111,7 +111,10 @@ class GroundSegmenter {
   void fitCells();
   void fitCell(std::uint32_t cell);
   void predictCell(std::uint32_t cell);
+  float lowerSurface(std::size_t n);
   void checkNeighbours();
+  void buildLayout(const GroundZoneSettings& zones);
+  void fitZonesToCloud(const float* x, const float* y, const float* z, std::size_t n, const Eigen::Affine3f& T);
   void setupColumns();
   void measureCell(std::uint32_t cell);
   void labelCell(std::uint32_t cell);
@@ -133,7 +136,7 @@ class GroundSegmenter {
   std::vector<float> sx_, sy_, sz_;
   std::vector<std::uint32_t> sidx_;
   // Scratch of one cell: local coordinates and its accumulator.
-  std::vector<float> ux_, uy_, uz_;
+  std::vector<float> ux_, uy_, uz_, below_;
   std::vector<std::uint32_t> counts_;
   std::vector<float> seed_x_, seed_y_, seed_z_;
   std::vector<CellState> state_;
