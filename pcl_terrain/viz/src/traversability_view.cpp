@@ -16,11 +16,22 @@ constexpr Rgb kFloor{60, 170, 75}, kRamp{170, 205, 60}, kStep{245, 160, 40}, kOb
 
 Rgb darker(Rgb c) { return {static_cast<std::uint8_t>(c.r / 2), static_cast<std::uint8_t>(c.g / 2), static_cast<std::uint8_t>(c.b / 2)}; }
 
+// The smallest of 1, 2, 5, 10, 20, 50, ... m at least v.
+double niceAbove(double v) {
+  double step = 1.0;
+  while (true) {
+    for (const double k : {1.0, 2.0, 5.0})
+      if (k * step >= v) return k * step;
+    step *= 10.0;
+  }
+}
+
+// Half the map: the farthest cell that holds points, rounded up to a nice length.
 double farthestCell(const TraversabilityGrid& grid) {
-  double reach = 10.0;
+  double reach = 1.0;
   for (std::uint32_t c = 0; c < grid.cells.size(); ++c)
     if (grid.cells[c].points > 0) reach = std::max(reach, grid.layout.ringOuter(grid.layout.ringOf(c)));
-  return 10.0 * std::ceil(reach / 10.0);
+  return niceAbove(reach);
 }
 }  // namespace
 
@@ -69,9 +80,9 @@ Canvas renderTraversabilityGrid(const TraversabilityGrid& grid, const Traversabi
   }
   const Rect map{left, top, left + o.map_size, top + o.map_size};
   canvas.frame(map, palette::kInk);
-  // Range rings every 10 m (20 m beyond 60 m), labelled.
+  // Range rings every quarter of the map's half width (a nice length), labelled on white.
   const double cx = left + o.map_size / 2.0, cy = top + o.map_size / 2.0;
-  const double ring_step = reach > 60 ? 20.0 : 10.0;
+  const double ring_step = niceAbove(reach / 4.0 - 1e-9);
   TextStyle small;
   small.size = 10;
   small.color = kRing;
@@ -82,8 +93,14 @@ Canvas renderTraversabilityGrid(const TraversabilityGrid& grid, const Traversabi
       const double x0 = cx + rp * std::cos(a0), y0 = cy + rp * std::sin(a0), x1 = cx + rp * std::cos(a1), y1 = cy + rp * std::sin(a1);
       if (x0 >= map.x0 && x0 < map.x1 && y0 >= map.y0 && y0 < map.y1) canvas.line(x0, y0, x1, y1, kRing);
     }
-    if (cy - rp > map.y0 + 8) canvas.text(std::to_string(static_cast<int>(r)) + " m", static_cast<int>(cx) + 4,
-                                          static_cast<int>(cy - rp) + 2, small);
+    if (cy - rp > map.y0 + 8) {
+      char label[32];
+      std::snprintf(label, sizeof(label), "%g m", r);
+      const Rect box = canvas.measure(label, small);
+      const int tx = static_cast<int>(cx) + 4, ty = static_cast<int>(cy - rp) + 2;
+      canvas.fill({tx - 1, ty, tx + box.width() + 2, ty + box.height() + 1}, Rgb{255, 255, 255}, 0.85);
+      canvas.text(label, tx, ty, small);
+    }
   }
   // The sensor: a black arrow head pointing forward (+x, up).
   canvas.triangle(cx, cy - 11, cx - 7, cy + 7, cx + 7, cy + 7, palette::kInk);
@@ -121,14 +138,17 @@ Canvas renderTraversabilityGrid(const TraversabilityGrid& grid, const Traversabi
   canvas.triangle(lx + 8, y, lx + 1, y + 16, lx + 15, y + 16, palette::kInk);
   canvas.text("sensor, facing +x (up)", lx + 22, y + 2, sub);
   y += 30;
-  // Scale bar: 10 m (or 20 m for wide maps).
-  const double bar_m = reach > 60 ? 20.0 : 10.0;
-  const int bar_px = static_cast<int>(std::lround(bar_m * px_per_m));
+  // Scale bar: one ring step.
+  const int bar_px = static_cast<int>(std::lround(ring_step * px_per_m));
   canvas.fill({lx, y, lx + bar_px, y + 5}, palette::kInk);
-  canvas.text(std::to_string(static_cast<int>(bar_m)) + " m", lx + bar_px + 6, y - 3, sub);
+  char bar_label[32];
+  std::snprintf(bar_label, sizeof(bar_label), "%g m", ring_step);
+  canvas.text(bar_label, lx + bar_px + 6, y - 3, sub);
   y += 24;
   canvas.text("dashed rings: range", lx, y, sub);
-  canvas.text("map: " + std::to_string(static_cast<int>(2 * reach)) + " m wide, robot frame", lx, y + 18, sub);
+  char width[64];
+  std::snprintf(width, sizeof(width), "map: %g m wide, robot frame", 2 * reach);
+  canvas.text(width, lx, y + 18, sub);
   return canvas;
 }
 
