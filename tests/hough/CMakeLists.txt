@@ -7,6 +7,7 @@ pcl_terrain_add_test(test_hough
     test_drivable_ground_filter.cpp
     test_hough_plane_segmentation.cpp
     test_pcl_contracts.cpp
+    test_plane_refinement.cpp
   DEPENDS pcl_terrain::hough ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
   LABELS hough)
 
@@ -15,3 +16,17 @@ pcl_terrain_add_test(test_real_data
   SOURCES test_real_data.cpp
   DEPENDS pcl_terrain::hough
   LABELS hough real_data)
+
+# HoughGroundSegmentation and the plane refinement on the real scans of ../shared/data (skipped when absent).
+pcl_terrain_add_test(test_ground_real_data
+  SOURCES test_ground_real_data.cpp test_refinement_real_data.cpp
+  DEPENDS pcl_terrain::hough ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
+  LABELS hough real_data)
+
+# HoughGroundSegmentation on synthetic lidar64 scans (needs the simulator).
+if(TARGET pcl_terrain_sim)
+  pcl_terrain_add_test(test_ground_segmentation
+    SOURCES test_hough_ground_segmentation.cpp ground_scenes.cpp
+    DEPENDS pcl_terrain::hough pcl_terrain::sim
+    LABELS hough)
+endif()

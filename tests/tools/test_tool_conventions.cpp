@@ -37,7 +37,8 @@ std::vector<ToolCase> cases() {
           {"pcl_terrain_map", "map/1", {"--sensor-height", "0.75", "--sensor-pitch", "40"}, true, false},
           {"pcl_terrain_render", "render/1", {"--histogram", "--export-csv", "-o", "{dir}/views"}, true, false},
           {"pcl_terrain_simulate", "simulate/1", {"--scene", "lab_floor", "-o", "{dir}/sim.pcd"}, false, false},
-          {"pcl_terrain_eval", "eval/1", {"--run", "--angle-resolution", "45"}, false, false}};
+          {"pcl_terrain_eval", "eval/1", {"--run", "--angle-resolution", "45"}, false, false},
+          {"pcl_terrain_ground", "ground/1", {"--sensor-height", "0.75", "--sensor-pitch", "40"}, true, true}};
 }
 
 std::vector<std::string> expand(std::vector<std::string> args, const std::string& dir) {

@@ -94,6 +94,9 @@ std::string toolPath(const std::string& name) {
 #ifdef PCL_TERRAIN_TEXTON_TOOL
   PCL_TERRAIN_TOOL_PATH(PCL_TERRAIN_TEXTON_TOOL, "pcl_terrain_texton")
 #endif
+#ifdef PCL_TERRAIN_GROUND_TOOL
+  PCL_TERRAIN_TOOL_PATH(PCL_TERRAIN_GROUND_TOOL, "pcl_terrain_ground")
+#endif
 #undef PCL_TERRAIN_TOOL_PATH
   return {};
 }

@@ -2,17 +2,15 @@
 
 #include <pcl_terrain/apps/keyword_options.h>
 
+#include <optional>
 #include <stdexcept>
 
 namespace pcl_terrain::apps {
 
-namespace {
-VoteKernel parseKernel(const std::string& name) {
-  for (VoteKernel k : {VoteKernel::Auto, VoteKernel::Reference, VoteKernel::Portable, VoteKernel::Avx2, VoteKernel::Avx512})
-    if (name == toString(k)) return k;
+VoteKernel parseKernelOption(const std::string& name) {
+  if (const std::optional<VoteKernel> k = voteKernelFromString(name)) return *k;
   throw std::invalid_argument("--kernel: unknown kernel '" + name + "'");
 }
-}  // namespace
 
 void addHoughTerrainOptions(CLI::App& app, HoughTerrainOptions& o) {
   app.add_option("--inlier-distance", o.inlier_distance, "Band around the drivable plane for --labels and --split [m]")
@@ -31,7 +29,7 @@ HoughTerrainSettings HoughTerrainOptions::toSettings() const {
   HoughTerrainSettings s;
   s.classifier = toParameters(classifier, mount.toMount());
   s.input_frame = mount.frame();
-  s.kernel = parseKernel(kernel);
+  s.kernel = parseKernelOption(kernel);
   s.inlier_distance = inlier_distance;
   if (!roi.empty()) s.region = RobotRegion{roi[0], roi[1], roi[2], roi[3]};
   s.validate();  // the library's one check, naming the value

@@ -27,6 +27,9 @@ struct HoughTerrainOptions {
   HoughTerrainSettings toSettings() const;
 };
 
+/// \brief The --kernel value as a VoteKernel; throws std::invalid_argument naming the option.
+VoteKernel parseKernelOption(const std::string& name);
+
 /// \brief Registers every option of HoughTerrainOptions on app.
 void addHoughTerrainOptions(CLI::App& app, HoughTerrainOptions& options);
 
