@@ -9,6 +9,7 @@ pcl_terrain_add_module(texton
     src/image_io.cpp
     src/png_check.cpp
     src/cloud_to_gray.cpp
+    src/colour_space.cpp
     src/preprocess.cpp
     src/filter_kernel.cpp
     src/filter_bank.cpp
@@ -29,6 +30,9 @@ pcl_terrain_add_module(texton
     src/histogram_distance.cpp
     src/view_fusion.cpp
     src/texton_params.cpp
+    src/kernel_map.cpp
+    src/linear_svm.cpp
+    src/vlad.cpp
     src/texton_classifier.cpp
     src/model_io.cpp
     src/texton_map.cpp

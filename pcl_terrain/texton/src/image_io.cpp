@@ -1,5 +1,7 @@
 #include <pcl_terrain/texton/image_io.h>
 
+#include <pcl_terrain/texton/colour_space.h>
+
 #include "png_check.h"
 
 #include <vtkCallbackCommand.h>
@@ -43,7 +45,7 @@ bool hasImageExtension(const std::string& path) {
   return ext == "png" || ext == "jpg" || ext == "jpeg";
 }
 
-GrayImage loadGrayImage(const std::string& path) {
+ColourImage loadColourImage(const std::string& path) {
   // The format is chosen from the magic bytes, not the name: a renamed file still reads, and a
   // non-image with an image name is refused before any decoder sees it.
   std::ifstream in(path, std::ios::binary);
@@ -97,21 +99,20 @@ GrayImage loadGrayImage(const std::string& path) {
 
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   const int comps = scalars->GetNumberOfComponents();
-  // Gray+alpha and RGBA: the alpha channel is not intensity and is ignored.
+  // Gray+alpha and RGBA: the alpha channel is not intensity and is ignored; gray fills all three planes.
   const int colour = (comps >= 3) ? 3 : 1;
   const auto* px = static_cast<const unsigned char*>(scalars->GetVoidPointer(0));
-  GrayImage out(w, h);
+  ColourImage out(w, h);
   for (int y = 0; y < h; ++y) {
     // VTK puts row 0 at the bottom; the module's images have row 0 at the top like the file.
     const unsigned char* row = px + static_cast<std::size_t>(h - 1 - y) * w * comps;
-    for (int x = 0; x < w; ++x) {
-      float sum = 0.0f;
-      for (int c = 0; c < colour; ++c) sum += row[x * comps + c];
-      out.at(x, y) = sum / (255.0f * colour);
-    }
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) out.rgb[c].at(x, y) = row[x * comps + (colour == 3 ? c : 0)] / 255.0f;
   }
   return out;
 }
+
+GrayImage loadGrayImage(const std::string& path) { return toGray(loadColourImage(path)); }
 
 void writeRgbPng(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb) {
   if (width <= 0 || height <= 0 || rgb.size() != static_cast<std::size_t>(width) * height * 3)

@@ -29,19 +29,34 @@ GrayImage gaussianBlur(const GrayImage& image, double sigma) {
   if (sigma <= 0.0 || image.empty()) return image;
   const std::vector<float> taps = gaussianTaps(sigma);
   const int r = static_cast<int>(taps.size() / 2);
-  GrayImage tmp(image.width, image.height), out(image.width, image.height);
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
+  const int w = image.width, h = image.height;
+  // Mirrored source index of every tap position, once per axis, so the loops below do no
+  // border arithmetic (the same sums in the same order as reflecting per tap).
+  std::vector<int> rx(w + 2 * r), ry(h + 2 * r);
+  for (int i = -r; i < w + r; ++i) rx[i + r] = reflect(i, w);
+  for (int i = -r; i < h + r; ++i) ry[i + r] = reflect(i, h);
+  GrayImage tmp(w, h), out(w, h);
+  for (int y = 0; y < h; ++y) {
+    const float* src = image.data.data() + static_cast<std::size_t>(y) * w;
+    float* dst = tmp.data.data() + static_cast<std::size_t>(y) * w;
+    for (int x = 0; x < w; ++x) {
       float s = 0.0f;
-      for (int k = -r; k <= r; ++k) s += taps[k + r] * image.at(reflect(x + k, image.width), y);
-      tmp.at(x, y) = s;
+      for (int k = 0; k <= 2 * r; ++k) s += taps[k] * src[rx[x + k]];
+      dst[x] = s;
     }
-  for (int y = 0; y < image.height; ++y)
-    for (int x = 0; x < image.width; ++x) {
-      float s = 0.0f;
-      for (int k = -r; k <= r; ++k) s += taps[k + r] * tmp.at(x, reflect(y + k, image.height));
-      out.at(x, y) = s;
+  }
+  // Vertical pass row by row: the inner loop over x is contiguous and vectorises.
+  for (int y = 0; y < h; ++y) {
+    float* dst = out.data.data() + static_cast<std::size_t>(y) * w;
+    for (int k = 0; k <= 2 * r; ++k) {
+      const float* src = tmp.data.data() + static_cast<std::size_t>(ry[y + k]) * w;
+      const float t = taps[k];
+      if (k == 0)
+        for (int x = 0; x < w; ++x) dst[x] = t * src[x];
+      else
+        for (int x = 0; x < w; ++x) dst[x] += t * src[x];
     }
+  }
   return out;
 }
 

@@ -2,7 +2,7 @@
 /// \file image_io.h
 /// \brief PNG/JPEG reading to grayscale and PNG writing through VTK's IO readers (no display needed).
 
-#include <pcl_terrain/texton/gray_image.h>
+#include <pcl_terrain/texton/colour_image.h>
 
 #include <cstdint>
 #include <stdexcept>
@@ -22,9 +22,13 @@ class ImageError : public std::runtime_error {
 /// \brief Smallest accepted image side [px]; smaller images carry no texture to classify.
 constexpr int kMinImageSide = 8;
 
-/// \brief Reads an 8-bit PNG or JPEG (gray, gray+alpha, RGB, RGBA) and averages the colour
-/// channels to gray in [0, 1], as the seed does (section 5.1).
+/// \brief Reads an 8-bit PNG or JPEG (gray, gray+alpha, RGB, RGBA) as R, G, B planes in [0, 1];
+/// a gray file fills all three planes, alpha is ignored.
 /// \throws ImageError for a missing, unreadable, corrupt, 16-bit or too small (< kMinImageSide) file.
+ColourImage loadColourImage(const std::string& path);
+
+/// \brief Reads the same files and averages the colour channels to gray in [0, 1], as the seed
+/// does (section 5.1). \throws ImageError as loadColourImage().
 GrayImage loadGrayImage(const std::string& path);
 
 /// \brief True when the file name ends in .png, .jpg or .jpeg (any case).

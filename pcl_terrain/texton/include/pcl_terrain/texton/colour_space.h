@@ -1,0 +1,30 @@
+#pragma once
+/// \file colour_space.h
+/// \brief RGB to the colour spaces the texton features use: an intensity plane for the filter
+/// bank and two chroma planes for the colour features.
+
+#include <pcl_terrain/texton/colour_image.h>
+
+#include <string>
+#include <vector>
+
+namespace pcl_terrain::texton {
+
+/// \brief Which planes a photo becomes.
+enum class ColourSpace {
+  Gray,      ///< one plane: (R + G + B) / 3, the seed's
+  Opponent,  ///< intensity (R + G + B) / 3, red-green (R - G) / 2, yellow-blue (R + G - 2 B) / 4
+  Lab        ///< CIE L*a*b* (sRGB, D65) divided by 100: L in [0, 1], a and b about [-1, 1]
+};
+
+/// \brief "gray", "opponent", "lab".
+std::string toString(ColourSpace space);
+/// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
+ColourSpace colourSpaceFromString(const std::string& name);
+
+/// \brief The planes of image in the given space: intensity first, then the chroma planes
+/// (1 plane for Gray, 3 otherwise). All planes are in units of about [0, 1] (chroma about
+/// [-1, 1]) so that one chroma weight means the same in both colour spaces.
+std::vector<GrayImage> convertColour(const ColourImage& image, ColourSpace space);
+
+}  // namespace pcl_terrain::texton
