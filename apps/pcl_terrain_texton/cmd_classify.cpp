@@ -7,6 +7,8 @@
 #include <pcl_terrain/texton/preprocess.h>
 #include <pcl_terrain/texton/texton_map.h>
 
+#include <pcl_terrain/common/cloud_io.h>
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -18,6 +20,11 @@ namespace pcl_terrain::texton::app {
 namespace {
 
 nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+// What best_distance measures: the nn/ncm histogram distance, or minus the SVM decision value.
+std::string scoreName(const TextonParams& p) {
+  return p.classifier == ClassifierType::Svm ? "svm" : toString(p.distance);
+}
 
 }  // namespace
 
@@ -63,28 +70,29 @@ int runClassify(const ClassifyArgs& a) {
         std::cout << nlohmann::json{{"sample", set.name}, {"views", set.views.size()}, {"label", r.label},
                                     {"best_distance", finiteOrNull(r.best_distance)}, {"second_label", r.second_label},
                                     {"second_distance", finiteOrNull(r.second_distance)},
-                                    {"distance", toString(clf.params().distance)}}.dump()
+                                    {"distance", scoreName(clf.params())}}.dump()
                   << '\n';
       else
         std::printf("%s (%zu views): %s (%s %.4f; next %s %.4f)\n", set.name.c_str(), set.views.size(), r.label.c_str(),
-                    toString(clf.params().distance).c_str(), r.best_distance,
+                    scoreName(clf.params()).c_str(), r.best_distance,
                     r.second_label.empty() ? "-" : r.second_label.c_str(), r.second_distance);
     }
     return failures > 0 ? 1 : 0;
   }
   for (const auto& f : files) {
     const double t0 = nowMs();
-    GrayImage img;
+    ColourImage img;
     try {
-      img = loadGrayImage(f);
+      img = loadColourImage(f);
     } catch (const ImageError& e) {
       ++failures;
-      if (a.json) std::cout << nlohmann::json{{"file", f}, {"error", e.what()}}.dump() << '\n';
+      if (a.json) std::cout << nlohmann::json{{"file", f}, {"status", "error"}, {"error", e.what()}}.dump() << '\n';
       else std::cerr << "error: " << e.what() << '\n';
       continue;
     }
-    const int longest = std::max(img.width, img.height);
-    if (in.max_side > 0 && longest > in.max_side) img = downsample(img, static_cast<double>(longest) / in.max_side);
+    const int longest = std::max(img.width(), img.height());
+    if (in.max_side > 0 && longest > in.max_side)
+      for (auto& plane : img.rgb) plane = downsample(plane, static_cast<double>(longest) / in.max_side);
     const TextonResult r = clf.classify({img});
     if (!r.ok) {
       ++failures;
@@ -95,10 +103,10 @@ int runClassify(const ClassifyArgs& a) {
       int w = 0, h = 0;
       const auto map = clf.textonMap(img, &w, &h);
       const auto out = std::filesystem::path(a.texton_maps) / (std::filesystem::path(f).stem().string() + ".textons.png");
-      try {
-        writeTextonMapPng(out.string(), map, w, h);
-      } catch (const ImageError& e) {
-        std::cerr << "error: " << e.what() << '\n';
+      std::string error;
+      if (!io::writeFileAtomically(out.string(), [&](const std::string& tmp) { writeTextonMapPng(tmp, map, w, h); return true; },
+                                   error)) {
+        std::cerr << "error: " << out.string() << ": " << error << '\n';
         ++failures;
       }
     }
@@ -108,15 +116,15 @@ int runClassify(const ClassifyArgs& a) {
                                   {"best_distance", finiteOrNull(r.best_distance)},
                                   {"second_label", r.second_label},
                                   {"second_distance", finiteOrNull(r.second_distance)},
-                                  {"distance", toString(clf.params().distance)},
+                                  {"distance", scoreName(clf.params())},
                                   {"ms", nowMs() - t0}}
                        .dump()
                 << '\n';
     } else {
       std::printf("%s: %s (%s %.4f; next %s %.4f) [done, %.1f ms : %dx%d px]\n", f.c_str(), r.label.c_str(),
-                  toString(clf.params().distance).c_str(), r.best_distance,
-                  r.second_label.empty() ? "-" : r.second_label.c_str(), r.second_distance, nowMs() - t0, img.width,
-                  img.height);
+                  scoreName(clf.params()).c_str(), r.best_distance,
+                  r.second_label.empty() ? "-" : r.second_label.c_str(), r.second_distance, nowMs() - t0, img.width(),
+                  img.height());
     }
   }
   return failures > 0 ? 1 : 0;

@@ -29,20 +29,21 @@ int runTrain(const TrainArgs& a) {
     return 1;
   }
   TextonClassifier clf(params);
-  const auto rs = filterSets(clf, sets, a.input);
-  std::vector<std::vector<ResponseImage>> views;
+  const auto rs = mapSets(clf, sets, a.input);
+  std::vector<std::vector<FeatureMaps>> views;
   std::vector<std::string> labels;
   for (const auto& s : rs) {
     views.push_back(s.views);
     labels.push_back(s.label);
   }
-  if (!clf.trainResponses(views, labels)) {
+  if (!clf.trainMaps(views, labels)) {
     std::cerr << "error: training failed\n";
     return 1;
   }
-  saveModel(clf, a.model, toJson(a.input));
-  std::printf("[done, %.1f ms : %zu files, %zu samples, %d textons x %d responses] -> %s\n", nowMs() - t0,
-              entries.size(), rs.size(), clf.dictionary().size(), clf.dictionary().dims(), a.model.c_str());
+  saveModel(clf, a.model, toJson(a.input));  // atomic: a failed write leaves no half model
+  std::printf("[done, %.1f ms : %zu files, %zu samples, %d textons x %d responses, %s] -> %s\n", nowMs() - t0,
+              entries.size(), rs.size(), clf.dictionary().size(), clf.dictionary().dims(),
+              toString(clf.params().classifier).c_str(), a.model.c_str());
   return failures > 0 ? 1 : 0;
 }
 

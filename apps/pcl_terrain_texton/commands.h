@@ -8,21 +8,24 @@
 namespace pcl_terrain::texton::app {
 
 struct TrainArgs {
-  std::string dir, model;
+  std::string dir, model, method = "texton";
   PipelineOptions pipeline;
   InputOptions input;
 };
 int runTrain(const TrainArgs& a);
 
 struct ClassifyArgs {
-  std::string model, distance, texton_maps;
+  std::string model, method, distance, texton_maps;
   bool json = false;
   std::vector<std::string> inputs;
 };
 int runClassify(const ClassifyArgs& a);
 
 struct EvalArgs {
-  std::string dir, model, split, csv, markdown, banks = "seed15,lm,schmid,mr8";
+  std::string dir, model, split = "random", csv, markdown, method = "texton", banks = "seed15,lm,schmid,mr8";
+  int repeats = 5, train_per_class = 0;
+  long long split_seed = 1;
+  std::vector<std::string> groups;  // NAME=CLASS,CLASS,...
   bool json = false, sweep = false, lbp = false;
   PipelineOptions pipeline;
   InputOptions input;

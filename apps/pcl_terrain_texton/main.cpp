@@ -39,26 +39,42 @@ int main(int argc, char** argv) {
   EvalArgs ea;
   auto* eval = app.add_subcommand("eval", "recognition rate, per-class rates and confusion matrix on DIR/<class>/...");
   eval->add_option("DIR", ea.dir, "labelled directory: DIR/<class>/*.png|jpg")->required()->check(CLI::ExistingDirectory);
-  auto* model_opt = eval->add_option("-m,--model", ea.model, "evaluate this model on every image of DIR");
+  auto* model_opt = eval->add_option("-m,--model", ea.model, "evaluate this model on every image of DIR (no split)");
   auto* split_opt = eval->add_option("--split", ea.split,
-                                     "train and test on DIR: half (the seed's: right halves train, left halves test) or "
-                                     "alternate (even-numbered samples of each class train, odd test)")
-                        ->check(CLI::IsMember({"half", "alternate"}));
+                                     "train and test on DIR: random (photo-disjoint, class-balanced, --repeats splits), "
+                                     "alternate (photo-disjoint: even-numbered samples of each class train, odd test) or "
+                                     "half (the seed's: right halves train, left halves test -- the SAME photos on both "
+                                     "sides, so the rate is inflated; printed with a warning)")
+                        ->check(CLI::IsMember({"random", "alternate", "half"}))
+                        ->capture_default_str();
   model_opt->excludes(split_opt);
-  eval->add_flag("--sweep", ea.sweep, "with --split: table of every bank x hard/soft x distance (x fusion with views), ablations towards the seed's recipe")
-      ->needs(split_opt);
+  eval->add_option("--repeats", ea.repeats, "random splits to average (split seeds --split-seed, +1, ...)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  eval->add_option("--split-seed", ea.split_seed, "seed of the first random split")->capture_default_str();
+  eval->add_option("--train-per-class", ea.train_per_class,
+                   "training samples per class in a random split; 0 = half of each class (each class keeps a test sample)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  eval->add_option("--method", ea.method, "texton (this pipeline) or lbp (the uniform LBP baseline, radii 1-3, chi2 1-NN)")
+      ->check(CLI::IsMember({"texton", "lbp"}))
+      ->capture_default_str();
+  eval->add_option("--group", ea.groups,
+                   "NAME=CLASS,CLASS,...: also report the rate of groups of classes (a prediction in the true class's "
+                   "group counts as right); repeat for each group");
+  eval->add_flag("--sweep", ea.sweep,
+                 "1-NN table of every bank x hard/soft x distance (x fusion with views) and ablations towards the seed's "
+                 "recipe, each rate the mean over the splits");
   eval->add_option("--banks", ea.banks, "banks for --sweep, comma-separated")->capture_default_str();
   eval->add_flag("--lbp", ea.lbp, "with --sweep: add the uniform LBP baseline (radii 1-3, chi-squared)");
   eval->add_flag("--json", ea.json, "print the summary as one JSON line");
-  eval->add_option("--csv", ea.csv, "write the confusion matrix as CSV to this file");
-  eval->add_option("--markdown", ea.markdown, "write the confusion matrix as Markdown to this file");
+  eval->add_option("--csv", ea.csv, "write the (pooled) confusion matrix as CSV to this file");
+  eval->add_option("--markdown", ea.markdown, "write the (pooled) confusion matrix as Markdown to this file");
   addPipelineOptions(eval, ea.pipeline);
   addInputOptions(eval, ea.input);
 
   try {
     app.parse(argc, argv);
-    if (eval->parsed() && ea.model.empty() && ea.split.empty())
-      throw CLI::ValidationError("eval", "give -m MODEL or --split half|alternate");
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

@@ -17,14 +17,15 @@ struct InputOptions {
   bool pair_tiles = false;   // consecutive tiles of one image form a two-view sample (pseudo-views)
 };
 
-/// Pipeline options as strings/values before validation.
+/// Pipeline options as strings/values before validation; empty / negative = the preset's.
 struct PipelineOptions {
   std::string preset = "default";
-  std::string bank, bins, distance, fusion;
-  double downsample = -1;
+  std::string bank, bins, distance, fusion, colour, classifier, svm_kernel, scales;
+  double downsample = -1, colour_weight = -1, colour_sigma = -1, svm_c = -1;
   int samples = -1, textons = -1, textons_per_class = -1, iterations = -1, soft_neighbours = -1;
+  int colour_textons = -1, patch = -1, patches = -1;
   long long seed = -1;
-  std::string weber, contrast, mr8_abs;  // "on"/"off" or empty = preset's
+  std::string weber, contrast, mr8_abs, vlad;  // "on"/"off" or empty = preset's
 };
 
 /// Adds --preset, --bank, ... to cmd.

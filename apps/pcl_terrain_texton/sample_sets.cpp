@@ -34,22 +34,34 @@ void emit(std::vector<Set>& out, std::vector<Set>&& tiles, bool pair) {
   }
 }
 
+ColourImage shrink(const ColourImage& img, double factor) {
+  ColourImage out;
+  for (int c = 0; c < 3; ++c) out.rgb[c] = downsample(img.rgb[c], factor);
+  return out;
+}
+
+ColourImage cropColour(const ColourImage& img, int x, int y, int w, int h) {
+  ColourImage out;
+  for (int c = 0; c < 3; ++c) out.rgb[c] = crop(img.rgb[c], x, y, w, h);
+  return out;
+}
+
 }  // namespace
 
 std::vector<ImageSet> loadImageSets(const std::vector<ImageEntry>& entries, const InputOptions& in, int& failures) {
   std::vector<ImageSet> sets;
   std::map<std::pair<std::string, std::string>, std::size_t> index;
   for (const auto& e : entries) {
-    GrayImage img;
+    ColourImage img;
     try {
-      img = loadGrayImage(e.path);
+      img = loadColourImage(e.path);
     } catch (const ImageError& err) {
       std::cerr << "error: " << err.what() << '\n';
       ++failures;
       continue;
     }
-    const int longest = std::max(img.width, img.height);
-    if (in.max_side > 0 && longest > in.max_side) img = downsample(img, static_cast<double>(longest) / in.max_side);
+    const int longest = std::max(img.width(), img.height());
+    if (in.max_side > 0 && longest > in.max_side) img = shrink(img, static_cast<double>(longest) / in.max_side);
     const auto key = std::make_pair(e.label, in.views ? e.group : e.path);
     auto it = index.find(key);
     if (it == index.end()) {
@@ -62,20 +74,20 @@ std::vector<ImageSet> loadImageSets(const std::vector<ImageEntry>& entries, cons
   return sets;
 }
 
-std::vector<ResponseSet> filterSets(const TextonClassifier& clf, const std::vector<ImageSet>& sets, const InputOptions& in) {
-  std::vector<ResponseSet> out;
+std::vector<MapSet> mapSets(const TextonClassifier& clf, const std::vector<ImageSet>& sets, const InputOptions& in) {
+  std::vector<MapSet> out;
   for (const auto& s : sets) {
-    std::vector<ResponseImage> rs;
-    for (const auto& v : s.views) rs.push_back(clf.responses(v));
-    int w = rs[0].width, h = rs[0].height;
-    for (const auto& r : rs) {
-      w = std::min(w, r.width);
-      h = std::min(h, r.height);
+    std::vector<FeatureMaps> ms;
+    for (const auto& v : s.views) ms.push_back(clf.maps(v));
+    int w = ms[0].width, h = ms[0].height;
+    for (const auto& m : ms) {
+      w = std::min(w, m.width);
+      h = std::min(h, m.height);
     }
-    std::vector<ResponseSet> tiles;
+    std::vector<MapSet> tiles;
     for (const auto& [x, y] : tileOrigins(w, h, in.tile)) {
-      ResponseSet t{s.label, s.name + (in.tile > 0 ? "@" + std::to_string(x) + "," + std::to_string(y) : ""), {}};
-      for (const auto& r : rs) t.views.push_back(in.tile > 0 ? cropResponses(r, x, y, in.tile, in.tile) : r);
+      MapSet t{s.label, s.name + (in.tile > 0 ? "@" + std::to_string(x) + "," + std::to_string(y) : ""), {}};
+      for (const auto& m : ms) t.views.push_back(in.tile > 0 ? cropMaps(m, x, y, in.tile, in.tile) : m);
       tiles.push_back(std::move(t));
     }
     emit(out, std::move(tiles), in.pair_tiles);
@@ -86,17 +98,17 @@ std::vector<ResponseSet> filterSets(const TextonClassifier& clf, const std::vect
 std::vector<ImageSet> tileImageSets(const std::vector<ImageSet>& sets, const InputOptions& in, double factor) {
   std::vector<ImageSet> out;
   for (const auto& s : sets) {
-    std::vector<GrayImage> vs;
-    for (const auto& v : s.views) vs.push_back(downsample(v, factor));
-    int w = vs[0].width, h = vs[0].height;
+    std::vector<ColourImage> vs;
+    for (const auto& v : s.views) vs.push_back(factor > 1.0 ? shrink(v, factor) : v);
+    int w = vs[0].width(), h = vs[0].height();
     for (const auto& v : vs) {
-      w = std::min(w, v.width);
-      h = std::min(h, v.height);
+      w = std::min(w, v.width());
+      h = std::min(h, v.height());
     }
     std::vector<ImageSet> tiles;
     for (const auto& [x, y] : tileOrigins(w, h, in.tile)) {
       ImageSet t{s.label, s.name, {}};
-      for (const auto& v : vs) t.views.push_back(in.tile > 0 ? crop(v, x, y, in.tile, in.tile) : v);
+      for (const auto& v : vs) t.views.push_back(in.tile > 0 ? cropColour(v, x, y, in.tile, in.tile) : v);
       tiles.push_back(std::move(t));
     }
     emit(out, std::move(tiles), in.pair_tiles);
@@ -104,22 +116,52 @@ std::vector<ImageSet> tileImageSets(const std::vector<ImageSet>& sets, const Inp
   return out;
 }
 
-void splitHalves(const std::vector<ImageSet>& sets, std::vector<ImageSet>& train, std::vector<ImageSet>& test) {
+Protocol splitHalves(const std::vector<ImageSet>& sets) {
+  Protocol pr;
+  pr.photo_disjoint = false;
+  Split sp;
+  sp.name = "half";
   for (const auto& s : sets) {
     ImageSet r{s.label, s.name + "#right", {}}, l{s.label, s.name + "#left", {}};
     for (const auto& v : s.views) {
-      const int half = v.width / 2;
-      r.views.push_back(crop(v, half, 0, v.width - half, v.height));
-      l.views.push_back(crop(v, 0, 0, half, v.height));
+      const int half = v.width() / 2;
+      r.views.push_back(cropColour(v, half, 0, v.width() - half, v.height()));
+      l.views.push_back(cropColour(v, 0, 0, half, v.height()));
     }
-    train.push_back(std::move(r));
-    test.push_back(std::move(l));
+    sp.train.push_back(pr.samples.size());
+    pr.samples.push_back(std::move(r));
+    sp.test.push_back(pr.samples.size());
+    pr.samples.push_back(std::move(l));
   }
+  pr.splits.push_back(std::move(sp));
+  return pr;
 }
 
-void splitAlternate(const std::vector<ImageSet>& sets, std::vector<ImageSet>& train, std::vector<ImageSet>& test) {
+Protocol splitAlternate(std::vector<ImageSet> sets) {
+  Protocol pr;
+  Split sp;
+  sp.name = "alternate";
   std::map<std::string, int> seen;
-  for (const auto& s : sets) (seen[s.label]++ % 2 == 0 ? train : test).push_back(s);
+  for (std::size_t i = 0; i < sets.size(); ++i) (seen[sets[i].label]++ % 2 == 0 ? sp.train : sp.test).push_back(i);
+  pr.samples = std::move(sets);
+  pr.splits.push_back(std::move(sp));
+  return pr;
+}
+
+Protocol splitRandom(std::vector<ImageSet> sets, int train_per_class, std::uint32_t first_seed, int repeats) {
+  std::vector<std::string> labels;
+  for (const auto& s : sets) labels.push_back(s.label);
+  Protocol pr;
+  for (int r = 0; r < repeats; ++r) {
+    const std::uint32_t seed = first_seed + static_cast<std::uint32_t>(r);
+    const std::vector<bool> is_train = randomSplit(labels, train_per_class, seed);
+    Split sp;
+    sp.name = "random seed " + std::to_string(seed);
+    for (std::size_t i = 0; i < sets.size(); ++i) (is_train[i] ? sp.train : sp.test).push_back(i);
+    pr.splits.push_back(std::move(sp));
+  }
+  pr.samples = std::move(sets);
+  return pr;
 }
 
 }  // namespace pcl_terrain::texton::app

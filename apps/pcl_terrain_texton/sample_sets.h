@@ -1,26 +1,27 @@
 #pragma once
-// Files to samples: loading (errors named, not fatal), view grouping, the seed's half split,
-// tiling of filtered images so that each photo is filtered once.
+// Files to samples: loading (errors named, not fatal), view grouping, the train/test splits,
+// tiling of filtered photos so that each photo is filtered once.
 #include "pipeline_options.h"
 
 #include <pcl_terrain/texton/dataset.h>
 #include <pcl_terrain/texton/texton_classifier.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace pcl_terrain::texton::app {
 
-/// One sample's images before filtering (several when it has views).
+/// One sample's photos before filtering (several when it has views).
 struct ImageSet {
   std::string label, name;
-  std::vector<GrayImage> views;
+  std::vector<ColourImage> views;
 };
 
 /// One sample's filtered views.
-struct ResponseSet {
+struct MapSet {
   std::string label, name;
-  std::vector<ResponseImage> views;
+  std::vector<FeatureMaps> views;
 };
 
 /// Loads and (with max_side) shrinks every entry, grouped into samples by (label, group) when
@@ -29,14 +30,30 @@ std::vector<ImageSet> loadImageSets(const std::vector<ImageEntry>& entries, cons
 
 /// Filters every set with the classifier's preprocessing, then tiles (in.tile) and pairs tiles
 /// (in.pair_tiles) into samples.
-std::vector<ResponseSet> filterSets(const TextonClassifier& clf, const std::vector<ImageSet>& sets, const InputOptions& in);
+std::vector<MapSet> mapSets(const TextonClassifier& clf, const std::vector<ImageSet>& sets, const InputOptions& in);
 
-/// The seed's split: right halves train, left halves test.
-void splitHalves(const std::vector<ImageSet>& sets, std::vector<ImageSet>& train, std::vector<ImageSet>& test);
-/// Sample-disjoint split: within each class, even-numbered samples train, odd-numbered test.
-void splitAlternate(const std::vector<ImageSet>& sets, std::vector<ImageSet>& train, std::vector<ImageSet>& test);
-
-/// Tiles (and tile pairs) of gray images, as filterSets cuts responses, for the LBP baseline.
+/// Tiles (and tile pairs) of the photos, as mapSets cuts maps, for methods that filter themselves.
 std::vector<ImageSet> tileImageSets(const std::vector<ImageSet>& sets, const InputOptions& in, double downsample);
+
+/// Which samples train and which test, as indices into Protocol::samples.
+struct Split {
+  std::vector<std::size_t> train, test;
+  std::string name;  // "half", "alternate", "random seed 3"
+};
+
+/// The samples an evaluation uses and its splits of them.
+struct Protocol {
+  std::vector<ImageSet> samples;
+  std::vector<Split> splits;
+  bool photo_disjoint = true;  // false: train and test share photos (rates are inflated)
+};
+
+/// The seed's split: right halves train, left halves test (the same photos on both sides).
+Protocol splitHalves(const std::vector<ImageSet>& sets);
+/// Photo-disjoint: within each class, even-numbered samples train, odd-numbered test.
+Protocol splitAlternate(std::vector<ImageSet> sets);
+/// Photo-disjoint and class-balanced: pcl_terrain::texton::randomSplit of the samples with seeds
+/// first_seed, first_seed + 1, ... (one split per repeat).
+Protocol splitRandom(std::vector<ImageSet> sets, int train_per_class, std::uint32_t first_seed, int repeats);
 
 }  // namespace pcl_terrain::texton::app

@@ -32,7 +32,9 @@ pcl_terrain_add_module(texton
     src/texton_params.cpp
     src/kernel_map.cpp
     src/linear_svm.cpp
+    src/feature_classifier.cpp
     src/vlad.cpp
+    src/texton_features.cpp
     src/texton_classifier.cpp
     src/model_io.cpp
     src/texton_map.cpp

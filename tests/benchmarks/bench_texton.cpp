@@ -57,7 +57,7 @@ const TextonClassifier& model(BankType bank) {
   static std::map<BankType, std::unique_ptr<TextonClassifier>> cache;
   auto& c = cache[bank];
   if (!c) {
-    TextonParams p;
+    TextonParams p = TextonParams::grayHistogram();
     p.bank = bank;
     c = std::make_unique<TextonClassifier>(p);
     c->train(trainingSet(16, 128));
@@ -72,9 +72,9 @@ BankType bankArg(const benchmark::State& state) { return static_cast<BankType>(s
 // (filtersColdCache times that first call).
 void imageToHistogram(benchmark::State& state) {
   const TextonClassifier& c = model(bankArg(state));
-  benchmark::DoNotOptimize(c.histogram({image500()}).data());
+  benchmark::DoNotOptimize(c.feature({image500()}).data());
   for (auto _ : state) {
-    std::vector<float> h = c.histogram({image500()});
+    std::vector<float> h = c.feature({image500()});
     benchmark::DoNotOptimize(h.data());
   }
   state.SetLabel(toString(bankArg(state)));
@@ -140,7 +140,7 @@ void filtersColdCache(benchmark::State& state) {
 // Texton assignment alone (nearest of 100 textons for 250,000 pixels), fast and FLANN.
 void assignment(benchmark::State& state) {
   const TextonClassifier& c = model(bankArg(state));
-  const ResponseImage r = c.responses(image500());
+  const ResponseImage r = c.maps(image500()).texture[0];
   const bool flann = state.range(1) != 0;
   std::vector<int> idx;
   std::vector<float> d2;
@@ -156,7 +156,7 @@ void assignment(benchmark::State& state) {
 // then one histogram per image.
 void train200(benchmark::State& state) {
   const std::vector<TextonSample> set = trainingSet(200, 128);
-  TextonParams p;
+  TextonParams p = TextonParams::grayHistogram();
   p.bank = bankArg(state);
   for (auto _ : state) {
     TextonClassifier c(p);
@@ -169,7 +169,7 @@ void train200(benchmark::State& state) {
 // during training), 1000 pixels each, 100 textons.
 void train200Large(benchmark::State& state) {
   const std::vector<TextonSample> set = trainingSet(200, 500);
-  TextonParams p;
+  TextonParams p = TextonParams::grayHistogram();
   p.bank = bankArg(state);
   for (auto _ : state) {
     TextonClassifier c(p);

@@ -18,7 +18,10 @@ pcl_terrain_add_test(test_texton
     test_colour_space.cpp
     test_kernel_map.cpp
     test_linear_svm.cpp
+    test_feature_classifier.cpp
     test_vlad.cpp
+    test_texton_features.cpp
+    test_colour_classifier.cpp
   DEPENDS pcl_terrain::texton FLANN::FLANN VTK::IOImage VTK::CommonCore VTK::CommonDataModel
   LABELS texton)
 vtk_module_autoinit(TARGETS test_texton MODULES VTK::IOImage VTK::CommonCore VTK::CommonDataModel)

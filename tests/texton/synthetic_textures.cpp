@@ -71,6 +71,13 @@ std::vector<TextureClass> textureClasses() {
   };
 }
 
+ColourImage tint(const GrayImage& gray, const float rgb[3]) {
+  ColourImage out(gray.width, gray.height);
+  for (int c = 0; c < 3; ++c)
+    for (std::size_t i = 0; i < gray.size(); ++i) out.rgb[c].data[i] = gray.data[i] * rgb[c];
+  return out;
+}
+
 GrayImage rotate90(const GrayImage& in) {
   GrayImage out(in.height, in.width);
   for (int y = 0; y < in.height; ++y)

@@ -2,7 +2,7 @@
 // Synthetic grayscale textures for the texton tests: oriented stripes at several frequencies,
 // blobs of several sizes and noise with different spectra. Deterministic for a seed; every image
 // gets its own random phase, gain and additive noise so that no two samples are identical.
-#include <pcl_terrain/texton/gray_image.h>
+#include <pcl_terrain/texton/colour_image.h>
 
 #include <cstdint>
 #include <string>
@@ -25,6 +25,9 @@ struct TextureClass {
 /// Eight classes: stripes 0/60 deg period 6, stripes 0 deg period 12, stripes 90 deg period 4,
 /// blobs radius 2 and 5, white noise, low-pass noise (sigma 2).
 std::vector<TextureClass> textureClasses();
+
+/// A gray texture tinted: each plane is gray * rgb[c] (a surface of that colour, shaded by the texture).
+ColourImage tint(const GrayImage& gray, const float rgb[3]);
 
 /// Rotates by 90 degrees counter-clockwise.
 GrayImage rotate90(const GrayImage& in);

@@ -47,8 +47,9 @@ TEST(ModelIo, RoundTripGivesIdenticalClassifications) {
   saveModel(a, p.string());
   const TextonClassifier b = loadModel(p.string());
   EXPECT_EQ(b.dictionary().centres(), a.dictionary().centres());
-  EXPECT_EQ(b.trainingHistograms(), a.trainingHistograms());
-  EXPECT_EQ(b.trainingLabels(), a.trainingLabels());
+  EXPECT_EQ(b.features().colourDictionary().centres(), a.features().colourDictionary().centres());
+  EXPECT_EQ(b.classifier().svm().weights(), a.classifier().svm().weights());
+  EXPECT_EQ(b.classifier().classes(), a.classifier().classes());
   EXPECT_EQ(b.params().bins, BinMode::Soft);
   const auto classes = test::textureClasses();
   for (std::size_t c = 0; c < 4; ++c)
@@ -78,17 +79,39 @@ TEST(ModelIo, TruncatedOtherVersionAndForeignFilesAreNamed) {
 
   const fs::path v2 = d / ("texton_v2_" + std::to_string(::getpid()) + ".json");
   std::string other = text;
-  const auto pos = other.find("\"version\":1");
+  const auto pos = other.find("\"version\":2");
   ASSERT_NE(pos, std::string::npos);
-  other.replace(pos, 11, "\"version\":2");
+  other.replace(pos, 11, "\"version\":3");
   std::ofstream(v2) << other;
-  EXPECT_NE(modelError(v2.string()).find("version 2"), std::string::npos);
+  EXPECT_NE(modelError(v2.string()).find("version 3"), std::string::npos);
 
   const fs::path foreign = d / ("texton_foreign_" + std::to_string(::getpid()) + ".json");
   std::ofstream(foreign) << "{\"hello\": 1}";
   EXPECT_NE(modelError(foreign.string()).find("not a pcl_terrain texton model"), std::string::npos);
   EXPECT_NE(modelError((d / "no_such_model.json").string()).find("cannot open"), std::string::npos);
   for (const auto& f : {good, trunc, v2, foreign}) fs::remove(f);
+}
+
+// Issue 7's tool wrote version 1: one gray dictionary and the 1-NN training histograms. Such a
+// file still loads, as the gray 1-NN pipeline it was made with.
+TEST(ModelIo, VersionOneModelsStillLoadAsGrayNearestNeighbour) {
+  const fs::path p = fs::temp_directory_path() / ("texton_v1_" + std::to_string(::getpid()) + ".json");
+  std::ofstream(p) << R"({"format":"pcl_terrain_texton_model","version":1,
+    "params":{"bank":"seed15","textons":2,"bins":"hard","distance":"chi2","weber":false,"normalise_contrast":false},
+    "dims":15,"textons":[)" << std::string("0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1")
+                   << R"(],"labels":["dark","bright"],"histograms":[[1,0],[0,1]]})";
+  const TextonClassifier c = loadModel(p.string());
+  EXPECT_EQ(c.params().classifier, ClassifierType::NearestNeighbour);
+  EXPECT_FALSE(c.params().usesColour());
+  EXPECT_FALSE(c.params().vlad);
+  EXPECT_EQ(c.params().distance, DistanceType::ChiSquared);
+  ASSERT_EQ(c.dictionary().size(), 2);
+  // A histogram all in texton 1 is the "bright" training histogram: distance 0.
+  const TextonResult r = c.classifyFeature({0.0f, 1.0f});
+  EXPECT_EQ(r.label, "bright");
+  EXPECT_DOUBLE_EQ(r.best_distance, 0.0);
+  EXPECT_DOUBLE_EQ(r.second_distance, 1.0);  // chi2 0.5 sum (a - b)^2 / (a + b) of [1, 0] vs [0, 1]
+  fs::remove(p);
 }
 
 TEST(TextonMap, RendersOneColourPerTextonAsPng) {

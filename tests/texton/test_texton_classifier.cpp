@@ -42,9 +42,9 @@ double recognitionRate(const TextonClassifier& clf, const std::vector<TextonSamp
   return rate;
 }
 
-// The default pipeline with a smaller dictionary and sample so that the suite stays fast.
+// Issue 7's gray 1-NN pipeline with a smaller dictionary and sample so that the suite stays fast.
 TextonParams smallParams() {
-  TextonParams p;
+  TextonParams p = TextonParams::grayHistogram();
   p.samples_per_image = 300;
   p.textons_per_class = 6;
   p.kmeans_iterations = 15;
@@ -116,4 +116,7 @@ TEST(TextonClassifier, BadTrainingInputFailsCleanly) {
   TextonParams bad;
   bad.downsample = 0.0;
   EXPECT_THROW(TextonClassifier{bad}, std::invalid_argument);
+  TextonParams vlad_nn;  // VLAD residuals have no histogram distance
+  vlad_nn.classifier = ClassifierType::NearestNeighbour;
+  EXPECT_THROW(TextonClassifier{vlad_nn}, std::invalid_argument);
 }

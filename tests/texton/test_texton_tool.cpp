@@ -112,12 +112,60 @@ TEST_F(TextonTool, BadInputsAreNamedAndTheRestProcessed) {
 TEST_F(TextonTool, UsageErrorsExitTwoAndHelpExitsZero) {
   EXPECT_EQ(run("").code, 2);
   EXPECT_EQ(run("classify").code, 2);
-  EXPECT_EQ(run("eval " + (dir_ / "test").string()).code, 2);  // neither -m nor --split
+  EXPECT_EQ(run("eval " + (dir_ / "test").string() + " --split thirds").code, 2);
+  EXPECT_EQ(run("eval " + (dir_ / "test").string() + " --group paved").code, 2);  // not NAME=CLASS,...
+  EXPECT_EQ(run("eval " + (dir_ / "test").string() + " --classifier nn --vlad on").code, 2);  // VLAD needs the SVM
   EXPECT_EQ(run("train " + (dir_ / "train").string() + " -o x.json --bank gabor").code, 2);
   const ToolRun h = run("train --help");
   EXPECT_EQ(h.code, 0);
-  for (const char* opt : {"--bank", "--bins", "--distance", "--fusion", "--weber", "--views", "--tile", "--preset"})
+  for (const char* opt : {"--bank", "--bins", "--distance", "--fusion", "--weber", "--views", "--tile", "--preset",
+                          "--colour", "--classifier", "--vlad", "--scales", "--patch", "--svm-c"})
     EXPECT_NE(h.out.find(opt), std::string::npos) << opt;
+  const ToolRun e = run("eval --help");
+  for (const char* opt : {"--split", "--repeats", "--split-seed", "--train-per-class", "--method", "--group"})
+    EXPECT_NE(e.out.find(opt), std::string::npos) << opt;
+}
+
+// The default evaluation never puts one photo on both sides; the seed's half split is still
+// there, on request, with a warning in its output.
+TEST_F(TextonTool, EvalIsPhotoDisjointByDefaultAndHalfSplitWarns) {
+  const std::string d = (dir_ / "train").string() + " --samples 100 --textons 16 --colour-textons 4";
+  const ToolRun r = run("eval " + d + " --repeats 2 --json --group stripes=stripes0_p6,stripes60_p6,stripes0_p12,stripes90_p4");
+  ASSERT_EQ(r.code, 0) << r.out;
+  nlohmann::json j;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty() && line[0] == '{') j = nlohmann::json::parse(line);
+  ASSERT_TRUE(j.is_object()) << r.out;
+  EXPECT_EQ(j.at("splits").get<int>(), 2);
+  EXPECT_EQ(j.at("classifications").get<int>(), 2 * 8);  // 4 classes x 2 test photos x 2 splits
+  EXPECT_FALSE(j.contains("warning"));
+  EXPECT_TRUE(j.contains("group_rate"));
+  EXPECT_GE(j.at("rate").get<double>(), 0.75) << r.out;
+  const ToolRun h = run("eval " + d + " --split half");
+  EXPECT_EQ(h.code, 0) << h.out;
+  EXPECT_NE(h.out.find("warning: --split half"), std::string::npos) << h.out;
+  EXPECT_NE(h.out.find("SAME PHOTOS"), std::string::npos);
+  const ToolRun l = run("eval " + (dir_ / "train").string() + " --method lbp --repeats 1");
+  EXPECT_EQ(l.code, 0) << l.out;
+  EXPECT_NE(l.out.find("method lbp"), std::string::npos);
+}
+
+// Files are written through a temporary and a rename; a missing directory is a failure (exit
+// 1) that names the file, found before any work is done.
+TEST_F(TextonTool, OutputsIntoMissingDirectoriesFailWithExitOne) {
+  const std::string missing = (dir_ / "no_such_dir" / "x.csv").string();
+  const ToolRun e = run("eval " + (dir_ / "train").string() + " --repeats 1 --csv " + missing);
+  EXPECT_EQ(e.code, 1);
+  EXPECT_NE(e.out.find(missing + ": cannot write"), std::string::npos) << e.out;
+  const std::string model = (dir_ / "no_such_dir" / "m.json").string();
+  const ToolRun t = run("train " + (dir_ / "train").string() + " -o " + model + " --samples 100 --textons 8");
+  EXPECT_EQ(t.code, 1);
+  EXPECT_NE(t.out.find(model), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("does not exist"), std::string::npos) << t.out;
+  ASSERT_EQ(run("train " + (dir_ / "train").string() + " -o " + model_ + " --samples 100 --textons 8").code, 0);
+  for (const auto& f : fs::directory_iterator(dir_))
+    EXPECT_EQ(f.path().string().find(".tmp"), std::string::npos) << "temporary left behind: " << f.path();
 }
 
 TEST_F(TextonTool, ViewsAreGroupedInTrainAndClassify) {

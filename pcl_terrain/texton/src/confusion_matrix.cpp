@@ -6,7 +6,25 @@
 
 namespace pcl_terrain::texton {
 
-void ConfusionMatrix::add(const std::string& truth, const std::string& predicted) { ++counts_[truth][predicted]; }
+void ConfusionMatrix::add(const std::string& truth, const std::string& predicted, int count) {
+  counts_[truth][predicted] += count;
+}
+
+void ConfusionMatrix::add(const ConfusionMatrix& other) {
+  for (const auto& [t, row] : other.counts_)
+    for (const auto& [p, n] : row) add(t, p, n);
+}
+
+ConfusionMatrix ConfusionMatrix::grouped(const std::map<std::string, std::string>& group_of) const {
+  const auto group = [&](const std::string& c) {
+    const auto it = group_of.find(c);
+    return it == group_of.end() ? c : it->second;
+  };
+  ConfusionMatrix g;
+  for (const auto& [t, row] : counts_)
+    for (const auto& [p, n] : row) g.add(group(t), group(p), n);
+  return g;
+}
 
 std::vector<std::string> ConfusionMatrix::classes() const {
   std::set<std::string> s;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
+#include <random>
 #include <stdexcept>
 
 namespace fs = std::filesystem;
@@ -36,6 +38,22 @@ std::vector<ImageEntry> scanClassDirectory(const std::string& dir, bool group_vi
     }
   }
   return out;
+}
+
+std::vector<bool> randomSplit(const std::vector<std::string>& labels, int train_per_class, std::uint32_t seed) {
+  std::map<std::string, std::vector<std::size_t>> members;  // sorted classes: the draws do not depend on input order of classes
+  for (std::size_t i = 0; i < labels.size(); ++i) members[labels[i]].push_back(i);
+  std::mt19937 rng(seed);
+  std::vector<bool> train(labels.size(), false);
+  for (auto& [label, idx] : members) {
+    for (std::size_t i = idx.size(); i > 1; --i) std::swap(idx[i - 1], idx[rng() % i]);
+    const std::size_t n = idx.size();
+    std::size_t k = train_per_class > 0 ? static_cast<std::size_t>(train_per_class) : n / 2;
+    if (n >= 2) k = std::min(k, n - 1);
+    k = std::min(std::max<std::size_t>(k, 1), n);
+    for (std::size_t j = 0; j < k; ++j) train[idx[j]] = true;
+  }
+  return train;
 }
 
 std::vector<std::string> listImages(const std::string& path) {

@@ -1,5 +1,6 @@
 #include <pcl_terrain/texton/lbp.h>
 
+#include <pcl_terrain/texton/colour_space.h>
 #include <pcl_terrain/texton/histogram_distance.h>
 #include <pcl_terrain/texton/preprocess.h>
 #include <pcl_terrain/texton/view_fusion.h>
@@ -61,17 +62,17 @@ bool LbpClassifier::train(const std::vector<TextonSample>& samples) {
   return !histograms_.empty();
 }
 
-std::vector<float> LbpClassifier::histogram(const std::vector<GrayImage>& views) const {
+std::vector<float> LbpClassifier::histogram(const std::vector<ColourImage>& views) const {
   std::vector<std::vector<float>> hs;
   for (const auto& v : views) {
-    std::vector<float> h = lbpHistogram(downsample(v, downsample_), radii_);
+    std::vector<float> h = lbpHistogram(downsample(toGray(v), downsample_), radii_);
     if (h.empty()) return {};
     hs.push_back(std::move(h));
   }
   return fuseViews(hs, Fusion::Average);
 }
 
-TextonResult LbpClassifier::classify(const std::vector<GrayImage>& views) const {
+TextonResult LbpClassifier::classify(const std::vector<ColourImage>& views) const {
   const std::vector<float> h = histogram(views);
   if (h.empty() || histograms_.empty()) return {};
   return nearestClasses(h, histograms_, labels_, DistanceType::ChiSquared);

@@ -1,191 +1,196 @@
 #include <pcl_terrain/texton/texton_classifier.h>
 
-#include <pcl_terrain/texton/histogram_distance.h>
-#include <pcl_terrain/texton/kmeans.h>
-#include <pcl_terrain/texton/preprocess.h>
 #include <pcl_terrain/texton/texton_histogram.h>
-#include <pcl_terrain/texton/view_fusion.h>
 
 #include <pcl/console/print.h>
 
-#include <map>
+#include <algorithm>
 #include <random>
 #include <stdexcept>
 
 namespace pcl_terrain::texton {
-// Training holds every view's responses in memory (pixels x dims floats): that is what lets one
-// filtered photo serve many tiles without filtering it again.
 
-TextonClassifier::TextonClassifier(const TextonParams& params)
-    : params_(params), bank_((params.validate(), params.bank), params.mr8_abs_edge) {}
+std::vector<std::pair<int, int>> tileGrid(int w, int h, int tile, int stride) {
+  std::vector<std::pair<int, int>> out;
+  if (w <= 0 || h <= 0 || tile <= 0 || stride <= 0) return out;
+  const int tw = std::min(tile, w), th = std::min(tile, h);
+  for (int y = 0; y + th <= h; y += stride)
+    for (int x = 0; x + tw <= w; x += stride) out.push_back({x, y});
+  return out;
+}
 
-ResponseImage TextonClassifier::responses(const GrayImage& image) const {
-  GrayImage img = downsample(image, params_.downsample);
-  if (params_.normalise_contrast) img = normaliseContrast(img);
-  return bank_.apply(img, params_.weber);
+TextonClassifier::TextonClassifier(const TextonParams& params) : params_(params), features_(params) {}
+
+FeatureClassifierSettings classifierSettings(const TextonParams& params) {
+  FeatureClassifierSettings s;
+  s.type = params.classifier;
+  s.distance = params.distance;
+  s.kernel = params.svm_kernel;
+  s.svm.c = params.svm_c;
+  s.svm.seed = params.seed;
+  return s;
+}
+
+void TextonClassifier::setDistance(DistanceType d) {
+  params_.distance = d;
+  classifier_.setDistance(d);
+}
+
+const TextonDictionary& TextonClassifier::dictionary() const {
+  static const TextonDictionary empty;
+  return features_.textureDictionaries().empty() ? empty : features_.textureDictionaries()[0];
 }
 
 bool TextonClassifier::train(const std::vector<TextonSample>& samples) {
-  std::vector<std::vector<ResponseImage>> rs(samples.size());
+  std::vector<std::vector<FeatureMaps>> maps(samples.size());
   std::vector<std::string> labels;
   for (std::size_t s = 0; s < samples.size(); ++s) {
     for (const auto& view : samples[s].views) {
       if (view.empty()) {
         PCL_ERROR("[pcl_terrain::%s::train] sample %zu has an empty view\n", getClassName().c_str(), s);
-        dictionary_ = TextonDictionary();
-        histograms_.clear();
-        labels_.clear();
+        classifier_ = FeatureClassifier();
         return false;
       }
-      rs[s].push_back(responses(view));
+      maps[s].push_back(features_.maps(view));
     }
     labels.push_back(samples[s].label);
   }
-  return trainResponses(rs, labels);
+  return trainMaps(maps, labels);
 }
 
-bool TextonClassifier::trainResponses(const std::vector<std::vector<ResponseImage>>& samples,
-                                      const std::vector<std::string>& labels) {
-  dictionary_ = TextonDictionary();
-  histograms_.clear();
-  labels_.clear();
+bool TextonClassifier::trainMaps(const std::vector<std::vector<FeatureMaps>>& samples,
+                                 const std::vector<std::string>& labels) {
+  classifier_ = FeatureClassifier();
   if (samples.empty() || samples.size() != labels.size()) {
     PCL_ERROR("[pcl_terrain::%s::train] no training samples (or labels and samples differ in count)\n",
               getClassName().c_str());
     return false;
   }
-  // Pass 1: sample responses per class (the class split matters only for per-class dictionaries).
-  std::map<std::string, std::vector<float>> pool;
-  std::mt19937 rng(params_.seed);
-  const int dims = bank_.responseCount();
+  std::vector<const FeatureMaps*> all;
+  std::vector<std::string> all_labels;
   for (std::size_t s = 0; s < samples.size(); ++s) {
-    if (samples[s].empty() || labels[s].empty()) {
-      PCL_ERROR("[pcl_terrain::%s::train] sample %zu has no view or no label\n", getClassName().c_str(), s);
+    if (samples[s].empty()) {
+      PCL_ERROR("[pcl_terrain::%s::train] sample %zu has no view\n", getClassName().c_str(), s);
       return false;
     }
-    auto& dst = pool[labels[s]];
-    for (const auto& r : samples[s]) {
-      if (r.pixels() == 0 || r.dims != dims) {
-        PCL_ERROR("[pcl_terrain::%s::train] sample %zu has an empty or foreign view\n", getClassName().c_str(), s);
-        return false;
-      }
-      const std::size_t n = r.pixels();
-      for (int i = 0; i < params_.samples_per_image; ++i) {
-        const std::size_t p = rng() % n;
-        dst.insert(dst.end(), r.pixel(p), r.pixel(p) + dims);
-      }
+    for (const auto& m : samples[s]) {
+      all.push_back(&m);
+      all_labels.push_back(labels[s]);
     }
   }
-  // k-means: one shared dictionary, or one per class concatenated (sorted class order: std::map).
-  std::vector<float> centres;
-  KMeansParams km;
-  km.max_iterations = params_.kmeans_iterations;
-  km.seed = params_.seed;
-  if (params_.textons_per_class > 0) {
-    km.k = params_.textons_per_class;
-    for (const auto& [label, data] : pool) {
-      const std::vector<float> c = kmeans(data, dims, km);
-      centres.insert(centres.end(), c.begin(), c.end());
-    }
-  } else {
-    std::vector<float> all;
-    for (const auto& [label, data] : pool) all.insert(all.end(), data.begin(), data.end());
-    km.k = params_.textons;
-    centres = kmeans(all, dims, km);
-  }
-  dictionary_.setCentres(std::move(centres), dims);
+  if (!features_.learn(all, all_labels)) return false;
 
-  // Pass 2: one fused histogram per sample.
+  // One feature per sample, or random patches of each single-view sample.
+  std::vector<std::vector<float>> x;
+  std::vector<std::string> y;
+  std::mt19937 rng(params_.seed + 2000u);
   for (std::size_t s = 0; s < samples.size(); ++s) {
-    histograms_.push_back(histogramOfResponses(samples[s]));
-    labels_.push_back(labels[s]);
+    const auto& views = samples[s];
+    if (params_.patch > 0 && views.size() == 1) {
+      const FeatureMaps& m = views[0];
+      const int pw = std::min(params_.patch, m.width), ph = std::min(params_.patch, m.height);
+      for (int k = 0; k < params_.patches_per_image; ++k) {
+        const int px = static_cast<int>(rng() % static_cast<unsigned>(m.width - pw + 1));
+        const int py = static_cast<int>(rng() % static_cast<unsigned>(m.height - ph + 1));
+        x.push_back(features_.feature(cropMaps(m, px, py, pw, ph)));
+        y.push_back(labels[s]);
+      }
+      continue;
+    }
+    x.push_back(featureOfMaps(views));
+    y.push_back(labels[s]);
+  }
+  for (const auto& f : x)
+    if (f.empty()) {
+      PCL_ERROR("[pcl_terrain::%s::train] a training sample has no feature\n", getClassName().c_str());
+      return false;
+    }
+  if (!classifier_.train(x, y, features_.histogramDims(), classifierSettings(params_))) {
+    PCL_ERROR("[pcl_terrain::%s::train] the %s classifier could not be trained\n", getClassName().c_str(),
+              toString(params_.classifier).c_str());
+    return false;
   }
   return true;
 }
 
-std::vector<float> TextonClassifier::histogramOfResponses(const std::vector<ResponseImage>& views) const {
-  if (dictionary_.size() == 0 || views.empty()) return {};
-  std::vector<std::vector<float>> hs;
-  for (const auto& r : views) {
-    hs.push_back(textonHistogram(dictionary_, r, params_.bins, params_.soft_neighbours));
-    if (hs.back().empty()) return {};
+std::vector<float> TextonClassifier::featureOfMaps(const std::vector<FeatureMaps>& views) const {
+  if (!features_.trained() || views.empty()) return {};
+  std::vector<std::vector<float>> fs;
+  for (const auto& m : views) {
+    fs.push_back(features_.feature(m));
+    if (fs.back().empty()) return {};
   }
-  return fuseViews(hs, params_.fusion);
+  return features_.fuse(fs);
 }
 
-std::vector<float> TextonClassifier::histogram(const std::vector<GrayImage>& views) const {
-  if (dictionary_.size() == 0 || views.empty()) return {};
-  std::vector<ResponseImage> rs;
+std::vector<float> TextonClassifier::feature(const std::vector<ColourImage>& views) const {
+  if (!features_.trained() || views.empty()) return {};
+  std::vector<FeatureMaps> ms;
   for (const auto& v : views) {
     if (v.empty()) return {};
-    rs.push_back(responses(v));
+    ms.push_back(features_.maps(v));
   }
-  return histogramOfResponses(rs);
+  return featureOfMaps(ms);
 }
 
-TextonResult nearestClasses(const std::vector<float>& h, const std::vector<std::vector<float>>& histograms,
-                            const std::vector<std::string>& labels, DistanceType distance) {
-  TextonResult res;
-  if (histograms.empty()) return res;
-  std::map<std::string, double> best;
-  for (std::size_t i = 0; i < histograms.size(); ++i) {
-    const double d = histogramDistance(h, histograms[i], distance);
-    auto it = best.find(labels[i]);
-    if (it == best.end() || d < it->second) best[labels[i]] = d;
+TextonResult TextonClassifier::classifyFeature(const std::vector<float>& f) const {
+  if (!trained() || f.size() != static_cast<std::size_t>(classifier_.featureDims())) {
+    PCL_ERROR("[pcl_terrain::%s::classify] not trained or feature size mismatch\n", getClassName().c_str());
+    return {};
   }
-  for (const auto& [label, d] : best) {
-    if (d < res.best_distance) {
-      res.second_label = res.label;
-      res.second_distance = res.best_distance;
-      res.label = label;
-      res.best_distance = d;
-    } else if (d < res.second_distance) {
-      res.second_label = label;
-      res.second_distance = d;
-    }
-  }
-  res.ok = true;
-  return res;
+  return classifier_.classify(f);
 }
 
-TextonResult TextonClassifier::classifyHistogram(const std::vector<float>& h) const {
-  TextonResult res;
-  if (!trained() || h.size() != static_cast<std::size_t>(dictionary_.size())) {
-    PCL_ERROR("[pcl_terrain::%s::classify] not trained or histogram size mismatch\n", getClassName().c_str());
-    return res;
-  }
-  return nearestClasses(h, histograms_, labels_, params_.distance);
-}
-
-TextonResult TextonClassifier::classify(const std::vector<GrayImage>& views) const {
-  const std::vector<float> h = histogram(views);
-  if (h.empty()) {
+TextonResult TextonClassifier::classifyMaps(const std::vector<FeatureMaps>& views) const {
+  if (views.empty() || views[0].empty()) {
     PCL_ERROR("[pcl_terrain::%s::classify] no usable view\n", getClassName().c_str());
     return {};
   }
-  return classifyHistogram(h);
+  if (params_.patch <= 0 || views.size() > 1) return classifyFeature(featureOfMaps(views));
+  // Tile vote: the class with the smallest summed class distance over the tiles (for the SVM the
+  // largest summed decision value); reported distances are means over the tiles.
+  const FeatureMaps& m = views[0];
+  const auto grid = tileGrid(m.width, m.height, params_.patch, std::max(1, params_.patch / 2));
+  std::vector<double> sum;
+  for (const auto& [x, y] : grid) {
+    const std::vector<double> d =
+        classifier_.classDistances(features_.feature(cropMaps(m, x, y, params_.patch, params_.patch)));
+    if (d.empty()) return {};
+    if (sum.empty()) sum.assign(d.size(), 0.0);
+    for (std::size_t c = 0; c < d.size(); ++c) sum[c] += d[c] / grid.size();
+  }
+  return resultFromClassDistances(classifier_.classes(), sum);
 }
 
-std::vector<int> TextonClassifier::textonMap(const GrayImage& image, int* width, int* height) const {
-  const ResponseImage r = responses(image);
-  if (width) *width = r.width;
-  if (height) *height = r.height;
-  return texton::textonMap(dictionary_, r);
+TextonResult TextonClassifier::classify(const std::vector<ColourImage>& views) const {
+  std::vector<FeatureMaps> ms;
+  for (const auto& v : views) {
+    if (v.empty()) {
+      PCL_ERROR("[pcl_terrain::%s::classify] empty view\n", getClassName().c_str());
+      return {};
+    }
+    ms.push_back(features_.maps(v));
+  }
+  return classifyMaps(ms);
 }
 
-void TextonClassifier::setModel(std::vector<float> textons, int dims, std::vector<std::vector<float>> histograms,
-                                std::vector<std::string> labels) {
-  if (dims != bank_.responseCount())
-    throw std::invalid_argument("texton dimension " + std::to_string(dims) + " does not match the bank's " +
-                                std::to_string(bank_.responseCount()));
-  if (histograms.size() != labels.size()) throw std::invalid_argument("histogram and label counts differ");
-  const std::size_t k = dims > 0 ? textons.size() / dims : 0;
-  if (k == 0 || textons.size() % dims != 0) throw std::invalid_argument("texton array size is not k * dims");
-  for (const auto& h : histograms)
-    if (h.size() != k) throw std::invalid_argument("a training histogram does not have one bin per texton");
-  dictionary_.setCentres(std::move(textons), dims);
-  histograms_ = std::move(histograms);
-  labels_ = std::move(labels);
+std::vector<int> TextonClassifier::textonMap(const ColourImage& photo, int* width, int* height) const {
+  const FeatureMaps m = features_.maps(photo);
+  if (m.empty() || !features_.trained()) return {};
+  if (width) *width = m.texture[0].width;
+  if (height) *height = m.texture[0].height;
+  return texton::textonMap(dictionary(), m.texture[0]);
+}
+
+void TextonClassifier::setModel(std::vector<TextonDictionary> texture, TextonDictionary colour,
+                                FeatureClassifier classifier) {
+  TextonFeatures f(params_);
+  f.setDictionaries(std::move(texture), std::move(colour));
+  if (classifier.featureDims() != f.featureDims() || classifier.histogramDims() != f.histogramDims())
+    throw std::invalid_argument("classifier expects features of " + std::to_string(classifier.featureDims()) +
+                                " values, the dictionaries give " + std::to_string(f.featureDims()));
+  features_ = std::move(f);
+  classifier_ = std::move(classifier);
 }
 
 }  // namespace pcl_terrain::texton

@@ -1,11 +1,27 @@
 #include <pcl_terrain/texton/texton_params.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace pcl_terrain::texton {
+namespace {
+
+// The fields that make a pipeline "gray histogram + 1-NN" (the seed's and issue 7's).
+void grayNearestNeighbour(TextonParams& p) {
+  p.colour = ColourSpace::Gray;
+  p.colour_textons = 0;
+  p.vlad = false;
+  p.classifier = ClassifierType::NearestNeighbour;
+  p.distance = DistanceType::Intersection;
+  p.scales = {1.0};
+  p.patch = 0;
+}
+
+}  // namespace
 
 TextonParams TextonParams::seedRecipe() {
   TextonParams p;
+  grayNearestNeighbour(p);
   p.bank = BankType::Seed15;
   p.normalise_contrast = false;
   p.weber = false;
@@ -15,18 +31,39 @@ TextonParams TextonParams::seedRecipe() {
   p.textons_per_class = 0;
   p.bins = BinMode::Soft;
   p.soft_neighbours = 8;
-  p.distance = DistanceType::Intersection;
   p.fusion = Fusion::Average;
+  return p;
+}
+
+TextonParams TextonParams::grayHistogram() {
+  TextonParams p;
+  grayNearestNeighbour(p);
+  p.textons = 100;
+  p.bins = BinMode::Hard;
   return p;
 }
 
 void TextonParams::validate() const {
   if (!(downsample >= 1.0)) throw std::invalid_argument("downsample must be >= 1");
+  if (scales.empty()) throw std::invalid_argument("scales must hold at least one factor");
+  for (double s : scales)
+    if (!(s >= 1.0) || !std::isfinite(s)) throw std::invalid_argument("scales: every factor must be finite and >= 1");
+  if (colour_textons < 0) throw std::invalid_argument("colour_textons must be >= 0");
+  if (usesColour() && colour_textons < 2) throw std::invalid_argument("colour_textons must be 0 or >= 2");
+  if (!(colour_sigma >= 0.0)) throw std::invalid_argument("colour_sigma must be >= 0");
+  if (!(colour_intensity_weight >= 0.0)) throw std::invalid_argument("colour_intensity_weight must be >= 0");
+  if (!(colour_weight > 0.0) || !std::isfinite(colour_weight)) throw std::invalid_argument("colour_weight must be finite and > 0");
   if (samples_per_image < 1) throw std::invalid_argument("samples_per_image must be >= 1");
   if (textons_per_class < 0) throw std::invalid_argument("textons_per_class must be >= 0");
   if (textons_per_class == 0 && textons < 2) throw std::invalid_argument("textons must be >= 2");
   if (kmeans_iterations < 1) throw std::invalid_argument("kmeans_iterations must be >= 1");
   if (soft_neighbours < 1) throw std::invalid_argument("soft_neighbours must be >= 1");
+  if (vlad && classifier != ClassifierType::Svm)
+    throw std::invalid_argument("vlad needs classifier svm (nn and ncm distances are defined on histograms only)");
+  if (!(svm_c > 0.0) || !std::isfinite(svm_c)) throw std::invalid_argument("svm_c must be finite and > 0");
+  if (patch < 0) throw std::invalid_argument("patch must be >= 0");
+  if (patch > 0 && patch < 8) throw std::invalid_argument("patch must be 0 or >= 8 px");
+  if (patches_per_image < 1) throw std::invalid_argument("patches_per_image must be >= 1");
 }
 
 void to_json(nlohmann::json& j, const TextonParams& p) {
@@ -35,6 +72,12 @@ void to_json(nlohmann::json& j, const TextonParams& p) {
        {"normalise_contrast", p.normalise_contrast},
        {"weber", p.weber},
        {"downsample", p.downsample},
+       {"scales", p.scales},
+       {"colour", toString(p.colour)},
+       {"colour_textons", p.colour_textons},
+       {"colour_sigma", p.colour_sigma},
+       {"colour_intensity_weight", p.colour_intensity_weight},
+       {"colour_weight", p.colour_weight},
        {"samples_per_image", p.samples_per_image},
        {"textons", p.textons},
        {"textons_per_class", p.textons_per_class},
@@ -42,8 +85,14 @@ void to_json(nlohmann::json& j, const TextonParams& p) {
        {"seed", p.seed},
        {"bins", toString(p.bins)},
        {"soft_neighbours", p.soft_neighbours},
+       {"vlad", p.vlad},
+       {"classifier", toString(p.classifier)},
        {"distance", toString(p.distance)},
-       {"fusion", toString(p.fusion)}};
+       {"svm_kernel", toString(p.svm_kernel)},
+       {"svm_c", p.svm_c},
+       {"fusion", toString(p.fusion)},
+       {"patch", p.patch},
+       {"patches_per_image", p.patches_per_image}};
 }
 
 void from_json(const nlohmann::json& j, TextonParams& p) {
@@ -52,6 +101,12 @@ void from_json(const nlohmann::json& j, TextonParams& p) {
   if (j.contains("normalise_contrast")) j.at("normalise_contrast").get_to(p.normalise_contrast);
   if (j.contains("weber")) j.at("weber").get_to(p.weber);
   if (j.contains("downsample")) j.at("downsample").get_to(p.downsample);
+  if (j.contains("scales")) j.at("scales").get_to(p.scales);
+  if (j.contains("colour")) p.colour = colourSpaceFromString(j.at("colour").get<std::string>());
+  if (j.contains("colour_textons")) j.at("colour_textons").get_to(p.colour_textons);
+  if (j.contains("colour_sigma")) j.at("colour_sigma").get_to(p.colour_sigma);
+  if (j.contains("colour_intensity_weight")) j.at("colour_intensity_weight").get_to(p.colour_intensity_weight);
+  if (j.contains("colour_weight")) j.at("colour_weight").get_to(p.colour_weight);
   if (j.contains("samples_per_image")) j.at("samples_per_image").get_to(p.samples_per_image);
   if (j.contains("textons")) j.at("textons").get_to(p.textons);
   if (j.contains("textons_per_class")) j.at("textons_per_class").get_to(p.textons_per_class);
@@ -59,8 +114,14 @@ void from_json(const nlohmann::json& j, TextonParams& p) {
   if (j.contains("seed")) j.at("seed").get_to(p.seed);
   if (j.contains("bins")) p.bins = binModeFromString(j.at("bins").get<std::string>());
   if (j.contains("soft_neighbours")) j.at("soft_neighbours").get_to(p.soft_neighbours);
+  if (j.contains("vlad")) j.at("vlad").get_to(p.vlad);
+  if (j.contains("classifier")) p.classifier = classifierTypeFromString(j.at("classifier").get<std::string>());
   if (j.contains("distance")) p.distance = distanceTypeFromString(j.at("distance").get<std::string>());
+  if (j.contains("svm_kernel")) p.svm_kernel = kernelTypeFromString(j.at("svm_kernel").get<std::string>());
+  if (j.contains("svm_c")) j.at("svm_c").get_to(p.svm_c);
   if (j.contains("fusion")) p.fusion = fusionFromString(j.at("fusion").get<std::string>());
+  if (j.contains("patch")) j.at("patch").get_to(p.patch);
+  if (j.contains("patches_per_image")) j.at("patches_per_image").get_to(p.patches_per_image);
   p.validate();
 }
 

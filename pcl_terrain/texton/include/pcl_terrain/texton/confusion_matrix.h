@@ -11,8 +11,13 @@ namespace pcl_terrain::texton {
 /// \brief Counts of (true class, predicted class); classes are kept in sorted order.
 class ConfusionMatrix {
  public:
-  /// \brief Records one classification.
-  void add(const std::string& truth, const std::string& predicted);
+  /// \brief Records count classifications of truth as predicted.
+  void add(const std::string& truth, const std::string& predicted, int count = 1);
+  /// \brief Adds every count of other (pooling the matrices of several splits).
+  void add(const ConfusionMatrix& other);
+  /// \brief The matrix of groups of classes: group_of maps a class to its group; a class not in
+  /// the map is a group of its own. Its rate() counts a prediction in the true class's group as right.
+  ConfusionMatrix grouped(const std::map<std::string, std::string>& group_of) const;
   /// \brief Classes seen as truth or prediction, sorted.
   std::vector<std::string> classes() const;
   /// \brief Number of recorded classifications.

@@ -3,7 +3,7 @@
 /// \brief Rotation-invariant uniform LBP histograms (Ojala et al. 2002, riu2) and a 1-NN chi-squared
 /// classifier: the classical baseline reported beside the textons.
 
-#include <pcl_terrain/texton/gray_image.h>
+#include <pcl_terrain/texton/colour_image.h>
 #include <pcl_terrain/texton/texton_classifier.h>
 
 #include <string>
@@ -25,10 +25,10 @@ class LbpClassifier {
       : radii_(std::move(radii)), downsample_(downsample) {}
   /// \brief Stores one histogram per sample. \return false for no samples or an empty view.
   bool train(const std::vector<TextonSample>& samples);
-  /// \brief Averaged histogram of the views.
-  std::vector<float> histogram(const std::vector<GrayImage>& views) const;
+  /// \brief Averaged histogram of the views (each made gray: mean of R, G, B).
+  std::vector<float> histogram(const std::vector<ColourImage>& views) const;
   /// \brief Nearest training sample's class and distances (chi-squared).
-  TextonResult classify(const std::vector<GrayImage>& views) const;
+  TextonResult classify(const std::vector<ColourImage>& views) const;
 
  private:
   std::vector<int> radii_;

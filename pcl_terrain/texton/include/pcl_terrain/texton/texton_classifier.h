@@ -1,42 +1,27 @@
 #pragma once
 /// \file texton_classifier.h
-/// \brief Texton terrain classifier: train a dictionary and labelled histograms, then label new
-/// samples (one or several views) by their nearest training histogram (seed, chapter 5).
+/// \brief Texton terrain classifier: learn dictionaries and a classifier from labelled photos,
+/// then label new samples (one or several views, optionally by the vote of their tiles)
+/// (seed, chapter 5; the colour, VLAD and SVM departures are in docs/TEXTON.md).
 
-#include <pcl_terrain/texton/filter_bank.h>
-#include <pcl_terrain/texton/gray_image.h>
-#include <pcl_terrain/texton/texton_dictionary.h>
+#include <pcl_terrain/texton/colour_image.h>
+#include <pcl_terrain/texton/feature_classifier.h>
+#include <pcl_terrain/texton/texton_features.h>
 #include <pcl_terrain/texton/texton_params.h>
 
-#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace pcl_terrain::texton {
 
-/// \brief One labelled sample: one image, or several views of the same patch of ground.
+/// \brief One labelled sample: one photo, or several views of the same patch of ground.
 struct TextonSample {
   std::string label;               ///< \brief class name
-  std::vector<GrayImage> views;    ///< \brief at least one image
+  std::vector<ColourImage> views;  ///< \brief at least one photo (a GrayImage converts to three equal planes)
 };
 
-/// \brief What classify() returns.
-struct TextonResult {
-  bool ok = false;                 ///< \brief false when the input could not be classified
-  std::string label;               ///< \brief class of the nearest training histogram
-  double best_distance = std::numeric_limits<double>::infinity();    ///< \brief distance to it (the params' distance)
-  std::string second_label;        ///< \brief nearest other class ("" with one class)
-  double second_distance = std::numeric_limits<double>::infinity();  ///< \brief distance to the nearest histogram of another class
-};
-
-/// \brief Nearest and second-nearest class of histogram h among labelled training histograms.
-/// Distances are per-class minima, so "second" is the nearest *other* class, not a second sample
-/// of the same one. Shared by the texton classifier and the LBP baseline.
-TextonResult nearestClasses(const std::vector<float>& h, const std::vector<std::vector<float>>& histograms,
-                            const std::vector<std::string>& labels, DistanceType distance);
-
-/// \brief Texton dictionary + nearest-neighbour classifier over training histograms.
+/// \brief Texton features + FeatureClassifier.
 class TextonClassifier {
  public:
   using Ptr = std::shared_ptr<TextonClassifier>;
@@ -47,53 +32,62 @@ class TextonClassifier {
 
   /// \brief The settings.
   const TextonParams& params() const { return params_; }
-  /// \brief Changes the nearest-neighbour distance; safe after training because the training
-  /// histograms do not depend on it (bins and fusion do, so they have no setter).
-  void setDistance(DistanceType d) { params_.distance = d; }
+  /// \brief Changes the nn/ncm distance; safe after training because the stored features do not
+  /// depend on it (bins and fusion do, so they have no setter). No effect on an SVM.
+  void setDistance(DistanceType d);
 
-  /// \brief Learns the dictionary from all samples' views and stores one fused histogram per sample.
-  /// \return false (with PCL_ERROR) for no samples, an empty view, or a class with no sample.
+  /// \brief Learns the dictionaries from all samples' views, then the classifier from one fused
+  /// feature per sample (or patches_per_image random patches per single-view sample when params().patch > 0).
+  /// \return false (with PCL_ERROR) for no samples, an empty view, or a classifier that cannot train.
   bool train(const std::vector<TextonSample>& samples);
+  /// \brief The same from precomputed maps (one vector of views per sample), e.g. tiles cut from one
+  /// filtered photo so that each photo is filtered once. \return false as train() does.
+  bool trainMaps(const std::vector<std::vector<FeatureMaps>>& samples, const std::vector<std::string>& labels);
 
-  /// \brief The same from precomputed responses (one vector of views per sample), e.g. tiles cut
-  /// from one filtered photo so that each photo is filtered once. \return false as train() does.
-  bool trainResponses(const std::vector<std::vector<ResponseImage>>& samples, const std::vector<std::string>& labels);
+  /// \brief Per-pixel maps of a photo after the params' preprocessing.
+  FeatureMaps maps(const ColourImage& photo) const { return features_.maps(photo); }
+  /// \brief The same for a gray photo.
+  FeatureMaps maps(const GrayImage& photo) const { return features_.maps(photo); }
+  /// \brief Fused feature of a sample's views; empty before training or for an empty view.
+  std::vector<float> feature(const std::vector<ColourImage>& views) const;
+  /// \brief Fused feature of precomputed view maps; empty before training.
+  std::vector<float> featureOfMaps(const std::vector<FeatureMaps>& views) const;
+  /// \brief Labels a feature.
+  TextonResult classifyFeature(const std::vector<float>& feature) const;
+  /// \brief Labels a sample (views fused with params().fusion; with params().patch > 0 and one
+  /// view, by the summed class distances of the view's tiles).
+  TextonResult classify(const std::vector<ColourImage>& views) const;
+  /// \brief The same from precomputed maps.
+  TextonResult classifyMaps(const std::vector<FeatureMaps>& views) const;
+  /// \brief Nearest texton (first scale) of every pixel of the preprocessed photo (its size is after downsampling).
+  std::vector<int> textonMap(const ColourImage& photo, int* width = nullptr, int* height = nullptr) const;
 
-  /// \brief Responses of one image after the params' preprocessing (downsample, contrast, bank, Weber).
-  ResponseImage responses(const GrayImage& image) const;
-  /// \brief Fused texton histogram of a sample's views; empty before training or for an empty view.
-  std::vector<float> histogram(const std::vector<GrayImage>& views) const;
-  /// \brief Fused texton histogram of precomputed view responses; empty before training.
-  std::vector<float> histogramOfResponses(const std::vector<ResponseImage>& views) const;
-  /// \brief Labels a histogram by its nearest training histogram.
-  TextonResult classifyHistogram(const std::vector<float>& histogram) const;
-  /// \brief Labels a sample (views fused with params().fusion).
-  TextonResult classify(const std::vector<GrayImage>& views) const;
-  /// \brief Nearest texton of every pixel of the preprocessed image (its size is after downsampling).
-  std::vector<int> textonMap(const GrayImage& image, int* width = nullptr, int* height = nullptr) const;
-
-  /// \brief The dictionary.
-  const TextonDictionary& dictionary() const { return dictionary_; }
-  /// \brief One histogram per training sample.
-  const std::vector<std::vector<float>>& trainingHistograms() const { return histograms_; }
-  /// \brief Label of each training histogram.
-  const std::vector<std::string>& trainingLabels() const { return labels_; }
+  /// \brief The dictionaries and feature extraction.
+  const TextonFeatures& features() const { return features_; }
+  /// \brief The first scale's texton dictionary.
+  const TextonDictionary& dictionary() const;
+  /// \brief The trained classifier.
+  const FeatureClassifier& classifier() const { return classifier_; }
   /// \brief True once trained or loaded.
-  bool trained() const { return dictionary_.size() > 0 && !histograms_.empty(); }
+  bool trained() const { return features_.trained() && classifier_.trained(); }
 
   /// \brief Installs a model read from disk. \throws std::invalid_argument when sizes disagree.
-  void setModel(std::vector<float> textons, int dims, std::vector<std::vector<float>> histograms,
-                std::vector<std::string> labels);
+  void setModel(std::vector<TextonDictionary> texture, TextonDictionary colour, FeatureClassifier classifier);
 
   /// \brief Name used in PCL_ERROR messages.
   std::string getClassName() const { return "TextonClassifier"; }
 
  private:
   TextonParams params_;
-  FilterBank bank_;
-  TextonDictionary dictionary_;
-  std::vector<std::vector<float>> histograms_;
-  std::vector<std::string> labels_;
+  TextonFeatures features_;
+  FeatureClassifier classifier_;
 };
+
+/// \brief The classifier settings that params implies (type, distance, kernel, C, seed).
+FeatureClassifierSettings classifierSettings(const TextonParams& params);
+
+/// \brief Top-left corners of the tile x tile tiles [px] of a w x h image at the given stride,
+/// row by row; the tile is clipped to the image, so a small image gives one tile at (0, 0).
+std::vector<std::pair<int, int>> tileGrid(int w, int h, int tile, int stride);
 
 }  // namespace pcl_terrain::texton
