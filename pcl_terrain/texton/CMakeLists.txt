@@ -35,6 +35,12 @@ pcl_terrain_add_module(texton
     src/feature_classifier.cpp
     src/vlad.cpp
     src/texton_features.cpp
+    src/textonboost_params.cpp
+    src/winn_bank.cpp
+    src/texture_layout.cpp
+    src/joint_boost.cpp
+    src/textonboost.cpp
+    src/textonboost_io.cpp
     src/texton_classifier.cpp
     src/model_io.cpp
     src/texton_map.cpp

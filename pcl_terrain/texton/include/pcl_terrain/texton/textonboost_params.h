@@ -1,0 +1,38 @@
+#pragma once
+/// \file textonboost_params.h
+/// \brief Settings of the TextonBoost baseline (Shotton et al., ECCV 2006 / IJCV 2009): textons of
+/// Winn's 17-D colour filter bank, texture-layout features, JointBoost.
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+
+namespace pcl_terrain::texton {
+
+/// \brief TextonBoost settings. Shotton et al. used 400 textons, 5000 rounds and 320 x 213 px
+/// images; these defaults are scaled down so that 200 training photos train in about a minute on
+/// one core (docs/TEXTON.md gives the measured time beside the rates).
+struct TextonBoostParams {
+  int max_side = 160;           ///< \brief [px] photos are shrunk (anti-aliased) so that their longer side is at most this
+  int textons = 64;             ///< \brief k-means textons of the whitened 17-D responses
+  int samples_per_image = 500;  ///< \brief random pixels per training photo for k-means
+  int kmeans_iterations = 20;   ///< \brief Lloyd iteration cap
+  int rounds = 300;             ///< \brief boosting rounds (weak learners)
+  int pool = 1000;              ///< \brief random texture-layout features whose values are precomputed for training
+  int candidates = 60;          ///< \brief pool features tried per round (Shotton's random feature fraction)
+  int levels = 32;              ///< \brief quantisation levels of a feature value (thresholds between them), 2..256
+  int box = 40;                 ///< \brief [px at max_side] rectangle corners lie within +-box of the pixel
+  int train_stride = 6;         ///< \brief [px] grid spacing of the training pixels
+  int test_stride = 2;          ///< \brief [px] grid spacing of the pixels that are classified (the rest copy the nearest)
+  std::uint32_t seed = 1;       ///< \brief seed of pixel sampling, k-means++, the feature pool and the candidates
+
+  /// \brief Throws std::invalid_argument naming the first impossible field.
+  void validate() const;
+};
+
+/// \brief Serialises every field by name.
+void to_json(nlohmann::json& j, const TextonBoostParams& p);
+/// \brief Reads the fields of to_json; missing ones keep their values. \throws std::invalid_argument.
+void from_json(const nlohmann::json& j, TextonBoostParams& p);
+
+}  // namespace pcl_terrain::texton
