@@ -6,6 +6,7 @@
 #include <pcl_terrain/texton/model_io.h>
 #include <pcl_terrain/texton/preprocess.h>
 #include <pcl_terrain/texton/texton_map.h>
+#include <pcl_terrain/texton/textonboost_io.h>
 
 #include <pcl_terrain/common/cloud_io.h>
 
@@ -29,6 +30,11 @@ std::string scoreName(const TextonParams& p) {
 }  // namespace
 
 int runClassify(const ClassifyArgs& a) {
+  const bool boost = modelFormat(a.model) == kTextonBoostModelFormat;
+  if (!a.method.empty() && (a.method == "textonboost") != boost)
+    throw std::invalid_argument(a.model + " is a " + (boost ? "textonboost" : "texton") + " model, not --method " + a.method);
+  if (boost) return runClassifyBoost(a);
+  if (!a.label_maps.empty()) throw std::invalid_argument("--label-map needs a TextonBoost model (per-pixel labels)");
   nlohmann::json tool;
   TextonClassifier clf = loadModel(a.model, &tool);
   if (!a.distance.empty()) clf.setDistance(distanceTypeFromString(a.distance));

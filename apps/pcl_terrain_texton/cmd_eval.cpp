@@ -5,6 +5,7 @@
 #include "sample_sets.h"
 
 #include <pcl_terrain/texton/model_io.h>
+#include <pcl_terrain/texton/textonboost_io.h>
 
 #include <cstdio>
 #include <iostream>
@@ -50,7 +51,7 @@ int evalModel(const EvalArgs& a) {
 int runEval(const EvalArgs& a) {
   parseGroups(a.groups);  // a malformed --group is a usage error before any work
   if (!outputsWritable(a)) return 1;
-  if (!a.model.empty()) return evalModel(a);
+  if (!a.model.empty()) return modelFormat(a.model) == kTextonBoostModelFormat ? evalBoostModel(a) : evalModel(a);
   int failures = 0;
   std::vector<std::string> empty;
   const auto entries = scanClassDirectory(a.dir, a.input.views, &empty);

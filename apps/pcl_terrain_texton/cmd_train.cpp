@@ -14,6 +14,7 @@ double nowMs() {
 }
 
 int runTrain(const TrainArgs& a) {
+  if (a.method == "textonboost") return runTrainBoost(a);
   const double t0 = nowMs();
   const TextonParams params = resolveParams(a.pipeline);
   int failures = 0;

@@ -10,12 +10,13 @@ namespace pcl_terrain::texton::app {
 struct TrainArgs {
   std::string dir, model, method = "texton";
   PipelineOptions pipeline;
+  BoostOptions boost;
   InputOptions input;
 };
 int runTrain(const TrainArgs& a);
 
 struct ClassifyArgs {
-  std::string model, method, distance, texton_maps;
+  std::string model, method, distance, texton_maps, label_maps;  // method: "" = the model file's
   bool json = false;
   std::vector<std::string> inputs;
 };
@@ -28,9 +29,15 @@ struct EvalArgs {
   std::vector<std::string> groups;  // NAME=CLASS,CLASS,...
   bool json = false, sweep = false, lbp = false;
   PipelineOptions pipeline;
+  BoostOptions boost;
   InputOptions input;
 };
 int runEval(const EvalArgs& a);
+
+/// The TextonBoost sides of train, classify and eval -m (cmd_textonboost.cpp).
+int runTrainBoost(const TrainArgs& a);
+int runClassifyBoost(const ClassifyArgs& a);
+int evalBoostModel(const EvalArgs& a);
 
 /// Milliseconds since an arbitrary epoch, for PCL-style "[done, 3.2 ms : ...]" lines.
 double nowMs();

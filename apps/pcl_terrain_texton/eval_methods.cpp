@@ -1,6 +1,7 @@
 #include "eval_methods.h"
 
 #include <pcl_terrain/texton/lbp.h>
+#include <pcl_terrain/texton/textonboost.h>
 
 namespace pcl_terrain::texton::app {
 namespace {
@@ -81,9 +82,35 @@ class LbpRunner : public MethodRunner {
   std::vector<std::vector<ImageSet>> tiles_;
 };
 
+// TextonBoost per pixel, a photo labelled by its pixels' vote (several views: their shares summed).
+class TextonBoostRunner : public MethodRunner {
+ public:
+  TextonBoostRunner(const TextonBoostParams& p, const InputOptions& in, const Protocol& pr) : params_(p) {
+    for (const auto& s : pr.samples) tiles_.push_back(tileImageSets({s}, in, 1.0));
+  }
+  SplitOutcome run(const Split& sp) override {
+    TextonBoostClassifier tb(params_);
+    return runSplit(
+        tiles_, sp,
+        [&](const std::vector<const ImageSet*>& train) {
+          std::vector<TextonBoostSample> samples;
+          for (const ImageSet* t : train)
+            for (const auto& v : t->views) samples.push_back({t->label, v, {}});
+          return tb.train(samples);
+        },
+        [&](const ImageSet& t) { return tb.classify(t.views).label; });
+  }
+  std::string describe() const override { return "textonboost " + nlohmann::json(params_).dump(); }
+
+ private:
+  TextonBoostParams params_;
+  std::vector<std::vector<ImageSet>> tiles_;
+};
+
 }  // namespace
 
 std::unique_ptr<MethodRunner> makeRunner(const EvalArgs& a, const Protocol& protocol) {
+  if (a.method == "textonboost") return std::make_unique<TextonBoostRunner>(resolveBoostParams(a.boost), a.input, protocol);
   const TextonParams p = resolveParams(a.pipeline);
   if (a.method == "lbp") return std::make_unique<LbpRunner>(a.input, p.downsample, protocol);
   return std::make_unique<TextonRunner>(p, a.input, protocol);

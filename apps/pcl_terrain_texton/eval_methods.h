@@ -27,7 +27,7 @@ class MethodRunner {
   virtual std::string describe() const = 0;
 };
 
-/// The runner for a.method ("texton", "lbp"); prepares every sample of the protocol.
+/// The runner for a.method ("texton", "lbp", "textonboost"); prepares every sample of the protocol.
 /// Throws std::invalid_argument for impossible settings.
 std::unique_ptr<MethodRunner> makeRunner(const EvalArgs& a, const Protocol& protocol);
 

@@ -23,7 +23,11 @@ int main(int argc, char** argv) {
   auto* train = app.add_subcommand("train", "learn a model from DIR, whose sub-folders are the class names");
   train->add_option("DIR", ta.dir, "training directory: DIR/<class>/*.png|jpg")->required()->check(CLI::ExistingDirectory);
   train->add_option("-o,--output", ta.model, "model file to write (JSON)")->required();
+  train->add_option("--method", ta.method, "texton (this pipeline) or textonboost (Shotton et al.'s baseline; --tb-* options)")
+      ->check(CLI::IsMember({"texton", "textonboost"}))
+      ->capture_default_str();
   addPipelineOptions(train, ta.pipeline);
+  addBoostOptions(train, ta.boost);
   addInputOptions(train, ta.input);
 
   ClassifyArgs ca;
@@ -34,6 +38,12 @@ int main(int argc, char** argv) {
   classify->add_option("--distance", ca.distance, "override the model's distance: euclidean, intersection, chi2")
       ->check(CLI::IsMember({"euclidean", "intersection", "chi2"}));
   classify->add_option("--texton-map", ca.texton_maps, "write each input's texton map as <DIR>/<stem>.textons.png")
+      ->check(CLI::ExistingDirectory);
+  classify->add_option("--method", ca.method, "texton or textonboost: must match the model file (default: the file's)")
+      ->check(CLI::IsMember({"texton", "textonboost"}));
+  classify->add_option("--label-map", ca.label_maps,
+                       "TextonBoost models: write each input's per-pixel class map as <DIR>/<stem>.labels.png (colour = "
+                       "class index in sorted class order)")
       ->check(CLI::ExistingDirectory);
 
   EvalArgs ea;
@@ -56,8 +66,11 @@ int main(int argc, char** argv) {
                    "training samples per class in a random split; 0 = half of each class (each class keeps a test sample)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  eval->add_option("--method", ea.method, "texton (this pipeline) or lbp (the uniform LBP baseline, radii 1-3, chi2 1-NN)")
-      ->check(CLI::IsMember({"texton", "lbp"}))
+  eval->add_option("--method", ea.method,
+                   "texton (this pipeline), textonboost (Shotton et al.'s baseline: 17-D colour textons, texture-layout "
+                   "features, JointBoost per pixel, photos by their pixels' vote; --tb-* options) or lbp (the uniform "
+                   "LBP baseline, radii 1-3, chi2 1-NN)")
+      ->check(CLI::IsMember({"texton", "textonboost", "lbp"}))
       ->capture_default_str();
   eval->add_option("--group", ea.groups,
                    "NAME=CLASS,CLASS,...: also report the rate of groups of classes (a prediction in the true class's "
@@ -71,6 +84,7 @@ int main(int argc, char** argv) {
   eval->add_option("--csv", ea.csv, "write the (pooled) confusion matrix as CSV to this file");
   eval->add_option("--markdown", ea.markdown, "write the (pooled) confusion matrix as Markdown to this file");
   addPipelineOptions(eval, ea.pipeline);
+  addBoostOptions(eval, ea.boost);
   addInputOptions(eval, ea.input);
 
   try {

@@ -90,6 +90,33 @@ void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
       ->check(CLI::IsMember({"on", "off"}));
 }
 
+void addBoostOptions(CLI::App* cmd, BoostOptions& o) {
+  const TextonBoostParams d;
+  const auto opt = [&](const char* name, int& field, const std::string& what, int def) {
+    cmd->add_option(name, field, "TextonBoost: " + what + " [" + std::to_string(def) + "]");
+  };
+  opt("--tb-max-side", o.max_side, "photos shrunk so their longer side is at most this [px]", d.max_side);
+  opt("--tb-textons", o.textons, "textons of the 17-D colour bank", d.textons);
+  opt("--tb-rounds", o.rounds, "boosting rounds", d.rounds);
+  opt("--tb-pool", o.pool, "random texture-layout features precomputed for training", d.pool);
+  opt("--tb-candidates", o.candidates, "pool features tried per round", d.candidates);
+  opt("--tb-box", o.box, "rectangle corners within +-this of the pixel [px]", d.box);
+  opt("--tb-train-stride", o.train_stride, "grid spacing of the training pixels [px]", d.train_stride);
+  opt("--tb-test-stride", o.test_stride, "grid spacing of the classified pixels [px]", d.test_stride);
+  cmd->add_option("--tb-seed", o.seed, "TextonBoost: seed of sampling, k-means++, feature pool and candidates [1]");
+}
+
+TextonBoostParams resolveBoostParams(const BoostOptions& o) {
+  TextonBoostParams p;
+  for (auto [value, field] : {std::pair<int, int*>{o.max_side, &p.max_side}, {o.textons, &p.textons}, {o.rounds, &p.rounds},
+                              {o.pool, &p.pool}, {o.candidates, &p.candidates}, {o.box, &p.box},
+                              {o.train_stride, &p.train_stride}, {o.test_stride, &p.test_stride}})
+    if (value >= 0) *field = value;
+  if (o.seed >= 0) p.seed = static_cast<std::uint32_t>(o.seed);
+  p.validate();
+  return p;
+}
+
 void addInputOptions(CLI::App* cmd, InputOptions& in) {
   cmd->add_option("--max-side", in.max_side, "shrink each photo (anti-aliased) so its longer side is at most this [px]; 0 = off")
       ->capture_default_str();

@@ -1,6 +1,7 @@
 #pragma once
 // Command-line options shared by train and eval: the pipeline settings and the input protocol.
 #include <pcl_terrain/texton/texton_params.h>
+#include <pcl_terrain/texton/textonboost_params.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -27,6 +28,17 @@ struct PipelineOptions {
   long long seed = -1;
   std::string weber, contrast, mr8_abs, vlad;  // "on"/"off" or empty = preset's
 };
+
+/// TextonBoost options (--method textonboost); negative = the default.
+struct BoostOptions {
+  int max_side = -1, textons = -1, rounds = -1, pool = -1, candidates = -1, box = -1, train_stride = -1, test_stride = -1;
+  long long seed = -1;
+};
+
+/// Adds --tb-rounds, --tb-textons, ... to cmd.
+void addBoostOptions(CLI::App* cmd, BoostOptions& o);
+/// The TextonBoost defaults with the explicit options applied. Throws std::invalid_argument.
+TextonBoostParams resolveBoostParams(const BoostOptions& o);
 
 /// Adds --preset, --bank, ... to cmd.
 void addPipelineOptions(CLI::App* cmd, PipelineOptions& o);

@@ -89,6 +89,39 @@ TEST_F(TextonTool, TrainClassifyEval) {
   EXPECT_TRUE(fs::exists(csv));
 }
 
+// --method textonboost: train, classify (JSON, per-pixel label maps), eval -m; the model file
+// decides classify's method, and a --method that contradicts it is a usage error.
+TEST_F(TextonTool, TextonBoostTrainClassifyEval) {
+  const std::string small = " --tb-max-side 48 --tb-textons 12 --tb-rounds 40 --tb-pool 200 --tb-box 12 --tb-train-stride 4";
+  const ToolRun t = run("train " + (dir_ / "train").string() + " -o " + model_ + " --method textonboost" + small);
+  ASSERT_EQ(t.code, 0) << t.out;
+  EXPECT_NE(t.out.find("textonboost 12 textons, 40 learners"), std::string::npos) << t.out;
+  const fs::path maps = dir_ / "maps";
+  fs::create_directories(maps);
+  const ToolRun c = run("classify -m " + model_ + " --json --label-map " + maps.string() + " " + (dir_ / "test").string());
+  ASSERT_EQ(c.code, 0) << c.out;
+  std::istringstream lines(c.out);
+  int n = 0, ok = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const auto j = nlohmann::json::parse(line);
+    ++n;
+    const std::string truth = fs::path(j.at("file").get<std::string>()).parent_path().filename().string();
+    ok += j.at("label") == truth;
+    EXPECT_LE(j.at("best_distance").get<double>(), j.at("second_distance").get<double>());
+  }
+  EXPECT_EQ(n, 16);
+  EXPECT_GE(ok, 14) << c.out;  // 4 gray classes, test seeds from 9000
+  EXPECT_TRUE(fs::exists(maps / "0.labels.png"));
+  const ToolRun e = run("eval -m " + model_ + " " + (dir_ / "test").string());
+  EXPECT_EQ(e.code, 0) << e.out;
+  EXPECT_NE(e.out.find("textonboost model"), std::string::npos) << e.out;
+  EXPECT_EQ(run("classify -m " + model_ + " --method texton " + (dir_ / "test").string()).code, 2);
+  EXPECT_EQ(run("classify -m " + model_ + " --distance chi2 " + (dir_ / "test").string()).code, 2);
+  const ToolRun r = run("eval " + (dir_ / "train").string() + " --method textonboost --repeats 1" + small);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("method textonboost"), std::string::npos) << r.out;
+}
+
 TEST_F(TextonTool, BadInputsAreNamedAndTheRestProcessed) {
   ASSERT_EQ(run("train " + (dir_ / "train").string() + " -o " + model_ + " --samples 100 --textons 8").code, 0);
   const fs::path bad = dir_ / "test" / "stripes0_p6" / "broken.png";
@@ -122,7 +155,7 @@ TEST_F(TextonTool, UsageErrorsExitTwoAndHelpExitsZero) {
                           "--colour", "--classifier", "--vlad", "--scales", "--patch", "--svm-c"})
     EXPECT_NE(h.out.find(opt), std::string::npos) << opt;
   const ToolRun e = run("eval --help");
-  for (const char* opt : {"--split", "--repeats", "--split-seed", "--train-per-class", "--method", "--group"})
+  for (const char* opt : {"--split", "--repeats", "--split-seed", "--train-per-class", "--method", "--group", "--tb-rounds"})
     EXPECT_NE(e.out.find(opt), std::string::npos) << opt;
 }
 
