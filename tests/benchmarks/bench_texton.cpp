@@ -11,6 +11,7 @@
 #include <pcl_terrain/texton/preprocess.h>
 #include <pcl_terrain/texton/texton_classifier.h>
 #include <pcl_terrain/texton/texton_histogram.h>
+#include <pcl_terrain/texton/textonboost.h>
 
 #include <benchmark/benchmark.h>
 
@@ -69,12 +70,16 @@ BankType bankArg(const benchmark::State& state) { return static_cast<BankType>(s
 
 // The measure: image -> histogram (contrast normalisation, filters, Weber, assignment, counts).
 // The FFT kernel spectra are cached per image size: one untimed call fills the cache for 500x500
-// (filtersColdCache times that first call).
+// (filtersColdCache times that first call). The photo is a ColourImage made before the loop, as a
+// loaded photo is: converting the GrayImage inside the loop adds three 1 MB planes per call, after
+// which glibc trims the heap and every call page-faults its 8 MB of responses again (76 ms instead
+// of 33 ms on 2026-12-18; docs/TEXTON.md).
 void imageToHistogram(benchmark::State& state) {
   const TextonClassifier& c = model(bankArg(state));
-  benchmark::DoNotOptimize(c.feature({image500()}).data());
+  const std::vector<ColourImage> views{ColourImage(image500())};
+  benchmark::DoNotOptimize(c.feature(views).data());
   for (auto _ : state) {
-    std::vector<float> h = c.feature({image500()});
+    std::vector<float> h = c.feature(views);
     benchmark::DoNotOptimize(h.data());
   }
   state.SetLabel(toString(bankArg(state)));
@@ -178,6 +183,51 @@ void train200Large(benchmark::State& state) {
   state.SetLabel(toString(bankArg(state)) + ", 200 x 500x500");
 }
 
+// A colour photo: three textures of different directions and periods as its R, G, B planes.
+ColourImage colourTexture(int size, int k, std::uint32_t seed) {
+  const double thetas[4] = {0.0, 0.5, 1.2, 2.0}, periods[4] = {4.0, 6.0, 9.0, 14.0};
+  ColourImage img;
+  for (int c = 0; c < 3; ++c) img.rgb[c] = texture(size, thetas[(k + c) % 4], periods[(k + c) % 4], seed + 7 * c);
+  return img;
+}
+
+std::vector<TextonSample> colourSet(int count, int size) {
+  std::vector<TextonSample> s;
+  for (int i = 0; i < count; ++i) s.push_back({"c" + std::to_string(i % 4), {colourTexture(size, i % 4, 2000 + i)}});
+  return s;
+}
+
+// The default pipeline (TextonParams(): Lab colour textons + gray seed15 textons, histograms,
+// VLAD, chi2 kernel map) on one 500x500 colour photo: photo -> the SVM's input feature.
+void defaultImageToFeature(benchmark::State& state) {
+  static const TextonClassifier c = [] {
+    TextonClassifier m{TextonParams()};
+    m.train(colourSet(16, 128));
+    return m;
+  }();
+  const ColourImage img = colourTexture(500, 1, 42);
+  benchmark::DoNotOptimize(c.feature({img}).data());
+  for (auto _ : state) {
+    std::vector<float> f = c.feature({img});
+    benchmark::DoNotOptimize(f.data());
+  }
+  state.SetLabel("default preset, 500x500 RGB");
+}
+
+// TextonBoost (default settings: shrunk to 160 px, 300 rounds) labelling one 500x500 colour photo.
+void textonBoostImage(benchmark::State& state) {
+  static const TextonBoostClassifier tb = [] {
+    std::vector<TextonBoostSample> train;
+    for (const auto& s : colourSet(16, 128)) train.push_back({s.label, s.views[0], {}});
+    TextonBoostClassifier m;
+    m.train(train);
+    return m;
+  }();
+  const ColourImage img = colourTexture(500, 1, 42);
+  for (auto _ : state) benchmark::DoNotOptimize(tb.classify(img).label.data());
+  state.SetLabel("textonboost defaults, 500x500 RGB");
+}
+
 constexpr int kSeed15 = static_cast<int>(BankType::Seed15), kMr8 = static_cast<int>(BankType::MR8);
 
 BENCHMARK(imageToHistogram)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kMillisecond);
@@ -186,6 +236,8 @@ BENCHMARK(imageToHistogramPortable)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kM
 BENCHMARK(filters)->Args({kMr8, 0})->Args({kMr8, 1})->Args({kSeed15, 0})->Args({kSeed15, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK(filtersColdCache)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kMillisecond);
 BENCHMARK(assignment)->Args({kMr8, 0})->Args({kMr8, 1})->Args({kSeed15, 0})->Args({kSeed15, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(defaultImageToFeature)->Unit(benchmark::kMillisecond);
+BENCHMARK(textonBoostImage)->Unit(benchmark::kMillisecond);
 BENCHMARK(train200)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(train200Large)->Arg(kMr8)->Unit(benchmark::kSecond)->Iterations(1);
 
