@@ -10,8 +10,8 @@
 namespace pcl_terrain::texton {
 
 /// \brief TextonBoost settings. Shotton et al. used 400 textons, 5000 rounds and 320 x 213 px
-/// images; these defaults are scaled down so that 200 training photos train in about a minute on
-/// one core (docs/TEXTON.md gives the measured time beside the rates).
+/// images; these defaults are scaled down so that 200 training photos train in 15-30 s on one
+/// core (measured on deep_pavements_dev; docs/TEXTON.md gives the times beside the rates).
 struct TextonBoostParams {
   int max_side = 160;           ///< \brief [px] photos are shrunk (anti-aliased) so that their longer side is at most this
   int textons = 64;             ///< \brief k-means textons of the whitened 17-D responses
