@@ -11,6 +11,7 @@
 #include <pcl_terrain/texton/preprocess.h>
 #include <pcl_terrain/texton/texton_classifier.h>
 #include <pcl_terrain/texton/texton_histogram.h>
+#include <pcl_terrain/texton/textonboost.h>
 
 #include <benchmark/benchmark.h>
 
@@ -57,7 +58,7 @@ const TextonClassifier& model(BankType bank) {
   static std::map<BankType, std::unique_ptr<TextonClassifier>> cache;
   auto& c = cache[bank];
   if (!c) {
-    TextonParams p;
+    TextonParams p = TextonParams::grayHistogram();
     p.bank = bank;
     c = std::make_unique<TextonClassifier>(p);
     c->train(trainingSet(16, 128));
@@ -69,12 +70,16 @@ BankType bankArg(const benchmark::State& state) { return static_cast<BankType>(s
 
 // The measure: image -> histogram (contrast normalisation, filters, Weber, assignment, counts).
 // The FFT kernel spectra are cached per image size: one untimed call fills the cache for 500x500
-// (filtersColdCache times that first call).
+// (filtersColdCache times that first call). The photo is a ColourImage made before the loop, as a
+// loaded photo is: converting the GrayImage inside the loop adds three 1 MB planes per call, after
+// which glibc trims the heap and every call page-faults its 8 MB of responses again (76 ms instead
+// of 33 ms on 2026-12-18; docs/TEXTON.md).
 void imageToHistogram(benchmark::State& state) {
   const TextonClassifier& c = model(bankArg(state));
-  benchmark::DoNotOptimize(c.histogram({image500()}).data());
+  const std::vector<ColourImage> views{ColourImage(image500())};
+  benchmark::DoNotOptimize(c.feature(views).data());
   for (auto _ : state) {
-    std::vector<float> h = c.histogram({image500()});
+    std::vector<float> h = c.feature(views);
     benchmark::DoNotOptimize(h.data());
   }
   state.SetLabel(toString(bankArg(state)));
@@ -140,7 +145,7 @@ void filtersColdCache(benchmark::State& state) {
 // Texton assignment alone (nearest of 100 textons for 250,000 pixels), fast and FLANN.
 void assignment(benchmark::State& state) {
   const TextonClassifier& c = model(bankArg(state));
-  const ResponseImage r = c.responses(image500());
+  const ResponseImage r = c.maps(image500()).texture[0];
   const bool flann = state.range(1) != 0;
   std::vector<int> idx;
   std::vector<float> d2;
@@ -156,7 +161,7 @@ void assignment(benchmark::State& state) {
 // then one histogram per image.
 void train200(benchmark::State& state) {
   const std::vector<TextonSample> set = trainingSet(200, 128);
-  TextonParams p;
+  TextonParams p = TextonParams::grayHistogram();
   p.bank = bankArg(state);
   for (auto _ : state) {
     TextonClassifier c(p);
@@ -169,13 +174,58 @@ void train200(benchmark::State& state) {
 // during training), 1000 pixels each, 100 textons.
 void train200Large(benchmark::State& state) {
   const std::vector<TextonSample> set = trainingSet(200, 500);
-  TextonParams p;
+  TextonParams p = TextonParams::grayHistogram();
   p.bank = bankArg(state);
   for (auto _ : state) {
     TextonClassifier c(p);
     benchmark::DoNotOptimize(c.train(set));
   }
   state.SetLabel(toString(bankArg(state)) + ", 200 x 500x500");
+}
+
+// A colour photo: three textures of different directions and periods as its R, G, B planes.
+ColourImage colourTexture(int size, int k, std::uint32_t seed) {
+  const double thetas[4] = {0.0, 0.5, 1.2, 2.0}, periods[4] = {4.0, 6.0, 9.0, 14.0};
+  ColourImage img;
+  for (int c = 0; c < 3; ++c) img.rgb[c] = texture(size, thetas[(k + c) % 4], periods[(k + c) % 4], seed + 7 * c);
+  return img;
+}
+
+std::vector<TextonSample> colourSet(int count, int size) {
+  std::vector<TextonSample> s;
+  for (int i = 0; i < count; ++i) s.push_back({"c" + std::to_string(i % 4), {colourTexture(size, i % 4, 2000 + i)}});
+  return s;
+}
+
+// The default pipeline (TextonParams(): Lab colour textons + gray seed15 textons, histograms,
+// VLAD, chi2 kernel map) on one 500x500 colour photo: photo -> the SVM's input feature.
+void defaultImageToFeature(benchmark::State& state) {
+  static const TextonClassifier c = [] {
+    TextonClassifier m{TextonParams()};
+    m.train(colourSet(16, 128));
+    return m;
+  }();
+  const ColourImage img = colourTexture(500, 1, 42);
+  benchmark::DoNotOptimize(c.feature({img}).data());
+  for (auto _ : state) {
+    std::vector<float> f = c.feature({img});
+    benchmark::DoNotOptimize(f.data());
+  }
+  state.SetLabel("default preset, 500x500 RGB");
+}
+
+// TextonBoost (default settings: shrunk to 160 px, 300 rounds) labelling one 500x500 colour photo.
+void textonBoostImage(benchmark::State& state) {
+  static const TextonBoostClassifier tb = [] {
+    std::vector<TextonBoostSample> train;
+    for (const auto& s : colourSet(16, 128)) train.push_back({s.label, s.views[0], {}});
+    TextonBoostClassifier m;
+    m.train(train);
+    return m;
+  }();
+  const ColourImage img = colourTexture(500, 1, 42);
+  for (auto _ : state) benchmark::DoNotOptimize(tb.classify(img).label.data());
+  state.SetLabel("textonboost defaults, 500x500 RGB");
 }
 
 constexpr int kSeed15 = static_cast<int>(BankType::Seed15), kMr8 = static_cast<int>(BankType::MR8);
@@ -186,6 +236,8 @@ BENCHMARK(imageToHistogramPortable)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kM
 BENCHMARK(filters)->Args({kMr8, 0})->Args({kMr8, 1})->Args({kSeed15, 0})->Args({kSeed15, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK(filtersColdCache)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kMillisecond);
 BENCHMARK(assignment)->Args({kMr8, 0})->Args({kMr8, 1})->Args({kSeed15, 0})->Args({kSeed15, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(defaultImageToFeature)->Unit(benchmark::kMillisecond);
+BENCHMARK(textonBoostImage)->Unit(benchmark::kMillisecond);
 BENCHMARK(train200)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(train200Large)->Arg(kMr8)->Unit(benchmark::kSecond)->Iterations(1);
 
