@@ -2,12 +2,13 @@
 # VTK is used only for PNG/JPEG reading and PNG writing: IO and data-model components, never
 # rendering, so the module runs without an X display.
 find_package(VTK REQUIRED COMPONENTS IOImage CommonCore CommonDataModel)
-find_package(ZLIB REQUIRED)  # PNG validation before VTK's reader (see src/png_check.h)
+find_package(ZLIB REQUIRED)  # PNG validation before VTK's reader (see src/image_check.h)
 
 pcl_terrain_add_module(texton
   SOURCES
     src/image_io.cpp
     src/png_check.cpp
+    src/jpeg_check.cpp
     src/cloud_to_gray.cpp
     src/colour_space.cpp
     src/preprocess.cpp

@@ -11,6 +11,7 @@ pcl_terrain_add_test(test_texton
     test_histogram_distance.cpp
     test_view_fusion.cpp
     test_image_io.cpp
+    test_image_check.cpp
     test_texton_classifier.cpp
     test_model_io.cpp
     test_lbp.cpp
@@ -23,7 +24,7 @@ pcl_terrain_add_test(test_texton
     test_texton_features.cpp
     test_colour_classifier.cpp
     test_textonboost.cpp
-  DEPENDS pcl_terrain::texton FLANN::FLANN VTK::IOImage VTK::CommonCore VTK::CommonDataModel
+  DEPENDS pcl_terrain::texton ZLIB::ZLIB FLANN::FLANN VTK::IOImage VTK::CommonCore VTK::CommonDataModel
   LABELS texton)
 vtk_module_autoinit(TARGETS test_texton MODULES VTK::IOImage VTK::CommonCore VTK::CommonDataModel)
 

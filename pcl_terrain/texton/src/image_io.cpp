@@ -2,7 +2,9 @@
 
 #include <pcl_terrain/texton/colour_space.h>
 
-#include "png_check.h"
+#include "image_check.h"
+
+#include <pcl_terrain/common/text_file.h>
 
 #include <vtkCallbackCommand.h>
 #include <vtkImageData.h>
@@ -48,29 +50,28 @@ bool hasImageExtension(const std::string& path) {
 ColourImage loadColourImage(const std::string& path) {
   // The format is chosen from the magic bytes, not the name: a renamed file still reads, and a
   // non-image with an image name is refused before any decoder sees it.
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ImageError(path, "cannot open file");
-  unsigned char magic[8] = {0};
-  in.read(reinterpret_cast<char*>(magic), 8);
-  const std::streamsize got = in.gcount();
-  in.seekg(0, std::ios::end);
-  const std::streamoff bytes = in.tellg();
-  in.close();
-  if (bytes <= 0) throw ImageError(path, "empty file (0 bytes)");
+  // One read of the whole file (regular files only: a FIFO would block) feeds the checks; the
+  // size limit bounds it before anything is decoded.
+  std::string bytes, error;
+  if (!io::readTextFile(path, bytes, error, kMaxImageFileBytes)) throw ImageError(path, error);
+  if (bytes.empty()) throw ImageError(path, "empty file (0 bytes)");
+  const auto* magic = reinterpret_cast<const unsigned char*>(bytes.data());
+  const std::size_t got = bytes.size();
 
   vtkSmartPointer<vtkImageReader2> reader;
+  detail::ImageInfo info;
   if (got >= 8 && magic[0] == 0x89 && magic[1] == 'P' && magic[2] == 'N' && magic[3] == 'G') {
-    detail::PngInfo info;
-    const std::string problem = detail::checkPng(path, info);
-    if (!problem.empty()) throw ImageError(path, problem);
-    if (info.width == 0 || info.height == 0) throw ImageError(path, "zero-size image");
+    if (std::string problem = detail::checkPng(bytes, info); !problem.empty()) throw ImageError(path, problem);
     if (info.bit_depth == 16) throw ImageError(path, "only 8-bit images are supported (this one has 16-bit samples)");
     reader = vtkSmartPointer<vtkPNGReader>::New();
-  }
-  else if (got >= 3 && magic[0] == 0xFF && magic[1] == 0xD8 && magic[2] == 0xFF)
+  } else if (got >= 3 && magic[0] == 0xFF && magic[1] == 0xD8 && magic[2] == 0xFF) {
+    if (std::string problem = detail::checkJpeg(bytes, info); !problem.empty()) throw ImageError(path, problem);
     reader = vtkSmartPointer<vtkJPEGReader>::New();
-  else
+  } else {
     throw ImageError(path, "not a PNG or JPEG file (unknown magic bytes)");
+  }
+  bytes.clear();
+  bytes.shrink_to_fit();
 
   bool failed = false;
   vtkNew<vtkCallbackCommand> observer;

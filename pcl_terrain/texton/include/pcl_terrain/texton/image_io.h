@@ -4,6 +4,7 @@
 
 #include <pcl_terrain/texton/colour_image.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -21,6 +22,9 @@ class ImageError : public std::runtime_error {
 
 /// \brief Smallest accepted image side [px]; smaller images carry no texture to classify.
 constexpr int kMinImageSide = 8;
+
+/// \brief Largest image file the loaders read [bytes] (256 MiB).
+constexpr std::size_t kMaxImageFileBytes = std::size_t{256} << 20;
 
 /// \brief Reads an 8-bit PNG or JPEG (gray, gray+alpha, RGB, RGBA) as R, G, B planes in [0, 1];
 /// a gray file fills all three planes, alpha is ignored.
