@@ -105,7 +105,8 @@ int runEval(int argc, char** argv) {
       auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
       std::string error;
       progress->update(i + 1);
-      if (!io::loadCloud(r.truth.path, *cloud, error)) {
+      Eigen::Vector3d offset;  // re-centring of georeferenced input
+      if (!io::loadCheckedCloud(r.truth.path, *cloud, offset, error)) {
         errors.push_back({r.truth.path, "cannot load the snapshot: " + error});
         continue;
       }

@@ -36,7 +36,8 @@ pcl::PointCloud<pcl::PointXYZL> labelled(const pcl::PointCloud<pcl::PointXYZ>& c
 JobReport renderOne(const std::string& path, const std::string& stem, const RenderRequest& r, bool volume_allowed) {
   JobReport rep;
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  if (!io::loadCloud(path, *cloud, rep.error)) return rep;
+  Eigen::Vector3d offset;  // re-centring of georeferenced input
+  if (!io::loadCheckedCloud(path, *cloud, offset, rep.error)) return rep;
 
   const auto t0 = Clock::now();
   HoughPlaneClassifier<pcl::PointXYZ> classifier(r.parameters);

@@ -2,6 +2,7 @@
 
 #include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/common/cloud_io.h>
+#include <pcl_terrain/common/coordinate_range.h>
 
 #include <chrono>
 #include <cmath>
@@ -16,7 +17,12 @@ StepfieldOutcome runStepfield(const std::string& file, const StepfieldJob& job) 
   const auto t0 = std::chrono::steady_clock::now();
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   std::string error;
-  if (!io::loadCloud(file, *cloud, error)) {
+  // loadCloud, not loadCheckedCloud: a frame without a finite point is insufficient data (exit 0),
+  // as in pcl_terrain_map; absurd coordinates are an input error.
+  std::string absurd;
+  if (io::loadCloud(file, *cloud, error) && io::hasAbsurdCoordinates(*cloud, kAbsurdCoordinate, absurd))
+    error = "absurd coordinates: " + absurd;
+  if (!error.empty()) {
     out.error = error;
     return out;
   }

@@ -88,7 +88,7 @@ TEST(ModelIo, TruncatedOtherVersionAndForeignFilesAreNamed) {
   const fs::path foreign = d / ("texton_foreign_" + std::to_string(::getpid()) + ".json");
   std::ofstream(foreign) << "{\"hello\": 1}";
   EXPECT_NE(modelError(foreign.string()).find("not a pcl_terrain texton model"), std::string::npos);
-  EXPECT_NE(modelError((d / "no_such_model.json").string()).find("cannot open"), std::string::npos);
+  EXPECT_NE(modelError((d / "no_such_model.json").string()).find("cannot read model file: file not found"), std::string::npos);
   for (const auto& f : {good, trunc, v2, foreign}) fs::remove(f);
 }
 

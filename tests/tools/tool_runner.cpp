@@ -1,9 +1,11 @@
 #include "tool_runner.h"
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -61,8 +63,20 @@ ToolRun runTool(const std::string& tool, const std::vector<std::string>& args, c
   cmd += " timeout " + std::to_string(options.timeout_s) + " " + quote(tool);
   for (const auto& a : args) cmd += " " + quote(a);
   cmd += " >" + quote(dir + "/out") + " 2>" + quote(dir + "/err") + " <" + quote(options.stdin_file);
-  const int status = std::system(cmd.c_str());
+  // fork + wait4 rather than std::system: wait4 reports the peak resident set of the shell and of
+  // everything it waited for (env, timeout, the tool), which the hostile-input test bounds.
+  const auto start = std::chrono::steady_clock::now();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  struct rusage usage {};
+  if (pid < 0 || ::wait4(pid, &status, 0, &usage) != pid) status = 127 << 8;
   ToolRun run;
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  run.peak_rss_kb = usage.ru_maxrss;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   run.out = slurp(dir + "/out");
   run.err = slurp(dir + "/err");

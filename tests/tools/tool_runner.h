@@ -13,6 +13,8 @@ struct ToolRun {
   int exit_code = -1;  ///< process exit code; 128 + signal if it died of one, 124 on timeout
   std::string out;     ///< stdout
   std::string err;     ///< stderr
+  long peak_rss_kb = 0;  ///< largest resident set of the tool (or any process it waited for) [KiB]
+  double seconds = 0;    ///< wall time [s]
   /// Non-empty lines of stdout.
   std::vector<std::string> outLines() const;
   /// Every stdout line parsed as JSON (throws nlohmann::json::parse_error on a line that is not).

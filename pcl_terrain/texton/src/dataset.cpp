@@ -58,8 +58,11 @@ std::vector<bool> randomSplit(const std::vector<std::string>& labels, int train_
 
 std::vector<std::string> listImages(const std::string& path) {
   std::error_code ec;
-  if (fs::is_regular_file(path, ec)) return {path};
-  if (!fs::is_directory(path, ec)) throw std::runtime_error(path + ": no such file or directory");
+  if (!fs::exists(fs::symlink_status(path, ec)) && !fs::exists(path, ec))
+    throw std::runtime_error(path + ": no such file or directory");
+  // A file that is not a directory goes to the loader, which names why it cannot be read (a FIFO,
+  // a device: "not a regular file") without opening it.
+  if (!fs::is_directory(path, ec)) return {path};
   std::vector<std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(path, ec))
     if (e.is_regular_file() && hasImageExtension(e.path().string())) out.push_back(e.path().string());

@@ -1,5 +1,8 @@
 #include <pcl_terrain/texton/model_io.h>
 
+#include <pcl_terrain/common/json_input.h>
+#include <pcl_terrain/common/text_file.h>
+
 #include <pcl_terrain/common/cloud_io.h>
 
 #include <algorithm>
@@ -54,12 +57,14 @@ void writeModelJson(const std::string& path, const nlohmann::json& j) {
 }
 
 nlohmann::json readModelJson(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ModelError(path, "cannot open model file");
+  // The toolkit's one safe JSON input: regular files only (a FIFO blocked forever), a size limit,
+  // bounded nesting (a deeply nested file overflowed the stack), no repeated keys.
+  std::string text, error;
+  if (!io::readTextFile(path, text, error, kMaxModelFileBytes)) throw ModelError(path, "cannot read model file: " + error);
   nlohmann::json j;
   try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
+    j = io::parseJson(text);
+  } catch (const io::JsonInputError& e) {
     throw ModelError(path, std::string("truncated or corrupt model file (") + e.what() + ")");
   }
   if (!j.is_object()) throw ModelError(path, "not a pcl_terrain model (no JSON object)");

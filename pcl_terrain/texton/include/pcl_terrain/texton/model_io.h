@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <stdexcept>
+#include <cstddef>
 #include <string>
 
 namespace pcl_terrain::texton {
@@ -17,6 +18,9 @@ namespace pcl_terrain::texton {
 constexpr int kModelVersion = 2;
 /// \brief The "format" field of a texton model file.
 constexpr const char* kTextonModelFormat = "pcl_terrain_texton_model";
+
+/// \brief Largest model file read [bytes] (512 MiB: a TextonBoost model of 5000 rounds is tens of MB).
+constexpr std::size_t kMaxModelFileBytes = std::size_t{512} << 20;
 
 /// \brief A model file that cannot be used; what() names the file and the reason.
 class ModelError : public std::runtime_error {
