@@ -14,13 +14,30 @@ ToolShell::ToolShell(std::string name, const std::string& description, std::stri
   app_.set_version_flag("--version", name_ + " " + PCL_TERRAIN_VERSION, "Print the version and exit");
 }
 
+namespace {
+std::string jsonHelp(const std::string& help) {
+  return "JSON Lines on stdout: " + help + "; a failed input is {\"file\", \"status\": \"error\", \"error\"}";
+}
+constexpr const char* kQuietHelp = "No progress bar and no summary lines (results and failures still print)";
+}  // namespace
+
 void ToolShell::addJsonFlag(const std::string& help) {
-  app_.add_flag("--json", json_, "JSON Lines on stdout: " + help + "; a failed input is {\"file\", \"status\": "
-                                 "\"error\", \"error\"}");
+  app_.add_flag("--json", json_, jsonHelp(help));
+  has_json_ = true;
 }
 
 void ToolShell::addQuietFlag() {
-  app_.add_flag("-q,--quiet", quiet_, "No progress bar and no summary lines (results and failures still print)");
+  app_.add_flag("-q,--quiet", quiet_, kQuietHelp);
+  has_quiet_ = true;
+}
+
+CLI::App* ToolShell::addSubcommand(const std::string& name, const std::string& description, std::string schema,
+                                   const std::string& json_help) {
+  CLI::App* sub = app_.add_subcommand(name, description);
+  if (has_json_) sub->add_flag("--json", json_, jsonHelp(json_help));
+  if (has_quiet_) sub->add_flag("-q,--quiet", quiet_, kQuietHelp);
+  subcommands_.emplace_back(sub, std::move(schema));
+  return sub;
 }
 
 void ToolShell::addBatchOptions() {
@@ -46,6 +63,8 @@ std::optional<int> ToolShell::parse(int argc, char** argv) {
     app_.exit(e);
     return 2;  // CLI11 has its own codes; every pcl_terrain tool says 2 for a usage error
   }
+  for (const auto& [sub, schema] : subcommands_)
+    if (sub->parsed()) schema_ = schema;
   if (!shard_text_.empty()) {
     try {
       shard_spec_ = io::parseShard(shard_text_);

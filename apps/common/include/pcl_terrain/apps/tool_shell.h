@@ -44,6 +44,9 @@ class ToolShell {
   void addQuietFlag();
   /// \brief Adds --threads N and --shard k/N for batches of independent inputs.
   void addBatchOptions();
+  /// \brief A subcommand with its own records' schema (parse() picks it) and the shell's --json and -q.
+  CLI::App* addSubcommand(const std::string& name, const std::string& description, std::string schema,
+                          const std::string& json_help);
 
   /// \brief Parses argv: nullopt to go on, else the exit code to return at once (0 after --help or
   /// --version, 2 after printing a usage error).
@@ -81,7 +84,8 @@ class ToolShell {
  private:
   CLI::App app_;
   std::string name_, schema_;
-  bool json_ = false, quiet_ = false;
+  bool json_ = false, quiet_ = false, has_json_ = false, has_quiet_ = false;
+  std::vector<std::pair<CLI::App*, std::string>> subcommands_;  // with their schemas
   unsigned threads_ = 1;
   std::string shard_text_;
   io::ShardSpec shard_spec_;
