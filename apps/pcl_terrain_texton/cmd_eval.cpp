@@ -8,7 +8,7 @@
 #include <pcl_terrain/texton/textonboost_io.h>
 
 #include <cstdio>
-#include <iostream>
+#include <stdexcept>
 
 namespace pcl_terrain::texton::app {
 namespace {
@@ -18,20 +18,13 @@ constexpr const char* kSamePhotoWarning =
     "(about 30 points on deep_pavements_dev) and not a photo-disjoint figure";
 
 // Every image of DIR classified by a trained model.
-int evalModel(const EvalArgs& a) {
+int evalModel(ToolShell& shell, const EvalArgs& a) {
   nlohmann::json tool;
-  const TextonClassifier model = loadModel(a.model, &tool);
+  const TextonClassifier model = loadModel(a.model, &tool);  // ModelError: main names the model
   const InputOptions in = inputFromJson(tool);
-  int failures = 0;
-  std::vector<std::string> empty;
-  const auto entries = scanClassDirectory(a.dir, in.views, &empty);
-  for (const auto& e : empty) {
-    std::cerr << "error: " << e << ": class folder has no PNG/JPEG image\n";
-    ++failures;
-  }
-  const auto sets = loadImageSets(entries, in, failures);
+  const auto sets = loadClassDirectory(shell, a.dir, in);
   if (sets.empty()) {
-    std::cerr << "error: " << a.dir << ": no readable image\n";
+    shell.reportFailure(a.dir, "no readable image");
     return 1;
   }
   SplitOutcome o;
@@ -42,26 +35,21 @@ int evalModel(const EvalArgs& a) {
     ++o.test_samples;
   }
   o.test_ms = nowMs() - t0;
-  const int code = report(a, "model " + a.model + " on " + a.dir, {"all images"}, {o}, "");
-  return std::max(code, failures > 0 ? 1 : 0);
+  report(shell, a, "model " + a.model + " on " + a.dir, {"all images"}, {o}, "");
+  return shell.exitCode();
 }
 
 }  // namespace
 
-int runEval(const EvalArgs& a) {
+int runEval(ToolShell& shell, const EvalArgs& a) {
   parseGroups(a.groups);  // a malformed --group is a usage error before any work
-  if (!outputsWritable(a)) return 1;
-  if (!a.model.empty()) return modelFormat(a.model) == kTextonBoostModelFormat ? evalBoostModel(a) : evalModel(a);
-  int failures = 0;
-  std::vector<std::string> empty;
-  const auto entries = scanClassDirectory(a.dir, a.input.views, &empty);
-  for (const auto& e : empty) {
-    std::cerr << "error: " << e << ": class folder has no PNG/JPEG image\n";
-    ++failures;
-  }
-  auto sets = loadImageSets(entries, a.input, failures);
+  if (a.sweep && shell.json()) throw std::invalid_argument("--sweep prints Markdown tables; it has no --json record");
+  if (!outputsWritable(shell, a)) return 1;
+  if (!a.model.empty())
+    return modelFormat(a.model) == kTextonBoostModelFormat ? evalBoostModel(shell, a) : evalModel(shell, a);
+  auto sets = loadClassDirectory(shell, a.dir, a.input);
   if (sets.empty()) {
-    std::cerr << "error: " << a.dir << ": no readable image\n";
+    shell.reportFailure(a.dir, "no readable image");
     return 1;
   }
   Protocol pr = a.split == "half"        ? splitHalves(sets)
@@ -69,19 +57,22 @@ int runEval(const EvalArgs& a) {
                                          : splitRandom(std::move(sets), a.train_per_class,
                                                        static_cast<std::uint32_t>(a.split_seed), a.repeats);
   const std::string warning = pr.photo_disjoint ? "" : kSamePhotoWarning;
-  if (!warning.empty()) std::cerr << "warning: " << warning << '\n';
-  if (a.sweep) return std::max(runSweep(a, pr), failures > 0 ? 1 : 0);
+  if (!warning.empty() && !shell.quiet()) shell.note("warning: " + warning);
+  if (a.sweep) return std::max(runSweep(shell, a, pr), shell.exitCode());
 
   const double t0 = nowMs();
   const auto runner = makeRunner(a, pr);
-  std::fprintf(stderr, "[done, %.0f ms : %zu samples prepared for %s]\n", nowMs() - t0, pr.samples.size(), a.method.c_str());
+  if (!shell.quiet())
+    std::fprintf(stderr, "[done, %.0f ms : %zu samples prepared for %s]\n", nowMs() - t0, pr.samples.size(),
+                 a.method.c_str());
   std::vector<SplitOutcome> outcomes;
   std::vector<std::string> names;
   for (const auto& sp : pr.splits) {
     outcomes.push_back(runner->run(sp));
     names.push_back(sp.name);
-    std::fprintf(stderr, "[done, %.0f ms train + %.0f ms test : %s, %.1f %%]\n", outcomes.back().train_ms,
-                 outcomes.back().test_ms, sp.name.c_str(), 100.0 * outcomes.back().cm.rate());
+    if (!shell.quiet())
+      std::fprintf(stderr, "[done, %.0f ms train + %.0f ms test : %s, %.1f %%]\n", outcomes.back().train_ms,
+                   outcomes.back().test_ms, sp.name.c_str(), 100.0 * outcomes.back().cm.rate());
   }
   std::string title = "method " + a.method + ", split " + a.split +
                       (pr.photo_disjoint ? " (photo-disjoint" : " (SAME PHOTOS in train and test") +
@@ -90,7 +81,8 @@ int runEval(const EvalArgs& a) {
                                                  std::to_string(a.split_seed + static_cast<long long>(pr.splits.size()) - 1)
                                            : std::string()) +
                       ") on " + a.dir;
-  return std::max(report(a, title, names, outcomes, warning), failures > 0 ? 1 : 0);
+  report(shell, a, title, names, outcomes, warning);
+  return shell.exitCode();
 }
 
 }  // namespace pcl_terrain::texton::app

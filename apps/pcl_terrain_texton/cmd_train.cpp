@@ -13,24 +13,25 @@ double nowMs() {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-int runTrain(const TrainArgs& a) {
-  if (a.method == "textonboost") return runTrainBoost(a);
+int runTrain(ToolShell& shell, const TrainArgs& a) {
+  if (a.method == "textonboost") return runTrainBoost(shell, a);
   const double t0 = nowMs();
   const TextonParams params = resolveParams(a.pipeline);
-  int failures = 0;
-  std::vector<std::string> empty;
-  const auto entries = scanClassDirectory(a.dir, a.input.views, &empty);
-  for (const auto& e : empty) {
-    std::cerr << "error: " << e << ": class folder has no PNG/JPEG image\n";
-    ++failures;
-  }
-  const auto sets = loadImageSets(entries, a.input, failures);
+  std::size_t files = 0;
+  const auto sets = loadClassDirectory(shell, a.dir, a.input, &files);
   if (sets.empty()) {
-    std::cerr << "error: " << a.dir << ": no readable training image\n";
+    shell.reportFailure(a.dir, "no readable training image");
     return 1;
   }
   TextonClassifier clf(params);
-  const auto rs = mapSets(clf, sets, a.input);
+  std::vector<MapSet> rs;
+  {
+    const auto progress = shell.progress(sets.size());  // filtering is most of the time
+    for (std::size_t i = 0; i < sets.size(); ++i) {
+      for (auto& m : mapSets(clf, {sets[i]}, a.input)) rs.push_back(std::move(m));
+      progress->update(i + 1);
+    }
+  }
   std::vector<std::vector<FeatureMaps>> views;
   std::vector<std::string> labels;
   for (const auto& s : rs) {
@@ -38,14 +39,23 @@ int runTrain(const TrainArgs& a) {
     labels.push_back(s.label);
   }
   if (!clf.trainMaps(views, labels)) {
-    std::cerr << "error: training failed\n";
+    shell.reportFailure(a.dir, "training failed");
     return 1;
   }
-  saveModel(clf, a.model, toJson(a.input));  // atomic: a failed write leaves no half model
-  std::printf("[done, %.1f ms : %zu files, %zu samples, %d textons x %d responses, %s] -> %s\n", nowMs() - t0,
-              entries.size(), rs.size(), clf.dictionary().size(), clf.dictionary().dims(),
-              toString(clf.params().classifier).c_str(), a.model.c_str());
-  return failures > 0 ? 1 : 0;
+  saveModel(clf, a.model, toJson(a.input));  // atomic: a failed write leaves no half model; ModelError: main names it
+  const double ms = nowMs() - t0;
+  if (shell.json()) {
+    nlohmann::json j = shell.record();
+    j.update({{"model", a.model}, {"method", "texton"}, {"files", files}, {"samples", rs.size()},
+              {"textons", clf.dictionary().size()}, {"dims", clf.dictionary().dims()},
+              {"classifier", toString(clf.params().classifier)}, {"ms", ms}});
+    shell.emit(j);
+  } else {
+    std::printf("[done, %.1f ms : %zu files, %zu samples, %d textons x %d responses, %s] -> %s\n", ms, files, rs.size(),
+                clf.dictionary().size(), clf.dictionary().dims(), toString(clf.params().classifier).c_str(),
+                a.model.c_str());
+  }
+  return shell.exitCode();
 }
 
 }  // namespace pcl_terrain::texton::app

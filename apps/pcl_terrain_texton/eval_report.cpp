@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,7 +20,7 @@ std::string pct(double r) {
   return b;
 }
 
-bool writeText(const std::string& path, const std::string& text) {
+bool writeText(ToolShell& shell, const std::string& path, const std::string& text) {
   std::string error;
   const bool ok = io::writeFileAtomically(
       path,
@@ -31,7 +30,7 @@ bool writeText(const std::string& path, const std::string& text) {
         return static_cast<bool>(out);
       },
       error);
-  if (!ok) std::cerr << "error: " << path << ": cannot write (" << error << ")\n";
+  if (!ok) shell.reportFailure(path, "cannot write (" + error + ")");
   return ok;
 }
 
@@ -59,18 +58,18 @@ std::map<std::string, std::string> parseGroups(const std::vector<std::string>& g
   return out;
 }
 
-bool outputsWritable(const EvalArgs& a) {
+bool outputsWritable(ToolShell& shell, const EvalArgs& a) {
   for (const std::string& f : {a.csv, a.markdown})
     if (!f.empty() && !parentExists(f)) {
-      std::cerr << "error: " << f << ": cannot write (directory "
-                << std::filesystem::path(f).parent_path().string() << " does not exist)\n";
+      shell.reportFailure(f, "cannot write (directory " + std::filesystem::path(f).parent_path().string() +
+                                 " does not exist)");
       return false;
     }
   return true;
 }
 
-int report(const EvalArgs& a, const std::string& title, const std::vector<std::string>& names,
-           const std::vector<SplitOutcome>& outcomes, const std::string& warning) {
+void report(ToolShell& shell, const EvalArgs& a, const std::string& title, const std::vector<std::string>& names,
+            const std::vector<SplitOutcome>& outcomes, const std::string& warning) {
   ConfusionMatrix pooled;
   std::vector<double> rates;
   double train_ms = 0.0, test_ms = 0.0;
@@ -91,11 +90,13 @@ int report(const EvalArgs& a, const std::string& title, const std::vector<std::s
   sd = std::sqrt(sd);
   const auto group_of = parseGroups(a.groups);
   const ConfusionMatrix grouped = pooled.grouped(group_of);
-  if (a.json) {
-    nlohmann::json j{{"what", title},  {"method", a.method}, {"rate", mean}, {"rate_sd", sd},
-                     {"splits", rates.size()}, {"classifications", pooled.total()},
-                     {"train_ms_mean", rates.empty() ? 0.0 : train_ms / rates.size()},
-                     {"test_ms_mean", rates.empty() ? 0.0 : test_ms / rates.size()}};
+  if (failed) shell.markFailed();
+  if (shell.json()) {
+    nlohmann::json j = shell.record();
+    j.update({{"what", title}, {"method", a.method}, {"rate", mean}, {"rate_sd", sd}, {"splits", rates.size()},
+              {"classifications", pooled.total()},
+              {"train_ms_mean", rates.empty() ? 0.0 : train_ms / rates.size()},
+              {"test_ms_mean", rates.empty() ? 0.0 : test_ms / rates.size()}});
     for (std::size_t i = 0; i < outcomes.size(); ++i)
       j["split_rates"][names[i]] = outcomes[i].ok ? nlohmann::json(outcomes[i].cm.rate()) : nlohmann::json(nullptr);
     for (const auto& c : pooled.classes()) j["class_rates"][c] = pooled.classRate(c);
@@ -104,7 +105,7 @@ int report(const EvalArgs& a, const std::string& title, const std::vector<std::s
       for (const auto& g : grouped.classes()) j["group_class_rates"][g] = grouped.classRate(g);
     }
     if (!warning.empty()) j["warning"] = warning;
-    std::cout << j.dump() << '\n';
+    shell.emit(j);
   } else {
     if (!warning.empty()) std::printf("warning: %s\n", warning.c_str());
     std::printf("%s\n", title.c_str());
@@ -127,16 +128,15 @@ int report(const EvalArgs& a, const std::string& title, const std::vector<std::s
     }
     std::printf("\n%s\n", pooled.markdown().c_str());
   }
-  int code = failed ? 1 : 0;
-  if (!a.csv.empty() && !writeText(a.csv, pooled.csv())) code = 1;
+  std::fflush(stdout);
+  if (!a.csv.empty()) writeText(shell, a.csv, pooled.csv());
   if (!a.markdown.empty()) {
     std::string md = "# " + title + "\n\n";
     if (!warning.empty()) md += "warning: " + warning + "\n\n";
     md += "recognition rate: " + pct(mean) + (rates.size() > 1 ? " (mean of " + std::to_string(rates.size()) + " splits)" : "") +
           "\n\n" + pooled.markdown();
-    if (!writeText(a.markdown, md)) code = 1;
+    writeText(shell, a.markdown, md);
   }
-  return code;
 }
 
 }  // namespace pcl_terrain::texton::app

@@ -14,14 +14,15 @@ namespace pcl_terrain::texton::app {
 /// malformed entry or a class named in two groups.
 std::map<std::string, std::string> parseGroups(const std::vector<std::string>& groups);
 
-/// Fails early (before any work) when --csv or --markdown cannot be written: prints the reason
-/// naming the file and returns false.
-bool outputsWritable(const EvalArgs& a);
+/// Fails early (before any work) when --csv or --markdown cannot be written: reports the file as a
+/// failure with the reason and returns false.
+bool outputsWritable(ToolShell& shell, const EvalArgs& a);
 
-/// Prints the report of the outcomes (one per split, named in names) and writes --csv /
-/// --markdown atomically. warning (if any) is printed in the report and put in the JSON.
-/// \return 0, or 1 when a file could not be written or a split failed to train.
-int report(const EvalArgs& a, const std::string& title, const std::vector<std::string>& names,
-           const std::vector<SplitOutcome>& outcomes, const std::string& warning);
+/// Prints the report of the outcomes (one per split, named in names; one texton-eval/1 record with
+/// --json) and writes --csv / --markdown atomically. warning (if any) is printed in the report and
+/// put in the JSON. A file that cannot be written is a failure; a split that failed to train marks
+/// the run failed (exit 1).
+void report(ToolShell& shell, const EvalArgs& a, const std::string& title, const std::vector<std::string>& names,
+            const std::vector<SplitOutcome>& outcomes, const std::string& warning);
 
 }  // namespace pcl_terrain::texton::app

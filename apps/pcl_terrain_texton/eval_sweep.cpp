@@ -77,7 +77,7 @@ void printRow(const std::string& label, const std::array<double, 3>& r) {
 
 }  // namespace
 
-int runSweep(const EvalArgs& a, const Protocol& pr) {
+int runSweep(const ToolShell& shell, const EvalArgs& a, const Protocol& pr) {
   // Distances only matter to 1-NN: the sweep varies the chosen preset as a 1-NN pipeline.
   TextonParams base = resolveParams(a.pipeline);
   base.classifier = ClassifierType::NearestNeighbour;
@@ -100,7 +100,7 @@ int runSweep(const EvalArgs& a, const Protocol& pr) {
     } else {
       printRow(label, rowRates(p, tiles, pr, false));
     }
-    std::fprintf(stderr, "[done, %.0f ms : %s]\n", nowMs() - t0, label.c_str());
+    if (!shell.quiet()) std::fprintf(stderr, "[done, %.0f ms : %s]\n", nowMs() - t0, label.c_str());
   };
   for (const auto& b : splitList(a.banks)) {
     TextonParams p = base;
@@ -158,7 +158,7 @@ int runSweep(const EvalArgs& a, const Protocol& pr) {
     } else {
       std::printf("| LBP riu2 r=1,2,3 | - | - | %s |\n", pct(lbpRate(false)).c_str());
     }
-    std::fprintf(stderr, "[done, %.0f ms : lbp]\n", nowMs() - t0);
+    if (!shell.quiet()) std::fprintf(stderr, "[done, %.0f ms : lbp]\n", nowMs() - t0);
   }
   return 0;
 }

@@ -6,7 +6,7 @@
 
 namespace pcl_terrain::texton::app {
 
-/// Prints the Markdown table; returns the exit code (0).
-int runSweep(const EvalArgs& a, const Protocol& protocol);
+/// Prints the Markdown table (timings on stderr unless -q); returns the exit code (0).
+int runSweep(const ToolShell& shell, const EvalArgs& a, const Protocol& protocol);
 
 }  // namespace pcl_terrain::texton::app

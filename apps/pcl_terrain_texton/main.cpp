@@ -1,26 +1,39 @@
 // pcl_terrain_texton: train, classify and evaluate texton terrain classifiers (seed 002, ch. 5-6).
-// Thin: parse the command line, call pcl_terrain::texton, print. Exit 0 all good, 1 some inputs
-// failed (each named with its reason, the rest still processed), 2 usage error.
+// Thin: parse the command line (the shared ToolShell, one subcommand), call pcl_terrain::texton,
+// print. Exit 0 all good, 1 some inputs failed (each named with its reason, the rest still
+// processed), 2 usage error.
 #include "commands.h"
+#include "sample_sets.h"
 
 #include <pcl_terrain/texton/model_io.h>
 
 #include <CLI/CLI.hpp>
 #include <pcl/console/print.h>
 
-#include <iostream>
+#include <stdexcept>
 
 using namespace pcl_terrain::texton;
 using namespace pcl_terrain::texton::app;
 
-int main(int argc, char** argv) {
-  CLI::App app{"Texton terrain classifier: learn textons from labelled photos, classify images, evaluate."};
+namespace {
+constexpr const char* kTool = "pcl_terrain_texton";
+
+int runTexton(int argc, char** argv) {
+  ToolShell shell(kTool, "Texton terrain classifier: learn textons from labelled photos, classify images, evaluate.",
+                  kClassifySchema);
+  CLI::App& app = shell.app();
   app.require_subcommand(1);
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "print PCL warnings and debug output");
+  shell.addJsonFlag("one record per result: texton-train/1, texton-classify/1 or texton-eval/1 (see each "
+                    "subcommand's --help; docs/TEXTON.md)");
+  shell.addQuietFlag();
 
   TrainArgs ta;
-  auto* train = app.add_subcommand("train", "learn a model from DIR, whose sub-folders are the class names");
+  auto* train = shell.addSubcommand("train", "learn a model from DIR, whose sub-folders are the class names",
+                                    kTrainSchema,
+                                    "one texton-train/1 record: model, method, files, samples, textons, dims or "
+                                    "learners, classifier, ms");
   train->add_option("DIR", ta.dir, "training directory: DIR/<class>/*.png|jpg")->required()->check(CLI::ExistingDirectory);
   train->add_option("-o,--output", ta.model, "model file to write (JSON)")->required();
   train->add_option("--method", ta.method, "texton (this pipeline) or textonboost (Shotton et al.'s baseline; --tb-* options)")
@@ -31,10 +44,12 @@ int main(int argc, char** argv) {
   addInputOptions(train, ta.input);
 
   ClassifyArgs ca;
-  auto* classify = app.add_subcommand("classify", "label images with a trained model");
+  auto* classify = shell.addSubcommand("classify", "label images with a trained model", kClassifySchema,
+                                       "one texton-classify/1 record per image: file (or sample and views when the "
+                                       "model was trained with --views), label, best_distance, second_label, "
+                                       "second_distance, distance, ms");
   classify->add_option("-m,--model", ca.model, "model file from train")->required();
   classify->add_option("INPUTS", ca.inputs, "image files or directories (searched recursively)")->required();
-  classify->add_flag("--json", ca.json, "JSON Lines: file (or sample and views when the model was trained with --views), label, best_distance, second_label, second_distance");
   classify->add_option("--distance", ca.distance, "override the model's distance: euclidean, intersection, chi2")
       ->check(CLI::IsMember({"euclidean", "intersection", "chi2"}));
   classify->add_option("--texton-map", ca.texton_maps, "write each input's texton map as <DIR>/<stem>.textons.png")
@@ -47,7 +62,10 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
 
   EvalArgs ea;
-  auto* eval = app.add_subcommand("eval", "recognition rate, per-class rates and confusion matrix on DIR/<class>/...");
+  auto* eval = shell.addSubcommand("eval", "recognition rate, per-class rates and confusion matrix on DIR/<class>/...",
+                                   kEvalSchema,
+                                   "one texton-eval/1 summary record: what, method, rate, rate_sd, splits, "
+                                   "classifications, split_rates, class_rates, group_rate, warning (not with --sweep)");
   eval->add_option("DIR", ea.dir, "labelled directory: DIR/<class>/*.png|jpg")->required()->check(CLI::ExistingDirectory);
   auto* model_opt = eval->add_option("-m,--model", ea.model, "evaluate this model on every image of DIR (no split)");
   auto* split_opt = eval->add_option("--split", ea.split,
@@ -80,33 +98,28 @@ int main(int argc, char** argv) {
                  "recipe, each rate the mean over the splits");
   eval->add_option("--banks", ea.banks, "banks for --sweep, comma-separated")->capture_default_str();
   eval->add_flag("--lbp", ea.lbp, "with --sweep: add the uniform LBP baseline (radii 1-3, chi-squared)");
-  eval->add_flag("--json", ea.json, "print the summary as one JSON line");
   eval->add_option("--csv", ea.csv, "write the (pooled) confusion matrix as CSV to this file");
   eval->add_option("--markdown", ea.markdown, "write the (pooled) confusion matrix as Markdown to this file");
   addPipelineOptions(eval, ea.pipeline);
   addBoostOptions(eval, ea.boost);
   addInputOptions(eval, ea.input);
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
-  }
+  if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
   if (!verbose) pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
+  const std::string& model = train->parsed() ? ta.model : classify->parsed() ? ca.model : ea.model;
   try {
-    if (train->parsed()) return runTrain(ta);
-    if (classify->parsed()) return runClassify(ca);
-    return runEval(ea);
+    if (train->parsed()) return runTrain(shell, ta);
+    if (classify->parsed()) return runClassify(shell, ca);
+    return runEval(shell, ea);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 1;
+    return shell.usageError(e.what());
+  } catch (const ModelError& e) {  // the model could not be read or written: that input failed
+    reportError(shell, model, e);
+    return shell.exitCode();
   }
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  return pcl_terrain::apps::runGuarded(kTool, [&] { return runTexton(argc, argv); });
 }

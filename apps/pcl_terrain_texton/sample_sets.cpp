@@ -4,7 +4,7 @@
 #include <pcl_terrain/texton/preprocess.h>
 
 #include <algorithm>
-#include <iostream>
+#include <filesystem>
 #include <map>
 
 namespace pcl_terrain::texton::app {
@@ -48,7 +48,12 @@ ColourImage cropColour(const ColourImage& img, int x, int y, int w, int h) {
 
 }  // namespace
 
-std::vector<ImageSet> loadImageSets(const std::vector<ImageEntry>& entries, const InputOptions& in, int& failures) {
+void reportError(ToolShell& shell, const std::string& file, const std::exception& e) {
+  const std::string what = e.what(), prefix = file + ": ";
+  shell.reportFailure(file, what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
+}
+
+std::vector<ImageSet> loadImageSets(ToolShell& shell, const std::vector<ImageEntry>& entries, const InputOptions& in) {
   std::vector<ImageSet> sets;
   std::map<std::pair<std::string, std::string>, std::size_t> index;
   for (const auto& e : entries) {
@@ -56,8 +61,7 @@ std::vector<ImageSet> loadImageSets(const std::vector<ImageEntry>& entries, cons
     try {
       img = loadColourImage(e.path);
     } catch (const ImageError& err) {
-      std::cerr << "error: " << err.what() << '\n';
-      ++failures;
+      reportError(shell, e.path, err);
       continue;
     }
     const int longest = std::max(img.width(), img.height());
@@ -72,6 +76,41 @@ std::vector<ImageSet> loadImageSets(const std::vector<ImageEntry>& entries, cons
     }
   }
   return sets;
+}
+
+std::vector<ImageSet> loadClassDirectory(ToolShell& shell, const std::string& dir, const InputOptions& in,
+                                         std::size_t* files) {
+  std::vector<std::string> empty;
+  const auto entries = scanClassDirectory(dir, in.views, &empty);
+  for (const auto& e : empty) shell.reportFailure(e, "class folder has no PNG/JPEG image");
+  if (files) *files = entries.size();
+  return loadImageSets(shell, entries, in);
+}
+
+std::vector<std::string> listInputs(ToolShell& shell, const std::vector<std::string>& inputs) {
+  std::vector<std::string> files;
+  for (const auto& input : inputs) {
+    try {
+      const auto list = listImages(input);
+      if (list.empty()) shell.reportFailure(input, "no PNG/JPEG image in directory");
+      files.insert(files.end(), list.begin(), list.end());
+    } catch (const std::exception& e) {
+      reportError(shell, input, e);
+    }
+  }
+  return files;
+}
+
+std::vector<ImageSet> loadInputs(ToolShell& shell, const std::vector<std::string>& inputs, const InputOptions& in) {
+  std::vector<ImageEntry> entries;
+  for (const auto& f : listInputs(shell, inputs)) {
+    const std::filesystem::path p(f);
+    std::string stem = p.stem().string();
+    const auto us = stem.find_last_of('_');
+    if (in.views && us != std::string::npos && us > 0) stem = stem.substr(0, us);
+    entries.push_back({f, p.parent_path().string(), (p.parent_path() / stem).string()});
+  }
+  return loadImageSets(shell, entries, in);
 }
 
 std::vector<MapSet> mapSets(const TextonClassifier& clf, const std::vector<ImageSet>& sets, const InputOptions& in) {

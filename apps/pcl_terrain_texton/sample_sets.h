@@ -3,6 +3,7 @@
 // tiling of filtered photos so that each photo is filtered once.
 #include "pipeline_options.h"
 
+#include <pcl_terrain/apps/tool_shell.h>
 #include <pcl_terrain/texton/dataset.h>
 #include <pcl_terrain/texton/texton_classifier.h>
 
@@ -11,6 +12,8 @@
 #include <vector>
 
 namespace pcl_terrain::texton::app {
+
+using apps::ToolShell;
 
 /// One sample's photos before filtering (several when it has views).
 struct ImageSet {
@@ -24,9 +27,25 @@ struct MapSet {
   std::vector<FeatureMaps> views;
 };
 
+/// Reports a failed file through the shell; e.what() is "file: reason" (ImageError, ModelError,
+/// dataset errors) or a bare reason.
+void reportError(ToolShell& shell, const std::string& file, const std::exception& e);
+
 /// Loads and (with max_side) shrinks every entry, grouped into samples by (label, group) when
-/// views is set. Unreadable files are reported on stderr with their reason and counted in failures.
-std::vector<ImageSet> loadImageSets(const std::vector<ImageEntry>& entries, const InputOptions& in, int& failures);
+/// views is set. Unreadable files are reported as failures with their reason and left out.
+std::vector<ImageSet> loadImageSets(ToolShell& shell, const std::vector<ImageEntry>& entries, const InputOptions& in);
+
+/// The photos of DIR/<class>/... as loadImageSets loads them; class folders without a photo are
+/// reported as failures. files: how many photos were found.
+std::vector<ImageSet> loadClassDirectory(ToolShell& shell, const std::string& dir, const InputOptions& in,
+                                         std::size_t* files = nullptr);
+
+/// The photo files of INPUTS (files or directories, searched recursively); an input that names
+/// none is reported as a failure.
+std::vector<std::string> listInputs(ToolShell& shell, const std::vector<std::string>& inputs);
+
+/// The photos of INPUTS as samples, grouped into views (<dir>/<sample>_<view>.*) when in.views.
+std::vector<ImageSet> loadInputs(ToolShell& shell, const std::vector<std::string>& inputs, const InputOptions& in);
 
 /// Filters every set with the classifier's preprocessing, then tiles (in.tile) and pairs tiles
 /// (in.pair_tiles) into samples.

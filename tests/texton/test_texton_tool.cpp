@@ -230,3 +230,43 @@ TEST_F(TextonTool, ViewsAreGroupedInTrainAndClassify) {
   EXPECT_EQ(n, 6);  // 3 classes x 2 samples, each of 2 views
   EXPECT_GE(ok, 6) << c.out;
 }
+
+// The shared tool shell (apps/common/tool_shell.h): each subcommand's records carry their schema,
+// a failed photo is {"schema", "file", "status": "error", "error"} and the batch goes on, -q drops
+// the timing lines, --version prints the project version.
+TEST_F(TextonTool, RecordsCarryTheirSchemaAndFailuresShareOneShape) {
+  const ToolRun t = run("train " + (dir_ / "train").string() + " -o " + model_ + " --samples 100 --textons 8 --json");
+  ASSERT_EQ(t.code, 0) << t.out;
+  const auto tj = nlohmann::json::parse(t.out);
+  EXPECT_EQ(tj.at("schema"), "texton-train/1");
+  EXPECT_EQ(tj.at("model"), model_);
+  EXPECT_EQ(tj.at("files").get<int>(), 16);
+  EXPECT_GT(tj.at("textons").get<int>(), 0) << t.out;
+  const fs::path bad = dir_ / "test" / "stripes0_p6" / "broken.png";
+  std::ofstream(bad) << "not a png";
+  const ToolRun c = run("classify -m " + model_ + " --json " + (dir_ / "test").string() + " " + (dir_ / "nothing.png").string());
+  EXPECT_EQ(c.code, 1) << c.out;
+  std::istringstream lines(c.out);
+  int good = 0;
+  std::vector<std::string> failed;
+  for (std::string line; std::getline(lines, line);) {
+    const auto j = nlohmann::json::parse(line);
+    EXPECT_EQ(j.at("schema"), "texton-classify/1") << line;
+    if (j.value("status", "") == "error") {
+      EXPECT_FALSE(j.at("error").get<std::string>().empty()) << line;
+      failed.push_back(fs::path(j.at("file").get<std::string>()).filename().string());
+    } else {
+      ++good;
+    }
+  }
+  EXPECT_EQ(good, 16);
+  EXPECT_EQ(failed, (std::vector<std::string>{"nothing.png", "broken.png"}));
+  const ToolRun e = run("eval " + (dir_ / "train").string() + " --repeats 1 --samples 100 --textons 8 --json -q");
+  EXPECT_EQ(e.code, 0) << e.out;
+  EXPECT_EQ(e.out.find("[done"), std::string::npos) << e.out;
+  EXPECT_EQ(nlohmann::json::parse(e.out).at("schema"), "texton-eval/1");
+  EXPECT_EQ(run("eval " + (dir_ / "train").string() + " --sweep --json").code, 2);
+  const ToolRun v = run("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_EQ(v.out.rfind("pcl_terrain_texton ", 0), 0u) << v.out;
+}
