@@ -11,8 +11,13 @@
 #include <pcl/common/io.h>
 #include <pcl/io/pcd_io.h>
 
+#ifdef PCL_TERRAIN_TEXTON_TOOL
+#include <pcl_terrain/texton/image_io.h>
+#endif
+
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 
@@ -29,6 +34,7 @@ struct ToolCase {
   std::vector<std::string> options;      // what it needs besides inputs (placeholders {dir})
   bool takes_cloud_inputs = true;        // positional point-cloud inputs
   bool has_threads = false;              // --threads / --shard
+  std::string input_ext = ".pcd";        // .png: photo inputs (texton), and {dir}/model.json trained first
 };
 
 std::vector<ToolCase> cases() {
@@ -38,7 +44,8 @@ std::vector<ToolCase> cases() {
           {"pcl_terrain_render", "render/1", {"--histogram", "--export-csv", "-o", "{dir}/views"}, true, false},
           {"pcl_terrain_simulate", "simulate/1", {"--scene", "lab_floor", "-o", "{dir}/sim.pcd"}, false, false},
           {"pcl_terrain_eval", "eval/1", {"--run", "--angle-resolution", "45"}, false, false},
-          {"pcl_terrain_ground", "ground/1", {"--sensor-height", "0.75", "--sensor-pitch", "40"}, true, true}};
+          {"pcl_terrain_ground", "ground/1", {"--sensor-height", "0.75", "--sensor-pitch", "40"}, true, true},
+          {"pcl_terrain_texton", "texton-classify/1", {"classify", "-m", "{dir}/model.json"}, true, false, ".png"}};
 }
 
 std::vector<std::string> expand(std::vector<std::string> args, const std::string& dir) {
@@ -68,6 +75,8 @@ class ToolConventions : public ::testing::TestWithParam<ToolCase> {
     if (toolPath(GetParam().tool).empty()) GTEST_SKIP() << GetParam().tool << " is not built";
     tool_ = toolPath(GetParam().tool);
     dir_ = makeTempDir("conventions");
+    std::ofstream(input("garbage")) << "this is not a point cloud\n";
+    if (GetParam().input_ext == ".png") return writePhotosAndModel();
     // A level SR-3000 0.5 m over a floor with a post field ahead: every cloud tool has work to do.
     SensorMount mount;
     mount.height = 0.75;
@@ -78,12 +87,37 @@ class ToolConventions : public ::testing::TestWithParam<ToolCase> {
     pcl::copyPointCloud(snap.sensor_cloud, cloud);
     pcl::io::savePCDFileBinary(path("a.pcd"), cloud);
     pcl::io::savePCDFileBinary(path("b.pcd"), cloud);
-    std::ofstream(path("garbage.pcd")) << "this is not a point cloud\n";
+  }
+  // 48 px stripes as a.png and b.png, and a model trained on stripes and smooth gradients.
+  void writePhotosAndModel() {
+#ifdef PCL_TERRAIN_TEXTON_TOOL
+    auto photo = [](const std::string& file, bool stripes, int seed) {
+      constexpr int kSide = 48;
+      std::vector<std::uint8_t> rgb(kSide * kSide * 3);
+      for (int y = 0; y < kSide; ++y)
+        for (int x = 0; x < kSide; ++x) {
+          const int v = stripes ? ((x + seed) / 3 % 2 ? 200 : 50) : 60 + 2 * y + seed;
+          for (int c = 0; c < 3; ++c) rgb[(y * kSide + x) * 3 + c] = static_cast<std::uint8_t>(v);
+        }
+      texton::writeRgbPng(file, kSide, kSide, rgb);
+    };
+    photo(input("a"), true, 0);
+    photo(input("b"), true, 0);
+    for (const char* cls : {"stripes", "smooth"})
+      for (int i = 0; i < 2; ++i) {
+        fs::create_directories(path("train/") + cls);
+        photo(path("train/") + cls + "/" + std::to_string(i) + ".png", std::string(cls) == "stripes", i);
+      }
+    const ToolRun r = runTool(tool_, {"train", path("train"), "-o", path("model.json"), "--samples", "100", "--textons", "8"});
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+#endif
   }
   void TearDown() override {
     if (!dir_.empty()) fs::remove_all(dir_);
   }
   std::string path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
+  // An input file of the tool's kind: input("a") is a.pcd, or a.png for photo tools.
+  std::string input(const std::string& stem) const { return path(stem + GetParam().input_ext); }
   // The tool's options plus the given inputs (or, for tools without cloud inputs, their own).
   std::vector<std::string> args(const std::vector<std::string>& inputs, const std::vector<std::string>& extra = {}) {
     std::vector<std::string> a = expand(GetParam().options, dir_);
@@ -121,7 +155,7 @@ TEST_P(ToolConventions, HelpListsTheSharedOptions) {
 }
 
 TEST_P(ToolConventions, UsageErrorsExitTwoAndPointToHelp) {
-  const ToolRun r = runTool(tool_, args({path("a.pcd")}, {"--no-such-option"}));
+  const ToolRun r = runTool(tool_, args({input("a")}, {"--no-such-option"}));
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.err.find("--help"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
@@ -141,7 +175,7 @@ TEST_P(ToolConventions, BadInputsGetTheOneFailureShapeAndTheBatchGoesOn) {
     EXPECT_NE(lines[0]["error"].get<std::string>().find("Not a directory"), std::string::npos) << r.out;
     return;
   }
-  const ToolRun r = runTool(tool_, args({path("missing.pcd"), path("garbage.pcd"), path("a.pcd")}, {"--json"}));
+  const ToolRun r = runTool(tool_, args({input("missing"), input("garbage"), input("a")}, {"--json"}));
   EXPECT_EQ(r.exit_code, 1) << r.err;
   std::size_t failures = 0, others = 0;
   for (const nlohmann::json& j : r.jsonLines()) {
@@ -151,7 +185,8 @@ TEST_P(ToolConventions, BadInputsGetTheOneFailureShapeAndTheBatchGoesOn) {
       ASSERT_TRUE(j.contains("file") && j["file"].is_string()) << j;
       ASSERT_TRUE(j.contains("error") && j["error"].is_string() && !j["error"].get<std::string>().empty()) << j;
       const std::string file = j["file"];
-      EXPECT_TRUE(file.find("missing.pcd") != std::string::npos || file.find("garbage.pcd") != std::string::npos) << j;
+      const std::string ext = GetParam().input_ext;
+      EXPECT_TRUE(file.find("missing" + ext) != std::string::npos || file.find("garbage" + ext) != std::string::npos) << j;
     } else {
       ++others;
     }
@@ -161,7 +196,7 @@ TEST_P(ToolConventions, BadInputsGetTheOneFailureShapeAndTheBatchGoesOn) {
 }
 
 TEST_P(ToolConventions, SameOutputOnEveryRunAndForAnyThreads) {
-  const std::vector<std::string> inputs{path("a.pcd"), path("b.pcd")};
+  const std::vector<std::string> inputs{input("a"), input("b")};
   std::vector<nlohmann::json> runs;
   std::vector<std::vector<std::string>> variants{args(inputs, {"--json"}), args(inputs, {"--json"})};
   if (GetParam().has_threads) variants.push_back(args(inputs, {"--json", "--threads", "2"}));
