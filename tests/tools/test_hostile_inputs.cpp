@@ -2,14 +2,10 @@
 // stating the reason, no crash, no hang (20 s), peak RSS under max(256 MB, 4x the input's size),
 // valid JSON Lines on stdout, and the good cloud after a bad one is still processed.
 #include "hostile_corpus.h"
+#include "tool_inputs.h"
 #include "tool_runner.h"
 
-#include <pcl_terrain/common/angles.h>
-#include <pcl_terrain/sim/scene_library.h>
-#include <pcl_terrain/sim/simulator.h>
 
-#include <pcl/common/io.h>
-#include <pcl/io/pcd_io.h>
 
 #include <gtest/gtest.h>
 
@@ -48,14 +44,7 @@ void writeCorpus() {
     fs::create_directories(d);
     hostileCorpus(d, true);
     // The good cloud that follows each bad one: an SR-3000 frame of a stepfield, as the tools expect.
-    SensorMount mount;
-    mount.height = 0.75;
-    mount.pitch = deg2rad(40.0);
-    const sim::Snapshot snap = sim::Simulator(sim::makeSensor("sr3000"))
-                                   .render(sim::makeScene("stepfield", {{"distance", "0.3"}}, 3), mount, {}, 4);
-    pcl::PointCloud<pcl::PointXYZ> cloud;
-    pcl::copyPointCloud(snap.sensor_cloud, cloud);
-    pcl::io::savePCDFileBinary(d + "/good.pcd", cloud);
+    writeStepfieldFrame(d + "/good.pcd");
 #ifdef PCL_TERRAIN_TEXTON_TOOL
     // Two classes of two noise photos (fixed seed): enough for a texton model to classify with.
     std::mt19937 rng(7);

@@ -1,6 +1,7 @@
 // The conventions every tool shares (apps/common/tool_shell.h), checked on each built tool:
 // --version, --help, exit 2 for a usage error, the one failure shape for bad inputs with the batch
 // going on, and the same output on every run and for any --threads.
+#include "tool_inputs.h"
 #include "tool_runner.h"
 
 #include <pcl_terrain/common/angles.h>
@@ -77,16 +78,8 @@ class ToolConventions : public ::testing::TestWithParam<ToolCase> {
     dir_ = makeTempDir("conventions");
     std::ofstream(input("garbage")) << "this is not a point cloud\n";
     if (GetParam().input_ext == ".png") return writePhotosAndModel();
-    // A level SR-3000 0.5 m over a floor with a post field ahead: every cloud tool has work to do.
-    SensorMount mount;
-    mount.height = 0.75;
-    mount.pitch = deg2rad(40.0);
-    const sim::Snapshot snap = sim::Simulator(sim::makeSensor("sr3000"))
-                                   .render(sim::makeScene("stepfield", {{"distance", "0.3"}}, 3), mount, {}, 4);
-    pcl::PointCloud<pcl::PointXYZ> cloud;
-    pcl::copyPointCloud(snap.sensor_cloud, cloud);
-    pcl::io::savePCDFileBinary(path("a.pcd"), cloud);
-    pcl::io::savePCDFileBinary(path("b.pcd"), cloud);
+    writeStepfieldFrame(path("a.pcd"));
+    writeStepfieldFrame(path("b.pcd"));
   }
   // 48 px stripes as a.png and b.png, and a model trained on stripes and smooth gradients.
   void writePhotosAndModel() {
