@@ -19,7 +19,7 @@ done
 command -v clang++ >/dev/null || { echo "fuzz.sh: needs clang (apt-get install clang libclang-rt-14-dev)"; exit 2; }
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPCL_TERRAIN_FUZZ=ON \
   -DPCL_TERRAIN_BUILD_TESTS=ON -DPCL_TERRAIN_BUILD_BENCHMARKS=OFF -DPCL_TERRAIN_BUILD_APPS=OFF \
-  -DPCL_TERRAIN_BUILD_PYTHON=OFF -DPCL_TERRAIN_OPTIONAL_MODULES="sim;stepfield;driving" >/dev/null
+  -DPCL_TERRAIN_BUILD_PYTHON=OFF -DPCL_TERRAIN_OPTIONAL_MODULES="sim;stepfield;driving;texton" >/dev/null
 if [ ${#harnesses[@]} -eq 0 ]; then
   mapfile -t harnesses < <(ls tests/fuzz/corpus)
 fi

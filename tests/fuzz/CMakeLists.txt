@@ -42,3 +42,9 @@ if(TARGET pcl_terrain_sim)
                          DEPENDS pcl_terrain::sim INCLUDES ${PROJECT_SOURCE_DIR}/apps/pcl_terrain_simulate
                          DEFINITIONS FUZZ_TARGET_DATASET_SPEC=1)
 endif()
+if(TARGET pcl_terrain_texton)
+  pcl_terrain_add_fuzzer(fuzz_image SOURCES fuzz_texton_inputs.cpp DEPENDS pcl_terrain::texton
+                         DEFINITIONS FUZZ_TARGET_IMAGE=1)
+  pcl_terrain_add_fuzzer(fuzz_texton_model SOURCES fuzz_texton_inputs.cpp DEPENDS pcl_terrain::texton
+                         DEFINITIONS FUZZ_TARGET_MODEL=1)
+endif()

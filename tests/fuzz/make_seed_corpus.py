@@ -7,6 +7,7 @@ reader (libFuzzer mutates from them). Deterministic; run from anywhere:
 import json
 import shutil
 import struct
+import zlib
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -53,6 +54,26 @@ def npy(dtype="<f4", columns=3):
     return b"\x93NUMPY\x01\x00" + struct.pack("<H", len(header)) + header.encode() + rows
 
 
+def png(width=16, height=12, colour=2, depth=8, interlace=0):
+    """A gray (0), RGB (2) or palette (3) PNG of a gradient, every chunk with its CRC."""
+    def chunk(kind, body):
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF)
+    channels = {0: 1, 2: 3, 3: 1}[colour]
+    rows = b"".join(b"\0" + bytes((x * 13 + y * 7 + c * 50) % 256 for x in range(width) for c in range(channels))
+                    for y in range(height))
+    ihdr = struct.pack(">IIBBBBB", width, height, depth, colour, 0, 0, interlace)
+    extra = chunk(b"PLTE", bytes(range(0, 256)) * 3) if colour == 3 else b""
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + extra + chunk(b"IDAT", zlib.compress(rows)) +
+            chunk(b"IEND", b""))
+
+
+def jpeg_header(width=16, height=16):
+    """A baseline JPEG's markers up to its scan (quantisation and Huffman tables left to the mutator)."""
+    sof = struct.pack(">BBHBHHB", 0xFF, 0xC0, 17, 8, height, width, 3) + bytes([1, 0x11, 0, 2, 0x11, 0, 3, 0x11, 0])
+    dqt = bytes([0xFF, 0xDB, 0, 67, 0]) + bytes([1] * 64)
+    return b"\xff\xd8" + dqt + sof + bytes([0xFF, 0xDA, 0, 12, 3, 1, 0, 2, 0, 3, 0, 0, 63, 0]) + bytes(64) + b"\xff\xd9"
+
+
 def write(harness, name, data):
     d = OUT / harness
     d.mkdir(parents=True, exist_ok=True)
@@ -84,6 +105,14 @@ def main():
     write("fuzz_classify_record", "error.json", json.dumps({"schema": "classify/1", "file": "b.pcd", "status": "error",
                                                             "error": "file not found"}))
     write("fuzz_dataset_spec", "smoke.json", (ROOT / "samples" / "datasets" / "smoke.json").read_text())
+    write("fuzz_image", "rgb.png", png())
+    write("fuzz_image", "gray_adam7.png", png(colour=0, interlace=1))
+    write("fuzz_image", "palette.png", png(colour=3))
+    write("fuzz_image", "baseline.jpg", jpeg_header())
+    write("fuzz_texton_model", "model.json", json.dumps({"format": "pcl_terrain_texton_model", "version": 2,
+                                                         "classes": ["a", "b"], "params": {}}))
+    write("fuzz_texton_model", "textonboost.json", json.dumps({"format": "pcl_terrain_textonboost_model",
+                                                               "version": 1, "classes": ["a", "b"]}))
     print(f"seed corpora written to {OUT}")
 
 

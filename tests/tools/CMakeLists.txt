@@ -17,7 +17,8 @@ if(NOT _built_tools OR NOT TARGET pcl_terrain_sim)
   return()
 endif()
 
-set(_sources tool_runner.cpp tool_inputs.cpp test_tool_conventions.cpp test_hostile_inputs.cpp hostile_corpus.cpp)
+set(_sources tool_runner.cpp tool_inputs.cpp test_tool_conventions.cpp test_hostile_inputs.cpp hostile_corpus.cpp
+             test_kill_during_write.cpp)
 find_package(ZLIB REQUIRED)  # the corpus writes its PNGs with valid CRCs
 set(_depends pcl_terrain::sim nlohmann_json::nlohmann_json ZLIB::ZLIB)
 if(TARGET pcl_terrain_texton_tool)

@@ -18,6 +18,7 @@
 #include <sstream>
 
 using namespace pcl_terrain::test;
+using pcl_terrain::MapBlockPoint;
 namespace fs = std::filesystem;
 using nlohmann::json;
 
