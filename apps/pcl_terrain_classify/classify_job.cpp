@@ -17,10 +17,10 @@ FileOutcome fail(FileOutcome o, const std::string& reason) {
   return o;
 }
 
-// The pipeline of this thread, built for the job on first use and kept. A pipeline per file gave its
-// classifier fresh buffers for every frame: time_ms then counted the page faults of growing them
-// (2-3x, up to 5x the classifier's benchmark on a 124k-point scan); kept, only a thread's first file
-// grows them.
+// The pipeline of this thread, built for the job on first use and kept. A pipeline per file gave
+// its classifier fresh buffers for every frame: time_ms then counted the page faults of growing
+// them (2-3x, up to 5x the classifier's benchmark on a 124k-point scan); kept, only a thread's
+// first file grows them.
 HoughTerrainPipeline<pcl::PointXYZ>& pipelineFor(const ClassifyJob& job) {
   thread_local const ClassifyJob* owner = nullptr;
   thread_local std::unique_ptr<HoughTerrainPipeline<pcl::PointXYZ>> pipeline;
@@ -32,7 +32,8 @@ HoughTerrainPipeline<pcl::PointXYZ>& pipelineFor(const ClassifyJob& job) {
 }
 }  // namespace
 
-FileOutcome classifyFile(const std::string& path, const std::string& output_stem, const ClassifyJob& job) {
+FileOutcome classifyFile(const std::string& path, const std::string& output_stem,
+                         const ClassifyJob& job) {
   FileOutcome outcome;
   outcome.file = path;
   try {
@@ -46,9 +47,11 @@ FileOutcome classifyFile(const std::string& path, const std::string& output_stem
     outcome.result = r.classification;
     outcome.drivable_points = r.drivable.size();
     if (!job.labels_dir.empty() && outcome.result.status != Status::Error) {
-      outcome.labels_file = (std::filesystem::path(job.labels_dir) / (output_stem + ".labels.pcd")).string();
-      if (!io::savePcdAtomically(outcome.labels_file, HoughTerrainPipeline<pcl::PointXYZ>::labelCloud(*cloud, r.drivable),
-                                 error)) {
+      outcome.labels_file =
+          (std::filesystem::path(job.labels_dir) / (output_stem + ".labels.pcd")).string();
+      if (!io::savePcdAtomically(
+              outcome.labels_file,
+              HoughTerrainPipeline<pcl::PointXYZ>::labelCloud(*cloud, r.drivable), error)) {
         outcome.labels_file.clear();
         return fail(outcome, "cannot write labels: " + error);
       }
@@ -60,8 +63,10 @@ FileOutcome classifyFile(const std::string& path, const std::string& output_stem
       for (const auto i : r.drivable) on[static_cast<std::size_t>(i)] = true;
       for (std::size_t i = 0; i < cloud->size(); ++i) {
         const pcl::PointXYZ& p = (*cloud)[i];
-        if (on[i]) ground.push_back(p);
-        else if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) rest.push_back(p);
+        if (on[i])
+          ground.push_back(p);
+        else if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
+          rest.push_back(p);
       }
       const auto base = std::filesystem::path(job.split_dir) / output_stem;
       outcome.ground_file = base.string() + ".ground.pcd";

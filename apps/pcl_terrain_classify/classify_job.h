@@ -19,12 +19,14 @@ struct FileOutcome {
   std::string file;
   TerrainClassification result;  // status Error with result.error set when the file failed
   std::size_t drivable_points = 0;
-  std::string labels_file;       // written label cloud, if any
+  std::string labels_file;                  // written label cloud, if any
   std::string ground_file, nonground_file;  // written --split clouds, if any
 };
 
 /// One file; never throws: every failure becomes status Error with a reason. output_stem names the
-/// label and split files (DIR/<output_stem>.labels.pcd, .ground.pcd, .nonground.pcd), unique within the batch.
-FileOutcome classifyFile(const std::string& path, const std::string& output_stem, const ClassifyJob& job);
+/// label and split files (DIR/<output_stem>.labels.pcd, .ground.pcd, .nonground.pcd), unique within
+/// the batch.
+FileOutcome classifyFile(const std::string& path, const std::string& output_stem,
+                         const ClassifyJob& job);
 
 }  // namespace pcl_terrain::apps

@@ -1,6 +1,7 @@
 // pcl_terrain_classify: the Hough drivable-ground classifier over PCD/PLY/KITTI/NumPy files.
 // Thin by design: parse options, expand inputs, run pcl_terrain::HoughTerrainPipeline on each file
-// (in parallel if asked), print in input order. Exit 0 all good, 1 some input failed, 2 usage error.
+// (in parallel if asked), print in input order. Exit 0 all good, 1 some input failed, 2 usage
+// error.
 #include "classify_job.h"
 #include "result_format.h"
 
@@ -23,28 +24,37 @@ namespace {
 constexpr const char* kTool = "pcl_terrain_classify";
 
 int runClassify(int argc, char** argv) {
-  ToolShell shell(kTool,
-                  "Classifies the terrain in front of a robot in each point cloud as floor, ramp, plateau, canyon or\n"
-                  "obstacle, and whether it is passable, with the plane Hough transform and decision tree of\n"
-                  "Poppinga, Birk and Pathak (seed 000). Inputs are in the sensor frame (x forward, y left, z up);\n"
-                  "--roi and the plane coefficients are in the robot frame (levelled, the robot's floor at z = 0).",
-                  kClassifySchema);
+  ToolShell shell(
+      kTool,
+      "Classifies the terrain in front of a robot in each point cloud as floor, ramp, plateau, "
+      "canyon or\n"
+      "obstacle, and whether it is passable, with the plane Hough transform and decision tree of\n"
+      "Poppinga, Birk and Pathak (seed 000). Inputs are in the sensor frame (x forward, y left, z "
+      "up);\n"
+      "--roi and the plane coefficients are in the robot frame (levelled, the robot's floor at z = "
+      "0).",
+      kClassifySchema);
   CLI::App& app = shell.app();
   std::vector<std::string> inputs;
   std::string labels_dir, split_dir;
   HoughTerrainOptions terrain_options;
   HoughTerrainSettings settings;
-  app.add_option("inputs", inputs, "PCD, PLY, KITTI .bin, nuScenes .pcd.bin or NumPy .npy files, or directories "
-                                   "(searched recursively, in name order)")
+  app.add_option("inputs", inputs,
+                 "PCD, PLY, KITTI .bin, nuScenes .pcd.bin or NumPy .npy files, or directories "
+                 "(searched recursively, in name order)")
       ->required();
-  shell.addJsonFlag("one classify/1 record per input (class, passable, plane, hits, time_ms; README)");
+  shell.addJsonFlag(
+      "one classify/1 record per input (class, passable, plane, hits, time_ms; README)");
   shell.addQuietFlag();
   shell.addBatchOptions();
-  app.add_option("--labels", labels_dir,
-                 "Write DIR/<name>.labels.pcd per input: pcl::PointXYZL in the input's order and layout, label 1 on the "
-                 "drivable plane (within --inlier-distance), 0 elsewhere; repeated names get _2, _3, ...");
+  app.add_option(
+      "--labels", labels_dir,
+      "Write DIR/<name>.labels.pcd per input: pcl::PointXYZL in the input's order and layout, "
+      "label 1 on the "
+      "drivable plane (within --inlier-distance), 0 elsewhere; repeated names get _2, _3, ...");
   app.add_option("--split", split_dir,
-                 "Write DIR/<name>.ground.pcd (the points of --labels' label 1) and DIR/<name>.nonground.pcd (the "
+                 "Write DIR/<name>.ground.pcd (the points of --labels' label 1) and "
+                 "DIR/<name>.nonground.pcd (the "
                  "other finite points), as pcl_sac_segmentation_plane does");
   addHoughTerrainOptions(app, terrain_options);
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
@@ -58,7 +68,8 @@ int runClassify(int argc, char** argv) {
   job.pipeline = settings;
   job.labels_dir = labels_dir;
   job.split_dir = split_dir;
-  for (const auto& [option, dir] : {std::pair<const char*, std::string>{"--labels", labels_dir}, {"--split", split_dir}}) {
+  for (const auto& [option, dir] :
+       {std::pair<const char*, std::string>{"--labels", labels_dir}, {"--split", split_dir}}) {
     if (dir.empty()) continue;
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
@@ -71,7 +82,8 @@ int runClassify(int argc, char** argv) {
 
   const io::InputList list = io::expandInputs(inputs, {".pcd", ".ply", ".bin", ".npy"});
   shell.reportInputErrors(list);
-  const std::vector<std::string> files = io::shard(list.files, shell.shard().index, shell.shard().count);
+  const std::vector<std::string> files =
+      io::shard(list.files, shell.shard().index, shell.shard().count);
   // Output names are fixed in input order before the work is spread over threads.
   OutputNames names;
   std::vector<std::string> stems;
@@ -79,8 +91,9 @@ int runClassify(int argc, char** argv) {
 
   runBatch(shell, files.size(), [&](std::size_t i) {
     const FileOutcome outcome = classifyFile(files[i], stems[i], job);
-    return BatchLine{shell.json() ? io::toJsonLine(toJson(outcome, settings.classifier.mount)) : toLine(outcome),
-                     outcome.result.status == Status::Error};
+    return BatchLine{
+        shell.json() ? io::toJsonLine(toJson(outcome, settings.classifier.mount)) : toLine(outcome),
+        outcome.result.status == Status::Error};
   });
   return shell.exitCode();
 }

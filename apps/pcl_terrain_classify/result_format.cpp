@@ -22,15 +22,17 @@ std::string toLine(const FileOutcome& o) {
   char buf[512];
   if (r.status == Status::Error) return o.file + ": " + r.error;
   if (r.status == Status::InsufficientData) return o.file + ": " + r.error;
-  std::snprintf(buf, sizeof(buf),
-                "%s, %s, plane rho_x %.1f deg rho_y %.1f deg d %.3f m, hits floor %zu max %zu of %zu, "
-                "%zu peak bins [done, %.2f ms : %zu points]",
-                toString(r.terrain_class), r.passable ? "passable" : "not passable",
-                rad2deg(r.plane.rho_x), rad2deg(r.plane.rho_y), r.plane.d, r.floor_hits, r.max_hits,
-                r.points, r.peak_bins, r.time_ms, r.points);
+  std::snprintf(
+      buf, sizeof(buf),
+      "%s, %s, plane rho_x %.1f deg rho_y %.1f deg d %.3f m, hits floor %zu max %zu of %zu, "
+      "%zu peak bins [done, %.2f ms : %zu points]",
+      toString(r.terrain_class), r.passable ? "passable" : "not passable", rad2deg(r.plane.rho_x),
+      rad2deg(r.plane.rho_y), r.plane.d, r.floor_hits, r.max_hits, r.points, r.peak_bins, r.time_ms,
+      r.points);
   std::string line = o.file + ": " + buf;
   if (r.obstacle_by_check) {
-    std::snprintf(buf, sizeof(buf), " (obstacle check: %.0f%% of the look-ahead stands off the planes)",
+    std::snprintf(buf, sizeof(buf),
+                  " (obstacle check: %.0f%% of the look-ahead stands off the planes)",
                   100.0 * r.off_plane_share);
     line += buf;
   }

@@ -33,8 +33,10 @@ int runEval(int argc, char** argv) {
   using namespace pcl_terrain;
   using namespace pcl_terrain::apps;
   ToolShell shell(kTool,
-                  "Evaluate terrain classification on simulated datasets: seed 000 Tables 4/7/8, seed 001 Table 1,\n"
-                  "confusion matrices. Prints the Markdown tables (or, with --json, the report as one JSON object).",
+                  "Evaluate terrain classification on simulated datasets: seed 000 Tables 4/7/8, "
+                  "seed 001 Table 1,\n"
+                  "confusion matrices. Prints the Markdown tables (or, with --json, the report as "
+                  "one JSON object).",
                   "eval/1");
   CLI::App& app = shell.app();
   std::vector<std::string> manifests;
@@ -42,47 +44,64 @@ int runEval(int argc, char** argv) {
   std::vector<double> resolutions = {45, 15, 9};
   bool run = false, no_baseline = false, fit = false, extensions = false;
   std::size_t every = 1;
-  app.add_option("manifests", manifests, "manifest.jsonl files written by pcl_terrain_simulate --dataset")->required();
-  app.add_option("--results", results, "classifier JSON lines (pcl_terrain_classify --json) to evaluate");
-  app.add_flag("--run", run, "run HoughPlaneClassifier (and the RANSAC baseline) on every snapshot");
-  app.add_option("--angle-resolution", resolutions, "--run: angular resolutions [deg], comma-separated")
+  app.add_option("manifests", manifests,
+                 "manifest.jsonl files written by pcl_terrain_simulate --dataset")
+      ->required();
+  app.add_option("--results", results,
+                 "classifier JSON lines (pcl_terrain_classify --json) to evaluate");
+  app.add_flag("--run", run,
+               "run HoughPlaneClassifier (and the RANSAC baseline) on every snapshot");
+  app.add_option("--angle-resolution", resolutions,
+                 "--run: angular resolutions [deg], comma-separated")
       ->delimiter(',')
       ->allow_extra_args(false)
       ->capture_default_str();
   app.add_option("--preset", preset,
-                 "--run: paper|planetary|extended|auto (auto: planetary for regolith/rocks/crater_rim, else paper; "
+                 "--run: paper|planetary|extended|auto (auto: planetary for "
+                 "regolith/rocks/crater_rim, else paper; "
                  "extended: paper plus the obstacle check and ramps from the refined plane)")
-      ->check(CLI::IsMember({"paper", "planetary", "extended", "auto"}))->capture_default_str();
+      ->check(CLI::IsMember({"paper", "planetary", "extended", "auto"}))
+      ->capture_default_str();
   app.add_flag("--extensions", extensions,
-               "--run: add the departures from the seed (obstacle check, ramps from the refined plane) to any preset");
+               "--run: add the departures from the seed (obstacle check, ramps from the refined "
+               "plane) to any preset");
   HoughVariant variant;
   addDepartureOptions(app, variant.departures, "--run: ");
   app.add_flag("--no-baseline", no_baseline, "--run: skip the RANSAC-plane baseline");
-  app.add_flag("--fit", fit, "--run: search t_m, t_h, t_n, t_p at the finest resolution on a train split (even hash), report the test split");
+  app.add_flag("--fit", fit,
+               "--run: search t_m, t_h, t_n, t_p at the finest resolution on a train split (even "
+               "hash), report the test split");
   app.add_option("--split", split,
-                 "evaluate only this half of the snapshots (the --fit halves, by file hash): all, train or test; "
+                 "evaluate only this half of the snapshots (the --fit halves, by file hash): all, "
+                 "train or test; "
                  "report the test half for settings chosen on the train half")
-      ->check(CLI::IsMember({"all", "train", "test"}))->capture_default_str();
-  app.add_option("--every", every, "evaluate every k-th snapshot only (quick runs)")->capture_default_str();
-  shell.addJsonFlag("the whole report (every table) as one eval/1 record instead of the Markdown tables");
+      ->check(CLI::IsMember({"all", "train", "test"}))
+      ->capture_default_str();
+  app.add_option("--every", every, "evaluate every k-th snapshot only (quick runs)")
+      ->capture_default_str();
+  shell.addJsonFlag(
+      "the whole report (every table) as one eval/1 record instead of the Markdown tables");
   shell.addQuietFlag();
   app.add_option("--json-file", json_path, "also write the report as JSON to this file");
   app.add_option("--csv", csv_path, "write one row per snapshot and method to this file");
   app.add_option("--markdown", md_path, "write the Markdown tables to this file instead of stdout");
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
-  if (run == !results.empty()) return shell.usageError("give exactly one of --run or --results FILE");
+  if (run == !results.empty())
+    return shell.usageError("give exactly one of --run or --results FILE");
   variant.extensions = extensions;
   if (every == 0 || resolutions.empty())
     return shell.usageError("--every must be >= 1 and --angle-resolution non-empty");
   for (double r : resolutions)
-    if (!(r > 0 && r < 90)) return shell.usageError("angle resolution " + std::to_string(r) + " deg outside (0, 90)");
+    if (!(r > 0 && r < 90))
+      return shell.usageError("angle resolution " + std::to_string(r) + " deg outside (0, 90)");
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   std::vector<InputError> errors;
   std::vector<Record> records;
   for (const auto& m : manifests) {
     auto part = readManifest(m, errors);
     for (std::size_t i = 0; i < part.size(); i += every)
-      if (split == "all" || inTrainSplit(part[i].truth.file) == (split == "train")) records.push_back(std::move(part[i]));
+      if (split == "all" || inTrainSplit(part[i].truth.file) == (split == "train"))
+        records.push_back(std::move(part[i]));
   }
   ReportSpec spec;
   nlohmann::json fit_result;
@@ -95,7 +114,10 @@ int runEval(int argc, char** argv) {
     // The seed decides drivability at its coarsest setting (45 deg) and classes at its finest.
     spec.drive_method = resolutionName(*std::max_element(resolutions.begin(), resolutions.end()));
     spec.fine_method = resolutionName(*std::min_element(resolutions.begin(), resolutions.end()));
-    if (!no_baseline) { spec.baseline = "ransac"; spec.methods.push_back("ransac"); }
+    if (!no_baseline) {
+      spec.baseline = "ransac";
+      spec.methods.push_back("ransac");
+    }
     const auto progress = shell.progress(records.size());
     const RansacRule rule;
     ThresholdFit fitter;
@@ -110,9 +132,11 @@ int runEval(int argc, char** argv) {
         errors.push_back({r.truth.path, "cannot load the snapshot: " + error});
         continue;
       }
-      const bool planetary = r.truth.scene == "regolith" || r.truth.scene == "rocks" || r.truth.scene == "crater_rim";
+      const bool planetary =
+          r.truth.scene == "regolith" || r.truth.scene == "rocks" || r.truth.scene == "crater_rim";
       const std::string p = preset == "auto" ? (planetary ? "planetary" : "paper") : preset;
-      for (double res : resolutions) r.predictions[resolutionName(res)] = runHough(cloud, r.truth, p, res, variant);
+      for (double res : resolutions)
+        r.predictions[resolutionName(res)] = runHough(cloud, r.truth, p, res, variant);
       if (!no_baseline) r.predictions["ransac"] = runRansac(cloud, r.truth, rule);
       if (fit) fitter.add(cloud, r.truth, p, finest, variant, inTrainSplit(r.truth.file));
     }
@@ -124,7 +148,8 @@ int runEval(int argc, char** argv) {
   // Every file through a temporary and a rename: an interrupted run never leaves half a report.
   const auto write = [&](const std::string& path, const std::string& text) {
     std::string error;
-    if (!io::writeTextAtomically(path, text, error)) errors.push_back({path, "cannot write (" + error + ")"});
+    if (!io::writeTextAtomically(path, text, error))
+      errors.push_back({path, "cannot write (" + error + ")"});
   };
   const std::string md = toMarkdown(report);
   if (!md_path.empty()) write(md_path, md);
@@ -136,7 +161,8 @@ int runEval(int argc, char** argv) {
   } else if (md_path.empty()) {
     std::cout << md;
   }
-  if (!json_path.empty()) write(json_path, report.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  if (!json_path.empty())
+    write(json_path, report.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   if (!csv_path.empty()) write(csv_path, toCsv(records, spec));
   for (const auto& e : errors) shell.reportFailure(e.file, e.reason);
   return shell.exitCode();

@@ -57,7 +57,8 @@ std::vector<Record> readManifest(const std::string& path, std::vector<InputError
   return out;
 }
 
-void readClassifierResults(const std::string& path, std::vector<Record>& records, std::vector<InputError>& errors) {
+void readClassifierResults(const std::string& path, std::vector<Record>& records,
+                           std::vector<InputError>& errors) {
   std::string text, error;
   if (!io::readTextFile(path, text, error)) {
     errors.push_back({path, "cannot read classifier results: " + error});
@@ -76,13 +77,20 @@ void readClassifierResults(const std::string& path, std::vector<Record>& records
       const std::string& file = given.file;
       std::size_t index = records.size();
       const auto it = by_path.find(fs::weakly_canonical(file).string());
-      if (it != by_path.end()) index = it->second;
+      if (it != by_path.end())
+        index = it->second;
       else
-        for (std::size_t i = 0; i < records.size(); ++i) {  // written from another directory: match the tail
+        for (std::size_t i = 0; i < records.size();
+             ++i) {  // written from another directory: match the tail
           const std::string& rel = records[i].truth.file;
-          if (file.size() >= rel.size() && file.compare(file.size() - rel.size(), rel.size(), rel) == 0) { index = i; break; }
+          if (file.size() >= rel.size() &&
+              file.compare(file.size() - rel.size(), rel.size(), rel) == 0) {
+            index = i;
+            break;
+          }
         }
-      if (index == records.size()) throw std::runtime_error("'" + file + "' is not in the manifest");
+      if (index == records.size())
+        throw std::runtime_error("'" + file + "' is not in the manifest");
       Prediction p;
       p.status = toString(given.status);
       if (given.terrain_class) p.terrain_class = *given.terrain_class;

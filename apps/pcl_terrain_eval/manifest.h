@@ -11,10 +11,10 @@ namespace pcl_terrain::apps {
 
 /// One snapshot's truth, as the manifest line gives it.
 struct Truth {
-  std::string path;        // resolved against the manifest's directory
-  std::string file;        // as written in the manifest
+  std::string path;  // resolved against the manifest's directory
+  std::string file;  // as written in the manifest
   std::string dataset, scene, tag, sensor;
-  bool valid = false;      // the simulator saw enough to label it
+  bool valid = false;  // the simulator saw enough to label it
   TerrainClass terrain_class = TerrainClass::Obstacle;
   bool passable = false;
   double sensor_height = 0.5;   // [m]
@@ -57,6 +57,7 @@ std::vector<Record> readManifest(const std::string& path, std::vector<InputError
 /// Reads `pcl_terrain_classify --json` lines into records[*].predictions["given"], matching by file
 /// path (as given, or by the manifest's relative path as a suffix); errors name bad lines and
 /// snapshots without a result.
-void readClassifierResults(const std::string& path, std::vector<Record>& records, std::vector<InputError>& errors);
+void readClassifierResults(const std::string& path, std::vector<Record>& records,
+                           std::vector<InputError>& errors);
 
 }  // namespace pcl_terrain::apps

@@ -19,8 +19,8 @@ bool HoughVariant::departs(const std::string& preset) const {
   return extensions || preset == "extended" || departures.any();
 }
 
-HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset, double resolution_deg,
-                                             const HoughVariant& variant) {
+HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset,
+                                             double resolution_deg, const HoughVariant& variant) {
   HoughClassifierParameters params = HoughClassifierParameters::preset(preset);
   if (variant.extensions) {
     const HoughClassifierParameters extended = HoughClassifierParameters::preset("extended");
@@ -47,13 +47,16 @@ SensorMount truthMount(const Truth& truth) {
   return mount;
 }
 
-CloudFrame truthFrame(const Truth& truth) { return truth.robot_frame ? CloudFrame::Robot : CloudFrame::Sensor; }
+CloudFrame truthFrame(const Truth& truth) {
+  return truth.robot_frame ? CloudFrame::Robot : CloudFrame::Sensor;
+}
 
 Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
                     const std::string& preset, double resolution_deg, const HoughVariant& variant) {
   Prediction p;
   try {
-    HoughPlaneClassifier<pcl::PointXYZ> classifier(houghParametersFor(truth, preset, resolution_deg, variant));
+    HoughPlaneClassifier<pcl::PointXYZ> classifier(
+        houghParametersFor(truth, preset, resolution_deg, variant));
     classifier.setInputFrame(truthFrame(truth));
     classifier.setInputCloud(cloud);
     TerrainClassification result;
@@ -79,10 +82,13 @@ Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const
   return p;
 }
 
-Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth, const RansacRule& rule) {
+Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
+                     const RansacRule& rule) {
   Prediction p;
-  // Finite points in the robot frame, the floor at z = 0 (the manifest says how the sensor was mounted).
-  const Eigen::Affine3f robot_from_input(truthMount(truth).robotFromInput(truthFrame(truth)).matrix().cast<float>());
+  // Finite points in the robot frame, the floor at z = 0 (the manifest says how the sensor was
+  // mounted).
+  const Eigen::Affine3f robot_from_input(
+      truthMount(truth).robotFromInput(truthFrame(truth)).matrix().cast<float>());
   auto pts = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   pts->reserve(cloud->size());
   for (const auto& q : *cloud)
@@ -106,14 +112,21 @@ Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, cons
   pcl::PointIndices inliers;
   pcl::ModelCoefficients coeff;
   seg.segment(inliers, coeff);
-  p.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  p.time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   p.status = "ok";
   p.terrain_class = TerrainClass::Obstacle;
   p.passable = false;
   if (coeff.values.size() != 4) return p;  // no plane at all: obstacle
   double a = coeff.values[0], b = coeff.values[1], c = coeff.values[2], d = coeff.values[3];
-  if (c < 0) { a = -a; b = -b; c = -c; d = -d; }
-  const double share = static_cast<double>(inliers.indices.size()) / static_cast<double>(pts->size());
+  if (c < 0) {
+    a = -a;
+    b = -b;
+    c = -c;
+    d = -d;
+  }
+  const double share =
+      static_cast<double>(inliers.indices.size()) / static_cast<double>(pts->size());
   const double incline = rad2deg(std::acos(std::min(1.0, c / std::sqrt(a * a + b * b + c * c))));
   if (share < rule.min_share || incline > rule.max_plane_incline_deg) return p;
   if (incline >= rule.ramp_incline_deg) {

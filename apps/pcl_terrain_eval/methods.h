@@ -1,5 +1,6 @@
 #pragma once
-// The methods compared on each snapshot: the Hough classifier (seed 000) and a RANSAC-plane baseline.
+// The methods compared on each snapshot: the Hough classifier (seed 000) and a RANSAC-plane
+// baseline.
 #include "manifest.h"
 
 #include <pcl_terrain/apps/classifier_options.h>
@@ -24,8 +25,8 @@ struct HoughVariant {
 /// The classifier settings for one snapshot: the preset ("paper", "planetary", "extended"), the
 /// angular resolution [deg], the variant's departures and the snapshot's sensor mount (no attitude
 /// when the cloud is already in the levelled robot frame).
-HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset, double resolution_deg,
-                                             const HoughVariant& variant);
+HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset,
+                                             double resolution_deg, const HoughVariant& variant);
 
 /// The snapshot's sensor mount (height, pitch and roll from the manifest).
 SensorMount truthMount(const Truth& truth);
@@ -38,17 +39,18 @@ Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const
 
 /// Thresholds of the RANSAC baseline: what a PCL user would write instead.
 struct RansacRule {
-  double distance = 0.05;       // inlier band [m]
-  int iterations = 1000;        // RANSAC iterations
-  double min_share = 0.5;       // the largest plane must hold this share of the points, else obstacle
-  double ramp_incline_deg = 5;  // steeper: ramp
-  double floor_tolerance = 0.05;  // |plane height - ground| for floor [m]
-  double max_step = 0.2;        // passable plateau/canyon [m]
-  double max_incline_deg = 35;  // passable ramp [deg]
+  double distance = 0.05;  // inlier band [m]
+  int iterations = 1000;   // RANSAC iterations
+  double min_share = 0.5;  // the largest plane must hold this share of the points, else obstacle
+  double ramp_incline_deg = 5;        // steeper: ramp
+  double floor_tolerance = 0.05;      // |plane height - ground| for floor [m]
+  double max_step = 0.2;              // passable plateau/canyon [m]
+  double max_incline_deg = 35;        // passable ramp [deg]
   double max_plane_incline_deg = 45;  // a steeper largest plane is a wall: obstacle
 };
 
 /// pcl::SACSegmentation plane: the largest plane's inlier share, incline and height decide.
-Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth, const RansacRule& rule);
+Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
+                     const RansacRule& rule);
 
 }  // namespace pcl_terrain::apps

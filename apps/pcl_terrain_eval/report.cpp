@@ -25,7 +25,10 @@ json stats(const std::vector<const Record*>& rs, const std::string& method) {
   std::vector<double> times, points;
   for (const Record* r : rs) {
     const auto it = r->predictions.find(method);
-    if (!r->truth.valid || it == r->predictions.end() || !it->second.ok()) { ++excluded; continue; }
+    if (!r->truth.valid || it == r->predictions.end() || !it->second.ok()) {
+      ++excluded;
+      continue;
+    }
     const Prediction& p = it->second;
     ++n;
     success += p.passable == r->truth.passable;
@@ -37,19 +40,25 @@ json stats(const std::vector<const Record*>& rs, const std::string& method) {
     points.push_back(static_cast<double>(p.points));
   }
   const double d = n ? static_cast<double>(n) : 1.0;
-  return {{"snapshots", rs.size()}, {"evaluated", n}, {"excluded", excluded}, {"success", success / d},
-          {"false_negative", fn / d}, {"false_positive", fp / d}, {"class_rate", cls / d},
-          {"mean_ms", ms / d}, {"median_ms", median(times)}, {"median_points", median(points)}};
+  return {{"snapshots", rs.size()},     {"evaluated", n},
+          {"excluded", excluded},       {"success", success / d},
+          {"false_negative", fn / d},   {"false_positive", fp / d},
+          {"class_rate", cls / d},      {"mean_ms", ms / d},
+          {"median_ms", median(times)}, {"median_points", median(points)}};
 }
 
 template <typename Key>
-std::vector<std::pair<std::string, std::vector<const Record*>>> groupBy(const std::vector<Record>& records, Key key) {
+std::vector<std::pair<std::string, std::vector<const Record*>>> groupBy(
+    const std::vector<Record>& records, Key key) {
   std::vector<std::pair<std::string, std::vector<const Record*>>> groups;
   for (const auto& r : records) {
     const std::string k = key(r);
-    auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == k; });
-    if (it == groups.end()) groups.push_back({k, {&r}});
-    else it->second.push_back(&r);
+    auto it =
+        std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == k; });
+    if (it == groups.end())
+      groups.push_back({k, {&r}});
+    else
+      it->second.push_back(&r);
   }
   return groups;
 }
@@ -61,15 +70,20 @@ std::string majorityLabel(const std::vector<const Record*>& rs) {
   std::string best = "none";
   int n = 0;
   for (const auto& [k, v] : votes)
-    if (v > n) { best = k; n = v; }
+    if (v > n) {
+      best = k;
+      n = v;
+    }
   return best;
 }
 
-bool isPlanetary(const std::string& scene) { return scene == "regolith" || scene == "rocks" || scene == "crater_rim"; }
+bool isPlanetary(const std::string& scene) {
+  return scene == "regolith" || scene == "rocks" || scene == "crater_rim";
+}
 
 json confusion(const std::vector<Record>& records, const std::string& method) {
-  const TerrainClass order[] = {TerrainClass::Floor, TerrainClass::Ramp, TerrainClass::Plateau, TerrainClass::Canyon,
-                                TerrainClass::Obstacle};
+  const TerrainClass order[] = {TerrainClass::Floor, TerrainClass::Ramp, TerrainClass::Plateau,
+                                TerrainClass::Canyon, TerrainClass::Obstacle};
   json rows = json::array();
   for (TerrainClass t : order) {
     json row = {{"truth", toString(t)}};
@@ -77,8 +91,10 @@ json confusion(const std::vector<Record>& records, const std::string& method) {
     for (const auto& r : records) {
       if (!r.truth.valid || r.truth.terrain_class != t) continue;
       const auto it = r.predictions.find(method);
-      if (it == r.predictions.end() || !it->second.ok()) counts["excluded"]++;
-      else counts[toString(it->second.terrain_class)]++;
+      if (it == r.predictions.end() || !it->second.ok())
+        counts["excluded"]++;
+      else
+        counts[toString(it->second.terrain_class)]++;
     }
     for (TerrainClass p : order) row[toString(p)] = counts[toString(p)];
     row["excluded"] = counts["excluded"];
@@ -117,7 +133,8 @@ json buildReport(const std::vector<Record>& records, const ReportSpec& spec) {
     rep["table4"].push_back(row);
   }
   // Tables 7/8: per scene tag, class rate per method, grouped by sensor.
-  for (const auto& [sensor, rs_sensor] : groupBy(records, [](const Record& r) { return r.truth.sensor; })) {
+  for (const auto& [sensor, rs_sensor] :
+       groupBy(records, [](const Record& r) { return r.truth.sensor; })) {
     std::vector<Record> subset;
     for (const Record* r : rs_sensor) subset.push_back(*r);
     json table = {{"sensor", sensor}};
@@ -135,8 +152,10 @@ json buildReport(const std::vector<Record>& records, const ReportSpec& spec) {
   std::vector<Record> planetary;
   for (const auto& r : records)
     if (isPlanetary(r.truth.scene)) planetary.push_back(r);
-  const std::map<std::string, std::string> terrain = {{"regolith", "A"}, {"rocks", "B"}, {"crater_rim", "C"}};
-  for (const auto& [scene, rs] : groupBy(planetary, [](const Record& r) { return r.truth.scene; })) {
+  const std::map<std::string, std::string> terrain = {
+      {"regolith", "A"}, {"rocks", "B"}, {"crater_rim", "C"}};
+  for (const auto& [scene, rs] :
+       groupBy(planetary, [](const Record& r) { return r.truth.scene; })) {
     json row = {{"terrain", terrain.at(scene)}, {"scene", scene}, {"label", majorityLabel(rs)}};
     row[spec.fine_method] = stats(rs, spec.fine_method);
     if (!spec.baseline.empty()) row[spec.baseline] = stats(rs, spec.baseline);
@@ -150,25 +169,28 @@ json buildReport(const std::vector<Record>& records, const ReportSpec& spec) {
 std::string toMarkdown(const json& rep) {
   std::ostringstream o;
   const auto methods = rep["methods"].get<std::vector<std::string>>();
-  o << "## Overall\n\n| method | evaluated | excluded | drivability success | 5-class accuracy | mean ms |\n|---|---|---|---|---|---|\n";
+  o << "## Overall\n\n| method | evaluated | excluded | drivability success | 5-class accuracy | "
+       "mean ms |\n|---|---|---|---|---|---|\n";
   for (const auto& m : methods) {
     const auto& s = rep["overall"][m];
-    o << "| " << m << " | " << s["evaluated"] << " | " << s["excluded"] << " | " << pct(s["success"]) << " | "
-      << pct(s["class_rate"]) << " | " << num(s["mean_ms"], "%.2f") << " |\n";
+    o << "| " << m << " | " << s["evaluated"] << " | " << s["excluded"] << " | "
+      << pct(s["success"]) << " | " << pct(s["class_rate"]) << " | " << num(s["mean_ms"], "%.2f")
+      << " |\n";
   }
   if (rep.contains("table4")) {
     const std::string dm = rep["drive_method"];
     std::vector<std::string> drive = {dm};
     for (const auto& [k, v] : rep["table4"][0].items())
       if (k != "dataset" && k != "sensor" && k != dm) drive.push_back(k);
-    o << "\n## Table 4 (seed 000): drivability per dataset\n\n| dataset | sensor | snapshots | excluded |";
+    o << "\n## Table 4 (seed 000): drivability per dataset\n\n| dataset | sensor | snapshots | "
+         "excluded |";
     for (const auto& m : drive) o << " " << m << " success | FN | FP | ms |";
     o << "\n|---|---|---|---|";
     for (std::size_t i = 0; i < drive.size(); ++i) o << "---|---|---|---|";
     o << "\n";
     for (const auto& row : rep["table4"]) {
-      o << "| " << row["dataset"].get<std::string>() << " | " << row["sensor"].get<std::string>() << " | "
-        << row[dm]["snapshots"] << " | " << row[dm]["excluded"] << " |";
+      o << "| " << row["dataset"].get<std::string>() << " | " << row["sensor"].get<std::string>()
+        << " | " << row[dm]["snapshots"] << " | " << row[dm]["excluded"] << " |";
       for (const auto& m : drive)
         o << " " << pct(row[m]["success"]) << " | " << pct(row[m]["false_negative"]) << " | "
           << pct(row[m]["false_positive"]) << " | " << num(row[m]["mean_ms"], "%.2f") << " |";
@@ -178,21 +200,27 @@ std::string toMarkdown(const json& rep) {
   if (rep.contains("tables78")) {
     for (const auto& t : rep["tables78"]) {
       const std::string sensor = t["sensor"];
-      const std::string title = sensor == "stereo_stoc" ? "Table 7 (seed 000, stereo)" : sensor == "sr3000" ? "Table 8 (seed 000, ToF)" : "Per scene";
-      o << "\n## " << title << ": class rate per scene, sensor " << sensor << "\n\n| scene | label | n |";
+      const std::string title = sensor == "stereo_stoc" ? "Table 7 (seed 000, stereo)"
+                                : sensor == "sr3000"    ? "Table 8 (seed 000, ToF)"
+                                                        : "Per scene";
+      o << "\n## " << title << ": class rate per scene, sensor " << sensor
+        << "\n\n| scene | label | n |";
       for (const auto& m : methods) o << " " << m << " rate | ms |";
       o << "\n|---|---|---|";
       for (std::size_t i = 0; i < methods.size(); ++i) o << "---|---|";
       o << "\n";
       for (const auto& row : t["rows"]) {
-        o << "| " << row["tag"].get<std::string>() << " | " << row["label"].get<std::string>() << " | "
-          << row[methods[0]]["evaluated"] << " |";
-        for (const auto& m : methods) o << " " << num(row[m]["class_rate"], "%.2f") << " | " << num(row[m]["mean_ms"], "%.1f") << " |";
+        o << "| " << row["tag"].get<std::string>() << " | " << row["label"].get<std::string>()
+          << " | " << row[methods[0]]["evaluated"] << " |";
+        for (const auto& m : methods)
+          o << " " << num(row[m]["class_rate"], "%.2f") << " | " << num(row[m]["mean_ms"], "%.1f")
+            << " |";
         o << "\n";
       }
       o << "| average | | " << t["average"][methods[0]]["evaluated"] << " |";
       for (const auto& m : methods)
-        o << " " << num(t["average"][m]["class_rate"], "%.2f") << " | " << num(t["average"][m]["mean_ms"], "%.1f") << " |";
+        o << " " << num(t["average"][m]["class_rate"], "%.2f") << " | "
+          << num(t["average"][m]["mean_ms"], "%.1f") << " |";
       o << "\n";
     }
   }
@@ -205,55 +233,68 @@ std::string toMarkdown(const json& rep) {
     o << "\n|---|---|---|---|---|---|---|---|" << (base ? "---|---|" : "") << "\n";
     for (const auto& row : rep["table1"]) {
       const auto& s = row[fm];
-      o << "| " << row["terrain"].get<std::string>() << " | " << row["scene"].get<std::string>() << " | "
-        << row["label"].get<std::string>() << " | " << s["evaluated"] << " | " << num(json(100 * s["success"].get<double>()), "%.0f")
-        << " | " << num(json(100 * s["class_rate"].get<double>()), "%.0f") << " | " << num(s["median_ms"], "%.3f") << " | "
-        << num(s["median_points"], "%.0f") << " |";
+      o << "| " << row["terrain"].get<std::string>() << " | " << row["scene"].get<std::string>()
+        << " | " << row["label"].get<std::string>() << " | " << s["evaluated"] << " | "
+        << num(json(100 * s["success"].get<double>()), "%.0f") << " | "
+        << num(json(100 * s["class_rate"].get<double>()), "%.0f") << " | "
+        << num(s["median_ms"], "%.3f") << " | " << num(s["median_points"], "%.0f") << " |";
       if (base)
-        o << " " << num(json(100 * row["ransac"]["success"].get<double>()), "%.0f") << " | " << num(row["ransac"]["median_ms"], "%.3f") << " |";
+        o << " " << num(json(100 * row["ransac"]["success"].get<double>()), "%.0f") << " | "
+          << num(row["ransac"]["median_ms"], "%.3f") << " |";
       o << "\n";
     }
   }
   if (rep.contains("fit")) {
     const auto& f = rep["fit"];
-    o << "\n## --fit: thresholds searched on the train split (" << f["combinations"] << " combinations, "
-      << num(f["resolution_deg"], "%g") << " deg"
+    o << "\n## --fit: thresholds searched on the train split (" << f["combinations"]
+      << " combinations, " << num(f["resolution_deg"], "%g") << " deg"
       << (f.value("extensions", false) ? ", with the run's departures from the seed" : "")
-      << ")\n\n| thresholds | t_m | t_h | t_n | t_p | obstacle check share | train 5-class | train drivability | test 5-class | test drivability | test n |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+      << ")\n\n| thresholds | t_m | t_h | t_n | t_p | obstacle check share | train 5-class | train "
+         "drivability | test 5-class | test drivability | test n "
+         "|\n|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const char* k : {"paper", "extended", "fitted"}) {
       if (!f.contains(k)) continue;
       const auto& c = f[k];
       // With departures the "paper" row is the paper's thresholds with them, but without the check.
-      const std::string name = std::string(k) == "paper" && f.value("extensions", false) ? "paper thresholds, no check" : k;
-      o << "| " << name << " | " << num(c["t_m"], "%.3f") << " | " << num(c["t_h"], "%.3f") << " | " << c["t_n"] << " | "
-        << num(c["t_p"], "%.3f") << " | " << (c["obstacle_share"].is_null() ? std::string("off") : num(c["obstacle_share"], "%.2f"))
-        << " | " << pct(c["train_class_accuracy"]) << " | " << pct(c["train_drivability"]) << " | " << pct(c["test_class_accuracy"]) << " | "
-        << pct(c["test_drivability"]) << " | " << c["test_snapshots"] << " |\n";
+      const std::string name = std::string(k) == "paper" && f.value("extensions", false)
+                                   ? "paper thresholds, no check"
+                                   : k;
+      o << "| " << name << " | " << num(c["t_m"], "%.3f") << " | " << num(c["t_h"], "%.3f") << " | "
+        << c["t_n"] << " | " << num(c["t_p"], "%.3f") << " | "
+        << (c["obstacle_share"].is_null() ? std::string("off") : num(c["obstacle_share"], "%.2f"))
+        << " | " << pct(c["train_class_accuracy"]) << " | " << pct(c["train_drivability"]) << " | "
+        << pct(c["test_class_accuracy"]) << " | " << pct(c["test_drivability"]) << " | "
+        << c["test_snapshots"] << " |\n";
     }
   }
   for (const auto& c : rep["confusion"]) {
     o << "\n## Confusion matrix, " << c["method"].get<std::string>()
-      << " (rows: truth, columns: predicted)\n\n| truth | floor | ramp | plateau | canyon | obstacle | excluded |\n|---|---|---|---|---|---|---|\n";
+      << " (rows: truth, columns: predicted)\n\n| truth | floor | ramp | plateau | canyon | "
+         "obstacle | excluded |\n|---|---|---|---|---|---|---|\n";
     for (const auto& row : c["rows"])
-      o << "| " << row["truth"].get<std::string>() << " | " << row["floor"] << " | " << row["ramp"] << " | " << row["plateau"]
-        << " | " << row["canyon"] << " | " << row["obstacle"] << " | " << row["excluded"] << " |\n";
+      o << "| " << row["truth"].get<std::string>() << " | " << row["floor"] << " | " << row["ramp"]
+        << " | " << row["plateau"] << " | " << row["canyon"] << " | " << row["obstacle"] << " | "
+        << row["excluded"] << " |\n";
   }
   return o.str();
 }
 
 std::string toCsv(const std::vector<Record>& records, const ReportSpec& spec) {
   std::ostringstream o;
-  o << "file,dataset,scene,tag,sensor,truth_valid,truth_class,truth_passable,method,status,class,passable,time_ms,points,"
+  o << "file,dataset,scene,tag,sensor,truth_valid,truth_class,truth_passable,method,status,class,"
+       "passable,time_ms,points,"
        "floor_share,max_share,peak_bins,inclination_deg,step_m,off_plane_share,by_check\n";
   for (const auto& r : records)
     for (const auto& m : spec.methods) {
       const auto it = r.predictions.find(m);
       const Prediction p = it == r.predictions.end() ? Prediction{} : it->second;
-      o << r.truth.file << "," << r.truth.dataset << "," << r.truth.scene << ",\"" << r.truth.tag << "\"," << r.truth.sensor
-        << "," << r.truth.valid << "," << toString(r.truth.terrain_class) << "," << r.truth.passable << "," << m << ","
-        << p.status << "," << (p.ok() ? toString(p.terrain_class) : "") << "," << p.passable << "," << p.time_ms << ","
+      o << r.truth.file << "," << r.truth.dataset << "," << r.truth.scene << ",\"" << r.truth.tag
+        << "\"," << r.truth.sensor << "," << r.truth.valid << "," << toString(r.truth.terrain_class)
+        << "," << r.truth.passable << "," << m << "," << p.status << ","
+        << (p.ok() ? toString(p.terrain_class) : "") << "," << p.passable << "," << p.time_ms << ","
         << p.points << "," << p.floor_share << "," << p.max_share << "," << p.peak_bins << ","
-        << p.inclination_deg << "," << p.step_m << "," << p.off_plane_share << "," << p.by_check << "\n";
+        << p.inclination_deg << "," << p.step_m << "," << p.off_plane_share << "," << p.by_check
+        << "\n";
     }
   return o.str();
 }

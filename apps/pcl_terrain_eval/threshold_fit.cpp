@@ -25,13 +25,14 @@ ThresholdFit::ThresholdFit() {
   for (double t_m : {0.5, 0.6, 2.0 / 3.0, 0.75, 0.85})
     for (double t_h : {0.15, 0.25, 1.0 / 3.0, 0.4, 0.5})
       for (int t_n : {3, 5, 6, 7, 10, 15})
-        for (double t_p : {0.1, 0.125, 0.2, 0.3})
-          combos_.push_back({t_m, t_h, t_n, t_p, scores});
-  combos_.push_back({0.667, 0.15, 6, 0.125, scores});  // planetary (seed 001), not on the grid exactly
+        for (double t_p : {0.1, 0.125, 0.2, 0.3}) combos_.push_back({t_m, t_h, t_n, t_p, scores});
+  combos_.push_back(
+      {0.667, 0.15, 6, 0.125, scores});  // planetary (seed 001), not on the grid exactly
 }
 
 void ThresholdFit::add(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
-                       const std::string& preset, double resolution_deg, const HoughVariant& variant, bool train) {
+                       const std::string& preset, double resolution_deg,
+                       const HoughVariant& variant, bool train) {
   if (!truth.valid) return;
   resolution_deg_ = resolution_deg;
   extensions_ = variant.departs(preset);
@@ -44,7 +45,8 @@ void ThresholdFit::add(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, co
   classifier.setInputFrame(truthFrame(truth));
   classifier.setInputCloud(cloud);
   TerrainClassification first;
-  if (!classifier.classify(first) || !first.space) return;  // insufficient data: excluded as in the tables
+  if (!classifier.classify(first) || !first.space)
+    return;  // insufficient data: excluded as in the tables
   LevelledPoints pts;
   classifier.levelPoints(pts);
   const std::size_t split = train ? 0 : 1;
@@ -65,12 +67,15 @@ void ThresholdFit::add(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, co
 }
 
 nlohmann::json ThresholdFit::result() const {
-  auto rate = [](std::size_t a, std::size_t n) { return n ? static_cast<double>(a) / static_cast<double>(n) : 0.0; };
+  auto rate = [](std::size_t a, std::size_t n) {
+    return n ? static_cast<double>(a) / static_cast<double>(n) : 0.0;
+  };
   const Combo* best = nullptr;
   std::size_t best_k = 0;
   const Combo* paper = nullptr;
   for (const auto& c : combos_) {
-    if (std::abs(c.t_m - 2.0 / 3.0) < 1e-9 && std::abs(c.t_h - 1.0 / 3.0) < 1e-9 && c.t_n == 7 && std::abs(c.t_p - 0.2) < 1e-9)
+    if (std::abs(c.t_m - 2.0 / 3.0) < 1e-9 && std::abs(c.t_h - 1.0 / 3.0) < 1e-9 && c.t_n == 7 &&
+        std::abs(c.t_p - 0.2) < 1e-9)
       paper = &c;
     for (std::size_t k = 0; k < c.by_share.size(); ++k) {
       const Score& s = c.by_share[k];
@@ -83,13 +88,20 @@ nlohmann::json ThresholdFit::result() const {
   }
   auto describe = [&](const Combo& c, std::size_t k) {
     const Score& s = c.by_share[k];
-    return nlohmann::json{{"t_m", c.t_m}, {"t_h", c.t_h}, {"t_n", c.t_n}, {"t_p", c.t_p},
+    return nlohmann::json{{"t_m", c.t_m},
+                          {"t_h", c.t_h},
+                          {"t_n", c.t_n},
+                          {"t_p", c.t_p},
                           {"obstacle_share", k ? nlohmann::json(kShares[k - 1]) : nlohmann::json()},
-                          {"train_snapshots", s.n[0]}, {"test_snapshots", s.n[1]},
-                          {"train_class_accuracy", rate(s.cls[0], s.n[0])}, {"test_class_accuracy", rate(s.cls[1], s.n[1])},
-                          {"train_drivability", rate(s.drive[0], s.n[0])}, {"test_drivability", rate(s.drive[1], s.n[1])}};
+                          {"train_snapshots", s.n[0]},
+                          {"test_snapshots", s.n[1]},
+                          {"train_class_accuracy", rate(s.cls[0], s.n[0])},
+                          {"test_class_accuracy", rate(s.cls[1], s.n[1])},
+                          {"train_drivability", rate(s.drive[0], s.n[0])},
+                          {"test_drivability", rate(s.drive[1], s.n[1])}};
   };
-  nlohmann::json j = {{"resolution_deg", resolution_deg_}, {"extensions", extensions_},
+  nlohmann::json j = {{"resolution_deg", resolution_deg_},
+                      {"extensions", extensions_},
                       {"combinations", combos_.size() * (kShares.size() + 1)}};
   if (best) j["fitted"] = describe(*best, best_k);
   if (paper) {

@@ -1,8 +1,8 @@
 #pragma once
 // --fit: the seed's future work. Searches t_m, t_h, t_n, t_p and the obstacle check's share on a
-// training split and reports the test-split accuracy next to the paper's constants. Streams: one vote
-// per snapshot, then Algorithm 3 re-decided on the same accumulator for every threshold combination
-// (and the check's verdict for every share), so nothing is kept in memory.
+// training split and reports the test-split accuracy next to the paper's constants. Streams: one
+// vote per snapshot, then Algorithm 3 re-decided on the same accumulator for every threshold
+// combination (and the check's verdict for every share), so nothing is kept in memory.
 #include "manifest.h"
 #include "methods.h"
 
@@ -24,10 +24,12 @@ class ThresholdFit {
   ThresholdFit();
   /// Votes the snapshot at resolution_deg and scores every combination; train decides the split.
   /// variant: the run's departures from the seed (the obstacle check's share is searched here).
-  void add(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth, const std::string& preset,
-           double resolution_deg, const HoughVariant& variant, bool train);
+  void add(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
+           const std::string& preset, double resolution_deg, const HoughVariant& variant,
+           bool train);
   /// Best combination on train (by five-class accuracy, ties by drivability), with test accuracies,
-  /// the paper's constants without the check and (if the run had extensions) with the default check.
+  /// the paper's constants without the check and (if the run had extensions) with the default
+  /// check.
   nlohmann::json result() const;
 
  private:

@@ -35,21 +35,24 @@ HoughGroundSegmentation<pcl::PointXYZ>& segmentation(const GroundJob& job) {
 }
 
 // The cloud's points (in the file's coordinates: the offset added back) at the given indices.
-pcl::PointCloud<pcl::PointXYZ> subset(const pcl::PointCloud<pcl::PointXYZ>& cloud, const pcl::Indices& indices,
-                                      const Eigen::Vector3d& offset) {
+pcl::PointCloud<pcl::PointXYZ> subset(const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                      const pcl::Indices& indices, const Eigen::Vector3d& offset) {
   pcl::PointCloud<pcl::PointXYZ> out;
   out.reserve(indices.size());
   for (const auto i : indices) {
     const auto& p = cloud[i];
-    out.push_back(pcl::PointXYZ(static_cast<float>(p.x + offset.x()), static_cast<float>(p.y + offset.y()),
+    out.push_back(pcl::PointXYZ(static_cast<float>(p.x + offset.x()),
+                                static_cast<float>(p.y + offset.y()),
                                 static_cast<float>(p.z + offset.z())));
   }
   return out;
 }
 
-bool savePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error) {
+bool savePcd(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud,
+             std::string& error) {
   return io::writeFileAtomically(
-      path, [&](const std::string& tmp) { return pcl::io::savePCDFileBinary(tmp, cloud) == 0; }, error);
+      path, [&](const std::string& tmp) { return pcl::io::savePCDFileBinary(tmp, cloud) == 0; },
+      error);
 }
 }  // namespace
 
@@ -67,7 +70,8 @@ GroundOutcome segmentFile(const std::string& path, const std::string& stem, cons
     pcl::Indices ground;
     seg.filter(ground);
     o.result = seg.getResult();
-    o.result.origin_offset = offset;  // the loader re-centred; the segmentation saw small coordinates
+    o.result.origin_offset =
+        offset;  // the loader re-centred; the segmentation saw small coordinates
     if (o.result.status == Status::Error) return o;
     const std::filesystem::path base(stem);
     auto outPath = [&](const std::string& dir, const std::string& suffix) {
@@ -82,7 +86,8 @@ GroundOutcome segmentFile(const std::string& path, const std::string& stem, cons
         p.z = static_cast<float>(p.z + offset.z());
       }
       const std::string file = outPath(job.labels_dir, ".labels.pcd");
-      if (!io::savePcdAtomically(file, labels, error)) return fail(o, "cannot write labels: " + error);
+      if (!io::savePcdAtomically(file, labels, error))
+        return fail(o, "cannot write labels: " + error);
       o.written.push_back(file);
     }
     if (!job.split_dir.empty()) {
@@ -90,18 +95,23 @@ GroundOutcome segmentFile(const std::string& path, const std::string& stem, cons
       rest.reserve(cloud->size() - ground.size());
       std::size_t g = 0;
       for (int i = 0; i < static_cast<int>(cloud->size()); ++i) {
-        if (g < ground.size() && ground[g] == i) ++g;
-        else if (std::isfinite((*cloud)[i].x)) rest.push_back(i);
+        if (g < ground.size() && ground[g] == i)
+          ++g;
+        else if (std::isfinite((*cloud)[i].x))
+          rest.push_back(i);
       }
-      for (const auto& [suffix, indices] : {std::pair{".ground.pcd", &ground}, {".nonground.pcd", &rest}}) {
+      for (const auto& [suffix, indices] :
+           {std::pair{".ground.pcd", &ground}, {".nonground.pcd", &rest}}) {
         const std::string file = outPath(job.split_dir, suffix);
-        if (!savePcd(file, subset(*cloud, *indices, offset), error)) return fail(o, "cannot write split: " + error);
+        if (!savePcd(file, subset(*cloud, *indices, offset), error))
+          return fail(o, "cannot write split: " + error);
         o.written.push_back(file);
       }
     }
     if (!job.grid_dir.empty()) {
       const TraversabilityGrid& grid = seg.getGrid();
-      const std::string pcd = outPath(job.grid_dir, ".grid.pcd"), csv = outPath(job.grid_dir, ".grid.csv");
+      const std::string pcd = outPath(job.grid_dir, ".grid.pcd"),
+                        csv = outPath(job.grid_dir, ".grid.csv");
       const pcl::PCLPointCloud2 cells = gridToCloud(grid);
       if (!io::writeFileAtomically(
               pcd,
@@ -112,11 +122,13 @@ GroundOutcome segmentFile(const std::string& path, const std::string& stem, cons
               error))
         return fail(o, "cannot write grid: " + error);
       o.written.push_back(pcd);
-      if (!io::writeTextAtomically(csv, gridToCsv(grid), error)) return fail(o, "cannot write grid: " + error);
+      if (!io::writeTextAtomically(csv, gridToCsv(grid), error))
+        return fail(o, "cannot write grid: " + error);
       o.written.push_back(csv);
       if (job.grid_png) {
         const std::string png = outPath(job.grid_dir, ".grid.png");
-        if (!writeGridPng(grid, o, png, error)) return fail(o, "cannot write grid picture: " + error);
+        if (!writeGridPng(grid, o, png, error))
+          return fail(o, "cannot write grid picture: " + error);
         o.written.push_back(png);
       }
     }

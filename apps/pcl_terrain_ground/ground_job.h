@@ -21,13 +21,14 @@ struct GroundJob {
 /// What happened to one file.
 struct GroundOutcome {
   std::string file;
-  GroundSegmentationResult result;  // status Error with result.error set when the file failed
-  std::vector<std::string> written; // output files, in the order written
+  GroundSegmentationResult result;   // status Error with result.error set when the file failed
+  std::vector<std::string> written;  // output files, in the order written
 };
 
 /// One file; never throws: every failure becomes status Error with a reason. output_stem names the
 /// output files (unique within the batch). Each thread keeps its own segmentation between files, so
 /// a batch allocates once per thread; with job.sequence the caller must use one thread.
-GroundOutcome segmentFile(const std::string& path, const std::string& output_stem, const GroundJob& job);
+GroundOutcome segmentFile(const std::string& path, const std::string& output_stem,
+                          const GroundJob& job);
 
 }  // namespace pcl_terrain::apps

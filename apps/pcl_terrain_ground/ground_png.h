@@ -11,7 +11,7 @@ namespace pcl_terrain::apps {
 bool gridPngAvailable();
 
 /// Draws the grid of one outcome and writes it atomically to path; false with the reason in error.
-bool writeGridPng(const TraversabilityGrid& grid, const GroundOutcome& outcome, const std::string& path,
-                  std::string& error);
+bool writeGridPng(const TraversabilityGrid& grid, const GroundOutcome& outcome,
+                  const std::string& path, std::string& error);
 
 }  // namespace pcl_terrain::apps

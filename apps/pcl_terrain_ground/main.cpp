@@ -1,7 +1,8 @@
-// pcl_terrain_ground: the ground of whole scans (360-degree LiDAR, survey clouds, RGB-D frames) with
-// pcl_terrain::HoughGroundSegmentation: per-point labels, ground / non-ground clouds, traversability grid.
-// Thin by design: parse options, expand inputs, segment each file (in parallel if asked), print in
-// input order. Exit 0 all good, 1 some input failed (each named with its reason), 2 usage error.
+// pcl_terrain_ground: the ground of whole scans (360-degree LiDAR, survey clouds, RGB-D frames)
+// with pcl_terrain::HoughGroundSegmentation: per-point labels, ground / non-ground clouds,
+// traversability grid. Thin by design: parse options, expand inputs, segment each file (in parallel
+// if asked), print in input order. Exit 0 all good, 1 some input failed (each named with its
+// reason), 2 usage error.
 #include "ground_format.h"
 #include "ground_job.h"
 #include "ground_png.h"
@@ -45,13 +46,18 @@ bool makeDirectory(const std::string& dir, std::string& error) {
 }
 
 int runGround(int argc, char** argv) {
-  ToolShell shell(kTool,
-                  "Segments the ground of whole scans, 360-degree LiDAR sweeps, georeferenced survey clouds or\n"
-                  "RGB-D frames, with cell-wise plane Hough votes around the sensor (docs/GROUND.md). Inputs are\n"
-                  "in the sensor frame (x forward, y left, z up, metres; --camera-frame for x right, y down, z\n"
-                  "forward); grids are in the robot frame (levelled, the ground under the sensor at z = 0).\n"
-                  "Coordinates beyond 1e4 m (UTM, ECEF-like) are re-centred in double precision, beyond 1e7 m refused.",
-                  kGroundSchema);
+  ToolShell shell(
+      kTool,
+      "Segments the ground of whole scans, 360-degree LiDAR sweeps, georeferenced survey clouds "
+      "or\n"
+      "RGB-D frames, with cell-wise plane Hough votes around the sensor (docs/GROUND.md). Inputs "
+      "are\n"
+      "in the sensor frame (x forward, y left, z up, metres; --camera-frame for x right, y down, "
+      "z\n"
+      "forward); grids are in the robot frame (levelled, the ground under the sensor at z = 0).\n"
+      "Coordinates beyond 1e4 m (UTM, ECEF-like) are re-centred in double precision, beyond 1e7 m "
+      "refused.",
+      kGroundSchema);
   CLI::App& app = shell.app();
   const GroundSegmentationSettings defaults;
   std::vector<std::string> inputs;
@@ -60,50 +66,70 @@ int runGround(int argc, char** argv) {
   bool estimate_height = false, camera_frame = false, no_png = false;
   GroundJob job;
   MountOptions mount_options;
-  app.add_option("inputs", inputs, "PCD, PLY, KITTI .bin, nuScenes .pcd.bin or NumPy .npy files, or directories "
-                                   "(searched recursively, in name order)")
+  app.add_option("inputs", inputs,
+                 "PCD, PLY, KITTI .bin, nuScenes .pcd.bin or NumPy .npy files, or directories "
+                 "(searched recursively, in name order)")
       ->required();
-  shell.addJsonFlag("one ground/1 record per input (points, ground_points, cells, passable_cells, time_ms; docs/GROUND.md)");
+  shell.addJsonFlag(
+      "one ground/1 record per input (points, ground_points, cells, passable_cells, time_ms; "
+      "docs/GROUND.md)");
   shell.addQuietFlag();
   shell.addBatchOptions();
   addMountOptions(app, mount_options);
   app.add_option("--preset", preset,
-                 "Defaults for the kind of data: lidar (a spinning LiDAR on a vehicle), survey (georeferenced "
-                 "airborne/mapping clouds: levelled, height searched, uniform 5 m cells, range to the cloud's extent), "
+                 "Defaults for the kind of data: lidar (a spinning LiDAR on a vehicle), survey "
+                 "(georeferenced "
+                 "airborne/mapping clouds: levelled, height searched, uniform 5 m cells, range to "
+                 "the cloud's extent), "
                  "indoor (room scans, RGB-D: 0.5 m cells, 20 m, height searched)")
       ->capture_default_str();
   app.add_option("--attitude", attitude,
-                 "auto: level the scan by the ground around the sensor unless --sensor-pitch or --sensor-roll is "
-                 "given; mount: trust the mount's pitch and roll; scan: estimate it from the scan in any case")
+                 "auto: level the scan by the ground around the sensor unless --sensor-pitch or "
+                 "--sensor-roll is "
+                 "given; mount: trust the mount's pitch and roll; scan: estimate it from the scan "
+                 "in any case")
       ->capture_default_str();
   app.add_flag("--estimate-height", estimate_height,
-               "Search the ground's height under the sensor instead of expecting it at --sensor-height (+-1.6 m)");
-  app.add_flag("--camera-frame", camera_frame, "Inputs are in a camera's optical frame: x right, y down, z forward");
+               "Search the ground's height under the sensor instead of expecting it at "
+               "--sensor-height (+-1.6 m)");
+  app.add_flag("--camera-frame", camera_frame,
+               "Inputs are in a camera's optical frame: x right, y down, z forward");
   app.add_option("--min-range", min_range,
-                 "Points horizontally nearer to the sensor never vote (vehicle body; no-returns at the origin never "
-                 "do) [m] (lidar: " + std::to_string(defaults.zones.min_range).substr(0, 4) + ")");
-  app.add_option("--max-range", max_range, "Points farther never vote and are non-ground [m] (lidar: 80)");
-  app.add_option("--cell-size", cell_size, "Cells near the sensor are this long and wide [m] (lidar: 2)");
-  app.add_option("--cell-growth", cell_growth, "Cells widen to this fraction of their range [fraction] (lidar: 0.1)");
+                 "Points horizontally nearer to the sensor never vote (vehicle body; no-returns at "
+                 "the origin never "
+                 "do) [m] (lidar: " +
+                     std::to_string(defaults.zones.min_range).substr(0, 4) + ")");
+  app.add_option("--max-range", max_range,
+                 "Points farther never vote and are non-ground [m] (lidar: 80)");
+  app.add_option("--cell-size", cell_size,
+                 "Cells near the sensor are this long and wide [m] (lidar: 2)");
+  app.add_option("--cell-growth", cell_growth,
+                 "Cells widen to this fraction of their range [fraction] (lidar: 0.1)");
   app.add_option("--max-step", max_step, "Largest passable step between cells [m] (0.2)");
   app.add_option("--max-incline", max_incline_deg, "Largest passable incline [deg] (35)");
   app.add_option("--labels", job.labels_dir,
-                 "Write DIR/<name>.labels.pcd per input: pcl::PointXYZL in the input's order and layout, label 1 "
+                 "Write DIR/<name>.labels.pcd per input: pcl::PointXYZL in the input's order and "
+                 "layout, label 1 "
                  "ground, 0 the rest; repeated names get _2, _3, ...")
       ->type_name("DIR");
-  app.add_option("--split", job.split_dir, "Write DIR/<name>.ground.pcd and DIR/<name>.nonground.pcd (finite points)")
+  app.add_option("--split", job.split_dir,
+                 "Write DIR/<name>.ground.pcd and DIR/<name>.nonground.pcd (finite points)")
       ->type_name("DIR");
-  app.add_option("--grid", job.grid_dir,
-                 std::string("Write the traversability grid: DIR/<name>.grid.pcd (cell centres with class, passable, "
-                             "step, incline, roughness, counts), .grid.csv") +
-                     (gridPngAvailable() ? " and .grid.png (a picture with a legend; no X display needed)"
-                                         : " (this build has no viz module: no .grid.png)"))
+  app.add_option(
+         "--grid", job.grid_dir,
+         std::string("Write the traversability grid: DIR/<name>.grid.pcd (cell centres with class, "
+                     "passable, "
+                     "step, incline, roughness, counts), .grid.csv") +
+             (gridPngAvailable() ? " and .grid.png (a picture with a legend; no X display needed)"
+                                 : " (this build has no viz module: no .grid.png)"))
       ->type_name("DIR");
   app.add_flag("--no-grid-png", no_png, "With --grid, skip the picture");
   app.add_flag("--sequence", job.sequence,
-               "The inputs are one sensor's scans in time order: cell planes carry over as priors (processed one "
+               "The inputs are one sensor's scans in time order: cell planes carry over as priors "
+               "(processed one "
                "after another, whatever --threads says)");
-  app.add_option("--kernel", kernel_name, "Voting implementation: auto, reference, portable, avx2, avx512")
+  app.add_option("--kernel", kernel_name,
+                 "Voting implementation: auto, reference, portable, avx2, avx512")
       ->capture_default_str();
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
 
@@ -113,7 +139,8 @@ int runGround(int argc, char** argv) {
     const bool attitude_given = app.count("--sensor-pitch") > 0 || app.count("--sensor-roll") > 0;
     if (attitude != "auto" && attitude != "mount" && attitude != "scan")
       throw std::invalid_argument("--attitude: '" + attitude + "' is not auto, mount or scan");
-    if (attitude == "mount" || (attitude == "auto" && attitude_given)) s.seed.estimate_attitude = false;
+    if (attitude == "mount" || (attitude == "auto" && attitude_given))
+      s.seed.estimate_attitude = false;
     if (attitude == "scan") s.seed.estimate_attitude = true;
     s.mount = mount_options.toMount();
     if (camera_frame) s.mount = cameraMount(s.mount);
@@ -141,12 +168,14 @@ int runGround(int argc, char** argv) {
 
   const io::InputList list = io::expandInputs(inputs, {".pcd", ".ply", ".bin", ".npy"});
   shell.reportInputErrors(list);
-  const std::vector<std::string> files = io::shard(list.files, shell.shard().index, shell.shard().count);
+  const std::vector<std::string> files =
+      io::shard(list.files, shell.shard().index, shell.shard().count);
   OutputNames names;  // fixed in input order before the work is spread over threads
   std::vector<std::string> stems;
   for (const std::string& f : files) stems.push_back(names.claim(f));
   const unsigned threads = job.sequence ? 1u : shell.threads();
-  if (job.sequence && shell.threads() > 1 && !shell.quiet()) shell.note("--sequence: processing the inputs one after another");
+  if (job.sequence && shell.threads() > 1 && !shell.quiet())
+    shell.note("--sequence: processing the inputs one after another");
 
   std::vector<GroundOutcome> outcomes(files.size());
   const auto progress = shell.progress(files.size());
@@ -160,7 +189,8 @@ int runGround(int argc, char** argv) {
         progress->clear();
         if (outcomes[i].result.status == Status::Error) {
           shell.markFailed();
-          (shell.json() ? std::cout : std::cerr) << (shell.json() ? "" : std::string(kTool) + ": ") << line << "\n";
+          (shell.json() ? std::cout : std::cerr)
+              << (shell.json() ? "" : std::string(kTool) + ": ") << line << "\n";
         } else {
           std::cout << line << "\n";
         }

@@ -10,7 +10,9 @@ namespace pcl_terrain::apps {
 
 namespace {
 // Rounded for printing: JSON output is compared across runs and machines by users.
-double round6(double v) { return std::round(v * 1e6) / 1e6; }
+double round6(double v) {
+  return std::round(v * 1e6) / 1e6;
+}
 
 std::vector<std::string> presentFeatures(const DrivingFrame& r) {
   std::vector<std::string> names;
@@ -27,7 +29,8 @@ std::string rulePath(const std::vector<int>& fired) {
 }  // namespace
 
 void fillJson(nlohmann::json& j, const std::string& file, const DrivingFrame& r,
-              const BlockTerrainMapSettings& map_settings, const std::optional<RuleCorrection>& training) {
+              const BlockTerrainMapSettings& map_settings,
+              const std::optional<RuleCorrection>& training) {
   j["file"] = file;
   j["status"] = toString(r.status);
   if (r.status != Status::Ok) {
@@ -39,7 +42,8 @@ void fillJson(nlohmann::json& j, const std::string& file, const DrivingFrame& r,
   j["grid"] = r.extraction;
   j["blocks"] = r.frame_blocks;
   j["map_blocks"] = r.map_blocks;
-  nlohmann::json motion{{"status", toString(u.status)}, {"quality", round6(motionQuality(u, map_settings))}};
+  nlohmann::json motion{{"status", toString(u.status)},
+                        {"quality", round6(motionQuality(u, map_settings))}};
   if (u.motion_known) {
     motion["dx"] = round6(u.motion.x);
     motion["dy"] = round6(u.motion.y);
@@ -49,20 +53,26 @@ void fillJson(nlohmann::json& j, const std::string& file, const DrivingFrame& r,
   }
   if (u.match.valid) {
     motion["score_m"] = round6(u.match.score);
-    motion["margin_m"] = std::isfinite(u.match.margin) ? nlohmann::json(round6(u.match.margin)) : nlohmann::json(nullptr);
+    motion["margin_m"] = std::isfinite(u.match.margin) ? nlohmann::json(round6(u.match.margin))
+                                                       : nlohmann::json(nullptr);
     motion["overlap"] = u.match.overlap;
   }
   j["motion"] = motion;
-  j["pose"] = {{"x", round6(u.pose.x)}, {"y", round6(u.pose.y)}, {"yaw_deg", round6(rad2deg(u.pose.yaw))}};
-  j["attitude"] = {{"roll_deg", round6(rad2deg(r.attitude.roll))}, {"pitch_deg", round6(rad2deg(r.attitude.pitch))}};
+  j["pose"] = {
+      {"x", round6(u.pose.x)}, {"y", round6(u.pose.y)}, {"yaw_deg", round6(rad2deg(u.pose.yaw))}};
+  j["attitude"] = {{"roll_deg", round6(rad2deg(r.attitude.roll))},
+                   {"pitch_deg", round6(rad2deg(r.attitude.pitch))}};
   if (r.odometry)
-    j["odometry"] = {{"dx", round6(r.odometry->x)}, {"dy", round6(r.odometry->y)}, {"dyaw_deg", round6(rad2deg(r.odometry->yaw))}};
+    j["odometry"] = {{"dx", round6(r.odometry->x)},
+                     {"dy", round6(r.odometry->y)},
+                     {"dyaw_deg", round6(rad2deg(r.odometry->yaw))}};
   j["features"] = presentFeatures(r);
   nlohmann::json where = nlohmann::json::object();
   for (std::size_t k = 0; k < r.features.size(); ++k) {
     if (!r.features[k].present) continue;
     nlohmann::json list = nlohmann::json::array();
-    for (const Eigen::Vector2d& c : r.trigger_centres[k]) list.push_back({round6(c.x()), round6(c.y())});
+    for (const Eigen::Vector2d& c : r.trigger_centres[k])
+      list.push_back({round6(c.x()), round6(c.y())});
     where[r.features[k].name] = list;
   }
   j["feature_blocks"] = where;
@@ -84,7 +94,8 @@ void fillJson(nlohmann::json& j, const std::string& file, const DrivingFrame& r,
   }
 }
 
-std::string toLine(const std::string& file, const DrivingFrame& r, const BlockTerrainMapSettings& map_settings,
+std::string toLine(const std::string& file, const DrivingFrame& r,
+                   const BlockTerrainMapSettings& map_settings,
                    const std::optional<RuleCorrection>& training) {
   std::ostringstream s;
   s << file << ": ";
@@ -93,8 +104,9 @@ std::string toLine(const std::string& file, const DrivingFrame& r, const BlockTe
   std::snprintf(buf, sizeof buf, "%zu blocks, map %zu; ", r.frame_blocks, r.map_blocks);
   s << buf;
   if (u.motion_known) {
-    std::snprintf(buf, sizeof buf, "motion dx %+.3f dy %+.3f m dyaw %+.1f deg (%s, quality %.2f", u.motion.x, u.motion.y,
-                  rad2deg(u.motion.yaw), toString(u.status), motionQuality(u, map_settings));
+    std::snprintf(buf, sizeof buf, "motion dx %+.3f dy %+.3f m dyaw %+.1f deg (%s, quality %.2f",
+                  u.motion.x, u.motion.y, rad2deg(u.motion.yaw), toString(u.status),
+                  motionQuality(u, map_settings));
     s << buf;
     if (u.match.valid) {
       std::snprintf(buf, sizeof buf, ", score %.3f m, %zu overlap", u.match.score, u.match.overlap);
@@ -115,11 +127,12 @@ std::string toLine(const std::string& file, const DrivingFrame& r, const BlockTe
   s << buf;
   if (training) {
     s << "\n  operator: " << training->expected;
-    if (!training->corrected) s << " (agrees)";
+    if (!training->corrected)
+      s << " (agrees)";
     else if (training->rule_added >= 0) {
-      s << " -> rule " << training->rule_added << " added: " << training->rule_text << ", on the " << training->branch
-        << " branch of rule " << training->attached_to << ", checked against the cornerstone of rule "
-        << training->checked_against;
+      s << " -> rule " << training->rule_added << " added: " << training->rule_text << ", on the "
+        << training->branch << " branch of rule " << training->attached_to
+        << ", checked against the cornerstone of rule " << training->checked_against;
       if (!training->cornerstone_from.empty()) s << " (" << training->cornerstone_from << ")";
     } else {
       s << " -> rejected: " << training->error;

@@ -1,9 +1,9 @@
 // pcl_terrain_map: a drive over a stepfield, frame by frame (seed 003, III B-C): blocks, the block
 // map and the robot's motion, the block features around the robot and the driving action the
 // Ripple-Down Rules give, with the rules that fired; --train grows the rules from an operator's
-// corrections. Thin: options, side files and printing here; the chain is pcl_terrain::DrivingSession.
-// Exit 0 all good, 1 a frame or a correction failed (each named), 2 usage or configuration error
-// (options, detector, rule, attitude or train file).
+// corrections. Thin: options, side files and printing here; the chain is
+// pcl_terrain::DrivingSession. Exit 0 all good, 1 a frame or a correction failed (each named), 2
+// usage or configuration error (options, detector, rule, attitude or train file).
 #include "frame_report.h"
 #include "map_output.h"
 #include "operator_files.h"
@@ -31,8 +31,8 @@ constexpr const char* kTool = "pcl_terrain_map";
 
 // The operator's correction for one frame through the session; the conditions as typed, errors
 // named with the train file's line (the rules are unchanged when it fails).
-RuleCorrection trainFrame(DrivingSession& session, const DrivingFrame& frame, const OperatorAction& correct,
-                          const std::string& file) {
+RuleCorrection trainFrame(DrivingSession& session, const DrivingFrame& frame,
+                          const OperatorAction& correct, const std::string& file) {
   const std::string where = "train file line " + std::to_string(correct.line) + ": ";
   std::vector<RdrCondition> conditions;
   try {
@@ -51,15 +51,19 @@ RuleCorrection trainFrame(DrivingSession& session, const DrivingFrame& frame, co
 }
 
 int runMap(int argc, char** argv) {
-  ToolShell shell(
-      kTool,
-      "Runs a sequence of range frames of a stepfield (a directory in name order, or files in the order given)\n"
-      "through the block terrain model, the block map (motion between frames by brute-force block matching, the\n"
-      "map merged with per-block confidence, including the ground under the robot), the block feature detectors\n"
-      "and Ripple-Down Rules for the driving action (Kadous et al., seed 003). Frames are in the sensor frame\n"
-      "(x forward, y left, z up, metres). Prints per frame the motion, the features present and the action with\n"
-      "the rules that fired.",
-      "map/1");
+  ToolShell shell(kTool,
+                  "Runs a sequence of range frames of a stepfield (a directory in name order, or "
+                  "files in the order given)\n"
+                  "through the block terrain model, the block map (motion between frames by "
+                  "brute-force block matching, the\n"
+                  "map merged with per-block confidence, including the ground under the robot), "
+                  "the block feature detectors\n"
+                  "and Ripple-Down Rules for the driving action (Kadous et al., seed 003). Frames "
+                  "are in the sensor frame\n"
+                  "(x forward, y left, z up, metres). Prints per frame the motion, the features "
+                  "present and the action with\n"
+                  "the rules that fired.",
+                  "map/1");
   CLI::App& app = shell.app();
   std::vector<std::string> inputs;
   bool print_rules = false;
@@ -72,40 +76,58 @@ int runMap(int argc, char** argv) {
   DrivingSessionSettings settings;
   BlockTerrainMapSettings& map_settings = settings.map;
   std::vector<double> motion_cost{settings.motion_cost_per_metre, settings.motion_cost_per_radian};
-  std::vector<double> odometry_cost{settings.odometry_cost_per_metre, settings.odometry_cost_per_radian};
-  app.add_option("inputs", inputs, "PCD, PLY, KITTI .bin or NumPy .npy frames, or directories (searched recursively, in name order)")
+  std::vector<double> odometry_cost{settings.odometry_cost_per_metre,
+                                    settings.odometry_cost_per_radian};
+  app.add_option("inputs", inputs,
+                 "PCD, PLY, KITTI .bin or NumPy .npy frames, or directories (searched recursively, "
+                 "in name order)")
       ->required();
   shell.addJsonFlag("one object per frame (motion, pose, features, action, rule path, training)");
   shell.addQuietFlag();
-  auto* rules_opt = app.add_option("--rules", rules_path, "Rule file (JSON, docs/DRIVING.md); default: the seed's example tree");
+  auto* rules_opt = app.add_option(
+      "--rules", rules_path, "Rule file (JSON, docs/DRIVING.md); default: the seed's example tree");
   auto* default_action_opt = app.add_option("--default-action", default_action,
-                 "Start from an empty tree whose default rule concludes this action, instead of --rules")
-      ->excludes(rules_opt);
-  app.add_option("--detectors", detectors_path, "Block feature detector file (JSON, docs/DRIVING.md); default: the shipped set");
+                                            "Start from an empty tree whose default rule concludes "
+                                            "this action, instead of --rules")
+                                 ->excludes(rules_opt);
+  app.add_option("--detectors", detectors_path,
+                 "Block feature detector file (JSON, docs/DRIVING.md); default: the shipped set");
   app.add_option("--attitude", attitude_path,
-                 "Robot attitude per frame, JSON Lines {\"file\", \"roll_deg\", \"pitch_deg\"} [deg]: added to the "
-                 "sensor's mount angles for levelling and given to the rules as roll_deg, pitch_deg (default 0)");
+                 "Robot attitude per frame, JSON Lines {\"file\", \"roll_deg\", \"pitch_deg\"} "
+                 "[deg]: added to the "
+                 "sensor's mount angles for levelling and given to the rules as roll_deg, "
+                 "pitch_deg (default 0)");
   app.add_option("--odometry", odometry_path,
-                 "The robot's own motion per frame, JSON Lines {\"file\", \"dx\", \"dy\" [m], \"dyaw_deg\" [deg]} since the "
-                 "previous frame, in its robot frame: replaces the amount-of-motion prior of that frame's match by the "
+                 "The robot's own motion per frame, JSON Lines {\"file\", \"dx\", \"dy\" [m], "
+                 "\"dyaw_deg\" [deg]} since the "
+                 "previous frame, in its robot frame: replaces the amount-of-motion prior of that "
+                 "frame's match by the "
                  "distance to this prediction (--odometry-cost)");
   app.add_option("--odometry-cost", odometry_cost,
-                 "Penalty per metre and per radian of distance to the odometry's prediction, M_PER_M,M_PER_RAD [m/m, m/rad]")
+                 "Penalty per metre and per radian of distance to the odometry's prediction, "
+                 "M_PER_M,M_PER_RAD [m/m, m/rad]")
       ->delimiter(',')
       ->expected(2)
       ->allow_extra_args(false)
       ->capture_default_str();
   app.add_option("--train", train_path,
-                 "Operator's correct actions, JSON Lines {\"file\", \"action\", optional \"conditions\": [\"feature\", "
-                 "\"not feature\", \"pitch_deg > 10\"]}: where the rules conclude otherwise, a rule is added (without "
-                 "conditions: the first of the difference list against the cornerstone) and the grown rules are saved");
+                 "Operator's correct actions, JSON Lines {\"file\", \"action\", optional "
+                 "\"conditions\": [\"feature\", "
+                 "\"not feature\", \"pitch_deg > 10\"]}: where the rules conclude otherwise, a "
+                 "rule is added (without "
+                 "conditions: the first of the difference list against the cornerstone) and the "
+                 "grown rules are saved");
   app.add_option("--save-rules", save_rules_path,
-                 "Where --train writes the grown rules (default: the --rules file); written once, at the end, through a "
+                 "Where --train writes the grown rules (default: the --rules file); written once, "
+                 "at the end, through a "
                  "temporary file");
-  app.add_flag("--print-rules", print_rules, "Print the final rule tree in the seed's IF / EXCEPT / ELSE layout");
+  app.add_flag("--print-rules", print_rules,
+               "Print the final rule tree in the seed's IF / EXCEPT / ELSE layout");
   app.add_option("--map", map_dir,
-                 "Write the merged block map at the end: DIR/map.pcd (block centres in the map frame, z = height, with "
-                 "height, level, confidence, observations, last_seen fields) and, with the viz module, DIR/map.png "
+                 "Write the merged block map at the end: DIR/map.pcd (block centres in the map "
+                 "frame, z = height, with "
+                 "height, level, confidence, observations, last_seen fields) and, with the viz "
+                 "module, DIR/map.png "
                  "(top view with the robot's path)")
       ->type_name("DIR");
   app.add_option("--levels", levels, "Block height levels of the map files L1,L2,... [m]")
@@ -114,19 +136,24 @@ int runMap(int argc, char** argv) {
       ->capture_default_str();
   addBlockExtractionOptions(app, extraction);
   // Defaults shown from the bound values (the library's), not retyped.
-  app.add_option("--max-score", map_settings.max_score, "Largest match score accepted [m]")->capture_default_str();
-  app.add_option("--min-margin", map_settings.min_margin, "Smallest cost margin to the second best placement accepted [m]")
+  app.add_option("--max-score", map_settings.max_score, "Largest match score accepted [m]")
+      ->capture_default_str();
+  app.add_option("--min-margin", map_settings.min_margin,
+                 "Smallest cost margin to the second best placement accepted [m]")
       ->capture_default_str();
   app.add_option("--agreement-tolerance", map_settings.agreement_tolerance,
                  "A block observation within this of the map height agrees with it [m]")
       ->capture_default_str();
-  app.add_option("--match-radius", map_settings.match_radius,
-                 "Only map blocks within this of the last known pose are matched [m]; 0 = the whole map")
+  app.add_option(
+         "--match-radius", map_settings.match_radius,
+         "Only map blocks within this of the last known pose are matched [m]; 0 = the whole map")
       ->capture_default_str();
-  app.add_option("--min-overlap", settings.min_overlap, "Fewest blocks a placement must share with the map")
+  app.add_option("--min-overlap", settings.min_overlap,
+                 "Fewest blocks a placement must share with the map")
       ->capture_default_str();
   app.add_option("--motion-cost", motion_cost,
-                 "The seed's motion weighting: penalty per metre and per radian of implied motion, M_PER_M,M_PER_RAD "
+                 "The seed's motion weighting: penalty per metre and per radian of implied motion, "
+                 "M_PER_M,M_PER_RAD "
                  "[m/m, m/rad]")
       ->delimiter(',')
       ->expected(2)
@@ -134,13 +161,17 @@ int runMap(int argc, char** argv) {
       ->capture_default_str();
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
   const bool rules_given = rules_opt->count() > 0;
-  if (default_action_opt->count() > 0 && default_action.find_first_not_of(" \t") == std::string::npos)
+  if (default_action_opt->count() > 0 &&
+      default_action.find_first_not_of(" \t") == std::string::npos)
     return shell.usageError("--default-action: the action must not be empty");
   if (!train_path.empty() && save_rules_path.empty()) {
-    if (!rules_given) return shell.usageError("--train needs --save-rules FILE (or an explicit --rules FILE to grow)");
+    if (!rules_given)
+      return shell.usageError(
+          "--train needs --save-rules FILE (or an explicit --rules FILE to grow)");
     save_rules_path = rules_path;
   }
-  if (!save_rules_path.empty() && train_path.empty()) return shell.usageError("--save-rules is only used with --train");
+  if (!save_rules_path.empty() && train_path.empty())
+    return shell.usageError("--save-rules is only used with --train");
   try {
     settings.extraction = toBlockExtractionSettings(extraction);
     settings.motion_cost_per_metre = motion_cost[0];
@@ -170,8 +201,8 @@ int runMap(int argc, char** argv) {
     if (!odometry_path.empty()) odometries = {odometry_path, readOdometryFile(odometry_path)};
     if (!train_path.empty()) corrections = {train_path, readTrainFile(train_path)};
   } catch (const UnknownFeatureError& e) {
-    shell.note((default_action.empty() ? rules_path + ": " : std::string()) + e.what() + " (detectors: " +
-               detectors_path + ")");
+    shell.note((default_action.empty() ? rules_path + ": " : std::string()) + e.what() +
+               " (detectors: " + detectors_path + ")");
     return 2;
   } catch (const std::exception& e) {  // DrivingFileError, side-file errors, impossible values
     shell.note(e.what());
@@ -184,7 +215,8 @@ int runMap(int argc, char** argv) {
     return shell.usageError(std::string("--levels: ") + e.what());
   }
   DrivingSession session(settings, std::move(detectors), std::move(*rules));
-  std::vector<Eigen::Vector3d> path;  // the robot's pose per frame in the map frame: x, y [m], yaw [rad]
+  std::vector<Eigen::Vector3d>
+      path;  // the robot's pose per frame in the map frame: x, y [m], yaw [rad]
   // Results carry the reasons; PCL's own console chatter would duplicate them.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
 
@@ -202,7 +234,8 @@ int runMap(int argc, char** argv) {
     // loadCloud, not loadCheckedCloud: a frame without a finite point (a blinded sensor) is a frame
     // with no data in the drive, not a failed file; absurd coordinates are an input error.
     std::string absurd;
-    if (io::loadCloud(file, *cloud, error) && io::hasAbsurdCoordinates(*cloud, kAbsurdCoordinate, absurd))
+    if (io::loadCloud(file, *cloud, error) &&
+        io::hasAbsurdCoordinates(*cloud, kAbsurdCoordinate, absurd))
       error = "absurd coordinates: " + absurd;
     if (!error.empty()) {
       shell.reportFailure(file, error);  // the map is unchanged and no action is given
@@ -211,8 +244,8 @@ int runMap(int argc, char** argv) {
     }
     std::optional<PlanarPose> motion;
     if (odometry) motion = PlanarPose{odometry->dx, odometry->dy, deg2rad(odometry->dyaw_deg)};
-    const DrivingFrame frame =
-        session.process(cloud, RobotAttitude{deg2rad(attitude.roll_deg), deg2rad(attitude.pitch_deg)}, motion);
+    const DrivingFrame frame = session.process(
+        cloud, RobotAttitude{deg2rad(attitude.roll_deg), deg2rad(attitude.pitch_deg)}, motion);
     if (frame.update.motion_known || frame.update.status == MapUpdateStatus::Initialised)
       path.emplace_back(frame.update.pose.x, frame.update.pose.y, frame.update.pose.yaw);
     std::optional<RuleCorrection> training;

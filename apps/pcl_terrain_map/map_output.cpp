@@ -13,14 +13,16 @@
 
 namespace pcl_terrain::apps {
 
-bool writeMapFiles(const BlockTerrainMap& map, const HeightLevels& levels, const std::vector<Eigen::Vector3d>& path,
-                   const std::string& dir, std::vector<std::string>& written, std::string& error) {
+bool writeMapFiles(const BlockTerrainMap& map, const HeightLevels& levels,
+                   const std::vector<Eigen::Vector3d>& path, const std::string& dir,
+                   std::vector<std::string>& written, std::string& error) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   const pcl::PointCloud<MapBlockPoint> cloud = map.toCloud(levels);
   const std::string pcd = (std::filesystem::path(dir) / "map.pcd").string();
   const bool ok = io::writeFileAtomically(
-      pcd, [&](const std::string& tmp) { return pcl::PCDWriter().writeBinary(tmp, cloud) == 0; }, error);
+      pcd, [&](const std::string& tmp) { return pcl::PCDWriter().writeBinary(tmp, cloud) == 0; },
+      error);
   if (!ok) return false;
   written.push_back(pcd);
 #ifdef PCL_TERRAIN_MAP_PNG
@@ -32,7 +34,8 @@ bool writeMapFiles(const BlockTerrainMap& map, const HeightLevels& levels, const
   options.title = "pcl_terrain_map";
   const std::string png = (std::filesystem::path(dir) / "map.png").string();
   try {
-    if (!viz::writePng(viz::renderBlockMap(blocks, levels, path, options).image(), png, &error)) return false;
+    if (!viz::writePng(viz::renderBlockMap(blocks, levels, path, options).image(), png, &error))
+      return false;
   } catch (const std::exception& e) {
     error = std::string("map picture: ") + e.what();
     return false;

@@ -13,7 +13,8 @@ namespace pcl_terrain::apps {
 
 /// Writes the map files into dir (created if missing), each atomically; the paths written go to
 /// written. False with the reason in error when a file could not be written.
-bool writeMapFiles(const BlockTerrainMap& map, const HeightLevels& levels, const std::vector<Eigen::Vector3d>& path,
-                   const std::string& dir, std::vector<std::string>& written, std::string& error);
+bool writeMapFiles(const BlockTerrainMap& map, const HeightLevels& levels,
+                   const std::vector<Eigen::Vector3d>& path, const std::string& dir,
+                   std::vector<std::string>& written, std::string& error);
 
 }  // namespace pcl_terrain::apps

@@ -20,10 +20,12 @@ namespace pcl_terrain::apps {
 namespace {
 
 // Calls parse(object, line) for every non-blank, non-comment line; errors name FILE:LINE.
-void forEachJsonLine(const std::string& path, const std::function<void(const nlohmann::json&, int)>& parse) {
+void forEachJsonLine(const std::string& path,
+                     const std::function<void(const nlohmann::json&, int)>& parse) {
   // Regular files only (a FIFO given here would block forever), bounded in size.
   std::string all, error;
-  if (!io::readTextFile(path, all, error)) throw std::runtime_error(path + ": cannot open (" + error + ")");
+  if (!io::readTextFile(path, all, error))
+    throw std::runtime_error(path + ": cannot open (" + error + ")");
   std::istringstream in(all);
   std::string text;
   int line = 0;
@@ -37,7 +39,8 @@ void forEachJsonLine(const std::string& path, const std::function<void(const nlo
     } catch (const io::JsonInputError& e) {
       throw std::runtime_error(path + ":" + std::to_string(line) + ": " + e.what());
     }
-    if (!j.is_object()) throw std::runtime_error(path + ":" + std::to_string(line) + ": expected a JSON object");
+    if (!j.is_object())
+      throw std::runtime_error(path + ":" + std::to_string(line) + ": expected a JSON object");
     try {
       parse(j, line);
     } catch (const std::invalid_argument& e) {
@@ -61,7 +64,8 @@ std::string fileKey(const nlohmann::json& j) {
 // A number in (-limit, limit); 0 when the key is absent.
 double bounded(const nlohmann::json& j, const char* key, double limit, const char* unit) {
   if (!j.contains(key)) return 0.0;
-  if (!j[key].is_number()) throw std::invalid_argument(std::string("\"") + key + "\" must be a number");
+  if (!j[key].is_number())
+    throw std::invalid_argument(std::string("\"") + key + "\" must be a number");
   const double v = j[key].get<double>();
   if (!std::isfinite(v) || std::abs(v) >= limit) {
     std::ostringstream s;
@@ -71,7 +75,9 @@ double bounded(const nlohmann::json& j, const char* key, double limit, const cha
   return v;
 }
 
-double angle(const nlohmann::json& j, const char* key) { return bounded(j, key, 90, "deg"); }
+double angle(const nlohmann::json& j, const char* key) {
+  return bounded(j, key, 90, "deg");
+}
 
 template <typename T>
 void insertOnce(std::map<std::string, T>& entries, const std::string& key, T value) {
@@ -101,9 +107,11 @@ std::map<std::string, OperatorAction> readTrainFile(const std::string& path) {
       throw std::invalid_argument("\"action\" must be a non-empty string");
     a.action = j["action"].get<std::string>();
     if (j.contains("conditions")) {
-      if (!j["conditions"].is_array()) throw std::invalid_argument("\"conditions\" must be an array of strings");
+      if (!j["conditions"].is_array())
+        throw std::invalid_argument("\"conditions\" must be an array of strings");
       for (const auto& c : j["conditions"]) {
-        if (!c.is_string()) throw std::invalid_argument("\"conditions\" must be an array of strings");
+        if (!c.is_string())
+          throw std::invalid_argument("\"conditions\" must be an array of strings");
         a.conditions.push_back(c.get<std::string>());
       }
     }
@@ -116,22 +124,27 @@ std::map<std::string, FrameOdometry> readOdometryFile(const std::string& path) {
   std::map<std::string, FrameOdometry> out;
   forEachJsonLine(path, [&](const nlohmann::json& j, int line) {
     checkKeys(j, {"file", "dx", "dy", "dyaw_deg"});
-    insertOnce(out, fileKey(j), FrameOdometry{bounded(j, "dx", 100, "m"), bounded(j, "dy", 100, "m"),
-                                              bounded(j, "dyaw_deg", 180, "deg"), line});
+    insertOnce(out, fileKey(j),
+               FrameOdometry{bounded(j, "dx", 100, "m"), bounded(j, "dy", 100, "m"),
+                             bounded(j, "dyaw_deg", 180, "deg"), line});
   });
   return out;
 }
 
 template <typename T>
-std::optional<std::string> keyFor(const std::map<std::string, T>& entries, const std::string& frame) {
+std::optional<std::string> keyFor(const std::map<std::string, T>& entries,
+                                  const std::string& frame) {
   if (entries.count(frame)) return frame;
   const std::string name = std::filesystem::path(frame).filename().string();
   if (entries.count(name)) return name;
   return std::nullopt;
 }
 
-template std::optional<std::string> keyFor(const std::map<std::string, FrameAttitude>&, const std::string&);
-template std::optional<std::string> keyFor(const std::map<std::string, FrameOdometry>&, const std::string&);
-template std::optional<std::string> keyFor(const std::map<std::string, OperatorAction>&, const std::string&);
+template std::optional<std::string> keyFor(const std::map<std::string, FrameAttitude>&,
+                                           const std::string&);
+template std::optional<std::string> keyFor(const std::map<std::string, FrameOdometry>&,
+                                           const std::string&);
+template std::optional<std::string> keyFor(const std::map<std::string, OperatorAction>&,
+                                           const std::string&);
 
 }  // namespace pcl_terrain::apps

@@ -1,8 +1,11 @@
 #pragma once
 // The per-frame side files of pcl_terrain_map, JSON Lines with one object per frame:
-//   --attitude: {"file": "f03.pcd", "roll_deg": 1.5, "pitch_deg": -4.0}  (the robot's heading-attitude sensor)
-//   --train:    {"file": "f03.pcd", "action": "go left", "conditions": ["obstacle_front", "pitch_deg > 10"]}
-//   --odometry: {"file": "f03.pcd", "dx": 0.1, "dy": 0.0, "dyaw_deg": 1.0}  (motion since the previous frame)
+//   --attitude: {"file": "f03.pcd", "roll_deg": 1.5, "pitch_deg": -4.0}  (the robot's
+//   heading-attitude sensor)
+//   --train:    {"file": "f03.pcd", "action": "go left", "conditions": ["obstacle_front",
+//   "pitch_deg > 10"]}
+//   --odometry: {"file": "f03.pcd", "dx": 0.1, "dy": 0.0, "dyaw_deg": 1.0}  (motion since the
+//   previous frame)
 // "file" matches a frame by its path as listed or by its file name. Blank lines and lines starting
 // with '#' are skipped.
 #include <iostream>
@@ -31,10 +34,11 @@ struct FrameOdometry {
 
 /// What the operator says the robot should have done for one frame.
 struct OperatorAction {
-  std::string file;                     // frame, as written in the file
-  std::string action;                   // the correct action
-  std::vector<std::string> conditions;  // the new rule's conditions (text); empty: the tool picks one
-  int line = 0;                         // line in the train file (1-based), for messages
+  std::string file;    // frame, as written in the file
+  std::string action;  // the correct action
+  std::vector<std::string>
+      conditions;  // the new rule's conditions (text); empty: the tool picks one
+  int line = 0;    // line in the train file (1-based), for messages
 };
 
 /// Side-file entries keyed by the "file" value. Throws std::runtime_error "FILE:LINE: reason" for
@@ -43,12 +47,14 @@ struct OperatorAction {
 std::map<std::string, FrameAttitude> readAttitudeFile(const std::string& path);
 /// As readAttitudeFile(), for the train file (action non-empty; conditions an array of strings).
 std::map<std::string, OperatorAction> readTrainFile(const std::string& path);
-/// As readAttitudeFile(), for the odometry file (dx, dy within +-100 m, |dyaw_deg| < 180; missing keys 0).
+/// As readAttitudeFile(), for the odometry file (dx, dy within +-100 m, |dyaw_deg| < 180; missing
+/// keys 0).
 std::map<std::string, FrameOdometry> readOdometryFile(const std::string& path);
 
 /// The key of a frame's entry: its path as listed, else its file name; nullopt if neither is there.
 template <typename T>
-std::optional<std::string> keyFor(const std::map<std::string, T>& entries, const std::string& frame);
+std::optional<std::string> keyFor(const std::map<std::string, T>& entries,
+                                  const std::string& frame);
 
 /// A side file's entries (T has a `line`), and which of them the frames of the sequence took.
 template <typename T>
@@ -56,7 +62,8 @@ class SideEntries {
  public:
   SideEntries() = default;
   /// `path`: the side file, for messages.
-  SideEntries(std::string path, std::map<std::string, T> entries) : path_(std::move(path)), entries_(std::move(entries)) {}
+  SideEntries(std::string path, std::map<std::string, T> entries)
+      : path_(std::move(path)), entries_(std::move(entries)) {}
 
   /// The entry of `frame` (see keyFor), marked as taken; nullopt if there is none.
   std::optional<T> take(const std::string& frame) {
@@ -72,7 +79,8 @@ class SideEntries {
     bool any = false;
     for (const auto& [name, entry] : entries_)
       if (!taken_.count(name)) {
-        std::cerr << tool << ": " << path_ << ":" << entry.line << ": frame '" << name << "' is not in the sequence\n";
+        std::cerr << tool << ": " << path_ << ":" << entry.line << ": frame '" << name
+                  << "' is not in the sequence\n";
         any = true;
       }
     return any;

@@ -20,7 +20,9 @@ using namespace pcl_terrain::apps;
 namespace {
 constexpr const char* kTool = "pcl_terrain_render";
 
-double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
+double round3(double v) {
+  return std::round(v * 1000.0) / 1000.0;
+}
 
 // The render/1 record; keys follow pcl_terrain_classify's where they mean the same.
 nlohmann::json toJson(nlohmann::json j, const std::string& file, const JobReport& rep) {
@@ -28,21 +30,24 @@ nlohmann::json toJson(nlohmann::json j, const std::string& file, const JobReport
   j["status"] = rep.ok ? "ok" : "error";
   if (!rep.ok) j["error"] = rep.error;
   if (rep.classify_ms > 0.0) {
-    j["class"] = rep.terrain_class.empty() ? nlohmann::json(nullptr) : nlohmann::json(rep.terrain_class);
+    j["class"] =
+        rep.terrain_class.empty() ? nlohmann::json(nullptr) : nlohmann::json(rep.terrain_class);
     j["passable"] = rep.passable;
     j["points"] = rep.points;
   }
   j["written"] = rep.written;
   nlohmann::json stages = nlohmann::json::object();
   for (const auto& [name, ms] : rep.stage_ms) stages[name] = round3(ms);
-  j["time_ms"] = {{"classify", round3(rep.classify_ms)}, {"render", round3(rep.render_ms)}, {"files", stages}};
+  j["time_ms"] = {
+      {"classify", round3(rep.classify_ms)}, {"render", round3(rep.render_ms)}, {"files", stages}};
   return j;
 }
 
 int runRender(int argc, char** argv) {
   ToolShell shell(kTool, "", "render/1");
   RenderRequest request;
-  if (const std::optional<int> exit_code = parseCommandLine(shell, argc, argv, request)) return *exit_code;
+  if (const std::optional<int> exit_code = parseCommandLine(shell, argc, argv, request))
+    return *exit_code;
   // Our own checks name every bad file in one line; PCL's warnings would only repeat them.
   pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
 
@@ -51,7 +56,8 @@ int runRender(int argc, char** argv) {
   if (request.volume && !viz::openGlAvailable()) {
     shell.note(std::string(viz::kNoDisplayMessage) + " (--volume needs OpenGL)");
     display_missing = true;
-    if (!request.histogram && !request.sorted && !request.cloud && !request.export_vti && !request.export_csv)
+    if (!request.histogram && !request.sorted && !request.cloud && !request.export_vti &&
+        !request.export_csv)
       return 2;
   }
   std::error_code ec;
@@ -74,10 +80,12 @@ int runRender(int argc, char** argv) {
     } else if (!rep.ok) {
       shell.reportFailure(file, rep.error);
     } else if (!shell.quiet()) {
-      std::printf("%s: %s, %zu files [done, %.1f ms classify + %.1f ms render : %zu points]\n", file.c_str(),
-                  rep.summary.c_str(), rep.written.size(), rep.classify_ms, rep.render_ms, rep.points);
+      std::printf("%s: %s, %zu files [done, %.1f ms classify + %.1f ms render : %zu points]\n",
+                  file.c_str(), rep.summary.c_str(), rep.written.size(), rep.classify_ms,
+                  rep.render_ms, rep.points);
       if (request.verbose)
-        for (const auto& [name, ms] : rep.stage_ms) std::printf("  %s [done, %.1f ms]\n", name.c_str(), ms);
+        for (const auto& [name, ms] : rep.stage_ms)
+          std::printf("  %s [done, %.1f ms]\n", name.c_str(), ms);
     }
     std::fflush(stdout);
     progress->update(i + 1);

@@ -14,15 +14,21 @@ std::optional<int> parseCommandLine(ToolShell& shell, int argc, char** argv, Ren
   CLI::App& app = shell.app();
   app.description(
       "pcl_terrain_render: off-screen pictures of the Hough plane classifier's parameter space.\n"
-      "Views: --histogram (flattened histogram, seed 000 Fig. 9), --volume (iso-contours on planes\n"
-      "normal to d, Fig. 10/11; needs OpenGL, so an X display: run under xvfb-run -a), --sorted (bins\n"
-      "sorted by hits, seed 001 Fig. 6), --cloud (points by label from the sensor). The other views\n"
-      "and the exports need no display. Files: OUT_DIR/<input stem>_<view>.png, _hough.vti, _hough.csv.\n"
-      "Exit: 0 all good, 1 some inputs failed (each named), 2 usage error or no display for --volume.");
+      "Views: --histogram (flattened histogram, seed 000 Fig. 9), --volume (iso-contours on "
+      "planes\n"
+      "normal to d, Fig. 10/11; needs OpenGL, so an X display: run under xvfb-run -a), --sorted "
+      "(bins\n"
+      "sorted by hits, seed 001 Fig. 6), --cloud (points by label from the sensor). The other "
+      "views\n"
+      "and the exports need no display. Files: OUT_DIR/<input stem>_<view>.png, _hough.vti, "
+      "_hough.csv.\n"
+      "Exit: 0 all good, 1 some inputs failed (each named), 2 usage error or no display for "
+      "--volume.");
   app.get_formatter()->column_width(34);
   bool all = false;
   std::vector<int> size{r.width, r.height};
-  app.add_option("inputs", r.inputs, "point clouds (.pcd .ply .bin .npy) or directories of them")->required();
+  app.add_option("inputs", r.inputs, "point clouds (.pcd .ply .bin .npy) or directories of them")
+      ->required();
   app.add_option("-o,--output", r.out_dir, "output directory (created if missing)")->required();
   app.add_flag("--all", all, "all four views");
   app.add_flag("--histogram", r.histogram, "view 1: flattened Hough histogram");
@@ -30,7 +36,8 @@ std::optional<int> parseCommandLine(ToolShell& shell, int argc, char** argv, Ren
   app.add_flag("--sorted", r.sorted, "view 3: bins sorted by magnitude");
   app.add_flag("--cloud", r.cloud, "view 4: cloud coloured by plane / rest from the sensor");
   app.add_flag("--export-vti", r.export_vti, "write the raw accumulator as VTK image data (.vti)");
-  app.add_flag("--export-csv", r.export_csv, "write the raw accumulator as CSV (rho_x_deg,rho_y_deg,d_m,count)");
+  app.add_flag("--export-csv", r.export_csv,
+               "write the raw accumulator as CSV (rho_x_deg,rho_y_deg,d_m,count)");
   app.add_flag("--classify", r.classify, "overlay class, passable and the three tests in a corner");
   app.add_option("--size", size, "image size WxH [px], each side 320..8192 x 240..8192")
       ->delimiter('x')
@@ -39,7 +46,8 @@ std::optional<int> parseCommandLine(ToolShell& shell, int argc, char** argv, Ren
       ->default_str("1024x640");
   shell.addQuietFlag();
   app.add_flag("-v,--verbose", r.verbose, "also print the time of every view and export");
-  shell.addJsonFlag("one render/1 record per input (class, passable, points, written files, time_ms per stage)");
+  shell.addJsonFlag(
+      "one render/1 record per input (class, passable, points, written files, time_ms per stage)");
   // The classifier's options come from the shared CLI piece, so names, help and meaning are
   // exactly pcl_terrain_classify's.
   ClassifierOptions classifier;
@@ -50,7 +58,8 @@ std::optional<int> parseCommandLine(ToolShell& shell, int argc, char** argv, Ren
   try {
     if (all) r.histogram = r.volume = r.sorted = r.cloud = true;
     if (!r.histogram && !r.volume && !r.sorted && !r.cloud && !r.export_vti && !r.export_csv)
-      throw std::invalid_argument("nothing to write: give --all, a view flag or --export-vti/--export-csv");
+      throw std::invalid_argument(
+          "nothing to write: give --all, a view flag or --export-vti/--export-csv");
     if (size[0] < 320 || size[1] < 240 || size[0] > 8192 || size[1] > 8192)
       throw std::invalid_argument("--size: each side must be 320..8192 x 240..8192 px");
     r.width = size[0];

@@ -18,14 +18,17 @@ namespace pcl_terrain::apps {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+double msSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
 
-// The cloud with label 1 (viz::kLabelPlane) on the classifier's refined plane (within half a distance
-// bin), in the sensor frame as loaded: the cloud view looks from the sensor.
+// The cloud with label 1 (viz::kLabelPlane) on the classifier's refined plane (within half a
+// distance bin), in the sensor frame as loaded: the cloud view looks from the sensor.
 pcl::PointCloud<pcl::PointXYZL> labelled(const pcl::PointCloud<pcl::PointXYZ>& cloud,
                                          HoughPlaneClassifier<pcl::PointXYZ>& classifier,
                                          const TerrainClassification& result, double d_resolution) {
-  static_assert(viz::kLabelPlane == 1 && viz::kLabelOther == 0, "labelCloud writes 1 on the plane, 0 elsewhere");
+  static_assert(viz::kLabelPlane == 1 && viz::kLabelOther == 0,
+                "labelCloud writes 1 on the plane, 0 elsewhere");
   pcl::Indices inliers;
   classifier.planeInliers(result, std::max(0.02, 0.5 * d_resolution), inliers);
   return HoughTerrainPipeline<pcl::PointXYZ>::labelCloud(cloud, inliers);
@@ -33,7 +36,8 @@ pcl::PointCloud<pcl::PointXYZL> labelled(const pcl::PointCloud<pcl::PointXYZ>& c
 
 }  // namespace
 
-JobReport renderOne(const std::string& path, const std::string& stem, const RenderRequest& r, bool volume_allowed) {
+JobReport renderOne(const std::string& path, const std::string& stem, const RenderRequest& r,
+                    bool volume_allowed) {
   JobReport rep;
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   Eigen::Vector3d offset;  // re-centring of georeferenced input
@@ -48,14 +52,15 @@ JobReport renderOne(const std::string& path, const std::string& stem, const Rend
   rep.classify_ms = msSince(t0);
   rep.points = result.points;
   if (!result.space) {
-    rep.error = "nothing to draw: " + (result.error.empty() ? std::string(toString(result.status)) : result.error);
+    rep.error = "nothing to draw: " +
+                (result.error.empty() ? std::string(toString(result.status)) : result.error);
     return rep;
   }
   if (result.status == Status::Ok) rep.terrain_class = toString(result.terrain_class);
   rep.passable = result.passable;
-  rep.summary = result.status == Status::Ok
-                    ? std::string(toString(result.terrain_class)) + (result.passable ? " passable" : " not passable")
-                    : std::string(toString(result.status));
+  rep.summary = result.status == Status::Ok ? std::string(toString(result.terrain_class)) +
+                                                  (result.passable ? " passable" : " not passable")
+                                            : std::string(toString(result.status));
 
   const auto t1 = Clock::now();
   viz::ViewOptions o;
@@ -72,8 +77,10 @@ JobReport renderOne(const std::string& path, const std::string& stem, const Rend
   const auto keep = [&](bool ok, const std::string& file, const std::string& why) {
     rep.stage_ms.emplace_back(std::filesystem::path(file).filename().string(), msSince(stage));
     stage = Clock::now();
-    if (ok) rep.written.push_back(file);
-    else failures.push_back(file + ": " + why);
+    if (ok)
+      rep.written.push_back(file);
+    else
+      failures.push_back(file + ": " + why);
   };
   std::string why;
   try {
@@ -108,7 +115,10 @@ JobReport renderOne(const std::string& path, const std::string& stem, const Rend
   }
   rep.render_ms = msSince(t1);
   rep.ok = failures.empty();
-  if (!rep.ok) rep.error = failures.front() + (failures.size() > 1 ? " (and " + std::to_string(failures.size() - 1) + " more)" : "");
+  if (!rep.ok)
+    rep.error =
+        failures.front() +
+        (failures.size() > 1 ? " (and " + std::to_string(failures.size() - 1) + " more)" : "");
   return rep;
 }
 

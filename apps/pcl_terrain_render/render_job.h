@@ -10,14 +10,14 @@ namespace pcl_terrain::apps {
 
 /// What happened to one input.
 struct JobReport {
-  bool ok = false;                   // every requested file was written
-  std::string error;                 // one line, without the file name
-  std::string summary;               // class and passability, for the stdout line
-  std::string terrain_class;         // class name when the classification is ok
+  bool ok = false;            // every requested file was written
+  std::string error;          // one line, without the file name
+  std::string summary;        // class and passability, for the stdout line
+  std::string terrain_class;  // class name when the classification is ok
   bool passable = false;
-  std::vector<std::string> written;  // paths of the files written
-  std::size_t points = 0;            // finite points classified [count]
-  double classify_ms = 0.0, render_ms = 0.0;  // [ms]
+  std::vector<std::string> written;                      // paths of the files written
+  std::size_t points = 0;                                // finite points classified [count]
+  double classify_ms = 0.0, render_ms = 0.0;             // [ms]
   std::vector<std::pair<std::string, double>> stage_ms;  // per view/export [ms], for --verbose
 };
 

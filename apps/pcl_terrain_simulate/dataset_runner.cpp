@@ -26,12 +26,23 @@ using nlohmann::json;
 
 // The manifest line of a snapshot: what pcl_terrain_eval reads as its truth.
 json manifestLine(const std::string& name, const json& meta) {
-  return {{"file", name}, {"dataset", meta["dataset"]}, {"scene", meta["scene"]}, {"tag", meta["tag"]},
-          {"class", meta["class"]}, {"passable", meta["passable"]}, {"valid", meta["valid"]},
-          {"sensor", meta["sensor"]}, {"frame", meta["frame"]}, {"sensor_height_m", meta["mount"]["height_m"]},
-          {"sensor_forward_m", meta["mount"]["forward_m"]}, {"pitch_deg", meta["mount"]["pitch_deg"]},
-          {"roll_deg", meta["mount"]["roll_deg"]}, {"yaw_deg", meta["mount"]["yaw_deg"]},
-          {"points", meta["points"]}, {"seed", meta["seed"]}, {"sunlight", meta["sunlight"]}};
+  return {{"file", name},
+          {"dataset", meta["dataset"]},
+          {"scene", meta["scene"]},
+          {"tag", meta["tag"]},
+          {"class", meta["class"]},
+          {"passable", meta["passable"]},
+          {"valid", meta["valid"]},
+          {"sensor", meta["sensor"]},
+          {"frame", meta["frame"]},
+          {"sensor_height_m", meta["mount"]["height_m"]},
+          {"sensor_forward_m", meta["mount"]["forward_m"]},
+          {"pitch_deg", meta["mount"]["pitch_deg"]},
+          {"roll_deg", meta["mount"]["roll_deg"]},
+          {"yaw_deg", meta["mount"]["yaw_deg"]},
+          {"points", meta["points"]},
+          {"seed", meta["seed"]},
+          {"sunlight", meta["sunlight"]}};
 }
 
 }  // namespace
@@ -44,7 +55,8 @@ std::size_t runDataset(const DatasetOptions& options, const ToolShell& shell) {
   try {
     spec = io::parseJson(text);
   } catch (const std::exception& ex) {
-    throw std::invalid_argument("dataset spec '" + options.spec_path + "' is not valid JSON: " + ex.what());
+    throw std::invalid_argument("dataset spec '" + options.spec_path +
+                                "' is not valid JSON: " + ex.what());
   }
   std::uint64_t seed = 1;
   const auto datasets = parseDatasetSpec(spec, options.scale, seed);
@@ -70,7 +82,8 @@ std::size_t runDataset(const DatasetOptions& options, const ToolShell& shell) {
         info.seed = snap_seed;
         info.mount = d.mount;
         info.robot_frame = options.robot_frame;
-        for (auto it = s.params.begin(); it != s.params.end(); ++it) info.params[it.key()] = drawParam(it.key(), it.value(), rng);
+        for (auto it = s.params.begin(); it != s.params.end(); ++it)
+          info.params[it.key()] = drawParam(it.key(), it.value(), rng);
         info.sunlight = rng.uniform() < d.sun_probability ? rng.uniform(d.sun_min, d.sun_max) : 0.0;
         sensor.sunlight = info.sunlight;
         const sim::Scene scene = sim::makeScene(s.scene, info.params, snap_seed);
@@ -78,12 +91,14 @@ std::size_t runDataset(const DatasetOptions& options, const ToolShell& shell) {
         sim::Snapshot snap;
         // A robot driving around sometimes looks at nothing; redraw such poses a few times.
         for (int attempt = 0; attempt < 5; ++attempt) {
-          info.pose = sim::samplePose(scene.pose_range, snap_seed, static_cast<std::uint64_t>(attempt));
+          info.pose =
+              sim::samplePose(scene.pose_range, snap_seed, static_cast<std::uint64_t>(attempt));
           snap = simulator.render(scene, info.mount, info.pose, snap_seed);
           if (snap.label.valid) break;
         }
         char name[256];
-        std::snprintf(name, sizeof name, "%s/%s_%05zu_%s.pcd", d.name.c_str(), d.name.c_str(), index, s.scene.c_str());
+        std::snprintf(name, sizeof name, "%s/%s_%05zu_%s.pcd", d.name.c_str(), d.name.c_str(),
+                      index, s.scene.c_str());
         json meta = describe(info, scene, snap);
         meta["dataset"] = d.name;
         meta["tag"] = s.tag;
@@ -108,8 +123,8 @@ std::size_t runDataset(const DatasetOptions& options, const ToolShell& shell) {
     throw std::runtime_error("cannot write '" + manifest_path + "': " + error);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!shell.quiet() && !shell.json())
-    std::printf("[done, %.1f s : %zu snapshots in %zu datasets] manifest: %s\n", s, written, datasets.size(),
-                manifest_path.c_str());
+    std::printf("[done, %.1f s : %zu snapshots in %zu datasets] manifest: %s\n", s, written,
+                datasets.size(), manifest_path.c_str());
   return written;
 }
 

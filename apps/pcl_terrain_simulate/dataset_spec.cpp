@@ -32,7 +32,6 @@ std::string drawParam(const std::string& where, const json& v, sim::Rng& rng) {
   throw std::invalid_argument(where + ": a parameter must be a number, a string or [min, max]");
 }
 
-
 std::vector<DatasetEntry> parseDatasetSpec(const json& spec, double scale, std::uint64_t& seed) {
   if (!spec.is_object() || !spec.contains("datasets") || !spec["datasets"].is_array())
     throw std::invalid_argument("spec: needs an object with a 'datasets' array");
@@ -41,14 +40,18 @@ std::vector<DatasetEntry> parseDatasetSpec(const json& spec, double scale, std::
   for (std::size_t i = 0; i < spec["datasets"].size(); ++i) {
     const json& d = spec["datasets"][i];
     const std::string where = "spec: datasets[" + std::to_string(i) + "]";
-    if (!d.contains("name") || !d["name"].is_string()) throw std::invalid_argument(where + ": needs a 'name'");
+    if (!d.contains("name") || !d["name"].is_string())
+      throw std::invalid_argument(where + ": needs a 'name'");
     DatasetEntry e;
     e.name = d["name"];
     // The name is a folder under -o: it must not climb out of it or hide in it.
     if (e.name.empty() || e.name.size() > 100 || e.name[0] == '.' ||
-        e.name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") != std::string::npos)
-      throw std::invalid_argument(where + ": name '" + e.name +
-                                  "' must be 1-100 characters of letters, digits, '_', '-' or '.', not starting with '.'");
+        e.name.find_first_not_of(
+            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") !=
+            std::string::npos)
+      throw std::invalid_argument(
+          where + ": name '" + e.name +
+          "' must be 1-100 characters of letters, digits, '_', '-' or '.', not starting with '.'");
     const std::string w = "spec: dataset '" + e.name + "'";
     e.sensor = d.value("sensor", "sr3000");
     sim::makeSensor(e.sensor);  // throws naming an unknown sensor
@@ -69,25 +72,31 @@ std::vector<DatasetEntry> parseDatasetSpec(const json& spec, double scale, std::
     e.sun_probability = numberOr(sun, "probability", 0.0, w + " sunlight");
     e.sun_min = numberOr(sun, "min", 0.0, w + " sunlight");
     e.sun_max = numberOr(sun, "max", e.sun_min, w + " sunlight");
-    if (e.sun_probability < 0 || e.sun_probability > 1 || e.sun_min < 0 || e.sun_max > 1 || e.sun_max < e.sun_min)
-      throw std::invalid_argument(w + ": sunlight probability/min/max must be in [0, 1] with min <= max");
-    if (!d.contains("scenes") || !d["scenes"].is_array()) throw std::invalid_argument(w + ": needs a 'scenes' array");
+    if (e.sun_probability < 0 || e.sun_probability > 1 || e.sun_min < 0 || e.sun_max > 1 ||
+        e.sun_max < e.sun_min)
+      throw std::invalid_argument(
+          w + ": sunlight probability/min/max must be in [0, 1] with min <= max");
+    if (!d.contains("scenes") || !d["scenes"].is_array())
+      throw std::invalid_argument(w + ": needs a 'scenes' array");
     for (std::size_t k = 0; k < d["scenes"].size(); ++k) {
       const json& s = d["scenes"][k];
       const std::string ws = w + " scenes[" + std::to_string(k) + "]";
-      if (!s.contains("scene") || !s["scene"].is_string()) throw std::invalid_argument(ws + ": needs a 'scene' name");
+      if (!s.contains("scene") || !s["scene"].is_string())
+        throw std::invalid_argument(ws + ": needs a 'scene' name");
       SceneEntry se;
       se.scene = s["scene"];
       se.tag = s.value("tag", se.scene);
       const double c = numberOr(s, "count", 1, ws);
-      if (!(c >= 0) || c * scale > 1e6) throw std::invalid_argument(ws + ": count must be in [0, 1e6] (after --scale)");
+      if (!(c >= 0) || c * scale > 1e6)
+        throw std::invalid_argument(ws + ": count must be in [0, 1e6] (after --scale)");
       se.count = static_cast<std::size_t>(std::max(1.0, std::round(c * scale)));
       se.params = s.value("params", json::object());
       if (!se.params.is_object()) throw std::invalid_argument(ws + ": 'params' must be an object");
       // Build once with the range midpoints so unknown scenes/parameters fail before any output.
       sim::Rng probe(0, 0);
       std::map<std::string, std::string> p;
-      for (auto it = se.params.begin(); it != se.params.end(); ++it) p[it.key()] = drawParam(ws + " '" + it.key() + "'", it.value(), probe);
+      for (auto it = se.params.begin(); it != se.params.end(); ++it)
+        p[it.key()] = drawParam(ws + " '" + it.key() + "'", it.value(), probe);
       try {
         sim::makeScene(se.scene, p, 0);
       } catch (const std::invalid_argument& ex) {

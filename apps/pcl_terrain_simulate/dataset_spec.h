@@ -1,5 +1,6 @@
 #pragma once
-// A dataset spec (pcl_terrain_simulate --dataset spec.json), parsed and checked before anything runs.
+// A dataset spec (pcl_terrain_simulate --dataset spec.json), parsed and checked before anything
+// runs.
 #include <pcl_terrain/common/sensor_mount.h>
 #include <pcl_terrain/sim/random.h>
 
@@ -29,9 +30,11 @@ struct DatasetEntry {
 
 /// Parses and validates a whole spec (scales every count by scale, reads the spec's seed); throws
 /// std::invalid_argument naming the item ("spec: dataset 'x' scenes[2]: ...").
-std::vector<DatasetEntry> parseDatasetSpec(const nlohmann::json& spec, double scale, std::uint64_t& seed);
+std::vector<DatasetEntry> parseDatasetSpec(const nlohmann::json& spec, double scale,
+                                           std::uint64_t& seed);
 
-/// A parameter value for one snapshot: a number or string as it is, a [min, max] range drawn from rng.
+/// A parameter value for one snapshot: a number or string as it is, a [min, max] range drawn from
+/// rng.
 std::string drawParam(const std::string& where, const nlohmann::json& value, sim::Rng& rng);
 
 }  // namespace pcl_terrain::apps

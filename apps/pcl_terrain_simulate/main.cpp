@@ -1,5 +1,6 @@
-// pcl_terrain_simulate: labelled range snapshots from the sim module (one scene, or a whole dataset).
-// Exit 0 written, 1 a snapshot could not be written, 2 usage error (options, scene, sensor or spec).
+// pcl_terrain_simulate: labelled range snapshots from the sim module (one scene, or a whole
+// dataset). Exit 0 written, 1 a snapshot could not be written, 2 usage error (options, scene,
+// sensor or spec).
 #include "dataset_runner.h"
 #include "snapshot_writer.h"
 
@@ -24,21 +25,24 @@ void listScenes() {
     std::printf("%-16s %s\n", k.name.c_str(), k.description.c_str());
     for (const auto& p : k.params) {
       if (p.default_list.empty())
-        std::printf("    %-16s default %-8g [%g, %g]  %s\n", p.name.c_str(), p.default_value, p.min_value, p.max_value,
-                    p.description.c_str());
+        std::printf("    %-16s default %-8g [%g, %g]  %s\n", p.name.c_str(), p.default_value,
+                    p.min_value, p.max_value, p.description.c_str());
       else
-        std::printf("    %-16s default %-8s [%g, %g]  %s\n", p.name.c_str(), p.default_list.c_str(), p.min_value,
-                    p.max_value, p.description.c_str());
+        std::printf("    %-16s default %-8s [%g, %g]  %s\n", p.name.c_str(), p.default_list.c_str(),
+                    p.min_value, p.max_value, p.description.c_str());
     }
   }
 }
 
 int runSimulate(int argc, char** argv) {
-  ToolShell shell(kTool,
-                  "Simulate labelled range snapshots (PCD XYZL + JSON sidecar) of terrain scenes: one scene (--scene)\n"
-                  "or a whole dataset (--dataset spec.json, with manifest.jsonl). Points are written in the robot frame\n"
-                  "(levelled, the robot's floor at z = 0) or, with --frame sensor, as the sensor sees them.",
-                  "simulate/1");
+  ToolShell shell(
+      kTool,
+      "Simulate labelled range snapshots (PCD XYZL + JSON sidecar) of terrain scenes: one scene "
+      "(--scene)\n"
+      "or a whole dataset (--dataset spec.json, with manifest.jsonl). Points are written in the "
+      "robot frame\n"
+      "(levelled, the robot's floor at z = 0) or, with --frame sensor, as the sensor sees them.",
+      "simulate/1");
   CLI::App& app = shell.app();
   std::string scene_name, sensor_name = "sr3000", output, dataset, frame = "robot";
   std::vector<std::string> params;
@@ -48,23 +52,29 @@ int runSimulate(int argc, char** argv) {
   bool list_scenes = false, list_sensors = false;
   MountOptions mount;
   app.add_option("--scene", scene_name, "scene kind (see --list-scenes)");
-  app.add_option("--param", params, "scene parameter name=value (repeatable; lists comma-separated)");
-  app.add_option("--sensor", sensor_name, "sensor: sr3000, stereo_stoc, lidar64, usarsim_tof")->capture_default_str();
+  app.add_option("--param", params,
+                 "scene parameter name=value (repeatable; lists comma-separated)");
+  app.add_option("--sensor", sensor_name, "sensor: sr3000, stereo_stoc, lidar64, usarsim_tof")
+      ->capture_default_str();
   app.add_option("--seed", seed, "random seed (noise, random scene parts)")->capture_default_str();
   app.add_option("-o,--output", output, "output .pcd (single scene) or directory (--dataset)");
   app.add_option("--dataset", dataset, "dataset spec JSON: many snapshots + manifest.jsonl");
-  app.add_option("--scale", scale, "--dataset: multiply every snapshot count")->capture_default_str();
-  app.add_option("--frame", frame, "frame of the written points: robot (levelled, floor at z = 0) or sensor")
+  app.add_option("--scale", scale, "--dataset: multiply every snapshot count")
+      ->capture_default_str();
+  app.add_option("--frame", frame,
+                 "frame of the written points: robot (levelled, floor at z = 0) or sensor")
       ->check(CLI::IsMember({"robot", "sensor"}))
       ->capture_default_str();
   addMountOptions(app, mount);
   app.add_option("--x", x, "robot x in the scene [m]")->capture_default_str();
   app.add_option("--y", y, "robot y in the scene [m]")->capture_default_str();
   app.add_option("--yaw", yaw_deg, "robot heading in the scene [deg]")->capture_default_str();
-  app.add_option("--sunlight", sunlight, "ToF bright-sunlight corruption [0-1]")->capture_default_str();
+  app.add_option("--sunlight", sunlight, "ToF bright-sunlight corruption [0-1]")
+      ->capture_default_str();
   app.add_flag("--list-scenes", list_scenes, "print the scene kinds and their parameters");
   app.add_flag("--list-sensors", list_sensors, "print the sensor names");
-  shell.addJsonFlag("one simulate/1 record per snapshot written (file, scene, sensor, class, passable, points)");
+  shell.addJsonFlag(
+      "one simulate/1 record per snapshot written (file, scene, sensor, class, passable, points)");
   shell.addQuietFlag();
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
   if (list_scenes) {
@@ -82,12 +92,14 @@ int runSimulate(int argc, char** argv) {
       runDataset({dataset, output, scale, frame == "robot"}, shell);
       return 0;
     }
-    if (scene_name.empty()) return shell.usageError("give --scene NAME (or --dataset, --list-scenes)");
+    if (scene_name.empty())
+      return shell.usageError("give --scene NAME (or --dataset, --list-scenes)");
     if (output.empty()) return shell.usageError("give -o out.pcd");
     std::map<std::string, std::string> param_map;
     for (const auto& p : params) {
       const auto eq = p.find('=');
-      if (eq == std::string::npos || eq == 0) return shell.usageError("--param '" + p + "' is not name=value");
+      if (eq == std::string::npos || eq == 0)
+        return shell.usageError("--param '" + p + "' is not name=value");
       param_map[p.substr(0, eq)] = p.substr(eq + 1);
     }
     sim::SensorModel sensor = sim::makeSensor(sensor_name);
@@ -100,7 +112,8 @@ int runSimulate(int argc, char** argv) {
     info.seed = seed;
     info.params = param_map;
     info.mount = mount.toMount();
-    info.pose = {static_cast<float>(x), static_cast<float>(y), 0.f, static_cast<float>(deg2rad(yaw_deg))};
+    info.pose = {static_cast<float>(x), static_cast<float>(y), 0.f,
+                 static_cast<float>(deg2rad(yaw_deg))};
     info.robot_frame = frame == "robot";
     info.sunlight = sunlight;
     const sim::Snapshot snap = simulator.render(scene, info.mount, info.pose, seed);
@@ -115,14 +128,16 @@ int runSimulate(int argc, char** argv) {
       nlohmann::json record = shell.record();
       record["file"] = output;
       record["status"] = "ok";
-      for (const char* key : {"scene", "sensor", "class", "passable", "points", "valid", "seed"}) record[key] = meta[key];
+      for (const char* key : {"scene", "sensor", "class", "passable", "points", "valid", "seed"})
+        record[key] = meta[key];
       record["time_ms"] = snap.time_ms;
       shell.emit(record);
     } else if (!shell.quiet()) {
-      std::printf("%s: %s %s class=%s passable=%s points=%zu [done, %.1f ms : %zu pixels]\n", output.c_str(),
-                  scene_name.c_str(), sensor_name.c_str(), meta["class"].get<std::string>().c_str(),
-                  meta["passable"].get<bool>() ? "yes" : "no", meta["points"].get<std::size_t>(), snap.time_ms,
-                  sensor.size());
+      std::printf("%s: %s %s class=%s passable=%s points=%zu [done, %.1f ms : %zu pixels]\n",
+                  output.c_str(), scene_name.c_str(), sensor_name.c_str(),
+                  meta["class"].get<std::string>().c_str(),
+                  meta["passable"].get<bool>() ? "yes" : "no", meta["points"].get<std::size_t>(),
+                  snap.time_ms, sensor.size());
     }
     return 0;
   } catch (const std::invalid_argument& e) {

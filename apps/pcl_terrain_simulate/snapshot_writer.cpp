@@ -12,7 +12,8 @@
 
 namespace pcl_terrain::apps {
 
-nlohmann::json describe(const SnapshotInfo& info, const sim::Scene& scene, const sim::Snapshot& snap) {
+nlohmann::json describe(const SnapshotInfo& info, const sim::Scene& scene,
+                        const sim::Snapshot& snap) {
   const auto& l = snap.label;
   nlohmann::json j;
   j["scene"] = info.scene;
@@ -24,13 +25,21 @@ nlohmann::json describe(const SnapshotInfo& info, const sim::Scene& scene, const
   j["params"] = info.params;
   j["scene_params"] = scene.params;
   j["frame"] = info.robot_frame ? "robot" : "sensor";
-  j["mount"] = {{"height_m", info.mount.height}, {"forward_m", info.mount.forward},
-                {"pitch_deg", rad2deg(info.mount.pitch)}, {"roll_deg", rad2deg(info.mount.roll)},
+  j["mount"] = {{"height_m", info.mount.height},
+                {"forward_m", info.mount.forward},
+                {"pitch_deg", rad2deg(info.mount.pitch)},
+                {"roll_deg", rad2deg(info.mount.roll)},
                 {"yaw_deg", rad2deg(info.mount.yaw)}};
-  j["pose"] = {{"x_m", info.pose.x}, {"y_m", info.pose.y}, {"z_m", info.pose.z}, {"yaw_deg", rad2deg(info.pose.yaw)}};
+  j["pose"] = {{"x_m", info.pose.x},
+               {"y_m", info.pose.y},
+               {"z_m", info.pose.z},
+               {"yaw_deg", rad2deg(info.pose.yaw)}};
   j["sunlight"] = info.sunlight;
-  j["label"] = {{"dominant_share", l.dominant_share}, {"obstacle_share", l.obstacle_share},
-                {"incline_deg", rad2deg(l.incline)}, {"step_m", l.step}, {"clean_points", l.points}};
+  j["label"] = {{"dominant_share", l.dominant_share},
+                {"obstacle_share", l.obstacle_share},
+                {"incline_deg", rad2deg(l.incline)},
+                {"step_m", l.step},
+                {"clean_points", l.points}};
   std::size_t finite = 0;
   for (const auto& p : snap.robot_cloud.points) finite += std::isfinite(p.x) ? 1 : 0;
   j["points"] = finite;
@@ -40,25 +49,36 @@ nlohmann::json describe(const SnapshotInfo& info, const sim::Scene& scene, const
   if (!scene.stepfields.empty()) {
     // Ground truth for the stepfield model, in the robot base frame (z = 0 on the robot's ground).
     const sim::Stepfield f = sim::stepfieldInRobotFrame(scene.stepfields.front(), info.pose);
-    j["stepfield"] = {{"origin_m", {f.origin.x(), f.origin.y()}}, {"grid_angle_deg", rad2deg(f.yaw)},
-                      {"cell_m", f.cell}, {"nx", f.nx}, {"ny", f.ny}, {"base_z_m", f.base_z}, {"heights_m", f.heights}};
+    j["stepfield"] = {{"origin_m", {f.origin.x(), f.origin.y()}},
+                      {"grid_angle_deg", rad2deg(f.yaw)},
+                      {"cell_m", f.cell},
+                      {"nx", f.nx},
+                      {"ny", f.ny},
+                      {"base_z_m", f.base_z},
+                      {"heights_m", f.heights}};
   }
   return j;
 }
 
-void writeSnapshot(const std::string& pcd_path, const nlohmann::json& meta, const sim::Snapshot& snap, bool robot_frame) {
+void writeSnapshot(const std::string& pcd_path, const nlohmann::json& meta,
+                   const sim::Snapshot& snap, bool robot_frame) {
   const std::filesystem::path path(pcd_path);
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   const auto& cloud = robot_frame ? snap.robot_cloud : snap.sensor_cloud;
   std::string error;
   // Compressed: stereo frames are mostly NaN where surfaces lack texture, which LZF shrinks well.
   if (!io::writeFileAtomically(
-          pcd_path, [&](const std::string& tmp) { return pcl::io::savePCDFileBinaryCompressed(tmp, cloud) == 0; }, error))
+          pcd_path,
+          [&](const std::string& tmp) {
+            return pcl::io::savePCDFileBinaryCompressed(tmp, cloud) == 0;
+          },
+          error))
     throw std::runtime_error("cannot write '" + pcd_path + "': " + error);
   std::filesystem::path side = path;
   side.replace_extension(".json");
-  if (!io::writeTextAtomically(side.string(), meta.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n",
-                               error))
+  if (!io::writeTextAtomically(
+          side.string(), meta.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n",
+          error))
     throw std::runtime_error("cannot write '" + side.string() + "': " + error);
 }
 

@@ -22,10 +22,12 @@ struct SnapshotInfo {
 };
 
 /// Truth of the snapshot as JSON: scene, sensor, seed, class, passable, params, mount, pose, ...
-nlohmann::json describe(const SnapshotInfo& info, const sim::Scene& scene, const sim::Snapshot& snap);
+nlohmann::json describe(const SnapshotInfo& info, const sim::Scene& scene,
+                        const sim::Snapshot& snap);
 
-/// Writes pcd_path (binary compressed XYZL) and the sidecar next to it (.json), each through a temporary
-/// file and a rename (never half a file); throws std::runtime_error naming the file.
-void writeSnapshot(const std::string& pcd_path, const nlohmann::json& meta, const sim::Snapshot& snap, bool robot_frame);
+/// Writes pcd_path (binary compressed XYZL) and the sidecar next to it (.json), each through a
+/// temporary file and a rename (never half a file); throws std::runtime_error naming the file.
+void writeSnapshot(const std::string& pcd_path, const nlohmann::json& meta,
+                   const sim::Snapshot& snap, bool robot_frame);
 
 }  // namespace pcl_terrain::apps

@@ -24,33 +24,43 @@ namespace {
 constexpr const char* kTool = "pcl_terrain_stepfield";
 
 int runStepfieldTool(int argc, char** argv) {
-  ToolShell shell(kTool,
-                  "Finds the grid of a random stepfield (Radon transform over masked Sobel edges of a 2.5-D\n"
-                  "heightfield) and the blocks on it, with heights classified to discrete levels (Kadous et al.,\n"
-                  "seed 003). Inputs are in the sensor frame (x forward, y left, z up, metres); organised clouds\n"
-                  "are cleaned (mask, mixed pixels, smoothing) before levelling. Grids and blocks are in the robot\n"
-                  "frame (levelled, the robot's floor at z = 0).",
-                  "stepfield/1");
+  ToolShell shell(
+      kTool,
+      "Finds the grid of a random stepfield (Radon transform over masked Sobel edges of a 2.5-D\n"
+      "heightfield) and the blocks on it, with heights classified to discrete levels (Kadous et "
+      "al.,\n"
+      "seed 003). Inputs are in the sensor frame (x forward, y left, z up, metres); organised "
+      "clouds\n"
+      "are cleaned (mask, mixed pixels, smoothing) before levelling. Grids and blocks are in the "
+      "robot\n"
+      "frame (levelled, the robot's floor at z = 0).",
+      "stepfield/1");
   CLI::App& app = shell.app();
   std::vector<std::string> inputs;
   StepfieldJob job;
   BlockExtractionOptions extraction;
   std::vector<double> levels{0.05, 0.1, 0.2, 0.3, 0.4};
-  app.add_option("inputs", inputs, "PCD, PLY, KITTI .bin or NumPy .npy files, or directories (searched recursively, in name order)")
+  app.add_option("inputs", inputs,
+                 "PCD, PLY, KITTI .bin or NumPy .npy files, or directories (searched recursively, "
+                 "in name order)")
       ->required();
-  shell.addJsonFlag("one stepfield/1 record per input (grids, blocks with heights and levels, time_ms)");
+  shell.addJsonFlag(
+      "one stepfield/1 record per input (grids, blocks with heights and levels, time_ms)");
   shell.addQuietFlag();
   shell.addBatchOptions();
   addBlockExtractionOptions(app, extraction);
   std::string png_dir;
 #ifdef PCL_TERRAIN_STEPFIELD_PNG
   app.add_option("--png", png_dir,
-                 "Also write DIR/<name>.heightfield.png, .edges.png, .accumulator.png (Radon slices) and .blocks.png "
-                 "(top view) per input, <name> the file name without extension (repeated names get _2, _3, ...); no X "
+                 "Also write DIR/<name>.heightfield.png, .edges.png, .accumulator.png (Radon "
+                 "slices) and .blocks.png "
+                 "(top view) per input, <name> the file name without extension (repeated names get "
+                 "_2, _3, ...); no X "
                  "display needed")
       ->type_name("DIR");
 #else
-  app.add_option("--png", png_dir, "Unavailable: this build has no viz module (pictures need it)")->type_name("DIR");
+  app.add_option("--png", png_dir, "Unavailable: this build has no viz module (pictures need it)")
+      ->type_name("DIR");
 #endif
   app.add_option("--levels", levels, "Block height levels L1,L2,... [m]")
       ->delimiter(',')
@@ -58,7 +68,8 @@ int runStepfieldTool(int argc, char** argv) {
       ->capture_default_str();
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
 #ifndef PCL_TERRAIN_STEPFIELD_PNG
-  if (!png_dir.empty()) return shell.usageError("--png is unavailable: pcl_terrain was built without the viz module");
+  if (!png_dir.empty())
+    return shell.usageError("--png is unavailable: pcl_terrain was built without the viz module");
 #endif
   job.keep_maps = !png_dir.empty();
   try {
@@ -72,7 +83,8 @@ int runStepfieldTool(int argc, char** argv) {
 
   const io::InputList list = io::expandInputs(inputs, {".pcd", ".ply", ".bin", ".npy"});
   shell.reportInputErrors(list);
-  const std::vector<std::string> files = io::shard(list.files, shell.shard().index, shell.shard().count);
+  const std::vector<std::string> files =
+      io::shard(list.files, shell.shard().index, shell.shard().count);
   OutputNames names;  // fixed in input order, so pictures never overwrite each other and runs agree
   std::vector<std::string> stems;
   for (const std::string& f : files) stems.push_back(names.claim(f));
@@ -80,7 +92,8 @@ int runStepfieldTool(int argc, char** argv) {
     StepfieldOutcome o = runStepfield(files[i], job);
 #ifdef PCL_TERRAIN_STEPFIELD_PNG
     std::string reason;
-    if (!png_dir.empty() && o.status != Status::Error && !writeStepfieldPngs(o, job, png_dir, stems[i], reason)) {
+    if (!png_dir.empty() && o.status != Status::Error &&
+        !writeStepfieldPngs(o, job, png_dir, stems[i], reason)) {
       o.status = Status::Error;
       o.error = "--png: " + reason;
     }

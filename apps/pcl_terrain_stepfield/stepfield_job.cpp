@@ -20,7 +20,8 @@ StepfieldOutcome runStepfield(const std::string& file, const StepfieldJob& job) 
   // loadCloud, not loadCheckedCloud: a frame without a finite point is insufficient data (exit 0),
   // as in pcl_terrain_map; absurd coordinates are an input error.
   std::string absurd;
-  if (io::loadCloud(file, *cloud, error) && io::hasAbsurdCoordinates(*cloud, kAbsurdCoordinate, absurd))
+  if (io::loadCloud(file, *cloud, error) &&
+      io::hasAbsurdCoordinates(*cloud, kAbsurdCoordinate, absurd))
     error = "absurd coordinates: " + absurd;
   if (!error.empty()) {
     out.error = error;
@@ -61,14 +62,21 @@ void fillJson(nlohmann::json& j, const StepfieldOutcome& o, const StepfieldJob& 
   j["organised"] = o.organised;
   j["grids"] = nlohmann::json::array();
   for (const GridHypothesis& g : o.grids)
-    j["grids"].push_back({{"theta_deg", rad2deg(g.pose.theta)}, {"offset_x_m", g.pose.offset_x},
-                          {"offset_y_m", g.pose.offset_y}, {"cell_m", g.pose.cell}, {"support", g.support},
+    j["grids"].push_back({{"theta_deg", rad2deg(g.pose.theta)},
+                          {"offset_x_m", g.pose.offset_x},
+                          {"offset_y_m", g.pose.offset_y},
+                          {"cell_m", g.pose.cell},
+                          {"support", g.support},
                           {"region_cells", g.region_cells}});
   j["blocks"] = nlohmann::json::array();
   for (const Block& b : o.blocks)
-    j["blocks"].push_back({{"x", b.centre.x()}, {"y", b.centre.y()}, {"height_m", b.height},
-                           {"level_m", job.levels.level(b.height)}, {"support", b.support},
-                           {"spread_m", b.spread}, {"grid", b.grid}});
+    j["blocks"].push_back({{"x", b.centre.x()},
+                           {"y", b.centre.y()},
+                           {"height_m", b.height},
+                           {"level_m", job.levels.level(b.height)},
+                           {"support", b.support},
+                           {"spread_m", b.spread},
+                           {"grid", b.grid}});
   j["time_ms"] = o.ms;
   if (!o.pngs.empty()) {
     j["png"] = o.pngs;
@@ -89,8 +97,9 @@ std::string toLine(const StepfieldOutcome& o, const StepfieldJob& job) {
     s << o.grids.size() << (o.grids.size() == 1 ? " grid" : " grids");
     for (const GridHypothesis& g : o.grids) {
       char buf[128];
-      std::snprintf(buf, sizeof buf, " [theta %.1f deg, offsets %.1f, %.1f mm, %zu edges]", rad2deg(g.pose.theta),
-                    g.pose.offset_x * 1000, g.pose.offset_y * 1000, g.support);
+      std::snprintf(buf, sizeof buf, " [theta %.1f deg, offsets %.1f, %.1f mm, %zu edges]",
+                    rad2deg(g.pose.theta), g.pose.offset_x * 1000, g.pose.offset_y * 1000,
+                    g.support);
       s << buf;
     }
     std::map<double, int> per_level;

@@ -1,6 +1,6 @@
 #pragma once
-// One input file through the stepfield pipeline: load, then BlockTerrainExtractor (level, preprocess,
-// segment, blocks).
+// One input file through the stepfield pipeline: load, then BlockTerrainExtractor (level,
+// preprocess, segment, blocks).
 #include <pcl_terrain/common/status.h>
 #include <pcl_terrain/stepfield/block_terrain_extractor.h>
 #include <pcl_terrain/stepfield/height_levels.h>
@@ -18,7 +18,7 @@ namespace pcl_terrain::apps {
 /// (a base, so the options bind to its fields directly), the levels and whether to keep the maps.
 struct StepfieldJob : BlockExtractionSettings {
   HeightLevels levels;
-  bool keep_maps = false;                  // keep heightfield, edges and accumulator for --png
+  bool keep_maps = false;  // keep heightfield, edges and accumulator for --png
 };
 
 /// What one file gave; status Ok, InsufficientData (well-formed, no grid; error says why) or Error.
@@ -34,8 +34,8 @@ struct StepfieldOutcome {
   std::shared_ptr<const Heightfield> heightfield;
   std::shared_ptr<const EdgeImage> edges;
   GridRadonTransform::ConstPtr transform;
-  std::vector<std::string> pngs;           // written pictures, in view order
-  std::map<std::string, double> png_ms;    // [ms] per view, drawing and writing
+  std::vector<std::string> pngs;         // written pictures, in view order
+  std::map<std::string, double> png_ms;  // [ms] per view, drawing and writing
 };
 
 /// Loads one file and extracts its blocks; never throws.

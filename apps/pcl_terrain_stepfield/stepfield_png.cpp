@@ -27,20 +27,26 @@ bool writeStepfieldPngs(StepfieldOutcome& o, const StepfieldJob& job, const std:
     const std::string path = (std::filesystem::path(dir) / (name + "." + view + ".png")).string();
     try {
       const viz::Canvas canvas = draw();
-      o.png_ms[view + "_draw"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      o.png_ms[view + "_draw"] =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       if (!viz::writePng(canvas.image(), path, &error)) return false;
     } catch (const std::exception& e) {
       error = view + " view: " + e.what();
       return false;
     }
     o.pngs.push_back(path);
-    o.png_ms[view] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    o.png_ms[view] =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return true;
   };
   const Heightfield& f = *o.heightfield;
   if (!emit("heightfield", [&] { return viz::renderHeightfield(f, map_opt); })) return false;
-  if (o.edges && !emit("edges", [&] { return viz::renderEdges(f, *o.edges, job.edge_threshold, map_opt); })) return false;
-  if (o.transform && !emit("accumulator", [&] { return viz::renderAccumulator(*o.transform, acc_opt); })) return false;
+  if (o.edges &&
+      !emit("edges", [&] { return viz::renderEdges(f, *o.edges, job.edge_threshold, map_opt); }))
+    return false;
+  if (o.transform &&
+      !emit("accumulator", [&] { return viz::renderAccumulator(*o.transform, acc_opt); }))
+    return false;
   return emit("blocks", [&] { return viz::renderBlocks(f, o.blocks, job.levels, map_opt); });
 }
 

@@ -19,7 +19,9 @@
 namespace pcl_terrain::texton::app {
 namespace {
 
-nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json finiteOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 // What best_distance measures: the nn/ncm histogram distance, or minus the SVM decision value.
 std::string scoreName(const TextonParams& p) {
@@ -29,11 +31,14 @@ std::string scoreName(const TextonParams& p) {
 }  // namespace
 
 int runClassify(ToolShell& shell, const ClassifyArgs& a) {
-  const bool boost = modelFormat(a.model) == kTextonBoostModelFormat;  // ModelError: main names the model
+  const bool boost =
+      modelFormat(a.model) == kTextonBoostModelFormat;  // ModelError: main names the model
   if (!a.method.empty() && (a.method == "textonboost") != boost)
-    throw std::invalid_argument(a.model + " is a " + (boost ? "textonboost" : "texton") + " model, not --method " + a.method);
+    throw std::invalid_argument(a.model + " is a " + (boost ? "textonboost" : "texton") +
+                                " model, not --method " + a.method);
   if (boost) return runClassifyBoost(shell, a);
-  if (!a.label_maps.empty()) throw std::invalid_argument("--label-map needs a TextonBoost model (per-pixel labels)");
+  if (!a.label_maps.empty())
+    throw std::invalid_argument("--label-map needs a TextonBoost model (per-pixel labels)");
   nlohmann::json tool;
   TextonClassifier clf = loadModel(a.model, &tool);
   if (!a.distance.empty()) clf.setDistance(distanceTypeFromString(a.distance));
@@ -51,14 +56,19 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
         shell.reportFailure(set.name, "could not be classified");
       } else if (shell.json()) {
         nlohmann::json j = shell.record();
-        j.update({{"sample", set.name}, {"views", set.views.size()}, {"label", r.label},
-                  {"best_distance", finiteOrNull(r.best_distance)}, {"second_label", r.second_label},
-                  {"second_distance", finiteOrNull(r.second_distance)}, {"distance", scoreName(clf.params())}});
+        j.update({{"sample", set.name},
+                  {"views", set.views.size()},
+                  {"label", r.label},
+                  {"best_distance", finiteOrNull(r.best_distance)},
+                  {"second_label", r.second_label},
+                  {"second_distance", finiteOrNull(r.second_distance)},
+                  {"distance", scoreName(clf.params())}});
         shell.emit(j);
       } else {
-        std::printf("%s (%zu views): %s (%s %.4f; next %s %.4f)\n", set.name.c_str(), set.views.size(), r.label.c_str(),
-                    scoreName(clf.params()).c_str(), r.best_distance,
-                    r.second_label.empty() ? "-" : r.second_label.c_str(), r.second_distance);
+        std::printf("%s (%zu views): %s (%s %.4f; next %s %.4f)\n", set.name.c_str(),
+                    set.views.size(), r.label.c_str(), scoreName(clf.params()).c_str(),
+                    r.best_distance, r.second_label.empty() ? "-" : r.second_label.c_str(),
+                    r.second_distance);
       }
       std::fflush(stdout);
       progress->update(i + 1);
@@ -81,7 +91,8 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
     }
     const int longest = std::max(img.width(), img.height());
     if (in.max_side > 0 && longest > in.max_side)
-      for (auto& plane : img.rgb) plane = downsample(plane, static_cast<double>(longest) / in.max_side);
+      for (auto& plane : img.rgb)
+        plane = downsample(plane, static_cast<double>(longest) / in.max_side);
     const TextonResult r = clf.classify({img});
     progress->clear();
     if (!r.ok) {
@@ -91,8 +102,10 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
     if (!a.texton_maps.empty()) {
       int w = 0, h = 0;
       const auto map = clf.textonMap(img, &w, &h);
-      writeMapPng(shell, std::filesystem::path(a.texton_maps) / (std::filesystem::path(f).stem().string() + ".textons.png"),
-                     map, w, h);
+      writeMapPng(shell,
+                  std::filesystem::path(a.texton_maps) /
+                      (std::filesystem::path(f).stem().string() + ".textons.png"),
+                  map, w, h);
     }
     if (shell.json()) {
       nlohmann::json j = shell.record();
@@ -105,20 +118,26 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
                 {"ms", nowMs() - t0}});
       shell.emit(j);
     } else {
-      std::printf("%s: %s (%s %.4f; next %s %.4f) [done, %.1f ms : %dx%d px]\n", f.c_str(), r.label.c_str(),
-                  scoreName(clf.params()).c_str(), r.best_distance,
-                  r.second_label.empty() ? "-" : r.second_label.c_str(), r.second_distance, nowMs() - t0, img.width(),
-                  img.height());
+      std::printf("%s: %s (%s %.4f; next %s %.4f) [done, %.1f ms : %dx%d px]\n", f.c_str(),
+                  r.label.c_str(), scoreName(clf.params()).c_str(), r.best_distance,
+                  r.second_label.empty() ? "-" : r.second_label.c_str(), r.second_distance,
+                  nowMs() - t0, img.width(), img.height());
     }
     std::fflush(stdout);
   }
   return shell.exitCode();
 }
 
-bool writeMapPng(ToolShell& shell, const std::filesystem::path& out, const std::vector<int>& map, int w, int h) {
+bool writeMapPng(ToolShell& shell, const std::filesystem::path& out, const std::vector<int>& map,
+                 int w, int h) {
   std::string error;
-  if (io::writeFileAtomically(out.string(), [&](const std::string& tmp) { writeTextonMapPng(tmp, map, w, h); return true; },
-                              error))
+  if (io::writeFileAtomically(
+          out.string(),
+          [&](const std::string& tmp) {
+            writeTextonMapPng(tmp, map, w, h);
+            return true;
+          },
+          error))
     return true;
   shell.reportFailure(out.string(), error);
   return false;

@@ -34,20 +34,28 @@ int runTrainBoost(ToolShell& shell, const TrainArgs& a) {
   const double ms = nowMs() - t0;
   if (shell.json()) {
     nlohmann::json j = shell.record();
-    j.update({{"model", a.model}, {"method", "textonboost"}, {"files", files}, {"samples", samples.size()},
-              {"textons", tb.dictionary().size()}, {"learners", tb.learners().size()},
-              {"features", tb.features().size()}, {"ms", ms}});
+    j.update({{"model", a.model},
+              {"method", "textonboost"},
+              {"files", files},
+              {"samples", samples.size()},
+              {"textons", tb.dictionary().size()},
+              {"learners", tb.learners().size()},
+              {"features", tb.features().size()},
+              {"ms", ms}});
     shell.emit(j);
   } else {
-    std::printf("[done, %.1f ms : %zu files, %zu photos, textonboost %d textons, %zu learners over %zu features] -> %s\n",
-                ms, files, samples.size(), tb.dictionary().size(), tb.learners().size(), tb.features().size(),
-                a.model.c_str());
+    std::printf(
+        "[done, %.1f ms : %zu files, %zu photos, textonboost %d textons, %zu learners over %zu "
+        "features] -> %s\n",
+        ms, files, samples.size(), tb.dictionary().size(), tb.learners().size(),
+        tb.features().size(), a.model.c_str());
   }
   return shell.exitCode();
 }
 
 int runClassifyBoost(ToolShell& shell, const ClassifyArgs& a) {
-  if (!a.distance.empty()) throw std::invalid_argument("--distance does not apply to a TextonBoost model");
+  if (!a.distance.empty())
+    throw std::invalid_argument("--distance does not apply to a TextonBoost model");
   nlohmann::json tool;
   const TextonBoostClassifier tb = loadTextonBoost(a.model, &tool);
   const InputOptions in = inputFromJson(tool);
@@ -69,26 +77,33 @@ int runClassifyBoost(ToolShell& shell, const ClassifyArgs& a) {
                                (set.views.size() > 1 ? "_" + std::to_string(v) : std::string());
       if (!a.label_maps.empty()) {
         const PixelLabels p = tb.labelPixels(set.views[v]);
-        writeMapPng(shell, std::filesystem::path(a.label_maps) / (stem + ".labels.png"), p.label, p.width, p.height);
+        writeMapPng(shell, std::filesystem::path(a.label_maps) / (stem + ".labels.png"), p.label,
+                    p.width, p.height);
       }
       if (!a.texton_maps.empty()) {
         int w = 0, h = 0;
         const auto map = tb.textonMap(set.views[v], &w, &h);
-        writeMapPng(shell, std::filesystem::path(a.texton_maps) / (stem + ".textons.png"), map, w, h);
+        writeMapPng(shell, std::filesystem::path(a.texton_maps) / (stem + ".textons.png"), map, w,
+                    h);
       }
     }
     const double ms = nowMs() - t0;
     if (shell.json()) {
       nlohmann::json j = shell.record();
-      j.update({{in.views ? "sample" : "file", set.name}, {"label", r.label}, {"best_distance", r.best_distance},
-                {"second_label", r.second_label}, {"second_distance", r.second_distance},
-                {"distance", "1-pixel share"}, {"ms", ms}});
+      j.update({{in.views ? "sample" : "file", set.name},
+                {"label", r.label},
+                {"best_distance", r.best_distance},
+                {"second_label", r.second_label},
+                {"second_distance", r.second_distance},
+                {"distance", "1-pixel share"},
+                {"ms", ms}});
       if (in.views) j["views"] = set.views.size();
       shell.emit(j);
     } else {
-      std::printf("%s: %s (1-pixel share %.4f; next %s %.4f) [done, %.1f ms : %zu view(s)]\n", set.name.c_str(),
-                  r.label.c_str(), r.best_distance, r.second_label.empty() ? "-" : r.second_label.c_str(),
-                  r.second_distance, ms, set.views.size());
+      std::printf("%s: %s (1-pixel share %.4f; next %s %.4f) [done, %.1f ms : %zu view(s)]\n",
+                  set.name.c_str(), r.label.c_str(), r.best_distance,
+                  r.second_label.empty() ? "-" : r.second_label.c_str(), r.second_distance, ms,
+                  set.views.size());
     }
   }
   return shell.exitCode();

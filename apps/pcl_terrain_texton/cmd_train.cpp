@@ -10,7 +10,9 @@
 namespace pcl_terrain::texton::app {
 
 double nowMs() {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
 int runTrain(ToolShell& shell, const TrainArgs& a) {
@@ -42,18 +44,25 @@ int runTrain(ToolShell& shell, const TrainArgs& a) {
     shell.reportFailure(a.dir, "training failed");
     return 1;
   }
-  saveModel(clf, a.model, toJson(a.input));  // atomic: a failed write leaves no half model; ModelError: main names it
+  saveModel(
+      clf, a.model,
+      toJson(a.input));  // atomic: a failed write leaves no half model; ModelError: main names it
   const double ms = nowMs() - t0;
   if (shell.json()) {
     nlohmann::json j = shell.record();
-    j.update({{"model", a.model}, {"method", "texton"}, {"files", files}, {"samples", rs.size()},
-              {"textons", clf.dictionary().size()}, {"dims", clf.dictionary().dims()},
-              {"classifier", toString(clf.params().classifier)}, {"ms", ms}});
+    j.update({{"model", a.model},
+              {"method", "texton"},
+              {"files", files},
+              {"samples", rs.size()},
+              {"textons", clf.dictionary().size()},
+              {"dims", clf.dictionary().dims()},
+              {"classifier", toString(clf.params().classifier)},
+              {"ms", ms}});
     shell.emit(j);
   } else {
-    std::printf("[done, %.1f ms : %zu files, %zu samples, %d textons x %d responses, %s] -> %s\n", ms, files, rs.size(),
-                clf.dictionary().size(), clf.dictionary().dims(), toString(clf.params().classifier).c_str(),
-                a.model.c_str());
+    std::printf("[done, %.1f ms : %zu files, %zu samples, %d textons x %d responses, %s] -> %s\n",
+                ms, files, rs.size(), clf.dictionary().size(), clf.dictionary().dims(),
+                toString(clf.params().classifier).c_str(), a.model.c_str());
   }
   return shell.exitCode();
 }

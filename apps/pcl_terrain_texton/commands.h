@@ -33,7 +33,8 @@ struct ClassifyArgs {
 int runClassify(ToolShell& shell, const ClassifyArgs& a);
 
 struct EvalArgs {
-  std::string dir, model, split = "random", csv, markdown, method = "texton", banks = "seed15,lm,schmid,mr8";
+  std::string dir, model, split = "random", csv, markdown, method = "texton",
+                          banks = "seed15,lm,schmid,mr8";
   int repeats = 5, train_per_class = 0;
   long long split_seed = 1;
   std::vector<std::string> groups;  // NAME=CLASS,CLASS,...
@@ -50,7 +51,8 @@ int runClassifyBoost(ToolShell& shell, const ClassifyArgs& a);
 int evalBoostModel(ToolShell& shell, const EvalArgs& a);
 
 /// Writes a texton or class map PNG atomically; false (reported as a failure of out) when it fails.
-bool writeMapPng(ToolShell& shell, const std::filesystem::path& out, const std::vector<int>& map, int w, int h);
+bool writeMapPng(ToolShell& shell, const std::filesystem::path& out, const std::vector<int>& map,
+                 int w, int h);
 
 /// Milliseconds since an arbitrary epoch, for PCL-style "[done, 3.2 ms : ...]" lines.
 double nowMs();

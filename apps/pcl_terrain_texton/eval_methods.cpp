@@ -9,7 +9,8 @@ namespace {
 // Trains on the tiles of the split's training samples, then classifies the tiles of its test
 // samples: train(vector of tiles) -> bool, classify(tile) -> label.
 template <typename Tile, typename Train, typename Classify>
-SplitOutcome runSplit(const std::vector<std::vector<Tile>>& tiles, const Split& sp, Train train, Classify classify) {
+SplitOutcome runSplit(const std::vector<std::vector<Tile>>& tiles, const Split& sp, Train train,
+                      Classify classify) {
   SplitOutcome o;
   const double t0 = nowMs();
   std::vector<const Tile*> tr;
@@ -31,7 +32,8 @@ SplitOutcome runSplit(const std::vector<std::vector<Tile>>& tiles, const Split& 
 
 class TextonRunner : public MethodRunner {
  public:
-  TextonRunner(const TextonParams& p, const InputOptions& in, const Protocol& pr) : params_(p), clf_(p) {
+  TextonRunner(const TextonParams& p, const InputOptions& in, const Protocol& pr)
+      : params_(p), clf_(p) {
     for (const auto& s : pr.samples) tiles_.push_back(mapSets(clf_, {s}, in));
   }
   SplitOutcome run(const Split& sp) override {
@@ -60,7 +62,8 @@ class TextonRunner : public MethodRunner {
 // Rotation-invariant uniform LBP, radii 1-3, chi-squared 1-NN: the classical baseline.
 class LbpRunner : public MethodRunner {
  public:
-  LbpRunner(const InputOptions& in, double downsample, const Protocol& pr) : downsample_(downsample) {
+  LbpRunner(const InputOptions& in, double downsample, const Protocol& pr)
+      : downsample_(downsample) {
     // Tiles are cut after the shrink, as the texton maps are (--tile is in px after --downsample).
     for (const auto& s : pr.samples) tiles_.push_back(tileImageSets({s}, in, downsample));
   }
@@ -75,7 +78,9 @@ class LbpRunner : public MethodRunner {
         },
         [&](const ImageSet& t) { return lbp.classify(t.views).label; });
   }
-  std::string describe() const override { return "lbp riu2 radii 1,2,3, chi2 1-NN, downsample " + std::to_string(downsample_); }
+  std::string describe() const override {
+    return "lbp riu2 radii 1,2,3, chi2 1-NN, downsample " + std::to_string(downsample_);
+  }
 
  private:
   double downsample_;
@@ -85,7 +90,8 @@ class LbpRunner : public MethodRunner {
 // TextonBoost per pixel, a photo labelled by its pixels' vote (several views: their shares summed).
 class TextonBoostRunner : public MethodRunner {
  public:
-  TextonBoostRunner(const TextonBoostParams& p, const InputOptions& in, const Protocol& pr) : params_(p) {
+  TextonBoostRunner(const TextonBoostParams& p, const InputOptions& in, const Protocol& pr)
+      : params_(p) {
     for (const auto& s : pr.samples) tiles_.push_back(tileImageSets({s}, in, 1.0));
   }
   SplitOutcome run(const Split& sp) override {
@@ -110,7 +116,8 @@ class TextonBoostRunner : public MethodRunner {
 }  // namespace
 
 std::unique_ptr<MethodRunner> makeRunner(const EvalArgs& a, const Protocol& protocol) {
-  if (a.method == "textonboost") return std::make_unique<TextonBoostRunner>(resolveBoostParams(a.boost), a.input, protocol);
+  if (a.method == "textonboost")
+    return std::make_unique<TextonBoostRunner>(resolveBoostParams(a.boost), a.input, protocol);
   const TextonParams p = resolveParams(a.pipeline);
   if (a.method == "lbp") return std::make_unique<LbpRunner>(a.input, p.downsample, protocol);
   return std::make_unique<TextonRunner>(p, a.input, protocol);

@@ -61,15 +61,17 @@ std::map<std::string, std::string> parseGroups(const std::vector<std::string>& g
 bool outputsWritable(ToolShell& shell, const EvalArgs& a) {
   for (const std::string& f : {a.csv, a.markdown})
     if (!f.empty() && !parentExists(f)) {
-      shell.reportFailure(f, "cannot write (directory " + std::filesystem::path(f).parent_path().string() +
+      shell.reportFailure(f, "cannot write (directory " +
+                                 std::filesystem::path(f).parent_path().string() +
                                  " does not exist)");
       return false;
     }
   return true;
 }
 
-void report(ToolShell& shell, const EvalArgs& a, const std::string& title, const std::vector<std::string>& names,
-            const std::vector<SplitOutcome>& outcomes, const std::string& warning) {
+void report(ToolShell& shell, const EvalArgs& a, const std::string& title,
+            const std::vector<std::string>& names, const std::vector<SplitOutcome>& outcomes,
+            const std::string& warning) {
   ConfusionMatrix pooled;
   std::vector<double> rates;
   double train_ms = 0.0, test_ms = 0.0;
@@ -86,19 +88,25 @@ void report(ToolShell& shell, const EvalArgs& a, const std::string& title, const
   }
   double mean = 0.0, sd = 0.0;
   for (double r : rates) mean += r / rates.size();
-  for (double r : rates) sd += rates.size() > 1 ? (r - mean) * (r - mean) / (rates.size() - 1) : 0.0;
+  for (double r : rates)
+    sd += rates.size() > 1 ? (r - mean) * (r - mean) / (rates.size() - 1) : 0.0;
   sd = std::sqrt(sd);
   const auto group_of = parseGroups(a.groups);
   const ConfusionMatrix grouped = pooled.grouped(group_of);
   if (failed) shell.markFailed();
   if (shell.json()) {
     nlohmann::json j = shell.record();
-    j.update({{"what", title}, {"method", a.method}, {"rate", mean}, {"rate_sd", sd}, {"splits", rates.size()},
+    j.update({{"what", title},
+              {"method", a.method},
+              {"rate", mean},
+              {"rate_sd", sd},
+              {"splits", rates.size()},
               {"classifications", pooled.total()},
               {"train_ms_mean", rates.empty() ? 0.0 : train_ms / rates.size()},
               {"test_ms_mean", rates.empty() ? 0.0 : test_ms / rates.size()}});
     for (std::size_t i = 0; i < outcomes.size(); ++i)
-      j["split_rates"][names[i]] = outcomes[i].ok ? nlohmann::json(outcomes[i].cm.rate()) : nlohmann::json(nullptr);
+      j["split_rates"][names[i]] =
+          outcomes[i].ok ? nlohmann::json(outcomes[i].cm.rate()) : nlohmann::json(nullptr);
     for (const auto& c : pooled.classes()) j["class_rates"][c] = pooled.classRate(c);
     if (!group_of.empty()) {
       j["group_rate"] = grouped.rate();
@@ -111,20 +119,26 @@ void report(ToolShell& shell, const EvalArgs& a, const std::string& title, const
     std::printf("%s\n", title.c_str());
     for (std::size_t i = 0; i < outcomes.size(); ++i) {
       const auto& o = outcomes[i];
-      if (!o.ok) std::printf("  %s: training failed\n", names[i].c_str());
+      if (!o.ok)
+        std::printf("  %s: training failed\n", names[i].c_str());
       else
-        std::printf("  %s: %s (%zu training / %zu test samples) [train %.1f s, test %.1f s]\n", names[i].c_str(),
-                    pct(o.cm.rate()).c_str(), o.train_samples, o.test_samples, o.train_ms / 1000.0, o.test_ms / 1000.0);
+        std::printf("  %s: %s (%zu training / %zu test samples) [train %.1f s, test %.1f s]\n",
+                    names[i].c_str(), pct(o.cm.rate()).c_str(), o.train_samples, o.test_samples,
+                    o.train_ms / 1000.0, o.test_ms / 1000.0);
     }
     if (rates.size() > 1)
-      std::printf("recognition rate: %s mean, sd %.1f points over %zu splits (%d classifications pooled)\n",
-                  pct(mean).c_str(), 100.0 * sd, rates.size(), pooled.total());
+      std::printf(
+          "recognition rate: %s mean, sd %.1f points over %zu splits (%d classifications pooled)\n",
+          pct(mean).c_str(), 100.0 * sd, rates.size(), pooled.total());
     else
       std::printf("recognition rate: %s (%d samples)\n", pct(mean).c_str(), pooled.total());
-    for (const auto& c : pooled.classes()) std::printf("  %-16s %s\n", c.c_str(), pct(pooled.classRate(c)).c_str());
+    for (const auto& c : pooled.classes())
+      std::printf("  %-16s %s\n", c.c_str(), pct(pooled.classRate(c)).c_str());
     if (!group_of.empty()) {
-      std::printf("group rate: %s (a prediction in the true class's group counts as right)\n", pct(grouped.rate()).c_str());
-      for (const auto& g : grouped.classes()) std::printf("  %-16s %s\n", g.c_str(), pct(grouped.classRate(g)).c_str());
+      std::printf("group rate: %s (a prediction in the true class's group counts as right)\n",
+                  pct(grouped.rate()).c_str());
+      for (const auto& g : grouped.classes())
+        std::printf("  %-16s %s\n", g.c_str(), pct(grouped.classRate(g)).c_str());
     }
     std::printf("\n%s\n", pooled.markdown().c_str());
   }
@@ -133,7 +147,8 @@ void report(ToolShell& shell, const EvalArgs& a, const std::string& title, const
   if (!a.markdown.empty()) {
     std::string md = "# " + title + "\n\n";
     if (!warning.empty()) md += "warning: " + warning + "\n\n";
-    md += "recognition rate: " + pct(mean) + (rates.size() > 1 ? " (mean of " + std::to_string(rates.size()) + " splits)" : "") +
+    md += "recognition rate: " + pct(mean) +
+          (rates.size() > 1 ? " (mean of " + std::to_string(rates.size()) + " splits)" : "") +
           "\n\n" + pooled.markdown();
     writeText(shell, a.markdown, md);
   }

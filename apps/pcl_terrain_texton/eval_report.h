@@ -22,7 +22,8 @@ bool outputsWritable(ToolShell& shell, const EvalArgs& a);
 /// --json) and writes --csv / --markdown atomically. warning (if any) is printed in the report and
 /// put in the JSON. A file that cannot be written is a failure; a split that failed to train marks
 /// the run failed (exit 1).
-void report(ToolShell& shell, const EvalArgs& a, const std::string& title, const std::vector<std::string>& names,
-            const std::vector<SplitOutcome>& outcomes, const std::string& warning);
+void report(ToolShell& shell, const EvalArgs& a, const std::string& title,
+            const std::vector<std::string>& names, const std::vector<SplitOutcome>& outcomes,
+            const std::string& warning);
 
 }  // namespace pcl_terrain::texton::app

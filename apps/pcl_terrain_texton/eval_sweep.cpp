@@ -10,8 +10,8 @@
 namespace pcl_terrain::texton::app {
 namespace {
 
-constexpr std::array<DistanceType, 3> kDistances{DistanceType::Euclidean, DistanceType::Intersection,
-                                                  DistanceType::ChiSquared};
+constexpr std::array<DistanceType, 3> kDistances{
+    DistanceType::Euclidean, DistanceType::Intersection, DistanceType::ChiSquared};
 
 std::string pct(double r) {
   char b[16];
@@ -47,7 +47,8 @@ Tiles prepare(const TextonParams& p, const InputOptions& in, const Protocol& pr)
 }
 
 // Mean rate over the splits for each distance of one 1-NN pipeline.
-std::array<double, 3> rowRates(const TextonParams& p, const Tiles& tiles, const Protocol& pr, bool single_views) {
+std::array<double, 3> rowRates(const TextonParams& p, const Tiles& tiles, const Protocol& pr,
+                               bool single_views) {
   std::array<double, 3> mean{0.0, 0.0, 0.0};
   for (const auto& sp : pr.splits) {
     std::vector<std::vector<FeatureMaps>> views;
@@ -63,7 +64,8 @@ std::array<double, 3> rowRates(const TextonParams& p, const Tiles& tiles, const 
       clf.setDistance(kDistances[d]);
       ConfusionMatrix cm;
       for (std::size_t i : sp.test)
-        for (const auto& t : single_views ? explode(tiles[i]) : tiles[i]) cm.add(t.label, clf.classifyMaps(t.views).label);
+        for (const auto& t : single_views ? explode(tiles[i]) : tiles[i])
+          cm.add(t.label, clf.classifyMaps(t.views).label);
       mean[d] += cm.rate() / pr.splits.size();
     }
   }
@@ -71,7 +73,8 @@ std::array<double, 3> rowRates(const TextonParams& p, const Tiles& tiles, const 
 }
 
 void printRow(const std::string& label, const std::array<double, 3>& r) {
-  std::printf("| %s | %s | %s | %s |\n", label.c_str(), pct(r[0]).c_str(), pct(r[1]).c_str(), pct(r[2]).c_str());
+  std::printf("| %s | %s | %s | %s |\n", label.c_str(), pct(r[0]).c_str(), pct(r[1]).c_str(),
+              pct(r[2]).c_str());
   std::fflush(stdout);
 }
 
@@ -83,8 +86,10 @@ int runSweep(const ToolShell& shell, const EvalArgs& a, const Protocol& pr) {
   base.classifier = ClassifierType::NearestNeighbour;
   base.vlad = false;
   const bool multi = a.input.pair_tiles || a.input.views;
-  std::printf("| pipeline (1-NN; mean of %zu split%s) | euclidean | intersection | chi2 |\n|---|---|---|---|\n",
-              pr.splits.size(), pr.splits.size() == 1 ? "" : "s");
+  std::printf(
+      "| pipeline (1-NN; mean of %zu split%s) | euclidean | intersection | chi2 "
+      "|\n|---|---|---|---|\n",
+      pr.splits.size(), pr.splits.size() == 1 ? "" : "s");
   auto run = [&](const TextonParams& p, const std::string& label, const Tiles* given = nullptr) {
     const double t0 = nowMs();
     Tiles own;
@@ -137,7 +142,8 @@ int runSweep(const ToolShell& shell, const EvalArgs& a, const Protocol& pr) {
         std::vector<ImageSet> tr, te;
         for (std::size_t i : sp.train) tr.push_back(pr.samples[i]);
         for (std::size_t i : sp.test) te.push_back(pr.samples[i]);
-        auto lt = tileImageSets(tr, a.input, base.downsample), le = tileImageSets(te, a.input, base.downsample);
+        auto lt = tileImageSets(tr, a.input, base.downsample),
+             le = tileImageSets(te, a.input, base.downsample);
         if (single_views) {
           lt = explode(lt);
           le = explode(le);
@@ -154,7 +160,8 @@ int runSweep(const ToolShell& shell, const EvalArgs& a, const Protocol& pr) {
     };
     if (multi) {
       std::printf("| LBP riu2 r=1,2,3, single view | - | - | %s |\n", pct(lbpRate(true)).c_str());
-      std::printf("| LBP riu2 r=1,2,3, 2 views average | - | - | %s |\n", pct(lbpRate(false)).c_str());
+      std::printf("| LBP riu2 r=1,2,3, 2 views average | - | - | %s |\n",
+                  pct(lbpRate(false)).c_str());
     } else {
       std::printf("| LBP riu2 r=1,2,3 | - | - | %s |\n", pct(lbpRate(false)).c_str());
     }

@@ -36,57 +36,94 @@ std::string joined(const std::vector<double>& v) {
 void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
   const TextonParams d, g = TextonParams::grayHistogram(), s = TextonParams::seedRecipe();
   cmd->add_option("--preset", o.preset,
-                  "default (best measured on real outdoor photos: Lab colour textons + gray seed15 textons, histograms "
-                  "and VLAD, chi2-kernel-map SVM), gray (issue 7's default: seed15, contrast+Weber, 100 shared "
-                  "textons, hard, intersection, 1-NN) or seed (the thesis: seed15, no normalisation, downsample 4, "
+                  "default (best measured on real outdoor photos: Lab colour textons + gray seed15 "
+                  "textons, histograms "
+                  "and VLAD, chi2-kernel-map SVM), gray (issue 7's default: seed15, "
+                  "contrast+Weber, 100 shared "
+                  "textons, hard, intersection, 1-NN) or seed (the thesis: seed15, no "
+                  "normalisation, downsample 4, "
                   "100 shared textons, soft bins, intersection, 1-NN)")
       ->check(CLI::IsMember({"default", "gray", "seed"}))
       ->capture_default_str();
-  cmd->add_option("--bank", o.bank, "filter bank on the gray image: seed15, lm, schmid, mr8 [preset: seed15]")
+  cmd->add_option("--bank", o.bank,
+                  "filter bank on the gray image: seed15, lm, schmid, mr8 [preset: seed15]")
       ->check(CLI::IsMember({"seed15", "lm", "schmid", "mr8"}));
-  cmd->add_option("--bins", o.bins, "hard or soft (eq. 5.2 over --soft-neighbours) [default/gray: hard, seed: soft]")
+  cmd->add_option("--bins", o.bins,
+                  "hard or soft (eq. 5.2 over --soft-neighbours) [default/gray: hard, seed: soft]")
       ->check(CLI::IsMember({"hard", "soft"}));
   cmd->add_option("--classifier", o.classifier,
-                  "nn (1-NN, the seed's), ncm (nearest class mean) or svm (linear SVMs on the --svm-kernel map) "
+                  "nn (1-NN, the seed's), ncm (nearest class mean) or svm (linear SVMs on the "
+                  "--svm-kernel map) "
                   "[default: svm, gray/seed: nn]")
       ->check(CLI::IsMember({"nn", "ncm", "svm"}));
   cmd->add_option("--distance", o.distance,
-                  "nn/ncm distance: euclidean, intersection, chi2 [default: " + toString(d.distance) +
-                      ", gray/seed: " + toString(g.distance) + "]")
+                  "nn/ncm distance: euclidean, intersection, chi2 [default: " +
+                      toString(d.distance) + ", gray/seed: " + toString(g.distance) + "]")
       ->check(CLI::IsMember({"euclidean", "intersection", "chi2"}));
-  cmd->add_option("--svm-kernel", o.svm_kernel, "kernel the SVM's feature map approximates: chi2, intersection [chi2]")
+  cmd->add_option("--svm-kernel", o.svm_kernel,
+                  "kernel the SVM's feature map approximates: chi2, intersection [chi2]")
       ->check(CLI::IsMember({"chi2", "intersection"}));
-  cmd->add_option("--svm-c", o.svm_c, "SVM cost of margin violations, > 0 [" + std::to_string(static_cast<int>(d.svm_c)) + "]");
-  cmd->add_option("--vlad", o.vlad, "add the textons' VLAD residual block (needs --classifier svm): on/off [default: on, gray/seed: off]")
+  cmd->add_option(
+      "--svm-c", o.svm_c,
+      "SVM cost of margin violations, > 0 [" + std::to_string(static_cast<int>(d.svm_c)) + "]");
+  cmd->add_option("--vlad", o.vlad,
+                  "add the textons' VLAD residual block (needs --classifier svm): on/off [default: "
+                  "on, gray/seed: off]")
       ->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--colour", o.colour, "colour space of the colour textons: gray (no colour features), opponent, lab [default: lab, gray/seed: gray]")
+  cmd->add_option("--colour", o.colour,
+                  "colour space of the colour textons: gray (no colour features), opponent, lab "
+                  "[default: lab, gray/seed: gray]")
       ->check(CLI::IsMember({"gray", "opponent", "lab"}));
-  cmd->add_option("--colour-textons", o.colour_textons, "colour textons; 0 = no colour histogram [" + std::to_string(d.colour_textons) + "]");
-  cmd->add_option("--colour-weight", o.colour_weight, "sum of the colour histogram in the feature; the texture histograms sum to 1 [0.5]");
-  cmd->add_option("--colour-sigma", o.colour_sigma, "Gaussian blur of the colour planes before quantisation [px] [2]");
+  cmd->add_option(
+      "--colour-textons", o.colour_textons,
+      "colour textons; 0 = no colour histogram [" + std::to_string(d.colour_textons) + "]");
+  cmd->add_option(
+      "--colour-weight", o.colour_weight,
+      "sum of the colour histogram in the feature; the texture histograms sum to 1 [0.5]");
+  cmd->add_option("--colour-sigma", o.colour_sigma,
+                  "Gaussian blur of the colour planes before quantisation [px] [2]");
   cmd->add_option("--scales", o.scales,
-                  "texture scales: comma-separated factors >= 1, each filters the photo shrunk by it with its own textons [" +
+                  "texture scales: comma-separated factors >= 1, each filters the photo shrunk by "
+                  "it with its own textons [" +
                       joined(d.scales) + "]");
-  cmd->add_option("--fusion", o.fusion, "multi-view fusion: average, minimum, subtraction [average]")
+  cmd->add_option("--fusion", o.fusion,
+                  "multi-view fusion: average, minimum, subtraction [average]")
       ->check(CLI::IsMember({"average", "minimum", "subtraction"}));
-  cmd->add_option("--downsample", o.downsample, "anti-aliased shrink factor >= 1 applied before filtering [default/gray: 1, seed: " +
-                                                    std::to_string(static_cast<int>(s.downsample)) + "]");
-  cmd->add_option("--samples", o.samples, "random pixels per training image for k-means [" + std::to_string(d.samples_per_image) + "]");
-  cmd->add_option("--textons", o.textons, "shared dictionary size per scale (used when --textons-per-class 0) [default: " +
-                                              std::to_string(d.textons) + ", gray/seed: " + std::to_string(g.textons) + "]");
-  cmd->add_option("--textons-per-class", o.textons_per_class, "k-means per class, concatenated; 0 = one shared dictionary of --textons [0]");
-  cmd->add_option("--iterations", o.iterations, "k-means iteration cap [" + std::to_string(d.kmeans_iterations) + "]");
-  cmd->add_option("--soft-neighbours", o.soft_neighbours, "nearest textons sharing a pixel's soft vote [8]");
+  cmd->add_option(
+      "--downsample", o.downsample,
+      "anti-aliased shrink factor >= 1 applied before filtering [default/gray: 1, seed: " +
+          std::to_string(static_cast<int>(s.downsample)) + "]");
+  cmd->add_option(
+      "--samples", o.samples,
+      "random pixels per training image for k-means [" + std::to_string(d.samples_per_image) + "]");
+  cmd->add_option("--textons", o.textons,
+                  "shared dictionary size per scale (used when --textons-per-class 0) [default: " +
+                      std::to_string(d.textons) + ", gray/seed: " + std::to_string(g.textons) +
+                      "]");
+  cmd->add_option("--textons-per-class", o.textons_per_class,
+                  "k-means per class, concatenated; 0 = one shared dictionary of --textons [0]");
+  cmd->add_option("--iterations", o.iterations,
+                  "k-means iteration cap [" + std::to_string(d.kmeans_iterations) + "]");
+  cmd->add_option("--soft-neighbours", o.soft_neighbours,
+                  "nearest textons sharing a pixel's soft vote [8]");
   cmd->add_option("--patch", o.patch,
-                  "> 0: train on --patches random patch x patch crops per photo and classify a photo by the vote of its "
+                  "> 0: train on --patches random patch x patch crops per photo and classify a "
+                  "photo by the vote of its "
                   "patch x patch tiles (stride patch/2) [px]; 0 = whole photos [0]");
-  cmd->add_option("--patches", o.patches, "training patches per photo with --patch [" + std::to_string(d.patches_per_image) + "]");
-  cmd->add_option("--seed", o.seed, "seed of pixel and patch sampling, k-means++ and the SVM's order [1]");
-  cmd->add_option("--weber", o.weber, "Weber contrast normalisation of responses: on/off [default/gray: on, seed: off]")
+  cmd->add_option(
+      "--patches", o.patches,
+      "training patches per photo with --patch [" + std::to_string(d.patches_per_image) + "]");
+  cmd->add_option("--seed", o.seed,
+                  "seed of pixel and patch sampling, k-means++ and the SVM's order [1]");
+  cmd->add_option("--weber", o.weber,
+                  "Weber contrast normalisation of responses: on/off [default/gray: on, seed: off]")
       ->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--contrast", o.contrast, "zero-mean unit-variance image normalisation: on/off [default/gray: on, seed: off]")
+  cmd->add_option(
+         "--contrast", o.contrast,
+         "zero-mean unit-variance image normalisation: on/off [default/gray: on, seed: off]")
       ->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--mr8-abs-edge", o.mr8_abs, "MR8: |edge| before the max over orientations: on/off [on]")
+  cmd->add_option("--mr8-abs-edge", o.mr8_abs,
+                  "MR8: |edge| before the max over orientations: on/off [on]")
       ->check(CLI::IsMember({"on", "off"}));
 }
 
@@ -95,22 +132,31 @@ void addBoostOptions(CLI::App* cmd, BoostOptions& o) {
   const auto opt = [&](const char* name, int& field, const std::string& what, int def) {
     cmd->add_option(name, field, "TextonBoost: " + what + " [" + std::to_string(def) + "]");
   };
-  opt("--tb-max-side", o.max_side, "photos shrunk so their longer side is at most this [px]", d.max_side);
+  opt("--tb-max-side", o.max_side, "photos shrunk so their longer side is at most this [px]",
+      d.max_side);
   opt("--tb-textons", o.textons, "textons of the 17-D colour bank", d.textons);
   opt("--tb-rounds", o.rounds, "boosting rounds", d.rounds);
   opt("--tb-pool", o.pool, "random texture-layout features precomputed for training", d.pool);
   opt("--tb-candidates", o.candidates, "pool features tried per round", d.candidates);
   opt("--tb-box", o.box, "rectangle corners within +-this of the pixel [px]", d.box);
-  opt("--tb-train-stride", o.train_stride, "grid spacing of the training pixels [px]", d.train_stride);
-  opt("--tb-test-stride", o.test_stride, "grid spacing of the classified pixels [px]", d.test_stride);
-  cmd->add_option("--tb-seed", o.seed, "TextonBoost: seed of sampling, k-means++, feature pool and candidates [1]");
+  opt("--tb-train-stride", o.train_stride, "grid spacing of the training pixels [px]",
+      d.train_stride);
+  opt("--tb-test-stride", o.test_stride, "grid spacing of the classified pixels [px]",
+      d.test_stride);
+  cmd->add_option("--tb-seed", o.seed,
+                  "TextonBoost: seed of sampling, k-means++, feature pool and candidates [1]");
 }
 
 TextonBoostParams resolveBoostParams(const BoostOptions& o) {
   TextonBoostParams p;
-  for (auto [value, field] : {std::pair<int, int*>{o.max_side, &p.max_side}, {o.textons, &p.textons}, {o.rounds, &p.rounds},
-                              {o.pool, &p.pool}, {o.candidates, &p.candidates}, {o.box, &p.box},
-                              {o.train_stride, &p.train_stride}, {o.test_stride, &p.test_stride}})
+  for (auto [value, field] : {std::pair<int, int*>{o.max_side, &p.max_side},
+                              {o.textons, &p.textons},
+                              {o.rounds, &p.rounds},
+                              {o.pool, &p.pool},
+                              {o.candidates, &p.candidates},
+                              {o.box, &p.box},
+                              {o.train_stride, &p.train_stride},
+                              {o.test_stride, &p.test_stride}})
     if (value >= 0) *field = value;
   if (o.seed >= 0) p.seed = static_cast<std::uint32_t>(o.seed);
   p.validate();
@@ -118,16 +164,22 @@ TextonBoostParams resolveBoostParams(const BoostOptions& o) {
 }
 
 void addInputOptions(CLI::App* cmd, InputOptions& in) {
-  cmd->add_option("--max-side", in.max_side, "shrink each photo (anti-aliased) so its longer side is at most this [px]; 0 = off")
+  cmd->add_option(
+         "--max-side", in.max_side,
+         "shrink each photo (anti-aliased) so its longer side is at most this [px]; 0 = off")
       ->capture_default_str();
-  cmd->add_option("--tile", in.tile, "cut each filtered image into tiles of this size, each its own sample [px after --downsample]; 0 = whole image")
+  cmd->add_option("--tile", in.tile,
+                  "cut each filtered image into tiles of this size, each its own sample [px after "
+                  "--downsample]; 0 = whole image")
       ->capture_default_str();
-  cmd->add_flag("--views", in.views, "files named <sample>_<view>.<ext> in one class folder are views of one sample");
-  cmd->add_flag("--pair-tiles", in.pair_tiles, "consecutive tiles of one image form one two-view sample (pseudo-views)");
+  cmd->add_flag("--views", in.views,
+                "files named <sample>_<view>.<ext> in one class folder are views of one sample");
+  cmd->add_flag("--pair-tiles", in.pair_tiles,
+                "consecutive tiles of one image form one two-view sample (pseudo-views)");
 }
 
 TextonParams resolveParams(const PipelineOptions& o) {
-  TextonParams p = o.preset == "seed" ? TextonParams::seedRecipe()
+  TextonParams p = o.preset == "seed"   ? TextonParams::seedRecipe()
                    : o.preset == "gray" ? TextonParams::grayHistogram()
                                         : TextonParams();
   if (!o.bank.empty()) p.bank = bankTypeFromString(o.bank);
@@ -139,11 +191,13 @@ TextonParams resolveParams(const PipelineOptions& o) {
   if (!o.vlad.empty()) p.vlad = onOff(o.vlad, "vlad");
   // Choosing nn or ncm explicitly on a preset with VLAD drops VLAD unless --vlad on was asked
   // for (validate() then names the conflict): a distance classifier has no use for residuals.
-  if (!o.classifier.empty() && p.classifier != ClassifierType::Svm && o.vlad.empty()) p.vlad = false;
+  if (!o.classifier.empty() && p.classifier != ClassifierType::Svm && o.vlad.empty())
+    p.vlad = false;
   if (!o.colour.empty()) p.colour = colourSpaceFromString(o.colour);
   if (o.colour_textons >= 0) p.colour_textons = o.colour_textons;
   // A colour space on a gray preset needs colour textons to mean anything.
-  if (p.colour != ColourSpace::Gray && p.colour_textons == 0 && o.colour_textons < 0) p.colour_textons = TextonParams().colour_textons;
+  if (p.colour != ColourSpace::Gray && p.colour_textons == 0 && o.colour_textons < 0)
+    p.colour_textons = TextonParams().colour_textons;
   if (o.colour_weight >= 0) p.colour_weight = o.colour_weight;
   if (o.colour_sigma >= 0) p.colour_sigma = o.colour_sigma;
   if (!o.scales.empty()) p.scales = parseScales(o.scales);
@@ -165,7 +219,10 @@ TextonParams resolveParams(const PipelineOptions& o) {
 }
 
 nlohmann::json toJson(const InputOptions& in) {
-  return {{"max_side", in.max_side}, {"tile", in.tile}, {"views", in.views}, {"pair_tiles", in.pair_tiles}};
+  return {{"max_side", in.max_side},
+          {"tile", in.tile},
+          {"views", in.views},
+          {"pair_tiles", in.pair_tiles}};
 }
 
 InputOptions inputFromJson(const nlohmann::json& j) {

@@ -12,10 +12,10 @@ namespace pcl_terrain::texton::app {
 
 /// How files become samples (stored in the model's "tool" block so classify repeats it).
 struct InputOptions {
-  int max_side = 0;          // [px] shrink each photo so its longer side is at most this; 0 = off
-  int tile = 0;              // [px] cut each (filtered) image into tile x tile samples; 0 = whole image
-  bool views = false;        // files <stem>_<n>.* of one folder are views of one sample
-  bool pair_tiles = false;   // consecutive tiles of one image form a two-view sample (pseudo-views)
+  int max_side = 0;    // [px] shrink each photo so its longer side is at most this; 0 = off
+  int tile = 0;        // [px] cut each (filtered) image into tile x tile samples; 0 = whole image
+  bool views = false;  // files <stem>_<n>.* of one folder are views of one sample
+  bool pair_tiles = false;  // consecutive tiles of one image form a two-view sample (pseudo-views)
 };
 
 /// Pipeline options as strings/values before validation; empty / negative = the preset's.
@@ -31,7 +31,8 @@ struct PipelineOptions {
 
 /// TextonBoost options (--method textonboost); negative = the default.
 struct BoostOptions {
-  int max_side = -1, textons = -1, rounds = -1, pool = -1, candidates = -1, box = -1, train_stride = -1, test_stride = -1;
+  int max_side = -1, textons = -1, rounds = -1, pool = -1, candidates = -1, box = -1,
+      train_stride = -1, test_stride = -1;
   long long seed = -1;
 };
 

@@ -53,7 +53,8 @@ void reportError(ToolShell& shell, const std::string& file, const std::exception
   shell.reportFailure(file, what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what);
 }
 
-std::vector<ImageSet> loadImageSets(ToolShell& shell, const std::vector<ImageEntry>& entries, const InputOptions& in) {
+std::vector<ImageSet> loadImageSets(ToolShell& shell, const std::vector<ImageEntry>& entries,
+                                    const InputOptions& in) {
   std::vector<ImageSet> sets;
   std::map<std::pair<std::string, std::string>, std::size_t> index;
   for (const auto& e : entries) {
@@ -65,7 +66,8 @@ std::vector<ImageSet> loadImageSets(ToolShell& shell, const std::vector<ImageEnt
       continue;
     }
     const int longest = std::max(img.width(), img.height());
-    if (in.max_side > 0 && longest > in.max_side) img = shrink(img, static_cast<double>(longest) / in.max_side);
+    if (in.max_side > 0 && longest > in.max_side)
+      img = shrink(img, static_cast<double>(longest) / in.max_side);
     const auto key = std::make_pair(e.label, in.views ? e.group : e.path);
     auto it = index.find(key);
     if (it == index.end()) {
@@ -78,8 +80,8 @@ std::vector<ImageSet> loadImageSets(ToolShell& shell, const std::vector<ImageEnt
   return sets;
 }
 
-std::vector<ImageSet> loadClassDirectory(ToolShell& shell, const std::string& dir, const InputOptions& in,
-                                         std::size_t* files) {
+std::vector<ImageSet> loadClassDirectory(ToolShell& shell, const std::string& dir,
+                                         const InputOptions& in, std::size_t* files) {
   std::vector<std::string> empty;
   const auto entries = scanClassDirectory(dir, in.views, &empty);
   for (const auto& e : empty) shell.reportFailure(e, "class folder has no PNG/JPEG image");
@@ -101,7 +103,8 @@ std::vector<std::string> listInputs(ToolShell& shell, const std::vector<std::str
   return files;
 }
 
-std::vector<ImageSet> loadInputs(ToolShell& shell, const std::vector<std::string>& inputs, const InputOptions& in) {
+std::vector<ImageSet> loadInputs(ToolShell& shell, const std::vector<std::string>& inputs,
+                                 const InputOptions& in) {
   std::vector<ImageEntry> entries;
   for (const auto& f : listInputs(shell, inputs)) {
     const std::filesystem::path p(f);
@@ -113,7 +116,8 @@ std::vector<ImageSet> loadInputs(ToolShell& shell, const std::vector<std::string
   return loadImageSets(shell, entries, in);
 }
 
-std::vector<MapSet> mapSets(const TextonClassifier& clf, const std::vector<ImageSet>& sets, const InputOptions& in) {
+std::vector<MapSet> mapSets(const TextonClassifier& clf, const std::vector<ImageSet>& sets,
+                            const InputOptions& in) {
   std::vector<MapSet> out;
   for (const auto& s : sets) {
     std::vector<FeatureMaps> ms;
@@ -125,8 +129,11 @@ std::vector<MapSet> mapSets(const TextonClassifier& clf, const std::vector<Image
     }
     std::vector<MapSet> tiles;
     for (const auto& [x, y] : tileOrigins(w, h, in.tile)) {
-      MapSet t{s.label, s.name + (in.tile > 0 ? "@" + std::to_string(x) + "," + std::to_string(y) : ""), {}};
-      for (const auto& m : ms) t.views.push_back(in.tile > 0 ? cropMaps(m, x, y, in.tile, in.tile) : m);
+      MapSet t{s.label,
+               s.name + (in.tile > 0 ? "@" + std::to_string(x) + "," + std::to_string(y) : ""),
+               {}};
+      for (const auto& m : ms)
+        t.views.push_back(in.tile > 0 ? cropMaps(m, x, y, in.tile, in.tile) : m);
       tiles.push_back(std::move(t));
     }
     emit(out, std::move(tiles), in.pair_tiles);
@@ -134,7 +141,8 @@ std::vector<MapSet> mapSets(const TextonClassifier& clf, const std::vector<Image
   return out;
 }
 
-std::vector<ImageSet> tileImageSets(const std::vector<ImageSet>& sets, const InputOptions& in, double factor) {
+std::vector<ImageSet> tileImageSets(const std::vector<ImageSet>& sets, const InputOptions& in,
+                                    double factor) {
   std::vector<ImageSet> out;
   for (const auto& s : sets) {
     std::vector<ColourImage> vs;
@@ -147,7 +155,8 @@ std::vector<ImageSet> tileImageSets(const std::vector<ImageSet>& sets, const Inp
     std::vector<ImageSet> tiles;
     for (const auto& [x, y] : tileOrigins(w, h, in.tile)) {
       ImageSet t{s.label, s.name, {}};
-      for (const auto& v : vs) t.views.push_back(in.tile > 0 ? cropColour(v, x, y, in.tile, in.tile) : v);
+      for (const auto& v : vs)
+        t.views.push_back(in.tile > 0 ? cropColour(v, x, y, in.tile, in.tile) : v);
       tiles.push_back(std::move(t));
     }
     emit(out, std::move(tiles), in.pair_tiles);
@@ -181,13 +190,15 @@ Protocol splitAlternate(std::vector<ImageSet> sets) {
   Split sp;
   sp.name = "alternate";
   std::map<std::string, int> seen;
-  for (std::size_t i = 0; i < sets.size(); ++i) (seen[sets[i].label]++ % 2 == 0 ? sp.train : sp.test).push_back(i);
+  for (std::size_t i = 0; i < sets.size(); ++i)
+    (seen[sets[i].label]++ % 2 == 0 ? sp.train : sp.test).push_back(i);
   pr.samples = std::move(sets);
   pr.splits.push_back(std::move(sp));
   return pr;
 }
 
-Protocol splitRandom(std::vector<ImageSet> sets, int train_per_class, std::uint32_t first_seed, int repeats) {
+Protocol splitRandom(std::vector<ImageSet> sets, int train_per_class, std::uint32_t first_seed,
+                     int repeats) {
   std::vector<std::string> labels;
   for (const auto& s : sets) labels.push_back(s.label);
   Protocol pr;

@@ -33,26 +33,30 @@ void reportError(ToolShell& shell, const std::string& file, const std::exception
 
 /// Loads and (with max_side) shrinks every entry, grouped into samples by (label, group) when
 /// views is set. Unreadable files are reported as failures with their reason and left out.
-std::vector<ImageSet> loadImageSets(ToolShell& shell, const std::vector<ImageEntry>& entries, const InputOptions& in);
+std::vector<ImageSet> loadImageSets(ToolShell& shell, const std::vector<ImageEntry>& entries,
+                                    const InputOptions& in);
 
 /// The photos of DIR/<class>/... as loadImageSets loads them; class folders without a photo are
 /// reported as failures. files: how many photos were found.
-std::vector<ImageSet> loadClassDirectory(ToolShell& shell, const std::string& dir, const InputOptions& in,
-                                         std::size_t* files = nullptr);
+std::vector<ImageSet> loadClassDirectory(ToolShell& shell, const std::string& dir,
+                                         const InputOptions& in, std::size_t* files = nullptr);
 
 /// The photo files of INPUTS (files or directories, searched recursively); an input that names
 /// none is reported as a failure.
 std::vector<std::string> listInputs(ToolShell& shell, const std::vector<std::string>& inputs);
 
 /// The photos of INPUTS as samples, grouped into views (<dir>/<sample>_<view>.*) when in.views.
-std::vector<ImageSet> loadInputs(ToolShell& shell, const std::vector<std::string>& inputs, const InputOptions& in);
+std::vector<ImageSet> loadInputs(ToolShell& shell, const std::vector<std::string>& inputs,
+                                 const InputOptions& in);
 
 /// Filters every set with the classifier's preprocessing, then tiles (in.tile) and pairs tiles
 /// (in.pair_tiles) into samples.
-std::vector<MapSet> mapSets(const TextonClassifier& clf, const std::vector<ImageSet>& sets, const InputOptions& in);
+std::vector<MapSet> mapSets(const TextonClassifier& clf, const std::vector<ImageSet>& sets,
+                            const InputOptions& in);
 
 /// Tiles (and tile pairs) of the photos, as mapSets cuts maps, for methods that filter themselves.
-std::vector<ImageSet> tileImageSets(const std::vector<ImageSet>& sets, const InputOptions& in, double downsample);
+std::vector<ImageSet> tileImageSets(const std::vector<ImageSet>& sets, const InputOptions& in,
+                                    double downsample);
 
 /// Which samples train and which test, as indices into Protocol::samples.
 struct Split {
@@ -73,6 +77,7 @@ Protocol splitHalves(const std::vector<ImageSet>& sets);
 Protocol splitAlternate(std::vector<ImageSet> sets);
 /// Photo-disjoint and class-balanced: pcl_terrain::texton::randomSplit of the samples with seeds
 /// first_seed, first_seed + 1, ... (one split per repeat).
-Protocol splitRandom(std::vector<ImageSet> sets, int train_per_class, std::uint32_t first_seed, int repeats);
+Protocol splitRandom(std::vector<ImageSet> sets, int train_per_class, std::uint32_t first_seed,
+                     int repeats);
 
 }  // namespace pcl_terrain::texton::app

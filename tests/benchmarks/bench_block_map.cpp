@@ -26,8 +26,8 @@ using namespace pcl_terrain;
 
 namespace {
 
-constexpr int kSide = 20;       // blocks per side of each model
-constexpr int kField = 26;      // side of the random field both models are cut from
+constexpr int kSide = 20;               // blocks per side of each model
+constexpr int kField = 26;              // side of the random field both models are cut from
 constexpr std::size_t kMinOverlap = 6;  // BlockMatcher's default
 // Cells of the merged map: 400 + 400 - the 17 x 18 both models see.
 constexpr std::size_t kUnion = 2 * kSide * kSide - 17 * 18;
@@ -66,7 +66,8 @@ Models makeModels() {
 }
 
 std::size_t needFor(int fraction_percent) {
-  return std::max<std::size_t>(kMinOverlap, static_cast<std::size_t>(std::ceil(fraction_percent / 100.0 * kSide * kSide)));
+  return std::max<std::size_t>(
+      kMinOverlap, static_cast<std::size_t>(std::ceil(fraction_percent / 100.0 * kSide * kSide)));
 }
 
 struct LiteralResult {
@@ -79,8 +80,8 @@ struct LiteralCell {
   double height = 0.0, weight = 0.0;
 };
 
-LiteralResult literalMatch(const std::map<std::pair<int, int>, LiteralCell>& old_cells, const Models& m,
-                           std::size_t need) {
+LiteralResult literalMatch(const std::map<std::pair<int, int>, LiteralCell>& old_cells,
+                           const Models& m, std::size_t need) {
   const MotionPrior prior = amountOfMotionPrior();
   LiteralResult best;
   const int range = 2 * kSide;
@@ -106,13 +107,15 @@ LiteralResult literalMatch(const std::map<std::pair<int, int>, LiteralCell>& old
           if (it == old_cells.end()) continue;
           diff += std::abs((b.height - mean_new) - (it->second.height - mean_old));
         }
-        const double cost = diff / n + prior(poseFromPlacement(m.old_grid, m.new_grid, q, {sa, sb}));
+        const double cost =
+            diff / n + prior(poseFromPlacement(m.old_grid, m.new_grid, q, {sa, sb}));
         if (cost < best.cost) best = {cost, q, sa, sb, mean_old - mean_new};
       }
   return best;
 }
 
-void literalMerge(std::map<std::pair<int, int>, LiteralCell>& cells, const Models& m, const LiteralResult& r) {
+void literalMerge(std::map<std::pair<int, int>, LiteralCell>& cells, const Models& m,
+                  const LiteralResult& r) {
   for (const Block& b : m.new_blocks) {
     const Eigen::Vector2i ab = rotateCell(b.a, b.b, r.rotation) + Eigen::Vector2i(r.sa, r.sb);
     LiteralCell& c = cells[{ab.x(), ab.y()}];
@@ -130,8 +133,8 @@ void BM_MatchAndMerge(benchmark::State& state) {
   for (auto _ : state) {
     BlockTerrainMap map = initial;
     const MapUpdate u = map.update(m.new_blocks, m.new_grid);
-    if (u.status != MapUpdateStatus::Merged || u.match.rotation != 1 || u.match.shift != Eigen::Vector2i(3, 2) ||
-        map.size() != kUnion)
+    if (u.status != MapUpdateStatus::Merged || u.match.rotation != 1 ||
+        u.match.shift != Eigen::Vector2i(3, 2) || map.size() != kUnion)
       state.SkipWithError("wrong match or merge");
     benchmark::DoNotOptimize(u);
   }
@@ -148,7 +151,8 @@ void BM_MatchAndMergeLargeMap(benchmark::State& state) {
   std::vector<Block> big = m.old_blocks;  // keeps the 20 x 20 corner the frame matches
   for (int b = 0; b < 120; ++b)
     for (int a = 0; a < 120; ++a)
-      if (a >= kField || b >= kField) {  // the frame's cells beyond the 20 x 20 corner stay unmapped
+      if (a >= kField ||
+          b >= kField) {  // the frame's cells beyond the 20 x 20 corner stay unmapped
         Block o;
         o.a = a;
         o.b = b;
@@ -163,7 +167,8 @@ void BM_MatchAndMergeLargeMap(benchmark::State& state) {
   for (auto _ : state) {
     BlockTerrainMap map = initial;
     const MapUpdate u = map.update(m.new_blocks, m.new_grid);
-    if (u.status != MapUpdateStatus::Merged || u.match.rotation != 1 || u.match.shift != Eigen::Vector2i(3, 2))
+    if (u.status != MapUpdateStatus::Merged || u.match.rotation != 1 ||
+        u.match.shift != Eigen::Vector2i(3, 2))
       state.SkipWithError("wrong match");
     benchmark::DoNotOptimize(u);
   }
@@ -177,7 +182,8 @@ void BM_Match(benchmark::State& state) {
   std::size_t placements = 0;
   for (auto _ : state) {
     const BlockMatch r = matcher.match(m.old_blocks, m.old_grid, m.new_blocks, m.new_grid);
-    if (!r.valid || r.rotation != 1 || r.shift != Eigen::Vector2i(3, 2)) state.SkipWithError("wrong match");
+    if (!r.valid || r.rotation != 1 || r.shift != Eigen::Vector2i(3, 2))
+      state.SkipWithError("wrong match");
     placements = r.placements;
     benchmark::DoNotOptimize(r);
   }
@@ -188,7 +194,8 @@ BENCHMARK(BM_Match)->Arg(30)->Arg(0)->Unit(benchmark::kMillisecond);
 void BM_LiteralMatchAndMerge(benchmark::State& state) {
   const Models m = makeModels();
   std::map<std::pair<int, int>, LiteralCell> initial;
-  for (const Block& o : m.old_blocks) initial[{o.a, o.b}] = {o.height, static_cast<double>(o.support)};
+  for (const Block& o : m.old_blocks)
+    initial[{o.a, o.b}] = {o.height, static_cast<double>(o.support)};
   const std::size_t need = needFor(static_cast<int>(state.range(0)));
   for (auto _ : state) {
     std::map<std::pair<int, int>, LiteralCell> cells = initial;

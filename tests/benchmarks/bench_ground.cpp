@@ -1,9 +1,9 @@
 // Whole-scan ground segmentation speed (issue 12), one thread, with PCL's baselines measured in the
-// same run on the same scan: pcl::ProgressiveMorphologicalFilter (the PCL tutorial's settings) and a
-// RANSAC plane (pcl::SACSegmentation, 0.2 m). The scan is a KITTI-like street from the simulator's
-// lidar64 (64 beams, 1984 columns: about 124k returns). Also: memory over 1,000 scans (allocations
-// per scan after the first), and the Hough classifier on the same scan (the pcl_terrain_classify
-// time_ms comparison).
+// same run on the same scan: pcl::ProgressiveMorphologicalFilter (the PCL tutorial's settings) and
+// a RANSAC plane (pcl::SACSegmentation, 0.2 m). The scan is a KITTI-like street from the
+// simulator's lidar64 (64 beams, 1984 columns: about 124k returns). Also: memory over 1,000 scans
+// (allocations per scan after the first), and the Hough classifier on the same scan (the
+// pcl_terrain_classify time_ms comparison).
 //
 //   bench_ground --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <pcl_terrain/hough/hough_ground_segmentation.h>
@@ -35,8 +35,12 @@ void* operator new(std::size_t n) {
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 using namespace pcl_terrain;
 
@@ -47,13 +51,15 @@ constexpr int kColumns = 1984;    // azimuth steps: about 124k returns on the st
 /// \brief The benchmark scan: finite points only, in the sensor frame (level sensor).
 const pcl::PointCloud<pcl::PointXYZ>::Ptr& scan() {
   static const pcl::PointCloud<pcl::PointXYZ>::Ptr cloud = [] {
-    const test::LabelledScan s = test::renderScan(test::makeGroundScene(test::GroundScene::Street, 7),
-                                                  test::lidar64(kColumns), kHeight, 0.0, 0.0, 7);
+    const test::LabelledScan s =
+        test::renderScan(test::makeGroundScene(test::GroundScene::Street, 7),
+                         test::lidar64(kColumns), kHeight, 0.0, 0.0, 7);
     auto c = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     for (const auto& p : *s.cloud)
       if (std::isfinite(p.x)) c->push_back(p);
     // The same scan for the tools' time_ms comparison (docs/GROUND.md), if asked for.
-    if (const char* path = std::getenv("BENCH_GROUND_WRITE_SCAN")) pcl::io::savePCDFileBinary(path, *c);
+    if (const char* path = std::getenv("BENCH_GROUND_WRITE_SCAN"))
+      pcl::io::savePCDFileBinary(path, *c);
     return c;
   }();
   return cloud;
@@ -155,7 +161,9 @@ void BM_ClassifyWholeScan(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_HoughGroundSegmentation)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ProgressiveMorphologicalFilter)->Unit(benchmark::kMillisecond)->Iterations(1);  // minutes per scan
+BENCHMARK(BM_ProgressiveMorphologicalFilter)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);  // minutes per scan
 BENCHMARK(BM_RansacPlane)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_GroundMemoryOver1000Scans)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_ClassifyWholeScan)->Unit(benchmark::kMillisecond);

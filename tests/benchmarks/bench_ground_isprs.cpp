@@ -1,7 +1,7 @@
 // The 15 ISPRS airborne filter-test samples (../shared/data, read in place; skipped when absent):
-// HoughGroundSegmentation's survey preset and pcl::ProgressiveMorphologicalFilter (the PCL tutorial's
-// settings, which the tutorial runs on samp11) in the same run, each with its type I, type II and
-// total error as counters, one thread.
+// HoughGroundSegmentation's survey preset and pcl::ProgressiveMorphologicalFilter (the PCL
+// tutorial's settings, which the tutorial runs on samp11) in the same run, each with its type I,
+// type II and total error as counters, one thread.
 //
 //   bench_ground_isprs --benchmark_counters_tabular=true
 #include <pcl_terrain/common/cloud_io.h>
@@ -32,7 +32,8 @@ const Sample* sample(int k) {
   static std::map<int, Sample> cache;
   if (auto it = cache.find(k); it != cache.end()) return &it->second;
   const char* src = std::getenv("PCL_TERRAIN_SOURCE_DIR");
-  const std::string dir = std::string(src ? src : ".") + "/../shared/data/pointclouds/isprs_filtertest_pcd/samp";
+  const std::string dir =
+      std::string(src ? src : ".") + "/../shared/data/pointclouds/isprs_filtertest_pcd/samp";
   Sample s;
   s.cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   pcl::PointCloud<pcl::PointXYZ> ground;
@@ -85,6 +86,9 @@ void BM_IsprsProgressiveMorphologicalFilter(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_IsprsHoughSurvey)->DenseRange(0, 14)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_IsprsProgressiveMorphologicalFilter)->DenseRange(0, 14)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_IsprsProgressiveMorphologicalFilter)
+    ->DenseRange(0, 14)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 BENCHMARK_MAIN();

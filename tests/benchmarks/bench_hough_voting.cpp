@@ -103,12 +103,12 @@ void BM_Vote(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   const double votes = static_cast<double>(f.x.size()) * static_cast<double>(space.numAnglePairs());
-  state.counters["votes/s"] =
-      benchmark::Counter(votes * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["votes/s"] = benchmark::Counter(votes * static_cast<double>(state.iterations()),
+                                                 benchmark::Counter::kIsRate);
   state.counters["points"] = static_cast<double>(f.x.size());
   state.counters["identical"] = space.counts() == referenceCounts(scene, deg) ? 1 : 0;
-  state.SetLabel(std::string(toString(kernel)) + " " + std::to_string(static_cast<int>(deg)) + " deg" +
-                 (scene == 0 ? " floor" : " clutter"));
+  state.SetLabel(std::string(toString(kernel)) + " " + std::to_string(static_cast<int>(deg)) +
+                 " deg" + (scene == 0 ? " floor" : " clutter"));
 }
 
 /// \brief PCL's RANSAC plane on the same (finite, robot-frame) points. arg: scene.
@@ -151,16 +151,24 @@ void classifyAt(benchmark::State& state, double resolution_deg, const char* pres
   state.SetLabel(state.range(0) == 0 ? "floor" : "clutter");
 }
 /// \brief The seed's drivability setting, compared with RANSAC (issue 2: at least 10x faster).
-void BM_Classify45(benchmark::State& state) { classifyAt(state, 45.0); }
+void BM_Classify45(benchmark::State& state) {
+  classifyAt(state, 45.0);
+}
 BENCHMARK(BM_Classify45)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 /// \brief The seed's finest resolution (its Table 8: 158 ms per frame; issue 2: at most 0.5 ms).
-void BM_Classify9(benchmark::State& state) { classifyAt(state, 9.0); }
+void BM_Classify9(benchmark::State& state) {
+  classifyAt(state, 9.0);
+}
 BENCHMARK(BM_Classify9)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 /// \brief The extended preset at 45 deg: what the obstacle check costs on top of BM_Classify45.
-void BM_Classify45Extended(benchmark::State& state) { classifyAt(state, 45.0, "extended"); }
+void BM_Classify45Extended(benchmark::State& state) {
+  classifyAt(state, 45.0, "extended");
+}
 BENCHMARK(BM_Classify45Extended)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 /// \brief The extended preset at 9 deg, beside BM_Classify9.
-void BM_Classify9Extended(benchmark::State& state) { classifyAt(state, 9.0, "extended"); }
+void BM_Classify9Extended(benchmark::State& state) {
+  classifyAt(state, 9.0, "extended");
+}
 BENCHMARK(BM_Classify9Extended)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 #endif
 
@@ -170,7 +178,8 @@ void BM_LevelVotePeaks45(benchmark::State& state) {
   const Frame& f = frame(static_cast<int>(state.range(0)));
   PlaneHoughSpace space(spaceAt(45.0));
   const Eigen::Matrix3f robot_from_sensor =
-      Eigen::AngleAxisf(static_cast<float>(deg2rad(frameSensor().pitch_deg)), Eigen::Vector3f::UnitY())
+      Eigen::AngleAxisf(static_cast<float>(deg2rad(frameSensor().pitch_deg)),
+                        Eigen::Vector3f::UnitY())
           .toRotationMatrix();
   std::vector<float> x(f.sensor->size()), y(f.sensor->size()), z(f.sensor->size());
   std::size_t n = 0;
@@ -207,12 +216,17 @@ void voteArgs(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 // The literal reference: a fixed small iteration count at 1 deg, where one frame takes ~1 s.
-BENCHMARK(BM_Vote)->Args({static_cast<int>(VoteKernel::Reference), 45, 0})
+BENCHMARK(BM_Vote)
+    ->Args({static_cast<int>(VoteKernel::Reference), 45, 0})
     ->Args({static_cast<int>(VoteKernel::Reference), 15, 0})
     ->Args({static_cast<int>(VoteKernel::Reference), 9, 0})
-    ->ArgNames({"kernel", "deg", "scene"})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Vote)->Args({static_cast<int>(VoteKernel::Reference), 1, 0})
-    ->ArgNames({"kernel", "deg", "scene"})->Iterations(2)->Unit(benchmark::kMillisecond);
+    ->ArgNames({"kernel", "deg", "scene"})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Vote)
+    ->Args({static_cast<int>(VoteKernel::Reference), 1, 0})
+    ->ArgNames({"kernel", "deg", "scene"})
+    ->Iterations(2)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Vote)->Apply(voteArgs)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_LevelVotePeaks45)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_RansacPlane)->ArgName("scene")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);

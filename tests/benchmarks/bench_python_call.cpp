@@ -35,8 +35,9 @@ void BM_ClassifyRecord(benchmark::State& state) {
   pcl_terrain::HoughTerrainPipeline<pcl::PointXYZ> pipeline(settings);
   for (auto _ : state) {
     const pcl_terrain::HoughTerrainResult r = pipeline.process(cloud);
-    nlohmann::json record = pcl_terrain::toClassifyRecord("<array>", r.classification, settings.classifier.mount,
-                                                          static_cast<long>(r.drivable.size()));
+    nlohmann::json record =
+        pcl_terrain::toClassifyRecord("<array>", r.classification, settings.classifier.mount,
+                                      static_cast<long>(r.drivable.size()));
     benchmark::DoNotOptimize(record);
   }
   state.counters["points"] = static_cast<double>(cloud->size());

@@ -35,8 +35,8 @@ GrayImage texture(int size, double theta, double period, std::uint32_t seed) {
   const double c = std::cos(theta), s = std::sin(theta);
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x)
-      out.at(x, y) = static_cast<float>(0.5 + 0.2 * std::sin(2.0 * M_PI * (c * x + s * y) / period) +
-                                        0.3 * smooth.at(x, y));
+      out.at(x, y) = static_cast<float>(
+          0.5 + 0.2 * std::sin(2.0 * M_PI * (c * x + s * y) / period) + 0.3 * smooth.at(x, y));
   return out;
 }
 
@@ -49,7 +49,8 @@ std::vector<TextonSample> trainingSet(int count, int size) {
   std::vector<TextonSample> s;
   const double thetas[4] = {0.0, 0.5, 1.2, 2.0}, periods[4] = {4.0, 6.0, 9.0, 14.0};
   for (int i = 0; i < count; ++i)
-    s.push_back({"c" + std::to_string(i % 4), {texture(size, thetas[i % 4], periods[i % 4], 1000 + i)}});
+    s.push_back(
+        {"c" + std::to_string(i % 4), {texture(size, thetas[i % 4], periods[i % 4], 1000 + i)}});
   return s;
 }
 
@@ -66,14 +67,16 @@ const TextonClassifier& model(BankType bank) {
   return *c;
 }
 
-BankType bankArg(const benchmark::State& state) { return static_cast<BankType>(state.range(0)); }
+BankType bankArg(const benchmark::State& state) {
+  return static_cast<BankType>(state.range(0));
+}
 
-// The measure: image -> histogram (contrast normalisation, filters, Weber, assignment, counts).
-// The FFT kernel spectra are cached per image size: one untimed call fills the cache for 500x500
-// (filtersColdCache times that first call). The photo is a ColourImage made before the loop, as a
-// loaded photo is: converting the GrayImage inside the loop adds three 1 MB planes per call, after
-// which glibc trims the heap and every call page-faults its 8 MB of responses again (76 ms instead
-// of 33 ms on 2026-12-18; docs/TEXTON.md).
+// The measure: image -> histogram (contrast normalisation, filters, Weber, assignment,
+// counts). The FFT kernel spectra are cached per image size: one untimed call fills the cache for
+// 500x500 (filtersColdCache times that first call). The photo is a ColourImage made before the
+// loop, as a loaded photo is: converting the GrayImage inside the loop adds three 1 MB planes per
+// call, after which glibc trims the heap and every call page-faults its 8 MB of responses again (76
+// ms instead of 33 ms on 2026-12-18; docs/TEXTON.md).
 void imageToHistogram(benchmark::State& state) {
   const TextonClassifier& c = model(bankArg(state));
   const std::vector<ColourImage> views{ColourImage(image500())};
@@ -105,7 +108,8 @@ void imageToHistogramLegacy(benchmark::State& state) {
 void imageToHistogramPortable(benchmark::State& state) {
   const TextonClassifier& c = model(bankArg(state));
   const FilterBank bank(bankArg(state));
-  benchmark::DoNotOptimize(bank.apply(normaliseContrast(image500()), true).data.data());  // fills the spectrum cache
+  benchmark::DoNotOptimize(
+      bank.apply(normaliseContrast(image500()), true).data.data());  // fills the spectrum cache
   for (auto _ : state) {
     const ResponseImage r = bank.apply(normaliseContrast(image500()), true, TextonKernel::Portable);
     std::vector<int> idx;
@@ -131,7 +135,8 @@ void filters(benchmark::State& state) {
   state.SetLabel(toString(bankArg(state)) + (legacy ? " legacy" : ""));
 }
 
-// First apply() on a new image size: includes transforming the FFT kernels (a fresh bank each time).
+// First apply() on a new image size: includes transforming the FFT kernels (a fresh bank each
+// time).
 void filtersColdCache(benchmark::State& state) {
   const GrayImage img = normaliseContrast(image500());
   for (auto _ : state) {
@@ -150,8 +155,10 @@ void assignment(benchmark::State& state) {
   std::vector<int> idx;
   std::vector<float> d2;
   for (auto _ : state) {
-    if (flann) c.dictionary().nearestFlann(r, 1, idx, d2);
-    else c.dictionary().nearest(r, 1, idx, d2);
+    if (flann)
+      c.dictionary().nearestFlann(r, 1, idx, d2);
+    else
+      c.dictionary().nearest(r, 1, idx, d2);
     benchmark::DoNotOptimize(idx.data());
   }
   state.SetLabel(toString(bankArg(state)) + (flann ? " flann" : ""));
@@ -187,13 +194,15 @@ void train200Large(benchmark::State& state) {
 ColourImage colourTexture(int size, int k, std::uint32_t seed) {
   const double thetas[4] = {0.0, 0.5, 1.2, 2.0}, periods[4] = {4.0, 6.0, 9.0, 14.0};
   ColourImage img;
-  for (int c = 0; c < 3; ++c) img.rgb[c] = texture(size, thetas[(k + c) % 4], periods[(k + c) % 4], seed + 7 * c);
+  for (int c = 0; c < 3; ++c)
+    img.rgb[c] = texture(size, thetas[(k + c) % 4], periods[(k + c) % 4], seed + 7 * c);
   return img;
 }
 
 std::vector<TextonSample> colourSet(int count, int size) {
   std::vector<TextonSample> s;
-  for (int i = 0; i < count; ++i) s.push_back({"c" + std::to_string(i % 4), {colourTexture(size, i % 4, 2000 + i)}});
+  for (int i = 0; i < count; ++i)
+    s.push_back({"c" + std::to_string(i % 4), {colourTexture(size, i % 4, 2000 + i)}});
   return s;
 }
 
@@ -233,9 +242,19 @@ constexpr int kSeed15 = static_cast<int>(BankType::Seed15), kMr8 = static_cast<i
 BENCHMARK(imageToHistogram)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kMillisecond);
 BENCHMARK(imageToHistogramLegacy)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kMillisecond);
 BENCHMARK(imageToHistogramPortable)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kMillisecond);
-BENCHMARK(filters)->Args({kMr8, 0})->Args({kMr8, 1})->Args({kSeed15, 0})->Args({kSeed15, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(filters)
+    ->Args({kMr8, 0})
+    ->Args({kMr8, 1})
+    ->Args({kSeed15, 0})
+    ->Args({kSeed15, 1})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(filtersColdCache)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kMillisecond);
-BENCHMARK(assignment)->Args({kMr8, 0})->Args({kMr8, 1})->Args({kSeed15, 0})->Args({kSeed15, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(assignment)
+    ->Args({kMr8, 0})
+    ->Args({kMr8, 1})
+    ->Args({kSeed15, 0})
+    ->Args({kSeed15, 1})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(defaultImageToFeature)->Unit(benchmark::kMillisecond);
 BENCHMARK(textonBoostImage)->Unit(benchmark::kMillisecond);
 BENCHMARK(train200)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kSecond)->Iterations(1);

@@ -77,8 +77,8 @@ std::string bytesOf(const std::vector<T>& v) {
 }
 
 /// \brief A NumPy file: magic, version, padded header dict as NumPy writes it, then \a data.
-inline std::string npyFile(const std::string& descr, const std::string& shape, const std::string& data,
-                           int major = 1, bool fortran = false) {
+inline std::string npyFile(const std::string& descr, const std::string& shape,
+                           const std::string& data, int major = 1, bool fortran = false) {
   std::string dict = "{'descr': '" + descr + "', 'fortran_order': " + (fortran ? "True" : "False") +
                      ", 'shape': " + shape + ", }";
   const std::size_t prelude = major == 1 ? 10 : 12;

@@ -101,18 +101,21 @@ const char* kHeader16 =
     "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z intensity\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\n";
 
 TEST_F(CloudIo, PcdTruncatedBinary) {
-  const std::string header = std::string(kHeader16) + "WIDTH 1000\nHEIGHT 1\nPOINTS 1000\nDATA binary\n";
+  const std::string header =
+      std::string(kHeader16) + "WIDTH 1000\nHEIGHT 1\nPOINTS 1000\nDATA binary\n";
   EXPECT_EQ(failure(write("t.pcd", header + std::string(320, '\0'))),
             "truncated: header promises 1000 points of 16 bytes, file has 320 data bytes");
 }
 
 TEST_F(CloudIo, PcdTruncatedCompressed) {
   pcl::PointCloud<pcl::PointXYZ> c(100, 10);
-  for (std::size_t k = 0; k < c.size(); ++k) c[k].getVector3fMap() = Eigen::Vector3f(std::sin(k), k, 1.0f / (k + 1));
+  for (std::size_t k = 0; k < c.size(); ++k)
+    c[k].getVector3fMap() = Eigen::Vector3f(std::sin(k), k, 1.0f / (k + 1));
   ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed(path("full.pcd"), c), 0);
   std::ifstream in(path("full.pcd"), std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_THAT(failure(write("cut.pcd", bytes.substr(0, bytes.size() / 2))), HasSubstr("truncated: compressed block"));
+  EXPECT_THAT(failure(write("cut.pcd", bytes.substr(0, bytes.size() / 2))),
+              HasSubstr("truncated: compressed block"));
   // A corrupted uncompressed-size word must be caught before PCL allocates from it.
   const std::size_t data = bytes.find("DATA binary_compressed\n") + 23;
   std::string bad = bytes;
@@ -121,9 +124,10 @@ TEST_F(CloudIo, PcdTruncatedCompressed) {
 }
 
 TEST_F(CloudIo, PcdWithoutXyzFields) {
-  const std::string f = write("abc.pcd",
-                              "VERSION 0.7\nFIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\n"
-                              "HEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
+  const std::string f =
+      write("abc.pcd",
+            "VERSION 0.7\nFIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\n"
+            "HEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
   EXPECT_EQ(failure(f), "no x/y/z fields (fields: a b c)");
 }
 
@@ -131,52 +135,78 @@ TEST_F(CloudIo, PcdHugePointCountReturnsQuickly) {
   const auto start = std::chrono::steady_clock::now();
   for (const char* data : {"binary", "ascii", "binary_compressed"}) {
     SCOPED_TRACE(data);
-    const std::string over = std::string(kHeader16) + "WIDTH 1000000000\nHEIGHT 1\nPOINTS 1000000000\nDATA " + data + "\n";
-    EXPECT_THAT(failure(write("huge.pcd", over + std::string(1024, '\0'))), HasSubstr("limit of 200000000"));
+    const std::string over = std::string(kHeader16) +
+                             "WIDTH 1000000000\nHEIGHT 1\nPOINTS 1000000000\nDATA " + data + "\n";
+    EXPECT_THAT(failure(write("huge.pcd", over + std::string(1024, '\0'))),
+                HasSubstr("limit of 200000000"));
     // Below the limit, the size check against the 1 KB body must catch it.
-    const std::string under = std::string(kHeader16) + "WIDTH 150000000\nHEIGHT 1\nPOINTS 150000000\nDATA " + data + "\n";
-    EXPECT_THAT(failure(write("big.pcd", under + std::string(1024, '1'))), ::testing::AnyOf(HasSubstr("truncated"), HasSubstr("corrupt")));
+    const std::string under =
+        std::string(kHeader16) + "WIDTH 150000000\nHEIGHT 1\nPOINTS 150000000\nDATA " + data + "\n";
+    EXPECT_THAT(failure(write("big.pcd", under + std::string(1024, '1'))),
+                ::testing::AnyOf(HasSubstr("truncated"), HasSubstr("corrupt")));
   }
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
 }
 
 TEST_F(CloudIo, PcdHeaderInconsistencies) {
-  EXPECT_EQ(failure(write("wh.pcd", std::string(kHeader16) + "WIDTH 10\nHEIGHT 2\nPOINTS 10\nDATA ascii\n" +
+  EXPECT_EQ(failure(write("wh.pcd", std::string(kHeader16) +
+                                        "WIDTH 10\nHEIGHT 2\nPOINTS 10\nDATA ascii\n" +
                                         std::string(200, ' '))),
             "bad header: WIDTH 10 x HEIGHT 2 != POINTS 10");
-  EXPECT_THAT(failure(write("size.pcd", "FIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n")),
-              HasSubstr("3 FIELDS but 2 SIZE"));
-  EXPECT_THAT(failure(write("type.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F Q\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n")),
+  EXPECT_THAT(
+      failure(write("size.pcd",
+                    "FIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n")),
+      HasSubstr("3 FIELDS but 2 SIZE"));
+  EXPECT_THAT(failure(write(
+                  "type.pcd",
+                  "FIELDS x y z\nSIZE 4 4 4\nTYPE F F Q\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n")),
               HasSubstr("field 'z' has SIZE 4 TYPE Q"));
-  EXPECT_THAT(failure(write("data.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA zip\n1 2 3\n")),
-              HasSubstr("DATA 'zip'"));
-  EXPECT_THAT(failure(write("nodata.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\n")),
-              HasSubstr("no DATA line"));
-  EXPECT_THAT(failure(write("neg.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH -1\nPOINTS 1\nDATA ascii\n1 2 3\n")),
+  EXPECT_THAT(
+      failure(write("data.pcd",
+                    "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA zip\n1 2 3\n")),
+      HasSubstr("DATA 'zip'"));
+  EXPECT_THAT(
+      failure(write("nodata.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\n")),
+      HasSubstr("no DATA line"));
+  EXPECT_THAT(failure(write(
+                  "neg.pcd",
+                  "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH -1\nPOINTS 1\nDATA ascii\n1 2 3\n")),
               HasSubstr("WIDTH '-1'"));
   // Fewer ascii rows than POINTS passes the byte bound but the reader's row count catches it.
-  EXPECT_THAT(failure(write("rows.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 3\nPOINTS 3\nDATA ascii\n1.000 2.000 3.000\n")),
+  EXPECT_THAT(failure(write("rows.pcd",
+                            "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 3\nPOINTS 3\nDATA "
+                            "ascii\n1.000 2.000 3.000\n")),
               HasSubstr("truncated: the ascii data has 1 rows"));
 }
 
 TEST_F(CloudIo, PcdIntegerCoordinatesAndCrlfHeader) {
   // Integer x/y/z pass the header check (PCL can read them) but are not metres we can trust.
-  EXPECT_EQ(failure(write("int.pcd", "FIELDS x y z\nSIZE 2 2 2\nTYPE I I I\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n")),
+  EXPECT_EQ(failure(write(
+                "int.pcd",
+                "FIELDS x y z\nSIZE 2 2 2\nTYPE I I I\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n")),
             "field x is not float32/float64");
-  const Cloud c = success(write("crlf.pcd", "VERSION 0.7\r\nFIELDS x y z\r\nSIZE 4 4 4\r\nTYPE F F F\r\n"
-                                            "WIDTH 2\r\nHEIGHT 1\r\nPOINTS 2\r\nDATA ascii\r\n1 2 3\r\n4 5 6\r\n"));
+  const Cloud c =
+      success(write("crlf.pcd",
+                    "VERSION 0.7\r\nFIELDS x y z\r\nSIZE 4 4 4\r\nTYPE F F F\r\n"
+                    "WIDTH 2\r\nHEIGHT 1\r\nPOINTS 2\r\nDATA ascii\r\n1 2 3\r\n4 5 6\r\n"));
   ASSERT_EQ(c.size(), 2u);
   EXPECT_FLOAT_EQ(c[1].z, 6.0f);
 }
 
 TEST_F(CloudIo, PcdZeroPointsIsAnEmptySuccess) {
-  const Cloud c = success(write("zero.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 0\nHEIGHT 1\nPOINTS 0\nDATA binary\n"));
+  const Cloud c = success(
+      write("zero.pcd",
+            "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 0\nHEIGHT 1\nPOINTS 0\nDATA binary\n"));
   EXPECT_TRUE(c.empty());
   // The last header line may lack its newline when there is no data.
-  EXPECT_TRUE(success(write("zero2.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 0\nPOINTS 0\nDATA ascii")).empty());
+  EXPECT_TRUE(success(write("zero2.pcd",
+                            "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 0\nPOINTS 0\nDATA ascii"))
+                  .empty());
   // An empty labelled cloud round-trips through savePcdAtomically.
   std::string error;
-  ASSERT_TRUE(pcl_terrain::io::savePcdAtomically(path("empty_labels.pcd"), pcl::PointCloud<pcl::PointXYZL>(), error)) << error;
+  ASSERT_TRUE(pcl_terrain::io::savePcdAtomically(path("empty_labels.pcd"),
+                                                 pcl::PointCloud<pcl::PointXYZL>(), error))
+      << error;
   EXPECT_TRUE(success(path("empty_labels.pcd")).empty());
 }
 
@@ -188,9 +218,10 @@ TEST_F(CloudIo, PlyValidBinaryAndAsciiDouble) {
   ASSERT_EQ(b.size(), 7u);
   EXPECT_FLOAT_EQ(b[6].y, -6.0f);
   EXPECT_FLOAT_EQ(b[6].z, 3.0f);
-  const Cloud a = success(write("a.ply",
-                                "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\nproperty double y\n"
-                                "property double z\nend_header\n1.25 2 3\n4 5 6.5\n"));
+  const Cloud a = success(
+      write("a.ply",
+            "ply\nformat ascii 1.0\nelement vertex 2\nproperty double x\nproperty double y\n"
+            "property double z\nend_header\n1.25 2 3\n4 5 6.5\n"));
   ASSERT_EQ(a.size(), 2u);
   EXPECT_FLOAT_EQ(a[0].x, 1.25f);
   EXPECT_FLOAT_EQ(a[1].z, 6.5f);
@@ -203,14 +234,18 @@ TEST_F(CloudIo, PlyGarbageAndLyingHeaders) {
   for (char& ch : junk) ch = static_cast<char>(rng() & 0xff);
   EXPECT_EQ(failure(write("junk.ply", junk)), "not a PLY file (bad magic)");
   const std::string props = "property float x\nproperty float y\nproperty float z\nend_header\n";
-  EXPECT_THAT(failure(write("huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n" + props +
-                                            std::string(1024, '\0'))),
+  EXPECT_THAT(failure(write("huge.ply",
+                            "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\n" +
+                                props + std::string(1024, '\0'))),
               HasSubstr("limit"));
-  EXPECT_THAT(failure(write("short.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000\n" + props +
-                                             std::string(1024, '\0'))),
-              HasSubstr("truncated: PLY header promises 1000 vertices"));
-  EXPECT_EQ(failure(write("abc.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float a\nend_header\n1\n")),
-            "no x/y/z fields (fields: a)");
+  EXPECT_THAT(
+      failure(write("short.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1000\n" +
+                                     props + std::string(1024, '\0'))),
+      HasSubstr("truncated: PLY header promises 1000 vertices"));
+  EXPECT_EQ(
+      failure(write("abc.ply",
+                    "ply\nformat ascii 1.0\nelement vertex 1\nproperty float a\nend_header\n1\n")),
+      "no x/y/z fields (fields: a)");
 }
 
 TEST_F(CloudIo, KittiBinAndNuscenesPcdBin) {
@@ -241,13 +276,17 @@ TEST_F(CloudIo, NpyFloat32Float64AndErrors) {
   ASSERT_EQ(b.size(), 2u);
   EXPECT_FLOAT_EQ(b[1].x, -4.0f);
   EXPECT_FLOAT_EQ(b[1].z, -6.0f);
-  EXPECT_THAT(failure(write("i.npy", npyFile("<i4", "(2, 3)", bytesOf(f32)))), HasSubstr("unsupported .npy dtype '<i4'"));
+  EXPECT_THAT(failure(write("i.npy", npyFile("<i4", "(2, 3)", bytesOf(f32)))),
+              HasSubstr("unsupported .npy dtype '<i4'"));
   EXPECT_THAT(failure(write("be.npy", npyFile(">f4", "(2, 3)", bytesOf(f32)))), HasSubstr("'>f4'"));
-  EXPECT_THAT(failure(write("s.npy", npyFile("<f4", "(3, 2)", bytesOf(f32)))), HasSubstr("shape (3, 2)"));
-  EXPECT_THAT(failure(write("f.npy", npyFile("<f4", "(2, 3)", bytesOf(f32), 1, true))), HasSubstr("Fortran"));
+  EXPECT_THAT(failure(write("s.npy", npyFile("<f4", "(3, 2)", bytesOf(f32)))),
+              HasSubstr("shape (3, 2)"));
+  EXPECT_THAT(failure(write("f.npy", npyFile("<f4", "(2, 3)", bytesOf(f32), 1, true))),
+              HasSubstr("Fortran"));
   EXPECT_EQ(failure(write("t.npy", npyFile("<f4", "(1000, 3)", bytesOf(f32)))),
             "truncated: .npy header promises (1000, 3) <f4 (12000 bytes), file has 24 data bytes");
-  EXPECT_THAT(failure(write("huge.npy", npyFile("<f8", "(4000000000, 3)", bytesOf(f32)))), HasSubstr("limit"));
+  EXPECT_THAT(failure(write("huge.npy", npyFile("<f8", "(4000000000, 3)", bytesOf(f32)))),
+              HasSubstr("limit"));
   EXPECT_EQ(failure(write("junk.npy", "NUMPY? no")), "not a .npy file (bad magic)");
 }
 
@@ -255,14 +294,20 @@ TEST_F(CloudIo, NpyInt32Labels) {
   const std::vector<std::int32_t> labels = {0, 9, 17, -1};
   std::vector<std::int32_t> got;
   std::string error;
-  ASSERT_TRUE(pcl_terrain::io::loadNpyInt32(write("l.npy", npyFile("<i4", "(4, 1)", bytesOf(labels))), got, error)) << error;
+  ASSERT_TRUE(pcl_terrain::io::loadNpyInt32(
+      write("l.npy", npyFile("<i4", "(4, 1)", bytesOf(labels))), got, error))
+      << error;
   EXPECT_EQ(got, labels);
-  ASSERT_TRUE(pcl_terrain::io::loadNpyInt32(write("l1.npy", npyFile("<i4", "(4,)", bytesOf(labels))), got, error)) << error;
+  ASSERT_TRUE(pcl_terrain::io::loadNpyInt32(
+      write("l1.npy", npyFile("<i4", "(4,)", bytesOf(labels))), got, error))
+      << error;
   EXPECT_EQ(got, labels);
-  EXPECT_FALSE(pcl_terrain::io::loadNpyInt32(write("f.npy", npyFile("<f4", "(4, 1)", bytesOf(labels))), got, error));
+  EXPECT_FALSE(pcl_terrain::io::loadNpyInt32(
+      write("f.npy", npyFile("<f4", "(4, 1)", bytesOf(labels))), got, error));
   EXPECT_THAT(error, HasSubstr("need little-endian int32"));
   EXPECT_TRUE(got.empty());
-  EXPECT_FALSE(pcl_terrain::io::loadNpyInt32(write("t.npy", npyFile("<i4", "(5, 1)", bytesOf(labels))), got, error));
+  EXPECT_FALSE(pcl_terrain::io::loadNpyInt32(
+      write("t.npy", npyFile("<i4", "(5, 1)", bytesOf(labels))), got, error));
   EXPECT_THAT(error, HasSubstr("truncated"));
   EXPECT_FALSE(pcl_terrain::io::loadNpyInt32(path("missing.npy"), got, error));
   EXPECT_EQ(error, "file not found");

@@ -18,8 +18,8 @@ class InputFiles : public pcl_terrain_test::TempDirTest {};
 
 TEST_F(InputFiles, DirectoriesRecurseSortedAndFiltered) {
   // Created out of order so that a directory-order listing would differ from the sorted one.
-  for (const char* f : {"d/sub/c.bin", "d/b.pcd", "d/x.pcd.bin", "d/a.PCD", "d/sub/z.txt", "d/sub/deep/e.ply",
-                        "d/.out.pcd.123.0.tmp"})
+  for (const char* f : {"d/sub/c.bin", "d/b.pcd", "d/x.pcd.bin", "d/a.PCD", "d/sub/z.txt",
+                        "d/sub/deep/e.ply", "d/.out.pcd.123.0.tmp"})
     write(f, "x");
   const auto list = expandInputs({path("d")}, {".pcd", "bin", ".PLY"});
   EXPECT_TRUE(list.errors.empty());
@@ -29,7 +29,8 @@ TEST_F(InputFiles, DirectoriesRecurseSortedAndFiltered) {
   // Same result on a second run.
   EXPECT_EQ(expandInputs({path("d")}, {".pcd", "bin", ".PLY"}).files, expected);
   // Narrower filter.
-  EXPECT_EQ(expandInputs({path("d")}, {".pcd.bin"}).files, std::vector<std::string>{path("d/x.pcd.bin")});
+  EXPECT_EQ(expandInputs({path("d")}, {".pcd.bin"}).files,
+            std::vector<std::string>{path("d/x.pcd.bin")});
 }
 
 TEST_F(InputFiles, FilesAsGivenMissingAndEmptyDirectories) {
@@ -67,13 +68,15 @@ TEST(Shard, ParseValidAndInvalid) {
   EXPECT_EQ(s.index, 3);
   EXPECT_EQ(s.count, 8);
   EXPECT_EQ(parseShard("0/1").count, 1);
-  for (const char* bad : {"4/4", "-1/4", "1/0", "a/b", "1", "1/2/3", "", "/4", "1/", " 1/4", "1/99999999999"}) {
+  for (const char* bad :
+       {"4/4", "-1/4", "1/0", "a/b", "1", "1/2/3", "", "/4", "1/", " 1/4", "1/99999999999"}) {
     SCOPED_TRACE(bad);
     try {
       parseShard(bad);
       ADD_FAILURE() << "no exception";
     } catch (const std::invalid_argument& e) {
-      EXPECT_EQ(std::string(e.what()), "shard '" + std::string(bad) + "': need k/N with integers 0 <= k < N, e.g. 0/4");
+      EXPECT_EQ(std::string(e.what()),
+                "shard '" + std::string(bad) + "': need k/N with integers 0 <= k < N, e.g. 0/4");
     }
   }
 }

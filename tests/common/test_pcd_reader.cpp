@@ -38,14 +38,16 @@ std::string compressedBlock(const std::string& raw) {
 std::string header(const std::string& fields, const std::string& sizes, const std::string& types,
                    std::size_t points, const std::string& data) {
   return "VERSION 0.7\nFIELDS " + fields + "\nSIZE " + sizes + "\nTYPE " + types + "\nWIDTH " +
-         std::to_string(points) + "\nHEIGHT 1\nPOINTS " + std::to_string(points) + "\nDATA " + data + "\n";
+         std::to_string(points) + "\nHEIGHT 1\nPOINTS " + std::to_string(points) + "\nDATA " +
+         data + "\n";
 }
 
 TEST_F(PcdReader, BinaryDataStartingWithAHeaderKeywordIsData) {
   // PCL 1.13 reads "FIELDS" here as a header line, empties the field list and segfaults.
   std::string data = "FIELDS\nx y z\nSIZE 4";  // 19 bytes ...
   data.resize(24, '\0');                       // ... of two 12-byte points
-  const std::string file = write("fields.pcd", header("x y z", "4 4 4", "F F F", 2, "binary") + data);
+  const std::string file =
+      write("fields.pcd", header("x y z", "4 4 4", "F F F", 2, "binary") + data);
   const Cloud c = success(file);
   ASSERT_EQ(c.size(), 2u);
   float expected[6];
@@ -54,7 +56,9 @@ TEST_F(PcdReader, BinaryDataStartingWithAHeaderKeywordIsData) {
   EXPECT_EQ(std::memcmp(&c[1].z, &expected[5], 4), 0);
   std::string error;
   EXPECT_FALSE(checkPcdHeader(file, error));
-  EXPECT_EQ(error, "binary data begins with the header keyword 'FIELDS' (PCL would read it as a header line)");
+  EXPECT_EQ(
+      error,
+      "binary data begins with the header keyword 'FIELDS' (PCL would read it as a header line)");
 }
 
 /// 2,000 points with a "_" padding field between z and intensity, as planes with or without it.
@@ -66,13 +70,15 @@ std::string paddedCompressedPcd(bool planes_include_padding, std::vector<float>&
   for (float& v : xyz) v = u(rng);
   std::string planes;
   for (int axis = 0; axis < 3; ++axis)
-    for (std::size_t i = 0; i < n; ++i) planes.append(reinterpret_cast<const char*>(&xyz[3 * i + axis]), 4);
+    for (std::size_t i = 0; i < n; ++i)
+      planes.append(reinterpret_cast<const char*>(&xyz[3 * i + axis]), 4);
   if (planes_include_padding) planes.append(4 * n, '\x55');
   for (std::size_t i = 0; i < n; ++i) {
     const float intensity = static_cast<float>(i);
     planes.append(reinterpret_cast<const char*>(&intensity), 4);
   }
-  return header("x y z _ intensity", "4 4 4 4 4", "F F F F F", n, "binary_compressed") + compressedBlock(planes);
+  return header("x y z _ intensity", "4 4 4 4 4", "F F F F F", n, "binary_compressed") +
+         compressedBlock(planes);
 }
 
 TEST_F(PcdReader, CompressedPaddingFieldKeepsTheStride) {
@@ -93,10 +99,13 @@ TEST_F(PcdReader, CompressedBlockMayNotClaimMoreThanLzfCanExpand) {
   // 100 bytes of block claiming 2 GiB: refused from the size words, before any allocation.
   const std::size_t points = 178956970;  // * 12 bytes = 2,147,483,640
   std::uint32_t words[2] = {92, static_cast<std::uint32_t>(points * 12)};
-  const std::string body = std::string(reinterpret_cast<const char*>(words), 8) + std::string(92, '\x1f');
+  const std::string body =
+      std::string(reinterpret_cast<const char*>(words), 8) + std::string(92, '\x1f');
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_EQ(failure(write("claim.pcd", header("x y z", "4 4 4", "F F F", points, "binary_compressed") + body)),
-            "corrupt: 92 compressed bytes cannot expand to 2147483640 bytes (LZF expands at most 88x)");
+  EXPECT_EQ(
+      failure(write("claim.pcd",
+                    header("x y z", "4 4 4", "F F F", points, "binary_compressed") + body)),
+      "corrupt: 92 compressed bytes cannot expand to 2147483640 bytes (LZF expands at most 88x)");
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 0.5);
   // LZF's best case, a cloud of zeros, is within that bound and loads.
   Cloud zeros(50000, 1);
@@ -115,10 +124,16 @@ TEST_F(PcdReader, MalformedLzfStreamsAreNamed) {
   EXPECT_EQ(failure(write("ref.pcd", h + block(std::string("\x20\x05", 2), 24))),
             "corrupt compressed data: LZF back-reference before the start of the data");
   // A literal run of 32 bytes with 3 present.
-  EXPECT_EQ(failure(write("lit.pcd", h + block(std::string("\x1f" "abc", 4), 24))),
+  EXPECT_EQ(failure(write("lit.pcd", h + block(std::string("\x1f"
+                                                           "abc",
+                                                           4),
+                                               24))),
             "corrupt compressed data: LZF stream ends inside a literal run");
   // 4 literal bytes where 24 were promised.
-  EXPECT_EQ(failure(write("short.pcd", h + block(std::string("\x03" "abcd", 5), 24))),
+  EXPECT_EQ(failure(write("short.pcd", h + block(std::string("\x03"
+                                                             "abcd",
+                                                             5),
+                                                 24))),
             "corrupt compressed data: LZF stream yields 4 bytes, the block says 24");
   // A run that would write past the 24 bytes.
   EXPECT_EQ(failure(write("long.pcd", h + block(std::string("\x1f") + std::string(32, 'a'), 24))),
@@ -131,8 +146,10 @@ TEST_F(PcdReader, CompressedRoundTripOfRandomAndRepetitiveClouds) {
   std::normal_distribution<float> g(0.0f, 10.0f);
   Cloud c(640, 48);
   for (std::size_t i = 0; i < c.size(); ++i) {
-    if (i % 640 < 320) c[i].getVector3fMap() = Eigen::Vector3f(g(rng), g(rng), g(rng));
-    else c[i].getVector3fMap() = Eigen::Vector3f(1.0f, 2.0f, static_cast<float>(i / 640));
+    if (i % 640 < 320)
+      c[i].getVector3fMap() = Eigen::Vector3f(g(rng), g(rng), g(rng));
+    else
+      c[i].getVector3fMap() = Eigen::Vector3f(1.0f, 2.0f, static_cast<float>(i / 640));
   }
   c.sensor_origin_ = Eigen::Vector4f(1.0f, -2.0f, 0.5f, 0.0f);
   c.sensor_orientation_ = Eigen::Quaternionf(Eigen::AngleAxisf(0.3f, Eigen::Vector3f::UnitZ()));
@@ -142,7 +159,8 @@ TEST_F(PcdReader, CompressedRoundTripOfRandomAndRepetitiveClouds) {
   EXPECT_EQ(back.width, 640u);
   EXPECT_EQ(back.height, 48u);
   std::size_t wrong = 0;
-  for (std::size_t i = 0; i < c.size(); ++i) wrong += back[i].getVector3fMap() != c[i].getVector3fMap();
+  for (std::size_t i = 0; i < c.size(); ++i)
+    wrong += back[i].getVector3fMap() != c[i].getVector3fMap();
   EXPECT_EQ(wrong, 0u);
   EXPECT_TRUE(back.sensor_origin_.isApprox(c.sensor_origin_));
   EXPECT_TRUE(back.sensor_orientation_.isApprox(c.sensor_orientation_, 1e-6f));
@@ -156,7 +174,8 @@ TEST_F(PcdReader, AsciiValuesMustBeNumbersOfTheirType) {
             "corrupt: the ascii data has more rows than the header's 2 points");
   EXPECT_EQ(failure(write("fewer.pcd", h3 + "1.0 2.0 3.0\n4.0 5.0\n")),
             "corrupt: ascii row 2 has 2 values, the header says 3");
-  EXPECT_EQ(failure(write("rows.pcd", header("x y z", "4 4 4", "F F F", 3, "ascii") + "1.000 2.000 3.000\n")),
+  EXPECT_EQ(failure(write("rows.pcd",
+                          header("x y z", "4 4 4", "F F F", 3, "ascii") + "1.000 2.000 3.000\n")),
             "truncated: the ascii data has 1 rows, the header promises 3 points");
   const std::string hl = header("x y z label", "4 4 4 1", "F F F U", 1, "ascii");
   EXPECT_EQ(failure(write("range.pcd", hl + "1 2 3 300\n")),
@@ -175,7 +194,8 @@ TEST_F(PcdReader, AsciiValuesMustBeNumbersOfTheirType) {
 TEST_F(PcdReader, ViewpointMustBeSevenFiniteNumbers) {
   const std::string body = "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n";
   const std::string fields = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n";
-  for (const char* vp : {"VIEWPOINT 0 0 0 1 0 0\n", "VIEWPOINT 0 0 0 1 0 0 nan\n", "VIEWPOINT a b c d e f g\n"}) {
+  for (const char* vp :
+       {"VIEWPOINT 0 0 0 1 0 0\n", "VIEWPOINT 0 0 0 1 0 0 nan\n", "VIEWPOINT a b c d e f g\n"}) {
     SCOPED_TRACE(vp);
     EXPECT_EQ(failure(write("vp.pcd", fields + vp + body)),
               "bad header: VIEWPOINT needs 7 finite numbers (tx ty tz qw qx qy qz)");

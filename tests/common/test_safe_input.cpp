@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path freshDir(const std::string& tag) {
-  const fs::path d = fs::temp_directory_path() / ("pcl_terrain_safe_" + tag + "_" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("pcl_terrain_safe_" + tag + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -38,7 +39,8 @@ TEST(ParseJson, RefusesDeepNestingAndRepeatedKeysWithTheirReason) {
     io::parseJson(R"({"file": "a.pcd", "action": "go", "file": "b.pcd"})");
     FAIL() << "a repeated key accepted";
   } catch (const io::JsonInputError& e) {
-    EXPECT_NE(std::string(e.what()).find("key \"file\" appears twice"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("key \"file\" appears twice"), std::string::npos)
+        << e.what();
   }
   // The same key in two objects is fine.
   EXPECT_NO_THROW(io::parseJson(R"([{"file": 1}, {"file": 2}])"));
@@ -55,7 +57,8 @@ TEST(ReadTextFile, RefusesFifosAndOversizedFiles) {
   const fs::path fifo = d / "fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   std::string text, error;
-  EXPECT_FALSE(io::readTextFile(fifo.string(), text, error));  // returns at once instead of blocking
+  EXPECT_FALSE(
+      io::readTextFile(fifo.string(), text, error));  // returns at once instead of blocking
   EXPECT_EQ(error, "not a regular file");
   std::ofstream(d / "big") << std::string(2000, 'x');
   EXPECT_FALSE(io::readTextFile((d / "big").string(), text, error, 1000));
@@ -73,15 +76,17 @@ TEST(ExpandInputs, FollowsLinksOnceAndEndsInLoops) {
   const io::InputList list = io::expandInputs({d.string()}, {".pcd"});
   ASSERT_TRUE(list.errors.empty());
   // Each file once, under its shortest path; the loop into an ancestor is not entered.
-  EXPECT_EQ(list.files, (std::vector<std::string>{(d / "linked" / "a.pcd").string(), (d / "real" / "b.pcd").string()}));
+  EXPECT_EQ(list.files, (std::vector<std::string>{(d / "linked" / "a.pcd").string(),
+                                                  (d / "real" / "b.pcd").string()}));
   fs::remove_all(d);
 }
 
 TEST(StaleTemporaries, AKilledWritersTemporaryGoesWithTheNextWrite) {
   const fs::path d = freshDir("stale");
-  // A temporary of a process that no longer exists (pid 2^22 + 7 is beyond Linux's default pid_max),
-  // and one of this process, which is alive.
-  const fs::path stale = d / ".out.json.4194311.0.tmp", alive = d / (".out.json." + std::to_string(::getpid()) + ".9.tmp");
+  // A temporary of a process that no longer exists (pid 2^22 + 7 is beyond Linux's default
+  // pid_max), and one of this process, which is alive.
+  const fs::path stale = d / ".out.json.4194311.0.tmp",
+                 alive = d / (".out.json." + std::to_string(::getpid()) + ".9.tmp");
   std::ofstream(stale) << "half";
   std::ofstream(alive) << "writing";
   std::string error;

@@ -17,8 +17,8 @@ std::string sharedData() {
   return std::filesystem::is_directory(dir) ? dir.string() : std::string();
 }
 
-#define REQUIRE_SHARED_DATA(dir)                                              \
-  const std::string dir = sharedData();                                       \
+#define REQUIRE_SHARED_DATA(dir)        \
+  const std::string dir = sharedData(); \
   if (dir.empty()) GTEST_SKIP() << "../shared/data not present (or PCL_TERRAIN_SOURCE_DIR unset)"
 
 /// Loads \a file, expecting success and (for robot-frame data) no coordinate beyond 1e6 m.
@@ -27,20 +27,23 @@ pcl::PointCloud<pcl::PointXYZ> mustLoad(const std::string& file, bool robot_fram
   std::string error;
   EXPECT_TRUE(pcl_terrain::io::loadCloud(file, cloud, error)) << file << ": " << error;
   std::string reason;
-  EXPECT_EQ(pcl_terrain::io::hasAbsurdCoordinates(cloud, 1e6, reason), !robot_frame) << file << ": " << reason;
+  EXPECT_EQ(pcl_terrain::io::hasAbsurdCoordinates(cloud, 1e6, reason), !robot_frame)
+      << file << ": " << reason;
   return cloud;
 }
 
 TEST(SharedData, SemanticKittiScansAndLabels) {
   REQUIRE_SHARED_DATA(dir);
-  for (const auto& [scan, n] : {std::pair<const char*, std::size_t>{"000700", 85962}, {"000750", 86139}}) {
+  for (const auto& [scan, n] :
+       {std::pair<const char*, std::size_t>{"000700", 85962}, {"000750", 86139}}) {
     SCOPED_TRACE(scan);
     const auto cloud = mustLoad(dir + "/semantickitti_open3dml_demo/points/" + scan + ".npy");
     EXPECT_EQ(cloud.size(), n);
     EXPECT_EQ(cloud.height, 1u);
     std::vector<std::int32_t> labels;
     std::string error;
-    ASSERT_TRUE(pcl_terrain::io::loadNpyInt32(dir + "/semantickitti_open3dml_demo/labels/" + scan + ".npy", labels, error))
+    ASSERT_TRUE(pcl_terrain::io::loadNpyInt32(
+        dir + "/semantickitti_open3dml_demo/labels/" + scan + ".npy", labels, error))
         << error;
     EXPECT_EQ(labels.size(), n);
     // Learning-map ids are 0-19 (SOURCE.md).
@@ -53,9 +56,11 @@ TEST(SharedData, KittiAndNuscenesBin) {
   REQUIRE_SHARED_DATA(dir);
   // 275808 bytes / 16 and 693760 bytes / 20.
   EXPECT_EQ(mustLoad(dir + "/mmdet3d_demo_clouds/kitti_000008.bin").size(), 17238u);
-  EXPECT_EQ(mustLoad(dir + "/mmdet3d_demo_clouds/nuscenes_n015-2018-07-24-11-22-45+0800__LIDAR_TOP__1532402927647951.pcd.bin")
-                .size(),
-            34688u);
+  EXPECT_EQ(
+      mustLoad(dir + "/mmdet3d_demo_clouds/"
+                     "nuscenes_n015-2018-07-24-11-22-45+0800__LIDAR_TOP__1532402927647951.pcd.bin")
+          .size(),
+      34688u);
 }
 
 TEST(SharedData, OusterOrganisedPcdWithExtraFields) {

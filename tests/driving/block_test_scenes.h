@@ -14,7 +14,8 @@ namespace block_test {
 constexpr double kCell = 0.09;  ///< [m]
 
 /// Flat ground (height 0) over a in [a0, a1], b in [b0, b1]; block (a, b) centred at (a, b) cells.
-inline std::vector<Block> flatField(int a0 = -3, int a1 = 8, int b0 = -4, int b1 = 4, double theta = 0.0) {
+inline std::vector<Block> flatField(int a0 = -3, int a1 = 8, int b0 = -4, int b1 = 4,
+                                    double theta = 0.0) {
   std::vector<Block> blocks;
   for (int a = a0; a <= a1; ++a)
     for (int b = b0; b <= b1; ++b) {
@@ -37,12 +38,17 @@ inline long indexOf(const std::vector<Block>& blocks, int a, int b) {
   return -1;
 }
 
-inline void setHeight(std::vector<Block>& blocks, int a, int b, double h) { blocks[indexOf(blocks, a, b)].height = h; }
+inline void setHeight(std::vector<Block>& blocks, int a, int b, double h) {
+  blocks[indexOf(blocks, a, b)].height = h;
+}
 
-inline void removeBlock(std::vector<Block>& blocks, int a, int b) { blocks.erase(blocks.begin() + indexOf(blocks, a, b)); }
+inline void removeBlock(std::vector<Block>& blocks, int a, int b) {
+  blocks.erase(blocks.begin() + indexOf(blocks, a, b));
+}
 
 /// Sorted indices of the listed (a, b) blocks.
-inline std::vector<std::size_t> indicesOf(const std::vector<Block>& blocks, const std::vector<std::pair<int, int>>& ab) {
+inline std::vector<std::size_t> indicesOf(const std::vector<Block>& blocks,
+                                          const std::vector<std::pair<int, int>>& ab) {
   std::vector<std::size_t> out;
   for (const auto& [a, b] : ab) out.push_back(static_cast<std::size_t>(indexOf(blocks, a, b)));
   std::sort(out.begin(), out.end());
@@ -50,7 +56,8 @@ inline std::vector<std::size_t> indicesOf(const std::vector<Block>& blocks, cons
 }
 
 /// A detector over a region (in cells) with the given pattern and default thresholds.
-inline BlockFeatureDetector detectorFor(BlockPattern p, double f0, double f1, double l0, double l1) {
+inline BlockFeatureDetector detectorFor(BlockPattern p, double f0, double f1, double l0,
+                                        double l1) {
   BlockFeatureDetector d;
   d.name = "test";
   d.pattern = p;

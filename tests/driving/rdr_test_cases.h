@@ -1,6 +1,7 @@
 #pragma once
 /// \file rdr_test_cases.h
-/// \brief The seed's example (seed 003, III C) as cases and as a tree built by knowledge acquisition.
+/// \brief The seed's example (seed 003, III C) as cases and as a tree built by knowledge
+/// acquisition.
 
 #include <pcl_terrain/driving/ripple_down_rules.h>
 
@@ -11,9 +12,12 @@ namespace pcl_terrain {
 namespace rdr_test {
 
 /// A case of the seed's three features (absent ones listed as false) and level attitude.
-inline RdrCase seedCase(bool obstacle_front, bool obstacle_left, bool hole_front, double pitch_deg = 0.0) {
+inline RdrCase seedCase(bool obstacle_front, bool obstacle_left, bool hole_front,
+                        double pitch_deg = 0.0) {
   RdrCase c;
-  c.features = {{"obstacle_front", obstacle_front}, {"obstacle_left", obstacle_left}, {"hole_front", hole_front}};
+  c.features = {{"obstacle_front", obstacle_front},
+                {"obstacle_left", obstacle_left},
+                {"hole_front", hole_front}};
   c.numbers = {{"pitch_deg", pitch_deg}, {"roll_deg", 0.0}};
   return c;
 }

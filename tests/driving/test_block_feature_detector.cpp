@@ -23,7 +23,8 @@ TEST(BlockRegion, HalfOpenRangesOfBlockCentresInCells) {
 
 TEST(BlockFeatureDetector, TallBlockSurroundedByLowerBlocks) {
   std::vector<Block> blocks = flatField();
-  const BlockFeatureDetector d = detectorFor(BlockPattern::TallBlock, 2.5, 5.5, -1.5, 1.5);  // min_rise 0.08
+  const BlockFeatureDetector d =
+      detectorFor(BlockPattern::TallBlock, 2.5, 5.5, -1.5, 1.5);  // min_rise 0.08
   EXPECT_FALSE(runDetector(d, blocks).present);
   setHeight(blocks, 4, 0, 0.2);
   setHeight(blocks, 7, 0, 0.3);  // tall, but outside the region
@@ -61,7 +62,8 @@ TEST(BlockFeatureDetector, HoleLowerThanAllNeighbours) {
 
 TEST(BlockFeatureDetector, GapShorterThanTheRobotInFront) {
   std::vector<Block> blocks = flatField();
-  BlockFeatureDetector d = detectorFor(BlockPattern::Gap, 2.5, 8.5, -0.5, 0.5);  // line b = 0, a = 3..8
+  BlockFeatureDetector d =
+      detectorFor(BlockPattern::Gap, 2.5, 8.5, -0.5, 0.5);  // line b = 0, a = 3..8
   d.max_cells = 4;
   EXPECT_FALSE(runDetector(d, blocks).present);
   setHeight(blocks, 4, 0, -0.2);  // low
@@ -79,7 +81,8 @@ TEST(BlockFeatureDetector, GapShorterThanTheRobotInFront) {
   d.region.forward_min = 1.5;
   EXPECT_FALSE(runDetector(d, blocks).present);  // a run of 5 > 4
   d.max_cells = 5;
-  EXPECT_EQ(runDetector(d, blocks).blocks, indicesOf(blocks, {{2, 0}, {4, 0}, {6, 0}, {7, 0}, {8, 0}}));
+  EXPECT_EQ(runDetector(d, blocks).blocks,
+            indicesOf(blocks, {{2, 0}, {4, 0}, {6, 0}, {7, 0}, {8, 0}}));
 }
 
 TEST(BlockFeatureDetector, GapAcrossTheDirectionOfTravel) {
@@ -90,13 +93,15 @@ TEST(BlockFeatureDetector, GapAcrossTheDirectionOfTravel) {
   removeBlock(blocks, 4, 0);
   setHeight(blocks, 4, 1, -0.3);
   EXPECT_EQ(runDetector(d, blocks).blocks, indicesOf(blocks, {{4, -1}, {4, 1}, {4, 2}}));
-  d.axis = BlockAxis::Forward;  // along x the bounding blocks (a = 3, 5) lie outside the one-cell region
+  d.axis =
+      BlockAxis::Forward;  // along x the bounding blocks (a = 3, 5) lie outside the one-cell region
   EXPECT_FALSE(runDetector(d, blocks).present);
 }
 
 TEST(BlockFeatureDetector, RidgeAndRutAlongTheDirectionOfTravel) {
   std::vector<Block> blocks = flatField();
-  const BlockFeatureDetector ridge = detectorFor(BlockPattern::Ridge, -2.5, 5.5, -1.5, 1.5);  // min_length 3
+  const BlockFeatureDetector ridge =
+      detectorFor(BlockPattern::Ridge, -2.5, 5.5, -1.5, 1.5);  // min_length 3
   for (int a = 0; a <= 3; ++a) setHeight(blocks, a, 0, 0.1);
   setHeight(blocks, 5, 0, 0.1);  // not consecutive with the others
   EXPECT_EQ(runDetector(ridge, blocks).blocks, indicesOf(blocks, {{0, 0}, {1, 0}, {2, 0}, {3, 0}}));
@@ -119,7 +124,8 @@ TEST(BlockFeatureDetector, RidgeUsesTheGridAxisCloserToTravelWithinTheAngleLimit
   EXPECT_FALSE(runDetector(ridge, blocks).present);
   for (Block& b : blocks) b.height = 0.0;
   for (int b = -2; b <= 2; ++b) setHeight(blocks, 2, b, 0.1);
-  EXPECT_EQ(runDetector(ridge, blocks).blocks, indicesOf(blocks, {{2, -2}, {2, -1}, {2, 0}, {2, 1}, {2, 2}}));
+  EXPECT_EQ(runDetector(ridge, blocks).blocks,
+            indicesOf(blocks, {{2, -2}, {2, -1}, {2, 0}, {2, 1}, {2, 2}}));
   // 40 deg off the direction of travel is beyond max_angle_deg = 30.
   for (Block& b : blocks) b.theta = 40.0 * M_PI / 180.0;
   for (Block& b : blocks) b.height = 0.0;
@@ -131,7 +137,8 @@ TEST(BlockFeatureDetector, RidgeUsesTheGridAxisCloserToTravelWithinTheAngleLimit
 
 TEST(BlockFeatureDetector, HighBlockAboutToHitTheSide) {
   std::vector<Block> blocks = flatField();
-  BlockFeatureDetector d = detectorFor(BlockPattern::HighBlock, -2.5, 2.5, 1.5, 2.5);  // b = 2, a = -2..2
+  BlockFeatureDetector d =
+      detectorFor(BlockPattern::HighBlock, -2.5, 2.5, 1.5, 2.5);  // b = 2, a = -2..2
   d.min_height = 0.15;
   setHeight(blocks, 0, 2, 0.2);
   setHeight(blocks, 2, 2, 0.15);  // not higher than 0.15
@@ -143,7 +150,8 @@ TEST(BlockFeatureDetector, HighBlockAboutToHitTheSide) {
 
 TEST(BlockFeatureDetector, StepUpAndDownAgainstTheBlocksUnderTheRobot) {
   std::vector<Block> blocks = flatField();
-  const BlockFeatureDetector up = detectorFor(BlockPattern::StepUp, 2.5, 5.5, -1.5, 1.5);  // min_step 0.08
+  const BlockFeatureDetector up =
+      detectorFor(BlockPattern::StepUp, 2.5, 5.5, -1.5, 1.5);  // min_step 0.08
   const BlockFeatureDetector down = detectorFor(BlockPattern::StepDown, 2.5, 5.5, -1.5, 1.5);
   std::vector<std::pair<int, int>> front;
   for (int a = 3; a <= 5; ++a)
@@ -151,7 +159,8 @@ TEST(BlockFeatureDetector, StepUpAndDownAgainstTheBlocksUnderTheRobot) {
       setHeight(blocks, a, b, 0.1);
       front.push_back({a, b});
     }
-  // Footprint 5 x 4 cells at the origin: a = -2..2, b = -2..1 (heights 0) -- a = 3.. is in front of it.
+  // Footprint 5 x 4 cells at the origin: a = -2..2, b = -2..1 (heights 0) -- a = 3.. is in front of
+  // it.
   EXPECT_EQ(runDetector(up, blocks).blocks, indicesOf(blocks, front));
   EXPECT_FALSE(runDetector(down, blocks).present);
   for (Block& b : blocks)
@@ -169,9 +178,11 @@ TEST(BlockFeatureDetector, StepUpAndDownAgainstTheBlocksUnderTheRobot) {
 
 TEST(BlockFeatureDetector, UnobservedShareOfTheRegion) {
   std::vector<Block> blocks = flatField();
-  const BlockFeatureDetector d = detectorFor(BlockPattern::Unobserved, 2.5, 5.5, -1.5, 1.5);  // min_share 0.5
+  const BlockFeatureDetector d =
+      detectorFor(BlockPattern::Unobserved, 2.5, 5.5, -1.5, 1.5);  // min_share 0.5
   EXPECT_FALSE(runDetector(d, blocks).present);
-  for (const auto& [a, b] : std::vector<std::pair<int, int>>{{3, -1}, {3, 0}, {3, 1}, {4, -1}}) removeBlock(blocks, a, b);
+  for (const auto& [a, b] : std::vector<std::pair<int, int>>{{3, -1}, {3, 0}, {3, 1}, {4, -1}})
+    removeBlock(blocks, a, b);
   EXPECT_FALSE(runDetector(d, blocks).present);  // 4 of 9 missing
   removeBlock(blocks, 4, 0);
   const BlockFeature f = runDetector(d, blocks);  // 5 of 9
@@ -204,7 +215,8 @@ TEST(BlockFeatureDetector, NeighboursAreTakenFromTheBlocksOwnGridOnly) {
   other.height = 0.5;
   blocks.push_back(other);
   const BlockFeatureDetector d = detectorFor(BlockPattern::TallBlock, 2.5, 5.5, -1.5, 1.5);
-  EXPECT_EQ(runDetector(d, blocks).blocks, indicesOf(blocks, {{4, 0}}));  // indexOf finds grid 0's (4, 1) first
+  EXPECT_EQ(runDetector(d, blocks).blocks,
+            indicesOf(blocks, {{4, 0}}));  // indexOf finds grid 0's (4, 1) first
   // The lone grid-1 block has no observed neighbours in its grid: never a tall block either.
   BlockFeatureDetector one = d;
   one.min_neighbours = 1;

@@ -33,7 +33,8 @@ nlohmann::json detectorSetMinimal() {
 }
 
 /// Expects fromJson to throw DrivingFileError with `fragment` after breaking the minimal file.
-void detectorSetExpectError(const std::function<void(nlohmann::json&)>& breakIt, const std::string& fragment) {
+void detectorSetExpectError(const std::function<void(nlohmann::json&)>& breakIt,
+                            const std::string& fragment) {
   nlohmann::json j = detectorSetMinimal();
   breakIt(j);
   try {
@@ -44,7 +45,9 @@ void detectorSetExpectError(const std::function<void(nlohmann::json&)>& breakIt,
   }
 }
 
-std::string shippedPath(const std::string& file) { return rdr_test::sourceDir() + "/pcl_terrain/driving/data/" + file; }
+std::string shippedPath(const std::string& file) {
+  return rdr_test::sourceDir() + "/pcl_terrain/driving/data/" + file;
+}
 
 }  // namespace
 
@@ -81,9 +84,9 @@ TEST(DetectorSet, DetectsInFileOrderAndHidesLowConfidenceBlocks) {
   EXPECT_EQ(f[1].name, "gap_front");
   EXPECT_EQ(f[1].blocks, indicesOf(blocks, {{5, 0}, {7, 0}}));
   std::vector<double> confidence(blocks.size(), 1.0);
-  confidence[indexOf(blocks, 4, 0)] = 0.2;   // below 0.5: the tall block is ignored ...
+  confidence[indexOf(blocks, 4, 0)] = 0.2;           // below 0.5: the tall block is ignored ...
   confidence[indexOf(blocks, 7, 0)] = std::nan("");  // ... NaN is not confident either, and with
-  confidence[indexOf(blocks, 8, 0)] = 0.1;           // the line's last block hidden the gap has no far end
+  confidence[indexOf(blocks, 8, 0)] = 0.1;  // the line's last block hidden the gap has no far end
   f = s.detect(blocks, kCell, &confidence);
   EXPECT_FALSE(f[0].present);
   // Hidden blocks are missing ones: the gap now runs from a = 3 over the hidden post to a = 5,
@@ -93,68 +96,97 @@ TEST(DetectorSet, DetectsInFileOrderAndHidesLowConfidenceBlocks) {
   EXPECT_THROW(s.detect(blocks, kCell, &confidence), std::invalid_argument);
   EXPECT_THROW(s.detect(blocks, 0.0), std::invalid_argument);
   const RdrCase c = DetectorSet::toCase(s.detect(blocks, kCell), {{"pitch_deg", 3.0}});
-  EXPECT_EQ(c.features, (std::map<std::string, bool>{{"gap_front", true}, {"obstacle_front", true}}));
+  EXPECT_EQ(c.features,
+            (std::map<std::string, bool>{{"gap_front", true}, {"obstacle_front", true}}));
   EXPECT_EQ(c.numbers.at("pitch_deg"), 3.0);
 }
 
 TEST(DetectorSet, ErrorsNameTheFileDetectorAndKey) {
   detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1]["pattern"] = "trench"; },
                          "d.json: detector 1 ('gap_front'): key 'pattern' is 'trench', not one of");
-  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["min_height"] = 0.2; },
-                         "d.json: detector 0 ('obstacle_front') (pattern tall_block): unknown key 'min_height'");
-  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["min_rise"] = -0.1; },
-                         "d.json: detector 0 ('obstacle_front'): key 'min_rise' is -0.1, must be in (0.0, inf]");
+  detectorSetExpectError(
+      [](nlohmann::json& j) { j["detectors"][0]["min_height"] = 0.2; },
+      "d.json: detector 0 ('obstacle_front') (pattern tall_block): unknown key 'min_height'");
+  detectorSetExpectError(
+      [](nlohmann::json& j) { j["detectors"][0]["min_rise"] = -0.1; },
+      "d.json: detector 0 ('obstacle_front'): key 'min_rise' is -0.1, must be in (0.0, inf]");
   detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["min_rise"] = "high"; },
                          "key 'min_rise' must be a number");
   detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["min_neighbours"] = 9; },
                          "key 'min_neighbours' is 9, must be in [1, 8]");
-  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["region"]["forward"] = {5.5, 2.5}; },
-                         "detector 0 ('obstacle_front'): key 'region.forward' is [5.5,2.5], needs min < max");
-  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["region"].erase("left"); },
-                         "key 'region.left' is missing");
-  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1]["region"]["left"] = {-0.5, 0.5, 1.0}; },
-                         "detector 1 ('gap_front'): key 'region.left' must be [min, max] in cells");
-  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1]["region"] = {-0.5, 0.5}; },
-                         "detector 1 ('gap_front'): key 'region' must be {\"forward\": [min, max]");
-  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["region"]["up"] = {0, 1}; },
-                         "detector 0 ('obstacle_front'): region: unknown key 'up'");
-  // Every threshold the pattern reads must be in the file.
-  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0].erase("min_rise"); },
-                         "detector 0 ('obstacle_front'): key 'min_rise' is missing (pattern tall_block needs "
-                         "min_rise, min_neighbours)");
-  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1].erase("missing_is_low"); },
-                         "detector 1 ('gap_front'): key 'missing_is_low' is missing (pattern gap needs axis, "
-                         "low_height, min_cells, max_cells, missing_is_low)");
   detectorSetExpectError(
       [](nlohmann::json& j) {
-        j["detectors"][1] = {{"name", "side"}, {"pattern", "high_block"}, {"region", j["detectors"][0]["region"]}};
+        j["detectors"][0]["region"]["forward"] = {5.5, 2.5};
+      },
+      "detector 0 ('obstacle_front'): key 'region.forward' is [5.5,2.5], needs min < max");
+  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["region"].erase("left"); },
+                         "key 'region.left' is missing");
+  detectorSetExpectError(
+      [](nlohmann::json& j) {
+        j["detectors"][1]["region"]["left"] = {-0.5, 0.5, 1.0};
+      },
+      "detector 1 ('gap_front'): key 'region.left' must be [min, max] in cells");
+  detectorSetExpectError(
+      [](nlohmann::json& j) {
+        j["detectors"][1]["region"] = {-0.5, 0.5};
+      },
+      "detector 1 ('gap_front'): key 'region' must be {\"forward\": [min, max]");
+  detectorSetExpectError(
+      [](nlohmann::json& j) {
+        j["detectors"][0]["region"]["up"] = {0, 1};
+      },
+      "detector 0 ('obstacle_front'): region: unknown key 'up'");
+  // Every threshold the pattern reads must be in the file.
+  detectorSetExpectError(
+      [](nlohmann::json& j) { j["detectors"][0].erase("min_rise"); },
+      "detector 0 ('obstacle_front'): key 'min_rise' is missing (pattern tall_block needs "
+      "min_rise, min_neighbours)");
+  detectorSetExpectError(
+      [](nlohmann::json& j) { j["detectors"][1].erase("missing_is_low"); },
+      "detector 1 ('gap_front'): key 'missing_is_low' is missing (pattern gap needs axis, "
+      "low_height, min_cells, max_cells, missing_is_low)");
+  detectorSetExpectError(
+      [](nlohmann::json& j) {
+        j["detectors"][1] = {
+            {"name", "side"}, {"pattern", "high_block"}, {"region", j["detectors"][0]["region"]}};
       },
       "detector 1 ('side'): key 'min_height' is missing (pattern high_block needs min_height)");
-  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1]["axis"] = "up"; }, "key 'axis' is 'up'");
+  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1]["axis"] = "up"; },
+                         "key 'axis' is 'up'");
   detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1]["min_cells"] = 4; },
                          "key 'max_cells' is smaller than min_cells");
   detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1]["name"] = "obstacle_front"; },
                          "detector 1: key 'name': detector name 'obstacle_front' is used twice");
   detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1]["name"] = "Gap front"; },
                          "detector 1: key 'name': detector name 'Gap front' must be non-empty");
-  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1].erase("name"); }, "detector 1: key 'name' is missing");
+  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1].erase("name"); },
+                         "detector 1: key 'name' is missing");
   detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["name"] = "pitch_deg"; },
                          "key 'name' is also a number's name");
   detectorSetExpectError([](nlohmann::json& j) { j["robot"]["width_cells"] = 0; },
                          "d.json: robot: key 'width_cells' is 0, must be in (0.0, inf]");
-  detectorSetExpectError([](nlohmann::json& j) { j["robot"]["height"] = 3; }, "d.json: robot: unknown key 'height'");
-  detectorSetExpectError([](nlohmann::json& j) { j["detector"] = j["detectors"]; }, "d.json: unknown key 'detector'");
-  detectorSetExpectError([](nlohmann::json& j) { j["version"] = 7; }, "d.json: unsupported version 7");
-  detectorSetExpectError([](nlohmann::json& j) { j["numbers"] = {"pitch_deg", "pitch_deg"}; },
-                         "key 'numbers' names 'pitch_deg' twice");
-  detectorSetExpectError([](nlohmann::json& j) { j = nlohmann::json::array(); }, "d.json: the top level must be a JSON object");
+  detectorSetExpectError([](nlohmann::json& j) { j["robot"]["height"] = 3; },
+                         "d.json: robot: unknown key 'height'");
+  detectorSetExpectError([](nlohmann::json& j) { j["detector"] = j["detectors"]; },
+                         "d.json: unknown key 'detector'");
+  detectorSetExpectError([](nlohmann::json& j) { j["version"] = 7; },
+                         "d.json: unsupported version 7");
+  detectorSetExpectError(
+      [](nlohmann::json& j) {
+        j["numbers"] = {"pitch_deg", "pitch_deg"};
+      },
+      "key 'numbers' names 'pitch_deg' twice");
+  detectorSetExpectError([](nlohmann::json& j) { j = nlohmann::json::array(); },
+                         "d.json: the top level must be a JSON object");
 }
 
 TEST(DetectorSet, FileErrorsNameTheFileAndLine) {
-  const fs::path dir = fs::temp_directory_path() / ("pcl_terrain_detset_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("pcl_terrain_detset_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path p = dir / "detectors.json";
-  std::ofstream(p) << "{\n  \"format\": \"pcl_terrain.detectors\",\n  \"version\": 1\n  \"detectors\": []\n}\n";
+  std::ofstream(p)
+      << "{\n  \"format\": \"pcl_terrain.detectors\",\n  \"version\": 1\n  \"detectors\": []\n}\n";
   try {
     DetectorSet::load(p.string());
     FAIL() << "expected DrivingFileError";
@@ -174,10 +206,11 @@ TEST(DetectorSet, ShippedFilesLoadAndAgree) {
   EXPECT_EQ(patterns.size(), 9u);  // every pattern type is shown in the default file
   const RdrVocabulary v = s.vocabulary();
   EXPECT_EQ(v.numbers, std::set<std::string>({"pitch_deg", "roll_deg"}));
-  EXPECT_EQ(v.features, std::set<std::string>({"obstacle_front", "obstacle_left", "obstacle_right", "hole_front",
-                                                "gap_front", "ridge_along", "rut_along", "block_left_side",
-                                                "block_right_side", "step_up_front", "step_down_front",
-                                                "unobserved_front"}));
+  EXPECT_EQ(v.features,
+            std::set<std::string>({"obstacle_front", "obstacle_left", "obstacle_right",
+                                   "hole_front", "gap_front", "ridge_along", "rut_along",
+                                   "block_left_side", "block_right_side", "step_up_front",
+                                   "step_down_front", "unobserved_front"}));
   // The seed's rules use only names the default detectors define ...
   const RippleDownRules rules = RippleDownRules::load(shippedPath("rules_seed_example.json"), v);
   EXPECT_EQ(rules.rules().size(), 4u);
@@ -188,14 +221,19 @@ TEST(DetectorSet, ShippedFilesLoadAndAgree) {
   // ... so a detector file without one of them cannot run the seed's rules.
   RdrVocabulary without = v;
   without.features.erase("hole_front");
-  EXPECT_THROW(RippleDownRules::load(shippedPath("rules_seed_example.json"), without), UnknownFeatureError);
+  EXPECT_THROW(RippleDownRules::load(shippedPath("rules_seed_example.json"), without),
+               UnknownFeatureError);
 }
 
 TEST(DetectorSet, BlocksToActionThroughTheShippedFiles) {
   const DetectorSet s = DetectorSet::load(shippedPath("detectors.json"));
-  const RippleDownRules rules = RippleDownRules::load(shippedPath("rules_seed_example.json"), s.vocabulary());
+  const RippleDownRules rules =
+      RippleDownRules::load(shippedPath("rules_seed_example.json"), s.vocabulary());
   const auto act = [&](const std::vector<Block>& blocks) {
-    return rules.infer(DetectorSet::toCase(s.detect(blocks, kCell), {{"pitch_deg", 0.0}, {"roll_deg", 0.0}})).conclusion;
+    return rules
+        .infer(
+            DetectorSet::toCase(s.detect(blocks, kCell), {{"pitch_deg", 0.0}, {"roll_deg", 0.0}}))
+        .conclusion;
   };
   std::vector<Block> blocks = flatField(-3, 8, -6, 6);
   EXPECT_EQ(act(blocks), "go forward");
@@ -219,7 +257,8 @@ std::set<std::string> detectorSetPresent(const std::vector<BlockFeature>& featur
   return names;
 }
 
-const BlockFeature& detectorSetFeature(const std::vector<BlockFeature>& features, const std::string& name) {
+const BlockFeature& detectorSetFeature(const std::vector<BlockFeature>& features,
+                                       const std::string& name) {
   for (const BlockFeature& f : features)
     if (f.name == name) return f;
   throw std::out_of_range("no feature " + name);
@@ -274,7 +313,8 @@ TEST(DetectorSetSeedExamples, RidgeAlongTheDirectionOfTravelButNotAcrossIt) {
   for (int a = 0; a <= 4; ++a) setHeight(blocks, a, 0, 0.1);
   const auto f = s.detect(blocks, kCell);
   EXPECT_EQ(detectorSetPresent(f), std::set<std::string>({"ridge_along"}));
-  EXPECT_EQ(detectorSetFeature(f, "ridge_along").blocks, indicesOf(blocks, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}));
+  EXPECT_EQ(detectorSetFeature(f, "ridge_along").blocks,
+            indicesOf(blocks, {{0, 0}, {1, 0}, {2, 0}, {3, 0}, {4, 0}}));
   // The same ridge across the direction of travel is not dangerous in this way: nothing fires.
   std::vector<Block> across = flatField(-3, 9, -6, 6);
   for (int b = -2; b <= 2; ++b) setHeight(across, 3, b, 0.1);
@@ -285,20 +325,23 @@ TEST(DetectorSetSeedExamples, BlockAboutToHitTheSide) {
   const DetectorSet s = DetectorSet::load(shippedPath("detectors.json"));
   std::vector<Block> blocks = flatField(-3, 9, -6, 6);
   for (int a = -1; a <= 1; ++a) setHeight(blocks, a, 2, 0.2);  // a wall along the left side
-  setHeight(blocks, -2, 2, 0.1);                                // too low to hit anything
+  setHeight(blocks, -2, 2, 0.1);                               // too low to hit anything
   const auto f = s.detect(blocks, kCell);
   EXPECT_EQ(detectorSetPresent(f), std::set<std::string>({"block_left_side"}));
-  EXPECT_EQ(detectorSetFeature(f, "block_left_side").blocks, indicesOf(blocks, {{-1, 2}, {0, 2}, {1, 2}}));
+  EXPECT_EQ(detectorSetFeature(f, "block_left_side").blocks,
+            indicesOf(blocks, {{-1, 2}, {0, 2}, {1, 2}}));
   // Mirrored to the right side (the region y in [-3, -2) cells holds b = -3).
   std::vector<Block> right = flatField(-3, 9, -6, 6);
   for (int a = -1; a <= 1; ++a) setHeight(right, a, -3, 0.2);
   const auto g = s.detect(right, kCell);
   EXPECT_EQ(detectorSetPresent(g), std::set<std::string>({"block_right_side"}));
-  EXPECT_EQ(detectorSetFeature(g, "block_right_side").blocks, indicesOf(right, {{-1, -3}, {0, -3}, {1, -3}}));
+  EXPECT_EQ(detectorSetFeature(g, "block_right_side").blocks,
+            indicesOf(right, {{-1, -3}, {0, -3}, {1, -3}}));
   // A single post there is also a tall block ahead on the right.
   std::vector<Block> post = flatField(-3, 9, -6, 6);
   setHeight(post, 0, -3, 0.2);
-  EXPECT_EQ(detectorSetPresent(s.detect(post, kCell)), std::set<std::string>({"block_right_side", "obstacle_right"}));
+  EXPECT_EQ(detectorSetPresent(s.detect(post, kCell)),
+            std::set<std::string>({"block_right_side", "obstacle_right"}));
 }
 
 TEST(DetectorSetSeedExamples, AFrameWithoutBlocksIsUnobservedAndNothingElse) {
@@ -317,7 +360,8 @@ TEST(DetectorSetSeedExamples, LowConfidenceBlocksAreUnobserved) {
   std::vector<double> confidence(blocks.size(), 0.9);
   // The front region (a = 3..5, b = -2..1) seen with low confidence: the post vanishes and most
   // of the region counts as unseen (7 of its 12 positions).
-  for (const auto& ab : std::vector<std::pair<int, int>>{{3, -2}, {3, -1}, {3, 0}, {3, 1}, {4, -2}, {4, -1}, {4, 0}})
+  for (const auto& ab :
+       std::vector<std::pair<int, int>>{{3, -2}, {3, -1}, {3, 0}, {3, 1}, {4, -2}, {4, -1}, {4, 0}})
     confidence[indexOf(blocks, ab.first, ab.second)] = 0.3;
   const auto f = s.detect(blocks, kCell, &confidence);
   EXPECT_EQ(detectorSetPresent(f), std::set<std::string>({"unobserved_front"}));

@@ -14,9 +14,11 @@ using namespace pcl_terrain::rdr_test;
 
 namespace {
 
-/// Expects addRule to throw RuleRejectedError with `fragment` in the message and to leave the tree alone.
+/// Expects addRule to throw RuleRejectedError with `fragment` in the message and to leave the tree
+/// alone.
 void acquisitionExpectRejected(RippleDownRules& t, const RdrCase& c, const std::string& conclusion,
-                               const std::vector<RdrCondition>& conditions, const std::string& fragment) {
+                               const std::vector<RdrCondition>& conditions,
+                               const std::string& fragment) {
   const nlohmann::json before = t.toJson();
   try {
     t.addRule(c, conclusion, conditions);
@@ -45,14 +47,16 @@ TEST(RdrAcquisition, AcceptedRuleIsAttachedWhereInferenceStoppedWithTheCaseAsCor
   EXPECT_EQ(*t.rule(1).cornerstone, c);
   EXPECT_EQ(t.infer(c).conclusion, "go left");
   // Stopping at rule 1's if-not branch.
-  EXPECT_EQ(t.addRule(seedCase(false, false, true), "reverse", {RdrCondition::present("hole_front")}), 2);
+  EXPECT_EQ(
+      t.addRule(seedCase(false, false, true), "reverse", {RdrCondition::present("hole_front")}), 2);
   EXPECT_EQ(t.rule(1).if_not_child, 2);
 }
 
 TEST(RdrAcquisition, RejectsAConditionThatFailsForTheNewCaseNamingIt) {
   RippleDownRules t = seedTree();
   acquisitionExpectRejected(t, seedCase(true, false, false, 30.0), "stop",
-                            {RdrCondition::number("pitch_deg", RdrOp::Greater, 20.0), RdrCondition::present("hole_front")},
+                            {RdrCondition::number("pitch_deg", RdrOp::Greater, 20.0),
+                             RdrCondition::present("hole_front")},
                             "condition 'hole_front' does not hold for the new case");
   acquisitionExpectRejected(t, seedCase(true, false, false, 30.0), "stop",
                             {RdrCondition::number("pitch_deg", RdrOp::Less, 20.0)},
@@ -61,17 +65,20 @@ TEST(RdrAcquisition, RejectsAConditionThatFailsForTheNewCaseNamingIt) {
 
 TEST(RdrAcquisition, RejectsConditionsThatHoldForTheCornerstoneNamingTheRule) {
   RippleDownRules t = seedTree();
-  // Obstacle in front and at left, steep: rule 2 concludes; its cornerstone also has both obstacles.
-  acquisitionExpectRejected(t, seedCase(true, true, false, 30.0), "stop",
-                            {RdrCondition::present("obstacle_front"), RdrCondition::present("obstacle_left")},
-                            "conditions 'obstacle_front AND obstacle_left' all hold for the cornerstone case of "
-                            "rule 2 ('go right')");
+  // Obstacle in front and at left, steep: rule 2 concludes; its cornerstone also has both
+  // obstacles.
+  acquisitionExpectRejected(
+      t, seedCase(true, true, false, 30.0), "stop",
+      {RdrCondition::present("obstacle_front"), RdrCondition::present("obstacle_left")},
+      "conditions 'obstacle_front AND obstacle_left' all hold for the cornerstone case of "
+      "rule 2 ('go right')");
 }
 
 TEST(RdrAcquisition, RejectsEmptyConditionsAndAConclusionTheTreeAlreadyGives) {
   RippleDownRules t = seedTree();
   acquisitionExpectRejected(t, seedCase(true, false, false), "stop", {}, "has no conditions");
-  acquisitionExpectRejected(t, seedCase(true, false, false), "go left", {RdrCondition::present("obstacle_front")},
+  acquisitionExpectRejected(t, seedCase(true, false, false), "go left",
+                            {RdrCondition::present("obstacle_front")},
                             "already concludes 'go left' for this case (rule 1 ('go left'))");
 }
 
@@ -83,10 +90,12 @@ TEST(RdrAcquisition, VocabularyRejectsUnknownFeaturesByName) {
   t.setVocabulary(v);
   const std::size_t before = t.rules().size();
   try {
-    t.addRule(seedCase(true, false, false, 30.0), "stop", {RdrCondition::present("obstacel_front")});
+    t.addRule(seedCase(true, false, false, 30.0), "stop",
+              {RdrCondition::present("obstacel_front")});
     FAIL() << "expected UnknownFeatureError";
   } catch (const UnknownFeatureError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown feature 'obstacel_front'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown feature 'obstacel_front'"), std::string::npos)
+        << e.what();
   }
   EXPECT_EQ(t.rules().size(), before);
   // A vocabulary without one of the tree's features is refused, naming the rule, and not set.
@@ -96,7 +105,8 @@ TEST(RdrAcquisition, VocabularyRejectsUnknownFeaturesByName) {
     t.setVocabulary(small);
     FAIL() << "expected UnknownFeatureError";
   } catch (const UnknownFeatureError& e) {
-    EXPECT_NE(std::string(e.what()).find("rule 2 ('go right'): unknown feature 'obstacle_left'"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("rule 2 ('go right'): unknown feature 'obstacle_left'"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_EQ(t.getVocabulary().features, v.features);
@@ -110,9 +120,12 @@ TEST(RdrAcquisition, DifferenceListOrderAndNumberMidpoints) {
   corner.numbers = {{"pitch_deg", 10.0}, {"roll_deg", 2.0}, {"level", 1.0}};
   const std::vector<RdrCondition> d = RippleDownRules::differenceList(c, corner);
   const std::vector<RdrCondition> expected = {
-      RdrCondition::present("a"),         RdrCondition::present("b"),
-      RdrCondition::absent("absent_here"), RdrCondition::absent("gone"),
-      RdrCondition::number("pitch_deg", RdrOp::Greater, 20.0), RdrCondition::number("roll_deg", RdrOp::Less, -1.0)};
+      RdrCondition::present("a"),
+      RdrCondition::present("b"),
+      RdrCondition::absent("absent_here"),
+      RdrCondition::absent("gone"),
+      RdrCondition::number("pitch_deg", RdrOp::Greater, 20.0),
+      RdrCondition::number("roll_deg", RdrOp::Less, -1.0)};
   ASSERT_EQ(d.size(), expected.size());
   for (std::size_t i = 0; i < d.size(); ++i) {
     EXPECT_EQ(d[i], expected[i]) << i << ": " << d[i].toString();
@@ -144,9 +157,12 @@ TEST(RdrAcquisition, ScriptedOperatorTrainsATreeToZeroErrors) {
     c.features["ridge_along"] = (m & 8) != 0;
     cases.push_back(c);
   }
-  const std::set<std::string> relevant = {"obstacle_front", "obstacle_left", "hole_front", "pitch_deg"};
-  const std::map<std::string, std::string> reason = {
-      {"stop", "pitch_deg"}, {"go left", "obstacle_front"}, {"go right", "obstacle_left"}, {"reverse", "hole_front"}};
+  const std::set<std::string> relevant = {"obstacle_front", "obstacle_left", "hole_front",
+                                          "pitch_deg"};
+  const std::map<std::string, std::string> reason = {{"stop", "pitch_deg"},
+                                                     {"go left", "obstacle_front"},
+                                                     {"go right", "obstacle_left"},
+                                                     {"reverse", "hole_front"}};
   RippleDownRules t("go forward");
   int passes = 0, errors = 0;
   do {
@@ -159,12 +175,16 @@ TEST(RdrAcquisition, ScriptedOperatorTrainsATreeToZeroErrors) {
       ASSERT_FALSE(candidates.empty());
       RdrCondition pick = candidates.front();
       const auto it = reason.find(want);
-      const auto about = std::find_if(candidates.begin(), candidates.end(),
-                                      [&](const RdrCondition& k) { return it != reason.end() && k.name == it->second; });
-      const auto known = std::find_if(candidates.begin(), candidates.end(),
-                                      [&](const RdrCondition& k) { return relevant.count(k.name) > 0; });
-      if (about != candidates.end()) pick = *about;
-      else if (known != candidates.end()) pick = *known;
+      const auto about = std::find_if(
+          candidates.begin(), candidates.end(),
+          [&](const RdrCondition& k) { return it != reason.end() && k.name == it->second; });
+      const auto known =
+          std::find_if(candidates.begin(), candidates.end(),
+                       [&](const RdrCondition& k) { return relevant.count(k.name) > 0; });
+      if (about != candidates.end())
+        pick = *about;
+      else if (known != candidates.end())
+        pick = *known;
       ASSERT_NO_THROW(t.addRule(c, want, {pick})) << pick.toString();
       EXPECT_EQ(t.infer(c).conclusion, want);
       // Every cornerstone keeps the conclusion of its rule.
@@ -176,7 +196,8 @@ TEST(RdrAcquisition, ScriptedOperatorTrainsATreeToZeroErrors) {
     ++passes;
   } while (errors > 0 && passes < 6);
   EXPECT_EQ(errors, 0) << "after " << passes << " passes";
-  std::cout << "scripted operator: " << t.rules().size() << " rules after " << passes << " passes\n" << t.toText();
+  std::cout << "scripted operator: " << t.rules().size() << " rules after " << passes << " passes\n"
+            << t.toText();
   for (const RdrCase& c : cases) EXPECT_EQ(t.infer(c).conclusion, acquisitionPolicy(c));
   // Five actions need at least four rules; generalising means far fewer rules than cases.
   EXPECT_GE(t.rules().size(), 5u);
@@ -187,13 +208,14 @@ TEST(RdrAcquisition, ScriptedOperatorTrainsATreeToZeroErrors) {
 
 namespace {
 
-/// One random situation: eight features (three of them distractors the policy ignores) and attitude.
+/// One random situation: eight features (three of them distractors the policy ignores) and
+/// attitude.
 RdrCase operatorRandomCase(std::mt19937& rng) {
   std::bernoulli_distribution on(0.25);
   std::uniform_real_distribution<double> pitch(-10.0, 30.0), roll(-25.0, 25.0);
   RdrCase c;
-  for (const char* f : {"obstacle_front", "obstacle_left", "hole_front", "block_left_side", "ridge_along",
-                        "gap_front", "unobserved_front", "rut_along"})
+  for (const char* f : {"obstacle_front", "obstacle_left", "hole_front", "block_left_side",
+                        "ridge_along", "gap_front", "unobserved_front", "rut_along"})
     c.features[f] = on(rng);
   c.numbers["pitch_deg"] = pitch(rng);
   c.numbers["roll_deg"] = roll(rng);
@@ -213,9 +235,18 @@ struct OperatorAnswer {
 OperatorAnswer operatorPolicy(const RdrCase& c) {
   using K = RdrCondition;
   const double pitch = c.numbers.at("pitch_deg"), roll = c.numbers.at("roll_deg");
-  if (pitch > 25.0) return {"stop", {K::number("pitch_deg", RdrOp::Greater, 25.0)}, {K::number("pitch_deg", RdrOp::Greater, 25.0)}};
-  if (roll > 20.0) return {"stop", {K::number("roll_deg", RdrOp::Greater, 20.0)}, {K::number("roll_deg", RdrOp::Greater, 20.0)}};
-  if (roll < -20.0) return {"stop", {K::number("roll_deg", RdrOp::Less, -20.0)}, {K::number("roll_deg", RdrOp::Less, -20.0)}};
+  if (pitch > 25.0)
+    return {"stop",
+            {K::number("pitch_deg", RdrOp::Greater, 25.0)},
+            {K::number("pitch_deg", RdrOp::Greater, 25.0)}};
+  if (roll > 20.0)
+    return {"stop",
+            {K::number("roll_deg", RdrOp::Greater, 20.0)},
+            {K::number("roll_deg", RdrOp::Greater, 20.0)}};
+  if (roll < -20.0)
+    return {"stop",
+            {K::number("roll_deg", RdrOp::Less, -20.0)},
+            {K::number("roll_deg", RdrOp::Less, -20.0)}};
   std::vector<RdrCondition> level = {K::number("pitch_deg", RdrOp::LessEqual, 25.0),
                                      K::number("roll_deg", RdrOp::LessEqual, 20.0),
                                      K::number("roll_deg", RdrOp::GreaterEqual, -20.0)};
@@ -224,14 +255,22 @@ OperatorAnswer operatorPolicy(const RdrCase& c) {
     return more;
   };
   if (c.has("obstacle_front") && c.has("obstacle_left"))
-    return {"go right", {K::present("obstacle_left")}, with({K::present("obstacle_front"), K::present("obstacle_left")})};
+    return {"go right",
+            {K::present("obstacle_left")},
+            with({K::present("obstacle_front"), K::present("obstacle_left")})};
   if (c.has("obstacle_front"))
-    return {"go left", {K::present("obstacle_front")}, with({K::present("obstacle_front"), K::absent("obstacle_left")})};
+    return {"go left",
+            {K::present("obstacle_front")},
+            with({K::present("obstacle_front"), K::absent("obstacle_left")})};
   if (c.has("hole_front"))
-    return {"reverse", {K::present("hole_front")}, with({K::absent("obstacle_front"), K::present("hole_front")})};
+    return {"reverse",
+            {K::present("hole_front")},
+            with({K::absent("obstacle_front"), K::present("hole_front")})};
   if (c.has("block_left_side"))
-    return {"veer right", {K::present("block_left_side")},
-            with({K::absent("obstacle_front"), K::absent("hole_front"), K::present("block_left_side")})};
+    return {"veer right",
+            {K::present("block_left_side")},
+            with({K::absent("obstacle_front"), K::absent("hole_front"),
+                  K::present("block_left_side")})};
   const std::vector<RdrCondition> forward =
       with({K::absent("obstacle_front"), K::absent("hole_front"), K::absent("block_left_side")});
   return {"go forward", forward, forward};
@@ -241,7 +280,8 @@ OperatorAnswer operatorPolicy(const RdrCase& c) {
 /// (it fits the cornerstone it must be told apart from), the full reason, which must be accepted.
 /// With `engine_thresholds` the operator does not know the policy's thresholds and takes, for a
 /// number test of its short reason, the engine's candidate on that number (same direction).
-void operatorTeach(RippleDownRules& t, const RdrCase& c, int& full_reasons, bool engine_thresholds = false) {
+void operatorTeach(RippleDownRules& t, const RdrCase& c, int& full_reasons,
+                   bool engine_thresholds = false) {
   const OperatorAnswer a = operatorPolicy(c);
   std::vector<RdrCondition> reason = a.short_reason;
   if (engine_thresholds) {
@@ -250,7 +290,8 @@ void operatorTeach(RippleDownRules& t, const RdrCase& c, int& full_reasons, bool
       if (k.isFeatureTest()) continue;
       const bool up = k.op == RdrOp::Greater || k.op == RdrOp::GreaterEqual;
       for (const RdrCondition& e : candidates)
-        if (e.name == k.name && !e.isFeatureTest() && up == (e.op == RdrOp::Greater || e.op == RdrOp::GreaterEqual)) {
+        if (e.name == k.name && !e.isFeatureTest() &&
+            up == (e.op == RdrOp::Greater || e.op == RdrOp::GreaterEqual)) {
           k = e;
           break;
         }
@@ -273,8 +314,8 @@ double operatorAgreement(const RippleDownRules& t, const std::vector<RdrCase>& c
 
 /// Runs the training cases past the tree in order, the operator correcting each mistake, until
 /// a whole pass needs no correction (later rules can change an earlier non-cornerstone case).
-void operatorTrain(RippleDownRules& t, const std::vector<RdrCase>& train, bool engine_thresholds, int& passes,
-                   int& errors, int& full_reasons) {
+void operatorTrain(RippleDownRules& t, const std::vector<RdrCase>& train, bool engine_thresholds,
+                   int& passes, int& errors, int& full_reasons) {
   passes = 0;
   do {
     errors = 0;
@@ -303,8 +344,8 @@ TEST(RdrAcquisition, ScriptedOperatorWithAHiddenPolicyGeneralisesToHeldOutCases)
   operatorCases(train, held_out);
   RippleDownRules t("go forward");
   RdrVocabulary v;
-  v.features = {"obstacle_front", "obstacle_left", "hole_front", "block_left_side", "ridge_along",
-                "gap_front",      "unobserved_front", "rut_along"};
+  v.features = {"obstacle_front", "obstacle_left", "hole_front",       "block_left_side",
+                "ridge_along",    "gap_front",     "unobserved_front", "rut_along"};
   v.numbers = {"pitch_deg", "roll_deg"};
   t.setVocabulary(v);
   // Case by case, as the robot drives: the operator only acts when the tree is wrong.
@@ -312,10 +353,11 @@ TEST(RdrAcquisition, ScriptedOperatorWithAHiddenPolicyGeneralisesToHeldOutCases)
   const double before = operatorAgreement(t, held_out);
   operatorTrain(t, train, false, passes, errors, full_reasons);
   if (HasFatalFailure()) return;
-  const double train_rate = operatorAgreement(t, train), held_out_rate = operatorAgreement(t, held_out);
-  std::cout << "hidden-policy operator: " << t.rules().size() << " rules, " << passes << " passes, " << full_reasons
-            << " full reasons; agreement: default tree " << before << ", training " << train_rate << ", held-out "
-            << held_out_rate << "\n";
+  const double train_rate = operatorAgreement(t, train),
+               held_out_rate = operatorAgreement(t, held_out);
+  std::cout << "hidden-policy operator: " << t.rules().size() << " rules, " << passes << " passes, "
+            << full_reasons << " full reasons; agreement: default tree " << before << ", training "
+            << train_rate << ", held-out " << held_out_rate << "\n";
   EXPECT_EQ(errors, 0) << "after " << passes << " passes";
   EXPECT_EQ(train_rate, 1.0);
   EXPECT_GE(held_out_rate, 0.95);
@@ -329,8 +371,8 @@ TEST(RdrAcquisition, ScriptedOperatorWithAHiddenPolicyGeneralisesToHeldOutCases)
   // The distractors never enter a rule: the operator states only what the policy is about.
   for (const RdrRule& r : t.rules())
     for (const RdrCondition& k : r.conditions)
-      EXPECT_TRUE(k.name != "ridge_along" && k.name != "gap_front" && k.name != "unobserved_front" &&
-                  k.name != "rut_along")
+      EXPECT_TRUE(k.name != "ridge_along" && k.name != "gap_front" &&
+                  k.name != "unobserved_front" && k.name != "rut_along")
           << "rule " << r.id << ": " << k.toString();
 }
 
@@ -345,10 +387,11 @@ TEST(RdrAcquisition, ScriptedOperatorUsingTheEnginesThresholdsStillGeneralises) 
   int passes = 0, errors = 0, full_reasons = 0;
   operatorTrain(t, train, true, passes, errors, full_reasons);
   if (HasFatalFailure()) return;
-  const double train_rate = operatorAgreement(t, train), held_out_rate = operatorAgreement(t, held_out);
-  std::cout << "engine-threshold operator: " << t.rules().size() << " rules, " << passes << " passes, "
-            << full_reasons << " full reasons; agreement: training " << train_rate << ", held-out " << held_out_rate
-            << "\n";
+  const double train_rate = operatorAgreement(t, train),
+               held_out_rate = operatorAgreement(t, held_out);
+  std::cout << "engine-threshold operator: " << t.rules().size() << " rules, " << passes
+            << " passes, " << full_reasons << " full reasons; agreement: training " << train_rate
+            << ", held-out " << held_out_rate << "\n";
   EXPECT_EQ(errors, 0) << "after " << passes << " passes";
   EXPECT_EQ(train_rate, 1.0);
   EXPECT_GE(held_out_rate, 0.95);

@@ -36,9 +36,11 @@ TEST(RdrCondition, NumberTestsCompareStrictlyOrNotAndFailOnUnknownNumbers) {
 TEST(RdrCondition, ReadableFormsAndOperatorSymbols) {
   EXPECT_EQ(RdrCondition::present("obstacle_front").toString(), "obstacle_front");
   EXPECT_EQ(RdrCondition::absent("obstacle_left").toString(), "not obstacle_left");
-  EXPECT_EQ(RdrCondition::number("pitch_deg", RdrOp::GreaterEqual, 12.5).toString(), "pitch_deg >= 12.5");
+  EXPECT_EQ(RdrCondition::number("pitch_deg", RdrOp::GreaterEqual, 12.5).toString(),
+            "pitch_deg >= 12.5");
   EXPECT_EQ(conditionsToString({}), "true");
-  EXPECT_EQ(conditionsToString({RdrCondition::present("a"), RdrCondition::number("roll_deg", RdrOp::Less, -3)}),
+  EXPECT_EQ(conditionsToString(
+                {RdrCondition::present("a"), RdrCondition::number("roll_deg", RdrOp::Less, -3)}),
             "a AND roll_deg < -3");
   for (const RdrOp op : {RdrOp::Less, RdrOp::LessEqual, RdrOp::Greater, RdrOp::GreaterEqual})
     EXPECT_EQ(rdrOpFromSymbol(rdrOpSymbol(op)), op);
@@ -57,7 +59,8 @@ TEST(RdrVocabulary, RejectsUnknownNamesByNameAndChecksNothingWhenEmpty) {
     v.check(RdrCondition::present("obstacel_front"), "rule 4: ");
     FAIL() << "expected UnknownFeatureError";
   } catch (const UnknownFeatureError& e) {
-    EXPECT_STREQ(e.what(), "rule 4: unknown feature 'obstacel_front' (known: hole_front, obstacle_front)");
+    EXPECT_STREQ(e.what(),
+                 "rule 4: unknown feature 'obstacel_front' (known: hole_front, obstacle_front)");
   }
   // A feature name used as a number is unknown as a number.
   try {

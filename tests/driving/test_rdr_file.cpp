@@ -22,7 +22,8 @@ namespace {
 
 /// A fresh directory per test under the system temp dir.
 fs::path rdrFileTempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("pcl_terrain_rdr_" + name + "_" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("pcl_terrain_rdr_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -35,7 +36,9 @@ std::string rdrFileRead(const fs::path& p) {
   return s.str();
 }
 
-void rdrFileWrite(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+void rdrFileWrite(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
 
 /// Expects load() to throw E with every fragment in the message.
 template <typename E>
@@ -45,19 +48,24 @@ void rdrFileExpectLoadError(const fs::path& p, const std::vector<std::string>& f
     RippleDownRules::load(p.string(), vocabulary);
     ADD_FAILURE() << "expected an error loading " << p;
   } catch (const E& e) {
-    for (const std::string& f : fragments) EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
+    for (const std::string& f : fragments)
+      EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
   }
 }
 
-std::string seedExamplePath() { return sourceDir() + "/pcl_terrain/driving/data/rules_seed_example.json"; }
+std::string seedExamplePath() {
+  return sourceDir() + "/pcl_terrain/driving/data/rules_seed_example.json";
+}
 
 }  // namespace
 
 TEST(RdrFile, SaveLoadRoundTripIsByteStable) {
   const fs::path dir = rdrFileTempDir("roundtrip");
   RippleDownRules t = seedTree();
-  t.addRule(seedCase(true, false, false, 31.7), "stop", {RdrCondition::number("pitch_deg", RdrOp::Greater, 0.1 + 0.2)});
-  t.addRule(seedCase(false, false, false, -1e-7), "creep", {RdrCondition::number("pitch_deg", RdrOp::LessEqual, -1e-8)});
+  t.addRule(seedCase(true, false, false, 31.7), "stop",
+            {RdrCondition::number("pitch_deg", RdrOp::Greater, 0.1 + 0.2)});
+  t.addRule(seedCase(false, false, false, -1e-7), "creep",
+            {RdrCondition::number("pitch_deg", RdrOp::LessEqual, -1e-8)});
   const fs::path a = dir / "a.json", b = dir / "b.json";
   t.save(a.string());
   const RippleDownRules back = RippleDownRules::load(a.string());
@@ -101,13 +109,15 @@ TEST(RdrFile, ShippedSeedExampleIsTheSeedTreeAndRewritesItselfByteForByte) {
     EXPECT_EQ(t.infer(c).fired, seedTree().infer(c).fired) << m;
   }
   EXPECT_EQ(t.toJson().dump(2) + "\n", rdrFileRead(seedExamplePath()));
-  EXPECT_EQ(drivingDataPath("no_such_file.json").find("no_such_file.json") != std::string::npos, true);
+  EXPECT_EQ(drivingDataPath("no_such_file.json").find("no_such_file.json") != std::string::npos,
+            true);
 }
 
 TEST(RdrFile, ParseErrorsNameTheFileAndLine) {
   const fs::path dir = rdrFileTempDir("corrupt");
   const fs::path p = dir / "rules.json";
-  rdrFileWrite(p, "{\n  \"format\": \"pcl_terrain.rdr\",\n  \"version\": 1,,\n  \"rules\": []\n}\n");
+  rdrFileWrite(p,
+               "{\n  \"format\": \"pcl_terrain.rdr\",\n  \"version\": 1,,\n  \"rules\": []\n}\n");
   rdrFileExpectLoadError<DrivingFileError>(p, {p.string(), "line 3", "not valid JSON"});
   // Truncated half-way through a valid file.
   const std::string full = rdrFileRead(seedExamplePath());
@@ -126,7 +136,8 @@ TEST(RdrFile, RefusesUnknownVersionsAndFormats) {
   nlohmann::json j = seedTree().toJson();
   j["version"] = 2;
   rdrFileWrite(p, j.dump(2));
-  rdrFileExpectLoadError<DrivingFileError>(p, {p.string(), "unsupported version 2 (this build reads version 1)"});
+  rdrFileExpectLoadError<DrivingFileError>(
+      p, {p.string(), "unsupported version 2 (this build reads version 1)"});
   j.erase("version");
   rdrFileWrite(p, j.dump(2));
   rdrFileExpectLoadError<DrivingFileError>(p, {"key 'version' must be an integer"});
@@ -146,7 +157,8 @@ TEST(RdrFile, UnknownFeatureNamesTheRule) {
   rdrFileWrite(p, j.dump(2));
   RdrVocabulary v;
   v.features = {"obstacle_front", "obstacle_left", "hole_front"};
-  rdrFileExpectLoadError<UnknownFeatureError>(p, {p.string(), "rule 3", "unknown feature 'hole_in_front'"}, v);
+  rdrFileExpectLoadError<UnknownFeatureError>(
+      p, {p.string(), "rule 3", "unknown feature 'hole_in_front'"}, v);
   EXPECT_NO_THROW(RippleDownRules::load(p.string()));  // no vocabulary, no check
   fs::remove_all(dir);
 }
@@ -155,44 +167,61 @@ TEST(RdrFile, StructuralErrorsNameTheRule) {
   const fs::path dir = rdrFileTempDir("structure");
   const fs::path p = dir / "rules.json";
   const nlohmann::json good = seedTree().toJson();
-  const auto expectBroken = [&](const std::function<void(nlohmann::json&)>& breakIt, const std::string& fragment) {
+  const auto expectBroken = [&](const std::function<void(nlohmann::json&)>& breakIt,
+                                const std::string& fragment) {
     nlohmann::json j = good;
     breakIt(j);
     rdrFileWrite(p, j.dump(2));
     rdrFileExpectLoadError<DrivingFileError>(p, {p.string(), fragment});
   };
-  expectBroken([](nlohmann::json& j) { j["rules"][2]["cornerstone"]["features"]["obstacle_left"] = false; },
-               "rule 2: contradicts its cornerstone: condition 'obstacle_left' does not hold for it");
-  expectBroken([](nlohmann::json& j) { j["rules"][1]["if_not"] = 7; }, "rule 1: 'if_not' names rule 7");
-  expectBroken([](nlohmann::json& j) { j["rules"][3]["except"] = 2; }, "rule 2 hangs on two branches (rules 1 and 3)");
-  expectBroken([](nlohmann::json& j) { j["rules"][1]["if_not"] = nullptr; }, "rule 3 is not reachable from rule 0");
+  expectBroken(
+      [](nlohmann::json& j) { j["rules"][2]["cornerstone"]["features"]["obstacle_left"] = false; },
+      "rule 2: contradicts its cornerstone: condition 'obstacle_left' does not hold for it");
+  expectBroken([](nlohmann::json& j) { j["rules"][1]["if_not"] = 7; },
+               "rule 1: 'if_not' names rule 7");
+  expectBroken([](nlohmann::json& j) { j["rules"][3]["except"] = 2; },
+               "rule 2 hangs on two branches (rules 1 and 3)");
+  expectBroken([](nlohmann::json& j) { j["rules"][1]["if_not"] = nullptr; },
+               "rule 3 is not reachable from rule 0");
   expectBroken([](nlohmann::json& j) { j["rules"][2]["id"] = 5; }, "rule 2: 'id' is 5, must be 2");
-  expectBroken([](nlohmann::json& j) { j["rules"][2]["id"] = 1; }, "rule 2: duplicate id 1 (rule 1 already has it");
+  expectBroken([](nlohmann::json& j) { j["rules"][2]["id"] = 1; },
+               "rule 2: duplicate id 1 (rule 1 already has it");
   expectBroken([](nlohmann::json& j) { j["rules"][3].erase("id"); }, "rule 3: 'id' is missing");
-  expectBroken([](nlohmann::json& j) { j["rules"][1].erase("conclusion"); }, "rule 1: 'conclusion' is missing");
-  expectBroken([](nlohmann::json& j) { j["rules"][2].erase("conditions"); }, "rule 2: 'conditions' is missing");
+  expectBroken([](nlohmann::json& j) { j["rules"][1].erase("conclusion"); },
+               "rule 1: 'conclusion' is missing");
+  expectBroken([](nlohmann::json& j) { j["rules"][2].erase("conditions"); },
+               "rule 2: 'conditions' is missing");
   expectBroken([](nlohmann::json& j) { j["rules"][2]["except"] = 4; },
                "rule 2: 'except' names rule 4, which is not another rule of the file (ids 1..3)");
-  expectBroken([](nlohmann::json& j) { j["rules"][2]["except"] = 2; }, "rule 2: 'except' names rule 2");
+  expectBroken([](nlohmann::json& j) { j["rules"][2]["except"] = 2; },
+               "rule 2: 'except' names rule 2");
   // Rule 1's cornerstone edited to have an obstacle at left: rule 2 now decides it.
-  expectBroken([](nlohmann::json& j) { j["rules"][1]["cornerstone"]["features"]["obstacle_left"] = true; },
-               "rule 1: its cornerstone case is decided by rule 2 ('go right'), not by rule 1 ('go left')");
+  expectBroken(
+      [](nlohmann::json& j) { j["rules"][1]["cornerstone"]["features"]["obstacle_left"] = true; },
+      "rule 1: its cornerstone case is decided by rule 2 ('go right'), not by rule 1 ('go left')");
   // Hung on the default rule's if-not branch, which is never taken (the default always holds).
   expectBroken(
       [](nlohmann::json& j) {
         j["rules"][1]["if_not"] = nullptr;
         j["rules"][0]["if_not"] = 3;
       },
-      "rule 3: its cornerstone case is decided by rule 0 ('go forward'), not by rule 3 ('reverse')");
-  expectBroken([](nlohmann::json& j) { j["rules"][3]["cornerstone"]["numbers"]["pitch_deg"] = "flat"; },
-               "rule 3: cornerstone number 'pitch_deg' must be a number");
+      "rule 3: its cornerstone case is decided by rule 0 ('go forward'), not by rule 3 "
+      "('reverse')");
+  expectBroken(
+      [](nlohmann::json& j) { j["rules"][3]["cornerstone"]["numbers"]["pitch_deg"] = "flat"; },
+      "rule 3: cornerstone number 'pitch_deg' must be a number");
   expectBroken([](nlohmann::json& j) { j["rules"][0]["conditions"] = j["rules"][1]["conditions"]; },
                "rule 0: the default rule must have no conditions");
-  expectBroken([](nlohmann::json& j) { j["rules"][1]["conditions"][0]["op"] = ">"; }, "rule 1: condition 0: unknown key 'op'");
-  expectBroken([](nlohmann::json& j) { j["rules"][1]["cornerstone"] = nullptr; }, "rule 1: 'cornerstone' is missing");
-  expectBroken([](nlohmann::json& j) { j["rules"][1]["conclusion"] = 3; }, "rule 1: 'conclusion' must be a non-empty string");
-  expectBroken([](nlohmann::json& j) { j["rules"][1]["then"] = "go left"; }, "rule 1: unknown key 'then'");
-  expectBroken([](nlohmann::json& j) { j["rules"] = nlohmann::json::array(); }, "'rules' must be a non-empty array");
+  expectBroken([](nlohmann::json& j) { j["rules"][1]["conditions"][0]["op"] = ">"; },
+               "rule 1: condition 0: unknown key 'op'");
+  expectBroken([](nlohmann::json& j) { j["rules"][1]["cornerstone"] = nullptr; },
+               "rule 1: 'cornerstone' is missing");
+  expectBroken([](nlohmann::json& j) { j["rules"][1]["conclusion"] = 3; },
+               "rule 1: 'conclusion' must be a non-empty string");
+  expectBroken([](nlohmann::json& j) { j["rules"][1]["then"] = "go left"; },
+               "rule 1: unknown key 'then'");
+  expectBroken([](nlohmann::json& j) { j["rules"] = nlohmann::json::array(); },
+               "'rules' must be a non-empty array");
   expectBroken(
       [](nlohmann::json& j) {
         j["rules"][2]["conditions"][0] = {{"number", "pitch_deg"}, {"op", "=="}, {"value", 3}};
@@ -222,7 +251,8 @@ TEST(RdrFile, FailedSaveNamesTheFileAndLeavesTheOldOneAlone) {
     RippleDownRules("stop").save((dir / "no_dir" / "rules.json").string());
     FAIL() << "expected DrivingFileError";
   } catch (const DrivingFileError& e) {
-    EXPECT_NE(std::string(e.what()).find("no_dir/rules.json: output directory"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no_dir/rules.json: output directory"), std::string::npos)
+        << e.what();
   }
   // The target is a directory (a rename would fail): refused, the directory and its content stay.
   const fs::path target_dir = dir / "taken";
@@ -232,7 +262,8 @@ TEST(RdrFile, FailedSaveNamesTheFileAndLeavesTheOldOneAlone) {
     RippleDownRules("stop").save(target_dir.string());
     FAIL() << "expected DrivingFileError";
   } catch (const DrivingFileError& e) {
-    EXPECT_NE(std::string(e.what()).find(target_dir.string() + ": output path is a directory"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find(target_dir.string() + ": output path is a directory"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_EQ(rdrFileRead(target_dir / "inside.txt"), "keep");
@@ -248,14 +279,16 @@ TEST(RdrFile, SaveIntoADirectoryThatTakesNoFilesLeavesNothing) {
     seedTree().save(p);
     FAIL() << "expected DrivingFileError";
   } catch (const DrivingFileError& e) {
-    EXPECT_NE(std::string(e.what()).find(p + ": writing failed: cannot create the temporary file"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find(p + ": writing failed: cannot create the temporary file"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_FALSE(fs::exists(p));
 }
 
 TEST(RdrFile, SaveIntoAReadOnlyDirectoryKeepsTheOldFile) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only directories; covered by the /proc test";
+  if (::geteuid() == 0)
+    GTEST_SKIP() << "root writes into read-only directories; covered by the /proc test";
   const fs::path dir = rdrFileTempDir("readonly");
   const fs::path p = dir / "rules.json";
   seedTree().save(p.string());

@@ -60,7 +60,8 @@ TEST(RippleDownRules, SeedExampleObstacleInFrontGoesLeft) {
 }
 
 TEST(RippleDownRules, SeedExampleObstacleInFrontAndAtLeftGoesRight) {
-  seedTreeExpect(seedCase(true, true, false), "go right", {0, 1, 2}, {0, 1, 2}, 2, RdrBranch::Except);
+  seedTreeExpect(seedCase(true, true, false), "go right", {0, 1, 2}, {0, 1, 2}, 2,
+                 RdrBranch::Except);
 }
 
 TEST(RippleDownRules, SeedExampleHoleWithoutObstacleReverses) {
@@ -90,7 +91,8 @@ TEST(RippleDownRules, TextRenderingFollowsTheSeedsLayout) {
   EXPECT_EQ(seedTree().toText(), expected);
 }
 
-// ---- Canonical semantics versus the deviations of the `ripple_down_rules` library (reference notes).
+// ---- Canonical semantics versus the deviations of the `ripple_down_rules` library (reference
+// notes).
 
 TEST(RippleDownRulesCanonical, WhenNoExpertRuleFiresTheDefaultRootAnswersNotTheLastRuleEvaluated) {
   // ripple_down_rules' SingleClassRDR roots the tree at the expert's first rule and answers the
@@ -121,11 +123,13 @@ TEST(RippleDownRulesCanonical, CornerstoneOfTheLastSatisfiedRuleNotOfTheParentIs
   const RdrInference before = t.infer(steep);
   ASSERT_EQ(before.stopped_at, 2);
   ASSERT_EQ(before.concluding_rule, 0);
-  const int id = t.addRule(steep, "stop", {RdrCondition::number("pitch_deg", RdrOp::Greater, 20.0)});
+  const int id =
+      t.addRule(steep, "stop", {RdrCondition::number("pitch_deg", RdrOp::Greater, 20.0)});
   EXPECT_EQ(t.rule(id).parent, 2);
   EXPECT_EQ(t.rule(2).if_not_child, id);
   EXPECT_EQ(t.infer(steep).conclusion, "stop");
-  EXPECT_EQ(t.infer(seedCase(false, false, true, 25.0)).conclusion, "reverse");  // the cornerstone keeps its answer
+  EXPECT_EQ(t.infer(seedCase(false, false, true, 25.0)).conclusion,
+            "reverse");  // the cornerstone keeps its answer
 }
 
 TEST(RippleDownRulesCanonical, RuleThatOnlyFailsForTheParentsCornerstoneIsRejected) {
@@ -140,7 +144,8 @@ TEST(RippleDownRulesCanonical, RuleThatOnlyFailsForTheParentsCornerstoneIsReject
     t.addRule(c, "stop", {RdrCondition::absent("obstacle_left")});
     FAIL() << "expected RuleRejectedError";
   } catch (const RuleRejectedError& e) {
-    EXPECT_NE(std::string(e.what()).find("hold for the cornerstone case of rule 1 ('go left')"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("hold for the cornerstone case of rule 1 ('go left')"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_EQ(t.rules().size(), 4u);

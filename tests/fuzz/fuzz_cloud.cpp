@@ -1,5 +1,6 @@
-// A cloud file (extension FUZZ_EXTENSION) through what pcl_terrain_classify and pcl_terrain_stepfield
-// do with it: the checked reader, then the Hough pipeline and the block extraction on what it gives.
+// A cloud file (extension FUZZ_EXTENSION) through what pcl_terrain_classify and
+// pcl_terrain_stepfield do with it: the checked reader, then the Hough pipeline and the block
+// extraction on what it gives.
 #include "fuzz_input.h"
 
 #include <pcl_terrain/common/cloud_io.h>
@@ -15,7 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string path = pcl_terrain::fuzz::inputFile(data, size, FUZZ_EXTENSION);
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   std::string error;
-  if (!pcl_terrain::io::loadCloud(path, *cloud, error) || cloud->empty() || cloud->size() > 200000) return 0;
+  if (!pcl_terrain::io::loadCloud(path, *cloud, error) || cloud->empty() || cloud->size() > 200000)
+    return 0;
   static pcl_terrain::HoughTerrainPipeline<pcl::PointXYZ> pipeline;
   pipeline.process(cloud);
 #ifdef FUZZ_WITH_STEPFIELD

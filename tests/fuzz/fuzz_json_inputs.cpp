@@ -38,10 +38,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     pcl_terrain::apps::readClassifierResults(path, records, errors);
 #elif FUZZ_TARGET_DATASET_SPEC
     std::uint64_t seed = 0;
-    pcl_terrain::apps::parseDatasetSpec(pcl_terrain::io::parseJson(std::string(reinterpret_cast<const char*>(data), size)),
-                                        0.01, seed);
+    pcl_terrain::apps::parseDatasetSpec(
+        pcl_terrain::io::parseJson(std::string(reinterpret_cast<const char*>(data), size)), 0.01,
+        seed);
 #elif FUZZ_TARGET_CLASSIFY_RECORD
-    pcl_terrain::fromClassifyRecord(pcl_terrain::io::parseJson(std::string(reinterpret_cast<const char*>(data), size)));
+    pcl_terrain::fromClassifyRecord(
+        pcl_terrain::io::parseJson(std::string(reinterpret_cast<const char*>(data), size)));
 #endif
   } catch (const std::exception&) {
     // Refusing the input with a message is the expected outcome; a crash or a hang is the finding.

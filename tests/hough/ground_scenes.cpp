@@ -41,7 +41,7 @@ void addCar(sim::Scene& s, float x, float y, float yaw) {
     b.walkable = false;
     s.add(b);
   };
-  part(V3(0, 0, 0.7f), V3(4.2f, 1.8f, 0.8f));    // body, 0.3 m clearance
+  part(V3(0, 0, 0.7f), V3(4.2f, 1.8f, 0.8f));       // body, 0.3 m clearance
   part(V3(-0.2f, 0, 1.35f), V3(2.2f, 1.6f, 0.5f));  // cabin
   for (float dx : {-1.3f, 1.3f})
     for (float dy : {-0.75f, 0.75f}) part(V3(dx, dy, 0.32f), V3(0.64f, 0.25f, 0.64f));  // wheels
@@ -56,11 +56,14 @@ void addBush(sim::Scene& s, float x, float y, float r) {
   s.add(sim::makeScatter(V3(x, y, 0.7f * r), V3(r, r, 0.8f * r), 0.15f));
 }
 
-// An inclined slab rising at angle [rad] from x = start, `length` long (along the slope), `width` wide.
+// An inclined slab rising at angle [rad] from x = start, `length` long (along the slope), `width`
+// wide.
 sim::Primitive incline(float start, float angle, float length, float width, float thick) {
   const V3 n_top(-std::sin(angle), 0.f, std::cos(angle));
-  const V3 top_centre(start + 0.5f * length * std::cos(angle), 0.f, 0.5f * length * std::sin(angle));
-  return sim::makeBox(top_centre - 0.5f * thick * n_top, V3(length, width, thick), 0.f, SurfaceKind::Ramp, -angle);
+  const V3 top_centre(start + 0.5f * length * std::cos(angle), 0.f,
+                      0.5f * length * std::sin(angle));
+  return sim::makeBox(top_centre - 0.5f * thick * n_top, V3(length, width, thick), 0.f,
+                      SurfaceKind::Ramp, -angle);
 }
 
 // Road crowned by `crown` over half width w: an ellipsoid's cap above the ground plane z = 0.
@@ -82,22 +85,32 @@ void addSidewalks(sim::Scene& s, float y0, float y1, float height, float length)
 
 std::string toString(GroundScene scene) {
   switch (scene) {
-    case GroundScene::Flat: return "flat";
-    case GroundScene::Slope: return "slope";
-    case GroundScene::CrownedRoad: return "crowned_road";
-    case GroundScene::Ramp: return "ramp";
-    case GroundScene::Walls: return "walls";
-    case GroundScene::Cars: return "cars";
-    case GroundScene::Vegetation: return "vegetation";
-    case GroundScene::NegativeStep: return "negative_step";
-    case GroundScene::Street: return "street";
+    case GroundScene::Flat:
+      return "flat";
+    case GroundScene::Slope:
+      return "slope";
+    case GroundScene::CrownedRoad:
+      return "crowned_road";
+    case GroundScene::Ramp:
+      return "ramp";
+    case GroundScene::Walls:
+      return "walls";
+    case GroundScene::Cars:
+      return "cars";
+    case GroundScene::Vegetation:
+      return "vegetation";
+    case GroundScene::NegativeStep:
+      return "negative_step";
+    case GroundScene::Street:
+      return "street";
   }
   return "?";
 }
 
 std::vector<GroundScene> allGroundScenes() {
-  return {GroundScene::Flat,       GroundScene::Slope, GroundScene::CrownedRoad,  GroundScene::Ramp,  GroundScene::Walls,
-          GroundScene::Cars,       GroundScene::Vegetation, GroundScene::NegativeStep, GroundScene::Street};
+  return {GroundScene::Flat,       GroundScene::Slope,        GroundScene::CrownedRoad,
+          GroundScene::Ramp,       GroundScene::Walls,        GroundScene::Cars,
+          GroundScene::Vegetation, GroundScene::NegativeStep, GroundScene::Street};
 }
 
 sim::Scene makeGroundScene(GroundScene kind, std::uint64_t seed) {
@@ -123,11 +136,15 @@ sim::Scene makeGroundScene(GroundScene kind, std::uint64_t seed) {
       addCrownedRoad(s, 4.f, 0.12f);
       addSidewalks(s, 4.f, 7.f, 0.15f, 160.f);
       for (float side : {-1.f, 1.f})
-        for (float x = -60.f; x <= 60.f; x += 20.f) addBuilding(s, V3(x, side * 17.f, 6.f), V3(16.f, 8.f, 12.f));
+        for (float x = -60.f; x <= 60.f; x += 20.f)
+          addBuilding(s, V3(x, side * 17.f, 6.f), V3(16.f, 8.f, 12.f));
       if (kind == GroundScene::CrownedRoad) break;
-      for (int k = 0; k < 10; ++k) addCar(s, uniform(-40, 40), (k % 2 ? 1.f : -1.f) * 2.6f, uniform(-0.05, 0.05));
-      for (int k = 0; k < 12; ++k) addTree(s, uniform(-50, 50), (k % 2 ? 1.f : -1.f) * uniform(8.5, 11.5));
-      for (int k = 0; k < 10; ++k) addBush(s, uniform(-50, 50), (k % 2 ? 1.f : -1.f) * uniform(9.f, 12.f), uniform(0.5, 1.0));
+      for (int k = 0; k < 10; ++k)
+        addCar(s, uniform(-40, 40), (k % 2 ? 1.f : -1.f) * 2.6f, uniform(-0.05, 0.05));
+      for (int k = 0; k < 12; ++k)
+        addTree(s, uniform(-50, 50), (k % 2 ? 1.f : -1.f) * uniform(8.5, 11.5));
+      for (int k = 0; k < 10; ++k)
+        addBush(s, uniform(-50, 50), (k % 2 ? 1.f : -1.f) * uniform(9.f, 12.f), uniform(0.5, 1.0));
       break;
     }
     case GroundScene::Ramp: {
@@ -135,8 +152,8 @@ sim::Scene makeGroundScene(GroundScene kind, std::uint64_t seed) {
       const float a = deg2rad(10.f), length = 5.f;
       s.add(incline(10.f, a, length, 10.f, 1.f));
       const float ztop = length * std::sin(a), xend = 10.f + length * std::cos(a);
-      sim::Primitive top = sim::makeBox(V3(xend + 10.f, 0.f, 0.5f * ztop), V3(20.f, 10.f, ztop), 0.f,
-                                        SurfaceKind::Platform);
+      sim::Primitive top = sim::makeBox(V3(xend + 10.f, 0.f, 0.5f * ztop), V3(20.f, 10.f, ztop),
+                                        0.f, SurfaceKind::Platform);
       top.step = 0.f;  // reached by the ramp
       s.add(top);
       addSurroundings(s, 50.f);
@@ -170,7 +187,8 @@ sim::Scene makeGroundScene(GroundScene kind, std::uint64_t seed) {
       break;
     case GroundScene::NegativeStep: {
       s.add(ground(-0.5f));
-      sim::Primitive upper = sim::makeBox(V3(-35.f, 0.f, -25.f), V3(100.f, 200.f, 50.f), 0.f, SurfaceKind::Platform);
+      sim::Primitive upper =
+          sim::makeBox(V3(-35.f, 0.f, -25.f), V3(100.f, 200.f, 50.f), 0.f, SurfaceKind::Platform);
       upper.step = 0.f;
       upper.roughness = 0.01f;
       s.add(upper);
@@ -192,8 +210,8 @@ sim::SensorModel lidar64(int columns) {
   return s;
 }
 
-LabelledScan renderScan(const sim::Scene& scene, const sim::SensorModel& sensor, double height, double pitch_deg,
-                        double roll_deg, std::uint64_t seed) {
+LabelledScan renderScan(const sim::Scene& scene, const sim::SensorModel& sensor, double height,
+                        double pitch_deg, double roll_deg, std::uint64_t seed) {
   SensorMount mount;
   mount.height = height;
   mount.pitch = deg2rad(pitch_deg);

@@ -17,13 +17,14 @@ namespace pcl_terrain::test {
 enum class GroundScene {
   Flat,          ///< level ground, a few buildings far away
   Slope,         ///< level, then an 8 deg hill from x = 12 m
-  CrownedRoad,   ///< a road 8 m wide crowned by 0.12 m, 0.15 m curbs and sidewalks, a verge, buildings
+  CrownedRoad,   ///< a road 8 m wide crowned by 0.12 m, 0.15 m curbs and sidewalks, a verge,
+                 ///< buildings
   Ramp,          ///< a 10 deg ramp from x = 10 m up to a 0.87 m plateau
   Walls,         ///< walls along both sides and one ahead
   Cars,          ///< parked cars on level ground
   Vegetation,    ///< grass with bushes and trees
   NegativeStep,  ///< the ground drops by 0.5 m at x = 15 m
-  Street         ///< a KITTI-like street: crowned road, curbs, buildings, cars, trees (the benchmark scan)
+  Street  ///< a KITTI-like street: crowned road, curbs, buildings, cars, trees (the benchmark scan)
 };
 
 /// Name of a scene ("flat", ...).
@@ -37,7 +38,8 @@ sim::Scene makeGroundScene(GroundScene scene, std::uint64_t seed);
 /// True for the surface kinds that are ground: ground, ramp, platform (curbs, sidewalks, plateaus).
 bool isGroundKind(std::uint32_t sim_label);
 
-/// One rendered scan: the organised sensor-frame cloud and per point 1 ground, 0 not, 255 no return.
+/// One rendered scan: the organised sensor-frame cloud and per point 1 ground, 0 not, 255 no
+/// return.
 struct LabelledScan {
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud;
   std::vector<std::uint8_t> truth;
@@ -48,7 +50,7 @@ struct LabelledScan {
 sim::SensorModel lidar64(int columns = 1800);
 
 /// Renders scene with the sensor height [m] above the robot's ground, pitched and rolled [deg].
-LabelledScan renderScan(const sim::Scene& scene, const sim::SensorModel& sensor, double height, double pitch_deg,
-                        double roll_deg, std::uint64_t seed);
+LabelledScan renderScan(const sim::Scene& scene, const sim::SensorModel& sensor, double height,
+                        double pitch_deg, double roll_deg, std::uint64_t seed);
 
 }  // namespace pcl_terrain::test

@@ -1,5 +1,6 @@
 // The departures from seed 000's Algorithm 3 (the "extended" preset): the obstacle check and ramps
-// typed by the refined plane. Each test shows a frame where the seed's tree and the extension differ.
+// typed by the refined plane. Each test shows a frame where the seed's tree and the extension
+// differ.
 #include "classifier_fixtures.h"
 
 #include <pcl_terrain/hough/hough_decision.h>
@@ -20,12 +21,13 @@ constexpr float kHeight = 0.5f;  // sensor height [m]
 // Floor with a box of box_height [m] standing on it, x in [x0, x0 + 0.8] m, |y| < half_width m.
 syn::HeightField boxOnFloor(float box_height, float x0, float half_width) {
   return [=](float x, float y) {
-    return (x >= x0 && x <= x0 + 0.8f && std::abs(y) < half_width) ? -kHeight + box_height : -kHeight;
+    return (x >= x0 && x <= x0 + 0.8f && std::abs(y) < half_width) ? -kHeight + box_height
+                                                                   : -kHeight;
   };
 }
 
-TerrainClassification classifyWith(const syn::HeightField& scene, const std::string& preset, double resolution_deg,
-                                   const ObstacleCheck* check = nullptr) {
+TerrainClassification classifyWith(const syn::HeightField& scene, const std::string& preset,
+                                   double resolution_deg, const ObstacleCheck* check = nullptr) {
   const syn::SensorSpec s = tofSensor();
   auto cloud = syn::renderHeightField(scene, s, kSeed, /*sensor_frame=*/true).makeShared();
   HoughClassifierParameters p = HoughClassifierParameters::preset(preset);
@@ -60,7 +62,8 @@ using namespace extensions_test;
 TEST(ObstacleCheck, BoxOnTheFloorIsFloorForThePaperAndObstacleForTheCheck) {
   const syn::HeightField scene = boxOnFloor(0.6f, 1.4f, 0.6f);
   const ObstacleCheck extended_check = HoughClassifierParameters::preset("extended").obstacle_check;
-  const double expected_share = shareAboveFloor(scene, extended_check.look_ahead, extended_check.min_height);
+  const double expected_share =
+      shareAboveFloor(scene, extended_check.look_ahead, extended_check.min_height);
   ASSERT_GT(expected_share, 0.3) << "the box must cover a good part of the view, seed " << kSeed;
   for (double res : {45.0, 9.0}) {
     const TerrainClassification paper = classifyWith(scene, "paper", res);
@@ -105,13 +108,15 @@ TEST(ObstacleCheck, PointsBeyondTheLookAheadDoNotCount) {
 TEST(ObstacleCheck, TerrainPlanesAreNotObstacles) {
   // Plateau and canyon 0.3 m (beyond the step limit): their points lie on the winning plane.
   for (float step : {0.3f, -0.3f}) {
-    const TerrainClassification r = classifyWith(syn::stepScene(kHeight, 0.7f, step), "extended", 9.0);
+    const TerrainClassification r =
+        classifyWith(syn::stepScene(kHeight, 0.7f, step), "extended", 9.0);
     ASSERT_EQ(r.status, Status::Ok) << r.error;
     EXPECT_EQ(r.terrain_class, step > 0 ? TerrainClass::Plateau : TerrainClass::Canyon) << step;
     EXPECT_LT(r.off_plane_share, 0.02) << step;
   }
   // A ramp rising 18 deg from 0.3 m ahead: every point is on the ramp or on the floor.
-  const TerrainClassification ramp = classifyWith(syn::rampScene(kHeight, 0.3f, 18.f), "extended", 9.0);
+  const TerrainClassification ramp =
+      classifyWith(syn::rampScene(kHeight, 0.3f, 18.f), "extended", 9.0);
   EXPECT_EQ(ramp.terrain_class, TerrainClass::Ramp);
   EXPECT_LT(ramp.off_plane_share, 0.02);
 }
@@ -179,15 +184,18 @@ TEST(RampFromRefinedPlane, A20DegreeRampAt45DegreesIsARamp) {
 }
 
 TEST(RampFromRefinedPlane, FloorsAndStepsKeepTheirClassAt45Degrees) {
-  EXPECT_EQ(classifyWith(syn::floorScene(kHeight), "extended", 45.0).terrain_class, TerrainClass::Floor);
-  EXPECT_EQ(classifyWith(syn::stepScene(kHeight, 0.7f, -0.3f), "extended", 45.0).terrain_class, TerrainClass::Canyon);
+  EXPECT_EQ(classifyWith(syn::floorScene(kHeight), "extended", 45.0).terrain_class,
+            TerrainClass::Floor);
+  EXPECT_EQ(classifyWith(syn::stepScene(kHeight, 0.7f, -0.3f), "extended", 45.0).terrain_class,
+            TerrainClass::Canyon);
   // A 40 deg ramp is never passable (> 35 deg) whichever bin wins.
   EXPECT_FALSE(classifyWith(syn::rampScene(kHeight, 0.3f, 40.f), "extended", 45.0).passable);
 }
 
 namespace extensions_test {
 
-// Paper constants at resolution_deg with the test sensor's mount; the caller switches departures on.
+// Paper constants at resolution_deg with the test sensor's mount; the caller switches departures
+// on.
 HoughClassifierParameters paperAt(double resolution_deg) {
   HoughClassifierParameters p = HoughClassifierParameters::preset("paper");
   p.space.angular_resolution = deg2rad(resolution_deg);
@@ -196,8 +204,10 @@ HoughClassifierParameters paperAt(double resolution_deg) {
   return p;
 }
 
-TerrainClassification classifyWithParams(const syn::HeightField& scene, const HoughClassifierParameters& p) {
-  auto cloud = syn::renderHeightField(scene, tofSensor(), kSeed, /*sensor_frame=*/true).makeShared();
+TerrainClassification classifyWithParams(const syn::HeightField& scene,
+                                         const HoughClassifierParameters& p) {
+  auto cloud =
+      syn::renderHeightField(scene, tofSensor(), kSeed, /*sensor_frame=*/true).makeShared();
   HoughPlaneClassifier<pcl::PointXYZ> classifier(p);
   classifier.setInputCloud(cloud);
   TerrainClassification r;
@@ -254,12 +264,14 @@ TEST(MaxRange, OnlyPointsWithinTheRangeVote) {
 }
 
 TEST(MaxRange, FewPointsInRangeStillPassTheValidPixelTest) {
-  // 1 m range: few of the frame's pixels vote, but the sensor saw a valid frame (all pixels finite).
+  // 1 m range: few of the frame's pixels vote, but the sensor saw a valid frame (all pixels
+  // finite).
   HoughClassifierParameters p = paperAt(9.0);
   p.max_range = 1.0;
   p.requirements.min_valid_fraction = 0.5;
   const std::size_t expected = pointsWithin(syn::floorScene(kHeight), 1.0);
-  ASSERT_LT(static_cast<double>(expected), 0.5 * 176 * 144) << "precondition: under half the pixels within 1 m";
+  ASSERT_LT(static_cast<double>(expected), 0.5 * 176 * 144)
+      << "precondition: under half the pixels within 1 m";
   const TerrainClassification r = classifyWithParams(syn::floorScene(kHeight), p);
   ASSERT_EQ(r.status, Status::Ok) << r.error;
   EXPECT_NEAR(static_cast<double>(r.points), static_cast<double>(expected), 2.0);
@@ -268,14 +280,16 @@ TEST(MaxRange, FewPointsInRangeStillPassTheValidPixelTest) {
 
 TEST(FloorMustLead, ARampCoveringMostOfTheViewIsARampNotFloor) {
   // An 18 deg ramp from 1.0-1.1 m: the robot's floor still holds more than t_h = 1/3 of the points,
-  // but the ramp's bin holds more. The paper's floor test fires first; floor_must_lead types bin_max.
+  // but the ramp's bin holds more. The paper's floor test fires first; floor_must_lead types
+  // bin_max.
   int checked = 0;
   for (float x0 : {1.0f, 1.05f, 1.1f}) {
     const syn::HeightField scene = syn::rampScene(kHeight, x0, 18.f);
     HoughClassifierParameters p = paperAt(9.0);
     const TerrainClassification paper = classifyWithParams(scene, p);
     ASSERT_EQ(paper.status, Status::Ok) << paper.error;
-    if (!(paper.floor_hits > paper.points / 3 && paper.max_hits > paper.floor_hits)) continue;  // not this case
+    if (!(paper.floor_hits > paper.points / 3 && paper.max_hits > paper.floor_hits))
+      continue;  // not this case
     ++checked;
     EXPECT_EQ(paper.terrain_class, TerrainClass::Floor) << x0;
     p.floor_must_lead = true;
@@ -308,7 +322,8 @@ TEST(DominantShare, ADominantBinIsOnePlaneWhateverThePeakCount) {
   p.thresholds.t_n = 1;
   const TerrainClassification seed_rule = classifyWithParams(scene, p);
   ASSERT_EQ(seed_rule.status, Status::Ok) << seed_rule.error;
-  ASSERT_GT(seed_rule.max_hits, 0.4 * static_cast<double>(seed_rule.points)) << "precondition: a dominant ramp bin";
+  ASSERT_GT(seed_rule.max_hits, 0.4 * static_cast<double>(seed_rule.points))
+      << "precondition: a dominant ramp bin";
   EXPECT_EQ(seed_rule.terrain_class, TerrainClass::Obstacle);
   p.dominant_share = 0.4;
   const TerrainClassification dominant = classifyWithParams(scene, p);
@@ -338,7 +353,8 @@ TEST(ObstacleCheck, ACurbTopBeyondTheFloorIsTerrainNotAnObstacle) {
   p.obstacle_check.min_height = 0.1;
   const TerrainClassification plain = classifyWithParams(scene, p);
   ASSERT_EQ(plain.status, Status::Ok) << plain.error;
-  ASSERT_GT(plain.off_plane_share, p.obstacle_check.max_share) << "precondition: the curb top counts, seed " << kSeed;
+  ASSERT_GT(plain.off_plane_share, p.obstacle_check.max_share)
+      << "precondition: the curb top counts, seed " << kSeed;
   EXPECT_EQ(plain.terrain_class, TerrainClass::Obstacle);
   EXPECT_TRUE(plain.obstacle_by_check);
   EXPECT_FALSE(plain.off_plane_is_terrain);  // the plane test is off (rms 0)
@@ -352,7 +368,8 @@ TEST(ObstacleCheck, ACurbTopBeyondTheFloorIsTerrainNotAnObstacle) {
 }
 
 TEST(ObstacleCheck, AWallIsNoTerrainPlaneEvenIfFlat) {
-  // A wall at 1.5 m: its points fit one plane perfectly, but vertical, steeper than the 35 deg limit.
+  // A wall at 1.5 m: its points fit one plane perfectly, but vertical, steeper than the 35 deg
+  // limit.
   HoughClassifierParameters p = paperAt(9.0);
   p.obstacle_check.enabled = true;
   p.obstacle_check.max_terrain_rms = 0.03;

@@ -14,7 +14,9 @@ namespace syn = pcl_terrain::synthetic;
 namespace {
 // A floor with one 0.4 m box standing on it 1.5 m ahead, rendered in the levelled robot frame.
 syn::HeightField floorWithBox() {
-  return [](float x, float y) { return (x > 1.5f && x < 2.0f && y > -0.3f && y < 0.3f) ? -0.1f : -0.5f; };
+  return [](float x, float y) {
+    return (x > 1.5f && x < 2.0f && y > -0.3f && y < 0.3f) ? -0.1f : -0.5f;
+  };
 }
 
 HoughClassifierParameters levelParams() {
@@ -26,7 +28,8 @@ HoughClassifierParameters levelParams() {
 
 TEST(DrivableGroundFilter, KeepsTheFloorPointsAndNothingElse) {
   const syn::SensorSpec s = tofSensor();
-  auto cloud = syn::renderHeightField(floorWithBox(), s, kSeed, /*sensor_frame=*/false).makeShared();
+  auto cloud =
+      syn::renderHeightField(floorWithBox(), s, kSeed, /*sensor_frame=*/false).makeShared();
   DrivableGroundFilter<pcl::PointXYZ> filter(/*extract_removed_indices=*/true);
   filter.setClassifierParameters(levelParams());
   filter.setDistanceThreshold(0.1);
@@ -66,7 +69,8 @@ TEST(DrivableGroundFilter, NegativeGivesTheComplement) {
   filter.filter(rest);
   EXPECT_EQ(kept.size() + rest.size(), cloud->size());
   std::vector<int> both;
-  std::set_intersection(kept.begin(), kept.end(), rest.begin(), rest.end(), std::back_inserter(both));
+  std::set_intersection(kept.begin(), kept.end(), rest.begin(), rest.end(),
+                        std::back_inserter(both));
   EXPECT_TRUE(both.empty());
 }
 

@@ -1,6 +1,6 @@
 // HoughGroundSegmentation on the real scans of ../shared/data (read in place, never copied; every
-// test skips when the folder is absent): SemanticKITTI under both scoring protocols, level and tilted
-// by +-10 degrees with the attitude not given (docs/GROUND.md).
+// test skips when the folder is absent): SemanticKITTI under both scoring protocols, level and
+// tilted by +-10 degrees with the attitude not given (docs/GROUND.md).
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/hough/hough_ground_segmentation.h>
 
@@ -20,11 +20,14 @@ using namespace pcl_terrain::test;
 
 struct KittiScan {
   const char* name;
-  float offset_x, offset_y;  // subtracted to put the sensor at the origin [m] (tests/apps/test_real_data.cpp)
+  float offset_x,
+      offset_y;  // subtracted to put the sensor at the origin [m] (tests/apps/test_real_data.cpp)
   double min_f1_a, min_f1_b;  // measured less 0.003: a regression guard, not the target
 };
 // A stable name for ctest (the default prints the bytes, pointer included).
-void PrintTo(const KittiScan& scan, std::ostream* os) { *os << scan.name; }
+void PrintTo(const KittiScan& scan, std::ostream* os) {
+  *os << scan.name;
+}
 
 namespace {
 std::string sharedData() {
@@ -32,7 +35,8 @@ std::string sharedData() {
   return std::string(src ? src : ".") + "/../shared/data/pointclouds";
 }
 
-const KittiScan kKitti[] = {{"000750", 0.f, 0.f, 0.984, 0.969}, {"000700", 1.5f, -99.75f, 0.979, 0.954}};
+const KittiScan kKitti[] = {{"000750", 0.f, 0.f, 0.984, 0.969},
+                            {"000700", 1.5f, -99.75f, 0.979, 0.954}};
 
 GroundSegmentationSettings kittiSettings() {
   GroundSegmentationSettings s;
@@ -42,7 +46,8 @@ GroundSegmentationSettings kittiSettings() {
   return s;
 }
 
-bool loadKitti(const KittiScan& scan, pcl::PointCloud<pcl::PointXYZ>& cloud, std::vector<std::int32_t>& truth) {
+bool loadKitti(const KittiScan& scan, pcl::PointCloud<pcl::PointXYZ>& cloud,
+               std::vector<std::int32_t>& truth) {
   const std::string dir = sharedData() + "/semantickitti_open3dml_demo";
   std::string error;
   if (!io::loadCloud(dir + "/points/" + scan.name + ".npy", cloud, error)) return false;
@@ -55,13 +60,15 @@ bool loadKitti(const KittiScan& scan, pcl::PointCloud<pcl::PointXYZ>& cloud, std
 }
 
 std::vector<std::uint8_t> segmentLabels(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud,
-                                        const GroundSegmentationSettings& settings, GroundSegmentationResult& r) {
+                                        const GroundSegmentationSettings& settings,
+                                        GroundSegmentationResult& r) {
   HoughGroundSegmentation<pcl::PointXYZ> seg(settings);
   seg.setInputCloud(cloud);
   pcl::PointCloud<pcl::PointXYZL> labels;
   seg.segment(labels, r);
   std::vector<std::uint8_t> out(labels.size());
-  for (std::size_t i = 0; i < labels.size(); ++i) out[i] = static_cast<std::uint8_t>(labels[i].label);
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    out[i] = static_cast<std::uint8_t>(labels[i].label);
   return out;
 }
 }  // namespace
@@ -72,31 +79,38 @@ TEST_P(GroundKitti, BothProtocolsLevelAndTilted) {
   const KittiScan scan = GetParam();
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   std::vector<std::int32_t> truth;
-  if (!loadKitti(scan, *cloud, truth)) GTEST_SKIP() << "SemanticKITTI scans not present under " << sharedData();
+  if (!loadKitti(scan, *cloud, truth))
+    GTEST_SKIP() << "SemanticKITTI scans not present under " << sharedData();
   GroundSegmentationResult r;
   const auto level = segmentLabels(cloud, kittiSettings(), r);
   ASSERT_EQ(r.status, Status::Ok) << r.error;
   const GroundScore a = scoreKitti(truth, level, KittiProtocol::PaperA);
   const GroundScore b = scoreKitti(truth, level, KittiProtocol::StrictB);
-  std::cout << "[ ground ] " << scan.name << " level: (a) " << a.text() << "  (b) " << b.text() << "  ("
-            << r.time_ms << " ms, height " << r.sensor_height << " m)\n";
+  std::cout << "[ ground ] " << scan.name << " level: (a) " << a.text() << "  (b) " << b.text()
+            << "  (" << r.time_ms << " ms, height " << r.sensor_height << " m)\n";
   // The issue's targets are F1 0.99 under (a) and 0.97 under (b); measured (docs/GROUND.md): 000750
   // 0.987 / 0.972, 000700 0.982 / 0.957, so only (b) on 000750 is met. These bounds guard what is.
   EXPECT_GE(a.f1(), scan.min_f1_a) << scan.name;
   EXPECT_GE(b.f1(), scan.min_f1_b) << scan.name;
-  // The same scan rotated about the sensor by +-10 deg about x and about y; the attitude is not given.
-  const struct { const char* axis; double deg; } tilts[] = {{"x", 10}, {"x", -10}, {"y", 10}, {"y", -10}};
+  // The same scan rotated about the sensor by +-10 deg about x and about y; the attitude is not
+  // given.
+  const struct {
+    const char* axis;
+    double deg;
+  } tilts[] = {{"x", 10}, {"x", -10}, {"y", 10}, {"y", -10}};
   for (const auto& t : tilts) {
-    const Eigen::Vector3f axis = t.axis[0] == 'x' ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitY();
-    const Eigen::Matrix3f R = Eigen::AngleAxisf(static_cast<float>(t.deg * M_PI / 180.0), axis).toRotationMatrix();
+    const Eigen::Vector3f axis =
+        t.axis[0] == 'x' ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitY();
+    const Eigen::Matrix3f R =
+        Eigen::AngleAxisf(static_cast<float>(t.deg * M_PI / 180.0), axis).toRotationMatrix();
     auto tilted = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(*cloud);
     for (auto& p : *tilted) p.getVector3fMap() = R * p.getVector3fMap();
     GroundSegmentationResult rt;
     const auto labels = segmentLabels(tilted, kittiSettings(), rt);
     const GroundScore ta = scoreKitti(truth, labels, KittiProtocol::PaperA);
     const GroundScore tb = scoreKitti(truth, labels, KittiProtocol::StrictB);
-    std::cout << "[ ground ] " << scan.name << " tilted " << t.deg << " deg about " << t.axis << ": (a) " << ta.text()
-              << "  (b) " << tb.text() << "\n";
+    std::cout << "[ ground ] " << scan.name << " tilted " << t.deg << " deg about " << t.axis
+              << ": (a) " << ta.text() << "  (b) " << tb.text() << "\n";
     EXPECT_GE(ta.f1(), a.f1() - 0.01) << scan.name << " tilted about " << t.axis << " by " << t.deg;
     EXPECT_GE(tb.f1(), b.f1() - 0.01) << scan.name << " tilted about " << t.axis << " by " << t.deg;
   }
@@ -111,18 +125,21 @@ const char* const kIsprsSamples[] = {"11", "12", "21", "22", "23", "24", "31", "
 }  // namespace
 
 TEST(GroundIsprs, AirborneSamplesAreAcceptedAndSegmented) {
-  // The 15 ISPRS filter-test samples (UTM, float32): every one of the 30 files loads (re-centred, not
-  // refused as absurd), and the survey preset's errors stay at what docs/GROUND.md reports.
+  // The 15 ISPRS filter-test samples (UTM, float32): every one of the 30 files loads (re-centred,
+  // not refused as absurd), and the survey preset's errors stay at what docs/GROUND.md reports.
   const std::string dir = sharedData() + "/isprs_filtertest_pcd/samp";
-  if (!std::filesystem::exists(dir + "11-utm.pcd")) GTEST_SKIP() << "ISPRS samples not present under " << sharedData();
+  if (!std::filesystem::exists(dir + "11-utm.pcd"))
+    GTEST_SKIP() << "ISPRS samples not present under " << sharedData();
   double total = 0.0;
   for (const char* s : kIsprsSamples) {
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     pcl::PointCloud<pcl::PointXYZ> ground;
     Eigen::Vector3d offset, ground_offset;
     std::string error;
-    ASSERT_TRUE(io::loadCheckedCloud(dir + s + "-utm.pcd", *cloud, offset, error)) << s << ": " << error;
-    ASSERT_TRUE(io::loadCheckedCloud(dir + s + "-utm-ground.pcd", ground, ground_offset, error)) << s << ": " << error;
+    ASSERT_TRUE(io::loadCheckedCloud(dir + s + "-utm.pcd", *cloud, offset, error))
+        << s << ": " << error;
+    ASSERT_TRUE(io::loadCheckedCloud(dir + s + "-utm-ground.pcd", ground, ground_offset, error))
+        << s << ": " << error;
     EXPECT_GT(offset.y(), 5e6) << "UTM northing re-centred";
     // The first N_ground points of a sample are its ground file (SOURCE.md).
     std::vector<std::uint8_t> truth(cloud->size(), 0);
@@ -131,22 +148,27 @@ TEST(GroundIsprs, AirborneSamplesAreAcceptedAndSegmented) {
     const auto labels = segmentLabels(cloud, GroundSegmentationSettings::preset("survey"), r);
     ASSERT_EQ(r.status, Status::Ok) << s << ": " << r.error;
     const IsprsErrors e = isprsErrors(truth, labels);
-    std::printf("[ ground ] ISPRS samp%s: type I %.2f %% type II %.2f %% total %.2f %% (%zu points, %.1f ms)\n", s,
-                100 * e.type1, 100 * e.type2, 100 * e.total, cloud->size(), r.time_ms);
+    std::printf(
+        "[ ground ] ISPRS samp%s: type I %.2f %% type II %.2f %% total %.2f %% (%zu points, %.1f "
+        "ms)\n",
+        s, 100 * e.type1, 100 * e.type2, 100 * e.total, cloud->size(), r.time_ms);
     EXPECT_LT(e.total, 0.35) << "samp" << s;
     total += e.total;
   }
   const double mean = total / std::size(kIsprsSamples);
   std::printf("[ ground ] ISPRS mean total error %.2f %%\n", 100 * mean);
-  EXPECT_LT(mean, 0.14) << "the survey preset's measured level (13.4 %; PCL's PMF: 8.3 %, docs/GROUND.md)";
+  EXPECT_LT(mean, 0.14)
+      << "the survey preset's measured level (13.4 %; PCL's PMF: 8.3 %, docs/GROUND.md)";
 }
 
 TEST(GroundOuster, NoReturnsNeverVoteAndTheGroundIsFound) {
-  // Two Ouster 128-beam scans, organised 1875 x 128, about 14 % of the pixels (0, 0, 0): no labels, so
-  // what is checked is that the zeros are never ground and do not pull the ground plane to the sensor.
+  // Two Ouster 128-beam scans, organised 1875 x 128, about 14 % of the pixels (0, 0, 0): no labels,
+  // so what is checked is that the zeros are never ground and do not pull the ground plane to the
+  // sensor.
   for (const char* name : {"000000", "000002"}) {
     const std::string path = sharedData() + "/ouster128_patchwork/" + name + ".pcd";
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << "Ouster scans not present under " << sharedData();
+    if (!std::filesystem::exists(path))
+      GTEST_SKIP() << "Ouster scans not present under " << sharedData();
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     Eigen::Vector3d offset;
     std::string error;
@@ -167,16 +189,17 @@ TEST(GroundOuster, NoReturnsNeverVoteAndTheGroundIsFound) {
     // The ground lies below the sensor, not at it (a plane through the zeros would give ~0 m).
     EXPECT_GT(r.sensor_height, 0.15) << name;
     EXPECT_GT(ground, (cloud->size() - zeros) / 7) << name;
-    std::printf("[ ground ] Ouster %s: %zu of %zu returns ground, sensor %.2f m above it\n", name, ground,
-                cloud->size() - zeros, r.sensor_height);
+    std::printf("[ ground ] Ouster %s: %zu of %zu returns ground, sensor %.2f m above it\n", name,
+                ground, cloud->size() - zeros, r.sensor_height);
   }
 }
 
 TEST(GroundIndoor, RoomFloorAndTableTopAreGround) {
-  // PCL's room scans (floor about 1.3 m below the scanner) and the stereo table scene (camera frame:
-  // x right, y down, z forward; no floor in view, the table top is the lowest support).
+  // PCL's room scans (floor about 1.3 m below the scanner) and the stereo table scene (camera
+  // frame: x right, y down, z forward; no floor in view, the table top is the lowest support).
   const std::string dir = sharedData() + "/pcl_indoor_scans/";
-  if (!std::filesystem::exists(dir + "room_scan1.pcd")) GTEST_SKIP() << "indoor scans not present under " << sharedData();
+  if (!std::filesystem::exists(dir + "room_scan1.pcd"))
+    GTEST_SKIP() << "indoor scans not present under " << sharedData();
   for (const char* name : {"room_scan1", "room_scan2"}) {
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     std::string error;
@@ -215,6 +238,7 @@ TEST(GroundIndoor, RoomFloorAndTableTopAreGround) {
   // The table top fills most of the view; the mug, the wall and the shelf behind it do not.
   EXPECT_GT(ground, finite / 2);
   EXPECT_LT(ground, finite * 9 / 10);
-  std::printf("[ ground ] table scene: %zu of %zu points ground (the table top), camera %.2f m above it\n", ground,
-              finite, r.sensor_height);
+  std::printf(
+      "[ ground ] table scene: %zu of %zu points ground (the table top), camera %.2f m above it\n",
+      ground, finite, r.sensor_height);
 }

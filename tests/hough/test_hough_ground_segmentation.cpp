@@ -1,6 +1,6 @@
 // HoughGroundSegmentation on synthetic 360-degree lidar64 scans with known ground: per-point F1 per
-// scene, cell classes, a tilted sensor whose attitude is not given, the FilterIndices interface, label
-// order, re-centring of georeferenced coordinates, no-returns at the origin and priors.
+// scene, cell classes, a tilted sensor whose attitude is not given, the FilterIndices interface,
+// label order, re-centring of georeferenced coordinates, no-returns at the origin and priors.
 #include <pcl_terrain/hough/hough_ground_segmentation.h>
 #include <pcl_terrain/sim/label.h>
 
@@ -44,7 +44,8 @@ struct Segmented {
   TraversabilityGrid grid;
 };
 
-Segmented segment(const LabelledScan& scan, const GroundSegmentationSettings& settings = lidarSettings()) {
+Segmented segment(const LabelledScan& scan,
+                  const GroundSegmentationSettings& settings = lidarSettings()) {
   HoughGroundSegmentation<pcl::PointXYZ> seg(settings);
   seg.setInputCloud(scan.cloud);
   Segmented out;
@@ -58,7 +59,10 @@ const LabelledScan& scanOf(GroundScene scene, std::uint64_t seed = 101) {
   const auto key = std::make_pair(static_cast<int>(scene), seed);
   auto it = cache.find(key);
   if (it == cache.end())
-    it = cache.emplace(key, renderScan(makeGroundScene(scene, seed), lidar64(), kHeight, 0.0, 0.0, seed)).first;
+    it = cache
+             .emplace(key,
+                      renderScan(makeGroundScene(scene, seed), lidar64(), kHeight, 0.0, 0.0, seed))
+             .first;
   return it->second;
 }
 
@@ -68,7 +72,9 @@ struct SceneCase {
   GroundScene scene;
   double min_f1;  // stated tolerance per scene
 };
-void PrintTo(const SceneCase& c, std::ostream* os) { *os << toString(c.scene); }
+void PrintTo(const SceneCase& c, std::ostream* os) {
+  *os << toString(c.scene);
+}
 
 class GroundSyntheticScene : public ::testing::TestWithParam<SceneCase> {};
 
@@ -78,19 +84,20 @@ TEST_P(GroundSyntheticScene, PerPointF1) {
   const Segmented s = segment(scan);
   ASSERT_EQ(s.result.status, Status::Ok) << s.result.error;
   const GroundScore sc = score(scan, s.labels);
-  std::cout << "[ ground ] " << toString(c.scene) << ": " << sc.text() << " (" << s.result.voted_points << " points, "
-            << s.result.time_ms << " ms)\n";
+  std::cout << "[ ground ] " << toString(c.scene) << ": " << sc.text() << " ("
+            << s.result.voted_points << " points, " << s.result.time_ms << " ms)\n";
   EXPECT_GE(sc.f1(), c.min_f1) << toString(c.scene) << " seed 101";
 }
 
-INSTANTIATE_TEST_SUITE_P(Lidar64, GroundSyntheticScene,
-                         ::testing::Values(SceneCase{GroundScene::Flat, 0.99}, SceneCase{GroundScene::Slope, 0.99},
-                                           SceneCase{GroundScene::CrownedRoad, 0.99}, SceneCase{GroundScene::Ramp, 0.99},
-                                           SceneCase{GroundScene::Walls, 0.99}, SceneCase{GroundScene::Cars, 0.99},
-                                           SceneCase{GroundScene::Vegetation, 0.98},
-                                           SceneCase{GroundScene::NegativeStep, 0.99},
-                                           SceneCase{GroundScene::Street, 0.98}),
-                         [](const auto& info) { return toString(info.param.scene); });
+INSTANTIATE_TEST_SUITE_P(
+    Lidar64, GroundSyntheticScene,
+    ::testing::Values(SceneCase{GroundScene::Flat, 0.99}, SceneCase{GroundScene::Slope, 0.99},
+                      SceneCase{GroundScene::CrownedRoad, 0.99}, SceneCase{GroundScene::Ramp, 0.99},
+                      SceneCase{GroundScene::Walls, 0.99}, SceneCase{GroundScene::Cars, 0.99},
+                      SceneCase{GroundScene::Vegetation, 0.98},
+                      SceneCase{GroundScene::NegativeStep, 0.99},
+                      SceneCase{GroundScene::Street, 0.98}),
+    [](const auto& info) { return toString(info.param.scene); });
 
 namespace {
 // The cell of a robot-frame position, which must exist and hold points.
@@ -110,7 +117,8 @@ TEST(GroundCells, FlatGroundIsPassableFloorAtZero) {
     if (g.points < 5 || s.grid.cellCentre(c).head<2>().norm() > 30.0) continue;
     ++observed;
     floor += g.cell_class == GroundCellClass::Floor && g.passable;
-    EXPECT_NEAR(s.grid.cellCentre(c).z(), 0.0, 0.03) << "cell " << c;  // robot frame: the ground at z = 0
+    EXPECT_NEAR(s.grid.cellCentre(c).z(), 0.0, 0.03)
+        << "cell " << c;  // robot frame: the ground at z = 0
   }
   ASSERT_GT(observed, 200u);
   EXPECT_EQ(floor, observed);
@@ -153,8 +161,8 @@ TEST(GroundCells, RampIsFollowedUpToItsPlateau) {
 TEST(GroundCells, CurbIsAPassableStepBetweenTwoDrivablePlanes) {
   const Segmented s = segment(scanOf(GroundScene::CrownedRoad));
   // The sidewalks lie 0.15 m above the road's edges, 0.03 m above its crown; both are ground. The
-  // robot frame's z = 0 is the seed plane, a fit to the crown, the sidewalks and the verge around the
-  // sensor, within 0.1 m of the crown the robot stands on.
+  // robot frame's z = 0 is the seed plane, a fit to the crown, the sidewalks and the verge around
+  // the sensor, within 0.1 m of the crown the robot stands on.
   const double crown = s.grid.cellCentre(s.grid.cellAt(12.0, 0.0)).z();
   EXPECT_NEAR(crown, 0.0, 0.1);
   EXPECT_NEAR(s.grid.cellCentre(s.grid.cellAt(12.0, 5.5)).z() - crown, 0.03, 0.04);
@@ -190,7 +198,8 @@ TEST(GroundCells, DropIsAnImpassableNegativeStep) {
 TEST(GroundCells, CarsAndWallsBlockTheirCells) {
   const Segmented walls = segment(scanOf(GroundScene::Walls));
   for (double x = -12.0; x <= 12.0; x += 4.0) {
-    EXPECT_EQ(cellAt(walls.grid, x, 7.9).cell_class, GroundCellClass::Obstacle) << x;  // the face is at y = 8
+    EXPECT_EQ(cellAt(walls.grid, x, 7.9).cell_class, GroundCellClass::Obstacle)
+        << x;  // the face is at y = 8
     EXPECT_FALSE(cellAt(walls.grid, x, 7.9).passable);
   }
   EXPECT_EQ(cellAt(walls.grid, 29.9, 0.0).cell_class, GroundCellClass::Obstacle);
@@ -208,19 +217,22 @@ TEST(GroundCells, CarsAndWallsBlockTheirCells) {
   for (const auto& [cell, count] : car_points) {
     if (cell == PolarZoneLayout::kNoCell || count < 20) continue;
     ++checked;
-    EXPECT_EQ(cars.grid.cells[cell].cell_class, GroundCellClass::Obstacle) << "cell " << cell << ", " << count
-                                                                           << " car points";
+    EXPECT_EQ(cars.grid.cells[cell].cell_class, GroundCellClass::Obstacle)
+        << "cell " << cell << ", " << count << " car points";
     EXPECT_FALSE(cars.grid.cells[cell].passable);
   }
   EXPECT_GE(checked, 10);
 }
 
 TEST(GroundSegmentationTilt, AttitudeNotGivenLosesAtMostOneF1Point) {
-  // The street scanned by a sensor pitched and rolled by 10 deg; the segmentation is told only the height.
+  // The street scanned by a sensor pitched and rolled by 10 deg; the segmentation is told only the
+  // height.
   const sim::Scene street = makeGroundScene(GroundScene::Street, 202);
   const double level = score(renderScan(street, lidar64(), kHeight, 0, 0, 202),
-                             segment(renderScan(street, lidar64(), kHeight, 0, 0, 202)).labels).f1();
-  for (const auto& [pitch, roll] : {std::pair{10.0, 0.0}, {-10.0, 0.0}, {0.0, 10.0}, {0.0, -10.0}}) {
+                             segment(renderScan(street, lidar64(), kHeight, 0, 0, 202)).labels)
+                           .f1();
+  for (const auto& [pitch, roll] :
+       {std::pair{10.0, 0.0}, {-10.0, 0.0}, {0.0, 10.0}, {0.0, -10.0}}) {
     const LabelledScan tilted = renderScan(street, lidar64(), kHeight, pitch, roll, 202);
     const Segmented s = segment(tilted);
     const double f1 = score(tilted, s.labels).f1();
@@ -281,8 +293,10 @@ TEST(GroundSegmentationFilter, IndicesRestrictTheInput) {
   ASSERT_TRUE(seg.segment(labels, r));
   std::size_t ground_in = 0;
   for (std::size_t i = 0; i < labels.size(); ++i) {
-    if (i % 2) EXPECT_EQ(labels[i].label, 0u) << "outside the indices";
-    else ground_in += labels[i].label;
+    if (i % 2)
+      EXPECT_EQ(labels[i].label, 0u) << "outside the indices";
+    else
+      ground_in += labels[i].label;
   }
   EXPECT_EQ(ground_in, r.ground_points);
   EXPECT_GT(ground_in, 30000u);
@@ -304,7 +318,8 @@ TEST(GroundSegmentationInput, NoReturnsAtTheOriginNeverVote) {
   const Segmented out = segment(scan, s);
   for (std::size_t i = 0; i < cloud->size(); i += 7) ASSERT_EQ(out.labels[i].label, 0u) << i;
   EXPECT_GT(score(scan, out.labels).f1(), 0.98);
-  EXPECT_NEAR(out.result.sensor_height, kHeight, 0.15);  // the crowned street's ground under the sensor
+  EXPECT_NEAR(out.result.sensor_height, kHeight,
+              0.15);  // the crowned street's ground under the sensor
   EXPECT_EQ(out.result.voted_points + zeros <= cloud->size(), true);
 }
 
@@ -353,9 +368,16 @@ TEST(GroundSegmentationSequence, PriorsCarryCellPlanesOver) {
 TEST(GroundSegmentationSettingsTest, ValidateNamesTheField) {
   GroundSegmentationSettings s;
   s.zones.max_range = 0.5;
-  EXPECT_THROW({ try { s.validate(); } catch (const std::invalid_argument& e) {
-                   EXPECT_NE(std::string(e.what()).find("zones.max_range"), std::string::npos) << e.what(); throw; } },
-               std::invalid_argument);
+  EXPECT_THROW(
+      {
+        try {
+          s.validate();
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("zones.max_range"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      std::invalid_argument);
   s = GroundSegmentationSettings();
   s.decision.band_above = -1.0;
   EXPECT_THROW(s.validate(), std::invalid_argument);

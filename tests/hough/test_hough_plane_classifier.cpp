@@ -16,7 +16,8 @@ TEST_P(FloorAtHeight, IsPassableFloorWithTheFloorPlane) {
   const auto [h, res] = GetParam();
   const TerrainClassification r = classifyScene(syn::floorScene(h), h, res);
   ASSERT_EQ(r.status, Status::Ok) << r.error;
-  EXPECT_EQ(r.terrain_class, TerrainClass::Floor) << "h=" << h << " res=" << res << " seed " << kSeed;
+  EXPECT_EQ(r.terrain_class, TerrainClass::Floor)
+      << "h=" << h << " res=" << res << " seed " << kSeed;
   EXPECT_TRUE(r.passable);
   EXPECT_EQ(r.max_bin, r.floor_bin);
   EXPECT_NEAR(r.plane.d, -h, 0.01);
@@ -43,7 +44,8 @@ class RampAhead : public ::testing::TestWithParam<RampCase> {};
 TEST_P(RampAhead, IsARampWithItsInclination) {
   const RampCase c = GetParam();
   // The ramp starts under the robot (before the first visible point), so it fills the view.
-  const TerrainClassification r = classifyScene(syn::rampScene(0.5f, 0.3f, c.angle_deg), 0.5f, c.res_deg);
+  const TerrainClassification r =
+      classifyScene(syn::rampScene(0.5f, 0.3f, c.angle_deg), 0.5f, c.res_deg);
   ASSERT_EQ(r.status, Status::Ok) << r.error;
   EXPECT_EQ(r.terrain_class, TerrainClass::Ramp) << c.angle_deg << " deg at " << c.res_deg;
   EXPECT_EQ(r.passable, c.passable);
@@ -73,7 +75,8 @@ class StepAhead : public ::testing::TestWithParam<StepCase> {};
 
 TEST_P(StepAhead, IsAPlateauOrCanyonWithItsStep) {
   const StepCase c = GetParam();
-  const TerrainClassification r = classifyScene(syn::stepScene(c.height, c.x0, c.step), c.height, c.res_deg);
+  const TerrainClassification r =
+      classifyScene(syn::stepScene(c.height, c.x0, c.step), c.height, c.res_deg);
   ASSERT_EQ(r.status, Status::Ok) << r.error;
   EXPECT_EQ(r.terrain_class, c.expected) << "step " << c.step << " at " << c.res_deg;
   EXPECT_EQ(r.passable, c.passable);
@@ -129,7 +132,8 @@ TEST(DecisionTree, FloorRuleIsStrictlyGreaterThanTh) {
   const TerrainClassification base = classifyFloorWith(DecisionThresholds::paper());
   ASSERT_EQ(base.terrain_class, TerrainClass::Floor);
   DecisionThresholds t;
-  // floor_hits == t_h * #PC exactly: rule 1 must not fire; rule 2 then decides type(bin_max) = floor.
+  // floor_hits == t_h * #PC exactly: rule 1 must not fire; rule 2 then decides type(bin_max) =
+  // floor.
   t.t_h = static_cast<double>(base.floor_hits) / static_cast<double>(base.points);
   t.t_p = 1.0;  // and rule 2 cannot fire either
   EXPECT_EQ(classifyFloorWith(t).terrain_class, TerrainClass::Obstacle);
@@ -191,7 +195,8 @@ TEST(DecisionTree, Presets) {
 
 TEST(DecisionTree, PassabilityLimitsAreSettable) {
   const syn::SensorSpec s = tofSensor();
-  auto cloud = syn::renderHeightField(syn::stepScene(0.5f, 0.7f, 0.1f), s, kSeed, true).makeShared();
+  auto cloud =
+      syn::renderHeightField(syn::stepScene(0.5f, 0.7f, 0.1f), s, kSeed, true).makeShared();
   HoughClassifierParameters p = paramsFor(0.5f, 9.0);
   p.limits.max_step = 0.05;
   HoughPlaneClassifier<pcl::PointXYZ> classifier(p);
@@ -223,8 +228,9 @@ TEST(HoughPlaneClassifier, PitchLevelsTheCloud) {
 
   // The same through a full transform (its z translation is the sensor height).
   HoughPlaneClassifier<pcl::PointXYZ> transformed(p);
-  Eigen::Affine3f T = Eigen::Translation3f(0.1f, 0.f, 0.5f) *
-                      Eigen::AngleAxisf(static_cast<float>(deg2rad(20.0)), Eigen::Vector3f::UnitY());
+  Eigen::Affine3f T =
+      Eigen::Translation3f(0.1f, 0.f, 0.5f) *
+      Eigen::AngleAxisf(static_cast<float>(deg2rad(20.0)), Eigen::Vector3f::UnitY());
   transformed.setSensorTransform(T);
   transformed.setInputCloud(cloud);
   TerrainClassification same;
@@ -297,7 +303,8 @@ TEST(HoughPlaneClassifier, InsufficientData) {
   EXPECT_EQ(r.status, Status::InsufficientData);
 
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  auto all_nan = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(176, 144, pcl::PointXYZ(nan, nan, nan));
+  auto all_nan =
+      std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(176, 144, pcl::PointXYZ(nan, nan, nan));
   classifier.setInputCloud(all_nan);
   EXPECT_FALSE(classifier.classify(r));
   EXPECT_EQ(r.status, Status::InsufficientData);

@@ -25,7 +25,8 @@ double angleBetween(const pcl::ModelCoefficients& a, const pcl::ModelCoefficient
 // The same call sequence as pcl::SACSegmentation, on the same cloud: planes and inliers agree.
 TEST(HoughPlaneSegmentation, AgreesWithRansacOnAClutteredFloor) {
   const syn::SensorSpec s = tofSensor();
-  auto cloud = syn::renderHeightField(syn::clutterScene(0.5f, 8), s, kSeed, /*sensor_frame=*/true).makeShared();
+  auto cloud = syn::renderHeightField(syn::clutterScene(0.5f, 8), s, kSeed, /*sensor_frame=*/true)
+                   .makeShared();
 
   pcl::SACSegmentation<pcl::PointXYZ> ransac;
   ransac.setModelType(pcl::SACMODEL_PLANE);
@@ -72,10 +73,12 @@ TEST(HoughPlaneSegmentation, CoefficientsAreInTheInputFrame) {
   // Every inlier satisfies the returned equation within the threshold, in the sensor frame.
   for (int i : inliers.indices) {
     const auto& p = (*cloud)[i];
-    EXPECT_LE(std::abs(plane.values[0] * p.x + plane.values[1] * p.y + plane.values[2] * p.z + plane.values[3]),
+    EXPECT_LE(std::abs(plane.values[0] * p.x + plane.values[1] * p.y + plane.values[2] * p.z +
+                       plane.values[3]),
               0.05f + 1e-5f);
   }
-  // Seen from a sensor pitched down 20 deg, "up" leans back by 20 deg: n_sensor = (-sin 20, 0, cos 20).
+  // Seen from a sensor pitched down 20 deg, "up" leans back by 20 deg: n_sensor = (-sin 20, 0, cos
+  // 20).
   EXPECT_NEAR(std::atan2(plane.values[0], plane.values[2]), -deg2rad(20.0), deg2rad(0.5));
   EXPECT_GT(inliers.indices.size(), cloud->size() * 3 / 4);
 }

@@ -1,6 +1,6 @@
-// The drop-in promises against PCL itself as the oracle: PCL's plane-segmentation tutorial with only
-// the type changed, RandomSampleConsensus swapped for HoughSampleConsensus, the perpendicular and
-// parallel plane models, FilterIndices' index-list semantics, and the precompiled point types.
+// The drop-in promises against PCL itself as the oracle: PCL's plane-segmentation tutorial with
+// only the type changed, RandomSampleConsensus swapped for HoughSampleConsensus, the perpendicular
+// and parallel plane models, FilterIndices' index-list semantics, and the precompiled point types.
 #include <pcl_terrain/hough/drivable_ground_filter.h>
 #include <pcl_terrain/hough/hough_plane_segmentation.h>
 #include <pcl_terrain/hough/hough_sample_consensus.h>
@@ -80,9 +80,12 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr roomCorner(std::uint32_t seed) {
   std::uniform_real_distribution<float> u(0.f, 1.f);
   std::normal_distribution<float> noise(0.f, 0.01f);
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (int i = 0; i < 2400; ++i) cloud->push_back({-3.f + 6.f * u(rng), -2.f + 4.f * u(rng), noise(rng)});
-  for (int i = 0; i < 1200; ++i) cloud->push_back({3.f + noise(rng), -2.f + 4.f * u(rng), 2.5f * u(rng)});
-  for (int i = 0; i < 600; ++i) cloud->push_back({-3.f + 6.f * u(rng), -2.f + 4.f * u(rng), 0.3f + 2.f * u(rng)});
+  for (int i = 0; i < 2400; ++i)
+    cloud->push_back({-3.f + 6.f * u(rng), -2.f + 4.f * u(rng), noise(rng)});
+  for (int i = 0; i < 1200; ++i)
+    cloud->push_back({3.f + noise(rng), -2.f + 4.f * u(rng), 2.5f * u(rng)});
+  for (int i = 0; i < 600; ++i)
+    cloud->push_back({-3.f + 6.f * u(rng), -2.f + 4.f * u(rng), 0.3f + 2.f * u(rng)});
   return cloud;
 }
 
@@ -94,7 +97,8 @@ TEST(PclTutorial, HoughPlaneSegmentationGivesWhatSACSegmentationGives) {
   tutorialSegment<HoughPlaneSegmentation<pcl::PointXYZ>>(cloud, hough_inliers, hough_plane);
   ASSERT_EQ(ransac_plane.values.size(), 4u);
   ASSERT_EQ(hough_plane.values.size(), 4u);
-  EXPECT_LT(angleDeg(hough_plane.values, ransac_plane.values), 0.1);  // both are z = 1 to within rounding
+  EXPECT_LT(angleDeg(hough_plane.values, ransac_plane.values),
+            0.1);  // both are z = 1 to within rounding
   EXPECT_LT(offsetGap(hough_plane.values, ransac_plane.values), 0.01);
   EXPECT_EQ(hough_inliers.indices.size(), 12u);  // the 15 points but the three moved ones
   EXPECT_EQ(hough_inliers.indices, ransac_inliers.indices);
@@ -110,10 +114,11 @@ TEST(HoughPlaneSegmentationModels, PlanePerpendicularAndParallelPickTheRightSurf
   };
   // PCL's meanings: PERPENDICULAR_PLANE = the plane is perpendicular to the axis (normal along it),
   // PARALLEL_PLANE = the plane is parallel to the axis (normal across it).
-  for (const Case& c : {Case{pcl::SACMODEL_PLANE, Eigen::Vector3f::UnitZ(), Eigen::Vector3f::UnitZ()},
-                        Case{pcl::SACMODEL_PERPENDICULAR_PLANE, Eigen::Vector3f::UnitZ(), Eigen::Vector3f::UnitZ()},
-                        Case{pcl::SACMODEL_PERPENDICULAR_PLANE, Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitX()},
-                        Case{pcl::SACMODEL_PARALLEL_PLANE, Eigen::Vector3f::UnitZ(), Eigen::Vector3f::UnitX()}}) {
+  for (const Case& c :
+       {Case{pcl::SACMODEL_PLANE, Eigen::Vector3f::UnitZ(), Eigen::Vector3f::UnitZ()},
+        Case{pcl::SACMODEL_PERPENDICULAR_PLANE, Eigen::Vector3f::UnitZ(), Eigen::Vector3f::UnitZ()},
+        Case{pcl::SACMODEL_PERPENDICULAR_PLANE, Eigen::Vector3f::UnitX(), Eigen::Vector3f::UnitX()},
+        Case{pcl::SACMODEL_PARALLEL_PLANE, Eigen::Vector3f::UnitZ(), Eigen::Vector3f::UnitX()}}) {
     for (const bool hough : {true, false}) {
       pcl::PointIndices inliers;
       pcl::ModelCoefficients plane;
@@ -136,7 +141,8 @@ TEST(HoughPlaneSegmentationModels, PlanePerpendicularAndParallelPickTheRightSurf
         seg.setInputCloud(cloud);
         seg.segment(inliers, plane);
       }
-      const std::string what = std::string(hough ? "hough" : "ransac") + " model " + std::to_string(c.model);
+      const std::string what =
+          std::string(hough ? "hough" : "ransac") + " model " + std::to_string(c.model);
       ASSERT_EQ(plane.values.size(), 4u) << what;
       const Eigen::Vector3f n(plane.values[0], plane.values[1], plane.values[2]);
       EXPECT_GT(std::abs(n.normalized().dot(c.expected_normal)), std::cos(deg2rad(1.0))) << what;
@@ -149,7 +155,8 @@ TEST(HoughPlaneSegmentationModels, PlanePerpendicularAndParallelPickTheRightSurf
 TEST(HoughPlaneSegmentationModels, RefusesWhatItCannotServe) {
   HoughPlaneSegmentation<pcl::PointXYZ> seg;
   EXPECT_THROW(seg.setDistanceThreshold(-1.0), std::invalid_argument);
-  EXPECT_THROW(seg.setDistanceThreshold(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+  EXPECT_THROW(seg.setDistanceThreshold(std::numeric_limits<double>::quiet_NaN()),
+               std::invalid_argument);
   EXPECT_THROW(seg.setEpsAngle(0.0), std::invalid_argument);
   seg.setModelType(pcl::SACMODEL_SPHERE);
   seg.setInputCloud(roomCorner(1));
@@ -175,22 +182,25 @@ TEST(HoughPlaneSegmentationModels, RefusesWhatItCannotServe) {
 
 TEST(HoughSampleConsensus, SwapsForRandomSampleConsensusOnPclsOwnModels) {
   const auto cloud = roomCorner(11);
-  const auto run = [&](auto& sac, std::vector<pcl::index_t>& inliers, Eigen::VectorXf& coefficients) {
+  const auto run = [&](auto& sac, std::vector<pcl::index_t>& inliers,
+                       Eigen::VectorXf& coefficients) {
     EXPECT_TRUE(sac.computeModel());
     sac.getInliers(inliers);
     sac.getModelCoefficients(coefficients);
   };
   // pcl::SampleConsensusModelPlane: the floor, as RANSAC finds it.
   {
-    pcl::SampleConsensusModelPlane<pcl::PointXYZ>::Ptr model(new pcl::SampleConsensusModelPlane<pcl::PointXYZ>(cloud));
+    pcl::SampleConsensusModelPlane<pcl::PointXYZ>::Ptr model(
+        new pcl::SampleConsensusModelPlane<pcl::PointXYZ>(cloud));
     pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, 0.03);
     HoughSampleConsensus<pcl::PointXYZ> hough(model, 0.03);
     std::vector<pcl::index_t> ri, hi;
     Eigen::VectorXf rc, hc;
     run(ransac, ri, rc);
     run(hough, hi, hc);
-    // RANSAC's plane is its best 3-point sample; what a PCL user then does, and what the Hough plane
-    // already is, is the least-squares plane of the inliers: compare with that, through PCL's model.
+    // RANSAC's plane is its best 3-point sample; what a PCL user then does, and what the Hough
+    // plane already is, is the least-squares plane of the inliers: compare with that, through PCL's
+    // model.
     Eigen::VectorXf optimized;
     model->optimizeModelCoefficients(ri, rc, optimized);
     rc = optimized;
@@ -205,7 +215,8 @@ TEST(HoughSampleConsensus, SwapsForRandomSampleConsensusOnPclsOwnModels) {
   }
   // ...PerpendicularPlane about x: the wall.
   {
-    auto model = std::make_shared<pcl::SampleConsensusModelPerpendicularPlane<pcl::PointXYZ>>(cloud);
+    auto model =
+        std::make_shared<pcl::SampleConsensusModelPerpendicularPlane<pcl::PointXYZ>>(cloud);
     model->setAxis(Eigen::Vector3f::UnitX());
     model->setEpsAngle(deg2rad(10.0));
     HoughSampleConsensus<pcl::PointXYZ> hough(model, 0.03);
@@ -218,8 +229,9 @@ TEST(HoughSampleConsensus, SwapsForRandomSampleConsensusOnPclsOwnModels) {
   }
   // No input: false, as RANSAC.
   {
-    pcl::SampleConsensusModelPlane<pcl::PointXYZ>::Ptr model(new pcl::SampleConsensusModelPlane<pcl::PointXYZ>(
-        std::make_shared<pcl::PointCloud<pcl::PointXYZ>>()));
+    pcl::SampleConsensusModelPlane<pcl::PointXYZ>::Ptr model(
+        new pcl::SampleConsensusModelPlane<pcl::PointXYZ>(
+            std::make_shared<pcl::PointCloud<pcl::PointXYZ>>()));
     HoughSampleConsensus<pcl::PointXYZ> hough(model, 0.03);
     EXPECT_FALSE(hough.computeModel());
   }
@@ -318,14 +330,15 @@ TEST(TerrainFeatureEstimation, ClassesAndPlanesPerPointAsAPclFeature) {
   pcl_normals.setRadiusSearch(0.1);
   pcl::PointCloud<pcl::Normal> normals;
   pcl_normals.compute(normals);
-  std::size_t floor_ok = 0, floor_n = 0, ramp_ok = 0, ramp_n = 0, box_ok = 0, box_n = 0, normal_ok = 0, normal_n = 0;
+  std::size_t floor_ok = 0, floor_n = 0, ramp_ok = 0, ramp_n = 0, box_ok = 0, box_n = 0,
+              normal_ok = 0, normal_n = 0;
   for (std::size_t i = 0; i < cloud->size(); ++i) {
     const auto& p = (*cloud)[i];
     const auto& t = out[i];
     const bool box = p.x > 1.19f && p.x < 1.21f && p.y > 0.59f;
     const bool near_edge = box ? (p.z < -0.38f || p.z > -0.02f || p.y < 0.72f || p.y > 1.08f)
-                               : (std::abs(p.x - 2.0f) < 0.15f || p.x < 0.62f || p.x > 2.88f || p.y < -0.88f ||
-                                  (p.y > 0.25f && p.x > 1.0f && p.x < 1.4f));
+                               : (std::abs(p.x - 2.0f) < 0.15f || p.x < 0.62f || p.x > 2.88f ||
+                                  p.y < -0.88f || (p.y > 0.25f && p.x > 1.0f && p.x < 1.4f));
     if (near_edge) continue;  // neighbourhoods that straddle two surfaces or the border
     if (box) {
       ++box_n;
@@ -341,7 +354,8 @@ TEST(TerrainFeatureEstimation, ClassesAndPlanesPerPointAsAPclFeature) {
     }
     if (std::isfinite(t.normal_x) && std::isfinite(normals[i].normal_x)) {
       ++normal_n;
-      const Eigen::Vector3f a(t.normal_x, t.normal_y, t.normal_z), b(normals[i].normal_x, normals[i].normal_y, normals[i].normal_z);
+      const Eigen::Vector3f a(t.normal_x, t.normal_y, t.normal_z),
+          b(normals[i].normal_x, normals[i].normal_y, normals[i].normal_z);
       normal_ok += std::abs(a.dot(b)) > std::cos(deg2rad(3.0));
     }
   }
@@ -392,7 +406,8 @@ TEST(TerrainFeatureEstimation, IndicesAndSearchSurfaceAsEveryPclFeature) {
   EXPECT_TRUE(std::isnan(os[0].normal_x));
 }
 
-// ---- A mount a user cannot miss ------------------------------------------------------------------
+// ---- A mount a user cannot miss
+// ------------------------------------------------------------------
 
 #include <pcl/io/pcd_io.h>
 
@@ -400,8 +415,11 @@ TEST(DrivableGroundFilterMount, WarnsOnceWhenATiltedSensorWasNotDescribed) {
   // samples/classify/floor.pcd: an SR-3000 0.5 m up, pitched 20 deg down, over a flat floor.
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   const char* source = std::getenv("PCL_TERRAIN_SOURCE_DIR");
-  ASSERT_EQ(pcl::io::loadPCDFile(std::string(source ? source : ".") + "/samples/classify/floor.pcd", *cloud), 0);
-  const auto finite = std::count_if(cloud->begin(), cloud->end(), [](const pcl::PointXYZ& p) { return std::isfinite(p.z); });
+  ASSERT_EQ(pcl::io::loadPCDFile(std::string(source ? source : ".") + "/samples/classify/floor.pcd",
+                                 *cloud),
+            0);
+  const auto finite = std::count_if(cloud->begin(), cloud->end(),
+                                    [](const pcl::PointXYZ& p) { return std::isfinite(p.z); });
   const auto run = [&](DrivableGroundFilter<pcl::PointXYZ>& f, pcl::Indices& kept) {
     testing::internal::CaptureStderr();
     f.setInputCloud(cloud);

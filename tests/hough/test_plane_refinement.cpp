@@ -1,6 +1,7 @@
-// The refinement of the winning plane (hough_decision.cpp refinePlane) on gently tilted roads seen by a
-// spinning LiDAR, with and without a curb: the walk that follows real roads (issue 12; the real-data
-// check against RANSAC is tests/apps/test_refinement_real_data.cpp) must not disturb clean ones.
+// The refinement of the winning plane (hough_decision.cpp refinePlane) on gently tilted roads seen
+// by a spinning LiDAR, with and without a curb: the walk that follows real roads (issue 12; the
+// real-data check against RANSAC is tests/apps/test_refinement_real_data.cpp) must not disturb
+// clean ones.
 #include <pcl_terrain/hough/hough_plane_classifier.h>
 
 #include <gtest/gtest.h>
@@ -27,7 +28,8 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr tiltedRoad(double tilt_deg, double sigma, do
     const double el = deg2rad(-24.8 + beam * 26.8 / 63.0);
     for (double az_deg = -90.0; az_deg < 90.0; az_deg += 0.2) {
       const double az = deg2rad(az_deg);
-      const Eigen::Vector3d d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+      const Eigen::Vector3d d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                              std::sin(el));
       // z = base + slope x along the ray t d: t (d.z - slope d.x) = base; first the road, then the
       // sidewalk (curb higher) where the ray meets the road beyond |y| = 3 m.
       const double denom = d.z() - slope * d.x();
@@ -37,7 +39,8 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr tiltedRoad(double tilt_deg, double sigma, do
       t += noise(rng);
       const Eigen::Vector3d p = t * d;
       if (p.x() < 2.0 || p.x() > 20.0 || std::abs(p.y()) > 4.0) continue;
-      cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())));
+      cloud->push_back(pcl::PointXYZ(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                                     static_cast<float>(p.z())));
     }
   }
   return cloud;
@@ -59,8 +62,10 @@ TEST(PlaneRefinement, FollowsAGentlyTiltedRoad) {
     classifier.setInputCloud(road);
     TerrainClassification r;
     ASSERT_TRUE(classifier.classify(r)) << r.error;
-    EXPECT_NEAR(rad2deg(r.plane.inclination()), tilt, 0.15) << "tilt " << tilt << ", seed " << kRoadSeed;
-    // Nearly every road point lies within 0.1 m of the refined plane (the tool's --inlier-distance).
+    EXPECT_NEAR(rad2deg(r.plane.inclination()), tilt, 0.15)
+        << "tilt " << tilt << ", seed " << kRoadSeed;
+    // Nearly every road point lies within 0.1 m of the refined plane (the tool's
+    // --inlier-distance).
     pcl::Indices inliers;
     classifier.planeInliers(r, 0.1, inliers);
     EXPECT_GE(inliers.size(), 0.99 * road->size()) << "tilt " << tilt;

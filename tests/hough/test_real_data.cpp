@@ -1,6 +1,6 @@
-// End-to-end on two real SemanticKITTI Velodyne scans (../shared/data, read in place, never copied):
-// with the sensor 1.73 m above the road and a distance axis that contains it, the road ahead is
-// passable floor and the drivable-plane points match the ground classes.
+// End-to-end on two real SemanticKITTI Velodyne scans (../shared/data, read in place, never
+// copied): with the sensor 1.73 m above the road and a distance axis that contains it, the road
+// ahead is passable floor and the drivable-plane points match the ground classes.
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/hough/hough_plane_classifier.h>
 
@@ -18,7 +18,9 @@ std::string dataDir() {
   return std::string(src ? src : ".") + "/../shared/data/pointclouds/semantickitti_open3dml_demo";
 }
 
-bool isGround(int label) { return label == 9 || label == 10 || label == 11 || label == 12 || label == 17; }
+bool isGround(int label) {
+  return label == 9 || label == 10 || label == 11 || label == 12 || label == 17;
+}
 
 struct Scores {
   double precision = 0, recall = 0, f1 = 0;
@@ -97,8 +99,9 @@ TEST_P(RealScan, RoadAheadIsPassableFloorAndLabelsMatchGround) {
   s.precision = tp / double(tp + fp);
   s.recall = tp / double(tp + fn);
   s.f1 = 2 * s.precision * s.recall / (s.precision + s.recall);
-  std::cout << "[ real data ] SemanticKITTI " << scan.name << ": precision " << s.precision << " recall "
-            << s.recall << " F1 " << s.f1 << " (" << tp + fn << " ground points in the ROI)\n";
+  std::cout << "[ real data ] SemanticKITTI " << scan.name << ": precision " << s.precision
+            << " recall " << s.recall << " F1 " << s.f1 << " (" << tp + fn
+            << " ground points in the ROI)\n";
   RecordProperty("precision", std::to_string(s.precision));
   RecordProperty("recall", std::to_string(s.recall));
   RecordProperty("f1", std::to_string(s.f1));

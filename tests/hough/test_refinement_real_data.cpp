@@ -1,6 +1,6 @@
-// The classifier's refined plane on the SemanticKITTI road ahead (2-20 m, 4 m either side) agrees with
-// PCL's RANSAC plane on the same points: the seed's single refit within half a bin left these roads at
-// 70-80 % of their 1.6-2.6 deg tilt (issue 12). Skips when ../shared/data is absent.
+// The classifier's refined plane on the SemanticKITTI road ahead (2-20 m, 4 m either side) agrees
+// with PCL's RANSAC plane on the same points: the seed's single refit within half a bin left these
+// roads at 70-80 % of their 1.6-2.6 deg tilt (issue 12). Skips when ../shared/data is absent.
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/hough/hough_plane_classifier.h>
 
@@ -18,13 +18,18 @@ using namespace pcl_terrain;
 
 TEST(RefinementOnKitti, RoadTiltAgreesWithRansac) {
   const char* src = std::getenv("PCL_TERRAIN_SOURCE_DIR");
-  const std::string dir = std::string(src ? src : ".") + "/../shared/data/pointclouds/semantickitti_open3dml_demo/points/";
+  const std::string dir = std::string(src ? src : ".") +
+                          "/../shared/data/pointclouds/semantickitti_open3dml_demo/points/";
   // Scan 000700 is not sensor-centred (tests/apps/test_real_data.cpp).
-  const struct { const char* name; float dx, dy; } scans[] = {{"000750", 0.f, 0.f}, {"000700", 1.5f, -99.75f}};
+  const struct {
+    const char* name;
+    float dx, dy;
+  } scans[] = {{"000750", 0.f, 0.f}, {"000700", 1.5f, -99.75f}};
   for (const auto& s : scans) {
     pcl::PointCloud<pcl::PointXYZ> cloud;
     std::string error;
-    if (!std::filesystem::exists(dir + s.name + ".npy")) GTEST_SKIP() << "real data not present at " << dir;
+    if (!std::filesystem::exists(dir + s.name + ".npy"))
+      GTEST_SKIP() << "real data not present at " << dir;
     ASSERT_TRUE(io::loadCloud(dir + s.name + ".npy", cloud, error)) << error;
     auto road = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     for (auto p : cloud) {
@@ -53,8 +58,9 @@ TEST(RefinementOnKitti, RoadTiltAgreesWithRansac) {
     const Eigen::Vector3d n = Eigen::Vector3d(c.values[0], c.values[1], c.values[2]).normalized();
     const Eigen::Vector3d m = r.plane.normal();
     const double angle = rad2deg(std::acos(std::min(1.0, std::abs(n.dot(m)))));
-    std::cout << "[ refinement ] " << s.name << ": Hough " << rad2deg(r.plane.inclination()) << " deg, RANSAC "
-              << rad2deg(std::acos(std::abs(n.z()))) << " deg, normals " << angle << " deg apart\n";
+    std::cout << "[ refinement ] " << s.name << ": Hough " << rad2deg(r.plane.inclination())
+              << " deg, RANSAC " << rad2deg(std::acos(std::abs(n.z()))) << " deg, normals " << angle
+              << " deg apart\n";
     EXPECT_LT(angle, 0.3) << s.name;
   }
 }

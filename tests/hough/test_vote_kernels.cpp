@@ -48,7 +48,8 @@ std::vector<std::uint32_t> countsWith(VoteKernel k, const HoughSpaceParameters& 
 const VoteKernel kFastKernels[] = {VoteKernel::Portable, VoteKernel::Avx2, VoteKernel::Avx512,
                                    VoteKernel::Auto};
 
-/// \brief Equal, or the number of differing cells and the first one (vectors are too long to print).
+/// \brief Equal, or the number of differing cells and the first one (vectors are too long to
+/// print).
 ::testing::AssertionResult sameCounts(const std::vector<std::uint32_t>& got,
                                       const std::vector<std::uint32_t>& want) {
   if (got.size() != want.size()) {
@@ -66,7 +67,8 @@ const VoteKernel kFastKernels[] = {VoteKernel::Portable, VoteKernel::Avx2, VoteK
                                        << got[first] << " instead of " << want[first];
 }
 
-/// \brief Compares every supported fast kernel with the reference on one case; returns the reference.
+/// \brief Compares every supported fast kernel with the reference on one case; returns the
+/// reference.
 std::vector<std::uint32_t> expectAllKernelsMatch(const HoughSpaceParameters& p, const Soa& s,
                                                  const std::string& what) {
   const std::vector<std::uint32_t> want = countsWith(VoteKernel::Reference, p, s);
@@ -109,8 +111,8 @@ Soa renderSmall(const synthetic::HeightField& terrain, std::uint32_t seed) {
 
 TEST(VoteKernels, ReportsWhichKernelsThisCpuRuns) {
   for (VoteKernel k : kFastKernels) {
-    std::cout << "[ info ] " << toString(k) << (voteKernelSupported(k) ? " tested" : " NOT supported here, skipped")
-              << '\n';
+    std::cout << "[ info ] " << toString(k)
+              << (voteKernelSupported(k) ? " tested" : " NOT supported here, skipped") << '\n';
   }
   EXPECT_TRUE(voteKernelSupported(VoteKernel::Portable));
   EXPECT_TRUE(voteKernelSupported(bestVoteKernel()));
@@ -120,26 +122,29 @@ class VoteKernelEquality : public ::testing::TestWithParam<VoteKernel> {};
 
 TEST_P(VoteKernelEquality, MatchesTheLiteralReference) {
   const VoteKernel kernel = GetParam();
-  if (!voteKernelSupported(kernel)) GTEST_SKIP() << toString(kernel) << " not supported on this CPU";
+  if (!voteKernelSupported(kernel))
+    GTEST_SKIP() << toString(kernel) << " not supported on this CPU";
   const std::uint32_t seed = 11;
   const Soa cloud = toSoa(synthetic::randomCloud(3001, seed));
   for (double res : {45.0, 15.0, 9.0, 4.0}) {
     const HoughSpaceParameters p = atResolution(res);
-    EXPECT_TRUE(sameCounts(countsWith(kernel, p, cloud), countsWith(VoteKernel::Reference, p, cloud)))
+    EXPECT_TRUE(
+        sameCounts(countsWith(kernel, p, cloud), countsWith(VoteKernel::Reference, p, cloud)))
         << toString(kernel) << " at " << res << " deg, seed " << seed;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllKernels, VoteKernelEquality,
-                         ::testing::Values(VoteKernel::Portable, VoteKernel::Avx2, VoteKernel::Avx512,
-                                           VoteKernel::Auto),
+                         ::testing::Values(VoteKernel::Portable, VoteKernel::Avx2,
+                                           VoteKernel::Avx512, VoteKernel::Auto),
                          [](const auto& info) { return std::string(toString(info.param)); });
 
 TEST(VoteKernels, RandomCloudsAtEveryResolution) {
   for (std::uint32_t seed : {21u, 22u, 23u}) {
     const Soa cloud = toSoa(synthetic::randomCloud(1000 + 7, seed, 2.5f));
     for (double res : {45.0, 15.0, 9.0, 4.0}) {
-      const auto want = expectAllKernelsMatch(atResolution(res), cloud, describe("random", seed, res, cloud.size()));
+      const auto want = expectAllKernelsMatch(atResolution(res), cloud,
+                                              describe("random", seed, res, cloud.size()));
       EXPECT_GT(sum(want), 0u) << "the case must cast votes to test anything, seed " << seed;
     }
   }
@@ -161,7 +166,8 @@ TEST(VoteKernels, SyntheticFloorRampAndClutterFrames) {
   for (const Scene& scene : scenes) {
     const Soa frame = renderSmall(scene.terrain, seed);
     for (double res : {45.0, 9.0}) {
-      const auto want = expectAllKernelsMatch(atResolution(res), frame, describe(scene.name, seed, res, frame.size()));
+      const auto want = expectAllKernelsMatch(atResolution(res), frame,
+                                              describe(scene.name, seed, res, frame.size()));
       EXPECT_GT(sum(want), frame.size() / 2) << scene.name << ", seed " << seed;
     }
   }
@@ -175,10 +181,18 @@ Soa spoil(const Soa& clean, const std::vector<float>& bad, std::uint32_t seed) {
     dirty.push(clean.x[i], clean.y[i], clean.z[i]);
     const float b = bad[rng() % bad.size()];
     switch (rng() % 4) {
-      case 0: dirty.push(b, clean.y[i], clean.z[i]); break;
-      case 1: dirty.push(clean.x[i], b, clean.z[i]); break;
-      case 2: dirty.push(clean.x[i], clean.y[i], b); break;
-      default: dirty.push(b, b, b); break;
+      case 0:
+        dirty.push(b, clean.y[i], clean.z[i]);
+        break;
+      case 1:
+        dirty.push(clean.x[i], b, clean.z[i]);
+        break;
+      case 2:
+        dirty.push(clean.x[i], clean.y[i], b);
+        break;
+      default:
+        dirty.push(b, b, b);
+        break;
     }
   }
   return dirty;
@@ -255,10 +269,12 @@ TEST(VoteKernels, ExactBinEdges) {
 TEST(VoteKernels, PointCountsAroundBlockSizes) {
   const std::uint32_t seed = 41;
   const Soa pool = toSoa(synthetic::randomCloud(1100, seed, 2.f));
-  for (std::size_t n : {0u, 1u, 7u, 8u, 9u, 15u, 16u, 17u, 63u, 64u, 65u, 127u, 128u, 129u, 1000u + 7u}) {
+  for (std::size_t n :
+       {0u, 1u, 7u, 8u, 9u, 15u, 16u, 17u, 63u, 64u, 65u, 127u, 128u, 129u, 1000u + 7u}) {
     Soa cloud;
     for (std::size_t i = 0; i < n; ++i) cloud.push(pool.x[i], pool.y[i], pool.z[i]);
-    const auto want = expectAllKernelsMatch(atResolution(15.0), cloud, describe("prefix", seed, 15.0, n));
+    const auto want =
+        expectAllKernelsMatch(atResolution(15.0), cloud, describe("prefix", seed, 15.0, n));
     if (n == 0) {
       EXPECT_EQ(sum(want), 0u);
     }
@@ -311,7 +327,8 @@ TEST(VoteKernels, AnyNumberOfAnglePairs) {
     p.rho_y_min = deg2rad(-2.0 * (pairs / 2));
     p.rho_y_max = deg2rad(2.0 * (pairs - 1 - pairs / 2));
     ASSERT_EQ(PlaneHoughSpace(p).numAnglePairs(), static_cast<std::size_t>(pairs));
-    expectAllKernelsMatch(p, cloud, describe(("pairs " + std::to_string(pairs)).c_str(), seed, 2.0, cloud.size()));
+    expectAllKernelsMatch(
+        p, cloud, describe(("pairs " + std::to_string(pairs)).c_str(), seed, 2.0, cloud.size()));
   }
 }
 
@@ -325,7 +342,8 @@ TEST(VoteKernels, VotesAddUpOverCalls) {
     if (!voteKernelSupported(k)) continue;
     PlaneHoughSpace space(p);
     space.vote(cloud.x.data(), cloud.y.data(), cloud.z.data(), 300, k);
-    space.vote(cloud.x.data() + 300, cloud.y.data() + 300, cloud.z.data() + 300, cloud.size() - 300, k);
+    space.vote(cloud.x.data() + 300, cloud.y.data() + 300, cloud.z.data() + 300, cloud.size() - 300,
+               k);
     EXPECT_TRUE(sameCounts(space.counts(), whole)) << toString(k) << ", seed " << seed;
   }
 }
@@ -381,7 +399,8 @@ TEST(VoteKernels, NeverTouchMemoryPastTheAccumulator) {
         ASSERT_NE(counts.data(), nullptr) << "mmap failed";
         detail::vote(k, space.geometry(), pts, counts.data());
         EXPECT_TRUE(sameCounts(counts.copy(), want))
-            << toString(k) << ", " << pairs << " pairs, " << space.numDistanceBins() << " bins, seed " << seed;
+            << toString(k) << ", " << pairs << " pairs, " << space.numDistanceBins()
+            << " bins, seed " << seed;
       }
     }
   }

@@ -30,7 +30,8 @@ inline SensorMount mount(double height, double pitch_deg, double roll_deg = 0.0)
 }
 
 inline Snapshot render(const std::string& scene, const std::map<std::string, std::string>& params,
-                       const SensorModel& sensor, const SensorMount& m, std::uint64_t seed, RobotPose pose = {}) {
+                       const SensorModel& sensor, const SensorMount& m, std::uint64_t seed,
+                       RobotPose pose = {}) {
   return Simulator(sensor).render(makeScene(scene, params, seed), m, pose, seed);
 }
 

@@ -1,4 +1,5 @@
-// Per-point truth: label layout, drivable bit, mixed and corrupted pixels, determinism, stepfield truth.
+// Per-point truth: label layout, drivable bit, mixed and corrupted pixels, determinism, stepfield
+// truth.
 #include "sim_test_util.h"
 
 #include <gtest/gtest.h>
@@ -32,7 +33,9 @@ TEST(SimLabel, SameSeedSameCloudOtherSeedOtherNoise) {
     const auto &p = a.robot_cloud[k], &q = b.robot_cloud[k], &r = c.robot_cloud[k];
     ASSERT_EQ(p.label, q.label) << "pixel " << k;
     if (std::isfinite(p.x)) {
-      ASSERT_EQ(p.x, q.x); ASSERT_EQ(p.y, q.y); ASSERT_EQ(p.z, q.z);
+      ASSERT_EQ(p.x, q.x);
+      ASSERT_EQ(p.y, q.y);
+      ASSERT_EQ(p.z, q.z);
     } else {
       ASSERT_FALSE(std::isfinite(q.x));
     }
@@ -65,10 +68,12 @@ TEST(SimLabel, FloorIsDrivableGroundWallIsNot) {
 
 TEST(SimLabel, StepTopsDrivableOnlyUpToMaxStep) {
   for (auto [height, drivable] : {std::pair{"0.1", true}, std::pair{"0.3", false}}) {
-    const auto s = render("plateau", {{"height", height}, {"distance", "1.0"}}, cleanSensor("sr3000"), mount(0.45, 15), 1);
+    const auto s = render("plateau", {{"height", height}, {"distance", "1.0"}},
+                          cleanSensor("sr3000"), mount(0.45, 15), 1);
     std::size_t top = 0;
     for (const auto& p : s.robot_cloud)
-      if (std::isfinite(p.x) && labelKind(p.label) == SurfaceKind::Platform && std::abs(p.z - std::stod(height)) < 1e-3) {
+      if (std::isfinite(p.x) && labelKind(p.label) == SurfaceKind::Platform &&
+          std::abs(p.z - std::stod(height)) < 1e-3) {
         ++top;
         ASSERT_EQ(labelDrivable(p.label), drivable) << "plateau " << height;
       }
@@ -78,7 +83,8 @@ TEST(SimLabel, StepTopsDrivableOnlyUpToMaxStep) {
 
 TEST(SimLabel, RampDrivableUpTo35Degrees) {
   for (auto [angle, drivable] : {std::pair{"20", true}, std::pair{"40", false}}) {
-    const auto s = render("ramp", {{"angle", angle}, {"distance", "1.0"}, {"roughness", "0"}}, cleanSensor("sr3000"), mount(0.45, 15), 1);
+    const auto s = render("ramp", {{"angle", angle}, {"distance", "1.0"}, {"roughness", "0"}},
+                          cleanSensor("sr3000"), mount(0.45, 15), 1);
     std::size_t n = 0;
     for (const auto& p : s.robot_cloud)
       if (std::isfinite(p.x) && labelKind(p.label) == SurfaceKind::Ramp) {
@@ -92,7 +98,8 @@ TEST(SimLabel, RampDrivableUpTo35Degrees) {
 }
 
 TEST(SimLabel, MixedPixelsOnlyAtDepthEdges) {
-  const auto flat = render("lab_floor", {{"background", "0"}}, makeSensor("sr3000"), mount(0.45, 15), 3);
+  const auto flat =
+      render("lab_floor", {{"background", "0"}}, makeSensor("sr3000"), mount(0.45, 15), 3);
   for (const auto& p : flat.robot_cloud) ASSERT_FALSE(labelMixed(p.label));
   const auto edges = render("boxes", {}, makeSensor("sr3000"), mount(0.45, 15), 3);
   std::size_t mixed = 0;
@@ -133,7 +140,8 @@ TEST(SimLabel, StepfieldPostTopsMatchTheGroundTruthHeights) {
       const auto c = f.cellCentre(i, j);
       const auto ij = f.cellAt(c.x(), c.y());
       ASSERT_TRUE(ij.has_value());
-      EXPECT_EQ(ij->first, i); EXPECT_EQ(ij->second, j);
+      EXPECT_EQ(ij->first, i);
+      EXPECT_EQ(ij->second, j);
     }
   const SensorMount m = mount(0.6, 35);
   const Snapshot s = Simulator(cleanSensor("sr3000")).render(scene, m, RobotPose{}, 21);
@@ -148,11 +156,13 @@ TEST(SimLabel, StepfieldPostTopsMatchTheGroundTruthHeights) {
     const auto ij = f.cellAt(p.x, p.y);
     if (!ij) {  // the outer side faces lie on the grid's border
       ++outer;
-      EXPECT_TRUE(std::abs(lx) < 1e-3f || std::abs(ly) < 1e-3f || std::abs(lx - f.nx * f.cell) < 1e-3f ||
-                  std::abs(ly - f.ny * f.cell) < 1e-3f) << lx << " " << ly;
+      EXPECT_TRUE(std::abs(lx) < 1e-3f || std::abs(ly) < 1e-3f ||
+                  std::abs(lx - f.nx * f.cell) < 1e-3f || std::abs(ly - f.ny * f.cell) < 1e-3f)
+          << lx << " " << ly;
       continue;
     }
-    const float fx = lx / f.cell - std::floor(lx / f.cell), fy = ly / f.cell - std::floor(ly / f.cell);
+    const float fx = lx / f.cell - std::floor(lx / f.cell),
+                fy = ly / f.cell - std::floor(ly / f.cell);
     const bool interior = fx > 0.03f && fx < 0.97f && fy > 0.03f && fy < 0.97f;
     const float h = f.height(ij->first, ij->second);
     if (interior && std::abs(wz - h) < 1e-3f) {
@@ -160,9 +170,11 @@ TEST(SimLabel, StepfieldPostTopsMatchTheGroundTruthHeights) {
       const bool drivable = h <= 0.2f && f.maxNeighbourStep(ij->first, ij->second) <= 0.2f;
       EXPECT_EQ(labelDrivable(p.label), drivable);
     } else if (interior) {
-      ADD_FAILURE() << "a point inside cell " << ij->first << "," << ij->second << " at z " << wz << " is not on its top " << h;
+      ADD_FAILURE() << "a point inside cell " << ij->first << "," << ij->second << " at z " << wz
+                    << " is not on its top " << h;
     } else {
-      EXPECT_LT(wz, f.maxHeight() + 1e-3f);  // a side face (of this post or its neighbour at the shared edge)
+      EXPECT_LT(wz, f.maxHeight() +
+                        1e-3f);  // a side face (of this post or its neighbour at the shared edge)
     }
   }
   EXPECT_GT(tops, 3000u);

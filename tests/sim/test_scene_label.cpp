@@ -20,18 +20,26 @@ VisibleFace horizontal(double height_above_ground, std::size_t n) {
 VisibleFace inclined(double deg, std::size_t n) {
   VisibleFace f;
   const double a = deg * M_PI / 180;
-  f.nx = -std::sin(a); f.nz = std::cos(a); f.d = -kH * std::cos(a);
+  f.nx = -std::sin(a);
+  f.nz = std::cos(a);
+  f.d = -kH * std::cos(a);
   f.count = n;
   return f;
 }
 
 VisibleFace obstacle(std::size_t n) {
   VisibleFace f;
-  f.nx = -1; f.nz = 0; f.d = -2; f.count = n; f.obstacle = true;
+  f.nx = -1;
+  f.nz = 0;
+  f.d = -2;
+  f.count = n;
+  f.obstacle = true;
   return f;
 }
 
-SceneLabel label(std::vector<VisibleFace> faces) { return computeSceneLabel(std::move(faces), kH, {}, {}); }
+SceneLabel label(std::vector<VisibleFace> faces) {
+  return computeSceneLabel(std::move(faces), kH, {}, {});
+}
 
 TEST(SceneLabel, FloorPlateauCanyonByHeight) {
   auto l = label({horizontal(0.0, 1000)});

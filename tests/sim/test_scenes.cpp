@@ -66,8 +66,8 @@ TEST(SimScenes, CanonicalViewsGetTheirClassFromGeometry) {
     const Snapshot s = render(c.scene, c.params, makeSensor("sr3000"), mount(0.45, 15), 7);
     ASSERT_TRUE(s.label.valid) << c.scene;
     EXPECT_EQ(s.label.terrain_class, c.expected)
-        << c.scene << " got " << toString(s.label.terrain_class) << " dominant " << s.label.dominant_share
-        << " obstacle " << s.label.obstacle_share << " seed 7";
+        << c.scene << " got " << toString(s.label.terrain_class) << " dominant "
+        << s.label.dominant_share << " obstacle " << s.label.obstacle_share << " seed 7";
     EXPECT_EQ(s.label.passable, c.passable) << c.scene;
   }
 }
@@ -76,9 +76,12 @@ TEST(SimScenes, PoseSamplingIsDeterministicAndInRange) {
   const Scene s = makeScene("grass", {}, 1);
   for (std::uint64_t i = 0; i < 50; ++i) {
     const RobotPose a = samplePose(s.pose_range, 9, i), b = samplePose(s.pose_range, 9, i);
-    EXPECT_EQ(a.x, b.x); EXPECT_EQ(a.yaw, b.yaw);
-    EXPECT_GE(a.x, s.pose_range.x_min); EXPECT_LE(a.x, s.pose_range.x_max);
-    EXPECT_GE(a.yaw, s.pose_range.yaw_min); EXPECT_LE(a.yaw, s.pose_range.yaw_max);
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.yaw, b.yaw);
+    EXPECT_GE(a.x, s.pose_range.x_min);
+    EXPECT_LE(a.x, s.pose_range.x_max);
+    EXPECT_GE(a.yaw, s.pose_range.yaw_min);
+    EXPECT_LE(a.yaw, s.pose_range.yaw_max);
   }
 }
 

@@ -15,8 +15,10 @@ using test::mount;
 using test::render;
 
 TEST(SimSensor, OrganisedSizeOfEachSensor) {
-  const std::map<std::string, std::pair<int, int>> sizes = {
-      {"sr3000", {176, 144}}, {"stereo_stoc", {640, 480}}, {"lidar64", {1800, 64}}, {"usarsim_tof", {44, 36}}};
+  const std::map<std::string, std::pair<int, int>> sizes = {{"sr3000", {176, 144}},
+                                                            {"stereo_stoc", {640, 480}},
+                                                            {"lidar64", {1800, 64}},
+                                                            {"usarsim_tof", {44, 36}}};
   for (const auto& [name, wh] : sizes) {
     const Snapshot s = render("lab_floor", {}, makeSensor(name), mount(0.45, 15), 1);
     EXPECT_EQ(s.robot_cloud.width, static_cast<std::uint32_t>(wh.first)) << name;
@@ -29,7 +31,8 @@ TEST(SimSensor, OrganisedSizeOfEachSensor) {
 TEST(SimSensor, FloorIsZeroInRobotFrameWhateverTheMount) {
   for (double h : {0.3, 0.45, 0.8}) {
     for (double pitch : {0.0, 15.0, 30.0}) {
-      const Snapshot s = render("lab_floor", {{"background", "0"}}, cleanSensor("sr3000"), mount(h, pitch), 3);
+      const Snapshot s =
+          render("lab_floor", {{"background", "0"}}, cleanSensor("sr3000"), mount(h, pitch), 3);
       std::size_t n = 0;
       for (const auto& p : s.robot_cloud) {
         if (!std::isfinite(p.z)) continue;
@@ -43,12 +46,15 @@ TEST(SimSensor, FloorIsZeroInRobotFrameWhateverTheMount) {
 
 TEST(SimSensor, NoisyFloorStaysWithinNoise) {
   // SR-3000 sigma = 4 mm + 6 mm/m: the mean is unbiased, the spread a few centimetres.
-  const Snapshot s = render("lab_floor", {{"background", "0"}}, makeSensor("sr3000"), mount(0.45, 15), 11);
+  const Snapshot s =
+      render("lab_floor", {{"background", "0"}}, makeSensor("sr3000"), mount(0.45, 15), 11);
   double sum = 0, sq = 0;
   std::size_t n = 0;
   for (const auto& p : s.robot_cloud) {
     if (!std::isfinite(p.z) || labelMixed(p.label)) continue;
-    sum += p.z; sq += p.z * p.z; ++n;
+    sum += p.z;
+    sq += p.z * p.z;
+    ++n;
   }
   ASSERT_GT(n, 5000u);
   const double mean = sum / n, sd = std::sqrt(sq / n - mean * mean);
@@ -65,8 +71,14 @@ TEST(SimSensor, RangesWithinLimitsAndNaNBeyond) {
   for (std::uint32_t v = 0; v < s.sensor_cloud.height; ++v)
     for (std::uint32_t u = 0; u < s.sensor_cloud.width; ++u) {
       const auto& p = s.sensor_cloud.at(u, v);
-      if (v < s.sensor_cloud.height / 2) { ++upper; nan_upper += std::isfinite(p.x) ? 0 : 1; }
-      if (!std::isfinite(p.x)) { EXPECT_EQ(p.label, 0u); continue; }
+      if (v < s.sensor_cloud.height / 2) {
+        ++upper;
+        nan_upper += std::isfinite(p.x) ? 0 : 1;
+      }
+      if (!std::isfinite(p.x)) {
+        EXPECT_EQ(p.label, 0u);
+        continue;
+      }
       const double r = std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
       EXPECT_GE(r, sensor.min_range - 1e-4);
       EXPECT_LE(r, sensor.max_range + 1e-4);
@@ -76,7 +88,8 @@ TEST(SimSensor, RangesWithinLimitsAndNaNBeyond) {
 
 TEST(SimSensor, WallAtKnownDistance) {
   for (double d : {1.0, 2.5}) {
-    const Snapshot s = render("wall", {{"distance", std::to_string(d)}}, cleanSensor("sr3000"), mount(0.45, 0), 2);
+    const Snapshot s =
+        render("wall", {{"distance", std::to_string(d)}}, cleanSensor("sr3000"), mount(0.45, 0), 2);
     const auto& centre = s.robot_cloud.at(88, 72);
     EXPECT_NEAR(centre.x, d, 1e-3);
     EXPECT_EQ(labelKind(centre.label), SurfaceKind::Wall);
@@ -92,12 +105,18 @@ TEST(SimSensor, WallAtKnownDistance) {
 
 TEST(SimSensor, StereoMeasuresDepthWithQuadraticNoise) {
   SensorModel s = makeSensor("stereo_stoc");
-  s.needs_texture = false; s.dropout = 0;
+  s.needs_texture = false;
+  s.dropout = 0;
   auto spread = [&](double d) {
     const Snapshot snap = render("wall", {{"distance", std::to_string(d)}}, s, mount(0.45, 0), 9);
-    double sum = 0, sq = 0; std::size_t n = 0;
+    double sum = 0, sq = 0;
+    std::size_t n = 0;
     for (const auto& p : snap.robot_cloud)
-      if (std::isfinite(p.x) && labelKind(p.label) == SurfaceKind::Wall) { sum += p.x; sq += p.x * p.x; ++n; }
+      if (std::isfinite(p.x) && labelKind(p.label) == SurfaceKind::Wall) {
+        sum += p.x;
+        sq += p.x * p.x;
+        ++n;
+      }
     const double m = sum / n;
     EXPECT_NEAR(m, d, 0.01) << "depth mean at " << d;
     return std::sqrt(sq / n - m * m);
@@ -111,10 +130,12 @@ TEST(SimSensor, StereoMeasuresDepthWithQuadraticNoise) {
 TEST(SimSensor, StereoReturnsNothingOnTexturelessFloor) {
   SensorModel s = makeSensor("stereo_stoc");
   s.dropout = 0;
-  const Snapshot snap = render("lab_floor", {{"texture", "0"}, {"background", "0"}}, s, mount(0.45, 15), 4);
+  const Snapshot snap =
+      render("lab_floor", {{"texture", "0"}, {"background", "0"}}, s, mount(0.45, 15), 4);
   for (const auto& p : snap.robot_cloud) ASSERT_FALSE(std::isfinite(p.x));
   auto count = [&](const char* texture) {
-    const Snapshot t = render("lab_floor", {{"texture", texture}, {"background", "0"}}, s, mount(0.45, 15), 4);
+    const Snapshot t =
+        render("lab_floor", {{"texture", texture}, {"background", "0"}}, s, mount(0.45, 15), 4);
     std::size_t n = 0;
     for (const auto& p : t.robot_cloud) n += std::isfinite(p.x) ? 1 : 0;
     return static_cast<double>(n);
@@ -125,7 +146,8 @@ TEST(SimSensor, StereoReturnsNothingOnTexturelessFloor) {
 TEST(SimSensor, SensorAndRobotFramesDifferByTheMount) {
   const SensorMount m = mount(0.45, 20, 5);
   const Snapshot s = render("lab_floor", {}, cleanSensor("sr3000"), m, 8);
-  // Independent of SensorMount's own code: REP-103 pitch about y, then roll about x, sensor 0.45 m up.
+  // Independent of SensorMount's own code: REP-103 pitch about y, then roll about x, sensor 0.45 m
+  // up.
   const Eigen::Matrix3f R = rotY(static_cast<float>(m.pitch)) * rotX(static_cast<float>(m.roll));
   const Eigen::Vector3f t(0.f, 0.f, 0.45f);
   for (std::size_t k = 0; k < s.robot_cloud.size(); k += 97) {
@@ -133,13 +155,16 @@ TEST(SimSensor, SensorAndRobotFramesDifferByTheMount) {
     const auto& b = s.robot_cloud[k];
     if (!std::isfinite(a.x)) continue;
     const Eigen::Vector3f r = R * Eigen::Vector3f(a.x, a.y, a.z) + t;
-    EXPECT_NEAR(r.x(), b.x, 1e-5); EXPECT_NEAR(r.y(), b.y, 1e-5); EXPECT_NEAR(r.z(), b.z, 1e-5);
+    EXPECT_NEAR(r.x(), b.x, 1e-5);
+    EXPECT_NEAR(r.y(), b.y, 1e-5);
+    EXPECT_NEAR(r.z(), b.z, 1e-5);
     EXPECT_EQ(a.label, b.label);
   }
 }
 
 TEST(SimSensor, LidarSeesGroundAllAround) {
-  const Snapshot s = render("lab_floor", {{"background", "0"}}, cleanSensor("lidar64"), mount(1.73, 0), 1);
+  const Snapshot s =
+      render("lab_floor", {{"background", "0"}}, cleanSensor("lidar64"), mount(1.73, 0), 1);
   std::size_t behind = 0, ahead = 0;
   for (const auto& p : s.robot_cloud) {
     if (!std::isfinite(p.x)) continue;
@@ -164,8 +189,9 @@ TEST(SimSensor, ImpossibleSensorsAreRejected) {
   SensorMount m;
   m.height = -0.1;  // valid for the library, but the simulated sensor would be under the floor
   EXPECT_NO_THROW(m.validate());
-  EXPECT_THROW(Simulator(makeSensor("sr3000")).render(makeScene("lab_floor", {}, 1), m, RobotPose{}, 1),
-               std::invalid_argument);
+  EXPECT_THROW(
+      Simulator(makeSensor("sr3000")).render(makeScene("lab_floor", {}, 1), m, RobotPose{}, 1),
+      std::invalid_argument);
 }
 
 }  // namespace

@@ -48,13 +48,16 @@ int main(int argc, char** argv) {
   int recovered = 0, found = 0;
   std::size_t off_field = 0, off_field_floor = 0;
   double t_total = 0;
-  std::printf("| set | blocks | correct | 50 as 100 | other | theta err [deg] | offset err [mm] |\n|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| set | blocks | correct | 50 as 100 | other | theta err [deg] | offset err [mm] "
+      "|\n|---|---|---|---|---|---|---|\n");
   for (int f = 0; f < frames; ++f) {
     char angle[32], offset[32];
     std::snprintf(angle, sizeof angle, "%.3f", u01(rng) * 90.0);
     std::snprintf(offset, sizeof offset, "%.4f", u01(rng) * 0.09);
-    const sim::Scene scene = sim::makeScene("stepfield", {{"grid_angle", angle}, {"offset", offset}, {"distance", "0.3"}},
-                                            seed * 1000 + f);
+    const sim::Scene scene = sim::makeScene(
+        "stepfield", {{"grid_angle", angle}, {"offset", offset}, {"distance", "0.3"}},
+        seed * 1000 + f);
     const sim::RobotPose pose = sim::samplePose(scene.pose_range, seed, f);
     const sim::Snapshot snap = simulator.render(scene, mount, pose, seed * 7919 + f);
     const sim::Stepfield truth = sim::stepfieldInRobotFrame(scene.stepfields.at(0), pose);
@@ -65,13 +68,18 @@ int main(int argc, char** argv) {
     RangeImagePreprocessor<pcl::PointXYZ> pre;
     pre.setInputCloud(raw);
     const double roll_error = att_err * gauss(att_rng);
-    pre.setSensorMount(mount.tilted(att_err * gauss(att_rng), roll_error));  // robot frame, floor at z = 0
+    pre.setSensorMount(
+        mount.tilted(att_err * gauss(att_rng), roll_error));  // robot frame, floor at z = 0
     auto level = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     pre.filter(*level);
     for (auto& p : *level) p.z -= truth.base_z;  // heights above the field's base
     GridRadonSegmenter<pcl::PointXYZ> seg;
     seg.setInputCloud(level);
-    if (const char* st = std::getenv("EVAL_EDGE_STAT")) seg.setEdgeStatistic(st[0] == 'n' ? CellStatistic::Min : st[0] == 'm' ? CellStatistic::MidRange : st[0] == 'e' ? CellStatistic::Mean : CellStatistic::Max);
+    if (const char* st = std::getenv("EVAL_EDGE_STAT"))
+      seg.setEdgeStatistic(st[0] == 'n'   ? CellStatistic::Min
+                           : st[0] == 'm' ? CellStatistic::MidRange
+                           : st[0] == 'e' ? CellStatistic::Mean
+                                          : CellStatistic::Max);
     std::vector<pcl::PointIndices> regions;
     if (std::getenv("EVAL_VERBOSE")) pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
     const bool ok = seg.segment(regions);
@@ -79,14 +87,17 @@ int main(int argc, char** argv) {
     std::vector<Block> blocks;
     BlockTerrainModel model;
     for (std::size_t g = 0; ok && g < seg.getGrids().size(); ++g)
-      model.compute(seg.getHeightfield(), seg.getGrids()[g].pose, &seg.getCellLabels(), int(g), blocks);
-    t_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      model.compute(seg.getHeightfield(), seg.getGrids()[g].pose, &seg.getCellLabels(), int(g),
+                    blocks);
+    t_total +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
     // The sim's grid: local x = R(-yaw)(p - origin) has lines at whole cells.
     GridPose tg;
     tg.theta = truth.yaw;
     tg.cell = truth.cell;
-    const Eigen::Vector2d o = GridPose{truth.yaw, 0, 0, truth.cell}.toGrid(truth.origin.cast<double>());
+    const Eigen::Vector2d o =
+        GridPose{truth.yaw, 0, 0, truth.cell}.toGrid(truth.origin.cast<double>());
     tg.offset_x = o.x();
     tg.offset_y = o.y();
     if (!ok && std::getenv("EVAL_VERBOSE")) {
@@ -96,8 +107,8 @@ int main(int argc, char** argv) {
           ++n;
           on += truth.cellAt(p.x, p.y).has_value();
         }
-      std::printf("  frame %d: %d valid points, %d on the field, pose %.2f %.2f yaw %.1f deg\n", f + 1, n, on, pose.x,
-                  pose.y, pose.yaw / kDeg);
+      std::printf("  frame %d: %d valid points, %d on the field, pose %.2f %.2f yaw %.1f deg\n",
+                  f + 1, n, on, pose.x, pose.y, pose.yaw / kDeg);
     }
     double theta_err = NAN, off_err = NAN;
     if (ok) {
@@ -105,7 +116,10 @@ int main(int argc, char** argv) {
       Eigen::Vector2d c = Eigen::Vector2d::Zero();
       int n = 0;
       for (const auto& p : *level)
-        if (std::isfinite(p.x)) { c += Eigen::Vector2d(p.x, p.y); ++n; }
+        if (std::isfinite(p.x)) {
+          c += Eigen::Vector2d(p.x, p.y);
+          ++n;
+        }
       c /= std::max(n, 1);
       const GridPoseError e = compareGrids(seg.getGrids()[0].pose, tg, c);
       if (std::getenv("EVAL_BIAS")) {
@@ -116,14 +130,21 @@ int main(int argc, char** argv) {
         for (int q = 0; q < 4; ++q) {
           const GridPose t = GridPose{tg.theta + q * 0.5 * M_PI, tg.offset_x, tg.offset_y, tg.cell};
           GridPose tq = t;  // re-express truth at angle theta + q*90 with the same lines
-          for (int k = 0; k < q; ++k) { const double ox = tq.offset_x; tq.offset_x = tq.offset_y; tq.offset_y = -ox; }
+          for (int k = 0; k < q; ++k) {
+            const double ox = tq.offset_x;
+            tq.offset_x = tq.offset_y;
+            tq.offset_y = -ox;
+          }
           tq.theta = tg.theta + q * 0.5 * M_PI;
           const GridPose a = fg.shiftedOrigin(c), b = tq.shiftedOrigin(c);
           const double dth = std::remainder(a.theta - b.theta, 2 * M_PI);
           if (std::abs(dth) > 0.1) continue;
           auto sw = [&](double d) { return std::remainder(d, a.cell); };
           const double du = sw(a.offset_x - b.offset_x), dv = sw(a.offset_y - b.offset_y);
-          if (std::abs(dth) < best) { best = std::abs(dth); shift = a.fromGrid({du, dv}); }
+          if (std::abs(dth) < best) {
+            best = std::abs(dth);
+            shift = a.fromGrid({du, dv});
+          }
         }
         std::printf("  shift %.1f %.1f mm\n", shift.x() * 1000, shift.y() * 1000);
       }
@@ -136,7 +157,8 @@ int main(int argc, char** argv) {
     std::vector<double> est, tru;
     std::vector<Block> on_field;
     for (const Block& b : blocks) {
-      const auto cell = truth.cellAt(static_cast<float>(b.centre.x()), static_cast<float>(b.centre.y()));
+      const auto cell =
+          truth.cellAt(static_cast<float>(b.centre.x()), static_cast<float>(b.centre.y()));
       if (!cell) {
         ++off_field;
         off_field_floor += std::abs(b.height) < 0.025;
@@ -149,10 +171,10 @@ int main(int argc, char** argv) {
     blocks = on_field;
     if (std::getenv("EVAL_VERBOSE"))
       for (std::size_t k = 0; k < est.size(); ++k)
-        if (levels.classify(est[k]) != levels.classify(tru[k]))
-        {
-          std::printf("  miss: block at %.3f %.3f est %.3f truth %.3f spread %.3f support %zu\n", blocks[k].centre.x(),
-                      blocks[k].centre.y(), est[k], tru[k], blocks[k].spread, blocks[k].support);
+        if (levels.classify(est[k]) != levels.classify(tru[k])) {
+          std::printf("  miss: block at %.3f %.3f est %.3f truth %.3f spread %.3f support %zu\n",
+                      blocks[k].centre.x(), blocks[k].centre.y(), est[k], tru[k], blocks[k].spread,
+                      blocks[k].support);
           const GridPose& gp = seg.getGrids()[blocks[k].grid].pose;
           std::vector<float> zs;
           for (const auto& p : *level)
@@ -162,22 +184,32 @@ int main(int argc, char** argv) {
             }
           std::sort(zs.begin(), zs.end());
           if (!zs.empty())
-            std::printf("    %zu pts z q10 %.3f q50 %.3f q90 %.3f\n", zs.size(), zs[zs.size() / 10], zs[zs.size() / 2], zs[zs.size() * 9 / 10]);
+            std::printf("    %zu pts z q10 %.3f q50 %.3f q90 %.3f\n", zs.size(), zs[zs.size() / 10],
+                        zs[zs.size() / 2], zs[zs.size() * 9 / 10]);
           const auto c = truth.cellAt(float(blocks[k].centre.x()), float(blocks[k].centre.y()));
-          if (c) std::printf("    true neighbours: %.2f %.2f %.2f %.2f\n", truth.height(c->first - 1, c->second), truth.height(c->first + 1, c->second), truth.height(c->first, c->second - 1), truth.height(c->first, c->second + 1));
+          if (c)
+            std::printf(
+                "    true neighbours: %.2f %.2f %.2f %.2f\n", truth.height(c->first - 1, c->second),
+                truth.height(c->first + 1, c->second), truth.height(c->first, c->second - 1),
+                truth.height(c->first, c->second + 1));
         }
     const LevelScore s = scoreLevels(levels, est, tru);
     total += s;
     auto pct = [](std::size_t a, std::size_t b) { return b ? 100.0 * a / b : 0.0; };
-    std::printf("| %d | %zu | %.1f%% | %.1f%% | %.1f%% | %.2f | %.1f |\n", f + 1, s.blocks, pct(s.correct, s.blocks),
-                pct(s.lowest_as_next, s.blocks), pct(s.other, s.blocks), theta_err, off_err);
+    std::printf("| %d | %zu | %.1f%% | %.1f%% | %.1f%% | %.2f | %.1f |\n", f + 1, s.blocks,
+                pct(s.correct, s.blocks), pct(s.lowest_as_next, s.blocks), pct(s.other, s.blocks),
+                theta_err, off_err);
   }
   auto pct = [](std::size_t a, std::size_t b) { return b ? 100.0 * a / b : 0.0; };
-  std::printf("| sum | %zu | %.1f%% | %.1f%% | %.1f%% | | |\n", total.blocks, pct(total.correct, total.blocks),
-              pct(total.lowest_as_next, total.blocks), pct(total.other, total.blocks));
-  std::printf("grid found in %d / %d frames; recovered (theta <= 1 deg, offsets <= 6 mm at the data centroid) in %d / %d = %.1f%%\n",
-              found, frames, recovered, frames, 100.0 * recovered / frames);
-  std::printf("blocks off the field (floor, not in Table I): %zu, of which at floor height: %zu\n", off_field, off_field_floor);
+  std::printf("| sum | %zu | %.1f%% | %.1f%% | %.1f%% | | |\n", total.blocks,
+              pct(total.correct, total.blocks), pct(total.lowest_as_next, total.blocks),
+              pct(total.other, total.blocks));
+  std::printf(
+      "grid found in %d / %d frames; recovered (theta <= 1 deg, offsets <= 6 mm at the data "
+      "centroid) in %d / %d = %.1f%%\n",
+      found, frames, recovered, frames, 100.0 * recovered / frames);
+  std::printf("blocks off the field (floor, not in Table I): %zu, of which at floor height: %zu\n",
+              off_field, off_field_floor);
   std::printf("pipeline time per frame (preprocess..blocks) %.2f ms\n", t_total / frames);
   return 0;
 }

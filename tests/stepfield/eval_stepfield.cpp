@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
   LevelScore total;
   int recovered = 0, found = 0;
   double t_pre = 0, t_seg = 0, t_blk = 0;
-  std::printf("| set | blocks | correct | 50 as 100 | other | theta err [deg] | offset err [mm] |\n");
+  std::printf(
+      "| set | blocks | correct | 50 as 100 | other | theta err [deg] | offset err [mm] |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (int f = 0; f < frames; ++f) {
     Scene scene;
@@ -82,7 +83,8 @@ int main(int argc, char** argv) {
     std::vector<Block> blocks;
     BlockTerrainModel model;
     for (std::size_t g = 0; ok && g < seg.getGrids().size(); ++g)
-      model.compute(seg.getHeightfield(), seg.getGrids()[g].pose, &seg.getCellLabels(), int(g), blocks);
+      model.compute(seg.getHeightfield(), seg.getGrids()[g].pose, &seg.getCellLabels(), int(g),
+                    blocks);
     const auto t3 = std::chrono::steady_clock::now();
     t_pre += std::chrono::duration<double, std::milli>(t1 - t0).count();
     t_seg += std::chrono::duration<double, std::milli>(t2 - t1).count();
@@ -95,7 +97,10 @@ int main(int argc, char** argv) {
       Eigen::Vector2d c = Eigen::Vector2d::Zero();
       int n = 0;
       for (const auto& p : *level)
-        if (std::isfinite(p.x)) { c += Eigen::Vector2d(p.x, p.y); ++n; }
+        if (std::isfinite(p.x)) {
+          c += Eigen::Vector2d(p.x, p.y);
+          ++n;
+        }
       c /= std::max(n, 1);
       const GridPoseError e = compareGrids(seg.getGrids()[0].pose, patch.grid, c);
       theta_err = e.theta / kDeg;
@@ -110,15 +115,21 @@ int main(int argc, char** argv) {
     const LevelScore s = scoreLevels(levels, est, truth);
     total += s;
     auto pct = [](std::size_t a, std::size_t b) { return b ? 100.0 * a / b : 0.0; };
-    std::printf("| %d | %zu | %.1f%% | %.1f%% | %.1f%% | %.2f | %.1f |\n", f + 1, s.blocks, pct(s.correct, s.blocks),
-                pct(s.lowest_as_next, s.blocks), pct(s.other, s.blocks), theta_err, off_err);
+    std::printf("| %d | %zu | %.1f%% | %.1f%% | %.1f%% | %.2f | %.1f |\n", f + 1, s.blocks,
+                pct(s.correct, s.blocks), pct(s.lowest_as_next, s.blocks), pct(s.other, s.blocks),
+                theta_err, off_err);
   }
   auto pct = [](std::size_t a, std::size_t b) { return b ? 100.0 * a / b : 0.0; };
-  std::printf("| sum | %zu | %.1f%% | %.1f%% | %.1f%% | | |\n", total.blocks, pct(total.correct, total.blocks),
-              pct(total.lowest_as_next, total.blocks), pct(total.other, total.blocks));
-  std::printf("grid found in %d / %d frames; recovered (theta <= 1 deg, offsets <= 6 mm at the data centroid) in %d / %d = %.1f%%\n",
-              found, frames, recovered, frames, 100.0 * recovered / frames);
-  std::printf("time per frame [ms]: preprocess %.2f, heightfield+edges+radon+regions %.2f, blocks %.2f, total %.2f\n",
-              t_pre / frames, t_seg / frames, t_blk / frames, (t_pre + t_seg + t_blk) / frames);
+  std::printf("| sum | %zu | %.1f%% | %.1f%% | %.1f%% | | |\n", total.blocks,
+              pct(total.correct, total.blocks), pct(total.lowest_as_next, total.blocks),
+              pct(total.other, total.blocks));
+  std::printf(
+      "grid found in %d / %d frames; recovered (theta <= 1 deg, offsets <= 6 mm at the data "
+      "centroid) in %d / %d = %.1f%%\n",
+      found, frames, recovered, frames, 100.0 * recovered / frames);
+  std::printf(
+      "time per frame [ms]: preprocess %.2f, heightfield+edges+radon+regions %.2f, blocks %.2f, "
+      "total %.2f\n",
+      t_pre / frames, t_seg / frames, t_blk / frames, (t_pre + t_seg + t_blk) / frames);
   return 0;
 }

@@ -38,7 +38,8 @@ void fillRandomHeights(Patch& patch, std::uint32_t seed) {
   fillRandomHeights(patch, seed, {0.05, 0.1, 0.2, 0.3, 0.4}, {0.3, 0.3, 0.2, 0.12, 0.08});
 }
 
-pcl::PointCloud<pcl::PointXYZ> sampleDense(const Scene& scene, const DenseSampling& s, std::uint32_t seed) {
+pcl::PointCloud<pcl::PointXYZ> sampleDense(const Scene& scene, const DenseSampling& s,
+                                           std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, s.noise);
   std::uniform_real_distribution<double> jitter(-0.5 * s.spacing, 0.5 * s.spacing);
@@ -79,7 +80,8 @@ pcl::PointCloud<pcl::PointXYZ> renderSensorView(const Scene& scene, const Sensor
   spec.max_range = 7.5;
   const float h = static_cast<float>(s.sensor_height);
   pcl::PointCloud<pcl::PointXYZ> cloud = synthetic::renderHeightField(
-      [&scene, h](float x, float y) { return static_cast<float>(scene.heightAt(x, y)) - h; }, spec, seed,
+      [&scene, h](float x, float y) { return static_cast<float>(scene.heightAt(x, y)) - h; }, spec,
+      seed,
       /*sensor_frame=*/true);
   // Mixed pixels: a time-of-flight pixel straddling a depth jump returns a blend of both depths.
   std::mt19937 rng(seed ^ 0x9e3779b9u);
@@ -95,7 +97,9 @@ pcl::PointCloud<pcl::PointXYZ> renderSensorView(const Scene& scene, const Sensor
     for (int u = 0; u + 1 < W; ++u) {
       const float a = range(u, v), b = range(u + 1, v);
       const float roll = u01(rng), f = 0.2f + 0.6f * u01(rng);
-      if (!std::isfinite(a) || !std::isfinite(b) || std::abs(a - b) < 0.05f || roll >= s.mixed_probability) continue;
+      if (!std::isfinite(a) || !std::isfinite(b) || std::abs(a - b) < 0.05f ||
+          roll >= s.mixed_probability)
+        continue;
       // Move the nearer pixel part way towards the farther depth along its own ray.
       const int uu = a < b ? u : u + 1;
       if (done[v * W + uu]) continue;

@@ -42,26 +42,28 @@ void fillRandomHeights(Patch& patch, std::uint32_t seed, const std::vector<doubl
 void fillRandomHeights(Patch& patch, std::uint32_t seed);
 
 struct DenseSampling {
-  double spacing = 0.004;       // lattice step of the top samples [m]
-  double noise = 0.002;         // Gaussian height noise [m]
-  int holes = 12;               // occlusion-like holes (discs with no points)
-  double hole_radius = 0.05;    // [m]
+  double spacing = 0.004;     // lattice step of the top samples [m]
+  double noise = 0.002;       // Gaussian height noise [m]
+  int holes = 12;             // occlusion-like holes (discs with no points)
+  double hole_radius = 0.05;  // [m]
   double x_min = 0.2, x_max = 1.4, y_min = -0.6, y_max = 0.6;  // sampled box [m]
 };
 /// Unorganised cloud on the tops of the posts (and the floor) plus their vertical sides.
-pcl::PointCloud<pcl::PointXYZ> sampleDense(const Scene& scene, const DenseSampling& s, std::uint32_t seed);
+pcl::PointCloud<pcl::PointXYZ> sampleDense(const Scene& scene, const DenseSampling& s,
+                                           std::uint32_t seed);
 
 struct SensorSetup {
-  double sensor_height = 0.75;   // above the floor [m]
-  double pitch_deg = 45.0;       // looking down [deg]
-  double roll_deg = 0.0;         // [deg]
-  double noise_sigma = 0.005;    // range noise at 1 m, grows with range (relative) [m/m]
+  double sensor_height = 0.75;     // above the floor [m]
+  double pitch_deg = 45.0;         // looking down [deg]
+  double roll_deg = 0.0;           // [deg]
+  double noise_sigma = 0.005;      // range noise at 1 m, grows with range (relative) [m/m]
   double mixed_probability = 0.5;  // chance that a pixel at a depth jump becomes a mixed pixel
 };
 /// Organised 176 x 144 cloud in the sensor frame (origin at the sensor, tilted by pitch/roll),
 /// with mixed pixels blended across depth jumps. The robot frame is levelled with its origin at
 /// the sensor, the floor at z = -sensor_height.
 pcl::PointCloud<pcl::PointXYZ> renderSensorView(const Scene& scene, const SensorSetup& s,
-                                                std::uint32_t seed, std::vector<int>* mixed = nullptr);
+                                                std::uint32_t seed,
+                                                std::vector<int>* mixed = nullptr);
 
 }  // namespace pcl_terrain::stepfield_test

@@ -23,10 +23,12 @@ using namespace pcl_terrain;
 namespace block_traverse_test {
 
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kCell = 0.09;             // [m] the stepfield's post width
-constexpr double kHeightTolerance = 0.025; // [m] half the smallest level gap (50 mm)
+constexpr double kCell = 0.09;              // [m] the stepfield's post width
+constexpr double kHeightTolerance = 0.025;  // [m] half the smallest level gap (50 mm)
 
-PlanarPose toPlanar(const sim::RobotPose& p) { return {p.x, p.y, p.yaw}; }
+PlanarPose toPlanar(const sim::RobotPose& p) {
+  return {p.x, p.y, p.yaw};
+}
 
 /// True height of the ground at world (x, y) [m]: the post there, or the floor (0) off the field.
 double trueHeight(const sim::Stepfield& field, const Eigen::Vector2d& world) {
@@ -57,8 +59,11 @@ TEST_P(BlockTerrainMapTraverse, SimulatedRobotOverARandomStepfield) {
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   const std::uint64_t seed = GetParam().seed;
   const sim::Scene scene = sim::makeScene("stepfield",
-                                          {{"grid_angle", GetParam().grid_angle_deg}, {"distance", "0.3"}, {"nx", "40"},
-                                           {"ny", "24"}, {"offset", GetParam().offset}},
+                                          {{"grid_angle", GetParam().grid_angle_deg},
+                                           {"distance", "0.3"},
+                                           {"nx", "40"},
+                                           {"ny", "24"},
+                                           {"offset", GetParam().offset}},
                                           seed);
   const sim::Stepfield& field = scene.stepfields.at(0);
   const sim::Simulator simulator(sim::makeSensor("sr3000"));
@@ -72,7 +77,8 @@ TEST_P(BlockTerrainMapTraverse, SimulatedRobotOverARandomStepfield) {
 
   // Per step 1 to 1.7 cells forward, up to 3 deg of yaw either way, a little sideways drift.
   std::mt19937 rng(static_cast<std::uint32_t>(seed));
-  std::uniform_real_distribution<double> forward(0.09, 0.15), yaw(-3.0 * kDeg, 3.0 * kDeg), side(-0.01, 0.01);
+  std::uniform_real_distribution<double> forward(0.09, 0.15), yaw(-3.0 * kDeg, 3.0 * kDeg),
+      side(-0.01, 0.01);
   sim::RobotPose pose;  // on the floor (z = 0), the field's near edge 0.3 m ahead
   const int frames = 21;
   PlanarPose first, last_known;
@@ -101,8 +107,9 @@ TEST_P(BlockTerrainMapTraverse, SimulatedRobotOverARandomStepfield) {
       first_z = pose.z;
       continue;
     }
-    std::printf("frame %2d: %-9s blocks %3zu overlap %3zu score %.4f margin %.4f", f, toString(u.status),
-                ex.blocks.size(), u.match.overlap, u.match.score, u.match.margin);
+    std::printf("frame %2d: %-9s blocks %3zu overlap %3zu score %.4f margin %.4f", f,
+                toString(u.status), ex.blocks.size(), u.match.overlap, u.match.score,
+                u.match.margin);
     EXPECT_EQ(u.status, MapUpdateStatus::Merged) << "frame " << f;
     if (!u.motion_known) {
       std::printf("\n");
@@ -135,7 +142,8 @@ TEST_P(BlockTerrainMapTraverse, SimulatedRobotOverARandomStepfield) {
   const std::vector<MapBlock> blocks = map.blocksInMapFrame();
   double sum_err = 0.0, max_err = 0.0;
   for (const MapBlock& b : blocks) {
-    const double err = std::abs(b.block.height - trueHeight(field, first.apply(b.block.centre)) + first_z);
+    const double err =
+        std::abs(b.block.height - trueHeight(field, first.apply(b.block.centre)) + first_z);
     correct += err <= kHeightTolerance;
     sum_err += err;
     max_err = std::max(max_err, err);
@@ -143,21 +151,28 @@ TEST_P(BlockTerrainMapTraverse, SimulatedRobotOverARandomStepfield) {
   for (const MapBlock& b : map.blocksInRobotFrame())
     under_robot += std::abs(b.block.centre.x()) < 0.2 && std::abs(b.block.centre.y()) < 0.2;
   const double rate = blocks.empty() ? 0.0 : double(correct) / blocks.size();
-  std::printf("merged %d / %d; worst step error %.1f mm %.2f deg; drift %.1f mm %.2f deg; %zu / %zu blocks within %.0f mm "
-              "(%.1f%%, mean |error| %.1f mm, max %.1f mm); %zu under the robot\n",
-              merged, frames - 1, worst_step_m * 1000, worst_step_deg, drift_m * 1000, drift_deg, correct,
-              blocks.size(), kHeightTolerance * 1000, 100 * rate, blocks.empty() ? 0.0 : 1000 * sum_err / blocks.size(),
-              1000 * max_err, under_robot);
+  std::printf(
+      "merged %d / %d; worst step error %.1f mm %.2f deg; drift %.1f mm %.2f deg; %zu / %zu blocks "
+      "within %.0f mm "
+      "(%.1f%%, mean |error| %.1f mm, max %.1f mm); %zu under the robot\n",
+      merged, frames - 1, worst_step_m * 1000, worst_step_deg, drift_m * 1000, drift_deg, correct,
+      blocks.size(), kHeightTolerance * 1000, 100 * rate,
+      blocks.empty() ? 0.0 : 1000 * sum_err / blocks.size(), 1000 * max_err, under_robot);
   EXPECT_GE(rate, 0.95);
   EXPECT_GT(blocks.size(), 100u);  // 13-25 blocks a frame, about 1.2 new cells of depth a step
   EXPECT_GT(under_robot, 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, BlockTerrainMapTraverse,
-                         ::testing::Values(Traverse{6, "17"}, Traverse{7, "1.5"}, Traverse{8, "-10"}, Traverse{9, "25", "-0.6", true},
-                                           Traverse{100, "-20", "0.4", false}, Traverse{101, "-14", "0.3", true}, Traverse{102, "-7", "0.1", false}, Traverse{103, "-3", "0.02", true},
-                                           Traverse{104, "0", "0.02", false}, Traverse{105, "4", "0.0", true}, Traverse{106, "8", "-0.1", false}, Traverse{107, "12", "-0.25", true},
-                                           Traverse{108, "19", "-0.45", false}, Traverse{109, "22", "-0.5", true}, Traverse{110, "-25", "0.6", false}, Traverse{111, "30", "-0.7", true}),
-                         [](const ::testing::TestParamInfo<Traverse>& info) {
-                           return "seed" + std::to_string(info.param.seed) + (info.param.climb ? "_climbing" : "");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Seeds, BlockTerrainMapTraverse,
+    ::testing::Values(Traverse{6, "17"}, Traverse{7, "1.5"}, Traverse{8, "-10"},
+                      Traverse{9, "25", "-0.6", true}, Traverse{100, "-20", "0.4", false},
+                      Traverse{101, "-14", "0.3", true}, Traverse{102, "-7", "0.1", false},
+                      Traverse{103, "-3", "0.02", true}, Traverse{104, "0", "0.02", false},
+                      Traverse{105, "4", "0.0", true}, Traverse{106, "8", "-0.1", false},
+                      Traverse{107, "12", "-0.25", true}, Traverse{108, "19", "-0.45", false},
+                      Traverse{109, "22", "-0.5", true}, Traverse{110, "-25", "0.6", false},
+                      Traverse{111, "30", "-0.7", true}),
+    [](const ::testing::TestParamInfo<Traverse>& info) {
+      return "seed" + std::to_string(info.param.seed) + (info.param.climb ? "_climbing" : "");
+    });

@@ -44,10 +44,12 @@ GridPose gridInRobotFrame(const GridPose& world_grid, const PlanarPose& pose) {
   return g.normalised();
 }
 
-/// Blocks a robot at `pose` sees: world cells whose centre lies in x in [0.2, 0.2 + depth], |y| <= half_width
-/// of the robot frame, indexed on the robot-frame grid, heights + Gaussian noise [m] + lift [m].
+/// Blocks a robot at `pose` sees: world cells whose centre lies in x in [0.2, 0.2 + depth], |y| <=
+/// half_width of the robot frame, indexed on the robot-frame grid, heights + Gaussian noise [m] +
+/// lift [m].
 std::vector<Block> view(const World& w, const PlanarPose& pose, GridPose& grid, double noise = 0.0,
-                        std::uint32_t seed = 1, double lift = 0.0, double depth = 1.5, double half_width = 0.8) {
+                        std::uint32_t seed = 1, double lift = 0.0, double depth = 1.5,
+                        double half_width = 0.8) {
   grid = gridInRobotFrame(w.grid, pose);
   std::mt19937 rng(seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
@@ -74,7 +76,8 @@ std::vector<Block> view(const World& w, const PlanarPose& pose, GridPose& grid, 
 /// Blocks of the world cells a in [a0, a1), b in [b0, b1), indexed after turning the old cell
 /// back: new index n with rotateCell(n, q) + shift = old cell (a, b) - origin; heights + lift [m].
 std::vector<Block> cellWindow(const World& w, int a0, int a1, int b0, int b1, int q = 0,
-                              const Eigen::Vector2i& shift = Eigen::Vector2i::Zero(), double lift = 0.0) {
+                              const Eigen::Vector2i& shift = Eigen::Vector2i::Zero(),
+                              double lift = 0.0) {
   std::vector<Block> out;
   for (int b = b0; b < b1; ++b)
     for (int a = a0; a < a1; ++a) {
@@ -90,7 +93,8 @@ std::vector<Block> cellWindow(const World& w, int a0, int a1, int b0, int b1, in
 }
 
 /// Distance between two poses' translations [m] and the wrapped yaw difference [rad].
-void expectPoseNear(const PlanarPose& got, const PlanarPose& want, double tol_m, double tol_rad, const std::string& what) {
+void expectPoseNear(const PlanarPose& got, const PlanarPose& want, double tol_m, double tol_rad,
+                    const std::string& what) {
   EXPECT_NEAR(got.x, want.x, tol_m) << what;
   EXPECT_NEAR(got.y, want.y, tol_m) << what;
   EXPECT_NEAR(wrapAngle(got.yaw - want.yaw), 0.0, tol_rad) << what;
@@ -131,12 +135,13 @@ TEST(BlockMatcher, RecoversExactCellShiftRotationAndHeightOffset) {
   BlockMatcher unweighted;
   unweighted.setPrior([](const PlanarPose&) { return 0.0; });
   for (int q = 0; q < 4; ++q)
-    for (const Eigen::Vector2i& shift : {Eigen::Vector2i(0, 0), Eigen::Vector2i(3, -2), Eigen::Vector2i(-5, 4)}) {
+    for (const Eigen::Vector2i& shift :
+         {Eigen::Vector2i(0, 0), Eigen::Vector2i(3, -2), Eigen::Vector2i(-5, 4)}) {
       // New window: old cells a in [4, 16), b in [2, 12): 8 x 8 = 64 of them inside the old model.
       const std::vector<Block> new_blocks = cellWindow(w, 4, 16, 2, 12, q, shift, 0.123);
       const BlockMatch r = unweighted.match(old_blocks, grid, new_blocks, grid);
-      const std::string what = "q " + std::to_string(q) + " shift " + std::to_string(shift.x()) + "," +
-                               std::to_string(shift.y());
+      const std::string what = "q " + std::to_string(q) + " shift " + std::to_string(shift.x()) +
+                               "," + std::to_string(shift.y());
       ASSERT_TRUE(r.valid) << what;
       EXPECT_EQ(r.rotation, q) << what;
       EXPECT_EQ(r.shift, shift) << what;
@@ -186,7 +191,8 @@ TEST(BlockMatcher, RecoversKnownMotionUnderAllFourGridRotations) {
   std::vector<int> rotations;
   for (double yaw_deg : {3.0, 93.0, -177.0, -88.0}) {
     const PlanarPose step{0.12, -0.05, yaw_deg * kDegToRad};
-    // Turning on the spot by ~90 deg would leave no overlap: keep the robot looking at the same patch.
+    // Turning on the spot by ~90 deg would leave no overlap: keep the robot looking at the same
+    // patch.
     PlanarPose p2 = p1.compose(step);
     const Eigen::Vector2d look = p1.apply({1.0, 0.0});
     const Eigen::Vector2d back = PlanarPose{0, 0, p2.yaw}.apply({0.95, 0.05});
@@ -203,7 +209,8 @@ TEST(BlockMatcher, RecoversKnownMotionUnderAllFourGridRotations) {
     const PlanarPose want = p1.inverse().compose(p2);
     expectPoseNear(r.pose, want, 1e-9, 1e-9, "yaw " + std::to_string(yaw_deg));
     expectPoseNear(r.motion, want, 1e-9, 1e-9, "motion, yaw " + std::to_string(yaw_deg));
-    EXPECT_LT(r.score, 0.01) << yaw_deg;  // noise 4 mm: mean |d - mean d| about 0.8 * 4 * sqrt(2) mm
+    EXPECT_LT(r.score, 0.01)
+        << yaw_deg;  // noise 4 mm: mean |d - mean d| about 0.8 * 4 * sqrt(2) mm
     EXPECT_GT(r.margin, 0.03) << yaw_deg;
     EXPECT_GE(r.overlap, 30u) << yaw_deg;
     rotations.push_back(r.rotation);
@@ -215,9 +222,11 @@ TEST(BlockMatcher, RecoversKnownMotionUnderAllFourGridRotations) {
 TEST(BlockMatcher, PartialOverlapAndAHeightChangeAreMatched) {
   const World w = randomWorld(12);
   const PlanarPose p1{0.3, 1.2, -8 * kDegToRad};
-  const PlanarPose p2 = p1.compose({0.75, 0.1, 4 * kDegToRad});  // about half the 1.5 m deep view left in common
+  const PlanarPose p2 =
+      p1.compose({0.75, 0.1, 4 * kDegToRad});  // about half the 1.5 m deep view left in common
   GridPose g1, g2;
-  const std::vector<Block> b1 = view(w, p1, g1), b2 = view(w, p2, g2, 0.003, 3, 0.07);  // robot 7 cm lower
+  const std::vector<Block> b1 = view(w, p1, g1),
+                           b2 = view(w, p2, g2, 0.003, 3, 0.07);  // robot 7 cm lower
   const BlockMatch r = BlockMatcher().match(b1, g1, b2, g2);
   ASSERT_TRUE(r.valid);
   expectPoseNear(r.pose, p1.inverse().compose(p2), 1e-9, 1e-9, "partial");
@@ -230,7 +239,8 @@ TEST(BlockMatcher, FlatFieldIsAmbiguousAndDisjointModelsDoNotMatch) {
   World flat = randomWorld(13);
   for (double& h : flat.heights) h = 0.1;
   GridPose g1, g2;
-  const std::vector<Block> b1 = view(flat, {0.3, 1.0, 0.0}, g1), b2 = view(flat, {0.5, 1.0, 0.0}, g2);
+  const std::vector<Block> b1 = view(flat, {0.3, 1.0, 0.0}, g1),
+                           b2 = view(flat, {0.5, 1.0, 0.0}, g2);
   const BlockMatch r = BlockMatcher().match(b1, g1, b2, g2);
   ASSERT_TRUE(r.valid);
   EXPECT_NEAR(r.score, 0.0, 1e-12);
@@ -267,7 +277,10 @@ TEST(BlockMatcher, PriorIsPluggableAndDecidesBetweenRepeats) {
   EXPECT_GT(predicted.margin, 0.0);
 
   int calls = 0;
-  m.setPrior([&calls](const PlanarPose&) { ++calls; return 0.0; });
+  m.setPrior([&calls](const PlanarPose&) {
+    ++calls;
+    return 0.0;
+  });
   const std::size_t placements = m.match(b1, g1, b2, g2).placements;
   // Called only where a placement could still beat the two best costs (penalties are >= 0).
   EXPECT_LE(static_cast<std::size_t>(calls), placements);
@@ -323,7 +336,8 @@ TEST(BlockTerrainMap, FirstFrameInitialisesEmptyAndTooSmallFramesLeaveTheMapAlon
   EXPECT_STREQ(toString(MapUpdateStatus::Poor), "poor");
   EXPECT_STREQ(toString(MapUpdateStatus::Ambiguous), "ambiguous");
   EXPECT_THROW(BlockTerrainMap(BlockTerrainMapSettings{-1.0, 0.03, 0.005}), std::invalid_argument);
-  EXPECT_THROW(BlockTerrainMap(BlockTerrainMapSettings{0.025, 0.03, 0.005, -1.0}), std::invalid_argument);
+  EXPECT_THROW(BlockTerrainMap(BlockTerrainMapSettings{0.025, 0.03, 0.005, -1.0}),
+               std::invalid_argument);
 }
 
 TEST(BlockTerrainMap, MergesWithConfidenceAndKeepsBlocksOutOfView) {
@@ -363,7 +377,8 @@ TEST(BlockTerrainMap, MergesWithConfidenceAndKeepsBlocksOutOfView) {
     const Eigen::Vector2i ij = w.grid.cellOf(world);
     ASSERT_GE(ij.x(), 0);
     ASSERT_LT(ij.x(), w.n);
-    EXPECT_NEAR((to_robot.apply(w.grid.cellCentre(ij.x(), ij.y())) - mb.block.centre).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((to_robot.apply(w.grid.cellCentre(ij.x(), ij.y())) - mb.block.centre).norm(), 0.0,
+                1e-9);
     EXPECT_NEAR(mb.block.theta, g2.theta, 1e-9);
     const bool is_odd = (mb.block.centre - odd_centre).norm() < 1e-6;
     if (is_odd) {
@@ -381,7 +396,8 @@ TEST(BlockTerrainMap, MergesWithConfidenceAndKeepsBlocksOutOfView) {
         EXPECT_EQ(mb.last_seen, 1);
       } else {
         // Frame 1's blocks as they were, frame 2's new ones with the offset.
-        EXPECT_NEAR(mb.block.height, w.height(ij.x(), ij.y()) + (mb.last_seen == 1 ? offset : 0.0), 1e-9);
+        EXPECT_NEAR(mb.block.height, w.height(ij.x(), ij.y()) + (mb.last_seen == 1 ? offset : 0.0),
+                    1e-9);
         EXPECT_NEAR(mb.confidence, 1.0 / 3.0, 1e-12);
       }
     }
@@ -454,7 +470,8 @@ TEST(BlockTerrainMap, ConfidenceRisesWithAgreementAndDisagreementReplacesWhenOut
   const MapUpdate u4 = map.update(frame(0.1, 200), g);
   ASSERT_EQ(u4.status, MapUpdateStatus::Merged) << toString(u4.status);
   m = find(map, odd);
-  EXPECT_NEAR(m.block.height, (100.0 * replaced + 200.0 * (truth + 0.1 + u4.match.height_offset)) / 300.0, 1e-12);
+  EXPECT_NEAR(m.block.height,
+              (100.0 * replaced + 200.0 * (truth + 0.1 + u4.match.height_offset)) / 300.0, 1e-12);
   EXPECT_EQ(m.observations, 4);
   EXPECT_EQ(m.agreeing, 2);
   EXPECT_NEAR(m.confidence, 0.5, 1e-12);
@@ -501,7 +518,8 @@ TEST(BlockTerrainMap, PoorAndAmbiguousFramesAreFlaggedAndNotMerged) {
   for (double& h : flat.heights) h = 0.2;
   const MapUpdate amb = map.update(view(flat, p1, g2), g2);
   // Against a random map a flat frame scores badly too; either way it must not be merged.
-  EXPECT_TRUE(amb.status == MapUpdateStatus::Poor || amb.status == MapUpdateStatus::Ambiguous) << toString(amb.status);
+  EXPECT_TRUE(amb.status == MapUpdateStatus::Poor || amb.status == MapUpdateStatus::Ambiguous)
+      << toString(amb.status);
 
   BlockTerrainMap flat_map;
   flat_map.update(view(flat, p1, g1), g1);

@@ -9,8 +9,7 @@
 using namespace pcl_terrain;
 using namespace pcl_terrain::stepfield_test;
 
-namespace {
-}
+namespace {}
 
 TEST(HeightLevels, NearestLevelAndTableIScoring) {
   const HeightLevels levels;  // 50, 100, 200, 300, 400 mm
@@ -20,7 +19,8 @@ TEST(HeightLevels, NearestLevelAndTableIScoring) {
   EXPECT_EQ(levels.classify(std::nan("")), -1);
   EXPECT_NEAR(levels.level(-1.0), 0.05, 1e-12);
   EXPECT_THROW(HeightLevels(std::vector<double>{}), std::invalid_argument);
-  const LevelScore s = scoreLevels(levels, {0.05, 0.09, 0.21, 0.16, 0.3}, {0.05, 0.05, 0.2, 0.3, 0.0});
+  const LevelScore s =
+      scoreLevels(levels, {0.05, 0.09, 0.21, 0.16, 0.3}, {0.05, 0.05, 0.2, 0.3, 0.0});
   EXPECT_EQ(s.blocks, 5u);
   EXPECT_EQ(s.correct, 2u);         // 0.05 and 0.2
   EXPECT_EQ(s.lowest_as_next, 1u);  // 50 mm seen as 100 mm
@@ -93,7 +93,8 @@ TEST(BlockTerrainModel, EndToEndFromTheSegmentersGrid) {
   BlockTerrainModel model;
   std::vector<Block> blocks;
   for (std::size_t g = 0; g < seg.getGrids().size(); ++g)
-    model.compute(seg.getHeightfield(), seg.getGrids()[g].pose, &seg.getCellLabels(), int(g), blocks);
+    model.compute(seg.getHeightfield(), seg.getGrids()[g].pose, &seg.getCellLabels(), int(g),
+                  blocks);
   ASSERT_GT(blocks.size(), 80u);
   std::vector<double> est, truth;
   for (const Block& b : blocks) {

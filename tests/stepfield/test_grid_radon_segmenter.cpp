@@ -22,9 +22,9 @@ Scene singlePatch(double theta_deg, double ox, double oy, std::uint32_t seed) {
 }  // namespace
 
 TEST(GridRadonSegmenter, RecoversGridOnDenseStepfieldsAtManyPoses) {
-  const double poses[][3] = {{0.0, 0.0, 0.0},   {0.6, 0.03, 0.07},  {12.0, 0.045, 0.012},
-                             {25.0, 0.072, 0.078}, {44.5, 0.08, 0.0}, {61.0, 0.01, 0.05},
-                             {78.0, 0.06, 0.02}, {89.4, 0.02, 0.085}};
+  const double poses[][3] = {{0.0, 0.0, 0.0},      {0.6, 0.03, 0.07},  {12.0, 0.045, 0.012},
+                             {25.0, 0.072, 0.078}, {44.5, 0.08, 0.0},  {61.0, 0.01, 0.05},
+                             {78.0, 0.06, 0.02},   {89.4, 0.02, 0.085}};
   int k = 0;
   for (const auto& pose : poses) {
     const std::uint32_t seed = 100 + k++;
@@ -62,21 +62,22 @@ TEST(GridRadonSegmenter, SegmentsTwoPatchesThatAreNotWholeCellsApart) {
   std::vector<pcl::PointIndices> regions;
   ASSERT_TRUE(seg.segment(regions));
   for (const GridHypothesis& g : seg.getGrids())
-    std::printf("grid theta %.2f deg offsets %.4f %.4f support %zu cells %zu votes %u\n", g.pose.theta / kDeg,
-                g.pose.offset_x, g.pose.offset_y, g.support, g.region_cells, g.peak.votes);
+    std::printf("grid theta %.2f deg offsets %.4f %.4f support %zu cells %zu votes %u\n",
+                g.pose.theta / kDeg, g.pose.offset_x, g.pose.offset_y, g.support, g.region_cells,
+                g.peak.votes);
   ASSERT_GE(seg.getGrids().size(), 2u);
   ASSERT_EQ(regions.size(), seg.getGrids().size());
   // Match each true patch to a found grid and check its region is mostly that patch.
   for (int p = 0; p < 2; ++p) {
     int match = -1;
     for (std::size_t g = 0; g < seg.getGrids().size(); ++g) {
-      const GridPoseError e = compareGrids(seg.getGrids()[g].pose, scene.patches[p].grid, {0.8, p == 0 ? 0.3 : -0.3});
+      const GridPoseError e =
+          compareGrids(seg.getGrids()[g].pose, scene.patches[p].grid, {0.8, p == 0 ? 0.3 : -0.3});
       if (e.theta <= 1.0 * kDeg && e.offset <= 0.006) match = static_cast<int>(g);
     }
     ASSERT_GE(match, 0) << "patch " << p << " not found";
     std::size_t inside = 0;
-    for (int i : regions[match].indices)
-      inside += (p == 0) == ((*cloud)[i].y >= 0.f);
+    for (int i : regions[match].indices) inside += (p == 0) == ((*cloud)[i].y >= 0.f);
     EXPECT_GT(inside, regions[match].indices.size() * 85 / 100) << "patch " << p;
     EXPECT_GT(regions[match].indices.size(), cloud->size() / 4) << "patch " << p;
   }

@@ -16,15 +16,18 @@ constexpr double kStep = 0.006, kCell = 0.09;
 // Edge cells of a grid drawn on a 6 mm raster over [0, size)^2 (origin at the lower-left
 // corner): both cells either side of every grid line, as a step's Sobel response gives,
 // plus uniformly scattered clutter cells.
-std::vector<Eigen::Vector2f> rasterGrid(const GridPose& g, double size, int clutter, std::uint32_t seed) {
+std::vector<Eigen::Vector2f> rasterGrid(const GridPose& g, double size, int clutter,
+                                        std::uint32_t seed) {
   std::set<std::pair<int, int>> cells;
   const int n = static_cast<int>(size / kStep);
   for (int iy = 0; iy < n; ++iy)
     for (int ix = 0; ix < n; ++ix) {
       const Eigen::Vector2d c((ix + 0.5) * kStep, (iy + 0.5) * kStep);
       const Eigen::Vector2d uv = g.toGrid(c);
-      const double du = wrapPositive(uv.x() - g.offset_x, g.cell), dv = wrapPositive(uv.y() - g.offset_y, g.cell);
-      if (std::min(du, g.cell - du) < 0.5 * kStep + 1e-9 || std::min(dv, g.cell - dv) < 0.5 * kStep + 1e-9 ||
+      const double du = wrapPositive(uv.x() - g.offset_x, g.cell),
+                   dv = wrapPositive(uv.y() - g.offset_y, g.cell);
+      if (std::min(du, g.cell - du) < 0.5 * kStep + 1e-9 ||
+          std::min(dv, g.cell - dv) < 0.5 * kStep + 1e-9 ||
           std::min(du, g.cell - du) < kStep * 0.75 || std::min(dv, g.cell - dv) < kStep * 0.75)
         cells.insert({ix, iy});
     }
@@ -42,7 +45,7 @@ TEST(GridRadonTransform, SeedAccumulatorShapeAndBadParameters) {
   EXPECT_EQ(t.numTheta(), 90);
   EXPECT_EQ(t.numOffsets(), 15);
   EXPECT_EQ(t.accumulator().size(), 90u * 15u * 15u);
-  EXPECT_FALSE(t.peak().valid());  // no votes yet
+  EXPECT_FALSE(t.peak().valid());                                        // no votes yet
   EXPECT_THROW(GridRadonTransform(0.09, 0.007), std::invalid_argument);  // 90 / 7 does not divide
   EXPECT_THROW(GridRadonTransform(0.09, 0.0), std::invalid_argument);
   EXPECT_THROW(GridRadonTransform(0.09, 0.006, 2.0), std::invalid_argument);
@@ -109,11 +112,12 @@ TEST(GridRadonTransform, RecoversAngleWithinOneDegreeAndOffsetsWithinOneCell) {
       const double theta = refineTheta(t, p);
       const Eigen::Vector2d off = refineOffsets(t, p, theta);
       // Offsets compared at the centre of the 1.2 m field, where the data is.
-      const GridPoseError e = compareGrids(GridPose{theta, off.x(), off.y(), kCell}, truth, {0.6, 0.6});
+      const GridPoseError e =
+          compareGrids(GridPose{theta, off.x(), off.y(), kCell}, truth, {0.6, 0.6});
       const bool good = e.theta <= 1.0 * kStepDeg && e.offset <= kStep;
       ok += good;
-      EXPECT_TRUE(good) << "theta " << a << " deg, offsets " << o[0] << ", " << o[1]
-                        << ": error " << e.theta / kStepDeg << " deg, " << e.offset * 1000 << " mm";
+      EXPECT_TRUE(good) << "theta " << a << " deg, offsets " << o[0] << ", " << o[1] << ": error "
+                        << e.theta / kStepDeg << " deg, " << e.offset * 1000 << " mm";
     }
   EXPECT_EQ(ok, trial);
 }

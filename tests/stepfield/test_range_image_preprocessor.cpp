@@ -12,7 +12,9 @@ using namespace pcl_terrain::stepfield_test;
 
 namespace {
 
-bool valid(const pcl::PointXYZ& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+bool valid(const pcl::PointXYZ& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
 
 Scene randomField(std::uint32_t seed) {
   Scene s;
@@ -27,7 +29,10 @@ double zStd(const pcl::PointCloud<pcl::PointXYZ>& c, double mean) {
   double s = 0;
   int n = 0;
   for (const auto& p : c)
-    if (valid(p)) { s += (p.z - mean) * (p.z - mean); ++n; }
+    if (valid(p)) {
+      s += (p.z - mean) * (p.z - mean);
+      ++n;
+    }
   return std::sqrt(s / n);
 }
 }  // namespace
@@ -83,7 +88,10 @@ TEST(RangeImagePreprocessor, PutsTheFloorAtZeroByTheMountAndSmooths) {
   double sum = 0;
   int n = 0;
   for (const auto& p : raw)
-    if (valid(p)) { sum += p.z; ++n; }
+    if (valid(p)) {
+      sum += p.z;
+      ++n;
+    }
   ASSERT_GT(n, 20000);
   EXPECT_NEAR(sum / n, 0.0, 0.005);  // robot frame: the floor is horizontal at z = 0
   const double raw_std = zStd(raw, 0.0), smooth_std = zStd(smooth, 0.0);

@@ -14,8 +14,8 @@ bool isKittiGround(std::int32_t label) {
   return label == 9 || label == 10 || label == 11 || label == 12 || label == 17;
 }
 
-GroundScore scoreKitti(const std::vector<std::int32_t>& truth, const std::vector<std::uint8_t>& predicted,
-                       KittiProtocol protocol) {
+GroundScore scoreKitti(const std::vector<std::int32_t>& truth,
+                       const std::vector<std::uint8_t>& predicted, KittiProtocol protocol) {
   GroundScore s;
   for (std::size_t i = 0; i < truth.size() && i < predicted.size(); ++i) {
     const std::int32_t t = truth[i];
@@ -30,7 +30,8 @@ GroundScore scoreKitti(const std::vector<std::int32_t>& truth, const std::vector
   return s;
 }
 
-IsprsErrors isprsErrors(const std::vector<std::uint8_t>& truth, const std::vector<std::uint8_t>& predicted) {
+IsprsErrors isprsErrors(const std::vector<std::uint8_t>& truth,
+                        const std::vector<std::uint8_t>& predicted) {
   std::size_t ground = 0, object = 0, e1 = 0, e2 = 0;
   for (std::size_t i = 0; i < truth.size() && i < predicted.size(); ++i) {
     if (truth[i]) {

@@ -21,22 +21,25 @@ struct GroundScore {
 
 /// SemanticKITTI scoring protocols (../shared/reference/lidar-ground.md), learning-map ids.
 enum class KittiProtocol {
-  PaperA,   ///< Patchwork++'s paper protocol: vegetation (15) and unlabeled (0) not scored
-  StrictB   ///< vegetation is non-ground; only unlabeled (0) not scored
+  PaperA,  ///< Patchwork++'s paper protocol: vegetation (15) and unlabeled (0) not scored
+  StrictB  ///< vegetation is non-ground; only unlabeled (0) not scored
 };
 
-/// Ground classes road 9, parking 10, sidewalk 11, other-ground 12, terrain 17 (lane marking is in road).
+/// Ground classes road 9, parking 10, sidewalk 11, other-ground 12, terrain 17 (lane marking is in
+/// road).
 bool isKittiGround(std::int32_t label);
 
 /// Scores predicted (1 = ground) against SemanticKITTI learning-map labels.
-GroundScore scoreKitti(const std::vector<std::int32_t>& truth, const std::vector<std::uint8_t>& predicted,
-                       KittiProtocol protocol);
+GroundScore scoreKitti(const std::vector<std::int32_t>& truth,
+                       const std::vector<std::uint8_t>& predicted, KittiProtocol protocol);
 
-/// ISPRS filter-test errors: type I (ground called object), type II (object called ground), total [fraction].
+/// ISPRS filter-test errors: type I (ground called object), type II (object called ground), total
+/// [fraction].
 struct IsprsErrors {
   double type1 = 0, type2 = 0, total = 0;
 };
 /// truth and predicted: 1 = ground.
-IsprsErrors isprsErrors(const std::vector<std::uint8_t>& truth, const std::vector<std::uint8_t>& predicted);
+IsprsErrors isprsErrors(const std::vector<std::uint8_t>& truth,
+                        const std::vector<std::uint8_t>& predicted);
 
 }  // namespace pcl_terrain::test

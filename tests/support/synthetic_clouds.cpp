@@ -91,9 +91,12 @@ HeightField wallScene(float h, float x0) {
 }
 
 HeightField clutterScene(float h, std::uint32_t seed) {
-  struct Box { float x0, x1, y0, y1, top; };
+  struct Box {
+    float x0, x1, y0, y1, top;
+  };
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> ux(0.8f, 4.f), uy(-2.f, 2.f), us(0.15f, 0.6f), uh(0.1f, 0.8f);
+  std::uniform_real_distribution<float> ux(0.8f, 4.f), uy(-2.f, 2.f), us(0.15f, 0.6f),
+      uh(0.1f, 0.8f);
   std::vector<Box> boxes;
   for (int i = 0; i < 40; ++i) {
     const float x = ux(rng), y = uy(rng), sx = us(rng), sy = us(rng);

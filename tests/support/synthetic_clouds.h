@@ -14,19 +14,20 @@ namespace pcl_terrain::synthetic {
 using HeightField = std::function<float(float x, float y)>;
 
 struct SensorSpec {
-  int width = 176, height = 144;        // pixels (SR-3000)
+  int width = 176, height = 144;  // pixels (SR-3000)
   double hfov_deg = 47.0, vfov_deg = 39.0;
   double min_range = 0.6, max_range = 7.5;  // [m]
-  double pitch_deg = 20.0;  // REP-103 pitch, positive = looking down
+  double pitch_deg = 20.0;                  // REP-103 pitch, positive = looking down
   double roll_deg = 0.0;
-  double noise_sigma = 0.0;      // range noise at 1 m [m], grows linearly with range
-  double dropout = 0.0;          // probability of a NaN pixel
+  double noise_sigma = 0.0;  // range noise at 1 m [m], grows linearly with range
+  double dropout = 0.0;      // probability of a NaN pixel
 };
 
 /// Organised cloud of sensor.width x sensor.height, NaN where a ray hits nothing in range.
 /// If sensor_frame is true the points are returned in the (tilted) sensor frame.
-pcl::PointCloud<pcl::PointXYZ> renderHeightField(const HeightField& terrain, const SensorSpec& sensor,
-                                                 std::uint32_t seed, bool sensor_frame = false);
+pcl::PointCloud<pcl::PointXYZ> renderHeightField(const HeightField& terrain,
+                                                 const SensorSpec& sensor, std::uint32_t seed,
+                                                 bool sensor_frame = false);
 
 // Scenes (sensor at height h above the robot's floor; features start at x0 ahead).
 HeightField floorScene(float h);

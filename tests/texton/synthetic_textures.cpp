@@ -25,7 +25,8 @@ GrayImage stripes(int size, double theta, double period, std::uint32_t seed) {
   GrayImage img(size, size);
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x)
-      img.at(x, y) = static_cast<float>(0.5 + 0.4 * std::sin(2.0 * M_PI * (c * x + s * y) / period + ph));
+      img.at(x, y) =
+          static_cast<float>(0.5 + 0.4 * std::sin(2.0 * M_PI * (c * x + s * y) / period + ph));
   perturb(img, rng);
   return img;
 }
@@ -40,7 +41,8 @@ GrayImage blobs(int size, double radius, std::uint32_t seed) {
     for (int y = 0; y < size; ++y)
       for (int x = 0; x < size; ++x) {
         const double r2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
-        if (r2 < 9.0 * radius * radius) img.at(x, y) += static_cast<float>(0.6 * std::exp(-r2 / (2 * radius * radius)));
+        if (r2 < 9.0 * radius * radius)
+          img.at(x, y) += static_cast<float>(0.6 * std::exp(-r2 / (2 * radius * radius)));
       }
   }
   perturb(img, rng);

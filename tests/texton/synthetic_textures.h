@@ -26,7 +26,8 @@ struct TextureClass {
 /// blobs radius 2 and 5, white noise, low-pass noise (sigma 2).
 std::vector<TextureClass> textureClasses();
 
-/// A gray texture tinted: each plane is gray * rgb[c] (a surface of that colour, shaded by the texture).
+/// A gray texture tinted: each plane is gray * rgb[c] (a surface of that colour, shaded by the
+/// texture).
 ColourImage tint(const GrayImage& gray, const float rgb[3]);
 
 /// Rotates by 90 degrees counter-clockwise.

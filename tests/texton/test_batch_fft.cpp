@@ -15,11 +15,13 @@ using namespace pcl_terrain::texton;
 namespace batch_fft_test {
 
 // X[k] = sum_i x[i] exp(sign 2 pi i k / n), in double.
-std::vector<std::complex<double>> batchFftLiteralDft(const std::vector<std::complex<double>>& x, int sign) {
+std::vector<std::complex<double>> batchFftLiteralDft(const std::vector<std::complex<double>>& x,
+                                                     int sign) {
   const int n = static_cast<int>(x.size());
   std::vector<std::complex<double>> out(n);
   for (int k = 0; k < n; ++k)
-    for (int i = 0; i < n; ++i) out[k] += x[i] * std::polar(1.0, sign * 2.0 * M_PI * (static_cast<long>(i) * k % n) / n);
+    for (int i = 0; i < n; ++i)
+      out[k] += x[i] * std::polar(1.0, sign * 2.0 * M_PI * (static_cast<long>(i) * k % n) / n);
   return out;
 }
 
@@ -74,8 +76,10 @@ TEST(BatchFft, MatchesLiteralDftForEveryRadixAndBothDirections) {
             const auto want = batchFftLiteralDft(x, inverse ? 1 : -1);
             const double tol = 2e-6 * std::sqrt(norm) + 1e-7;
             for (int i = 0; i < n; ++i) {
-              ASSERT_NEAR(ore[t * n + i], want[i].real(), tol) << "n " << n << " t " << t << " i " << i << " " << toString(k);
-              ASSERT_NEAR(oim[t * n + i], want[i].imag(), tol) << "n " << n << " t " << t << " i " << i << " " << toString(k);
+              ASSERT_NEAR(ore[t * n + i], want[i].real(), tol)
+                  << "n " << n << " t " << t << " i " << i << " " << toString(k);
+              ASSERT_NEAR(oim[t * n + i], want[i].imag(), tol)
+                  << "n " << n << " t " << t << " i " << i << " " << toString(k);
             }
           }
         }
@@ -91,7 +95,8 @@ TEST(BatchFft, PaddedRealInputWithFactorAndCroppedOutput) {
   for (int n : {45, 48, 50}) {
     const BatchFftPlan plan(n);
     const int transforms = 11, used = n - 7, first = 3, count = n - 10;
-    std::vector<float> re(static_cast<std::size_t>(used) * transforms), mre(re.size()), mim(re.size());
+    std::vector<float> re(static_cast<std::size_t>(used) * transforms), mre(re.size()),
+        mim(re.size());
     for (auto* v : {&re, &mre, &mim})
       for (auto& x : *v) x = u(rng);
     std::vector<std::vector<float>> results;
@@ -112,7 +117,8 @@ TEST(BatchFft, PaddedRealInputWithFactorAndCroppedOutput) {
         }
         const auto want = batchFftLiteralDft(x, 1);
         for (int i = 0; i < count; ++i)
-          ASSERT_NEAR(ore[static_cast<std::size_t>(i) * transforms + t], want[first + i].real(), 2e-6 * std::sqrt(norm))
+          ASSERT_NEAR(ore[static_cast<std::size_t>(i) * transforms + t], want[first + i].real(),
+                      2e-6 * std::sqrt(norm))
               << "n " << n << " t " << t << " i " << i << " " << toString(k);
       }
       results.push_back(ore);
@@ -172,8 +178,10 @@ TEST(BatchFft, BlockedLayoutsMatchThePlainOnes) {
     batchFft(plan, false, out, k);
     for (int t = 0; t < transforms; ++t)
       for (int i = 0; i < n; ++i) {
-        ASSERT_EQ(ore[(t / 8) * 8 * n + i * 8 + t % 8], pre[i * transforms + t]) << "t " << t << " i " << i;
-        ASSERT_EQ(oim[(t / 8) * 8 * n + i * 8 + t % 8], pim[i * transforms + t]) << "t " << t << " i " << i;
+        ASSERT_EQ(ore[(t / 8) * 8 * n + i * 8 + t % 8], pre[i * transforms + t])
+            << "t " << t << " i " << i;
+        ASSERT_EQ(oim[(t / 8) * 8 * n + i * 8 + t % 8], pim[i * transforms + t])
+            << "t " << t << " i " << i;
       }
     EXPECT_EQ(ore[2 * 8 * n + 5], -7.0f) << "padding lanes of the last block are not written";
   }

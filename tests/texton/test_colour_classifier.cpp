@@ -32,7 +32,9 @@ std::vector<TextonSample> samples(std::uint32_t first_seed, int per_class, int s
   std::vector<TextonSample> out;
   for (int c = 0; c < 4; ++c)
     for (int i = 0; i < per_class; ++i)
-      out.push_back({kClasses[c].name, {test::tint(tex[kClasses[c].texture].make(size, first_seed + 100 * c + i), kClasses[c].rgb)}});
+      out.push_back({kClasses[c].name,
+                     {test::tint(tex[kClasses[c].texture].make(size, first_seed + 100 * c + i),
+                                 kClasses[c].rgb)}});
   return out;
 }
 
@@ -48,8 +50,9 @@ double rate(const TextonClassifier& clf, const std::vector<TextonSample>& test) 
   int ok = 0;
   for (const auto& s : test) ok += clf.classify(s.views).label == s.label;
   const double r = static_cast<double>(ok) / test.size();
-  std::printf("[ rate     ] %s: %d / %zu = %.2f %%\n", ::testing::UnitTest::GetInstance()->current_test_info()->name(), ok,
-              test.size(), 100.0 * r);
+  std::printf("[ rate     ] %s: %d / %zu = %.2f %%\n",
+              ::testing::UnitTest::GetInstance()->current_test_info()->name(), ok, test.size(),
+              100.0 * r);
   return r;
 }
 
@@ -74,9 +77,11 @@ TEST(ColourTextons, TileVoteOfPatchTrainedModel) {
   p.patches_per_image = 4;
   TextonClassifier clf(p);
   ASSERT_TRUE(clf.train(samples(7, 3, 64)));
-  EXPECT_GE(rate(clf, samples(60000, 6, 64)), 0.95) << "24 px patches, 64 px photos, 9 tiles per photo";
+  EXPECT_GE(rate(clf, samples(60000, 6, 64)), 0.95)
+      << "24 px patches, 64 px photos, 9 tiles per photo";
   EXPECT_EQ(tileGrid(64, 64, 24, 12).size(), 16u);  // x, y in {0, 12, 24, 36}
-  EXPECT_EQ(tileGrid(20, 64, 24, 12).size(), 4u);   // narrower than a tile: one column of 20 px tiles
+  EXPECT_EQ(tileGrid(20, 64, 24, 12).size(),
+            4u);  // narrower than a tile: one column of 20 px tiles
 }
 
 TEST(ColourTextons, NearestClassMeanAndOtherSvmKernel) {
@@ -96,9 +101,11 @@ TEST(ColourTextons, NearestClassMeanAndOtherSvmKernel) {
 
 TEST(RandomSplit, ClassBalancedDisjointAndSeeded) {
   std::vector<std::string> labels;
-  for (int i = 0; i < 40; ++i) labels.push_back(i % 4 == 3 ? "gravel" : "grass");  // 30 grass, 10 gravel
-  labels.push_back("sand");                                                       // one sample only
-  const std::vector<bool> a = randomSplit(labels, 0, 1), b = randomSplit(labels, 0, 1), c = randomSplit(labels, 0, 2);
+  for (int i = 0; i < 40; ++i)
+    labels.push_back(i % 4 == 3 ? "gravel" : "grass");  // 30 grass, 10 gravel
+  labels.push_back("sand");                             // one sample only
+  const std::vector<bool> a = randomSplit(labels, 0, 1), b = randomSplit(labels, 0, 1),
+                          c = randomSplit(labels, 0, 2);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
   std::map<std::string, int> train, total;
@@ -122,8 +129,11 @@ TEST(RandomSplit, GroupedConfusionMatrixCountsWithinGroupErrorsAsRight) {
   cm.add("sett", "gravel", 2);       // wrong group
   cm.add("sett", "cobblestone");
   EXPECT_DOUBLE_EQ(cm.rate(), 3.0 / 7.0);
-  const ConfusionMatrix g = cm.grouped({{"asphalt", "paved"}, {"concrete", "paved"}, {"sett", "rough"},
-                                        {"cobblestone", "rough"}, {"gravel", "unpaved"}});
+  const ConfusionMatrix g = cm.grouped({{"asphalt", "paved"},
+                                        {"concrete", "paved"},
+                                        {"sett", "rough"},
+                                        {"cobblestone", "rough"},
+                                        {"gravel", "unpaved"}});
   EXPECT_DOUBLE_EQ(g.rate(), 5.0 / 7.0);
   EXPECT_DOUBLE_EQ(g.classRate("rough"), 1.0 / 3.0);
   ConfusionMatrix pooled;

@@ -41,9 +41,9 @@ TEST(ColourSpace, LabOfWhiteRedAndGray) {
 TEST(ColourSpace, OpponentAndGrayPlanes) {
   const auto o = convertColour(solid(0.9f, 0.3f, 0.0f), ColourSpace::Opponent);
   ASSERT_EQ(o.size(), 3u);
-  EXPECT_NEAR(o[0].data[0], 0.4, 1e-6);           // (R + G + B) / 3
-  EXPECT_NEAR(o[1].data[0], 0.3, 1e-6);           // (R - G) / 2
-  EXPECT_NEAR(o[2].data[0], 0.3, 1e-6);           // (R + G - 2B) / 4
+  EXPECT_NEAR(o[0].data[0], 0.4, 1e-6);  // (R + G + B) / 3
+  EXPECT_NEAR(o[1].data[0], 0.3, 1e-6);  // (R - G) / 2
+  EXPECT_NEAR(o[2].data[0], 0.3, 1e-6);  // (R + G - 2B) / 4
   const auto g = convertColour(solid(0.9f, 0.3f, 0.0f), ColourSpace::Gray);
   ASSERT_EQ(g.size(), 1u);
   EXPECT_NEAR(g[0].data[0], 0.4, 1e-6);
@@ -62,10 +62,11 @@ TEST(ColourSpace, GrayPhotoHasZeroChromaInEverySpace) {
 }
 
 TEST(ColourSpace, ColourPngReadsThreePlanesAndGrayIsTheirMean) {
-  const auto p = std::filesystem::temp_directory_path() / ("texton_rgb_" + std::to_string(::getpid()) + ".png");
+  const auto p = std::filesystem::temp_directory_path() /
+                 ("texton_rgb_" + std::to_string(::getpid()) + ".png");
   const int w = 8, h = 8;
   std::vector<std::uint8_t> rgb(w * h * 3, 0);
-  rgb[0] = 255;  // top-left red
+  rgb[0] = 255;                    // top-left red
   rgb[(w * h - 1) * 3 + 1] = 102;  // bottom-right green 0.4
   writeRgbPng(p.string(), w, h, rgb);
   const ColourImage c = loadColourImage(p.string());

@@ -35,8 +35,10 @@ TEST(Convolution, PlanMatchesDirectForEveryBankFilterKind) {
   for (BankType t : {BankType::Seed15, BankType::LM, BankType::Schmid, BankType::MR8}) {
     const FilterBank bank(t);
     const auto& ks = bank.kernels();
-    // A sample of each bank's kinds (first/last oriented, isotropic) keeps the literal reference fast.
-    for (std::size_t i : {std::size_t{0}, std::size_t{1}, std::size_t{7}, ks.size() - 2, ks.size() - 1}) {
+    // A sample of each bank's kinds (first/last oriented, isotropic) keeps the literal reference
+    // fast.
+    for (std::size_t i :
+         {std::size_t{0}, std::size_t{1}, std::size_t{7}, ks.size() - 2, ks.size() - 1}) {
       const ConvolutionPlan plan(ks[i]);
       // Bound of the plan: (crop 1e-5 + rank 1e-4) * sum|k| (= 1) * max|in| (= 1).
       EXPECT_LT(maxAbsDiff(plan.apply(img), correlateDirect(img, ks[i])), 1.2e-4f)
@@ -74,7 +76,8 @@ TEST(Convolution, AsymmetricKernelIsCorrelationNotConvolution) {
 
 TEST(Convolution, FftMatchesDirectIncludingOddSizesAndPairs) {
   const GrayImage img = randomImage(37, 29, 12);  // smaller than the 49 px support
-  const Kernel a = orientedKernel(49, 4.0, 1, M_PI / 6), b = orientedKernel(49, 2.0, 2, 2 * M_PI / 3);
+  const Kernel a = orientedKernel(49, 4.0, 1, M_PI / 6),
+               b = orientedKernel(49, 2.0, 2, 2 * M_PI / 3);
   const FftCorrelator corr(img, 24);
   GrayImage oa, ob, oc;
   corr.correlatePair(a, &b, oa, &ob);
@@ -91,5 +94,6 @@ TEST(Convolution, BankOutputsMatchDirectWhicheverPathIsUsed) {
   const FilterBank bank(BankType::MR8);
   const auto outs = bank.filterAll(img);
   for (std::size_t i : {std::size_t{0}, std::size_t{9}, std::size_t{30}, std::size_t{37}})
-    EXPECT_LT(maxAbsDiff(outs[i], correlateDirect(img, bank.kernels()[i])), 1.2e-4f) << bank.kernels()[i].name;
+    EXPECT_LT(maxAbsDiff(outs[i], correlateDirect(img, bank.kernels()[i])), 1.2e-4f)
+        << bank.kernels()[i].name;
 }

@@ -48,13 +48,15 @@ TextonDictionary fastPathDictionary(const ResponseImage& r, int k) {
 TEST(FastPaths, BankApplyEqualsLegacyForEveryBankAndAcrossSizes) {
   for (BankType t : {BankType::Seed15, BankType::LM, BankType::Schmid, BankType::MR8}) {
     const FilterBank bank(t);
-    for (const auto& [w, h] : {std::pair{61, 47}, std::pair{40, 33}, std::pair{61, 47}}) {  // cache hit, miss, hit
+    for (const auto& [w, h] :
+         {std::pair{61, 47}, std::pair{40, 33}, std::pair{61, 47}}) {  // cache hit, miss, hit
       const GrayImage img = normaliseContrast(smoothRandomImage(w, h, 7u + w));
       for (bool weber : {false, true}) {
         const ResponseImage fast = bank.apply(img, weber), legacy = bank.applyLegacy(img, weber);
         ASSERT_EQ(fast.dims, legacy.dims);
         ASSERT_EQ(fast.data.size(), legacy.data.size());
-        EXPECT_LT(maxResponseDiff(fast, legacy), 2e-5f) << toString(t) << " " << w << "x" << h << " weber " << weber;
+        EXPECT_LT(maxResponseDiff(fast, legacy), 2e-5f)
+            << toString(t) << " " << w << "x" << h << " weber " << weber;
       }
     }
   }
@@ -113,7 +115,8 @@ TEST(FastPaths, HistogramEqualsLegacyPath) {
 namespace {
 
 // The literal argmin over every texton (first index on ties, nothing for a NaN): the reference.
-std::pair<int, float> literalNearestTexton(const ResponseImage& r, const TextonDictionary& dict, std::size_t p) {
+std::pair<int, float> literalNearestTexton(const ResponseImage& r, const TextonDictionary& dict,
+                                           std::size_t p) {
   int best = 0;
   float bd = std::numeric_limits<float>::infinity();
   for (int j = 0; j < dict.size(); ++j) {
@@ -122,7 +125,10 @@ std::pair<int, float> literalNearestTexton(const ResponseImage& r, const TextonD
       const float t = r.pixel(p)[d] - dict.centres()[static_cast<std::size_t>(j) * r.dims + d];
       s += t * t;
     }
-    if (s < bd) { bd = s; best = j; }
+    if (s < bd) {
+      bd = s;
+      best = j;
+    }
   }
   return {best, bd};
 }
@@ -143,7 +149,8 @@ std::vector<TextonKernel> fastPathKernels() {
 TEST(FastPaths, PlanKernelsMatchThePlainLoops) {
   for (BankType t : {BankType::Seed15, BankType::MR8}) {
     const FilterBank bank(t);
-    for (const auto& [w, h] : {std::pair{37, 29}, std::pair{1, 1}, std::pair{8, 3}, std::pair{45, 50}}) {
+    for (const auto& [w, h] :
+         {std::pair{37, 29}, std::pair{1, 1}, std::pair{8, 3}, std::pair{45, 50}}) {
       const GrayImage img = normaliseContrast(smoothRandomImage(w, h, 13u + w));
       float max_in = 0.0f;
       for (float v : img.data) max_in = std::max(max_in, std::fabs(v));
@@ -154,11 +161,13 @@ TEST(FastPaths, PlanKernelsMatchThePlainLoops) {
           std::vector<float> out(img.size(), -1.0f);
           plan.applyTo(img, out.data(), kernel);
           if (kernel == TextonKernel::Portable) {
-            ASSERT_EQ(out, plain.data) << toString(t) << " " << w << "x" << h << " rank " << plan.rank();
+            ASSERT_EQ(out, plain.data)
+                << toString(t) << " " << w << "x" << h << " rank " << plan.rank();
           } else {
             for (std::size_t i = 0; i < out.size(); ++i)
               ASSERT_NEAR(out[i], plain.data[i], 1e-5f * max_in)
-                  << toString(t) << " " << w << "x" << h << " rank " << plan.rank() << " " << toString(kernel) << " px " << i;
+                  << toString(t) << " " << w << "x" << h << " rank " << plan.rank() << " "
+                  << toString(kernel) << " px " << i;
           }
         }
       }
@@ -175,7 +184,8 @@ TEST(FastPaths, PortableAndDispatchedKernelsAgree) {
     const GrayImage img = normaliseContrast(smoothRandomImage(w, h, 21u + w));
     const ResponseImage portable = bank.apply(img, true, TextonKernel::Portable);
     EXPECT_LT(maxResponseDiff(portable, bank.applyLegacy(img, true)), 2e-5f);
-    const TextonDictionary dict = fastPathDictionary(portable, 37);  // 37 textons: not a multiple of any width
+    const TextonDictionary dict =
+        fastPathDictionary(portable, 37);  // 37 textons: not a multiple of any width
     std::vector<int> pi, ai;
     std::vector<float> pd, ad;
     dict.nearest(portable, 1, pi, pd, TextonKernel::Portable);
@@ -193,7 +203,8 @@ TEST(FastPaths, PortableAndDispatchedKernelsAgree) {
 // texton, on pixel counts that leave a partial last vector, for every kernel.
 TEST(FastPaths, PrunedNearestEqualsLiteralArgmin) {
   const FilterBank bank(BankType::Seed15);
-  const ResponseImage r = bank.apply(normaliseContrast(smoothRandomImage(23, 7, 31)), true);  // 161 px, 15 dims
+  const ResponseImage r =
+      bank.apply(normaliseContrast(smoothRandomImage(23, 7, 31)), true);  // 161 px, 15 dims
   const TextonDictionary dict = fastPathDictionary(r, 19);
   for (TextonKernel kernel : fastPathKernels()) {
     std::vector<int> idx;
@@ -217,16 +228,19 @@ TEST(FastPaths, ScreenedNearestKeepsTiesAndNonFinitePixelsExact) {
   const int dims = 8, k = 10;
   std::vector<float> c(static_cast<std::size_t>(k) * dims);
   for (auto& v : c) v = g(rng);
-  std::copy(c.begin() + 2 * dims, c.begin() + 3 * dims, c.begin() + 6 * dims);  // texton 6 == texton 2
+  std::copy(c.begin() + 2 * dims, c.begin() + 3 * dims,
+            c.begin() + 6 * dims);  // texton 6 == texton 2
   TextonDictionary dict;
   dict.setCentres(c, dims);
   ResponseImage r;
   r.width = 37;
   r.height = 1;
   r.dims = dims;
-  for (int j = 0; j < k; ++j) r.data.insert(r.data.end(), c.begin() + j * dims, c.begin() + (j + 1) * dims);
+  for (int j = 0; j < k; ++j)
+    r.data.insert(r.data.end(), c.begin() + j * dims, c.begin() + (j + 1) * dims);
   for (int j = 0; j + 1 < k; ++j)
-    for (int d = 0; d < dims; ++d) r.data.push_back(0.5f * (c[j * dims + d] + c[(j + 1) * dims + d]));
+    for (int d = 0; d < dims; ++d)
+      r.data.push_back(0.5f * (c[j * dims + d] + c[(j + 1) * dims + d]));
   std::vector<float> bad(dims, 0.5f);
   bad[3] = std::numeric_limits<float>::quiet_NaN();
   r.data.insert(r.data.end(), bad.begin(), bad.end());

@@ -22,7 +22,8 @@ std::vector<float> histogramOf(int cls, std::mt19937& rng) {
   return h;
 }
 
-void data(std::uint32_t seed, int per_class, std::vector<std::vector<float>>& x, std::vector<std::string>& y) {
+void data(std::uint32_t seed, int per_class, std::vector<std::vector<float>>& x,
+          std::vector<std::string>& y) {
   std::mt19937 rng(seed);
   const char* names[4] = {"asphalt", "grass", "gravel", "sett"};
   for (int i = 0; i < per_class; ++i)
@@ -32,7 +33,8 @@ void data(std::uint32_t seed, int per_class, std::vector<std::vector<float>>& x,
     }
 }
 
-double rate(const FeatureClassifier& f, const std::vector<std::vector<float>>& x, const std::vector<std::string>& y) {
+double rate(const FeatureClassifier& f, const std::vector<std::vector<float>>& x,
+            const std::vector<std::string>& y) {
   int ok = 0;
   for (std::size_t i = 0; i < x.size(); ++i) ok += f.classify(x[i]).label == y[i];
   return static_cast<double>(ok) / x.size();
@@ -45,7 +47,8 @@ TEST(FeatureClassifier, EveryTypeRecognisesSeparatedHistograms) {
   std::vector<std::string> y, yt;
   data(1, 10, x, y);
   data(77, 25, xt, yt);
-  for (ClassifierType t : {ClassifierType::NearestNeighbour, ClassifierType::NearestClassMean, ClassifierType::Svm}) {
+  for (ClassifierType t :
+       {ClassifierType::NearestNeighbour, ClassifierType::NearestClassMean, ClassifierType::Svm}) {
     FeatureClassifierSettings s;
     s.type = t;
     FeatureClassifier f;
@@ -92,11 +95,14 @@ TEST(FeatureClassifier, SignedTailOnlyForTheSvmAndModelSizesChecked) {
   FeatureClassifierSettings nn;
   nn.type = ClassifierType::NearestNeighbour;
   FeatureClassifier f;
-  EXPECT_FALSE(f.train({{0.5f, 0.5f, -0.2f}}, {"a"}, 2, nn));  // a VLAD tail has no histogram distance
+  EXPECT_FALSE(
+      f.train({{0.5f, 0.5f, -0.2f}}, {"a"}, 2, nn));  // a VLAD tail has no histogram distance
   FeatureClassifierSettings svm;
   ASSERT_TRUE(f.train({{0.9f, 0.1f, -0.5f}, {0.1f, 0.9f, 0.5f}}, {"a", "b"}, 2, svm));
-  EXPECT_EQ(f.embed({0.9f, 0.1f, -0.5f}).size(), 2u * 5u + 1u);  // 5 map values per bin, the tail as is
+  EXPECT_EQ(f.embed({0.9f, 0.1f, -0.5f}).size(),
+            2u * 5u + 1u);  // 5 map values per bin, the tail as is
   EXPECT_EQ(f.classify({0.8f, 0.2f, -0.4f}).label, "a");
   EXPECT_THROW(f.setModel(svm, 3, 2, {"a", "b"}, {}, {}, {{1.0f}}), std::invalid_argument);
-  EXPECT_THROW(f.setModel(nn, 2, 2, {"b", "a"}, {{1, 0}}, {"a"}, {}), std::invalid_argument);  // unsorted classes
+  EXPECT_THROW(f.setModel(nn, 2, 2, {"b", "a"}, {{1, 0}}, {"a"}, {}),
+               std::invalid_argument);  // unsorted classes
 }

@@ -57,7 +57,8 @@ TEST(FilterBank, EdgeFilterIsOddBarIsEven) {
       EXPECT_NEAR(edge.at(dx, dy), -edge.at(-dx, -dy), 1e-7);
       EXPECT_NEAR(bar.at(dx, dy), bar.at(-dx, -dy), 1e-7);
     }
-  // theta = 0 differentiates across y: the response to a horizontal step is large, to a vertical one ~0.
+  // theta = 0 differentiates across y: the response to a horizontal step is large, to a vertical
+  // one ~0.
   GrayImage h(40, 40), v(40, 40);
   for (int y = 0; y < 40; ++y)
     for (int x = 0; x < 40; ++x) {

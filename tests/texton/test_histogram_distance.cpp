@@ -25,8 +25,10 @@ TEST(HistogramDistance, KnownValues) {
   const std::vector<float> a = {0.5f, 0.5f, 0.0f}, b = {0.0f, 0.5f, 0.5f};
   EXPECT_NEAR(histogramDistance(a, b, DistanceType::Euclidean), std::sqrt(0.5), 1e-6);
   EXPECT_NEAR(histogramDistance(a, b, DistanceType::Intersection), 0.5, 1e-6);
-  EXPECT_NEAR(histogramDistance(a, b, DistanceType::ChiSquared), 0.5, 1e-6);  // 0.5 * (0.25/0.5 * 2)
-  for (DistanceType t : {DistanceType::Euclidean, DistanceType::Intersection, DistanceType::ChiSquared})
+  EXPECT_NEAR(histogramDistance(a, b, DistanceType::ChiSquared), 0.5,
+              1e-6);  // 0.5 * (0.25/0.5 * 2)
+  for (DistanceType t :
+       {DistanceType::Euclidean, DistanceType::Intersection, DistanceType::ChiSquared})
     EXPECT_NEAR(histogramDistance(a, a, t), 0.0, 1e-7);
 }
 
@@ -48,8 +50,14 @@ TEST(HistogramDistance, FlannHistIntersectionSortsTheWrongWayL1DoesNot) {
   double bd = 1e9, wd = -1;
   for (int i = 0; i < n; ++i) {
     const double d = histogramDistance(q, hs[i], DistanceType::Intersection);
-    if (d < bd) { bd = d; best = i; }
-    if (d > wd) { wd = d; worst = i; }
+    if (d < bd) {
+      bd = d;
+      best = i;
+    }
+    if (d > wd) {
+      wd = d;
+      worst = i;
+    }
   }
   flann::Matrix<float> dataset(data.data(), n, bins), query(q.data(), 1, bins);
   int idx = -1;
@@ -74,5 +82,6 @@ TEST(HistogramDistance, ChiSquaredIsHalfOfFlanns) {
   std::mt19937 rng(4);
   auto a = randomHistogram(rng, 10), b = randomHistogram(rng, 10);
   flann::ChiSquareDistance<float> chi;
-  EXPECT_NEAR(histogramDistance(a, b, DistanceType::ChiSquared), 0.5 * chi(a.data(), b.data(), 10), 1e-5);
+  EXPECT_NEAR(histogramDistance(a, b, DistanceType::ChiSquared), 0.5 * chi(a.data(), b.data(), 10),
+              1e-5);
 }

@@ -25,8 +25,9 @@ std::string be32(std::uint32_t v) {
 
 std::string chunk(const std::string& type, const std::string& data) {
   const std::string body = type + data;
-  const auto crc = static_cast<std::uint32_t>(
-      crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size())));
+  const auto crc = static_cast<std::uint32_t>(crc32(crc32(0L, Z_NULL, 0),
+                                                    reinterpret_cast<const Bytef*>(body.data()),
+                                                    static_cast<uInt>(body.size())));
   return be32(static_cast<std::uint32_t>(data.size())) + body + be32(crc);
 }
 
@@ -42,9 +43,10 @@ std::string deflateBytes(const std::string& raw) {
 /// A PNG of the given header whose image data is \a raw (filtered rows) deflated.
 std::string png(std::uint32_t w, std::uint32_t h, int depth, int colour, const std::string& raw,
                 const std::string& extra_chunks = "", int interlace = 0) {
-  const std::string ihdr = be32(w) + be32(h) + char(depth) + char(colour) + '\0' + '\0' + char(interlace);
-  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + extra_chunks + chunk("IDAT", deflateBytes(raw)) +
-         chunk("IEND", "");
+  const std::string ihdr =
+      be32(w) + be32(h) + char(depth) + char(colour) + '\0' + '\0' + char(interlace);
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + extra_chunks +
+         chunk("IDAT", deflateBytes(raw)) + chunk("IEND", "");
 }
 
 /// Filtered rows (filter byte 0) of w x h pixels of bpp bytes, every sample \a value.
@@ -58,10 +60,11 @@ std::string rows(int w, int h, int bpp, char value) {
 std::string jpegHeader(int depth, std::uint32_t h, std::uint32_t w, int components) {
   std::string sof = {char(0xFF), char(0xC0)};
   const int len = 8 + 3 * components;
-  sof += {char(len >> 8), char(len & 0xff), char(depth), char(h >> 8), char(h & 0xff), char(w >> 8), char(w & 0xff),
-          char(components)};
+  sof += {char(len >> 8), char(len & 0xff), char(depth),    char(h >> 8),
+          char(h & 0xff), char(w >> 8),     char(w & 0xff), char(components)};
   for (int c = 0; c < components; ++c) sof += {char(c + 1), char(0x11), char(0)};
-  return std::string{char(0xFF), char(0xD8)} + sof + std::string{char(0xFF), char(0xDA), 0, 8, 1, 1, 0, 0, 63, 0};
+  return std::string{char(0xFF), char(0xD8)} + sof +
+         std::string{char(0xFF), char(0xDA), 0, 8, 1, 1, 0, 0, 63, 0};
 }
 
 class ImageCheck : public ::testing::Test {
@@ -93,20 +96,24 @@ class ImageCheck : public ::testing::Test {
 TEST_F(ImageCheck, PngHeadersOutsideTheSpecAreRefused) {
   EXPECT_THAT(failure("depth.png", png(16, 16, 4, 2, rows(16, 16, 3, 0))),
               HasSubstr("bit depth 4 is not allowed for colour type 2"));
-  EXPECT_THAT(failure("type.png", png(16, 16, 8, 5, rows(16, 16, 3, 0))), HasSubstr("unknown colour type 5"));
+  EXPECT_THAT(failure("type.png", png(16, 16, 8, 5, rows(16, 16, 3, 0))),
+              HasSubstr("unknown colour type 5"));
   EXPECT_THAT(failure("wide.png", png(0x80000000u, 8, 8, 0, rows(16, 8, 1, 0))),
               HasSubstr("IHDR size 2147483648 x 8"));
-  EXPECT_THAT(failure("zero.png", png(16, 0, 8, 0, rows(16, 1, 1, 0))), HasSubstr("IHDR size 16 x 0"));
+  EXPECT_THAT(failure("zero.png", png(16, 0, 8, 0, rows(16, 1, 1, 0))),
+              HasSubstr("IHDR size 16 x 0"));
   EXPECT_THAT(failure("huge.png", png(40000, 40000, 8, 0, rows(16, 16, 1, 0))),
               HasSubstr("image too large (40000 x 40000 px; the limit is 64 Mpx)"));
   std::string bad_method = png(16, 16, 8, 0, rows(16, 16, 1, 0), "", 2);
-  EXPECT_THAT(failure("interlace.png", bad_method), HasSubstr("unknown compression, filter or interlace"));
+  EXPECT_THAT(failure("interlace.png", bad_method),
+              HasSubstr("unknown compression, filter or interlace"));
 }
 
 TEST_F(ImageCheck, PaletteNeedsPlteAndDataMustBeComplete) {
   EXPECT_THAT(failure("noplte.png", png(16, 16, 8, 3, rows(16, 16, 1, 0))),
               HasSubstr("palette image without PLTE"));
-  EXPECT_THAT(failure("plte.png", png(16, 16, 8, 3, rows(16, 16, 1, 0), chunk("PLTE", std::string(4, 'x')))),
+  EXPECT_THAT(failure("plte.png",
+                      png(16, 16, 8, 3, rows(16, 16, 1, 0), chunk("PLTE", std::string(4, 'x')))),
               HasSubstr("PLTE of 4 bytes"));
   // Half the rows the header promises: libpng would read past the data.
   EXPECT_THAT(failure("short.png", png(16, 16, 8, 2, rows(16, 8, 3, 0))),
@@ -122,7 +129,8 @@ TEST_F(ImageCheck, WellFormedTwinsStillLoad) {
   EXPECT_NEAR(rgb.rgb[1].at(5, 7), 0.2f, 1e-6);
   // Adam7 interlaced gray: the seven passes' rows are what the header implies.
   std::string passes;
-  const int pass[7][4] = {{0, 0, 8, 8}, {4, 0, 8, 8}, {0, 4, 4, 8}, {2, 0, 4, 4}, {0, 2, 2, 4}, {1, 0, 2, 2}, {0, 1, 1, 2}};
+  const int pass[7][4] = {{0, 0, 8, 8}, {4, 0, 8, 8}, {0, 4, 4, 8}, {2, 0, 4, 4},
+                          {0, 2, 2, 4}, {1, 0, 2, 2}, {0, 1, 1, 2}};
   for (const auto& q : pass) {
     const int w = (16 - q[0] + q[2] - 1) / q[2], h = (12 - q[1] + q[3] - 1) / q[3];
     if (w > 0 && h > 0) passes += rows(w, h, 1, 102);
@@ -130,19 +138,23 @@ TEST_F(ImageCheck, WellFormedTwinsStillLoad) {
   const ColourImage gray = loadColourImage(write("adam7.png", png(16, 12, 8, 0, passes, "", 1)));
   EXPECT_NEAR(gray.rgb[0].at(15, 11), 0.4f, 1e-6);
   // One pass short of the interlaced size is refused.
-  EXPECT_THAT(failure("adam7_short.png", png(16, 12, 8, 0, passes.substr(0, passes.size() - 20), "", 1)),
-              HasSubstr("ends early"));
+  EXPECT_THAT(
+      failure("adam7_short.png", png(16, 12, 8, 0, passes.substr(0, passes.size() - 20), "", 1)),
+      HasSubstr("ends early"));
 }
 
 TEST_F(ImageCheck, JpegFrameHeadersAreChecked) {
   EXPECT_THAT(failure("huge.jpg", jpegHeader(8, 40000, 40000, 3)),
               HasSubstr("image too large (40000 x 40000 px; the limit is 64 Mpx)"));
-  EXPECT_THAT(failure("deep.jpg", jpegHeader(12, 16, 16, 3)), HasSubstr("this JPEG has 12-bit samples"));
+  EXPECT_THAT(failure("deep.jpg", jpegHeader(12, 16, 16, 3)),
+              HasSubstr("this JPEG has 12-bit samples"));
   EXPECT_THAT(failure("flat.jpg", jpegHeader(8, 0, 16, 1)), HasSubstr("frame size 16 x 0"));
   EXPECT_THAT(failure("cmyk.jpg", jpegHeader(8, 16, 16, 4)), HasSubstr("4 colour components"));
-  const std::string soi_sos = std::string{char(0xFF), char(0xD8), char(0xFF), char(0xDA), 0, 8, 1, 1, 0, 0, 63, 0};
+  const std::string soi_sos =
+      std::string{char(0xFF), char(0xD8), char(0xFF), char(0xDA), 0, 8, 1, 1, 0, 0, 63, 0};
   EXPECT_THAT(failure("noframe.jpg", soi_sos), HasSubstr("a scan before any frame header"));
-  EXPECT_THAT(failure("cut.jpg", jpegHeader(8, 16, 16, 3).substr(0, 9)), HasSubstr("truncated JPEG"));
+  EXPECT_THAT(failure("cut.jpg", jpegHeader(8, 16, 16, 3).substr(0, 9)),
+              HasSubstr("truncated JPEG"));
 }
 
 TEST_F(ImageCheck, AFifoIsNotReadAsAnImage) {

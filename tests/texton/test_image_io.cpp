@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path tempDir() {
-  const fs::path d = fs::temp_directory_path() / ("pcl_terrain_texton_io_" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("pcl_terrain_texton_io_" + std::to_string(::getpid()));
   fs::create_directories(d);
   return d;
 }
@@ -38,7 +39,7 @@ TEST(ImageIo, PngRoundTripKeepsRowOrderAndAveragesChannels) {
   const fs::path p = tempDir() / "rgb.png";
   const int w = 9, h = 8;
   std::vector<std::uint8_t> rgb(w * h * 3, 0);
-  rgb[0] = 255;                              // top-left pixel pure red: gray 1/3
+  rgb[0] = 255;                               // top-left pixel pure red: gray 1/3
   rgb[((h - 1) * w + (w - 1)) * 3 + 2] = 90;  // bottom-right blue 90: gray 30/255
   writeRgbPng(p.string(), w, h, rgb);
   const GrayImage g = loadGrayImage(p.string());
@@ -81,7 +82,8 @@ TEST(ImageIo, BadFilesNameTheFile) {
   std::vector<char> bytes(size);
   std::ifstream(good, std::ios::binary).read(bytes.data(), static_cast<std::streamsize>(size));
   const fs::path trunc = d / "truncated.png";
-  std::ofstream(trunc, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(size / 2));
+  std::ofstream(trunc, std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(size / 2));
   EXPECT_NE(expectImageError(trunc.string()).find("truncated.png"), std::string::npos);
 
   const fs::path tiny = d / "tiny.png";
@@ -160,7 +162,8 @@ TEST(ImageIo, TruncatedAndGarbledJpegNamed) {
   std::vector<char> bytes(size);
   std::ifstream(good, std::ios::binary).read(bytes.data(), static_cast<std::streamsize>(size));
   const fs::path trunc = d / "truncated.jpg";
-  std::ofstream(trunc, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(size / 3));
+  std::ofstream(trunc, std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(size / 3));
   EXPECT_NE(expectImageError(trunc.string()).find("truncated.jpg: "), std::string::npos);
   for (std::size_t i = 200; i < size; ++i) bytes[i] = static_cast<char>(i * 7);
   const fs::path garbled = d / "garbled.jpg";

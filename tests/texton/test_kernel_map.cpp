@@ -30,12 +30,16 @@ TEST(KernelMap, ApproximatesChi2AndIntersection) {
   for (float x : v)
     for (float y : v) {
       const double scale = std::max(x, y);
-      worst_chi2 = std::max(worst_chi2, std::fabs(mappedDot(x, y, KernelType::Chi2) - 2.0 * x * y / (x + y)) / scale);
-      worst_hi = std::max(worst_hi, std::fabs(mappedDot(x, y, KernelType::Intersection) - std::min(x, y)) / scale);
+      worst_chi2 = std::max(
+          worst_chi2, std::fabs(mappedDot(x, y, KernelType::Chi2) - 2.0 * x * y / (x + y)) / scale);
+      worst_hi = std::max(
+          worst_hi, std::fabs(mappedDot(x, y, KernelType::Intersection) - std::min(x, y)) / scale);
     }
-  std::printf("[ kmap     ] worst relative error chi2 %.4f, intersection %.4f\n", worst_chi2, worst_hi);
+  std::printf("[ kmap     ] worst relative error chi2 %.4f, intersection %.4f\n", worst_chi2,
+              worst_hi);
   EXPECT_LT(worst_chi2, 0.02);
-  EXPECT_LT(worst_hi, 0.25);  // the intersection kernel's spectrum decays slower: a coarse approximation
+  EXPECT_LT(worst_hi,
+            0.25);  // the intersection kernel's spectrum decays slower: a coarse approximation
 }
 
 TEST(KernelMap, ZerosMapToZerosAndEachValueGivesFiveNumbers) {
@@ -45,7 +49,9 @@ TEST(KernelMap, ZerosMapToZerosAndEachValueGivesFiveNumbers) {
   ASSERT_EQ(out.size(), 15u);
   for (int i = 0; i < 5; ++i) EXPECT_EQ(out[i], 0.0f);
   for (int i = 10; i < 15; ++i) EXPECT_EQ(out[i], 0.0f);
-  EXPECT_NEAR(out[5] * out[5] + out[6] * out[6] + out[7] * out[7] + out[8] * out[8] + out[9] * out[9], 0.25 * 0.985, 0.001);  // k(x, x) = x, times the map's 0.985
+  EXPECT_NEAR(
+      out[5] * out[5] + out[6] * out[6] + out[7] * out[7] + out[8] * out[8] + out[9] * out[9],
+      0.25 * 0.985, 0.001);  // k(x, x) = x, times the map's 0.985
   EXPECT_EQ(kernelTypeFromString("intersection"), KernelType::Intersection);
   EXPECT_THROW(kernelTypeFromString("rbf"), std::invalid_argument);
 }

@@ -30,8 +30,12 @@ TEST(Lbp, BaselineRecognisesSyntheticTextures) {
   const auto classes = test::textureClasses();
   std::vector<TextonSample> train, test;
   for (std::size_t c = 0; c < classes.size(); ++c) {
-    for (int i = 0; i < 3; ++i) train.push_back({classes[c].name, {classes[c].make(48, static_cast<std::uint32_t>(1 + 1000 * c + i))}});
-    for (int i = 0; i < 5; ++i) test.push_back({classes[c].name, {classes[c].make(48, static_cast<std::uint32_t>(500000 + 1000 * c + i))}});
+    for (int i = 0; i < 3; ++i)
+      train.push_back(
+          {classes[c].name, {classes[c].make(48, static_cast<std::uint32_t>(1 + 1000 * c + i))}});
+    for (int i = 0; i < 5; ++i)
+      test.push_back({classes[c].name,
+                      {classes[c].make(48, static_cast<std::uint32_t>(500000 + 1000 * c + i))}});
   }
   LbpClassifier lbp;
   ASSERT_TRUE(lbp.train(train));

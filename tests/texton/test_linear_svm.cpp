@@ -1,4 +1,5 @@
-// One-vs-rest linear SVMs: separable data is separated, training is deterministic, bad input refused.
+// One-vs-rest linear SVMs: separable data is separated, training is deterministic, bad input
+// refused.
 #include <pcl_terrain/texton/linear_svm.h>
 
 #include <gtest/gtest.h>
@@ -11,7 +12,8 @@ using namespace pcl_terrain::texton;
 namespace {
 
 // Three Gaussian clouds (sd 0.3) around (0, 0), (3, 0), (0, 3); seed fixed.
-void clouds(std::uint32_t seed, int per_class, std::vector<std::vector<float>>& x, std::vector<int>& y) {
+void clouds(std::uint32_t seed, int per_class, std::vector<std::vector<float>>& x,
+            std::vector<int>& y) {
   std::mt19937 rng(seed);
   std::normal_distribution<float> n(0.0f, 0.3f);
   const float c[3][2] = {{0, 0}, {3, 0}, {0, 3}};
@@ -22,7 +24,9 @@ void clouds(std::uint32_t seed, int per_class, std::vector<std::vector<float>>& 
     }
 }
 
-int argmax(const std::vector<double>& s) { return static_cast<int>(std::max_element(s.begin(), s.end()) - s.begin()); }
+int argmax(const std::vector<double>& s) {
+  return static_cast<int>(std::max_element(s.begin(), s.end()) - s.begin());
+}
 
 }  // namespace
 
@@ -54,9 +58,9 @@ TEST(LinearSvm, SameSeedSameWeights) {
 TEST(LinearSvm, RefusesBadInput) {
   LinearSvm svm;
   EXPECT_FALSE(svm.train({}, {}, 2));
-  EXPECT_FALSE(svm.train({{1.0f}, {1.0f, 2.0f}}, {0, 1}, 2));   // ragged
-  EXPECT_FALSE(svm.train({{1.0f}, {2.0f}}, {0, 2}, 2));          // label out of range
-  EXPECT_FALSE(svm.train({{1.0f}, {2.0f}}, {0, 0}, 2));          // class 1 has no row
+  EXPECT_FALSE(svm.train({{1.0f}, {1.0f, 2.0f}}, {0, 1}, 2));  // ragged
+  EXPECT_FALSE(svm.train({{1.0f}, {2.0f}}, {0, 2}, 2));        // label out of range
+  EXPECT_FALSE(svm.train({{1.0f}, {2.0f}}, {0, 0}, 2));        // class 1 has no row
   EXPECT_TRUE(svm.scores({1.0f}).empty());
   LinearSvmParams p;
   p.c = 0.0;

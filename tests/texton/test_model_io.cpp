@@ -25,7 +25,9 @@ TextonClassifier trainedSmall() {
   std::vector<TextonSample> train;
   const auto classes = test::textureClasses();
   for (std::size_t c = 0; c < 4; ++c)
-    for (int i = 0; i < 2; ++i) train.push_back({classes[c].name, {classes[c].make(40, static_cast<std::uint32_t>(c * 10 + i))}});
+    for (int i = 0; i < 2; ++i)
+      train.push_back(
+          {classes[c].name, {classes[c].make(40, static_cast<std::uint32_t>(c * 10 + i))}});
   EXPECT_TRUE(clf.train(train));
   return clf;
 }
@@ -43,7 +45,8 @@ std::string modelError(const std::string& path) {
 
 TEST(ModelIo, RoundTripGivesIdenticalClassifications) {
   const TextonClassifier a = trainedSmall();
-  const fs::path p = fs::temp_directory_path() / ("texton_model_" + std::to_string(::getpid()) + ".json");
+  const fs::path p =
+      fs::temp_directory_path() / ("texton_model_" + std::to_string(::getpid()) + ".json");
   saveModel(a, p.string());
   const TextonClassifier b = loadModel(p.string());
   EXPECT_EQ(b.dictionary().centres(), a.dictionary().centres());
@@ -75,7 +78,8 @@ TEST(ModelIo, TruncatedOtherVersionAndForeignFilesAreNamed) {
   }
   const fs::path trunc = d / ("texton_trunc_" + std::to_string(::getpid()) + ".json");
   std::ofstream(trunc) << text.substr(0, text.size() / 2);
-  EXPECT_NE(modelError(trunc.string()).find(trunc.string() + ": truncated or corrupt"), std::string::npos);
+  EXPECT_NE(modelError(trunc.string()).find(trunc.string() + ": truncated or corrupt"),
+            std::string::npos);
 
   const fs::path v2 = d / ("texton_v2_" + std::to_string(::getpid()) + ".json");
   std::string other = text;
@@ -88,17 +92,21 @@ TEST(ModelIo, TruncatedOtherVersionAndForeignFilesAreNamed) {
   const fs::path foreign = d / ("texton_foreign_" + std::to_string(::getpid()) + ".json");
   std::ofstream(foreign) << "{\"hello\": 1}";
   EXPECT_NE(modelError(foreign.string()).find("not a pcl_terrain texton model"), std::string::npos);
-  EXPECT_NE(modelError((d / "no_such_model.json").string()).find("cannot read model file: file not found"), std::string::npos);
+  EXPECT_NE(modelError((d / "no_such_model.json").string())
+                .find("cannot read model file: file not found"),
+            std::string::npos);
   for (const auto& f : {good, trunc, v2, foreign}) fs::remove(f);
 }
 
 // Issue 7's tool wrote version 1: one gray dictionary and the 1-NN training histograms. Such a
 // file still loads, as the gray 1-NN pipeline it was made with.
 TEST(ModelIo, VersionOneModelsStillLoadAsGrayNearestNeighbour) {
-  const fs::path p = fs::temp_directory_path() / ("texton_v1_" + std::to_string(::getpid()) + ".json");
+  const fs::path p =
+      fs::temp_directory_path() / ("texton_v1_" + std::to_string(::getpid()) + ".json");
   std::ofstream(p) << R"({"format":"pcl_terrain_texton_model","version":1,
     "params":{"bank":"seed15","textons":2,"bins":"hard","distance":"chi2","weber":false,"normalise_contrast":false},
-    "dims":15,"textons":[)" << std::string("0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1")
+    "dims":15,"textons":[)"
+                   << std::string("0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1")
                    << R"(],"labels":["dark","bright"],"histograms":[[1,0],[0,1]]})";
   const TextonClassifier c = loadModel(p.string());
   EXPECT_EQ(c.params().classifier, ClassifierType::NearestNeighbour);
@@ -126,7 +134,8 @@ TEST(TextonMap, RendersOneColourPerTextonAsPng) {
     EXPECT_GE(t, 0);
     EXPECT_LT(t, clf.dictionary().size());
   }
-  const fs::path p = fs::temp_directory_path() / ("texton_map_" + std::to_string(::getpid()) + ".png");
+  const fs::path p =
+      fs::temp_directory_path() / ("texton_map_" + std::to_string(::getpid()) + ".png");
   writeTextonMapPng(p.string(), map, w, h);
   const GrayImage back = loadGrayImage(p.string());
   EXPECT_EQ(back.width, 40);

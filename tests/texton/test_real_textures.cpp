@@ -1,6 +1,7 @@
 // Real photos from ../shared/data/textures (never copied into the repo): read, a small sanity
 // classification of the three CC0 textures by their left/right halves, and a reduced
-// photo-disjoint split of the outdoor deep_pavements_dev photos (the full figures are in docs/TEXTON.md).
+// photo-disjoint split of the outdoor deep_pavements_dev photos (the full figures are in
+// docs/TEXTON.md).
 #include <pcl_terrain/texton/dataset.h>
 #include <pcl_terrain/texton/image_io.h>
 #include <pcl_terrain/texton/preprocess.h>
@@ -26,7 +27,8 @@ fs::path dataDir() {
 
 TEST(RealTextures, JpegAndPngRead) {
   const fs::path d = dataDir();
-  if (d.empty() || !fs::exists(d / "skimage_cc0_textures" / "grass.png")) GTEST_SKIP() << "no shared texture data";
+  if (d.empty() || !fs::exists(d / "skimage_cc0_textures" / "grass.png"))
+    GTEST_SKIP() << "no shared texture data";
   const GrayImage g = loadGrayImage((d / "skimage_cc0_textures" / "grass.png").string());
   EXPECT_EQ(g.width, 512);
   EXPECT_EQ(g.height, 512);
@@ -59,10 +61,13 @@ TEST(RealTextures, CcZeroTexturesRightHalvesTrainLeftHalvesTest) {
 
 namespace {
 
-// The first `per_class` photos (name order) of every class, shrunk so the longer side is <= side px.
+// The first `per_class` photos (name order) of every class, shrunk so the longer side is <= side
+// px.
 void loadPavements(const fs::path& dir, int per_class, int side, std::vector<TextonSample>& out) {
   for (const auto& e : scanClassDirectory(dir.string(), false)) {
-    if (std::count_if(out.begin(), out.end(), [&](const TextonSample& s) { return s.label == e.label; }) >= per_class) continue;
+    if (std::count_if(out.begin(), out.end(),
+                      [&](const TextonSample& s) { return s.label == e.label; }) >= per_class)
+      continue;
     ColourImage img = loadColourImage(e.path);
     const double f = static_cast<double>(std::max(img.width(), img.height())) / side;
     if (f > 1.0)
@@ -71,7 +76,8 @@ void loadPavements(const fs::path& dir, int per_class, int side, std::vector<Tex
   }
 }
 
-double splitRate(const TextonParams& p, const std::vector<TextonSample>& all, const std::vector<bool>& is_train) {
+double splitRate(const TextonParams& p, const std::vector<TextonSample>& all,
+                 const std::vector<bool>& is_train) {
   std::vector<TextonSample> train, test;
   for (std::size_t i = 0; i < all.size(); ++i) (is_train[i] ? train : test).push_back(all[i]);
   TextonClassifier clf(p);
@@ -89,7 +95,8 @@ double splitRate(const TextonParams& p, const std::vector<TextonSample>& all, co
 // at least 65 % (chance is 10 %) and at least 20 points above the gray pipeline.
 TEST(RealTextures, DeepPavementsPhotoDisjointDefaultBeatsGray) {
   const fs::path d = dataDir() / "deep_pavements_dev";
-  if (dataDir().empty() || !fs::exists(d / "SOURCE.md")) GTEST_SKIP() << "no deep_pavements_dev data";
+  if (dataDir().empty() || !fs::exists(d / "SOURCE.md"))
+    GTEST_SKIP() << "no deep_pavements_dev data";
   std::vector<TextonSample> all;
   loadPavements(d, 16, 128, all);
   ASSERT_EQ(all.size(), 160u);
@@ -98,8 +105,9 @@ TEST(RealTextures, DeepPavementsPhotoDisjointDefaultBeatsGray) {
   const std::vector<bool> is_train = randomSplit(labels, 8, 42);
   const double def = splitRate(TextonParams(), all, is_train);
   const double gray = splitRate(TextonParams::grayHistogram(), all, is_train);
-  std::printf("[ rate     ] deep_pavements_dev 8/8 per class at 128 px: default %.1f %%, gray %.1f %%\n", 100.0 * def,
-              100.0 * gray);
+  std::printf(
+      "[ rate     ] deep_pavements_dev 8/8 per class at 128 px: default %.1f %%, gray %.1f %%\n",
+      100.0 * def, 100.0 * gray);
   EXPECT_GE(def, 0.65);
   EXPECT_GE(def, gray + 0.20);
 }

@@ -11,7 +11,7 @@ using namespace pcl_terrain::texton;
 
 namespace {
 
-constexpr int kSize = 48;          // small images keep the suite fast
+constexpr int kSize = 48;  // small images keep the suite fast
 constexpr int kTrainPerClass = 3;
 constexpr int kTestPerClass = 10;
 
@@ -23,7 +23,8 @@ std::vector<TextonSample> makeSamples(int first_seed, int per_class, int views =
       TextonSample s;
       s.label = classes[c].name;
       for (int v = 0; v < views; ++v)
-        s.views.push_back(classes[c].make(kSize, static_cast<std::uint32_t>(first_seed + 1000 * c + 10 * i + v)));
+        s.views.push_back(
+            classes[c].make(kSize, static_cast<std::uint32_t>(first_seed + 1000 * c + 10 * i + v)));
       out.push_back(std::move(s));
     }
   return out;
@@ -37,7 +38,8 @@ double recognitionRate(const TextonClassifier& clf, const std::vector<TextonSamp
     ok += r.ok && r.label == s.label;
   }
   const double rate = static_cast<double>(ok) / test.size();
-  std::printf("[ rate     ] %s %s: %d / %zu = %.2f %%\n", ::testing::UnitTest::GetInstance()->current_test_info()->name(),
+  std::printf("[ rate     ] %s %s: %d / %zu = %.2f %%\n",
+              ::testing::UnitTest::GetInstance()->current_test_info()->name(),
               toString(clf.params().distance).c_str(), ok, test.size(), 100.0 * rate);
   return rate;
 }
@@ -59,9 +61,11 @@ TEST(TextonClassifier, SyntheticSingleViewDefaultPipelineAtLeast98Percent) {
   ASSERT_TRUE(clf.train(makeSamples(1, kTrainPerClass)));
   EXPECT_EQ(clf.dictionary().size(), 8 * 6);
   const auto test = makeSamples(500000, kTestPerClass);
-  for (DistanceType d : {DistanceType::ChiSquared, DistanceType::Intersection, DistanceType::Euclidean}) {
+  for (DistanceType d :
+       {DistanceType::ChiSquared, DistanceType::Intersection, DistanceType::Euclidean}) {
     clf.setDistance(d);
-    EXPECT_GE(recognitionRate(clf, test), 0.98) << toString(d) << ", train seeds from 1, test seeds from 500000";
+    EXPECT_GE(recognitionRate(clf, test), 0.98)
+        << toString(d) << ", train seeds from 1, test seeds from 500000";
   }
 }
 

@@ -1,4 +1,5 @@
-// The feature vector: block layout, crops at several scales, fusion of views, gray vs colour photos.
+// The feature vector: block layout, crops at several scales, fusion of views, gray vs colour
+// photos.
 #include <pcl_terrain/texton/texton_features.h>
 
 #include "synthetic_textures.h"
@@ -41,7 +42,8 @@ TEST(TextonFeatures, LayoutIsColourThenTextonsPerScaleThenVlad) {
   EXPECT_EQ(f.featureDims(), 4 + 6 + 6 + 2 * 6 * 15);
   const std::vector<float> v = f.feature(a);
   ASSERT_EQ(v.size(), static_cast<std::size_t>(f.featureDims()));
-  // Block sums: colour = colour_weight, each scale's histogram = 1 / 2; each VLAD block has norm 1 / sqrt 2.
+  // Block sums: colour = colour_weight, each scale's histogram = 1 / 2; each VLAD block has norm 1
+  // / sqrt 2.
   EXPECT_NEAR(std::accumulate(v.begin(), v.begin() + 4, 0.0), 0.5, 1e-6);
   EXPECT_NEAR(std::accumulate(v.begin() + 4, v.begin() + 10, 0.0), 0.5, 1e-6);
   EXPECT_NEAR(std::accumulate(v.begin() + 10, v.begin() + 16, 0.0), 0.5, 1e-6);
@@ -81,8 +83,10 @@ TEST(TextonFeatures, GrayPhotoInAColourModelHasNoChroma) {
   // The gray path and the colour path of the same gray photo give the same maps.
   const FeatureMaps mc = f.maps(ColourImage(g));
   ASSERT_EQ(mc.texture[0].data.size(), m.texture[0].data.size());
-  for (std::size_t i = 0; i < m.texture[0].data.size(); ++i) EXPECT_NEAR(mc.texture[0].data[i], m.texture[0].data[i], 1e-5);
-  for (std::size_t i = 0; i < m.colour.data.size(); ++i) EXPECT_NEAR(mc.colour.data[i], m.colour.data[i], 1e-4);
+  for (std::size_t i = 0; i < m.texture[0].data.size(); ++i)
+    EXPECT_NEAR(mc.texture[0].data[i], m.texture[0].data[i], 1e-5);
+  for (std::size_t i = 0; i < m.colour.data.size(); ++i)
+    EXPECT_NEAR(mc.colour.data[i], m.colour.data[i], 1e-4);
   TextonFeatures gray(TextonParams::grayHistogram());
   EXPECT_EQ(gray.maps(g).colour.pixels(), 0u);
 }

@@ -78,7 +78,8 @@ TEST(TextonDictionary, NearestMatchesBruteForceAndCopiesRebuildIndex) {
     std::vector<std::pair<float, int>> all;
     for (int c = 0; c < 50; ++c) {
       float s = 0;
-      for (int d = 0; d < 8; ++d) s += (r.data[p * 8 + d] - centres[c * 8 + d]) * (r.data[p * 8 + d] - centres[c * 8 + d]);
+      for (int d = 0; d < 8; ++d)
+        s += (r.data[p * 8 + d] - centres[c * 8 + d]) * (r.data[p * 8 + d] - centres[c * 8 + d]);
       all.push_back({s, c});
     }
     std::sort(all.begin(), all.end());

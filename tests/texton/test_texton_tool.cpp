@@ -54,8 +54,10 @@ class TextonTool : public ::testing::Test {
       for (int i = 0; i < 4; ++i) {
         fs::create_directories(dir_ / "train" / classes[c].name);
         fs::create_directories(dir_ / "test" / classes[c].name);
-        writeGray(dir_ / "train" / classes[c].name / (std::to_string(i) + ".png"), classes[c].make(48, 100 * c + i));
-        writeGray(dir_ / "test" / classes[c].name / (std::to_string(i) + ".png"), classes[c].make(48, 9000 + 100 * c + i));
+        writeGray(dir_ / "train" / classes[c].name / (std::to_string(i) + ".png"),
+                  classes[c].make(48, 100 * c + i));
+        writeGray(dir_ / "test" / classes[c].name / (std::to_string(i) + ".png"),
+                  classes[c].make(48, 9000 + 100 * c + i));
       }
     model_ = (dir_ / "model.json").string();
   }
@@ -67,7 +69,8 @@ class TextonTool : public ::testing::Test {
 }  // namespace
 
 TEST_F(TextonTool, TrainClassifyEval) {
-  const ToolRun t = run("train " + (dir_ / "train").string() + " -o " + model_ + " --samples 200 --textons 24");
+  const ToolRun t =
+      run("train " + (dir_ / "train").string() + " -o " + model_ + " --samples 200 --textons 24");
   ASSERT_EQ(t.code, 0) << t.out;
   const ToolRun c = run("classify -m " + model_ + " --json " + (dir_ / "test").string());
   ASSERT_EQ(c.code, 0) << c.out;
@@ -76,7 +79,8 @@ TEST_F(TextonTool, TrainClassifyEval) {
   for (std::string line; std::getline(lines, line);) {
     const auto j = nlohmann::json::parse(line);
     ++n;
-    const std::string truth = fs::path(j.at("file").get<std::string>()).parent_path().filename().string();
+    const std::string truth =
+        fs::path(j.at("file").get<std::string>()).parent_path().filename().string();
     ok += j.at("label") == truth;
     EXPECT_LE(j.at("best_distance").get<double>(), j.at("second_distance").get<double>());
   }
@@ -92,20 +96,25 @@ TEST_F(TextonTool, TrainClassifyEval) {
 // --method textonboost: train, classify (JSON, per-pixel label maps), eval -m; the model file
 // decides classify's method, and a --method that contradicts it is a usage error.
 TEST_F(TextonTool, TextonBoostTrainClassifyEval) {
-  const std::string small = " --tb-max-side 48 --tb-textons 12 --tb-rounds 40 --tb-pool 200 --tb-box 12 --tb-train-stride 4";
-  const ToolRun t = run("train " + (dir_ / "train").string() + " -o " + model_ + " --method textonboost" + small);
+  const std::string small =
+      " --tb-max-side 48 --tb-textons 12 --tb-rounds 40 --tb-pool 200 --tb-box 12 "
+      "--tb-train-stride 4";
+  const ToolRun t =
+      run("train " + (dir_ / "train").string() + " -o " + model_ + " --method textonboost" + small);
   ASSERT_EQ(t.code, 0) << t.out;
   EXPECT_NE(t.out.find("textonboost 12 textons, 40 learners"), std::string::npos) << t.out;
   const fs::path maps = dir_ / "maps";
   fs::create_directories(maps);
-  const ToolRun c = run("classify -m " + model_ + " --json --label-map " + maps.string() + " " + (dir_ / "test").string());
+  const ToolRun c = run("classify -m " + model_ + " --json --label-map " + maps.string() + " " +
+                        (dir_ / "test").string());
   ASSERT_EQ(c.code, 0) << c.out;
   std::istringstream lines(c.out);
   int n = 0, ok = 0;
   for (std::string line; std::getline(lines, line);) {
     const auto j = nlohmann::json::parse(line);
     ++n;
-    const std::string truth = fs::path(j.at("file").get<std::string>()).parent_path().filename().string();
+    const std::string truth =
+        fs::path(j.at("file").get<std::string>()).parent_path().filename().string();
     ok += j.at("label") == truth;
     EXPECT_LE(j.at("best_distance").get<double>(), j.at("second_distance").get<double>());
   }
@@ -117,13 +126,17 @@ TEST_F(TextonTool, TextonBoostTrainClassifyEval) {
   EXPECT_NE(e.out.find("textonboost model"), std::string::npos) << e.out;
   EXPECT_EQ(run("classify -m " + model_ + " --method texton " + (dir_ / "test").string()).code, 2);
   EXPECT_EQ(run("classify -m " + model_ + " --distance chi2 " + (dir_ / "test").string()).code, 2);
-  const ToolRun r = run("eval " + (dir_ / "train").string() + " --method textonboost --repeats 1" + small);
+  const ToolRun r =
+      run("eval " + (dir_ / "train").string() + " --method textonboost --repeats 1" + small);
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_NE(r.out.find("method textonboost"), std::string::npos) << r.out;
 }
 
 TEST_F(TextonTool, BadInputsAreNamedAndTheRestProcessed) {
-  ASSERT_EQ(run("train " + (dir_ / "train").string() + " -o " + model_ + " --samples 100 --textons 8").code, 0);
+  ASSERT_EQ(
+      run("train " + (dir_ / "train").string() + " -o " + model_ + " --samples 100 --textons 8")
+          .code,
+      0);
   const fs::path bad = dir_ / "test" / "stripes0_p6" / "broken.png";
   std::ofstream(bad) << "not a png";
   const ToolRun c = run("classify -m " + model_ + " " + (dir_ / "test").string());
@@ -132,9 +145,11 @@ TEST_F(TextonTool, BadInputsAreNamedAndTheRestProcessed) {
   EXPECT_NE(c.out.find("3.png:"), std::string::npos);  // the good files still classified
 
   fs::create_directories(dir_ / "train" / "empty_class");
-  const ToolRun t = run("train " + (dir_ / "train").string() + " -o " + (dir_ / "m2.json").string() + " --samples 100 --textons 8");
+  const ToolRun t = run("train " + (dir_ / "train").string() + " -o " +
+                        (dir_ / "m2.json").string() + " --samples 100 --textons 8");
   EXPECT_EQ(t.code, 1);
-  EXPECT_NE(t.out.find("empty_class: class folder has no PNG/JPEG image"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("empty_class: class folder has no PNG/JPEG image"), std::string::npos)
+      << t.out;
 
   std::ofstream(dir_ / "trunc.json") << "{\"format\": \"pcl_terrain_texton_model\", \"vers";
   const ToolRun m = run("classify -m " + (dir_ / "trunc.json").string() + " " + bad.string());
@@ -146,24 +161,31 @@ TEST_F(TextonTool, UsageErrorsExitTwoAndHelpExitsZero) {
   EXPECT_EQ(run("").code, 2);
   EXPECT_EQ(run("classify").code, 2);
   EXPECT_EQ(run("eval " + (dir_ / "test").string() + " --split thirds").code, 2);
-  EXPECT_EQ(run("eval " + (dir_ / "test").string() + " --group paved").code, 2);  // not NAME=CLASS,...
-  EXPECT_EQ(run("eval " + (dir_ / "test").string() + " --classifier nn --vlad on").code, 2);  // VLAD needs the SVM
+  EXPECT_EQ(run("eval " + (dir_ / "test").string() + " --group paved").code,
+            2);  // not NAME=CLASS,...
+  EXPECT_EQ(run("eval " + (dir_ / "test").string() + " --classifier nn --vlad on").code,
+            2);  // VLAD needs the SVM
   EXPECT_EQ(run("train " + (dir_ / "train").string() + " -o x.json --bank gabor").code, 2);
   const ToolRun h = run("train --help");
   EXPECT_EQ(h.code, 0);
-  for (const char* opt : {"--bank", "--bins", "--distance", "--fusion", "--weber", "--views", "--tile", "--preset",
-                          "--colour", "--classifier", "--vlad", "--scales", "--patch", "--svm-c"})
+  for (const char* opt :
+       {"--bank", "--bins", "--distance", "--fusion", "--weber", "--views", "--tile", "--preset",
+        "--colour", "--classifier", "--vlad", "--scales", "--patch", "--svm-c"})
     EXPECT_NE(h.out.find(opt), std::string::npos) << opt;
   const ToolRun e = run("eval --help");
-  for (const char* opt : {"--split", "--repeats", "--split-seed", "--train-per-class", "--method", "--group", "--tb-rounds"})
+  for (const char* opt : {"--split", "--repeats", "--split-seed", "--train-per-class", "--method",
+                          "--group", "--tb-rounds"})
     EXPECT_NE(e.out.find(opt), std::string::npos) << opt;
 }
 
 // The default evaluation never puts one photo on both sides; the seed's half split is still
 // there, on request, with a warning in its output.
 TEST_F(TextonTool, EvalIsPhotoDisjointByDefaultAndHalfSplitWarns) {
-  const std::string d = (dir_ / "train").string() + " --samples 100 --textons 16 --colour-textons 4";
-  const ToolRun r = run("eval " + d + " --repeats 2 --json --group stripes=stripes0_p6,stripes60_p6,stripes0_p12,stripes90_p4");
+  const std::string d =
+      (dir_ / "train").string() + " --samples 100 --textons 16 --colour-textons 4";
+  const ToolRun r =
+      run("eval " + d +
+          " --repeats 2 --json --group stripes=stripes0_p6,stripes60_p6,stripes0_p12,stripes90_p4");
   ASSERT_EQ(r.code, 0) << r.out;
   nlohmann::json j;
   std::istringstream lines(r.out);
@@ -192,13 +214,18 @@ TEST_F(TextonTool, OutputsIntoMissingDirectoriesFailWithExitOne) {
   EXPECT_EQ(e.code, 1);
   EXPECT_NE(e.out.find(missing + ": cannot write"), std::string::npos) << e.out;
   const std::string model = (dir_ / "no_such_dir" / "m.json").string();
-  const ToolRun t = run("train " + (dir_ / "train").string() + " -o " + model + " --samples 100 --textons 8");
+  const ToolRun t =
+      run("train " + (dir_ / "train").string() + " -o " + model + " --samples 100 --textons 8");
   EXPECT_EQ(t.code, 1);
   EXPECT_NE(t.out.find(model), std::string::npos) << t.out;
   EXPECT_NE(t.out.find("does not exist"), std::string::npos) << t.out;
-  ASSERT_EQ(run("train " + (dir_ / "train").string() + " -o " + model_ + " --samples 100 --textons 8").code, 0);
+  ASSERT_EQ(
+      run("train " + (dir_ / "train").string() + " -o " + model_ + " --samples 100 --textons 8")
+          .code,
+      0);
   for (const auto& f : fs::directory_iterator(dir_))
-    EXPECT_EQ(f.path().string().find(".tmp"), std::string::npos) << "temporary left behind: " << f.path();
+    EXPECT_EQ(f.path().string().find(".tmp"), std::string::npos)
+        << "temporary left behind: " << f.path();
 }
 
 TEST_F(TextonTool, ViewsAreGroupedInTrainAndClassify) {
@@ -210,12 +237,17 @@ TEST_F(TextonTool, ViewsAreGroupedInTrainAndClassify) {
     for (int s = 0; s < 2; ++s)
       for (int v = 0; v < 2; ++v) {
         const std::string f = "s" + std::to_string(s) + "_" + std::to_string(v) + ".png";
-        writeGray(vd / "train" / classes[c].name / f, classes[c].make(48, 500 + 100 * c + 10 * s + v));
-        writeGray(vd / "test" / classes[c].name / f, classes[c].make(48, 7000 + 100 * c + 10 * s + v));
+        writeGray(vd / "train" / classes[c].name / f,
+                  classes[c].make(48, 500 + 100 * c + 10 * s + v));
+        writeGray(vd / "test" / classes[c].name / f,
+                  classes[c].make(48, 7000 + 100 * c + 10 * s + v));
       }
   }
   const std::string m = (vd / "m.json").string();
-  ASSERT_EQ(run("train " + (vd / "train").string() + " --views -o " + m + " --samples 200 --textons 16").code, 0);
+  ASSERT_EQ(
+      run("train " + (vd / "train").string() + " --views -o " + m + " --samples 200 --textons 16")
+          .code,
+      0);
   const ToolRun c = run("classify -m " + m + " --json " + (vd / "test").string());
   ASSERT_EQ(c.code, 0) << c.out;
   std::istringstream lines(c.out);
@@ -223,7 +255,8 @@ TEST_F(TextonTool, ViewsAreGroupedInTrainAndClassify) {
   for (std::string line; std::getline(lines, line);) {
     const auto j = nlohmann::json::parse(line);
     EXPECT_EQ(j.at("views").get<int>(), 2);
-    const std::string truth = fs::path(j.at("sample").get<std::string>()).parent_path().filename().string();
+    const std::string truth =
+        fs::path(j.at("sample").get<std::string>()).parent_path().filename().string();
     ok += j.at("label") == truth;
     ++n;
   }
@@ -235,7 +268,8 @@ TEST_F(TextonTool, ViewsAreGroupedInTrainAndClassify) {
 // a failed photo is {"schema", "file", "status": "error", "error"} and the batch goes on, -q drops
 // the timing lines, --version prints the project version.
 TEST_F(TextonTool, RecordsCarryTheirSchemaAndFailuresShareOneShape) {
-  const ToolRun t = run("train " + (dir_ / "train").string() + " -o " + model_ + " --samples 100 --textons 8 --json");
+  const ToolRun t = run("train " + (dir_ / "train").string() + " -o " + model_ +
+                        " --samples 100 --textons 8 --json");
   ASSERT_EQ(t.code, 0) << t.out;
   const auto tj = nlohmann::json::parse(t.out);
   EXPECT_EQ(tj.at("schema"), "texton-train/1");
@@ -244,7 +278,8 @@ TEST_F(TextonTool, RecordsCarryTheirSchemaAndFailuresShareOneShape) {
   EXPECT_GT(tj.at("textons").get<int>(), 0) << t.out;
   const fs::path bad = dir_ / "test" / "stripes0_p6" / "broken.png";
   std::ofstream(bad) << "not a png";
-  const ToolRun c = run("classify -m " + model_ + " --json " + (dir_ / "test").string() + " " + (dir_ / "nothing.png").string());
+  const ToolRun c = run("classify -m " + model_ + " --json " + (dir_ / "test").string() + " " +
+                        (dir_ / "nothing.png").string());
   EXPECT_EQ(c.code, 1) << c.out;
   std::istringstream lines(c.out);
   int good = 0;
@@ -261,7 +296,8 @@ TEST_F(TextonTool, RecordsCarryTheirSchemaAndFailuresShareOneShape) {
   }
   EXPECT_EQ(good, 16);
   EXPECT_EQ(failed, (std::vector<std::string>{"nothing.png", "broken.png"}));
-  const ToolRun e = run("eval " + (dir_ / "train").string() + " --repeats 1 --samples 100 --textons 8 --json -q");
+  const ToolRun e =
+      run("eval " + (dir_ / "train").string() + " --repeats 1 --samples 100 --textons 8 --json -q");
   EXPECT_EQ(e.code, 0) << e.out;
   EXPECT_EQ(e.out.find("[done"), std::string::npos) << e.out;
   EXPECT_EQ(nlohmann::json::parse(e.out).at("schema"), "texton-eval/1");

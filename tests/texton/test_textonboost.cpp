@@ -66,7 +66,8 @@ TEST(TextureLayout, IntegralSharesEqualBruteForceCounts) {
           ++area;
           count += map[yy * w + xx] == f.texton;
         }
-    EXPECT_FLOAT_EQ(ii.value(f, x, y), area ? static_cast<float>(count) / area : 0.0f) << "trial " << trial;
+    EXPECT_FLOAT_EQ(ii.value(f, x, y), area ? static_cast<float>(count) / area : 0.0f)
+        << "trial " << trial;
   }
   EXPECT_EQ(quantiseShare(0.0f, 32), 0);
   EXPECT_EQ(quantiseShare(1.0f, 32), 31);
@@ -97,10 +98,12 @@ TEST(JointBoost, FitsSeparableClassesAndSharesStumps) {
       for (int c = 0; c < 3; ++c) H[c] += l.vote(c, values[l.feature * n + i]);
     ok += std::max_element(H, H + 3) - H == labels[i];
   }
-  for (const auto& l : learners) shared_by_two_or_more += (l.shared[0] + l.shared[1] + l.shared[2]) >= 2;
+  for (const auto& l : learners)
+    shared_by_two_or_more += (l.shared[0] + l.shared[1] + l.shared[2]) >= 2;
   EXPECT_EQ(ok, n);
   EXPECT_GT(shared_by_two_or_more, 0);
-  EXPECT_TRUE(trainJointBoost(values, 2, levels, std::vector<int>(n, 0), 1, p).empty());  // one class
+  EXPECT_TRUE(
+      trainJointBoost(values, 2, levels, std::vector<int>(n, 0), 1, p).empty());  // one class
 }
 
 TEST(TextonBoost, WholePhotosAndPixelsOfAMixedPhoto) {
@@ -113,7 +116,8 @@ TEST(TextonBoost, WholePhotosAndPixelsOfAMixedPhoto) {
   EXPECT_LE(tb.features().size(), 40u);
   int ok = 0;
   for (int c = 0; c < 3; ++c)
-    for (int i = 0; i < 5; ++i) ok += tb.classify(tbPhoto(c, 48, 9000 + 100 * c + i)).label == kTbNames[c];
+    for (int i = 0; i < 5; ++i)
+      ok += tb.classify(tbPhoto(c, 48, 9000 + 100 * c + i)).label == kTbNames[c];
   std::printf("[ rate     ] TextonBoost synthetic whole photos: %d / 15\n", ok);
   EXPECT_GE(ok, 14) << "test seeds from 9000";
   // A photo whose left half is grass and right half earth: per-pixel labels follow the halves
@@ -122,7 +126,8 @@ TEST(TextonBoost, WholePhotosAndPixelsOfAMixedPhoto) {
   ColourImage mixed(48, 48);
   for (int c = 0; c < 3; ++c)
     for (int y = 0; y < 48; ++y)
-      for (int x = 0; x < 48; ++x) mixed.rgb[c].at(x, y) = x < 24 ? g.rgb[c].at(x, y) : e.rgb[c].at(x, y);
+      for (int x = 0; x < 48; ++x)
+        mixed.rgb[c].at(x, y) = x < 24 ? g.rgb[c].at(x, y) : e.rgb[c].at(x, y);
   const PixelLabels p = tb.labelPixels(mixed);
   ASSERT_EQ(p.width, 48);
   int left = 0, right = 0, n = 0;
@@ -133,7 +138,8 @@ TEST(TextonBoost, WholePhotosAndPixelsOfAMixedPhoto) {
       if (x >= 36) right += l == "earth";
       n += x < 12;
     }
-  std::printf("[ rate     ] mixed photo: left quarter grass %d / %d, right quarter earth %d / %d\n", left, n, right, n);
+  std::printf("[ rate     ] mixed photo: left quarter grass %d / %d, right quarter earth %d / %d\n",
+              left, n, right, n);
   EXPECT_GE(left, 0.8 * n);
   EXPECT_GE(right, 0.8 * n);
   EXPECT_NEAR(p.shares[0] + p.shares[1] + p.shares[2], 1.0, 1e-9);
@@ -150,7 +156,8 @@ TEST(TextonBoost, PixelLabelMapsTrainAndModelsRoundTrip) {
     s.pixels.names = {"grass", "paving"};
     for (int y = 0; y < 48; ++y)
       for (int x = 0; x < 48; ++x) {
-        for (int c = 0; c < 3; ++c) s.image.rgb[c].at(x, y) = x < 24 ? a.rgb[c].at(x, y) : b.rgb[c].at(x, y);
+        for (int c = 0; c < 3; ++c)
+          s.image.rgb[c].at(x, y) = x < 24 ? a.rgb[c].at(x, y) : b.rgb[c].at(x, y);
         s.pixels.index.push_back(x == 24 ? -1 : x < 24 ? 0 : 1);
       }
     train.push_back(std::move(s));
@@ -159,7 +166,8 @@ TEST(TextonBoost, PixelLabelMapsTrainAndModelsRoundTrip) {
   ASSERT_TRUE(tb.train(train));
   EXPECT_EQ(tb.classify(tbPhoto(0, 48, 5)).label, "grass");
   EXPECT_EQ(tb.classify(tbPhoto(2, 48, 6)).label, "paving");
-  const fs::path f = fs::temp_directory_path() / ("textonboost_" + std::to_string(::getpid()) + ".json");
+  const fs::path f =
+      fs::temp_directory_path() / ("textonboost_" + std::to_string(::getpid()) + ".json");
   saveTextonBoost(tb, f.string());
   const TextonBoostClassifier back = loadTextonBoost(f.string());
   for (int i = 0; i < 3; ++i) {
@@ -174,7 +182,8 @@ TEST(TextonBoost, PixelLabelMapsTrainAndModelsRoundTrip) {
   TextonBoostSample bad = train[0];
   bad.pixels.width = 10;
   EXPECT_FALSE(TextonBoostClassifier(boostSmall()).train({bad}));
-  EXPECT_FALSE(TextonBoostClassifier(boostSmall()).train({{"grass", tbPhoto(0, 32, 1), {}}, {"grass", tbPhoto(0, 32, 2), {}}}));
+  EXPECT_FALSE(TextonBoostClassifier(boostSmall())
+                   .train({{"grass", tbPhoto(0, 32, 1), {}}, {"grass", tbPhoto(0, 32, 2), {}}}));
   TextonBoostParams p = boostSmall();
   p.levels = 300;
   EXPECT_THROW(TextonBoostClassifier{p}, std::invalid_argument);

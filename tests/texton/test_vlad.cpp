@@ -33,6 +33,6 @@ TEST(Vlad, PixelsOnTheirTextonsGiveZerosAndBadSizesGiveNothing) {
   r.dims = 2;
   r.data = {0, 0, 10, 10};
   for (float x : vladEncode(d, r, {0, 1})) EXPECT_EQ(x, 0.0f);
-  EXPECT_TRUE(vladEncode(d, r, {0}).empty());       // one index for two pixels
-  EXPECT_TRUE(vladEncode(d, r, {0, 2}).empty());    // no texton 2
+  EXPECT_TRUE(vladEncode(d, r, {0}).empty());     // one index for two pixels
+  EXPECT_TRUE(vladEncode(d, r, {0, 2}).empty());  // no texton 2
 }

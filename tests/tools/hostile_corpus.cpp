@@ -40,12 +40,13 @@ class Corpus {
   bool write_;
 };
 
-std::string pcdHeader(const std::string& data, std::uint64_t points, const std::string& fields = "x y z",
-                      const std::string& size = "4 4 4", const std::string& type = "F F F",
-                      const std::string& count = "1 1 1") {
-  return "# .PCD v0.7\nVERSION 0.7\nFIELDS " + fields + "\nSIZE " + size + "\nTYPE " + type + "\nCOUNT " + count +
-         "\nWIDTH " + std::to_string(points) + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " +
-         std::to_string(points) + "\nDATA " + data + "\n";
+std::string pcdHeader(const std::string& data, std::uint64_t points,
+                      const std::string& fields = "x y z", const std::string& size = "4 4 4",
+                      const std::string& type = "F F F", const std::string& count = "1 1 1") {
+  return "# .PCD v0.7\nVERSION 0.7\nFIELDS " + fields + "\nSIZE " + size + "\nTYPE " + type +
+         "\nCOUNT " + count + "\nWIDTH " + std::to_string(points) +
+         "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + std::to_string(points) + "\nDATA " +
+         data + "\n";
 }
 
 std::string floats(std::initializer_list<float> v) {
@@ -54,15 +55,18 @@ std::string floats(std::initializer_list<float> v) {
   return s;
 }
 
-std::string u32(std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); }
+std::string u32(std::uint32_t v) {
+  return std::string(reinterpret_cast<const char*>(&v), 4);
+}
 std::string be32(std::uint32_t v) {
   return {char(v >> 24), char((v >> 16) & 0xff), char((v >> 8) & 0xff), char(v & 0xff)};
 }
 
 std::string pngChunk(const std::string& type, const std::string& data) {
   const std::string body = type + data;
-  const auto crc = static_cast<std::uint32_t>(
-      crc32(crc32(0L, Z_NULL, 0), reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size())));
+  const auto crc = static_cast<std::uint32_t>(crc32(crc32(0L, Z_NULL, 0),
+                                                    reinterpret_cast<const Bytef*>(body.data()),
+                                                    static_cast<uInt>(body.size())));
   return be32(static_cast<std::uint32_t>(data.size())) + body + be32(crc);
 }
 
@@ -71,16 +75,17 @@ std::string png(std::uint32_t w, std::uint32_t h, int depth, int colour, std::si
   const std::string raw(raw_bytes, '\0');
   uLongf n = compressBound(static_cast<uLong>(raw.size()));
   std::string z(n, '\0');
-  compress(reinterpret_cast<Bytef*>(z.data()), &n, reinterpret_cast<const Bytef*>(raw.data()), static_cast<uLong>(raw.size()));
+  compress(reinterpret_cast<Bytef*>(z.data()), &n, reinterpret_cast<const Bytef*>(raw.data()),
+           static_cast<uLong>(raw.size()));
   z.resize(n);
   const std::string ihdr = be32(w) + be32(h) + char(depth) + char(colour) + std::string(3, '\0');
-  return std::string("\x89PNG\r\n\x1a\n", 8) + pngChunk("IHDR", ihdr) + extra + pngChunk("IDAT", z) +
-         pngChunk("IEND", "");
+  return std::string("\x89PNG\r\n\x1a\n", 8) + pngChunk("IHDR", ihdr) + extra +
+         pngChunk("IDAT", z) + pngChunk("IEND", "");
 }
 
 std::string jpegHeader(int depth, std::uint32_t h, std::uint32_t w) {
-  std::string s = {char(0xFF), char(0xD8), char(0xFF), char(0xC0), 0, 17, char(depth), char(h >> 8), char(h & 0xff),
-                   char(w >> 8), char(w & 0xff), 3};
+  std::string s = {char(0xFF),   char(0xD8),     char(0xFF),   char(0xC0),     0, 17, char(depth),
+                   char(h >> 8), char(h & 0xff), char(w >> 8), char(w & 0xff), 3};
   for (int c = 0; c < 3; ++c) s += {char(c + 1), char(0x11), 0};
   return s + std::string{char(0xFF), char(0xDA), 0, 8, 1, 1, 0, 0, 63, 0};
 }
@@ -93,7 +98,9 @@ std::string npy(const std::string& descr, const std::string& shape, const std::s
   return std::string("\x93NUMPY\x01\x00", 8) + char(len & 0xff) + char(len >> 8) + dict + data;
 }
 
-std::string nested(int depth) { return std::string(depth, '[') + std::string(depth, ']'); }
+std::string nested(int depth) {
+  return std::string(depth, '[') + std::string(depth, ']');
+}
 
 }  // namespace
 
@@ -114,122 +121,199 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
   // --- PCD -------------------------------------------------------------------------------------
   cloud("PcdEmpty", c.file("empty.pcd", ""), "empty file");
   cloud("PcdText", c.file("text.pcd", "this is not a point cloud\n"), "not a PCD file");
-  cloud("PcdNoData", c.file("nodata.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\n"), "no DATA line");
+  cloud("PcdNoData",
+        c.file("nodata.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\n"),
+        "no DATA line");
   // Binary data that begins "FIELDS\n": PCL 1.13 reads it as a header line and crashes; ours reads
   // it as the data it is, whose first float ("FIEL") is 5.2e7 m: refused as absurd.
-  const std::string fields_body = c.file("fields_in_binary.pcd", pcdHeader("binary", 2) + "FIELDS\n" + std::string(17, '\0'));
-  for (const char* tool : {"pcl_terrain_classify", "pcl_terrain_ground", "pcl_terrain_stepfield", "pcl_terrain_map"})
-    cloud(std::string("PcdHeaderKeywordInBinary_") + (tool + 12), fields_body, "absurd coordinates: point 0", tool);
-  const std::string lzf_claim = pcdHeader("binary_compressed", 178956970) + u32(16) + u32(2147483640u) + std::string(16, 'x');
+  const std::string fields_body =
+      c.file("fields_in_binary.pcd", pcdHeader("binary", 2) + "FIELDS\n" + std::string(17, '\0'));
+  for (const char* tool :
+       {"pcl_terrain_classify", "pcl_terrain_ground", "pcl_terrain_stepfield", "pcl_terrain_map"})
+    cloud(std::string("PcdHeaderKeywordInBinary_") + (tool + 12), fields_body,
+          "absurd coordinates: point 0", tool);
+  const std::string lzf_claim =
+      pcdHeader("binary_compressed", 178956970) + u32(16) + u32(2147483640u) + std::string(16, 'x');
   for (const char* tool : {"pcl_terrain_classify", "pcl_terrain_ground", "pcl_terrain_map"})
-    cloud(std::string("PcdLzfClaims2GiB_") + (tool + 12), c.file("lzf_claims_2gib.pcd", lzf_claim), "cannot expand", tool);
-  cloud("PcdLzfGarbage", c.file("lzf_garbage.pcd", pcdHeader("binary_compressed", 2) + u32(8) + u32(24) + std::string(8, '\xe0')),
+    cloud(std::string("PcdLzfClaims2GiB_") + (tool + 12), c.file("lzf_claims_2gib.pcd", lzf_claim),
+          "cannot expand", tool);
+  cloud("PcdLzfGarbage",
+        c.file("lzf_garbage.pcd",
+               pcdHeader("binary_compressed", 2) + u32(8) + u32(24) + std::string(8, '\xe0')),
         "corrupt");
-  cloud("PcdLzfShortBlock", c.file("lzf_short.pcd", pcdHeader("binary_compressed", 2) + u32(64) + u32(24) + "ab"),
+  cloud("PcdLzfShortBlock",
+        c.file("lzf_short.pcd", pcdHeader("binary_compressed", 2) + u32(64) + u32(24) + "ab"),
         "truncated");
-  cloud("PcdAsciiWords", c.file("ascii_words.pcd", pcdHeader("ascii", 2) + "1 2 3\nfour five six\n"), "is not a number");
-  cloud("PcdAsciiFewerRows", c.file("ascii_fewer.pcd", pcdHeader("ascii", 3) + "1.000 2.000 3.000\n"),
+  cloud("PcdAsciiWords",
+        c.file("ascii_words.pcd", pcdHeader("ascii", 2) + "1 2 3\nfour five six\n"),
+        "is not a number");
+  cloud("PcdAsciiFewerRows",
+        c.file("ascii_fewer.pcd", pcdHeader("ascii", 3) + "1.000 2.000 3.000\n"),
         "truncated: the ascii data has 1 rows");
-  cloud("PcdAsciiMoreRows", c.file("ascii_more.pcd", pcdHeader("ascii", 1) + "1 2 3\n4 5 6\n"), "more rows");
-  cloud("PcdAsciiShortRow", c.file("ascii_short.pcd", pcdHeader("ascii", 2) + "1 2 3\n4.000000 5.000000\n"), "has 2 values");
-  cloud("PcdBinaryTruncated", c.file("binary_truncated.pcd", pcdHeader("binary", 4) + xyz1), "truncated");
-  cloud("PcdClaimsBillionPoints", c.file("billion.pcd", pcdHeader("binary", 1000000000) + xyz1), "more than the limit");
-  cloud("PcdNonUtf8Header", c.file("nonutf8_header.pcd", "FIELDS x y z\xff\xfe\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n"),
+  cloud("PcdAsciiMoreRows", c.file("ascii_more.pcd", pcdHeader("ascii", 1) + "1 2 3\n4 5 6\n"),
+        "more rows");
+  cloud("PcdAsciiShortRow",
+        c.file("ascii_short.pcd", pcdHeader("ascii", 2) + "1 2 3\n4.000000 5.000000\n"),
+        "has 2 values");
+  cloud("PcdBinaryTruncated", c.file("binary_truncated.pcd", pcdHeader("binary", 4) + xyz1),
+        "truncated");
+  cloud("PcdClaimsBillionPoints", c.file("billion.pcd", pcdHeader("binary", 1000000000) + xyz1),
+        "more than the limit");
+  cloud("PcdNonUtf8Header",
+        c.file(
+            "nonutf8_header.pcd",
+            "FIELDS x y z\xff\xfe\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n"),
         "no x/y/z fields");
-  cloud("PcdWidthHeightMismatch", c.file("wh.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 3\nHEIGHT 2\nPOINTS 5\nDATA ascii\n"),
+  cloud("PcdWidthHeightMismatch",
+        c.file("wh.pcd",
+               "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 3\nHEIGHT 2\nPOINTS 5\nDATA ascii\n"),
         "WIDTH");
-  cloud("PcdNegativeWidth", c.file("negw.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH -1\nPOINTS 1\nDATA ascii\n1 2 3\n"),
+  cloud("PcdNegativeWidth",
+        c.file("negw.pcd",
+               "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH -1\nPOINTS 1\nDATA ascii\n1 2 3\n"),
         "WIDTH '-1'");
-  cloud("PcdFloatOfSize3", c.file("size3.pcd", pcdHeader("ascii", 1, "x y z", "3 3 3") + "1 2 3\n"), "SIZE");
+  cloud("PcdFloatOfSize3", c.file("size3.pcd", pcdHeader("ascii", 1, "x y z", "3 3 3") + "1 2 3\n"),
+        "SIZE");
   cloud("PcdNoXyz", c.file("noxyz.pcd", pcdHeader("ascii", 1, "a b c") + "1 2 3\n"), "x");
-  cloud("PcdHugeHeader", c.file("huge_header.pcd", "FIELDS " + std::string(2 << 20, 'x') + "\n"), "header");
-  cloud("PcdBadViewpoint", c.file("viewpoint.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nVIEWPOINT 0 0 nan 1 0 0 0\nPOINTS 1\nDATA ascii\n1 2 3\n"),
+  cloud("PcdHugeHeader", c.file("huge_header.pcd", "FIELDS " + std::string(2 << 20, 'x') + "\n"),
+        "header");
+  cloud("PcdBadViewpoint",
+        c.file("viewpoint.pcd",
+               "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nVIEWPOINT 0 0 nan 1 0 0 0\nPOINTS "
+               "1\nDATA ascii\n1 2 3\n"),
         "VIEWPOINT");
-  cloud("PcdAllNan", c.file("allnan.pcd", pcdHeader("ascii", 2) + "nan nan nan\nnan nan nan\n"), "no finite point");
-  cloud("PcdAbsurdCoordinates", c.file("absurd.pcd", pcdHeader("ascii", 1) + "1e30 0 0\n"), "absurd coordinates");
-  cloud("PcdInfinite", c.file("inf.pcd", pcdHeader("binary", 1) + floats({INFINITY, 0.f, 0.f})), "infinite x");
+  cloud("PcdAllNan", c.file("allnan.pcd", pcdHeader("ascii", 2) + "nan nan nan\nnan nan nan\n"),
+        "no finite point");
+  cloud("PcdAbsurdCoordinates", c.file("absurd.pcd", pcdHeader("ascii", 1) + "1e30 0 0\n"),
+        "absurd coordinates");
+  cloud("PcdInfinite", c.file("inf.pcd", pcdHeader("binary", 1) + floats({INFINITY, 0.f, 0.f})),
+        "infinite x");
   cloud("PcdFifo", c.fifo("fifo.pcd"), "not a regular file");
   cloud("PcdMissing", c.path("missing.pcd"), "no such file");
   cloud("CharacterDevice", "/dev/zero", "not a regular file");
   // --- PLY, KITTI .bin, NumPy, names -------------------------------------------------------------
   for (const char* tool : {"pcl_terrain_classify", "pcl_terrain_ground"})
-    cloud(std::string("PlyGarbage_") + (tool + 12), c.file("garbage.ply", "ply\nthis is garbage\x01\x02"), "PLY", tool);
+    cloud(std::string("PlyGarbage_") + (tool + 12),
+          c.file("garbage.ply", "ply\nthis is garbage\x01\x02"), "PLY", tool);
   cloud("PlyBadMagic", c.file("badmagic.ply", "plx\nformat ascii 1.0\n"), "not a PLY file");
-  cloud("PlyTruncated", c.file("truncated.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 100\nproperty float x\nproperty float y\nproperty float z\nend_header\n" + xyz1),
+  cloud("PlyTruncated",
+        c.file("truncated.ply",
+               "ply\nformat binary_little_endian 1.0\nelement vertex 100\nproperty float "
+               "x\nproperty float y\nproperty float z\nend_header\n" +
+                   xyz1),
         "truncated");
-  cloud("PlyClaimsFourBillion", c.file("four_billion.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n" + xyz1),
+  cloud("PlyClaimsFourBillion",
+        c.file("four_billion.ply",
+               "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float "
+               "x\nproperty float y\nproperty float z\nend_header\n" +
+                   xyz1),
         "(limit 200000000)");
-  cloud("PlyNoHeaderEnd", c.file("noend.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"), "end_header");
+  cloud("PlyNoHeaderEnd",
+        c.file("noend.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"),
+        "end_header");
   cloud("KittiOddSize", c.file("odd.bin", std::string(17, '\x01')), "not a multiple of 16");
   cloud("KittiEmpty", c.file("empty.bin", ""), "empty");
-  cloud("NpyBadMagic", c.file("badmagic.npy", "NUMPY but not really"), "not a .npy file (bad magic)");
+  cloud("NpyBadMagic", c.file("badmagic.npy", "NUMPY but not really"),
+        "not a .npy file (bad magic)");
   cloud("NpyNonUtf8Descr", c.file("nonutf8_descr.npy", npy("<f\xff", "(1, 3)", xyz1)), "descr");
-  cloud("NpyClaimsBillionRows", c.file("billion.npy", npy("<f4", "(1000000000, 3)", xyz1)), "exceeds the limit");
-  cloud("NpyIntegerPoints", c.file("int.npy", npy("<i8", "(1, 3)", std::string(24, '\0'))), "dtype");
+  cloud("NpyClaimsBillionRows", c.file("billion.npy", npy("<f4", "(1000000000, 3)", xyz1)),
+        "exceeds the limit");
+  cloud("NpyIntegerPoints", c.file("int.npy", npy("<i8", "(1, 3)", std::string(24, '\0'))),
+        "dtype");
   cloud("NpyOneColumn", c.file("onecol.npy", npy("<f4", "(3, 1)", xyz1)), "3");
   cloud("UnknownExtension", c.file("cloud.xyz", "1 2 3\n"), "unsupported extension");
   c.directory("emptydir");
   cloud("DirectoryWithoutClouds", dir + "/emptydir", "no files with extension");
   cloud("NonUtf8FileName", c.file("bad\xff\xfename.pcd", "garbage"), "not a PCD file");
   // --- JSON side files and manifests -----------------------------------------------------------
-  const std::vector<std::string> map = {"pcl_terrain_map", "--sensor-height", "0.75", "--sensor-pitch", "40"};
-  auto side = [&](const std::string& name, const std::string& tool_args_file, const std::string& option,
-                  const std::string& reason) {
+  const std::vector<std::string> map = {"pcl_terrain_map", "--sensor-height", "0.75",
+                                        "--sensor-pitch", "40"};
+  auto side = [&](const std::string& name, const std::string& tool_args_file,
+                  const std::string& option, const std::string& reason) {
     std::vector<std::string> a(map.begin() + 1, map.end());
     a.insert(a.end(), {option, tool_args_file, good});
     cases.push_back({name, "pcl_terrain_map", a, 2, reason, false, false});
   };
   side("DetectorsNestedDeep", c.file("deep_detectors.json", nested(5000)), "--detectors", "nest");
-  side("DetectorsGarbage", c.file("garbage_detectors.json", "{ this is not json"), "--detectors", "detectors");
-  side("RulesDuplicateKeys", c.file("dup_rules.json", R"({"rules": [], "rules": []})"), "--rules", "appears twice");
+  side("DetectorsGarbage", c.file("garbage_detectors.json", "{ this is not json"), "--detectors",
+       "detectors");
+  side("RulesDuplicateKeys", c.file("dup_rules.json", R"({"rules": [], "rules": []})"), "--rules",
+       "appears twice");
   side("RulesNotJson", c.file("rules.json", "\x01\x02\x03"), "--rules", "rules");
-  side("RulesNonUtf8", c.file("rules_nonutf8.json", "{\"name\": \"\xff\xfe\"}"), "--rules", "UTF-8");
+  side("RulesNonUtf8", c.file("rules_nonutf8.json", "{\"name\": \"\xff\xfe\"}"), "--rules",
+       "UTF-8");
   side("AttitudeFifo", c.fifo("attitude.jsonl"), "--attitude", "not a regular file");
   side("OdometryGarbage", c.file("odometry.jsonl", "not json\n"), "--odometry", "odometry");
   const std::vector<std::string> eval_run = {"--run", "--angle-resolution", "45"};
-  auto eval = [&](const std::string& name, std::vector<std::string> a, int code, const std::string& reason) {
+  auto eval = [&](const std::string& name, std::vector<std::string> a, int code,
+                  const std::string& reason) {
     cases.push_back({name, "pcl_terrain_eval", std::move(a), code, reason, false, false});
   };
   eval("ManifestFifo", {"--run", c.fifo("manifest_fifo.jsonl")}, 1, "not a regular file");
   eval("ManifestNotJson", {"--run", c.file("m_garbage.jsonl", "garbage\n")}, 1, "line 1");
-  eval("ManifestLongLine", {"--run", c.file("m_long.jsonl", "{\"file\": \"" + std::string(2 << 20, 'a') + "\"}\n")}, 1,
+  eval("ManifestLongLine",
+       {"--run", c.file("m_long.jsonl", "{\"file\": \"" + std::string(2 << 20, 'a') + "\"}\n")}, 1,
        "m_long.jsonl");
   eval("ManifestNestedDeep", {"--run", c.file("m_deep.jsonl", nested(5000) + "\n")}, 1, "nest");
-  const std::string entry = R"({"class":"floor","passable":true,"sensor":"sr3000","sensor_height_m":0.5,"pitch_deg":20,"roll_deg":0,"frame":"sensor","dataset":"d","scene":"lab_floor","valid":true,"file":")";
-  eval("ManifestNamesEmptyPcd", {"--run", "--angle-resolution", "45", "--json", c.file("m_empty.jsonl", entry + "empty.pcd\"}\n")}, 1,
-       "empty file");
-  eval("ManifestNamesGarbagePcd", {"--run", "--angle-resolution", "45", "--json", c.file("m_text.jsonl", entry + "text.pcd\"}\n")}, 1,
-       "not a PCD file");
+  const std::string entry =
+      R"({"class":"floor","passable":true,"sensor":"sr3000","sensor_height_m":0.5,"pitch_deg":20,"roll_deg":0,"frame":"sensor","dataset":"d","scene":"lab_floor","valid":true,"file":")";
+  eval("ManifestNamesEmptyPcd",
+       {"--run", "--angle-resolution", "45", "--json",
+        c.file("m_empty.jsonl", entry + "empty.pcd\"}\n")},
+       1, "empty file");
+  eval("ManifestNamesGarbagePcd",
+       {"--run", "--angle-resolution", "45", "--json",
+        c.file("m_text.jsonl", entry + "text.pcd\"}\n")},
+       1, "not a PCD file");
   eval("ManifestNamesHeaderKeywordPcd",
-       {"--run", "--angle-resolution", "45", "--json", c.file("m_fields.jsonl", entry + "fields_in_binary.pcd\"}\n")}, 1,
-       "absurd coordinates: point 0");
-  eval("ResultsGarbage", {"--results", c.file("results.jsonl", "{\"file\": 3}\n"), c.file("m_ok.jsonl", entry + "good.pcd\"}\n")},
+       {"--run", "--angle-resolution", "45", "--json",
+        c.file("m_fields.jsonl", entry + "fields_in_binary.pcd\"}\n")},
+       1, "absurd coordinates: point 0");
+  eval("ResultsGarbage",
+       {"--results", c.file("results.jsonl", "{\"file\": 3}\n"),
+        c.file("m_ok.jsonl", entry + "good.pcd\"}\n")},
        1, "results.jsonl");
   (void)eval_run;
   auto dataset = [&](const std::string& name, const std::string& spec, const std::string& reason) {
-    cases.push_back({name, "pcl_terrain_simulate", {"--dataset", c.file(name + ".json", spec), "-o", dir + "/sim_" + name}, 2,
-                     reason, false, false});
+    cases.push_back({name,
+                     "pcl_terrain_simulate",
+                     {"--dataset", c.file(name + ".json", spec), "-o", dir + "/sim_" + name},
+                     2,
+                     reason,
+                     false,
+                     false});
   };
   const std::string scenes = R"(, "sensor": "sr3000", "scenes": [{"scene": "lab_floor", "count": )";
-  dataset("DatasetEmptyName", R"({"name": "x", "datasets": [{"name": "")" + scenes + "1}]}]}", "name");
-  dataset("DatasetNameEscapes", R"({"name": "x", "datasets": [{"name": "../x")" + scenes + "1}]}]}", "name");
-  dataset("DatasetHugeCount", R"({"name": "x", "datasets": [{"name": "a")" + scenes + "1e300}]}]}", "count");
+  dataset("DatasetEmptyName", R"({"name": "x", "datasets": [{"name": "")" + scenes + "1}]}]}",
+          "name");
+  dataset("DatasetNameEscapes", R"({"name": "x", "datasets": [{"name": "../x")" + scenes + "1}]}]}",
+          "name");
+  dataset("DatasetHugeCount", R"({"name": "x", "datasets": [{"name": "a")" + scenes + "1e300}]}]}",
+          "count");
   dataset("DatasetNestedDeep", nested(5000), "nest");
   dataset("DatasetNotJson", "{{{", "DatasetNotJson.json");
   // --- images for the texton classifier (the model is trained by the test) ----------------------
   auto image = [&](const std::string& name, const std::string& input, const std::string& reason) {
-    cases.push_back({name, "pcl_terrain_texton", {"classify", "-m", dir + "/texton_model.json", input, dir + "/photos/a/0.png"},
-                     1, reason, false, false});
+    cases.push_back({name,
+                     "pcl_terrain_texton",
+                     {"classify", "-m", dir + "/texton_model.json", input, dir + "/photos/a/0.png"},
+                     1,
+                     reason,
+                     false,
+                     false});
   };
   image("PngBadBitDepth", c.file("depth.png", png(16, 16, 4, 2, 16 * 25)), "bit depth 4");
   image("PngWidth2To31", c.file("wide.png", png(0x80000000u, 16, 8, 0, 100)), "IHDR size");
   image("PngPaletteWithoutPlte", c.file("noplte.png", png(16, 16, 8, 3, 16 * 17)), "without PLTE");
   image("PngDataEndsEarly", c.file("short.png", png(64, 64, 8, 2, 100)), "ends early");
-  image("PngCrcMismatch", [&] {
-    std::string b = png(16, 16, 8, 0, 16 * 17);
-    b[20] ^= 0x55;  // inside IHDR's data
-    return c.file("crc.png", b);
-  }(), "CRC");
+  image(
+      "PngCrcMismatch",
+      [&] {
+        std::string b = png(16, 16, 8, 0, 16 * 17);
+        b[20] ^= 0x55;  // inside IHDR's data
+        return c.file("crc.png", b);
+      }(),
+      "CRC");
   image("PngHuge", c.file("huge.png", png(40000, 40000, 8, 0, 100)), "too large");
   image("JpegClaims40000Square", c.file("huge.jpg", jpegHeader(8, 40000, 40000)), "too large");
   image("Jpeg12Bit", c.file("deep.jpg", jpegHeader(12, 16, 16)), "12-bit");
@@ -237,21 +321,35 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
   image("ImageEmpty", c.file("empty.jpg", ""), "empty");
   image("ImageText", c.file("text.png", "not an image"), "not a PNG or JPEG");
   image("ImageFifo", c.fifo("fifo.png"), "not a regular file");
-  auto model = [&](const std::string& name, const std::string& model_file, const std::string& reason) {
-    cases.push_back({name, "pcl_terrain_texton", {"classify", "-m", model_file, dir + "/photos/a/0.png"}, 1, reason, false,
+  auto model = [&](const std::string& name, const std::string& model_file,
+                   const std::string& reason) {
+    cases.push_back({name,
+                     "pcl_terrain_texton",
+                     {"classify", "-m", model_file, dir + "/photos/a/0.png"},
+                     1,
+                     reason,
+                     false,
                      false});
   };
-  model("ModelGarbage", c.file("model_garbage.json", "\x7f" "ELF"), "model_garbage.json");
-  model("ModelTruncated", c.file("model_truncated.json", R"({"format": 2, "classes": [)"), "model_truncated.json");
+  model("ModelGarbage",
+        c.file("model_garbage.json",
+               "\x7f"
+               "ELF"),
+        "model_garbage.json");
+  model("ModelTruncated", c.file("model_truncated.json", R"({"format": 2, "classes": [)"),
+        "model_truncated.json");
   model("ModelMissing", c.path("no_model.json"), "no_model.json");
   model("ModelFifo", c.fifo("model_fifo.json"), "not a regular file");
-  // --- absurd arguments ---------------------------------------------------------------------------
-  auto usage = [&](const std::string& name, const std::string& tool, std::vector<std::string> a, const std::string& reason) {
+  // --- absurd arguments
+  // ---------------------------------------------------------------------------
+  auto usage = [&](const std::string& name, const std::string& tool, std::vector<std::string> a,
+                   const std::string& reason) {
     a.push_back(good);
     cases.push_back({name, tool, std::move(a), 2, reason, false, false});
   };
   usage("ThreadsZero", "pcl_terrain_classify", {"--threads", "0"}, "--threads");
-  usage("SensorHeightNan", "pcl_terrain_classify", {"--sensor-height", "nan"}, "height must be finite");
+  usage("SensorHeightNan", "pcl_terrain_classify", {"--sensor-height", "nan"},
+        "height must be finite");
   usage("RoiTwoValues", "pcl_terrain_classify", {"--roi", "1,2"}, "--roi");
   usage("ShardOutOfRange", "pcl_terrain_classify", {"--shard", "3/2"}, "--shard");
   usage("MaxRangeNegative", "pcl_terrain_ground", {"--max-range", "-5"}, "max");

@@ -1,7 +1,8 @@
 #pragma once
 // The hostile-input corpus of issue 15: small malformed files (and absurd arguments) written by
 // code, one case per way an input can be wrong, each with the exit code and the reason a tool must
-// give. Why generated and not stored: each file is a few bytes, and the generator says how it was made.
+// give. Why generated and not stored: each file is a few bytes, and the generator says how it was
+// made.
 #include <string>
 #include <vector>
 
@@ -14,8 +15,8 @@ struct HostileCase {
   std::vector<std::string> args;  ///< the whole command line after the tool
   int exit_code = 1;              ///< what the tool must return
   std::string reason;             ///< a substring of stdout + stderr that states the reason
-  bool good_input_too = false;    ///< a good cloud follows the bad one: its record must say "ok"-like
-  bool json_lines = true;         ///< stdout must be valid JSON Lines (--json given)
+  bool good_input_too = false;  ///< a good cloud follows the bad one: its record must say "ok"-like
+  bool json_lines = true;       ///< stdout must be valid JSON Lines (--json given)
 };
 
 /// The corpus's cases with their inputs under dir; with write, the files are written too (dir must

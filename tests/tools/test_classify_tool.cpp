@@ -56,7 +56,8 @@ class ClassifyToolBadInput : public ::testing::Test {
     ASSERT_EQ(lines.size(), 2u) << run.out;
     EXPECT_EQ(lines[0]["file"], file);
     EXPECT_EQ(lines[0]["status"], "error");
-    EXPECT_NE(lines[0]["error"].get<std::string>().find(reason), std::string::npos) << lines[0].dump();
+    EXPECT_NE(lines[0]["error"].get<std::string>().find(reason), std::string::npos)
+        << lines[0].dump();
     EXPECT_EQ(lines[1]["status"], "ok");
     EXPECT_EQ(lines[1]["class"], "floor");
   }
@@ -69,7 +70,8 @@ TEST(ClassifyTool, SamplesAreClassifiedAsTheirNames) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto lines = parseLines(run);
   ASSERT_EQ(lines.size(), 5u);
-  // Truth from the generator's geometry: canyon is 0.3 m deep (> 0.2 m), the obstacle a wall at 0.8 m.
+  // Truth from the generator's geometry: canyon is 0.3 m deep (> 0.2 m), the obstacle a wall at 0.8
+  // m.
   const std::map<std::string, bool> passable = {
       {"canyon", false}, {"floor", true}, {"obstacle", false}, {"plateau", true}, {"ramp", true}};
   std::vector<std::string> order;
@@ -96,7 +98,8 @@ TEST(ClassifyTool, ReadableLineNamesClassAndTiming) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   ASSERT_EQ(run.outLines().size(), 1u);
   const std::string line = run.outLines()[0];
-  EXPECT_NE(line.find("ramp.pcd: ramp, passable, plane rho_x -18.0 deg"), std::string::npos) << line;
+  EXPECT_NE(line.find("ramp.pcd: ramp, passable, plane rho_x -18.0 deg"), std::string::npos)
+      << line;
   EXPECT_NE(line.find("[done, "), std::string::npos) << line;
 }
 
@@ -114,8 +117,10 @@ TEST(ClassifyTool, ThreadsGiveIdenticalResultsInInputOrder) {
 TEST(ClassifyTool, ShardsPartitionTheInputs) {
   std::vector<std::string> files;
   for (int k = 0; k < 2; ++k) {
-    const auto lines = parseLines(runTool(kTool, sampleArgs({samplesDir(), "--shard", std::to_string(k) + "/2"})));
-    for (const auto& j : lines) files.push_back(fs::path(j["file"].get<std::string>()).stem().string());
+    const auto lines =
+        parseLines(runTool(kTool, sampleArgs({samplesDir(), "--shard", std::to_string(k) + "/2"})));
+    for (const auto& j : lines)
+      files.push_back(fs::path(j["file"].get<std::string>()).stem().string());
   }
   std::sort(files.begin(), files.end());
   EXPECT_EQ(files, (std::vector<std::string>{"canyon", "floor", "obstacle", "plateau", "ramp"}));
@@ -127,8 +132,8 @@ TEST(ClassifyTool, ShardsPartitionTheInputs) {
 
 TEST(ClassifyTool, LabelsMarkTheDrivablePlane) {
   const std::string out = makeTempDir("labels");
-  const ToolRun run = runTool(kTool, sampleArgs({samplesDir() + "/floor.pcd", samplesDir() + "/obstacle.pcd",
-                                                 "--labels", out}));
+  const ToolRun run = runTool(kTool, sampleArgs({samplesDir() + "/floor.pcd",
+                                                 samplesDir() + "/obstacle.pcd", "--labels", out}));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto lines = parseLines(run);
   ASSERT_EQ(lines.size(), 2u);
@@ -163,8 +168,10 @@ TEST(ClassifyTool, SplitWritesGroundAndTheRest) {
   ASSERT_EQ(pcl::io::loadPCDFile(out + "/ramp.nonground.pcd", rest), 0);
   ASSERT_EQ(pcl::io::loadPCDFile(samplesDir() + "/ramp.pcd", all), 0);
   EXPECT_EQ(ground.size(), lines[0]["drivable_points"].get<std::size_t>());
-  const auto finite = std::count_if(all.begin(), all.end(), [](const pcl::PointXYZ& p) { return std::isfinite(p.z); });
-  EXPECT_EQ(ground.size() + rest.size(), static_cast<std::size_t>(finite));  // every finite point, once
+  const auto finite = std::count_if(all.begin(), all.end(),
+                                    [](const pcl::PointXYZ& p) { return std::isfinite(p.z); });
+  EXPECT_EQ(ground.size() + rest.size(),
+            static_cast<std::size_t>(finite));  // every finite point, once
   EXPECT_GT(ground.size(), 0u);
   EXPECT_EQ(lines[0]["ground_file"], out + "/ramp.ground.pcd");
   fs::remove_all(out);
@@ -173,9 +180,12 @@ TEST(ClassifyTool, SplitWritesGroundAndTheRest) {
 TEST(ClassifyTool, InlierDistanceIsTheLabelsBand) {
   // The band reaches the tool: a narrower one labels fewer points of a noisy frame (it was once
   // parsed and then ignored, so every band gave the 0.1 m labels).
-  const ToolRun narrow = runTool(kTool, sampleArgs({samplesDir() + "/floor.pcd", "--inlier-distance", "0.0005"}));
-  const ToolRun wide = runTool(kTool, sampleArgs({samplesDir() + "/floor.pcd", "--inlier-distance", "0.1"}));
-  const std::size_t n = parseLines(narrow).at(0)["drivable_points"], w = parseLines(wide).at(0)["drivable_points"];
+  const ToolRun narrow =
+      runTool(kTool, sampleArgs({samplesDir() + "/floor.pcd", "--inlier-distance", "0.0005"}));
+  const ToolRun wide =
+      runTool(kTool, sampleArgs({samplesDir() + "/floor.pcd", "--inlier-distance", "0.1"}));
+  const std::size_t n = parseLines(narrow).at(0)["drivable_points"],
+                    w = parseLines(wide).at(0)["drivable_points"];
   EXPECT_LT(n, w) << "0.5 mm keeps fewer floor points than 0.1 m";
   EXPECT_GT(w, 20000u);
 }
@@ -186,7 +196,8 @@ TEST(ClassifyTool, InputsWithTheSameNameGetTheirOwnLabels) {
   fs::create_directories(dir + "/b");
   fs::copy_file(samplesDir() + "/floor.pcd", dir + "/a/scan.pcd");
   fs::copy_file(samplesDir() + "/obstacle.pcd", dir + "/b/scan.pcd");
-  const ToolRun run = runTool(kTool, sampleArgs({dir + "/a/scan.pcd", dir + "/b/scan.pcd", "--labels", out}));
+  const ToolRun run =
+      runTool(kTool, sampleArgs({dir + "/a/scan.pcd", dir + "/b/scan.pcd", "--labels", out}));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto lines = parseLines(run);
   ASSERT_EQ(lines.size(), 2u);
@@ -196,7 +207,8 @@ TEST(ClassifyTool, InputsWithTheSameNameGetTheirOwnLabels) {
   ASSERT_EQ(pcl::io::loadPCDFile(out + "/scan.labels.pcd", first), 0);
   std::size_t drivable = 0;
   for (const auto& p : first) drivable += p.label == 1;
-  EXPECT_EQ(drivable, lines[0]["drivable_points"].get<std::size_t>());  // the floor's, not overwritten
+  EXPECT_EQ(drivable,
+            lines[0]["drivable_points"].get<std::size_t>());  // the floor's, not overwritten
   fs::remove_all(dir);
   fs::remove_all(out);
 }
@@ -216,7 +228,8 @@ TEST(ClassifyTool, OtherFormatsAndRoi) {
   std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (5000, 3), }";
   header.resize(118, ' ');
   header += '\n';
-  std::string npy = std::string("\x93NUMPY\x01\x00", 8) + char(header.size() & 0xff) + char(header.size() >> 8);
+  std::string npy =
+      std::string("\x93NUMPY\x01\x00", 8) + char(header.size() & 0xff) + char(header.size() >> 8);
   npy += header;
   npy.append(reinterpret_cast<const char*>(xyz.data()), xyz.size() * sizeof(float));
   writeBytes(dir + "/floor.npy", npy);
@@ -229,13 +242,16 @@ TEST(ClassifyTool, OtherFormatsAndRoi) {
     EXPECT_EQ(j["points"], 5000);
   }
   // --roi keeps x in [1, 2] m: half the grid.
-  const auto cropped = parseLines(runTool(kTool, {"--json", "--roi", "1,1.99,-1,1", dir + "/floor.bin"}));
+  const auto cropped =
+      parseLines(runTool(kTool, {"--json", "--roi", "1,1.99,-1,1", dir + "/floor.bin"}));
   ASSERT_EQ(cropped.size(), 1u);
   EXPECT_EQ(cropped[0]["points"], 2500);
   fs::remove_all(dir);
 }
 
-TEST_F(ClassifyToolBadInput, MissingFile) { expectError(path("nope.pcd"), "no such file"); }
+TEST_F(ClassifyToolBadInput, MissingFile) {
+  expectError(path("nope.pcd"), "no such file");
+}
 
 TEST_F(ClassifyToolBadInput, RandomBytes) {
   std::string junk;
@@ -260,24 +276,27 @@ TEST_F(ClassifyToolBadInput, TruncatedBinaryPcd) {
 }
 
 TEST_F(ClassifyToolBadInput, NoXyzFields) {
-  writeBytes(path("abc.pcd"),
-             "# .PCD v0.7\nVERSION 0.7\nFIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\n"
-             "HEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
+  writeBytes(
+      path("abc.pcd"),
+      "# .PCD v0.7\nVERSION 0.7\nFIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\n"
+      "HEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
   expectError(path("abc.pcd"), "no x/y/z");
 }
 
 TEST_F(ClassifyToolBadInput, HeaderClaimingABillionPoints) {
-  std::string f = "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
-                  "WIDTH 1000000000\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1000000000\nDATA binary\n";
+  std::string f =
+      "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+      "WIDTH 1000000000\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 1000000000\nDATA binary\n";
   f += std::string(1024, '\0');
   writeBytes(path("huge.pcd"), f);
   expectError(path("huge.pcd"), "");  // any clear error, quickly (the runner times out at 60 s)
 }
 
 TEST_F(ClassifyToolBadInput, EmptyCloud) {
-  writeBytes(path("none.pcd"),
-             "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\n"
-             "HEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\nDATA ascii\n");
+  writeBytes(
+      path("none.pcd"),
+      "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\n"
+      "HEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\nDATA ascii\n");
   expectError(path("none.pcd"), "empty cloud");
 }
 
@@ -298,25 +317,31 @@ TEST_F(ClassifyToolBadInput, AbsurdCoordinates) {
 
 TEST(ClassifyTool, UsageErrorsExitWith2) {
   const std::string floor = samplesDir() + "/floor.pcd";
-  for (const auto& args : std::vector<std::vector<std::string>>{
-           {"--tm", "abc", floor},
-           {"--roi", "1,2", floor},
-           {"--roi", "3,2,0,1", floor},
-           {"--angle-resolution", "0", floor},
-           {"--rho-x-range", "10,-10", floor},
-           {"--preset", "moon", floor},
-           {"--shard", "3/2", floor},
-           {"--no-such-option", floor},
-           {}}) {
+  for (const auto& args : std::vector<std::vector<std::string>>{{"--tm", "abc", floor},
+                                                                {"--roi", "1,2", floor},
+                                                                {"--roi", "3,2,0,1", floor},
+                                                                {"--angle-resolution", "0", floor},
+                                                                {"--rho-x-range", "10,-10", floor},
+                                                                {"--preset", "moon", floor},
+                                                                {"--shard", "3/2", floor},
+                                                                {"--no-such-option", floor},
+                                                                {}}) {
     const ToolRun run = runTool(kTool, args);
     EXPECT_EQ(run.exit_code, 2) << (args.empty() ? "(no args)" : args[0]) << ": " << run.err;
     EXPECT_FALSE(run.err.empty());
   }
   const ToolRun help = runTool(kTool, {"--help"});
   EXPECT_EQ(help.exit_code, 0);
-  for (const char* opt : {"--preset", "--angle-resolution", "--rho-x-range", "--rho-y-range", "--d-min", "--d-max",
-                          "--d-resolution", "--tm", "--th", "--tn", "--tp", "--max-step", "--max-incline",
-                          "--sensor-height", "--sensor-pitch", "--sensor-roll", "--json", "--labels", "--threads",
-                          "--shard", "--roi"})
+  for (const char* opt : {"--preset",       "--angle-resolution",
+                          "--rho-x-range",  "--rho-y-range",
+                          "--d-min",        "--d-max",
+                          "--d-resolution", "--tm",
+                          "--th",           "--tn",
+                          "--tp",           "--max-step",
+                          "--max-incline",  "--sensor-height",
+                          "--sensor-pitch", "--sensor-roll",
+                          "--json",         "--labels",
+                          "--threads",      "--shard",
+                          "--roi"})
     EXPECT_NE(help.out.find(opt), std::string::npos) << opt;
 }

@@ -20,7 +20,8 @@ using namespace pcl_terrain::test;
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// A named namespace around the whole file: test_tools is a unity build and its files share kTool etc.
+// A named namespace around the whole file: test_tools is a unity build and its files share kTool
+// etc.
 namespace ground_tool_test {
 const std::string kTool = PCL_TERRAIN_GROUND_TOOL;
 constexpr float kHeight = 1.7f;  // sensor above the ground [m]
@@ -28,13 +29,15 @@ constexpr float kHeight = 1.7f;  // sensor above the ground [m]
 // A 32-beam spinning scan, organised 720 x 32 (beam rows), of level ground z = -kHeight with a wall
 // across x = 12 m from y = -4 to 4 m and 3 m tall; shift (e.g. UTM) added to every point. label:
 // 1 ground, 0 wall; rays that hit nothing within 60 m are NaN.
-pcl::PointCloud<pcl::PointXYZL> syntheticScan(const Eigen::Vector3d& shift = Eigen::Vector3d::Zero()) {
+pcl::PointCloud<pcl::PointXYZL> syntheticScan(
+    const Eigen::Vector3d& shift = Eigen::Vector3d::Zero()) {
   pcl::PointCloud<pcl::PointXYZL> cloud(720, 32);
   for (int row = 0; row < 32; ++row) {
     const double el = (-25.0 + 26.0 * row / 31.0) * M_PI / 180.0;
     for (int col = 0; col < 720; ++col) {
       const double az = -M_PI + 2.0 * M_PI * (col + 0.5) / 720.0;
-      const Eigen::Vector3d d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+      const Eigen::Vector3d d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                              std::sin(el));
       double t = std::numeric_limits<double>::infinity();
       std::uint32_t label = 0;
       if (d.z() < 0) {
@@ -66,7 +69,8 @@ pcl::PointCloud<pcl::PointXYZL> syntheticScan(const Eigen::Vector3d& shift = Eig
   return cloud;
 }
 
-std::string writeScan(const std::string& path, const Eigen::Vector3d& shift = Eigen::Vector3d::Zero()) {
+std::string writeScan(const std::string& path,
+                      const Eigen::Vector3d& shift = Eigen::Vector3d::Zero()) {
   pcl::PointCloud<pcl::PointXYZ> xyz;
   pcl::copyPointCloud(syntheticScan(shift), xyz);
   pcl::io::savePCDFileBinary(path, xyz);
@@ -85,7 +89,9 @@ std::vector<std::string> args(std::vector<std::string> more) {
   return a;
 }
 
-void writeBytes(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+void writeBytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
 
 class GroundTool : public ::testing::Test {
  protected:
@@ -101,7 +107,8 @@ TEST_F(GroundTool, RecordLabelsSplitAndGrid) {
   const ToolRun run = runTool(kTool, args({scan, "--labels", out, "--split", out, "--grid", out}));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   ASSERT_EQ(run.outLines().size(), 1u);
-  EXPECT_EQ(run.outLines()[0].rfind("{\"schema\":\"ground/1\",", 0), 0u) << "schema first: " << run.outLines()[0];
+  EXPECT_EQ(run.outLines()[0].rfind("{\"schema\":\"ground/1\",", 0), 0u)
+      << "schema first: " << run.outLines()[0];
   const json j = parseLines(run)[0];
   EXPECT_EQ(j["status"], "ok");
   const pcl::PointCloud<pcl::PointXYZL> truth = syntheticScan();
@@ -140,13 +147,16 @@ TEST_F(GroundTool, RecordLabelsSplitAndGrid) {
   // Grid: cell centres with the documented fields, the same cells in the CSV.
   pcl::PCLPointCloud2 cells;
   ASSERT_EQ(pcl::io::loadPCDFile(out + "/scan.grid.pcd", cells), 0);
-  for (const char* field : {"x", "y", "z", "class", "passable", "step", "incline", "roughness", "points"})
+  for (const char* field :
+       {"x", "y", "z", "class", "passable", "step", "incline", "roughness", "points"})
     EXPECT_GE(pcl::getFieldIndex(cells, field), 0) << field;
   EXPECT_EQ(cells.width, j["cells"].get<std::uint32_t>());
   std::ifstream csv(out + "/scan.grid.csv");
   std::string header;
   std::getline(csv, header);
-  EXPECT_EQ(header.rfind("ring,sector,x_m,y_m,z_m,class,passable,step_m,incline_deg,roughness_m", 0), 0u) << header;
+  EXPECT_EQ(
+      header.rfind("ring,sector,x_m,y_m,z_m,class,passable,step_m,incline_deg,roughness_m", 0), 0u)
+      << header;
   std::size_t rows = 0;
   for (std::string line; std::getline(csv, line);) rows += !line.empty();
   EXPECT_EQ(rows, cells.width);
@@ -163,7 +173,8 @@ TEST_F(GroundTool, ThreadsGiveIdenticalOutput) {
   std::vector<std::string> inputs;
   for (int k = 0; k < 4; ++k) {
     // Different scans: each shifted a little, so that the files' results differ.
-    inputs.push_back(writeScan(path("scan" + std::to_string(k) + ".pcd"), Eigen::Vector3d(0.3 * k, -0.2 * k, 0.0)));
+    inputs.push_back(writeScan(path("scan" + std::to_string(k) + ".pcd"),
+                               Eigen::Vector3d(0.3 * k, -0.2 * k, 0.0)));
   }
   auto runWith = [&](const std::string& threads) {
     std::vector<std::string> a = args({"--threads", threads, "--labels", path("labels" + threads)});
@@ -174,11 +185,13 @@ TEST_F(GroundTool, ThreadsGiveIdenticalOutput) {
            std::to_string(run.exit_code);
   };
   const std::string one = runWith("1"), two = runWith("2");
-  EXPECT_EQ(std::regex_replace(one, std::regex("labels1"), "labelsN"), std::regex_replace(two, std::regex("labels2"), "labelsN"));
+  EXPECT_EQ(std::regex_replace(one, std::regex("labels1"), "labelsN"),
+            std::regex_replace(two, std::regex("labels2"), "labelsN"));
   for (int k = 0; k < 4; ++k) {
     std::ifstream a(path("labels1/scan" + std::to_string(k) + ".labels.pcd"), std::ios::binary),
         b(path("labels2/scan" + std::to_string(k) + ".labels.pcd"), std::ios::binary);
-    const std::string sa((std::istreambuf_iterator<char>(a)), {}), sb((std::istreambuf_iterator<char>(b)), {});
+    const std::string sa((std::istreambuf_iterator<char>(a)), {}),
+        sb((std::istreambuf_iterator<char>(b)), {});
     EXPECT_FALSE(sa.empty());
     EXPECT_EQ(sa, sb) << "labels of scan " << k;
   }
@@ -223,12 +236,14 @@ TEST_F(GroundTool, NoReturnsAtTheOriginAreNeverGround) {
   pcl::copyPointCloud(syntheticScan(), xyz);
   for (std::size_t i = 0; i < xyz.size(); i += 7) xyz[i] = pcl::PointXYZ(0.f, 0.f, 0.f);
   pcl::io::savePCDFileBinary(path("zeros.pcd"), xyz);
-  const ToolRun run = runTool(kTool, args({path("zeros.pcd"), "--min-range", "0", "--labels", path("out")}));
+  const ToolRun run =
+      runTool(kTool, args({path("zeros.pcd"), "--min-range", "0", "--labels", path("out")}));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   pcl::PointCloud<pcl::PointXYZL> labels;
   ASSERT_EQ(pcl::io::loadPCDFile(path("out/zeros.labels.pcd"), labels), 0);
   for (std::size_t i = 0; i < xyz.size(); i += 7) ASSERT_EQ(labels[i].label, 0u) << i;
-  EXPECT_NEAR(parseLines(run).at(0)["sensor_height_m"].get<double>(), kHeight, 0.02) << "the zeros pulled no plane";
+  EXPECT_NEAR(parseLines(run).at(0)["sensor_height_m"].get<double>(), kHeight, 0.02)
+      << "the zeros pulled no plane";
 }
 
 TEST_F(GroundTool, CameraFrameFloorIsGround) {
@@ -249,12 +264,14 @@ TEST_F(GroundTool, EveryBadInputIsNamedAndTheBatchGoesOn) {
   for (int i = 0; i < 4096; ++i) junk += static_cast<char>((i * 7919) & 0xff);
   writeBytes(path("junk.pcd"), junk);
   writeBytes(path("empty.pcd"), "");
-  writeBytes(path("abc.pcd"),
-             "# .PCD v0.7\nVERSION 0.7\nFIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\n"
-             "HEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
-  writeBytes(path("none.pcd"),
-             "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\n"
-             "HEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\nDATA ascii\n");
+  writeBytes(
+      path("abc.pcd"),
+      "# .PCD v0.7\nVERSION 0.7\nFIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\n"
+      "HEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
+  writeBytes(
+      path("none.pcd"),
+      "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 0\n"
+      "HEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\nDATA ascii\n");
   pcl::PointCloud<pcl::PointXYZ> nan(10, 10, pcl::PointXYZ(NAN, NAN, NAN));
   nan.is_dense = false;
   pcl::io::savePCDFileBinary(path("nan.pcd"), nan);
@@ -270,10 +287,11 @@ TEST_F(GroundTool, EveryBadInputIsNamedAndTheBatchGoesOn) {
   const std::string bytes((std::istreambuf_iterator<char>(in)), {});
   writeBytes(path("cut.pcd"), bytes.substr(0, bytes.size() / 2));
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {path("missing.pcd"), "no such file"}, {path("junk.pcd"), "PCD"},        {path("empty.pcd"), "empty"},
-      {path("abc.pcd"), "no x/y/z"},         {path("none.pcd"), "empty cloud"}, {path("nan.pcd"), "no finite point"},
-      {path("far.pcd"), "absurd"},           {path("inf.pcd"), "infinite"},     {path("cut.pcd"), "truncated"},
-      {path("cloud.xyz"), "unsupported"}};
+      {path("missing.pcd"), "no such file"}, {path("junk.pcd"), "PCD"},
+      {path("empty.pcd"), "empty"},          {path("abc.pcd"), "no x/y/z"},
+      {path("none.pcd"), "empty cloud"},     {path("nan.pcd"), "no finite point"},
+      {path("far.pcd"), "absurd"},           {path("inf.pcd"), "infinite"},
+      {path("cut.pcd"), "truncated"},        {path("cloud.xyz"), "unsupported"}};
   std::vector<std::string> a = args({});
   for (const auto& [file, reason] : bad) a.push_back(file);
   a.push_back(good);
@@ -284,31 +302,41 @@ TEST_F(GroundTool, EveryBadInputIsNamedAndTheBatchGoesOn) {
   for (std::size_t k = 0; k < bad.size(); ++k) {
     EXPECT_EQ(lines[k]["file"], bad[k].first);
     EXPECT_EQ(lines[k]["status"], "error") << bad[k].first;
-    EXPECT_NE(lines[k]["error"].get<std::string>().find(bad[k].second), std::string::npos) << lines[k].dump();
+    EXPECT_NE(lines[k]["error"].get<std::string>().find(bad[k].second), std::string::npos)
+        << lines[k].dump();
   }
   EXPECT_EQ(lines.back()["status"], "ok");
   // Without --json the failures go to stderr, one line each naming the file.
   std::vector<std::string> plain = {"--sensor-height", "1.7", path("missing.pcd"), good};
   const ToolRun text = runTool(kTool, plain);
   EXPECT_EQ(text.exit_code, 1);
-  EXPECT_NE(text.err.find("pcl_terrain_ground: " + path("missing.pcd") + ": "), std::string::npos) << text.err;
+  EXPECT_NE(text.err.find("pcl_terrain_ground: " + path("missing.pcd") + ": "), std::string::npos)
+      << text.err;
   EXPECT_NE(text.out.find(good + ": "), std::string::npos) << text.out;
 }
 
 TEST_F(GroundTool, UsageErrorsExitTwo) {
   const std::string scan = writeScan(path("scan.pcd"));
   for (const std::vector<std::string>& bad :
-       {std::vector<std::string>{"--attitude", "sideways", scan}, {"--min-range", "-1", scan},
-        {"--min-range", "50", "--max-range", "10", scan}, {"--cell-size", "0", scan}, {"--preset", "mars", scan},
-        {"--sensor-pitch", "95", scan}, {"--threads", "0", scan}, {"--shard", "3/2", scan}, {"--bogus", scan}, {}}) {
+       {std::vector<std::string>{"--attitude", "sideways", scan},
+        {"--min-range", "-1", scan},
+        {"--min-range", "50", "--max-range", "10", scan},
+        {"--cell-size", "0", scan},
+        {"--preset", "mars", scan},
+        {"--sensor-pitch", "95", scan},
+        {"--threads", "0", scan},
+        {"--shard", "3/2", scan},
+        {"--bogus", scan},
+        {}}) {
     const ToolRun run = runTool(kTool, bad);
     EXPECT_EQ(run.exit_code, 2) << ::testing::PrintToString(bad) << "\n" << run.err;
     EXPECT_FALSE(run.err.empty());
   }
   const ToolRun help = runTool(kTool, {"--help"});
   EXPECT_EQ(help.exit_code, 0);
-  for (const char* option : {"--sensor-height", "--sensor-pitch", "--sensor-roll", "--min-range", "--max-range",
-                             "--cell-size", "--labels", "--split", "--grid", "--json", "--threads", "--shard"})
+  for (const char* option :
+       {"--sensor-height", "--sensor-pitch", "--sensor-roll", "--min-range", "--max-range",
+        "--cell-size", "--labels", "--split", "--grid", "--json", "--threads", "--shard"})
     EXPECT_NE(help.out.find(option), std::string::npos) << option;
 }
 

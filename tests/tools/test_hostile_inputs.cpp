@@ -5,8 +5,6 @@
 #include "tool_inputs.h"
 #include "tool_runner.h"
 
-
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -43,7 +41,8 @@ void writeCorpus() {
     fs::remove_all(d);
     fs::create_directories(d);
     hostileCorpus(d, true);
-    // The good cloud that follows each bad one: an SR-3000 frame of a stepfield, as the tools expect.
+    // The good cloud that follows each bad one: an SR-3000 frame of a stepfield, as the tools
+    // expect.
     writeStepfieldFrame(d + "/good.pcd");
 #ifdef PCL_TERRAIN_TEXTON_TOOL
     // Two classes of two noise photos (fixed seed): enough for a texton model to classify with.
@@ -54,10 +53,11 @@ void writeCorpus() {
         std::uniform_int_distribution<int> px(c * 120, c * 120 + 100);
         for (auto& v : rgb) v = static_cast<std::uint8_t>(px(rng));
         fs::create_directories(d + "/photos/" + char('a' + c));
-        texton::writeRgbPng(d + "/photos/" + char('a' + c) + "/" + std::to_string(i) + ".png", 64, 64, rgb);
+        texton::writeRgbPng(d + "/photos/" + char('a' + c) + "/" + std::to_string(i) + ".png", 64,
+                            64, rgb);
       }
-    runTool(toolPath("pcl_terrain_texton"),
-            {"train", d + "/photos", "-o", d + "/texton_model.json", "--samples", "100", "--textons", "8"});
+    runTool(toolPath("pcl_terrain_texton"), {"train", d + "/photos", "-o", d + "/texton_model.json",
+                                             "--samples", "100", "--textons", "8"});
 #endif
     return true;
   }();
@@ -80,7 +80,8 @@ std::vector<std::string> caseNames() {
 }
 
 const HostileCase& byName(const std::string& name) {
-  return *std::find_if(corpus().begin(), corpus().end(), [&](const HostileCase& c) { return c.name == name; });
+  return *std::find_if(corpus().begin(), corpus().end(),
+                       [&](const HostileCase& c) { return c.name == name; });
 }
 
 // The largest regular file among the arguments [bytes].
@@ -108,8 +109,11 @@ TEST_P(HostileInput, NamedReasonNoCrashNoHangBoundedMemory) {
   EXPECT_NE(run.exit_code, 124) << "hung (killed after 20 s)";
   EXPECT_LT(run.exit_code, 128) << "died of signal " << run.exit_code - 128 << "\n" << all;
   EXPECT_EQ(run.exit_code, c.exit_code) << all;
-  EXPECT_NE(all.find(c.reason), std::string::npos) << "expected the reason '" << c.reason << "' in:\n" << all;
-  const long budget_kb = static_cast<long>(std::max<std::uintmax_t>(256u << 20, 4 * largestInput(c.args)) / 1024);
+  EXPECT_NE(all.find(c.reason), std::string::npos)
+      << "expected the reason '" << c.reason << "' in:\n"
+      << all;
+  const long budget_kb =
+      static_cast<long>(std::max<std::uintmax_t>(256u << 20, 4 * largestInput(c.args)) / 1024);
   EXPECT_LT(run.peak_rss_kb, budget_kb) << "peak RSS " << run.peak_rss_kb << " KiB";
   if (c.json_lines) {
     std::vector<nlohmann::json> records;
@@ -125,7 +129,9 @@ TEST_P(HostileInput, NamedReasonNoCrashNoHangBoundedMemory) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, HostileInput, ::testing::ValuesIn(caseNames()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
 
 TEST(HostileCorpus, HasAtLeastSixtyDistinctCases) {
   std::vector<std::string> names = caseNames();

@@ -61,7 +61,8 @@ void writeFloor(const std::string& path, int n) {
   cloud.reserve(static_cast<std::size_t>(n));
   const int side = static_cast<int>(std::sqrt(n));
   for (int i = 0; i < side; ++i)
-    for (int j = 0; j < side; ++j) cloud.push_back({1.0f + 4.0f * i / side, -2.0f + 4.0f * j / side, -0.5f});
+    for (int j = 0; j < side; ++j)
+      cloud.push_back({1.0f + 4.0f * i / side, -2.0f + 4.0f * j / side, -0.5f});
   pcl::io::savePCDFileBinary(path, cloud);
 }
 
@@ -81,13 +82,16 @@ TEST(KillDuringWrite, LabelsAreOldOrNewNeverTorn) {
     int kills = 0;
     for (int delay : {40, 80, 120, 160, 200, 240, 280, 320, 360, 400, 450, 500}) {
       kills += runAndKill(tool, args, delay);
-      ASSERT_TRUE(fs::exists(labels)) << tool_name << ": the old labels vanished (kill after " << delay << " ms)";
-      EXPECT_EQ(fs::file_size(labels), old_size) << tool_name << ": a torn labels file (kill after " << delay << " ms)";
+      ASSERT_TRUE(fs::exists(labels))
+          << tool_name << ": the old labels vanished (kill after " << delay << " ms)";
+      EXPECT_EQ(fs::file_size(labels), old_size)
+          << tool_name << ": a torn labels file (kill after " << delay << " ms)";
       pcl::PCLPointCloud2 blob;
       EXPECT_EQ(pcl::io::loadPCDFile(labels, blob), 0) << tool_name;
       EXPECT_EQ(std::uint64_t{blob.width} * blob.height, 1224u * 1224u) << tool_name;
     }
-    EXPECT_GT(kills, 0) << tool_name << ": every run ended before its kill; the test proved nothing";
+    EXPECT_GT(kills, 0) << tool_name
+                        << ": every run ended before its kill; the test proved nothing";
     // The next complete run removes the temporaries the killed writers left.
     ASSERT_EQ(runTool(tool, args, {}).exit_code, 0);
     EXPECT_EQ(strays(out, {"floor.labels.pcd"}), std::vector<std::string>{}) << tool_name;
@@ -99,7 +103,8 @@ TEST(KillDuringWrite, SimulatedSnapshotIsOldOrNew) {
   const std::string tool = toolPath("pcl_terrain_simulate");
   if (tool.empty()) GTEST_SKIP() << "pcl_terrain_simulate is not built";
   const std::string dir = makeTempDir("kill_sim");
-  const std::vector<std::string> args = {"--scene", "lab_floor", "--sensor", "lidar64", "-o", dir + "/snap.pcd"};
+  const std::vector<std::string> args = {"--scene", "lab_floor", "--sensor",
+                                         "lidar64", "-o",        dir + "/snap.pcd"};
   ASSERT_EQ(runTool(tool, args, {}).exit_code, 0);
   const auto old_size = fs::file_size(dir + "/snap.pcd");
   int kills = 0;
@@ -109,7 +114,8 @@ TEST(KillDuringWrite, SimulatedSnapshotIsOldOrNew) {
     EXPECT_EQ(fs::file_size(dir + "/snap.pcd"), old_size) << "kill after " << delay << " ms";
     EXPECT_TRUE(fs::exists(dir + "/snap.json"));
     std::ifstream sidecar(dir + "/snap.json");
-    EXPECT_NO_THROW(nlohmann::json::parse(sidecar)) << "a torn sidecar (kill after " << delay << " ms)";
+    EXPECT_NO_THROW(nlohmann::json::parse(sidecar))
+        << "a torn sidecar (kill after " << delay << " ms)";
   }
   EXPECT_GT(kills, 0) << "every run ended before its kill; the test proved nothing";
   fs::remove_all(dir);

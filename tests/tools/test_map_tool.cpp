@@ -31,8 +31,12 @@ std::string sourceDir() {
   const char* src = std::getenv("PCL_TERRAIN_SOURCE_DIR");
   return src ? src : ".";
 }
-std::string mapSamples() { return sourceDir() + "/samples/map"; }
-std::string mapSample(int i) { return mapSamples() + "/frame_0" + std::to_string(i) + ".pcd"; }
+std::string mapSamples() {
+  return sourceDir() + "/samples/map";
+}
+std::string mapSample(int i) {
+  return mapSamples() + "/frame_0" + std::to_string(i) + ".pcd";
+}
 
 // The samples' sensor: 0.75 m up, pitched 40 deg down (samples/map/make_samples.sh).
 std::vector<std::string> mapArgs(std::vector<std::string> more) {
@@ -55,14 +59,17 @@ std::string readText(const std::string& path) {
   return s.str();
 }
 
-void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
 
 struct TruePose {
   double x, y, yaw;  // [m, m, rad] robot in the scene
 };
 TruePose truePose(int i) {
   const json side = json::parse(readText(mapSamples() + "/frame_0" + std::to_string(i) + ".json"));
-  return {side["pose"]["x_m"], side["pose"]["y_m"], side["pose"]["yaw_deg"].get<double>() * kPi / 180.0};
+  return {side["pose"]["x_m"], side["pose"]["y_m"],
+          side["pose"]["yaw_deg"].get<double>() * kPi / 180.0};
 }
 
 }  // namespace
@@ -78,9 +85,11 @@ class MapToolTest : public ::testing::Test {
 TEST(MapTool, HelpDocumentsEveryOption) {
   const ToolRun run = runTool(kMapTool, {"--help"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  for (const char* option : {"--json", "--rules", "--default-action", "--detectors", "--attitude", "--odometry", "--odometry-cost", "--train",
-                             "--save-rules", "--print-rules", "--sensor-height", "--sensor-pitch", "--max-score",
-                             "--min-margin", "--agreement-tolerance", "--match-radius", "--min-overlap", "--motion-cost"})
+  for (const char* option :
+       {"--json", "--rules", "--default-action", "--detectors", "--attitude", "--odometry",
+        "--odometry-cost", "--train", "--save-rules", "--print-rules", "--sensor-height",
+        "--sensor-pitch", "--max-score", "--min-margin", "--agreement-tolerance", "--match-radius",
+        "--min-overlap", "--motion-cost"})
     EXPECT_NE(run.out.find(option), std::string::npos) << option;
 }
 
@@ -106,14 +115,18 @@ TEST(MapTool, SampleDriveMotionMatchesTheTruePoses) {
     const double quality = f["motion"]["quality"];
     EXPECT_GT(quality, 0.0);
     EXPECT_LE(quality, 1.0);
-    EXPECT_GE(f["map_blocks"].get<int>(), frames[i - 1]["map_blocks"].get<int>()) << "the map only grows";
+    EXPECT_GE(f["map_blocks"].get<int>(), frames[i - 1]["map_blocks"].get<int>())
+        << "the map only grows";
   }
   // The pose accumulates the motions: after 5 frames within one cell of the truth (no drift).
   const TruePose first = truePose(0), last = truePose(5);
   const double c = std::cos(first.yaw), s = std::sin(first.yaw);
-  EXPECT_NEAR(frames[5]["pose"]["x"].get<double>(), c * (last.x - first.x) + s * (last.y - first.y), kCell);
-  EXPECT_NEAR(frames[5]["pose"]["y"].get<double>(), -s * (last.x - first.x) + c * (last.y - first.y), kCell);
-  EXPECT_NEAR(frames[5]["pose"]["yaw_deg"].get<double>(), (last.yaw - first.yaw) * 180.0 / kPi, 2.0);
+  EXPECT_NEAR(frames[5]["pose"]["x"].get<double>(), c * (last.x - first.x) + s * (last.y - first.y),
+              kCell);
+  EXPECT_NEAR(frames[5]["pose"]["y"].get<double>(),
+              -s * (last.x - first.x) + c * (last.y - first.y), kCell);
+  EXPECT_NEAR(frames[5]["pose"]["yaw_deg"].get<double>(), (last.yaw - first.yaw) * 180.0 / kPi,
+              2.0);
 }
 
 // Every frame's action is what the seed example's rules give for the features it reports.
@@ -123,7 +136,9 @@ TEST(MapTool, ActionFollowsTheSeedExampleRules) {
   for (const json& f : jsonLines(run)) {
     SCOPED_TRACE(f.dump());
     const auto features = f["features"].get<std::vector<std::string>>();
-    auto has = [&](const std::string& n) { return std::find(features.begin(), features.end(), n) != features.end(); };
+    auto has = [&](const std::string& n) {
+      return std::find(features.begin(), features.end(), n) != features.end();
+    };
     // rules_seed_example.json: 0 forward; EXCEPT 1 obstacle_front -> left (EXCEPT 2 obstacle_left
     // -> right), IF-NOT 3 hole_front -> reverse.
     std::string action = "go forward";
@@ -160,7 +175,8 @@ TEST(MapTool, SameOutputOnEveryRun) {
 }
 
 TEST(MapTool, ReadableLinesNameMotionFeaturesAndAction) {
-  const ToolRun run = runTool(kMapTool, {"--sensor-height", "0.75", "--sensor-pitch", "40", mapSample(0), mapSample(1)});
+  const ToolRun run = runTool(
+      kMapTool, {"--sensor-height", "0.75", "--sensor-pitch", "40", mapSample(0), mapSample(1)});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto lines = run.outLines();
   ASSERT_EQ(lines.size(), 2u) << run.out;
@@ -187,16 +203,19 @@ TEST(MapTool, FrameWithoutBlocksKeepsTheMap) {
 }
 
 TEST_F(MapToolTest, UnreadableFrameIsNamedAndTheDriveGoesOn) {
-  writeText(path("broken.pcd"), "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
-                                "WIDTH 1000\nHEIGHT 1\nPOINTS 1000\nDATA binary\nabc");
-  const ToolRun run = runTool(kMapTool, mapArgs({mapSample(0), path("broken.pcd"), path("missing.pcd"), mapSample(1)}));
+  writeText(path("broken.pcd"),
+            "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+            "WIDTH 1000\nHEIGHT 1\nPOINTS 1000\nDATA binary\nabc");
+  const ToolRun run = runTool(
+      kMapTool, mapArgs({mapSample(0), path("broken.pcd"), path("missing.pcd"), mapSample(1)}));
   EXPECT_EQ(run.exit_code, 1);
   // Arguments that name nothing are reported before the drive starts; frames in the order given.
   const std::vector<json> frames = jsonLines(run);
   ASSERT_EQ(frames.size(), 4u) << run.out;
   EXPECT_EQ(frames[0]["file"], path("missing.pcd"));
   EXPECT_EQ(frames[0]["status"], "error");
-  EXPECT_NE(frames[0]["error"].get<std::string>().find("no such file"), std::string::npos) << frames[0].dump();
+  EXPECT_NE(frames[0]["error"].get<std::string>().find("no such file"), std::string::npos)
+      << frames[0].dump();
   EXPECT_EQ(frames[1]["file"], mapSample(0));
   EXPECT_EQ(frames[2]["file"], path("broken.pcd"));
   EXPECT_EQ(frames[2]["status"], "error");
@@ -205,7 +224,8 @@ TEST_F(MapToolTest, UnreadableFrameIsNamedAndTheDriveGoesOn) {
 }
 
 TEST_F(MapToolTest, RuleFileThatDoesNotParseNamesFileAndLine) {
-  writeText(path("rules.json"), "{\n  \"format\": \"pcl_terrain.rdr\",\n  \"rules\": [ oops ]\n}\n");
+  writeText(path("rules.json"),
+            "{\n  \"format\": \"pcl_terrain.rdr\",\n  \"rules\": [ oops ]\n}\n");
   const ToolRun run = runTool(kMapTool, mapArgs({"--rules", path("rules.json"), mapSample(0)}));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(run.out.empty()) << "no frame is run with a broken rule file";
@@ -226,10 +246,12 @@ TEST_F(MapToolTest, RuleNamingAnUnknownFeatureIsRefused) {
 }
 
 TEST_F(MapToolTest, DetectorFileErrorsNameTheDetector) {
-  writeText(path("detectors.json"),
-            R"({"format": "pcl_terrain.detectors", "version": 1, "detectors": [)"
-            R"({"name": "wobble", "pattern": "spiral", "region": {"forward": [0, 2], "left": [-1, 1]}}]})");
-  const ToolRun run = runTool(kMapTool, mapArgs({"--detectors", path("detectors.json"), mapSample(0)}));
+  writeText(
+      path("detectors.json"),
+      R"({"format": "pcl_terrain.detectors", "version": 1, "detectors": [)"
+      R"({"name": "wobble", "pattern": "spiral", "region": {"forward": [0, 2], "left": [-1, 1]}}]})");
+  const ToolRun run =
+      runTool(kMapTool, mapArgs({"--detectors", path("detectors.json"), mapSample(0)}));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("wobble"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("spiral"), std::string::npos) << run.err;
@@ -250,21 +272,25 @@ TEST_F(MapToolTest, BadOptionsAreUsageErrors) {
 
 // The operator says "reverse" where the rules say "go left": the new rule goes where evaluation
 // stopped (rule 1 fired, its EXCEPT child 2 did not: rule 2's IF-NOT branch), is checked against
-// the cornerstone of rule 1 (the rule whose conclusion it corrects) and saved; the saved rules then give
-// "reverse" for that frame. Frame 2 is run after frames 0 and 1: the obstacle in front is at the
-// robot's feet, seen only in the map (frame 2 alone does not see it).
+// the cornerstone of rule 1 (the rule whose conclusion it corrects) and saved; the saved rules then
+// give "reverse" for that frame. Frame 2 is run after frames 0 and 1: the obstacle in front is at
+// the robot's feet, seen only in the map (frame 2 alone does not see it).
 TEST_F(MapToolTest, TrainingGrowsTheRulesAndSavesThem) {
   const ToolRun before = runTool(kMapTool, mapArgs({mapSample(0), mapSample(1), mapSample(2)}));
   ASSERT_EQ(before.exit_code, 0) << before.err;
   const json frame = jsonLines(before).at(2);
   ASSERT_EQ(frame["action"], "go left") << frame.dump();
   const auto features = frame["features"].get<std::vector<std::string>>();
-  ASSERT_NE(std::find(features.begin(), features.end(), "step_up_front"), features.end()) << frame.dump();
+  ASSERT_NE(std::find(features.begin(), features.end(), "step_up_front"), features.end())
+      << frame.dump();
 
-  writeText(path("train.jsonl"), "# operator corrections\n"
-                                 "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\", \"conditions\": [\"step_up_front\"]}\n");
-  const ToolRun run = runTool(kMapTool, mapArgs({"--train", path("train.jsonl"), "--save-rules", path("grown.json"),
-                                                 mapSample(0), mapSample(1), mapSample(2)}));
+  writeText(path("train.jsonl"),
+            "# operator corrections\n"
+            "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\", \"conditions\": "
+            "[\"step_up_front\"]}\n");
+  const ToolRun run =
+      runTool(kMapTool, mapArgs({"--train", path("train.jsonl"), "--save-rules", path("grown.json"),
+                                 mapSample(0), mapSample(1), mapSample(2)}));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const json trained = jsonLines(run).at(2);
   SCOPED_TRACE(trained.dump());
@@ -275,10 +301,11 @@ TEST_F(MapToolTest, TrainingGrowsTheRulesAndSavesThem) {
   EXPECT_EQ(trained["training"]["checked_against"], 1);
   ASSERT_TRUE(fs::exists(path("grown.json")));
   for (const auto& e : fs::directory_iterator(dir_))
-    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "temporary file left: " << e.path();
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos)
+        << "temporary file left: " << e.path();
 
-  const ToolRun after =
-      runTool(kMapTool, mapArgs({"--rules", path("grown.json"), mapSample(0), mapSample(1), mapSample(2)}));
+  const ToolRun after = runTool(
+      kMapTool, mapArgs({"--rules", path("grown.json"), mapSample(0), mapSample(1), mapSample(2)}));
   ASSERT_EQ(after.exit_code, 0) << after.err;
   const json again = jsonLines(after).at(2);
   EXPECT_EQ(again["action"], "reverse");
@@ -290,10 +317,11 @@ TEST_F(MapToolTest, TrainingGrowsTheRulesAndSavesThem) {
 TEST_F(MapToolTest, CorrectionContradictingTheCornerstoneIsRefused) {
   // Rule 1's cornerstone has obstacle_front present, so "obstacle_front" cannot tell them apart.
   writeText(path("train.jsonl"),
-            "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\", \"conditions\": [\"obstacle_front\"]}\n");
+            "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\", \"conditions\": "
+            "[\"obstacle_front\"]}\n");
   const ToolRun run =
-      runTool(kMapTool, mapArgs({"--train", path("train.jsonl"), "--save-rules", path("grown.json"), mapSample(0),
-                                 mapSample(1), mapSample(2)}));
+      runTool(kMapTool, mapArgs({"--train", path("train.jsonl"), "--save-rules", path("grown.json"),
+                                 mapSample(0), mapSample(1), mapSample(2)}));
   EXPECT_EQ(run.exit_code, 1);
   const json f = jsonLines(run).at(2);
   SCOPED_TRACE(f.dump());
@@ -303,17 +331,21 @@ TEST_F(MapToolTest, CorrectionContradictingTheCornerstoneIsRefused) {
   EXPECT_NE(error.find("line 1"), std::string::npos);
   EXPECT_NE(error.find("obstacle_front"), std::string::npos);
   EXPECT_NE(error.find("cornerstone"), std::string::npos);
-  const ToolRun after =
-      runTool(kMapTool, mapArgs({"--rules", path("grown.json"), mapSample(0), mapSample(1), mapSample(2)}));
+  const ToolRun after = runTool(
+      kMapTool, mapArgs({"--rules", path("grown.json"), mapSample(0), mapSample(1), mapSample(2)}));
   EXPECT_EQ(jsonLines(after).at(2)["action"], "go left");
 }
 
 TEST_F(MapToolTest, RulesAreNotHalfWrittenWhenSavingFails) {
-  writeText(path("train.jsonl"), "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\", \"conditions\": [\"step_up_front\"]}\n");
+  writeText(path("train.jsonl"),
+            "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\", \"conditions\": "
+            "[\"step_up_front\"]}\n");
   fs::create_directory(path("rules_dir.json"));  // the target is a directory: rename must fail
-  const ToolRun run = runTool(kMapTool, mapArgs({"--train", path("train.jsonl"), "--save-rules", path("rules_dir.json"),
-                                                 mapSample(0), mapSample(1), mapSample(2)}));
-  EXPECT_EQ(jsonLines(run).at(2)["training"]["rule_added"], 4) << "the rule was learnt; only saving fails";
+  const ToolRun run = runTool(
+      kMapTool, mapArgs({"--train", path("train.jsonl"), "--save-rules", path("rules_dir.json"),
+                         mapSample(0), mapSample(1), mapSample(2)}));
+  EXPECT_EQ(jsonLines(run).at(2)["training"]["rule_added"], 4)
+      << "the rule was learnt; only saving fails";
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("rules_dir.json"), std::string::npos) << run.err;
   EXPECT_TRUE(fs::is_directory(path("rules_dir.json")));
@@ -326,9 +358,10 @@ TEST_F(MapToolTest, RulesAreNotHalfWrittenWhenSavingFails) {
 }
 
 TEST_F(MapToolTest, TrainFileErrorsNameTheLine) {
-  writeText(path("train.jsonl"), "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\"}\nnot json\n");
-  const ToolRun run =
-      runTool(kMapTool, mapArgs({"--train", path("train.jsonl"), "--save-rules", path("grown.json"), mapSample(2)}));
+  writeText(path("train.jsonl"),
+            "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\"}\nnot json\n");
+  const ToolRun run = runTool(kMapTool, mapArgs({"--train", path("train.jsonl"), "--save-rules",
+                                                 path("grown.json"), mapSample(2)}));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find(path("train.jsonl") + ":2"), std::string::npos) << run.err;
   EXPECT_FALSE(fs::exists(path("grown.json")));
@@ -337,15 +370,19 @@ TEST_F(MapToolTest, TrainFileErrorsNameTheLine) {
 // Attitude is given to the rules as numbers: a rule on pitch_deg fires only for the frame whose
 // attitude says the robot is pitched.
 TEST_F(MapToolTest, AttitudeReachesTheRules) {
-  writeText(path("attitude.jsonl"), "{\"file\": \"frame_01.pcd\", \"roll_deg\": 0, \"pitch_deg\": 25}\n");
-  writeText(path("train.jsonl"),
-            "{\"file\": \"frame_01.pcd\", \"action\": \"stop\", \"conditions\": [\"pitch_deg > 20\"]}\n");
-  const ToolRun train = runTool(kMapTool, mapArgs({"--default-action", "go forward", "--attitude", path("attitude.jsonl"),
-                                                   "--train", path("train.jsonl"), "--save-rules", path("r.json"),
-                                                   mapSample(0), mapSample(1)}));
+  writeText(path("attitude.jsonl"),
+            "{\"file\": \"frame_01.pcd\", \"roll_deg\": 0, \"pitch_deg\": 25}\n");
+  writeText(
+      path("train.jsonl"),
+      "{\"file\": \"frame_01.pcd\", \"action\": \"stop\", \"conditions\": [\"pitch_deg > 20\"]}\n");
+  const ToolRun train = runTool(
+      kMapTool,
+      mapArgs({"--default-action", "go forward", "--attitude", path("attitude.jsonl"), "--train",
+               path("train.jsonl"), "--save-rules", path("r.json"), mapSample(0), mapSample(1)}));
   ASSERT_EQ(train.exit_code, 0) << train.err;
-  const ToolRun run = runTool(kMapTool, mapArgs({"--rules", path("r.json"), "--attitude", path("attitude.jsonl"),
-                                                 mapSample(0), mapSample(1)}));
+  const ToolRun run =
+      runTool(kMapTool, mapArgs({"--rules", path("r.json"), "--attitude", path("attitude.jsonl"),
+                                 mapSample(0), mapSample(1)}));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::vector<json> frames = jsonLines(run);
   ASSERT_EQ(frames.size(), 2u);
@@ -358,8 +395,10 @@ TEST_F(MapToolTest, AttitudeReachesTheRules) {
 // margin to the second best placement and keeps the motion; a wrong one (two cells too far) with a
 // high cost pulls the match onto a wrong placement, which the score then rejects.
 TEST_F(MapToolTest, OdometryReachesTheMatcher) {
-  writeText(path("right.jsonl"), "{\"file\": \"frame_01.pcd\", \"dx\": 0.1, \"dy\": 0, \"dyaw_deg\": 1}\n");
-  writeText(path("wrong.jsonl"), "{\"file\": \"frame_01.pcd\", \"dx\": 0.28, \"dy\": 0, \"dyaw_deg\": 0}\n");
+  writeText(path("right.jsonl"),
+            "{\"file\": \"frame_01.pcd\", \"dx\": 0.1, \"dy\": 0, \"dyaw_deg\": 1}\n");
+  writeText(path("wrong.jsonl"),
+            "{\"file\": \"frame_01.pcd\", \"dx\": 0.28, \"dy\": 0, \"dyaw_deg\": 0}\n");
   auto second = [&](std::vector<std::string> extra) {
     extra.push_back(mapSample(0));
     extra.push_back(mapSample(1));
@@ -373,7 +412,8 @@ TEST_F(MapToolTest, OdometryReachesTheMatcher) {
   ASSERT_EQ(plain["motion"]["status"], "merged");
   ASSERT_EQ(right["motion"]["status"], "merged") << right.dump();
   EXPECT_NEAR(right["motion"]["dx"].get<double>(), plain["motion"]["dx"].get<double>(), 1e-6);
-  EXPECT_GT(right["motion"]["margin_m"].get<double>(), plain["motion"]["margin_m"].get<double>() + 0.1);
+  EXPECT_GT(right["motion"]["margin_m"].get<double>(),
+            plain["motion"]["margin_m"].get<double>() + 0.1);
   EXPECT_EQ(right["odometry"]["dx"], 0.1);
   EXPECT_EQ(wrong["motion"]["status"], "poor") << wrong.dump();
   EXPECT_TRUE(wrong["motion"]["dx"].is_null());
@@ -387,7 +427,8 @@ TEST_F(MapToolTest, OdometryFileErrorsNameTheLine) {
   EXPECT_NE(run.err.find("dyaw_deg"), std::string::npos) << run.err;
   EXPECT_TRUE(run.out.empty());
   writeText(path("odo2.jsonl"), "{\"file\": \"frame_09.pcd\", \"dx\": 0.1}\n");
-  const ToolRun stray = runTool(kMapTool, mapArgs({"--odometry", path("odo2.jsonl"), mapSample(0)}));
+  const ToolRun stray =
+      runTool(kMapTool, mapArgs({"--odometry", path("odo2.jsonl"), mapSample(0)}));
   EXPECT_EQ(stray.exit_code, 1);
   EXPECT_NE(stray.err.find("frame_09.pcd' is not in the sequence"), std::string::npos) << stray.err;
 }
@@ -399,7 +440,8 @@ TEST_F(MapToolTest, MapFilesHoldTheMergedBlocksAndThePath) {
   ASSERT_EQ(frames.size(), 6u);
   pcl::PointCloud<MapBlockPoint> map;
   ASSERT_EQ(pcl::io::loadPCDFile(path("out/map.pcd"), map), 0);
-  // As many blocks as the last frame says the map holds, each seen at least once, levels of the set.
+  // As many blocks as the last frame says the map holds, each seen at least once, levels of the
+  // set.
   EXPECT_EQ(map.size(), frames.back()["map_blocks"].get<std::size_t>());
   const std::vector<double> levels{0.05, 0.1, 0.2, 0.3, 0.4};
   for (const MapBlockPoint& p : map) {
@@ -407,7 +449,9 @@ TEST_F(MapToolTest, MapFilesHoldTheMergedBlocksAndThePath) {
     EXPECT_GE(p.confidence, 0.0f);
     EXPECT_LE(p.confidence, 1.0f);
     EXPECT_FLOAT_EQ(p.z, p.height);
-    EXPECT_NE(std::find_if(levels.begin(), levels.end(), [&](double l) { return std::abs(l - p.level) < 1e-6; }), levels.end());
+    EXPECT_NE(std::find_if(levels.begin(), levels.end(),
+                           [&](double l) { return std::abs(l - p.level) < 1e-6; }),
+              levels.end());
   }
 #ifdef PCL_TERRAIN_MAP_PNG_TEST
   EXPECT_GT(fs::file_size(path("out/map.png")), 2000u);

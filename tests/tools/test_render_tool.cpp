@@ -28,8 +28,10 @@ const std::string kRenderTool = pcl_terrain::test::toolPath("pcl_terrain_render"
 // env: "-DISPLAY" removes DISPLAY, "DISPLAY=:7777" sets it.
 pcl_terrain::test::ToolRun runRender(const std::string& args, const std::string& env = "") {
   pcl_terrain::test::RunOptions o;
-  if (env == "-DISPLAY") o.unset_env.push_back("DISPLAY");
-  else if (!env.empty()) o.set_env.push_back(env);
+  if (env == "-DISPLAY")
+    o.unset_env.push_back("DISPLAY");
+  else if (!env.empty())
+    o.set_env.push_back(env);
   return pcl_terrain::test::runTool(kRenderTool, pcl_terrain::test::words(args), o);
 }
 
@@ -37,13 +39,16 @@ class RenderTool : public ::testing::Test {
  protected:
   void SetUp() override {
     // Per process too: two test runs at once (two builds, or ctest -j) must not share a directory.
-    root_ = fs::temp_directory_path() / "pcl_terrain_test_render_tool" / std::to_string(::getpid()) /
+    root_ = fs::temp_directory_path() / "pcl_terrain_test_render_tool" /
+            std::to_string(::getpid()) /
             ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(root_);
     fs::create_directories(root_);
     // The simulator's SR-3000 over a floor, 0.5 m up and level: the tool's default mount is right.
-    const pcl_terrain::sim::Snapshot snap = pcl_terrain::sim::Simulator(pcl_terrain::sim::makeSensor("sr3000"))
-                                                .render(pcl_terrain::sim::makeScene("lab_floor", {{"background", "0"}}, 1), pcl_terrain::SensorMount(), {}, 2);
+    const pcl_terrain::sim::Snapshot snap =
+        pcl_terrain::sim::Simulator(pcl_terrain::sim::makeSensor("sr3000"))
+            .render(pcl_terrain::sim::makeScene("lab_floor", {{"background", "0"}}, 1),
+                    pcl_terrain::SensorMount(), {}, 2);
     pcl::PointCloud<pcl::PointXYZ> cloud;
     pcl::copyPointCloud(snap.sensor_cloud, cloud);
     pcl::io::savePCDFileBinary((root_ / "floor.pcd").string(), cloud);
@@ -57,30 +62,59 @@ class RenderTool : public ::testing::Test {
 TEST_F(RenderTool, HelpListsEveryOption) {
   const pcl_terrain::test::ToolRun r = runRender("--help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* o : {"--all", "--histogram", "--volume", "--sorted", "--cloud", "--export-vti", "--export-csv",
-                        "--classify", "--size", "--preset", "--angle-resolution", "--rho-x-range", "--rho-y-range",
-                        "--d-min", "--d-max", "--d-resolution", "--tm", "--th", "--tn", "--tp", "--max-step",
-                        "--max-incline", "--sensor-height", "--sensor-pitch", "--sensor-roll", "--json", "xvfb-run -a"})
+  for (const char* o : {"--all",
+                        "--histogram",
+                        "--volume",
+                        "--sorted",
+                        "--cloud",
+                        "--export-vti",
+                        "--export-csv",
+                        "--classify",
+                        "--size",
+                        "--preset",
+                        "--angle-resolution",
+                        "--rho-x-range",
+                        "--rho-y-range",
+                        "--d-min",
+                        "--d-max",
+                        "--d-resolution",
+                        "--tm",
+                        "--th",
+                        "--tn",
+                        "--tp",
+                        "--max-step",
+                        "--max-incline",
+                        "--sensor-height",
+                        "--sensor-pitch",
+                        "--sensor-roll",
+                        "--json",
+                        "xvfb-run -a"})
     EXPECT_NE(r.out.find(o), std::string::npos) << o;
 }
 
 TEST_F(RenderTool, UsageErrorsExitTwo) {
   EXPECT_EQ(runRender(path("floor.pcd") + " --histogram").exit_code, 2) << "no -o";
   EXPECT_EQ(runRender(path("floor.pcd") + " -o " + path("out")).exit_code, 2) << "nothing to write";
-  const pcl_terrain::test::ToolRun r = runRender(path("floor.pcd") + " --histogram --size 12x5 -o " + path("out"));
+  const pcl_terrain::test::ToolRun r =
+      runRender(path("floor.pcd") + " --histogram --size 12x5 -o " + path("out"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
   EXPECT_EQ(runRender(path("floor.pcd") + " --histogram --tm 3 -o " + path("out")).exit_code, 2);
-  EXPECT_EQ(runRender(path("floor.pcd") + " --histogram --rho-x-range 5 -o " + path("out")).exit_code, 2);
+  EXPECT_EQ(
+      runRender(path("floor.pcd") + " --histogram --rho-x-range 5 -o " + path("out")).exit_code, 2);
 }
 
 TEST_F(RenderTool, BadFileIsNamedOnceTheRestContinue) {
-  const pcl_terrain::test::ToolRun r = runRender(path("junk.pcd") + " " + path("floor.pcd") + " --histogram --sorted --cloud --export-csv "
-                    "--export-vti --classify --size 800x500 -o " + path("out"), "-DISPLAY");
+  const pcl_terrain::test::ToolRun r = runRender(path("junk.pcd") + " " + path("floor.pcd") +
+                                                     " --histogram --sorted --cloud --export-csv "
+                                                     "--export-vti --classify --size 800x500 -o " +
+                                                     path("out"),
+                                                 "-DISPLAY");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("junk.pcd"), std::string::npos) << r.err;
-  for (const char* f : {"floor_histogram.png", "floor_sorted.png", "floor_cloud.png", "floor_hough.csv", "floor_hough.vti"})
+  for (const char* f : {"floor_histogram.png", "floor_sorted.png", "floor_cloud.png",
+                        "floor_hough.csv", "floor_hough.vti"})
     EXPECT_TRUE(fs::exists(root_ / "out" / f)) << f;
   vtkSmartPointer<vtkImageData> img = pcl_terrain::viz::readPng(path("out/floor_histogram.png"));
   ASSERT_TRUE(img);
@@ -94,11 +128,14 @@ TEST_F(RenderTool, BadFileIsNamedOnceTheRestContinue) {
 }
 
 TEST_F(RenderTool, JsonLinesOnePerInputFailedOnesToo) {
-  const pcl_terrain::test::ToolRun r = runRender(path("junk.pcd") + " " + path("floor.pcd") + " --histogram --export-csv --json -o " +
-                        path("out"), "-DISPLAY");
+  const pcl_terrain::test::ToolRun r =
+      runRender(path("junk.pcd") + " " + path("floor.pcd") +
+                    " --histogram --export-csv --json -o " + path("out"),
+                "-DISPLAY");
   EXPECT_EQ(r.exit_code, 1);
   ASSERT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2) << r.out;
-  const std::string first = r.out.substr(0, r.out.find('\n')), second = r.out.substr(r.out.find('\n') + 1);
+  const std::string first = r.out.substr(0, r.out.find('\n')),
+                    second = r.out.substr(r.out.find('\n') + 1);
   const nlohmann::json failed = nlohmann::json::parse(first), ok = nlohmann::json::parse(second);
   // The one failure shape of every tool: schema, file, status "error", error.
   EXPECT_EQ(failed["schema"], "render/1") << first;
@@ -111,7 +148,8 @@ TEST_F(RenderTool, JsonLinesOnePerInputFailedOnesToo) {
 }
 
 TEST_F(RenderTool, VolumeWithoutDisplaySaysSoAndExitsTwo) {
-  pcl_terrain::test::ToolRun r = runRender(path("floor.pcd") + " --volume -o " + path("out"), "-DISPLAY");
+  pcl_terrain::test::ToolRun r =
+      runRender(path("floor.pcd") + " --volume -o " + path("out"), "-DISPLAY");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no X display: run under xvfb-run -a"), std::string::npos) << r.err;
   // With other views the display-free ones are still written.
@@ -127,9 +165,11 @@ TEST_F(RenderTool, VolumeWithoutDisplaySaysSoAndExitsTwo) {
 
 TEST_F(RenderTool, AllViewsWithADisplay) {
   if (!std::getenv("DISPLAY")) GTEST_SKIP() << "needs OpenGL: run under xvfb-run -a";
-  const pcl_terrain::test::ToolRun r = runRender(path("floor.pcd") + " --all --classify --size 640x480 -o " + path("out"));
+  const pcl_terrain::test::ToolRun r =
+      runRender(path("floor.pcd") + " --all --classify --size 640x480 -o " + path("out"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"floor_histogram.png", "floor_volume.png", "floor_sorted.png", "floor_cloud.png"})
+  for (const char* f :
+       {"floor_histogram.png", "floor_volume.png", "floor_sorted.png", "floor_cloud.png"})
     EXPECT_TRUE(fs::exists(root_ / "out" / f)) << f;
   EXPECT_NE(r.out.find("floor"), std::string::npos) << r.out;
 }

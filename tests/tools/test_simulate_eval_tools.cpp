@@ -1,4 +1,5 @@
-// pcl_terrain_simulate and pcl_terrain_eval end to end: outputs, exit codes, errors that name the item.
+// pcl_terrain_simulate and pcl_terrain_eval end to end: outputs, exit codes, errors that name the
+// item.
 #include "tool_runner.h"
 
 #include <gtest/gtest.h>
@@ -28,7 +29,8 @@ MergedRun runMerged(const std::string& command) {
 }
 
 fs::path tempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("pcl_terrain_sim_cli_" + name + "_" + std::to_string(::getpid()));
+  const fs::path d = fs::temp_directory_path() /
+                     ("pcl_terrain_sim_cli_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -39,8 +41,9 @@ const std::string kEval = pcl_terrain::test::toolPath("pcl_terrain_eval");
 
 TEST(SimCli, SingleSceneWritesPcdAndSidecar) {
   const fs::path d = tempDir("single");
-  const MergedRun r = runMerged(kSim + " --scene ramp --param angle=20 --param distance=0.6 --sensor sr3000 --seed 7 -o " +
-                    (d / "ramp.pcd").string());
+  const MergedRun r = runMerged(
+      kSim + " --scene ramp --param angle=20 --param distance=0.6 --sensor sr3000 --seed 7 -o " +
+      (d / "ramp.pcd").string());
   ASSERT_EQ(r.code, 0) << r.out;
   ASSERT_TRUE(fs::exists(d / "ramp.pcd"));
   std::ifstream in(d / "ramp.json");
@@ -59,7 +62,9 @@ TEST(SimCli, SingleSceneWritesPcdAndSidecar) {
 TEST(SimCli, BadInputNamesTheItemAndExits2) {
   const fs::path d = tempDir("bad");
   const std::string o = " -o " + (d / "x.pcd").string();
-  struct Case { std::string args, message; };
+  struct Case {
+    std::string args, message;
+  };
   for (const Case& c : {Case{"--scene volcano", "unknown scene 'volcano'"},
                         Case{"--scene ramp --sensor kinect", "unknown sensor 'kinect'"},
                         Case{"--scene ramp --param width=-1", "'width'"},
@@ -69,8 +74,10 @@ TEST(SimCli, BadInputNamesTheItemAndExits2) {
     EXPECT_EQ(r.code, 2) << c.args << ": " << r.out;
     EXPECT_NE(r.out.find(c.message), std::string::npos) << c.args << ": " << r.out;
   }
-  std::ofstream(d / "spec.json") << R"({"datasets":[{"name":"a","sensor":"usarsim_tof","scenes":[{"scene":"moon","count":2}]}]})";
-  const MergedRun r = runMerged(kSim + " --dataset " + (d / "spec.json").string() + " -o " + (d / "out").string());
+  std::ofstream(d / "spec.json")
+      << R"({"datasets":[{"name":"a","sensor":"usarsim_tof","scenes":[{"scene":"moon","count":2}]}]})";
+  const MergedRun r =
+      runMerged(kSim + " --dataset " + (d / "spec.json").string() + " -o " + (d / "out").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("unknown scene 'moon'"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(d / "out" / "manifest.jsonl"));  // validated before anything is written
@@ -81,7 +88,8 @@ TEST(SimCli, DatasetManifestAndEvaluationWithAMissingFile) {
   const fs::path d = tempDir("dataset");
   std::ofstream(d / "spec.json") << R"({"seed": 3, "datasets":[{"name":"p","sensor":"usarsim_tof",
       "scenes":[{"scene":"regolith","tag":"A","count":3},{"scene":"wall","tag":"W","count":2}]}]})";
-  const MergedRun r = runMerged(kSim + " -q --dataset " + (d / "spec.json").string() + " -o " + (d / "out").string());
+  const MergedRun r = runMerged(kSim + " -q --dataset " + (d / "spec.json").string() + " -o " +
+                                (d / "out").string());
   ASSERT_EQ(r.code, 0) << r.out;
   std::ifstream in(d / "out" / "manifest.jsonl");
   std::string line;
@@ -89,7 +97,8 @@ TEST(SimCli, DatasetManifestAndEvaluationWithAMissingFile) {
   while (std::getline(in, line)) lines.push_back(nlohmann::json::parse(line));
   ASSERT_EQ(lines.size(), 5u);
   for (const auto& j : lines) {
-    for (const char* key : {"file", "dataset", "scene", "class", "passable", "sensor"}) EXPECT_TRUE(j.contains(key)) << key;
+    for (const char* key : {"file", "dataset", "scene", "class", "passable", "sensor"})
+      EXPECT_TRUE(j.contains(key)) << key;
     EXPECT_TRUE(fs::exists(d / "out" / j["file"].get<std::string>()));
   }
   EXPECT_EQ(lines[0]["class"], "floor");
@@ -97,11 +106,13 @@ TEST(SimCli, DatasetManifestAndEvaluationWithAMissingFile) {
   // One line points at a missing file, one does not parse: both named, the rest evaluated, exit 1.
   {
     std::ofstream app(d / "out" / "manifest.jsonl", std::ios::app);
-    app << R"({"file":"p/gone.pcd","dataset":"p","scene":"regolith","class":"floor","passable":true})" << "\n"
+    app << R"({"file":"p/gone.pcd","dataset":"p","scene":"regolith","class":"floor","passable":true})"
+        << "\n"
         << "this is not json\n";
   }
-  const MergedRun e = runMerged(kEval + " " + (d / "out" / "manifest.jsonl").string() + " --run --angle-resolution 15 --json-file " +
-                    (d / "eval.json").string());
+  const MergedRun e =
+      runMerged(kEval + " " + (d / "out" / "manifest.jsonl").string() +
+                " --run --angle-resolution 15 --json-file " + (d / "eval.json").string());
   EXPECT_EQ(e.code, 1) << e.out;
   EXPECT_NE(e.out.find("gone.pcd"), std::string::npos) << e.out;
   EXPECT_NE(e.out.find("manifest.jsonl:7"), std::string::npos) << e.out;

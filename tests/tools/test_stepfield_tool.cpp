@@ -34,8 +34,10 @@ SensorMount stepfieldMount() {
 
 // One frame of the simulator's stepfield scene (grid at 18 deg), in the sensor or the robot frame.
 pcl::PointCloud<pcl::PointXYZ>::Ptr stepfieldFrame(bool robot_frame) {
-  const sim::Scene scene = sim::makeScene("stepfield", {{"grid_angle", "18"}, {"distance", "0.3"}}, 21);
-  const sim::Snapshot snap = sim::Simulator(sim::makeSensor("sr3000")).render(scene, stepfieldMount(), {}, 22);
+  const sim::Scene scene =
+      sim::makeScene("stepfield", {{"grid_angle", "18"}, {"distance", "0.3"}}, 21);
+  const sim::Snapshot snap =
+      sim::Simulator(sim::makeSensor("sr3000")).render(scene, stepfieldMount(), {}, 22);
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   pcl::copyPointCloud(robot_frame ? snap.robot_cloud : snap.sensor_cloud, *cloud);
   return cloud;
@@ -80,14 +82,18 @@ TEST_F(StepfieldTool, JsonRecordHasTheLibrarysBlocks) {
 
 TEST_F(StepfieldTool, RobotFrameInputGivesTheSameBlocksWithoutTheMount) {
   pcl::io::savePCDFileBinary(path("robot.pcd"), *stepfieldFrame(true));
-  const ToolRun sensor = runTool(kStepfieldTool, with(kMountArgs, {path("sensor.pcd"), "--json", "--no-preprocess"}));
-  const ToolRun robot = runTool(kStepfieldTool, {path("robot.pcd"), "--json", "--input-frame", "robot"});
+  const ToolRun sensor =
+      runTool(kStepfieldTool, with(kMountArgs, {path("sensor.pcd"), "--json", "--no-preprocess"}));
+  const ToolRun robot =
+      runTool(kStepfieldTool, {path("robot.pcd"), "--json", "--input-frame", "robot"});
   ASSERT_EQ(sensor.exit_code, 0) << sensor.err;
   ASSERT_EQ(robot.exit_code, 0) << robot.err;
   const nlohmann::json a = sensor.jsonLines().at(0), b = robot.jsonLines().at(0);
   ASSERT_EQ(a["blocks"].size(), b["blocks"].size());
   for (std::size_t i = 0; i < a["blocks"].size(); ++i)
-    EXPECT_NEAR(a["blocks"][i]["height_m"].get<double>(), b["blocks"][i]["height_m"].get<double>(), 1e-3) << i;
+    EXPECT_NEAR(a["blocks"][i]["height_m"].get<double>(), b["blocks"][i]["height_m"].get<double>(),
+                1e-3)
+        << i;
 }
 
 #ifdef PCL_TERRAIN_STEPFIELD_PNG
@@ -95,7 +101,8 @@ TEST_F(StepfieldTool, PngWritesTheFourPictures) {
   const ToolRun help = runTool(kStepfieldTool, {"--help"});
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("--png"), std::string::npos);
-  const ToolRun r = runTool(kStepfieldTool, with(kMountArgs, {path("sensor.pcd"), "--json", "--png", path("png")}));
+  const ToolRun r = runTool(kStepfieldTool,
+                            with(kMountArgs, {path("sensor.pcd"), "--json", "--png", path("png")}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = r.jsonLines().at(0);
   EXPECT_EQ(j["status"], "ok");
@@ -112,7 +119,8 @@ TEST_F(StepfieldTool, PngWritesTheFourPictures) {
 
 TEST_F(StepfieldTool, PngIntoAFileIsAnErrorNamingTheInput) {
   std::ofstream(path("not_a_dir")) << "x";
-  const ToolRun r = runTool(kStepfieldTool, with(kMountArgs, {path("sensor.pcd"), "--png", path("not_a_dir")}));
+  const ToolRun r =
+      runTool(kStepfieldTool, with(kMountArgs, {path("sensor.pcd"), "--png", path("not_a_dir")}));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("sensor.pcd"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("--png"), std::string::npos) << r.err;
@@ -138,7 +146,9 @@ TEST_F(StepfieldTool, RepeatedNamesGetTheirOwnPictures) {
   fs::create_directories(path("b"));
   fs::copy_file(path("sensor.pcd"), path("a/f.pcd"));
   fs::copy_file(path("sensor.pcd"), path("b/f.pcd"));
-  const ToolRun r = runTool(kStepfieldTool, with(kMountArgs, {path("a/f.pcd"), path("b/f.pcd"), "--json", "--png", path("png")}));
+  const ToolRun r =
+      runTool(kStepfieldTool,
+              with(kMountArgs, {path("a/f.pcd"), path("b/f.pcd"), "--json", "--png", path("png")}));
 #ifdef PCL_TERRAIN_STEPFIELD_PNG
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(fs::path(path("png")) / "f.blocks.png"));

@@ -30,23 +30,49 @@ namespace {
 
 // What a tool needs around its inputs, and what it promises.
 struct ToolCase {
-  std::string tool;                      // binary name
-  std::string schema;                    // its records' "schema"
-  std::vector<std::string> options;      // what it needs besides inputs (placeholders {dir})
-  bool takes_cloud_inputs = true;        // positional point-cloud inputs
-  bool has_threads = false;              // --threads / --shard
-  std::string input_ext = ".pcd";        // .png: photo inputs (texton), and {dir}/model.json trained first
+  std::string tool;                  // binary name
+  std::string schema;                // its records' "schema"
+  std::vector<std::string> options;  // what it needs besides inputs (placeholders {dir})
+  bool takes_cloud_inputs = true;    // positional point-cloud inputs
+  bool has_threads = false;          // --threads / --shard
+  std::string input_ext =
+      ".pcd";  // .png: photo inputs (texton), and {dir}/model.json trained first
 };
 
 std::vector<ToolCase> cases() {
   return {{"pcl_terrain_classify", "classify/1", {"--sensor-pitch", "20"}, true, true},
-          {"pcl_terrain_stepfield", "stepfield/1", {"--sensor-height", "0.75", "--sensor-pitch", "40"}, true, true},
-          {"pcl_terrain_map", "map/1", {"--sensor-height", "0.75", "--sensor-pitch", "40"}, true, false},
-          {"pcl_terrain_render", "render/1", {"--histogram", "--export-csv", "-o", "{dir}/views"}, true, false},
-          {"pcl_terrain_simulate", "simulate/1", {"--scene", "lab_floor", "-o", "{dir}/sim.pcd"}, false, false},
+          {"pcl_terrain_stepfield",
+           "stepfield/1",
+           {"--sensor-height", "0.75", "--sensor-pitch", "40"},
+           true,
+           true},
+          {"pcl_terrain_map",
+           "map/1",
+           {"--sensor-height", "0.75", "--sensor-pitch", "40"},
+           true,
+           false},
+          {"pcl_terrain_render",
+           "render/1",
+           {"--histogram", "--export-csv", "-o", "{dir}/views"},
+           true,
+           false},
+          {"pcl_terrain_simulate",
+           "simulate/1",
+           {"--scene", "lab_floor", "-o", "{dir}/sim.pcd"},
+           false,
+           false},
           {"pcl_terrain_eval", "eval/1", {"--run", "--angle-resolution", "45"}, false, false},
-          {"pcl_terrain_ground", "ground/1", {"--sensor-height", "0.75", "--sensor-pitch", "40"}, true, true},
-          {"pcl_terrain_texton", "texton-classify/1", {"classify", "-m", "{dir}/model.json"}, true, false, ".png"}};
+          {"pcl_terrain_ground",
+           "ground/1",
+           {"--sensor-height", "0.75", "--sensor-pitch", "40"},
+           true,
+           true},
+          {"pcl_terrain_texton",
+           "texton-classify/1",
+           {"classify", "-m", "{dir}/model.json"},
+           true,
+           false,
+           ".png"}};
 }
 
 std::vector<std::string> expand(std::vector<std::string> args, const std::string& dir) {
@@ -60,7 +86,8 @@ nlohmann::json withoutTimes(nlohmann::json j) {
   if (j.is_object()) {
     nlohmann::json out = nlohmann::json::object();
     for (auto& [key, value] : j.items()) {
-      const bool time = key == "ms" || (key.size() > 3 && key.compare(key.size() - 3, 3, "_ms") == 0);
+      const bool time =
+          key == "ms" || (key.size() > 3 && key.compare(key.size() - 3, 3, "_ms") == 0);
       if (!time) out[key] = withoutTimes(value);
     }
     return out;
@@ -99,23 +126,32 @@ class ToolConventions : public ::testing::TestWithParam<ToolCase> {
     for (const char* cls : {"stripes", "smooth"})
       for (int i = 0; i < 2; ++i) {
         fs::create_directories(path("train/") + cls);
-        photo(path("train/") + cls + "/" + std::to_string(i) + ".png", std::string(cls) == "stripes", i);
+        photo(path("train/") + cls + "/" + std::to_string(i) + ".png",
+              std::string(cls) == "stripes", i);
       }
-    const ToolRun r = runTool(tool_, {"train", path("train"), "-o", path("model.json"), "--samples", "100", "--textons", "8"});
+    const ToolRun r = runTool(tool_, {"train", path("train"), "-o", path("model.json"), "--samples",
+                                      "100", "--textons", "8"});
     ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
 #endif
   }
   void TearDown() override {
     if (!dir_.empty()) fs::remove_all(dir_);
   }
-  std::string path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
+  std::string path(const std::string& name) const {
+    return (fs::path(dir_) / name).string();
+  }
   // An input file of the tool's kind: input("a") is a.pcd, or a.png for photo tools.
-  std::string input(const std::string& stem) const { return path(stem + GetParam().input_ext); }
+  std::string input(const std::string& stem) const {
+    return path(stem + GetParam().input_ext);
+  }
   // The tool's options plus the given inputs (or, for tools without cloud inputs, their own).
-  std::vector<std::string> args(const std::vector<std::string>& inputs, const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> args(const std::vector<std::string>& inputs,
+                                const std::vector<std::string>& extra = {}) {
     std::vector<std::string> a = expand(GetParam().options, dir_);
-    if (GetParam().tool == "pcl_terrain_eval") a.push_back(manifest(inputs));
-    else if (GetParam().takes_cloud_inputs) a.insert(a.end(), inputs.begin(), inputs.end());
+    if (GetParam().tool == "pcl_terrain_eval")
+      a.push_back(manifest(inputs));
+    else if (GetParam().takes_cloud_inputs)
+      a.insert(a.end(), inputs.begin(), inputs.end());
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   }
@@ -123,9 +159,15 @@ class ToolConventions : public ::testing::TestWithParam<ToolCase> {
   std::string manifest(const std::vector<std::string>& inputs) {
     std::ofstream m(path("manifest.jsonl"));
     for (const std::string& f : inputs)
-      m << nlohmann::json{{"file", f},         {"dataset", "d"},      {"scene", "stepfield"}, {"class", "obstacle"},
-                          {"passable", false}, {"frame", "sensor"},   {"sensor_height_m", 0.75},
-                          {"pitch_deg", 40.0}, {"sensor", "sr3000"}}
+      m << nlohmann::json{{"file", f},
+                          {"dataset", "d"},
+                          {"scene", "stepfield"},
+                          {"class", "obstacle"},
+                          {"passable", false},
+                          {"frame", "sensor"},
+                          {"sensor_height_m", 0.75},
+                          {"pitch_deg", 40.0},
+                          {"sensor", "sr3000"}}
                .dump()
         << "\n";
     return path("manifest.jsonl");
@@ -142,9 +184,11 @@ TEST_P(ToolConventions, VersionPrintsTheProjectVersion) {
 TEST_P(ToolConventions, HelpListsTheSharedOptions) {
   const ToolRun r = runTool(tool_, {"--help"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  for (const char* option : {"--help", "--version", "--json", "--quiet"}) EXPECT_NE(r.out.find(option), std::string::npos) << option;
+  for (const char* option : {"--help", "--version", "--json", "--quiet"})
+    EXPECT_NE(r.out.find(option), std::string::npos) << option;
   if (GetParam().has_threads)
-    for (const char* option : {"--threads", "--shard"}) EXPECT_NE(r.out.find(option), std::string::npos) << option;
+    for (const char* option : {"--threads", "--shard"})
+      EXPECT_NE(r.out.find(option), std::string::npos) << option;
 }
 
 TEST_P(ToolConventions, UsageErrorsExitTwoAndPointToHelp) {
@@ -165,10 +209,12 @@ TEST_P(ToolConventions, BadInputsGetTheOneFailureShapeAndTheBatchGoesOn) {
     EXPECT_EQ(lines[0]["schema"], "simulate/1");
     EXPECT_EQ(lines[0]["status"], "error");
     EXPECT_EQ(lines[0]["file"], inside_a_file);
-    EXPECT_NE(lines[0]["error"].get<std::string>().find("Not a directory"), std::string::npos) << r.out;
+    EXPECT_NE(lines[0]["error"].get<std::string>().find("Not a directory"), std::string::npos)
+        << r.out;
     return;
   }
-  const ToolRun r = runTool(tool_, args({input("missing"), input("garbage"), input("a")}, {"--json"}));
+  const ToolRun r =
+      runTool(tool_, args({input("missing"), input("garbage"), input("a")}, {"--json"}));
   EXPECT_EQ(r.exit_code, 1) << r.err;
   std::size_t failures = 0, others = 0;
   for (const nlohmann::json& j : r.jsonLines()) {
@@ -176,10 +222,14 @@ TEST_P(ToolConventions, BadInputsGetTheOneFailureShapeAndTheBatchGoesOn) {
     if (j["status"] == "error") {
       ++failures;
       ASSERT_TRUE(j.contains("file") && j["file"].is_string()) << j;
-      ASSERT_TRUE(j.contains("error") && j["error"].is_string() && !j["error"].get<std::string>().empty()) << j;
+      ASSERT_TRUE(j.contains("error") && j["error"].is_string() &&
+                  !j["error"].get<std::string>().empty())
+          << j;
       const std::string file = j["file"];
       const std::string ext = GetParam().input_ext;
-      EXPECT_TRUE(file.find("missing" + ext) != std::string::npos || file.find("garbage" + ext) != std::string::npos) << j;
+      EXPECT_TRUE(file.find("missing" + ext) != std::string::npos ||
+                  file.find("garbage" + ext) != std::string::npos)
+          << j;
     } else {
       ++others;
     }
@@ -191,7 +241,8 @@ TEST_P(ToolConventions, BadInputsGetTheOneFailureShapeAndTheBatchGoesOn) {
 TEST_P(ToolConventions, SameOutputOnEveryRunAndForAnyThreads) {
   const std::vector<std::string> inputs{input("a"), input("b")};
   std::vector<nlohmann::json> runs;
-  std::vector<std::vector<std::string>> variants{args(inputs, {"--json"}), args(inputs, {"--json"})};
+  std::vector<std::vector<std::string>> variants{args(inputs, {"--json"}),
+                                                 args(inputs, {"--json"})};
   if (GetParam().has_threads) variants.push_back(args(inputs, {"--json", "--threads", "2"}));
   for (const auto& a : variants) {
     const ToolRun r = runTool(tool_, a);
@@ -204,13 +255,17 @@ TEST_P(ToolConventions, SameOutputOnEveryRunAndForAnyThreads) {
   for (std::size_t i = 1; i < runs.size(); ++i) EXPECT_EQ(runs[i], runs[0]) << "run " << i;
 }
 
-std::string caseName(const ::testing::TestParamInfo<ToolCase>& info) { return info.param.tool; }
+std::string caseName(const ::testing::TestParamInfo<ToolCase>& info) {
+  return info.param.tool;
+}
 
 }  // namespace
 
 // Names the case in ctest's list instead of its bytes.
 namespace {
-void PrintTo(const ToolCase& c, std::ostream* os) { *os << c.tool; }
+void PrintTo(const ToolCase& c, std::ostream* os) {
+  *os << c.tool;
+}
 
 INSTANTIATE_TEST_SUITE_P(EveryTool, ToolConventions, ::testing::ValuesIn(cases()), caseName);
 

@@ -14,7 +14,8 @@ void writeStepfieldFrame(const std::string& path) {
   mount.height = 0.75;
   mount.pitch = deg2rad(40.0);
   const sim::Snapshot snap =
-      sim::Simulator(sim::makeSensor("sr3000")).render(sim::makeScene("stepfield", {{"distance", "0.3"}}, 3), mount, {}, 4);
+      sim::Simulator(sim::makeSensor("sr3000"))
+          .render(sim::makeScene("stepfield", {{"distance", "0.3"}}, 3), mount, {}, 4);
   pcl::PointCloud<pcl::PointXYZ> cloud;
   pcl::copyPointCloud(snap.sensor_cloud, cloud);
   pcl::io::savePCDFileBinary(path, cloud);

@@ -48,21 +48,24 @@ std::vector<std::string> words(const std::string& text) {
 
 std::string makeTempDir(const std::string& tag) {
   static std::atomic<unsigned> counter{0};
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("pcl_terrain_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  const auto dir =
+      std::filesystem::temp_directory_path() /
+      ("pcl_terrain_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
 }
 
-ToolRun runTool(const std::string& tool, const std::vector<std::string>& args, const RunOptions& options) {
+ToolRun runTool(const std::string& tool, const std::vector<std::string>& args,
+                const RunOptions& options) {
   const std::string dir = makeTempDir("run");
   std::string cmd = "env";
   for (const std::string& v : options.unset_env) cmd += " -u " + quote(v);
   for (const std::string& v : options.set_env) cmd += " " + quote(v);
   cmd += " timeout " + std::to_string(options.timeout_s) + " " + quote(tool);
   for (const auto& a : args) cmd += " " + quote(a);
-  cmd += " >" + quote(dir + "/out") + " 2>" + quote(dir + "/err") + " <" + quote(options.stdin_file);
+  cmd +=
+      " >" + quote(dir + "/out") + " 2>" + quote(dir + "/err") + " <" + quote(options.stdin_file);
   // fork + wait4 rather than std::system: wait4 reports the peak resident set of the shell and of
   // everything it waited for (env, timeout, the tool), which the hostile-input test bounds.
   const auto start = std::chrono::steady_clock::now();

@@ -10,9 +10,9 @@ namespace pcl_terrain::test {
 
 /// What one run of a tool did.
 struct ToolRun {
-  int exit_code = -1;  ///< process exit code; 128 + signal if it died of one, 124 on timeout
-  std::string out;     ///< stdout
-  std::string err;     ///< stderr
+  int exit_code = -1;    ///< process exit code; 128 + signal if it died of one, 124 on timeout
+  std::string out;       ///< stdout
+  std::string err;       ///< stderr
   long peak_rss_kb = 0;  ///< largest resident set of the tool (or any process it waited for) [KiB]
   double seconds = 0;    ///< wall time [s]
   /// Non-empty lines of stdout.
@@ -23,14 +23,15 @@ struct ToolRun {
 
 /// How to run it.
 struct RunOptions {
-  std::vector<std::string> unset_env;  ///< environment variables removed first (e.g. DISPLAY)
-  std::vector<std::string> set_env;    ///< NAME=VALUE settings added (e.g. DISPLAY=:7777)
-  int timeout_s = 60;                  ///< killed after this [s]
+  std::vector<std::string> unset_env;    ///< environment variables removed first (e.g. DISPLAY)
+  std::vector<std::string> set_env;      ///< NAME=VALUE settings added (e.g. DISPLAY=:7777)
+  int timeout_s = 60;                    ///< killed after this [s]
   std::string stdin_file = "/dev/null";  ///< what the tool reads on stdin
 };
 
 /// Runs "tool args..." (each argument shell-quoted, so paths may hold spaces).
-ToolRun runTool(const std::string& tool, const std::vector<std::string>& args, const RunOptions& options = {});
+ToolRun runTool(const std::string& tool, const std::vector<std::string>& args,
+                const RunOptions& options = {});
 
 /// Splits a space-separated argument string ("a.pcd --json -o out") into arguments.
 std::vector<std::string> words(const std::string& text);

@@ -65,7 +65,9 @@ TEST(AccumulatorExport, VtiHoldsTheCountsOnTheAxes) {
   vtkDataArray* counts = img->GetPointData()->GetArray("count");
   ASSERT_NE(counts, nullptr);
   const HoughBin m = space.maxBin();
-  const vtkIdType id = (static_cast<vtkIdType>(m.distance_index) * dims[1] + m.rho_y_index) * dims[0] + m.rho_x_index;
+  const vtkIdType id =
+      (static_cast<vtkIdType>(m.distance_index) * dims[1] + m.rho_y_index) * dims[0] +
+      m.rho_x_index;
   EXPECT_EQ(counts->GetTuple1(id), space.count(m));
   double sum = 0;
   for (vtkIdType i = 0; i < counts->GetNumberOfTuples(); ++i) sum += counts->GetTuple1(i);

@@ -55,17 +55,21 @@ TEST(AxisTicks, NiceSteps) {
 }
 
 TEST(AtomicWrite, FailedWriteLeavesNothingBehind) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "pcl_terrain_test_viz_atomic";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "pcl_terrain_test_viz_atomic";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   const std::string target = (dir / "x.png").string();
   std::string error;
-  EXPECT_FALSE(writeAtomically(target, [](const std::string& temp) {
-    std::FILE* f = std::fopen(temp.c_str(), "w");
-    std::fputs("half", f);
-    std::fclose(f);
-    return false;  // the writer failed after writing part of the file
-  }, &error));
+  EXPECT_FALSE(writeAtomically(
+      target,
+      [](const std::string& temp) {
+        std::FILE* f = std::fopen(temp.c_str(), "w");
+        std::fputs("half", f);
+        std::fclose(f);
+        return false;  // the writer failed after writing part of the file
+      },
+      &error));
   EXPECT_FALSE(error.empty());
   EXPECT_TRUE(std::filesystem::is_empty(dir)) << "no temp file, no target";
   EXPECT_TRUE(writeText("ok\n", target));

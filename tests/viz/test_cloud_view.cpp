@@ -15,20 +15,24 @@ using namespace pcl_terrain::viz;
 
 namespace {
 
-bool greenish(Rgb p) { return p.g > 60 && p.g > p.r + 30 && p.g > p.b + 30; }
+bool greenish(Rgb p) {
+  return p.g > 60 && p.g > p.r + 30 && p.g > p.b + 30;
+}
 
 TEST(CloudView, PlanePointsAreGreenAndSitBelowTheObstacle) {
   // Sensor-frame floor with a wall at 3 m: label the floor points as the plane.
   namespace syn = pcl_terrain::synthetic;
   syn::SensorSpec sensor;
-  const auto raw = syn::renderHeightField(syn::wallScene(0.5f, 3.0f), sensor, 7, /*sensor_frame=*/true);
+  const auto raw =
+      syn::renderHeightField(syn::wallScene(0.5f, 3.0f), sensor, 7, /*sensor_frame=*/true);
   const auto robot = syn::renderHeightField(syn::wallScene(0.5f, 3.0f), sensor, 7, false);
   pcl::PointCloud<pcl::PointXYZL> cloud;
   std::size_t plane = 0;
   for (std::size_t i = 0; i < raw.size(); ++i) {
     pcl::PointXYZL p;
     p.x = raw[i].x, p.y = raw[i].y, p.z = raw[i].z;
-    p.label = std::isfinite(robot[i].z) && std::abs(robot[i].z + 0.5f) < 0.03f ? kLabelPlane : kLabelOther;
+    p.label = std::isfinite(robot[i].z) && std::abs(robot[i].z + 0.5f) < 0.03f ? kLabelPlane
+                                                                               : kLabelOther;
     plane += p.label == kLabelPlane;
     cloud.push_back(p);
   }
@@ -40,7 +44,8 @@ TEST(CloudView, PlanePointsAreGreenAndSitBelowTheObstacle) {
   CloudViewLayout L;
   const Canvas c = renderCloudView(cloud, o, true, &L);
   ASSERT_EQ(c.width(), 800);
-  // Green in the bottom quarter of the picture (floor near the robot), none in the top tenth (wall).
+  // Green in the bottom quarter of the picture (floor near the robot), none in the top tenth
+  // (wall).
   std::size_t green_low = 0, green_high = 0, lit = 0;
   for (int y = L.plot.y0; y < L.plot.y1; ++y)
     for (int x = L.plot.x0; x < L.plot.x1; ++x) {
@@ -52,7 +57,8 @@ TEST(CloudView, PlanePointsAreGreenAndSitBelowTheObstacle) {
     }
   EXPECT_GT(green_low, 1000u);
   EXPECT_EQ(green_high, 0u);
-  EXPECT_GT(lit, static_cast<std::size_t>(L.plot.width() * L.plot.height() / 2)) << "splats cover the field";
+  EXPECT_GT(lit, static_cast<std::size_t>(L.plot.width() * L.plot.height() / 2))
+      << "splats cover the field";
   EXPECT_TRUE(writePng(c.image(), test::outputDir() + "/cloud_wall.png"));
 }
 

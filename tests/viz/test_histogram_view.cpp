@@ -47,11 +47,13 @@ TEST_P(HistogramView, WhiteCellsAreTheBinsAboveTmAndTheFloorBinIsFramed) {
   // Nowhere else in the plot is there frame red (the legend swatch lies outside the plot).
   std::size_t red = 0;
   for (int y = L.plot.y0 + 2; y < L.plot.y1 - 2; ++y)
-    for (int x = L.plot.x0 + 2; x < L.plot.x1 - 2; ++x) red += c.pixel(x, y) == palette::kFloorFrame;
+    for (int x = L.plot.x0 + 2; x < L.plot.x1 - 2; ++x)
+      red += c.pixel(x, y) == palette::kFloorFrame;
   EXPECT_LE(red, static_cast<std::size_t>(2 * 2 * (f.width() + f.height() + 4)));
 
   std::string error;
-  EXPECT_TRUE(writePng(c.image(), test::outputDir() + "/histogram_" + scene + ".png", &error)) << error;
+  EXPECT_TRUE(writePng(c.image(), test::outputDir() + "/histogram_" + scene + ".png", &error))
+      << error;
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, HistogramView, ::testing::Values("floor", "ramp", "clutter"));
@@ -60,11 +62,12 @@ TEST(HistogramViewLayout, DistanceRunsDownAndRhoXFastest) {
   const PlaneHoughSpace space = test::sceneSpace("floor");
   const ViewOptions o = test::sceneOptions(space, "floor");
   const HistogramLayout L = histogramLayout(space, o);
-  const Rect a = L.cell(space, {0, 0, 0}), b = L.cell(space, {1, 0, 0}), d = L.cell(space, {0, 0, 1});
+  const Rect a = L.cell(space, {0, 0, 0}), b = L.cell(space, {1, 0, 0}),
+             d = L.cell(space, {0, 0, 1});
   const Rect next_block = L.cell(space, {0, 1, 0});
-  EXPECT_EQ(b.x0, a.x1);                                   // rho_x is the next column
+  EXPECT_EQ(b.x0, a.x1);                                         // rho_x is the next column
   EXPECT_EQ(next_block.x0, a.x0 + space.numRhoX() * a.width());  // rho_y starts a block
-  EXPECT_EQ(d.y0, a.y1);                                   // d grows downward
+  EXPECT_EQ(d.y0, a.y1);                                         // d grows downward
   EXPECT_EQ(a.x0, L.plot.x0);
   EXPECT_EQ(a.y0, L.plot.y0);
 }

@@ -18,9 +18,12 @@ int barHeight(const Canvas& c, const SortedBinsLayout& L, int rank) {
   int top = L.plot.y1;
   for (int y = L.plot.y1 - 1; y >= L.plot.y0; --y) {
     const Rgb p = c.pixel(x, y);
-    const bool bar = p == Rgb{110, 110, 110} || p == Rgb{40, 90, 200};  // the legend box is blended, not these
-    if (bar) top = y;
-    else if (p == palette::kBackground) break;
+    const bool bar =
+        p == Rgb{110, 110, 110} || p == Rgb{40, 90, 200};  // the legend box is blended, not these
+    if (bar)
+      top = y;
+    else if (p == palette::kBackground)
+      break;
   }
   return L.plot.y1 - top;
 }

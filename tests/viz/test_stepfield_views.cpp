@@ -90,7 +90,8 @@ Rect boundingBox(const Canvas& c, const Rect& r, Rgb colour) {
   Rect b{r.x1, r.y1, r.x0, r.y0};
   for (int y = r.y0; y < r.y1; ++y)
     for (int x = r.x0; x < r.x1; ++x)
-      if (c.pixel(x, y) == colour) b = {std::min(b.x0, x), std::min(b.y0, y), std::max(b.x1, x + 1), std::max(b.y1, y + 1)};
+      if (c.pixel(x, y) == colour)
+        b = {std::min(b.x0, x), std::min(b.y0, y), std::max(b.x1, x + 1), std::max(b.y1, y + 1)};
   return b;
 }
 
@@ -115,7 +116,8 @@ TEST(StepfieldViews, HeightfieldShowsEveryUnobservedCellInItsOwnColour) {
     if (s.field.observed(i) && s.field.maxHeight(i) > s.field.maxHeight(top)) top = i;
   const Rect cell = L.cell(int(top % s.field.cols()), int(top / s.field.cols()));
   EXPECT_EQ(c.pixel(cell.x0, cell.y0), palette::heightRamp(1.0));
-  writePng(c.image(), (fs::temp_directory_path() / "pcl_terrain_test_viz_heightfield.png").string());
+  writePng(c.image(),
+           (fs::temp_directory_path() / "pcl_terrain_test_viz_heightfield.png").string());
 }
 
 TEST(StepfieldViews, EdgeImageWhiteCellsAreTheEdgeCells) {
@@ -127,7 +129,8 @@ TEST(StepfieldViews, EdgeImageWhiteCellsAreTheEdgeCells) {
   const std::size_t px = static_cast<std::size_t>(L.px_per_cell * L.px_per_cell);
   ASSERT_GT(s.edges.edge_cells.size(), 100u);
   EXPECT_EQ(countInside(c, L.plot, palette::kPeak), s.edges.edge_cells.size() * px);
-  EXPECT_EQ(countInside(c, L.plot, palette::kUnobserved), (s.field.size() - s.field.numObserved()) * px);
+  EXPECT_EQ(countInside(c, L.plot, palette::kUnobserved),
+            (s.field.size() - s.field.numObserved()) * px);
   EXPECT_THROW(renderEdges(s.field, EdgeImage(), s.threshold, o), std::invalid_argument);
 }
 
@@ -162,10 +165,12 @@ TEST(StepfieldViews, AccumulatorFramesTheTransformMaximum) {
   EXPECT_EQ(slice.y0, sl.y0 - 2);
   EXPECT_EQ(slice.x1, sl.x1 + 2);
   EXPECT_EQ(slice.y1, sl.y1 + 2);
-  // The winning slice is near the scene's 18 deg (or its 90 deg twin), and the entry is the brightest grey.
+  // The winning slice is near the scene's 18 deg (or its 90 deg twin), and the entry is the
+  // brightest grey.
   EXPECT_TRUE(std::abs(it - 18) <= 1 || std::abs(it - 108) <= 1) << it;
   EXPECT_EQ(c.pixel(e.cx(), e.cy()), palette::binGrey(acc[best], acc[best]));
-  writePng(c.image(), (fs::temp_directory_path() / "pcl_terrain_test_viz_accumulator.png").string());
+  writePng(c.image(),
+           (fs::temp_directory_path() / "pcl_terrain_test_viz_accumulator.png").string());
 }
 
 TEST(StepfieldViews, TopViewHasOneRegionPerBlock) {
@@ -177,14 +182,16 @@ TEST(StepfieldViews, TopViewHasOneRegionPerBlock) {
   ASSERT_GT(s.blocks.size(), 50u);
   std::vector<Rgb> colours;
   std::set<int> used_levels;
-  for (int i = 0; i < int(levels.levels().size()); ++i) colours.push_back(palette::levelColour(i, int(levels.levels().size())));
+  for (int i = 0; i < int(levels.levels().size()); ++i)
+    colours.push_back(palette::levelColour(i, int(levels.levels().size())));
   for (const Block& b : s.blocks) used_levels.insert(levels.classify(b.height));
   // 4-connected regions of level colours inside the map: one per block.
   const int w = L.plot.width(), h = L.plot.height();
   std::vector<int> level_of(std::size_t(w) * h, -1);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const auto it = std::find(colours.begin(), colours.end(), c.pixel(L.plot.x0 + x, L.plot.y0 + y));
+      const auto it =
+          std::find(colours.begin(), colours.end(), c.pixel(L.plot.x0 + x, L.plot.y0 + y));
       if (it != colours.end()) level_of[std::size_t(y) * w + x] = int(it - colours.begin());
     }
   std::set<int> seen_levels;

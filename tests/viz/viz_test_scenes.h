@@ -18,7 +18,8 @@ pcl::PointCloud<pcl::PointXYZ> sceneCloud(const std::string& name);
 /// A seed-default space with the scene's votes.
 PlaneHoughSpace sceneSpace(const std::string& name);
 /// View options with the scene's title and floor bin.
-ViewOptions sceneOptions(const PlaneHoughSpace& space, const std::string& name, int w = 1024, int h = 640);
+ViewOptions sceneOptions(const PlaneHoughSpace& space, const std::string& name, int w = 1024,
+                         int h = 640);
 /// Where test images go (under the build tree's working directory, removed by nobody: small).
 std::string outputDir();
 

@@ -13,7 +13,8 @@
 
 namespace pcl_terrain::apps {
 
-void runOrdered(std::size_t count, unsigned threads, const std::function<std::string(std::size_t)>& work,
+void runOrdered(std::size_t count, unsigned threads,
+                const std::function<std::string(std::size_t)>& work,
                 const std::function<void(std::size_t, const std::string&)>& emit,
                 const std::function<void(std::size_t)>& done) {
   if (threads <= 1 || count <= 1) {
@@ -53,7 +54,8 @@ void runOrdered(std::size_t count, unsigned threads, const std::function<std::st
   for (auto& t : pool) t.join();
 }
 
-void runBatch(ToolShell& shell, std::size_t count, const std::function<BatchLine(std::size_t)>& work) {
+void runBatch(ToolShell& shell, std::size_t count,
+              const std::function<BatchLine(std::size_t)>& work) {
   std::vector<char> failed(count, 0);
   const auto progress = shell.progress(count);
   runOrdered(
@@ -66,8 +68,10 @@ void runBatch(ToolShell& shell, std::size_t count, const std::function<BatchLine
       [&](std::size_t i, const std::string& text) {
         progress->clear();
         if (failed[i]) shell.markFailed();
-        if (failed[i] && !shell.json()) std::cerr << shell.name() << ": " << text << "\n";
-        else std::cout << text << "\n";
+        if (failed[i] && !shell.json())
+          std::cerr << shell.name() << ": " << text << "\n";
+        else
+          std::cout << text << "\n";
       },
       [&](std::size_t done) { progress->update(done); });
   progress->clear();

@@ -14,9 +14,10 @@ void addClassifierOptions(CLI::App& app, ClassifierOptions& o) {
     s << rad2deg(rad);
     return s.str();
   };
-  app.add_option("--preset", o.preset, "Decision-tree constants: paper (seed 000's Algorithm 3: tm 2/3, th 1/3, tn 7, "
-                                      "tp 1/5), planetary (seed 001: tm 0.667, th 0.15, tn 6, tp 0.125) or extended "
-                                      "(paper plus the obstacle check and ramps from the refined plane)")
+  app.add_option("--preset", o.preset,
+                 "Decision-tree constants: paper (seed 000's Algorithm 3: tm 2/3, th 1/3, tn 7, "
+                 "tp 1/5), planetary (seed 001: tm 0.667, th 0.15, tn 6, tp 0.125) or extended "
+                 "(paper plus the obstacle check and ramps from the refined plane)")
       ->capture_default_str()
       ->check(CLI::IsMember({"paper", "planetary", "extended"}));
   app.add_option("--angle-resolution", o.angle_resolution_deg,
@@ -29,37 +30,51 @@ void addClassifierOptions(CLI::App& app, ClassifierOptions& o) {
       ->expected(2)
       ->allow_extra_args(false);
   app.add_option("--rho-y-range", o.rho_y_range,
-                 "rho_y range MIN,MAX [deg] (default " + deg(d.space.rho_y_min) + "," + deg(d.space.rho_y_max) + ")")
+                 "rho_y range MIN,MAX [deg] (default " + deg(d.space.rho_y_min) + "," +
+                     deg(d.space.rho_y_max) + ")")
       ->delimiter(',')
       ->expected(2)
       ->allow_extra_args(false);
-  app.add_option("--d-min", o.d_min, "Lower edge of the distance axis [m] (default -1; the floor is at -sensor height)");
+  app.add_option(
+      "--d-min", o.d_min,
+      "Lower edge of the distance axis [m] (default -1; the floor is at -sensor height)");
   app.add_option("--d-max", o.d_max, "Upper edge of the distance axis [m] (default 2)");
   app.add_option("--d-resolution", o.d_resolution, "Distance bin size [m] (default 0.1)");
-  app.add_flag("--seed-distance-grid", o.seed_distance_grid,
-                 "Keep the distance bins exactly on [d-min, d-max) instead of shifting them by up to half "
-                 "a bin so that the floor lies at a bin centre");
-  app.add_option("--tm", o.t_m, "Peak fraction: bins above tm * max count as peaks (default per preset)");
-  app.add_option("--th", o.t_h, "Floor fraction: floor if floor-bin hits > th * points (default per preset)");
-  app.add_option("--tn", o.t_n, "A single plane needs fewer than tn peak bins (default per preset)");
-  app.add_option("--tp", o.t_p, "Plane fraction: max-bin hits must exceed tp * points (default per preset)");
-  app.add_option("--max-step", o.max_step, "Largest passable plateau/canyon step [m] (default 0.2)");
-  app.add_option("--max-incline", o.max_incline_deg, "Largest passable ramp inclination [deg] (default 35)");
-  app.add_option("--look-ahead", o.look_ahead, "Obstacle check: horizontal reach from the sensor [m] (default " +
-                                                   std::to_string(d.obstacle_check.look_ahead).substr(0, 3) + ")");
+  app.add_flag(
+      "--seed-distance-grid", o.seed_distance_grid,
+      "Keep the distance bins exactly on [d-min, d-max) instead of shifting them by up to half "
+      "a bin so that the floor lies at a bin centre");
+  app.add_option("--tm", o.t_m,
+                 "Peak fraction: bins above tm * max count as peaks (default per preset)");
+  app.add_option("--th", o.t_h,
+                 "Floor fraction: floor if floor-bin hits > th * points (default per preset)");
+  app.add_option("--tn", o.t_n,
+                 "A single plane needs fewer than tn peak bins (default per preset)");
+  app.add_option("--tp", o.t_p,
+                 "Plane fraction: max-bin hits must exceed tp * points (default per preset)");
+  app.add_option("--max-step", o.max_step,
+                 "Largest passable plateau/canyon step [m] (default 0.2)");
+  app.add_option("--max-incline", o.max_incline_deg,
+                 "Largest passable ramp inclination [deg] (default 35)");
+  app.add_option("--look-ahead", o.look_ahead,
+                 "Obstacle check: horizontal reach from the sensor [m] (default " +
+                     std::to_string(d.obstacle_check.look_ahead).substr(0, 3) + ")");
   app.add_option("--ramp-from-plane", o.ramp_from_plane,
-                 "true/false: a horizontal winning bin whose refined plane is inclined >= 5 deg is a ramp (not in "
+                 "true/false: a horizontal winning bin whose refined plane is inclined >= 5 deg is "
+                 "a ramp (not in "
                  "the seed; true in the extended preset)");
   addDepartureOptions(app, o.departures);
   app.add_option("--min-points", o.min_points,
                  "Fewest finite points to classify, else insufficient_data (default " +
                      std::to_string(d.requirements.min_points) + ")");
   app.add_option("--min-valid-fraction", o.min_valid_fraction,
-                 "Organised clouds: fewest finite pixels as a fraction, else insufficient_data (default 0.05)");
+                 "Organised clouds: fewest finite pixels as a fraction, else insufficient_data "
+                 "(default 0.05)");
 }
 
 bool DepartureOptions::any() const {
-  return max_range || obstacle_share || obstacle_height || terrain_rms || dominant_share || floor_must_lead;
+  return max_range || obstacle_share || obstacle_height || terrain_rms || dominant_share ||
+         floor_must_lead;
 }
 
 void DepartureOptions::applyTo(HoughClassifierParameters& p) const {
@@ -84,25 +99,38 @@ void addDepartureOptions(CLI::App& app, DepartureOptions& o, const std::string& 
     return s.str();
   };
   const std::string in_extended = " in the extended preset)";
-  app.add_option("--obstacle-share", o.obstacle_share,
-                 prefix + "Obstacle check (not in the seed; turns it on): obstacle if more than this share of the "
-                          "points within the look-ahead stand off both the floor and the winning plane (" +
-                     num(e.obstacle_check.max_share) + in_extended);
-  app.add_option("--obstacle-height", o.obstacle_height,
-                 prefix + "Obstacle check: a point farther than this from both planes stands off [m] (default " +
-                     num(d.obstacle_check.min_height) + ", " + num(e.obstacle_check.min_height) + in_extended);
-  app.add_option("--terrain-rms", o.terrain_rms,
-                 prefix + "Obstacle check: standing-off points within this rms of one drivable plane are terrain, "
-                          "not an obstacle [m] (0: off; " + num(e.obstacle_check.max_terrain_rms) + in_extended);
-  app.add_option("--max-range", o.max_range,
-                 prefix + "Only points within this horizontal distance of the sensor vote [m] (not in the seed; 0: "
-                          "all; " + num(e.max_range) + in_extended);
+  app.add_option(
+      "--obstacle-share", o.obstacle_share,
+      prefix +
+          "Obstacle check (not in the seed; turns it on): obstacle if more than this share of the "
+          "points within the look-ahead stand off both the floor and the winning plane (" +
+          num(e.obstacle_check.max_share) + in_extended);
+  app.add_option(
+      "--obstacle-height", o.obstacle_height,
+      prefix +
+          "Obstacle check: a point farther than this from both planes stands off [m] (default " +
+          num(d.obstacle_check.min_height) + ", " + num(e.obstacle_check.min_height) + in_extended);
+  app.add_option(
+      "--terrain-rms", o.terrain_rms,
+      prefix +
+          "Obstacle check: standing-off points within this rms of one drivable plane are terrain, "
+          "not an obstacle [m] (0: off; " +
+          num(e.obstacle_check.max_terrain_rms) + in_extended);
+  app.add_option(
+      "--max-range", o.max_range,
+      prefix +
+          "Only points within this horizontal distance of the sensor vote [m] (not in the seed; 0: "
+          "all; " +
+          num(e.max_range) + in_extended);
   app.add_option("--dominant-share", o.dominant_share,
-                 prefix + "bin_max holding more than this share is one plane whatever t_n (not in the seed; 0: off; " +
+                 prefix +
+                     "bin_max holding more than this share is one plane whatever t_n (not in the "
+                     "seed; 0: off; " +
                      num(e.dominant_share) + in_extended);
-  app.add_option("--floor-must-lead", o.floor_must_lead,
-                 prefix + "true/false: the floor test needs the floor bin to be bin_max (not in the seed; " +
-                     (e.floor_must_lead ? "true" : "false") + in_extended);
+  app.add_option(
+      "--floor-must-lead", o.floor_must_lead,
+      prefix + "true/false: the floor test needs the floor bin to be bin_max (not in the seed; " +
+          (e.floor_must_lead ? "true" : "false") + in_extended);
 }
 
 HoughClassifierParameters toParameters(const ClassifierOptions& o, const SensorMount& mount) {

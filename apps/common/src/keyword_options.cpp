@@ -5,7 +5,8 @@
 
 namespace pcl_terrain::apps {
 
-void parseKeywords(CLI::App& app, const std::vector<std::pair<std::string, std::string>>& keywords) {
+void parseKeywords(CLI::App& app,
+                   const std::vector<std::pair<std::string, std::string>>& keywords) {
   std::vector<std::string> args;
   for (const auto& [name, value] : keywords) {
     std::string option = "--" + name;
@@ -13,8 +14,10 @@ void parseKeywords(CLI::App& app, const std::vector<std::pair<std::string, std::
     const CLI::Option* o = app.get_option_no_throw(option);
     if (!o) throw std::invalid_argument("unknown option '" + name + "'");
     if (o->get_expected_min() == 0) {  // a flag: on for true, absent for false
-      if (value == "true") args.push_back(option);
-      else if (value != "false") throw std::invalid_argument(name + ": a flag takes true or false, got '" + value + "'");
+      if (value == "true")
+        args.push_back(option);
+      else if (value != "false")
+        throw std::invalid_argument(name + ": a flag takes true or false, got '" + value + "'");
       continue;
     }
     args.push_back(option);

@@ -10,7 +10,9 @@ namespace pcl_terrain::apps {
 ProgressBar::ProgressBar(std::size_t total, bool enabled)
     : total_(total), active_(enabled && total > 1 && isatty(STDERR_FILENO)) {}
 
-ProgressBar::~ProgressBar() { clear(); }
+ProgressBar::~ProgressBar() {
+  clear();
+}
 
 void ProgressBar::update(std::size_t done) {
   if (!active_) return;

@@ -10,22 +10,31 @@ void addBlockExtractionOptions(CLI::App& app, BlockExtractionOptions& o) {
   // Defaults shown from the bound values (BlockExtractionSettings'), not retyped.
   addMountOptions(app, o.mount);
   app.add_flag("--no-preprocess", o.no_preprocess,
-               "Organised clouds: skip masking, mixed-pixel removal and smoothing (levelling still applies)");
-  app.add_option("--mask", o.masks, "Image rectangle COL,ROW,WIDTH,HEIGHT [px] to drop (the robot body); repeatable")
+               "Organised clouds: skip masking, mixed-pixel removal and smoothing (levelling still "
+               "applies)");
+  app.add_option("--mask", o.masks,
+                 "Image rectangle COL,ROW,WIDTH,HEIGHT [px] to drop (the robot body); repeatable")
       ->delimiter(',')
       ->allow_extra_args(false);
-  app.add_option("--smoothing", s.range_image.smoothing, "Range smoothing kernel, odd [px]; 1 disables")
+  app.add_option("--smoothing", s.range_image.smoothing,
+                 "Range smoothing kernel, odd [px]; 1 disables")
       ->capture_default_str();
-  app.add_option("--heightfield-cell", s.heightfield_cell, "Heightfield cell [m]")->capture_default_str();
-  app.add_option("--grid-cell", s.grid_cell, "Stepfield block size, a whole multiple of the heightfield cell [m]")
+  app.add_option("--heightfield-cell", s.heightfield_cell, "Heightfield cell [m]")
+      ->capture_default_str();
+  app.add_option("--grid-cell", s.grid_cell,
+                 "Stepfield block size, a whole multiple of the heightfield cell [m]")
       ->capture_default_str();
   app.add_option("--theta-step", o.theta_step_deg, "Radon angle step [deg]")->capture_default_str();
-  app.add_option("--edge-threshold", s.edge_threshold, "Smallest height step that makes an edge [m]")
+  app.add_option("--edge-threshold", s.edge_threshold,
+                 "Smallest height step that makes an edge [m]")
       ->capture_default_str();
-  app.add_option("--max-grids", s.max_grids, "Most grid patches to look for")->capture_default_str();
-  app.add_option("--min-block-support", s.min_block_support, "Fewest observed heightfield cells per block")
+  app.add_option("--max-grids", s.max_grids, "Most grid patches to look for")
       ->capture_default_str();
-  app.add_option("--max-spread", s.max_spread, "Largest height spread inside a block [m]")->capture_default_str();
+  app.add_option("--min-block-support", s.min_block_support,
+                 "Fewest observed heightfield cells per block")
+      ->capture_default_str();
+  app.add_option("--max-spread", s.max_spread, "Largest height spread inside a block [m]")
+      ->capture_default_str();
 }
 
 BlockExtractionSettings toBlockExtractionSettings(const BlockExtractionOptions& o) {
@@ -39,7 +48,8 @@ BlockExtractionSettings toBlockExtractionSettings(const BlockExtractionOptions& 
   return s;
 }
 
-BlockExtractionSettings blockExtractionSettingsFromKeywords(const std::vector<std::pair<std::string, std::string>>& keywords) {
+BlockExtractionSettings blockExtractionSettingsFromKeywords(
+    const std::vector<std::pair<std::string, std::string>>& keywords) {
   CLI::App app("options");
   BlockExtractionOptions options;
   addBlockExtractionOptions(app, options);

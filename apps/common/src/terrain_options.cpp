@@ -13,13 +13,15 @@ VoteKernel parseKernelOption(const std::string& name) {
 }
 
 void addHoughTerrainOptions(CLI::App& app, HoughTerrainOptions& o) {
-  app.add_option("--inlier-distance", o.inlier_distance, "Band around the drivable plane for --labels and --split [m]")
+  app.add_option("--inlier-distance", o.inlier_distance,
+                 "Band around the drivable plane for --labels and --split [m]")
       ->capture_default_str();
   app.add_option("--roi", o.roi, "Crop to XMIN,XMAX,YMIN,YMAX [m] in the robot frame first")
       ->delimiter(',')
       ->expected(4)
       ->allow_extra_args(false);
-  app.add_option("--kernel", o.kernel, "Voting implementation: auto, reference, portable, avx2, avx512")
+  app.add_option("--kernel", o.kernel,
+                 "Voting implementation: auto, reference, portable, avx2, avx512")
       ->capture_default_str();
   addMountOptions(app, o.mount);
   addClassifierOptions(app, o.classifier);
@@ -36,7 +38,8 @@ HoughTerrainSettings HoughTerrainOptions::toSettings() const {
   return s;
 }
 
-HoughTerrainSettings terrainSettingsFromKeywords(const std::vector<std::pair<std::string, std::string>>& keywords) {
+HoughTerrainSettings terrainSettingsFromKeywords(
+    const std::vector<std::pair<std::string, std::string>>& keywords) {
   CLI::App app("options");
   HoughTerrainOptions options;
   addHoughTerrainOptions(app, options);

@@ -11,14 +11,17 @@ namespace pcl_terrain::apps {
 
 ToolShell::ToolShell(std::string name, const std::string& description, std::string schema)
     : app_(description, name), name_(std::move(name)), schema_(std::move(schema)) {
-  app_.set_version_flag("--version", name_ + " " + PCL_TERRAIN_VERSION, "Print the version and exit");
+  app_.set_version_flag("--version", name_ + " " + PCL_TERRAIN_VERSION,
+                        "Print the version and exit");
 }
 
 namespace {
 std::string jsonHelp(const std::string& help) {
-  return "JSON Lines on stdout: " + help + "; a failed input is {\"file\", \"status\": \"error\", \"error\"}";
+  return "JSON Lines on stdout: " + help +
+         "; a failed input is {\"file\", \"status\": \"error\", \"error\"}";
 }
-constexpr const char* kQuietHelp = "No progress bar and no summary lines (results and failures still print)";
+constexpr const char* kQuietHelp =
+    "No progress bar and no summary lines (results and failures still print)";
 }  // namespace
 
 void ToolShell::addJsonFlag(const std::string& help) {
@@ -31,8 +34,8 @@ void ToolShell::addQuietFlag() {
   has_quiet_ = true;
 }
 
-CLI::App* ToolShell::addSubcommand(const std::string& name, const std::string& description, std::string schema,
-                                   const std::string& json_help) {
+CLI::App* ToolShell::addSubcommand(const std::string& name, const std::string& description,
+                                   std::string schema, const std::string& json_help) {
   CLI::App* sub = app_.add_subcommand(name, description);
   if (has_json_) sub->add_flag("--json", json_, jsonHelp(json_help));
   if (has_quiet_) sub->add_flag("-q,--quiet", quiet_, kQuietHelp);
@@ -41,13 +44,15 @@ CLI::App* ToolShell::addSubcommand(const std::string& name, const std::string& d
 }
 
 void ToolShell::addBatchOptions() {
-  app_.add_option("--threads", threads_, "Inputs processed in parallel (results identical to one thread, printed "
-                                         "in input order)")
+  app_.add_option("--threads", threads_,
+                  "Inputs processed in parallel (results identical to one thread, printed "
+                  "in input order)")
       ->capture_default_str()
       ->check(CLI::Range(1u, 256u));
-  app_.add_option("--shard", shard_text_,
-                  "Take every N-th input starting at the k-th (0-based), as k/N, for job arrays (Slurm: "
-                  "--shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT)");
+  app_.add_option(
+      "--shard", shard_text_,
+      "Take every N-th input starting at the k-th (0-based), as k/N, for job arrays (Slurm: "
+      "--shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT)");
 }
 
 std::optional<int> ToolShell::parse(int argc, char** argv) {
@@ -80,16 +85,24 @@ int ToolShell::usageError(const std::string& message) const {
   return 2;
 }
 
-void ToolShell::note(const std::string& message) const { std::cerr << name_ << ": " << message << "\n"; }
+void ToolShell::note(const std::string& message) const {
+  std::cerr << name_ << ": " << message << "\n";
+}
 
-nlohmann::json ToolShell::record() const { return io::newRecord(schema_); }
+nlohmann::json ToolShell::record() const {
+  return io::newRecord(schema_);
+}
 
-void ToolShell::emit(const nlohmann::json& record) const { std::cout << io::toJsonLine(record) << "\n"; }
+void ToolShell::emit(const nlohmann::json& record) const {
+  std::cout << io::toJsonLine(record) << "\n";
+}
 
 void ToolShell::reportFailure(const std::string& file, const std::string& error) {
   failed_ = true;
-  if (json_) emit(io::failureRecord(schema_, file, error));
-  else std::cerr << name_ << ": " << file << ": " << error << "\n";
+  if (json_)
+    emit(io::failureRecord(schema_, file, error));
+  else
+    std::cerr << name_ << ": " << file << ": " << error << "\n";
 }
 
 bool ToolShell::reportInputErrors(const io::InputList& list) {
@@ -105,7 +118,8 @@ std::string inputStem(const std::string& path) {
   std::string name = std::filesystem::path(path).filename().string();
   for (const char* ext : {".pcd.bin", ".pcd", ".ply", ".bin", ".npy", ".png", ".jpg", ".jpeg"}) {
     const std::string e(ext);
-    if (name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0) return name.substr(0, name.size() - e.size());
+    if (name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0)
+      return name.substr(0, name.size() - e.size());
   }
   const auto dot = name.rfind('.');
   return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);

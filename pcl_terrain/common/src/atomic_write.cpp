@@ -1,5 +1,6 @@
 /// \file atomic_write.cpp
-/// \brief Write-to-temporary-then-rename, so an interrupted or failed tool never leaves half a file.
+/// \brief Write-to-temporary-then-rename, so an interrupted or failed tool never leaves half a
+/// file.
 
 #include "pcl_terrain/common/atomic_write.h"
 
@@ -20,14 +21,15 @@ namespace io {
 namespace fs = std::filesystem;
 
 namespace {
-// A writer killed mid-write (kill -9, a crash) leaves its ".NAME.PID.N.tmp" behind: the next write of
-// NAME removes those whose process no longer exists, so no partial file outlives a later run.
+// A writer killed mid-write (kill -9, a crash) leaves its ".NAME.PID.N.tmp" behind: the next write
+// of NAME removes those whose process no longer exists, so no partial file outlives a later run.
 void removeStaleTemporaries(const fs::path& dir, const std::string& name) {
   const std::string prefix = "." + name + ".";
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const std::string f = entry.path().filename().string();
-    if (f.size() <= prefix.size() + 4 || f.compare(0, prefix.size(), prefix) != 0 || f.compare(f.size() - 4, 4, ".tmp") != 0)
+    if (f.size() <= prefix.size() + 4 || f.compare(0, prefix.size(), prefix) != 0 ||
+        f.compare(f.size() - 4, 4, ".tmp") != 0)
       continue;
     const std::string rest = f.substr(prefix.size(), f.size() - prefix.size() - 4);  // "PID.N"
     const auto dot = rest.find('.');
@@ -59,8 +61,8 @@ bool writeFileAtomically(const std::string& path,
   // Same directory so rename() is atomic (same file system); pid + counter keep threads and
   // concurrent processes apart; the leading dot and ".tmp" keep input scans from picking it up.
   static std::atomic<unsigned> counter{0};
-  const fs::path tmp = dir / ("." + target.filename().string() + "." + std::to_string(::getpid()) + "." +
-                              std::to_string(counter++) + ".tmp");
+  const fs::path tmp = dir / ("." + target.filename().string() + "." + std::to_string(::getpid()) +
+                              "." + std::to_string(counter++) + ".tmp");
   bool ok = false;
   try {
     ok = writer(tmp.string());
@@ -94,7 +96,8 @@ bool writeTextAtomically(const std::string& path, const std::string& text, std::
 
 namespace {
 template <typename PointT>
-bool saveBinaryPcd(const std::string& path, const pcl::PointCloud<PointT>& cloud, std::string& error) {
+bool saveBinaryPcd(const std::string& path, const pcl::PointCloud<PointT>& cloud,
+                   std::string& error) {
   return writeFileAtomically(
       path,
       [&cloud](const std::string& tmp) {
@@ -105,11 +108,13 @@ bool saveBinaryPcd(const std::string& path, const pcl::PointCloud<PointT>& cloud
 }
 }  // namespace
 
-bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZL>& cloud, std::string& error) {
+bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZL>& cloud,
+                       std::string& error) {
   return saveBinaryPcd(path, cloud, error);
 }
 
-bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error) {
+bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                       std::string& error) {
   return saveBinaryPcd(path, cloud, error);
 }
 

@@ -1,5 +1,6 @@
 /// \file cloud_io.cpp
-/// \brief loadCloud(): dispatch by extension, PCD loading (our header check and body reader), blob conversion.
+/// \brief loadCloud(): dispatch by extension, PCD loading (our header check and body reader), blob
+/// conversion.
 
 #include "pcl_terrain/common/cloud_io.h"
 
@@ -18,11 +19,12 @@ namespace pcl_terrain {
 namespace io {
 namespace detail {
 
-bool blobToXYZ(const pcl::PCLPointCloud2& blob, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
-               Eigen::Vector3d* offset) {
+bool blobToXYZ(const pcl::PCLPointCloud2& blob, pcl::PointCloud<pcl::PointXYZ>& cloud,
+               std::string& error, Eigen::Vector3d* offset) {
   const std::uint64_t n = static_cast<std::uint64_t>(blob.width) * blob.height;
   if (blob.data.size() < n * blob.point_step) {
-    error = "PCL returned " + std::to_string(blob.data.size()) + " data bytes for " + std::to_string(n) + " points";
+    error = "PCL returned " + std::to_string(blob.data.size()) + " data bytes for " +
+            std::to_string(n) + " points";
     return false;
   }
   const pcl::PCLPointField* axes[3] = {nullptr, nullptr, nullptr};
@@ -79,19 +81,23 @@ bool loadPcd(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std
   if (!readPcdBody(path, header, blob, error)) return false;
   if (!blobToXYZ(blob, cloud, error, offset)) return false;
   const double* v = header.viewpoint;
-  cloud.sensor_origin_ = Eigen::Vector4f(static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2]), 0.0f);
-  cloud.sensor_orientation_ = Eigen::Quaternionf(static_cast<float>(v[3]), static_cast<float>(v[4]),
-                                                 static_cast<float>(v[5]), static_cast<float>(v[6]));
+  cloud.sensor_origin_ = Eigen::Vector4f(static_cast<float>(v[0]), static_cast<float>(v[1]),
+                                         static_cast<float>(v[2]), 0.0f);
+  cloud.sensor_orientation_ =
+      Eigen::Quaternionf(static_cast<float>(v[3]), static_cast<float>(v[4]),
+                         static_cast<float>(v[5]), static_cast<float>(v[6]));
   return true;
 }
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 }  // namespace
@@ -137,21 +143,26 @@ bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, s
   return ok;
 }
 
-bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, Eigen::Vector3d& offset,
-                      std::string& error) {
+bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                      Eigen::Vector3d& offset, std::string& error) {
   if (!loadCloud(path, cloud, error, &offset)) return false;
-  CoordinateRange world;  // the file's own coordinates: a re-centred cloud may still lie beyond the Earth
+  CoordinateRange
+      world;  // the file's own coordinates: a re-centred cloud may still lie beyond the Earth
   for (std::size_t i = 0; i < cloud.size(); ++i)
     world.add(i, cloud[i].x + offset.x(), cloud[i].y + offset.y(), cloud[i].z + offset.z());
   std::string reason;
-  if (world.absurd(reason)) error = "absurd coordinates: " + reason;
-  else if (cloud.empty()) error = "empty cloud (0 points)";
-  else if (world.empty()) error = "no finite point (all " + std::to_string(cloud.size()) + " are NaN/inf)";
+  if (world.absurd(reason))
+    error = "absurd coordinates: " + reason;
+  else if (cloud.empty())
+    error = "empty cloud (0 points)";
+  else if (world.empty())
+    error = "no finite point (all " + std::to_string(cloud.size()) + " are NaN/inf)";
   if (!error.empty()) cloud.clear();
   return error.empty();
 }
 
-bool hasAbsurdCoordinates(const pcl::PointCloud<pcl::PointXYZ>& cloud, double limit_m, std::string& reason) {
+bool hasAbsurdCoordinates(const pcl::PointCloud<pcl::PointXYZ>& cloud, double limit_m,
+                          std::string& reason) {
   reason.clear();
   const char* names[3] = {"x", "y", "z"};
   for (std::size_t i = 0; i < cloud.size(); ++i) {

@@ -35,10 +35,11 @@ bool CoordinateRange::absurd(std::string& reason) const {
   char buf[160];
   reason.clear();
   if (infinite_) {
-    std::snprintf(buf, sizeof(buf), "point %zu has an infinite %s", infinite_point_, kAxis[infinite_axis_]);
+    std::snprintf(buf, sizeof(buf), "point %zu has an infinite %s", infinite_point_,
+                  kAxis[infinite_axis_]);
   } else if (max_abs_ > kAbsurdCoordinate) {
-    std::snprintf(buf, sizeof(buf), "point %zu has |%s| = %.3g m (limit %.3g m)", worst_, kAxis[worst_axis_],
-                  max_abs_, kAbsurdCoordinate);
+    std::snprintf(buf, sizeof(buf), "point %zu has |%s| = %.3g m (limit %.3g m)", worst_,
+                  kAxis[worst_axis_], max_abs_, kAbsurdCoordinate);
   } else {
     return false;
   }

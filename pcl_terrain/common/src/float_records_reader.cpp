@@ -1,5 +1,6 @@
 /// \file float_records_reader.cpp
-/// \brief Headerless float32 record files: KITTI Velodyne .bin (x y z i) and nuScenes .pcd.bin (x y z i ring).
+/// \brief Headerless float32 record files: KITTI Velodyne .bin (x y z i) and nuScenes .pcd.bin (x y
+/// z i ring).
 
 #include "io_detail.h"
 #include "pcl_terrain/common/cloud_io.h"
@@ -13,10 +14,12 @@ namespace io {
 namespace detail {
 
 // The memcpy below takes the file's little-endian floats as they are.
-static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "float record reader assumes a little-endian host");
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
+              "float record reader assumes a little-endian host");
 
-bool loadFloatRecords(const std::string& path, std::size_t floats_per_point, const char* format_name,
-                      pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error, Eigen::Vector3d* offset) {
+bool loadFloatRecords(const std::string& path, std::size_t floats_per_point,
+                      const char* format_name, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                      std::string& error, Eigen::Vector3d* offset) {
   std::uint64_t size = 0;
   if (!regularFileSize(path, size, error)) return false;
   if (size == 0) {
@@ -25,13 +28,15 @@ bool loadFloatRecords(const std::string& path, std::size_t floats_per_point, con
   }
   const std::uint64_t record = floats_per_point * sizeof(float);
   if (size % record != 0) {
-    error = "size " + std::to_string(size) + " bytes is not a multiple of " + std::to_string(record) +
-            " (" + format_name + ": " + std::to_string(floats_per_point) + " float32 per point)";
+    error = "size " + std::to_string(size) + " bytes is not a multiple of " +
+            std::to_string(record) + " (" + format_name + ": " + std::to_string(floats_per_point) +
+            " float32 per point)";
     return false;
   }
   const std::uint64_t n = size / record;
   if (n > kMaxPoints) {
-    error = "file of " + std::to_string(n) + " points exceeds the limit of " + std::to_string(kMaxPoints);
+    error = "file of " + std::to_string(n) + " points exceeds the limit of " +
+            std::to_string(kMaxPoints);
     return false;
   }
   std::vector<float> raw(static_cast<std::size_t>(n * floats_per_point));

@@ -19,18 +19,21 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
 bool matches(const std::string& filename, const std::vector<std::string>& suffixes) {
   const std::string name = lower(filename);
   for (const auto& s : suffixes)
-    if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0) return true;
+    if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0)
+      return true;
   return false;
 }
 
-void expandDirectory(const std::string& arg, const std::vector<std::string>& suffixes, InputList& out) {
+void expandDirectory(const std::string& arg, const std::vector<std::string>& suffixes,
+                     InputList& out) {
   std::vector<std::string> found;
   std::error_code ec;
   // Symlinked directories are followed, except into a directory that is already one of the current
@@ -46,20 +49,26 @@ void expandDirectory(const std::string& arg, const std::vector<std::string>& suf
   std::vector<Id> ancestors(1);
   if (!identity(arg, ancestors[0])) ancestors.clear();
   std::vector<std::pair<std::string, Id>> candidates;
-  fs::recursive_directory_iterator it(
-      arg, fs::directory_options::skip_permission_denied | fs::directory_options::follow_directory_symlink, ec), end;
+  fs::recursive_directory_iterator it(arg,
+                                      fs::directory_options::skip_permission_denied |
+                                          fs::directory_options::follow_directory_symlink,
+                                      ec),
+      end;
   for (; !ec && it != end; it.increment(ec)) {
     std::error_code fec;
     Id id;
-    ancestors.resize(static_cast<std::size_t>(it.depth()) + 1);  // the walk's current path, this entry aside
+    ancestors.resize(static_cast<std::size_t>(it.depth()) +
+                     1);  // the walk's current path, this entry aside
     if (it->is_directory(fec)) {
-      if (!identity(it->path(), id) || std::find(ancestors.begin(), ancestors.end(), id) != ancestors.end())
+      if (!identity(it->path(), id) ||
+          std::find(ancestors.begin(), ancestors.end(), id) != ancestors.end())
         it.disable_recursion_pending();  // a loop: do not enter
       else
         ancestors.push_back(id);
       continue;
     }
-    if (it->is_regular_file(fec) && matches(it->path().filename().string(), suffixes) && identity(it->path(), id))
+    if (it->is_regular_file(fec) && matches(it->path().filename().string(), suffixes) &&
+        identity(it->path(), id))
       candidates.emplace_back(it->path().string(), id);
   }
   // Of a file's paths the shortest (fewest components), then the first in name order.
@@ -87,7 +96,8 @@ void expandDirectory(const std::string& arg, const std::vector<std::string>& suf
 
 }  // namespace
 
-InputList expandInputs(const std::vector<std::string>& args, const std::vector<std::string>& extensions) {
+InputList expandInputs(const std::vector<std::string>& args,
+                       const std::vector<std::string>& extensions) {
   std::vector<std::string> suffixes;
   for (const auto& e : extensions)
     if (!e.empty()) suffixes.push_back(lower(e[0] == '.' ? e : "." + e));
@@ -111,20 +121,23 @@ std::vector<std::string> shard(const std::vector<std::string>& files, int k, int
     throw std::invalid_argument("shard " + std::to_string(k) + "/" + std::to_string(n) +
                                 ": need 0 <= k < N");
   std::vector<std::string> out;
-  for (std::size_t i = static_cast<std::size_t>(k); i < files.size(); i += static_cast<std::size_t>(n))
+  for (std::size_t i = static_cast<std::size_t>(k); i < files.size();
+       i += static_cast<std::size_t>(n))
     out.push_back(files[i]);
   return out;
 }
 
 ShardSpec parseShard(const std::string& text) {
   const auto fail = [&]() {
-    return std::invalid_argument("shard '" + text + "': need k/N with integers 0 <= k < N, e.g. 0/4");
+    return std::invalid_argument("shard '" + text +
+                                 "': need k/N with integers 0 <= k < N, e.g. 0/4");
   };
   const std::size_t slash = text.find('/');
   if (slash == std::string::npos) throw fail();
   const std::string a = text.substr(0, slash), b = text.substr(slash + 1);
   const auto digits = [](const std::string& s) {
-    return !s.empty() && s.size() <= 9 && std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+    return !s.empty() && s.size() <= 9 &&
+           std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
   };
   if (!digits(a) || !digits(b)) throw fail();
   ShardSpec spec;

@@ -19,24 +19,24 @@ namespace detail {
 
 /// \brief One FIELDS entry of a PCD header with its place in a binary point.
 struct PcdField {
-  std::string name;         ///< field name; "_" is padding
-  std::uint32_t size = 0;   ///< bytes per value: 1, 2, 4 or 8
-  char type = 'F';          ///< 'F' float, 'I' signed, 'U' unsigned integer
-  std::uint32_t count = 1;  ///< values per point
-  std::uint32_t offset = 0; ///< byte offset inside a binary point
+  std::string name;          ///< field name; "_" is padding
+  std::uint32_t size = 0;    ///< bytes per value: 1, 2, 4 or 8
+  char type = 'F';           ///< 'F' float, 'I' signed, 'U' unsigned integer
+  std::uint32_t count = 1;   ///< values per point
+  std::uint32_t offset = 0;  ///< byte offset inside a binary point
 };
 
 /// \brief What checkPcdHeader() learnt from a PCD header.
 struct PcdHeader {
-  std::vector<std::string> fields;  ///< field names in file order
-  std::vector<PcdField> layout;     ///< the fields with sizes, types, counts and offsets
-  std::uint64_t width = 0;          ///< points per row
-  std::uint64_t height = 0;         ///< rows (1 = unorganised)
-  std::uint64_t points = 0;         ///< WIDTH * HEIGHT
-  std::uint64_t point_size = 0;     ///< bytes per point in binary data
-  std::string data;                 ///< "ascii", "binary" or "binary_compressed"
-  std::uint64_t data_offset = 0;    ///< byte offset of the data section in the file
-  std::uint64_t file_size = 0;      ///< bytes
+  std::vector<std::string> fields;     ///< field names in file order
+  std::vector<PcdField> layout;        ///< the fields with sizes, types, counts and offsets
+  std::uint64_t width = 0;             ///< points per row
+  std::uint64_t height = 0;            ///< rows (1 = unorganised)
+  std::uint64_t points = 0;            ///< WIDTH * HEIGHT
+  std::uint64_t point_size = 0;        ///< bytes per point in binary data
+  std::string data;                    ///< "ascii", "binary" or "binary_compressed"
+  std::uint64_t data_offset = 0;       ///< byte offset of the data section in the file
+  std::uint64_t file_size = 0;         ///< bytes
   std::uint64_t values_per_point = 0;  ///< sum of COUNT over the fields
   double viewpoint[7] = {0, 0, 0, 1, 0, 0, 0};  ///< VIEWPOINT tx ty tz qw qx qy qz
 };
@@ -44,7 +44,8 @@ struct PcdHeader {
 /// \brief Reads the data section of a PCD whose header parsePcdHeader() accepted into a blob
 ///        (fields in file order, point_step = header.point_size), never trusting the data:
 ///        ascii values are parsed strictly, LZF blocks are bounds-checked.
-bool readPcdBody(const std::string& path, const PcdHeader& header, pcl::PCLPointCloud2& blob, std::string& error);
+bool readPcdBody(const std::string& path, const PcdHeader& header, pcl::PCLPointCloud2& blob,
+                 std::string& error);
 
 /// \brief Most bytes one LZF byte can expand to (a 3-byte back-reference copies 264 bytes).
 constexpr std::uint64_t kMaxLzfExpansion = 88;
@@ -52,27 +53,32 @@ constexpr std::uint64_t kMaxLzfExpansion = 88;
 /// \brief Decompresses an LZF block into exactly \a out_size bytes.
 /// \return false with the reason ("back-reference before the start", "ends inside a literal",
 ///         "expands beyond ...", "yields N bytes") on any malformed stream
-bool lzfDecompress(const std::uint8_t* in, std::size_t in_size, std::uint8_t* out, std::size_t out_size,
-                   std::string& error);
+bool lzfDecompress(const std::uint8_t* in, std::size_t in_size, std::uint8_t* out,
+                   std::size_t out_size, std::string& error);
 
 /// \brief Parses and validates a PCD header against the file size (see checkPcdHeader()).
 bool parsePcdHeader(const std::string& path, PcdHeader& header, std::string& error);
 
-/// \brief Size of a regular file [bytes]; false with "file not found", "not a regular file" otherwise.
+/// \brief Size of a regular file [bytes]; false with "file not found", "not a regular file"
+/// otherwise.
 bool regularFileSize(const std::string& path, std::uint64_t& size, std::string& error);
 
 /// \brief Reads up to \a max_bytes from the start of a file.
-bool readPrefix(const std::string& path, std::size_t max_bytes, std::string& bytes, std::string& error);
+bool readPrefix(const std::string& path, std::size_t max_bytes, std::string& bytes,
+                std::string& error);
 
-/// \brief The first step of every reader: a regular, non-empty file; its size and first \a max_bytes.
-bool readHeaderPrefix(const std::string& path, std::size_t max_bytes, std::uint64_t& file_size, std::string& prefix,
-                      std::string& error);
+/// \brief The first step of every reader: a regular, non-empty file; its size and first \a
+/// max_bytes.
+bool readHeaderPrefix(const std::string& path, std::size_t max_bytes, std::uint64_t& file_size,
+                      std::string& prefix, std::string& error);
 
 /// \brief Stores n points, read in double precision by get(i, xyz), into cloud (resized; width and
 /// height are the caller's). With offset given, large coordinates are re-centred before the cast to
-/// float (CoordinateRange::recentringOffset(), written to *offset); without, they are stored as read.
+/// float (CoordinateRange::recentringOffset(), written to *offset); without, they are stored as
+/// read.
 template <class Get>
-void storeXYZ(std::size_t n, const Get& get, pcl::PointCloud<pcl::PointXYZ>& cloud, Eigen::Vector3d* offset) {
+void storeXYZ(std::size_t n, const Get& get, pcl::PointCloud<pcl::PointXYZ>& cloud,
+              Eigen::Vector3d* offset) {
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();
   if (offset) {
     CoordinateRange range;
@@ -98,21 +104,23 @@ void storeXYZ(std::size_t n, const Get& get, pcl::PointCloud<pcl::PointXYZ>& clo
   cloud.is_dense = dense;
 }
 
-/// \brief Copies x, y, z (float32 or float64) out of a PCL blob, keeping width and height (offset: see storeXYZ).
-bool blobToXYZ(const pcl::PCLPointCloud2& blob, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
-               Eigen::Vector3d* offset = nullptr);
+/// \brief Copies x, y, z (float32 or float64) out of a PCL blob, keeping width and height (offset:
+/// see storeXYZ).
+bool blobToXYZ(const pcl::PCLPointCloud2& blob, pcl::PointCloud<pcl::PointXYZ>& cloud,
+               std::string& error, Eigen::Vector3d* offset = nullptr);
 
 /// \brief Reads a file of little-endian float32 records of \a floats_per_point values, x y z first.
-bool loadFloatRecords(const std::string& path, std::size_t floats_per_point, const char* format_name,
-                      pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error, Eigen::Vector3d* offset = nullptr);
+bool loadFloatRecords(const std::string& path, std::size_t floats_per_point,
+                      const char* format_name, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                      std::string& error, Eigen::Vector3d* offset = nullptr);
 
 /// \brief Loads a NumPy float32/float64 (N, >=3) array as a cloud.
-bool loadNpyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
-                  Eigen::Vector3d* offset = nullptr);
+bool loadNpyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                  std::string& error, Eigen::Vector3d* offset = nullptr);
 
 /// \brief Validates a PLY header (magic, vertex x/y/z, counts against the file size) and loads it.
-bool loadPlyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
-                  Eigen::Vector3d* offset = nullptr);
+bool loadPlyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                  std::string& error, Eigen::Vector3d* offset = nullptr);
 
 /// \brief Parses a whole string as an unsigned decimal integer; false on sign, junk or overflow.
 bool parseUnsigned(const std::string& text, std::uint64_t& value);

@@ -36,8 +36,8 @@ bool regularFileSize(const std::string& path, std::uint64_t& size, std::string& 
   return true;
 }
 
-bool readHeaderPrefix(const std::string& path, std::size_t max_bytes, std::uint64_t& file_size, std::string& prefix,
-                      std::string& error) {
+bool readHeaderPrefix(const std::string& path, std::size_t max_bytes, std::uint64_t& file_size,
+                      std::string& prefix, std::string& error) {
   if (!regularFileSize(path, file_size, error)) return false;
   if (file_size == 0) {
     error = "empty file";
@@ -46,7 +46,8 @@ bool readHeaderPrefix(const std::string& path, std::size_t max_bytes, std::uint6
   return readPrefix(path, max_bytes, prefix, error);
 }
 
-bool readPrefix(const std::string& path, std::size_t max_bytes, std::string& bytes, std::string& error) {
+bool readPrefix(const std::string& path, std::size_t max_bytes, std::string& bytes,
+                std::string& error) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     error = "cannot open file";

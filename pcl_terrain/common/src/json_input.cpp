@@ -10,7 +10,8 @@ namespace {
 // Line and column (1-based) of a byte offset.
 std::string where(const std::string& text, std::size_t byte) {
   const std::size_t at = std::min(byte, text.size());
-  const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+  const auto line =
+      1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n');
   const std::size_t start = at == 0 ? std::string::npos : text.rfind('\n', at - 1);
   const std::size_t column = at - (start == std::string::npos ? 0 : start + 1) + 1;
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
@@ -21,26 +22,30 @@ nlohmann::json parseJson(const std::string& text) {
   // Per open object, its keys so far; the parser's callback sees every key before its value.
   std::vector<std::set<std::string>> keys;
   std::string problem;
-  const nlohmann::json::parser_callback_t check = [&](int depth, nlohmann::json::parse_event_t event,
-                                                        nlohmann::json& parsed) {
-    using E = nlohmann::json::parse_event_t;
-    if ((event == E::object_start || event == E::array_start) && depth >= kMaxJsonDepth && problem.empty())
-      problem = "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels";
-    if (event == E::object_start) keys.emplace_back();
-    if (event == E::object_end && !keys.empty()) keys.pop_back();
-    if (event == E::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second && problem.empty())
-      problem = "key \"" + parsed.get<std::string>() + "\" appears twice in one object";
-    // Once a problem is known, keep nothing more: the value is thrown away below anyway.
-    return problem.empty();
-  };
+  const nlohmann::json::parser_callback_t check =
+      [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+        using E = nlohmann::json::parse_event_t;
+        if ((event == E::object_start || event == E::array_start) && depth >= kMaxJsonDepth &&
+            problem.empty())
+          problem = "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels";
+        if (event == E::object_start) keys.emplace_back();
+        if (event == E::object_end && !keys.empty()) keys.pop_back();
+        if (event == E::key && !keys.empty() &&
+            !keys.back().insert(parsed.get<std::string>()).second && problem.empty())
+          problem = "key \"" + parsed.get<std::string>() + "\" appears twice in one object";
+        // Once a problem is known, keep nothing more: the value is thrown away below anyway.
+        return problem.empty();
+      };
   nlohmann::json value;
   try {
-    value = nlohmann::json::parse(text, check, /*allow_exceptions=*/true, /*ignore_comments=*/false);
+    value =
+        nlohmann::json::parse(text, check, /*allow_exceptions=*/true, /*ignore_comments=*/false);
   } catch (const nlohmann::json::parse_error& e) {
     std::string reason = e.what();
     const std::size_t colon = reason.find(": ", reason.find("parse error"));
     if (colon != std::string::npos) reason = reason.substr(colon + 2);
-    throw JsonInputError(where(text, e.byte == 0 ? 0 : e.byte - 1) + ": not valid JSON (" + reason + ")");
+    throw JsonInputError(where(text, e.byte == 0 ? 0 : e.byte - 1) + ": not valid JSON (" + reason +
+                         ")");
   }
   if (!problem.empty()) throw JsonInputError(problem);
   return value;

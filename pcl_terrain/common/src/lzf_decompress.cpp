@@ -12,8 +12,8 @@ namespace pcl_terrain {
 namespace io {
 namespace detail {
 
-bool lzfDecompress(const std::uint8_t* in, std::size_t in_size, std::uint8_t* out, std::size_t out_size,
-                   std::string& error) {
+bool lzfDecompress(const std::uint8_t* in, std::size_t in_size, std::uint8_t* out,
+                   std::size_t out_size, std::string& error) {
   std::size_t ip = 0;
   std::size_t op = 0;
   while (ip < in_size) {
@@ -58,7 +58,8 @@ bool lzfDecompress(const std::uint8_t* in, std::size_t in_size, std::uint8_t* ou
     for (std::size_t k = 0; k < length; ++k, ++op) out[op] = out[op - distance];
   }
   if (op != out_size) {
-    error = "LZF stream yields " + std::to_string(op) + " bytes, the block says " + std::to_string(out_size);
+    error = "LZF stream yields " + std::to_string(op) + " bytes, the block says " +
+            std::to_string(out_size);
     return false;
   }
   return true;

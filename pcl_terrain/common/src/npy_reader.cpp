@@ -93,7 +93,9 @@ bool readNpyHeader(const std::string& path, NpyArray& a, std::string& error) {
     error = "not a .npy file (bad magic)";
     return false;
   }
-  const auto byte = [&](std::size_t i) { return static_cast<std::uint64_t>(static_cast<unsigned char>(prefix[i])); };
+  const auto byte = [&](std::size_t i) {
+    return static_cast<std::uint64_t>(static_cast<unsigned char>(prefix[i]));
+  };
   const std::uint64_t major = byte(6);
   std::uint64_t header_len = 0, header_start = 0;
   if (major == 1) {
@@ -107,7 +109,8 @@ bool readNpyHeader(const std::string& path, NpyArray& a, std::string& error) {
     return false;
   }
   if (header_len > kMaxNpyHeader || header_start + header_len > prefix.size()) {
-    error = "truncated: .npy header of " + std::to_string(header_len) + " bytes does not fit the file";
+    error =
+        "truncated: .npy header of " + std::to_string(header_len) + " bytes does not fit the file";
     return false;
   }
   if (!parseDict(prefix.substr(header_start, header_len), a, error)) return false;
@@ -126,14 +129,16 @@ std::string shapeText(const std::vector<std::uint64_t>& shape) {
 bool checkDataBytes(const NpyArray& a, std::uint64_t bytes, std::string& error) {
   if (a.data_bytes < bytes) {
     error = "truncated: .npy header promises " + shapeText(a.shape) + " " + a.descr + " (" +
-            std::to_string(bytes) + " bytes), file has " + std::to_string(a.data_bytes) + " data bytes";
+            std::to_string(bytes) + " bytes), file has " + std::to_string(a.data_bytes) +
+            " data bytes";
     return false;
   }
   return true;
 }
 
 /// Reads \a bytes data bytes after the header into \a out.
-bool readData(const std::string& path, const NpyArray& a, std::uint64_t bytes, void* out, std::string& error) {
+bool readData(const std::string& path, const NpyArray& a, std::uint64_t bytes, void* out,
+              std::string& error) {
   std::ifstream in(path, std::ios::binary);
   in.seekg(static_cast<std::streamoff>(a.data_offset));
   in.read(static_cast<char*>(out), static_cast<std::streamsize>(bytes));
@@ -146,12 +151,13 @@ bool readData(const std::string& path, const NpyArray& a, std::uint64_t bytes, v
 
 }  // namespace
 
-bool loadNpyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
-                  Eigen::Vector3d* offset) {
+bool loadNpyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                  std::string& error, Eigen::Vector3d* offset) {
   NpyArray a;
   if (!readNpyHeader(path, a, error)) return false;
   if (a.descr != "<f4" && a.descr != "<f8") {
-    error = "unsupported .npy dtype '" + a.descr.substr(0, 16) + "' (need little-endian float32 '<f4' or float64 '<f8')";
+    error = "unsupported .npy dtype '" + a.descr.substr(0, 16) +
+            "' (need little-endian float32 '<f4' or float64 '<f8')";
     return false;
   }
   if (a.shape.size() != 2 || a.shape[1] < 3) {
@@ -160,8 +166,8 @@ bool loadNpyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud
   }
   const std::uint64_t n = a.shape[0], cols = a.shape[1];
   if (n > kMaxPoints || cols > 1024) {
-    error = ".npy shape " + shapeText(a.shape) + " exceeds the limit of " + std::to_string(kMaxPoints) +
-            " points x 1024 columns";
+    error = ".npy shape " + shapeText(a.shape) + " exceeds the limit of " +
+            std::to_string(kMaxPoints) + " points x 1024 columns";
     return false;
   }
   const std::uint64_t item = a.descr == "<f4" ? 4 : 8;
@@ -195,7 +201,8 @@ bool loadNpyInt32(const std::string& path, std::vector<std::int32_t>& values, st
   detail::NpyArray a;
   if (!detail::readNpyHeader(path, a, error)) return false;
   if (a.descr != "<i4") {
-    error = "unsupported .npy dtype '" + a.descr.substr(0, 16) + "' (need little-endian int32 '<i4')";
+    error =
+        "unsupported .npy dtype '" + a.descr.substr(0, 16) + "' (need little-endian int32 '<i4')";
     return false;
   }
   std::uint64_t n = 0;
@@ -208,7 +215,8 @@ bool loadNpyInt32(const std::string& path, std::vector<std::int32_t>& values, st
     return false;
   }
   if (n > kMaxPoints) {
-    error = ".npy array of " + std::to_string(n) + " values exceeds the limit of " + std::to_string(kMaxPoints);
+    error = ".npy array of " + std::to_string(n) + " values exceeds the limit of " +
+            std::to_string(kMaxPoints);
     return false;
   }
   if (!detail::checkDataBytes(a, n * 4, error)) return false;

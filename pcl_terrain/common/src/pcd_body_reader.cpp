@@ -22,13 +22,17 @@ namespace {
 std::uint8_t pclDatatype(const PcdField& f) {
   using F = pcl::PCLPointField;
   switch (f.type) {
-    case 'F': return f.size == 8 ? F::FLOAT64 : F::FLOAT32;
-    case 'I': return f.size == 1 ? F::INT8 : f.size == 2 ? F::INT16 : f.size == 4 ? F::INT32 : F::INT64;
-    default: return f.size == 1 ? F::UINT8 : f.size == 2 ? F::UINT16 : f.size == 4 ? F::UINT32 : F::UINT64;
+    case 'F':
+      return f.size == 8 ? F::FLOAT64 : F::FLOAT32;
+    case 'I':
+      return f.size == 1 ? F::INT8 : f.size == 2 ? F::INT16 : f.size == 4 ? F::INT32 : F::INT64;
+    default:
+      return f.size == 1 ? F::UINT8 : f.size == 2 ? F::UINT16 : f.size == 4 ? F::UINT32 : F::UINT64;
   }
 }
 
-bool readBytes(std::ifstream& in, std::uint64_t at, std::uint8_t* out, std::uint64_t count, std::string& error) {
+bool readBytes(std::ifstream& in, std::uint64_t at, std::uint8_t* out, std::uint64_t count,
+               std::string& error) {
   in.seekg(static_cast<std::streamoff>(at));
   in.read(reinterpret_cast<char*>(out), static_cast<std::streamsize>(count));
   if (static_cast<std::uint64_t>(in.gcount()) != count) {
@@ -39,7 +43,8 @@ bool readBytes(std::ifstream& in, std::uint64_t at, std::uint8_t* out, std::uint
 }
 
 /// Undoes PCL's plane layout (all x, then all y, ...) into interleaved points.
-bool readCompressed(std::ifstream& in, const PcdHeader& h, pcl::PCLPointCloud2& blob, std::string& error) {
+bool readCompressed(std::ifstream& in, const PcdHeader& h, pcl::PCLPointCloud2& blob,
+                    std::string& error) {
   std::uint8_t words[8];
   if (!readBytes(in, h.data_offset, words, 8, error)) return false;
   std::uint32_t compressed = 0, uncompressed = 0;
@@ -92,21 +97,30 @@ bool parseValue(const PcdField& f, const std::string& word, std::uint8_t* out) {
   }
   if (f.type == 'I') {
     switch (f.size) {
-      case 1: return parseInteger<std::int8_t>(word, out);
-      case 2: return parseInteger<std::int16_t>(word, out);
-      case 4: return parseInteger<std::int32_t>(word, out);
-      default: return parseInteger<std::int64_t>(word, out);
+      case 1:
+        return parseInteger<std::int8_t>(word, out);
+      case 2:
+        return parseInteger<std::int16_t>(word, out);
+      case 4:
+        return parseInteger<std::int32_t>(word, out);
+      default:
+        return parseInteger<std::int64_t>(word, out);
     }
   }
   switch (f.size) {
-    case 1: return parseInteger<std::uint8_t>(word, out);
-    case 2: return parseInteger<std::uint16_t>(word, out);
-    case 4: return parseInteger<std::uint32_t>(word, out);
-    default: return parseInteger<std::uint64_t>(word, out);
+    case 1:
+      return parseInteger<std::uint8_t>(word, out);
+    case 2:
+      return parseInteger<std::uint16_t>(word, out);
+    case 4:
+      return parseInteger<std::uint32_t>(word, out);
+    default:
+      return parseInteger<std::uint64_t>(word, out);
   }
 }
 
-bool readAscii(std::ifstream& in, const PcdHeader& h, pcl::PCLPointCloud2& blob, std::string& error) {
+bool readAscii(std::ifstream& in, const PcdHeader& h, pcl::PCLPointCloud2& blob,
+               std::string& error) {
   in.seekg(static_cast<std::streamoff>(h.data_offset));
   std::string line;
   std::uint64_t row = 0;
@@ -114,12 +128,14 @@ bool readAscii(std::ifstream& in, const PcdHeader& h, pcl::PCLPointCloud2& blob,
     const std::vector<std::string> words = splitWords(line);
     if (words.empty()) continue;
     if (row == h.points) {
-      error = "corrupt: the ascii data has more rows than the header's " + std::to_string(h.points) + " points";
+      error = "corrupt: the ascii data has more rows than the header's " +
+              std::to_string(h.points) + " points";
       return false;
     }
     if (words.size() != h.values_per_point) {
-      error = "corrupt: ascii row " + std::to_string(row + 1) + " has " + std::to_string(words.size()) +
-              " values, the header says " + std::to_string(h.values_per_point);
+      error = "corrupt: ascii row " + std::to_string(row + 1) + " has " +
+              std::to_string(words.size()) + " values, the header says " +
+              std::to_string(h.values_per_point);
       return false;
     }
     std::size_t w = 0;
@@ -128,7 +144,8 @@ bool readAscii(std::ifstream& in, const PcdHeader& h, pcl::PCLPointCloud2& blob,
       for (std::uint32_t c = 0; c < f.count; ++c, ++w) {
         if (!parseValue(f, words[w], point + f.offset + c * f.size)) {
           error = "corrupt: ascii row " + std::to_string(row + 1) + ", field '" + f.name + "': '" +
-                  words[w].substr(0, 32) + "' is not a " + (f.type == 'F' ? "number" : "whole number in range");
+                  words[w].substr(0, 32) + "' is not a " +
+                  (f.type == 'F' ? "number" : "whole number in range");
           return false;
         }
       }
@@ -145,7 +162,8 @@ bool readAscii(std::ifstream& in, const PcdHeader& h, pcl::PCLPointCloud2& blob,
 
 }  // namespace
 
-bool readPcdBody(const std::string& path, const PcdHeader& h, pcl::PCLPointCloud2& blob, std::string& error) {
+bool readPcdBody(const std::string& path, const PcdHeader& h, pcl::PCLPointCloud2& blob,
+                 std::string& error) {
   blob = pcl::PCLPointCloud2();
   blob.width = static_cast<std::uint32_t>(h.width);
   blob.height = static_cast<std::uint32_t>(h.height);
@@ -168,7 +186,8 @@ bool readPcdBody(const std::string& path, const PcdHeader& h, pcl::PCLPointCloud
   // Bounded before this allocation: binary by the file size, ascii by 2 bytes per value, compressed
   // by the LZF expansion limit (parsePcdHeader).
   blob.data.assign(h.points * h.point_size, 0);
-  if (h.data == "binary") return readBytes(in, h.data_offset, blob.data.data(), blob.data.size(), error);
+  if (h.data == "binary")
+    return readBytes(in, h.data_offset, blob.data.data(), blob.data.size(), error);
   if (h.data == "binary_compressed") return readCompressed(in, h, blob, error);
   return readAscii(in, h, blob, error);
 }

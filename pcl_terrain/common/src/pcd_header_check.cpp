@@ -23,8 +23,8 @@ constexpr std::size_t kMaxHeaderBytes = 64 * 1024;
 constexpr std::uint64_t kMaxFieldCount = 1 << 20;
 constexpr std::uint64_t kMaxPointSize = 1 << 20;
 
-const char* const kKeys[] = {"VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT",
-                             "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+const char* const kKeys[] = {"VERSION", "FIELDS", "COLUMNS",   "SIZE",   "TYPE", "COUNT",
+                             "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
 
 }  // namespace
 
@@ -101,7 +101,8 @@ bool checkDataSize(const PcdHeader& h, const std::string& prefix, std::size_t da
   if (h.data == "binary") {
     if (have < need) {
       error = "truncated: header promises " + std::to_string(h.points) + " points of " +
-              std::to_string(h.point_size) + " bytes, file has " + std::to_string(have) + " data bytes";
+              std::to_string(h.point_size) + " bytes, file has " + std::to_string(have) +
+              " data bytes";
       return false;
     }
   } else if (h.data == "binary_compressed") {
@@ -177,7 +178,8 @@ bool parsePcdHeader(const std::string& path, PcdHeader& h, std::string& error) {
     std::size_t eol = prefix.find('\n', pos);
     // The whole file was read and its last line has no newline: still a line (an empty
     // cloud written by PCL can end right after "DATA binary").
-    if (eol == std::string::npos && pos < prefix.size() && prefix.size() == file_size) eol = prefix.size();
+    if (eol == std::string::npos && pos < prefix.size() && prefix.size() == file_size)
+      eol = prefix.size();
     if (eol == std::string::npos || pos >= prefix.size()) {
       error = keys.empty() ? "not a PCD file (bad header)" : "bad header: no DATA line";
       return false;
@@ -254,18 +256,21 @@ bool parsePcdHeader(const std::string& path, PcdHeader& h, std::string& error) {
   }
   if (!has_points) h.points = h.width * h.height;
   if (h.width * h.height != h.points) {
-    error = "bad header: WIDTH " + std::to_string(h.width) + " x HEIGHT " + std::to_string(h.height) +
-            " != POINTS " + std::to_string(h.points);
+    error = "bad header: WIDTH " + std::to_string(h.width) + " x HEIGHT " +
+            std::to_string(h.height) + " != POINTS " + std::to_string(h.points);
     return false;
   }
 
   const auto& data = keys["DATA"];
-  if (data.size() != 1 || (data[0] != "ascii" && data[0] != "binary" && data[0] != "binary_compressed")) {
-    error = "bad header: DATA '" + joined(data).substr(0, 32) + "' (need ascii, binary or binary_compressed)";
+  if (data.size() != 1 ||
+      (data[0] != "ascii" && data[0] != "binary" && data[0] != "binary_compressed")) {
+    error = "bad header: DATA '" + joined(data).substr(0, 32) +
+            "' (need ascii, binary or binary_compressed)";
     return false;
   }
   h.data = data[0];
-  if (keys.count("VIEWPOINT") && !parseViewpoint(keys["VIEWPOINT"], h.viewpoint, error)) return false;
+  if (keys.count("VIEWPOINT") && !parseViewpoint(keys["VIEWPOINT"], h.viewpoint, error))
+    return false;
   h.data_offset = data_offset;
   h.file_size = file_size;
   h.values_per_point = values_per_point;
@@ -288,7 +293,8 @@ bool checkPcdHeader(const std::string& path, std::string& error) {
   const std::vector<std::string> words =
       detail::splitWords(first.substr(static_cast<std::size_t>(header.data_offset)));
   if (!words.empty() && detail::isKey(words[0])) {
-    error = "binary data begins with the header keyword '" + words[0] + "' (PCL would read it as a header line)";
+    error = "binary data begins with the header keyword '" + words[0] +
+            "' (PCL would read it as a header line)";
     return false;
   }
   return true;

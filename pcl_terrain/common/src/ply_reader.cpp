@@ -20,8 +20,8 @@ constexpr std::size_t kMaxPlyHeader = 64 * 1024;
 /// Bytes of a PLY scalar type, 0 if unknown.
 std::uint64_t plyTypeSize(const std::string& t) {
   static const std::map<std::string, std::uint64_t> sizes = {
-      {"char", 1},   {"int8", 1},    {"uchar", 1},  {"uint8", 1},   {"short", 2},   {"int16", 2},
-      {"ushort", 2}, {"uint16", 2},  {"int", 4},    {"int32", 4},   {"uint", 4},    {"uint32", 4},
+      {"char", 1},   {"int8", 1},    {"uchar", 1},  {"uint8", 1},  {"short", 2}, {"int16", 2},
+      {"ushort", 2}, {"uint16", 2},  {"int", 4},    {"int32", 4},  {"uint", 4},  {"uint32", 4},
       {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
   const auto it = sizes.find(t);
   return it == sizes.end() ? 0 : it->second;
@@ -30,8 +30,9 @@ std::uint64_t plyTypeSize(const std::string& t) {
 struct PlyElement {
   std::string name;
   std::uint64_t count = 0;
-  std::uint64_t min_bytes = 0;  ///< smallest binary record: list properties count their length field only
-  std::uint64_t values = 0;     ///< smallest number of ascii values per record
+  std::uint64_t min_bytes =
+      0;  ///< smallest binary record: list properties count their length field only
+  std::uint64_t values = 0;  ///< smallest number of ascii values per record
   std::vector<std::string> properties;
 };
 
@@ -91,7 +92,8 @@ bool checkPlyHeader(const std::string& path, std::uint64_t& vertices, std::strin
     return false;
   }
   for (const char* axis : {"x", "y", "z"}) {
-    if (std::find(vertex->properties.begin(), vertex->properties.end(), axis) == vertex->properties.end()) {
+    if (std::find(vertex->properties.begin(), vertex->properties.end(), axis) ==
+        vertex->properties.end()) {
       std::string names;
       for (const auto& p : vertex->properties) names += (names.empty() ? "" : " ") + p;
       error = "no x/y/z fields (fields: " + names + ")";
@@ -101,11 +103,10 @@ bool checkPlyHeader(const std::string& path, std::uint64_t& vertices, std::strin
   // Same reasoning as for PCD: the body must at least hold what the header promises.
   const std::uint64_t have = file_size - body;
   std::uint64_t need = 0;
-  for (const auto& e : elements)
-    need += e.count * (format == "ascii" ? 2 * e.values : e.min_bytes);
+  for (const auto& e : elements) need += e.count * (format == "ascii" ? 2 * e.values : e.min_bytes);
   if (need > have + (format == "ascii" ? 1 : 0)) {
-    error = "truncated: PLY header promises " + std::to_string(vertex->count) + " vertices, file has " +
-            std::to_string(have) + " bytes after the header";
+    error = "truncated: PLY header promises " + std::to_string(vertex->count) +
+            " vertices, file has " + std::to_string(have) + " bytes after the header";
     return false;
   }
   vertices = vertex->count;
@@ -114,8 +115,8 @@ bool checkPlyHeader(const std::string& path, std::uint64_t& vertices, std::strin
 
 }  // namespace
 
-bool loadPlyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
-                  Eigen::Vector3d* offset) {
+bool loadPlyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                  std::string& error, Eigen::Vector3d* offset) {
   std::uint64_t vertices = 0;
   if (!checkPlyHeader(path, vertices, error)) return false;
   if (vertices == 0) {

@@ -13,7 +13,8 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("sensor mount: " + what);
 }
 Eigen::Matrix3d pitchRoll(double pitch, double roll) {
-  return (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+  return (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
 }  // namespace
@@ -28,7 +29,8 @@ SensorMount SensorMount::fromTransform(const Eigen::Isometry3d& robot_from_senso
 
 Eigen::Matrix3d SensorMount::levellingRotation() const {
   if (transform) return transform->rotation();
-  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * pitchRoll(pitch, roll);
+  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+         pitchRoll(pitch, roll);
 }
 
 Eigen::Vector3d SensorMount::sensorPosition() const {
@@ -67,13 +69,15 @@ SensorMount SensorMount::tilted(double pitch_delta, double roll_delta) const {
 void SensorMount::validate() const {
   require(std::isfinite(height), "height must be finite [m]");
   require(std::isfinite(forward), "forward offset must be finite [m]");
-  require(std::isfinite(pitch) && std::abs(pitch) < deg2rad(90.0), "pitch must be in (-90, 90) deg");
+  require(std::isfinite(pitch) && std::abs(pitch) < deg2rad(90.0),
+          "pitch must be in (-90, 90) deg");
   require(std::isfinite(roll) && std::abs(roll) < deg2rad(90.0), "roll must be in (-90, 90) deg");
   require(std::isfinite(yaw), "yaw must be finite");
   if (transform) {
     require(transform->matrix().allFinite(), "transform must be finite");
     const Eigen::Matrix3d r = transform->linear();
-    require((r * r.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6 && r.determinant() > 0.0,
+    require((r * r.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6 &&
+                r.determinant() > 0.0,
             "transform rotation must be orthonormal and right-handed");
   }
 }

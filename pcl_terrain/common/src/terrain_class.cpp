@@ -4,11 +4,16 @@ namespace pcl_terrain {
 
 const char* toString(TerrainClass c) {
   switch (c) {
-    case TerrainClass::Floor: return "floor";
-    case TerrainClass::Ramp: return "ramp";
-    case TerrainClass::Plateau: return "plateau";
-    case TerrainClass::Canyon: return "canyon";
-    case TerrainClass::Obstacle: return "obstacle";
+    case TerrainClass::Floor:
+      return "floor";
+    case TerrainClass::Ramp:
+      return "ramp";
+    case TerrainClass::Plateau:
+      return "plateau";
+    case TerrainClass::Canyon:
+      return "canyon";
+    case TerrainClass::Obstacle:
+      return "obstacle";
   }
   return "obstacle";
 }

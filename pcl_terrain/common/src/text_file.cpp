@@ -8,7 +8,8 @@
 
 namespace pcl_terrain::io {
 
-bool readTextFile(const std::string& path, std::string& text, std::string& error, std::size_t max_bytes) {
+bool readTextFile(const std::string& path, std::string& text, std::string& error,
+                  std::size_t max_bytes) {
   text.clear();
   std::uint64_t size = 0;
   if (!detail::regularFileSize(path, size, error)) return false;

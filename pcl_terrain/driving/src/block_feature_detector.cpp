@@ -12,7 +12,8 @@ namespace pcl_terrain {
 
 namespace {
 
-/// The usable blocks by (grid, a, b), and each block's indices along and across the direction of travel.
+/// The usable blocks by (grid, a, b), and each block's indices along and across the direction of
+/// travel.
 class BlockLattice {
  public:
   BlockLattice(const std::vector<Block>& blocks, const std::vector<bool>& use) : blocks_(blocks) {
@@ -25,18 +26,23 @@ class BlockLattice {
     return it == index_.end() ? -1 : static_cast<long>(it->second);
   }
   /// True if the grid's u axis (index a) is the one closer to the robot's x.
-  static bool uAlongTravel(const Block& b) { return std::abs(std::cos(b.theta)) >= std::abs(std::sin(b.theta)); }
+  static bool uAlongTravel(const Block& b) {
+    return std::abs(std::cos(b.theta)) >= std::abs(std::sin(b.theta));
+  }
   /// Angle between the travel axis of the block's grid and x [deg], in [0, 45].
   static double travelAxisAngleDeg(const Block& b) {
     const double c = std::abs(std::cos(b.theta)), s = std::abs(std::sin(b.theta));
     return std::atan2(std::min(c, s), std::max(c, s)) * 180.0 / M_PI;
   }
   long along(std::size_t i) const { return uAlongTravel(blocks_[i]) ? blocks_[i].a : blocks_[i].b; }
-  long across(std::size_t i) const { return uAlongTravel(blocks_[i]) ? blocks_[i].b : blocks_[i].a; }
+  long across(std::size_t i) const {
+    return uAlongTravel(blocks_[i]) ? blocks_[i].b : blocks_[i].a;
+  }
   /// Usable block `d_along`, `d_across` steps from block i, or -1.
   long step(std::size_t i, int d_along, int d_across) const {
     const Block& b = blocks_[i];
-    return uAlongTravel(b) ? at(b.grid, b.a + d_along, b.b + d_across) : at(b.grid, b.a + d_across, b.b + d_along);
+    return uAlongTravel(b) ? at(b.grid, b.a + d_along, b.b + d_across)
+                           : at(b.grid, b.a + d_across, b.b + d_along);
   }
   std::vector<double> neighbourHeights(std::size_t i) const {
     std::vector<double> h;
@@ -62,14 +68,16 @@ double meanHeight(const std::vector<Block>& blocks, const std::vector<std::size_
 
 }  // namespace
 
-BlockFeature BlockFeatureDetector::detect(const std::vector<Block>& blocks, const std::vector<bool>& use, double cell,
+BlockFeature BlockFeatureDetector::detect(const std::vector<Block>& blocks,
+                                          const std::vector<bool>& use, double cell,
                                           const RobotFootprint& footprint) const {
   BlockFeature out;
   out.name = name;
   const BlockLattice lattice(blocks, use);
   std::vector<std::size_t> inside;
   for (std::size_t i = 0; i < blocks.size(); ++i)
-    if (use[i] && region.contains(blocks[i].centre.x(), blocks[i].centre.y(), cell)) inside.push_back(i);
+    if (use[i] && region.contains(blocks[i].centre.x(), blocks[i].centre.y(), cell))
+      inside.push_back(i);
 
   switch (pattern) {
     case BlockPattern::TallBlock:
@@ -133,8 +141,9 @@ BlockFeature BlockFeatureDetector::detect(const std::vector<Block>& blocks, cons
             const std::size_t p = static_cast<std::size_t>(last_high);
             const long run = cells[k].first - cells[p].first - 1;
             const long low_blocks = static_cast<long>(k - p - 1);
-            const bool ok = run >= std::max(1, min_cells) && run <= max_cells && (missing_is_low || low_blocks == run) &&
-                            in_region[cells[p].second] && in_region[cells[k].second];
+            const bool ok = run >= std::max(1, min_cells) && run <= max_cells &&
+                            (missing_is_low || low_blocks == run) && in_region[cells[p].second] &&
+                            in_region[cells[k].second];
             if (ok)
               for (std::size_t q = p; q <= k; ++q) out.blocks.push_back(cells[q].second);
           }
@@ -149,15 +158,19 @@ BlockFeature BlockFeatureDetector::detect(const std::vector<Block>& blocks, cons
       std::vector<std::size_t> under;
       const BlockRegion below = footprint.region();
       for (std::size_t i = 0; i < blocks.size(); ++i)
-        if (use[i] && below.contains(blocks[i].centre.x(), blocks[i].centre.y(), cell)) under.push_back(i);
-      // Heights are above the robot's ground: with nothing observed under the robot that ground is 0.
+        if (use[i] && below.contains(blocks[i].centre.x(), blocks[i].centre.y(), cell))
+          under.push_back(i);
+      // Heights are above the robot's ground: with nothing observed under the robot that ground is
+      // 0.
       const double step = meanHeight(blocks, inside) - meanHeight(blocks, under);
-      if (pattern == BlockPattern::StepUp ? step >= min_step : -step >= min_step) out.blocks = inside;
+      if (pattern == BlockPattern::StepUp ? step >= min_step : -step >= min_step)
+        out.blocks = inside;
       break;
     }
     case BlockPattern::Unobserved: {
       const double area = region.area();
-      const double share = area > 0.0 ? std::clamp(1.0 - static_cast<double>(inside.size()) / area, 0.0, 1.0) : 1.0;
+      const double share =
+          area > 0.0 ? std::clamp(1.0 - static_cast<double>(inside.size()) / area, 0.0, 1.0) : 1.0;
       out.present = share >= min_share;
       return out;  // missing blocks have no index to report
     }

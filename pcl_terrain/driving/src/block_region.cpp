@@ -14,21 +14,30 @@ bool BlockRegion::contains(double x, double y, double cell) const {
 }
 
 BlockRegion RobotFootprint::region() const {
-  return {centre_forward_cells - 0.5 * length_cells, centre_forward_cells + 0.5 * length_cells, -0.5 * width_cells,
-          0.5 * width_cells};
+  return {centre_forward_cells - 0.5 * length_cells, centre_forward_cells + 0.5 * length_cells,
+          -0.5 * width_cells, 0.5 * width_cells};
 }
 
 std::string blockPatternName(BlockPattern p) {
   switch (p) {
-    case BlockPattern::TallBlock: return "tall_block";
-    case BlockPattern::Hole: return "hole";
-    case BlockPattern::Gap: return "gap";
-    case BlockPattern::Ridge: return "ridge";
-    case BlockPattern::Rut: return "rut";
-    case BlockPattern::HighBlock: return "high_block";
-    case BlockPattern::StepUp: return "step_up";
-    case BlockPattern::StepDown: return "step_down";
-    case BlockPattern::Unobserved: return "unobserved";
+    case BlockPattern::TallBlock:
+      return "tall_block";
+    case BlockPattern::Hole:
+      return "hole";
+    case BlockPattern::Gap:
+      return "gap";
+    case BlockPattern::Ridge:
+      return "ridge";
+    case BlockPattern::Rut:
+      return "rut";
+    case BlockPattern::HighBlock:
+      return "high_block";
+    case BlockPattern::StepUp:
+      return "step_up";
+    case BlockPattern::StepDown:
+      return "step_down";
+    case BlockPattern::Unobserved:
+      return "unobserved";
   }
   return "unknown";
 }

@@ -15,11 +15,14 @@ RdrCondition parseCondition(const std::string& text) {
     return m[1].matched ? RdrCondition::absent(m[2].str()) : RdrCondition::present(m[2].str());
   if (std::regex_match(text, m, number)) {
     const std::optional<double> v = parseFiniteNumber(m[3].str());
-    if (!v) throw std::invalid_argument("condition '" + text + "': '" + m[3].str() + "' is not a finite number");
+    if (!v)
+      throw std::invalid_argument("condition '" + text + "': '" + m[3].str() +
+                                  "' is not a finite number");
     return RdrCondition::number(m[1].str(), rdrOpFromSymbol(m[2].str()), *v);
   }
-  throw std::invalid_argument("condition '" + text +
-                              "' is not 'feature', 'not feature' or 'number <|<=|>|>= value' (names: a-z, 0-9, _)");
+  throw std::invalid_argument(
+      "condition '" + text +
+      "' is not 'feature', 'not feature' or 'number <|<=|>|>= value' (names: a-z, 0-9, _)");
 }
 
 }  // namespace pcl_terrain

@@ -21,16 +21,19 @@ bool isFeatureName(const std::string& s) {
 
 void DetectorSet::addDetector(const BlockFeatureDetector& detector) {
   if (!isFeatureName(detector.name))
-    throw std::invalid_argument("detector name '" + detector.name + "' must be non-empty and use only a-z, 0-9 and _");
-  const bool taken = std::any_of(detectors_.begin(), detectors_.end(),
-                                 [&](const BlockFeatureDetector& d) { return d.name == detector.name; });
+    throw std::invalid_argument("detector name '" + detector.name +
+                                "' must be non-empty and use only a-z, 0-9 and _");
+  const bool taken =
+      std::any_of(detectors_.begin(), detectors_.end(),
+                  [&](const BlockFeatureDetector& d) { return d.name == detector.name; });
   if (taken) throw std::invalid_argument("detector name '" + detector.name + "' is used twice");
   detectors_.push_back(detector);
 }
 
 void DetectorSet::setFootprint(const RobotFootprint& footprint) {
-  if (!(footprint.length_cells > 0.0) || !(footprint.width_cells > 0.0) || !std::isfinite(footprint.length_cells) ||
-      !std::isfinite(footprint.width_cells) || !std::isfinite(footprint.centre_forward_cells))
+  if (!(footprint.length_cells > 0.0) || !(footprint.width_cells > 0.0) ||
+      !std::isfinite(footprint.length_cells) || !std::isfinite(footprint.width_cells) ||
+      !std::isfinite(footprint.centre_forward_cells))
     throw std::invalid_argument("the robot footprint needs a finite length and width > 0 [cells]");
   footprint_ = footprint;
 }
@@ -42,24 +45,29 @@ void DetectorSet::setMinConfidence(double c) {
 
 std::vector<BlockFeature> DetectorSet::detect(const std::vector<Block>& blocks, double cell,
                                               const std::vector<double>* confidence) const {
-  if (!(cell > 0.0) || !std::isfinite(cell)) throw std::invalid_argument("DetectorSet::detect: cell must be > 0 [m]");
+  if (!(cell > 0.0) || !std::isfinite(cell))
+    throw std::invalid_argument("DetectorSet::detect: cell must be > 0 [m]");
   if (confidence && confidence->size() != blocks.size())
-    throw std::invalid_argument("DetectorSet::detect: " + std::to_string(confidence->size()) + " confidences for " +
-                                std::to_string(blocks.size()) + " blocks");
+    throw std::invalid_argument("DetectorSet::detect: " + std::to_string(confidence->size()) +
+                                " confidences for " + std::to_string(blocks.size()) + " blocks");
   std::vector<bool> use(blocks.size(), true);
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     const Block& b = blocks[i];
-    // NaN confidence fails the comparison and hides the block, as do non-finite positions or heights.
+    // NaN confidence fails the comparison and hides the block, as do non-finite positions or
+    // heights.
     const bool confident = !confidence || (*confidence)[i] >= min_confidence_;
-    use[i] = confident && std::isfinite(b.centre.x()) && std::isfinite(b.centre.y()) && std::isfinite(b.height);
+    use[i] = confident && std::isfinite(b.centre.x()) && std::isfinite(b.centre.y()) &&
+             std::isfinite(b.height);
   }
   std::vector<BlockFeature> out;
   out.reserve(detectors_.size());
-  for (const BlockFeatureDetector& d : detectors_) out.push_back(d.detect(blocks, use, cell, footprint_));
+  for (const BlockFeatureDetector& d : detectors_)
+    out.push_back(d.detect(blocks, use, cell, footprint_));
   return out;
 }
 
-RdrCase DetectorSet::toCase(const std::vector<BlockFeature>& features, const std::map<std::string, double>& numbers) {
+RdrCase DetectorSet::toCase(const std::vector<BlockFeature>& features,
+                            const std::map<std::string, double>& numbers) {
   RdrCase c;
   for (const BlockFeature& f : features) c.features[f.name] = f.present;
   c.numbers = numbers;

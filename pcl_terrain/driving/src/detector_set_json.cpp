@@ -25,13 +25,15 @@ class KeyReader {
     throw DrivingFileError(where_ + ": key '" + key + "' " + reason);
   }
   /// A finite number in [lo, hi] (open at lo if lo_open), or `fallback` if the key is absent.
-  double number(const char* key, double fallback, double lo, double hi, bool lo_open = false) const {
+  double number(const char* key, double fallback, double lo, double hi,
+                bool lo_open = false) const {
     if (!j_.contains(key)) return fallback;
     const json& v = j_[key];
     if (!v.is_number()) fail(key, "must be a number");
     const double x = v.get<double>();
     if (!std::isfinite(x) || x < lo || x > hi || (lo_open && x == lo))
-      fail(key, "is " + v.dump() + ", must be in " + (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + "]");
+      fail(key, "is " + v.dump() + ", must be in " + (lo_open ? "(" : "[") + num(lo) + ", " +
+                    num(hi) + "]");
     return x;
   }
   int integer(const char* key, int fallback, int lo, int hi) const {
@@ -39,7 +41,9 @@ class KeyReader {
     const json& v = j_[key];
     if (!v.is_number_integer()) fail(key, "must be an integer");
     const long long x = v.get<long long>();
-    if (x < lo || x > hi) fail(key, "is " + v.dump() + ", must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (x < lo || x > hi)
+      fail(key, "is " + v.dump() + ", must be in [" + std::to_string(lo) + ", " +
+                    std::to_string(hi) + "]");
     return static_cast<int>(x);
   }
   bool boolean(const char* key, bool fallback) const {
@@ -60,7 +64,8 @@ class KeyReader {
     if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
       fail(k, "must be [min, max] in cells");
     const double a = v[0].get<double>(), b = v[1].get<double>();
-    if (!std::isfinite(a) || !std::isfinite(b) || !(a < b)) fail(k, "is " + v.dump() + ", needs min < max");
+    if (!std::isfinite(a) || !std::isfinite(b) || !(a < b))
+      fail(k, "is " + v.dump() + ", needs min < max");
     return {a, b};
   }
   const std::string& where() const { return where_; }
@@ -77,12 +82,14 @@ class KeyReader {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 BlockPattern patternFromName(const std::string& name, const KeyReader& keys) {
-  for (const BlockPattern p : {BlockPattern::TallBlock, BlockPattern::Hole, BlockPattern::Gap, BlockPattern::Ridge,
-                               BlockPattern::Rut, BlockPattern::HighBlock, BlockPattern::StepUp, BlockPattern::StepDown,
-                               BlockPattern::Unobserved})
+  for (const BlockPattern p :
+       {BlockPattern::TallBlock, BlockPattern::Hole, BlockPattern::Gap, BlockPattern::Ridge,
+        BlockPattern::Rut, BlockPattern::HighBlock, BlockPattern::StepUp, BlockPattern::StepDown,
+        BlockPattern::Unobserved})
     if (blockPatternName(p) == name) return p;
   keys.fail("pattern", "is '" + name +
-                           "', not one of tall_block, hole, gap, ridge, rut, high_block, step_up, step_down, unobserved");
+                           "', not one of tall_block, hole, gap, ridge, rut, high_block, step_up, "
+                           "step_down, unobserved");
 }
 
 /// The thresholds a pattern reads. All are required: a detector file states every number its
@@ -120,7 +127,8 @@ void checkThresholdsPresent(const json& j, BlockPattern p, const KeyReader& keys
   std::string list;
   for (const std::string& k : needed) list += (list.empty() ? "" : ", ") + k;
   for (const std::string& k : needed)
-    if (!j.contains(k)) keys.fail(k, "is missing (pattern " + blockPatternName(p) + " needs " + list + ")");
+    if (!j.contains(k))
+      keys.fail(k, "is missing (pattern " + blockPatternName(p) + " needs " + list + ")");
 }
 
 BlockFeatureDetector detectorFromJson(const json& j, const std::string& where) {
@@ -131,10 +139,12 @@ BlockFeatureDetector detectorFromJson(const json& j, const std::string& where) {
   const std::string at = where + " ('" + d.name + "')";
   const KeyReader named(j, at);
   d.pattern = patternFromName(named.string("pattern"), named);
-  driving_detail::checkKeys(j, patternKeys(d.pattern), at + " (pattern " + blockPatternName(d.pattern) + ")");
+  driving_detail::checkKeys(j, patternKeys(d.pattern),
+                            at + " (pattern " + blockPatternName(d.pattern) + ")");
   checkThresholdsPresent(j, d.pattern, named);
   if (j.contains("comment") && !j["comment"].is_string()) named.fail("comment", "must be a string");
-  if (!j.contains("region") || !j["region"].is_object()) named.fail("region", "must be {\"forward\": [min, max], \"left\": [min, max]}");
+  if (!j.contains("region") || !j["region"].is_object())
+    named.fail("region", "must be {\"forward\": [min, max], \"left\": [min, max]}");
   driving_detail::checkKeys(j["region"], {"forward", "left"}, at + ": region");
   const auto f = named.range(j["region"], "forward");
   const auto l = named.range(j["region"], "left");
@@ -143,7 +153,8 @@ BlockFeatureDetector detectorFromJson(const json& j, const std::string& where) {
   d.min_neighbours = named.integer("min_neighbours", d.min_neighbours, 1, 8);
   if (j.contains("axis")) {
     const std::string axis = named.string("axis");
-    if (axis != "forward" && axis != "left") named.fail("axis", "is '" + axis + "', must be \"forward\" or \"left\"");
+    if (axis != "forward" && axis != "left")
+      named.fail("axis", "is '" + axis + "', must be \"forward\" or \"left\"");
     d.axis = axis == "forward" ? BlockAxis::Forward : BlockAxis::Left;
   }
   d.low_height = named.number("low_height", d.low_height, -kInf, kInf);
@@ -164,19 +175,22 @@ BlockFeatureDetector detectorFromJson(const json& j, const std::string& where) {
 
 DetectorSet DetectorSet::fromJson(const json& j, const std::string& source) {
   driving_detail::checkFormat(j, kFormat, kFormatVersion, source);
-  driving_detail::checkKeys(j, {"format", "version", "comment", "robot", "min_confidence", "numbers", "detectors"},
-                            source);
+  driving_detail::checkKeys(
+      j, {"format", "version", "comment", "robot", "min_confidence", "numbers", "detectors"},
+      source);
   DetectorSet set;
   const KeyReader top(j, source);
   if (j.contains("robot")) {
     const json& r = j["robot"];
     if (!r.is_object()) top.fail("robot", "must be an object");
-    driving_detail::checkKeys(r, {"length_cells", "width_cells", "centre_forward_cells"}, source + ": robot");
+    driving_detail::checkKeys(r, {"length_cells", "width_cells", "centre_forward_cells"},
+                              source + ": robot");
     const KeyReader robot(r, source + ": robot");
     RobotFootprint fp;
     fp.length_cells = robot.number("length_cells", fp.length_cells, 0.0, kInf, true);
     fp.width_cells = robot.number("width_cells", fp.width_cells, 0.0, kInf, true);
-    fp.centre_forward_cells = robot.number("centre_forward_cells", fp.centre_forward_cells, -kInf, kInf);
+    fp.centre_forward_cells =
+        robot.number("centre_forward_cells", fp.centre_forward_cells, -kInf, kInf);
     set.setFootprint(fp);
   }
   set.setMinConfidence(top.number("min_confidence", 0.0, -kInf, kInf));
@@ -184,16 +198,20 @@ DetectorSet DetectorSet::fromJson(const json& j, const std::string& source) {
   if (j.contains("numbers")) {
     if (!j["numbers"].is_array()) top.fail("numbers", "must be an array of names");
     for (const json& n : j["numbers"]) {
-      if (!n.is_string() || n.get<std::string>().empty()) top.fail("numbers", "must hold non-empty strings, has " + n.dump());
-      if (!numbers.insert(n.get<std::string>()).second) top.fail("numbers", "names '" + n.get<std::string>() + "' twice");
+      if (!n.is_string() || n.get<std::string>().empty())
+        top.fail("numbers", "must hold non-empty strings, has " + n.dump());
+      if (!numbers.insert(n.get<std::string>()).second)
+        top.fail("numbers", "names '" + n.get<std::string>() + "' twice");
       set.numbers_.push_back(n.get<std::string>());
     }
   }
-  if (!j.contains("detectors") || !j["detectors"].is_array()) top.fail("detectors", "must be an array");
+  if (!j.contains("detectors") || !j["detectors"].is_array())
+    top.fail("detectors", "must be an array");
   for (std::size_t i = 0; i < j["detectors"].size(); ++i) {
     const std::string where = source + ": detector " + std::to_string(i);
     BlockFeatureDetector d = detectorFromJson(j["detectors"][i], where);
-    if (numbers.count(d.name)) throw DrivingFileError(where + " ('" + d.name + "'): key 'name' is also a number's name");
+    if (numbers.count(d.name))
+      throw DrivingFileError(where + " ('" + d.name + "'): key 'name' is also a number's name");
     try {
       set.addDetector(d);
     } catch (const std::invalid_argument& e) {
@@ -203,6 +221,8 @@ DetectorSet DetectorSet::fromJson(const json& j, const std::string& source) {
   return set;
 }
 
-DetectorSet DetectorSet::load(const std::string& path) { return fromJson(driving_detail::readJsonFile(path), path); }
+DetectorSet DetectorSet::load(const std::string& path) {
+  return fromJson(driving_detail::readJsonFile(path), path);
+}
 
 }  // namespace pcl_terrain

@@ -14,9 +14,11 @@ void DrivingSessionSettings::validate() const {
   extraction.validate();
   map.validate();
   if (min_overlap < 1) throw std::invalid_argument("driving session: min_overlap must be >= 1");
-  for (double c : {motion_cost_per_metre, motion_cost_per_radian, odometry_cost_per_metre, odometry_cost_per_radian})
+  for (double c : {motion_cost_per_metre, motion_cost_per_radian, odometry_cost_per_metre,
+                   odometry_cost_per_radian})
     if (!std::isfinite(c) || c < 0.0)
-      throw std::invalid_argument("driving session: motion and odometry costs must be finite and >= 0 [m/m, m/rad]");
+      throw std::invalid_argument(
+          "driving session: motion and odometry costs must be finite and >= 0 [m/m, m/rad]");
 }
 
 double motionQuality(const MapUpdate& update, const BlockTerrainMapSettings& settings) {
@@ -24,20 +26,27 @@ double motionQuality(const MapUpdate& update, const BlockTerrainMapSettings& set
     case MapUpdateStatus::Initialised:
       return 1.0;
     case MapUpdateStatus::Merged:
-      return settings.max_score > 0 ? std::clamp(1.0 - update.match.score / settings.max_score, 0.0, 1.0) : 1.0;
+      return settings.max_score > 0
+                 ? std::clamp(1.0 - update.match.score / settings.max_score, 0.0, 1.0)
+                 : 1.0;
     default:
       return 0.0;
   }
 }
 
-DrivingSession::DrivingSession(const DrivingSessionSettings& settings, DetectorSet detectors, RippleDownRules rules)
-    : settings_(settings), map_(settings.map), detectors_(std::move(detectors)), rules_(std::move(rules)) {
+DrivingSession::DrivingSession(const DrivingSessionSettings& settings, DetectorSet detectors,
+                               RippleDownRules rules)
+    : settings_(settings),
+      map_(settings.map),
+      detectors_(std::move(detectors)),
+      rules_(std::move(rules)) {
   settings_.validate();
   map_.matcher().setMinOverlap(settings_.min_overlap);
 }
 
 DrivingFrame DrivingSession::process(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud,
-                                     const RobotAttitude& attitude, const std::optional<PlanarPose>& odometry) {
+                                     const RobotAttitude& attitude,
+                                     const std::optional<PlanarPose>& odometry) {
   DrivingFrame r;
   r.attitude = attitude;
   r.odometry = odometry;
@@ -58,12 +67,15 @@ DrivingFrame DrivingSession::process(const pcl::PointCloud<pcl::PointXYZ>::Const
   // The map follows the strongest grid; blocks of other patches are left out of the match.
   std::vector<Block> blocks;
   if (ex.found())
-    std::copy_if(ex.blocks.begin(), ex.blocks.end(), std::back_inserter(blocks), [](const Block& b) { return b.grid == 0; });
+    std::copy_if(ex.blocks.begin(), ex.blocks.end(), std::back_inserter(blocks),
+                 [](const Block& b) { return b.grid == 0; });
   r.frame_blocks = blocks.size();
   // A motion model's estimate, where there is one, decides between equally good placements.
-  map_.matcher().setPrior(odometry ? predictedMotionPrior(*odometry, settings_.odometry_cost_per_metre,
-                                                          settings_.odometry_cost_per_radian)
-                                   : amountOfMotionPrior(settings_.motion_cost_per_metre, settings_.motion_cost_per_radian));
+  map_.matcher().setPrior(
+      odometry
+          ? predictedMotionPrior(*odometry, settings_.odometry_cost_per_metre,
+                                 settings_.odometry_cost_per_radian)
+          : amountOfMotionPrior(settings_.motion_cost_per_metre, settings_.motion_cost_per_radian));
   r.update = map_.update(blocks, ex.found() ? ex.grids.front().pose : GridPose{}, 0);
   r.map_blocks = map_.size();
 
@@ -80,28 +92,34 @@ DrivingFrame DrivingSession::process(const pcl::PointCloud<pcl::PointXYZ>::Const
     r.trigger_centres.emplace_back();
     for (std::size_t i : f.blocks) r.trigger_centres.back().push_back(map_blocks[i].centre);
   }
-  r.rule_case = DetectorSet::toCase(r.features, {{"roll_deg", rad2deg(attitude.roll)}, {"pitch_deg", rad2deg(attitude.pitch)}});
+  r.rule_case = DetectorSet::toCase(
+      r.features, {{"roll_deg", rad2deg(attitude.roll)}, {"pitch_deg", rad2deg(attitude.pitch)}});
   r.inference = rules_.infer(r.rule_case);
-  r.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  r.time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 
 RuleCorrection DrivingSession::train(const DrivingFrame& frame, const std::string& action,
-                                     const std::vector<RdrCondition>& given, const std::string& frame_name) {
+                                     const std::vector<RdrCondition>& given,
+                                     const std::string& frame_name) {
   RuleCorrection t;
   t.expected = action;
   if (frame.status != Status::Ok || frame.inference.conclusion == action) return t;
   t.corrected = true;
   t.checked_against = frame.inference.concluding_rule;
-  if (auto it = cornerstone_frames_.find(t.checked_against); it != cornerstone_frames_.end()) t.cornerstone_from = it->second;
+  if (auto it = cornerstone_frames_.find(t.checked_against); it != cornerstone_frames_.end())
+    t.cornerstone_from = it->second;
   try {
     std::vector<RdrCondition> conditions = given;
     if (conditions.empty()) {
-      // No conditions given: the scripted operator takes the first candidate of the difference list.
+      // No conditions given: the scripted operator takes the first candidate of the difference
+      // list.
       const std::vector<RdrCondition> candidates = rules_.candidateConditions(frame.rule_case);
       if (candidates.empty())
         throw RuleRejectedError("no condition tells this frame from the cornerstone of rule " +
-                                std::to_string(t.checked_against) + "; give \"conditions\" or a new detector");
+                                std::to_string(t.checked_against) +
+                                "; give \"conditions\" or a new detector");
       conditions.push_back(candidates.front());
     }
     const int id = rules_.addRule(frame.rule_case, action, conditions);
@@ -111,7 +129,8 @@ RuleCorrection DrivingSession::train(const DrivingFrame& frame, const std::strin
     t.attached_to = rule.parent;
     t.branch = rules_.rule(rule.parent).except_child == id ? "except" : "if_not";
     cornerstone_frames_[id] = frame_name;
-  } catch (const std::invalid_argument& e) {  // RuleRejectedError, UnknownFeatureError, a bad condition
+  } catch (
+      const std::invalid_argument& e) {  // RuleRejectedError, UnknownFeatureError, a bad condition
     t.error = e.what();
   }
   return t;

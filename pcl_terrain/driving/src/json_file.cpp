@@ -24,7 +24,8 @@ nlohmann::json readJsonFile(const std::string& path) {
   // Regular files only (a FIFO would block), bounded in size, nesting and repeated keys.
   std::string text, error;
   if (!io::readTextFile(path, text, error))
-    throw DrivingFileError(path + (error == "is a directory" ? ": is a directory, not a file" : ": cannot open (" + error + ")"));
+    throw DrivingFileError(path + (error == "is a directory" ? ": is a directory, not a file"
+                                                             : ": cannot open (" + error + ")"));
   try {
     return io::parseJson(text);
   } catch (const io::JsonInputError& e) {
@@ -40,19 +41,25 @@ void writeJsonFile(const std::string& path, const nlohmann::json& j) {
       [&text](const std::string& tmp) {
         std::ofstream out(tmp, std::ios::binary);
         // Thrown messages reach the caller's error (writeFileAtomically catches and removes tmp).
-        if (!out) throw std::runtime_error("cannot create the temporary file '" + tmp + "' (" + std::strerror(errno) + ")");
+        if (!out)
+          throw std::runtime_error("cannot create the temporary file '" + tmp + "' (" +
+                                   std::strerror(errno) + ")");
         out << text;
         out.close();
-        if (!out) throw std::runtime_error("cannot write the temporary file '" + tmp + "' (" + std::strerror(errno) + ")");
+        if (!out)
+          throw std::runtime_error("cannot write the temporary file '" + tmp + "' (" +
+                                   std::strerror(errno) + ")");
         return true;
       },
       error);
   if (!ok) throw DrivingFileError(path + ": " + error);
 }
 
-void checkKeys(const nlohmann::json& j, const std::vector<std::string>& allowed, const std::string& where) {
+void checkKeys(const nlohmann::json& j, const std::vector<std::string>& allowed,
+               const std::string& where) {
   for (auto it = j.begin(); it != j.end(); ++it) {
-    const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const std::string& k) { return it.key() == k; });
+    const bool known = std::any_of(allowed.begin(), allowed.end(),
+                                   [&](const std::string& k) { return it.key() == k; });
     if (known) continue;
     std::string list;
     for (const std::string& k : allowed) list += (list.empty() ? "" : ", ") + k;
@@ -60,7 +67,8 @@ void checkKeys(const nlohmann::json& j, const std::vector<std::string>& allowed,
   }
 }
 
-void checkFormat(const nlohmann::json& j, const std::string& format, int version, const std::string& source) {
+void checkFormat(const nlohmann::json& j, const std::string& format, int version,
+                 const std::string& source) {
   if (!j.is_object()) throw DrivingFileError(source + ": the top level must be a JSON object");
   if (!j.contains("format") || !j["format"].is_string() || j["format"].get<std::string>() != format)
     throw DrivingFileError(source + ": key 'format' must be \"" + format + "\"");
@@ -68,8 +76,8 @@ void checkFormat(const nlohmann::json& j, const std::string& format, int version
     throw DrivingFileError(source + ": key 'version' must be an integer");
   const auto v = j["version"].get<long long>();
   if (v != version)
-    throw DrivingFileError(source + ": unsupported version " + std::to_string(v) + " (this build reads version " +
-                           std::to_string(version) + ")");
+    throw DrivingFileError(source + ": unsupported version " + std::to_string(v) +
+                           " (this build reads version " + std::to_string(version) + ")");
 }
 
 }  // namespace driving_detail

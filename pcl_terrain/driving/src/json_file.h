@@ -1,6 +1,7 @@
 #pragma once
 /// \file json_file.h
-/// \brief Reading and atomically writing the driving module's JSON files, with errors naming the file.
+/// \brief Reading and atomically writing the driving module's JSON files, with errors naming the
+/// file.
 
 #include <nlohmann/json.hpp>
 
@@ -16,10 +17,13 @@ nlohmann::json readJsonFile(const std::string& path);
 /// \brief Writes j.dump(2) plus a newline through a temporary file and rename; throws
 /// DrivingFileError "<path>: <reason>" on failure, leaving an existing file as it was.
 void writeJsonFile(const std::string& path, const nlohmann::json& j);
-/// \brief Throws DrivingFileError "<where>: key '<k>' <reason>" unless j has no key outside `allowed`.
-void checkKeys(const nlohmann::json& j, const std::vector<std::string>& allowed, const std::string& where);
+/// \brief Throws DrivingFileError "<where>: key '<k>' <reason>" unless j has no key outside
+/// `allowed`.
+void checkKeys(const nlohmann::json& j, const std::vector<std::string>& allowed,
+               const std::string& where);
 /// \brief Checks the "format" and "version" fields; throws DrivingFileError naming `source`.
-void checkFormat(const nlohmann::json& j, const std::string& format, int version, const std::string& source);
+void checkFormat(const nlohmann::json& j, const std::string& format, int version,
+                 const std::string& source);
 
 }  // namespace driving_detail
 }  // namespace pcl_terrain

@@ -17,30 +17,43 @@ bool RdrCase::has(const std::string& feature) const {
 
 bool RdrCondition::holds(const RdrCase& c) const {
   switch (op) {
-    case RdrOp::Present: return c.has(name);
-    case RdrOp::Absent: return !c.has(name);
-    default: break;
+    case RdrOp::Present:
+      return c.has(name);
+    case RdrOp::Absent:
+      return !c.has(name);
+    default:
+      break;
   }
   const auto it = c.numbers.find(name);
   // A number the case lacks is unknown: no test on it may hold (NaN compares false as well).
   if (it == c.numbers.end()) return false;
   const double v = it->second;
   switch (op) {
-    case RdrOp::Less: return v < threshold;
-    case RdrOp::LessEqual: return v <= threshold;
-    case RdrOp::Greater: return v > threshold;
-    case RdrOp::GreaterEqual: return v >= threshold;
-    default: return false;
+    case RdrOp::Less:
+      return v < threshold;
+    case RdrOp::LessEqual:
+      return v <= threshold;
+    case RdrOp::Greater:
+      return v > threshold;
+    case RdrOp::GreaterEqual:
+      return v >= threshold;
+    default:
+      return false;
   }
 }
 
 std::string rdrOpSymbol(RdrOp op) {
   switch (op) {
-    case RdrOp::Less: return "<";
-    case RdrOp::LessEqual: return "<=";
-    case RdrOp::Greater: return ">";
-    case RdrOp::GreaterEqual: return ">=";
-    default: throw std::invalid_argument("feature tests have no operator symbol");
+    case RdrOp::Less:
+      return "<";
+    case RdrOp::LessEqual:
+      return "<=";
+    case RdrOp::Greater:
+      return ">";
+    case RdrOp::GreaterEqual:
+      return ">=";
+    default:
+      throw std::invalid_argument("feature tests have no operator symbol");
   }
 }
 
@@ -82,9 +95,11 @@ void RdrVocabulary::check(const RdrCondition& condition, const std::string& wher
   if (empty()) return;
   if (condition.isFeatureTest()) {
     if (!features.count(condition.name))
-      throw UnknownFeatureError(where + "unknown feature '" + condition.name + "' (known: " + joinNames(features) + ")");
+      throw UnknownFeatureError(where + "unknown feature '" + condition.name +
+                                "' (known: " + joinNames(features) + ")");
   } else if (!numbers.count(condition.name)) {
-    throw UnknownFeatureError(where + "unknown number '" + condition.name + "' (known: " + joinNames(numbers) + ")");
+    throw UnknownFeatureError(where + "unknown number '" + condition.name +
+                              "' (known: " + joinNames(numbers) + ")");
   }
 }
 

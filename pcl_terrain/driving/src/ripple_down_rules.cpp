@@ -17,12 +17,16 @@ bool allHold(const std::vector<RdrCondition>& conditions, const RdrCase& c) {
   return true;
 }
 
-std::string ruleLabel(const RdrRule& r) { return "rule " + std::to_string(r.id) + " ('" + r.conclusion + "')"; }
+std::string ruleLabel(const RdrRule& r) {
+  return "rule " + std::to_string(r.id) + " ('" + r.conclusion + "')";
+}
 
 }  // namespace
 
-RippleDownRules::RippleDownRules(const std::string& default_conclusion, std::optional<RdrCase> default_cornerstone) {
-  if (default_conclusion.empty()) throw std::invalid_argument("RippleDownRules: the default conclusion is empty");
+RippleDownRules::RippleDownRules(const std::string& default_conclusion,
+                                 std::optional<RdrCase> default_cornerstone) {
+  if (default_conclusion.empty())
+    throw std::invalid_argument("RippleDownRules: the default conclusion is empty");
   RdrRule root;
   root.conclusion = default_conclusion;
   root.cornerstone = std::move(default_cornerstone);
@@ -71,12 +75,15 @@ int RippleDownRules::addRule(const RdrCase& c, const std::string& conclusion,
   const RdrInference inference = infer(c);
   const RdrRule& last = rules_[inference.concluding_rule];
   if (inference.conclusion == conclusion)
-    throw RuleRejectedError("the tree already concludes '" + conclusion + "' for this case (" + ruleLabel(last) + ")");
+    throw RuleRejectedError("the tree already concludes '" + conclusion + "' for this case (" +
+                            ruleLabel(last) + ")");
   for (const RdrCondition& k : conditions)
-    if (!k.holds(c)) throw RuleRejectedError("condition '" + k.toString() + "' does not hold for the new case");
+    if (!k.holds(c))
+      throw RuleRejectedError("condition '" + k.toString() + "' does not hold for the new case");
   if (last.cornerstone && allHold(conditions, *last.cornerstone))
-    throw RuleRejectedError("conditions '" + conditionsToString(conditions) + "' all hold for the cornerstone case of " +
-                            ruleLabel(last) + ": add one that fails for it (see the difference list)");
+    throw RuleRejectedError("conditions '" + conditionsToString(conditions) +
+                            "' all hold for the cornerstone case of " + ruleLabel(last) +
+                            ": add one that fails for it (see the difference list)");
   RdrRule r;
   r.id = static_cast<int>(rules_.size());
   r.conditions = conditions;
@@ -94,7 +101,8 @@ int RippleDownRules::addRule(const RdrCase& c, const std::string& conclusion,
   return rules_.back().id;
 }
 
-std::vector<RdrCondition> RippleDownRules::differenceList(const RdrCase& c, const RdrCase& cornerstone) {
+std::vector<RdrCondition> RippleDownRules::differenceList(const RdrCase& c,
+                                                          const RdrCase& cornerstone) {
   std::vector<RdrCondition> present, absent, numbers;
   for (const auto& [name, on] : c.features)
     if (on && !cornerstone.has(name)) present.push_back(RdrCondition::present(name));
@@ -102,7 +110,9 @@ std::vector<RdrCondition> RippleDownRules::differenceList(const RdrCase& c, cons
     if (on && !c.has(name)) absent.push_back(RdrCondition::absent(name));
   for (const auto& [name, v] : c.numbers) {
     const auto it = cornerstone.numbers.find(name);
-    if (it == cornerstone.numbers.end() || !std::isfinite(v) || !std::isfinite(it->second) || v == it->second) continue;
+    if (it == cornerstone.numbers.end() || !std::isfinite(v) || !std::isfinite(it->second) ||
+        v == it->second)
+      continue;
     const double w = it->second;
     // The midpoint generalises best; for neighbouring doubles it may equal one of them, then
     // the cornerstone's own value still separates the two.
@@ -124,7 +134,9 @@ std::vector<RdrCondition> RippleDownRules::candidateConditions(const RdrCase& c)
   for (const auto& [name, on] : c.features)
     if (!on) out.push_back(RdrCondition::absent(name));
   for (const auto& [name, v] : c.numbers)
-    if (std::isfinite(v)) out.push_back(RdrCondition::number(name, v >= 0.0 ? RdrOp::GreaterEqual : RdrOp::LessEqual, v));
+    if (std::isfinite(v))
+      out.push_back(
+          RdrCondition::number(name, v >= 0.0 ? RdrOp::GreaterEqual : RdrOp::LessEqual, v));
   return out;
 }
 

@@ -10,7 +10,9 @@ namespace pcl_terrain {
 
 namespace {
 // Six decimals: results read the same on every run and machine, and files stay short.
-double round6(double v) { return std::round(v * 1e6) / 1e6; }
+double round6(double v) {
+  return std::round(v * 1e6) / 1e6;
+}
 }  // namespace
 
 pcl::ModelCoefficients robotFrameCoefficients(const HoughPlane& plane, const SensorMount& mount) {
@@ -23,8 +25,8 @@ pcl::ModelCoefficients robotFrameCoefficients(const HoughPlane& plane, const Sen
   return c;
 }
 
-nlohmann::json toClassifyRecord(const std::string& file, const TerrainClassification& r, const SensorMount& mount,
-                                long drivable_points) {
+nlohmann::json toClassifyRecord(const std::string& file, const TerrainClassification& r,
+                                const SensorMount& mount, long drivable_points) {
   nlohmann::json j = io::newRecord(kClassifySchema);
   j["file"] = file;
   j["status"] = toString(r.status);
@@ -43,10 +45,12 @@ nlohmann::json toClassifyRecord(const std::string& file, const TerrainClassifica
   j["class"] = toString(r.terrain_class);
   j["passable"] = r.passable;
   const pcl::ModelCoefficients c = robotFrameCoefficients(r.plane, mount);
-  j["plane"] = {{"rho_x_deg", round6(rad2deg(r.plane.rho_x))},
-                {"rho_y_deg", round6(rad2deg(r.plane.rho_y))},
-                {"d_m", round6(r.plane.d)},
-                {"coefficients", {round6(c.values[0]), round6(c.values[1]), round6(c.values[2]), round6(c.values[3])}}};
+  j["plane"] = {
+      {"rho_x_deg", round6(rad2deg(r.plane.rho_x))},
+      {"rho_y_deg", round6(rad2deg(r.plane.rho_y))},
+      {"d_m", round6(r.plane.d)},
+      {"coefficients",
+       {round6(c.values[0]), round6(c.values[1]), round6(c.values[2]), round6(c.values[3])}}};
   j["bin"] = {{"rho_x_deg", round6(rad2deg(r.bin_plane.rho_x))},
               {"rho_y_deg", round6(rad2deg(r.bin_plane.rho_y))},
               {"d_m", round6(r.bin_plane.d)}};
@@ -64,7 +68,8 @@ nlohmann::json toClassifyRecord(const std::string& file, const TerrainClassifica
 
 ClassificationRecord fromClassifyRecord(const nlohmann::json& j) {
   auto need = [&](const char* key) -> const nlohmann::json& {
-    if (!j.is_object() || !j.contains(key)) throw std::invalid_argument(std::string("missing key '") + key + "'");
+    if (!j.is_object() || !j.contains(key))
+      throw std::invalid_argument(std::string("missing key '") + key + "'");
     return j.at(key);
   };
   auto text = [&](const char* key) {
@@ -72,7 +77,8 @@ ClassificationRecord fromClassifyRecord(const nlohmann::json& j) {
     if (!v.is_string()) throw std::invalid_argument(std::string("'") + key + "' must be a string");
     return v.get<std::string>();
   };
-  if (j.is_object() && j.contains("schema") && !(j["schema"].is_string() && j["schema"] == kClassifySchema))
+  if (j.is_object() && j.contains("schema") &&
+      !(j["schema"].is_string() && j["schema"] == kClassifySchema))
     throw std::invalid_argument("schema " + j["schema"].dump() + " is not " + kClassifySchema);
   ClassificationRecord r;
   r.file = text("file");
@@ -81,13 +87,15 @@ ClassificationRecord fromClassifyRecord(const nlohmann::json& j) {
   if (!s) throw std::invalid_argument("unknown status '" + status + "'");
   r.status = *s;
   if (j.contains("error") && j["error"].is_string()) r.error = j["error"].get<std::string>();
-  if (j.contains("points") && j["points"].is_number_unsigned()) r.points = j["points"].get<std::size_t>();
+  if (j.contains("points") && j["points"].is_number_unsigned())
+    r.points = j["points"].get<std::size_t>();
   if (j.contains("time_ms") && j["time_ms"].is_number()) r.time_ms = j["time_ms"].get<double>();
   if (r.status == Status::Ok) {
     const std::string cls = text("class");
     r.terrain_class = terrainClassFromString(cls);
     if (!r.terrain_class) throw std::invalid_argument("unknown class '" + cls + "'");
-    if (!need("passable").is_boolean()) throw std::invalid_argument("'passable' must be true or false");
+    if (!need("passable").is_boolean())
+      throw std::invalid_argument("'passable' must be true or false");
     r.passable = j["passable"].get<bool>();
   }
   return r;

@@ -9,7 +9,9 @@ namespace {
 void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument(what);
 }
-bool isFraction(double v) { return std::isfinite(v) && v >= 0.0 && v <= 1.0; }
+bool isFraction(double v) {
+  return std::isfinite(v) && v >= 0.0 && v <= 1.0;
+}
 }  // namespace
 
 void DecisionThresholds::validate() const {
@@ -26,11 +28,15 @@ void PassabilityLimits::validate() const {
 }
 
 void ObstacleCheck::validate() const {
-  require(std::isfinite(look_ahead) && look_ahead > 0.0, "obstacle check look-ahead must be a finite value > 0 m");
-  require(std::isfinite(min_height) && min_height >= 0.0, "obstacle check height must be a finite value >= 0 m");
+  require(std::isfinite(look_ahead) && look_ahead > 0.0,
+          "obstacle check look-ahead must be a finite value > 0 m");
+  require(std::isfinite(min_height) && min_height >= 0.0,
+          "obstacle check height must be a finite value >= 0 m");
   require(isFraction(max_share), "obstacle check share must be in [0, 1]");
-  require(std::isfinite(max_terrain_rms) && max_terrain_rms >= 0.0, "obstacle check terrain rms must be a finite value >= 0 m");
-  require(std::isfinite(max_support_incline) && max_support_incline >= 0.0 && max_support_incline <= deg2rad(90.0),
+  require(std::isfinite(max_terrain_rms) && max_terrain_rms >= 0.0,
+          "obstacle check terrain rms must be a finite value >= 0 m");
+  require(std::isfinite(max_support_incline) && max_support_incline >= 0.0 &&
+              max_support_incline <= deg2rad(90.0),
           "obstacle check support incline must be in [0, 90] deg");
 }
 
@@ -46,13 +52,15 @@ HoughClassifierParameters HoughClassifierParameters::preset(const std::string& n
   if (name == "extended") {
     p.obstacle_check.enabled = true;
     p.ramp_from_refined_plane = true;
-    // The robot's look-ahead, as the obstacle check's: the ground ahead decides, not a far backdrop.
+    // The robot's look-ahead, as the obstacle check's: the ground ahead decides, not a far
+    // backdrop.
     p.max_range = p.obstacle_check.look_ahead;
     p.floor_must_lead = true;
     p.dominant_share = 0.4;
     p.obstacle_check.max_terrain_rms = 0.03;  // ToF noise at 2-3 m is 2-3 cm: a ramp fits within it
     // Chosen on the train half of the simulated seven datasets (docs/SIMULATION_EVAL.md): rubble
-    // pieces stand 0.06-0.25 m high and a railing's lower bar 0.08-0.13 m, under the 0.2 m step limit.
+    // pieces stand 0.06-0.25 m high and a railing's lower bar 0.08-0.13 m, under the 0.2 m step
+    // limit.
     p.obstacle_check.min_height = 0.1;
     p.obstacle_check.max_share = 0.2;
     return p;
@@ -79,12 +87,15 @@ void HoughClassifierParameters::validate() const {
   limits.validate();
   mount.validate();
   obstacle_check.validate();
-  require(isFraction(dominant_share), "dominant share must be in [0, 1] (0: the seed's peak test only)");
-  require(std::isfinite(max_range) && max_range >= 0.0, "maximum range must be a finite value >= 0 m (0: no limit)");
-  require(std::isfinite(ramp_min_incline) && ramp_min_incline >= 0.0 && ramp_min_incline <= deg2rad(90.0),
+  require(isFraction(dominant_share),
+          "dominant share must be in [0, 1] (0: the seed's peak test only)");
+  require(std::isfinite(max_range) && max_range >= 0.0,
+          "maximum range must be a finite value >= 0 m (0: no limit)");
+  require(std::isfinite(ramp_min_incline) && ramp_min_incline >= 0.0 &&
+              ramp_min_incline <= deg2rad(90.0),
           "ramp minimum incline must be in [0, 90] deg");
-  require(std::isfinite(requirements.min_valid_fraction) && requirements.min_valid_fraction >= 0.0 &&
-              requirements.min_valid_fraction <= 1.0,
+  require(std::isfinite(requirements.min_valid_fraction) &&
+              requirements.min_valid_fraction >= 0.0 && requirements.min_valid_fraction <= 1.0,
           "minimum valid fraction must be in [0, 1]");
 }
 

@@ -18,7 +18,8 @@ namespace {
 // A rotation whose third row is up (unit): the local frame of a vote around up.
 Eigen::Matrix3f frameWithUp(const Eigen::Vector3f& up) {
   const Eigen::Vector3f z = up.normalized();
-  const Eigen::Vector3f helper = std::abs(z.x()) < 0.9f ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitY();
+  const Eigen::Vector3f helper =
+      std::abs(z.x()) < 0.9f ? Eigen::Vector3f::UnitX() : Eigen::Vector3f::UnitY();
   const Eigen::Vector3f x = helper.cross(z).normalized().cross(z).normalized() * -1.0f;
   const Eigen::Vector3f y = z.cross(x);
   Eigen::Matrix3f r;
@@ -52,8 +53,8 @@ Fit fitPlane(const std::vector<Eigen::Vector3d>& pts, const std::vector<int>& se
   return f;
 }
 
-std::vector<int> within(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& n, const Eigen::Vector3d& p0,
-                        double band) {
+std::vector<int> within(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& n,
+                        const Eigen::Vector3d& p0, double band) {
   std::vector<int> out;
   for (std::size_t i = 0; i < pts.size(); ++i)
     if (std::abs(n.dot(pts[i] - p0)) <= band) out.push_back(static_cast<int>(i));
@@ -65,14 +66,16 @@ bool inCone(const Eigen::Matrix3f& r, const Eigen::Vector3d& n, const PlaneSearc
   const Eigen::Vector3d l = r.cast<double>() * n;
   if (!(std::abs(l.z()) > 1e-9)) return false;
   const double slack = 0.5 * s.angular_resolution;
-  return std::abs(std::atan(l.x() / l.z())) <= s.max_rho_x + slack && std::abs(std::atan(l.y() / l.z())) <= s.max_rho_y + slack;
+  return std::abs(std::atan(l.x() / l.z())) <= s.max_rho_x + slack &&
+         std::abs(std::atan(l.y() / l.z())) <= s.max_rho_y + slack;
 }
 
 }  // namespace
 
 PlaneSearch PlaneSearch::anyOrientation() {
   PlaneSearch s;
-  s.orientations = {Eigen::Matrix3f::Identity(), frameWithUp(Eigen::Vector3f::UnitX()), frameWithUp(Eigen::Vector3f::UnitY())};
+  s.orientations = {Eigen::Matrix3f::Identity(), frameWithUp(Eigen::Vector3f::UnitX()),
+                    frameWithUp(Eigen::Vector3f::UnitY())};
   return s;
 }
 
@@ -92,7 +95,8 @@ PlaneSearch PlaneSearch::parallelTo(const Eigen::Vector3f& axis, double eps) {
   s.orientations.clear();
   for (int k = 0; k < 3; ++k) {
     const float t = static_cast<float>(deg2rad(60.0 * k));
-    const Eigen::Vector3f up = std::cos(t) * around.row(0).transpose() + std::sin(t) * around.row(1).transpose();
+    const Eigen::Vector3f up =
+        std::cos(t) * around.row(0).transpose() + std::sin(t) * around.row(1).transpose();
     // local z = up (a normal direction), local y = the axis: rho_y tilts the normal towards it.
     Eigen::Matrix3f r;
     r.row(2) = up;
@@ -112,12 +116,16 @@ void PlaneSearch::validate() const {
   };
   require(!orientations.empty(), "needs at least one orientation");
   for (const Eigen::Matrix3f& r : orientations)
-    require(r.allFinite() && (r * r.transpose() - Eigen::Matrix3f::Identity()).cwiseAbs().maxCoeff() < 1e-4,
+    require(r.allFinite() &&
+                (r * r.transpose() - Eigen::Matrix3f::Identity()).cwiseAbs().maxCoeff() < 1e-4,
             "orientations must be rotations");
   const double limit = deg2rad(89.0) + 1e-9;
-  require(std::isfinite(max_rho_x) && max_rho_x > 0 && max_rho_x <= limit, "max_rho_x must be in (0, 89] deg");
-  require(std::isfinite(max_rho_y) && max_rho_y > 0 && max_rho_y <= limit, "max_rho_y must be in (0, 89] deg");
-  require(std::isfinite(angular_resolution) && angular_resolution > 0, "angular resolution must be > 0");
+  require(std::isfinite(max_rho_x) && max_rho_x > 0 && max_rho_x <= limit,
+          "max_rho_x must be in (0, 89] deg");
+  require(std::isfinite(max_rho_y) && max_rho_y > 0 && max_rho_y <= limit,
+          "max_rho_y must be in (0, 89] deg");
+  require(std::isfinite(angular_resolution) && angular_resolution > 0,
+          "angular resolution must be > 0");
   require(max_distance_bins >= 1, "max_distance_bins must be >= 1");
 }
 
@@ -125,7 +133,8 @@ DominantPlane findDominantPlane(const float* x, const float* y, const float* z, 
                                 const PlaneSearch& search, double threshold, VoteKernel kernel) {
   search.validate();
   if (!std::isfinite(threshold) || threshold <= 0.0)
-    throw std::invalid_argument("plane search: the distance threshold must be a finite value > 0 m");
+    throw std::invalid_argument(
+        "plane search: the distance threshold must be a finite value > 0 m");
   DominantPlane out;
   // Finite points, relative to their centroid in double precision.
   std::vector<int> index;
@@ -146,7 +155,8 @@ DominantPlane findDominantPlane(const float* x, const float* y, const float* z, 
   }
 
   // Votes around every up; the fullest bin over all of them wins (ties: the first orientation).
-  const double d_resolution = std::max(2.0 * threshold, 2.0 * (radius + threshold) / search.max_distance_bins);
+  const double d_resolution =
+      std::max(2.0 * threshold, 2.0 * (radius + threshold) / search.max_distance_bins);
   std::vector<float> lx(pts.size()), ly(pts.size()), lz(pts.size());
   std::size_t best_votes = 0;
   int best_orientation = -1;

@@ -10,8 +10,8 @@ namespace {
 constexpr int kShadowRings = 3;  // empty rings a step to the next ground may cross
 
 // Height difference of two cells' planes at the midpoint of their centres (on their boundary) [m].
-double stepBetween(const PolarZoneLayout& layout, const GroundCell& a, std::uint32_t ca, const GroundCell& b,
-                   std::uint32_t cb) {
+double stepBetween(const PolarZoneLayout& layout, const GroundCell& a, std::uint32_t ca,
+                   const GroundCell& b, std::uint32_t cb) {
   const Eigen::Vector2d m = 0.5 * (layout.centre(ca) + layout.centre(cb));
   return a.plane.at(m.x(), m.y()) - b.plane.at(m.x(), m.y());
 }

@@ -43,7 +43,8 @@ void GroundSegmenter::predictCell(std::uint32_t c) {
     s.prediction = seed_plane_;
     s.age = has_seed_plane_ ? 0 : 1;
   } else {
-    // The inner neighbour under the mid azimuth, or the one beside it with the best-supported ground.
+    // The inner neighbour under the mid azimuth, or the one beside it with the best-supported
+    // ground.
     const int ring = layout_.ringOf(inner);
     const int sector = layout_.sectorOf(inner);
     std::uint32_t best = PolarZoneLayout::kNoCell;
@@ -67,7 +68,8 @@ void GroundSegmenter::predictCell(std::uint32_t c) {
       s.age = state_[inner].age + 1;
     }
   }
-  // A sequence: where nothing nearer saw the ground, last scan's plane of this cell is the best guess.
+  // A sequence: where nothing nearer saw the ground, last scan's plane of this cell is the best
+  // guess.
   if (settings_.use_priors && s.age > 0 && prior_valid_[c]) {
     s.prediction = prior_planes_[c];
     s.age = 1;
@@ -82,7 +84,9 @@ float GroundSegmenter::lowerSurface(std::size_t n) {
   for (std::size_t i = 0; i < n; ++i)
     if (uz_[i] < bottom) below_.push_back(uz_[i]);
   const std::size_t m = std::max<std::size_t>(dec.min_support, 1);
-  if (below_.size() < m || static_cast<double>(below_.size()) < dec.reanchor_share * static_cast<double>(n)) return 0.f;
+  if (below_.size() < m ||
+      static_cast<double>(below_.size()) < dec.reanchor_share * static_cast<double>(n))
+    return 0.f;
   // The lowest m points within one slab (two bins) of each other: a surface, not a stray return.
   std::sort(below_.begin(), below_.end());
   const float slab = static_cast<float>(2.0 * settings_.vote.bin_size);
@@ -133,15 +137,20 @@ void GroundSegmenter::fitCell(std::uint32_t c) {
   // cell of a few dozen points does not repay: those vote with the portable kernel.
   VoteKernel kernel = settings_.vote.kernel;
   if (kernel == VoteKernel::Auto && n < detail::kSmallCell) kernel = VoteKernel::Portable;
-  detail::vote(kernel, cell_space_.geometry(), VotePoints{ux_.data(), uy_.data(), uz_.data(), n}, counts_.data());
+  detail::vote(kernel, cell_space_.geometry(), VotePoints{ux_.data(), uy_.data(), uz_.data(), n},
+               counts_.data());
   // Ground may rise above its prediction by `above`, more the longer it has not been seen.
-  const double above = dec.above + s.age * layout_.ringWidth(layout_.ringOf(c)) * std::tan(settings_.vote.angle_step);
-  const int max_bin = static_cast<int>(std::floor((above + settings_.vote.below) / settings_.vote.bin_size)) - 1;
-  const detail::SurfacePick pick = detail::pickLowestSurface(
-      cell_space_, counts_.data(), max_bin, static_cast<std::uint32_t>(dec.min_support), dec.support_share);
+  const double above = dec.above + s.age * layout_.ringWidth(layout_.ringOf(c)) *
+                                       std::tan(settings_.vote.angle_step);
+  const int max_bin =
+      static_cast<int>(std::floor((above + settings_.vote.below) / settings_.vote.bin_size)) - 1;
+  const detail::SurfacePick pick =
+      detail::pickLowestSurface(cell_space_, counts_.data(), max_bin,
+                                static_cast<std::uint32_t>(dec.min_support), dec.support_share);
   detail::SurfaceFit fit;
   const double max_slope = std::tan(settings_.vote.angle_range + settings_.vote.angle_step);
-  if (!detail::refineSurface(cell_space_, pick, ux_.data(), uy_.data(), uz_.data(), n, dec.fit_band, max_slope, fit) ||
+  if (!detail::refineSurface(cell_space_, pick, ux_.data(), uy_.data(), uz_.data(), n, dec.fit_band,
+                             max_slope, fit) ||
       fit.inliers < dec.min_support) {
     return;
   }
@@ -150,7 +159,8 @@ void GroundSegmenter::fitCell(std::uint32_t c) {
   if (fit.rms > dec.max_roughness) return;
   // Back to the levelled frame: z = prediction(x, y) + alpha u + beta v + gamma (the prediction as
   // dropped above, if it was).
-  HeightPlane plane{p.a + fit.alpha, p.b + fit.beta, p.c + fit.gamma - fit.alpha * centre.x() - fit.beta * centre.y()};
+  HeightPlane plane{p.a + fit.alpha, p.b + fit.beta,
+                    p.c + fit.gamma - fit.alpha * centre.x() - fit.beta * centre.y()};
   // Ground continues the ground it was predicted from: at their boundary it may rise by a curb, not
   // by the foot of a car's side or a wall that the slab happened to cut.
   if (s.source != PolarZoneLayout::kNoCell) {
@@ -164,4 +174,3 @@ void GroundSegmenter::fitCell(std::uint32_t c) {
 }
 
 }  // namespace pcl_terrain
-

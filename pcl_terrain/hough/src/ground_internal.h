@@ -9,14 +9,18 @@
 
 namespace pcl_terrain::detail {
 
-constexpr std::uint32_t kInvalidPoint = 0xFFFFFFFFu;  ///< \brief non-finite or a no-return at the origin
-constexpr std::uint32_t kNearPoint = 0xFFFFFFFEu;     ///< \brief nearer than min_range: labelled by the seed plane
-constexpr std::uint32_t kFarPoint = 0xFFFFFFFDu;      ///< \brief beyond max_range: non-ground
+constexpr std::uint32_t kInvalidPoint =
+    0xFFFFFFFFu;  ///< \brief non-finite or a no-return at the origin
+constexpr std::uint32_t kNearPoint =
+    0xFFFFFFFEu;  ///< \brief nearer than min_range: labelled by the seed plane
+constexpr std::uint32_t kFarPoint = 0xFFFFFFFDu;  ///< \brief beyond max_range: non-ground
 
-/// \brief Height bins of the cell space: 2.4 m at 0.1 m, within one pass of the bit-sliced kernels (32);
-/// fewer bins make the kernels' per-call flush cheaper, and higher ones would never be ground.
+/// \brief Height bins of the cell space: 2.4 m at 0.1 m, within one pass of the bit-sliced kernels
+/// (32); fewer bins make the kernels' per-call flush cheaper, and higher ones would never be
+/// ground.
 constexpr int kCellBins = 24;
-/// \brief Cells with fewer points vote with the portable kernel under VoteKernel::Auto (see fitCell).
+/// \brief Cells with fewer points vote with the portable kernel under VoteKernel::Auto (see
+/// fitCell).
 constexpr std::size_t kSmallCell = 48;
 
 /// \brief The cells' space: angles +-angle_range relative to the predicted ground, heights from
@@ -36,12 +40,13 @@ HoughSpaceParameters seedSpaceParameters(const GroundSeedSettings& seed);
 
 namespace pcl_terrain::detail {
 
-/// \brief Moments of the points (minus origin) whose flag(i) is set, accumulated branch-free in float in
-/// four interleaved lanes (the compiler may not reorder a float sum, so the lanes are written out),
-/// then summed in double. Coordinates relative to a cell's centre are metres: float keeps micrometres.
+/// \brief Moments of the points (minus origin) whose flag(i) is set, accumulated branch-free in
+/// float in four interleaved lanes (the compiler may not reorder a float sum, so the lanes are
+/// written out), then summed in double. Coordinates relative to a cell's centre are metres: float
+/// keeps micrometres.
 template <class Flag>
-Moments flaggedMoments(const float* x, const float* y, const float* z, std::size_t n, const Eigen::Vector3f& origin,
-                       const Flag& flag) {
+Moments flaggedMoments(const float* x, const float* y, const float* z, std::size_t n,
+                       const Eigen::Vector3f& origin, const Flag& flag) {
   const float ox = origin.x(), oy = origin.y(), oz = origin.z();
   constexpr int L = 4;
   float s[10][L] = {};
@@ -83,24 +88,26 @@ struct SurfacePick {
 /// \brief The lowest well-supported surface: among the two-bin slabs whose lower bin is at most
 /// max_bin, the lowest one holding at least min_support votes and share of the best such slab's.
 /// A surface is two bins thick so that one lying on a bin edge is not split in halves.
-SurfacePick pickLowestSurface(const PlaneHoughSpace& space, const std::uint32_t* counts, int max_bin,
-                              std::uint32_t min_support, double share);
+SurfacePick pickLowestSurface(const PlaneHoughSpace& space, const std::uint32_t* counts,
+                              int max_bin, std::uint32_t min_support, double share);
 
 /// \brief A surface refined by least squares, as heights in the coordinates it was voted in:
 /// z = alpha x + beta y + gamma.
 struct SurfaceFit {
-  double alpha = 0.0, beta = 0.0, gamma = 0.0;  ///< \brief slopes [m/m] and height at the origin [m]
-  double rms = 0.0;                             ///< \brief rms vertical distance of the inliers from it [m]
-  std::size_t inliers = 0;                      ///< \brief points within the band of the final fit [count]
+  double alpha = 0.0, beta = 0.0,
+         gamma = 0.0;       ///< \brief slopes [m/m] and height at the origin [m]
+  double rms = 0.0;         ///< \brief rms vertical distance of the inliers from it [m]
+  std::size_t inliers = 0;  ///< \brief points within the band of the final fit [count]
 };
 
 /// \brief Fits the points that voted for the slab of pick (with the kernels' float arithmetic) by
 /// least squares in z, then refits to the points within band [m] (vertically) of that first fit.
 /// Slopes are pulled towards 0 (the orientation the space is relative to) with the weight of points
-/// spread 0.25 m in each direction: a cell whose ground points lie on one scan line (one arc) has no
-/// slope across that line, and keeps the predicted one. False if a fit has fewer than 3 points or a
-/// slope above max_slope [m/m].
-bool refineSurface(const PlaneHoughSpace& space, const SurfacePick& pick, const float* x, const float* y,
-                   const float* z, std::size_t n, double band, double max_slope, SurfaceFit& fit);
+/// spread 0.25 m in each direction: a cell whose ground points lie on one scan line (one arc) has
+/// no slope across that line, and keeps the predicted one. False if a fit has fewer than 3 points
+/// or a slope above max_slope [m/m].
+bool refineSurface(const PlaneHoughSpace& space, const SurfacePick& pick, const float* x,
+                   const float* y, const float* z, std::size_t n, double band, double max_slope,
+                   SurfaceFit& fit);
 
 }  // namespace pcl_terrain::detail

@@ -8,7 +8,9 @@
 namespace pcl_terrain {
 
 namespace {
-double round6(double v) { return std::round(v * 1e6) / 1e6; }  // the same figures on every machine
+double round6(double v) {
+  return std::round(v * 1e6) / 1e6;
+}  // the same figures on every machine
 }  // namespace
 
 nlohmann::json toGroundRecord(const std::string& file, const GroundSegmentationResult& r) {
@@ -27,7 +29,8 @@ nlohmann::json toGroundRecord(const std::string& file, const GroundSegmentationR
   j["time_ms"] = round6(r.time_ms);
   j["wall_ms"] = round6(r.wall_ms);
   j["sensor_height_m"] = round6(r.sensor_height);
-  j["attitude"] = {{"pitch_deg", round6(rad2deg(r.attitude_pitch))}, {"roll_deg", round6(rad2deg(r.attitude_roll))}};
+  j["attitude"] = {{"pitch_deg", round6(rad2deg(r.attitude_pitch))},
+                   {"roll_deg", round6(rad2deg(r.attitude_roll))}};
   j["seed_found"] = r.seed_found;
   if (!r.origin_offset.isZero())
     j["origin_offset"] = {r.origin_offset.x(), r.origin_offset.y(), r.origin_offset.z()};

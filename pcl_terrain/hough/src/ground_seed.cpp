@@ -26,12 +26,14 @@ HoughSpaceParameters seedSpaceParameters(const GroundSeedSettings& seed) {
 
 namespace {
 
-constexpr std::size_t kMaxSeedPoints = 16384;  // a plane needs thousands of points, not a whole scan
+constexpr std::size_t kMaxSeedPoints =
+    16384;  // a plane needs thousands of points, not a whole scan
 constexpr std::size_t kMinSeedSupport = 30;
-constexpr double kSeedBand = 0.15;             // [m] refit band: road noise plus a crown
+constexpr double kSeedBand = 0.15;  // [m] refit band: road noise plus a crown
 
 // The lowest height at which the points are dense: the ground under a sensor of unknown height
-// (estimate_height). Histogram of 0.2 m bins, smoothed over 1 m; the lowest bin holding half the peak.
+// (estimate_height). Histogram of 0.2 m bins, smoothed over 1 m; the lowest bin holding half the
+// peak.
 double lowestDenseLevel(const std::vector<float>& z, double max_height) {
   constexpr double kBin = 0.2;
   float lo = z.front(), hi = z.front();
@@ -60,14 +62,14 @@ double lowestDenseLevel(const std::vector<float>& z, double max_height) {
 }  // namespace
 }  // namespace detail
 
-GroundSegmenter::Seed GroundSegmenter::estimateSeed(const float* x, const float* y, const float* z, std::size_t n,
-                                                    const Eigen::Affine3f& T) {
+GroundSegmenter::Seed GroundSegmenter::estimateSeed(const float* x, const float* y, const float* z,
+                                                    std::size_t n, const Eigen::Affine3f& T) {
   const GroundSeedSettings& s = settings_.seed;
   Seed seed;
   const float r_min2 = static_cast<float>(settings_.zones.min_range * settings_.zones.min_range);
-  // An evenly strided sample, deterministic: every point of scans up to 2 x kMaxSeedPoints. Where the
-  // sensor's surroundings hold too few points (a survey cloud whose centre is a gap between strips),
-  // the reach doubles until they do.
+  // An evenly strided sample, deterministic: every point of scans up to 2 x kMaxSeedPoints. Where
+  // the sensor's surroundings hold too few points (a survey cloud whose centre is a gap between
+  // strips), the reach doubles until they do.
   const std::size_t stride = std::max<std::size_t>(1, n / (2 * detail::kMaxSeedPoints));
   for (double reach = std::min(s.range, settings_.zones.max_range);; reach *= 2.0) {
     const float r_max2 = static_cast<float>(reach * reach);
@@ -107,13 +109,15 @@ GroundSegmenter::Seed GroundSegmenter::estimateSeed(const float* x, const float*
   for (float& v : seed_z_) v -= static_cast<float>(z0);
 
   seed_space_.reset();
-  seed_space_.vote(seed_x_.data(), seed_y_.data(), seed_z_.data(), seed_x_.size(), settings_.vote.kernel);
-  const detail::SurfacePick pick =
-      detail::pickLowestSurface(seed_space_, seed_space_.counts().data(), seed_space_.numDistanceBins(),
-                                detail::kMinSeedSupport, settings_.decision.support_share);
+  seed_space_.vote(seed_x_.data(), seed_y_.data(), seed_z_.data(), seed_x_.size(),
+                   settings_.vote.kernel);
+  const detail::SurfacePick pick = detail::pickLowestSurface(
+      seed_space_, seed_space_.counts().data(), seed_space_.numDistanceBins(),
+      detail::kMinSeedSupport, settings_.decision.support_share);
   detail::SurfaceFit fit;
-  if (!detail::refineSurface(seed_space_, pick, seed_x_.data(), seed_y_.data(), seed_z_.data(), seed_x_.size(),
-                             detail::kSeedBand, std::tan(s.angle_range + s.angle_step), fit) ||
+  if (!detail::refineSurface(seed_space_, pick, seed_x_.data(), seed_y_.data(), seed_z_.data(),
+                             seed_x_.size(), detail::kSeedBand,
+                             std::tan(s.angle_range + s.angle_step), fit) ||
       fit.inliers < detail::kMinSeedSupport)
     return use_prior ? prior_seed_ : seed;
   // z = alpha x + beta y + gamma + z0  <=>  n . p = d with n ~ (-alpha, -beta, 1).

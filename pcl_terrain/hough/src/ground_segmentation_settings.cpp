@@ -10,55 +10,83 @@ namespace {
 void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument(message);
 }
-bool finite(double v) { return std::isfinite(v); }
+bool finite(double v) {
+  return std::isfinite(v);
+}
 }  // namespace
 
 void GroundZoneSettings::validate() const {
   require(finite(min_range) && min_range >= 0.0, "zones.min_range must be a finite value >= 0 m");
   require(finite(max_range) && max_range > min_range && max_range <= 1e5,
           "zones.max_range must be finite, above min_range and at most 1e5 m");
-  require(finite(cell_size) && cell_size >= 0.05 && cell_size <= max_range, "zones.cell_size must be in [0.05 m, max_range]");
+  require(finite(cell_size) && cell_size >= 0.05 && cell_size <= max_range,
+          "zones.cell_size must be in [0.05 m, max_range]");
   require(finite(growth) && growth >= 0.0 && growth <= 1.0, "zones.growth must be in [0, 1]");
-  require(finite(points_per_cell) && points_per_cell >= 3.0, "zones.points_per_cell must be at least 3");
+  require(finite(points_per_cell) && points_per_cell >= 3.0,
+          "zones.points_per_cell must be at least 3");
   require(min_sectors >= 1 && max_sectors >= min_sectors && max_sectors <= 4096,
           "zones.min_sectors/max_sectors must satisfy 1 <= min <= max <= 4096");
   // A cell index is 32 bits and the ring table must stay small.
-  require((max_range - min_range) / cell_size <= 100000, "zones.cell_size is too small for max_range (over 1e5 rings)");
+  require((max_range - min_range) / cell_size <= 100000,
+          "zones.cell_size is too small for max_range (over 1e5 rings)");
 }
 
 void GroundCellVoteSettings::validate() const {
-  require(finite(angle_step) && angle_step > 0.0 && angle_step <= deg2rad(45.0), "vote.angle_step must be in (0, 45] deg");
-  require(finite(angle_range) && angle_range >= 0.0 && angle_range <= deg2rad(45.0), "vote.angle_range must be in [0, 45] deg");
-  require(angle_range / angle_step <= 8.0, "vote.angle_range / vote.angle_step must be at most 8 (289 angle pairs)");
-  require(finite(bin_size) && bin_size >= 0.01 && bin_size <= 1.0, "vote.bin_size must be in [0.01, 1] m");
+  require(finite(angle_step) && angle_step > 0.0 && angle_step <= deg2rad(45.0),
+          "vote.angle_step must be in (0, 45] deg");
+  require(finite(angle_range) && angle_range >= 0.0 && angle_range <= deg2rad(45.0),
+          "vote.angle_range must be in [0, 45] deg");
+  require(angle_range / angle_step <= 8.0,
+          "vote.angle_range / vote.angle_step must be at most 8 (289 angle pairs)");
+  require(finite(bin_size) && bin_size >= 0.01 && bin_size <= 1.0,
+          "vote.bin_size must be in [0.01, 1] m");
   require(finite(below) && below >= bin_size && below < 22 * bin_size,
           "vote.below must be in [bin_size, 22 x bin_size) (the window holds 24 bins)");
 }
 
 void GroundSeedSettings::validate() const {
   require(finite(range) && range > 0.0, "seed.range must be a finite value > 0 m");
-  require(finite(angle_step) && angle_step > 0.0 && angle_step <= deg2rad(45.0), "seed.angle_step must be in (0, 45] deg");
-  require(finite(angle_range) && angle_range >= 0.0 && angle_range <= deg2rad(45.0), "seed.angle_range must be in [0, 45] deg");
-  require(angle_range / angle_step <= 12.0, "seed.angle_range / seed.angle_step must be at most 12 (625 angle pairs)");
-  require(finite(min_tilt) && min_tilt >= 0.0 && min_tilt < deg2rad(45.0), "seed.min_tilt must be in [0, 45) deg");
+  require(finite(angle_step) && angle_step > 0.0 && angle_step <= deg2rad(45.0),
+          "seed.angle_step must be in (0, 45] deg");
+  require(finite(angle_range) && angle_range >= 0.0 && angle_range <= deg2rad(45.0),
+          "seed.angle_range must be in [0, 45] deg");
+  require(angle_range / angle_step <= 12.0,
+          "seed.angle_range / seed.angle_step must be at most 12 (625 angle pairs)");
+  require(finite(min_tilt) && min_tilt >= 0.0 && min_tilt < deg2rad(45.0),
+          "seed.min_tilt must be in [0, 45) deg");
   require(finite(height_window) && height_window >= 0.2 && height_window <= 12.8,
           "seed.height_window must be in [0.2, 12.8] m");
-  require(finite(max_height) && max_height > 0.0 && max_height <= 1e4, "seed.max_height must be in (0, 1e4] m");
+  require(finite(max_height) && max_height > 0.0 && max_height <= 1e4,
+          "seed.max_height must be in (0, 1e4] m");
 }
 
 void GroundDecisionSettings::validate() const {
   require(min_points >= 1, "decision.min_points must be at least 1");
   require(min_support >= 3, "decision.min_support must be at least 3 (a plane)");
-  require(finite(support_share) && support_share >= 0.0 && support_share <= 1.0, "decision.support_share must be in [0, 1]");
-  require(finite(reanchor_share) && reanchor_share >= 0.0 && reanchor_share <= 1.0, "decision.reanchor_share must be in [0, 1]");
-  for (const auto& [value, name] : {std::pair{above, "above"}, {max_rise, "max_rise"}, {max_roughness, "max_roughness"}, {band_above, "band_above"},
-                                    {band_below, "band_below"}, {fit_band, "fit_band"}, {step_min, "step_min"},
-                                    {max_jump, "max_jump"}, {obstacle_height, "obstacle_height"}, {clearance, "clearance"},
-                                    {column_height, "column_height"}, {column_extent, "column_extent"},
-                                    {column_layer, "column_layer"}, {wall_rms, "wall_rms"}, {wall_band, "wall_band"}})
-    require(finite(value) && value >= 0.0, std::string("decision.") + name + " must be a finite value >= 0 m");
+  require(finite(support_share) && support_share >= 0.0 && support_share <= 1.0,
+          "decision.support_share must be in [0, 1]");
+  require(finite(reanchor_share) && reanchor_share >= 0.0 && reanchor_share <= 1.0,
+          "decision.reanchor_share must be in [0, 1]");
+  for (const auto& [value, name] : {std::pair{above, "above"},
+                                    {max_rise, "max_rise"},
+                                    {max_roughness, "max_roughness"},
+                                    {band_above, "band_above"},
+                                    {band_below, "band_below"},
+                                    {fit_band, "fit_band"},
+                                    {step_min, "step_min"},
+                                    {max_jump, "max_jump"},
+                                    {obstacle_height, "obstacle_height"},
+                                    {clearance, "clearance"},
+                                    {column_height, "column_height"},
+                                    {column_extent, "column_extent"},
+                                    {column_layer, "column_layer"},
+                                    {wall_rms, "wall_rms"},
+                                    {wall_band, "wall_band"}})
+    require(finite(value) && value >= 0.0,
+            std::string("decision.") + name + " must be a finite value >= 0 m");
   require(fit_band > 0.0, "decision.fit_band must be > 0 m");
-  require(finite(column_size) && column_size >= 0.01, "decision.column_size must be a finite value >= 0.01 m");
+  require(finite(column_size) && column_size >= 0.01,
+          "decision.column_size must be a finite value >= 0.01 m");
   require(clearance > obstacle_height, "decision.clearance must be above decision.obstacle_height");
   require(finite(ramp_min_incline) && ramp_min_incline >= 0.0 && ramp_min_incline < deg2rad(90.0),
           "decision.ramp_min_incline must be in [0, 90) deg");
@@ -80,8 +108,9 @@ GroundSegmentationSettings GroundSegmentationSettings::preset(const std::string&
   if (name == "lidar") return s;
   if (name == "survey") {
     // Airborne and mapping clouds are levelled and have no vehicle; the "sensor" is the re-centred
-    // cloud's centre, so the height is searched for and the rings start at it. About 1 point per m^2:
-    // cells of 5 m hold tens of points at every range, and buildings are larger than the seed's reach.
+    // cloud's centre, so the height is searched for and the rings start at it. About 1 point per
+    // m^2: cells of 5 m hold tens of points at every range, and buildings are larger than the
+    // seed's reach.
     s.seed.estimate_attitude = false;
     s.seed.estimate_height = true;
     s.seed.range = 40.0;
@@ -104,7 +133,8 @@ GroundSegmentationSettings GroundSegmentationSettings::preset(const std::string&
     s.decision.band_above = 1.0;
     s.decision.fit_band = 0.6;
     s.decision.max_roughness = 1.0;
-    // No wall feet or bush columns to cut: from above, walls are not seen and trees stand over ground.
+    // No wall feet or bush columns to cut: from above, walls are not seen and trees stand over
+    // ground.
     s.decision.column_height = 0.0;
     s.decision.wall_rms = 0.0;
     return s;
@@ -119,7 +149,8 @@ GroundSegmentationSettings GroundSegmentationSettings::preset(const std::string&
     s.zones.growth = 0.05;
     return s;
   }
-  throw std::invalid_argument("unknown ground preset '" + name + "' (known: lidar, survey, indoor)");
+  throw std::invalid_argument("unknown ground preset '" + name +
+                              "' (known: lidar, survey, indoor)");
 }
 
 }  // namespace pcl_terrain

@@ -1,5 +1,6 @@
 // GroundSegmenter: the order of the steps, levelling and binning, and the labels. The seed, the
-// cell fits and the neighbour checks live in ground_seed.cpp, ground_cell_fit.cpp, ground_cell_classes.cpp.
+// cell fits and the neighbour checks live in ground_seed.cpp, ground_cell_fit.cpp,
+// ground_cell_classes.cpp.
 #include "pcl_terrain/hough/ground_segmenter.h"
 
 #include "ground_internal.h"
@@ -23,16 +24,18 @@ inline int toCentimetres(float metres) {
   return static_cast<int>(v) - 128;
 }
 
-// Pass 1 of levelAndBin, branch-free and on restrict pointers so that it vectorises: level, horizontal
-// range, azimuth. No-returns (non-finite, or exactly the sensor's origin as Ouster and others write
-// them) get a NaN range.
-void levelPoints(const float* x, const float* y, const float* z, std::size_t n, const Eigen::Affine3f& T,
-                 const ColumnGrid& columns, float* __restrict lx, float* __restrict ly, float* __restrict lz,
-                 float* __restrict range, float* __restrict azimuth, std::uint32_t* __restrict column) {
+// Pass 1 of levelAndBin, branch-free and on restrict pointers so that it vectorises: level,
+// horizontal range, azimuth. No-returns (non-finite, or exactly the sensor's origin as Ouster and
+// others write them) get a NaN range.
+void levelPoints(const float* x, const float* y, const float* z, std::size_t n,
+                 const Eigen::Affine3f& T, const ColumnGrid& columns, float* __restrict lx,
+                 float* __restrict ly, float* __restrict lz, float* __restrict range,
+                 float* __restrict azimuth, std::uint32_t* __restrict column) {
   const Eigen::Matrix3f R = T.linear();
   const Eigen::Vector3f t = T.translation();
-  const float r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2), r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2),
-              r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2), tx = t.x(), ty = t.y(), tz = t.z();
+  const float r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2), r10 = R(1, 0), r11 = R(1, 1),
+              r12 = R(1, 2), r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2), tx = t.x(), ty = t.y(),
+              tz = t.z();
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (std::size_t i = 0; i < n; ++i) {
     const float px = x[i], py = y[i], pz = z[i];
@@ -103,8 +106,10 @@ void GroundSegmenter::fitZonesToCloud(const float* x, const float* y, const floa
   if (finite < 100) return;
   GroundZoneSettings zones = settings_.zones;
   const double area = std::max(1.0, static_cast<double>(x1 - x0) * static_cast<double>(y1 - y0));
-  zones.cell_size = std::clamp(std::sqrt(zones.points_per_cell * area / static_cast<double>(finite)), 0.5, 50.0);
-  zones.max_range = std::max(zones.min_range + zones.cell_size, std::ceil(static_cast<double>(reach)) + 1.0);
+  zones.cell_size =
+      std::clamp(std::sqrt(zones.points_per_cell * area / static_cast<double>(finite)), 0.5, 50.0);
+  zones.max_range =
+      std::max(zones.min_range + zones.cell_size, std::ceil(static_cast<double>(reach)) + 1.0);
   const GroundZoneSettings& now = layout_.settings();
   if (std::abs(zones.cell_size - now.cell_size) > 0.05 * now.cell_size ||
       std::abs(zones.max_range - now.max_range) > now.cell_size)
@@ -135,8 +140,8 @@ void GroundSegmenter::levelAndBin(const float* x, const float* y, const float* z
   azimuth_.resize(n);
   cell_of_.resize(n);
   point_column_.resize(n);
-  levelPoints(x, y, z, n, T, columns_, lx_.data(), ly_.data(), lz_.data(), range_.data(), azimuth_.data(),
-              point_column_.data());
+  levelPoints(x, y, z, n, T, columns_, lx_.data(), ly_.data(), lz_.data(), range_.data(),
+              azimuth_.data(), point_column_.data());
   const float* lx = lx_.data();
   const float* lz = lz_.data();
   const float* ly = ly_.data();
@@ -151,9 +156,12 @@ void GroundSegmenter::levelAndBin(const float* x, const float* y, const float* z
   for (std::size_t i = 0; i < n; ++i) {
     const float r = range[i];
     std::uint32_t c = detail::kInvalidPoint;
-    if (r < r_min) c = detail::kNearPoint;  // NaN fails every comparison: invalid
-    else if (r > r_max) c = detail::kFarPoint;
-    else if (r >= r_min) c = layout_.cellOfPolar(r, azimuth[i]);
+    if (r < r_min)
+      c = detail::kNearPoint;  // NaN fails every comparison: invalid
+    else if (r > r_max)
+      c = detail::kFarPoint;
+    else if (r >= r_min)
+      c = layout_.cellOfPolar(r, azimuth[i]);
     cell_of[i] = c;
     if (c < detail::kFarPoint) ++sizes[c];
   }
@@ -190,7 +198,8 @@ void GroundSegmenter::setupColumns() {
   // A square grid of columns over the rings (coarser for very large ranges, so that it stays below
   // 4 MB); it persists between scans and only the touched columns are reset.
   const double reach = layout_.ringOuter(layout_.numRings() - 1);
-  const float size = static_cast<float>(std::max(settings_.decision.column_size, 2.0 * reach / 2048.0));
+  const float size =
+      static_cast<float>(std::max(settings_.decision.column_size, 2.0 * reach / 2048.0));
   columns_.side = static_cast<int>(std::ceil(2.0 * reach / size)) + 1;
   columns_.inv_size = 1.f / size;
   columns_.half = 0.5f * static_cast<float>(columns_.side - 1) * size;
@@ -199,20 +208,23 @@ void GroundSegmenter::setupColumns() {
 }
 
 void GroundSegmenter::measureCell(std::uint32_t c) {
-  // Residuals above the cell's ground; per column the lowest residual of the band and the highest up
-  // to column_height, in cm as int8: a column whose points span column_extent or more stands up from
-  // the ground (the foot of a wall, a trunk, a bush), ground is a thin layer. Foliage higher than
-  // column_height does not count, so the ground under an overhanging tree stays ground. The points
-  // standing above the ground give the cell's wall, if they form one vertical plane.
+  // Residuals above the cell's ground; per column the lowest residual of the band and the highest
+  // up to column_height, in cm as int8: a column whose points span column_extent or more stands up
+  // from the ground (the foot of a wall, a trunk, a bush), ground is a thin layer. Foliage higher
+  // than column_height does not count, so the ground under an overhanging tree stays ground. The
+  // points standing above the ground give the cell's wall, if they form one vertical plane.
   const GroundDecisionSettings& dec = settings_.decision;
   GroundCell& g = grid_.cells[c];
   WallPlane& wall = walls_[c];
   wall.found = false;
   g.blocking_points = 0;
   if (!g.has_plane) return;
-  const float a = static_cast<float>(g.plane.a), b = static_cast<float>(g.plane.b), c0 = static_cast<float>(g.plane.c);
-  const float below = static_cast<float>(-dec.band_below), above = static_cast<float>(dec.band_above);
-  const float top = static_cast<float>(dec.column_height), block = static_cast<float>(dec.obstacle_height),
+  const float a = static_cast<float>(g.plane.a), b = static_cast<float>(g.plane.b),
+              c0 = static_cast<float>(g.plane.c);
+  const float below = static_cast<float>(-dec.band_below),
+              above = static_cast<float>(dec.band_above);
+  const float top = static_cast<float>(dec.column_height),
+              block = static_cast<float>(dec.obstacle_height),
               clear = static_cast<float>(dec.clearance);
   const bool columns = dec.column_height > 0.0;
   const std::uint32_t begin = cell_begin_[c], end = cell_begin_[c + 1];
@@ -245,7 +257,8 @@ void GroundSegmenter::measureCell(std::uint32_t c) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(standing.covariance());
   const Eigen::Vector3d n0 = solver.eigenvectors().col(0);
   // Vertical (normal within ~11 deg of horizontal), thin, and wider than a post.
-  wall.found = std::abs(n0.z()) < 0.2 && std::sqrt(std::max(0.0, solver.eigenvalues()(0))) < dec.wall_rms &&
+  wall.found = std::abs(n0.z()) < 0.2 &&
+               std::sqrt(std::max(0.0, solver.eigenvalues()(0))) < dec.wall_rms &&
                std::sqrt(std::max(0.0, solver.eigenvalues()(1))) > 0.2;
   wall.normal = n0.cast<float>();
   wall.d = static_cast<float>(n0.dot(standing.mean() + origin.cast<double>()));
@@ -256,7 +269,8 @@ void GroundSegmenter::labelCell(std::uint32_t c) {
   GroundCell& g = grid_.cells[c];
   g.ground_points = 0;
   if (!g.has_plane) return;
-  const float below = static_cast<float>(-dec.band_below), above = static_cast<float>(dec.band_above);
+  const float below = static_cast<float>(-dec.band_below),
+              above = static_cast<float>(dec.band_above);
   const bool columns = dec.column_height > 0.0;
   const int extent = static_cast<int>(std::lround(dec.column_extent * 100.0));
   const int layer = static_cast<int>(std::lround(dec.column_layer * 100.0));
@@ -274,8 +288,8 @@ void GroundSegmenter::labelCell(std::uint32_t c) {
       is_ground = !(column_hi_[col] - lo >= extent && toCentimetres(res) - lo > layer);
     }
     if (is_ground && wall.found)
-      is_ground = !(std::abs(wall.normal.x() * sx_[k] + wall.normal.y() * sy_[k] + wall.normal.z() * sz_[k] - wall.d) <
-                    wall_band);
+      is_ground = !(std::abs(wall.normal.x() * sx_[k] + wall.normal.y() * sy_[k] +
+                             wall.normal.z() * sz_[k] - wall.d) < wall_band);
     labels_[sidx_[k]] = is_ground ? kGroundLabel : 0;
     ground += is_ground;
   }
@@ -291,10 +305,12 @@ void GroundSegmenter::labelPoints() {
     column_lo_[col] = 127;
     column_hi_[col] = -128;
   }
-  // Points nearer than min_range never voted; the seed plane (the ground around the sensor) labels them.
+  // Points nearer than min_range never voted; the seed plane (the ground around the sensor) labels
+  // them.
   if (!has_seed_plane_) return;
   const GroundDecisionSettings& dec = settings_.decision;
-  const float below = static_cast<float>(-dec.band_below), above = static_cast<float>(dec.band_above);
+  const float below = static_cast<float>(-dec.band_below),
+              above = static_cast<float>(dec.band_above);
   const float a = static_cast<float>(seed_plane_.a), b = static_cast<float>(seed_plane_.b),
               c0 = static_cast<float>(seed_plane_.c);
   for (std::size_t i = 0; i < cell_of_.size(); ++i) {
@@ -308,7 +324,8 @@ bool GroundSegmenter::segment(const float* x, const float* y, const float* z, st
                               GroundSegmentationResult& result) {
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = threadCpuMs();
-  const Eigen::Vector3d offset = result.origin_offset;  // set by the caller that re-centred the input
+  const Eigen::Vector3d offset =
+      result.origin_offset;  // set by the caller that re-centred the input
   result = GroundSegmentationResult();
   result.origin_offset = offset;
   result.points = n;
@@ -316,7 +333,8 @@ bool GroundSegmenter::segment(const float* x, const float* y, const float* z, st
   for (GroundCell& g : grid_.cells) g = GroundCell();
   grid_.origin_offset = offset;
   const SensorMount& mount = settings_.mount;
-  // Input frame -> levelled frame with the origin at the sensor (the Hough frame of the classifier).
+  // Input frame -> levelled frame with the origin at the sensor (the Hough frame of the
+  // classifier).
   Eigen::Isometry3d T = mount.robotFromInput(settings_.input_frame);
   T.translation() -= mount.sensorPosition();
   Eigen::Affine3f voting(T.matrix().cast<float>());
@@ -328,7 +346,8 @@ bool GroundSegmenter::segment(const float* x, const float* y, const float* z, st
   const double tilt = std::acos(std::clamp(seed.normal.z(), -1.0, 1.0));
   if (seed.found && settings_.seed.estimate_attitude && tilt > settings_.seed.min_tilt) {
     // Level the scan by the ground around the sensor: the seed's normal becomes the z axis.
-    const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(seed.normal, Eigen::Vector3d::UnitZ());
+    const Eigen::Quaterniond q =
+        Eigen::Quaterniond::FromTwoVectors(seed.normal, Eigen::Vector3d::UnitZ());
     correction = q.toRotationMatrix().cast<float>();
   }
   voting = Eigen::Affine3f(correction) * voting;
@@ -375,7 +394,8 @@ bool GroundSegmenter::segment(const float* x, const float* y, const float* z, st
   grid_.sensor_position = Eigen::Vector3d(mount.forward, 0.0, sensor_height_);
   result.cells = grid_.observedCells();
   result.passable_cells = grid_.passableCells();
-  result.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  result.wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   result.time_ms = threadCpuMs() - cpu_start;
   return result.status == Status::Ok;
 }

@@ -7,8 +7,8 @@
 
 namespace pcl_terrain::detail {
 
-SurfacePick pickLowestSurface(const PlaneHoughSpace& space, const std::uint32_t* counts, int max_bin,
-                              std::uint32_t min_support, double share) {
+SurfacePick pickLowestSurface(const PlaneHoughSpace& space, const std::uint32_t* counts,
+                              int max_bin, std::uint32_t min_support, double share) {
   const int bins = space.numDistanceBins();
   const std::size_t pairs = space.numAnglePairs();
   max_bin = std::min(max_bin, bins - 2);
@@ -59,7 +59,8 @@ bool solveHeights(const Moments& m, double max_slope, SurfaceFit& fit) {
   if (m.n < 3) return false;
   constexpr double kPriorSpread2 = 0.25 * 0.25;  // [m^2]
   const Eigen::Vector3d c = m.mean();
-  const double suu = m.xx / m.n - c.x() * c.x(), suv = m.xy / m.n - c.x() * c.y(), svv = m.yy / m.n - c.y() * c.y();
+  const double suu = m.xx / m.n - c.x() * c.x(), suv = m.xy / m.n - c.x() * c.y(),
+               svv = m.yy / m.n - c.y() * c.y();
   const double suh = m.xz / m.n - c.x() * c.z(), svh = m.yz / m.n - c.y() * c.z();
   Eigen::Matrix2d A;
   A << suu + kPriorSpread2, suv, suv, svv + kPriorSpread2;
@@ -73,13 +74,15 @@ bool solveHeights(const Moments& m, double max_slope, SurfaceFit& fit) {
 
 }  // namespace
 
-bool refineSurface(const PlaneHoughSpace& space, const SurfacePick& pick, const float* x, const float* y,
-                   const float* z, std::size_t n, double band, double max_slope, SurfaceFit& fit) {
+bool refineSurface(const PlaneHoughSpace& space, const SurfacePick& pick, const float* x,
+                   const float* y, const float* z, std::size_t n, double band, double max_slope,
+                   SurfaceFit& fit) {
   fit = SurfaceFit();
   if (pick.pair < 0) return false;
   const VoteGeometry& g = space.geometry();
   const float nx = g.normal_x[pick.pair], ny = g.normal_y[pick.pair], nz = g.normal_z[pick.pair];
-  // The slab's two bins, with the kernels' float arithmetic (no floor call: u in [lo, hi + 1) is it).
+  // The slab's two bins, with the kernels' float arithmetic (no floor call: u in [lo, hi + 1) is
+  // it).
   const float lo = static_cast<float>(pick.bin), hi = static_cast<float>(pick.bin + 2);
   const Moments voters = flaggedMoments(x, y, z, n, Eigen::Vector3f::Zero(), [&](std::size_t i) {
     const float d = (nx * x[i] + ny * y[i]) + nz * z[i];

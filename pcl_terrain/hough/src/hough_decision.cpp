@@ -26,11 +26,12 @@ constexpr std::size_t kFirstFitSamples = 2048;   // points examined for the vote
 constexpr std::size_t kSecondFitSamples = 8192;  // points examined for the band fits
 constexpr std::size_t kCheckSamples = 8192;      // points examined by the obstacle check
 constexpr int kWalkPasses = 8;                   // further passes of the band, at most
-constexpr double kWalkGain = 1.1;                // the walked plane must hold 10 % more points in the band
+constexpr double kWalkGain = 1.1;  // the walked plane must hold 10 % more points in the band
 
 using detail::Moments;
 
-// Least-squares plane of the moments in the seed's parameters: the smallest eigenvector of the covariance.
+// Least-squares plane of the moments in the seed's parameters: the smallest eigenvector of the
+// covariance.
 bool fitPlane(const Moments& m, HoughPlane& plane, double& mean_z) {
   detail::MomentPlane fit;
   if (!detail::fitMomentPlane(m, fit)) return false;  // fewer than 3 points, or vertical
@@ -73,7 +74,8 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
   Moments voters;
   for (std::size_t i = 0; i < pts.size; i += first_stride) {
     const float d = (n.x() * pts.x[i] + n.y() * pts.y[i]) + n.z() * pts.z[i];
-    if (std::floor((d - g.d_min) * g.inv_d_resolution) == target) voters.add(pts.x[i], pts.y[i], pts.z[i]);
+    if (std::floor((d - g.d_min) * g.inv_d_resolution) == target)
+      voters.add(pts.x[i], pts.y[i], pts.z[i]);
   }
   HoughPlane fit;
   double z = 0;
@@ -84,27 +86,29 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
   inliers = static_cast<std::size_t>(voters.n) * first_stride;
   mean_z = z;
   // A bin is a slab of the plane's width: points of the real plane straddling the bin edge voted
-  // elsewhere, and clutter inside the slab voted here. One more fit to the band around the first fit
-  // fixes both (the seed's refinement).
+  // elsewhere, and clutter inside the slab voted here. One more fit to the band around the first
+  // fit fixes both (the seed's refinement).
   HoughPlane narrow;
   double narrow_z = 0;
   const Moments near = band(pts, second_stride, fit, band_width);
   if (!fitPlane(near, narrow, narrow_z)) return fit;
   // Departure: more passes of the same band. A slab that cuts a gently tilted road holds a strip of
-  // it, and one band around the strip's fit reaches only a little beyond the strip: the seed's single
-  // refit left the 1.6-2.6 deg roads of the SemanticKITTI scans at 70-80 % of their tilt. Each further
-  // pass extends the band along the plane, so the fit walks over the surface it started on. Walking
-  // also drifts where two surfaces meet (a floor onto a ramp's foot, a ramp onto a wall), so the
-  // walked plane replaces the seed's only if it holds clearly more points in the same band and is
-  // still the winning bin's plane, within half an angle step of its orientation.
+  // it, and one band around the strip's fit reaches only a little beyond the strip: the seed's
+  // single refit left the 1.6-2.6 deg roads of the SemanticKITTI scans at 70-80 % of their tilt.
+  // Each further pass extends the band along the plane, so the fit walks over the surface it
+  // started on. Walking also drifts where two surfaces meet (a floor onto a ramp's foot, a ramp
+  // onto a wall), so the walked plane replaces the seed's only if it holds clearly more points in
+  // the same band and is still the winning bin's plane, within half an angle step of its
+  // orientation.
   const Moments seed_band = band(pts, second_stride, narrow, band_width);
   HoughPlane walked = narrow;
   for (int pass = 0; pass < kWalkPasses; ++pass) {
     HoughPlane next;
     double unused = 0;
     if (!fitPlane(band(pts, second_stride, walked, band_width), next, unused)) break;
-    const bool settled = std::abs(next.rho_x - walked.rho_x) + std::abs(next.rho_y - walked.rho_y) < 1e-4 &&
-                         std::abs(next.d - walked.d) < 1e-4;
+    const bool settled =
+        std::abs(next.rho_x - walked.rho_x) + std::abs(next.rho_y - walked.rho_y) < 1e-4 &&
+        std::abs(next.d - walked.d) < 1e-4;
     walked = next;
     if (settled) break;
   }
@@ -114,7 +118,8 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
                         std::abs(walked.rho_y - space.rhoY(bin.rho_y_index)) <= half_step;
   HoughPlane final_plane;
   double final_z = 0;
-  if (!same_bin || walked_band.n < kWalkGain * seed_band.n || !fitPlane(walked_band, final_plane, final_z)) {
+  if (!same_bin || walked_band.n < kWalkGain * seed_band.n ||
+      !fitPlane(walked_band, final_plane, final_z)) {
     inliers = static_cast<std::size_t>(near.n) * second_stride;
     mean_z = narrow_z;
     return narrow;
@@ -124,7 +129,8 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
   return final_plane;
 }
 
-double offPlaneShare(const VotePoints& pts, const HoughPlane& plane, double sensor_height, const ObstacleCheck& check) {
+double offPlaneShare(const VotePoints& pts, const HoughPlane& plane, double sensor_height,
+                     const ObstacleCheck& check) {
   return offPlaneStats(pts, plane, sensor_height, check, deg2rad(90.0)).share;
 }
 
@@ -134,7 +140,8 @@ OffPlaneStats offPlaneStats(const VotePoints& pts, const HoughPlane& plane, doub
   // A plane steeper than the check's limit (a wall the refinement locked onto) supports nothing:
   // the floor is then the only support.
   const bool plane_supports = plane.inclination() <= check.max_support_incline;
-  const Eigen::Vector3f n = plane_supports ? Eigen::Vector3f(plane.normal().cast<float>()) : Eigen::Vector3f::UnitZ();
+  const Eigen::Vector3f n =
+      plane_supports ? Eigen::Vector3f(plane.normal().cast<float>()) : Eigen::Vector3f::UnitZ();
   const float d = plane_supports ? static_cast<float>(plane.d) : static_cast<float>(-sensor_height);
   const float floor_z = static_cast<float>(-sensor_height);
   const float reach2 = static_cast<float>(check.look_ahead * check.look_ahead);
@@ -161,13 +168,14 @@ OffPlaneStats offPlaneStats(const VotePoints& pts, const HoughPlane& plane, doub
   OffPlaneStats stats;
   stats.share = in_reach ? static_cast<double>(standing_off) / static_cast<double>(in_reach) : 0.0;
   // One plane through the standing-off points (smallest eigenvalue of their covariance = variance
-  // along its normal): a ramp or a curb top beyond the floor is terrain; a box front, a post, a bush
-  // or scattered rubble is not.
+  // along its normal): a ramp or a curb top beyond the floor is terrain; a box front, a post, a
+  // bush or scattered rubble is not.
   if (check.max_terrain_rms > 0.0 && standing.n >= 30) {
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(standing.covariance());
     stats.rms = std::sqrt(std::max(0.0, solver.eigenvalues()(0)));
     stats.inclination = std::acos(std::min(1.0, std::abs(solver.eigenvectors().col(0).z())));
-    stats.one_terrain_plane = stats.rms <= check.max_terrain_rms && stats.inclination <= max_incline;
+    stats.one_terrain_plane =
+        stats.rms <= check.max_terrain_rms && stats.inclination <= max_incline;
   }
   return stats;
 }
@@ -214,11 +222,13 @@ void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
   // Departures (optional, see HoughClassifierParameters): the floor must also be bin_max; a bin_max
   // holding a dominant share is one plane whatever the number of peaks.
   const bool floor_leads = !parameters.floor_must_lead || result.floor_hits >= result.max_hits;
-  const bool dominant = parameters.dominant_share > 0.0 && result.max_hits > parameters.dominant_share * num_points;
+  const bool dominant =
+      parameters.dominant_share > 0.0 && result.max_hits > parameters.dominant_share * num_points;
   if (floor_leads && result.floor_hits > t.t_h * num_points) {
     result.terrain_class = TerrainClass::Floor;
     refineAt(result.floor_bin);
-  } else if (result.max_bin.valid() && (result.peak_bins < static_cast<std::size_t>(t.t_n) || dominant) &&
+  } else if (result.max_bin.valid() &&
+             (result.peak_bins < static_cast<std::size_t>(t.t_n) || dominant) &&
              result.max_hits > t.t_p * num_points) {
     refineAt(result.max_bin);
     const bool horizontal = result.max_bin.rho_x_index == result.floor_bin.rho_x_index &&
@@ -248,15 +258,24 @@ void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
 
   const PassabilityLimits& lim = parameters.limits;
   switch (result.terrain_class) {
-    case TerrainClass::Floor: result.passable = true; break;
+    case TerrainClass::Floor:
+      result.passable = true;
+      break;
     case TerrainClass::Plateau:
-    case TerrainClass::Canyon: result.passable = std::abs(result.step_height) <= lim.max_step; break;
-    case TerrainClass::Ramp: result.passable = result.inclination <= lim.max_incline; break;
-    case TerrainClass::Obstacle: result.passable = false; break;
+    case TerrainClass::Canyon:
+      result.passable = std::abs(result.step_height) <= lim.max_step;
+      break;
+    case TerrainClass::Ramp:
+      result.passable = result.inclination <= lim.max_incline;
+      break;
+    case TerrainClass::Obstacle:
+      result.passable = false;
+      break;
   }
   // Departure (optional): obstacles standing on the ground the tree called drivable.
   if (parameters.obstacle_check.enabled && result.terrain_class != TerrainClass::Obstacle) {
-    const OffPlaneStats stats = offPlaneStats(pts, result.plane, height, parameters.obstacle_check, lim.max_incline);
+    const OffPlaneStats stats =
+        offPlaneStats(pts, result.plane, height, parameters.obstacle_check, lim.max_incline);
     result.off_plane_share = stats.share;
     result.off_plane_is_terrain = stats.one_terrain_plane;
     applyObstacleCheck(result, parameters.obstacle_check.max_share);

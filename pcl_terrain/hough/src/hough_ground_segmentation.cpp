@@ -5,5 +5,6 @@
 
 #include <pcl/impl/instantiate.hpp>
 
-#define PCL_INSTANTIATE_HoughGroundSegmentation(T) template class pcl_terrain::HoughGroundSegmentation<T>;
+#define PCL_INSTANTIATE_HoughGroundSegmentation(T) \
+  template class pcl_terrain::HoughGroundSegmentation<T>;
 PCL_INSTANTIATE(HoughGroundSegmentation, PCL_TERRAIN_POINT_TYPES)

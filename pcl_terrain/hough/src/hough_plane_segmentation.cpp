@@ -5,5 +5,6 @@
 
 #include <pcl/impl/instantiate.hpp>
 
-#define PCL_INSTANTIATE_HoughPlaneSegmentation(T) template class pcl_terrain::HoughPlaneSegmentation<T>;
+#define PCL_INSTANTIATE_HoughPlaneSegmentation(T) \
+  template class pcl_terrain::HoughPlaneSegmentation<T>;
 PCL_INSTANTIATE(HoughPlaneSegmentation, PCL_TERRAIN_POINT_TYPES)

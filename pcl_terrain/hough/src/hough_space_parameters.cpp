@@ -30,11 +30,13 @@ void HoughSpaceParameters::validate() const {
   require(holdsSample(rho_y_min, rho_y_max, angular_resolution),
           "rho_y range holds no multiple of the angular resolution");
   require(std::isfinite(d_resolution) && d_resolution > 0.0, "distance resolution must be > 0");
-  require(std::isfinite(d_min) && std::isfinite(d_max) && d_min < d_max, "distance range must satisfy min < max");
+  require(std::isfinite(d_min) && std::isfinite(d_max) && d_min < d_max,
+          "distance range must satisfy min < max");
   require((d_max - d_min) / d_resolution <= 4096.0 + 1e-6, "more than 4096 distance bins");
   require((std::floor(1.0 / angular_resolution * deg2rad(180.0)) + 1) *
                   (std::floor(1.0 / angular_resolution * deg2rad(180.0)) + 1) *
-                  std::ceil((d_max - d_min) / d_resolution - 1e-9) <= 5e7,
+                  std::ceil((d_max - d_min) / d_resolution - 1e-9) <=
+              5e7,
           "more than 5e7 bins: use a coarser resolution");
 }
 

@@ -1,4 +1,5 @@
-// Explicit instantiation of HoughTerrainPipeline for the toolkit's point types, and its settings check.
+// Explicit instantiation of HoughTerrainPipeline for the toolkit's point types, and its settings
+// check.
 #include <pcl_terrain/common/point_types.h>
 #include <pcl_terrain/hough/hough_terrain_pipeline.h>
 #include <pcl_terrain/hough/impl/hough_terrain_pipeline.hpp>

@@ -135,7 +135,9 @@ Eigen::Vector3f PlaneHoughSpace::normal(int ix, int iy) const {
   return {normal_x_[k], normal_y_[k], normal_z_[k]};
 }
 
-void PlaneHoughSpace::reset() { std::fill(counts_.begin(), counts_.end(), 0u); }
+void PlaneHoughSpace::reset() {
+  std::fill(counts_.begin(), counts_.end(), 0u);
+}
 
 void PlaneHoughSpace::vote(const float* x, const float* y, const float* z, std::size_t n,
                            VoteKernel kernel) {

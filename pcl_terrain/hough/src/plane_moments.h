@@ -18,9 +18,15 @@ struct Moments {
   /// \brief Adds one point [m].
   void add(double px, double py, double pz) {
     n += 1;
-    x += px; y += py; z += pz;
-    xx += px * px; xy += px * py; xz += px * pz;
-    yy += py * py; yz += py * pz; zz += pz * pz;
+    x += px;
+    y += py;
+    z += pz;
+    xx += px * px;
+    xy += px * py;
+    xz += px * pz;
+    yy += py * py;
+    yz += py * pz;
+    zz += pz * pz;
   }
   /// \brief Mean of the points [m].
   Eigen::Vector3d mean() const { return Eigen::Vector3d(x, y, z) / n; }
@@ -43,7 +49,7 @@ struct Moments {
 struct MomentPlane {
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< \brief unit normal, pointing up
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();     ///< \brief a point of the plane [m]
-  double rms = 0.0;                                   ///< \brief rms distance of the points from it [m]
+  double rms = 0.0;  ///< \brief rms distance of the points from it [m]
 };
 
 /// \brief Fits the plane through the moments (smallest eigenvector of the covariance). False for

@@ -28,7 +28,8 @@ Eigen::Vector3d TraversabilityGrid::cellCentre(std::uint32_t cell) const {
 }
 
 std::uint32_t TraversabilityGrid::cellAt(double x, double y) const {
-  return layout.cellOf(static_cast<float>(x - sensor_position.x()), static_cast<float>(y - sensor_position.y()));
+  return layout.cellOf(static_cast<float>(x - sensor_position.x()),
+                       static_cast<float>(y - sensor_position.y()));
 }
 
 namespace {
@@ -96,17 +97,19 @@ pcl::PCLPointCloud2 gridToCloud(const TraversabilityGrid& grid) {
 
 std::string gridToCsv(const TraversabilityGrid& grid) {
   std::string out =
-      "ring,sector,x_m,y_m,z_m,class,passable,step_m,incline_deg,roughness_m,points,ground_points,blocking_points,"
+      "ring,sector,x_m,y_m,z_m,class,passable,step_m,incline_deg,roughness_m,points,ground_points,"
+      "blocking_points,"
       "plane_a,plane_b,plane_c\n";
   char line[512];
   for (std::uint32_t c = 0; c < grid.cells.size(); ++c) {
     const GroundCell& g = grid.cells[c];
     if (g.points == 0) continue;
     const Eigen::Vector3d p = grid.cellCentre(c);
-    std::snprintf(line, sizeof(line), "%d,%d,%.3f,%.3f,%.3f,%s,%d,%.3f,%.2f,%.4f,%u,%u,%u,%.6f,%.6f,%.4f\n",
-                  grid.layout.ringOf(c), grid.layout.sectorOf(c), p.x(), p.y(), p.z(), toString(g.cell_class),
-                  g.passable ? 1 : 0, g.step, rad2deg(g.incline), g.roughness, g.points, g.ground_points,
-                  g.blocking_points, g.plane.a, g.plane.b, g.plane.c);
+    std::snprintf(
+        line, sizeof(line), "%d,%d,%.3f,%.3f,%.3f,%s,%d,%.3f,%.2f,%.4f,%u,%u,%u,%.6f,%.6f,%.4f\n",
+        grid.layout.ringOf(c), grid.layout.sectorOf(c), p.x(), p.y(), p.z(), toString(g.cell_class),
+        g.passable ? 1 : 0, g.step, rad2deg(g.incline), g.roughness, g.points, g.ground_points,
+        g.blocking_points, g.plane.a, g.plane.b, g.plane.c);
     out += line;
   }
   return out;

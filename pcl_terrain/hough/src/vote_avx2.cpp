@@ -13,7 +13,8 @@ struct Avx2Ops {
   using V = __m256i;
   static constexpr int kLanes = 8;
   // 128 points per tree: with 16 ymm registers the upper counter planes live on the stack, so the
-  // ripple into them must be rare (measured: 16 points 4.5, 64 points 5.1, 128 points 5.25 G votes/s).
+  // ripple into them must be rare (measured: 16 points 4.5, 64 points 5.1, 128 points 5.25 G
+  // votes/s).
   static constexpr int kTreeLevels = 7;
 
   /// \brief Per-group constants kept in registers across all points.
@@ -23,19 +24,24 @@ struct Avx2Ops {
   };
 
   static Lanes lanes(const VoteGeometry& g, std::size_t first, int offset) {
-    return {_mm256_loadu_ps(g.normal_x + first), _mm256_loadu_ps(g.normal_y + first),
-            _mm256_loadu_ps(g.normal_z + first), _mm256_set1_ps(g.d_min),
-            _mm256_set1_ps(g.inv_d_resolution), _mm256_set1_epi32(1), _mm256_set1_epi32(offset)};
+    return {_mm256_loadu_ps(g.normal_x + first),
+            _mm256_loadu_ps(g.normal_y + first),
+            _mm256_loadu_ps(g.normal_z + first),
+            _mm256_set1_ps(g.d_min),
+            _mm256_set1_ps(g.inv_d_resolution),
+            _mm256_set1_epi32(1),
+            _mm256_set1_epi32(offset)};
   }
 
   /// \brief One-hot word of the point's bin per lane (bins outside [0, 32) shift out).
   template <bool kShifted>
   static PCL_TERRAIN_VOTE_INLINE V word(const Lanes& l, float x, float y, float z) {
-    const __m256 d = _mm256_add_ps(
-        _mm256_add_ps(_mm256_mul_ps(l.nx, _mm256_set1_ps(x)), _mm256_mul_ps(l.ny, _mm256_set1_ps(y))),
-        _mm256_mul_ps(l.nz, _mm256_set1_ps(z)));
+    const __m256 d = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(l.nx, _mm256_set1_ps(x)),
+                                                 _mm256_mul_ps(l.ny, _mm256_set1_ps(y))),
+                                   _mm256_mul_ps(l.nz, _mm256_set1_ps(z)));
     const __m256 u = _mm256_mul_ps(_mm256_sub_ps(d, l.d_min), l.inv_res);
-    __m256i bin = _mm256_cvttps_epi32(_mm256_round_ps(u, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
+    __m256i bin =
+        _mm256_cvttps_epi32(_mm256_round_ps(u, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC));
     if constexpr (kShifted) bin = _mm256_sub_epi32(bin, l.offset);
     return _mm256_sllv_epi32(l.one, bin);
   }

@@ -24,18 +24,22 @@ struct Avx512Ops {
   };
 
   static Lanes lanes(const VoteGeometry& g, std::size_t first, int offset) {
-    return {_mm512_loadu_ps(g.normal_x + first), _mm512_loadu_ps(g.normal_y + first),
-            _mm512_loadu_ps(g.normal_z + first), _mm512_set1_ps(g.d_min),
-            _mm512_set1_ps(g.inv_d_resolution), _mm512_set1_epi32(1), _mm512_set1_epi32(offset)};
+    return {_mm512_loadu_ps(g.normal_x + first),
+            _mm512_loadu_ps(g.normal_y + first),
+            _mm512_loadu_ps(g.normal_z + first),
+            _mm512_set1_ps(g.d_min),
+            _mm512_set1_ps(g.inv_d_resolution),
+            _mm512_set1_epi32(1),
+            _mm512_set1_epi32(offset)};
   }
 
   /// \brief One-hot word of the point's bin per lane; NaN / out of int range convert to INT_MIN
   /// and, like every bin outside [0, 32), shift the bit out (sllv gives 0 for counts >= 32).
   template <bool kShifted>
   static PCL_TERRAIN_VOTE_INLINE V word(const Lanes& l, float x, float y, float z) {
-    const __m512 d = _mm512_add_ps(
-        _mm512_add_ps(_mm512_mul_ps(l.nx, _mm512_set1_ps(x)), _mm512_mul_ps(l.ny, _mm512_set1_ps(y))),
-        _mm512_mul_ps(l.nz, _mm512_set1_ps(z)));
+    const __m512 d = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(l.nx, _mm512_set1_ps(x)),
+                                                 _mm512_mul_ps(l.ny, _mm512_set1_ps(y))),
+                                   _mm512_mul_ps(l.nz, _mm512_set1_ps(z)));
     const __m512 u = _mm512_mul_ps(_mm512_sub_ps(d, l.d_min), l.inv_res);
     __m512i bin = _mm512_cvt_roundps_epi32(u, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
     if constexpr (kShifted) bin = _mm512_sub_epi32(bin, l.offset);

@@ -7,28 +7,35 @@ namespace pcl_terrain {
 
 const char* toString(VoteKernel k) {
   switch (k) {
-    case VoteKernel::Auto: return "auto";
-    case VoteKernel::Reference: return "reference";
-    case VoteKernel::Portable: return "portable";
-    case VoteKernel::Avx2: return "avx2";
-    case VoteKernel::Avx512: return "avx512";
+    case VoteKernel::Auto:
+      return "auto";
+    case VoteKernel::Reference:
+      return "reference";
+    case VoteKernel::Portable:
+      return "portable";
+    case VoteKernel::Avx2:
+      return "avx2";
+    case VoteKernel::Avx512:
+      return "avx512";
   }
   return "auto";
 }
 
 std::optional<VoteKernel> voteKernelFromString(const std::string& name) {
-  for (const VoteKernel k : {VoteKernel::Auto, VoteKernel::Reference, VoteKernel::Portable, VoteKernel::Avx2,
-                             VoteKernel::Avx512})
+  for (const VoteKernel k : {VoteKernel::Auto, VoteKernel::Reference, VoteKernel::Portable,
+                             VoteKernel::Avx2, VoteKernel::Avx512})
     if (name == toString(k)) return k;
   return std::nullopt;
 }
 
 bool voteKernelSupported(VoteKernel k) {
   switch (k) {
-    case VoteKernel::Avx2: return __builtin_cpu_supports("avx2");
+    case VoteKernel::Avx2:
+      return __builtin_cpu_supports("avx2");
     case VoteKernel::Avx512:
       return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
-    default: return true;
+    default:
+      return true;
   }
 }
 
@@ -43,10 +50,18 @@ void vote(VoteKernel k, const VoteGeometry& g, const VotePoints& pts, std::uint3
   if (k == VoteKernel::Auto) k = bestVoteKernel();
   if (!voteKernelSupported(k)) k = VoteKernel::Portable;
   switch (k) {
-    case VoteKernel::Reference: voteReference(g, pts, counts); return;
-    case VoteKernel::Avx2: voteAvx2(g, pts, counts); return;
-    case VoteKernel::Avx512: voteAvx512(g, pts, counts); return;
-    default: votePortable(g, pts, counts); return;
+    case VoteKernel::Reference:
+      voteReference(g, pts, counts);
+      return;
+    case VoteKernel::Avx2:
+      voteAvx2(g, pts, counts);
+      return;
+    case VoteKernel::Avx512:
+      voteAvx512(g, pts, counts);
+      return;
+    default:
+      votePortable(g, pts, counts);
+      return;
   }
 }
 }  // namespace detail

@@ -26,7 +26,9 @@ std::size_t copyPoints(const py::array& a, pcl::PointCloud<pcl::PointXYZ>& cloud
   const bool contiguous = (a.flags() & py::array::c_style) != 0;
   pcl::PointXYZ* out = cloud.data();
   // x + y + z is finite exactly when all three are (inf - inf and NaN propagate): one test a point.
-  const auto isFinite = [](const pcl::PointXYZ& p) { return std::isfinite(p.x + p.y + p.z) ? 1u : 0u; };
+  const auto isFinite = [](const pcl::PointXYZ& p) {
+    return std::isfinite(p.x + p.y + p.z) ? 1u : 0u;
+  };
   std::size_t finite = 0;
   if (contiguous && std::is_same_v<T, float> && columns == 4) {
     std::memcpy(static_cast<void*>(out), a.data(), n * sizeof(pcl::PointXYZ));
@@ -46,7 +48,8 @@ std::size_t copyPoints(const py::array& a, pcl::PointCloud<pcl::PointXYZ>& cloud
   {
     // Any strides: walk rows (and image rows) by their byte strides.
     const auto* base = static_cast<const char*>(a.data());
-    const py::ssize_t rows = a.ndim() == 3 ? a.shape(0) : 1, width = a.ndim() == 3 ? a.shape(1) : a.shape(0);
+    const py::ssize_t rows = a.ndim() == 3 ? a.shape(0) : 1,
+                      width = a.ndim() == 3 ? a.shape(1) : a.shape(0);
     const py::ssize_t s_row = a.ndim() == 3 ? a.strides(0) : 0, s_point = a.strides(a.ndim() - 2),
                       s_col = a.strides(a.ndim() - 1);
     std::size_t i = 0;
@@ -74,16 +77,24 @@ void fillCloud(const py::array& a, pcl::PointCloud<pcl::PointXYZ>& cloud, const 
   const bool flat = a.ndim() == 2 && (a.shape(1) == 3 || a.shape(1) == 4);
   const bool organised = a.ndim() == 3 && (a.shape(2) == 3 || a.shape(2) == 4);
   if (!flat && !organised)
-    throw py::value_error(what + ": expected an (N, 3) or (N, 4) array or an organised (H, W, 3) one, got shape " +
-                          shapeText(a));
-  const bool f32 = py::isinstance<py::array_t<float>>(a), f64 = py::isinstance<py::array_t<double>>(a);
-  if (!f32 && !f64) throw py::value_error(what + ": expected float32 or float64 values, got dtype " + std::string(py::str(a.dtype())));
-  const std::size_t n = flat ? static_cast<std::size_t>(a.shape(0)) : static_cast<std::size_t>(a.shape(0) * a.shape(1));
+    throw py::value_error(
+        what + ": expected an (N, 3) or (N, 4) array or an organised (H, W, 3) one, got shape " +
+        shapeText(a));
+  const bool f32 = py::isinstance<py::array_t<float>>(a),
+             f64 = py::isinstance<py::array_t<double>>(a);
+  if (!f32 && !f64)
+    throw py::value_error(what + ": expected float32 or float64 values, got dtype " +
+                          std::string(py::str(a.dtype())));
+  const std::size_t n = flat ? static_cast<std::size_t>(a.shape(0))
+                             : static_cast<std::size_t>(a.shape(0) * a.shape(1));
   if (n == 0) throw py::value_error(what + ": empty (0 points)");
-  if (organised) cloud.resize(static_cast<std::uint32_t>(a.shape(1)), static_cast<std::uint32_t>(a.shape(0)));
-  else cloud.resize(n);
+  if (organised)
+    cloud.resize(static_cast<std::uint32_t>(a.shape(1)), static_cast<std::uint32_t>(a.shape(0)));
+  else
+    cloud.resize(n);
   const std::size_t finite = f32 ? copyPoints<float>(a, cloud) : copyPoints<double>(a, cloud);
-  if (finite == 0) throw py::value_error(what + ": no finite point (all " + std::to_string(n) + " are NaN/inf)");
+  if (finite == 0)
+    throw py::value_error(what + ": no finite point (all " + std::to_string(n) + " are NaN/inf)");
   cloud.is_dense = finite == n;
 }
 
@@ -95,7 +106,8 @@ py::array_t<float> fromCloud(const pcl::PointCloud<pcl::PointXYZ>& cloud) {
     xyz[3 * i + 2] = cloud[i].z;
   }
   if (cloud.isOrganized())
-    return ownedArray(std::move(xyz), {static_cast<py::ssize_t>(cloud.height), static_cast<py::ssize_t>(cloud.width), 3});
+    return ownedArray(std::move(xyz), {static_cast<py::ssize_t>(cloud.height),
+                                       static_cast<py::ssize_t>(cloud.width), 3});
   return ownedArray(std::move(xyz), {static_cast<py::ssize_t>(cloud.size()), 3});
 }
 
@@ -111,12 +123,18 @@ py::object toPython(const nlohmann::json& v) {
       for (const auto& e : v) l.append(toPython(e));
       return std::move(l);
     }
-    case nlohmann::json::value_t::string: return py::str(v.get<std::string>());
-    case nlohmann::json::value_t::boolean: return py::bool_(v.get<bool>());
-    case nlohmann::json::value_t::number_integer: return py::int_(v.get<std::int64_t>());
-    case nlohmann::json::value_t::number_unsigned: return py::int_(v.get<std::uint64_t>());
-    case nlohmann::json::value_t::number_float: return py::float_(v.get<double>());
-    default: return py::none();
+    case nlohmann::json::value_t::string:
+      return py::str(v.get<std::string>());
+    case nlohmann::json::value_t::boolean:
+      return py::bool_(v.get<bool>());
+    case nlohmann::json::value_t::number_integer:
+      return py::int_(v.get<std::int64_t>());
+    case nlohmann::json::value_t::number_unsigned:
+      return py::int_(v.get<std::uint64_t>());
+    case nlohmann::json::value_t::number_float:
+      return py::float_(v.get<double>());
+    default:
+      return py::none();
   }
 }
 

@@ -53,20 +53,24 @@ HoughTerrainPipeline<pcl::PointXYZ>& pipelineFor(const CallSettings& call) {
   auto it = pipelines.find(call.key);
   if (it == pipelines.end()) {
     if (pipelines.size() >= 16) pipelines.clear();
-    it = pipelines.emplace(call.key, std::make_unique<HoughTerrainPipeline<pcl::PointXYZ>>(call.settings)).first;
+    it =
+        pipelines
+            .emplace(call.key, std::make_unique<HoughTerrainPipeline<pcl::PointXYZ>>(call.settings))
+            .first;
   }
   return *it->second;
 }
 
 // The classify/1 record of one cloud, computed without the GIL.
-nlohmann::json classifyRecord(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud, const CallSettings& call,
-                              const std::string& file) {
+nlohmann::json classifyRecord(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
+                              const CallSettings& call, const std::string& file) {
   HoughTerrainResult r;
   {
     py::gil_scoped_release release;
     r = pipelineFor(call).process(cloud);
   }
-  const long drivable = r.classification.status == Status::Ok ? static_cast<long>(r.drivable.size()) : -1;
+  const long drivable =
+      r.classification.status == Status::Ok ? static_cast<long>(r.drivable.size()) : -1;
   return toClassifyRecord(file, r.classification, call.settings.classifier.mount, drivable);
 }
 
@@ -105,10 +109,11 @@ angles): sensor_height=0.5, sensor_pitch=20, angle_resolution=9, preset="extende
 Returns the classify/1 record as a dict (keys and values as the tool's JSON; "file" is "<array>").
 Raises ValueError for a bad array or option, with the tool's message.)doc");
   m.def("classify_file", &classifyFileLine, py::arg("path"),
-        "The exact JSON line pcl_terrain_classify --json prints for one file (the same options), failures included.");
+        "The exact JSON line pcl_terrain_classify --json prints for one file (the same options), "
+        "failures included.");
 
-  py::class_<HoughPlaneClassifier<pcl::PointXYZ>>(m, "HoughClassifier",
-                                                  "The plane Hough classifier (seed 000) with its Hough space.")
+  py::class_<HoughPlaneClassifier<pcl::PointXYZ>>(
+      m, "HoughClassifier", "The plane Hough classifier (seed 000) with its Hough space.")
       .def(py::init([](const py::kwargs& kwargs) {
              const HoughTerrainSettings s = settingsFrom(kwargs).settings;
              auto c = std::make_unique<HoughPlaneClassifier<pcl::PointXYZ>>(s.classifier);
@@ -130,16 +135,20 @@ Raises ValueError for a bad array or option, with the tool's message.)doc");
             }
             py::dict out = toPython(toClassifyRecord("<array>", r, c.getSensorMount()));
             if (r.space) {
-              // The accumulator without a copy: a (rho_y, rho_x, d) view that keeps the space alive.
+              // The accumulator without a copy: a (rho_y, rho_x, d) view that keeps the space
+              // alive.
               const auto space = std::const_pointer_cast<PlaneHoughSpace>(r.space);
               auto* keep = new PlaneHoughSpace::ConstPtr(r.space);
-              py::capsule owner(keep, [](void* p) { delete static_cast<PlaneHoughSpace::ConstPtr*>(p); });
-              const std::vector<py::ssize_t> shape{space->numRhoY(), space->numRhoX(), space->numDistanceBins()};
+              py::capsule owner(keep,
+                                [](void* p) { delete static_cast<PlaneHoughSpace::ConstPtr*>(p); });
+              const std::vector<py::ssize_t> shape{space->numRhoY(), space->numRhoX(),
+                                                   space->numDistanceBins()};
               out["accumulator"] = py::array_t<std::uint32_t>(shape, space->counts().data(), owner);
               std::vector<double> rx, ry, d;
               for (int i = 0; i < space->numRhoX(); ++i) rx.push_back(rad2deg(space->rhoX(i)));
               for (int i = 0; i < space->numRhoY(); ++i) ry.push_back(rad2deg(space->rhoY(i)));
-              for (int i = 0; i < space->numDistanceBins(); ++i) d.push_back(space->distanceBinCenter(i));
+              for (int i = 0; i < space->numDistanceBins(); ++i)
+                d.push_back(space->distanceBinCenter(i));
               out["rho_x_deg_axis"] = ownedArray(std::move(rx), {space->numRhoX()});
               out["rho_y_deg_axis"] = ownedArray(std::move(ry), {space->numRhoY()});
               out["d_m_axis"] = ownedArray(std::move(d), {space->numDistanceBins()});
@@ -147,8 +156,10 @@ Raises ValueError for a bad array or option, with the tool's message.)doc");
             return out;
           },
           py::arg("points"),
-          "The classify/1 record of one cloud plus 'accumulator' (uint32, shape (rho_y, rho_x, d), a view of the "
-          "Hough space, no copy) and its axes 'rho_x_deg_axis', 'rho_y_deg_axis' [deg], 'd_m_axis' [m].")
+          "The classify/1 record of one cloud plus 'accumulator' (uint32, shape (rho_y, rho_x, d), "
+          "a view of the "
+          "Hough space, no copy) and its axes 'rho_x_deg_axis', 'rho_y_deg_axis' [deg], 'd_m_axis' "
+          "[m].")
       .def(
           "plane_inliers",
           [](HoughPlaneClassifier<pcl::PointXYZ>& c, const py::array& points, double max_distance) {
@@ -165,7 +176,8 @@ Raises ValueError for a bad array or option, with the tool's message.)doc");
             return ownedArray(std::move(idx), {n});
           },
           py::arg("points"), py::arg("max_distance") = 0.1,
-          "Indices of the points within max_distance [m] of the refined winning plane (int64 array).");
+          "Indices of the points within max_distance [m] of the refined winning plane (int64 "
+          "array).");
 }
 
 }  // namespace pcl_terrain::python

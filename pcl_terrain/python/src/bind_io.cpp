@@ -24,9 +24,12 @@ void bindIo(py::module_& m) {
         return fromCloud(cloud);
       },
       py::arg("path"),
-      "Read a cloud as the tools do (PCD ascii/binary/compressed, PLY, KITTI .bin, nuScenes .pcd.bin, .npy): an "
-      "(N, 3) float32 array [m], or (H, W, 3) for an organised cloud (NaN where there is no return). Raises "
-      "ValueError('FILE: reason') with the tools' message for a missing, truncated or corrupt file.");
+      "Read a cloud as the tools do (PCD ascii/binary/compressed, PLY, KITTI .bin, nuScenes "
+      ".pcd.bin, .npy): an "
+      "(N, 3) float32 array [m], or (H, W, 3) for an organised cloud (NaN where there is no "
+      "return). Raises "
+      "ValueError('FILE: reason') with the tools' message for a missing, truncated or corrupt "
+      "file.");
   m.def(
       "load_labels",
       [](const std::string& path) {
@@ -43,8 +46,10 @@ void bindIo(py::module_& m) {
         const io::InputList list = io::expandInputs(inputs, extensions);
         return py::make_tuple(list.files, list.errors);
       },
-      py::arg("inputs"), py::arg("extensions") = std::vector<std::string>{".pcd", ".ply", ".bin", ".npy"},
-      "The tools' input expansion: (files, [(argument, reason), ...]); directories recursively, in name order.");
+      py::arg("inputs"),
+      py::arg("extensions") = std::vector<std::string>{".pcd", ".ply", ".bin", ".npy"},
+      "The tools' input expansion: (files, [(argument, reason), ...]); directories recursively, in "
+      "name order.");
   m.def(
       "failure_line",
       [](const std::string& file, const std::string& error, const std::string& schema) {
@@ -62,7 +67,8 @@ void bindIo(py::module_& m) {
           throw py::value_error(e.what());
         }
       },
-      py::arg("files"), py::arg("spec"), "The files of shard 'k/N' (files k, k+N, ...), as --shard k/N.");
+      py::arg("files"), py::arg("spec"),
+      "The files of shard 'k/N' (files k, k+N, ...), as --shard k/N.");
 }
 
 }  // namespace pcl_terrain::python

@@ -19,7 +19,8 @@ std::string valueText(const py::handle& v) {
 
 std::vector<std::pair<std::string, std::string>> keywordPairs(const py::kwargs& kwargs) {
   std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& [key, value] : kwargs) out.emplace_back(key.cast<std::string>(), valueText(value));
+  for (const auto& [key, value] : kwargs)
+    out.emplace_back(key.cast<std::string>(), valueText(value));
   return out;
 }
 

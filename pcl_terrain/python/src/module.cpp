@@ -12,7 +12,9 @@ void bindStepfield(pybind11::module_& m);
 }  // namespace pcl_terrain::python
 
 PYBIND11_MODULE(_pcl_terrain, m) {
-  m.doc() = "Terrain classification for PCL on NumPy arrays: Hough classifier, stepfield blocks, block map and rules.";
+  m.doc() =
+      "Terrain classification for PCL on NumPy arrays: Hough classifier, stepfield blocks, block "
+      "map and rules.";
   m.attr("__version__") = PCL_TERRAIN_VERSION;
   // Results carry the reasons; PCL's own console chatter would repeat them on stderr.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);

@@ -25,8 +25,14 @@ bool slab(const Eigen::Vector3f& o, const Eigen::Vector3f& d, const Eigen::Vecto
     const float inv = 1.f / d[a];
     float ta = (lo[a] - o[a]) * inv, tb = (hi[a] - o[a]) * inv;
     int fa = 2 * a, fb = 2 * a + 1;
-    if (ta > tb) { std::swap(ta, tb); std::swap(fa, fb); }
-    if (ta > t0) { t0 = ta; face0 = fa; }
+    if (ta > tb) {
+      std::swap(ta, tb);
+      std::swap(fa, fb);
+    }
+    if (ta > t0) {
+      t0 = ta;
+      face0 = fa;
+    }
     t1 = std::min(t1, tb);
     if (t0 > t1) return false;
   }
@@ -43,18 +49,25 @@ bool hitPlane(const Primitive& p, const Ray& r, float t_min, float t_max, Hit& h
   if (dn >= -1e-9f) return false;  // back side or parallel
   const float t = n.dot(p.centre - r.origin) / dn;
   if (t <= t_min || t >= t_max) return false;
-  h.t = t; h.normal = n; h.face = 0; h.planar = true;
+  h.t = t;
+  h.normal = n;
+  h.face = 0;
+  h.planar = true;
   return true;
 }
 
 bool hitBox(const Primitive& p, const Ray& r, float t_min, float t_max, Hit& h) {
   const Eigen::Vector3f o = p.axes.transpose() * (r.origin - p.centre);
   const Eigen::Vector3f d = p.axes.transpose() * r.dir;
-  float t; int face;
+  float t;
+  int face;
   if (!slab(o, d, -p.size, p.size, t_min, t_max, t, face)) return false;
   Eigen::Vector3f nl = Eigen::Vector3f::Zero();
   nl[face / 2] = (face % 2) ? 1.f : -1.f;
-  h.t = t; h.normal = p.axes * nl; h.face = static_cast<std::uint32_t>(face); h.planar = true;
+  h.t = t;
+  h.normal = p.axes * nl;
+  h.face = static_cast<std::uint32_t>(face);
+  h.planar = true;
   return true;
 }
 
@@ -62,7 +75,8 @@ bool hitCylinder(const Primitive& p, const Ray& r, float t_min, float t_max, Hit
   const float R = p.size.x(), H = p.size.z();
   const Eigen::Vector3f o = r.origin - p.centre;
   const Eigen::Vector3f& d = r.dir;
-  float best = t_max; bool found = false;
+  float best = t_max;
+  bool found = false;
   const float a = d.x() * d.x() + d.y() * d.y();
   if (a > 1e-12f) {
     const float b = o.x() * d.x() + o.y() * d.y();
@@ -72,9 +86,11 @@ bool hitCylinder(const Primitive& p, const Ray& r, float t_min, float t_max, Hit
       const float t = (-b - std::sqrt(disc)) / a;
       const float z = o.z() + t * d.z();
       if (t > t_min && t < best && z >= 0.f && z <= H) {
-        best = t; found = true;
+        best = t;
+        found = true;
         h.normal = Eigen::Vector3f(o.x() + t * d.x(), o.y() + t * d.y(), 0.f) / R;
-        h.face = 0; h.planar = false;
+        h.face = 0;
+        h.planar = false;
       }
     }
   }
@@ -82,7 +98,11 @@ bool hitCylinder(const Primitive& p, const Ray& r, float t_min, float t_max, Hit
     const float t = (H - o.z()) / d.z();
     const float x = o.x() + t * d.x(), y = o.y() + t * d.y();
     if (t > t_min && t < best && x * x + y * y <= R * R) {
-      best = t; found = true; h.normal = Eigen::Vector3f::UnitZ(); h.face = 1; h.planar = true;
+      best = t;
+      found = true;
+      h.normal = Eigen::Vector3f::UnitZ();
+      h.face = 1;
+      h.planar = true;
     }
   }
   if (found) h.t = best;
@@ -97,7 +117,8 @@ bool ellipsoidSpan(const Primitive& p, const Ray& r, float& t0, float& t1) {
   const float disc = b * b - a * c;
   if (disc < 0.f) return false;
   const float s = std::sqrt(disc);
-  t0 = (-b - s) / a; t1 = (-b + s) / a;
+  t0 = (-b - s) / a;
+  t1 = (-b + s) / a;
   return true;
 }
 
@@ -107,13 +128,15 @@ bool hitEllipsoid(const Primitive& p, const Ray& r, float t_min, float t_max, Hi
   const Eigen::Vector3f q = r.origin + t0 * r.dir - p.centre;
   h.t = t0;
   h.normal = q.cwiseQuotient(p.size.cwiseProduct(p.size)).normalized();
-  h.face = 0; h.planar = false;
+  h.face = 0;
+  h.planar = false;
   return true;
 }
 
 // Volumetric scatter: the ray travels an exponentially distributed free path inside the ellipsoid
 // (Beer-Lambert), so a bush returns points spread through its volume, as real ones do.
-bool hitScatter(const Primitive& p, const Ray& r, float t_min, float t_max, std::uint64_t key, Hit& h) {
+bool hitScatter(const Primitive& p, const Ray& r, float t_min, float t_max, std::uint64_t key,
+                Hit& h) {
   float t0, t1;
   if (!ellipsoidSpan(p, r, t0, t1)) return false;
   t0 = std::max(t0, t_min);
@@ -126,7 +149,10 @@ bool hitScatter(const Primitive& p, const Ray& r, float t_min, float t_max, std:
                     static_cast<float>(rng.normal()));
   n = n.normalized();
   if (n.dot(r.dir) > 0.f) n = -n;  // leaves face the sensor
-  h.t = t; h.normal = n; h.face = 0; h.planar = false;
+  h.t = t;
+  h.normal = n;
+  h.face = 0;
+  h.planar = false;
   return true;
 }
 
@@ -149,7 +175,8 @@ bool hitPostGrid(const Stepfield& f, const Ray& r, float t_min, float t_max, Hit
     }
     float ta = (lo[a] - o[a]) / d[a], tc = (hi[a] - o[a]) / d[a];
     if (ta > tc) std::swap(ta, tc);
-    tb0 = std::max(tb0, ta); tb1 = std::min(tb1, tc);
+    tb0 = std::max(tb0, ta);
+    tb1 = std::min(tb1, tc);
     if (tb0 > tb1) return false;
   }
   const float xs = o.x() + tb0 * d.x(), ys = o.y() + tb0 * d.y();
@@ -165,9 +192,12 @@ bool hitPostGrid(const Stepfield& f, const Ray& r, float t_min, float t_max, Hit
     const float t_cell_out = std::min({tx, ty, tb1});
     const float hgt = f.heights[static_cast<std::size_t>(j) * f.nx + i];
     if (hgt > 0.f) {
-      float t; int face;
-      const Eigen::Vector3f blo(i * f.cell, j * f.cell, 0.f), bhi((i + 1) * f.cell, (j + 1) * f.cell, hgt);
-      if (slab(o, d, blo, bhi, std::max(t_min, t_cell_in - 1e-5f), std::min(t_max, t_cell_out + 1e-5f), t, face)) {
+      float t;
+      int face;
+      const Eigen::Vector3f blo(i * f.cell, j * f.cell, 0.f),
+          bhi((i + 1) * f.cell, (j + 1) * f.cell, hgt);
+      if (slab(o, d, blo, bhi, std::max(t_min, t_cell_in - 1e-5f),
+               std::min(t_max, t_cell_out + 1e-5f), t, face)) {
         Eigen::Vector3f nl = Eigen::Vector3f::Zero();
         nl[face / 2] = (face % 2) ? 1.f : -1.f;
         h.t = t;
@@ -177,7 +207,15 @@ bool hitPostGrid(const Stepfield& f, const Ray& r, float t_min, float t_max, Hit
         return true;
       }
     }
-    if (tx < ty) { t_cell_in = tx; tx += dtx; i += si; } else { t_cell_in = ty; ty += dty; j += sj; }
+    if (tx < ty) {
+      t_cell_in = tx;
+      tx += dtx;
+      i += si;
+    } else {
+      t_cell_in = ty;
+      ty += dty;
+      j += sj;
+    }
   }
   return false;
 }
@@ -186,15 +224,25 @@ bool hitPostGrid(const Stepfield& f, const Ray& r, float t_min, float t_max, Hit
 
 void Primitive::finalize() {
   switch (shape) {
-    case Shape::Plane: bound_radius = 0.f; break;
-    case Shape::Box: bound_centre = centre; bound_radius = size.norm(); break;
+    case Shape::Plane:
+      bound_radius = 0.f;
+      break;
+    case Shape::Box:
+      bound_centre = centre;
+      bound_radius = size.norm();
+      break;
     case Shape::Cylinder:
       bound_centre = centre + Eigen::Vector3f(0, 0, 0.5f * size.z());
       bound_radius = std::sqrt(size.x() * size.x() + 0.25f * size.z() * size.z());
       break;
     case Shape::Ellipsoid:
-    case Shape::Scatter: bound_centre = centre; bound_radius = size.maxCoeff(); break;
-    case Shape::PostGrid: bound_radius = 0.f; break;  // the grid clips to its own box
+    case Shape::Scatter:
+      bound_centre = centre;
+      bound_radius = size.maxCoeff();
+      break;
+    case Shape::PostGrid:
+      bound_radius = 0.f;
+      break;  // the grid clips to its own box
   }
 }
 
@@ -208,11 +256,16 @@ bool intersect(const Primitive& p, const Ray& ray, float t_min, float t_max, std
     if (tc + p.bound_radius <= t_min || tc - p.bound_radius >= t_max) return false;
   }
   switch (p.shape) {
-    case Shape::Plane: return hitPlane(p, ray, t_min, t_max, hit);
-    case Shape::Box: return hitBox(p, ray, t_min, t_max, hit);
-    case Shape::Cylinder: return hitCylinder(p, ray, t_min, t_max, hit);
-    case Shape::Ellipsoid: return hitEllipsoid(p, ray, t_min, t_max, hit);
-    case Shape::Scatter: return hitScatter(p, ray, t_min, t_max, rng_key, hit);
+    case Shape::Plane:
+      return hitPlane(p, ray, t_min, t_max, hit);
+    case Shape::Box:
+      return hitBox(p, ray, t_min, t_max, hit);
+    case Shape::Cylinder:
+      return hitCylinder(p, ray, t_min, t_max, hit);
+    case Shape::Ellipsoid:
+      return hitEllipsoid(p, ray, t_min, t_max, hit);
+    case Shape::Scatter:
+      return hitScatter(p, ray, t_min, t_max, rng_key, hit);
     case Shape::PostGrid:
       if (p.post_grid < 0 || p.post_grid >= static_cast<int>(stepfields.size())) return false;
       return hitPostGrid(stepfields[static_cast<std::size_t>(p.post_grid)], ray, t_min, t_max, hit);

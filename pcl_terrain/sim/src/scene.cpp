@@ -49,21 +49,24 @@ Primitive makeGround(float height, SurfaceKind kind) {
   return p;
 }
 
-Primitive makeBox(const Eigen::Vector3f& centre, const Eigen::Vector3f& dims, float yaw, SurfaceKind kind,
-                  float pitch) {
+Primitive makeBox(const Eigen::Vector3f& centre, const Eigen::Vector3f& dims, float yaw,
+                  SurfaceKind kind, float pitch) {
   Primitive p;
   p.shape = Shape::Box;
   p.kind = kind;
   p.centre = centre;
   p.axes = rotZ(yaw) * rotY(pitch);
   p.size = 0.5f * dims;
-  // Boxes and debris are obstacles even where their tops are flat: only slabs meant as terrain are walkable.
-  p.walkable = kind == SurfaceKind::Ramp || kind == SurfaceKind::Platform || kind == SurfaceKind::CraterRim;
+  // Boxes and debris are obstacles even where their tops are flat: only slabs meant as terrain are
+  // walkable.
+  p.walkable =
+      kind == SurfaceKind::Ramp || kind == SurfaceKind::Platform || kind == SurfaceKind::CraterRim;
   p.step = centre.z() + 0.5f * dims.z();  // top above z = 0; scenes override where ground differs
   return p;
 }
 
-Primitive makeCylinder(float x, float y, float base_z, float radius, float height, SurfaceKind kind) {
+Primitive makeCylinder(float x, float y, float base_z, float radius, float height,
+                       SurfaceKind kind) {
   Primitive p;
   p.shape = Shape::Cylinder;
   p.kind = kind;
@@ -74,7 +77,8 @@ Primitive makeCylinder(float x, float y, float base_z, float radius, float heigh
   return p;
 }
 
-Primitive makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii, SurfaceKind kind) {
+Primitive makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii,
+                        SurfaceKind kind) {
   Primitive p;
   p.shape = Shape::Ellipsoid;
   p.kind = kind;
@@ -85,7 +89,8 @@ Primitive makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f& ra
   return p;
 }
 
-Primitive makeScatter(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii, float free_path) {
+Primitive makeScatter(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii,
+                      float free_path) {
   Primitive p;
   p.shape = Shape::Scatter;
   p.kind = SurfaceKind::Vegetation;

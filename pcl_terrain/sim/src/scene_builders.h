@@ -25,7 +25,8 @@ struct BuilderEntry {
   Builder build;
 };
 
-std::vector<double> parseList(const std::string& scene, const std::string& key, const std::string& text);
+std::vector<double> parseList(const std::string& scene, const std::string& key,
+                              const std::string& text);
 
 std::vector<BuilderEntry> indoorBuilders();
 std::vector<BuilderEntry> outdoorBuilders();

@@ -7,12 +7,14 @@
 namespace pcl_terrain::sim {
 namespace {
 
-double inclineOf(const VisibleFace& f) { return std::acos(std::min(1.0, std::abs(f.nz))); }
+double inclineOf(const VisibleFace& f) {
+  return std::acos(std::min(1.0, std::abs(f.nz)));
+}
 
 }  // namespace
 
-SceneLabel computeSceneLabel(std::vector<VisibleFace> faces, double sensor_height, const RobotLimits& limits,
-                             const SceneLabelRules& rules) {
+SceneLabel computeSceneLabel(std::vector<VisibleFace> faces, double sensor_height,
+                             const RobotLimits& limits, const SceneLabelRules& rules) {
   SceneLabel label;
   std::size_t total = 0, obstacle = 0;
   std::vector<VisibleFace> terrain;
@@ -21,15 +23,18 @@ SceneLabel computeSceneLabel(std::vector<VisibleFace> faces, double sensor_heigh
     // plane detector would drive on: it counts nowhere.
     if (f.neutral) continue;
     total += f.count;
-    if (f.obstacle || inclineOf(f) > rules.max_terrain_incline) obstacle += f.count;
-    else terrain.push_back(f);
+    if (f.obstacle || inclineOf(f) > rules.max_terrain_incline)
+      obstacle += f.count;
+    else
+      terrain.push_back(f);
   }
   label.points = total;
   if (total < rules.min_points || total == 0) return label;
   label.valid = true;
   // Coplanar faces (a platform continuing into a ground plane, stepfield posts of one height)
   // are one surface for a plane detector, so they count together.
-  std::sort(terrain.begin(), terrain.end(), [](const auto& a, const auto& b) { return a.count > b.count; });
+  std::sort(terrain.begin(), terrain.end(),
+            [](const auto& a, const auto& b) { return a.count > b.count; });
   std::vector<VisibleFace> groups;
   const double cos_tol = std::cos(rules.coplanar_angle);
   for (const auto& f : terrain) {
@@ -46,12 +51,14 @@ SceneLabel computeSceneLabel(std::vector<VisibleFace> faces, double sensor_heigh
   }
   label.obstacle_share = static_cast<double>(obstacle) / static_cast<double>(total);
   if (groups.empty()) return label;  // all obstacle
-  const auto dom = *std::max_element(groups.begin(), groups.end(),
-                                     [](const auto& a, const auto& b) { return a.count < b.count; });
+  const auto dom = *std::max_element(
+      groups.begin(), groups.end(), [](const auto& a, const auto& b) { return a.count < b.count; });
   label.dominant_share = static_cast<double>(dom.count) / static_cast<double>(total);
   label.incline = inclineOf(dom);
-  label.step = (std::abs(dom.nz) > 1e-6 ? dom.d / dom.nz : 0.0) + sensor_height;  // plane z under the sensor
-  if (label.obstacle_share > rules.max_obstacle_share || label.dominant_share < rules.min_dominant_share) {
+  label.step =
+      (std::abs(dom.nz) > 1e-6 ? dom.d / dom.nz : 0.0) + sensor_height;  // plane z under the sensor
+  if (label.obstacle_share > rules.max_obstacle_share ||
+      label.dominant_share < rules.min_dominant_share) {
     label.terrain_class = TerrainClass::Obstacle;
     label.passable = false;
     return label;

@@ -1,4 +1,5 @@
-// Planetary terrain of seed 001 (USARSim Mars): flat regolith (A), scattered rocks (B), a crater rim (C).
+// Planetary terrain of seed 001 (USARSim Mars): flat regolith (A), scattered rocks (B), a crater
+// rim (C).
 #include "scene_builders.h"
 
 #include <pcl_terrain/sim/random.h>
@@ -22,9 +23,10 @@ Primitive regolithGround(float roughness) {
 void addRocks(Scene& s, Rng& rng, int n, float max_radius, float x0, float x1, float y_half) {
   for (int i = 0; i < n; ++i) {
     const float r = max_radius * static_cast<float>(rng.uniform(0.25, 1.0));
-    const V3 c(static_cast<float>(rng.uniform(x0, x1)), static_cast<float>(rng.uniform(-y_half, y_half)),
-               -0.3f * r);
-    s.add(makeEllipsoid(c, V3(r, r * static_cast<float>(rng.uniform(0.7, 1.3)), r * 0.8f), SurfaceKind::Rock));
+    const V3 c(static_cast<float>(rng.uniform(x0, x1)),
+               static_cast<float>(rng.uniform(-y_half, y_half)), -0.3f * r);
+    s.add(makeEllipsoid(c, V3(r, r * static_cast<float>(rng.uniform(0.7, 1.3)), r * 0.8f),
+                        SurfaceKind::Rock));
   }
 }
 
@@ -32,7 +34,8 @@ Scene regolith(const Params& p, std::uint64_t seed) {
   Scene s;
   s.add(regolithGround(p.f("roughness")));
   Rng rng(seed, 0x4E6u);
-  addRocks(s, rng, static_cast<int>(p("pebbles")), 0.05f, 1.0f, 7.0f, 3.0f);  // pebbles, drivable over
+  addRocks(s, rng, static_cast<int>(p("pebbles")), 0.05f, 1.0f, 7.0f,
+           3.0f);  // pebbles, drivable over
   poseBox(s, -1.f, 1.f, -1.f, 1.f, 45.f);
   return s;
 }
@@ -46,16 +49,17 @@ Scene rocks(const Params& p, std::uint64_t seed) {
   return s;
 }
 
-// A crater rim approximated by planar segments on a circle: the outer flank rises towards the robot,
-// the inner wall falls away; a curved rim is many planes, not one.
+// A crater rim approximated by planar segments on a circle: the outer flank rises towards the
+// robot, the inner wall falls away; a curved rim is many planes, not one.
 Scene craterRim(const Params& p, std::uint64_t seed) {
   Scene s;
   s.add(regolithGround(p.f("roughness")));
   const float R = p.f("radius"), h = p.f("rim_height"), a = p.f("slope") * kDeg;
   const V3 centre(p.f("distance") + R + h / std::tan(a), 0.f, 0.f);
   const int nseg = static_cast<int>(p("segments"));
-  const float flank = h / std::sin(a);              // slope length of the outer flank
-  const float seg_w = 2.f * (R + h / std::tan(a)) * std::tan(static_cast<float>(M_PI) / nseg) * 1.05f;
+  const float flank = h / std::sin(a);  // slope length of the outer flank
+  const float seg_w =
+      2.f * (R + h / std::tan(a)) * std::tan(static_cast<float>(M_PI) / nseg) * 1.05f;
   for (int k = 0; k < nseg; ++k) {
     const float phi = 2.f * static_cast<float>(M_PI) * k / nseg;
     const V3 out(std::cos(phi), std::sin(phi), 0.f);
@@ -63,15 +67,21 @@ Scene craterRim(const Params& p, std::uint64_t seed) {
     const float r_mid = R + 0.5f * h / std::tan(a);
     const V3 top_mid = centre + r_mid * out + V3(0, 0, 0.5f * h);
     const V3 n_top = (out * std::sin(a) + V3(0, 0, std::cos(a))).normalized();
-    Primitive seg = makeBox(top_mid - 0.25f * n_top, V3(flank, seg_w, 0.5f), phi + static_cast<float>(M_PI), SurfaceKind::CraterRim, -a);
-    seg.texture = 0.8f; seg.reflectivity = 0.35f; seg.roughness = p.f("roughness"); seg.step = 0.f;
+    Primitive seg = makeBox(top_mid - 0.25f * n_top, V3(flank, seg_w, 0.5f),
+                            phi + static_cast<float>(M_PI), SurfaceKind::CraterRim, -a);
+    seg.texture = 0.8f;
+    seg.reflectivity = 0.35f;
+    seg.roughness = p.f("roughness");
+    seg.step = 0.f;
     s.add(seg);
   }
   // Crater floor, lower than the surroundings.
-  Primitive floor = makeEllipsoid(centre + V3(0, 0, -50.f - p.f("depth")), V3(R, R, 50.f), SurfaceKind::Regolith);
+  Primitive floor =
+      makeEllipsoid(centre + V3(0, 0, -50.f - p.f("depth")), V3(R, R, 50.f), SurfaceKind::Regolith);
   s.add(floor);
   Rng rng(seed, 0xC7Au);
-  addRocks(s, rng, static_cast<int>(p("rocks")), 0.25f, p.f("distance"), p.f("distance") + 2.f * h / std::tan(a) + 1.f, 2.f);
+  addRocks(s, rng, static_cast<int>(p("rocks")), 0.25f, p.f("distance"),
+           p.f("distance") + 2.f * h / std::tan(a) + 1.f, 2.f);
   poseBox(s, -0.8f, 0.5f, -1.f, 1.f, 20.f);
   return s;
 }
@@ -81,17 +91,26 @@ Scene craterRim(const Params& p, std::uint64_t seed) {
 std::vector<BuilderEntry> planetaryBuilders() {
   const SceneParam rough{"roughness", 0.015, 0.0, 0.5, "regolith relief [m]"};
   return {
-      {{"regolith", "planetary terrain A: flat regolith with pebbles (seed 001)",
+      {{"regolith",
+        "planetary terrain A: flat regolith with pebbles (seed 001)",
         {rough, {"pebbles", 30, 0, 1000, "pebbles (< 5 cm)"}}},
        regolith},
-      {{"rocks", "planetary terrain B: scattered rocks (seed 001)",
-        {rough, {"count", 30, 0, 1000, "rocks"}, {"max_radius", 0.4, 0.02, 3.0, "largest rock radius [m]"}}},
+      {{"rocks",
+        "planetary terrain B: scattered rocks (seed 001)",
+        {rough,
+         {"count", 30, 0, 1000, "rocks"},
+         {"max_radius", 0.4, 0.02, 3.0, "largest rock radius [m]"}}},
        rocks},
-      {{"crater_rim", "planetary terrain C: a crater rim ahead (seed 001)",
-        {rough, {"distance", 0.8, 0.0, 20.0, "distance to the rim's outer foot [m]"},
-         {"radius", 2.0, 0.5, 100.0, "crater radius at the crest [m]"}, {"rim_height", 0.6, 0.05, 10.0, "rim height [m]"},
-         {"slope", 28.0, 3.0, 70.0, "outer flank slope [deg]"}, {"depth", 1.0, 0.0, 20.0, "crater floor depth [m]"},
-         {"segments", 48, 6, 360, "planar segments around the rim"}, {"rocks", 15, 0, 200, "rocks on the flank"}}},
+      {{"crater_rim",
+        "planetary terrain C: a crater rim ahead (seed 001)",
+        {rough,
+         {"distance", 0.8, 0.0, 20.0, "distance to the rim's outer foot [m]"},
+         {"radius", 2.0, 0.5, 100.0, "crater radius at the crest [m]"},
+         {"rim_height", 0.6, 0.05, 10.0, "rim height [m]"},
+         {"slope", 28.0, 3.0, 70.0, "outer flank slope [deg]"},
+         {"depth", 1.0, 0.0, 20.0, "crater floor depth [m]"},
+         {"segments", 48, 6, 360, "planar segments around the rim"},
+         {"rocks", 15, 0, 200, "rocks on the flank"}}},
        craterRim},
   };
 }

@@ -19,7 +19,7 @@ constexpr double kDeg = M_PI / 180.0;
 enum Stream : std::uint64_t { kScatter = 1, kValid, kNoise, kMixed, kSun, kRough };
 
 struct PixelHit {
-  float range = kNaN;          // clean range along the ray [m], NaN = no return
+  float range = kNaN;  // clean range along the ray [m], NaN = no return
   int prim = -1;
   Hit hit;
 };
@@ -61,11 +61,16 @@ Simulator::Simulator(const SensorModel& sensor) : sensor_(sensor) {
         Eigen::Vector3d d(1.0, -(u + 0.5 - 0.5 * W) / fx, -(v + 0.5 - 0.5 * H) / fy);
         d.normalize();
         const std::size_t k = (static_cast<std::size_t>(v) * W + u) * 3;
-        dirs_[k] = static_cast<float>(d.x()); dirs_[k + 1] = static_cast<float>(d.y()); dirs_[k + 2] = static_cast<float>(d.z());
+        dirs_[k] = static_cast<float>(d.x());
+        dirs_[k + 1] = static_cast<float>(d.y());
+        dirs_[k + 2] = static_cast<float>(d.z());
       }
   } else {
     for (int v = 0; v < H; ++v) {
-      const double el = (sensor_.vfov_top_deg - (H > 1 ? v * (sensor_.vfov_top_deg - sensor_.vfov_bottom_deg) / (H - 1) : 0.0)) * kDeg;
+      const double el =
+          (sensor_.vfov_top_deg -
+           (H > 1 ? v * (sensor_.vfov_top_deg - sensor_.vfov_bottom_deg) / (H - 1) : 0.0)) *
+          kDeg;
       for (int u = 0; u < W; ++u) {
         const double az = M_PI - 2.0 * M_PI * (u + 0.5) / W;  // from behind, sweeping left to right
         const std::size_t k = (static_cast<std::size_t>(v) * W + u) * 3;
@@ -77,9 +82,11 @@ Simulator::Simulator(const SensorModel& sensor) : sensor_(sensor) {
   }
 }
 
-Snapshot Simulator::render(const Scene& scene, const SensorMount& mount, const RobotPose& pose, std::uint64_t seed) const {
+Snapshot Simulator::render(const Scene& scene, const SensorMount& mount, const RobotPose& pose,
+                           std::uint64_t seed) const {
   mount.validate();
-  if (!(mount.sensorHeight() > 0.0)) throw std::invalid_argument("sensor mount: the simulated sensor needs a height > 0 m");
+  if (!(mount.sensorHeight() > 0.0))
+    throw std::invalid_argument("sensor mount: the simulated sensor needs a height > 0 m");
   const auto t_start = std::chrono::steady_clock::now();
   const int W = sensor_.width, H = sensor_.height;
   const std::size_t N = sensor_.size();
@@ -95,12 +102,16 @@ Snapshot Simulator::render(const Scene& scene, const SensorMount& mount, const R
   for (std::size_t k = 0; k < N; ++k) {
     const Eigen::Vector3f ds(dirs_[3 * k], dirs_[3 * k + 1], dirs_[3 * k + 2]);
     Ray ray{origin, R_ws * ds};
-    float best = static_cast<float>(sensor_.range_is_depth ? sensor_.max_range / std::max(1e-3f, ds.x()) : sensor_.max_range);
+    float best = static_cast<float>(
+        sensor_.range_is_depth ? sensor_.max_range / std::max(1e-3f, ds.x()) : sensor_.max_range);
     PixelHit& p = px[k];
     Hit h;
     for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
-      if (intersect(scene.primitives[i], ray, 1e-4f, best, mix64(seed ^ (k * 0x9E37u + i)), scene.stepfields, h)) {
-        best = h.t; p.prim = static_cast<int>(i); p.hit = h;
+      if (intersect(scene.primitives[i], ray, 1e-4f, best, mix64(seed ^ (k * 0x9E37u + i)),
+                    scene.stepfields, h)) {
+        best = h.t;
+        p.prim = static_cast<int>(i);
+        p.hit = h;
       }
     }
     if (p.prim < 0) continue;
@@ -111,7 +122,8 @@ Snapshot Simulator::render(const Scene& scene, const SensorMount& mount, const R
     const double u_valid = rng.uniform(), u_drop = rng.uniform();
     if ((sensor_.range_is_depth ? depth : range) < sensor_.min_range) continue;
     if (std::abs(p.hit.normal.dot(ray.dir)) < cos_cutoff) continue;  // grazing incidence
-    if (sensor_.min_amplitude > 0.0 && prim.reflectivity / (range * range) < sensor_.min_amplitude) continue;
+    if (sensor_.min_amplitude > 0.0 && prim.reflectivity / (range * range) < sensor_.min_amplitude)
+      continue;
     if (sensor_.needs_texture && u_valid >= prim.texture) continue;
     if (u_drop < sensor_.dropout) continue;
     p.range = static_cast<float>(range);
@@ -128,16 +140,19 @@ Snapshot Simulator::render(const Scene& scene, const SensorMount& mount, const R
     const double r = px[k].range;
     const double z = sensor_.range_is_depth ? r * ds_x : r;
     double sigma = sensor_.noise_base + sensor_.noise_linear * z + sensor_.noise_quadratic * z * z;
-    if (sensor_.min_amplitude > 0.0) sigma *= std::sqrt(0.6 / std::max(0.05f, prim.reflectivity));  // dark: noisier
+    if (sensor_.min_amplitude > 0.0)
+      sigma *= std::sqrt(0.6 / std::max(0.05f, prim.reflectivity));  // dark: noisier
     sigma *= sun_noise;
     Rng rng(seed, kNoise, k);
     double m = z + sigma * rng.normal();
     if (prim.roughness > 0.f) {
       // relief sticks up towards the sensor (grass blades, gravel), deeper at grazing angles
-      const float cosi = std::max(0.2f, std::abs(px[k].hit.normal.dot(Eigen::Vector3f(dirs_[3 * k], dirs_[3 * k + 1], dirs_[3 * k + 2]))));
+      const float cosi = std::max(0.2f, std::abs(px[k].hit.normal.dot(Eigen::Vector3f(
+                                            dirs_[3 * k], dirs_[3 * k + 1], dirs_[3 * k + 2]))));
       m -= Rng(seed, kRough, k).uniform() * prim.roughness / cosi;
     }
-    meas[k] = static_cast<float>(sensor_.range_is_depth ? m / ds_x : m);  // back to range along the ray
+    meas[k] =
+        static_cast<float>(sensor_.range_is_depth ? m / ds_x : m);  // back to range along the ray
   }
   if (sensor_.mixed_pixel_probability > 0.0) {
     // A ToF pixel's footprint straddling a depth edge integrates both surfaces: its range lies
@@ -155,7 +170,11 @@ Snapshot Simulator::render(const Scene& scene, const SensorMount& mount, const R
           // An occlusion edge: another surface behind. (A grazing floor changes range fast too, but
           // stays one surface, so its pixels average it and do not fly.)
           const bool other_surface = n.prim != px[k].prim || n.hit.face != px[k].hit.face;
-          if (std::isfinite(n.range) && other_surface && n.range - px[k].range > sensor_.mixed_pixel_jump) { other = n.range; break; }
+          if (std::isfinite(n.range) && other_surface &&
+              n.range - px[k].range > sensor_.mixed_pixel_jump) {
+            other = n.range;
+            break;
+          }
         }
         if (!std::isfinite(other)) continue;
         Rng rng(seed, kMixed, k);
@@ -206,31 +225,43 @@ Snapshot Simulator::render(const Scene& scene, const SensorMount& mount, const R
     if (clean) {
       const Primitive& prim = scene.primitives[static_cast<std::size_t>(px[k].prim)];
       const Hit& h = px[k].hit;
-      label |= makeLabel(static_cast<std::uint32_t>(px[k].prim + 1), prim.kind, drivableHit(scene, prim, h, limits_));
+      label |= makeLabel(static_cast<std::uint32_t>(px[k].prim + 1), prim.kind,
+                         drivableHit(scene, prim, h, limits_));
     }
     if (in_region) {
       const Primitive& prim = scene.primitives[static_cast<std::size_t>(px[k].prim)];
       const Hit& h = px[k].hit;
       VisibleFace& f = faces[{h.planar ? px[k].prim : -1 - px[k].prim, h.planar ? h.face : 0u}];
       if (f.count == 0) {
-        const Eigen::Vector3f n = R_yaw_t * h.normal;  // robot frame is levelled: only yaw differs from world
+        const Eigen::Vector3f n =
+            R_yaw_t * h.normal;  // robot frame is levelled: only yaw differs from world
         const Eigen::Vector3f& p_clean = r_clean;
-        f.nx = n.x(); f.ny = n.y(); f.nz = n.z();
+        f.nx = n.x();
+        f.ny = n.y();
+        f.nz = n.z();
         f.d = n.dot(p_clean);
         f.obstacle = !h.planar || !prim.walkable;
         const bool steep = std::abs(n.z()) < std::cos(rules_.max_terrain_incline);
-        f.neutral = h.planar && prim.walkable && steep && stepOf(scene, prim, h) <= 2.0 * limits_.max_step;
+        f.neutral =
+            h.planar && prim.walkable && steep && stepOf(scene, prim, h) <= 2.0 * limits_.max_step;
       }
       ++f.count;
     }
-    ps.x = s.x(); ps.y = s.y(); ps.z = s.z(); ps.label = label;
-    pr.x = r.x(); pr.y = r.y(); pr.z = r.z(); pr.label = label;
+    ps.x = s.x();
+    ps.y = s.y();
+    ps.z = s.z();
+    ps.label = label;
+    pr.x = r.x();
+    pr.y = r.y();
+    pr.z = r.z();
+    pr.label = label;
   }
   std::vector<VisibleFace> face_list;
   face_list.reserve(faces.size());
   for (const auto& kv : faces) face_list.push_back(kv.second);
   snap.label = computeSceneLabel(std::move(face_list), mount.sensorHeight(), limits_, rules_);
-  snap.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
+  snap.time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
   return snap;
 }
 

@@ -23,7 +23,8 @@ std::optional<std::pair<int, int>> Stepfield::cellAt(float x, float y) const {
   const float c = std::cos(yaw), s = std::sin(yaw);
   const float rx = x - origin.x(), ry = y - origin.y();
   const float lx = c * rx + s * ry, ly = -s * rx + c * ry;
-  const int i = static_cast<int>(std::floor(lx / cell)), j = static_cast<int>(std::floor(ly / cell));
+  const int i = static_cast<int>(std::floor(lx / cell)),
+            j = static_cast<int>(std::floor(ly / cell));
   if (i < 0 || j < 0 || i >= nx || j >= ny) return std::nullopt;
   return std::make_pair(i, j);
 }
@@ -42,16 +43,23 @@ float Stepfield::maxNeighbourStep(int i, int j) const {
 
 void StepfieldSpec::validate() const {
   if (nx <= 0 || ny <= 0) throw std::invalid_argument("stepfield: grid size must be positive");
-  if (!(cell > 0.f)) throw std::invalid_argument("stepfield: cell size must be positive, got " + std::to_string(cell));
+  if (!(cell > 0.f))
+    throw std::invalid_argument("stepfield: cell size must be positive, got " +
+                                std::to_string(cell));
   if (levels.empty()) throw std::invalid_argument("stepfield: no height levels");
   for (float l : levels)
-    if (!(l >= 0.f) || !std::isfinite(l)) throw std::invalid_argument("stepfield: negative height level " + std::to_string(l));
+    if (!(l >= 0.f) || !std::isfinite(l))
+      throw std::invalid_argument("stepfield: negative height level " + std::to_string(l));
 }
 
 Stepfield makeRandomStepfield(const StepfieldSpec& spec, std::uint64_t seed) {
   spec.validate();
   Stepfield f;
-  f.origin = spec.origin; f.yaw = spec.yaw; f.cell = spec.cell; f.nx = spec.nx; f.ny = spec.ny;
+  f.origin = spec.origin;
+  f.yaw = spec.yaw;
+  f.cell = spec.cell;
+  f.nx = spec.nx;
+  f.ny = spec.ny;
   f.heights.resize(static_cast<std::size_t>(spec.nx) * spec.ny);
   Rng rng(seed, 0x57E9u);
   for (float& h : f.heights) h = spec.levels[rng.below(spec.levels.size())];

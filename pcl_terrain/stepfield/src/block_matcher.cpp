@@ -9,7 +9,9 @@
 namespace pcl_terrain {
 
 MotionPrior amountOfMotionPrior(double per_metre, double per_radian) {
-  return [per_metre, per_radian](const PlanarPose& m) { return per_metre * m.distance() + per_radian * std::abs(m.yaw); };
+  return [per_metre, per_radian](const PlanarPose& m) {
+    return per_metre * m.distance() + per_radian * std::abs(m.yaw);
+  };
 }
 
 MotionPrior predictedMotionPrior(const PlanarPose& predicted, double per_metre, double per_radian) {
@@ -36,7 +38,8 @@ PlanarPose poseFromPlacement(const GridPose& old_grid, const GridPose& new_grid,
   const int q = ((rotation % 4) + 4) % 4;
   Eigen::Vector2d off_n(new_grid.offset_x, new_grid.offset_y);
   for (int k = 0; k < q; ++k) off_n = Eigen::Vector2d(-off_n.y(), off_n.x());
-  const Eigen::Vector2d uv = Eigen::Vector2d(old_grid.offset_x, old_grid.offset_y) + old_grid.cell * shift.cast<double>() - off_n;
+  const Eigen::Vector2d uv = Eigen::Vector2d(old_grid.offset_x, old_grid.offset_y) +
+                             old_grid.cell * shift.cast<double>() - off_n;
   const Eigen::Vector2d t = old_grid.fromGrid(uv);
   return {t.x(), t.y(), wrapAngle(old_grid.theta + q * 0.5 * M_PI - new_grid.theta)};
 }
@@ -55,14 +58,17 @@ struct DenseHeights {
     a0 = b0 = std::numeric_limits<int>::max();
     for (std::size_t i = 0; i < blocks.size(); ++i) {
       cells[i] = rotateCell(blocks[i].a, blocks[i].b, quarter_turns);
-      a0 = std::min(a0, cells[i].x()); a1 = std::max(a1, cells[i].x());
-      b0 = std::min(b0, cells[i].y()); b1 = std::max(b1, cells[i].y());
+      a0 = std::min(a0, cells[i].x());
+      a1 = std::max(a1, cells[i].x());
+      b0 = std::min(b0, cells[i].y());
+      b1 = std::max(b1, cells[i].y());
     }
     na = a1 - a0 + 1;
     nb = b1 - b0 + 1;
     heights.assign(static_cast<std::size_t>(na) * nb, std::numeric_limits<double>::quiet_NaN());
     for (std::size_t i = 0; i < blocks.size(); ++i)
-      heights[static_cast<std::size_t>(cells[i].y() - b0) * na + (cells[i].x() - a0)] = blocks[i].height;
+      heights[static_cast<std::size_t>(cells[i].y() - b0) * na + (cells[i].x() - a0)] =
+          blocks[i].height;
   }
   /// First cell of row b (b in [b0, b0 + nb)).
   const double* row(int b) const { return heights.data() + static_cast<std::size_t>(b - b0) * na; }
@@ -78,7 +84,8 @@ void BlockMatcher::setMinOverlap(std::size_t n) {
 }
 
 void BlockMatcher::setMinOverlapFraction(double f) {
-  if (!(f >= 0.0 && f <= 1.0)) throw std::invalid_argument("BlockMatcher: min overlap fraction must be in [0, 1]");
+  if (!(f >= 0.0 && f <= 1.0))
+    throw std::invalid_argument("BlockMatcher: min overlap fraction must be in [0, 1]");
   min_overlap_fraction_ = f;
 }
 
@@ -94,7 +101,8 @@ BlockMatch BlockMatcher::match(const std::vector<Block>& old_blocks, const GridP
   best.margin = std::numeric_limits<double>::infinity();
   if (old_blocks.empty() || new_blocks.empty()) return best;
   const std::size_t need = std::max<std::size_t>(
-      min_overlap_, static_cast<std::size_t>(std::ceil(min_overlap_fraction_ * std::min(old_blocks.size(), new_blocks.size()))));
+      min_overlap_, static_cast<std::size_t>(std::ceil(
+                        min_overlap_fraction_ * std::min(old_blocks.size(), new_blocks.size()))));
 
   const DenseHeights old_dense(old_blocks, 0);
   const PlanarPose to_reference = reference.inverse();
@@ -106,13 +114,15 @@ BlockMatch BlockMatcher::match(const std::vector<Block>& old_blocks, const GridP
     const DenseHeights& o = old_dense;
     const DenseHeights& n = new_dense;
     diffs.resize(static_cast<std::size_t>(std::min(o.na, n.na)) * std::min(o.nb, n.nb) + 1);
-    // Shift (sa, sb) puts new cell (a, b) on old cell (a + sa, b + sb): every shift whose boxes meet.
+    // Shift (sa, sb) puts new cell (a, b) on old cell (a + sa, b + sb): every shift whose boxes
+    // meet.
     for (int sb = o.b0 - (n.b0 + n.nb - 1); sb <= o.b0 + o.nb - 1 - n.b0; ++sb) {
       const int lo_b = std::max(o.b0, n.b0 + sb), hi_b = std::min(o.b0 + o.nb, n.b0 + n.nb + sb);
       for (int sa = o.a0 - (n.a0 + n.na - 1); sa <= o.a0 + o.na - 1 - n.a0; ++sa) {
         const int lo_a = std::max(o.a0, n.a0 + sa), hi_a = std::min(o.a0 + o.na, n.a0 + n.na + sa);
         // Boxes meeting in fewer cells than needed cannot hold enough pairs.
-        if (static_cast<std::size_t>(hi_a - lo_a) * static_cast<std::size_t>(hi_b - lo_b) < need) continue;
+        if (static_cast<std::size_t>(hi_a - lo_a) * static_cast<std::size_t>(hi_b - lo_b) < need)
+          continue;
         // Branch-free: every difference is written, only those of two blocks (not NaN) are kept.
         std::size_t count = 0;
         double sum = 0.0;
@@ -141,9 +151,10 @@ BlockMatch BlockMatcher::match(const std::vector<Block>& old_blocks, const GridP
         const PlanarPose motion = to_reference.compose(pose);
         const double penalty = prior_(motion);
         if (!std::isfinite(penalty) || penalty < 0.0)
-          throw std::runtime_error("BlockMatcher: the motion prior returned " + std::to_string(penalty) +
-                                   " (must be finite and >= 0) for motion (" + std::to_string(motion.x) + ", " +
-                                   std::to_string(motion.y) + ", " + std::to_string(motion.yaw) + ")");
+          throw std::runtime_error(
+              "BlockMatcher: the motion prior returned " + std::to_string(penalty) +
+              " (must be finite and >= 0) for motion (" + std::to_string(motion.x) + ", " +
+              std::to_string(motion.y) + ", " + std::to_string(motion.yaw) + ")");
         const double cost = score + penalty;
         if (!best.valid || cost < best.cost) {
           if (best.valid) second = best.cost;

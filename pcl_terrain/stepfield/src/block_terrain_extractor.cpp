@@ -10,33 +10,41 @@ namespace pcl_terrain {
 
 void BlockExtractionSettings::validate() const {
   auto finite = [](double v, const char* name) {
-    if (!std::isfinite(v)) throw std::invalid_argument(std::string("block extraction: ") + name + " must be finite");
+    if (!std::isfinite(v))
+      throw std::invalid_argument(std::string("block extraction: ") + name + " must be finite");
   };
   auto positive = [&](double v, const char* name) {
     finite(v, name);
-    if (v <= 0.0) throw std::invalid_argument(std::string("block extraction: ") + name + " must be > 0");
+    if (v <= 0.0)
+      throw std::invalid_argument(std::string("block extraction: ") + name + " must be > 0");
   };
   mount.validate();
   range_image.validate();
   positive(heightfield_cell, "heightfield_cell [m]");
   positive(grid_cell, "grid_cell [m]");
   positive(theta_step, "theta_step [rad]");
-  if (theta_step > deg2rad(90.0)) throw std::invalid_argument("block extraction: theta_step must be <= 90 deg");
+  if (theta_step > deg2rad(90.0))
+    throw std::invalid_argument("block extraction: theta_step must be <= 90 deg");
   const double ratio = grid_cell / heightfield_cell;
   if (std::abs(ratio - std::round(ratio)) > 1e-6 * ratio)
-    throw std::invalid_argument("block extraction: grid_cell must be a whole multiple of heightfield_cell");
+    throw std::invalid_argument(
+        "block extraction: grid_cell must be a whole multiple of heightfield_cell");
   finite(edge_threshold, "edge_threshold [m]");
-  if (edge_threshold < 0.0) throw std::invalid_argument("block extraction: edge_threshold must be >= 0 [m]");
+  if (edge_threshold < 0.0)
+    throw std::invalid_argument("block extraction: edge_threshold must be >= 0 [m]");
   finite(max_spread, "max_spread [m]");
-  if (max_spread < 0.0) throw std::invalid_argument("block extraction: max_spread must be >= 0 [m]");
+  if (max_spread < 0.0)
+    throw std::invalid_argument("block extraction: max_spread must be >= 0 [m]");
   if (max_grids < 1) throw std::invalid_argument("block extraction: max_grids must be >= 1");
 }
 
-BlockTerrainExtractor::BlockTerrainExtractor(const BlockExtractionSettings& settings) : settings_(settings) {
+BlockTerrainExtractor::BlockTerrainExtractor(const BlockExtractionSettings& settings)
+    : settings_(settings) {
   settings_.validate();
 }
 
-BlockExtraction BlockTerrainExtractor::extract(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud) const {
+BlockExtraction BlockTerrainExtractor::extract(
+    const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud) const {
   BlockExtraction out;
   if (!cloud || cloud->empty()) {
     out.reason = "no finite points";
@@ -70,12 +78,13 @@ BlockExtraction BlockTerrainExtractor::extract(const pcl::PointCloud<pcl::PointX
   out.status = seg.segment(regions) ? Status::Ok : Status::InsufficientData;
   if (keep_maps_) {
     // Copies: the segmenter dies with this function, the pictures are drawn later.
-    if (!seg.getHeightfield().empty()) out.heightfield = std::make_shared<Heightfield>(seg.getHeightfield());
+    if (!seg.getHeightfield().empty())
+      out.heightfield = std::make_shared<Heightfield>(seg.getHeightfield());
     if (!seg.getEdges().strength.empty()) out.edges = std::make_shared<EdgeImage>(seg.getEdges());
     out.transform = seg.getTransform();
   }
   if (!out.found()) {
-    out.reason = seg.getHeightfield().empty() ? "no finite points"
+    out.reason = seg.getHeightfield().empty()        ? "no finite points"
                  : seg.getEdges().edge_cells.empty() ? "no edges in the heightfield"
                                                      : "no grid found";
     return out;
@@ -85,7 +94,8 @@ BlockExtraction BlockTerrainExtractor::extract(const pcl::PointCloud<pcl::PointX
   model.setMinSupport(s.min_block_support);
   model.setMaxSpread(s.max_spread);
   for (std::size_t g = 0; g < out.grids.size(); ++g)
-    model.compute(seg.getHeightfield(), out.grids[g].pose, &seg.getCellLabels(), int(g), out.blocks);
+    model.compute(seg.getHeightfield(), out.grids[g].pose, &seg.getCellLabels(), int(g),
+                  out.blocks);
   return out;
 }
 

@@ -8,12 +8,18 @@ namespace pcl_terrain {
 
 const char* toString(MapUpdateStatus status) {
   switch (status) {
-    case MapUpdateStatus::Initialised: return "initialised";
-    case MapUpdateStatus::Merged: return "merged";
-    case MapUpdateStatus::NoBlocks: return "no_blocks";
-    case MapUpdateStatus::NoOverlap: return "no_overlap";
-    case MapUpdateStatus::Poor: return "poor";
-    case MapUpdateStatus::Ambiguous: return "ambiguous";
+    case MapUpdateStatus::Initialised:
+      return "initialised";
+    case MapUpdateStatus::Merged:
+      return "merged";
+    case MapUpdateStatus::NoBlocks:
+      return "no_blocks";
+    case MapUpdateStatus::NoOverlap:
+      return "no_overlap";
+    case MapUpdateStatus::Poor:
+      return "poor";
+    case MapUpdateStatus::Ambiguous:
+      return "ambiguous";
   }
   return "unknown";
 }
@@ -21,7 +27,8 @@ const char* toString(MapUpdateStatus status) {
 void BlockTerrainMapSettings::validate() const {
   auto check = [](double v, const char* name) {
     if (!std::isfinite(v) || v < 0.0)
-      throw std::invalid_argument(std::string("block map: ") + name + " must be finite and >= 0 [m]");
+      throw std::invalid_argument(std::string("block map: ") + name +
+                                  " must be finite and >= 0 [m]");
   };
   check(agreement_tolerance, "agreement_tolerance");
   check(max_score, "max_score");
@@ -29,7 +36,9 @@ void BlockTerrainMapSettings::validate() const {
   check(match_radius, "match_radius");
 }
 
-BlockTerrainMap::BlockTerrainMap(const BlockTerrainMapSettings& settings) : settings_(settings) { settings_.validate(); }
+BlockTerrainMap::BlockTerrainMap(const BlockTerrainMapSettings& settings) : settings_(settings) {
+  settings_.validate();
+}
 
 void BlockTerrainMap::clear() {
   cells_.clear();
@@ -43,7 +52,8 @@ std::vector<Block> BlockTerrainMap::mapBlocks(double radius) const {
   out.reserve(cells_.size());
   const Eigen::Vector2d robot(pose_.x, pose_.y);
   for (const auto& kv : cells_) {
-    if (radius > 0.0 && (grid_.cellCentre(kv.first.first, kv.first.second) - robot).norm() > radius) continue;
+    if (radius > 0.0 && (grid_.cellCentre(kv.first.first, kv.first.second) - robot).norm() > radius)
+      continue;
     Block b;
     b.a = kv.first.first;
     b.b = kv.first.second;
@@ -87,7 +97,8 @@ void BlockTerrainMap::merge(const std::vector<Block>& blocks, int grid_index, in
       c.support = blk.support;
     } else if (w <= c.weight) {
       // Disagreeing but outweighed: averaging a different level in would give a height that no
-      // observation saw, so the estimate stays and the evidence for it shrinks (weighted majority vote).
+      // observation saw, so the estimate stays and the evidence for it shrinks (weighted majority
+      // vote).
       c.weight -= w;
     } else {
       // Outweighs all the evidence left for the estimate: the observation becomes the estimate.
@@ -100,7 +111,8 @@ void BlockTerrainMap::merge(const std::vector<Block>& blocks, int grid_index, in
   }
 }
 
-MapUpdate BlockTerrainMap::update(const std::vector<Block>& blocks, const GridPose& grid, int grid_index) {
+MapUpdate BlockTerrainMap::update(const std::vector<Block>& blocks, const GridPose& grid,
+                                  int grid_index) {
   MapUpdate r;
   r.frame = frames_;
   r.pose = pose_;
@@ -142,8 +154,8 @@ MapUpdate BlockTerrainMap::update(const std::vector<Block>& blocks, const GridPo
   return r;
 }
 
-MapBlock BlockTerrainMap::toMapBlock(const Cell& c, const Eigen::Vector2d& centre, const GridPose& grid,
-                                     const Eigen::Vector2i& ab) const {
+MapBlock BlockTerrainMap::toMapBlock(const Cell& c, const Eigen::Vector2d& centre,
+                                     const GridPose& grid, const Eigen::Vector2i& ab) const {
   MapBlock m;
   m.block.centre = centre;
   m.block.height = c.height;
@@ -183,7 +195,8 @@ std::vector<MapBlock> BlockTerrainMap::blocksInRobotFrame() const {
   std::vector<MapBlock> out;
   out.reserve(cells_.size());
   for (const auto& kv : cells_) {
-    const Eigen::Vector2d centre = to_robot.apply(grid_.cellCentre(kv.first.first, kv.first.second));
+    const Eigen::Vector2d centre =
+        to_robot.apply(grid_.cellCentre(kv.first.first, kv.first.second));
     out.push_back(toMapBlock(kv.second, centre, g, g.cellOf(centre)));
   }
   std::sort(out.begin(), out.end(), [](const MapBlock& x, const MapBlock& y) {

@@ -15,12 +15,14 @@ void BlockTerrainModel::setMaxSpread(double spread) {
 }
 
 void BlockTerrainModel::setMinWeightFraction(double f) {
-  if (!(f >= 0.0 && f <= 1.0)) throw std::invalid_argument("BlockTerrainModel: min weight fraction must be in [0, 1]");
+  if (!(f >= 0.0 && f <= 1.0))
+    throw std::invalid_argument("BlockTerrainModel: min weight fraction must be in [0, 1]");
   min_weight_fraction_ = f;
 }
 
 void BlockTerrainModel::setEdgeWeight(double e) {
-  if (!(e >= 0.0 && e <= 1.0)) throw std::invalid_argument("BlockTerrainModel: edge weight must be in [0, 1]");
+  if (!(e >= 0.0 && e <= 1.0))
+    throw std::invalid_argument("BlockTerrainModel: edge weight must be in [0, 1]");
   edge_weight_ = e;
 }
 
@@ -34,13 +36,16 @@ std::size_t BlockTerrainModel::compute(const Heightfield& field, const GridPose&
   };
   std::map<std::pair<int, int>, Sums> cells;
   const std::vector<float>& h = field.heights(statistic_);
-  auto weight = [this](double f) { return edge_weight_ + (1.0 - edge_weight_) * (1.0 - std::abs(2.0 * f - 1.0)); };
+  auto weight = [this](double f) {
+    return edge_weight_ + (1.0 - edge_weight_) * (1.0 - std::abs(2.0 * f - 1.0));
+  };
   for (int iy = 0; iy < field.rows(); ++iy) {
     for (int ix = 0; ix < field.cols(); ++ix) {
       const std::size_t c = field.index(ix, iy);
       if (!field.observed(c) || (labels && (*labels)[c] != label)) continue;
       const Eigen::Vector2d uv = grid.toGrid(field.cellCentre(ix, iy));
-      const double fu = (uv.x() - grid.offset_x) / grid.cell, fv = (uv.y() - grid.offset_y) / grid.cell;
+      const double fu = (uv.x() - grid.offset_x) / grid.cell,
+                   fv = (uv.y() - grid.offset_y) / grid.cell;
       const int a = static_cast<int>(std::floor(fu)), b = static_cast<int>(std::floor(fv));
       const double w = weight(fu - a) * weight(fv - b);
       Sums& s = cells[{a, b}];

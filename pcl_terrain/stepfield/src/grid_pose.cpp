@@ -46,7 +46,10 @@ GridPose GridPose::normalised() const {
   // Each quarter turn maps (theta, ox, oy) to (theta - 90 deg, -oy, ox).
   long turns = static_cast<long>(std::floor(g.theta / quarter));
   g.theta -= turns * quarter;
-  if (g.theta >= quarter) { g.theta -= quarter; ++turns; }
+  if (g.theta >= quarter) {
+    g.theta -= quarter;
+    ++turns;
+  }
   turns = ((turns % 4) + 4) % 4;
   for (long k = 0; k < turns; ++k) {
     const double ox = g.offset_x, oy = g.offset_y;
@@ -68,12 +71,24 @@ GridPoseError compareGrids(const GridPose& a, const GridPose& b, const Eigen::Ve
   // Try b itself and b turned by +-90 deg so that the angles are compared across the wrap.
   for (int k = -1; k <= 1; ++k) {
     GridPose t = nb;
-    if (k == 1) { t.theta += 0.5 * M_PI; const double ox = t.offset_x; t.offset_x = t.offset_y; t.offset_y = -ox; }
-    if (k == -1) { t.theta -= 0.5 * M_PI; const double ox = t.offset_x; t.offset_x = -t.offset_y; t.offset_y = ox; }
+    if (k == 1) {
+      t.theta += 0.5 * M_PI;
+      const double ox = t.offset_x;
+      t.offset_x = t.offset_y;
+      t.offset_y = -ox;
+    }
+    if (k == -1) {
+      t.theta -= 0.5 * M_PI;
+      const double ox = t.offset_x;
+      t.offset_x = -t.offset_y;
+      t.offset_y = ox;
+    }
     GridPoseError e;
     e.theta = std::abs(na.theta - t.theta);
     e.offset = std::max(circ(na.offset_x - t.offset_x), circ(na.offset_y - t.offset_y));
-    if (e.theta < best.theta - 1e-12 || (std::abs(e.theta - best.theta) < 1e-12 && e.offset < best.offset)) best = e;
+    if (e.theta < best.theta - 1e-12 ||
+        (std::abs(e.theta - best.theta) < 1e-12 && e.offset < best.offset))
+      best = e;
   }
   return best;
 }

@@ -4,5 +4,6 @@
 
 #include <pcl/impl/instantiate.hpp>
 
-#define PCL_INSTANTIATE_PclTerrainGridRadonSegmenter(T) template class pcl_terrain::GridRadonSegmenter<T>;
+#define PCL_INSTANTIATE_PclTerrainGridRadonSegmenter(T) \
+  template class pcl_terrain::GridRadonSegmenter<T>;
 PCL_INSTANTIATE(PclTerrainGridRadonSegmenter, PCL_TERRAIN_POINT_TYPES)

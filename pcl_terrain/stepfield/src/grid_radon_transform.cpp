@@ -12,13 +12,16 @@ GridRadonTransform::GridRadonTransform(double cell, double step, double theta_st
     : cell_(cell), step_(step), theta_step_(theta_step) {
   if (!(cell > 0.0) || !(step > 0.0) || !(theta_step > 0.0) || !std::isfinite(cell) ||
       !std::isfinite(step) || !std::isfinite(theta_step))
-    throw std::invalid_argument("GridRadonTransform: cell [m], step [m] and theta step [rad] must be > 0");
+    throw std::invalid_argument(
+        "GridRadonTransform: cell [m], step [m] and theta step [rad] must be > 0");
   const double ratio = cell / step;
   if (std::abs(ratio - std::round(ratio)) > 1e-6 * ratio || std::round(ratio) < 1.0)
-    throw std::invalid_argument("GridRadonTransform: the grid cell must be a whole multiple of the heightfield step");
+    throw std::invalid_argument(
+        "GridRadonTransform: the grid cell must be a whole multiple of the heightfield step");
   num_offsets_ = static_cast<int>(std::round(ratio));
   num_theta_ = static_cast<int>(std::floor(0.5 * M_PI / theta_step + 1e-9));
-  if (num_theta_ < 1) throw std::invalid_argument("GridRadonTransform: theta step larger than 90 deg");
+  if (num_theta_ < 1)
+    throw std::invalid_argument("GridRadonTransform: theta step larger than 90 deg");
   for (int it = 0; it < num_theta_; ++it) {
     cos_.push_back(static_cast<float>(std::cos(theta(it))));
     sin_.push_back(static_cast<float>(std::sin(theta(it))));

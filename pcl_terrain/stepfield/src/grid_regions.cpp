@@ -8,11 +8,13 @@ namespace pcl_terrain {
 
 namespace {
 // Distance of w in [0, cell) to the nearest multiple of cell.
-double lineDistance(double w, double cell) { return std::min(w, cell - w); }
+double lineDistance(double w, double cell) {
+  return std::min(w, cell - w);
+}
 }  // namespace
 
-double supportDistance(const Eigen::Vector2f& p, float direction, const GridPose& g, double tolerance,
-                       double angle_tolerance) {
+double supportDistance(const Eigen::Vector2f& p, float direction, const GridPose& g,
+                       double tolerance, double angle_tolerance) {
   // Angle between a gradient and an axis, modulo half a turn, in [0, pi/2].
   auto off_axis = [](double a, double axis) {
     const double d = wrapPositive(a - axis, M_PI);
@@ -24,7 +26,8 @@ double supportDistance(const Eigen::Vector2f& p, float direction, const GridPose
   const bool check = std::isfinite(direction);
   // A u line (u = const) has its normal along u, at angle theta; a v line along theta + 90 deg.
   const bool on_u = du <= tolerance && (!check || off_axis(direction, g.theta) <= angle_tolerance);
-  const bool on_v = dv <= tolerance && (!check || off_axis(direction, g.theta + 0.5 * M_PI) <= angle_tolerance);
+  const bool on_v =
+      dv <= tolerance && (!check || off_axis(direction, g.theta + 0.5 * M_PI) <= angle_tolerance);
   if (on_u && on_v) return std::min(du, dv);
   if (on_u) return du;
   if (on_v) return dv;
@@ -37,7 +40,8 @@ std::vector<int> supportingPoints(const std::vector<Eigen::Vector2f>& points, co
   std::vector<int> ids;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   for (std::size_t k = 0; k < points.size(); ++k)
-    if (std::isfinite(supportDistance(points[k], directions ? (*directions)[k] : nan, g, tolerance, angle_tolerance)))
+    if (std::isfinite(supportDistance(points[k], directions ? (*directions)[k] : nan, g, tolerance,
+                                      angle_tolerance)))
       ids.push_back(static_cast<int>(k));
   return ids;
 }
@@ -74,14 +78,17 @@ double refineTheta(const GridRadonTransform& t, const GridRadonPeak& peak) {
     }
     return static_cast<double>(r + c);
   };
-  const double vm = best(peak.theta_index - 1), v0 = best(peak.theta_index), vp = best(peak.theta_index + 1);
+  const double vm = best(peak.theta_index - 1), v0 = best(peak.theta_index),
+               vp = best(peak.theta_index + 1);
   const double den = vm - 2.0 * v0 + vp;
   double delta = den < 0.0 ? 0.5 * (vm - vp) / den : 0.0;
   delta = std::max(-0.5, std::min(0.5, delta));
-  return t.theta(peak.theta_index) + delta * (t.theta(1) - t.theta(0) + (n == 1 ? 0.5 * M_PI : 0.0));
+  return t.theta(peak.theta_index) +
+         delta * (t.theta(1) - t.theta(0) + (n == 1 ? 0.5 * M_PI : 0.0));
 }
 
-Eigen::Vector2d refineOffsets(const GridRadonTransform& t, const GridRadonPeak& peak, double theta) {
+Eigen::Vector2d refineOffsets(const GridRadonTransform& t, const GridRadonPeak& peak,
+                              double theta) {
   const double ct = std::cos(theta), st = std::sin(theta);
   const int n = t.numOffsets();
   const double cell = t.cell();
@@ -104,8 +111,12 @@ Eigen::Vector2d refineOffsets(const GridRadonTransform& t, const GridRadonPeak& 
     }
   }
   const double step = t.step();
-  const double ox = (sx == 0 && cx == 0) ? (peak.x_index + 0.5) * step : wrapPositive(std::atan2(sx, cx) / (2 * M_PI) * cell, cell);
-  const double oy = (sy == 0 && cy == 0) ? (peak.y_index + 0.5) * step : wrapPositive(std::atan2(sy, cy) / (2 * M_PI) * cell, cell);
+  const double ox = (sx == 0 && cx == 0)
+                        ? (peak.x_index + 0.5) * step
+                        : wrapPositive(std::atan2(sx, cx) / (2 * M_PI) * cell, cell);
+  const double oy = (sy == 0 && cy == 0)
+                        ? (peak.y_index + 0.5) * step
+                        : wrapPositive(std::atan2(sy, cy) / (2 * M_PI) * cell, cell);
   return {ox, oy};
 }
 

@@ -9,7 +9,8 @@ namespace pcl_terrain {
 HeightLevels::HeightLevels() : levels_{0.05, 0.1, 0.2, 0.3, 0.4} {}
 
 HeightLevels::HeightLevels(std::vector<double> levels) : levels_(std::move(levels)) {
-  if (levels_.empty()) throw std::invalid_argument("HeightLevels: at least one level is needed [m]");
+  if (levels_.empty())
+    throw std::invalid_argument("HeightLevels: at least one level is needed [m]");
   for (double l : levels_)
     if (!std::isfinite(l)) throw std::invalid_argument("HeightLevels: levels must be finite [m]");
   std::sort(levels_.begin(), levels_.end());
@@ -47,10 +48,14 @@ LevelScore scoreLevels(const HeightLevels& levels, const std::vector<double>& es
     ++s.blocks;
     const int e = levels.classify(estimated[k]), t = levels.classify(truth[k]);
     const bool truth_on_level = t >= 0 && std::abs(truth[k] - l[t]) <= tol;
-    if (!truth_on_level) ++s.other;
-    else if (e >= 0 && e == t) ++s.correct;
-    else if (t == 0 && e == 1) ++s.lowest_as_next;
-    else ++s.other;
+    if (!truth_on_level)
+      ++s.other;
+    else if (e >= 0 && e == t)
+      ++s.correct;
+    else if (t == 0 && e == 1)
+      ++s.lowest_as_next;
+    else
+      ++s.other;
   }
   return s;
 }

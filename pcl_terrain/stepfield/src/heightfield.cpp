@@ -50,8 +50,10 @@ bool Heightfield::allocate(double min_x, double min_y, double max_x, double max_
   const double cx = std::max(1.0, std::ceil((max_x - min_x) / resolution_ - 1e-6));
   const double cy = std::max(1.0, std::ceil((max_y - min_y) / resolution_ - 1e-6));
   if (!(cx >= 1.0 && cy >= 1.0) || cx * cy > static_cast<double>(max_cells_)) {
-    PCL_ERROR("[pcl_terrain::Heightfield::compute] %.0f x %.0f cells exceeds the limit of %zu "
-              "(set an extent or raise setMaxCells)\n", cx, cy, max_cells_);
+    PCL_ERROR(
+        "[pcl_terrain::Heightfield::compute] %.0f x %.0f cells exceeds the limit of %zu "
+        "(set an extent or raise setMaxCells)\n",
+        cx, cy, max_cells_);
     return false;
   }
   origin_x_ = min_x;
@@ -85,6 +87,7 @@ std::vector<std::uint8_t> Heightfield::observedMask() const {
 
 }  // namespace pcl_terrain
 
-#define PCL_INSTANTIATE_PclTerrainHeightfield(T) \
-  template bool pcl_terrain::Heightfield::compute<T>(const pcl::PointCloud<T>&, const pcl::Indices*);
+#define PCL_INSTANTIATE_PclTerrainHeightfield(T)                                \
+  template bool pcl_terrain::Heightfield::compute<T>(const pcl::PointCloud<T>&, \
+                                                     const pcl::Indices*);
 PCL_INSTANTIATE(PclTerrainHeightfield, PCL_TERRAIN_POINT_TYPES)

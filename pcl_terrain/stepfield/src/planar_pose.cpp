@@ -24,6 +24,8 @@ PlanarPose PlanarPose::compose(const PlanarPose& next) const {
   return {t.x(), t.y(), wrapAngle(yaw + next.yaw)};
 }
 
-double PlanarPose::distance() const { return std::hypot(x, y); }
+double PlanarPose::distance() const {
+  return std::hypot(x, y);
+}
 
 }  // namespace pcl_terrain

@@ -15,13 +15,20 @@ bool BatchFftPlan::supports(int n) {
 
 BatchFftPlan::BatchFftPlan(int n) : n_(n) {
   if (!supports(n))
-    throw std::invalid_argument("BatchFftPlan: length " + std::to_string(n) + " is not >= 1 with prime factors 2, 3, 5 only");
+    throw std::invalid_argument("BatchFftPlan: length " + std::to_string(n) +
+                                " is not >= 1 with prime factors 2, 3, 5 only");
   // Radix 4 first (fewest passes), then the leftovers; any order gives the same transform.
   std::vector<int> radices;
   int r = n;
-  while (r % 4 == 0) { radices.push_back(4); r /= 4; }
+  while (r % 4 == 0) {
+    radices.push_back(4);
+    r /= 4;
+  }
   for (int p : {2, 3, 5})
-    while (r % p == 0) { radices.push_back(p); r /= p; }
+    while (r % p == 0) {
+      radices.push_back(p);
+      r /= p;
+    }
   int span = 1;
   for (int radix : radices) {
     stages_.push_back({radix, span, tw_re_.size()});
@@ -39,9 +46,10 @@ BatchFftPlan::BatchFftPlan(int n) : n_(n) {
 
 void batchFft(const BatchFftPlan& plan, bool inverse, const BatchFftIo& io, TextonKernel kernel) {
   const int n = plan.size();
-  if (io.transforms < 0 || io.in_count < 0 || io.in_count > n || io.out_first < 0 || io.out_count < 0 ||
-      io.out_first + io.out_count > n)
-    throw std::invalid_argument("batchFft: element range outside the transform of length " + std::to_string(n));
+  if (io.transforms < 0 || io.in_count < 0 || io.in_count > n || io.out_first < 0 ||
+      io.out_count < 0 || io.out_first + io.out_count > n)
+    throw std::invalid_argument("batchFft: element range outside the transform of length " +
+                                std::to_string(n));
   if (io.in_block % 8 != 0 || io.out_block % 8 != 0 || io.in_block < 0 || io.out_block < 0)
     throw std::invalid_argument("batchFft: blocks must hold a multiple of 8 transforms");
   if (io.transforms == 0) return;

@@ -68,8 +68,10 @@ struct BatchFftKernel {
       im[3] = t1i - ui;
     } else {
       static_assert(R == 5, "radix 2, 3, 4 or 5");
-      const float c1 = 0.309016994374947424f, c2 = -0.809016994374947424f;  // cos(2 pi / 5), cos(4 pi / 5)
-      const float s1 = 0.951056516295153572f, s2 = 0.587785252292473129f;   // sin(2 pi / 5), sin(4 pi / 5)
+      const float c1 = 0.309016994374947424f,
+                  c2 = -0.809016994374947424f;  // cos(2 pi / 5), cos(4 pi / 5)
+      const float s1 = 0.951056516295153572f,
+                  s2 = 0.587785252292473129f;  // sin(2 pi / 5), sin(4 pi / 5)
       const V a1r = re[1] + re[4], a1i = im[1] + im[4], b1r = re[1] - re[4], b1i = im[1] - im[4];
       const V a2r = re[2] + re[3], a2i = im[2] + im[3], b2r = re[2] - re[3], b2i = im[2] - im[3];
       const V m1r = re[0] + a1r * c1 + a2r * c2, m1i = im[0] + a1i * c1 + a2i * c2;
@@ -92,8 +94,8 @@ struct BatchFftKernel {
   }
 
   template <int R, bool Inv>
-  static void pass(int n, int ns, const float* tw_re, const float* tw_im, const float* xr, const float* xi, float* yr,
-                   float* yi) {
+  static void pass(int n, int ns, const float* tw_re, const float* tw_im, const float* xr,
+                   const float* xi, float* yr, float* yi) {
     const int m = n / R;
     for (int j0 = 0; j0 < m; j0 += ns)
       for (int k = 0; k < ns; ++k) {
@@ -124,13 +126,25 @@ struct BatchFftKernel {
       const float* twr = plan.twiddleRe() + st.twiddle;
       const float* twi = plan.twiddleIm(Inv) + st.twiddle;
       switch (st.radix) {
-        case 2: pass<2, Inv>(n, st.span, twr, twi, xr, xi, yr, yi); break;
-        case 3: pass<3, Inv>(n, st.span, twr, twi, xr, xi, yr, yi); break;
-        case 4: pass<4, Inv>(n, st.span, twr, twi, xr, xi, yr, yi); break;
-        default: pass<5, Inv>(n, st.span, twr, twi, xr, xi, yr, yi); break;
+        case 2:
+          pass<2, Inv>(n, st.span, twr, twi, xr, xi, yr, yi);
+          break;
+        case 3:
+          pass<3, Inv>(n, st.span, twr, twi, xr, xi, yr, yi);
+          break;
+        case 4:
+          pass<4, Inv>(n, st.span, twr, twi, xr, xi, yr, yi);
+          break;
+        default:
+          pass<5, Inv>(n, st.span, twr, twi, xr, xi, yr, yi);
+          break;
       }
-      float* t = xr; xr = yr; yr = t;
-      t = xi; xi = yi; yi = t;
+      float* t = xr;
+      xr = yr;
+      yr = t;
+      t = xi;
+      xi = yi;
+      yi = t;
     }
   }
 
@@ -145,8 +159,10 @@ struct BatchFftKernel {
     }
     if (contiguous) {
       // Pointers in locals: the stores below could alias io's fields otherwise.
-      const float *in_re = io.in_re + io.inOffset(t0), *in_im = io.in_im ? io.in_im + io.inOffset(t0) : nullptr;
-      const float *mul_re = io.mul_re ? io.mul_re + io.inOffset(t0) : nullptr, *mul_im = mul_re ? io.mul_im + io.inOffset(t0) : nullptr;
+      const float *in_re = io.in_re + io.inOffset(t0),
+                  *in_im = io.in_im ? io.in_im + io.inOffset(t0) : nullptr;
+      const float *mul_re = io.mul_re ? io.mul_re + io.inOffset(t0) : nullptr,
+                  *mul_im = mul_re ? io.mul_im + io.inOffset(t0) : nullptr;
       const std::ptrdiff_t elem = io.in_elem;
       if (mul_re && in_im) {
         for (int i = 0; i < count; ++i) {
@@ -230,9 +246,11 @@ struct BatchFftKernel {
       float* out_re = io.out_re + io.outOffset(t0);
       float* out_im = io.out_im ? io.out_im + io.outOffset(t0) : nullptr;
       const std::ptrdiff_t elem = io.out_elem;
-      for (int i = 0; i < count; ++i) L::store(out_re + i * elem, L::load(re + static_cast<std::ptrdiff_t>(first + i) * W));
+      for (int i = 0; i < count; ++i)
+        L::store(out_re + i * elem, L::load(re + static_cast<std::ptrdiff_t>(first + i) * W));
       if (out_im)
-        for (int i = 0; i < count; ++i) L::store(out_im + i * elem, L::load(im + static_cast<std::ptrdiff_t>(first + i) * W));
+        for (int i = 0; i < count; ++i)
+          L::store(out_im + i * elem, L::load(im + static_cast<std::ptrdiff_t>(first + i) * W));
       return;
     }
     int done = 0;
@@ -242,7 +260,8 @@ struct BatchFftKernel {
       for (int l = 0; l < W; ++l) base[l] = io.outOffset(t0 + l);
       for (; done + W <= count; done += W) {
         transposeStore(re + static_cast<std::ptrdiff_t>(first + done) * W, io.out_re, base, done);
-        if (io.out_im) transposeStore(im + static_cast<std::ptrdiff_t>(first + done) * W, io.out_im, base, done);
+        if (io.out_im)
+          transposeStore(im + static_cast<std::ptrdiff_t>(first + done) * W, io.out_im, base, done);
       }
     }
     for (int l = 0; l < lanes; ++l) {
@@ -260,10 +279,13 @@ struct BatchFftKernel {
     const std::ptrdiff_t plane = static_cast<std::ptrdiff_t>(n) * W;
     for (int t0 = 0; t0 < io.transforms; t0 += W) {
       const int lanes = io.transforms - t0 < W ? io.transforms - t0 : W;
-      float *xr = scratch, *xi = scratch + plane, *yr = scratch + 2 * plane, *yi = scratch + 3 * plane;
+      float *xr = scratch, *xi = scratch + plane, *yr = scratch + 2 * plane,
+            *yi = scratch + 3 * plane;
       gather(io, n, t0, lanes, xr, xi);
-      if (inverse) transform<true>(plan, xr, xi, yr, yi);
-      else transform<false>(plan, xr, xi, yr, yi);
+      if (inverse)
+        transform<true>(plan, xr, xi, yr, yi);
+      else
+        transform<false>(plan, xr, xi, yr, yi);
       scatter(io, t0, lanes, xr, xi);
     }
   }

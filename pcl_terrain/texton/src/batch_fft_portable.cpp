@@ -3,7 +3,8 @@
 
 namespace pcl_terrain::texton::detail {
 
-void batchFftPortable(const BatchFftPlan& plan, bool inverse, const BatchFftIo& io, float* scratch) {
+void batchFftPortable(const BatchFftPlan& plan, bool inverse, const BatchFftIo& io,
+                      float* scratch) {
   BatchFftKernel<4>::run(plan, inverse, io, scratch);
 }
 

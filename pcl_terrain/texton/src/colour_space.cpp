@@ -7,7 +7,9 @@ namespace pcl_terrain::texton {
 namespace {
 
 // sRGB gamma expansion (IEC 61966-2-1).
-double linear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+double linear(double c) {
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
 
 // CIE f(t) of the L*a*b* definition.
 double labF(double t) {
@@ -26,9 +28,12 @@ GrayImage toGray(const ColourImage& image) {
 
 std::string toString(ColourSpace space) {
   switch (space) {
-    case ColourSpace::Gray: return "gray";
-    case ColourSpace::Opponent: return "opponent";
-    case ColourSpace::Lab: return "lab";
+    case ColourSpace::Gray:
+      return "gray";
+    case ColourSpace::Opponent:
+      return "opponent";
+    case ColourSpace::Lab:
+      return "lab";
   }
   return "?";
 }

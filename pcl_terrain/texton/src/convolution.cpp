@@ -21,7 +21,8 @@ void pad(const GrayImage& in, int rx, int ry, int& pw, std::vector<float>& p) {
   const int ph = in.height + 2 * ry;
   p.resize(static_cast<std::size_t>(pw) * ph);
   for (int y = 0; y < ph; ++y) {
-    const float* src = in.data.data() + static_cast<std::size_t>(reflect(y - ry, in.height)) * in.width;
+    const float* src =
+        in.data.data() + static_cast<std::size_t>(reflect(y - ry, in.height)) * in.width;
     float* dst = p.data() + static_cast<std::size_t>(y) * pw;
     for (int x = 0; x < rx; ++x) dst[x] = src[reflect(x - rx, in.width)];
     std::copy(src, src + in.width, dst + rx);
@@ -46,10 +47,12 @@ GrayImage correlateDirect(const GrayImage& image, const Kernel& kernel) {
   return out;
 }
 
-ConvolutionPlan::ConvolutionPlan(const Kernel& kernel, double crop_tolerance, double rank_tolerance) {
+ConvolutionPlan::ConvolutionPlan(const Kernel& kernel, double crop_tolerance,
+                                 double rank_tolerance) {
   Eigen::MatrixXd k(kernel.height, kernel.width);
   for (int r = 0; r < kernel.height; ++r)
-    for (int c = 0; c < kernel.width; ++c) k(r, c) = kernel.w[static_cast<std::size_t>(r) * kernel.width + c];
+    for (int c = 0; c < kernel.width; ++c)
+      k(r, c) = kernel.w[static_cast<std::size_t>(r) * kernel.width + c];
   const double l1 = k.cwiseAbs().sum();
 
   // (1) Symmetric crop: the bank's filters are even or odd about the centre, so dropping matching
@@ -61,11 +64,22 @@ ConvolutionPlan::ConvolutionPlan(const Kernel& kernel, double crop_tolerance, do
     shrunk = false;
     if (h > 1) {
       const double m = k.row(top).cwiseAbs().sum() + k.row(top + h - 1).cwiseAbs().sum();
-      if (m <= budget) { budget -= m; ++top; h -= 2; shrunk = true; }
+      if (m <= budget) {
+        budget -= m;
+        ++top;
+        h -= 2;
+        shrunk = true;
+      }
     }
     if (w > 1) {
-      const double m = k.block(top, left, h, 1).cwiseAbs().sum() + k.block(top, left + w - 1, h, 1).cwiseAbs().sum();
-      if (m <= budget) { budget -= m; ++left; w -= 2; shrunk = true; }
+      const double m = k.block(top, left, h, 1).cwiseAbs().sum() +
+                       k.block(top, left + w - 1, h, 1).cwiseAbs().sum();
+      if (m <= budget) {
+        budget -= m;
+        ++left;
+        w -= 2;
+        shrunk = true;
+      }
     }
   }
   const Eigen::MatrixXd kc = k.block(top, left, h, w);
@@ -73,7 +87,8 @@ ConvolutionPlan::ConvolutionPlan(const Kernel& kernel, double crop_tolerance, do
   height_ = h;
   dense_.resize(static_cast<std::size_t>(w) * h);
   for (int r = 0; r < h; ++r)
-    for (int c = 0; c < w; ++c) dense_[static_cast<std::size_t>(r) * w + c] = static_cast<float>(kc(r, c));
+    for (int c = 0; c < w; ++c)
+      dense_[static_cast<std::size_t>(r) * w + c] = static_cast<float>(kc(r, c));
 
   // (2) Fewest separable terms meeting the rank tolerance.
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(kc, Eigen::ComputeThinU | Eigen::ComputeThinV);
@@ -82,7 +97,11 @@ ConvolutionPlan::ConvolutionPlan(const Kernel& kernel, double crop_tolerance, do
   for (int i = 0; i < max_terms; ++i) {
     if ((kc - approx).cwiseAbs().sum() <= rank_tolerance * l1) break;
     // (3) Stop as soon as the terms cost more than the direct 2-D loop.
-    if ((i + 1) * (w + h) >= w * h) { rows_.clear(); cols_.clear(); break; }
+    if ((i + 1) * (w + h) >= w * h) {
+      rows_.clear();
+      cols_.clear();
+      break;
+    }
     const double s = svd.singularValues()(i);
     approx += s * svd.matrixU().col(i) * svd.matrixV().col(i).transpose();
     std::vector<float> col(h), row(w);
@@ -92,7 +111,10 @@ ConvolutionPlan::ConvolutionPlan(const Kernel& kernel, double crop_tolerance, do
     rows_.push_back(std::move(row));
   }
   separable_ = !cols_.empty() && (kc - approx).cwiseAbs().sum() <= rank_tolerance * l1;
-  if (!separable_) { rows_.clear(); cols_.clear(); }
+  if (!separable_) {
+    rows_.clear();
+    cols_.clear();
+  }
 }
 
 GrayImage ConvolutionPlan::apply(const GrayImage& image) const {

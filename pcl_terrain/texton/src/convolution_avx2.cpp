@@ -4,7 +4,8 @@
 
 namespace pcl_terrain::texton::detail {
 
-void convolveAvx2(const PlanTaps& plan, const float* padded, int pw, int width, int height, float* tmp, float* out) {
+void convolveAvx2(const PlanTaps& plan, const float* padded, int pw, int width, int height,
+                  float* tmp, float* out) {
   ConvolutionKernel<8>::run(plan, padded, pw, width, height, tmp, out);
 }
 

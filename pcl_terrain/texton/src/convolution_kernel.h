@@ -25,8 +25,10 @@ struct ConvolutionKernel {
   // NA accumulators of W pixels each, x in [x0, x0 + NA W): NA independent multiply-add chains
   // (8 keep both FMA pipes busy through the 4-cycle latency; 1 would use a quarter of one).
   template <int NA>
-  __attribute__((always_inline)) static inline void block(const float* src, long step, const float* k, int n_taps,
-                                                          bool skip_zero, const float* init, float* out, int x0) {
+  __attribute__((always_inline)) static inline void block(const float* src, long step,
+                                                          const float* k, int n_taps,
+                                                          bool skip_zero, const float* init,
+                                                          float* out, int x0) {
     V a[NA];
     for (int i = 0; i < NA; ++i) a[i] = init ? L::load(init + x0 + i * W) : V{};
     const float* s = src + x0;
@@ -41,8 +43,8 @@ struct ConvolutionKernel {
 
   // out[x] = init[x] + sum_t k[t] * src[x + t * step] for x in [0, count): init may be null (zero).
   // k[t] == 0 taps are skipped when skip_zero (the dense loop did; the separable ones did not).
-  static void taps(const float* src, long step, const float* k, int n_taps, bool skip_zero, const float* init,
-                   float* out, int count) {
+  static void taps(const float* src, long step, const float* k, int n_taps, bool skip_zero,
+                   const float* init, float* out, int count) {
     int x = 0;
     for (; x + 8 * W <= count; x += 8 * W) block<8>(src, step, k, n_taps, skip_zero, init, out, x);
     for (; x + 4 * W <= count; x += 4 * W) block<4>(src, step, k, n_taps, skip_zero, init, out, x);
@@ -59,15 +61,16 @@ struct ConvolutionKernel {
     }
   }
 
-  static void run(const detail::PlanTaps& plan, const float* padded, int pw, int width, int height, float* tmp,
-                  float* out) {
+  static void run(const detail::PlanTaps& plan, const float* padded, int pw, int width, int height,
+                  float* tmp, float* out) {
     if (!plan.separable) {
       // Dense: row by row of the kernel, each row a run of taps along x; rows accumulate in out.
       for (int y = 0; y < height; ++y) {
         float* o = out + static_cast<long>(y) * width;
         for (int ky = 0; ky < plan.height; ++ky) {
           const float* src = padded + static_cast<long>(y + ky) * pw;
-          taps(src, 1, plan.dense + static_cast<long>(ky) * plan.width, plan.width, true, ky == 0 ? nullptr : o, o, width);
+          taps(src, 1, plan.dense + static_cast<long>(ky) * plan.width, plan.width, true,
+               ky == 0 ? nullptr : o, o, width);
         }
       }
       return;
@@ -75,11 +78,12 @@ struct ConvolutionKernel {
     const int ph = height + plan.height - 1;
     for (int t = 0; t < plan.terms; ++t) {
       for (int y = 0; y < ph; ++y)
-        taps(padded + static_cast<long>(y) * pw, 1, plan.rows[t], plan.width, false, nullptr, tmp + static_cast<long>(y) * width,
-             width);
+        taps(padded + static_cast<long>(y) * pw, 1, plan.rows[t], plan.width, false, nullptr,
+             tmp + static_cast<long>(y) * width, width);
       for (int y = 0; y < height; ++y) {
         float* o = out + static_cast<long>(y) * width;
-        taps(tmp + static_cast<long>(y) * width, width, plan.cols[t], plan.height, false, t == 0 ? nullptr : o, o, width);
+        taps(tmp + static_cast<long>(y) * width, width, plan.cols[t], plan.height, false,
+             t == 0 ? nullptr : o, o, width);
       }
     }
   }

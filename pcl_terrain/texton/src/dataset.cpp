@@ -40,8 +40,10 @@ std::vector<ImageEntry> scanClassDirectory(const std::string& dir, bool group_vi
   return out;
 }
 
-std::vector<bool> randomSplit(const std::vector<std::string>& labels, int train_per_class, std::uint32_t seed) {
-  std::map<std::string, std::vector<std::size_t>> members;  // sorted classes: the draws do not depend on input order of classes
+std::vector<bool> randomSplit(const std::vector<std::string>& labels, int train_per_class,
+                              std::uint32_t seed) {
+  std::map<std::string, std::vector<std::size_t>>
+      members;  // sorted classes: the draws do not depend on input order of classes
   for (std::size_t i = 0; i < labels.size(); ++i) members[labels[i]].push_back(i);
   std::mt19937 rng(seed);
   std::vector<bool> train(labels.size(), false);
@@ -65,7 +67,8 @@ std::vector<std::string> listImages(const std::string& path) {
   if (!fs::is_directory(path, ec)) return {path};
   std::vector<std::string> out;
   for (const auto& e : fs::recursive_directory_iterator(path, ec))
-    if (e.is_regular_file() && hasImageExtension(e.path().string())) out.push_back(e.path().string());
+    if (e.is_regular_file() && hasImageExtension(e.path().string()))
+      out.push_back(e.path().string());
   std::sort(out.begin(), out.end());
   return out;
 }

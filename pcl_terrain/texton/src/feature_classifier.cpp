@@ -8,20 +8,25 @@ namespace pcl_terrain::texton {
 
 std::string toString(ClassifierType type) {
   switch (type) {
-    case ClassifierType::NearestNeighbour: return "nn";
-    case ClassifierType::NearestClassMean: return "ncm";
-    case ClassifierType::Svm: return "svm";
+    case ClassifierType::NearestNeighbour:
+      return "nn";
+    case ClassifierType::NearestClassMean:
+      return "ncm";
+    case ClassifierType::Svm:
+      return "svm";
   }
   return "?";
 }
 
 ClassifierType classifierTypeFromString(const std::string& name) {
-  for (ClassifierType t : {ClassifierType::NearestNeighbour, ClassifierType::NearestClassMean, ClassifierType::Svm})
+  for (ClassifierType t :
+       {ClassifierType::NearestNeighbour, ClassifierType::NearestClassMean, ClassifierType::Svm})
     if (toString(t) == name) return t;
   throw std::invalid_argument("unknown classifier '" + name + "' (nn, ncm, svm)");
 }
 
-TextonResult resultFromClassDistances(const std::vector<std::string>& classes, const std::vector<double>& distances) {
+TextonResult resultFromClassDistances(const std::vector<std::string>& classes,
+                                      const std::vector<double>& distances) {
   TextonResult res;
   if (classes.empty() || classes.size() != distances.size()) return res;
   for (std::size_t i = 0; i < classes.size(); ++i) {
@@ -40,7 +45,8 @@ TextonResult resultFromClassDistances(const std::vector<std::string>& classes, c
   return res;
 }
 
-TextonResult nearestClasses(const std::vector<float>& h, const std::vector<std::vector<float>>& histograms,
+TextonResult nearestClasses(const std::vector<float>& h,
+                            const std::vector<std::vector<float>>& histograms,
                             const std::vector<std::string>& labels, DistanceType distance) {
   if (histograms.empty()) return {};
   std::map<std::string, double> best;  // sorted class order
@@ -58,8 +64,9 @@ TextonResult nearestClasses(const std::vector<float>& h, const std::vector<std::
   return resultFromClassDistances(classes, dists);
 }
 
-bool FeatureClassifier::train(const std::vector<std::vector<float>>& features, const std::vector<std::string>& labels,
-                              int histogram_dims, const FeatureClassifierSettings& settings) {
+bool FeatureClassifier::train(const std::vector<std::vector<float>>& features,
+                              const std::vector<std::string>& labels, int histogram_dims,
+                              const FeatureClassifierSettings& settings) {
   settings_ = settings;
   classes_.clear();
   references_.clear();
@@ -67,8 +74,10 @@ bool FeatureClassifier::train(const std::vector<std::vector<float>>& features, c
   svm_ = LinearSvm();
   if (features.empty() || features.size() != labels.size()) return false;
   const std::size_t dims = features[0].size();
-  if (dims == 0 || histogram_dims < 0 || static_cast<std::size_t>(histogram_dims) > dims) return false;
-  if (settings.type != ClassifierType::Svm && static_cast<std::size_t>(histogram_dims) != dims) return false;
+  if (dims == 0 || histogram_dims < 0 || static_cast<std::size_t>(histogram_dims) > dims)
+    return false;
+  if (settings.type != ClassifierType::Svm && static_cast<std::size_t>(histogram_dims) != dims)
+    return false;
   for (const auto& f : features)
     if (f.size() != dims) return false;
   std::vector<std::string> classes(labels.begin(), labels.end());
@@ -117,7 +126,8 @@ bool FeatureClassifier::train(const std::vector<std::vector<float>>& features, c
 
 std::vector<float> FeatureClassifier::embed(const std::vector<float>& f) const {
   std::vector<float> out;
-  out.reserve(static_cast<std::size_t>(histogram_dims_) * (2 * kKernelMapOrder + 1) + f.size() - histogram_dims_);
+  out.reserve(static_cast<std::size_t>(histogram_dims_) * (2 * kKernelMapOrder + 1) + f.size() -
+              histogram_dims_);
   appendKernelMap(f.data(), histogram_dims_, settings_.kernel, out);
   out.insert(out.end(), f.begin() + histogram_dims_, f.end());
   return out;
@@ -132,7 +142,8 @@ std::vector<double> FeatureClassifier::classDistances(const std::vector<float>& 
   }
   std::vector<double> best(classes_.size(), std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < references_.size(); ++i) {
-    const auto c = std::lower_bound(classes_.begin(), classes_.end(), reference_labels_[i]) - classes_.begin();
+    const auto c =
+        std::lower_bound(classes_.begin(), classes_.end(), reference_labels_[i]) - classes_.begin();
     best[c] = std::min(best[c], histogramDistance(f, references_[i], settings_.distance));
   }
   return best;
@@ -142,18 +153,21 @@ TextonResult FeatureClassifier::classify(const std::vector<float>& f) const {
   return resultFromClassDistances(classes_, classDistances(f));
 }
 
-void FeatureClassifier::setModel(const FeatureClassifierSettings& settings, int feature_dims, int histogram_dims,
-                                 std::vector<std::string> classes, std::vector<std::vector<float>> references,
+void FeatureClassifier::setModel(const FeatureClassifierSettings& settings, int feature_dims,
+                                 int histogram_dims, std::vector<std::string> classes,
+                                 std::vector<std::vector<float>> references,
                                  std::vector<std::string> reference_labels,
                                  std::vector<std::vector<float>> svm_weights) {
   if (classes.empty() || !std::is_sorted(classes.begin(), classes.end()))
     throw std::invalid_argument("classifier classes are empty or not sorted");
   if (feature_dims < 1 || histogram_dims < 0 || histogram_dims > feature_dims)
     throw std::invalid_argument("classifier feature sizes are inconsistent");
-  if (references.size() != reference_labels.size()) throw std::invalid_argument("reference and label counts differ");
+  if (references.size() != reference_labels.size())
+    throw std::invalid_argument("reference and label counts differ");
   for (std::size_t i = 0; i < references.size(); ++i) {
     if (references[i].size() != static_cast<std::size_t>(feature_dims))
-      throw std::invalid_argument("a reference feature does not have " + std::to_string(feature_dims) + " entries");
+      throw std::invalid_argument("a reference feature does not have " +
+                                  std::to_string(feature_dims) + " entries");
     if (!std::binary_search(classes.begin(), classes.end(), reference_labels[i]))
       throw std::invalid_argument("reference label '" + reference_labels[i] + "' is not a class");
   }
@@ -163,10 +177,13 @@ void FeatureClassifier::setModel(const FeatureClassifierSettings& settings, int 
   svm_ = LinearSvm();
   if (settings.type == ClassifierType::Svm) {
     const std::size_t embedded =
-        static_cast<std::size_t>(histogram_dims) * (2 * kKernelMapOrder + 1) + (feature_dims - histogram_dims) + 1;
-    if (svm_weights.size() != classes.size()) throw std::invalid_argument("one SVM per class expected");
+        static_cast<std::size_t>(histogram_dims) * (2 * kKernelMapOrder + 1) +
+        (feature_dims - histogram_dims) + 1;
+    if (svm_weights.size() != classes.size())
+      throw std::invalid_argument("one SVM per class expected");
     for (const auto& w : svm_weights)
-      if (w.size() != embedded) throw std::invalid_argument("SVM weight vector has the wrong length");
+      if (w.size() != embedded)
+        throw std::invalid_argument("SVM weight vector has the wrong length");
     svm_.setWeights(std::move(svm_weights));
   } else if (references.empty()) {
     throw std::invalid_argument("nn/ncm model without reference features");

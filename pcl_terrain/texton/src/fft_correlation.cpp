@@ -22,14 +22,18 @@ void fft2(std::vector<Cf>& a, int nx, int ny, bool inverse) {
   for (int y = 0; y < ny; ++y) {
     Cf* row = a.data() + static_cast<std::size_t>(y) * nx;
     std::copy(row, row + nx, in.begin());
-    if (inverse) fft.inv(out.data(), in.data(), nx);
-    else fft.fwd(out.data(), in.data(), nx);
+    if (inverse)
+      fft.inv(out.data(), in.data(), nx);
+    else
+      fft.fwd(out.data(), in.data(), nx);
     std::copy(out.begin(), out.begin() + nx, row);
   }
   for (int x = 0; x < nx; ++x) {
     for (int y = 0; y < ny; ++y) in[y] = a[static_cast<std::size_t>(y) * nx + x];
-    if (inverse) fft.inv(out.data(), in.data(), ny);
-    else fft.fwd(out.data(), in.data(), ny);
+    if (inverse)
+      fft.inv(out.data(), in.data(), ny);
+    else
+      fft.fwd(out.data(), in.data(), ny);
     for (int y = 0; y < ny; ++y) a[static_cast<std::size_t>(y) * nx + x] = out[y];
   }
 }
@@ -59,7 +63,8 @@ FftCorrelator::FftCorrelator(const GrayImage& image, int radius)
   fft2(spectrum_, nx_, ny_, false);
 }
 
-void FftCorrelator::correlatePair(const Kernel& a, const Kernel* b, GrayImage& out_a, GrayImage* out_b) const {
+void FftCorrelator::correlatePair(const Kernel& a, const Kernel* b, GrayImage& out_a,
+                                  GrayImage* out_b) const {
   for (const Kernel* k : {&a, b})
     if (k && (k->width > 2 * radius_ + 1 || k->height > 2 * radius_ + 1))
       throw std::invalid_argument("FftCorrelator: kernel larger than the prepared radius");

@@ -18,8 +18,10 @@ constexpr int kOrientations = 6;  // theta = k pi / 6, k = 0..5
 // Oriented edges then bars for each scale: index = scale * 12 + {0..5 edges, 6..11 bars}.
 void addOriented(std::vector<Kernel>& out, int support, const std::vector<double>& sigmas) {
   for (double s : sigmas) {
-    for (int o = 0; o < kOrientations; ++o) out.push_back(orientedKernel(support, s, 1, M_PI * o / kOrientations));
-    for (int o = 0; o < kOrientations; ++o) out.push_back(orientedKernel(support, s, 2, M_PI * o / kOrientations));
+    for (int o = 0; o < kOrientations; ++o)
+      out.push_back(orientedKernel(support, s, 1, M_PI * o / kOrientations));
+    for (int o = 0; o < kOrientations; ++o)
+      out.push_back(orientedKernel(support, s, 2, M_PI * o / kOrientations));
   }
 }
 
@@ -45,7 +47,7 @@ std::vector<Kernel> makeBank(BankType type) {
       for (double s : {r2, 2.0, 2.0 * r2, 4.0}) k.push_back(gaussianKernel(49, s));
       break;
     case BankType::Schmid: {
-      const double st[13][2] = {{2, 1}, {4, 1}, {4, 2}, {6, 1}, {6, 2}, {6, 3}, {8, 1},
+      const double st[13][2] = {{2, 1}, {4, 1}, {4, 2},  {6, 1},  {6, 2},  {6, 3}, {8, 1},
                                 {8, 2}, {8, 3}, {10, 1}, {10, 2}, {10, 3}, {10, 4}};
       for (const auto& p : st) k.push_back(schmidKernel(49, p[0], p[1]));
       break;
@@ -92,10 +94,14 @@ void weberNormaliseFloat(ResponseImage& responses) {
 
 std::string toString(BankType type) {
   switch (type) {
-    case BankType::Seed15: return "seed15";
-    case BankType::LM: return "lm";
-    case BankType::Schmid: return "schmid";
-    case BankType::MR8: return "mr8";
+    case BankType::Seed15:
+      return "seed15";
+    case BankType::LM:
+      return "lm";
+    case BankType::Schmid:
+      return "schmid";
+    case BankType::MR8:
+      return "mr8";
   }
   return "?";
 }
@@ -114,7 +120,10 @@ struct FilterBank::SpectrumCache {
 };
 
 FilterBank::FilterBank(BankType type, bool mr8_abs_edge)
-    : type_(type), mr8_abs_edge_(mr8_abs_edge), kernels_(makeBank(type)), cache_(std::make_shared<SpectrumCache>()) {
+    : type_(type),
+      mr8_abs_edge_(mr8_abs_edge),
+      kernels_(makeBank(type)),
+      cache_(std::make_shared<SpectrumCache>()) {
   plans_.reserve(kernels_.size());
   for (const auto& k : kernels_) plans_.emplace_back(k);
 }
@@ -167,7 +176,9 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber, TextonKernel
   thread_local std::vector<float> best;
   if (mr8) best.resize(6 * n);
   bool started[6] = {false, false, false, false, false, false};
-  auto slot = [&](std::size_t f) { return static_cast<int>(f % 12) / 6 * 3 + static_cast<int>(f) / 12; };
+  auto slot = [&](std::size_t f) {
+    return static_cast<int>(f % 12) / 6 * 3 + static_cast<int>(f) / 12;
+  };
   auto consume = [&](std::size_t f, const float* out) {
     if (!mr8 || f >= 36) {
       const int d = mr8 ? static_cast<int>(f) - 30 : static_cast<int>(f);  // MR8: 36, 37 -> 6, 7
@@ -196,7 +207,8 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber, TextonKernel
     }
     float* b = best.data() + static_cast<std::size_t>(slot(fa)) * n;
     if (slot(fa) < 3 && mr8_abs_edge_)
-      for (std::size_t p = 0; p < n; ++p) b[p] = std::max(b[p], std::max(std::fabs(a[p]), std::fabs(b2[p])));
+      for (std::size_t p = 0; p < n; ++p)
+        b[p] = std::max(b[p], std::max(std::fabs(a[p]), std::fabs(b2[p])));
     else
       for (std::size_t p = 0; p < n; ++p) b[p] = std::max(b[p], std::max(a[p], b2[p]));
   };
@@ -231,7 +243,9 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber, TextonKernel
     {
       std::lock_guard<std::mutex> lock(cache_->mutex);
       auto& e = cache_->entries;
-      auto it = std::find_if(e.begin(), e.end(), [&](const auto& c) { return c->width() == image.width && c->height() == image.height; });
+      auto it = std::find_if(e.begin(), e.end(), [&](const auto& c) {
+        return c->width() == image.width && c->height() == image.height;
+      });
       if (it != e.end()) {
         sp = *it;
         e.erase(it);
@@ -248,10 +262,15 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber, TextonKernel
       e.insert(e.begin(), sp);
       if (e.size() > static_cast<std::size_t>(kCachedSizes)) e.pop_back();
     }
-    sp->apply(image, [&](std::size_t i, const float* a, const float* b) {
-      if (b) consumePair(fft[2 * i], a, fft[2 * i + 1], b);
-      else consume(fft[2 * i], a);
-    }, kernel);
+    sp->apply(
+        image,
+        [&](std::size_t i, const float* a, const float* b) {
+          if (b)
+            consumePair(fft[2 * i], a, fft[2 * i + 1], b);
+          else
+            consume(fft[2 * i], a);
+        },
+        kernel);
   }
   if (mr8) {
     // The six maxima into the response vectors, with Weber in the same pass.
@@ -290,7 +309,8 @@ ResponseImage FilterBank::applyLegacy(const GrayImage& image, bool weber) const 
         const bool use_abs = kind == 0 && mr8_abs_edge_;
         for (int o = 0; o < kOrientations; ++o) {
           const GrayImage& out = outs[scale * 12 + kind * 6 + o];
-          for (std::size_t p = 0; p < n; ++p) best[p] = std::max(best[p], use_abs ? std::fabs(out.data[p]) : out.data[p]);
+          for (std::size_t p = 0; p < n; ++p)
+            best[p] = std::max(best[p], use_abs ? std::fabs(out.data[p]) : out.data[p]);
         }
         const int d = kind * 3 + scale;  // 3 edges, then 3 bars
         for (std::size_t p = 0; p < n; ++p) r.data[p * 8 + d] = best[p];

@@ -7,14 +7,16 @@
 namespace pcl_terrain::texton {
 namespace {
 
-Kernel sampled(int support, const std::string& name, const std::function<double(double, double)>& f) {
+Kernel sampled(int support, const std::string& name,
+               const std::function<double(double, double)>& f) {
   Kernel k;
   k.name = name;
   k.width = k.height = support;
   k.w.resize(static_cast<std::size_t>(support) * support);
   const int h = support / 2;
   for (int y = -h; y <= h; ++y)
-    for (int x = -h; x <= h; ++x) k.w[static_cast<std::size_t>(y + h) * support + x + h] = static_cast<float>(f(x, y));
+    for (int x = -h; x <= h; ++x)
+      k.w[static_cast<std::size_t>(y + h) * support + x + h] = static_cast<float>(f(x, y));
   normaliseKernel(k);
   return k;
 }
@@ -48,16 +50,19 @@ void normaliseKernel(Kernel& k) {
 
 Kernel orientedKernel(int support, double sigma, int order, double theta) {
   const double c = std::cos(theta), s = std::sin(theta);
-  return sampled(support, fmt(order == 1 ? "edge s=%.3g th=%.0f" : "bar s=%.3g th=%.0f", sigma, theta * 180.0 / M_PI),
-                 [&](double x, double y) {
-                   const double rx = c * x - s * y, ry = s * x + c * y;
-                   return gauss1d(3.0 * sigma, rx, 0) * gauss1d(sigma, ry, order);
-                 });
+  return sampled(
+      support,
+      fmt(order == 1 ? "edge s=%.3g th=%.0f" : "bar s=%.3g th=%.0f", sigma, theta * 180.0 / M_PI),
+      [&](double x, double y) {
+        const double rx = c * x - s * y, ry = s * x + c * y;
+        return gauss1d(3.0 * sigma, rx, 0) * gauss1d(sigma, ry, order);
+      });
 }
 
 Kernel gaussianKernel(int support, double sigma) {
-  return sampled(support, fmt("gauss s=%.3g", sigma),
-                 [&](double x, double y) { return std::exp(-(x * x + y * y) / (2.0 * sigma * sigma)); });
+  return sampled(support, fmt("gauss s=%.3g", sigma), [&](double x, double y) {
+    return std::exp(-(x * x + y * y) / (2.0 * sigma * sigma));
+  });
 }
 
 Kernel logKernel(int support, double sigma) {

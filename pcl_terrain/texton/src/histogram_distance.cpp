@@ -8,29 +8,37 @@ namespace pcl_terrain::texton {
 
 std::string toString(DistanceType type) {
   switch (type) {
-    case DistanceType::Euclidean: return "euclidean";
-    case DistanceType::Intersection: return "intersection";
-    case DistanceType::ChiSquared: return "chi2";
+    case DistanceType::Euclidean:
+      return "euclidean";
+    case DistanceType::Intersection:
+      return "intersection";
+    case DistanceType::ChiSquared:
+      return "chi2";
   }
   return "?";
 }
 
 DistanceType distanceTypeFromString(const std::string& name) {
-  for (DistanceType t : {DistanceType::Euclidean, DistanceType::Intersection, DistanceType::ChiSquared})
+  for (DistanceType t :
+       {DistanceType::Euclidean, DistanceType::Intersection, DistanceType::ChiSquared})
     if (toString(t) == name) return t;
   throw std::invalid_argument("unknown distance '" + name + "' (euclidean, intersection, chi2)");
 }
 
-double histogramDistance(const std::vector<float>& a, const std::vector<float>& b, DistanceType type) {
-  if (a.size() != b.size()) throw std::invalid_argument("histogramDistance: histograms differ in length");
+double histogramDistance(const std::vector<float>& a, const std::vector<float>& b,
+                         DistanceType type) {
+  if (a.size() != b.size())
+    throw std::invalid_argument("histogramDistance: histograms differ in length");
   double s = 0.0;
   switch (type) {
     case DistanceType::Euclidean:
-      for (std::size_t i = 0; i < a.size(); ++i) s += (static_cast<double>(a[i]) - b[i]) * (static_cast<double>(a[i]) - b[i]);
+      for (std::size_t i = 0; i < a.size(); ++i)
+        s += (static_cast<double>(a[i]) - b[i]) * (static_cast<double>(a[i]) - b[i]);
       return std::sqrt(s);
     case DistanceType::Intersection:
       for (std::size_t i = 0; i < a.size(); ++i) s += std::min(a[i], b[i]);
-      return std::max(0.0, 1.0 - s);  // float sums of a histogram with itself can exceed 1 by an ulp
+      return std::max(0.0,
+                      1.0 - s);  // float sums of a histogram with itself can exceed 1 by an ulp
     case DistanceType::ChiSquared:
       for (std::size_t i = 0; i < a.size(); ++i) {
         const double sum = static_cast<double>(a[i]) + b[i];

@@ -36,7 +36,8 @@ std::string lowerExtension(const std::string& path) {
   const auto dot = path.find_last_of('.');
   if (dot == std::string::npos) return {};
   std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
@@ -61,11 +62,14 @@ ColourImage loadColourImage(const std::string& path) {
   vtkSmartPointer<vtkImageReader2> reader;
   detail::ImageInfo info;
   if (got >= 8 && magic[0] == 0x89 && magic[1] == 'P' && magic[2] == 'N' && magic[3] == 'G') {
-    if (std::string problem = detail::checkPng(bytes, info); !problem.empty()) throw ImageError(path, problem);
-    if (info.bit_depth == 16) throw ImageError(path, "only 8-bit images are supported (this one has 16-bit samples)");
+    if (std::string problem = detail::checkPng(bytes, info); !problem.empty())
+      throw ImageError(path, problem);
+    if (info.bit_depth == 16)
+      throw ImageError(path, "only 8-bit images are supported (this one has 16-bit samples)");
     reader = vtkSmartPointer<vtkPNGReader>::New();
   } else if (got >= 3 && magic[0] == 0xFF && magic[1] == 0xD8 && magic[2] == 0xFF) {
-    if (std::string problem = detail::checkJpeg(bytes, info); !problem.empty()) throw ImageError(path, problem);
+    if (std::string problem = detail::checkJpeg(bytes, info); !problem.empty())
+      throw ImageError(path, problem);
     reader = vtkSmartPointer<vtkJPEGReader>::New();
   } else {
     throw ImageError(path, "not a PNG or JPEG file (unknown magic bytes)");
@@ -81,7 +85,8 @@ ColourImage loadColourImage(const std::string& path) {
   reader->AddObserver(vtkCommand::WarningEvent, observer);
   reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
   reader->SetFileName(path.c_str());
-  if (!reader->CanReadFile(path.c_str())) throw ImageError(path, "corrupt or unsupported image header");
+  if (!reader->CanReadFile(path.c_str()))
+    throw ImageError(path, "corrupt or unsupported image header");
   reader->Update();
   vtkImageData* image = reader->GetOutput();
   if (failed || image == nullptr || image->GetPointData()->GetScalars() == nullptr)
@@ -93,14 +98,16 @@ ColourImage loadColourImage(const std::string& path) {
   if (w <= 0 || h <= 0) throw ImageError(path, "zero-size image");
   if (w < kMinImageSide || h < kMinImageSide)
     throw ImageError(path, "image too small (" + std::to_string(w) + "x" + std::to_string(h) +
-                               " px, need at least " + std::to_string(kMinImageSide) + " px per side)");
+                               " px, need at least " + std::to_string(kMinImageSide) +
+                               " px per side)");
   if (image->GetScalarType() != VTK_UNSIGNED_CHAR)
     throw ImageError(path, "only 8-bit images are supported (this one has " +
                                std::string(image->GetScalarTypeAsString()) + " samples)");
 
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   const int comps = scalars->GetNumberOfComponents();
-  // Gray+alpha and RGBA: the alpha channel is not intensity and is ignored; gray fills all three planes.
+  // Gray+alpha and RGBA: the alpha channel is not intensity and is ignored; gray fills all three
+  // planes.
   const int colour = (comps >= 3) ? 3 : 1;
   const auto* px = static_cast<const unsigned char*>(scalars->GetVoidPointer(0));
   ColourImage out(w, h);
@@ -108,14 +115,18 @@ ColourImage loadColourImage(const std::string& path) {
     // VTK puts row 0 at the bottom; the module's images have row 0 at the top like the file.
     const unsigned char* row = px + static_cast<std::size_t>(h - 1 - y) * w * comps;
     for (int x = 0; x < w; ++x)
-      for (int c = 0; c < 3; ++c) out.rgb[c].at(x, y) = row[x * comps + (colour == 3 ? c : 0)] / 255.0f;
+      for (int c = 0; c < 3; ++c)
+        out.rgb[c].at(x, y) = row[x * comps + (colour == 3 ? c : 0)] / 255.0f;
   }
   return out;
 }
 
-GrayImage loadGrayImage(const std::string& path) { return toGray(loadColourImage(path)); }
+GrayImage loadGrayImage(const std::string& path) {
+  return toGray(loadColourImage(path));
+}
 
-void writeRgbPng(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb) {
+void writeRgbPng(const std::string& path, int width, int height,
+                 const std::vector<std::uint8_t>& rgb) {
   if (width <= 0 || height <= 0 || rgb.size() != static_cast<std::size_t>(width) * height * 3)
     throw ImageError(path, "invalid image buffer for PNG writing");
   vtkNew<vtkImageData> image;

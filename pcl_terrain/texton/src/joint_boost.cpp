@@ -11,7 +11,9 @@ namespace {
 // the threshold, where A = sum w z and W = sum w: for a fixed sharing set N the best constants are
 // ratios of sums, and the error is sum w - gain with
 //   gain = (sum_N A+)^2 / sum_N W+ + (sum_N A-)^2 / sum_N W- + sum_{c not in N} A_c^2 / W_c.
-double ratioSquare(double a, double w) { return w > 0.0 ? a * a / w : 0.0; }
+double ratioSquare(double a, double w) {
+  return w > 0.0 ? a * a / w : 0.0;
+}
 
 struct Fit {
   double gain = -1.0;
@@ -20,8 +22,9 @@ struct Fit {
 };
 
 // Greedy forward selection of the sharing set at one threshold; updates best when it improves.
-void fitThreshold(const std::vector<double>& ap, const std::vector<double>& wp, const std::vector<double>& at,
-                  const std::vector<double>& wt, int threshold, Fit& best) {
+void fitThreshold(const std::vector<double>& ap, const std::vector<double>& wp,
+                  const std::vector<double>& at, const std::vector<double>& wt, int threshold,
+                  Fit& best) {
   const int classes = static_cast<int>(at.size());
   std::vector<std::uint8_t> in(classes, 0);
   double sap = 0.0, swp = 0.0, sam = 0.0, swm = 0.0, rest = 0.0;
@@ -32,7 +35,8 @@ void fitThreshold(const std::vector<double>& ap, const std::vector<double>& wp, 
     for (int c = 0; c < classes; ++c) {
       if (in[c]) continue;
       const double g = ratioSquare(sap + ap[c], swp + wp[c]) +
-                       ratioSquare(sam + at[c] - ap[c], swm + wt[c] - wp[c]) + rest - ratioSquare(at[c], wt[c]);
+                       ratioSquare(sam + at[c] - ap[c], swm + wt[c] - wp[c]) + rest -
+                       ratioSquare(at[c], wt[c]);
       if (g > pick_gain) {
         pick_gain = g;
         pick = c;
@@ -54,10 +58,12 @@ void fitThreshold(const std::vector<double>& ap, const std::vector<double>& wp, 
 
 }  // namespace
 
-std::vector<WeakLearner> trainJointBoost(const std::vector<std::uint8_t>& values, int features, int levels,
-                                         const std::vector<int>& labels, int classes, const JointBoostParams& params) {
+std::vector<WeakLearner> trainJointBoost(const std::vector<std::uint8_t>& values, int features,
+                                         int levels, const std::vector<int>& labels, int classes,
+                                         const JointBoostParams& params) {
   const std::size_t n = labels.size();
-  if (features < 1 || levels < 2 || classes < 2 || n == 0 || values.size() != n * features) return {};
+  if (features < 1 || levels < 2 || classes < 2 || n == 0 || values.size() != n * features)
+    return {};
   for (int y : labels)
     if (y < 0 || y >= classes) return {};
   // Per sample and class: the weight w and w z, class-contiguous so that a sample's update and

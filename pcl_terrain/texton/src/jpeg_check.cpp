@@ -3,10 +3,14 @@
 namespace pcl_terrain::texton::detail {
 namespace {
 
-unsigned be16(const unsigned char* p) { return (unsigned{p[0]} << 8) | p[1]; }
+unsigned be16(const unsigned char* p) {
+  return (unsigned{p[0]} << 8) | p[1];
+}
 
 /// Start-of-frame markers (ITU T.81 table B.1): C0-CF except DHT (C4), JPG (C8) and DAC (CC).
-bool isFrameMarker(unsigned char m) { return m >= 0xC0 && m <= 0xCF && m != 0xC4 && m != 0xC8 && m != 0xCC; }
+bool isFrameMarker(unsigned char m) {
+  return m >= 0xC0 && m <= 0xCF && m != 0xC4 && m != 0xC8 && m != 0xCC;
+}
 
 }  // namespace
 
@@ -17,7 +21,8 @@ std::string checkJpeg(const std::string& bytes, ImageInfo& info) {
   bool frame = false;
   std::size_t pos = 2;
   while (true) {
-    while (pos < size && b[pos] == 0xFF && pos + 1 < size && b[pos + 1] == 0xFF) ++pos;  // fill bytes
+    while (pos < size && b[pos] == 0xFF && pos + 1 < size && b[pos + 1] == 0xFF)
+      ++pos;  // fill bytes
     if (size - pos < 4) return "truncated JPEG (ends before its first scan)";
     if (b[pos] != 0xFF) return "corrupt JPEG (no marker where one belongs)";
     const unsigned char marker = b[pos + 1];
@@ -40,15 +45,21 @@ std::string checkJpeg(const std::string& bytes, ImageInfo& info) {
       info.colour_type = d[5];
       if (marker == 0xC3 || marker == 0xC7 || marker == 0xCB || marker == 0xCF)
         return "unsupported JPEG (lossless coding)";
-      if (info.bit_depth != 8) return "only 8-bit images are supported (this JPEG has " + std::to_string(info.bit_depth) + "-bit samples)";
+      if (info.bit_depth != 8)
+        return "only 8-bit images are supported (this JPEG has " + std::to_string(info.bit_depth) +
+               "-bit samples)";
       if (info.width == 0 || info.height == 0)
-        return "corrupt JPEG (frame size " + std::to_string(info.width) + " x " + std::to_string(info.height) + ")";
+        return "corrupt JPEG (frame size " + std::to_string(info.width) + " x " +
+               std::to_string(info.height) + ")";
       if (info.colour_type != 1 && info.colour_type != 3)
-        return "unsupported JPEG (" + std::to_string(info.colour_type) + " colour components; 1 or 3 are read)";
-      if (len != 8u + 3u * info.colour_type) return "corrupt JPEG (frame header length does not match its components)";
+        return "unsupported JPEG (" + std::to_string(info.colour_type) +
+               " colour components; 1 or 3 are read)";
+      if (len != 8u + 3u * info.colour_type)
+        return "corrupt JPEG (frame header length does not match its components)";
       if (std::uint64_t{info.width} * info.height > kMaxImagePixels)
-        return "image too large (" + std::to_string(info.width) + " x " + std::to_string(info.height) +
-               " px; the limit is " + std::to_string(kMaxImagePixels / 1000000) + " Mpx)";
+        return "image too large (" + std::to_string(info.width) + " x " +
+               std::to_string(info.height) + " px; the limit is " +
+               std::to_string(kMaxImagePixels / 1000000) + " Mpx)";
     } else if (marker == 0xDA) {  // start of scan: the header part is over
       return frame ? std::string() : "corrupt JPEG (a scan before any frame header)";
     }

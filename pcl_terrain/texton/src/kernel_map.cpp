@@ -13,7 +13,9 @@ double kappa(KernelType type, double l) {
 
 }  // namespace
 
-std::string toString(KernelType type) { return type == KernelType::Chi2 ? "chi2" : "intersection"; }
+std::string toString(KernelType type) {
+  return type == KernelType::Chi2 ? "chi2" : "intersection";
+}
 
 KernelType kernelTypeFromString(const std::string& name) {
   if (name == "chi2") return KernelType::Chi2;
@@ -21,10 +23,12 @@ KernelType kernelTypeFromString(const std::string& name) {
   throw std::invalid_argument("unknown kernel '" + name + "' (chi2, intersection)");
 }
 
-void appendKernelMap(const float* x, int n, KernelType type, std::vector<float>& out, int order, double period) {
+void appendKernelMap(const float* x, int n, KernelType type, std::vector<float>& out, int order,
+                     double period) {
   // The spectrum samples do not depend on x: computed once per call.
   double amp[8];
-  if (order < 0 || order > 7) throw std::invalid_argument("appendKernelMap: order must be in [0, 7]");
+  if (order < 0 || order > 7)
+    throw std::invalid_argument("appendKernelMap: order must be in [0, 7]");
   for (int j = 0; j <= order; ++j) amp[j] = (j == 0 ? 1.0 : 2.0) * period * kappa(type, j * period);
   for (int i = 0; i < n; ++i) {
     const double v = x[i];

@@ -19,24 +19,31 @@ float dist2(const float* a, const float* b, int d) {
 
 // Uniform in [0, 1) from the raw engine output: std::uniform_real_distribution is
 // implementation-defined, this is the same on every standard library.
-double uniform01(std::mt19937& rng) { return (rng() >> 8) * (1.0 / 16777216.0); }
+double uniform01(std::mt19937& rng) {
+  return (rng() >> 8) * (1.0 / 16777216.0);
+}
 
 }  // namespace
 
-int nearestCentre(const float* point, const std::vector<float>& centres, int dims, float* squared_distance) {
+int nearestCentre(const float* point, const std::vector<float>& centres, int dims,
+                  float* squared_distance) {
   const int k = static_cast<int>(centres.size() / dims);
   int best = -1;
   float bd = std::numeric_limits<float>::max();
   for (int c = 0; c < k; ++c) {
     const float d = dist2(point, centres.data() + static_cast<std::size_t>(c) * dims, dims);
-    if (d < bd) { bd = d; best = c; }
+    if (d < bd) {
+      bd = d;
+      best = c;
+    }
   }
   if (squared_distance) *squared_distance = bd;
   return best;
 }
 
 std::vector<float> kmeans(const std::vector<float>& data, int dims, const KMeansParams& params) {
-  if (dims <= 0 || params.k <= 0) throw std::invalid_argument("kmeans: dims and k must be positive");
+  if (dims <= 0 || params.k <= 0)
+    throw std::invalid_argument("kmeans: dims and k must be positive");
   const std::size_t n = data.size() / dims;
   if (n == 0) return {};
   std::mt19937 rng(params.seed);
@@ -58,7 +65,10 @@ std::vector<float> kmeans(const std::vector<float>& data, int dims, const KMeans
     pick = n - 1;
     for (std::size_t i = 0; i < n; ++i) {
       target -= d2[i];
-      if (target < 0.0 && d2[i] > 0.0f) { pick = i; break; }
+      if (target < 0.0 && d2[i] > 0.0f) {
+        pick = i;
+        break;
+      }
     }
   }
   const int k = static_cast<int>(centres.size() / dims);
@@ -72,24 +82,30 @@ std::vector<float> kmeans(const std::vector<float>& data, int dims, const KMeans
     bool changed = false;
     for (std::size_t i = 0; i < n; ++i) {
       const int a = nearestCentre(row(i), centres, dims, &dist[i]);
-      if (a != assign[i]) { assign[i] = a; changed = true; }
+      if (a != assign[i]) {
+        assign[i] = a;
+        changed = true;
+      }
     }
     if (!changed && it > 0) break;
     std::fill(sum.begin(), sum.end(), 0.0);
     std::fill(count.begin(), count.end(), 0);
     for (std::size_t i = 0; i < n; ++i) {
       ++count[assign[i]];
-      for (int d = 0; d < dims; ++d) sum[static_cast<std::size_t>(assign[i]) * dims + d] += row(i)[d];
+      for (int d = 0; d < dims; ++d)
+        sum[static_cast<std::size_t>(assign[i]) * dims + d] += row(i)[d];
     }
     for (int c = 0; c < k; ++c) {
       float* ctr = centres.data() + static_cast<std::size_t>(c) * dims;
       if (count[c] == 0) {
-        const std::size_t far = static_cast<std::size_t>(std::max_element(dist.begin(), dist.end()) - dist.begin());
+        const std::size_t far =
+            static_cast<std::size_t>(std::max_element(dist.begin(), dist.end()) - dist.begin());
         std::copy(row(far), row(far) + dims, ctr);
         dist[far] = 0.0f;
         continue;
       }
-      for (int d = 0; d < dims; ++d) ctr[d] = static_cast<float>(sum[static_cast<std::size_t>(c) * dims + d] / count[c]);
+      for (int d = 0; d < dims; ++d)
+        ctr[d] = static_cast<float>(sum[static_cast<std::size_t>(c) * dims + d] / count[c]);
     }
   }
   return centres;

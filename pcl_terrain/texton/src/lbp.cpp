@@ -33,7 +33,8 @@ std::vector<float> lbpHistogram(const GrayImage& image, const std::vector<int>& 
           const double ax = fx - x0, ay = fy - y0;
           const double g = (1 - ay) * ((1 - ax) * image.at(x0, y0) + ax * image.at(x1, y0)) +
                            ay * ((1 - ax) * image.at(x0, y1) + ax * image.at(x1, y1));
-          // A small tolerance: interpolated neighbours equal to the centre up to rounding count as >=.
+          // A small tolerance: interpolated neighbours equal to the centre up to rounding count as
+          // >=.
           bits[p] = g >= c - 1e-6 ? 1 : 0;
         }
         int transitions = 0, ones = 0;

@@ -14,8 +14,8 @@ void LinearSvmParams::validate() const {
   if (!(tolerance > 0.0)) throw std::invalid_argument("svm tolerance must be > 0");
 }
 
-bool LinearSvm::train(const std::vector<std::vector<float>>& x, const std::vector<int>& y, int classes,
-                      const LinearSvmParams& params) {
+bool LinearSvm::train(const std::vector<std::vector<float>>& x, const std::vector<int>& y,
+                      int classes, const LinearSvmParams& params) {
   params.validate();
   weights_.clear();
   if (x.empty() || x.size() != y.size() || classes < 1) return false;

@@ -11,13 +11,16 @@
 namespace pcl_terrain::texton {
 namespace {
 
-nlohmann::json dictionaryJson(const TextonDictionary& d) { return {{"dims", d.dims()}, {"centres", d.centres()}}; }
+nlohmann::json dictionaryJson(const TextonDictionary& d) {
+  return {{"dims", d.dims()}, {"centres", d.centres()}};
+}
 
 TextonDictionary dictionaryFromJson(const nlohmann::json& j) {
   TextonDictionary d;
   const int dims = j.at("dims").get<int>();
   auto c = j.at("centres").get<std::vector<float>>();
-  if (dims < 1 || c.empty() || c.size() % dims != 0) throw std::invalid_argument("texton array size is not k * dims");
+  if (dims < 1 || c.empty() || c.size() % dims != 0)
+    throw std::invalid_argument("texton array size is not k * dims");
   d.setCentres(std::move(c), dims);
   return d;
 }
@@ -25,7 +28,8 @@ TextonDictionary dictionaryFromJson(const nlohmann::json& j) {
 // Version 1 (issue 7): one gray dictionary and the training histograms of a 1-NN classifier.
 TextonClassifier fromVersion1(const nlohmann::json& j) {
   TextonParams p = TextonParams::grayHistogram();
-  from_json(j.at("params"), p);  // version-1 fields only: the colour, VLAD and SVM fields keep the gray values
+  from_json(j.at("params"),
+            p);  // version-1 fields only: the colour, VLAD and SVM fields keep the gray values
   TextonClassifier c(p);
   nlohmann::json dict{{"dims", j.at("dims")}, {"centres", j.at("textons")}};
   std::vector<TextonDictionary> texture{dictionaryFromJson(dict)};
@@ -60,7 +64,8 @@ nlohmann::json readModelJson(const std::string& path) {
   // The toolkit's one safe JSON input: regular files only (a FIFO blocked forever), a size limit,
   // bounded nesting (a deeply nested file overflowed the stack), no repeated keys.
   std::string text, error;
-  if (!io::readTextFile(path, text, error, kMaxModelFileBytes)) throw ModelError(path, "cannot read model file: " + error);
+  if (!io::readTextFile(path, text, error, kMaxModelFileBytes))
+    throw ModelError(path, "cannot read model file: " + error);
   nlohmann::json j;
   try {
     j = io::parseJson(text);
@@ -73,7 +78,8 @@ nlohmann::json readModelJson(const std::string& path) {
 
 std::string modelFormat(const std::string& path) {
   const nlohmann::json j = readModelJson(path);
-  return j.contains("format") && j.at("format").is_string() ? j.at("format").get<std::string>() : std::string();
+  return j.contains("format") && j.at("format").is_string() ? j.at("format").get<std::string>()
+                                                            : std::string();
 }
 
 void saveModel(const TextonClassifier& c, const std::string& path, const nlohmann::json& tool) {
@@ -84,8 +90,10 @@ void saveModel(const TextonClassifier& c, const std::string& path, const nlohman
   j["version"] = kModelVersion;
   j["params"] = c.params();
   j["textons"] = nlohmann::json::array();
-  for (const auto& d : c.features().textureDictionaries()) j["textons"].push_back(dictionaryJson(d));
-  j["colour_textons"] = c.params().usesColour() ? dictionaryJson(c.features().colourDictionary()) : nlohmann::json();
+  for (const auto& d : c.features().textureDictionaries())
+    j["textons"].push_back(dictionaryJson(d));
+  j["colour_textons"] =
+      c.params().usesColour() ? dictionaryJson(c.features().colourDictionary()) : nlohmann::json();
   j["classifier"] = {{"feature_dims", fc.featureDims()},
                      {"histogram_dims", fc.histogramDims()},
                      {"classes", fc.classes()},
@@ -99,10 +107,12 @@ void saveModel(const TextonClassifier& c, const std::string& path, const nlohman
 TextonClassifier loadModel(const std::string& path, nlohmann::json* tool) {
   const nlohmann::json j = readModelJson(path);
   try {
-    if (j.value("format", std::string()) != kTextonModelFormat) throw ModelError(path, "not a pcl_terrain texton model");
+    if (j.value("format", std::string()) != kTextonModelFormat)
+      throw ModelError(path, "not a pcl_terrain texton model");
     const int version = j.at("version").get<int>();
     if (version != kModelVersion && version != 1)
-      throw ModelError(path, "model format version " + std::to_string(version) + ", this build reads versions 1 and " +
+      throw ModelError(path, "model format version " + std::to_string(version) +
+                                 ", this build reads versions 1 and " +
                                  std::to_string(kModelVersion));
     if (tool) *tool = j.value("tool", nlohmann::json::object());
     if (version == 1) return fromVersion1(j);
@@ -115,7 +125,8 @@ TextonClassifier loadModel(const std::string& path, nlohmann::json* tool) {
     if (!j.at("colour_textons").is_null()) colour = dictionaryFromJson(j.at("colour_textons"));
     const nlohmann::json& cj = j.at("classifier");
     FeatureClassifier fc;
-    fc.setModel(classifierSettings(p), cj.at("feature_dims").get<int>(), cj.at("histogram_dims").get<int>(),
+    fc.setModel(classifierSettings(p), cj.at("feature_dims").get<int>(),
+                cj.at("histogram_dims").get<int>(),
                 cj.at("classes").get<std::vector<std::string>>(),
                 cj.at("references").get<std::vector<std::vector<float>>>(),
                 cj.at("reference_labels").get<std::vector<std::string>>(),

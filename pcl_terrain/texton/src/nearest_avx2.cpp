@@ -5,8 +5,8 @@
 
 namespace pcl_terrain::texton::detail {
 
-void nearestAvx2(const float* responses, long n, int dims, const float* centres, int k, int* indices,
-                 float* squared_distances, float* scratch) {
+void nearestAvx2(const float* responses, long n, int dims, const float* centres, int k,
+                 int* indices, float* squared_distances, float* scratch) {
   NearestKernel<8>::run(responses, n, dims, centres, k, indices, squared_distances, scratch);
 }
 

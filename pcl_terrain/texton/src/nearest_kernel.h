@@ -5,15 +5,16 @@
 ///
 /// Screen, then verify, so the result equals the literal brute force bit for bit:
 /// (1) screen every texton by a_j = |c_j|^2 - 2 x.c_j (|x - c_j|^2 minus |x|^2: one multiply-add
-///     per dimension, fused on AVX2+FMA, instead of a subtract, a multiply and an add), keeping each
-///     lane's smallest and second smallest a_j;
+///     per dimension, fused on AVX2+FMA, instead of a subtract, a multiply and an add), keeping
+///     each lane's smallest and second smallest a_j;
 /// (2) if the gap between them exceeds the rounding bound M below, the smallest is the brute
 ///     force's winner: its distance is then summed exactly as the brute force does, (x_d - c_d)^2
 ///     in dimension order;
 /// (3) otherwise (near ties, non-finite input) that pixel runs the literal brute force.
 /// Bound: |a^_j - a_j| <= delta = (D + 3.1) u (|x|^2 + max|c|^2) and the brute force's own rounding
 /// |d^_j - d_j| <= eta = 2 (D + 3.1) u (|x|^2 + max|c|^2) (u = 2^-24, D dims); a gap above
-/// 2 delta + 2 eta makes the screened winner's d^ strictly the smallest. M = 16 (D + 4) u (...) > that.
+/// 2 delta + 2 eta makes the screened winner's d^ strictly the smallest. M = 16 (D + 4) u (...) >
+/// that.
 
 #include "simd_lanes.h"
 
@@ -38,7 +39,8 @@ struct NearestKernel {
 
   // The literal brute force for one lane (ties to the lower index; NaN matches nothing: texton 0 at
   // infinity, as the plain loop gave).
-  static void bruteForce(const float* x, int lane, const float* centres, int k, int dims, int& index, float& d2) {
+  static void bruteForce(const float* x, int lane, const float* centres, int k, int dims,
+                         int& index, float& d2) {
     index = 0;
     d2 = __builtin_inff();
     for (int j = 0; j < k; ++j) {
@@ -70,7 +72,8 @@ struct NearestKernel {
     return {closer ? a1 : a0, closer ? a0 : a1, closer ? I{} + (j + 1) : I{} + j};
   }
 
-  __attribute__((always_inline)) static inline void screen(V a, int j, V& best, V& second, I& best_j) {
+  __attribute__((always_inline)) static inline void screen(V a, int j, V& best, V& second,
+                                                           I& best_j) {
     const I closer = a < best;
     second = closer ? best : (a < second ? a : second);
     best = closer ? a : best;
@@ -78,17 +81,19 @@ struct NearestKernel {
   }
 
   // responses: n pixels x dims (pixel-major); centres: k x dims; scratch: dims * W + k floats.
-  static void run(const float* responses, long n, int dims, const float* centres, int k, int* indices,
-                  float* squared_distances, float* scratch) {
+  static void run(const float* responses, long n, int dims, const float* centres, int k,
+                  int* indices, float* squared_distances, float* scratch) {
     // MR8's 8 dimensions fixed at compile time: the dimension loops unroll and the pixel block
     // stays in registers.
-    if (dims == 8) runDims<8>(responses, n, dims, centres, k, indices, squared_distances, scratch);
-    else runDims<0>(responses, n, dims, centres, k, indices, squared_distances, scratch);
+    if (dims == 8)
+      runDims<8>(responses, n, dims, centres, k, indices, squared_distances, scratch);
+    else
+      runDims<0>(responses, n, dims, centres, k, indices, squared_distances, scratch);
   }
 
   template <int DIMS>
-  static void runDims(const float* responses, long n, int dims_runtime, const float* centres, int k, int* indices,
-                      float* squared_distances, float* scratch) {
+  static void runDims(const float* responses, long n, int dims_runtime, const float* centres, int k,
+                      int* indices, float* squared_distances, float* scratch) {
     const int dims = DIMS > 0 ? DIMS : dims_runtime;
     float* x = scratch;
     float* cc = scratch + dims * W;
@@ -105,7 +110,8 @@ struct NearestKernel {
     for (long p0 = 0; p0 < n; p0 += W) {
       const int lanes = n - p0 < W ? static_cast<int>(n - p0) : W;
       for (int l = 0; l < W; ++l) {
-        const float* src = responses + (p0 + (l < lanes ? l : lanes - 1)) * dims;  // tail lanes repeat the last pixel
+        const float* src = responses + (p0 + (l < lanes ? l : lanes - 1)) *
+                                           dims;  // tail lanes repeat the last pixel
         for (int d = 0; d < dims; ++d) x[d * W + l] = src[d];
       }
       V xx{};
@@ -129,8 +135,10 @@ struct NearestKernel {
           s3 = L::fma(xd, L::splat(c3[d]), s3);
         }
         // The four textons' smallest two first, then one step of the running (serial) minimum.
-        const Screen q = merge(pair(L::fma(-two, s0, L::splat(cc[j])), L::fma(-two, s1, L::splat(cc[j + 1])), j),
-                               pair(L::fma(-two, s2, L::splat(cc[j + 2])), L::fma(-two, s3, L::splat(cc[j + 3])), j + 2));
+        const Screen q =
+            merge(pair(L::fma(-two, s0, L::splat(cc[j])), L::fma(-two, s1, L::splat(cc[j + 1])), j),
+                  pair(L::fma(-two, s2, L::splat(cc[j + 2])), L::fma(-two, s3, L::splat(cc[j + 3])),
+                       j + 2));
         const Screen t = merge({best, second, best_j}, q);
         best = t.best;
         second = t.second;
@@ -152,7 +160,8 @@ struct NearestKernel {
         const float margin = margin_factor * (xx_l[l] * 1.01f + cc_max);
         if (s2[l] - b[l] > margin) {  // false for NaN / infinite inputs too
           indices[p0 + l] = bj[l];
-          squared_distances[p0 + l] = distance(x, l, centres + static_cast<long>(bj[l]) * dims, dims);
+          squared_distances[p0 + l] =
+              distance(x, l, centres + static_cast<long>(bj[l]) * dims, dims);
         } else {
           bruteForce(x, l, centres, k, dims, indices[p0 + l], squared_distances[p0 + l]);
         }

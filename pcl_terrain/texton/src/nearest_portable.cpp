@@ -4,8 +4,8 @@
 
 namespace pcl_terrain::texton::detail {
 
-void nearestPortable(const float* responses, long n, int dims, const float* centres, int k, int* indices,
-                     float* squared_distances, float* scratch) {
+void nearestPortable(const float* responses, long n, int dims, const float* centres, int k,
+                     int* indices, float* squared_distances, float* scratch) {
   NearestKernel<4>::run(responses, n, dims, centres, k, indices, squared_distances, scratch);
 }
 

@@ -18,7 +18,8 @@ std::vector<float> gaussianTaps(double sigma) {
   const int r = std::max(1, static_cast<int>(std::ceil(3.0 * sigma)));
   std::vector<float> taps(2 * r + 1);
   double sum = 0.0;
-  for (int i = -r; i <= r; ++i) sum += taps[i + r] = static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)));
+  for (int i = -r; i <= r; ++i)
+    sum += taps[i + r] = static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)));
   for (auto& t : taps) t = static_cast<float>(t / sum);
   return taps;
 }
@@ -66,7 +67,8 @@ GrayImage downsample(const GrayImage& image, double factor) {
   const GrayImage blurred = gaussianBlur(image, (factor - 1.0) / 2.0);
   const int w = std::max(1, static_cast<int>(std::lround(image.width / factor)));
   const int h = std::max(1, static_cast<int>(std::lround(image.height / factor)));
-  const double sx = static_cast<double>(image.width) / w, sy = static_cast<double>(image.height) / h;
+  const double sx = static_cast<double>(image.width) / w,
+               sy = static_cast<double>(image.height) / h;
   GrayImage out(w, h);
   for (int y = 0; y < h; ++y) {
     const double fy = std::clamp((y + 0.5) * sy - 0.5, 0.0, image.height - 1.0);
@@ -124,7 +126,8 @@ std::vector<GrayImage> tiles(const GrayImage& image, int tile) {
   std::vector<GrayImage> out;
   if (tile <= 0) return out;
   for (int y = 0; y + tile <= image.height; y += tile)
-    for (int x = 0; x + tile <= image.width; x += tile) out.push_back(crop(image, x, y, tile, tile));
+    for (int x = 0; x + tile <= image.width; x += tile)
+      out.push_back(crop(image, x, y, tile, tile));
   return out;
 }
 

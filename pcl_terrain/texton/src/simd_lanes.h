@@ -22,18 +22,22 @@ struct Lanes {
     __builtin_memcpy(&v, p, sizeof v);
     return v;
   }
-  __attribute__((always_inline)) static inline void store(float* p, V v) { __builtin_memcpy(p, &v, sizeof v); }
+  __attribute__((always_inline)) static inline void store(float* p, V v) {
+    __builtin_memcpy(p, &v, sizeof v);
+  }
   // s - 0, not 0 + s: x - (+0) == x for every x (so it folds to a bare broadcast), whereas 0 + s
   // must turn -0 into +0 and costs a scalar add before every broadcast.
   __attribute__((always_inline)) static inline V splat(float s) { return s - V{}; }
-  /// a * b + c: one fused rounding where the unit is compiled with FMA (the AVX2 kernels), else two.
-  /// Only for code whose result is verified exactly afterwards (the nearest-texton screen):
+  /// a * b + c: one fused rounding where the unit is compiled with FMA (the AVX2 kernels), else
+  /// two. Only for code whose result is verified exactly afterwards (the nearest-texton screen):
   /// everything else must round the same in every kernel.
   template <class T>
   __attribute__((always_inline)) static inline T fma(T a, T b, T c) {
 #if defined(__FMA__)
-    if constexpr (sizeof(T) == 32) return (T)__builtin_ia32_vfmaddps256((Float8)a, (Float8)b, (Float8)c);
-    if constexpr (sizeof(T) == 16) return (T)__builtin_ia32_vfmaddps((Float4)a, (Float4)b, (Float4)c);
+    if constexpr (sizeof(T) == 32)
+      return (T)__builtin_ia32_vfmaddps256((Float8)a, (Float8)b, (Float8)c);
+    if constexpr (sizeof(T) == 16)
+      return (T)__builtin_ia32_vfmaddps((Float4)a, (Float4)b, (Float4)c);
 #endif
     return a * b + c;
   }

@@ -15,8 +15,9 @@ int reflect(int i, int n) {
 
 }  // namespace
 
-void SpectralPairs::forward(const float* re, const float* im, int rows, int cols, float* tmp_re, float* tmp_im,
-                            float* out_re, float* out_im, TextonKernel kernel) const {
+void SpectralPairs::forward(const float* re, const float* im, int rows, int cols, float* tmp_re,
+                            float* tmp_im, float* out_re, float* out_im,
+                            TextonKernel kernel) const {
   // Along y for each of the `cols` used columns (lanes = columns, contiguous reads), written
   // transposed as tmp[x][ky]; columns >= cols are zero and stay implicit.
   BatchFftIo a = BatchFftIo::reading(cols, re, im, 1, cols, rows);
@@ -61,7 +62,8 @@ SpectralPairs::SpectralPairs(int width, int height, int radius, const std::vecto
     place(*a, q_re);
     if (b) place(*b, q_im);
     std::vector<float> s_re(spectrum), s_im(spectrum);
-    forward(q_re.data(), q_im.data(), ny_, nx_, t_re.data(), t_im.data(), s_re.data(), s_im.data(), TextonKernel::Auto);
+    forward(q_re.data(), q_im.data(), ny_, nx_, t_re.data(), t_im.data(), s_re.data(), s_im.data(),
+            TextonKernel::Auto);
     spectra_re_.push_back(std::move(s_re));
     spectra_im_.push_back(std::move(s_im));
     has_b_.push_back(b != nullptr);
@@ -81,17 +83,21 @@ void SpectralPairs::apply(const GrayImage& image, const Sink& sink, TextonKernel
   t_im.resize(n);
   s_re.resize(spectrumSize());
   s_im.resize(spectrumSize());
-  // Mirrored padding of exactly radius; zeros beyond are implicit (they never reach an output pixel).
+  // Mirrored padding of exactly radius; zeros beyond are implicit (they never reach an output
+  // pixel).
   std::vector<int> xs(pw);
   for (int x = 0; x < pw; ++x) xs[x] = reflect(x - radius_, width_);
   for (int y = 0; y < ph; ++y) {
-    const float* src = image.data.data() + static_cast<std::size_t>(reflect(y - radius_, height_)) * width_;
+    const float* src =
+        image.data.data() + static_cast<std::size_t>(reflect(y - radius_, height_)) * width_;
     float* dst = padded.data() + static_cast<std::size_t>(y) * pw;
     for (int x = 0; x < pw; ++x) dst[x] = src[xs[x]];
   }
-  forward(padded.data(), nullptr, ph, pw, t_re.data(), t_im.data(), s_re.data(), s_im.data(), kernel);
+  forward(padded.data(), nullptr, ph, pw, t_re.data(), t_im.data(), s_re.data(), s_im.data(),
+          kernel);
 
-  const std::size_t mid = static_cast<std::size_t>(ny_) * width_, out_n = static_cast<std::size_t>(width_) * height_;
+  const std::size_t mid = static_cast<std::size_t>(ny_) * width_,
+                    out_n = static_cast<std::size_t>(width_) * height_;
   p_re.resize(mid);
   p_im.resize(mid);
   out_a.resize(out_n);

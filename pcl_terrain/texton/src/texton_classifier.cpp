@@ -19,7 +19,8 @@ std::vector<std::pair<int, int>> tileGrid(int w, int h, int tile, int stride) {
   return out;
 }
 
-TextonClassifier::TextonClassifier(const TextonParams& params) : params_(params), features_(params) {}
+TextonClassifier::TextonClassifier(const TextonParams& params)
+    : params_(params), features_(params) {}
 
 FeatureClassifierSettings classifierSettings(const TextonParams& params) {
   FeatureClassifierSettings s;
@@ -47,7 +48,8 @@ bool TextonClassifier::train(const std::vector<TextonSample>& samples) {
   for (std::size_t s = 0; s < samples.size(); ++s) {
     for (const auto& view : samples[s].views) {
       if (view.empty()) {
-        PCL_ERROR("[pcl_terrain::%s::train] sample %zu has an empty view\n", getClassName().c_str(), s);
+        PCL_ERROR("[pcl_terrain::%s::train] sample %zu has an empty view\n", getClassName().c_str(),
+                  s);
         classifier_ = FeatureClassifier();
         return false;
       }
@@ -62,8 +64,9 @@ bool TextonClassifier::trainMaps(const std::vector<std::vector<FeatureMaps>>& sa
                                  const std::vector<std::string>& labels) {
   classifier_ = FeatureClassifier();
   if (samples.empty() || samples.size() != labels.size()) {
-    PCL_ERROR("[pcl_terrain::%s::train] no training samples (or labels and samples differ in count)\n",
-              getClassName().c_str());
+    PCL_ERROR(
+        "[pcl_terrain::%s::train] no training samples (or labels and samples differ in count)\n",
+        getClassName().c_str());
     return false;
   }
   std::vector<const FeatureMaps*> all;
@@ -102,12 +105,13 @@ bool TextonClassifier::trainMaps(const std::vector<std::vector<FeatureMaps>>& sa
   }
   for (const auto& f : x)
     if (f.empty()) {
-      PCL_ERROR("[pcl_terrain::%s::train] a training sample has no feature\n", getClassName().c_str());
+      PCL_ERROR("[pcl_terrain::%s::train] a training sample has no feature\n",
+                getClassName().c_str());
       return false;
     }
   if (!classifier_.train(x, y, features_.histogramDims(), classifierSettings(params_))) {
-    PCL_ERROR("[pcl_terrain::%s::train] the %s classifier could not be trained\n", getClassName().c_str(),
-              toString(params_.classifier).c_str());
+    PCL_ERROR("[pcl_terrain::%s::train] the %s classifier could not be trained\n",
+              getClassName().c_str(), toString(params_.classifier).c_str());
     return false;
   }
   return true;
@@ -135,7 +139,8 @@ std::vector<float> TextonClassifier::feature(const std::vector<ColourImage>& vie
 
 TextonResult TextonClassifier::classifyFeature(const std::vector<float>& f) const {
   if (!trained() || f.size() != static_cast<std::size_t>(classifier_.featureDims())) {
-    PCL_ERROR("[pcl_terrain::%s::classify] not trained or feature size mismatch\n", getClassName().c_str());
+    PCL_ERROR("[pcl_terrain::%s::classify] not trained or feature size mismatch\n",
+              getClassName().c_str());
     return {};
   }
   return classifier_.classify(f);
@@ -153,8 +158,8 @@ TextonResult TextonClassifier::classifyMaps(const std::vector<FeatureMaps>& view
   const auto grid = tileGrid(m.width, m.height, params_.patch, std::max(1, params_.patch / 2));
   std::vector<double> sum;
   for (const auto& [x, y] : grid) {
-    const std::vector<double> d =
-        classifier_.classDistances(features_.feature(cropMaps(m, x, y, params_.patch, params_.patch)));
+    const std::vector<double> d = classifier_.classDistances(
+        features_.feature(cropMaps(m, x, y, params_.patch, params_.patch)));
     if (d.empty()) return {};
     if (sum.empty()) sum.assign(d.size(), 0.0);
     for (std::size_t c = 0; c < d.size(); ++c) sum[c] += d[c] / grid.size();
@@ -174,7 +179,8 @@ TextonResult TextonClassifier::classify(const std::vector<ColourImage>& views) c
   return classifyMaps(ms);
 }
 
-std::vector<int> TextonClassifier::textonMap(const ColourImage& photo, int* width, int* height) const {
+std::vector<int> TextonClassifier::textonMap(const ColourImage& photo, int* width,
+                                             int* height) const {
   const FeatureMaps m = features_.maps(photo);
   if (m.empty() || !features_.trained()) return {};
   if (width) *width = m.texture[0].width;
@@ -186,9 +192,11 @@ void TextonClassifier::setModel(std::vector<TextonDictionary> texture, TextonDic
                                 FeatureClassifier classifier) {
   TextonFeatures f(params_);
   f.setDictionaries(std::move(texture), std::move(colour));
-  if (classifier.featureDims() != f.featureDims() || classifier.histogramDims() != f.histogramDims())
-    throw std::invalid_argument("classifier expects features of " + std::to_string(classifier.featureDims()) +
-                                " values, the dictionaries give " + std::to_string(f.featureDims()));
+  if (classifier.featureDims() != f.featureDims() ||
+      classifier.histogramDims() != f.histogramDims())
+    throw std::invalid_argument(
+        "classifier expects features of " + std::to_string(classifier.featureDims()) +
+        " values, the dictionaries give " + std::to_string(f.featureDims()));
   features_ = std::move(f);
   classifier_ = std::move(classifier);
 }

@@ -14,14 +14,17 @@ namespace pcl_terrain::texton {
 struct TextonDictionary::Index {
   flann::Index<flann::L2<float>> index;
   Index(std::vector<float>& centres, int dims)
-      : index(flann::Matrix<float>(centres.data(), centres.size() / dims, dims), flann::KDTreeSingleIndexParams(10)) {
+      : index(flann::Matrix<float>(centres.data(), centres.size() / dims, dims),
+              flann::KDTreeSingleIndexParams(10)) {
     index.buildIndex();
   }
 };
 
 TextonDictionary::TextonDictionary() = default;
 TextonDictionary::~TextonDictionary() = default;
-TextonDictionary::TextonDictionary(const TextonDictionary& other) { setCentres(other.centres_, other.dims_); }
+TextonDictionary::TextonDictionary(const TextonDictionary& other) {
+  setCentres(other.centres_, other.dims_);
+}
 TextonDictionary& TextonDictionary::operator=(const TextonDictionary& other) {
   if (this != &other) setCentres(other.centres_, other.dims_);
   return *this;
@@ -42,7 +45,9 @@ void TextonDictionary::setCentres(std::vector<float> centres, int dims) {
     // Padding textons sit at 1e15 in every dimension: never nearest for finite responses.
     transposed_.assign(static_cast<std::size_t>(dims_) * padded_, 1e15f);
     for (int j = 0; j < k; ++j)
-      for (int d = 0; d < dims_; ++d) transposed_[static_cast<std::size_t>(d) * padded_ + j] = centres_[static_cast<std::size_t>(j) * dims_ + d];
+      for (int d = 0; d < dims_; ++d)
+        transposed_[static_cast<std::size_t>(d) * padded_ + j] =
+            centres_[static_cast<std::size_t>(j) * dims_ + d];
   }
 }
 
@@ -95,19 +100,22 @@ void TextonDictionary::nearest(const ResponseImage& responses, int knn, std::vec
   }
 }
 
-void TextonDictionary::nearestOne(const ResponseImage& responses, int* indices, float* squared_distances,
-                                   TextonKernel kernel) const {
-  thread_local std::vector<float> scratch;  // kept here: the AVX2 unit must not instantiate std::vector
+void TextonDictionary::nearestOne(const ResponseImage& responses, int* indices,
+                                  float* squared_distances, TextonKernel kernel) const {
+  thread_local std::vector<float>
+      scratch;  // kept here: the AVX2 unit must not instantiate std::vector
   scratch.resize(static_cast<std::size_t>(dims_) * 8 + size());
   const long n = static_cast<long>(responses.pixels());
   if (resolveTextonKernel(kernel) == TextonKernel::Avx2)
-    detail::nearestAvx2(responses.data.data(), n, dims_, centres_.data(), size(), indices, squared_distances, scratch.data());
+    detail::nearestAvx2(responses.data.data(), n, dims_, centres_.data(), size(), indices,
+                        squared_distances, scratch.data());
   else
-    detail::nearestPortable(responses.data.data(), n, dims_, centres_.data(), size(), indices, squared_distances,
-                            scratch.data());
+    detail::nearestPortable(responses.data.data(), n, dims_, centres_.data(), size(), indices,
+                            squared_distances, scratch.data());
 }
 
-void TextonDictionary::nearestFlann(const ResponseImage& responses, int knn, std::vector<int>& indices,
+void TextonDictionary::nearestFlann(const ResponseImage& responses, int knn,
+                                    std::vector<int>& indices,
                                     std::vector<float>& squared_distances) const {
   indices.clear();
   squared_distances.clear();

@@ -63,7 +63,8 @@ FeatureMaps cropMaps(const FeatureMaps& maps, int x0, int y0, int w, int h) {
     const int ey = std::max(sy + 1, std::min(r.height, static_cast<int>(std::ceil(yb / s))));
     out.texture.push_back(cropResponses(r, sx, sy, ex - sx, ey - sy));
   }
-  if (maps.colour.pixels() > 0) out.colour = cropResponses(maps.colour, xa, ya, out.width, out.height);
+  if (maps.colour.pixels() > 0)
+    out.colour = cropResponses(maps.colour, xa, ya, out.width, out.height);
   return out;
 }
 
@@ -92,7 +93,8 @@ FeatureMaps TextonFeatures::maps(const GrayImage& photo) const {
     // (blurring zero planes changes nothing, so only the intensity is blurred).
     std::vector<GrayImage> planes = convertColour(ColourImage(gray), params_.colour);
     planes[0] = gaussianBlur(planes[0], params_.colour_sigma);
-    m.colour = interleave(planes[0], planes[1], planes[2], static_cast<float>(params_.colour_intensity_weight));
+    m.colour = interleave(planes[0], planes[1], planes[2],
+                          static_cast<float>(params_.colour_intensity_weight));
   }
   return m;
 }
@@ -105,15 +107,18 @@ FeatureMaps TextonFeatures::maps(const ColourImage& photo) const {
   FeatureMaps m = mapsOfGray(toGray(small));
   std::vector<GrayImage> planes = convertColour(small, params_.colour);
   for (auto& p : planes) p = gaussianBlur(p, params_.colour_sigma);
-  m.colour = interleave(planes[0], planes[1], planes[2], static_cast<float>(params_.colour_intensity_weight));
+  m.colour = interleave(planes[0], planes[1], planes[2],
+                        static_cast<float>(params_.colour_intensity_weight));
   return m;
 }
 
-bool TextonFeatures::learn(const std::vector<const FeatureMaps*>& maps, const std::vector<std::string>& labels) {
+bool TextonFeatures::learn(const std::vector<const FeatureMaps*>& maps,
+                           const std::vector<std::string>& labels) {
   texture_.clear();
   colour_ = TextonDictionary();
   if (maps.empty() || maps.size() != labels.size()) {
-    PCL_ERROR("[pcl_terrain::%s::learn] no training maps (or labels and maps differ in count)\n", getClassName().c_str());
+    PCL_ERROR("[pcl_terrain::%s::learn] no training maps (or labels and maps differ in count)\n",
+              getClassName().c_str());
     return false;
   }
   const std::size_t scales = params_.scales.size();
@@ -121,10 +126,12 @@ bool TextonFeatures::learn(const std::vector<const FeatureMaps*>& maps, const st
   for (std::size_t i = 0; i < maps.size(); ++i) {
     const FeatureMaps* m = maps[i];
     bool ok = m && !m->empty() && m->texture.size() == scales && !labels[i].empty();
-    for (std::size_t s = 0; ok && s < scales; ++s) ok = m->texture[s].pixels() > 0 && m->texture[s].dims == dims;
+    for (std::size_t s = 0; ok && s < scales; ++s)
+      ok = m->texture[s].pixels() > 0 && m->texture[s].dims == dims;
     if (ok && params_.usesColour()) ok = m->colour.pixels() > 0 && m->colour.dims == 3;
     if (!ok) {
-      PCL_ERROR("[pcl_terrain::%s::learn] sample %zu has empty or foreign maps, or no label\n", getClassName().c_str(), i);
+      PCL_ERROR("[pcl_terrain::%s::learn] sample %zu has empty or foreign maps, or no label\n",
+                getClassName().c_str(), i);
       return false;
     }
   }
@@ -210,12 +217,14 @@ std::vector<float> TextonFeatures::feature(const FeatureMaps& m) const {
       texture_[s].nearest(r, 1, nearest[s], d2);
       appendCounts(nearest[s], texture_[s].size(), w, f);
     } else {
-      for (float v : textonHistogram(texture_[s], r, params_.bins, params_.soft_neighbours)) f.push_back(w * v);
+      for (float v : textonHistogram(texture_[s], r, params_.bins, params_.soft_neighbours))
+        f.push_back(w * v);
       if (params_.vlad) texture_[s].nearest(r, 1, nearest[s], d2);
     }
   }
   if (params_.vlad) {
-    const float vw = 1.0f / std::sqrt(static_cast<float>(texture_.size()));  // the VLAD part has unit norm
+    const float vw =
+        1.0f / std::sqrt(static_cast<float>(texture_.size()));  // the VLAD part has unit norm
     for (std::size_t s = 0; s < texture_.size(); ++s)
       for (float v : vladEncode(texture_[s], m.texture[s], nearest[s])) f.push_back(vw * v);
   }
@@ -260,13 +269,16 @@ std::vector<float> TextonFeatures::fuse(const std::vector<std::vector<float>>& v
   return out;
 }
 
-void TextonFeatures::setDictionaries(std::vector<TextonDictionary> texture, TextonDictionary colour) {
+void TextonFeatures::setDictionaries(std::vector<TextonDictionary> texture,
+                                     TextonDictionary colour) {
   if (texture.size() != params_.scales.size())
-    throw std::invalid_argument("model has " + std::to_string(texture.size()) + " texton dictionaries for " +
+    throw std::invalid_argument("model has " + std::to_string(texture.size()) +
+                                " texton dictionaries for " +
                                 std::to_string(params_.scales.size()) + " scales");
   for (const auto& d : texture)
     if (d.size() == 0 || d.dims() != bank_.responseCount())
-      throw std::invalid_argument("texton dimension " + std::to_string(d.dims()) + " does not match the bank's " +
+      throw std::invalid_argument("texton dimension " + std::to_string(d.dims()) +
+                                  " does not match the bank's " +
                                   std::to_string(bank_.responseCount()));
   if (params_.usesColour() != (colour.size() > 0) || (colour.size() > 0 && colour.dims() != 3))
     throw std::invalid_argument("colour textons do not match the settings' colour features");

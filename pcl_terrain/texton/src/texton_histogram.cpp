@@ -5,7 +5,9 @@
 
 namespace pcl_terrain::texton {
 
-std::string toString(BinMode mode) { return mode == BinMode::Hard ? "hard" : "soft"; }
+std::string toString(BinMode mode) {
+  return mode == BinMode::Hard ? "hard" : "soft";
+}
 
 BinMode binModeFromString(const std::string& name) {
   if (name == "hard") return BinMode::Hard;
@@ -24,8 +26,9 @@ void softBinWeights(const float* d, int k, float* w) {
     w[i] = sum > 0.0 ? static_cast<float>((1.0 - d[i] / sum) / (k - 1)) : 1.0f / k;
 }
 
-std::vector<float> textonHistogram(const TextonDictionary& dictionary, const ResponseImage& responses,
-                                   BinMode mode, int soft_neighbours) {
+std::vector<float> textonHistogram(const TextonDictionary& dictionary,
+                                   const ResponseImage& responses, BinMode mode,
+                                   int soft_neighbours) {
   const int knn = mode == BinMode::Hard ? 1 : std::min(soft_neighbours, dictionary.size());
   std::vector<int> idx;
   std::vector<float> d2;

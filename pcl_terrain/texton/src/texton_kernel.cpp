@@ -4,15 +4,19 @@ namespace pcl_terrain::texton {
 
 const char* toString(TextonKernel k) {
   switch (k) {
-    case TextonKernel::Auto: return "auto";
-    case TextonKernel::Portable: return "portable";
-    case TextonKernel::Avx2: return "avx2";
+    case TextonKernel::Auto:
+      return "auto";
+    case TextonKernel::Portable:
+      return "portable";
+    case TextonKernel::Avx2:
+      return "avx2";
   }
   return "auto";
 }
 
 bool textonKernelSupported(TextonKernel k) {
-  return k != TextonKernel::Avx2 || (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
+  return k != TextonKernel::Avx2 ||
+         (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
 }
 
 TextonKernel resolveTextonKernel(TextonKernel k) {

@@ -16,20 +16,40 @@ void textonColour(int i, std::uint8_t rgb[3]) {
   const double c = v * s, x = c * (1.0 - std::fabs(std::fmod(h, 2.0) - 1.0)), m = v - c;
   double r = 0, g = 0, b = 0;
   switch (static_cast<int>(h)) {
-    case 0: r = c; g = x; break;
-    case 1: r = x; g = c; break;
-    case 2: g = c; b = x; break;
-    case 3: g = x; b = c; break;
-    case 4: r = x; b = c; break;
-    default: r = c; b = x; break;
+    case 0:
+      r = c;
+      g = x;
+      break;
+    case 1:
+      r = x;
+      g = c;
+      break;
+    case 2:
+      g = c;
+      b = x;
+      break;
+    case 3:
+      g = x;
+      b = c;
+      break;
+    case 4:
+      r = x;
+      b = c;
+      break;
+    default:
+      r = c;
+      b = x;
+      break;
   }
   rgb[0] = static_cast<std::uint8_t>(std::lround((r + m) * 255));
   rgb[1] = static_cast<std::uint8_t>(std::lround((g + m) * 255));
   rgb[2] = static_cast<std::uint8_t>(std::lround((b + m) * 255));
 }
 
-void writeTextonMapPng(const std::string& path, const std::vector<int>& labels, int width, int height) {
-  if (labels.size() != static_cast<std::size_t>(width) * height) throw ImageError(path, "texton map size mismatch");
+void writeTextonMapPng(const std::string& path, const std::vector<int>& labels, int width,
+                       int height) {
+  if (labels.size() != static_cast<std::size_t>(width) * height)
+    throw ImageError(path, "texton map size mismatch");
   std::vector<std::uint8_t> rgb(labels.size() * 3);
   for (std::size_t p = 0; p < labels.size(); ++p) textonColour(labels[p], &rgb[p * 3]);
   writeRgbPng(path, width, height, rgb);

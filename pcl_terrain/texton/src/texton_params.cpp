@@ -47,20 +47,26 @@ void TextonParams::validate() const {
   if (!(downsample >= 1.0)) throw std::invalid_argument("downsample must be >= 1");
   if (scales.empty()) throw std::invalid_argument("scales must hold at least one factor");
   for (double s : scales)
-    if (!(s >= 1.0) || !std::isfinite(s)) throw std::invalid_argument("scales: every factor must be finite and >= 1");
+    if (!(s >= 1.0) || !std::isfinite(s))
+      throw std::invalid_argument("scales: every factor must be finite and >= 1");
   if (colour_textons < 0) throw std::invalid_argument("colour_textons must be >= 0");
-  if (usesColour() && colour_textons < 2) throw std::invalid_argument("colour_textons must be 0 or >= 2");
+  if (usesColour() && colour_textons < 2)
+    throw std::invalid_argument("colour_textons must be 0 or >= 2");
   if (!(colour_sigma >= 0.0)) throw std::invalid_argument("colour_sigma must be >= 0");
-  if (!(colour_intensity_weight >= 0.0)) throw std::invalid_argument("colour_intensity_weight must be >= 0");
-  if (!(colour_weight > 0.0) || !std::isfinite(colour_weight)) throw std::invalid_argument("colour_weight must be finite and > 0");
+  if (!(colour_intensity_weight >= 0.0))
+    throw std::invalid_argument("colour_intensity_weight must be >= 0");
+  if (!(colour_weight > 0.0) || !std::isfinite(colour_weight))
+    throw std::invalid_argument("colour_weight must be finite and > 0");
   if (samples_per_image < 1) throw std::invalid_argument("samples_per_image must be >= 1");
   if (textons_per_class < 0) throw std::invalid_argument("textons_per_class must be >= 0");
   if (textons_per_class == 0 && textons < 2) throw std::invalid_argument("textons must be >= 2");
   if (kmeans_iterations < 1) throw std::invalid_argument("kmeans_iterations must be >= 1");
   if (soft_neighbours < 1) throw std::invalid_argument("soft_neighbours must be >= 1");
   if (vlad && classifier != ClassifierType::Svm)
-    throw std::invalid_argument("vlad needs classifier svm (nn and ncm distances are defined on histograms only)");
-  if (!(svm_c > 0.0) || !std::isfinite(svm_c)) throw std::invalid_argument("svm_c must be finite and > 0");
+    throw std::invalid_argument(
+        "vlad needs classifier svm (nn and ncm distances are defined on histograms only)");
+  if (!(svm_c > 0.0) || !std::isfinite(svm_c))
+    throw std::invalid_argument("svm_c must be finite and > 0");
   if (patch < 0) throw std::invalid_argument("patch must be >= 0");
   if (patch > 0 && patch < 8) throw std::invalid_argument("patch must be 0 or >= 8 px");
   if (patches_per_image < 1) throw std::invalid_argument("patches_per_image must be >= 1");
@@ -105,7 +111,8 @@ void from_json(const nlohmann::json& j, TextonParams& p) {
   if (j.contains("colour")) p.colour = colourSpaceFromString(j.at("colour").get<std::string>());
   if (j.contains("colour_textons")) j.at("colour_textons").get_to(p.colour_textons);
   if (j.contains("colour_sigma")) j.at("colour_sigma").get_to(p.colour_sigma);
-  if (j.contains("colour_intensity_weight")) j.at("colour_intensity_weight").get_to(p.colour_intensity_weight);
+  if (j.contains("colour_intensity_weight"))
+    j.at("colour_intensity_weight").get_to(p.colour_intensity_weight);
   if (j.contains("colour_weight")) j.at("colour_weight").get_to(p.colour_weight);
   if (j.contains("samples_per_image")) j.at("samples_per_image").get_to(p.samples_per_image);
   if (j.contains("textons")) j.at("textons").get_to(p.textons);
@@ -115,9 +122,12 @@ void from_json(const nlohmann::json& j, TextonParams& p) {
   if (j.contains("bins")) p.bins = binModeFromString(j.at("bins").get<std::string>());
   if (j.contains("soft_neighbours")) j.at("soft_neighbours").get_to(p.soft_neighbours);
   if (j.contains("vlad")) j.at("vlad").get_to(p.vlad);
-  if (j.contains("classifier")) p.classifier = classifierTypeFromString(j.at("classifier").get<std::string>());
-  if (j.contains("distance")) p.distance = distanceTypeFromString(j.at("distance").get<std::string>());
-  if (j.contains("svm_kernel")) p.svm_kernel = kernelTypeFromString(j.at("svm_kernel").get<std::string>());
+  if (j.contains("classifier"))
+    p.classifier = classifierTypeFromString(j.at("classifier").get<std::string>());
+  if (j.contains("distance"))
+    p.distance = distanceTypeFromString(j.at("distance").get<std::string>());
+  if (j.contains("svm_kernel"))
+    p.svm_kernel = kernelTypeFromString(j.at("svm_kernel").get<std::string>());
   if (j.contains("svm_c")) j.at("svm_c").get_to(p.svm_c);
   if (j.contains("fusion")) p.fusion = fusionFromString(j.at("fusion").get<std::string>());
   if (j.contains("patch")) j.at("patch").get_to(p.patch);

@@ -31,14 +31,17 @@ std::vector<int> resampleLabels(const LabelMap& m, int w, int h) {
     for (int x = 0; x < w; ++x) {
       const int sx = std::min(m.width - 1, static_cast<int>((x + 0.5) * m.width / w));
       const int sy = std::min(m.height - 1, static_cast<int>((y + 0.5) * m.height / h));
-      out[static_cast<std::size_t>(y) * w + x] = m.index[static_cast<std::size_t>(sy) * m.width + sx];
+      out[static_cast<std::size_t>(y) * w + x] =
+          m.index[static_cast<std::size_t>(sy) * m.width + sx];
     }
   return out;
 }
 
 }  // namespace
 
-TextonBoostClassifier::TextonBoostClassifier(const TextonBoostParams& params) : params_(params) { params_.validate(); }
+TextonBoostClassifier::TextonBoostClassifier(const TextonBoostParams& params) : params_(params) {
+  params_.validate();
+}
 
 ColourImage TextonBoostClassifier::workingSize(const ColourImage& photo) const {
   const int longest = std::max(photo.width(), photo.height());
@@ -72,19 +75,23 @@ bool TextonBoostClassifier::train(const std::vector<TextonBoostSample>& samples)
   for (std::size_t s = 0; s < samples.size(); ++s) {
     const auto& smp = samples[s];
     if (smp.image.empty()) {
-      PCL_ERROR("[pcl_terrain::%s::train] sample %zu has an empty photo\n", getClassName().c_str(), s);
+      PCL_ERROR("[pcl_terrain::%s::train] sample %zu has an empty photo\n", getClassName().c_str(),
+                s);
       return false;
     }
     if (smp.pixels.index.empty()) {
       if (smp.label.empty()) {
-        PCL_ERROR("[pcl_terrain::%s::train] sample %zu has neither a label nor a label map\n", getClassName().c_str(), s);
+        PCL_ERROR("[pcl_terrain::%s::train] sample %zu has neither a label nor a label map\n",
+                  getClassName().c_str(), s);
         return false;
       }
       classes.push_back(smp.label);
     } else {
       if (smp.pixels.width != smp.image.width() || smp.pixels.height != smp.image.height() ||
-          smp.pixels.index.size() != static_cast<std::size_t>(smp.pixels.width) * smp.pixels.height) {
-        PCL_ERROR("[pcl_terrain::%s::train] sample %zu: label map size differs from the photo's\n", getClassName().c_str(), s);
+          smp.pixels.index.size() !=
+              static_cast<std::size_t>(smp.pixels.width) * smp.pixels.height) {
+        PCL_ERROR("[pcl_terrain::%s::train] sample %zu: label map size differs from the photo's\n",
+                  getClassName().c_str(), s);
         return false;
       }
       classes.insert(classes.end(), smp.pixels.names.begin(), smp.pixels.names.end());
@@ -113,7 +120,8 @@ bool TextonBoostClassifier::train(const std::vector<TextonBoostSample>& samples)
   for (std::size_t i = 0; i < n_pool; ++i)
     for (int d = 0; d < kWinnDims; ++d) m[d] += pool[i * kWinnDims + d] / n_pool;
   for (std::size_t i = 0; i < n_pool; ++i)
-    for (int d = 0; d < kWinnDims; ++d) v[d] += (pool[i * kWinnDims + d] - m[d]) * (pool[i * kWinnDims + d] - m[d]) / n_pool;
+    for (int d = 0; d < kWinnDims; ++d)
+      v[d] += (pool[i * kWinnDims + d] - m[d]) * (pool[i * kWinnDims + d] - m[d]) / n_pool;
   mean_.assign(kWinnDims, 0.0f);
   scale_.assign(kWinnDims, 1.0f);
   for (int d = 0; d < kWinnDims; ++d) {
@@ -123,7 +131,8 @@ bool TextonBoostClassifier::train(const std::vector<TextonBoostSample>& samples)
     scale_[d] = v[d] > 1e-12 ? static_cast<float>(1.0 / std::sqrt(v[d])) : 1.0f;
   }
   for (std::size_t i = 0; i < n_pool; ++i)
-    for (int d = 0; d < kWinnDims; ++d) pool[i * kWinnDims + d] = (pool[i * kWinnDims + d] - mean_[d]) * scale_[d];
+    for (int d = 0; d < kWinnDims; ++d)
+      pool[i * kWinnDims + d] = (pool[i * kWinnDims + d] - mean_[d]) * scale_[d];
   KMeansParams km;
   km.k = params_.textons;
   km.max_iterations = params_.kmeans_iterations;
@@ -134,14 +143,16 @@ bool TextonBoostClassifier::train(const std::vector<TextonBoostSample>& samples)
   // 2. A pool of random texture-layout features and their quantised values at the training pixels.
   std::vector<TextureLayoutFeature> pool_features;
   std::mt19937 frng(params_.seed + 1u);
-  for (int f = 0; f < params_.pool; ++f) pool_features.push_back(randomFeature(textons, params_.box, frng));
-  std::vector<int> labels;                      // class of each training pixel
+  for (int f = 0; f < params_.pool; ++f)
+    pool_features.push_back(randomFeature(textons, params_.box, frng));
+  std::vector<int> labels;                           // class of each training pixel
   std::vector<std::vector<std::uint8_t>> per_image;  // per image: pool x its pixels
   std::vector<std::size_t> image_pixels;
   for (std::size_t s = 0; s < samples.size(); ++s) {
     ResponseImage& r = responses[s];
     for (std::size_t p = 0; p < r.pixels(); ++p)
-      for (int d = 0; d < kWinnDims; ++d) r.data[p * kWinnDims + d] = (r.data[p * kWinnDims + d] - mean_[d]) * scale_[d];
+      for (int d = 0; d < kWinnDims; ++d)
+        r.data[p * kWinnDims + d] = (r.data[p * kWinnDims + d] - mean_[d]) * scale_[d];
     const std::vector<int> map = texton::textonMap(dictionary_, r);
     const TextonIntegral integral(map, r.width, r.height, textons);
     std::vector<int> pixel_class;
@@ -149,13 +160,18 @@ bool TextonBoostClassifier::train(const std::vector<TextonBoostSample>& samples)
       const LabelMap& lm = samples[s].pixels;
       const std::vector<int> idx = resampleLabels(lm, r.width, r.height);
       for (int i : idx) {
-        if (i < 0 || i >= static_cast<int>(lm.names.size()) || lm.names[i].empty()) pixel_class.push_back(-1);
-        else pixel_class.push_back(static_cast<int>(std::lower_bound(classes.begin(), classes.end(), lm.names[i]) - classes.begin()));
+        if (i < 0 || i >= static_cast<int>(lm.names.size()) || lm.names[i].empty())
+          pixel_class.push_back(-1);
+        else
+          pixel_class.push_back(static_cast<int>(
+              std::lower_bound(classes.begin(), classes.end(), lm.names[i]) - classes.begin()));
       }
     }
-    const int whole = samples[s].pixels.index.empty()
-                          ? static_cast<int>(std::lower_bound(classes.begin(), classes.end(), samples[s].label) - classes.begin())
-                          : -1;
+    const int whole =
+        samples[s].pixels.index.empty()
+            ? static_cast<int>(std::lower_bound(classes.begin(), classes.end(), samples[s].label) -
+                               classes.begin())
+            : -1;
     std::vector<std::pair<int, int>> pts;
     for (const auto& [x, y] : grid(r.width, r.height, params_.train_stride)) {
       const int c = whole >= 0 ? whole : pixel_class[static_cast<std::size_t>(y) * r.width + x];
@@ -166,8 +182,8 @@ bool TextonBoostClassifier::train(const std::vector<TextonBoostSample>& samples)
     std::vector<std::uint8_t> vals(pool_features.size() * pts.size());
     for (std::size_t f = 0; f < pool_features.size(); ++f)
       for (std::size_t i = 0; i < pts.size(); ++i)
-        vals[f * pts.size() + i] = static_cast<std::uint8_t>(
-            quantiseShare(integral.value(pool_features[f], pts[i].first, pts[i].second), params_.levels));
+        vals[f * pts.size() + i] = static_cast<std::uint8_t>(quantiseShare(
+            integral.value(pool_features[f], pts[i].first, pts[i].second), params_.levels));
     per_image.push_back(std::move(vals));
     image_pixels.push_back(pts.size());
     r = ResponseImage();  // the responses are no longer needed
@@ -178,7 +194,8 @@ bool TextonBoostClassifier::train(const std::vector<TextonBoostSample>& samples)
   std::size_t at = 0;
   for (std::size_t s = 0; s < per_image.size(); ++s) {
     for (std::size_t f = 0; f < pool_features.size(); ++f)
-      std::copy_n(per_image[s].data() + f * image_pixels[s], image_pixels[s], values.data() + f * n + at);
+      std::copy_n(per_image[s].data() + f * image_pixels[s], image_pixels[s],
+                  values.data() + f * n + at);
     at += image_pixels[s];
     per_image[s].clear();
     per_image[s].shrink_to_fit();
@@ -189,10 +206,12 @@ bool TextonBoostClassifier::train(const std::vector<TextonBoostSample>& samples)
   jb.rounds = params_.rounds;
   jb.candidates = params_.candidates;
   jb.seed = params_.seed + 2u;
-  std::vector<WeakLearner> learners = trainJointBoost(values, static_cast<int>(pool_features.size()), params_.levels,
-                                                      labels, static_cast<int>(classes.size()), jb);
+  std::vector<WeakLearner> learners =
+      trainJointBoost(values, static_cast<int>(pool_features.size()), params_.levels, labels,
+                      static_cast<int>(classes.size()), jb);
   if (learners.empty()) {
-    PCL_ERROR("[pcl_terrain::%s::train] boosting failed (%zu training pixels)\n", getClassName().c_str(), n);
+    PCL_ERROR("[pcl_terrain::%s::train] boosting failed (%zu training pixels)\n",
+              getClassName().c_str(), n);
     return false;
   }
   std::map<int, int> used;
@@ -211,7 +230,8 @@ bool TextonBoostClassifier::train(const std::vector<TextonBoostSample>& samples)
   return true;
 }
 
-std::vector<int> TextonBoostClassifier::textonMap(const ColourImage& photo, int* width, int* height) const {
+std::vector<int> TextonBoostClassifier::textonMap(const ColourImage& photo, int* width,
+                                                  int* height) const {
   if (!trained() || photo.empty()) return {};
   const ResponseImage r = whitened(workingSize(photo));
   if (width) *width = r.width;
@@ -250,11 +270,15 @@ PixelLabels TextonBoostClassifier::labelPixels(const ColourImage& photo) const {
     }
   for (double& v : out.shares) v /= static_cast<double>(cell.size());
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) out.label[static_cast<std::size_t>(y) * w + x] = cell[static_cast<std::size_t>(y / s) * gw + x / s];
+    for (int x = 0; x < w; ++x)
+      out.label[static_cast<std::size_t>(y) * w + x] =
+          cell[static_cast<std::size_t>(y / s) * gw + x / s];
   return out;
 }
 
-TextonResult TextonBoostClassifier::classify(const ColourImage& photo) const { return classify(std::vector<ColourImage>{photo}); }
+TextonResult TextonBoostClassifier::classify(const ColourImage& photo) const {
+  return classify(std::vector<ColourImage>{photo});
+}
 
 TextonResult TextonBoostClassifier::classify(const std::vector<ColourImage>& views) const {
   std::vector<double> sum(classes_.size(), 0.0);
@@ -272,20 +296,24 @@ TextonResult TextonBoostClassifier::classify(const std::vector<ColourImage>& vie
   return resultFromClassDistances(classes_, d);
 }
 
-void TextonBoostClassifier::setModel(std::vector<std::string> classes, std::vector<float> mean, std::vector<float> scale,
-                                     TextonDictionary dictionary, std::vector<TextureLayoutFeature> features,
+void TextonBoostClassifier::setModel(std::vector<std::string> classes, std::vector<float> mean,
+                                     std::vector<float> scale, TextonDictionary dictionary,
+                                     std::vector<TextureLayoutFeature> features,
                                      std::vector<WeakLearner> learners) {
   if (classes.size() < 2 || !std::is_sorted(classes.begin(), classes.end()))
     throw std::invalid_argument("textonboost classes: need two or more, sorted");
-  if (mean.size() != kWinnDims || scale.size() != kWinnDims) throw std::invalid_argument("whitening needs 17 values");
-  if (dictionary.dims() != kWinnDims || dictionary.size() < 1) throw std::invalid_argument("textons are not 17-D");
+  if (mean.size() != kWinnDims || scale.size() != kWinnDims)
+    throw std::invalid_argument("whitening needs 17 values");
+  if (dictionary.dims() != kWinnDims || dictionary.size() < 1)
+    throw std::invalid_argument("textons are not 17-D");
   if (learners.empty()) throw std::invalid_argument("no weak learners");
   for (const auto& f : features)
     if (f.texton < 0 || f.texton >= dictionary.size() || f.x1 <= f.x0 || f.y1 <= f.y0)
       throw std::invalid_argument("texture-layout feature out of range");
   for (const auto& l : learners)
-    if (l.feature < 0 || l.feature >= static_cast<int>(features.size()) || l.shared.size() != classes.size() ||
-        l.k.size() != classes.size() || l.threshold < 0 || l.threshold >= params_.levels)
+    if (l.feature < 0 || l.feature >= static_cast<int>(features.size()) ||
+        l.shared.size() != classes.size() || l.k.size() != classes.size() || l.threshold < 0 ||
+        l.threshold >= params_.levels)
       throw std::invalid_argument("weak learner does not fit the classes, features or levels");
   classes_ = std::move(classes);
   mean_ = std::move(mean);

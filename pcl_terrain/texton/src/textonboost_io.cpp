@@ -2,7 +2,8 @@
 
 namespace pcl_terrain::texton {
 
-void saveTextonBoost(const TextonBoostClassifier& c, const std::string& path, const nlohmann::json& tool) {
+void saveTextonBoost(const TextonBoostClassifier& c, const std::string& path,
+                     const nlohmann::json& tool) {
   if (!c.trained()) throw ModelError(path, "classifier is not trained");
   nlohmann::json j;
   j["format"] = kTextonBoostModelFormat;
@@ -16,8 +17,12 @@ void saveTextonBoost(const TextonBoostClassifier& c, const std::string& path, co
   for (const auto& f : c.features()) j["features"].push_back({f.texton, f.x0, f.y0, f.x1, f.y1});
   j["learners"] = nlohmann::json::array();
   for (const auto& l : c.learners())
-    j["learners"].push_back({{"feature", l.feature}, {"threshold", l.threshold}, {"a", l.a}, {"b", l.b},
-                             {"shared", l.shared}, {"k", l.k}});
+    j["learners"].push_back({{"feature", l.feature},
+                             {"threshold", l.threshold},
+                             {"a", l.a},
+                             {"b", l.b},
+                             {"shared", l.shared},
+                             {"k", l.k}});
   if (!tool.is_null()) j["tool"] = tool;
   writeModelJson(path, j);
 }
@@ -25,17 +30,20 @@ void saveTextonBoost(const TextonBoostClassifier& c, const std::string& path, co
 TextonBoostClassifier loadTextonBoost(const std::string& path, nlohmann::json* tool) {
   const nlohmann::json j = readModelJson(path);
   try {
-    if (j.value("format", std::string()) != kTextonBoostModelFormat) throw ModelError(path, "not a pcl_terrain TextonBoost model");
+    if (j.value("format", std::string()) != kTextonBoostModelFormat)
+      throw ModelError(path, "not a pcl_terrain TextonBoost model");
     const int version = j.at("version").get<int>();
     if (version != kTextonBoostModelVersion)
-      throw ModelError(path, "TextonBoost model version " + std::to_string(version) + ", this build reads version " +
+      throw ModelError(path, "TextonBoost model version " + std::to_string(version) +
+                                 ", this build reads version " +
                                  std::to_string(kTextonBoostModelVersion));
     TextonBoostParams p;
     from_json(j.at("params"), p);
     TextonBoostClassifier c(p);
     TextonDictionary d;
     auto centres = j.at("textons").get<std::vector<float>>();
-    if (centres.empty() || centres.size() % 17 != 0) throw std::invalid_argument("texton array is not k x 17");
+    if (centres.empty() || centres.size() % 17 != 0)
+      throw std::invalid_argument("texton array is not k x 17");
     d.setCentres(std::move(centres), 17);
     std::vector<TextureLayoutFeature> features;
     for (const auto& f : j.at("features")) {
@@ -54,8 +62,9 @@ TextonBoostClassifier loadTextonBoost(const std::string& path, nlohmann::json* t
       l.at("k").get_to(h.k);
       learners.push_back(std::move(h));
     }
-    c.setModel(j.at("classes").get<std::vector<std::string>>(), j.at("mean").get<std::vector<float>>(),
-               j.at("scale").get<std::vector<float>>(), std::move(d), std::move(features), std::move(learners));
+    c.setModel(j.at("classes").get<std::vector<std::string>>(),
+               j.at("mean").get<std::vector<float>>(), j.at("scale").get<std::vector<float>>(),
+               std::move(d), std::move(features), std::move(learners));
     if (tool) *tool = j.value("tool", nlohmann::json::object());
     return c;
   } catch (const ModelError&) {

@@ -7,7 +7,9 @@ namespace pcl_terrain::texton {
 namespace {
 
 void atLeast(int v, int lo, const char* name) {
-  if (v < lo) throw std::invalid_argument(std::string("textonboost ") + name + " must be >= " + std::to_string(lo));
+  if (v < lo)
+    throw std::invalid_argument(std::string("textonboost ") + name +
+                                " must be >= " + std::to_string(lo));
 }
 
 }  // namespace
@@ -21,26 +23,39 @@ void TextonBoostParams::validate() const {
   atLeast(pool, 1, "pool");
   atLeast(candidates, 1, "candidates");
   atLeast(levels, 2, "levels");
-  if (levels > 256) throw std::invalid_argument("textonboost levels must be <= 256 (one byte per value)");
+  if (levels > 256)
+    throw std::invalid_argument("textonboost levels must be <= 256 (one byte per value)");
   atLeast(box, 1, "box");
   atLeast(train_stride, 1, "train_stride");
   atLeast(test_stride, 1, "test_stride");
 }
 
 void to_json(nlohmann::json& j, const TextonBoostParams& p) {
-  j = {{"max_side", p.max_side},       {"textons", p.textons},
-       {"samples_per_image", p.samples_per_image}, {"kmeans_iterations", p.kmeans_iterations},
-       {"rounds", p.rounds},           {"pool", p.pool},
-       {"candidates", p.candidates},   {"levels", p.levels},
-       {"box", p.box},                 {"train_stride", p.train_stride},
-       {"test_stride", p.test_stride}, {"seed", p.seed}};
+  j = {{"max_side", p.max_side},
+       {"textons", p.textons},
+       {"samples_per_image", p.samples_per_image},
+       {"kmeans_iterations", p.kmeans_iterations},
+       {"rounds", p.rounds},
+       {"pool", p.pool},
+       {"candidates", p.candidates},
+       {"levels", p.levels},
+       {"box", p.box},
+       {"train_stride", p.train_stride},
+       {"test_stride", p.test_stride},
+       {"seed", p.seed}};
 }
 
 void from_json(const nlohmann::json& j, TextonBoostParams& p) {
-  for (auto [name, field] : {std::pair<const char*, int*>{"max_side", &p.max_side}, {"textons", &p.textons},
-                             {"samples_per_image", &p.samples_per_image}, {"kmeans_iterations", &p.kmeans_iterations},
-                             {"rounds", &p.rounds}, {"pool", &p.pool}, {"candidates", &p.candidates},
-                             {"levels", &p.levels}, {"box", &p.box}, {"train_stride", &p.train_stride},
+  for (auto [name, field] : {std::pair<const char*, int*>{"max_side", &p.max_side},
+                             {"textons", &p.textons},
+                             {"samples_per_image", &p.samples_per_image},
+                             {"kmeans_iterations", &p.kmeans_iterations},
+                             {"rounds", &p.rounds},
+                             {"pool", &p.pool},
+                             {"candidates", &p.candidates},
+                             {"levels", &p.levels},
+                             {"box", &p.box},
+                             {"train_stride", &p.train_stride},
                              {"test_stride", &p.test_stride}})
     if (j.contains(name)) j.at(name).get_to(*field);
   if (j.contains("seed")) j.at("seed").get_to(p.seed);

@@ -8,7 +8,9 @@ namespace pcl_terrain::texton {
 TextureLayoutFeature randomFeature(int textons, int box, std::mt19937& rng) {
   // Raw engine draws (modulo) rather than std::uniform_int_distribution, whose draws differ
   // between standard libraries: a pool is the same everywhere for a seed.
-  const auto uniform = [&](int lo, int hi) { return lo + static_cast<int>(rng() % static_cast<unsigned>(hi - lo + 1)); };
+  const auto uniform = [&](int lo, int hi) {
+    return lo + static_cast<int>(rng() % static_cast<unsigned>(hi - lo + 1));
+  };
   TextureLayoutFeature f;
   f.texton = uniform(0, textons - 1);
   auto side = [&](int& a, int& b) {
@@ -23,13 +25,18 @@ TextureLayoutFeature randomFeature(int textons, int box, std::mt19937& rng) {
 }
 
 TextonIntegral::TextonIntegral(const std::vector<int>& map, int w, int h, int textons)
-    : w_(w), h_(h), textons_(textons), sums_(static_cast<std::size_t>(textons) * (w + 1) * (h + 1), 0u) {
-  if (map.size() != static_cast<std::size_t>(w) * h) throw std::invalid_argument("TextonIntegral: map is not w x h");
+    : w_(w),
+      h_(h),
+      textons_(textons),
+      sums_(static_cast<std::size_t>(textons) * (w + 1) * (h + 1), 0u) {
+  if (map.size() != static_cast<std::size_t>(w) * h)
+    throw std::invalid_argument("TextonIntegral: map is not w x h");
   const std::size_t plane = static_cast<std::size_t>(w + 1) * (h + 1);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const int t = map[static_cast<std::size_t>(y) * w + x];
-      if (t >= 0 && t < textons) ++sums_[t * plane + static_cast<std::size_t>(y + 1) * (w + 1) + (x + 1)];
+      if (t >= 0 && t < textons)
+        ++sums_[t * plane + static_cast<std::size_t>(y + 1) * (w + 1) + (x + 1)];
     }
   // Two passes per plane: running sums along rows, then down columns.
   for (int t = 0; t < textons; ++t) {

@@ -8,9 +8,12 @@ namespace pcl_terrain::texton {
 
 std::string toString(Fusion fusion) {
   switch (fusion) {
-    case Fusion::Average: return "average";
-    case Fusion::Minimum: return "minimum";
-    case Fusion::Subtraction: return "subtraction";
+    case Fusion::Average:
+      return "average";
+    case Fusion::Minimum:
+      return "minimum";
+    case Fusion::Subtraction:
+      return "subtraction";
   }
   return "?";
 }
@@ -42,7 +45,8 @@ std::vector<float> fuseViews(const std::vector<std::vector<float>>& views, Fusio
       break;
     case Fusion::Subtraction:
       for (std::size_t k = 0; k + 1 < views.size(); ++k)
-        for (std::size_t i = 0; i < n; ++i) out[i] += std::fabs(static_cast<double>(views[k][i]) - views[k + 1][i]);
+        for (std::size_t i = 0; i < n; ++i)
+          out[i] += std::fabs(static_cast<double>(views[k][i]) - views[k + 1][i]);
       break;
   }
   double sum = 0.0;

@@ -17,8 +17,8 @@ float derivative(const GrayImage& g, int x, int y, int dx, int dy) {
 
 // Five-point Laplacian, border pixel repeated.
 float laplacian(const GrayImage& g, int x, int y) {
-  return g.at(std::min(x + 1, g.width - 1), y) + g.at(std::max(x - 1, 0), y) + g.at(x, std::min(y + 1, g.height - 1)) +
-         g.at(x, std::max(y - 1, 0)) - 4.0f * g.at(x, y);
+  return g.at(std::min(x + 1, g.width - 1), y) + g.at(std::max(x - 1, 0), y) +
+         g.at(x, std::min(y + 1, g.height - 1)) + g.at(x, std::max(y - 1, 0)) - 4.0f * g.at(x, y);
 }
 
 }  // namespace
@@ -33,7 +33,8 @@ ResponseImage winnResponses(const ColourImage& photo) {
   r.data.assign(r.pixels() * kWinnDims, 0.0f);
   auto put = [&](int d, const auto& f) {
     for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) r.data[(static_cast<std::size_t>(y) * w + x) * kWinnDims + d] = f(x, y);
+      for (int x = 0; x < w; ++x)
+        r.data[(static_cast<std::size_t>(y) * w + x) * kWinnDims + d] = f(x, y);
   };
   int d = 0;
   for (double s : {1.0, 2.0, 4.0})

@@ -41,13 +41,16 @@ vtkSmartPointer<vtkImageData> accumulatorImage(const PlaneHoughSpace& s) {
 
 bool writeAccumulatorVti(const PlaneHoughSpace& s, const std::string& path, std::string* error) {
   vtkSmartPointer<vtkImageData> img = accumulatorImage(s);
-  return writeAtomically(path, [&img](const std::string& temp) {
-    vtkNew<vtkXMLImageDataWriter> w;
-    w->SetFileName(temp.c_str());
-    w->SetInputData(img);
-    w->SetDataModeToBinary();
-    return w->Write() == 1;
-  }, error);
+  return writeAtomically(
+      path,
+      [&img](const std::string& temp) {
+        vtkNew<vtkXMLImageDataWriter> w;
+        w->SetFileName(temp.c_str());
+        w->SetInputData(img);
+        w->SetDataModeToBinary();
+        return w->Write() == 1;
+      },
+      error);
 }
 
 std::string accumulatorCsv(const PlaneHoughSpace& s) {
@@ -58,7 +61,8 @@ std::string accumulatorCsv(const PlaneHoughSpace& s) {
     const HoughBin b = s.binOf(i);
     // %.10g keeps the exact sample angles (k * resolution) readable and round-trippable enough.
     std::snprintf(row, sizeof row, "%.10g,%.10g,%.10g,%u\n", rad2deg(s.rhoX(b.rho_x_index)),
-                  rad2deg(s.rhoY(b.rho_y_index)), s.distanceBinCenter(b.distance_index), s.counts()[i]);
+                  rad2deg(s.rhoY(b.rho_y_index)), s.distanceBinCenter(b.distance_index),
+                  s.counts()[i]);
     out += row;
   }
   return out;

@@ -14,7 +14,10 @@ std::vector<double> niceTicks(double lo, double hi, int target) {
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   double step = mag;
   for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * mag >= raw) { step = m * mag; break; }
+    if (m * mag >= raw) {
+      step = m * mag;
+      break;
+    }
   // Small epsilon so a tick that lands on an end point by arithmetic is not lost.
   const double eps = 1e-9 * step;
   for (double v = std::ceil((lo - eps) / step) * step; v <= hi + eps; v += step)
@@ -24,7 +27,8 @@ std::vector<double> niceTicks(double lo, double hi, int target) {
 
 std::string formatTick(double value, double step) {
   int decimals = 0;
-  if (step > 0 && step < 1) decimals = std::min(6, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+  if (step > 0 && step < 1)
+    decimals = std::min(6, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
   return buf;

@@ -56,7 +56,8 @@ Canvas Canvas::fromImage(vtkImageData* image) {
   image->GetExtent(ext);
   for (int y = 0; y < dims[1]; ++y)
     for (int x = 0; x < dims[0]; ++x) {
-      const auto* p = static_cast<const std::uint8_t*>(image->GetScalarPointer(ext[0] + x, ext[2] + dims[1] - 1 - y, ext[4]));
+      const auto* p = static_cast<const std::uint8_t*>(
+          image->GetScalarPointer(ext[0] + x, ext[2] + dims[1] - 1 - y, ext[4]));
       c.set(x, y, {p[0], p[1], p[2]});
     }
   return c;
@@ -148,7 +149,9 @@ Rect Canvas::text(const std::string& s, int x, int y, const TextStyle& style, HA
   configure(prop, style);
   vtkNew<vtkImageData> glyphs;
   int dims[2] = {0, 0};
-  if (!freeType()->RenderString(prop, vtkStdString(s), 72, glyphs, dims) || dims[0] <= 0 || dims[1] <= 0) return {};
+  if (!freeType()->RenderString(prop, vtkStdString(s), 72, glyphs, dims) || dims[0] <= 0 ||
+      dims[1] <= 0)
+    return {};
   int ext[6];
   glyphs->GetExtent(ext);
   const int w = dims[0], hgt = dims[1];
@@ -161,7 +164,8 @@ Rect Canvas::text(const std::string& s, int x, int y, const TextStyle& style, HA
   const int comps = glyphs->GetNumberOfScalarComponents();
   for (int j = 0; j < hgt; ++j)
     for (int i = 0; i < w; ++i) {
-      const auto* p = static_cast<const std::uint8_t*>(glyphs->GetScalarPointer(ext[0] + i, ext[2] + j, 0));
+      const auto* p =
+          static_cast<const std::uint8_t*>(glyphs->GetScalarPointer(ext[0] + i, ext[2] + j, 0));
       const double a = comps == 4 ? p[3] / 255.0 : 1.0;
       blend(left + i, top + (hgt - 1 - j), {p[0], p[1], p[2]}, a);
     }

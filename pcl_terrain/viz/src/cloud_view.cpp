@@ -24,7 +24,8 @@ struct Projected {
 };
 
 Rgb shade(Rgb c, double f) {
-  return {static_cast<std::uint8_t>(c.r * f), static_cast<std::uint8_t>(c.g * f), static_cast<std::uint8_t>(c.b * f)};
+  return {static_cast<std::uint8_t>(c.r * f), static_cast<std::uint8_t>(c.g * f),
+          static_cast<std::uint8_t>(c.b * f)};
 }
 
 double brightness(float range, float r0, float r1) {
@@ -34,11 +35,12 @@ double brightness(float range, float r0, float r1) {
 
 }  // namespace
 
-Canvas renderCloudView(const pcl::PointCloud<pcl::PointXYZL>& cloud, const ViewOptions& o, bool passable,
-                       CloudViewLayout* out_layout) {
+Canvas renderCloudView(const pcl::PointCloud<pcl::PointXYZL>& cloud, const ViewOptions& o,
+                       bool passable, CloudViewLayout* out_layout) {
   const int top = headerHeight(o) + kTopGap;
   const int w = o.width - kLeft - kRight, h = o.height - top - kBottom;
-  if (w < 40 || h < 40) throw std::invalid_argument("cloud view: image too small (needs about 300x200 px)");
+  if (w < 40 || h < 40)
+    throw std::invalid_argument("cloud view: image too small (needs about 300x200 px)");
   std::vector<Projected> pts;
   pts.reserve(cloud.size());
   std::size_t on_plane = 0;
@@ -60,11 +62,14 @@ Canvas renderCloudView(const pcl::PointCloud<pcl::PointXYZL>& cloud, const ViewO
     }
   }
   const double pad = 1.0;  // [deg] so edge points are not cut by the frame
-  const double span_az = std::max(1.0, az1 - az0 + 2 * pad), span_el = std::max(1.0, el1 - el0 + 2 * pad);
+  const double span_az = std::max(1.0, az1 - az0 + 2 * pad),
+               span_el = std::max(1.0, el1 - el0 + 2 * pad);
   CloudViewLayout L;
   L.px_per_deg = std::min(w / span_az, h / span_el);
-  const int pw = static_cast<int>(span_az * L.px_per_deg), ph = static_cast<int>(span_el * L.px_per_deg);
-  L.plot = {kLeft + (w - pw) / 2, top + (h - ph) / 2, kLeft + (w - pw) / 2 + pw, top + (h - ph) / 2 + ph};
+  const int pw = static_cast<int>(span_az * L.px_per_deg),
+            ph = static_cast<int>(span_el * L.px_per_deg);
+  L.plot = {kLeft + (w - pw) / 2, top + (h - ph) / 2, kLeft + (w - pw) / 2 + pw,
+            top + (h - ph) / 2 + ph};
   L.az_max = az1 + pad;
   L.el_max = el1 + pad;
 
@@ -72,9 +77,11 @@ Canvas renderCloudView(const pcl::PointCloud<pcl::PointXYZL>& cloud, const ViewO
   c.fill(L.plot, kSky);
   // Splat size from the density, so a sparse cloud still reads as surfaces.
   const double per_point = pts.empty() ? 1.0 : static_cast<double>(pw) * ph / pts.size();
-  // Rounded up: a regular sensor grid projected at a non-integer scale leaves one-pixel seams otherwise.
+  // Rounded up: a regular sensor grid projected at a non-integer scale leaves one-pixel seams
+  // otherwise.
   const int radius = std::clamp(static_cast<int>(std::ceil(0.5 * std::sqrt(per_point))), 1, 6);
-  std::vector<float> depth(static_cast<std::size_t>(pw) * ph, std::numeric_limits<float>::infinity());
+  std::vector<float> depth(static_cast<std::size_t>(pw) * ph,
+                           std::numeric_limits<float>::infinity());
   const Rgb plane_colour = passable ? palette::kPlane : palette::kBlockedPlane;
   for (const Projected& q : pts) {
     const int u = static_cast<int>((L.az_max - q.az) * L.px_per_deg);
@@ -95,14 +102,16 @@ Canvas renderCloudView(const pcl::PointCloud<pcl::PointXYZL>& cloud, const ViewO
   // Axes in degrees: azimuth positive to the left (REP-103 y left), elevation up.
   TextStyle tick;
   tick.size = 11;
-  const std::vector<double> ta = niceTicks(L.az_max - pw / L.px_per_deg, L.az_max, std::max(2, pw / 70));
+  const std::vector<double> ta =
+      niceTicks(L.az_max - pw / L.px_per_deg, L.az_max, std::max(2, pw / 70));
   const double sa = ta.size() > 1 ? ta[1] - ta[0] : 1.0;
   for (double a : ta) {
     const int x = L.plot.x0 + static_cast<int>(std::lround((L.az_max - a) * L.px_per_deg));
     c.line(x, L.plot.y1, x, L.plot.y1 + 5, palette::kInk);
     c.text(formatTick(a, sa), x, L.plot.y1 + 7, tick, HAlign::Center);
   }
-  const std::vector<double> te = niceTicks(L.el_max - ph / L.px_per_deg, L.el_max, std::max(2, ph / 50));
+  const std::vector<double> te =
+      niceTicks(L.el_max - ph / L.px_per_deg, L.el_max, std::max(2, ph / 50));
   const double se = te.size() > 1 ? te[1] - te[0] : 1.0;
   for (double e : te) {
     const int y = L.plot.y0 + static_cast<int>(std::lround((L.el_max - e) * L.px_per_deg));
@@ -111,7 +120,8 @@ Canvas renderCloudView(const pcl::PointCloud<pcl::PointXYZL>& cloud, const ViewO
   }
   TextStyle axis;
   axis.size = 12;
-  c.text("azimuth [deg], left positive (sensor frame)", L.plot.cx(), L.plot.y1 + 26, axis, HAlign::Center);
+  c.text("azimuth [deg], left positive (sensor frame)", L.plot.cx(), L.plot.y1 + 26, axis,
+         HAlign::Center);
   axis.angle_deg = 90;
   c.text("elevation [deg]", 8, L.plot.cy(), axis, HAlign::Left, VAlign::Center);
   // Legend: the two labels, then range brightness.
@@ -121,11 +131,16 @@ Canvas renderCloudView(const pcl::PointCloud<pcl::PointXYZL>& cloud, const ViewO
   int ly = L.plot.y0;
   char buf[96];
   c.fill({lx, ly, lx + 14, ly + 12}, plane_colour);
-  c.text(passable ? "drivable plane (" + std::to_string(on_plane) + ")" : std::string("winning plane,"), lx + 20, ly + 6, lab, HAlign::Left, VAlign::Center);
-  if (!passable) c.text("not passable (" + std::to_string(on_plane) + ")", lx + 20, ly + 20, lab, HAlign::Left, VAlign::Center);
+  c.text(passable ? "drivable plane (" + std::to_string(on_plane) + ")"
+                  : std::string("winning plane,"),
+         lx + 20, ly + 6, lab, HAlign::Left, VAlign::Center);
+  if (!passable)
+    c.text("not passable (" + std::to_string(on_plane) + ")", lx + 20, ly + 20, lab, HAlign::Left,
+           VAlign::Center);
   ly += passable ? 22 : 36;
   c.fill({lx, ly, lx + 14, ly + 12}, kOther);
-  c.text("rest (" + std::to_string(pts.size() - on_plane) + ")", lx + 20, ly + 6, lab, HAlign::Left, VAlign::Center);
+  c.text("rest (" + std::to_string(pts.size() - on_plane) + ")", lx + 20, ly + 6, lab, HAlign::Left,
+         VAlign::Center);
   ly += 30;
   const int bar_h = 100;
   for (int i = 0; i < bar_h; ++i) {
@@ -138,7 +153,8 @@ Canvas renderCloudView(const pcl::PointCloud<pcl::PointXYZL>& cloud, const ViewO
   std::snprintf(buf, sizeof buf, "%.1f m", r1);
   c.text(pts.empty() ? "-" : buf, lx + 20, ly + bar_h, lab, HAlign::Left, VAlign::Center);
   c.text("range", lx, ly + bar_h + 12, lab);
-  std::snprintf(buf, sizeof buf, "%zu points in front of the sensor, %zu on the plane; camera at the sensor",
+  std::snprintf(buf, sizeof buf,
+                "%zu points in front of the sensor, %zu on the plane; camera at the sensor",
                 pts.size(), on_plane);
   drawHeader(c, o, "Cloud by label", buf);
   if (out_layout) *out_layout = L;

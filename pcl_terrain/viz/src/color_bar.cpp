@@ -8,8 +8,8 @@
 
 namespace pcl_terrain::viz {
 
-void drawColorBar(Canvas& c, const Rect& bar, double lo, double hi, const std::function<Rgb(double)>& colour,
-                  const std::string& label) {
+void drawColorBar(Canvas& c, const Rect& bar, double lo, double hi,
+                  const std::function<Rgb(double)>& colour, const std::string& label) {
   for (int y = bar.y0; y < bar.y1; ++y) {
     const double v = lo + (hi - lo) * (bar.y1 - 1 - y) / std::max(1, bar.height() - 1);
     c.fill({bar.x0, y, bar.x1, y + 1}, colour(v));

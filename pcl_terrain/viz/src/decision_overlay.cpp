@@ -31,24 +31,29 @@ std::vector<OverlayLine> overlayLines(const DecisionSummary& d) {
   if (d.status != "ok") {
     lines.push_back({"status: " + d.status + " (no class)", false});
   } else {
-    lines.push_back({"class: " + d.terrain_class + "   passable: " + (d.passable ? "yes" : "no"), d.passable});
+    lines.push_back(
+        {"class: " + d.terrain_class + "   passable: " + (d.passable ? "yes" : "no"), d.passable});
   }
   const bool floor_ok = d.floor_fraction > d.t_h;
   lines.push_back({fmt("floor hits/#PC %.3f ", d.floor_fraction, 0) + (floor_ok ? "> " : "<=") +
-                       fmt(" t_h %.3f", d.t_h, 0), floor_ok});
+                       fmt(" t_h %.3f", d.t_h, 0),
+                   floor_ok});
   const bool peaks_ok = static_cast<double>(d.peak_bins) < d.t_n;
   lines.push_back({fmt("peak bins      %5.0f ", static_cast<double>(d.peak_bins), 0) +
-                       (peaks_ok ? "< " : ">=") + fmt(" t_n %.0f", d.t_n, 0), peaks_ok});
+                       (peaks_ok ? "< " : ">=") + fmt(" t_n %.0f", d.t_n, 0),
+                   peaks_ok});
   const bool max_ok = d.max_fraction > d.t_p;
   lines.push_back({fmt("max hits/#PC   %.3f ", d.max_fraction, 0) + (max_ok ? "> " : "<=") +
-                       fmt(" t_p %.3f", d.t_p, 0), max_ok});
+                       fmt(" t_p %.3f", d.t_p, 0),
+                   max_ok});
   return lines;
 }
 
 int headerHeight(const ViewOptions& o) {
   const int titles = kPad + kTitleSize + 6 + kSubtitleSize + kPad;
   if (!o.decision) return titles;
-  const int overlay = kPad + static_cast<int>(overlayLines(*o.decision).size()) * (kOverlaySize + 4) + kPad;
+  const int overlay =
+      kPad + static_cast<int>(overlayLines(*o.decision).size()) * (kOverlaySize + 4) + kPad;
   return std::max(titles, overlay);
 }
 
@@ -57,18 +62,22 @@ namespace {
 // Shrinks the font (down to 8 px), then cuts the text, so that it fits in max_width [px].
 void fitText(const Canvas& c, std::string& text, TextStyle& style, int max_width) {
   while (style.size > 8 && c.measure(text, style).width() > max_width) --style.size;
-  while (text.size() > 4 && c.measure(text, style).width() > max_width) text = text.substr(0, text.size() - 4) + "...";
+  while (text.size() > 4 && c.measure(text, style).width() > max_width)
+    text = text.substr(0, text.size() - 4) + "...";
 }
 
 }  // namespace
 
-Rect drawHeader(Canvas& c, const ViewOptions& o, const std::string& view_name, const std::string& subtitle) {
+Rect drawHeader(Canvas& c, const ViewOptions& o, const std::string& view_name,
+                const std::string& subtitle) {
   const Rect band{0, 0, c.width(), headerHeight(o)};
   int overlay_width = 0;
   if (o.decision) {
     int y = kPad;
     for (const OverlayLine& l : overlayLines(*o.decision)) {
-      overlay_width = std::max(overlay_width, c.text(l.text, c.width() - kPad, y, overlayStyle(l.holds), HAlign::Right).width());
+      overlay_width = std::max(
+          overlay_width,
+          c.text(l.text, c.width() - kPad, y, overlayStyle(l.holds), HAlign::Right).width());
       y += kOverlaySize + 4;
     }
   }

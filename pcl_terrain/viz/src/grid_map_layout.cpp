@@ -19,16 +19,20 @@ Rect GridMapLayout::cell(int ix, int iy) const {
 }
 
 Eigen::Vector2d GridMapLayout::toPixel(double x, double y) const {
-  return {plot.x0 + (x - origin_x) / resolution * px_per_cell, plot.y1 - (y - origin_y) / resolution * px_per_cell};
+  return {plot.x0 + (x - origin_x) / resolution * px_per_cell,
+          plot.y1 - (y - origin_y) / resolution * px_per_cell};
 }
 
 GridMapLayout gridMapLayout(const Heightfield& field, const ViewOptions& o) {
   if (field.empty()) throw std::invalid_argument("stepfield view: empty heightfield");
-  return gridMapLayout(field.originX(), field.originY(), field.cols(), field.rows(), field.getResolution(), o);
+  return gridMapLayout(field.originX(), field.originY(), field.cols(), field.rows(),
+                       field.getResolution(), o);
 }
 
-GridMapLayout gridMapLayout(double origin_x, double origin_y, int cols, int rows, double resolution, const ViewOptions& o) {
-  if (cols < 1 || rows < 1 || !(resolution > 0)) throw std::invalid_argument("stepfield view: empty map extent");
+GridMapLayout gridMapLayout(double origin_x, double origin_y, int cols, int rows, double resolution,
+                            const ViewOptions& o) {
+  if (cols < 1 || rows < 1 || !(resolution > 0))
+    throw std::invalid_argument("stepfield view: empty map extent");
   GridMapLayout L;
   L.cols = cols;
   L.rows = rows;
@@ -37,12 +41,14 @@ GridMapLayout gridMapLayout(double origin_x, double origin_y, int cols, int rows
   L.resolution = resolution;
   const int top = headerHeight(o) + kTopGap;
   const int w = o.width - kLeft - kRight, h = o.height - top - kBottom;
-  if (w < 40 || h < 40) throw std::invalid_argument("stepfield view: image too small (needs about 320x220 px)");
+  if (w < 40 || h < 40)
+    throw std::invalid_argument("stepfield view: image too small (needs about 320x220 px)");
   double s = std::min(static_cast<double>(w) / L.cols, static_cast<double>(h) / L.rows);
   // Whole pixels per cell when they fit, so every cell has the same size and tests can count them.
   if (s >= 1.0) s = std::floor(s);
   L.px_per_cell = s;
-  L.plot = {kLeft, top, kLeft + static_cast<int>(std::lround(L.cols * s)), top + static_cast<int>(std::lround(L.rows * s))};
+  L.plot = {kLeft, top, kLeft + static_cast<int>(std::lround(L.cols * s)),
+            top + static_cast<int>(std::lround(L.rows * s))};
   const int bx = L.plot.x1 + 24;
   // The bar keeps a readable height on flat maps; swatches go under it.
   const int bar_h = std::clamp(L.plot.height() - 90, 80, 300);

@@ -22,7 +22,9 @@ std::string degrees(double rad) {
 }
 
 // Column/row edge c of n over a span [a, a + len): integer cells when they fit, else fractional.
-int edge(int a, int len, int n, int c) { return a + static_cast<int>((static_cast<long long>(c) * len) / n); }
+int edge(int a, int len, int n, int c) {
+  return a + static_cast<int>((static_cast<long long>(c) * len) / n);
+}
 
 void drawLeftAxis(Canvas& c, const PlaneHoughSpace& s, const HistogramLayout& L) {
   const auto& p = s.parameters();
@@ -32,7 +34,8 @@ void drawLeftAxis(Canvas& c, const PlaneHoughSpace& s, const HistogramLayout& L)
   const std::vector<double> ticks = niceTicks(p.d_min, d_hi, std::max(2, L.plot.height() / 40));
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
   for (double d : ticks) {
-    const int y = L.plot.y0 + static_cast<int>(std::lround((d - p.d_min) / (d_hi - p.d_min) * L.plot.height()));
+    const int y = L.plot.y0 +
+                  static_cast<int>(std::lround((d - p.d_min) / (d_hi - p.d_min) * L.plot.height()));
     c.line(L.plot.x0 - 6, y, L.plot.x0 - 1, y, palette::kInk);
     c.text(formatTick(d, step), L.plot.x0 - 9, y, tick, HAlign::Right, VAlign::Center);
   }
@@ -56,7 +59,9 @@ void drawBottomAxis(Canvas& c, const PlaneHoughSpace& s, const HistogramLayout& 
   std::vector<int> order{ix0, 0, nx - 1};
   for (int i = 0; i < nx; ++i) order.push_back(i);
   const auto column_x = [&](int col) {
-    return (edge(L.plot.x0, L.plot.width(), L.columns, col) + edge(L.plot.x0, L.plot.width(), L.columns, col + 1)) / 2;
+    return (edge(L.plot.x0, L.plot.width(), L.columns, col) +
+            edge(L.plot.x0, L.plot.width(), L.columns, col + 1)) /
+           2;
   };
   std::vector<Rect> used;
   for (int ix : order)
@@ -75,10 +80,12 @@ void drawBottomAxis(Canvas& c, const PlaneHoughSpace& s, const HistogramLayout& 
   for (int iy = 0; iy < ny; ++iy) {
     const int bx0 = edge(L.plot.x0, L.plot.width(), L.columns, iy * nx);
     const int bx1 = edge(L.plot.x0, L.plot.width(), L.columns, (iy + 1) * nx);
-    c.line(bx0, y_axis, bx0, y_axis + 30, palette::kInk);  // block separators run through both label rows
+    c.line(bx0, y_axis, bx0, y_axis + 30,
+           palette::kInk);  // block separators run through both label rows
     if (iy == ny - 1) c.line(bx1, y_axis, bx1, y_axis + 30, palette::kInk);
     if (bx1 - bx0 >= 3 * nx)
-      for (int ix = 0; ix < nx; ++ix) c.line(column_x(iy * nx + ix), y_axis, column_x(iy * nx + ix), y_axis + 3, palette::kFaint);
+      for (int ix = 0; ix < nx; ++ix)
+        c.line(column_x(iy * nx + ix), y_axis, column_x(iy * nx + ix), y_axis + 3, palette::kFaint);
     const std::string name = degrees(s.rhoY(iy));
     if (c.measure(name, block).width() < bx1 - bx0 - 2) {
       c.text(name, (bx0 + bx1) / 2, y_axis + 18, block, HAlign::Center);
@@ -87,7 +94,8 @@ void drawBottomAxis(Canvas& c, const PlaneHoughSpace& s, const HistogramLayout& 
     // Narrow blocks (fine angle grids): label only rho_y at "nice" multiples, and only where the
     // label does not run into the previous one.
     const double deg = rad2deg(s.rhoY(iy));
-    const std::vector<double> nice = niceTicks(rad2deg(s.rhoY(0)), rad2deg(s.rhoY(ny - 1)), std::max(2, L.plot.width() / 70));
+    const std::vector<double> nice =
+        niceTicks(rad2deg(s.rhoY(0)), rad2deg(s.rhoY(ny - 1)), std::max(2, L.plot.width() / 70));
     const double step = nice.size() > 1 ? nice[1] - nice[0] : 0.0;
     if (step <= 0 || std::abs(deg / step - std::round(deg / step)) > 1e-6) continue;
     const std::string shortname = std::to_string(static_cast<int>(std::lround(deg)));
@@ -103,9 +111,12 @@ void drawBottomAxis(Canvas& c, const PlaneHoughSpace& s, const HistogramLayout& 
          y_axis + 38, title, HAlign::Center);
 }
 
-void drawLegend(Canvas& c, const HistogramLayout& L, double peak_level, std::size_t peaks, double t_m) {
+void drawLegend(Canvas& c, const HistogramLayout& L, double peak_level, std::size_t peaks,
+                double t_m) {
   const Rect bar = L.color_bar;
-  drawColorBar(c, bar, 0.0, peak_level, [peak_level](double v) { return palette::binGrey(v, peak_level); }, "hits");
+  drawColorBar(
+      c, bar, 0.0, peak_level, [peak_level](double v) { return palette::binGrey(v, peak_level); },
+      "hits");
   TextStyle label;
   label.size = 11;
   // Swatches above the bar: white peaks, the floor frame, the bin_max arrow.
@@ -130,8 +141,10 @@ void drawLegend(Canvas& c, const HistogramLayout& L, double peak_level, std::siz
 Rect HistogramLayout::cell(const PlaneHoughSpace& space, const HoughBin& b) const {
   if (!b.valid() || columns <= 0 || rows <= 0) return {};
   const int col = static_cast<int>(space.anglePairIndex(b.rho_x_index, b.rho_y_index));
-  return {edge(plot.x0, plot.width(), columns, col), edge(plot.y0, plot.height(), rows, b.distance_index),
-          edge(plot.x0, plot.width(), columns, col + 1), edge(plot.y0, plot.height(), rows, b.distance_index + 1)};
+  return {edge(plot.x0, plot.width(), columns, col),
+          edge(plot.y0, plot.height(), rows, b.distance_index),
+          edge(plot.x0, plot.width(), columns, col + 1),
+          edge(plot.y0, plot.height(), rows, b.distance_index + 1)};
 }
 
 HistogramLayout histogramLayout(const PlaneHoughSpace& space, const ViewOptions& o) {
@@ -140,7 +153,8 @@ HistogramLayout histogramLayout(const PlaneHoughSpace& space, const ViewOptions&
   L.rows = space.numDistanceBins();
   const int top = headerHeight(o) + kTopGap;
   int w = o.width - kLeft - kRight, h = o.height - top - kBottom;
-  if (w < 40 || h < 40) throw std::invalid_argument("histogram view: image too small (needs about 300x200 px)");
+  if (w < 40 || h < 40)
+    throw std::invalid_argument("histogram view: image too small (needs about 300x200 px)");
   // Whole pixels per cell when they fit, so every cell of a picture has the same size.
   if (w >= L.columns) w = (w / L.columns) * L.columns;
   if (h >= L.rows) h = (h / L.rows) * L.rows;
@@ -160,11 +174,14 @@ Canvas renderHistogram(const PlaneHoughSpace& s, const ViewOptions& o) {
   const int nd = s.numDistanceBins();
   // One pass over pixels (not cells) so that spaces with more bins than pixels still draw.
   for (int y = L.plot.y0; y < L.plot.y1; ++y) {
-    const int id = static_cast<int>((static_cast<long long>(y - L.plot.y0) * L.rows) / L.plot.height());
+    const int id =
+        static_cast<int>((static_cast<long long>(y - L.plot.y0) * L.rows) / L.plot.height());
     for (int x = L.plot.x0; x < L.plot.x1; ++x) {
       const long long col = (static_cast<long long>(x - L.plot.x0) * L.columns) / L.plot.width();
       const double hits = counts[static_cast<std::size_t>(col) * nd + id];
-      c.set(x, y, max_hits > 0 && hits > peak_level ? palette::kPeak : palette::binGrey(hits, peak_level));
+      c.set(
+          x, y,
+          max_hits > 0 && hits > peak_level ? palette::kPeak : palette::binGrey(hits, peak_level));
     }
   }
   c.frame(L.plot, palette::kInk);
@@ -177,11 +194,14 @@ Canvas renderHistogram(const PlaneHoughSpace& s, const ViewOptions& o) {
   char sub[256];
   if (max_bin.valid()) {
     const Rect m = L.cell(s, max_bin);
-    c.triangle(m.cx() - 7, L.plot.y0 - 13, m.cx() + 7, L.plot.y0 - 13, m.cx(), L.plot.y0 - 2, palette::kMaxMarker);
-    c.triangle(L.plot.x1 + 13, m.cy() - 7, L.plot.x1 + 13, m.cy() + 7, L.plot.x1 + 2, m.cy(), palette::kMaxMarker);
+    c.triangle(m.cx() - 7, L.plot.y0 - 13, m.cx() + 7, L.plot.y0 - 13, m.cx(), L.plot.y0 - 2,
+               palette::kMaxMarker);
+    c.triangle(L.plot.x1 + 13, m.cy() - 7, L.plot.x1 + 13, m.cy() + 7, L.plot.x1 + 2, m.cy(),
+               palette::kMaxMarker);
     std::snprintf(sub, sizeof sub,
                   "bin_max (%s, %s, %.2f m) = %.0f hits; %zu bins > t_m*max = %.1f; %llu votes",
-                  degrees(s.rhoX(max_bin.rho_x_index)).c_str(), degrees(s.rhoY(max_bin.rho_y_index)).c_str(),
+                  degrees(s.rhoX(max_bin.rho_x_index)).c_str(),
+                  degrees(s.rhoY(max_bin.rho_y_index)).c_str(),
                   s.distanceBinCenter(max_bin.distance_index), max_hits, peaks, peak_level,
                   static_cast<unsigned long long>(s.totalVotes()));
   } else {

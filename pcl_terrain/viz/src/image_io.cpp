@@ -25,22 +25,28 @@ bool writePng(vtkImageData* image, const std::string& path, std::string* error) 
     if (error) *error = "no image for " + path;
     return false;
   }
-  return writeAtomically(path, [image](const std::string& temp) {
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetFileName(temp.c_str());
-    writer->SetInputData(image);
-    writer->Write();
-    return writer->GetErrorCode() == 0;
-  }, error);
+  return writeAtomically(
+      path,
+      [image](const std::string& temp) {
+        vtkNew<vtkPNGWriter> writer;
+        writer->SetFileName(temp.c_str());
+        writer->SetInputData(image);
+        writer->Write();
+        return writer->GetErrorCode() == 0;
+      },
+      error);
 }
 
 bool writeText(const std::string& text, const std::string& path, std::string* error) {
-  return writeAtomically(path, [&text](const std::string& temp) {
-    std::ofstream out(temp, std::ios::binary);
-    out << text;
-    out.close();
-    return static_cast<bool>(out);
-  }, error);
+  return writeAtomically(
+      path,
+      [&text](const std::string& temp) {
+        std::ofstream out(temp, std::ios::binary);
+        out << text;
+        out.close();
+        return static_cast<bool>(out);
+      },
+      error);
 }
 
 vtkSmartPointer<vtkImageData> readPng(const std::string& path) {

@@ -20,7 +20,9 @@ constexpr Rgb kPeakBar{40, 90, 200};  // white would vanish on the page: peaks a
 }  // namespace
 
 Rect SortedBinsLayout::bar(int r) const {
-  const auto at = [this](int k) { return plot.x0 + static_cast<int>((static_cast<long long>(k) * plot.width()) / bars); };
+  const auto at = [this](int k) {
+    return plot.x0 + static_cast<int>((static_cast<long long>(k) * plot.width()) / bars);
+  };
   const int x0 = at(r), x1 = at(r + 1);
   const int gap = (x1 - x0) >= 4 ? 1 : 0;  // a one-pixel gap keeps neighbouring equal bars apart
   return {x0 + gap, plot.y0, x1 - gap, plot.y1};
@@ -37,11 +39,13 @@ std::vector<std::uint32_t> sortedCounts(const PlaneHoughSpace& space) {
   return v;
 }
 
-SortedBinsLayout sortedBinsLayout(const PlaneHoughSpace& space, const ViewOptions& o, int max_bars) {
+SortedBinsLayout sortedBinsLayout(const PlaneHoughSpace& space, const ViewOptions& o,
+                                  int max_bars) {
   SortedBinsLayout L;
   const int top = headerHeight(o) + kTopGap;
   const int w = o.width - kLeft - kRight, h = o.height - top - kBottom;
-  if (w < 40 || h < 40) throw std::invalid_argument("sorted-bins view: image too small (needs about 200x200 px)");
+  if (w < 40 || h < 40)
+    throw std::invalid_argument("sorted-bins view: image too small (needs about 200x200 px)");
   // By default show ranks well past t_n (the mark sits in the first fifth of the axis) and past
   // the last peak, so the end of the peaks is visible; at most one bar per 2 px.
   int bars = max_bars;
@@ -73,7 +77,8 @@ Canvas renderSortedBins(const PlaneHoughSpace& s, const ViewOptions& o, int max_
   // Value axis.
   TextStyle tick;
   tick.size = 11;
-  const std::vector<double> ticks = niceTicks(0.0, std::max(1.0, L.max_hits), std::max(2, L.plot.height() / 50));
+  const std::vector<double> ticks =
+      niceTicks(0.0, std::max(1.0, L.max_hits), std::max(2, L.plot.height() / 50));
   const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : 1.0;
   for (double t : ticks) {
     if (t > std::max(1.0, L.max_hits)) continue;
@@ -98,7 +103,8 @@ Canvas renderSortedBins(const PlaneHoughSpace& s, const ViewOptions& o, int max_
   }
   title.angle_deg = 0;
   char buf[160];
-  std::snprintf(buf, sizeof buf, "rank of bin by hits (first %d of %zu bins) [1]", L.bars, s.numBins());
+  std::snprintf(buf, sizeof buf, "rank of bin by hits (first %d of %zu bins) [1]", L.bars,
+                s.numBins());
   c.text(buf, L.plot.cx(), L.plot.y1 + 26, title, HAlign::Center);
   // The two thresholds of the peakedness test.
   TextStyle mark;
@@ -107,17 +113,20 @@ Canvas renderSortedBins(const PlaneHoughSpace& s, const ViewOptions& o, int max_
   if (L.max_hits > 0) {
     const int y = L.rowOf(level);
     c.line(L.plot.x0, y, L.plot.x1, y, palette::kThreshold, 1, 6);
-    std::snprintf(buf, sizeof buf, "t_m * max = %.3g * %.0f = %.1f", o.thresholds.t_m, L.max_hits, level);
+    std::snprintf(buf, sizeof buf, "t_m * max = %.3g * %.0f = %.1f", o.thresholds.t_m, L.max_hits,
+                  level);
     const TextStyle st{11, palette::kThreshold, true};
     const Rect box = c.measure(buf, st);
     // On a light box: the label often sits over the bars.
-    c.fill({L.plot.x1 - 8 - box.width(), y - 6 - box.height(), L.plot.x1 - 1, y - 1}, palette::kBackground, 0.85);
+    c.fill({L.plot.x1 - 8 - box.width(), y - 6 - box.height(), L.plot.x1 - 1, y - 1},
+           palette::kBackground, 0.85);
     c.text(buf, L.plot.x1 - 4, y - 3, st, HAlign::Right, VAlign::Bottom);
   }
   if (o.thresholds.t_n >= 1 && o.thresholds.t_n <= L.bars) {
     const int x = L.bar(o.thresholds.t_n - 1).cx();
     c.line(x, L.plot.y0, x, L.plot.y1, palette::kMaxMarker, 2, 4);
-    c.text("t_n = " + std::to_string(o.thresholds.t_n), x + 5, L.plot.y0 + 2, {11, palette::kMaxMarker, true});
+    c.text("t_n = " + std::to_string(o.thresholds.t_n), x + 5, L.plot.y0 + 2,
+           {11, palette::kMaxMarker, true});
   }
   // Legend of the bar colours, top-right inside the plot where the sorted bars are lowest.
   const std::size_t peaks = L.max_hits > 0 ? s.binsAbove(o.thresholds.t_m) : 0;
@@ -129,7 +138,8 @@ Canvas renderSortedBins(const PlaneHoughSpace& s, const ViewOptions& o, int max_
   c.fill({lx, ly + 20, lx + 14, ly + 32}, kBar);
   c.text("other bins", lx + 20, ly + 26, tick, HAlign::Left, VAlign::Center);
   std::snprintf(buf, sizeof buf, "%zu bins above t_m*max: %s t_n = %d", peaks,
-                static_cast<int>(peaks) < o.thresholds.t_n ? "fewer than" : "not fewer than", o.thresholds.t_n);
+                static_cast<int>(peaks) < o.thresholds.t_n ? "fewer than" : "not fewer than",
+                o.thresholds.t_n);
   drawHeader(c, o, "Hough bins sorted by hits", buf);
   return c;
 }

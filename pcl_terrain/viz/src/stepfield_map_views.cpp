@@ -51,7 +51,8 @@ void drawMetricAxes(Canvas& c, const GridMapLayout& L) {
 void paintCells(Canvas& c, const GridMapLayout& L, const std::function<Rgb(std::size_t)>& colour) {
   if (L.px_per_cell >= 1.0) {
     for (int iy = 0; iy < L.rows; ++iy)
-      for (int ix = 0; ix < L.cols; ++ix) c.fill(L.cell(ix, iy), colour(static_cast<std::size_t>(iy) * L.cols + ix));
+      for (int ix = 0; ix < L.cols; ++ix)
+        c.fill(L.cell(ix, iy), colour(static_cast<std::size_t>(iy) * L.cols + ix));
     return;
   }
   const double s = L.px_per_cell;
@@ -74,9 +75,13 @@ std::string mm(double metres) {
 // reach past it and must not paint over the axes.
 void fillQuad(Canvas& c, const Eigen::Vector2d (&p)[4], Rgb colour, const Rect& clip) {
   double x0 = p[0].x(), x1 = x0, y0 = p[0].y(), y1 = y0;
-  for (const auto& q : p) x0 = std::min(x0, q.x()), x1 = std::max(x1, q.x()), y0 = std::min(y0, q.y()), y1 = std::max(y1, q.y());
-  const int xa = std::max(clip.x0, int(std::floor(x0))), xb = std::min(clip.x1 - 1, int(std::ceil(x1)));
-  const int ya = std::max(clip.y0, int(std::floor(y0))), yb = std::min(clip.y1 - 1, int(std::ceil(y1)));
+  for (const auto& q : p)
+    x0 = std::min(x0, q.x()), x1 = std::max(x1, q.x()), y0 = std::min(y0, q.y()),
+    y1 = std::max(y1, q.y());
+  const int xa = std::max(clip.x0, int(std::floor(x0))),
+            xb = std::min(clip.x1 - 1, int(std::ceil(x1)));
+  const int ya = std::max(clip.y0, int(std::floor(y0))),
+            yb = std::min(clip.y1 - 1, int(std::ceil(y1)));
   for (int y = ya; y <= yb; ++y)
     for (int x = xa; x <= xb; ++x) {
       int pos = 0, neg = 0;
@@ -92,7 +97,10 @@ void fillQuad(Canvas& c, const Eigen::Vector2d (&p)[4], Rgb colour, const Rect& 
 }
 
 const char* statisticName(CellStatistic s) {
-  return s == CellStatistic::Max ? "max" : s == CellStatistic::Min ? "min" : s == CellStatistic::MidRange ? "mid-range" : "mean";
+  return s == CellStatistic::Max        ? "max"
+         : s == CellStatistic::Min      ? "min"
+         : s == CellStatistic::MidRange ? "mid-range"
+                                        : "mean";
 }
 
 }  // namespace
@@ -107,23 +115,32 @@ Canvas renderHeightfield(const Heightfield& f, const ViewOptions& o, CellStatist
   if (!(lo <= hi)) lo = hi = 0.0;
   // Legend in mm; at least 1 mm of range so a flat field is one colour, not a division by zero.
   const double lo_mm = lo * 1000.0, hi_mm = std::max(hi * 1000.0, lo * 1000.0 + 1.0);
-  const auto ramp = [&](double v_mm) { return palette::heightRamp((v_mm - lo_mm) / (hi_mm - lo_mm)); };
-  paintCells(c, L, [&](std::size_t i) { return f.observed(i) ? ramp(h[i] * 1000.0) : palette::kUnobserved; });
+  const auto ramp = [&](double v_mm) {
+    return palette::heightRamp((v_mm - lo_mm) / (hi_mm - lo_mm));
+  };
+  paintCells(c, L, [&](std::size_t i) {
+    return f.observed(i) ? ramp(h[i] * 1000.0) : palette::kUnobserved;
+  });
   drawMetricAxes(c, L);
   drawColorBar(c, L.legend, lo_mm, hi_mm, ramp, "height [mm]");
   const std::size_t unobserved = f.size() - f.numObserved();
-  drawSwatch(c, L.legend.x0, L.legend.y1 + 30, palette::kUnobserved, "unobserved (" + std::to_string(unobserved) + ")");
+  drawSwatch(c, L.legend.x0, L.legend.y1 + 30, palette::kUnobserved,
+             "unobserved (" + std::to_string(unobserved) + ")");
   char sub[256];
-  std::snprintf(sub, sizeof sub, "%s height per cell; %d x %d cells of %.0f mm, %zu observed (%.0f %%); %.0f .. %.0f mm",
-                statisticName(stat), f.cols(), f.rows(), f.getResolution() * 1000.0, f.numObserved(),
-                100.0 * f.numObserved() / f.size(), lo * 1000.0, hi * 1000.0);
+  std::snprintf(
+      sub, sizeof sub,
+      "%s height per cell; %d x %d cells of %.0f mm, %zu observed (%.0f %%); %.0f .. %.0f mm",
+      statisticName(stat), f.cols(), f.rows(), f.getResolution() * 1000.0, f.numObserved(),
+      100.0 * f.numObserved() / f.size(), lo * 1000.0, hi * 1000.0);
   drawHeader(c, o, "Heightfield", sub);
   return c;
 }
 
-Canvas renderEdges(const Heightfield& f, const EdgeImage& e, double threshold, const ViewOptions& o) {
+Canvas renderEdges(const Heightfield& f, const EdgeImage& e, double threshold,
+                   const ViewOptions& o) {
   const GridMapLayout L = gridMapLayout(f, o);
-  if (e.cols != f.cols() || e.rows != f.rows() || e.strength.size() != f.size() || e.edge.size() != f.size())
+  if (e.cols != f.cols() || e.rows != f.rows() || e.strength.size() != f.size() ||
+      e.edge.size() != f.size())
     throw std::invalid_argument("edge view: edge image and heightfield differ in size");
   Canvas c(o.width, o.height, palette::kBackground);
   const double t_mm = threshold * 1000.0;
@@ -133,12 +150,17 @@ Canvas renderEdges(const Heightfield& f, const EdgeImage& e, double threshold, c
     return e.edge[i] ? palette::kPeak : palette::binGrey(e.strength[i] * 1000.0, t_mm);
   });
   drawMetricAxes(c, L);
-  drawColorBar(c, L.legend, 0.0, t_mm, [t_mm](double v) { return palette::binGrey(v, t_mm); }, "strength [mm]");
+  drawColorBar(
+      c, L.legend, 0.0, t_mm, [t_mm](double v) { return palette::binGrey(v, t_mm); },
+      "strength [mm]");
   int y = L.legend.y1 + 30;
-  y = drawSwatch(c, L.legend.x0, y, palette::kPeak, ">= " + mm(threshold) + " edge (" + std::to_string(e.edge_cells.size()) + ")");
+  y = drawSwatch(c, L.legend.x0, y, palette::kPeak,
+                 ">= " + mm(threshold) + " edge (" + std::to_string(e.edge_cells.size()) + ")");
   drawSwatch(c, L.legend.x0, y, palette::kUnobserved, "unobserved (never an edge)");
   char sub[256];
-  std::snprintf(sub, sizeof sub, "%zu edge cells of %zu observed; strength = |Sobel| / 4 (a clean step of h gives h); threshold %.0f mm",
+  std::snprintf(sub, sizeof sub,
+                "%zu edge cells of %zu observed; strength = |Sobel| / 4 (a clean step of h gives "
+                "h); threshold %.0f mm",
                 e.edge_cells.size(), f.numObserved(), t_mm);
   drawHeader(c, o, "Masked Sobel edges", sub);
   return c;
@@ -147,8 +169,9 @@ Canvas renderEdges(const Heightfield& f, const EdgeImage& e, double threshold, c
 namespace {
 
 // The blocks as rotated squares coloured by their nearest level; returns the count per level.
-std::vector<std::size_t> drawBlocks(Canvas& c, const GridMapLayout& L, const std::vector<Block>& blocks,
-                                    const HeightLevels& levels, std::set<int>& grids) {
+std::vector<std::size_t> drawBlocks(Canvas& c, const GridMapLayout& L,
+                                    const std::vector<Block>& blocks, const HeightLevels& levels,
+                                    std::set<int>& grids) {
   const int n = static_cast<int>(levels.levels().size());
   std::vector<std::size_t> per_level(n, 0);
   const double px_per_m = L.px_per_cell / L.resolution;
@@ -161,15 +184,18 @@ std::vector<std::size_t> drawBlocks(Canvas& c, const GridMapLayout& L, const std
     // Half side one pixel short, so neighbouring blocks keep a gap and stay countable.
     const double r = std::max(0.5, b.cell * px_per_m / 2.0 - 1.0);
     // Grid axes in pixels: image y points down, so world +y flips.
-    const Eigen::Vector2d u(std::cos(b.theta), -std::sin(b.theta)), v(-std::sin(b.theta), -std::cos(b.theta));
-    const Eigen::Vector2d corners[4] = {m + r * (-u - v), m + r * (u - v), m + r * (u + v), m + r * (-u + v)};
+    const Eigen::Vector2d u(std::cos(b.theta), -std::sin(b.theta)),
+        v(-std::sin(b.theta), -std::cos(b.theta));
+    const Eigen::Vector2d corners[4] = {m + r * (-u - v), m + r * (u - v), m + r * (u + v),
+                                        m + r * (-u + v)};
     fillQuad(c, corners, palette::levelColour(li, n), L.plot);
   }
   return per_level;
 }
 
 // The level legend with the block counts, highest on top like the colour bars; returns the next y.
-int drawLevelLegend(Canvas& c, const GridMapLayout& L, const HeightLevels& levels, const std::vector<std::size_t>& per_level) {
+int drawLevelLegend(Canvas& c, const GridMapLayout& L, const HeightLevels& levels,
+                    const std::vector<std::size_t>& per_level) {
   TextStyle head;
   head.size = 11;
   head.bold = true;
@@ -177,26 +203,32 @@ int drawLevelLegend(Canvas& c, const GridMapLayout& L, const HeightLevels& level
   const int n = static_cast<int>(levels.levels().size());
   int y = L.legend.y0 + 22;
   for (int i = n - 1; i >= 0; --i)
-    y = drawSwatch(c, L.legend.x0, y, palette::levelColour(i, n), mm(levels.levels()[i]) + ": " + std::to_string(per_level[i]));
+    y = drawSwatch(c, L.legend.x0, y, palette::levelColour(i, n),
+                   mm(levels.levels()[i]) + ": " + std::to_string(per_level[i]));
   return y;
 }
 
 }  // namespace
 
-Canvas renderBlocks(const Heightfield& f, const std::vector<Block>& blocks, const HeightLevels& levels,
-                    const ViewOptions& o) {
+Canvas renderBlocks(const Heightfield& f, const std::vector<Block>& blocks,
+                    const HeightLevels& levels, const ViewOptions& o) {
   const GridMapLayout L = gridMapLayout(f, o);
   Canvas c(o.width, o.height, palette::kBackground);
   // Observed cells as a faint backdrop: where the sensor saw, and so where blocks could be.
-  paintCells(c, L, [&](std::size_t i) { return f.observed(i) ? palette::kObserved : palette::kBackground; });
+  paintCells(c, L, [&](std::size_t i) {
+    return f.observed(i) ? palette::kObserved : palette::kBackground;
+  });
   std::set<int> grids;
   const std::vector<std::size_t> per_level = drawBlocks(c, L, blocks, levels, grids);
   drawMetricAxes(c, L);
   const int y = drawLevelLegend(c, L, levels, per_level);
   drawSwatch(c, L.legend.x0, y + 8, palette::kObserved, "observed cells");
   char sub[256];
-  std::snprintf(sub, sizeof sub, "%zu blocks on %zu grid%s, each a %s square at its grid's theta, coloured by nearest level",
-                blocks.size(), grids.size(), grids.size() == 1 ? "" : "s", blocks.empty() ? "-" : mm(blocks.front().cell).c_str());
+  std::snprintf(
+      sub, sizeof sub,
+      "%zu blocks on %zu grid%s, each a %s square at its grid's theta, coloured by nearest level",
+      blocks.size(), grids.size(), grids.size() == 1 ? "" : "s",
+      blocks.empty() ? "-" : mm(blocks.front().cell).c_str());
   drawHeader(c, o, "Block model (top view)", sub);
   return c;
 }
@@ -208,7 +240,8 @@ Canvas renderBlockMap(const std::vector<Block>& blocks, const HeightLevels& leve
   bool any = false;
   const auto extend = [&](double x, double y, double r) {
     if (!any) x0 = x1 = x, y0 = y1 = y, any = true;
-    x0 = std::min(x0, x - r), x1 = std::max(x1, x + r), y0 = std::min(y0, y - r), y1 = std::max(y1, y + r);
+    x0 = std::min(x0, x - r), x1 = std::max(x1, x + r), y0 = std::min(y0, y - r),
+    y1 = std::max(y1, y + r);
   };
   for (const Block& b : blocks) {
     cell = b.cell;
@@ -229,7 +262,8 @@ Canvas renderBlockMap(const std::vector<Block>& blocks, const HeightLevels& leve
       const Eigen::Vector2d q = L.toPixel(path[i - 1].x(), path[i - 1].y());
       c.line(q.x(), q.y(), p.x(), p.y(), palette::kPath, 2);
     }
-    c.fill({static_cast<int>(p.x()) - 2, static_cast<int>(p.y()) - 2, static_cast<int>(p.x()) + 3, static_cast<int>(p.y()) + 3},
+    c.fill({static_cast<int>(p.x()) - 2, static_cast<int>(p.y()) - 2, static_cast<int>(p.x()) + 3,
+            static_cast<int>(p.y()) + 3},
            palette::kPath);
   }
   if (!path.empty()) {
@@ -243,10 +277,13 @@ Canvas renderBlockMap(const std::vector<Block>& blocks, const HeightLevels& leve
   }
   drawMetricAxes(c, L);
   const int y = drawLevelLegend(c, L, levels, per_level);
-  drawSwatch(c, L.legend.x0, y + 8, palette::kPath, "robot path (" + std::to_string(path.size()) + " frames)");
+  drawSwatch(c, L.legend.x0, y + 8, palette::kPath,
+             "robot path (" + std::to_string(path.size()) + " frames)");
   char sub[256];
-  std::snprintf(sub, sizeof sub, "%zu blocks in the map frame (the first frame's robot frame), coloured by nearest level",
-                blocks.size());
+  std::snprintf(
+      sub, sizeof sub,
+      "%zu blocks in the map frame (the first frame's robot frame), coloured by nearest level",
+      blocks.size());
   drawHeader(c, o, "Block map and path (top view)", sub);
   return c;
 }

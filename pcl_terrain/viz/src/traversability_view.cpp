@@ -14,7 +14,10 @@ namespace {
 constexpr Rgb kFloor{60, 170, 75}, kRamp{170, 205, 60}, kStep{245, 160, 40}, kObstacle{215, 45, 40},
     kUnknown{200, 200, 200}, kEmpty{255, 255, 255}, kCellEdge{235, 235, 235}, kRing{120, 120, 120};
 
-Rgb darker(Rgb c) { return {static_cast<std::uint8_t>(c.r / 2), static_cast<std::uint8_t>(c.g / 2), static_cast<std::uint8_t>(c.b / 2)}; }
+Rgb darker(Rgb c) {
+  return {static_cast<std::uint8_t>(c.r / 2), static_cast<std::uint8_t>(c.g / 2),
+          static_cast<std::uint8_t>(c.b / 2)};
+}
 
 // The smallest of 1, 2, 5, 10, 20, 50, ... m at least v.
 double niceAbove(double v) {
@@ -30,7 +33,8 @@ double niceAbove(double v) {
 double farthestCell(const TraversabilityGrid& grid) {
   double reach = 1.0;
   for (std::uint32_t c = 0; c < grid.cells.size(); ++c)
-    if (grid.cells[c].points > 0) reach = std::max(reach, grid.layout.ringOuter(grid.layout.ringOf(c)));
+    if (grid.cells[c].points > 0)
+      reach = std::max(reach, grid.layout.ringOuter(grid.layout.ringOf(c)));
   return niceAbove(reach);
 }
 }  // namespace
@@ -39,17 +43,27 @@ Rgb traversabilityColour(const GroundCell& g) {
   if (g.points == 0) return kEmpty;
   Rgb c = kUnknown;
   switch (g.cell_class) {
-    case GroundCellClass::Floor: c = kFloor; break;
-    case GroundCellClass::Ramp: c = kRamp; break;
-    case GroundCellClass::Step: c = kStep; break;
-    case GroundCellClass::Obstacle: return kObstacle;
-    case GroundCellClass::Unknown: return kUnknown;
+    case GroundCellClass::Floor:
+      c = kFloor;
+      break;
+    case GroundCellClass::Ramp:
+      c = kRamp;
+      break;
+    case GroundCellClass::Step:
+      c = kStep;
+      break;
+    case GroundCellClass::Obstacle:
+      return kObstacle;
+    case GroundCellClass::Unknown:
+      return kUnknown;
   }
   return g.passable ? c : darker(c);
 }
 
-Canvas renderTraversabilityGrid(const TraversabilityGrid& grid, const TraversabilityViewOptions& o) {
-  if (o.map_size < 100) throw std::invalid_argument("traversability view: map_size must be at least 100 px");
+Canvas renderTraversabilityGrid(const TraversabilityGrid& grid,
+                                const TraversabilityViewOptions& o) {
+  if (o.map_size < 100)
+    throw std::invalid_argument("traversability view: map_size must be at least 100 px");
   const int top = 56, left = 16, legend = 250;
   Canvas canvas(left + o.map_size + legend, top + o.map_size + 40, palette::kBackground);
   const double reach = o.reach > 0 ? o.reach : farthestCell(grid);
@@ -61,18 +75,21 @@ Canvas renderTraversabilityGrid(const TraversabilityGrid& grid, const Traversabi
     const double y = sensor.y() + (o.map_size / 2.0 - (u + 0.5)) / px_per_m;
     return grid.cellAt(x, y);
   };
-  std::vector<std::uint32_t> row_above(static_cast<std::size_t>(o.map_size), PolarZoneLayout::kNoCell);
+  std::vector<std::uint32_t> row_above(static_cast<std::size_t>(o.map_size),
+                                       PolarZoneLayout::kNoCell);
   for (int v = 0; v < o.map_size; ++v) {
     std::uint32_t left_cell = PolarZoneLayout::kNoCell;
     for (int u = 0; u < o.map_size; ++u) {
       const std::uint32_t c = cellOfPixel(u, v);
       Rgb colour = c == PolarZoneLayout::kNoCell ? kEmpty : traversabilityColour(grid.cells[c]);
       // Faint cell outlines where the cell changes, only between cells that hold points.
-      const bool edge = (u > 0 && c != left_cell) || (v > 0 && c != row_above[static_cast<std::size_t>(u)]);
+      const bool edge =
+          (u > 0 && c != left_cell) || (v > 0 && c != row_above[static_cast<std::size_t>(u)]);
       if (edge && c != PolarZoneLayout::kNoCell && grid.cells[c].points > 0)
-        colour = colour == kEmpty ? kCellEdge : Rgb{static_cast<std::uint8_t>(colour.r * 0.85),
-                                                     static_cast<std::uint8_t>(colour.g * 0.85),
-                                                     static_cast<std::uint8_t>(colour.b * 0.85)};
+        colour = colour == kEmpty ? kCellEdge
+                                  : Rgb{static_cast<std::uint8_t>(colour.r * 0.85),
+                                        static_cast<std::uint8_t>(colour.g * 0.85),
+                                        static_cast<std::uint8_t>(colour.b * 0.85)};
       canvas.set(left + u, top + v, colour);
       left_cell = c;
       row_above[static_cast<std::size_t>(u)] = c;
@@ -90,15 +107,18 @@ Canvas renderTraversabilityGrid(const TraversabilityGrid& grid, const Traversabi
     const double rp = r * px_per_m;
     for (int k = 0; k < 360; k += 2) {  // dashed
       const double a0 = k * M_PI / 180.0, a1 = (k + 1) * M_PI / 180.0;
-      const double x0 = cx + rp * std::cos(a0), y0 = cy + rp * std::sin(a0), x1 = cx + rp * std::cos(a1), y1 = cy + rp * std::sin(a1);
-      if (x0 >= map.x0 && x0 < map.x1 && y0 >= map.y0 && y0 < map.y1) canvas.line(x0, y0, x1, y1, kRing);
+      const double x0 = cx + rp * std::cos(a0), y0 = cy + rp * std::sin(a0),
+                   x1 = cx + rp * std::cos(a1), y1 = cy + rp * std::sin(a1);
+      if (x0 >= map.x0 && x0 < map.x1 && y0 >= map.y0 && y0 < map.y1)
+        canvas.line(x0, y0, x1, y1, kRing);
     }
     if (cy - rp > map.y0 + 8) {
       char label[32];
       std::snprintf(label, sizeof(label), "%g m", r);
       const Rect box = canvas.measure(label, small);
       const int tx = static_cast<int>(cx) + 4, ty = static_cast<int>(cy - rp) + 2;
-      canvas.fill({tx - 1, ty, tx + box.width() + 2, ty + box.height() + 1}, Rgb{255, 255, 255}, 0.85);
+      canvas.fill({tx - 1, ty, tx + box.width() + 2, ty + box.height() + 1}, Rgb{255, 255, 255},
+                  0.85);
       canvas.text(label, tx, ty, small);
     }
   }
@@ -122,8 +142,10 @@ Canvas renderTraversabilityGrid(const TraversabilityGrid& grid, const Traversabi
   y += 22;
   GroundCell sample;
   sample.points = 1;
-  for (const auto& [cls, name] : {std::pair{GroundCellClass::Floor, "floor"}, {GroundCellClass::Ramp, "ramp"},
-                                  {GroundCellClass::Step, "step (curb)"}, {GroundCellClass::Obstacle, "obstacle"},
+  for (const auto& [cls, name] : {std::pair{GroundCellClass::Floor, "floor"},
+                                  {GroundCellClass::Ramp, "ramp"},
+                                  {GroundCellClass::Step, "step (curb)"},
+                                  {GroundCellClass::Obstacle, "obstacle"},
                                   {GroundCellClass::Unknown, "unknown (few points)"}}) {
     sample.cell_class = cls;
     sample.passable = cls != GroundCellClass::Obstacle && cls != GroundCellClass::Unknown;

@@ -19,7 +19,8 @@ DecisionSummary summarize(const TerrainClassification& r, const DecisionThreshol
 }
 
 HoughBin floorBinOf(const PlaneHoughSpace& space, double sensor_height) {
-  HoughBin b{space.rhoXIndex(0.0), space.rhoYIndex(0.0), space.distanceBin(static_cast<float>(-sensor_height))};
+  HoughBin b{space.rhoXIndex(0.0), space.rhoYIndex(0.0),
+             space.distanceBin(static_cast<float>(-sensor_height))};
   return b.valid() ? b : HoughBin{};
 }
 

@@ -52,7 +52,8 @@ World worldOf(const PlaneHoughSpace& s) {
   w.y1 = rad2deg(s.rhoY(s.numRhoY() - 1));
   w.d0 = s.distanceBinLower(0);
   w.d1 = s.distanceBinLower(s.numDistanceBins());
-  w.z_scale = 0.9 * std::max({w.x1 - w.x0, w.y1 - w.y0, 1.0}) / (w.d1 - w.d0);  // slightly flat: the planes stay apart
+  w.z_scale = 0.9 * std::max({w.x1 - w.x0, w.y1 - w.y0, 1.0}) /
+              (w.d1 - w.d0);  // slightly flat: the planes stay apart
   return w;
 }
 
@@ -79,7 +80,8 @@ void addSlice(vtkRenderer* ren, const PlaneHoughSpace& s, const World& w, int id
   vtkNew<vtkFloatArray> v;
   v->SetNumberOfValues(static_cast<vtkIdType>(nx) * ny);
   for (int iy = 0; iy < ny; ++iy)
-    for (int ix = 0; ix < nx; ++ix) v->SetValue(static_cast<vtkIdType>(iy) * nx + ix, s.count({ix, iy, id}));
+    for (int ix = 0; ix < nx; ++ix)
+      v->SetValue(static_cast<vtkIdType>(iy) * nx + ix, s.count({ix, iy, id}));
   slice->GetPointData()->SetScalars(v);
   // Bilinear up-sampling only smooths the contour polygons; it cannot invent peaks.
   vtkNew<vtkImageInterpolator> linear;
@@ -135,8 +137,8 @@ void addSlice(vtkRenderer* ren, const PlaneHoughSpace& s, const World& w, int id
   ren->AddActor(oa);
 }
 
-void addBinMarker(vtkRenderer* ren, const PlaneHoughSpace& s, const World& w, const HoughBin& b, Rgb colour,
-                  bool sphere) {
+void addBinMarker(vtkRenderer* ren, const PlaneHoughSpace& s, const World& w, const HoughBin& b,
+                  Rgb colour, bool sphere) {
   const double x = rad2deg(s.rhoX(b.rho_x_index)), y = rad2deg(s.rhoY(b.rho_y_index));
   const double z = w.z(s.distanceBinCenter(b.distance_index));
   const double res = rad2deg(s.parameters().angular_resolution);
@@ -189,7 +191,8 @@ std::vector<int> volumeSlices(const PlaneHoughSpace& s, int max_planes) {
   std::vector<int> out;
   const int n = static_cast<int>(candidates.size());
   const int keep = std::min(n, std::max(1, max_planes));
-  for (int k = 0; k < keep; ++k) out.push_back(candidates[keep == 1 ? 0 : (k * (n - 1)) / (keep - 1)]);
+  for (int k = 0; k < keep; ++k)
+    out.push_back(candidates[keep == 1 ? 0 : (k * (n - 1)) / (keep - 1)]);
   if (std::find(out.begin(), out.end(), m.distance_index) == out.end()) {
     // Replace the nearest chosen plane by bin_max's, so the strongest plane is always shown.
     auto it = std::min_element(out.begin(), out.end(), [&](int a, int b) {
@@ -202,7 +205,8 @@ std::vector<int> volumeSlices(const PlaneHoughSpace& s, int max_planes) {
   return out;
 }
 
-vtkSmartPointer<vtkImageData> renderVolume(const PlaneHoughSpace& s, const ViewOptions& o, std::string* error) {
+vtkSmartPointer<vtkImageData> renderVolume(const PlaneHoughSpace& s, const ViewOptions& o,
+                                           std::string* error) {
   std::string why;
   if (!openGlAvailable(&why)) {
     if (error) *error = std::string(kNoDisplayMessage) + " (" + why + ")";
@@ -308,8 +312,10 @@ vtkSmartPointer<vtkImageData> renderVolume(const PlaneHoughSpace& s, const ViewO
   // Title, subtitle and overlay drawn exactly as on the 2-D views, over the rendering.
   Canvas c = Canvas::fromImage(grab->GetOutput());
   char sub[200];
-  std::snprintf(sub, sizeof sub, "iso-contours on planes normal to d, darker = more hits; red box: floor bin, "
-                "orange ball: bin_max (%.0f hits)", max_hits);
+  std::snprintf(sub, sizeof sub,
+                "iso-contours on planes normal to d, darker = more hits; red box: floor bin, "
+                "orange ball: bin_max (%.0f hits)",
+                max_hits);
   drawHeader(c, o, "Hough volume", sub);
   return c.image();
 }

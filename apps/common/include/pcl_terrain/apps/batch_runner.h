@@ -8,26 +8,30 @@
 
 namespace pcl_terrain::apps {
 
-/// \brief Calls work(i) for i in [0, count) on up to threads workers and emit(i, output) strictly in
-/// increasing i, as soon as every earlier job is done. Output is the string work returned.
+/// \brief Calls work(i) for i in [0, count) on up to threads workers and emit(i, output) strictly
+/// in increasing i, as soon as every earlier job is done. Output is the string work returned.
 /// Results are therefore identical and identically ordered for any thread count.
 /// \param threads number of workers; 0 or 1 runs everything on the calling thread
 /// \param done optional callback after each finished job with the number finished so far
-void runOrdered(std::size_t count, unsigned threads, const std::function<std::string(std::size_t)>& work,
+void runOrdered(std::size_t count, unsigned threads,
+                const std::function<std::string(std::size_t)>& work,
                 const std::function<void(std::size_t, const std::string&)>& emit,
                 const std::function<void(std::size_t)>& done = {});
 
 class ToolShell;
 
-/// \brief What one input of a batch prints: its line (a JSON record with --json) and whether it failed.
+/// \brief What one input of a batch prints: its line (a JSON record with --json) and whether it
+/// failed.
 struct BatchLine {
-  std::string text;     ///< \brief the readable line or the JSON record, without the newline
-  bool failed = false;  ///< \brief the input failed: the run exits 1; without --json the line goes to stderr
+  std::string text;  ///< \brief the readable line or the JSON record, without the newline
+  bool failed =
+      false;  ///< \brief the input failed: the run exits 1; without --json the line goes to stderr
 };
 
 /// \brief The batch loop of the tools that take independent inputs: work(i) for i in [0, count) on
 /// shell.threads() workers, lines printed in input order (failures as "tool: line" on stderr unless
 /// --json), the progress bar, the failure mark.
-void runBatch(ToolShell& shell, std::size_t count, const std::function<BatchLine(std::size_t)>& work);
+void runBatch(ToolShell& shell, std::size_t count,
+              const std::function<BatchLine(std::size_t)>& work);
 
 }  // namespace pcl_terrain::apps

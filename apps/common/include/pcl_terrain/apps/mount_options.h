@@ -1,6 +1,7 @@
 #pragma once
 /// \file mount_options.h
-/// \brief The sensor mount as every tool takes it: --sensor-height, --sensor-forward, --sensor-pitch,
+/// \brief The sensor mount as every tool takes it: --sensor-height, --sensor-forward,
+/// --sensor-pitch,
 /// --sensor-roll, --sensor-yaw, with SensorMount's own defaults.
 
 #include <pcl_terrain/common/sensor_mount.h>
@@ -22,10 +23,13 @@ struct MountOptions {
   /// \brief The mount in the library's units; throws std::invalid_argument naming the option.
   SensorMount toMount() const;
   /// \brief The frame the input clouds are in.
-  CloudFrame frame() const { return input_frame == "robot" ? CloudFrame::Robot : CloudFrame::Sensor; }
+  CloudFrame frame() const {
+    return input_frame == "robot" ? CloudFrame::Robot : CloudFrame::Sensor;
+  }
 };
 
-/// \brief Registers the five mount options and --input-frame on app, bound to options, defaults shown.
+/// \brief Registers the five mount options and --input-frame on app, bound to options, defaults
+/// shown.
 void addMountOptions(CLI::App& app, MountOptions& options);
 
 }  // namespace pcl_terrain::apps

@@ -1,7 +1,8 @@
 #pragma once
 /// \file stepfield_options.h
-/// \brief The block-extraction options (mount, range-image clean-up, heightfield, grid, blocks) that
-/// pcl_terrain_stepfield and pcl_terrain_map share, so both tools spell and check them the same way.
+/// \brief The block-extraction options (mount, range-image clean-up, heightfield, grid, blocks)
+/// that pcl_terrain_stepfield and pcl_terrain_map share, so both tools spell and check them the
+/// same way.
 
 #include <pcl_terrain/apps/mount_options.h>
 #include <pcl_terrain/stepfield/block_terrain_extractor.h>
@@ -19,8 +20,9 @@ namespace pcl_terrain::apps {
 struct BlockExtractionOptions {
   BlockExtractionSettings settings;  ///< \brief fields bound directly where the units already agree
   MountOptions mount;                ///< \brief --sensor-* [m, deg]
-  double theta_step_deg = rad2deg(BlockExtractionSettings().theta_step);  ///< \brief --theta-step [deg]
-  bool no_preprocess = false;        ///< \brief --no-preprocess
+  double theta_step_deg =
+      rad2deg(BlockExtractionSettings().theta_step);  ///< \brief --theta-step [deg]
+  bool no_preprocess = false;                         ///< \brief --no-preprocess
   std::vector<std::array<int, 4>> masks;  ///< \brief --mask COL,ROW,WIDTH,HEIGHT [px], repeatable
 };
 
@@ -32,8 +34,9 @@ void addBlockExtractionOptions(CLI::App& app, BlockExtractionOptions& options);
 /// std::invalid_argument with its message.
 BlockExtractionSettings toBlockExtractionSettings(const BlockExtractionOptions& options);
 
-/// \brief The settings from (option name, value) pairs (keyword_options.h), as pcl_terrain_stepfield
-/// takes them; throws std::invalid_argument with the tool's message.
-BlockExtractionSettings blockExtractionSettingsFromKeywords(const std::vector<std::pair<std::string, std::string>>& keywords);
+/// \brief The settings from (option name, value) pairs (keyword_options.h), as
+/// pcl_terrain_stepfield takes them; throws std::invalid_argument with the tool's message.
+BlockExtractionSettings blockExtractionSettingsFromKeywords(
+    const std::vector<std::pair<std::string, std::string>>& keywords);
 
 }  // namespace pcl_terrain::apps

@@ -1,6 +1,7 @@
 #pragma once
 /// \file tool_shell.h
-/// \brief The conventions all seven pcl_terrain tools share, in one place (docs/ARCHITECTURE.md "Tools").
+/// \brief The conventions all seven pcl_terrain tools share, in one place (docs/ARCHITECTURE.md
+/// "Tools").
 ///
 /// - `-h/--help` lists every option with its default; `--version` prints the project version.
 /// - `--json`: one JSON object per input on stdout (JSON Lines), each with "schema" first
@@ -28,7 +29,8 @@ namespace pcl_terrain::apps {
 /// \brief One tool's command line and output conventions.
 class ToolShell {
  public:
-  /// \brief name: the binary ("pcl_terrain_classify"); schema: its records' "schema" ("classify/1").
+  /// \brief name: the binary ("pcl_terrain_classify"); schema: its records' "schema"
+  /// ("classify/1").
   ToolShell(std::string name, const std::string& description, std::string schema);
 
   /// \brief The CLI11 app, to add the tool's own options.
@@ -44,9 +46,10 @@ class ToolShell {
   void addQuietFlag();
   /// \brief Adds --threads N and --shard k/N for batches of independent inputs.
   void addBatchOptions();
-  /// \brief A subcommand with its own records' schema (parse() picks it) and the shell's --json and -q.
-  CLI::App* addSubcommand(const std::string& name, const std::string& description, std::string schema,
-                          const std::string& json_help);
+  /// \brief A subcommand with its own records' schema (parse() picks it) and the shell's --json and
+  /// -q.
+  CLI::App* addSubcommand(const std::string& name, const std::string& description,
+                          std::string schema, const std::string& json_help);
 
   /// \brief Parses argv: nullopt to go on, else the exit code to return at once (0 after --help or
   /// --version, 2 after printing a usage error).
@@ -67,7 +70,8 @@ class ToolShell {
   void note(const std::string& message) const;
   /// \brief {"schema": schema()}, to fill with the record's keys.
   nlohmann::json record() const;
-  /// \brief Prints one record as a JSON line on stdout (bytes that are not UTF-8 replaced, never throws).
+  /// \brief Prints one record as a JSON line on stdout (bytes that are not UTF-8 replaced, never
+  /// throws).
   void emit(const nlohmann::json& record) const;
   /// \brief Reports a failed input (JSON failure record with --json, "tool: FILE: reason" on stderr
   /// otherwise) and marks the run as failed.
@@ -93,8 +97,8 @@ class ToolShell {
 };
 
 /// \brief Names for per-input output files that never collide: the input's file name without its
-/// cloud extension ("a/scan.pcd" -> "scan"), and "scan_2", "scan_3", ... for later inputs of the same
-/// name (a/scan.pcd, a/scan.ply, b/scan.pcd). Assign in input order so every run names alike.
+/// cloud extension ("a/scan.pcd" -> "scan"), and "scan_2", "scan_3", ... for later inputs of the
+/// same name (a/scan.pcd, a/scan.ply, b/scan.pcd). Assign in input order so every run names alike.
 class OutputNames {
  public:
   /// \brief The next unique stem for path.

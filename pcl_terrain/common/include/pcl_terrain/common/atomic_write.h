@@ -1,8 +1,8 @@
 #pragma once
 /// \file atomic_write.h
-/// \brief Every file the toolkit writes goes through a temporary in the same directory and a rename,
-/// so readers (and a later run after a kill -9 or a full disk) never see half a file: the destination
-/// holds either the old content or the new.
+/// \brief Every file the toolkit writes goes through a temporary in the same directory and a
+/// rename, so readers (and a later run after a kill -9 or a full disk) never see half a file: the
+/// destination holds either the old content or the new.
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -15,10 +15,12 @@ namespace io {
 
 /// \brief Writes a file through a temporary in the same directory and renames it into place, so
 ///        readers never see a half-written \a path.
-/// \param[in] writer writes the whole content to the temporary path it is given; returns false on failure
+/// \param[in] writer writes the whole content to the temporary path it is given; returns false on
+/// failure
 ///            (exceptions are caught and count as failure)
-/// \return false with \a error set if the writer or the rename failed; the temporary is removed then
-/// \note Temporaries of \a path left by a writer that was killed (its process gone) are removed first.
+/// \return false with \a error set if the writer or the rename failed; the temporary is removed
+/// then \note Temporaries of \a path left by a writer that was killed (its process gone) are
+/// removed first.
 bool writeFileAtomically(const std::string& path,
                          const std::function<bool(const std::string& tmp_path)>& writer,
                          std::string& error);
@@ -32,7 +34,8 @@ bool writeTextAtomically(const std::string& path, const std::string& text, std::
 bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZL>& cloud,
                        std::string& error);
 /// \brief Saves an xyz cloud as a binary PCD through writeFileAtomically().
-bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
+bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                       std::string& error);
 
 }  // namespace io
 }  // namespace pcl_terrain

@@ -3,12 +3,14 @@
 /// \brief Reading and writing point clouds for the command-line tools, safe on any input file.
 ///
 /// PCL 1.13 crashes on random bytes or empty .pcd files, allocates ~11 GB for a header that
-/// claims 1e9 points, silently accepts clouds without x/y/z (../shared/reference/pcl-io-pitfalls.md),
-/// takes binary data starting with "FIELDS" for header lines (segfault), reads compressed clouds
-/// with a "_" padding field at the wrong stride and ascii words as zeros. So PCD files are read
-/// here by our own header check and body reader; everything validates the file itself, never
-/// throws, bounds every allocation by the file's size, and reports a short readable reason
-/// ("truncated: ...", "no x/y/z fields (fields: a b c)") that the caller prefixes with the file name.
+/// claims 1e9 points, silently accepts clouds without x/y/z
+/// (../shared/reference/pcl-io-pitfalls.md), takes binary data starting with "FIELDS" for header
+/// lines (segfault), reads compressed clouds with a "_" padding field at the wrong stride and ascii
+/// words as zeros. So PCD files are read here by our own header check and body reader; everything
+/// validates the file itself, never throws, bounds every allocation by the file's size, and reports
+/// a short readable reason
+/// ("truncated: ...", "no x/y/z fields (fields: a b c)") that the caller prefixes with the file
+/// name.
 
 #include <pcl_terrain/common/atomic_write.h>
 #include <pcl_terrain/common/coordinate_range.h>
@@ -24,7 +26,8 @@
 namespace pcl_terrain {
 namespace io {
 
-/// \brief Largest point count any loader accepts (a header claiming more is rejected before allocation).
+/// \brief Largest point count any loader accepts (a header claiming more is rejected before
+/// allocation).
 constexpr std::uint64_t kMaxPoints = 200000000ULL;
 
 /// \brief Loads x, y, z of a cloud, choosing the reader by the (case-insensitive) file extension.
@@ -33,13 +36,13 @@ constexpr std::uint64_t kMaxPoints = 200000000ULL;
 ///   exist; width/height and the sensor pose are kept, so organised clouds stay organised.
 /// - `.ply`: vertices with x, y, z properties (float or double).
 /// - `.bin`: KITTI Velodyne, little-endian float32 x, y, z, intensity (16 bytes per point).
-/// - `.pcd.bin`: nuScenes sweep, little-endian float32 x, y, z, intensity, ring (20 bytes per point).
-/// - `.npy`: NumPy v1/v2/v3, little-endian float32 or float64, C order, shape (N, >=3): columns 0-2.
-/// \param[in] path file to read
-/// \param[out] cloud the points [m]; cleared on failure
+/// - `.pcd.bin`: nuScenes sweep, little-endian float32 x, y, z, intensity, ring (20 bytes per
+/// point).
+/// - `.npy`: NumPy v1/v2/v3, little-endian float32 or float64, C order, shape (N, >=3): columns
+/// 0-2. \param[in] path file to read \param[out] cloud the points [m]; cleared on failure
 /// \param[out] error the reason on failure, empty on success
-/// \return true on success; an empty cloud (0 points) is a success, the caller decides what it means
-/// \note NaN points are kept (organised no-returns); is_dense says whether there are any.
+/// \return true on success; an empty cloud (0 points) is a success, the caller decides what it
+/// means \note NaN points are kept (organised no-returns); is_dense says whether there are any.
 /// \note A headerless `.bin` of other records (e.g. SUN RGB-D's 6 floats) whose size happens to be
 ///       a multiple of 16 cannot be told from KITTI and is read as x, y, z, intensity.
 /// \note A binary_compressed block may claim at most 88 times its compressed size (LZF's own
@@ -48,21 +51,21 @@ constexpr std::uint64_t kMaxPoints = 200000000ULL;
 bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
 
 /// \brief loadCloud() that re-centres georeferenced clouds: if a finite coordinate exceeds
-/// kLargeCoordinate (UTM, ECEF-like offsets), the bounding-box centre is subtracted in double precision
-/// before the values become float32 (coordinate_range.h). offset receives what was subtracted (zero if
-/// nothing was); world coordinates are cloud + offset.
+/// kLargeCoordinate (UTM, ECEF-like offsets), the bounding-box centre is subtracted in double
+/// precision before the values become float32 (coordinate_range.h). offset receives what was
+/// subtracted (zero if nothing was); world coordinates are cloud + offset.
 bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
                Eigen::Vector3d* offset);
 
 /// \brief The load every tool does: loadCloud() with re-centring, then false with a reason for an
 /// empty cloud, one without a finite point, or an infinite or absurd (beyond kAbsurdCoordinate, in
 /// world coordinates) coordinate.
-bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, Eigen::Vector3d& offset,
-                      std::string& error);
+bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                      Eigen::Vector3d& offset, std::string& error);
 
-/// \brief Loads a NumPy int32 array of shape (N), (N, 1) or (1, N), e.g. SemanticKITTI per-point labels.
-/// \param[out] values the N values in file order; cleared on failure
-/// \return false with a reason in \a error for anything but little-endian int32 ('<i4') C-order data
+/// \brief Loads a NumPy int32 array of shape (N), (N, 1) or (1, N), e.g. SemanticKITTI per-point
+/// labels. \param[out] values the N values in file order; cleared on failure \return false with a
+/// reason in \a error for anything but little-endian int32 ('<i4') C-order data
 bool loadNpyInt32(const std::string& path, std::vector<std::int32_t>& values, std::string& error);
 
 /// \brief Validates a PCD file's header against the file without reading the data, so it is safe
@@ -78,8 +81,8 @@ bool checkPcdHeader(const std::string& path, std::string& error);
 
 /// \brief Finds a finite coordinate with magnitude above \a limit_m, or an infinite one.
 /// \param[in] limit_m largest plausible |x|, |y|, |z| [m], e.g. 1e6
-/// \param[out] reason e.g. "point 17 has |z| = 3.2e+07 m (limit 1e+06 m)" when true, empty otherwise
-/// \return true if some point is absurd; NaN points are ignored (they mean "no return")
+/// \param[out] reason e.g. "point 17 has |z| = 3.2e+07 m (limit 1e+06 m)" when true, empty
+/// otherwise \return true if some point is absurd; NaN points are ignored (they mean "no return")
 bool hasAbsurdCoordinates(const pcl::PointCloud<pcl::PointXYZ>& cloud, double limit_m,
                           std::string& reason);
 

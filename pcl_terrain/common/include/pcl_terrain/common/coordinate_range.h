@@ -1,7 +1,7 @@
 #pragma once
 /// \file coordinate_range.h
-/// \brief Which coordinates are georeferenced (re-centred) and which are absurd (an input error): the
-/// one rule every loader, tool and segmentation uses.
+/// \brief Which coordinates are georeferenced (re-centred) and which are absurd (an input error):
+/// the one rule every loader, tool and segmentation uses.
 ///
 /// Range sensors deliver metres around the sensor. Survey and mapping clouds carry UTM (x ~ 5e5 m,
 /// y ~ 5e6 m) or ECEF-like offsets (~6.4e6 m): float32 holds those only to 0.5 m, so they are
@@ -20,10 +20,12 @@ constexpr double kAbsurdCoordinate = 1e7;
 /// \brief Clouds with a finite coordinate of larger magnitude are re-centred [m].
 constexpr double kLargeCoordinate = 1e4;
 
-/// \brief Bounding box of a cloud's finite points, accumulated in double precision, and the rule above.
+/// \brief Bounding box of a cloud's finite points, accumulated in double precision, and the rule
+/// above.
 class CoordinateRange {
  public:
-  /// \brief Adds point index i [m]; NaN coordinates (no return) are skipped, infinite ones remembered.
+  /// \brief Adds point index i [m]; NaN coordinates (no return) are skipped, infinite ones
+  /// remembered.
   void add(std::size_t i, double x, double y, double z);
   /// \brief True if no finite point was added.
   bool empty() const { return finite_ == 0; }

@@ -12,8 +12,9 @@ namespace io {
 
 /// \brief The files to process and the inputs that could not be expanded.
 struct InputList {
-  std::vector<std::string> files;                            ///< in argument order, directories expanded sorted
-  std::vector<std::pair<std::string, std::string>> errors;   ///< (argument, reason) for unusable arguments
+  std::vector<std::string> files;  ///< in argument order, directories expanded sorted
+  std::vector<std::pair<std::string, std::string>>
+      errors;  ///< (argument, reason) for unusable arguments
 };
 
 /// \brief Expands files and directories into a list of files.
@@ -21,14 +22,15 @@ struct InputList {
 /// A file argument is taken as given, whatever its extension (the loader then reports an
 /// unsupported one). A directory is searched recursively for regular files whose name ends in one
 /// of \a extensions (case-insensitive, e.g. ".pcd", ".pcd.bin"); its files are sorted by path, so
-/// every run and every shard sees the same order. Directory symlinks are followed, but never into one
-/// of the current path's own ancestors (same device and inode), so a link loop ends; a file reached
-/// through several links is listed once, under its shortest path (then the first in name order).
-/// Errors: a missing path gives "no such file or directory"; a directory without matching files
-/// gives "no files with extension ..." so an empty batch is never silent.
-/// \param[in] args paths as typed by the user
-/// \param[in] extensions accepted name endings for directory entries, with or without the leading dot
-InputList expandInputs(const std::vector<std::string>& args, const std::vector<std::string>& extensions);
+/// every run and every shard sees the same order. Directory symlinks are followed, but never into
+/// one of the current path's own ancestors (same device and inode), so a link loop ends; a file
+/// reached through several links is listed once, under its shortest path (then the first in name
+/// order). Errors: a missing path gives "no such file or directory"; a directory without matching
+/// files gives "no files with extension ..." so an empty batch is never silent. \param[in] args
+/// paths as typed by the user \param[in] extensions accepted name endings for directory entries,
+/// with or without the leading dot
+InputList expandInputs(const std::vector<std::string>& args,
+                       const std::vector<std::string>& extensions);
 
 /// \brief The \a k-th of \a n shards: files k, k+n, k+2n, ... (0-based), order kept.
 ///

@@ -1,7 +1,8 @@
 #pragma once
 /// \file json_input.h
 /// \brief Reading JSON the one safe way: every JSON and JSON Lines input of the toolkit (rule and
-/// detector files, side files, manifests, dataset specs, classify records, models) goes through here.
+/// detector files, side files, manifests, dataset specs, classify records, models) goes through
+/// here.
 
 #include <nlohmann/json.hpp>
 
@@ -21,10 +22,9 @@ class JsonInputError : public std::runtime_error {
 };
 
 /// \brief Parses text as one JSON value, refusing what nlohmann accepts silently or cannot survive:
-/// nesting deeper than kMaxJsonDepth (a few thousand levels overflow the stack of recursive code that
-/// walks or frees the value), a key repeated in one object (the later would silently win), and syntax
-/// errors, each with the line and column.
-/// \throws JsonInputError
+/// nesting deeper than kMaxJsonDepth (a few thousand levels overflow the stack of recursive code
+/// that walks or frees the value), a key repeated in one object (the later would silently win), and
+/// syntax errors, each with the line and column. \throws JsonInputError
 nlohmann::json parseJson(const std::string& text);
 
 }  // namespace pcl_terrain::io

@@ -18,6 +18,7 @@ std::string toJsonLine(const nlohmann::json& record);
 nlohmann::json newRecord(const std::string& schema);
 
 /// \brief The one failure shape of every tool: {"schema", "file", "status": "error", "error"}.
-nlohmann::json failureRecord(const std::string& schema, const std::string& file, const std::string& error);
+nlohmann::json failureRecord(const std::string& schema, const std::string& file,
+                             const std::string& error);
 
 }  // namespace pcl_terrain::io

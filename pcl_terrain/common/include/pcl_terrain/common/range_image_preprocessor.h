@@ -1,6 +1,7 @@
 #pragma once
 /// \file range_image_preprocessor.h
-/// \brief Clean an organised range-sensor cloud and put it into the robot frame (seed 003, section III A, Fig. 2).
+/// \brief Clean an organised range-sensor cloud and put it into the robot frame (seed 003, section
+/// III A, Fig. 2).
 
 #include <pcl_terrain/common/sensor_mount.h>
 
@@ -21,17 +22,18 @@ struct PixelRect {
   int height = 0;  ///< \brief rows [px]
 };
 
-/// \brief Every setting of the range-image clean-up (defaults: what worked on the seed's SR-3000 frames).
+/// \brief Every setting of the range-image clean-up (defaults: what worked on the seed's SR-3000
+/// frames).
 struct RangeImageSettings {
   std::vector<PixelRect> masks;  ///< \brief rectangles removed first (the robot's own body) [px]
-  double jump_absolute = 0.03;   ///< \brief depth jump that marks a discontinuity, absolute part [m]
-  double jump_relative = 0.02;   ///< \brief ... plus this much per metre of range [m/m]
+  double jump_absolute = 0.03;  ///< \brief depth jump that marks a discontinuity, absolute part [m]
+  double jump_relative = 0.02;  ///< \brief ... plus this much per metre of range [m/m]
   /// \brief A pixel between two neighbours that jump is mixed if farther than this fraction of the
   /// jump threshold from both [fraction]
   double mixed_margin = 0.3;
-  int smoothing = 3;             ///< \brief edge-preserving mean kernel side, odd; 1 disables [px]
-  /// \brief Throws std::invalid_argument naming the value: negative mask sizes, jump parts not finite
-  /// or < 0, a margin outside [0, 1], a smoothing kernel that is even or < 1.
+  int smoothing = 3;  ///< \brief edge-preserving mean kernel side, odd; 1 disables [px]
+  /// \brief Throws std::invalid_argument naming the value: negative mask sizes, jump parts not
+  /// finite or < 0, a margin outside [0, 1], a smoothing kernel that is even or < 1.
   void validate() const;
 };
 

@@ -12,8 +12,11 @@ struct RobotRegion {
   double y_max = 0.0;  ///< \brief leftmost y [m]
 
   /// \brief True if (x, y) [m] lies inside, borders included.
-  bool contains(double x, double y) const { return x >= x_min && x <= x_max && y >= y_min && y <= y_max; }
-  /// \brief Throws std::invalid_argument unless all four values are finite with x_min < x_max, y_min < y_max.
+  bool contains(double x, double y) const {
+    return x >= x_min && x <= x_max && y >= y_min && y <= y_max;
+  }
+  /// \brief Throws std::invalid_argument unless all four values are finite with x_min < x_max,
+  /// y_min < y_max.
   void validate() const;
 };
 

@@ -5,11 +5,12 @@
 /// Frames (REP-103 axes everywhere: x forward, y left, z up, metres; docs/ARCHITECTURE.md):
 /// - **sensor frame**: the cloud as the sensor delivers it, origin at the sensor's optical centre.
 /// - **robot frame**: levelled (z against gravity), x along the robot's heading, origin on the
-///   robot's floor under its reference point (REP-105's base_footprint): the ground the robot stands
-///   on is z = 0 and the sensor sits at sensorPosition() = (forward, 0, height).
-///   p_robot = levellingRotation() * p_sensor + sensorPosition().
-/// The Hough classifier votes with the origin at the sensor (the seed's plane distance d is measured
-/// from the sensor), i.e. on p_robot - sensorPosition(); that offset is internal to its Hough space.
+///   robot's floor under its reference point (REP-105's base_footprint): the ground the robot
+///   stands on is z = 0 and the sensor sits at sensorPosition() = (forward, 0, height). p_robot =
+///   levellingRotation() * p_sensor + sensorPosition().
+/// The Hough classifier votes with the origin at the sensor (the seed's plane distance d is
+/// measured from the sensor), i.e. on p_robot - sensorPosition(); that offset is internal to its
+/// Hough space.
 
 #include <Eigen/Geometry>
 
@@ -20,7 +21,7 @@ namespace pcl_terrain {
 /// \brief The frame an input cloud is given in (see the file comment).
 enum class CloudFrame {
   Sensor,  ///< as the sensor delivers it: the mount levels and places it
-  Robot    ///< already levelled, the robot's floor at z = 0: the mount only says where the sensor is
+  Robot  ///< already levelled, the robot's floor at z = 0: the mount only says where the sensor is
 };
 
 /// \brief Pose of the sensor on the robot: height, forward offset, pitch, roll and yaw, or a full
@@ -53,8 +54,8 @@ struct SensorMount {
   /// angles add to the mount's; a full transform is pre-multiplied by Ry(pitch) Rx(roll).
   SensorMount tilted(double pitch, double roll) const;
 
-  /// \brief Throws std::invalid_argument naming the value: non-finite values, |pitch| or |roll| at or
-  /// beyond 90 deg, a transform whose rotation is not orthonormal.
+  /// \brief Throws std::invalid_argument naming the value: non-finite values, |pitch| or |roll| at
+  /// or beyond 90 deg, a transform whose rotation is not orthonormal.
   void validate() const;
 };
 

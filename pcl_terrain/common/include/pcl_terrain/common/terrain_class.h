@@ -11,11 +11,11 @@ namespace pcl_terrain {
 
 /// \brief Terrain type in front of the robot (seed 000, section 2.3.1).
 enum class TerrainClass {
-  Floor,     ///< flat horizontal ground at the robot's own level
-  Ramp,      ///< inclined ground: driving onto it changes only the robot's pitch/roll passively
-  Plateau,   ///< flat horizontal ground above the robot's level (a step up)
-  Canyon,    ///< flat horizontal ground below the robot's level (a step down)
-  Obstacle   ///< no single dominant plane: not drivable
+  Floor,    ///< flat horizontal ground at the robot's own level
+  Ramp,     ///< inclined ground: driving onto it changes only the robot's pitch/roll passively
+  Plateau,  ///< flat horizontal ground above the robot's level (a step up)
+  Canyon,   ///< flat horizontal ground below the robot's level (a step down)
+  Obstacle  ///< no single dominant plane: not drivable
 };
 
 /// \brief Lower-case name of a class: "floor", "ramp", "plateau", "canyon", "obstacle".

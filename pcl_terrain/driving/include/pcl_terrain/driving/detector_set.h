@@ -1,6 +1,7 @@
 #pragma once
 /// \file detector_set.h
-/// \brief The detectors of a robot, loaded from a JSON file; they give the feature vocabulary of the rules.
+/// \brief The detectors of a robot, loaded from a JSON file; they give the feature vocabulary of
+/// the rules.
 
 #include <pcl_terrain/driving/block_feature_detector.h>
 #include <pcl_terrain/driving/driving_errors.h>
@@ -46,7 +47,8 @@ class DetectorSet {
   void addDetector(const BlockFeatureDetector& detector);
   /// \brief The robot's footprint [cells].
   const RobotFootprint& getFootprint() const { return footprint_; }
-  /// \brief Sets the robot's footprint [cells]; throws std::invalid_argument unless length and width > 0.
+  /// \brief Sets the robot's footprint [cells]; throws std::invalid_argument unless length and
+  /// width > 0.
   void setFootprint(const RobotFootprint& footprint);
   /// \brief Blocks with confidence below this are ignored (default 0: none).
   double getMinConfidence() const { return min_confidence_; }

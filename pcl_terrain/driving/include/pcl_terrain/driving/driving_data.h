@@ -1,6 +1,7 @@
 #pragma once
 /// \file driving_data.h
-/// \brief Where the shipped detector and rule files are (data/detectors.json, data/rules_seed_example.json).
+/// \brief Where the shipped detector and rule files are (data/detectors.json,
+/// data/rules_seed_example.json).
 
 #include <string>
 

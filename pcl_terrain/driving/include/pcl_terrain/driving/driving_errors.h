@@ -1,6 +1,7 @@
 #pragma once
 /// \file driving_errors.h
-/// \brief Typed exceptions of the driving module, so a tool can tell an operator's mistake from a bad file.
+/// \brief Typed exceptions of the driving module, so a tool can tell an operator's mistake from a
+/// bad file.
 
 #include <stdexcept>
 #include <string>

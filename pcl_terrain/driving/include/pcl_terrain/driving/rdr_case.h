@@ -1,6 +1,7 @@
 #pragma once
 /// \file rdr_case.h
-/// \brief What Ripple-Down Rules decide on: a case (named features and numbers) and conditions over it.
+/// \brief What Ripple-Down Rules decide on: a case (named features and numbers) and conditions over
+/// it.
 
 #include <map>
 #include <set>
@@ -12,8 +13,9 @@ namespace pcl_terrain {
 /// \brief One situation: the block features that are present or absent plus named numbers
 /// (attitude such as roll_deg, pitch_deg [deg]). A feature the case does not list is absent.
 struct RdrCase {
-  std::map<std::string, bool> features;   ///< \brief feature name -> present
-  std::map<std::string, double> numbers;  ///< \brief number name -> value (units in the name, e.g. _deg)
+  std::map<std::string, bool> features;  ///< \brief feature name -> present
+  std::map<std::string, double>
+      numbers;  ///< \brief number name -> value (units in the name, e.g. _deg)
 
   /// \brief True if the feature is listed as present.
   bool has(const std::string& feature) const;
@@ -34,16 +36,18 @@ enum class RdrOp {
 
 /// \brief One test on a case. A number test on a number the case lacks (or that is NaN) fails.
 struct RdrCondition {
-  std::string name;              ///< \brief feature or number name
-  RdrOp op = RdrOp::Present;     ///< \brief the test
-  double threshold = 0.0;        ///< \brief for number tests only
+  std::string name;           ///< \brief feature or number name
+  RdrOp op = RdrOp::Present;  ///< \brief the test
+  double threshold = 0.0;     ///< \brief for number tests only
 
   /// \brief Feature present.
   static RdrCondition present(const std::string& feature) { return {feature, RdrOp::Present, 0.0}; }
   /// \brief Feature absent.
   static RdrCondition absent(const std::string& feature) { return {feature, RdrOp::Absent, 0.0}; }
   /// \brief Number test, e.g. number("pitch_deg", RdrOp::Greater, 20).
-  static RdrCondition number(const std::string& name, RdrOp op, double threshold) { return {name, op, threshold}; }
+  static RdrCondition number(const std::string& name, RdrOp op, double threshold) {
+    return {name, op, threshold};
+  }
 
   /// \brief True for Present and Absent.
   bool isFeatureTest() const { return op == RdrOp::Present || op == RdrOp::Absent; }

@@ -22,13 +22,13 @@ namespace pcl_terrain {
 
 /// \brief One rule: IF all conditions THEN conclusion, with its except and if-not children.
 struct RdrRule {
-  int id = 0;                               ///< \brief index in rules(); 0 is the default root
-  std::vector<RdrCondition> conditions;     ///< \brief ANDed; empty for the root (condition `true`)
-  std::string conclusion;                   ///< \brief driving action, e.g. "go left"
-  std::optional<RdrCase> cornerstone;       ///< \brief the case the rule was made for (root: optional)
-  int except_child = -1;                    ///< \brief rule tried when this one holds, -1 if none
-  int if_not_child = -1;                    ///< \brief rule tried when this one fails, -1 if none
-  int parent = -1;                          ///< \brief rule whose except or if-not branch holds this one
+  int id = 0;                            ///< \brief index in rules(); 0 is the default root
+  std::vector<RdrCondition> conditions;  ///< \brief ANDed; empty for the root (condition `true`)
+  std::string conclusion;                ///< \brief driving action, e.g. "go left"
+  std::optional<RdrCase> cornerstone;    ///< \brief the case the rule was made for (root: optional)
+  int except_child = -1;                 ///< \brief rule tried when this one holds, -1 if none
+  int if_not_child = -1;                 ///< \brief rule tried when this one fails, -1 if none
+  int parent = -1;  ///< \brief rule whose except or if-not branch holds this one
 };
 
 /// \brief Which branch of a rule.
@@ -74,7 +74,8 @@ class RippleDownRules {
   /// or all conditions hold for the cornerstone of the last satisfied rule ("... hold for the
   /// cornerstone of rule 3 ('go left')"). Throws UnknownFeatureError for a name outside the
   /// vocabulary. The tree is unchanged when it throws.
-  int addRule(const RdrCase& c, const std::string& conclusion, const std::vector<RdrCondition>& conditions);
+  int addRule(const RdrCase& c, const std::string& conclusion,
+              const std::vector<RdrCondition>& conditions);
 
   /// \brief Candidate conditions that hold for `c` and fail for `cornerstone`, in a fixed order:
   /// features present in c but not in the cornerstone, then features absent in c but present in
@@ -97,8 +98,8 @@ class RippleDownRules {
   /// \brief Tree from rule file content. Throws DrivingFileError with `source` (a file name)
   /// and the rule id for any structural error: wrong format/version, missing or mistyped keys,
   /// bad child ids, a node reachable twice or never, a rule whose conditions do not hold for its
-  /// own cornerstone, a cornerstone that the tree no longer decides by its own rule; throws UnknownFeatureError if `vocabulary` is not empty and a rule names
-  /// something outside it.
+  /// own cornerstone, a cornerstone that the tree no longer decides by its own rule; throws
+  /// UnknownFeatureError if `vocabulary` is not empty and a rule names something outside it.
   static RippleDownRules fromJson(const nlohmann::json& j, const std::string& source = "rules",
                                   const RdrVocabulary& vocabulary = {});
   /// \brief Writes toJson() (2-space indent, keys sorted, trailing newline) through a temporary

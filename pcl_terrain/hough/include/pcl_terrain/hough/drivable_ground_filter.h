@@ -1,6 +1,7 @@
 #pragma once
 /// \file drivable_ground_filter.h
-/// \brief A pcl::FilterIndices that keeps the points on the drivable plane found by the Hough classifier.
+/// \brief A pcl::FilterIndices that keeps the points on the drivable plane found by the Hough
+/// classifier.
 
 #include <pcl_terrain/hough/hough_plane_classifier.h>
 
@@ -27,7 +28,9 @@ class DrivableGroundFilter : public pcl::FilterIndices<PointT> {
     mount_given_ = true;
   }
   /// \brief Classifier settings.
-  const HoughClassifierParameters& getClassifierParameters() const { return classifier_.getParameters(); }
+  const HoughClassifierParameters& getClassifierParameters() const {
+    return classifier_.getParameters();
+  }
   /// \brief Where the sensor sits on the robot (height [m], pitch, roll, yaw [rad]); without it the
   /// filter assumes SensorMount{} (0.5 m, level). Throws std::invalid_argument if impossible.
   void setSensorMount(const SensorMount& mount) {
@@ -41,15 +44,19 @@ class DrivableGroundFilter : public pcl::FilterIndices<PointT> {
     classifier_.setSensorHeight(height);
     mount_given_ = true;
   }
-  /// \brief Sensor pitch (positive looking down) and roll [rad]; throws std::invalid_argument beyond 90 deg.
+  /// \brief Sensor pitch (positive looking down) and roll [rad]; throws std::invalid_argument
+  /// beyond 90 deg.
   void setSensorAttitude(double pitch, double roll) {
     classifier_.setSensorAttitude(pitch, roll);
     mount_given_ = true;
   }
   /// \brief Which frame the input cloud is in (default CloudFrame::Sensor).
   void setInputFrame(CloudFrame frame) { classifier_.setInputFrame(frame); }
-  /// \brief Only points inside this rectangle of the robot frame [m] are classified and kept (unset: all).
-  void setRegionOfInterest(const std::optional<RobotRegion>& region) { classifier_.setRegionOfInterest(region); }
+  /// \brief Only points inside this rectangle of the robot frame [m] are classified and kept
+  /// (unset: all).
+  void setRegionOfInterest(const std::optional<RobotRegion>& region) {
+    classifier_.setRegionOfInterest(region);
+  }
   /// \brief Which voting kernel the classifier uses (all give the same result).
   void setVoteKernel(VoteKernel kernel) { classifier_.setVoteKernel(kernel); }
   /// \brief Largest distance of a kept point from the refined plane [m] (default 0.1).
@@ -75,8 +82,8 @@ class DrivableGroundFilter : public pcl::FilterIndices<PointT> {
   void warnIfMountLooksMissing();
 
   HoughPlaneClassifier<PointT> classifier_;
-  bool mount_given_ = false;   // a mount (or parameters holding one) was set
-  bool warned_ = false;        // the missing-mount warning was given
+  bool mount_given_ = false;  // a mount (or parameters holding one) was set
+  bool warned_ = false;       // the missing-mount warning was given
   double distance_threshold_ = 0.1;
   TerrainClassification classification_;
 };

@@ -10,11 +10,12 @@ namespace pcl_terrain {
 
 /// \brief Class of one cell of the traversability grid.
 enum class GroundCellClass : std::uint8_t {
-  Unknown = 0,   ///< too few points to decide
-  Floor = 1,     ///< ground, level within the ramp threshold
-  Ramp = 2,      ///< ground, inclined
-  Step = 3,      ///< ground whose height changes to a neighbour's by more than the step threshold (a curb)
-  Obstacle = 4   ///< no ground surface, or points standing on it that block the way
+  Unknown = 0,  ///< too few points to decide
+  Floor = 1,    ///< ground, level within the ramp threshold
+  Ramp = 2,     ///< ground, inclined
+  Step =
+      3,  ///< ground whose height changes to a neighbour's by more than the step threshold (a curb)
+  Obstacle = 4  ///< no ground surface, or points standing on it that block the way
 };
 
 /// \brief "unknown", "floor", "ramp", "step" or "obstacle".
@@ -36,16 +37,18 @@ struct HeightPlane {
 /// \brief One cell of the traversability grid (frame: see TraversabilityGrid).
 struct GroundCell {
   GroundCellClass cell_class = GroundCellClass::Unknown;  ///< \brief what the cell is
-  bool passable = false;           ///< \brief drivable under the passability limits
-  bool has_plane = false;          ///< \brief plane holds a ground plane (observed or predicted)
-  bool observed = false;           ///< \brief the plane was fitted to this cell's own points
-  HeightPlane plane;               ///< \brief the cell's ground, its lowest supported surface [m]
-  double step = 0.0;               ///< \brief largest height change to a neighbour's ground at their boundary (signed) [m]
-  double incline = 0.0;            ///< \brief inclination of the plane [rad]
-  double roughness = 0.0;          ///< \brief rms distance of the ground points from the plane [m]
-  std::uint32_t points = 0;        ///< \brief points in the cell [count]
-  std::uint32_t ground_points = 0; ///< \brief of those, labelled ground [count]
-  std::uint32_t blocking_points = 0;  ///< \brief of those, standing between the obstacle height and the clearance [count]
+  bool passable = false;   ///< \brief drivable under the passability limits
+  bool has_plane = false;  ///< \brief plane holds a ground plane (observed or predicted)
+  bool observed = false;   ///< \brief the plane was fitted to this cell's own points
+  HeightPlane plane;       ///< \brief the cell's ground, its lowest supported surface [m]
+  double step =
+      0.0;  ///< \brief largest height change to a neighbour's ground at their boundary (signed) [m]
+  double incline = 0.0;             ///< \brief inclination of the plane [rad]
+  double roughness = 0.0;           ///< \brief rms distance of the ground points from the plane [m]
+  std::uint32_t points = 0;         ///< \brief points in the cell [count]
+  std::uint32_t ground_points = 0;  ///< \brief of those, labelled ground [count]
+  std::uint32_t blocking_points =
+      0;  ///< \brief of those, standing between the obstacle height and the clearance [count]
 };
 
 }  // namespace pcl_terrain

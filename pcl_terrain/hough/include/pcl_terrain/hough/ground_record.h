@@ -5,8 +5,9 @@
 ///
 /// Keys: schema, file, status (ok | insufficient_data | error), error (when not ok), points,
 /// ground_points, voted_points, cells (cells holding points), passable_cells, time_ms [ms: the
-/// segmentation's CPU time on its thread, as the benchmarks count], wall_ms [ms: elapsed], sensor_height_m, attitude {pitch_deg, roll_deg} (what the scan was levelled by),
-/// seed_found, origin_offset [x, y, z] (only for re-centred input) [m].
+/// segmentation's CPU time on its thread, as the benchmarks count], wall_ms [ms: elapsed],
+/// sensor_height_m, attitude {pitch_deg, roll_deg} (what the scan was levelled by), seed_found,
+/// origin_offset [x, y, z] (only for re-centred input) [m].
 
 #include <pcl_terrain/hough/ground_segmenter.h>
 

@@ -1,6 +1,7 @@
 #pragma once
 /// \file ground_segmentation_settings.h
-/// \brief Every setting of HoughGroundSegmentation, with its default, in one place (docs/GROUND.md).
+/// \brief Every setting of HoughGroundSegmentation, with its default, in one place
+/// (docs/GROUND.md).
 
 #include <pcl_terrain/common/sensor_mount.h>
 #include <pcl_terrain/hough/decision_thresholds.h>
@@ -14,14 +15,17 @@ namespace pcl_terrain {
 /// sectors of about the ring's width, so that every cell of a LiDAR scan holds a similar number of
 /// points (the density falls with range) and far cells are still planes.
 struct GroundZoneSettings {
-  double min_range = 1.0;    ///< \brief points horizontally nearer to the sensor never vote (vehicle body, no-returns) [m]
-  double max_range = 80.0;   ///< \brief points farther never vote and are non-ground [m]
-  double cell_size = 2.0;    ///< \brief radial and tangential size of the cells near the sensor [m]
-  double growth = 0.1;       ///< \brief cells widen to growth x range when that is larger than cell_size [fraction]
-  int min_sectors = 8;       ///< \brief fewest sectors of a ring [count]
-  int max_sectors = 256;     ///< \brief most sectors of a ring [count]
-  /// \brief Survey clouds: per scan, max_range grows to the farthest point and cell_size follows the
-  /// density (cells of about points_per_cell points); the two values above are then only the start.
+  double min_range = 1.0;   ///< \brief points horizontally nearer to the sensor never vote (vehicle
+                            ///< body, no-returns) [m]
+  double max_range = 80.0;  ///< \brief points farther never vote and are non-ground [m]
+  double cell_size = 2.0;   ///< \brief radial and tangential size of the cells near the sensor [m]
+  double growth =
+      0.1;  ///< \brief cells widen to growth x range when that is larger than cell_size [fraction]
+  int min_sectors = 8;    ///< \brief fewest sectors of a ring [count]
+  int max_sectors = 256;  ///< \brief most sectors of a ring [count]
+  /// \brief Survey clouds: per scan, max_range grows to the farthest point and cell_size follows
+  /// the density (cells of about points_per_cell points); the two values above are then only the
+  /// start.
   bool fit_to_cloud = false;
   double points_per_cell = 40.0;  ///< \brief with fit_to_cloud [count]
   /// \brief Throws std::invalid_argument naming the field.
@@ -31,83 +35,99 @@ struct GroundZoneSettings {
 /// \brief The Hough space every cell votes in: angles and heights relative to the ground the cell's
 /// inner neighbours predict, so one normal table serves all cells.
 struct GroundCellVoteSettings {
-  double angle_range = deg2rad(9.0);  ///< \brief largest change of slope from the predicted ground, both axes [rad]
-  double angle_step = deg2rad(4.5);   ///< \brief sample step of that window [rad]
-  double below = 1.2;                 ///< \brief the window reaches this far below the predicted ground [m]
-  double bin_size = 0.1;              ///< \brief height bin [m]; the window holds 24 bins
-  VoteKernel kernel = VoteKernel::Auto;  ///< \brief voting implementation (all give the same counts)
+  double angle_range =
+      deg2rad(9.0);  ///< \brief largest change of slope from the predicted ground, both axes [rad]
+  double angle_step = deg2rad(4.5);  ///< \brief sample step of that window [rad]
+  double below = 1.2;     ///< \brief the window reaches this far below the predicted ground [m]
+  double bin_size = 0.1;  ///< \brief height bin [m]; the window holds 24 bins
+  VoteKernel kernel =
+      VoteKernel::Auto;  ///< \brief voting implementation (all give the same counts)
   /// \brief Throws std::invalid_argument naming the field.
   void validate() const;
 };
 
 /// \brief How the ground near the vehicle (the seed of every ring) is found.
 struct GroundSeedSettings {
-  double range = 15.0;                  ///< \brief points within this horizontal range vote for the seed plane [m]
-  double angle_range = deg2rad(15.0);   ///< \brief largest tilt of that plane from the mount's level [rad]
-  double angle_step = deg2rad(2.5);     ///< \brief angle sample step [rad]
-  double height_window = 1.6;           ///< \brief searched +-this around the expected ground height [m]
-  bool estimate_attitude = true;        ///< \brief level the scan by the seed plane (the attitude is then not needed)
+  double range = 15.0;  ///< \brief points within this horizontal range vote for the seed plane [m]
+  double angle_range =
+      deg2rad(15.0);  ///< \brief largest tilt of that plane from the mount's level [rad]
+  double angle_step = deg2rad(2.5);  ///< \brief angle sample step [rad]
+  double height_window = 1.6;  ///< \brief searched +-this around the expected ground height [m]
+  bool estimate_attitude =
+      true;  ///< \brief level the scan by the seed plane (the attitude is then not needed)
   /// \brief ... when it is tilted by more than this from the mount's level: a crowned road between
   /// curbs tilts a plane fit by a fraction of a degree, which the cells follow anyway [rad]
   double min_tilt = deg2rad(1.0);
-  bool estimate_height = false;         ///< \brief take the sensor height from the scan, not from the mount
-  double max_height = 100.0;            ///< \brief estimate_height: largest height searched [m]
+  bool estimate_height =
+      false;                  ///< \brief take the sensor height from the scan, not from the mount
+  double max_height = 100.0;  ///< \brief estimate_height: largest height searched [m]
   /// \brief Throws std::invalid_argument naming the field.
   void validate() const;
 };
 
 /// \brief What makes a cell's surface ground, and what makes a cell passable.
 struct GroundDecisionSettings {
-  std::size_t min_points = 5;       ///< \brief cells with fewer points are unknown [count]
-  std::size_t min_support = 4;      ///< \brief fewest points of a surface in a cell [count]
-  double support_share = 0.2;       ///< \brief a lower surface needs this share of the best surface's points [fraction]
-  double above = 0.5;               ///< \brief ground may rise this far above its prediction within a cell [m]
-  double max_rise = 0.3;            ///< \brief ... and this far at the boundary with the cell it is predicted from [m]
+  std::size_t min_points = 5;   ///< \brief cells with fewer points are unknown [count]
+  std::size_t min_support = 4;  ///< \brief fewest points of a surface in a cell [count]
+  double support_share =
+      0.2;  ///< \brief a lower surface needs this share of the best surface's points [fraction]
+  double above = 0.5;  ///< \brief ground may rise this far above its prediction within a cell [m]
+  double max_rise =
+      0.3;  ///< \brief ... and this far at the boundary with the cell it is predicted from [m]
   /// \brief When this share of a cell's points lies below its vote window and they form a surface,
   /// the prediction drops to it (a prediction carried onto a roof); 0 turns this off [fraction]
   double reanchor_share = 0.1;
-  double max_roughness = 0.05;      ///< \brief rms distance of a ground surface's points from its plane (vegetation is rougher) [m]
-  double band_above = 0.15;         ///< \brief points up to this far above the cell's ground plane are ground [m]
-  double band_below = 0.5;          ///< \brief points up to this far below it are ground [m]
-  double fit_band = 0.1;            ///< \brief the plane is refitted to the points within this distance of the first fit [m]
-  double step_min = 0.1;            ///< \brief a larger height change to a neighbour makes the cell a step [m]
-  double max_jump = 0.5;            ///< \brief ground higher than all its ground neighbours by more is no ground (roofs) [m]
+  double max_roughness = 0.05;  ///< \brief rms distance of a ground surface's points from its plane
+                                ///< (vegetation is rougher) [m]
+  double band_above =
+      0.15;  ///< \brief points up to this far above the cell's ground plane are ground [m]
+  double band_below = 0.5;  ///< \brief points up to this far below it are ground [m]
+  double fit_band = 0.1;    ///< \brief the plane is refitted to the points within this distance of
+                            ///< the first fit [m]
+  double step_min =
+      0.1;  ///< \brief a larger height change to a neighbour makes the cell a step [m]
+  double max_jump = 0.5;  ///< \brief ground higher than all its ground neighbours by more is no
+                          ///< ground (roofs) [m]
   double ramp_min_incline = deg2rad(5.0);  ///< \brief a steeper cell is a ramp [rad]
-  double obstacle_height = 0.25;    ///< \brief points this far above the ground (and below clearance) block the cell [m]
-  double clearance = 2.0;           ///< \brief points higher above the ground (branches, signs) do not block [m]
-  std::size_t obstacle_points = 3;  ///< \brief this many blocking points make the cell an obstacle [count]
-  /// \brief A point within the band is not ground if the points of its column (a column_size square)
-  /// up to column_height above the ground span column_extent or more: the foot of a wall, a trunk or a
-  /// bush stands up, the ground is a thin layer.
-  double column_height = 0.5;       ///< \brief [m]; 0 turns the column test off
-  double column_size = 0.15;        ///< \brief side of a column [m]
-  double column_extent = 0.2;       ///< \brief [m]
-  double column_layer = 0.03;       ///< \brief points this close to the lowest of a standing column stay ground [m]
-  /// \brief The points standing above a cell's ground that fit one vertical plane within wall_rms are a
-  /// wall; points of the band within wall_band of it are its foot, not ground.
-  double wall_rms = 0.1;            ///< \brief [m]; 0 turns the wall test off
-  double wall_band = 0.1;           ///< \brief [m]
-  PassabilityLimits limits;         ///< \brief largest passable step [m] and incline [rad]
+  double obstacle_height =
+      0.25;  ///< \brief points this far above the ground (and below clearance) block the cell [m]
+  double clearance =
+      2.0;  ///< \brief points higher above the ground (branches, signs) do not block [m]
+  std::size_t obstacle_points =
+      3;  ///< \brief this many blocking points make the cell an obstacle [count]
+  /// \brief A point within the band is not ground if the points of its column (a column_size
+  /// square) up to column_height above the ground span column_extent or more: the foot of a wall, a
+  /// trunk or a bush stands up, the ground is a thin layer.
+  double column_height = 0.5;  ///< \brief [m]; 0 turns the column test off
+  double column_size = 0.15;   ///< \brief side of a column [m]
+  double column_extent = 0.2;  ///< \brief [m]
+  double column_layer =
+      0.03;  ///< \brief points this close to the lowest of a standing column stay ground [m]
+  /// \brief The points standing above a cell's ground that fit one vertical plane within wall_rms
+  /// are a wall; points of the band within wall_band of it are its foot, not ground.
+  double wall_rms = 0.1;     ///< \brief [m]; 0 turns the wall test off
+  double wall_band = 0.1;    ///< \brief [m]
+  PassabilityLimits limits;  ///< \brief largest passable step [m] and incline [rad]
   /// \brief Throws std::invalid_argument naming the field.
   void validate() const;
 };
 
 /// \brief Every setting of HoughGroundSegmentation.
 struct GroundSegmentationSettings {
-  SensorMount mount;                            ///< \brief where the sensor sits (height [m], pitch, roll [rad])
+  SensorMount mount;  ///< \brief where the sensor sits (height [m], pitch, roll [rad])
   CloudFrame input_frame = CloudFrame::Sensor;  ///< \brief frame of the input clouds
   GroundZoneSettings zones;                     ///< \brief the polar cells
   GroundCellVoteSettings vote;                  ///< \brief the per-cell Hough space
   GroundSeedSettings seed;                      ///< \brief the ground near the vehicle
   GroundDecisionSettings decision;              ///< \brief ground, classes and passability
-  bool use_priors = false;                      ///< \brief carry cell planes over to the next scan (a sequence)
+  bool use_priors = false;  ///< \brief carry cell planes over to the next scan (a sequence)
   /// \brief Throws std::invalid_argument naming the first impossible field.
   void validate() const;
 
   /// \brief Settings for a kind of data: "lidar" (the defaults: a spinning LiDAR on a vehicle),
   /// "survey" (georeferenced airborne or mapping clouds: levelled, no vehicle, the ground height
-  /// unknown, uniform cells) or "indoor" (room scans and RGB-D frames: small cells, short range, the
-  /// height unknown). Throws std::invalid_argument for another name.
+  /// unknown, uniform cells) or "indoor" (room scans and RGB-D frames: small cells, short range,
+  /// the height unknown). Throws std::invalid_argument for another name.
   static GroundSegmentationSettings preset(const std::string& name);
 };
 

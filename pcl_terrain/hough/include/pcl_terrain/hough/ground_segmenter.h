@@ -1,8 +1,8 @@
 #pragma once
 /// \file ground_segmenter.h
-/// \brief The point-type-free core of HoughGroundSegmentation: coordinate arrays in, per-point ground
-/// labels and a traversability grid out. Buffers are kept between scans, so a sequence of scans of
-/// the same size allocates nothing after the first.
+/// \brief The point-type-free core of HoughGroundSegmentation: coordinate arrays in, per-point
+/// ground labels and a traversability grid out. Buffers are kept between scans, so a sequence of
+/// scans of the same size allocates nothing after the first.
 
 #include <pcl_terrain/common/status.h>
 #include <pcl_terrain/hough/ground_segmentation_settings.h>
@@ -21,22 +21,25 @@ namespace pcl_terrain {
 
 /// \brief What one segmentation gave, besides the labels and the grid.
 struct GroundSegmentationResult {
-  Status status = Status::Error;  ///< \brief ok / insufficient data / error
-  std::string error;              ///< \brief why status is not ok
-  std::size_t points = 0;         ///< \brief input points [count]
-  std::size_t voted_points = 0;   ///< \brief finite points between min and max range [count]
-  std::size_t ground_points = 0;  ///< \brief points labelled ground [count]
-  std::size_t cells = 0;          ///< \brief cells holding points [count]
-  std::size_t passable_cells = 0; ///< \brief passable cells [count]
-  double sensor_height = 0.0;     ///< \brief the sensor's height above the ground under it, as used [m]
-  bool seed_found = false;        ///< \brief the ground near the sensor was found in the scan
-  double attitude_pitch = 0.0;    ///< \brief pitch the scan was levelled by, mount plus estimate (positive looking down) [rad]
-  double attitude_roll = 0.0;     ///< \brief roll the scan was levelled by, mount plus estimate [rad]
-  Eigen::Vector3d origin_offset = Eigen::Vector3d::Zero();  ///< \brief subtracted from large input coordinates [m]
+  Status status = Status::Error;   ///< \brief ok / insufficient data / error
+  std::string error;               ///< \brief why status is not ok
+  std::size_t points = 0;          ///< \brief input points [count]
+  std::size_t voted_points = 0;    ///< \brief finite points between min and max range [count]
+  std::size_t ground_points = 0;   ///< \brief points labelled ground [count]
+  std::size_t cells = 0;           ///< \brief cells holding points [count]
+  std::size_t passable_cells = 0;  ///< \brief passable cells [count]
+  double sensor_height =
+      0.0;                  ///< \brief the sensor's height above the ground under it, as used [m]
+  bool seed_found = false;  ///< \brief the ground near the sensor was found in the scan
+  double attitude_pitch = 0.0;  ///< \brief pitch the scan was levelled by, mount plus estimate
+                                ///< (positive looking down) [rad]
+  double attitude_roll = 0.0;   ///< \brief roll the scan was levelled by, mount plus estimate [rad]
+  Eigen::Vector3d origin_offset =
+      Eigen::Vector3d::Zero();  ///< \brief subtracted from large input coordinates [m]
   /// \brief CPU time of the segmentation on its thread, not loading nor growing buffers to a larger
   /// scan: the figure the benchmarks report, equal to wall_ms on a core nobody else uses [ms]
   double time_ms = 0.0;
-  double wall_ms = 0.0;           ///< \brief the same as elapsed time, which a shared machine stretches [ms]
+  double wall_ms = 0.0;  ///< \brief the same as elapsed time, which a shared machine stretches [ms]
 };
 
 /// \brief A square grid over the rings, centred on the sensor; clamped at its border.
@@ -61,26 +64,29 @@ constexpr std::uint8_t kGroundLabel = 1;
 /// \brief Ground segmentation of one scan given as coordinate arrays in the input frame [m].
 ///
 /// Steps (docs/GROUND.md): (1) the ground near the sensor from a Hough vote of the near points (the
-/// seed: height and, unless the attitude is known, the tilt); (2) level and bin every point into the
-/// polar cells; (3) ring by ring outward, each cell votes in a Hough space relative to the ground its
-/// inner neighbours predict, takes the lowest well-supported surface, refits it by least squares and
-/// rejects it if rough (vegetation) or above the prediction (roofs); (4) neighbouring cells are
-/// compared at their boundaries (steps, isolated raised cells); (5) points within a band of their
-/// cell's plane are ground.
+/// seed: height and, unless the attitude is known, the tilt); (2) level and bin every point into
+/// the polar cells; (3) ring by ring outward, each cell votes in a Hough space relative to the
+/// ground its inner neighbours predict, takes the lowest well-supported surface, refits it by least
+/// squares and rejects it if rough (vegetation) or above the prediction (roofs); (4) neighbouring
+/// cells are compared at their boundaries (steps, isolated raised cells); (5) points within a band
+/// of their cell's plane are ground.
 class GroundSegmenter {
  public:
   /// \brief A segmenter with the given settings; throws std::invalid_argument if impossible.
-  explicit GroundSegmenter(const GroundSegmentationSettings& settings = GroundSegmentationSettings());
-  /// \brief Replaces the settings (and forgets the priors); throws std::invalid_argument if impossible.
+  explicit GroundSegmenter(
+      const GroundSegmentationSettings& settings = GroundSegmentationSettings());
+  /// \brief Replaces the settings (and forgets the priors); throws std::invalid_argument if
+  /// impossible.
   void setSettings(const GroundSegmentationSettings& settings);
   /// \brief The settings.
   const GroundSegmentationSettings& settings() const { return settings_; }
 
-  /// \brief Segments n points given in the input frame [m]; non-finite points and points at the origin
-  /// (no-returns) never vote and are non-ground. Never throws on bad data.
-  /// \return false with result.status InsufficientData or Error if no ground could be computed; labels()
+  /// \brief Segments n points given in the input frame [m]; non-finite points and points at the
+  /// origin (no-returns) never vote and are non-ground. Never throws on bad data. \return false
+  /// with result.status InsufficientData or Error if no ground could be computed; labels()
   ///         are then all non-ground
-  bool segment(const float* x, const float* y, const float* z, std::size_t n, GroundSegmentationResult& result);
+  bool segment(const float* x, const float* y, const float* z, std::size_t n,
+               GroundSegmentationResult& result);
 
   /// \brief Sizes every per-point buffer for scans of up to n points, so that segment() allocates
   /// nothing (and touches no fresh page) for them; segment() grows the buffers itself when needed.
@@ -106,15 +112,18 @@ class GroundSegmenter {
     double d = 0.0;  // n . p = d in the mount-levelled frame (origin at the sensor)
   };
 
-  Seed estimateSeed(const float* x, const float* y, const float* z, std::size_t n, const Eigen::Affine3f& T);
-  void levelAndBin(const float* x, const float* y, const float* z, std::size_t n, const Eigen::Affine3f& T);
+  Seed estimateSeed(const float* x, const float* y, const float* z, std::size_t n,
+                    const Eigen::Affine3f& T);
+  void levelAndBin(const float* x, const float* y, const float* z, std::size_t n,
+                   const Eigen::Affine3f& T);
   void fitCells();
   void fitCell(std::uint32_t cell);
   void predictCell(std::uint32_t cell);
   float lowerSurface(std::size_t n);
   void checkNeighbours();
   void buildLayout(const GroundZoneSettings& zones);
-  void fitZonesToCloud(const float* x, const float* y, const float* z, std::size_t n, const Eigen::Affine3f& T);
+  void fitZonesToCloud(const float* x, const float* y, const float* z, std::size_t n,
+                       const Eigen::Affine3f& T);
   void setupColumns();
   void measureCell(std::uint32_t cell);
   void labelCell(std::uint32_t cell);
@@ -152,10 +161,10 @@ class GroundSegmenter {
   std::vector<std::int8_t> column_lo_, column_hi_;  // per column [cm] (measureCell)
   std::vector<std::uint32_t> point_column_;         // per input point
   std::vector<std::uint32_t> column_of_;            // per sorted point
-  std::vector<float> res_;                          // per sorted point: height above its cell's ground [m]
-  std::vector<WallPlane> walls_;                    // per cell
+  std::vector<float> res_;        // per sorted point: height above its cell's ground [m]
+  std::vector<WallPlane> walls_;  // per cell
   ColumnGrid columns_;
-  HeightPlane seed_plane_;      // ground near the sensor in the levelled frame
+  HeightPlane seed_plane_;  // ground near the sensor in the levelled frame
   bool has_seed_plane_ = false;
   double sensor_height_ = 0.0;  // as used [m]
   bool has_prior_seed_ = false;

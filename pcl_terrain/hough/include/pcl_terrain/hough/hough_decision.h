@@ -1,6 +1,7 @@
 #pragma once
 /// \file hough_decision.h
-/// \brief Algorithm 3 and plane refinement on an already filled Hough space (no point type involved).
+/// \brief Algorithm 3 and plane refinement on an already filled Hough space (no point type
+/// involved).
 
 #include <pcl_terrain/hough/decision_thresholds.h>
 #include <pcl_terrain/hough/terrain_classification.h>
@@ -27,10 +28,11 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
                        double band, std::size_t& inliers, double& mean_z);
 
 /// \brief Share of the points within check.look_ahead [m] (horizontal) of the sensor that lie more
-/// than check.min_height [m] above both, or below both, the robot's floor (z = -sensor_height [m]) and
-/// plane (ignored if steeper than check.max_support_incline).
-/// Examines an evenly strided sample of at most a few thousand points; 0 if none is in reach.
-double offPlaneShare(const VotePoints& pts, const HoughPlane& plane, double sensor_height, const ObstacleCheck& check);
+/// than check.min_height [m] above both, or below both, the robot's floor (z = -sensor_height [m])
+/// and plane (ignored if steeper than check.max_support_incline). Examines an evenly strided sample
+/// of at most a few thousand points; 0 if none is in reach.
+double offPlaneShare(const VotePoints& pts, const HoughPlane& plane, double sensor_height,
+                     const ObstacleCheck& check);
 
 /// \brief What the obstacle check measured: the share of offPlaneShare and whether the standing-off
 /// points fit one plane within check.max_terrain_rms [m] inclined at most max_incline [rad].
@@ -44,9 +46,9 @@ struct OffPlaneStats {
 OffPlaneStats offPlaneStats(const VotePoints& pts, const HoughPlane& plane, double sensor_height,
                             const ObstacleCheck& check, double max_incline);
 
-/// \brief The obstacle check's verdict: if result's class is not obstacle, result.off_plane_is_terrain
-/// is false and result.off_plane_share exceeds max_share [fraction], the class becomes obstacle, not
-/// passable, obstacle_by_check. Returns whether it fired.
+/// \brief The obstacle check's verdict: if result's class is not obstacle,
+/// result.off_plane_is_terrain is false and result.off_plane_share exceeds max_share [fraction],
+/// the class becomes obstacle, not passable, obstacle_by_check. Returns whether it fired.
 bool applyObstacleCheck(TerrainClassification& result, double max_share);
 
 /// \brief The plane at the centre of a bin.

@@ -13,16 +13,18 @@
 
 namespace pcl_terrain {
 
-/// \brief Segments the ground of a whole scan; a pcl::FilterIndices whose kept points are the ground
-/// (setNegative(true) gives the rest, setKeepOrganized() and getRemovedIndices() as in every PCL filter).
+/// \brief Segments the ground of a whole scan; a pcl::FilterIndices whose kept points are the
+/// ground (setNegative(true) gives the rest, setKeepOrganized() and getRemovedIndices() as in every
+/// PCL filter).
 ///
-/// Input frame: the sensor frame of the mount (x forward, y left, z up, origin at the sensor), or the
-/// robot frame with setInputFrame(CloudFrame::Robot). The scan is cut into polar cells around the
-/// sensor; each cell votes with the bit-sliced kernels in a small Hough space relative to the ground its
-/// inner neighbours predict, so ground that is not one plane (slopes, crowned roads, ramps) and a sensor
-/// whose attitude is unknown are followed cell by cell. docs/GROUND.md describes every step.
-/// Coordinates larger than 1e4 m (UTM, ECEF-like offsets) are re-centred on the cloud's bounding-box
-/// centre in double precision first (GroundSegmentationResult::origin_offset).
+/// Input frame: the sensor frame of the mount (x forward, y left, z up, origin at the sensor), or
+/// the robot frame with setInputFrame(CloudFrame::Robot). The scan is cut into polar cells around
+/// the sensor; each cell votes with the bit-sliced kernels in a small Hough space relative to the
+/// ground its inner neighbours predict, so ground that is not one plane (slopes, crowned roads,
+/// ramps) and a sensor whose attitude is unknown are followed cell by cell. docs/GROUND.md
+/// describes every step. Coordinates larger than 1e4 m (UTM, ECEF-like offsets) are re-centred on
+/// the cloud's bounding-box centre in double precision first
+/// (GroundSegmentationResult::origin_offset).
 template <typename PointT>
 class HoughGroundSegmentation : public pcl::FilterIndices<PointT> {
  public:
@@ -33,13 +35,15 @@ class HoughGroundSegmentation : public pcl::FilterIndices<PointT> {
   /// \brief A segmentation with the default settings.
   explicit HoughGroundSegmentation(bool extract_removed_indices = false);
   /// \brief A segmentation with the given settings; throws std::invalid_argument if impossible.
-  explicit HoughGroundSegmentation(const GroundSegmentationSettings& settings, bool extract_removed_indices = false);
+  explicit HoughGroundSegmentation(const GroundSegmentationSettings& settings,
+                                   bool extract_removed_indices = false);
 
   /// \brief Replaces all settings (forgets the priors); throws std::invalid_argument if impossible.
   void setSettings(const GroundSegmentationSettings& settings);
   /// \brief All settings.
   const GroundSegmentationSettings& getSettings() const { return core_.settings(); }
-  /// \brief Where the sensor sits (height [m], pitch, roll [rad]); throws std::invalid_argument if impossible.
+  /// \brief Where the sensor sits (height [m], pitch, roll [rad]); throws std::invalid_argument if
+  /// impossible.
   void setSensorMount(const SensorMount& mount);
   /// \brief Which frame the input cloud is in (default CloudFrame::Sensor).
   void setInputFrame(CloudFrame frame);
@@ -77,7 +81,8 @@ class HoughGroundSegmentation : public pcl::FilterIndices<PointT> {
   void applyFilter(pcl::Indices& indices) override;
 
  private:
-  /// \brief Copies the indexed points into x_, y_, z_, re-centring large coordinates; false if none.
+  /// \brief Copies the indexed points into x_, y_, z_, re-centring large coordinates; false if
+  /// none.
   bool gatherPoints(GroundSegmentationResult& result);
   /// \brief segment() once initCompute() succeeded.
   bool run(GroundSegmentationResult& result);

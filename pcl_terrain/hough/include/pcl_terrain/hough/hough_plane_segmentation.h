@@ -14,15 +14,18 @@
 
 namespace pcl_terrain {
 
-/// \brief Drop-in for pcl::SACSegmentation<PointT> on plane models: PCL's tutorial code compiles and
-/// runs with only the type changed. Deterministic, and its cost does not depend on the inlier ratio.
+/// \brief Drop-in for pcl::SACSegmentation<PointT> on plane models: PCL's tutorial code compiles
+/// and runs with only the type changed. Deterministic, and its cost does not depend on the inlier
+/// ratio.
 ///
 /// - SACMODEL_PLANE: any plane (votes around three ups, findDominantPlane), inliers within the
-///   distance threshold, coefficients {a, b, c, d} (a x + b y + c z + d = 0, unit normal) in the input
-///   frame, as SACSegmentation gives them.
+///   distance threshold, coefficients {a, b, c, d} (a x + b y + c z + d = 0, unit normal) in the
+///   input frame, as SACSegmentation gives them.
 /// - SACMODEL_PERPENDICULAR_PLANE: planes whose normal is within setEpsAngle() of setAxis() (PCL's
-///   meaning: the plane is perpendicular to the axis); SACMODEL_PARALLEL_PLANE: planes parallel to it.
-/// - With a sensor mount (setSensorMount/Height/Attitude or setParameters): the ground-plane search of
+///   meaning: the plane is perpendicular to the axis); SACMODEL_PARALLEL_PLANE: planes parallel to
+///   it.
+/// - With a sensor mount (setSensorMount/Height/Attitude or setParameters): the ground-plane search
+/// of
 ///   the Hough classifier instead (the seed's ranges around the levelled robot's up), for a robot's
 ///   floor: the plane with most votes in that space, refined.
 /// The method is always the Hough transform: setMethodType() accepts any of PCL's methods and
@@ -37,20 +40,24 @@ class HoughPlaneSegmentation : public pcl::PCLBase<PointT> {
   /// \brief Segmentation of SACMODEL_PLANE, any orientation, threshold 0.05 m.
   HoughPlaneSegmentation() = default;
 
-  /// \brief pcl::SacModel to find: SACMODEL_PLANE, SACMODEL_PERPENDICULAR_PLANE or SACMODEL_PARALLEL_PLANE.
+  /// \brief pcl::SacModel to find: SACMODEL_PLANE, SACMODEL_PERPENDICULAR_PLANE or
+  /// SACMODEL_PARALLEL_PLANE.
   void setModelType(int model) { model_type_ = model; }
   /// \brief The model type.
   int getModelType() const { return model_type_; }
-  /// \brief Accepted for pcl::SACSegmentation compatibility and recorded; the method is the Hough transform.
+  /// \brief Accepted for pcl::SACSegmentation compatibility and recorded; the method is the Hough
+  /// transform.
   void setMethodType(int method) { method_type_ = method; }
   /// \brief The method type as set (the computation is the Hough transform whatever it says).
   int getMethodType() const { return method_type_; }
-  /// \brief Largest distance of an inlier from the plane [m]; throws std::invalid_argument unless finite and > 0.
+  /// \brief Largest distance of an inlier from the plane [m]; throws std::invalid_argument unless
+  /// finite and > 0.
   void setDistanceThreshold(double threshold);
   /// \brief Largest distance of an inlier from the plane [m].
   double getDistanceThreshold() const { return threshold_; }
-  /// \brief true: the coefficients are the least-squares plane of the final inliers; false: the plane of
-  /// the refinement before that last fit (both are refined; there is no unrefined sample plane).
+  /// \brief true: the coefficients are the least-squares plane of the final inliers; false: the
+  /// plane of the refinement before that last fit (both are refined; there is no unrefined sample
+  /// plane).
   void setOptimizeCoefficients(bool optimize) { optimize_ = optimize; }
   /// \brief Whether the final least-squares fit runs.
   bool getOptimizeCoefficients() const { return optimize_; }
@@ -62,11 +69,13 @@ class HoughPlaneSegmentation : public pcl::PCLBase<PointT> {
   void setProbability(double probability) { probability_ = probability; }
   /// \brief As set.
   double getProbability() const { return probability_; }
-  /// \brief The axis of the perpendicular and parallel plane models (input frame; need not be unit).
+  /// \brief The axis of the perpendicular and parallel plane models (input frame; need not be
+  /// unit).
   void setAxis(const Eigen::Vector3f& axis) { axis_ = axis; }
   /// \brief The axis.
   Eigen::Vector3f getAxis() const { return axis_; }
-  /// \brief Largest angle between the plane and the axis constraint [rad]; throws unless in (0, 89] deg.
+  /// \brief Largest angle between the plane and the axis constraint [rad]; throws unless in (0, 89]
+  /// deg.
   void setEpsAngle(double eps);
   /// \brief The angle tolerance [rad].
   double getEpsAngle() const { return eps_angle_; }
@@ -75,7 +84,8 @@ class HoughPlaneSegmentation : public pcl::PCLBase<PointT> {
   /// \brief Angle step of the votes [rad].
   double getAngularResolution() const { return angular_resolution_; }
 
-  /// \brief Ground-plane mode: Hough space and sensor mount of the classifier; throws std::invalid_argument if impossible.
+  /// \brief Ground-plane mode: Hough space and sensor mount of the classifier; throws
+  /// std::invalid_argument if impossible.
   void setParameters(const HoughClassifierParameters& parameters);
   /// \brief The classifier's parameters (used in ground-plane mode).
   const HoughClassifierParameters& getParameters() const { return classifier_.getParameters(); }
@@ -103,7 +113,8 @@ class HoughPlaneSegmentation : public pcl::PCLBase<PointT> {
  private:
   /// \brief The classifier's ground search (the behaviour before the general search existed).
   void segmentGround(pcl::PointIndices& inliers, pcl::ModelCoefficients& model_coefficients);
-  /// \brief The search of the model type; nullopt (with PCL_ERROR) if the type is not a plane model.
+  /// \brief The search of the model type; nullopt (with PCL_ERROR) if the type is not a plane
+  /// model.
   std::optional<PlaneSearch> searchForModel() const;
 
   int model_type_ = pcl::SACMODEL_PLANE;

@@ -1,6 +1,7 @@
 #pragma once
 /// \file hough_sample_consensus.h
-/// \brief A pcl::SampleConsensus that finds PCL's plane models by Hough voting instead of random samples.
+/// \brief A pcl::SampleConsensus that finds PCL's plane models by Hough voting instead of random
+/// samples.
 
 #include <pcl_terrain/hough/dominant_plane.h>
 
@@ -15,8 +16,8 @@ namespace pcl_terrain {
 ///
 /// Models: pcl::SampleConsensusModelPlane (any plane), ...PerpendicularPlane (normal within the
 /// model's eps angle of its axis), ...ParallelPlane (parallel to the axis), ...NormalPlane and
-/// ...NormalParallelPlane (found as a plane; the inliers are the model's own selection, which weighs
-/// the point normals). The plane is the dominant one of findDominantPlane(); the inliers and
+/// ...NormalParallelPlane (found as a plane; the inliers are the model's own selection, which
+/// weighs the point normals). The plane is the dominant one of findDominantPlane(); the inliers and
 /// their definition are the model's (selectWithinDistance at the threshold), so they mean exactly
 /// what RANSAC's mean. Deterministic: no random samples; max iterations and probability are unused.
 template <typename PointT>
@@ -28,7 +29,8 @@ class HoughSampleConsensus : public pcl::SampleConsensus<PointT> {
   using ConstPtr = std::shared_ptr<const HoughSampleConsensus<PointT>>;
 
   /// \brief On a PCL plane model; the threshold is set later with setDistanceThreshold().
-  explicit HoughSampleConsensus(const SampleConsensusModelPtr& model) : pcl::SampleConsensus<PointT>(model) {}
+  explicit HoughSampleConsensus(const SampleConsensusModelPtr& model)
+      : pcl::SampleConsensus<PointT>(model) {}
   /// \brief On a PCL plane model with the inlier distance threshold [m].
   HoughSampleConsensus(const SampleConsensusModelPtr& model, double threshold)
       : pcl::SampleConsensus<PointT>(model, threshold) {}

@@ -13,19 +13,24 @@ namespace pcl_terrain {
 
 /// \brief Every setting of the frame -> decision chain of pcl_terrain_classify.
 struct HoughTerrainSettings {
-  HoughClassifierParameters classifier;         ///< \brief Hough space, Algorithm 3, departures, sensor mount
+  HoughClassifierParameters
+      classifier;  ///< \brief Hough space, Algorithm 3, departures, sensor mount
   CloudFrame input_frame = CloudFrame::Sensor;  ///< \brief frame of the input clouds
-  std::optional<RobotRegion> region;            ///< \brief region of interest in the robot frame [m] (unset: all)
-  double inlier_distance = 0.1;                 ///< \brief band around the drivable plane for the drivable points [m]
-  VoteKernel kernel = VoteKernel::Auto;         ///< \brief voting implementation (all give the same result)
+  std::optional<RobotRegion>
+      region;  ///< \brief region of interest in the robot frame [m] (unset: all)
+  double inlier_distance =
+      0.1;  ///< \brief band around the drivable plane for the drivable points [m]
+  VoteKernel kernel =
+      VoteKernel::Auto;  ///< \brief voting implementation (all give the same result)
   /// \brief Throws std::invalid_argument naming the first impossible value.
   void validate() const;
 };
 
 /// \brief What one frame gave.
 struct HoughTerrainResult {
-  TerrainClassification classification;  ///< \brief class, passability, plane, counts (status says if any)
-  pcl::Indices drivable;                 ///< \brief input indices on the drivable plane (empty unless passable)
+  TerrainClassification
+      classification;     ///< \brief class, passability, plane, counts (status says if any)
+  pcl::Indices drivable;  ///< \brief input indices on the drivable plane (empty unless passable)
 };
 
 /// \brief The per-frame chain of pcl_terrain_classify as a library call, as KISS-ICP keeps its
@@ -50,11 +55,13 @@ class HoughTerrainPipeline {
 
   /// \brief The cloud's points with label 1 at the drivable indices and 0 elsewhere, in the input's
   /// order, width and height (the --labels file).
-  static pcl::PointCloud<pcl::PointXYZL> labelCloud(const PointCloud& cloud, const pcl::Indices& drivable);
+  static pcl::PointCloud<pcl::PointXYZL> labelCloud(const PointCloud& cloud,
+                                                    const pcl::Indices& drivable);
 
  private:
   HoughTerrainSettings settings_;
-  DrivableGroundFilter<PointT> filter_;  // kept: its classifier reuses the Hough space between frames
+  DrivableGroundFilter<PointT>
+      filter_;  // kept: its classifier reuses the Hough space between frames
 };
 
 }  // namespace pcl_terrain

@@ -8,10 +8,11 @@
 
 namespace pcl_terrain {
 
-/// \brief A pcl::PointXYZL copy of cloud (points, width, height, header, sensor pose) with label 1 at
-/// indices and 0 elsewhere; indices outside the cloud are ignored.
+/// \brief A pcl::PointXYZL copy of cloud (points, width, height, header, sensor pose) with label 1
+/// at indices and 0 elsewhere; indices outside the cloud are ignored.
 template <typename PointT>
-pcl::PointCloud<pcl::PointXYZL> labelCloud(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& indices) {
+pcl::PointCloud<pcl::PointXYZL> labelCloud(const pcl::PointCloud<PointT>& cloud,
+                                           const pcl::Indices& indices) {
   pcl::PointCloud<pcl::PointXYZL> labels;
   labels.resize(cloud.size());
   labels.width = cloud.width;

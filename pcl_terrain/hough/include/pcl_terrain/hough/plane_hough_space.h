@@ -48,7 +48,8 @@ class PlaneHoughSpace {
 
   /// \brief Builds the axes and the normal table; throws std::invalid_argument on bad parameters.
   explicit PlaneHoughSpace(const HoughSpaceParameters& parameters = HoughSpaceParameters());
-  /// \brief Copies axes, normal table and counts (the kernel geometry points at the copy's own tables).
+  /// \brief Copies axes, normal table and counts (the kernel geometry points at the copy's own
+  /// tables).
   PlaneHoughSpace(const PlaneHoughSpace& other);
   /// \brief See the copy constructor.
   PlaneHoughSpace& operator=(const PlaneHoughSpace& other);
@@ -70,19 +71,28 @@ class PlaneHoughSpace {
   double rhoX(int ix) const { return rho_x_[ix]; }
   /// \brief Sample iy of the rho_y axis [rad].
   double rhoY(int iy) const { return rho_y_[iy]; }
-  /// \brief Index of the rho_x sample nearest to angle [rad], -1 if it lies more than half a step outside.
+  /// \brief Index of the rho_x sample nearest to angle [rad], -1 if it lies more than half a step
+  /// outside.
   int rhoXIndex(double angle) const;
-  /// \brief Index of the rho_y sample nearest to angle [rad], -1 if it lies more than half a step outside.
+  /// \brief Index of the rho_y sample nearest to angle [rad], -1 if it lies more than half a step
+  /// outside.
   int rhoYIndex(double angle) const;
   /// \brief Lower edge of distance bin id [m].
-  double distanceBinLower(int id) const { return parameters_.d_min + id * parameters_.d_resolution; }
+  double distanceBinLower(int id) const {
+    return parameters_.d_min + id * parameters_.d_resolution;
+  }
   /// \brief Centre of distance bin id [m].
-  double distanceBinCenter(int id) const { return distanceBinLower(id) + 0.5 * parameters_.d_resolution; }
-  /// \brief Distance bin that d [m] falls in, with the kernels' float arithmetic; -1 outside [d_min, d_max).
+  double distanceBinCenter(int id) const {
+    return distanceBinLower(id) + 0.5 * parameters_.d_resolution;
+  }
+  /// \brief Distance bin that d [m] falls in, with the kernels' float arithmetic; -1 outside
+  /// [d_min, d_max).
   int distanceBin(float d) const;
 
   /// \brief Position of (ix, iy) in the angle-pair order (rho_x fastest).
-  std::size_t anglePairIndex(int ix, int iy) const { return static_cast<std::size_t>(iy) * rho_x_.size() + ix; }
+  std::size_t anglePairIndex(int ix, int iy) const {
+    return static_cast<std::size_t>(iy) * rho_x_.size() + ix;
+  }
   /// \brief Linear index of a bin in counts().
   std::size_t linearIndex(const HoughBin& b) const {
     return anglePairIndex(b.rho_x_index, b.rho_y_index) * num_distance_bins_ + b.distance_index;
@@ -99,9 +109,9 @@ class PlaneHoughSpace {
 
   /// \brief Sets every count to zero.
   void reset();
-  /// \brief Casts the votes of n points given as coordinate arrays [m] (robot frame, origin at the sensor).
-  /// Non-finite points cast no vote. Counts add up over calls until reset().
-  /// \param kernel which implementation votes; every one gives the same counts.
+  /// \brief Casts the votes of n points given as coordinate arrays [m] (robot frame, origin at the
+  /// sensor). Non-finite points cast no vote. Counts add up over calls until reset(). \param kernel
+  /// which implementation votes; every one gives the same counts.
   void vote(const float* x, const float* y, const float* z, std::size_t n,
             VoteKernel kernel = VoteKernel::Auto);
 
@@ -122,8 +132,9 @@ class PlaneHoughSpace {
   std::vector<double> rho_x_;
   std::vector<double> rho_y_;
   int num_distance_bins_ = 0;
-  std::vector<float> normal_x_, normal_y_, normal_z_;  // padded with NaN to a multiple of kVoteLanes
-  std::vector<float> rho_x_f_, rho_y_f_;               // per angle pair, for the literal reference
+  std::vector<float> normal_x_, normal_y_,
+      normal_z_;                          // padded with NaN to a multiple of kVoteLanes
+  std::vector<float> rho_x_f_, rho_y_f_;  // per angle pair, for the literal reference
   VoteGeometry geometry_;
   std::vector<std::uint32_t> counts_;
 };

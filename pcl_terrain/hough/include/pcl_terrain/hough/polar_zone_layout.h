@@ -28,9 +28,10 @@ inline float fastAtan2(float y, float x) {
   return y < 0.f ? -a : a;
 }
 
-/// \brief Rings of growing width from min_range to max_range, each ring cut into sectors about as long
-/// as the ring is wide. Cells are numbered ring by ring from the sensor outward, sectors counter-
-/// clockwise from azimuth -pi. Coordinates are horizontal, in the levelled frame centred on the sensor [m].
+/// \brief Rings of growing width from min_range to max_range, each ring cut into sectors about as
+/// long as the ring is wide. Cells are numbered ring by ring from the sensor outward, sectors
+/// counter- clockwise from azimuth -pi. Coordinates are horizontal, in the levelled frame centred
+/// on the sensor [m].
 class PolarZoneLayout {
  public:
   /// \brief Number meaning "no cell" (outside the rings).
@@ -56,16 +57,20 @@ class PolarZoneLayout {
   /// \brief Ring of a cell.
   int ringOf(std::uint32_t cell) const { return ring_of_cell_[cell]; }
   /// \brief Sector of a cell within its ring.
-  int sectorOf(std::uint32_t cell) const { return static_cast<int>(cell - first_[ring_of_cell_[cell]]); }
+  int sectorOf(std::uint32_t cell) const {
+    return static_cast<int>(cell - first_[ring_of_cell_[cell]]);
+  }
   /// \brief Ring of a horizontal range r [m]; -1 outside [min_range, max_range].
   int ringOfRange(float r) const {
-    if (!(r >= static_cast<float>(edges_.front()) && r <= static_cast<float>(edges_.back()))) return -1;
+    if (!(r >= static_cast<float>(edges_.front()) && r <= static_cast<float>(edges_.back())))
+      return -1;
     const auto k = static_cast<std::size_t>(r * inv_lut_step_);
     return k < ring_lut_.size() ? ring_lut_[k] : ring_lut_.back();
   }
   /// \brief Cell of a horizontal position (x, y) [m], kNoCell outside the rings.
   std::uint32_t cellOf(float x, float y) const;
-  /// \brief Cell of horizontal range r [m] (within [min_range, max_range]) and azimuth a [rad] in [-pi, pi].
+  /// \brief Cell of horizontal range r [m] (within [min_range, max_range]) and azimuth a [rad] in
+  /// [-pi, pi].
   std::uint32_t cellOfPolar(float r, float a) const {
     const int ring = ringOfRange(r);
     if (ring < 0) return kNoCell;
@@ -83,20 +88,21 @@ class PolarZoneLayout {
   std::uint32_t innerNeighbour(std::uint32_t cell) const;
   /// \brief The cell of ring + 1 under the cell's mid azimuth (kNoCell in the last ring).
   std::uint32_t outerNeighbour(std::uint32_t cell) const;
-  /// \brief The cells sharing an edge with cell: both lateral ones, the inner and outer ones its azimuth span overlaps.
+  /// \brief The cells sharing an edge with cell: both lateral ones, the inner and outer ones its
+  /// azimuth span overlaps.
   void neighbours(std::uint32_t cell, std::vector<std::uint32_t>& out) const;
   /// \brief Radial width of a cell's ring [m].
   double ringWidth(int ring) const { return edges_[ring + 1] - edges_[ring]; }
 
  private:
   GroundZoneSettings settings_;
-  std::vector<double> edges_;           // ring radii, numRings() + 1
-  std::vector<int> sectors_;            // per ring
-  std::vector<std::uint32_t> first_;    // first cell per ring
-  std::vector<int> ring_of_cell_;       // per cell
+  std::vector<double> edges_;             // ring radii, numRings() + 1
+  std::vector<int> sectors_;              // per ring
+  std::vector<std::uint32_t> first_;      // first cell per ring
+  std::vector<int> ring_of_cell_;         // per cell
   std::vector<Eigen::Vector2d> centres_;  // per cell
-  std::vector<int> ring_lut_;           // ring per range step
-  float inv_lut_step_ = 20.f;           // 1 / range step of ring_lut_ [1/m]
+  std::vector<int> ring_lut_;             // ring per range step
+  float inv_lut_step_ = 20.f;             // 1 / range step of ring_lut_ [1/m]
 };
 
 }  // namespace pcl_terrain

@@ -3,10 +3,12 @@
 /// \brief The interchangeable implementations of plane-Hough voting and what they share.
 ///
 /// Every kernel computes, for each finite point p and each angle pair k,
-///   d   = (nx[k] * p.x + ny[k] * p.y) + nz[k] * p.z        (float, in this order, no fused multiply-add)
-///   bin = floor((d - d_min) * inv_d_resolution)            (float), kept if 0 <= bin < num_distance_bins
+///   d   = (nx[k] * p.x + ny[k] * p.y) + nz[k] * p.z        (float, in this order, no fused
+///   multiply-add) bin = floor((d - d_min) * inv_d_resolution)            (float), kept if 0 <= bin
+///   < num_distance_bins
 /// and adds one to counts[k * num_distance_bins + bin]. The arithmetic is spelled out so that all
-/// kernels, scalar or SIMD, produce bit-identical accumulators (the project builds with -ffp-contract=off).
+/// kernels, scalar or SIMD, produce bit-identical accumulators (the project builds with
+/// -ffp-contract=off).
 
 #include <cstddef>
 #include <cstdint>
@@ -41,13 +43,13 @@ struct VoteGeometry {
   const float* normal_x = nullptr;  ///< \brief unit normals, padded with NaN up to padded_pairs
   const float* normal_y = nullptr;  ///< \brief see normal_x
   const float* normal_z = nullptr;  ///< \brief see normal_x
-  const float* rho_x = nullptr;     ///< \brief rho_x of each angle pair [rad] (reference kernel only)
-  const float* rho_y = nullptr;     ///< \brief rho_y of each angle pair [rad] (reference kernel only)
-  std::size_t num_pairs = 0;        ///< \brief real angle pairs
-  std::size_t padded_pairs = 0;     ///< \brief num_pairs rounded up to kVoteLanes
-  float d_min = 0.f;                ///< \brief lower edge of distance bin 0 [m]
-  float inv_d_resolution = 0.f;     ///< \brief 1 / bin width [1/m]
-  int num_distance_bins = 0;        ///< \brief number of distance bins
+  const float* rho_x = nullptr;  ///< \brief rho_x of each angle pair [rad] (reference kernel only)
+  const float* rho_y = nullptr;  ///< \brief rho_y of each angle pair [rad] (reference kernel only)
+  std::size_t num_pairs = 0;     ///< \brief real angle pairs
+  std::size_t padded_pairs = 0;  ///< \brief num_pairs rounded up to kVoteLanes
+  float d_min = 0.f;             ///< \brief lower edge of distance bin 0 [m]
+  float inv_d_resolution = 0.f;  ///< \brief 1 / bin width [1/m]
+  int num_distance_bins = 0;     ///< \brief number of distance bins
 };
 
 /// \brief Points as coordinate arrays [m].

@@ -4,9 +4,11 @@
 ///
 /// \code
 ///  bit  31 ........ 27 | 26        | 25     | 24       | 23 ..... 16  | 15 ............ 0
-///        reserved (0)  | corrupted | mixed  | drivable | SurfaceKind  | instance (primitive index + 1)
+///        reserved (0)  | corrupted | mixed  | drivable | SurfaceKind  | instance (primitive index
+///        + 1)
 /// \endcode
-/// - instance: index of the scene primitive the ray hit, plus one; 0 for no hit, mixed or corrupted pixels.
+/// - instance: index of the scene primitive the ray hit, plus one; 0 for no hit, mixed or corrupted
+/// pixels.
 /// - SurfaceKind: what the primitive is (ground, ramp, wall, vegetation, ...), see the enum below.
 /// - drivable: the surface is drivable for the RobotLimits of the simulation (incline and step).
 /// - mixed: a ToF "flying pixel" at a depth edge, its range blends two surfaces (lies on neither).
@@ -41,12 +43,12 @@ enum class SurfaceKind : std::uint8_t {
 /// \brief Lower-case name of a kind ("ground", "ramp", ...).
 const char* toString(SurfaceKind kind);
 
-constexpr std::uint32_t kInstanceMask = 0xFFFFu;        ///< \brief bits 0..15
-constexpr std::uint32_t kKindShift = 16;                ///< \brief SurfaceKind starts at bit 16
+constexpr std::uint32_t kInstanceMask = 0xFFFFu;          ///< \brief bits 0..15
+constexpr std::uint32_t kKindShift = 16;                  ///< \brief SurfaceKind starts at bit 16
 constexpr std::uint32_t kKindMask = 0xFFu << kKindShift;  ///< \brief bits 16..23
-constexpr std::uint32_t kDrivableBit = 1u << 24;        ///< \brief surface drivable for the robot
-constexpr std::uint32_t kMixedBit = 1u << 25;           ///< \brief ToF mixed (flying) pixel
-constexpr std::uint32_t kCorruptedBit = 1u << 26;       ///< \brief sunlight-corrupted pixel
+constexpr std::uint32_t kDrivableBit = 1u << 24;          ///< \brief surface drivable for the robot
+constexpr std::uint32_t kMixedBit = 1u << 25;             ///< \brief ToF mixed (flying) pixel
+constexpr std::uint32_t kCorruptedBit = 1u << 26;         ///< \brief sunlight-corrupted pixel
 
 /// \brief Packs a label; instance is the primitive index + 1 (0 = none), truncated to 16 bits.
 constexpr std::uint32_t makeLabel(std::uint32_t instance, SurfaceKind kind, bool drivable) {
@@ -54,16 +56,24 @@ constexpr std::uint32_t makeLabel(std::uint32_t instance, SurfaceKind kind, bool
          (drivable ? kDrivableBit : 0u);
 }
 /// \brief Primitive index + 1 of a label (0 = none).
-constexpr std::uint32_t labelInstance(std::uint32_t label) { return label & kInstanceMask; }
+constexpr std::uint32_t labelInstance(std::uint32_t label) {
+  return label & kInstanceMask;
+}
 /// \brief Surface kind of a label.
 constexpr SurfaceKind labelKind(std::uint32_t label) {
   return static_cast<SurfaceKind>((label & kKindMask) >> kKindShift);
 }
 /// \brief Whether the labelled surface is drivable.
-constexpr bool labelDrivable(std::uint32_t label) { return (label & kDrivableBit) != 0; }
+constexpr bool labelDrivable(std::uint32_t label) {
+  return (label & kDrivableBit) != 0;
+}
 /// \brief Whether the point is a mixed pixel.
-constexpr bool labelMixed(std::uint32_t label) { return (label & kMixedBit) != 0; }
+constexpr bool labelMixed(std::uint32_t label) {
+  return (label & kMixedBit) != 0;
+}
 /// \brief Whether the point was corrupted by sunlight.
-constexpr bool labelCorrupted(std::uint32_t label) { return (label & kCorruptedBit) != 0; }
+constexpr bool labelCorrupted(std::uint32_t label) {
+  return (label & kCorruptedBit) != 0;
+}
 
 }  // namespace pcl_terrain::sim

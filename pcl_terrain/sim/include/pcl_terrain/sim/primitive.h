@@ -23,14 +23,15 @@ struct Ray {
 struct Hit {
   float t = 0.f;                                      ///< \brief distance along the ray [m]
   Eigen::Vector3f normal = Eigen::Vector3f::UnitZ();  ///< \brief outward unit normal, world frame
-  std::uint32_t face = 0;  ///< \brief planar face id within the primitive (box: 0..5, post grid: cell*6+face)
-  bool planar = true;      ///< \brief the face is a plane (false: cylinder side, ellipsoid, scatter)
+  std::uint32_t face =
+      0;  ///< \brief planar face id within the primitive (box: 0..5, post grid: cell*6+face)
+  bool planar = true;  ///< \brief the face is a plane (false: cylinder side, ellipsoid, scatter)
 };
 
 /// \brief Geometric shape of a primitive.
 enum class Shape : std::uint8_t {
-  Plane,      ///< infinite plane through `centre` with normal `axes.col(2)` (hit from the front only)
-  Box,        ///< oriented box: centre, rotation `axes` (columns = box axes), half extents `size`
+  Plane,  ///< infinite plane through `centre` with normal `axes.col(2)` (hit from the front only)
+  Box,    ///< oriented box: centre, rotation `axes` (columns = box axes), half extents `size`
   Cylinder,   ///< vertical cylinder: centre of the base, radius size.x, height size.z
   Ellipsoid,  ///< axis-aligned ellipsoid: centre, radii `size`
   Scatter,    ///< volumetric scatter inside an axis-aligned ellipsoid: mean free path `free_path`
@@ -39,19 +40,24 @@ enum class Shape : std::uint8_t {
 
 /// \brief One surface of a scene with its ground truth and its sensor-relevant material.
 struct Primitive {
-  Shape shape = Shape::Plane;                                ///< \brief geometry type
-  SurfaceKind kind = SurfaceKind::Ground;                    ///< \brief what it is (goes into the label)
-  Eigen::Vector3f centre = Eigen::Vector3f::Zero();          ///< \brief reference point [m] (see Shape)
-  Eigen::Matrix3f axes = Eigen::Matrix3f::Identity();        ///< \brief orientation, columns are local x, y, z
-  Eigen::Vector3f size = Eigen::Vector3f::Ones();            ///< \brief half extents / radii / radius+height [m]
+  Shape shape = Shape::Plane;                        ///< \brief geometry type
+  SurfaceKind kind = SurfaceKind::Ground;            ///< \brief what it is (goes into the label)
+  Eigen::Vector3f centre = Eigen::Vector3f::Zero();  ///< \brief reference point [m] (see Shape)
+  Eigen::Matrix3f axes =
+      Eigen::Matrix3f::Identity();  ///< \brief orientation, columns are local x, y, z
+  Eigen::Vector3f size =
+      Eigen::Vector3f::Ones();  ///< \brief half extents / radii / radius+height [m]
   float free_path = 0.2f;       ///< \brief Scatter: mean free path of a ray inside the volume [m]
   float roughness = 0.f;        ///< \brief random surface relief (grass blades, gravel) [m]
-  float reflectivity = 0.6f;    ///< \brief ToF amplitude factor [0, 1]: dark surfaces return less and noisier
-  float texture = 1.f;          ///< \brief stereo: probability that a pixel on it finds a disparity [0, 1]
-  bool walkable = true;         ///< \brief the robot may drive on its upward faces (incline/step still apply)
-  float step = 0.f;             ///< \brief height of its upward faces above the surrounding ground [m]
-  int post_grid = -1;           ///< \brief PostGrid: index into Scene::stepfields
-  float bound_radius = 0.f;     ///< \brief bounding-sphere radius for culling [m] (0 = infinite), set by finalize()
+  float reflectivity =
+      0.6f;  ///< \brief ToF amplitude factor [0, 1]: dark surfaces return less and noisier
+  float texture = 1.f;  ///< \brief stereo: probability that a pixel on it finds a disparity [0, 1]
+  bool walkable =
+      true;          ///< \brief the robot may drive on its upward faces (incline/step still apply)
+  float step = 0.f;  ///< \brief height of its upward faces above the surrounding ground [m]
+  int post_grid = -1;  ///< \brief PostGrid: index into Scene::stepfields
+  float bound_radius =
+      0.f;  ///< \brief bounding-sphere radius for culling [m] (0 = infinite), set by finalize()
   Eigen::Vector3f bound_centre = Eigen::Vector3f::Zero();  ///< \brief bounding-sphere centre [m]
 
   /// \brief Computes the bounding sphere; call after changing the geometry.

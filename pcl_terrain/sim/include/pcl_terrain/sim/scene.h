@@ -30,12 +30,12 @@ struct PoseRange {
 
 /// \brief Everything that can be seen, with its truth.
 struct Scene {
-  std::string name;                         ///< \brief scene kind ("ramp", "stepfield", ...)
-  std::map<std::string, double> params;     ///< \brief the numeric parameters it was built with
-  std::vector<Primitive> primitives;        ///< \brief surfaces; label instance = index + 1
-  std::vector<Stepfield> stepfields;        ///< \brief post grids referenced by PostGrid primitives
-  RobotPose nominal_pose;                   ///< \brief the pose --scene renders from
-  PoseRange pose_range;                     ///< \brief poses for --dataset
+  std::string name;                      ///< \brief scene kind ("ramp", "stepfield", ...)
+  std::map<std::string, double> params;  ///< \brief the numeric parameters it was built with
+  std::vector<Primitive> primitives;     ///< \brief surfaces; label instance = index + 1
+  std::vector<Stepfield> stepfields;     ///< \brief post grids referenced by PostGrid primitives
+  RobotPose nominal_pose;                ///< \brief the pose --scene renders from
+  PoseRange pose_range;                  ///< \brief poses for --dataset
 
   /// \brief Appends a primitive (calls finalize()) and returns its index.
   std::size_t add(Primitive p);
@@ -52,13 +52,16 @@ Stepfield stepfieldInRobotFrame(const Stepfield& field, const RobotPose& pose);
 
 /// \brief Ground plane z = height, horizontal.
 Primitive makeGround(float height, SurfaceKind kind = SurfaceKind::Ground);
-/// \brief Oriented box from its centre, yaw/pitch [rad] and full dimensions (length x, width y, height z) [m].
-Primitive makeBox(const Eigen::Vector3f& centre, const Eigen::Vector3f& dims, float yaw, SurfaceKind kind,
-                  float pitch = 0.f);
+/// \brief Oriented box from its centre, yaw/pitch [rad] and full dimensions (length x, width y,
+/// height z) [m].
+Primitive makeBox(const Eigen::Vector3f& centre, const Eigen::Vector3f& dims, float yaw,
+                  SurfaceKind kind, float pitch = 0.f);
 /// \brief Vertical cylinder standing at (x, y) on base_z [m].
-Primitive makeCylinder(float x, float y, float base_z, float radius, float height, SurfaceKind kind);
+Primitive makeCylinder(float x, float y, float base_z, float radius, float height,
+                       SurfaceKind kind);
 /// \brief Axis-aligned ellipsoid [m].
-Primitive makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii, SurfaceKind kind);
+Primitive makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii,
+                        SurfaceKind kind);
 /// \brief Volumetric scatter (bush, canopy) inside an ellipsoid with a mean free path [m].
 Primitive makeScatter(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii, float free_path);
 

@@ -18,7 +18,8 @@ struct SceneParam {
   double min_value;         ///< \brief smallest allowed
   double max_value;         ///< \brief largest allowed
   std::string description;  ///< \brief meaning and unit
-  std::string default_list = {};  ///< \brief non-empty: a comma-separated list parameter with this default
+  std::string default_list =
+      {};  ///< \brief non-empty: a comma-separated list parameter with this default
 };
 
 /// \brief A scene kind: name, description, parameters.
@@ -34,6 +35,7 @@ const std::vector<SceneKind>& sceneKinds();
 /// \brief Builds scene `name` with parameters (missing ones take defaults; lists such as
 /// "levels" are comma-separated). Random parts (rubble, rocks, posts) are drawn from `seed`.
 /// Throws std::invalid_argument naming the unknown scene, unknown parameter or value out of range.
-Scene makeScene(const std::string& name, const std::map<std::string, std::string>& params, std::uint64_t seed);
+Scene makeScene(const std::string& name, const std::map<std::string, std::string>& params,
+                std::uint64_t seed);
 
 }  // namespace pcl_terrain::sim

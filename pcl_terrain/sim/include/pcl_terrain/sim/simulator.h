@@ -16,13 +16,16 @@ namespace pcl_terrain::sim {
 
 /// \brief One simulated frame.
 struct Snapshot {
-  pcl::PointCloud<pcl::PointXYZL> sensor_cloud;  ///< \brief organised, sensor frame, NaN = no return
-  pcl::PointCloud<pcl::PointXYZL> robot_cloud;   ///< \brief same pixels in the robot frame (floor at z = 0)
-  SceneLabel label;                              ///< \brief scene class computed from the visible geometry
-  double time_ms = 0.0;                          ///< \brief simulation time [ms]
+  pcl::PointCloud<pcl::PointXYZL>
+      sensor_cloud;  ///< \brief organised, sensor frame, NaN = no return
+  pcl::PointCloud<pcl::PointXYZL>
+      robot_cloud;       ///< \brief same pixels in the robot frame (floor at z = 0)
+  SceneLabel label;      ///< \brief scene class computed from the visible geometry
+  double time_ms = 0.0;  ///< \brief simulation time [ms]
 };
 
-/// \brief Renders snapshots. Deterministic: same scene, sensor, mount, pose and seed -> same clouds.
+/// \brief Renders snapshots. Deterministic: same scene, sensor, mount, pose and seed -> same
+/// clouds.
 class Simulator {
  public:
   /// \brief A simulator for one sensor; throws std::invalid_argument if the sensor is impossible.
@@ -36,7 +39,8 @@ class Simulator {
 
   /// \brief Renders one frame; throws std::invalid_argument if the mount is impossible or puts the
   /// sensor at or below the robot's floor.
-  Snapshot render(const Scene& scene, const SensorMount& mount, const RobotPose& pose, std::uint64_t seed) const;
+  Snapshot render(const Scene& scene, const SensorMount& mount, const RobotPose& pose,
+                  std::uint64_t seed) const;
 
  private:
   SensorModel sensor_;

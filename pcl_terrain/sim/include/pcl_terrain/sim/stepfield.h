@@ -1,6 +1,7 @@
 #pragma once
 /// \file stepfield.h
-/// \brief A NIST-style random stepfield: a grid of square posts of one cell size, with its ground truth.
+/// \brief A NIST-style random stepfield: a grid of square posts of one cell size, with its ground
+/// truth.
 
 #include <Eigen/Core>
 
@@ -15,13 +16,15 @@ namespace pcl_terrain::sim {
 /// Cell (i, j) covers local [i*cell, (i+1)*cell) x [j*cell, (j+1)*cell); local x runs along the
 /// grid's first axis, rotated by `yaw` about world z, with the grid corner at `origin`.
 struct Stepfield {
-  Eigen::Vector2f origin = Eigen::Vector2f::Zero();  ///< \brief world x, y of the grid corner (cell 0,0) [m]
-  float yaw = 0.f;          ///< \brief grid angle: rotation of the grid's x axis from world x [rad]
-  float cell = 0.09f;       ///< \brief post width = grid pitch [m] (default 90 mm)
-  float base_z = 0.f;       ///< \brief world z of the ground the posts stand on [m]
-  int nx = 0;               ///< \brief cells along the grid's x [count]
-  int ny = 0;               ///< \brief cells along the grid's y [count]
-  std::vector<float> heights;  ///< \brief post heights above base_z, row-major heights[j*nx + i] [m]
+  Eigen::Vector2f origin =
+      Eigen::Vector2f::Zero();  ///< \brief world x, y of the grid corner (cell 0,0) [m]
+  float yaw = 0.f;     ///< \brief grid angle: rotation of the grid's x axis from world x [rad]
+  float cell = 0.09f;  ///< \brief post width = grid pitch [m] (default 90 mm)
+  float base_z = 0.f;  ///< \brief world z of the ground the posts stand on [m]
+  int nx = 0;          ///< \brief cells along the grid's x [count]
+  int ny = 0;          ///< \brief cells along the grid's y [count]
+  std::vector<float>
+      heights;  ///< \brief post heights above base_z, row-major heights[j*nx + i] [m]
 
   /// \brief Height of post (i, j) above base_z [m]; 0 outside the grid.
   float height(int i, int j) const;
@@ -37,10 +40,11 @@ struct Stepfield {
 
 /// \brief How to draw a random stepfield.
 struct StepfieldSpec {
-  int nx = 16, ny = 16;          ///< \brief grid size [cells]
-  float cell = 0.09f;            ///< \brief cell size [m]
-  std::vector<float> levels{0.05f, 0.1f, 0.2f, 0.3f, 0.4f};  ///< \brief possible post heights [m] (seed 003 Table I)
-  float yaw = 0.f;               ///< \brief grid angle [rad]
+  int nx = 16, ny = 16;  ///< \brief grid size [cells]
+  float cell = 0.09f;    ///< \brief cell size [m]
+  std::vector<float> levels{0.05f, 0.1f, 0.2f, 0.3f,
+                            0.4f};       ///< \brief possible post heights [m] (seed 003 Table I)
+  float yaw = 0.f;                       ///< \brief grid angle [rad]
   Eigen::Vector2f origin{1.0f, -0.72f};  ///< \brief grid corner, world [m]
   /// \brief Throws std::invalid_argument for sizes <= 0, no levels or a negative level.
   void validate() const;

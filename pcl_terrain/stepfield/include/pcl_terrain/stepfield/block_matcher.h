@@ -28,28 +28,36 @@ constexpr double kDefaultMotionCostPerRadian = 0.01;
 /// [m]. Defaults 0.05 m/m and 0.01 m/rad: below the ~0.1 m mean height difference of a wrong
 /// placement on a random stepfield, yet enough to reject a chance match of 6-8 blocks half a metre
 /// away (in the sim traverses 0.01 m/m left such matches within 4 mm of the right one: the
-/// blocks a frame keeps are mostly the tall posts, so chance matches are far likelier than 1/5 per block).
+/// blocks a frame keeps are mostly the tall posts, so chance matches are far likelier than 1/5 per
+/// block).
 MotionPrior amountOfMotionPrior(double per_metre = kDefaultMotionCostPerMetre,
                                 double per_radian = kDefaultMotionCostPerRadian);
 
-/// \brief A motion model's prior: per_metre * |translation - predicted| + per_radian * |yaw - predicted yaw| [m].
-MotionPrior predictedMotionPrior(const PlanarPose& predicted, double per_metre = 0.01, double per_radian = 0.01);
+/// \brief A motion model's prior: per_metre * |translation - predicted| + per_radian * |yaw -
+/// predicted yaw| [m].
+MotionPrior predictedMotionPrior(const PlanarPose& predicted, double per_metre = 0.01,
+                                 double per_radian = 0.01);
 
 /// \brief Best placement of a new model on an old one, with the figures that say how good it is.
 ///
 /// Placement: new cell (a, b) lies on old cell rotateCell(a, b, rotation) + shift.
 struct BlockMatch {
-  bool valid = false;            ///< \brief some placement had the minimum overlap; the rest is meaningless otherwise
-  int rotation = 0;              ///< \brief quarter turns (0..3) of the new grid's indices
-  Eigen::Vector2i shift = Eigen::Vector2i::Zero();  ///< \brief cell translation after the rotation [cells]
-  double score = 0.0;            ///< \brief mean |(h_new - mean_new) - (h_old - mean_old)| over the overlap [m]
-  double cost = 0.0;             ///< \brief score + motion prior penalty [m]; the match minimises it
-  double margin = 0.0;           ///< \brief cost of the second best placement - cost [m]; +inf if there is none
-  double height_offset = 0.0;    ///< \brief mean_old - mean_new over the overlap [m]: add to new heights
-  std::size_t overlap = 0;       ///< \brief blocks present in both models under the placement
-  std::size_t placements = 0;    ///< \brief placements scored (with the minimum overlap)
-  PlanarPose pose;               ///< \brief new robot frame in the old blocks' frame (from the two grid poses)
-  PlanarPose motion;             ///< \brief new robot frame in the reference frame (what the prior saw)
+  bool valid =
+      false;  ///< \brief some placement had the minimum overlap; the rest is meaningless otherwise
+  int rotation = 0;  ///< \brief quarter turns (0..3) of the new grid's indices
+  Eigen::Vector2i shift =
+      Eigen::Vector2i::Zero();  ///< \brief cell translation after the rotation [cells]
+  double score =
+      0.0;  ///< \brief mean |(h_new - mean_new) - (h_old - mean_old)| over the overlap [m]
+  double cost = 0.0;  ///< \brief score + motion prior penalty [m]; the match minimises it
+  double margin =
+      0.0;  ///< \brief cost of the second best placement - cost [m]; +inf if there is none
+  double height_offset =
+      0.0;                  ///< \brief mean_old - mean_new over the overlap [m]: add to new heights
+  std::size_t overlap = 0;  ///< \brief blocks present in both models under the placement
+  std::size_t placements = 0;  ///< \brief placements scored (with the minimum overlap)
+  PlanarPose pose;    ///< \brief new robot frame in the old blocks' frame (from the two grid poses)
+  PlanarPose motion;  ///< \brief new robot frame in the reference frame (what the prior saw)
 };
 
 /// \brief Index of cell (a, b) after turning the grid by quarter_turns * 90 deg about its origin
@@ -75,7 +83,8 @@ class BlockMatcher {
   void setMinOverlap(std::size_t n);
   /// \brief Fewest overlapping blocks a placement needs.
   std::size_t getMinOverlap() const { return min_overlap_; }
-  /// \brief Fewest overlapping blocks as a fraction of the smaller model (default 0.3); throws outside [0, 1].
+  /// \brief Fewest overlapping blocks as a fraction of the smaller model (default 0.3); throws
+  /// outside [0, 1].
   void setMinOverlapFraction(double f);
   /// \brief Fewest overlapping blocks as a fraction of the smaller model.
   double getMinOverlapFraction() const { return min_overlap_fraction_; }

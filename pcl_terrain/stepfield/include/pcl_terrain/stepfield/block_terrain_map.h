@@ -1,6 +1,7 @@
 #pragma once
 /// \file block_terrain_map.h
-/// \brief A map of stepfield blocks merged from many frames, and the robot's motion from matching (seed 003, III B).
+/// \brief A map of stepfield blocks merged from many frames, and the robot's motion from matching
+/// (seed 003, III B).
 
 #include <pcl_terrain/stepfield/block_matcher.h>
 #include <pcl_terrain/stepfield/height_levels.h>
@@ -20,12 +21,14 @@ namespace pcl_terrain {
 
 /// \brief A map block with how much to trust it.
 struct MapBlock {
-  Block block;              ///< \brief centre, height, cell, theta, (a, b) in the frame asked for
-  double confidence = 0.0;  ///< \brief agreeing / observations * min(1, observations / 3), in [0, 1]
-  int observations = 0;     ///< \brief frames that saw the block
-  int agreeing = 0;         ///< \brief of those, frames that agreed (within the tolerance) with the current estimate
-                            ///< (reset to 1 when a disagreeing observation replaced the estimate)
-  int last_seen = 0;        ///< \brief index of the last frame that saw it (0 = first update)
+  Block block;  ///< \brief centre, height, cell, theta, (a, b) in the frame asked for
+  double confidence =
+      0.0;               ///< \brief agreeing / observations * min(1, observations / 3), in [0, 1]
+  int observations = 0;  ///< \brief frames that saw the block
+  int agreeing =
+      0;  ///< \brief of those, frames that agreed (within the tolerance) with the current estimate
+          ///< (reset to 1 when a disagreeing observation replaced the estimate)
+  int last_seen = 0;  ///< \brief index of the last frame that saw it (0 = first update)
 };
 
 /// \brief What one update did.
@@ -38,28 +41,31 @@ enum class MapUpdateStatus {
   Ambiguous     ///< margin to the second best below the limit: flagged, map unchanged
 };
 
-/// \brief Name of the status ("initialised", "merged", "no_blocks", "no_overlap", "poor", "ambiguous").
+/// \brief Name of the status ("initialised", "merged", "no_blocks", "no_overlap", "poor",
+/// "ambiguous").
 const char* toString(MapUpdateStatus status);
 
 /// \brief Result of BlockTerrainMap::update().
 struct MapUpdate {
   MapUpdateStatus status = MapUpdateStatus::NoBlocks;  ///< \brief what happened
-  bool motion_known = false;  ///< \brief true for Initialised and Merged
-  PlanarPose motion;          ///< \brief new robot frame in the robot frame of the last frame with a known pose [m, rad]
-  PlanarPose pose;            ///< \brief robot pose in the map frame (the last known one unless motion_known)
-  BlockMatch match;           ///< \brief the match's figures (valid false for Initialised and NoBlocks)
-  std::size_t merged = 0;     ///< \brief frame blocks merged into existing map blocks
-  std::size_t added = 0;      ///< \brief frame blocks that created map blocks
-  int frame = 0;              ///< \brief index of this update (0 = first call)
+  bool motion_known = false;                           ///< \brief true for Initialised and Merged
+  PlanarPose motion;  ///< \brief new robot frame in the robot frame of the last frame with a known
+                      ///< pose [m, rad]
+  PlanarPose pose;  ///< \brief robot pose in the map frame (the last known one unless motion_known)
+  BlockMatch match;  ///< \brief the match's figures (valid false for Initialised and NoBlocks)
+  std::size_t merged = 0;  ///< \brief frame blocks merged into existing map blocks
+  std::size_t added = 0;   ///< \brief frame blocks that created map blocks
+  int frame = 0;           ///< \brief index of this update (0 = first call)
 };
 
 /// \brief Limits of BlockTerrainMap.
 struct BlockTerrainMapSettings {
-  double agreement_tolerance = 0.025;  ///< \brief |observation - estimate| counted as agreeing [m] (half the 50 mm level gap)
+  double agreement_tolerance = 0.025;  ///< \brief |observation - estimate| counted as agreeing [m]
+                                       ///< (half the 50 mm level gap)
   double max_score = 0.03;             ///< \brief largest match score accepted [m]
-  double min_margin = 0.005;           ///< \brief smallest margin to the second best placement accepted [m]
-  /// \brief Only map blocks within this distance of the last known robot pose are matched [m]; 0 = all.
-  /// Keeps the matching cost bounded as the map grows (the SR-3000 sees < 2.5 m ahead) and far
+  double min_margin = 0.005;  ///< \brief smallest margin to the second best placement accepted [m]
+  /// \brief Only map blocks within this distance of the last known robot pose are matched [m]; 0 =
+  /// all. Keeps the matching cost bounded as the map grows (the SR-3000 sees < 2.5 m ahead) and far
   /// ground out of the search for repeats; the blocks stay in the map.
   double match_radius = 4.0;
   /// \brief Throws std::invalid_argument naming a limit that is negative or not finite.
@@ -77,7 +83,8 @@ struct BlockTerrainMapSettings {
 /// leaves a height between two levels). Blocks out of view (including under the robot) stay.
 class BlockTerrainMap {
  public:
-  /// \brief Empty map; throws std::invalid_argument for impossible limits (BlockTerrainMapSettings::validate()).
+  /// \brief Empty map; throws std::invalid_argument for impossible limits
+  /// (BlockTerrainMapSettings::validate()).
   explicit BlockTerrainMap(const BlockTerrainMapSettings& settings = BlockTerrainMapSettings{});
   /// \brief The limits.
   const BlockTerrainMapSettings& settings() const { return settings_; }
@@ -113,16 +120,17 @@ class BlockTerrainMap {
 
  private:
   struct Cell {
-    double weight = 0.0;    // evidence for the estimate: agreeing supports minus disagreeing ones
-    double height = 0.0;    // weighted mean [m], map frame
-    double spread = 0.0;    // of the last observation [m]
+    double weight = 0.0;  // evidence for the estimate: agreeing supports minus disagreeing ones
+    double height = 0.0;  // weighted mean [m], map frame
+    double spread = 0.0;  // of the last observation [m]
     std::size_t support = 0;
     int observations = 0, agreeing = 0, last_seen = 0;
   };
-  void merge(const std::vector<Block>& blocks, int grid_index, int rotation, const Eigen::Vector2i& shift,
-             double height_offset, MapUpdate& result);
+  void merge(const std::vector<Block>& blocks, int grid_index, int rotation,
+             const Eigen::Vector2i& shift, double height_offset, MapUpdate& result);
   std::vector<Block> mapBlocks(double radius) const;
-  MapBlock toMapBlock(const Cell& c, const Eigen::Vector2d& centre, const GridPose& grid, const Eigen::Vector2i& ab) const;
+  MapBlock toMapBlock(const Cell& c, const Eigen::Vector2d& centre, const GridPose& grid,
+                      const Eigen::Vector2i& ab) const;
 
   BlockTerrainMapSettings settings_;
   BlockMatcher matcher_;

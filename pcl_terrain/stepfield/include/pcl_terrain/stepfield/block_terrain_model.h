@@ -1,6 +1,7 @@
 #pragma once
 /// \file block_terrain_model.h
-/// \brief Blocks of a stepfield: a found grid overlaid on the heightfield (seed 003, III B, Fig. 6).
+/// \brief Blocks of a stepfield: a found grid overlaid on the heightfield (seed 003, III B, Fig.
+/// 6).
 
 #include <pcl_terrain/stepfield/grid_pose.h>
 #include <pcl_terrain/stepfield/heightfield.h>
@@ -15,14 +16,14 @@ namespace pcl_terrain {
 /// \brief One block of the terrain model, in the heightfield's (robot) frame.
 struct Block {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< \brief cell centre (x, y) [m]
-  double height = 0.0;       ///< \brief centre-weighted mean height [m], in the heightfield's z
-  double theta = 0.0;        ///< \brief orientation of the grid [rad]
-  double cell = 0.0;         ///< \brief side of the block [m]
-  std::size_t support = 0;   ///< \brief observed heightfield cells inside the block
-  double spread = 0.0;       ///< \brief centre-weighted standard deviation of the cell heights [m]
-  int grid = 0;              ///< \brief index of the grid the block belongs to
-  int a = 0;                 ///< \brief grid cell index along the grid's u axis
-  int b = 0;                 ///< \brief grid cell index along the grid's v axis
+  double height = 0.0;      ///< \brief centre-weighted mean height [m], in the heightfield's z
+  double theta = 0.0;       ///< \brief orientation of the grid [rad]
+  double cell = 0.0;        ///< \brief side of the block [m]
+  std::size_t support = 0;  ///< \brief observed heightfield cells inside the block
+  double spread = 0.0;      ///< \brief centre-weighted standard deviation of the cell heights [m]
+  int grid = 0;             ///< \brief index of the grid the block belongs to
+  int a = 0;                ///< \brief grid cell index along the grid's u axis
+  int b = 0;                ///< \brief grid cell index along the grid's v axis
 };
 
 /// \brief Per grid cell a weighted mean of the heightfield heights, weights biased to the centre.
@@ -43,7 +44,8 @@ class BlockTerrainModel {
   void setMinWeightFraction(double f);
   /// \brief Fewest centre weight a block needs, as a fraction of a fully observed block's.
   double getMinWeightFraction() const { return min_weight_fraction_; }
-  /// \brief Largest weighted height spread of a block [m] (default 0.03); throws unless finite and >= 0.
+  /// \brief Largest weighted height spread of a block [m] (default 0.03); throws unless finite and
+  /// >= 0.
   void setMaxSpread(double spread);
   /// \brief Largest weighted height spread of a block [m].
   double getMaxSpread() const { return max_spread_; }
@@ -59,8 +61,8 @@ class BlockTerrainModel {
   /// \brief Blocks of grid `grid` (pose in the heightfield's input frame) over the heightfield
   /// cells whose label equals `label` (all observed cells if labels is null). Appends to blocks,
   /// sorted by (a, b); returns the number appended. An empty heightfield gives 0.
-  std::size_t compute(const Heightfield& field, const GridPose& grid, const std::vector<int>* labels,
-                      int label, std::vector<Block>& blocks) const;
+  std::size_t compute(const Heightfield& field, const GridPose& grid,
+                      const std::vector<int>* labels, int label, std::vector<Block>& blocks) const;
 
  private:
   std::size_t min_support_ = 40;

@@ -13,10 +13,10 @@ namespace pcl_terrain {
 /// moving it a whole cell, and (theta + 90 deg, ox, oy) is the same grid as (theta, -oy, ox);
 /// theta is kept in [0, pi/2) and the offsets in [0, cell).
 struct GridPose {
-  double theta = 0.0;      ///< \brief orientation of the grid's u axis from x [rad], in [0, pi/2)
-  double offset_x = 0.0;   ///< \brief position of the u lines along u [m], in [0, cell)
-  double offset_y = 0.0;   ///< \brief position of the v lines along v [m], in [0, cell)
-  double cell = 0.09;      ///< \brief cell side [m]
+  double theta = 0.0;     ///< \brief orientation of the grid's u axis from x [rad], in [0, pi/2)
+  double offset_x = 0.0;  ///< \brief position of the u lines along u [m], in [0, cell)
+  double offset_y = 0.0;  ///< \brief position of the v lines along v [m], in [0, cell)
+  double cell = 0.09;     ///< \brief cell side [m]
 
   /// \brief Grid-aligned coordinates (u, v) of the point p [m].
   Eigen::Vector2d toGrid(const Eigen::Vector2d& p) const;
@@ -32,7 +32,8 @@ struct GridPose {
   GridPose normalised() const;
 };
 
-/// \brief Differences between two grids of the same cell size, minimised over the grids' symmetries.
+/// \brief Differences between two grids of the same cell size, minimised over the grids'
+/// symmetries.
 struct GridPoseError {
   double theta = 0.0;   ///< \brief |orientation difference| [rad], in [0, pi/4]
   double offset = 0.0;  ///< \brief max of the two |offset differences| modulo the cell [m]

@@ -1,6 +1,7 @@
 #pragma once
 /// \file grid_radon_segmenter.h
-/// \brief Find the stepfield grids in a levelled cloud and segment the cloud by grid (seed 003, III B).
+/// \brief Find the stepfield grids in a levelled cloud and segment the cloud by grid (seed 003, III
+/// B).
 
 #include <pcl_terrain/stepfield/grid_pose.h>
 #include <pcl_terrain/stepfield/grid_radon_transform.h>
@@ -19,11 +20,12 @@ namespace pcl_terrain {
 
 /// \brief One grid found by the segmenter.
 struct GridHypothesis {
-  GridPose pose;               ///< \brief grid in the input (robot) frame [rad, m]
-  GridPose heightfield_pose;   ///< \brief same grid with the heightfield's lower-left corner as origin
-  GridRadonPeak peak;          ///< \brief accumulator entry it came from (in its own pass)
-  std::size_t support = 0;     ///< \brief edge cells lying on its lines
-  std::size_t region_cells = 0;///< \brief heightfield cells assigned to it
+  GridPose pose;  ///< \brief grid in the input (robot) frame [rad, m]
+  GridPose
+      heightfield_pose;     ///< \brief same grid with the heightfield's lower-left corner as origin
+  GridRadonPeak peak;       ///< \brief accumulator entry it came from (in its own pass)
+  std::size_t support = 0;  ///< \brief edge cells lying on its lines
+  std::size_t region_cells = 0;  ///< \brief heightfield cells assigned to it
 };
 
 /// \brief Heightfield -> masked Sobel -> grid Radon transform -> grids and their regions.
@@ -47,7 +49,9 @@ class GridRadonSegmenter : public pcl::PCLBase<PointT> {
   /// \brief Heightfield cell [m].
   double getHeightfieldResolution() const { return heightfield_.getResolution(); }
   /// \brief Fixed heightfield rectangle (lower-left corner, size) [m]; see Heightfield::setExtent.
-  void setHeightfieldExtent(double x0, double y0, double sx, double sy) { heightfield_.setExtent(x0, y0, sx, sy); }
+  void setHeightfieldExtent(double x0, double y0, double sx, double sy) {
+    heightfield_.setExtent(x0, y0, sx, sy);
+  }
   /// \brief Grid cell side [m] (default 0.09, the seed's block); checked against the
   /// heightfield cell when segment() runs (must be a whole multiple). Throws unless > 0.
   void setGridCellSize(double cell);
@@ -83,7 +87,8 @@ class GridRadonSegmenter : public pcl::PCLBase<PointT> {
   void setDirectionTolerance(double a);
   /// \brief Largest angle between an edge cell's gradient and a line's normal [rad].
   double getDirectionTolerance() const { return direction_tolerance_; }
-  /// \brief Fewest supporting edge cells on a grid cell's border for it to join the region (default 10).
+  /// \brief Fewest supporting edge cells on a grid cell's border for it to join the region (default
+  /// 10).
   void setMinCellBorderSupport(int n) { min_cell_border_ = n; }
   /// \brief Fewest supporting edge cells on a grid cell's border for it to join the region.
   int getMinCellBorderSupport() const { return min_cell_border_; }
@@ -99,7 +104,8 @@ class GridRadonSegmenter : public pcl::PCLBase<PointT> {
   const Heightfield& getHeightfield() const { return heightfield_; }
   /// \brief Edge image of the last segment().
   const EdgeImage& getEdges() const { return edges_; }
-  /// \brief Accumulator of the first pass (all edges) of the last segment(), for viewing (Fig. 5); null before.
+  /// \brief Accumulator of the first pass (all edges) of the last segment(), for viewing (Fig. 5);
+  /// null before.
   typename GridRadonTransform::ConstPtr getTransform() const { return first_transform_; }
   /// \brief Per heightfield cell: index of the grid whose region holds it, or -1.
   const std::vector<int>& getCellLabels() const { return cell_labels_; }

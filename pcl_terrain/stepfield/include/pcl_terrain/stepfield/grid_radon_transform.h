@@ -1,6 +1,7 @@
 #pragma once
 /// \file grid_radon_transform.h
-/// \brief The seed's modified Radon transform for a square grid of unknown pose (section III B, Fig. 4/5).
+/// \brief The seed's modified Radon transform for a square grid of unknown pose (section III B,
+/// Fig. 4/5).
 
 #include <Eigen/Core>
 
@@ -14,10 +15,10 @@ namespace pcl_terrain {
 
 /// \brief One entry of the accumulator.
 struct GridRadonPeak {
-  int theta_index = -1;    ///< \brief index on the theta axis
-  int x_index = -1;        ///< \brief X_grid bin (offset of the u lines, in heightfield steps)
-  int y_index = -1;        ///< \brief Y_grid bin (offset of the v lines, in heightfield steps)
-  std::uint32_t votes = 0; ///< \brief accumulator value
+  int theta_index = -1;     ///< \brief index on the theta axis
+  int x_index = -1;         ///< \brief X_grid bin (offset of the u lines, in heightfield steps)
+  int y_index = -1;         ///< \brief Y_grid bin (offset of the v lines, in heightfield steps)
+  std::uint32_t votes = 0;  ///< \brief accumulator value
   /// \brief True if the entry addresses a real cell with votes.
   bool valid() const { return theta_index >= 0 && votes > 0; }
 };
@@ -27,8 +28,8 @@ struct GridRadonPeak {
 /// For an edge point p (relative to the heightfield's lower-left corner) and angle theta,
 /// y = -p.x sin(theta) + p.y cos(theta) is the distance of the line at angle theta through p
 /// from the origin, and x = p.x cos(theta) + p.y sin(theta) that of the perpendicular line. The
-/// seed increments every entry of column Y = (y mod cell) and of row X = (x mod cell) (Fig. 4 a, b).
-/// Entry (theta, X, Y) therefore equals rowVotes(theta, X) + columnVotes(theta, Y); we store
+/// seed increments every entry of column Y = (y mod cell) and of row X = (x mod cell) (Fig. 4 a,
+/// b). Entry (theta, X, Y) therefore equals rowVotes(theta, X) + columnVotes(theta, Y); we store
 /// those two 15-bin marginals per angle (2 x 90 x 15 counters instead of 90 x 15 x 15, and
 /// 2 increments per point and angle instead of 30) and give the full accumulator on demand.
 class GridRadonTransform {
@@ -39,7 +40,8 @@ class GridRadonTransform {
   /// \brief Axes: grid cell side [m], offset step [m] (the heightfield cell), theta step [rad].
   /// Throws std::invalid_argument unless all are positive, the cell is a whole multiple of the
   /// step (within 1e-6 relative), and the theta step divides 90 deg into at least one bin.
-  explicit GridRadonTransform(double cell = 0.09, double step = 0.006, double theta_step = M_PI / 180.0);
+  explicit GridRadonTransform(double cell = 0.09, double step = 0.006,
+                              double theta_step = M_PI / 180.0);
 
   /// \brief Number of angles (90 at 1 deg).
   int numTheta() const { return num_theta_; }

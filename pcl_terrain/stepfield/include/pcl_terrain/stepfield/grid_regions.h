@@ -18,9 +18,11 @@ using GridCellCounts = std::unordered_map<std::int64_t, int>;
 
 /// \brief Key of grid cell (a, b) in a GridCellCounts.
 inline std::int64_t packCell(int a, int b) {
-  // Through the unsigned type: shifting a negative int64 left is undefined behaviour (UBSan flagged it).
-  return static_cast<std::int64_t>((static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-                                   static_cast<std::uint32_t>(b));
+  // Through the unsigned type: shifting a negative int64 left is undefined behaviour (UBSan flagged
+  // it).
+  return static_cast<std::int64_t>(
+      (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+      static_cast<std::uint32_t>(b));
 }
 
 /// \brief Indices of the points lying within tolerance [m] of a line of grid g (same frame as g).
@@ -33,8 +35,8 @@ std::vector<int> supportingPoints(const std::vector<Eigen::Vector2f>& points, co
 
 /// \brief Distance [m] of point p (gradient direction [rad], or NaN to skip the check) to the
 /// nearest line of g that it supports, +inf if it supports none (see supportingPoints).
-double supportDistance(const Eigen::Vector2f& p, float direction, const GridPose& g, double tolerance,
-                       double angle_tolerance);
+double supportDistance(const Eigen::Vector2f& p, float direction, const GridPose& g,
+                       double tolerance, double angle_tolerance);
 
 /// \brief For each grid cell, how many supporting points lie on its border: a point on a u
 /// line counts for the two cells it separates, likewise for v lines.
@@ -48,6 +50,7 @@ double refineTheta(const GridRadonTransform& transform, const GridRadonPeak& pea
 /// \brief Refine the peak's offsets below one bin: the voters within one bin of the peak row /
 /// column (chosen at the peak's angle) and the circular mean of their coordinates wrapped at
 /// angle theta [rad] (the refined angle) [m, in [0, cell)].
-Eigen::Vector2d refineOffsets(const GridRadonTransform& transform, const GridRadonPeak& peak, double theta);
+Eigen::Vector2d refineOffsets(const GridRadonTransform& transform, const GridRadonPeak& peak,
+                              double theta);
 
 }  // namespace pcl_terrain

@@ -90,7 +90,10 @@ class Heightfield {
   float height(std::size_t i, CellStatistic s) const { return heights(s)[i]; }
   /// \brief All heights by statistic s [m], row-major, NaN where unobserved.
   const std::vector<float>& heights(CellStatistic s) const {
-    return s == CellStatistic::Max ? max_ : s == CellStatistic::Min ? min_ : s == CellStatistic::MidRange ? mid_ : mean_;
+    return s == CellStatistic::Max        ? max_
+           : s == CellStatistic::Min      ? min_
+           : s == CellStatistic::MidRange ? mid_
+                                          : mean_;
   }
   /// \brief Per-cell point counts, row-major.
   const std::vector<std::uint32_t>& counts() const { return count_; }

@@ -1,6 +1,7 @@
 #pragma once
 /// \file planar_pose.h
-/// \brief A rigid motion in the ground plane (x, y, yaw), for robot poses and motions between frames.
+/// \brief A rigid motion in the ground plane (x, y, yaw), for robot poses and motions between
+/// frames.
 
 #include <Eigen/Core>
 

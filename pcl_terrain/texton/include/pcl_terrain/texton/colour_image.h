@@ -8,8 +8,9 @@
 
 namespace pcl_terrain::texton {
 
-/// \brief RGB image as three planes of equal size, intensities in [0, 1] when read from 8-bit files.
-/// Planar because every step after loading (downsampling, filtering, cropping) works on one plane.
+/// \brief RGB image as three planes of equal size, intensities in [0, 1] when read from 8-bit
+/// files. Planar because every step after loading (downsampling, filtering, cropping) works on one
+/// plane.
 struct ColourImage {
   std::array<GrayImage, 3> rgb;  ///< \brief red, green and blue planes, each width x height [px]
 
@@ -18,7 +19,8 @@ struct ColourImage {
   ColourImage(int w, int h) : rgb{GrayImage(w, h), GrayImage(w, h), GrayImage(w, h)} {}
   /// \brief A gray image as three equal planes. Implicit on purpose: every API that takes colour
   /// photos also takes gray ones (R = G = B), as they were taken before colour existed.
-  ColourImage(const GrayImage& gray) : rgb{gray, gray, gray} {}  // NOLINT(google-explicit-constructor)
+  ColourImage(const GrayImage& gray)
+      : rgb{gray, gray, gray} {}  // NOLINT(google-explicit-constructor)
 
   /// \brief Columns [px].
   int width() const { return rgb[0].width; }

@@ -16,7 +16,8 @@ class ConfusionMatrix {
   /// \brief Adds every count of other (pooling the matrices of several splits).
   void add(const ConfusionMatrix& other);
   /// \brief The matrix of groups of classes: group_of maps a class to its group; a class not in
-  /// the map is a group of its own. Its rate() counts a prediction in the true class's group as right.
+  /// the map is a group of its own. Its rate() counts a prediction in the true class's group as
+  /// right.
   ConfusionMatrix grouped(const std::map<std::string, std::string>& group_of) const;
   /// \brief Classes seen as truth or prediction, sorted.
   std::vector<std::string> classes() const;
@@ -28,7 +29,8 @@ class ConfusionMatrix {
   double classRate(const std::string& c) const;
   /// \brief Count of truth t predicted as p.
   int count(const std::string& t, const std::string& p) const;
-  /// \brief Markdown table: rows are the true class, columns the prediction, last column the class rate.
+  /// \brief Markdown table: rows are the true class, columns the prediction, last column the class
+  /// rate.
   std::string markdown() const;
   /// \brief CSV with header "truth,<classes...>" and one row per true class.
   std::string csv() const;

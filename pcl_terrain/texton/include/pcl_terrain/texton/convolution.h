@@ -11,8 +11,9 @@
 
 namespace pcl_terrain::texton {
 
-/// \brief Literal 2-D correlation out(x, y) = sum k(dx, dy) in(x + dx, y + dy), double accumulation,
-/// borders mirrored without repeating the edge pixel. The oracle for ConvolutionPlan; slow.
+/// \brief Literal 2-D correlation out(x, y) = sum k(dx, dy) in(x + dx, y + dy), double
+/// accumulation, borders mirrored without repeating the edge pixel. The oracle for ConvolutionPlan;
+/// slow.
 GrayImage correlateDirect(const GrayImage& image, const Kernel& kernel);
 
 /// \brief A kernel prepared for fast filtering.
@@ -23,14 +24,17 @@ GrayImage correlateDirect(const GrayImage& image, const Kernel& kernel);
 /// summed |weight| stays below crop_tolerance * sum|k|, (2) takes the SVD k = sum s_i u_i v_i^T and
 /// keeps the fewest terms whose residual has sum|r| <= rank_tolerance * sum|k|, and (3) uses those
 /// terms when r (w + h) < w h, else the cropped kernel directly.
-/// \note The error against correlateDirect is at most (crop_tolerance + rank_tolerance) * sum|k| * max|in|.
+/// \note The error against correlateDirect is at most (crop_tolerance + rank_tolerance) * sum|k| *
+/// max|in|.
 class ConvolutionPlan {
  public:
   /// \brief Plan for kernel with the stated relative L1 tolerances (dimensionless).
-  explicit ConvolutionPlan(const Kernel& kernel, double crop_tolerance = 1e-5, double rank_tolerance = 1e-4);
+  explicit ConvolutionPlan(const Kernel& kernel, double crop_tolerance = 1e-5,
+                           double rank_tolerance = 1e-4);
 
   /// \brief Filters image; the output has the input's size. Plain loops, one pass over the output
-  /// per tap: the path before the speed work (FilterBank::applyLegacy) and the reference for applyTo.
+  /// per tap: the path before the speed work (FilterBank::applyLegacy) and the reference for
+  /// applyTo.
   GrayImage apply(const GrayImage& image) const;
   /// \brief The same into out (image.size() floats, overwritten), without allocating per call, with
   /// the sums in SIMD registers (kernel chooses the instruction set); bit-identical to apply().
@@ -48,7 +52,7 @@ class ConvolutionPlan {
  private:
   int width_ = 0, height_ = 0;
   bool separable_ = false;
-  std::vector<float> dense_;                   // cropped kernel, row-major
+  std::vector<float> dense_;                     // cropped kernel, row-major
   std::vector<std::vector<float>> rows_, cols_;  // rank-1 terms: k ~ sum cols_[i] rows_[i]^T
   void applyPlain(const GrayImage& image, float* out) const;
 };

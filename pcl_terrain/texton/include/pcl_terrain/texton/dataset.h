@@ -12,7 +12,8 @@ namespace pcl_terrain::texton {
 struct ImageEntry {
   std::string path;   ///< \brief file path
   std::string label;  ///< \brief class (the sub-folder's name)
-  std::string group;  ///< \brief sample id: with views, the file stem before its last '_' (grass3_1.png -> grass3); else the stem
+  std::string group;  ///< \brief sample id: with views, the file stem before its last '_'
+                      ///< (grass3_1.png -> grass3); else the stem
 };
 
 /// \brief The PNG/JPEG files (by extension) of every sub-folder of dir, sorted by class then
@@ -27,11 +28,13 @@ std::vector<ImageEntry> scanClassDirectory(const std::string& dir, bool group_vi
 /// engine output, the same on every standard library); its first train_per_class samples train.
 /// train_per_class <= 0 means half of the class (rounded down). Every class with two or more
 /// samples keeps at least one test sample. \return true for the training samples.
-/// \note Split samples, not tiles: tiles and views of one sample then never straddle train and test.
-std::vector<bool> randomSplit(const std::vector<std::string>& labels, int train_per_class, std::uint32_t seed);
+/// \note Split samples, not tiles: tiles and views of one sample then never straddle train and
+/// test.
+std::vector<bool> randomSplit(const std::vector<std::string>& labels, int train_per_class,
+                              std::uint32_t seed);
 
-/// \brief The image files of a path: the file itself, or a directory's image files (recursive, sorted).
-/// \throws std::runtime_error when path does not exist.
+/// \brief The image files of a path: the file itself, or a directory's image files (recursive,
+/// sorted). \throws std::runtime_error when path does not exist.
 std::vector<std::string> listImages(const std::string& path);
 
 }  // namespace pcl_terrain::texton

@@ -16,7 +16,8 @@ namespace pcl_terrain::texton {
 
 /// \brief Which bank.
 enum class BankType {
-  Seed15,  ///< 19x19 support, 15 filters: 6 orientations x {edge, bar} at sigma 1, Gaussian sigma 2, LoG sigma 1 and 2
+  Seed15,  ///< 19x19 support, 15 filters: 6 orientations x {edge, bar} at sigma 1, Gaussian sigma
+           ///< 2, LoG sigma 1 and 2
   LM,      ///< Leung-Malik (LML), 49x49, 48 filters
   Schmid,  ///< Schmid, 49x49, 13 isotropic filters
   MR8      ///< RFS 38 filters reduced to 8 maximum responses (rotation invariant)
@@ -50,8 +51,10 @@ class FilterBank {
   /// The FFT filters' spectra are cached per image size (the last kCachedSizes sizes; copies of
   /// the bank share the cache, which is thread-safe); each filter output is reduced into the
   /// response vector as soon as it exists (MR8's max over orientations included) instead of
-  /// keeping every output image. kernel: the SIMD implementation (results are bit-identical for all).
-  ResponseImage apply(const GrayImage& image, bool weber, TextonKernel kernel = TextonKernel::Auto) const;
+  /// keeping every output image. kernel: the SIMD implementation (results are bit-identical for
+  /// all).
+  ResponseImage apply(const GrayImage& image, bool weber,
+                      TextonKernel kernel = TextonKernel::Auto) const;
 
   /// \brief The same responses by the path before the speed work (filterAll(): every filter's
   /// output kept, one kernel transform per FFT pair). Kept as the benchmark baseline and the
@@ -77,7 +80,8 @@ class FilterBank {
   std::shared_ptr<SpectrumCache> cache_;
 };
 
-/// \brief Weber contrast normalisation of every pixel's response vector, in place (see FilterBank::apply).
+/// \brief Weber contrast normalisation of every pixel's response vector, in place (see
+/// FilterBank::apply).
 void weberNormalise(ResponseImage& responses);
 
 }  // namespace pcl_terrain::texton

@@ -10,13 +10,15 @@ namespace pcl_terrain::texton {
 
 /// \brief A square or rectangular 2-D filter, row-major, centred on (width / 2, height / 2).
 struct Kernel {
-  std::string name;           ///< \brief human-readable id, e.g. "edge s=2 th=30"
-  int width = 0;              ///< \brief columns [px], odd
-  int height = 0;             ///< \brief rows [px], odd
-  std::vector<float> w;       ///< \brief width * height weights, row 0 (dy = -height / 2) first
+  std::string name;      ///< \brief human-readable id, e.g. "edge s=2 th=30"
+  int width = 0;         ///< \brief columns [px], odd
+  int height = 0;        ///< \brief rows [px], odd
+  std::vector<float> w;  ///< \brief width * height weights, row 0 (dy = -height / 2) first
 
   /// \brief Weight at offset (dx, dy) [px] from the centre.
-  float at(int dx, int dy) const { return w[static_cast<std::size_t>(dy + height / 2) * width + dx + width / 2]; }
+  float at(int dx, int dy) const {
+    return w[static_cast<std::size_t>(dy + height / 2) * width + dx + width / 2];
+  }
 };
 
 /// \brief Sampled 1-D Gaussian of standard deviation sigma [px] at x [px], or its derivative of
@@ -35,10 +37,12 @@ Kernel orientedKernel(int support, double sigma, int order, double theta);
 /// \brief Isotropic Gaussian of sigma [px], normalised (so it is zero-mean inside its support).
 Kernel gaussianKernel(int support, double sigma);
 
-/// \brief Laplacian of Gaussian, (r^2 - 2 sigma^2) / sigma^4 exp(-r^2 / 2 sigma^2), sigma [px], normalised.
+/// \brief Laplacian of Gaussian, (r^2 - 2 sigma^2) / sigma^4 exp(-r^2 / 2 sigma^2), sigma [px],
+/// normalised.
 Kernel logKernel(int support, double sigma);
 
-/// \brief Schmid's isotropic filter cos(pi tau r / sigma) exp(-r^2 / 2 sigma^2), sigma [px], normalised.
+/// \brief Schmid's isotropic filter cos(pi tau r / sigma) exp(-r^2 / 2 sigma^2), sigma [px],
+/// normalised.
 Kernel schmidKernel(int support, double sigma, double tau);
 
 }  // namespace pcl_terrain::texton

@@ -23,6 +23,7 @@ DistanceType distanceTypeFromString(const std::string& name);
 /// \note Histogram intersection is a similarity; it is turned into 1 - HI here so that every
 /// type sorts ascending. FLANN's HistIntersectionDistance does not do this and its nearest
 /// neighbour is the *least* similar histogram (flann-lib/flann#212).
-double histogramDistance(const std::vector<float>& a, const std::vector<float>& b, DistanceType type);
+double histogramDistance(const std::vector<float>& a, const std::vector<float>& b,
+                         DistanceType type);
 
 }  // namespace pcl_terrain::texton

@@ -1,6 +1,7 @@
 #pragma once
 /// \file image_io.h
-/// \brief PNG/JPEG reading to grayscale and PNG writing through VTK's IO readers (no display needed).
+/// \brief PNG/JPEG reading to grayscale and PNG writing through VTK's IO readers (no display
+/// needed).
 
 #include <pcl_terrain/texton/colour_image.h>
 
@@ -28,7 +29,8 @@ constexpr std::size_t kMaxImageFileBytes = std::size_t{256} << 20;
 
 /// \brief Reads an 8-bit PNG or JPEG (gray, gray+alpha, RGB, RGBA) as R, G, B planes in [0, 1];
 /// a gray file fills all three planes, alpha is ignored.
-/// \throws ImageError for a missing, unreadable, corrupt, 16-bit or too small (< kMinImageSide) file.
+/// \throws ImageError for a missing, unreadable, corrupt, 16-bit or too small (< kMinImageSide)
+/// file.
 ColourImage loadColourImage(const std::string& path);
 
 /// \brief Reads the same files and averages the colour channels to gray in [0, 1], as the seed
@@ -40,6 +42,7 @@ bool hasImageExtension(const std::string& path);
 
 /// \brief Writes an 8-bit RGB PNG; rgb holds width * height * 3 bytes, row 0 is the top row.
 /// \throws ImageError when the file cannot be written.
-void writeRgbPng(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb);
+void writeRgbPng(const std::string& path, int width, int height,
+                 const std::vector<std::uint8_t>& rgb);
 
 }  // namespace pcl_terrain::texton

@@ -12,12 +12,13 @@ namespace pcl_terrain::texton {
 /// \brief One round's weak learner: h(c) = (q > threshold ? a : b) for the classes in `shared`,
 /// k[c] for the others (q = the quantised value of feature `feature`).
 struct WeakLearner {
-  int feature = 0;                 ///< \brief index of the feature (into the caller's feature list)
-  int threshold = 0;               ///< \brief quantised level; the stump tests q > threshold
-  float a = 0.0f;                  ///< \brief vote of a shared class above the threshold
-  float b = 0.0f;                  ///< \brief vote of a shared class at or below the threshold
+  int feature = 0;    ///< \brief index of the feature (into the caller's feature list)
+  int threshold = 0;  ///< \brief quantised level; the stump tests q > threshold
+  float a = 0.0f;     ///< \brief vote of a shared class above the threshold
+  float b = 0.0f;     ///< \brief vote of a shared class at or below the threshold
   std::vector<std::uint8_t> shared;  ///< \brief 1 for each class that shares the stump
-  std::vector<float> k;            ///< \brief constant vote of every class that does not share it (0 for the shared ones)
+  std::vector<float>
+      k;  ///< \brief constant vote of every class that does not share it (0 for the shared ones)
 
   /// \brief h(c) for a quantised value q.
   float vote(int c, int q) const { return shared[c] ? (q > threshold ? a : b) : k[c]; }
@@ -25,9 +26,9 @@ struct WeakLearner {
 
 /// \brief Training settings.
 struct JointBoostParams {
-  int rounds = 300;          ///< \brief weak learners to fit
-  int candidates = 60;       ///< \brief features drawn (with replacement) and tried per round
-  std::uint32_t seed = 1;    ///< \brief seed of the candidate draws (std::mt19937)
+  int rounds = 300;        ///< \brief weak learners to fit
+  int candidates = 60;     ///< \brief features drawn (with replacement) and tried per round
+  std::uint32_t seed = 1;  ///< \brief seed of the candidate draws (std::mt19937)
 };
 
 /// \brief Fits the weak learners. values: features x samples quantised values in [0, levels),
@@ -36,7 +37,8 @@ struct JointBoostParams {
 /// selection of sharing subsets (TMF's heuristic, O(classes^2) per threshold), and keeps the
 /// learner with the least weighted squared error sum_c sum_i w_i^c (z_i^c - h(c))^2, z = +-1.
 /// \return empty for inconsistent sizes or fewer than two classes.
-std::vector<WeakLearner> trainJointBoost(const std::vector<std::uint8_t>& values, int features, int levels,
-                                         const std::vector<int>& labels, int classes, const JointBoostParams& params);
+std::vector<WeakLearner> trainJointBoost(const std::vector<std::uint8_t>& values, int features,
+                                         int levels, const std::vector<int>& labels, int classes,
+                                         const JointBoostParams& params);
 
 }  // namespace pcl_terrain::texton

@@ -1,7 +1,7 @@
 #pragma once
 /// \file kernel_map.h
-/// \brief Homogeneous kernel maps (Vedaldi and Zisserman, PAMI 2012): a finite feature map whose dot
-/// products approximate the chi-squared or the intersection kernel, so that a linear SVM on the
+/// \brief Homogeneous kernel maps (Vedaldi and Zisserman, PAMI 2012): a finite feature map whose
+/// dot products approximate the chi-squared or the intersection kernel, so that a linear SVM on the
 /// mapped histograms behaves like a kernel SVM on the histograms.
 
 #include <string>
@@ -11,7 +11,8 @@ namespace pcl_terrain::texton {
 
 /// \brief Additive kernel approximated by the map.
 enum class KernelType {
-  Chi2,         ///< k(x, y) = 2 x y / (x + y); 2 - 2 sum k = chi-squared distance sum (x - y)^2 / (x + y) on normalised histograms
+  Chi2,  ///< k(x, y) = 2 x y / (x + y); 2 - 2 sum k = chi-squared distance sum (x - y)^2 / (x + y)
+         ///< on normalised histograms
   Intersection  ///< k(x, y) = min(x, y)
 };
 
@@ -32,7 +33,7 @@ constexpr double kKernelMapPeriod = 0.5;
 /// \brief Appends the (2 n + 1)-value map of each entry of x (entries must be >= 0; entries <= 0
 /// map to zeros) to out. Psi_0(x) = sqrt(x L kappa(0)), Psi_2j-1,2j(x) = sqrt(2 x L kappa(j L))
 /// (cos, sin)(j L log x), with kappa(l) = sech(pi l) (chi2) or 2 / (pi (1 + 4 l^2)) (intersection).
-void appendKernelMap(const float* x, int n, KernelType type, std::vector<float>& out, int order = kKernelMapOrder,
-                     double period = kKernelMapPeriod);
+void appendKernelMap(const float* x, int n, KernelType type, std::vector<float>& out,
+                     int order = kKernelMapOrder, double period = kKernelMapPeriod);
 
 }  // namespace pcl_terrain::texton

@@ -1,7 +1,7 @@
 #pragma once
 /// \file lbp.h
-/// \brief Rotation-invariant uniform LBP histograms (Ojala et al. 2002, riu2) and a 1-NN chi-squared
-/// classifier: the classical baseline reported beside the textons.
+/// \brief Rotation-invariant uniform LBP histograms (Ojala et al. 2002, riu2) and a 1-NN
+/// chi-squared classifier: the classical baseline reported beside the textons.
 
 #include <pcl_terrain/texton/colour_image.h>
 #include <pcl_terrain/texton/texton_classifier.h>

@@ -10,10 +10,11 @@ namespace pcl_terrain::texton {
 
 /// \brief Training settings.
 struct LinearSvmParams {
-  double c = 10.0;               ///< \brief cost of margin violations (> 0): larger fits the training set harder
-  int max_epochs = 200;          ///< \brief passes over the training set at most
-  double tolerance = 1e-3;       ///< \brief stop when the largest projected gradient of a pass is below this
-  std::uint32_t seed = 1;        ///< \brief seed of the visiting order (std::mt19937)
+  double c = 10.0;  ///< \brief cost of margin violations (> 0): larger fits the training set harder
+  int max_epochs = 200;  ///< \brief passes over the training set at most
+  double tolerance =
+      1e-3;  ///< \brief stop when the largest projected gradient of a pass is below this
+  std::uint32_t seed = 1;  ///< \brief seed of the visiting order (std::mt19937)
 
   /// \brief Throws std::invalid_argument naming the first impossible field.
   void validate() const;
@@ -22,8 +23,9 @@ struct LinearSvmParams {
 /// \brief One weight vector per class, bias as the last weight (the input gets an implicit 1).
 class LinearSvm {
  public:
-  /// \brief Trains classes one-vs-rest on rows x (all of equal length) with labels y in [0, classes).
-  /// \return false for no rows, rows of different length, a label out of range or a class with no row.
+  /// \brief Trains classes one-vs-rest on rows x (all of equal length) with labels y in [0,
+  /// classes). \return false for no rows, rows of different length, a label out of range or a class
+  /// with no row.
   bool train(const std::vector<std::vector<float>>& x, const std::vector<int>& y, int classes,
              const LinearSvmParams& params = LinearSvmParams());
   /// \brief Decision value w_c . [x, 1] per class (larger = more likely); empty when untrained or

@@ -19,20 +19,24 @@ constexpr int kModelVersion = 2;
 /// \brief The "format" field of a texton model file.
 constexpr const char* kTextonModelFormat = "pcl_terrain_texton_model";
 
-/// \brief Largest model file read [bytes] (512 MiB: a TextonBoost model of 5000 rounds is tens of MB).
+/// \brief Largest model file read [bytes] (512 MiB: a TextonBoost model of 5000 rounds is tens of
+/// MB).
 constexpr std::size_t kMaxModelFileBytes = std::size_t{512} << 20;
 
 /// \brief A model file that cannot be used; what() names the file and the reason.
 class ModelError : public std::runtime_error {
  public:
   /// \brief Error for file path with a reason.
-  ModelError(const std::string& path, const std::string& reason) : std::runtime_error(path + ": " + reason) {}
+  ModelError(const std::string& path, const std::string& reason)
+      : std::runtime_error(path + ": " + reason) {}
 };
 
-/// \brief Writes j to path through a temporary file and a rename (pcl_terrain::io::writeFileAtomically),
-/// so that a reader never sees half a model. \throws ModelError naming the file and the reason.
+/// \brief Writes j to path through a temporary file and a rename
+/// (pcl_terrain::io::writeFileAtomically), so that a reader never sees half a model. \throws
+/// ModelError naming the file and the reason.
 void writeModelJson(const std::string& path, const nlohmann::json& j);
-/// \brief Reads a JSON object from path. \throws ModelError for a missing, truncated or corrupt file.
+/// \brief Reads a JSON object from path. \throws ModelError for a missing, truncated or corrupt
+/// file.
 nlohmann::json readModelJson(const std::string& path);
 /// \brief The "format" field of a model file ("" when it has none).
 /// \throws ModelError as readModelJson.
@@ -44,7 +48,8 @@ std::string modelFormat(const std::string& path);
 /// tool: free-form settings of the program that made the model (input scaling, tiling), stored
 /// under "tool" and returned by loadModel so that classification prepares inputs the same way.
 /// \throws ModelError on failure (the file is then left as it was).
-void saveModel(const TextonClassifier& classifier, const std::string& path, const nlohmann::json& tool = {});
+void saveModel(const TextonClassifier& classifier, const std::string& path,
+               const nlohmann::json& tool = {});
 
 /// \brief Reads a model written by saveModel (version 2) or by issue 7's tool (version 1).
 /// \throws ModelError for a missing, truncated or corrupt file, another format or version, or

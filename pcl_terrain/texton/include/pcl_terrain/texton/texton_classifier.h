@@ -17,8 +17,9 @@ namespace pcl_terrain::texton {
 
 /// \brief One labelled sample: one photo, or several views of the same patch of ground.
 struct TextonSample {
-  std::string label;               ///< \brief class name
-  std::vector<ColourImage> views;  ///< \brief at least one photo (a GrayImage converts to three equal planes)
+  std::string label;  ///< \brief class name
+  std::vector<ColourImage>
+      views;  ///< \brief at least one photo (a GrayImage converts to three equal planes)
 };
 
 /// \brief Texton features + FeatureClassifier.
@@ -37,12 +38,14 @@ class TextonClassifier {
   void setDistance(DistanceType d);
 
   /// \brief Learns the dictionaries from all samples' views, then the classifier from one fused
-  /// feature per sample (or patches_per_image random patches per single-view sample when params().patch > 0).
-  /// \return false (with PCL_ERROR) for no samples, an empty view, or a classifier that cannot train.
+  /// feature per sample (or patches_per_image random patches per single-view sample when
+  /// params().patch > 0). \return false (with PCL_ERROR) for no samples, an empty view, or a
+  /// classifier that cannot train.
   bool train(const std::vector<TextonSample>& samples);
-  /// \brief The same from precomputed maps (one vector of views per sample), e.g. tiles cut from one
-  /// filtered photo so that each photo is filtered once. \return false as train() does.
-  bool trainMaps(const std::vector<std::vector<FeatureMaps>>& samples, const std::vector<std::string>& labels);
+  /// \brief The same from precomputed maps (one vector of views per sample), e.g. tiles cut from
+  /// one filtered photo so that each photo is filtered once. \return false as train() does.
+  bool trainMaps(const std::vector<std::vector<FeatureMaps>>& samples,
+                 const std::vector<std::string>& labels);
 
   /// \brief Per-pixel maps of a photo after the params' preprocessing.
   FeatureMaps maps(const ColourImage& photo) const { return features_.maps(photo); }
@@ -59,8 +62,10 @@ class TextonClassifier {
   TextonResult classify(const std::vector<ColourImage>& views) const;
   /// \brief The same from precomputed maps.
   TextonResult classifyMaps(const std::vector<FeatureMaps>& views) const;
-  /// \brief Nearest texton (first scale) of every pixel of the preprocessed photo (its size is after downsampling).
-  std::vector<int> textonMap(const ColourImage& photo, int* width = nullptr, int* height = nullptr) const;
+  /// \brief Nearest texton (first scale) of every pixel of the preprocessed photo (its size is
+  /// after downsampling).
+  std::vector<int> textonMap(const ColourImage& photo, int* width = nullptr,
+                             int* height = nullptr) const;
 
   /// \brief The dictionaries and feature extraction.
   const TextonFeatures& features() const { return features_; }
@@ -72,7 +77,8 @@ class TextonClassifier {
   bool trained() const { return features_.trained() && classifier_.trained(); }
 
   /// \brief Installs a model read from disk. \throws std::invalid_argument when sizes disagree.
-  void setModel(std::vector<TextonDictionary> texture, TextonDictionary colour, FeatureClassifier classifier);
+  void setModel(std::vector<TextonDictionary> texture, TextonDictionary colour,
+                FeatureClassifier classifier);
 
   /// \brief Name used in PCL_ERROR messages.
   std::string getClassName() const { return "TextonClassifier"; }

@@ -1,6 +1,7 @@
 #pragma once
 /// \file texton_dictionary.h
-/// \brief The texton dictionary (k-means centres in response space) and nearest-texton queries by FLANN.
+/// \brief The texton dictionary (k-means centres in response space) and nearest-texton queries by
+/// FLANN.
 
 #include <pcl_terrain/texton/gray_image.h>
 #include <pcl_terrain/texton/texton_kernel.h>
@@ -33,8 +34,10 @@ class TextonDictionary {
   /// distances (eq. 5.1), each pixels() * knn long. knn is clipped to size(). Exact brute force
   /// (why: for 100 textons of 8-15 dims a k-d tree visits most leaves anyway, and a loop over
   /// the textons in blocks of kBlock vectorises); ties go to the lower index. knn == 1 runs the
-  /// SIMD kernel `kernel` (lanes = pixels, exact partial-distance pruning; same result for every kernel).
-  void nearest(const ResponseImage& responses, int knn, std::vector<int>& indices, std::vector<float>& squared_distances,
+  /// SIMD kernel `kernel` (lanes = pixels, exact partial-distance pruning; same result for every
+  /// kernel).
+  void nearest(const ResponseImage& responses, int knn, std::vector<int>& indices,
+               std::vector<float>& squared_distances,
                TextonKernel kernel = TextonKernel::Auto) const;
   /// \brief The same through FLANN's exact k-d tree (the path before the speed work; the
   /// benchmark baseline and the tests' reference for nearest()).
@@ -45,7 +48,8 @@ class TextonDictionary {
   /// \brief Textons per block of the brute-force loop (a multiple of every SIMD width).
   static constexpr int kBlock = 16;
   // knn == 1 (hard bins, texton maps): src/nearest_kernel.h, vectorised across pixels.
-  void nearestOne(const ResponseImage& responses, int* indices, float* squared_distances, TextonKernel kernel) const;
+  void nearestOne(const ResponseImage& responses, int* indices, float* squared_distances,
+                  TextonKernel kernel) const;
   struct Index;
   std::vector<float> centres_;
   std::vector<float> transposed_;  // dims x padded_, textons beyond size() far away

@@ -17,10 +17,11 @@ namespace pcl_terrain::texton {
 /// \brief Everything per pixel that a feature needs, computed once per photo so that its patches
 /// and tiles are crops of it (each photo is filtered once).
 struct FeatureMaps {
-  int width = 0;                       ///< \brief columns of the photo after TextonParams::downsample [px]
-  int height = 0;                      ///< \brief rows of the photo after TextonParams::downsample [px]
-  std::vector<double> scales;          ///< \brief factor of each texture map relative to width x height
-  std::vector<ResponseImage> texture;  ///< \brief filter responses per scale (about width / scale wide)
+  int width = 0;               ///< \brief columns of the photo after TextonParams::downsample [px]
+  int height = 0;              ///< \brief rows of the photo after TextonParams::downsample [px]
+  std::vector<double> scales;  ///< \brief factor of each texture map relative to width x height
+  std::vector<ResponseImage>
+      texture;  ///< \brief filter responses per scale (about width / scale wide)
   /// \brief Per pixel (width x height): weighted intensity and the two chroma values of the blurred
   /// colour planes; empty when colour features are off.
   ResponseImage colour;
@@ -30,7 +31,8 @@ struct FeatureMaps {
 };
 
 /// \brief The rectangle [x0, x0 + w) x [y0, y0 + h) [px at maps.width x maps.height] of every
-/// map; at scale s the rectangle is [floor(x0 / s), ceil((x0 + w) / s)), clipped, at least one pixel.
+/// map; at scale s the rectangle is [floor(x0 / s), ceil((x0 + w) / s)), clipped, at least one
+/// pixel.
 FeatureMaps cropMaps(const FeatureMaps& maps, int x0, int y0, int w, int h);
 
 /// \brief The dictionaries and the feature of a photo.
@@ -66,7 +68,8 @@ class TextonFeatures {
 
   /// \brief Length of a feature.
   int featureDims() const;
-  /// \brief Histogram entries at the start of a feature (colour, then texture per scale); the rest is VLAD.
+  /// \brief Histogram entries at the start of a feature (colour, then texture per scale); the rest
+  /// is VLAD.
   int histogramDims() const;
 
   /// \brief Texton dictionary of each scale.

@@ -26,9 +26,11 @@ BinMode binModeFromString(const std::string& name);
 void softBinWeights(const float* d, int k, float* w);
 
 /// \brief Histogram with one bin per texton, L1-normalised (sums to 1 over the image's pixels).
-/// soft_neighbours: the k of the soft bins (the seed's 8). Empty when responses and dictionary disagree.
-std::vector<float> textonHistogram(const TextonDictionary& dictionary, const ResponseImage& responses,
-                                   BinMode mode, int soft_neighbours = 8);
+/// soft_neighbours: the k of the soft bins (the seed's 8). Empty when responses and dictionary
+/// disagree.
+std::vector<float> textonHistogram(const TextonDictionary& dictionary,
+                                   const ResponseImage& responses, BinMode mode,
+                                   int soft_neighbours = 8);
 
 /// \brief The nearest texton of every pixel (the dense texton map), pixels() long.
 std::vector<int> textonMap(const TextonDictionary& dictionary, const ResponseImage& responses);

@@ -10,7 +10,8 @@ namespace pcl_terrain::texton {
 /// Every kernel does the same float operations in the same order on each lane (the project builds
 /// with -ffp-contract=off), so Portable and Avx2 give bit-identical results; they differ only in
 /// how many independent transforms / pixels one instruction handles (4 or 8). The one fused
-/// multiply-add (the nearest-texton screen, AVX2+FMA) is re-checked exactly, so its results match too.
+/// multiply-add (the nearest-texton screen, AVX2+FMA) is re-checked exactly, so its results match
+/// too.
 enum class TextonKernel {
   Auto,      ///< the fastest one this CPU supports
   Portable,  ///< GCC vector extensions at the baseline ISA (SSE2 on x86-64), 4 lanes

@@ -24,47 +24,56 @@ namespace pcl_terrain::texton {
 /// seedRecipe() the thesis.
 struct TextonParams {
   // --- image and filters
-  BankType bank = BankType::Seed15;       ///< \brief filter bank (run on the gray image: mean of R, G, B)
-  bool mr8_abs_edge = true;               ///< \brief MR8: |edge| before the max over orientations
-  bool normalise_contrast = true;         ///< \brief zero mean, unit variance per image before filtering
-  bool weber = true;                      ///< \brief Weber contrast normalisation of the responses
-  double downsample = 1.0;                ///< \brief anti-aliased shrink factor of the photo, >= 1 (seed: 4)
+  BankType bank =
+      BankType::Seed15;            ///< \brief filter bank (run on the gray image: mean of R, G, B)
+  bool mr8_abs_edge = true;        ///< \brief MR8: |edge| before the max over orientations
+  bool normalise_contrast = true;  ///< \brief zero mean, unit variance per image before filtering
+  bool weber = true;               ///< \brief Weber contrast normalisation of the responses
+  double downsample = 1.0;  ///< \brief anti-aliased shrink factor of the photo, >= 1 (seed: 4)
   /// \brief Texture scales: each entry s >= 1 filters the photo shrunk by a further factor s and
   /// adds its own textons (and VLAD block); {1} is one scale.
   std::vector<double> scales{1.0};
 
   // --- colour
-  ColourSpace colour = ColourSpace::Lab;  ///< \brief space of the colour textons; Gray turns colour features off
-  int colour_textons = 32;                ///< \brief k-means colour textons; 0 turns colour features off
-  double colour_sigma = 2.0;              ///< \brief [px] Gaussian blur of the colour planes before quantisation
-  double colour_intensity_weight = 0.5;   ///< \brief weight of the intensity plane against the two chroma planes
-  double colour_weight = 0.5;             ///< \brief sum of the colour histogram in the feature (texture histograms sum to 1)
+  ColourSpace colour =
+      ColourSpace::Lab;     ///< \brief space of the colour textons; Gray turns colour features off
+  int colour_textons = 32;  ///< \brief k-means colour textons; 0 turns colour features off
+  double colour_sigma =
+      2.0;  ///< \brief [px] Gaussian blur of the colour planes before quantisation
+  double colour_intensity_weight =
+      0.5;  ///< \brief weight of the intensity plane against the two chroma planes
+  double colour_weight =
+      0.5;  ///< \brief sum of the colour histogram in the feature (texture histograms sum to 1)
 
   // --- textons
-  int samples_per_image = 1000;           ///< \brief random pixels per training image for k-means (seed: 1000)
-  int textons = 128;                      ///< \brief shared dictionary size per scale when textons_per_class == 0 (seed: 100)
-  int textons_per_class = 0;              ///< \brief > 0: k-means per class, dictionaries concatenated (VZ); 0: one shared dictionary
-  int kmeans_iterations = 30;             ///< \brief Lloyd iteration cap
-  std::uint32_t seed = 1;                 ///< \brief seed of pixel and patch sampling, k-means++ and the SVM's visiting order
-  BinMode bins = BinMode::Hard;           ///< \brief hard counts or eq. 5.2 soft bins
-  int soft_neighbours = 8;                ///< \brief k of the soft bins (seed: 8)
+  int samples_per_image =
+      1000;  ///< \brief random pixels per training image for k-means (seed: 1000)
+  int textons =
+      128;  ///< \brief shared dictionary size per scale when textons_per_class == 0 (seed: 100)
+  int textons_per_class = 0;  ///< \brief > 0: k-means per class, dictionaries concatenated (VZ); 0:
+                              ///< one shared dictionary
+  int kmeans_iterations = 30;  ///< \brief Lloyd iteration cap
+  std::uint32_t seed =
+      1;  ///< \brief seed of pixel and patch sampling, k-means++ and the SVM's visiting order
+  BinMode bins = BinMode::Hard;  ///< \brief hard counts or eq. 5.2 soft bins
+  int soft_neighbours = 8;       ///< \brief k of the soft bins (seed: 8)
   /// \brief Add each scale's VLAD block (per-texton sums of residuals to the texton, signed square
   /// root, L2-normalised; Jegou et al. 2010) to the histograms. Needs classifier Svm.
   bool vlad = true;
 
   // --- classifier
-  ClassifierType classifier = ClassifierType::Svm;       ///< \brief nn (the seed's), ncm or svm
-  DistanceType distance = DistanceType::ChiSquared;      ///< \brief nn/ncm histogram distance
-  KernelType svm_kernel = KernelType::Chi2;              ///< \brief kernel the SVM's feature map approximates
-  double svm_c = 10.0;                                   ///< \brief SVM cost of margin violations (> 0)
-  Fusion fusion = Fusion::Average;                       ///< \brief multi-view fusion of the histograms
+  ClassifierType classifier = ClassifierType::Svm;   ///< \brief nn (the seed's), ncm or svm
+  DistanceType distance = DistanceType::ChiSquared;  ///< \brief nn/ncm histogram distance
+  KernelType svm_kernel = KernelType::Chi2;  ///< \brief kernel the SVM's feature map approximates
+  double svm_c = 10.0;                       ///< \brief SVM cost of margin violations (> 0)
+  Fusion fusion = Fusion::Average;           ///< \brief multi-view fusion of the histograms
 
   // --- patches and tiles
   /// \brief [px after downsample] > 0: each single-view training photo gives patches_per_image
   /// random patch x patch samples, and classify() labels a photo by the summed class distances of
   /// its patch x patch tiles (stride patch / 2). 0: whole photos.
   int patch = 0;
-  int patches_per_image = 8;              ///< \brief training patches drawn per photo when patch > 0
+  int patches_per_image = 8;  ///< \brief training patches drawn per photo when patch > 0
 
   /// \brief The thesis: 19x19 bank with 15 responses on gray, no contrast or Weber normalisation,
   /// 1/4 downsampling, 1000 pixels per image, 100 shared textons, 8-neighbour soft bins,

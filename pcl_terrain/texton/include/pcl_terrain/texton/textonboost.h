@@ -20,26 +20,26 @@ namespace pcl_terrain::texton {
 
 /// \brief Per-pixel class names of a photo; "" marks a pixel without a label (ignored in training).
 struct LabelMap {
-  int width = 0;                    ///< \brief columns [px], the photo's
-  int height = 0;                   ///< \brief rows [px], the photo's
-  std::vector<std::string> names;   ///< \brief class of each label index
-  std::vector<int> index;           ///< \brief width * height label indices into names, -1 = unlabelled
+  int width = 0;                   ///< \brief columns [px], the photo's
+  int height = 0;                  ///< \brief rows [px], the photo's
+  std::vector<std::string> names;  ///< \brief class of each label index
+  std::vector<int> index;  ///< \brief width * height label indices into names, -1 = unlabelled
 };
 
 /// \brief One training photo: a class for all of it, or a LabelMap for photos that mix surfaces.
 struct TextonBoostSample {
-  std::string label;   ///< \brief class of every pixel when pixels is empty
-  ColourImage image;   ///< \brief the photo
-  LabelMap pixels;     ///< \brief optional per-pixel classes (same size as image)
+  std::string label;  ///< \brief class of every pixel when pixels is empty
+  ColourImage image;  ///< \brief the photo
+  LabelMap pixels;    ///< \brief optional per-pixel classes (same size as image)
 };
 
 /// \brief Per-pixel result of a photo, at the classifier's working size (longer side <= max_side).
 struct PixelLabels {
-  int width = 0;                   ///< \brief columns [px] at the working size
-  int height = 0;                  ///< \brief rows [px] at the working size
-  std::vector<int> label;          ///< \brief class index (into classes) of every pixel
+  int width = 0;                     ///< \brief columns [px] at the working size
+  int height = 0;                    ///< \brief rows [px] at the working size
+  std::vector<int> label;            ///< \brief class index (into classes) of every pixel
   std::vector<std::string> classes;  ///< \brief the classifier's classes, sorted
-  std::vector<double> shares;      ///< \brief fraction of the classified pixels won by each class
+  std::vector<double> shares;        ///< \brief fraction of the classified pixels won by each class
 };
 
 /// \brief TextonBoost: textons + texture-layout features + JointBoost.
@@ -70,7 +70,8 @@ class TextonBoostClassifier {
   TextonResult classify(const std::vector<ColourImage>& views) const;
 
   /// \brief Texton of every pixel of the photo at the working size.
-  std::vector<int> textonMap(const ColourImage& photo, int* width = nullptr, int* height = nullptr) const;
+  std::vector<int> textonMap(const ColourImage& photo, int* width = nullptr,
+                             int* height = nullptr) const;
 
   /// \brief True once trained or loaded.
   bool trained() const { return !learners_.empty(); }
@@ -91,7 +92,8 @@ class TextonBoostClassifier {
 
   /// \brief Installs a model read from disk. \throws std::invalid_argument when sizes disagree.
   void setModel(std::vector<std::string> classes, std::vector<float> mean, std::vector<float> scale,
-                TextonDictionary dictionary, std::vector<TextureLayoutFeature> features, std::vector<WeakLearner> learners);
+                TextonDictionary dictionary, std::vector<TextureLayoutFeature> features,
+                std::vector<WeakLearner> learners);
 
   /// \brief Name used in PCL_ERROR messages.
   std::string getClassName() const { return "TextonBoostClassifier"; }

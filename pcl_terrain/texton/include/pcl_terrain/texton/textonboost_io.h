@@ -1,6 +1,7 @@
 #pragma once
 /// \file textonboost_io.h
-/// \brief A trained TextonBoost classifier as one JSON file (written atomically, as model_io.h does).
+/// \brief A trained TextonBoost classifier as one JSON file (written atomically, as model_io.h
+/// does).
 
 #include <pcl_terrain/texton/model_io.h>
 #include <pcl_terrain/texton/textonboost.h>
@@ -19,10 +20,12 @@ constexpr int kTextonBoostModelVersion = 1;
 /// \brief Writes the trained classifier (settings, whitening, textons, used features, learners);
 /// floats round-trip exactly. tool: the writing program's settings, returned by loadTextonBoost.
 /// \throws ModelError on failure (the file is then left as it was).
-void saveTextonBoost(const TextonBoostClassifier& classifier, const std::string& path, const nlohmann::json& tool = {});
+void saveTextonBoost(const TextonBoostClassifier& classifier, const std::string& path,
+                     const nlohmann::json& tool = {});
 
 /// \brief Reads a model written by saveTextonBoost.
-/// \throws ModelError for a missing, truncated or foreign file, another version or inconsistent arrays.
+/// \throws ModelError for a missing, truncated or foreign file, another version or inconsistent
+/// arrays.
 TextonBoostClassifier loadTextonBoost(const std::string& path, nlohmann::json* tool = nullptr);
 
 }  // namespace pcl_terrain::texton

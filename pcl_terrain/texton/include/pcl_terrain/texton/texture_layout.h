@@ -20,7 +20,8 @@ struct TextureLayoutFeature {
   int y1 = 1;      ///< \brief bottom edge (exclusive) [px], > y0
 };
 
-/// \brief A random feature: uniform texton, corners uniform in [-box, box] [px], each side at least 1 px.
+/// \brief A random feature: uniform texton, corners uniform in [-box, box] [px], each side at least
+/// 1 px.
 TextureLayoutFeature randomFeature(int textons, int box, std::mt19937& rng);
 
 /// \brief Per-texton integral images of a texton map: counts of every texton in any rectangle in

@@ -11,7 +11,8 @@ namespace pcl_terrain::texton {
 enum class Fusion {
   Average,     ///< bin-wise mean (the seed's best)
   Minimum,     ///< bin-wise minimum, then L1-renormalised
-  Subtraction  ///< |h_i - h_(i+1)| averaged over consecutive pairs, then L1-renormalised (the seed's worst)
+  Subtraction  ///< |h_i - h_(i+1)| averaged over consecutive pairs, then L1-renormalised (the
+               ///< seed's worst)
 };
 
 /// \brief "average", "minimum", "subtraction".

@@ -12,8 +12,6 @@
 #include <string>
 #include <vector>
 
-
-
 namespace pcl_terrain::viz {
 
 /// \brief 8-bit RGB colour.
@@ -50,7 +48,8 @@ struct TextStyle {
 /// \brief RGB raster; (0, 0) is the top-left pixel. Writes outside the image are clipped.
 class Canvas {
  public:
-  /// \brief Creates a width x height [px] canvas filled with background; throws std::invalid_argument if not positive.
+  /// \brief Creates a width x height [px] canvas filled with background; throws
+  /// std::invalid_argument if not positive.
   Canvas(int width, int height, Rgb background = {255, 255, 255});
 
   /// \brief A canvas holding the pixels of a 3- or 4-component unsigned-char image (VTK rows,
@@ -70,11 +69,13 @@ class Canvas {
   void fill(const Rect& r, Rgb c, double alpha = 1.0);
   /// \brief Draws a frame of the given thickness [px] just outside r.
   void frame(const Rect& r, Rgb c, int thickness = 1);
-  /// \brief Draws a straight line [px] of the given thickness; dash > 0 draws dash px on, dash px off.
+  /// \brief Draws a straight line [px] of the given thickness; dash > 0 draws dash px on, dash px
+  /// off.
   void line(double x0, double y0, double x1, double y1, Rgb c, int thickness = 1, int dash = 0);
   /// \brief Filled triangle, for arrow heads.
   void triangle(double ax, double ay, double bx, double by, double cx, double cy, Rgb c);
-  /// \brief Draws text anchored at (x, y); returns the pixel rectangle it covers (empty if nothing drawn).
+  /// \brief Draws text anchored at (x, y); returns the pixel rectangle it covers (empty if nothing
+  /// drawn).
   Rect text(const std::string& s, int x, int y, const TextStyle& style = {},
             HAlign h = HAlign::Left, VAlign v = VAlign::Top);
   /// \brief Width and height [px] text would cover, without drawing it.

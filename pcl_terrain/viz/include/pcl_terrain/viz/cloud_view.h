@@ -23,10 +23,10 @@ constexpr std::uint32_t kLabelPlane = 1;
 
 /// \brief Where the cloud is drawn.
 struct CloudViewLayout {
-  Rect plot;               ///< \brief image area [px]
-  double az_max = 0.0;     ///< \brief azimuth at plot.x0 [deg]
-  double el_max = 0.0;     ///< \brief elevation at plot.y0 [deg]
-  double px_per_deg = 1.0; ///< \brief scale, equal on both axes [px/deg]
+  Rect plot;                ///< \brief image area [px]
+  double az_max = 0.0;      ///< \brief azimuth at plot.x0 [deg]
+  double el_max = 0.0;      ///< \brief elevation at plot.y0 [deg]
+  double px_per_deg = 1.0;  ///< \brief scale, equal on both axes [px/deg]
 };
 
 /// \brief Renders the labelled cloud (sensor frame [m]); plane_passable picks the plane's colour.

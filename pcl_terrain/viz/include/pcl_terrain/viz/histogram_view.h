@@ -16,16 +16,16 @@ namespace pcl_terrain::viz {
 
 /// \brief Where the histogram's cells and legend go for a space and options.
 struct HistogramLayout {
-  Rect plot;          ///< \brief the cell area [px]
-  int columns = 0;    ///< \brief angle pairs (rho_x fastest)
-  int rows = 0;       ///< \brief distance bins, d_min at the top
-  Rect color_bar;     ///< \brief the grey-scale legend [px]
+  Rect plot;        ///< \brief the cell area [px]
+  int columns = 0;  ///< \brief angle pairs (rho_x fastest)
+  int rows = 0;     ///< \brief distance bins, d_min at the top
+  Rect color_bar;   ///< \brief the grey-scale legend [px]
   /// \brief Pixels of a bin's cell; empty if the image is too small to give it a pixel.
   Rect cell(const PlaneHoughSpace& space, const HoughBin& bin) const;
 };
 
-/// \brief Computes the layout (deterministic, so tests can find pixels); throws std::invalid_argument
-/// if the image is too small to hold the axes.
+/// \brief Computes the layout (deterministic, so tests can find pixels); throws
+/// std::invalid_argument if the image is too small to hold the axes.
 HistogramLayout histogramLayout(const PlaneHoughSpace& space, const ViewOptions& options);
 /// \brief Renders the view into memory.
 Canvas renderHistogram(const PlaneHoughSpace& space, const ViewOptions& options);

@@ -1,14 +1,13 @@
 #pragma once
 /// \file image_io.h
-/// \brief Atomic file output (temp file + rename) for PNG images and text, and PNG reading for tests.
+/// \brief Atomic file output (temp file + rename) for PNG images and text, and PNG reading for
+/// tests.
 
 #include <vtkImageData.h>
 #include <vtkSmartPointer.h>
 
 #include <functional>
 #include <string>
-
-
 
 namespace pcl_terrain::viz {
 

@@ -17,8 +17,8 @@ namespace pcl_terrain::viz {
 
 /// \brief Where the bars go.
 struct SortedBinsLayout {
-  Rect plot;        ///< \brief bar area [px]; bars stand on plot.y1
-  int bars = 0;     ///< \brief number of ranks drawn
+  Rect plot;              ///< \brief bar area [px]; bars stand on plot.y1
+  int bars = 0;           ///< \brief number of ranks drawn
   double max_hits = 0.0;  ///< \brief top of the value axis [count]
   /// \brief Pixel columns of the bar of rank r (0-based).
   Rect bar(int rank) const;
@@ -29,7 +29,8 @@ struct SortedBinsLayout {
 /// \brief Counts in descending order.
 std::vector<std::uint32_t> sortedCounts(const PlaneHoughSpace& space);
 /// \brief Layout for the options; max_bars caps the ranks shown (0: choose from t_n and the width).
-SortedBinsLayout sortedBinsLayout(const PlaneHoughSpace& space, const ViewOptions& options, int max_bars = 0);
+SortedBinsLayout sortedBinsLayout(const PlaneHoughSpace& space, const ViewOptions& options,
+                                  int max_bars = 0);
 /// \brief Renders the view into memory.
 Canvas renderSortedBins(const PlaneHoughSpace& space, const ViewOptions& options, int max_bars = 0);
 

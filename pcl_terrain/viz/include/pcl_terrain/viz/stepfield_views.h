@@ -23,12 +23,12 @@ namespace pcl_terrain::viz {
 
 /// \brief Where the cells of a heightfield-shaped map go.
 struct GridMapLayout {
-  Rect plot;                  ///< \brief the map area [px]
-  int cols = 0, rows = 0;     ///< \brief heightfield cells along x and y
-  double px_per_cell = 1.0;   ///< \brief scale [px per cell], whole when >= 1
+  Rect plot;                              ///< \brief the map area [px]
+  int cols = 0, rows = 0;                 ///< \brief heightfield cells along x and y
+  double px_per_cell = 1.0;               ///< \brief scale [px per cell], whole when >= 1
   double origin_x = 0.0, origin_y = 0.0;  ///< \brief lower-left corner of the map [m]
-  double resolution = 0.006;  ///< \brief heightfield cell [m]
-  Rect legend;                ///< \brief the colour bar [px]
+  double resolution = 0.006;              ///< \brief heightfield cell [m]
+  Rect legend;                            ///< \brief the colour bar [px]
   /// \brief Pixels of cell (ix, iy) (iy = 0 is the bottom row); empty below one pixel per cell.
   Rect cell(int ix, int iy) const;
   /// \brief Pixel position of a point (x, y) [m] of the heightfield's frame.
@@ -51,19 +51,20 @@ Canvas renderHeightfield(const Heightfield& field, const ViewOptions& options,
                          CellStatistic s = CellStatistic::Max);
 /// \brief (b) Masked Sobel edge image: strength below threshold [m] in the histogram's grey scale,
 /// edge cells white, unobserved cells palette::kUnobserved.
-Canvas renderEdges(const Heightfield& field, const EdgeImage& edges, double threshold, const ViewOptions& options);
+Canvas renderEdges(const Heightfield& field, const EdgeImage& edges, double threshold,
+                   const ViewOptions& options);
 
 /// \brief Where the accumulator slices go: a mosaic of numTheta() slices, theta increasing row by
 /// row; inside a slice X_grid runs downward and Y_grid to the right (the slice() order).
 struct AccumulatorLayout {
-  Rect plot;                ///< \brief the whole mosaic [px]
-  int slice_cols = 0;       ///< \brief slices per mosaic row
-  int slice_rows = 0;       ///< \brief mosaic rows
-  int entry_px = 1;         ///< \brief side of one entry [px]
-  int offsets = 0;          ///< \brief entries per slice side (15 by default)
+  Rect plot;                     ///< \brief the whole mosaic [px]
+  int slice_cols = 0;            ///< \brief slices per mosaic row
+  int slice_rows = 0;            ///< \brief mosaic rows
+  int entry_px = 1;              ///< \brief side of one entry [px]
+  int offsets = 0;               ///< \brief entries per slice side (15 by default)
   int pitch_x = 0, pitch_y = 0;  ///< \brief distance between slice origins [px]
-  int label_h = 0;          ///< \brief height of the theta label above each slice [px]
-  Rect legend;              ///< \brief the grey bar [px]
+  int label_h = 0;               ///< \brief height of the theta label above each slice [px]
+  Rect legend;                   ///< \brief the grey bar [px]
   /// \brief Pixels of slice it (entries only, not its label).
   Rect slice(int it) const;
   /// \brief Pixels of entry (it, ix, iy).
@@ -72,7 +73,8 @@ struct AccumulatorLayout {
 
 /// \brief Mosaic layout with the largest whole entry size that fits; throws std::invalid_argument
 /// if the image cannot give every entry a pixel.
-AccumulatorLayout accumulatorLayout(const GridRadonTransform& transform, const ViewOptions& options);
+AccumulatorLayout accumulatorLayout(const GridRadonTransform& transform,
+                                    const ViewOptions& options);
 /// \brief (c) The accumulator as in seed 003 Fig. 5: one linear grey scale for all slices (black 0,
 /// light grey the maximum), the winning slice framed palette::kWinnerSlice and its winning entry
 /// palette::kWinnerCell, each slice titled with its theta [deg].
@@ -82,8 +84,8 @@ Canvas renderAccumulator(const GridRadonTransform& transform, const ViewOptions&
 /// rotated by its theta, coloured by its nearest level (palette::levelColour), over the observed
 /// cells in palette::kObserved; a legend of the levels with their block counts. Blocks are drawn a
 /// pixel short of their side so that neighbours stay apart.
-Canvas renderBlocks(const Heightfield& field, const std::vector<Block>& blocks, const HeightLevels& levels,
-                    const ViewOptions& options);
+Canvas renderBlocks(const Heightfield& field, const std::vector<Block>& blocks,
+                    const HeightLevels& levels, const ViewOptions& options);
 
 /// \brief Top view of a block map (pcl_terrain_map --map): the map's blocks (map frame) coloured by
 /// their nearest level as in renderBlocks, the robot's path through the frames as a line with a dot

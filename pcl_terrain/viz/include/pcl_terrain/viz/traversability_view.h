@@ -1,7 +1,8 @@
 #pragma once
 /// \file traversability_view.h
-/// \brief The traversability grid of HoughGroundSegmentation as a top-down picture a person reads at
-/// a glance: cells coloured by class (darker where not passable), range rings, the sensor, a legend.
+/// \brief The traversability grid of HoughGroundSegmentation as a top-down picture a person reads
+/// at a glance: cells coloured by class (darker where not passable), range rings, the sensor, a
+/// legend.
 
 #include <pcl_terrain/hough/traversability_grid.h>
 #include <pcl_terrain/viz/canvas.h>
@@ -12,15 +13,16 @@ namespace pcl_terrain::viz {
 
 /// \brief What to draw besides the grid.
 struct TraversabilityViewOptions {
-  int map_size = 760;       ///< \brief side of the square map [px]
-  double reach = 0.0;       ///< \brief half the side of the map [m]; 0: the farthest cell holding points
-  std::string title;        ///< \brief first line of the caption (the input's name)
-  std::string subtitle;     ///< \brief second line (counts)
+  int map_size = 760;  ///< \brief side of the square map [px]
+  double reach = 0.0;  ///< \brief half the side of the map [m]; 0: the farthest cell holding points
+  std::string title;   ///< \brief first line of the caption (the input's name)
+  std::string subtitle;  ///< \brief second line (counts)
 };
 
 /// \brief Draws the grid in memory (no display needed): x forward is up, y left is left, the sensor
 /// at the centre. Throws std::invalid_argument if map_size is below 100 px.
-Canvas renderTraversabilityGrid(const TraversabilityGrid& grid, const TraversabilityViewOptions& options);
+Canvas renderTraversabilityGrid(const TraversabilityGrid& grid,
+                                const TraversabilityViewOptions& options);
 
 /// \brief Colour of a class; darker when not passable (white for cells without points).
 Rgb traversabilityColour(const GroundCell& cell);

@@ -12,8 +12,6 @@
 #include <string>
 #include <vector>
 
-
-
 namespace pcl_terrain::viz {
 
 /// \brief Distance bins that get a plane: those holding at least 5 % of the maximum, at most

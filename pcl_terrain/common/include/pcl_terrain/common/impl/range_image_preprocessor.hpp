@@ -54,9 +54,11 @@ void RangeImagePreprocessor<PointT>::applyFilter(PointCloud& output) {
   num_mixed_ = num_masked_ = 0;
   output.clear();
   output.header = input_->header;
-  if (input_->height <= 1 || input_->empty() || input_->size() != std::size_t(input_->width) * input_->height) {
-    PCL_ERROR("[pcl_terrain::%s::filter] the input cloud must be organised (height > 1), got %u x %u\n",
-              getClassName().c_str(), input_->width, input_->height);
+  if (input_->height <= 1 || input_->empty() ||
+      input_->size() != std::size_t(input_->width) * input_->height) {
+    PCL_ERROR(
+        "[pcl_terrain::%s::filter] the input cloud must be organised (height > 1), got %u x %u\n",
+        getClassName().c_str(), input_->width, input_->height);
     output.width = output.height = 0;
     return;
   }
@@ -96,7 +98,8 @@ void RangeImagePreprocessor<PointT>::applyFilter(PointCloud& output) {
         return rc > lo + margin && rc < hi - margin;
       };
       if (between(at(r, u - 1, v), at(r, u + 1, v)) || between(at(r, u, v - 1), at(r, u, v + 1)) ||
-          between(at(r, u - 1, v - 1), at(r, u + 1, v + 1)) || between(at(r, u + 1, v - 1), at(r, u - 1, v + 1))) {
+          between(at(r, u - 1, v - 1), at(r, u + 1, v + 1)) ||
+          between(at(r, u + 1, v - 1), at(r, u - 1, v + 1))) {
         clean[v * W + u] = nan;
         ++num_mixed_;
       }

@@ -26,13 +26,15 @@ void DrivableGroundFilter<PointT>::applyFilter(pcl::Indices& indices) {
   indices.clear();
   if (removed_indices_) removed_indices_->clear();
   classifier_.setInputCloud(input_);
-  // No indices given: let the classifier take the whole cloud (its fast path, and the valid-pixel test).
+  // No indices given: let the classifier take the whole cloud (its fast path, and the valid-pixel
+  // test).
   classifier_.setIndices(this->fake_indices_ ? pcl::IndicesPtr() : indices_);
   pcl::Indices on_plane;
   if (classifier_.classify(classification_) && classification_.passable)
     classifier_.planeInliers(classification_, distance_threshold_, on_plane);
   warnIfMountLooksMissing();
-  // on_plane is a subsequence of indices_ in its order: split indices_ into kept and removed in one pass.
+  // on_plane is a subsequence of indices_ in its order: split indices_ into kept and removed in one
+  // pass.
   std::size_t j = 0;
   for (const auto index : *indices_) {
     const bool on = j < on_plane.size() && on_plane[j] == index;
@@ -53,10 +55,13 @@ void DrivableGroundFilter<PointT>::warnIfMountLooksMissing() {
   const TerrainClassification& r = classification_;
   const bool dominant = r.points > 0 && r.max_hits * 2 > r.points;
   if (r.floor_hits * 10 < r.points && dominant && r.inclination > deg2rad(10.0)) {
-    PCL_WARN("[pcl_terrain::%s::filter] No sensor mount was set and the dominant plane is inclined %.1f deg: if the "
-             "sensor is tilted, call setSensorMount() (height, pitch, roll); the cloud is classified as seen by a "
-             "level sensor %.2f m above the floor.\n",
-             filter_name_.c_str(), rad2deg(r.inclination), classifier_.getSensorMount().sensorHeight());
+    PCL_WARN(
+        "[pcl_terrain::%s::filter] No sensor mount was set and the dominant plane is inclined %.1f "
+        "deg: if the "
+        "sensor is tilted, call setSensorMount() (height, pitch, roll); the cloud is classified as "
+        "seen by a "
+        "level sensor %.2f m above the floor.\n",
+        filter_name_.c_str(), rad2deg(r.inclination), classifier_.getSensorMount().sensorHeight());
     warned_ = true;
   }
 }

@@ -74,7 +74,8 @@ bool HoughGroundSegmentation<PointT>::gatherPoints(GroundSegmentationResult& res
   }
   result.origin_offset.setZero();
   if (max_abs > kLargeCoordinate) {
-    // Georeferenced: re-centre in double precision, so that float arithmetic downstream keeps its cm.
+    // Georeferenced: re-centre in double precision, so that float arithmetic downstream keeps its
+    // cm.
     CoordinateRange range;
     for (std::size_t j = 0; j < n; ++j) {
       const PointT& p = (*input_)[(*indices_)[j]];
@@ -108,9 +109,9 @@ bool HoughGroundSegmentation<PointT>::run(GroundSegmentationResult& result) {
   result = GroundSegmentationResult();
   gatherPoints(result);
   const bool ok = core_.segment(x_.data(), y_.data(), z_.data(), x_.size(), result);
-  if (!ok)
-    PCL_ERROR("[pcl_terrain::%s::segment] %s\n", filter_name_.c_str(), result.error.c_str());
-  result.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (!ok) PCL_ERROR("[pcl_terrain::%s::segment] %s\n", filter_name_.c_str(), result.error.c_str());
+  result.wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   result.time_ms = threadCpuMs() - cpu_start;
   result_ = result;
   return ok;
@@ -131,7 +132,8 @@ bool HoughGroundSegmentation<PointT>::segment(GroundSegmentationResult& result) 
 }
 
 template <typename PointT>
-bool HoughGroundSegmentation<PointT>::segment(pcl::PointCloud<pcl::PointXYZL>& labels, GroundSegmentationResult& result) {
+bool HoughGroundSegmentation<PointT>::segment(pcl::PointCloud<pcl::PointXYZL>& labels,
+                                              GroundSegmentationResult& result) {
   labels.clear();
   if (!segment(result) && result.error == "no input cloud") return false;
   // The ground among the indexed points, in the order segment() saw them.

@@ -14,7 +14,8 @@
 namespace pcl_terrain {
 
 template <typename PointT>
-HoughPlaneClassifier<PointT>::HoughPlaneClassifier() : HoughPlaneClassifier(HoughClassifierParameters()) {}
+HoughPlaneClassifier<PointT>::HoughPlaneClassifier()
+    : HoughPlaneClassifier(HoughClassifierParameters()) {}
 
 template <typename PointT>
 HoughPlaneClassifier<PointT>::HoughPlaneClassifier(const HoughClassifierParameters& parameters) {
@@ -61,8 +62,10 @@ void HoughPlaneClassifier<PointT>::setSensorAttitude(double pitch, double roll) 
 
 template <typename PointT>
 void HoughPlaneClassifier<PointT>::setSensorTransform(const Eigen::Affine3f& robot_from_sensor) {
-  if (!robot_from_sensor.matrix().allFinite()) throw std::invalid_argument("sensor transform must be finite");
-  setSensorMount(SensorMount::fromTransform(Eigen::Isometry3d(robot_from_sensor.matrix().cast<double>())));
+  if (!robot_from_sensor.matrix().allFinite())
+    throw std::invalid_argument("sensor transform must be finite");
+  setSensorMount(
+      SensorMount::fromTransform(Eigen::Isometry3d(robot_from_sensor.matrix().cast<double>())));
 }
 
 template <typename PointT>
@@ -107,9 +110,11 @@ void HoughPlaneClassifier<PointT>::levelPoints(LevelledPoints& out) {
   float* zs = out.z.data();
   const Eigen::Matrix3f R = voting_from_input_.linear();
   const Eigen::Vector3f b = voting_from_input_.translation();
-  // max_range (not in the seed): horizontal reach from the sensor in the Hough frame; 0 keeps every point.
+  // max_range (not in the seed): horizontal reach from the sensor in the Hough frame; 0 keeps every
+  // point.
   const float range2 = static_cast<float>(parameters_.max_range * parameters_.max_range);
-  // The region of interest is in the robot frame, whose x, y are the Hough frame's plus the sensor's.
+  // The region of interest is in the robot frame, whose x, y are the Hough frame's plus the
+  // sensor's.
   const Eigen::Vector3d sensor = parameters_.mount.sensorPosition();
   const bool has_roi = roi_.has_value();
   const float rx0 = has_roi ? static_cast<float>(roi_->x_min - sensor.x()) : 0.0f;
@@ -182,17 +187,21 @@ bool HoughPlaneClassifier<PointT>::classify(TerrainClassification& result) {
   const DataRequirements& req = parameters_.requirements;
   result.points = finite;
   const bool whole_organized_cloud = input_->isOrganized() && this->fake_indices_ && !roi_;
-  // Valid pixels of the sensor, wherever they lie: max_range decides which vote, not whether the frame is usable.
-  const double valid_fraction =
-      input_->empty() ? 0.0 : static_cast<double>(pts.finite_any_range) / static_cast<double>(input_->size());
-  if (finite < req.min_points || (whole_organized_cloud && valid_fraction < req.min_valid_fraction)) {
+  // Valid pixels of the sensor, wherever they lie: max_range decides which vote, not whether the
+  // frame is usable.
+  const double valid_fraction = input_->empty() ? 0.0
+                                                : static_cast<double>(pts.finite_any_range) /
+                                                      static_cast<double>(input_->size());
+  if (finite < req.min_points ||
+      (whole_organized_cloud && valid_fraction < req.min_valid_fraction)) {
     result.status = Status::InsufficientData;
     result.error = "insufficient data: " + std::to_string(finite) + " finite points (need " +
                    std::to_string(req.min_points) + ")";
     if (whole_organized_cloud)
       result.error += ", " + std::to_string(static_cast<int>(std::round(100.0 * valid_fraction))) +
                       "% valid pixels (need " +
-                      std::to_string(static_cast<int>(std::round(100.0 * req.min_valid_fraction))) + "%)";
+                      std::to_string(static_cast<int>(std::round(100.0 * req.min_valid_fraction))) +
+                      "%)";
     deinitCompute();
     return false;
   }
@@ -210,11 +219,12 @@ bool HoughPlaneClassifier<PointT>::classify(TerrainClassification& result) {
 }
 
 template <typename PointT>
-void HoughPlaneClassifier<PointT>::planeInliers(const TerrainClassification& result, double max_distance,
-                                                pcl::Indices& inliers) {
+void HoughPlaneClassifier<PointT>::planeInliers(const TerrainClassification& result,
+                                                double max_distance, pcl::Indices& inliers) {
   inliers.clear();
   if (result.status != Status::Ok || !initCompute()) return;
-  // n . (A p + b) = d  <=>  (A^T n) . p = d - n . b: test in the input frame without levelling every point.
+  // n . (A p + b) = d  <=>  (A^T n) . p = d - n . b: test in the input frame without levelling
+  // every point.
   const Eigen::Vector3f n = result.plane.normal().cast<float>();
   const Eigen::Vector3f n_input = voting_from_input_.linear().transpose() * n;
   const float d = static_cast<float>(result.plane.d) - n.dot(voting_from_input_.translation());

@@ -16,21 +16,24 @@ namespace pcl_terrain {
 template <typename PointT>
 void HoughPlaneSegmentation<PointT>::setDistanceThreshold(double threshold) {
   if (!std::isfinite(threshold) || threshold <= 0.0)
-    throw std::invalid_argument("HoughPlaneSegmentation: the distance threshold must be a finite value > 0 m");
+    throw std::invalid_argument(
+        "HoughPlaneSegmentation: the distance threshold must be a finite value > 0 m");
   threshold_ = threshold;
 }
 
 template <typename PointT>
 void HoughPlaneSegmentation<PointT>::setEpsAngle(double eps) {
   if (!std::isfinite(eps) || eps <= 0.0 || eps > deg2rad(89.0))
-    throw std::invalid_argument("HoughPlaneSegmentation: the angle tolerance must be in (0, 89] deg");
+    throw std::invalid_argument(
+        "HoughPlaneSegmentation: the angle tolerance must be in (0, 89] deg");
   eps_angle_ = eps;
 }
 
 template <typename PointT>
 void HoughPlaneSegmentation<PointT>::setAngularResolution(double resolution) {
   if (!std::isfinite(resolution) || resolution <= 0.0 || resolution > deg2rad(30.0))
-    throw std::invalid_argument("HoughPlaneSegmentation: the angular resolution must be in (0, 30] deg");
+    throw std::invalid_argument(
+        "HoughPlaneSegmentation: the angular resolution must be in (0, 30] deg");
   angular_resolution_ = resolution;
 }
 
@@ -72,13 +75,17 @@ std::optional<PlaneSearch> HoughPlaneSegmentation<PointT>::searchForModel() cons
       s = PlaneSearch::parallelTo(axis_, eps_angle_);
       break;
     default:
-      PCL_ERROR("[pcl_terrain::HoughPlaneSegmentation::segment] Model type %d is not a plane model this class serves "
-                "(SACMODEL_PLANE, SACMODEL_PERPENDICULAR_PLANE, SACMODEL_PARALLEL_PLANE).\n",
-                model_type_);
+      PCL_ERROR(
+          "[pcl_terrain::HoughPlaneSegmentation::segment] Model type %d is not a plane model this "
+          "class serves "
+          "(SACMODEL_PLANE, SACMODEL_PERPENDICULAR_PLANE, SACMODEL_PARALLEL_PLANE).\n",
+          model_type_);
       return std::nullopt;
   }
   if (model_type_ != pcl::SACMODEL_PLANE && !(axis_.allFinite() && axis_.norm() > 0.0f)) {
-    PCL_ERROR("[pcl_terrain::HoughPlaneSegmentation::segment] The plane model needs an axis (setAxis).\n");
+    PCL_ERROR(
+        "[pcl_terrain::HoughPlaneSegmentation::segment] The plane model needs an axis "
+        "(setAxis).\n");
     return std::nullopt;
   }
   s.angular_resolution = std::min(s.angular_resolution, angular_resolution_);
@@ -86,7 +93,8 @@ std::optional<PlaneSearch> HoughPlaneSegmentation<PointT>::searchForModel() cons
 }
 
 template <typename PointT>
-void HoughPlaneSegmentation<PointT>::segment(pcl::PointIndices& inliers, pcl::ModelCoefficients& model_coefficients) {
+void HoughPlaneSegmentation<PointT>::segment(pcl::PointIndices& inliers,
+                                             pcl::ModelCoefficients& model_coefficients) {
   inliers.indices.clear();
   model_coefficients.values.clear();
   if (!initCompute()) {
@@ -111,7 +119,8 @@ void HoughPlaneSegmentation<PointT>::segment(pcl::PointIndices& inliers, pcl::Mo
     y[k] = p.y;
     z[k] = p.z;
   }
-  const DominantPlane plane = findDominantPlane(x.data(), y.data(), z.data(), x.size(), *search, threshold_);
+  const DominantPlane plane =
+      findDominantPlane(x.data(), y.data(), z.data(), x.size(), *search, threshold_);
   if (!plane.found) {
     PCL_ERROR("[pcl_terrain::HoughPlaneSegmentation::segment] No plane with 3 inliers found.\n");
     deinitCompute();
@@ -133,13 +142,14 @@ void HoughPlaneSegmentation<PointT>::segment(pcl::PointIndices& inliers, pcl::Mo
       d = -n.dot(centroid.head<3>());
     }
   }
-  model_coefficients.values = {static_cast<float>(n.x()), static_cast<float>(n.y()), static_cast<float>(n.z()),
-                               static_cast<float>(d)};
+  model_coefficients.values = {static_cast<float>(n.x()), static_cast<float>(n.y()),
+                               static_cast<float>(n.z()), static_cast<float>(d)};
   deinitCompute();
 }
 
 template <typename PointT>
-void HoughPlaneSegmentation<PointT>::segmentGround(pcl::PointIndices& inliers, pcl::ModelCoefficients& model_coefficients) {
+void HoughPlaneSegmentation<PointT>::segmentGround(pcl::PointIndices& inliers,
+                                                   pcl::ModelCoefficients& model_coefficients) {
   classifier_.setInputCloud(input_);
   classifier_.setIndices(this->fake_indices_ ? pcl::IndicesPtr() : indices_);
   if (!classifier_.classify(classification_) || !classification_.max_bin.valid()) return;
@@ -152,7 +162,8 @@ void HoughPlaneSegmentation<PointT>::segmentGround(pcl::PointIndices& inliers, p
     classifier_.levelPoints(pts);
     double mean_z = 0.0;
     dominant.plane = refinePlane(*classification_.space, classification_.max_bin, pts.view(),
-                                 0.5 * classifier_.getParameters().space.d_resolution, dominant.plane_inliers, mean_z);
+                                 0.5 * classifier_.getParameters().space.d_resolution,
+                                 dominant.plane_inliers, mean_z);
   }
   classifier_.planeInliers(dominant, threshold_, inliers.indices);
   // n . (A p + b) = d in the Hough frame is (A^T n) . p - (d - n . b) = 0 in the input frame.

@@ -16,7 +16,8 @@ namespace pcl_terrain {
 template <typename PointT>
 void HoughSampleConsensus<PointT>::setAngularResolution(double resolution) {
   if (!std::isfinite(resolution) || resolution <= 0.0 || resolution > deg2rad(30.0))
-    throw std::invalid_argument("HoughSampleConsensus: the angular resolution must be in (0, 30] deg");
+    throw std::invalid_argument(
+        "HoughSampleConsensus: the angular resolution must be in (0, 30] deg");
   angular_resolution_ = resolution;
 }
 
@@ -31,7 +32,9 @@ bool HoughSampleConsensus<PointT>::computeModel(int /*debug_verbosity_level*/) {
     return false;
   }
   if (!std::isfinite(threshold_) || threshold_ <= 0.0) {
-    PCL_ERROR("[pcl_terrain::HoughSampleConsensus::computeModel] The distance threshold must be finite and > 0.\n");
+    PCL_ERROR(
+        "[pcl_terrain::HoughSampleConsensus::computeModel] The distance threshold must be finite "
+        "and > 0.\n");
     return false;
   }
   std::optional<PlaneSearch> search;
@@ -42,22 +45,28 @@ bool HoughSampleConsensus<PointT>::computeModel(int /*debug_verbosity_level*/) {
       search = PlaneSearch::anyOrientation();
       break;
     case pcl::SACMODEL_PERPENDICULAR_PLANE: {
-      const auto m = std::dynamic_pointer_cast<pcl::SampleConsensusModelPerpendicularPlane<PointT>>(sac_model_);
-      if (m && m->getAxis().norm() > 0.0f && m->getEpsAngle() > 0.0) search = PlaneSearch::normalNear(m->getAxis(), m->getEpsAngle());
+      const auto m = std::dynamic_pointer_cast<pcl::SampleConsensusModelPerpendicularPlane<PointT>>(
+          sac_model_);
+      if (m && m->getAxis().norm() > 0.0f && m->getEpsAngle() > 0.0)
+        search = PlaneSearch::normalNear(m->getAxis(), m->getEpsAngle());
       break;
     }
     case pcl::SACMODEL_PARALLEL_PLANE: {
-      const auto m = std::dynamic_pointer_cast<pcl::SampleConsensusModelParallelPlane<PointT>>(sac_model_);
-      if (m && m->getAxis().norm() > 0.0f && m->getEpsAngle() > 0.0) search = PlaneSearch::parallelTo(m->getAxis(), m->getEpsAngle());
+      const auto m =
+          std::dynamic_pointer_cast<pcl::SampleConsensusModelParallelPlane<PointT>>(sac_model_);
+      if (m && m->getAxis().norm() > 0.0f && m->getEpsAngle() > 0.0)
+        search = PlaneSearch::parallelTo(m->getAxis(), m->getEpsAngle());
       break;
     }
     default:
       break;
   }
   if (!search) {
-    PCL_ERROR("[pcl_terrain::HoughSampleConsensus::computeModel] Model type %d is not a plane model it serves (or "
-              "its axis / eps angle is unset).\n",
-              static_cast<int>(sac_model_->getModelType()));
+    PCL_ERROR(
+        "[pcl_terrain::HoughSampleConsensus::computeModel] Model type %d is not a plane model it "
+        "serves (or "
+        "its axis / eps angle is unset).\n",
+        static_cast<int>(sac_model_->getModelType()));
     return false;
   }
   search->angular_resolution = std::min(search->angular_resolution, angular_resolution_);
@@ -72,7 +81,8 @@ bool HoughSampleConsensus<PointT>::computeModel(int /*debug_verbosity_level*/) {
     y[k] = p.y;
     z[k] = p.z;
   }
-  const DominantPlane plane = findDominantPlane(x.data(), y.data(), z.data(), n, *search, threshold_);
+  const DominantPlane plane =
+      findDominantPlane(x.data(), y.data(), z.data(), n, *search, threshold_);
   iterations_ = 1;
   if (!plane.found) {
     PCL_ERROR("[pcl_terrain::HoughSampleConsensus::computeModel] No plane with 3 inliers found.\n");
@@ -81,10 +91,13 @@ bool HoughSampleConsensus<PointT>::computeModel(int /*debug_verbosity_level*/) {
   model_coefficients_.resize(4);
   model_coefficients_ << static_cast<float>(plane.normal.x()), static_cast<float>(plane.normal.y()),
       static_cast<float>(plane.normal.z()), static_cast<float>(plane.offset);
-  // The model's own inlier definition (normal weights, the eps check), so inliers mean what RANSAC's do.
+  // The model's own inlier definition (normal weights, the eps check), so inliers mean what
+  // RANSAC's do.
   sac_model_->selectWithinDistance(model_coefficients_, threshold_, inliers_);
   if (inliers_.size() < 3) {
-    PCL_ERROR("[pcl_terrain::HoughSampleConsensus::computeModel] The plane has fewer than 3 inliers under the model.\n");
+    PCL_ERROR(
+        "[pcl_terrain::HoughSampleConsensus::computeModel] The plane has fewer than 3 inliers "
+        "under the model.\n");
     model_coefficients_.resize(0);
     inliers_.clear();
     return false;
@@ -99,7 +112,8 @@ bool HoughSampleConsensus<PointT>::computeModel(int /*debug_verbosity_level*/) {
     if ((at(i) - at(a)).squaredNorm() > best) best = (at(i) - at(a)).squaredNorm(), b = i;
   best = -1.0f;
   for (const auto i : inliers_)
-    if ((at(i) - at(a)).cross(at(b) - at(a)).squaredNorm() > best) best = (at(i) - at(a)).cross(at(b) - at(a)).squaredNorm(), c = i;
+    if ((at(i) - at(a)).cross(at(b) - at(a)).squaredNorm() > best)
+      best = (at(i) - at(a)).cross(at(b) - at(a)).squaredNorm(), c = i;
   model_ = {a, b, c};
   return true;
 }

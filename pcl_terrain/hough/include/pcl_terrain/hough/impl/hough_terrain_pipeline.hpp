@@ -7,7 +7,8 @@
 namespace pcl_terrain {
 
 template <typename PointT>
-HoughTerrainPipeline<PointT>::HoughTerrainPipeline(const HoughTerrainSettings& settings) : settings_(settings) {
+HoughTerrainPipeline<PointT>::HoughTerrainPipeline(const HoughTerrainSettings& settings)
+    : settings_(settings) {
   settings_.validate();
   filter_.setClassifierParameters(settings_.classifier);
   filter_.setInputFrame(settings_.input_frame);
@@ -17,7 +18,8 @@ HoughTerrainPipeline<PointT>::HoughTerrainPipeline(const HoughTerrainSettings& s
 }
 
 template <typename PointT>
-HoughTerrainResult HoughTerrainPipeline<PointT>::process(const typename PointCloud::ConstPtr& cloud) {
+HoughTerrainResult HoughTerrainPipeline<PointT>::process(
+    const typename PointCloud::ConstPtr& cloud) {
   HoughTerrainResult result;
   if (!cloud) {
     result.classification.error = "no input cloud";
@@ -26,13 +28,14 @@ HoughTerrainResult HoughTerrainPipeline<PointT>::process(const typename PointClo
   filter_.setInputCloud(cloud);
   filter_.filter(result.drivable);
   result.classification = filter_.getClassification();
-  result.classification.space.reset();  // callers that want the accumulator use the classifier itself
+  result.classification.space
+      .reset();  // callers that want the accumulator use the classifier itself
   return result;
 }
 
 template <typename PointT>
-pcl::PointCloud<pcl::PointXYZL> HoughTerrainPipeline<PointT>::labelCloud(const PointCloud& cloud,
-                                                                        const pcl::Indices& drivable) {
+pcl::PointCloud<pcl::PointXYZL> HoughTerrainPipeline<PointT>::labelCloud(
+    const PointCloud& cloud, const pcl::Indices& drivable) {
   return pcl_terrain::labelCloud(cloud, drivable);
 }
 

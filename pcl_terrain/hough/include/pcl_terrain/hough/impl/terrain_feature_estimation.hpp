@@ -13,7 +13,8 @@
 namespace pcl_terrain {
 
 template <typename PointInT, typename PointOutT>
-void TerrainFeatureEstimation<PointInT, PointOutT>::setSettings(const TerrainFeatureSettings& settings) {
+void TerrainFeatureEstimation<PointInT, PointOutT>::setSettings(
+    const TerrainFeatureSettings& settings) {
   settings.validate();
   settings_ = settings;
 }
@@ -45,9 +46,10 @@ void TerrainFeatureEstimation<PointInT, PointOutT>::computeFeature(PointCloudOut
     out.terrain_class = kUnknownTerrain;
     const Eigen::Vector3d robot_p = robot_from_sensor * Eigen::Vector3d(p.x, p.y, p.z);
     out.height = static_cast<float>(robot_p.z());
-    const bool searched = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) &&
-                          this->searchForNeighbors((*this->indices_)[i], this->search_parameter_, neighbours, distances) >=
-                              static_cast<int>(settings_.min_neighbours);
+    const bool searched =
+        std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) &&
+        this->searchForNeighbors((*this->indices_)[i], this->search_parameter_, neighbours,
+                                 distances) >= static_cast<int>(settings_.min_neighbours);
     DominantPlane plane;
     if (searched) {
       x.resize(neighbours.size());
@@ -59,7 +61,8 @@ void TerrainFeatureEstimation<PointInT, PointOutT>::computeFeature(PointCloudOut
         y[k] = q.y;
         z[k] = q.z;
       }
-      plane = findDominantPlane(x.data(), y.data(), z.data(), x.size(), search, settings_.plane_threshold);
+      plane = findDominantPlane(x.data(), y.data(), z.data(), x.size(), search,
+                                settings_.plane_threshold);
     }
     if (!plane.found || plane.inliers.size() < settings_.min_neighbours) {
       output.is_dense = false;
@@ -71,7 +74,8 @@ void TerrainFeatureEstimation<PointInT, PointOutT>::computeFeature(PointCloudOut
       sq += r * r;
     }
     const double roughness = std::sqrt(sq / static_cast<double>(x.size()));
-    const Eigen::Vector3d normal = plane.normal.dot(up) < 0 ? Eigen::Vector3d(-plane.normal) : plane.normal;
+    const Eigen::Vector3d normal =
+        plane.normal.dot(up) < 0 ? Eigen::Vector3d(-plane.normal) : plane.normal;
     const double inclination = std::acos(std::clamp(normal.dot(up), -1.0, 1.0));
     out.normal_x = static_cast<float>(normal.x());
     out.normal_y = static_cast<float>(normal.y());
@@ -79,10 +83,14 @@ void TerrainFeatureEstimation<PointInT, PointOutT>::computeFeature(PointCloudOut
     out.roughness = static_cast<float>(roughness);
     out.inclination = static_cast<float>(inclination);
     TerrainClass c = TerrainClass::Floor;
-    if (inclination > settings_.max_incline || roughness > settings_.max_roughness) c = TerrainClass::Obstacle;
-    else if (inclination >= settings_.ramp_min_incline) c = TerrainClass::Ramp;
-    else if (robot_p.z() > settings_.max_step) c = TerrainClass::Plateau;
-    else if (robot_p.z() < -settings_.max_step) c = TerrainClass::Canyon;
+    if (inclination > settings_.max_incline || roughness > settings_.max_roughness)
+      c = TerrainClass::Obstacle;
+    else if (inclination >= settings_.ramp_min_incline)
+      c = TerrainClass::Ramp;
+    else if (robot_p.z() > settings_.max_step)
+      c = TerrainClass::Plateau;
+    else if (robot_p.z() < -settings_.max_step)
+      c = TerrainClass::Canyon;
     out.terrain_class = static_cast<std::uint32_t>(c);
   }
 }

@@ -44,7 +44,8 @@ void GridRadonSegmenter<PointT>::setLineTolerance(double t) {
 template <typename PointT>
 void GridRadonSegmenter<PointT>::setDirectionTolerance(double a) {
   if (!(a >= 0.0 && a <= 0.5 * M_PI))
-    throw std::invalid_argument("GridRadonSegmenter: direction tolerance must be in [0, pi/2] [rad]");
+    throw std::invalid_argument(
+        "GridRadonSegmenter: direction tolerance must be in [0, pi/2] [rad]");
   direction_tolerance_ = a;
 }
 
@@ -75,7 +76,8 @@ bool GridRadonSegmenter<PointT>::segment(std::vector<pcl::PointIndices>& regions
   }
   GridRadonTransform::Ptr transform;
   try {
-    transform = std::make_shared<GridRadonTransform>(cell_, heightfield_.getResolution(), theta_step_);
+    transform =
+        std::make_shared<GridRadonTransform>(cell_, heightfield_.getResolution(), theta_step_);
   } catch (const std::invalid_argument& e) {
     PCL_ERROR("[pcl_terrain::%s::segment] %s (cell %.4f m, heightfield cell %.4f m)\n",
               getClassName().c_str(), e.what(), cell_, heightfield_.getResolution());
@@ -120,7 +122,7 @@ bool GridRadonSegmenter<PointT>::segment(std::vector<pcl::PointIndices>& regions
     // Back to the input frame: the heightfield origin sits at `origin` of the input frame.
     hyp.pose = hyp.heightfield_pose.shiftedOrigin(-origin).normalised();
     const std::vector<int> support = supportingPoints(active, hyp.heightfield_pose, line_tolerance_,
-                                                       &active_dir, direction_tolerance_);
+                                                      &active_dir, direction_tolerance_);
     hyp.support = support.size();
     if (hyp.support < min_support_) break;
     bool duplicate = false;
@@ -141,7 +143,8 @@ bool GridRadonSegmenter<PointT>::segment(std::vector<pcl::PointIndices>& regions
       for (int ix = 0; ix < heightfield_.cols(); ++ix) {
         const std::size_t c = heightfield_.index(ix, iy);
         if (!heightfield_.observed(c) || cell_labels_[c] >= 0) continue;
-        const Eigen::Vector2i ab = hyp.heightfield_pose.cellOf({(ix + 0.5) * res, (iy + 0.5) * res});
+        const Eigen::Vector2i ab =
+            hyp.heightfield_pose.cellOf({(ix + 0.5) * res, (iy + 0.5) * res});
         if (core.count(packCell(ab.x(), ab.y()))) {
           cell_labels_[c] = g;
           ++hyp.region_cells;
@@ -178,15 +181,19 @@ bool GridRadonSegmenter<PointT>::segment(std::vector<pcl::PointIndices>& regions
     int best = -1;
     double best_d = std::numeric_limits<double>::infinity();
     for (std::size_t g = 0; g < grids_.size(); ++g) {
-      const double d = supportDistance(all_points[k], all_dir[k], grids_[g].heightfield_pose, line_tolerance_,
-                                       direction_tolerance_);
-      if (d < best_d) { best_d = d; best = static_cast<int>(g); }
+      const double d = supportDistance(all_points[k], all_dir[k], grids_[g].heightfield_pose,
+                                       line_tolerance_, direction_tolerance_);
+      if (d < best_d) {
+        best_d = d;
+        best = static_cast<int>(g);
+      }
     }
     if (best >= 0) own[best].push_back(static_cast<int>(k));
   }
   std::vector<GridCellCounts> cores(grids_.size());
   for (std::size_t g = 0; g < grids_.size(); ++g) {
-    for (const auto& kv : borderSupport(all_points, own[g], grids_[g].heightfield_pose, line_tolerance_))
+    for (const auto& kv :
+         borderSupport(all_points, own[g], grids_[g].heightfield_pose, line_tolerance_))
       if (kv.second >= min_cell_border_) cores[g].insert(kv);
     grids_[g].support = own[g].size();
     grids_[g].region_cells = 0;
@@ -198,9 +205,13 @@ bool GridRadonSegmenter<PointT>::segment(std::vector<pcl::PointIndices>& regions
       if (!heightfield_.observed(c)) continue;
       int best = -1, best_n = 0;
       for (std::size_t g = 0; g < grids_.size(); ++g) {
-        const Eigen::Vector2i ab = grids_[g].heightfield_pose.cellOf({(ix + 0.5) * res, (iy + 0.5) * res});
+        const Eigen::Vector2i ab =
+            grids_[g].heightfield_pose.cellOf({(ix + 0.5) * res, (iy + 0.5) * res});
         const auto it = cores[g].find(packCell(ab.x(), ab.y()));
-        if (it != cores[g].end() && it->second > best_n) { best = static_cast<int>(g); best_n = it->second; }
+        if (it != cores[g].end() && it->second > best_n) {
+          best = static_cast<int>(g);
+          best_n = it->second;
+        }
       }
       if (best >= 0) {
         cell_labels_[c] = best;
@@ -218,10 +229,12 @@ bool GridRadonSegmenter<PointT>::segment(std::vector<pcl::PointIndices>& regions
       if (!heightfield_.observed(c) || cell_labels_[c] >= 0) continue;
       int best = -1, best_count = 0;
       for (std::size_t g = 0; g < grids_.size(); ++g) {
-        const Eigen::Vector2i ab = grids_[g].heightfield_pose.cellOf({(ix + 0.5) * res, (iy + 0.5) * res});
+        const Eigen::Vector2i ab =
+            grids_[g].heightfield_pose.cellOf({(ix + 0.5) * res, (iy + 0.5) * res});
         int n = 0;
         for (int da = -1; da <= 1; ++da)
-          for (int db = -1; db <= 1; ++db) n += cores[g].count(packCell(ab.x() + da, ab.y() + db)) > 0;
+          for (int db = -1; db <= 1; ++db)
+            n += cores[g].count(packCell(ab.x() + da, ab.y() + db)) > 0;
         if (n > best_count) {
           best = static_cast<int>(g);
           best_count = n;
