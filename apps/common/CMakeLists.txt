@@ -5,6 +5,7 @@ add_library(pcl_terrain_cli STATIC
   src/tool_shell.cpp
   src/mount_options.cpp
   src/terrain_options.cpp
+  src/ground_options.cpp
   src/keyword_options.cpp
   src/classifier_options.cpp
   src/batch_runner.cpp

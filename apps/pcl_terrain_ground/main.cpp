@@ -8,7 +8,7 @@
 #include "ground_png.h"
 
 #include <pcl_terrain/apps/batch_runner.h>
-#include <pcl_terrain/apps/mount_options.h>
+#include <pcl_terrain/apps/ground_options.h>
 #include <pcl_terrain/apps/terrain_options.h>
 #include <pcl_terrain/apps/tool_shell.h>
 #include <pcl_terrain/common/input_files.h>
@@ -27,15 +27,6 @@ using namespace pcl_terrain::apps;
 
 namespace {
 constexpr const char* kTool = "pcl_terrain_ground";
-
-// A camera's optical frame (x right, y down, z forward) seen from the REP-103 sensor frame.
-SensorMount cameraMount(const SensorMount& mount) {
-  Eigen::Matrix3d sensor_from_optical;
-  sensor_from_optical << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  Eigen::Isometry3d t = mount.robotFromSensor();
-  t.linear() = t.linear() * sensor_from_optical;
-  return SensorMount::fromTransform(t);
-}
 
 bool makeDirectory(const std::string& dir, std::string& error) {
   std::error_code ec;
@@ -59,13 +50,9 @@ int runGround(int argc, char** argv) {
       "refused.",
       kGroundSchema);
   CLI::App& app = shell.app();
-  const GroundSegmentationSettings defaults;
   std::vector<std::string> inputs;
-  std::string preset = "lidar", attitude = "auto", kernel_name = "auto";
-  std::optional<double> min_range, max_range, cell_size, cell_growth, max_step, max_incline_deg;
-  bool estimate_height = false, camera_frame = false, no_png = false;
+  bool no_png = false;
   GroundJob job;
-  MountOptions mount_options;
   app.add_option("inputs", inputs,
                  "PCD, PLY, KITTI .bin, nuScenes .pcd.bin or NumPy .npy files, or directories "
                  "(searched recursively, in name order)")
@@ -75,38 +62,8 @@ int runGround(int argc, char** argv) {
       "docs/GROUND.md)");
   shell.addQuietFlag();
   shell.addBatchOptions();
-  addMountOptions(app, mount_options);
-  app.add_option("--preset", preset,
-                 "Defaults for the kind of data: lidar (a spinning LiDAR on a vehicle), survey "
-                 "(georeferenced "
-                 "airborne/mapping clouds: levelled, height searched, uniform 5 m cells, range to "
-                 "the cloud's extent), "
-                 "indoor (room scans, RGB-D: 0.5 m cells, 20 m, height searched)")
-      ->capture_default_str();
-  app.add_option("--attitude", attitude,
-                 "auto: level the scan by the ground around the sensor unless --sensor-pitch or "
-                 "--sensor-roll is "
-                 "given; mount: trust the mount's pitch and roll; scan: estimate it from the scan "
-                 "in any case")
-      ->capture_default_str();
-  app.add_flag("--estimate-height", estimate_height,
-               "Search the ground's height under the sensor instead of expecting it at "
-               "--sensor-height (+-1.6 m)");
-  app.add_flag("--camera-frame", camera_frame,
-               "Inputs are in a camera's optical frame: x right, y down, z forward");
-  app.add_option("--min-range", min_range,
-                 "Points horizontally nearer to the sensor never vote (vehicle body; no-returns at "
-                 "the origin never "
-                 "do) [m] (lidar: " +
-                     std::to_string(defaults.zones.min_range).substr(0, 4) + ")");
-  app.add_option("--max-range", max_range,
-                 "Points farther never vote and are non-ground [m] (lidar: 80)");
-  app.add_option("--cell-size", cell_size,
-                 "Cells near the sensor are this long and wide [m] (lidar: 2)");
-  app.add_option("--cell-growth", cell_growth,
-                 "Cells widen to this fraction of their range [fraction] (lidar: 0.1)");
-  app.add_option("--max-step", max_step, "Largest passable step between cells [m] (0.2)");
-  app.add_option("--max-incline", max_incline_deg, "Largest passable incline [deg] (35)");
+  GroundOptions options;
+  addGroundOptions(app, options);
   app.add_option("--labels", job.labels_dir,
                  "Write DIR/<name>.labels.pcd per input: pcl::PointXYZL in the input's order and "
                  "layout, label 1 "
@@ -128,33 +85,11 @@ int runGround(int argc, char** argv) {
                "The inputs are one sensor's scans in time order: cell planes carry over as priors "
                "(processed one "
                "after another, whatever --threads says)");
-  app.add_option("--kernel", kernel_name,
-                 "Voting implementation: auto, reference, portable, avx2, avx512")
-      ->capture_default_str();
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
 
   try {
-    GroundSegmentationSettings& s = job.settings;
-    s = GroundSegmentationSettings::preset(preset);
-    const bool attitude_given = app.count("--sensor-pitch") > 0 || app.count("--sensor-roll") > 0;
-    if (attitude != "auto" && attitude != "mount" && attitude != "scan")
-      throw std::invalid_argument("--attitude: '" + attitude + "' is not auto, mount or scan");
-    if (attitude == "mount" || (attitude == "auto" && attitude_given))
-      s.seed.estimate_attitude = false;
-    if (attitude == "scan") s.seed.estimate_attitude = true;
-    s.mount = mount_options.toMount();
-    if (camera_frame) s.mount = cameraMount(s.mount);
-    if (estimate_height) s.seed.estimate_height = true;
-    if (min_range) s.zones.min_range = *min_range;
-    if (max_range) s.zones.max_range = *max_range;
-    if (cell_size) s.zones.cell_size = *cell_size;
-    if (cell_growth) s.zones.growth = *cell_growth;
-    if (max_step) s.decision.limits.max_step = *max_step;
-    if (max_incline_deg) s.decision.limits.max_incline = deg2rad(*max_incline_deg);
-    s.vote.kernel = parseKernelOption(kernel_name);
-    s.use_priors = job.sequence;
-    if (max_range || cell_size) s.zones.fit_to_cloud = false;  // the user's layout, not the cloud's
-    s.validate();  // the library's one check, naming the field
+    job.settings = options.toSettings(app);
+    job.settings.use_priors = job.sequence;
   } catch (const std::invalid_argument& e) {
     return shell.usageError(e.what());
   }

@@ -8,7 +8,8 @@ pybind11_add_module(${_extension}
   src/keywords.cpp
   src/bind_io.cpp
   src/bind_hough.cpp
-  src/bind_stepfield.cpp)
+  src/bind_stepfield.cpp
+  src/bind_ground.cpp)
 target_compile_options(${_extension} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
 target_link_libraries(${_extension} PRIVATE pcl_terrain_cli pcl_terrain_cli_stepfield pcl_terrain::hough
                       pcl_terrain::stepfield pcl_terrain::driving)

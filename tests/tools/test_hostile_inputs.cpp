@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <random>
 
@@ -106,6 +107,9 @@ TEST_P(HostileInput, NamedReasonNoCrashNoHangBoundedMemory) {
   options.timeout_s = 20;
   const ToolRun run = runTool(toolPath(c.tool), c.args, options);
   const std::string all = run.out + run.err;
+  // One line per case for docs/RELIABILITY.md (exit code, wall time, peak RSS).
+  std::printf("[ hostile ] %-40s %-22s exit %d  %6.2f s  %7ld KiB\n", c.name.c_str(),
+              c.tool.c_str(), run.exit_code, run.seconds, run.peak_rss_kb);
   EXPECT_NE(run.exit_code, 124) << "hung (killed after 20 s)";
   EXPECT_LT(run.exit_code, 128) << "died of signal " << run.exit_code - 128 << "\n" << all;
   EXPECT_EQ(run.exit_code, c.exit_code) << all;

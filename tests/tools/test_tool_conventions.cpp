@@ -241,9 +241,13 @@ TEST_P(ToolConventions, BadInputsGetTheOneFailureShapeAndTheBatchGoesOn) {
 TEST_P(ToolConventions, SameOutputOnEveryRunAndForAnyThreads) {
   const std::vector<std::string> inputs{input("a"), input("b")};
   std::vector<nlohmann::json> runs;
-  std::vector<std::vector<std::string>> variants{args(inputs, {"--json"}),
+  // Three runs as they come, then --threads 1 and 2 where the tool has them (issue 15).
+  std::vector<std::vector<std::string>> variants{args(inputs, {"--json"}), args(inputs, {"--json"}),
                                                  args(inputs, {"--json"})};
-  if (GetParam().has_threads) variants.push_back(args(inputs, {"--json", "--threads", "2"}));
+  if (GetParam().has_threads) {
+    variants.push_back(args(inputs, {"--json", "--threads", "1"}));
+    variants.push_back(args(inputs, {"--json", "--threads", "2"}));
+  }
   for (const auto& a : variants) {
     const ToolRun r = runTool(tool_, a);
     ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -19,6 +19,7 @@ from ._pcl_terrain import (  # noqa: F401
     expand_inputs,
     extract_blocks,
     failure_line,
+    ground,
     load,
     load_labels,
     shard,

@@ -22,6 +22,10 @@ def classify(points: npt.NDArray[Any], **options: Any) -> Dict[str, Any]:
     options: the tool's long options with '-' as '_' (sensor_height=0.5 [m], sensor_pitch=20 [deg], ...)."""
 def classify_file(path: str, **options: Any) -> str:
     """The exact JSON line pcl_terrain_classify --json prints for the file."""
+def ground(points: npt.NDArray[Any], **options: Any) -> Dict[str, Any]:
+    """The ground/1 record plus 'labels' (uint8, 1 ground, the input's order and shape) and 'grid'
+    (cells holding points: x, y, z [m, robot frame], class, passable, step [m], incline_deg,
+    roughness [m], points, ground_points, class_names). options: pcl_terrain_ground's long options."""
 def extract_blocks(points: npt.NDArray[Any], **options: Any) -> Dict[str, Any]:
     """Stepfield grids, blocks (robot frame [m]) and heightfield, with pcl_terrain_stepfield's options."""
 

@@ -9,6 +9,7 @@ namespace pcl_terrain::python {
 void bindIo(pybind11::module_& m);
 void bindHough(pybind11::module_& m);
 void bindStepfield(pybind11::module_& m);
+void bindGround(pybind11::module_& m);
 }  // namespace pcl_terrain::python
 
 PYBIND11_MODULE(_pcl_terrain, m) {
@@ -21,4 +22,5 @@ PYBIND11_MODULE(_pcl_terrain, m) {
   pcl_terrain::python::bindIo(m);
   pcl_terrain::python::bindHough(m);
   pcl_terrain::python::bindStepfield(m);
+  pcl_terrain::python::bindGround(m);
 }
