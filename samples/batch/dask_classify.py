@@ -14,6 +14,7 @@ lines; the exit code is the tool's (0 all classified, 1 some failed, 2 bad optio
 import argparse
 import sys
 
+import dask
 import pcl_terrain
 from dask.distributed import Client, LocalCluster
 
@@ -57,6 +58,14 @@ def main(argv=None):
     files, errors = pcl_terrain.expand_inputs(args.inputs)
     lines = [pcl_terrain.failure_line(argument, reason) for argument, reason in errors]  # as the tool, first
     chunks = [files[i:i + args.chunk] for i in range(0, len(files), args.chunk)]
+    if not args.scheduler:
+        # Dask's nanny starts workers with MALLOC_TRIM_THRESHOLD_=65536, so glibc hands every freed
+        # block above 64 KiB back to the system and the next file's buffers fault in again: measured
+        # 4.0 ms against 0.45-0.66 ms to load one 25k-point PCD, the batch 4x slower than the tool.
+        # The LocalCluster's workers keep glibc's default (a remote scheduler's are their owner's).
+        environ = dict(dask.config.get("distributed.nanny.pre-spawn-environ", {}))
+        environ.pop("MALLOC_TRIM_THRESHOLD_", None)
+        dask.config.set({"distributed.nanny.pre-spawn-environ": environ})
     cluster = None if args.scheduler else LocalCluster(n_workers=args.workers, threads_per_worker=1,
                                                        processes=True, dashboard_address=None)
     with Client(args.scheduler or cluster) as client:

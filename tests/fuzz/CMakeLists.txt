@@ -1,3 +1,4 @@
+# (fuzz_json_inputs.cpp includes the classify record for every target, hence hough in each DEPENDS.)
 # libFuzzer harnesses (PCL_TERRAIN_FUZZ=ON, clang; scripts/fuzz.sh builds and runs them): each reader
 # of the tools and the parse-then-compute path of each tool's main input. Seeds in corpus/<harness>/.
 if(NOT PCL_TERRAIN_FUZZ)
@@ -26,12 +27,12 @@ endforeach()
 pcl_terrain_add_fuzzer(fuzz_classify_record SOURCES fuzz_json_inputs.cpp DEPENDS pcl_terrain::hough
                        DEFINITIONS FUZZ_TARGET_CLASSIFY_RECORD=1)
 if(TARGET pcl_terrain_driving)
-  pcl_terrain_add_fuzzer(fuzz_rules SOURCES fuzz_json_inputs.cpp DEPENDS pcl_terrain::driving
+  pcl_terrain_add_fuzzer(fuzz_rules SOURCES fuzz_json_inputs.cpp DEPENDS pcl_terrain::driving pcl_terrain::hough
                          DEFINITIONS FUZZ_TARGET_RULES=1)
-  pcl_terrain_add_fuzzer(fuzz_detectors SOURCES fuzz_json_inputs.cpp DEPENDS pcl_terrain::driving
+  pcl_terrain_add_fuzzer(fuzz_detectors SOURCES fuzz_json_inputs.cpp DEPENDS pcl_terrain::driving pcl_terrain::hough
                          DEFINITIONS FUZZ_TARGET_DETECTORS=1)
   pcl_terrain_add_fuzzer(fuzz_side_files SOURCES fuzz_json_inputs.cpp ${PROJECT_SOURCE_DIR}/apps/pcl_terrain_map/operator_files.cpp
-                         DEPENDS pcl_terrain::common nlohmann_json::nlohmann_json
+                         DEPENDS pcl_terrain::hough nlohmann_json::nlohmann_json
                          INCLUDES ${PROJECT_SOURCE_DIR}/apps/pcl_terrain_map DEFINITIONS FUZZ_TARGET_SIDE_FILES=1)
 endif()
 if(TARGET pcl_terrain_sim)
@@ -39,7 +40,7 @@ if(TARGET pcl_terrain_sim)
                          DEPENDS pcl_terrain::hough INCLUDES ${PROJECT_SOURCE_DIR}/apps/pcl_terrain_eval
                          DEFINITIONS FUZZ_TARGET_MANIFEST=1)
   pcl_terrain_add_fuzzer(fuzz_dataset_spec SOURCES fuzz_json_inputs.cpp ${PROJECT_SOURCE_DIR}/apps/pcl_terrain_simulate/dataset_spec.cpp
-                         DEPENDS pcl_terrain::sim INCLUDES ${PROJECT_SOURCE_DIR}/apps/pcl_terrain_simulate
+                         DEPENDS pcl_terrain::sim pcl_terrain::hough INCLUDES ${PROJECT_SOURCE_DIR}/apps/pcl_terrain_simulate
                          DEFINITIONS FUZZ_TARGET_DATASET_SPEC=1)
 endif()
 if(TARGET pcl_terrain_texton)

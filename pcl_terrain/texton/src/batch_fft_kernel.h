@@ -15,6 +15,21 @@
 namespace pcl_terrain::texton {
 namespace {
 
+// GCC's two-vector __builtin_shuffle has no clang spelling with run-time masks; clang builds only
+// the fuzz and sanitizer trees, so there an element-wise equivalent serves (GCC's code is unchanged).
+#if defined(__clang__)
+template <class V, class I>
+inline V shuffleTwo(V a, V b, I mask) {
+  constexpr int kLanes = static_cast<int>(sizeof(V) / sizeof(a[0]));
+  V r = a;
+  for (int k = 0; k < kLanes; ++k) r[k] = mask[k] < kLanes ? a[mask[k]] : b[mask[k] - kLanes];
+  return r;
+}
+#define PCL_TERRAIN_SHUFFLE(a, b, mask) shuffleTwo(a, b, mask)
+#else
+#define PCL_TERRAIN_SHUFFLE(a, b, mask) __builtin_shuffle(a, b, mask)
+#endif
+
 template <int W>
 struct BatchFftKernel {
   using L = Lanes<W>;
@@ -212,31 +227,31 @@ struct BatchFftKernel {
       const I lo{0, 8, 1, 9, 4, 12, 5, 13}, hi{2, 10, 3, 11, 6, 14, 7, 15};
       const I a{0, 1, 8, 9, 4, 5, 12, 13}, b{2, 3, 10, 11, 6, 7, 14, 15};
       const I low{0, 1, 2, 3, 8, 9, 10, 11}, high{4, 5, 6, 7, 12, 13, 14, 15};
-      const V t0 = __builtin_shuffle(r[0], r[1], lo), t1 = __builtin_shuffle(r[0], r[1], hi);
-      const V t2 = __builtin_shuffle(r[2], r[3], lo), t3 = __builtin_shuffle(r[2], r[3], hi);
-      const V t4 = __builtin_shuffle(r[4], r[5], lo), t5 = __builtin_shuffle(r[4], r[5], hi);
-      const V t6 = __builtin_shuffle(r[6], r[7], lo), t7 = __builtin_shuffle(r[6], r[7], hi);
-      const V u0 = __builtin_shuffle(t0, t2, a), u1 = __builtin_shuffle(t0, t2, b);
-      const V u2 = __builtin_shuffle(t1, t3, a), u3 = __builtin_shuffle(t1, t3, b);
-      const V u4 = __builtin_shuffle(t4, t6, a), u5 = __builtin_shuffle(t4, t6, b);
-      const V u6 = __builtin_shuffle(t5, t7, a), u7 = __builtin_shuffle(t5, t7, b);
-      L::store(out + base[0] + i, __builtin_shuffle(u0, u4, low));
-      L::store(out + base[1] + i, __builtin_shuffle(u1, u5, low));
-      L::store(out + base[2] + i, __builtin_shuffle(u2, u6, low));
-      L::store(out + base[3] + i, __builtin_shuffle(u3, u7, low));
-      L::store(out + base[4] + i, __builtin_shuffle(u0, u4, high));
-      L::store(out + base[5] + i, __builtin_shuffle(u1, u5, high));
-      L::store(out + base[6] + i, __builtin_shuffle(u2, u6, high));
-      L::store(out + base[7] + i, __builtin_shuffle(u3, u7, high));
+      const V t0 = PCL_TERRAIN_SHUFFLE(r[0], r[1], lo), t1 = PCL_TERRAIN_SHUFFLE(r[0], r[1], hi);
+      const V t2 = PCL_TERRAIN_SHUFFLE(r[2], r[3], lo), t3 = PCL_TERRAIN_SHUFFLE(r[2], r[3], hi);
+      const V t4 = PCL_TERRAIN_SHUFFLE(r[4], r[5], lo), t5 = PCL_TERRAIN_SHUFFLE(r[4], r[5], hi);
+      const V t6 = PCL_TERRAIN_SHUFFLE(r[6], r[7], lo), t7 = PCL_TERRAIN_SHUFFLE(r[6], r[7], hi);
+      const V u0 = PCL_TERRAIN_SHUFFLE(t0, t2, a), u1 = PCL_TERRAIN_SHUFFLE(t0, t2, b);
+      const V u2 = PCL_TERRAIN_SHUFFLE(t1, t3, a), u3 = PCL_TERRAIN_SHUFFLE(t1, t3, b);
+      const V u4 = PCL_TERRAIN_SHUFFLE(t4, t6, a), u5 = PCL_TERRAIN_SHUFFLE(t4, t6, b);
+      const V u6 = PCL_TERRAIN_SHUFFLE(t5, t7, a), u7 = PCL_TERRAIN_SHUFFLE(t5, t7, b);
+      L::store(out + base[0] + i, PCL_TERRAIN_SHUFFLE(u0, u4, low));
+      L::store(out + base[1] + i, PCL_TERRAIN_SHUFFLE(u1, u5, low));
+      L::store(out + base[2] + i, PCL_TERRAIN_SHUFFLE(u2, u6, low));
+      L::store(out + base[3] + i, PCL_TERRAIN_SHUFFLE(u3, u7, low));
+      L::store(out + base[4] + i, PCL_TERRAIN_SHUFFLE(u0, u4, high));
+      L::store(out + base[5] + i, PCL_TERRAIN_SHUFFLE(u1, u5, high));
+      L::store(out + base[6] + i, PCL_TERRAIN_SHUFFLE(u2, u6, high));
+      L::store(out + base[7] + i, PCL_TERRAIN_SHUFFLE(u3, u7, high));
     } else {
       static_assert(W == 4, "4 or 8 lanes");
       const I lo{0, 4, 1, 5}, hi{2, 6, 3, 7}, a{0, 1, 4, 5}, b{2, 3, 6, 7};
-      const V t0 = __builtin_shuffle(r[0], r[1], lo), t1 = __builtin_shuffle(r[0], r[1], hi);
-      const V t2 = __builtin_shuffle(r[2], r[3], lo), t3 = __builtin_shuffle(r[2], r[3], hi);
-      L::store(out + base[0] + i, __builtin_shuffle(t0, t2, a));
-      L::store(out + base[1] + i, __builtin_shuffle(t0, t2, b));
-      L::store(out + base[2] + i, __builtin_shuffle(t1, t3, a));
-      L::store(out + base[3] + i, __builtin_shuffle(t1, t3, b));
+      const V t0 = PCL_TERRAIN_SHUFFLE(r[0], r[1], lo), t1 = PCL_TERRAIN_SHUFFLE(r[0], r[1], hi);
+      const V t2 = PCL_TERRAIN_SHUFFLE(r[2], r[3], lo), t3 = PCL_TERRAIN_SHUFFLE(r[2], r[3], hi);
+      L::store(out + base[0] + i, PCL_TERRAIN_SHUFFLE(t0, t2, a));
+      L::store(out + base[1] + i, PCL_TERRAIN_SHUFFLE(t0, t2, b));
+      L::store(out + base[2] + i, PCL_TERRAIN_SHUFFLE(t1, t3, a));
+      L::store(out + base[3] + i, PCL_TERRAIN_SHUFFLE(t1, t3, b));
     }
   }
 
