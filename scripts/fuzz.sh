@@ -25,7 +25,11 @@ if [ ${#harnesses[@]} -eq 0 ]; then
 fi
 cmake --build build-fuzz -j "$(nproc)" --target "${harnesses[@]}"
 status=0
-export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
+# quarantine_size_mb: ASan keeps freed memory in a 256 MB quarantine by default, which counts
+# toward -rss_limit_mb and made the cloud harnesses "run out of memory" after a few thousand inputs.
+# LSan: the suppressions of scripts/lsan.supp (Debian's uninstrumented VTK, Mesa, fontconfig only).
+export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:quarantine_size_mb=32
+export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp:print_suppressions=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 for h in "${harnesses[@]}"; do
   work=build-fuzz/corpus/$h findings=build-fuzz/findings/$h

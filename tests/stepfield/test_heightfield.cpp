@@ -82,3 +82,27 @@ TEST(Heightfield, BadInputGivesFalseAndEmptyGrid) {
   EXPECT_THROW(hf.setResolution(0.0), std::invalid_argument);
   EXPECT_THROW(hf.setExtent(0, 0, -1, 1), std::invalid_argument);
 }
+
+TEST(Heightfield, PointsFarOutsideAFixedExtentAreSkippedNotCast) {
+  // fuzz_bin found it: (x - origin) / resolution beyond the range of int was cast before the range
+  // check (undefined behaviour). Such points, and NaN ones, are outside every cell.
+  Heightfield h;
+  h.setResolution(0.1);
+  h.setExtent(0.0, 0.0, 1.0, 1.0);
+  int ix = -7, iy = -7;
+  EXPECT_FALSE(h.cellOf(1e30, 0.5, ix, iy));
+  EXPECT_FALSE(h.cellOf(0.5, -1e30, ix, iy));
+  EXPECT_FALSE(h.cellOf(std::numeric_limits<double>::quiet_NaN(), 0.5, ix, iy));
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  cloud.push_back({0.55f, 0.55f, 0.2f});
+  cloud.push_back({3e38f, 0.5f, 9.0f});
+  cloud.push_back({0.5f, -3e38f, 9.0f});
+  ASSERT_TRUE(h.compute(cloud));
+  ASSERT_TRUE(h.cellOf(0.55, 0.55, ix, iy));
+  EXPECT_EQ(ix, 5);
+  EXPECT_EQ(iy, 5);
+  std::size_t observed = 0;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(h.cols()) * h.rows(); ++i)
+    observed += h.observed(i);
+  EXPECT_EQ(observed, 1u);
+}
