@@ -183,7 +183,9 @@ TEST(GroundOuster, NoReturnsNeverVoteAndTheGroundIsFound) {
       const bool zero = p.x == 0.f && p.y == 0.f && p.z == 0.f;
       zeros += zero;
       ground += labels[i];
-      if (zero) ASSERT_EQ(labels[i], 0u) << name << " point " << i;
+      if (zero) {
+        ASSERT_EQ(labels[i], 0u) << name << " point " << i;
+      }
     }
     EXPECT_GT(zeros, cloud->size() / 10) << "precondition: the no-returns";
     // The ground lies below the sensor, not at it (a plane through the zeros would give ~0 m).
