@@ -14,10 +14,18 @@ target_include_directories(pcl_terrain_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_compile_options(pcl_terrain_cli PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
 target_link_libraries(pcl_terrain_cli PUBLIC pcl_terrain::hough CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 
-# The block-extraction options of the stepfield tools (pcl_terrain_stepfield, pcl_terrain_map).
-if(TARGET pcl_terrain_stepfield)
-  add_library(pcl_terrain_cli_stepfield STATIC src/stepfield_options.cpp)
-  target_include_directories(pcl_terrain_cli_stepfield PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_compile_options(pcl_terrain_cli_stepfield PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
-  target_link_libraries(pcl_terrain_cli_stepfield PUBLIC pcl_terrain_cli pcl_terrain::stepfield CLI11::CLI11)
-endif()
+# The options of an optional module's tools, in a library of their own so that the tools and the
+# Python module link it only when that module is built: pcl_terrain_cli_<module>.
+function(_pcl_terrain_cli_module module source)
+  if(NOT TARGET pcl_terrain_${module})
+    return()
+  endif()
+  set(_lib pcl_terrain_cli_${module})
+  add_library(${_lib} STATIC ${source})
+  target_include_directories(${_lib} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_options(${_lib} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+  target_link_libraries(${_lib} PUBLIC pcl_terrain_cli pcl_terrain::${module} CLI11::CLI11)
+endfunction()
+# Block extraction (pcl_terrain_stepfield, pcl_terrain_map); the texton pipeline (pcl_terrain_texton).
+_pcl_terrain_cli_module(stepfield src/stepfield_options.cpp)
+_pcl_terrain_cli_module(texton src/texton_options.cpp)

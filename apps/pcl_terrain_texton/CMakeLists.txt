@@ -1,7 +1,7 @@
 # The target cannot be called pcl_terrain_texton: that is the texton library's target name
 # (pcl_terrain_add_module prefixes pcl_terrain_). The binary keeps the documented name.
 pcl_terrain_add_app(pcl_terrain_texton_tool
-  SOURCES main.cpp pipeline_options.cpp sample_sets.cpp cmd_train.cpp cmd_classify.cpp cmd_eval.cpp cmd_textonboost.cpp
+  SOURCES main.cpp sample_sets.cpp cmd_train.cpp cmd_classify.cpp cmd_eval.cpp cmd_textonboost.cpp
     eval_methods.cpp eval_report.cpp eval_sweep.cpp
-  DEPENDS pcl_terrain_cli pcl_terrain::texton CLI11::CLI11 nlohmann_json::nlohmann_json)
+  DEPENDS pcl_terrain_cli_texton pcl_terrain::texton CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(pcl_terrain_texton_tool PROPERTIES OUTPUT_NAME pcl_terrain_texton)

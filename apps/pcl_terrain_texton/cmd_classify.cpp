@@ -4,7 +4,6 @@
 #include <pcl_terrain/texton/dataset.h>
 #include <pcl_terrain/texton/image_io.h>
 #include <pcl_terrain/texton/model_io.h>
-#include <pcl_terrain/texton/preprocess.h>
 #include <pcl_terrain/texton/texton_map.h>
 #include <pcl_terrain/texton/textonboost_io.h>
 
@@ -12,16 +11,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 namespace pcl_terrain::texton::app {
 namespace {
-
-nlohmann::json finiteOrNull(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
 
 // What best_distance measures: the nn/ncm histogram distance, or minus the SVM decision value.
 std::string scoreName(const TextonParams& p) {
@@ -56,13 +50,8 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
         shell.reportFailure(set.name, "could not be classified");
       } else if (shell.json()) {
         nlohmann::json j = shell.record();
-        j.update({{"sample", set.name},
-                  {"views", set.views.size()},
-                  {"label", r.label},
-                  {"best_distance", finiteOrNull(r.best_distance)},
-                  {"second_label", r.second_label},
-                  {"second_distance", finiteOrNull(r.second_distance)},
-                  {"distance", scoreName(clf.params())}});
+        j.update({{"sample", set.name}, {"views", set.views.size()}});
+        j.update(textonResultFields(r, clf.params()));
         shell.emit(j);
       } else {
         std::printf("%s (%zu views): %s (%s %.4f; next %s %.4f)\n", set.name.c_str(),
@@ -89,10 +78,7 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
       reportError(shell, f, e);
       continue;
     }
-    const int longest = std::max(img.width(), img.height());
-    if (in.max_side > 0 && longest > in.max_side)
-      for (auto& plane : img.rgb)
-        plane = downsample(plane, static_cast<double>(longest) / in.max_side);
+    applyMaxSide(in, img);
     const TextonResult r = clf.classify({img});
     progress->clear();
     if (!r.ok) {
@@ -109,13 +95,9 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
     }
     if (shell.json()) {
       nlohmann::json j = shell.record();
-      j.update({{"file", f},
-                {"label", r.label},
-                {"best_distance", finiteOrNull(r.best_distance)},
-                {"second_label", r.second_label},
-                {"second_distance", finiteOrNull(r.second_distance)},
-                {"distance", scoreName(clf.params())},
-                {"ms", nowMs() - t0}});
+      j["file"] = f;
+      j.update(textonResultFields(r, clf.params()));
+      j["ms"] = nowMs() - t0;
       shell.emit(j);
     } else {
       std::printf("%s: %s (%s %.4f; next %s %.4f) [done, %.1f ms : %dx%d px]\n", f.c_str(),

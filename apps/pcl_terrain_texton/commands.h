@@ -1,17 +1,13 @@
 #pragma once
 // The three sub-commands. Each reports failed inputs through the shell and returns the process
 // exit code: 0 all good, 1 some inputs failed. Their records' schemas are defined here.
-#include "pipeline_options.h"
-
-#include <pcl_terrain/apps/tool_shell.h>
+#include "sample_sets.h"
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
 namespace pcl_terrain::texton::app {
-
-using apps::ToolShell;
 
 /// The "schema" of each subcommand's JSON records (docs/TEXTON.md "Tool").
 constexpr const char* kTrainSchema = "texton-train/1";

@@ -65,9 +65,7 @@ std::vector<ImageSet> loadImageSets(ToolShell& shell, const std::vector<ImageEnt
       reportError(shell, e.path, err);
       continue;
     }
-    const int longest = std::max(img.width(), img.height());
-    if (in.max_side > 0 && longest > in.max_side)
-      img = shrink(img, static_cast<double>(longest) / in.max_side);
+    applyMaxSide(in, img);
     const auto key = std::make_pair(e.label, in.views ? e.group : e.path);
     auto it = index.find(key);
     if (it == index.end()) {

@@ -1,8 +1,7 @@
 #pragma once
 // Files to samples: loading (errors named, not fatal), view grouping, the train/test splits,
 // tiling of filtered photos so that each photo is filtered once.
-#include "pipeline_options.h"
-
+#include <pcl_terrain/apps/texton_options.h>
 #include <pcl_terrain/apps/tool_shell.h>
 #include <pcl_terrain/texton/dataset.h>
 #include <pcl_terrain/texton/texton_classifier.h>
@@ -14,6 +13,19 @@
 namespace pcl_terrain::texton::app {
 
 using apps::ToolShell;
+// The options live in apps/common so that the Python module registers the same ones.
+using apps::addBoostOptions;
+using apps::addInputOptions;
+using apps::addPipelineOptions;
+using apps::applyMaxSide;
+using apps::BoostOptions;
+using apps::inputFromJson;
+using apps::InputOptions;
+using apps::PipelineOptions;
+using apps::resolveBoostParams;
+using apps::resolveParams;
+using apps::textonResultFields;
+using apps::toJson;
 
 /// One sample's photos before filtering (several when it has views).
 struct ImageSet {

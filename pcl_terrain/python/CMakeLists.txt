@@ -9,10 +9,12 @@ pybind11_add_module(${_extension}
   src/bind_io.cpp
   src/bind_hough.cpp
   src/bind_stepfield.cpp
-  src/bind_ground.cpp)
+  src/bind_ground.cpp
+  src/bind_texton.cpp)
 target_compile_options(${_extension} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
 target_link_libraries(${_extension} PRIVATE pcl_terrain_cli pcl_terrain_cli_stepfield pcl_terrain::hough
-                      pcl_terrain::stepfield pcl_terrain::driving)
+                      pcl_terrain::stepfield pcl_terrain::driving
+                      pcl_terrain_cli_texton pcl_terrain::texton)
 set(_package_dir ${PROJECT_BINARY_DIR}/python/pcl_terrain)
 set_target_properties(${_extension} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_package_dir})
 foreach(f __init__.py __init__.pyi py.typed)

@@ -4,7 +4,8 @@ if(NOT TARGET _pcl_terrain)
 endif()
 set(_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "PCL_TERRAIN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 foreach(pair "pcl_terrain_classify:pcl_terrain_classify" "pcl_terrain_stepfield_tool:pcl_terrain_stepfield"
-             "pcl_terrain_map:pcl_terrain_map" "pcl_terrain_ground:pcl_terrain_ground")
+             "pcl_terrain_map:pcl_terrain_map" "pcl_terrain_ground:pcl_terrain_ground"
+             "pcl_terrain_texton_tool:pcl_terrain_texton")
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 target)
   list(GET pair 1 name)
@@ -13,7 +14,7 @@ foreach(pair "pcl_terrain_classify:pcl_terrain_classify" "pcl_terrain_stepfield_
     list(APPEND _env "PCL_TERRAIN_TOOL_${upper}=$<TARGET_FILE:${target}>")
   endif()
 endforeach()
-foreach(file test_classify test_stepfield_driving test_batch test_ground)
+foreach(file test_classify test_stepfield_driving test_batch test_ground test_texton)
   add_test(NAME python_${file}
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${file}.py
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,5 @@
 """pcl_terrain on NumPy arrays: the Hough drivable-ground classifier, stepfield blocks, the block map
-and Ripple-Down Rules, and the tools' readers. Units as in the C++ library and the tools: metres,
+and Ripple-Down Rules, the texton ground-material classifier, and the tools' readers. Units as in the C++ library and the tools: metres,
 degrees for the options (as the tools take them).
 
     import pcl_terrain
@@ -13,6 +13,7 @@ from typing import Any, Dict, Optional
 from ._pcl_terrain import (  # noqa: F401
     DrivingSession,
     HoughClassifier,
+    TextonClassifier,
     __version__,
     classify,
     classify_file,
@@ -21,6 +22,7 @@ from ._pcl_terrain import (  # noqa: F401
     failure_line,
     ground,
     load,
+    load_image,
     load_labels,
     shard,
 )

@@ -36,6 +36,30 @@ class HoughClassifier:
     def plane_inliers(self, points: npt.NDArray[Any], max_distance: float = ...) -> npt.NDArray[np.int64]:
         """Indices within max_distance [m] of the refined winning plane."""
 
+def load_image(path: str) -> npt.NDArray[np.float32]:
+    """A PNG/JPEG as (H, W, 3) float32 R, G, B in [0, 1], as pcl_terrain_texton reads it."""
+
+# An image: (H, W) gray or (H, W, 3|4) RGB(A), uint8 or float in [0, 1]; a sample: an image or a
+# list of images (views of one patch of ground).
+class TextonClassifier:
+    def __init__(self, **options: Any) -> None:
+        """pcl_terrain_texton train's options, '-' as '_' (preset, bank, colour, textons, max_side [px], ...)."""
+    @staticmethod
+    def load(path: str) -> "TextonClassifier":
+        """A model file of pcl_terrain_texton train or save()."""
+    def train(self, samples: Sequence[Any], labels: Sequence[str]) -> None: ...
+    def classify(self, image: Any) -> Dict[str, Any]:
+        """texton-classify/1 fields: schema, label, best_distance, second_label, second_distance, distance."""
+    def texton_map(self, image: npt.NDArray[Any]) -> npt.NDArray[np.int32]:
+        """Nearest texton per pixel, (h, w) after --downsample."""
+    def save(self, path: str) -> None: ...
+    @property
+    def trained(self) -> bool: ...
+    @property
+    def classes(self) -> List[str]: ...
+    @property
+    def params(self) -> Dict[str, Any]: ...
+
 class DrivingSession:
     def __init__(self, detectors: str = ..., rules: str = ..., **options: Any) -> None: ...
     def process(self, points: npt.NDArray[Any], roll_deg: float = ..., pitch_deg: float = ...) -> Dict[str, Any]:

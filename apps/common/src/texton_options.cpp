@@ -1,11 +1,20 @@
-#include "pipeline_options.h"
+#include <pcl_terrain/apps/texton_options.h>
+
+#include <pcl_terrain/apps/keyword_options.h>
 
 #include <pcl_terrain/common/number_text.h>
+#include <pcl_terrain/texton/preprocess.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include <sstream>
 #include <stdexcept>
 
-namespace pcl_terrain::texton::app {
+namespace pcl_terrain::apps {
+
+using namespace texton;  // the enum parsers and presets of the texton module
+
 namespace {
 
 bool onOff(const std::string& v, const char* name) {
@@ -234,4 +243,39 @@ InputOptions inputFromJson(const nlohmann::json& j) {
   return in;
 }
 
-}  // namespace pcl_terrain::texton::app
+void applyMaxSide(const InputOptions& in, ColourImage& img) {
+  const int longest = std::max(img.width(), img.height());
+  if (in.max_side <= 0 || longest <= in.max_side) return;
+  for (GrayImage& plane : img.rgb)
+    plane = downsample(plane, static_cast<double>(longest) / in.max_side);
+}
+
+nlohmann::json textonResultFields(const TextonResult& r, const TextonParams& params) {
+  const auto finiteOrNull = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  };
+  return {{"label", r.label},
+          {"best_distance", finiteOrNull(r.best_distance)},
+          {"second_label", r.second_label},
+          {"second_distance", finiteOrNull(r.second_distance)},
+          {"distance", params.classifier == ClassifierType::Svm ? std::string("svm")
+                                                                : toString(params.distance)}};
+}
+
+TextonKeywordOptions textonOptionsFromKeywords(
+    const std::vector<std::pair<std::string, std::string>>& keywords) {
+  CLI::App app;
+  PipelineOptions pipeline;
+  TextonKeywordOptions out;
+  addPipelineOptions(&app, pipeline);
+  addInputOptions(&app, out.input);
+  parseKeywords(app, keywords);
+  for (const char* name : {"--tile", "--views", "--pair-tiles"})
+    if (app.count(name) > 0)
+      throw std::invalid_argument(std::string(name + 2) +
+                                  ": not an option here; pass tiles or views as arrays");
+  out.params = resolveParams(pipeline);
+  return out;
+}
+
+}  // namespace pcl_terrain::apps

@@ -1,5 +1,10 @@
 #pragma once
-// Command-line options shared by train and eval: the pipeline settings and the input protocol.
+/// \file texton_options.h
+/// \brief Every option of pcl_terrain_texton's pipeline (preset, bank, colour, textons,
+/// classifier), of TextonBoost and of the input protocol, registered once for the tool and for the
+/// Python module, so both take the same names, defaults and checks.
+#include <pcl_terrain/texton/colour_image.h>
+#include <pcl_terrain/texton/feature_classifier.h>
 #include <pcl_terrain/texton/texton_params.h>
 #include <pcl_terrain/texton/textonboost_params.h>
 
@@ -7,8 +12,13 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <utility>
+#include <vector>
 
-namespace pcl_terrain::texton::app {
+namespace pcl_terrain::apps {
+
+using texton::TextonBoostParams;
+using texton::TextonParams;
 
 /// How files become samples (stored in the model's "tool" block so classify repeats it).
 struct InputOptions {
@@ -51,4 +61,26 @@ TextonParams resolveParams(const PipelineOptions& o);
 nlohmann::json toJson(const InputOptions& in);
 InputOptions inputFromJson(const nlohmann::json& j);
 
-}  // namespace pcl_terrain::texton::app
+/// \brief Shrinks img (anti-aliased, every plane) so that its longer side is at most
+/// in.max_side [px]; unchanged when max_side is 0 or the image is small enough.
+void applyMaxSide(const InputOptions& in, texton::ColourImage& img);
+
+/// \brief The fields a texton-classify/1 record gives a classified sample: label, best_distance,
+/// second_label, second_distance (null when not finite) and distance (what the distances
+/// measure: the nn/ncm histogram distance, or "svm" for minus the decision value).
+nlohmann::json textonResultFields(const texton::TextonResult& r, const TextonParams& params);
+
+/// \brief What a script's keywords set: the pipeline and the input options.
+struct TextonKeywordOptions {
+  TextonParams params;  ///< \brief the preset with the given options applied (validated)
+  InputOptions input;   ///< \brief max_side only: tiles and views are the caller's arrays
+};
+
+/// \brief The pipeline (and --max-side) from (option name, value) pairs as a script gives them:
+/// preset="seed", textons=64, colour="opponent", max_side=256 (parseKeywords' names and values).
+/// Throws std::invalid_argument with the tool's message, also for tile, views and pair_tiles,
+/// which a script does with its own arrays.
+TextonKeywordOptions textonOptionsFromKeywords(
+    const std::vector<std::pair<std::string, std::string>>& keywords);
+
+}  // namespace pcl_terrain::apps
