@@ -5,8 +5,9 @@
     python3 samples/batch/dask_classify.py --scheduler tcp://head:8786 --option sensor_height=1.73 scans/
 
 Inputs are expanded as the tool expands them (files and directories, recursively, in name order).
-Without --scheduler a dask.distributed LocalCluster is started (--workers processes, one thread
-each). Files go to the workers in chunks (--chunk), each worker runs pcl_terrain.classify_file, the
+Without --scheduler a dask.distributed LocalCluster is started: one worker with --workers threads
+(the classifier releases the GIL, so threads run in parallel and no worker process has to start),
+or --workers processes of one thread each with --processes. Files go to the workers in chunks (--chunk), each worker runs pcl_terrain.classify_file, the
 lines come back in input order: the output is what pcl_terrain_classify --json prints for the same
 files and options (time_ms aside), failed files included as {"file", "status": "error", "error"}
 lines; the exit code is the tool's (0 all classified, 1 some failed, 2 bad options).
@@ -39,7 +40,10 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("inputs", nargs="+", help="scan files or directories")
     parser.add_argument("--scheduler", help="address of a running Dask scheduler (default: a LocalCluster)")
-    parser.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default 2)")
+    parser.add_argument("--workers", type=int, default=2,
+                        help="LocalCluster worker threads, or processes with --processes (default 2)")
+    parser.add_argument("--processes", action="store_true",
+                        help="LocalCluster of --workers processes instead of threads in one worker")
     parser.add_argument("--chunk", type=int, default=25, help="files per task (default 25)")
     parser.add_argument("--option", action="append", default=[], metavar="NAME=VALUE",
                         help="a pcl_terrain_classify option, '-' as '_' (sensor_pitch=20); repeatable")
@@ -58,7 +62,7 @@ def main(argv=None):
     files, errors = pcl_terrain.expand_inputs(args.inputs)
     lines = [pcl_terrain.failure_line(argument, reason) for argument, reason in errors]  # as the tool, first
     chunks = [files[i:i + args.chunk] for i in range(0, len(files), args.chunk)]
-    if not args.scheduler:
+    if not args.scheduler and args.processes:
         # Dask's nanny starts workers with MALLOC_TRIM_THRESHOLD_=65536, so glibc hands every freed
         # block above 64 KiB back to the system and the next file's buffers fault in again: measured
         # 4.0 ms against 0.45-0.66 ms to load one 25k-point PCD, the batch 4x slower than the tool.
@@ -66,8 +70,11 @@ def main(argv=None):
         environ = dict(dask.config.get("distributed.nanny.pre-spawn-environ", {}))
         environ.pop("MALLOC_TRIM_THRESHOLD_", None)
         dask.config.set({"distributed.nanny.pre-spawn-environ": environ})
-    cluster = None if args.scheduler else LocalCluster(n_workers=args.workers, threads_per_worker=1,
-                                                       processes=True, dashboard_address=None)
+    cluster = None
+    if not args.scheduler:
+        workers, threads = (args.workers, 1) if args.processes else (1, args.workers)
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=threads,
+                               processes=args.processes, dashboard_address=None)
     with Client(args.scheduler or cluster) as client:
         futures = client.map(classify_chunk, chunks, options=options, pure=False)
         for chunk_lines in client.gather(futures):  # in submission order: the input order
