@@ -61,6 +61,9 @@ TEST(SimScenes, CanonicalViewsGetTheirClassFromGeometry) {
       {"stepfield", {}, TerrainClass::Obstacle, false},
       {"regolith", {}, TerrainClass::Floor, true},
       {"rocks", {}, TerrainClass::Obstacle, false},
+      // Rocks whose tops stand at most 0.2 m (half the radius) are driven over, however many.
+      {"rocks", {{"max_radius", "0.4"}, {"count", "60"}}, TerrainClass::Floor, true},
+      {"rocks", {{"max_radius", "1.2"}, {"count", "60"}}, TerrainClass::Obstacle, false},
   };
   for (const auto& c : cases) {
     const Snapshot s = render(c.scene, c.params, makeSensor("sr3000"), mount(0.45, 15), 7);

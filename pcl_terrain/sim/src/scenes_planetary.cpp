@@ -4,6 +4,7 @@
 
 #include <pcl_terrain/sim/random.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace pcl_terrain::sim::detail {
@@ -19,14 +20,17 @@ Primitive regolithGround(float roughness) {
   return g;
 }
 
-// Half-buried rocks: ellipsoids centred below the surface.
+// Half-buried rocks: ellipsoids centred below the surface, each wholly beyond x0 (so that no rock
+// swallows the robot standing behind x0).
 void addRocks(Scene& s, Rng& rng, int n, float max_radius, float x0, float x1, float y_half) {
   for (int i = 0; i < n; ++i) {
     const float r = max_radius * static_cast<float>(rng.uniform(0.25, 1.0));
-    const V3 c(static_cast<float>(rng.uniform(x0, x1)),
+    const V3 c(static_cast<float>(rng.uniform(std::min(x0 + r, x1), x1)),
                static_cast<float>(rng.uniform(-y_half, y_half)), -0.3f * r);
-    s.add(makeEllipsoid(c, V3(r, r * static_cast<float>(rng.uniform(0.7, 1.3)), r * 0.8f),
-                        SurfaceKind::Rock));
+    Primitive rock = makeEllipsoid(
+        c, V3(r, r * static_cast<float>(rng.uniform(0.7, 1.3)), r * 0.8f), SurfaceKind::Rock);
+    rock.step = c.z() + 0.8f * r;  // its top above the ground: the label decides by it
+    s.add(rock);
   }
 }
 
@@ -99,7 +103,8 @@ std::vector<BuilderEntry> planetaryBuilders() {
         "planetary terrain B: scattered rocks (seed 001)",
         {rough,
          {"count", 30, 0, 1000, "rocks"},
-         {"max_radius", 0.4, 0.02, 3.0, "largest rock radius [m]"}}},
+         {"max_radius", 0.8, 0.02, 3.0,
+          "largest rock radius [m]; a rock's top stands at half its radius"}}},
        rocks},
       {{"crater_rim",
         "planetary terrain C: a crater rim ahead (seed 001)",

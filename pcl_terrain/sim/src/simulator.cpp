@@ -24,7 +24,13 @@ struct PixelHit {
   Hit hit;
 };
 
+// A rock no higher than the robot's largest step: it drives over it, as over a curb.
+bool lowRock(const Primitive& p, const RobotLimits& lim) {
+  return p.kind == SurfaceKind::Rock && p.step <= lim.max_step + 1e-6;
+}
+
 bool drivableHit(const Scene& scene, const Primitive& p, const Hit& h, const RobotLimits& lim) {
+  if (lowRock(p, lim)) return true;
   if (!p.walkable) return false;
   const double incline = std::acos(std::clamp(static_cast<double>(h.normal.z()), -1.0, 1.0));
   if (incline > lim.max_incline) return false;
@@ -244,6 +250,12 @@ Snapshot Simulator::render(const Scene& scene, const SensorMount& mount, const R
         const bool steep = std::abs(n.z()) < std::cos(rules_.max_terrain_incline);
         f.neutral =
             h.planar && prim.walkable && steep && stepOf(scene, prim, h) <= 2.0 * limits_.max_step;
+        // A low rock is no obstacle and no plane to drive on: like a curb's riser, it counts
+        // nowhere (before issue 16 every rock point counted as obstacle, whatever its height).
+        if (lowRock(prim, limits_)) {
+          f.obstacle = false;
+          f.neutral = true;
+        }
       }
       ++f.count;
     }
