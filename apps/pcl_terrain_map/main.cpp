@@ -12,7 +12,6 @@
 #include <pcl_terrain/apps/tool_shell.h>
 #include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/common/cloud_io.h>
-#include <pcl_terrain/common/coordinate_range.h>
 #include <pcl_terrain/common/input_files.h>
 #include <pcl_terrain/driving/condition_text.h>
 #include <pcl_terrain/driving/driving_data.h>
@@ -231,13 +230,7 @@ int runMap(int argc, char** argv) {
     progress->clear();
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     std::string error;
-    // loadCloud, not loadCheckedCloud: a frame without a finite point (a blinded sensor) is a frame
-    // with no data in the drive, not a failed file; absurd coordinates are an input error.
-    std::string absurd;
-    if (io::loadCloud(file, *cloud, error) &&
-        io::hasAbsurdCoordinates(*cloud, kAbsurdCoordinate, absurd))
-      error = "absurd coordinates: " + absurd;
-    if (!error.empty()) {
+    if (!io::loadFrameCloud(file, *cloud, error)) {
       shell.reportFailure(file, error);  // the map is unchanged and no action is given
       progress->update(i + 1);
       continue;

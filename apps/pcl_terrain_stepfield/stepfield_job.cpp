@@ -2,7 +2,6 @@
 
 #include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/common/cloud_io.h>
-#include <pcl_terrain/common/coordinate_range.h>
 
 #include <chrono>
 #include <cmath>
@@ -17,13 +16,8 @@ StepfieldOutcome runStepfield(const std::string& file, const StepfieldJob& job) 
   const auto t0 = std::chrono::steady_clock::now();
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   std::string error;
-  // loadCloud, not loadCheckedCloud: a frame without a finite point is insufficient data (exit 0),
-  // as in pcl_terrain_map; absurd coordinates are an input error.
-  std::string absurd;
-  if (io::loadCloud(file, *cloud, error) &&
-      io::hasAbsurdCoordinates(*cloud, kAbsurdCoordinate, absurd))
-    error = "absurd coordinates: " + absurd;
-  if (!error.empty()) {
+  // A frame without a finite point is insufficient data (exit 0), as in pcl_terrain_map.
+  if (!io::loadFrameCloud(file, *cloud, error)) {
     out.error = error;
     return out;
   }

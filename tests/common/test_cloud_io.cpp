@@ -320,6 +320,25 @@ TEST_F(CloudIo, PathAndExtensionErrors) {
   EXPECT_EQ(failure(dir_.string()), "is a directory");
 }
 
+TEST_F(CloudIo, FrameLoadAcceptsBlindFramesAndRefusesAbsurdOnes) {
+  const std::string header =
+      "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT "
+      "1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n";
+  Cloud cloud;
+  std::string error;
+  // A blinded sensor: no finite point, but a frame (the tools report insufficient data).
+  EXPECT_TRUE(pcl_terrain::io::loadFrameCloud(
+      write("blind.pcd", header + "nan nan nan\nnan nan nan\n"), cloud, error))
+      << error;
+  EXPECT_EQ(cloud.size(), 2u);
+  EXPECT_FALSE(pcl_terrain::io::loadFrameCloud(write("far.pcd", header + "1 2 3\n0 4.5e7 1\n"),
+                                               cloud, error));
+  EXPECT_EQ(error, "absurd coordinates: point 1 has |y| = 4.5e+07 m (limit 1e+07 m)");
+  EXPECT_TRUE(cloud.empty());
+  EXPECT_FALSE(pcl_terrain::io::loadFrameCloud(path("missing.pcd"), cloud, error));
+  EXPECT_EQ(error, "file not found");
+}
+
 TEST(CloudIoAbsurd, FindsHugeAndInfiniteButIgnoresNan) {
   Cloud c;
   c.push_back(pcl::PointXYZ(1, 2, 3));

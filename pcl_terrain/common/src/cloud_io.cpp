@@ -161,6 +161,16 @@ bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& c
   return error.empty();
 }
 
+bool loadFrameCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                    std::string& error) {
+  if (!loadCloud(path, cloud, error)) return false;
+  std::string absurd;
+  if (!hasAbsurdCoordinates(cloud, kAbsurdCoordinate, absurd)) return true;
+  error = "absurd coordinates: " + absurd;
+  cloud.clear();
+  return false;
+}
+
 bool hasAbsurdCoordinates(const pcl::PointCloud<pcl::PointXYZ>& cloud, double limit_m,
                           std::string& reason) {
   reason.clear();

@@ -63,6 +63,12 @@ bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, s
 bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
                       Eigen::Vector3d& offset, std::string& error);
 
+/// \brief The load of the frame-by-frame tools (stepfield, map): loadCloud() without re-centring,
+/// then false with "absurd coordinates: ..." for a coordinate beyond kAbsurdCoordinate. A frame
+/// with no finite point is accepted: a blinded sensor gives a frame without data, not a bad file.
+bool loadFrameCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                    std::string& error);
+
 /// \brief Loads a NumPy int32 array of shape (N), (N, 1) or (1, N), e.g. SemanticKITTI per-point
 /// labels. \param[out] values the N values in file order; cleared on failure \return false with a
 /// reason in \a error for anything but little-endian int32 ('<i4') C-order data
