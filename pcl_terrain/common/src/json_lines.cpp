@@ -1,5 +1,7 @@
 #include "pcl_terrain/common/json_lines.h"
 
+#include <cmath>
+
 namespace pcl_terrain::io {
 
 std::string toJsonLine(const nlohmann::json& record) {
@@ -18,11 +20,21 @@ nlohmann::json newRecord(const std::string& schema) {
   return nlohmann::json{{"schema", schema}};
 }
 
-nlohmann::json failureRecord(const std::string& schema, const std::string& file,
-                             const std::string& error) {
+nlohmann::json fileRecord(const std::string& schema, const std::string& file,
+                          const std::string& status) {
   nlohmann::json j = newRecord(schema);
   j["file"] = file;
-  j["status"] = "error";
+  j["status"] = status;
+  return j;
+}
+
+double sixDecimals(double v) {
+  return std::round(v * 1e6) / 1e6;
+}
+
+nlohmann::json failureRecord(const std::string& schema, const std::string& file,
+                             const std::string& error) {
+  nlohmann::json j = fileRecord(schema, file, "error");
   j["error"] = error;
   return j;
 }

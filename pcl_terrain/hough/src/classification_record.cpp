@@ -9,10 +9,7 @@
 namespace pcl_terrain {
 
 namespace {
-// Six decimals: results read the same on every run and machine, and files stay short.
-double round6(double v) {
-  return std::round(v * 1e6) / 1e6;
-}
+using io::sixDecimals;
 }  // namespace
 
 pcl::ModelCoefficients robotFrameCoefficients(const HoughPlane& plane, const SensorMount& mount) {
@@ -27,15 +24,13 @@ pcl::ModelCoefficients robotFrameCoefficients(const HoughPlane& plane, const Sen
 
 nlohmann::json toClassifyRecord(const std::string& file, const TerrainClassification& r,
                                 const SensorMount& mount, long drivable_points) {
-  nlohmann::json j = io::newRecord(kClassifySchema);
-  j["file"] = file;
-  j["status"] = toString(r.status);
+  nlohmann::json j = io::fileRecord(kClassifySchema, file, toString(r.status));
   if (r.status == Status::Error) {
     j["error"] = r.error;
     return j;
   }
   j["points"] = r.points;
-  j["time_ms"] = round6(r.time_ms);
+  j["time_ms"] = sixDecimals(r.time_ms);
   if (r.status == Status::InsufficientData) {
     j["class"] = nullptr;
     j["passable"] = false;
@@ -45,21 +40,21 @@ nlohmann::json toClassifyRecord(const std::string& file, const TerrainClassifica
   j["class"] = toString(r.terrain_class);
   j["passable"] = r.passable;
   const pcl::ModelCoefficients c = robotFrameCoefficients(r.plane, mount);
-  j["plane"] = {
-      {"rho_x_deg", round6(rad2deg(r.plane.rho_x))},
-      {"rho_y_deg", round6(rad2deg(r.plane.rho_y))},
-      {"d_m", round6(r.plane.d)},
-      {"coefficients",
-       {round6(c.values[0]), round6(c.values[1]), round6(c.values[2]), round6(c.values[3])}}};
-  j["bin"] = {{"rho_x_deg", round6(rad2deg(r.bin_plane.rho_x))},
-              {"rho_y_deg", round6(rad2deg(r.bin_plane.rho_y))},
-              {"d_m", round6(r.bin_plane.d)}};
-  j["step_m"] = round6(r.step_height);
-  j["inclination_deg"] = round6(rad2deg(r.inclination));
+  j["plane"] = {{"rho_x_deg", sixDecimals(rad2deg(r.plane.rho_x))},
+                {"rho_y_deg", sixDecimals(rad2deg(r.plane.rho_y))},
+                {"d_m", sixDecimals(r.plane.d)},
+                {"coefficients",
+                 {sixDecimals(c.values[0]), sixDecimals(c.values[1]), sixDecimals(c.values[2]),
+                  sixDecimals(c.values[3])}}};
+  j["bin"] = {{"rho_x_deg", sixDecimals(rad2deg(r.bin_plane.rho_x))},
+              {"rho_y_deg", sixDecimals(rad2deg(r.bin_plane.rho_y))},
+              {"d_m", sixDecimals(r.bin_plane.d)}};
+  j["step_m"] = sixDecimals(r.step_height);
+  j["inclination_deg"] = sixDecimals(rad2deg(r.inclination));
   j["floor_hits"] = r.floor_hits;
   j["max_hits"] = r.max_hits;
   j["peak_bins"] = r.peak_bins;
-  j["off_plane_share"] = round6(r.off_plane_share);
+  j["off_plane_share"] = sixDecimals(r.off_plane_share);
   j["obstacle_by_check"] = r.obstacle_by_check;
   j["off_plane_is_terrain"] = r.off_plane_is_terrain;
   if (drivable_points >= 0) j["drivable_points"] = drivable_points;

@@ -8,15 +8,11 @@
 namespace pcl_terrain {
 
 namespace {
-double round6(double v) {
-  return std::round(v * 1e6) / 1e6;
-}  // the same figures on every machine
+using io::sixDecimals;
 }  // namespace
 
 nlohmann::json toGroundRecord(const std::string& file, const GroundSegmentationResult& r) {
-  nlohmann::json j = io::newRecord(kGroundSchema);
-  j["file"] = file;
-  j["status"] = toString(r.status);
+  nlohmann::json j = io::fileRecord(kGroundSchema, file, toString(r.status));
   if (r.status == Status::Error) {
     j["error"] = r.error;
     return j;
@@ -26,11 +22,11 @@ nlohmann::json toGroundRecord(const std::string& file, const GroundSegmentationR
   j["voted_points"] = r.voted_points;
   j["cells"] = r.cells;
   j["passable_cells"] = r.passable_cells;
-  j["time_ms"] = round6(r.time_ms);
-  j["wall_ms"] = round6(r.wall_ms);
-  j["sensor_height_m"] = round6(r.sensor_height);
-  j["attitude"] = {{"pitch_deg", round6(rad2deg(r.attitude_pitch))},
-                   {"roll_deg", round6(rad2deg(r.attitude_roll))}};
+  j["time_ms"] = sixDecimals(r.time_ms);
+  j["wall_ms"] = sixDecimals(r.wall_ms);
+  j["sensor_height_m"] = sixDecimals(r.sensor_height);
+  j["attitude"] = {{"pitch_deg", sixDecimals(rad2deg(r.attitude_pitch))},
+                   {"roll_deg", sixDecimals(rad2deg(r.attitude_roll))}};
   j["seed_found"] = r.seed_found;
   if (!r.origin_offset.isZero())
     j["origin_offset"] = {r.origin_offset.x(), r.origin_offset.y(), r.origin_offset.z()};

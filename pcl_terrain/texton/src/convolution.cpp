@@ -1,5 +1,7 @@
 #include <pcl_terrain/texton/convolution.h>
 
+#include "mirror_index.h"
+
 #include <Eigen/SVD>
 
 #include "simd_kernels.h"
@@ -9,11 +11,7 @@
 namespace pcl_terrain::texton {
 namespace {
 
-int reflect(int i, int n) {
-  if (n == 1) return 0;
-  while (i < 0 || i >= n) i = (i < 0) ? -i : 2 * n - 2 - i;
-  return i;
-}
+using detail::reflect;
 
 // The image with mirrored margins so that the inner loops run without branches (and vectorise).
 void pad(const GrayImage& in, int rx, int ry, int& pw, std::vector<float>& p) {

@@ -1,5 +1,7 @@
 #include <pcl_terrain/texton/fft_correlation.h>
 
+#include "mirror_index.h"
+
 #include <unsupported/Eigen/FFT>
 
 #include <stdexcept>
@@ -9,11 +11,7 @@ namespace {
 
 using Cf = std::complex<float>;
 
-int reflect(int i, int n) {
-  if (n == 1) return 0;
-  while (i < 0 || i >= n) i = (i < 0) ? -i : 2 * n - 2 - i;
-  return i;
-}
+using detail::reflect;
 
 // In-place 2-D transform, rows then columns. Eigen's inverse scales by 1/n per axis.
 void fft2(std::vector<Cf>& a, int nx, int ny, bool inverse) {

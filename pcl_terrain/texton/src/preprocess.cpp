@@ -1,5 +1,7 @@
 #include <pcl_terrain/texton/preprocess.h>
 
+#include "mirror_index.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -7,12 +9,7 @@
 namespace pcl_terrain::texton {
 namespace {
 
-// Mirror without repeating the edge pixel (…cb|abc|ba…); loops for kernels wider than the image.
-int reflect(int i, int n) {
-  if (n == 1) return 0;
-  while (i < 0 || i >= n) i = (i < 0) ? -i : 2 * n - 2 - i;
-  return i;
-}
+using detail::reflect;
 
 std::vector<float> gaussianTaps(double sigma) {
   const int r = std::max(1, static_cast<int>(std::ceil(3.0 * sigma)));

@@ -1,4 +1,5 @@
 #include "spectral_pairs.h"
+#include "mirror_index.h"
 
 #include <pcl_terrain/texton/fft_correlation.h>
 
@@ -7,11 +8,7 @@
 namespace pcl_terrain::texton {
 namespace {
 
-int reflect(int i, int n) {
-  if (n == 1) return 0;
-  while (i < 0 || i >= n) i = (i < 0) ? -i : 2 * n - 2 - i;
-  return i;
-}
+using detail::reflect;
 
 }  // namespace
 

@@ -17,6 +17,15 @@ std::string toJsonLine(const nlohmann::json& record);
 /// tool's JSON line carries so that readers can refuse a version they do not know.
 nlohmann::json newRecord(const std::string& schema);
 
+/// \brief A per-file result record: {"schema", "file", "status"}, to which the tool adds its
+/// fields.
+nlohmann::json fileRecord(const std::string& schema, const std::string& file,
+                          const std::string& status);
+
+/// \brief v rounded to six decimals: records read the same on every run and machine, and stay
+/// short.
+double sixDecimals(double v);
+
 /// \brief The one failure shape of every tool: {"schema", "file", "status": "error", "error"}.
 nlohmann::json failureRecord(const std::string& schema, const std::string& file,
                              const std::string& error);
