@@ -16,5 +16,21 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:suppressions=$PWD/script
 cd build-asan
 runner=""
 command -v xvfb-run >/dev/null && runner="xvfb-run -a"
-$runner ctest --output-on-failure -j "$(nproc)" --timeout 1200 -LE install
-echo "sanitize.sh: build + suite in $(( $(date +%s) - start )) s"
+# Two scoped exceptions, each for tests that reach into Debian's uninstrumented libraries:
+# - SAC: pcl::SACSegmentation's model is made inside Debian's libpcl_segmentation (built as C++14,
+#   where Eigen's aligned operator new is malloc) and released by our C++17 code, where Eigen's
+#   macro is empty and the global operator delete is used: ASan reports alloc-dealloc-mismatch for
+#   the same glibc heap. Checked with alloc_dealloc_mismatch=0; every other check stays on.
+# - GL: the volume view renders through Mesa's llvmpipe under xvfb; its threads' allocations come
+#   back with stacks truncated inside libasan (uninstrumented Mesa, no frame pointers), so
+#   lsan.supp's libGL lines cannot match them. Checked with leak detection off.
+sac='HoughPlaneSegmentation|PclTutorial'
+gl='VolumeView|AllViewsWithADisplay'
+status=0
+$runner ctest --output-on-failure -j "$(nproc)" --timeout 1200 -LE install -E "$sac|$gl" || status=1
+ASAN_OPTIONS=$ASAN_OPTIONS:alloc_dealloc_mismatch=0 \
+  ctest --output-on-failure -j "$(nproc)" --timeout 1200 -LE install -R "$sac" || status=1
+ASAN_OPTIONS=$ASAN_OPTIONS:detect_leaks=0 \
+  $runner ctest --output-on-failure -j "$(nproc)" --timeout 1200 -LE install -R "$gl" || status=1
+echo "sanitize.sh: build + suite in $(( $(date +%s) - start )) s (status $status)"
+exit $status

@@ -30,9 +30,11 @@ namespace {
 pcl::PointCloud<pcl::PointXYZ>::Ptr tutorialCloud() {
   std::srand(1);  // fixed: the tutorial's rand() draws, the same on every run
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>(15, 1));
+  // The tutorial writes 1024 * rand() / (RAND_MAX + 1.0f): 1024 * rand() overflows int (undefined
+  // behaviour, and UBSan stops on it), so the product is taken in float here.
   for (auto& p : *cloud) {
-    p.x = 1024 * rand() / (RAND_MAX + 1.0f);
-    p.y = 1024 * rand() / (RAND_MAX + 1.0f);
+    p.x = 1024.0f * static_cast<float>(rand()) / (RAND_MAX + 1.0f);
+    p.y = 1024.0f * static_cast<float>(rand()) / (RAND_MAX + 1.0f);
     p.z = 1.0;
   }
   (*cloud)[0].z = 2.0;

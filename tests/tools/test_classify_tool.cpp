@@ -1,6 +1,8 @@
 // pcl_terrain_classify as a user runs it: samples, every kind of bad input, batches.
 #include "tool_runner.h"
 
+#include <pcl_terrain/common/cloud_io.h>
+
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
@@ -164,9 +166,12 @@ TEST(ClassifyTool, SplitWritesGroundAndTheRest) {
   const auto lines = parseLines(run);
   ASSERT_EQ(lines.size(), 1u);
   pcl::PointCloud<pcl::PointXYZ> ground, rest, all;
-  ASSERT_EQ(pcl::io::loadPCDFile(out + "/ramp.ground.pcd", ground), 0);
-  ASSERT_EQ(pcl::io::loadPCDFile(out + "/ramp.nonground.pcd", rest), 0);
-  ASSERT_EQ(pcl::io::loadPCDFile(samplesDir() + "/ramp.pcd", all), 0);
+  // The library's reader, not pcl::io::loadPCDFile: PCL's binds a reference to point 0 of an empty
+  // cloud (UBSan stops there) when a file holds no point, as the non-ground file of this frame does.
+  std::string error;
+  ASSERT_TRUE(pcl_terrain::io::loadCloud(out + "/ramp.ground.pcd", ground, error)) << error;
+  ASSERT_TRUE(pcl_terrain::io::loadCloud(out + "/ramp.nonground.pcd", rest, error)) << error;
+  ASSERT_TRUE(pcl_terrain::io::loadCloud(samplesDir() + "/ramp.pcd", all, error)) << error;
   EXPECT_EQ(ground.size(), lines[0]["drivable_points"].get<std::size_t>());
   const auto finite = std::count_if(all.begin(), all.end(),
                                     [](const pcl::PointXYZ& p) { return std::isfinite(p.z); });
