@@ -13,6 +13,7 @@ files and options (time_ms aside), failed files included as {"file", "status": "
 lines; the exit code is the tool's (0 all classified, 1 some failed, 2 bad options).
 """
 import argparse
+import os
 import sys
 
 import dask
@@ -44,7 +45,8 @@ def main(argv=None):
                         help="LocalCluster worker threads, or processes with --processes (default 2)")
     parser.add_argument("--processes", action="store_true",
                         help="LocalCluster of --workers processes instead of threads in one worker")
-    parser.add_argument("--chunk", type=int, default=25, help="files per task (default 25)")
+    parser.add_argument("--chunk", type=int, default=0,
+                        help="files per task (default 0: the files split into 4 tasks per worker thread)")
     parser.add_argument("--option", action="append", default=[], metavar="NAME=VALUE",
                         help="a pcl_terrain_classify option, '-' as '_' (sensor_pitch=20); repeatable")
     parser.add_argument("-o", "--output", help="JSON Lines file to write (default: stdout)")
@@ -55,13 +57,12 @@ def main(argv=None):
     except ValueError as e:
         print(f"dask_classify: {e}", file=sys.stderr)
         return 2
-    if args.chunk < 1 or args.workers < 1:
-        print("dask_classify: --chunk and --workers must be >= 1", file=sys.stderr)
+    if args.chunk < 0 or args.workers < 1:
+        print("dask_classify: --chunk must be >= 0 and --workers >= 1", file=sys.stderr)
         return 2
 
     files, errors = pcl_terrain.expand_inputs(args.inputs)
     lines = [pcl_terrain.failure_line(argument, reason) for argument, reason in errors]  # as the tool, first
-    chunks = [files[i:i + args.chunk] for i in range(0, len(files), args.chunk)]
     if not args.scheduler and args.processes:
         # Dask's nanny starts workers with MALLOC_TRIM_THRESHOLD_=65536, so glibc hands every freed
         # block above 64 KiB back to the system and the next file's buffers fault in again: measured
@@ -76,6 +77,12 @@ def main(argv=None):
         cluster = LocalCluster(n_workers=workers, threads_per_worker=threads,
                                processes=args.processes, dashboard_address=None)
     with Client(args.scheduler or cluster) as client:
+        # Four tasks per thread: few enough that the scheduler's per-task cost stays small (2,000
+        # frames on 2 threads: 1.46-1.51x the tool's time with 25 files a task, 1.36x with 250), and
+        # enough that one slow chunk does not leave the other threads idle for long.
+        threads = max(1, sum(client.nthreads().values()))
+        chunk = args.chunk or max(1, -(-len(files) // (4 * threads)))
+        chunks = [files[i:i + chunk] for i in range(0, len(files), chunk)]
         futures = client.map(classify_chunk, chunks, options=options, pure=False)
         for chunk_lines in client.gather(futures):  # in submission order: the input order
             lines.extend(chunk_lines)
@@ -84,8 +91,11 @@ def main(argv=None):
 
     text = "".join(line + "\n" for line in lines)
     if args.output:
-        with open(args.output, "w", encoding="utf-8") as out:
+        # Through a temporary file and a rename, as the tools write: a reader never sees half a file.
+        partial = f"{args.output}.{os.getpid()}.tmp"
+        with open(partial, "w", encoding="utf-8") as out:
             out.write(text)
+        os.replace(partial, args.output)
     else:
         sys.stdout.write(text)
     return 1 if any('"status":"error"' in line for line in lines) else 0

@@ -44,13 +44,14 @@ def test_sbatch_script_feeds_the_array_index_to_shard(tmp_path, samples):
     assert files == sorted(str(p) for p in (samples / "classify").glob("*.pcd"))
 
 
-@pytest.mark.parametrize("mode", [[], ["--processes"]], ids=["2 threads", "2 processes"])
+@pytest.mark.parametrize("mode", [[], ["--processes", "--chunk", "2"]],
+                         ids=["2 threads, default chunks", "2 processes, 2 files a task"])
 def test_dask_example_equals_the_tool_on_a_local_cluster(tmp_path, samples, mode):
     data = tmp_path / "scans"
     shutil.copytree(samples / "classify", data)
     (data / "broken.pcd").write_text("not a cloud\n")
     out = tmp_path / "dask.jsonl"
-    done = subprocess.run([sys.executable, str(EXAMPLE), "--workers", "2", "--chunk", "2", *mode,
+    done = subprocess.run([sys.executable, str(EXAMPLE), "--workers", "2", *mode,
                            "--option", "sensor_pitch=20", str(data), "-o", str(out)], capture_output=True, text=True, check=False)
     assert done.returncode == 1, done.stderr  # the broken file is reported, the rest classified
     got = [json.loads(line) for line in out.read_text().splitlines()]
