@@ -5,6 +5,7 @@
 #include <pcl_terrain/sim/sensor_model.h>
 
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <stdexcept>
 
@@ -17,6 +18,23 @@ double numberOr(const json& j, const char* key, double fallback, const std::stri
   if (!j.contains(key)) return fallback;
   if (!j[key].is_number()) throw std::invalid_argument(where + ": '" + key + "' must be a number");
   return j[key].get<double>();
+}
+
+// The spec's seed: a whole number in [0, 2^64). Read as an integer when JSON holds one, and a
+// float only when it is whole and in range: casting a larger double is undefined behaviour (a
+// fuzzer found "seed": 7e30).
+std::uint64_t seedOf(const json& spec) {
+  if (!spec.contains("seed")) return 1;
+  const json& s = spec["seed"];
+  if (s.is_number_unsigned()) return s.get<std::uint64_t>();
+  if (s.is_number_integer() && s.get<std::int64_t>() >= 0)
+    return static_cast<std::uint64_t>(s.get<std::int64_t>());
+  if (s.is_number_float()) {
+    const double v = s.get<double>();
+    if (v >= 0.0 && v < 18446744073709551616.0 && v == std::floor(v))
+      return static_cast<std::uint64_t>(v);
+  }
+  throw std::invalid_argument("spec: 'seed' must be a whole number from 0 to 2^64 - 1");
 }
 
 }  // namespace
@@ -35,7 +53,7 @@ std::string drawParam(const std::string& where, const json& v, sim::Rng& rng) {
 std::vector<DatasetEntry> parseDatasetSpec(const json& spec, double scale, std::uint64_t& seed) {
   if (!spec.is_object() || !spec.contains("datasets") || !spec["datasets"].is_array())
     throw std::invalid_argument("spec: needs an object with a 'datasets' array");
-  seed = static_cast<std::uint64_t>(numberOr(spec, "seed", 1, "spec"));
+  seed = seedOf(spec);
   std::vector<DatasetEntry> out;
   for (std::size_t i = 0; i < spec["datasets"].size(); ++i) {
     const json& d = spec["datasets"][i];

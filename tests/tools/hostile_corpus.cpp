@@ -290,6 +290,11 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
           "name");
   dataset("DatasetHugeCount", R"({"name": "x", "datasets": [{"name": "a")" + scenes + "1e300}]}]}",
           "count");
+  // Found by fuzz_dataset_spec: a seed beyond 2^64 was cast from double (undefined behaviour).
+  dataset("DatasetHugeSeed", R"({"seed": 7e30, "datasets": [{"name": "a")" + scenes + "1}]}]}",
+          "'seed' must be a whole number");
+  dataset("DatasetNegativeSeed", R"({"seed": -1, "datasets": [{"name": "a")" + scenes + "1}]}]}",
+          "'seed' must be a whole number");
   dataset("DatasetNestedDeep", nested(5000), "nest");
   dataset("DatasetNotJson", "{{{", "DatasetNotJson.json");
   // --- images for the texton classifier (the model is trained by the test) ----------------------
