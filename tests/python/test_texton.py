@@ -117,6 +117,8 @@ def test_bad_calls_raise_clear_errors(tmp_path):
         pcl_terrain.TextonClassifier().classify(np.zeros((16, 16, 3), np.float32))
     with pytest.raises(ValueError, match="2 samples but 1 labels"):
         pcl_terrain.TextonClassifier().train([np.zeros((16, 16)), np.zeros((16, 16))], ["a"])
+    with pytest.raises(ValueError, match="sample 0: a sample needs at least one view"):
+        pcl_terrain.TextonClassifier().train([[]], ["a"])
     with pytest.raises(ValueError, match="textonz"):
         pcl_terrain.TextonClassifier(textonz=3)
     with pytest.raises(ValueError, match="bank"):

@@ -83,8 +83,12 @@ std::vector<ColourImage> toViews(const py::handle& sample, const std::string& wh
   std::vector<ColourImage> views;
   if (py::isinstance<py::list>(sample) || py::isinstance<py::tuple>(sample)) {
     std::size_t i = 0;
-    for (const py::handle view : sample)
-      views.push_back(toImage(py::array::ensure(view), what + " view " + std::to_string(i++)));
+    for (const py::handle view : sample) {
+      const std::string name = what + " view " + std::to_string(i++);
+      const py::array a = py::array::ensure(view);
+      if (!a) throw py::value_error(name + ": not an image array");
+      views.push_back(toImage(a, name));
+    }
     if (views.empty()) throw py::value_error(what + ": a sample needs at least one view");
   } else {
     const py::array a = py::array::ensure(sample);
