@@ -1,6 +1,7 @@
 // HoughGroundSegmentation on synthetic 360-degree lidar64 scans with known ground: per-point F1 per
 // scene, cell classes, a tilted sensor whose attitude is not given, the FilterIndices interface,
 // label order, re-centring of georeferenced coordinates, no-returns at the origin and priors.
+#include <pcl_terrain/hough/ground_segmenter.h>
 #include <pcl_terrain/hough/hough_ground_segmentation.h>
 #include <pcl_terrain/sim/label.h>
 
@@ -8,6 +9,8 @@
 #include "support/ground_scoring.h"
 
 #include <gtest/gtest.h>
+
+#include <sys/resource.h>
 
 #include <cmath>
 #include <map>
@@ -401,4 +404,28 @@ TEST(GroundSegmentationInput, EmptyAndAllNanCloudsReportInsufficientData) {
   EXPECT_EQ(r.status, Status::InsufficientData);
   ASSERT_EQ(labels.size(), 100u);
   for (const auto& p : labels) EXPECT_EQ(p.label, 0u);
+}
+
+TEST(GroundSegmenterReserve, FirstScanAfterReserveTouchesNoFreshPages) {
+  // reserve(n) is there so that the first scan's time_ms is the segmentation, like every later
+  // scan's: a page faulted in inside segment() costs about 9 us on this VM. The seed's sample once
+  // grew by push_back inside the timed call (93 faults, +0.8 ms of 3.4 ms on a KITTI scan).
+  const LabelledScan& scan = scanOf(GroundScene::Street, 401);
+  std::vector<float> x, y, z;
+  for (const auto& p : *scan.cloud) {
+    x.push_back(p.x);
+    y.push_back(p.y);
+    z.push_back(p.z);
+  }
+  GroundSegmenter core(lidarSettings());
+  core.reserve(x.size());
+  GroundSegmentationResult r;
+  rusage before{}, after{};
+  getrusage(RUSAGE_THREAD, &before);
+  ASSERT_TRUE(core.segment(x.data(), y.data(), z.data(), x.size(), r)) << r.error;
+  getrusage(RUSAGE_THREAD, &after);
+  const long faults = after.ru_minflt - before.ru_minflt;
+  // A few pages (the grid's small per-cell vectors, the stack) are allowed; the per-point and seed
+  // buffers are 100+ pages each.
+  EXPECT_LT(faults, 40) << "page faults in the first segment() after reserve(" << x.size() << ")";
 }

@@ -23,6 +23,10 @@ constexpr int kCellBins = 24;
 /// fitCell).
 constexpr std::size_t kSmallCell = 48;
 
+/// \brief Points the seed votes with at most: a plane needs thousands of points, not a whole scan
+/// [count]; its strided sample holds at most twice as many before thinning.
+constexpr std::size_t kMaxSeedPoints = 16384;
+
 /// \brief The cells' space: angles +-angle_range relative to the predicted ground, heights from
 /// -below in kCellBins bins of bin_size above it.
 HoughSpaceParameters cellSpaceParameters(const GroundCellVoteSettings& vote);

@@ -26,8 +26,6 @@ HoughSpaceParameters seedSpaceParameters(const GroundSeedSettings& seed) {
 
 namespace {
 
-constexpr std::size_t kMaxSeedPoints =
-    16384;  // a plane needs thousands of points, not a whole scan
 constexpr std::size_t kMinSeedSupport = 30;
 constexpr double kSeedBand = 0.15;  // [m] refit band: road noise plus a crown
 

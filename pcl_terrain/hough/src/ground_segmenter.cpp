@@ -123,6 +123,15 @@ void GroundSegmenter::reserve(std::size_t n) {
   for (auto* v : {&cell_of_, &point_column_, &sidx_, &column_of_})
     if (v->size() < n) v->resize(n);
   if (labels_.size() < n) labels_.resize(n);
+  // The seed's sample (at most 2 x kMaxSeedPoints before thinning): grown and emptied, so that its
+  // pages are touched now. Left to push_back, the first scan faulted them in inside the timed
+  // segmentation: 93 faults, +0.8 ms of a 3.4 ms scan on this VM (docs/GROUND.md).
+  const std::size_t seed_capacity = std::min(n, 2 * detail::kMaxSeedPoints);
+  for (auto* v : {&seed_x_, &seed_y_, &seed_z_}) {
+    if (v->capacity() >= seed_capacity) continue;
+    v->resize(seed_capacity);
+    v->clear();
+  }
 }
 
 void GroundSegmenter::resetPriors() {
