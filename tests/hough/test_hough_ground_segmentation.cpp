@@ -410,6 +410,9 @@ TEST(GroundSegmenterReserve, FirstScanAfterReserveTouchesNoFreshPages) {
   // reserve(n) is there so that the first scan's time_ms is the segmentation, like every later
   // scan's: a page faulted in inside segment() costs about 9 us on this VM. The seed's sample once
   // grew by push_back inside the timed call (93 faults, +0.8 ms of 3.4 ms on a KITTI scan).
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "ASan's shadow memory and quarantine fault in pages of their own";
+#endif
   const LabelledScan& scan = scanOf(GroundScene::Street, 401);
   std::vector<float> x, y, z;
   for (const auto& p : *scan.cloud) {
