@@ -68,14 +68,16 @@ spec={"name":"seven_datasets","seed":2026,
 json.dump(spec,open("seven_datasets.json","w"),indent=1)
 for d in spec["datasets"]:
     print(d["name"], sum(s["count"] for s in d["scenes"]))
+# Seed 001's sensor looks nearly level: its flat terrain A gives 814 points (816 here at 2 deg down).
+planet_mount={"height_m":0.45,"pitch_deg":2,"roll_deg":0}
 planet={"name":"planetary","seed":2007,
- "description":"Seed 001: three planetary terrains (A flat regolith, B scattered rocks, C crater rim), 12 samples each, small USARSim-like clouds",
- "datasets":[{"name":"planetary","sensor":"usarsim_tof","mount":mount,
+ "description":"Seed 001: three planetary terrains (A flat regolith, B boulder field, C steep crater rim), 12 samples each, small USARSim-like clouds",
+ "datasets":[{"name":"planetary","sensor":"usarsim_tof","mount":planet_mount,
    "scenes":[sc("regolith","A",12),sc("rocks","B",12),sc("crater_rim","C",12)]}]}
 json.dump(planet,open("planetary.json","w"),indent=1)
 smoke={"name":"smoke","seed":7,"description":"A few snapshots of each sensor and domain for a quick end-to-end check",
  "datasets":[
   {"name":"tof","sensor":"sr3000","mount":mount,"scenes":[sc("lab_floor","floor",3),sc("ramp","ramp",3,angle=[15,25],distance=[0.3,0.6]),sc("wall","wall",2),sc("plateau","plateau",2,height=0.3,distance=0.4)]},
   {"name":"stereo","sensor":"stereo_stoc","mount":mount,"scenes":[sc("grass","grass",2),sc("bush","bush",2)]},
-  {"name":"planetary","sensor":"usarsim_tof","mount":mount,"scenes":[sc("regolith","A",2),sc("rocks","B",2),sc("crater_rim","C",2)]}]}
+  {"name":"planetary","sensor":"usarsim_tof","mount":planet_mount,"scenes":[sc("regolith","A",2),sc("rocks","B",2),sc("crater_rim","C",2)]}]}
 json.dump(smoke,open("smoke.json","w"),indent=1)

@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
 namespace pcl_terrain::sim {
 namespace {
 
@@ -72,6 +77,40 @@ TEST(SimScenes, CanonicalViewsGetTheirClassFromGeometry) {
         << c.scene << " got " << toString(s.label.terrain_class) << " dominant "
         << s.label.dominant_share << " obstacle " << s.label.obstacle_share << " seed 7";
     EXPECT_EQ(s.label.passable, c.passable) << c.scene;
+  }
+}
+
+TEST(SimScenes, PlanetaryTerrainsGiveSeed001sPointCounts) {
+  // The planetary model is calibrated to seed 001's Table 1 (median points per snapshot: A 814,
+  // B 1,724, C 1,567) with usarsim_tof mounted 0.45 m up, 2 deg down (samples/datasets/
+  // planetary.json). Twelve snapshots each, as in the seed, poses drawn as the dataset runner
+  // draws them; the medians must stay within 12 %, and B and C must stay mostly not drivable.
+  const Simulator sim(makeSensor("usarsim_tof"));
+  const struct {
+    const char* scene;
+    double seed_median;
+  } terrains[] = {{"regolith", 814}, {"rocks", 1724}, {"crater_rim", 1567}};
+  for (const auto& t : terrains) {
+    std::vector<double> points;
+    int drivable = 0;
+    for (std::uint64_t i = 0; i < 12; ++i) {
+      const Scene scene = makeScene(t.scene, {}, 100 + i);
+      const Snapshot snap =
+          sim.render(scene, mount(0.45, 2), samplePose(scene.pose_range, 31, i), 100 + i);
+      const auto returns = std::count_if(snap.robot_cloud.begin(), snap.robot_cloud.end(),
+                                         [](const auto& p) { return std::isfinite(p.z); });
+      points.push_back(static_cast<double>(returns));
+      drivable += snap.label.passable;
+    }
+    std::nth_element(points.begin(), points.begin() + 6, points.end());
+    const double upper = points[6];
+    const double lower = *std::max_element(points.begin(), points.begin() + 6);
+    const double median = 0.5 * (lower + upper);
+    EXPECT_NEAR(median, t.seed_median, 0.12 * t.seed_median) << t.scene;
+    if (std::string(t.scene) == "regolith")
+      EXPECT_EQ(drivable, 12);
+    else
+      EXPECT_LE(drivable, 3) << t.scene << ": the seed's truth calls it an obstacle";
   }
 }
 

@@ -18,7 +18,7 @@ TEST(SimSensor, OrganisedSizeOfEachSensor) {
   const std::map<std::string, std::pair<int, int>> sizes = {{"sr3000", {176, 144}},
                                                             {"stereo_stoc", {640, 480}},
                                                             {"lidar64", {1800, 64}},
-                                                            {"usarsim_tof", {44, 36}}};
+                                                            {"usarsim_tof", {48, 40}}};
   for (const auto& [name, wh] : sizes) {
     const Snapshot s = render("lab_floor", {}, makeSensor(name), mount(0.45, 15), 1);
     EXPECT_EQ(s.robot_cloud.width, static_cast<std::uint32_t>(wh.first)) << name;

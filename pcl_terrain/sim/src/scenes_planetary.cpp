@@ -1,5 +1,11 @@
-// Planetary terrain of seed 001 (USARSim Mars): flat regolith (A), scattered rocks (B), a crater
-// rim (C).
+// Planetary terrain of seed 001 (USARSim Mars): flat regolith (A), a boulder field (B), a crater
+// rim (C). The seed shows the terrains only as pictures (not in its text), so their sizes are set
+// from what it does give: with the usarsim_tof sensor and the planetary mount, the median points
+// per snapshot match its Table 1 (A 814, B 1,724, C 1,567): a near-level sensor sees more returns
+// only where near surfaces rise into its upper rows, so B's boulders reach 1.5 m and C's rim 0.9 m.
+// C's flank is 40 deg, steeper than the robot's 35 deg limit, because the seed's truth calls C not
+// drivable. These were chosen from point counts and labels, never from classifier output
+// (docs/SIMULATION_EVAL.md).
 #include "scene_builders.h"
 
 #include <pcl_terrain/sim/random.h>
@@ -100,19 +106,19 @@ std::vector<BuilderEntry> planetaryBuilders() {
         {rough, {"pebbles", 30, 0, 1000, "pebbles (< 5 cm)"}}},
        regolith},
       {{"rocks",
-        "planetary terrain B: scattered rocks (seed 001)",
+        "planetary terrain B: a field of boulders up to 1.5 m high (seed 001)",
         {rough,
          {"count", 30, 0, 1000, "rocks"},
-         {"max_radius", 0.8, 0.02, 3.0,
+         {"max_radius", 3.0, 0.02, 5.0,
           "largest rock radius [m]; a rock's top stands at half its radius"}}},
        rocks},
       {{"crater_rim",
-        "planetary terrain C: a crater rim ahead (seed 001)",
+        "planetary terrain C: a crater rim too steep to drive ahead (seed 001)",
         {rough,
          {"distance", 0.8, 0.0, 20.0, "distance to the rim's outer foot [m]"},
          {"radius", 2.0, 0.5, 100.0, "crater radius at the crest [m]"},
-         {"rim_height", 0.6, 0.05, 10.0, "rim height [m]"},
-         {"slope", 28.0, 3.0, 70.0, "outer flank slope [deg]"},
+         {"rim_height", 0.9, 0.05, 10.0, "rim height [m]"},
+         {"slope", 40.0, 3.0, 70.0, "outer flank slope [deg]"},
          {"depth", 1.0, 0.0, 20.0, "crater floor depth [m]"},
          {"segments", 48, 6, 360, "planar segments around the rim"},
          {"rocks", 15, 0, 200, "rocks on the flank"}}},

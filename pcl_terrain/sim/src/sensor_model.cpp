@@ -90,10 +90,12 @@ SensorModel makeSensor(const std::string& name) {
     s.dropout = 0.005;
     s.incidence_cutoff_deg = 88.0;
   } else if (name == "usarsim_tof") {
-    // The small clouds of seed 001 (800-1,700 points): an SR-3000 field of view at a quarter of the
-    // resolution, with simulator-clean ranges.
-    s.width = 44;
-    s.height = 36;
+    // The small clouds of seed 001 (814-1,724 points): an SR-3000 field of view at about a quarter
+    // of its resolution, with simulator-clean ranges; 1,920 pixels, so that the seed's fullest view
+    // (terrain B, 1,724 points) fits. With the planetary mount (0.45 m, 2 deg down) a flat floor
+    // gives 816 points, the seed's terrain A 814 (docs/SIMULATION_EVAL.md).
+    s.width = 48;
+    s.height = 40;
     s.hfov_deg = 47.0;
     s.vfov_deg = 39.0;
     s.min_range = 0.6;

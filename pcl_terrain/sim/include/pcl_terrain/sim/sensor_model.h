@@ -53,7 +53,7 @@ struct SensorModel {
 };
 
 /// \brief Built-in sensors: sr3000 (SwissRanger SR-3000), stereo_stoc (Videre STOC), lidar64
-/// (64-beam spinning LiDAR, 0.2 deg azimuth), usarsim_tof (44 x 36 ToF like seed 001's small
+/// (64-beam spinning LiDAR, 0.2 deg azimuth), usarsim_tof (48 x 40 ToF like seed 001's small
 /// clouds).
 std::vector<std::string> sensorNames();
 /// \brief The named sensor; throws std::invalid_argument("unknown sensor 'x'") otherwise.
