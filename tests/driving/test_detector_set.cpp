@@ -101,9 +101,20 @@ TEST(DetectorSet, DetectsInFileOrderAndHidesLowConfidenceBlocks) {
   EXPECT_EQ(c.numbers.at("pitch_deg"), 3.0);
 }
 
+TEST(DetectorSet, PatternNamesRoundTrip) {
+  for (BlockPattern p : {BlockPattern::TallBlock, BlockPattern::Hole, BlockPattern::Gap,
+                         BlockPattern::Ridge, BlockPattern::Rut, BlockPattern::HighBlock,
+                         BlockPattern::StepUp, BlockPattern::StepDown, BlockPattern::Unobserved})
+    EXPECT_EQ(blockPatternFromName(blockPatternName(p)), p) << blockPatternName(p);
+  EXPECT_EQ(blockPatternFromName("trench"), std::nullopt);
+  EXPECT_EQ(blockPatternName(BlockPattern::StepDown), "step_down");
+}
+
 TEST(DetectorSet, ErrorsNameTheFileDetectorAndKey) {
   detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1]["pattern"] = "trench"; },
-                         "d.json: detector 1 ('gap_front'): key 'pattern' is 'trench', not one of");
+                         "d.json: detector 1 ('gap_front'): key 'pattern' is 'trench', not one of "
+                         "tall_block, hole, gap, ridge, rut, high_block, step_up, step_down, "
+                         "unobserved");
   detectorSetExpectError(
       [](nlohmann::json& j) { j["detectors"][0]["min_height"] = 0.2; },
       "d.json: detector 0 ('obstacle_front') (pattern tall_block): unknown key 'min_height'");

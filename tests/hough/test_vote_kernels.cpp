@@ -1,6 +1,7 @@
 // Every voting kernel must give accumulators bit-identical to the literal reference (issue 2).
 // The reference is computed once per case and every kernel this CPU supports is compared with it;
 // kernels the CPU lacks are reported, not silently passed. Seeds are fixed and printed on failure.
+#include <pcl_terrain/hough/ground_cell.h>
 #include <pcl_terrain/hough/plane_hough_space.h>
 
 #include "support/synthetic_clouds.h"
@@ -108,6 +109,19 @@ Soa renderSmall(const synthetic::HeightField& terrain, std::uint32_t seed) {
 }
 
 }  // namespace
+
+TEST(VoteKernels, NamesRoundTrip) {
+  // The names of --vote-kernel and of the ground grid's cell classes (the grid CSV and PCD).
+  for (VoteKernel k : {VoteKernel::Auto, VoteKernel::Reference, VoteKernel::Portable,
+                       VoteKernel::Avx2, VoteKernel::Avx512})
+    EXPECT_EQ(voteKernelFromString(toString(k)), k) << toString(k);
+  EXPECT_EQ(voteKernelFromString("sse4"), std::nullopt);
+  for (GroundCellClass c : {GroundCellClass::Unknown, GroundCellClass::Floor, GroundCellClass::Ramp,
+                            GroundCellClass::Step, GroundCellClass::Obstacle})
+    EXPECT_EQ(groundCellClassFromString(toString(c)), c) << toString(c);
+  EXPECT_STREQ(toString(GroundCellClass::Step), "step");
+  EXPECT_EQ(groundCellClassFromString("curb"), std::nullopt);
+}
 
 TEST(VoteKernels, ReportsWhichKernelsThisCpuRuns) {
   for (VoteKernel k : kFastKernels) {

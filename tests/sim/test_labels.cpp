@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <string>
 
 namespace pcl_terrain::sim {
 namespace {
@@ -12,6 +14,18 @@ namespace {
 using test::cleanSensor;
 using test::mount;
 using test::render;
+
+TEST(SimLabel, EverySurfaceKindHasItsOwnName) {
+  // The names in the sidecars and label legends: one per kind, none the fallback.
+  std::set<std::string> names;
+  for (int k = 0; k <= static_cast<int>(SurfaceKind::CraterRim); ++k) {
+    const std::string name = toString(static_cast<SurfaceKind>(k));
+    EXPECT_NE(name, "unknown") << "kind " << k;
+    names.insert(name);
+  }
+  EXPECT_EQ(names.size(), static_cast<std::size_t>(SurfaceKind::CraterRim) + 1);
+  EXPECT_STREQ(toString(SurfaceKind::CraterRim), "crater_rim");
+}
 
 TEST(SimLabel, LayoutRoundTrips) {
   const std::uint32_t l = makeLabel(513, SurfaceKind::Post, true);

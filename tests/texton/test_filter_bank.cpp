@@ -1,11 +1,21 @@
 // Filter-bank definitions: counts, supports, zero mean, unit L1 norm, MR8 rotation invariance.
+#include <pcl_terrain/texton/colour_space.h>
+#include <pcl_terrain/texton/feature_classifier.h>
 #include <pcl_terrain/texton/filter_bank.h>
+#include <pcl_terrain/texton/histogram_distance.h>
+#include <pcl_terrain/texton/kernel_map.h>
+#include <pcl_terrain/texton/texton_histogram.h>
+#include <pcl_terrain/texton/texton_kernel.h>
+#include <pcl_terrain/texton/view_fusion.h>
 
 #include "synthetic_textures.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
+#include <stdexcept>
+#include <string>
 
 using namespace pcl_terrain::texton;
 
@@ -46,6 +56,46 @@ TEST(FilterBank, NamesRoundTrip) {
   for (BankType t : {BankType::Seed15, BankType::LM, BankType::Schmid, BankType::MR8})
     EXPECT_EQ(bankTypeFromString(toString(t)), t);
   EXPECT_THROW(bankTypeFromString("gabor"), std::invalid_argument);
+}
+
+// Every texton option's names: each value reads back as itself, and an unknown name is refused
+// with the list the tools' users see (the texts are the options' documented spellings).
+template <typename Enum, typename Parse>
+std::string namesRoundTrip(std::initializer_list<Enum> values, Parse parse, const char* bad) {
+  for (Enum v : values) EXPECT_EQ(parse(toString(v)), v) << toString(v);
+  try {
+    parse(bad);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(TextonNames, EveryOptionRoundTripsAndRefusesTheUnknown) {
+  EXPECT_EQ(namesRoundTrip({BankType::Seed15, BankType::LM, BankType::Schmid, BankType::MR8},
+                           bankTypeFromString, "gabor"),
+            "unknown filter bank 'gabor' (seed15, lm, schmid, mr8)");
+  EXPECT_EQ(namesRoundTrip({ColourSpace::Gray, ColourSpace::Opponent, ColourSpace::Lab},
+                           colourSpaceFromString, "hsv"),
+            "unknown colour space 'hsv' (gray, opponent, lab)");
+  EXPECT_EQ(namesRoundTrip({Fusion::Average, Fusion::Minimum, Fusion::Subtraction},
+                           fusionFromString, "max"),
+            "unknown fusion 'max' (average, minimum, subtraction)");
+  EXPECT_EQ(namesRoundTrip(
+                {DistanceType::Euclidean, DistanceType::Intersection, DistanceType::ChiSquared},
+                distanceTypeFromString, "l1"),
+            "unknown distance 'l1' (euclidean, intersection, chi2)");
+  EXPECT_EQ(namesRoundTrip({ClassifierType::NearestNeighbour, ClassifierType::NearestClassMean,
+                            ClassifierType::Svm},
+                           classifierTypeFromString, "knn"),
+            "unknown classifier 'knn' (nn, ncm, svm)");
+  EXPECT_EQ(namesRoundTrip({BinMode::Hard, BinMode::Soft}, binModeFromString, "fuzzy"),
+            "unknown bin mode 'fuzzy' (hard, soft)");
+  EXPECT_EQ(
+      namesRoundTrip({KernelType::Chi2, KernelType::Intersection}, kernelTypeFromString, "rbf"),
+      "unknown kernel 'rbf' (chi2, intersection)");
+  EXPECT_STREQ(toString(TextonKernel::Portable), "portable");
+  EXPECT_STREQ(toString(TextonKernel::Avx2), "avx2");
 }
 
 TEST(FilterBank, EdgeFilterIsOddBarIsEven) {

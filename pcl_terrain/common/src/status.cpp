@@ -1,20 +1,19 @@
 #include "pcl_terrain/common/status.h"
 
-#include <cstddef>
-#include <iterator>
+#include "pcl_terrain/common/enum_names.h"
 
 namespace pcl_terrain {
+namespace {
+constexpr EnumName<Status> kNames[] = {
+    {Status::Ok, "ok"}, {Status::InsufficientData, "insufficient_data"}, {Status::Error, "error"}};
+}  // namespace
 
 const char* toString(Status status) {
-  static constexpr const char* kNames[] = {"ok", "insufficient_data", "error"};  // in enum order
-  const auto i = static_cast<std::size_t>(status);
-  return i < std::size(kNames) ? kNames[i] : "error";
+  return enumName(kNames, status, "error");
 }
 
 std::optional<Status> statusFromString(const std::string& name) {
-  for (Status s : {Status::Ok, Status::InsufficientData, Status::Error})
-    if (name == toString(s)) return s;
-  return std::nullopt;
+  return enumFromName(kNames, name);
 }
 
 }  // namespace pcl_terrain

@@ -1,29 +1,22 @@
 #include "pcl_terrain/common/terrain_class.h"
 
+#include "pcl_terrain/common/enum_names.h"
+
 namespace pcl_terrain {
+namespace {
+constexpr EnumName<TerrainClass> kNames[] = {{TerrainClass::Floor, "floor"},
+                                             {TerrainClass::Ramp, "ramp"},
+                                             {TerrainClass::Plateau, "plateau"},
+                                             {TerrainClass::Canyon, "canyon"},
+                                             {TerrainClass::Obstacle, "obstacle"}};
+}  // namespace
 
 const char* toString(TerrainClass c) {
-  switch (c) {
-    case TerrainClass::Floor:
-      return "floor";
-    case TerrainClass::Ramp:
-      return "ramp";
-    case TerrainClass::Plateau:
-      return "plateau";
-    case TerrainClass::Canyon:
-      return "canyon";
-    case TerrainClass::Obstacle:
-      return "obstacle";
-  }
-  return "obstacle";
+  return enumName(kNames, c, "obstacle");
 }
 
 std::optional<TerrainClass> terrainClassFromString(const std::string& name) {
-  for (TerrainClass c : {TerrainClass::Floor, TerrainClass::Ramp, TerrainClass::Plateau,
-                         TerrainClass::Canyon, TerrainClass::Obstacle}) {
-    if (name == toString(c)) return c;
-  }
-  return std::nullopt;
+  return enumFromName(kNames, name);
 }
 
 }  // namespace pcl_terrain

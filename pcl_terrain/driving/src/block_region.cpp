@@ -3,6 +3,8 @@
 
 #include <pcl_terrain/driving/block_feature_detector.h>
 
+#include <pcl_terrain/common/enum_names.h>
+
 namespace pcl_terrain {
 
 bool BlockRegion::contains(double x, double y, double cell) const {
@@ -18,28 +20,28 @@ BlockRegion RobotFootprint::region() const {
           -0.5 * width_cells, 0.5 * width_cells};
 }
 
+namespace {
+constexpr EnumName<BlockPattern> kPatternNames[] = {{BlockPattern::TallBlock, "tall_block"},
+                                                    {BlockPattern::Hole, "hole"},
+                                                    {BlockPattern::Gap, "gap"},
+                                                    {BlockPattern::Ridge, "ridge"},
+                                                    {BlockPattern::Rut, "rut"},
+                                                    {BlockPattern::HighBlock, "high_block"},
+                                                    {BlockPattern::StepUp, "step_up"},
+                                                    {BlockPattern::StepDown, "step_down"},
+                                                    {BlockPattern::Unobserved, "unobserved"}};
+}  // namespace
+
 std::string blockPatternName(BlockPattern p) {
-  switch (p) {
-    case BlockPattern::TallBlock:
-      return "tall_block";
-    case BlockPattern::Hole:
-      return "hole";
-    case BlockPattern::Gap:
-      return "gap";
-    case BlockPattern::Ridge:
-      return "ridge";
-    case BlockPattern::Rut:
-      return "rut";
-    case BlockPattern::HighBlock:
-      return "high_block";
-    case BlockPattern::StepUp:
-      return "step_up";
-    case BlockPattern::StepDown:
-      return "step_down";
-    case BlockPattern::Unobserved:
-      return "unobserved";
-  }
-  return "unknown";
+  return enumName(kPatternNames, p, "unknown");
+}
+
+std::optional<BlockPattern> blockPatternFromName(const std::string& name) {
+  return enumFromName(kPatternNames, name);
+}
+
+std::string blockPatternNames() {
+  return enumNameList(kPatternNames);
 }
 
 }  // namespace pcl_terrain

@@ -82,14 +82,8 @@ class KeyReader {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 BlockPattern patternFromName(const std::string& name, const KeyReader& keys) {
-  for (const BlockPattern p :
-       {BlockPattern::TallBlock, BlockPattern::Hole, BlockPattern::Gap, BlockPattern::Ridge,
-        BlockPattern::Rut, BlockPattern::HighBlock, BlockPattern::StepUp, BlockPattern::StepDown,
-        BlockPattern::Unobserved})
-    if (blockPatternName(p) == name) return p;
-  keys.fail("pattern", "is '" + name +
-                           "', not one of tall_block, hole, gap, ridge, rut, high_block, step_up, "
-                           "step_down, unobserved");
+  if (const std::optional<BlockPattern> p = blockPatternFromName(name)) return *p;
+  keys.fail("pattern", "is '" + name + "', not one of " + blockPatternNames());
 }
 
 /// The thresholds a pattern reads. All are required: a detector file states every number its

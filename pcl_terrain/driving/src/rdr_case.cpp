@@ -4,6 +4,8 @@
 #include <pcl_terrain/driving/driving_errors.h>
 #include <pcl_terrain/driving/rdr_case.h>
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -42,26 +44,21 @@ bool RdrCondition::holds(const RdrCase& c) const {
   }
 }
 
+namespace {
+// Only the number tests have symbols; Present and Absent are written as "x" and "not x".
+constexpr EnumName<RdrOp> kOpSymbols[] = {{RdrOp::Less, "<"},
+                                          {RdrOp::LessEqual, "<="},
+                                          {RdrOp::Greater, ">"},
+                                          {RdrOp::GreaterEqual, ">="}};
+}  // namespace
+
 std::string rdrOpSymbol(RdrOp op) {
-  switch (op) {
-    case RdrOp::Less:
-      return "<";
-    case RdrOp::LessEqual:
-      return "<=";
-    case RdrOp::Greater:
-      return ">";
-    case RdrOp::GreaterEqual:
-      return ">=";
-    default:
-      throw std::invalid_argument("feature tests have no operator symbol");
-  }
+  if (const char* symbol = enumName(kOpSymbols, op, nullptr)) return symbol;
+  throw std::invalid_argument("feature tests have no operator symbol");
 }
 
 RdrOp rdrOpFromSymbol(const std::string& symbol) {
-  if (symbol == "<") return RdrOp::Less;
-  if (symbol == "<=") return RdrOp::LessEqual;
-  if (symbol == ">") return RdrOp::Greater;
-  if (symbol == ">=") return RdrOp::GreaterEqual;
+  if (const std::optional<RdrOp> op = enumFromName(kOpSymbols, symbol)) return *op;
   throw std::invalid_argument("unknown operator '" + symbol + "' (use <, <=, > or >=)");
 }
 

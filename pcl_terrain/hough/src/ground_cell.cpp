@@ -1,31 +1,24 @@
 #include "pcl_terrain/hough/ground_cell.h"
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <cmath>
 
 namespace pcl_terrain {
+namespace {
+constexpr EnumName<GroundCellClass> kNames[] = {{GroundCellClass::Unknown, "unknown"},
+                                                {GroundCellClass::Floor, "floor"},
+                                                {GroundCellClass::Ramp, "ramp"},
+                                                {GroundCellClass::Step, "step"},
+                                                {GroundCellClass::Obstacle, "obstacle"}};
+}  // namespace
 
 const char* toString(GroundCellClass c) {
-  switch (c) {
-    case GroundCellClass::Unknown:
-      return "unknown";
-    case GroundCellClass::Floor:
-      return "floor";
-    case GroundCellClass::Ramp:
-      return "ramp";
-    case GroundCellClass::Step:
-      return "step";
-    case GroundCellClass::Obstacle:
-      return "obstacle";
-  }
-  return "unknown";
+  return enumName(kNames, c, "unknown");
 }
 
 std::optional<GroundCellClass> groundCellClassFromString(const std::string& name) {
-  for (const GroundCellClass c :
-       {GroundCellClass::Unknown, GroundCellClass::Floor, GroundCellClass::Ramp,
-        GroundCellClass::Step, GroundCellClass::Obstacle})
-    if (name == toString(c)) return c;
-  return std::nullopt;
+  return enumFromName(kNames, name);
 }
 
 double HeightPlane::incline() const {

@@ -3,29 +3,23 @@
 // portable (Debian's PCL must not be mixed with -march=native code).
 #include "pcl_terrain/hough/vote_kernel.h"
 
+#include <pcl_terrain/common/enum_names.h>
+
 namespace pcl_terrain {
+namespace {
+constexpr EnumName<VoteKernel> kNames[] = {{VoteKernel::Auto, "auto"},
+                                           {VoteKernel::Reference, "reference"},
+                                           {VoteKernel::Portable, "portable"},
+                                           {VoteKernel::Avx2, "avx2"},
+                                           {VoteKernel::Avx512, "avx512"}};
+}  // namespace
 
 const char* toString(VoteKernel k) {
-  switch (k) {
-    case VoteKernel::Auto:
-      return "auto";
-    case VoteKernel::Reference:
-      return "reference";
-    case VoteKernel::Portable:
-      return "portable";
-    case VoteKernel::Avx2:
-      return "avx2";
-    case VoteKernel::Avx512:
-      return "avx512";
-  }
-  return "auto";
+  return enumName(kNames, k, "auto");
 }
 
 std::optional<VoteKernel> voteKernelFromString(const std::string& name) {
-  for (const VoteKernel k : {VoteKernel::Auto, VoteKernel::Reference, VoteKernel::Portable,
-                             VoteKernel::Avx2, VoteKernel::Avx512})
-    if (name == toString(k)) return k;
-  return std::nullopt;
+  return enumFromName(kNames, name);
 }
 
 bool voteKernelSupported(VoteKernel k) {

@@ -1,43 +1,29 @@
 #include <pcl_terrain/sim/label.h>
 
+#include <pcl_terrain/common/enum_names.h>
+
 namespace pcl_terrain::sim {
+namespace {
+constexpr EnumName<SurfaceKind> kNames[] = {{SurfaceKind::None, "none"},
+                                            {SurfaceKind::Ground, "ground"},
+                                            {SurfaceKind::Ramp, "ramp"},
+                                            {SurfaceKind::Platform, "platform"},
+                                            {SurfaceKind::Wall, "wall"},
+                                            {SurfaceKind::Box, "box"},
+                                            {SurfaceKind::Vegetation, "vegetation"},
+                                            {SurfaceKind::Trunk, "trunk"},
+                                            {SurfaceKind::Rock, "rock"},
+                                            {SurfaceKind::Post, "post"},
+                                            {SurfaceKind::Cloth, "cloth"},
+                                            {SurfaceKind::Vehicle, "vehicle"},
+                                            {SurfaceKind::Railing, "railing"},
+                                            {SurfaceKind::Rubble, "rubble"},
+                                            {SurfaceKind::Regolith, "regolith"},
+                                            {SurfaceKind::CraterRim, "crater_rim"}};
+}  // namespace
 
 const char* toString(SurfaceKind kind) {
-  switch (kind) {
-    case SurfaceKind::None:
-      return "none";
-    case SurfaceKind::Ground:
-      return "ground";
-    case SurfaceKind::Ramp:
-      return "ramp";
-    case SurfaceKind::Platform:
-      return "platform";
-    case SurfaceKind::Wall:
-      return "wall";
-    case SurfaceKind::Box:
-      return "box";
-    case SurfaceKind::Vegetation:
-      return "vegetation";
-    case SurfaceKind::Trunk:
-      return "trunk";
-    case SurfaceKind::Rock:
-      return "rock";
-    case SurfaceKind::Post:
-      return "post";
-    case SurfaceKind::Cloth:
-      return "cloth";
-    case SurfaceKind::Vehicle:
-      return "vehicle";
-    case SurfaceKind::Railing:
-      return "railing";
-    case SurfaceKind::Rubble:
-      return "rubble";
-    case SurfaceKind::Regolith:
-      return "regolith";
-    case SurfaceKind::CraterRim:
-      return "crater_rim";
-  }
-  return "unknown";
+  return enumName(kNames, kind, "unknown");
 }
 
 }  // namespace pcl_terrain::sim

@@ -1,27 +1,23 @@
 #include <pcl_terrain/stepfield/block_terrain_map.h>
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace pcl_terrain {
+namespace {
+constexpr EnumName<MapUpdateStatus> kStatusNames[] = {{MapUpdateStatus::Initialised, "initialised"},
+                                                      {MapUpdateStatus::Merged, "merged"},
+                                                      {MapUpdateStatus::NoBlocks, "no_blocks"},
+                                                      {MapUpdateStatus::NoOverlap, "no_overlap"},
+                                                      {MapUpdateStatus::Poor, "poor"},
+                                                      {MapUpdateStatus::Ambiguous, "ambiguous"}};
+}  // namespace
 
 const char* toString(MapUpdateStatus status) {
-  switch (status) {
-    case MapUpdateStatus::Initialised:
-      return "initialised";
-    case MapUpdateStatus::Merged:
-      return "merged";
-    case MapUpdateStatus::NoBlocks:
-      return "no_blocks";
-    case MapUpdateStatus::NoOverlap:
-      return "no_overlap";
-    case MapUpdateStatus::Poor:
-      return "poor";
-    case MapUpdateStatus::Ambiguous:
-      return "ambiguous";
-  }
-  return "unknown";
+  return enumName(kStatusNames, status, "unknown");
 }
 
 void BlockTerrainMapSettings::validate() const {

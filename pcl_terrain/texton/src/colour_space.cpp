@@ -1,10 +1,15 @@
 #include <pcl_terrain/texton/colour_space.h>
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <cmath>
 #include <stdexcept>
 
 namespace pcl_terrain::texton {
 namespace {
+
+constexpr EnumName<ColourSpace> kSpaceNames[] = {
+    {ColourSpace::Gray, "gray"}, {ColourSpace::Opponent, "opponent"}, {ColourSpace::Lab, "lab"}};
 
 // sRGB gamma expansion (IEC 61966-2-1).
 double linear(double c) {
@@ -27,21 +32,11 @@ GrayImage toGray(const ColourImage& image) {
 }
 
 std::string toString(ColourSpace space) {
-  switch (space) {
-    case ColourSpace::Gray:
-      return "gray";
-    case ColourSpace::Opponent:
-      return "opponent";
-    case ColourSpace::Lab:
-      return "lab";
-  }
-  return "?";
+  return enumName(kSpaceNames, space, "?");
 }
 
 ColourSpace colourSpaceFromString(const std::string& name) {
-  for (ColourSpace s : {ColourSpace::Gray, ColourSpace::Opponent, ColourSpace::Lab})
-    if (toString(s) == name) return s;
-  throw std::invalid_argument("unknown colour space '" + name + "' (gray, opponent, lab)");
+  return enumFromNameOrThrow(kSpaceNames, name, "colour space");
 }
 
 std::vector<GrayImage> convertColour(const ColourImage& image, ColourSpace space) {

@@ -1,28 +1,25 @@
 #include <pcl_terrain/texton/feature_classifier.h>
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <algorithm>
 #include <map>
 #include <stdexcept>
 
 namespace pcl_terrain::texton {
 
+namespace {
+constexpr EnumName<ClassifierType> kTypeNames[] = {{ClassifierType::NearestNeighbour, "nn"},
+                                                   {ClassifierType::NearestClassMean, "ncm"},
+                                                   {ClassifierType::Svm, "svm"}};
+}  // namespace
+
 std::string toString(ClassifierType type) {
-  switch (type) {
-    case ClassifierType::NearestNeighbour:
-      return "nn";
-    case ClassifierType::NearestClassMean:
-      return "ncm";
-    case ClassifierType::Svm:
-      return "svm";
-  }
-  return "?";
+  return enumName(kTypeNames, type, "?");
 }
 
 ClassifierType classifierTypeFromString(const std::string& name) {
-  for (ClassifierType t :
-       {ClassifierType::NearestNeighbour, ClassifierType::NearestClassMean, ClassifierType::Svm})
-    if (toString(t) == name) return t;
-  throw std::invalid_argument("unknown classifier '" + name + "' (nn, ncm, svm)");
+  return enumFromNameOrThrow(kTypeNames, name, "classifier");
 }
 
 TextonResult resultFromClassDistances(const std::vector<std::string>& classes,

@@ -1,6 +1,7 @@
 #include <pcl_terrain/texton/filter_bank.h>
 
 #include <pcl_terrain/texton/fft_correlation.h>
+#include <pcl_terrain/common/enum_names.h>
 
 #include "spectral_pairs.h"
 
@@ -92,24 +93,19 @@ void weberNormaliseFloat(ResponseImage& responses) {
 
 }  // namespace
 
+namespace {
+constexpr EnumName<BankType> kBankNames[] = {{BankType::Seed15, "seed15"},
+                                             {BankType::LM, "lm"},
+                                             {BankType::Schmid, "schmid"},
+                                             {BankType::MR8, "mr8"}};
+}  // namespace
+
 std::string toString(BankType type) {
-  switch (type) {
-    case BankType::Seed15:
-      return "seed15";
-    case BankType::LM:
-      return "lm";
-    case BankType::Schmid:
-      return "schmid";
-    case BankType::MR8:
-      return "mr8";
-  }
-  return "?";
+  return enumName(kBankNames, type, "?");
 }
 
 BankType bankTypeFromString(const std::string& name) {
-  for (BankType t : {BankType::Seed15, BankType::LM, BankType::Schmid, BankType::MR8})
-    if (toString(t) == name) return t;
-  throw std::invalid_argument("unknown filter bank '" + name + "' (seed15, lm, schmid, mr8)");
+  return enumFromNameOrThrow(kBankNames, name, "filter bank");
 }
 
 // Most recently used first; a miss costs one forward transform per kernel pair, i.e. what

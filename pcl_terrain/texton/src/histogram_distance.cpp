@@ -1,28 +1,25 @@
 #include <pcl_terrain/texton/histogram_distance.h>
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace pcl_terrain::texton {
 
+namespace {
+constexpr EnumName<DistanceType> kDistanceNames[] = {{DistanceType::Euclidean, "euclidean"},
+                                                     {DistanceType::Intersection, "intersection"},
+                                                     {DistanceType::ChiSquared, "chi2"}};
+}  // namespace
+
 std::string toString(DistanceType type) {
-  switch (type) {
-    case DistanceType::Euclidean:
-      return "euclidean";
-    case DistanceType::Intersection:
-      return "intersection";
-    case DistanceType::ChiSquared:
-      return "chi2";
-  }
-  return "?";
+  return enumName(kDistanceNames, type, "?");
 }
 
 DistanceType distanceTypeFromString(const std::string& name) {
-  for (DistanceType t :
-       {DistanceType::Euclidean, DistanceType::Intersection, DistanceType::ChiSquared})
-    if (toString(t) == name) return t;
-  throw std::invalid_argument("unknown distance '" + name + "' (euclidean, intersection, chi2)");
+  return enumFromNameOrThrow(kDistanceNames, name, "distance");
 }
 
 double histogramDistance(const std::vector<float>& a, const std::vector<float>& b,

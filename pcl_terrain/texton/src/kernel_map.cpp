@@ -1,5 +1,7 @@
 #include <pcl_terrain/texton/kernel_map.h>
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -11,16 +13,17 @@ double kappa(KernelType type, double l) {
   return type == KernelType::Chi2 ? 1.0 / std::cosh(M_PI * l) : 2.0 / (M_PI * (1.0 + 4.0 * l * l));
 }
 
+constexpr EnumName<KernelType> kKernelNames[] = {{KernelType::Chi2, "chi2"},
+                                                 {KernelType::Intersection, "intersection"}};
+
 }  // namespace
 
 std::string toString(KernelType type) {
-  return type == KernelType::Chi2 ? "chi2" : "intersection";
+  return enumName(kKernelNames, type, "intersection");
 }
 
 KernelType kernelTypeFromString(const std::string& name) {
-  if (name == "chi2") return KernelType::Chi2;
-  if (name == "intersection") return KernelType::Intersection;
-  throw std::invalid_argument("unknown kernel '" + name + "' (chi2, intersection)");
+  return enumFromNameOrThrow(kKernelNames, name, "kernel");
 }
 
 void appendKernelMap(const float* x, int n, KernelType type, std::vector<float>& out, int order,

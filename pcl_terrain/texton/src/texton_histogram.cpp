@@ -1,18 +1,22 @@
 #include <pcl_terrain/texton/texton_histogram.h>
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <algorithm>
 #include <stdexcept>
 
 namespace pcl_terrain::texton {
 
+namespace {
+constexpr EnumName<BinMode> kModeNames[] = {{BinMode::Hard, "hard"}, {BinMode::Soft, "soft"}};
+}  // namespace
+
 std::string toString(BinMode mode) {
-  return mode == BinMode::Hard ? "hard" : "soft";
+  return enumName(kModeNames, mode, "soft");
 }
 
 BinMode binModeFromString(const std::string& name) {
-  if (name == "hard") return BinMode::Hard;
-  if (name == "soft") return BinMode::Soft;
-  throw std::invalid_argument("unknown bin mode '" + name + "' (hard, soft)");
+  return enumFromNameOrThrow(kModeNames, name, "bin mode");
 }
 
 void softBinWeights(const float* d, int k, float* w) {

@@ -1,17 +1,16 @@
 #include <pcl_terrain/texton/texton_kernel.h>
 
+#include <pcl_terrain/common/enum_names.h>
+
 namespace pcl_terrain::texton {
+namespace {
+constexpr EnumName<TextonKernel> kNames[] = {{TextonKernel::Auto, "auto"},
+                                             {TextonKernel::Portable, "portable"},
+                                             {TextonKernel::Avx2, "avx2"}};
+}  // namespace
 
 const char* toString(TextonKernel k) {
-  switch (k) {
-    case TextonKernel::Auto:
-      return "auto";
-    case TextonKernel::Portable:
-      return "portable";
-    case TextonKernel::Avx2:
-      return "avx2";
-  }
-  return "auto";
+  return enumName(kNames, k, "auto");
 }
 
 bool textonKernelSupported(TextonKernel k) {

@@ -1,27 +1,25 @@
 #include <pcl_terrain/texton/view_fusion.h>
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace pcl_terrain::texton {
 
+namespace {
+constexpr EnumName<Fusion> kFusionNames[] = {{Fusion::Average, "average"},
+                                             {Fusion::Minimum, "minimum"},
+                                             {Fusion::Subtraction, "subtraction"}};
+}  // namespace
+
 std::string toString(Fusion fusion) {
-  switch (fusion) {
-    case Fusion::Average:
-      return "average";
-    case Fusion::Minimum:
-      return "minimum";
-    case Fusion::Subtraction:
-      return "subtraction";
-  }
-  return "?";
+  return enumName(kFusionNames, fusion, "?");
 }
 
 Fusion fusionFromString(const std::string& name) {
-  for (Fusion f : {Fusion::Average, Fusion::Minimum, Fusion::Subtraction})
-    if (toString(f) == name) return f;
-  throw std::invalid_argument("unknown fusion '" + name + "' (average, minimum, subtraction)");
+  return enumFromNameOrThrow(kFusionNames, name, "fusion");
 }
 
 std::vector<float> fuseViews(const std::vector<std::vector<float>>& views, Fusion fusion) {

@@ -12,6 +12,7 @@
 #include <pcl_terrain/stepfield/block_terrain_model.h>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,16 +51,16 @@ enum class BlockPattern {
   Hole,       ///< \brief a region block >= min_rise [m] below every observed 8-neighbour (>=
               ///< min_neighbours of them)
   Gap,        ///< \brief along `axis`, a run of low (height < low_height [m]) or missing positions
-        ///< between two observed non-low region blocks, run length in [min_cells, max_cells]
-  Ridge,  ///< \brief >= min_length consecutive region blocks along travel, each >= min_rise [m]
-          ///< above both lateral neighbours; only if the grid axis is within max_angle_deg of x
-  Rut,         ///< \brief as Ridge, each block >= min_rise [m] below both lateral neighbours
-  HighBlock,   ///< \brief any region block higher than min_height [m] above the robot's ground
-               ///< (about to hit the side)
-  StepUp,      ///< \brief mean region height - mean height under the robot >= min_step [m] (>=
-               ///< min_blocks region blocks)
-  StepDown,    ///< \brief mean height under the robot - mean region height >= min_step [m] (>=
-               ///< min_blocks region blocks)
+              ///< between two observed non-low region blocks, run length in [min_cells, max_cells]
+  Ridge,      ///< \brief >= min_length consecutive region blocks along travel, each >= min_rise [m]
+              ///< above both lateral neighbours; only if the grid axis is within max_angle_deg of x
+  Rut,        ///< \brief as Ridge, each block >= min_rise [m] below both lateral neighbours
+  HighBlock,  ///< \brief any region block higher than min_height [m] above the robot's ground
+              ///< (about to hit the side)
+  StepUp,     ///< \brief mean region height - mean height under the robot >= min_step [m] (>=
+              ///< min_blocks region blocks)
+  StepDown,   ///< \brief mean height under the robot - mean region height >= min_step [m] (>=
+              ///< min_blocks region blocks)
   Unobserved,  ///< \brief share of the region's positions without a (confident) block >= min_share
 };
 
@@ -69,6 +70,10 @@ enum class BlockAxis { Forward, Left };
 /// \brief The pattern's name in detector files ("tall_block", "hole", "gap", "ridge", "rut",
 /// "high_block", "step_up", "step_down", "unobserved").
 std::string blockPatternName(BlockPattern p);
+/// \brief The pattern called name in detector files, or nullopt.
+std::optional<BlockPattern> blockPatternFromName(const std::string& name);
+/// \brief Every pattern name, in enum order, separated by ", " (for messages).
+std::string blockPatternNames();
 
 /// \brief The result of one detector.
 struct BlockFeature {
