@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 
 using namespace pcl_terrain;
 using namespace pcl_terrain::test;
@@ -431,4 +432,71 @@ TEST(GroundSegmenterReserve, FirstScanAfterReserveTouchesNoFreshPages) {
   // A few pages (the grid's small per-cell vectors, the stack) are allowed; the per-point and seed
   // buffers are 100+ pages each.
   EXPECT_LT(faults, 40) << "page faults in the first segment() after reserve(" << x.size() << ")";
+}
+
+namespace {
+/// An airborne-like cloud, 1 point per m^2 with 0.1 m height noise (fixed seed): rolling terrain
+/// (a 2 % slope plus 1.5 m swells over 80 m) and two flat roofs, 30 x 30 m 6 m and 16 x 40 m 4 m
+/// above the highest terrain under them, away from the centre. truth: 1 terrain, 0 roof.
+struct AirborneScene {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  std::vector<std::uint8_t> truth;
+};
+AirborneScene airborneWithRoofs() {
+  AirborneScene s;
+  std::mt19937 rng(20261223);
+  std::uniform_real_distribution<float> jitter(-0.5f, 0.5f);
+  std::normal_distribution<float> noise(0.f, 0.1f);
+  auto terrain = [](float x, float y) {
+    return 0.02f * x + 1.5f * std::sin(x / 12.7f) * std::cos(y / 15.3f);
+  };
+  // A roof stands its height above the highest terrain under it (its walls' feet).
+  auto top = [&](float x0, float x1, float y0, float y1) {
+    float hi = -1e9f;
+    for (float x = x0; x <= x1; x += 0.5f)
+      for (float y = y0; y <= y1; y += 0.5f) hi = std::max(hi, terrain(x, y));
+    return hi;
+  };
+  const float roof_a = top(30, 60, 20, 50) + 6.f, roof_b = top(-70, -54, -60, -20) + 4.f;
+  for (int i = -100; i < 100; ++i)
+    for (int j = -100; j < 100; ++j) {
+      const float x = static_cast<float>(i) + jitter(rng), y = static_cast<float>(j) + jitter(rng);
+      float z = terrain(x, y);
+      bool roof = false;
+      if (x > 30 && x < 60 && y > 20 && y < 50) z = roof_a, roof = true;
+      if (x > -70 && x < -54 && y > -60 && y < -20) z = roof_b, roof = true;
+      s.cloud->push_back(pcl::PointXYZ(x, y, z + noise(rng)));
+      s.truth.push_back(roof ? 0 : 1);
+    }
+  return s;
+}
+}  // namespace
+
+TEST(GroundSegmentationSurvey, RoofsLargerThanACellAreNotGround) {
+  // A roof of many cells is one surface whose every neighbour lies metres below: the island test
+  // (decision.island_step) rejects it; the single-cell test alone keeps its inner cells.
+  const AirborneScene scene = airborneWithRoofs();
+  auto run = [&](double island_step, double& roof_ground, double& terrain_ground) {
+    GroundSegmentationSettings s = GroundSegmentationSettings::preset("survey");
+    s.decision.island_step = island_step;
+    HoughGroundSegmentation<pcl::PointXYZ> seg(s);
+    seg.setInputCloud(scene.cloud);
+    pcl::PointCloud<pcl::PointXYZL> labels;
+    GroundSegmentationResult r;
+    ASSERT_TRUE(seg.segment(labels, r)) << r.error;
+    std::size_t roof = 0, roof_g = 0, terr = 0, terr_g = 0;
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      (scene.truth[i] ? terr : roof) += 1;
+      (scene.truth[i] ? terr_g : roof_g) += labels[i].label;
+    }
+    roof_ground = static_cast<double>(roof_g) / static_cast<double>(roof);
+    terrain_ground = static_cast<double>(terr_g) / static_cast<double>(terr);
+  };
+  double roof_on = 0, terrain_on = 0, roof_off = 0, terrain_off = 0;
+  run(GroundSegmentationSettings::preset("survey").decision.island_step, roof_on, terrain_on);
+  run(0.0, roof_off, terrain_off);
+  std::printf("[ survey ] roofs as ground %.3f (off %.3f), terrain as ground %.3f (off %.3f)\n", roof_on, roof_off, terrain_on, terrain_off);
+  EXPECT_LT(roof_on, 0.05) << "share of roof points called ground";
+  EXPECT_GT(terrain_on, 0.97) << "share of terrain points called ground";
+  EXPECT_GT(roof_off, 0.3) << "precondition: without the island test the roofs are ground";
 }

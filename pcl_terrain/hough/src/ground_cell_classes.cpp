@@ -2,6 +2,7 @@
 // surfaces are not ground, height changes are steps), then each cell's class and passability.
 #include "pcl_terrain/hough/ground_segmenter.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pcl_terrain {
@@ -37,6 +38,60 @@ void GroundSegmenter::checkNeighbours() {
   }
   for (const std::uint32_t c : rejected_) {
     GroundCell& g = grid_.cells[c];
+    g.observed = false;
+    g.has_plane = false;
+  }
+  rejectRaisedIslands();
+}
+
+void GroundSegmenter::rejectRaisedIslands() {
+  // The same test for groups of cells: cells whose ground continues across their boundary
+  // (|step| <= island_step) form one surface; a surface that steps down to every observed cell
+  // around it is the top of something (a roof, a bridge deck, a container), not ground. The
+  // surface the sensor stands on is never one: it may be a deck the vehicle drives on.
+  const double max_jump = settings_.decision.island_step;
+  if (max_jump <= 0.0) return;
+  const std::uint32_t n = static_cast<std::uint32_t>(layout_.numCells());
+  island_parent_.resize(n);
+  for (std::uint32_t c = 0; c < n; ++c) island_parent_[c] = c;
+  auto find = [this](std::uint32_t c) {
+    while (island_parent_[c] != c) c = island_parent_[c] = island_parent_[island_parent_[c]];
+    return c;
+  };
+  int nearest_ring = layout_.numRings();
+  for (std::uint32_t c = 0; c < n; ++c) {
+    const GroundCell& g = grid_.cells[c];
+    if (!g.observed) continue;
+    nearest_ring = std::min(nearest_ring, layout_.ringOf(c));
+    layout_.neighbours(c, neighbour_scratch_);
+    for (const std::uint32_t k : neighbour_scratch_) {
+      if (k <= c || !grid_.cells[k].observed) continue;
+      if (std::abs(stepBetween(layout_, g, c, grid_.cells[k], k)) <= max_jump) {
+        const std::uint32_t a = find(c), b = find(k);
+        if (a != b) island_parent_[std::max(a, b)] = std::min(a, b);  // order-independent roots
+      }
+    }
+  }
+  island_outside_.assign(n, 0);
+  island_down_.assign(n, 0);
+  island_near_.assign(n, 0);
+  for (std::uint32_t c = 0; c < n; ++c) {
+    const GroundCell& g = grid_.cells[c];
+    if (!g.observed) continue;
+    const std::uint32_t r = find(c);
+    if (layout_.ringOf(c) == nearest_ring) island_near_[r] = 1;
+    layout_.neighbours(c, neighbour_scratch_);
+    for (const std::uint32_t k : neighbour_scratch_) {
+      if (!grid_.cells[k].observed || find(k) == r) continue;
+      ++island_outside_[r];
+      island_down_[r] += stepBetween(layout_, g, c, grid_.cells[k], k) > max_jump;
+    }
+  }
+  for (std::uint32_t c = 0; c < n; ++c) {
+    GroundCell& g = grid_.cells[c];
+    if (!g.observed) continue;
+    const std::uint32_t r = find(c);
+    if (island_near_[r] || island_outside_[r] < 2 || island_down_[r] != island_outside_[r]) continue;
     g.observed = false;
     g.has_plane = false;
   }

@@ -75,6 +75,7 @@ void GroundDecisionSettings::validate() const {
                                     {fit_band, "fit_band"},
                                     {step_min, "step_min"},
                                     {max_jump, "max_jump"},
+                                    {island_step, "island_step"},
                                     {obstacle_height, "obstacle_height"},
                                     {clearance, "clearance"},
                                     {column_height, "column_height"},
@@ -133,6 +134,9 @@ GroundSegmentationSettings GroundSegmentationSettings::preset(const std::string&
     s.decision.band_above = 1.0;
     s.decision.fit_band = 0.6;
     s.decision.max_roughness = 1.0;
+    // Terrain cells of 5-20 m step by metres on hills, so a roof is told by a larger step all
+    // round. Chosen on eight of the ISPRS samples and checked on the other seven (docs/GROUND.md).
+    s.decision.island_step = 3.0;
     // No wall feet or bush columns to cut: from above, walls are not seen and trees stand over
     // ground.
     s.decision.column_height = 0.0;

@@ -88,6 +88,11 @@ struct GroundDecisionSettings {
       0.1;  ///< \brief a larger height change to a neighbour makes the cell a step [m]
   double max_jump = 0.5;  ///< \brief ground higher than all its ground neighbours by more is no
                           ///< ground (roofs) [m]
+  /// \brief The same for groups of cells: cells whose ground continues across their boundaries
+  /// within this step form one surface, and a surface that steps down by more to every observed
+  /// cell around it is no ground (a roof larger than a cell, a bridge deck), unless it reaches
+  /// the ring nearest the sensor [m]; 0 turns the test off.
+  double island_step = 0.5;
   double ramp_min_incline = deg2rad(5.0);  ///< \brief a steeper cell is a ramp [rad]
   double obstacle_height =
       0.25;  ///< \brief points this far above the ground (and below clearance) block the cell [m]

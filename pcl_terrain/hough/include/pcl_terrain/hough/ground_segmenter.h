@@ -121,6 +121,7 @@ class GroundSegmenter {
   void predictCell(std::uint32_t cell);
   float lowerSurface(std::size_t n);
   void checkNeighbours();
+  void rejectRaisedIslands();
   void buildLayout(const GroundZoneSettings& zones);
   void fitZonesToCloud(const float* x, const float* y, const float* z, std::size_t n,
                        const Eigen::Affine3f& T);
@@ -152,6 +153,10 @@ class GroundSegmenter {
   std::vector<HeightPlane> prior_planes_;
   std::vector<std::uint8_t> prior_valid_;
   std::vector<std::uint32_t> neighbour_scratch_, rejected_;
+  // rejectRaisedIslands: union-find parents, and per component its outside boundaries, how many
+  // of them step down, and whether it reaches the ring nearest the sensor.
+  std::vector<std::uint32_t> island_parent_, island_outside_, island_down_;
+  std::vector<std::uint8_t> island_near_;
   /// \brief The vertical plane the standing points of a cell form, if they do.
   struct WallPlane {
     bool found = false;
