@@ -157,9 +157,9 @@ TEST(GroundIsprs, AirborneSamplesAreAcceptedAndSegmented) {
   }
   const double mean = total / std::size(kIsprsSamples);
   std::printf("[ ground ] ISPRS mean total error %.2f %%\n", 100 * mean);
-  EXPECT_LT(mean, 0.13)
-      << "the survey preset's measured level (12.6 %; 13.4 % before the island test; PCL's PMF: "
-         "8.3 %, docs/GROUND.md)";
+  EXPECT_LT(mean, 0.125)
+      << "the survey preset's measured level (11.9 %; 13.4 % before the island test and the "
+         "band below; PCL's PMF: 8.3 %, docs/GROUND.md)";
 }
 
 TEST(GroundOuster, NoReturnsNeverVoteAndTheGroundIsFound) {

@@ -134,6 +134,10 @@ GroundSegmentationSettings GroundSegmentationSettings::preset(const std::string&
     s.decision.band_above = 1.0;
     s.decision.fit_band = 0.6;
     s.decision.max_roughness = 1.0;
+    // Nothing stands below the ground in an airborne cloud (low outliers are rare): a point as far
+    // below its cell's plane as the cell space searches is ground, where the plane of a 5-20 m
+    // cell on a slope rides above its lowest points.
+    s.decision.band_below = s.vote.below;
     // Terrain cells of 5-20 m step by metres on hills, so a roof is told by a larger step all
     // round. Chosen on eight of the ISPRS samples and checked on the other seven (docs/GROUND.md).
     s.decision.island_step = 3.0;
