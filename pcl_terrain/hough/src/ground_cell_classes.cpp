@@ -49,8 +49,8 @@ void GroundSegmenter::rejectRaisedIslands() {
   // (|step| <= island_step) form one surface; a surface that steps down to every observed cell
   // around it is the top of something (a roof, a bridge deck, a container), not ground. The
   // surface the sensor stands on is never one: it may be a deck the vehicle drives on.
-  const double max_jump = settings_.decision.island_step;
-  if (max_jump <= 0.0) return;
+  const double island_step = settings_.decision.island_step;
+  if (island_step <= 0.0) return;
   const std::uint32_t n = static_cast<std::uint32_t>(layout_.numCells());
   island_parent_.resize(n);
   for (std::uint32_t c = 0; c < n; ++c) island_parent_[c] = c;
@@ -66,7 +66,7 @@ void GroundSegmenter::rejectRaisedIslands() {
     layout_.neighbours(c, neighbour_scratch_);
     for (const std::uint32_t k : neighbour_scratch_) {
       if (k <= c || !grid_.cells[k].observed) continue;
-      if (std::abs(stepBetween(layout_, g, c, grid_.cells[k], k)) <= max_jump) {
+      if (std::abs(stepBetween(layout_, g, c, grid_.cells[k], k)) <= island_step) {
         const std::uint32_t a = find(c), b = find(k);
         if (a != b) island_parent_[std::max(a, b)] = std::min(a, b);  // order-independent roots
       }
@@ -84,7 +84,7 @@ void GroundSegmenter::rejectRaisedIslands() {
     for (const std::uint32_t k : neighbour_scratch_) {
       if (!grid_.cells[k].observed || find(k) == r) continue;
       ++island_outside_[r];
-      island_down_[r] += stepBetween(layout_, g, c, grid_.cells[k], k) > max_jump;
+      island_down_[r] += stepBetween(layout_, g, c, grid_.cells[k], k) > island_step;
     }
   }
   for (std::uint32_t c = 0; c < n; ++c) {
