@@ -1,5 +1,6 @@
 // pcl_terrain.ground: HoughGroundSegmentation on an array, as pcl_terrain_ground does per file.
 #include "arrays.h"
+#include "gil.h"
 #include "keywords.h"
 
 #include <pcl_terrain/apps/ground_options.h>
@@ -85,11 +86,10 @@ void bindGround(py::module_& m) {
         const auto cloud = toCloud(points);
         pcl::PointCloud<pcl::PointXYZL> labels;
         GroundSegmentationResult r;
-        {
-          py::gil_scoped_release release;
+        withoutGil([&] {
           seg.setInputCloud(cloud);
           seg.segment(labels, r);
-        }
+        });
         py::dict out = toPython(toGroundRecord("<array>", r));
         std::vector<std::uint8_t> l(labels.size());
         for (std::size_t i = 0; i < labels.size(); ++i)

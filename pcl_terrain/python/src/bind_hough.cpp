@@ -1,5 +1,6 @@
 // pcl_terrain.classify / classify_file / HoughClassifier: the Hough classifier and its pipeline.
 #include "arrays.h"
+#include "gil.h"
 #include "keywords.h"
 
 #include <pcl_terrain/apps/terrain_options.h>
@@ -64,11 +65,7 @@ HoughTerrainPipeline<pcl::PointXYZ>& pipelineFor(const CallSettings& call) {
 // The classify/1 record of one cloud, computed without the GIL.
 nlohmann::json classifyRecord(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
                               const CallSettings& call, const std::string& file) {
-  HoughTerrainResult r;
-  {
-    py::gil_scoped_release release;
-    r = pipelineFor(call).process(cloud);
-  }
+  const HoughTerrainResult r = withoutGil([&] { return pipelineFor(call).process(cloud); });
   const long drivable =
       r.classification.status == Status::Ok ? static_cast<long>(r.drivable.size()) : -1;
   return toClassifyRecord(file, r.classification, call.settings.classifier.mount, drivable);
@@ -79,11 +76,7 @@ std::string classifyFileLine(const std::string& path, const py::kwargs& kwargs) 
   const CallSettings settings = settingsFrom(kwargs);
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   std::string error;
-  bool loaded = false;
-  {
-    py::gil_scoped_release release;
-    loaded = io::loadCloud(path, *cloud, error);
-  }
+  const bool loaded = withoutGil([&] { return io::loadCloud(path, *cloud, error); });
   if (!loaded) return io::toJsonLine(io::failureRecord(kClassifySchema, path, error));
   return io::toJsonLine(classifyRecord(cloud, settings, path));
 }
@@ -128,11 +121,10 @@ Raises ValueError for a bad array or option, with the tool's message.)doc");
           [](HoughPlaneClassifier<pcl::PointXYZ>& c, const py::array& points) {
             const auto cloud = toCloud(points);
             TerrainClassification r;
-            {
-              py::gil_scoped_release release;
+            withoutGil([&] {
               c.setInputCloud(cloud);
               c.classify(r);
-            }
+            });
             py::dict out = toPython(toClassifyRecord("<array>", r, c.getSensorMount()));
             if (r.space) {
               // The accumulator without a copy: a (rho_y, rho_x, d) view that keeps the space
@@ -165,12 +157,11 @@ Raises ValueError for a bad array or option, with the tool's message.)doc");
           [](HoughPlaneClassifier<pcl::PointXYZ>& c, const py::array& points, double max_distance) {
             const auto cloud = toCloud(points);
             pcl::Indices inliers;
-            {
-              py::gil_scoped_release release;
+            withoutGil([&] {
               c.setInputCloud(cloud);
               TerrainClassification r;
               if (c.classify(r)) c.planeInliers(r, max_distance, inliers);
-            }
+            });
             std::vector<std::int64_t> idx(inliers.begin(), inliers.end());
             const auto n = static_cast<py::ssize_t>(idx.size());
             return ownedArray(std::move(idx), {n});

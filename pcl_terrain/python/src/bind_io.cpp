@@ -1,5 +1,6 @@
 // pcl_terrain.load / load_labels / expand_inputs / shard: the tools' readers as array loaders.
 #include "arrays.h"
+#include "gil.h"
 
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/common/input_files.h>
@@ -15,11 +16,7 @@ void bindIo(py::module_& m) {
       [](const std::string& path) {
         pcl::PointCloud<pcl::PointXYZ> cloud;
         std::string error;
-        bool ok = false;
-        {
-          py::gil_scoped_release release;
-          ok = io::loadCloud(path, cloud, error);
-        }
+        const bool ok = withoutGil([&] { return io::loadCloud(path, cloud, error); });
         if (!ok) throw py::value_error(path + ": " + error);
         return fromCloud(cloud);
       },

@@ -1,5 +1,6 @@
 // pcl_terrain.extract_blocks and DrivingSession: the stepfield model, the block map and the rules.
 #include "arrays.h"
+#include "gil.h"
 #include "keywords.h"
 
 #include <pcl_terrain/apps/stepfield_options.h>
@@ -51,13 +52,11 @@ void bindStepfield(py::module_& m) {
       [](const py::array& points, const py::kwargs& kwargs) {
         const BlockExtractionSettings settings = extractionFrom(kwargs);
         const auto cloud = toCloud(points);
-        BlockExtraction ex;
-        {
-          py::gil_scoped_release release;
+        const BlockExtraction ex = withoutGil([&] {
           BlockTerrainExtractor extractor(settings);
           extractor.setKeepMaps(true);
-          ex = extractor.extract(cloud);
-        }
+          return extractor.extract(cloud);
+        });
         py::dict out(py::arg("status") = toString(ex.status), py::arg("error") = ex.reason,
                      py::arg("grids") = gridsList(ex.grids),
                      py::arg("blocks") = blocksList(ex.blocks));
@@ -102,11 +101,9 @@ void bindStepfield(py::module_& m) {
           "process",
           [](DrivingSession& s, const py::array& points, double roll_deg, double pitch_deg) {
             const auto cloud = toCloud(points);
-            DrivingFrame f;
-            {
-              py::gil_scoped_release release;
-              f = s.process(cloud, RobotAttitude{deg2rad(roll_deg), deg2rad(pitch_deg)});
-            }
+            const DrivingFrame f = withoutGil([&] {
+              return s.process(cloud, RobotAttitude{deg2rad(roll_deg), deg2rad(pitch_deg)});
+            });
             py::list features;
             for (const BlockFeature& b : f.features)
               if (b.present) features.append(b.name);

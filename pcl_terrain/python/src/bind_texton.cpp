@@ -1,6 +1,7 @@
 // pcl_terrain.load_image and TextonClassifier: the texton ground-material classifier on image
 // arrays.
 #include "arrays.h"
+#include "gil.h"
 #include "keywords.h"
 
 #include <pcl_terrain/apps/texton_options.h>
@@ -129,8 +130,7 @@ void bindTexton(py::module_& m) {
       [](const std::string& path) {
         ColourImage img;
         try {
-          py::gil_scoped_release release;
-          img = texton::loadColourImage(path);
+          img = withoutGil([&] { return texton::loadColourImage(path); });
         } catch (const texton::ImageError& e) {
           throw py::value_error(e.what());
         }
@@ -165,8 +165,7 @@ void bindTexton(py::module_& m) {
             PyTextonClassifier c;
             nlohmann::json tool;
             try {
-              py::gil_scoped_release release;
-              c.classifier.emplace(texton::loadModel(path, &tool));
+              withoutGil([&] { c.classifier.emplace(texton::loadModel(path, &tool)); });
             } catch (const texton::ModelError& e) {
               throw py::value_error(e.what());
             }
@@ -195,11 +194,7 @@ void bindTexton(py::module_& m) {
             // emplace destroys the old object before it constructs the new one).
             const texton::TextonParams params = c.classifier->params();
             c.classifier.emplace(params);
-            bool ok = false;
-            {
-              py::gil_scoped_release release;
-              ok = c.classifier->train(set);
-            }
+            const bool ok = withoutGil([&] { return c.classifier->train(set); });
             if (!ok) throw py::value_error("train: training failed (see the message above)");
           },
           py::arg("samples"), py::arg("labels"),
@@ -211,11 +206,7 @@ void bindTexton(py::module_& m) {
           [](const PyTextonClassifier& c, const py::object& sample) {
             const texton::TextonClassifier& clf = c.trained();
             const std::vector<ColourImage> views = toViews(sample, "image", c.input);
-            texton::TextonResult r;
-            {
-              py::gil_scoped_release release;
-              r = clf.classify(views);
-            }
+            const texton::TextonResult r = withoutGil([&] { return clf.classify(views); });
             if (!r.ok) throw py::value_error("image: could not be classified");
             nlohmann::json j = io::newRecord(kClassifySchema);
             j.update(apps::textonResultFields(r, clf.params()));
@@ -231,11 +222,7 @@ void bindTexton(py::module_& m) {
             const texton::TextonClassifier& clf = c.trained();
             ColourImage img = toViews(image, "image", c.input).front();
             int w = 0, h = 0;
-            std::vector<int> map;
-            {
-              py::gil_scoped_release release;
-              map = clf.textonMap(img, &w, &h);
-            }
+            const std::vector<int> map = withoutGil([&] { return clf.textonMap(img, &w, &h); });
             std::vector<std::int32_t> out(map.begin(), map.end());
             return ownedArray(std::move(out), {h, w});
           },
