@@ -4,8 +4,8 @@
 // per snapshot match its Table 1 (A 814, B 1,724, C 1,567): a near-level sensor sees more returns
 // only where near surfaces rise into its upper rows, so B's boulders reach 1.5 m and C's rim 0.9 m.
 // C's flank is 40 deg, steeper than the robot's 35 deg limit, because the seed's truth calls C not
-// drivable. These were chosen from point counts and labels, never from classifier output
-// (docs/SIMULATION_EVAL.md).
+// drivable. These were chosen from point counts, labels and the seed's truth; the one classifier
+// run of an intermediate candidate, and what it showed, is in docs/SIMULATION_EVAL.md.
 #include "scene_builders.h"
 
 #include <pcl_terrain/sim/random.h>
@@ -113,7 +113,7 @@ std::vector<BuilderEntry> planetaryBuilders() {
           "largest rock radius [m]; a rock's top stands at half its radius"}}},
        rocks},
       {{"crater_rim",
-        "planetary terrain C: a crater rim too steep to drive ahead (seed 001)",
+        "planetary terrain C: a crater rim ahead, too steep to drive (seed 001)",
         {rough,
          {"distance", 0.8, 0.0, 20.0, "distance to the rim's outer foot [m]"},
          {"radius", 2.0, 0.5, 100.0, "crater radius at the crest [m]"},
