@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace pcl_terrain {
 namespace {
@@ -24,6 +25,7 @@ TEST(EnumNames, NameValueAndListComeFromTheTable) {
   EXPECT_EQ(enumFromName(kColours, ""), std::nullopt);
   EXPECT_EQ(enumNameList(kColours), "red, green, blue");
   EXPECT_EQ(enumNameList(kColours, " | "), "red | green | blue");
+  EXPECT_EQ(enumNames(kColours), (std::vector<std::string>{"red", "green", "blue"}));
   static_assert(enumName(kColours, Colour::Red, "?")[0] == 'r', "usable in constant expressions");
 }
 

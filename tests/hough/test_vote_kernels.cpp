@@ -116,6 +116,8 @@ TEST(VoteKernels, NamesRoundTrip) {
                        VoteKernel::Avx2, VoteKernel::Avx512})
     EXPECT_EQ(voteKernelFromString(toString(k)), k) << toString(k);
   EXPECT_EQ(voteKernelFromString("sse4"), std::nullopt);
+  EXPECT_EQ(voteKernelNames(),
+            (std::vector<std::string>{"auto", "reference", "portable", "avx2", "avx512"}));
   for (GroundCellClass c : {GroundCellClass::Unknown, GroundCellClass::Floor, GroundCellClass::Ramp,
                             GroundCellClass::Step, GroundCellClass::Obstacle})
     EXPECT_EQ(groundCellClassFromString(toString(c)), c) << toString(c);

@@ -16,6 +16,7 @@
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 using namespace pcl_terrain::texton;
 
@@ -94,6 +95,15 @@ TEST(TextonNames, EveryOptionRoundTripsAndRefusesTheUnknown) {
   EXPECT_EQ(
       namesRoundTrip({KernelType::Chi2, KernelType::Intersection}, kernelTypeFromString, "rbf"),
       "unknown kernel 'rbf' (chi2, intersection)");
+  // The lists the tools' options accept (CLI::IsMember) are the same tables.
+  using Names = std::vector<std::string>;
+  EXPECT_EQ(bankTypeNames(), (Names{"seed15", "lm", "schmid", "mr8"}));
+  EXPECT_EQ(colourSpaceNames(), (Names{"gray", "opponent", "lab"}));
+  EXPECT_EQ(fusionNames(), (Names{"average", "minimum", "subtraction"}));
+  EXPECT_EQ(distanceTypeNames(), (Names{"euclidean", "intersection", "chi2"}));
+  EXPECT_EQ(classifierTypeNames(), (Names{"nn", "ncm", "svm"}));
+  EXPECT_EQ(binModeNames(), (Names{"hard", "soft"}));
+  EXPECT_EQ(kernelTypeNames(), (Names{"chi2", "intersection"}));
   EXPECT_STREQ(toString(TextonKernel::Portable), "portable");
   EXPECT_STREQ(toString(TextonKernel::Avx2), "avx2");
 }

@@ -55,9 +55,7 @@ void addGroundOptions(CLI::App& app, GroundOptions& o) {
                  "Cells widen to this fraction of their range [fraction] (lidar: 0.1)");
   app.add_option("--max-step", o.max_step, "Largest passable step between cells [m] (0.2)");
   app.add_option("--max-incline", o.max_incline_deg, "Largest passable incline [deg] (35)");
-  app.add_option("--kernel", o.kernel,
-                 "Voting implementation: auto, reference, portable, avx2, avx512")
-      ->capture_default_str();
+  app.add_option("--kernel", o.kernel, kernelOptionHelp())->capture_default_str();
 }
 
 GroundSegmentationSettings GroundOptions::toSettings(const CLI::App& app) const {

@@ -12,6 +12,12 @@ VoteKernel parseKernelOption(const std::string& name) {
   throw std::invalid_argument("--kernel: unknown kernel '" + name + "'");
 }
 
+std::string kernelOptionHelp() {
+  std::string help = "Voting implementation: ";
+  for (const std::string& name : voteKernelNames()) help += (help.back() == ' ' ? "" : ", ") + name;
+  return help;
+}
+
 void addHoughTerrainOptions(CLI::App& app, HoughTerrainOptions& o) {
   app.add_option("--inlier-distance", o.inlier_distance,
                  "Band around the drivable plane for --labels and --split [m]")
@@ -20,9 +26,7 @@ void addHoughTerrainOptions(CLI::App& app, HoughTerrainOptions& o) {
       ->delimiter(',')
       ->expected(4)
       ->allow_extra_args(false);
-  app.add_option("--kernel", o.kernel,
-                 "Voting implementation: auto, reference, portable, avx2, avx512")
-      ->capture_default_str();
+  app.add_option("--kernel", o.kernel, kernelOptionHelp())->capture_default_str();
   addMountOptions(app, o.mount);
   addClassifierOptions(app, o.classifier);
 }

@@ -56,22 +56,22 @@ void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
       ->capture_default_str();
   cmd->add_option("--bank", o.bank,
                   "filter bank on the gray image: seed15, lm, schmid, mr8 [preset: seed15]")
-      ->check(CLI::IsMember({"seed15", "lm", "schmid", "mr8"}));
+      ->check(CLI::IsMember(texton::bankTypeNames()));
   cmd->add_option("--bins", o.bins,
                   "hard or soft (eq. 5.2 over --soft-neighbours) [default/gray: hard, seed: soft]")
-      ->check(CLI::IsMember({"hard", "soft"}));
+      ->check(CLI::IsMember(texton::binModeNames()));
   cmd->add_option("--classifier", o.classifier,
                   "nn (1-NN, the seed's), ncm (nearest class mean) or svm (linear SVMs on the "
                   "--svm-kernel map) "
                   "[default: svm, gray/seed: nn]")
-      ->check(CLI::IsMember({"nn", "ncm", "svm"}));
+      ->check(CLI::IsMember(texton::classifierTypeNames()));
   cmd->add_option("--distance", o.distance,
                   "nn/ncm distance: euclidean, intersection, chi2 [default: " +
                       toString(d.distance) + ", gray/seed: " + toString(g.distance) + "]")
-      ->check(CLI::IsMember({"euclidean", "intersection", "chi2"}));
+      ->check(CLI::IsMember(texton::distanceTypeNames()));
   cmd->add_option("--svm-kernel", o.svm_kernel,
                   "kernel the SVM's feature map approximates: chi2, intersection [chi2]")
-      ->check(CLI::IsMember({"chi2", "intersection"}));
+      ->check(CLI::IsMember(texton::kernelTypeNames()));
   cmd->add_option(
       "--svm-c", o.svm_c,
       "SVM cost of margin violations, > 0 [" + std::to_string(static_cast<int>(d.svm_c)) + "]");
@@ -82,7 +82,7 @@ void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
   cmd->add_option("--colour", o.colour,
                   "colour space of the colour textons: gray (no colour features), opponent, lab "
                   "[default: lab, gray/seed: gray]")
-      ->check(CLI::IsMember({"gray", "opponent", "lab"}));
+      ->check(CLI::IsMember(texton::colourSpaceNames()));
   cmd->add_option(
       "--colour-textons", o.colour_textons,
       "colour textons; 0 = no colour histogram [" + std::to_string(d.colour_textons) + "]");
@@ -97,7 +97,7 @@ void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
                       joined(d.scales) + "]");
   cmd->add_option("--fusion", o.fusion,
                   "multi-view fusion: average, minimum, subtraction [average]")
-      ->check(CLI::IsMember({"average", "minimum", "subtraction"}));
+      ->check(CLI::IsMember(texton::fusionNames()));
   cmd->add_option(
       "--downsample", o.downsample,
       "anti-aliased shrink factor >= 1 applied before filtering [default/gray: 1, seed: " +

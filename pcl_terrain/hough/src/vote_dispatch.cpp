@@ -22,6 +22,10 @@ std::optional<VoteKernel> voteKernelFromString(const std::string& name) {
   return enumFromName(kNames, name);
 }
 
+std::vector<std::string> voteKernelNames() {
+  return enumNames(kNames);
+}
+
 bool voteKernelSupported(VoteKernel k) {
   switch (k) {
     case VoteKernel::Avx2:

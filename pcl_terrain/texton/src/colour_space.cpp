@@ -39,6 +39,10 @@ ColourSpace colourSpaceFromString(const std::string& name) {
   return enumFromNameOrThrow(kSpaceNames, name, "colour space");
 }
 
+std::vector<std::string> colourSpaceNames() {
+  return enumNames(kSpaceNames);
+}
+
 std::vector<GrayImage> convertColour(const ColourImage& image, ColourSpace space) {
   if (space == ColourSpace::Gray) return {toGray(image)};
   const int w = image.width(), h = image.height();

@@ -22,6 +22,10 @@ ClassifierType classifierTypeFromString(const std::string& name) {
   return enumFromNameOrThrow(kTypeNames, name, "classifier");
 }
 
+std::vector<std::string> classifierTypeNames() {
+  return enumNames(kTypeNames);
+}
+
 TextonResult resultFromClassDistances(const std::vector<std::string>& classes,
                                       const std::vector<double>& distances) {
   TextonResult res;

@@ -108,6 +108,10 @@ BankType bankTypeFromString(const std::string& name) {
   return enumFromNameOrThrow(kBankNames, name, "filter bank");
 }
 
+std::vector<std::string> bankTypeNames() {
+  return enumNames(kBankNames);
+}
+
 // Most recently used first; a miss costs one forward transform per kernel pair, i.e. what
 // FftCorrelator pays for every image, so alternating between many sizes is no slower than before.
 struct FilterBank::SpectrumCache {

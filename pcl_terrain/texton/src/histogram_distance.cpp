@@ -22,6 +22,10 @@ DistanceType distanceTypeFromString(const std::string& name) {
   return enumFromNameOrThrow(kDistanceNames, name, "distance");
 }
 
+std::vector<std::string> distanceTypeNames() {
+  return enumNames(kDistanceNames);
+}
+
 double histogramDistance(const std::vector<float>& a, const std::vector<float>& b,
                          DistanceType type) {
   if (a.size() != b.size())

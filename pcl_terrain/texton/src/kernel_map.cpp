@@ -26,6 +26,10 @@ KernelType kernelTypeFromString(const std::string& name) {
   return enumFromNameOrThrow(kKernelNames, name, "kernel");
 }
 
+std::vector<std::string> kernelTypeNames() {
+  return enumNames(kKernelNames);
+}
+
 void appendKernelMap(const float* x, int n, KernelType type, std::vector<float>& out, int order,
                      double period) {
   // The spectrum samples do not depend on x: computed once per call.

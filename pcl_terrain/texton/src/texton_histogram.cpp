@@ -19,6 +19,10 @@ BinMode binModeFromString(const std::string& name) {
   return enumFromNameOrThrow(kModeNames, name, "bin mode");
 }
 
+std::vector<std::string> binModeNames() {
+  return enumNames(kModeNames);
+}
+
 void softBinWeights(const float* d, int k, float* w) {
   if (k <= 1) {
     if (k == 1) w[0] = 1.0f;

@@ -22,6 +22,10 @@ Fusion fusionFromString(const std::string& name) {
   return enumFromNameOrThrow(kFusionNames, name, "fusion");
 }
 
+std::vector<std::string> fusionNames() {
+  return enumNames(kFusionNames);
+}
+
 std::vector<float> fuseViews(const std::vector<std::vector<float>>& views, Fusion fusion) {
   if (views.empty()) return {};
   if (views.size() == 1) return views.front();

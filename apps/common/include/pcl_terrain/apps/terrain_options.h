@@ -30,6 +30,8 @@ struct HoughTerrainOptions {
 
 /// \brief The --kernel value as a VoteKernel; throws std::invalid_argument naming the option.
 VoteKernel parseKernelOption(const std::string& name);
+/// \brief --kernel's help: "Voting implementation: " and the kernel names.
+std::string kernelOptionHelp();
 
 /// \brief Registers every option of HoughTerrainOptions on app.
 void addHoughTerrainOptions(CLI::App& app, HoughTerrainOptions& options);

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace pcl_terrain {
 
@@ -46,6 +47,15 @@ std::string enumNameList(const EnumName<Enum> (&table)[N], std::string_view sepa
     if (i > 0) out += separator;
     out += table[i].name;
   }
+  return out;
+}
+
+/// \brief The names in table order, for option checks (CLI::IsMember) and bindings.
+template <typename Enum, std::size_t N>
+std::vector<std::string> enumNames(const EnumName<Enum> (&table)[N]) {
+  std::vector<std::string> out;
+  out.reserve(N);
+  for (const EnumName<Enum>& e : table) out.emplace_back(e.name);
   return out;
 }
 

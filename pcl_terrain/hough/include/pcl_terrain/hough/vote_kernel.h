@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace pcl_terrain {
 
@@ -30,6 +31,8 @@ enum class VoteKernel {
 const char* toString(VoteKernel k);
 /// \brief The kernel named by toString(); nullopt for another name.
 std::optional<VoteKernel> voteKernelFromString(const std::string& name);
+/// \brief The names voteKernelFromString() accepts, in order.
+std::vector<std::string> voteKernelNames();
 /// \brief True if this CPU can run kernel k (Auto, Reference and Portable always can).
 bool voteKernelSupported(VoteKernel k);
 /// \brief The kernel Auto resolves to on this CPU.

@@ -21,6 +21,8 @@ enum class ColourSpace {
 std::string toString(ColourSpace space);
 /// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
 ColourSpace colourSpaceFromString(const std::string& name);
+/// \brief The names colourSpaceFromString accepts, in order.
+std::vector<std::string> colourSpaceNames();
 
 /// \brief The planes of image in the given space: intensity first, then the chroma planes
 /// (1 plane for Gray, 3 otherwise). All planes are in units of about [0, 1] (chroma about

@@ -25,6 +25,8 @@ enum class ClassifierType {
 std::string toString(ClassifierType type);
 /// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
 ClassifierType classifierTypeFromString(const std::string& name);
+/// \brief The names classifierTypeFromString accepts, in order.
+std::vector<std::string> classifierTypeNames();
 
 /// \brief What a classification returns.
 struct TextonResult {

@@ -27,6 +27,8 @@ enum class BankType {
 std::string toString(BankType type);
 /// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
 BankType bankTypeFromString(const std::string& name);
+/// \brief The names bankTypeFromString accepts, in order.
+std::vector<std::string> bankTypeNames();
 
 /// \brief A bank of 2-D filters and the reduction from filter outputs to the response vector.
 class FilterBank {

@@ -18,6 +18,8 @@ enum class DistanceType {
 std::string toString(DistanceType type);
 /// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
 DistanceType distanceTypeFromString(const std::string& name);
+/// \brief The names distanceTypeFromString accepts, in order.
+std::vector<std::string> distanceTypeNames();
 
 /// \brief Distance of the given type between two histograms of equal length.
 /// \note Histogram intersection is a similarity; it is turned into 1 - HI here so that every

@@ -20,6 +20,8 @@ enum class KernelType {
 std::string toString(KernelType type);
 /// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
 KernelType kernelTypeFromString(const std::string& name);
+/// \brief The names kernelTypeFromString accepts, in order.
+std::vector<std::string> kernelTypeNames();
 
 /// \brief Sampling order n of the map (2 n + 1 outputs per input value) and period L of its
 /// spectrum samples. n = 2, L = 0.5 keeps the chi-squared approximation within 1.6 % of

@@ -19,6 +19,8 @@ enum class BinMode {
 std::string toString(BinMode mode);
 /// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
 BinMode binModeFromString(const std::string& name);
+/// \brief The names binModeFromString accepts, in order.
+std::vector<std::string> binModeNames();
 
 /// \brief Eq. 5.2 soft-bin weights for k ascending squared distances d: w_i = 1 - d_i / sum d,
 /// divided by (k - 1) so they sum to 1 (the raw weights sum to k - 1 = 7 for the seed's 8).

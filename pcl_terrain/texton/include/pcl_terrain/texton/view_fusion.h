@@ -19,6 +19,8 @@ enum class Fusion {
 std::string toString(Fusion fusion);
 /// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
 Fusion fusionFromString(const std::string& name);
+/// \brief The names fusionFromString accepts, in order.
+std::vector<std::string> fusionNames();
 
 /// \brief Fuses equal-length histograms. One view is returned unchanged, whatever the method.
 /// The results are renormalised to sum 1 (when the sum is > 0) so that histogram intersection
