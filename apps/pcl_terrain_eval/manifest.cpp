@@ -38,7 +38,7 @@ std::vector<Record> readManifest(const std::string& path, std::vector<InputError
       t.sensor = j.value("sensor", "");
       t.valid = j.value("valid", true);
       const std::string cls = j.at("class").get<std::string>();
-      const auto c = terrainClassFromString(cls);
+      const auto c = fromString<TerrainClass>(cls);
       if (t.valid && !c) throw std::runtime_error("unknown class '" + cls + "'");
       if (c) t.terrain_class = *c;
       t.passable = j.at("passable").get<bool>();

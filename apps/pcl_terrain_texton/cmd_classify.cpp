@@ -35,7 +35,7 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
     throw std::invalid_argument("--label-map needs a TextonBoost model (per-pixel labels)");
   nlohmann::json tool;
   TextonClassifier clf = loadModel(a.model, &tool);
-  if (!a.distance.empty()) clf.setDistance(distanceTypeFromString(a.distance));
+  if (!a.distance.empty()) clf.setDistance(fromStringOrThrow<DistanceType>(a.distance));
   const InputOptions in = inputFromJson(tool);
   if (in.views) {
     // The model was trained on view sets: group <dir>/<sample>_<view>.* the same way and classify

@@ -62,7 +62,7 @@ int runTrain(ToolShell& shell, const TrainArgs& a) {
   } else {
     std::printf("[done, %.1f ms : %zu files, %zu samples, %d textons x %d responses, %s] -> %s\n",
                 ms, files, rs.size(), clf.dictionary().size(), clf.dictionary().dims(),
-                toString(clf.params().classifier).c_str(), a.model.c_str());
+                toString(clf.params().classifier), a.model.c_str());
   }
   return shell.exitCode();
 }

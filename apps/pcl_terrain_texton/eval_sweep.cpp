@@ -109,7 +109,7 @@ int runSweep(const ToolShell& shell, const EvalArgs& a, const Protocol& pr) {
   };
   for (const auto& b : splitList(a.banks)) {
     TextonParams p = base;
-    p.bank = bankTypeFromString(b);
+    p.bank = fromStringOrThrow<BankType>(b);
     const Tiles tiles = prepare(p, a.input, pr);  // hard and soft share the filtering
     for (BinMode m : {BinMode::Hard, BinMode::Soft}) {
       p.bins = m;
@@ -118,18 +118,18 @@ int runSweep(const ToolShell& shell, const EvalArgs& a, const Protocol& pr) {
     if (p.bank == BankType::MR8) {
       p.bins = base.bins;
       p.mr8_abs_edge = false;
-      run(p, "mr8 VGG (no abs), " + toString(p.bins));
+      run(p, std::string("mr8 VGG (no abs), ") + toString(p.bins));
     }
   }
   // Ablations of the base towards the seed's recipe, one change at a time.
   TextonParams p = base;
   p.weber = false;
-  run(p, toString(p.bank) + ", no Weber");
+  run(p, std::string(toString(p.bank)) + ", no Weber");
   p = base;
   p.textons_per_class = 10;  // VZ's per-class dictionaries instead of one shared
   for (BinMode m : {BinMode::Hard, BinMode::Soft}) {
     p.bins = m;
-    run(p, toString(p.bank) + ", 10 textons per class, " + toString(m));
+    run(p, std::string(toString(p.bank)) + ", 10 textons per class, " + toString(m));
   }
   p = TextonParams::seedRecipe();
   p.downsample = base.downsample;  // --max-side / --downsample already fix the scale

@@ -63,7 +63,7 @@ int runTexton(int argc, char** argv) {
   classify
       ->add_option("--distance", ca.distance,
                    "override the model's distance: euclidean, intersection, chi2")
-      ->check(CLI::IsMember(distanceTypeNames()));
+      ->check(CLI::IsMember(pcl_terrain::enumNames<DistanceType>()));
   classify
       ->add_option("--texton-map", ca.texton_maps,
                    "write each input's texton map as <DIR>/<stem>.textons.png")

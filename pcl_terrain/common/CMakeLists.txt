@@ -1,6 +1,5 @@
 pcl_terrain_add_module(common
   SOURCES
-    src/terrain_class.cpp
     src/cloud_io.cpp
     src/coordinate_range.cpp
     src/pcd_header_check.cpp
@@ -13,7 +12,6 @@ pcl_terrain_add_module(common
     src/io_util.cpp
     src/input_files.cpp
     src/number_text.cpp
-    src/status.cpp
     src/sensor_mount.cpp
     src/robot_region.cpp
     src/range_image_preprocessor.cpp

@@ -101,7 +101,7 @@ void imageToHistogramLegacy(benchmark::State& state) {
     for (int i : idx) h[i] += 1.0f / static_cast<float>(idx.size());
     benchmark::DoNotOptimize(h.data());
   }
-  state.SetLabel(toString(bankArg(state)) + " legacy");
+  state.SetLabel(std::string(toString(bankArg(state))) + " legacy");
 }
 
 // The fast path with the portable kernels forced (what a CPU without AVX2/FMA runs).
@@ -119,7 +119,7 @@ void imageToHistogramPortable(benchmark::State& state) {
     for (int i : idx) h[i] += 1.0f / static_cast<float>(idx.size());
     benchmark::DoNotOptimize(h.data());
   }
-  state.SetLabel(toString(bankArg(state)) + " portable kernels");
+  state.SetLabel(std::string(toString(bankArg(state))) + " portable kernels");
 }
 
 // Filter bank alone (with Weber), fast and legacy.
@@ -132,7 +132,7 @@ void filters(benchmark::State& state) {
     ResponseImage r = legacy ? bank.applyLegacy(img, true) : bank.apply(img, true);
     benchmark::DoNotOptimize(r.data.data());
   }
-  state.SetLabel(toString(bankArg(state)) + (legacy ? " legacy" : ""));
+  state.SetLabel(std::string(toString(bankArg(state))) + (legacy ? " legacy" : ""));
 }
 
 // First apply() on a new image size: includes transforming the FFT kernels (a fresh bank each
@@ -144,7 +144,7 @@ void filtersColdCache(benchmark::State& state) {
     ResponseImage r = bank.apply(img, true);
     benchmark::DoNotOptimize(r.data.data());
   }
-  state.SetLabel(toString(bankArg(state)) + " first call");
+  state.SetLabel(std::string(toString(bankArg(state))) + " first call");
 }
 
 // Texton assignment alone (nearest of 100 textons for 250,000 pixels), fast and FLANN.
@@ -161,7 +161,7 @@ void assignment(benchmark::State& state) {
       c.dictionary().nearest(r, 1, idx, d2);
     benchmark::DoNotOptimize(idx.data());
   }
-  state.SetLabel(toString(bankArg(state)) + (flann ? " flann" : ""));
+  state.SetLabel(std::string(toString(bankArg(state))) + (flann ? " flann" : ""));
 }
 
 // Training: 200 images of 128x128 px, 1000 pixels each, k-means to 100 textons (30 iterations),
@@ -174,7 +174,7 @@ void train200(benchmark::State& state) {
     TextonClassifier c(p);
     benchmark::DoNotOptimize(c.train(set));
   }
-  state.SetLabel(toString(bankArg(state)) + ", 200 x 128x128");
+  state.SetLabel(std::string(toString(bankArg(state))) + ", 200 x 128x128");
 }
 
 // The same at the seed's working size: 200 images of 500x500 px (MR8: 1.6 GB of responses held
@@ -187,7 +187,7 @@ void train200Large(benchmark::State& state) {
     TextonClassifier c(p);
     benchmark::DoNotOptimize(c.train(set));
   }
-  state.SetLabel(toString(bankArg(state)) + ", 200 x 500x500");
+  state.SetLabel(std::string(toString(bankArg(state))) + ", 200 x 500x500");
 }
 
 // A colour photo: three textures of different directions and periods as its R, G, B planes.

@@ -39,22 +39,51 @@ TEST(EnumNames, UnknownNameThrowsNamingWhatAndTheChoices) {
   }
 }
 
+}  // namespace
+
+namespace shapes {
+enum class Shape { Circle, Square, Triangle, Unnamed };
+constexpr auto enumNameTable(Shape) {
+  return makeEnumNames<Shape>("shape", "?", {"circle", "square", "triangle"});
+}
+}  // namespace shapes
+
+namespace {
+
+TEST(EnumNames, TableMadeInValueOrderServesTheGenericFunctions) {
+  using shapes::Shape;
+  static_assert(HasEnumNames<Shape>::value && !HasEnumNames<Colour>::value);
+  EXPECT_STREQ(toString(Shape::Square), "square");
+  EXPECT_STREQ(toString(Shape::Unnamed), "?");  // the table's fallback
+  EXPECT_EQ(fromString<Shape>("triangle"), Shape::Triangle);
+  EXPECT_EQ(fromString<Shape>("Triangle"), std::nullopt);
+  EXPECT_EQ(fromStringOrThrow<Shape>("circle"), Shape::Circle);
+  EXPECT_EQ(enumNames<Shape>(), (std::vector<std::string>{"circle", "square", "triangle"}));
+  EXPECT_EQ(enumNameList<Shape>(" | "), "circle | square | triangle");
+  try {
+    fromStringOrThrow<Shape>("hexagon");
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown shape 'hexagon' (circle, square, triangle)");
+  }
+}
+
 TEST(EnumNames, CommonEnumsRoundTrip) {
   std::set<std::string> seen;
   for (Status s : {Status::Ok, Status::InsufficientData, Status::Error}) {
-    EXPECT_EQ(statusFromString(toString(s)), s);
+    EXPECT_EQ(fromString<Status>(toString(s)), s);
     seen.insert(toString(s));
   }
   EXPECT_EQ(seen.size(), 3u);
   seen.clear();
   for (TerrainClass c : {TerrainClass::Floor, TerrainClass::Ramp, TerrainClass::Plateau,
                          TerrainClass::Canyon, TerrainClass::Obstacle}) {
-    EXPECT_EQ(terrainClassFromString(toString(c)), c);
+    EXPECT_EQ(fromString<TerrainClass>(toString(c)), c);
     seen.insert(toString(c));
   }
   EXPECT_EQ(seen.size(), 5u);
   EXPECT_STREQ(toString(Status::InsufficientData), "insufficient_data");  // the JSON spelling
-  EXPECT_EQ(terrainClassFromString("rubble"), std::nullopt);
+  EXPECT_EQ(fromString<TerrainClass>("rubble"), std::nullopt);
 }
 
 }  // namespace

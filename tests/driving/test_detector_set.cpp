@@ -105,9 +105,9 @@ TEST(DetectorSet, PatternNamesRoundTrip) {
   for (BlockPattern p : {BlockPattern::TallBlock, BlockPattern::Hole, BlockPattern::Gap,
                          BlockPattern::Ridge, BlockPattern::Rut, BlockPattern::HighBlock,
                          BlockPattern::StepUp, BlockPattern::StepDown, BlockPattern::Unobserved})
-    EXPECT_EQ(blockPatternFromName(blockPatternName(p)), p) << blockPatternName(p);
-  EXPECT_EQ(blockPatternFromName("trench"), std::nullopt);
-  EXPECT_EQ(blockPatternName(BlockPattern::StepDown), "step_down");
+    EXPECT_EQ(pcl_terrain::fromString<BlockPattern>(toString(p)), p) << toString(p);
+  EXPECT_EQ(pcl_terrain::fromString<BlockPattern>("trench"), std::nullopt);
+  EXPECT_EQ(toString(BlockPattern::StepDown), "step_down");
 }
 
 TEST(DetectorSet, ErrorsNameTheFileDetectorAndKey) {

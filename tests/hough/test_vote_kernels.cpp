@@ -114,15 +114,15 @@ TEST(VoteKernels, NamesRoundTrip) {
   // The names of --vote-kernel and of the ground grid's cell classes (the grid CSV and PCD).
   for (VoteKernel k : {VoteKernel::Auto, VoteKernel::Reference, VoteKernel::Portable,
                        VoteKernel::Avx2, VoteKernel::Avx512})
-    EXPECT_EQ(voteKernelFromString(toString(k)), k) << toString(k);
-  EXPECT_EQ(voteKernelFromString("sse4"), std::nullopt);
-  EXPECT_EQ(voteKernelNames(),
+    EXPECT_EQ(pcl_terrain::fromString<VoteKernel>(toString(k)), k) << toString(k);
+  EXPECT_EQ(pcl_terrain::fromString<VoteKernel>("sse4"), std::nullopt);
+  EXPECT_EQ(pcl_terrain::enumNames<VoteKernel>(),
             (std::vector<std::string>{"auto", "reference", "portable", "avx2", "avx512"}));
   for (GroundCellClass c : {GroundCellClass::Unknown, GroundCellClass::Floor, GroundCellClass::Ramp,
                             GroundCellClass::Step, GroundCellClass::Obstacle})
-    EXPECT_EQ(groundCellClassFromString(toString(c)), c) << toString(c);
+    EXPECT_EQ(pcl_terrain::fromString<GroundCellClass>(toString(c)), c) << toString(c);
   EXPECT_STREQ(toString(GroundCellClass::Step), "step");
-  EXPECT_EQ(groundCellClassFromString("curb"), std::nullopt);
+  EXPECT_EQ(pcl_terrain::fromString<GroundCellClass>("curb"), std::nullopt);
 }
 
 TEST(VoteKernels, ReportsWhichKernelsThisCpuRuns) {

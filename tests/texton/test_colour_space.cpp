@@ -47,8 +47,8 @@ TEST(ColourSpace, OpponentAndGrayPlanes) {
   const auto g = convertColour(solid(0.9f, 0.3f, 0.0f), ColourSpace::Gray);
   ASSERT_EQ(g.size(), 1u);
   EXPECT_NEAR(g[0].data[0], 0.4, 1e-6);
-  EXPECT_EQ(colourSpaceFromString("lab"), ColourSpace::Lab);
-  EXPECT_THROW(colourSpaceFromString("hsv"), std::invalid_argument);
+  EXPECT_EQ(pcl_terrain::fromStringOrThrow<ColourSpace>("lab"), ColourSpace::Lab);
+  EXPECT_THROW(pcl_terrain::fromStringOrThrow<ColourSpace>("hsv"), std::invalid_argument);
 }
 
 TEST(ColourSpace, GrayPhotoHasZeroChromaInEverySpace) {

@@ -55,8 +55,8 @@ INSTANTIATE_TEST_SUITE_P(AllBanks, BankDefinition,
 
 TEST(FilterBank, NamesRoundTrip) {
   for (BankType t : {BankType::Seed15, BankType::LM, BankType::Schmid, BankType::MR8})
-    EXPECT_EQ(bankTypeFromString(toString(t)), t);
-  EXPECT_THROW(bankTypeFromString("gabor"), std::invalid_argument);
+    EXPECT_EQ(pcl_terrain::fromStringOrThrow<BankType>(toString(t)), t);
+  EXPECT_THROW(pcl_terrain::fromStringOrThrow<BankType>("gabor"), std::invalid_argument);
 }
 
 // Every texton option's names: each value reads back as itself, and an unknown name is refused
@@ -74,36 +74,37 @@ std::string namesRoundTrip(std::initializer_list<Enum> values, Parse parse, cons
 
 TEST(TextonNames, EveryOptionRoundTripsAndRefusesTheUnknown) {
   EXPECT_EQ(namesRoundTrip({BankType::Seed15, BankType::LM, BankType::Schmid, BankType::MR8},
-                           bankTypeFromString, "gabor"),
+                           pcl_terrain::fromStringOrThrow<BankType>, "gabor"),
             "unknown filter bank 'gabor' (seed15, lm, schmid, mr8)");
   EXPECT_EQ(namesRoundTrip({ColourSpace::Gray, ColourSpace::Opponent, ColourSpace::Lab},
-                           colourSpaceFromString, "hsv"),
+                           pcl_terrain::fromStringOrThrow<ColourSpace>, "hsv"),
             "unknown colour space 'hsv' (gray, opponent, lab)");
   EXPECT_EQ(namesRoundTrip({Fusion::Average, Fusion::Minimum, Fusion::Subtraction},
-                           fusionFromString, "max"),
+                           pcl_terrain::fromStringOrThrow<Fusion>, "max"),
             "unknown fusion 'max' (average, minimum, subtraction)");
   EXPECT_EQ(namesRoundTrip(
                 {DistanceType::Euclidean, DistanceType::Intersection, DistanceType::ChiSquared},
-                distanceTypeFromString, "l1"),
+                pcl_terrain::fromStringOrThrow<DistanceType>, "l1"),
             "unknown distance 'l1' (euclidean, intersection, chi2)");
   EXPECT_EQ(namesRoundTrip({ClassifierType::NearestNeighbour, ClassifierType::NearestClassMean,
                             ClassifierType::Svm},
-                           classifierTypeFromString, "knn"),
+                           pcl_terrain::fromStringOrThrow<ClassifierType>, "knn"),
             "unknown classifier 'knn' (nn, ncm, svm)");
-  EXPECT_EQ(namesRoundTrip({BinMode::Hard, BinMode::Soft}, binModeFromString, "fuzzy"),
+  EXPECT_EQ(namesRoundTrip({BinMode::Hard, BinMode::Soft}, pcl_terrain::fromStringOrThrow<BinMode>,
+                           "fuzzy"),
             "unknown bin mode 'fuzzy' (hard, soft)");
-  EXPECT_EQ(
-      namesRoundTrip({KernelType::Chi2, KernelType::Intersection}, kernelTypeFromString, "rbf"),
-      "unknown kernel 'rbf' (chi2, intersection)");
+  EXPECT_EQ(namesRoundTrip({KernelType::Chi2, KernelType::Intersection},
+                           pcl_terrain::fromStringOrThrow<KernelType>, "rbf"),
+            "unknown kernel 'rbf' (chi2, intersection)");
   // The lists the tools' options accept (CLI::IsMember) are the same tables.
   using Names = std::vector<std::string>;
-  EXPECT_EQ(bankTypeNames(), (Names{"seed15", "lm", "schmid", "mr8"}));
-  EXPECT_EQ(colourSpaceNames(), (Names{"gray", "opponent", "lab"}));
-  EXPECT_EQ(fusionNames(), (Names{"average", "minimum", "subtraction"}));
-  EXPECT_EQ(distanceTypeNames(), (Names{"euclidean", "intersection", "chi2"}));
-  EXPECT_EQ(classifierTypeNames(), (Names{"nn", "ncm", "svm"}));
-  EXPECT_EQ(binModeNames(), (Names{"hard", "soft"}));
-  EXPECT_EQ(kernelTypeNames(), (Names{"chi2", "intersection"}));
+  EXPECT_EQ(pcl_terrain::enumNames<BankType>(), (Names{"seed15", "lm", "schmid", "mr8"}));
+  EXPECT_EQ(pcl_terrain::enumNames<ColourSpace>(), (Names{"gray", "opponent", "lab"}));
+  EXPECT_EQ(pcl_terrain::enumNames<Fusion>(), (Names{"average", "minimum", "subtraction"}));
+  EXPECT_EQ(pcl_terrain::enumNames<DistanceType>(), (Names{"euclidean", "intersection", "chi2"}));
+  EXPECT_EQ(pcl_terrain::enumNames<ClassifierType>(), (Names{"nn", "ncm", "svm"}));
+  EXPECT_EQ(pcl_terrain::enumNames<BinMode>(), (Names{"hard", "soft"}));
+  EXPECT_EQ(pcl_terrain::enumNames<KernelType>(), (Names{"chi2", "intersection"}));
   EXPECT_STREQ(toString(TextonKernel::Portable), "portable");
   EXPECT_STREQ(toString(TextonKernel::Avx2), "avx2");
 }

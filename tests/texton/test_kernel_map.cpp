@@ -52,6 +52,6 @@ TEST(KernelMap, ZerosMapToZerosAndEachValueGivesFiveNumbers) {
   EXPECT_NEAR(
       out[5] * out[5] + out[6] * out[6] + out[7] * out[7] + out[8] * out[8] + out[9] * out[9],
       0.25 * 0.985, 0.001);  // k(x, x) = x, times the map's 0.985
-  EXPECT_EQ(kernelTypeFromString("intersection"), KernelType::Intersection);
-  EXPECT_THROW(kernelTypeFromString("rbf"), std::invalid_argument);
+  EXPECT_EQ(pcl_terrain::fromStringOrThrow<KernelType>("intersection"), KernelType::Intersection);
+  EXPECT_THROW(pcl_terrain::fromStringOrThrow<KernelType>("rbf"), std::invalid_argument);
 }

@@ -40,7 +40,7 @@ double recognitionRate(const TextonClassifier& clf, const std::vector<TextonSamp
   const double rate = static_cast<double>(ok) / test.size();
   std::printf("[ rate     ] %s %s: %d / %zu = %.2f %%\n",
               ::testing::UnitTest::GetInstance()->current_test_info()->name(),
-              toString(clf.params().distance).c_str(), ok, test.size(), 100.0 * rate);
+              toString(clf.params().distance), ok, test.size(), 100.0 * rate);
   return rate;
 }
 

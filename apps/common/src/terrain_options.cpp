@@ -2,19 +2,22 @@
 
 #include <pcl_terrain/apps/keyword_options.h>
 
+#include <CLI/CLI.hpp>
+
 #include <optional>
 #include <stdexcept>
 
 namespace pcl_terrain::apps {
 
 VoteKernel parseKernelOption(const std::string& name) {
-  if (const std::optional<VoteKernel> k = voteKernelFromString(name)) return *k;
+  if (const std::optional<VoteKernel> k = fromString<VoteKernel>(name)) return *k;
   throw std::invalid_argument("--kernel: unknown kernel '" + name + "'");
 }
 
 std::string kernelOptionHelp() {
   std::string help = "Voting implementation: ";
-  for (const std::string& name : voteKernelNames()) help += (help.back() == ' ' ? "" : ", ") + name;
+  for (const std::string& name : enumNames<VoteKernel>())
+    help += (help.back() == ' ' ? "" : ", ") + name;
   return help;
 }
 

@@ -5,6 +5,8 @@
 #include <pcl_terrain/common/number_text.h>
 #include <pcl_terrain/texton/preprocess.h>
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -56,22 +58,23 @@ void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
       ->capture_default_str();
   cmd->add_option("--bank", o.bank,
                   "filter bank on the gray image: seed15, lm, schmid, mr8 [preset: seed15]")
-      ->check(CLI::IsMember(texton::bankTypeNames()));
+      ->check(CLI::IsMember(enumNames<texton::BankType>()));
   cmd->add_option("--bins", o.bins,
                   "hard or soft (eq. 5.2 over --soft-neighbours) [default/gray: hard, seed: soft]")
-      ->check(CLI::IsMember(texton::binModeNames()));
+      ->check(CLI::IsMember(enumNames<texton::BinMode>()));
   cmd->add_option("--classifier", o.classifier,
                   "nn (1-NN, the seed's), ncm (nearest class mean) or svm (linear SVMs on the "
                   "--svm-kernel map) "
                   "[default: svm, gray/seed: nn]")
-      ->check(CLI::IsMember(texton::classifierTypeNames()));
+      ->check(CLI::IsMember(enumNames<texton::ClassifierType>()));
   cmd->add_option("--distance", o.distance,
                   "nn/ncm distance: euclidean, intersection, chi2 [default: " +
-                      toString(d.distance) + ", gray/seed: " + toString(g.distance) + "]")
-      ->check(CLI::IsMember(texton::distanceTypeNames()));
+                      std::string(toString(d.distance)) + ", gray/seed: " + toString(g.distance) +
+                      "]")
+      ->check(CLI::IsMember(enumNames<texton::DistanceType>()));
   cmd->add_option("--svm-kernel", o.svm_kernel,
                   "kernel the SVM's feature map approximates: chi2, intersection [chi2]")
-      ->check(CLI::IsMember(texton::kernelTypeNames()));
+      ->check(CLI::IsMember(enumNames<texton::KernelType>()));
   cmd->add_option(
       "--svm-c", o.svm_c,
       "SVM cost of margin violations, > 0 [" + std::to_string(static_cast<int>(d.svm_c)) + "]");
@@ -82,7 +85,7 @@ void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
   cmd->add_option("--colour", o.colour,
                   "colour space of the colour textons: gray (no colour features), opponent, lab "
                   "[default: lab, gray/seed: gray]")
-      ->check(CLI::IsMember(texton::colourSpaceNames()));
+      ->check(CLI::IsMember(enumNames<texton::ColourSpace>()));
   cmd->add_option(
       "--colour-textons", o.colour_textons,
       "colour textons; 0 = no colour histogram [" + std::to_string(d.colour_textons) + "]");
@@ -97,7 +100,7 @@ void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
                       joined(d.scales) + "]");
   cmd->add_option("--fusion", o.fusion,
                   "multi-view fusion: average, minimum, subtraction [average]")
-      ->check(CLI::IsMember(texton::fusionNames()));
+      ->check(CLI::IsMember(enumNames<texton::Fusion>()));
   cmd->add_option(
       "--downsample", o.downsample,
       "anti-aliased shrink factor >= 1 applied before filtering [default/gray: 1, seed: " +
@@ -191,18 +194,18 @@ TextonParams resolveParams(const PipelineOptions& o) {
   TextonParams p = o.preset == "seed"   ? TextonParams::seedRecipe()
                    : o.preset == "gray" ? TextonParams::grayHistogram()
                                         : TextonParams();
-  if (!o.bank.empty()) p.bank = bankTypeFromString(o.bank);
-  if (!o.bins.empty()) p.bins = binModeFromString(o.bins);
-  if (!o.classifier.empty()) p.classifier = classifierTypeFromString(o.classifier);
-  if (!o.distance.empty()) p.distance = distanceTypeFromString(o.distance);
-  if (!o.svm_kernel.empty()) p.svm_kernel = kernelTypeFromString(o.svm_kernel);
+  if (!o.bank.empty()) p.bank = fromStringOrThrow<BankType>(o.bank);
+  if (!o.bins.empty()) p.bins = fromStringOrThrow<BinMode>(o.bins);
+  if (!o.classifier.empty()) p.classifier = fromStringOrThrow<ClassifierType>(o.classifier);
+  if (!o.distance.empty()) p.distance = fromStringOrThrow<DistanceType>(o.distance);
+  if (!o.svm_kernel.empty()) p.svm_kernel = fromStringOrThrow<KernelType>(o.svm_kernel);
   if (o.svm_c >= 0) p.svm_c = o.svm_c;
   if (!o.vlad.empty()) p.vlad = onOff(o.vlad, "vlad");
   // Choosing nn or ncm explicitly on a preset with VLAD drops VLAD unless --vlad on was asked
   // for (validate() then names the conflict): a distance classifier has no use for residuals.
   if (!o.classifier.empty() && p.classifier != ClassifierType::Svm && o.vlad.empty())
     p.vlad = false;
-  if (!o.colour.empty()) p.colour = colourSpaceFromString(o.colour);
+  if (!o.colour.empty()) p.colour = fromStringOrThrow<ColourSpace>(o.colour);
   if (o.colour_textons >= 0) p.colour_textons = o.colour_textons;
   // A colour space on a gray preset needs colour textons to mean anything.
   if (p.colour != ColourSpace::Gray && p.colour_textons == 0 && o.colour_textons < 0)
@@ -210,7 +213,7 @@ TextonParams resolveParams(const PipelineOptions& o) {
   if (o.colour_weight >= 0) p.colour_weight = o.colour_weight;
   if (o.colour_sigma >= 0) p.colour_sigma = o.colour_sigma;
   if (!o.scales.empty()) p.scales = parseScales(o.scales);
-  if (!o.fusion.empty()) p.fusion = fusionFromString(o.fusion);
+  if (!o.fusion.empty()) p.fusion = fromStringOrThrow<Fusion>(o.fusion);
   if (o.downsample >= 0) p.downsample = o.downsample;
   if (o.samples >= 0) p.samples_per_image = o.samples;
   if (o.textons >= 0) p.textons = o.textons;

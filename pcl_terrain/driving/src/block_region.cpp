@@ -1,9 +1,7 @@
 /// \file block_region.cpp
-/// \brief Regions and the footprint in robot-relative cells; pattern names of the detector files.
+/// \brief Regions and the footprint in robot-relative cells.
 
 #include <pcl_terrain/driving/block_feature_detector.h>
-
-#include <pcl_terrain/common/enum_names.h>
 
 namespace pcl_terrain {
 
@@ -18,30 +16,6 @@ bool BlockRegion::contains(double x, double y, double cell) const {
 BlockRegion RobotFootprint::region() const {
   return {centre_forward_cells - 0.5 * length_cells, centre_forward_cells + 0.5 * length_cells,
           -0.5 * width_cells, 0.5 * width_cells};
-}
-
-namespace {
-constexpr EnumName<BlockPattern> kPatternNames[] = {{BlockPattern::TallBlock, "tall_block"},
-                                                    {BlockPattern::Hole, "hole"},
-                                                    {BlockPattern::Gap, "gap"},
-                                                    {BlockPattern::Ridge, "ridge"},
-                                                    {BlockPattern::Rut, "rut"},
-                                                    {BlockPattern::HighBlock, "high_block"},
-                                                    {BlockPattern::StepUp, "step_up"},
-                                                    {BlockPattern::StepDown, "step_down"},
-                                                    {BlockPattern::Unobserved, "unobserved"}};
-}  // namespace
-
-std::string blockPatternName(BlockPattern p) {
-  return enumName(kPatternNames, p, "unknown");
-}
-
-std::optional<BlockPattern> blockPatternFromName(const std::string& name) {
-  return enumFromName(kPatternNames, name);
-}
-
-std::string blockPatternNames() {
-  return enumNameList(kPatternNames);
 }
 
 }  // namespace pcl_terrain

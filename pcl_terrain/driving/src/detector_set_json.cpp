@@ -82,8 +82,8 @@ class KeyReader {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 BlockPattern patternFromName(const std::string& name, const KeyReader& keys) {
-  if (const std::optional<BlockPattern> p = blockPatternFromName(name)) return *p;
-  keys.fail("pattern", "is '" + name + "', not one of " + blockPatternNames());
+  if (const std::optional<BlockPattern> p = fromString<BlockPattern>(name)) return *p;
+  keys.fail("pattern", "is '" + name + "', not one of " + enumNameList<BlockPattern>());
 }
 
 /// The thresholds a pattern reads. All are required: a detector file states every number its
@@ -122,7 +122,7 @@ void checkThresholdsPresent(const json& j, BlockPattern p, const KeyReader& keys
   for (const std::string& k : needed) list += (list.empty() ? "" : ", ") + k;
   for (const std::string& k : needed)
     if (!j.contains(k))
-      keys.fail(k, "is missing (pattern " + blockPatternName(p) + " needs " + list + ")");
+      keys.fail(k, "is missing (pattern " + std::string(toString(p)) + " needs " + list + ")");
 }
 
 BlockFeatureDetector detectorFromJson(const json& j, const std::string& where) {
@@ -134,7 +134,7 @@ BlockFeatureDetector detectorFromJson(const json& j, const std::string& where) {
   const KeyReader named(j, at);
   d.pattern = patternFromName(named.string("pattern"), named);
   driving_detail::checkKeys(j, patternKeys(d.pattern),
-                            at + " (pattern " + blockPatternName(d.pattern) + ")");
+                            at + " (pattern " + toString(d.pattern) + ")");
   checkThresholdsPresent(j, d.pattern, named);
   if (j.contains("comment") && !j["comment"].is_string()) named.fail("comment", "must be a string");
   if (!j.contains("region") || !j["region"].is_object())

@@ -78,7 +78,7 @@ ClassificationRecord fromClassifyRecord(const nlohmann::json& j) {
   ClassificationRecord r;
   r.file = text("file");
   const std::string status = text("status");
-  const std::optional<Status> s = statusFromString(status);
+  const std::optional<Status> s = fromString<Status>(status);
   if (!s) throw std::invalid_argument("unknown status '" + status + "'");
   r.status = *s;
   if (j.contains("error") && j["error"].is_string()) r.error = j["error"].get<std::string>();
@@ -87,7 +87,7 @@ ClassificationRecord fromClassifyRecord(const nlohmann::json& j) {
   if (j.contains("time_ms") && j["time_ms"].is_number()) r.time_ms = j["time_ms"].get<double>();
   if (r.status == Status::Ok) {
     const std::string cls = text("class");
-    r.terrain_class = terrainClassFromString(cls);
+    r.terrain_class = fromString<TerrainClass>(cls);
     if (!r.terrain_class) throw std::invalid_argument("unknown class '" + cls + "'");
     if (!need("passable").is_boolean())
       throw std::invalid_argument("'passable' must be true or false");

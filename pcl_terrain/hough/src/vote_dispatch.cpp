@@ -3,29 +3,7 @@
 // portable (Debian's PCL must not be mixed with -march=native code).
 #include "pcl_terrain/hough/vote_kernel.h"
 
-#include <pcl_terrain/common/enum_names.h>
-
 namespace pcl_terrain {
-namespace {
-constexpr EnumName<VoteKernel> kNames[] = {{VoteKernel::Auto, "auto"},
-                                           {VoteKernel::Reference, "reference"},
-                                           {VoteKernel::Portable, "portable"},
-                                           {VoteKernel::Avx2, "avx2"},
-                                           {VoteKernel::Avx512, "avx512"}};
-}  // namespace
-
-const char* toString(VoteKernel k) {
-  return enumName(kNames, k, "auto");
-}
-
-std::optional<VoteKernel> voteKernelFromString(const std::string& name) {
-  return enumFromName(kNames, name);
-}
-
-std::vector<std::string> voteKernelNames() {
-  return enumNames(kNames);
-}
-
 bool voteKernelSupported(VoteKernel k) {
   switch (k) {
     case VoteKernel::Avx2:

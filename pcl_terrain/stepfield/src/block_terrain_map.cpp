@@ -1,25 +1,10 @@
 #include <pcl_terrain/stepfield/block_terrain_map.h>
 
-#include <pcl_terrain/common/enum_names.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace pcl_terrain {
-namespace {
-constexpr EnumName<MapUpdateStatus> kStatusNames[] = {{MapUpdateStatus::Initialised, "initialised"},
-                                                      {MapUpdateStatus::Merged, "merged"},
-                                                      {MapUpdateStatus::NoBlocks, "no_blocks"},
-                                                      {MapUpdateStatus::NoOverlap, "no_overlap"},
-                                                      {MapUpdateStatus::Poor, "poor"},
-                                                      {MapUpdateStatus::Ambiguous, "ambiguous"}};
-}  // namespace
-
-const char* toString(MapUpdateStatus status) {
-  return enumName(kStatusNames, status, "unknown");
-}
-
 void BlockTerrainMapSettings::validate() const {
   auto check = [](double v, const char* name) {
     if (!std::isfinite(v) || v < 0.0)

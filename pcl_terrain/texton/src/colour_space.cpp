@@ -1,15 +1,10 @@
 #include <pcl_terrain/texton/colour_space.h>
 
-#include <pcl_terrain/common/enum_names.h>
-
 #include <cmath>
 #include <stdexcept>
 
 namespace pcl_terrain::texton {
 namespace {
-
-constexpr EnumName<ColourSpace> kSpaceNames[] = {
-    {ColourSpace::Gray, "gray"}, {ColourSpace::Opponent, "opponent"}, {ColourSpace::Lab, "lab"}};
 
 // sRGB gamma expansion (IEC 61966-2-1).
 double linear(double c) {
@@ -29,18 +24,6 @@ GrayImage toGray(const ColourImage& image) {
   for (std::size_t i = 0; i < out.size(); ++i)
     out.data[i] = (image.rgb[0].data[i] + image.rgb[1].data[i] + image.rgb[2].data[i]) / 3.0f;
   return out;
-}
-
-std::string toString(ColourSpace space) {
-  return enumName(kSpaceNames, space, "?");
-}
-
-ColourSpace colourSpaceFromString(const std::string& name) {
-  return enumFromNameOrThrow(kSpaceNames, name, "colour space");
-}
-
-std::vector<std::string> colourSpaceNames() {
-  return enumNames(kSpaceNames);
 }
 
 std::vector<GrayImage> convertColour(const ColourImage& image, ColourSpace space) {

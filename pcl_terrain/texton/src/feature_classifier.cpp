@@ -1,30 +1,10 @@
 #include <pcl_terrain/texton/feature_classifier.h>
 
-#include <pcl_terrain/common/enum_names.h>
-
 #include <algorithm>
 #include <map>
 #include <stdexcept>
 
 namespace pcl_terrain::texton {
-
-namespace {
-constexpr EnumName<ClassifierType> kTypeNames[] = {{ClassifierType::NearestNeighbour, "nn"},
-                                                   {ClassifierType::NearestClassMean, "ncm"},
-                                                   {ClassifierType::Svm, "svm"}};
-}  // namespace
-
-std::string toString(ClassifierType type) {
-  return enumName(kTypeNames, type, "?");
-}
-
-ClassifierType classifierTypeFromString(const std::string& name) {
-  return enumFromNameOrThrow(kTypeNames, name, "classifier");
-}
-
-std::vector<std::string> classifierTypeNames() {
-  return enumNames(kTypeNames);
-}
 
 TextonResult resultFromClassDistances(const std::vector<std::string>& classes,
                                       const std::vector<double>& distances) {

@@ -1,8 +1,6 @@
 #include <pcl_terrain/texton/filter_bank.h>
 
 #include <pcl_terrain/texton/fft_correlation.h>
-#include <pcl_terrain/common/enum_names.h>
-
 #include "spectral_pairs.h"
 
 #include <algorithm>
@@ -92,25 +90,6 @@ void weberNormaliseFloat(ResponseImage& responses) {
 }
 
 }  // namespace
-
-namespace {
-constexpr EnumName<BankType> kBankNames[] = {{BankType::Seed15, "seed15"},
-                                             {BankType::LM, "lm"},
-                                             {BankType::Schmid, "schmid"},
-                                             {BankType::MR8, "mr8"}};
-}  // namespace
-
-std::string toString(BankType type) {
-  return enumName(kBankNames, type, "?");
-}
-
-BankType bankTypeFromString(const std::string& name) {
-  return enumFromNameOrThrow(kBankNames, name, "filter bank");
-}
-
-std::vector<std::string> bankTypeNames() {
-  return enumNames(kBankNames);
-}
 
 // Most recently used first; a miss costs one forward transform per kernel pair, i.e. what
 // FftCorrelator pays for every image, so alternating between many sizes is no slower than before.

@@ -1,30 +1,10 @@
 #include <pcl_terrain/texton/histogram_distance.h>
 
-#include <pcl_terrain/common/enum_names.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace pcl_terrain::texton {
-
-namespace {
-constexpr EnumName<DistanceType> kDistanceNames[] = {{DistanceType::Euclidean, "euclidean"},
-                                                     {DistanceType::Intersection, "intersection"},
-                                                     {DistanceType::ChiSquared, "chi2"}};
-}  // namespace
-
-std::string toString(DistanceType type) {
-  return enumName(kDistanceNames, type, "?");
-}
-
-DistanceType distanceTypeFromString(const std::string& name) {
-  return enumFromNameOrThrow(kDistanceNames, name, "distance");
-}
-
-std::vector<std::string> distanceTypeNames() {
-  return enumNames(kDistanceNames);
-}
 
 double histogramDistance(const std::vector<float>& a, const std::vector<float>& b,
                          DistanceType type) {

@@ -1,7 +1,5 @@
 #include <pcl_terrain/texton/kernel_map.h>
 
-#include <pcl_terrain/common/enum_names.h>
-
 #include <cmath>
 #include <stdexcept>
 
@@ -13,22 +11,7 @@ double kappa(KernelType type, double l) {
   return type == KernelType::Chi2 ? 1.0 / std::cosh(M_PI * l) : 2.0 / (M_PI * (1.0 + 4.0 * l * l));
 }
 
-constexpr EnumName<KernelType> kKernelNames[] = {{KernelType::Chi2, "chi2"},
-                                                 {KernelType::Intersection, "intersection"}};
-
 }  // namespace
-
-std::string toString(KernelType type) {
-  return enumName(kKernelNames, type, "intersection");
-}
-
-KernelType kernelTypeFromString(const std::string& name) {
-  return enumFromNameOrThrow(kKernelNames, name, "kernel");
-}
-
-std::vector<std::string> kernelTypeNames() {
-  return enumNames(kKernelNames);
-}
 
 void appendKernelMap(const float* x, int n, KernelType type, std::vector<float>& out, int order,
                      double period) {

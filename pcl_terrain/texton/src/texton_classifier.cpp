@@ -111,7 +111,7 @@ bool TextonClassifier::trainMaps(const std::vector<std::vector<FeatureMaps>>& sa
     }
   if (!classifier_.train(x, y, features_.histogramDims(), classifierSettings(params_))) {
     PCL_ERROR("[pcl_terrain::%s::train] the %s classifier could not be trained\n",
-              getClassName().c_str(), toString(params_.classifier).c_str());
+              getClassName().c_str(), toString(params_.classifier));
     return false;
   }
   return true;

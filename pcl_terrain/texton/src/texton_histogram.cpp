@@ -1,27 +1,9 @@
 #include <pcl_terrain/texton/texton_histogram.h>
 
-#include <pcl_terrain/common/enum_names.h>
-
 #include <algorithm>
 #include <stdexcept>
 
 namespace pcl_terrain::texton {
-
-namespace {
-constexpr EnumName<BinMode> kModeNames[] = {{BinMode::Hard, "hard"}, {BinMode::Soft, "soft"}};
-}  // namespace
-
-std::string toString(BinMode mode) {
-  return enumName(kModeNames, mode, "soft");
-}
-
-BinMode binModeFromString(const std::string& name) {
-  return enumFromNameOrThrow(kModeNames, name, "bin mode");
-}
-
-std::vector<std::string> binModeNames() {
-  return enumNames(kModeNames);
-}
 
 void softBinWeights(const float* d, int k, float* w) {
   if (k <= 1) {

@@ -1,30 +1,10 @@
 #include <pcl_terrain/texton/view_fusion.h>
 
-#include <pcl_terrain/common/enum_names.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace pcl_terrain::texton {
-
-namespace {
-constexpr EnumName<Fusion> kFusionNames[] = {{Fusion::Average, "average"},
-                                             {Fusion::Minimum, "minimum"},
-                                             {Fusion::Subtraction, "subtraction"}};
-}  // namespace
-
-std::string toString(Fusion fusion) {
-  return enumName(kFusionNames, fusion, "?");
-}
-
-Fusion fusionFromString(const std::string& name) {
-  return enumFromNameOrThrow(kFusionNames, name, "fusion");
-}
-
-std::vector<std::string> fusionNames() {
-  return enumNames(kFusionNames);
-}
 
 std::vector<float> fuseViews(const std::vector<std::vector<float>>& views, Fusion fusion) {
   if (views.empty()) return {};

@@ -7,6 +7,8 @@
 /// (std::invalid_argument naming the setting) are only for impossible settings, thrown by the
 /// settings struct's validate() and by constructors and setters that call it.
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <optional>
 #include <string>
 
@@ -20,9 +22,9 @@ enum class Status {
   Error              ///< the input could not be processed (no cloud, unreadable, impossible data)
 };
 
-/// \brief "ok", "insufficient_data" or "error", the spelling of every JSON output.
-const char* toString(Status status);
-/// \brief Parses a name written by toString(Status); nullopt if unknown.
-std::optional<Status> statusFromString(const std::string& name);
+/// \brief The spelling of each status in every JSON output.
+constexpr auto enumNameTable(Status) {
+  return makeEnumNames<Status>("status", "error", {"ok", "insufficient_data", "error"});
+}
 
 }  // namespace pcl_terrain

@@ -2,6 +2,7 @@
 /// \file terrain_class.h
 /// \brief The five terrain classes of the Hough classifier.
 
+#include <pcl_terrain/common/enum_names.h>
 #include <pcl_terrain/common/status.h>
 
 #include <optional>
@@ -18,10 +19,11 @@ enum class TerrainClass {
   Obstacle  ///< no single dominant plane: not drivable
 };
 
-/// \brief Lower-case name of a class: "floor", "ramp", "plateau", "canyon", "obstacle".
-const char* toString(TerrainClass c);
-/// \brief Parses a class name as written by toString(); empty if unknown.
-std::optional<TerrainClass> terrainClassFromString(const std::string& name);
+/// \brief The lower-case class names of labels, JSON records and confusion matrices.
+constexpr auto enumNameTable(TerrainClass) {
+  return makeEnumNames<TerrainClass>("terrain class", "obstacle",
+                                     {"floor", "ramp", "plateau", "canyon", "obstacle"});
+}
 
 /// \brief Number of terrain classes (for confusion matrices).
 constexpr int kNumTerrainClasses = 5;

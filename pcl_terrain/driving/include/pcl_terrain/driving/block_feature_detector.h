@@ -9,6 +9,7 @@
 /// Neighbours, lines and runs use the blocks' grid indices (a, b) within one grid; the grid axis
 /// closer to the robot's x is "along the direction of travel".
 
+#include <pcl_terrain/common/enum_names.h>
 #include <pcl_terrain/stepfield/block_terrain_model.h>
 
 #include <cstddef>
@@ -67,13 +68,12 @@ enum class BlockPattern {
 /// \brief Axis of a Gap run.
 enum class BlockAxis { Forward, Left };
 
-/// \brief The pattern's name in detector files ("tall_block", "hole", "gap", "ridge", "rut",
-/// "high_block", "step_up", "step_down", "unobserved").
-std::string blockPatternName(BlockPattern p);
-/// \brief The pattern called name in detector files, or nullopt.
-std::optional<BlockPattern> blockPatternFromName(const std::string& name);
-/// \brief Every pattern name, in enum order, separated by ", " (for messages).
-std::string blockPatternNames();
+/// \brief The pattern names of detector files.
+constexpr auto enumNameTable(BlockPattern) {
+  return makeEnumNames<BlockPattern>("block pattern", "unknown",
+                                     {"tall_block", "hole", "gap", "ridge", "rut", "high_block",
+                                      "step_up", "step_down", "unobserved"});
+}
 
 /// \brief The result of one detector.
 struct BlockFeature {

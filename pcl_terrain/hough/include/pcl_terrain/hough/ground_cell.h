@@ -2,6 +2,8 @@
 /// \file ground_cell.h
 /// \brief What HoughGroundSegmentation decided about one polar cell.
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -18,10 +20,11 @@ enum class GroundCellClass : std::uint8_t {
   Obstacle = 4  ///< no ground surface, or points standing on it that block the way
 };
 
-/// \brief "unknown", "floor", "ramp", "step" or "obstacle".
-const char* toString(GroundCellClass c);
-/// \brief Parses toString(GroundCellClass); nullopt if unknown.
-std::optional<GroundCellClass> groundCellClassFromString(const std::string& name);
+/// \brief The names of the cell classes in JSON and label files.
+constexpr auto enumNameTable(GroundCellClass) {
+  return makeEnumNames<GroundCellClass>("ground cell class", "unknown",
+                                        {"unknown", "floor", "ramp", "step", "obstacle"});
+}
 
 /// \brief A ground plane as heights: z = a x + b y + c [m] (ground is never vertical).
 struct HeightPlane {

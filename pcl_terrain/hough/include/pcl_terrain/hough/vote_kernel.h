@@ -10,6 +10,8 @@
 /// kernels, scalar or SIMD, produce bit-identical accumulators (the project builds with
 /// -ffp-contract=off).
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -27,12 +29,11 @@ enum class VoteKernel {
   Avx512      ///< bit-sliced one-hot counting with AVX-512 (F + BW)
 };
 
-/// \brief Name of a kernel: "auto", "reference", "portable", "avx2", "avx512".
-const char* toString(VoteKernel k);
-/// \brief The kernel named by toString(); nullopt for another name.
-std::optional<VoteKernel> voteKernelFromString(const std::string& name);
-/// \brief The names voteKernelFromString() accepts, in order.
-std::vector<std::string> voteKernelNames();
+/// \brief The values --kernel accepts, in the order its help lists them.
+constexpr auto enumNameTable(VoteKernel) {
+  return makeEnumNames<VoteKernel>("vote kernel", "auto",
+                                   {"auto", "reference", "portable", "avx2", "avx512"});
+}
 /// \brief True if this CPU can run kernel k (Auto, Reference and Portable always can).
 bool voteKernelSupported(VoteKernel k);
 /// \brief The kernel Auto resolves to on this CPU.

@@ -15,6 +15,8 @@
 /// - corrupted: the pixel was replaced by the bright-sunlight failure of the ToF sensor.
 /// NaN points (no return) carry label 0.
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <cstdint>
 #include <string>
 
@@ -40,8 +42,13 @@ enum class SurfaceKind : std::uint8_t {
   CraterRim = 15,  ///< sloped crater rim segment
 };
 
-/// \brief Lower-case name of a kind ("ground", "ramp", ...).
-const char* toString(SurfaceKind kind);
+/// \brief The lower-case surface names of label sidecars and manifests.
+constexpr auto enumNameTable(SurfaceKind) {
+  return makeEnumNames<SurfaceKind>(
+      "surface kind", "unknown",
+      {"none", "ground", "ramp", "platform", "wall", "box", "vegetation", "trunk", "rock", "post",
+       "cloth", "vehicle", "railing", "rubble", "regolith", "crater_rim"});
+}
 
 constexpr std::uint32_t kInstanceMask = 0xFFFFu;          ///< \brief bits 0..15
 constexpr std::uint32_t kKindShift = 16;                  ///< \brief SurfaceKind starts at bit 16

@@ -3,6 +3,7 @@
 /// \brief A map of stepfield blocks merged from many frames, and the robot's motion from matching
 /// (seed 003, III B).
 
+#include <pcl_terrain/common/enum_names.h>
 #include <pcl_terrain/stepfield/block_matcher.h>
 #include <pcl_terrain/stepfield/height_levels.h>
 #include <pcl_terrain/stepfield/map_block_point.h>
@@ -41,9 +42,12 @@ enum class MapUpdateStatus {
   Ambiguous     ///< margin to the second best below the limit: flagged, map unchanged
 };
 
-/// \brief Name of the status ("initialised", "merged", "no_blocks", "no_overlap", "poor",
-/// "ambiguous").
-const char* toString(MapUpdateStatus status);
+/// \brief The names of the map update statuses in JSON records.
+constexpr auto enumNameTable(MapUpdateStatus) {
+  return makeEnumNames<MapUpdateStatus>(
+      "map update status", "unknown",
+      {"initialised", "merged", "no_blocks", "no_overlap", "poor", "ambiguous"});
+}
 
 /// \brief Result of BlockTerrainMap::update().
 struct MapUpdate {

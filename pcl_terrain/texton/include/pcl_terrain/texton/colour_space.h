@@ -3,6 +3,7 @@
 /// \brief RGB to the colour spaces the texton features use: an intensity plane for the filter
 /// bank and two chroma planes for the colour features.
 
+#include <pcl_terrain/common/enum_names.h>
 #include <pcl_terrain/texton/colour_image.h>
 
 #include <string>
@@ -17,12 +18,10 @@ enum class ColourSpace {
   Lab        ///< CIE L*a*b* (sRGB, D65) divided by 100: L in [0, 1], a and b about [-1, 1]
 };
 
-/// \brief "gray", "opponent", "lab".
-std::string toString(ColourSpace space);
-/// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
-ColourSpace colourSpaceFromString(const std::string& name);
-/// \brief The names colourSpaceFromString accepts, in order.
-std::vector<std::string> colourSpaceNames();
+/// \brief The colour space names of --colour and model files.
+constexpr auto enumNameTable(ColourSpace) {
+  return makeEnumNames<ColourSpace>("colour space", "?", {"gray", "opponent", "lab"});
+}
 
 /// \brief The planes of image in the given space: intensity first, then the chroma planes
 /// (1 plane for Gray, 3 otherwise). All planes are in units of about [0, 1] (chroma about

@@ -4,6 +4,7 @@
 /// histograms, optionally VLAD) by nearest neighbour, nearest class mean or kernel-mapped linear
 /// SVMs.
 
+#include <pcl_terrain/common/enum_names.h>
 #include <pcl_terrain/texton/histogram_distance.h>
 #include <pcl_terrain/texton/kernel_map.h>
 #include <pcl_terrain/texton/linear_svm.h>
@@ -21,12 +22,10 @@ enum class ClassifierType {
   Svm                ///< one-vs-rest linear SVMs on the homogeneous kernel map of the histograms
 };
 
-/// \brief "nn", "ncm", "svm".
-std::string toString(ClassifierType type);
-/// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
-ClassifierType classifierTypeFromString(const std::string& name);
-/// \brief The names classifierTypeFromString accepts, in order.
-std::vector<std::string> classifierTypeNames();
+/// \brief The classifier names of --classifier and model files.
+constexpr auto enumNameTable(ClassifierType) {
+  return makeEnumNames<ClassifierType>("classifier", "?", {"nn", "ncm", "svm"});
+}
 
 /// \brief What a classification returns.
 struct TextonResult {

@@ -3,6 +3,7 @@
 /// \brief The four filter banks (seed 19x19/15, LM 48, Schmid 13, MR8 from RFS 38) and their
 /// per-pixel response vectors, with optional Weber contrast normalisation.
 
+#include <pcl_terrain/common/enum_names.h>
 #include <pcl_terrain/texton/convolution.h>
 #include <pcl_terrain/texton/filter_kernel.h>
 #include <pcl_terrain/texton/gray_image.h>
@@ -23,12 +24,10 @@ enum class BankType {
   MR8      ///< RFS 38 filters reduced to 8 maximum responses (rotation invariant)
 };
 
-/// \brief "seed15", "lm", "schmid", "mr8".
-std::string toString(BankType type);
-/// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
-BankType bankTypeFromString(const std::string& name);
-/// \brief The names bankTypeFromString accepts, in order.
-std::vector<std::string> bankTypeNames();
+/// \brief The filter bank names of --bank and model files.
+constexpr auto enumNameTable(BankType) {
+  return makeEnumNames<BankType>("filter bank", "?", {"seed15", "lm", "schmid", "mr8"});
+}
 
 /// \brief A bank of 2-D filters and the reduction from filter outputs to the response vector.
 class FilterBank {

@@ -2,6 +2,8 @@
 /// \file histogram_distance.h
 /// \brief Distances between L1-normalised histograms; smaller is always more similar.
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <string>
 #include <vector>
 
@@ -14,12 +16,10 @@ enum class DistanceType {
   ChiSquared     ///< 0.5 sum (a - b)^2 / (a + b), bins with a + b <= 0 skipped
 };
 
-/// \brief "euclidean", "intersection", "chi2".
-std::string toString(DistanceType type);
-/// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
-DistanceType distanceTypeFromString(const std::string& name);
-/// \brief The names distanceTypeFromString accepts, in order.
-std::vector<std::string> distanceTypeNames();
+/// \brief The histogram distance names of --distance and model files.
+constexpr auto enumNameTable(DistanceType) {
+  return makeEnumNames<DistanceType>("distance", "?", {"euclidean", "intersection", "chi2"});
+}
 
 /// \brief Distance of the given type between two histograms of equal length.
 /// \note Histogram intersection is a similarity; it is turned into 1 - HI here so that every

@@ -4,6 +4,8 @@
 /// dot products approximate the chi-squared or the intersection kernel, so that a linear SVM on the
 /// mapped histograms behaves like a kernel SVM on the histograms.
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <string>
 #include <vector>
 
@@ -16,12 +18,10 @@ enum class KernelType {
   Intersection  ///< k(x, y) = min(x, y)
 };
 
-/// \brief "chi2", "intersection".
-std::string toString(KernelType type);
-/// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
-KernelType kernelTypeFromString(const std::string& name);
-/// \brief The names kernelTypeFromString accepts, in order.
-std::vector<std::string> kernelTypeNames();
+/// \brief The SVM kernel names of --svm-kernel and model files.
+constexpr auto enumNameTable(KernelType) {
+  return makeEnumNames<KernelType>("kernel", "intersection", {"chi2", "intersection"});
+}
 
 /// \brief Sampling order n of the map (2 n + 1 outputs per input value) and period L of its
 /// spectrum samples. n = 2, L = 0.5 keeps the chi-squared approximation within 1.6 % of

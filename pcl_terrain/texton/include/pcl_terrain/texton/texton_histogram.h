@@ -2,6 +2,7 @@
 /// \file texton_histogram.h
 /// \brief Texton histograms of an image: hard counts or the seed's soft bins (eq. 5.2).
 
+#include <pcl_terrain/common/enum_names.h>
 #include <pcl_terrain/texton/texton_dictionary.h>
 
 #include <string>
@@ -15,12 +16,10 @@ enum class BinMode {
   Soft   ///< eq. 5.2 weights over the nearest neighbours, normalised to sum 1 per pixel
 };
 
-/// \brief "hard" or "soft".
-std::string toString(BinMode mode);
-/// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
-BinMode binModeFromString(const std::string& name);
-/// \brief The names binModeFromString accepts, in order.
-std::vector<std::string> binModeNames();
+/// \brief The binning names of --bins and model files.
+constexpr auto enumNameTable(BinMode) {
+  return makeEnumNames<BinMode>("bin mode", "soft", {"hard", "soft"});
+}
 
 /// \brief Eq. 5.2 soft-bin weights for k ascending squared distances d: w_i = 1 - d_i / sum d,
 /// divided by (k - 1) so they sum to 1 (the raw weights sum to k - 1 = 7 for the seed's 8).

@@ -3,6 +3,8 @@
 /// \brief Which SIMD implementation the texton module's hot loops (batched FFT, nearest texton)
 /// use, chosen at run time by CPU feature (the library itself is built without -march flags).
 
+#include <pcl_terrain/common/enum_names.h>
+
 namespace pcl_terrain::texton {
 
 /// \brief Implementation of the batched FFT and the nearest-texton search.
@@ -18,8 +20,10 @@ enum class TextonKernel {
   Avx2       ///< the same code compiled for AVX2 and FMA, 8 lanes
 };
 
-/// \brief "auto", "portable", "avx2".
-const char* toString(TextonKernel k);
+/// \brief The names of the texton kernels (--kernel of pcl_terrain_texton).
+constexpr auto enumNameTable(TextonKernel) {
+  return makeEnumNames<TextonKernel>("texton kernel", "auto", {"auto", "portable", "avx2"});
+}
 /// \brief True if this CPU can run k (Auto and Portable always can).
 bool textonKernelSupported(TextonKernel k);
 /// \brief What Auto means here; an unsupported k falls back to Portable.

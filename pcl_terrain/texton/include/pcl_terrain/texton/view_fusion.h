@@ -2,6 +2,8 @@
 /// \file view_fusion.h
 /// \brief Multi-view fusion of one sample's view histograms (seed, section 5.6.3, Tables 6.1/6.2).
 
+#include <pcl_terrain/common/enum_names.h>
+
 #include <string>
 #include <vector>
 
@@ -15,12 +17,10 @@ enum class Fusion {
                ///< seed's worst)
 };
 
-/// \brief "average", "minimum", "subtraction".
-std::string toString(Fusion fusion);
-/// \brief Inverse of toString. \throws std::invalid_argument for an unknown name.
-Fusion fusionFromString(const std::string& name);
-/// \brief The names fusionFromString accepts, in order.
-std::vector<std::string> fusionNames();
+/// \brief The multi-view fusion names of --fusion and model files.
+constexpr auto enumNameTable(Fusion) {
+  return makeEnumNames<Fusion>("fusion", "?", {"average", "minimum", "subtraction"});
+}
 
 /// \brief Fuses equal-length histograms. One view is returned unchanged, whatever the method.
 /// The results are renormalised to sum 1 (when the sum is > 0) so that histogram intersection
