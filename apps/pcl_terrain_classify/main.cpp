@@ -12,6 +12,8 @@
 #include <pcl_terrain/common/json_lines.h>
 #include <pcl_terrain/hough/classification_record.h>
 
+#include <CLI/CLI.hpp>
+
 #include <pcl/console/print.h>
 
 #include <filesystem>

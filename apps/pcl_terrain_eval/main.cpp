@@ -9,6 +9,8 @@
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/sim/random.h>
 
+#include <CLI/CLI.hpp>
+
 #include <pcl/console/print.h>
 
 #include <cstdio>

@@ -15,6 +15,8 @@
 #include <pcl_terrain/common/json_lines.h>
 #include <pcl_terrain/hough/ground_record.h>
 
+#include <CLI/CLI.hpp>
+
 #include <pcl/console/print.h>
 
 #include <Eigen/Geometry>

@@ -18,6 +18,8 @@
 #include <pcl_terrain/driving/driving_errors.h>
 #include <pcl_terrain/driving/driving_session.h>
 
+#include <CLI/CLI.hpp>
+
 #include <pcl/console/print.h>
 
 #include <iostream>

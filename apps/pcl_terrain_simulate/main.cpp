@@ -9,6 +9,8 @@
 #include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/sim/scene_library.h>
 
+#include <CLI/CLI.hpp>
+
 #include <cstdio>
 #include <iostream>
 #include <map>

@@ -13,6 +13,8 @@
 #include <pcl_terrain/common/input_files.h>
 #include <pcl_terrain/common/json_lines.h>
 
+#include <CLI/CLI.hpp>
+
 #include <pcl/console/print.h>
 
 #include <iostream>

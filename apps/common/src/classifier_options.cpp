@@ -1,5 +1,7 @@
 #include "pcl_terrain/apps/classifier_options.h"
 
+#include <CLI/CLI.hpp>
+
 #include <cmath>
 #include <sstream>
 #include <string>

@@ -4,6 +4,8 @@
 #include <pcl_terrain/apps/terrain_options.h>
 #include <pcl_terrain/common/angles.h>
 
+#include <CLI/CLI.hpp>
+
 #include <Eigen/Geometry>
 
 #include <stdexcept>

@@ -1,5 +1,7 @@
 #include <pcl_terrain/apps/keyword_options.h>
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <stdexcept>
 

@@ -2,6 +2,8 @@
 
 #include <pcl_terrain/common/angles.h>
 
+#include <CLI/CLI.hpp>
+
 #include <stdexcept>
 
 namespace pcl_terrain::apps {

@@ -3,6 +3,8 @@
 #include <pcl_terrain/apps/keyword_options.h>
 #include <pcl_terrain/common/angles.h>
 
+#include <CLI/CLI.hpp>
+
 namespace pcl_terrain::apps {
 
 void addBlockExtractionOptions(CLI::App& app, BlockExtractionOptions& o) {

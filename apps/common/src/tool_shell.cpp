@@ -3,6 +3,8 @@
 #include <pcl_terrain/common/json_lines.h>
 #include <pcl_terrain/common/version.h>
 
+#include <CLI/CLI.hpp>
+
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
@@ -10,10 +12,14 @@
 namespace pcl_terrain::apps {
 
 ToolShell::ToolShell(std::string name, const std::string& description, std::string schema)
-    : app_(description, name), name_(std::move(name)), schema_(std::move(schema)) {
-  app_.set_version_flag("--version", name_ + " " + PCL_TERRAIN_VERSION,
-                        "Print the version and exit");
+    : app_(std::make_unique<CLI::App>(description, name)),
+      name_(std::move(name)),
+      schema_(std::move(schema)) {
+  app_->set_version_flag("--version", name_ + " " + PCL_TERRAIN_VERSION,
+                         "Print the version and exit");
 }
+
+ToolShell::~ToolShell() = default;
 
 namespace {
 std::string jsonHelp(const std::string& help) {
@@ -25,18 +31,18 @@ constexpr const char* kQuietHelp =
 }  // namespace
 
 void ToolShell::addJsonFlag(const std::string& help) {
-  app_.add_flag("--json", json_, jsonHelp(help));
+  app_->add_flag("--json", json_, jsonHelp(help));
   has_json_ = true;
 }
 
 void ToolShell::addQuietFlag() {
-  app_.add_flag("-q,--quiet", quiet_, kQuietHelp);
+  app_->add_flag("-q,--quiet", quiet_, kQuietHelp);
   has_quiet_ = true;
 }
 
 CLI::App* ToolShell::addSubcommand(const std::string& name, const std::string& description,
                                    std::string schema, const std::string& json_help) {
-  CLI::App* sub = app_.add_subcommand(name, description);
+  CLI::App* sub = app_->add_subcommand(name, description);
   if (has_json_) sub->add_flag("--json", json_, jsonHelp(json_help));
   if (has_quiet_) sub->add_flag("-q,--quiet", quiet_, kQuietHelp);
   subcommands_.emplace_back(sub, std::move(schema));
@@ -44,12 +50,12 @@ CLI::App* ToolShell::addSubcommand(const std::string& name, const std::string& d
 }
 
 void ToolShell::addBatchOptions() {
-  app_.add_option("--threads", threads_,
-                  "Inputs processed in parallel (results identical to one thread, printed "
-                  "in input order)")
+  app_->add_option("--threads", threads_,
+                   "Inputs processed in parallel (results identical to one thread, printed "
+                   "in input order)")
       ->capture_default_str()
       ->check(CLI::Range(1u, 256u));
-  app_.add_option(
+  app_->add_option(
       "--shard", shard_text_,
       "Take every N-th input starting at the k-th (0-based), as k/N, for job arrays (Slurm: "
       "--shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT)");
@@ -57,15 +63,15 @@ void ToolShell::addBatchOptions() {
 
 std::optional<int> ToolShell::parse(int argc, char** argv) {
   try {
-    app_.parse(argc, argv);
+    app_->parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app_.exit(e);
+    return app_->exit(e);
   } catch (const CLI::CallForAllHelp& e) {
-    return app_.exit(e);
+    return app_->exit(e);
   } catch (const CLI::CallForVersion& e) {
-    return app_.exit(e);
+    return app_->exit(e);
   } catch (const CLI::ParseError& e) {
-    app_.exit(e);
+    app_->exit(e);
     return 2;  // CLI11 has its own codes; every pcl_terrain tool says 2 for a usage error
   }
   for (const auto& [sub, schema] : subcommands_)

@@ -4,7 +4,7 @@
 
 #include <pcl_terrain/hough/decision_thresholds.h>
 
-#include <CLI/CLI.hpp>
+#include <pcl_terrain/apps/cli_fwd.h>
 
 #include <optional>
 #include <string>

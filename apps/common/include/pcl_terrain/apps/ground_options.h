@@ -7,7 +7,7 @@
 #include <pcl_terrain/apps/mount_options.h>
 #include <pcl_terrain/hough/ground_segmentation_settings.h>
 
-#include <CLI/CLI.hpp>
+#include <pcl_terrain/apps/cli_fwd.h>
 
 #include <optional>
 #include <string>

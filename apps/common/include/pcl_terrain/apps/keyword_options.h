@@ -3,7 +3,7 @@
 /// \brief A tool's options from (name, value) pairs, as a script gives them: the Python module's
 /// way to the same names, defaults and checks as the command line.
 
-#include <CLI/CLI.hpp>
+#include <pcl_terrain/apps/cli_fwd.h>
 
 #include <string>
 #include <utility>

@@ -6,7 +6,7 @@
 
 #include <pcl_terrain/common/sensor_mount.h>
 
-#include <CLI/CLI.hpp>
+#include <pcl_terrain/apps/cli_fwd.h>
 
 #include <string>
 

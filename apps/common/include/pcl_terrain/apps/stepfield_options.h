@@ -7,7 +7,7 @@
 #include <pcl_terrain/apps/mount_options.h>
 #include <pcl_terrain/stepfield/block_terrain_extractor.h>
 
-#include <CLI/CLI.hpp>
+#include <pcl_terrain/apps/cli_fwd.h>
 
 #include <array>
 #include <string>

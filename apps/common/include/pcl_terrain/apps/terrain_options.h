@@ -8,7 +8,7 @@
 #include <pcl_terrain/apps/mount_options.h>
 #include <pcl_terrain/hough/hough_terrain_pipeline.h>
 
-#include <CLI/CLI.hpp>
+#include <pcl_terrain/apps/cli_fwd.h>
 
 #include <string>
 #include <utility>

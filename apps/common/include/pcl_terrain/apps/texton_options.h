@@ -8,7 +8,7 @@
 #include <pcl_terrain/texton/texton_params.h>
 #include <pcl_terrain/texton/textonboost_params.h>
 
-#include <CLI/CLI.hpp>
+#include <pcl_terrain/apps/cli_fwd.h>
 #include <nlohmann/json.hpp>
 
 #include <string>

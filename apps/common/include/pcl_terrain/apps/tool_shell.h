@@ -15,11 +15,12 @@
 #include <pcl_terrain/apps/progress_bar.h>
 #include <pcl_terrain/common/input_files.h>
 
-#include <CLI/CLI.hpp>
+#include <pcl_terrain/apps/cli_fwd.h>
 #include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,9 +33,10 @@ class ToolShell {
   /// \brief name: the binary ("pcl_terrain_classify"); schema: its records' "schema"
   /// ("classify/1").
   ToolShell(std::string name, const std::string& description, std::string schema);
+  ~ToolShell();
 
   /// \brief The CLI11 app, to add the tool's own options.
-  CLI::App& app() { return app_; }
+  CLI::App& app() { return *app_; }
   /// \brief The binary's name.
   const std::string& name() const { return name_; }
   /// \brief The records' schema.
@@ -86,7 +88,8 @@ class ToolShell {
   int exitCode() const { return failed_ ? 1 : 0; }
 
  private:
-  CLI::App app_;
+  std::unique_ptr<CLI::App>
+      app_;  // held by pointer so that users of the shell need not parse CLI11
   std::string name_, schema_;
   bool json_ = false, quiet_ = false, has_json_ = false, has_quiet_ = false;
   std::vector<std::pair<CLI::App*, std::string>> subcommands_;  // with their schemas
