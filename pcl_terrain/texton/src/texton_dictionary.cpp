@@ -51,15 +51,23 @@ void TextonDictionary::setCentres(std::vector<float> centres, int dims) {
   }
 }
 
-void TextonDictionary::nearest(const ResponseImage& responses, int knn, std::vector<int>& indices,
-                               std::vector<float>& squared_distances, TextonKernel kernel) const {
+std::size_t TextonDictionary::prepareSearch(const ResponseImage& responses, int& knn,
+                                            std::vector<int>& indices,
+                                            std::vector<float>& squared_distances) const {
   indices.clear();
   squared_distances.clear();
-  if (!index_ || responses.dims != dims_ || responses.pixels() == 0) return;
+  if (!index_ || responses.dims != dims_ || responses.pixels() == 0) return 0;
   knn = std::clamp(knn, 1, size());
   const std::size_t n = responses.pixels();
   indices.resize(n * knn);
   squared_distances.resize(n * knn);
+  return n;
+}
+
+void TextonDictionary::nearest(const ResponseImage& responses, int knn, std::vector<int>& indices,
+                               std::vector<float>& squared_distances, TextonKernel kernel) const {
+  const std::size_t n = prepareSearch(responses, knn, indices, squared_distances);
+  if (n == 0) return;
   if (knn == 1) {
     nearestOne(responses, indices.data(), squared_distances.data(), kernel);
     return;
@@ -117,13 +125,8 @@ void TextonDictionary::nearestOne(const ResponseImage& responses, int* indices,
 void TextonDictionary::nearestFlann(const ResponseImage& responses, int knn,
                                     std::vector<int>& indices,
                                     std::vector<float>& squared_distances) const {
-  indices.clear();
-  squared_distances.clear();
-  if (!index_ || responses.dims != dims_ || responses.pixels() == 0) return;
-  knn = std::clamp(knn, 1, size());
-  const std::size_t n = responses.pixels();
-  indices.resize(n * knn);
-  squared_distances.resize(n * knn);
+  const std::size_t n = prepareSearch(responses, knn, indices, squared_distances);
+  if (n == 0) return;
   flann::Matrix<float> q(const_cast<float*>(responses.data.data()), n, dims_);
   flann::Matrix<int> idx(indices.data(), n, knn);
   flann::Matrix<float> dst(squared_distances.data(), n, knn);

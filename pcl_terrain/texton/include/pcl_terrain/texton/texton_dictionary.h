@@ -50,6 +50,10 @@ class TextonDictionary {
   // knn == 1 (hard bins, texton maps): src/nearest_kernel.h, vectorised across pixels.
   void nearestOne(const ResponseImage& responses, int* indices, float* squared_distances,
                   TextonKernel kernel) const;
+  // Clears the outputs, clamps knn to [1, size()] and sizes them for every pixel; the pixel count,
+  // 0 when there is nothing to search (no textons, other dimensions, an empty image).
+  std::size_t prepareSearch(const ResponseImage& responses, int& knn, std::vector<int>& indices,
+                            std::vector<float>& squared_distances) const;
   struct Index;
   std::vector<float> centres_;
   std::vector<float> transposed_;  // dims x padded_, textons beyond size() far away
