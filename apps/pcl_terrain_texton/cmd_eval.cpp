@@ -23,21 +23,10 @@ int evalModel(ToolShell& shell, const EvalArgs& a) {
   nlohmann::json tool;
   const TextonClassifier model = loadModel(a.model, &tool);  // ModelError: main names the model
   const InputOptions in = inputFromJson(tool);
-  const auto sets = loadClassDirectory(shell, a.dir, in);
-  if (sets.empty()) {
-    shell.reportFailure(a.dir, "no readable image");
-    return 1;
-  }
-  SplitOutcome o;
-  o.ok = true;
-  const double t0 = nowMs();
-  for (const auto& s : mapSets(model, sets, in)) {
-    o.cm.add(s.label, model.classifyMaps(s.views).label);
-    ++o.test_samples;
-  }
-  o.test_ms = nowMs() - t0;
-  report(shell, a, "model " + a.model + " on " + a.dir, {"all images"}, {o}, "");
-  return shell.exitCode();
+  return reportWholeDirectory(
+      shell, a, "model", loadClassDirectory(shell, a.dir, in),
+      [&](const std::vector<ImageSet>& sets) { return mapSets(model, sets, in); },
+      [&](const MapSet& s) { return model.classifyMaps(s.views).label; });
 }
 
 }  // namespace

@@ -113,21 +113,10 @@ int evalBoostModel(ToolShell& shell, const EvalArgs& a) {
   nlohmann::json tool;
   const TextonBoostClassifier tb = loadTextonBoost(a.model, &tool);
   const InputOptions in = inputFromJson(tool);
-  const auto sets = tileImageSets(loadClassDirectory(shell, a.dir, in), in, 1.0);
-  if (sets.empty()) {
-    shell.reportFailure(a.dir, "no readable image");
-    return 1;
-  }
-  SplitOutcome o;
-  o.ok = true;
-  const double t0 = nowMs();
-  for (const auto& s : sets) {
-    o.cm.add(s.label, tb.classify(s.views).label);
-    ++o.test_samples;
-  }
-  o.test_ms = nowMs() - t0;
-  report(shell, a, "textonboost model " + a.model + " on " + a.dir, {"all images"}, {o}, "");
-  return shell.exitCode();
+  return reportWholeDirectory(
+      shell, a, "textonboost model", tileImageSets(loadClassDirectory(shell, a.dir, in), in, 1.0),
+      [](const std::vector<ImageSet>& sets) -> const std::vector<ImageSet>& { return sets; },
+      [&](const ImageSet& s) { return tb.classify(s.views).label; });
 }
 
 }  // namespace pcl_terrain::texton::app

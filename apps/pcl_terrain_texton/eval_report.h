@@ -26,4 +26,27 @@ void report(ToolShell& shell, const EvalArgs& a, const std::string& title,
             const std::vector<std::string>& names, const std::vector<SplitOutcome>& outcomes,
             const std::string& warning);
 
+/// Scores a saved model on every photo of --dir as one test split and reports it. prepare(sets)
+/// gives what the model classifies (texton maps for a TextonClassifier, the photos themselves for
+/// TextonBoost) and is timed with classify(prepared set), which gives a set's label; what names
+/// the model in the report's title. No set at all is a failure of --dir.
+template <typename Set, typename Prepare, typename Classify>
+int reportWholeDirectory(ToolShell& shell, const EvalArgs& a, const std::string& what,
+                         const std::vector<Set>& sets, Prepare prepare, Classify classify) {
+  if (sets.empty()) {
+    shell.reportFailure(a.dir, "no readable image");
+    return 1;
+  }
+  SplitOutcome o;
+  o.ok = true;
+  const double t0 = nowMs();
+  for (const auto& s : prepare(sets)) {
+    o.cm.add(s.label, classify(s));
+    ++o.test_samples;
+  }
+  o.test_ms = nowMs() - t0;
+  report(shell, a, what + " " + a.model + " on " + a.dir, {"all images"}, {o}, "");
+  return shell.exitCode();
+}
+
 }  // namespace pcl_terrain::texton::app

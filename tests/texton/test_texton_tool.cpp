@@ -90,7 +90,16 @@ TEST_F(TextonTool, TrainClassifyEval) {
   const ToolRun e = run("eval -m " + model_ + " " + (dir_ / "test").string() + " --csv " + csv);
   EXPECT_EQ(e.code, 0) << e.out;
   EXPECT_NE(e.out.find("recognition rate"), std::string::npos);
+  EXPECT_NE(e.out.find("model " + model_ + " on " + (dir_ / "test").string()), std::string::npos)
+      << e.out;
   EXPECT_TRUE(fs::exists(csv));
+  const ToolRun j = run("eval -m " + model_ + " --json " + (dir_ / "test").string());
+  ASSERT_EQ(j.code, 0) << j.out;
+  EXPECT_EQ(nlohmann::json::parse(j.out).at("classifications"), 16) << j.out;  // every photo once
+  fs::create_directories(dir_ / "empty");
+  const ToolRun none = run("eval -m " + model_ + " " + (dir_ / "empty").string());
+  EXPECT_EQ(none.code, 1) << none.out;
+  EXPECT_NE(none.out.find("no readable image"), std::string::npos) << none.out;
 }
 
 // --method textonboost: train, classify (JSON, per-pixel label maps), eval -m; the model file
