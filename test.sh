@@ -4,6 +4,9 @@
 # xvfb-run so they have an X display; benchmarks are built but not run (see docs/PERFORMANCE.md).
 set -euo pipefail
 cd "$(dirname "$0")"
+# CI builds a fresh clone, whose compiler cache is empty: a cold ccache only adds a preprocessor
+# pass to every file (+1.1 to 1.4 s on a 6.6 s PCL file here), so CI compiles without it.
+if [ -n "${CI:-}" ]; then export CCACHE_DISABLE=1; fi
 scripts/setup.sh
 cmake --build build -j "$(nproc)"
 cd build
