@@ -96,8 +96,8 @@ struct HasEnumNames : std::false_type {};
 template <typename Enum>
 struct HasEnumNames<Enum, std::void_t<decltype(enumNameTable(Enum{}))>> : std::true_type {};
 
-/// \brief The name of value (its table's fallback for a value the table lacks). Sub-namespaces
-/// whose enums have tables say `using pcl_terrain::toString;` so that calls find it by their type.
+/// \brief The name of value (its table's fallback for a value the table lacks). Calls find it by
+/// the enum's type, also for the enums of sim and texton (the using-declarations at the end).
 template <typename Enum, typename = std::enable_if_t<HasEnumNames<Enum>::value>>
 constexpr const char* toString(Enum value) {
   constexpr auto table = enumNameTable(Enum{});
