@@ -5,6 +5,7 @@
 #include "classify_job.h"
 #include "result_format.h"
 
+#include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/apps/batch_runner.h>
 #include <pcl_terrain/apps/terrain_options.h>
 #include <pcl_terrain/apps/tool_shell.h>
@@ -41,10 +42,7 @@ int runClassify(int argc, char** argv) {
   std::string labels_dir, split_dir;
   HoughTerrainOptions terrain_options;
   HoughTerrainSettings settings;
-  app.add_option("inputs", inputs,
-                 "PCD, PLY, KITTI .bin, nuScenes .pcd.bin or NumPy .npy files, or directories "
-                 "(searched recursively, in name order)")
-      ->required();
+  shell.addCloudInputs(inputs);
   shell.addJsonFlag(
       "one classify/1 record per input (class, passable, plane, hits, time_ms; README)");
   shell.addQuietFlag();
@@ -82,7 +80,7 @@ int runClassify(int argc, char** argv) {
   // The library reports bad data through results; PCL's own console chatter would duplicate it.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
 
-  const io::InputList list = io::expandInputs(inputs, {".pcd", ".ply", ".bin", ".npy"});
+  const io::InputList list = io::expandInputs(inputs, io::cloudExtensions());
   shell.reportInputErrors(list);
   const std::vector<std::string> files =
       io::shard(list.files, shell.shard().index, shell.shard().count);

@@ -7,6 +7,7 @@
 #include "ground_job.h"
 #include "ground_png.h"
 
+#include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/apps/batch_runner.h>
 #include <pcl_terrain/apps/ground_options.h>
 #include <pcl_terrain/apps/terrain_options.h>
@@ -55,10 +56,7 @@ int runGround(int argc, char** argv) {
   std::vector<std::string> inputs;
   bool no_png = false;
   GroundJob job;
-  app.add_option("inputs", inputs,
-                 "PCD, PLY, KITTI .bin, nuScenes .pcd.bin or NumPy .npy files, or directories "
-                 "(searched recursively, in name order)")
-      ->required();
+  shell.addCloudInputs(inputs);
   shell.addJsonFlag(
       "one ground/1 record per input (points, ground_points, cells, passable_cells, time_ms; "
       "docs/GROUND.md)");
@@ -103,7 +101,7 @@ int runGround(int argc, char** argv) {
   // The library reports bad data through results; PCL's own console chatter would duplicate it.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
 
-  const io::InputList list = io::expandInputs(inputs, {".pcd", ".ply", ".bin", ".npy"});
+  const io::InputList list = io::expandInputs(inputs, io::cloudExtensions());
   shell.reportInputErrors(list);
   const std::vector<std::string> files =
       io::shard(list.files, shell.shard().index, shell.shard().count);

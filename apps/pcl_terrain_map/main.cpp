@@ -79,10 +79,7 @@ int runMap(int argc, char** argv) {
   std::vector<double> motion_cost{settings.motion_cost_per_metre, settings.motion_cost_per_radian};
   std::vector<double> odometry_cost{settings.odometry_cost_per_metre,
                                     settings.odometry_cost_per_radian};
-  app.add_option("inputs", inputs,
-                 "PCD, PLY, KITTI .bin or NumPy .npy frames, or directories (searched recursively, "
-                 "in name order)")
-      ->required();
+  shell.addCloudInputs(inputs, "frames");
   shell.addJsonFlag("one object per frame (motion, pose, features, action, rule path, training)");
   shell.addQuietFlag();
   auto* rules_opt = app.add_option(
@@ -221,7 +218,7 @@ int runMap(int argc, char** argv) {
   // Results carry the reasons; PCL's own console chatter would duplicate them.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
 
-  const io::InputList list = io::expandInputs(inputs, {".pcd", ".ply", ".bin", ".npy"});
+  const io::InputList list = io::expandInputs(inputs, io::cloudExtensions());
   shell.reportInputErrors(list);
   const auto progress = shell.progress(list.files.size());
   for (std::size_t i = 0; i < list.files.size(); ++i) {

@@ -3,6 +3,7 @@
 #include "render_cli.h"
 #include "render_job.h"
 
+#include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/common/input_files.h>
 #include <pcl_terrain/viz/display.h>
 
@@ -66,7 +67,7 @@ int runRender(int argc, char** argv) {
     return shell.usageError("output directory '" + request.out_dir + "' cannot be created" +
                             (ec ? ": " + ec.message() : std::string()));
 
-  const io::InputList inputs = io::expandInputs(request.inputs, {".pcd", ".ply", ".bin", ".npy"});
+  const io::InputList inputs = io::expandInputs(request.inputs, io::cloudExtensions());
   shell.reportInputErrors(inputs);
   OutputNames names;
   const auto progress = shell.progress(inputs.files.size());

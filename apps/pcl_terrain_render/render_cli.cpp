@@ -27,8 +27,7 @@ std::optional<int> parseCommandLine(ToolShell& shell, int argc, char** argv, Ren
   app.get_formatter()->column_width(34);
   bool all = false;
   std::vector<int> size{r.width, r.height};
-  app.add_option("inputs", r.inputs, "point clouds (.pcd .ply .bin .npy) or directories of them")
-      ->required();
+  shell.addCloudInputs(r.inputs);
   app.add_option("-o,--output", r.out_dir, "output directory (created if missing)")->required();
   app.add_flag("--all", all, "all four views");
   app.add_flag("--histogram", r.histogram, "view 1: flattened Hough histogram");

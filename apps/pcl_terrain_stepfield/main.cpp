@@ -7,6 +7,7 @@
 #include "stepfield_png.h"
 #endif
 
+#include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/apps/batch_runner.h>
 #include <pcl_terrain/apps/stepfield_options.h>
 #include <pcl_terrain/apps/tool_shell.h>
@@ -42,10 +43,7 @@ int runStepfieldTool(int argc, char** argv) {
   StepfieldJob job;
   BlockExtractionOptions extraction;
   std::vector<double> levels{0.05, 0.1, 0.2, 0.3, 0.4};
-  app.add_option("inputs", inputs,
-                 "PCD, PLY, KITTI .bin or NumPy .npy files, or directories (searched recursively, "
-                 "in name order)")
-      ->required();
+  shell.addCloudInputs(inputs);
   shell.addJsonFlag(
       "one stepfield/1 record per input (grids, blocks with heights and levels, time_ms)");
   shell.addQuietFlag();
@@ -83,7 +81,7 @@ int runStepfieldTool(int argc, char** argv) {
   // Results carry the reasons; PCL's own console chatter would duplicate them.
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
 
-  const io::InputList list = io::expandInputs(inputs, {".pcd", ".ply", ".bin", ".npy"});
+  const io::InputList list = io::expandInputs(inputs, io::cloudExtensions());
   shell.reportInputErrors(list);
   const std::vector<std::string> files =
       io::shard(list.files, shell.shard().index, shell.shard().count);

@@ -5,6 +5,7 @@
 #include "tool_runner.h"
 
 #include <pcl_terrain/common/angles.h>
+#include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/common/version.h>
 #include <pcl_terrain/sim/scene_library.h>
 #include <pcl_terrain/sim/simulator.h>
@@ -189,6 +190,9 @@ TEST_P(ToolConventions, HelpListsTheSharedOptions) {
   if (GetParam().has_threads)
     for (const char* option : {"--threads", "--shard"})
       EXPECT_NE(r.out.find(option), std::string::npos) << option;
+  // Every cloud tool names the formats the one loader reads, in the same words.
+  if (GetParam().takes_cloud_inputs && GetParam().input_ext == ".pcd")
+    EXPECT_NE(r.out.find(pcl_terrain::io::kCloudFormatsHelp), std::string::npos) << r.out;
 }
 
 TEST_P(ToolConventions, UsageErrorsExitTwoAndPointToHelp) {

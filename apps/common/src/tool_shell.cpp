@@ -1,5 +1,6 @@
 #include <pcl_terrain/apps/tool_shell.h>
 
+#include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/common/json_lines.h>
 #include <pcl_terrain/common/version.h>
 
@@ -47,6 +48,13 @@ CLI::App* ToolShell::addSubcommand(const std::string& name, const std::string& d
   if (has_quiet_) sub->add_flag("-q,--quiet", quiet_, kQuietHelp);
   subcommands_.emplace_back(sub, std::move(schema));
   return sub;
+}
+
+void ToolShell::addCloudInputs(std::vector<std::string>& inputs, const std::string& what) {
+  app_->add_option("inputs", inputs,
+                   std::string(io::kCloudFormatsHelp) + " " + what +
+                       ", or directories (searched recursively, in name order)")
+      ->required();
 }
 
 void ToolShell::addBatchOptions() {

@@ -48,6 +48,9 @@ class ToolShell {
   void addQuietFlag();
   /// \brief Adds --threads N and --shard k/N for batches of independent inputs.
   void addBatchOptions();
+  /// \brief Adds the required positional clouds (files of any format loadCloud() reads, or
+  /// directories); what names them in the help ("files", "frames").
+  void addCloudInputs(std::vector<std::string>& inputs, const std::string& what = "files");
   /// \brief A subcommand with its own records' schema (parse() picks it) and the shell's --json and
   /// -q.
   CLI::App* addSubcommand(const std::string& name, const std::string& description,

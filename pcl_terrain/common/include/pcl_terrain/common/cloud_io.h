@@ -30,6 +30,16 @@ namespace io {
 /// allocation).
 constexpr std::uint64_t kMaxPoints = 200000000ULL;
 
+/// \brief The name endings loadCloud() reads, for directory searches (".bin" also covers
+/// nuScenes' ".pcd.bin").
+inline const std::vector<std::string>& cloudExtensions() {
+  static const std::vector<std::string> extensions{".pcd", ".ply", ".bin", ".npy"};
+  return extensions;
+}
+
+/// \brief The formats loadCloud() reads, as help texts name them.
+constexpr const char* kCloudFormatsHelp = "PCD, PLY, KITTI .bin, nuScenes .pcd.bin or NumPy .npy";
+
 /// \brief Loads x, y, z of a cloud, choosing the reader by the (case-insensitive) file extension.
 ///
 /// - `.pcd`: ascii, binary, binary_compressed; any fields as long as x, y, z (float32 or float64)
