@@ -2,9 +2,8 @@
 /// \file classifier_options.h
 /// \brief The Hough classifier's command-line options, shared by every tool that classifies.
 
-#include <pcl_terrain/hough/decision_thresholds.h>
-
 #include <pcl_terrain/apps/cli_fwd.h>
+#include <pcl_terrain/hough/decision_thresholds.h>
 
 #include <optional>
 #include <string>

@@ -4,10 +4,9 @@
 /// limits, kernel), registered once for the tool and for the Python module, so both take the same
 /// names, defaults and checks.
 
+#include <pcl_terrain/apps/cli_fwd.h>
 #include <pcl_terrain/apps/mount_options.h>
 #include <pcl_terrain/hough/ground_segmentation_settings.h>
-
-#include <pcl_terrain/apps/cli_fwd.h>
 
 #include <optional>
 #include <string>

@@ -4,9 +4,8 @@
 /// --sensor-pitch,
 /// --sensor-roll, --sensor-yaw, with SensorMount's own defaults.
 
-#include <pcl_terrain/common/sensor_mount.h>
-
 #include <pcl_terrain/apps/cli_fwd.h>
+#include <pcl_terrain/common/sensor_mount.h>
 
 #include <string>
 

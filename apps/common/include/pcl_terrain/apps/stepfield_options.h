@@ -4,10 +4,9 @@
 /// that pcl_terrain_stepfield and pcl_terrain_map share, so both tools spell and check them the
 /// same way.
 
+#include <pcl_terrain/apps/cli_fwd.h>
 #include <pcl_terrain/apps/mount_options.h>
 #include <pcl_terrain/stepfield/block_terrain_extractor.h>
-
-#include <pcl_terrain/apps/cli_fwd.h>
 
 #include <array>
 #include <string>

@@ -4,11 +4,10 @@
 /// of interest, inlier band, kernel), registered once for the tool and for the Python module, so
 /// both take the same names, defaults and checks.
 
+#include <pcl_terrain/apps/cli_fwd.h>
 #include <pcl_terrain/apps/classifier_options.h>
 #include <pcl_terrain/apps/mount_options.h>
 #include <pcl_terrain/hough/hough_terrain_pipeline.h>
-
-#include <pcl_terrain/apps/cli_fwd.h>
 
 #include <string>
 #include <utility>

@@ -3,12 +3,12 @@
 /// \brief Every option of pcl_terrain_texton's pipeline (preset, bank, colour, textons,
 /// classifier), of TextonBoost and of the input protocol, registered once for the tool and for the
 /// Python module, so both take the same names, defaults and checks.
+#include <pcl_terrain/apps/cli_fwd.h>
 #include <pcl_terrain/texton/colour_image.h>
 #include <pcl_terrain/texton/feature_classifier.h>
 #include <pcl_terrain/texton/texton_params.h>
 #include <pcl_terrain/texton/textonboost_params.h>
 
-#include <pcl_terrain/apps/cli_fwd.h>
 #include <nlohmann/json.hpp>
 
 #include <string>

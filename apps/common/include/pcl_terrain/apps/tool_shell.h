@@ -12,10 +12,10 @@
 /// - A progress bar on stderr for long jobs when stderr is a terminal.
 /// - Exit 0 all good, 1 some inputs failed, 2 usage error.
 
+#include <pcl_terrain/apps/cli_fwd.h>
 #include <pcl_terrain/apps/progress_bar.h>
 #include <pcl_terrain/common/input_files.h>
 
-#include <pcl_terrain/apps/cli_fwd.h>
 #include <nlohmann/json.hpp>
 
 #include <atomic>
@@ -91,8 +91,8 @@ class ToolShell {
   int exitCode() const { return failed_ ? 1 : 0; }
 
  private:
-  std::unique_ptr<CLI::App>
-      app_;  // held by pointer so that users of the shell need not parse CLI11
+  // By pointer, so that files using the shell need not parse CLI11 (tool_shell.cpp does).
+  std::unique_ptr<CLI::App> app_;
   std::string name_, schema_;
   bool json_ = false, quiet_ = false, has_json_ = false, has_quiet_ = false;
   std::vector<std::pair<CLI::App*, std::string>> subcommands_;  // with their schemas
