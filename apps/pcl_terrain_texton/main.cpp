@@ -62,7 +62,7 @@ int runTexton(int argc, char** argv) {
       ->required();
   classify
       ->add_option("--distance", ca.distance,
-                   "override the model's distance: euclidean, intersection, chi2")
+                   "override the model's distance: " + pcl_terrain::enumNameList<DistanceType>())
       ->check(CLI::IsMember(pcl_terrain::enumNames<DistanceType>()));
   classify
       ->add_option("--texton-map", ca.texton_maps,

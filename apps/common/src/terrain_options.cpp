@@ -15,10 +15,7 @@ VoteKernel parseKernelOption(const std::string& name) {
 }
 
 std::string kernelOptionHelp() {
-  std::string help = "Voting implementation: ";
-  for (const std::string& name : enumNames<VoteKernel>())
-    help += (help.back() == ' ' ? "" : ", ") + name;
-  return help;
+  return "Voting implementation: " + enumNameList<VoteKernel>();
 }
 
 void addHoughTerrainOptions(CLI::App& app, HoughTerrainOptions& o) {

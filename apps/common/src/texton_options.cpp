@@ -56,8 +56,9 @@ void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
                   "100 shared textons, soft bins, intersection, 1-NN)")
       ->check(CLI::IsMember({"default", "gray", "seed"}))
       ->capture_default_str();
-  cmd->add_option("--bank", o.bank,
-                  "filter bank on the gray image: seed15, lm, schmid, mr8 [preset: seed15]")
+  cmd->add_option(
+         "--bank", o.bank,
+         "filter bank on the gray image: " + enumNameList<texton::BankType>() + " [preset: seed15]")
       ->check(CLI::IsMember(enumNames<texton::BankType>()));
   cmd->add_option("--bins", o.bins,
                   "hard or soft (eq. 5.2 over --soft-neighbours) [default/gray: hard, seed: soft]")
@@ -68,12 +69,13 @@ void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
                   "[default: svm, gray/seed: nn]")
       ->check(CLI::IsMember(enumNames<texton::ClassifierType>()));
   cmd->add_option("--distance", o.distance,
-                  "nn/ncm distance: euclidean, intersection, chi2 [default: " +
-                      std::string(toString(d.distance)) + ", gray/seed: " + toString(g.distance) +
-                      "]")
+                  "nn/ncm distance: " + enumNameList<texton::DistanceType>() +
+                      " [default: " + std::string(toString(d.distance)) +
+                      ", gray/seed: " + toString(g.distance) + "]")
       ->check(CLI::IsMember(enumNames<texton::DistanceType>()));
   cmd->add_option("--svm-kernel", o.svm_kernel,
-                  "kernel the SVM's feature map approximates: chi2, intersection [chi2]")
+                  "kernel the SVM's feature map approximates: " +
+                      enumNameList<texton::KernelType>() + " [chi2]")
       ->check(CLI::IsMember(enumNames<texton::KernelType>()));
   cmd->add_option(
       "--svm-c", o.svm_c,
@@ -99,7 +101,7 @@ void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
                   "it with its own textons [" +
                       joined(d.scales) + "]");
   cmd->add_option("--fusion", o.fusion,
-                  "multi-view fusion: average, minimum, subtraction [average]")
+                  "multi-view fusion: " + enumNameList<texton::Fusion>() + " [average]")
       ->check(CLI::IsMember(enumNames<texton::Fusion>()));
   cmd->add_option(
       "--downsample", o.downsample,
