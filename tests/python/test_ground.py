@@ -40,6 +40,7 @@ def test_ground_equals_the_tool(tmp_path):
     assert int(labels.sum()) == got["ground_points"]
     assert len(grid["x"]) == got["cells"]
     assert int(grid["passable"].sum()) == got["passable_cells"]
+    assert grid["class_names"] == ["unknown", "floor", "ramp", "step", "obstacle"]
 
 
 def test_labels_follow_the_input_order_and_shape():

@@ -69,8 +69,7 @@ py::dict gridColumns(const TraversabilityGrid& grid) {
   out["points"] = ownedArray(std::move(points), {n});
   out["ground_points"] = ownedArray(std::move(ground_points), {n});
   py::list names;
-  for (int c = 0; c <= static_cast<int>(GroundCellClass::Obstacle); ++c)
-    names.append(toString(static_cast<GroundCellClass>(c)));
+  for (const std::string& name : enumNames<GroundCellClass>()) names.append(name);
   out["class_names"] = names;
   return out;
 }
