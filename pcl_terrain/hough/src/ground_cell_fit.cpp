@@ -11,15 +11,21 @@ namespace pcl_terrain {
 
 namespace detail {
 
-HoughSpaceParameters cellSpaceParameters(const GroundCellVoteSettings& vote) {
+HoughSpaceParameters symmetricSpaceParameters(double angle_range, double angle_step, double d_min,
+                                              double d_max, double d_resolution) {
   HoughSpaceParameters p;
-  p.rho_x_min = p.rho_y_min = -vote.angle_range;
-  p.rho_x_max = p.rho_y_max = vote.angle_range;
-  p.angular_resolution = vote.angle_step;
-  p.d_resolution = vote.bin_size;
-  p.d_min = -vote.below;
-  p.d_max = -vote.below + kCellBins * vote.bin_size;
+  p.rho_x_min = p.rho_y_min = -angle_range;
+  p.rho_x_max = p.rho_y_max = angle_range;
+  p.angular_resolution = angle_step;
+  p.d_min = d_min;
+  p.d_max = d_max;
+  p.d_resolution = d_resolution;
   return p;
+}
+
+HoughSpaceParameters cellSpaceParameters(const GroundCellVoteSettings& vote) {
+  return symmetricSpaceParameters(vote.angle_range, vote.angle_step, -vote.below,
+                                  -vote.below + kCellBins * vote.bin_size, vote.bin_size);
 }
 
 }  // namespace detail

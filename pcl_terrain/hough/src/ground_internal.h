@@ -27,6 +27,10 @@ constexpr std::size_t kSmallCell = 48;
 /// [count]; its strided sample holds at most twice as many before thinning.
 constexpr std::size_t kMaxSeedPoints = 16384;
 
+/// \brief Heights from d_min to d_max in bins of d_resolution [m], both angles in +-angle_range
+/// at angle_step [rad]: the seed's and the cells' spaces differ only in their heights.
+HoughSpaceParameters symmetricSpaceParameters(double angle_range, double angle_step, double d_min,
+                                              double d_max, double d_resolution);
 /// \brief The cells' space: angles +-angle_range relative to the predicted ground, heights from
 /// -below in kCellBins bins of bin_size above it.
 HoughSpaceParameters cellSpaceParameters(const GroundCellVoteSettings& vote);

@@ -13,15 +13,8 @@ namespace pcl_terrain {
 namespace detail {
 
 HoughSpaceParameters seedSpaceParameters(const GroundSeedSettings& seed) {
-  HoughSpaceParameters p;
-  p.rho_x_min = p.rho_y_min = -seed.angle_range;
-  p.rho_x_max = p.rho_y_max = seed.angle_range;
-  p.angular_resolution = seed.angle_step;
   const double window = seed.estimate_height ? 2.0 * seed.height_window : seed.height_window;
-  p.d_resolution = 0.1;
-  p.d_min = -window;
-  p.d_max = window;
-  return p;
+  return symmetricSpaceParameters(seed.angle_range, seed.angle_step, -window, window, 0.1);
 }
 
 namespace {

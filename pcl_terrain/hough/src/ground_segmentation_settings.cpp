@@ -13,6 +13,18 @@ void require(bool ok, const std::string& message) {
 bool finite(double v) {
   return std::isfinite(v);
 }
+// The angle grid of a Hough space (vote., seed.): a step in (0, 45] deg, a range in [0, 45] deg and
+// at most max_steps steps each side, so that a vote visits at most (2 max_steps + 1)^2 angle pairs.
+void requireAngleGrid(const std::string& prefix, double step, double range, int max_steps) {
+  require(finite(step) && step > 0.0 && step <= deg2rad(45.0),
+          prefix + "angle_step must be in (0, 45] deg");
+  require(finite(range) && range >= 0.0 && range <= deg2rad(45.0),
+          prefix + "angle_range must be in [0, 45] deg");
+  const int pairs = (2 * max_steps + 1) * (2 * max_steps + 1);
+  require(range / step <= max_steps, prefix + "angle_range / " + prefix +
+                                         "angle_step must be at most " + std::to_string(max_steps) +
+                                         " (" + std::to_string(pairs) + " angle pairs)");
+}
 }  // namespace
 
 void GroundZoneSettings::validate() const {
@@ -32,12 +44,7 @@ void GroundZoneSettings::validate() const {
 }
 
 void GroundCellVoteSettings::validate() const {
-  require(finite(angle_step) && angle_step > 0.0 && angle_step <= deg2rad(45.0),
-          "vote.angle_step must be in (0, 45] deg");
-  require(finite(angle_range) && angle_range >= 0.0 && angle_range <= deg2rad(45.0),
-          "vote.angle_range must be in [0, 45] deg");
-  require(angle_range / angle_step <= 8.0,
-          "vote.angle_range / vote.angle_step must be at most 8 (289 angle pairs)");
+  requireAngleGrid("vote.", angle_step, angle_range, 8);
   require(finite(bin_size) && bin_size >= 0.01 && bin_size <= 1.0,
           "vote.bin_size must be in [0.01, 1] m");
   require(finite(below) && below >= bin_size && below < 22 * bin_size,
@@ -46,12 +53,7 @@ void GroundCellVoteSettings::validate() const {
 
 void GroundSeedSettings::validate() const {
   require(finite(range) && range > 0.0, "seed.range must be a finite value > 0 m");
-  require(finite(angle_step) && angle_step > 0.0 && angle_step <= deg2rad(45.0),
-          "seed.angle_step must be in (0, 45] deg");
-  require(finite(angle_range) && angle_range >= 0.0 && angle_range <= deg2rad(45.0),
-          "seed.angle_range must be in [0, 45] deg");
-  require(angle_range / angle_step <= 12.0,
-          "seed.angle_range / seed.angle_step must be at most 12 (625 angle pairs)");
+  requireAngleGrid("seed.", angle_step, angle_range, 12);
   require(finite(min_tilt) && min_tilt >= 0.0 && min_tilt < deg2rad(45.0),
           "seed.min_tilt must be in [0, 45) deg");
   require(finite(height_window) && height_window >= 0.2 && height_window <= 12.8,

@@ -81,6 +81,14 @@ class HoughGroundSegmentation : public pcl::FilterIndices<PointT> {
   void applyFilter(pcl::Indices& indices) override;
 
  private:
+  /// \brief Applies edit to a copy of the settings, then setSettings() (validated), as the other
+  /// classes' setters do.
+  template <typename Edit>
+  void editSettings(const Edit& edit) {
+    GroundSegmentationSettings s = core_.settings();
+    edit(s);
+    setSettings(s);
+  }
   /// \brief Copies the indexed points into x_, y_, z_, re-centring large coordinates; false if
   /// none.
   bool gatherPoints(GroundSegmentationResult& result);

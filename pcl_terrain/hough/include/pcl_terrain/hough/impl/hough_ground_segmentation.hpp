@@ -29,31 +29,25 @@ void HoughGroundSegmentation<PointT>::setSettings(const GroundSegmentationSettin
 
 template <typename PointT>
 void HoughGroundSegmentation<PointT>::setSensorMount(const SensorMount& mount) {
-  GroundSegmentationSettings s = core_.settings();
-  s.mount = mount;
-  setSettings(s);
+  editSettings([&](GroundSegmentationSettings& s) { s.mount = mount; });
 }
 
 template <typename PointT>
 void HoughGroundSegmentation<PointT>::setInputFrame(CloudFrame frame) {
-  GroundSegmentationSettings s = core_.settings();
-  s.input_frame = frame;
-  setSettings(s);
+  editSettings([&](GroundSegmentationSettings& s) { s.input_frame = frame; });
 }
 
 template <typename PointT>
 void HoughGroundSegmentation<PointT>::setRange(double min_range, double max_range) {
-  GroundSegmentationSettings s = core_.settings();
-  s.zones.min_range = min_range;
-  s.zones.max_range = max_range;
-  setSettings(s);
+  editSettings([&](GroundSegmentationSettings& s) {
+    s.zones.min_range = min_range;
+    s.zones.max_range = max_range;
+  });
 }
 
 template <typename PointT>
 void HoughGroundSegmentation<PointT>::setUsePriors(bool use) {
-  GroundSegmentationSettings s = core_.settings();
-  s.use_priors = use;
-  setSettings(s);
+  editSettings([&](GroundSegmentationSettings& s) { s.use_priors = use; });
 }
 
 template <typename PointT>
