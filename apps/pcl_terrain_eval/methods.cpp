@@ -22,15 +22,7 @@ bool HoughVariant::departs(const std::string& preset) const {
 HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset,
                                              double resolution_deg, const HoughVariant& variant) {
   HoughClassifierParameters params = HoughClassifierParameters::preset(preset);
-  if (variant.extensions) {
-    const HoughClassifierParameters extended = HoughClassifierParameters::preset("extended");
-    params.obstacle_check = extended.obstacle_check;
-    params.ramp_from_refined_plane = extended.ramp_from_refined_plane;
-    params.ramp_min_incline = extended.ramp_min_incline;
-    params.max_range = extended.max_range;
-    params.floor_must_lead = extended.floor_must_lead;
-    params.dominant_share = extended.dominant_share;
-  }
+  if (variant.extensions) params.addExtensions();
   variant.departures.applyTo(params);
   params.space.angular_resolution = deg2rad(resolution_deg);
   params.mount = truthMount(truth);

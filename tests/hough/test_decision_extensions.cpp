@@ -248,6 +248,29 @@ TEST(ExtendedPreset, PaperAndPlanetaryKeepTheSeedsTreeExactly) {
   EXPECT_EQ(e.thresholds.t_n, 7);
 }
 
+TEST(ExtendedPreset, AddExtensionsGivesAnyPresetTheDeparturesAndKeepsItsThresholds) {
+  HoughClassifierParameters planetary = HoughClassifierParameters::preset("planetary");
+  const DecisionThresholds seed001 = planetary.thresholds;
+  planetary.mount.height = 0.45;
+  planetary.addExtensions();
+  const HoughClassifierParameters e = HoughClassifierParameters::preset("extended");
+  EXPECT_TRUE(planetary.obstacle_check.enabled);
+  EXPECT_TRUE(planetary.ramp_from_refined_plane);
+  EXPECT_TRUE(planetary.floor_must_lead);
+  EXPECT_DOUBLE_EQ(planetary.max_range, e.max_range);
+  EXPECT_DOUBLE_EQ(planetary.dominant_share, e.dominant_share);
+  EXPECT_DOUBLE_EQ(planetary.obstacle_check.min_height, e.obstacle_check.min_height);
+  EXPECT_DOUBLE_EQ(planetary.obstacle_check.max_share, e.obstacle_check.max_share);
+  EXPECT_DOUBLE_EQ(planetary.obstacle_check.max_terrain_rms, e.obstacle_check.max_terrain_rms);
+  // Seed 001's constants, its point minimum and the mount stay: only the departures are added.
+  EXPECT_DOUBLE_EQ(planetary.thresholds.t_m, seed001.t_m);
+  EXPECT_DOUBLE_EQ(planetary.thresholds.t_h, seed001.t_h);
+  EXPECT_EQ(planetary.thresholds.t_n, seed001.t_n);
+  EXPECT_NE(planetary.thresholds.t_h, e.thresholds.t_h);
+  EXPECT_EQ(planetary.requirements.min_points, 50u);
+  EXPECT_DOUBLE_EQ(planetary.mount.height, 0.45);
+}
+
 TEST(MaxRange, OnlyPointsWithinTheRangeVote) {
   // Floor with a 3 m wall at 5 m: beyond 4 m nothing votes.
   const syn::HeightField scene = syn::wallScene(kHeight, 5.0f);

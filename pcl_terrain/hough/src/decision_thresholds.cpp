@@ -50,22 +50,25 @@ HoughClassifierParameters HoughClassifierParameters::preset(const std::string& n
     return p;
   }
   if (name == "extended") {
-    p.obstacle_check.enabled = true;
-    p.ramp_from_refined_plane = true;
-    // The robot's look-ahead, as the obstacle check's: the ground ahead decides, not a far
-    // backdrop.
-    p.max_range = p.obstacle_check.look_ahead;
-    p.floor_must_lead = true;
-    p.dominant_share = 0.4;
-    p.obstacle_check.max_terrain_rms = 0.03;  // ToF noise at 2-3 m is 2-3 cm: a ramp fits within it
-    // Chosen on the train half of the simulated seven datasets (docs/SIMULATION_EVAL.md): rubble
-    // pieces stand 0.06-0.25 m high and a railing's lower bar 0.08-0.13 m, under the 0.2 m step
-    // limit.
-    p.obstacle_check.min_height = 0.1;
-    p.obstacle_check.max_share = 0.2;
+    p.addExtensions();
     return p;
   }
   throw std::invalid_argument("unknown preset '" + name + "' (use paper, planetary or extended)");
+}
+
+void HoughClassifierParameters::addExtensions() {
+  obstacle_check.enabled = true;
+  ramp_from_refined_plane = true;
+  // The robot's look-ahead, as the obstacle check's: the ground ahead decides, not a far backdrop.
+  max_range = obstacle_check.look_ahead;
+  floor_must_lead = true;
+  dominant_share = 0.4;
+  obstacle_check.max_terrain_rms = 0.03;  // ToF noise at 2-3 m is 2-3 cm: a ramp fits within it
+  // Chosen on the train half of the simulated seven datasets (docs/SIMULATION_EVAL.md): rubble
+  // pieces stand 0.06-0.25 m high and a railing's lower bar 0.08-0.13 m, under the 0.2 m step
+  // limit.
+  obstacle_check.min_height = 0.1;
+  obstacle_check.max_share = 0.2;
 }
 
 HoughSpaceParameters HoughClassifierParameters::effectiveSpace() const {

@@ -114,6 +114,11 @@ struct HoughClassifierParameters {
   /// refined plane, 4 m range, floor must lead, dominant share 0.4); throws std::invalid_argument
   /// otherwise.
   static HoughClassifierParameters preset(const std::string& name);
+  /// \brief Turns on the departures of the "extended" preset (the obstacle check with its height,
+  /// share and terrain rms, ramps from the refined plane, range = the check's look-ahead, floor
+  /// must lead, dominant share 0.4) and keeps everything else (thresholds, mount, space):
+  /// preset("extended") is preset("paper") with these, and any preset can take them.
+  void addExtensions();
   /// \brief Validates every part; throws std::invalid_argument naming the bad value.
   void validate() const;
 };
