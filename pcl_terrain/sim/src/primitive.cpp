@@ -12,6 +12,22 @@ namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
+// Every shape reports its hit the same way; returns true so that a routine can end with it.
+bool recordHit(Hit& h, float t, const Eigen::Vector3f& normal, std::uint32_t face, bool planar) {
+  h.t = t;
+  h.normal = normal;
+  h.face = face;
+  h.planar = planar;
+  return true;
+}
+
+// The outward normal of a slab face in the box's own axes (face = 2*axis + max side).
+Eigen::Vector3f slabNormal(int face) {
+  Eigen::Vector3f n = Eigen::Vector3f::Zero();
+  n[face / 2] = (face % 2) ? 1.f : -1.f;
+  return n;
+}
+
 // Slab test against an axis-aligned box [lo, hi] in local coordinates; face = 2*axis + (max side).
 bool slab(const Eigen::Vector3f& o, const Eigen::Vector3f& d, const Eigen::Vector3f& lo,
           const Eigen::Vector3f& hi, float t_min, float t_max, float& t_out, int& face_out) {
@@ -49,11 +65,7 @@ bool hitPlane(const Primitive& p, const Ray& r, float t_min, float t_max, Hit& h
   if (dn >= -1e-9f) return false;  // back side or parallel
   const float t = n.dot(p.centre - r.origin) / dn;
   if (t <= t_min || t >= t_max) return false;
-  h.t = t;
-  h.normal = n;
-  h.face = 0;
-  h.planar = true;
-  return true;
+  return recordHit(h, t, n, 0, true);
 }
 
 bool hitBox(const Primitive& p, const Ray& r, float t_min, float t_max, Hit& h) {
@@ -62,13 +74,7 @@ bool hitBox(const Primitive& p, const Ray& r, float t_min, float t_max, Hit& h) 
   float t;
   int face;
   if (!slab(o, d, -p.size, p.size, t_min, t_max, t, face)) return false;
-  Eigen::Vector3f nl = Eigen::Vector3f::Zero();
-  nl[face / 2] = (face % 2) ? 1.f : -1.f;
-  h.t = t;
-  h.normal = p.axes * nl;
-  h.face = static_cast<std::uint32_t>(face);
-  h.planar = true;
-  return true;
+  return recordHit(h, t, p.axes * slabNormal(face), static_cast<std::uint32_t>(face), true);
 }
 
 bool hitCylinder(const Primitive& p, const Ray& r, float t_min, float t_max, Hit& h) {
@@ -87,25 +93,17 @@ bool hitCylinder(const Primitive& p, const Ray& r, float t_min, float t_max, Hit
       const float z = o.z() + t * d.z();
       if (t > t_min && t < best && z >= 0.f && z <= H) {
         best = t;
-        found = true;
-        h.normal = Eigen::Vector3f(o.x() + t * d.x(), o.y() + t * d.y(), 0.f) / R;
-        h.face = 0;
-        h.planar = false;
+        found = recordHit(h, t, Eigen::Vector3f(o.x() + t * d.x(), o.y() + t * d.y(), 0.f) / R, 0,
+                          false);
       }
     }
   }
   if (std::abs(d.z()) > 1e-12f && d.z() < 0.f) {  // top cap, seen from above
     const float t = (H - o.z()) / d.z();
     const float x = o.x() + t * d.x(), y = o.y() + t * d.y();
-    if (t > t_min && t < best && x * x + y * y <= R * R) {
-      best = t;
-      found = true;
-      h.normal = Eigen::Vector3f::UnitZ();
-      h.face = 1;
-      h.planar = true;
-    }
+    if (t > t_min && t < best && x * x + y * y <= R * R)
+      found = recordHit(h, t, Eigen::Vector3f::UnitZ(), 1, true);
   }
-  if (found) h.t = best;
   return found;
 }
 
@@ -126,11 +124,7 @@ bool hitEllipsoid(const Primitive& p, const Ray& r, float t_min, float t_max, Hi
   float t0, t1;
   if (!ellipsoidSpan(p, r, t0, t1) || t0 <= t_min || t0 >= t_max) return false;
   const Eigen::Vector3f q = r.origin + t0 * r.dir - p.centre;
-  h.t = t0;
-  h.normal = q.cwiseQuotient(p.size.cwiseProduct(p.size)).normalized();
-  h.face = 0;
-  h.planar = false;
-  return true;
+  return recordHit(h, t0, q.cwiseQuotient(p.size.cwiseProduct(p.size)).normalized(), 0, false);
 }
 
 // Volumetric scatter: the ray travels an exponentially distributed free path inside the ellipsoid
@@ -149,11 +143,7 @@ bool hitScatter(const Primitive& p, const Ray& r, float t_min, float t_max, std:
                     static_cast<float>(rng.normal()));
   n = n.normalized();
   if (n.dot(r.dir) > 0.f) n = -n;  // leaves face the sensor
-  h.t = t;
-  h.normal = n;
-  h.face = 0;
-  h.planar = false;
-  return true;
+  return recordHit(h, t, n, 0, false);
 }
 
 // Post grid: 2-D DDA over the cells the ray crosses, a slab test against each post's column.
@@ -198,13 +188,10 @@ bool hitPostGrid(const Stepfield& f, const Ray& r, float t_min, float t_max, Hit
           bhi((i + 1) * f.cell, (j + 1) * f.cell, hgt);
       if (slab(o, d, blo, bhi, std::max(t_min, t_cell_in - 1e-5f),
                std::min(t_max, t_cell_out + 1e-5f), t, face)) {
-        Eigen::Vector3f nl = Eigen::Vector3f::Zero();
-        nl[face / 2] = (face % 2) ? 1.f : -1.f;
-        h.t = t;
-        h.normal = Eigen::Vector3f(c * nl.x() - s * nl.y(), s * nl.x() + c * nl.y(), nl.z());
-        h.face = static_cast<std::uint32_t>((j * f.nx + i) * 6 + face);
-        h.planar = true;
-        return true;
+        const Eigen::Vector3f nl = slabNormal(face);
+        return recordHit(h, t,
+                         Eigen::Vector3f(c * nl.x() - s * nl.y(), s * nl.x() + c * nl.y(), nl.z()),
+                         static_cast<std::uint32_t>((j * f.nx + i) * 6 + face), true);
       }
     }
     if (tx < ty) {

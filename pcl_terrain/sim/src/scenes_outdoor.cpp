@@ -24,6 +24,16 @@ Primitive grassGround(const Params& p) {
   return g;
 }
 
+// Paved or packed ground (concrete, a car park, a street): stereo finds a disparity on 70 % of it.
+Scene onPavedGround(float roughness) {
+  Scene s;
+  Primitive g = makeGround(0.f);
+  g.texture = 0.7f;
+  g.roughness = roughness;
+  s.add(g);
+  return s;
+}
+
 const SceneParam kRough{"roughness", 0.04, 0.0, 0.5, "grass/gravel relief [m]"};
 
 // A background at some distance: far wall or building (0 = open sky).
@@ -44,11 +54,7 @@ Scene grass(const Params& p, std::uint64_t) {
 }
 
 Scene concrete(const Params& p, std::uint64_t) {
-  Scene s;
-  Primitive g = makeGround(0.f);
-  g.texture = 0.7f;
-  g.roughness = p.f("roughness");
-  s.add(g);
+  Scene s = onPavedGround(p.f("roughness"));
   addBackdrop(s, p.f("background"), 6.f);
   poseBox(s, -1.f, 1.f, -1.f, 1.f, 30.f);
   return s;
@@ -91,10 +97,7 @@ Scene tree(const Params& p, std::uint64_t) {
 }
 
 Scene car(const Params& p, std::uint64_t) {
-  Scene s;
-  Primitive g = makeGround(0.f);
-  g.texture = 0.7f;
-  s.add(g);
+  Scene s = onPavedGround(0.f);
   const float d = p.f("distance"), yaw = p.f("yaw") * kDeg;
   const V3 c(d + 0.9f, 0.f, 0.f);
   const Eigen::Matrix3f R = rotZ(yaw);
@@ -111,10 +114,7 @@ Scene car(const Params& p, std::uint64_t) {
 }
 
 Scene railing(const Params& p, std::uint64_t) {
-  Scene s;
-  Primitive g = makeGround(0.f);
-  g.texture = 0.7f;
-  s.add(g);
+  Scene s = onPavedGround(0.f);
   const float d = p.f("distance"), sp = p.f("spacing"), h = p.f("height");
   for (float y = -4.f; y <= 4.f; y += sp) {
     Primitive b = makeCylinder(d, y, 0.f, 0.015f, h, SurfaceKind::Railing);
@@ -130,11 +130,7 @@ Scene railing(const Params& p, std::uint64_t) {
 }
 
 Scene rubble(const Params& p, std::uint64_t seed) {
-  Scene s;
-  Primitive g = makeGround(0.f);
-  g.texture = 0.7f;
-  g.roughness = 0.01f;
-  s.add(g);
+  Scene s = onPavedGround(0.01f);
   Rng rng(seed, 0x2B1u);
   const int n = static_cast<int>(p("count"));
   const float mx = p.f("max_size");
