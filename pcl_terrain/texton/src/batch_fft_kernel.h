@@ -43,16 +43,21 @@ struct BatchFftKernel {
     re = r;
   }
 
+  // Outputs i and k of a radix step: a + b and a - b (the operands already read from v).
+  __attribute__((always_inline)) static inline void sumAndDifference(V* re, V* im, int i, int k,
+                                                                     V ar, V ai, V br, V bi) {
+    re[i] = ar + br;
+    im[i] = ai + bi;
+    re[k] = ar - br;
+    im[k] = ai - bi;
+  }
+
   // v <- DFT_R(v) with exponent sign -1 (forward) or +1 (Inv); "j" below is the imaginary unit.
   template <int R, bool Inv>
   __attribute__((always_inline)) static inline void butterfly(V* re, V* im) {
     const float s = Inv ? 1.0f : -1.0f;
     if constexpr (R == 2) {
-      const V ar = re[0] - re[1], ai = im[0] - im[1];
-      re[0] = re[0] + re[1];
-      im[0] = im[0] + im[1];
-      re[1] = ar;
-      im[1] = ai;
+      sumAndDifference(re, im, 0, 1, re[0], im[0], re[1], im[1]);
     } else if constexpr (R == 3) {
       const float h = 0.866025403784438647f;  // sin(2 pi / 3)
       const V tr = re[1] + re[2], ti = im[1] + im[2];
@@ -62,10 +67,7 @@ struct BatchFftKernel {
       const V pr = di * (-s * h), pi = dr * (s * h);
       re[0] = re[0] + tr;
       im[0] = im[0] + ti;
-      re[1] = mr + pr;
-      im[1] = mi + pi;
-      re[2] = mr - pr;
-      im[2] = mi - pi;
+      sumAndDifference(re, im, 1, 2, mr, mi, pr, pi);
     } else if constexpr (R == 4) {
       const V t0r = re[0] + re[2], t0i = im[0] + im[2];
       const V t1r = re[0] - re[2], t1i = im[0] - im[2];
@@ -73,14 +75,8 @@ struct BatchFftKernel {
       const V t3r = re[1] - re[3], t3i = im[1] - im[3];
       // s j t3 = (-s t3i, s t3r)
       const V ur = t3i * (-s), ui = t3r * s;
-      re[0] = t0r + t2r;
-      im[0] = t0i + t2i;
-      re[2] = t0r - t2r;
-      im[2] = t0i - t2i;
-      re[1] = t1r + ur;
-      im[1] = t1i + ui;
-      re[3] = t1r - ur;
-      im[3] = t1i - ui;
+      sumAndDifference(re, im, 0, 2, t0r, t0i, t2r, t2i);
+      sumAndDifference(re, im, 1, 3, t1r, t1i, ur, ui);
     } else {
       static_assert(R == 5, "radix 2, 3, 4 or 5");
       const float c1 = 0.309016994374947424f,
@@ -97,14 +93,8 @@ struct BatchFftKernel {
       const V p1r = n1i * (-s), p1i = n1r * s, p2r = n2i * (-s), p2i = n2r * s;
       re[0] = re[0] + a1r + a2r;
       im[0] = im[0] + a1i + a2i;
-      re[1] = m1r + p1r;
-      im[1] = m1i + p1i;
-      re[4] = m1r - p1r;
-      im[4] = m1i - p1i;
-      re[2] = m2r + p2r;
-      im[2] = m2i + p2i;
-      re[3] = m2r - p2r;
-      im[3] = m2i - p2i;
+      sumAndDifference(re, im, 1, 4, m1r, m1i, p1r, p1i);
+      sumAndDifference(re, im, 2, 3, m2r, m2i, p2r, p2i);
     }
   }
 
