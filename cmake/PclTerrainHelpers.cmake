@@ -44,12 +44,33 @@ function(pcl_terrain_add_module name)
   install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/${target}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endfunction()
 
-# pcl_terrain_add_app(NAME SOURCES ... DEPENDS ...)
+# pcl_terrain_add_app(NAME SOURCES ... DEPENDS ... [OUTPUT_NAME binary]
+#                     [VIZ_DEFINITION MACRO [VIZ_SOURCES ...]])
+# OUTPUT_NAME: the installed binary's name where the target cannot take it (a module's library owns
+# it). VIZ_DEFINITION: pictures that need the optional viz module; when it is built the tool also
+# compiles VIZ_SOURCES, links pcl_terrain::viz and is compiled with MACRO defined, else it builds
+# without them and says so in its --help. A tool that links viz registers VTK's object factories
+# (FreeType text, the off-screen window), which its pictures' labels need.
 function(pcl_terrain_add_app name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
+  cmake_parse_arguments(ARG "" "OUTPUT_NAME;VIZ_DEFINITION" "SOURCES;DEPENDS;VIZ_SOURCES" ${ARGN})
+  set(_sources ${ARG_SOURCES})
+  set(_depends ${ARG_DEPENDS})
+  if(ARG_VIZ_DEFINITION AND TARGET pcl_terrain_viz)
+    list(APPEND _sources ${ARG_VIZ_SOURCES})
+    list(APPEND _depends pcl_terrain::viz)
+  endif()
+  add_executable(${name} ${_sources})
   target_compile_options(${name} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
-  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS})
+  target_link_libraries(${name} PRIVATE ${_depends})
+  if(ARG_OUTPUT_NAME)
+    set_target_properties(${name} PROPERTIES OUTPUT_NAME ${ARG_OUTPUT_NAME})
+  endif()
+  if(ARG_VIZ_DEFINITION AND TARGET pcl_terrain_viz)
+    target_compile_definitions(${name} PRIVATE ${ARG_VIZ_DEFINITION})
+  endif()
+  if(pcl_terrain::viz IN_LIST _depends)
+    vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
+  endif()
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
@@ -76,3 +97,13 @@ function(pcl_terrain_add_benchmark name)
   target_compile_options(${name} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} pcl_terrain_test_support benchmark::benchmark)
 endfunction()
+
+# pcl_terrain_add_module_subdirectory(DIR MODULE): adds DIR when it holds a CMakeLists.txt and
+# MODULE is empty or one of the optional modules being built (PCL_TERRAIN_OPTIONAL_MODULES). A
+# macro, so that DIR's scope is a child of the caller's, as with add_subdirectory itself.
+macro(pcl_terrain_add_module_subdirectory _pt_dir _pt_module)
+  if(("${_pt_module}" STREQUAL "" OR "${_pt_module}" IN_LIST PCL_TERRAIN_OPTIONAL_MODULES)
+     AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_pt_dir}/CMakeLists.txt)
+    add_subdirectory(${_pt_dir})
+  endif()
+endmacro()

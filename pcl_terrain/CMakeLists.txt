@@ -3,9 +3,7 @@ add_subdirectory(common)
 add_subdirectory(hough)
 # In dependency order whatever order the user listed them in (viz draws stepfield views; driving uses stepfield blocks).
 foreach(module sim stepfield driving viz texton)
-  if(module IN_LIST PCL_TERRAIN_OPTIONAL_MODULES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+  pcl_terrain_add_module_subdirectory(${module} ${module})
 endforeach()
 
 # The Python module needs the tools' shared option parsers (apps/common) and the stepfield/driving

@@ -12,14 +12,13 @@ target_compile_options(pcl_terrain_test_support PRIVATE ${PCL_TERRAIN_COMPILE_OP
 add_executable(make_classify_samples support/make_classify_samples.cpp)
 target_link_libraries(make_classify_samples PRIVATE pcl_terrain_test_support ${PCL_IO_LIBRARIES})
 
+# A module's own test folder (sim, stepfield, driving, viz, texton) is built with that module.
 foreach(dir common hough sim stepfield driving viz texton tools install docs python fuzz)
-  set(_optional sim stepfield driving viz texton)
-  if(dir IN_LIST _optional AND NOT dir IN_LIST PCL_TERRAIN_OPTIONAL_MODULES)
-    continue()
+  set(_module "")
+  if(dir MATCHES "^(sim|stepfield|driving|viz|texton)$")
+    set(_module ${dir})
   endif()
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
+  pcl_terrain_add_module_subdirectory(${dir} "${_module}")
 endforeach()
 
 if(PCL_TERRAIN_BUILD_BENCHMARKS)

@@ -1,5 +1,3 @@
 pcl_terrain_add_app(pcl_terrain_render
   SOURCES main.cpp render_cli.cpp render_job.cpp
   DEPENDS pcl_terrain::viz pcl_terrain::hough pcl_terrain::common pcl_terrain_cli nlohmann_json::nlohmann_json)
-# Every VTK-linking target: registers the object factories (FreeType text, OpenGL window).
-vtk_module_autoinit(TARGETS pcl_terrain_render MODULES ${VTK_LIBRARIES})

@@ -3,5 +3,5 @@
 pcl_terrain_add_app(pcl_terrain_texton_tool
   SOURCES main.cpp sample_sets.cpp cmd_train.cpp cmd_classify.cpp cmd_eval.cpp cmd_textonboost.cpp
     eval_methods.cpp eval_report.cpp eval_sweep.cpp
-  DEPENDS pcl_terrain_cli_texton pcl_terrain::texton CLI11::CLI11 nlohmann_json::nlohmann_json)
-set_target_properties(pcl_terrain_texton_tool PROPERTIES OUTPUT_NAME pcl_terrain_texton)
+  DEPENDS pcl_terrain_cli_texton pcl_terrain::texton CLI11::CLI11 nlohmann_json::nlohmann_json
+  OUTPUT_NAME pcl_terrain_texton)
