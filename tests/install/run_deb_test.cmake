@@ -1,13 +1,7 @@
 # cmake -P script: build the Debian package, install it with dpkg, build the downstream project
 # against the system install (no prefix given), run it, purge the package. Skipped (exit 77) when not
 # root or without dpkg, as it changes the machine's /usr.
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "failed (${rc}): ${ARGN}\n${out}\n${err}")
-  endif()
-  set(last_output "${out}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/run_step.cmake)
 find_program(DPKG dpkg)
 execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
 if(NOT DPKG OR NOT uid STREQUAL "0")

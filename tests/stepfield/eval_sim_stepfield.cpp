@@ -6,6 +6,7 @@
 // noise_scale multiplies the SR-3000 model's range noise. Environment: EVAL_VERBOSE=1 prints every
 // misclassified block and frames without a grid; EVAL_BIAS=1 prints each frame's signed grid shift
 // (x, y) [mm] against the truth; EVAL_EDGE_STAT=x|e|n|m finds edges on Max|Mean|Min|MidRange.
+#include "table1_report.h"
 #include <pcl_terrain/sim/scene_library.h>
 #include <pcl_terrain/sim/simulator.h>
 #include <pcl_terrain/stepfield/block_terrain_model.h>
@@ -48,9 +49,7 @@ int main(int argc, char** argv) {
   int recovered = 0, found = 0;
   std::size_t off_field = 0, off_field_floor = 0;
   double t_total = 0;
-  std::printf(
-      "| set | blocks | correct | 50 as 100 | other | theta err [deg] | offset err [mm] "
-      "|\n|---|---|---|---|---|---|---|\n");
+  table1::printHeader();
   for (int f = 0; f < frames; ++f) {
     char angle[32], offset[32];
     std::snprintf(angle, sizeof angle, "%.3f", u01(rng) * 90.0);
@@ -113,14 +112,8 @@ int main(int argc, char** argv) {
     double theta_err = NAN, off_err = NAN;
     if (ok) {
       ++found;
-      Eigen::Vector2d c = Eigen::Vector2d::Zero();
-      int n = 0;
-      for (const auto& p : *level)
-        if (std::isfinite(p.x)) {
-          c += Eigen::Vector2d(p.x, p.y);
-          ++n;
-        }
-      c /= std::max(n, 1);
+      // Compare where the data is: the centroid of the levelled points.
+      const Eigen::Vector2d c = table1::dataCentroid(*level);
       const GridPoseError e = compareGrids(seg.getGrids()[0].pose, tg, c);
       if (std::getenv("EVAL_BIAS")) {
         // Signed shift of the found lines from the true ones near c, as an (x, y) translation.
@@ -195,19 +188,9 @@ int main(int argc, char** argv) {
         }
     const LevelScore s = scoreLevels(levels, est, tru);
     total += s;
-    auto pct = [](std::size_t a, std::size_t b) { return b ? 100.0 * a / b : 0.0; };
-    std::printf("| %d | %zu | %.1f%% | %.1f%% | %.1f%% | %.2f | %.1f |\n", f + 1, s.blocks,
-                pct(s.correct, s.blocks), pct(s.lowest_as_next, s.blocks), pct(s.other, s.blocks),
-                theta_err, off_err);
+    table1::printRow(f + 1, s, theta_err, off_err);
   }
-  auto pct = [](std::size_t a, std::size_t b) { return b ? 100.0 * a / b : 0.0; };
-  std::printf("| sum | %zu | %.1f%% | %.1f%% | %.1f%% | | |\n", total.blocks,
-              pct(total.correct, total.blocks), pct(total.lowest_as_next, total.blocks),
-              pct(total.other, total.blocks));
-  std::printf(
-      "grid found in %d / %d frames; recovered (theta <= 1 deg, offsets <= 6 mm at the data "
-      "centroid) in %d / %d = %.1f%%\n",
-      found, frames, recovered, frames, 100.0 * recovered / frames);
+  table1::printSummary(total, found, recovered, frames);
   std::printf("blocks off the field (floor, not in Table I): %zu, of which at floor height: %zu\n",
               off_field, off_field_floor);
   std::printf("pipeline time per frame (preprocess..blocks) %.2f ms\n", t_total / frames);

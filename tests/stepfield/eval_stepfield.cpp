@@ -5,6 +5,7 @@
 // With pcd_dir, each raw frame (organised, sensor frame) is also written there as set_NNN.pcd
 // with the robot level (sensor pitch 45 deg, roll 0, 0.75 m up) for trying pcl_terrain_stepfield.
 #include "stepfield_scene.h"
+#include "table1_report.h"
 
 #include <pcl_terrain/stepfield/block_terrain_model.h>
 #include <pcl_terrain/stepfield/grid_radon_segmenter.h>
@@ -39,9 +40,7 @@ int main(int argc, char** argv) {
   LevelScore total;
   int recovered = 0, found = 0;
   double t_pre = 0, t_seg = 0, t_blk = 0;
-  std::printf(
-      "| set | blocks | correct | 50 as 100 | other | theta err [deg] | offset err [mm] |\n");
-  std::printf("|---|---|---|---|---|---|---|\n");
+  table1::printHeader();
   for (int f = 0; f < frames; ++f) {
     Scene scene;
     Patch patch;
@@ -94,14 +93,7 @@ int main(int argc, char** argv) {
     if (ok) {
       ++found;
       // Compare where the data is: the centroid of the levelled points.
-      Eigen::Vector2d c = Eigen::Vector2d::Zero();
-      int n = 0;
-      for (const auto& p : *level)
-        if (std::isfinite(p.x)) {
-          c += Eigen::Vector2d(p.x, p.y);
-          ++n;
-        }
-      c /= std::max(n, 1);
+      const Eigen::Vector2d c = table1::dataCentroid(*level);
       const GridPoseError e = compareGrids(seg.getGrids()[0].pose, patch.grid, c);
       theta_err = e.theta / kDeg;
       off_err = e.offset * 1000.0;
@@ -114,19 +106,9 @@ int main(int argc, char** argv) {
     }
     const LevelScore s = scoreLevels(levels, est, truth);
     total += s;
-    auto pct = [](std::size_t a, std::size_t b) { return b ? 100.0 * a / b : 0.0; };
-    std::printf("| %d | %zu | %.1f%% | %.1f%% | %.1f%% | %.2f | %.1f |\n", f + 1, s.blocks,
-                pct(s.correct, s.blocks), pct(s.lowest_as_next, s.blocks), pct(s.other, s.blocks),
-                theta_err, off_err);
+    table1::printRow(f + 1, s, theta_err, off_err);
   }
-  auto pct = [](std::size_t a, std::size_t b) { return b ? 100.0 * a / b : 0.0; };
-  std::printf("| sum | %zu | %.1f%% | %.1f%% | %.1f%% | | |\n", total.blocks,
-              pct(total.correct, total.blocks), pct(total.lowest_as_next, total.blocks),
-              pct(total.other, total.blocks));
-  std::printf(
-      "grid found in %d / %d frames; recovered (theta <= 1 deg, offsets <= 6 mm at the data "
-      "centroid) in %d / %d = %.1f%%\n",
-      found, frames, recovered, frames, 100.0 * recovered / frames);
+  table1::printSummary(total, found, recovered, frames);
   std::printf(
       "time per frame [ms]: preprocess %.2f, heightfield+edges+radon+regions %.2f, blocks %.2f, "
       "total %.2f\n",

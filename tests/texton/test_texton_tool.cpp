@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 #include <algorithm>
 #include <sys/wait.h>
 
@@ -62,6 +63,21 @@ class TextonTool : public ::testing::Test {
     model_ = (dir_ / "model.json").string();
   }
   void TearDown() override { fs::remove_all(dir_); }
+  // classify --json's records: how many, and how many name their photo's class (its folder);
+  // each record's best distance must be at most its second.
+  static std::pair<int, int> tallyClassify(const std::string& out) {
+    std::istringstream lines(out);
+    int records = 0, correct = 0;
+    for (std::string line; std::getline(lines, line);) {
+      const auto j = nlohmann::json::parse(line);
+      ++records;
+      const std::string truth =
+          fs::path(j.at("file").get<std::string>()).parent_path().filename().string();
+      correct += j.at("label") == truth;
+      EXPECT_LE(j.at("best_distance").get<double>(), j.at("second_distance").get<double>());
+    }
+    return {records, correct};
+  }
   fs::path dir_;
   std::string model_;
 };
@@ -74,16 +90,7 @@ TEST_F(TextonTool, TrainClassifyEval) {
   ASSERT_EQ(t.code, 0) << t.out;
   const ToolRun c = run("classify -m " + model_ + " --json " + (dir_ / "test").string());
   ASSERT_EQ(c.code, 0) << c.out;
-  std::istringstream lines(c.out);
-  int n = 0, ok = 0;
-  for (std::string line; std::getline(lines, line);) {
-    const auto j = nlohmann::json::parse(line);
-    ++n;
-    const std::string truth =
-        fs::path(j.at("file").get<std::string>()).parent_path().filename().string();
-    ok += j.at("label") == truth;
-    EXPECT_LE(j.at("best_distance").get<double>(), j.at("second_distance").get<double>());
-  }
+  const auto [n, ok] = tallyClassify(c.out);
   EXPECT_EQ(n, 16);
   EXPECT_GE(ok, 15) << c.out;
   const std::string csv = (dir_ / "cm.csv").string();
@@ -117,16 +124,7 @@ TEST_F(TextonTool, TextonBoostTrainClassifyEval) {
   const ToolRun c = run("classify -m " + model_ + " --json --label-map " + maps.string() + " " +
                         (dir_ / "test").string());
   ASSERT_EQ(c.code, 0) << c.out;
-  std::istringstream lines(c.out);
-  int n = 0, ok = 0;
-  for (std::string line; std::getline(lines, line);) {
-    const auto j = nlohmann::json::parse(line);
-    ++n;
-    const std::string truth =
-        fs::path(j.at("file").get<std::string>()).parent_path().filename().string();
-    ok += j.at("label") == truth;
-    EXPECT_LE(j.at("best_distance").get<double>(), j.at("second_distance").get<double>());
-  }
+  const auto [n, ok] = tallyClassify(c.out);
   EXPECT_EQ(n, 16);
   EXPECT_GE(ok, 14) << c.out;  // 4 gray classes, test seeds from 9000
   EXPECT_TRUE(fs::exists(maps / "0.labels.png"));
