@@ -21,6 +21,7 @@ pcl_terrain_add_module(hough
     src/ground_cell_fit.cpp
     src/ground_cell_classes.cpp
     src/ground_segmenter.cpp
+    src/ground_height_grid.cpp
     src/hough_ground_segmentation.cpp
     src/ground_record.cpp
     src/plane_hough_space.cpp

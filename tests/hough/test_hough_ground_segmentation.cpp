@@ -470,33 +470,116 @@ AirborneScene airborneWithRoofs() {
     }
   return s;
 }
+
+/// Shares of the terrain and of the other points called ground.
+std::pair<double, double> groundShares(const AirborneScene& scene,
+                                       const GroundSegmentationSettings& s) {
+  HoughGroundSegmentation<pcl::PointXYZ> seg(s);
+  seg.setInputCloud(scene.cloud);
+  pcl::PointCloud<pcl::PointXYZL> labels;
+  GroundSegmentationResult r;
+  EXPECT_TRUE(seg.segment(labels, r)) << r.error;
+  std::size_t terrain = 0, terrain_ground = 0, other = 0, other_ground = 0;
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    (scene.truth[i] ? terrain : other) += 1;
+    (scene.truth[i] ? terrain_ground : other_ground) += labels[i].label;
+  }
+  // The grid's ground counts follow the labels.
+  std::size_t in_cells = 0;
+  for (const GroundCell& g : seg.getGrid().cells) in_cells += g.ground_points;
+  EXPECT_EQ(in_cells, r.ground_points);
+  return {
+      static_cast<double>(terrain_ground) / static_cast<double>(std::max<std::size_t>(terrain, 1)),
+      static_cast<double>(other_ground) / static_cast<double>(std::max<std::size_t>(other, 1))};
+}
 }  // namespace
 
 TEST(GroundSegmentationSurvey, RoofsLargerThanACellAreNotGround) {
   // A roof of many cells is one surface whose every neighbour lies metres below: the island test
   // (decision.island_step) rejects it; the single-cell test alone keeps its inner cells.
   const AirborneScene scene = airborneWithRoofs();
-  auto run = [&](double island_step, double& roof_ground, double& terrain_ground) {
-    GroundSegmentationSettings s = GroundSegmentationSettings::preset("survey");
-    s.decision.island_step = island_step;
-    HoughGroundSegmentation<pcl::PointXYZ> seg(s);
-    seg.setInputCloud(scene.cloud);
-    pcl::PointCloud<pcl::PointXYZL> labels;
-    GroundSegmentationResult r;
-    ASSERT_TRUE(seg.segment(labels, r)) << r.error;
-    std::size_t roof = 0, roof_g = 0, terr = 0, terr_g = 0;
-    for (std::size_t i = 0; i < labels.size(); ++i) {
-      (scene.truth[i] ? terr : roof) += 1;
-      (scene.truth[i] ? terr_g : roof_g) += labels[i].label;
-    }
-    roof_ground = static_cast<double>(roof_g) / static_cast<double>(roof);
-    terrain_ground = static_cast<double>(terr_g) / static_cast<double>(terr);
-  };
-  double roof_on = 0, terrain_on = 0, roof_off = 0, terrain_off = 0;
-  run(GroundSegmentationSettings::preset("survey").decision.island_step, roof_on, terrain_on);
-  run(0.0, roof_off, terrain_off);
-  std::printf("[ survey ] roofs as ground %.3f (off %.3f), terrain as ground %.3f (off %.3f)\n", roof_on, roof_off, terrain_on, terrain_off);
+  GroundSegmentationSettings with = GroundSegmentationSettings::preset("survey");
+  GroundSegmentationSettings without = with;
+  without.decision.island_step = 0.0;
+  const auto [terrain_on, roof_on] = groundShares(scene, with);
+  const auto [terrain_off, roof_off] = groundShares(scene, without);
+  std::printf("[ survey ] roofs as ground %.3f (off %.3f), terrain as ground %.3f (off %.3f)\n",
+              roof_on, roof_off, terrain_on, terrain_off);
   EXPECT_LT(roof_on, 0.05) << "share of roof points called ground";
   EXPECT_GT(terrain_on, 0.97) << "share of terrain points called ground";
   EXPECT_GT(roof_off, 0.3) << "precondition: without the island test the roofs are ground";
+}
+
+namespace {
+/// A survey cloud (1 point per m^2, 0.05 m noise) of a wooded hillside: terrain rising 30 degrees
+/// with a 3 m ripple, and a forest over x > 0 whose canopy (3-15 m up) returns 70 % of the pulses,
+/// so the cells there hold a few ground points under many canopy points. truth: 1 terrain.
+AirborneScene woodedHillside() {
+  AirborneScene s;
+  std::mt19937 rng(20261224);
+  std::uniform_real_distribution<float> jitter(-0.5f, 0.5f), u01(0.f, 1.f), canopy(3.f, 15.f);
+  std::normal_distribution<float> noise(0.f, 0.05f);
+  const float rise = std::tan(30.f * static_cast<float>(M_PI) / 180.f);
+  for (int i = -80; i < 80; ++i)
+    for (int j = -80; j < 80; ++j) {
+      const float x = static_cast<float>(i) + jitter(rng), y = static_cast<float>(j) + jitter(rng);
+      const float z = rise * x + 3.f * std::sin(x / 9.f) * std::cos(y / 11.f);
+      const bool leaf = x > 0.f && u01(rng) < 0.7f;
+      s.cloud->push_back(pcl::PointXYZ(x, y, z + (leaf ? canopy(rng) : 0.f) + noise(rng)));
+      s.truth.push_back(leaf ? 0 : 1);
+    }
+  return s;
+}
+}  // namespace
+
+TEST(GroundSegmentationSurvey, HeightGridRecoversTheTerrainUnderACanopyOnASlope) {
+  // Step (6), the height grid of the labelled ground, gives back the terrain points of cells whose
+  // plane the canopy spoilt: it is filled from the ground around them and follows the slope. These
+  // are the type I errors of ISPRS samp52/53 (wooded steep slopes). On bare synthetic hills the
+  // cell planes alone already find 98-99 % (measured while writing this test), so a canopy it must
+  // be.
+  const AirborneScene scene = woodedHillside();
+  GroundSegmentationSettings with = GroundSegmentationSettings::preset("survey");
+  ASSERT_GT(with.surface.passes, 0) << "the survey preset relabels by the height grid";
+  GroundSegmentationSettings without = with;
+  without.surface.passes = 0;
+  const auto [terrain_with, canopy_with] = groundShares(scene, with);
+  const auto [terrain_without, canopy_without] = groundShares(scene, without);
+  std::printf(
+      "[ survey ] wooded hillside: terrain as ground %.3f, canopy %.3f (without the height "
+      "grid %.3f, %.3f)\n",
+      terrain_with, canopy_with, terrain_without, canopy_without);
+  // Measured 0.953 / 0.011 with the grid, 0.878 / 0.009 without (seed 20261224).
+  EXPECT_GT(terrain_with, 0.94) << "terrain points called ground";
+  EXPECT_LT(canopy_with, 0.02) << "canopy points called ground";
+  EXPECT_LT(terrain_without, terrain_with - 0.05)
+      << "precondition: the cell planes alone miss some";
+}
+
+TEST(GroundSegmentationSurvey, HeightGridSettingsAreValidated) {
+  GroundSegmentationSettings s = GroundSegmentationSettings::preset("survey");
+  EXPECT_TRUE(std::isinf(s.surface.below)) << "nothing stands under an airborne cloud's ground";
+  s.validate();
+  auto message = [](GroundSegmentationSettings t) {
+    try {
+      t.validate();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  GroundSegmentationSettings t = s;
+  t.surface.cell_size = 0.05;
+  EXPECT_EQ(message(t), "surface.cell_size must be in [0.1, 1000] m");
+  t = s;
+  t.surface.passes = 9;
+  EXPECT_EQ(message(t), "surface.passes must be in [0, 8]");
+  t = s;
+  t.surface.below = std::nan("");
+  EXPECT_EQ(message(t), "surface.below must be >= 0 m (or infinity)");
+  t = s;
+  t.surface.above = -0.1;
+  EXPECT_EQ(message(t), "surface.above must be a finite value >= 0 m");
+  EXPECT_EQ(GroundSegmentationSettings::preset("lidar").surface.passes, 0)
+      << "off for LiDAR scans: the KITTI figures do not use it";
 }

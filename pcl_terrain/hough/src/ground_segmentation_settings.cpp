@@ -1,6 +1,7 @@
 #include "pcl_terrain/hough/ground_segmentation_settings.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -96,12 +97,21 @@ void GroundDecisionSettings::validate() const {
   limits.validate();
 }
 
+void GroundSurfaceSettings::validate() const {
+  require(passes >= 0 && passes <= 8, "surface.passes must be in [0, 8]");
+  require(finite(cell_size) && cell_size >= 0.1 && cell_size <= 1000.0,
+          "surface.cell_size must be in [0.1, 1000] m");
+  require(finite(above) && above >= 0.0, "surface.above must be a finite value >= 0 m");
+  require(!std::isnan(below) && below >= 0.0, "surface.below must be >= 0 m (or infinity)");
+}
+
 void GroundSegmentationSettings::validate() const {
   mount.validate();
   zones.validate();
   vote.validate();
   seed.validate();
   decision.validate();
+  surface.validate();
   require(decision.above + vote.below < 22 * vote.bin_size,
           "decision.above + vote.below must fit in the 24 height bins of the cell space");
 }
@@ -147,6 +157,13 @@ GroundSegmentationSettings GroundSegmentationSettings::preset(const std::string&
     // ground.
     s.decision.column_height = 0.0;
     s.decision.wall_rms = 0.0;
+    // Hillsides bend within a 5-20 m cell and its plane leaves their points off the band (type I
+    // errors on samp52/53): the height grid of the labelled ground follows them. Chosen on the
+    // same eight samples, checked on the other seven (docs/GROUND.md).
+    s.surface.passes = 2;
+    s.surface.cell_size = 5.0;
+    s.surface.above = 0.8;
+    s.surface.below = std::numeric_limits<double>::infinity();  // nothing stands under the ground
     return s;
   }
   if (name == "indoor") {

@@ -384,6 +384,7 @@ bool GroundSegmenter::segment(const float* x, const float* y, const float* z, st
     fitCells();
     checkNeighbours();
     labelPoints();
+    if (settings_.surface.passes > 0) relabelBySurface();
     classifyCells();
     result.status = Status::Ok;
   }

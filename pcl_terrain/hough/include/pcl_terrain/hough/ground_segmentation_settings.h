@@ -117,6 +117,21 @@ struct GroundDecisionSettings {
   void validate() const;
 };
 
+/// \brief A last step for terrain that no cell plane follows (hillsides that bend within a cell,
+/// breaks of slope): a grid of ground heights (the median height of the ground points in each
+/// square, empty squares filled from their neighbours) is interpolated at every point, and the
+/// points from `below` under it to `above` over it are ground; repeated `passes` times, each from
+/// the labels of the one before. Off (0 passes) for LiDAR scans, where vegetation and building feet
+/// lie as close to the ground as grass does; on in the "survey" preset (docs/GROUND.md).
+struct GroundSurfaceSettings {
+  int passes = 0;  ///< \brief times the surface is rebuilt and the points relabelled [count]
+  double cell_size = 5.0;  ///< \brief side of a square of the height grid [m]
+  double above = 0.8;      ///< \brief highest ground over the surface [m]
+  double below = 3.0;      ///< \brief deepest ground under it (infinity: every point under it) [m]
+  /// \brief Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
 /// \brief Every setting of HoughGroundSegmentation.
 struct GroundSegmentationSettings {
   SensorMount mount;  ///< \brief where the sensor sits (height [m], pitch, roll [rad])
@@ -125,6 +140,7 @@ struct GroundSegmentationSettings {
   GroundCellVoteSettings vote;                  ///< \brief the per-cell Hough space
   GroundSeedSettings seed;                      ///< \brief the ground near the vehicle
   GroundDecisionSettings decision;              ///< \brief ground, classes and passability
+  GroundSurfaceSettings surface;                ///< \brief the final relabelling by a height grid
   bool use_priors = false;  ///< \brief carry cell planes over to the next scan (a sequence)
   /// \brief Throws std::invalid_argument naming the first impossible field.
   void validate() const;

@@ -69,7 +69,8 @@ constexpr std::uint8_t kGroundLabel = 1;
 /// ground its inner neighbours predict, takes the lowest well-supported surface, refits it by least
 /// squares and rejects it if rough (vegetation) or above the prediction (roofs); (4) neighbouring
 /// cells are compared at their boundaries (steps, isolated raised cells); (5) points within a band
-/// of their cell's plane are ground.
+/// of their cell's plane are ground; (6) if settings().surface.passes, every voted point is
+/// relabelled by its height over a grid of ground heights built from those labels.
 class GroundSegmenter {
  public:
   /// \brief A segmenter with the given settings; throws std::invalid_argument if impossible.
@@ -129,6 +130,8 @@ class GroundSegmenter {
   void measureCell(std::uint32_t cell);
   void labelCell(std::uint32_t cell);
   void labelPoints();
+  void relabelBySurface();
+  bool buildHeightGrid();
   void classifyCells();
   void planesToRobotFrame();
 
@@ -169,6 +172,12 @@ class GroundSegmenter {
   std::vector<float> res_;        // per sorted point: height above its cell's ground [m]
   std::vector<WallPlane> walls_;  // per cell
   ColumnGrid columns_;
+  // relabelBySurface: the height grid (row-major, NaN where empty), its origin and square size,
+  // and the ground heights sorted by square.
+  std::vector<float> height_grid_, height_next_, square_z_;
+  std::vector<std::uint32_t> square_begin_;
+  int grid_nx_ = 0, grid_ny_ = 0;
+  float grid_x0_ = 0.f, grid_y0_ = 0.f, grid_size_ = 1.f;
   HeightPlane seed_plane_;  // ground near the sensor in the levelled frame
   bool has_seed_plane_ = false;
   double sensor_height_ = 0.0;  // as used [m]
