@@ -583,3 +583,24 @@ TEST(GroundSegmentationSurvey, HeightGridSettingsAreValidated) {
   EXPECT_EQ(GroundSegmentationSettings::preset("lidar").surface.passes, 0)
       << "off for LiDAR scans: the KITTI figures do not use it";
 }
+
+TEST(GroundSegmentationSurvey, HeightGridStaysSmallAndFastOnASparseCloudKilometresWide) {
+  // Two 40 m x 40 m flat patches 30 km apart in x and in y: the 5 m squares would number 3.6e7,
+  // almost all empty. The grid coarsens to at most 2048 x 2048 squares and fills each empty square
+  // once; a fill that swept the whole grid once per ring took 286 s here (measured 0.47 s now).
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  std::mt19937 rng(7);
+  std::normal_distribution<float> noise(0.f, 0.05f);
+  for (const float corner : {0.f, 30000.f})
+    for (int i = 0; i < 40; ++i)
+      for (int j = 0; j < 40; ++j)
+        cloud->push_back(pcl::PointXYZ(corner + static_cast<float>(i),
+                                       corner + static_cast<float>(j), noise(rng)));
+  HoughGroundSegmentation<pcl::PointXYZ> seg(GroundSegmentationSettings::preset("survey"));
+  seg.setInputCloud(cloud);
+  pcl::PointCloud<pcl::PointXYZL> labels;
+  GroundSegmentationResult r;
+  ASSERT_TRUE(seg.segment(labels, r)) << r.error;
+  EXPECT_EQ(r.ground_points, cloud->size()) << "both patches are flat ground";
+  EXPECT_LT(r.time_ms, 20000.0) << "CPU time of the segmentation [ms]";
+}

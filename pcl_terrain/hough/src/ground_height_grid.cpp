@@ -14,8 +14,8 @@ namespace pcl_terrain {
 
 namespace {
 // The grid's side is bounded, so that a small square over a large cloud cannot exhaust memory:
-// the squares grow until the grid fits (4096 x 4096 squares at most).
-constexpr double kMaxSquares = 4096.0 * 4096.0;
+// the squares grow until the grid fits (2048 x 2048 squares at most, about 40 MB of buffers).
+constexpr double kMaxSquares = 2048.0 * 2048.0;
 }  // namespace
 
 bool GroundSegmenter::buildHeightGrid() {
@@ -54,12 +54,10 @@ bool GroundSegmenter::buildHeightGrid() {
     if (cell_of_[i] < cells && labels_[i] == kGroundLabel) ++square_begin_[squareOf(i) + 1];
   for (std::size_t q = 0; q < n_squares; ++q) square_begin_[q + 1] += square_begin_[q];
   square_z_.resize(ground);
-  height_next_.assign(n_squares, 0.f);  // fill cursor per square, reused below as scratch
-  for (std::size_t i = 0; i < cell_of_.size(); ++i) {
-    if (cell_of_[i] >= cells || labels_[i] != kGroundLabel) continue;
-    const std::size_t q = squareOf(i);
-    square_z_[square_begin_[q] + static_cast<std::uint32_t>(height_next_[q]++)] = lz_[i];
-  }
+  square_cursor_.assign(square_begin_.begin(), square_begin_.end() - 1);
+  for (std::size_t i = 0; i < cell_of_.size(); ++i)
+    if (cell_of_[i] < cells && labels_[i] == kGroundLabel)
+      square_z_[square_cursor_[squareOf(i)]++] = lz_[i];
   height_grid_.assign(n_squares, std::numeric_limits<float>::quiet_NaN());
   for (std::size_t q = 0; q < n_squares; ++q) {
     float* first = square_z_.data() + square_begin_[q];
@@ -69,36 +67,53 @@ bool GroundSegmenter::buildHeightGrid() {
     std::nth_element(first, mid, last);
     height_grid_[q] = *mid;
   }
-  // Empty squares take the mean of their filled neighbours, ring by ring inwards from the filled
-  // ones (each round reads the previous round only, so the result does not depend on the order).
-  for (int round = 0; round < grid_nx_ + grid_ny_; ++round) {
-    height_next_ = height_grid_;
-    bool filled = false, empty = false;
-    for (int y = 0; y < grid_ny_; ++y)
-      for (int x = 0; x < grid_nx_; ++x) {
-        const std::size_t q = static_cast<std::size_t>(y) * grid_nx_ + x;
-        if (!std::isnan(height_grid_[q])) continue;
-        float sum = 0.f;
-        int count = 0;
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int nx = x + dx, ny = y + dy;
-            if (nx < 0 || ny < 0 || nx >= grid_nx_ || ny >= grid_ny_) continue;
-            const float h = height_grid_[static_cast<std::size_t>(ny) * grid_nx_ + nx];
-            if (!std::isnan(h)) {
-              sum += h;
-              ++count;
-            }
-          }
-        if (count > 0) {
-          height_next_[q] = sum / static_cast<float>(count);
-          filled = true;
-        } else {
-          empty = true;
-        }
+  // Empty squares take the mean of their filled neighbours, ring by ring outwards from the filled
+  // ones: a ring reads only the squares filled before it, so the result does not depend on the
+  // order, and each square is visited once (a sparse cloud's grid is mostly empty).
+  const auto neighbours = [&](std::size_t q, auto&& visit) {
+    const int x = static_cast<int>(q % grid_nx_), y = static_cast<int>(q / grid_nx_);
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if ((dx || dy) && nx >= 0 && ny >= 0 && nx < grid_nx_ && ny < grid_ny_)
+          visit(static_cast<std::size_t>(ny) * grid_nx_ + nx);
       }
-    height_grid_.swap(height_next_);
-    if (!filled || !empty) break;
+  };
+  ring_.clear();
+  queued_.assign(n_squares, 0);
+  for (std::size_t q = 0; q < n_squares; ++q) {
+    if (std::isnan(height_grid_[q])) continue;
+    queued_[q] = 1;
+    neighbours(q, [&](std::size_t m) {
+      if (!queued_[m] && std::isnan(height_grid_[m])) {
+        queued_[m] = 1;
+        ring_.push_back(static_cast<std::uint32_t>(m));
+      }
+    });
+  }
+  while (!ring_.empty()) {
+    height_next_.resize(ring_.size());
+    for (std::size_t k = 0; k < ring_.size(); ++k) {
+      float sum = 0.f;
+      int count = 0;
+      neighbours(ring_[k], [&](std::size_t m) {
+        if (!std::isnan(height_grid_[m])) {
+          sum += height_grid_[m];
+          ++count;
+        }
+      });
+      height_next_[k] = sum / static_cast<float>(count);  // count >= 1: queued by a filled one
+    }
+    next_ring_.clear();
+    for (std::size_t k = 0; k < ring_.size(); ++k) height_grid_[ring_[k]] = height_next_[k];
+    for (const std::uint32_t q : ring_)
+      neighbours(q, [&](std::size_t m) {
+        if (!queued_[m]) {
+          queued_[m] = 1;
+          next_ring_.push_back(static_cast<std::uint32_t>(m));
+        }
+      });
+    ring_.swap(next_ring_);
   }
   return true;
 }

@@ -175,7 +175,8 @@ class GroundSegmenter {
   // relabelBySurface: the height grid (row-major, NaN where empty), its origin and square size,
   // and the ground heights sorted by square.
   std::vector<float> height_grid_, height_next_, square_z_;
-  std::vector<std::uint32_t> square_begin_;
+  std::vector<std::uint32_t> square_begin_, square_cursor_, ring_, next_ring_;
+  std::vector<std::uint8_t> queued_;
   int grid_nx_ = 0, grid_ny_ = 0;
   float grid_x0_ = 0.f, grid_y0_ = 0.f, grid_size_ = 1.f;
   HeightPlane seed_plane_;  // ground near the sensor in the levelled frame
