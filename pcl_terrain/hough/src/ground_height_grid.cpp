@@ -81,16 +81,25 @@ bool GroundSegmenter::buildHeightGrid() {
   };
   ring_.clear();
   queued_.assign(n_squares, 0);
-  for (std::size_t q = 0; q < n_squares; ++q) {
-    if (std::isnan(height_grid_[q])) continue;
-    queued_[q] = 1;
-    neighbours(q, [&](std::size_t m) {
-      if (!queued_[m] && std::isnan(height_grid_[m])) {
-        queued_[m] = 1;
-        ring_.push_back(static_cast<std::uint32_t>(m));
-      }
-    });
-  }
+  for (std::size_t q = 0; q < n_squares; ++q) queued_[q] = !std::isnan(height_grid_[q]);
+  // The first ring: the empty squares next to a filled one (a row-major sweep, no division).
+  for (int y = 0; y < grid_ny_; ++y)
+    for (int x = 0; x < grid_nx_; ++x) {
+      const std::size_t q = static_cast<std::size_t>(y) * grid_nx_ + x;
+      if (queued_[q]) continue;
+      bool next_to_filled = false;
+      for (int dy = -1; dy <= 1 && !next_to_filled; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx >= 0 && ny >= 0 && nx < grid_nx_ && ny < grid_ny_ &&
+              !std::isnan(height_grid_[static_cast<std::size_t>(ny) * grid_nx_ + nx])) {
+            next_to_filled = true;
+            break;
+          }
+        }
+      if (next_to_filled) ring_.push_back(static_cast<std::uint32_t>(q));
+    }
+  for (const std::uint32_t q : ring_) queued_[q] = 1;
   while (!ring_.empty()) {
     height_next_.resize(ring_.size());
     for (std::size_t k = 0; k < ring_.size(); ++k) {
