@@ -29,7 +29,7 @@ void addGroundOptions(CLI::App& app, GroundOptions& o) {
                  "Defaults for the kind of data: lidar (a spinning LiDAR on a vehicle), survey "
                  "(georeferenced "
                  "airborne/mapping clouds: levelled, height searched, uniform 5 m cells, range to "
-                 "the cloud's extent), "
+                 "the cloud's extent, points relabelled by a 5 m grid of ground heights), "
                  "indoor (room scans, RGB-D: 0.5 m cells, 20 m, height searched)")
       ->capture_default_str();
   app.add_option("--attitude", o.attitude,
