@@ -4,8 +4,6 @@
 // across the cells that were refused from the ground around them.
 #include "pcl_terrain/hough/ground_segmenter.h"
 
-#include "ground_internal.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
