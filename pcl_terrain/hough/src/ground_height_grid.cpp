@@ -16,20 +16,18 @@ namespace {
 constexpr double kMaxSquares = 2048.0 * 2048.0;
 }  // namespace
 
-bool GroundSegmenter::buildHeightGrid() {
+void GroundSegmenter::layOutHeightGrid() {
+  // The voted points do not change between passes, so neither does the grid's extent.
   float x0 = std::numeric_limits<float>::max(), y0 = x0;
   float x1 = std::numeric_limits<float>::lowest(), y1 = x1;
   const std::uint32_t cells = layout_.numCells();
-  std::size_t ground = 0;
   for (std::size_t i = 0; i < cell_of_.size(); ++i) {
     if (cell_of_[i] >= cells) continue;
     x0 = std::min(x0, lx_[i]);
     x1 = std::max(x1, lx_[i]);
     y0 = std::min(y0, ly_[i]);
     y1 = std::max(y1, ly_[i]);
-    ground += labels_[i] == kGroundLabel;
   }
-  if (ground == 0) return false;  // nothing to build a surface from: keep the labels
   double size = settings_.surface.cell_size;
   const double span_x = static_cast<double>(x1) - x0, span_y = static_cast<double>(y1) - y0;
   const double squares = (span_x / size + 1.0) * (span_y / size + 1.0);
@@ -39,6 +37,13 @@ bool GroundSegmenter::buildHeightGrid() {
   grid_y0_ = y0;
   grid_nx_ = static_cast<int>(span_x / size) + 1;
   grid_ny_ = static_cast<int>(span_y / size) + 1;
+}
+
+bool GroundSegmenter::buildHeightGrid() {
+  const std::uint32_t cells = layout_.numCells();
+  const auto isGround = [&](std::size_t i) {
+    return cell_of_[i] < cells && labels_[i] == kGroundLabel;
+  };
   const std::size_t n_squares = static_cast<std::size_t>(grid_nx_) * grid_ny_;
   const float inv = 1.f / grid_size_;
   const auto squareOf = [&](std::size_t i) {
@@ -49,13 +54,13 @@ bool GroundSegmenter::buildHeightGrid() {
   // The ground heights sorted by square (counting sort), then each square's median.
   square_begin_.assign(n_squares + 1, 0);
   for (std::size_t i = 0; i < cell_of_.size(); ++i)
-    if (cell_of_[i] < cells && labels_[i] == kGroundLabel) ++square_begin_[squareOf(i) + 1];
+    if (isGround(i)) ++square_begin_[squareOf(i) + 1];
   for (std::size_t q = 0; q < n_squares; ++q) square_begin_[q + 1] += square_begin_[q];
-  square_z_.resize(ground);
+  if (square_begin_.back() == 0) return false;  // nothing to build a surface from: keep the labels
+  square_z_.resize(square_begin_.back());
   square_cursor_.assign(square_begin_.begin(), square_begin_.end() - 1);
   for (std::size_t i = 0; i < cell_of_.size(); ++i)
-    if (cell_of_[i] < cells && labels_[i] == kGroundLabel)
-      square_z_[square_cursor_[squareOf(i)]++] = lz_[i];
+    if (isGround(i)) square_z_[square_cursor_[squareOf(i)]++] = lz_[i];
   height_grid_.assign(n_squares, std::numeric_limits<float>::quiet_NaN());
   for (std::size_t q = 0; q < n_squares; ++q) {
     float* first = square_z_.data() + square_begin_[q];
@@ -68,8 +73,7 @@ bool GroundSegmenter::buildHeightGrid() {
   // Empty squares take the mean of their filled neighbours, ring by ring outwards from the filled
   // ones: a ring reads only the squares filled before it, so the result does not depend on the
   // order, and each square is visited once (a sparse cloud's grid is mostly empty).
-  const auto neighbours = [&](std::size_t q, auto&& visit) {
-    const int x = static_cast<int>(q % grid_nx_), y = static_cast<int>(q / grid_nx_);
+  const auto neighbours = [&](int x, int y, auto&& visit) {
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const int nx = x + dx, ny = y + dy;
@@ -77,49 +81,40 @@ bool GroundSegmenter::buildHeightGrid() {
           visit(static_cast<std::size_t>(ny) * grid_nx_ + nx);
       }
   };
-  ring_.clear();
+  const auto filled = [&](std::size_t q) { return !std::isnan(height_grid_[q]); };
   queued_.assign(n_squares, 0);
-  for (std::size_t q = 0; q < n_squares; ++q) queued_[q] = !std::isnan(height_grid_[q]);
+  for (std::size_t q = 0; q < n_squares; ++q) queued_[q] = filled(q);
   // The first ring: the empty squares next to a filled one (a row-major sweep, no division).
+  ring_.clear();
   for (int y = 0; y < grid_ny_; ++y)
     for (int x = 0; x < grid_nx_; ++x) {
       const std::size_t q = static_cast<std::size_t>(y) * grid_nx_ + x;
       if (queued_[q]) continue;
       bool next_to_filled = false;
-      for (int dy = -1; dy <= 1 && !next_to_filled; ++dy)
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int nx = x + dx, ny = y + dy;
-          if (nx >= 0 && ny >= 0 && nx < grid_nx_ && ny < grid_ny_ &&
-              !std::isnan(height_grid_[static_cast<std::size_t>(ny) * grid_nx_ + nx])) {
-            next_to_filled = true;
-            break;
-          }
-        }
+      neighbours(x, y, [&](std::size_t m) { next_to_filled = next_to_filled || filled(m); });
       if (next_to_filled) ring_.push_back(static_cast<std::uint32_t>(q));
     }
   for (const std::uint32_t q : ring_) queued_[q] = 1;
   while (!ring_.empty()) {
     height_next_.resize(ring_.size());
+    next_ring_.clear();
     for (std::size_t k = 0; k < ring_.size(); ++k) {
+      const int x = static_cast<int>(ring_[k] % grid_nx_),
+                y = static_cast<int>(ring_[k] / grid_nx_);
       float sum = 0.f;
       int count = 0;
-      neighbours(ring_[k], [&](std::size_t m) {
-        if (!std::isnan(height_grid_[m])) {
+      neighbours(x, y, [&](std::size_t m) {
+        if (filled(m)) {
           sum += height_grid_[m];
           ++count;
-        }
-      });
-      height_next_[k] = sum / static_cast<float>(count);  // count >= 1: queued by a filled one
-    }
-    next_ring_.clear();
-    for (std::size_t k = 0; k < ring_.size(); ++k) height_grid_[ring_[k]] = height_next_[k];
-    for (const std::uint32_t q : ring_)
-      neighbours(q, [&](std::size_t m) {
-        if (!queued_[m]) {
+        } else if (!queued_[m]) {
           queued_[m] = 1;
           next_ring_.push_back(static_cast<std::uint32_t>(m));
         }
       });
+      height_next_[k] = sum / static_cast<float>(count);  // count >= 1: queued by a filled one
+    }
+    for (std::size_t k = 0; k < ring_.size(); ++k) height_grid_[ring_[k]] = height_next_[k];
     ring_.swap(next_ring_);
   }
   return true;
@@ -130,6 +125,7 @@ void GroundSegmenter::relabelBySurface() {
   const std::uint32_t cells = layout_.numCells();
   const float above = static_cast<float>(surface.above);
   const float below = static_cast<float>(-std::min(surface.below, 1e30));
+  layOutHeightGrid();
   for (int pass = 0; pass < surface.passes; ++pass) {
     if (!buildHeightGrid()) return;
     const auto at = [&](int x, int y) {

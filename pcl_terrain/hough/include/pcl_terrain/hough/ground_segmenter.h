@@ -131,6 +131,7 @@ class GroundSegmenter {
   void labelCell(std::uint32_t cell);
   void labelPoints();
   void relabelBySurface();
+  void layOutHeightGrid();
   bool buildHeightGrid();
   void classifyCells();
   void planesToRobotFrame();
