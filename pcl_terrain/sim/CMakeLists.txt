@@ -1,7 +1,6 @@
 # Range-sensor scene simulator: labelled organised clouds, the ground truth for tests and evaluation.
 pcl_terrain_add_module(sim
   SOURCES
-    src/label.cpp
     src/primitive.cpp
     src/scene.cpp
     src/scene_label.cpp

@@ -1,3 +1,0 @@
-#include <pcl_terrain/sim/label.h>
-
-namespace pcl_terrain::sim {}  // namespace pcl_terrain::sim
