@@ -2,10 +2,11 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Synthetic scenes and helpers shared by the tests and benchmarks.
-add_library(pcl_terrain_test_support STATIC support/synthetic_clouds.cpp support/ground_scoring.cpp)
+add_library(pcl_terrain_test_support STATIC support/synthetic_clouds.cpp support/ground_scoring.cpp
+                                             support/test_files.cpp support/hand_made_images.cpp)
 target_include_directories(pcl_terrain_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pcl_terrain_test_support PUBLIC pcl_terrain::common)
-# Tests that run the tools need them built first.
+find_package(ZLIB REQUIRED)  # hand_made_images.cpp writes PNGs with valid CRCs
+target_link_libraries(pcl_terrain_test_support PUBLIC pcl_terrain::common PRIVATE ZLIB::ZLIB)
 target_compile_options(pcl_terrain_test_support PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
 
 # Regenerates samples/classify/*.pcd (not run by the build).

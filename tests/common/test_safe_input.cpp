@@ -1,5 +1,7 @@
 // The common input layer's guards: JSON nesting and repeated keys, directory walks through link
 // loops, and the atomic writer's clean-up of a killed writer's temporaries.
+#include "support/test_files.h"
+
 #include <pcl_terrain/common/atomic_write.h>
 #include <pcl_terrain/common/input_files.h>
 #include <pcl_terrain/common/json_input.h>
@@ -19,11 +21,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path freshDir(const std::string& tag) {
-  const fs::path d =
-      fs::temp_directory_path() / ("pcl_terrain_safe_" + tag + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return test::makeTempDir("safe_" + tag);
 }
 
 TEST(ParseJson, RefusesDeepNestingAndRepeatedKeysWithTheirReason) {

@@ -1,4 +1,5 @@
 #include "rdr_test_cases.h"
+#include "support/test_files.h"
 
 #include <pcl_terrain/driving/driving_data.h>
 
@@ -14,6 +15,7 @@
 
 #include <unistd.h>
 
+
 using namespace pcl_terrain;
 using namespace pcl_terrain::rdr_test;
 namespace fs = std::filesystem;
@@ -22,22 +24,7 @@ namespace {
 
 /// A fresh directory per test under the system temp dir.
 fs::path rdrFileTempDir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("pcl_terrain_rdr_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string rdrFileRead(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void rdrFileWrite(const fs::path& p, const std::string& text) {
-  std::ofstream(p, std::ios::binary) << text;
+  return test::makeTempDir("rdr_" + name);
 }
 
 /// Expects load() to throw E with every fragment in the message.
@@ -70,7 +57,7 @@ TEST(RdrFile, SaveLoadRoundTripIsByteStable) {
   t.save(a.string());
   const RippleDownRules back = RippleDownRules::load(a.string());
   back.save(b.string());
-  EXPECT_EQ(rdrFileRead(a), rdrFileRead(b));
+  EXPECT_EQ(test::readBytes(a), test::readBytes(b));
   EXPECT_EQ(back.toJson(), t.toJson());
   EXPECT_EQ(back.toText(), t.toText());
   EXPECT_EQ(back.rule(4).conditions[0].threshold, 0.1 + 0.2);  // doubles survive exactly
@@ -108,7 +95,7 @@ TEST(RdrFile, ShippedSeedExampleIsTheSeedTreeAndRewritesItselfByteForByte) {
     const RdrCase c = seedCase(m & 1, m & 2, m & 4);
     EXPECT_EQ(t.infer(c).fired, seedTree().infer(c).fired) << m;
   }
-  EXPECT_EQ(t.toJson().dump(2) + "\n", rdrFileRead(seedExamplePath()));
+  EXPECT_EQ(t.toJson().dump(2) + "\n", test::readBytes(seedExamplePath()));
   EXPECT_EQ(drivingDataPath("no_such_file.json").find("no_such_file.json") != std::string::npos,
             true);
 }
@@ -116,16 +103,16 @@ TEST(RdrFile, ShippedSeedExampleIsTheSeedTreeAndRewritesItselfByteForByte) {
 TEST(RdrFile, ParseErrorsNameTheFileAndLine) {
   const fs::path dir = rdrFileTempDir("corrupt");
   const fs::path p = dir / "rules.json";
-  rdrFileWrite(p,
+  test::writeBytes(p,
                "{\n  \"format\": \"pcl_terrain.rdr\",\n  \"version\": 1,,\n  \"rules\": []\n}\n");
   rdrFileExpectLoadError<DrivingFileError>(p, {p.string(), "line 3", "not valid JSON"});
   // Truncated half-way through a valid file.
-  const std::string full = rdrFileRead(seedExamplePath());
-  rdrFileWrite(p, full.substr(0, full.size() / 2));
+  const std::string full = test::readBytes(seedExamplePath());
+  test::writeBytes(p, full.substr(0, full.size() / 2));
   rdrFileExpectLoadError<DrivingFileError>(p, {p.string(), "line ", "not valid JSON"});
   rdrFileExpectLoadError<DrivingFileError>(dir / "missing.json", {"missing.json: cannot open"});
   rdrFileExpectLoadError<DrivingFileError>(dir, {dir.string() + ": is a directory, not a file"});
-  rdrFileWrite(p, "");
+  test::writeBytes(p, "");
   rdrFileExpectLoadError<DrivingFileError>(p, {p.string() + ": line 1, column 1: not valid JSON"});
   fs::remove_all(dir);
 }
@@ -135,15 +122,15 @@ TEST(RdrFile, RefusesUnknownVersionsAndFormats) {
   const fs::path p = dir / "rules.json";
   nlohmann::json j = seedTree().toJson();
   j["version"] = 2;
-  rdrFileWrite(p, j.dump(2));
+  test::writeBytes(p, j.dump(2));
   rdrFileExpectLoadError<DrivingFileError>(
       p, {p.string(), "unsupported version 2 (this build reads version 1)"});
   j.erase("version");
-  rdrFileWrite(p, j.dump(2));
+  test::writeBytes(p, j.dump(2));
   rdrFileExpectLoadError<DrivingFileError>(p, {"key 'version' must be an integer"});
   j = seedTree().toJson();
   j["format"] = "pcl_terrain.detectors";
-  rdrFileWrite(p, j.dump(2));
+  test::writeBytes(p, j.dump(2));
   rdrFileExpectLoadError<DrivingFileError>(p, {"key 'format' must be \"pcl_terrain.rdr\""});
   fs::remove_all(dir);
 }
@@ -154,7 +141,7 @@ TEST(RdrFile, UnknownFeatureNamesTheRule) {
   nlohmann::json j = seedTree().toJson();
   j["rules"][3]["conditions"][0]["feature"] = "hole_in_front";
   j["rules"][3]["cornerstone"]["features"]["hole_in_front"] = true;
-  rdrFileWrite(p, j.dump(2));
+  test::writeBytes(p, j.dump(2));
   RdrVocabulary v;
   v.features = {"obstacle_front", "obstacle_left", "hole_front"};
   rdrFileExpectLoadError<UnknownFeatureError>(
@@ -171,7 +158,7 @@ TEST(RdrFile, StructuralErrorsNameTheRule) {
                                 const std::string& fragment) {
     nlohmann::json j = good;
     breakIt(j);
-    rdrFileWrite(p, j.dump(2));
+    test::writeBytes(p, j.dump(2));
     rdrFileExpectLoadError<DrivingFileError>(p, {p.string(), fragment});
   };
   expectBroken(
@@ -246,7 +233,7 @@ TEST(RdrFile, FailedSaveNamesTheFileAndLeavesTheOldOneAlone) {
   const fs::path dir = rdrFileTempDir("atomic");
   const fs::path p = dir / "rules.json";
   seedTree().save(p.string());
-  const std::string before = rdrFileRead(p);
+  const std::string before = test::readBytes(p);
   try {
     RippleDownRules("stop").save((dir / "no_dir" / "rules.json").string());
     FAIL() << "expected DrivingFileError";
@@ -257,7 +244,7 @@ TEST(RdrFile, FailedSaveNamesTheFileAndLeavesTheOldOneAlone) {
   // The target is a directory (a rename would fail): refused, the directory and its content stay.
   const fs::path target_dir = dir / "taken";
   fs::create_directories(target_dir);
-  rdrFileWrite(target_dir / "inside.txt", "keep");
+  test::writeBytes(target_dir / "inside.txt", "keep");
   try {
     RippleDownRules("stop").save(target_dir.string());
     FAIL() << "expected DrivingFileError";
@@ -266,8 +253,8 @@ TEST(RdrFile, FailedSaveNamesTheFileAndLeavesTheOldOneAlone) {
               std::string::npos)
         << e.what();
   }
-  EXPECT_EQ(rdrFileRead(target_dir / "inside.txt"), "keep");
-  EXPECT_EQ(rdrFileRead(p), before);
+  EXPECT_EQ(test::readBytes(target_dir / "inside.txt"), "keep");
+  EXPECT_EQ(test::readBytes(p), before);
   EXPECT_EQ(rdrFileListing(dir), std::vector<std::string>({"rules.json", "taken"}));
   fs::remove_all(dir);
 }
@@ -292,11 +279,11 @@ TEST(RdrFile, SaveIntoAReadOnlyDirectoryKeepsTheOldFile) {
   const fs::path dir = rdrFileTempDir("readonly");
   const fs::path p = dir / "rules.json";
   seedTree().save(p.string());
-  const std::string before = rdrFileRead(p);
+  const std::string before = test::readBytes(p);
   fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
   EXPECT_THROW(RippleDownRules("stop").save(p.string()), DrivingFileError);
   fs::permissions(dir, fs::perms::owner_all);
-  EXPECT_EQ(rdrFileRead(p), before);
+  EXPECT_EQ(test::readBytes(p), before);
   EXPECT_EQ(rdrFileListing(dir), std::vector<std::string>({"rules.json"}));
   fs::remove_all(dir);
 }

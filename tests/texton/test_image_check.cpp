@@ -1,53 +1,25 @@
 // The PNG and JPEG header checks (issue 15): hand-made files with a bad bit depth or colour type,
 // sides of 2^31, a pixel count over the budget, a palette without PLTE, image data that ends
 // early, and their well-formed twins (which must still load, so the checks are not too strict).
+#include "support/hand_made_images.h"
+#include "support/temp_dir_test.h"
+#include "support/thrown_message.h"
+
 #include <pcl_terrain/texton/image_io.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <zlib.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
 using namespace pcl_terrain::texton;
+using namespace pcl_terrain::test;
 using ::testing::HasSubstr;
-namespace fs = std::filesystem;
 
 namespace {
-
-std::string be32(std::uint32_t v) {
-  return {char(v >> 24), char((v >> 16) & 0xff), char((v >> 8) & 0xff), char(v & 0xff)};
-}
-
-std::string chunk(const std::string& type, const std::string& data) {
-  const std::string body = type + data;
-  const auto crc = static_cast<std::uint32_t>(crc32(crc32(0L, Z_NULL, 0),
-                                                    reinterpret_cast<const Bytef*>(body.data()),
-                                                    static_cast<uInt>(body.size())));
-  return be32(static_cast<std::uint32_t>(data.size())) + body + be32(crc);
-}
-
-std::string deflateBytes(const std::string& raw) {
-  uLongf n = compressBound(static_cast<uLong>(raw.size()));
-  std::string out(n, '\0');
-  compress(reinterpret_cast<Bytef*>(out.data()), &n, reinterpret_cast<const Bytef*>(raw.data()),
-           static_cast<uLong>(raw.size()));
-  out.resize(n);
-  return out;
-}
-
-/// A PNG of the given header whose image data is \a raw (filtered rows) deflated.
-std::string png(std::uint32_t w, std::uint32_t h, int depth, int colour, const std::string& raw,
-                const std::string& extra_chunks = "", int interlace = 0) {
-  const std::string ihdr =
-      be32(w) + be32(h) + char(depth) + char(colour) + '\0' + '\0' + char(interlace);
-  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + extra_chunks +
-         chunk("IDAT", deflateBytes(raw)) + chunk("IEND", "");
-}
 
 /// Filtered rows (filter byte 0) of w x h pixels of bpp bytes, every sample \a value.
 std::string rows(int w, int h, int bpp, char value) {
@@ -56,73 +28,52 @@ std::string rows(int w, int h, int bpp, char value) {
   return r;
 }
 
-/// A JPEG's marker sequence up to its first scan (no entropy data: the checks stop at SOS).
-std::string jpegHeader(int depth, std::uint32_t h, std::uint32_t w, int components) {
-  std::string sof = {char(0xFF), char(0xC0)};
-  const int len = 8 + 3 * components;
-  sof += {char(len >> 8), char(len & 0xff), char(depth),    char(h >> 8),
-          char(h & 0xff), char(w >> 8),     char(w & 0xff), char(components)};
-  for (int c = 0; c < components; ++c) sof += {char(c + 1), char(0x11), char(0)};
-  return std::string{char(0xFF), char(0xD8)} + sof +
-         std::string{char(0xFF), char(0xDA), 0, 8, 1, 1, 0, 0, 63, 0};
-}
-
-class ImageCheck : public ::testing::Test {
+class ImageCheck : public TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("pcl_terrain_image_check_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string write(const std::string& name, const std::string& bytes) {
-    const std::string p = (dir_ / name).string();
-    std::ofstream(p, std::ios::binary) << bytes;
-    return p;
+    writeBytes(path(name), bytes);
+    return path(name);
   }
   /// The error loading \a name gives (file name first), or "loaded".
   std::string failure(const std::string& name, const std::string& bytes) {
-    const std::string p = write(name, bytes);
-    try {
-      loadColourImage(p);
-    } catch (const ImageError& e) {
-      EXPECT_THAT(e.what(), HasSubstr(name));
-      return e.what();
-    }
-    return "loaded";
+    const std::string message =
+        thrownMessage<ImageError>([&] { loadColourImage(write(name, bytes)); });
+    if (message == "no error") return "loaded";
+    EXPECT_THAT(message, HasSubstr(name));
+    return message;
   }
-  fs::path dir_;
 };
 
 TEST_F(ImageCheck, PngHeadersOutsideTheSpecAreRefused) {
-  EXPECT_THAT(failure("depth.png", png(16, 16, 4, 2, rows(16, 16, 3, 0))),
+  EXPECT_THAT(failure("depth.png", handMadePng(16, 16, 4, 2, rows(16, 16, 3, 0))),
               HasSubstr("bit depth 4 is not allowed for colour type 2"));
-  EXPECT_THAT(failure("type.png", png(16, 16, 8, 5, rows(16, 16, 3, 0))),
+  EXPECT_THAT(failure("type.png", handMadePng(16, 16, 8, 5, rows(16, 16, 3, 0))),
               HasSubstr("unknown colour type 5"));
-  EXPECT_THAT(failure("wide.png", png(0x80000000u, 8, 8, 0, rows(16, 8, 1, 0))),
+  EXPECT_THAT(failure("wide.png", handMadePng(0x80000000u, 8, 8, 0, rows(16, 8, 1, 0))),
               HasSubstr("IHDR size 2147483648 x 8"));
-  EXPECT_THAT(failure("zero.png", png(16, 0, 8, 0, rows(16, 1, 1, 0))),
+  EXPECT_THAT(failure("zero.png", handMadePng(16, 0, 8, 0, rows(16, 1, 1, 0))),
               HasSubstr("IHDR size 16 x 0"));
-  EXPECT_THAT(failure("huge.png", png(40000, 40000, 8, 0, rows(16, 16, 1, 0))),
+  EXPECT_THAT(failure("huge.png", handMadePng(40000, 40000, 8, 0, rows(16, 16, 1, 0))),
               HasSubstr("image too large (40000 x 40000 px; the limit is 64 Mpx)"));
-  std::string bad_method = png(16, 16, 8, 0, rows(16, 16, 1, 0), "", 2);
+  std::string bad_method = handMadePng(16, 16, 8, 0, rows(16, 16, 1, 0), "", 2);
   EXPECT_THAT(failure("interlace.png", bad_method),
               HasSubstr("unknown compression, filter or interlace"));
 }
 
 TEST_F(ImageCheck, PaletteNeedsPlteAndDataMustBeComplete) {
-  EXPECT_THAT(failure("noplte.png", png(16, 16, 8, 3, rows(16, 16, 1, 0))),
+  EXPECT_THAT(failure("noplte.png", handMadePng(16, 16, 8, 3, rows(16, 16, 1, 0))),
               HasSubstr("palette image without PLTE"));
   EXPECT_THAT(failure("plte.png",
-                      png(16, 16, 8, 3, rows(16, 16, 1, 0), chunk("PLTE", std::string(4, 'x')))),
+                      handMadePng(16, 16, 8, 3, rows(16, 16, 1, 0), pngChunk("PLTE", std::string(4, 'x')))),
               HasSubstr("PLTE of 4 bytes"));
   // Half the rows the header promises: libpng would read past the data.
-  EXPECT_THAT(failure("short.png", png(16, 16, 8, 2, rows(16, 8, 3, 0))),
+  EXPECT_THAT(failure("short.png", handMadePng(16, 16, 8, 2, rows(16, 8, 3, 0))),
               HasSubstr("image data ends early: 392 of 784 bytes"));
 }
 
 TEST_F(ImageCheck, WellFormedTwinsStillLoad) {
   // RGB, every sample 51 (0.2).
-  const std::string p = write("rgb.png", png(16, 12, 8, 2, rows(16, 12, 3, 51)));
+  const std::string p = write("rgb.png", handMadePng(16, 12, 8, 2, rows(16, 12, 3, 51)));
   const ColourImage rgb = loadColourImage(p);
   ASSERT_EQ(rgb.width(), 16);
   ASSERT_EQ(rgb.height(), 12);
@@ -135,11 +86,11 @@ TEST_F(ImageCheck, WellFormedTwinsStillLoad) {
     const int w = (16 - q[0] + q[2] - 1) / q[2], h = (12 - q[1] + q[3] - 1) / q[3];
     if (w > 0 && h > 0) passes += rows(w, h, 1, 102);
   }
-  const ColourImage gray = loadColourImage(write("adam7.png", png(16, 12, 8, 0, passes, "", 1)));
+  const ColourImage gray = loadColourImage(write("adam7.png", handMadePng(16, 12, 8, 0, passes, "", 1)));
   EXPECT_NEAR(gray.rgb[0].at(15, 11), 0.4f, 1e-6);
   // One pass short of the interlaced size is refused.
   EXPECT_THAT(
-      failure("adam7_short.png", png(16, 12, 8, 0, passes.substr(0, passes.size() - 20), "", 1)),
+      failure("adam7_short.png", handMadePng(16, 12, 8, 0, passes.substr(0, passes.size() - 20), "", 1)),
       HasSubstr("ends early"));
 }
 
@@ -158,7 +109,7 @@ TEST_F(ImageCheck, JpegFrameHeadersAreChecked) {
 }
 
 TEST_F(ImageCheck, AFifoIsNotReadAsAnImage) {
-  const std::string p = (dir_ / "pipe.png").string();
+  const std::string p = path("pipe.png");
   ASSERT_EQ(::mkfifo(p.c_str(), 0600), 0);
   try {
     loadColourImage(p);

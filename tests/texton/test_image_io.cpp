@@ -1,4 +1,7 @@
 // Image reading and writing, bad files, and organised clouds to gray.
+#include "support/test_files.h"
+#include "support/thrown_message.h"
+
 #include <pcl_terrain/texton/cloud_to_gray.h>
 #include <pcl_terrain/texton/image_io.h>
 #include <pcl_terrain/texton/preprocess.h>
@@ -25,12 +28,7 @@ fs::path tempDir() {
 }
 
 std::string expectImageError(const std::string& path) {
-  try {
-    loadGrayImage(path);
-  } catch (const ImageError& e) {
-    return e.what();
-  }
-  return "no error";
+  return pcl_terrain::test::thrownMessage<ImageError>([&] { loadGrayImage(path); });
 }
 
 }  // namespace
@@ -78,12 +76,8 @@ TEST(ImageIo, BadFilesNameTheFile) {
   // Truncated real PNG.
   const fs::path good = d / "good.png";
   writeRgbPng(good.string(), 64, 64, std::vector<std::uint8_t>(64 * 64 * 3, 128));
-  const auto size = fs::file_size(good);
-  std::vector<char> bytes(size);
-  std::ifstream(good, std::ios::binary).read(bytes.data(), static_cast<std::streamsize>(size));
   const fs::path trunc = d / "truncated.png";
-  std::ofstream(trunc, std::ios::binary)
-      .write(bytes.data(), static_cast<std::streamsize>(size / 2));
+  pcl_terrain::test::writeTruncatedCopy(good.string(), trunc.string(), 0.5);
   EXPECT_NE(expectImageError(trunc.string()).find("truncated.png"), std::string::npos);
 
   const fs::path tiny = d / "tiny.png";
@@ -158,15 +152,12 @@ TEST(ImageIo, TruncatedAndGarbledJpegNamed) {
   w->SetInputData(img);
   w->Write();
   ASSERT_EQ(loadGrayImage(good.string()).width, 64);
-  const auto size = fs::file_size(good);
-  std::vector<char> bytes(size);
-  std::ifstream(good, std::ios::binary).read(bytes.data(), static_cast<std::streamsize>(size));
   const fs::path trunc = d / "truncated.jpg";
-  std::ofstream(trunc, std::ios::binary)
-      .write(bytes.data(), static_cast<std::streamsize>(size / 3));
+  pcl_terrain::test::writeTruncatedCopy(good.string(), trunc.string(), 1.0 / 3.0);
   EXPECT_NE(expectImageError(trunc.string()).find("truncated.jpg: "), std::string::npos);
-  for (std::size_t i = 200; i < size; ++i) bytes[i] = static_cast<char>(i * 7);
+  std::string bytes = pcl_terrain::test::readBytes(good.string());
+  for (std::size_t i = 200; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i * 7);
   const fs::path garbled = d / "garbled.jpg";
-  std::ofstream(garbled, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(size));
+  pcl_terrain::test::writeBytes(garbled.string(), bytes);
   EXPECT_NE(expectImageError(garbled.string()).find("garbled.jpg: "), std::string::npos);
 }

@@ -3,6 +3,7 @@
 #include <pcl_terrain/texton/model_io.h>
 #include <pcl_terrain/texton/texton_map.h>
 
+#include "support/thrown_message.h"
 #include "synthetic_textures.h"
 
 #include <gtest/gtest.h>
@@ -33,12 +34,7 @@ TextonClassifier trainedSmall() {
 }
 
 std::string modelError(const std::string& path) {
-  try {
-    loadModel(path);
-  } catch (const ModelError& e) {
-    return e.what();
-  }
-  return "no error";
+  return pcl_terrain::test::thrownMessage<ModelError>([&] { loadModel(path); });
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #include "hostile_corpus.h"
 
+#include "support/hand_made_images.h"
+#include "support/test_files.h"
+
 #include <sys/stat.h>
-#include <zlib.h>
 
 #include <cstdint>
 #include <cstring>
@@ -21,7 +23,7 @@ class Corpus {
     const std::string p = dir_ + "/" + name;
     if (write_) {
       fs::create_directories(fs::path(p).parent_path());
-      std::ofstream(p, std::ios::binary) << bytes;
+      writeBytes(p, bytes);
     }
     return p;
   }
@@ -58,37 +60,11 @@ std::string floats(std::initializer_list<float> v) {
 std::string u32(std::uint32_t v) {
   return std::string(reinterpret_cast<const char*>(&v), 4);
 }
-std::string be32(std::uint32_t v) {
-  return {char(v >> 24), char((v >> 16) & 0xff), char((v >> 8) & 0xff), char(v & 0xff)};
+/// A PNG of this header whose image data is raw_bytes zero bytes deflated.
+std::string png(std::uint32_t w, std::uint32_t h, int depth, int colour, std::size_t raw_bytes) {
+  return handMadePng(w, h, depth, colour, std::string(raw_bytes, '\0'));
 }
 
-std::string pngChunk(const std::string& type, const std::string& data) {
-  const std::string body = type + data;
-  const auto crc = static_cast<std::uint32_t>(crc32(crc32(0L, Z_NULL, 0),
-                                                    reinterpret_cast<const Bytef*>(body.data()),
-                                                    static_cast<uInt>(body.size())));
-  return be32(static_cast<std::uint32_t>(data.size())) + body + be32(crc);
-}
-
-std::string png(std::uint32_t w, std::uint32_t h, int depth, int colour, std::size_t raw_bytes,
-                const std::string& extra = "") {
-  const std::string raw(raw_bytes, '\0');
-  uLongf n = compressBound(static_cast<uLong>(raw.size()));
-  std::string z(n, '\0');
-  compress(reinterpret_cast<Bytef*>(z.data()), &n, reinterpret_cast<const Bytef*>(raw.data()),
-           static_cast<uLong>(raw.size()));
-  z.resize(n);
-  const std::string ihdr = be32(w) + be32(h) + char(depth) + char(colour) + std::string(3, '\0');
-  return std::string("\x89PNG\r\n\x1a\n", 8) + pngChunk("IHDR", ihdr) + extra +
-         pngChunk("IDAT", z) + pngChunk("IEND", "");
-}
-
-std::string jpegHeader(int depth, std::uint32_t h, std::uint32_t w) {
-  std::string s = {char(0xFF),   char(0xD8),     char(0xFF),   char(0xC0),     0, 17, char(depth),
-                   char(h >> 8), char(h & 0xff), char(w >> 8), char(w & 0xff), 3};
-  for (int c = 0; c < 3; ++c) s += {char(c + 1), char(0x11), 0};
-  return s + std::string{char(0xFF), char(0xDA), 0, 8, 1, 1, 0, 0, 63, 0};
-}
 
 std::string npy(const std::string& descr, const std::string& shape, const std::string& data) {
   std::string dict = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': " + shape + ", }";
@@ -320,9 +296,9 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
       }(),
       "CRC");
   image("PngHuge", c.file("huge.png", png(40000, 40000, 8, 0, 100)), "too large");
-  image("JpegClaims40000Square", c.file("huge.jpg", jpegHeader(8, 40000, 40000)), "too large");
-  image("Jpeg12Bit", c.file("deep.jpg", jpegHeader(12, 16, 16)), "12-bit");
-  image("JpegCut", c.file("cut.jpg", jpegHeader(8, 16, 16).substr(0, 7)), "truncated JPEG");
+  image("JpegClaims40000Square", c.file("huge.jpg", jpegHeader(8, 40000, 40000, 3)), "too large");
+  image("Jpeg12Bit", c.file("deep.jpg", jpegHeader(12, 16, 16, 3)), "12-bit");
+  image("JpegCut", c.file("cut.jpg", jpegHeader(8, 16, 16, 3).substr(0, 7)), "truncated JPEG");
   image("ImageEmpty", c.file("empty.jpg", ""), "empty");
   image("ImageText", c.file("text.png", "not an image"), "not a PNG or JPEG");
   image("ImageFifo", c.fifo("fifo.png"), "not a regular file");

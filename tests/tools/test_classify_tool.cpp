@@ -28,33 +28,18 @@ std::string samplesDir() {
 }
 
 // The samples' sensor: 0.5 m up, pitched 20 deg down (tests/support/make_classify_samples.cpp).
-std::vector<std::string> sampleArgs(std::vector<std::string> more) {
-  std::vector<std::string> args = {"--json", "--sensor-height", "0.5", "--sensor-pitch", "20"};
-  args.insert(args.end(), more.begin(), more.end());
-  return args;
+std::vector<std::string> sampleArgs(const std::vector<std::string>& more) {
+  return concat({"--json", "--sensor-height", "0.5", "--sensor-pitch", "20"}, more);
 }
 
-std::vector<json> parseLines(const ToolRun& run) {
-  std::vector<json> out;
-  for (const auto& line : run.outLines()) out.push_back(json::parse(line));
-  return out;
-}
-
-void writeBytes(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
-
-class ClassifyToolBadInput : public ::testing::Test {
+class ClassifyToolBadInput : public TempDirTest {
  protected:
-  void SetUp() override { dir_ = makeTempDir("bad"); }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return dir_ + "/" + name; }
   // Runs the tool on one bad file plus the floor sample; asserts the bad one is an error whose
   // reason contains `reason`, and that the good one was still classified.
   void expectError(const std::string& file, const std::string& reason) {
     const ToolRun run = runTool(kTool, sampleArgs({file, samplesDir() + "/floor.pcd"}));
     EXPECT_EQ(run.exit_code, 1) << run.err;
-    const auto lines = parseLines(run);
+    const auto lines = run.jsonLines();
     ASSERT_EQ(lines.size(), 2u) << run.out;
     EXPECT_EQ(lines[0]["file"], file);
     EXPECT_EQ(lines[0]["status"], "error");
@@ -63,14 +48,13 @@ class ClassifyToolBadInput : public ::testing::Test {
     EXPECT_EQ(lines[1]["status"], "ok");
     EXPECT_EQ(lines[1]["class"], "floor");
   }
-  std::string dir_;
 };
 }  // namespace
 
 TEST(ClassifyTool, SamplesAreClassifiedAsTheirNames) {
   const ToolRun run = runTool(kTool, sampleArgs({samplesDir()}));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const auto lines = parseLines(run);
+  const auto lines = run.jsonLines();
   ASSERT_EQ(lines.size(), 5u);
   // Truth from the generator's geometry: canyon is 0.3 m deep (> 0.2 m), the obstacle a wall at 0.8
   // m.
@@ -110,8 +94,8 @@ TEST(ClassifyTool, ThreadsGiveIdenticalResultsInInputOrder) {
     for (auto& j : v) j.erase("time_ms");
     return v;
   };
-  const auto one = strip(parseLines(runTool(kTool, sampleArgs({samplesDir(), "--threads", "1"}))));
-  const auto four = strip(parseLines(runTool(kTool, sampleArgs({samplesDir(), "--threads", "4"}))));
+  const auto one = strip(runTool(kTool, sampleArgs({samplesDir(), "--threads", "1"})).jsonLines());
+  const auto four = strip(runTool(kTool, sampleArgs({samplesDir(), "--threads", "4"})).jsonLines());
   ASSERT_EQ(one.size(), 5u);
   EXPECT_EQ(one, four);
 }
@@ -120,14 +104,14 @@ TEST(ClassifyTool, ShardsPartitionTheInputs) {
   std::vector<std::string> files;
   for (int k = 0; k < 2; ++k) {
     const auto lines =
-        parseLines(runTool(kTool, sampleArgs({samplesDir(), "--shard", std::to_string(k) + "/2"})));
+        runTool(kTool, sampleArgs({samplesDir(), "--shard", std::to_string(k) + "/2"})).jsonLines();
     for (const auto& j : lines)
       files.push_back(fs::path(j["file"].get<std::string>()).stem().string());
   }
   std::sort(files.begin(), files.end());
   EXPECT_EQ(files, (std::vector<std::string>{"canyon", "floor", "obstacle", "plateau", "ramp"}));
   // shard 0/2 takes inputs 0, 2, 4 of the sorted list
-  const auto first = parseLines(runTool(kTool, sampleArgs({samplesDir(), "--shard", "0/2"})));
+  const auto first = runTool(kTool, sampleArgs({samplesDir(), "--shard", "0/2"})).jsonLines();
   ASSERT_EQ(first.size(), 3u);
   EXPECT_EQ(fs::path(first[1]["file"].get<std::string>()).stem(), "obstacle");
 }
@@ -137,7 +121,7 @@ TEST(ClassifyTool, LabelsMarkTheDrivablePlane) {
   const ToolRun run = runTool(kTool, sampleArgs({samplesDir() + "/floor.pcd",
                                                  samplesDir() + "/obstacle.pcd", "--labels", out}));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const auto lines = parseLines(run);
+  const auto lines = run.jsonLines();
   ASSERT_EQ(lines.size(), 2u);
   pcl::PointCloud<pcl::PointXYZL> floor, obstacle;
   ASSERT_EQ(pcl::io::loadPCDFile(out + "/floor.labels.pcd", floor), 0);
@@ -163,7 +147,7 @@ TEST(ClassifyTool, SplitWritesGroundAndTheRest) {
   const std::string out = makeTempDir("split");
   const ToolRun run = runTool(kTool, sampleArgs({samplesDir() + "/ramp.pcd", "--split", out}));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const auto lines = parseLines(run);
+  const auto lines = run.jsonLines();
   ASSERT_EQ(lines.size(), 1u);
   pcl::PointCloud<pcl::PointXYZ> ground, rest, all;
   // The library's reader, not pcl::io::loadPCDFile: PCL's binds a reference to point 0 of an empty
@@ -189,8 +173,8 @@ TEST(ClassifyTool, InlierDistanceIsTheLabelsBand) {
       runTool(kTool, sampleArgs({samplesDir() + "/floor.pcd", "--inlier-distance", "0.0005"}));
   const ToolRun wide =
       runTool(kTool, sampleArgs({samplesDir() + "/floor.pcd", "--inlier-distance", "0.1"}));
-  const std::size_t n = parseLines(narrow).at(0)["drivable_points"],
-                    w = parseLines(wide).at(0)["drivable_points"];
+  const std::size_t n = narrow.jsonLines().at(0)["drivable_points"],
+                    w = wide.jsonLines().at(0)["drivable_points"];
   EXPECT_LT(n, w) << "0.5 mm keeps fewer floor points than 0.1 m";
   EXPECT_GT(w, 20000u);
 }
@@ -204,7 +188,7 @@ TEST(ClassifyTool, InputsWithTheSameNameGetTheirOwnLabels) {
   const ToolRun run =
       runTool(kTool, sampleArgs({dir + "/a/scan.pcd", dir + "/b/scan.pcd", "--labels", out}));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const auto lines = parseLines(run);
+  const auto lines = run.jsonLines();
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0]["labels_file"], out + "/scan.labels.pcd");
   EXPECT_EQ(lines[1]["labels_file"], out + "/scan_2.labels.pcd");
@@ -240,7 +224,7 @@ TEST(ClassifyTool, OtherFormatsAndRoi) {
   writeBytes(dir + "/floor.npy", npy);
   const ToolRun run = runTool(kTool, {"--json", dir});
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const auto lines = parseLines(run);
+  const auto lines = run.jsonLines();
   ASSERT_EQ(lines.size(), 2u);
   for (const auto& j : lines) {
     EXPECT_EQ(j["class"], "floor") << j.dump();
@@ -248,7 +232,7 @@ TEST(ClassifyTool, OtherFormatsAndRoi) {
   }
   // --roi keeps x in [1, 2] m: half the grid.
   const auto cropped =
-      parseLines(runTool(kTool, {"--json", "--roi", "1,1.99,-1,1", dir + "/floor.bin"}));
+      runTool(kTool, {"--json", "--roi", "1,1.99,-1,1", dir + "/floor.bin"}).jsonLines();
   ASSERT_EQ(cropped.size(), 1u);
   EXPECT_EQ(cropped[0]["points"], 2500);
   fs::remove_all(dir);

@@ -77,29 +77,11 @@ std::string writeScan(const std::string& path,
   return path;
 }
 
-std::vector<json> parseLines(const ToolRun& run) {
-  std::vector<json> out;
-  for (const auto& line : run.outLines()) out.push_back(json::parse(line));
-  return out;
+std::vector<std::string> args(const std::vector<std::string>& more) {
+  return concat({"--json", "--sensor-height", "1.7"}, more);
 }
 
-std::vector<std::string> args(std::vector<std::string> more) {
-  std::vector<std::string> a = {"--json", "--sensor-height", "1.7"};
-  a.insert(a.end(), more.begin(), more.end());
-  return a;
-}
-
-void writeBytes(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
-
-class GroundTool : public ::testing::Test {
- protected:
-  void SetUp() override { dir_ = makeTempDir("ground_tool"); }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return dir_ + "/" + name; }
-  std::string dir_;
-};
+using GroundTool = TempDirTest;
 
 TEST_F(GroundTool, RecordLabelsSplitAndGrid) {
   const std::string scan = writeScan(path("scan.pcd"));
@@ -109,7 +91,7 @@ TEST_F(GroundTool, RecordLabelsSplitAndGrid) {
   ASSERT_EQ(run.outLines().size(), 1u);
   EXPECT_EQ(run.outLines()[0].rfind("{\"schema\":\"ground/1\",", 0), 0u)
       << "schema first: " << run.outLines()[0];
-  const json j = parseLines(run)[0];
+  const json j = run.jsonLines()[0];
   EXPECT_EQ(j["status"], "ok");
   const pcl::PointCloud<pcl::PointXYZL> truth = syntheticScan();
   EXPECT_EQ(j["points"], truth.size());
@@ -198,7 +180,7 @@ TEST_F(GroundTool, ThreadsGiveIdenticalOutput) {
   // --shard 1/2 takes inputs 1 and 3.
   std::vector<std::string> a = args({"--shard", "1/2"});
   a.insert(a.end(), inputs.begin(), inputs.end());
-  const auto lines = parseLines(runTool(kTool, a));
+  const auto lines = runTool(kTool, a).jsonLines();
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0]["file"], inputs[1]);
   EXPECT_EQ(lines[1]["file"], inputs[3]);
@@ -207,7 +189,7 @@ TEST_F(GroundTool, ThreadsGiveIdenticalOutput) {
   seq.insert(seq.end(), inputs.begin(), inputs.end());
   const ToolRun run = runTool(kTool, seq);
   EXPECT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_EQ(parseLines(run).size(), 4u);
+  EXPECT_EQ(run.jsonLines().size(), 4u);
 }
 
 TEST_F(GroundTool, GeoreferencedCloudIsRecentredNotRefused) {
@@ -216,7 +198,7 @@ TEST_F(GroundTool, GeoreferencedCloudIsRecentredNotRefused) {
   const std::string scan = writeScan(path("utm.pcd"), utm);
   const ToolRun run = runTool(kTool, args({scan, "--labels", path("out")}));
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const json j = parseLines(run).at(0);
+  const json j = run.jsonLines().at(0);
   ASSERT_EQ(j["status"], "ok") << j.dump();
   ASSERT_TRUE(j.contains("origin_offset"));
   EXPECT_GT(j["ground_points"].get<int>(), 5000);
@@ -242,7 +224,7 @@ TEST_F(GroundTool, NoReturnsAtTheOriginAreNeverGround) {
   pcl::PointCloud<pcl::PointXYZL> labels;
   ASSERT_EQ(pcl::io::loadPCDFile(path("out/zeros.labels.pcd"), labels), 0);
   for (std::size_t i = 0; i < xyz.size(); i += 7) ASSERT_EQ(labels[i].label, 0u) << i;
-  EXPECT_NEAR(parseLines(run).at(0)["sensor_height_m"].get<double>(), kHeight, 0.02)
+  EXPECT_NEAR(run.jsonLines().at(0)["sensor_height_m"].get<double>(), kHeight, 0.02)
       << "the zeros pulled no plane";
 }
 
@@ -252,7 +234,7 @@ TEST_F(GroundTool, CameraFrameFloorIsGround) {
   for (const auto& p : syntheticScan())
     if (std::isfinite(p.x) && p.x > 0.5f) xyz.push_back(pcl::PointXYZ(-p.y, -p.z, p.x));
   pcl::io::savePCDFileBinary(path("camera.pcd"), xyz);
-  const json j = parseLines(runTool(kTool, args({path("camera.pcd"), "--camera-frame"}))).at(0);
+  const json j = runTool(kTool, args({path("camera.pcd"), "--camera-frame"})).jsonLines().at(0);
   ASSERT_EQ(j["status"], "ok") << j.dump();
   EXPECT_NEAR(j["sensor_height_m"].get<double>(), kHeight, 0.02);
   EXPECT_GT(j["ground_points"].get<double>(), 0.9 * static_cast<double>(xyz.size()) - 2000.0);
@@ -297,7 +279,7 @@ TEST_F(GroundTool, EveryBadInputIsNamedAndTheBatchGoesOn) {
   a.push_back(good);
   const ToolRun run = runTool(kTool, a);
   EXPECT_EQ(run.exit_code, 1) << run.err;
-  const auto lines = parseLines(run);
+  const auto lines = run.jsonLines();
   ASSERT_EQ(lines.size(), bad.size() + 1);
   for (std::size_t k = 0; k < bad.size(); ++k) {
     EXPECT_EQ(lines[k]["file"], bad[k].first);

@@ -14,8 +14,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 using namespace pcl_terrain::test;
 using pcl_terrain::MapBlockPoint;
@@ -39,10 +37,8 @@ std::string mapSample(int i) {
 }
 
 // The samples' sensor: 0.75 m up, pitched 40 deg down (samples/map/make_samples.sh).
-std::vector<std::string> mapArgs(std::vector<std::string> more) {
-  std::vector<std::string> args = {"--json", "--sensor-height", "0.75", "--sensor-pitch", "40"};
-  args.insert(args.end(), more.begin(), more.end());
-  return args;
+std::vector<std::string> mapArgs(const std::vector<std::string>& more) {
+  return concat({"--json", "--sensor-height", "0.75", "--sensor-pitch", "40"}, more);
 }
 
 std::vector<json> jsonLines(const ToolRun& run) {
@@ -52,35 +48,19 @@ std::vector<json> jsonLines(const ToolRun& run) {
   return out;
 }
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void writeText(const std::string& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
 
 struct TruePose {
   double x, y, yaw;  // [m, m, rad] robot in the scene
 };
 TruePose truePose(int i) {
-  const json side = json::parse(readText(mapSamples() + "/frame_0" + std::to_string(i) + ".json"));
+  const json side = json::parse(readBytes(mapSamples() + "/frame_0" + std::to_string(i) + ".json"));
   return {side["pose"]["x_m"], side["pose"]["y_m"],
           side["pose"]["yaw_deg"].get<double>() * kPi / 180.0};
 }
 
 }  // namespace
 
-class MapToolTest : public ::testing::Test {
- protected:
-  void SetUp() override { dir_ = makeTempDir("map"); }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return dir_ + "/" + name; }
-  std::string dir_;
-};
+using MapToolTest = TempDirTest;
 
 TEST(MapTool, HelpDocumentsEveryOption) {
   const ToolRun run = runTool(kMapTool, {"--help"});
@@ -203,7 +183,7 @@ TEST(MapTool, FrameWithoutBlocksKeepsTheMap) {
 }
 
 TEST_F(MapToolTest, UnreadableFrameIsNamedAndTheDriveGoesOn) {
-  writeText(path("broken.pcd"),
+  writeBytes(path("broken.pcd"),
             "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
             "WIDTH 1000\nHEIGHT 1\nPOINTS 1000\nDATA binary\nabc");
   const ToolRun run = runTool(
@@ -224,7 +204,7 @@ TEST_F(MapToolTest, UnreadableFrameIsNamedAndTheDriveGoesOn) {
 }
 
 TEST_F(MapToolTest, RuleFileThatDoesNotParseNamesFileAndLine) {
-  writeText(path("rules.json"),
+  writeBytes(path("rules.json"),
             "{\n  \"format\": \"pcl_terrain.rdr\",\n  \"rules\": [ oops ]\n}\n");
   const ToolRun run = runTool(kMapTool, mapArgs({"--rules", path("rules.json"), mapSample(0)}));
   EXPECT_EQ(run.exit_code, 2);
@@ -234,11 +214,11 @@ TEST_F(MapToolTest, RuleFileThatDoesNotParseNamesFileAndLine) {
 }
 
 TEST_F(MapToolTest, RuleNamingAnUnknownFeatureIsRefused) {
-  std::string rules = readText(sourceDir() + "/pcl_terrain/driving/data/rules_seed_example.json");
+  std::string rules = readBytes(sourceDir() + "/pcl_terrain/driving/data/rules_seed_example.json");
   const std::size_t at = rules.find("\"obstacle_left\",");
   ASSERT_NE(at, std::string::npos);
   rules.replace(at, std::string("\"obstacle_left\",").size(), "\"flying_saucer\",");
-  writeText(path("rules.json"), rules);
+  writeBytes(path("rules.json"), rules);
   const ToolRun run = runTool(kMapTool, mapArgs({"--rules", path("rules.json"), mapSample(0)}));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("flying_saucer"), std::string::npos) << run.err;
@@ -246,7 +226,7 @@ TEST_F(MapToolTest, RuleNamingAnUnknownFeatureIsRefused) {
 }
 
 TEST_F(MapToolTest, DetectorFileErrorsNameTheDetector) {
-  writeText(
+  writeBytes(
       path("detectors.json"),
       R"({"format": "pcl_terrain.detectors", "version": 1, "detectors": [)"
       R"({"name": "wobble", "pattern": "spiral", "region": {"forward": [0, 2], "left": [-1, 1]}}]})");
@@ -284,7 +264,7 @@ TEST_F(MapToolTest, TrainingGrowsTheRulesAndSavesThem) {
   ASSERT_NE(std::find(features.begin(), features.end(), "step_up_front"), features.end())
       << frame.dump();
 
-  writeText(path("train.jsonl"),
+  writeBytes(path("train.jsonl"),
             "# operator corrections\n"
             "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\", \"conditions\": "
             "[\"step_up_front\"]}\n");
@@ -316,7 +296,7 @@ TEST_F(MapToolTest, TrainingGrowsTheRulesAndSavesThem) {
 // naming the condition; the rules file is still written, without that rule.
 TEST_F(MapToolTest, CorrectionContradictingTheCornerstoneIsRefused) {
   // Rule 1's cornerstone has obstacle_front present, so "obstacle_front" cannot tell them apart.
-  writeText(path("train.jsonl"),
+  writeBytes(path("train.jsonl"),
             "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\", \"conditions\": "
             "[\"obstacle_front\"]}\n");
   const ToolRun run =
@@ -337,7 +317,7 @@ TEST_F(MapToolTest, CorrectionContradictingTheCornerstoneIsRefused) {
 }
 
 TEST_F(MapToolTest, RulesAreNotHalfWrittenWhenSavingFails) {
-  writeText(path("train.jsonl"),
+  writeBytes(path("train.jsonl"),
             "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\", \"conditions\": "
             "[\"step_up_front\"]}\n");
   fs::create_directory(path("rules_dir.json"));  // the target is a directory: rename must fail
@@ -358,7 +338,7 @@ TEST_F(MapToolTest, RulesAreNotHalfWrittenWhenSavingFails) {
 }
 
 TEST_F(MapToolTest, TrainFileErrorsNameTheLine) {
-  writeText(path("train.jsonl"),
+  writeBytes(path("train.jsonl"),
             "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\"}\nnot json\n");
   const ToolRun run = runTool(kMapTool, mapArgs({"--train", path("train.jsonl"), "--save-rules",
                                                  path("grown.json"), mapSample(2)}));
@@ -370,9 +350,9 @@ TEST_F(MapToolTest, TrainFileErrorsNameTheLine) {
 // Attitude is given to the rules as numbers: a rule on pitch_deg fires only for the frame whose
 // attitude says the robot is pitched.
 TEST_F(MapToolTest, AttitudeReachesTheRules) {
-  writeText(path("attitude.jsonl"),
+  writeBytes(path("attitude.jsonl"),
             "{\"file\": \"frame_01.pcd\", \"roll_deg\": 0, \"pitch_deg\": 25}\n");
-  writeText(
+  writeBytes(
       path("train.jsonl"),
       "{\"file\": \"frame_01.pcd\", \"action\": \"stop\", \"conditions\": [\"pitch_deg > 20\"]}\n");
   const ToolRun train = runTool(
@@ -395,9 +375,9 @@ TEST_F(MapToolTest, AttitudeReachesTheRules) {
 // margin to the second best placement and keeps the motion; a wrong one (two cells too far) with a
 // high cost pulls the match onto a wrong placement, which the score then rejects.
 TEST_F(MapToolTest, OdometryReachesTheMatcher) {
-  writeText(path("right.jsonl"),
+  writeBytes(path("right.jsonl"),
             "{\"file\": \"frame_01.pcd\", \"dx\": 0.1, \"dy\": 0, \"dyaw_deg\": 1}\n");
-  writeText(path("wrong.jsonl"),
+  writeBytes(path("wrong.jsonl"),
             "{\"file\": \"frame_01.pcd\", \"dx\": 0.28, \"dy\": 0, \"dyaw_deg\": 0}\n");
   auto second = [&](std::vector<std::string> extra) {
     extra.push_back(mapSample(0));
@@ -420,13 +400,13 @@ TEST_F(MapToolTest, OdometryReachesTheMatcher) {
 }
 
 TEST_F(MapToolTest, OdometryFileErrorsNameTheLine) {
-  writeText(path("odo.jsonl"), "# odometry\n{\"file\": \"frame_01.pcd\", \"dyaw_deg\": 400}\n");
+  writeBytes(path("odo.jsonl"), "# odometry\n{\"file\": \"frame_01.pcd\", \"dyaw_deg\": 400}\n");
   const ToolRun run = runTool(kMapTool, mapArgs({"--odometry", path("odo.jsonl"), mapSample(0)}));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find(path("odo.jsonl") + ":2"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("dyaw_deg"), std::string::npos) << run.err;
   EXPECT_TRUE(run.out.empty());
-  writeText(path("odo2.jsonl"), "{\"file\": \"frame_09.pcd\", \"dx\": 0.1}\n");
+  writeBytes(path("odo2.jsonl"), "{\"file\": \"frame_09.pcd\", \"dx\": 0.1}\n");
   const ToolRun stray =
       runTool(kMapTool, mapArgs({"--odometry", path("odo2.jsonl"), mapSample(0)}));
   EXPECT_EQ(stray.exit_code, 1);

@@ -35,15 +35,11 @@ pcl_terrain::test::ToolRun runRender(const std::string& args, const std::string&
   return pcl_terrain::test::runTool(kRenderTool, pcl_terrain::test::words(args), o);
 }
 
-class RenderTool : public ::testing::Test {
+class RenderTool : public pcl_terrain::test::TempDirTest {
  protected:
   void SetUp() override {
-    // Per process too: two test runs at once (two builds, or ctest -j) must not share a directory.
-    root_ = fs::temp_directory_path() / "pcl_terrain_test_render_tool" /
-            std::to_string(::getpid()) /
-            ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    fs::remove_all(root_);
-    fs::create_directories(root_);
+    TempDirTest::SetUp();
+    root_ = dir_;
     // The simulator's SR-3000 over a floor, 0.5 m up and level: the tool's default mount is right.
     const pcl_terrain::sim::Snapshot snap =
         pcl_terrain::sim::Simulator(pcl_terrain::sim::makeSensor("sr3000"))
@@ -51,12 +47,10 @@ class RenderTool : public ::testing::Test {
                     pcl_terrain::SensorMount(), {}, 2);
     pcl::PointCloud<pcl::PointXYZ> cloud;
     pcl::copyPointCloud(snap.sensor_cloud, cloud);
-    pcl::io::savePCDFileBinary((root_ / "floor.pcd").string(), cloud);
-    std::ofstream(root_ / "junk.pcd") << "not a point cloud\n";
+    pcl::io::savePCDFileBinary(path("floor.pcd"), cloud);
+    pcl_terrain::test::writeBytes(path("junk.pcd"), "not a point cloud\n");
   }
-  void TearDown() override { fs::remove_all(root_); }
-  std::string path(const std::string& name) const { return (root_ / name).string(); }
-  fs::path root_;
+  fs::path root_;  ///< dir_ as a path
 };
 
 TEST_F(RenderTool, HelpListsEveryOption) {

@@ -45,24 +45,16 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr stepfieldFrame(bool robot_frame) {
 
 const std::vector<std::string> kMountArgs{"--sensor-height", "0.75", "--sensor-pitch", "40"};
 
-std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
-  args.insert(args.end(), more.begin(), more.end());
-  return args;
-}
-
-class StepfieldTool : public ::testing::Test {
+class StepfieldTool : public TempDirTest {
  protected:
   void SetUp() override {
-    dir_ = makeTempDir("stepfield_tool");
+    TempDirTest::SetUp();
     pcl::io::savePCDFileBinary(path("sensor.pcd"), *stepfieldFrame(false));
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
-  std::string dir_;
 };
 
 TEST_F(StepfieldTool, JsonRecordHasTheLibrarysBlocks) {
-  const ToolRun r = runTool(kStepfieldTool, with(kMountArgs, {path("sensor.pcd"), "--json"}));
+  const ToolRun r = runTool(kStepfieldTool, concat(kMountArgs, {path("sensor.pcd"), "--json"}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto lines = r.jsonLines();
   ASSERT_EQ(lines.size(), 1u) << r.out;
@@ -83,7 +75,7 @@ TEST_F(StepfieldTool, JsonRecordHasTheLibrarysBlocks) {
 TEST_F(StepfieldTool, RobotFrameInputGivesTheSameBlocksWithoutTheMount) {
   pcl::io::savePCDFileBinary(path("robot.pcd"), *stepfieldFrame(true));
   const ToolRun sensor =
-      runTool(kStepfieldTool, with(kMountArgs, {path("sensor.pcd"), "--json", "--no-preprocess"}));
+      runTool(kStepfieldTool, concat(kMountArgs, {path("sensor.pcd"), "--json", "--no-preprocess"}));
   const ToolRun robot =
       runTool(kStepfieldTool, {path("robot.pcd"), "--json", "--input-frame", "robot"});
   ASSERT_EQ(sensor.exit_code, 0) << sensor.err;
@@ -102,7 +94,7 @@ TEST_F(StepfieldTool, PngWritesTheFourPictures) {
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("--png"), std::string::npos);
   const ToolRun r = runTool(kStepfieldTool,
-                            with(kMountArgs, {path("sensor.pcd"), "--json", "--png", path("png")}));
+                            concat(kMountArgs, {path("sensor.pcd"), "--json", "--png", path("png")}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = r.jsonLines().at(0);
   EXPECT_EQ(j["status"], "ok");
@@ -120,7 +112,7 @@ TEST_F(StepfieldTool, PngWritesTheFourPictures) {
 TEST_F(StepfieldTool, PngIntoAFileIsAnErrorNamingTheInput) {
   std::ofstream(path("not_a_dir")) << "x";
   const ToolRun r =
-      runTool(kStepfieldTool, with(kMountArgs, {path("sensor.pcd"), "--png", path("not_a_dir")}));
+      runTool(kStepfieldTool, concat(kMountArgs, {path("sensor.pcd"), "--png", path("not_a_dir")}));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("sensor.pcd"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("--png"), std::string::npos) << r.err;
@@ -148,7 +140,7 @@ TEST_F(StepfieldTool, RepeatedNamesGetTheirOwnPictures) {
   fs::copy_file(path("sensor.pcd"), path("b/f.pcd"));
   const ToolRun r =
       runTool(kStepfieldTool,
-              with(kMountArgs, {path("a/f.pcd"), path("b/f.pcd"), "--json", "--png", path("png")}));
+              concat(kMountArgs, {path("a/f.pcd"), path("b/f.pcd"), "--json", "--png", path("png")}));
 #ifdef PCL_TERRAIN_STEPFIELD_PNG
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(fs::path(path("png")) / "f.blocks.png"));

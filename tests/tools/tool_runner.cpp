@@ -4,7 +4,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -39,21 +38,17 @@ std::vector<nlohmann::json> ToolRun::jsonLines() const {
   return lines;
 }
 
+std::vector<std::string> concat(std::vector<std::string> first,
+                                const std::vector<std::string>& then) {
+  first.insert(first.end(), then.begin(), then.end());
+  return first;
+}
+
 std::vector<std::string> words(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
   for (std::string w; in >> w;) out.push_back(w);
   return out;
-}
-
-std::string makeTempDir(const std::string& tag) {
-  static std::atomic<unsigned> counter{0};
-  const auto dir =
-      std::filesystem::temp_directory_path() /
-      ("pcl_terrain_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
 }
 
 ToolRun runTool(const std::string& tool, const std::vector<std::string>& args,

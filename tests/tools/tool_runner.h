@@ -1,6 +1,9 @@
 #pragma once
 // The one way the tests run a command-line tool: as a user would, with stdout and stderr captured
 // apart, a timeout, and the JSON lines parsed.
+#include "support/temp_dir_test.h"
+#include "support/test_files.h"
+
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -36,8 +39,9 @@ ToolRun runTool(const std::string& tool, const std::vector<std::string>& args,
 /// Splits a space-separated argument string ("a.pcd --json -o out") into arguments.
 std::vector<std::string> words(const std::string& text);
 
-/// A fresh empty directory under the system temp dir, unique per process and call.
-std::string makeTempDir(const std::string& tag);
+/// A tool's fixed arguments followed by one call's own.
+std::vector<std::string> concat(std::vector<std::string> first,
+                                const std::vector<std::string>& then);
 
 /// The path of a tool binary from the build (the macros set in tests/tools/CMakeLists.txt).
 std::string toolPath(const std::string& name);
