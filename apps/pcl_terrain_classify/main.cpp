@@ -25,28 +25,24 @@ using namespace pcl_terrain::apps;
 
 namespace {
 constexpr const char* kTool = "pcl_terrain_classify";
+// The opening of --help: what the tool does and in which frames.
+constexpr const char* kDescription = R"(
+Classifies the terrain in front of a robot in each point cloud as floor, ramp, plateau, canyon or
+obstacle, and whether it is passable, with the plane Hough transform and decision tree of
+Poppinga, Birk and Pathak (seed 000). Inputs are in the sensor frame (x forward, y left, z up);
+--roi and the plane coefficients are in the robot frame (levelled, the robot's floor at z = 0).)";
+// What one --json record holds.
+constexpr const char* kJsonHelp =
+    "one classify/1 record per input (class, passable, plane, hits, time_ms; README)";
 
 int runClassify(int argc, char** argv) {
-  ToolShell shell(
-      kTool,
-      "Classifies the terrain in front of a robot in each point cloud as floor, ramp, plateau, "
-      "canyon or\n"
-      "obstacle, and whether it is passable, with the plane Hough transform and decision tree of\n"
-      "Poppinga, Birk and Pathak (seed 000). Inputs are in the sensor frame (x forward, y left, z "
-      "up);\n"
-      "--roi and the plane coefficients are in the robot frame (levelled, the robot's floor at z = "
-      "0).",
-      kClassifySchema);
+  ToolShell shell(kTool, kDescription, kClassifySchema, kJsonHelp);
   CLI::App& app = shell.app();
   std::vector<std::string> inputs;
   std::string labels_dir, split_dir;
   HoughTerrainOptions terrain_options;
   HoughTerrainSettings settings;
-  shell.addCloudInputs(inputs);
-  shell.addJsonFlag(
-      "one classify/1 record per input (class, passable, plane, hits, time_ms; README)");
-  shell.addQuietFlag();
-  shell.addBatchOptions();
+  shell.addBatchInputs(inputs);
   app.add_option(
       "--labels", labels_dir,
       "Write DIR/<name>.labels.pcd per input: pcl::PointXYZL in the input's order and layout, "

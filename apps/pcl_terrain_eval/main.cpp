@@ -18,6 +18,13 @@
 
 namespace {
 constexpr const char* kTool = "pcl_terrain_eval";
+// The opening of --help: what the tool does and in which frames.
+constexpr const char* kDescription = R"(
+Evaluate terrain classification on simulated datasets: seed 000 Tables 4/7/8, seed 001 Table 1,
+confusion matrices. Prints the Markdown tables (or, with --json, the report as one JSON object).)";
+// What one --json record holds.
+constexpr const char* kJsonHelp =
+    "the whole report (every table) as one eval/1 record instead of the Markdown tables";
 
 // The train/test halves of --fit and --split: a hash of the manifest's file name, so stable
 // whatever the order of the records or --every.
@@ -34,12 +41,7 @@ std::string resolutionName(double r) {
 int runEval(int argc, char** argv) {
   using namespace pcl_terrain;
   using namespace pcl_terrain::apps;
-  ToolShell shell(kTool,
-                  "Evaluate terrain classification on simulated datasets: seed 000 Tables 4/7/8, "
-                  "seed 001 Table 1,\n"
-                  "confusion matrices. Prints the Markdown tables (or, with --json, the report as "
-                  "one JSON object).",
-                  "eval/1");
+  ToolShell shell(kTool, kDescription, "eval/1", kJsonHelp);
   CLI::App& app = shell.app();
   std::vector<std::string> manifests;
   std::string results, json_path, csv_path, md_path, preset = "auto", split = "all";
@@ -81,9 +83,6 @@ int runEval(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--every", every, "evaluate every k-th snapshot only (quick runs)")
       ->capture_default_str();
-  shell.addJsonFlag(
-      "the whole report (every table) as one eval/1 record instead of the Markdown tables");
-  shell.addQuietFlag();
   app.add_option("--json-file", json_path, "also write the report as JSON to this file");
   app.add_option("--csv", csv_path, "write one row per snapshot and method to this file");
   app.add_option("--markdown", md_path, "write the Markdown tables to this file instead of stdout");

@@ -30,6 +30,17 @@ using namespace pcl_terrain::apps;
 
 namespace {
 constexpr const char* kTool = "pcl_terrain_ground";
+// The opening of --help: what the tool does and in which frames.
+constexpr const char* kDescription = R"(
+Segments the ground of whole scans, 360-degree LiDAR sweeps, georeferenced survey clouds or
+RGB-D frames, with cell-wise plane Hough votes around the sensor (docs/GROUND.md). Inputs are
+in the sensor frame (x forward, y left, z up, metres; --camera-frame for x right, y down, z
+forward); grids are in the robot frame (levelled, the ground under the sensor at z = 0).
+Coordinates beyond 1e4 m (UTM, ECEF-like) are re-centred in double precision, beyond 1e7 m refused.)";
+// What one --json record holds.
+constexpr const char* kJsonHelp =
+    "one ground/1 record per input (points, ground_points, cells, passable_cells, time_ms; "
+    "docs/GROUND.md)";
 
 bool makeDirectory(const std::string& dir, std::string& error) {
   std::error_code ec;
@@ -40,28 +51,12 @@ bool makeDirectory(const std::string& dir, std::string& error) {
 }
 
 int runGround(int argc, char** argv) {
-  ToolShell shell(
-      kTool,
-      "Segments the ground of whole scans, 360-degree LiDAR sweeps, georeferenced survey clouds "
-      "or\n"
-      "RGB-D frames, with cell-wise plane Hough votes around the sensor (docs/GROUND.md). Inputs "
-      "are\n"
-      "in the sensor frame (x forward, y left, z up, metres; --camera-frame for x right, y down, "
-      "z\n"
-      "forward); grids are in the robot frame (levelled, the ground under the sensor at z = 0).\n"
-      "Coordinates beyond 1e4 m (UTM, ECEF-like) are re-centred in double precision, beyond 1e7 m "
-      "refused.",
-      kGroundSchema);
+  ToolShell shell(kTool, kDescription, kGroundSchema, kJsonHelp);
   CLI::App& app = shell.app();
   std::vector<std::string> inputs;
   bool no_png = false;
   GroundJob job;
-  shell.addCloudInputs(inputs);
-  shell.addJsonFlag(
-      "one ground/1 record per input (points, ground_points, cells, passable_cells, time_ms; "
-      "docs/GROUND.md)");
-  shell.addQuietFlag();
-  shell.addBatchOptions();
+  shell.addBatchInputs(inputs);
   GroundOptions options;
   addGroundOptions(app, options);
   app.add_option("--labels", job.labels_dir,

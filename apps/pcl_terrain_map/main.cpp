@@ -29,6 +29,17 @@ using namespace pcl_terrain::apps;
 
 namespace {
 constexpr const char* kTool = "pcl_terrain_map";
+// The opening of --help: what the tool does and in which frames.
+constexpr const char* kDescription = R"(
+Runs a sequence of range frames of a stepfield (a directory in name order, or files in the order
+given) through the block terrain model, the block map (motion between frames by brute-force block
+matching, the map merged with per-block confidence, including the ground under the robot), the block
+feature detectors and Ripple-Down Rules for the driving action (Kadous et al., seed 003). Frames are
+in the sensor frame (x forward, y left, z up, metres). Prints per frame the motion, the features
+present and the action with the rules that fired.)";
+// What one --json record holds.
+constexpr const char* kJsonHelp =
+    "one object per frame (motion, pose, features, action, rule path, training)";
 
 // The operator's correction for one frame through the session; the conditions as typed, errors
 // named with the train file's line (the rules are unchanged when it fails).
@@ -52,19 +63,7 @@ RuleCorrection trainFrame(DrivingSession& session, const DrivingFrame& frame,
 }
 
 int runMap(int argc, char** argv) {
-  ToolShell shell(kTool,
-                  "Runs a sequence of range frames of a stepfield (a directory in name order, or "
-                  "files in the order given)\n"
-                  "through the block terrain model, the block map (motion between frames by "
-                  "brute-force block matching, the\n"
-                  "map merged with per-block confidence, including the ground under the robot), "
-                  "the block feature detectors\n"
-                  "and Ripple-Down Rules for the driving action (Kadous et al., seed 003). Frames "
-                  "are in the sensor frame\n"
-                  "(x forward, y left, z up, metres). Prints per frame the motion, the features "
-                  "present and the action with\n"
-                  "the rules that fired.",
-                  "map/1");
+  ToolShell shell(kTool, kDescription, "map/1", kJsonHelp);
   CLI::App& app = shell.app();
   std::vector<std::string> inputs;
   bool print_rules = false;
@@ -80,8 +79,6 @@ int runMap(int argc, char** argv) {
   std::vector<double> odometry_cost{settings.odometry_cost_per_metre,
                                     settings.odometry_cost_per_radian};
   shell.addCloudInputs(inputs, "frames");
-  shell.addJsonFlag("one object per frame (motion, pose, features, action, rule path, training)");
-  shell.addQuietFlag();
   auto* rules_opt = app.add_option(
       "--rules", rules_path, "Rule file (JSON, docs/DRIVING.md); default: the seed's example tree");
   auto* default_action_opt = app.add_option("--default-action", default_action,

@@ -20,6 +20,17 @@ using namespace pcl_terrain::apps;
 
 namespace {
 constexpr const char* kTool = "pcl_terrain_render";
+// The opening of --help: what the tool does and in which frames.
+constexpr const char* kDescription = R"(
+pcl_terrain_render: off-screen pictures of the Hough plane classifier's parameter space.
+Views: --histogram (flattened histogram, seed 000 Fig. 9), --volume (iso-contours on planes
+normal to d, Fig. 10/11; needs OpenGL, so an X display: run under xvfb-run -a), --sorted (bins
+sorted by hits, seed 001 Fig. 6), --cloud (points by label from the sensor). The other views
+and the exports need no display. Files: OUT_DIR/<input stem>_<view>.png, _hough.vti, _hough.csv.
+Exit: 0 all good, 1 some inputs failed (each named), 2 usage error or no display for --volume.)";
+// What one --json record holds.
+constexpr const char* kJsonHelp =
+    "one render/1 record per input (class, passable, points, written files, time_ms per stage)";
 
 double round3(double v) {
   return std::round(v * 1000.0) / 1000.0;
@@ -45,7 +56,7 @@ nlohmann::json toJson(nlohmann::json j, const std::string& file, const JobReport
 }
 
 int runRender(int argc, char** argv) {
-  ToolShell shell(kTool, "", "render/1");
+  ToolShell shell(kTool, kDescription, "render/1", kJsonHelp);
   RenderRequest request;
   if (const std::optional<int> exit_code = parseCommandLine(shell, argc, argv, request))
     return *exit_code;

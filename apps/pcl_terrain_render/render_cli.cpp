@@ -12,18 +12,6 @@
 namespace pcl_terrain::apps {
 std::optional<int> parseCommandLine(ToolShell& shell, int argc, char** argv, RenderRequest& r) {
   CLI::App& app = shell.app();
-  app.description(
-      "pcl_terrain_render: off-screen pictures of the Hough plane classifier's parameter space.\n"
-      "Views: --histogram (flattened histogram, seed 000 Fig. 9), --volume (iso-contours on "
-      "planes\n"
-      "normal to d, Fig. 10/11; needs OpenGL, so an X display: run under xvfb-run -a), --sorted "
-      "(bins\n"
-      "sorted by hits, seed 001 Fig. 6), --cloud (points by label from the sensor). The other "
-      "views\n"
-      "and the exports need no display. Files: OUT_DIR/<input stem>_<view>.png, _hough.vti, "
-      "_hough.csv.\n"
-      "Exit: 0 all good, 1 some inputs failed (each named), 2 usage error or no display for "
-      "--volume.");
   app.get_formatter()->column_width(34);
   bool all = false;
   std::vector<int> size{r.width, r.height};
@@ -43,10 +31,7 @@ std::optional<int> parseCommandLine(ToolShell& shell, int argc, char** argv, Ren
       ->expected(2)
       ->allow_extra_args(false)
       ->default_str("1024x640");
-  shell.addQuietFlag();
   app.add_flag("-v,--verbose", r.verbose, "also print the time of every view and export");
-  shell.addJsonFlag(
-      "one render/1 record per input (class, passable, points, written files, time_ms per stage)");
   // The classifier's options come from the shared CLI piece, so names, help and meaning are
   // exactly pcl_terrain_classify's.
   ClassifierOptions classifier;

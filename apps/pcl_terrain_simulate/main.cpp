@@ -21,6 +21,14 @@ using namespace pcl_terrain::apps;
 
 namespace {
 constexpr const char* kTool = "pcl_terrain_simulate";
+// The opening of --help: what the tool does and in which frames.
+constexpr const char* kDescription = R"(
+Simulate labelled range snapshots (PCD XYZL + JSON sidecar) of terrain scenes: one scene (--scene)
+or a whole dataset (--dataset spec.json, with manifest.jsonl). Points are written in the robot frame
+(levelled, the robot's floor at z = 0) or, with --frame sensor, as the sensor sees them.)";
+// What one --json record holds.
+constexpr const char* kJsonHelp =
+    "one simulate/1 record per snapshot written (file, scene, sensor, class, passable, points)";
 
 void listScenes() {
   for (const auto& k : sim::sceneKinds()) {
@@ -37,14 +45,7 @@ void listScenes() {
 }
 
 int runSimulate(int argc, char** argv) {
-  ToolShell shell(
-      kTool,
-      "Simulate labelled range snapshots (PCD XYZL + JSON sidecar) of terrain scenes: one scene "
-      "(--scene)\n"
-      "or a whole dataset (--dataset spec.json, with manifest.jsonl). Points are written in the "
-      "robot frame\n"
-      "(levelled, the robot's floor at z = 0) or, with --frame sensor, as the sensor sees them.",
-      "simulate/1");
+  ToolShell shell(kTool, kDescription, "simulate/1", kJsonHelp);
   CLI::App& app = shell.app();
   std::string scene_name, sensor_name = "sr3000", output, dataset, frame = "robot";
   std::vector<std::string> params;
@@ -75,9 +76,6 @@ int runSimulate(int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--list-scenes", list_scenes, "print the scene kinds and their parameters");
   app.add_flag("--list-sensors", list_sensors, "print the sensor names");
-  shell.addJsonFlag(
-      "one simulate/1 record per snapshot written (file, scene, sensor, class, passable, points)");
-  shell.addQuietFlag();
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
   if (list_scenes) {
     listScenes();

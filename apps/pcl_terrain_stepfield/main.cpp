@@ -25,29 +25,25 @@ using namespace pcl_terrain::apps;
 
 namespace {
 constexpr const char* kTool = "pcl_terrain_stepfield";
+// The opening of --help: what the tool does and in which frames.
+constexpr const char* kDescription = R"(
+Finds the grid of a random stepfield (Radon transform over masked Sobel edges of a 2.5-D
+heightfield) and the blocks on it, with heights classified to discrete levels (Kadous et al.,
+seed 003). Inputs are in the sensor frame (x forward, y left, z up, metres); organised clouds
+are cleaned (mask, mixed pixels, smoothing) before levelling. Grids and blocks are in the robot
+frame (levelled, the robot's floor at z = 0).)";
+// What one --json record holds.
+constexpr const char* kJsonHelp =
+    "one stepfield/1 record per input (grids, blocks with heights and levels, time_ms)";
 
 int runStepfieldTool(int argc, char** argv) {
-  ToolShell shell(
-      kTool,
-      "Finds the grid of a random stepfield (Radon transform over masked Sobel edges of a 2.5-D\n"
-      "heightfield) and the blocks on it, with heights classified to discrete levels (Kadous et "
-      "al.,\n"
-      "seed 003). Inputs are in the sensor frame (x forward, y left, z up, metres); organised "
-      "clouds\n"
-      "are cleaned (mask, mixed pixels, smoothing) before levelling. Grids and blocks are in the "
-      "robot\n"
-      "frame (levelled, the robot's floor at z = 0).",
-      "stepfield/1");
+  ToolShell shell(kTool, kDescription, "stepfield/1", kJsonHelp);
   CLI::App& app = shell.app();
   std::vector<std::string> inputs;
   StepfieldJob job;
   BlockExtractionOptions extraction;
   std::vector<double> levels{0.05, 0.1, 0.2, 0.3, 0.4};
-  shell.addCloudInputs(inputs);
-  shell.addJsonFlag(
-      "one stepfield/1 record per input (grids, blocks with heights and levels, time_ms)");
-  shell.addQuietFlag();
-  shell.addBatchOptions();
+  shell.addBatchInputs(inputs);
   addBlockExtractionOptions(app, extraction);
   std::string png_dir;
 #ifdef PCL_TERRAIN_STEPFIELD_PNG

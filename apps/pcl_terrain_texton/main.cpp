@@ -17,20 +17,20 @@ using namespace pcl_terrain::texton::app;
 
 namespace {
 constexpr const char* kTool = "pcl_terrain_texton";
+// The opening of --help: what the tool does and in which frames.
+constexpr const char* kDescription = R"(
+Texton terrain classifier: learn textons from labelled photos, classify images, evaluate.)";
+// What one --json record holds.
+constexpr const char* kJsonHelp =
+    "one record per result: texton-train/1, texton-classify/1 or texton-eval/1 (see each "
+    "subcommand's --help; docs/TEXTON.md)";
 
 int runTexton(int argc, char** argv) {
-  ToolShell shell(
-      kTool,
-      "Texton terrain classifier: learn textons from labelled photos, classify images, evaluate.",
-      kClassifySchema);
+  ToolShell shell(kTool, kDescription, kClassifySchema, kJsonHelp);
   CLI::App& app = shell.app();
   app.require_subcommand(1);
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "print PCL warnings and debug output");
-  shell.addJsonFlag(
-      "one record per result: texton-train/1, texton-classify/1 or texton-eval/1 (see each "
-      "subcommand's --help; docs/TEXTON.md)");
-  shell.addQuietFlag();
 
   TrainArgs ta;
   auto* train = shell.addSubcommand(

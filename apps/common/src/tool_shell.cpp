@@ -12,16 +12,6 @@
 
 namespace pcl_terrain::apps {
 
-ToolShell::ToolShell(std::string name, const std::string& description, std::string schema)
-    : app_(std::make_unique<CLI::App>(description, name)),
-      name_(std::move(name)),
-      schema_(std::move(schema)) {
-  app_->set_version_flag("--version", name_ + " " + PCL_TERRAIN_VERSION,
-                         "Print the version and exit");
-}
-
-ToolShell::~ToolShell() = default;
-
 namespace {
 std::string jsonHelp(const std::string& help) {
   return "JSON Lines on stdout: " + help +
@@ -31,21 +21,26 @@ constexpr const char* kQuietHelp =
     "No progress bar and no summary lines (results and failures still print)";
 }  // namespace
 
-void ToolShell::addJsonFlag(const std::string& help) {
-  app_->add_flag("--json", json_, jsonHelp(help));
-  has_json_ = true;
+ToolShell::ToolShell(std::string name, const std::string& description, std::string schema,
+                     const std::string& json_help)
+    // A raw string's first line break (R"(\n...) is not part of the text.
+    : app_(std::make_unique<CLI::App>(
+          description.substr(!description.empty() && description.front() == '\n'), name)),
+      name_(std::move(name)),
+      schema_(std::move(schema)) {
+  app_->set_version_flag("--version", name_ + " " + PCL_TERRAIN_VERSION,
+                         "Print the version and exit");
+  app_->add_flag("--json", json_, jsonHelp(json_help));
+  app_->add_flag("-q,--quiet", quiet_, kQuietHelp);
 }
 
-void ToolShell::addQuietFlag() {
-  app_->add_flag("-q,--quiet", quiet_, kQuietHelp);
-  has_quiet_ = true;
-}
+ToolShell::~ToolShell() = default;
 
 CLI::App* ToolShell::addSubcommand(const std::string& name, const std::string& description,
                                    std::string schema, const std::string& json_help) {
   CLI::App* sub = app_->add_subcommand(name, description);
-  if (has_json_) sub->add_flag("--json", json_, jsonHelp(json_help));
-  if (has_quiet_) sub->add_flag("-q,--quiet", quiet_, kQuietHelp);
+  sub->add_flag("--json", json_, jsonHelp(json_help));
+  sub->add_flag("-q,--quiet", quiet_, kQuietHelp);
   subcommands_.emplace_back(sub, std::move(schema));
   return sub;
 }
@@ -57,7 +52,8 @@ void ToolShell::addCloudInputs(std::vector<std::string>& inputs, const std::stri
       ->required();
 }
 
-void ToolShell::addBatchOptions() {
+void ToolShell::addBatchInputs(std::vector<std::string>& inputs) {
+  addCloudInputs(inputs);
   app_->add_option("--threads", threads_,
                    "Inputs processed in parallel (results identical to one thread, printed "
                    "in input order)")

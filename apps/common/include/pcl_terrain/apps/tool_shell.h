@@ -30,9 +30,12 @@ namespace pcl_terrain::apps {
 /// \brief One tool's command line and output conventions.
 class ToolShell {
  public:
-  /// \brief name: the binary ("pcl_terrain_classify"); schema: its records' "schema"
-  /// ("classify/1").
-  ToolShell(std::string name, const std::string& description, std::string schema);
+  /// \brief name: the binary ("pcl_terrain_classify"); description: the opening of --help (what
+  /// the tool does, its frames; a leading line break is dropped); schema: its records' "schema"
+  /// ("classify/1"); json_help: what one --json record holds. Adds --version, --json and
+  /// -q/--quiet, which every tool has.
+  ToolShell(std::string name, const std::string& description, std::string schema,
+            const std::string& json_help);
   ~ToolShell();
 
   /// \brief The CLI11 app, to add the tool's own options.
@@ -42,15 +45,11 @@ class ToolShell {
   /// \brief The records' schema.
   const std::string& schema() const { return schema_; }
 
-  /// \brief Adds --json with the tool's own description of one record.
-  void addJsonFlag(const std::string& help);
-  /// \brief Adds -q/--quiet.
-  void addQuietFlag();
-  /// \brief Adds --threads N and --shard k/N for batches of independent inputs.
-  void addBatchOptions();
   /// \brief Adds the required positional clouds (files of any format loadCloud() reads, or
   /// directories); what names them in the help ("files", "frames").
   void addCloudInputs(std::vector<std::string>& inputs, const std::string& what = "files");
+  /// \brief For batches of independent clouds: addCloudInputs() plus --threads N and --shard k/N.
+  void addBatchInputs(std::vector<std::string>& inputs);
   /// \brief A subcommand with its own records' schema (parse() picks it) and the shell's --json and
   /// -q.
   CLI::App* addSubcommand(const std::string& name, const std::string& description,
@@ -94,7 +93,7 @@ class ToolShell {
   // By pointer, so that files using the shell need not parse CLI11 (tool_shell.cpp does).
   std::unique_ptr<CLI::App> app_;
   std::string name_, schema_;
-  bool json_ = false, quiet_ = false, has_json_ = false, has_quiet_ = false;
+  bool json_ = false, quiet_ = false;
   std::vector<std::pair<CLI::App*, std::string>> subcommands_;  // with their schemas
   unsigned threads_ = 1;
   std::string shard_text_;
