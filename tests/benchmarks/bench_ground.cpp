@@ -72,16 +72,22 @@ GroundSegmentationSettings settings() {
   return s;
 }
 
-void BM_HoughGroundSegmentation(benchmark::State& state) {
-  HoughGroundSegmentation<pcl::PointXYZ> seg(settings());
-  seg.setInputCloud(scan());
+/// \brief Times extract(ground) once per iteration; counts the scan's points and the ground found.
+template <typename Extract>
+void timeGroundExtraction(benchmark::State& state, Extract extract) {
   pcl::Indices ground;
   for (auto _ : state) {
-    seg.filter(ground);
+    extract(ground);
     benchmark::DoNotOptimize(ground.data());
   }
   state.counters["points"] = static_cast<double>(scan()->size());
   state.counters["ground"] = static_cast<double>(ground.size());
+}
+
+void BM_HoughGroundSegmentation(benchmark::State& state) {
+  HoughGroundSegmentation<pcl::PointXYZ> seg(settings());
+  seg.setInputCloud(scan());
+  timeGroundExtraction(state, [&](pcl::Indices& ground) { seg.filter(ground); });
   state.counters["cells"] = static_cast<double>(seg.getResult().cells);
 }
 
@@ -92,13 +98,7 @@ void BM_ProgressiveMorphologicalFilter(benchmark::State& state) {
   pmf.setSlope(1.0f);
   pmf.setInitialDistance(0.5f);
   pmf.setMaxDistance(3.0f);
-  pcl::Indices ground;
-  for (auto _ : state) {
-    pmf.extract(ground);
-    benchmark::DoNotOptimize(ground.data());
-  }
-  state.counters["points"] = static_cast<double>(scan()->size());
-  state.counters["ground"] = static_cast<double>(ground.size());
+  timeGroundExtraction(state, [&](pcl::Indices& ground) { pmf.extract(ground); });
 }
 
 void BM_RansacPlane(benchmark::State& state) {

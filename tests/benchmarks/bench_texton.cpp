@@ -164,30 +164,28 @@ void assignment(benchmark::State& state) {
   state.SetLabel(std::string(toString(bankArg(state))) + (flann ? " flann" : ""));
 }
 
-// Training: 200 images of 128x128 px, 1000 pixels each, k-means to 100 textons (30 iterations),
-// then one histogram per image.
-void train200(benchmark::State& state) {
-  const std::vector<TextonSample> set = trainingSet(200, 128);
+// Training on 200 images of size x size px, 1000 pixels each, k-means to 100 textons (30
+// iterations), then one histogram per image.
+void trainOn200Images(benchmark::State& state, int size) {
+  const std::vector<TextonSample> set = trainingSet(200, size);
   TextonParams p = TextonParams::grayHistogram();
   p.bank = bankArg(state);
   for (auto _ : state) {
     TextonClassifier c(p);
     benchmark::DoNotOptimize(c.train(set));
   }
-  state.SetLabel(std::string(toString(bankArg(state))) + ", 200 x 128x128");
+  const std::string side = std::to_string(size);
+  state.SetLabel(std::string(toString(bankArg(state))) + ", 200 x " + side + "x" + side);
 }
 
-// The same at the seed's working size: 200 images of 500x500 px (MR8: 1.6 GB of responses held
-// during training), 1000 pixels each, 100 textons.
+// 128x128 px images.
+void train200(benchmark::State& state) {
+  trainOn200Images(state, 128);
+}
+
+// The seed's working size, 500x500 px (MR8: 1.6 GB of responses held during training).
 void train200Large(benchmark::State& state) {
-  const std::vector<TextonSample> set = trainingSet(200, 500);
-  TextonParams p = TextonParams::grayHistogram();
-  p.bank = bankArg(state);
-  for (auto _ : state) {
-    TextonClassifier c(p);
-    benchmark::DoNotOptimize(c.train(set));
-  }
-  state.SetLabel(std::string(toString(bankArg(state))) + ", 200 x 500x500");
+  trainOn200Images(state, 500);
 }
 
 // A colour photo: three textures of different directions and periods as its R, G, B planes.

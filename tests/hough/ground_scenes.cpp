@@ -83,36 +83,6 @@ void addSidewalks(sim::Scene& s, float y0, float y1, float height, float length)
 }
 }  // namespace
 
-std::string toString(GroundScene scene) {
-  switch (scene) {
-    case GroundScene::Flat:
-      return "flat";
-    case GroundScene::Slope:
-      return "slope";
-    case GroundScene::CrownedRoad:
-      return "crowned_road";
-    case GroundScene::Ramp:
-      return "ramp";
-    case GroundScene::Walls:
-      return "walls";
-    case GroundScene::Cars:
-      return "cars";
-    case GroundScene::Vegetation:
-      return "vegetation";
-    case GroundScene::NegativeStep:
-      return "negative_step";
-    case GroundScene::Street:
-      return "street";
-  }
-  return "?";
-}
-
-std::vector<GroundScene> allGroundScenes() {
-  return {GroundScene::Flat,       GroundScene::Slope,        GroundScene::CrownedRoad,
-          GroundScene::Ramp,       GroundScene::Walls,        GroundScene::Cars,
-          GroundScene::Vegetation, GroundScene::NegativeStep, GroundScene::Street};
-}
-
 sim::Scene makeGroundScene(GroundScene kind, std::uint64_t seed) {
   sim::Scene s;
   sim::Rng rng(seed, 0x6A0u + static_cast<std::uint64_t>(kind));

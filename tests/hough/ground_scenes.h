@@ -1,6 +1,7 @@
 #pragma once
 // Synthetic 360-degree LiDAR scans with known ground, for the HoughGroundSegmentation tests and
 // benchmark: scenes of the simulator's primitives, rendered with its lidar64 sensor.
+#include <pcl_terrain/common/enum_names.h>
 #include <pcl_terrain/sim/scene.h>
 #include <pcl_terrain/sim/sensor_model.h>
 
@@ -27,10 +28,13 @@ enum class GroundScene {
   Street  ///< a KITTI-like street: crowned road, curbs, buildings, cars, trees (the benchmark scan)
 };
 
-/// Name of a scene ("flat", ...).
-std::string toString(GroundScene scene);
-/// All scenes in declaration order.
-std::vector<GroundScene> allGroundScenes();
+/// The scenes' names, for toString() (test names and messages).
+constexpr auto enumNameTable(GroundScene) {
+  return makeEnumNames<GroundScene>("ground scene", "?",
+                                    {"flat", "slope", "crowned_road", "ramp", "walls", "cars",
+                                     "vegetation", "negative_step", "street"});
+}
+using pcl_terrain::toString;
 
 /// Builds a scene; random parts (cars, bushes, trees) are drawn from seed.
 sim::Scene makeGroundScene(GroundScene scene, std::uint64_t seed);

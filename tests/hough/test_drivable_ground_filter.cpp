@@ -12,11 +12,14 @@ using namespace pcl_terrain::test;
 namespace syn = pcl_terrain::synthetic;
 
 namespace {
-// A floor with one 0.4 m box standing on it 1.5 m ahead, rendered in the levelled robot frame.
-syn::HeightField floorWithBox() {
-  return [](float x, float y) {
+// A floor with one 0.4 m box standing on it 1.5 m ahead, seen by the ToF sensor, in the levelled
+// robot frame.
+pcl::PointCloud<pcl::PointXYZ>::Ptr floorWithBoxCloud() {
+  const syn::HeightField floor_with_box = [](float x, float y) {
     return (x > 1.5f && x < 2.0f && y > -0.3f && y < 0.3f) ? -0.1f : -0.5f;
   };
+  return syn::renderHeightField(floor_with_box, tofSensor(), kSeed, /*sensor_frame=*/false)
+      .makeShared();
 }
 
 HoughClassifierParameters levelParams() {
@@ -27,9 +30,7 @@ HoughClassifierParameters levelParams() {
 }  // namespace
 
 TEST(DrivableGroundFilter, KeepsTheFloorPointsAndNothingElse) {
-  const syn::SensorSpec s = tofSensor();
-  auto cloud =
-      syn::renderHeightField(floorWithBox(), s, kSeed, /*sensor_frame=*/false).makeShared();
+  const auto cloud = floorWithBoxCloud();
   DrivableGroundFilter<pcl::PointXYZ> filter(/*extract_removed_indices=*/true);
   filter.setClassifierParameters(levelParams());
   filter.setDistanceThreshold(0.1);
@@ -58,8 +59,7 @@ TEST(DrivableGroundFilter, KeepsTheFloorPointsAndNothingElse) {
 }
 
 TEST(DrivableGroundFilter, NegativeGivesTheComplement) {
-  const syn::SensorSpec s = tofSensor();
-  auto cloud = syn::renderHeightField(floorWithBox(), s, kSeed, false).makeShared();
+  const auto cloud = floorWithBoxCloud();
   DrivableGroundFilter<pcl::PointXYZ> filter;
   filter.setClassifierParameters(levelParams());
   filter.setInputCloud(cloud);
@@ -87,8 +87,7 @@ TEST(DrivableGroundFilter, KeepsNothingInFrontOfAWall) {
 }
 
 TEST(DrivableGroundFilter, KeepOrganizedReplacesRemovedPointsWithNaN) {
-  const syn::SensorSpec s = tofSensor();
-  auto cloud = syn::renderHeightField(floorWithBox(), s, kSeed, false).makeShared();
+  const auto cloud = floorWithBoxCloud();
   DrivableGroundFilter<pcl::PointXYZ> filter;
   filter.setClassifierParameters(levelParams());
   filter.setKeepOrganized(true);

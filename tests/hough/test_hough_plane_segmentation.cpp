@@ -1,10 +1,10 @@
 #include <pcl_terrain/hough/hough_plane_segmentation.h>
 
 #include "classifier_fixtures.h"
+#include "pcl_ransac_plane.h"
 
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
 
 #include <gtest/gtest.h>
 
@@ -28,15 +28,9 @@ TEST(HoughPlaneSegmentation, AgreesWithRansacOnAClutteredFloor) {
   auto cloud = syn::renderHeightField(syn::clutterScene(0.5f, 8), s, kSeed, /*sensor_frame=*/true)
                    .makeShared();
 
-  pcl::SACSegmentation<pcl::PointXYZ> ransac;
-  ransac.setModelType(pcl::SACMODEL_PLANE);
-  ransac.setMethodType(pcl::SAC_RANSAC);
-  ransac.setDistanceThreshold(0.05);
-  ransac.setMaxIterations(1000);
-  ransac.setInputCloud(cloud);
   pcl::PointIndices ransac_inliers;
   pcl::ModelCoefficients ransac_plane;
-  ransac.segment(ransac_inliers, ransac_plane);
+  pcl_terrain::test::pclRansacPlane(cloud, 0.05, ransac_inliers, ransac_plane);
 
   HoughPlaneSegmentation<pcl::PointXYZ> hough;
   hough.setParameters(paramsFor(0.5f, 9.0));

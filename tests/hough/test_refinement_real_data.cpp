@@ -4,10 +4,11 @@
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/hough/hough_plane_classifier.h>
 
+#include "pcl_ransac_plane.h"
+
 #include <pcl/ModelCoefficients.h>
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
 
 #include <gtest/gtest.h>
 
@@ -45,15 +46,9 @@ TEST(RefinementOnKitti, RoadTiltAgreesWithRansac) {
     classifier.setInputCloud(road);
     TerrainClassification r;
     ASSERT_TRUE(classifier.classify(r)) << r.error;
-    pcl::SACSegmentation<pcl::PointXYZ> ransac;
-    ransac.setModelType(pcl::SACMODEL_PLANE);
-    ransac.setMethodType(pcl::SAC_RANSAC);
-    ransac.setDistanceThreshold(0.1);
-    ransac.setMaxIterations(1000);
-    ransac.setInputCloud(road);
     pcl::PointIndices inliers;
     pcl::ModelCoefficients c;
-    ransac.segment(inliers, c);
+    pcl_terrain::test::pclRansacPlane(road, 0.1, inliers, c);
     ASSERT_EQ(c.values.size(), 4u);
     const Eigen::Vector3d n = Eigen::Vector3d(c.values[0], c.values[1], c.values[2]).normalized();
     const Eigen::Vector3d m = r.plane.normal();

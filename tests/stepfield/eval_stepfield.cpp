@@ -42,11 +42,9 @@ int main(int argc, char** argv) {
   double t_pre = 0, t_seg = 0, t_blk = 0;
   table1::printHeader();
   for (int f = 0; f < frames; ++f) {
-    Scene scene;
-    Patch patch;
-    patch.grid = GridPose{u01(rng) * 0.5 * M_PI, u01(rng) * 0.09, u01(rng) * 0.09, 0.09};
-    fillRandomHeights(patch, seed * 1000 + f);
-    scene.patches.push_back(patch);
+    const double theta = u01(rng) * 0.5 * M_PI, ox = u01(rng) * 0.09, oy = u01(rng) * 0.09;
+    const Scene scene = onePatchScene(GridPose{theta, ox, oy, 0.09}, seed * 1000 + f);
+    const Patch& patch = scene.patches[0];
     SensorSetup ss;
     ss.noise_sigma = noise;
     // Robot attitude on the field: a few degrees of pitch and roll, measured with an error.

@@ -38,6 +38,15 @@ void fillRandomHeights(Patch& patch, std::uint32_t seed) {
   fillRandomHeights(patch, seed, {0.05, 0.1, 0.2, 0.3, 0.4}, {0.3, 0.3, 0.2, 0.12, 0.08});
 }
 
+Scene onePatchScene(const GridPose& grid, std::uint32_t seed) {
+  Patch patch;
+  patch.grid = grid;
+  fillRandomHeights(patch, seed);
+  Scene scene;
+  scene.patches.push_back(patch);
+  return scene;
+}
+
 pcl::PointCloud<pcl::PointXYZ> sampleDense(const Scene& scene, const DenseSampling& s,
                                            std::uint32_t seed) {
   std::mt19937 rng(seed);

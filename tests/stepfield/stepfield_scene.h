@@ -40,6 +40,8 @@ void fillRandomHeights(Patch& patch, std::uint32_t seed, const std::vector<doubl
                        const std::vector<double>& probabilities);
 /// Seed-like default: Red stepfield levels 50..400 mm, lower ones more frequent.
 void fillRandomHeights(Patch& patch, std::uint32_t seed);
+/// A scene of one patch of posts on grid (the default extent) with the seed-like random heights.
+Scene onePatchScene(const GridPose& grid, std::uint32_t seed);
 
 struct DenseSampling {
   double spacing = 0.004;     // lattice step of the top samples [m]

@@ -28,11 +28,8 @@ TEST(HeightLevels, NearestLevelAndTableIScoring) {
 }
 
 TEST(BlockTerrainModel, BlockHeightsMatchTruthOnAKnownGrid) {
-  Scene scene;
-  Patch p;
-  p.grid = GridPose{18 * kDeg, 0.033, 0.061, 0.09};
-  fillRandomHeights(p, 21);
-  scene.patches.push_back(p);
+  const Scene scene = onePatchScene(GridPose{18 * kDeg, 0.033, 0.061, 0.09}, 21);
+  const Patch& p = scene.patches[0];
   DenseSampling ds;
   ds.noise = 0.004;
   const auto cloud = sampleDense(scene, ds, 22);
@@ -57,11 +54,8 @@ TEST(BlockTerrainModel, BlockHeightsMatchTruthOnAKnownGrid) {
 }
 
 TEST(BlockTerrainModel, DropsSparseAndMixedCells) {
-  Scene scene;
-  Patch p;
-  p.grid = GridPose{0.0, 0.0, 0.0, 0.09};
-  fillRandomHeights(p, 31);
-  scene.patches.push_back(p);
+  const Scene scene = onePatchScene(GridPose{0.0, 0.0, 0.0, 0.09}, 31);
+  const Patch& p = scene.patches[0];
   const auto cloud = sampleDense(scene, DenseSampling(), 32);
   Heightfield hf;
   ASSERT_TRUE(hf.compute(cloud));
@@ -80,11 +74,8 @@ TEST(BlockTerrainModel, DropsSparseAndMixedCells) {
 }
 
 TEST(BlockTerrainModel, EndToEndFromTheSegmentersGrid) {
-  Scene scene;
-  Patch p;
-  p.grid = GridPose{33 * kDeg, 0.051, 0.012, 0.09};
-  fillRandomHeights(p, 41);
-  scene.patches.push_back(p);
+  const Scene scene = onePatchScene(GridPose{33 * kDeg, 0.051, 0.012, 0.09}, 41);
+  const Patch& p = scene.patches[0];
   auto cloud = sampleDense(scene, DenseSampling(), 42).makeShared();
   GridRadonSegmenter<pcl::PointXYZ> seg;
   seg.setInputCloud(cloud);

@@ -12,12 +12,7 @@ using namespace pcl_terrain::stepfield_test;
 namespace {
 
 Scene singlePatch(double theta_deg, double ox, double oy, std::uint32_t seed) {
-  Scene s;
-  Patch p;
-  p.grid = GridPose{theta_deg * kDeg, ox, oy, 0.09};
-  fillRandomHeights(p, seed);
-  s.patches.push_back(p);
-  return s;
+  return onePatchScene(GridPose{theta_deg * kDeg, ox, oy, 0.09}, seed);
 }
 }  // namespace
 

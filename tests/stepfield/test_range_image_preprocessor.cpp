@@ -17,12 +17,7 @@ bool valid(const pcl::PointXYZ& p) {
 }
 
 Scene randomField(std::uint32_t seed) {
-  Scene s;
-  Patch p;
-  p.grid = GridPose{21 * kDeg, 0.02, 0.05, 0.09};
-  fillRandomHeights(p, seed);
-  s.patches.push_back(p);
-  return s;
+  return onePatchScene(GridPose{21 * kDeg, 0.02, 0.05, 0.09}, seed);
 }
 
 double zStd(const pcl::PointCloud<pcl::PointXYZ>& c, double mean) {

@@ -24,7 +24,7 @@ pcl_terrain_add_test(test_texton
     test_texton_features.cpp
     test_colour_classifier.cpp
     test_textonboost.cpp
-  DEPENDS pcl_terrain::texton ZLIB::ZLIB FLANN::FLANN VTK::IOImage VTK::CommonCore VTK::CommonDataModel
+  DEPENDS pcl_terrain::texton FLANN::FLANN VTK::IOImage VTK::CommonCore VTK::CommonDataModel
   LABELS texton)
 vtk_module_autoinit(TARGETS test_texton MODULES VTK::IOImage VTK::CommonCore VTK::CommonDataModel)
 

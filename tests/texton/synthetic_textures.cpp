@@ -49,6 +49,14 @@ GrayImage blobs(int size, double radius, std::uint32_t seed) {
   return img;
 }
 
+GrayImage uniformNoise(int width, int height, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  GrayImage img(width, height);
+  for (auto& v : img.data) v = u(rng);
+  return img;
+}
+
 GrayImage noise(int size, double sigma, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> n(0.0, 1.0);

@@ -14,6 +14,8 @@ namespace pcl_terrain::texton::test {
 GrayImage stripes(int size, double theta, double period, std::uint32_t seed);
 /// Random Gaussian blobs of the given radius [px] on a dark background.
 GrayImage blobs(int size, double radius, std::uint32_t seed);
+/// Every pixel drawn uniformly from [0, 1), no other structure: width x height [px].
+GrayImage uniformNoise(int width, int height, std::uint32_t seed);
 /// White noise low-pass filtered by a Gaussian of sigma [px] (0: white).
 GrayImage noise(int size, double sigma, std::uint32_t seed);
 

@@ -3,6 +3,8 @@
 #include <pcl_terrain/texton/fft_correlation.h>
 #include <pcl_terrain/texton/filter_bank.h>
 
+#include "synthetic_textures.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,14 +13,6 @@
 using namespace pcl_terrain::texton;
 
 namespace {
-
-GrayImage randomImage(int w, int h, std::uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  GrayImage img(w, h);
-  for (auto& v : img.data) v = u(rng);
-  return img;
-}
 
 float maxAbsDiff(const GrayImage& a, const GrayImage& b) {
   float m = 0.0f;
@@ -31,7 +25,7 @@ float maxAbsDiff(const GrayImage& a, const GrayImage& b) {
 TEST(Convolution, PlanMatchesDirectForEveryBankFilterKind) {
   // Non-square image smaller than the 49 px support: exercises repeated mirroring too.
   const std::uint32_t seed = 11;
-  const GrayImage img = randomImage(37, 29, seed);
+  const GrayImage img = test::uniformNoise(37, 29, seed);
   for (BankType t : {BankType::Seed15, BankType::LM, BankType::Schmid, BankType::MR8}) {
     const FilterBank bank(t);
     const auto& ks = bank.kernels();
@@ -75,7 +69,7 @@ TEST(Convolution, AsymmetricKernelIsCorrelationNotConvolution) {
 }
 
 TEST(Convolution, FftMatchesDirectIncludingOddSizesAndPairs) {
-  const GrayImage img = randomImage(37, 29, 12);  // smaller than the 49 px support
+  const GrayImage img = test::uniformNoise(37, 29, 12);  // smaller than the 49 px support
   const Kernel a = orientedKernel(49, 4.0, 1, M_PI / 6),
                b = orientedKernel(49, 2.0, 2, 2 * M_PI / 3);
   const FftCorrelator corr(img, 24);
@@ -90,7 +84,7 @@ TEST(Convolution, FftMatchesDirectIncludingOddSizesAndPairs) {
 }
 
 TEST(Convolution, BankOutputsMatchDirectWhicheverPathIsUsed) {
-  const GrayImage img = randomImage(40, 33, 13);
+  const GrayImage img = test::uniformNoise(40, 33, 13);
   const FilterBank bank(BankType::MR8);
   const auto outs = bank.filterAll(img);
   for (std::size_t i : {std::size_t{0}, std::size_t{9}, std::size_t{30}, std::size_t{37}})

@@ -7,6 +7,8 @@
 #include <pcl_terrain/texton/texton_dictionary.h>
 #include <pcl_terrain/texton/texton_histogram.h>
 
+#include "synthetic_textures.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,11 +21,7 @@ using namespace pcl_terrain::texton;
 namespace {
 
 GrayImage smoothRandomImage(int w, int h, std::uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  GrayImage img(w, h);
-  for (auto& v : img.data) v = u(rng);
-  return gaussianBlur(img, 1.0);  // some structure for every filter scale
+  return gaussianBlur(test::uniformNoise(w, h, seed), 1.0);  // some structure for every scale
 }
 
 float maxResponseDiff(const ResponseImage& a, const ResponseImage& b) {

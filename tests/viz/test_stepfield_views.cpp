@@ -40,11 +40,8 @@ struct Stepfield {
 const Stepfield& stepfield() {
   static const Stepfield s = [] {
     Stepfield r;
-    stepfield_test::Scene scene;
-    stepfield_test::Patch p;
-    p.grid = GridPose{18 * kDeg, 0.033, 0.061, 0.09};
-    stepfield_test::fillRandomHeights(p, 21);
-    scene.patches.push_back(p);
+    const stepfield_test::Scene scene =
+        stepfield_test::onePatchScene(GridPose{18 * kDeg, 0.033, 0.061, 0.09}, 21);
     r.cloud = stepfield_test::sampleDense(scene, stepfield_test::DenseSampling(), 22).makeShared();
     GridRadonSegmenter<pcl::PointXYZ> seg;
     seg.setInputCloud(r.cloud);
