@@ -1,5 +1,6 @@
 #include "classify_job.h"
 
+#include <pcl_terrain/apps/file_job.h>
 #include <pcl_terrain/common/cloud_io.h>
 
 #include <algorithm>
@@ -11,24 +12,9 @@
 namespace pcl_terrain::apps {
 
 namespace {
-FileOutcome fail(FileOutcome o, const std::string& reason) {
-  o.result.status = Status::Error;
-  o.result.error = reason;
-  return o;
-}
-
-// The pipeline of this thread, built for the job on first use and kept. A pipeline per file gave
-// its classifier fresh buffers for every frame: time_ms then counted the page faults of growing
-// them (2-3x, up to 5x the classifier's benchmark on a 124k-point scan); kept, only a thread's
-// first file grows them.
 HoughTerrainPipeline<pcl::PointXYZ>& pipelineFor(const ClassifyJob& job) {
-  thread_local const ClassifyJob* owner = nullptr;
-  thread_local std::unique_ptr<HoughTerrainPipeline<pcl::PointXYZ>> pipeline;
-  if (!pipeline || owner != &job) {
-    pipeline = std::make_unique<HoughTerrainPipeline<pcl::PointXYZ>>(job.pipeline);
-    owner = &job;
-  }
-  return *pipeline;
+  return perThread(
+      job, [&] { return std::make_unique<HoughTerrainPipeline<pcl::PointXYZ>>(job.pipeline); });
 }
 }  // namespace
 
@@ -41,7 +27,7 @@ FileOutcome classifyFile(const std::string& path, const std::string& output_stem
     std::string error;
     // Georeferenced clouds are re-centred, corrupt ones refused (common/coordinate_range.h).
     Eigen::Vector3d offset;
-    if (!io::loadCheckedCloud(path, *cloud, offset, error)) return fail(outcome, error);
+    if (!io::loadCheckedCloud(path, *cloud, offset, error)) return failed(outcome, error);
 
     const HoughTerrainResult r = pipelineFor(job).process(cloud);
     outcome.result = r.classification;
@@ -53,7 +39,7 @@ FileOutcome classifyFile(const std::string& path, const std::string& output_stem
               outcome.labels_file,
               HoughTerrainPipeline<pcl::PointXYZ>::labelCloud(*cloud, r.drivable), error)) {
         outcome.labels_file.clear();
-        return fail(outcome, "cannot write labels: " + error);
+        return failed(outcome, "cannot write labels: " + error);
       }
     }
     if (!job.split_dir.empty() && outcome.result.status != Status::Error) {
@@ -75,11 +61,11 @@ FileOutcome classifyFile(const std::string& path, const std::string& output_stem
           !io::savePcdAtomically(outcome.nonground_file, rest, error)) {
         outcome.ground_file.clear();
         outcome.nonground_file.clear();
-        return fail(outcome, "cannot write --split clouds: " + error);
+        return failed(outcome, "cannot write --split clouds: " + error);
       }
     }
   } catch (const std::exception& e) {
-    return fail(outcome, std::string("internal error: ") + e.what());
+    return failed(outcome, std::string("internal error: ") + e.what());
   }
   return outcome;
 }

@@ -2,6 +2,7 @@
 
 #include "ground_png.h"
 
+#include <pcl_terrain/apps/file_job.h>
 #include <pcl_terrain/common/atomic_write.h>
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/hough/label_cloud.h>
@@ -16,22 +17,9 @@
 namespace pcl_terrain::apps {
 
 namespace {
-GroundOutcome fail(GroundOutcome o, const std::string& reason) {
-  o.result.status = Status::Error;
-  o.result.error = reason;
-  return o;
-}
-
-// The segmentation of this thread, built for the job on first use and kept: its buffers, and in a
-// sequence its priors, serve every later file.
 HoughGroundSegmentation<pcl::PointXYZ>& segmentation(const GroundJob& job) {
-  thread_local const GroundJob* owner = nullptr;
-  thread_local std::unique_ptr<HoughGroundSegmentation<pcl::PointXYZ>> seg;
-  if (!seg || owner != &job) {
-    seg = std::make_unique<HoughGroundSegmentation<pcl::PointXYZ>>(job.settings);
-    owner = &job;
-  }
-  return *seg;
+  return perThread(
+      job, [&] { return std::make_unique<HoughGroundSegmentation<pcl::PointXYZ>>(job.settings); });
 }
 
 // The cloud's points (in the file's coordinates: the offset added back) at the given indices.
@@ -63,7 +51,7 @@ GroundOutcome segmentFile(const std::string& path, const std::string& stem, cons
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     std::string error;
     Eigen::Vector3d offset;
-    if (!io::loadCheckedCloud(path, *cloud, offset, error)) return fail(o, error);
+    if (!io::loadCheckedCloud(path, *cloud, offset, error)) return failed(o, error);
     HoughGroundSegmentation<pcl::PointXYZ>& seg = segmentation(job);
     if (!job.sequence) seg.resetPriors();
     seg.setInputCloud(cloud);
@@ -87,7 +75,7 @@ GroundOutcome segmentFile(const std::string& path, const std::string& stem, cons
       }
       const std::string file = outPath(job.labels_dir, ".labels.pcd");
       if (!io::savePcdAtomically(file, labels, error))
-        return fail(o, "cannot write labels: " + error);
+        return failed(o, "cannot write labels: " + error);
       o.written.push_back(file);
     }
     if (!job.split_dir.empty()) {
@@ -104,7 +92,7 @@ GroundOutcome segmentFile(const std::string& path, const std::string& stem, cons
            {std::pair{".ground.pcd", &ground}, {".nonground.pcd", &rest}}) {
         const std::string file = outPath(job.split_dir, suffix);
         if (!savePcd(file, subset(*cloud, *indices, offset), error))
-          return fail(o, "cannot write split: " + error);
+          return failed(o, "cannot write split: " + error);
         o.written.push_back(file);
       }
     }
@@ -120,20 +108,20 @@ GroundOutcome segmentFile(const std::string& path, const std::string& stem, cons
                                                     Eigen::Quaternionf::Identity()) == 0;
               },
               error))
-        return fail(o, "cannot write grid: " + error);
+        return failed(o, "cannot write grid: " + error);
       o.written.push_back(pcd);
       if (!io::writeTextAtomically(csv, gridToCsv(grid), error))
-        return fail(o, "cannot write grid: " + error);
+        return failed(o, "cannot write grid: " + error);
       o.written.push_back(csv);
       if (job.grid_png) {
         const std::string png = outPath(job.grid_dir, ".grid.png");
         if (!writeGridPng(grid, o, png, error))
-          return fail(o, "cannot write grid picture: " + error);
+          return failed(o, "cannot write grid picture: " + error);
         o.written.push_back(png);
       }
     }
   } catch (const std::exception& e) {
-    return fail(o, std::string("internal error: ") + e.what());
+    return failed(o, std::string("internal error: ") + e.what());
   }
   return o;
 }

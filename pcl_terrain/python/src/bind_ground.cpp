@@ -74,34 +74,34 @@ py::dict gridColumns(const TraversabilityGrid& grid) {
   return out;
 }
 
+// ground(points, **options): this thread's segmentation for the options, the record, labels and
+// grid.
+py::dict groundOfArray(const py::array& points, const py::kwargs& kwargs) {
+  const Pairs key = keywordPairs(kwargs);
+  HoughGroundSegmentation<pcl::PointXYZ>& seg = segmentationFor(key);
+  const auto cloud = toCloud(points);
+  pcl::PointCloud<pcl::PointXYZL> labels;
+  GroundSegmentationResult r;
+  withoutGil([&] {
+    seg.setInputCloud(cloud);
+    seg.segment(labels, r);
+  });
+  py::dict out = toPython(toGroundRecord("<array>", r));
+  std::vector<std::uint8_t> l(labels.size());
+  for (std::size_t i = 0; i < labels.size(); ++i) l[i] = static_cast<std::uint8_t>(labels[i].label);
+  std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(l.size())};
+  if (cloud->isOrganized())
+    shape = {static_cast<py::ssize_t>(cloud->height), static_cast<py::ssize_t>(cloud->width)};
+  out["labels"] = ownedArray(std::move(l), shape);
+  if (r.status != Status::Error) out["grid"] = gridColumns(seg.getGrid());
+  return out;
+}
+
 }  // namespace
 
 void bindGround(py::module_& m) {
-  m.def(
-      "ground",
-      [](const py::array& points, const py::kwargs& kwargs) {
-        const Pairs key = keywordPairs(kwargs);
-        HoughGroundSegmentation<pcl::PointXYZ>& seg = segmentationFor(key);
-        const auto cloud = toCloud(points);
-        pcl::PointCloud<pcl::PointXYZL> labels;
-        GroundSegmentationResult r;
-        withoutGil([&] {
-          seg.setInputCloud(cloud);
-          seg.segment(labels, r);
-        });
-        py::dict out = toPython(toGroundRecord("<array>", r));
-        std::vector<std::uint8_t> l(labels.size());
-        for (std::size_t i = 0; i < labels.size(); ++i)
-          l[i] = static_cast<std::uint8_t>(labels[i].label);
-        std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(l.size())};
-        if (cloud->isOrganized())
-          shape = {static_cast<py::ssize_t>(cloud->height), static_cast<py::ssize_t>(cloud->width)};
-        out["labels"] = ownedArray(std::move(l), shape);
-        if (r.status != Status::Error) out["grid"] = gridColumns(seg.getGrid());
-        return out;
-      },
-      py::arg("points"),
-      R"doc(Segment the ground of a whole scan, as pcl_terrain_ground --json does per file.
+  m.def("ground", &groundOfArray, py::arg("points"),
+        R"doc(Segment the ground of a whole scan, as pcl_terrain_ground --json does per file.
 
 points: (N, 3) / (N, 4) or organised (H, W, 3) float32/float64 array in the sensor frame [m].
 Keyword options are pcl_terrain_ground's long options with '-' as '_' and the same units:

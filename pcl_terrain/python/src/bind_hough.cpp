@@ -81,20 +81,20 @@ std::string classifyFileLine(const std::string& path, const py::kwargs& kwargs) 
   return io::toJsonLine(classifyRecord(cloud, settings, path));
 }
 
+// classify(points, **options): the classify/1 record of the array.
+py::object classifyArray(const py::array& points, const py::kwargs& kwargs) {
+  const CallSettings call = settingsFrom(kwargs);
+  // The input copy reuses this thread's buffer (the pipeline only reads it during the call).
+  thread_local auto scratch = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  fillCloud(points, *scratch);
+  return toPython(classifyRecord(scratch, call, "<array>"));
+}
+
 }  // namespace
 
 void bindHough(py::module_& m) {
-  m.def(
-      "classify",
-      [](const py::array& points, const py::kwargs& kwargs) {
-        const CallSettings call = settingsFrom(kwargs);
-        // The input copy reuses this thread's buffer (the pipeline only reads it during the call).
-        thread_local auto scratch = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-        fillCloud(points, *scratch);
-        return toPython(classifyRecord(scratch, call, "<array>"));
-      },
-      py::arg("points"),
-      R"doc(Classify the terrain in front of the robot, as pcl_terrain_classify --json does.
+  m.def("classify", &classifyArray, py::arg("points"),
+        R"doc(Classify the terrain in front of the robot, as pcl_terrain_classify --json does.
 
 points: (N, 3) / (N, 4) or organised (H, W, 3) float32/float64 array in the sensor frame [m].
 Keyword options are the tool's long options with '-' as '_' and the same units (degrees for

@@ -44,32 +44,32 @@ py::list gridsList(const std::vector<GridHypothesis>& grids) {
   return out;
 }
 
+// extract_blocks(points, **options): grids, blocks and maps of the array.
+py::dict extractBlocksOfArray(const py::array& points, const py::kwargs& kwargs) {
+  const BlockExtractionSettings settings = extractionFrom(kwargs);
+  const auto cloud = toCloud(points);
+  const BlockExtraction ex = withoutGil([&] {
+    BlockTerrainExtractor extractor(settings);
+    extractor.setKeepMaps(true);
+    return extractor.extract(cloud);
+  });
+  py::dict out(py::arg("status") = toString(ex.status), py::arg("error") = ex.reason,
+               py::arg("grids") = gridsList(ex.grids), py::arg("blocks") = blocksList(ex.blocks));
+  if (ex.heightfield) {
+    const Heightfield& f = *ex.heightfield;
+    std::vector<float> h = f.heights(CellStatistic::Max);
+    out["heightfield"] = ownedArray(std::move(h), {f.rows(), f.cols()});
+    out["heightfield_origin_m"] = py::make_tuple(f.originX(), f.originY());
+    out["heightfield_cell_m"] = f.getResolution();
+  }
+  return out;
+}
+
 }  // namespace
 
 void bindStepfield(py::module_& m) {
   m.def(
-      "extract_blocks",
-      [](const py::array& points, const py::kwargs& kwargs) {
-        const BlockExtractionSettings settings = extractionFrom(kwargs);
-        const auto cloud = toCloud(points);
-        const BlockExtraction ex = withoutGil([&] {
-          BlockTerrainExtractor extractor(settings);
-          extractor.setKeepMaps(true);
-          return extractor.extract(cloud);
-        });
-        py::dict out(py::arg("status") = toString(ex.status), py::arg("error") = ex.reason,
-                     py::arg("grids") = gridsList(ex.grids),
-                     py::arg("blocks") = blocksList(ex.blocks));
-        if (ex.heightfield) {
-          const Heightfield& f = *ex.heightfield;
-          std::vector<float> h = f.heights(CellStatistic::Max);
-          out["heightfield"] = ownedArray(std::move(h), {f.rows(), f.cols()});
-          out["heightfield_origin_m"] = py::make_tuple(f.originX(), f.originY());
-          out["heightfield_cell_m"] = f.getResolution();
-        }
-        return out;
-      },
-      py::arg("points"),
+      "extract_blocks", &extractBlocksOfArray, py::arg("points"),
       "The stepfield model of one frame, as pcl_terrain_stepfield (the same options): status, "
       "grids, blocks (robot "
       "frame [m]) and the heightfield (rows y, columns x, max height [m], NaN unobserved) with its "
