@@ -193,6 +193,28 @@ TEST_F(CloudIo, PcdIntegerCoordinatesAndCrlfHeader) {
   EXPECT_FLOAT_EQ(c[1].z, 6.0f);
 }
 
+// Extra integer fields of every size, signed and unsigned, each parsed at its own width: the
+// extremes of each type load, one past them is named as out of range.
+TEST_F(CloudIo, PcdAsciiIntegerFieldsAreCheckedAtTheirWidth) {
+  const std::string header =
+      "FIELDS x y z a b c d e f g h\nSIZE 4 4 4 1 1 2 2 4 4 8 8\nTYPE F F F I U I U I U I U\n"
+      "WIDTH 1\nPOINTS 1\nDATA ascii\n";
+  const Cloud c = success(write("ints.pcd", header +
+                                                "1 2 3 -128 255 -32768 65535 -2147483648 "
+                                                "4294967295 -9223372036854775808 "
+                                                "18446744073709551615\n"));
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_FLOAT_EQ(c[0].z, 3.0f);
+  EXPECT_THAT(failure(write("u8.pcd", header + "1 2 3 0 256 0 0 0 0 0 0\n")),
+              HasSubstr("field 'b': '256' is not a whole number in range"));
+  EXPECT_THAT(failure(write("i16.pcd", header + "1 2 3 0 0 32768 0 0 0 0 0\n")),
+              HasSubstr("field 'c': '32768'"));
+  EXPECT_THAT(failure(write("u32.pcd", header + "1 2 3 0 0 0 0 0 -1 0 0\n")),
+              HasSubstr("field 'f': '-1'"));
+  EXPECT_THAT(failure(write("u64.pcd", header + "1 2 3 0 0 0 0 0 0 0 18446744073709551616\n")),
+              HasSubstr("field 'h'"));
+}
+
 TEST_F(CloudIo, PcdZeroPointsIsAnEmptySuccess) {
   const Cloud c = success(
       write("zero.pcd",

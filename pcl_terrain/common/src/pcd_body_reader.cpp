@@ -13,6 +13,7 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <type_traits>
 
 namespace pcl_terrain {
 namespace io {
@@ -80,6 +81,19 @@ bool parseInteger(const std::string& word, std::uint8_t* out) {
   return true;
 }
 
+// A signed ('I') or unsigned ('U') field of size bytes (1, 2, 4, else 8).
+template <bool kSigned>
+bool parseIntegerOfSize(std::size_t size, const std::string& word, std::uint8_t* out) {
+  using I8 = std::conditional_t<kSigned, std::int8_t, std::uint8_t>;
+  using I16 = std::conditional_t<kSigned, std::int16_t, std::uint16_t>;
+  using I32 = std::conditional_t<kSigned, std::int32_t, std::uint32_t>;
+  using I64 = std::conditional_t<kSigned, std::int64_t, std::uint64_t>;
+  if (size == 1) return parseInteger<I8>(word, out);
+  if (size == 2) return parseInteger<I16>(word, out);
+  if (size == 4) return parseInteger<I32>(word, out);
+  return parseInteger<I64>(word, out);
+}
+
 bool parseValue(const PcdField& f, const std::string& word, std::uint8_t* out) {
   if (f.type == 'F') {
     double v = 0;
@@ -95,28 +109,8 @@ bool parseValue(const PcdField& f, const std::string& word, std::uint8_t* out) {
     }
     return true;
   }
-  if (f.type == 'I') {
-    switch (f.size) {
-      case 1:
-        return parseInteger<std::int8_t>(word, out);
-      case 2:
-        return parseInteger<std::int16_t>(word, out);
-      case 4:
-        return parseInteger<std::int32_t>(word, out);
-      default:
-        return parseInteger<std::int64_t>(word, out);
-    }
-  }
-  switch (f.size) {
-    case 1:
-      return parseInteger<std::uint8_t>(word, out);
-    case 2:
-      return parseInteger<std::uint16_t>(word, out);
-    case 4:
-      return parseInteger<std::uint32_t>(word, out);
-    default:
-      return parseInteger<std::uint64_t>(word, out);
-  }
+  return f.type == 'I' ? parseIntegerOfSize<true>(f.size, word, out)
+                       : parseIntegerOfSize<false>(f.size, word, out);
 }
 
 bool readAscii(std::ifstream& in, const PcdHeader& h, pcl::PCLPointCloud2& blob,
