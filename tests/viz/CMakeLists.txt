@@ -1,3 +1,8 @@
+# The scenes come from the simulator, the tests' one scene generator.
+if(NOT TARGET pcl_terrain_sim)
+  message(STATUS "tests/viz: not built, its scenes need the sim module")
+  return()
+endif()
 pcl_terrain_add_test(test_viz
   SOURCES
     viz_test_scenes.cpp
@@ -7,7 +12,7 @@ pcl_terrain_add_test(test_viz
     test_cloud_view.cpp
     test_accumulator_export.cpp
     test_volume_view.cpp
-  DEPENDS pcl_terrain::viz
+  DEPENDS pcl_terrain::viz pcl_terrain::sim
   LABELS viz)
 vtk_module_autoinit(TARGETS test_viz MODULES ${VTK_LIBRARIES})
 

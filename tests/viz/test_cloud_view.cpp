@@ -4,7 +4,7 @@
 #include <pcl_terrain/viz/image_io.h>
 #include <pcl_terrain/viz/palette.h>
 
-#include <support/synthetic_clouds.h>
+#include <pcl_terrain/sim/label.h>
 
 #include <gtest/gtest.h>
 
@@ -20,19 +20,14 @@ bool greenish(Rgb p) {
 }
 
 TEST(CloudView, PlanePointsAreGreenAndSitBelowTheObstacle) {
-  // Sensor-frame floor with a wall at 3 m: label the floor points as the plane.
-  namespace syn = pcl_terrain::synthetic;
-  syn::SensorSpec sensor;
-  const auto raw =
-      syn::renderHeightField(syn::wallScene(0.5f, 3.0f), sensor, 7, /*sensor_frame=*/true);
-  const auto robot = syn::renderHeightField(syn::wallScene(0.5f, 3.0f), sensor, 7, false);
+  // Sensor-frame floor with a wall at 3 m: the simulator's ground points are the plane.
+  const sim::Snapshot snap = test::sceneSnapshot("wall");
   pcl::PointCloud<pcl::PointXYZL> cloud;
   std::size_t plane = 0;
-  for (std::size_t i = 0; i < raw.size(); ++i) {
+  for (const auto& q : snap.sensor_cloud) {
     pcl::PointXYZL p;
-    p.x = raw[i].x, p.y = raw[i].y, p.z = raw[i].z;
-    p.label = std::isfinite(robot[i].z) && std::abs(robot[i].z + 0.5f) < 0.03f ? kLabelPlane
-                                                                               : kLabelOther;
+    p.x = q.x, p.y = q.y, p.z = q.z;
+    p.label = sim::labelKind(q.label) == sim::SurfaceKind::Ground ? kLabelPlane : kLabelOther;
     plane += p.label == kLabelPlane;
     cloud.push_back(p);
   }

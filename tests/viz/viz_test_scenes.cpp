@@ -1,22 +1,41 @@
 #include "viz_test_scenes.h"
 
-#include <support/synthetic_clouds.h>
+#include <pcl_terrain/common/angles.h>
+#include <pcl_terrain/sim/scene_library.h>
+#include <pcl_terrain/sim/sensor_model.h>
 
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <vector>
 
 namespace pcl_terrain::viz::test {
 
-pcl::PointCloud<pcl::PointXYZ> sceneCloud(const std::string& name) {
-  namespace syn = pcl_terrain::synthetic;
-  syn::SensorSpec sensor;
-  sensor.noise_sigma = 0.005;
-  const float h = static_cast<float>(kSensorHeight);
-  if (name == "floor") return syn::renderHeightField(syn::floorScene(h), sensor, 1);
-  if (name == "ramp") return syn::renderHeightField(syn::rampScene(h, 1.0f, 25.0f), sensor, 2);
-  if (name == "clutter") return syn::renderHeightField(syn::clutterScene(h, 3), sensor, 3);
+sim::Snapshot sceneSnapshot(const std::string& name) {
+  SensorMount mount;
+  mount.height = kSensorHeight;
+  mount.pitch = deg2rad(20.0);
+  const sim::Simulator simulator(sim::makeSensor("sr3000"));
+  auto render = [&](const std::string& scene, const std::map<std::string, std::string>& params,
+                    std::uint64_t seed) {
+    return simulator.render(sim::makeScene(scene, params, seed), mount, {}, seed);
+  };
+  if (name == "floor") return render("lab_floor", {{"background", "0"}}, 1);
+  if (name == "ramp") return render("ramp", {{"angle", "25"}, {"distance", "1"}}, 2);
+  if (name == "clutter") return render("floor_obstacles", {{"count", "12"}, {"size", "0.3"}}, 3);
+  if (name == "wall") return render("wall", {{"distance", "3"}}, 7);
   throw std::invalid_argument("unknown scene " + name);
+}
+
+pcl::PointCloud<pcl::PointXYZ> sceneCloud(const std::string& name) {
+  const sim::Snapshot snap = sceneSnapshot(name);
+  pcl::PointCloud<pcl::PointXYZ> cloud(snap.robot_cloud.width, snap.robot_cloud.height);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const auto& p = snap.robot_cloud[i];
+    cloud[i] = pcl::PointXYZ(p.x, p.y, p.z - static_cast<float>(kSensorHeight));
+  }
+  cloud.is_dense = false;
+  return cloud;
 }
 
 PlaneHoughSpace sceneSpace(const std::string& name) {
