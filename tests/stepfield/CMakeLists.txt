@@ -11,7 +11,6 @@ pcl_terrain_add_test(test_stepfield
     test_grid_radon_transform.cpp
     test_grid_radon_segmenter.cpp
     test_block_terrain_model.cpp
-    test_range_image_preprocessor.cpp
     test_block_matcher.cpp
   DEPENDS pcl_terrain::stepfield pcl_terrain_stepfield_scenes
   LABELS stepfield)
@@ -28,10 +27,11 @@ if(TARGET pcl_terrain_sim)
   target_link_libraries(eval_sim_stepfield PRIVATE pcl_terrain::stepfield pcl_terrain::sim)
 endif()
 
-# The issue #6 traverse: BlockTerrainExtractor + BlockTerrainMap over frames of the sim module.
+# On the sim module's frames: the issue #6 traverse (BlockTerrainExtractor + BlockTerrainMap) and
+# the range-image preprocessor (flying pixels the simulator labels).
 if(TARGET pcl_terrain_sim)
   pcl_terrain_add_test(test_stepfield_sim
-    SOURCES test_block_map_traverse.cpp
+    SOURCES test_block_map_traverse.cpp test_range_image_preprocessor.cpp
     DEPENDS pcl_terrain::stepfield pcl_terrain::sim
     LABELS stepfield)
 endif()

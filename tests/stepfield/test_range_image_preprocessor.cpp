@@ -1,14 +1,20 @@
-#include "stepfield_scene.h"
-
+// RangeImagePreprocessor on the simulator's SR-3000 frames: a random stepfield with flying pixels
+// at its edges (the simulator labels them), and a flat floor seen from a pitched and rolled mount.
+#include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/common/range_image_preprocessor.h>
+#include <pcl_terrain/sim/label.h>
+#include <pcl_terrain/sim/scene_library.h>
+#include <pcl_terrain/sim/sensor_model.h>
+#include <pcl_terrain/sim/simulator.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <set>
+#include <string>
 
 using namespace pcl_terrain;
-using namespace pcl_terrain::stepfield_test;
 
 namespace {
 
@@ -16,8 +22,47 @@ bool valid(const pcl::PointXYZ& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
 }
 
-Scene randomField(std::uint32_t seed) {
-  return onePatchScene(GridPose{21 * kDeg, 0.02, 0.05, 0.09}, seed);
+// The SR-3000 0.75 m up, pitched down (and rolled) by the given angles [deg], with range noise
+// sigma = noise_linear * range and every depth-edge pixel mixed when mixed is true.
+struct Frame {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  std::vector<int> mixed;  ///< pixels the simulator made flying pixels
+  SensorMount mount;
+};
+Frame render(const std::string& scene, const std::map<std::string, std::string>& params,
+             double pitch_deg, double roll_deg, double noise_linear, bool mixed,
+             std::uint64_t seed) {
+  sim::SensorModel sensor = sim::makeSensor("sr3000");
+  sensor.noise_base = 0.0;
+  sensor.noise_linear = noise_linear;
+  sensor.mixed_pixel_probability = mixed ? 1.0 : 0.0;
+  Frame f;
+  f.mount.height = 0.75;
+  f.mount.pitch = deg2rad(pitch_deg);
+  f.mount.roll = deg2rad(roll_deg);
+  const sim::Snapshot snap =
+      sim::Simulator(sensor).render(sim::makeScene(scene, params, seed), f.mount, {}, seed);
+  for (std::size_t i = 0; i < snap.sensor_cloud.size(); ++i) {
+    const auto& p = snap.sensor_cloud[i];
+    f.cloud->push_back(pcl::PointXYZ(p.x, p.y, p.z));
+    if (p.label & sim::kMixedBit) f.mixed.push_back(static_cast<int>(i));
+  }
+  f.cloud->width = snap.sensor_cloud.width;  // push_back made it one row
+  f.cloud->height = snap.sensor_cloud.height;
+  f.cloud->is_dense = false;
+  return f;
+}
+
+// A random stepfield from 0.3 m ahead, its grid turned by 21 deg.
+Frame stepfieldFrame(bool mixed, std::uint64_t seed) {
+  return render("stepfield", {{"grid_angle", "21"}, {"distance", "0.3"}}, 45.0, 0.0, 0.002, mixed,
+                seed);
+}
+
+// A flat floor (no background).
+Frame floorFrame(double pitch_deg, double roll_deg, double noise_linear, std::uint64_t seed) {
+  return render("lab_floor", {{"background", "0"}}, pitch_deg, roll_deg, noise_linear, false,
+                seed);
 }
 
 double zStd(const pcl::PointCloud<pcl::PointXYZ>& c, double mean) {
@@ -33,11 +78,9 @@ double zStd(const pcl::PointCloud<pcl::PointXYZ>& c, double mean) {
 }  // namespace
 
 TEST(RangeImagePreprocessor, KeepsOrganisationAndRemovesMixedPixels) {
-  SensorSetup ss;
-  ss.noise_sigma = 0.002;
-  ss.mixed_probability = 1.0;
-  std::vector<int> mixed;
-  auto cloud = renderSensorView(randomField(3), ss, 4, &mixed).makeShared();
+  const Frame frame = stepfieldFrame(true, 4);
+  const auto& cloud = frame.cloud;
+  const std::vector<int>& mixed = frame.mixed;
   ASSERT_GT(mixed.size(), 100u);
   RangeImagePreprocessor<pcl::PointXYZ> pre;
   pre.setInputCloud(cloud);
@@ -62,19 +105,10 @@ TEST(RangeImagePreprocessor, KeepsOrganisationAndRemovesMixedPixels) {
 }
 
 TEST(RangeImagePreprocessor, PutsTheFloorAtZeroByTheMountAndSmooths) {
-  SensorSetup ss;
-  ss.pitch_deg = 40;
-  ss.roll_deg = 3;
-  ss.noise_sigma = 0.006;
-  ss.mixed_probability = 0.0;
-  auto cloud = renderSensorView(Scene(), ss, 5).makeShared();  // flat floor 0.75 m below
+  const Frame frame = floorFrame(40.0, 3.0, 0.006, 5);  // flat floor 0.75 m below
   RangeImagePreprocessor<pcl::PointXYZ> pre;
-  pre.setInputCloud(cloud);
-  SensorMount mount;
-  mount.height = ss.sensor_height;
-  mount.pitch = 40 * kDeg;
-  mount.roll = 3 * kDeg;
-  pre.setSensorMount(mount);
+  pre.setInputCloud(frame.cloud);
+  pre.setSensorMount(frame.mount);
   pre.setSmoothingKernel(1);
   pcl::PointCloud<pcl::PointXYZ> raw, smooth;
   pre.filter(raw);
@@ -95,9 +129,7 @@ TEST(RangeImagePreprocessor, PutsTheFloorAtZeroByTheMountAndSmooths) {
 }
 
 TEST(RangeImagePreprocessor, MasksRegionAndRejectsUnorganised) {
-  SensorSetup ss;
-  ss.mixed_probability = 0.0;
-  auto cloud = renderSensorView(Scene(), ss, 6).makeShared();
+  const auto cloud = floorFrame(45.0, 0.0, 0.005, 6).cloud;
   RangeImagePreprocessor<pcl::PointXYZ> pre;
   pre.addMaskRegion({40, 120, 96, 24});  // the robot's front at the bottom of the image
   pre.setInputCloud(cloud);
@@ -107,7 +139,11 @@ TEST(RangeImagePreprocessor, MasksRegionAndRejectsUnorganised) {
   for (int v = 120; v < 144; ++v)
     for (int u = 40; u < 136; ++u) EXPECT_FALSE(valid(out.at(u, v)));
   EXPECT_TRUE(valid(out.at(20, 130)));
-  EXPECT_EQ(pre.getNumMasked(), 96u * 24u);
+  std::size_t finite_in_mask = 0;  // the simulator drops a few pixels; those were not masked
+  for (int v = 120; v < 144; ++v)
+    for (int u = 40; u < 136; ++u) finite_in_mask += valid(cloud->at(u, v));
+  EXPECT_GT(finite_in_mask, 96u * 24u * 95 / 100);
+  EXPECT_EQ(pre.getNumMasked(), finite_in_mask);
 
   auto flat = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   for (int i = 0; i < 10; ++i) flat->push_back({1.f, 0.f, float(i)});
