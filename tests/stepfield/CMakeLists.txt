@@ -20,16 +20,13 @@ add_executable(eval_stepfield eval_stepfield.cpp)
 target_compile_options(eval_stepfield PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
 target_link_libraries(eval_stepfield PRIVATE pcl_terrain_stepfield_scenes)
 
-# The same evaluation on the sim module's stepfield scene and SR-3000 model, when sim is built.
+# With the sim module: the same evaluation on its stepfield scene and SR-3000 model, and the tests
+# on its frames: the issue #6 traverse (BlockTerrainExtractor + BlockTerrainMap) and the
+# range-image preprocessor (flying pixels the simulator labels).
 if(TARGET pcl_terrain_sim)
   add_executable(eval_sim_stepfield eval_sim_stepfield.cpp)
   target_compile_options(eval_sim_stepfield PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
   target_link_libraries(eval_sim_stepfield PRIVATE pcl_terrain::stepfield pcl_terrain::sim)
-endif()
-
-# On the sim module's frames: the issue #6 traverse (BlockTerrainExtractor + BlockTerrainMap) and
-# the range-image preprocessor (flying pixels the simulator labels).
-if(TARGET pcl_terrain_sim)
   pcl_terrain_add_test(test_stepfield_sim
     SOURCES test_block_map_traverse.cpp test_range_image_preprocessor.cpp
     DEPENDS pcl_terrain::stepfield pcl_terrain::sim
