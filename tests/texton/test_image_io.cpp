@@ -1,4 +1,5 @@
 // Image reading and writing, bad files, and organised clouds to gray.
+#include "support/temp_dir_test.h"
 #include "support/test_files.h"
 #include "support/thrown_message.h"
 
@@ -20,12 +21,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path tempDir() {
-  const fs::path d =
-      fs::temp_directory_path() / ("pcl_terrain_texton_io_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
-}
+// Each test's files in a directory of its own, removed afterwards.
+using ImageIo = pcl_terrain::test::TempDirTest;
 
 std::string expectImageError(const std::string& path) {
   return pcl_terrain::test::thrownMessage<ImageError>([&] { loadGrayImage(path); });
@@ -33,8 +30,8 @@ std::string expectImageError(const std::string& path) {
 
 }  // namespace
 
-TEST(ImageIo, PngRoundTripKeepsRowOrderAndAveragesChannels) {
-  const fs::path p = tempDir() / "rgb.png";
+TEST_F(ImageIo, PngRoundTripKeepsRowOrderAndAveragesChannels) {
+  const fs::path p = fs::path(dir_) / "rgb.png";
   const int w = 9, h = 8;
   std::vector<std::uint8_t> rgb(w * h * 3, 0);
   rgb[0] = 255;                               // top-left pixel pure red: gray 1/3
@@ -48,8 +45,8 @@ TEST(ImageIo, PngRoundTripKeepsRowOrderAndAveragesChannels) {
   EXPECT_NEAR(g.at(1, 0), 0.0f, 1e-6);
 }
 
-TEST(ImageIo, BadFilesNameTheFile) {
-  const fs::path d = tempDir();
+TEST_F(ImageIo, BadFilesNameTheFile) {
+  const fs::path d = fs::path(dir_);
   const std::string missing = (d / "missing.png").string();
   EXPECT_NE(expectImageError(missing).find(missing), std::string::npos);
 
@@ -85,8 +82,8 @@ TEST(ImageIo, BadFilesNameTheFile) {
   EXPECT_NE(expectImageError(tiny.string()).find("too small"), std::string::npos);
 }
 
-TEST(ImageIo, SixteenBitRefused) {
-  const fs::path p = tempDir() / "deep.png";
+TEST_F(ImageIo, SixteenBitRefused) {
+  const fs::path p = fs::path(dir_) / "deep.png";
   vtkNew<vtkImageData> img;
   img->SetDimensions(16, 16, 1);
   img->AllocateScalars(VTK_UNSIGNED_SHORT, 1);
@@ -139,8 +136,8 @@ TEST(Preprocess, DownsampleSizeAndMean) {
   EXPECT_THROW(downsample(img, 0.5), std::invalid_argument);
 }
 
-TEST(ImageIo, TruncatedAndGarbledJpegNamed) {
-  const fs::path d = tempDir();
+TEST_F(ImageIo, TruncatedAndGarbledJpegNamed) {
+  const fs::path d = fs::path(dir_);
   const fs::path good = d / "good.jpg";
   vtkNew<vtkImageData> img;
   img->SetDimensions(64, 64, 1);
