@@ -199,10 +199,9 @@ TEST_F(CloudIo, PcdAsciiIntegerFieldsAreCheckedAtTheirWidth) {
   const std::string header =
       "FIELDS x y z a b c d e f g h\nSIZE 4 4 4 1 1 2 2 4 4 8 8\nTYPE F F F I U I U I U I U\n"
       "WIDTH 1\nPOINTS 1\nDATA ascii\n";
-  const Cloud c = success(write("ints.pcd", header +
-                                                "1 2 3 -128 255 -32768 65535 -2147483648 "
-                                                "4294967295 -9223372036854775808 "
-                                                "18446744073709551615\n"));
+  const Cloud c = success(write("ints.pcd", header + "1 2 3 -128 255 -32768 65535 -2147483648 "
+                                                     "4294967295 -9223372036854775808 "
+                                                     "18446744073709551615\n"));
   ASSERT_EQ(c.size(), 1u);
   EXPECT_FLOAT_EQ(c[0].z, 3.0f);
   EXPECT_THAT(failure(write("u8.pcd", header + "1 2 3 0 256 0 0 0 0 0 0\n")),

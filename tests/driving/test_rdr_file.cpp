@@ -15,7 +15,6 @@
 
 #include <unistd.h>
 
-
 using namespace pcl_terrain;
 using namespace pcl_terrain::rdr_test;
 namespace fs = std::filesystem;
@@ -103,8 +102,8 @@ TEST(RdrFile, ShippedSeedExampleIsTheSeedTreeAndRewritesItselfByteForByte) {
 TEST(RdrFile, ParseErrorsNameTheFileAndLine) {
   const fs::path dir = rdrFileTempDir("corrupt");
   const fs::path p = dir / "rules.json";
-  test::writeBytes(p,
-               "{\n  \"format\": \"pcl_terrain.rdr\",\n  \"version\": 1,,\n  \"rules\": []\n}\n");
+  test::writeBytes(
+      p, "{\n  \"format\": \"pcl_terrain.rdr\",\n  \"version\": 1,,\n  \"rules\": []\n}\n");
   rdrFileExpectLoadError<DrivingFileError>(p, {p.string(), "line 3", "not valid JSON"});
   // Truncated half-way through a valid file.
   const std::string full = test::readBytes(seedExamplePath());

@@ -61,8 +61,7 @@ Frame stepfieldFrame(bool mixed, std::uint64_t seed) {
 
 // A flat floor (no background).
 Frame floorFrame(double pitch_deg, double roll_deg, double noise_linear, std::uint64_t seed) {
-  return render("lab_floor", {{"background", "0"}}, pitch_deg, roll_deg, noise_linear, false,
-                seed);
+  return render("lab_floor", {{"background", "0"}}, pitch_deg, roll_deg, noise_linear, false, seed);
 }
 
 double zStd(const pcl::PointCloud<pcl::PointXYZ>& c, double mean) {

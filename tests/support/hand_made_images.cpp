@@ -37,9 +37,8 @@ std::string handMadePng(std::uint32_t width, std::uint32_t height, int depth, in
 std::string jpegHeader(int depth, std::uint32_t height, std::uint32_t width, int components) {
   std::string sof = {char(0xFF), char(0xC0)};
   const int length = 8 + 3 * components;
-  sof += {char(length >> 8),     char(length & 0xff), char(depth),
-          char(height >> 8),     char(height & 0xff), char(width >> 8),
-          char(width & 0xff),    char(components)};
+  sof += {char(length >> 8),   char(length & 0xff), char(depth),        char(height >> 8),
+          char(height & 0xff), char(width >> 8),    char(width & 0xff), char(components)};
   for (int c = 0; c < components; ++c) sof += {char(c + 1), char(0x11), char(0)};
   return std::string{char(0xFF), char(0xD8)} + sof +
          std::string{char(0xFF), char(0xDA), 0, 8, 1, 1, 0, 0, 63, 0};

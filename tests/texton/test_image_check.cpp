@@ -63,8 +63,8 @@ TEST_F(ImageCheck, PngHeadersOutsideTheSpecAreRefused) {
 TEST_F(ImageCheck, PaletteNeedsPlteAndDataMustBeComplete) {
   EXPECT_THAT(failure("noplte.png", handMadePng(16, 16, 8, 3, rows(16, 16, 1, 0))),
               HasSubstr("palette image without PLTE"));
-  EXPECT_THAT(failure("plte.png",
-                      handMadePng(16, 16, 8, 3, rows(16, 16, 1, 0), pngChunk("PLTE", std::string(4, 'x')))),
+  EXPECT_THAT(failure("plte.png", handMadePng(16, 16, 8, 3, rows(16, 16, 1, 0),
+                                              pngChunk("PLTE", std::string(4, 'x')))),
               HasSubstr("PLTE of 4 bytes"));
   // Half the rows the header promises: libpng would read past the data.
   EXPECT_THAT(failure("short.png", handMadePng(16, 16, 8, 2, rows(16, 8, 3, 0))),
@@ -86,12 +86,13 @@ TEST_F(ImageCheck, WellFormedTwinsStillLoad) {
     const int w = (16 - q[0] + q[2] - 1) / q[2], h = (12 - q[1] + q[3] - 1) / q[3];
     if (w > 0 && h > 0) passes += rows(w, h, 1, 102);
   }
-  const ColourImage gray = loadColourImage(write("adam7.png", handMadePng(16, 12, 8, 0, passes, "", 1)));
+  const ColourImage gray =
+      loadColourImage(write("adam7.png", handMadePng(16, 12, 8, 0, passes, "", 1)));
   EXPECT_NEAR(gray.rgb[0].at(15, 11), 0.4f, 1e-6);
   // One pass short of the interlaced size is refused.
-  EXPECT_THAT(
-      failure("adam7_short.png", handMadePng(16, 12, 8, 0, passes.substr(0, passes.size() - 20), "", 1)),
-      HasSubstr("ends early"));
+  EXPECT_THAT(failure("adam7_short.png",
+                      handMadePng(16, 12, 8, 0, passes.substr(0, passes.size() - 20), "", 1)),
+              HasSubstr("ends early"));
 }
 
 TEST_F(ImageCheck, JpegFrameHeadersAreChecked) {

@@ -65,7 +65,6 @@ std::string png(std::uint32_t w, std::uint32_t h, int depth, int colour, std::si
   return handMadePng(w, h, depth, colour, std::string(raw_bytes, '\0'));
 }
 
-
 std::string npy(const std::string& descr, const std::string& shape, const std::string& data) {
   std::string dict = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': " + shape + ", }";
   while ((10 + dict.size() + 1) % 64 != 0) dict += ' ';

@@ -151,7 +151,8 @@ TEST(ClassifyTool, SplitWritesGroundAndTheRest) {
   ASSERT_EQ(lines.size(), 1u);
   pcl::PointCloud<pcl::PointXYZ> ground, rest, all;
   // The library's reader, not pcl::io::loadPCDFile: PCL's binds a reference to point 0 of an empty
-  // cloud (UBSan stops there) when a file holds no point, as the non-ground file of this frame does.
+  // cloud (UBSan stops there) when a file holds no point, as the non-ground file of this frame
+  // does.
   std::string error;
   ASSERT_TRUE(pcl_terrain::io::loadCloud(out + "/ramp.ground.pcd", ground, error)) << error;
   ASSERT_TRUE(pcl_terrain::io::loadCloud(out + "/ramp.nonground.pcd", rest, error)) << error;

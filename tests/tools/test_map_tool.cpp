@@ -48,7 +48,6 @@ std::vector<json> jsonLines(const ToolRun& run) {
   return out;
 }
 
-
 struct TruePose {
   double x, y, yaw;  // [m, m, rad] robot in the scene
 };
@@ -184,8 +183,8 @@ TEST(MapTool, FrameWithoutBlocksKeepsTheMap) {
 
 TEST_F(MapToolTest, UnreadableFrameIsNamedAndTheDriveGoesOn) {
   writeBytes(path("broken.pcd"),
-            "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
-            "WIDTH 1000\nHEIGHT 1\nPOINTS 1000\nDATA binary\nabc");
+             "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+             "WIDTH 1000\nHEIGHT 1\nPOINTS 1000\nDATA binary\nabc");
   const ToolRun run = runTool(
       kMapTool, mapArgs({mapSample(0), path("broken.pcd"), path("missing.pcd"), mapSample(1)}));
   EXPECT_EQ(run.exit_code, 1);
@@ -205,7 +204,7 @@ TEST_F(MapToolTest, UnreadableFrameIsNamedAndTheDriveGoesOn) {
 
 TEST_F(MapToolTest, RuleFileThatDoesNotParseNamesFileAndLine) {
   writeBytes(path("rules.json"),
-            "{\n  \"format\": \"pcl_terrain.rdr\",\n  \"rules\": [ oops ]\n}\n");
+             "{\n  \"format\": \"pcl_terrain.rdr\",\n  \"rules\": [ oops ]\n}\n");
   const ToolRun run = runTool(kMapTool, mapArgs({"--rules", path("rules.json"), mapSample(0)}));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(run.out.empty()) << "no frame is run with a broken rule file";
@@ -265,9 +264,9 @@ TEST_F(MapToolTest, TrainingGrowsTheRulesAndSavesThem) {
       << frame.dump();
 
   writeBytes(path("train.jsonl"),
-            "# operator corrections\n"
-            "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\", \"conditions\": "
-            "[\"step_up_front\"]}\n");
+             "# operator corrections\n"
+             "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\", \"conditions\": "
+             "[\"step_up_front\"]}\n");
   const ToolRun run =
       runTool(kMapTool, mapArgs({"--train", path("train.jsonl"), "--save-rules", path("grown.json"),
                                  mapSample(0), mapSample(1), mapSample(2)}));
@@ -297,8 +296,8 @@ TEST_F(MapToolTest, TrainingGrowsTheRulesAndSavesThem) {
 TEST_F(MapToolTest, CorrectionContradictingTheCornerstoneIsRefused) {
   // Rule 1's cornerstone has obstacle_front present, so "obstacle_front" cannot tell them apart.
   writeBytes(path("train.jsonl"),
-            "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\", \"conditions\": "
-            "[\"obstacle_front\"]}\n");
+             "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\", \"conditions\": "
+             "[\"obstacle_front\"]}\n");
   const ToolRun run =
       runTool(kMapTool, mapArgs({"--train", path("train.jsonl"), "--save-rules", path("grown.json"),
                                  mapSample(0), mapSample(1), mapSample(2)}));
@@ -318,8 +317,8 @@ TEST_F(MapToolTest, CorrectionContradictingTheCornerstoneIsRefused) {
 
 TEST_F(MapToolTest, RulesAreNotHalfWrittenWhenSavingFails) {
   writeBytes(path("train.jsonl"),
-            "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\", \"conditions\": "
-            "[\"step_up_front\"]}\n");
+             "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\", \"conditions\": "
+             "[\"step_up_front\"]}\n");
   fs::create_directory(path("rules_dir.json"));  // the target is a directory: rename must fail
   const ToolRun run = runTool(
       kMapTool, mapArgs({"--train", path("train.jsonl"), "--save-rules", path("rules_dir.json"),
@@ -339,7 +338,7 @@ TEST_F(MapToolTest, RulesAreNotHalfWrittenWhenSavingFails) {
 
 TEST_F(MapToolTest, TrainFileErrorsNameTheLine) {
   writeBytes(path("train.jsonl"),
-            "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\"}\nnot json\n");
+             "{\"file\": \"frame_02.pcd\", \"action\": \"reverse\"}\nnot json\n");
   const ToolRun run = runTool(kMapTool, mapArgs({"--train", path("train.jsonl"), "--save-rules",
                                                  path("grown.json"), mapSample(2)}));
   EXPECT_EQ(run.exit_code, 2);
@@ -351,7 +350,7 @@ TEST_F(MapToolTest, TrainFileErrorsNameTheLine) {
 // attitude says the robot is pitched.
 TEST_F(MapToolTest, AttitudeReachesTheRules) {
   writeBytes(path("attitude.jsonl"),
-            "{\"file\": \"frame_01.pcd\", \"roll_deg\": 0, \"pitch_deg\": 25}\n");
+             "{\"file\": \"frame_01.pcd\", \"roll_deg\": 0, \"pitch_deg\": 25}\n");
   writeBytes(
       path("train.jsonl"),
       "{\"file\": \"frame_01.pcd\", \"action\": \"stop\", \"conditions\": [\"pitch_deg > 20\"]}\n");
@@ -376,9 +375,9 @@ TEST_F(MapToolTest, AttitudeReachesTheRules) {
 // high cost pulls the match onto a wrong placement, which the score then rejects.
 TEST_F(MapToolTest, OdometryReachesTheMatcher) {
   writeBytes(path("right.jsonl"),
-            "{\"file\": \"frame_01.pcd\", \"dx\": 0.1, \"dy\": 0, \"dyaw_deg\": 1}\n");
+             "{\"file\": \"frame_01.pcd\", \"dx\": 0.1, \"dy\": 0, \"dyaw_deg\": 1}\n");
   writeBytes(path("wrong.jsonl"),
-            "{\"file\": \"frame_01.pcd\", \"dx\": 0.28, \"dy\": 0, \"dyaw_deg\": 0}\n");
+             "{\"file\": \"frame_01.pcd\", \"dx\": 0.28, \"dy\": 0, \"dyaw_deg\": 0}\n");
   auto second = [&](std::vector<std::string> extra) {
     extra.push_back(mapSample(0));
     extra.push_back(mapSample(1));

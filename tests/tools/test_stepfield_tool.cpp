@@ -74,8 +74,8 @@ TEST_F(StepfieldTool, JsonRecordHasTheLibrarysBlocks) {
 
 TEST_F(StepfieldTool, RobotFrameInputGivesTheSameBlocksWithoutTheMount) {
   pcl::io::savePCDFileBinary(path("robot.pcd"), *stepfieldFrame(true));
-  const ToolRun sensor =
-      runTool(kStepfieldTool, concat(kMountArgs, {path("sensor.pcd"), "--json", "--no-preprocess"}));
+  const ToolRun sensor = runTool(
+      kStepfieldTool, concat(kMountArgs, {path("sensor.pcd"), "--json", "--no-preprocess"}));
   const ToolRun robot =
       runTool(kStepfieldTool, {path("robot.pcd"), "--json", "--input-frame", "robot"});
   ASSERT_EQ(sensor.exit_code, 0) << sensor.err;
@@ -93,8 +93,8 @@ TEST_F(StepfieldTool, PngWritesTheFourPictures) {
   const ToolRun help = runTool(kStepfieldTool, {"--help"});
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.out.find("--png"), std::string::npos);
-  const ToolRun r = runTool(kStepfieldTool,
-                            concat(kMountArgs, {path("sensor.pcd"), "--json", "--png", path("png")}));
+  const ToolRun r = runTool(
+      kStepfieldTool, concat(kMountArgs, {path("sensor.pcd"), "--json", "--png", path("png")}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = r.jsonLines().at(0);
   EXPECT_EQ(j["status"], "ok");
@@ -138,9 +138,8 @@ TEST_F(StepfieldTool, RepeatedNamesGetTheirOwnPictures) {
   fs::create_directories(path("b"));
   fs::copy_file(path("sensor.pcd"), path("a/f.pcd"));
   fs::copy_file(path("sensor.pcd"), path("b/f.pcd"));
-  const ToolRun r =
-      runTool(kStepfieldTool,
-              concat(kMountArgs, {path("a/f.pcd"), path("b/f.pcd"), "--json", "--png", path("png")}));
+  const ToolRun r = runTool(kStepfieldTool, concat(kMountArgs, {path("a/f.pcd"), path("b/f.pcd"),
+                                                                "--json", "--png", path("png")}));
 #ifdef PCL_TERRAIN_STEPFIELD_PNG
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::exists(fs::path(path("png")) / "f.blocks.png"));
