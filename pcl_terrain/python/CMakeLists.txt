@@ -12,6 +12,11 @@ pybind11_add_module(${_extension}
   src/bind_ground.cpp
   src/bind_texton.cpp)
 target_compile_options(${_extension} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+# pybind11 links the module with -flto; GCC then says "using serial compilation of N LTRANS jobs"
+# on every build. -flto=auto lets it use the make jobserver (or the cores) and says nothing.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_link_options(${_extension} PRIVATE -flto=auto)
+endif()
 target_link_libraries(${_extension} PRIVATE pcl_terrain_cli pcl_terrain_cli_stepfield pcl_terrain::hough
                       pcl_terrain::stepfield pcl_terrain::driving
                       pcl_terrain_cli_texton pcl_terrain::texton)

@@ -43,7 +43,6 @@ HoughClassifierParameters kittiParameters() {
   p.space.d_max = 0.5;
   return p;
 }
-}  // namespace
 
 class RealScan : public ::testing::TestWithParam<ScanCase> {};
 
@@ -112,3 +111,5 @@ TEST_P(RealScan, RoadAheadIsPassableFloorAndLabelsMatchGround) {
 
 INSTANTIATE_TEST_SUITE_P(SemanticKitti, RealScan, ::testing::ValuesIn(kScans),
                          [](const auto& info) { return std::string("scan_") + info.param.name; });
+
+}  // namespace

@@ -82,8 +82,6 @@ class TextonTool : public ::testing::Test {
   std::string model_;
 };
 
-}  // namespace
-
 TEST_F(TextonTool, TrainClassifyEval) {
   const ToolRun t =
       run("train " + (dir_ / "train").string() + " -o " + model_ + " --samples 200 --textons 24");
@@ -313,3 +311,5 @@ TEST_F(TextonTool, RecordsCarryTheirSchemaAndFailuresShareOneShape) {
   EXPECT_EQ(v.code, 0);
   EXPECT_EQ(v.out.rfind("pcl_terrain_texton ", 0), 0u) << v.out;
 }
+
+}  // namespace

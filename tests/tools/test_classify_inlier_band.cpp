@@ -41,8 +41,9 @@ TEST(ClassifyInlierBand, LabelsFollowTheBand) {
   for (std::size_t i = 0; i < narrow.size(); ++i) {
     n += narrow[i].label;
     w += wide[i].label;
-    if (narrow[i].label)
+    if (narrow[i].label) {
       EXPECT_EQ(wide[i].label, 1u) << "the narrow band's points are in the wide one, " << i;
+    }
   }
   EXPECT_EQ(n, narrow_record["drivable_points"].get<std::size_t>());
   EXPECT_EQ(w, wide_record["drivable_points"].get<std::size_t>());

@@ -49,7 +49,6 @@ class ClassifyToolBadInput : public TempDirTest {
     EXPECT_EQ(lines[1]["class"], "floor");
   }
 };
-}  // namespace
 
 TEST(ClassifyTool, SamplesAreClassifiedAsTheirNames) {
   const ToolRun run = runTool(kTool, sampleArgs({samplesDir()}));
@@ -335,3 +334,5 @@ TEST(ClassifyTool, UsageErrorsExitWith2) {
                           "--roi"})
     EXPECT_NE(help.out.find(opt), std::string::npos) << opt;
 }
+
+}  // namespace

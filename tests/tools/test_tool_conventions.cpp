@@ -187,12 +187,14 @@ TEST_P(ToolConventions, HelpListsTheSharedOptions) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   for (const char* option : {"--help", "--version", "--json", "--quiet"})
     EXPECT_NE(r.out.find(option), std::string::npos) << option;
-  if (GetParam().has_threads)
+  if (GetParam().has_threads) {
     for (const char* option : {"--threads", "--shard"})
       EXPECT_NE(r.out.find(option), std::string::npos) << option;
+  }
   // Every cloud tool names the formats the one loader reads, in the same words.
-  if (GetParam().takes_cloud_inputs && GetParam().input_ext == ".pcd")
+  if (GetParam().takes_cloud_inputs && GetParam().input_ext == ".pcd") {
     EXPECT_NE(r.out.find(pcl_terrain::io::kCloudFormatsHelp), std::string::npos) << r.out;
+  }
 }
 
 TEST_P(ToolConventions, UsageErrorsExitTwoAndPointToHelp) {

@@ -131,12 +131,14 @@ void HoughPlaneSegmentation<PointT>::segment(pcl::PointIndices& inliers,
   double d = plane.offset;
   if (optimize_) {
     // The least-squares plane of the final inliers, as SACSegmentation's optimizeModelCoefficients.
-    Eigen::Vector4d centroid;
-    Eigen::Matrix3d covariance;
-    pcl::computeMeanAndCovarianceMatrix(*input_, inliers.indices, covariance, centroid);
+    Eigen::Vector4d centroid = Eigen::Vector4d::Zero();
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    // PCL leaves both untouched when no inlier is finite; then the voted plane stands.
+    const unsigned used =
+        pcl::computeMeanAndCovarianceMatrix(*input_, inliers.indices, covariance, centroid);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
     Eigen::Vector3d fitted = solver.eigenvectors().col(0).normalized();
-    if (fitted.allFinite()) {
+    if (used >= 3 && fitted.allFinite()) {
       if (fitted.dot(n) < 0) fitted = -fitted;
       n = fitted;
       d = -n.dot(centroid.head<3>());
