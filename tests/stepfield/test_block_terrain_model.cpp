@@ -75,7 +75,6 @@ TEST(BlockTerrainModel, DropsSparseAndMixedCells) {
 
 TEST(BlockTerrainModel, EndToEndFromTheSegmentersGrid) {
   const Scene scene = onePatchScene(GridPose{33 * kDeg, 0.051, 0.012, 0.09}, 41);
-  const Patch& p = scene.patches[0];
   auto cloud = sampleDense(scene, DenseSampling(), 42).makeShared();
   GridRadonSegmenter<pcl::PointXYZ> seg;
   seg.setInputCloud(cloud);
