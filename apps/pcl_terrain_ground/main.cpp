@@ -36,7 +36,8 @@ Segments the ground of whole scans, 360-degree LiDAR sweeps, georeferenced surve
 RGB-D frames, with cell-wise plane Hough votes around the sensor (docs/GROUND.md). Inputs are
 in the sensor frame (x forward, y left, z up, metres; --camera-frame for x right, y down, z
 forward); grids are in the robot frame (levelled, the ground under the sensor at z = 0).
-Coordinates beyond 1e4 m (UTM, ECEF-like) are re-centred in double precision, beyond 1e7 m refused.)";
+Coordinates beyond 1e4 m (UTM, ECEF-like) are re-centred in double precision, beyond 1e7 m
+refused.)";
 // What one --json record holds.
 constexpr const char* kJsonHelp =
     "one ground/1 record per input (points, ground_points, cells, passable_cells, time_ms; "
