@@ -5,47 +5,21 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "support/temp_dir_test.h"
+
 #include <pcl_terrain/common/cloud_io.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
-#include <random>
 #include <string>
 #include <vector>
 
 namespace pcl_terrain_test {
 
-/// \brief Fixture: a fresh empty directory per test, removed afterwards.
-class TempDirTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::temp_directory_path() /
-           ("pcl_terrain_io_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-            std::to_string(std::random_device{}()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    std::filesystem::remove_all(dir_, ec);
-  }
-  /// \brief Absolute path of \a name inside the temporary directory.
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  /// \brief Writes \a bytes exactly to \a name and returns its path.
-  std::string write(const std::string& name, const std::string& bytes) const {
-    const std::string p = path(name);
-    std::filesystem::create_directories(std::filesystem::path(p).parent_path());
-    std::ofstream out(p, std::ios::binary);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    return p;
-  }
-  std::filesystem::path dir_;
-};
+/// \brief Fixture: a fresh empty directory per test, removed afterwards (tests/support).
+using pcl_terrain::test::TempDirTest;
 
 /// \brief Fixture: TempDirTest plus loadCloud expectations for the reader tests.
 class CloudLoadTest : public TempDirTest {

@@ -2,6 +2,7 @@
 /// \brief loadCloud / loadNpyInt32 / checkPcdHeader / atomic writes on fixed, byte-exact inputs.
 
 #include "io_test_utils.h"
+#include "support/test_files.h"
 
 #include <pcl_terrain/common/cloud_io.h>
 
@@ -11,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <random>
 
 namespace {
 
@@ -112,8 +114,7 @@ TEST_F(CloudIo, PcdTruncatedCompressed) {
   for (std::size_t k = 0; k < c.size(); ++k)
     c[k].getVector3fMap() = Eigen::Vector3f(std::sin(k), k, 1.0f / (k + 1));
   ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed(path("full.pcd"), c), 0);
-  std::ifstream in(path("full.pcd"), std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes = pcl_terrain::test::readBytes(path("full.pcd"));
   EXPECT_THAT(failure(write("cut.pcd", bytes.substr(0, bytes.size() / 2))),
               HasSubstr("truncated: compressed block"));
   // A corrupted uncompressed-size word must be caught before PCL allocates from it.
@@ -338,7 +339,7 @@ TEST_F(CloudIo, PathAndExtensionErrors) {
   EXPECT_EQ(failure(path("missing.pcd")), "file not found");
   EXPECT_EQ(failure(write("cloud.xyz", "1 2 3\n")), "unsupported extension '.xyz'");
   EXPECT_THAT(failure(write("README", "x")), HasSubstr("no file extension"));
-  EXPECT_EQ(failure(dir_.string()), "is a directory");
+  EXPECT_EQ(failure(dir_), "is a directory");
 }
 
 TEST_F(CloudIo, FrameLoadAcceptsBlindFramesAndRefusesAbsurdOnes) {
@@ -409,7 +410,7 @@ TEST_F(AtomicWrite, FailureLeavesNoTemporaryAndKeepsTheOldFile) {
   };
   EXPECT_FALSE(pcl_terrain::io::writeFileAtomically(target, partial, error));
   EXPECT_EQ(error, "writing failed");
-  EXPECT_EQ(std::filesystem::path(seen_tmp).parent_path(), dir_);
+  EXPECT_EQ(std::filesystem::path(seen_tmp).parent_path(), std::filesystem::path(dir_));
   EXPECT_FALSE(std::filesystem::exists(seen_tmp));
   EXPECT_EQ(entries(), 1u);
   std::ifstream in(target);

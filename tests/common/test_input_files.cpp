@@ -5,6 +5,7 @@
 
 #include <pcl_terrain/common/input_files.h>
 
+#include <filesystem>
 #include <set>
 #include <stdexcept>
 

@@ -6,6 +6,7 @@
 #include <pcl_terrain/common/cloud_io.h>
 
 #include <cstdlib>
+#include <filesystem>
 
 namespace {
 

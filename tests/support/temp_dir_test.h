@@ -21,6 +21,13 @@ class TempDirTest : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(dir_); }
   /// \brief name inside the test's directory.
   std::string path(const std::string& name) const { return dir_ + "/" + name; }
+  /// \brief Writes bytes exactly to name (its folders made first) and returns its path.
+  std::string write(const std::string& name, const std::string& bytes) const {
+    const std::string p = path(name);
+    std::filesystem::create_directories(std::filesystem::path(p).parent_path());
+    writeBytes(p, bytes);
+    return p;
+  }
   std::string dir_;  ///< the test's directory
 };
 

@@ -30,10 +30,6 @@ std::string rows(int w, int h, int bpp, char value) {
 
 class ImageCheck : public TempDirTest {
  protected:
-  std::string write(const std::string& name, const std::string& bytes) {
-    writeBytes(path(name), bytes);
-    return path(name);
-  }
   /// The error loading \a name gives (file name first), or "loaded".
   std::string failure(const std::string& name, const std::string& bytes) {
     const std::string message =

@@ -3,6 +3,7 @@
 #include <pcl_terrain/texton/model_io.h>
 #include <pcl_terrain/texton/texton_map.h>
 
+#include "support/test_files.h"
 #include "support/thrown_message.h"
 #include "synthetic_textures.h"
 
@@ -67,11 +68,7 @@ TEST(ModelIo, TruncatedOtherVersionAndForeignFilesAreNamed) {
   const fs::path d = fs::temp_directory_path();
   const fs::path good = d / ("texton_good_" + std::to_string(::getpid()) + ".json");
   saveModel(a, good.string());
-  std::string text;
-  {
-    std::ifstream in(good);
-    text.assign(std::istreambuf_iterator<char>(in), {});
-  }
+  const std::string text = pcl_terrain::test::readBytes(good.string());
   const fs::path trunc = d / ("texton_trunc_" + std::to_string(::getpid()) + ".json");
   std::ofstream(trunc) << text.substr(0, text.size() / 2);
   EXPECT_NE(modelError(trunc.string()).find(trunc.string() + ": truncated or corrupt"),

@@ -258,9 +258,7 @@ TEST_F(ClassifyToolBadInput, TruncatedBinaryPcd) {
   pcl::PointCloud<pcl::PointXYZ> cloud;
   for (int i = 0; i < 1000; ++i) cloud.push_back(pcl::PointXYZ(1.f, 0.001f * i, -0.5f));
   pcl::io::savePCDFileBinary(path("full.pcd"), cloud);
-  std::ifstream in(path("full.pcd"), std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), {});
-  writeBytes(path("cut.pcd"), bytes.substr(0, bytes.size() / 2));
+  writeTruncatedCopy(path("full.pcd"), path("cut.pcd"), 0.5);
   expectError(path("cut.pcd"), "truncated");
 }
 

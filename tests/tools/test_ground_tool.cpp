@@ -170,10 +170,8 @@ TEST_F(GroundTool, ThreadsGiveIdenticalOutput) {
   EXPECT_EQ(std::regex_replace(one, std::regex("labels1"), "labelsN"),
             std::regex_replace(two, std::regex("labels2"), "labelsN"));
   for (int k = 0; k < 4; ++k) {
-    std::ifstream a(path("labels1/scan" + std::to_string(k) + ".labels.pcd"), std::ios::binary),
-        b(path("labels2/scan" + std::to_string(k) + ".labels.pcd"), std::ios::binary);
-    const std::string sa((std::istreambuf_iterator<char>(a)), {}),
-        sb((std::istreambuf_iterator<char>(b)), {});
+    const std::string sa = readBytes(path("labels1/scan" + std::to_string(k) + ".labels.pcd")),
+                      sb = readBytes(path("labels2/scan" + std::to_string(k) + ".labels.pcd"));
     EXPECT_FALSE(sa.empty());
     EXPECT_EQ(sa, sb) << "labels of scan " << k;
   }
@@ -265,9 +263,7 @@ TEST_F(GroundTool, EveryBadInputIsNamedAndTheBatchGoesOn) {
   inf.back() = pcl::PointXYZ(INFINITY, 0.f, 0.f);
   pcl::io::savePCDFileBinary(path("inf.pcd"), inf);
   writeBytes(path("cloud.xyz"), "1 2 3\n");
-  std::ifstream in(good, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-  writeBytes(path("cut.pcd"), bytes.substr(0, bytes.size() / 2));
+  writeTruncatedCopy(good, path("cut.pcd"), 0.5);
   const std::vector<std::pair<std::string, std::string>> bad = {
       {path("missing.pcd"), "no such file"}, {path("junk.pcd"), "PCD"},
       {path("empty.pcd"), "empty"},          {path("abc.pcd"), "no x/y/z"},

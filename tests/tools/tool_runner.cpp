@@ -18,10 +18,6 @@ std::string quote(const std::string& s) {
   for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
   return q + "'";
 }
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 }  // namespace
 
 std::vector<std::string> ToolRun::outLines() const {
@@ -76,8 +72,8 @@ ToolRun runTool(const std::string& tool, const std::vector<std::string>& args,
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.peak_rss_kb = usage.ru_maxrss;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  run.out = slurp(dir + "/out");
-  run.err = slurp(dir + "/err");
+  run.out = readBytes(dir + "/out");
+  run.err = readBytes(dir + "/err");
   std::filesystem::remove_all(dir);
   return run;
 }
