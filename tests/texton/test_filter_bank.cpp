@@ -8,6 +8,7 @@
 #include <pcl_terrain/texton/texton_kernel.h>
 #include <pcl_terrain/texton/view_fusion.h>
 
+#include "support/thrown_message.h"
 #include "synthetic_textures.h"
 
 #include <gtest/gtest.h>
@@ -64,12 +65,7 @@ TEST(FilterBank, NamesRoundTrip) {
 template <typename Enum, typename Parse>
 std::string namesRoundTrip(std::initializer_list<Enum> values, Parse parse, const char* bad) {
   for (Enum v : values) EXPECT_EQ(parse(toString(v)), v) << toString(v);
-  try {
-    parse(bad);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
+  return pcl_terrain::test::thrownMessage<std::invalid_argument>([&] { parse(bad); });
 }
 
 TEST(TextonNames, EveryOptionRoundTripsAndRefusesTheUnknown) {
