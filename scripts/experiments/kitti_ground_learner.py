@@ -32,16 +32,21 @@ UNLABELED, VEGETATION = 0, 15
 OFFSETS = {"000750": (0.0, 0.0), "000700": (1.5, -99.75)}
 
 
+def scored_mask(truth, protocol):
+    """The points a protocol scores (and a learner trained for it trains on): (a) leaves out
+    vegetation and unlabeled, (b) only unlabeled."""
+    mask = truth != UNLABELED
+    return mask & (truth != VEGETATION) if protocol == "a" else mask
+
+
 def f1_scores(truth, ground):
-    """F1, precision, recall under protocol (a) (vegetation and unlabeled not scored) and (b)."""
+    """{"a": F1, "b": F1} of the ground labels against the truth (docs/GROUND.md protocols)."""
     is_ground = np.isin(truth, GROUND)
     out = {}
     for protocol in "ab":
-        ignored = truth == UNLABELED
-        if protocol == "a":
-            ignored |= truth == VEGETATION
+        scored = scored_mask(truth, protocol)
         tp = np.sum(is_ground & ground)
-        fp = np.sum(~is_ground & ~ignored & ground)
+        fp = np.sum(~is_ground & scored & ground)
         fn = np.sum(is_ground & ~ground)
         p, r = tp / (tp + fp), tp / (tp + fn)
         out[protocol] = 2 * p * r / (p + r)
@@ -145,12 +150,6 @@ def voxel_block_normal_z(xyz, voxel):
             mean = total / count
             normal_z[i] = abs(np.linalg.eigh(outer / count - np.outer(mean, mean))[1][2, 0])
     return normal_z[inverse]
-
-
-def scored_mask(truth, protocol):
-    """The points a learner trains on for a protocol: what that protocol scores."""
-    mask = truth != UNLABELED
-    return mask & (truth != VEGETATION) if protocol == "a" else mask
 
 
 def row(cells):
