@@ -14,7 +14,7 @@ add_executable(make_classify_samples support/make_classify_samples.cpp)
 target_link_libraries(make_classify_samples PRIVATE pcl_terrain_test_support ${PCL_IO_LIBRARIES})
 
 # A module's own test folder (sim, stepfield, driving, viz, texton) is built with that module.
-foreach(dir common hough sim stepfield driving viz texton tools install docs python fuzz)
+foreach(dir common hough ground sim stepfield driving viz texton tools install docs python fuzz)
   set(_module "")
   if(dir MATCHES "^(sim|stepfield|driving|viz|texton)$")
     set(_module ${dir})

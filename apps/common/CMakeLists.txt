@@ -12,7 +12,7 @@ add_library(pcl_terrain_cli STATIC
   src/progress_bar.cpp)
 target_include_directories(pcl_terrain_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(pcl_terrain_cli PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
-target_link_libraries(pcl_terrain_cli PUBLIC pcl_terrain::hough CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(pcl_terrain_cli PUBLIC pcl_terrain::ground CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 
 # The options of an optional module's tools, in a library of their own so that the tools and the
 # Python module link it only when that module is built: pcl_terrain_cli_<module>.

@@ -1,7 +1,7 @@
 #include "ground_format.h"
 
 #include <pcl_terrain/common/angles.h>
-#include <pcl_terrain/hough/ground_record.h>
+#include <pcl_terrain/ground/ground_record.h>
 
 #include <cstdio>
 

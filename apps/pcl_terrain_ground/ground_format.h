@@ -8,7 +8,7 @@
 
 namespace pcl_terrain::apps {
 
-/// The ground/1 record (pcl_terrain/hough/ground_record.h) plus "outputs" when files were written.
+/// The ground/1 record (pcl_terrain/ground/ground_record.h) plus "outputs" when files were written.
 nlohmann::json toJson(const GroundOutcome& outcome);
 
 /// "file: 46123 of 115200 points ground, 512 cells (430 passable), sensor 1.73 m [done, 3.2 ms :

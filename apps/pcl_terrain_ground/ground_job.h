@@ -1,7 +1,7 @@
 #pragma once
 // One input file through pcl_terrain::HoughGroundSegmentation: load (re-centring georeferenced
 // clouds), segment, and write the label, split and grid files asked for.
-#include <pcl_terrain/hough/hough_ground_segmentation.h>
+#include <pcl_terrain/ground/hough_ground_segmentation.h>
 
 #include <string>
 #include <vector>

@@ -14,7 +14,7 @@
 #include <pcl_terrain/apps/tool_shell.h>
 #include <pcl_terrain/common/input_files.h>
 #include <pcl_terrain/common/json_lines.h>
-#include <pcl_terrain/hough/ground_record.h>
+#include <pcl_terrain/ground/ground_record.h>
 
 #include <CLI/CLI.hpp>
 

@@ -17,7 +17,7 @@ target_compile_options(${_extension} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_link_options(${_extension} PRIVATE -flto=auto)
 endif()
-target_link_libraries(${_extension} PRIVATE pcl_terrain_cli pcl_terrain_cli_stepfield pcl_terrain::hough
+target_link_libraries(${_extension} PRIVATE pcl_terrain_cli pcl_terrain_cli_stepfield pcl_terrain::ground
                       pcl_terrain::stepfield pcl_terrain::driving
                       pcl_terrain_cli_texton pcl_terrain::texton)
 set(_package_dir ${PROJECT_BINARY_DIR}/python/pcl_terrain)

@@ -13,7 +13,7 @@ foreach(l ${VTK_LIBRARIES})
   string(REGEX REPLACE "^VTK::" "-lvtk" l ${l})
   list(APPEND PCL_TERRAIN_VIZ_VTK_LIBS ${l}-${VTK_MAJOR_VERSION}.${VTK_MINOR_VERSION})
 endforeach()
-set(_viz_pc_requires pcl_terrain_hough)
+set(_viz_pc_requires pcl_terrain_ground)
 if(TARGET pcl_terrain_stepfield)
   list(APPEND _viz_pc_requires pcl_terrain_stepfield)
 endif()
@@ -33,7 +33,7 @@ pcl_terrain_add_module(viz
     src/volume_view.cpp
     src/accumulator_export.cpp
     src/traversability_view.cpp
-  PUBLIC_DEPENDS pcl_terrain::hough ${VTK_LIBRARIES}
+  PUBLIC_DEPENDS pcl_terrain::ground ${VTK_LIBRARIES}
   # A plain library path, not the X11::X11 target: the static library's link interface is exported,
   # and a path needs no find_dependency(X11) in pcl_terrain-config.cmake.
   PRIVATE_DEPENDS ${X11_X11_LIB}

@@ -3,7 +3,7 @@
 
 An experiment, not a test: it asks a learner instead of a rule whether the F1 targets of issue 12
 (0.99 under protocol (a), 0.97 under (b)) are within reach of geometric features on these scans.
-It segments both scans with pcl_terrain.ground (the settings of tests/hough/test_ground_real_data),
+It segments both scans with pcl_terrain.ground (the settings of tests/ground/test_ground_real_data),
 computes 31 features per point from the points and our labels, trains scikit-learn classifiers on
 one scan's truth and scores them on the other scan (train and test never share a scan), on halves
 of a scan split by azimuth, and as the two hand rules read off a shallow tree. It prints Markdown.

@@ -32,12 +32,12 @@ pcl_terrain_add_benchmark(bench_python_call SOURCES bench_python_call.cpp DEPEND
 # Whole-scan ground segmentation against PCL's ProgressiveMorphologicalFilter and RANSAC plane (issue 12).
 if(TARGET pcl_terrain_sim)
   pcl_terrain_add_benchmark(bench_ground
-    SOURCES bench_ground.cpp ../hough/ground_scenes.cpp
-    DEPENDS pcl_terrain::hough pcl_terrain::sim ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES})
+    SOURCES bench_ground.cpp ../ground/ground_scenes.cpp
+    DEPENDS pcl_terrain::ground pcl_terrain::sim ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES})
   target_include_directories(bench_ground PRIVATE ${PCL_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 endif()
 # The ISPRS airborne samples: the survey preset beside PCL's ProgressiveMorphologicalFilter (issue 12).
 pcl_terrain_add_benchmark(bench_ground_isprs
   SOURCES bench_ground_isprs.cpp
-  DEPENDS pcl_terrain::hough ${PCL_SEGMENTATION_LIBRARIES})
+  DEPENDS pcl_terrain::ground ${PCL_SEGMENTATION_LIBRARIES})
 target_include_directories(bench_ground_isprs PRIVATE ${PCL_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR}/..)

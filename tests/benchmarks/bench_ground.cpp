@@ -6,10 +6,10 @@
 // pcl_terrain_classify time_ms comparison).
 //
 //   bench_ground --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-#include <pcl_terrain/hough/hough_ground_segmentation.h>
+#include <pcl_terrain/ground/hough_ground_segmentation.h>
 #include <pcl_terrain/hough/hough_plane_classifier.h>
 
-#include "hough/ground_scenes.h"
+#include "ground/ground_scenes.h"
 
 #include <benchmark/benchmark.h>
 #include <pcl/ModelCoefficients.h>

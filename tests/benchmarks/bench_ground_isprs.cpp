@@ -5,7 +5,7 @@
 //
 //   bench_ground_isprs --benchmark_counters_tabular=true
 #include <pcl_terrain/common/cloud_io.h>
-#include <pcl_terrain/hough/hough_ground_segmentation.h>
+#include <pcl_terrain/ground/hough_ground_segmentation.h>
 
 #include "support/ground_scoring.h"
 

@@ -11,22 +11,9 @@ pcl_terrain_add_test(test_hough
   DEPENDS pcl_terrain::hough ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
   LABELS hough)
 
-# End to end on real LiDAR scans from ../shared/data (skipped when the folder is absent).
+# End to end on real LiDAR scans from ../shared/data, and the plane refinement against PCL's
+# RANSAC on them (skipped when the folder is absent).
 pcl_terrain_add_test(test_real_data
-  SOURCES test_real_data.cpp
-  DEPENDS pcl_terrain::hough
-  LABELS hough real_data)
-
-# HoughGroundSegmentation and the plane refinement on the real scans of ../shared/data (skipped when absent).
-pcl_terrain_add_test(test_ground_real_data
-  SOURCES test_ground_real_data.cpp test_refinement_real_data.cpp
+  SOURCES test_real_data.cpp test_refinement_real_data.cpp
   DEPENDS pcl_terrain::hough ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
   LABELS hough real_data)
-
-# HoughGroundSegmentation on synthetic lidar64 scans (needs the simulator).
-if(TARGET pcl_terrain_sim)
-  pcl_terrain_add_test(test_ground_segmentation
-    SOURCES test_hough_ground_segmentation.cpp ground_scenes.cpp
-    DEPENDS pcl_terrain::hough pcl_terrain::sim
-    LABELS hough)
-endif()

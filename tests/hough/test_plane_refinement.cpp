@@ -1,8 +1,11 @@
 // The refinement of the winning plane (hough_decision.cpp refinePlane) on gently tilted roads seen
 // by a spinning LiDAR, with and without a curb: the walk that follows real roads (issue 12; the
-// real-data check against RANSAC is tests/apps/test_refinement_real_data.cpp) must not disturb
+// real-data check against RANSAC is tests/hough/test_refinement_real_data.cpp) must not disturb
 // clean ones.
 #include <pcl_terrain/hough/hough_plane_classifier.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 #include <gtest/gtest.h>
 

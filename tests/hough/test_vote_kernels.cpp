@@ -1,7 +1,6 @@
 // Every voting kernel must give accumulators bit-identical to the literal reference (issue 2).
 // The reference is computed once per case and every kernel this CPU supports is compared with it;
 // kernels the CPU lacks are reported, not silently passed. Seeds are fixed and printed on failure.
-#include <pcl_terrain/hough/ground_cell.h>
 #include <pcl_terrain/hough/plane_hough_space.h>
 
 #include "support/synthetic_clouds.h"
@@ -111,18 +110,13 @@ Soa renderSmall(const synthetic::HeightField& terrain, std::uint32_t seed) {
 }  // namespace
 
 TEST(VoteKernels, NamesRoundTrip) {
-  // The names of --vote-kernel and of the ground grid's cell classes (the grid CSV and PCD).
+  // The names of --vote-kernel (tests/ground checks the ground grid's cell classes).
   for (VoteKernel k : {VoteKernel::Auto, VoteKernel::Reference, VoteKernel::Portable,
                        VoteKernel::Avx2, VoteKernel::Avx512})
     EXPECT_EQ(pcl_terrain::fromString<VoteKernel>(toString(k)), k) << toString(k);
   EXPECT_EQ(pcl_terrain::fromString<VoteKernel>("sse4"), std::nullopt);
   EXPECT_EQ(pcl_terrain::enumNames<VoteKernel>(),
             (std::vector<std::string>{"auto", "reference", "portable", "avx2", "avx512"}));
-  for (GroundCellClass c : {GroundCellClass::Unknown, GroundCellClass::Floor, GroundCellClass::Ramp,
-                            GroundCellClass::Step, GroundCellClass::Obstacle})
-    EXPECT_EQ(pcl_terrain::fromString<GroundCellClass>(toString(c)), c) << toString(c);
-  EXPECT_STREQ(toString(GroundCellClass::Step), "step");
-  EXPECT_EQ(pcl_terrain::fromString<GroundCellClass>("curb"), std::nullopt);
 }
 
 TEST(VoteKernels, ReportsWhichKernelsThisCpuRuns) {

@@ -4,7 +4,7 @@ if(NOT TARGET _pcl_terrain)
 endif()
 set(_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "PCL_TERRAIN_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 foreach(pair "pcl_terrain_classify:pcl_terrain_classify" "pcl_terrain_stepfield_tool:pcl_terrain_stepfield"
-             "pcl_terrain_map:pcl_terrain_map" "pcl_terrain_ground:pcl_terrain_ground"
+             "pcl_terrain_map:pcl_terrain_map" "pcl_terrain_ground_tool:pcl_terrain_ground"
              "pcl_terrain_texton_tool:pcl_terrain_texton")
   string(REPLACE ":" ";" pair "${pair}")
   list(GET pair 0 target)

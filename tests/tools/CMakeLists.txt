@@ -2,7 +2,7 @@
 # one file per tool, and the conventions every tool shares (test_tool_conventions.cpp). Inputs come
 # from the simulator; a tool that is not built is left out.
 set(_tool_targets pcl_terrain_classify pcl_terrain_map pcl_terrain_stepfield_tool pcl_terrain_render
-                  pcl_terrain_simulate pcl_terrain_eval pcl_terrain_texton_tool pcl_terrain_ground)
+                  pcl_terrain_simulate pcl_terrain_eval pcl_terrain_texton_tool pcl_terrain_ground_tool)
 set(_tool_macros PCL_TERRAIN_CLASSIFY_TOOL PCL_TERRAIN_MAP_TOOL PCL_TERRAIN_STEPFIELD_TOOL PCL_TERRAIN_RENDER_TOOL
                  PCL_TERRAIN_SIMULATE_TOOL PCL_TERRAIN_EVAL_TOOL PCL_TERRAIN_TEXTON_TOOL PCL_TERRAIN_GROUND_TOOL)
 set(_built_tools "")
@@ -32,7 +32,7 @@ _pt_tests_of_tool(pcl_terrain_classify SOURCES test_classify_tool.cpp test_class
 _pt_tests_of_tool(pcl_terrain_map SOURCES test_map_tool.cpp DEPENDS pcl_terrain::stepfield)
 _pt_tests_of_tool(pcl_terrain_stepfield_tool SOURCES test_stepfield_tool.cpp DEPENDS pcl_terrain::stepfield)
 _pt_tests_of_tool(pcl_terrain_render SOURCES test_render_tool.cpp DEPENDS pcl_terrain::viz)
-_pt_tests_of_tool(pcl_terrain_ground SOURCES test_ground_tool.cpp)
+_pt_tests_of_tool(pcl_terrain_ground_tool SOURCES test_ground_tool.cpp)
 # writeRgbPng, for the corpus's photos and the texton tool's inputs
 _pt_tests_of_tool(pcl_terrain_texton_tool DEPENDS pcl_terrain::texton)
 if(TARGET pcl_terrain_simulate AND TARGET pcl_terrain_eval)

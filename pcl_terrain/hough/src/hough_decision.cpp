@@ -1,7 +1,7 @@
 // Algorithm 3 of seed 000 on a filled accumulator, and the refinement of the winning plane.
 #include "pcl_terrain/hough/hough_decision.h"
 
-#include "plane_moments.h"
+#include <pcl_terrain/hough/plane_moments.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>

@@ -5,8 +5,8 @@
 
 #include <pcl_terrain/apps/ground_options.h>
 #include <pcl_terrain/common/angles.h>
-#include <pcl_terrain/hough/ground_record.h>
-#include <pcl_terrain/hough/hough_ground_segmentation.h>
+#include <pcl_terrain/ground/ground_record.h>
+#include <pcl_terrain/ground/hough_ground_segmentation.h>
 
 #include <map>
 

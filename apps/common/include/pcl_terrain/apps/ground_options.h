@@ -6,7 +6,7 @@
 
 #include <pcl_terrain/apps/cli_fwd.h>
 #include <pcl_terrain/apps/mount_options.h>
-#include <pcl_terrain/hough/ground_segmentation_settings.h>
+#include <pcl_terrain/ground/ground_segmentation_settings.h>
 
 #include <optional>
 #include <string>

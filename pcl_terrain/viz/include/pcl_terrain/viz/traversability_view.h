@@ -4,7 +4,7 @@
 /// at a glance: cells coloured by class (darker where not passable), range rings, the sensor, a
 /// legend.
 
-#include <pcl_terrain/hough/traversability_grid.h>
+#include <pcl_terrain/ground/traversability_grid.h>
 #include <pcl_terrain/viz/canvas.h>
 
 #include <string>

@@ -2,7 +2,7 @@
 /// \file polar_zone_layout.h
 /// \brief The polar cells of HoughGroundSegmentation: rings around the sensor cut into sectors.
 
-#include <pcl_terrain/hough/ground_segmentation_settings.h>
+#include <pcl_terrain/ground/ground_segmentation_settings.h>
 
 #include <Eigen/Core>
 

@@ -1,7 +1,7 @@
 // The seed of every ring: the ground around the sensor, from one Hough vote of the near points. It
 // gives the sensor's height above the ground and the tilt of the scan, so the rings need neither an
 // exact mount height nor the attitude.
-#include "pcl_terrain/hough/ground_segmenter.h"
+#include "pcl_terrain/ground/ground_segmenter.h"
 
 #include "ground_internal.h"
 

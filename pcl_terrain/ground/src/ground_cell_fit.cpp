@@ -1,6 +1,6 @@
 // Ring by ring outward: each cell's ground predicted from its inner neighbours, voted for in the
 // shared cell space relative to that prediction, the lowest supported surface refined and tested.
-#include "pcl_terrain/hough/ground_segmenter.h"
+#include "pcl_terrain/ground/ground_segmenter.h"
 
 #include "ground_internal.h"
 

@@ -1,4 +1,4 @@
-#include "pcl_terrain/hough/ground_cell.h"
+#include "pcl_terrain/ground/ground_cell.h"
 
 #include <cmath>
 

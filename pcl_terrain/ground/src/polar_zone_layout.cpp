@@ -1,4 +1,4 @@
-#include "pcl_terrain/hough/polar_zone_layout.h"
+#include "pcl_terrain/ground/polar_zone_layout.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 /// \file ground_internal.h
 /// \brief Private to GroundSegmenter's files: point tags and the two Hough spaces it votes in.
 
-#include <pcl_terrain/hough/ground_segmentation_settings.h>
+#include <pcl_terrain/ground/ground_segmentation_settings.h>
 #include <pcl_terrain/hough/hough_space_parameters.h>
 
 #include <cstdint>
@@ -40,7 +40,7 @@ HoughSpaceParameters seedSpaceParameters(const GroundSeedSettings& seed);
 
 }  // namespace pcl_terrain::detail
 
-#include "plane_moments.h"
+#include <pcl_terrain/hough/plane_moments.h>
 
 #include <pcl_terrain/hough/plane_hough_space.h>
 

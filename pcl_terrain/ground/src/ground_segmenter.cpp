@@ -1,7 +1,7 @@
 // GroundSegmenter: the order of the steps, levelling and binning, and the labels. The seed, the
 // cell fits and the neighbour checks live in ground_seed.cpp, ground_cell_fit.cpp,
 // ground_cell_classes.cpp.
-#include "pcl_terrain/hough/ground_segmenter.h"
+#include "pcl_terrain/ground/ground_segmenter.h"
 
 #include "ground_internal.h"
 

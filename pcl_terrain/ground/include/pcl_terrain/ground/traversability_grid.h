@@ -3,8 +3,8 @@
 /// \brief The per-cell result of HoughGroundSegmentation: polar cells with class, plane, step,
 /// incline, roughness and counts, in the robot frame.
 
-#include <pcl_terrain/hough/ground_cell.h>
-#include <pcl_terrain/hough/polar_zone_layout.h>
+#include <pcl_terrain/ground/ground_cell.h>
+#include <pcl_terrain/ground/polar_zone_layout.h>
 
 #include <pcl/PCLPointCloud2.h>
 

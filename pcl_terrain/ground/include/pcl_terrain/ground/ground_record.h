@@ -9,7 +9,7 @@
 /// sensor_height_m, attitude {pitch_deg, roll_deg} (what the scan was levelled by), seed_found,
 /// origin_offset [x, y, z] (only for re-centred input) [m].
 
-#include <pcl_terrain/hough/ground_segmenter.h>
+#include <pcl_terrain/ground/ground_segmenter.h>
 
 #include <nlohmann/json.hpp>
 

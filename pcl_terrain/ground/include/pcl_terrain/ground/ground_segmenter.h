@@ -5,9 +5,9 @@
 /// scans of the same size allocates nothing after the first.
 
 #include <pcl_terrain/common/status.h>
-#include <pcl_terrain/hough/ground_segmentation_settings.h>
+#include <pcl_terrain/ground/ground_segmentation_settings.h>
 #include <pcl_terrain/hough/plane_hough_space.h>
-#include <pcl_terrain/hough/traversability_grid.h>
+#include <pcl_terrain/ground/traversability_grid.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,8 +1,8 @@
 // HoughGroundSegmentation on synthetic 360-degree lidar64 scans with known ground: per-point F1 per
 // scene, cell classes, a tilted sensor whose attitude is not given, the FilterIndices interface,
 // label order, re-centring of georeferenced coordinates, no-returns at the origin and priors.
-#include <pcl_terrain/hough/ground_segmenter.h>
-#include <pcl_terrain/hough/hough_ground_segmentation.h>
+#include <pcl_terrain/ground/ground_segmenter.h>
+#include <pcl_terrain/ground/hough_ground_segmentation.h>
 #include <pcl_terrain/sim/label.h>
 
 #include "ground_scenes.h"

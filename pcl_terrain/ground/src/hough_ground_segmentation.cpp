@@ -1,7 +1,7 @@
 // Explicit instantiation of HoughGroundSegmentation for the toolkit's point types.
 #include <pcl_terrain/common/point_types.h>
-#include <pcl_terrain/hough/hough_ground_segmentation.h>
-#include <pcl_terrain/hough/impl/hough_ground_segmentation.hpp>
+#include <pcl_terrain/ground/hough_ground_segmentation.h>
+#include <pcl_terrain/ground/impl/hough_ground_segmentation.hpp>
 
 #include <pcl/impl/instantiate.hpp>
 

@@ -2,7 +2,7 @@
 // ground heights built from the labels of steps (1)-(5). A cell's plane cannot follow a hillside
 // that bends within the cell; the grid of the ground points' median heights can, and it is filled
 // across the cells that were refused from the ground around them.
-#include "pcl_terrain/hough/ground_segmenter.h"
+#include "pcl_terrain/ground/ground_segmenter.h"
 
 #include <algorithm>
 #include <cmath>

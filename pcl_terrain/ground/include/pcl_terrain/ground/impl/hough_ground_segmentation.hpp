@@ -1,7 +1,7 @@
 #pragma once
 
 #include <pcl_terrain/common/coordinate_range.h>
-#include <pcl_terrain/hough/hough_ground_segmentation.h>
+#include <pcl_terrain/ground/hough_ground_segmentation.h>
 #include <pcl_terrain/hough/label_cloud.h>
 
 #include <pcl/console/print.h>

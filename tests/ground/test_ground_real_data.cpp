@@ -2,7 +2,7 @@
 // test skips when the folder is absent): SemanticKITTI under both scoring protocols, level and
 // tilted by +-10 degrees with the attitude not given (docs/GROUND.md).
 #include <pcl_terrain/common/cloud_io.h>
-#include <pcl_terrain/hough/hough_ground_segmentation.h>
+#include <pcl_terrain/ground/hough_ground_segmentation.h>
 
 #include "support/ground_scoring.h"
 

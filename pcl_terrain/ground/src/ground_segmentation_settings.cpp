@@ -1,4 +1,4 @@
-#include "pcl_terrain/hough/ground_segmentation_settings.h"
+#include "pcl_terrain/ground/ground_segmentation_settings.h"
 
 #include <cmath>
 #include <limits>

@@ -1,6 +1,6 @@
 // After every cell has its surface: neighbours compared at their shared boundary (isolated raised
 // surfaces are not ground, height changes are steps), then each cell's class and passability.
-#include "pcl_terrain/hough/ground_segmenter.h"
+#include "pcl_terrain/ground/ground_segmenter.h"
 
 #include <algorithm>
 #include <cmath>

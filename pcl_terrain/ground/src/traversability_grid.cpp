@@ -1,4 +1,4 @@
-#include "pcl_terrain/hough/traversability_grid.h"
+#include "pcl_terrain/ground/traversability_grid.h"
 
 #include <pcl_terrain/common/angles.h>
 

@@ -1,4 +1,4 @@
-#include "pcl_terrain/hough/ground_record.h"
+#include "pcl_terrain/ground/ground_record.h"
 
 #include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/common/json_lines.h>

@@ -3,7 +3,7 @@
 /// \brief Ground of a whole scan (360-degree LiDAR, survey cloud, RGB-D frame) by cell-wise plane
 /// Hough votes: ground indices, per-point labels and a traversability grid.
 
-#include <pcl_terrain/hough/ground_segmenter.h>
+#include <pcl_terrain/ground/ground_segmenter.h>
 
 #include <pcl/filters/filter_indices.h>
 #include <pcl/point_cloud.h>
@@ -103,5 +103,5 @@ class HoughGroundSegmentation : public pcl::FilterIndices<PointT> {
 }  // namespace pcl_terrain
 
 #ifdef PCL_NO_PRECOMPILE
-#include <pcl_terrain/hough/impl/hough_ground_segmentation.hpp>
+#include <pcl_terrain/ground/impl/hough_ground_segmentation.hpp>
 #endif

@@ -1,0 +1,23 @@
+# Whole-scan ground segmentation (polar cells, a Hough-seeded ground, outward growth) and its
+# records. Built on the hough module's plane Hough space; nothing in hough depends on it.
+pcl_terrain_add_module(ground
+  SOURCES
+    src/ground_segmentation_settings.cpp
+    src/polar_zone_layout.cpp
+    src/ground_cell.cpp
+    src/traversability_grid.cpp
+    src/ground_surface.cpp
+    src/ground_seed.cpp
+    src/ground_cell_fit.cpp
+    src/ground_cell_classes.cpp
+    src/ground_segmenter.cpp
+    src/ground_height_grid.cpp
+    src/hough_ground_segmentation.cpp
+    src/ground_record.cpp
+  PUBLIC_DEPENDS pcl_terrain::hough
+  PKGCONFIG_REQUIRES pcl_terrain_hough)
+# The ground segmentation's per-point loops (levelling, binning, residuals) are written branch-free
+# so that they vectorise; GCC does so only when sqrt need not set errno and a speculated float
+# operation may not trap. Neither flag changes a computed value.
+set_source_files_properties(src/ground_segmenter.cpp src/ground_surface.cpp src/ground_cell_fit.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

@@ -1,0 +1,14 @@
+# The cell classes, and HoughGroundSegmentation on the real scans of ../shared/data (those skip
+# when the folder is absent).
+pcl_terrain_add_test(test_ground
+  SOURCES test_ground_cell.cpp test_ground_real_data.cpp
+  DEPENDS pcl_terrain::ground ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
+  LABELS ground real_data)
+
+# HoughGroundSegmentation on synthetic lidar64 scans (needs the simulator).
+if(TARGET pcl_terrain_sim)
+  pcl_terrain_add_test(test_ground_segmentation
+    SOURCES test_hough_ground_segmentation.cpp ground_scenes.cpp
+    DEPENDS pcl_terrain::ground pcl_terrain::sim
+    LABELS ground)
+endif()
