@@ -6,7 +6,10 @@
 #include <pcl_terrain/sim/label.h>
 
 #include "ground_scenes.h"
+#include "support/filter_indices_contract.h"
 #include "support/ground_scoring.h"
+
+#include <pcl/common/point_tests.h>
 
 #include <gtest/gtest.h>
 
@@ -256,8 +259,15 @@ TEST(GroundSegmentationFilter, NegativeAndKeepOrganizedFollowPcl) {
   const pcl::Indices removed = *seg.getRemovedIndices();  // a copy: the next filter() overwrites it
   seg.setNegative(true);
   seg.filter(rest);
-  EXPECT_EQ(ground.size() + rest.size(), scan.cloud->size());
-  EXPECT_EQ(removed, rest);
+  // The rest is every finite non-ground point: the no-returns are removed in both modes.
+  std::size_t finite = 0;
+  for (const auto& p : *scan.cloud) finite += pcl::isXYZFinite(p);
+  ASSERT_LT(finite, scan.cloud->size()) << "the scan needs no-return points";
+  EXPECT_EQ(ground.size() + rest.size(), finite);
+  pcl::Indices finite_removed;
+  for (const auto i : removed)
+    if (pcl::isXYZFinite((*scan.cloud)[i])) finite_removed.push_back(i);
+  EXPECT_EQ(finite_removed, rest);
   EXPECT_EQ(ground.size(), seg.getResult().ground_points);
   // The labels agree with the indices, in the input's order and organised layout.
   pcl::PointCloud<pcl::PointXYZL> labels;
@@ -280,9 +290,19 @@ TEST(GroundSegmentationFilter, NegativeAndKeepOrganizedFollowPcl) {
   seg.filter(organised);
   EXPECT_EQ(organised.width, scan.cloud->width);
   EXPECT_EQ(organised.height, scan.cloud->height);
-  std::size_t finite = 0;
-  for (const auto& p : organised) finite += std::isfinite(p.x);
-  EXPECT_EQ(finite, ground.size());
+  std::size_t kept_finite = 0;
+  for (const auto& p : organised) kept_finite += std::isfinite(p.x);
+  EXPECT_EQ(kept_finite, ground.size());
+}
+
+TEST(GroundSegmentationFilter, KeepsPclsFilterIndicesContract) {
+  // The assertions tests/hough runs on PCL's PassThrough, on the segmentation of a street scan.
+  const LabelledScan& scan = scanOf(GroundScene::Street);
+  HoughGroundSegmentation<pcl::PointXYZ> seg(lidarSettings(), /*extract_removed_indices=*/true);
+  seg.setInputCloud(scan.cloud);
+  pcl::Indices every_third;
+  for (int i = 0; i < static_cast<int>(scan.cloud->size()); i += 3) every_third.push_back(i);
+  expectFilterIndicesContract(seg, *scan.cloud, every_third, "HoughGroundSegmentation");
 }
 
 TEST(GroundSegmentationFilter, IndicesRestrictTheInput) {

@@ -1,10 +1,14 @@
 #include <pcl_terrain/hough/drivable_ground_filter.h>
 
 #include "classifier_fixtures.h"
+#include "support/filter_indices_contract.h"
+
+#include <pcl/filters/passthrough.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <set>
 
 using namespace pcl_terrain;
@@ -27,7 +31,45 @@ HoughClassifierParameters levelParams() {
   p.mount.height = 0.5;
   return p;
 }
+
+// floorWithBoxCloud() with every 29th pixel a no-return (NaN) on top of the sensor's own.
+pcl::PointCloud<pcl::PointXYZ>::Ptr floorWithBoxAndHoles() {
+  auto cloud = floorWithBoxCloud();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t i = 0; i < cloud->size(); i += 29)
+    (*cloud)[i].x = (*cloud)[i].y = (*cloud)[i].z = nan;
+  cloud->is_dense = false;
+  return cloud;
+}
+
+pcl::Indices everyOther(std::size_t n) {
+  pcl::Indices subset;
+  for (std::size_t i = 0; i < n; i += 2) subset.push_back(static_cast<pcl::index_t>(i));
+  return subset;
+}
 }  // namespace
+
+// PCL's FilterIndices contract (support/filter_indices_contract.h) on PCL's PassThrough, the
+// oracle, and on DrivableGroundFilter, on the same frame: negative mode, removed indices, an index
+// subset, filter(cloud) and keep-organised with a user filter value (issue 26).
+TEST(FilterIndicesContract, PclPassThroughIsTheOracle) {
+  const auto cloud = floorWithBoxAndHoles();
+  pcl::PassThrough<pcl::PointXYZ> floor_band(/*extract_removed_indices=*/true);
+  floor_band.setInputCloud(cloud);
+  floor_band.setFilterFieldName("z");
+  floor_band.setFilterLimits(-0.6f, -0.4f);  // the floor, not the box top
+  expectFilterIndicesContract(floor_band, *cloud, everyOther(cloud->size()), "pcl::PassThrough");
+}
+
+TEST(FilterIndicesContract, DrivableGroundFilterKeepsIt) {
+  const auto cloud = floorWithBoxAndHoles();
+  DrivableGroundFilter<pcl::PointXYZ> ground(/*extract_removed_indices=*/true);
+  ground.setClassifierParameters(levelParams());
+  ground.setDistanceThreshold(0.1);
+  ground.setInputCloud(cloud);
+  expectFilterIndicesContract(ground, *cloud, everyOther(cloud->size()), "DrivableGroundFilter");
+  EXPECT_EQ(ground.getClassification().terrain_class, TerrainClass::Floor);
+}
 
 TEST(DrivableGroundFilter, KeepsTheFloorPointsAndNothingElse) {
   const auto cloud = floorWithBoxCloud();
@@ -58,7 +100,7 @@ TEST(DrivableGroundFilter, KeepsTheFloorPointsAndNothingElse) {
   EXPECT_EQ(kept.size() + removed->size(), cloud->size());
 }
 
-TEST(DrivableGroundFilter, NegativeGivesTheComplement) {
+TEST(DrivableGroundFilter, NegativeGivesTheFiniteComplement) {
   const auto cloud = floorWithBoxCloud();
   DrivableGroundFilter<pcl::PointXYZ> filter;
   filter.setClassifierParameters(levelParams());
@@ -67,7 +109,13 @@ TEST(DrivableGroundFilter, NegativeGivesTheComplement) {
   filter.filter(kept);
   filter.setNegative(true);
   filter.filter(rest);
-  EXPECT_EQ(kept.size() + rest.size(), cloud->size());
+  // The no-return pixels are in neither: PCL's PassThrough removes them in both modes.
+  std::size_t finite = 0;
+  for (const auto& p : *cloud)
+    finite += std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+  ASSERT_LT(finite, cloud->size()) << "the frame needs no-return pixels";
+  EXPECT_EQ(kept.size() + rest.size(), finite);
+  for (const auto i : rest) EXPECT_TRUE(std::isfinite((*cloud)[i].z)) << i;
   std::vector<int> both;
   std::set_intersection(kept.begin(), kept.end(), rest.begin(), rest.end(),
                         std::back_inserter(both));

@@ -14,8 +14,9 @@
 namespace pcl_terrain {
 
 /// \brief Segments the ground of a whole scan; a pcl::FilterIndices whose kept points are the
-/// ground (setNegative(true) gives the rest, setKeepOrganized() and getRemovedIndices() as in every
-/// PCL filter).
+/// ground (setNegative(true) gives the rest of the finite points: a non-finite point is removed in
+/// both modes, as by PCL's PassThrough; setKeepOrganized() and getRemovedIndices() as in every PCL
+/// filter).
 ///
 /// Input frame: the sensor frame of the mount (x forward, y left, z up, origin at the sensor), or
 /// the robot frame with setInputFrame(CloudFrame::Robot). The scan is cut into polar cells around

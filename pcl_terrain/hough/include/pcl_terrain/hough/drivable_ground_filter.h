@@ -11,7 +11,8 @@ namespace pcl_terrain {
 
 /// \brief Keeps the points within a distance of the drivable plane (floor, passable ramp,
 /// plateau or canyon); keeps none if the terrain is an obstacle or not passable.
-/// setNegative(true) gives the rest; getRemovedIndices() works as in every PCL FilterIndices.
+/// setNegative(true) gives the rest of the finite points: a non-finite point is removed in both
+/// modes, as by PCL's PassThrough; getRemovedIndices() works as in every PCL FilterIndices.
 /// Input frame: the sensor frame of the SensorMount (or the robot frame, see setInputFrame()).
 template <typename PointT>
 class DrivableGroundFilter : public pcl::FilterIndices<PointT> {

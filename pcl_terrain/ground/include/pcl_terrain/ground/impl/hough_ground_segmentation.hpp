@@ -4,6 +4,7 @@
 #include <pcl_terrain/ground/hough_ground_segmentation.h>
 #include <pcl_terrain/hough/label_cloud.h>
 
+#include <pcl/common/point_tests.h>
 #include <pcl/console/print.h>
 
 #include <chrono>
@@ -146,9 +147,12 @@ void HoughGroundSegmentation<PointT>::applyFilter(pcl::Indices& indices) {
   run(result_);
   const std::vector<std::uint8_t>& l = core_.labels();
   indices.reserve(l.size());
+  // A non-finite point is removed in both modes, as PCL's PassThrough does (a ground point is always
+  // finite, so only the negative mode needs the test).
   for (std::size_t j = 0; j < l.size(); ++j) {
     const auto index = (*indices_)[j];
-    if ((l[j] == kGroundLabel) != negative_) {
+    const bool ground = l[j] == kGroundLabel;
+    if (ground ? !negative_ : negative_ && pcl::isXYZFinite((*input_)[index])) {
       indices.push_back(index);
     } else if (extract_removed_indices_) {
       removed_indices_->push_back(index);

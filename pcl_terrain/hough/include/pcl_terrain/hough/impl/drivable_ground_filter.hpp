@@ -3,6 +3,8 @@
 #include <pcl_terrain/hough/drivable_ground_filter.h>
 #include <pcl_terrain/hough/impl/hough_plane_classifier.hpp>
 
+#include <pcl/common/point_tests.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -34,12 +36,13 @@ void DrivableGroundFilter<PointT>::applyFilter(pcl::Indices& indices) {
     classifier_.planeInliers(classification_, distance_threshold_, on_plane);
   warnIfMountLooksMissing();
   // on_plane is a subsequence of indices_ in its order: split indices_ into kept and removed in one
-  // pass.
+  // pass. A non-finite point is removed in both modes, as PCL's PassThrough does (a plane inlier is
+  // always finite, so only the negative mode needs the test).
   std::size_t j = 0;
   for (const auto index : *indices_) {
     const bool on = j < on_plane.size() && on_plane[j] == index;
     if (on) ++j;
-    if (on != negative_) {
+    if (on ? !negative_ : negative_ && pcl::isXYZFinite((*input_)[index])) {
       indices.push_back(index);
     } else if (extract_removed_indices_) {
       removed_indices_->push_back(index);
