@@ -89,7 +89,7 @@ int runMap(int argc, char** argv) {
                  "Block feature detector file (JSON, docs/DRIVING.md); default: the shipped set");
   app.add_option("--attitude", attitude_path,
                  "Robot attitude per frame, JSON Lines {\"file\", \"roll_deg\", \"pitch_deg\"} "
-                 "[deg]: added to the "
+                 "[deg], positive roll = left side up, positive pitch = nose down (REP-103): added to the "
                  "sensor's mount angles for levelling and given to the rules as roll_deg, "
                  "pitch_deg (default 0)");
   app.add_option("--odometry", odometry_path,

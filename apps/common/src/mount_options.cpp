@@ -15,7 +15,7 @@ void addMountOptions(CLI::App& app, MountOptions& o) {
       ->capture_default_str();
   app.add_option("--sensor-pitch", o.pitch_deg, "Sensor pitch, positive looking down [deg]")
       ->capture_default_str();
-  app.add_option("--sensor-roll", o.roll_deg, "Sensor roll, positive left side down [deg]")
+  app.add_option("--sensor-roll", o.roll_deg, "Sensor roll, positive left side up (REP-103) [deg]")
       ->capture_default_str();
   app.add_option("--sensor-yaw", o.yaw_deg, "Sensor yaw, positive looking left [deg]")
       ->capture_default_str();

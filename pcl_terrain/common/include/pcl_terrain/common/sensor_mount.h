@@ -30,7 +30,7 @@ struct SensorMount {
   double height = 0.5;   ///< \brief sensor above the robot's floor [m]
   double forward = 0.0;  ///< \brief sensor ahead of the robot's reference point [m]
   double pitch = 0.0;    ///< \brief REP-103 pitch, positive = looking down [rad]
-  double roll = 0.0;     ///< \brief REP-103 roll, positive = left side down [rad]
+  double roll = 0.0;     ///< \brief REP-103 roll, positive = left side up [rad]
   double yaw = 0.0;      ///< \brief REP-103 yaw, positive = looking left [rad]
   /// \brief Full robot_from_sensor transform; when set it replaces the five values above.
   std::optional<Eigen::Isometry3d> transform;
