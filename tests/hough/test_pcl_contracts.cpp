@@ -159,7 +159,9 @@ TEST(HoughPlaneSegmentationModels, RefusesWhatItCannotServe) {
   EXPECT_THROW(seg.setDistanceThreshold(-1.0), std::invalid_argument);
   EXPECT_THROW(seg.setDistanceThreshold(std::numeric_limits<double>::quiet_NaN()),
                std::invalid_argument);
-  EXPECT_THROW(seg.setEpsAngle(0.0), std::invalid_argument);
+  EXPECT_THROW(seg.setEpsAngle(-0.1), std::invalid_argument);
+  EXPECT_THROW(seg.setEpsAngle(deg2rad(90.0)), std::invalid_argument);
+  EXPECT_THROW(seg.setNumberOfThreads(-1), std::invalid_argument);
   seg.setModelType(pcl::SACMODEL_SPHERE);
   seg.setInputCloud(roomCorner(1));
   pcl::PointIndices inliers;
@@ -180,6 +182,63 @@ TEST(HoughPlaneSegmentationModels, RefusesWhatItCannotServe) {
   b.segment(ib, cb);
   EXPECT_EQ(ia.indices, ib.indices);
   EXPECT_EQ(ca.values, cb.values);
+}
+
+// The rest of SACSegmentation's calls, each asked of PCL and of ours with the same assertions.
+template <typename Segmentation>
+void expectSacSegmentationExtras(const std::string& name) {
+  SCOPED_TRACE(name);
+  const auto cloud = roomCorner(11);
+  Segmentation seg;
+  seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setMaxIterations(2000);
+  seg.setDistanceThreshold(0.03);
+  seg.setNumberOfThreads(2);
+  seg.setSamplesMaxDist(0.0, nullptr);
+  seg.setAxis(Eigen::Vector3f::UnitX());     // asks for the wall's normal ...
+  EXPECT_DOUBLE_EQ(seg.getEpsAngle(), 0.0);  // ... but an angle of 0 is no constraint
+  seg.setInputCloud(cloud);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients plane;
+  seg.segment(inliers, plane);
+  ASSERT_EQ(plane.values.size(), 4u);
+  // Unconstrained, the largest plane wins: the floor (2,400 points), not the wall.
+  EXPECT_GT(std::abs(plane.values[2]), std::cos(deg2rad(1.0)));
+  EXPECT_NEAR(static_cast<double>(inliers.indices.size()), 2400.0, 0.08 * 2400.0);
+  // getModel(): PCL's model of the asked type on the input, which judges the coefficients the same.
+  const auto model = seg.getModel();
+  ASSERT_TRUE(model);
+  EXPECT_EQ(model->getModelType(), pcl::SACMODEL_PERPENDICULAR_PLANE);
+  Eigen::VectorXf coefficients(4);
+  for (int i = 0; i < 4; ++i) coefficients[i] = plane.values[i];
+  pcl::Indices within;
+  model->selectWithinDistance(coefficients, 0.03, within);
+  EXPECT_NEAR(static_cast<double>(within.size()), static_cast<double>(inliers.indices.size()),
+              0.02 * inliers.indices.size());
+  EXPECT_TRUE(seg.getMethod());
+  double radius = -1.0;
+  seg.getSamplesMaxDist(radius);
+  EXPECT_DOUBLE_EQ(radius, 0.0);
+}
+
+TEST(SACSegmentationContract, EpsAngleZeroThreadsSamplesModelAndMethod) {
+  expectSacSegmentationExtras<pcl::SACSegmentation<pcl::PointXYZ>>("pcl::SACSegmentation");
+  expectSacSegmentationExtras<HoughPlaneSegmentation<pcl::PointXYZ>>("HoughPlaneSegmentation");
+  // Ours only: the method object is a HoughSampleConsensus that finds the same plane again.
+  HoughPlaneSegmentation<pcl::PointXYZ> seg;
+  seg.setDistanceThreshold(0.03);
+  seg.setInputCloud(roomCorner(11));
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients plane;
+  seg.segment(inliers, plane);
+  auto method = std::dynamic_pointer_cast<HoughSampleConsensus<pcl::PointXYZ>>(seg.getMethod());
+  ASSERT_TRUE(method);
+  ASSERT_TRUE(method->computeModel());
+  Eigen::VectorXf again;
+  method->getModelCoefficients(again);
+  ASSERT_EQ(again.size(), 4);
+  EXPECT_LT(angleDeg(plane.values, {again[0], again[1], again[2], again[3]}), 0.5);
 }
 
 TEST(HoughSampleConsensus, SwapsForRandomSampleConsensusOnPclsOwnModels) {
@@ -282,6 +341,23 @@ TEST(PrecompiledPointTypes, RgbaAndNormalTypesLinkWithoutNoPrecompile) {
   DrivableGroundFilter<pcl::PointXYZINormal> inormal;
   HoughPlaneSegmentation<pcl::PointXYZLNormal> lnormal;
   EXPECT_EQ(lnormal.getModelType(), pcl::SACMODEL_PLANE);
+  // PCL's NormalRefinement pipelines carry PointXYZRGBNormal: it ships compiled too.
+  auto rgb_normal = std::make_shared<pcl::PointCloud<pcl::PointXYZRGBNormal>>();
+  for (const auto& p : *rgba) {
+    pcl::PointXYZRGBNormal q;
+    q.x = p.x;
+    q.y = p.y;
+    q.z = p.z;
+    rgb_normal->push_back(q);
+  }
+  HoughPlaneSegmentation<pcl::PointXYZRGBNormal> rgbn;
+  rgbn.setInputCloud(rgb_normal);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients plane;
+  rgbn.segment(inliers, plane);
+  EXPECT_EQ(inliers.indices.size(), rgb_normal->size());
+  ASSERT_EQ(plane.values.size(), 4u);
+  EXPECT_NEAR(std::abs(plane.values[2]), 1.0f, 1e-4f);
   EXPECT_DOUBLE_EQ(inormal.getDistanceThreshold(), 0.1);
 }
 

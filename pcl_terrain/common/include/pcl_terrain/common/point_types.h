@@ -9,4 +9,4 @@
 /// PCL.
 #define PCL_TERRAIN_POINT_TYPES                                                         \
   (pcl::PointXYZ)(pcl::PointXYZI)(pcl::PointXYZL)(pcl::PointXYZRGB)(pcl::PointXYZRGBA)( \
-      pcl::PointNormal)(pcl::PointXYZINormal)(pcl::PointXYZLNormal)
+      pcl::PointNormal)(pcl::PointXYZRGBNormal)(pcl::PointXYZINormal)(pcl::PointXYZLNormal)

@@ -9,6 +9,9 @@
 #include <pcl/PointIndices.h>
 #include <pcl/sample_consensus/method_types.h>
 #include <pcl/sample_consensus/model_types.h>
+#include <pcl/sample_consensus/sac.h>
+#include <pcl/sample_consensus/sac_model.h>
+#include <pcl/search/search.h>
 
 #include <optional>
 
@@ -29,8 +32,10 @@ namespace pcl_terrain {
 ///   the Hough classifier instead (the seed's ranges around the levelled robot's up), for a robot's
 ///   floor: the plane with most votes in that space, refined.
 /// The method is always the Hough transform: setMethodType() accepts any of PCL's methods and
-/// records it; setMaxIterations()/setProbability() are accepted and ignored (there are no random
-/// samples). Other model types are refused with PCL_ERROR and an empty result.
+/// records it; setMaxIterations(), setProbability(), setNumberOfThreads() and setSamplesMaxDist()
+/// are accepted and recorded (there are no random samples). getModel() and getMethod() give PCL's
+/// model object and a HoughSampleConsensus on it. Other model types are refused with PCL_ERROR and
+/// an empty result.
 template <typename PointT>
 class HoughPlaneSegmentation : public pcl::PCLBase<PointT> {
  public:
@@ -74,11 +79,29 @@ class HoughPlaneSegmentation : public pcl::PCLBase<PointT> {
   void setAxis(const Eigen::Vector3f& axis) { axis_ = axis; }
   /// \brief The axis.
   Eigen::Vector3f getAxis() const { return axis_; }
-  /// \brief Largest angle between the plane and the axis constraint [rad]; throws unless in (0, 89]
-  /// deg.
+  /// \brief Largest angle between the plane and the axis constraint [rad]; 0 (the default, as in
+  /// PCL) means no constraint; throws std::invalid_argument unless 0 or in (0, 89] deg.
   void setEpsAngle(double eps);
   /// \brief The angle tolerance [rad].
   double getEpsAngle() const { return eps_angle_; }
+  /// \brief Accepted for pcl::SACSegmentation compatibility and recorded (0 = automatic): the vote
+  /// is single-threaded, and faster than a parallel RANSAC; throws std::invalid_argument if < 0.
+  void setNumberOfThreads(int threads);
+  /// \brief The number of threads as set.
+  int getNumberOfThreads() const { return threads_; }
+  /// \brief Accepted and recorded: RANSAC draws its samples within this radius [m]; the Hough
+  /// transform draws none. \param[in] search unused; may be null
+  void setSamplesMaxDist(const double& radius, typename pcl::search::Search<PointT>::Ptr search);
+  /// \brief The sample radius as set [m] (0: none).
+  void getSamplesMaxDist(double& radius) const { radius = samples_radius_; }
+  /// \brief PCL's model of the model type on the last segment()'s input and indices (axis and angle
+  /// set), to evaluate its coefficients with PCL's own calls (getDistancesToModel,
+  /// selectWithinDistance); null before segment() or for a model type that is not a plane model.
+  typename pcl::SampleConsensusModel<PointT>::Ptr getModel() const { return model_; }
+  /// \brief A HoughSampleConsensus on getModel() with the distance threshold and angular
+  /// resolution, as SACSegmentation's method object; it has not run (segment() votes itself):
+  /// computeModel() repeats the search through PCL's model. Null when getModel() is.
+  typename pcl::SampleConsensus<PointT>::Ptr getMethod() const { return method_; }
   /// \brief Angle step of the votes [rad] (default 5 deg; the refinement makes the plane exact).
   void setAngularResolution(double resolution);
   /// \brief Angle step of the votes [rad].
@@ -116,6 +139,8 @@ class HoughPlaneSegmentation : public pcl::PCLBase<PointT> {
   /// \brief The search of the model type; nullopt (with PCL_ERROR) if the type is not a plane
   /// model.
   std::optional<PlaneSearch> searchForModel() const;
+  /// \brief getModel() and getMethod() for the current input, indices and model type.
+  void makeModelAndMethod();
 
   int model_type_ = pcl::SACMODEL_PLANE;
   int method_type_ = pcl::SAC_RANSAC;
@@ -124,7 +149,11 @@ class HoughPlaneSegmentation : public pcl::PCLBase<PointT> {
   int max_iterations_ = 50;
   double probability_ = 0.99;
   Eigen::Vector3f axis_ = Eigen::Vector3f::UnitZ();
-  double eps_angle_ = 0.1;
+  double eps_angle_ = 0.0;
+  int threads_ = 0;
+  double samples_radius_ = 0.0;
+  typename pcl::SampleConsensusModel<PointT>::Ptr model_;
+  typename pcl::SampleConsensus<PointT>::Ptr method_;
   double angular_resolution_ = deg2rad(5.0);
   bool ground_mode_ = false;
   HoughPlaneClassifier<PointT> classifier_;

@@ -3,10 +3,17 @@
 #include <pcl_terrain/hough/hough_decision.h>
 #include <pcl_terrain/hough/hough_plane_segmentation.h>
 #include <pcl_terrain/hough/impl/hough_plane_classifier.hpp>
+#include <pcl_terrain/hough/hough_sample_consensus.h>
 
 #include <pcl/common/centroid.h>
 #include <Eigen/Eigenvalues>
 #include <pcl/console/print.h>
+#include <pcl/sample_consensus/sac_model_parallel_plane.h>
+#include <pcl/sample_consensus/sac_model_perpendicular_plane.h>
+#include <pcl/sample_consensus/sac_model_plane.h>
+
+#include <algorithm>
+#include <memory>
 
 #include <cmath>
 #include <stdexcept>
@@ -23,10 +30,52 @@ void HoughPlaneSegmentation<PointT>::setDistanceThreshold(double threshold) {
 
 template <typename PointT>
 void HoughPlaneSegmentation<PointT>::setEpsAngle(double eps) {
-  if (!std::isfinite(eps) || eps <= 0.0 || eps > deg2rad(89.0))
+  if (!std::isfinite(eps) || eps < 0.0 || eps > deg2rad(89.0))
     throw std::invalid_argument(
-        "HoughPlaneSegmentation: the angle tolerance must be in (0, 89] deg");
+        "HoughPlaneSegmentation: the angle tolerance must be 0 (none) or in (0, 89] deg");
   eps_angle_ = eps;
+}
+
+template <typename PointT>
+void HoughPlaneSegmentation<PointT>::setNumberOfThreads(int threads) {
+  if (threads < 0)
+    throw std::invalid_argument("HoughPlaneSegmentation: the number of threads must be >= 0");
+  threads_ = threads;
+}
+
+template <typename PointT>
+void HoughPlaneSegmentation<PointT>::setSamplesMaxDist(
+    const double& radius, typename pcl::search::Search<PointT>::Ptr /*search*/) {
+  if (!std::isfinite(radius) || radius < 0.0)
+    throw std::invalid_argument(
+        "HoughPlaneSegmentation: the sample radius must be finite and >= 0 m");
+  samples_radius_ = radius;
+}
+
+template <typename PointT>
+void HoughPlaneSegmentation<PointT>::makeModelAndMethod() {
+  model_.reset();
+  method_.reset();
+  const int type = ground_mode_ ? pcl::SACMODEL_PLANE : model_type_;
+  if (type == pcl::SACMODEL_PLANE) {
+    model_.reset(new pcl::SampleConsensusModelPlane<PointT>(input_, *indices_));
+  } else if (type == pcl::SACMODEL_PERPENDICULAR_PLANE) {
+    auto m =
+        std::make_shared<pcl::SampleConsensusModelPerpendicularPlane<PointT>>(input_, *indices_);
+    m->setAxis(axis_);
+    m->setEpsAngle(eps_angle_);
+    model_ = m;
+  } else if (type == pcl::SACMODEL_PARALLEL_PLANE) {
+    auto m = std::make_shared<pcl::SampleConsensusModelParallelPlane<PointT>>(input_, *indices_);
+    m->setAxis(axis_);
+    m->setEpsAngle(eps_angle_);
+    model_ = m;
+  } else {
+    return;
+  }
+  auto method = std::make_shared<HoughSampleConsensus<PointT>>(model_, threshold_);
+  method->setAngularResolution(std::min(angular_resolution_, deg2rad(30.0)));
+  method_ = method;
 }
 
 template <typename PointT>
@@ -68,11 +117,14 @@ std::optional<PlaneSearch> HoughPlaneSegmentation<PointT>::searchForModel() cons
     case pcl::SACMODEL_PLANE:
       s = PlaneSearch::anyOrientation();
       break;
+    // An angle of 0 is no constraint, as in PCL's models: any plane.
     case pcl::SACMODEL_PERPENDICULAR_PLANE:
-      s = PlaneSearch::normalNear(axis_, eps_angle_);
+      s = eps_angle_ > 0.0 ? PlaneSearch::normalNear(axis_, eps_angle_)
+                           : PlaneSearch::anyOrientation();
       break;
     case pcl::SACMODEL_PARALLEL_PLANE:
-      s = PlaneSearch::parallelTo(axis_, eps_angle_);
+      s = eps_angle_ > 0.0 ? PlaneSearch::parallelTo(axis_, eps_angle_)
+                           : PlaneSearch::anyOrientation();
       break;
     default:
       PCL_ERROR(
@@ -82,7 +134,8 @@ std::optional<PlaneSearch> HoughPlaneSegmentation<PointT>::searchForModel() cons
           model_type_);
       return std::nullopt;
   }
-  if (model_type_ != pcl::SACMODEL_PLANE && !(axis_.allFinite() && axis_.norm() > 0.0f)) {
+  if (model_type_ != pcl::SACMODEL_PLANE && eps_angle_ > 0.0 &&
+      !(axis_.allFinite() && axis_.norm() > 0.0f)) {
     PCL_ERROR(
         "[pcl_terrain::HoughPlaneSegmentation::segment] The plane model needs an axis "
         "(setAxis).\n");
@@ -102,6 +155,7 @@ void HoughPlaneSegmentation<PointT>::segment(pcl::PointIndices& inliers,
     return;
   }
   inliers.header = model_coefficients.header = input_->header;
+  makeModelAndMethod();
   if (ground_mode_) {
     segmentGround(inliers, model_coefficients);
     deinitCompute();
