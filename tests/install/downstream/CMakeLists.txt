@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.16)
-project(downstream LANGUAGES C CXX)
+# LANGUAGES CXX only: the package config enables the C that PCL's VTK needs itself (issue 26).
+project(downstream LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 find_package(pcl_terrain REQUIRED COMPONENTS hough)
 add_executable(downstream_classify main.cpp)
