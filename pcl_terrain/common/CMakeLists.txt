@@ -8,6 +8,10 @@ pcl_terrain_add_module(common
     src/npy_reader.cpp
     src/float_records_reader.cpp
     src/ply_reader.cpp
+    src/las_point.cpp
+    src/las_header_check.cpp
+    src/las_reader.cpp
+    src/las_writer.cpp
     src/atomic_write.cpp
     src/io_util.cpp
     src/input_files.cpp

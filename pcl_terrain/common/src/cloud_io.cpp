@@ -129,9 +129,11 @@ bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, s
       ok = loadPlyCloud(path, cloud, error, offset);
     } else if (endsWith(name, ".npy")) {
       ok = loadNpyCloud(path, cloud, error, offset);
+    } else if (endsWith(name, ".las") || endsWith(name, ".laz")) {
+      ok = loadLasCloud(path, cloud, error, offset);  // readLas() refuses .laz with the reason
     } else {
       const std::string ext = std::filesystem::path(name).extension().string();
-      error = ext.empty() ? "no file extension (need .pcd, .ply, .bin, .pcd.bin or .npy)"
+      error = ext.empty() ? "no file extension (need .pcd, .ply, .bin, .pcd.bin, .npy or .las)"
                           : "unsupported extension '" + ext + "'";
     }
   } catch (const std::bad_alloc&) {

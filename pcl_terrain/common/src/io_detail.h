@@ -122,6 +122,11 @@ bool loadNpyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud
 bool loadPlyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
                   std::string& error, Eigen::Vector3d* offset = nullptr);
 
+/// \brief Loads an uncompressed LAS file as a cloud (readLas(), scale and offset in double, then
+/// storeXYZ()).
+bool loadLasCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                  std::string& error, Eigen::Vector3d* offset = nullptr);
+
 /// \brief Parses a whole string as an unsigned decimal integer; false on sign, junk or overflow.
 bool parseUnsigned(const std::string& text, std::uint64_t& value);
 

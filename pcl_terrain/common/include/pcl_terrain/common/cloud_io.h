@@ -30,15 +30,17 @@ namespace io {
 /// allocation).
 constexpr std::uint64_t kMaxPoints = 200000000ULL;
 
-/// \brief The name endings loadCloud() reads, for directory searches (".bin" also covers
-/// nuScenes' ".pcd.bin").
+/// \brief The name endings loadCloud() takes, for directory searches (".bin" also covers
+/// nuScenes' ".pcd.bin"). ".laz" is among them so that a directory of LAZ tiles is reported file
+/// by file with the reason (loadCloud refuses them) rather than skipped in silence.
 inline const std::vector<std::string>& cloudExtensions() {
-  static const std::vector<std::string> extensions{".pcd", ".ply", ".bin", ".npy"};
+  static const std::vector<std::string> extensions{".pcd", ".ply", ".bin", ".npy", ".las", ".laz"};
   return extensions;
 }
 
 /// \brief The formats loadCloud() reads, as help texts name them.
-constexpr const char* kCloudFormatsHelp = "PCD, PLY, KITTI .bin, nuScenes .pcd.bin or NumPy .npy";
+constexpr const char* kCloudFormatsHelp =
+    "PCD, PLY, KITTI .bin, nuScenes .pcd.bin, NumPy .npy or LAS 1.0-1.4 .las";
 
 /// \brief Loads x, y, z of a cloud, choosing the reader by the (case-insensitive) file extension.
 ///
@@ -49,7 +51,10 @@ constexpr const char* kCloudFormatsHelp = "PCD, PLY, KITTI .bin, nuScenes .pcd.b
 /// - `.pcd.bin`: nuScenes sweep, little-endian float32 x, y, z, intensity, ring (20 bytes per
 /// point).
 /// - `.npy`: NumPy v1/v2/v3, little-endian float32 or float64, C order, shape (N, >=3): columns
-/// 0-2. \param[in] path file to read \param[out] cloud the points [m]; cleared on failure
+/// 0-2.
+/// - `.las`: LAS 1.0-1.4, point formats 0-10, scale and offset applied in double (las_file.h for
+///   every field); `.laz` and LAS with the compression bit are refused with kLazRefusal. \param[in]
+///   path file to read \param[out] cloud the points [m]; cleared on failure
 /// \param[out] error the reason on failure, empty on success
 /// \return true on success; an empty cloud (0 points) is a success, the caller decides what it
 /// means \note NaN points are kept (organised no-returns); is_dense says whether there are any.
