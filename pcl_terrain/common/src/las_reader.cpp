@@ -41,7 +41,8 @@ bool decodeHeader(const std::string& prefix, std::uint64_t file_size, LasHeader&
     error = "not a LAS file (no LASF signature)";
     return false;
   }
-  if (file_size < detail::kLasHeaderSize10) {
+  // The prefix too: a file that shrank since its size was taken must not be read past its end.
+  if (file_size < detail::kLasHeaderSize10 || prefix.size() < detail::kLasHeaderSize10) {
     error = "truncated: file of " + std::to_string(file_size) + " bytes is smaller than the " +
             std::to_string(detail::kLasHeaderSize10) + "-byte LAS header";
     return false;
