@@ -14,9 +14,12 @@ function(pcl_terrain_add_fuzzer name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS})
 endfunction()
 
-foreach(format pcd ply bin npy)
+foreach(format pcd ply bin npy las)
   set(_extra "")
   set(_deps pcl_terrain::hough)
+  if(format STREQUAL "las")
+    list(APPEND _extra FUZZ_WITH_LAS_FILE)  # also every field, the CRS and the classified copy
+  endif()
   if(TARGET pcl_terrain_stepfield)
     set(_extra FUZZ_WITH_STEPFIELD)
     list(APPEND _deps pcl_terrain::stepfield)

@@ -54,6 +54,46 @@ def npy(dtype="<f4", columns=3):
     return b"\x93NUMPY\x01\x00" + struct.pack("<H", len(header)) + header.encode() + rows
 
 
+def las(minor=2, fmt=1, offset=(0.0, 0.0, 0.0), evlr=False):
+    """A LAS 1.minor file of POINTS in point format fmt (0-3, 6, 7) at mm scale, with a WKT VLR and,
+    for 1.4, an EVLR after the points."""
+    ext = fmt >= 6
+    header_size = {2: 227, 3: 235, 4: 375}[minor]
+    record_length = {0: 20, 1: 28, 2: 26, 3: 34, 6: 30, 7: 36}[fmt]
+    wkt = b'PROJCS["WGS 84 / UTM zone 32N",AUTHORITY["EPSG","32632"]]\0'
+    vlrs = struct.pack("<H16sHH32s", 0, b"LASF_Projection", 2112, len(wkt), b"OGC WKT") + wkt
+    body = b""
+    for x, y, z in POINTS:
+        xyz = [round((v - o) / 0.001) for v, o in zip((x + offset[0], y + offset[1], z + offset[2]), offset)]
+        if ext:  # return 1 of 1, class 2 at byte 16, 16-bit scan angle
+            rec = struct.pack("<iiiHBBBBhH", *xyz, 100, 0x11, 0, 2, 0, 0, 1) + struct.pack("<d", 1.0)
+        else:  # return 1 of 1, class 2 in the low bits of byte 15
+            rec = struct.pack("<iiiHBBbBH", *xyz, 100, 0x09, 2, 0, 0, 1)
+            rec += struct.pack("<d", 1.0) if fmt in (1, 3) else b""
+        rec += struct.pack("<HHH", 1000, 2000, 3000) if fmt in (2, 3, 7) else b""
+        body += rec
+    offset_to_points = header_size + len(vlrs)
+    n = len(POINTS)
+    legacy = 0 if (minor >= 4 and ext) else n
+    bounds = []
+    for a in range(3):
+        vals = [p[a] + offset[a] for p in POINTS]
+        bounds += [max(vals), min(vals)]
+    header = struct.pack("<4sHHIHH8sBB32s32sHHHIIBHI5I", b"LASF", 0, 0, 0, 0, 0, bytes(8), 1, minor,
+                         b"pcl_terrain seed", b"make_seed_corpus.py", 359, 2026, header_size,
+                         offset_to_points, 1, fmt, record_length, legacy, legacy, 0, 0, 0, 0)
+    header += struct.pack("<3d3d6d", 0.001, 0.001, 0.001, *offset, *bounds)
+    tail = b""
+    if minor >= 3:
+        header += struct.pack("<Q", 0)
+    if minor >= 4:
+        tail = struct.pack("<H16sHQ32s", 0, b"pcl_terrain", 1, 5, b"seed EVLR") + b"hello" if evlr else b""
+        header += struct.pack("<QIQ15Q", offset_to_points + len(body) if evlr else 0, 1 if evlr else 0, n, n,
+                              *([0] * 14))
+    assert len(header) == header_size
+    return header + vlrs + body + tail
+
+
 def png(width=16, height=12, colour=2, depth=8, interlace=0):
     """A gray (0), RGB (2) or palette (3) PNG of a gradient, every chunk with its CRC."""
     def chunk(kind, body):
@@ -90,6 +130,10 @@ def main():
     write("fuzz_bin", "kitti.bin", kitti_bin())
     write("fuzz_npy", "f4.npy", npy())
     write("fuzz_npy", "f8x4.npy", npy("<f8", 4))
+    write("fuzz_las", "las12_format1.las", las())
+    write("fuzz_las", "las13_format3_utm.las", las(3, 3, offset=(500000.0, 5400000.0, 100.0)))
+    write("fuzz_las", "las14_format7_evlr.las", las(4, 7, evlr=True))
+    write("fuzz_las", "las14_format0.las", las(4, 0))
     data = ROOT / "pcl_terrain" / "driving" / "data"
     write("fuzz_rules", "seed_example.json", (data / "rules_seed_example.json").read_text())
     write("fuzz_detectors", "detectors.json", (data / "detectors.json").read_text())
