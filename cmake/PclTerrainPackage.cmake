@@ -39,6 +39,6 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libpcl-dev (>= 1.13), libeigen3-dev, libflann-dev, nlohmann-json3-dev, libvtk9-dev, libboost-dev")
+    "libpcl-dev (>= 1.13), libeigen3-dev, libflann-dev, nlohmann-json3-dev, libvtk9-dev, libpng-dev, libjpeg-dev, libboost-dev")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 include(CPack)

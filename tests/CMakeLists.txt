@@ -6,7 +6,8 @@ add_library(pcl_terrain_test_support STATIC support/synthetic_clouds.cpp support
                                              support/test_files.cpp support/hand_made_images.cpp)
 target_include_directories(pcl_terrain_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(ZLIB REQUIRED)  # hand_made_images.cpp writes PNGs with valid CRCs
-target_link_libraries(pcl_terrain_test_support PUBLIC pcl_terrain::common PRIVATE ZLIB::ZLIB)
+find_package(JPEG REQUIRED)  # and encodes JPEGs (baseline and progressive) with known pixels
+target_link_libraries(pcl_terrain_test_support PUBLIC pcl_terrain::common PRIVATE ZLIB::ZLIB JPEG::JPEG)
 target_compile_options(pcl_terrain_test_support PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
 
 # Regenerates samples/classify/*.pcd (not run by the build).

@@ -1,14 +1,19 @@
 # Texton terrain classifier (seed 002, chapters 5 and 6).
-# VTK is used only for PNG/JPEG reading and PNG writing: IO and data-model components, never
-# rendering, so the module runs without an X display.
+# VTK is used only for PNG writing: IO and data-model components, never rendering, so the module
+# runs without an X display. Images are read with libpng and libjpeg directly, from one read of the
+# file (src/image_decode.h says why not through VTK's readers).
 find_package(VTK REQUIRED COMPONENTS IOImage CommonCore CommonDataModel)
-find_package(ZLIB REQUIRED)  # PNG validation before VTK's reader (see src/image_check.h)
+find_package(ZLIB REQUIRED)  # PNG validation before decoding (see src/image_check.h)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 
 pcl_terrain_add_module(texton
   SOURCES
     src/image_io.cpp
     src/png_check.cpp
     src/jpeg_check.cpp
+    src/png_decode.cpp
+    src/jpeg_decode.cpp
     src/cloud_to_gray.cpp
     src/colour_space.cpp
     src/preprocess.cpp
@@ -49,7 +54,7 @@ pcl_terrain_add_module(texton
     src/confusion_matrix.cpp
     src/dataset.cpp
   PUBLIC_DEPENDS pcl_terrain::common
-  PRIVATE_DEPENDS FLANN::FLANN ZLIB::ZLIB VTK::IOImage VTK::CommonCore VTK::CommonDataModel
+  PRIVATE_DEPENDS FLANN::FLANN ZLIB::ZLIB PNG::PNG JPEG::JPEG VTK::IOImage VTK::CommonCore VTK::CommonDataModel
   PKGCONFIG_REQUIRES pcl_terrain_common)
 # The AVX2 kernels are compiled for AVX2 and FMA in their own files and called only after a run-time CPU
 # check (texton_kernel.cpp); everything else stays at the baseline ISA (no -march flags).

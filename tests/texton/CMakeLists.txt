@@ -12,6 +12,7 @@ pcl_terrain_add_test(test_texton
     test_view_fusion.cpp
     test_image_io.cpp
     test_image_check.cpp
+    test_image_decode.cpp
     test_texton_classifier.cpp
     test_model_io.cpp
     test_lbp.cpp

@@ -82,16 +82,23 @@ TEST_F(ImageIo, BadFilesNameTheFile) {
   EXPECT_NE(expectImageError(tiny.string()).find("too small"), std::string::npos);
 }
 
-TEST_F(ImageIo, SixteenBitRefused) {
+// 16-bit files were refused while VTK's reader gave unsigned shorts the loader did not take;
+// libpng decodes them (issue 30), at full precision.
+TEST_F(ImageIo, SixteenBitIsReadAtFullPrecision) {
   const fs::path p = fs::path(dir_) / "deep.png";
   vtkNew<vtkImageData> img;
   img->SetDimensions(16, 16, 1);
   img->AllocateScalars(VTK_UNSIGNED_SHORT, 1);
+  auto* px = static_cast<unsigned short*>(img->GetScalarPointer());
+  for (int i = 0; i < 16 * 16; ++i) px[i] = static_cast<unsigned short>(1000 + 200 * i);
   vtkNew<vtkPNGWriter> w;
   w->SetFileName(p.string().c_str());
   w->SetInputData(img);
   w->Write();
-  EXPECT_NE(expectImageError(p.string()).find("8-bit"), std::string::npos);
+  const GrayImage g = loadGrayImage(p.string());
+  // VTK's row 0 is the bottom row: its first pixel is the file's (0, 15).
+  EXPECT_FLOAT_EQ(g.at(0, 15), 1000 / 65535.0f);
+  EXPECT_FLOAT_EQ(g.at(3, 15), 1600 / 65535.0f);
 }
 
 TEST(CloudToGray, RgbAndIntensity) {

@@ -3,25 +3,18 @@
 #include <pcl_terrain/texton/colour_space.h>
 
 #include "image_check.h"
+#include "image_decode.h"
 
 #include <pcl_terrain/common/text_file.h>
 
 #include <vtkCallbackCommand.h>
 #include <vtkImageData.h>
-#include <vtkImageReader2.h>
-#include <vtkJPEGReader.h>
 #include <vtkNew.h>
-#include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
-#include <vtkPointData.h>
-#include <vtkDataArray.h>
-#include <vtkExecutive.h>
-#include <vtkSmartPointer.h>
-#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
+#include <new>
 
 namespace pcl_terrain::texton {
 namespace {
@@ -48,81 +41,58 @@ bool hasImageExtension(const std::string& path) {
   return ext == "png" || ext == "jpg" || ext == "jpeg";
 }
 
-ColourImage loadColourImage(const std::string& path) {
+ColourImage decodeColourImage(const std::string& bytes, const std::string& name, int max_side) {
   // The format is chosen from the magic bytes, not the name: a renamed file still reads, and a
-  // non-image with an image name is refused before any decoder sees it.
-  // One read of the whole file (regular files only: a FIFO would block) feeds the checks; the
-  // size limit bounds it before anything is decoded.
-  std::string bytes, error;
-  if (!io::readTextFile(path, bytes, error, kMaxImageFileBytes)) throw ImageError(path, error);
-  if (bytes.empty()) throw ImageError(path, "empty file (0 bytes)");
+  // non-image with an image name is refused before any decoder sees it. The checks and the
+  // decoder look at the same bytes: nothing is read from the disk again.
+  if (bytes.empty()) throw ImageError(name, "empty file (0 bytes)");
   const auto* magic = reinterpret_cast<const unsigned char*>(bytes.data());
   const std::size_t got = bytes.size();
-
-  vtkSmartPointer<vtkImageReader2> reader;
   detail::ImageInfo info;
-  if (got >= 8 && magic[0] == 0x89 && magic[1] == 'P' && magic[2] == 'N' && magic[3] == 'G') {
-    if (std::string problem = detail::checkPng(bytes, info); !problem.empty())
-      throw ImageError(path, problem);
-    if (info.bit_depth == 16)
-      throw ImageError(path, "only 8-bit images are supported (this one has 16-bit samples)");
-    reader = vtkSmartPointer<vtkPNGReader>::New();
-  } else if (got >= 3 && magic[0] == 0xFF && magic[1] == 0xD8 && magic[2] == 0xFF) {
-    if (std::string problem = detail::checkJpeg(bytes, info); !problem.empty())
-      throw ImageError(path, problem);
-    reader = vtkSmartPointer<vtkJPEGReader>::New();
-  } else {
-    throw ImageError(path, "not a PNG or JPEG file (unknown magic bytes)");
+  detail::DecodedImage decoded;
+  std::string problem;
+  try {
+    if (got >= 8 && magic[0] == 0x89 && magic[1] == 'P' && magic[2] == 'N' && magic[3] == 'G') {
+      problem = detail::checkPng(bytes, info);
+      if (problem.empty()) detail::decodePng(bytes, decoded, problem);
+    } else if (got >= 3 && magic[0] == 0xFF && magic[1] == 0xD8 && magic[2] == 0xFF) {
+      problem = detail::checkJpeg(bytes, info);
+      if (problem.empty())
+        detail::decodeJpeg(bytes, max_side, kMaxJpegPixels, kMaxJpegDecoderBytes, kMaxJpegScans,
+                           decoded, problem);
+    } else {
+      problem = "not a PNG or JPEG file (unknown magic bytes)";
+    }
+  } catch (const std::bad_alloc&) {
+    problem = "out of memory while decoding";
   }
-  bytes.clear();
-  bytes.shrink_to_fit();
+  if (!problem.empty()) throw ImageError(name, problem);
 
-  bool failed = false;
-  vtkNew<vtkCallbackCommand> observer;
-  observer->SetCallback(onVtkError);
-  observer->SetClientData(&failed);
-  reader->AddObserver(vtkCommand::ErrorEvent, observer);
-  reader->AddObserver(vtkCommand::WarningEvent, observer);
-  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
-  reader->SetFileName(path.c_str());
-  if (!reader->CanReadFile(path.c_str()))
-    throw ImageError(path, "corrupt or unsupported image header");
-  reader->Update();
-  vtkImageData* image = reader->GetOutput();
-  if (failed || image == nullptr || image->GetPointData()->GetScalars() == nullptr)
-    throw ImageError(path, "corrupt image data (decoder error)");
-
-  int dims[3];
-  image->GetDimensions(dims);
-  const int w = dims[0], h = dims[1];
-  if (w <= 0 || h <= 0) throw ImageError(path, "zero-size image");
+  const int w = decoded.width, h = decoded.height;
   if (w < kMinImageSide || h < kMinImageSide)
-    throw ImageError(path, "image too small (" + std::to_string(w) + "x" + std::to_string(h) +
+    throw ImageError(name, "image too small (" + std::to_string(w) + "x" + std::to_string(h) +
                                " px, need at least " + std::to_string(kMinImageSide) +
                                " px per side)");
-  if (image->GetScalarType() != VTK_UNSIGNED_CHAR)
-    throw ImageError(path, "only 8-bit images are supported (this one has " +
-                               std::string(image->GetScalarTypeAsString()) + " samples)");
-
-  vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  const int comps = scalars->GetNumberOfComponents();
   // Gray+alpha and RGBA: the alpha channel is not intensity and is ignored; gray fills all three
   // planes.
-  const int colour = (comps >= 3) ? 3 : 1;
-  const auto* px = static_cast<const unsigned char*>(scalars->GetVoidPointer(0));
+  const bool colour = decoded.channels >= 3;
   ColourImage out(w, h);
-  for (int y = 0; y < h; ++y) {
-    // VTK puts row 0 at the bottom; the module's images have row 0 at the top like the file.
-    const unsigned char* row = px + static_cast<std::size_t>(h - 1 - y) * w * comps;
+  for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
-      for (int c = 0; c < 3; ++c)
-        out.rgb[c].at(x, y) = row[x * comps + (colour == 3 ? c : 0)] / 255.0f;
-  }
+      for (int c = 0; c < 3; ++c) out.rgb[c].at(x, y) = decoded.at(x, y, colour ? c : 0);
   return out;
 }
 
-GrayImage loadGrayImage(const std::string& path) {
-  return toGray(loadColourImage(path));
+ColourImage loadColourImage(const std::string& path, int max_side) {
+  // One read of the whole file (regular files only: a FIFO would block), bounded before anything
+  // is decoded; a file swapped or rewritten afterwards cannot change what is decoded.
+  std::string bytes, error;
+  if (!io::readTextFile(path, bytes, error, kMaxImageFileBytes)) throw ImageError(path, error);
+  return decodeColourImage(bytes, path, max_side);
+}
+
+GrayImage loadGrayImage(const std::string& path, int max_side) {
+  return toGray(loadColourImage(path, max_side));
 }
 
 void writeRgbPng(const std::string& path, int width, int height,

@@ -90,6 +90,19 @@ std::string checkHeader(const unsigned char* d, ImageInfo& info, bool& interlace
   return {};
 }
 
+/// Refuses a large image from a file too small to honestly hold it (kMaxPngExpansion), before any
+/// byte is inflated.
+std::string checkExpansion(const ImageInfo& info, bool interlaced, std::size_t file_bytes) {
+  if (std::uint64_t{info.width} * info.height <= kPngFreePixels) return {};
+  const std::uint64_t inflated = inflatedSize(info, interlaced);
+  if (inflated <= kMaxPngExpansion * file_bytes) return {};
+  return "image too large for its file (" + std::to_string(info.width) + " x " +
+         std::to_string(info.height) + " px inflate to " + std::to_string(inflated) +
+         " bytes from a file of " + std::to_string(file_bytes) + "; above " +
+         std::to_string(kPngFreePixels / 1000000) + " Mpx a PNG may inflate to at most " +
+         std::to_string(kMaxPngExpansion) + " times its size)";
+}
+
 /// Inflates the IDAT stream, stopping once \a expected bytes came out (a zip bomb costs nothing).
 std::string inflateAtLeast(const std::vector<unsigned char>& idat, std::uint64_t expected) {
   z_stream zs{};
@@ -137,6 +150,7 @@ std::string checkPng(const std::string& bytes, ImageInfo& info) {
     if (first) {
       if (t != "IHDR" || len != 13) return "corrupt PNG (IHDR is not the first chunk)";
       if (std::string e = checkHeader(data, info, interlaced); !e.empty()) return e;
+      if (std::string e = checkExpansion(info, interlaced, size); !e.empty()) return e;
     } else if (t == "PLTE") {
       palette = len > 0 && len % 3 == 0 && len / 3 <= 256;
       if (!palette) return "corrupt PNG (PLTE of " + std::to_string(len) + " bytes)";
