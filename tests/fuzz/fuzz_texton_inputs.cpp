@@ -1,5 +1,6 @@
 // The texton tool's inputs, selected by FUZZ_TARGET: photos (PNG and JPEG through the header checks
-// and VTK's decoders, then the gray conversion) and model files (texton and TextonBoost).
+// and libpng/libjpeg on the same bytes, then the gray conversion) and model files (texton and
+// TextonBoost).
 #include "fuzz_input.h"
 
 #if FUZZ_TARGET_IMAGE

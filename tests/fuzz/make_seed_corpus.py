@@ -67,6 +67,26 @@ def png(width=16, height=12, colour=2, depth=8, interlace=0):
             chunk(b"IEND", b""))
 
 
+def crashing_pngs():
+    """Issue 30's four PNGs that pass png_check and fail inside libpng (each crashed texton through
+    VTK's reader): as tests/support/hand_made_images.cpp makes them, kept as regression inputs."""
+    def chunk(kind, body):
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF)
+    ihdr = chunk(b"IHDR", struct.pack(">IIBBBBB", 16, 16, 8, 0, 0, 0, 0))
+
+    def gray(idat, extra=b""):
+        return b"\x89PNG\r\n\x1a\n" + ihdr + extra + chunk(b"IDAT", idat) + chunk(b"IEND", b"")
+
+    def rows(filter_byte=0):
+        return b"".join(bytes([filter_byte]) + bytes(x + 16 * y for x in range(16)) for y in range(16))
+    adler = bytearray(zlib.compress(rows()))
+    adler[-1] ^= 0x5A
+    return {"crash_adler32.png": gray(bytes(adler)),
+            "crash_critical_chunk.png": gray(zlib.compress(rows()), chunk(b"CRIT", b"abc")),
+            "crash_second_ihdr.png": gray(zlib.compress(rows()), ihdr),
+            "crash_filter5.png": gray(zlib.compress(rows(5)))}
+
+
 def jpeg_header(width=16, height=16):
     """A baseline JPEG's markers up to its scan (quantisation and Huffman tables left to the mutator)."""
     sof = struct.pack(">BBHBHHB", 0xFF, 0xC0, 17, 8, height, width, 3) + bytes([1, 0x11, 0, 2, 0x11, 0, 3, 0x11, 0])
@@ -109,6 +129,8 @@ def main():
     write("fuzz_image", "gray_adam7.png", png(colour=0, interlace=1))
     write("fuzz_image", "palette.png", png(colour=3))
     write("fuzz_image", "baseline.jpg", jpeg_header())
+    for name, data in crashing_pngs().items():
+        write("fuzz_image", name, data)
     write("fuzz_texton_model", "model.json", json.dumps({"format": "pcl_terrain_texton_model", "version": 2,
                                                          "classes": ["a", "b"], "params": {}}))
     write("fuzz_texton_model", "textonboost.json", json.dumps({"format": "pcl_terrain_textonboost_model",

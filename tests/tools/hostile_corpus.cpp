@@ -295,6 +295,15 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
       }(),
       "CRC");
   image("PngHuge", c.file("huge.png", png(40000, 40000, 8, 0, 100)), "too large");
+  // Issue 30: each passed the checks and crashed texton (SIGSEGV) through VTK's PNG reader.
+  image("PngBadAdler32", c.file("adler.png", pngWithBadAdler32()), "incorrect data check");
+  image("PngUnknownCriticalChunk", c.file("crit.png", pngWithUnknownCriticalChunk()),
+        "CRIT: unhandled critical chunk");
+  image("PngSecondIhdr", c.file("ihdr2.png", pngWithSecondIhdr()), "IHDR: out of place");
+  image("PngFilterByte5", c.file("filter5.png", pngWithFilterByte5()), "bad adaptive filter value");
+  // Issue 30: 64 Mpx from a file of a few dozen bytes (a zlib bomb's header) went to the 8 GiB cap.
+  image("Png8000SquareTinyFile", c.file("bomb.png", png(8000, 8000, 8, 0, 100)),
+        "image too large for its file");
   image("JpegClaims40000Square", c.file("huge.jpg", jpegHeader(8, 40000, 40000, 3)), "too large");
   image("Jpeg12Bit", c.file("deep.jpg", jpegHeader(12, 16, 16, 3)), "12-bit");
   image("JpegCut", c.file("cut.jpg", jpegHeader(8, 16, 16, 3).substr(0, 7)), "truncated JPEG");
