@@ -27,9 +27,9 @@ using ::testing::StartsWith;
 namespace image_decode_test {
 
 /// The message decoding \a bytes (as file \a name) throws, or "loaded".
-std::string decodeFailure(const std::string& bytes, int max_side = 0) {
+std::string decodeFailure(const std::string& bytes) {
   const std::string message =
-      thrownMessage<ImageError>([&] { decodeColourImage(bytes, "in.img", max_side); });
+      thrownMessage<ImageError>([&] { decodeColourImage(bytes, "in.img"); });
   return message == "no error" ? "loaded" : message;
 }
 

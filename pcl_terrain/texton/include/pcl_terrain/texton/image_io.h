@@ -60,12 +60,15 @@ constexpr std::size_t kMaxJpegDecoderBytes = std::size_t{256} << 20;
 constexpr int kMaxJpegScans = 500;
 
 /// \brief Reads a PNG (any colour type and bit depth, 16-bit at full precision, palette,
-/// interlaced) or an 8-bit JPEG (gray or colour, baseline or progressive) as R, G, B planes in [0,
-/// 1]; a gray file fills all three planes, alpha is ignored. The file is read once (see the limits
-/// above). \param max_side [px] the longer side the caller shrinks the image to afterwards (0: full
-/// size); a JPEG at least twice as large is decoded at the smallest DCT scale that keeps its longer
-/// side at or above max_side. PNG always decodes at full size. \throws ImageError for a missing,
-/// unreadable, corrupt, too large or too small
+/// interlaced) or an 8-bit JPEG (gray or colour, baseline or progressive) as R, G, B planes in
+/// [0, 1]; a gray file fills all three planes, alpha is ignored. The file is read once (see the
+/// limits above).
+///
+/// \param max_side [px] the longer side the caller shrinks the image to afterwards (0: full
+/// size); a JPEG at least twice as large is decoded at the smallest DCT scale that keeps its
+/// longer side at or above max_side. A PNG always decodes at full size.
+///
+/// \throws ImageError for a missing, unreadable, corrupt, too large or too small
 /// (< kMinImageSide) file.
 ColourImage loadColourImage(const std::string& path, int max_side = 0);
 
