@@ -1,5 +1,7 @@
 #include "image_decode.h"
 
+#include <pcl_terrain/texton/image_io.h>
+
 #include <png.h>
 
 #include <cstdio>
@@ -91,8 +93,13 @@ bool decodePng(const std::string& bytes, DecodedImage& out, std::string& reason)
     std::snprintf(ctx.message, sizeof ctx.message, "unexpected layout after expansion");
     ok = false;
   }
+  // png_check.cpp refuses this first; repeated so that the allocation below is bounded here too.
+  if (ok && std::uint64_t{layout.width} * layout.height > kMaxImagePixels) {
+    std::snprintf(ctx.message, sizeof ctx.message, "more than %llu pixels",
+                  static_cast<unsigned long long>(kMaxImagePixels));
+    ok = false;
+  }
   if (ok) {
-    // The checks (png_check.cpp) already bounded width * height, so this allocation is bounded.
     const std::size_t row_bytes =
         static_cast<std::size_t>(layout.width) * layout.channels * layout.bits / 8;
     std::vector<png_bytep> rows;
