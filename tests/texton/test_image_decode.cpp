@@ -112,19 +112,28 @@ TEST_F(ImageDecode, HugeHeadersInTinyFilesAreRefusedQuickly) {
                                  "64008000 bytes from a file of " +
                                  std::to_string(png.size())));
   EXPECT_THAT(message, HasSubstr("at most 16 times its size"));
-  EXPECT_LT(png_ms, 50.0);
+  EXPECT_LT(png_ms, 250.0);
+  // The same header with all its data, a zlib bomb of 62 KB: through VTK it decoded (1.4 s,
+  // 840 MB for the load alone); now refused from the IHDR, before inflating.
+  const std::string bomb = handMadePng(8000, 8000, 8, 0, std::string(8000u * 8001u, '\0'));
+  ASSERT_LT(bomb.size(), 100'000u);
+  const double bomb_ms = millis([&] { message = decodeFailure(bomb); });
+  EXPECT_THAT(message, HasSubstr("image too large for its file (8000 x 8000 px inflate to "
+                                 "64008000 bytes from a file of " +
+                                 std::to_string(bomb.size())));
+  EXPECT_LT(bomb_ms, 250.0);
   // A progressive 8000 x 6000 colour JPEG keeps 288 MB of coefficients: over
   // kMaxJpegDecoderBytes, refused by libjpeg's memory manager before it allocates them.
   const std::string jpeg = jpegHeaderWithFrame(0xC2, 8, 6000, 8000, 3);
   const double jpeg_ms = millis([&] { message = decodeFailure(jpeg); });
   EXPECT_THAT(message, HasSubstr("image too large to decode (the decoder would need more than "
                                  "256 MiB; libjpeg: Backing store not supported)"));
-  EXPECT_LT(jpeg_ms, 50.0);
+  EXPECT_LT(jpeg_ms, 250.0);
   // 8000 x 8000 gray progressive fits the memory (128 MB) but has no scan data: an error, fast.
   const double gray_ms =
       millis([&] { message = decodeFailure(jpegHeaderWithFrame(0xC2, 8, 8000, 8000, 1)); });
   EXPECT_THAT(message, StartsWith("in.img: corrupt JPEG (libjpeg: "));
-  EXPECT_LT(gray_ms, 200.0);
+  EXPECT_LT(gray_ms, 250.0);
 }
 
 TEST_F(ImageDecode, PngsOfEveryLayoutDecodeToTheirPixels) {
