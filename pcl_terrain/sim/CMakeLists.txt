@@ -1,6 +1,10 @@
 # Range-sensor scene simulator: labelled organised clouds, the ground truth for tests and evaluation.
 pcl_terrain_add_module(sim
   SOURCES
+    src/dem_geotiff.cpp
+    src/dem_io.cpp
+    src/dem_truth.cpp
+    src/height_field.cpp
     src/primitive.cpp
     src/scene.cpp
     src/scene_label.cpp
@@ -13,3 +17,8 @@ pcl_terrain_add_module(sim
     src/stepfield.cpp
   PUBLIC_DEPENDS pcl_terrain::common
   PKGCONFIG_REQUIRES pcl_terrain_common)
+# GeoTIFF DEMs only when GDAL is there (Debian's libgdal-dev); without it loadDem() says so.
+if(GDAL_FOUND)
+  target_link_libraries(pcl_terrain_sim PRIVATE GDAL::GDAL)
+  target_compile_definitions(pcl_terrain_sim PRIVATE PCL_TERRAIN_HAVE_GDAL)
+endif()

@@ -1,5 +1,6 @@
 /// \file npy_reader.cpp
-/// \brief NumPy .npy reader (format v1/v2/v3) for float clouds and int32 label arrays.
+/// \brief NumPy .npy reader (format v1/v2/v3) for float clouds, int32 label arrays and 2-D float
+/// grids.
 
 #include "io_detail.h"
 #include "pcl_terrain/common/cloud_io.h"
@@ -222,6 +223,48 @@ bool loadNpyInt32(const std::string& path, std::vector<std::int32_t>& values, st
   if (!detail::checkDataBytes(a, n * 4, error)) return false;
   std::vector<std::int32_t> tmp(static_cast<std::size_t>(n));
   if (!detail::readData(path, a, n * 4, tmp.data(), error)) return false;
+  values.swap(tmp);
+  return true;
+}
+
+bool loadNpyGrid(const std::string& path, std::uint64_t max_dim, std::uint64_t& rows,
+                 std::uint64_t& cols, std::vector<double>& values, std::string& error) {
+  values.clear();
+  error.clear();
+  rows = cols = 0;
+  detail::NpyArray a;
+  if (!detail::readNpyHeader(path, a, error)) return false;
+  if (a.descr != "<f4" && a.descr != "<f8") {
+    error = "unsupported .npy dtype '" + a.descr.substr(0, 16) +
+            "' (need little-endian float32 '<f4' or float64 '<f8')";
+    return false;
+  }
+  if (a.shape.size() != 2) {
+    error =
+        "unsupported .npy shape " + detail::shapeText(a.shape) + " (need a 2-D grid (rows, cols))";
+    return false;
+  }
+  if (a.shape[0] > max_dim || a.shape[1] > max_dim) {
+    error = ".npy grid " + detail::shapeText(a.shape) + " exceeds the limit of " +
+            std::to_string(max_dim) + " per axis";
+    return false;
+  }
+  const std::uint64_t n = a.shape[0] * a.shape[1], item = a.descr == "<f4" ? 4 : 8;
+  if (!detail::checkDataBytes(a, n * item, error)) return false;
+  std::vector<unsigned char> raw(static_cast<std::size_t>(n * item));
+  if (!detail::readData(path, a, raw.size(), raw.data(), error)) return false;
+  std::vector<double> tmp(static_cast<std::size_t>(n));
+  for (std::size_t k = 0; k < tmp.size(); ++k) {
+    if (item == 4) {
+      float f;
+      std::memcpy(&f, raw.data() + 4 * k, 4);
+      tmp[k] = f;
+    } else {
+      std::memcpy(&tmp[k], raw.data() + 8 * k, 8);
+    }
+  }
+  rows = a.shape[0];
+  cols = a.shape[1];
   values.swap(tmp);
   return true;
 }

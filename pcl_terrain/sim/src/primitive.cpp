@@ -1,4 +1,5 @@
 // Analytic ray-primitive intersections. Each routine returns the nearest t in (t_min, t_max).
+#include <pcl_terrain/sim/height_field.h>
 #include <pcl_terrain/sim/primitive.h>
 #include <pcl_terrain/sim/random.h>
 #include <pcl_terrain/sim/stepfield.h>
@@ -228,6 +229,7 @@ void Primitive::finalize() {
       bound_radius = size.maxCoeff();
       break;
     case Shape::PostGrid:
+    case Shape::HeightField:
       bound_radius = 0.f;
       break;  // the grid clips to its own box
   }
@@ -256,6 +258,8 @@ bool intersect(const Primitive& p, const Ray& ray, float t_min, float t_max, std
     case Shape::PostGrid:
       if (p.post_grid < 0 || p.post_grid >= static_cast<int>(stepfields.size())) return false;
       return hitPostGrid(stepfields[static_cast<std::size_t>(p.post_grid)], ray, t_min, t_max, hit);
+    case Shape::HeightField:
+      return p.height_field && intersectHeightField(*p.height_field, ray, t_min, t_max, hit);
   }
   return false;
 }

@@ -1,4 +1,6 @@
 // Ray casting, the sensor error models and the per-point truth.
+#include <pcl_terrain/sim/dem_truth.h>
+#include <pcl_terrain/sim/height_field.h>
 #include <pcl_terrain/sim/random.h>
 #include <pcl_terrain/sim/simulator.h>
 
@@ -27,6 +29,24 @@ struct PixelHit {
 // A rock no higher than the robot's largest step: it drives over it, as over a curb.
 bool lowRock(const Primitive& p, const RobotLimits& lim) {
   return p.kind == SurfaceKind::Rock && p.step <= lim.max_step + 1e-6;
+}
+
+// A DEM has one primitive but many surfaces: kind and drivability come from the surface at the hit.
+std::uint32_t demHitLabel(const Primitive& p, int prim, const Eigen::Vector3f& w,
+                          const RobotLimits& lim) {
+  bool drivable = false;
+  const SurfaceKind kind = classifySurface(surfaceAt(*p.height_field, w.x(), w.y()), lim, drivable);
+  return makeLabel(static_cast<std::uint32_t>(prim + 1), kind, drivable);
+}
+
+// Two neighbouring hits on one DEM lie on one surface unless the chord between them leaves it (an
+// occlusion edge: a rock top and the ground behind it); cells alone cannot tell, every pixel hits
+// another cell.
+bool demContinuous(const HeightField& f, const Eigen::Vector3f& a, const Eigen::Vector3f& b,
+                   double tolerance) {
+  const Eigen::Vector3f m = 0.5f * (a + b);
+  const float h = f.heightAt(m.x(), m.y());
+  return std::isfinite(h) && std::abs(m.z() - h) <= tolerance;
 }
 
 bool drivableHit(const Scene& scene, const Primitive& p, const Hit& h, const RobotLimits& lim) {
@@ -160,6 +180,10 @@ Snapshot Simulator::render(const Scene& scene, const SensorMount& mount, const R
     meas[k] =
         static_cast<float>(sensor_.range_is_depth ? m / ds_x : m);  // back to range along the ray
   }
+  const auto worldPoint = [&](std::size_t k) {
+    const Eigen::Vector3f ds(dirs_[3 * k], dirs_[3 * k + 1], dirs_[3 * k + 2]);
+    return Eigen::Vector3f(origin + px[k].range * (R_ws * ds));
+  };
   if (sensor_.mixed_pixel_probability > 0.0) {
     // A ToF pixel's footprint straddling a depth edge integrates both surfaces: its range lies
     // between them, on neither (the "flying pixels" a preprocessor must remove).
@@ -175,7 +199,13 @@ Snapshot Simulator::render(const Scene& scene, const SensorMount& mount, const R
           const PixelHit& n = px[static_cast<std::size_t>(vv) * W + uu];
           // An occlusion edge: another surface behind. (A grazing floor changes range fast too, but
           // stays one surface, so its pixels average it and do not fly.)
-          const bool other_surface = n.prim != px[k].prim || n.hit.face != px[k].hit.face;
+          bool other_surface = n.prim != px[k].prim || n.hit.face != px[k].hit.face;
+          const Primitive& pk = scene.primitives[static_cast<std::size_t>(px[k].prim)];
+          if (other_surface && n.prim == px[k].prim && pk.shape == Shape::HeightField &&
+              std::isfinite(n.range))
+            other_surface = !demContinuous(*pk.height_field, worldPoint(k),
+                                           worldPoint(static_cast<std::size_t>(vv) * W + uu),
+                                           0.5 * sensor_.mixed_pixel_jump);
           if (std::isfinite(n.range) && other_surface &&
               n.range - px[k].range > sensor_.mixed_pixel_jump) {
             other = n.range;
@@ -231,8 +261,10 @@ Snapshot Simulator::render(const Scene& scene, const SensorMount& mount, const R
     if (clean) {
       const Primitive& prim = scene.primitives[static_cast<std::size_t>(px[k].prim)];
       const Hit& h = px[k].hit;
-      label |= makeLabel(static_cast<std::uint32_t>(px[k].prim + 1), prim.kind,
-                         drivableHit(scene, prim, h, limits_));
+      label |= prim.shape == Shape::HeightField
+                   ? demHitLabel(prim, px[k].prim, worldPoint(k), limits_)
+                   : makeLabel(static_cast<std::uint32_t>(px[k].prim + 1), prim.kind,
+                               drivableHit(scene, prim, h, limits_));
     }
     if (in_region) {
       const Primitive& prim = scene.primitives[static_cast<std::size_t>(px[k].prim)];

@@ -84,6 +84,14 @@ bool loadFrameCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& clo
 /// reason in \a error for anything but little-endian int32 ('<i4') C-order data
 bool loadNpyInt32(const std::string& path, std::vector<std::int32_t>& values, std::string& error);
 
+/// \brief Loads a NumPy 2-D float array (a height grid, DEM) of shape (rows, cols), C order.
+/// \param[in] max_dim largest rows or cols accepted [count], checked before anything is allocated
+/// \param[out] values rows * cols values, row-major as in the file (float32 widened to double);
+/// cleared on failure \return false with a reason in \a error for anything but little-endian
+/// float32 ('<f4') or float64 ('<f8') C-order 2-D data within max_dim, or a truncated file
+bool loadNpyGrid(const std::string& path, std::uint64_t max_dim, std::uint64_t& rows,
+                 std::uint64_t& cols, std::vector<double>& values, std::string& error);
+
 /// \brief Validates a PCD file's header against the file without reading the data, so it is safe
 ///        to hand the file to pcl::io::loadPCDFile afterwards.
 ///

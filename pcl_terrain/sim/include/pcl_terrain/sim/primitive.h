@@ -9,9 +9,12 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace pcl_terrain::sim {
+
+struct HeightField;
 
 /// \brief A ray origin + t * dir, dir of unit length.
 struct Ray {
@@ -32,10 +35,11 @@ struct Hit {
 enum class Shape : std::uint8_t {
   Plane,  ///< infinite plane through `centre` with normal `axes.col(2)` (hit from the front only)
   Box,    ///< oriented box: centre, rotation `axes` (columns = box axes), half extents `size`
-  Cylinder,   ///< vertical cylinder: centre of the base, radius size.x, height size.z
-  Ellipsoid,  ///< axis-aligned ellipsoid: centre, radii `size`
-  Scatter,    ///< volumetric scatter inside an axis-aligned ellipsoid: mean free path `free_path`
-  PostGrid,   ///< grid of square posts: see Stepfield (a Scene owns the heights)
+  Cylinder,     ///< vertical cylinder: centre of the base, radius size.x, height size.z
+  Ellipsoid,    ///< axis-aligned ellipsoid: centre, radii `size`
+  Scatter,      ///< volumetric scatter inside an axis-aligned ellipsoid: mean free path `free_path`
+  PostGrid,     ///< grid of square posts: see Stepfield (a Scene owns the heights)
+  HeightField,  ///< bilinear DEM surface: see HeightField (shared through `height_field`)
 };
 
 /// \brief One surface of a scene with its ground truth and its sensor-relevant material.
@@ -56,6 +60,8 @@ struct Primitive {
       true;          ///< \brief the robot may drive on its upward faces (incline/step still apply)
   float step = 0.f;  ///< \brief height of its upward faces above the surrounding ground [m]
   int post_grid = -1;  ///< \brief PostGrid: index into Scene::stepfields
+  /// \brief HeightField: the grid, shared (a DEM is large and scenes are copied)
+  std::shared_ptr<const sim::HeightField> height_field;
   float bound_radius =
       0.f;  ///< \brief bounding-sphere radius for culling [m] (0 = infinite), set by finalize()
   Eigen::Vector3f bound_centre = Eigen::Vector3f::Zero();  ///< \brief bounding-sphere centre [m]

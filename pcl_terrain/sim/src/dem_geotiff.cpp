@@ -1,0 +1,132 @@
+// GeoTIFF DEMs through GDAL (optional: without GDAL a clear error, never a silent skip).
+#include <pcl_terrain/sim/dem_io.h>
+
+#ifdef PCL_TERRAIN_HAVE_GDAL
+#include <cpl_error.h>
+#include <gdal.h>
+
+#include <cmath>
+#include <mutex>
+#include <vector>
+#endif
+
+namespace pcl_terrain::sim {
+
+#ifndef PCL_TERRAIN_HAVE_GDAL
+
+bool demGeoTiffSupported() {
+  return false;
+}
+
+bool detail::loadDemGeoTiff(const std::string&, HeightField&, std::string& error) {
+  error =
+      "GeoTIFF DEM: pcl_terrain was built without GDAL (install libgdal-dev and reconfigure, "
+      "or give the heights as .npy with --dem-resolution)";
+  return false;
+}
+
+#else
+
+namespace {
+
+// GDAL's own message for what just failed (it would otherwise print to stderr itself).
+std::string gdalError(const std::string& what) {
+  const char* msg = CPLGetLastErrorMsg();
+  return what + (msg && *msg ? std::string(" (GDAL: ") + msg + ")" : std::string());
+}
+
+// Closes the dataset and restores the error handler on every return path.
+struct Dataset {
+  GDALDatasetH h = nullptr;
+  Dataset() { CPLPushErrorHandler(CPLQuietErrorHandler); }
+  ~Dataset() {
+    if (h) GDALClose(h);
+    CPLPopErrorHandler();
+  }
+};
+
+}  // namespace
+
+bool demGeoTiffSupported() {
+  return true;
+}
+
+bool detail::loadDemGeoTiff(const std::string& path, HeightField& f, std::string& error) {
+  static std::once_flag registered;
+  std::call_once(registered, [] { GDALAllRegister(); });
+  Dataset ds;
+  CPLErrorReset();
+  const char* const drivers[] = {"GTiff", nullptr};
+  ds.h = GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, drivers, nullptr, nullptr);
+  if (!ds.h) {
+    error = gdalError("not a readable GeoTIFF");
+    return false;
+  }
+  const int cols = GDALGetRasterXSize(ds.h), rows = GDALGetRasterYSize(ds.h);
+  if (GDALGetRasterCount(ds.h) < 1) {
+    error = "GeoTIFF has no raster band";
+    return false;
+  }
+  if (cols < 2 || rows < 2 || cols > kMaxDemNodes || rows > kMaxDemNodes) {
+    error = "GeoTIFF size " + std::to_string(cols) + " x " + std::to_string(rows) +
+            " is outside 2 .. " + std::to_string(kMaxDemNodes) + " per axis";
+    return false;
+  }
+  double gt[6] = {0, 1, 0, 0, 0, -1};
+  if (GDALGetGeoTransform(ds.h, gt) != CE_None) {
+    error = "GeoTIFF has no geotransform (no pixel size, no tie point)";
+    return false;
+  }
+  if (gt[2] != 0.0 || gt[4] != 0.0) {
+    error = "GeoTIFF geotransform is rotated or sheared (terms " + std::to_string(gt[2]) + ", " +
+            std::to_string(gt[4]) + "): only north-up grids are supported";
+    return false;
+  }
+  const double res = std::abs(gt[1]);
+  if (!(res > 0.0) || std::abs(std::abs(gt[5]) - res) > 1e-9 * res) {
+    error = "GeoTIFF pixels are not square (" + std::to_string(gt[1]) + " x " +
+            std::to_string(gt[5]) + " m)";
+    return false;
+  }
+  GDALRasterBandH band = GDALGetRasterBand(ds.h, 1);
+  int has_nodata = 0;
+  const double nodata = GDALGetRasterNoDataValue(band, &has_nodata);
+  std::vector<double> row_values(static_cast<std::size_t>(cols));
+  f = HeightField();
+  f.nx = cols;
+  f.ny = rows;
+  f.resolution = res;
+  f.heights.assign(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), 0.f);
+  // Node = pixel centre; i grows with x and j with y whatever the signs of the pixel size.
+  const double x_first = gt[0] + 0.5 * gt[1], y_first = gt[3] + 0.5 * gt[5];
+  f.origin.x() = gt[1] > 0 ? x_first : x_first + (cols - 1) * gt[1];
+  f.origin.y() = gt[5] > 0 ? y_first : y_first + (rows - 1) * gt[5];
+  for (int r = 0; r < rows; ++r) {
+    CPLErrorReset();
+    if (GDALRasterIO(band, GF_Read, 0, r, cols, 1, row_values.data(), cols, 1, GDT_Float64, 0, 0) !=
+        CE_None) {
+      error = gdalError("cannot read GeoTIFF row " + std::to_string(r) +
+                        " (the file is shorter or other than its header says)");
+      return false;
+    }
+    const int j = gt[5] > 0 ? r : rows - 1 - r;
+    for (int c = 0; c < cols; ++c) {
+      const int i = gt[1] > 0 ? c : cols - 1 - c;
+      double v = row_values[static_cast<std::size_t>(c)];
+      if (has_nodata && (v == nodata || (std::isnan(nodata) && std::isnan(v)))) {
+        v = std::numeric_limits<double>::quiet_NaN();
+      } else if (!std::isfinite(v)) {
+        error = std::string(std::isnan(v) ? "NaN" : "infinite") + " height at row " +
+                std::to_string(r) + ", column " + std::to_string(c) + " that is not the nodata " +
+                (has_nodata ? "value " + std::to_string(nodata) : "value (the file sets none)");
+        return false;
+      }
+      f.heights[static_cast<std::size_t>(j) * cols + i] = static_cast<float>(v);
+    }
+  }
+  return true;
+}
+
+#endif
+
+}  // namespace pcl_terrain::sim
