@@ -1,12 +1,11 @@
 #include "dataset_runner.h"
 
 #include "dataset_spec.h"
+#include "dataset_writer.h"
 #include "snapshot_writer.h"
 
 #include <pcl_terrain/common/angles.h>
-#include <pcl_terrain/common/atomic_write.h>
 #include <pcl_terrain/common/json_input.h>
-#include <pcl_terrain/common/json_lines.h>
 #include <pcl_terrain/common/text_file.h>
 #include <pcl_terrain/sim/random.h>
 #include <pcl_terrain/sim/scene_library.h>
@@ -20,32 +19,7 @@
 #include <stdexcept>
 
 namespace pcl_terrain::apps {
-namespace {
-
 using nlohmann::json;
-
-// The manifest line of a snapshot: what pcl_terrain_eval reads as its truth.
-json manifestLine(const std::string& name, const json& meta) {
-  return {{"file", name},
-          {"dataset", meta["dataset"]},
-          {"scene", meta["scene"]},
-          {"tag", meta["tag"]},
-          {"class", meta["class"]},
-          {"passable", meta["passable"]},
-          {"valid", meta["valid"]},
-          {"sensor", meta["sensor"]},
-          {"frame", meta["frame"]},
-          {"sensor_height_m", meta["mount"]["height_m"]},
-          {"sensor_forward_m", meta["mount"]["forward_m"]},
-          {"pitch_deg", meta["mount"]["pitch_deg"]},
-          {"roll_deg", meta["mount"]["roll_deg"]},
-          {"yaw_deg", meta["mount"]["yaw_deg"]},
-          {"points", meta["points"]},
-          {"seed", meta["seed"]},
-          {"sunlight", meta["sunlight"]}};
-}
-
-}  // namespace
 
 std::size_t runDataset(const DatasetOptions& options, const ToolShell& shell) {
   std::string text, error;
@@ -60,13 +34,10 @@ std::size_t runDataset(const DatasetOptions& options, const ToolShell& shell) {
   }
   std::uint64_t seed = 1;
   const auto datasets = parseDatasetSpec(spec, options.scale, seed);
-  std::filesystem::create_directories(options.out_dir);
-  const std::filesystem::path root(options.out_dir);
-  std::string manifest;
-  std::size_t total = 0, written = 0;
+  std::size_t total = 0;
   for (const auto& d : datasets)
     for (const auto& s : d.scenes) total += s.count;
-  const auto progress = shell.progress(total);
+  DatasetWriter out(options.out_dir, options.robot_frame, shell, total);
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t di = 0; di < datasets.size(); ++di) {
     const auto& d = datasets[di];
@@ -102,25 +73,12 @@ std::size_t runDataset(const DatasetOptions& options, const ToolShell& shell) {
         json meta = describe(info, scene, snap);
         meta["dataset"] = d.name;
         meta["tag"] = s.tag;
-        writeSnapshot((root / name).string(), meta, snap, options.robot_frame);
-        const json line = manifestLine(name, meta);
-        manifest += io::toJsonLine(line) + "\n";
-        if (shell.json()) {
-          json record = shell.record();
-          record.update(line);
-          record["file"] = (root / name).string();
-          record["status"] = "ok";
-          progress->clear();
-          shell.emit(record);
-        }
-        progress->update(++written);
+        out.add(name, meta, snap);
       }
     }
   }
-  progress->clear();
-  const std::string manifest_path = (root / "manifest.jsonl").string();
-  if (!io::writeTextAtomically(manifest_path, manifest, error))
-    throw std::runtime_error("cannot write '" + manifest_path + "': " + error);
+  const std::string manifest_path = out.finish();
+  const std::size_t written = out.written();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!shell.quiet() && !shell.json())
     std::printf("[done, %.1f s : %zu snapshots in %zu datasets] manifest: %s\n", s, written,

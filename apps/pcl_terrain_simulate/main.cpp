@@ -2,11 +2,13 @@
 // dataset). Exit 0 written, 1 a snapshot could not be written, 2 usage error (options, scene,
 // sensor or spec).
 #include "dataset_runner.h"
+#include "dem_runner.h"
 #include "snapshot_writer.h"
 
 #include <pcl_terrain/apps/mount_options.h>
 #include <pcl_terrain/apps/tool_shell.h>
 #include <pcl_terrain/common/angles.h>
+#include <pcl_terrain/sim/dem_io.h>
 #include <pcl_terrain/sim/scene_library.h>
 
 #include <CLI/CLI.hpp>
@@ -24,7 +26,8 @@ constexpr const char* kTool = "pcl_terrain_simulate";
 // The opening of --help: what the tool does and in which frames.
 constexpr const char* kDescription = R"(
 Simulate labelled range snapshots (PCD XYZL + JSON sidecar) of terrain scenes: one scene (--scene)
-or a whole dataset (--dataset spec.json, with manifest.jsonl). Points are written in the robot frame
+or a whole dataset (--dataset spec.json, with manifest.jsonl), or a rover at random poses over a DEM
+(--dem FILE --snapshots N, truth from the surface: docs/DEM.md). Points are written in the robot frame
 (levelled, the robot's floor at z = 0) or, with --frame sensor, as the sensor sees them.)";
 // What one --json record holds.
 constexpr const char* kJsonHelp =
@@ -57,10 +60,13 @@ int runSimulate(int argc, char** argv) {
   app.add_option("--scene", scene_name, "scene kind (see --list-scenes)");
   app.add_option("--param", params,
                  "scene parameter name=value (repeatable; lists comma-separated)");
-  app.add_option("--sensor", sensor_name, "sensor: sr3000, stereo_stoc, lidar64, usarsim_tof")
+  app.add_option(
+         "--sensor", sensor_name,
+         "sensor: sr3000, stereo_stoc, lidar64, usarsim_tof (--dem: usarsim_tof unless given)")
       ->capture_default_str();
   app.add_option("--seed", seed, "random seed (noise, random scene parts)")->capture_default_str();
-  app.add_option("-o,--output", output, "output .pcd (single scene) or directory (--dataset)");
+  app.add_option("-o,--output", output,
+                 "output .pcd (single scene) or directory (--dataset, --dem)");
   app.add_option("--dataset", dataset, "dataset spec JSON: many snapshots + manifest.jsonl");
   app.add_option("--scale", scale, "--dataset: multiply every snapshot count")
       ->capture_default_str();
@@ -74,6 +80,31 @@ int runSimulate(int argc, char** argv) {
   app.add_option("--yaw", yaw_deg, "robot heading in the scene [deg]")->capture_default_str();
   app.add_option("--sunlight", sunlight, "ToF bright-sunlight corruption [0-1]")
       ->capture_default_str();
+  DemOptions dem;
+  double max_incline_deg = rad2deg(dem.robot.limits.max_incline);
+  app.add_option(
+      "--dem", dem.dem_path,
+      std::string("DEM scene: a .npy height grid (with --dem-resolution) or a GeoTIFF (.tif, ") +
+          (sim::demGeoTiffSupported() ? "read through GDAL" : "this build has no GDAL") +
+          "); writes --snapshots snapshots and manifest.jsonl under -o DIR; default "
+          "sensor usarsim_tof, mount 0.45 m up and 2 deg down (seed 001) unless a --sensor-* "
+          "option is given");
+  app.add_option("--dem-resolution", dem.npy_resolution, "--dem .npy: node spacing [m]");
+  app.add_option("--snapshots", dem.snapshots, "--dem: number of snapshots")->capture_default_str();
+  app.add_option("--max-step", dem.robot.limits.max_step, "--dem truth: largest passable step [m]")
+      ->capture_default_str();
+  app.add_option("--max-incline", max_incline_deg, "--dem truth: largest passable incline [deg]")
+      ->capture_default_str();
+  app.add_option("--footprint-length", dem.robot.footprint_length,
+                 "--dem: robot length, centred on its reference point [m]")
+      ->capture_default_str();
+  app.add_option("--footprint-width", dem.robot.footprint_width,
+                 "--dem: robot width = width of the truth corridor [m]")
+      ->capture_default_str();
+  app.add_option("--ahead-near", dem.robot.ahead_near, "--dem truth: corridor start ahead [m]")
+      ->capture_default_str();
+  app.add_option("--ahead-far", dem.robot.ahead_far, "--dem truth: corridor end ahead [m]")
+      ->capture_default_str();
   app.add_flag("--list-scenes", list_scenes, "print the scene kinds and their parameters");
   app.add_flag("--list-sensors", list_sensors, "print the sensor names");
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
@@ -86,6 +117,30 @@ int runSimulate(int argc, char** argv) {
     return 0;
   }
   try {
+    if (!dem.dem_path.empty()) {
+      if (output.empty()) return shell.usageError("--dem needs -o <directory>");
+      if (!dataset.empty() || !scene_name.empty())
+        return shell.usageError("--dem goes without --scene and --dataset");
+      dem.seed = seed;
+      dem.out_dir = output;
+      dem.robot_frame = frame == "robot";
+      dem.robot.limits.max_incline = deg2rad(max_incline_deg);
+      dem.sunlight = sunlight;
+      if (app.count("--sensor")) dem.sensor = sensor_name;
+      sim::makeSensor(dem.sensor);  // an unknown sensor is a usage error
+      // The seed's mount unless the command line sets one.
+      for (const char* opt : {"--sensor-height", "--sensor-forward", "--sensor-pitch",
+                              "--sensor-roll", "--sensor-yaw"})
+        if (app.count(opt)) dem.mount = mount.toMount();
+      std::string error;
+      if (!runDemDataset(dem, shell, error)) {
+        const std::string prefix = dem.dem_path + ": ";  // reportFailure names the file itself
+        if (error.compare(0, prefix.size(), prefix) == 0) error.erase(0, prefix.size());
+        shell.reportFailure(dem.dem_path, error);
+        return shell.exitCode();
+      }
+      return 0;
+    }
     if (!dataset.empty()) {
       if (output.empty()) return shell.usageError("--dataset needs -o <directory>");
       if (!(scale > 0)) return shell.usageError("--scale must be > 0");

@@ -60,6 +60,26 @@ nlohmann::json describe(const SnapshotInfo& info, const sim::Scene& scene,
   return j;
 }
 
+nlohmann::json manifestLine(const std::string& name, const nlohmann::json& meta) {
+  return {{"file", name},
+          {"dataset", meta["dataset"]},
+          {"scene", meta["scene"]},
+          {"tag", meta["tag"]},
+          {"class", meta["class"]},
+          {"passable", meta["passable"]},
+          {"valid", meta["valid"]},
+          {"sensor", meta["sensor"]},
+          {"frame", meta["frame"]},
+          {"sensor_height_m", meta["mount"]["height_m"]},
+          {"sensor_forward_m", meta["mount"]["forward_m"]},
+          {"pitch_deg", meta["mount"]["pitch_deg"]},
+          {"roll_deg", meta["mount"]["roll_deg"]},
+          {"yaw_deg", meta["mount"]["yaw_deg"]},
+          {"points", meta["points"]},
+          {"seed", meta["seed"]},
+          {"sunlight", meta["sunlight"]}};
+}
+
 void writeSnapshot(const std::string& pcd_path, const nlohmann::json& meta,
                    const sim::Snapshot& snap, bool robot_frame) {
   const std::filesystem::path path(pcd_path);

@@ -25,6 +25,10 @@ struct SnapshotInfo {
 nlohmann::json describe(const SnapshotInfo& info, const sim::Scene& scene,
                         const sim::Snapshot& snap);
 
+/// The manifest line of a snapshot (file = its path under the manifest's folder): what
+/// pcl_terrain_eval reads as its truth.
+nlohmann::json manifestLine(const std::string& name, const nlohmann::json& meta);
+
 /// Writes pcd_path (binary compressed XYZL) and the sidecar next to it (.json), each through a
 /// temporary file and a rename (never half a file); throws std::runtime_error naming the file.
 void writeSnapshot(const std::string& pcd_path, const nlohmann::json& meta,
