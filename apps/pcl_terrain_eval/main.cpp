@@ -1,4 +1,5 @@
 // pcl_terrain_eval: turn simulated ground truth plus classifier output into the seeds' tables.
+#include "dem_report.h"
 #include "manifest.h"
 #include "methods.h"
 #include "report.h"
@@ -21,7 +22,8 @@ constexpr const char* kTool = "pcl_terrain_eval";
 // The opening of --help: what the tool does and in which frames.
 constexpr const char* kDescription = R"(
 Evaluate terrain classification on simulated datasets: seed 000 Tables 4/7/8, seed 001 Table 1,
-confusion matrices. Prints the Markdown tables (or, with --json, the report as one JSON object).)";
+confusion matrices, and for DEM snapshots (pcl_terrain_simulate --dem) drivability against the DEM
+truth per preset with 95 % Wilson intervals and Table 1's layout per terrain kind. Prints the Markdown tables (or, with --json, the report as one JSON object).)";
 // What one --json record holds.
 constexpr const char* kJsonHelp =
     "the whole report (every table) as one eval/1 record instead of the Markdown tables";
@@ -62,7 +64,8 @@ int runEval(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--preset", preset,
                  "--run: paper|planetary|extended|auto (auto: planetary for "
-                 "regolith/rocks/crater_rim, else paper; "
+                 "regolith/rocks/crater_rim and DEM snapshots, else paper; DEM snapshots are also "
+                 "run with all three for the DEM table; "
                  "extended: paper plus the obstacle check and ramps from the refined plane)")
       ->check(CLI::IsMember({"paper", "planetary", "extended", "auto"}))
       ->capture_default_str();
@@ -133,11 +136,17 @@ int runEval(int argc, char** argv) {
         errors.push_back({r.truth.path, "cannot load the snapshot: " + error});
         continue;
       }
-      const bool planetary =
-          r.truth.scene == "regolith" || r.truth.scene == "rocks" || r.truth.scene == "crater_rim";
+      // The DEM snapshots are seed 001's planetary setting on a real surface (docs/DEM.md).
+      const bool planetary = r.truth.scene == "regolith" || r.truth.scene == "rocks" ||
+                             r.truth.scene == "crater_rim" || isDemRecord(r);
       const std::string p = preset == "auto" ? (planetary ? "planetary" : "paper") : preset;
       for (double res : resolutions)
         r.predictions[resolutionName(res)] = runHough(cloud, r.truth, p, res, variant);
+      if (isDemRecord(r))  // every preset, for the DEM table
+        for (double res : resolutions)
+          for (const auto& dp : demPresets())
+            r.predictions[demMethodKey(resolutionName(res), dp)] =
+                runHough(cloud, r.truth, dp, res, variant);
       if (!no_baseline) r.predictions["ransac"] = runRansac(cloud, r.truth, rule);
       if (fit) fitter.add(cloud, r.truth, p, finest, variant, inTrainSplit(r.truth.file));
     }
@@ -146,13 +155,21 @@ int runEval(int argc, char** argv) {
   }
   auto report = buildReport(records, spec);
   if (!fit_result.is_null()) report["fit"] = fit_result;
+  if (run) {
+    std::vector<std::string> hough;
+    for (double r : resolutions) hough.push_back(resolutionName(r));
+    const nlohmann::json dem = demReport(records, hough, !no_baseline);
+    if (!dem.empty()) report["dem"] = dem;
+  }
   // Every file through a temporary and a rename: an interrupted run never leaves half a report.
   const auto write = [&](const std::string& path, const std::string& text) {
     std::string error;
     if (!io::writeTextAtomically(path, text, error))
       errors.push_back({path, "cannot write (" + error + ")"});
   };
-  const std::string md = toMarkdown(report);
+  const std::string md =
+      toMarkdown(report) +
+      (report.contains("dem") ? demMarkdown(report["dem"], spec.fine_method) : std::string());
   if (!md_path.empty()) write(md_path, md);
   if (shell.json()) {
     nlohmann::json record = shell.record();
