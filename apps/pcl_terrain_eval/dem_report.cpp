@@ -1,5 +1,7 @@
 #include "dem_report.h"
 
+#include "report.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,13 +13,6 @@ namespace {
 using nlohmann::json;
 
 const char* const kKinds[] = {"floor", "ramp", "step", "obstacle"};
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
 
 // Drivability and class agreement of one method (prediction key) over the records.
 json rates(const std::vector<const Record*>& rs, const std::string& key) {

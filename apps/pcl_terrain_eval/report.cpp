@@ -10,13 +10,6 @@ namespace {
 
 using nlohmann::json;
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
 // Rates over the snapshots a method classified (truth valid, status ok); the rest are "excluded"
 // like the seed's Table 3.
 json stats(const std::vector<const Record*>& rs, const std::string& method) {
@@ -115,6 +108,13 @@ std::string num(const json& v, const char* fmt = "%.1f") {
 }
 
 }  // namespace
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
 
 json buildReport(const std::vector<Record>& records, const ReportSpec& spec) {
   json rep;

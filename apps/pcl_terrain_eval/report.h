@@ -18,6 +18,9 @@ struct ReportSpec {
   std::string baseline;              // "ransac" or empty
 };
 
+/// Median of the values (0 for none).
+double median(std::vector<double> values);
+
 /// Every table as JSON.
 nlohmann::json buildReport(const std::vector<Record>& records, const ReportSpec& spec);
 /// Markdown rendering of buildReport().

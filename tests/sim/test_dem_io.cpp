@@ -1,4 +1,6 @@
 // Reading DEMs: .npy grids with their resolution, GeoTIFF through GDAL, bad files refused.
+#include "common/io_test_utils.h"
+
 #include <pcl_terrain/sim/dem_io.h>
 
 #include <gtest/gtest.h>
@@ -29,19 +31,11 @@ fs::path tempPath(const std::string& name) {
   return d / name;
 }
 
-// A NumPy v1 file: header dict padded to 64 bytes, then the raw little-endian data.
+// A NumPy v1 file as NumPy writes it (tests/common's writer).
 void writeNpy(const fs::path& path, const std::string& descr, const std::string& shape,
               const void* data, std::size_t bytes) {
-  std::string dict = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': " + shape + ", }";
-  while ((10 + dict.size() + 1) % 64 != 0) dict += ' ';
-  dict += '\n';
-  std::ofstream out(path, std::ios::binary);
-  out.write("\x93NUMPY\x01\x00", 8);
-  const std::uint16_t len = static_cast<std::uint16_t>(dict.size());
-  out.put(static_cast<char>(len & 0xFF));
-  out.put(static_cast<char>(len >> 8));
-  out << dict;
-  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
+  std::ofstream(path, std::ios::binary) << pcl_terrain_test::npyFile(
+      descr, shape, std::string(static_cast<const char*>(data), bytes));
 }
 
 void writeGrid(const fs::path& path, int rows, int cols, const std::vector<float>& v) {
@@ -97,7 +91,7 @@ TEST(DemIo, BadNpyDemsAreRefusedWithTheReason) {
     EXPECT_NE(loadError(ok, res).find("resolution"), std::string::npos) << res;
   // A header promising 20001 x 2 cells is refused before anything that size is allocated.
   const fs::path huge = tempPath("huge.npy");
-  writeNpy(huge, "<f4", "(20001, 2)", nullptr, 0);
+  writeNpy(huge, "<f4", "(20001, 2)", "", 0);
   EXPECT_NE(loadError(huge).find("exceeds the limit of 20000"), std::string::npos);
   const fs::path flat = tempPath("flat.npy");
   const float row[3] = {0.f, 1.f, 2.f};

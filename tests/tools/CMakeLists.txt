@@ -36,7 +36,7 @@ _pt_tests_of_tool(pcl_terrain_ground SOURCES test_ground_tool.cpp)
 # writeRgbPng, for the corpus's photos and the texton tool's inputs
 _pt_tests_of_tool(pcl_terrain_texton_tool DEPENDS pcl_terrain::texton)
 if(TARGET pcl_terrain_simulate AND TARGET pcl_terrain_eval)
-  list(APPEND _sources test_simulate_eval_tools.cpp)
+  list(APPEND _sources test_simulate_eval_tools.cpp test_simulate_dem_tool.cpp)
 endif()
 pcl_terrain_add_test(test_tools SOURCES ${_sources} DEPENDS ${_depends} LABELS tools)
 target_compile_definitions(test_tools PRIVATE ${_definitions})
