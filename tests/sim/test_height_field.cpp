@@ -224,6 +224,27 @@ TEST(HeightField, LabelsComeFromTheSurfaceAtTheHit) {
   EXPECT_GT(flat, 1000u);
 }
 
+TEST(HeightField, FlyingPixelsOnlyAtOcclusionEdges) {
+  // Every pixel hits another cell; only where the chord between two hits leaves the surface (the
+  // ground behind a block) may a ToF pixel fly. A grazing plane changes range fast between rows
+  // but is one surface.
+  SensorModel sr = makeSensor("sr3000");
+  sr.mixed_pixel_probability = 1.0;
+  const auto count = [&](const std::shared_ptr<HeightField>& f) {
+    Scene scene;
+    scene.add(makeHeightField(f));
+    const Snapshot snap = Simulator(sr).render(scene, mount(0.45, 2.0), RobotPose{}, 4);
+    std::size_t mixed = 0;
+    for (const auto& q : snap.robot_cloud.points) mixed += labelMixed(q.label) ? 1 : 0;
+    return mixed;
+  };
+  EXPECT_EQ(count(makeDem([](double, double) { return 0.0; })), 0u);
+  EXPECT_GT(count(makeDem([](double x, double y) {
+              return std::abs(x - 2.5) < 0.3 && std::abs(y) < 0.5 ? 0.6 : 0.0;
+            })),
+            10u);
+}
+
 TEST(HeightField, RenderIsDeterministicForASeed) {
   const auto f = makeDem(rampFrom(1.5, 15.0));
   Scene scene;
