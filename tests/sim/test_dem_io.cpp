@@ -183,6 +183,10 @@ TEST(DemIo, BadGeoTiffsAreRefusedWithTheReason) {
   const fs::path empty = tempPath("empty.tif");
   writeTiff(empty, 4, 4, north_up, std::vector<float>(16, -9999.f), &nodata);
   EXPECT_NE(loadError(empty).find("nodata everywhere"), std::string::npos);
+  // Absurd sizes are refused from the header, before the heights are read.
+  const fs::path wide = tempPath("wide.tif");
+  writeTiff(wide, 20001, 2, north_up, std::vector<float>(20001 * 2, 0.f), nullptr);
+  EXPECT_NE(loadError(wide).find("outside 2 .. 20000"), std::string::npos);
   // A header that lies: the strips it promises are cut off.
   const fs::path big = tempPath("big.tif");
   writeTiff(big, 64, 64, north_up, std::vector<float>(64 * 64, 2.f), nullptr);
