@@ -24,10 +24,13 @@ function(pcl_terrain_add_module name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_options(${target} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
   target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPENDS} PRIVATE ${ARG_PRIVATE_DEPENDS})
+  # Debian's split: the shared library in libs (libpcl-terrain<abi>), its .so link, static
+  # archive and headers in dev (libpcl-terrain-dev).
   install(TARGETS ${target} EXPORT pcl_terrain-targets
-    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} PATTERN "*.in" EXCLUDE)
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT libs NAMELINK_COMPONENT dev)
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT dev
+    PATTERN "*.in" EXCLUDE)
   set_property(GLOBAL APPEND PROPERTY PCL_TERRAIN_COMPONENTS ${name})
   # pkg-config: for a static library its private dependencies must be named too.
   string(REPLACE ";" " " PC_REQUIRES "${ARG_PKGCONFIG_REQUIRES}")
@@ -41,7 +44,8 @@ function(pcl_terrain_add_module name)
     set(PC_LIBS_PRIVATE "Libs.private: -lstdc++ -lm")
   endif()
   configure_file(${PROJECT_SOURCE_DIR}/cmake/pcl_terrain_module.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/${target}.pc @ONLY)
-  install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/${target}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/${target}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig
+    COMPONENT dev)
 endfunction()
 
 # pcl_terrain_add_app(NAME SOURCES ... DEPENDS ... [OUTPUT_NAME binary]
@@ -68,7 +72,7 @@ function(pcl_terrain_add_app name)
   if(pcl_terrain::viz IN_LIST _depends)
     vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
   endif()
-  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
 endfunction()
 
 # pcl_terrain_add_test(NAME SOURCES ... DEPENDS ... [LABELS ...])

@@ -28,4 +28,5 @@ target_include_directories(pcl_terrain_common SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 # The version header from project(VERSION): tools print it with --version.
 configure_file(include/pcl_terrain/common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/pcl_terrain/common/version.h @ONLY)
 target_include_directories(pcl_terrain_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/pcl_terrain/common/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcl_terrain/common)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/pcl_terrain/common/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcl_terrain/common
+  COMPONENT dev)

@@ -19,7 +19,7 @@ pcl_terrain_add_module(driving
 # The default detectors and the seed's example rules: the map tool reads them from here when
 # installed (share/pcl_terrain/driving) and tests read them from the source tree.
 install(FILES data/detectors.json data/rules_seed_example.json
-  DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_terrain/driving)
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_terrain/driving COMPONENT libs)
 target_compile_definitions(pcl_terrain_driving PRIVATE
   PCL_TERRAIN_DRIVING_INSTALLED_DATA="${CMAKE_INSTALL_FULL_DATADIR}/pcl_terrain/driving"
   PCL_TERRAIN_DRIVING_SOURCE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -30,6 +30,6 @@ set(PCL_TERRAIN_PYTHON_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE S
 # The installed extension finds the installed libraries from its own place.
 file(RELATIVE_PATH _to_lib /prefix/${PCL_TERRAIN_PYTHON_DIR}/pcl_terrain /prefix/${CMAKE_INSTALL_LIBDIR})
 set_target_properties(${_extension} PROPERTIES INSTALL_RPATH "$ORIGIN/${_to_lib}")
-install(TARGETS ${_extension} LIBRARY DESTINATION ${PCL_TERRAIN_PYTHON_DIR}/pcl_terrain)
+install(TARGETS ${_extension} LIBRARY DESTINATION ${PCL_TERRAIN_PYTHON_DIR}/pcl_terrain COMPONENT python)
 install(FILES pcl_terrain/__init__.py pcl_terrain/__init__.pyi pcl_terrain/py.typed
-        DESTINATION ${PCL_TERRAIN_PYTHON_DIR}/pcl_terrain)
+        DESTINATION ${PCL_TERRAIN_PYTHON_DIR}/pcl_terrain COMPONENT python)

@@ -22,6 +22,7 @@ add_test(NAME deb_package_installs_and_builds_downstream
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/deb_test
     -DDOWNSTREAM_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/downstream
     -DWITH_DRIVING=$<IF:$<TARGET_EXISTS:pcl_terrain_driving>,ON,OFF>
+    -DWITH_PYTHON=$<IF:$<TARGET_EXISTS:_pcl_terrain>,ON,OFF>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_deb_test.cmake)
 # Not at the same time as the prefix install test: both install the build tree.
 set_tests_properties(deb_package_installs_and_builds_downstream PROPERTIES LABELS install TIMEOUT 900
