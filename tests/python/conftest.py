@@ -26,7 +26,7 @@ def run_json(args):
 def without_times(record):
     """A record without the fields that measure time (they differ from run to run)."""
     if isinstance(record, dict):
-        return {k: without_times(v) for k, v in record.items() if k != "ms" and not k.endswith("_ms")}
+        return {k: without_times(v) for k, v in record.items() if not k.endswith("_ms")}
     if isinstance(record, list):
         return [without_times(v) for v in record]
     return record

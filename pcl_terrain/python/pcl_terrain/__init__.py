@@ -7,8 +7,10 @@ degrees for the options (as the tools take them).
     record = pcl_terrain.classify(points, sensor_height=0.5, sensor_pitch=20)
     record["class"], record["passable"], record["plane"]["coefficients"]
 """
-from dataclasses import dataclass, field
-from typing import Any, Dict, Optional
+# Helpers under private names, so that dir(pcl_terrain) and `from pcl_terrain import *` show the
+# API alone (__all__ below).
+import dataclasses as _dataclasses
+import typing as _typing
 
 from ._pcl_terrain import (  # noqa: F401
     DrivingSession,
@@ -27,8 +29,26 @@ from ._pcl_terrain import (  # noqa: F401
     shard,
 )
 
+__all__ = [
+    "Classification",
+    "DrivingSession",
+    "HoughClassifier",
+    "TextonClassifier",
+    "__version__",
+    "classify",
+    "classify_file",
+    "expand_inputs",
+    "extract_blocks",
+    "failure_line",
+    "ground",
+    "load",
+    "load_image",
+    "load_labels",
+    "shard",
+]
 
-@dataclass
+
+@_dataclasses.dataclass
 class Classification:
     """A classify/1 record as an object: the same fields as pcl_terrain_classify --json.
 
@@ -39,25 +59,25 @@ class Classification:
     status: str
     points: int = 0
     time_ms: float = 0.0
-    error: Optional[str] = None
-    terrain_class: Optional[str] = None
+    error: _typing.Optional[str] = None
+    terrain_class: _typing.Optional[str] = None
     passable: bool = False
-    plane: Optional[Dict[str, Any]] = None
-    bin: Optional[Dict[str, Any]] = None
-    step_m: Optional[float] = None
-    inclination_deg: Optional[float] = None
-    floor_hits: Optional[int] = None
-    max_hits: Optional[int] = None
-    peak_bins: Optional[int] = None
-    off_plane_share: Optional[float] = None
-    obstacle_by_check: Optional[bool] = None
-    off_plane_is_terrain: Optional[bool] = None
-    drivable_points: Optional[int] = None
-    accumulator: Any = field(default=None, repr=False)
-    record: Dict[str, Any] = field(default_factory=dict, repr=False)
+    plane: _typing.Optional[_typing.Dict[str, _typing.Any]] = None
+    bin: _typing.Optional[_typing.Dict[str, _typing.Any]] = None
+    step_m: _typing.Optional[float] = None
+    inclination_deg: _typing.Optional[float] = None
+    floor_hits: _typing.Optional[int] = None
+    max_hits: _typing.Optional[int] = None
+    peak_bins: _typing.Optional[int] = None
+    off_plane_share: _typing.Optional[float] = None
+    obstacle_by_check: _typing.Optional[bool] = None
+    off_plane_is_terrain: _typing.Optional[bool] = None
+    drivable_points: _typing.Optional[int] = None
+    accumulator: _typing.Any = _dataclasses.field(default=None, repr=False)
+    record: _typing.Dict[str, _typing.Any] = _dataclasses.field(default_factory=dict, repr=False)
 
     @classmethod
-    def from_record(cls, record: Dict[str, Any]) -> "Classification":
+    def from_record(cls, record: _typing.Dict[str, _typing.Any]) -> "Classification":
         """Wraps a dict from classify() or HoughClassifier.classify()."""
         known = {k: v for k, v in record.items() if k in cls.__dataclass_fields__ and k != "record"}
         known.pop("class", None)

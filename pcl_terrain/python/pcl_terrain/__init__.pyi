@@ -1,26 +1,31 @@
 # Type stubs of the pcl_terrain module. Units: metres; options in the tools' units (degrees for angles).
+import os
 from dataclasses import dataclass
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
 
 __version__: str
+__all__: List[str]
 
-def load(path: str) -> npt.NDArray[np.float32]:
+# A file argument: str or os.PathLike (pathlib.Path).
+_Path = Union[str, os.PathLike[str]]
+
+def load(path: _Path) -> npt.NDArray[np.float32]:
     """(N, 3) float32 points [m], or (H, W, 3) for an organised cloud; ValueError('FILE: reason')."""
-def load_labels(path: str) -> npt.NDArray[np.int32]:
+def load_labels(path: _Path) -> npt.NDArray[np.int32]:
     """A NumPy int32 label file as an int32 array."""
-def expand_inputs(inputs: Sequence[str], extensions: Sequence[str] = ...) -> Tuple[List[str], List[Tuple[str, str]]]:
+def expand_inputs(inputs: Sequence[_Path], extensions: Sequence[str] = ...) -> Tuple[List[str], List[Tuple[str, str]]]:
     """(files, [(argument, reason)]), directories recursively in name order, as the tools expand them."""
 def failure_line(file: str, error: str, schema: str = ...) -> str:
     """{"schema", "file", "status": "error", "error"} as the JSON line every tool prints."""
-def shard(files: Sequence[str], spec: str) -> List[str]:
+def shard(files: Sequence[_Path], spec: str) -> List[str]:
     """The files of shard 'k/N' (files k, k+N, ...), as --shard k/N."""
 def classify(points: npt.NDArray[Any], **options: Any) -> Dict[str, Any]:
     """The classify/1 record of an (N, 3)/(N, 4)/(H, W, 3) float32/float64 array (sensor frame [m]).
     options: the tool's long options with '-' as '_' (sensor_height=0.5 [m], sensor_pitch=20 [deg], ...)."""
-def classify_file(path: str, **options: Any) -> str:
+def classify_file(path: _Path, **options: Any) -> str:
     """The exact JSON line pcl_terrain_classify --json prints for the file."""
 def ground(points: npt.NDArray[Any], **options: Any) -> Dict[str, Any]:
     """The ground/1 record plus 'labels' (uint8, 1 ground, the input's order and shape) and 'grid'
@@ -36,7 +41,7 @@ class HoughClassifier:
     def plane_inliers(self, points: npt.NDArray[Any], max_distance: float = ...) -> npt.NDArray[np.int64]:
         """Indices within max_distance [m] of the refined winning plane."""
 
-def load_image(path: str) -> npt.NDArray[np.float32]:
+def load_image(path: _Path) -> npt.NDArray[np.float32]:
     """A PNG/JPEG as (H, W, 3) float32 R, G, B in [0, 1], as pcl_terrain_texton reads it."""
 
 # An image: (H, W) gray or (H, W, 3|4) RGB(A), uint8 or float in [0, 1]; a sample: an image or a
@@ -45,14 +50,14 @@ class TextonClassifier:
     def __init__(self, **options: Any) -> None:
         """pcl_terrain_texton train's options, '-' as '_' (preset, bank, colour, textons, max_side [px], ...)."""
     @staticmethod
-    def load(path: str) -> "TextonClassifier":
+    def load(path: _Path) -> "TextonClassifier":
         """A model file of pcl_terrain_texton train or save()."""
     def train(self, samples: Sequence[Any], labels: Sequence[str]) -> None: ...
     def classify(self, image: Any) -> Dict[str, Any]:
         """texton-classify/1 fields: schema, label, best_distance, second_label, second_distance, distance."""
     def texton_map(self, image: npt.NDArray[Any]) -> npt.NDArray[np.int32]:
         """Nearest texton per pixel, (h, w) after --downsample."""
-    def save(self, path: str) -> None: ...
+    def save(self, path: _Path) -> None: ...
     @property
     def trained(self) -> bool: ...
     @property
@@ -61,7 +66,7 @@ class TextonClassifier:
     def params(self) -> Dict[str, Any]: ...
 
 class DrivingSession:
-    def __init__(self, detectors: str = ..., rules: str = ..., **options: Any) -> None: ...
+    def __init__(self, detectors: _Path = ..., rules: _Path = ..., **options: Any) -> None: ...
     def process(self, points: npt.NDArray[Any], roll_deg: float = ..., pitch_deg: float = ...) -> Dict[str, Any]:
         """action, rule_path, features, blocks, map_blocks, motion (dx, dy [m], dyaw [deg]), motion_status."""
     @property

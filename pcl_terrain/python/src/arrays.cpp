@@ -67,6 +67,17 @@ std::size_t copyPoints(const py::array& a, pcl::PointCloud<pcl::PointXYZ>& cloud
 
 }  // namespace
 
+py::array asArray(const py::handle& value, const std::string& what) {
+  if (py::isinstance<py::array>(value)) return py::reinterpret_borrow<py::array>(value);
+  py::array converted = py::array::ensure(value);
+  if (!converted) {
+    PyErr_Clear();
+    throw py::type_error(what + " must be an array or a nested list of numbers, not " +
+                         std::string(py::str(py::type::of(value).attr("__name__"))));
+  }
+  return converted;
+}
+
 pcl::PointCloud<pcl::PointXYZ>::Ptr toCloud(const py::array& a, const std::string& what) {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   fillCloud(a, *cloud, what);

@@ -26,6 +26,10 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr toCloud(const py::array& points,
 void fillCloud(const py::array& points, pcl::PointCloud<pcl::PointXYZ>& cloud,
                const std::string& what = "points");
 
+/// Any array-like argument (an ndarray as it is; a list of lists or anything NumPy's asarray takes
+/// becomes one), as NumPy functions take their arguments; TypeError naming `what` otherwise.
+py::array asArray(const py::handle& value, const std::string& what = "points");
+
 /// The cloud's x, y, z as a new (N, 3) float32 array, or (H, W, 3) when the cloud is organised.
 py::array_t<float> fromCloud(const pcl::PointCloud<pcl::PointXYZ>& cloud);
 

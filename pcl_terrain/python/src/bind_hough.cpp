@@ -2,6 +2,7 @@
 #include "arrays.h"
 #include "gil.h"
 #include "keywords.h"
+#include "paths.h"
 
 #include <pcl_terrain/apps/terrain_options.h>
 #include <pcl_terrain/common/cloud_io.h>
@@ -72,7 +73,8 @@ nlohmann::json classifyRecord(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
 }
 
 // What pcl_terrain_classify --json prints for one file: the same line, the same checks.
-std::string classifyFileLine(const std::string& path, const py::kwargs& kwargs) {
+std::string classifyFileLine(const PathArg& path_arg, const py::kwargs& kwargs) {
+  const std::string path = path_arg.string();
   const CallSettings settings = settingsFrom(kwargs);
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   std::string error;
@@ -82,7 +84,8 @@ std::string classifyFileLine(const std::string& path, const py::kwargs& kwargs) 
 }
 
 // classify(points, **options): the classify/1 record of the array.
-py::object classifyArray(const py::array& points, const py::kwargs& kwargs) {
+py::object classifyArray(const py::object& points_arg, const py::kwargs& kwargs) {
+  const py::array points = asArray(points_arg);
   const CallSettings call = settingsFrom(kwargs);
   // The input copy reuses this thread's buffer (the pipeline only reads it during the call).
   thread_local auto scratch = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
@@ -118,7 +121,8 @@ Raises ValueError for a bad array or option, with the tool's message.)doc");
            "Options as pcl_terrain.classify (the tool's long options).")
       .def(
           "classify",
-          [](HoughPlaneClassifier<pcl::PointXYZ>& c, const py::array& points) {
+          [](HoughPlaneClassifier<pcl::PointXYZ>& c, const py::object& points_arg) {
+            const py::array points = asArray(points_arg);
             const auto cloud = toCloud(points);
             TerrainClassification r;
             withoutGil([&] {
@@ -154,7 +158,8 @@ Raises ValueError for a bad array or option, with the tool's message.)doc");
           "[m].")
       .def(
           "plane_inliers",
-          [](HoughPlaneClassifier<pcl::PointXYZ>& c, const py::array& points, double max_distance) {
+          [](HoughPlaneClassifier<pcl::PointXYZ>& c, const py::object& points_arg, double max_distance) {
+            const py::array points = asArray(points_arg);
             const auto cloud = toCloud(points);
             pcl::Indices inliers;
             withoutGil([&] {

@@ -1,6 +1,7 @@
 // pcl_terrain.load / load_labels / expand_inputs / shard: the tools' readers as array loaders.
 #include "arrays.h"
 #include "gil.h"
+#include "paths.h"
 
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/common/input_files.h>
@@ -13,7 +14,8 @@ namespace pcl_terrain::python {
 void bindIo(py::module_& m) {
   m.def(
       "load",
-      [](const std::string& path) {
+      [](const PathArg& path_arg) {
+        const std::string path = path_arg.string();
         pcl::PointCloud<pcl::PointXYZ> cloud;
         std::string error;
         const bool ok = withoutGil([&] { return io::loadCloud(path, cloud, error); });
@@ -29,7 +31,8 @@ void bindIo(py::module_& m) {
       "file.");
   m.def(
       "load_labels",
-      [](const std::string& path) {
+      [](const PathArg& path_arg) {
+        const std::string path = path_arg.string();
         std::vector<std::int32_t> values;
         std::string error;
         if (!io::loadNpyInt32(path, values, error)) throw py::value_error(path + ": " + error);
@@ -39,12 +42,12 @@ void bindIo(py::module_& m) {
       py::arg("path"), "A NumPy int32 label file (e.g. SemanticKITTI's) as an int32 array.");
   m.def(
       "expand_inputs",
-      [](const std::vector<std::string>& inputs, const std::vector<std::string>& extensions) {
-        const io::InputList list = io::expandInputs(inputs, extensions);
+      [](const std::vector<PathArg>& inputs, const std::vector<std::string>& extensions) {
+        const io::InputList list = io::expandInputs(pathTexts(inputs), extensions);
         return py::make_tuple(list.files, list.errors);
       },
       py::arg("inputs"),
-      py::arg("extensions") = std::vector<std::string>{".pcd", ".ply", ".bin", ".npy"},
+      py::arg("extensions") = io::cloudExtensions(),
       "The tools' input expansion: (files, [(argument, reason), ...]); directories recursively, in "
       "name order.");
   m.def(
@@ -56,10 +59,10 @@ void bindIo(py::module_& m) {
       "The one failure record every tool prints, as the JSON line the tools print.");
   m.def(
       "shard",
-      [](const std::vector<std::string>& files, const std::string& spec) {
+      [](const std::vector<PathArg>& files, const std::string& spec) {
         try {
           const io::ShardSpec s = io::parseShard(spec);
-          return io::shard(files, s.index, s.count);
+          return io::shard(pathTexts(files), s.index, s.count);
         } catch (const std::invalid_argument& e) {
           throw py::value_error(e.what());
         }

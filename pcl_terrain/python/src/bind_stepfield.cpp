@@ -2,6 +2,7 @@
 #include "arrays.h"
 #include "gil.h"
 #include "keywords.h"
+#include "paths.h"
 
 #include <pcl_terrain/apps/stepfield_options.h>
 #include <pcl_terrain/common/angles.h>
@@ -45,7 +46,8 @@ py::list gridsList(const std::vector<GridHypothesis>& grids) {
 }
 
 // extract_blocks(points, **options): grids, blocks and maps of the array.
-py::dict extractBlocksOfArray(const py::array& points, const py::kwargs& kwargs) {
+py::dict extractBlocksOfArray(const py::object& points_arg, const py::kwargs& kwargs) {
+  const py::array points = asArray(points_arg);
   const BlockExtractionSettings settings = extractionFrom(kwargs);
   const auto cloud = toCloud(points);
   const BlockExtraction ex = withoutGil([&] {
@@ -78,8 +80,9 @@ void bindStepfield(py::module_& m) {
   py::class_<DrivingSession>(
       m, "DrivingSession",
       "A drive frame by frame (seed 003): block map, features, the rules' action, training.")
-      .def(py::init([](const std::string& detectors, const std::string& rules,
+      .def(py::init([](const PathArg& detectors_arg, const PathArg& rules_arg,
                        const py::kwargs& kwargs) {
+             const std::string detectors = detectors_arg.string(), rules = rules_arg.string();
              DrivingSessionSettings s;
              s.extraction = extractionFrom(kwargs);
              try {
@@ -99,7 +102,8 @@ void bindStepfield(py::module_& m) {
            "options as pcl_terrain_map takes them (sensor_height=0.75, sensor_pitch=40, ...).")
       .def(
           "process",
-          [](DrivingSession& s, const py::array& points, double roll_deg, double pitch_deg) {
+          [](DrivingSession& s, const py::object& points_arg, double roll_deg, double pitch_deg) {
+            const py::array points = asArray(points_arg);
             const auto cloud = toCloud(points);
             const DrivingFrame f = withoutGil([&] {
               return s.process(cloud, RobotAttitude{deg2rad(roll_deg), deg2rad(pitch_deg)});

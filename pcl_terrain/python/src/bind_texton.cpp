@@ -3,6 +3,7 @@
 #include "arrays.h"
 #include "gil.h"
 #include "keywords.h"
+#include "paths.h"
 
 #include <pcl_terrain/apps/texton_options.h>
 #include <pcl_terrain/common/json_lines.h>
@@ -127,7 +128,8 @@ struct PyTextonClassifier {
 void bindTexton(py::module_& m) {
   m.def(
       "load_image",
-      [](const std::string& path) {
+      [](const PathArg& path_arg) {
+        const std::string path = path_arg.string();
         ColourImage img;
         try {
           img = withoutGil([&] { return texton::loadColourImage(path); });
@@ -161,7 +163,8 @@ void bindTexton(py::module_& m) {
            "'seed', bank, colour, textons, classifier, svm_c, scales=[1, 2], max_side [px], ...")
       .def_static(
           "load",
-          [](const std::string& path) {
+          [](const PathArg& path_arg) {
+            const std::string path = path_arg.string();
             PyTextonClassifier c;
             nlohmann::json tool;
             try {
@@ -231,7 +234,8 @@ void bindTexton(py::module_& m) {
           "after --downsample.")
       .def(
           "save",
-          [](const PyTextonClassifier& c, const std::string& path) {
+          [](const PyTextonClassifier& c, const PathArg& path_arg) {
+            const std::string path = path_arg.string();
             const texton::TextonClassifier& clf = c.trained();
             try {
               texton::saveModel(clf, path, apps::toJson(c.input));
