@@ -24,13 +24,12 @@ using nlohmann::json;
 std::size_t runDataset(const DatasetOptions& options, const ToolShell& shell) {
   std::string text, error;
   if (!io::readTextFile(options.spec_path, text, error))
-    throw std::invalid_argument("cannot read dataset spec '" + options.spec_path + "': " + error);
+    throw std::invalid_argument("cannot read the dataset spec: " + error);
   json spec;
   try {
     spec = io::parseJson(text);
   } catch (const std::exception& ex) {
-    throw std::invalid_argument("dataset spec '" + options.spec_path +
-                                "' is not valid JSON: " + ex.what());
+    throw std::invalid_argument(std::string("the dataset spec is not valid JSON: ") + ex.what());
   }
   std::uint64_t seed = 1;
   const auto datasets = parseDatasetSpec(spec, options.scale, seed);

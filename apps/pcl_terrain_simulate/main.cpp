@@ -144,7 +144,14 @@ int runSimulate(int argc, char** argv) {
     if (!dataset.empty()) {
       if (output.empty()) return shell.usageError("--dataset needs -o <directory>");
       if (!(scale > 0)) return shell.usageError("--scale must be > 0");
-      runDataset({dataset, output, scale, frame == "robot"}, shell);
+      // The spec is this run's input: a bad one is a failed input (exit 1, the failure record
+      // naming the file), as every tool reports a bad input file, not a usage error.
+      try {
+        runDataset({dataset, output, scale, frame == "robot"}, shell);
+      } catch (const std::invalid_argument& e) {
+        shell.reportFailure(dataset, e.what());
+        return shell.exitCode();
+      }
       return 0;
     }
     if (scene_name.empty())

@@ -97,7 +97,7 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
       nlohmann::json j = shell.record();
       j["file"] = f;
       j.update(textonResultFields(r, clf.params()));
-      j["ms"] = nowMs() - t0;
+      j["time_ms"] = nowMs() - t0;
       shell.emit(j);
     } else {
       std::printf("%s: %s (%s %.4f; next %s %.4f) [done, %.1f ms : %dx%d px]\n", f.c_str(),

@@ -41,7 +41,8 @@ int runTrainBoost(ToolShell& shell, const TrainArgs& a) {
               {"textons", tb.dictionary().size()},
               {"learners", tb.learners().size()},
               {"features", tb.features().size()},
-              {"ms", ms}});
+              {"status", "ok"},
+              {"time_ms", ms}});
     shell.emit(j);
   } else {
     std::printf(
@@ -96,7 +97,8 @@ int runClassifyBoost(ToolShell& shell, const ClassifyArgs& a) {
                 {"second_label", r.second_label},
                 {"second_distance", r.second_distance},
                 {"distance", "1-pixel share"},
-                {"ms", ms}});
+                {"status", "ok"},
+                {"time_ms", ms}});
       if (in.views) j["views"] = set.views.size();
       shell.emit(j);
     } else {

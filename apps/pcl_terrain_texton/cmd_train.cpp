@@ -57,7 +57,8 @@ int runTrain(ToolShell& shell, const TrainArgs& a) {
               {"textons", clf.dictionary().size()},
               {"dims", clf.dictionary().dims()},
               {"classifier", toString(clf.params().classifier)},
-              {"ms", ms}});
+              {"status", "ok"},
+              {"time_ms", ms}});
     shell.emit(j);
   } else {
     std::printf("[done, %.1f ms : %zu files, %zu samples, %d textons x %d responses, %s] -> %s\n",

@@ -253,7 +253,7 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
     cases.push_back({name,
                      "pcl_terrain_simulate",
                      {"--dataset", c.file(name + ".json", spec), "-o", dir + "/sim_" + name},
-                     2,
+                     1,  // a bad spec is a failed input, not a usage error
                      reason,
                      false,
                      false});

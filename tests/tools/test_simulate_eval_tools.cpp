@@ -59,7 +59,7 @@ TEST(SimCli, SingleSceneWritesPcdAndSidecar) {
   fs::remove_all(d);
 }
 
-TEST(SimCli, BadInputNamesTheItemAndExits2) {
+TEST(SimCli, BadOptionsExitTwoABadSpecFileExitsOne) {
   const fs::path d = tempDir("bad");
   const std::string o = " -o " + (d / "x.pcd").string();
   struct Case {
@@ -78,7 +78,8 @@ TEST(SimCli, BadInputNamesTheItemAndExits2) {
       << R"({"datasets":[{"name":"a","sensor":"usarsim_tof","scenes":[{"scene":"moon","count":2}]}]})";
   const MergedRun r =
       runMerged(kSim + " --dataset " + (d / "spec.json").string() + " -o " + (d / "out").string());
-  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.code, 1) << "a bad spec is a failed input, named: " << r.out;
+  EXPECT_NE(r.out.find("spec.json"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("unknown scene 'moon'"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(d / "out" / "manifest.jsonl"));  // validated before anything is written
   fs::remove_all(d);

@@ -87,8 +87,7 @@ nlohmann::json withoutTimes(nlohmann::json j) {
   if (j.is_object()) {
     nlohmann::json out = nlohmann::json::object();
     for (auto& [key, value] : j.items()) {
-      const bool time =
-          key == "ms" || (key.size() > 3 && key.compare(key.size() - 3, 3, "_ms") == 0);
+      const bool time = key.size() > 3 && key.compare(key.size() - 3, 3, "_ms") == 0;
       if (!time) out[key] = withoutTimes(value);
     }
     return out;
@@ -201,6 +200,9 @@ TEST_P(ToolConventions, UsageErrorsExitTwoAndPointToHelp) {
   const ToolRun r = runTool(tool_, args({input("a")}, {"--no-such-option"}));
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_NE(r.err.find("--help"), std::string::npos) << r.err;
+  // The message names the tool, then what was wrong (CLI11's own text, which names the option).
+  EXPECT_EQ(r.err.rfind(GetParam().tool + ": ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("--no-such-option"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
@@ -238,6 +240,10 @@ TEST_P(ToolConventions, BadInputsGetTheOneFailureShapeAndTheBatchGoesOn) {
           << j;
     } else {
       ++others;
+      // Every record says how its input went, in the one vocabulary (common/status.h).
+      EXPECT_TRUE(j.contains("status") &&
+                  (j["status"] == "ok" || j["status"] == "insufficient_data"))
+          << j;
     }
   }
   EXPECT_EQ(failures, 2u) << r.out;

@@ -259,7 +259,8 @@ nlohmann::json textonResultFields(const TextonResult& r, const TextonParams& par
   const auto finiteOrNull = [](double v) {
     return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
   };
-  return {{"label", r.label},
+  return {{"status", "ok"},
+          {"label", r.label},
           {"best_distance", finiteOrNull(r.best_distance)},
           {"second_label", r.second_label},
           {"second_distance", finiteOrNull(r.second_distance)},

@@ -75,8 +75,10 @@ std::optional<int> ToolShell::parse(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app_->exit(e);
   } catch (const CLI::ParseError& e) {
-    app_->exit(e);
-    return 2;  // CLI11 has its own codes; every pcl_terrain tool says 2 for a usage error
+    // CLI11's own message does not say which program speaks (a batch script runs several); ours
+    // starts with the tool's name like every other message. CLI11 has its own exit codes; every
+    // pcl_terrain tool says 2 for a usage error.
+    return usageError(e.what());
   }
   for (const auto& [sub, schema] : subcommands_)
     if (sub->parsed()) schema_ = schema;

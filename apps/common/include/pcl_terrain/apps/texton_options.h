@@ -65,9 +65,9 @@ InputOptions inputFromJson(const nlohmann::json& j);
 /// in.max_side [px]; unchanged when max_side is 0 or the image is small enough.
 void applyMaxSide(const InputOptions& in, texton::ColourImage& img);
 
-/// \brief The fields a texton-classify/1 record gives a classified sample: label, best_distance,
-/// second_label, second_distance (null when not finite) and distance (what the distances
-/// measure: the nn/ncm histogram distance, or "svm" for minus the decision value).
+/// \brief The fields a texton-classify/1 record gives a classified sample: status "ok", label,
+/// best_distance, second_label, second_distance (null when not finite) and distance (what the
+/// distances measure: the nn/ncm histogram distance, or "svm" for minus the decision value).
 nlohmann::json textonResultFields(const texton::TextonResult& r, const TextonParams& params);
 
 /// \brief What a script's keywords set: the pipeline and the input options.
