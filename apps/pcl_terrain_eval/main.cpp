@@ -171,6 +171,12 @@ int runEval(int argc, char** argv) {
       toMarkdown(report) +
       (report.contains("dem") ? demMarkdown(report["dem"], spec.fine_method) : std::string());
   if (!md_path.empty()) write(md_path, md);
+  if (!json_path.empty())
+    write(json_path, report.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  if (!csv_path.empty()) write(csv_path, toCsv(records, spec));
+  // Failures first, each its own record, then the report: a reader that stops at the report has
+  // seen every failure, and the report's "ok" is never followed by an error about the same run.
+  for (const auto& e : errors) shell.reportFailure(e.file, e.reason);
   if (shell.json()) {
     nlohmann::json record = shell.record();
     record["status"] = "ok";  // the failures, if any, came before as their own records
@@ -179,10 +185,6 @@ int runEval(int argc, char** argv) {
   } else if (md_path.empty()) {
     std::cout << md;
   }
-  if (!json_path.empty())
-    write(json_path, report.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-  if (!csv_path.empty()) write(csv_path, toCsv(records, spec));
-  for (const auto& e : errors) shell.reportFailure(e.file, e.reason);
   return shell.exitCode();
 }
 }  // namespace

@@ -121,6 +121,15 @@ TEST(SimCli, DatasetManifestAndEvaluationWithAMissingFile) {
   const auto rep = nlohmann::json::parse(ej);
   EXPECT_EQ(rep["overall"]["hough@15"]["evaluated"], 5);  // the five good snapshots
   EXPECT_EQ(rep["overall"]["hough@15"]["excluded"], 1);   // the missing one
+  // In JSON Lines the failures come first, each its own record, and the report last.
+  const MergedRun jl = runMerged(kEval + " " + (d / "out" / "manifest.jsonl").string() +
+                                 " --run --angle-resolution 15 --json");
+  EXPECT_EQ(jl.code, 1) << jl.out;
+  std::vector<std::string> statuses;
+  std::istringstream lines_in(jl.out);
+  for (std::string l; std::getline(lines_in, l);)
+    if (!l.empty() && l[0] == '{') statuses.push_back(nlohmann::json::parse(l)["status"]);
+  EXPECT_EQ(statuses, (std::vector<std::string>{"error", "error", "ok"})) << jl.out;
   fs::remove_all(d);
 }
 
