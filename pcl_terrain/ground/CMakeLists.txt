@@ -14,10 +14,15 @@ pcl_terrain_add_module(ground
     src/ground_height_grid.cpp
     src/hough_ground_segmentation.cpp
     src/ground_record.cpp
+    src/traversability_map_settings.cpp
+    src/traversability_map.cpp
+    src/map_fusion.cpp
+    src/map_derived_layers.cpp
   PUBLIC_DEPENDS pcl_terrain::hough
   PKGCONFIG_REQUIRES pcl_terrain_hough)
 # The ground segmentation's per-point loops (levelling, binning, residuals) are written branch-free
 # so that they vectorise; GCC does so only when sqrt need not set errno and a speculated float
 # operation may not trap. Neither flag changes a computed value.
 set_source_files_properties(src/ground_segmenter.cpp src/ground_surface.cpp src/ground_cell_fit.cpp
+  src/map_fusion.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

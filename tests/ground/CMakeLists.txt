@@ -11,4 +11,9 @@ if(TARGET pcl_terrain_sim)
     SOURCES test_hough_ground_segmentation.cpp ground_scenes.cpp
     DEPENDS pcl_terrain::ground pcl_terrain::sim
     LABELS ground)
+  # TraversabilityMap over simulated drives (poses and ground heights known).
+  pcl_terrain_add_test(test_traversability_map
+    SOURCES test_traversability_map.cpp map_drive.cpp ground_scenes.cpp
+    DEPENDS pcl_terrain::ground pcl_terrain::sim
+    LABELS ground)
 endif()
