@@ -23,6 +23,7 @@ pcl_terrain_add_module(common
     src/json_input.cpp
     src/text_file.cpp
     src/geotiff_writer.cpp
+    src/pose_file.cpp
   PUBLIC_DEPENDS ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} ${PCL_FILTERS_LIBRARIES} Eigen3::Eigen nlohmann_json::nlohmann_json
   PKGCONFIG_REQUIRES pcl_common pcl_io pcl_filters eigen3 nlohmann_json)
 target_include_directories(pcl_terrain_common SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
