@@ -18,6 +18,8 @@ pcl_terrain_add_module(ground
     src/traversability_map.cpp
     src/map_fusion.cpp
     src/map_derived_layers.cpp
+    src/map_server_writer.cpp
+    src/map_cells_writer.cpp
   PUBLIC_DEPENDS pcl_terrain::hough
   PKGCONFIG_REQUIRES pcl_terrain_hough)
 # The ground segmentation's per-point loops (levelling, binning, residuals) are written branch-free

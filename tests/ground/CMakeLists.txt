@@ -13,7 +13,12 @@ if(TARGET pcl_terrain_sim)
     LABELS ground)
   # TraversabilityMap over simulated drives (poses and ground heights known).
   pcl_terrain_add_test(test_traversability_map
-    SOURCES test_traversability_map.cpp map_drive.cpp ground_scenes.cpp
+    SOURCES test_traversability_map.cpp test_map_writers.cpp map_drive.cpp ground_scenes.cpp
     DEPENDS pcl_terrain::ground pcl_terrain::sim
     LABELS ground)
+  # The GeoTIFF is read back through GDAL itself.
+  if(GDAL_FOUND)
+    target_link_libraries(test_traversability_map PRIVATE GDAL::GDAL)
+    target_compile_definitions(test_traversability_map PRIVATE PCL_TERRAIN_HAVE_GDAL)
+  endif()
 endif()
