@@ -6,6 +6,7 @@
 #include "ground_format.h"
 #include "ground_job.h"
 #include "ground_png.h"
+#include "map_output.h"
 
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/apps/batch_runner.h>
@@ -81,6 +82,8 @@ int runGround(int argc, char** argv) {
                "The inputs are one sensor's scans in time order: cell planes carry over as priors "
                "(processed one "
                "after another, whatever --threads says)");
+  MapOptions map_options;
+  addMapOptions(app, map_options);
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
 
   try {
@@ -104,6 +107,11 @@ int runGround(int argc, char** argv) {
   OutputNames names;  // fixed in input order before the work is spread over threads
   std::vector<std::string> stems;
   for (const std::string& f : files) stems.push_back(names.claim(f));
+  if (!map_options.dir.empty()) {
+    std::string error;
+    if (!makeDirectory(map_options.dir, error)) return shell.usageError(error);
+    return runMap(files, job, map_options, shell);
+  }
   const unsigned threads = job.sequence ? 1u : shell.threads();
   if (job.sequence && shell.threads() > 1 && !shell.quiet())
     shell.note("--sequence: processing the inputs one after another");

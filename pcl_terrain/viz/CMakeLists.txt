@@ -33,6 +33,7 @@ pcl_terrain_add_module(viz
     src/volume_view.cpp
     src/accumulator_export.cpp
     src/traversability_view.cpp
+    src/traversability_map_view.cpp
   PUBLIC_DEPENDS pcl_terrain::ground ${VTK_LIBRARIES}
   # A plain library path, not the X11::X11 target: the static library's link interface is exported,
   # and a path needs no find_dependency(X11) in pcl_terrain-config.cmake.

@@ -318,4 +318,67 @@ TEST_F(GroundTool, UsageErrorsExitTwo) {
     EXPECT_NE(help.out.find(option), std::string::npos) << option;
 }
 
+// --map: two scans of the wall scene 2 m apart with KITTI poses; the map_server pair and the
+// cells are written, the wall is occupied, the ground in front of it free.
+TEST_F(GroundTool, MapFromADriveWithPoses) {
+  const std::string a = writeScan(path("000000.pcd")), b = writeScan(path("000001.pcd"));
+  std::ofstream(path("poses.txt")) << "1 0 0 0 0 1 0 0 0 0 1 0\n"
+                                   << "1 0 0 0 0 1 0 0 0 0 1 0\n";
+  const std::string out = path("map");
+  const ToolRun run =
+      runTool(kTool, {"--sensor-height", "1.7", a, b, "--map", out, "--poses", path("poses.txt"),
+                      "--map-resolution", "0.5", "--map-extent", "-20,-10,30,10"});
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("map: 100 x 40 cells of 0.5 m"), std::string::npos) << run.out;
+  for (const char* f : {"map.pgm", "map.yaml", "map_cells.pcd"})
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  std::ifstream yaml(out + "/map.yaml");
+  const std::string text((std::istreambuf_iterator<char>(yaml)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("resolution: 0.5\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("origin: [-20, -10, 0.0]\n"), std::string::npos) << text;
+  // The wall at x = 12 m (sensor frame; the pose is the identity, so the map frame too): occupied
+  // pixels in its column, free ones at x = 6 m. Row 0 of the PGM is y = +10 m.
+  std::ifstream pgm(out + "/map.pgm", std::ios::binary);
+  std::string magic, comment;
+  int w = 0, h = 0, maxval = 0;
+  pgm >> magic >> std::ws;
+  std::getline(pgm, comment);
+  pgm >> w >> h >> maxval;
+  pgm.get();
+  ASSERT_EQ(w, 100);
+  ASSERT_EQ(h, 40);
+  std::string px(static_cast<std::size_t>(w) * h, '\0');
+  pgm.read(px.data(), static_cast<std::streamsize>(px.size()));
+  auto pixel = [&](double x, double y) {
+    const int c = static_cast<int>((x + 20.0) / 0.5),
+              r = h - 1 - static_cast<int>((y + 10.0) / 0.5);
+    return static_cast<unsigned char>(px[r * w + c]);
+  };
+  EXPECT_EQ(pixel(12.1, 0.2), 0) << "the wall";
+  EXPECT_EQ(pixel(6.2, 0.2), 254) << "the ground before it";
+}
+
+TEST_F(GroundTool, MapRefusesBadPoseFilesNamingTheLine) {
+  const std::string a = writeScan(path("000000.pcd")), b = writeScan(path("000001.pcd"));
+  struct Bad {
+    const char* text;
+    const char* where;
+  };
+  for (const Bad& bad :
+       {Bad{"1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0 0 1 0 0 0 0 1\n", ":2: 11 columns"},
+        Bad{"1 0 0 0 0 1 0 0 0 0 1 0\n", ":2: the file ends after 1 poses"},
+        Bad{"1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 nan 0 1 0 0 0 0 1 0\n", ":2: 'nan'"},
+        Bad{"1 0 0 0 0 1 0 0 0 0 1 0\n0 0 0 0 0 0 0 0 0 0 0 0\n", ":2: not a rotation"}}) {
+    std::ofstream(path("bad.txt")) << bad.text;
+    const ToolRun run = runTool(kTool, {a, b, "--map", path("map"), "--poses", path("bad.txt")});
+    EXPECT_EQ(run.exit_code, 1) << bad.where << "\n" << run.err;
+    EXPECT_NE(run.err.find(path("bad.txt") + bad.where), std::string::npos) << run.err;
+    EXPECT_FALSE(fs::exists(path("map") + "/map.yaml")) << "nothing written for a bad pose file";
+  }
+  const ToolRun help = runTool(kTool, {"--help"});
+  for (const char* option : {"--map", "--poses", "--pose-format", "--calibration",
+                             "--map-resolution", "--map-size", "--map-extent"})
+    EXPECT_NE(help.out.find(option), std::string::npos) << option;
+}
+
 }  // namespace ground_tool_test
