@@ -36,6 +36,13 @@ if(TARGET pcl_terrain_sim)
     DEPENDS pcl_terrain::ground pcl_terrain::sim ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES})
   target_include_directories(bench_ground PRIVATE ${PCL_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 endif()
+# TraversabilityMap: integration speed beside the segmentation, memory over a drive, accuracy (issue 27).
+if(TARGET pcl_terrain_sim)
+  pcl_terrain_add_benchmark(bench_map
+    SOURCES bench_map.cpp bench_map_accuracy.cpp ../ground/map_drive.cpp ../ground/ground_scenes.cpp
+    DEPENDS pcl_terrain::ground pcl_terrain::sim)
+  target_include_directories(bench_map PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+endif()
 # The ISPRS airborne samples: the survey preset beside PCL's ProgressiveMorphologicalFilter (issue 12).
 pcl_terrain_add_benchmark(bench_ground_isprs
   SOURCES bench_ground_isprs.cpp

@@ -38,6 +38,7 @@ TraversabilityMap::TraversabilityMap(const TraversabilityMapSettings& settings)
   scratch_.assign(cells, Scratch());
   stamp_.assign(cells, 0);
   cell_of_.reserve(1 << 17);
+  refreshIndexMaps();
 }
 
 int TraversabilityMap::startCol() const {
@@ -56,10 +57,12 @@ double TraversabilityMap::originY() const {
   return base_y_ + origin_row_ * settings_.resolution;
 }
 
-long TraversabilityMap::storageIndex(int col, int row) const {
-  const long c = floorMod(origin_col_ + col - shift_col_, cols_);
-  const long r = floorMod(origin_row_ + row - shift_row_, rows_);
-  return r * cols_ + c;
+void TraversabilityMap::refreshIndexMaps() {
+  storage_col_.resize(static_cast<std::size_t>(cols_));
+  row_offset_.resize(static_cast<std::size_t>(rows_));
+  for (int c = 0; c < cols_; ++c) storage_col_[c] = floorMod(origin_col_ + c - shift_col_, cols_);
+  for (int r = 0; r < rows_; ++r)
+    row_offset_[r] = floorMod(origin_row_ + r - shift_row_, rows_) * cols_;
 }
 
 long TraversabilityMap::cellIndex(double x, double y) const {
@@ -126,11 +129,12 @@ void TraversabilityMap::moveTo(double x, double y) {
   }
   origin_col_ = col;
   origin_row_ = row;
+  refreshIndexMaps();
 }
 
 void TraversabilityMap::unrollWindow() {
   if (startCol() == 0 && startRow() == 0) return;
-  std::vector<float> tmp(static_cast<std::size_t>(cols_) * rows_);
+  std::vector<float> tmp(static_cast<std::size_t>(cols_) * rows_);  // one layer at a time
   for (auto& l : layers_) {
     for (int r = 0; r < rows_; ++r)
       for (int c = 0; c < cols_; ++c)
@@ -139,6 +143,7 @@ void TraversabilityMap::unrollWindow() {
   }
   shift_col_ = origin_col_;
   shift_row_ = origin_row_;
+  refreshIndexMaps();
 }
 
 Eigen::Isometry3d levelledFromSensor(const GroundSegmentationResult& result) {

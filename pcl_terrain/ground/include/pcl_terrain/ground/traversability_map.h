@@ -102,8 +102,8 @@ class TraversabilityMap {
   long cellIndex(double x, double y) const;
   /// \brief Centre of the cell at map-order (col, row), map frame [m].
   Eigen::Vector2d cellCentre(int col, int row) const;
-  /// \brief Storage index of map-order (col, row).
-  long storageIndex(int col, int row) const;
+  /// \brief Storage index of map-order (col, row), both inside the window.
+  long storageIndex(int col, int row) const { return row_offset_[row] + storage_col_[col]; }
   /// \brief Cells whose elevation is known [count].
   std::size_t knownCells() const;
   /// \brief Sensor positions of the integrated scans, map frame [m] (the drive's path).
@@ -124,6 +124,7 @@ class TraversabilityMap {
   float& cell(MapLayer l, long i) { return layers_[static_cast<std::size_t>(l)][i]; }
   float cellValue(MapLayer l, long i) const { return layers_[static_cast<std::size_t>(l)][i]; }
   void forgetCell(long i);
+  void refreshIndexMaps();
   void binPoints(const float* x, const float* y, const float* z, const std::uint8_t* labels,
                  std::size_t n, const Eigen::Isometry3d& map_from_sensor, MapIntegration& out);
   void fuseGround(long i, double time);
@@ -139,6 +140,9 @@ class TraversabilityMap {
   long origin_col_ = 0, origin_row_ = 0;  // global index of the window's first cell
   long shift_col_ = 0, shift_row_ = 0;    // global index stored at storage (0, 0) modulo the size
   int bbox_[4] = {0, 0, -1, -1};          // window cells the scan touched: col, row min / max
+  // Per window column its storage column, per window row its storage row times cols_: the ring
+  // buffer's modulo once per move instead of twice per point and neighbour.
+  std::vector<long> storage_col_, row_offset_;
   std::array<std::vector<float>, kMapLayerCount> layers_;
   std::vector<Scratch> scratch_;
   std::vector<std::uint32_t> stamp_;
