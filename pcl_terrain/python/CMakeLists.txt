@@ -10,6 +10,7 @@ pybind11_add_module(${_extension}
   src/bind_hough.cpp
   src/bind_stepfield.cpp
   src/bind_ground.cpp
+  src/bind_map.cpp
   src/bind_texton.cpp)
 target_compile_options(${_extension} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
 # pybind11 links the module with -flto; GCC then says "using serial compilation of N LTRANS jobs"

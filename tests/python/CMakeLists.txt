@@ -14,7 +14,7 @@ foreach(pair "pcl_terrain_classify:pcl_terrain_classify" "pcl_terrain_stepfield_
     list(APPEND _env "PCL_TERRAIN_TOOL_${upper}=$<TARGET_FILE:${target}>")
   endif()
 endforeach()
-foreach(file test_classify test_stepfield_driving test_batch test_ground test_texton)
+foreach(file test_classify test_stepfield_driving test_batch test_ground test_map test_texton)
   add_test(NAME python_${file}
     COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/${file}.py
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

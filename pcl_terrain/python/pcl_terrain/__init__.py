@@ -14,6 +14,7 @@ from ._pcl_terrain import (  # noqa: F401
     DrivingSession,
     HoughClassifier,
     TextonClassifier,
+    TraversabilityMap,
     __version__,
     classify,
     classify_file,

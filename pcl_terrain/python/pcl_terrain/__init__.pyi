@@ -29,6 +29,38 @@ def ground(points: npt.NDArray[Any], **options: Any) -> Dict[str, Any]:
 def extract_blocks(points: npt.NDArray[Any], **options: Any) -> Dict[str, Any]:
     """Stepfield grids, blocks (robot frame [m]) and heightfield, with pcl_terrain_stepfield's options."""
 
+class TraversabilityMap:
+    """Elevation / obstacle / cost layers fused over a drive. Keywords: TraversabilityMapSettings'
+    fields (resolution=0.2 [m], rolling=False, window_size=100 [m], min_x=-50 ... max_y=50 [m], ...).
+    Layers: read-only float32 (rows, cols) views of the map's memory (no copy), row 0 = lowest y,
+    NaN unknown; rolling maps are in ring order (start_index) until unroll_window()."""
+    def __init__(self, **settings: Any) -> None: ...
+    def integrate(self, points: npt.NDArray[Any], labels: npt.NDArray[Any],
+                  pose: Optional[npt.NDArray[np.float64]] = ..., time: Optional[float] = ...) -> Dict[str, Any]:
+        """Fuse a scan: points (N, 3) sensor frame [m], labels (N,) 1 ground, pose 4x4 map_from_sensor."""
+    def unroll_window(self) -> None: ...
+    def write_map_server(self, pgm: str, yaml: str) -> None: ...
+    def write_geotiff(self, path: str, crs_wkt: str = ...) -> None: ...
+    def write_cells_pcd(self, path: str) -> None: ...
+    resolution: float
+    shape: Tuple[int, int]
+    origin: Tuple[float, float]
+    start_index: Tuple[int, int]
+    layer_names: List[str]
+    elevation: npt.NDArray[np.float32]
+    variance: npt.NDArray[np.float32]
+    count: npt.NDArray[np.float32]
+    max_height: npt.NDArray[np.float32]
+    obstacle_height: npt.NDArray[np.float32]
+    slope: npt.NDArray[np.float32]
+    step: npt.NDArray[np.float32]
+    roughness: npt.NDArray[np.float32]
+    cell_class: npt.NDArray[np.float32]
+    cost: npt.NDArray[np.float32]
+    last_seen: npt.NDArray[np.float32]
+    obstacle_evidence: npt.NDArray[np.float32]
+    driven: npt.NDArray[np.float32]
+
 class HoughClassifier:
     def __init__(self, **options: Any) -> None: ...
     def classify(self, points: npt.NDArray[Any]) -> Dict[str, Any]:

@@ -10,6 +10,7 @@ void bindIo(pybind11::module_& m);
 void bindHough(pybind11::module_& m);
 void bindStepfield(pybind11::module_& m);
 void bindGround(pybind11::module_& m);
+void bindMap(pybind11::module_& m);
 void bindTexton(pybind11::module_& m);
 }  // namespace pcl_terrain::python
 
@@ -24,5 +25,6 @@ PYBIND11_MODULE(_pcl_terrain, m) {
   pcl_terrain::python::bindHough(m);
   pcl_terrain::python::bindStepfield(m);
   pcl_terrain::python::bindGround(m);
+  pcl_terrain::python::bindMap(m);
   pcl_terrain::python::bindTexton(m);
 }
