@@ -12,6 +12,7 @@ pcl_terrain_add_test(test_viz
     test_cloud_view.cpp
     test_accumulator_export.cpp
     test_volume_view.cpp
+    test_traversability_map_view.cpp
   DEPENDS pcl_terrain::viz pcl_terrain::sim
   LABELS viz)
 vtk_module_autoinit(TARGETS test_viz MODULES ${VTK_LIBRARIES})
