@@ -59,6 +59,13 @@ bool fromRows(const double* v, Eigen::Isometry3d& T, std::string& why) {
   return true;
 }
 
+// readTextFile with the path in front of its reason, as every message here starts.
+bool readNamedTextFile(const std::string& path, std::string& text, std::string& error) {
+  if (readTextFile(path, text, error)) return true;
+  error = path + ": " + error;
+  return false;
+}
+
 std::string where(const std::string& path, std::size_t line) {
   return path + ":" + std::to_string(line) + ": ";
 }
@@ -82,10 +89,7 @@ bool readPoseFile(const std::string& path, PoseFormat format, Trajectory& trajec
                   std::string& error) {
   trajectory = Trajectory();
   std::string text;
-  if (!readTextFile(path, text, error)) {
-    error = path + ": " + error;
-    return false;
-  }
+  if (!readNamedTextFile(path, text, error)) return false;
   std::istringstream in(text);
   std::string line, why;
   std::vector<double> v;
@@ -126,10 +130,7 @@ bool readPoseFile(const std::string& path, PoseFormat format, Trajectory& trajec
 bool readCalibration(const std::string& path, Eigen::Isometry3d& vehicle_from_sensor,
                      std::string& error) {
   std::string text;
-  if (!readTextFile(path, text, error)) {
-    error = path + ": " + error;
-    return false;
-  }
+  if (!readNamedTextFile(path, text, error)) return false;
   std::istringstream in(text);
   std::string line, why;
   std::vector<double> all, v;
