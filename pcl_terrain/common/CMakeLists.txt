@@ -7,6 +7,7 @@ pcl_terrain_add_module(common
     src/lzf_decompress.cpp
     src/npy_reader.cpp
     src/float_records_reader.cpp
+    src/ply_header.cpp
     src/ply_reader.cpp
     src/las_point.cpp
     src/las_header_check.cpp

@@ -3,6 +3,9 @@
 #include "support/hand_made_images.h"
 #include "support/test_files.h"
 
+#include <pcl_terrain/common/cloud_io.h>
+
+#include <pcl/io/pcd_io.h>
 #include <sys/stat.h>
 
 #include <cstdint>
@@ -73,6 +76,33 @@ std::string npy(const std::string& descr, const std::string& shape, const std::s
   return std::string("\x93NUMPY\x01\x00", 8) + char(len & 0xff) + char(len >> 8) + dict + data;
 }
 
+/// How the PLY variants of the reference cloud lay out their vertices (issue 30's list).
+enum class PlyLayout { kBgrAfterXyz, kBlueBeforeXyz, kCameraBefore, kObjInfo10000 };
+
+/// The points of cloud as a binary little-endian PLY of the given layout.
+std::string plyOf(const pcl::PointCloud<pcl::PointXYZ>& cloud, PlyLayout layout) {
+  std::string h = "ply\nformat binary_little_endian 1.0\n";
+  std::string body;
+  if (layout == PlyLayout::kObjInfo10000) h += "obj_info num_cols 10000\nobj_info num_rows 10000\n";
+  if (layout == PlyLayout::kCameraBefore) {
+    h += "element camera 1\nproperty float view_px\nproperty float view_py\nproperty float "
+         "view_pz\n";
+    body += floats({0.f, 0.f, 0.f});
+  }
+  h += "element vertex " + std::to_string(cloud.size()) + "\n";
+  if (layout == PlyLayout::kBlueBeforeXyz) h += "property uchar blue\n";
+  h += "property float x\nproperty float y\nproperty float z\n";
+  if (layout == PlyLayout::kBgrAfterXyz)
+    h += "property uchar blue\nproperty uchar green\nproperty uchar red\n";
+  h += "end_header\n";
+  for (const pcl::PointXYZ& p : cloud) {
+    if (layout == PlyLayout::kBlueBeforeXyz) body += '\xff';
+    body += floats({p.x, p.y, p.z});
+    if (layout == PlyLayout::kBgrAfterXyz) body += "\xc8\x64\x32";
+  }
+  return h + body;
+}
+
 std::string nested(int depth) {
   return std::string(depth, '[') + std::string(depth, ']');
 }
@@ -92,6 +122,40 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
     cases.push_back({name, tool, args, 1, reason, true, true});
   };
   const std::string xyz1 = floats({1.f, 2.f, 3.f});
+  // Well-formed PLYs that PCL's reader aborted on or read wrongly (issue 30): each must give what
+  // the same points give as a PCD (reference.pcd, unorganised like a PLY).
+  pcl::PointCloud<pcl::PointXYZ> frame;
+  if (write) {
+    std::string error;
+    if (!io::loadCloud(good, frame, error)) throw std::runtime_error(good + ": " + error);
+    frame.width = static_cast<std::uint32_t>(frame.size());
+    frame.height = 1;
+    pcl::io::savePCDFileBinary(c.path("reference.pcd"), frame);
+  }
+  auto same = [&](const std::string& name, const std::string& file, PlyLayout layout,
+                  const std::string& tool) {
+    const std::string input = c.file(file, write ? plyOf(frame, layout) : "");
+    // map merges each frame into the one before: the PLY alone, which must be read (not refused).
+    const bool map = tool == "pcl_terrain_map";
+    std::vector<std::string> args = {"--json", input};
+    if (!map) args.push_back(c.path("reference.pcd"));
+    if (tool == "pcl_terrain_stepfield" || map)
+      args.insert(args.begin(), {"--sensor-height", "0.75", "--sensor-pitch", "40"});
+    HostileCase k{name, tool, args, 0, map ? "\"blocks\"" : "\"file\"", false, true};
+    k.same_as_reference = !map;
+    cases.push_back(k);
+  };
+  for (const char* tool :
+       {"pcl_terrain_classify", "pcl_terrain_ground", "pcl_terrain_stepfield", "pcl_terrain_map"})
+    same(std::string("PlyColourAfterXyz_") + (tool + 12), "bgr_after_xyz.ply",
+         PlyLayout::kBgrAfterXyz, tool);
+  same("PlyBlueWithoutRed", "blue_without_red.ply", PlyLayout::kBlueBeforeXyz,
+       "pcl_terrain_classify");
+  for (const char* tool : {"pcl_terrain_classify", "pcl_terrain_ground"})
+    same(std::string("PlyCameraBeforeVertices_") + (tool + 12), "camera_first.ply",
+         PlyLayout::kCameraBefore, tool);
+  same("PlyObjInfoClaims10000Square", "obj_info.ply", PlyLayout::kObjInfo10000,
+       "pcl_terrain_classify");
 
   // --- PCD -------------------------------------------------------------------------------------
   cloud("PcdEmpty", c.file("empty.pcd", ""), "empty file");

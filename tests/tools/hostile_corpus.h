@@ -17,10 +17,14 @@ struct HostileCase {
   std::string reason;             ///< a substring of stdout + stderr that states the reason
   bool good_input_too = false;  ///< a good cloud follows the bad one: its record must say "ok"-like
   bool json_lines = true;       ///< stdout must be valid JSON Lines (--json given)
+  /// A well-formed input that readers used to get wrong (issue 30): the tool is given it and then
+  /// reference.pcd (the same points as PCD); both records must be equal but for "file" and timings.
+  bool same_as_reference = false;
 };
 
 /// The corpus's cases with their inputs under dir; with write, the files are written too (dir must
-/// exist and be empty). Without, only the cases (cheap: for registering the tests).
+/// exist and hold good.pcd, the SR-3000 frame the PLY variants and reference.pcd are made of).
+/// Without, only the cases (cheap: for registering the tests).
 std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write);
 
 }  // namespace pcl_terrain::test

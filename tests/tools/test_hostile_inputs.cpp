@@ -41,10 +41,10 @@ void writeCorpus() {
     const std::string& d = corpusDir();
     fs::remove_all(d);
     fs::create_directories(d);
-    hostileCorpus(d, true);
     // The good cloud that follows each bad one: an SR-3000 frame of a stepfield, as the tools
-    // expect.
+    // expect. First: the corpus's PLY variants are made of it.
     writeStepfieldFrame(d + "/good.pcd");
+    hostileCorpus(d, true);
 #ifdef PCL_TERRAIN_TEXTON_TOOL
     // Two classes of two noise photos (fixed seed): enough for a texton model to classify with.
     std::mt19937 rng(7);
@@ -123,6 +123,23 @@ TEST_P(HostileInput, NamedReasonNoCrashNoHangBoundedMemory) {
     std::vector<nlohmann::json> records;
     ASSERT_NO_THROW(records = run.jsonLines()) << run.out;
     ASSERT_FALSE(records.empty());
+    if (c.same_as_reference) {
+      // Equal records but for the name and the timings: the PLY was read as the PCD was.
+      ASSERT_EQ(records.size(), 2u) << run.out;
+      for (nlohmann::json& r : records)
+        for (auto it = r.begin(); it != r.end();)
+          it = it.key() == "file" || it.key().find("ms") != std::string::npos ||
+                       it.key().find("time") != std::string::npos
+                   ? r.erase(it)
+                   : std::next(it);
+      EXPECT_EQ(records.front(), records.back());
+      EXPECT_NE(records.front().value("status", ""), "error") << records.front().dump();
+      return;
+    }
+    if (c.exit_code == 0) {  // a well-formed input that used to crash: read, not refused
+      EXPECT_NE(records.front().value("status", ""), "error") << records.front().dump();
+      return;
+    }
     EXPECT_EQ(records.front().value("status", ""), "error") << records.front().dump();
     if (c.good_input_too) {
       ASSERT_EQ(records.size(), 2u) << run.out;

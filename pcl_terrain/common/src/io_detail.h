@@ -72,36 +72,51 @@ bool readPrefix(const std::string& path, std::size_t max_bytes, std::string& byt
 bool readHeaderPrefix(const std::string& path, std::size_t max_bytes, std::uint64_t& file_size,
                       std::string& prefix, std::string& error);
 
-/// \brief Stores n points, read in double precision by get(i, xyz), into cloud (resized; width and
-/// height are the caller's). With offset given, large coordinates are re-centred before the cast to
-/// float (CoordinateRange::recentringOffset(), written to *offset); without, they are stored as
-/// read.
-template <class Get>
-void storeXYZ(std::size_t n, const Get& get, pcl::PointCloud<pcl::PointXYZ>& cloud,
-              Eigen::Vector3d* offset) {
+/// \brief Stores n points into cloud (resized; width and height are the caller's), for readers that
+/// can only walk their points in order: walk(use) calls use(i, xyz) for i = 0 .. n-1 with the
+/// point in double precision and returns false (leaving its reason) if the data is bad; it is
+/// called twice when re-centring. With offset given, large coordinates are re-centred before the
+/// cast to float (CoordinateRange::recentringOffset(), written to *offset); without, they are
+/// stored as read. \return what the walks returned
+template <class Walk>
+bool storeWalkedXYZ(std::size_t n, const Walk& walk, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                    Eigen::Vector3d* offset) {
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();
   if (offset) {
     CoordinateRange range;
-    double v[3];
-    for (std::size_t i = 0; i < n; ++i) {
-      get(i, v);
-      range.add(i, v[0], v[1], v[2]);
-    }
+    if (!walk([&](std::size_t i, const double* v) { range.add(i, v[0], v[1], v[2]); }))
+      return false;
     shift = range.recentringOffset();
     *offset = shift;
   }
   cloud.resize(n);
   bool dense = true;
-  double v[3];
-  for (std::size_t i = 0; i < n; ++i) {
-    get(i, v);
+  const bool ok = walk([&](std::size_t i, const double* v) {
     pcl::PointXYZ& p = cloud[i];
     p.x = static_cast<float>(v[0] - shift.x());
     p.y = static_cast<float>(v[1] - shift.y());
     p.z = static_cast<float>(v[2] - shift.z());
     dense = dense && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-  }
+  });
   cloud.is_dense = dense;
+  return ok;
+}
+
+/// \brief storeWalkedXYZ() for readers with random access: get(i, xyz) reads point i.
+template <class Get>
+void storeXYZ(std::size_t n, const Get& get, pcl::PointCloud<pcl::PointXYZ>& cloud,
+              Eigen::Vector3d* offset) {
+  storeWalkedXYZ(
+      n,
+      [&](auto&& use) {
+        double v[3];
+        for (std::size_t i = 0; i < n; ++i) {
+          get(i, v);
+          use(i, v);
+        }
+        return true;
+      },
+      cloud, offset);
 }
 
 /// \brief Copies x, y, z (float32 or float64) out of a PCL blob, keeping width and height (offset:
@@ -118,7 +133,8 @@ bool loadFloatRecords(const std::string& path, std::size_t floats_per_point,
 bool loadNpyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
                   std::string& error, Eigen::Vector3d* offset = nullptr);
 
-/// \brief Validates a PLY header (magic, vertex x/y/z, counts against the file size) and loads it.
+/// \brief Reads a PLY file once into memory and loads its vertices with our own reader
+/// (ply_reader.cpp).
 bool loadPlyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
                   std::string& error, Eigen::Vector3d* offset = nullptr);
 

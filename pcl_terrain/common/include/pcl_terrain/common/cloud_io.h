@@ -18,6 +18,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -29,6 +30,11 @@ namespace io {
 /// \brief Largest point count any loader accepts (a header claiming more is rejected before
 /// allocation).
 constexpr std::uint64_t kMaxPoints = 200000000ULL;
+
+/// \brief Largest PLY file loadCloud() reads [bytes] (4 GiB): a PLY is read whole into memory once
+/// and header and body are parsed from that one copy, so the file cannot change between the check
+/// and the read.
+constexpr std::size_t kMaxPlyFileBytes = std::size_t{4} << 30;
 
 /// \brief The name endings loadCloud() takes, for directory searches (".bin" also covers
 /// nuScenes' ".pcd.bin"). ".laz" is among them so that a directory of LAZ tiles is reported file
@@ -46,7 +52,13 @@ constexpr const char* kCloudFormatsHelp =
 ///
 /// - `.pcd`: ascii, binary, binary_compressed; any fields as long as x, y, z (float32 or float64)
 ///   exist; width/height and the sensor pose are kept, so organised clouds stay organised.
-/// - `.ply`: vertices with x, y, z properties (float or double).
+/// - `.ply`: ascii, binary_little_endian or binary_big_endian, read by our own reader (PCL's
+///   PLYReader is not used); the vertex element's x, y, z of any PLY scalar type in any property
+///   order; other properties (colours, normals, lists) and other elements before the vertices
+///   (camera, ...) skipped by their declared types, those after them not read; "comment" and
+///   "obj_info" lines ignored (the cloud is never organised by obj_info); the vertex count checked
+///   against the bytes left before anything is allocated; ascii: one record per line, every value a
+///   number of its type, messages name the line.
 /// - `.bin`: KITTI Velodyne, little-endian float32 x, y, z, intensity (16 bytes per point).
 /// - `.pcd.bin`: nuScenes sweep, little-endian float32 x, y, z, intensity, ring (20 bytes per
 /// point).
