@@ -39,6 +39,15 @@ class Corpus {
     if (write_) fs::create_directories(dir_ + "/" + name);
   }
   std::string path(const std::string& name) const { return dir_ + "/" + name; }
+  /// A file of size zero bytes that takes no disk space (a hole).
+  std::string sparse(const std::string& name, std::uintmax_t size) const {
+    const std::string p = dir_ + "/" + name;
+    if (write_) {
+      writeBytes(p, "");
+      fs::resize_file(p, size);
+    }
+    return p;
+  }
 
  private:
   std::string dir_;
@@ -221,8 +230,31 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
                "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nVIEWPOINT 0 0 nan 1 0 0 0\nPOINTS "
                "1\nDATA ascii\n1 2 3\n"),
         "VIEWPOINT");
-  cloud("PcdAllNan", c.file("allnan.pcd", pcdHeader("ascii", 2) + "nan nan nan\nnan nan nan\n"),
-        "no finite point");
+  // Degenerate clouds (issue 30): well formed, no terrain in them; insufficient data in every tool.
+  const std::string all_nan =
+      c.file("allnan.pcd", pcdHeader("ascii", 2) + "nan nan nan\nnan nan nan\n");
+  std::string repeated = pcdHeader("ascii", 500);
+  for (int i = 0; i < 500; ++i) repeated += "1.5 0.25 -0.5\n";
+  const std::string one_point = c.file("one_point_repeated.pcd", repeated);
+  const std::string origin = c.file("origin.bin", std::string(16 * 1000, '\0'));
+  for (const char* tool :
+       {"pcl_terrain_classify", "pcl_terrain_ground", "pcl_terrain_stepfield", "pcl_terrain_map"}) {
+    const std::string t = tool + 12;
+    const auto degenerate = [&](const std::string& name, const std::string& input,
+                                const std::string& reason) {
+      cloud(name + "_" + t, input, "insufficient data: " + reason, tool);
+      cases.back().exit_code = 0;
+      // map keeps driving: its record's status is the run's, the frame's reason is in "grid".
+      if (t != "map") cases.back().first_status = "insufficient_data";
+    };
+    degenerate("CloudAllNoReturns", all_nan, "no finite point (all 2 are no-returns)");
+    degenerate("CloudOnePointRepeated", one_point,
+               "all 500 finite points are the same point (1.5, 0.25, -0.5)");
+    degenerate("CloudAllAtOrigin", origin, "all 1000 finite points are at the origin");
+  }
+  // 3 GB of zeros as KITTI .bin was 187 M points at the origin ("obstacle"): refused by size.
+  cloud("KittiThreeGbOfZeros", c.sparse("zeros_3gb.bin", 3000000000ull),
+        "more than the limit of 10000000 points");
   cloud("PcdAbsurdCoordinates", c.file("absurd.pcd", pcdHeader("ascii", 1) + "1e30 0 0\n"),
         "absurd coordinates");
   cloud("PcdInfinite", c.file("inf.pcd", pcdHeader("binary", 1) + floats({INFINITY, 0.f, 0.f})),

@@ -20,6 +20,9 @@ struct HostileCase {
   /// A well-formed input that readers used to get wrong (issue 30): the tool is given it and then
   /// reference.pcd (the same points as PCD); both records must be equal but for "file" and timings.
   bool same_as_reference = false;
+  /// For a well-formed input (exit_code 0): the status its record must have ("insufficient_data");
+  /// empty: anything but "error".
+  std::string first_status;
 };
 
 /// The corpus's cases with their inputs under dir; with write, the files are written too (dir must

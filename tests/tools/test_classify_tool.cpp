@@ -291,7 +291,13 @@ TEST_F(ClassifyToolBadInput, AllNaNCloud) {
   pcl::PointCloud<pcl::PointXYZ> cloud(10, 10, pcl::PointXYZ(NAN, NAN, NAN));
   cloud.is_dense = false;
   pcl::io::savePCDFileBinary(path("nan.pcd"), cloud);
-  expectError(path("nan.pcd"), "no finite point");
+  // A blinded sensor: insufficient data like in every tool (issue 30), not a bad file.
+  const ToolRun run = runTool(kTool, sampleArgs({path("nan.pcd")}));
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  const auto lines = run.jsonLines();
+  ASSERT_EQ(lines.size(), 1u) << run.out;
+  EXPECT_EQ(lines[0]["status"], "insufficient_data");
+  EXPECT_EQ(lines[0]["error"], "insufficient data: no finite point (all 100 are no-returns)");
 }
 
 TEST_F(ClassifyToolBadInput, AbsurdCoordinates) {

@@ -267,9 +267,9 @@ TEST_F(GroundTool, EveryBadInputIsNamedAndTheBatchGoesOn) {
   const std::vector<std::pair<std::string, std::string>> bad = {
       {path("missing.pcd"), "no such file"}, {path("junk.pcd"), "PCD"},
       {path("empty.pcd"), "empty"},          {path("abc.pcd"), "no x/y/z"},
-      {path("none.pcd"), "empty cloud"},     {path("nan.pcd"), "no finite point"},
-      {path("far.pcd"), "absurd"},           {path("inf.pcd"), "infinite"},
-      {path("cut.pcd"), "truncated"},        {path("cloud.xyz"), "unsupported"}};
+      {path("none.pcd"), "empty cloud"},     {path("far.pcd"), "absurd"},
+      {path("inf.pcd"), "infinite"},         {path("cut.pcd"), "truncated"},
+      {path("cloud.xyz"), "unsupported"}};
   std::vector<std::string> a = args({});
   for (const auto& [file, reason] : bad) a.push_back(file);
   a.push_back(good);

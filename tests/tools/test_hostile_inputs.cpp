@@ -136,8 +136,11 @@ TEST_P(HostileInput, NamedReasonNoCrashNoHangBoundedMemory) {
       EXPECT_NE(records.front().value("status", ""), "error") << records.front().dump();
       return;
     }
-    if (c.exit_code == 0) {  // a well-formed input that used to crash: read, not refused
-      EXPECT_NE(records.front().value("status", ""), "error") << records.front().dump();
+    if (c.exit_code == 0) {  // a well-formed input that used to crash or mislead: read, not refused
+      if (c.first_status.empty())
+        EXPECT_NE(records.front().value("status", ""), "error") << records.front().dump();
+      else
+        EXPECT_EQ(records.front().value("status", ""), c.first_status) << records.front().dump();
       return;
     }
     EXPECT_EQ(records.front().value("status", ""), "error") << records.front().dump();

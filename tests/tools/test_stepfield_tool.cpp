@@ -128,7 +128,7 @@ TEST_F(StepfieldTool, PngLeavesAWellFormedEmptyResultAlone) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = r.jsonLines().at(0);
   EXPECT_EQ(j["status"], "insufficient_data") << r.out;
-  EXPECT_EQ(j["error"], "no finite points") << r.out;
+  EXPECT_EQ(j["error"], "insufficient data: no finite point (all 4 are no-returns)") << r.out;
   EXPECT_FALSE(j.contains("png")) << r.out;
 }
 #endif

@@ -153,12 +153,12 @@ bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& c
   for (std::size_t i = 0; i < cloud.size(); ++i)
     world.add(i, cloud[i].x + offset.x(), cloud[i].y + offset.y(), cloud[i].z + offset.z());
   std::string reason;
+  // No finite point is not refused here: like one return repeated, it is insufficient data, said
+  // by the compute path (degenerate_cloud.h), the same in every tool.
   if (world.absurd(reason))
     error = "absurd coordinates: " + reason;
   else if (cloud.empty())
     error = "empty cloud (0 points)";
-  else if (world.empty())
-    error = "no finite point (all " + std::to_string(cloud.size()) + " are NaN/inf)";
   if (!error.empty()) cloud.clear();
   return error.empty();
 }

@@ -34,9 +34,12 @@ bool loadFloatRecords(const std::string& path, std::size_t floats_per_point,
     return false;
   }
   const std::uint64_t n = size / record;
-  if (n > kMaxPoints) {
-    error = "file of " + std::to_string(n) + " points exceeds the limit of " +
-            std::to_string(kMaxPoints);
+  // One sensor sweep per file: a bound by what such a file can hold, checked before allocation
+  // (issue 30: 3 GB of zeros was 187 M points at the origin).
+  if (n > kMaxSweepPoints) {
+    error = "file of " + std::to_string(n) + " records (" + format_name +
+            ": one sensor sweep) is more than the limit of " + std::to_string(kMaxSweepPoints) +
+            " points";
     return false;
   }
   std::vector<float> raw(static_cast<std::size_t>(n * floats_per_point));

@@ -5,6 +5,8 @@
 
 #include "ground_internal.h"
 
+#include <pcl_terrain/common/degenerate_cloud.h>
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -376,7 +378,14 @@ bool GroundSegmenter::segment(const float* x, const float* y, const float* z, st
 
   levelAndBin(x, y, z, n, voting);
   result.voted_points = cell_begin_.back();
-  if (result.voted_points == 0) {
+  // The rule every tool shares (degenerate_cloud.h): one repeated return, all at the origin, all
+  // no-returns.
+  DegenerateCloudCheck degenerate;
+  for (std::size_t i = 0; i < n && !degenerate.distinct(); ++i) degenerate.add(x[i], y[i], z[i]);
+  if (!degenerate.distinct()) {
+    result.status = Status::InsufficientData;
+    result.error = "insufficient data: " + degenerate.reason();
+  } else if (result.voted_points == 0) {
     result.status = Status::InsufficientData;
     result.error = "no point between " + std::to_string(settings_.zones.min_range) + " and " +
                    std::to_string(settings_.zones.max_range) + " m of the sensor";

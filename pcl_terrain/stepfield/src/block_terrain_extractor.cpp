@@ -1,5 +1,7 @@
 #include <pcl_terrain/stepfield/block_terrain_extractor.h>
 
+#include <pcl_terrain/common/degenerate_cloud.h>
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -46,8 +48,16 @@ BlockTerrainExtractor::BlockTerrainExtractor(const BlockExtractionSettings& sett
 BlockExtraction BlockTerrainExtractor::extract(
     const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud) const {
   BlockExtraction out;
-  if (!cloud || cloud->empty()) {
-    out.reason = "no finite points";
+  // The rule every tool shares (degenerate_cloud.h): empty, all no-returns, all at the origin, one
+  // return repeated.
+  DegenerateCloudCheck degenerate;
+  if (cloud)
+    for (const pcl::PointXYZ& p : *cloud) {
+      degenerate.add(p.x, p.y, p.z);
+      if (degenerate.distinct()) break;
+    }
+  if (!degenerate.distinct()) {
+    out.reason = "insufficient data: " + degenerate.reason();
     return out;
   }
   const BlockExtractionSettings& s = settings_;

@@ -31,6 +31,12 @@ namespace io {
 /// allocation).
 constexpr std::uint64_t kMaxPoints = 200000000ULL;
 
+/// \brief Largest headerless sweep file (KITTI .bin, nuScenes .pcd.bin) loadCloud() reads [points]
+/// (10 M, 160 MB of KITTI records): one sensor sweep, and the largest spinning lidars give about
+/// 0.3 M points a sweep. Checked by the file size before anything is allocated, so 3 GB of zeros is
+/// refused rather than read as 187 M points at the origin (issue 30).
+constexpr std::uint64_t kMaxSweepPoints = 10000000ULL;
+
 /// \brief Largest PLY file loadCloud() reads [bytes] (4 GiB): a PLY is read whole into memory once
 /// and header and body are parsed from that one copy, so the file cannot change between the check
 /// and the read.
@@ -85,8 +91,9 @@ bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, s
                Eigen::Vector3d* offset);
 
 /// \brief The load every tool does: loadCloud() with re-centring, then false with a reason for an
-/// empty cloud, one without a finite point, or an infinite or absurd (beyond kAbsurdCoordinate, in
-/// world coordinates) coordinate.
+/// empty cloud or an infinite or absurd (beyond kAbsurdCoordinate, in world coordinates)
+/// coordinate. A cloud without a finite point is returned: degenerate clouds are insufficient data
+/// (degenerate_cloud.h), not bad files.
 bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
                       Eigen::Vector3d& offset, std::string& error);
 

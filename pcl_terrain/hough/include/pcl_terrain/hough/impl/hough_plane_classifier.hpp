@@ -1,5 +1,6 @@
 #pragma once
 
+#include <pcl_terrain/common/degenerate_cloud.h>
 #include <pcl_terrain/hough/hough_decision.h>
 #include <pcl_terrain/hough/hough_plane_classifier.h>
 
@@ -192,6 +193,20 @@ bool HoughPlaneClassifier<PointT>::classify(TerrainClassification& result) {
   const double valid_fraction = input_->empty() ? 0.0
                                                 : static_cast<double>(pts.finite_any_range) /
                                                       static_cast<double>(input_->size());
+  // One repeated return, all at the origin, all no-returns: no terrain however many points
+  // (issue 30: a cloud of one point repeated was "obstacle").
+  DegenerateCloudCheck degenerate;
+  for (const auto i : *indices_) {
+    const PointT& p = (*input_)[static_cast<std::size_t>(i)];
+    degenerate.add(p.x, p.y, p.z);
+    if (degenerate.distinct()) break;
+  }
+  if (!degenerate.distinct()) {
+    result.status = Status::InsufficientData;
+    result.error = "insufficient data: " + degenerate.reason();
+    deinitCompute();
+    return false;
+  }
   if (finite < req.min_points ||
       (whole_organized_cloud && valid_fraction < req.min_valid_fraction)) {
     result.status = Status::InsufficientData;
