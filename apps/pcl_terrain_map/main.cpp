@@ -10,6 +10,7 @@
 
 #include <pcl_terrain/apps/stepfield_options.h>
 #include <pcl_terrain/apps/tool_shell.h>
+#include <pcl_terrain/common/atomic_write.h>
 #include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/common/input_files.h>
@@ -87,11 +88,12 @@ int runMap(int argc, char** argv) {
                                  ->excludes(rules_opt);
   app.add_option("--detectors", detectors_path,
                  "Block feature detector file (JSON, docs/DRIVING.md); default: the shipped set");
-  app.add_option("--attitude", attitude_path,
-                 "Robot attitude per frame, JSON Lines {\"file\", \"roll_deg\", \"pitch_deg\"} "
-                 "[deg], positive roll = left side up, positive pitch = nose down (REP-103): added to the "
-                 "sensor's mount angles for levelling and given to the rules as roll_deg, "
-                 "pitch_deg (default 0)");
+  app.add_option(
+      "--attitude", attitude_path,
+      "Robot attitude per frame, JSON Lines {\"file\", \"roll_deg\", \"pitch_deg\"} "
+      "[deg], positive roll = left side up, positive pitch = nose down (REP-103): added to the "
+      "sensor's mount angles for levelling and given to the rules as roll_deg, "
+      "pitch_deg (default 0)");
   app.add_option("--odometry", odometry_path,
                  "The robot's own motion per frame, JSON Lines {\"file\", \"dx\", \"dy\" [m], "
                  "\"dyaw_deg\" [deg]} since the "
@@ -167,6 +169,9 @@ int runMap(int argc, char** argv) {
   }
   if (!save_rules_path.empty() && train_path.empty())
     return shell.usageError("--save-rules is only used with --train");
+  // Before the frames and the training: a bad destination must not cost the trained rules.
+  if (std::string error; !save_rules_path.empty() && !io::checkOutputFile(save_rules_path, error))
+    return shell.usageError("--save-rules " + save_rules_path + ": " + error);
   try {
     settings.extraction = toBlockExtractionSettings(extraction);
     settings.motion_cost_per_metre = motion_cost[0];

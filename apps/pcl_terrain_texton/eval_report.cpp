@@ -22,14 +22,9 @@ std::string pct(double r) {
 
 bool writeText(ToolShell& shell, const std::string& path, const std::string& text) {
   std::string error;
-  const bool ok = io::writeFileAtomically(
-      path,
-      [&](const std::string& tmp) {
-        std::ofstream out(tmp);
-        out << text;
-        return static_cast<bool>(out);
-      },
-      error);
+  // The shared writer checks close() too: the check before the flush let a full disk replace
+  // the old file with 0 bytes, exit 0 (issue 30).
+  const bool ok = io::writeTextAtomically(path, text, error);
   if (!ok) shell.reportFailure(path, "cannot write (" + error + ")");
   return ok;
 }

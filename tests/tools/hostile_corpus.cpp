@@ -5,6 +5,7 @@
 
 #include <pcl_terrain/common/cloud_io.h>
 
+#include <pcl/io/lzf.h>
 #include <pcl/io/pcd_io.h>
 #include <sys/stat.h>
 
@@ -71,6 +72,16 @@ std::string floats(std::initializer_list<float> v) {
 
 std::string u32(std::uint32_t v) {
   return std::string(reinterpret_cast<const char*>(&v), 4);
+}
+
+/// A binary_compressed PCD of n points at the origin, LZF-compressed as PCL writes it.
+std::string compressedZeros(std::size_t n) {
+  const std::string raw(n * 12, '\0');
+  std::vector<char> packed(raw.size() / 16 + 1024);
+  const unsigned size = pcl::lzfCompress(raw.data(), static_cast<unsigned>(raw.size()),
+                                         packed.data(), static_cast<unsigned>(packed.size()));
+  return pcdHeader("binary_compressed", n) + u32(size) +
+         u32(static_cast<std::uint32_t>(raw.size())) + std::string(packed.data(), size);
 }
 /// A PNG of this header whose image data is raw_bytes zero bytes deflated.
 std::string png(std::uint32_t w, std::uint32_t h, int depth, int colour, std::size_t raw_bytes) {
@@ -185,6 +196,12 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
   for (const char* tool : {"pcl_terrain_classify", "pcl_terrain_ground", "pcl_terrain_map"})
     cloud(std::string("PcdLzfClaims2GiB_") + (tool + 12), c.file("lzf_claims_2gib.pcd", lzf_claim),
           "cannot expand", tool);
+  // Issue 30: a sparse compressed PCD of 49 MB took 8.3 GB. 8 M points of zeros in about 1 MB:
+  // within LZF's 88x, beyond the decode budget (kCompressedDecodeFloor): refused before allocating.
+  for (const char* tool : {"pcl_terrain_classify", "pcl_terrain_ground"})
+    cloud(std::string("PcdCompressedBalloon_") + (tool + 12),
+          c.file("balloon.pcd", write ? compressedZeros(8000000) : ""),
+          "decoding would take 213 MiB, more than the limit of 192 MiB", tool);
   cloud("PcdLzfGarbage",
         c.file("lzf_garbage.pcd",
                pcdHeader("binary_compressed", 2) + u32(8) + u32(24) + std::string(8, '\xe0')),
@@ -261,6 +278,14 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
         "infinite x");
   cloud("PcdFifo", c.fifo("fifo.pcd"), "not a regular file");
   cloud("PcdMissing", c.path("missing.pcd"), "no such file");
+  // Issue 30: both were "no such file"; the OS's reason is the one to give.
+  cloud("PathNameTooLong", c.path(std::string(300, 'n') + ".pcd"), "File name too long");
+  const std::string loop = c.path("loop_a.pcd");
+  if (write) {
+    fs::create_symlink(c.path("loop_b.pcd"), loop);
+    fs::create_symlink(loop, c.path("loop_b.pcd"));
+  }
+  cloud("PathSymlinkLoop", loop, "Too many levels of symbolic links");
   cloud("CharacterDevice", "/dev/zero", "not a regular file");
   // --- PLY, KITTI .bin, NumPy, names -------------------------------------------------------------
   for (const char* tool : {"pcl_terrain_classify", "pcl_terrain_ground"})
@@ -313,6 +338,20 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
   side("RulesNotJson", c.file("rules.json", "\x01\x02\x03"), "--rules", "rules");
   side("RulesNonUtf8", c.file("rules_nonutf8.json", "{\"name\": \"\xff\xfe\"}"), "--rules",
        "UTF-8");
+  // Issue 30: nlohmann's bare "number overflow" text, with no file or line.
+  side("RulesNumberOverflow",
+       c.file("rules_1e999.json", "{\n  \"rules\": [],\n  \"x\": 1e999\n}\n"), "--rules",
+       "rules_1e999.json: line 3, column 8: number '1e999' is out of range");
+  side("DetectorsNumberOverflow", c.file("detectors_1e999.json", "[1e999]"), "--detectors",
+       "detectors_1e999.json: line 1, column 2: number '1e999' is out of range");
+  // Issue 30: the trained rules were lost after every frame and the training had run.
+  {
+    std::vector<std::string> a(map.begin() + 1, map.end());
+    a.insert(a.end(), {"--train", c.file("train.jsonl", "{}\n"), "--save-rules",
+                       dir + "/no_such_dir/rules.json", good});
+    cases.push_back({"SaveRulesMissingDirectory", "pcl_terrain_map", a, 2,
+                     "no_such_dir' does not exist", false, false});
+  }
   side("AttitudeFifo", c.fifo("attitude.jsonl"), "--attitude", "not a regular file");
   side("OdometryGarbage", c.file("odometry.jsonl", "not json\n"), "--odometry", "odometry");
   const std::vector<std::string> eval_run = {"--run", "--angle-resolution", "45"};
@@ -425,6 +464,14 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
         "model_truncated.json");
   model("ModelMissing", c.path("no_model.json"), "no_model.json");
   model("ModelFifo", c.fifo("model_fifo.json"), "not a regular file");
+  // Issue 30: version 4294967298 and 2.9 were read as 2.
+  const std::string model_head = R"({"format": "pcl_terrain_texton_model", "version": )";
+  model("ModelVersionFraction", c.file("model_v29.json", model_head + "2.9}"),
+        "'version' must be a whole number from -2147483648 to 2147483647 (is 2.9)");
+  model("ModelVersionWraps", c.file("model_v2e32.json", model_head + "4294967298}"),
+        "(is 4294967298)");
+  model("ModelNumberOverflow", c.file("model_1e999.json", model_head + "1e999}"),
+        "line 1, column 51: number '1e999' is out of range");
   // --- absurd arguments
   // ---------------------------------------------------------------------------
   auto usage = [&](const std::string& name, const std::string& tool, std::vector<std::string> a,

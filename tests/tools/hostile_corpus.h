@@ -4,12 +4,24 @@
 // give. Why generated and not stored: each file is a few bytes, and the generator says how it was
 // made.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace pcl_terrain::test {
 
 /// One malformed input run through one tool.
 struct HostileCase {
+  /// The fields every case gives, in this order (the later ones default, without -Wextra's
+  /// missing-initializer warning of a brace list).
+  HostileCase(std::string name_, std::string tool_, std::vector<std::string> args_, int exit_code_,
+              std::string reason_, bool good_input_too_, bool json_lines_)
+      : name(std::move(name_)),
+        tool(std::move(tool_)),
+        args(std::move(args_)),
+        exit_code(exit_code_),
+        reason(std::move(reason_)),
+        good_input_too(good_input_too_),
+        json_lines(json_lines_) {}
   std::string name;               ///< unique, a valid test name
   std::string tool;               ///< binary name ("pcl_terrain_classify")
   std::vector<std::string> args;  ///< the whole command line after the tool

@@ -323,10 +323,11 @@ TEST_F(MapToolTest, RulesAreNotHalfWrittenWhenSavingFails) {
   const ToolRun run = runTool(
       kMapTool, mapArgs({"--train", path("train.jsonl"), "--save-rules", path("rules_dir.json"),
                          mapSample(0), mapSample(1), mapSample(2)}));
-  EXPECT_EQ(jsonLines(run).at(2)["training"]["rule_added"], 4)
-      << "the rule was learnt; only saving fails";
-  EXPECT_EQ(run.exit_code, 1);
-  EXPECT_NE(run.err.find("rules_dir.json"), std::string::npos) << run.err;
+  // Issue 30: refused before any frame and the training run, so no trained rules are lost.
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_TRUE(run.out.empty()) << run.out;
+  EXPECT_NE(run.err.find("rules_dir.json: output path is a directory"), std::string::npos)
+      << run.err;
   EXPECT_TRUE(fs::is_directory(path("rules_dir.json")));
   std::size_t entries = 0;
   for (const auto& e : fs::directory_iterator(dir_)) {

@@ -8,12 +8,16 @@
 
 #include <atomic>
 #include <filesystem>
+#include <set>
+#include <mutex>
+#include <algorithm>
 #include <fstream>
 #include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdlib>
+#include <cstring>
 
 namespace pcl_terrain {
 namespace io {
@@ -21,30 +25,46 @@ namespace io {
 namespace fs = std::filesystem;
 
 namespace {
-// A writer killed mid-write (kill -9, a crash) leaves its ".NAME.PID.N.tmp" behind: the next write
-// of NAME removes those whose process no longer exists, so no partial file outlives a later run.
-void removeStaleTemporaries(const fs::path& dir, const std::string& name) {
-  const std::string prefix = "." + name + ".";
+// A writer killed mid-write (kill -9, a crash) leaves its ".NAME.PID.N.tmp" behind: the first
+// write of a process into a directory removes every such temporary there whose process no longer
+// exists, so no partial file outlives a later run. Once per directory, not once per write: a scan
+// per write made --labels into one directory quadratic (issue 30: 10,000 files in 24 s).
+bool firstWriteInto(const fs::path& dir) {
+  static std::mutex mutex;
+  static std::set<std::string> scanned;
+  std::error_code ec;
+  const fs::path key = fs::absolute(dir, ec).lexically_normal();
+  const std::lock_guard<std::mutex> lock(mutex);
+  return scanned.insert(ec ? dir.string() : key.string()).second;
+}
+
+// The PID of ".NAME.PID.N.tmp", or 0 if f is not such a name.
+long temporaryPid(const std::string& f) {
+  const auto digits = [](const std::string& s) {
+    return !s.empty() && s.size() < 12 &&
+           std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  if (f.size() < 10 || f[0] != '.' || f.compare(f.size() - 4, 4, ".tmp") != 0) return 0;
+  const std::string rest = f.substr(0, f.size() - 4);  // ".NAME.PID.N"
+  const auto n_dot = rest.rfind('.');
+  if (n_dot == std::string::npos || n_dot == 0 || !digits(rest.substr(n_dot + 1))) return 0;
+  const auto pid_dot = rest.rfind('.', n_dot - 1);
+  if (pid_dot == std::string::npos || pid_dot < 2) return 0;  // ".X." at least
+  const std::string pid = rest.substr(pid_dot + 1, n_dot - pid_dot - 1);
+  return digits(pid) ? std::strtol(pid.c_str(), nullptr, 10) : 0;
+}
+
+void removeStaleTemporaries(const fs::path& dir) {
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    const std::string f = entry.path().filename().string();
-    if (f.size() <= prefix.size() + 4 || f.compare(0, prefix.size(), prefix) != 0 ||
-        f.compare(f.size() - 4, 4, ".tmp") != 0)
-      continue;
-    const std::string rest = f.substr(prefix.size(), f.size() - prefix.size() - 4);  // "PID.N"
-    const auto dot = rest.find('.');
-    if (dot == std::string::npos || dot == 0) continue;
-    char* end = nullptr;
-    const long pid = std::strtol(rest.c_str(), &end, 10);
-    if (end != rest.c_str() + dot || pid <= 0) continue;
-    if (::kill(static_cast<pid_t>(pid), 0) == -1 && errno == ESRCH) fs::remove(entry.path(), ec);
+    const long pid = temporaryPid(entry.path().filename().string());
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) == -1 && errno == ESRCH)
+      fs::remove(entry.path(), ec);
   }
 }
 }  // namespace
 
-bool writeFileAtomically(const std::string& path,
-                         const std::function<bool(const std::string& tmp_path)>& writer,
-                         std::string& error) {
+bool checkOutputFile(const std::string& path, std::string& error) {
   error.clear();
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
@@ -57,7 +77,22 @@ bool writeFileAtomically(const std::string& path,
     error = "output path is a directory";
     return false;
   }
-  removeStaleTemporaries(dir, target.filename().string());
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) {
+    error = "output directory '" + dir.string() + "' is not writable: " + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+bool writeFileAtomically(const std::string& path,
+                         const std::function<bool(const std::string& tmp_path)>& writer,
+                         std::string& error) {
+  error.clear();
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!checkOutputFile(path, error)) return false;
+  if (firstWriteInto(dir)) removeStaleTemporaries(dir);
   // Same directory so rename() is atomic (same file system); pid + counter keep threads and
   // concurrent processes apart; the leading dot and ".tmp" keep input scans from picking it up.
   static std::atomic<unsigned> counter{0};
@@ -89,7 +124,8 @@ bool writeTextAtomically(const std::string& path, const std::string& text, std::
       [&text](const std::string& tmp) {
         std::ofstream out(tmp, std::ios::binary);
         out << text;
-        return static_cast<bool>(out.flush());
+        out.close();  // flushes: a full disk fails here, not silently in the destructor
+        return !out.fail();
       },
       error);
 }

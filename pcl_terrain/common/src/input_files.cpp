@@ -3,6 +3,8 @@
 
 #include "pcl_terrain/common/input_files.h"
 
+#include "io_detail.h"
+
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -105,7 +107,9 @@ InputList expandInputs(const std::vector<std::string>& args,
   for (const auto& arg : args) {
     std::error_code ec;
     const fs::file_status st = fs::status(arg, ec);
-    if (ec || !fs::exists(st)) {
+    if (ec && !detail::isNotFound(ec)) {
+      out.errors.emplace_back(arg, ec.message());  // the OS's reason: a name too long, a loop
+    } else if (ec || !fs::exists(st)) {
       out.errors.emplace_back(arg, "no such file or directory");
     } else if (fs::is_directory(st)) {
       expandDirectory(arg, suffixes, out);

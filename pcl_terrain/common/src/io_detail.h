@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace pcl_terrain {
@@ -62,6 +63,10 @@ bool parsePcdHeader(const std::string& path, PcdHeader& header, std::string& err
 /// \brief Size of a regular file [bytes]; false with "file not found", "not a regular file"
 /// otherwise.
 bool regularFileSize(const std::string& path, std::uint64_t& size, std::string& error);
+
+/// \brief True for the errors that mean "no such file" (ENOENT, ENOTDIR); every other error of a
+/// path (ENAMETOOLONG, ELOOP, EACCES) is reported with the OS's own words (ec.message()).
+bool isNotFound(const std::error_code& ec);
 
 /// \brief Reads up to \a max_bytes from the start of a file.
 bool readPrefix(const std::string& path, std::size_t max_bytes, std::string& bytes,

@@ -13,9 +13,17 @@ namespace detail {
 
 namespace fs = std::filesystem;
 
+bool isNotFound(const std::error_code& ec) {
+  return ec == std::errc::no_such_file_or_directory || ec == std::errc::not_a_directory;
+}
+
 bool regularFileSize(const std::string& path, std::uint64_t& size, std::string& error) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
+  if (ec && !isNotFound(ec)) {
+    error = ec.message();  // "File name too long", "Too many levels of symbolic links", ...
+    return false;
+  }
   if (ec || !fs::exists(st)) {
     error = "file not found";
     return false;

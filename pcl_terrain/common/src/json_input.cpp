@@ -46,6 +46,16 @@ nlohmann::json parseJson(const std::string& text) {
     if (colon != std::string::npos) reason = reason.substr(colon + 2);
     throw JsonInputError(where(text, e.byte == 0 ? 0 : e.byte - 1) + ": not valid JSON (" + reason +
                          ")");
+  } catch (const nlohmann::json::out_of_range& e) {
+    // "number overflow parsing '1e999'" carries no position: find the number in the text.
+    std::string number = e.what();
+    const std::size_t open = number.find('\''), close = number.rfind('\'');
+    number = open != std::string::npos && close > open ? number.substr(open + 1, close - open - 1)
+                                                       : std::string();
+    const std::size_t at = number.empty() ? std::string::npos : text.find(number);
+    throw JsonInputError((at == std::string::npos ? std::string("") : where(text, at) + ": ") +
+                         "number " + (number.empty() ? "" : "'" + number.substr(0, 40) + "' ") +
+                         "is out of range (beyond +-1.8e308)");
   }
   if (!problem.empty()) throw JsonInputError(problem);
   return value;

@@ -59,6 +59,10 @@ bool readCompressed(std::ifstream& in, const PcdHeader& h, pcl::PCLPointCloud2& 
     error = "corrupt compressed data: " + reason;
     return false;
   }
+  // Freed before the points are allocated: the decode budget (kCompressedDecodeFloor) counts the
+  // expanded block and the points, not the packed block as well.
+  std::vector<std::uint8_t>().swap(packed);
+  blob.data.assign(h.points * h.point_size, 0);
   // Planes for every field, or (PCL's writers) for every field but the "_" padding.
   const bool with_padding = uncompressed == h.points * h.point_size;
   std::size_t plane_start = 0;
@@ -179,10 +183,10 @@ bool readPcdBody(const std::string& path, const PcdHeader& h, pcl::PCLPointCloud
   }
   // Bounded before this allocation: binary by the file size, ascii by 2 bytes per value, compressed
   // by the LZF expansion limit (parsePcdHeader).
+  if (h.data == "binary_compressed") return readCompressed(in, h, blob, error);
   blob.data.assign(h.points * h.point_size, 0);
   if (h.data == "binary")
     return readBytes(in, h.data_offset, blob.data.data(), blob.data.size(), error);
-  if (h.data == "binary_compressed") return readCompressed(in, h, blob, error);
   return readAscii(in, h, blob, error);
 }
 

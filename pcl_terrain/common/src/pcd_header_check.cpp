@@ -137,6 +137,21 @@ bool checkDataSize(const PcdHeader& h, const std::string& prefix, std::size_t da
               std::to_string(kMaxLzfExpansion) + "x)";
       return false;
     }
+    // The decode budget (issue 30: a 49 MB sparse compressed PCD took 8.3 GB): what decoding holds
+    // at once -- the expanded block and the interleaved points, then the points and the cloud at 16
+    // bytes a point -- stays within max(kCompressedDecodeFloor, kCompressedDecodeRatio x file).
+    const std::uint64_t peak = need + std::max<std::uint64_t>(uncompressed, 16 * h.points);
+    const std::uint64_t budget = std::max<std::uint64_t>(
+        kCompressedDecodeFloor, static_cast<std::uint64_t>(kCompressedDecodeRatio * file_size));
+    if (peak > budget) {
+      error = "compressed block of " + std::to_string(compressed) + " bytes expands to " +
+              std::to_string(uncompressed) + " bytes: decoding would take " +
+              std::to_string(peak >> 20) + " MiB, more than the limit of " +
+              std::to_string(budget >> 20) + " MiB (max(" +
+              std::to_string(kCompressedDecodeFloor >> 20) + " MiB, " +
+              std::to_string(kCompressedDecodeRatio).substr(0, 3) + "x the file size))";
+      return false;
+    }
   } else {
     // ascii: every value takes at least one character and one separator (the last one may lack
     // its newline), so this bound never rejects a valid file and stops PCL pre-allocating

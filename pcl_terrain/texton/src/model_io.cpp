@@ -1,6 +1,7 @@
 #include <pcl_terrain/texton/model_io.h>
 
 #include <pcl_terrain/common/json_input.h>
+#include <pcl_terrain/common/json_number.h>
 #include <pcl_terrain/common/text_file.h>
 
 #include <pcl_terrain/common/cloud_io.h>
@@ -17,7 +18,7 @@ nlohmann::json dictionaryJson(const TextonDictionary& d) {
 
 TextonDictionary dictionaryFromJson(const nlohmann::json& j) {
   TextonDictionary d;
-  const int dims = j.at("dims").get<int>();
+  const int dims = io::jsonNumber<int>(j.at("dims"), "dims");
   auto c = j.at("centres").get<std::vector<float>>();
   if (dims < 1 || c.empty() || c.size() % dims != 0)
     throw std::invalid_argument("texton array size is not k * dims");
@@ -54,7 +55,8 @@ void writeModelJson(const std::string& path, const nlohmann::json& j) {
       [&](const std::string& tmp) {
         std::ofstream out(tmp);
         out << j.dump() << '\n';
-        return static_cast<bool>(out);
+        out.close();  // the buffer reaches the disk here: ENOSPC shows now
+        return !out.fail();
       },
       error);
   if (!ok) throw ModelError(path, "cannot write model (" + error + ")");
@@ -109,7 +111,7 @@ TextonClassifier loadModel(const std::string& path, nlohmann::json* tool) {
   try {
     if (j.value("format", std::string()) != kTextonModelFormat)
       throw ModelError(path, "not a pcl_terrain texton model");
-    const int version = j.at("version").get<int>();
+    const int version = io::jsonNumber<int>(j.at("version"), "version");
     if (version != kModelVersion && version != 1)
       throw ModelError(path, "model format version " + std::to_string(version) +
                                  ", this build reads versions 1 and " +
@@ -125,8 +127,8 @@ TextonClassifier loadModel(const std::string& path, nlohmann::json* tool) {
     if (!j.at("colour_textons").is_null()) colour = dictionaryFromJson(j.at("colour_textons"));
     const nlohmann::json& cj = j.at("classifier");
     FeatureClassifier fc;
-    fc.setModel(classifierSettings(p), cj.at("feature_dims").get<int>(),
-                cj.at("histogram_dims").get<int>(),
+    fc.setModel(classifierSettings(p), io::jsonNumber<int>(cj.at("feature_dims"), "feature_dims"),
+                io::jsonNumber<int>(cj.at("histogram_dims"), "histogram_dims"),
                 cj.at("classes").get<std::vector<std::string>>(),
                 cj.at("references").get<std::vector<std::vector<float>>>(),
                 cj.at("reference_labels").get<std::vector<std::string>>(),

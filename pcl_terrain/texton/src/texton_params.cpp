@@ -1,5 +1,7 @@
 #include <pcl_terrain/texton/texton_params.h>
 
+#include <pcl_terrain/common/json_number.h>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -103,36 +105,35 @@ void to_json(nlohmann::json& j, const TextonParams& p) {
 
 void from_json(const nlohmann::json& j, TextonParams& p) {
   if (j.contains("bank")) p.bank = fromStringOrThrow<BankType>(j.at("bank").get<std::string>());
-  if (j.contains("mr8_abs_edge")) j.at("mr8_abs_edge").get_to(p.mr8_abs_edge);
-  if (j.contains("normalise_contrast")) j.at("normalise_contrast").get_to(p.normalise_contrast);
-  if (j.contains("weber")) j.at("weber").get_to(p.weber);
-  if (j.contains("downsample")) j.at("downsample").get_to(p.downsample);
-  if (j.contains("scales")) j.at("scales").get_to(p.scales);
+  io::readField(j, "mr8_abs_edge", p.mr8_abs_edge);
+  io::readField(j, "normalise_contrast", p.normalise_contrast);
+  io::readField(j, "weber", p.weber);
+  io::readField(j, "downsample", p.downsample);
+  io::readField(j, "scales", p.scales);
   if (j.contains("colour"))
     p.colour = fromStringOrThrow<ColourSpace>(j.at("colour").get<std::string>());
-  if (j.contains("colour_textons")) j.at("colour_textons").get_to(p.colour_textons);
-  if (j.contains("colour_sigma")) j.at("colour_sigma").get_to(p.colour_sigma);
-  if (j.contains("colour_intensity_weight"))
-    j.at("colour_intensity_weight").get_to(p.colour_intensity_weight);
-  if (j.contains("colour_weight")) j.at("colour_weight").get_to(p.colour_weight);
-  if (j.contains("samples_per_image")) j.at("samples_per_image").get_to(p.samples_per_image);
-  if (j.contains("textons")) j.at("textons").get_to(p.textons);
-  if (j.contains("textons_per_class")) j.at("textons_per_class").get_to(p.textons_per_class);
-  if (j.contains("kmeans_iterations")) j.at("kmeans_iterations").get_to(p.kmeans_iterations);
-  if (j.contains("seed")) j.at("seed").get_to(p.seed);
+  io::readField(j, "colour_textons", p.colour_textons);
+  io::readField(j, "colour_sigma", p.colour_sigma);
+  io::readField(j, "colour_intensity_weight", p.colour_intensity_weight);
+  io::readField(j, "colour_weight", p.colour_weight);
+  io::readField(j, "samples_per_image", p.samples_per_image);
+  io::readField(j, "textons", p.textons);
+  io::readField(j, "textons_per_class", p.textons_per_class);
+  io::readField(j, "kmeans_iterations", p.kmeans_iterations);
+  io::readField(j, "seed", p.seed);
   if (j.contains("bins")) p.bins = fromStringOrThrow<BinMode>(j.at("bins").get<std::string>());
-  if (j.contains("soft_neighbours")) j.at("soft_neighbours").get_to(p.soft_neighbours);
-  if (j.contains("vlad")) j.at("vlad").get_to(p.vlad);
+  io::readField(j, "soft_neighbours", p.soft_neighbours);
+  io::readField(j, "vlad", p.vlad);
   if (j.contains("classifier"))
     p.classifier = fromStringOrThrow<ClassifierType>(j.at("classifier").get<std::string>());
   if (j.contains("distance"))
     p.distance = fromStringOrThrow<DistanceType>(j.at("distance").get<std::string>());
   if (j.contains("svm_kernel"))
     p.svm_kernel = fromStringOrThrow<KernelType>(j.at("svm_kernel").get<std::string>());
-  if (j.contains("svm_c")) j.at("svm_c").get_to(p.svm_c);
+  io::readField(j, "svm_c", p.svm_c);
   if (j.contains("fusion")) p.fusion = fromStringOrThrow<Fusion>(j.at("fusion").get<std::string>());
-  if (j.contains("patch")) j.at("patch").get_to(p.patch);
-  if (j.contains("patches_per_image")) j.at("patches_per_image").get_to(p.patches_per_image);
+  io::readField(j, "patch", p.patch);
+  io::readField(j, "patches_per_image", p.patches_per_image);
   p.validate();
 }
 

@@ -1,5 +1,7 @@
 #include <pcl_terrain/texton/textonboost_io.h>
 
+#include <pcl_terrain/common/json_number.h>
+
 namespace pcl_terrain::texton {
 
 void saveTextonBoost(const TextonBoostClassifier& c, const std::string& path,
@@ -32,7 +34,7 @@ TextonBoostClassifier loadTextonBoost(const std::string& path, nlohmann::json* t
   try {
     if (j.value("format", std::string()) != kTextonBoostModelFormat)
       throw ModelError(path, "not a pcl_terrain TextonBoost model");
-    const int version = j.at("version").get<int>();
+    const int version = io::jsonNumber<int>(j.at("version"), "version");
     if (version != kTextonBoostModelVersion)
       throw ModelError(path, "TextonBoost model version " + std::to_string(version) +
                                  ", this build reads version " +

@@ -1,5 +1,7 @@
 #include <pcl_terrain/texton/textonboost_params.h>
 
+#include <pcl_terrain/common/json_number.h>
+
 #include <stdexcept>
 #include <string>
 
@@ -57,8 +59,8 @@ void from_json(const nlohmann::json& j, TextonBoostParams& p) {
                              {"box", &p.box},
                              {"train_stride", &p.train_stride},
                              {"test_stride", &p.test_stride}})
-    if (j.contains(name)) j.at(name).get_to(*field);
-  if (j.contains("seed")) j.at("seed").get_to(p.seed);
+    io::readField(j, name, *field);
+  io::readField(j, "seed", p.seed);
   p.validate();
 }
 

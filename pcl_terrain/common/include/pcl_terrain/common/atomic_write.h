@@ -25,6 +25,13 @@ bool writeFileAtomically(const std::string& path,
                          const std::function<bool(const std::string& tmp_path)>& writer,
                          std::string& error);
 
+/// \brief Whether writeFileAtomically(path) can succeed, asked before any work starts (issue 30:
+/// map --save-rules into a missing directory failed after every frame and the training): the
+/// directory exists, is a directory and is writable, and path is not a directory.
+/// \return false with the reason ("output directory 'd' does not exist", "output path is a
+/// directory", "output directory 'd' is not writable: Permission denied") in \a error
+bool checkOutputFile(const std::string& path, std::string& error);
+
 /// \brief Writes text (e.g. JSON, CSV, Markdown) through writeFileAtomically().
 /// \return false with the reason in \a error on failure; \a path is then left as it was
 bool writeTextAtomically(const std::string& path, const std::string& text, std::string& error);

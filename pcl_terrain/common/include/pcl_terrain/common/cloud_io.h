@@ -37,6 +37,15 @@ constexpr std::uint64_t kMaxPoints = 200000000ULL;
 /// refused rather than read as 187 M points at the origin (issue 30).
 constexpr std::uint64_t kMaxSweepPoints = 10000000ULL;
 
+/// \brief Decode budget of a binary_compressed PCD, floor [bytes] (192 MiB). What decoding holds at
+/// once (the expanded block plus the interleaved points, or those plus the cloud at 16 bytes a
+/// point) may not exceed max(kCompressedDecodeFloor, kCompressedDecodeRatio x the file's size), so
+/// a tool's peak RSS (with its ~40-60 MB of libraries) stays under max(256 MB, 4x the input).
+/// Refused before anything is allocated.
+constexpr std::uint64_t kCompressedDecodeFloor = std::uint64_t{192} << 20;
+/// \brief Decode budget of a binary_compressed PCD relative to its file size (see above).
+constexpr double kCompressedDecodeRatio = 3.5;
+
 /// \brief Largest PLY file loadCloud() reads [bytes] (4 GiB): a PLY is read whole into memory once
 /// and header and body are parsed from that one copy, so the file cannot change between the check
 /// and the read.
@@ -79,8 +88,9 @@ constexpr const char* kCloudFormatsHelp =
 /// \note A headerless `.bin` of other records (e.g. SUN RGB-D's 6 floats) whose size happens to be
 ///       a multiple of 16 cannot be told from KITTI and is read as x, y, z, intensity.
 /// \note A binary_compressed block may claim at most 88 times its compressed size (LZF's own
-///       limit), so a small file cannot reserve gigabytes; ascii values must be numbers that fit
-///       their field's type, and the row count must equal POINTS.
+///       limit), and its decoding must fit the decode budget (kCompressedDecodeFloor,
+///       kCompressedDecodeRatio), so a small file cannot reserve gigabytes; ascii values must be
+///       numbers that fit their field's type, and the row count must equal POINTS.
 bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
 
 /// \brief loadCloud() that re-centres georeferenced clouds: if a finite coordinate exceeds
