@@ -3,6 +3,10 @@
 #include "support/hand_made_images.h"
 #include "support/test_files.h"
 
+#include <pcl_terrain/common/cloud_io.h>
+
+#include <pcl/io/lzf.h>
+#include <pcl/io/pcd_io.h>
 #include <sys/stat.h>
 
 #include <cstdint>
@@ -36,6 +40,15 @@ class Corpus {
     if (write_) fs::create_directories(dir_ + "/" + name);
   }
   std::string path(const std::string& name) const { return dir_ + "/" + name; }
+  /// A file of size zero bytes that takes no disk space (a hole).
+  std::string sparse(const std::string& name, std::uintmax_t size) const {
+    const std::string p = dir_ + "/" + name;
+    if (write_) {
+      writeBytes(p, "");
+      fs::resize_file(p, size);
+    }
+    return p;
+  }
 
  private:
   std::string dir_;
@@ -60,6 +73,16 @@ std::string floats(std::initializer_list<float> v) {
 std::string u32(std::uint32_t v) {
   return std::string(reinterpret_cast<const char*>(&v), 4);
 }
+
+/// A binary_compressed PCD of n points at the origin, LZF-compressed as PCL writes it.
+std::string compressedZeros(std::size_t n) {
+  const std::string raw(n * 12, '\0');
+  std::vector<char> packed(raw.size() / 16 + 1024);
+  const unsigned size = pcl::lzfCompress(raw.data(), static_cast<unsigned>(raw.size()),
+                                         packed.data(), static_cast<unsigned>(packed.size()));
+  return pcdHeader("binary_compressed", n) + u32(size) +
+         u32(static_cast<std::uint32_t>(raw.size())) + std::string(packed.data(), size);
+}
 /// A PNG of this header whose image data is raw_bytes zero bytes deflated.
 std::string png(std::uint32_t w, std::uint32_t h, int depth, int colour, std::size_t raw_bytes) {
   return handMadePng(w, h, depth, colour, std::string(raw_bytes, '\0'));
@@ -71,6 +94,33 @@ std::string npy(const std::string& descr, const std::string& shape, const std::s
   dict += '\n';
   const auto len = static_cast<std::uint16_t>(dict.size());
   return std::string("\x93NUMPY\x01\x00", 8) + char(len & 0xff) + char(len >> 8) + dict + data;
+}
+
+/// How the PLY variants of the reference cloud lay out their vertices (issue 30's list).
+enum class PlyLayout { kBgrAfterXyz, kBlueBeforeXyz, kCameraBefore, kObjInfo10000 };
+
+/// The points of cloud as a binary little-endian PLY of the given layout.
+std::string plyOf(const pcl::PointCloud<pcl::PointXYZ>& cloud, PlyLayout layout) {
+  std::string h = "ply\nformat binary_little_endian 1.0\n";
+  std::string body;
+  if (layout == PlyLayout::kObjInfo10000) h += "obj_info num_cols 10000\nobj_info num_rows 10000\n";
+  if (layout == PlyLayout::kCameraBefore) {
+    h += "element camera 1\nproperty float view_px\nproperty float view_py\nproperty float "
+         "view_pz\n";
+    body += floats({0.f, 0.f, 0.f});
+  }
+  h += "element vertex " + std::to_string(cloud.size()) + "\n";
+  if (layout == PlyLayout::kBlueBeforeXyz) h += "property uchar blue\n";
+  h += "property float x\nproperty float y\nproperty float z\n";
+  if (layout == PlyLayout::kBgrAfterXyz)
+    h += "property uchar blue\nproperty uchar green\nproperty uchar red\n";
+  h += "end_header\n";
+  for (const pcl::PointXYZ& p : cloud) {
+    if (layout == PlyLayout::kBlueBeforeXyz) body += '\xff';
+    body += floats({p.x, p.y, p.z});
+    if (layout == PlyLayout::kBgrAfterXyz) body += "\xc8\x64\x32";
+  }
+  return h + body;
 }
 
 std::string nested(int depth) {
@@ -92,6 +142,40 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
     cases.push_back({name, tool, args, 1, reason, true, true});
   };
   const std::string xyz1 = floats({1.f, 2.f, 3.f});
+  // Well-formed PLYs that PCL's reader aborted on or read wrongly (issue 30): each must give what
+  // the same points give as a PCD (reference.pcd, unorganised like a PLY).
+  pcl::PointCloud<pcl::PointXYZ> frame;
+  if (write) {
+    std::string error;
+    if (!io::loadCloud(good, frame, error)) throw std::runtime_error(good + ": " + error);
+    frame.width = static_cast<std::uint32_t>(frame.size());
+    frame.height = 1;
+    pcl::io::savePCDFileBinary(c.path("reference.pcd"), frame);
+  }
+  auto same = [&](const std::string& name, const std::string& file, PlyLayout layout,
+                  const std::string& tool) {
+    const std::string input = c.file(file, write ? plyOf(frame, layout) : "");
+    // map merges each frame into the one before: the PLY alone, which must be read (not refused).
+    const bool map = tool == "pcl_terrain_map";
+    std::vector<std::string> args = {"--json", input};
+    if (!map) args.push_back(c.path("reference.pcd"));
+    if (tool == "pcl_terrain_stepfield" || map)
+      args.insert(args.begin(), {"--sensor-height", "0.75", "--sensor-pitch", "40"});
+    HostileCase k{name, tool, args, 0, map ? "\"blocks\"" : "\"file\"", false, true};
+    k.same_as_reference = !map;
+    cases.push_back(k);
+  };
+  for (const char* tool :
+       {"pcl_terrain_classify", "pcl_terrain_ground", "pcl_terrain_stepfield", "pcl_terrain_map"})
+    same(std::string("PlyColourAfterXyz_") + (tool + 12), "bgr_after_xyz.ply",
+         PlyLayout::kBgrAfterXyz, tool);
+  same("PlyBlueWithoutRed", "blue_without_red.ply", PlyLayout::kBlueBeforeXyz,
+       "pcl_terrain_classify");
+  for (const char* tool : {"pcl_terrain_classify", "pcl_terrain_ground"})
+    same(std::string("PlyCameraBeforeVertices_") + (tool + 12), "camera_first.ply",
+         PlyLayout::kCameraBefore, tool);
+  same("PlyObjInfoClaims10000Square", "obj_info.ply", PlyLayout::kObjInfo10000,
+       "pcl_terrain_classify");
 
   // --- PCD -------------------------------------------------------------------------------------
   cloud("PcdEmpty", c.file("empty.pcd", ""), "empty file");
@@ -112,6 +196,12 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
   for (const char* tool : {"pcl_terrain_classify", "pcl_terrain_ground", "pcl_terrain_map"})
     cloud(std::string("PcdLzfClaims2GiB_") + (tool + 12), c.file("lzf_claims_2gib.pcd", lzf_claim),
           "cannot expand", tool);
+  // Issue 30: a sparse compressed PCD of 49 MB took 8.3 GB. 8 M points of zeros in about 1 MB:
+  // within LZF's 88x, beyond the decode budget (kCompressedDecodeFloor): refused before allocating.
+  for (const char* tool : {"pcl_terrain_classify", "pcl_terrain_ground"})
+    cloud(std::string("PcdCompressedBalloon_") + (tool + 12),
+          c.file("balloon.pcd", write ? compressedZeros(8000000) : ""),
+          "decoding would take 213 MiB, more than the limit of 192 MiB", tool);
   cloud("PcdLzfGarbage",
         c.file("lzf_garbage.pcd",
                pcdHeader("binary_compressed", 2) + u32(8) + u32(24) + std::string(8, '\xe0')),
@@ -157,14 +247,45 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
                "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 1\nVIEWPOINT 0 0 nan 1 0 0 0\nPOINTS "
                "1\nDATA ascii\n1 2 3\n"),
         "VIEWPOINT");
-  cloud("PcdAllNan", c.file("allnan.pcd", pcdHeader("ascii", 2) + "nan nan nan\nnan nan nan\n"),
-        "no finite point");
+  // Degenerate clouds (issue 30): well formed, no terrain in them; insufficient data in every tool.
+  const std::string all_nan =
+      c.file("allnan.pcd", pcdHeader("ascii", 2) + "nan nan nan\nnan nan nan\n");
+  std::string repeated = pcdHeader("ascii", 500);
+  for (int i = 0; i < 500; ++i) repeated += "1.5 0.25 -0.5\n";
+  const std::string one_point = c.file("one_point_repeated.pcd", repeated);
+  const std::string origin = c.file("origin.bin", std::string(16 * 1000, '\0'));
+  for (const char* tool :
+       {"pcl_terrain_classify", "pcl_terrain_ground", "pcl_terrain_stepfield", "pcl_terrain_map"}) {
+    const std::string t = tool + 12;
+    const auto degenerate = [&](const std::string& name, const std::string& input,
+                                const std::string& reason) {
+      cloud(name + "_" + t, input, "insufficient data: " + reason, tool);
+      cases.back().exit_code = 0;
+      // map keeps driving: its record's status is the run's, the frame's reason is in "grid".
+      if (t != "map") cases.back().first_status = "insufficient_data";
+    };
+    degenerate("CloudAllNoReturns", all_nan, "no finite point (all 2 are no-returns)");
+    degenerate("CloudOnePointRepeated", one_point,
+               "all 500 finite points are the same point (1.5, 0.25, -0.5)");
+    degenerate("CloudAllAtOrigin", origin, "all 1000 finite points are at the origin");
+  }
+  // 3 GB of zeros as KITTI .bin was 187 M points at the origin ("obstacle"): refused by size.
+  cloud("KittiThreeGbOfZeros", c.sparse("zeros_3gb.bin", 3000000000ull),
+        "more than the limit of 10000000 points");
   cloud("PcdAbsurdCoordinates", c.file("absurd.pcd", pcdHeader("ascii", 1) + "1e30 0 0\n"),
         "absurd coordinates");
   cloud("PcdInfinite", c.file("inf.pcd", pcdHeader("binary", 1) + floats({INFINITY, 0.f, 0.f})),
         "infinite x");
   cloud("PcdFifo", c.fifo("fifo.pcd"), "not a regular file");
   cloud("PcdMissing", c.path("missing.pcd"), "no such file");
+  // Issue 30: both were "no such file"; the OS's reason is the one to give.
+  cloud("PathNameTooLong", c.path(std::string(300, 'n') + ".pcd"), "File name too long");
+  const std::string loop = c.path("loop_a.pcd");
+  if (write) {
+    fs::create_symlink(c.path("loop_b.pcd"), loop);
+    fs::create_symlink(loop, c.path("loop_b.pcd"));
+  }
+  cloud("PathSymlinkLoop", loop, "Too many levels of symbolic links");
   cloud("CharacterDevice", "/dev/zero", "not a regular file");
   // --- PLY, KITTI .bin, NumPy, names -------------------------------------------------------------
   for (const char* tool : {"pcl_terrain_classify", "pcl_terrain_ground"})
@@ -217,6 +338,20 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
   side("RulesNotJson", c.file("rules.json", "\x01\x02\x03"), "--rules", "rules");
   side("RulesNonUtf8", c.file("rules_nonutf8.json", "{\"name\": \"\xff\xfe\"}"), "--rules",
        "UTF-8");
+  // Issue 30: nlohmann's bare "number overflow" text, with no file or line.
+  side("RulesNumberOverflow",
+       c.file("rules_1e999.json", "{\n  \"rules\": [],\n  \"x\": 1e999\n}\n"), "--rules",
+       "rules_1e999.json: line 3, column 8: number '1e999' is out of range");
+  side("DetectorsNumberOverflow", c.file("detectors_1e999.json", "[1e999]"), "--detectors",
+       "detectors_1e999.json: line 1, column 2: number '1e999' is out of range");
+  // Issue 30: the trained rules were lost after every frame and the training had run.
+  {
+    std::vector<std::string> a(map.begin() + 1, map.end());
+    a.insert(a.end(), {"--train", c.file("train.jsonl", "{}\n"), "--save-rules",
+                       dir + "/no_such_dir/rules.json", good});
+    cases.push_back({"SaveRulesMissingDirectory", "pcl_terrain_map", a, 2,
+                     "no_such_dir' does not exist", false, false});
+  }
   side("AttitudeFifo", c.fifo("attitude.jsonl"), "--attitude", "not a regular file");
   side("OdometryGarbage", c.file("odometry.jsonl", "not json\n"), "--odometry", "odometry");
   const std::vector<std::string> eval_run = {"--run", "--angle-resolution", "45"};
@@ -329,6 +464,14 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
         "model_truncated.json");
   model("ModelMissing", c.path("no_model.json"), "no_model.json");
   model("ModelFifo", c.fifo("model_fifo.json"), "not a regular file");
+  // Issue 30: version 4294967298 and 2.9 were read as 2.
+  const std::string model_head = R"({"format": "pcl_terrain_texton_model", "version": )";
+  model("ModelVersionFraction", c.file("model_v29.json", model_head + "2.9}"),
+        "'version' must be a whole number from -2147483648 to 2147483647 (is 2.9)");
+  model("ModelVersionWraps", c.file("model_v2e32.json", model_head + "4294967298}"),
+        "(is 4294967298)");
+  model("ModelNumberOverflow", c.file("model_1e999.json", model_head + "1e999}"),
+        "line 1, column 51: number '1e999' is out of range");
   // --- absurd arguments
   // ---------------------------------------------------------------------------
   auto usage = [&](const std::string& name, const std::string& tool, std::vector<std::string> a,

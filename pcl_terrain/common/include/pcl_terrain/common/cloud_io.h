@@ -18,6 +18,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -29,6 +30,26 @@ namespace io {
 /// \brief Largest point count any loader accepts (a header claiming more is rejected before
 /// allocation).
 constexpr std::uint64_t kMaxPoints = 200000000ULL;
+
+/// \brief Largest headerless sweep file (KITTI .bin, nuScenes .pcd.bin) loadCloud() reads [points]
+/// (10 M, 160 MB of KITTI records): one sensor sweep, and the largest spinning lidars give about
+/// 0.3 M points a sweep. Checked by the file size before anything is allocated, so 3 GB of zeros is
+/// refused rather than read as 187 M points at the origin (issue 30).
+constexpr std::uint64_t kMaxSweepPoints = 10000000ULL;
+
+/// \brief Decode budget of a binary_compressed PCD, floor [bytes] (192 MiB). What decoding holds at
+/// once (the expanded block plus the interleaved points, or those plus the cloud at 16 bytes a
+/// point) may not exceed max(kCompressedDecodeFloor, kCompressedDecodeRatio x the file's size), so
+/// a tool's peak RSS (with its ~40-60 MB of libraries) stays under max(256 MB, 4x the input).
+/// Refused before anything is allocated.
+constexpr std::uint64_t kCompressedDecodeFloor = std::uint64_t{192} << 20;
+/// \brief Decode budget of a binary_compressed PCD relative to its file size (see above).
+constexpr double kCompressedDecodeRatio = 3.5;
+
+/// \brief Largest PLY file loadCloud() reads [bytes] (4 GiB): a PLY is read whole into memory once
+/// and header and body are parsed from that one copy, so the file cannot change between the check
+/// and the read.
+constexpr std::size_t kMaxPlyFileBytes = std::size_t{4} << 30;
 
 /// \brief The name endings loadCloud() takes, for directory searches (".bin" also covers
 /// nuScenes' ".pcd.bin"). ".laz" is among them so that a directory of LAZ tiles is reported file
@@ -46,7 +67,13 @@ constexpr const char* kCloudFormatsHelp =
 ///
 /// - `.pcd`: ascii, binary, binary_compressed; any fields as long as x, y, z (float32 or float64)
 ///   exist; width/height and the sensor pose are kept, so organised clouds stay organised.
-/// - `.ply`: vertices with x, y, z properties (float or double).
+/// - `.ply`: ascii, binary_little_endian or binary_big_endian, read by our own reader (PCL's
+///   PLYReader is not used); the vertex element's x, y, z of any PLY scalar type in any property
+///   order; other properties (colours, normals, lists) and other elements before the vertices
+///   (camera, ...) skipped by their declared types, those after them not read; "comment" and
+///   "obj_info" lines ignored (the cloud is never organised by obj_info); the vertex count checked
+///   against the bytes left before anything is allocated; ascii: one record per line, every value a
+///   number of its type, messages name the line.
 /// - `.bin`: KITTI Velodyne, little-endian float32 x, y, z, intensity (16 bytes per point).
 /// - `.pcd.bin`: nuScenes sweep, little-endian float32 x, y, z, intensity, ring (20 bytes per
 /// point).
@@ -61,8 +88,9 @@ constexpr const char* kCloudFormatsHelp =
 /// \note A headerless `.bin` of other records (e.g. SUN RGB-D's 6 floats) whose size happens to be
 ///       a multiple of 16 cannot be told from KITTI and is read as x, y, z, intensity.
 /// \note A binary_compressed block may claim at most 88 times its compressed size (LZF's own
-///       limit), so a small file cannot reserve gigabytes; ascii values must be numbers that fit
-///       their field's type, and the row count must equal POINTS.
+///       limit), and its decoding must fit the decode budget (kCompressedDecodeFloor,
+///       kCompressedDecodeRatio), so a small file cannot reserve gigabytes; ascii values must be
+///       numbers that fit their field's type, and the row count must equal POINTS.
 bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error);
 
 /// \brief loadCloud() that re-centres georeferenced clouds: if a finite coordinate exceeds
@@ -73,8 +101,9 @@ bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, s
                Eigen::Vector3d* offset);
 
 /// \brief The load every tool does: loadCloud() with re-centring, then false with a reason for an
-/// empty cloud, one without a finite point, or an infinite or absurd (beyond kAbsurdCoordinate, in
-/// world coordinates) coordinate.
+/// empty cloud or an infinite or absurd (beyond kAbsurdCoordinate, in world coordinates)
+/// coordinate. A cloud without a finite point is returned: degenerate clouds are insufficient data
+/// (degenerate_cloud.h), not bad files.
 bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
                       Eigen::Vector3d& offset, std::string& error);
 
