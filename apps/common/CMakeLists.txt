@@ -9,6 +9,7 @@ add_library(pcl_terrain_cli STATIC
   src/keyword_options.cpp
   src/classifier_options.cpp
   src/batch_runner.cpp
+  src/cloud_outputs.cpp
   src/progress_bar.cpp)
 target_include_directories(pcl_terrain_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(pcl_terrain_cli PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})

@@ -1,5 +1,6 @@
 #include "classify_job.h"
 
+#include <pcl_terrain/apps/cloud_outputs.h>
 #include <pcl_terrain/apps/file_job.h>
 #include <pcl_terrain/common/cloud_io.h>
 
@@ -35,30 +36,19 @@ FileOutcome classifyFile(const std::string& path, const std::string& output_stem
     if (!job.labels_dir.empty() && outcome.result.status != Status::Error) {
       outcome.labels_file =
           (std::filesystem::path(job.labels_dir) / (output_stem + ".labels.pcd")).string();
-      if (!io::savePcdAtomically(
-              outcome.labels_file,
-              HoughTerrainPipeline<pcl::PointXYZ>::labelCloud(*cloud, r.drivable), error)) {
+      if (!saveLabelCloud(outcome.labels_file, *cloud, offset, r.drivable, error)) {
         outcome.labels_file.clear();
         return failed(outcome, "cannot write labels: " + error);
       }
     }
     if (!job.split_dir.empty() && outcome.result.status != Status::Error) {
-      // As pcl_sac_segmentation_plane: the drivable plane's points and the rest, in input order.
-      pcl::PointCloud<pcl::PointXYZ> ground, rest;
-      std::vector<bool> on(cloud->size(), false);
-      for (const auto i : r.drivable) on[static_cast<std::size_t>(i)] = true;
-      for (std::size_t i = 0; i < cloud->size(); ++i) {
-        const pcl::PointXYZ& p = (*cloud)[i];
-        if (on[i])
-          ground.push_back(p);
-        else if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z))
-          rest.push_back(p);
-      }
+      // As pcl_sac_segmentation_plane: the drivable plane's points and the rest, in input order,
+      // in the file's coordinates (the same writer as pcl_terrain_ground --split).
       const auto base = std::filesystem::path(job.split_dir) / output_stem;
       outcome.ground_file = base.string() + ".ground.pcd";
       outcome.nonground_file = base.string() + ".nonground.pcd";
-      if (!io::savePcdAtomically(outcome.ground_file, ground, error) ||
-          !io::savePcdAtomically(outcome.nonground_file, rest, error)) {
+      if (!saveSplitClouds(outcome.ground_file, outcome.nonground_file, *cloud, offset, r.drivable,
+                           error)) {
         outcome.ground_file.clear();
         outcome.nonground_file.clear();
         return failed(outcome, "cannot write --split clouds: " + error);

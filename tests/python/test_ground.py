@@ -63,3 +63,40 @@ def test_bad_options_and_arrays_raise_the_tools_message():
         pcl_terrain.ground(points, no_such_option=1)
     with pytest.raises(ValueError):
         pcl_terrain.ground(np.zeros((5, 2), dtype=np.float32))
+
+
+def survey_tile(shift):
+    """A 120 x 120 m airborne-like tile (float64 (N, 3)), a point every ~1 m on a tilted plane with
+    a 12 x 12 m building 8 m tall, at the 0.001 m of a LAS; shift (e.g. UTM) added in float64."""
+    rng = np.random.default_rng(31)
+    i, j = np.meshgrid(np.arange(120.0), np.arange(120.0), indexing="ij")
+    x = 100.0 + i + rng.uniform(-0.3, 0.3, i.shape)
+    y = 200.0 + j + rng.uniform(-0.3, 0.3, j.shape)
+    roof = (i >= 30) & (i < 42) & (j >= 30) & (j < 42)
+    z = 300.0 + 0.04 * x - 0.02 * y + np.where(roof, 8.0, 0.0)
+    points = np.round(np.stack([x, y, z], axis=-1).reshape(-1, 3), 3)
+    return points + np.asarray(shift, dtype=np.float64), roof.reshape(-1)
+
+
+def test_float64_utm_keeps_its_precision():
+    """A UTM tile at 5,400,000 m northing: no cast to float32 before the re-centring, so the result
+    is the one of the same tile at small coordinates, and the grid comes back in the tile's own
+    coordinates (float64) to the millimetre."""
+    shift = np.array([512000.0, 5400000.0, 0.0])
+    utm, roof = survey_tile(shift)
+    got = pcl_terrain.ground(utm, preset="survey")
+    offset = np.asarray(got["origin_offset"])
+    assert np.abs(offset - shift).max() < 1000.0
+    local = pcl_terrain.ground(utm - offset, preset="survey")
+    assert np.array_equal(got["labels"], local["labels"])
+    assert got["labels"][roof].sum() == 0 and got["ground_points"] > 0.9 * (~roof).sum()
+    grid, lgrid = got["grid"], local["grid"]
+    assert grid["x"].dtype == np.float64 and lgrid["x"].dtype == np.float32
+    # The local grid is in the robot frame (the ground under the sensor at z = 0).
+    down = np.array([0.0, 0.0, local["sensor_height_m"]])
+    world = np.stack([grid["x"], grid["y"], grid["z"]], axis=-1)
+    robot = np.stack([lgrid["x"], lgrid["y"], lgrid["z"]], axis=-1).astype(np.float64)
+    assert np.abs(world - (robot - down + offset)).max() < 1e-3
+    # And on the tile's ground, in its own coordinates.
+    rel = world - shift
+    assert np.abs(rel[:, 2] - (300.0 + 0.04 * rel[:, 0] - 0.02 * rel[:, 1])).min() < 0.5

@@ -32,7 +32,7 @@ _pt_tests_of_tool(pcl_terrain_classify SOURCES test_classify_tool.cpp test_class
 _pt_tests_of_tool(pcl_terrain_map SOURCES test_map_tool.cpp DEPENDS pcl_terrain::stepfield)
 _pt_tests_of_tool(pcl_terrain_stepfield_tool SOURCES test_stepfield_tool.cpp DEPENDS pcl_terrain::stepfield)
 _pt_tests_of_tool(pcl_terrain_render SOURCES test_render_tool.cpp DEPENDS pcl_terrain::viz)
-_pt_tests_of_tool(pcl_terrain_ground_tool SOURCES test_ground_tool.cpp)
+_pt_tests_of_tool(pcl_terrain_ground_tool SOURCES test_ground_tool.cpp test_ground_survey_tool.cpp)
 # writeRgbPng, for the corpus's photos and the texton tool's inputs
 _pt_tests_of_tool(pcl_terrain_texton_tool DEPENDS pcl_terrain::texton)
 if(TARGET pcl_terrain_simulate AND TARGET pcl_terrain_eval)

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -201,13 +202,20 @@ TEST_F(GroundTool, GeoreferencedCloudIsRecentredNotRefused) {
   ASSERT_TRUE(j.contains("origin_offset"));
   EXPECT_GT(j["ground_points"].get<int>(), 5000);
   pcl::PointCloud<pcl::PointXYZ> input;
-  pcl::PointCloud<pcl::PointXYZL> labels;
+  pcl::PCLPointCloud2 labels;
   ASSERT_EQ(pcl::io::loadPCDFile(scan, input), 0);
   ASSERT_EQ(pcl::io::loadPCDFile(path("out/utm.labels.pcd"), labels), 0);
+  // Re-centred input: x y z come back as float64 (float32 UTM values held exactly).
+  const int fx = pcl::getFieldIndex(labels, "x"), fy = pcl::getFieldIndex(labels, "y");
+  ASSERT_GE(fx, 0);
+  ASSERT_EQ(labels.fields[fx].datatype, pcl::PCLPointField::FLOAT64);
   for (std::size_t i = 0; i < input.size(); i += 101) {
     if (!std::isfinite(input[i].x)) continue;
-    EXPECT_EQ(labels[i].x, input[i].x) << "the file's own coordinates, point " << i;
-    EXPECT_EQ(labels[i].y, input[i].y) << i;
+    double x, y;
+    std::memcpy(&x, &labels.data[i * labels.point_step + labels.fields[fx].offset], 8);
+    std::memcpy(&y, &labels.data[i * labels.point_step + labels.fields[fy].offset], 8);
+    EXPECT_EQ(x, input[i].x) << "the file's own coordinates, point " << i;
+    EXPECT_EQ(y, input[i].y) << i;
   }
 }
 

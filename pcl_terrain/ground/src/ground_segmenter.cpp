@@ -402,6 +402,10 @@ bool GroundSegmenter::segment(const float* x, const float* y, const float* z, st
   }
   planesToRobotFrame();
   grid_.sensor_position = Eigen::Vector3d(mount.forward, 0.0, sensor_height_);
+  // robot = sensor_position + correction * T * input (the voting frame moved up to the sensor).
+  grid_.input_from_robot = (Eigen::Translation3d(grid_.sensor_position) *
+                            Eigen::Isometry3d(correction.cast<double>()) * T)
+                               .inverse();
   result.cells = grid_.observedCells();
   result.passable_cells = grid_.passableCells();
   result.wall_ms =

@@ -1,5 +1,7 @@
 #include "arrays.h"
 
+#include <pcl_terrain/common/coordinate_range.h>
+
 #include <cmath>
 #include <cstring>
 #include <type_traits>
@@ -20,7 +22,8 @@ std::string shapeText(const py::array& a) {
 // The common layouts get straight loops: C-contiguous float32 with 4 columns is PointXYZ's own
 // layout (x, y, z, padding) and is one memcpy.
 template <typename T>
-std::size_t copyPoints(const py::array& a, pcl::PointCloud<pcl::PointXYZ>& cloud) {
+std::size_t copyPoints(const py::array& a, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                       const Eigen::Vector3d& offset) {
   const std::size_t n = cloud.size();
   const std::size_t columns = static_cast<std::size_t>(a.shape(a.ndim() - 1));
   const bool contiguous = (a.flags() & py::array::c_style) != 0;
@@ -30,7 +33,10 @@ std::size_t copyPoints(const py::array& a, pcl::PointCloud<pcl::PointXYZ>& cloud
     return std::isfinite(p.x + p.y + p.z) ? 1u : 0u;
   };
   std::size_t finite = 0;
-  if (contiguous && std::is_same_v<T, float> && columns == 4) {
+  // Subtracted in T (double for float64) before the cast: the re-centring of a georeferenced array.
+  const T ox = static_cast<T>(offset.x()), oy = static_cast<T>(offset.y()),
+          oz = static_cast<T>(offset.z());
+  if (contiguous && std::is_same_v<T, float> && columns == 4 && offset.isZero()) {
     std::memcpy(static_cast<void*>(out), a.data(), n * sizeof(pcl::PointXYZ));
     for (std::size_t i = 0; i < n; ++i) finite += isFinite(out[i]);
     return finite;
@@ -38,9 +44,9 @@ std::size_t copyPoints(const py::array& a, pcl::PointCloud<pcl::PointXYZ>& cloud
   if (contiguous) {
     const T* in = static_cast<const T*>(a.data());
     for (std::size_t i = 0; i < n; ++i, in += columns) {
-      out[i].x = static_cast<float>(in[0]);
-      out[i].y = static_cast<float>(in[1]);
-      out[i].z = static_cast<float>(in[2]);
+      out[i].x = static_cast<float>(in[0] - ox);
+      out[i].y = static_cast<float>(in[1] - oy);
+      out[i].z = static_cast<float>(in[2] - oz);
       finite += isFinite(out[i]);
     }
     return finite;
@@ -56,24 +62,36 @@ std::size_t copyPoints(const py::array& a, pcl::PointCloud<pcl::PointXYZ>& cloud
     for (py::ssize_t r = 0; r < rows; ++r)
       for (py::ssize_t c = 0; c < width; ++c, ++i) {
         const char* p = base + r * s_row + c * s_point;
-        out[i].x = static_cast<float>(*reinterpret_cast<const T*>(p));
-        out[i].y = static_cast<float>(*reinterpret_cast<const T*>(p + s_col));
-        out[i].z = static_cast<float>(*reinterpret_cast<const T*>(p + 2 * s_col));
+        out[i].x = static_cast<float>(*reinterpret_cast<const T*>(p) - ox);
+        out[i].y = static_cast<float>(*reinterpret_cast<const T*>(p + s_col) - oy);
+        out[i].z = static_cast<float>(*reinterpret_cast<const T*>(p + 2 * s_col) - oz);
       }
   }
   for (std::size_t i = 0; i < n; ++i) finite += isFinite(out[i]);
   return finite;
 }
 
+// The re-centring offset of a float64 array (io::loadCheckedCloud's rule, coordinate_range.h).
+Eigen::Vector3d recentringOffset(const py::array& a) {
+  const auto rows = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(a);
+  const std::size_t columns = static_cast<std::size_t>(a.shape(a.ndim() - 1));
+  const std::size_t n = static_cast<std::size_t>(rows.size()) / columns;
+  const double* in = rows.data();
+  CoordinateRange range;
+  for (std::size_t i = 0; i < n; ++i, in += columns) range.add(i, in[0], in[1], in[2]);
+  return range.recentringOffset();
+}
 }  // namespace
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr toCloud(const py::array& a, const std::string& what) {
+pcl::PointCloud<pcl::PointXYZ>::Ptr toCloud(const py::array& a, const std::string& what,
+                                            Eigen::Vector3d* offset) {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  fillCloud(a, *cloud, what);
+  fillCloud(a, *cloud, what, offset);
   return cloud;
 }
 
-void fillCloud(const py::array& a, pcl::PointCloud<pcl::PointXYZ>& cloud, const std::string& what) {
+void fillCloud(const py::array& a, pcl::PointCloud<pcl::PointXYZ>& cloud, const std::string& what,
+               Eigen::Vector3d* offset) {
   const bool flat = a.ndim() == 2 && (a.shape(1) == 3 || a.shape(1) == 4);
   const bool organised = a.ndim() == 3 && (a.shape(2) == 3 || a.shape(2) == 4);
   if (!flat && !organised)
@@ -92,7 +110,13 @@ void fillCloud(const py::array& a, pcl::PointCloud<pcl::PointXYZ>& cloud, const 
     cloud.resize(static_cast<std::uint32_t>(a.shape(1)), static_cast<std::uint32_t>(a.shape(0)));
   else
     cloud.resize(n);
-  const std::size_t finite = f32 ? copyPoints<float>(a, cloud) : copyPoints<double>(a, cloud);
+  // float32 values are what they are (the library re-centres them itself); float64 ones are
+  // re-centred here, in double, where the caller takes the offset back.
+  const Eigen::Vector3d shift =
+      offset && f64 ? recentringOffset(a) : Eigen::Vector3d::Zero().eval();
+  if (offset) *offset = shift;
+  const std::size_t finite =
+      f32 ? copyPoints<float>(a, cloud, shift) : copyPoints<double>(a, cloud, shift);
   if (finite == 0)
     throw py::value_error(what + ": no finite point (all " + std::to_string(n) + " are NaN/inf)");
   cloud.is_dense = finite == n;

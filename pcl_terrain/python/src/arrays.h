@@ -1,5 +1,6 @@
 #pragma once
 // NumPy arrays <-> PCL clouds, and JSON records -> Python objects, for the bindings.
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -17,14 +18,17 @@ namespace py = pybind11;
 /// ValueError naming `what`). The one copy the library needs, into the cloud's own layout (x, y, z
 /// plus padding, 16 bytes a point): a memcpy for C-contiguous float32 (N, 4) / (H, W, 4), a
 /// straight loop for other contiguous arrays, a strided walk otherwise (float64 is converted on the
-/// way).
+/// way). With \a offset, a float64 array beyond kLargeCoordinate (UTM) is re-centred in double
+/// before the cast, as io::loadCheckedCloud does for files: *offset receives what was subtracted
+/// [m] (zero otherwise; float32 arrays are never shifted here).
 pcl::PointCloud<pcl::PointXYZ>::Ptr toCloud(const py::array& points,
-                                            const std::string& what = "points");
+                                            const std::string& what = "points",
+                                            Eigen::Vector3d* offset = nullptr);
 
 /// As toCloud, into an existing cloud whose memory is reused (a per-thread buffer: a fresh 400 KB
 /// allocation per frame costs its page faults, ~10 % of a classification).
 void fillCloud(const py::array& points, pcl::PointCloud<pcl::PointXYZ>& cloud,
-               const std::string& what = "points");
+               const std::string& what = "points", Eigen::Vector3d* offset = nullptr);
 
 /// The cloud's x, y, z as a new (N, 3) float32 array, or (H, W, 3) when the cloud is organised.
 py::array_t<float> fromCloud(const pcl::PointCloud<pcl::PointXYZ>& cloud);

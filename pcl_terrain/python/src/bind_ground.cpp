@@ -36,18 +36,22 @@ HoughGroundSegmentation<pcl::PointXYZ>& segmentationFor(const Pairs& key) {
   return *it->second;
 }
 
-// The grid's cells that hold points as columns of arrays (robot frame [m], degrees).
-py::dict gridColumns(const TraversabilityGrid& grid) {
-  std::vector<float> x, y, z, step, incline, roughness;
+// The grid's cells that hold points as columns of arrays (degrees; x, y, z [m] in the robot frame,
+// float64 in the input's coordinates where it was re-centred: TraversabilityGrid::worldOf).
+py::dict gridColumns(const TraversabilityGrid& grid, const Eigen::Vector3d& input_offset) {
+  const Eigen::Vector3d offset = grid.origin_offset + input_offset;
+  std::vector<double> x, y, z;
+  std::vector<float> step, incline, roughness;
   std::vector<std::uint8_t> cls, passable;
   std::vector<std::uint32_t> points, ground_points;
   for (std::uint32_t i = 0; i < grid.cells.size(); ++i) {
     const GroundCell& c = grid.cells[i];
     if (c.points == 0) continue;
-    const Eigen::Vector3d centre = grid.cellCentre(i);
-    x.push_back(static_cast<float>(centre.x()));
-    y.push_back(static_cast<float>(centre.y()));
-    z.push_back(static_cast<float>(centre.z()));
+    const Eigen::Vector3d centre =
+        offset.isZero() ? grid.cellCentre(i) : grid.worldOf(grid.cellCentre(i), input_offset);
+    x.push_back(centre.x());
+    y.push_back(centre.y());
+    z.push_back(centre.z());
     step.push_back(static_cast<float>(c.step));
     incline.push_back(static_cast<float>(rad2deg(c.incline)));
     roughness.push_back(static_cast<float>(c.roughness));
@@ -58,9 +62,16 @@ py::dict gridColumns(const TraversabilityGrid& grid) {
   }
   const py::ssize_t n = static_cast<py::ssize_t>(x.size());
   py::dict out;
-  out["x"] = ownedArray(std::move(x), {n});
-  out["y"] = ownedArray(std::move(y), {n});
-  out["z"] = ownedArray(std::move(z), {n});
+  if (offset.isZero()) {
+    // Not georeferenced: float32 as the cloud itself.
+    out["x"] = py::array(ownedArray(std::move(x), {n})).attr("astype")("float32");
+    out["y"] = py::array(ownedArray(std::move(y), {n})).attr("astype")("float32");
+    out["z"] = py::array(ownedArray(std::move(z), {n})).attr("astype")("float32");
+  } else {
+    out["x"] = ownedArray(std::move(x), {n});
+    out["y"] = ownedArray(std::move(y), {n});
+    out["z"] = ownedArray(std::move(z), {n});
+  }
   out["class"] = ownedArray(std::move(cls), {n});
   out["passable"] = ownedArray(std::move(passable), {n});
   out["step"] = ownedArray(std::move(step), {n});
@@ -79,13 +90,17 @@ py::dict gridColumns(const TraversabilityGrid& grid) {
 py::dict groundOfArray(const py::array& points, const py::kwargs& kwargs) {
   const Pairs key = keywordPairs(kwargs);
   HoughGroundSegmentation<pcl::PointXYZ>& seg = segmentationFor(key);
-  const auto cloud = toCloud(points);
+  // A float64 array keeps its precision: re-centred in double here, before the float32 the
+  // segmentation works in (issue 31: casting UTM to float32 first cost samp11 1 point of error).
+  Eigen::Vector3d offset;
+  const auto cloud = toCloud(points, "points", &offset);
   pcl::PointCloud<pcl::PointXYZL> labels;
   GroundSegmentationResult r;
   withoutGil([&] {
     seg.setInputCloud(cloud);
     seg.segment(labels, r);
   });
+  if (!offset.isZero()) r.origin_offset = offset;
   py::dict out = toPython(toGroundRecord("<array>", r));
   std::vector<std::uint8_t> l(labels.size());
   for (std::size_t i = 0; i < labels.size(); ++i) l[i] = static_cast<std::uint8_t>(labels[i].label);
@@ -93,7 +108,7 @@ py::dict groundOfArray(const py::array& points, const py::kwargs& kwargs) {
   if (cloud->isOrganized())
     shape = {static_cast<py::ssize_t>(cloud->height), static_cast<py::ssize_t>(cloud->width)};
   out["labels"] = ownedArray(std::move(l), shape);
-  if (r.status != Status::Error) out["grid"] = gridColumns(seg.getGrid());
+  if (r.status != Status::Error) out["grid"] = gridColumns(seg.getGrid(), offset);
   return out;
 }
 
@@ -107,7 +122,8 @@ points: (N, 3) / (N, 4) or organised (H, W, 3) float32/float64 array in the sens
 Keyword options are pcl_terrain_ground's long options with '-' as '_' and the same units:
 preset="lidar", sensor_height=1.73, min_range=2.7, max_range=80, cell_size=2, attitude="auto"...
 Returns the ground/1 record as a dict ("file" is "<array>") plus "labels" (uint8, 1 ground, in the
-input's order and shape) and "grid" (the cells holding points: x, y, z [m, robot frame], class
+input's order and shape) and "grid" (the cells holding points: x, y, z [m, robot frame; for a
+georeferenced input float64 in the input's own coordinates], class
 (index into class_names), passable, step [m], incline_deg, roughness [m], points, ground_points).
 Raises ValueError for a bad array or option, with the tool's message.)doc");
 }

@@ -9,6 +9,7 @@
 #include <pcl/PCLPointCloud2.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <string>
 #include <vector>
@@ -19,7 +20,8 @@ namespace pcl_terrain {
 ///
 /// Frame: the robot frame of the segmentation (levelled by the mount or by the estimated attitude,
 /// the ground under the sensor at z = 0, x along the sensor's heading). Cell planes are in that
-/// frame. For a re-centred (georeferenced) input, world = robot + origin_offset.
+/// frame. input_from_robot takes them back to the input cloud's frame; for a re-centred
+/// (georeferenced) input, world = input_from_robot * robot + origin_offset (worldOf()).
 struct TraversabilityGrid {
   PolarZoneLayout layout;         ///< \brief the cells' geometry (sensor-centred) [m]
   std::vector<GroundCell> cells;  ///< \brief one per layout cell
@@ -27,6 +29,9 @@ struct TraversabilityGrid {
       Eigen::Vector3d::Zero();  ///< \brief sensor in the robot frame [m]
   Eigen::Vector3d origin_offset =
       Eigen::Vector3d::Zero();  ///< \brief subtracted from the input before segmenting [m]
+  /// \brief Robot frame -> the input cloud's frame (the mount, the estimated attitude and the
+  /// sensor's height undone) [m]; identity until a segmentation has run.
+  Eigen::Isometry3d input_from_robot = Eigen::Isometry3d::Identity();
 
   /// \brief Cells that hold at least one point [count].
   std::size_t observedCells() const;
@@ -35,6 +40,12 @@ struct TraversabilityGrid {
   /// \brief Centre of a cell in the robot frame, at its ground height (the sensor's floor if it has
   /// none) [m].
   Eigen::Vector3d cellCentre(std::uint32_t cell) const;
+  /// \brief A robot-frame position in the input file's coordinates: input_from_robot * robot +
+  /// origin_offset + input_offset (what a loader subtracted before the segmentation) [m].
+  Eigen::Vector3d worldOf(const Eigen::Vector3d& robot,
+                          const Eigen::Vector3d& input_offset = Eigen::Vector3d::Zero()) const {
+    return input_from_robot * robot + origin_offset + input_offset;
+  }
   /// \brief Cell of a robot-frame position (x, y) [m]; PolarZoneLayout::kNoCell outside.
   std::uint32_t cellAt(double x, double y) const;
 };
@@ -43,9 +54,16 @@ struct TraversabilityGrid {
 /// (robot frame [m]), class (GroundCellClass as uint8), passable (uint8), step [m], incline [deg],
 /// roughness [m], points (uint32), ground_points (uint32), ring, sector (uint16): a PCD a machine
 /// reads.
-pcl::PCLPointCloud2 gridToCloud(const TraversabilityGrid& grid);
+/// \param[in] input_offset what a loader subtracted before the segmentation saw the cloud [m]
+/// (io::loadCheckedCloud). Where grid.origin_offset + input_offset is non-zero (a georeferenced
+/// input), x y z are float64 in the input file's coordinates (worldOf()), since float32 holds a UTM
+/// northing only to 0.5 m; otherwise float32 in the robot frame as before.
+pcl::PCLPointCloud2 gridToCloud(const TraversabilityGrid& grid,
+                                const Eigen::Vector3d& input_offset = Eigen::Vector3d::Zero());
 
-/// \brief The same as CSV text: a header line, then one line per cell that holds points.
-std::string gridToCsv(const TraversabilityGrid& grid);
+/// \brief The same as CSV text: a header line, then one line per cell that holds points; x_m,
+/// y_m, z_m as gridToCloud()'s, to the millimetre.
+std::string gridToCsv(const TraversabilityGrid& grid,
+                      const Eigen::Vector3d& input_offset = Eigen::Vector3d::Zero());
 
 }  // namespace pcl_terrain

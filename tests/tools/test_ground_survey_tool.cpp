@@ -1,0 +1,228 @@
+// pcl_terrain_ground on a georeferenced survey tile (issue 31): a UTM cloud at 5,400,000 m
+// northing, written as LAS (0.001 m scale) and as a float64 PCD, comes back through --labels,
+// --split and --grid to the millimetre.
+#include "tool_runner.h"
+
+#include <pcl_terrain/common/las_file.h>
+
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/common/io.h>
+#include <pcl/io/pcd_io.h>
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <random>
+
+using namespace pcl_terrain::test;
+using nlohmann::json;
+
+namespace ground_survey_tool_test {
+const std::string kTool = PCL_TERRAIN_GROUND_TOOL;
+constexpr std::uint32_t kSeed = 31;
+const Eigen::Vector3d kUtm(512000.0, 5400000.0, 0.0);  // the tile's LAS offset [m]
+constexpr double kMm = 1e-3;                           // the asserted precision [m]
+
+// Ground of the synthetic tile: a tilted plane, 300 m above the datum at the tile's corner [m].
+double groundHeight(double x, double y) {
+  return 300.0 + 0.04 * x - 0.02 * y;
+}
+
+// A 120 x 120 m airborne-like tile, a point every ~1 m (jittered from seed kSeed) on the tilted
+// plane, with two 12 x 12 m buildings 8 m tall; x, y relative to kUtm + (100, 200) m, rounded to
+// the 0.001 m of the LAS. Class 1 (unclassified) on the ground, 6 (building) on the roofs.
+std::vector<pcl_terrain::io::LasPoint> surveyPoints() {
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  std::vector<pcl_terrain::io::LasPoint> points;
+  for (int i = 0; i < 120; ++i)
+    for (int j = 0; j < 120; ++j) {
+      const double x = 100.0 + i + jitter(rng), y = 200.0 + j + jitter(rng);
+      const bool roof =
+          (i >= 30 && i < 42 && j >= 30 && j < 42) || (i >= 75 && i < 87 && j >= 60 && j < 72);
+      pcl_terrain::io::LasPoint p;
+      p.x = kUtm.x() + std::round(x * 1000.0) / 1000.0;
+      p.y = kUtm.y() + std::round(y * 1000.0) / 1000.0;
+      p.z = std::round((groundHeight(x, y) + (roof ? 8.0 : 0.0)) * 1000.0) / 1000.0;
+      p.classification = roof ? 6 : 1;
+      p.intensity = static_cast<std::uint16_t>(i * 120 + j);
+      p.gps_time = 1000.0 + 0.001 * (i * 120 + j);
+      points.push_back(p);
+    }
+  return points;
+}
+
+// The tile as LAS 1.2 format 1, scale 0.001 m, offset kUtm; optionally with an OGC WKT VLR.
+std::string writeSurveyLas(const std::string& path, const std::string& wkt = "") {
+  pcl_terrain::io::LasHeader h;
+  h.version_minor = 2;
+  h.point_format = 1;
+  h.point_record_length = pcl_terrain::io::lasStandardRecordLength(1);
+  h.scale = {0.001, 0.001, 0.001};
+  h.offset = {kUtm.x(), kUtm.y(), kUtm.z()};
+  std::vector<pcl_terrain::io::LasVlr> vlrs;
+  if (!wkt.empty()) {
+    pcl_terrain::io::LasVlr v;
+    v.user_id = "LASF_Projection";
+    v.record_id = 2112;
+    v.description = "OGC WKT";
+    v.data.assign(wkt.begin(), wkt.end());
+    v.data.push_back(0);
+    vlrs.push_back(v);
+  }
+  std::string error;
+  EXPECT_TRUE(pcl_terrain::io::writeLas(path, h, vlrs, surveyPoints(), error)) << error;
+  return path;
+}
+
+// The tile as an ascii PCD with float64 x y z, the 0.001 m values written out.
+std::string writeSurveyPcd(const std::string& path, const Eigen::Vector3d& minus) {
+  const auto points = surveyPoints();
+  std::ofstream f(path);
+  f << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\nWIDTH "
+    << points.size() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << points.size()
+    << "\nDATA ascii\n";
+  char line[128];
+  for (const auto& p : points) {
+    std::snprintf(line, sizeof(line), "%.3f %.3f %.3f\n", p.x - minus.x(), p.y - minus.y(),
+                  p.z - minus.z());
+    f << line;
+  }
+  return path;
+}
+
+// x, y, z (as double, whatever the field type) and label (if any) of a PCD.
+struct Xyzl {
+  std::vector<Eigen::Vector3d> xyz;
+  std::vector<std::uint32_t> label;
+  bool float64 = false;  // x y z stored as float64
+};
+
+Xyzl readPcd(const std::string& path) {
+  Xyzl out;
+  pcl::PCLPointCloud2 blob;
+  EXPECT_EQ(pcl::io::loadPCDFile(path, blob), 0) << path;
+  const int fx = pcl::getFieldIndex(blob, "x"), fl = pcl::getFieldIndex(blob, "label");
+  if (fx < 0) return out;
+  out.float64 = blob.fields[fx].datatype == pcl::PCLPointField::FLOAT64;
+  const std::size_t n = std::size_t(blob.width) * blob.height;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t* rec = blob.data.data() + i * blob.point_step;
+    Eigen::Vector3d p;
+    for (int k = 0; k < 3; ++k) {
+      const pcl::PCLPointField& f = blob.fields[pcl::getFieldIndex(blob, std::string(1, "xyz"[k]))];
+      if (f.datatype == pcl::PCLPointField::FLOAT64) {
+        double v;
+        std::memcpy(&v, rec + f.offset, 8);
+        p[k] = v;
+      } else {
+        float v;
+        std::memcpy(&v, rec + f.offset, 4);
+        p[k] = v;
+      }
+    }
+    out.xyz.push_back(p);
+    if (fl >= 0) {
+      std::uint32_t l;
+      std::memcpy(&l, rec + blob.fields[fl].offset, 4);
+      out.label.push_back(l);
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> args(const std::vector<std::string>& more) {
+  return concat({"--json", "--preset", "survey"}, more);
+}
+
+using GroundSurveyTool = TempDirTest;
+
+// Labels in the input order, split in input order, grid to the millimetre: for LAS and float64 PCD.
+TEST_F(GroundSurveyTool, GeoreferencedOutputsKeepTheInputsCoordinates) {
+  SCOPED_TRACE("seed " + std::to_string(kSeed));
+  const auto truth = surveyPoints();
+  for (const std::string& input : {writeSurveyLas(path("tile.las")),
+                                   writeSurveyPcd(path("tile64.pcd"), Eigen::Vector3d::Zero())}) {
+    SCOPED_TRACE(input);
+    const std::string out = path("out");
+    const ToolRun run = runTool(
+        kTool, args({input, "--labels", out, "--split", out, "--grid", out, "--no-grid-png"}));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const json j = run.jsonLines().at(0);
+    ASSERT_EQ(j["status"], "ok") << j.dump();
+    ASSERT_TRUE(j.contains("origin_offset")) << "the re-centring stays in the record";
+    const Eigen::Vector3d offset(j["origin_offset"][0], j["origin_offset"][1],
+                                 j["origin_offset"][2]);
+    const std::string stem = out + "/" + std::filesystem::path(input).stem().string();
+
+    const Xyzl labels = readPcd(stem + ".labels.pcd");
+    ASSERT_TRUE(labels.float64);
+    ASSERT_EQ(labels.xyz.size(), truth.size());
+    std::size_t ground = 0, roofs_as_ground = 0;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      const Eigen::Vector3d t(truth[i].x, truth[i].y, truth[i].z);
+      worst = std::max(worst, (labels.xyz[i] - t).cwiseAbs().maxCoeff());
+      ground += labels.label[i];
+      roofs_as_ground += labels.label[i] && truth[i].classification == 6;
+    }
+    EXPECT_LT(worst, kMm) << "labels: worst coordinate error [m]";
+    EXPECT_EQ(ground, j["ground_points"].get<std::size_t>());
+    EXPECT_EQ(roofs_as_ground, 0u);
+    EXPECT_GT(ground, 0.9 * (truth.size() - 288));
+
+    // Split: the labelled ground then the rest, each in input order, at the input's coordinates.
+    const Xyzl g = readPcd(stem + ".ground.pcd"), rest = readPcd(stem + ".nonground.pcd");
+    ASSERT_TRUE(g.float64);
+    ASSERT_EQ(g.xyz.size(), ground);
+    ASSERT_EQ(g.xyz.size() + rest.xyz.size(), truth.size());
+    std::size_t gi = 0, ri = 0;
+    worst = 0.0;
+    for (std::size_t i = 0; i < truth.size(); ++i) {
+      const Eigen::Vector3d t(truth[i].x, truth[i].y, truth[i].z);
+      const Eigen::Vector3d& p = labels.label[i] ? g.xyz[gi++] : rest.xyz[ri++];
+      worst = std::max(worst, (p - t).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LT(worst, kMm) << "split: worst coordinate error [m]";
+
+    // Grid: the same tile moved to small coordinates by the offset gives the same cells, in the
+    // robot frame (levelled, the ground under the sensor at z = 0: the input's z + the sensor
+    // height); the georeferenced run writes them in the file's coordinates to the millimetre.
+    const std::string local = writeSurveyPcd(path("local.pcd"), offset);
+    const ToolRun lrun = runTool(kTool, args({local, "--grid", path("lout"), "--no-grid-png"}));
+    ASSERT_EQ(lrun.exit_code, 0) << lrun.err;
+    const Xyzl cells = readPcd(stem + ".grid.pcd"), lcells = readPcd(path("lout/local.grid.pcd"));
+    ASSERT_TRUE(cells.float64);
+    EXPECT_FALSE(lcells.float64) << "not georeferenced: float32 as before";
+    ASSERT_EQ(cells.xyz.size(), lcells.xyz.size());
+    ASSERT_GT(cells.xyz.size(), 50u);
+    const Eigen::Vector3d robot_to_world =
+        offset - Eigen::Vector3d(0, 0, lrun.jsonLines().at(0)["sensor_height_m"].get<double>());
+    worst = 0.0;
+    for (std::size_t c = 0; c < cells.xyz.size(); ++c)
+      worst =
+          std::max(worst, (cells.xyz[c] - (lcells.xyz[c] + robot_to_world)).cwiseAbs().maxCoeff());
+    EXPECT_LT(worst, kMm) << "grid: worst cell-centre error [m]";
+    // Cell centres lie on the tile's ground, in world coordinates.
+    const Eigen::Vector3d c0 = cells.xyz[0] - kUtm;
+    EXPECT_NEAR(c0.z(), groundHeight(c0.x(), c0.y()), 0.5);
+    std::ifstream csv(stem + ".grid.csv");
+    std::string line;
+    std::getline(csv, line);
+    std::getline(csv, line);
+    int ring, sector;
+    double x, y, z;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%d,%d,%lf,%lf,%lf", &ring, &sector, &x, &y, &z), 5)
+        << line;
+    EXPECT_NEAR(x, cells.xyz[0].x(), 0.0006);
+    EXPECT_NEAR(y, cells.xyz[0].y(), 0.0006);
+    EXPECT_NEAR(z, cells.xyz[0].z(), 0.0006);
+  }
+}
+
+}  // namespace ground_survey_tool_test
