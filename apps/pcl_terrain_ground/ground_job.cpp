@@ -1,5 +1,6 @@
 #include "ground_job.h"
 
+#include "ground_outputs_las.h"
 #include "ground_png.h"
 
 #include <pcl_terrain/apps/cloud_outputs.h>
@@ -56,6 +57,12 @@ GroundOutcome segmentFile(const std::string& path, const std::string& stem, cons
         return failed(o, "cannot write split: " + error);
       o.written.push_back(ground_file);
       o.written.push_back(nonground_file);
+    }
+    if (!job.classified_dir.empty()) {
+      const std::string file = outPath(job.classified_dir, ".las");
+      if (!writeClassifiedCopy(path, file, ground, job.nonground_class, error))
+        return failed(o, "cannot write classified LAS: " + error);
+      o.written.push_back(file);
     }
     if (!job.grid_dir.empty()) {
       const TraversabilityGrid& grid = seg.getGrid();

@@ -14,6 +14,8 @@ struct GroundJob {
   std::string labels_dir;               // empty: no DIR/<name>.labels.pcd
   std::string split_dir;                // empty: no DIR/<name>.ground.pcd and .nonground.pcd
   std::string grid_dir;                 // empty: no DIR/<name>.grid.{pcd,csv,png}
+  std::string classified_dir;           // empty: no DIR/<name>.las (LAS inputs only)
+  int nonground_class = -1;             // class of the other points there; -1 keeps theirs
   bool grid_png = false;                // the grid's PNG too (needs the viz module)
   bool sequence = false;                // one segmentation for all files, priors carried over
 };

@@ -5,6 +5,7 @@
 // reason), 2 usage error.
 #include "ground_format.h"
 #include "ground_job.h"
+#include "ground_outputs_las.h"
 #include "ground_png.h"
 
 #include <pcl_terrain/common/cloud_io.h>
@@ -77,6 +78,16 @@ int runGround(int argc, char** argv) {
                                  : " (this build has no viz module: no .grid.png)"))
       ->type_name("DIR");
   app.add_flag("--no-grid-png", no_png, "With --grid, skip the picture");
+  std::string nonground_class = "keep";
+  app.add_option("--classified", job.classified_dir,
+                 "Write DIR/<name>.las per LAS input: the input byte for byte but the classes, 2 "
+                 "(ground) on the ground points (other inputs: an error for that file)")
+      ->type_name("DIR");
+  app.add_option("--nonground-class", nonground_class,
+                 "With --classified, the class of the other points: keep (their own) or 0-31, "
+                 "e.g. 1 (unclassified)")
+      ->type_name("keep|N")
+      ->capture_default_str();
   app.add_flag("--sequence", job.sequence,
                "The inputs are one sensor's scans in time order: cell planes carry over as priors "
                "(processed one "
@@ -86,11 +97,13 @@ int runGround(int argc, char** argv) {
   try {
     job.settings = options.toSettings(app);
     job.settings.use_priors = job.sequence;
+    job.nonground_class = parseNongroundClass(nonground_class);
   } catch (const std::invalid_argument& e) {
     return shell.usageError(e.what());
   }
   job.grid_png = !job.grid_dir.empty() && !no_png && gridPngAvailable();
-  for (const std::string* dir : {&job.labels_dir, &job.split_dir, &job.grid_dir}) {
+  for (const std::string* dir :
+       {&job.labels_dir, &job.split_dir, &job.grid_dir, &job.classified_dir}) {
     std::string error;
     if (!dir->empty() && !makeDirectory(*dir, error)) return shell.usageError(error);
   }

@@ -225,4 +225,71 @@ TEST_F(GroundSurveyTool, GeoreferencedOutputsKeepTheInputsCoordinates) {
   }
 }
 
+// --classified: the input LAS back, only the classification bytes changed; class 2 on exactly the
+// record's ground points, the rest kept or set to 1.
+TEST_F(GroundSurveyTool, ClassifiedLasChangesOnlyTheClasses) {
+  SCOPED_TRACE("seed " + std::to_string(kSeed));
+  const std::string input = writeSurveyLas(path("tile.las"));
+  pcl_terrain::io::LasFile in;
+  std::string error;
+  ASSERT_TRUE(pcl_terrain::io::readLas(input, in, error)) << error;
+  for (const std::string mode : {"keep", "1"}) {
+    SCOPED_TRACE("--nonground-class " + mode);
+    const std::string out = path("classified_" + mode);
+    const ToolRun run =
+        runTool(kTool, args({input, "--classified", out, "--nonground-class", mode}));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const json j = run.jsonLines().at(0);
+    ASSERT_EQ(j["status"], "ok") << j.dump();
+    const std::string file = out + "/tile.las";
+    EXPECT_EQ(j["outputs"], json::array({file})) << "the record names the file written";
+    pcl_terrain::io::LasFile got;
+    ASSERT_TRUE(pcl_terrain::io::readLas(file, got, error)) << error;
+    ASSERT_EQ(got.bytes().size(), in.bytes().size());
+    ASSERT_EQ(got.size(), in.size());
+    // Every byte equal except each record's classification byte.
+    const std::size_t start = in.header().offset_to_point_data,
+                      step = in.header().point_record_length;
+    const std::size_t class_byte = in.classificationByte();
+    std::size_t other_bytes_changed = 0, ground = 0, wrong_rest = 0;
+    for (std::size_t b = 0; b < in.bytes().size(); ++b) {
+      const bool is_class =
+          b >= start && b < start + in.size() * step && (b - start) % step == class_byte;
+      if (!is_class) other_bytes_changed += got.bytes()[b] != in.bytes()[b];
+    }
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      if (got.classification(i) == 2) {
+        ++ground;
+        continue;
+      }
+      const int expected = mode == "keep" ? in.classification(i) : 1;
+      wrong_rest += got.classification(i) != expected;
+    }
+    EXPECT_EQ(other_bytes_changed, 0u);
+    EXPECT_EQ(ground, j["ground_points"].get<std::size_t>());
+    EXPECT_GT(ground, 10000u);
+    EXPECT_EQ(wrong_rest, 0u);
+  }
+}
+
+TEST_F(GroundSurveyTool, ClassifiedNeedsALasInputFileByFile) {
+  const std::string pcd = writeSurveyPcd(path("tile64.pcd"), Eigen::Vector3d::Zero());
+  const std::string las = writeSurveyLas(path("tile.las"));
+  const ToolRun run = runTool(kTool, args({pcd, las, "--classified", path("out")}));
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  const auto lines = run.jsonLines();
+  ASSERT_EQ(lines.size(), 2u) << run.out;
+  EXPECT_EQ(lines[0]["file"], pcd);
+  EXPECT_EQ(lines[0]["status"], "error");
+  EXPECT_NE(lines[0]["error"].get<std::string>().find("needs a LAS input"), std::string::npos)
+      << lines[0].dump();
+  EXPECT_EQ(lines[1]["status"], "ok") << "the batch goes on";
+  EXPECT_TRUE(std::filesystem::exists(path("out/tile.las")));
+  EXPECT_FALSE(std::filesystem::exists(path("out/tile64.las")));
+  // A bad --nonground-class is a usage error.
+  EXPECT_EQ(
+      runTool(kTool, args({las, "--classified", path("out"), "--nonground-class", "40"})).exit_code,
+      2);
+}
+
 }  // namespace ground_survey_tool_test
