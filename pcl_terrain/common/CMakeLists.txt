@@ -22,9 +22,15 @@ pcl_terrain_add_module(common
     src/json_lines.cpp
     src/json_input.cpp
     src/text_file.cpp
+    src/geotiff_writer.cpp
   PUBLIC_DEPENDS ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} ${PCL_FILTERS_LIBRARIES} Eigen3::Eigen nlohmann_json::nlohmann_json
   PKGCONFIG_REQUIRES pcl_common pcl_io pcl_filters eigen3 nlohmann_json)
 target_include_directories(pcl_terrain_common SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+# GeoTIFF writing only when GDAL is there (Debian's libgdal-dev); without it writeGeoTiff() says so.
+if(GDAL_FOUND)
+  target_link_libraries(pcl_terrain_common PRIVATE GDAL::GDAL)
+  target_compile_definitions(pcl_terrain_common PRIVATE PCL_TERRAIN_HAVE_GDAL)
+endif()
 # The version header from project(VERSION): tools print it with --version.
 configure_file(include/pcl_terrain/common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/pcl_terrain/common/version.h @ONLY)
 target_include_directories(pcl_terrain_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
