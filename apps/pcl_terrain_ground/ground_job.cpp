@@ -1,5 +1,6 @@
 #include "ground_job.h"
 
+#include "dtm_writer.h"
 #include "ground_outputs_las.h"
 #include "ground_png.h"
 
@@ -62,6 +63,12 @@ GroundOutcome segmentFile(const std::string& path, const std::string& stem, cons
       const std::string file = outPath(job.classified_dir, ".las");
       if (!writeClassifiedCopy(path, file, ground, job.nonground_class, error))
         return failed(o, "cannot write classified LAS: " + error);
+      o.written.push_back(file);
+    }
+    if (!job.dtm_dir.empty()) {
+      const std::string file = outPath(job.dtm_dir, ".dtm.tif");
+      if (!writeDtm(path, file, *cloud, offset, ground, job.dtm_resolution, error))
+        return failed(o, "cannot write DTM: " + error);
       o.written.push_back(file);
     }
     if (!job.grid_dir.empty()) {

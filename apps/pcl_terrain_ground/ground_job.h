@@ -16,6 +16,8 @@ struct GroundJob {
   std::string grid_dir;                 // empty: no DIR/<name>.grid.{pcd,csv,png}
   std::string classified_dir;           // empty: no DIR/<name>.las (LAS inputs only)
   int nonground_class = -1;             // class of the other points there; -1 keeps theirs
+  std::string dtm_dir;                  // empty: no DIR/<name>.dtm.tif
+  double dtm_resolution = 1.0;          // the DTM's cell size [m]
   bool grid_png = false;                // the grid's PNG too (needs the viz module)
   bool sequence = false;                // one segmentation for all files, priors carried over
 };

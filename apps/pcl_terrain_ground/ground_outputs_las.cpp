@@ -13,14 +13,14 @@ namespace pcl_terrain::apps {
 namespace {
 // ASPRS class of bare earth.
 constexpr std::uint8_t kGroundClass = 2;
+}  // namespace
 
-bool isLas(const std::string& path) {
+bool isLasPath(const std::string& path) {
   std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : std::string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext == ".las";
 }
-}  // namespace
 
 int parseNongroundClass(const std::string& text) {
   if (text == "keep") return kKeepClass;
@@ -39,7 +39,7 @@ int parseNongroundClass(const std::string& text) {
 
 bool writeClassifiedCopy(const std::string& input, const std::string& output,
                          const pcl::Indices& ground, int nonground_class, std::string& error) {
-  if (!isLas(input)) {
+  if (!isLasPath(input)) {
     // Only a LAS has records to give back byte for byte; a PCD or PLY has no classes to keep.
     error = "--classified needs a LAS input (this is not a .las file)";
     return false;

@@ -9,6 +9,10 @@ namespace pcl_terrain::apps {
 /// \brief --nonground-class keep: the other points keep the class they had.
 constexpr int kKeepClass = -1;
 
+/// \brief True for a name ending in .las (any case): the inputs --classified and the DTM's CRS
+/// read.
+bool isLasPath(const std::string& path);
+
 /// \brief Parses --nonground-class: "keep" (kKeepClass) or an ASPRS class 0-31 (every point
 /// format holds it); throws std::invalid_argument naming the option otherwise.
 int parseNongroundClass(const std::string& text);

@@ -9,6 +9,7 @@
 #include "ground_png.h"
 
 #include <pcl_terrain/common/cloud_io.h>
+#include <pcl_terrain/common/geotiff_writer.h>
 #include <pcl_terrain/apps/batch_runner.h>
 #include <pcl_terrain/apps/ground_options.h>
 #include <pcl_terrain/apps/terrain_options.h>
@@ -88,6 +89,14 @@ int runGround(int argc, char** argv) {
                  "e.g. 1 (unclassified)")
       ->type_name("keep|N")
       ->capture_default_str();
+  app.add_option("--dtm", job.dtm_dir,
+                 "Write DIR/<name>.dtm.tif: a GeoTIFF of the ground height (Float32, NaN nodata "
+                 "where no ground point is within 3 cells), north up, in the input's coordinates "
+                 "and the CRS of a LAS input (needs GDAL)")
+      ->type_name("DIR");
+  app.add_option("--dtm-resolution", job.dtm_resolution, "With --dtm, the cell size [m]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_flag("--sequence", job.sequence,
                "The inputs are one sensor's scans in time order: cell planes carry over as priors "
                "(processed one "
@@ -101,9 +110,11 @@ int runGround(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     return shell.usageError(e.what());
   }
+  if (!job.dtm_dir.empty() && !io::geoTiffWriterAvailable())
+    return shell.usageError("--dtm: built without GDAL (install libgdal-dev)");
   job.grid_png = !job.grid_dir.empty() && !no_png && gridPngAvailable();
   for (const std::string* dir :
-       {&job.labels_dir, &job.split_dir, &job.grid_dir, &job.classified_dir}) {
+       {&job.labels_dir, &job.split_dir, &job.grid_dir, &job.classified_dir, &job.dtm_dir}) {
     std::string error;
     if (!dir->empty() && !makeDirectory(*dir, error)) return shell.usageError(error);
   }

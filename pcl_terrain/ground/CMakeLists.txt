@@ -14,6 +14,7 @@ pcl_terrain_add_module(ground
     src/ground_height_grid.cpp
     src/hough_ground_segmentation.cpp
     src/ground_record.cpp
+    src/dtm_raster.cpp
   PUBLIC_DEPENDS pcl_terrain::hough
   PKGCONFIG_REQUIRES pcl_terrain_hough)
 # The ground segmentation's per-point loops (levelling, binning, residuals) are written branch-free

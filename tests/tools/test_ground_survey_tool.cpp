@@ -13,6 +13,12 @@
 
 #include <gtest/gtest.h>
 
+#ifdef PCL_TERRAIN_HAVE_GDAL
+#include <cpl_conv.h>
+#include <gdal.h>
+#include <ogr_srs_api.h>
+#endif
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -57,8 +63,9 @@ std::vector<pcl_terrain::io::LasPoint> surveyPoints() {
   return points;
 }
 
-// The tile as LAS 1.2 format 1, scale 0.001 m, offset kUtm; optionally with an OGC WKT VLR.
-std::string writeSurveyLas(const std::string& path, const std::string& wkt = "") {
+// The tile as LAS 1.2 format 1, scale 0.001 m, offset kUtm; optionally with an OGC WKT VLR or a
+// GeoKeyDirectory naming EPSG:epsg.
+std::string writeSurveyLas(const std::string& path, const std::string& wkt = "", int epsg = 0) {
   pcl_terrain::io::LasHeader h;
   h.version_minor = 2;
   h.point_format = 1;
@@ -73,6 +80,17 @@ std::string writeSurveyLas(const std::string& path, const std::string& wkt = "")
     v.description = "OGC WKT";
     v.data.assign(wkt.begin(), wkt.end());
     v.data.push_back(0);
+    vlrs.push_back(v);
+  }
+  if (epsg > 0) {
+    // GeoKeyDirectory 1.1.0 with one key: ProjectedCSTypeGeoKey (3072) = epsg.
+    const std::uint16_t keys[8] = {1, 1, 0, 1, 3072, 0, 1, static_cast<std::uint16_t>(epsg)};
+    pcl_terrain::io::LasVlr v;
+    v.user_id = "LASF_Projection";
+    v.record_id = 34735;
+    v.description = "GeoKeyDirectoryTag";
+    v.data.resize(sizeof(keys));
+    std::memcpy(v.data.data(), keys, sizeof(keys));
     vlrs.push_back(v);
   }
   std::string error;
@@ -291,5 +309,90 @@ TEST_F(GroundSurveyTool, ClassifiedNeedsALasInputFileByFile) {
       runTool(kTool, args({las, "--classified", path("out"), "--nonground-class", "40"})).exit_code,
       2);
 }
+
+#ifdef PCL_TERRAIN_HAVE_GDAL
+// --dtm: the GeoTIFF read back through GDAL has the north-up geotransform of the ground points'
+// bounds, the LAS's CRS (GeoKeyDirectory or WKT), the tilted plane's heights and NaN under the
+// middle of a building (no ground within 3 cells).
+TEST_F(GroundSurveyTool, DtmReadsBackThroughGdal) {
+  SCOPED_TRACE("seed " + std::to_string(kSeed));
+  GDALAllRegister();
+  OGRSpatialReferenceH srs = OSRNewSpatialReference(nullptr);
+  ASSERT_EQ(OSRImportFromEPSG(srs, 32632), OGRERR_NONE);
+  char* wkt = nullptr;
+  OSRExportToWkt(srs, &wkt);
+  const std::string utm32_wkt = wkt;
+  CPLFree(wkt);
+  OSRDestroySpatialReference(srs);
+  const double resolution = 1.0;
+  for (const std::string& input :
+       {writeSurveyLas(path("keys.las"), "", 32632), writeSurveyLas(path("wkt.las"), utm32_wkt)}) {
+    SCOPED_TRACE(input);
+    const std::string out = path("out");
+    const ToolRun run = runTool(kTool, args({input, "--dtm", out, "--split", out}));
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const json j = run.jsonLines().at(0);
+    const std::string stem = out + "/" + std::filesystem::path(input).stem().string();
+    const std::string tif = stem + ".dtm.tif";
+    EXPECT_EQ(j["outputs"].back(), tif);
+    // The expected extent: the ground points' bounds widened to whole cells.
+    const Xyzl ground = readPcd(stem + ".ground.pcd");
+    ASSERT_FALSE(ground.xyz.empty());
+    Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+    for (const auto& p : ground.xyz) {
+      lo = lo.cwiseMin(p.head<2>());
+      hi = hi.cwiseMax(p.head<2>());
+    }
+    const double west = std::floor(lo.x() / resolution) * resolution,
+                 north = std::ceil(hi.y() / resolution) * resolution;
+    GDALDatasetH ds = GDALOpen(tif.c_str(), GA_ReadOnly);
+    ASSERT_NE(ds, nullptr);
+    double gt[6];
+    ASSERT_EQ(GDALGetGeoTransform(ds, gt), CE_None);
+    EXPECT_DOUBLE_EQ(gt[0], west);
+    EXPECT_DOUBLE_EQ(gt[1], resolution);
+    EXPECT_DOUBLE_EQ(gt[2], 0.0);
+    EXPECT_DOUBLE_EQ(gt[3], north);
+    EXPECT_DOUBLE_EQ(gt[4], 0.0);
+    EXPECT_DOUBLE_EQ(gt[5], -resolution);
+    const int w = GDALGetRasterXSize(ds), h = GDALGetRasterYSize(ds);
+    EXPECT_EQ(w, static_cast<int>(std::round((std::ceil(hi.x()) - west) / resolution)));
+    EXPECT_EQ(h, static_cast<int>(std::round((north - std::floor(lo.y())) / resolution)));
+    EXPECT_NE(std::string(GDALGetProjectionRef(ds)).find("32632"), std::string::npos)
+        << GDALGetProjectionRef(ds);
+    ASSERT_EQ(GDALGetRasterCount(ds), 1);
+    GDALRasterBandH band = GDALGetRasterBand(ds, 1);
+    EXPECT_EQ(GDALGetRasterDataType(band), GDT_Float32);
+    int has_nodata = 0;
+    EXPECT_TRUE(std::isnan(GDALGetRasterNoDataValue(band, &has_nodata)));
+    EXPECT_TRUE(has_nodata);
+    std::vector<float> px(std::size_t(w) * h);
+    ASSERT_EQ(GDALRasterIO(band, GF_Read, 0, 0, w, h, px.data(), w, h, GDT_Float32, 0, 0), CE_None);
+    GDALClose(ds);
+    // Heights: the plane's at each cell centre. Inverse-distance weights over 3 m on a plane of
+    // slope 0.045 err most at the tile's edge, where the points are all on one side.
+    double worst = 0.0, sum = 0.0;
+    std::size_t valid = 0;
+    for (int row = 0; row < h; ++row)
+      for (int col = 0; col < w; ++col) {
+        const float v = px[std::size_t(row) * w + col];
+        if (std::isnan(v)) continue;
+        const double x = gt[0] + (col + 0.5) * gt[1] - kUtm.x(),
+                     y = gt[3] + (row + 0.5) * gt[5] - kUtm.y();
+        const double e = std::abs(v - groundHeight(x, y));
+        worst = std::max(worst, e);
+        sum += e;
+        ++valid;
+      }
+    EXPECT_GT(valid, std::size_t(0.9 * w * h));
+    EXPECT_LT(worst, 0.15) << "worst height error [m]";
+    EXPECT_LT(sum / valid, 0.03) << "mean height error [m]";
+    // Under the middle of the first building (x 130-142, y 230-242 m): no ground within reach.
+    const int col = static_cast<int>((kUtm.x() + 136.0 - gt[0]) / gt[1]),
+              row = static_cast<int>((kUtm.y() + 236.0 - gt[3]) / gt[5]);
+    EXPECT_TRUE(std::isnan(px[std::size_t(row) * w + col])) << px[std::size_t(row) * w + col];
+  }
+}
+#endif
 
 }  // namespace ground_survey_tool_test
