@@ -136,15 +136,18 @@ GroundSegmentationSettings GroundSegmentationSettings::preset(const std::string&
     s.zones.points_per_cell = 25.0;
     // Terrain, not roads: cells of 10-20 m on hills change slope and height by metres from one to
     // the next, and airborne heights are noisier (decimetres), so the cell space is steeper and
-    // taller, the bands wider. Chosen on the 15 ISPRS samples themselves (docs/GROUND.md).
-    s.vote.angle_range = deg2rad(36.0);
+    // taller, the bands wider. Chosen on the ISPRS chosen-on half only (samples 11 21 23 31 42 52
+    // 54 71; coordinate descent over these and the surface settings below, issue 31) and reported
+    // on the check half (12 22 24 41 51 53 61) in docs/GROUND.md; before, they were chosen on all
+    // 15.
+    s.vote.angle_range = deg2rad(24.0);
     s.vote.angle_step = deg2rad(6.0);
     s.vote.bin_size = 0.4;
     s.vote.below = 3.0;
-    s.decision.above = 4.0;
-    s.decision.max_rise = 4.0;
-    s.decision.band_above = 1.0;
-    s.decision.fit_band = 0.6;
+    s.decision.above = 5.0;
+    s.decision.max_rise = 3.0;
+    s.decision.band_above = 2.0;
+    s.decision.fit_band = 0.3;
     s.decision.max_roughness = 1.0;
     // Nothing stands below the ground in an airborne cloud (low outliers are rare): a point as far
     // below its cell's plane as the cell space searches is ground, where the plane of a 5-20 m
@@ -160,7 +163,7 @@ GroundSegmentationSettings GroundSegmentationSettings::preset(const std::string&
     // Hillsides bend within a 5-20 m cell and its plane leaves their points off the band (type I
     // errors on samp52/53): the height grid of the labelled ground follows them. Chosen on the
     // same eight samples, checked on the other seven (docs/GROUND.md).
-    s.surface.passes = 2;
+    s.surface.passes = 3;
     s.surface.cell_size = 5.0;
     s.surface.above = 0.8;
     s.surface.below = std::numeric_limits<double>::infinity();  // nothing stands under the ground
