@@ -65,7 +65,8 @@ int runGround(int argc, char** argv) {
   app.add_option("--labels", job.labels_dir,
                  "Write DIR/<name>.labels.pcd per input: pcl::PointXYZL in the input's order and "
                  "layout, label 1 "
-                 "ground, 0 the rest; repeated names get _2, _3, ...")
+                 "ground, 0 the rest; repeated names get _2, _3, ... A re-centred (georeferenced) "
+                 "input's --labels, --split and --grid carry float64 x y z in its own coordinates")
       ->type_name("DIR");
   app.add_option("--split", job.split_dir,
                  "Write DIR/<name>.ground.pcd and DIR/<name>.nonground.pcd (finite points)")

@@ -1,7 +1,7 @@
 # The cell classes, and HoughGroundSegmentation on the real scans of ../shared/data (those skip
 # when the folder is absent).
 pcl_terrain_add_test(test_ground
-  SOURCES test_ground_cell.cpp test_ground_real_data.cpp
+  SOURCES test_ground_cell.cpp test_ground_real_data.cpp test_dtm_raster.cpp
   DEPENDS pcl_terrain::ground ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
   LABELS ground real_data)
 
