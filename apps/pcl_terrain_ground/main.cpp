@@ -5,10 +5,12 @@
 // reason), 2 usage error.
 #include "ground_format.h"
 #include "ground_job.h"
+#include "ground_outputs_las.h"
 #include "ground_png.h"
 #include "map_output.h"
 
 #include <pcl_terrain/common/cloud_io.h>
+#include <pcl_terrain/common/geotiff_writer.h>
 #include <pcl_terrain/apps/batch_runner.h>
 #include <pcl_terrain/apps/ground_options.h>
 #include <pcl_terrain/apps/terrain_options.h>
@@ -64,7 +66,8 @@ int runGround(int argc, char** argv) {
   app.add_option("--labels", job.labels_dir,
                  "Write DIR/<name>.labels.pcd per input: pcl::PointXYZL in the input's order and "
                  "layout, label 1 "
-                 "ground, 0 the rest; repeated names get _2, _3, ...")
+                 "ground, 0 the rest; repeated names get _2, _3, ... A re-centred (georeferenced) "
+                 "input's --labels, --split and --grid carry float64 x y z in its own coordinates")
       ->type_name("DIR");
   app.add_option("--split", job.split_dir,
                  "Write DIR/<name>.ground.pcd and DIR/<name>.nonground.pcd (finite points)")
@@ -78,6 +81,24 @@ int runGround(int argc, char** argv) {
                                  : " (this build has no viz module: no .grid.png)"))
       ->type_name("DIR");
   app.add_flag("--no-grid-png", no_png, "With --grid, skip the picture");
+  std::string nonground_class = "keep";
+  app.add_option("--classified", job.classified_dir,
+                 "Write DIR/<name>.las per LAS input: the input byte for byte but the classes, 2 "
+                 "(ground) on the ground points (other inputs: an error for that file)")
+      ->type_name("DIR");
+  app.add_option("--nonground-class", nonground_class,
+                 "With --classified, the class of the other points: keep (their own) or 0-31, "
+                 "e.g. 1 (unclassified)")
+      ->type_name("keep|N")
+      ->capture_default_str();
+  app.add_option("--dtm", job.dtm_dir,
+                 "Write DIR/<name>.dtm.tif: a GeoTIFF of the ground height (Float32, NaN nodata "
+                 "where no ground point is within 3 cells), north up, in the input's coordinates "
+                 "and the CRS of a LAS input (needs GDAL)")
+      ->type_name("DIR");
+  app.add_option("--dtm-resolution", job.dtm_resolution, "With --dtm, the cell size [m]")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_flag("--sequence", job.sequence,
                "The inputs are one sensor's scans in time order: cell planes carry over as priors "
                "(processed one "
@@ -89,11 +110,15 @@ int runGround(int argc, char** argv) {
   try {
     job.settings = options.toSettings(app);
     job.settings.use_priors = job.sequence;
+    job.nonground_class = parseNongroundClass(nonground_class);
   } catch (const std::invalid_argument& e) {
     return shell.usageError(e.what());
   }
+  if (!job.dtm_dir.empty() && !io::geoTiffWriterAvailable())
+    return shell.usageError("--dtm: built without GDAL (install libgdal-dev)");
   job.grid_png = !job.grid_dir.empty() && !no_png && gridPngAvailable();
-  for (const std::string* dir : {&job.labels_dir, &job.split_dir, &job.grid_dir}) {
+  for (const std::string* dir :
+       {&job.labels_dir, &job.split_dir, &job.grid_dir, &job.classified_dir, &job.dtm_dir}) {
     std::string error;
     if (!dir->empty() && !makeDirectory(*dir, error)) return shell.usageError(error);
   }

@@ -20,6 +20,7 @@ pcl_terrain_add_module(ground
     src/map_derived_layers.cpp
     src/map_server_writer.cpp
     src/map_cells_writer.cpp
+    src/dtm_raster.cpp
   PUBLIC_DEPENDS pcl_terrain::hough
   PKGCONFIG_REQUIRES pcl_terrain_hough)
 # The ground segmentation's per-point loops (levelling, binning, residuals) are written branch-free
