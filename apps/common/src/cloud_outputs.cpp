@@ -88,28 +88,24 @@ pcl::PCLPointCloud2 worldCloud(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   return blob;
 }
 
+// PCL 1.13's PCLPointCloud2 binary writer stretches its file a page beyond the data (zeros after
+// the last point: 3,912 bytes on a 25,344-point frame), so its file is not the one its templated
+// writer gives for the same points. The header is PCL's own; the bytes are written here, in one
+// atomic write whose close is checked.
 bool saveBlobAtomically(const std::string& path, const pcl::PCLPointCloud2& blob,
+                        const Eigen::Vector4f& origin, const Eigen::Quaternionf& orientation,
                         std::string& error) {
-  return io::writeFileAtomically(
-      path,
-      [&](const std::string& tmp) {
-        return pcl::PCDWriter().writeBinary(tmp, blob, Eigen::Vector4f::Zero(),
-                                            Eigen::Quaternionf::Identity()) == 0;
-      },
-      error);
+  std::string bytes = pcl::PCDWriter().generateHeaderBinary(blob, origin, orientation);
+  bytes += "DATA binary\n";
+  bytes.append(reinterpret_cast<const char*>(blob.data.data()), blob.data.size());
+  return io::writeTextAtomically(path, bytes, error);
 }
 
 bool saveLabelCloud(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud,
                     const Eigen::Vector3d& offset, const pcl::Indices& ground, std::string& error) {
   pcl::Indices sorted;
   const pcl::PCLPointCloud2 blob = worldCloud(cloud, offset, nullptr, &ascending(ground, sorted));
-  return io::writeFileAtomically(
-      path,
-      [&](const std::string& tmp) {
-        return pcl::PCDWriter().writeBinary(tmp, blob, cloud.sensor_origin_,
-                                            cloud.sensor_orientation_) == 0;
-      },
-      error);
+  return saveBlobAtomically(path, blob, cloud.sensor_origin_, cloud.sensor_orientation_, error);
 }
 
 bool saveSplitClouds(const std::string& ground_path, const std::string& nonground_path,

@@ -87,7 +87,8 @@ py::dict gridColumns(const TraversabilityGrid& grid, const Eigen::Vector3d& inpu
 
 // ground(points, **options): this thread's segmentation for the options, the record, labels and
 // grid.
-py::dict groundOfArray(const py::array& points, const py::kwargs& kwargs) {
+py::dict groundOfArray(const py::object& points_arg, const py::kwargs& kwargs) {
+  const py::array points = asArray(points_arg);
   const Pairs key = keywordPairs(kwargs);
   HoughGroundSegmentation<pcl::PointXYZ>& seg = segmentationFor(key);
   // A float64 array keeps its precision: re-centred in double here, before the float32 the

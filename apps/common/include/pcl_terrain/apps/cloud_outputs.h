@@ -42,8 +42,17 @@ bool saveSplitClouds(const std::string& ground_path, const std::string& nongroun
                      const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Vector3d& offset,
                      const pcl::Indices& ground, std::string& error);
 
-/// \brief Saves a blob as a binary PCD through io::writeFileAtomically().
+/// \brief Saves a blob as a binary PCD (PCL's header, exactly the blob's bytes after it) in one
+/// atomic write, with the sensor pose \a origin [m] and \a orientation in the header.
 bool saveBlobAtomically(const std::string& path, const pcl::PCLPointCloud2& blob,
+                        const Eigen::Vector4f& origin, const Eigen::Quaternionf& orientation,
                         std::string& error);
+
+/// \brief saveBlobAtomically() with the sensor at the origin, unrotated.
+inline bool saveBlobAtomically(const std::string& path, const pcl::PCLPointCloud2& blob,
+                               std::string& error) {
+  return saveBlobAtomically(path, blob, Eigen::Vector4f::Zero(), Eigen::Quaternionf::Identity(),
+                            error);
+}
 
 }  // namespace pcl_terrain::apps
