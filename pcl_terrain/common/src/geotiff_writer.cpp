@@ -7,7 +7,7 @@
 
 #ifdef PCL_TERRAIN_HAVE_GDAL
 #include <cpl_conv.h>
-#include <cpl_error.h>
+#include <pcl_terrain/common/gdal_errors.h>
 #include <cpl_string.h>
 #include <gdal.h>
 #include <ogr_srs_api.h>
@@ -35,20 +35,8 @@ bool writeGeoTiff(const std::string&, const std::vector<GeoTiffBand>&, int, int,
 
 namespace {
 
-std::string gdalError(const std::string& what) {
-  const char* msg = CPLGetLastErrorMsg();
-  return what + (msg && *msg ? std::string(" (GDAL: ") + msg + ")" : std::string());
-}
-
-// GDAL would print its errors to stderr; here they become the returned reason. The handler is
-// per thread in GDAL, so concurrent writers do not see each other's messages.
-struct QuietGdal {
-  QuietGdal() {
-    CPLPushErrorHandler(CPLQuietErrorHandler);
-    CPLErrorReset();
-  }
-  ~QuietGdal() { CPLPopErrorHandler(); }
-};
+using detail::gdalError;
+using QuietGdal = detail::QuietGdalErrors;
 
 bool checkArguments(const std::vector<GeoTiffBand>& bands, int width, int height,
                     const double gt[6], std::string& error) {

@@ -2,7 +2,7 @@
 #include <pcl_terrain/sim/dem_io.h>
 
 #ifdef PCL_TERRAIN_HAVE_GDAL
-#include <cpl_error.h>
+#include <pcl_terrain/common/gdal_errors.h>
 #include <gdal.h>
 
 #include <cmath>
@@ -29,19 +29,15 @@ bool detail::loadDemGeoTiff(const std::string&, HeightField&, std::string& error
 
 namespace {
 
-// GDAL's own message for what just failed (it would otherwise print to stderr itself).
-std::string gdalError(const std::string& what) {
-  const char* msg = CPLGetLastErrorMsg();
-  return what + (msg && *msg ? std::string(" (GDAL: ") + msg + ")" : std::string());
-}
+using io::detail::gdalError;
 
-// Closes the dataset and restores the error handler on every return path.
+// Closes the dataset and restores the error handler on every return path (members are destroyed
+// after the destructor's body: the dataset closes while GDAL's errors are still kept quiet).
 struct Dataset {
+  io::detail::QuietGdalErrors quiet;
   GDALDatasetH h = nullptr;
-  Dataset() { CPLPushErrorHandler(CPLQuietErrorHandler); }
   ~Dataset() {
     if (h) GDALClose(h);
-    CPLPopErrorHandler();
   }
 };
 
