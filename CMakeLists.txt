@@ -24,8 +24,9 @@ option(PCL_TERRAIN_BUILD_PYTHON "Build the Python module (needs pybind11-dev, py
 # configure with e.g. -DPCL_TERRAIN_OPTIONAL_MODULES=sim to leave the others out of their build.
 set(PCL_TERRAIN_OPTIONAL_MODULES "sim;stepfield;driving;viz;texton" CACHE STRING "Optional modules to build")
 
+# A launcher given on the command line (a timing wrapper, distcc) wins over ccache.
 find_program(CCACHE_PROGRAM ccache)
-if(CCACHE_PROGRAM)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
 endif()
 

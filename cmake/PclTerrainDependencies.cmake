@@ -9,7 +9,15 @@ find_package(TBB QUIET)
 # Optional: GeoTIFF DEMs in the simulator (pcl_terrain_simulate --dem file.tif).
 find_package(GDAL QUIET)
 if(GDAL_FOUND)
-  message(STATUS "GDAL ${GDAL_VERSION} found: GeoTIFF DEMs are read")
+  # GDAL is loaded when a GeoTIFF is first read or written (gdal_errors.h), not linked: the
+  # library this build compiles against is named by its SONAME.
+  execute_process(COMMAND readelf -d ${GDAL_LIBRARY} OUTPUT_VARIABLE _gdal_dynamic ERROR_QUIET)
+  string(REGEX MATCH "Library soname: \\[([^]]+)\\]" _gdal_soname_line "${_gdal_dynamic}")
+  set(PCL_TERRAIN_GDAL_SONAME "${CMAKE_MATCH_1}")
+  if(NOT PCL_TERRAIN_GDAL_SONAME)
+    get_filename_component(PCL_TERRAIN_GDAL_SONAME ${GDAL_LIBRARY} NAME)
+  endif()
+  message(STATUS "GDAL ${GDAL_VERSION} found (${PCL_TERRAIN_GDAL_SONAME}, loaded on first use): GeoTIFFs are read and written")
 else()
   message(STATUS "GDAL not found: GeoTIFF DEMs are refused (install libgdal-dev)")
 endif()

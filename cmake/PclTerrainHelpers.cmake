@@ -51,26 +51,44 @@ endfunction()
 # pcl_terrain_add_app(NAME SOURCES ... DEPENDS ... [OUTPUT_NAME binary]
 #                     [VIZ_DEFINITION MACRO [VIZ_SOURCES ...]])
 # OUTPUT_NAME: the installed binary's name where the target cannot take it (a module's library owns
-# it). VIZ_DEFINITION: pictures that need the optional viz module; when it is built the tool also
-# compiles VIZ_SOURCES, links pcl_terrain::viz and is compiled with MACRO defined, else it builds
-# without them and says so in its --help. A tool that links viz registers VTK's object factories
-# (FreeType text, the off-screen window), which its pictures' labels need.
+# it). VIZ_DEFINITION: pictures that need the optional viz module; when it is built the tool is
+# compiled with MACRO defined, else it builds without pictures and says so in its --help.
+# VIZ_SOURCES: the drawing code, built into the tool's picture plugin lib<binary>_pictures.so
+# (beside the tool; installed in <libdir>/pcl_terrain), which alone links viz and VTK's rendering.
+# The tool loads it (apps/common picture_plugin.h) only when a picture is asked for: linked, VTK's
+# rendering, OpenGL and X11 were loaded on every run (issue 28). The plugin registers VTK's object
+# factories (FreeType text, the off-screen window), which the pictures' labels need.
 function(pcl_terrain_add_app name)
   cmake_parse_arguments(ARG "" "OUTPUT_NAME;VIZ_DEFINITION" "SOURCES;DEPENDS;VIZ_SOURCES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
-  set(_depends ${ARG_DEPENDS})
-  if(ARG_VIZ_DEFINITION AND TARGET pcl_terrain_viz)
-    target_sources(${name} PRIVATE ${ARG_VIZ_SOURCES})
-    target_compile_definitions(${name} PRIVATE ${ARG_VIZ_DEFINITION})
-    list(APPEND _depends pcl_terrain::viz)
-  endif()
-  target_link_libraries(${name} PRIVATE ${_depends})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS})
+  set(_binary ${name})
   if(ARG_OUTPUT_NAME)
     set_target_properties(${name} PROPERTIES OUTPUT_NAME ${ARG_OUTPUT_NAME})
+    set(_binary ${ARG_OUTPUT_NAME})
   endif()
-  if(pcl_terrain::viz IN_LIST _depends)
+  if(pcl_terrain::viz IN_LIST ARG_DEPENDS)
     vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
+  endif()
+  if(ARG_VIZ_DEFINITION AND TARGET pcl_terrain_viz)
+    target_compile_definitions(${name} PRIVATE ${ARG_VIZ_DEFINITION})
+    if(ARG_VIZ_SOURCES)
+      set(_plugin ${name}_pictures)
+      add_library(${_plugin} MODULE ${ARG_VIZ_SOURCES})
+      target_compile_options(${_plugin} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+      target_compile_definitions(${_plugin} PRIVATE ${ARG_VIZ_DEFINITION})
+      # The tool's own headers and libraries; --no-undefined: every symbol resolved at link time,
+      # none expected from the executable (which exports none).
+      target_include_directories(${_plugin} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+      target_link_libraries(${_plugin} PRIVATE ${ARG_DEPENDS} pcl_terrain::viz)
+      target_link_options(${_plugin} PRIVATE -Wl,--no-undefined)
+      set_target_properties(${_plugin} PROPERTIES OUTPUT_NAME ${_binary}_pictures
+        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      vtk_module_autoinit(TARGETS ${_plugin} MODULES ${VTK_LIBRARIES})
+      add_dependencies(${name} ${_plugin})
+      install(TARGETS ${_plugin} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/pcl_terrain COMPONENT tools)
+    endif()
   endif()
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
 endfunction()

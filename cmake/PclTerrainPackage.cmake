@@ -64,6 +64,11 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS ../libs/usr/${CMAKE_INSTALL_LIBDIR})
 set(CPACK_DEBIAN_LIBS_PACKAGE_NAME ${_pkg_libs})
 set(CPACK_DEBIAN_LIBS_PACKAGE_SECTION libs)
+# GDAL is loaded when a GeoTIFF is asked for, not linked, so dpkg-shlibdeps cannot see it: the
+# package of the library it was built against (libgdal.so.32 -> libgdal32) is recommended.
+if(PCL_TERRAIN_GDAL_SONAME MATCHES "^lib([a-z]+)\\.so\\.([0-9]+)$")
+  set(CPACK_DEBIAN_LIBS_PACKAGE_RECOMMENDS "lib${CMAKE_MATCH_1}${CMAKE_MATCH_2}")
+endif()
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
 set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS_POLICY ">=")
 # Shared libraries in /usr/lib: the ldconfig trigger Debian policy asks for (8.1.1).

@@ -10,10 +10,15 @@ add_library(pcl_terrain_cli STATIC
   src/classifier_options.cpp
   src/batch_runner.cpp
   src/cloud_outputs.cpp
-  src/progress_bar.cpp)
+  src/progress_bar.cpp
+  src/picture_plugin.cpp)
 target_include_directories(pcl_terrain_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(pcl_terrain_cli PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
-target_link_libraries(pcl_terrain_cli PUBLIC pcl_terrain::ground CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(pcl_terrain_cli PUBLIC pcl_terrain::ground CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
+                      PRIVATE ${CMAKE_DL_LIBS})
+# Picture plugins are installed in <libdir>/pcl_terrain; the tools find them from their own folder.
+file(RELATIVE_PATH _plugin_dir_from_bin /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR}/pcl_terrain)
+target_compile_definitions(pcl_terrain_cli PRIVATE PCL_TERRAIN_PLUGIN_DIR_FROM_BIN="${_plugin_dir_from_bin}")
 
 # The options of an optional module's tools, in a library of their own so that the tools and the
 # Python module link it only when that module is built: pcl_terrain_cli_<module>.

@@ -1,22 +1,18 @@
+// The ground tool's picture plugin (libpcl_terrain_ground_pictures.so, linked with the viz
+// module): --grid's PNG of one scan. The tool loads it only when a picture is asked for
+// (ground_pictures.cpp).
 #include "ground_png.h"
 
-#ifdef PCL_TERRAIN_GROUND_PNG
 #include <pcl_terrain/viz/image_io.h>
 #include <pcl_terrain/viz/traversability_view.h>
-#endif
 
 #include <cstdio>
 #include <filesystem>
 
-namespace pcl_terrain::apps {
-
-#ifdef PCL_TERRAIN_GROUND_PNG
-bool gridPngAvailable() {
-  return true;
-}
-
-bool writeGridPng(const TraversabilityGrid& grid, const GroundOutcome& o, const std::string& path,
-                  std::string& error) {
+extern "C" bool pcl_terrain_ground_grid_png(const pcl_terrain::TraversabilityGrid& grid,
+                                            const pcl_terrain::apps::GroundOutcome& o,
+                                            const std::string& path, std::string& error) {
+  using namespace pcl_terrain;
   viz::TraversabilityViewOptions options;
   options.title = std::filesystem::path(o.file).filename().string();
   char line[160];
@@ -27,16 +23,3 @@ bool writeGridPng(const TraversabilityGrid& grid, const GroundOutcome& o, const 
   options.subtitle = line;
   return viz::writePng(viz::renderTraversabilityGrid(grid, options).image(), path, &error);
 }
-#else
-bool gridPngAvailable() {
-  return false;
-}
-
-bool writeGridPng(const TraversabilityGrid&, const GroundOutcome&, const std::string&,
-                  std::string& error) {
-  error = "this build has no viz module";
-  return false;
-}
-#endif
-
-}  // namespace pcl_terrain::apps

@@ -1,20 +1,14 @@
+// The ground tool's picture plugin, continued: --map's PNG of the whole drive.
 #include "map_png.h"
 
-#ifdef PCL_TERRAIN_GROUND_PNG
 #include <pcl_terrain/viz/image_io.h>
 #include <pcl_terrain/viz/traversability_map_view.h>
-#endif
 
 #include <cstdio>
 
-namespace pcl_terrain::apps {
-
-#ifdef PCL_TERRAIN_GROUND_PNG
-bool mapPngAvailable() {
-  return true;
-}
-
-bool writeMapPng(const TraversabilityMap& map, const std::string& path, std::string& error) {
+extern "C" bool pcl_terrain_ground_map_png(const pcl_terrain::TraversabilityMap& map,
+                                           const std::string& path, std::string& error) {
+  using namespace pcl_terrain;
   viz::TraversabilityMapViewOptions options;
   options.title = "traversability map";
   char line[160];
@@ -23,15 +17,3 @@ bool writeMapPng(const TraversabilityMap& map, const std::string& path, std::str
   options.subtitle = line;
   return viz::writePng(viz::renderTraversabilityMap(map, options).image(), path, &error);
 }
-#else
-bool mapPngAvailable() {
-  return false;
-}
-
-bool writeMapPng(const TraversabilityMap&, const std::string&, std::string& error) {
-  error = "this build has no viz module";
-  return false;
-}
-#endif
-
-}  // namespace pcl_terrain::apps

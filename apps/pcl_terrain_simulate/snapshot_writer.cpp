@@ -3,7 +3,7 @@
 #include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/common/cloud_io.h>
 
-#include <pcl/io/pcd_io.h>
+#include <pcl_terrain/common/pcd_writer.h>
 
 #include <cmath>
 #include <filesystem>
@@ -87,12 +87,7 @@ void writeSnapshot(const std::string& pcd_path, const nlohmann::json& meta,
   const auto& cloud = robot_frame ? snap.robot_cloud : snap.sensor_cloud;
   std::string error;
   // Compressed: stereo frames are mostly NaN where surfaces lack texture, which LZF shrinks well.
-  if (!io::writeFileAtomically(
-          pcd_path,
-          [&](const std::string& tmp) {
-            return pcl::io::savePCDFileBinaryCompressed(tmp, cloud) == 0;
-          },
-          error))
+  if (!io::savePcdAtomically(pcd_path, cloud, io::PcdData::BinaryCompressed, error))
     throw std::runtime_error("cannot write '" + pcd_path + "': " + error);
   std::filesystem::path side = path;
   side.replace_extension(".json");

@@ -1,3 +1,5 @@
+// The stepfield tool's picture plugin (libpcl_terrain_stepfield_pictures.so, linked with the viz
+// module); the tool loads it only when --png is given (stepfield_pictures.cpp).
 #include "stepfield_png.h"
 
 #include <pcl_terrain/viz/image_io.h>
@@ -9,7 +11,8 @@
 
 namespace pcl_terrain::apps {
 
-bool writeStepfieldPngs(StepfieldOutcome& o, const StepfieldJob& job, const std::string& dir,
+namespace {
+bool drawStepfieldPngs(StepfieldOutcome& o, const StepfieldJob& job, const std::string& dir,
                         const std::string& name, std::string& error) {
   // No finite point in the heightfield: a well-formed empty result ("no_grid"), nothing to draw.
   // Not an error, so --png never changes the exit code of an input that has no pictures.
@@ -50,4 +53,13 @@ bool writeStepfieldPngs(StepfieldOutcome& o, const StepfieldJob& job, const std:
   return emit("blocks", [&] { return viz::renderBlocks(f, o.blocks, job.levels, map_opt); });
 }
 
+}  // namespace
+
 }  // namespace pcl_terrain::apps
+
+extern "C" bool pcl_terrain_stepfield_pngs(pcl_terrain::apps::StepfieldOutcome& o,
+                                           const pcl_terrain::apps::StepfieldJob& job,
+                                           const std::string& dir, const std::string& name,
+                                           std::string& error) {
+  return pcl_terrain::apps::drawStepfieldPngs(o, job, dir, name, error);
+}

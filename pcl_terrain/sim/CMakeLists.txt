@@ -19,6 +19,6 @@ pcl_terrain_add_module(sim
   PKGCONFIG_REQUIRES pcl_terrain_common)
 # GeoTIFF DEMs only when GDAL is there (Debian's libgdal-dev); without it loadDem() says so.
 if(GDAL_FOUND)
-  target_link_libraries(pcl_terrain_sim PRIVATE GDAL::GDAL)
+  target_include_directories(pcl_terrain_sim SYSTEM PRIVATE ${GDAL_INCLUDE_DIR})
   target_compile_definitions(pcl_terrain_sim PRIVATE PCL_TERRAIN_HAVE_GDAL)
 endif()

@@ -33,7 +33,8 @@ pcl_terrain_add_benchmark(bench_python_call SOURCES bench_python_call.cpp DEPEND
 if(TARGET pcl_terrain_sim)
   pcl_terrain_add_benchmark(bench_ground
     SOURCES bench_ground.cpp ../ground/ground_scenes.cpp
-    DEPENDS pcl_terrain::ground pcl_terrain::sim ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES})
+    DEPENDS pcl_terrain::ground pcl_terrain::sim ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
+            ${PCL_IO_LIBRARIES})
   target_include_directories(bench_ground PRIVATE ${PCL_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 endif()
 # TraversabilityMap: integration speed beside the segmentation, memory over a drive, accuracy (issue 27).

@@ -14,7 +14,7 @@ if(TARGET pcl_terrain_sim)
   # TraversabilityMap over simulated drives (poses and ground heights known).
   pcl_terrain_add_test(test_traversability_map
     SOURCES test_traversability_map.cpp test_map_writers.cpp map_drive.cpp ground_scenes.cpp
-    DEPENDS pcl_terrain::ground pcl_terrain::sim
+    DEPENDS pcl_terrain::ground pcl_terrain::sim ${PCL_IO_LIBRARIES}
     LABELS ground)
   # The GeoTIFF is read back through GDAL itself.
   if(GDAL_FOUND)

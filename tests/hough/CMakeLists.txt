@@ -8,7 +8,7 @@ pcl_terrain_add_test(test_hough
     test_hough_plane_segmentation.cpp
     test_pcl_contracts.cpp
     test_plane_refinement.cpp
-  DEPENDS pcl_terrain::hough ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
+  DEPENDS pcl_terrain::hough ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_IO_LIBRARIES}
   LABELS hough)
 
 # End to end on real LiDAR scans from ../shared/data, and the plane refinement against PCL's

@@ -18,7 +18,7 @@ pcl_terrain_add_test(test_stepfield
 # Table I and grid-recovery evaluation over many simulated frames (not a ctest test).
 add_executable(eval_stepfield eval_stepfield.cpp)
 target_compile_options(eval_stepfield PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
-target_link_libraries(eval_stepfield PRIVATE pcl_terrain_stepfield_scenes)
+target_link_libraries(eval_stepfield PRIVATE pcl_terrain_stepfield_scenes ${PCL_IO_LIBRARIES})
 
 # With the sim module: the same evaluation on its stepfield scene and SR-3000 model, and the tests
 # on its frames: the issue #6 traverse (BlockTerrainExtractor + BlockTerrainMap) and the

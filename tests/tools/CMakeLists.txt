@@ -18,7 +18,7 @@ if(NOT _built_tools OR NOT TARGET pcl_terrain_sim)
 endif()
 
 set(_sources tool_runner.cpp tool_inputs.cpp test_tool_conventions.cpp test_hostile_inputs.cpp hostile_corpus.cpp
-             test_kill_during_write.cpp)
+             test_kill_during_write.cpp test_tool_startup.cpp)
 set(_depends pcl_terrain::sim nlohmann_json::nlohmann_json)
 # A tool's own tests, and the libraries they call, join the executable when the tool is built.
 macro(_pt_tests_of_tool tool)
@@ -38,7 +38,7 @@ _pt_tests_of_tool(pcl_terrain_texton_tool DEPENDS pcl_terrain::texton)
 if(TARGET pcl_terrain_simulate AND TARGET pcl_terrain_eval)
   list(APPEND _sources test_simulate_eval_tools.cpp test_simulate_dem_tool.cpp)
 endif()
-pcl_terrain_add_test(test_tools SOURCES ${_sources} DEPENDS ${_depends} LABELS tools)
+pcl_terrain_add_test(test_tools SOURCES ${_sources} DEPENDS ${_depends} ${PCL_IO_LIBRARIES} LABELS tools)
 target_compile_definitions(test_tools PRIVATE ${_definitions})
 add_dependencies(test_tools ${_built_tools})
 # pcl_terrain_ground --dtm's GeoTIFF is read back through GDAL itself.

@@ -389,4 +389,28 @@ TEST_F(GroundTool, MapRefusesBadPoseFilesNamingTheLine) {
     EXPECT_NE(help.out.find(option), std::string::npos) << option;
 }
 
+#ifdef PCL_TERRAIN_GROUND_PNG
+// The grid's picture is drawn by a plugin loaded on demand (issue 28): a binary whose plugin is
+// missing still segments and writes its clouds; only the picture fails, with a reason naming it.
+TEST_F(GroundTool, MissingPicturePluginFailsThePictureWithAReason) {
+  const std::string scan = writeScan(path("scan.pcd"));
+  const std::string lone = path("bin/pcl_terrain_ground");
+  fs::create_directories(path("bin"));
+  fs::copy_file(kTool, lone);
+  fs::permissions(lone, fs::perms::owner_all);
+  const ToolRun plain = runTool(lone, args({scan}));
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;  // no picture asked: the plugin is never looked for
+  const ToolRun run = runTool(lone, args({scan, "--grid", path("out")}));
+  EXPECT_EQ(run.exit_code, 1) << run.err;
+  const json j = run.jsonLines().at(0);
+  EXPECT_EQ(j["status"], "error");
+  EXPECT_NE(j["error"].get<std::string>().find(
+                "the picture plugin libpcl_terrain_ground_pictures.so is not installed (looked for " +
+                path("bin/libpcl_terrain_ground_pictures.so")),
+            std::string::npos)
+      << j.dump();
+  EXPECT_TRUE(fs::exists(path("out/scan.grid.pcd")));
+}
+#endif
+
 }  // namespace ground_tool_test

@@ -21,7 +21,7 @@ vtk_module_autoinit(TARGETS test_viz MODULES ${VTK_LIBRARIES})
 if(TARGET pcl_terrain_stepfield AND TARGET pcl_terrain_stepfield_scenes)
   pcl_terrain_add_test(test_viz_stepfield
     SOURCES test_stepfield_views.cpp
-    DEPENDS pcl_terrain::viz pcl_terrain_stepfield_scenes nlohmann_json::nlohmann_json
+    DEPENDS pcl_terrain::viz pcl_terrain_stepfield_scenes nlohmann_json::nlohmann_json ${PCL_IO_LIBRARIES}
     LABELS viz stepfield)
   vtk_module_autoinit(TARGETS test_viz_stepfield MODULES ${VTK_LIBRARIES})
 endif()

@@ -2,7 +2,7 @@
 
 #include <pcl_terrain/common/atomic_write.h>
 
-#include <pcl/io/pcd_io.h>
+#include <pcl_terrain/common/pcd_writer.h>
 
 #include <algorithm>
 #include <cmath>
@@ -88,17 +88,13 @@ pcl::PCLPointCloud2 worldCloud(const pcl::PointCloud<pcl::PointXYZ>& cloud,
   return blob;
 }
 
-// PCL 1.13's PCLPointCloud2 binary writer stretches its file a page beyond the data (zeros after
-// the last point: 3,912 bytes on a 25,344-point frame), so its file is not the one its templated
-// writer gives for the same points. The header is PCL's own; the bytes are written here, in one
-// atomic write whose close is checked.
+// Not PCL's PCLPointCloud2 writer: PCL 1.13's stretches its file a page beyond the data (zeros
+// after the last point: 3,912 bytes on a 25,344-point frame), so its file is not the one its
+// templated writer gives for the same points; ours is (pcd_writer.h).
 bool saveBlobAtomically(const std::string& path, const pcl::PCLPointCloud2& blob,
                         const Eigen::Vector4f& origin, const Eigen::Quaternionf& orientation,
                         std::string& error) {
-  std::string bytes = pcl::PCDWriter().generateHeaderBinary(blob, origin, orientation);
-  bytes += "DATA binary\n";
-  bytes.append(reinterpret_cast<const char*>(blob.data.data()), blob.data.size());
-  return io::writeTextAtomically(path, bytes, error);
+  return io::savePcdAtomically(path, blob, origin, orientation, io::PcdData::Binary, error);
 }
 
 bool saveLabelCloud(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud,

@@ -4,7 +4,7 @@
 
 #include "pcl_terrain/common/atomic_write.h"
 
-#include <pcl/io/pcd_io.h>
+#include "pcl_terrain/common/pcd_writer.h"
 
 #include <atomic>
 #include <filesystem>
@@ -130,28 +130,14 @@ bool writeTextAtomically(const std::string& path, const std::string& text, std::
       error);
 }
 
-namespace {
-template <typename PointT>
-bool saveBinaryPcd(const std::string& path, const pcl::PointCloud<PointT>& cloud,
-                   std::string& error) {
-  return writeFileAtomically(
-      path,
-      [&cloud](const std::string& tmp) {
-        pcl::PCDWriter writer;
-        return writer.writeBinary(tmp, cloud) == 0;
-      },
-      error);
-}
-}  // namespace
-
 bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZL>& cloud,
                        std::string& error) {
-  return saveBinaryPcd(path, cloud, error);
+  return savePcdAtomically(path, cloud, PcdData::Binary, error);
 }
 
 bool savePcdAtomically(const std::string& path, const pcl::PointCloud<pcl::PointXYZ>& cloud,
                        std::string& error) {
-  return saveBinaryPcd(path, cloud, error);
+  return savePcdAtomically(path, cloud, PcdData::Binary, error);
 }
 
 }  // namespace io

@@ -6,14 +6,9 @@
 #include "pcl_terrain/common/atomic_write.h"
 
 #ifdef PCL_TERRAIN_HAVE_GDAL
-#include <cpl_conv.h>
 #include <pcl_terrain/common/gdal_errors.h>
-#include <cpl_string.h>
-#include <gdal.h>
-#include <ogr_srs_api.h>
 
 #include <cmath>
-#include <mutex>
 #endif
 
 namespace pcl_terrain {
@@ -35,6 +30,7 @@ bool writeGeoTiff(const std::string&, const std::vector<GeoTiffBand>&, int, int,
 
 namespace {
 
+using detail::GdalApi;
 using detail::gdalError;
 using QuietGdal = detail::QuietGdalErrors;
 
@@ -62,10 +58,10 @@ bool checkArguments(const std::vector<GeoTiffBand>& bands, int width, int height
   return true;
 }
 
-bool writeDataset(const std::string& tmp, const std::vector<GeoTiffBand>& bands, int width,
+bool writeDataset(const GdalApi& gdal, const std::string& tmp, const std::vector<GeoTiffBand>& bands, int width,
                   int height, const double gt[6], const std::string& crs, double nodata,
                   std::string& error) {
-  GDALDriverH driver = GDALGetDriverByName("GTiff");
+  GDALDriverH driver = gdal.GDALGetDriverByName("GTiff");
   if (!driver) {
     error = "GeoTIFF: GDAL has no GTiff driver";
     return false;
@@ -73,30 +69,30 @@ bool writeDataset(const std::string& tmp, const std::vector<GeoTiffBand>& bands,
   // Deflate with the floating-point predictor is lossless and halves typical height rasters;
   // tiles only pay off once a raster is larger than a strip buffer.
   char** options = nullptr;
-  options = CSLSetNameValue(options, "COMPRESS", "DEFLATE");
-  options = CSLSetNameValue(options, "PREDICTOR", "3");
-  if (width >= 512 && height >= 512) options = CSLSetNameValue(options, "TILED", "YES");
-  GDALDatasetH ds = GDALCreate(driver, tmp.c_str(), width, height, static_cast<int>(bands.size()),
+  options = gdal.CSLSetNameValue(options, "COMPRESS", "DEFLATE");
+  options = gdal.CSLSetNameValue(options, "PREDICTOR", "3");
+  if (width >= 512 && height >= 512) options = gdal.CSLSetNameValue(options, "TILED", "YES");
+  GDALDatasetH ds = gdal.GDALCreate(driver, tmp.c_str(), width, height, static_cast<int>(bands.size()),
                                GDT_Float32, options);
-  CSLDestroy(options);
+  gdal.CSLDestroy(options);
   if (!ds) {
-    error = gdalError("GeoTIFF: cannot create '" + tmp + "'");
+    error = gdalError(gdal, "GeoTIFF: cannot create '" + tmp + "'");
     return false;
   }
-  bool ok = GDALSetGeoTransform(ds, const_cast<double*>(gt)) == CE_None;
+  bool ok = gdal.GDALSetGeoTransform(ds, const_cast<double*>(gt)) == CE_None;
   if (ok && !crs.empty()) {
-    OGRSpatialReferenceH srs = OSRNewSpatialReference(nullptr);
-    ok = OSRSetFromUserInput(srs, crs.c_str()) == OGRERR_NONE;
+    OGRSpatialReferenceH srs = gdal.OSRNewSpatialReference(nullptr);
+    ok = gdal.OSRSetFromUserInput(srs, crs.c_str()) == OGRERR_NONE;
     char* wkt = nullptr;
-    if (ok) ok = OSRExportToWkt(srs, &wkt) == OGRERR_NONE && GDALSetProjection(ds, wkt) == CE_None;
-    if (!ok) error = gdalError("GeoTIFF: the CRS is not one GDAL understands");
-    CPLFree(wkt);
-    OSRDestroySpatialReference(srs);
+    if (ok) ok = gdal.OSRExportToWkt(srs, &wkt) == OGRERR_NONE && gdal.GDALSetProjection(ds, wkt) == CE_None;
+    if (!ok) error = gdalError(gdal, "GeoTIFF: the CRS is not one GDAL understands");
+    gdal.CPLFree(wkt);
+    gdal.OSRDestroySpatialReference(srs);
   }
   for (std::size_t b = 0; ok && b < bands.size(); ++b) {
-    GDALRasterBandH band = GDALGetRasterBand(ds, static_cast<int>(b) + 1);
-    GDALSetDescription(band, bands[b].name.c_str());
-    GDALSetRasterNoDataValue(band, nodata);
+    GDALRasterBandH band = gdal.GDALGetRasterBand(ds, static_cast<int>(b) + 1);
+    gdal.GDALSetDescription(band, bands[b].name.c_str());
+    gdal.GDALSetRasterNoDataValue(band, nodata);
     std::vector<float> row;
     const float* pixels = bands[b].data;
     if (!std::isnan(nodata)) {  // NaN pixels become the finite nodata value
@@ -105,16 +101,16 @@ bool writeDataset(const std::string& tmp, const std::vector<GeoTiffBand>& bands,
         if (std::isnan(v)) v = static_cast<float>(nodata);
       pixels = row.data();
     }
-    ok = GDALRasterIO(band, GF_Write, 0, 0, width, height, const_cast<float*>(pixels), width,
+    ok = gdal.GDALRasterIO(band, GF_Write, 0, 0, width, height, const_cast<float*>(pixels), width,
                       height, GDT_Float32, 0, 0) == CE_None;
-    if (!ok) error = gdalError("GeoTIFF: cannot write band '" + bands[b].name + "'");
+    if (!ok) error = gdalError(gdal, "GeoTIFF: cannot write band '" + bands[b].name + "'");
   }
-  GDALClose(ds);  // flushes; a failure here shows as the last error
-  if (ok && CPLGetLastErrorType() >= CE_Failure) {
-    error = gdalError("GeoTIFF: writing '" + tmp + "' failed");
+  gdal.GDALClose(ds);  // flushes; a failure here shows as the last error
+  if (ok && gdal.CPLGetLastErrorType() >= CE_Failure) {
+    error = gdalError(gdal, "GeoTIFF: writing '" + tmp + "' failed");
     ok = false;
   }
-  if (!ok && error.empty()) error = gdalError("GeoTIFF: writing '" + tmp + "' failed");
+  if (!ok && error.empty()) error = gdalError(gdal, "GeoTIFF: writing '" + tmp + "' failed");
   return ok;
 }
 
@@ -128,14 +124,17 @@ bool writeGeoTiff(const std::string& path, const std::vector<GeoTiffBand>& bands
                   int height, const double geotransform[6], const std::string& crs_wkt,
                   double nodata, std::string& error) {
   if (!checkArguments(bands, width, height, geotransform, error)) return false;
-  static std::once_flag registered;
-  std::call_once(registered, [] { GDALAllRegister(); });
+  const GdalApi* gdal = detail::gdalApi(error);
+  if (!gdal) {
+    error = "GeoTIFF: " + error;
+    return false;
+  }
   std::string why;  // writeFileAtomically replaces a failed writer's reason by its own
   if (writeFileAtomically(
           path,
           [&](const std::string& tmp) {
-            QuietGdal quiet;
-            return writeDataset(tmp, bands, width, height, geotransform, crs_wkt, nodata, why);
+            QuietGdal quiet(*gdal);
+            return writeDataset(*gdal, tmp, bands, width, height, geotransform, crs_wkt, nodata, why);
           },
           error))
     return true;

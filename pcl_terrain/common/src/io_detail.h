@@ -57,6 +57,9 @@ constexpr std::uint64_t kMaxLzfExpansion = 88;
 bool lzfDecompress(const std::uint8_t* in, std::size_t in_size, std::uint8_t* out,
                    std::size_t out_size, std::string& error);
 
+/// \brief LZF-compresses \a in_size bytes (lzf_compress.cpp); lzfDecompress() restores them.
+std::vector<std::uint8_t> lzfCompress(const std::uint8_t* in, std::size_t in_size);
+
 /// \brief Parses and validates a PCD header against the file size (see checkPcdHeader()).
 bool parsePcdHeader(const std::string& path, PcdHeader& header, std::string& error);
 

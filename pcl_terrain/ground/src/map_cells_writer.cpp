@@ -6,7 +6,7 @@
 #include <pcl_terrain/common/atomic_write.h>
 #include <pcl_terrain/common/geotiff_writer.h>
 
-#include <pcl/io/pcd_io.h>
+#include <pcl_terrain/common/pcd_writer.h>
 
 #include <cmath>
 #include <cstring>
@@ -54,13 +54,8 @@ pcl::PCLPointCloud2 mapToCloud(const TraversabilityMap& map) {
 
 bool writeMapCellsPcd(const TraversabilityMap& map, const std::string& path, std::string& error) {
   const pcl::PCLPointCloud2 cloud = mapToCloud(map);
-  return io::writeFileAtomically(
-      path,
-      [&](const std::string& tmp) {
-        return pcl::PCDWriter().writeBinary(tmp, cloud, Eigen::Vector4f::Zero(),
-                                            Eigen::Quaternionf::Identity()) == 0;
-      },
-      error);
+  return io::savePcdAtomically(path, cloud, Eigen::Vector4f::Zero(),
+                               Eigen::Quaternionf::Identity(), io::PcdData::Binary, error);
 }
 
 bool writeMapGeoTiff(const TraversabilityMap& map, const std::string& path,

@@ -3,10 +3,8 @@
 
 #ifdef PCL_TERRAIN_HAVE_GDAL
 #include <pcl_terrain/common/gdal_errors.h>
-#include <gdal.h>
 
 #include <cmath>
-#include <mutex>
 #include <vector>
 #endif
 
@@ -29,15 +27,18 @@ bool detail::loadDemGeoTiff(const std::string&, HeightField&, std::string& error
 
 namespace {
 
+using io::detail::GdalApi;
 using io::detail::gdalError;
 
 // Closes the dataset and restores the error handler on every return path (members are destroyed
 // after the destructor's body: the dataset closes while GDAL's errors are still kept quiet).
 struct Dataset {
+  explicit Dataset(const GdalApi& api) : gdal(api), quiet(api) {}
+  const GdalApi& gdal;
   io::detail::QuietGdalErrors quiet;
   GDALDatasetH h = nullptr;
   ~Dataset() {
-    if (h) GDALClose(h);
+    if (h) gdal.GDALClose(h);
   }
 };
 
@@ -48,18 +49,19 @@ bool demGeoTiffSupported() {
 }
 
 bool detail::loadDemGeoTiff(const std::string& path, HeightField& f, std::string& error) {
-  static std::once_flag registered;
-  std::call_once(registered, [] { GDALAllRegister(); });
-  Dataset ds;
-  CPLErrorReset();
+  const GdalApi* api = io::detail::gdalApi(error);
+  if (!api) return false;
+  const GdalApi& gdal = *api;
+  Dataset ds(gdal);
+  gdal.CPLErrorReset();
   const char* const drivers[] = {"GTiff", nullptr};
-  ds.h = GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, drivers, nullptr, nullptr);
+  ds.h = gdal.GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, drivers, nullptr, nullptr);
   if (!ds.h) {
-    error = gdalError("not a readable GeoTIFF");
+    error = gdalError(gdal, "not a readable GeoTIFF");
     return false;
   }
-  const int cols = GDALGetRasterXSize(ds.h), rows = GDALGetRasterYSize(ds.h);
-  if (GDALGetRasterCount(ds.h) < 1) {
+  const int cols = gdal.GDALGetRasterXSize(ds.h), rows = gdal.GDALGetRasterYSize(ds.h);
+  if (gdal.GDALGetRasterCount(ds.h) < 1) {
     error = "GeoTIFF has no raster band";
     return false;
   }
@@ -69,7 +71,7 @@ bool detail::loadDemGeoTiff(const std::string& path, HeightField& f, std::string
     return false;
   }
   double gt[6] = {0, 1, 0, 0, 0, -1};
-  if (GDALGetGeoTransform(ds.h, gt) != CE_None) {
+  if (gdal.GDALGetGeoTransform(ds.h, gt) != CE_None) {
     error = "GeoTIFF has no geotransform (no pixel size, no tie point)";
     return false;
   }
@@ -84,9 +86,9 @@ bool detail::loadDemGeoTiff(const std::string& path, HeightField& f, std::string
             std::to_string(gt[5]) + " m)";
     return false;
   }
-  GDALRasterBandH band = GDALGetRasterBand(ds.h, 1);
+  GDALRasterBandH band = gdal.GDALGetRasterBand(ds.h, 1);
   int has_nodata = 0;
-  const double nodata = GDALGetRasterNoDataValue(band, &has_nodata);
+  const double nodata = gdal.GDALGetRasterNoDataValue(band, &has_nodata);
   std::vector<double> row_values(static_cast<std::size_t>(cols));
   f = HeightField();
   f.nx = cols;
@@ -98,10 +100,10 @@ bool detail::loadDemGeoTiff(const std::string& path, HeightField& f, std::string
   f.origin.x() = gt[1] > 0 ? x_first : x_first + (cols - 1) * gt[1];
   f.origin.y() = gt[5] > 0 ? y_first : y_first + (rows - 1) * gt[5];
   for (int r = 0; r < rows; ++r) {
-    CPLErrorReset();
-    if (GDALRasterIO(band, GF_Read, 0, r, cols, 1, row_values.data(), cols, 1, GDT_Float64, 0, 0) !=
+    gdal.CPLErrorReset();
+    if (gdal.GDALRasterIO(band, GF_Read, 0, r, cols, 1, row_values.data(), cols, 1, GDT_Float64, 0, 0) !=
         CE_None) {
-      error = gdalError("cannot read GeoTIFF row " + std::to_string(r) +
+      error = gdalError(gdal, "cannot read GeoTIFF row " + std::to_string(r) +
                         " (the file is shorter or other than its header says)");
       return false;
     }

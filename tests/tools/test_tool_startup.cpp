@@ -1,0 +1,76 @@
+// What each tool loads before it does anything (issue 28): the shared libraries the dynamic loader
+// maps at start-up, read with ldd. GDAL (some 110 libraries) is loaded only when a GeoTIFF is
+// read or written, pcl_io (VTK, OpenNI, libpcap) never, and VTK's rendering only by the tools
+// that draw pictures.
+#include "tool_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+using namespace pcl_terrain::test;
+
+namespace {
+
+struct StartupCase {
+  std::string tool;
+  bool may_load_vtk;            // any libvtk* at all
+  bool may_load_vtk_rendering;  // libvtkRendering*, libGL, libX11
+};
+
+/// \brief The start-up libraries of a tool binary, one soname per entry.
+std::vector<std::string> startupLibraries(const std::string& binary) {
+  const ToolRun r = runTool("ldd", {binary});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> names;
+  for (const std::string& line : r.outLines()) {
+    const auto start = line.find_first_not_of(" \t");
+    if (start == std::string::npos) continue;
+    names.push_back(line.substr(start, line.find_first_of(" \t", start) - start));
+  }
+  return names;
+}
+
+bool startsWith(const std::string& s, const std::string& prefix) {
+  return s.compare(0, prefix.size(), prefix) == 0;
+}
+
+class ToolStartup : public ::testing::TestWithParam<StartupCase> {};
+
+TEST_P(ToolStartup, LoadsOnlyWhatEveryRunNeeds) {
+  const StartupCase& c = GetParam();
+  const std::string binary = toolPath(c.tool);
+  if (binary.empty()) GTEST_SKIP() << c.tool << " is not built";
+  const std::vector<std::string> libraries = startupLibraries(binary);
+  ASSERT_GT(libraries.size(), 3u) << "ldd listed nothing for " << binary;
+  for (const std::string& lib : libraries) {
+    EXPECT_FALSE(startsWith(lib, "libgdal")) << c.tool << " loads " << lib << " at start-up";
+    EXPECT_FALSE(startsWith(lib, "libpcl_io")) << c.tool << " loads " << lib;
+    EXPECT_FALSE(startsWith(lib, "libOpenNI")) << c.tool << " loads " << lib;
+    if (!c.may_load_vtk) {
+      EXPECT_FALSE(startsWith(lib, "libvtk")) << c.tool << " loads " << lib;
+    }
+    if (!c.may_load_vtk_rendering) {
+      EXPECT_FALSE(startsWith(lib, "libvtkRendering")) << c.tool << " loads " << lib;
+      EXPECT_FALSE(startsWith(lib, "libGL")) << c.tool << " loads " << lib;
+      EXPECT_FALSE(startsWith(lib, "libX11")) << c.tool << " loads " << lib;
+    }
+  }
+}
+
+// pcl_terrain_texton writes its maps as PNG through VTK's image IO (no rendering). The ground,
+// map and stepfield tools draw their optional pictures through plugins loaded on demand; only
+// pcl_terrain_render, whose every run draws, links VTK's rendering.
+INSTANTIATE_TEST_SUITE_P(EveryTool, ToolStartup,
+                         ::testing::Values(StartupCase{"pcl_terrain_classify", false, false},
+                                           StartupCase{"pcl_terrain_simulate", false, false},
+                                           StartupCase{"pcl_terrain_eval", false, false},
+                                           StartupCase{"pcl_terrain_texton", true, false},
+                                           StartupCase{"pcl_terrain_ground", false, false},
+                                           StartupCase{"pcl_terrain_map", false, false},
+                                           StartupCase{"pcl_terrain_stepfield", false, false},
+                                           StartupCase{"pcl_terrain_render", true, true}),
+                         [](const auto& info) { return info.param.tool.substr(12); });
+
+}  // namespace
