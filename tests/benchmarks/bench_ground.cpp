@@ -91,6 +91,19 @@ void BM_HoughGroundSegmentation(benchmark::State& state) {
   state.counters["cells"] = static_cast<double>(seg.getResult().cells);
 }
 
+/// \brief What a one-scan-per-process run pays: a new segmentation (constructed in the timed
+/// region) and its first scan, buffers grown from nothing (issue 28: within 2x the warm scan).
+void BM_HoughGroundSegmentationFirstScan(benchmark::State& state) {
+  std::size_t cells = 0;
+  timeGroundExtraction(state, [&](pcl::Indices& ground) {
+    HoughGroundSegmentation<pcl::PointXYZ> seg(settings());
+    seg.setInputCloud(scan());
+    seg.filter(ground);
+    cells = seg.getResult().cells;
+  });
+  state.counters["cells"] = static_cast<double>(cells);
+}
+
 void BM_ProgressiveMorphologicalFilter(benchmark::State& state) {
   pcl::ProgressiveMorphologicalFilter<pcl::PointXYZ> pmf;  // the PCL tutorial's settings
   pmf.setInputCloud(scan());
@@ -161,6 +174,7 @@ void BM_ClassifyWholeScan(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_HoughGroundSegmentation)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HoughGroundSegmentationFirstScan)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ProgressiveMorphologicalFilter)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);  // minutes per scan

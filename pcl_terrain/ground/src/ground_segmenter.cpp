@@ -76,10 +76,16 @@ void GroundSegmenter::setSettings(const GroundSegmentationSettings& settings) {
   cell_space_ = PlaneHoughSpace(detail::cellSpaceParameters(settings_.vote));
   seed_space_ = PlaneHoughSpace(detail::seedSpaceParameters(settings_.seed));
   counts_.assign(cell_space_.numBins(), 0);
-  buildLayout(settings_.zones);
+  // Zones fitted to each cloud: the preset's layout (1,000 m of 5 m rings for survey, 150,000
+  // cells and a 2048 x 2048 column grid) would be replaced by the first cloud's before any use,
+  // and building it was most of a one-file run (issue 28). It is built when the first cloud
+  // shows whether it is needed.
+  layout_pending_ = settings_.zones.fit_to_cloud;
+  if (!layout_pending_) buildLayout(settings_.zones);
 }
 
 void GroundSegmenter::buildLayout(const GroundZoneSettings& zones) {
+  layout_pending_ = false;
   layout_ = PolarZoneLayout(zones);
   grid_.layout = layout_;
   grid_.cells.assign(layout_.numCells(), GroundCell());
@@ -105,17 +111,23 @@ void GroundSegmenter::fitZonesToCloud(const float* x, const float* y, const floa
     y0 = std::min(y0, q.y());
     y1 = std::max(y1, q.y());
   }
-  if (finite < 100) return;
+  if (finite < 100) {
+    if (layout_pending_) buildLayout(settings_.zones);
+    return;
+  }
   GroundZoneSettings zones = settings_.zones;
   const double area = std::max(1.0, static_cast<double>(x1 - x0) * static_cast<double>(y1 - y0));
   zones.cell_size =
       std::clamp(std::sqrt(zones.points_per_cell * area / static_cast<double>(finite)), 0.5, 50.0);
   zones.max_range =
       std::max(zones.min_range + zones.cell_size, std::ceil(static_cast<double>(reach)) + 1.0);
-  const GroundZoneSettings& now = layout_.settings();
+  // The layout in use, or the preset's when none is built yet: the same choice either way.
+  const GroundZoneSettings now = layout_pending_ ? settings_.zones : layout_.settings();
   if (std::abs(zones.cell_size - now.cell_size) > 0.05 * now.cell_size ||
       std::abs(zones.max_range - now.max_range) > now.cell_size)
     buildLayout(zones);
+  else if (layout_pending_)
+    buildLayout(now);
 }
 
 void GroundSegmenter::reserve(std::size_t n) {

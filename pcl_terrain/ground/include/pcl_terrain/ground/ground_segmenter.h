@@ -138,6 +138,7 @@ class GroundSegmenter {
 
   GroundSegmentationSettings settings_;
   PolarZoneLayout layout_;
+  bool layout_pending_ = false;  ///< zones fitted to the cloud: no layout until the first one
   PlaneHoughSpace cell_space_;  // the shared normal table every cell votes with
   PlaneHoughSpace seed_space_;  // the near-ground vote
   TraversabilityGrid grid_;
