@@ -31,7 +31,7 @@ endmacro()
 _pt_tests_of_tool(pcl_terrain_classify SOURCES test_classify_tool.cpp test_classify_inlier_band.cpp)
 _pt_tests_of_tool(pcl_terrain_map SOURCES test_map_tool.cpp DEPENDS pcl_terrain::stepfield)
 _pt_tests_of_tool(pcl_terrain_stepfield_tool SOURCES test_stepfield_tool.cpp DEPENDS pcl_terrain::stepfield)
-_pt_tests_of_tool(pcl_terrain_render SOURCES test_render_tool.cpp DEPENDS pcl_terrain::viz)
+_pt_tests_of_tool(pcl_terrain_render SOURCES test_render_tool.cpp)
 _pt_tests_of_tool(pcl_terrain_ground_tool SOURCES test_ground_tool.cpp test_ground_survey_tool.cpp)
 # writeRgbPng, for the corpus's photos and the texton tool's inputs
 _pt_tests_of_tool(pcl_terrain_texton_tool DEPENDS pcl_terrain::texton)
@@ -41,13 +41,15 @@ endif()
 pcl_terrain_add_test(test_tools SOURCES ${_sources} DEPENDS ${_depends} ${PCL_IO_LIBRARIES} LABELS tools)
 target_compile_definitions(test_tools PRIVATE ${_definitions})
 add_dependencies(test_tools ${_built_tools})
-# pcl_terrain_ground --dtm's GeoTIFF is read back through GDAL itself.
+# pcl_terrain_ground --dtm's GeoTIFF is read back through GDAL itself, loaded as the library
+# loads it. Neither GDAL nor VTK is linked: every test case starts this executable anew, and
+# their ~160 libraries cost 0.14 s a start (issue 28).
 if(GDAL_FOUND AND TARGET pcl_terrain_ground_tool)
-  target_link_libraries(test_tools PRIVATE GDAL::GDAL)
+  target_include_directories(test_tools SYSTEM PRIVATE ${GDAL_INCLUDE_DIR})
   target_compile_definitions(test_tools PRIVATE PCL_TERRAIN_HAVE_GDAL)
 endif()
-if(TARGET pcl_terrain_render)
-  vtk_module_autoinit(TARGETS test_tools MODULES ${VTK_LIBRARIES})
+if(TARGET pcl_terrain_viz)
+  target_compile_definitions(test_tools PRIVATE PCL_TERRAIN_GROUND_PNG)
 endif()
 if(TARGET pcl_terrain_stepfield_tool AND TARGET pcl_terrain_viz)
   target_compile_definitions(test_tools PRIVATE PCL_TERRAIN_STEPFIELD_PNG PCL_TERRAIN_MAP_PNG_TEST)

@@ -14,9 +14,8 @@
 #include <gtest/gtest.h>
 
 #ifdef PCL_TERRAIN_HAVE_GDAL
-#include <cpl_conv.h>
-#include <gdal.h>
-#include <ogr_srs_api.h>
+// GDAL as the library loads it (on first use): test_tools itself does not link it.
+#include <pcl_terrain/common/gdal_errors.h>
 #endif
 
 #include <cmath>
@@ -316,14 +315,17 @@ TEST_F(GroundSurveyTool, ClassifiedNeedsALasInputFileByFile) {
 // middle of a building (no ground within 3 cells).
 TEST_F(GroundSurveyTool, DtmReadsBackThroughGdal) {
   SCOPED_TRACE("seed " + std::to_string(kSeed));
-  GDALAllRegister();
-  OGRSpatialReferenceH srs = OSRNewSpatialReference(nullptr);
-  ASSERT_EQ(OSRImportFromEPSG(srs, 32632), OGRERR_NONE);
+  std::string why;
+  const pcl_terrain::io::detail::GdalApi* loaded = pcl_terrain::io::detail::gdalApi(why);
+  ASSERT_NE(loaded, nullptr) << why;
+  const pcl_terrain::io::detail::GdalApi& gdal = *loaded;
+  OGRSpatialReferenceH srs = gdal.OSRNewSpatialReference(nullptr);
+  ASSERT_EQ(gdal.OSRImportFromEPSG(srs, 32632), OGRERR_NONE);
   char* wkt = nullptr;
-  OSRExportToWkt(srs, &wkt);
+  gdal.OSRExportToWkt(srs, &wkt);
   const std::string utm32_wkt = wkt;
-  CPLFree(wkt);
-  OSRDestroySpatialReference(srs);
+  gdal.CPLFree(wkt);
+  gdal.OSRDestroySpatialReference(srs);
   const double resolution = 1.0;
   for (const std::string& input :
        {writeSurveyLas(path("keys.las"), "", 32632), writeSurveyLas(path("wkt.las"), utm32_wkt)}) {
@@ -345,30 +347,30 @@ TEST_F(GroundSurveyTool, DtmReadsBackThroughGdal) {
     }
     const double west = std::floor(lo.x() / resolution) * resolution,
                  north = std::ceil(hi.y() / resolution) * resolution;
-    GDALDatasetH ds = GDALOpen(tif.c_str(), GA_ReadOnly);
+    GDALDatasetH ds = gdal.GDALOpen(tif.c_str(), GA_ReadOnly);
     ASSERT_NE(ds, nullptr);
     double gt[6];
-    ASSERT_EQ(GDALGetGeoTransform(ds, gt), CE_None);
+    ASSERT_EQ(gdal.GDALGetGeoTransform(ds, gt), CE_None);
     EXPECT_DOUBLE_EQ(gt[0], west);
     EXPECT_DOUBLE_EQ(gt[1], resolution);
     EXPECT_DOUBLE_EQ(gt[2], 0.0);
     EXPECT_DOUBLE_EQ(gt[3], north);
     EXPECT_DOUBLE_EQ(gt[4], 0.0);
     EXPECT_DOUBLE_EQ(gt[5], -resolution);
-    const int w = GDALGetRasterXSize(ds), h = GDALGetRasterYSize(ds);
+    const int w = gdal.GDALGetRasterXSize(ds), h = gdal.GDALGetRasterYSize(ds);
     EXPECT_EQ(w, static_cast<int>(std::round((std::ceil(hi.x()) - west) / resolution)));
     EXPECT_EQ(h, static_cast<int>(std::round((north - std::floor(lo.y())) / resolution)));
-    EXPECT_NE(std::string(GDALGetProjectionRef(ds)).find("32632"), std::string::npos)
-        << GDALGetProjectionRef(ds);
-    ASSERT_EQ(GDALGetRasterCount(ds), 1);
-    GDALRasterBandH band = GDALGetRasterBand(ds, 1);
-    EXPECT_EQ(GDALGetRasterDataType(band), GDT_Float32);
+    EXPECT_NE(std::string(gdal.GDALGetProjectionRef(ds)).find("32632"), std::string::npos)
+        << gdal.GDALGetProjectionRef(ds);
+    ASSERT_EQ(gdal.GDALGetRasterCount(ds), 1);
+    GDALRasterBandH band = gdal.GDALGetRasterBand(ds, 1);
+    EXPECT_EQ(gdal.GDALGetRasterDataType(band), GDT_Float32);
     int has_nodata = 0;
-    EXPECT_TRUE(std::isnan(GDALGetRasterNoDataValue(band, &has_nodata)));
+    EXPECT_TRUE(std::isnan(gdal.GDALGetRasterNoDataValue(band, &has_nodata)));
     EXPECT_TRUE(has_nodata);
     std::vector<float> px(std::size_t(w) * h);
-    ASSERT_EQ(GDALRasterIO(band, GF_Read, 0, 0, w, h, px.data(), w, h, GDT_Float32, 0, 0), CE_None);
-    GDALClose(ds);
+    ASSERT_EQ(gdal.GDALRasterIO(band, GF_Read, 0, 0, w, h, px.data(), w, h, GDT_Float32, 0, 0), CE_None);
+    gdal.GDALClose(ds);
     // Heights: the plane's at each cell centre. Inverse-distance weights over 3 m on a plane of
     // slope 0.045 err most at the tile's edge, where the points are all on one side.
     double worst = 0.0, sum = 0.0;

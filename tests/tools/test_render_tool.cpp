@@ -5,15 +5,14 @@
 #include <pcl_terrain/sim/scene_library.h>
 #include <pcl_terrain/sim/simulator.h>
 
-#include <pcl_terrain/viz/image_io.h>
 
 #include <pcl/common/io.h>
 #include <pcl/io/pcd_io.h>
-#include <vtkImageData.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -110,12 +109,17 @@ TEST_F(RenderTool, BadFileIsNamedOnceTheRestContinue) {
   for (const char* f : {"floor_histogram.png", "floor_sorted.png", "floor_cloud.png",
                         "floor_hough.csv", "floor_hough.vti"})
     EXPECT_TRUE(fs::exists(root_ / "out" / f)) << f;
-  vtkSmartPointer<vtkImageData> img = pcl_terrain::viz::readPng(path("out/floor_histogram.png"));
-  ASSERT_TRUE(img);
-  int dims[3];
-  img->GetDimensions(dims);
-  EXPECT_EQ(dims[0], 800);
-  EXPECT_EQ(dims[1], 500);
+  // The PNG's size from its IHDR chunk (bytes 16-23, big-endian), read without any PNG library.
+  const std::string png = pcl_terrain::test::readBytes(path("out/floor_histogram.png"));
+  ASSERT_GE(png.size(), 24u);
+  ASSERT_EQ(png.substr(1, 3), "PNG");
+  const auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(png[at + k]);
+    return v;
+  };
+  EXPECT_EQ(be32(16), 800u);
+  EXPECT_EQ(be32(20), 500u);
   // Nothing half-written stays: no temp files in the output directory.
   for (const auto& e : fs::directory_iterator(root_ / "out"))
     EXPECT_NE(e.path().filename().string().front(), '.') << e.path();

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,10 @@ struct StartupCase {
   bool may_load_vtk;            // any libvtk* at all
   bool may_load_vtk_rendering;  // libvtkRendering*, libGL, libX11
 };
+
+void PrintTo(const StartupCase& c, std::ostream* os) {
+  *os << c.tool;
+}
 
 /// \brief The start-up libraries of a tool binary, one soname per entry.
 std::vector<std::string> startupLibraries(const std::string& binary) {
