@@ -8,6 +8,7 @@ pcl_terrain_add_test(test_hough
     test_hough_plane_segmentation.cpp
     test_pcl_contracts.cpp
     test_plane_refinement.cpp
+    test_refinement_identical.cpp
   DEPENDS pcl_terrain::hough ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
   LABELS hough)
 

@@ -7,7 +7,14 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace pcl_terrain {
 
@@ -43,16 +50,181 @@ bool fitPlane(const Moments& m, HoughPlane& plane, double& mean_z) {
   return true;
 }
 
-// The points of a strided sample within band [m] of plane.
-Moments band(const VotePoints& pts, std::size_t stride, const HoughPlane& plane, double band) {
-  const Eigen::Vector3d fn = plane.normal();
-  Moments near;
-  for (std::size_t i = 0; i < pts.size; i += stride) {
-    const double px = pts.x[i], py = pts.y[i], pz = pts.z[i];
-    if (std::abs(fn.x() * px + fn.y() * py + fn.z() * pz - plane.d) <= band) near.add(px, py, pz);
+// The moments of the points at[0, count) of xs, ys, zs, added in that order: each of the ten sums
+// gets exactly Moments::add's terms in the same order as a loop that adds each point as it finds
+// it. The SSE2 lanes only hold two sums side by side; nothing is reassociated.
+Moments sumMoments(const float* xs, const float* ys, const float* zs, const std::uint32_t* at,
+                   std::size_t count) {
+  Moments m;
+  std::size_t j = 0;
+#if defined(__SSE2__)
+  __m128d n_x = _mm_setzero_pd(), y_z = _mm_setzero_pd(), xx_xy = _mm_setzero_pd();
+  __m128d xz_yy = _mm_setzero_pd(), yz_zz = _mm_setzero_pd();
+  const __m128d one = _mm_set_sd(1.0);
+  for (; j < count; ++j) {
+    const std::uint32_t k = at[j];
+    const __m128d px = _mm_cvtss_sd(_mm_setzero_pd(), _mm_load_ss(xs + k));
+    const __m128d py = _mm_cvtss_sd(_mm_setzero_pd(), _mm_load_ss(ys + k));
+    const __m128d pz = _mm_cvtss_sd(_mm_setzero_pd(), _mm_load_ss(zs + k));
+    const __m128d xy = _mm_unpacklo_pd(px, py), yz = _mm_unpacklo_pd(py, pz);
+    n_x = _mm_add_pd(n_x, _mm_unpacklo_pd(one, px));
+    y_z = _mm_add_pd(y_z, yz);
+    xx_xy = _mm_add_pd(xx_xy, _mm_mul_pd(_mm_unpacklo_pd(px, px), xy));
+    xz_yy = _mm_add_pd(xz_yy, _mm_mul_pd(xy, _mm_unpacklo_pd(pz, py)));
+    yz_zz = _mm_add_pd(yz_zz, _mm_mul_pd(yz, _mm_unpacklo_pd(pz, pz)));
   }
-  return near;
+  double v[10];
+  _mm_storeu_pd(v + 0, n_x);
+  _mm_storeu_pd(v + 2, y_z);
+  _mm_storeu_pd(v + 4, xx_xy);
+  _mm_storeu_pd(v + 6, xz_yy);
+  _mm_storeu_pd(v + 8, yz_zz);
+  m.n = v[0];
+  m.x = v[1];
+  m.y = v[2];
+  m.z = v[3];
+  m.xx = v[4];
+  m.xy = v[5];
+  m.xz = v[6];
+  m.yy = v[7];
+  m.yz = v[8];
+  m.zz = v[9];
+#endif
+  for (; j < count; ++j) {
+    const std::uint32_t k = at[j];
+    m.add(xs[k], ys[k], zs[k]);
+  }
+  return m;
 }
+
+// The refinement's buffers, the thread's own and reused from frame to frame: no allocation per
+// frame once they have grown to the sample sizes.
+struct RefineScratch {
+  static constexpr std::size_t kRemembered = 4;  // a new band pass and the three before it
+  struct Pass {
+    std::vector<std::uint32_t> inliers;  // sample positions, ascending: the first count
+    std::size_t count = 0;
+    Moments moments;
+  };
+  std::vector<std::uint32_t> voters;  // positions of the voters in the points
+  std::vector<float> x, y, z;         // the band passes' sample, gathered (stride > 1)
+  std::array<Pass, kRemembered> passes;
+  std::size_t done = 0;  // band passes of this refinement so far
+};
+
+RefineScratch& refineScratch() {
+  thread_local RefineScratch s;
+  return s;
+}
+
+// The band passes of one refinement: the points of one evenly strided sample within a band [m] of
+// a plane, and their moments. A pass first tests the whole sample (SSE2, four points a step) and
+// then sums its inliers in sample order, so the moments are exactly those of the seed's loop that
+// adds each point as it tests it. The walk's passes mostly find the points an earlier pass found
+// (the seed's band around nearly the same plane, a settled walk): a pass whose inliers are exactly
+// an earlier pass's returns that pass's moments, the same sums of the same points in the same
+// order.
+class BandPasses {
+ public:
+  BandPasses(const VotePoints& pts, std::size_t stride) : s_(refineScratch()) {
+    size_ = pts.size == 0 ? 0 : (pts.size - 1) / stride + 1;
+    if (stride == 1) {
+      x_ = pts.x;
+      y_ = pts.y;
+      z_ = pts.z;
+    } else {
+      s_.x.resize(size_);
+      s_.y.resize(size_);
+      s_.z.resize(size_);
+      for (std::size_t k = 0, i = 0; k < size_; ++k, i += stride) {
+        s_.x[k] = pts.x[i];
+        s_.y[k] = pts.y[i];
+        s_.z[k] = pts.z[i];
+      }
+      x_ = s_.x.data();
+      y_ = s_.y.data();
+      z_ = s_.z.data();
+    }
+    for (auto& pass : s_.passes)
+      if (pass.inliers.size() < size_ + 3) pass.inliers.resize(size_ + 3);
+    s_.done = 0;
+  }
+
+  /// The moments of the sample points within width [m] of plane.
+  Moments band(const HoughPlane& plane, double width) {
+    const Eigen::Vector3d fn = plane.normal();
+    // The inliers' sample positions, into the oldest pass's slot.
+    Pass& pass = s_.passes[s_.done % kRemembered];
+    const std::size_t count = test(fn.x(), fn.y(), fn.z(), plane.d, width, pass.inliers.data());
+    pass.count = count;
+    for (std::size_t back = 1; back < kRemembered && back <= s_.done; ++back) {
+      const Pass& earlier = s_.passes[(s_.done - back) % kRemembered];
+      if (earlier.count == count &&
+          std::equal(pass.inliers.begin(), pass.inliers.begin() + count, earlier.inliers.begin())) {
+        pass.moments = earlier.moments;
+        ++s_.done;
+        return pass.moments;
+      }
+    }
+    pass.moments = sumMoments(x_, y_, z_, pass.inliers.data(), count);
+    ++s_.done;
+    return pass.moments;
+  }
+
+ private:
+  static constexpr std::size_t kRemembered = RefineScratch::kRemembered;
+  using Pass = RefineScratch::Pass;
+
+  // Writes the positions k of the sample points with |n . p_k - d| <= width to out (room for
+  // size_ + 3) and returns how many: the seed's test, in double, in the same order of operations.
+  std::size_t test(double nx, double ny, double nz, double d, double width,
+                   std::uint32_t* out) const {
+    std::size_t count = 0, k = 0;
+#if defined(__SSE2__)
+    // Four points a step: two double lanes each, a 4-bit mask, and its positions from a table.
+    static const std::array<std::array<std::uint32_t, 4>, 16> positions = [] {
+      std::array<std::array<std::uint32_t, 4>, 16> t{};
+      for (unsigned m = 0; m < 16; ++m)
+        for (unsigned bit = 0, j = 0; bit < 4; ++bit)
+          if (m & (1u << bit)) t[m][j++] = bit;
+      return t;
+    }();
+    const __m128d vnx = _mm_set1_pd(nx), vny = _mm_set1_pd(ny), vnz = _mm_set1_pd(nz);
+    const __m128d vd = _mm_set1_pd(d), vw = _mm_set1_pd(width);
+    const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));
+    auto inside = [&](__m128d px, __m128d py, __m128d pz) {
+      const __m128d e = _mm_sub_pd(
+          _mm_add_pd(_mm_add_pd(_mm_mul_pd(vnx, px), _mm_mul_pd(vny, py)), _mm_mul_pd(vnz, pz)),
+          vd);
+      return _mm_movemask_pd(_mm_cmple_pd(_mm_and_pd(e, abs_mask), vw));  // NaN: outside
+    };
+    for (; k + 4 <= size_; k += 4) {
+      const __m128 x4 = _mm_loadu_ps(x_ + k), y4 = _mm_loadu_ps(y_ + k), z4 = _mm_loadu_ps(z_ + k);
+      const int lo = inside(_mm_cvtps_pd(x4), _mm_cvtps_pd(y4), _mm_cvtps_pd(z4));
+      const int hi = inside(_mm_cvtps_pd(_mm_movehl_ps(x4, x4)), _mm_cvtps_pd(_mm_movehl_ps(y4, y4)),
+                            _mm_cvtps_pd(_mm_movehl_ps(z4, z4)));
+      const unsigned m = static_cast<unsigned>(lo | (hi << 2));
+      const __m128i at =
+          _mm_add_epi32(_mm_set1_epi32(static_cast<int>(k)),
+                        _mm_loadu_si128(reinterpret_cast<const __m128i*>(positions[m].data())));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(out + count), at);
+      count += static_cast<std::size_t>((0x4332322132212110ULL >> (4 * m)) & 0xf);  // popcount
+    }
+#endif
+    for (; k < size_; ++k) {
+      const double px = x_[k], py = y_[k], pz = z_[k];
+      out[count] = static_cast<std::uint32_t>(k);
+      count += std::abs(nx * px + ny * py + nz * pz - d) <= width ? 1 : 0;
+    }
+    return count;
+  }
+
+  RefineScratch& s_;
+  const float* x_ = nullptr;
+  const float* y_ = nullptr;
+  const float* z_ = nullptr;
+  std::size_t size_ = 0;
+};
 
 }  // namespace
 
@@ -71,12 +243,20 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
   // refinement from costing more than the vote itself on large frames.
   const std::size_t first_stride = (pts.size + kFirstFitSamples - 1) / kFirstFitSamples;
   const std::size_t second_stride = (pts.size + kSecondFitSamples - 1) / kSecondFitSamples;
-  Moments voters;
+  // floor(v) == target <=> target <= v < target + 1 (target a small integer, exact in float; NaN
+  // fails both): the kernels' test without the floor, which SSE2 only emulates, in ~15
+  // instructions. The voters are found first, then summed in their order.
+  const float target_next = target + 1.0f;
+  std::vector<std::uint32_t>& at = refineScratch().voters;
+  if (at.size() < pts.size / first_stride + 1) at.resize(pts.size / first_stride + 1);
+  std::size_t num_voters = 0;
   for (std::size_t i = 0; i < pts.size; i += first_stride) {
     const float d = (n.x() * pts.x[i] + n.y() * pts.y[i]) + n.z() * pts.z[i];
-    if (std::floor((d - g.d_min) * g.inv_d_resolution) == target)
-      voters.add(pts.x[i], pts.y[i], pts.z[i]);
+    const float v = (d - g.d_min) * g.inv_d_resolution;
+    at[num_voters] = static_cast<std::uint32_t>(i);
+    num_voters += (target <= v) & (v < target_next);
   }
+  const Moments voters = sumMoments(pts.x, pts.y, pts.z, at.data(), num_voters);
   HoughPlane fit;
   double z = 0;
   if (!fitPlane(voters, fit, z)) {
@@ -90,7 +270,8 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
   // fit fixes both (the seed's refinement).
   HoughPlane narrow;
   double narrow_z = 0;
-  const Moments near = band(pts, second_stride, fit, band_width);
+  BandPasses passes(pts, second_stride);
+  const Moments near = passes.band(fit, band_width);
   if (!fitPlane(near, narrow, narrow_z)) return fit;
   // Departure: more passes of the same band. A slab that cuts a gently tilted road holds a strip of
   // it, and one band around the strip's fit reaches only a little beyond the strip: the seed's
@@ -100,19 +281,19 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
   // onto a wall), so the walked plane replaces the seed's only if it holds clearly more points in
   // the same band and is still the winning bin's plane, within half an angle step of its
   // orientation.
-  const Moments seed_band = band(pts, second_stride, narrow, band_width);
+  const Moments seed_band = passes.band(narrow, band_width);
   HoughPlane walked = narrow;
   for (int pass = 0; pass < kWalkPasses; ++pass) {
     HoughPlane next;
     double unused = 0;
-    if (!fitPlane(band(pts, second_stride, walked, band_width), next, unused)) break;
+    if (!fitPlane(passes.band(walked, band_width), next, unused)) break;
     const bool settled =
         std::abs(next.rho_x - walked.rho_x) + std::abs(next.rho_y - walked.rho_y) < 1e-4 &&
         std::abs(next.d - walked.d) < 1e-4;
     walked = next;
     if (settled) break;
   }
-  const Moments walked_band = band(pts, second_stride, walked, band_width);
+  const Moments walked_band = passes.band(walked, band_width);
   const double half_step = 0.5 * space.parameters().angular_resolution + 1e-9;
   const bool same_bin = std::abs(walked.rho_x - space.rhoX(bin.rho_x_index)) <= half_step &&
                         std::abs(walked.rho_y - space.rhoY(bin.rho_y_index)) <= half_step;
