@@ -13,6 +13,7 @@ pcl_terrain_add_module(hough
     src/terrain_feature_estimation.cpp
     src/classification_record.cpp
     src/plane_hough_space.cpp
+    src/level_kernel.cpp
     src/vote_dispatch.cpp
     src/vote_reference.cpp
     src/vote_portable.cpp

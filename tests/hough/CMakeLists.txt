@@ -9,6 +9,7 @@ pcl_terrain_add_test(test_hough
     test_pcl_contracts.cpp
     test_plane_refinement.cpp
     test_refinement_identical.cpp
+    test_level_kernel.cpp
   DEPENDS pcl_terrain::hough ${PCL_SEGMENTATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
   LABELS hough)
 

@@ -3,6 +3,7 @@
 #include <pcl_terrain/common/degenerate_cloud.h>
 #include <pcl_terrain/hough/hough_decision.h>
 #include <pcl_terrain/hough/hough_plane_classifier.h>
+#include <pcl_terrain/hough/level_kernel.h>
 
 #include <pcl/console/print.h>
 
@@ -128,29 +129,51 @@ void HoughPlaneClassifier<PointT>::levelPoints(LevelledPoints& out) {
     // No indices: level every point in place order. No compaction, so the loop vectorises;
     // non-finite points stay non-finite and cast no vote.
     const PointT* points = input_->data();
-    for (std::size_t i = 0; i < indices_->size(); ++i) {
-      const PointT& p = points[i];
-      xs[i] = R(0, 0) * p.x + R(0, 1) * p.y + R(0, 2) * p.z + b.x();
-      ys[i] = R(1, 0) * p.x + R(1, 1) * p.y + R(1, 2) * p.z + b.y();
-      zs[i] = R(2, 0) * p.x + R(2, 1) * p.y + R(2, 2) * p.z + b.z();
-    }
-    if (range2 > 0.0f) {
+    const std::size_t size = indices_->size();
+    // PCL's xyz point types start with x, y, z and a padding float: the levelling kernel reads
+    // the records directly (SSE2, the same arithmetic as the loops below).
+    const char* first = reinterpret_cast<const char*>(points);
+    const bool records = size > 0 && sizeof(PointT) % sizeof(float) == 0 &&
+                         sizeof(PointT) >= 4 * sizeof(float) &&
+                         reinterpret_cast<const char*>(&points[0].x) == first &&
+                         reinterpret_cast<const char*>(&points[0].y) == first + sizeof(float) &&
+                         reinterpret_cast<const char*>(&points[0].z) == first + 2 * sizeof(float);
+    if (!(range2 > 0.0f) && records) {
+      const float a[9] = {R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1),
+                          R(1, 2), R(2, 0), R(2, 1), R(2, 2)};
+      const float t[3] = {b.x(), b.y(), b.z()};
+      finite = detail::levelRecords(&points[0].x, sizeof(PointT) / sizeof(float), size, a, t, xs,
+                                    ys, zs);
+      all_finite = finite;
+    } else if (!(range2 > 0.0f)) {
+      // The finite points counted in the same pass, without a branch so that it stays vectorised:
+      // (x - x) + (y - y) + (z - z) is 0 for a finite point and NaN if a coordinate is infinite or
+      // NaN, exactly std::isfinite of all three.
+      for (std::size_t i = 0; i < size; ++i) {
+        const PointT& p = points[i];
+        xs[i] = R(0, 0) * p.x + R(0, 1) * p.y + R(0, 2) * p.z + b.x();
+        ys[i] = R(1, 0) * p.x + R(1, 1) * p.y + R(1, 2) * p.z + b.y();
+        zs[i] = R(2, 0) * p.x + R(2, 1) * p.y + R(2, 2) * p.z + b.z();
+        finite += ((p.x - p.x) + (p.y - p.y) + (p.z - p.z) == 0.0f) ? 1 : 0;
+      }
+      all_finite = finite;
+    } else {
+      for (std::size_t i = 0; i < size; ++i) {
+        const PointT& p = points[i];
+        xs[i] = R(0, 0) * p.x + R(0, 1) * p.y + R(0, 2) * p.z + b.x();
+        ys[i] = R(1, 0) * p.x + R(1, 1) * p.y + R(1, 2) * p.z + b.y();
+        zs[i] = R(2, 0) * p.x + R(2, 1) * p.y + R(2, 2) * p.z + b.z();
+      }
       // Points beyond the range become non-finite: they cast no vote and count nowhere.
-      for (std::size_t i = 0; i < indices_->size(); ++i) {
+      for (std::size_t i = 0; i < size; ++i) {
         const bool is_finite = std::isfinite(xs[i]) && std::isfinite(ys[i]) && std::isfinite(zs[i]);
         const bool keep = is_finite && xs[i] * xs[i] + ys[i] * ys[i] <= range2;
         all_finite += is_finite ? 1 : 0;
         finite += keep ? 1 : 0;
         if (!keep) xs[i] = ys[i] = zs[i] = nan;
       }
-    } else {
-      for (std::size_t i = 0; i < indices_->size(); ++i) {
-        const PointT& p = points[i];
-        finite += (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) ? 1 : 0;
-      }
-      all_finite = finite;
     }
-    n = indices_->size();
+    n = size;
   } else {
     for (const auto index : *indices_) {
       const PointT& p = (*input_)[index];
