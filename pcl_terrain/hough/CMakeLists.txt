@@ -14,6 +14,7 @@ pcl_terrain_add_module(hough
     src/classification_record.cpp
     src/plane_hough_space.cpp
     src/level_kernel.cpp
+    src/refine_avx2.cpp
     src/vote_dispatch.cpp
     src/vote_reference.cpp
     src/vote_portable.cpp
@@ -23,4 +24,5 @@ pcl_terrain_add_module(hough
   PKGCONFIG_REQUIRES pcl_terrain_common pcl_filters pcl_sample_consensus pcl_features)
 # SIMD kernels are compiled for their instruction sets alone and chosen at run time.
 set_source_files_properties(src/vote_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mbmi2")
+set_source_files_properties(src/refine_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mpopcnt")
 set_source_files_properties(src/vote_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vl;-mavx2;-mbmi2")

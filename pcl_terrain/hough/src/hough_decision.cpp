@@ -3,6 +3,8 @@
 
 #include <pcl_terrain/hough/plane_moments.h>
 
+#include "refine_kernels.h"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
@@ -53,9 +55,30 @@ bool fitPlane(const Moments& m, HoughPlane& plane, double& mean_z) {
 // The moments of the points at[0, count) of xs, ys, zs, added in that order: each of the ten sums
 // gets exactly Moments::add's terms in the same order as a loop that adds each point as it finds
 // it. The SSE2 lanes only hold two sums side by side; nothing is reassociated.
+// AVX2 where the CPU has it (refine_avx2.cpp: twice the lanes, the same arithmetic).
+bool haveAvx2() {
+  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
+  return avx2;
+}
+
 Moments sumMoments(const float* xs, const float* ys, const float* zs, const std::uint32_t* at,
                    std::size_t count) {
   Moments m;
+  if (haveAvx2()) {
+    double v[10];
+    detail::sumMomentsAvx2(xs, ys, zs, at, count, v);
+    m.n = v[0];
+    m.x = v[1];
+    m.y = v[2];
+    m.z = v[3];
+    m.xx = v[4];
+    m.xy = v[5];
+    m.xz = v[6];
+    m.yy = v[7];
+    m.yz = v[8];
+    m.zz = v[9];
+    return m;
+  }
   std::size_t j = 0;
 #if defined(__SSE2__)
   __m128d n_x = _mm_setzero_pd(), y_z = _mm_setzero_pd(), xx_xy = _mm_setzero_pd();
@@ -179,6 +202,7 @@ class BandPasses {
   // size_ + 3) and returns how many: the seed's test, in double, in the same order of operations.
   std::size_t test(double nx, double ny, double nz, double d, double width,
                    std::uint32_t* out) const {
+    if (haveAvx2()) return detail::bandTestAvx2(x_, y_, z_, size_, nx, ny, nz, d, width, out);
     std::size_t count = 0, k = 0;
 #if defined(__SSE2__)
     // Four points a step: two double lanes each, a 4-bit mask, and its positions from a table.
