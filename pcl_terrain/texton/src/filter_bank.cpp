@@ -79,16 +79,6 @@ float weberScaleFloat(const float* f, int d) {
   return static_cast<float>(std::log1p(L / 0.03) / L);
 }
 
-void weberNormaliseFloat(ResponseImage& responses) {
-  const std::size_t n = responses.pixels();
-  const int d = responses.dims;
-  for (std::size_t p = 0; p < n; ++p) {
-    float* f = responses.data.data() + p * d;
-    const float scale = weberScaleFloat(f, d);
-    for (int i = 0; i < d; ++i) f[i] *= scale;
-  }
-}
-
 }  // namespace
 
 // Most recently used first; a miss costs one forward transform per kernel pair, i.e. what
@@ -149,24 +139,35 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber, TextonKernel
   r.data.assign(n * r.dims, 0.0f);
   if (n == 0) return r;
   const bool mr8 = type_ == BankType::MR8;
-  // MR8: six running maxima (3 edge scales, 3 bar scales), as in applyLegacy but without keeping
-  // the 36 oriented outputs. Each maximum starts as a copy of its first output (no -inf fill) and
-  // the two outputs of an FFT pair, which always share a maximum, are folded in one pass.
-  thread_local std::vector<float> best;
-  if (mr8) best.resize(6 * n);
+  // Every response is first made as a plane of n floats (planes[d], d < dims), then one blocked
+  // pass interleaves the planes into the pixel-major response vectors and applies Weber. Writing
+  // each filter's output straight into the interleaved image touched every pixel's cache line
+  // once per filter (15-48 strided passes over 15-48 MB: about a third of seed15's filter time).
+  // MR8: planes 0-5 are six running maxima (3 edge scales, 3 bar scales), as in applyLegacy but
+  // without keeping the 36 oriented outputs. Each maximum starts as a copy of its first output (no
+  // -inf fill) and the two outputs of an FFT pair, which always share a maximum, are folded in one
+  // pass; planes 6 and 7 are the Gaussian and the LoG.
+  thread_local std::vector<float> planes;
+  planes.resize(static_cast<std::size_t>(r.dims) * n);
+  auto plane = [&](int d) { return planes.data() + static_cast<std::size_t>(d) * n; };
+  float* const best = planes.data();
   bool started[6] = {false, false, false, false, false, false};
   auto slot = [&](std::size_t f) {
     return static_cast<int>(f % 12) / 6 * 3 + static_cast<int>(f) / 12;
   };
+  // The plane that filter f's output is copied to, or -1 (MR8's oriented filters: reduced by max).
+  auto direct = [&](std::size_t f) {
+    if (!mr8) return static_cast<int>(f);
+    return f >= 36 ? static_cast<int>(f) - 30 : -1;  // MR8: 36, 37 -> 6, 7
+  };
   auto consume = [&](std::size_t f, const float* out) {
-    if (!mr8 || f >= 36) {
-      const int d = mr8 ? static_cast<int>(f) - 30 : static_cast<int>(f);  // MR8: 36, 37 -> 6, 7
-      float* dst = r.data.data() + d;
-      for (std::size_t p = 0; p < n; ++p) dst[p * r.dims] = out[p];
+    if (direct(f) >= 0) {
+      float* dst = plane(direct(f));
+      if (dst != out) std::copy(out, out + n, dst);
       return;
     }
     const int s = slot(f);
-    float* b = best.data() + static_cast<std::size_t>(s) * n;
+    float* b = best + static_cast<std::size_t>(s) * n;
     const bool use_abs = s < 3 && mr8_abs_edge_, first = !started[s];
     started[s] = true;
     if (use_abs && first)
@@ -179,12 +180,12 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber, TextonKernel
       for (std::size_t p = 0; p < n; ++p) b[p] = std::max(b[p], out[p]);
   };
   auto consumePair = [&](std::size_t fa, const float* a, std::size_t fb, const float* b2) {
-    if (!mr8 || fa >= 36 || fb >= 36 || slot(fa) != slot(fb) || !started[slot(fa)]) {
+    if (direct(fa) >= 0 || direct(fb) >= 0 || slot(fa) != slot(fb) || !started[slot(fa)]) {
       consume(fa, a);
       consume(fb, b2);
       return;
     }
-    float* b = best.data() + static_cast<std::size_t>(slot(fa)) * n;
+    float* b = best + static_cast<std::size_t>(slot(fa)) * n;
     if (slot(fa) < 3 && mr8_abs_edge_)
       for (std::size_t p = 0; p < n; ++p)
         b[p] = std::max(b[p], std::max(std::fabs(a[p]), std::fabs(b2[p])));
@@ -213,8 +214,9 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber, TextonKernel
     if (std::find(fft.begin(), fft.end(), f) != fft.end()) {
       radius = std::max({radius, kernels_[f].width / 2, kernels_[f].height / 2});
     } else {
-      plans_[f].applyTo(image, plan_out.data(), kernel);
-      consume(f, plan_out.data());
+      float* out = direct(f) >= 0 ? plane(direct(f)) : plan_out.data();
+      plans_[f].applyTo(image, out, kernel);
+      consume(f, out);
     }
   }
   if (!fft.empty()) {
@@ -251,18 +253,23 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber, TextonKernel
         },
         kernel);
   }
-  if (mr8) {
-    // The six maxima into the response vectors, with Weber in the same pass.
-    for (std::size_t p = 0; p < n; ++p) {
-      float* f = r.data.data() + p * 8;
-      for (int d = 0; d < 6; ++d) f[d] = best[static_cast<std::size_t>(d) * n + p];
-      if (weber) {
-        const float scale = weberScaleFloat(f, 8);
-        for (int d = 0; d < 8; ++d) f[d] *= scale;
-      }
+  // The planes into the response vectors, kBlock pixels at a time (the block's vectors stay in
+  // L1 for Weber), with Weber in the same pass.
+  constexpr std::size_t kBlock = 512;
+  const int dims = r.dims;
+  for (std::size_t p0 = 0; p0 < n; p0 += kBlock) {
+    const std::size_t p1 = std::min(n, p0 + kBlock);
+    float* block = r.data.data() + p0 * dims;
+    for (int d = 0; d < dims; ++d) {
+      const float* src = plane(d);
+      for (std::size_t p = p0; p < p1; ++p) block[(p - p0) * dims + d] = src[p];
     }
-  } else if (weber) {
-    weberNormaliseFloat(r);
+    if (weber)
+      for (std::size_t p = p0; p < p1; ++p) {
+        float* f = r.data.data() + p * dims;
+        const float scale = weberScaleFloat(f, dims);
+        for (int d = 0; d < dims; ++d) f[d] *= scale;
+      }
   }
   return r;
 }
