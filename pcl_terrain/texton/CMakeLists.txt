@@ -60,4 +60,7 @@ pcl_terrain_add_module(texton
 # check (texton_kernel.cpp); everything else stays at the baseline ISA (no -march flags).
 set_source_files_properties(src/batch_fft_avx2.cpp src/nearest_avx2.cpp src/convolution_avx2.cpp
   PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+# colour_space.cpp: without trapping math GCC may if-convert the Lab loops' selects (whose sides
+# both are computed) and vectorise them; no value changes (the flag only drops FP-trap semantics).
+set_source_files_properties(src/colour_space.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
 vtk_module_autoinit(TARGETS pcl_terrain_texton MODULES VTK::IOImage VTK::CommonCore VTK::CommonDataModel)

@@ -7,6 +7,7 @@
 // The model (100 shared textons) is trained before the timed loops. "legacy" rows time the path
 // before the speed work (FilterBank::applyLegacy: one kernel transform per FFT pair, 38 output
 // images kept; texton assignment by FLANN's exact k-d tree) in the same run as the baseline.
+#include <pcl_terrain/texton/colour_space.h>
 #include <pcl_terrain/texton/filter_bank.h>
 #include <pcl_terrain/texton/preprocess.h>
 #include <pcl_terrain/texton/texton_classifier.h>
@@ -221,6 +222,19 @@ void defaultImageToFeature(benchmark::State& state) {
   state.SetLabel("default preset, 500x500 RGB");
 }
 
+// sRGB -> Lab of one 500x500 colour photo (the default preset's colour planes): the fast path
+// (convertColour) beside the std::pow / std::cbrt definition it replaced (convertColourReference).
+void colourLab(benchmark::State& state) {
+  const ColourImage img = colourTexture(500, 1, 42);
+  const bool reference = state.range(0) != 0;
+  for (auto _ : state) {
+    const auto planes = reference ? convertColourReference(img, ColourSpace::Lab)
+                                  : convertColour(img, ColourSpace::Lab);
+    benchmark::DoNotOptimize(planes[0].data.data());
+  }
+  state.SetLabel(reference ? "std::pow/std::cbrt reference" : "fast");
+}
+
 // TextonBoost (default settings: shrunk to 160 px, 300 rounds) labelling one 500x500 colour photo.
 void textonBoostImage(benchmark::State& state) {
   static const TextonBoostClassifier tb = [] {
@@ -254,6 +268,7 @@ BENCHMARK(assignment)
     ->Args({kSeed15, 1})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(defaultImageToFeature)->Unit(benchmark::kMillisecond);
+BENCHMARK(colourLab)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(textonBoostImage)->Unit(benchmark::kMillisecond);
 BENCHMARK(train200)->Arg(kMr8)->Arg(kSeed15)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(train200Large)->Arg(kMr8)->Unit(benchmark::kSecond)->Iterations(1);

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
+#include <random>
 
 using namespace pcl_terrain::texton;
 
@@ -76,4 +79,40 @@ TEST(ColourSpace, ColourPngReadsThreePlanesAndGrayIsTheirMean) {
   EXPECT_NEAR(toGray(c).at(0, 0), 1.0f / 3.0f, 1e-6);
   EXPECT_NEAR(loadGrayImage(p.string()).at(w - 1, h - 1), 0.4f / 3.0f, 1e-6);
   std::filesystem::remove(p);
+}
+
+// convertColour's Lab path (float start + Newton steps in double, vectorised) against the
+// std::pow / std::cbrt definition: the float planes must be identical, on 250,000 fixed-seed
+// random colours, every 8-bit level of each channel against random partners, and values outside
+// [0, 1] (the std fallbacks beyond the fast ranges). NaN must stay NaN.
+TEST(ColourSpace, FastLabEqualsReferenceExactly) {
+  std::mt19937 rng(20261225);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  ColourImage img(500, 502);
+  for (int c = 0; c < 3; ++c)
+    for (auto& v : img.rgb[c].data) v = unit(rng);
+  std::size_t i = 250000;
+  for (int level = 0; level < 256; ++level)
+    for (int c = 0; c < 3; ++c, ++i)
+      for (int k = 0; k < 3; ++k)
+        img.rgb[k].data[i] = k == c ? level / 255.0f : static_cast<float>(rng() % 256) / 255.0f;
+  const float odd[] = {-1.0f, -0.0f, 0.0f, 0.04045f, 0.0404501f, 1.0000001f, 1.5f, 4.3f,
+                       1e6f,  3e19f, 1e30f, std::numeric_limits<float>::infinity()};
+  for (float v : odd)
+    for (int c = 0; c < 3; ++c, ++i)
+      for (int k = 0; k < 3; ++k) img.rgb[k].data[i] = k == c ? v : 0.5f;
+  img.rgb[1].data[i++] = std::numeric_limits<float>::quiet_NaN();
+  ASSERT_LE(i, img.rgb[0].size());
+  const auto fast = convertColour(img, ColourSpace::Lab);
+  const auto ref = convertColourReference(img, ColourSpace::Lab);
+  for (int c = 0; c < 3; ++c) {
+    std::size_t differ = 0, first = 0;
+    for (std::size_t p = 0; p < ref[c].size(); ++p) {
+      const float a = fast[c].data[p], b = ref[c].data[p];
+      if (!(a == b || (std::isnan(a) && std::isnan(b))) && differ++ == 0) first = p;
+    }
+    EXPECT_EQ(differ, 0u) << "plane " << c << ", first at pixel " << first << ": "
+                          << fast[c].data[first] << " vs " << ref[c].data[first];
+  }
+  EXPECT_TRUE(std::isnan(fast[0].data[i - 1]));
 }

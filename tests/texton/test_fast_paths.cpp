@@ -15,6 +15,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <tuple>
 
 using namespace pcl_terrain::texton;
 
@@ -259,5 +260,54 @@ TEST(FastPaths, ScreenedNearestKeepsTiesAndNonFinitePixelsExact) {
       ASSERT_EQ(idx[p], best) << "pixel " << p << " " << toString(kernel);
       ASSERT_EQ(d2[p], bd) << "pixel " << p << " " << toString(kernel);
     }
+  }
+}
+
+namespace {
+
+// gaussianBlur as first written: per output pixel, taps summed in order from 0 with mirrored
+// source indices (the horizontal pass), then the vertical pass tap by tap.
+GrayImage literalGaussianBlur(const GrayImage& image, double sigma) {
+  const int r = std::max(1, static_cast<int>(std::ceil(3.0 * sigma)));
+  std::vector<float> taps(2 * r + 1);
+  double sum = 0.0;
+  for (int i = -r; i <= r; ++i)
+    sum += taps[i + r] = static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)));
+  for (auto& t : taps) t = static_cast<float>(t / sum);
+  auto reflect = [](int i, int n) {
+    if (n == 1) return 0;
+    while (i < 0 || i >= n) i = (i < 0) ? -i : 2 * n - 2 - i;
+    return i;
+  };
+  const int w = image.width, h = image.height;
+  GrayImage tmp(w, h), out(w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float s = 0.0f;
+      for (int k = -r; k <= r; ++k) s += taps[k + r] * image.at(reflect(x + k, w), y);
+      tmp.at(x, y) = s;
+    }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      float s = taps[0] * tmp.at(x, reflect(y - r, h));
+      for (int k = -r + 1; k <= r; ++k) s += taps[k + r] * tmp.at(x, reflect(y + k, h));
+      out.at(x, y) = s;
+    }
+  return out;
+}
+
+}  // namespace
+
+// The row-at-a-time horizontal pass must give the per-pixel sums bit for bit (sizes include
+// images narrower than the kernel, whose mirror index loops).
+TEST(FastPaths, GaussianBlurEqualsLiteralPerPixelSums) {
+  for (auto [w, h, sigma] : {std::tuple{131, 67, 2.0}, std::tuple{500, 40, 0.7},
+                             std::tuple{5, 9, 2.0}, std::tuple{1, 6, 1.5}}) {
+    const GrayImage img = test::uniformNoise(w, h, 77u + static_cast<std::uint32_t>(w));
+    const GrayImage fast = gaussianBlur(img, sigma), ref = literalGaussianBlur(img, sigma);
+    ASSERT_EQ(fast.data.size(), ref.data.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < ref.data.size(); ++i) differ += fast.data[i] != ref.data[i];
+    EXPECT_EQ(differ, 0u) << w << "x" << h << " sigma " << sigma;
   }
 }

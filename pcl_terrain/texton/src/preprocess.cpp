@@ -34,13 +34,20 @@ GrayImage gaussianBlur(const GrayImage& image, double sigma) {
   for (int i = -r; i < w + r; ++i) rx[i + r] = reflect(i, w);
   for (int i = -r; i < h + r; ++i) ry[i + r] = reflect(i, h);
   GrayImage tmp(w, h), out(w, h);
+  // Horizontal pass on a mirrored copy of the row, tap by tap over the whole row: each output
+  // is still 0 + t_0 s_0 + t_1 s_1 + ... in tap order (the same float sums as one pixel at a time,
+  // bit for bit), but the inner loop is contiguous and vectorises (it was an indexed gather per
+  // tap: most of the default preset's colour blur time).
+  std::vector<float> row(w + 2 * r);
   for (int y = 0; y < h; ++y) {
     const float* src = image.data.data() + static_cast<std::size_t>(y) * w;
     float* dst = tmp.data.data() + static_cast<std::size_t>(y) * w;
-    for (int x = 0; x < w; ++x) {
-      float s = 0.0f;
-      for (int k = 0; k <= 2 * r; ++k) s += taps[k] * src[rx[x + k]];
-      dst[x] = s;
+    for (int i = 0; i < w + 2 * r; ++i) row[i] = src[rx[i]];
+    std::fill(dst, dst + w, 0.0f);
+    for (int k = 0; k <= 2 * r; ++k) {
+      const float t = taps[k];
+      const float* in = row.data() + k;
+      for (int x = 0; x < w; ++x) dst[x] += t * in[x];
     }
   }
   // Vertical pass row by row: the inner loop over x is contiguous and vectorises.

@@ -26,6 +26,14 @@ constexpr auto enumNameTable(ColourSpace) {
 /// \brief The planes of image in the given space: intensity first, then the chroma planes
 /// (1 plane for Gray, 3 otherwise). All planes are in units of about [0, 1] (chroma about
 /// [-1, 1]) so that one chroma weight means the same in both colour spaces.
+/// \note Lab: the sRGB gamma and the cube root are evaluated by a float start and two Newton
+/// steps in double, not std::pow / std::cbrt (5x less time); the float planes equal
+/// convertColourReference's except where a double value lies within about 1e-15 of a float
+/// rounding boundary (none in the tests' 2.6 million fixed-seed values).
 std::vector<GrayImage> convertColour(const ColourImage& image, ColourSpace space);
+
+/// \brief convertColour with std::pow and std::cbrt per pixel, the definition as first written:
+/// kept as the tests' reference for convertColour.
+std::vector<GrayImage> convertColourReference(const ColourImage& image, ColourSpace space);
 
 }  // namespace pcl_terrain::texton
