@@ -140,9 +140,10 @@ ResponseImage FilterBank::apply(const GrayImage& image, bool weber, TextonKernel
   if (n == 0) return r;
   const bool mr8 = type_ == BankType::MR8;
   // Every response is first made as a plane of n floats (planes[d], d < dims), then one blocked
-  // pass interleaves the planes into the pixel-major response vectors and applies Weber. Writing
-  // each filter's output straight into the interleaved image touched every pixel's cache line
-  // once per filter (15-48 strided passes over 15-48 MB: about a third of seed15's filter time).
+  // pass interleaves the planes into the pixel-major response vectors and applies Weber, instead
+  // of one strided pass over the whole interleaved image per filter. (Measured on 2026-12-25: no
+  // speed change beyond the shared machine's noise, slightly more instructions; kept because it
+  // is bit-identical and puts the MR8 and non-MR8 outputs through one path.)
   // MR8: planes 0-5 are six running maxima (3 edge scales, 3 bar scales), as in applyLegacy but
   // without keeping the 36 oriented outputs. Each maximum starts as a copy of its first output (no
   // -inf fill) and the two outputs of an FFT pair, which always share a maximum, are folded in one
