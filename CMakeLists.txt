@@ -14,7 +14,8 @@ endif()
 option(BUILD_SHARED_LIBS "Build the pcl_terrain modules as shared libraries" ON)
 option(PCL_TERRAIN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PCL_TERRAIN_BUILD_BENCHMARKS "Build the Google Benchmark programs (not run by ctest)" ON)
-option(PCL_TERRAIN_UNITY_TESTS "Compile each test executable's files in batches (faster clean builds)" ON)
+option(PCL_TERRAIN_UNITY_BUILD "Compile each library's, tool's and test's files in batches of 8 (a clean build in
+  about half the CPU time; turn it off when editing one file at a time)" ON)
 option(PCL_TERRAIN_BUILD_APPS "Build the command-line tools" ON)
 # Hostile-input builds (docs/RELIABILITY.md): sanitizers over everything, libFuzzer harnesses (clang).
 set(PCL_TERRAIN_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (scripts/sanitize.sh)")

@@ -6,6 +6,16 @@
 # No -march=native: Debian's PCL is built without it and Eigen alignment would mismatch.
 set(PCL_TERRAIN_COMPILE_OPTIONS -Wall -Wextra -Wno-unused-parameter -ffp-contract=off)
 
+# pcl_terrain_batch_sources(TARGET): a unity build in batches of 8 files (PCL_TERRAIN_UNITY_BUILD).
+# Nearly every file parses PCL's, Eigen's and the standard library's headers, 3-4 s of a 4-6 s
+# compile: in batches they are parsed once per 8 files, which halved the libraries' CPU time
+# (issue 28). A file whose file-local names clash with another's is marked
+# SKIP_UNITY_BUILD_INCLUSION in its module; files with their own compile options (the AVX2/AVX-512
+# kernels) are left out by CMake itself.
+function(pcl_terrain_batch_sources target)
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ${PCL_TERRAIN_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
+endfunction()
+
 # pcl_terrain_add_module(NAME SOURCES ... PUBLIC_DEPENDS ... PRIVATE_DEPENDS ... PKGCONFIG_REQUIRES ...)
 # Creates pcl_terrain_<NAME>, alias pcl_terrain::<NAME>, with include dir <NAME>/include; shared or
 # static as BUILD_SHARED_LIBS says (SONAME libpcl_terrain_<NAME>.so.MAJOR.MINOR: before 1.0 every
@@ -23,6 +33,7 @@ function(pcl_terrain_add_module name)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_options(${target} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+  pcl_terrain_batch_sources(${target})
   target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPENDS} PRIVATE ${ARG_PRIVATE_DEPENDS})
   # Debian's split: the shared library in libs (libpcl-terrain<abi>), its .so link, static
   # archive and headers in dev (libpcl-terrain-dev).
@@ -62,6 +73,7 @@ function(pcl_terrain_add_app name)
   cmake_parse_arguments(ARG "" "OUTPUT_NAME;VIZ_DEFINITION" "SOURCES;DEPENDS;VIZ_SOURCES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+  pcl_terrain_batch_sources(${name})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS})
   set(_binary ${name})
   if(ARG_OUTPUT_NAME)
@@ -98,9 +110,7 @@ endfunction()
 function(pcl_terrain_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  # Test files each parse GoogleTest and PCL headers; compiling them in batches (a unity build)
-  # parses those once per batch and keeps the clean build plus tests within budget on 2 cores.
-  set_target_properties(${name} PROPERTIES UNITY_BUILD ${PCL_TERRAIN_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 8)
+  pcl_terrain_batch_sources(${name})
   target_compile_options(${name} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} pcl_terrain_test_support GTest::gtest_main)
   gtest_discover_tests(${name}

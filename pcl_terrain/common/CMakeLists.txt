@@ -46,3 +46,5 @@ configure_file(include/pcl_terrain/common/version.h.in ${CMAKE_CURRENT_BINARY_DI
 target_include_directories(pcl_terrain_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/pcl_terrain/common/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pcl_terrain/common
   COMPONENT dev)
+# File-local names that clash with another file's in a unity batch (pcl_terrain_batch_sources).
+set_source_files_properties(src/input_files.cpp src/pose_file.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

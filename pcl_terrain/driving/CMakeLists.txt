@@ -23,3 +23,5 @@ install(FILES data/detectors.json data/rules_seed_example.json
 target_compile_definitions(pcl_terrain_driving PRIVATE
   PCL_TERRAIN_DRIVING_INSTALLED_DATA="${CMAKE_INSTALL_FULL_DATADIR}/pcl_terrain/driving"
   PCL_TERRAIN_DRIVING_SOURCE_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+# File-local names that clash with another file's in a unity batch (pcl_terrain_batch_sources).
+set_source_files_properties(src/rdr_json.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

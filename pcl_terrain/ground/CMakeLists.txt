@@ -29,3 +29,5 @@ pcl_terrain_add_module(ground
 set_source_files_properties(src/ground_segmenter.cpp src/ground_surface.cpp src/ground_cell_fit.cpp
   src/map_fusion.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# File-local names that clash with another file's in a unity batch (pcl_terrain_batch_sources).
+set_source_files_properties(src/map_fusion.cpp src/traversability_map.cpp src/traversability_map_settings.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

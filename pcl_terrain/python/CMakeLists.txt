@@ -2,7 +2,10 @@
 # Built into ${build}/python/pcl_terrain (importable with PYTHONPATH=${build}/python), installed into
 # ${prefix}/lib/python3/dist-packages/pcl_terrain (Debian's site directory layout).
 set(_extension _pcl_terrain)
-pybind11_add_module(${_extension}
+# NO_EXTRAS: no link-time optimisation of the bindings (their link alone was 22 s of CPU in a
+# clean build, issue 28; the work happens in the libraries, which are optimised as ever) and no
+# strip (the Debian package strips). Symbols stay hidden, as pybind11 asks.
+pybind11_add_module(${_extension} NO_EXTRAS
   src/module.cpp
   src/arrays.cpp
   src/keywords.cpp
@@ -13,11 +16,7 @@ pybind11_add_module(${_extension}
   src/bind_map.cpp
   src/bind_texton.cpp)
 target_compile_options(${_extension} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
-# pybind11 links the module with -flto; GCC then says "using serial compilation of N LTRANS jobs"
-# on every build. -flto=auto lets it use the make jobserver (or the cores) and says nothing.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_link_options(${_extension} PRIVATE -flto=auto)
-endif()
+pcl_terrain_batch_sources(${_extension})
 target_link_libraries(${_extension} PRIVATE pcl_terrain_cli pcl_terrain_cli_stepfield pcl_terrain::ground
                       pcl_terrain::stepfield pcl_terrain::driving
                       pcl_terrain_cli_texton pcl_terrain::texton)

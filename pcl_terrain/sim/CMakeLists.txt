@@ -22,3 +22,5 @@ if(GDAL_FOUND)
   target_include_directories(pcl_terrain_sim SYSTEM PRIVATE ${GDAL_INCLUDE_DIR})
   target_compile_definitions(pcl_terrain_sim PRIVATE PCL_TERRAIN_HAVE_GDAL)
 endif()
+# File-local names that clash with another file's in a unity batch (pcl_terrain_batch_sources).
+set_source_files_properties(src/height_field.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

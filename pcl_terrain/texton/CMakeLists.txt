@@ -1,8 +1,7 @@
 # Texton terrain classifier (seed 002, chapters 5 and 6).
-# VTK is used only for PNG writing: IO and data-model components, never rendering, so the module
-# runs without an X display. Images are read with libpng and libjpeg directly, from one read of the
-# file (src/image_decode.h says why not through VTK's readers).
-find_package(VTK REQUIRED COMPONENTS IOImage CommonCore CommonDataModel)
+# No VTK: images are read with libpng and libjpeg directly, from one read of the file
+# (src/image_decode.h says why not through VTK's readers), and maps are written with libpng
+# (VTK's PNG writer loaded 15 VTK libraries into every pcl_terrain_texton run, issue 28).
 find_package(ZLIB REQUIRED)  # PNG validation before decoding (see src/image_check.h)
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
@@ -54,7 +53,7 @@ pcl_terrain_add_module(texton
     src/confusion_matrix.cpp
     src/dataset.cpp
   PUBLIC_DEPENDS pcl_terrain::common
-  PRIVATE_DEPENDS FLANN::FLANN ZLIB::ZLIB PNG::PNG JPEG::JPEG VTK::IOImage VTK::CommonCore VTK::CommonDataModel
+  PRIVATE_DEPENDS FLANN::FLANN ZLIB::ZLIB PNG::PNG JPEG::JPEG
   PKGCONFIG_REQUIRES pcl_terrain_common)
 # The AVX2 kernels are compiled for AVX2 and FMA in their own files and called only after a run-time CPU
 # check (texton_kernel.cpp); everything else stays at the baseline ISA (no -march flags).
@@ -63,4 +62,5 @@ set_source_files_properties(src/batch_fft_avx2.cpp src/nearest_avx2.cpp src/conv
 # colour_space.cpp: without trapping math GCC may if-convert the Lab loops' selects (whose sides
 # both are computed) and vectorise them; no value changes (the flag only drops FP-trap semantics).
 set_source_files_properties(src/colour_space.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
-vtk_module_autoinit(TARGETS pcl_terrain_texton MODULES VTK::IOImage VTK::CommonCore VTK::CommonDataModel)
+# File-local names that clash with another file's in a unity batch (pcl_terrain_batch_sources).
+set_source_files_properties(src/png_decode.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -52,3 +52,5 @@ if(TARGET pcl_terrain_stepfield)
   target_link_libraries(pcl_terrain_viz PUBLIC pcl_terrain::stepfield)
   target_compile_definitions(pcl_terrain_viz PUBLIC PCL_TERRAIN_VIZ_HAS_STEPFIELD)
 endif()
+# Each view file has its own margins under the same names (kLeft, kRight, ...): no batches.
+set_target_properties(pcl_terrain_viz PROPERTIES UNITY_BUILD OFF)

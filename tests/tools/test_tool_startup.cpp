@@ -64,14 +64,13 @@ TEST_P(ToolStartup, LoadsOnlyWhatEveryRunNeeds) {
   }
 }
 
-// pcl_terrain_texton writes its maps as PNG through VTK's image IO (no rendering). The ground,
-// map and stepfield tools draw their optional pictures through plugins loaded on demand; only
+// The ground, map and stepfield tools draw their optional pictures through plugins loaded on demand; only
 // pcl_terrain_render, whose every run draws, links VTK's rendering.
 INSTANTIATE_TEST_SUITE_P(EveryTool, ToolStartup,
                          ::testing::Values(StartupCase{"pcl_terrain_classify", false, false},
                                            StartupCase{"pcl_terrain_simulate", false, false},
                                            StartupCase{"pcl_terrain_eval", false, false},
-                                           StartupCase{"pcl_terrain_texton", true, false},
+                                           StartupCase{"pcl_terrain_texton", false, false},
                                            StartupCase{"pcl_terrain_ground", false, false},
                                            StartupCase{"pcl_terrain_map", false, false},
                                            StartupCase{"pcl_terrain_stepfield", false, false},

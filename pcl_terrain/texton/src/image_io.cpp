@@ -5,12 +5,10 @@
 #include "image_check.h"
 #include "image_decode.h"
 
+#include <pcl_terrain/common/atomic_write.h>
 #include <pcl_terrain/common/text_file.h>
 
-#include <vtkCallbackCommand.h>
-#include <vtkImageData.h>
-#include <vtkNew.h>
-#include <vtkPNGWriter.h>
+#include <png.h>
 
 #include <algorithm>
 #include <cctype>
@@ -19,10 +17,32 @@
 namespace pcl_terrain::texton {
 namespace {
 
-// VTK reports bad files through its error events, not return codes; the observer turns them
-// into a flag so that we can throw one error naming the file instead of printing VTK's text.
-void onVtkError(vtkObject*, unsigned long, void* client_data, void*) {
-  *static_cast<bool*>(client_data) = true;
+// libpng writes the encoded file into memory; writeTextAtomically puts it in place.
+void appendPngBytes(png_structp png, png_bytep data, png_size_t size) {
+  static_cast<std::string*>(png_get_io_ptr(png))->append(reinterpret_cast<const char*>(data), size);
+}
+void flushNothing(png_structp) {}
+
+/// \brief An 8-bit RGB PNG of the rows in order; false when libpng failed. No C++ object with a
+/// destructor lives between setjmp and libpng's longjmp.
+bool encodeRgbPng(int width, int height, const std::uint8_t* rgb, std::string& bytes) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_set_write_fn(png, &bytes, appendPngBytes, flushNothing);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
+               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int y = 0; y < height; ++y)
+    png_write_row(png, const_cast<png_bytep>(rgb + static_cast<std::size_t>(y) * width * 3));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
 }
 
 std::string lowerExtension(const std::string& path) {
@@ -99,23 +119,10 @@ void writeRgbPng(const std::string& path, int width, int height,
                  const std::vector<std::uint8_t>& rgb) {
   if (width <= 0 || height <= 0 || rgb.size() != static_cast<std::size_t>(width) * height * 3)
     throw ImageError(path, "invalid image buffer for PNG writing");
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(width, height, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  auto* dst = static_cast<unsigned char*>(image->GetScalarPointer());
-  for (int y = 0; y < height; ++y)
-    std::copy_n(rgb.data() + static_cast<std::size_t>(y) * width * 3, width * 3,
-                dst + static_cast<std::size_t>(height - 1 - y) * width * 3);
-  bool failed = false;
-  vtkNew<vtkCallbackCommand> observer;
-  observer->SetCallback(onVtkError);
-  observer->SetClientData(&failed);
-  vtkNew<vtkPNGWriter> writer;
-  writer->AddObserver(vtkCommand::ErrorEvent, observer);
-  writer->SetFileName(path.c_str());
-  writer->SetInputData(image);
-  writer->Write();
-  if (failed || writer->GetErrorCode() != 0) throw ImageError(path, "cannot write PNG");
+  std::string bytes;
+  if (!encodeRgbPng(width, height, rgb.data(), bytes)) throw ImageError(path, "cannot encode PNG");
+  std::string error;
+  if (!io::writeTextAtomically(path, bytes, error)) throw ImageError(path, error);
 }
 
 }  // namespace pcl_terrain::texton

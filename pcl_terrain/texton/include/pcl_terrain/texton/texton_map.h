@@ -13,8 +13,7 @@ namespace pcl_terrain::texton {
 void textonColour(int i, std::uint8_t rgb[3]);
 
 /// \brief Writes labels (width * height texton indices, row 0 at the top) as an RGB PNG; index < 0
-/// is black. Uses vtkPNGWriter, which needs no display. \throws ImageError when the file cannot be
-/// written.
+/// is black; the file is written atomically. \throws ImageError when it cannot be written.
 void writeTextonMapPng(const std::string& path, const std::vector<int>& labels, int width,
                        int height);
 
