@@ -5,7 +5,9 @@
 
 Runs the Google Benchmarks (tests/benchmarks, built with the project) and times whole tool runs,
 then prints one line per target: the figure, its baseline in the same run, the ratio, the target
-and whether it is met. Benchmarks run pinned to the last core (taskset) when it is available.
+and whether it is met. Benchmarks and single-file runs are pinned to one core (--cpu, taskset):
+on the 2-vCPU VM of 2026-12-25 the two cores differed by 25 % (BM_Classify45 82 vs 104 us), so
+say which core a figure came from.
 Times are CPU time (the process's own), medians over the repetitions; run it on an idle machine
 and say so next to any figure you quote (docs/PERFORMANCE.md).
 """
@@ -33,9 +35,11 @@ def row(target, value, unit, baseline=None, ratio=None, goal="", met=None):
     print(f"{target:<58} {value:>10.3f} {unit:<3}{base}{rat}  target {goal}: {mark}", flush=True)
 
 
+CPU = "0"
+
+
 def pin():
-    cores = os.cpu_count() or 1
-    return ["taskset", "-c", str(cores - 1)] if shutil.which("taskset") else []
+    return ["taskset", "-c", CPU] if shutil.which("taskset") and CPU != "none" else []
 
 
 def benchmark(build, name, pattern, repetitions):
@@ -182,11 +186,14 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", default=os.path.join(ROOT, "build"), help="the build folder")
     parser.add_argument("--repetitions", type=int, default=3, help="benchmark repetitions (medians)")
+    parser.add_argument("--cpu", default="0", help="core to pin to (taskset -c), or none")
     parser.add_argument("--only", default="classify,ground,texton,stepfield,startup,isprs,batch",
                         help="comma-separated parts to run")
     args = parser.parse_args()
+    global CPU
+    CPU = args.cpu
     print(f"# {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, load average "
-          f"{os.getloadavg()[0]:.2f}, {os.cpu_count()} cores, build {args.build}")
+          f"{os.getloadavg()[0]:.2f}, {os.cpu_count()} cores, pinned to {CPU}, build {args.build}")
     for part in args.only.split(","):
         globals()[part](args.build, args.repetitions)
     missed = [r for r in ROWS if r[6] is False]

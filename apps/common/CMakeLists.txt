@@ -13,7 +13,9 @@ add_library(pcl_terrain_cli STATIC
   src/progress_bar.cpp
   src/picture_plugin.cpp)
 target_include_directories(pcl_terrain_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-pcl_terrain_batch_sources(pcl_terrain_cli)
+# Not in unity batches: a tool links only the objects of this static library it calls, and with
+# one object per batch pcl_terrain_stepfield pulled the ground options and the ground module's
+# PCL libraries (46,000 start-up relocations) into a run that uses neither.
 target_compile_options(pcl_terrain_cli PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
 target_link_libraries(pcl_terrain_cli PUBLIC pcl_terrain::ground CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
                       PRIVATE ${CMAKE_DL_LIBS})
