@@ -14,6 +14,8 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <cstdlib>
+#include <iterator>
 #include <random>
 
 namespace {
@@ -143,6 +145,29 @@ TEST_F(PcdWriter, ShortDataIsRefused) {
                                          Eigen::Quaternionf::Identity(), PcdData::Binary, bytes,
                                          error));
   EXPECT_EQ(error, "the cloud holds 95 bytes for 3 points of 32");
+}
+
+// A full disk (issue 30): a 64 KiB tmpfs mounted for the test, where a 25,000-point cloud does not
+// fit. The reason is the OS's, the destination keeps its old content and no temporary is left.
+// Needs root and a kernel that lets it mount (skipped otherwise).
+TEST_F(PcdWriter, FullDiskSaysNoSpaceAndLeavesTheOldFile) {
+  const std::string mount_point = path("small");
+  std::filesystem::create_directories(mount_point);
+  const std::string mount = "mount -t tmpfs -o size=64k tmpfs '" + mount_point + "' 2>/dev/null";
+  if (std::system(mount.c_str()) != 0) GTEST_SKIP() << "cannot mount a tmpfs here";
+  const std::string target = mount_point + "/cloud.pcd";
+  std::string error;
+  ASSERT_TRUE(savePcdAtomically(target, labelledCloud(10), PcdData::Binary, error)) << error;
+  const std::string old_bytes = readBytes(target);
+  const bool saved = savePcdAtomically(target, labelledCloud(25000), PcdData::Binary, error);
+  const std::size_t entries = static_cast<std::size_t>(std::distance(
+      std::filesystem::directory_iterator(mount_point), std::filesystem::directory_iterator()));
+  const std::string kept = readBytes(target);
+  std::system(("umount '" + mount_point + "'").c_str());
+  EXPECT_FALSE(saved);
+  EXPECT_EQ(error, "writing failed: No space left on device");
+  EXPECT_EQ(entries, 1u) << "a temporary was left behind";
+  EXPECT_TRUE(kept == old_bytes);
 }
 
 }  // namespace

@@ -9,10 +9,12 @@
 #include <atomic>
 #include <filesystem>
 #include <set>
+#include <stdexcept>
 #include <mutex>
 #include <algorithm>
 #include <fstream>
 #include <signal.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -119,13 +121,29 @@ bool writeFileAtomically(const std::string& path,
 }
 
 bool writeTextAtomically(const std::string& path, const std::string& text, std::string& error) {
+  // POSIX calls, not a stream: a failure keeps the OS's reason (issue 30: "No space left on
+  // device", not "writing failed"), which writeFileAtomically reports as "writing failed: ...".
   return writeFileAtomically(
       path,
       [&text](const std::string& tmp) {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        out.close();  // flushes: a full disk fails here, not silently in the destructor
-        return !out.fail();
+        const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+        if (fd < 0) throw std::runtime_error(std::strerror(errno));
+        const char* at = text.data();
+        std::size_t left = text.size();
+        while (left > 0) {
+          const ssize_t n = ::write(fd, at, left);
+          if (n < 0 && errno == EINTR) continue;
+          if (n <= 0) {
+            const int why = n < 0 ? errno : ENOSPC;
+            ::close(fd);
+            throw std::runtime_error(std::strerror(why));
+          }
+          at += n;
+          left -= static_cast<std::size_t>(n);
+        }
+        // close() reports what a delayed write-back found (NFS, quotas).
+        if (::close(fd) != 0) throw std::runtime_error(std::strerror(errno));
+        return true;
       },
       error);
 }
