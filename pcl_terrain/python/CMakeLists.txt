@@ -16,6 +16,10 @@ pybind11_add_module(${_extension} NO_EXTRAS
   src/bind_map.cpp
   src/bind_texton.cpp)
 target_compile_options(${_extension} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+# GCC 12 reports Eigen's move of a 4x4 matrix inside pybind11/eigen.h's type caster as "may be
+# used uninitialized" once the bindings are not link-time optimised: a false positive in
+# third-party code inlined into ours.
+target_compile_options(${_extension} PRIVATE -Wno-maybe-uninitialized)
 pcl_terrain_batch_sources(${_extension})
 target_link_libraries(${_extension} PRIVATE pcl_terrain_cli pcl_terrain_cli_stepfield pcl_terrain::ground
                       pcl_terrain::stepfield pcl_terrain::driving

@@ -48,6 +48,24 @@ TEST_F(InputFiles, FilesAsGivenMissingAndEmptyDirectories) {
   EXPECT_EQ(list.errors[1].second, "no files with extension .pcd in directory");
 }
 
+TEST_F(InputFiles, LinksToOneFileAreTakenOnceWithANote) {
+  const std::string file = write("d/a.pcd", "x");
+  for (const char* link : {"d/l1.pcd", "d/l2.pcd", "d/sub/l3.pcd"}) {
+    std::filesystem::create_directories(std::filesystem::path(path(link)).parent_path());
+    std::filesystem::create_symlink(file, path(link));
+  }
+  write("d/b.pcd", "y");
+  const auto list = expandInputs({path("d")}, {".pcd"});
+  EXPECT_TRUE(list.errors.empty());
+  EXPECT_EQ(list.files, (std::vector<std::string>{path("d/a.pcd"), path("d/b.pcd")}));
+  ASSERT_EQ(list.notes.size(), 1u);
+  EXPECT_EQ(list.notes[0].first, path("d"));
+  EXPECT_EQ(list.notes[0].second, "3 paths are other links to a file already listed, taken once "
+                                  "(e.g. '" + path("d/l1.pcd") + "' is '" + path("d/a.pcd") + "')");
+  // No links, no note.
+  EXPECT_TRUE(expandInputs({path("d/sub")}, {".pcd"}).notes.empty());
+}
+
 TEST(Shard, RoundRobinCoversEveryFileOnce) {
   std::vector<std::string> files;
   for (int i = 0; i < 10; ++i) files.push_back("f" + std::to_string(i));

@@ -119,6 +119,8 @@ void ToolShell::reportFailure(const std::string& file, const std::string& error)
 
 bool ToolShell::reportInputErrors(const io::InputList& list) {
   for (const auto& [arg, reason] : list.errors) reportFailure(arg, reason);
+  if (!quiet_)
+    for (const auto& [arg, remark] : list.notes) note(arg + ": " + remark);
   return !list.errors.empty();
 }
 

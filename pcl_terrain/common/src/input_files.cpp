@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <utility>
 #include <cctype>
@@ -79,9 +80,23 @@ void expandDirectory(const std::string& arg, const std::vector<std::string>& suf
     const auto da = depth(a.first), db = depth(b.first);
     return da != db ? da < db : a.first < b.first;
   });
-  std::set<Id> listed;
-  for (const auto& [path, id] : candidates)
-    if (listed.insert(id).second) found.push_back(path);
+  std::map<Id, std::string> listed;  // file -> the path it is listed under
+  std::size_t again = 0;
+  std::string first_again, first_kept;
+  for (const auto& [path, id] : candidates) {
+    const auto [at, fresh] = listed.emplace(id, path);
+    if (fresh) {
+      found.push_back(path);
+    } else if (again++ == 0) {
+      first_again = path;
+      first_kept = at->second;
+    }
+  }
+  if (again > 0)
+    out.notes.emplace_back(arg, std::to_string(again) +
+                                    (again == 1 ? " path is another link" : " paths are other links") +
+                                    " to a file already listed, taken once (e.g. '" + first_again +
+                                    "' is '" + first_kept + "')");
   if (ec) {
     out.errors.emplace_back(arg, "cannot read directory: " + ec.message());
     return;

@@ -80,7 +80,8 @@ class ToolShell {
   /// \brief Reports a failed input (JSON failure record with --json, "tool: FILE: reason" on stderr
   /// otherwise) and marks the run as failed.
   void reportFailure(const std::string& file, const std::string& error);
-  /// \brief Reports each argument that named no input; true if there was one.
+  /// \brief Reports each argument that named no input (true if there was one) and, unless -q,
+  /// notes the inputs left out on purpose (links to a file already listed) on stderr.
   bool reportInputErrors(const io::InputList& list);
   /// \brief Marks the run as failed without printing (the caller printed).
   void markFailed() { failed_ = true; }

@@ -15,6 +15,9 @@ struct InputList {
   std::vector<std::string> files;  ///< in argument order, directories expanded sorted
   std::vector<std::pair<std::string, std::string>>
       errors;  ///< (argument, reason) for unusable arguments
+  /// \brief (argument, remark) for inputs left out on purpose: files a directory reaches again
+  /// through other links, taken once (issue 26: 300 links to one file gave one result, silently)
+  std::vector<std::pair<std::string, std::string>> notes;
 };
 
 /// \brief Expands files and directories into a list of files.
