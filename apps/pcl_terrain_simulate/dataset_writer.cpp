@@ -18,7 +18,9 @@ DatasetWriter::DatasetWriter(std::filesystem::path root, bool robot_frame, const
 
 void DatasetWriter::add(const std::string& name, const nlohmann::json& meta,
                         const sim::Snapshot& snap) {
-  writeSnapshot((root_ / name).string(), meta, snap, robot_frame_);
+  const std::filesystem::path file = root_ / name;
+  std::filesystem::create_directories(file.parent_path());  // the spec's names may have folders
+  writeSnapshot(file.string(), meta, snap, robot_frame_);
   const nlohmann::json line = manifestLine(name, meta);
   manifest_ += io::toJsonLine(line) + "\n";
   if (shell_.json()) {

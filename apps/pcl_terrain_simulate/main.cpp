@@ -8,6 +8,7 @@
 #include <pcl_terrain/apps/mount_options.h>
 #include <pcl_terrain/apps/tool_shell.h>
 #include <pcl_terrain/common/angles.h>
+#include <pcl_terrain/common/atomic_write.h>
 #include <pcl_terrain/sim/dem_io.h>
 #include <pcl_terrain/sim/scene_library.h>
 
@@ -66,7 +67,8 @@ int runSimulate(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--seed", seed, "random seed (noise, random scene parts)")->capture_default_str();
   app.add_option("-o,--output", output,
-                 "output .pcd (single scene) or directory (--dataset, --dem)");
+                 "output .pcd (single scene; its folder must exist) or directory (--dataset, "
+                 "--dem; made if missing)");
   app.add_option("--dataset", dataset, "dataset spec JSON: many snapshots + manifest.jsonl");
   app.add_option("--scale", scale, "--dataset: multiply every snapshot count")
       ->capture_default_str();
@@ -157,6 +159,12 @@ int runSimulate(int argc, char** argv) {
     if (scene_name.empty())
       return shell.usageError("give --scene NAME (or --dataset, --list-scenes)");
     if (output.empty()) return shell.usageError("give -o out.pcd");
+    // Before rendering, as every tool checks a file output: its folder must exist (issue 30). The
+    // one failure shape, as texton's outputs: "FILE: cannot write (reason)", exit 1.
+    if (std::string error; !io::checkOutputFile(output, error)) {
+      shell.reportFailure(output, "cannot write (" + error + ")");
+      return shell.exitCode();
+    }
     std::map<std::string, std::string> param_map;
     for (const auto& p : params) {
       const auto eq = p.find('=');

@@ -83,7 +83,8 @@ nlohmann::json manifestLine(const std::string& name, const nlohmann::json& meta)
 void writeSnapshot(const std::string& pcd_path, const nlohmann::json& meta,
                    const sim::Snapshot& snap, bool robot_frame) {
   const std::filesystem::path path(pcd_path);
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  // Its folder must exist (issue 26: no other tool creates a file output's folders); a dataset
+  // makes its own sub-folders (dataset_writer.cpp).
   const auto& cloud = robot_frame ? snap.robot_cloud : snap.sensor_cloud;
   std::string error;
   // Compressed: stereo frames are mostly NaN where surfaces lack texture, which LZF shrinks well.

@@ -59,6 +59,21 @@ TEST(SimCli, SingleSceneWritesPcdAndSidecar) {
   fs::remove_all(d);
 }
 
+// A file output's folder must exist, as for every other tool (issue 26: simulate -o created it):
+// refused before rendering, nothing made.
+TEST(SimCli, OutputIntoAMissingFolderIsRefused) {
+  const fs::path d = tempDir("missing_folder");
+  const std::string out = (d / "a" / "b" / "ramp.pcd").string();
+  const MergedRun r = runMerged(kSim + " --scene ramp --sensor sr3000 -o " + out);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.out.find(out + ": cannot write (output directory '" + (d / "a" / "b").string() +
+                       "' does not exist)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(d / "a"));
+  fs::remove_all(d);
+}
+
 TEST(SimCli, BadOptionsExitTwoABadSpecFileExitsOne) {
   const fs::path d = tempDir("bad");
   const std::string o = " -o " + (d / "x.pcd").string();

@@ -72,7 +72,10 @@ bool checkOutputFile(const std::string& path, std::string& error) {
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
-    error = "output directory '" + dir.string() + "' does not exist";
+    // A path through a file is the OS's ENOTDIR, not a missing folder.
+    error = "output directory '" + dir.string() + "' " +
+            (fs::exists(dir, ec) ? "is not a directory (" + std::string(std::strerror(ENOTDIR)) + ")"
+                                 : std::string("does not exist"));
     return false;
   }
   if (fs::is_directory(target, ec)) {
