@@ -198,7 +198,21 @@ int runMap(const std::vector<std::string>& files, const GroundJob& job, const Ma
     shell.reportFailure(o.dir, error);
     return 1;
   }
-  if (!shell.json()) {
+  if (shell.json()) {
+    // The map's own record after the scans' (the text mode's "map:" line): what was built and
+    // where it went, so a --json caller learns the files written without listing DIR.
+    nlohmann::json record = shell.record();
+    record["file"] = o.dir;
+    record["status"] = "ok";
+    record["map"] = {{"cols", map->cols()},
+                     {"rows", map->rows()},
+                     {"resolution_m", map->resolution()},
+                     {"known_cells", map->knownCells()},
+                     {"scans", map->path().size()}};
+    record["outputs"] = written;
+    record["time_ms"] = map_ms;
+    shell.emit(record);
+  } else {
     char line[256];
     std::snprintf(line, sizeof(line),
                   "map: %d x %d cells of %g m, %zu with ground, %zu scans [map %.1f ms in all]",

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -340,6 +341,28 @@ TEST_F(GroundTool, MapFromADriveWithPoses) {
   EXPECT_NE(run.out.find("map: 100 x 40 cells of 0.5 m"), std::string::npos) << run.out;
   for (const char* f : {"map.pgm", "map.yaml", "map_cells.pcd"})
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  // With --json: one record per scan, then the map's, listing every file written.
+  const ToolRun js =
+      runTool(kTool, {"--sensor-height", "1.7", a, b, "--map", out, "--poses", path("poses.txt"),
+                      "--map-resolution", "0.5", "--map-extent", "-20,-10,30,10", "--json"});
+  ASSERT_EQ(js.exit_code, 0) << js.err;
+  const std::vector<json> records = js.jsonLines();
+  ASSERT_EQ(records.size(), 3u) << js.out;
+  EXPECT_EQ(records[0]["file"], a);
+  EXPECT_EQ(records[1]["file"], b);
+  const json& m = records[2];
+  EXPECT_EQ(m["schema"], "ground/1");
+  EXPECT_EQ(m["file"], out);
+  EXPECT_EQ(m["status"], "ok");
+  EXPECT_EQ(m["map"]["cols"], 100);
+  EXPECT_EQ(m["map"]["rows"], 40);
+  EXPECT_EQ(m["map"]["resolution_m"], 0.5);
+  EXPECT_EQ(m["map"]["scans"], 2);
+  EXPECT_GT(m["map"]["known_cells"].get<int>(), 100);
+  const std::vector<std::string> outputs = m["outputs"];
+  for (const char* f : {"map.pgm", "map.yaml", "map_cells.pcd"})
+    EXPECT_NE(std::find(outputs.begin(), outputs.end(), out + "/" + f), outputs.end()) << f;
+  for (const std::string& f : outputs) EXPECT_TRUE(fs::exists(f)) << f;
   std::ifstream yaml(out + "/map.yaml");
   const std::string text((std::istreambuf_iterator<char>(yaml)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("resolution: 0.5\n"), std::string::npos) << text;
