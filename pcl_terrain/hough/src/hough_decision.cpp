@@ -20,6 +20,16 @@
 
 namespace pcl_terrain {
 
+// Defined here, in a file compiled for the baseline ISA, and constant-initialised: data only, so
+// the AVX2 file can share it without an inline function compiled with -mavx2 (refine_kernels.h).
+const std::array<std::array<std::uint32_t, 4>, 16> detail::kBandMaskPositions = []() constexpr {
+  std::array<std::array<std::uint32_t, 4>, 16> t{};
+  for (unsigned m = 0; m < 16; ++m)
+    for (unsigned bit = 0, j = 0; bit < 4; ++bit)
+      if (m & (1u << bit)) t[m][j++] = bit;
+  return t;
+}();
+
 HoughPlane binPlane(const PlaneHoughSpace& space, const HoughBin& bin) {
   HoughPlane plane;
   if (!bin.valid()) return plane;
@@ -61,24 +71,30 @@ bool haveAvx2() {
   return avx2;
 }
 
+/// \brief Moments from the ten sums in the kernels' order (refine_kernels.h).
+Moments fromSums(const double v[10]) {
+  Moments m;
+  m.n = v[0];
+  m.x = v[1];
+  m.y = v[2];
+  m.z = v[3];
+  m.xx = v[4];
+  m.xy = v[5];
+  m.xz = v[6];
+  m.yy = v[7];
+  m.yz = v[8];
+  m.zz = v[9];
+  return m;
+}
+
 Moments sumMoments(const float* xs, const float* ys, const float* zs, const std::uint32_t* at,
                    std::size_t count) {
-  Moments m;
   if (haveAvx2()) {
     double v[10];
     detail::sumMomentsAvx2(xs, ys, zs, at, count, v);
-    m.n = v[0];
-    m.x = v[1];
-    m.y = v[2];
-    m.z = v[3];
-    m.xx = v[4];
-    m.xy = v[5];
-    m.xz = v[6];
-    m.yy = v[7];
-    m.yz = v[8];
-    m.zz = v[9];
-    return m;
+    return fromSums(v);
   }
+  Moments m;
   std::size_t j = 0;
 #if defined(__SSE2__)
   __m128d n_x = _mm_setzero_pd(), y_z = _mm_setzero_pd(), xx_xy = _mm_setzero_pd();
@@ -102,16 +118,7 @@ Moments sumMoments(const float* xs, const float* ys, const float* zs, const std:
   _mm_storeu_pd(v + 4, xx_xy);
   _mm_storeu_pd(v + 6, xz_yy);
   _mm_storeu_pd(v + 8, yz_zz);
-  m.n = v[0];
-  m.x = v[1];
-  m.y = v[2];
-  m.z = v[3];
-  m.xx = v[4];
-  m.xy = v[5];
-  m.xz = v[6];
-  m.yy = v[7];
-  m.yz = v[8];
-  m.zz = v[9];
+  m = fromSums(v);
 #endif
   for (; j < count; ++j) {
     const std::uint32_t k = at[j];
@@ -206,13 +213,7 @@ class BandPasses {
     std::size_t count = 0, k = 0;
 #if defined(__SSE2__)
     // Four points a step: two double lanes each, a 4-bit mask, and its positions from a table.
-    static const std::array<std::array<std::uint32_t, 4>, 16> positions = [] {
-      std::array<std::array<std::uint32_t, 4>, 16> t{};
-      for (unsigned m = 0; m < 16; ++m)
-        for (unsigned bit = 0, j = 0; bit < 4; ++bit)
-          if (m & (1u << bit)) t[m][j++] = bit;
-      return t;
-    }();
+    const auto& positions = detail::kBandMaskPositions;
     const __m128d vnx = _mm_set1_pd(nx), vny = _mm_set1_pd(ny), vnz = _mm_set1_pd(nz);
     const __m128d vd = _mm_set1_pd(d), vw = _mm_set1_pd(width);
     const __m128d abs_mask = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffffLL));

@@ -11,13 +11,7 @@ namespace pcl_terrain::detail {
 
 std::size_t bandTestAvx2(const float* x, const float* y, const float* z, std::size_t n, double nx,
                          double ny, double nz, double d, double width, std::uint32_t* out) {
-  static const std::array<std::array<std::uint32_t, 4>, 16> positions = [] {
-    std::array<std::array<std::uint32_t, 4>, 16> t{};
-    for (unsigned m = 0; m < 16; ++m)
-      for (unsigned bit = 0, j = 0; bit < 4; ++bit)
-        if (m & (1u << bit)) t[m][j++] = bit;
-    return t;
-  }();
+  const auto& positions = kBandMaskPositions;
   const __m256d vnx = _mm256_set1_pd(nx), vny = _mm256_set1_pd(ny), vnz = _mm256_set1_pd(nz);
   const __m256d vd = _mm256_set1_pd(d), vw = _mm256_set1_pd(width);
   const __m256d abs_mask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
