@@ -1,6 +1,7 @@
 #pragma once
 // Ground truth of a simulated dataset (pcl_terrain_simulate --dataset manifest.jsonl) and the
 // predictions made for each snapshot.
+#include <pcl_terrain/common/sensor_mount.h>
 #include <pcl_terrain/common/terrain_class.h>
 
 #include <map>
@@ -22,6 +23,9 @@ struct Truth {
   double pitch_deg = 0.0, roll_deg = 0.0, yaw_deg = 0.0;
   bool robot_frame = true;
 };
+
+/// The snapshot's sensor mount (height, forward offset, pitch, roll and yaw from the manifest).
+SensorMount truthMount(const Truth& truth);
 
 /// What one method said about one snapshot.
 struct Prediction {

@@ -29,16 +29,6 @@ HoughClassifierParameters houghParametersFor(const Truth& truth, const std::stri
   return params;
 }
 
-SensorMount truthMount(const Truth& truth) {
-  SensorMount mount;
-  mount.height = truth.sensor_height;
-  mount.forward = truth.sensor_forward;
-  mount.pitch = deg2rad(truth.pitch_deg);
-  mount.roll = deg2rad(truth.roll_deg);
-  mount.yaw = deg2rad(truth.yaw_deg);
-  return mount;
-}
-
 CloudFrame truthFrame(const Truth& truth) {
   return truth.robot_frame ? CloudFrame::Robot : CloudFrame::Sensor;
 }

@@ -28,8 +28,6 @@ struct HoughVariant {
 HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset,
                                              double resolution_deg, const HoughVariant& variant);
 
-/// The snapshot's sensor mount (height, pitch and roll from the manifest).
-SensorMount truthMount(const Truth& truth);
 /// The frame the snapshot's points are in (the manifest's "frame").
 CloudFrame truthFrame(const Truth& truth);
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 using namespace pcl_terrain;
 
@@ -92,15 +93,19 @@ TEST(SensorMountFrames, FromTransformRoundTrips) {
   EXPECT_TRUE(SensorMount{}.isLevel());
 }
 
+namespace {
+/// What validate() says of \a m ("" when it takes it).
+std::string message(const SensorMount& m) {
+  try {
+    m.validate();
+  } catch (const std::invalid_argument& e) {
+    return std::string(e.what());
+  }
+  return std::string();
+}
+}  // namespace
+
 TEST(SensorMountValidate, NamesTheBadValue) {
-  auto message = [](const SensorMount& m) {
-    try {
-      m.validate();
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
   SensorMount m;
   EXPECT_EQ(message(m), "");
   m.roll = deg2rad(90.0);
@@ -108,4 +113,20 @@ TEST(SensorMountValidate, NamesTheBadValue) {
   m.roll = 0.0;
   m.height = std::numeric_limits<double>::quiet_NaN();
   EXPECT_NE(message(m).find("height"), std::string::npos) << message(m);
+}
+
+// Issue 30: a mount 1e308 m high was taken and made empty snapshots with exit 0.
+TEST(SensorMountValidate, AbsurdOffsetsAndYawAreRefused) {
+  SensorMount m;
+  m.height = 1e308;
+  EXPECT_EQ(message(m), "sensor mount: height must be finite and within +-1000 m");
+  m.height = -1000.0;  // the bound itself is taken
+  EXPECT_EQ(message(m), "");
+  m.forward = 1000.5;
+  EXPECT_EQ(message(m), "sensor mount: forward offset must be finite and within +-1000 m");
+  m.forward = 0.0;
+  m.yaw = deg2rad(360.0);
+  EXPECT_EQ(message(m), "");
+  m.yaw = deg2rad(361.0);
+  EXPECT_EQ(message(m), "sensor mount: yaw must be in [-360, 360] deg");
 }

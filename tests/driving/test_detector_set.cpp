@@ -120,7 +120,7 @@ TEST(DetectorSet, ErrorsNameTheFileDetectorAndKey) {
       "d.json: detector 0 ('obstacle_front') (pattern tall_block): unknown key 'min_height'");
   detectorSetExpectError(
       [](nlohmann::json& j) { j["detectors"][0]["min_rise"] = -0.1; },
-      "d.json: detector 0 ('obstacle_front'): key 'min_rise' is -0.1, must be in (0.0, inf]");
+      "d.json: detector 0 ('obstacle_front'): key 'min_rise' is -0.1, must be in (0.0, 100.0]");
   detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["min_rise"] = "high"; },
                          "key 'min_rise' must be a number");
   detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["min_neighbours"] = 9; },
@@ -175,7 +175,7 @@ TEST(DetectorSet, ErrorsNameTheFileDetectorAndKey) {
   detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["name"] = "pitch_deg"; },
                          "key 'name' is also a number's name");
   detectorSetExpectError([](nlohmann::json& j) { j["robot"]["width_cells"] = 0; },
-                         "d.json: robot: key 'width_cells' is 0, must be in (0.0, inf]");
+                         "d.json: robot: key 'width_cells' is 0, must be in (0.0, 1000.0]");
   detectorSetExpectError([](nlohmann::json& j) { j["robot"]["height"] = 3; },
                          "d.json: robot: unknown key 'height'");
   detectorSetExpectError([](nlohmann::json& j) { j["detector"] = j["detectors"]; },
@@ -189,6 +189,46 @@ TEST(DetectorSet, ErrorsNameTheFileDetectorAndKey) {
       "key 'numbers' names 'pitch_deg' twice");
   detectorSetExpectError([](nlohmann::json& j) { j = nlohmann::json::array(); },
                          "d.json: the top level must be a JSON object");
+}
+
+// Issue 30: absurd but finite numbers were taken (a 1e300-cell robot, a 1e300 confidence
+// threshold that hides every block), and 2^64 - 1 was quoted as -1.
+TEST(DetectorSet, AbsurdNumbersAreRefusedAsWritten) {
+  detectorSetExpectError([](nlohmann::json& j) { j["robot"]["length_cells"] = 1e300; },
+                         "d.json: robot: key 'length_cells' is 1e+300, must be in (0.0, 1000.0]");
+  detectorSetExpectError(
+      [](nlohmann::json& j) { j["robot"]["centre_forward_cells"] = -1001; },
+      "d.json: robot: key 'centre_forward_cells' is -1001, must be in [-1000.0, 1000.0]");
+  detectorSetExpectError([](nlohmann::json& j) { j["min_confidence"] = 1.5; },
+                         "d.json: key 'min_confidence' is 1.5, must be in [0.0, 1.0]");
+  detectorSetExpectError([](nlohmann::json& j) { j["min_confidence"] = -0.1; },
+                         "d.json: key 'min_confidence' is -0.1, must be in [0.0, 1.0]");
+  detectorSetExpectError(
+      [](nlohmann::json& j) {
+        j["detectors"][0]["region"]["forward"] = {-1e300, 1e300};
+      },
+      "detector 0 ('obstacle_front'): key 'region.forward' is [-1e+300,1e+300], must lie in "
+      "[-1000.0, 1000.0] cells");
+  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["min_rise"] = 100.5; },
+                         "key 'min_rise' is 100.5, must be in (0.0, 100.0]");
+  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][1]["low_height"] = -1e9; },
+                         "key 'low_height' is -1000000000.0, must be in [-100.0, 100.0]");
+  detectorSetExpectError(
+      [](nlohmann::json& j) { j["detectors"][0]["min_neighbours"] = 18446744073709551615ull; },
+      "key 'min_neighbours' is 18446744073709551615, must be in [1, 8]");
+  detectorSetExpectError([](nlohmann::json& j) { j["detectors"][0]["min_neighbours"] = 2.5; },
+                         "key 'min_neighbours' must be an integer");
+  detectorSetExpectError([](nlohmann::json& j) { j["version"] = 18446744073709551615ull; },
+                         "d.json: unsupported version 18446744073709551615");
+  // The bounds themselves are taken.
+  nlohmann::json j = detectorSetMinimal();
+  j["robot"]["length_cells"] = 1000.0;
+  j["min_confidence"] = 1.0;
+  j["detectors"][0]["min_rise"] = 100.0;
+  const DetectorSet set = DetectorSet::fromJson(j, "d.json");
+  EXPECT_DOUBLE_EQ(set.getFootprint().length_cells, 1000.0);
+  EXPECT_DOUBLE_EQ(set.getMinConfidence(), 1.0);
+  EXPECT_THROW(DetectorSet().setMinConfidence(2.0), std::invalid_argument);
 }
 
 TEST(DetectorSet, FileErrorsNameTheFileAndLine) {

@@ -181,6 +181,15 @@ TEST(RdrFile, StructuralErrorsNameTheRule) {
                "rule 2: 'except' names rule 4, which is not another rule of the file (ids 1..3)");
   expectBroken([](nlohmann::json& j) { j["rules"][2]["except"] = 2; },
                "rule 2: 'except' names rule 2");
+  // Issue 30: 2^64 - 1 was quoted as -1 (read through get<long long>).
+  expectBroken([](nlohmann::json& j) { j["rules"][2]["id"] = 18446744073709551615ull; },
+               "rule 2: 'id' is 18446744073709551615, must be 2");
+  expectBroken([](nlohmann::json& j) { j["rules"][2]["except"] = 18446744073709551615ull; },
+               "rule 2: 'except' names rule 18446744073709551615, which is not another rule");
+  expectBroken([](nlohmann::json& j) { j["rules"][2]["id"] = 2.5; },
+               "rule 2: 'id' must be an integer");
+  expectBroken([](nlohmann::json& j) { j["version"] = 18446744073709551615ull; },
+               "unsupported version 18446744073709551615 (this build reads version 1)");
   // Rule 1's cornerstone edited to have an obstacle at left: rule 2 now decides it.
   expectBroken(
       [](nlohmann::json& j) { j["rules"][1]["cornerstone"]["features"]["obstacle_left"] = true; },

@@ -352,6 +352,15 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
     cases.push_back({"SaveRulesMissingDirectory", "pcl_terrain_map", a, 2,
                      "no_such_dir' does not exist", false, false});
   }
+  // Issue 30: absurd but finite numbers were taken, and 2^64 - 1 was quoted as -1.
+  side("DetectorsConfidenceAbsurd",
+       c.file("conf_detectors.json",
+              R"({"format": "pcl_terrain.detectors", "version": 1, "min_confidence": 1e300, "detectors": []})"),
+       "--detectors", "conf_detectors.json: key 'min_confidence' is 1e+300, must be in [0.0, 1.0]");
+  side("RulesVersionWraps",
+       c.file("rules_v2e64.json",
+              R"({"format": "pcl_terrain.rdr", "version": 18446744073709551615, "rules": []})"),
+       "--rules", "rules_v2e64.json: unsupported version 18446744073709551615");
   side("AttitudeFifo", c.fifo("attitude.jsonl"), "--attitude", "not a regular file");
   side("OdometryGarbage", c.file("odometry.jsonl", "not json\n"), "--odometry", "odometry");
   const std::vector<std::string> eval_run = {"--run", "--angle-resolution", "45"};
@@ -383,6 +392,23 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
        {"--results", c.file("results.jsonl", "{\"file\": 3}\n"),
         c.file("m_ok.jsonl", entry + "good.pcd\"}\n")},
        1, "results.jsonl");
+  // Issue 30: absurd numbers in a manifest or a results file are refused with the key and value.
+  std::string tall = entry;
+  const std::string height = "\"sensor_height_m\":0.5", pitch = "\"pitch_deg\":20";
+  tall.replace(tall.find(height), height.size(), "\"sensor_height_m\":1e308");
+  eval("ManifestMountAbsurd", {"--run", c.file("m_tall.jsonl", tall + "good.pcd\"}\n")}, 1,
+       "m_tall.jsonl:1: sensor mount: height must be finite and within +-1000 m");
+  std::string worded = entry;
+  worded.replace(worded.find(pitch), pitch.size(), "\"pitch_deg\":\"20\"");
+  eval("ManifestPitchAsText", {"--run", c.file("m_text_pitch.jsonl", worded + "good.pcd\"}\n")},
+       1, "m_text_pitch.jsonl:1: 'pitch_deg' must be a number (is \"20\")");
+  eval("ResultsNegativePoints",
+       {"--results",
+        c.file("results_neg.jsonl",
+               R"({"file": "good.pcd", "status": "ok", "class": "floor", "passable": true, "points": -1})"
+               "\n"),
+        c.file("m_ok2.jsonl", entry + "good.pcd\"}\n")},
+       1, "results_neg.jsonl:1: 'points' must be a whole number from 0 to 18446744073709551615 (is -1)");
   (void)eval_run;
   auto dataset = [&](const std::string& name, const std::string& spec, const std::string& reason) {
     cases.push_back({name,
@@ -405,6 +431,10 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
           "'seed' must be a whole number");
   dataset("DatasetNegativeSeed", R"({"seed": -1, "datasets": [{"name": "a")" + scenes + "1}]}]}",
           "'seed' must be a whole number");
+  // Issue 30: a mount 1e308 m high made empty snapshots, exit 0.
+  dataset("DatasetMountAbsurd",
+          R"({"datasets": [{"name": "a", "mount": {"height_m": 1e308})" + scenes + "1}]}]}",
+          "dataset 'a': sensor mount: height must be finite and within +-1000 m");
   dataset("DatasetNestedDeep", nested(5000), "nest");
   dataset("DatasetNotJson", "{{{", "DatasetNotJson.json");
   // --- images for the texton classifier (the model is trained by the test) ----------------------

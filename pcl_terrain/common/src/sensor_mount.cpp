@@ -67,12 +67,16 @@ SensorMount SensorMount::tilted(double pitch_delta, double roll_delta) const {
 }
 
 void SensorMount::validate() const {
-  require(std::isfinite(height), "height must be finite [m]");
-  require(std::isfinite(forward), "forward offset must be finite [m]");
+  // A mount beyond a kilometre is a typing mistake (1e308 made empty snapshots, exit 0).
+  constexpr double kMaxOffset = 1000.0;  // [m]
+  require(std::isfinite(height) && std::abs(height) <= kMaxOffset,
+          "height must be finite and within +-1000 m");
+  require(std::isfinite(forward) && std::abs(forward) <= kMaxOffset,
+          "forward offset must be finite and within +-1000 m");
   require(std::isfinite(pitch) && std::abs(pitch) < deg2rad(90.0),
           "pitch must be in (-90, 90) deg");
   require(std::isfinite(roll) && std::abs(roll) < deg2rad(90.0), "roll must be in (-90, 90) deg");
-  require(std::isfinite(yaw), "yaw must be finite");
+  require(std::isfinite(yaw) && std::abs(yaw) <= deg2rad(360.0), "yaw must be in [-360, 360] deg");
   if (transform) {
     require(transform->matrix().allFinite(), "transform must be finite");
     const Eigen::Matrix3d r = transform->linear();

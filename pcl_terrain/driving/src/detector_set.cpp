@@ -39,7 +39,8 @@ void DetectorSet::setFootprint(const RobotFootprint& footprint) {
 }
 
 void DetectorSet::setMinConfidence(double c) {
-  if (!std::isfinite(c)) throw std::invalid_argument("min_confidence must be finite");
+  // Block confidence is in [0, 1] (MapBlockPoint::confidence): any other threshold is a mistake.
+  if (!(c >= 0.0 && c <= 1.0)) throw std::invalid_argument("min_confidence must be in [0, 1]");
   min_confidence_ = c;
 }
 

@@ -6,7 +6,6 @@
 #include <pcl_terrain/driving/detector_set.h>
 
 #include <cmath>
-#include <limits>
 #include <set>
 
 namespace pcl_terrain {
@@ -15,6 +14,10 @@ namespace {
 
 using nlohmann::json;
 constexpr const char* kFormat = "pcl_terrain.detectors";
+// Bounds of the file's numbers: a height threshold beyond 100 m or a region or footprint beyond
+// 1000 cells (90 m at the default cell) is a typing mistake, not a robot.
+constexpr double kMaxHeight = 100.0;  // [m]
+constexpr double kMaxCells = 1000.0;  // [cells]
 
 /// Reads the keys of one JSON object, each with its range, and names the object in every error.
 class KeyReader {
@@ -40,7 +43,7 @@ class KeyReader {
     if (!j_.contains(key)) return fallback;
     const json& v = j_[key];
     if (!v.is_number_integer()) fail(key, "must be an integer");
-    const long long x = v.get<long long>();
+    const long long x = driving_detail::saturatedInteger(v);
     if (x < lo || x > hi)
       fail(key, "is " + v.dump() + ", must be in [" + std::to_string(lo) + ", " +
                     std::to_string(hi) + "]");
@@ -64,22 +67,20 @@ class KeyReader {
     if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
       fail(k, "must be [min, max] in cells");
     const double a = v[0].get<double>(), b = v[1].get<double>();
-    if (!std::isfinite(a) || !std::isfinite(b) || !(a < b))
-      fail(k, "is " + v.dump() + ", needs min < max");
+    if (!(std::abs(a) <= kMaxCells && std::abs(b) <= kMaxCells))
+      fail(k, "is " + v.dump() + ", must lie in [" + num(-kMaxCells) + ", " + num(kMaxCells) +
+                  "] cells");
+    if (!(a < b)) fail(k, "is " + v.dump() + ", needs min < max");
     return {a, b};
   }
   const std::string& where() const { return where_; }
 
  private:
-  static std::string num(double x) {
-    if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-    return json(x).dump();
-  }
+  static std::string num(double x) { return json(x).dump(); }
   const json& j_;
   std::string where_;
 };
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 BlockPattern patternFromName(const std::string& name, const KeyReader& keys) {
   if (const std::optional<BlockPattern> p = fromString<BlockPattern>(name)) return *p;
@@ -143,7 +144,7 @@ BlockFeatureDetector detectorFromJson(const json& j, const std::string& where) {
   const auto f = named.range(j["region"], "forward");
   const auto l = named.range(j["region"], "left");
   d.region = {f.first, f.second, l.first, l.second};
-  d.min_rise = named.number("min_rise", d.min_rise, 0.0, kInf, true);
+  d.min_rise = named.number("min_rise", d.min_rise, 0.0, kMaxHeight, true);
   d.min_neighbours = named.integer("min_neighbours", d.min_neighbours, 1, 8);
   if (j.contains("axis")) {
     const std::string axis = named.string("axis");
@@ -151,15 +152,15 @@ BlockFeatureDetector detectorFromJson(const json& j, const std::string& where) {
       named.fail("axis", "is '" + axis + "', must be \"forward\" or \"left\"");
     d.axis = axis == "forward" ? BlockAxis::Forward : BlockAxis::Left;
   }
-  d.low_height = named.number("low_height", d.low_height, -kInf, kInf);
+  d.low_height = named.number("low_height", d.low_height, -kMaxHeight, kMaxHeight);
   d.min_cells = named.integer("min_cells", d.min_cells, 1, 1000);
   d.max_cells = named.integer("max_cells", d.max_cells, 1, 1000);
   if (d.max_cells < d.min_cells) named.fail("max_cells", "is smaller than min_cells");
   d.missing_is_low = named.boolean("missing_is_low", d.missing_is_low);
   d.min_length = named.integer("min_length", d.min_length, 1, 1000);
   d.max_angle_deg = named.number("max_angle_deg", d.max_angle_deg, 0.0, 45.0);
-  d.min_height = named.number("min_height", d.min_height, -kInf, kInf);
-  d.min_step = named.number("min_step", d.min_step, 0.0, kInf, true);
+  d.min_height = named.number("min_height", d.min_height, -kMaxHeight, kMaxHeight);
+  d.min_step = named.number("min_step", d.min_step, 0.0, kMaxHeight, true);
   d.min_blocks = named.integer("min_blocks", d.min_blocks, 1, 1000000);
   d.min_share = named.number("min_share", d.min_share, 0.0, 1.0);
   return d;
@@ -181,13 +182,13 @@ DetectorSet DetectorSet::fromJson(const json& j, const std::string& source) {
                               source + ": robot");
     const KeyReader robot(r, source + ": robot");
     RobotFootprint fp;
-    fp.length_cells = robot.number("length_cells", fp.length_cells, 0.0, kInf, true);
-    fp.width_cells = robot.number("width_cells", fp.width_cells, 0.0, kInf, true);
+    fp.length_cells = robot.number("length_cells", fp.length_cells, 0.0, kMaxCells, true);
+    fp.width_cells = robot.number("width_cells", fp.width_cells, 0.0, kMaxCells, true);
     fp.centre_forward_cells =
-        robot.number("centre_forward_cells", fp.centre_forward_cells, -kInf, kInf);
+        robot.number("centre_forward_cells", fp.centre_forward_cells, -kMaxCells, kMaxCells);
     set.setFootprint(fp);
   }
-  set.setMinConfidence(top.number("min_confidence", 0.0, -kInf, kInf));
+  set.setMinConfidence(top.number("min_confidence", 0.0, 0.0, 1.0));
   std::set<std::string> numbers;
   if (j.contains("numbers")) {
     if (!j["numbers"].is_array()) top.fail("numbers", "must be an array of names");

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -67,6 +68,16 @@ void checkKeys(const nlohmann::json& j, const std::vector<std::string>& allowed,
   }
 }
 
+long long saturatedInteger(const nlohmann::json& integer) {
+  if (integer.is_number_unsigned()) {
+    const auto v = integer.get<std::uint64_t>();
+    return v > static_cast<std::uint64_t>(std::numeric_limits<long long>::max())
+               ? std::numeric_limits<long long>::max()
+               : static_cast<long long>(v);
+  }
+  return integer.get<long long>();
+}
+
 void checkFormat(const nlohmann::json& j, const std::string& format, int version,
                  const std::string& source) {
   if (!j.is_object()) throw DrivingFileError(source + ": the top level must be a JSON object");
@@ -74,9 +85,8 @@ void checkFormat(const nlohmann::json& j, const std::string& format, int version
     throw DrivingFileError(source + ": key 'format' must be \"" + format + "\"");
   if (!j.contains("version") || !j["version"].is_number_integer())
     throw DrivingFileError(source + ": key 'version' must be an integer");
-  const auto v = j["version"].get<long long>();
-  if (v != version)
-    throw DrivingFileError(source + ": unsupported version " + std::to_string(v) +
+  if (saturatedInteger(j["version"]) != version)
+    throw DrivingFileError(source + ": unsupported version " + j["version"].dump() +
                            " (this build reads version " + std::to_string(version) + ")");
 }
 

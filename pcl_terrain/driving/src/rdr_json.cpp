@@ -89,9 +89,9 @@ int childFromJson(const json& r, const char* key, int n, int id, const std::stri
   if (!r.contains(key) || r[key].is_null()) return -1;
   if (!r[key].is_number_integer())
     throw DrivingFileError(where + ": '" + key + "' must be a rule id or null");
-  const auto child = r[key].get<long long>();
+  const long long child = driving_detail::saturatedInteger(r[key]);
   if (child <= 0 || child >= n || child == id)
-    throw DrivingFileError(where + ": '" + key + "' names rule " + std::to_string(child) +
+    throw DrivingFileError(where + ": '" + key + "' names rule " + r[key].dump() +
                            ", which is not another rule of the file (ids 1.." +
                            std::to_string(n - 1) + ")");
   return static_cast<int>(child);
@@ -131,13 +131,13 @@ RippleDownRules RippleDownRules::fromJson(const json& j, const std::string& sour
         r, {"id", "conditions", "conclusion", "cornerstone", "except", "if_not"}, where);
     if (!r.contains("id")) throw DrivingFileError(where + ": 'id' is missing");
     if (!r["id"].is_number_integer()) throw DrivingFileError(where + ": 'id' must be an integer");
-    const long long id = r["id"].get<long long>();
+    const long long id = driving_detail::saturatedInteger(r["id"]);
     // Name a repeated id as such: it is the usual result of copying a rule by hand.
     if (id >= 0 && id < i)
       throw DrivingFileError(where + ": duplicate id " + std::to_string(id) + " (rule " +
                              std::to_string(id) + " already has it; ids are the rules' positions)");
     if (id != i)
-      throw DrivingFileError(where + ": 'id' is " + std::to_string(id) + ", must be " +
+      throw DrivingFileError(where + ": 'id' is " + r["id"].dump() + ", must be " +
                              std::to_string(i) + " (ids are the rules' positions)");
     RdrRule& rule = rules[i];
     rule.id = i;

@@ -2,6 +2,7 @@
 
 #include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/common/json_lines.h>
+#include <pcl_terrain/common/json_number.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -82,9 +83,12 @@ ClassificationRecord fromClassifyRecord(const nlohmann::json& j) {
   if (!s) throw std::invalid_argument("unknown status '" + status + "'");
   r.status = *s;
   if (j.contains("error") && j["error"].is_string()) r.error = j["error"].get<std::string>();
-  if (j.contains("points") && j["points"].is_number_unsigned())
-    r.points = j["points"].get<std::size_t>();
-  if (j.contains("time_ms") && j["time_ms"].is_number()) r.time_ms = j["time_ms"].get<double>();
+  // Range-checked before conversion: -1 points or 2.5 points is a damaged record, not 0 or 2.
+  if (j.contains("points")) r.points = io::jsonNumber<std::size_t>(j["points"], "points");
+  if (j.contains("time_ms")) {
+    r.time_ms = io::jsonNumber<double>(j["time_ms"], "time_ms");
+    if (r.time_ms < 0.0) throw std::invalid_argument("'time_ms' must be >= 0");
+  }
   if (r.status == Status::Ok) {
     const std::string cls = text("class");
     r.terrain_class = fromString<TerrainClass>(cls);

@@ -54,8 +54,9 @@ struct SensorMount {
   /// angles add to the mount's; a full transform is pre-multiplied by Ry(pitch) Rx(roll).
   SensorMount tilted(double pitch, double roll) const;
 
-  /// \brief Throws std::invalid_argument naming the value: non-finite values, |pitch| or |roll| at
-  /// or beyond 90 deg, a transform whose rotation is not orthonormal.
+  /// \brief Throws std::invalid_argument naming the value: non-finite values, |height| or
+  /// |forward| beyond 1000 m, |pitch| or |roll| at or beyond 90 deg, |yaw| beyond 360 deg, a
+  /// transform whose rotation is not orthonormal.
   void validate() const;
 };
 

@@ -52,7 +52,7 @@ class DetectorSet {
   void setFootprint(const RobotFootprint& footprint);
   /// \brief Blocks with confidence below this are ignored (default 0: none).
   double getMinConfidence() const { return min_confidence_; }
-  /// \brief Sets the confidence threshold (finite, else std::invalid_argument).
+  /// \brief Sets the confidence threshold, in [0, 1] (else std::invalid_argument).
   void setMinConfidence(double c);
   /// \brief Number names rules may test (attitude: roll_deg, pitch_deg, ...).
   const std::vector<std::string>& getNumbers() const { return numbers_; }
