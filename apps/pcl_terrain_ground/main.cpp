@@ -151,13 +151,7 @@ int runGround(int argc, char** argv) {
       },
       [&](std::size_t i, const std::string& line) {
         progress->clear();
-        if (outcomes[i].result.status == Status::Error) {
-          shell.markFailed();
-          (shell.json() ? std::cout : std::cerr)
-              << (shell.json() ? "" : std::string(kTool) + ": ") << line << "\n";
-        } else {
-          std::cout << line << "\n";
-        }
+        printInputLine(shell, outcomes[i].result.status == Status::Error, line);
         outcomes[i] = GroundOutcome();  // printed: release it
       },
       [&](std::size_t done) { progress->update(done); });

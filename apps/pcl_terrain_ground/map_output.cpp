@@ -3,6 +3,7 @@
 #include "ground_format.h"
 #include "map_png.h"
 
+#include <pcl_terrain/apps/printable_text.h>
 #include <pcl_terrain/apps/file_job.h>
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/common/geotiff_writer.h>
@@ -190,7 +191,7 @@ int runMap(const std::vector<std::string>& files, const GroundJob& job, const Ma
     } else if (shell.json()) {
       shell.emit(toJson(outcome));
     } else if (!shell.quiet()) {
-      std::cout << toLine(outcome) << "\n";
+      std::cout << printableLine(toLine(outcome)) << "\n";
     }
   }
   std::vector<std::string> written;
@@ -219,7 +220,7 @@ int runMap(const std::vector<std::string>& files, const GroundJob& job, const Ma
                   map->cols(), map->rows(), map->resolution(), map->knownCells(),
                   map->path().size(), map_ms);
     std::cout << line << "\n";
-    for (const std::string& f : written) std::cout << "  wrote " << f << "\n";
+    for (const std::string& f : written) std::cout << "  wrote " << printableLine(f) << "\n";
   }
   return shell.exitCode();
 }

@@ -8,6 +8,7 @@
 #include "map_output.h"
 #include "operator_files.h"
 
+#include <pcl_terrain/apps/printable_text.h>
 #include <pcl_terrain/apps/stepfield_options.h>
 #include <pcl_terrain/apps/tool_shell.h>
 #include <pcl_terrain/common/atomic_write.h>
@@ -252,7 +253,7 @@ int runMap(int argc, char** argv) {
       fillJson(record, file, frame, map_settings, training);
       shell.emit(record);
     } else {
-      std::cout << toLine(file, frame, map_settings, training) << "\n";
+      std::cout << printableLine(toLine(file, frame, map_settings, training)) << "\n";
     }
     progress->update(i + 1);
   }
@@ -276,7 +277,7 @@ int runMap(int argc, char** argv) {
       shell.note("--map " + map_dir + ": " + error);
       shell.markFailed();
     } else if (!shell.quiet() && !shell.json()) {
-      for (const std::string& f : written) std::cout << "map: " << f << "\n";
+      for (const std::string& f : written) std::cout << "map: " << printableLine(f) << "\n";
     }
   }
   if (print_rules) std::cout << session.rules().toText();

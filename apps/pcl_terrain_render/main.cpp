@@ -2,6 +2,7 @@
 // Thin: parse, expand inputs, hand each to renderOne(), print one line (or record) per file.
 #include "render_cli.h"
 #include "render_job.h"
+#include <pcl_terrain/apps/printable_text.h>
 
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/common/input_files.h>
@@ -93,11 +94,11 @@ int runRender(int argc, char** argv) {
       shell.reportFailure(file, rep.error);
     } else if (!shell.quiet()) {
       std::printf("%s: %s, %zu files [done, %.1f ms classify + %.1f ms render : %zu points]\n",
-                  file.c_str(), rep.summary.c_str(), rep.written.size(), rep.classify_ms,
+                  printableLine(file).c_str(), rep.summary.c_str(), rep.written.size(), rep.classify_ms,
                   rep.render_ms, rep.points);
       if (request.verbose)
         for (const auto& [name, ms] : rep.stage_ms)
-          std::printf("  %s [done, %.1f ms]\n", name.c_str(), ms);
+          std::printf("  %s [done, %.1f ms]\n", printableLine(name).c_str(), ms);
     }
     std::fflush(stdout);
     progress->update(i + 1);

@@ -1,5 +1,6 @@
 #include "commands.h"
 #include "sample_sets.h"
+#include <pcl_terrain/apps/printable_text.h>
 
 #include <pcl_terrain/texton/dataset.h>
 #include <pcl_terrain/texton/image_io.h>
@@ -54,7 +55,7 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
         j.update(textonResultFields(r, clf.params()));
         shell.emit(j);
       } else {
-        std::printf("%s (%zu views): %s (%s %.4f; next %s %.4f)\n", set.name.c_str(),
+        std::printf("%s (%zu views): %s (%s %.4f; next %s %.4f)\n", apps::printableLine(set.name).c_str(),
                     set.views.size(), r.label.c_str(), scoreName(clf.params()).c_str(),
                     r.best_distance, r.second_label.empty() ? "-" : r.second_label.c_str(),
                     r.second_distance);
@@ -100,7 +101,8 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
       j["time_ms"] = nowMs() - t0;
       shell.emit(j);
     } else {
-      std::printf("%s: %s (%s %.4f; next %s %.4f) [done, %.1f ms : %dx%d px]\n", f.c_str(),
+      std::printf("%s: %s (%s %.4f; next %s %.4f) [done, %.1f ms : %dx%d px]\n",
+                  apps::printableLine(f).c_str(),
                   r.label.c_str(), scoreName(clf.params()).c_str(), r.best_distance,
                   r.second_label.empty() ? "-" : r.second_label.c_str(), r.second_distance,
                   nowMs() - t0, img.width(), img.height());

@@ -2,6 +2,7 @@
 #include "commands.h"
 #include "eval_report.h"
 #include "sample_sets.h"
+#include <pcl_terrain/apps/printable_text.h>
 
 #include <pcl_terrain/texton/textonboost_io.h>
 #include <pcl_terrain/texton/texton_map.h>
@@ -103,7 +104,7 @@ int runClassifyBoost(ToolShell& shell, const ClassifyArgs& a) {
       shell.emit(j);
     } else {
       std::printf("%s: %s (1-pixel share %.4f; next %s %.4f) [done, %.1f ms : %zu view(s)]\n",
-                  set.name.c_str(), r.label.c_str(), r.best_distance,
+                  apps::printableLine(set.name).c_str(), r.label.c_str(), r.best_distance,
                   r.second_label.empty() ? "-" : r.second_label.c_str(), r.second_distance, ms,
                   set.views.size());
     }

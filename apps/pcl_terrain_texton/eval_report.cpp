@@ -1,4 +1,5 @@
 #include "eval_report.h"
+#include <pcl_terrain/apps/printable_text.h>
 
 #include <pcl_terrain/common/cloud_io.h>
 
@@ -115,10 +116,10 @@ void report(ToolShell& shell, const EvalArgs& a, const std::string& title,
     for (std::size_t i = 0; i < outcomes.size(); ++i) {
       const auto& o = outcomes[i];
       if (!o.ok)
-        std::printf("  %s: training failed\n", names[i].c_str());
+        std::printf("  %s: training failed\n", apps::printableLine(names[i]).c_str());
       else
         std::printf("  %s: %s (%zu training / %zu test samples) [train %.1f s, test %.1f s]\n",
-                    names[i].c_str(), pct(o.cm.rate()).c_str(), o.train_samples, o.test_samples,
+                    apps::printableLine(names[i]).c_str(), pct(o.cm.rate()).c_str(), o.train_samples, o.test_samples,
                     o.train_ms / 1000.0, o.test_ms / 1000.0);
     }
     if (rates.size() > 1)

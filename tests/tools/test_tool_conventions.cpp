@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 using namespace pcl_terrain;
 using namespace pcl_terrain::test;
@@ -248,6 +249,32 @@ TEST_P(ToolConventions, BadInputsGetTheOneFailureShapeAndTheBatchGoesOn) {
   }
   EXPECT_EQ(failures, 2u) << r.out;
   EXPECT_GE(others, 1u) << "the good input is still processed: " << r.out;
+}
+
+// Issue 30: a file called "x\nforged.pcd: floor passable" printed as it is forged a result line
+// in text mode. Names are printed with their control characters escaped (printable_text.h).
+TEST_P(ToolConventions, AFileNameCannotForgeALineInTextMode) {
+  if (GetParam().tool == "pcl_terrain_simulate") GTEST_SKIP() << "takes no input files";
+  const std::string ext = GetParam().input_ext;
+  const std::string good = path("x\nforged_good" + ext + ": floor passable" + ext);
+  const std::string bad = path("y\rforged_bad" + ext);
+  fs::copy_file(input("a"), good);
+  fs::copy_file(input("garbage"), bad);
+  const ToolRun r = runTool(tool_, args({good, bad}));
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  for (const std::string& text : {r.out, r.err}) {
+    EXPECT_EQ(text.find('\r'), std::string::npos) << text;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+      EXPECT_NE(line.rfind("forged", 0), 0u) << "a forged line: " << line;
+    }
+  }
+  EXPECT_NE(r.err.find("y\\rforged_bad" + ext + ": "), std::string::npos) << r.err;
+  if (GetParam().tool != "pcl_terrain_eval") {  // eval prints a report, not a line per input
+    EXPECT_NE(r.out.find("x\\nforged_good" + ext + ": floor passable" + ext + ": "),
+              std::string::npos)
+        << r.out;
+  }
 }
 
 TEST_P(ToolConventions, SameOutputOnEveryRunAndForAnyThreads) {

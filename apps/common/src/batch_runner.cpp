@@ -1,6 +1,7 @@
 #include "pcl_terrain/apps/batch_runner.h"
 
 #include "pcl_terrain/apps/tool_shell.h"
+#include "pcl_terrain/apps/printable_text.h"
 
 #include <iostream>
 
@@ -54,6 +55,16 @@ void runOrdered(std::size_t count, unsigned threads,
   for (auto& t : pool) t.join();
 }
 
+void printInputLine(ToolShell& shell, bool failed, const std::string& line) {
+  if (failed) shell.markFailed();
+  if (shell.json())
+    std::cout << line << "\n";
+  else if (failed)
+    std::cerr << shell.name() << ": " << printableLine(line) << "\n";
+  else
+    std::cout << printableLine(line) << "\n";
+}
+
 void runBatch(ToolShell& shell, std::size_t count,
               const std::function<BatchLine(std::size_t)>& work) {
   std::vector<char> failed(count, 0);
@@ -67,11 +78,7 @@ void runBatch(ToolShell& shell, std::size_t count,
       },
       [&](std::size_t i, const std::string& text) {
         progress->clear();
-        if (failed[i]) shell.markFailed();
-        if (failed[i] && !shell.json())
-          std::cerr << shell.name() << ": " << text << "\n";
-        else
-          std::cout << text << "\n";
+        printInputLine(shell, failed[i] != 0, text);
       },
       [&](std::size_t done) { progress->update(done); });
   progress->clear();

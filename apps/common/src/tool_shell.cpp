@@ -1,3 +1,4 @@
+#include <pcl_terrain/apps/printable_text.h>
 #include <pcl_terrain/apps/tool_shell.h>
 
 #include <pcl_terrain/common/cloud_io.h>
@@ -93,12 +94,12 @@ std::optional<int> ToolShell::parse(int argc, char** argv) {
 }
 
 int ToolShell::usageError(const std::string& message) const {
-  std::cerr << name_ << ": " << message << "\nRun with --help for the options.\n";
+  std::cerr << name_ << ": " << printableLine(message) << "\nRun with --help for the options.\n";
   return 2;
 }
 
 void ToolShell::note(const std::string& message) const {
-  std::cerr << name_ << ": " << message << "\n";
+  std::cerr << name_ << ": " << printableLine(message) << "\n";
 }
 
 nlohmann::json ToolShell::record() const {
@@ -114,7 +115,7 @@ void ToolShell::reportFailure(const std::string& file, const std::string& error)
   if (json_)
     emit(io::failureRecord(schema_, file, error));
   else
-    std::cerr << name_ << ": " << file << ": " << error << "\n";
+    std::cerr << name_ << ": " << printableLine(file + ": " + error) << "\n";
 }
 
 bool ToolShell::reportInputErrors(const io::InputList& list) {

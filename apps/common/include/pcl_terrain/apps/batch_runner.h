@@ -28,6 +28,11 @@ struct BatchLine {
       false;  ///< \brief the input failed: the run exits 1; without --json the line goes to stderr
 };
 
+/// \brief Prints one input's line as every tool does: a JSON record on stdout; in text mode a
+/// failure as "tool: line" on stderr, anything else on stdout, control characters escaped
+/// (printableLine) so that a file name cannot forge a line. A failure also marks the shell failed.
+void printInputLine(ToolShell& shell, bool failed, const std::string& line);
+
 /// \brief The batch loop of the tools that take independent inputs: work(i) for i in [0, count) on
 /// shell.threads() workers, lines printed in input order (failures as "tool: line" on stderr unless
 /// --json), the progress bar, the failure mark.
