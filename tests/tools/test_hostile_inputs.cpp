@@ -10,11 +10,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <random>
 
-#ifdef PCL_TERRAIN_TEXTON_TOOL
-#include <pcl_terrain/texton/image_io.h>
-#endif
 
 using namespace pcl_terrain;
 using namespace pcl_terrain::test;
@@ -47,18 +43,7 @@ void writeCorpus() {
     hostileCorpus(d, true);
 #ifdef PCL_TERRAIN_TEXTON_TOOL
     // Two classes of two noise photos (fixed seed): enough for a texton model to classify with.
-    std::mt19937 rng(7);
-    for (int c = 0; c < 2; ++c)
-      for (int i = 0; i < 2; ++i) {
-        std::vector<std::uint8_t> rgb(64 * 64 * 3);
-        std::uniform_int_distribution<int> px(c * 120, c * 120 + 100);
-        for (auto& v : rgb) v = static_cast<std::uint8_t>(px(rng));
-        fs::create_directories(d + "/photos/" + char('a' + c));
-        texton::writeRgbPng(d + "/photos/" + char('a' + c) + "/" + std::to_string(i) + ".png", 64,
-                            64, rgb);
-      }
-    runTool(toolPath("pcl_terrain_texton"), {"train", d + "/photos", "-o", d + "/texton_model.json",
-                                             "--samples", "100", "--textons", "8"});
+    writeTinyTextonModel(d + "/photos", d + "/texton_model.json", 7);
 #endif
     return true;
   }();
