@@ -141,22 +141,13 @@ int runGround(int argc, char** argv) {
   if (job.sequence && shell.threads() > 1 && !shell.quiet())
     shell.note("--sequence: processing the inputs one after another");
 
-  std::vector<GroundOutcome> outcomes(files.size());
-  const auto progress = shell.progress(files.size());
-  runOrdered(
-      files.size(), threads,
-      [&](std::size_t i) {
-        outcomes[i] = segmentFile(files[i], stems[i], job);
-        return shell.json() ? io::toJsonLine(toJson(outcomes[i])) : toLine(outcomes[i]);
-      },
-      [&](std::size_t i, const std::string& line) {
-        progress->clear();
-        printInputLine(shell, outcomes[i].result.status == Status::Error, line);
-        outcomes[i] = GroundOutcome();  // printed: release it
-      },
-      [&](std::size_t done) { progress->update(done); });
-  progress->clear();
-  std::cout.flush();
+  // Nothing of an input outlives its line: an outcome kept per input (even emptied, its strings
+  // kept their buffers) grew the heap by about 1.4 KB per input over long batches (issue 30).
+  runBatch(shell, files.size(), threads, [&](std::size_t i) {
+    const GroundOutcome outcome = segmentFile(files[i], stems[i], job);
+    return BatchLine{shell.json() ? io::toJsonLine(toJson(outcome)) : toLine(outcome),
+                     outcome.result.status == Status::Error};
+  });
   return shell.exitCode();
 }
 }  // namespace

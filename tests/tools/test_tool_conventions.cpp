@@ -277,6 +277,37 @@ TEST_P(ToolConventions, AFileNameCannotForgeALineInTextMode) {
   }
 }
 
+// Issue 30: ground's RSS crept with the number of inputs (313 MB after 160,000 files of 200
+// points: every input's emptied outcome kept its name's buffer, and the heap fragmented around
+// them). What a long batch may keep per input is its name in the input list (about 250 B here);
+// 20,000 inputs may take at most 700 B each more than 2,000 (ground took 1,550 before the fix).
+TEST_P(ToolConventions, LongBatchesKeepNothingPerInputButItsName) {
+  if (!GetParam().has_threads) GTEST_SKIP() << "not a batch tool over independent inputs";
+  const std::string one = path("one.pcd");
+  {
+    std::ofstream pcd(one, std::ios::binary);
+    pcd << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH "
+           "200\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 200\nDATA ascii\n";
+    for (int i = 0; i < 200; ++i)
+      pcd << 1.0 + 0.04 * (i % 20) << " " << -0.4 + 0.08 * (i / 20) << " -0.75\n";
+  }
+  auto peakKb = [&](int inputs) {
+    const std::string folder = path("batch" + std::to_string(inputs));
+    fs::create_directories(folder);
+    for (int i = 0; i < inputs; ++i)  // copies: links to one file are one input (input_files.h)
+      fs::copy_file(one, folder + "/f" + std::to_string(100000 + i) + ".pcd");
+    const ToolRun r = runTool(tool_, args({folder}, {"--json", "-q"}));
+    EXPECT_EQ(r.exit_code, 0) << r.err.substr(0, 500);
+    EXPECT_EQ(r.outLines().size(), static_cast<std::size_t>(inputs));
+    return r.peak_rss_kb;
+  };
+  const long small = peakKb(2000), large = peakKb(20000);
+  const double bytes_per_input = (large - small) * 1024.0 / 18000.0;
+  std::printf("[ rss ] %s: %ld KiB for 2,000 inputs, %ld KiB for 20,000: %.0f B per input\n",
+              GetParam().tool.c_str(), small, large, bytes_per_input);
+  EXPECT_LT(bytes_per_input, 700.0);
+}
+
 TEST_P(ToolConventions, SameOutputOnEveryRunAndForAnyThreads) {
   const std::vector<std::string> inputs{input("a"), input("b")};
   std::vector<nlohmann::json> runs;

@@ -67,10 +67,15 @@ void printInputLine(ToolShell& shell, bool failed, const std::string& line) {
 
 void runBatch(ToolShell& shell, std::size_t count,
               const std::function<BatchLine(std::size_t)>& work) {
+  runBatch(shell, count, shell.threads(), work);
+}
+
+void runBatch(ToolShell& shell, std::size_t count, unsigned threads,
+              const std::function<BatchLine(std::size_t)>& work) {
   std::vector<char> failed(count, 0);
   const auto progress = shell.progress(count);
   runOrdered(
-      count, shell.threads(),
+      count, threads,
       [&](std::size_t i) {
         BatchLine line = work(i);
         failed[i] = line.failed ? 1 : 0;

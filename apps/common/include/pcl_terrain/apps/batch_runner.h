@@ -38,5 +38,9 @@ void printInputLine(ToolShell& shell, bool failed, const std::string& line);
 /// --json), the progress bar, the failure mark.
 void runBatch(ToolShell& shell, std::size_t count,
               const std::function<BatchLine(std::size_t)>& work);
+/// \brief runBatch() on \a threads workers instead of shell.threads() (1 for inputs that must be
+/// processed in order, e.g. pcl_terrain_ground --sequence).
+void runBatch(ToolShell& shell, std::size_t count, unsigned threads,
+              const std::function<BatchLine(std::size_t)>& work);
 
 }  // namespace pcl_terrain::apps
