@@ -1,5 +1,6 @@
 #include "map_output.h"
 
+#include "dtm_writer.h"
 #include "ground_format.h"
 #include "map_png.h"
 
@@ -11,7 +12,9 @@
 #include <pcl_terrain/common/pose_file.h>
 #include <pcl_terrain/ground/map_writers.h>
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -30,7 +33,8 @@ void addMapOptions(CLI::App& app, MapOptions& o) {
       ->type_name("DIR");
   app.add_option("--poses", o.poses,
                  "With --map: one pose per input (map_from_vehicle); without, each scan is put in "
-                 "its levelled frame (the ground under the sensor at z = 0)")
+                 "its levelled frame (the ground under the sensor at z = 0), and a georeferenced "
+                 "survey tile in its own coordinates, extent and CRS")
       ->type_name("FILE");
   app.add_option("--pose-format", o.pose_format,
                  "Pose file format: kitti (12 numbers a line, 3x4 row-major) or tum "
@@ -102,6 +106,37 @@ TraversabilityMapSettings mapSettings(const MapOptions& o,
   return s;
 }
 
+// A survey tile's map: its bounding box in its own coordinates (the re-centred cloud plus the
+// loader's offset, in double), snapped outwards to whole cells, every point in range of the
+// "sensor" (the offset's origin: survey data has no sensor position).
+TraversabilityMapSettings surveyTileSettings(const MapOptions& o,
+                                             const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                                             const Eigen::Vector3d& offset) {
+  TraversabilityMapSettings s;
+  s.resolution = o.resolution;
+  Eigen::Vector2d lo(std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  double reach = 0.0;
+  for (const pcl::PointXYZ& p : cloud) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    const Eigen::Vector2d w = Eigen::Vector2d(p.x, p.y) + offset.head<2>();
+    lo = lo.cwiseMin(w);
+    hi = hi.cwiseMax(w);
+    reach = std::max(reach, static_cast<double>(p.getVector3fMap().norm()));
+  }
+  s.min_x = std::floor(lo.x() / s.resolution) * s.resolution;
+  s.min_y = std::floor(lo.y() / s.resolution) * s.resolution;
+  s.max_x = std::max(std::ceil(hi.x() / s.resolution), std::floor(lo.x() / s.resolution) + 1) *
+            s.resolution;
+  s.max_y = std::max(std::ceil(hi.y() / s.resolution), std::floor(lo.y() / s.resolution) + 1) *
+            s.resolution;
+  s.min_range = 0.0;
+  s.max_range = reach + 1.0;
+  s.validate();
+  return s;
+}
+
 // map_from_sensor per input from the pose file, or an empty list (levelled frames).
 bool loadPoses(const MapOptions& o, std::size_t scans, std::vector<Eigen::Isometry3d>& out,
                std::vector<double>& times, std::string& error) {
@@ -118,11 +153,11 @@ bool loadPoses(const MapOptions& o, std::size_t scans, std::vector<Eigen::Isomet
   return true;
 }
 
-bool writeOutputs(const TraversabilityMap& map, const std::string& dir,
+bool writeOutputs(const TraversabilityMap& map, const std::string& dir, const std::string& crs,
                   std::vector<std::string>& written, std::string& error) {
   const auto at = [&](const char* name) { return (std::filesystem::path(dir) / name).string(); };
   if (io::geoTiffWriterAvailable()) {
-    if (!writeMapGeoTiff(map, at("map.tif"), "", error)) return false;
+    if (!writeMapGeoTiff(map, at("map.tif"), crs, error)) return false;
     written.push_back(at("map.tif"));
   }
   if (!writeMapServer(map, at("map.pgm"), at("map.yaml"), OccupancyExport(), error)) return false;
@@ -161,8 +196,9 @@ int runMap(const std::vector<std::string>& files, const GroundJob& job, const Ma
   GroundSegmentationSettings settings = job.settings;
   settings.use_priors = true;  // one drive
   HoughGroundSegmentation<pcl::PointXYZ> seg(settings);
-  std::vector<std::uint8_t> labels;
   double map_ms = 0.0;
+  std::string crs;  // a survey tile's, for map.tif
+  bool georeferenced = false;
   for (std::size_t i = 0; i < files.size(); ++i) {
     GroundOutcome outcome;
     outcome.file = files[i];
@@ -176,14 +212,28 @@ int runMap(const std::vector<std::string>& files, const GroundJob& job, const Ma
       seg.filter(ground);
       outcome.result = seg.getResult();
       outcome.result.origin_offset = offset;
+      // Without poses, a georeferenced input (the loader re-centred its coordinates) is a survey
+      // tile: mapped in its own coordinates and CRS, over its own extent unless one was given.
+      if (poses.empty() && !offset.isZero() && !georeferenced) {
+        georeferenced = true;
+        crs = lasCrs(files[i]);
+        if (o.extent.empty() && o.size == 0.0) {
+          try {
+            map = std::make_unique<TraversabilityMap>(surveyTileSettings(o, *cloud, offset));
+          } catch (const std::invalid_argument& e) {  // e.g. a 1 cm map of a whole city
+            shell.reportFailure(files[i], std::string("the survey tile's map: ") + e.what() +
+                                              " (choose --map-resolution or --map-extent)");
+            return 1;
+          }
+        }
+      }
       if (outcome.result.status == Status::Ok) {
-        labels.assign(cloud->size(), 0);
-        for (const auto k : ground) labels[k] = kGroundLabel;
-        // The loader re-centred large coordinates: the pose applies to the file's own.
-        const Eigen::Isometry3d pose = poses.empty() ? levelledFromSensor(outcome.result)
-                                                     : poses[i] * Eigen::Translation3d(offset);
-        map_ms +=
-            map->integrate(*cloud, labels, pose, times.empty() ? double(i) : times[i]).time_ms;
+        const Eigen::Isometry3d pose = !poses.empty() ? poses[i]
+                                       : georeferenced ? Eigen::Isometry3d::Identity()
+                                                       : levelledFromSensor(outcome.result);
+        map_ms += map->integrate(*cloud, ground, outcome.result, pose,
+                                 times.empty() ? double(i) : times[i])
+                      .time_ms;
       }
     }
     if (outcome.result.status == Status::Error) {
@@ -195,7 +245,7 @@ int runMap(const std::vector<std::string>& files, const GroundJob& job, const Ma
     }
   }
   std::vector<std::string> written;
-  if (!writeOutputs(*map, o.dir, written, error)) {
+  if (!writeOutputs(*map, o.dir, crs, written, error)) {
     shell.reportFailure(o.dir, error);
     return 1;
   }

@@ -116,6 +116,43 @@ TEST(TraversabilityMap, GroundLandsInTheRightCellsAtAKnownPose) {
   EXPECT_NEAR(nearestKnown(map, MapLayer::Elevation, -5.0, 0.0), 0.0, 0.05);
 }
 
+// integrate() from filter()'s indices and getResult(): only the indexed points are ground, the
+// loader's re-centring is added back (a tile at easting 512,000 lands there), and a result that is
+// not ok fuses nothing.
+TEST(TraversabilityMap, IntegratesASegmentationsIndicesAndResult) {
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  pcl::Indices ground;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      ground.push_back(static_cast<int>(cloud.size()));
+      cloud.push_back(pcl::PointXYZ(3.0f + 0.1f * i, 0.1f * j, 0.5f));  // a floor 0.5 m up
+    }
+  cloud.push_back(pcl::PointXYZ(5.0f, 5.0f, 0.5f));  // not indexed: not ground
+  GroundSegmentationResult result;
+  result.status = Status::Ok;
+  result.origin_offset = Eigen::Vector3d(512000.0, 5400000.0, 300.0);
+  TraversabilityMapSettings s;
+  s.resolution = 0.5;
+  s.min_x = 511990.0;
+  s.min_y = 5399990.0;
+  s.max_x = 512010.0;
+  s.max_y = 5400010.0;
+  s.min_range = 0.0;
+  TraversabilityMap map(s);
+  const MapIntegration got =
+      map.integrate(cloud, ground, result, Eigen::Isometry3d::Identity(), 0.0);
+  EXPECT_EQ(got.ground_points, ground.size());
+  EXPECT_EQ(got.points, cloud.size());
+  EXPECT_NEAR(map.at(MapLayer::Elevation, 512004.0, 5400001.0), 300.5, 1e-3);
+  EXPECT_TRUE(std::isnan(map.at(MapLayer::Elevation, 512005.2, 5400005.2)));
+  EXPECT_TRUE(std::isnan(map.at(MapLayer::Elevation, 4.0, 1.0)));
+  result.status = Status::InsufficientData;
+  TraversabilityMap untouched(s);
+  EXPECT_EQ(untouched.integrate(cloud, ground, result, Eigen::Isometry3d::Identity(), 0.0).points,
+            0u);
+  EXPECT_EQ(untouched.knownCells(), 0u);
+}
+
 // The same place seen from two poses: the two maps agree where both know the ground.
 TEST(TraversabilityMap, TwoPosesOfTheSamePlaceAgree) {
   const sim::Scene scene = makeGroundScene(GroundScene::Ramp, kSeed);

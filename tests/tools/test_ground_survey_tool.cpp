@@ -310,14 +310,21 @@ TEST_F(GroundSurveyTool, ClassifiedNeedsALasInputFileByFile) {
 }
 
 #ifdef PCL_TERRAIN_HAVE_GDAL
+// GDAL as the library loads it; a failure to load fails the test (the build found GDAL).
+const pcl_terrain::io::detail::GdalApi* gdalForTests() {
+  std::string why;
+  const pcl_terrain::io::detail::GdalApi* gdal = pcl_terrain::io::detail::gdalApi(why);
+  EXPECT_NE(gdal, nullptr) << why;
+  return gdal;
+}
+
 // --dtm: the GeoTIFF read back through GDAL has the north-up geotransform of the ground points'
 // bounds, the LAS's CRS (GeoKeyDirectory or WKT), the tilted plane's heights and NaN under the
 // middle of a building (no ground within 3 cells).
 TEST_F(GroundSurveyTool, DtmReadsBackThroughGdal) {
   SCOPED_TRACE("seed " + std::to_string(kSeed));
-  std::string why;
-  const pcl_terrain::io::detail::GdalApi* loaded = pcl_terrain::io::detail::gdalApi(why);
-  ASSERT_NE(loaded, nullptr) << why;
+  const pcl_terrain::io::detail::GdalApi* loaded = gdalForTests();
+  ASSERT_NE(loaded, nullptr);
   const pcl_terrain::io::detail::GdalApi& gdal = *loaded;
   OGRSpatialReferenceH srs = gdal.OSRNewSpatialReference(nullptr);
   ASSERT_EQ(gdal.OSRImportFromEPSG(srs, 32632), OGRERR_NONE);
@@ -394,6 +401,76 @@ TEST_F(GroundSurveyTool, DtmReadsBackThroughGdal) {
               row = static_cast<int>((kUtm.y() + 236.0 - gt[3]) / gt[5]);
     EXPECT_TRUE(std::isnan(px[std::size_t(row) * w + col])) << px[std::size_t(row) * w + col];
   }
+}
+
+// --map on a survey tile (issue 27): without poses, a georeferenced input is mapped in its own
+// coordinates over its own extent, and map.tif carries the LAS's CRS; the elevation band is the
+// tilted plane's height at each cell centre (a cell of 2 m holds about four points).
+TEST_F(GroundSurveyTool, MapOfASurveyTileIsAGeoreferencedRaster) {
+  SCOPED_TRACE("seed " + std::to_string(kSeed));
+  const pcl_terrain::io::detail::GdalApi* loaded = gdalForTests();
+  ASSERT_NE(loaded, nullptr);
+  const pcl_terrain::io::detail::GdalApi& gdal = *loaded;
+  const double resolution = 2.0;
+  const std::string out = path("map");
+  const ToolRun run = runTool(
+      kTool, args({writeSurveyLas(path("tile.las"), "", 32632), "--map", out, "--map-resolution",
+                   "2"}));
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  // The tile's bounds in world coordinates, snapped outwards to whole cells.
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (const auto& p : surveyPoints()) {
+    lo = lo.cwiseMin(Eigen::Vector2d(p.x, p.y));
+    hi = hi.cwiseMax(Eigen::Vector2d(p.x, p.y));
+  }
+  const double west = std::floor(lo.x() / resolution) * resolution,
+               south = std::floor(lo.y() / resolution) * resolution,
+               east = std::ceil(hi.x() / resolution) * resolution,
+               north = std::ceil(hi.y() / resolution) * resolution;
+  const json record = run.jsonLines().back();
+  EXPECT_EQ(record["map"]["cols"], static_cast<int>(std::round((east - west) / resolution)));
+  EXPECT_EQ(record["map"]["rows"], static_cast<int>(std::round((north - south) / resolution)));
+  GDALDatasetH ds = gdal.GDALOpen((out + "/map.tif").c_str(), GA_ReadOnly);
+  ASSERT_NE(ds, nullptr);
+  double gt[6];
+  ASSERT_EQ(gdal.GDALGetGeoTransform(ds, gt), CE_None);
+  EXPECT_DOUBLE_EQ(gt[0], west);
+  EXPECT_DOUBLE_EQ(gt[1], resolution);
+  EXPECT_DOUBLE_EQ(gt[3], north);
+  EXPECT_DOUBLE_EQ(gt[5], -resolution);
+  EXPECT_NE(std::string(gdal.GDALGetProjectionRef(ds)).find("32632"), std::string::npos)
+      << gdal.GDALGetProjectionRef(ds);
+  const int w = gdal.GDALGetRasterXSize(ds), h = gdal.GDALGetRasterYSize(ds);
+  std::vector<float> elevation(std::size_t(w) * h);
+  ASSERT_EQ(gdal.GDALRasterIO(gdal.GDALGetRasterBand(ds, 1), GF_Read, 0, 0, w, h,
+                              elevation.data(), w, h, GDT_Float32, 0, 0),
+            CE_None);
+  gdal.GDALClose(ds);
+  // Cells well inside the tile and off the buildings (x 128-144 / 173-189, y 228-244 / 258-274 m
+  // from kUtm, with a cell's margin) must know the plane's height.
+  std::size_t inside = 0, known = 0;
+  double worst = 0.0;
+  for (int row = 0; row < h; ++row)
+    for (int col = 0; col < w; ++col) {
+      const double x = gt[0] + (col + 0.5) * gt[1] - kUtm.x(),
+                   y = gt[3] + (row + 0.5) * gt[5] - kUtm.y();
+      const bool building = (x > 128 && x < 144 && y > 228 && y < 244) ||
+                            (x > 173 && x < 189 && y > 258 && y < 274);
+      if (building || x < 103 || x > 217 || y < 203 || y > 317) continue;
+      ++inside;
+      const float v = elevation[std::size_t(row) * w + col];
+      if (std::isnan(v)) continue;
+      ++known;
+      worst = std::max(worst, std::abs(v - groundHeight(x, y)));
+    }
+  EXPECT_GT(known, 0.95 * inside) << known << " of " << inside;
+  EXPECT_LT(worst, 0.1) << "worst elevation error [m]";
+  // map_server's YAML puts the raster's south-west corner at the same world position.
+  std::ifstream yaml(out + "/map.yaml");
+  const std::string text((std::istreambuf_iterator<char>(yaml)), {});
+  char origin[96];
+  std::snprintf(origin, sizeof(origin), "origin: [%.0f, %.0f, 0.0]", west, south);
+  EXPECT_NE(text.find(origin), std::string::npos) << text;
 }
 #endif
 

@@ -70,6 +70,15 @@ class TraversabilityMap {
   /// HoughGroundSegmentation::segment(labels, result); the points are taken from it.
   MapIntegration integrate(const pcl::PointCloud<pcl::PointXYZL>& labelled,
                            const Eigen::Isometry3d& map_from_sensor, double time);
+  /// \brief The same from a segmentation as a PCL pipeline runs it: filter()'s ground indices and
+  /// getResult(). Nothing is fused (an empty MapIntegration) unless result.status is ok; the
+  /// loader's re-centring (result.origin_offset) is added back, so that map_from_sensor applies to
+  /// the file's own coordinates (a georeferenced tile with an identity pose lands at its own
+  /// easting and northing). Indices outside the cloud are ignored.
+  template <typename PointT>
+  MapIntegration integrate(const pcl::PointCloud<PointT>& cloud, const pcl::Indices& ground,
+                           const GroundSegmentationResult& result,
+                           const Eigen::Isometry3d& map_from_sensor, double time);
   /// \brief Only the robot's footprint at map_from_base (x along the heading): drivable cells.
   void markFootprint(const Eigen::Isometry3d& map_from_base);
 

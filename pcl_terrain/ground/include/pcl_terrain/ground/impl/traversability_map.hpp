@@ -22,4 +22,17 @@ MapIntegration TraversabilityMap::integrate(const pcl::PointCloud<PointT>& cloud
   return integrate(px_.data(), py_.data(), pz_.data(), labels.data(), n, map_from_sensor, time);
 }
 
+template <typename PointT>
+MapIntegration TraversabilityMap::integrate(const pcl::PointCloud<PointT>& cloud,
+                                            const pcl::Indices& ground,
+                                            const GroundSegmentationResult& result,
+                                            const Eigen::Isometry3d& map_from_sensor, double time) {
+  if (result.status != Status::Ok) return {};
+  pl_.assign(cloud.size(), 0);
+  for (const auto k : ground)
+    if (k >= 0 && static_cast<std::size_t>(k) < pl_.size()) pl_[static_cast<std::size_t>(k)] = kGroundLabel;
+  return integrate<PointT>(cloud, pl_, map_from_sensor * Eigen::Translation3d(result.origin_offset),
+                           time);
+}
+
 }  // namespace pcl_terrain
