@@ -29,6 +29,13 @@ struct GroundOutcome {
   std::vector<std::string> written;  // output files, in the order written
 };
 
+/// Writes the outputs the job asks for of one segmented scan (labels, split, classified LAS, DTM,
+/// grid and its picture), each named by stem and listed in o.written; on the first failure o
+/// becomes that failure ("cannot write labels: <why>") and the result is false.
+bool writeScanOutputs(const std::string& path, const std::string& stem, const GroundJob& job,
+                      const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Vector3d& offset,
+                      const pcl::Indices& ground, const TraversabilityGrid& grid, GroundOutcome& o);
+
 /// One file; never throws: every failure becomes status Error with a reason. output_stem names the
 /// output files (unique within the batch). Each thread keeps its own segmentation between files, so
 /// a batch allocates once per thread; with job.sequence the caller must use one thread.

@@ -135,7 +135,9 @@ int runGround(int argc, char** argv) {
   if (!map_options.dir.empty()) {
     std::string error;
     if (!makeDirectory(map_options.dir, error)) return shell.usageError(error);
-    return runMap(files, job, map_options, shell);
+    if (shell.threads() > 1 && !shell.quiet())
+      shell.note("--map: processing the inputs one after another (one drive)");
+    return runMap(files, stems, job, map_options, shell);
   }
   const unsigned threads = job.sequence ? 1u : shell.threads();
   if (job.sequence && shell.threads() > 1 && !shell.quiet())

@@ -24,9 +24,9 @@ namespace pcl_terrain::apps {
 void addMapOptions(CLI::App& app, MapOptions& o) {
   app.add_option(
          "--map", o.dir,
-         std::string("Fuse the inputs (one drive, in input order, as --sequence) into a "
-                     "traversability map and write DIR/map.pgm + map.yaml (ROS map_server), "
-                     "DIR/map_cells.pcd") +
+         std::string("Fuse the inputs (one drive, in input order, as --sequence; each scan's "
+                     "--labels/--split/--grid still written) into a traversability map and write "
+                     "DIR/map.pgm + map.yaml (ROS map_server), DIR/map_cells.pcd") +
              (io::geoTiffWriterAvailable() ? ", DIR/map.tif (one band per layer)"
                                            : " (no GDAL in this build: no map.tif)") +
              (mapPngAvailable() ? ", DIR/map.png" : " (no viz module: no map.png)"))
@@ -174,8 +174,8 @@ bool writeOutputs(const TraversabilityMap& map, const std::string& dir, const st
 
 }  // namespace
 
-int runMap(const std::vector<std::string>& files, const GroundJob& job, const MapOptions& o,
-           ToolShell& shell) {
+int runMap(const std::vector<std::string>& files, const std::vector<std::string>& stems,
+           const GroundJob& job, const MapOptions& o, ToolShell& shell) {
   std::vector<Eigen::Isometry3d> poses;
   std::vector<double> times;
   std::string error;
@@ -227,6 +227,8 @@ int runMap(const std::vector<std::string>& files, const GroundJob& job, const Ma
           }
         }
       }
+      if (outcome.result.status != Status::Error)
+        writeScanOutputs(files[i], stems[i], job, *cloud, offset, ground, seg.getGrid(), outcome);
       if (outcome.result.status == Status::Ok) {
         const Eigen::Isometry3d pose = !poses.empty() ? poses[i]
                                        : georeferenced ? Eigen::Isometry3d::Identity()

@@ -32,8 +32,9 @@ void addMapOptions(CLI::App& app, MapOptions& options);
 /// Runs the whole drive (inputs in order, one segmentation carrying priors) into the map and writes
 /// DIR/map.{tif,pgm,yaml,png} and DIR/map_cells.pcd. Prints one line (or record) per input and one
 /// for the map. Returns the exit code: 2 for bad map options, 1 for a bad pose file (naming the
-/// line) or a failed input or output, else 0.
-int runMap(const std::vector<std::string>& files, const GroundJob& job, const MapOptions& options,
-           ToolShell& shell);
+/// line) or a failed input or output, else 0. Each scan's own outputs (--labels, --split, --grid,
+/// --classified, --dtm) are written as without --map, named by stems (one per file).
+int runMap(const std::vector<std::string>& files, const std::vector<std::string>& stems,
+           const GroundJob& job, const MapOptions& options, ToolShell& shell);
 
 }  // namespace pcl_terrain::apps

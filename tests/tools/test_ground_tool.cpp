@@ -389,6 +389,49 @@ TEST_F(GroundTool, MapFromADriveWithPoses) {
   EXPECT_EQ(pixel(6.2, 0.2), 254) << "the ground before it";
 }
 
+// --map with each scan's own outputs: --labels, --split and --grid are written per scan as with
+// --sequence (the same segmentation carrying priors, so the same bytes), --threads is a note.
+TEST_F(GroundTool, MapAlsoWritesEachScansOutputs) {
+  const std::string a = writeScan(path("000000.pcd")), b = writeScan(path("000001.pcd"));
+  const std::vector<std::string> common = {"--sensor-height", "1.7", a, b, "--json"};
+  auto outputsOf = [&](const std::string& tag, std::vector<std::string> more) {
+    for (const char* kind : {"labels", "split", "grid"}) {
+      more.push_back(std::string("--") + kind);
+      more.push_back(path(tag + "_" + kind));
+    }
+    return runTool(kTool, concat(common, more));
+  };
+  const ToolRun mapped = outputsOf("mapped", {"--map", path("map"), "--map-resolution", "0.5",
+                                              "--map-extent", "-20,-10,30,10", "--threads", "2"});
+  ASSERT_EQ(mapped.exit_code, 0) << mapped.err;
+  EXPECT_NE(mapped.err.find("--map: processing the inputs one after another"), std::string::npos)
+      << mapped.err;
+  const ToolRun sequence = outputsOf("sequence", {"--sequence"});
+  ASSERT_EQ(sequence.exit_code, 0) << sequence.err;
+  const std::vector<json> records = mapped.jsonLines();
+  ASSERT_EQ(records.size(), 3u) << mapped.out;
+  for (int k = 0; k < 2; ++k) {
+    const std::string stem = k ? "000001" : "000000";
+    const std::vector<std::string> written = records[k]["outputs"];
+#ifdef PCL_TERRAIN_GROUND_PNG
+    const std::size_t pictures = 1;  // the grid's PNG
+#else
+    const std::size_t pictures = 0;
+#endif
+    // labels, ground, nonground, grid PCD and CSV
+    EXPECT_EQ(written.size(), 5u + pictures) << records[k];
+    for (const std::string& f : written) EXPECT_TRUE(fs::exists(f)) << f;
+    for (const std::string& f :
+         {"labels/" + stem + ".labels.pcd", "split/" + stem + ".ground.pcd",
+          "grid/" + stem + ".grid.csv"}) {
+      const std::string kind = f.substr(0, f.find('/')), name = f.substr(f.find('/') + 1);
+      EXPECT_EQ(readBytes(path("mapped_" + kind) + "/" + name),
+                readBytes(path("sequence_" + kind) + "/" + name))
+          << f;
+    }
+  }
+}
+
 TEST_F(GroundTool, MapRefusesBadPoseFilesNamingTheLine) {
   const std::string a = writeScan(path("000000.pcd")), b = writeScan(path("000001.pcd"));
   struct Bad {
