@@ -40,9 +40,12 @@ endif()
 # TraversabilityMap: integration speed beside the segmentation, memory over a drive, accuracy (issue 27).
 if(TARGET pcl_terrain_sim)
   pcl_terrain_add_benchmark(bench_map
-    SOURCES bench_map.cpp bench_map_accuracy.cpp ../ground/map_drive.cpp ../ground/ground_scenes.cpp
+    SOURCES bench_map.cpp bench_map_accuracy.cpp bench_map_marsyard.cpp ../ground/map_drive.cpp
+            ../ground/ground_scenes.cpp
     DEPENDS pcl_terrain::ground pcl_terrain::sim)
   target_include_directories(bench_map PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  # The Mars-yard DEM is read from ../shared/data beside the source (PCL_TERRAIN_SOURCE_DIR overrides).
+  target_compile_definitions(bench_map PRIVATE PCL_TERRAIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 # The ISPRS airborne samples: the survey preset beside PCL's ProgressiveMorphologicalFilter (issue 12).
 pcl_terrain_add_benchmark(bench_ground_isprs
