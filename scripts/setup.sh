@@ -8,7 +8,7 @@ packages=(build-essential cmake pkg-config libpcl-dev libeigen3-dev libflann-dev
           libpng-dev libjpeg-dev
           libboost-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
           libtbb-dev libgdal-dev xvfb xauth ccache lintian
-          pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed)
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed python3-mypy)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

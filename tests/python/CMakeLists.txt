@@ -20,3 +20,17 @@ foreach(file test_classify test_stepfield_driving test_batch test_ground test_ma
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(python_${file} PROPERTIES LABELS python ENVIRONMENT "${_env}" TIMEOUT 300)
 endforeach()
+# The stubs (__init__.pyi) against the built module: mypy's stubtest, from Debian's python3-mypy
+# (scripts/setup.sh installs it); without it, said at configure time and not run.
+execute_process(COMMAND ${Python_EXECUTABLE} -c "import mypy.stubtest"
+                RESULT_VARIABLE _stubtest_missing OUTPUT_QUIET ERROR_QUIET)
+if(_stubtest_missing EQUAL 0)
+  add_test(NAME python_stubtest
+    COMMAND ${Python_EXECUTABLE} -m mypy.stubtest pcl_terrain
+            --allowlist ${CMAKE_CURRENT_SOURCE_DIR}/stubtest_allowlist.txt
+    WORKING_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+  set_tests_properties(python_stubtest PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT
+                       "${_env};MYPY_CACHE_DIR=${PROJECT_BINARY_DIR}/mypy_cache")
+else()
+  message(STATUS "pcl_terrain: no mypy (python3-mypy): the Python stubs are not checked")
+endif()
