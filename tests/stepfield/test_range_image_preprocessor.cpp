@@ -127,6 +127,50 @@ TEST(RangeImagePreprocessor, PutsTheFloorAtZeroByTheMountAndSmooths) {
   EXPECT_LT(smooth_std, 0.6 * raw_std) << raw_std << " -> " << smooth_std;
 }
 
+// Issue 26: the roll sign through this conversion, against rotations made by hand (not through
+// SensorMount): a sensor 0.75 m up, 40 deg down, rolled 10 deg left side up (REP-103: about +x,
+// y towards z) sees the level floor; levelled with roll +10 deg the floor is flat at z = 0, with
+// -10 deg it is tilted by 20 deg.
+TEST(RangeImagePreprocessor, LevelsARollOfTheLeftSideUpWithAPositiveRoll) {
+  const double h = 0.75, pitch = deg2rad(40.0), roll = deg2rad(10.0);
+  // robot <- sensor rotation: pitch about y (x towards -z: looking down), then roll about x.
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                             Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                                .toRotationMatrix();
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>(60, 40);
+  for (int r = 0; r < 40; ++r)
+    for (int c = 0; c < 60; ++c) {
+      const Eigen::Vector3d floor(1.0 + 0.03 * r, 0.8 - 0.027 * c, 0.0);  // robot frame [m]
+      const Eigen::Vector3d s = R.transpose() * (floor - Eigen::Vector3d(0.0, 0.0, h));
+      (*cloud)(c, r) = pcl::PointXYZ(static_cast<float>(s.x()), static_cast<float>(s.y()),
+                                     static_cast<float>(s.z()));
+    }
+  auto levelled = [&](double mount_roll) {
+    SensorMount mount;
+    mount.height = h;
+    mount.pitch = pitch;
+    mount.roll = mount_roll;
+    RangeImagePreprocessor<pcl::PointXYZ> pre;
+    pre.setInputCloud(cloud);
+    pre.setSensorMount(mount);
+    pre.setSmoothingKernel(1);
+    pcl::PointCloud<pcl::PointXYZ> out;
+    pre.filter(out);
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& p : out)
+      if (valid(p)) {
+        lo = std::min(lo, static_cast<double>(p.z));
+        hi = std::max(hi, static_cast<double>(p.z));
+      }
+    return std::make_pair(lo, hi);
+  };
+  const auto [lo, hi] = levelled(roll);
+  EXPECT_NEAR(lo, 0.0, 1e-5);
+  EXPECT_NEAR(hi, 0.0, 1e-5);
+  const auto [flo, fhi] = levelled(-roll);
+  EXPECT_GT(fhi - flo, 0.4) << "levelled with the opposite sign, the floor tilts by 20 deg";
+}
+
 TEST(RangeImagePreprocessor, MasksRegionAndRejectsUnorganised) {
   const auto cloud = floorFrame(45.0, 0.0, 0.005, 6).cloud;
   RangeImagePreprocessor<pcl::PointXYZ> pre;
