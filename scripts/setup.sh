@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(build-essential cmake pkg-config libpcl-dev libeigen3-dev libflann-dev libvtk9-dev
           libpng-dev libjpeg-dev
           libboost-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libtbb-dev libgdal-dev xvfb xauth ccache lintian
+          libtbb-dev libgdal-dev xvfb xauth ccache lintian clang-format
           pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed python3-mypy)
 missing=()
 for p in "${packages[@]}"; do

@@ -26,7 +26,8 @@ std::string textField(const nlohmann::json& j, const char* key, const std::strin
     if (fallback) return *fallback;
     throw std::invalid_argument(std::string("'") + key + "' is missing");
   }
-  if (!j[key].is_string()) throw std::invalid_argument(std::string("'") + key + "' must be a string");
+  if (!j[key].is_string())
+    throw std::invalid_argument(std::string("'") + key + "' must be a string");
   return j[key].get<std::string>();
 }
 

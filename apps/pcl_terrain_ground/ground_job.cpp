@@ -25,7 +25,8 @@ HoughGroundSegmentation<pcl::PointXYZ>& segmentation(const GroundJob& job) {
 
 bool writeScanOutputs(const std::string& path, const std::string& stem, const GroundJob& job,
                       const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Vector3d& offset,
-                      const pcl::Indices& ground, const TraversabilityGrid& grid, GroundOutcome& o) {
+                      const pcl::Indices& ground, const TraversabilityGrid& grid,
+                      GroundOutcome& o) {
   std::string error;
   const auto fail = [&](const std::string& why) {
     o = failed(o, why);
@@ -72,8 +73,7 @@ bool writeScanOutputs(const std::string& path, const std::string& stem, const Gr
     o.written.push_back(csv);
     if (job.grid_png) {
       const std::string png = outPath(job.grid_dir, ".grid.png");
-      if (!writeGridPng(grid, o, png, error))
-        return fail("cannot write grid picture: " + error);
+      if (!writeGridPng(grid, o, png, error)) return fail("cannot write grid picture: " + error);
       o.written.push_back(png);
     }
   }

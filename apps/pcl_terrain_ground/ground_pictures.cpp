@@ -30,8 +30,8 @@ bool writeGridPng(const TraversabilityGrid& grid, const GroundOutcome& outcome,
     error = kNoViz;
     return false;
   }
-  using Draw = bool (*)(const TraversabilityGrid&, const GroundOutcome&, const std::string&,
-                        std::string&);
+  using Draw =
+      bool (*)(const TraversabilityGrid&, const GroundOutcome&, const std::string&, std::string&);
   const Draw draw = picturePluginFunction<Draw>(kPlugin, "pcl_terrain_ground_grid_png", error);
   return draw && draw(grid, outcome, path, error);
 }

@@ -230,7 +230,7 @@ int runMap(const std::vector<std::string>& files, const std::vector<std::string>
       if (outcome.result.status != Status::Error)
         writeScanOutputs(files[i], stems[i], job, *cloud, offset, ground, seg.getGrid(), outcome);
       if (outcome.result.status == Status::Ok) {
-        const Eigen::Isometry3d pose = !poses.empty() ? poses[i]
+        const Eigen::Isometry3d pose = !poses.empty()  ? poses[i]
                                        : georeferenced ? Eigen::Isometry3d::Identity()
                                                        : levelledFromSensor(outcome.result);
         map_ms += map->integrate(*cloud, ground, outcome.result, pose,

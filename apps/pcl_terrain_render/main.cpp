@@ -94,8 +94,8 @@ int runRender(int argc, char** argv) {
       shell.reportFailure(file, rep.error);
     } else if (!shell.quiet()) {
       std::printf("%s: %s, %zu files [done, %.1f ms classify + %.1f ms render : %zu points]\n",
-                  printableLine(file).c_str(), rep.summary.c_str(), rep.written.size(), rep.classify_ms,
-                  rep.render_ms, rep.points);
+                  printableLine(file).c_str(), rep.summary.c_str(), rep.written.size(),
+                  rep.classify_ms, rep.render_ms, rep.points);
       if (request.verbose)
         for (const auto& [name, ms] : rep.stage_ms)
           std::printf("  %s [done, %.1f ms]\n", printableLine(name).c_str(), ms);

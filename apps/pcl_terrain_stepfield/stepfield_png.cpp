@@ -13,7 +13,7 @@ namespace pcl_terrain::apps {
 
 namespace {
 bool drawStepfieldPngs(StepfieldOutcome& o, const StepfieldJob& job, const std::string& dir,
-                        const std::string& name, std::string& error) {
+                       const std::string& name, std::string& error) {
   // No finite point in the heightfield: a well-formed empty result ("no_grid"), nothing to draw.
   // Not an error, so --png never changes the exit code of an input that has no pictures.
   if (!o.heightfield) return true;

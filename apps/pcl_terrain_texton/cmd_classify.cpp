@@ -55,10 +55,10 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
         j.update(textonResultFields(r, clf.params()));
         shell.emit(j);
       } else {
-        std::printf("%s (%zu views): %s (%s %.4f; next %s %.4f)\n", apps::printableLine(set.name).c_str(),
-                    set.views.size(), r.label.c_str(), scoreName(clf.params()).c_str(),
-                    r.best_distance, r.second_label.empty() ? "-" : r.second_label.c_str(),
-                    r.second_distance);
+        std::printf("%s (%zu views): %s (%s %.4f; next %s %.4f)\n",
+                    apps::printableLine(set.name).c_str(), set.views.size(), r.label.c_str(),
+                    scoreName(clf.params()).c_str(), r.best_distance,
+                    r.second_label.empty() ? "-" : r.second_label.c_str(), r.second_distance);
       }
       std::fflush(stdout);
       progress->update(i + 1);
@@ -102,10 +102,9 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
       shell.emit(j);
     } else {
       std::printf("%s: %s (%s %.4f; next %s %.4f) [done, %.1f ms : %dx%d px]\n",
-                  apps::printableLine(f).c_str(),
-                  r.label.c_str(), scoreName(clf.params()).c_str(), r.best_distance,
-                  r.second_label.empty() ? "-" : r.second_label.c_str(), r.second_distance,
-                  nowMs() - t0, img.width(), img.height());
+                  apps::printableLine(f).c_str(), r.label.c_str(), scoreName(clf.params()).c_str(),
+                  r.best_distance, r.second_label.empty() ? "-" : r.second_label.c_str(),
+                  r.second_distance, nowMs() - t0, img.width(), img.height());
     }
     std::fflush(stdout);
   }

@@ -119,8 +119,8 @@ void report(ToolShell& shell, const EvalArgs& a, const std::string& title,
         std::printf("  %s: training failed\n", apps::printableLine(names[i]).c_str());
       else
         std::printf("  %s: %s (%zu training / %zu test samples) [train %.1f s, test %.1f s]\n",
-                    apps::printableLine(names[i]).c_str(), pct(o.cm.rate()).c_str(), o.train_samples, o.test_samples,
-                    o.train_ms / 1000.0, o.test_ms / 1000.0);
+                    apps::printableLine(names[i]).c_str(), pct(o.cm.rate()).c_str(),
+                    o.train_samples, o.test_samples, o.train_ms / 1000.0, o.test_ms / 1000.0);
     }
     if (rates.size() > 1)
       std::printf(

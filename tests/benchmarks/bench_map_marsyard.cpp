@@ -1,13 +1,13 @@
-// TraversabilityMap accuracy on a real terrain surface nobody here tuned on (issue 27): the ERC 2021
-// Mars-analogue yard's DEM (../shared/data, 500 x 500 nodes at 0.094 m; skipped when absent). A
-// rover carrying the lidar64 (1024 columns) 0.8 m up drives a straight line across the yard, a scan
-// every 1.5 m, its height and attitude the DEM's footprint plane (placeRobot, as simulate --dem
-// does; placements too steep to drive are skipped), poses exact. Labels: every return ground (the
-// map alone) or GroundSegmenter's (the whole chain, attitude estimated, priors carried). Truth: the
-// DEM's bilinear height at each cell centre; blocked cells: surfaceAt() steeper than 35 deg or a
-// step above 0.2 m (the seed's rover limits). Map thresholds: the library's defaults (a car: 20 deg,
-// 0.2 m steps, 0.25 m obstacles) or the rover's own limits and footprint. Counters over the cells
-// within 20 m of the path.
+// TraversabilityMap accuracy on a real terrain surface nobody here tuned on (issue 27): the ERC
+// 2021 Mars-analogue yard's DEM (../shared/data, 500 x 500 nodes at 0.094 m; skipped when absent).
+// A rover carrying the lidar64 (1024 columns) 0.8 m up drives a straight line across the yard, a
+// scan every 1.5 m, its height and attitude the DEM's footprint plane (placeRobot, as simulate
+// --dem does; placements too steep to drive are skipped), poses exact. Labels: every return ground
+// (the map alone) or GroundSegmenter's (the whole chain, attitude estimated, priors carried).
+// Truth: the DEM's bilinear height at each cell centre; blocked cells: surfaceAt() steeper than 35
+// deg or a step above 0.2 m (the seed's rover limits). Map thresholds: the library's defaults (a
+// car: 20 deg, 0.2 m steps, 0.25 m obstacles) or the rover's own limits and footprint. Counters
+// over the cells within 20 m of the path.
 //   bench_map --benchmark_filter=MarsYard
 #include <pcl_terrain/ground/ground_segmenter.h>
 #include <pcl_terrain/ground/traversability_map.h>
@@ -35,9 +35,8 @@ constexpr double kReach = 20.0;        // cells scored within this of the path [
 
 std::shared_ptr<const sim::HeightField> marsYard(std::string& error) {
   const char* src = std::getenv("PCL_TERRAIN_SOURCE_DIR");
-  const std::string path =
-      std::string(src ? src : PCL_TERRAIN_SOURCE_DIR) +
-      "/../shared/data/terrain/erc_marsyard2021_dem/marsyard_terrain_hm.tif";
+  const std::string path = std::string(src ? src : PCL_TERRAIN_SOURCE_DIR) +
+                           "/../shared/data/terrain/erc_marsyard2021_dem/marsyard_terrain_hm.tif";
   auto field = std::make_shared<sim::HeightField>();
   if (!sim::demGeoTiffSupported()) {
     error = "built without GDAL";

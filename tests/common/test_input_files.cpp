@@ -60,8 +60,10 @@ TEST_F(InputFiles, LinksToOneFileAreTakenOnceWithANote) {
   EXPECT_EQ(list.files, (std::vector<std::string>{path("d/a.pcd"), path("d/b.pcd")}));
   ASSERT_EQ(list.notes.size(), 1u);
   EXPECT_EQ(list.notes[0].first, path("d"));
-  EXPECT_EQ(list.notes[0].second, "3 paths are other links to a file already listed, taken once "
-                                  "(e.g. '" + path("d/l1.pcd") + "' is '" + path("d/a.pcd") + "')");
+  EXPECT_EQ(list.notes[0].second,
+            "3 paths are other links to a file already listed, taken once "
+            "(e.g. '" +
+                path("d/l1.pcd") + "' is '" + path("d/a.pcd") + "')");
   // No links, no note.
   EXPECT_TRUE(expandInputs({path("d/sub")}, {".pcd"}).notes.empty());
 }

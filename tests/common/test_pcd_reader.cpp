@@ -97,7 +97,8 @@ TEST_F(PcdReader, CompressedPaddingFieldKeepsTheStride) {
 
 TEST_F(PcdReader, CompressedBlockMustFitTheDecodeBudget) {
   // Issue 30: a 49 MB sparse compressed PCD took 8.3 GB. 8 M points of zeros compress to about
-  // 1 MB; decoding them would hold 96 + 128 MB of points and cloud, beyond max(192 MiB, 3.5 x file).
+  // 1 MB; decoding them would hold 96 + 128 MB of points and cloud, beyond max(192 MiB, 3.5 x
+  // file).
   const std::size_t points = 8000000;
   const std::string block = compressedBlock(std::string(points * 12, '\0'));
   const std::string file = header("x y z", "4 4 4", "F F F", points, "binary_compressed") + block;
@@ -107,9 +108,9 @@ TEST_F(PcdReader, CompressedBlockMustFitTheDecodeBudget) {
                              "the limit of 192 MiB (max(192 MiB, 3.5x the file size))"));
   // Half as many points fit the floor and load.
   const std::size_t half = points / 2;
-  const Cloud c = success(write("fits.pcd", header("x y z", "4 4 4", "F F F", half,
-                                                   "binary_compressed") +
-                                                compressedBlock(std::string(half * 12, '\0'))));
+  const Cloud c =
+      success(write("fits.pcd", header("x y z", "4 4 4", "F F F", half, "binary_compressed") +
+                                    compressedBlock(std::string(half * 12, '\0'))));
   EXPECT_EQ(c.size(), half);
 }
 

@@ -67,10 +67,10 @@ TEST_F(PcdWriter, HeaderIsPclsForEveryPointTypeAndViewpoint) {
             pcl::PCDWriter().generateHeader(rgb) + "DATA binary\n");
   const pcl::PointCloud<pcl::PointXYZL> labels = labelledCloud(4);
   pcl::toPCLPointCloud2(labels, blob);
-  EXPECT_EQ(pcl_terrain::io::pcdHeader(blob.fields, labels.width, labels.height,
-                                       labels.sensor_origin_, labels.sensor_orientation_,
-                                       PcdData::BinaryCompressed),
-            pcl::PCDWriter().generateHeader(labels) + "DATA binary_compressed\n");
+  EXPECT_EQ(
+      pcl_terrain::io::pcdHeader(blob.fields, labels.width, labels.height, labels.sensor_origin_,
+                                 labels.sensor_orientation_, PcdData::BinaryCompressed),
+      pcl::PCDWriter().generateHeader(labels) + "DATA binary_compressed\n");
 }
 
 TEST_F(PcdWriter, BinaryFileIsByteForBytePclsTemplatedWriter) {

@@ -1,5 +1,5 @@
-// Issue 26: the robot's attitude (an IMU's roll and pitch) tilts the mounted sensor with the mount's
-// own sign convention, REP-103's: positive roll = left side up, positive pitch = nose down
+// Issue 26: the robot's attitude (an IMU's roll and pitch) tilts the mounted sensor with the
+// mount's own sign convention, REP-103's: positive roll = left side up, positive pitch = nose down
 // (SensorMountSigns in tests/common pins those against hand-made rotations). A session given the
 // attitude (p, r) on a level mount must see exactly the blocks of a session whose mount is already
 // tilted by (p, r), and not those of (-p, -r): a flipped sign anywhere in DrivingSession fails.
@@ -26,8 +26,7 @@ std::vector<MapBlock> blocksSeen(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr&
   DrivingSessionSettings settings;
   settings.extraction.mount.height = 0.75;
   settings.extraction.mount.pitch = deg2rad(40.0);
-  settings.extraction.mount =
-      settings.extraction.mount.tilted(mount_tilt.pitch, mount_tilt.roll);
+  settings.extraction.mount = settings.extraction.mount.tilted(mount_tilt.pitch, mount_tilt.roll);
   DetectorSet detectors = DetectorSet::load(drivingDataPath("detectors.json"));
   RippleDownRules rules =
       RippleDownRules::load(drivingDataPath("rules_seed_example.json"), detectors.vocabulary());
@@ -54,8 +53,9 @@ TEST(DrivingSessionAttitude, TiltsTheMountWithTheMountsOwnSigns) {
   ASSERT_TRUE(io::loadCloud(rdr_test::sourceDir() + "/samples/map/frame_00.pcd", *cloud, error))
       << error;
   const RobotAttitude none;
-  for (const RobotAttitude tilt : {RobotAttitude{deg2rad(3.0), 0.0}, RobotAttitude{0.0, deg2rad(3.0)},
-                                   RobotAttitude{deg2rad(-2.0), deg2rad(2.0)}}) {
+  for (const RobotAttitude tilt :
+       {RobotAttitude{deg2rad(3.0), 0.0}, RobotAttitude{0.0, deg2rad(3.0)},
+        RobotAttitude{deg2rad(-2.0), deg2rad(2.0)}}) {
     SCOPED_TRACE("roll " + std::to_string(rad2deg(tilt.roll)) + " deg, pitch " +
                  std::to_string(rad2deg(tilt.pitch)) + " deg");
     const std::vector<MapBlock> mounted = blocksSeen(cloud, tilt, none);

@@ -16,10 +16,10 @@ namespace pcl_terrain::test {
 
 /// The scenes (robot at the origin facing +x, world z up, the robot's ground at z = 0).
 enum class GroundScene {
-  Flat,          ///< level ground, a few buildings far away
-  Slope,         ///< level, then an 8 deg hill from x = 12 m
-  CrownedRoad,   ///< a road 8 m wide crowned by 0.12 m, 0.15 m curbs and sidewalks, a verge,
-                 ///< buildings
+  Flat,   ///< level ground, a few buildings far away
+  Slope,  ///< level, then an 8 deg hill from x = 12 m
+  /// a road 8 m wide crowned by 0.12 m, 0.15 m curbs and sidewalks, a verge, buildings
+  CrownedRoad,
   Ramp,          ///< a 10 deg ramp from x = 10 m up to a 0.87 m plateau
   Walls,         ///< walls along both sides and one ahead
   Cars,          ///< parked cars on level ground

@@ -108,7 +108,9 @@ HoughPlane refinePlane(const PlaneHoughSpace& space, const HoughBin& bin, const 
 
 }  // namespace literal
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 // Levels cloud as the classifier does, votes, and compares both refinements on the 24 bins with
 // the most votes and the floor bin, at two band widths.
@@ -145,9 +147,10 @@ void expectIdentical(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud, double re
       std::size_t fast_inliers = 0, literal_inliers = 0;
       double fast_z = 0, literal_z = 0;
       const HoughPlane fast = refinePlane(space, bin, view, band, fast_inliers, fast_z);
-      const HoughPlane lit = literal::refinePlane(space, bin, view, band, literal_inliers, literal_z);
-      const std::string where = what + ", bin " + std::to_string(i) + ", band " +
-                                std::to_string(band);
+      const HoughPlane lit =
+          literal::refinePlane(space, bin, view, band, literal_inliers, literal_z);
+      const std::string where =
+          what + ", bin " + std::to_string(i) + ", band " + std::to_string(band);
       EXPECT_TRUE(sameBits(fast.rho_x, lit.rho_x)) << where;
       EXPECT_TRUE(sameBits(fast.rho_y, lit.rho_y)) << where;
       EXPECT_TRUE(sameBits(fast.d, lit.d)) << where;

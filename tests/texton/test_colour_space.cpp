@@ -96,8 +96,9 @@ TEST(ColourSpace, FastLabEqualsReferenceExactly) {
     for (int c = 0; c < 3; ++c, ++i)
       for (int k = 0; k < 3; ++k)
         img.rgb[k].data[i] = k == c ? level / 255.0f : static_cast<float>(rng() % 256) / 255.0f;
-  const float odd[] = {-1.0f, -0.0f, 0.0f, 0.04045f, 0.0404501f, 1.0000001f, 1.5f, 4.3f,
-                       1e6f,  3e19f, 1e30f, std::numeric_limits<float>::infinity()};
+  const float odd[] = {-1.0f,      -0.0f,      0.0f,  0.04045f,
+                       0.0404501f, 1.0000001f, 1.5f,  4.3f,
+                       1e6f,       3e19f,      1e30f, std::numeric_limits<float>::infinity()};
   for (float v : odd)
     for (int c = 0; c < 3; ++c, ++i)
       for (int k = 0; k < 3; ++k) img.rgb[k].data[i] = k == c ? v : 0.5f;

@@ -353,10 +353,12 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
                      "no_such_dir' does not exist", false, false});
   }
   // Issue 30: absurd but finite numbers were taken, and 2^64 - 1 was quoted as -1.
-  side("DetectorsConfidenceAbsurd",
-       c.file("conf_detectors.json",
-              R"({"format": "pcl_terrain.detectors", "version": 1, "min_confidence": 1e300, "detectors": []})"),
-       "--detectors", "conf_detectors.json: key 'min_confidence' is 1e+300, must be in [0.0, 1.0]");
+  side(
+      "DetectorsConfidenceAbsurd",
+      c.file(
+          "conf_detectors.json",
+          R"({"format": "pcl_terrain.detectors", "version": 1, "min_confidence": 1e300, "detectors": []})"),
+      "--detectors", "conf_detectors.json: key 'min_confidence' is 1e+300, must be in [0.0, 1.0]");
   side("RulesVersionWraps",
        c.file("rules_v2e64.json",
               R"({"format": "pcl_terrain.rdr", "version": 18446744073709551615, "rules": []})"),
@@ -400,15 +402,19 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
        "m_tall.jsonl:1: sensor mount: height must be finite and within +-1000 m");
   std::string worded = entry;
   worded.replace(worded.find(pitch), pitch.size(), "\"pitch_deg\":\"20\"");
-  eval("ManifestPitchAsText", {"--run", c.file("m_text_pitch.jsonl", worded + "good.pcd\"}\n")},
-       1, "m_text_pitch.jsonl:1: 'pitch_deg' must be a number (is \"20\")");
-  eval("ResultsNegativePoints",
-       {"--results",
-        c.file("results_neg.jsonl",
-               R"({"file": "good.pcd", "status": "ok", "class": "floor", "passable": true, "points": -1})"
-               "\n"),
-        c.file("m_ok2.jsonl", entry + "good.pcd\"}\n")},
-       1, "results_neg.jsonl:1: 'points' must be a whole number from 0 to 18446744073709551615 (is -1)");
+  eval("ManifestPitchAsText", {"--run", c.file("m_text_pitch.jsonl", worded + "good.pcd\"}\n")}, 1,
+       "m_text_pitch.jsonl:1: 'pitch_deg' must be a number (is \"20\")");
+  eval(
+      "ResultsNegativePoints",
+      {"--results",
+       c.file(
+           "results_neg.jsonl",
+           R"({"file": "good.pcd", "status": "ok", "class": "floor", "passable": true, "points": -1})"
+           "\n"),
+       c.file("m_ok2.jsonl", entry + "good.pcd\"}\n")},
+      1,
+      "results_neg.jsonl:1: 'points' must be a whole number from 0 to 18446744073709551615 (is "
+      "-1)");
   (void)eval_run;
   auto dataset = [&](const std::string& name, const std::string& spec, const std::string& reason) {
     cases.push_back({name,

@@ -376,7 +376,8 @@ TEST_F(GroundSurveyTool, DtmReadsBackThroughGdal) {
     EXPECT_TRUE(std::isnan(gdal.GDALGetRasterNoDataValue(band, &has_nodata)));
     EXPECT_TRUE(has_nodata);
     std::vector<float> px(std::size_t(w) * h);
-    ASSERT_EQ(gdal.GDALRasterIO(band, GF_Read, 0, 0, w, h, px.data(), w, h, GDT_Float32, 0, 0), CE_None);
+    ASSERT_EQ(gdal.GDALRasterIO(band, GF_Read, 0, 0, w, h, px.data(), w, h, GDT_Float32, 0, 0),
+              CE_None);
     gdal.GDALClose(ds);
     // Heights: the plane's at each cell centre. Inverse-distance weights over 3 m on a plane of
     // slope 0.045 err most at the tile's edge, where the points are all on one side.
@@ -413,9 +414,8 @@ TEST_F(GroundSurveyTool, MapOfASurveyTileIsAGeoreferencedRaster) {
   const pcl_terrain::io::detail::GdalApi& gdal = *loaded;
   const double resolution = 2.0;
   const std::string out = path("map");
-  const ToolRun run = runTool(
-      kTool, args({writeSurveyLas(path("tile.las"), "", 32632), "--map", out, "--map-resolution",
-                   "2"}));
+  const ToolRun run = runTool(kTool, args({writeSurveyLas(path("tile.las"), "", 32632), "--map",
+                                           out, "--map-resolution", "2"}));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   // The tile's bounds in world coordinates, snapped outwards to whole cells.
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
@@ -442,8 +442,8 @@ TEST_F(GroundSurveyTool, MapOfASurveyTileIsAGeoreferencedRaster) {
       << gdal.GDALGetProjectionRef(ds);
   const int w = gdal.GDALGetRasterXSize(ds), h = gdal.GDALGetRasterYSize(ds);
   std::vector<float> elevation(std::size_t(w) * h);
-  ASSERT_EQ(gdal.GDALRasterIO(gdal.GDALGetRasterBand(ds, 1), GF_Read, 0, 0, w, h,
-                              elevation.data(), w, h, GDT_Float32, 0, 0),
+  ASSERT_EQ(gdal.GDALRasterIO(gdal.GDALGetRasterBand(ds, 1), GF_Read, 0, 0, w, h, elevation.data(),
+                              w, h, GDT_Float32, 0, 0),
             CE_None);
   gdal.GDALClose(ds);
   // Cells well inside the tile and off the buildings (x 128-144 / 173-189, y 228-244 / 258-274 m
@@ -454,8 +454,8 @@ TEST_F(GroundSurveyTool, MapOfASurveyTileIsAGeoreferencedRaster) {
     for (int col = 0; col < w; ++col) {
       const double x = gt[0] + (col + 0.5) * gt[1] - kUtm.x(),
                    y = gt[3] + (row + 0.5) * gt[5] - kUtm.y();
-      const bool building = (x > 128 && x < 144 && y > 228 && y < 244) ||
-                            (x > 173 && x < 189 && y > 258 && y < 274);
+      const bool building =
+          (x > 128 && x < 144 && y > 228 && y < 244) || (x > 173 && x < 189 && y > 258 && y < 274);
       if (building || x < 103 || x > 217 || y < 203 || y > 317) continue;
       ++inside;
       const float v = elevation[std::size_t(row) * w + col];

@@ -421,9 +421,8 @@ TEST_F(GroundTool, MapAlsoWritesEachScansOutputs) {
     // labels, ground, nonground, grid PCD and CSV
     EXPECT_EQ(written.size(), 5u + pictures) << records[k];
     for (const std::string& f : written) EXPECT_TRUE(fs::exists(f)) << f;
-    for (const std::string& f :
-         {"labels/" + stem + ".labels.pcd", "split/" + stem + ".ground.pcd",
-          "grid/" + stem + ".grid.csv"}) {
+    for (const std::string& f : {"labels/" + stem + ".labels.pcd", "split/" + stem + ".ground.pcd",
+                                 "grid/" + stem + ".grid.csv"}) {
       const std::string kind = f.substr(0, f.find('/')), name = f.substr(f.find('/') + 1);
       EXPECT_EQ(readBytes(path("mapped_" + kind) + "/" + name),
                 readBytes(path("sequence_" + kind) + "/" + name))
@@ -470,10 +469,11 @@ TEST_F(GroundTool, MissingPicturePluginFailsThePictureWithAReason) {
   EXPECT_EQ(run.exit_code, 1) << run.err;
   const json j = run.jsonLines().at(0);
   EXPECT_EQ(j["status"], "error");
-  EXPECT_NE(j["error"].get<std::string>().find(
-                "the picture plugin libpcl_terrain_ground_pictures.so is not installed (looked for " +
-                path("bin/libpcl_terrain_ground_pictures.so")),
-            std::string::npos)
+  EXPECT_NE(
+      j["error"].get<std::string>().find(
+          "the picture plugin libpcl_terrain_ground_pictures.so is not installed (looked for " +
+          path("bin/libpcl_terrain_ground_pictures.so")),
+      std::string::npos)
       << j.dump();
   EXPECT_TRUE(fs::exists(path("out/scan.grid.pcd")));
 }

@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <filesystem>
 
-
 using namespace pcl_terrain;
 using namespace pcl_terrain::test;
 namespace fs = std::filesystem;

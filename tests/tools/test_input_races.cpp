@@ -18,7 +18,6 @@
 #include <functional>
 #include <thread>
 
-
 using namespace pcl_terrain::test;
 namespace fs = std::filesystem;
 
@@ -76,14 +75,15 @@ int raceSixtyRuns(const std::string& tool, const std::vector<std::string>& args,
     ++refused;
     EXPECT_NE(all.find(target), std::string::npos) << "the failure names the file: " << all;
     bool named = false;
-    for (const std::string& reason : reasons) named = named || all.find(reason) != std::string::npos;
+    for (const std::string& reason : reasons)
+      named = named || all.find(reason) != std::string::npos;
     EXPECT_TRUE(named) << "run " << run << ": an unexpected reason:\n" << all;
   }
   stop = true;
   changer.join();
   std::printf("[ race ] %-28s %s: %d of %d runs with a result, %d refused cleanly\n",
-              fs::path(target).filename().c_str(), change == Change::kRename ? "rename" : "in place",
-              ok, kRuns, refused);
+              fs::path(target).filename().c_str(),
+              change == Change::kRename ? "rename" : "in place", ok, kRuns, refused);
   return ok;
 }
 
@@ -124,8 +124,9 @@ TEST_F(InputRaces, TextonPhotoRewrittenInPlaceSixtyOfSixty) {
 
 // A good PLY and one whose header claims four billion vertices (refused before any allocation).
 TEST_F(InputRaces, PlyRewrittenInPlaceCannotBalloonSixtyOfSixty) {
-  std::string good = "ply\nformat ascii 1.0\nelement vertex 400\nproperty float x\nproperty float "
-                     "y\nproperty float z\nend_header\n";
+  std::string good =
+      "ply\nformat ascii 1.0\nelement vertex 400\nproperty float x\nproperty float "
+      "y\nproperty float z\nend_header\n";
   for (int i = 0; i < 20; ++i)
     for (int j = 0; j < 20; ++j)
       good += std::to_string(1.0 + 0.05 * i) + " " + std::to_string(-0.5 + 0.05 * j) + " -0.75\n";

@@ -5,7 +5,6 @@
 #include <pcl_terrain/sim/scene_library.h>
 #include <pcl_terrain/sim/simulator.h>
 
-
 #include <pcl/common/io.h>
 #include <pcl/io/pcd_io.h>
 

@@ -64,8 +64,8 @@ TEST_P(ToolStartup, LoadsOnlyWhatEveryRunNeeds) {
   }
 }
 
-// The ground, map and stepfield tools draw their optional pictures through plugins loaded on demand; only
-// pcl_terrain_render, whose every run draws, links VTK's rendering.
+// The ground, map and stepfield tools draw their optional pictures through plugins loaded on
+// demand; only pcl_terrain_render, whose every run draws, links VTK's rendering.
 INSTANTIATE_TEST_SUITE_P(EveryTool, ToolStartup,
                          ::testing::Values(StartupCase{"pcl_terrain_classify", false, false},
                                            StartupCase{"pcl_terrain_simulate", false, false},

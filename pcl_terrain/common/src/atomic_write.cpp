@@ -73,9 +73,10 @@ bool checkOutputFile(const std::string& path, std::string& error) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
     // A path through a file is the OS's ENOTDIR, not a missing folder.
-    error = "output directory '" + dir.string() + "' " +
-            (fs::exists(dir, ec) ? "is not a directory (" + std::string(std::strerror(ENOTDIR)) + ")"
-                                 : std::string("does not exist"));
+    error =
+        "output directory '" + dir.string() + "' " +
+        (fs::exists(dir, ec) ? "is not a directory (" + std::string(std::strerror(ENOTDIR)) + ")"
+                             : std::string("does not exist"));
     return false;
   }
   if (fs::is_directory(target, ec)) {

@@ -27,9 +27,9 @@ LoadedGdal load() {
                  (why ? why : "unknown reason") + " (install the GDAL library, e.g. libgdal32)";
     return gdal;
   }
-#define PCL_TERRAIN_GDAL_FUNCTION(name)                                                  \
-  gdal.api.name = reinterpret_cast<decltype(gdal.api.name)>(dlsym(library, #name));      \
-  if (!gdal.api.name && gdal.error.empty())                                              \
+#define PCL_TERRAIN_GDAL_FUNCTION(name)                                             \
+  gdal.api.name = reinterpret_cast<decltype(gdal.api.name)>(dlsym(library, #name)); \
+  if (!gdal.api.name && gdal.error.empty())                                         \
     gdal.error = "GDAL (" PCL_TERRAIN_GDAL_SONAME ") has no function " #name;
 #include "pcl_terrain/common/gdal_functions.def"
 #undef PCL_TERRAIN_GDAL_FUNCTION

@@ -58,9 +58,9 @@ bool checkArguments(const std::vector<GeoTiffBand>& bands, int width, int height
   return true;
 }
 
-bool writeDataset(const GdalApi& gdal, const std::string& tmp, const std::vector<GeoTiffBand>& bands, int width,
-                  int height, const double gt[6], const std::string& crs, double nodata,
-                  std::string& error) {
+bool writeDataset(const GdalApi& gdal, const std::string& tmp,
+                  const std::vector<GeoTiffBand>& bands, int width, int height, const double gt[6],
+                  const std::string& crs, double nodata, std::string& error) {
   GDALDriverH driver = gdal.GDALGetDriverByName("GTiff");
   if (!driver) {
     error = "GeoTIFF: GDAL has no GTiff driver";
@@ -72,8 +72,8 @@ bool writeDataset(const GdalApi& gdal, const std::string& tmp, const std::vector
   options = gdal.CSLSetNameValue(options, "COMPRESS", "DEFLATE");
   options = gdal.CSLSetNameValue(options, "PREDICTOR", "3");
   if (width >= 512 && height >= 512) options = gdal.CSLSetNameValue(options, "TILED", "YES");
-  GDALDatasetH ds = gdal.GDALCreate(driver, tmp.c_str(), width, height, static_cast<int>(bands.size()),
-                               GDT_Float32, options);
+  GDALDatasetH ds = gdal.GDALCreate(driver, tmp.c_str(), width, height,
+                                    static_cast<int>(bands.size()), GDT_Float32, options);
   gdal.CSLDestroy(options);
   if (!ds) {
     error = gdalError(gdal, "GeoTIFF: cannot create '" + tmp + "'");
@@ -84,7 +84,9 @@ bool writeDataset(const GdalApi& gdal, const std::string& tmp, const std::vector
     OGRSpatialReferenceH srs = gdal.OSRNewSpatialReference(nullptr);
     ok = gdal.OSRSetFromUserInput(srs, crs.c_str()) == OGRERR_NONE;
     char* wkt = nullptr;
-    if (ok) ok = gdal.OSRExportToWkt(srs, &wkt) == OGRERR_NONE && gdal.GDALSetProjection(ds, wkt) == CE_None;
+    if (ok)
+      ok = gdal.OSRExportToWkt(srs, &wkt) == OGRERR_NONE &&
+           gdal.GDALSetProjection(ds, wkt) == CE_None;
     if (!ok) error = gdalError(gdal, "GeoTIFF: the CRS is not one GDAL understands");
     gdal.CPLFree(wkt);
     gdal.OSRDestroySpatialReference(srs);
@@ -102,7 +104,7 @@ bool writeDataset(const GdalApi& gdal, const std::string& tmp, const std::vector
       pixels = row.data();
     }
     ok = gdal.GDALRasterIO(band, GF_Write, 0, 0, width, height, const_cast<float*>(pixels), width,
-                      height, GDT_Float32, 0, 0) == CE_None;
+                           height, GDT_Float32, 0, 0) == CE_None;
     if (!ok) error = gdalError(gdal, "GeoTIFF: cannot write band '" + bands[b].name + "'");
   }
   gdal.GDALClose(ds);  // flushes; a failure here shows as the last error
@@ -134,7 +136,8 @@ bool writeGeoTiff(const std::string& path, const std::vector<GeoTiffBand>& bands
           path,
           [&](const std::string& tmp) {
             QuietGdal quiet(*gdal);
-            return writeDataset(*gdal, tmp, bands, width, height, geotransform, crs_wkt, nodata, why);
+            return writeDataset(*gdal, tmp, bands, width, height, geotransform, crs_wkt, nodata,
+                                why);
           },
           error))
     return true;

@@ -93,10 +93,11 @@ void expandDirectory(const std::string& arg, const std::vector<std::string>& suf
     }
   }
   if (again > 0)
-    out.notes.emplace_back(arg, std::to_string(again) +
-                                    (again == 1 ? " path is another link" : " paths are other links") +
-                                    " to a file already listed, taken once (e.g. '" + first_again +
-                                    "' is '" + first_kept + "')");
+    out.notes.emplace_back(
+        arg, std::to_string(again) +
+                 (again == 1 ? " path is another link" : " paths are other links") +
+                 " to a file already listed, taken once (e.g. '" + first_again + "' is '" +
+                 first_kept + "')");
   if (ec) {
     out.errors.emplace_back(arg, "cannot read directory: " + ec.message());
     return;

@@ -50,8 +50,8 @@ std::string pcdHeader(const std::vector<pcl::PCLPointField>& fields, std::uint32
   header << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS" << names.str()
          << "\nSIZE" << sizes.str() << "\nTYPE" << types.str() << "\nCOUNT" << counts.str()
          << "\nWIDTH " << width << "\nHEIGHT " << height << "\nVIEWPOINT " << origin[0] << ' '
-         << origin[1] << ' ' << origin[2] << ' ' << orientation.w() << ' ' << orientation.x()
-         << ' ' << orientation.y() << ' ' << orientation.z() << "\nPOINTS "
+         << origin[1] << ' ' << origin[2] << ' ' << orientation.w() << ' ' << orientation.x() << ' '
+         << orientation.y() << ' ' << orientation.z() << "\nPOINTS "
          << std::uint64_t{width} * height << "\nDATA "
          << (data == PcdData::Binary ? "binary" : "binary_compressed") << '\n';
   return header.str();

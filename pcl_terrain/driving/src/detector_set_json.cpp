@@ -81,7 +81,6 @@ class KeyReader {
   std::string where_;
 };
 
-
 BlockPattern patternFromName(const std::string& name, const KeyReader& keys) {
   if (const std::optional<BlockPattern> p = fromString<BlockPattern>(name)) return *p;
   keys.fail("pattern", "is '" + name + "', not one of " + enumNameList<BlockPattern>());

@@ -22,7 +22,8 @@ void writeJsonFile(const std::string& path, const nlohmann::json& j);
 void checkKeys(const nlohmann::json& j, const std::vector<std::string>& allowed,
                const std::string& where);
 /// \brief An integer JSON value as a long long, saturating: 2^64 - 1 is LLONG_MAX, not the -1 that
-/// get<long long>() makes of it. For range tests whose messages quote the value as written (dump()).
+/// get<long long>() makes of it. For range tests whose messages quote the value as written
+/// (dump()).
 long long saturatedInteger(const nlohmann::json& integer);
 /// \brief Checks the "format" and "version" fields; throws DrivingFileError naming `source`.
 void checkFormat(const nlohmann::json& j, const std::string& format, int version,

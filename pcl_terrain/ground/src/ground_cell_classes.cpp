@@ -91,7 +91,8 @@ void GroundSegmenter::rejectRaisedIslands() {
     GroundCell& g = grid_.cells[c];
     if (!g.observed) continue;
     const std::uint32_t r = find(c);
-    if (island_near_[r] || island_outside_[r] < 2 || island_down_[r] != island_outside_[r]) continue;
+    if (island_near_[r] || island_outside_[r] < 2 || island_down_[r] != island_outside_[r])
+      continue;
     g.observed = false;
     g.has_plane = false;
   }

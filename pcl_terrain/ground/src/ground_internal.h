@@ -9,10 +9,10 @@
 
 namespace pcl_terrain::detail {
 
-constexpr std::uint32_t kInvalidPoint =
-    0xFFFFFFFFu;  ///< \brief non-finite or a no-return at the origin
-constexpr std::uint32_t kNearPoint =
-    0xFFFFFFFEu;  ///< \brief nearer than min_range: labelled by the seed plane
+/// \brief non-finite or a no-return at the origin
+constexpr std::uint32_t kInvalidPoint = 0xFFFFFFFFu;
+/// \brief nearer than min_range: labelled by the seed plane
+constexpr std::uint32_t kNearPoint = 0xFFFFFFFEu;
 constexpr std::uint32_t kFarPoint = 0xFFFFFFFDu;  ///< \brief beyond max_range: non-ground
 
 /// \brief Height bins of the cell space: 2.4 m at 0.1 m, within one pass of the bit-sliced kernels

@@ -54,8 +54,8 @@ pcl::PCLPointCloud2 mapToCloud(const TraversabilityMap& map) {
 
 bool writeMapCellsPcd(const TraversabilityMap& map, const std::string& path, std::string& error) {
   const pcl::PCLPointCloud2 cloud = mapToCloud(map);
-  return io::savePcdAtomically(path, cloud, Eigen::Vector4f::Zero(),
-                               Eigen::Quaternionf::Identity(), io::PcdData::Binary, error);
+  return io::savePcdAtomically(path, cloud, Eigen::Vector4f::Zero(), Eigen::Quaternionf::Identity(),
+                               io::PcdData::Binary, error);
 }
 
 bool writeMapGeoTiff(const TraversabilityMap& map, const std::string& path,

@@ -53,8 +53,7 @@ MapIntegration TraversabilityMap::integrate(const float* x, const float* y, cons
 }
 
 MapIntegration TraversabilityMap::integrate(const pcl::PointCloud<pcl::PointXYZL>& labelled,
-                                            const Eigen::Isometry3d& map_from_sensor,
-                                            double time) {
+                                            const Eigen::Isometry3d& map_from_sensor, double time) {
   pl_.resize(labelled.size());
   for (std::size_t i = 0; i < labelled.size(); ++i)
     pl_[i] = labelled[i].label == kGroundLabel ? kGroundLabel : 0;

@@ -28,7 +28,8 @@ const std::array<std::array<std::uint32_t, 4>, 16> detail::kBandMaskPositions = 
     for (unsigned bit = 0, j = 0; bit < 4; ++bit)
       if (m & (1u << bit)) t[m][j++] = bit;
   return t;
-}();
+}
+();
 
 HoughPlane binPlane(const PlaneHoughSpace& space, const HoughBin& bin) {
   HoughPlane plane;
@@ -226,8 +227,9 @@ class BandPasses {
     for (; k + 4 <= size_; k += 4) {
       const __m128 x4 = _mm_loadu_ps(x_ + k), y4 = _mm_loadu_ps(y_ + k), z4 = _mm_loadu_ps(z_ + k);
       const int lo = inside(_mm_cvtps_pd(x4), _mm_cvtps_pd(y4), _mm_cvtps_pd(z4));
-      const int hi = inside(_mm_cvtps_pd(_mm_movehl_ps(x4, x4)), _mm_cvtps_pd(_mm_movehl_ps(y4, y4)),
-                            _mm_cvtps_pd(_mm_movehl_ps(z4, z4)));
+      const int hi =
+          inside(_mm_cvtps_pd(_mm_movehl_ps(x4, x4)), _mm_cvtps_pd(_mm_movehl_ps(y4, y4)),
+                 _mm_cvtps_pd(_mm_movehl_ps(z4, z4)));
       const unsigned m = static_cast<unsigned>(lo | (hi << 2));
       const __m128i at =
           _mm_add_epi32(_mm_set1_epi32(static_cast<int>(k)),

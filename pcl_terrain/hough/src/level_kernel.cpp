@@ -35,8 +35,8 @@ std::size_t levelRecords(const float* points, std::size_t stride, std::size_t n,
     _mm_storeu_ps(z + i, _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(a6, px), _mm_mul_ps(a7, py)),
                                                _mm_mul_ps(a8, pz)),
                                     b2));
-    const __m128 f = _mm_add_ps(_mm_add_ps(_mm_sub_ps(px, px), _mm_sub_ps(py, py)),
-                                _mm_sub_ps(pz, pz));
+    const __m128 f =
+        _mm_add_ps(_mm_add_ps(_mm_sub_ps(px, px), _mm_sub_ps(py, py)), _mm_sub_ps(pz, pz));
     count = _mm_sub_epi32(count, _mm_castps_si128(_mm_cmpeq_ps(f, zero)));
   }
   alignas(16) int lanes[4];

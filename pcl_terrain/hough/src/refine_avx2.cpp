@@ -20,10 +20,10 @@ std::size_t bandTestAvx2(const float* x, const float* y, const float* z, std::si
     const __m256d px = _mm256_cvtps_pd(_mm_loadu_ps(x + k));
     const __m256d py = _mm256_cvtps_pd(_mm_loadu_ps(y + k));
     const __m256d pz = _mm256_cvtps_pd(_mm_loadu_ps(z + k));
-    const __m256d e = _mm256_sub_pd(
-        _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(vnx, px), _mm256_mul_pd(vny, py)),
-                      _mm256_mul_pd(vnz, pz)),
-        vd);
+    const __m256d e =
+        _mm256_sub_pd(_mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(vnx, px), _mm256_mul_pd(vny, py)),
+                                    _mm256_mul_pd(vnz, pz)),
+                      vd);
     // Ordered, non-signalling <=: NaN is outside, as in the scalar test.
     const unsigned m = static_cast<unsigned>(
         _mm256_movemask_pd(_mm256_cmp_pd(_mm256_and_pd(e, abs_mask), vw, _CMP_LE_OQ)));
@@ -53,8 +53,8 @@ void sumMomentsAvx2(const float* xs, const float* ys, const float* zs, const std
     const __m256d xxxy = _mm256_permute4x64_pd(p, _MM_SHUFFLE(2, 1, 1, 1));  // [x, x, x, y]
     const __m256d xyzy = _mm256_permute4x64_pd(p, _MM_SHUFFLE(2, 3, 2, 1));  // [x, y, z, y]
     xx_xy_xz_yy = _mm256_add_pd(xx_xy_xz_yy, _mm256_mul_pd(xxxy, xyzy));
-    const __m128d yz = _mm256_extractf128_pd(p, 1);      // [y, z]
-    const __m128d zz = _mm_unpackhi_pd(yz, yz);           // [z, z]
+    const __m128d yz = _mm256_extractf128_pd(p, 1);  // [y, z]
+    const __m128d zz = _mm_unpackhi_pd(yz, yz);      // [z, z]
     yz_zz = _mm_add_pd(yz_zz, _mm_mul_pd(yz, zz));
   }
   _mm256_storeu_pd(sums, n_x_y_z);

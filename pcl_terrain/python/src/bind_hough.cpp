@@ -158,7 +158,8 @@ Raises ValueError for a bad array or option, with the tool's message.)doc");
           "[m].")
       .def(
           "plane_inliers",
-          [](HoughPlaneClassifier<pcl::PointXYZ>& c, const py::object& points_arg, double max_distance) {
+          [](HoughPlaneClassifier<pcl::PointXYZ>& c, const py::object& points_arg,
+             double max_distance) {
             const py::array points = asArray(points_arg);
             const auto cloud = toCloud(points);
             pcl::Indices inliers;

@@ -46,8 +46,7 @@ void bindIo(py::module_& m) {
         const io::InputList list = io::expandInputs(pathTexts(inputs), extensions);
         return py::make_tuple(list.files, list.errors);
       },
-      py::arg("inputs"),
-      py::arg("extensions") = io::cloudExtensions(),
+      py::arg("inputs"), py::arg("extensions") = io::cloudExtensions(),
       "The tools' input expansion: (files, [(argument, reason), ...]); directories recursively, in "
       "name order.");
   m.def(

@@ -55,7 +55,8 @@ bool detail::loadDemGeoTiff(const std::string& path, HeightField& f, std::string
   Dataset ds(gdal);
   gdal.CPLErrorReset();
   const char* const drivers[] = {"GTiff", nullptr};
-  ds.h = gdal.GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, drivers, nullptr, nullptr);
+  ds.h =
+      gdal.GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, drivers, nullptr, nullptr);
   if (!ds.h) {
     error = gdalError(gdal, "not a readable GeoTIFF");
     return false;
@@ -101,10 +102,10 @@ bool detail::loadDemGeoTiff(const std::string& path, HeightField& f, std::string
   f.origin.y() = gt[5] > 0 ? y_first : y_first + (rows - 1) * gt[5];
   for (int r = 0; r < rows; ++r) {
     gdal.CPLErrorReset();
-    if (gdal.GDALRasterIO(band, GF_Read, 0, r, cols, 1, row_values.data(), cols, 1, GDT_Float64, 0, 0) !=
-        CE_None) {
+    if (gdal.GDALRasterIO(band, GF_Read, 0, r, cols, 1, row_values.data(), cols, 1, GDT_Float64, 0,
+                          0) != CE_None) {
       error = gdalError(gdal, "cannot read GeoTIFF row " + std::to_string(r) +
-                        " (the file is shorter or other than its header says)");
+                                  " (the file is shorter or other than its header says)");
       return false;
     }
     const int j = gt[5] > 0 ? r : rows - 1 - r;

@@ -16,7 +16,8 @@ namespace pcl_terrain::texton {
 namespace {
 
 // GCC's two-vector __builtin_shuffle has no clang spelling with run-time masks; clang builds only
-// the fuzz and sanitizer trees, so there an element-wise equivalent serves (GCC's code is unchanged).
+// the fuzz and sanitizer trees, so there an element-wise equivalent serves (GCC's code is
+// unchanged).
 #if defined(__clang__)
 template <class V, class I>
 inline V shuffleTwo(V a, V b, I mask) {

@@ -24,8 +24,8 @@ class ToolShell;
 /// failed.
 struct BatchLine {
   std::string text;  ///< \brief the readable line or the JSON record, without the newline
-  bool failed =
-      false;  ///< \brief the input failed: the run exits 1; without --json the line goes to stderr
+  /// \brief the input failed: the run exits 1; without --json the line goes to stderr
+  bool failed = false;
 };
 
 /// \brief Prints one input's line as every tool does: a JSON record on stdout; in text mode a

@@ -18,8 +18,8 @@ struct DepartureOptions {
   std::optional<double>
       obstacle_share;  ///< \brief obstacle check share [fraction]; setting it turns the check on
   std::optional<double> obstacle_height;  ///< \brief obstacle check: standing-off distance [m]
-  std::optional<double> terrain_rms;  ///< \brief standing-off points within this rms of one plane
-                                      ///< are terrain [m]; 0: off
+  /// \brief standing-off points within this rms of one plane are terrain [m]; 0: off
+  std::optional<double> terrain_rms;
   std::optional<double>
       dominant_share;  ///< \brief bin_max above this share is one plane [fraction]; 0: off
   std::optional<bool> floor_must_lead;  ///< \brief the floor test needs the floor bin to be bin_max

@@ -19,9 +19,9 @@ namespace pcl_terrain::apps {
 struct BlockExtractionOptions {
   BlockExtractionSettings settings;  ///< \brief fields bound directly where the units already agree
   MountOptions mount;                ///< \brief --sensor-* [m, deg]
-  double theta_step_deg =
-      rad2deg(BlockExtractionSettings().theta_step);  ///< \brief --theta-step [deg]
-  bool no_preprocess = false;                         ///< \brief --no-preprocess
+  /// \brief --theta-step [deg]
+  double theta_step_deg = rad2deg(BlockExtractionSettings().theta_step);
+  bool no_preprocess = false;             ///< \brief --no-preprocess
   std::vector<std::array<int, 4>> masks;  ///< \brief --mask COL,ROW,WIDTH,HEIGHT [px], repeatable
 };
 

@@ -20,9 +20,9 @@ struct HoughTerrainOptions {
   ClassifierOptions classifier;  ///< \brief --preset, --angle-resolution, --tm, ...
   MountOptions mount;            ///< \brief --sensor-*, --input-frame
   std::vector<double> roi;       ///< \brief --roi XMIN,XMAX,YMIN,YMAX [m], robot frame
-  double inlier_distance =
-      HoughTerrainSettings().inlier_distance;  ///< \brief --inlier-distance [m]
-  std::string kernel = "auto";                 ///< \brief --kernel
+  /// \brief --inlier-distance [m]
+  double inlier_distance = HoughTerrainSettings().inlier_distance;
+  std::string kernel = "auto";  ///< \brief --kernel
   /// \brief The pipeline's settings; throws std::invalid_argument naming the bad value.
   HoughTerrainSettings toSettings() const;
 };

@@ -12,9 +12,10 @@ namespace io {
 
 /// \brief One band of a GeoTIFF: its description (the name GDAL and QGIS show) and its pixels.
 struct GeoTiffBand {
-  std::string name;             ///< \brief band description, e.g. "elevation"
-  const float* data = nullptr;  ///< \brief width x height floats, row-major, row 0 = first row
-                                ///< of the file (north-up: the largest y) [band's unit]
+  std::string name;  ///< \brief band description, e.g. "elevation"
+  /// \brief width x height floats, row-major, row 0 = first row of the file (north-up: the largest
+  /// y) [band's unit]
+  const float* data = nullptr;
 };
 
 /// \brief True when this build can write GeoTIFFs (GDAL was found at configure time).

@@ -53,8 +53,8 @@ bool savePcdAtomically(const std::string& path, const pcl::PCLPointCloud2& cloud
 /// \brief Saves a typed cloud (any PCL point type) as a PCD file, atomically, with the cloud's
 ///        own sensor origin and orientation.
 template <typename PointT>
-bool savePcdAtomically(const std::string& path, const pcl::PointCloud<PointT>& cloud,
-                       PcdData data, std::string& error) {
+bool savePcdAtomically(const std::string& path, const pcl::PointCloud<PointT>& cloud, PcdData data,
+                       std::string& error) {
   pcl::PCLPointCloud2 blob;
   pcl::toPCLPointCloud2(cloud, blob);
   return savePcdAtomically(path, blob, cloud.sensor_origin_, cloud.sensor_orientation_, data,

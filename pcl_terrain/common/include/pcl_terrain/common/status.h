@@ -16,10 +16,10 @@ namespace pcl_terrain {
 
 /// \brief Whether a compute call produced a result.
 enum class Status {
-  Ok,                ///< a result was produced
-  InsufficientData,  ///< the input is well formed but holds too little to decide (too few points,
-                     ///< no grid)
-  Error              ///< the input could not be processed (no cloud, unreadable, impossible data)
+  Ok,  ///< a result was produced
+  /// the input is well formed but holds too little to decide (too few points, no grid)
+  InsufficientData,
+  Error  ///< the input could not be processed (no cloud, unreadable, impossible data)
 };
 
 /// \brief The spelling of each status in every JSON output.

@@ -38,8 +38,8 @@ struct BlockRegion {
 struct RobotFootprint {
   double length_cells = 5.0;  ///< \brief extent along x [cells]
   double width_cells = 4.0;   ///< \brief extent along y [cells]
-  double centre_forward_cells =
-      0.0;  ///< \brief x of the footprint centre from the frame origin [cells]
+  /// \brief x of the footprint centre from the frame origin [cells]
+  double centre_forward_cells = 0.0;
 
   /// \brief The footprint as a region.
   BlockRegion region() const;
@@ -47,21 +47,28 @@ struct RobotFootprint {
 
 /// \brief Pattern types; each uses only the thresholds named in its comment.
 enum class BlockPattern {
-  TallBlock,  ///< \brief a region block >= min_rise [m] above every observed 8-neighbour (>=
-              ///< min_neighbours of them)
-  Hole,       ///< \brief a region block >= min_rise [m] below every observed 8-neighbour (>=
-              ///< min_neighbours of them)
-  Gap,        ///< \brief along `axis`, a run of low (height < low_height [m]) or missing positions
-              ///< between two observed non-low region blocks, run length in [min_cells, max_cells]
-  Ridge,      ///< \brief >= min_length consecutive region blocks along travel, each >= min_rise [m]
-              ///< above both lateral neighbours; only if the grid axis is within max_angle_deg of x
-  Rut,        ///< \brief as Ridge, each block >= min_rise [m] below both lateral neighbours
-  HighBlock,  ///< \brief any region block higher than min_height [m] above the robot's ground
-              ///< (about to hit the side)
-  StepUp,     ///< \brief mean region height - mean height under the robot >= min_step [m] (>=
-              ///< min_blocks region blocks)
-  StepDown,   ///< \brief mean height under the robot - mean region height >= min_step [m] (>=
-              ///< min_blocks region blocks)
+  /// \brief a region block >= min_rise [m] above every observed 8-neighbour (>= min_neighbours of
+  /// them)
+  TallBlock,
+  /// \brief a region block >= min_rise [m] below every observed 8-neighbour (>= min_neighbours of
+  /// them)
+  Hole,
+  /// \brief along `axis`, a run of low (height < low_height [m]) or missing positions between two
+  /// observed non-low region blocks, run length in [min_cells, max_cells]
+  Gap,
+  /// \brief >= min_length consecutive region blocks along travel, each >= min_rise [m] above both
+  /// lateral neighbours; only if the grid axis is within max_angle_deg of x
+  Ridge,
+  Rut,  ///< \brief as Ridge, each block >= min_rise [m] below both lateral neighbours
+  /// \brief any region block higher than min_height [m] above the robot's ground (about to hit the
+  /// side)
+  HighBlock,
+  /// \brief mean region height - mean height under the robot >= min_step [m] (>= min_blocks region
+  /// blocks)
+  StepUp,
+  /// \brief mean height under the robot - mean region height >= min_step [m] (>= min_blocks region
+  /// blocks)
+  StepDown,
   Unobserved,  ///< \brief share of the region's positions without a (confident) block >= min_share
 };
 
@@ -94,12 +101,12 @@ struct BlockFeatureDetector {
   BlockAxis axis = BlockAxis::Forward;  ///< \brief Gap: direction of the run
   double low_height = -0.05;  ///< \brief Gap: a block lower than this [m] is part of a gap
   int min_cells = 1;          ///< \brief Gap: shortest run [cells]
-  int max_cells =
-      4;  ///< \brief Gap: longest run [cells] (e.g. the robot's length - 1: it can bridge it)
+  /// \brief Gap: longest run [cells] (e.g. the robot's length - 1: it can bridge it)
+  int max_cells = 4;
   bool missing_is_low = true;  ///< \brief Gap: positions without a block count as low
   int min_length = 3;          ///< \brief Ridge/Rut: fewest consecutive blocks
-  double max_angle_deg =
-      30.0;                  ///< \brief Ridge/Rut: largest angle between the grid axis and x [deg]
+  /// \brief Ridge/Rut: largest angle between the grid axis and x [deg]
+  double max_angle_deg = 30.0;
   double min_height = 0.15;  ///< \brief HighBlock: height above the robot's ground [m]
   double min_step = 0.08;    ///< \brief StepUp/StepDown: mean height difference [m]
   int min_blocks = 1;        ///< \brief StepUp/StepDown: fewest region blocks

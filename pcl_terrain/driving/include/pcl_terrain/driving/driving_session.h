@@ -22,12 +22,12 @@ namespace pcl_terrain {
 struct DrivingSessionSettings {
   BlockExtractionSettings extraction;  ///< \brief sensor mount and the frame -> blocks pipeline
   BlockTerrainMapSettings map;         ///< \brief matching acceptance and merging
-  std::size_t min_overlap =
-      6;  ///< \brief fewest blocks a placement must share with the map [count]
-  double motion_cost_per_metre =
-      kDefaultMotionCostPerMetre;  ///< \brief seed's motion weighting [m/m]
-  double motion_cost_per_radian =
-      kDefaultMotionCostPerRadian;         ///< \brief seed's motion weighting [m/rad]
+  /// \brief fewest blocks a placement must share with the map [count]
+  std::size_t min_overlap = 6;
+  /// \brief seed's motion weighting [m/m]
+  double motion_cost_per_metre = kDefaultMotionCostPerMetre;
+  /// \brief seed's motion weighting [m/rad]
+  double motion_cost_per_radian = kDefaultMotionCostPerRadian;
   double odometry_cost_per_metre = 0.01;   ///< \brief distance to the odometry's prediction [m/m]
   double odometry_cost_per_radian = 0.01;  ///< \brief distance to the odometry's prediction [m/rad]
   /// \brief Throws std::invalid_argument naming the setting (the parts' own validate(), costs < 0,

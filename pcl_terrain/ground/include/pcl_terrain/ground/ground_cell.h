@@ -15,8 +15,8 @@ enum class GroundCellClass : std::uint8_t {
   Unknown = 0,  ///< too few points to decide
   Floor = 1,    ///< ground, level within the ramp threshold
   Ramp = 2,     ///< ground, inclined
-  Step =
-      3,  ///< ground whose height changes to a neighbour's by more than the step threshold (a curb)
+  /// ground whose height changes to a neighbour's by more than the step threshold (a curb)
+  Step = 3,
   Obstacle = 4  ///< no ground surface, or points standing on it that block the way
 };
 
@@ -44,14 +44,14 @@ struct GroundCell {
   bool has_plane = false;  ///< \brief plane holds a ground plane (observed or predicted)
   bool observed = false;   ///< \brief the plane was fitted to this cell's own points
   HeightPlane plane;       ///< \brief the cell's ground, its lowest supported surface [m]
-  double step =
-      0.0;  ///< \brief largest height change to a neighbour's ground at their boundary (signed) [m]
+  /// \brief largest height change to a neighbour's ground at their boundary (signed) [m]
+  double step = 0.0;
   double incline = 0.0;             ///< \brief inclination of the plane [rad]
   double roughness = 0.0;           ///< \brief rms distance of the ground points from the plane [m]
   std::uint32_t points = 0;         ///< \brief points in the cell [count]
   std::uint32_t ground_points = 0;  ///< \brief of those, labelled ground [count]
-  std::uint32_t blocking_points =
-      0;  ///< \brief of those, standing between the obstacle height and the clearance [count]
+  /// \brief of those, standing between the obstacle height and the clearance [count]
+  std::uint32_t blocking_points = 0;
 };
 
 }  // namespace pcl_terrain

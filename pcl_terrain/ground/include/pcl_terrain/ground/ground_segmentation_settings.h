@@ -15,12 +15,12 @@ namespace pcl_terrain {
 /// sectors of about the ring's width, so that every cell of a LiDAR scan holds a similar number of
 /// points (the density falls with range) and far cells are still planes.
 struct GroundZoneSettings {
-  double min_range = 1.0;   ///< \brief points horizontally nearer to the sensor never vote (vehicle
-                            ///< body, no-returns) [m]
+  /// \brief points horizontally nearer to the sensor never vote (vehicle body, no-returns) [m]
+  double min_range = 1.0;
   double max_range = 80.0;  ///< \brief points farther never vote and are non-ground [m]
   double cell_size = 2.0;   ///< \brief radial and tangential size of the cells near the sensor [m]
-  double growth =
-      0.1;  ///< \brief cells widen to growth x range when that is larger than cell_size [fraction]
+  /// \brief cells widen to growth x range when that is larger than cell_size [fraction]
+  double growth = 0.1;
   int min_sectors = 8;    ///< \brief fewest sectors of a ring [count]
   int max_sectors = 256;  ///< \brief most sectors of a ring [count]
   /// \brief Survey clouds: per scan, max_range grows to the farthest point and cell_size follows
@@ -35,13 +35,13 @@ struct GroundZoneSettings {
 /// \brief The Hough space every cell votes in: angles and heights relative to the ground the cell's
 /// inner neighbours predict, so one normal table serves all cells.
 struct GroundCellVoteSettings {
-  double angle_range =
-      deg2rad(9.0);  ///< \brief largest change of slope from the predicted ground, both axes [rad]
+  /// \brief largest change of slope from the predicted ground, both axes [rad]
+  double angle_range = deg2rad(9.0);
   double angle_step = deg2rad(4.5);  ///< \brief sample step of that window [rad]
   double below = 1.2;     ///< \brief the window reaches this far below the predicted ground [m]
   double bin_size = 0.1;  ///< \brief height bin [m]; the window holds 24 bins
-  VoteKernel kernel =
-      VoteKernel::Auto;  ///< \brief voting implementation (all give the same counts)
+  /// \brief voting implementation (all give the same counts)
+  VoteKernel kernel = VoteKernel::Auto;
   /// \brief Throws std::invalid_argument naming the field.
   void validate() const;
 };
@@ -49,17 +49,17 @@ struct GroundCellVoteSettings {
 /// \brief How the ground near the vehicle (the seed of every ring) is found.
 struct GroundSeedSettings {
   double range = 15.0;  ///< \brief points within this horizontal range vote for the seed plane [m]
-  double angle_range =
-      deg2rad(15.0);  ///< \brief largest tilt of that plane from the mount's level [rad]
+  /// \brief largest tilt of that plane from the mount's level [rad]
+  double angle_range = deg2rad(15.0);
   double angle_step = deg2rad(2.5);  ///< \brief angle sample step [rad]
   double height_window = 1.6;  ///< \brief searched +-this around the expected ground height [m]
-  bool estimate_attitude =
-      true;  ///< \brief level the scan by the seed plane (the attitude is then not needed)
+  /// \brief level the scan by the seed plane (the attitude is then not needed)
+  bool estimate_attitude = true;
   /// \brief ... when it is tilted by more than this from the mount's level: a crowned road between
   /// curbs tilts a plane fit by a fraction of a degree, which the cells follow anyway [rad]
   double min_tilt = deg2rad(1.0);
-  bool estimate_height =
-      false;                  ///< \brief take the sensor height from the scan, not from the mount
+  /// \brief take the sensor height from the scan, not from the mount
+  bool estimate_height = false;
   double max_height = 100.0;  ///< \brief estimate_height: largest height searched [m]
   /// \brief Throws std::invalid_argument naming the field.
   void validate() const;
@@ -69,45 +69,45 @@ struct GroundSeedSettings {
 struct GroundDecisionSettings {
   std::size_t min_points = 5;   ///< \brief cells with fewer points are unknown [count]
   std::size_t min_support = 4;  ///< \brief fewest points of a surface in a cell [count]
-  double support_share =
-      0.2;  ///< \brief a lower surface needs this share of the best surface's points [fraction]
+  /// \brief a lower surface needs this share of the best surface's points [fraction]
+  double support_share = 0.2;
   double above = 0.5;  ///< \brief ground may rise this far above its prediction within a cell [m]
-  double max_rise =
-      0.3;  ///< \brief ... and this far at the boundary with the cell it is predicted from [m]
+  /// \brief ... and this far at the boundary with the cell it is predicted from [m]
+  double max_rise = 0.3;
   /// \brief When this share of a cell's points lies below its vote window and they form a surface,
   /// the prediction drops to it (a prediction carried onto a roof); 0 turns this off [fraction]
   double reanchor_share = 0.1;
-  double max_roughness = 0.05;  ///< \brief rms distance of a ground surface's points from its plane
-                                ///< (vegetation is rougher) [m]
-  double band_above =
-      0.15;  ///< \brief points up to this far above the cell's ground plane are ground [m]
+  /// \brief rms distance of a ground surface's points from its plane (vegetation is rougher) [m]
+  double max_roughness = 0.05;
+  /// \brief points up to this far above the cell's ground plane are ground [m]
+  double band_above = 0.15;
   double band_below = 0.5;  ///< \brief points up to this far below it are ground [m]
-  double fit_band = 0.1;    ///< \brief the plane is refitted to the points within this distance of
-                            ///< the first fit [m]
-  double step_min =
-      0.1;  ///< \brief a larger height change to a neighbour makes the cell a step [m]
-  double max_jump = 0.5;  ///< \brief ground higher than all its ground neighbours by more is no
-                          ///< ground (roofs) [m]
+  /// \brief the plane is refitted to the points within this distance of the first fit [m]
+  double fit_band = 0.1;
+  /// \brief a larger height change to a neighbour makes the cell a step [m]
+  double step_min = 0.1;
+  /// \brief ground higher than all its ground neighbours by more is no ground (roofs) [m]
+  double max_jump = 0.5;
   /// \brief The same for groups of cells: cells whose ground continues across their boundaries
   /// within this step form one surface, and a surface that steps down by more to every observed
   /// cell around it is no ground (a roof larger than a cell, a bridge deck), unless it reaches
   /// the ring nearest the sensor [m]; 0 turns the test off.
   double island_step = 0.5;
   double ramp_min_incline = deg2rad(5.0);  ///< \brief a steeper cell is a ramp [rad]
-  double obstacle_height =
-      0.25;  ///< \brief points this far above the ground (and below clearance) block the cell [m]
-  double clearance =
-      2.0;  ///< \brief points higher above the ground (branches, signs) do not block [m]
-  std::size_t obstacle_points =
-      3;  ///< \brief this many blocking points make the cell an obstacle [count]
+  /// \brief points this far above the ground (and below clearance) block the cell [m]
+  double obstacle_height = 0.25;
+  /// \brief points higher above the ground (branches, signs) do not block [m]
+  double clearance = 2.0;
+  /// \brief this many blocking points make the cell an obstacle [count]
+  std::size_t obstacle_points = 3;
   /// \brief A point within the band is not ground if the points of its column (a column_size
   /// square) up to column_height above the ground span column_extent or more: the foot of a wall, a
   /// trunk or a bush stands up, the ground is a thin layer.
   double column_height = 0.5;  ///< \brief [m]; 0 turns the column test off
   double column_size = 0.15;   ///< \brief side of a column [m]
   double column_extent = 0.2;  ///< \brief [m]
-  double column_layer =
-      0.03;  ///< \brief points this close to the lowest of a standing column stay ground [m]
+  /// \brief points this close to the lowest of a standing column stay ground [m]
+  double column_layer = 0.03;
   /// \brief The points standing above a cell's ground that fit one vertical plane within wall_rms
   /// are a wall; points of the band within wall_band of it are its foot, not ground.
   double wall_rms = 0.1;     ///< \brief [m]; 0 turns the wall test off

@@ -28,14 +28,14 @@ struct GroundSegmentationResult {
   std::size_t ground_points = 0;   ///< \brief points labelled ground [count]
   std::size_t cells = 0;           ///< \brief cells holding points [count]
   std::size_t passable_cells = 0;  ///< \brief passable cells [count]
-  double sensor_height =
-      0.0;                  ///< \brief the sensor's height above the ground under it, as used [m]
+  /// \brief the sensor's height above the ground under it, as used [m]
+  double sensor_height = 0.0;
   bool seed_found = false;  ///< \brief the ground near the sensor was found in the scan
-  double attitude_pitch = 0.0;  ///< \brief pitch the scan was levelled by, mount plus estimate
-                                ///< (positive looking down) [rad]
-  double attitude_roll = 0.0;   ///< \brief roll the scan was levelled by, mount plus estimate [rad]
-  Eigen::Vector3d origin_offset =
-      Eigen::Vector3d::Zero();  ///< \brief subtracted from large input coordinates [m]
+  /// \brief pitch the scan was levelled by, mount plus estimate (positive looking down) [rad]
+  double attitude_pitch = 0.0;
+  double attitude_roll = 0.0;  ///< \brief roll the scan was levelled by, mount plus estimate [rad]
+  /// \brief subtracted from large input coordinates [m]
+  Eigen::Vector3d origin_offset = Eigen::Vector3d::Zero();
   /// \brief CPU time of the segmentation on its thread, not loading nor growing buffers to a larger
   /// scan: the figure the benchmarks report, equal to wall_ms on a core nobody else uses [ms]
   double time_ms = 0.0;
@@ -139,8 +139,8 @@ class GroundSegmenter {
   GroundSegmentationSettings settings_;
   PolarZoneLayout layout_;
   bool layout_pending_ = false;  ///< zones fitted to the cloud: no layout until the first one
-  PlaneHoughSpace cell_space_;  // the shared normal table every cell votes with
-  PlaneHoughSpace seed_space_;  // the near-ground vote
+  PlaneHoughSpace cell_space_;   // the shared normal table every cell votes with
+  PlaneHoughSpace seed_space_;   // the near-ground vote
   TraversabilityGrid grid_;
   std::vector<std::uint8_t> labels_;
   // Per point (input order): levelled coordinates and cell (or a near/far/invalid tag).

@@ -25,10 +25,10 @@ namespace pcl_terrain {
 struct TraversabilityGrid {
   PolarZoneLayout layout;         ///< \brief the cells' geometry (sensor-centred) [m]
   std::vector<GroundCell> cells;  ///< \brief one per layout cell
-  Eigen::Vector3d sensor_position =
-      Eigen::Vector3d::Zero();  ///< \brief sensor in the robot frame [m]
-  Eigen::Vector3d origin_offset =
-      Eigen::Vector3d::Zero();  ///< \brief subtracted from the input before segmenting [m]
+  /// \brief sensor in the robot frame [m]
+  Eigen::Vector3d sensor_position = Eigen::Vector3d::Zero();
+  /// \brief subtracted from the input before segmenting [m]
+  Eigen::Vector3d origin_offset = Eigen::Vector3d::Zero();
   /// \brief Robot frame -> the input cloud's frame (the mount, the estimated attitude and the
   /// sensor's height undone) [m]; identity until a segmentation has run.
   Eigen::Isometry3d input_from_robot = Eigen::Isometry3d::Identity();

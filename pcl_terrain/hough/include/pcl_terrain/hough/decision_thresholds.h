@@ -11,8 +11,8 @@ namespace pcl_terrain {
 
 /// \brief Thresholds of Algorithm 3. Fractions are of the number of points voted (#PC).
 struct DecisionThresholds {
-  double t_m =
-      2.0 / 3.0;  ///< \brief a bin is a "peak" if it has more than t_m * hits(bin_max) [fraction]
+  /// \brief a bin is a "peak" if it has more than t_m * hits(bin_max) [fraction]
+  double t_m = 2.0 / 3.0;
   double t_h = 1.0 / 3.0;  ///< \brief floor if hits(floor bin) > t_h * #PC [fraction]
   int t_n = 7;             ///< \brief a single plane needs fewer than t_n peak bins [count]
   double t_p = 1.0 / 5.0;  ///< \brief ... and hits(bin_max) > t_p * #PC [fraction]
@@ -35,8 +35,8 @@ struct PassabilityLimits {
 
 /// \brief Minimum meaningful data before a class is assigned (seed 000, table 3 "excluded").
 struct DataRequirements {
-  std::size_t min_points =
-      100;  ///< \brief fewest finite points inside the region of interest [count]
+  /// \brief fewest finite points inside the region of interest [count]
+  std::size_t min_points = 100;
   double min_valid_fraction = 0.05;  ///< \brief organised clouds: fewest finite pixels [fraction]
 };
 
@@ -50,14 +50,14 @@ struct DataRequirements {
 /// between the two planes (the top beyond a ramp, a curb face) are terrain. More than max_share of
 /// them turns any class into obstacle.
 struct ObstacleCheck {
-  bool enabled =
-      false;  ///< \brief run the check (off in the seed's presets "paper" and "planetary")
-  double look_ahead =
-      4.0;  ///< \brief only points within this horizontal distance of the sensor count [m]
-  double min_height =
-      0.2;  ///< \brief a point stands off a plane if farther from it than this (the step limit) [m]
-  double max_share = 0.25;  ///< \brief obstacle if more than this share of the look-ahead points
-                            ///< stand off [fraction]
+  /// \brief run the check (off in the seed's presets "paper" and "planetary")
+  bool enabled = false;
+  /// \brief only points within this horizontal distance of the sensor count [m]
+  double look_ahead = 4.0;
+  /// \brief a point stands off a plane if farther from it than this (the step limit) [m]
+  double min_height = 0.2;
+  /// \brief obstacle if more than this share of the look-ahead points stand off [fraction]
+  double max_share = 0.25;
   /// \brief a winning plane steeper than this (a wall) is no support: only the floor is [rad]
   double max_support_incline = deg2rad(45.0);
   /// \brief The standing-off points are terrain, not an obstacle, if they fit one plane within this

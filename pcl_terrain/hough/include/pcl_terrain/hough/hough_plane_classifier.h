@@ -24,10 +24,10 @@ namespace pcl_terrain {
 /// With indices only the finite indexed points are kept. finite counts the finite ones (#PC).
 struct LevelledPoints {
   std::vector<float> x, y, z;  ///< \brief coordinates [m]
-  std::size_t finite =
-      0;  ///< \brief how many of them are finite and within max_range (#PC) [count]
-  std::size_t finite_any_range =
-      0;  ///< \brief finite ones wherever they lie (the valid-pixel test) [count]
+  /// \brief how many of them are finite and within max_range (#PC) [count]
+  std::size_t finite = 0;
+  /// \brief finite ones wherever they lie (the valid-pixel test) [count]
+  std::size_t finite_any_range = 0;
   /// \brief View for the voting kernels.
   VotePoints view() const { return VotePoints{x.data(), y.data(), z.data(), x.size()}; }
 };

@@ -18,10 +18,10 @@ struct HoughTerrainSettings {
   CloudFrame input_frame = CloudFrame::Sensor;  ///< \brief frame of the input clouds
   std::optional<RobotRegion>
       region;  ///< \brief region of interest in the robot frame [m] (unset: all)
-  double inlier_distance =
-      0.1;  ///< \brief band around the drivable plane for the drivable points [m]
-  VoteKernel kernel =
-      VoteKernel::Auto;  ///< \brief voting implementation (all give the same result)
+  /// \brief band around the drivable plane for the drivable points [m]
+  double inlier_distance = 0.1;
+  /// \brief voting implementation (all give the same result)
+  VoteKernel kernel = VoteKernel::Auto;
   /// \brief Throws std::invalid_argument naming the first impossible value.
   void validate() const;
 };

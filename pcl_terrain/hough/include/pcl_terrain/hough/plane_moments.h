@@ -1,7 +1,8 @@
 #pragma once
 /// \file plane_moments.h
-/// \brief Internal (namespace detail, not API): first and second moments of a point set and the least-squares plane they give,
-/// shared by the classifier's refinement (hough_decision.cpp) and the ground cells.
+/// \brief Internal (namespace detail, not API): first and second moments of a point set and the
+/// least-squares plane they give, shared by the classifier's refinement (hough_decision.cpp) and
+/// the ground cells.
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>

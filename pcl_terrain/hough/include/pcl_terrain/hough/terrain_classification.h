@@ -29,29 +29,32 @@ struct HoughPlane {
 struct TerrainClassification {
   Status status = Status::Error;  ///< \brief ok / insufficient data / error
   std::string error;              ///< \brief why status is not ok (empty when ok)
-  TerrainClass terrain_class =
-      TerrainClass::Obstacle;  ///< \brief meaningful only when status is ok
-  bool passable = false;       ///< \brief drivable under the PassabilityLimits
-  HoughPlane bin_plane;        ///< \brief centre of the winning bin (bin_max)
-  HoughPlane plane;    ///< \brief winning plane refined from the points that voted for bin_max
-  HoughBin max_bin;    ///< \brief address of bin_max
-  HoughBin floor_bin;  ///< \brief address of the robot's own floor bin (invalid if outside)
+  /// \brief meaningful only when status is ok
+  TerrainClass terrain_class = TerrainClass::Obstacle;
+  bool passable = false;  ///< \brief drivable under the PassabilityLimits
+  HoughPlane bin_plane;   ///< \brief centre of the winning bin (bin_max)
+  HoughPlane plane;       ///< \brief winning plane refined from the points that voted for bin_max
+  HoughBin max_bin;       ///< \brief address of bin_max
+  HoughBin floor_bin;     ///< \brief address of the robot's own floor bin (invalid if outside)
   std::size_t floor_hits = 0;  ///< \brief hits of the floor bin [count]
   std::size_t max_hits = 0;    ///< \brief hits of bin_max [count]
   std::size_t peak_bins = 0;   ///< \brief bins with more than t_m * max_hits [count]
   std::size_t points = 0;      ///< \brief finite points that voted (#PC) [count]
-  std::size_t plane_inliers =
-      0;  ///< \brief points near the refined plane, estimated from the refinement's sample [count]
-  double step_height = 0.0;        ///< \brief height of the refined plane under the robot above its
-                                   ///< floor: plateau > 0, canyon < 0 [m]
-  double inclination = 0.0;        ///< \brief combined inclination of the refined plane [rad]
-  double off_plane_share = 0.0;    ///< \brief obstacle check: share of look-ahead points off both
-                                   ///< support planes (0 if not run) [fraction]
+  /// \brief points near the refined plane, estimated from the refinement's sample [count]
+  std::size_t plane_inliers = 0;
+  /// \brief height of the refined plane under the robot above its floor: plateau > 0, canyon < 0
+  /// [m]
+  double step_height = 0.0;
+  double inclination = 0.0;  ///< \brief combined inclination of the refined plane [rad]
+  /// \brief obstacle check: share of look-ahead points off both support planes (0 if not run)
+  /// [fraction]
+  double off_plane_share = 0.0;
   bool obstacle_by_check = false;  ///< \brief the obstacle check overrode Algorithm 3's class
-  bool off_plane_is_terrain = false;  ///< \brief obstacle check: the standing-off points form one
-                                      ///< drivable plane, so the check cannot fire
-  double time_ms = 0.0;               ///< \brief voting plus decision, not loading [ms]
-  PlaneHoughSpace::ConstPtr space;    ///< \brief the accumulator, for viewing
+  /// \brief obstacle check: the standing-off points form one drivable plane, so the check cannot
+  /// fire
+  bool off_plane_is_terrain = false;
+  double time_ms = 0.0;             ///< \brief voting plus decision, not loading [ms]
+  PlaneHoughSpace::ConstPtr space;  ///< \brief the accumulator, for viewing
 };
 
 }  // namespace pcl_terrain

@@ -14,16 +14,16 @@ namespace pcl_terrain {
 /// \brief What makes a local plane drivable (defaults: the seed's Rugbot limits).
 struct TerrainFeatureSettings {
   SensorMount mount;  ///< \brief where the sensor sits: the robot's up and floor in the input frame
-  double max_step =
-      0.2;  ///< \brief a point higher or lower than this above the floor is plateau/canyon [m]
+  /// \brief a point higher or lower than this above the floor is plateau/canyon [m]
+  double max_step = 0.2;
   double max_incline = 0.6109;  ///< \brief steeper local planes are obstacles [rad] (35 deg)
-  double ramp_min_incline =
-      0.0873;                     ///< \brief planes at least this inclined are ramps [rad] (5 deg)
-  double max_roughness = 0.03;    ///< \brief rougher neighbourhoods are obstacles [m]
-  double plane_threshold = 0.03;  ///< \brief inlier distance of the local plane [m]
+  /// \brief planes at least this inclined are ramps [rad] (5 deg)
+  double ramp_min_incline = 0.0873;
+  double max_roughness = 0.03;      ///< \brief rougher neighbourhoods are obstacles [m]
+  double plane_threshold = 0.03;    ///< \brief inlier distance of the local plane [m]
   std::size_t min_neighbours = 10;  ///< \brief fewer neighbours: class unknown [count]
-  double angular_resolution =
-      0.1745;  ///< \brief vote step of the local planes [rad] (10 deg; they are refined)
+  /// \brief vote step of the local planes [rad] (10 deg; they are refined)
+  double angular_resolution = 0.1745;
   /// \brief Throws std::invalid_argument naming a value that is negative, not finite or out of
   /// range.
   void validate() const;

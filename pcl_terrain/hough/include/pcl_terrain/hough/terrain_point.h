@@ -14,15 +14,15 @@ namespace pcl_terrain {
 /// \brief The local terrain at one point: the plane of its neighbourhood by a local Hough vote and
 /// what that plane means for driving.
 struct EIGEN_ALIGN16 TerrainPoint {
-  PCL_ADD_NORMAL4D;  ///< \brief normal_x, normal_y, normal_z: unit normal of the local plane (input
-                     ///< frame), pointing up
-  float roughness;   ///< \brief rms distance of the neighbours from the local plane [m]; NaN if
-                     ///< unknown
-  float inclination;  ///< \brief angle between the local plane and the robot's floor [rad]; NaN if
-                      ///< unknown
-  float height;       ///< \brief the point's height above the robot's floor (robot frame z) [m]
-  std::uint32_t terrain_class;  ///< \brief TerrainClass as a number (0 floor ... 4 obstacle),
-                                ///< kUnknownTerrain if unknown
+  /// \brief normal_x, normal_y, normal_z: unit normal of the local plane (input frame), pointing up
+  PCL_ADD_NORMAL4D;
+  /// \brief rms distance of the neighbours from the local plane [m]; NaN if unknown
+  float roughness;
+  /// \brief angle between the local plane and the robot's floor [rad]; NaN if unknown
+  float inclination;
+  float height;  ///< \brief the point's height above the robot's floor (robot frame z) [m]
+  /// \brief TerrainClass as a number (0 floor ... 4 obstacle), kUnknownTerrain if unknown
+  std::uint32_t terrain_class;
   PCL_MAKE_ALIGNED_OPERATOR_NEW
 };
 

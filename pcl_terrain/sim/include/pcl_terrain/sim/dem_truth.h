@@ -21,9 +21,10 @@ struct DemRobot {
   RobotLimits limits;             ///< \brief largest step 0.2 m, incline 35 deg (seed 000, 2.3.1)
   double footprint_length = 0.8;  ///< \brief body length, centred on the reference point [m]
   double footprint_width = 0.6;   ///< \brief body width; also the corridor's width [m]
-  double ahead_near = 1.0;  ///< \brief corridor start ahead of the reference point [m]: where the
-                            ///< seed's mount (0.45 m, 2 deg down, 39 deg vfov) first sees ground
-  double ahead_far = 3.0;   ///< \brief corridor end [m]: the next 2 m of travel
+  /// \brief corridor start ahead of the reference point [m]: where the seed's mount (0.45 m, 2 deg
+  /// down, 39 deg vfov) first sees ground
+  double ahead_near = 1.0;
+  double ahead_far = 3.0;                      ///< \brief corridor end [m]: the next 2 m of travel
   double ramp_min_incline = 5.0 * M_PI / 180;  ///< \brief flatter corridors are floor [rad]
   /// \brief Throws std::invalid_argument naming the first impossible value.
   void validate() const;

@@ -26,8 +26,8 @@ struct Ray {
 struct Hit {
   float t = 0.f;                                      ///< \brief distance along the ray [m]
   Eigen::Vector3f normal = Eigen::Vector3f::UnitZ();  ///< \brief outward unit normal, world frame
-  std::uint32_t face =
-      0;  ///< \brief planar face id within the primitive (box: 0..5, post grid: cell*6+face)
+  /// \brief planar face id within the primitive (box: 0..5, post grid: cell*6+face)
+  std::uint32_t face = 0;
   bool planar = true;  ///< \brief the face is a plane (false: cylinder side, ellipsoid, scatter)
 };
 
@@ -47,23 +47,23 @@ struct Primitive {
   Shape shape = Shape::Plane;                        ///< \brief geometry type
   SurfaceKind kind = SurfaceKind::Ground;            ///< \brief what it is (goes into the label)
   Eigen::Vector3f centre = Eigen::Vector3f::Zero();  ///< \brief reference point [m] (see Shape)
-  Eigen::Matrix3f axes =
-      Eigen::Matrix3f::Identity();  ///< \brief orientation, columns are local x, y, z
-  Eigen::Vector3f size =
-      Eigen::Vector3f::Ones();  ///< \brief half extents / radii / radius+height [m]
-  float free_path = 0.2f;       ///< \brief Scatter: mean free path of a ray inside the volume [m]
-  float roughness = 0.f;        ///< \brief random surface relief (grass blades, gravel) [m]
-  float reflectivity =
-      0.6f;  ///< \brief ToF amplitude factor [0, 1]: dark surfaces return less and noisier
+  /// \brief orientation, columns are local x, y, z
+  Eigen::Matrix3f axes = Eigen::Matrix3f::Identity();
+  /// \brief half extents / radii / radius+height [m]
+  Eigen::Vector3f size = Eigen::Vector3f::Ones();
+  float free_path = 0.2f;  ///< \brief Scatter: mean free path of a ray inside the volume [m]
+  float roughness = 0.f;   ///< \brief random surface relief (grass blades, gravel) [m]
+  /// \brief ToF amplitude factor [0, 1]: dark surfaces return less and noisier
+  float reflectivity = 0.6f;
   float texture = 1.f;  ///< \brief stereo: probability that a pixel on it finds a disparity [0, 1]
-  bool walkable =
-      true;          ///< \brief the robot may drive on its upward faces (incline/step still apply)
-  float step = 0.f;  ///< \brief height of its upward faces above the surrounding ground [m]
+  /// \brief the robot may drive on its upward faces (incline/step still apply)
+  bool walkable = true;
+  float step = 0.f;    ///< \brief height of its upward faces above the surrounding ground [m]
   int post_grid = -1;  ///< \brief PostGrid: index into Scene::stepfields
   /// \brief HeightField: the grid, shared (a DEM is large and scenes are copied)
   std::shared_ptr<const sim::HeightField> height_field;
-  float bound_radius =
-      0.f;  ///< \brief bounding-sphere radius for culling [m] (0 = infinite), set by finalize()
+  /// \brief bounding-sphere radius for culling [m] (0 = infinite), set by finalize()
+  float bound_radius = 0.f;
   Eigen::Vector3f bound_centre = Eigen::Vector3f::Zero();  ///< \brief bounding-sphere centre [m]
 
   /// \brief Computes the bounding sphere; call after changing the geometry.

@@ -19,17 +19,17 @@ struct RobotLimits {
 
 /// \brief Thresholds that turn visible surfaces into a class.
 struct SceneLabelRules {
-  double max_obstacle_share =
-      0.25;  ///< \brief more visible obstacle surface than this -> obstacle [fraction]
-  double min_dominant_share =
-      0.4;  ///< \brief the dominant plane must cover at least this -> else obstacle [fraction]
-  double max_terrain_incline =
-      45.0 * M_PI / 180;  ///< \brief steeper planes count as obstacle surface [rad]
-  double ramp_min_incline =
-      5.0 * M_PI / 180;           ///< \brief flatter planes are floor/plateau/canyon [rad]
+  /// \brief more visible obstacle surface than this -> obstacle [fraction]
+  double max_obstacle_share = 0.25;
+  /// \brief the dominant plane must cover at least this -> else obstacle [fraction]
+  double min_dominant_share = 0.4;
+  /// \brief steeper planes count as obstacle surface [rad]
+  double max_terrain_incline = 45.0 * M_PI / 180;
+  /// \brief flatter planes are floor/plateau/canyon [rad]
+  double ramp_min_incline = 5.0 * M_PI / 180;
   double floor_tolerance = 0.05;  ///< \brief |height - robot ground| within this is floor [m]
-  double coplanar_angle =
-      2.0 * M_PI / 180;           ///< \brief faces merge into one surface within this angle [rad]
+  /// \brief faces merge into one surface within this angle [rad]
+  double coplanar_angle = 2.0 * M_PI / 180;
   double coplanar_offset = 0.03;  ///< \brief ... and this offset [m]
   std::size_t min_points = 50;    ///< \brief fewer clean returns -> label not valid [count]
   /// \brief only surfaces within this horizontal distance of the sensor count: the question is
@@ -44,8 +44,8 @@ struct VisibleFace {
   double d = 0;                   ///< \brief plane offset: n . p = d [m]
   std::size_t count = 0;          ///< \brief points on it [count]
   bool obstacle = false;  ///< \brief non-planar or not terrain (vegetation, rock, cylinder, cloth)
-  bool neutral =
-      false;  ///< \brief riser of a low terrain slab (curb edge, post side): counted nowhere
+  /// \brief riser of a low terrain slab (curb edge, post side): counted nowhere
+  bool neutral = false;
 };
 
 /// \brief The result: a class, passability and why.

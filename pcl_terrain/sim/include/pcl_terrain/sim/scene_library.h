@@ -18,8 +18,8 @@ struct SceneParam {
   double min_value;         ///< \brief smallest allowed
   double max_value;         ///< \brief largest allowed
   std::string description;  ///< \brief meaning and unit
-  std::string default_list =
-      {};  ///< \brief non-empty: a comma-separated list parameter with this default
+  /// \brief non-empty: a comma-separated list parameter with this default
+  std::string default_list = {};
 };
 
 /// \brief A scene kind: name, description, parameters.

@@ -9,9 +9,10 @@ namespace pcl_terrain::sim {
 
 /// \brief How pixels map to rays.
 enum class Projection {
-  Pinhole,   ///< camera: width x height pixels over hfov x vfov, x forward
-  Spinning,  ///< multi-beam LiDAR: `width` azimuth steps over 360 deg, `height` beams from vfov_top
-             ///< to vfov_bottom
+  Pinhole,  ///< camera: width x height pixels over hfov x vfov, x forward
+  /// multi-beam LiDAR: `width` azimuth steps over 360 deg, `height` beams from vfov_top to
+  /// vfov_bottom
+  Spinning,
 };
 
 /// \brief Parameters of one range sensor. Angles in degrees (this is a tool-facing description).
@@ -29,19 +30,19 @@ struct SensorModel {
   bool range_is_depth = false;     ///< \brief stereo measures depth along x, others the ray length
   double noise_base = 0.0;         ///< \brief range/depth noise sigma at 0 m [m]
   double noise_linear = 0.0;       ///< \brief sigma growth per metre [m/m] (ToF)
-  double noise_quadratic =
-      0.0;  ///< \brief sigma growth per metre squared [1/m] (stereo: sigma ~ z^2)
-  double mixed_pixel_probability =
-      0.0;  ///< \brief chance a pixel at a depth edge blends both sides [0, 1]
+  /// \brief sigma growth per metre squared [1/m] (stereo: sigma ~ z^2)
+  double noise_quadratic = 0.0;
+  /// \brief chance a pixel at a depth edge blends both sides [0, 1]
+  double mixed_pixel_probability = 0.0;
   double mixed_pixel_jump = 0.15;  ///< \brief range jump to a neighbour that makes a depth edge [m]
   double min_amplitude = 0.0;  ///< \brief ToF: no return if reflectivity / range^2 is below [1/m^2]
-  bool needs_texture =
-      false;             ///< \brief stereo: a pixel returns with the surface's texture probability
+  /// \brief stereo: a pixel returns with the surface's texture probability
+  bool needs_texture = false;
   double dropout = 0.0;  ///< \brief independent chance of losing a return [0, 1]
-  double sunlight =
-      0.0;  ///< \brief ToF bright-sunlight failure strength [0, 1]: share of corrupted pixels
-  double incidence_cutoff_deg =
-      85.0;  ///< \brief no return at grazing incidence beyond this angle [deg]
+  /// \brief ToF bright-sunlight failure strength [0, 1]: share of corrupted pixels
+  double sunlight = 0.0;
+  /// \brief no return at grazing incidence beyond this angle [deg]
+  double incidence_cutoff_deg = 85.0;
 
   /// \brief Number of pixels.
   std::size_t size() const {

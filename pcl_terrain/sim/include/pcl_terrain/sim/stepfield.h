@@ -16,8 +16,8 @@ namespace pcl_terrain::sim {
 /// Cell (i, j) covers local [i*cell, (i+1)*cell) x [j*cell, (j+1)*cell); local x runs along the
 /// grid's first axis, rotated by `yaw` about world z, with the grid corner at `origin`.
 struct Stepfield {
-  Eigen::Vector2f origin =
-      Eigen::Vector2f::Zero();  ///< \brief world x, y of the grid corner (cell 0,0) [m]
+  /// \brief world x, y of the grid corner (cell 0,0) [m]
+  Eigen::Vector2f origin = Eigen::Vector2f::Zero();
   float yaw = 0.f;     ///< \brief grid angle: rotation of the grid's x axis from world x [rad]
   float cell = 0.09f;  ///< \brief post width = grid pitch [m] (default 90 mm)
   float base_z = 0.f;  ///< \brief world z of the ground the posts stand on [m]

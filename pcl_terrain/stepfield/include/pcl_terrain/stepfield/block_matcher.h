@@ -42,19 +42,19 @@ MotionPrior predictedMotionPrior(const PlanarPose& predicted, double per_metre =
 ///
 /// Placement: new cell (a, b) lies on old cell rotateCell(a, b, rotation) + shift.
 struct BlockMatch {
-  bool valid =
-      false;  ///< \brief some placement had the minimum overlap; the rest is meaningless otherwise
+  /// \brief some placement had the minimum overlap; the rest is meaningless otherwise
+  bool valid = false;
   int rotation = 0;  ///< \brief quarter turns (0..3) of the new grid's indices
-  Eigen::Vector2i shift =
-      Eigen::Vector2i::Zero();  ///< \brief cell translation after the rotation [cells]
-  double score =
-      0.0;  ///< \brief mean |(h_new - mean_new) - (h_old - mean_old)| over the overlap [m]
+  /// \brief cell translation after the rotation [cells]
+  Eigen::Vector2i shift = Eigen::Vector2i::Zero();
+  /// \brief mean |(h_new - mean_new) - (h_old - mean_old)| over the overlap [m]
+  double score = 0.0;
   double cost = 0.0;  ///< \brief score + motion prior penalty [m]; the match minimises it
-  double margin =
-      0.0;  ///< \brief cost of the second best placement - cost [m]; +inf if there is none
-  double height_offset =
-      0.0;                  ///< \brief mean_old - mean_new over the overlap [m]: add to new heights
-  std::size_t overlap = 0;  ///< \brief blocks present in both models under the placement
+  /// \brief cost of the second best placement - cost [m]; +inf if there is none
+  double margin = 0.0;
+  /// \brief mean_old - mean_new over the overlap [m]: add to new heights
+  double height_offset = 0.0;
+  std::size_t overlap = 0;     ///< \brief blocks present in both models under the placement
   std::size_t placements = 0;  ///< \brief placements scored (with the minimum overlap)
   PlanarPose pose;    ///< \brief new robot frame in the old blocks' frame (from the two grid poses)
   PlanarPose motion;  ///< \brief new robot frame in the reference frame (what the prior saw)

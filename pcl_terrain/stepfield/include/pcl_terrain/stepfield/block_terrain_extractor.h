@@ -23,15 +23,15 @@ namespace pcl_terrain {
 /// blocks).
 struct BlockExtractionSettings {
   SensorMount mount;  ///< \brief where the sensor sits on the robot (common/sensor_mount.h)
-  CloudFrame input_frame =
-      CloudFrame::Sensor;           ///< \brief Robot: the cloud is already levelled, floor at z = 0
-  bool preprocess = true;           ///< \brief mask / mixed pixels / smoothing on organised clouds
-  RangeImageSettings range_image;   ///< \brief the clean-up of organised clouds
-  double heightfield_cell = 0.006;  ///< \brief heightfield cell [m]
-  double grid_cell = 0.09;          ///< \brief block side [m]
-  double theta_step = deg2rad(1.0);    ///< \brief grid angle step [rad]
-  double edge_threshold = 0.025;       ///< \brief minimum Sobel strength of an edge [m]
-  int max_grids = 3;                   ///< \brief most grids to look for
+  /// \brief Robot: the cloud is already levelled, floor at z = 0
+  CloudFrame input_frame = CloudFrame::Sensor;
+  bool preprocess = true;            ///< \brief mask / mixed pixels / smoothing on organised clouds
+  RangeImageSettings range_image;    ///< \brief the clean-up of organised clouds
+  double heightfield_cell = 0.006;   ///< \brief heightfield cell [m]
+  double grid_cell = 0.09;           ///< \brief block side [m]
+  double theta_step = deg2rad(1.0);  ///< \brief grid angle step [rad]
+  double edge_threshold = 0.025;     ///< \brief minimum Sobel strength of an edge [m]
+  int max_grids = 3;                 ///< \brief most grids to look for
   std::size_t min_block_support = 40;  ///< \brief fewest observed heightfield cells per block
   double max_spread = 0.03;            ///< \brief largest height spread of a block [m]
   /// \brief Throws std::invalid_argument naming the setting: an impossible mount or clean-up
@@ -45,8 +45,8 @@ struct BlockExtractionSettings {
 /// above the robot's ground), sorted by (grid, a, b).
 struct BlockExtraction {
   Status status = Status::InsufficientData;  ///< \brief Ok: at least one grid found
-  std::string reason;  ///< \brief why not: "no finite points", "no edges in the heightfield", "no
-                       ///< grid found"
+  /// \brief why not: "no finite points", "no edges in the heightfield", "no grid found"
+  std::string reason;
   /// \brief At least one grid was found.
   bool found() const { return status == Status::Ok; }
   std::vector<GridHypothesis> grids;  ///< \brief grids in the robot frame, strongest first

@@ -23,12 +23,12 @@ namespace pcl_terrain {
 /// \brief A map block with how much to trust it.
 struct MapBlock {
   Block block;  ///< \brief centre, height, cell, theta, (a, b) in the frame asked for
-  double confidence =
-      0.0;               ///< \brief agreeing / observations * min(1, observations / 3), in [0, 1]
+  /// \brief agreeing / observations * min(1, observations / 3), in [0, 1]
+  double confidence = 0.0;
   int observations = 0;  ///< \brief frames that saw the block
-  int agreeing =
-      0;  ///< \brief of those, frames that agreed (within the tolerance) with the current estimate
-          ///< (reset to 1 when a disagreeing observation replaced the estimate)
+  /// \brief of those, frames that agreed (within the tolerance) with the current estimate (reset to
+  /// 1 when a disagreeing observation replaced the estimate)
+  int agreeing = 0;
   int last_seen = 0;  ///< \brief index of the last frame that saw it (0 = first update)
 };
 
@@ -53,8 +53,8 @@ constexpr auto enumNameTable(MapUpdateStatus) {
 struct MapUpdate {
   MapUpdateStatus status = MapUpdateStatus::NoBlocks;  ///< \brief what happened
   bool motion_known = false;                           ///< \brief true for Initialised and Merged
-  PlanarPose motion;  ///< \brief new robot frame in the robot frame of the last frame with a known
-                      ///< pose [m, rad]
+  /// \brief new robot frame in the robot frame of the last frame with a known pose [m, rad]
+  PlanarPose motion;
   PlanarPose pose;  ///< \brief robot pose in the map frame (the last known one unless motion_known)
   BlockMatch match;  ///< \brief the match's figures (valid false for Initialised and NoBlocks)
   std::size_t merged = 0;  ///< \brief frame blocks merged into existing map blocks
@@ -64,9 +64,9 @@ struct MapUpdate {
 
 /// \brief Limits of BlockTerrainMap.
 struct BlockTerrainMapSettings {
-  double agreement_tolerance = 0.025;  ///< \brief |observation - estimate| counted as agreeing [m]
-                                       ///< (half the 50 mm level gap)
-  double max_score = 0.03;             ///< \brief largest match score accepted [m]
+  /// \brief |observation - estimate| counted as agreeing [m] (half the 50 mm level gap)
+  double agreement_tolerance = 0.025;
+  double max_score = 0.03;    ///< \brief largest match score accepted [m]
   double min_margin = 0.005;  ///< \brief smallest margin to the second best placement accepted [m]
   /// \brief Only map blocks within this distance of the last known robot pose are matched [m]; 0 =
   /// all. Keeps the matching cost bounded as the map grows (the SR-3000 sees < 2.5 m ahead) and far

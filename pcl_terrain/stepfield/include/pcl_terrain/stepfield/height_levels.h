@@ -29,8 +29,8 @@ class HeightLevels {
 struct LevelScore {
   std::size_t blocks = 0;   ///< \brief blocks scored
   std::size_t correct = 0;  ///< \brief estimated level == true level
-  std::size_t lowest_as_next =
-      0;                  ///< \brief true lowest level (50 mm) classified as the next (100 mm)
+  /// \brief true lowest level (50 mm) classified as the next (100 mm)
+  std::size_t lowest_as_next = 0;
   std::size_t other = 0;  ///< \brief every other error
   /// \brief Add another row's counts.
   LevelScore& operator+=(const LevelScore& o);

@@ -64,8 +64,8 @@ struct BatchFftIo {
   int transforms = 0;            ///< \brief number of independent transforms
   const float* in_re = nullptr;  ///< \brief input real parts
   const float* in_im = nullptr;  ///< \brief input imaginary parts; nullptr: all zero (real input)
-  const float* mul_re =
-      nullptr;  ///< \brief optional factor (input layout) multiplied into the input as it is read
+  /// \brief optional factor (input layout) multiplied into the input as it is read
+  const float* mul_re = nullptr;
   const float* mul_im = nullptr;  ///< \brief imaginary parts of the factor (required with mul_re)
   std::ptrdiff_t in_lane = 0;     ///< \brief input stride between transforms [floats]
   std::ptrdiff_t in_elem = 0;     ///< \brief input stride between elements [floats]
@@ -74,8 +74,8 @@ struct BatchFftIo {
   float* out_im = nullptr;      ///< \brief output imaginary parts; nullptr: not written
   std::ptrdiff_t out_lane = 0;  ///< \brief output stride between transforms [floats]
   std::ptrdiff_t out_elem = 0;  ///< \brief output stride between written elements [floats]
-  int out_first =
-      0;  ///< \brief first element written; element i goes to (i - out_first) * out_elem
+  /// \brief first element written; element i goes to (i - out_first) * out_elem
+  int out_first = 0;
   int out_count = 0;  ///< \brief number of elements written
   int in_block = 0;   ///< \brief transforms per input block (a multiple of 8), 0: no blocks
   std::ptrdiff_t in_block_stride = 0;  ///< \brief input stride between blocks [floats]

@@ -12,8 +12,9 @@ namespace pcl_terrain::texton {
 struct ImageEntry {
   std::string path;   ///< \brief file path
   std::string label;  ///< \brief class (the sub-folder's name)
-  std::string group;  ///< \brief sample id: with views, the file stem before its last '_'
-                      ///< (grass3_1.png -> grass3); else the stem
+  /// \brief sample id: with views, the file stem before its last '_' (grass3_1.png -> grass3); else
+  /// the stem
+  std::string group;
 };
 
 /// \brief The PNG/JPEG files (by extension) of every sub-folder of dir, sorted by class then

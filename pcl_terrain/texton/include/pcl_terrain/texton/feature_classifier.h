@@ -35,8 +35,8 @@ struct TextonResult {
   /// decision value (svm); smaller is better for every classifier.
   double best_distance = std::numeric_limits<double>::infinity();
   std::string second_label;  ///< \brief the runner-up class ("" with one class)
-  double second_distance =
-      std::numeric_limits<double>::infinity();  ///< \brief the runner-up's dissimilarity
+  /// \brief the runner-up's dissimilarity
+  double second_distance = std::numeric_limits<double>::infinity();
 };
 
 /// \brief Winner and runner-up of per-class dissimilarities (classes[i] has distances[i]);

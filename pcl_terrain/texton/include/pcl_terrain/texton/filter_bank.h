@@ -17,8 +17,9 @@ namespace pcl_terrain::texton {
 
 /// \brief Which bank.
 enum class BankType {
-  Seed15,  ///< 19x19 support, 15 filters: 6 orientations x {edge, bar} at sigma 1, Gaussian sigma
-           ///< 2, LoG sigma 1 and 2
+  /// 19x19 support, 15 filters: 6 orientations x {edge, bar} at sigma 1, Gaussian sigma 2, LoG
+  /// sigma 1 and 2
+  Seed15,
   LM,      ///< Leung-Malik (LML), 49x49, 48 filters
   Schmid,  ///< Schmid, 49x49, 13 isotropic filters
   MR8      ///< RFS 38 filters reduced to 8 maximum responses (rotation invariant)

@@ -13,8 +13,9 @@ namespace pcl_terrain::texton {
 
 /// \brief Additive kernel approximated by the map.
 enum class KernelType {
-  Chi2,  ///< k(x, y) = 2 x y / (x + y); 2 - 2 sum k = chi-squared distance sum (x - y)^2 / (x + y)
-         ///< on normalised histograms
+  /// k(x, y) = 2 x y / (x + y); 2 - 2 sum k = chi-squared distance sum (x - y)^2 / (x + y) on
+  /// normalised histograms
+  Chi2,
   Intersection  ///< k(x, y) = min(x, y)
 };
 

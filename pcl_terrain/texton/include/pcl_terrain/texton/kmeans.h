@@ -9,10 +9,10 @@ namespace pcl_terrain::texton {
 
 /// \brief k-means settings.
 struct KMeansParams {
-  int k =
-      100;  ///< \brief clusters wanted (fewer are returned when there are fewer distinct points)
-  int max_iterations =
-      30;  ///< \brief Lloyd iterations at most; stops earlier when no assignment changes
+  /// \brief clusters wanted (fewer are returned when there are fewer distinct points)
+  int k = 100;
+  /// \brief Lloyd iterations at most; stops earlier when no assignment changes
+  int max_iterations = 30;
   std::uint32_t seed = 1;  ///< \brief seed of the k-means++ draws (std::mt19937)
 };
 

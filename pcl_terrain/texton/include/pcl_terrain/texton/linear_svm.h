@@ -12,8 +12,8 @@ namespace pcl_terrain::texton {
 struct LinearSvmParams {
   double c = 10.0;  ///< \brief cost of margin violations (> 0): larger fits the training set harder
   int max_epochs = 200;  ///< \brief passes over the training set at most
-  double tolerance =
-      1e-3;  ///< \brief stop when the largest projected gradient of a pass is below this
+  /// \brief stop when the largest projected gradient of a pass is below this
+  double tolerance = 1e-3;
   std::uint32_t seed = 1;  ///< \brief seed of the visiting order (std::mt19937)
 
   /// \brief Throws std::invalid_argument naming the first impossible field.

@@ -24,8 +24,8 @@ namespace pcl_terrain::texton {
 /// seedRecipe() the thesis.
 struct TextonParams {
   // --- image and filters
-  BankType bank =
-      BankType::Seed15;            ///< \brief filter bank (run on the gray image: mean of R, G, B)
+  /// \brief filter bank (run on the gray image: mean of R, G, B)
+  BankType bank = BankType::Seed15;
   bool mr8_abs_edge = true;        ///< \brief MR8: |edge| before the max over orientations
   bool normalise_contrast = true;  ///< \brief zero mean, unit variance per image before filtering
   bool weber = true;               ///< \brief Weber contrast normalisation of the responses
@@ -35,26 +35,26 @@ struct TextonParams {
   std::vector<double> scales{1.0};
 
   // --- colour
-  ColourSpace colour =
-      ColourSpace::Lab;     ///< \brief space of the colour textons; Gray turns colour features off
+  /// \brief space of the colour textons; Gray turns colour features off
+  ColourSpace colour = ColourSpace::Lab;
   int colour_textons = 32;  ///< \brief k-means colour textons; 0 turns colour features off
-  double colour_sigma =
-      2.0;  ///< \brief [px] Gaussian blur of the colour planes before quantisation
-  double colour_intensity_weight =
-      0.5;  ///< \brief weight of the intensity plane against the two chroma planes
-  double colour_weight =
-      0.5;  ///< \brief sum of the colour histogram in the feature (texture histograms sum to 1)
+  /// \brief [px] Gaussian blur of the colour planes before quantisation
+  double colour_sigma = 2.0;
+  /// \brief weight of the intensity plane against the two chroma planes
+  double colour_intensity_weight = 0.5;
+  /// \brief sum of the colour histogram in the feature (texture histograms sum to 1)
+  double colour_weight = 0.5;
 
   // --- textons
-  int samples_per_image =
-      1000;  ///< \brief random pixels per training image for k-means (seed: 1000)
-  int textons =
-      128;  ///< \brief shared dictionary size per scale when textons_per_class == 0 (seed: 100)
-  int textons_per_class = 0;  ///< \brief > 0: k-means per class, dictionaries concatenated (VZ); 0:
-                              ///< one shared dictionary
+  /// \brief random pixels per training image for k-means (seed: 1000)
+  int samples_per_image = 1000;
+  /// \brief shared dictionary size per scale when textons_per_class == 0 (seed: 100)
+  int textons = 128;
+  /// \brief > 0: k-means per class, dictionaries concatenated (VZ); 0: one shared dictionary
+  int textons_per_class = 0;
   int kmeans_iterations = 30;  ///< \brief Lloyd iteration cap
-  std::uint32_t seed =
-      1;  ///< \brief seed of pixel and patch sampling, k-means++ and the SVM's visiting order
+  /// \brief seed of pixel and patch sampling, k-means++ and the SVM's visiting order
+  std::uint32_t seed = 1;
   BinMode bins = BinMode::Hard;  ///< \brief hard counts or eq. 5.2 soft bins
   int soft_neighbours = 8;       ///< \brief k of the soft bins (seed: 8)
   /// \brief Add each scale's VLAD block (per-texton sums of residuals to the texton, signed square

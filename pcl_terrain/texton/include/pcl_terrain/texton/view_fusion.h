@@ -11,10 +11,10 @@ namespace pcl_terrain::texton {
 
 /// \brief How the views' histograms become one.
 enum class Fusion {
-  Average,     ///< bin-wise mean (the seed's best)
-  Minimum,     ///< bin-wise minimum, then L1-renormalised
-  Subtraction  ///< |h_i - h_(i+1)| averaged over consecutive pairs, then L1-renormalised (the
-               ///< seed's worst)
+  Average,  ///< bin-wise mean (the seed's best)
+  Minimum,  ///< bin-wise minimum, then L1-renormalised
+  /// |h_i - h_(i+1)| averaged over consecutive pairs, then L1-renormalised (the seed's worst)
+  Subtraction
 };
 
 /// \brief The multi-view fusion names of --fusion and model files.

@@ -147,8 +147,8 @@ void HoughGroundSegmentation<PointT>::applyFilter(pcl::Indices& indices) {
   run(result_);
   const std::vector<std::uint8_t>& l = core_.labels();
   indices.reserve(l.size());
-  // A non-finite point is removed in both modes, as PCL's PassThrough does (a ground point is always
-  // finite, so only the negative mode needs the test).
+  // A non-finite point is removed in both modes, as PCL's PassThrough does (a ground point is
+  // always finite, so only the negative mode needs the test).
   for (std::size_t j = 0; j < l.size(); ++j) {
     const auto index = (*indices_)[j];
     const bool ground = l[j] == kGroundLabel;

@@ -30,7 +30,8 @@ MapIntegration TraversabilityMap::integrate(const pcl::PointCloud<PointT>& cloud
   if (result.status != Status::Ok) return {};
   pl_.assign(cloud.size(), 0);
   for (const auto k : ground)
-    if (k >= 0 && static_cast<std::size_t>(k) < pl_.size()) pl_[static_cast<std::size_t>(k)] = kGroundLabel;
+    if (k >= 0 && static_cast<std::size_t>(k) < pl_.size())
+      pl_[static_cast<std::size_t>(k)] = kGroundLabel;
   return integrate<PointT>(cloud, pl_, map_from_sensor * Eigen::Translation3d(result.origin_offset),
                            time);
 }
