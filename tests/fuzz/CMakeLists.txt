@@ -21,7 +21,7 @@ foreach(format pcd ply bin npy las)
     list(APPEND _extra FUZZ_WITH_LAS_FILE)  # also every field, the CRS and the classified copy
   endif()
   if(TARGET pcl_terrain_stepfield)
-    set(_extra FUZZ_WITH_STEPFIELD)
+    list(APPEND _extra FUZZ_WITH_STEPFIELD)  # append: a set() here dropped fuzz_las's FUZZ_WITH_LAS_FILE
     list(APPEND _deps pcl_terrain::stepfield)
   endif()
   pcl_terrain_add_fuzzer(fuzz_${format} SOURCES fuzz_cloud.cpp DEPENDS ${_deps}
