@@ -52,3 +52,7 @@ if(TARGET pcl_terrain_texton)
   pcl_terrain_add_fuzzer(fuzz_texton_model SOURCES fuzz_texton_inputs.cpp DEPENDS pcl_terrain::texton
                          DEFINITIONS FUZZ_TARGET_MODEL=1)
 endif()
+pcl_terrain_add_fuzzer(fuzz_poses SOURCES fuzz_poses.cpp DEPENDS pcl_terrain::common)
+if(TARGET pcl_terrain_sim)
+  pcl_terrain_add_fuzzer(fuzz_dem SOURCES fuzz_dem.cpp DEPENDS pcl_terrain::sim)
+endif()

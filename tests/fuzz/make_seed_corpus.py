@@ -134,6 +134,71 @@ def jpeg_header(width=16, height=16):
     return b"\xff\xd8" + dqt + sof + bytes([0xFF, 0xDA, 0, 12, 3, 1, 0, 2, 0, 3, 0, 0, 63, 0]) + bytes(64) + b"\xff\xd9"
 
 
+def npy_grid(rows, cols, dtype="<f4", nan_at=None):
+    """A 2-D DEM grid as .npy: a gentle slope with a bump, NaN (nodata) at nan_at."""
+    header = "{'descr': '%s', 'fortran_order': False, 'shape': (%d, %d), }" % (dtype, rows, cols)
+    header += " " * (64 - (10 + len(header) + 1) % 64) + "\n"
+    fmt = "<" + ("f" if dtype == "<f4" else "d") * cols
+    body = b""
+    for j in range(rows):
+        row = [0.05 * i + 0.02 * j + (0.3 if (i, j) == (cols // 2, rows // 2) else 0.0) for i in range(cols)]
+        if nan_at is not None and nan_at[0] == j:
+            row[nan_at[1]] = float("nan")
+        body += struct.pack(fmt, *row)
+    return b"\x93NUMPY\x01\x00" + struct.pack("<H", len(header)) + header.encode() + body
+
+
+def geotiff(cols=6, rows=5, sample="float32", deflate=False, nodata="-9999", big_endian=False):
+    """A hand-made single-strip GeoTIFF (no GDAL needed): float32 or int16 heights, north-up at
+    0.5 m pixels (ModelPixelScale + ModelTiepoint), a GeoKeyDirectory (UTM 32N) and GDAL_NODATA,
+    uncompressed or Adobe deflate; one pixel is the nodata value."""
+    e = ">" if big_endian else "<"
+    fmt, bits, sample_format, nodata_value = {"float32": ("f", 32, 3, -9999.0), "int16": ("h", 16, 2, -9999)}[sample]
+    values = []
+    for j in range(rows):
+        for i in range(cols):
+            v = 100.0 + 0.1 * i - 0.05 * j
+            values.append(int(v * 10) if sample == "int16" else v)
+    values[cols + 1] = nodata_value
+    pixels = struct.pack(e + fmt * len(values), *values)
+    if deflate:
+        pixels = zlib.compress(pixels)
+    geokeys = [1, 1, 0, 3, 1024, 0, 1, 1, 1025, 0, 1, 1, 3072, 0, 1, 32632]
+    nodata_text = nodata.encode() + b"\0"
+    # (tag, type, values): SHORT 3, LONG 4, ASCII 2, DOUBLE 12
+    entries = [(256, 3, [cols]), (257, 3, [rows]), (258, 3, [bits]), (259, 3, [8 if deflate else 1]),
+               (262, 3, [1]), (273, 4, [0]), (277, 3, [1]), (278, 3, [rows]), (279, 4, [len(pixels)]),
+               (284, 3, [1]), (339, 3, [sample_format]), (33550, 12, [0.5, 0.5, 0.0]),
+               (33922, 12, [0.0, 0.0, 0.0, 500000.0, 5400000.0, 0.0]), (34735, 3, geokeys),
+               (42113, 2, nodata_text)]
+    size = {2: 1, 3: 2, 4: 4, 12: 8}
+    code = {3: "H", 4: "I", 12: "d"}
+    ifd_size = 2 + 12 * len(entries) + 4
+    extra_at = 8 + ifd_size
+    extra = b""
+    blobs = []
+    for tag, kind, vals in entries:
+        raw = bytes(vals) if kind == 2 else struct.pack(e + code[kind] * len(vals), *vals)
+        blobs.append(raw)
+        if len(raw) > 4:
+            extra += raw + (b"\0" if len(raw) % 2 else b"")
+    pixels_at = extra_at + len(extra)
+    ifd = struct.pack(e + "H", len(entries))
+    offset = extra_at
+    for (tag, kind, vals), raw in zip(entries, blobs):
+        if tag == 273:
+            raw = struct.pack(e + "I", pixels_at)
+        count = len(vals)
+        if len(raw) > 4:
+            ifd += struct.pack(e + "HHII", tag, kind, count, offset)
+            offset += len(raw) + (len(raw) % 2)
+        else:
+            ifd += struct.pack(e + "HHI", tag, kind, count) + raw.ljust(4, b"\0")
+    ifd += struct.pack(e + "I", 0)
+    magic = b"MM\0*" if big_endian else b"II*\0"
+    return magic + struct.pack(e + "I", 8) + ifd + extra + pixels
+
+
 def write(harness, name, data):
     d = OUT / harness
     d.mkdir(parents=True, exist_ok=True)
@@ -141,7 +206,8 @@ def write(harness, name, data):
 
 
 def main():
-    shutil.rmtree(OUT, ignore_errors=True)
+    # Nothing is deleted: the corpora also hold the fuzz findings (the bytes libFuzzer wrote, kept
+    # as regression inputs of tests/tools/hostile_corpus.cpp), which no function here makes.
     write("fuzz_pcd", "ascii.pcd", pcd_ascii())
     write("fuzz_pcd", "binary_padding.pcd", pcd_binary())
     write("fuzz_pcd", "binary_organised.pcd", pcd_binary(organised=True))
@@ -179,6 +245,23 @@ def main():
                                                          "classes": ["a", "b"], "params": {}}))
     write("fuzz_texton_model", "textonboost.json", json.dumps({"format": "pcl_terrain_textonboost_model",
                                                                "version": 1, "classes": ["a", "b"]}))
+    write("fuzz_dem", "slope_f4.npy", npy_grid(5, 6))
+    write("fuzz_dem", "nodata_f8.npy", npy_grid(4, 3, "<f8", nan_at=(1, 1)))
+    write("fuzz_dem", "float32.tif", geotiff())
+    write("fuzz_dem", "int16_deflate.tif", geotiff(4, 4, "int16", deflate=True))
+    write("fuzz_dem", "float32_big_endian.tif", geotiff(3, 3, big_endian=True))
+    write("fuzz_poses", "kitti.txt", "".join(
+        f"1 0 0 {0.5 * k:g} 0 1 0 0 0 0 1 {0.01 * k:g}\n" for k in range(3)))
+    write("fuzz_poses", "kitti_rotated.txt", "0.866025 -0.5 0 1.5 0.5 0.866025 0 -2 0 0 1 0.25\n"
+          "1.000000e+00 0.000000e+00 0.000000e+00 0 0 1 0 0 0 0 1 0\n")
+    write("fuzz_poses", "tum.txt", "# timestamp tx ty tz qx qy qz qw\n"
+          "1305031102.175304 1.3405 0.6266 1.6575 0.6574 0.6126 -0.2949 -0.3248\n"
+          "1305031102.211214 1.3303 0.6256 1.6464 0.6579 0.6161 -0.2932 -0.3189  # trailing\n")
+    write("fuzz_poses", "calib_4x4.txt", "0 -1 0 0.1\n0 0 -1 -0.05\n1 0 0 -0.3\n0 0 0 1\n")
+    write("fuzz_poses", "kitti_calib.txt", "P0: 718.856 0 607.1928 0 0 718.856 185.2157 0 0 0 1 0\n"
+          "Tr: 4.276802385584e-04 -9.999672484946e-01 -8.084491683471e-03 -1.198459927713e-02 "
+          "-7.210626507497e-03 8.081198471645e-03 -9.999413164504e-01 -5.403984729748e-02 "
+          "9.999738645903e-01 4.859485810390e-04 -7.206933692422e-03 -2.921968648686e-01\n")
     print(f"seed corpora written to {OUT}")
 
 
