@@ -7,6 +7,8 @@
 
 #include <pcl_terrain/sim/dem_io.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <stdlib.h>
 
 namespace {
@@ -20,10 +22,15 @@ void look(const pcl_terrain::sim::HeightField& f) {
   sink = s;
 }
 
+// FUZZ_VERBOSE=1 prints why each input was refused (to check that the seeds load).
 void load(const std::string& path) {
+  static const bool verbose = std::getenv("FUZZ_VERBOSE") != nullptr;
   pcl_terrain::sim::HeightField field;
   std::string error;
-  if (pcl_terrain::sim::loadDem(path, 0.5, field, error)) look(field);
+  if (pcl_terrain::sim::loadDem(path, 0.5, field, error))
+    look(field);
+  else if (verbose)
+    std::fprintf(stderr, "fuzz_dem: %s\n", error.c_str());
 }
 
 }  // namespace
