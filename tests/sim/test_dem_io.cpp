@@ -163,6 +163,30 @@ TEST(DemIo, GeoTiffGeotransformAndNodataAreHonoured) {
   EXPECT_NEAR(f.heightAt(100.25 + 0.5, 200.75 - 0.5), 11.f, 1e-5);  // pixel (1, 1) centre
 }
 
+// The heights are assembled row by row in file order and flipped afterwards (session 14): the
+// other two orientations, south up and pixels that run east to west.
+TEST(DemIo, GeoTiffSouthUpAndWestwardPixels) {
+  // 4 columns x 3 rows: pixel (col, row) centred at (101.75 - 0.5 col, 199.75 + 0.5 row).
+  const double gt[6] = {102.0, -0.5, 0.0, 199.5, 0.0, 0.5};
+  std::vector<float> v;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) v.push_back(static_cast<float>(c + 10 * r));
+  const fs::path p = tempPath("south_up.tif");
+  writeTiff(p, 4, 3, gt, v, nullptr);
+  HeightField f;
+  std::string error;
+  ASSERT_TRUE(loadDem(p.string(), 0.0, f, error)) << error;
+  ASSERT_EQ(f.nx, 4);
+  ASSERT_EQ(f.ny, 3);
+  EXPECT_DOUBLE_EQ(f.origin.x(), 100.25);  // node (0, 0): the westmost column (3), row 0 (south)
+  EXPECT_DOUBLE_EQ(f.origin.y(), 199.75);
+  EXPECT_FLOAT_EQ(f.at(0, 0), 3.f);
+  EXPECT_FLOAT_EQ(f.at(3, 0), 0.f);
+  EXPECT_FLOAT_EQ(f.at(0, 2), 23.f);
+  EXPECT_FLOAT_EQ(f.at(1, 1), 12.f);
+  EXPECT_NEAR(f.heightAt(101.75 - 0.5, 199.75 + 0.5), 11.f, 1e-5);  // pixel (1, 1) centre
+}
+
 TEST(DemIo, BadGeoTiffsAreRefusedWithTheReason) {
   const double rotated[6] = {0.0, 0.5, 0.1, 10.0, 0.1, -0.5};
   const std::vector<float> v(16, 1.f);

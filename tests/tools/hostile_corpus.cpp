@@ -472,6 +472,52 @@ std::vector<HostileCase> hostileCorpus(const std::string& dir, bool write) {
         "(is 4294967298)");
   model("ModelNumberOverflow", c.file("model_1e999.json", model_head + "1e999}"),
         "line 1, column 51: number '1e999' is out of range");
+  // --- fuzz findings (session 14) -------------------------------------------------------------
+  // fuzz_dem: a 310-byte TIFF whose header claims 12291 x 11626 float32 pixels in one strip that
+  // lies past the end of the file; loadDemGeoTiff sized its heights (571 MB) from the header before
+  // GDAL could fail on row 0. Rebuilt here as a little-endian TIFF with the same claim (the fuzzer's
+  // bytes are tests/fuzz/corpus/fuzz_dem/finding-oom-tiff-claims-12291x11626).
+  {
+    auto le = [](std::uint64_t v, int bytes) {
+      std::string out;
+      for (int b = 0; b < bytes; ++b) out.push_back(static_cast<char>((v >> (8 * b)) & 0xFF));
+      return out;
+    };
+    auto f64 = [&](double v) {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &v, 8);
+      return le(bits, 8);
+    };
+    const std::uint32_t w = 12291, h = 11626;
+    const int entries = 11;
+    const std::uint32_t extra = 8 + 2 + 12 * entries + 4;  // ModelPixelScale, then ModelTiepoint
+    std::string ifd = le(entries, 2);
+    auto entry = [&](int tag, int type, std::uint32_t count, std::uint32_t value) {
+      ifd += le(tag, 2) + le(type, 2) + le(count, 4) + le(value, 4);
+    };
+    entry(256, 4, 1, w);                   // ImageWidth
+    entry(257, 4, 1, h);                   // ImageLength
+    entry(258, 3, 1, 32);                  // BitsPerSample
+    entry(259, 3, 1, 1);                   // no compression
+    entry(262, 3, 1, 1);                   // BlackIsZero
+    entry(273, 4, 1, 1u << 20);            // StripOffsets: 1 MiB, past the end
+    entry(277, 3, 1, 1);                   // SamplesPerPixel
+    entry(278, 4, 1, h);                   // RowsPerStrip: one strip
+    entry(279, 4, 1, w * h * 4);           // StripByteCounts: 571,580,664
+    entry(33550, 12, 3, extra);            // ModelPixelScale
+    entry(33922, 12, 6, extra + 24);       // ModelTiepoint
+    ifd += le(0, 4);
+    const std::string tiff = std::string("II*\0", 4) + le(8, 4) + ifd + f64(1.0) + f64(1.0) +
+                             f64(0.0) + f64(0.0) + f64(0.0) + f64(0.0) + f64(500000.0) +
+                             f64(5400000.0) + f64(0.0);
+    cases.push_back({"DemTiffClaims571MB",
+                     "pcl_terrain_simulate",
+                     {"--dem", c.file("dem_claims_571mb.tif", tiff), "-o", dir + "/sim_dem_claims"},
+                     1,
+                     "cannot read GeoTIFF row 0",
+                     false,
+                     false});
+  }
   // --- absurd arguments
   // ---------------------------------------------------------------------------
   auto usage = [&](const std::string& name, const std::string& tool, std::vector<std::string> a,

@@ -4,6 +4,7 @@
 #ifdef PCL_TERRAIN_HAVE_GDAL
 #include <pcl_terrain/common/gdal_errors.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 #endif
@@ -94,20 +95,25 @@ bool detail::loadDemGeoTiff(const std::string& path, HeightField& f, std::string
   f.nx = cols;
   f.ny = rows;
   f.resolution = res;
-  f.heights.assign(static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows), 0.f);
   // Node = pixel centre; i grows with x and j with y whatever the signs of the pixel size.
   const double x_first = gt[0] + 0.5 * gt[1], y_first = gt[3] + 0.5 * gt[5];
   f.origin.x() = gt[1] > 0 ? x_first : x_first + (cols - 1) * gt[1];
   f.origin.y() = gt[5] > 0 ? y_first : y_first + (rows - 1) * gt[5];
+  // The heights grow row by row as GDAL delivers them (file order, flipped at the end), never from
+  // the header's size up front: a 310-byte TIFF claiming 12291 x 11626 pixels made this a 571 MB
+  // allocation before GDAL could say that the file holds no such rows (fuzz_dem, session 14).
+  const std::size_t width = static_cast<std::size_t>(cols);
   for (int r = 0; r < rows; ++r) {
     gdal.CPLErrorReset();
     if (gdal.GDALRasterIO(band, GF_Read, 0, r, cols, 1, row_values.data(), cols, 1, GDT_Float64, 0, 0) !=
         CE_None) {
       error = gdalError(gdal, "cannot read GeoTIFF row " + std::to_string(r) +
                         " (the file is shorter or other than its header says)");
+      f.heights = std::vector<float>();
       return false;
     }
-    const int j = gt[5] > 0 ? r : rows - 1 - r;
+    const std::size_t row_start = f.heights.size();
+    f.heights.resize(row_start + width);
     for (int c = 0; c < cols; ++c) {
       const int i = gt[1] > 0 ? c : cols - 1 - c;
       double v = row_values[static_cast<std::size_t>(c)];
@@ -117,11 +123,18 @@ bool detail::loadDemGeoTiff(const std::string& path, HeightField& f, std::string
         error = std::string(std::isnan(v) ? "NaN" : "infinite") + " height at row " +
                 std::to_string(r) + ", column " + std::to_string(c) + " that is not the nodata " +
                 (has_nodata ? "value " + std::to_string(nodata) : "value (the file sets none)");
+        f.heights = std::vector<float>();
         return false;
       }
-      f.heights[static_cast<std::size_t>(j) * cols + i] = static_cast<float>(v);
+      f.heights[row_start + static_cast<std::size_t>(i)] = static_cast<float>(v);
     }
   }
+  // File row r is node row j = rows - 1 - r when the pixel height is negative (north-up).
+  if (!(gt[5] > 0))
+    for (std::size_t a = 0, b = static_cast<std::size_t>(rows) - 1; a < b; ++a, --b)
+      std::swap_ranges(f.heights.begin() + static_cast<std::ptrdiff_t>(a * width),
+                       f.heights.begin() + static_cast<std::ptrdiff_t>((a + 1) * width),
+                       f.heights.begin() + static_cast<std::ptrdiff_t>(b * width));
   return true;
 }
 
