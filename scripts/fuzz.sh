@@ -41,7 +41,7 @@ for h in "${harnesses[@]}"; do
   work=build-fuzz/corpus/$h findings=build-fuzz/findings/$h
   mkdir -p "$work" "$findings"
   log=build-fuzz/$h.log
-  started=$(date -u +%Y-%m-%dT%H:%MZ)
+  started=$(date -u +%Y-%m-%dT%H:%MZ) t0=$SECONDS
   # -rss_limit_mb: a reader that balloons is a finding too (the tools promise 256 MB for small files).
   # -malloc_limit_mb: one allocation over 256 MB is reported inside the call that makes it, so the
   # input is written with its bytes (an RSS-limit kill found by libFuzzer's watchdog thread between
@@ -54,7 +54,10 @@ for h in "${harnesses[@]}"; do
     status=1
   fi
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
-  secs=$(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | grep -o 'in [0-9]*' | grep -o '[0-9]*' || echo 0)
+  # libFuzzer's own seconds ("Done N runs in S seconds"); a run stopped by a finding has no such
+  # line, so then the wall-clock seconds of the whole run.
+  secs=$(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | grep -o 'in [0-9]*' | grep -o '[0-9]*' || true)
+  secs=${secs:-$((SECONDS - t0))}
   rate=$(( secs > 0 ? runs / secs : runs ))
   # Coverage: the last status line's counters (#N ... cov: E ft: F ...), edges and features.
   last=$(grep -E '^#[0-9]+.* cov: [0-9]+' "$log" | tail -n 1 || true)
