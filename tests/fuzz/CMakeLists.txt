@@ -21,7 +21,7 @@ foreach(format pcd ply bin npy las)
     list(APPEND _extra FUZZ_WITH_LAS_FILE)  # also every field, the CRS and the classified copy
   endif()
   if(TARGET pcl_terrain_stepfield)
-    set(_extra FUZZ_WITH_STEPFIELD)
+    list(APPEND _extra FUZZ_WITH_STEPFIELD)  # append: a set() here dropped fuzz_las's FUZZ_WITH_LAS_FILE
     list(APPEND _deps pcl_terrain::stepfield)
   endif()
   pcl_terrain_add_fuzzer(fuzz_${format} SOURCES fuzz_cloud.cpp DEPENDS ${_deps}
@@ -51,4 +51,8 @@ if(TARGET pcl_terrain_texton)
                          DEFINITIONS FUZZ_TARGET_IMAGE=1)
   pcl_terrain_add_fuzzer(fuzz_texton_model SOURCES fuzz_texton_inputs.cpp DEPENDS pcl_terrain::texton
                          DEFINITIONS FUZZ_TARGET_MODEL=1)
+endif()
+pcl_terrain_add_fuzzer(fuzz_poses SOURCES fuzz_poses.cpp DEPENDS pcl_terrain::common)
+if(TARGET pcl_terrain_sim)
+  pcl_terrain_add_fuzzer(fuzz_dem SOURCES fuzz_dem.cpp DEPENDS pcl_terrain::sim)
 endif()

@@ -97,6 +97,12 @@ bool HeightField::finalize(std::string& error) {
             " nodes is outside 2 .. " + std::to_string(kMaxDemNodes) + " per axis";
     return false;
   }
+  if (std::int64_t(nx) * ny > kMaxDemTotalNodes) {
+    error = "DEM size " + std::to_string(nx) + " x " + std::to_string(ny) + " nodes" +
+            " is beyond the limit of " + std::to_string(kMaxDemTotalNodes) +
+            " nodes (256 MiB of heights)";
+    return false;
+  }
   if (!(resolution > 0.0) || !(resolution <= kMaxDemResolution)) {
     char text[96];
     std::snprintf(text, sizeof text, "DEM resolution %g m is outside (0, %g] m", resolution,

@@ -20,7 +20,8 @@ bool demGeoTiffSupported();
 ///   resolution (node = pixel centre, rows flipped so that j grows with y), values equal to the
 ///   band's nodata become NaN. Rotated or sheared geotransforms and non-square pixels are refused.
 ///
-/// Refused with the reason: unknown extension, more than kMaxDemNodes per axis, resolution <= 0 or
+/// Refused with the reason: unknown extension, more than kMaxDemNodes per axis or
+/// kMaxDemTotalNodes in all, resolution <= 0 or
 /// > kMaxDemResolution, infinite heights, NaN where the file's nodata is another value, nodata
 /// everywhere, and whatever GDAL reports for a file it cannot read (a TIFF whose header lies).
 /// \return false with "<path>: <reason>" in \a error

@@ -22,6 +22,9 @@ namespace pcl_terrain::sim {
 
 /// \brief The largest DEM accepted along either axis [nodes] (20000 x 20000 floats = 1.6 GB).
 constexpr int kMaxDemNodes = 20000;
+/// \brief Most nodes of a DEM in all: 64 Mi (256 MiB of float heights). A compressed or sparse
+/// GeoTIFF of a few hundred bytes may claim 20000 x 20000 nodes (1.6 GB) and read without error.
+constexpr std::int64_t kMaxDemTotalNodes = std::int64_t(64) * 1024 * 1024;
 /// \brief The coarsest DEM resolution accepted [m].
 constexpr double kMaxDemResolution = 100.0;
 
