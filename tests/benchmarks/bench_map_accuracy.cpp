@@ -29,13 +29,6 @@ bool underVegetation(const sim::Scene& scene, double x, double y) {
   return false;
 }
 
-double quantile(std::vector<float> v, double q) {
-  if (v.empty()) return NAN;
-  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()));
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-  return v[k];
-}
-
 void BM_MapDriveAccuracy(benchmark::State& state) {
   const bool segmented = state.range(0) != 0;
   const sim::Scene scene = test::makeGroundScene(test::GroundScene::Street, 7);
@@ -50,23 +43,10 @@ void BM_MapDriveAccuracy(benchmark::State& state) {
     gs.mount.height = 1.73;
     gs.use_priors = true;
     GroundSegmenter seg(gs);
-    GroundSegmentationResult result;
-    std::vector<float> x, y, z;
     for (int k = 0; k <= 30; ++k) {
       const sim::RobotPose pose{-30.f + 2.f * k, 0.f, 0.f, 0.f};
       test::DriveScan scan = test::renderAt(scene, test::lidar64(1984), pose, 1.73, 7 + k);
-      if (segmented) {
-        x.clear();
-        y.clear();
-        z.clear();
-        for (const auto& p : scan.cloud) {
-          x.push_back(p.x);
-          y.push_back(p.y);
-          z.push_back(p.z);
-        }
-        seg.segment(x.data(), y.data(), z.data(), x.size(), result);
-        scan.labels = seg.labels();
-      }
+      if (segmented) scan.labels = test::segmentedLabels(seg, scan.cloud);
       map.integrate(scan.cloud, scan.labels, scan.map_from_sensor, 0.1 * k);
     }
     std::vector<float> err;
@@ -116,8 +96,8 @@ void BM_MapDriveAccuracy(benchmark::State& state) {
           false_obst += !near;
         }
       }
-    state.counters["elev_err_median_m"] = quantile(err, 0.5);
-    state.counters["elev_err_p95_m"] = quantile(err, 0.95);
+    state.counters["elev_err_median_m"] = test::quantile(err, 0.5);
+    state.counters["elev_err_p95_m"] = test::quantile(err, 0.95);
     state.counters["coverage"] =
         static_cast<double>(covered) / std::max<std::size_t>(1, free_cells);
     state.counters["coverage_street"] =

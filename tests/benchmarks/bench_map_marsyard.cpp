@@ -14,9 +14,9 @@
 #include <pcl_terrain/sim/dem_io.h>
 #include <pcl_terrain/sim/dem_truth.h>
 #include <pcl_terrain/sim/height_field.h>
-#include <pcl_terrain/sim/simulator.h>
 
 #include "ground/ground_scenes.h"
+#include "ground/map_drive.h"
 
 #include <benchmark/benchmark.h>
 
@@ -44,13 +44,6 @@ std::shared_ptr<const sim::HeightField> marsYard(std::string& error) {
   }
   if (!sim::loadDem(path, 0.0, *field, error)) return nullptr;
   return field;
-}
-
-double quantile(std::vector<float> v, double q) {
-  if (v.empty()) return NAN;
-  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()));
-  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
-  return v[k];
 }
 
 void BM_MapMarsYardAccuracy(benchmark::State& state) {
@@ -86,9 +79,6 @@ void BM_MapMarsYardAccuracy(benchmark::State& state) {
     gs.mount.height = kSensorHeight;
     gs.use_priors = true;
     GroundSegmenter seg(gs);
-    GroundSegmentationResult result;
-    std::vector<float> x, y, z;
-    std::vector<std::uint8_t> labels;
     int scans = 0, skipped = 0;
     for (double px = path_x0; px <= path_x1; px += 1.5) {
       const sim::DemPlacement place = sim::placeRobot(*field, px, path_y, 0.0, robot);
@@ -98,28 +88,11 @@ void BM_MapMarsYardAccuracy(benchmark::State& state) {
       }
       SensorMount base;
       base.height = kSensorHeight;
-      const SensorMount mount = base.tilted(place.pitch, place.roll);
-      const sim::Snapshot shot =
-          sim::Simulator(sensor).render(scene, mount, place.pose, 100 + scans);
-      x.clear();
-      y.clear();
-      z.clear();
-      for (const auto& p : shot.sensor_cloud) {
-        x.push_back(p.x);
-        y.push_back(p.y);
-        z.push_back(p.z);
-      }
-      if (segmented) {
-        seg.segment(x.data(), y.data(), z.data(), x.size(), result);
-        labels = seg.labels();
-      } else {
-        labels.assign(x.size(), kGroundLabel);
-      }
-      const Eigen::Isometry3d map_from_sensor =
-          Eigen::Translation3d(place.pose.x, place.pose.y, place.pose.z) *
-          Eigen::AngleAxisd(place.pose.yaw, Eigen::Vector3d::UnitZ()) * mount.robotFromSensor();
-      map.integrate(x.data(), y.data(), z.data(), labels.data(), x.size(), map_from_sensor,
-                    0.1 * scans);
+      test::DriveScan scan = test::renderAt(scene, sensor, place.pose,
+                                            base.tilted(place.pitch, place.roll), 100 + scans);
+      scan.labels = segmented ? test::segmentedLabels(seg, scan.cloud)
+                              : std::vector<std::uint8_t>(scan.cloud.size(), kGroundLabel);
+      map.integrate(scan.cloud, scan.labels, scan.map_from_sensor, 0.1 * scans);
       ++scans;
     }
     std::vector<float> err;
@@ -154,8 +127,8 @@ void BM_MapMarsYardAccuracy(benchmark::State& state) {
       }
     state.counters["scans"] = scans;
     state.counters["placements_too_steep"] = skipped;
-    state.counters["elev_err_median_m"] = quantile(err, 0.5);
-    state.counters["elev_err_p95_m"] = quantile(err, 0.95);
+    state.counters["elev_err_median_m"] = test::quantile(err, 0.5);
+    state.counters["elev_err_p95_m"] = test::quantile(err, 0.95);
     state.counters["coverage"] = static_cast<double>(covered) / std::max<std::size_t>(1, cells);
     state.counters["blocked_cells_true"] = static_cast<double>(blocked);
     state.counters["blocked_found"] =

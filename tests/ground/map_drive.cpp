@@ -6,6 +6,7 @@
 #include <pcl_terrain/sim/primitive.h>
 #include <pcl_terrain/sim/simulator.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -23,6 +24,11 @@ DriveScan renderAt(const sim::Scene& scene, const sim::SensorModel& sensor,
                    const sim::RobotPose& pose, double height, std::uint64_t seed) {
   SensorMount mount;
   mount.height = height;
+  return renderAt(scene, sensor, pose, mount, seed);
+}
+
+DriveScan renderAt(const sim::Scene& scene, const sim::SensorModel& sensor,
+                   const sim::RobotPose& pose, const SensorMount& mount, std::uint64_t seed) {
   const sim::Snapshot shot = sim::Simulator(sensor).render(scene, mount, pose, seed);
   DriveScan out;
   const auto& src = shot.sensor_cloud;
@@ -73,6 +79,29 @@ float truthObstacle(const sim::Scene& scene, float x, float y) {
     return !groundKind(p.kind) && p.shape != sim::Shape::Scatter;
   });
   return top > g ? top - g : std::numeric_limits<float>::quiet_NaN();
+}
+
+std::vector<std::uint8_t> segmentedLabels(GroundSegmenter& segmenter,
+                                          const pcl::PointCloud<pcl::PointXYZ>& cloud) {
+  std::vector<float> x, y, z;
+  x.reserve(cloud.size());
+  y.reserve(cloud.size());
+  z.reserve(cloud.size());
+  for (const auto& p : cloud) {
+    x.push_back(p.x);
+    y.push_back(p.y);
+    z.push_back(p.z);
+  }
+  GroundSegmentationResult result;
+  segmenter.segment(x.data(), y.data(), z.data(), x.size(), result);
+  return segmenter.labels();
+}
+
+double quantile(std::vector<float> v, double q) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()));
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+  return v[k];
 }
 
 }  // namespace pcl_terrain::test

@@ -1,6 +1,8 @@
 #pragma once
 // Drives for the TraversabilityMap tests, benchmark and measurements: simulated lidar64 scans of a
 // scene at known robot poses, with the scene's exact ground heights and obstacle tops as truth.
+#include <pcl_terrain/common/sensor_mount.h>
+#include <pcl_terrain/ground/ground_segmenter.h>
 #include <pcl_terrain/sim/scene.h>
 #include <pcl_terrain/sim/sensor_model.h>
 
@@ -21,9 +23,20 @@ struct DriveScan {
   Eigen::Isometry3d map_from_sensor = Eigen::Isometry3d::Identity();
 };
 
-/// Renders scene from the robot pose with a level sensor height [m] above the robot's ground.
+/// Renders scene from the robot pose with the sensor at mount (robot frame: the robot's ground at
+/// z = 0, its attitude in the mount's pitch and roll); map_from_sensor = pose * robot_from_sensor.
+DriveScan renderAt(const sim::Scene& scene, const sim::SensorModel& sensor,
+                   const sim::RobotPose& pose, const SensorMount& mount, std::uint64_t seed);
+/// The same with a level sensor height [m] above the robot's ground.
 DriveScan renderAt(const sim::Scene& scene, const sim::SensorModel& sensor,
                    const sim::RobotPose& pose, double height, std::uint64_t seed);
+
+/// GroundSegmenter's labels (1 ground, the cloud's order) of one sensor-frame cloud.
+std::vector<std::uint8_t> segmentedLabels(GroundSegmenter& segmenter,
+                                          const pcl::PointCloud<pcl::PointXYZ>& cloud);
+
+/// The q-quantile of v (the element at rank q * size), NaN for an empty v.
+double quantile(std::vector<float> v, double q);
 
 /// The exact height of the scene's highest ground-kind surface at (x, y) [m] (a vertical ray),
 /// NaN where there is none.
