@@ -67,15 +67,9 @@ bool detail::loadDemGeoTiff(const std::string& path, HeightField& f, std::string
     error = "GeoTIFF has no raster band";
     return false;
   }
-  if (cols < 2 || rows < 2 || cols > kMaxDemNodes || rows > kMaxDemNodes) {
-    error = "GeoTIFF size " + std::to_string(cols) + " x " + std::to_string(rows) +
-            " is outside 2 .. " + std::to_string(kMaxDemNodes) + " per axis";
-    return false;
-  }
-  if (std::int64_t(cols) * rows > kMaxDemTotalNodes) {
-    error = "GeoTIFF size " + std::to_string(cols) + " x " + std::to_string(rows) +
-            " is beyond the limit of " + std::to_string(kMaxDemTotalNodes) +
-            " nodes (256 MiB of heights)";
+  std::string why;
+  if (!demSizeFits(cols, rows, why)) {  // from the header, before any row is read
+    error = "GeoTIFF size " + why;
     return false;
   }
   double gt[6] = {0, 1, 0, 0, 0, -1};

@@ -91,16 +91,24 @@ bool HeightField::normalAt(double x, double y, Eigen::Vector3f& normal) const {
   return true;
 }
 
-bool HeightField::finalize(std::string& error) {
+bool demSizeFits(std::int64_t nx, std::int64_t ny, std::string& why) {
+  const std::string size = std::to_string(nx) + " x " + std::to_string(ny) + " nodes";
   if (nx < 2 || ny < 2 || nx > kMaxDemNodes || ny > kMaxDemNodes) {
-    error = "DEM size " + std::to_string(nx) + " x " + std::to_string(ny) +
-            " nodes is outside 2 .. " + std::to_string(kMaxDemNodes) + " per axis";
+    why = size + " is outside 2 .. " + std::to_string(kMaxDemNodes) + " per axis";
     return false;
   }
-  if (std::int64_t(nx) * ny > kMaxDemTotalNodes) {
-    error = "DEM size " + std::to_string(nx) + " x " + std::to_string(ny) + " nodes" +
-            " is beyond the limit of " + std::to_string(kMaxDemTotalNodes) +
-            " nodes (256 MiB of heights)";
+  if (nx * ny > kMaxDemTotalNodes) {
+    why = size + " is beyond the limit of " + std::to_string(kMaxDemTotalNodes) +
+          " nodes (256 MiB of heights)";
+    return false;
+  }
+  return true;
+}
+
+bool HeightField::finalize(std::string& error) {
+  std::string why;
+  if (!demSizeFits(nx, ny, why)) {
+    error = "DEM size " + why;
     return false;
   }
   if (!(resolution > 0.0) || !(resolution <= kMaxDemResolution)) {

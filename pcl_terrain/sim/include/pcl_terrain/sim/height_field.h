@@ -25,6 +25,10 @@ constexpr int kMaxDemNodes = 20000;
 /// \brief Most nodes of a DEM in all: 64 Mi (256 MiB of float heights). A compressed or sparse
 /// GeoTIFF of a few hundred bytes may claim 20000 x 20000 nodes (1.6 GB) and read without error.
 constexpr std::int64_t kMaxDemTotalNodes = std::int64_t(64) * 1024 * 1024;
+/// \brief Whether a grid of nx x ny nodes fits kMaxDemNodes per axis (and at least 2) and
+/// kMaxDemTotalNodes in all; false with "<nx> x <ny> nodes is ..." in \a why. Asked before anything
+/// is allocated (loadDem's readers) and again by HeightField::finalize().
+bool demSizeFits(std::int64_t nx, std::int64_t ny, std::string& why);
 /// \brief The coarsest DEM resolution accepted [m].
 constexpr double kMaxDemResolution = 100.0;
 
