@@ -59,7 +59,7 @@ if(PCL_TERRAIN_BUILD_APPS)
   add_subdirectory(apps)
 endif()
 # The Python module: Debian's interpreter (/usr/bin/python3, where python3-numpy lives), not a pyenv one.
-if(PCL_TERRAIN_BUILD_PYTHON AND BUILD_SHARED_LIBS AND TARGET pcl_terrain_cli AND TARGET pcl_terrain_driving
+if(PCL_TERRAIN_BUILD_PYTHON AND BUILD_SHARED_LIBS AND TARGET pcl_terrain_options AND TARGET pcl_terrain_driving
    AND TARGET pcl_terrain_texton)
   if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python_EXECUTABLE /usr/bin/python3)

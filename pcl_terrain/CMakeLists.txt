@@ -7,5 +7,9 @@ foreach(module sim stepfield driving viz texton)
   pcl_terrain_add_module_subdirectory(${module} ${module})
 endforeach()
 
-# The Python module needs the tools' shared option parsers (apps/common) and the stepfield/driving
-# modules; it is added from the top level after apps/ (see CMakeLists.txt).
+# The option layer stands on the modules above and under the tools and the Python module, which
+# both parse options through it (docs/ARCHITECTURE.md). The Python module is added from the top
+# level (see CMakeLists.txt).
+if(PCL_TERRAIN_BUILD_APPS OR PCL_TERRAIN_BUILD_PYTHON)
+  add_subdirectory(options)
+endif()

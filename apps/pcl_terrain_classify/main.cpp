@@ -7,7 +7,7 @@
 
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/apps/batch_runner.h>
-#include <pcl_terrain/apps/terrain_options.h>
+#include <pcl_terrain/options/terrain_options.h>
 #include <pcl_terrain/apps/tool_shell.h>
 #include <pcl_terrain/common/input_files.h>
 #include <pcl_terrain/common/json_lines.h>
@@ -40,7 +40,7 @@ int runClassify(int argc, char** argv) {
   CLI::App& app = shell.app();
   std::vector<std::string> inputs;
   std::string labels_dir, split_dir;
-  HoughTerrainOptions terrain_options;
+  options::HoughTerrainOptions terrain_options;
   HoughTerrainSettings settings;
   shell.addBatchInputs(inputs);
   app.add_option(
@@ -52,7 +52,7 @@ int runClassify(int argc, char** argv) {
                  "Write DIR/<name>.ground.pcd (the points of --labels' label 1) and "
                  "DIR/<name>.nonground.pcd (the "
                  "other finite points), as pcl_sac_segmentation_plane does");
-  addHoughTerrainOptions(app, terrain_options);
+  options::addHoughTerrainOptions(app, terrain_options);
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
 
   ClassifyJob job;

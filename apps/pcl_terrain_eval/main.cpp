@@ -73,7 +73,7 @@ int runEval(int argc, char** argv) {
                "--run: add the departures from the seed (obstacle check, ramps from the refined "
                "plane) to any preset");
   HoughVariant variant;
-  addDepartureOptions(app, variant.departures, "--run: ");
+  options::addDepartureOptions(app, variant.departures, "--run: ");
   app.add_flag("--no-baseline", no_baseline, "--run: skip the RANSAC-plane baseline");
   app.add_flag("--fit", fit,
                "--run: search t_m, t_h, t_n, t_p at the finest resolution on a train split (even "

@@ -3,7 +3,7 @@
 // baseline.
 #include "manifest.h"
 
-#include <pcl_terrain/apps/classifier_options.h>
+#include <pcl_terrain/options/classifier_options.h>
 #include <pcl_terrain/hough/decision_thresholds.h>
 
 #include <pcl/point_cloud.h>
@@ -17,7 +17,7 @@ namespace pcl_terrain::apps {
 /// extensions, then any single setting given (unset: the preset's value).
 struct HoughVariant {
   bool extensions = false;
-  DepartureOptions departures;  // single departures set on the command line
+  options::DepartureOptions departures;  // single departures set on the command line
   /// Whether any departure is in force for this preset.
   bool departs(const std::string& preset) const;
 };

@@ -12,8 +12,8 @@
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/common/geotiff_writer.h>
 #include <pcl_terrain/apps/batch_runner.h>
-#include <pcl_terrain/apps/ground_options.h>
-#include <pcl_terrain/apps/terrain_options.h>
+#include <pcl_terrain/options/ground_options.h>
+#include <pcl_terrain/options/terrain_options.h>
 #include <pcl_terrain/apps/tool_shell.h>
 #include <pcl_terrain/common/input_files.h>
 #include <pcl_terrain/common/json_lines.h>
@@ -61,8 +61,8 @@ int runGround(int argc, char** argv) {
   bool no_png = false;
   GroundJob job;
   shell.addBatchInputs(inputs);
-  GroundOptions options;
-  addGroundOptions(app, options);
+  options::GroundOptions ground_options;
+  options::addGroundOptions(app, ground_options);
   app.add_option("--labels", job.labels_dir,
                  "Write DIR/<name>.labels.pcd per input: pcl::PointXYZL in the input's order and "
                  "layout, label 1 "
@@ -108,7 +108,7 @@ int runGround(int argc, char** argv) {
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
 
   try {
-    job.settings = options.toSettings(app);
+    job.settings = ground_options.toSettings(app);
     job.settings.use_priors = job.sequence;
     job.nonground_class = parseNongroundClass(nonground_class);
   } catch (const std::invalid_argument& e) {

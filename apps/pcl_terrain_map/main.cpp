@@ -9,7 +9,7 @@
 #include "operator_files.h"
 
 #include <pcl_terrain/apps/printable_text.h>
-#include <pcl_terrain/apps/stepfield_options.h>
+#include <pcl_terrain/options/stepfield_options.h>
 #include <pcl_terrain/apps/tool_shell.h>
 #include <pcl_terrain/common/atomic_write.h>
 #include <pcl_terrain/common/angles.h>
@@ -73,7 +73,7 @@ int runMap(int argc, char** argv) {
   std::string rules_path = drivingDataPath("rules_seed_example.json");
   std::string default_action, attitude_path, train_path, save_rules_path, odometry_path, map_dir;
   std::vector<double> levels{0.05, 0.1, 0.2, 0.3, 0.4};
-  BlockExtractionOptions extraction;
+  options::BlockExtractionOptions extraction;
   // Defaults are the library's, so the tool and a DrivingSession in user code agree.
   DrivingSessionSettings settings;
   BlockTerrainMapSettings& map_settings = settings.map;
@@ -132,7 +132,7 @@ int runMap(int argc, char** argv) {
       ->delimiter(',')
       ->allow_extra_args(false)
       ->capture_default_str();
-  addBlockExtractionOptions(app, extraction);
+  options::addBlockExtractionOptions(app, extraction);
   // Defaults shown from the bound values (the library's), not retyped.
   app.add_option("--max-score", map_settings.max_score, "Largest match score accepted [m]")
       ->capture_default_str();
@@ -174,7 +174,7 @@ int runMap(int argc, char** argv) {
   if (std::string error; !save_rules_path.empty() && !io::checkOutputFile(save_rules_path, error))
     return shell.usageError("--save-rules " + save_rules_path + ": " + error);
   try {
-    settings.extraction = toBlockExtractionSettings(extraction);
+    settings.extraction = options::toBlockExtractionSettings(extraction);
     settings.motion_cost_per_metre = motion_cost[0];
     settings.motion_cost_per_radian = motion_cost[1];
     settings.odometry_cost_per_metre = odometry_cost[0];

@@ -1,7 +1,7 @@
 #include "render_cli.h"
 
-#include <pcl_terrain/apps/classifier_options.h>
-#include <pcl_terrain/apps/mount_options.h>
+#include <pcl_terrain/options/classifier_options.h>
+#include <pcl_terrain/options/mount_options.h>
 
 #include <CLI/CLI.hpp>
 
@@ -34,10 +34,10 @@ std::optional<int> parseCommandLine(ToolShell& shell, int argc, char** argv, Ren
   app.add_flag("-v,--verbose", r.verbose, "also print the time of every view and export");
   // The classifier's options come from the shared CLI piece, so names, help and meaning are
   // exactly pcl_terrain_classify's.
-  ClassifierOptions classifier;
-  MountOptions mount;
-  addMountOptions(app, mount);
-  addClassifierOptions(app, classifier);
+  options::ClassifierOptions classifier;
+  options::MountOptions mount;
+  options::addMountOptions(app, mount);
+  options::addClassifierOptions(app, classifier);
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return exit_code;
   try {
     if (all) r.histogram = r.volume = r.sorted = r.cloud = true;

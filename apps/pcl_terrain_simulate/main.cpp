@@ -5,7 +5,7 @@
 #include "dem_runner.h"
 #include "snapshot_writer.h"
 
-#include <pcl_terrain/apps/mount_options.h>
+#include <pcl_terrain/options/mount_options.h>
 #include <pcl_terrain/apps/tool_shell.h>
 #include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/common/atomic_write.h>
@@ -57,7 +57,7 @@ int runSimulate(int argc, char** argv) {
   double sunlight = 0.0, scale = 1.0;
   double x = 0, y = 0, yaw_deg = 0;
   bool list_scenes = false, list_sensors = false;
-  MountOptions mount;
+  options::MountOptions mount;
   app.add_option("--scene", scene_name, "scene kind (see --list-scenes)");
   app.add_option("--param", params,
                  "scene parameter name=value (repeatable; lists comma-separated)");
@@ -76,7 +76,7 @@ int runSimulate(int argc, char** argv) {
                  "frame of the written points: robot (levelled, floor at z = 0) or sensor")
       ->check(CLI::IsMember({"robot", "sensor"}))
       ->capture_default_str();
-  addMountOptions(app, mount);
+  options::addMountOptions(app, mount);
   app.add_option("--x", x, "robot x in the scene [m]")->capture_default_str();
   app.add_option("--y", y, "robot y in the scene [m]")->capture_default_str();
   app.add_option("--yaw", yaw_deg, "robot heading in the scene [deg]")->capture_default_str();

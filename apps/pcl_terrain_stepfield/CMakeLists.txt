@@ -4,7 +4,7 @@
 # then has); without it the option says so.
 pcl_terrain_add_app(pcl_terrain_stepfield_tool
   SOURCES main.cpp stepfield_job.cpp stepfield_pictures.cpp
-  DEPENDS pcl_terrain_cli pcl_terrain_cli_stepfield pcl_terrain::stepfield CLI11::CLI11
+  DEPENDS pcl_terrain_cli pcl_terrain_options_stepfield pcl_terrain::stepfield CLI11::CLI11
           nlohmann_json::nlohmann_json
   OUTPUT_NAME pcl_terrain_stepfield
   VIZ_DEFINITION PCL_TERRAIN_STEPFIELD_PNG

@@ -9,7 +9,7 @@
 
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/apps/batch_runner.h>
-#include <pcl_terrain/apps/stepfield_options.h>
+#include <pcl_terrain/options/stepfield_options.h>
 #include <pcl_terrain/apps/tool_shell.h>
 #include <pcl_terrain/common/input_files.h>
 #include <pcl_terrain/common/json_lines.h>
@@ -41,10 +41,10 @@ int runStepfieldTool(int argc, char** argv) {
   CLI::App& app = shell.app();
   std::vector<std::string> inputs;
   StepfieldJob job;
-  BlockExtractionOptions extraction;
+  options::BlockExtractionOptions extraction;
   std::vector<double> levels{0.05, 0.1, 0.2, 0.3, 0.4};
   shell.addBatchInputs(inputs);
-  addBlockExtractionOptions(app, extraction);
+  options::addBlockExtractionOptions(app, extraction);
   std::string png_dir;
 #ifdef PCL_TERRAIN_STEPFIELD_PNG
   app.add_option("--png", png_dir,
@@ -69,7 +69,7 @@ int runStepfieldTool(int argc, char** argv) {
 #endif
   job.keep_maps = !png_dir.empty();
   try {
-    static_cast<BlockExtractionSettings&>(job) = toBlockExtractionSettings(extraction);
+    static_cast<BlockExtractionSettings&>(job) = options::toBlockExtractionSettings(extraction);
     job.levels = HeightLevels(levels);
   } catch (const std::invalid_argument& e) {
     return shell.usageError(e.what());

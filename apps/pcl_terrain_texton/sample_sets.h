@@ -1,7 +1,7 @@
 #pragma once
 // Files to samples: loading (errors named, not fatal), view grouping, the train/test splits,
 // tiling of filtered photos so that each photo is filtered once.
-#include <pcl_terrain/apps/texton_options.h>
+#include <pcl_terrain/options/texton_options.h>
 #include <pcl_terrain/apps/tool_shell.h>
 #include <pcl_terrain/texton/dataset.h>
 #include <pcl_terrain/texton/texton_classifier.h>
@@ -13,19 +13,20 @@
 namespace pcl_terrain::texton::app {
 
 using apps::ToolShell;
-// The options live in apps/common so that the Python module registers the same ones.
-using apps::addBoostOptions;
-using apps::addInputOptions;
-using apps::addPipelineOptions;
-using apps::applyMaxSide;
-using apps::BoostOptions;
-using apps::inputFromJson;
-using apps::InputOptions;
-using apps::PipelineOptions;
-using apps::resolveBoostParams;
-using apps::resolveParams;
-using apps::textonResultFields;
-using apps::toJson;
+// The options live in the options layer (pcl_terrain/options) so that the Python module registers
+// the same ones.
+using options::addBoostOptions;
+using options::addInputOptions;
+using options::addPipelineOptions;
+using options::applyMaxSide;
+using options::BoostOptions;
+using options::inputFromJson;
+using options::InputOptions;
+using options::PipelineOptions;
+using options::resolveBoostParams;
+using options::resolveParams;
+using options::textonResultFields;
+using options::toJson;
 
 /// One sample's photos before filtering (several when it has views).
 struct ImageSet {

@@ -21,9 +21,9 @@ target_compile_options(${_extension} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
 # third-party code inlined into ours.
 target_compile_options(${_extension} PRIVATE -Wno-maybe-uninitialized)
 pcl_terrain_batch_sources(${_extension})
-target_link_libraries(${_extension} PRIVATE pcl_terrain_cli pcl_terrain_cli_stepfield pcl_terrain::ground
+target_link_libraries(${_extension} PRIVATE pcl_terrain_options pcl_terrain_options_stepfield pcl_terrain::ground
                       pcl_terrain::stepfield pcl_terrain::driving
-                      pcl_terrain_cli_texton pcl_terrain::texton)
+                      pcl_terrain_options_texton pcl_terrain::texton)
 set(_package_dir ${PROJECT_BINARY_DIR}/python/pcl_terrain)
 set_target_properties(${_extension} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_package_dir})
 foreach(f __init__.py __init__.pyi py.typed)

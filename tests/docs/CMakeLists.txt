@@ -26,3 +26,10 @@ if(Python3_Interpreter_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_comment_layout.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(doc_comments_are_not_split PROPERTIES LABELS docs)
 endif()
+# The module picture of docs/ARCHITECTURE.md holds: no module includes a module above it, nothing
+# in the library or the bindings includes the tools' layer (apps/).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME modules_keep_their_layering
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_module_layering.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(modules_keep_their_layering PROPERTIES LABELS docs)
+endif()

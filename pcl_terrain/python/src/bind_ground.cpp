@@ -3,7 +3,7 @@
 #include "gil.h"
 #include "keywords.h"
 
-#include <pcl_terrain/apps/ground_options.h>
+#include <pcl_terrain/options/ground_options.h>
 #include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/ground/ground_record.h>
 #include <pcl_terrain/ground/hough_ground_segmentation.h>
@@ -25,7 +25,7 @@ HoughGroundSegmentation<pcl::PointXYZ>& segmentationFor(const Pairs& key) {
   if (it == cache.end()) {
     GroundSegmentationSettings settings;
     try {
-      settings = apps::groundSettingsFromKeywords(key);
+      settings = options::groundSettingsFromKeywords(key);
     } catch (const std::invalid_argument& e) {
       throw py::value_error(e.what());
     }

@@ -4,7 +4,7 @@
 #include "keywords.h"
 #include "paths.h"
 
-#include <pcl_terrain/apps/terrain_options.h>
+#include <pcl_terrain/options/terrain_options.h>
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/common/json_lines.h>
 #include <pcl_terrain/hough/classification_record.h>
@@ -38,7 +38,7 @@ CallSettings settingsFrom(const py::kwargs& kwargs) {
     return call;
   }
   try {
-    call.settings = apps::terrainSettingsFromKeywords(call.key);
+    call.settings = options::terrainSettingsFromKeywords(call.key);
   } catch (const std::invalid_argument& e) {
     throw py::value_error(e.what());
   }

@@ -4,7 +4,7 @@
 #include "keywords.h"
 #include "paths.h"
 
-#include <pcl_terrain/apps/stepfield_options.h>
+#include <pcl_terrain/options/stepfield_options.h>
 #include <pcl_terrain/common/angles.h>
 #include <pcl_terrain/driving/condition_text.h>
 #include <pcl_terrain/driving/driving_data.h>
@@ -19,7 +19,7 @@ namespace {
 
 BlockExtractionSettings extractionFrom(const py::kwargs& kwargs) {
   try {
-    return apps::blockExtractionSettingsFromKeywords(keywordPairs(kwargs));
+    return options::blockExtractionSettingsFromKeywords(keywordPairs(kwargs));
   } catch (const std::invalid_argument& e) {
     throw py::value_error(e.what());
   }

@@ -5,7 +5,7 @@
 #include "keywords.h"
 #include "paths.h"
 
-#include <pcl_terrain/apps/texton_options.h>
+#include <pcl_terrain/options/texton_options.h>
 #include <pcl_terrain/common/json_lines.h>
 #include <pcl_terrain/texton/image_io.h>
 #include <pcl_terrain/texton/model_io.h>
@@ -81,7 +81,7 @@ ColourImage toImage(const py::array& image, const std::string& what) {
 
 // A sample: one image array, or a list/tuple of arrays (views of the same ground).
 std::vector<ColourImage> toViews(const py::handle& sample, const std::string& what,
-                                 const apps::InputOptions& input) {
+                                 const options::InputOptions& input) {
   std::vector<ColourImage> views;
   if (py::isinstance<py::list>(sample) || py::isinstance<py::tuple>(sample)) {
     std::size_t i = 0;
@@ -97,7 +97,7 @@ std::vector<ColourImage> toViews(const py::handle& sample, const std::string& wh
     if (!a) throw py::value_error(what + ": not an image array or a list of views");
     views.push_back(toImage(a, what));
   }
-  for (auto& v : views) apps::applyMaxSide(input, v);
+  for (auto& v : views) options::applyMaxSide(input, v);
   return views;
 }
 
@@ -114,7 +114,7 @@ py::array_t<float> imageArray(const ColourImage& img) {
 // A trained or loaded classifier with the input preparation its model file records.
 struct PyTextonClassifier {
   std::optional<texton::TextonClassifier> classifier;
-  apps::InputOptions input;
+  options::InputOptions input;
 
   const texton::TextonClassifier& trained() const {
     if (!classifier || !classifier->trained())
@@ -148,9 +148,9 @@ void bindTexton(py::module_& m) {
       "The texton ground-material classifier (seed 002): filter-bank textons, histograms, a "
       "classifier; single and multi-view samples.")
       .def(py::init([](const py::kwargs& kwargs) {
-             apps::TextonKeywordOptions o;
+             options::TextonKeywordOptions o;
              try {
-               o = apps::textonOptionsFromKeywords(keywordPairs(kwargs));
+               o = options::textonOptionsFromKeywords(keywordPairs(kwargs));
              } catch (const std::invalid_argument& e) {
                throw py::value_error(e.what());
              }
@@ -172,7 +172,7 @@ void bindTexton(py::module_& m) {
             } catch (const texton::ModelError& e) {
               throw py::value_error(e.what());
             }
-            c.input = apps::inputFromJson(tool);
+            c.input = options::inputFromJson(tool);
             if (c.input.tile > 0 || c.input.views || c.input.pair_tiles)
               throw py::value_error(path +
                                     ": trained with --tile, --views or --pair-tiles; classify its "
@@ -212,7 +212,7 @@ void bindTexton(py::module_& m) {
             const texton::TextonResult r = withoutGil([&] { return clf.classify(views); });
             if (!r.ok) throw py::value_error("image: could not be classified");
             nlohmann::json j = io::newRecord(kClassifySchema);
-            j.update(apps::textonResultFields(r, clf.params()));
+            j.update(options::textonResultFields(r, clf.params()));
             return toPython(j);
           },
           py::arg("image"),
@@ -238,7 +238,7 @@ void bindTexton(py::module_& m) {
             const std::string path = path_arg.string();
             const texton::TextonClassifier& clf = c.trained();
             try {
-              texton::saveModel(clf, path, apps::toJson(c.input));
+              texton::saveModel(clf, path, options::toJson(c.input));
             } catch (const texton::ModelError& e) {
               throw py::value_error(e.what());
             }

@@ -12,7 +12,7 @@
 /// - A progress bar on stderr for long jobs when stderr is a terminal.
 /// - Exit 0 all good, 1 some inputs failed, 2 usage error.
 
-#include <pcl_terrain/apps/cli_fwd.h>
+#include <pcl_terrain/options/cli_fwd.h>
 #include <pcl_terrain/apps/progress_bar.h>
 #include <pcl_terrain/common/input_files.h>
 

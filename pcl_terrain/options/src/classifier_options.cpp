@@ -1,4 +1,4 @@
-#include "pcl_terrain/apps/classifier_options.h"
+#include "pcl_terrain/options/classifier_options.h"
 
 #include <CLI/CLI.hpp>
 
@@ -7,7 +7,7 @@
 #include <string>
 #include <stdexcept>
 
-namespace pcl_terrain::apps {
+namespace pcl_terrain::options {
 
 void addClassifierOptions(CLI::App& app, ClassifierOptions& o) {
   const HoughClassifierParameters d;  // the defaults, for the help text
@@ -166,4 +166,4 @@ HoughClassifierParameters toParameters(const ClassifierOptions& o, const SensorM
   return p;
 }
 
-}  // namespace pcl_terrain::apps
+}  // namespace pcl_terrain::options

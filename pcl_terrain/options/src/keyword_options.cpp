@@ -1,11 +1,11 @@
-#include <pcl_terrain/apps/keyword_options.h>
+#include <pcl_terrain/options/keyword_options.h>
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <stdexcept>
 
-namespace pcl_terrain::apps {
+namespace pcl_terrain::options {
 
 void parseKeywords(CLI::App& app,
                    const std::vector<std::pair<std::string, std::string>>& keywords) {
@@ -33,4 +33,4 @@ void parseKeywords(CLI::App& app,
   }
 }
 
-}  // namespace pcl_terrain::apps
+}  // namespace pcl_terrain::options

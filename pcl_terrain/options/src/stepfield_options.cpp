@@ -1,11 +1,11 @@
-#include <pcl_terrain/apps/stepfield_options.h>
+#include <pcl_terrain/options/stepfield_options.h>
 
-#include <pcl_terrain/apps/keyword_options.h>
+#include <pcl_terrain/options/keyword_options.h>
 #include <pcl_terrain/common/angles.h>
 
 #include <CLI/CLI.hpp>
 
-namespace pcl_terrain::apps {
+namespace pcl_terrain::options {
 
 void addBlockExtractionOptions(CLI::App& app, BlockExtractionOptions& o) {
   BlockExtractionSettings& s = o.settings;
@@ -59,4 +59,4 @@ BlockExtractionSettings blockExtractionSettingsFromKeywords(
   return toBlockExtractionSettings(options);
 }
 
-}  // namespace pcl_terrain::apps
+}  // namespace pcl_terrain::options

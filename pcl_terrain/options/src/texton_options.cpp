@@ -1,6 +1,6 @@
-#include <pcl_terrain/apps/texton_options.h>
+#include <pcl_terrain/options/texton_options.h>
 
-#include <pcl_terrain/apps/keyword_options.h>
+#include <pcl_terrain/options/keyword_options.h>
 
 #include <pcl_terrain/common/number_text.h>
 #include <pcl_terrain/texton/preprocess.h>
@@ -13,7 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace pcl_terrain::apps {
+namespace pcl_terrain::options {
 
 using namespace texton;  // the enum parsers and presets of the texton module
 
@@ -284,4 +284,4 @@ TextonKeywordOptions textonOptionsFromKeywords(
   return out;
 }
 
-}  // namespace pcl_terrain::apps
+}  // namespace pcl_terrain::options

@@ -4,12 +4,12 @@
 /// --sensor-pitch,
 /// --sensor-roll, --sensor-yaw, with SensorMount's own defaults.
 
-#include <pcl_terrain/apps/cli_fwd.h>
+#include <pcl_terrain/options/cli_fwd.h>
 #include <pcl_terrain/common/sensor_mount.h>
 
 #include <string>
 
-namespace pcl_terrain::apps {
+namespace pcl_terrain::options {
 
 /// \brief The mount as typed: metres and degrees.
 struct MountOptions {
@@ -31,4 +31,4 @@ struct MountOptions {
 /// shown.
 void addMountOptions(CLI::App& app, MountOptions& options);
 
-}  // namespace pcl_terrain::apps
+}  // namespace pcl_terrain::options

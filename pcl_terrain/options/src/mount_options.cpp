@@ -1,4 +1,4 @@
-#include <pcl_terrain/apps/mount_options.h>
+#include <pcl_terrain/options/mount_options.h>
 
 #include <pcl_terrain/common/angles.h>
 
@@ -6,7 +6,7 @@
 
 #include <stdexcept>
 
-namespace pcl_terrain::apps {
+namespace pcl_terrain::options {
 
 void addMountOptions(CLI::App& app, MountOptions& o) {
   app.add_option("--sensor-height", o.height_m, "Sensor height above the robot's floor [m]")
@@ -43,4 +43,4 @@ SensorMount MountOptions::toMount() const {
   return m;
 }
 
-}  // namespace pcl_terrain::apps
+}  // namespace pcl_terrain::options

@@ -3,13 +3,13 @@
 /// \brief A tool's options from (name, value) pairs, as a script gives them: the Python module's
 /// way to the same names, defaults and checks as the command line.
 
-#include <pcl_terrain/apps/cli_fwd.h>
+#include <pcl_terrain/options/cli_fwd.h>
 
 #include <string>
 #include <utility>
 #include <vector>
 
-namespace pcl_terrain::apps {
+namespace pcl_terrain::options {
 
 /// \brief Parses the pairs into app's options: names are the long options without "--" and with '-'
 /// as '_' (sensor_height, rho_x_range), values as typed on a command line ("0.5", "-45,18",
@@ -17,4 +17,4 @@ namespace pcl_terrain::apps {
 /// CLI11's message (an unknown name, a bad value).
 void parseKeywords(CLI::App& app, const std::vector<std::pair<std::string, std::string>>& keywords);
 
-}  // namespace pcl_terrain::apps
+}  // namespace pcl_terrain::options

@@ -1,7 +1,7 @@
-#include <pcl_terrain/apps/ground_options.h>
+#include <pcl_terrain/options/ground_options.h>
 
-#include <pcl_terrain/apps/keyword_options.h>
-#include <pcl_terrain/apps/terrain_options.h>
+#include <pcl_terrain/options/keyword_options.h>
+#include <pcl_terrain/options/terrain_options.h>
 #include <pcl_terrain/common/angles.h>
 
 #include <CLI/CLI.hpp>
@@ -10,7 +10,7 @@
 
 #include <stdexcept>
 
-namespace pcl_terrain::apps {
+namespace pcl_terrain::options {
 
 namespace {
 // A camera's optical frame (x right, y down, z forward) seen from the REP-103 sensor frame.
@@ -92,4 +92,4 @@ GroundSegmentationSettings groundSettingsFromKeywords(
   return options.toSettings(app);
 }
 
-}  // namespace pcl_terrain::apps
+}  // namespace pcl_terrain::options

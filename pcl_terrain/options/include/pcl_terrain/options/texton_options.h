@@ -3,7 +3,7 @@
 /// \brief Every option of pcl_terrain_texton's pipeline (preset, bank, colour, textons,
 /// classifier), of TextonBoost and of the input protocol, registered once for the tool and for the
 /// Python module, so both take the same names, defaults and checks.
-#include <pcl_terrain/apps/cli_fwd.h>
+#include <pcl_terrain/options/cli_fwd.h>
 #include <pcl_terrain/texton/colour_image.h>
 #include <pcl_terrain/texton/feature_classifier.h>
 #include <pcl_terrain/texton/texton_params.h>
@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-namespace pcl_terrain::apps {
+namespace pcl_terrain::options {
 
 using texton::TextonBoostParams;
 using texton::TextonParams;
@@ -83,4 +83,4 @@ struct TextonKeywordOptions {
 TextonKeywordOptions textonOptionsFromKeywords(
     const std::vector<std::pair<std::string, std::string>>& keywords);
 
-}  // namespace pcl_terrain::apps
+}  // namespace pcl_terrain::options

@@ -4,16 +4,16 @@
 /// of interest, inlier band, kernel), registered once for the tool and for the Python module, so
 /// both take the same names, defaults and checks.
 
-#include <pcl_terrain/apps/cli_fwd.h>
-#include <pcl_terrain/apps/classifier_options.h>
-#include <pcl_terrain/apps/mount_options.h>
+#include <pcl_terrain/options/cli_fwd.h>
+#include <pcl_terrain/options/classifier_options.h>
+#include <pcl_terrain/options/mount_options.h>
 #include <pcl_terrain/hough/hough_terrain_pipeline.h>
 
 #include <string>
 #include <utility>
 #include <vector>
 
-namespace pcl_terrain::apps {
+namespace pcl_terrain::options {
 
 /// \brief The options as typed (degrees, lists).
 struct HoughTerrainOptions {
@@ -43,4 +43,4 @@ void addHoughTerrainOptions(CLI::App& app, HoughTerrainOptions& options);
 HoughTerrainSettings terrainSettingsFromKeywords(
     const std::vector<std::pair<std::string, std::string>>& keywords);
 
-}  // namespace pcl_terrain::apps
+}  // namespace pcl_terrain::options

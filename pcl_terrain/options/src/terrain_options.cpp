@@ -1,13 +1,13 @@
-#include <pcl_terrain/apps/terrain_options.h>
+#include <pcl_terrain/options/terrain_options.h>
 
-#include <pcl_terrain/apps/keyword_options.h>
+#include <pcl_terrain/options/keyword_options.h>
 
 #include <CLI/CLI.hpp>
 
 #include <optional>
 #include <stdexcept>
 
-namespace pcl_terrain::apps {
+namespace pcl_terrain::options {
 
 VoteKernel parseKernelOption(const std::string& name) {
   if (const std::optional<VoteKernel> k = fromString<VoteKernel>(name)) return *k;
@@ -51,4 +51,4 @@ HoughTerrainSettings terrainSettingsFromKeywords(
   return options.toSettings();
 }
 
-}  // namespace pcl_terrain::apps
+}  // namespace pcl_terrain::options

@@ -2,14 +2,14 @@
 /// \file classifier_options.h
 /// \brief The Hough classifier's command-line options, shared by every tool that classifies.
 
-#include <pcl_terrain/apps/cli_fwd.h>
+#include <pcl_terrain/options/cli_fwd.h>
 #include <pcl_terrain/hough/decision_thresholds.h>
 
 #include <optional>
 #include <string>
 #include <vector>
 
-namespace pcl_terrain::apps {
+namespace pcl_terrain::options {
 
 /// \brief The departures from the seed a user can set one by one, in pcl_terrain_classify and
 /// pcl_terrain_eval alike; unset ones keep the preset's value.
@@ -61,4 +61,4 @@ void addClassifierOptions(CLI::App& app, ClassifierOptions& options);
 /// a message naming the option if a value is malformed or impossible.
 HoughClassifierParameters toParameters(const ClassifierOptions& options, const SensorMount& mount);
 
-}  // namespace pcl_terrain::apps
+}  // namespace pcl_terrain::options

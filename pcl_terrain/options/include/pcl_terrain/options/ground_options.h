@@ -4,8 +4,8 @@
 /// limits, kernel), registered once for the tool and for the Python module, so both take the same
 /// names, defaults and checks.
 
-#include <pcl_terrain/apps/cli_fwd.h>
-#include <pcl_terrain/apps/mount_options.h>
+#include <pcl_terrain/options/cli_fwd.h>
+#include <pcl_terrain/options/mount_options.h>
 #include <pcl_terrain/ground/ground_segmentation_settings.h>
 
 #include <optional>
@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-namespace pcl_terrain::apps {
+namespace pcl_terrain::options {
 
 /// \brief The options as typed (degrees; unset optionals keep the preset's values).
 struct GroundOptions {
@@ -42,4 +42,4 @@ void addGroundOptions(CLI::App& app, GroundOptions& options);
 GroundSegmentationSettings groundSettingsFromKeywords(
     const std::vector<std::pair<std::string, std::string>>& keywords);
 
-}  // namespace pcl_terrain::apps
+}  // namespace pcl_terrain::options

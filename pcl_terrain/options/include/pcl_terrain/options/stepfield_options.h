@@ -4,8 +4,8 @@
 /// that pcl_terrain_stepfield and pcl_terrain_map share, so both tools spell and check them the
 /// same way.
 
-#include <pcl_terrain/apps/cli_fwd.h>
-#include <pcl_terrain/apps/mount_options.h>
+#include <pcl_terrain/options/cli_fwd.h>
+#include <pcl_terrain/options/mount_options.h>
 #include <pcl_terrain/stepfield/block_terrain_extractor.h>
 
 #include <array>
@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-namespace pcl_terrain::apps {
+namespace pcl_terrain::options {
 
 /// \brief The options as typed (degrees), before conversion into BlockExtractionSettings.
 struct BlockExtractionOptions {
@@ -38,4 +38,4 @@ BlockExtractionSettings toBlockExtractionSettings(const BlockExtractionOptions& 
 BlockExtractionSettings blockExtractionSettingsFromKeywords(
     const std::vector<std::pair<std::string, std::string>>& keywords);
 
-}  // namespace pcl_terrain::apps
+}  // namespace pcl_terrain::options
