@@ -34,25 +34,22 @@ FileOutcome classifyFile(const std::string& path, const std::string& output_stem
     outcome.result = r.classification;
     outcome.drivable_points = r.drivable.size();
     if (!job.labels_dir.empty() && outcome.result.status != Status::Error) {
-      outcome.labels_file =
+      const std::string file =
           (std::filesystem::path(job.labels_dir) / (output_stem + ".labels.pcd")).string();
-      if (!saveLabelCloud(outcome.labels_file, *cloud, offset, r.drivable, error)) {
-        outcome.labels_file.clear();
+      if (!saveLabelCloud(file, *cloud, offset, r.drivable, error))
         return failed(outcome, "cannot write labels: " + error);
-      }
+      outcome.outputs.push_back(file);
     }
     if (!job.split_dir.empty() && outcome.result.status != Status::Error) {
       // As pcl_sac_segmentation_plane: the drivable plane's points and the rest, in input order,
       // in the file's coordinates (the same writer as pcl_terrain_ground --split).
       const auto base = std::filesystem::path(job.split_dir) / output_stem;
-      outcome.ground_file = base.string() + ".ground.pcd";
-      outcome.nonground_file = base.string() + ".nonground.pcd";
-      if (!saveSplitClouds(outcome.ground_file, outcome.nonground_file, *cloud, offset, r.drivable,
-                           error)) {
-        outcome.ground_file.clear();
-        outcome.nonground_file.clear();
+      const std::string ground_file = base.string() + ".ground.pcd",
+                        nonground_file = base.string() + ".nonground.pcd";
+      if (!saveSplitClouds(ground_file, nonground_file, *cloud, offset, r.drivable, error))
         return failed(outcome, "cannot write --split clouds: " + error);
-      }
+      outcome.outputs.push_back(ground_file);
+      outcome.outputs.push_back(nonground_file);
     }
   } catch (const std::exception& e) {
     return failed(outcome, std::string("internal error: ") + e.what());

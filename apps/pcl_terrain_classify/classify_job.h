@@ -4,6 +4,7 @@
 #include <pcl_terrain/hough/hough_terrain_pipeline.h>
 
 #include <string>
+#include <vector>
 
 namespace pcl_terrain::apps {
 
@@ -19,8 +20,8 @@ struct FileOutcome {
   std::string file;
   TerrainClassification result;  // status Error with result.error set when the file failed
   std::size_t drivable_points = 0;
-  std::string labels_file;                  // written label cloud, if any
-  std::string ground_file, nonground_file;  // written --split clouds, if any
+  // Files written for it, in this order: --labels, then --split's ground and non-ground clouds.
+  std::vector<std::string> outputs;
 };
 
 /// One file; never throws: every failure becomes status Error with a reason. output_stem names the

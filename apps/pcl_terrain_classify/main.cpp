@@ -33,7 +33,8 @@ Poppinga, Birk and Pathak (seed 000). Inputs are in the sensor frame (x forward,
 --roi and the plane coefficients are in the robot frame (levelled, the robot's floor at z = 0).)";
 // What one --json record holds.
 constexpr const char* kJsonHelp =
-    "one classify/1 record per input (class, passable, plane, hits, time_ms; README)";
+    "one classify/1 record per input (class, passable, plane, hits, time_ms, outputs: the files "
+    "written; README)";
 
 int runClassify(int argc, char** argv) {
   ToolShell shell(kTool, kDescription, kClassifySchema, kJsonHelp);

@@ -9,11 +9,7 @@ namespace pcl_terrain::apps {
 nlohmann::json toJson(const FileOutcome& o, const SensorMount& mount) {
   const long drivable = o.result.status == Status::Ok ? static_cast<long>(o.drivable_points) : -1;
   nlohmann::json j = toClassifyRecord(o.file, o.result, mount, drivable);
-  if (!o.labels_file.empty()) j["labels_file"] = o.labels_file;
-  if (!o.ground_file.empty()) {
-    j["ground_file"] = o.ground_file;
-    j["nonground_file"] = o.nonground_file;
-  }
+  if (!o.outputs.empty()) j["outputs"] = o.outputs;
   return j;
 }
 

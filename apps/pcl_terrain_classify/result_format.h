@@ -8,7 +8,8 @@
 
 namespace pcl_terrain::apps {
 
-/// The classify/1 record (pcl_terrain/hough/classification_record.h) plus labels_file when written.
+/// The classify/1 record (pcl_terrain/hough/classification_record.h) plus "outputs" (the files
+/// written, as every tool names them) when files were written.
 nlohmann::json toJson(const FileOutcome& outcome, const SensorMount& mount);
 
 /// "file: floor, passable, plane rho_x 0.0 deg rho_y 0.0 deg d -0.50 m, hits ... [done, 0.4 ms : N

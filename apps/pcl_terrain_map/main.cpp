@@ -65,14 +65,14 @@ RuleCorrection trainFrame(DrivingSession& session, const DrivingFrame& frame,
 }
 
 int runMap(int argc, char** argv) {
-  ToolShell shell(kTool, kDescription, "map/1", kJsonHelp);
+  ToolShell shell(kTool, kDescription, kMapSchema, kJsonHelp);
   CLI::App& app = shell.app();
   std::vector<std::string> inputs;
   bool print_rules = false;
   std::string detectors_path = drivingDataPath("detectors.json");
   std::string rules_path = drivingDataPath("rules_seed_example.json");
   std::string default_action, attitude_path, train_path, save_rules_path, odometry_path, map_dir;
-  std::vector<double> levels{0.05, 0.1, 0.2, 0.3, 0.4};
+  std::vector<double> levels = HeightLevels().levels();
   options::BlockExtractionOptions extraction;
   // Defaults are the library's, so the tool and a DrivingSession in user code agree.
   DrivingSessionSettings settings;
@@ -128,10 +128,7 @@ int runMap(int argc, char** argv) {
                  "module, DIR/map.png "
                  "(top view with the robot's path)")
       ->type_name("DIR");
-  app.add_option("--levels", levels, "Block height levels of the map files L1,L2,... [m]")
-      ->delimiter(',')
-      ->allow_extra_args(false)
-      ->capture_default_str();
+  options::addLevelsOption(app, levels, "the map files");
   options::addBlockExtractionOptions(app, extraction);
   // Defaults shown from the bound values (the library's), not retyped.
   app.add_option("--max-score", map_settings.max_score, "Largest match score accepted [m]")
@@ -211,9 +208,9 @@ int runMap(int argc, char** argv) {
   }
   HeightLevels height_levels;
   try {
-    height_levels = HeightLevels(levels);
+    height_levels = options::toHeightLevels(levels);
   } catch (const std::invalid_argument& e) {
-    return shell.usageError(std::string("--levels: ") + e.what());
+    return shell.usageError(e.what());
   }
   DrivingSession session(settings, std::move(detectors), std::move(*rules));
   std::vector<Eigen::Vector3d>
@@ -249,9 +246,7 @@ int runMap(int argc, char** argv) {
       if (!training->error.empty()) shell.markFailed();
     }
     if (shell.json()) {
-      nlohmann::json record = shell.record();
-      fillJson(record, file, frame, map_settings, training);
-      shell.emit(record);
+      shell.emit(toMapRecord(file, frame, map_settings, training));
     } else {
       std::cout << printableLine(toLine(file, frame, map_settings, training)) << "\n";
     }

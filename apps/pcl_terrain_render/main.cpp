@@ -31,7 +31,8 @@ and the exports need no display. Files: OUT_DIR/<input stem>_<view>.png, _hough.
 Exit: 0 all good, 1 some inputs failed (each named), 2 usage error or no display for --volume.)";
 // What one --json record holds.
 constexpr const char* kJsonHelp =
-    "one render/1 record per input (class, passable, points, written files, time_ms per stage)";
+    "one render/1 record per input (class, passable, points, outputs: the files written, time_ms "
+    "per stage)";
 
 double round3(double v) {
   return std::round(v * 1000.0) / 1000.0;
@@ -48,7 +49,7 @@ nlohmann::json toJson(nlohmann::json j, const std::string& file, const JobReport
     j["passable"] = rep.passable;
     j["points"] = rep.points;
   }
-  j["written"] = rep.written;
+  j["outputs"] = rep.written;
   nlohmann::json stages = nlohmann::json::object();
   for (const auto& [name, ms] : rep.stage_ms) stages[name] = round3(ms);
   j["time_ms"] = {

@@ -37,12 +37,12 @@ constexpr const char* kJsonHelp =
     "one stepfield/1 record per input (grids, blocks with heights and levels, time_ms)";
 
 int runStepfieldTool(int argc, char** argv) {
-  ToolShell shell(kTool, kDescription, "stepfield/1", kJsonHelp);
+  ToolShell shell(kTool, kDescription, kStepfieldSchema, kJsonHelp);
   CLI::App& app = shell.app();
   std::vector<std::string> inputs;
   StepfieldJob job;
   options::BlockExtractionOptions extraction;
-  std::vector<double> levels{0.05, 0.1, 0.2, 0.3, 0.4};
+  std::vector<double> levels = HeightLevels().levels();
   shell.addBatchInputs(inputs);
   options::addBlockExtractionOptions(app, extraction);
   std::string png_dir;
@@ -58,10 +58,7 @@ int runStepfieldTool(int argc, char** argv) {
   app.add_option("--png", png_dir, "Unavailable: this build has no viz module (pictures need it)")
       ->type_name("DIR");
 #endif
-  app.add_option("--levels", levels, "Block height levels L1,L2,... [m]")
-      ->delimiter(',')
-      ->allow_extra_args(false)
-      ->capture_default_str();
+  options::addLevelsOption(app, levels, "the blocks' level_m");
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
 #ifndef PCL_TERRAIN_STEPFIELD_PNG
   if (!png_dir.empty())
@@ -70,7 +67,7 @@ int runStepfieldTool(int argc, char** argv) {
   job.keep_maps = !png_dir.empty();
   try {
     static_cast<BlockExtractionSettings&>(job) = options::toBlockExtractionSettings(extraction);
-    job.levels = HeightLevels(levels);
+    job.levels = options::toHeightLevels(levels);
   } catch (const std::invalid_argument& e) {
     return shell.usageError(e.what());
   }
@@ -88,16 +85,12 @@ int runStepfieldTool(int argc, char** argv) {
     StepfieldOutcome o = runStepfield(files[i], job);
 #ifdef PCL_TERRAIN_STEPFIELD_PNG
     std::string reason;
-    if (!png_dir.empty() && o.status != Status::Error &&
-        !writeStepfieldPngs(o, job, png_dir, stems[i], reason)) {
-      o.status = Status::Error;
-      o.error = "--png: " + reason;
-    }
+    if (!png_dir.empty() && !o.failed() && !writeStepfieldPngs(o, job, png_dir, stems[i], reason))
+      o.fail("--png: " + reason);
 #endif
-    if (!shell.json()) return BatchLine{toLine(o, job), o.status == Status::Error};
-    nlohmann::json record = shell.record();
-    fillJson(record, o, job);
-    return BatchLine{io::toJsonLine(record), o.status == Status::Error};
+    if (!shell.json()) return BatchLine{toLine(o, job), o.failed()};
+    const nlohmann::json record = toRecord(o, job);
+    return BatchLine{io::toJsonLine(record), o.failed()};
   });
   return shell.exitCode();
 }

@@ -4,11 +4,11 @@
 #include <pcl_terrain/common/status.h>
 #include <pcl_terrain/stepfield/block_terrain_extractor.h>
 #include <pcl_terrain/stepfield/height_levels.h>
+#include <pcl_terrain/stepfield/stepfield_record.h>
 
 #include <nlohmann/json.hpp>
 
 #include <map>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,27 +21,26 @@ struct StepfieldJob : BlockExtractionSettings {
   bool keep_maps = false;  // keep heightfield, edges and accumulator for --png
 };
 
-/// What one file gave; status Ok, InsufficientData (well-formed, no grid; error says why) or Error.
+/// What one file gave: the extraction (status Ok, InsufficientData (well-formed, no grid; reason
+/// says why) or Error, with the maps when keep_maps), the frame's counts and the pictures written.
 struct StepfieldOutcome {
-  std::string file, error;
-  Status status = Status::Error;
-  std::size_t points = 0;
-  bool organised = false;
-  std::vector<GridHypothesis> grids;
-  std::vector<Block> blocks;
-  double ms = 0.0;
-  // With keep_maps: what the pictures are drawn from (null when the pipeline stopped before them).
-  std::shared_ptr<const Heightfield> heightfield;
-  std::shared_ptr<const EdgeImage> edges;
-  GridRadonTransform::ConstPtr transform;
+  std::string file;
+  BlockExtraction extraction;
+  StepfieldFrameInfo frame;
   std::vector<std::string> pngs;         // written pictures, in view order
   std::map<std::string, double> png_ms;  // [ms] per view, drawing and writing
+  /// The outcome failed: `why` is the record's error.
+  void fail(std::string why) {
+    extraction.status = Status::Error;
+    extraction.reason = std::move(why);
+  }
+  bool failed() const { return extraction.status == Status::Error; }
 };
 
 /// Loads one file and extracts its blocks; never throws.
 StepfieldOutcome runStepfield(const std::string& file, const StepfieldJob& job);
-/// The stepfield/1 record of an outcome into `record` (which holds the schema).
-void fillJson(nlohmann::json& record, const StepfieldOutcome& o, const StepfieldJob& job);
+/// The stepfield/1 record of an outcome (the library's), with the pictures written.
+nlohmann::json toRecord(const StepfieldOutcome& o, const StepfieldJob& job);
 /// One readable line.
 std::string toLine(const StepfieldOutcome& o, const StepfieldJob& job);
 

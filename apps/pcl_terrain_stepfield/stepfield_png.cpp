@@ -16,12 +16,13 @@ bool drawStepfieldPngs(StepfieldOutcome& o, const StepfieldJob& job, const std::
                        const std::string& name, std::string& error) {
   // No finite point in the heightfield: a well-formed empty result ("no_grid"), nothing to draw.
   // Not an error, so --png never changes the exit code of an input that has no pictures.
-  if (!o.heightfield) return true;
+  const BlockExtraction& ex = o.extraction;
+  if (!ex.heightfield) return true;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   viz::ViewOptions opt;
   opt.title = std::filesystem::path(o.file).filename().string();
-  const viz::ViewOptions map_opt = viz::sizedForField(opt, *o.heightfield);
+  const viz::ViewOptions map_opt = viz::sizedForField(opt, *ex.heightfield);
   viz::ViewOptions acc_opt = opt;
   acc_opt.width = 1280;  // 90 slices of 15 x 15 at 4 px per entry, 15 slices per row
   acc_opt.height = 580;
@@ -42,15 +43,15 @@ bool drawStepfieldPngs(StepfieldOutcome& o, const StepfieldJob& job, const std::
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return true;
   };
-  const Heightfield& f = *o.heightfield;
+  const Heightfield& f = *ex.heightfield;
   if (!emit("heightfield", [&] { return viz::renderHeightfield(f, map_opt); })) return false;
-  if (o.edges &&
-      !emit("edges", [&] { return viz::renderEdges(f, *o.edges, job.edge_threshold, map_opt); }))
+  if (ex.edges &&
+      !emit("edges", [&] { return viz::renderEdges(f, *ex.edges, job.edge_threshold, map_opt); }))
     return false;
-  if (o.transform &&
-      !emit("accumulator", [&] { return viz::renderAccumulator(*o.transform, acc_opt); }))
+  if (ex.transform &&
+      !emit("accumulator", [&] { return viz::renderAccumulator(*ex.transform, acc_opt); }))
     return false;
-  return emit("blocks", [&] { return viz::renderBlocks(f, o.blocks, job.levels, map_opt); });
+  return emit("blocks", [&] { return viz::renderBlocks(f, ex.blocks, job.levels, map_opt); });
 }
 
 }  // namespace

@@ -14,6 +14,7 @@ pcl_terrain_add_module(driving
     src/driving_data.cpp
     src/condition_text.cpp
     src/driving_session.cpp
+    src/map_record.cpp
   PUBLIC_DEPENDS pcl_terrain::stepfield nlohmann_json::nlohmann_json
   PKGCONFIG_REQUIRES pcl_terrain_stepfield nlohmann_json)
 # The default detectors and the seed's example rules: the map tool reads them from here when

@@ -16,5 +16,6 @@ pcl_terrain_add_module(stepfield
     src/block_matcher.cpp
     src/block_terrain_map.cpp
     src/block_terrain_extractor.cpp
+    src/stepfield_record.cpp
   PUBLIC_DEPENDS pcl_terrain::common ${PCL_FILTERS_LIBRARIES}
   PKGCONFIG_REQUIRES pcl_terrain_common pcl_filters)

@@ -12,6 +12,7 @@ pcl_terrain_add_test(test_stepfield
     test_grid_radon_segmenter.cpp
     test_block_terrain_model.cpp
     test_block_matcher.cpp
+    test_stepfield_record.cpp
   DEPENDS pcl_terrain::stepfield pcl_terrain_stepfield_scenes
   LABELS stepfield)
 

@@ -162,7 +162,8 @@ TEST(ClassifyTool, SplitWritesGroundAndTheRest) {
   EXPECT_EQ(ground.size() + rest.size(),
             static_cast<std::size_t>(finite));  // every finite point, once
   EXPECT_GT(ground.size(), 0u);
-  EXPECT_EQ(lines[0]["ground_file"], out + "/ramp.ground.pcd");
+  EXPECT_EQ(lines[0]["outputs"],
+            json::array({out + "/ramp.ground.pcd", out + "/ramp.nonground.pcd"}));
   fs::remove_all(out);
 }
 
@@ -190,8 +191,8 @@ TEST(ClassifyTool, InputsWithTheSameNameGetTheirOwnLabels) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto lines = run.jsonLines();
   ASSERT_EQ(lines.size(), 2u);
-  EXPECT_EQ(lines[0]["labels_file"], out + "/scan.labels.pcd");
-  EXPECT_EQ(lines[1]["labels_file"], out + "/scan_2.labels.pcd");
+  EXPECT_EQ(lines[0]["outputs"], json::array({out + "/scan.labels.pcd"}));
+  EXPECT_EQ(lines[1]["outputs"], json::array({out + "/scan_2.labels.pcd"}));
   pcl::PointCloud<pcl::PointXYZL> first;
   ASSERT_EQ(pcl::io::loadPCDFile(out + "/scan.labels.pcd", first), 0);
   std::size_t drivable = 0;

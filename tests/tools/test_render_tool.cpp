@@ -141,7 +141,11 @@ TEST_F(RenderTool, JsonLinesOnePerInputFailedOnesToo) {
   EXPECT_NE(failed["error"].get<std::string>().find("not a PCD file"), std::string::npos) << first;
   EXPECT_EQ(ok["status"], "ok") << second;
   EXPECT_EQ(ok["class"], "floor") << second;
-  EXPECT_NE(second.find("floor_hough.csv"), std::string::npos) << second;
+  // "outputs": every tool's name for the files an input wrote.
+  ASSERT_TRUE(ok["outputs"].is_array()) << second;
+  std::vector<std::string> names;
+  for (const auto& f : ok["outputs"]) names.push_back(fs::path(f.get<std::string>()).filename());
+  EXPECT_EQ(names, (std::vector<std::string>{"floor_histogram.png", "floor_hough.csv"})) << second;
 }
 
 TEST_F(RenderTool, VolumeWithoutDisplaySaysSoAndExitsTwo) {

@@ -98,9 +98,11 @@ TEST_F(StepfieldTool, PngWritesTheFourPictures) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = r.jsonLines().at(0);
   EXPECT_EQ(j["status"], "ok");
-  ASSERT_EQ(j["png"].size(), 4u);
+  ASSERT_EQ(j["outputs"].size(), 4u);
+  std::size_t k = 0;
   for (const char* view : {"heightfield", "edges", "accumulator", "blocks"}) {
     const fs::path png = fs::path(path("png")) / (std::string("sensor.") + view + ".png");
+    EXPECT_EQ(j["outputs"][k++], png.string()) << "outputs names the pictures in view order";
     EXPECT_TRUE(fs::exists(png)) << png;
     EXPECT_GT(fs::file_size(png), 1000u) << png;
     EXPECT_TRUE(j["png_ms"].contains(view)) << view;

@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <stdexcept>
+
 namespace pcl_terrain::options {
 
 void addBlockExtractionOptions(CLI::App& app, BlockExtractionOptions& o) {
@@ -57,6 +59,32 @@ BlockExtractionSettings blockExtractionSettingsFromKeywords(
   addBlockExtractionOptions(app, options);
   parseKeywords(app, keywords);
   return toBlockExtractionSettings(options);
+}
+
+void addLevelsOption(CLI::App& app, std::vector<double>& levels, const std::string& purpose) {
+  app.add_option("--levels", levels, "Block height levels L1,L2,... [m]: " + purpose)
+      ->delimiter(',')
+      ->allow_extra_args(false)
+      ->capture_default_str();
+}
+
+HeightLevels toHeightLevels(const std::vector<double>& levels) {
+  try {
+    return HeightLevels(levels);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--levels: ") + e.what());
+  }
+}
+
+StepfieldSettings stepfieldSettingsFromKeywords(
+    const std::vector<std::pair<std::string, std::string>>& keywords) {
+  CLI::App app("options");
+  BlockExtractionOptions options;
+  std::vector<double> levels = HeightLevels().levels();
+  addBlockExtractionOptions(app, options);
+  addLevelsOption(app, levels, "the blocks' level_m");
+  parseKeywords(app, keywords);
+  return {toBlockExtractionSettings(options), toHeightLevels(levels)};
 }
 
 }  // namespace pcl_terrain::options

@@ -49,7 +49,7 @@ def ground(points: npt.NDArray[Any], **options: Any) -> Dict[str, Any]:
     (cells holding points: x, y, z [m, robot frame], class, passable, step [m], incline_deg,
     roughness [m], points, ground_points, class_names). options: pcl_terrain_ground's long options."""
 def extract_blocks(points: npt.NDArray[Any], **options: Any) -> Dict[str, Any]:
-    """Stepfield grids, blocks (robot frame [m]) and heightfield, with pcl_terrain_stepfield's options."""
+    """The stepfield/1 record of pcl_terrain_stepfield (its options, levels included) and the heightfield."""
 
 class TraversabilityMap:
     """Elevation / obstacle / cost layers fused over a drive. Keywords: TraversabilityMapSettings'
@@ -135,7 +135,7 @@ class TextonClassifier:
 class DrivingSession:
     def __init__(self, detectors: _Path = ..., rules: _Path = ..., **options: Any) -> None: ...
     def process(self, points: npt.NDArray[Any], roll_deg: float = ..., pitch_deg: float = ...) -> Dict[str, Any]:
-        """action, rule_path, features, blocks, map_blocks, motion (dx, dy [m], dyaw [deg]), motion_status."""
+        """The map/1 record of pcl_terrain_map: action, rule_path, features, blocks, map_blocks, motion {status, quality, dx, dy, dyaw_deg}, pose, ..."""
     @property
     def map_blocks(self) -> List[Dict[str, Any]]: ...
     def rules_text(self) -> str: ...

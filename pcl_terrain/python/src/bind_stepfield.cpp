@@ -9,7 +9,11 @@
 #include <pcl_terrain/driving/condition_text.h>
 #include <pcl_terrain/driving/driving_data.h>
 #include <pcl_terrain/driving/driving_session.h>
+#include <pcl_terrain/driving/map_record.h>
 #include <pcl_terrain/stepfield/block_terrain_extractor.h>
+#include <pcl_terrain/stepfield/stepfield_record.h>
+
+#include <chrono>
 
 #include <pybind11/stl.h>
 
@@ -25,38 +29,36 @@ BlockExtractionSettings extractionFrom(const py::kwargs& kwargs) {
   }
 }
 
-py::list blocksList(const std::vector<Block>& blocks) {
+// The blocks as the stepfield/1 record lists them.
+py::list blocksList(const std::vector<Block>& blocks, const HeightLevels& levels) {
   py::list out;
-  for (const Block& b : blocks)
-    out.append(py::dict(py::arg("x") = b.centre.x(), py::arg("y") = b.centre.y(),
-                        py::arg("height_m") = b.height, py::arg("support") = b.support,
-                        py::arg("spread_m") = b.spread, py::arg("grid") = b.grid,
-                        py::arg("a") = b.a, py::arg("b") = b.b));
+  for (const Block& b : blocks) out.append(toPython(toBlockRecord(b, levels)));
   return out;
 }
 
-py::list gridsList(const std::vector<GridHypothesis>& grids) {
-  py::list out;
-  for (const GridHypothesis& g : grids)
-    out.append(py::dict(py::arg("theta_deg") = rad2deg(g.pose.theta),
-                        py::arg("offset_x_m") = g.pose.offset_x,
-                        py::arg("offset_y_m") = g.pose.offset_y, py::arg("cell_m") = g.pose.cell,
-                        py::arg("support") = g.support));
-  return out;
-}
-
-// extract_blocks(points, **options): grids, blocks and maps of the array.
+// extract_blocks(points, **options): the stepfield/1 record of the array, and its heightfield.
 py::dict extractBlocksOfArray(const py::object& points_arg, const py::kwargs& kwargs) {
   const py::array points = asArray(points_arg);
-  const BlockExtractionSettings settings = extractionFrom(kwargs);
+  options::StepfieldSettings settings;
+  try {
+    settings = options::stepfieldSettingsFromKeywords(keywordPairs(kwargs));
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(e.what());
+  }
   const auto cloud = toCloud(points);
+  StepfieldFrameInfo frame;
+  frame.points = cloud->size();
+  frame.organised = cloud->isOrganized();
   const BlockExtraction ex = withoutGil([&] {
-    BlockTerrainExtractor extractor(settings);
+    const auto t0 = std::chrono::steady_clock::now();
+    BlockTerrainExtractor extractor(settings.extraction);
     extractor.setKeepMaps(true);
-    return extractor.extract(cloud);
+    BlockExtraction out = extractor.extract(cloud);
+    frame.time_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return out;
   });
-  py::dict out(py::arg("status") = toString(ex.status), py::arg("error") = ex.reason,
-               py::arg("grids") = gridsList(ex.grids), py::arg("blocks") = blocksList(ex.blocks));
+  py::dict out = toPython(toStepfieldRecord("<array>", ex, settings.levels, frame));
   if (ex.heightfield) {
     const Heightfield& f = *ex.heightfield;
     std::vector<float> h = f.heights(CellStatistic::Max);
@@ -108,26 +110,18 @@ void bindStepfield(py::module_& m) {
             const DrivingFrame f = withoutGil([&] {
               return s.process(cloud, RobotAttitude{deg2rad(roll_deg), deg2rad(pitch_deg)});
             });
-            py::list features;
-            for (const BlockFeature& b : f.features)
-              if (b.present) features.append(b.name);
-            return py::dict(
-                py::arg("status") = toString(f.status), py::arg("action") = f.inference.conclusion,
-                py::arg("rule_path") = f.inference.fired, py::arg("features") = features,
-                py::arg("blocks") = f.frame_blocks, py::arg("map_blocks") = f.map_blocks,
-                py::arg("motion") = py::make_tuple(f.update.motion.x, f.update.motion.y,
-                                                   rad2deg(f.update.motion.yaw)),
-                py::arg("motion_status") = toString(f.update.status));
+            return toPython(toMapRecord("<array>", f, s.settings().map));
           },
           py::arg("points"), py::arg("roll_deg") = 0.0, py::arg("pitch_deg") = 0.0,
-          "Runs one frame: action, rule_path, features present, blocks, map_blocks, motion (dx, dy "
-          "[m], dyaw [deg]).")
+          "Runs one frame: its map/1 record as pcl_terrain_map --json prints it (\"file\" is "
+          "\"<array>\"): action, rule_path, features, blocks, map_blocks, motion {status, quality, "
+          "dx, dy [m], dyaw_deg}, pose, ...")
       .def_property_readonly(
           "map_blocks",
           [](const DrivingSession& s) {
             std::vector<Block> blocks;
             for (const MapBlock& b : s.map().blocksInMapFrame()) blocks.push_back(b.block);
-            return blocksList(blocks);
+            return blocksList(blocks, HeightLevels());
           },
           "The map's blocks in the map frame.")
       .def(
