@@ -2,6 +2,8 @@
 
 #include "report.h"
 
+#include <pcl_terrain/hough/decision_thresholds.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -71,7 +73,10 @@ std::string percent(const json& v) {
 }  // namespace
 
 const std::vector<std::string>& demPresets() {
-  static const std::vector<std::string> presets = {"planetary", "paper", "extended"};
+  // The DEM table's order: the planetary setting first, the one seed 001 measured.
+  static const std::vector<std::string> presets = {toString(HoughPreset::Planetary),
+                                                   toString(HoughPreset::Paper),
+                                                   toString(HoughPreset::Extended)};
   return presets;
 }
 

@@ -25,8 +25,8 @@ struct HoughVariant {
 /// The classifier settings for one snapshot: the preset ("paper", "planetary", "extended"), the
 /// angular resolution [deg], the variant's departures and the snapshot's sensor mount (no attitude
 /// when the cloud is already in the levelled robot frame).
-HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset,
-                                             double resolution_deg, const HoughVariant& variant);
+HoughClassifierSettings houghParametersFor(const Truth& truth, const std::string& preset,
+                                           double resolution_deg, const HoughVariant& variant);
 
 /// The frame the snapshot's points are in (the manifest's "frame").
 CloudFrame truthFrame(const Truth& truth);

@@ -13,7 +13,7 @@ namespace {
 constexpr std::array<double, 8> kShares = {0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5};
 // by_share index of the extended preset's share (the row "extended" of the result).
 std::size_t extendedShareIndex() {
-  const double share = HoughClassifierParameters::preset("extended").obstacle_check.max_share;
+  const double share = HoughClassifierSettings::preset("extended").obstacle_check.max_share;
   for (std::size_t k = 0; k < kShares.size(); ++k)
     if (std::abs(kShares[k] - share) < 1e-9) return k + 1;
   return 0;  // not on the grid: the row shows the check off
@@ -36,7 +36,7 @@ void ThresholdFit::add(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, co
   if (!truth.valid) return;
   resolution_deg_ = resolution_deg;
   extensions_ = variant.departs(preset);
-  HoughClassifierParameters params = houghParametersFor(truth, preset, resolution_deg, variant);
+  HoughClassifierSettings params = houghParametersFor(truth, preset, resolution_deg, variant);
   // The check runs on every non-obstacle verdict but never fires (share > 1 is impossible): its
   // share is kept and each candidate share is applied below.
   params.obstacle_check.enabled = true;
@@ -51,7 +51,7 @@ void ThresholdFit::add(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, co
   classifier.levelPoints(pts);
   const std::size_t split = train ? 0 : 1;
   for (auto& c : combos_) {
-    HoughClassifierParameters p = params;
+    HoughClassifierSettings p = params;
     p.thresholds = {c.t_m, c.t_h, c.t_n, c.t_p};
     TerrainClassification decided;
     decideTerrainClass(*first.space, pts.view(), p, decided, pts.finite);

@@ -13,7 +13,7 @@ extern "C" bool pcl_terrain_ground_grid_png(const pcl_terrain::TraversabilityGri
                                             const pcl_terrain::apps::GroundOutcome& o,
                                             const std::string& path, std::string& error) {
   using namespace pcl_terrain;
-  viz::TraversabilityViewOptions options;
+  viz::TraversabilityViewSettings options;
   options.title = std::filesystem::path(o.file).filename().string();
   char line[160];
   std::snprintf(line, sizeof(line),

@@ -9,7 +9,7 @@
 extern "C" bool pcl_terrain_ground_map_png(const pcl_terrain::TraversabilityMap& map,
                                            const std::string& path, std::string& error) {
   using namespace pcl_terrain;
-  viz::TraversabilityMapViewOptions options;
+  viz::TraversabilityMapViewSettings options;
   options.title = "traversability map";
   char line[160];
   std::snprintf(line, sizeof(line), "%zu scans, %zu cells with ground", map.path().size(),

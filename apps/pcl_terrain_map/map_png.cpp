@@ -18,7 +18,7 @@ extern "C" bool pcl_terrain_map_png(const pcl_terrain::BlockTerrainMap& map,
   using namespace pcl_terrain;
   std::vector<Block> blocks;
   for (const MapBlock& m : map.blocksInMapFrame()) blocks.push_back(m.block);
-  viz::ViewOptions options;
+  viz::ViewSettings options;
   options.width = 1024;
   options.height = 720;
   options.title = "pcl_terrain_map";

@@ -41,8 +41,8 @@ double round3(double v) {
 // The render/1 record; keys follow pcl_terrain_classify's where they mean the same.
 nlohmann::json toJson(nlohmann::json j, const std::string& file, const JobReport& rep) {
   j["file"] = file;
-  j["status"] = rep.ok ? "ok" : "error";
-  if (!rep.ok) j["error"] = rep.error;
+  j["status"] = toString(rep.status);
+  if (rep.status != Status::Ok) j["error"] = rep.error;
   if (rep.classify_ms > 0.0) {
     j["class"] =
         rep.terrain_class.empty() ? nlohmann::json(nullptr) : nlohmann::json(rep.terrain_class);
@@ -89,9 +89,9 @@ int runRender(int argc, char** argv) {
     const JobReport rep = renderOne(file, names.claim(file), request, !display_missing);
     progress->clear();
     if (shell.json()) {
-      if (!rep.ok) shell.markFailed();
+      if (rep.status != Status::Ok) shell.markFailed();
       shell.emit(toJson(shell.record(), file, rep));
-    } else if (!rep.ok) {
+    } else if (rep.status != Status::Ok) {
       shell.reportFailure(file, rep.error);
     } else if (!shell.quiet()) {
       std::printf("%s: %s, %zu files [done, %.1f ms classify + %.1f ms render : %zu points]\n",

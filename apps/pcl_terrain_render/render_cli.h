@@ -16,10 +16,10 @@ struct RenderRequest {
   std::string out_dir;              // where the PNG/VTI/CSV files go
   bool histogram = false, volume = false, sorted = false, cloud = false;  // the four views
   bool export_vti = false, export_csv = false;
-  bool classify = false;                 // overlay the decision in a corner of every view
-  bool verbose = false;                  // time of every view on stdout
-  int width = 1024, height = 640;        // [px]
-  HoughClassifierParameters parameters;  // preset + overrides, validated
+  bool classify = false;               // overlay the decision in a corner of every view
+  bool verbose = false;                // time of every view on stdout
+  int width = 1024, height = 640;      // [px]
+  HoughClassifierSettings parameters;  // preset + overrides, validated
   CloudFrame input_frame = CloudFrame::Sensor;
 };
 

@@ -63,7 +63,7 @@ JobReport renderOne(const std::string& path, const std::string& stem, const Rend
                                             : std::string(toString(result.status));
 
   const auto t1 = Clock::now();
-  viz::ViewOptions o;
+  viz::ViewSettings o;
   o.width = r.width;
   o.height = r.height;
   o.title = std::filesystem::path(path).filename().string();
@@ -114,8 +114,8 @@ JobReport renderOne(const std::string& path, const std::string& stem, const Rend
     failures.push_back(e.what());
   }
   rep.render_ms = msSince(t1);
-  rep.ok = failures.empty();
-  if (!rep.ok)
+  rep.status = failures.empty() ? Status::Ok : Status::Error;
+  if (rep.status != Status::Ok)
     rep.error =
         failures.front() +
         (failures.size() > 1 ? " (and " + std::to_string(failures.size() - 1) + " more)" : "");

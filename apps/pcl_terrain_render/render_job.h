@@ -2,6 +2,8 @@
 // One input file through the tool: load, classify, draw the requested views, write the files.
 #include "render_cli.h"
 
+#include <pcl_terrain/common/status.h>
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -10,10 +12,10 @@ namespace pcl_terrain::apps {
 
 /// What happened to one input.
 struct JobReport {
-  bool ok = false;            // every requested file was written
-  std::string error;          // one line, without the file name
-  std::string summary;        // class and passability, for the stdout line
-  std::string terrain_class;  // class name when the classification is ok
+  Status status = Status::Error;  // ok: every requested file was written
+  std::string error;              // why not, one line, without the file name
+  std::string summary;            // class and passability, for the stdout line
+  std::string terrain_class;      // class name when the classification is ok
   bool passable = false;
   std::vector<std::string> written;                      // paths of the files written
   std::size_t points = 0;                                // finite points classified [count]

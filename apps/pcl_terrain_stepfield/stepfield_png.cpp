@@ -20,10 +20,10 @@ bool drawStepfieldPngs(StepfieldOutcome& o, const StepfieldJob& job, const std::
   if (!ex.heightfield) return true;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  viz::ViewOptions opt;
+  viz::ViewSettings opt;
   opt.title = std::filesystem::path(o.file).filename().string();
-  const viz::ViewOptions map_opt = viz::sizedForField(opt, *ex.heightfield);
-  viz::ViewOptions acc_opt = opt;
+  const viz::ViewSettings map_opt = viz::sizedForField(opt, *ex.heightfield);
+  viz::ViewSettings acc_opt = opt;
   acc_opt.width = 1280;  // 90 slices of 15 x 15 at 4 px per entry, 15 slices per row
   acc_opt.height = 580;
   const auto emit = [&](const std::string& view, const std::function<viz::Canvas()>& draw) {

@@ -19,7 +19,7 @@ namespace pcl_terrain::texton::app {
 namespace {
 
 // What best_distance measures: the nn/ncm histogram distance, or minus the SVM decision value.
-std::string scoreName(const TextonParams& p) {
+std::string scoreName(const TextonSettings& p) {
   return p.classifier == ClassifierType::Svm ? "svm" : toString(p.distance);
 }
 
@@ -47,17 +47,17 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
       const ImageSet& set = sets[i];
       const TextonResult r = clf.classify(set.views);
       progress->clear();
-      if (!r.ok) {
+      if (r.status != Status::Ok) {
         shell.reportFailure(set.name, "could not be classified");
       } else if (shell.json()) {
         nlohmann::json j = shell.record();
         j.update({{"sample", set.name}, {"views", set.views.size()}});
-        j.update(textonResultFields(r, clf.params()));
+        j.update(textonResultFields(r, clf.settings()));
         shell.emit(j);
       } else {
         std::printf("%s (%zu views): %s (%s %.4f; next %s %.4f)\n",
                     apps::printableLine(set.name).c_str(), set.views.size(), r.label.c_str(),
-                    scoreName(clf.params()).c_str(), r.best_distance,
+                    scoreName(clf.settings()).c_str(), r.best_distance,
                     r.second_label.empty() ? "-" : r.second_label.c_str(), r.second_distance);
       }
       std::fflush(stdout);
@@ -82,7 +82,7 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
     applyMaxSide(in, img);
     const TextonResult r = clf.classify({img});
     progress->clear();
-    if (!r.ok) {
+    if (r.status != Status::Ok) {
       shell.reportFailure(f, "could not be classified");
       continue;
     }
@@ -97,14 +97,15 @@ int runClassify(ToolShell& shell, const ClassifyArgs& a) {
     if (shell.json()) {
       nlohmann::json j = shell.record();
       j["file"] = f;
-      j.update(textonResultFields(r, clf.params()));
+      j.update(textonResultFields(r, clf.settings()));
       j["time_ms"] = nowMs() - t0;
       shell.emit(j);
     } else {
       std::printf("%s: %s (%s %.4f; next %s %.4f) [done, %.1f ms : %dx%d px]\n",
-                  apps::printableLine(f).c_str(), r.label.c_str(), scoreName(clf.params()).c_str(),
-                  r.best_distance, r.second_label.empty() ? "-" : r.second_label.c_str(),
-                  r.second_distance, nowMs() - t0, img.width(), img.height());
+                  apps::printableLine(f).c_str(), r.label.c_str(),
+                  scoreName(clf.settings()).c_str(), r.best_distance,
+                  r.second_label.empty() ? "-" : r.second_label.c_str(), r.second_distance,
+                  nowMs() - t0, img.width(), img.height());
     }
     std::fflush(stdout);
   }

@@ -16,7 +16,7 @@ namespace pcl_terrain::texton::app {
 
 int runTrainBoost(ToolShell& shell, const TrainArgs& a) {
   const double t0 = nowMs();
-  const TextonBoostParams params = resolveBoostParams(a.boost);
+  const TextonBoostSettings params = resolveBoostParams(a.boost);
   std::size_t files = 0;
   const auto sets = tileImageSets(loadClassDirectory(shell, a.dir, a.input, &files), a.input, 1.0);
   if (sets.empty()) {
@@ -69,7 +69,7 @@ int runClassifyBoost(ToolShell& shell, const ClassifyArgs& a) {
     const double t0 = nowMs();
     const TextonResult r = tb.classify(set.views);
     progress->clear();
-    if (!r.ok) {
+    if (r.status != Status::Ok) {
       shell.reportFailure(set.name, "could not be classified");
       continue;
     }

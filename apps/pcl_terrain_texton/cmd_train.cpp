@@ -18,7 +18,7 @@ double nowMs() {
 int runTrain(ToolShell& shell, const TrainArgs& a) {
   if (a.method == "textonboost") return runTrainBoost(shell, a);
   const double t0 = nowMs();
-  const TextonParams params = resolveParams(a.pipeline);
+  const TextonSettings params = resolveParams(a.pipeline);
   std::size_t files = 0;
   const auto sets = loadClassDirectory(shell, a.dir, a.input, &files);
   if (sets.empty()) {
@@ -56,14 +56,14 @@ int runTrain(ToolShell& shell, const TrainArgs& a) {
               {"samples", rs.size()},
               {"textons", clf.dictionary().size()},
               {"dims", clf.dictionary().dims()},
-              {"classifier", toString(clf.params().classifier)},
+              {"classifier", toString(clf.settings().classifier)},
               {"status", "ok"},
               {"time_ms", ms}});
     shell.emit(j);
   } else {
     std::printf("[done, %.1f ms : %zu files, %zu samples, %d textons x %d responses, %s] -> %s\n",
                 ms, files, rs.size(), clf.dictionary().size(), clf.dictionary().dims(),
-                toString(clf.params().classifier), a.model.c_str());
+                toString(clf.settings().classifier), a.model.c_str());
   }
   return shell.exitCode();
 }

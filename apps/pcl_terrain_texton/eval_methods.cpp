@@ -17,9 +17,9 @@ SplitOutcome runSplit(const std::vector<std::vector<Tile>>& tiles, const Split& 
   for (std::size_t i : sp.train)
     for (const auto& t : tiles[i]) tr.push_back(&t);
   o.train_samples = tr.size();
-  o.ok = train(tr);
+  o.status = train(tr) ? Status::Ok : Status::Error;
   o.train_ms = nowMs() - t0;
-  if (!o.ok) return o;
+  if (o.status != Status::Ok) return o;
   const double t1 = nowMs();
   for (std::size_t i : sp.test)
     for (const auto& t : tiles[i]) {
@@ -32,12 +32,12 @@ SplitOutcome runSplit(const std::vector<std::vector<Tile>>& tiles, const Split& 
 
 class TextonRunner : public MethodRunner {
  public:
-  TextonRunner(const TextonParams& p, const InputOptions& in, const Protocol& pr)
-      : params_(p), clf_(p) {
+  TextonRunner(const TextonSettings& p, const InputOptions& in, const Protocol& pr)
+      : settings_(p), clf_(p) {
     for (const auto& s : pr.samples) tiles_.push_back(mapSets(clf_, {s}, in));
   }
   SplitOutcome run(const Split& sp) override {
-    TextonClassifier clf(params_);
+    TextonClassifier clf(settings_);
     return runSplit(
         tiles_, sp,
         [&](const std::vector<const MapSet*>& train) {
@@ -51,10 +51,10 @@ class TextonRunner : public MethodRunner {
         },
         [&](const MapSet& t) { return clf.classifyMaps(t.views).label; });
   }
-  std::string describe() const override { return "texton " + nlohmann::json(params_).dump(); }
+  std::string describe() const override { return "texton " + nlohmann::json(settings_).dump(); }
 
  private:
-  TextonParams params_;
+  TextonSettings settings_;
   TextonClassifier clf_;  // its maps() prepares the samples (the dictionaries are learnt per split)
   std::vector<std::vector<MapSet>> tiles_;  // per sample: its tiles (or itself)
 };
@@ -90,12 +90,12 @@ class LbpRunner : public MethodRunner {
 // TextonBoost per pixel, a photo labelled by its pixels' vote (several views: their shares summed).
 class TextonBoostRunner : public MethodRunner {
  public:
-  TextonBoostRunner(const TextonBoostParams& p, const InputOptions& in, const Protocol& pr)
-      : params_(p) {
+  TextonBoostRunner(const TextonBoostSettings& p, const InputOptions& in, const Protocol& pr)
+      : settings_(p) {
     for (const auto& s : pr.samples) tiles_.push_back(tileImageSets({s}, in, 1.0));
   }
   SplitOutcome run(const Split& sp) override {
-    TextonBoostClassifier tb(params_);
+    TextonBoostClassifier tb(settings_);
     return runSplit(
         tiles_, sp,
         [&](const std::vector<const ImageSet*>& train) {
@@ -106,10 +106,12 @@ class TextonBoostRunner : public MethodRunner {
         },
         [&](const ImageSet& t) { return tb.classify(t.views).label; });
   }
-  std::string describe() const override { return "textonboost " + nlohmann::json(params_).dump(); }
+  std::string describe() const override {
+    return "textonboost " + nlohmann::json(settings_).dump();
+  }
 
  private:
-  TextonBoostParams params_;
+  TextonBoostSettings settings_;
   std::vector<std::vector<ImageSet>> tiles_;
 };
 
@@ -118,7 +120,7 @@ class TextonBoostRunner : public MethodRunner {
 std::unique_ptr<MethodRunner> makeRunner(const EvalArgs& a, const Protocol& protocol) {
   if (a.method == "textonboost")
     return std::make_unique<TextonBoostRunner>(resolveBoostParams(a.boost), a.input, protocol);
-  const TextonParams p = resolveParams(a.pipeline);
+  const TextonSettings p = resolveParams(a.pipeline);
   if (a.method == "lbp") return std::make_unique<LbpRunner>(a.input, p.downsample, protocol);
   return std::make_unique<TextonRunner>(p, a.input, protocol);
 }

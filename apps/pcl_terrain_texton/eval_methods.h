@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "sample_sets.h"
 
+#include <pcl_terrain/common/status.h>
 #include <pcl_terrain/texton/confusion_matrix.h>
 
 #include <memory>
@@ -15,7 +16,7 @@ struct SplitOutcome {
   ConfusionMatrix cm;
   double train_ms = 0.0, test_ms = 0.0;
   std::size_t train_samples = 0, test_samples = 0;
-  bool ok = false;  // false: training failed
+  Status status = Status::Error;  // error: training failed
 };
 
 /// A method with its per-sample preprocessing done, ready to run splits of one protocol.

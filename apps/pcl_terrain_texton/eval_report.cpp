@@ -73,7 +73,7 @@ void report(ToolShell& shell, const EvalArgs& a, const std::string& title,
   double train_ms = 0.0, test_ms = 0.0;
   bool failed = false;
   for (const auto& o : outcomes) {
-    if (!o.ok) {
+    if (o.status != Status::Ok) {
       failed = true;
       continue;
     }
@@ -101,8 +101,9 @@ void report(ToolShell& shell, const EvalArgs& a, const std::string& title,
               {"train_ms_mean", rates.empty() ? 0.0 : train_ms / rates.size()},
               {"test_ms_mean", rates.empty() ? 0.0 : test_ms / rates.size()}});
     for (std::size_t i = 0; i < outcomes.size(); ++i)
-      j["split_rates"][names[i]] =
-          outcomes[i].ok ? nlohmann::json(outcomes[i].cm.rate()) : nlohmann::json(nullptr);
+      j["split_rates"][names[i]] = outcomes[i].status == Status::Ok
+                                       ? nlohmann::json(outcomes[i].cm.rate())
+                                       : nlohmann::json(nullptr);
     for (const auto& c : pooled.classes()) j["class_rates"][c] = pooled.classRate(c);
     if (!group_of.empty()) {
       j["group_rate"] = grouped.rate();
@@ -115,7 +116,7 @@ void report(ToolShell& shell, const EvalArgs& a, const std::string& title,
     std::printf("%s\n", title.c_str());
     for (std::size_t i = 0; i < outcomes.size(); ++i) {
       const auto& o = outcomes[i];
-      if (!o.ok)
+      if (o.status != Status::Ok)
         std::printf("  %s: training failed\n", apps::printableLine(names[i]).c_str());
       else
         std::printf("  %s: %s (%zu training / %zu test samples) [train %.1f s, test %.1f s]\n",

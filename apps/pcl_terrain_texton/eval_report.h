@@ -38,7 +38,7 @@ int reportWholeDirectory(ToolShell& shell, const EvalArgs& a, const std::string&
     return 1;
   }
   SplitOutcome o;
-  o.ok = true;
+  o.status = Status::Ok;
   const double t0 = nowMs();
   for (const auto& s : prepare(sets)) {
     o.cm.add(s.label, classify(s));

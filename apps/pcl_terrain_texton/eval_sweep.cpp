@@ -39,7 +39,7 @@ std::vector<Set> explode(const std::vector<Set>& sets) {
 // The samples' maps (per sample: its tiles), optionally with every view its own sample.
 using Tiles = std::vector<std::vector<MapSet>>;
 
-Tiles prepare(const TextonParams& p, const InputOptions& in, const Protocol& pr) {
+Tiles prepare(const TextonSettings& p, const InputOptions& in, const Protocol& pr) {
   const TextonClassifier clf(p);
   Tiles t;
   for (const auto& s : pr.samples) t.push_back(mapSets(clf, {s}, in));
@@ -47,7 +47,7 @@ Tiles prepare(const TextonParams& p, const InputOptions& in, const Protocol& pr)
 }
 
 // Mean rate over the splits for each distance of one 1-NN pipeline.
-std::array<double, 3> rowRates(const TextonParams& p, const Tiles& tiles, const Protocol& pr,
+std::array<double, 3> rowRates(const TextonSettings& p, const Tiles& tiles, const Protocol& pr,
                                bool single_views) {
   std::array<double, 3> mean{0.0, 0.0, 0.0};
   for (const auto& sp : pr.splits) {
@@ -82,7 +82,7 @@ void printRow(const std::string& label, const std::array<double, 3>& r) {
 
 int runSweep(const ToolShell& shell, const EvalArgs& a, const Protocol& pr) {
   // Distances only matter to 1-NN: the sweep varies the chosen preset as a 1-NN pipeline.
-  TextonParams base = resolveParams(a.pipeline);
+  TextonSettings base = resolveParams(a.pipeline);
   base.classifier = ClassifierType::NearestNeighbour;
   base.vlad = false;
   const bool multi = a.input.pair_tiles || a.input.views;
@@ -90,7 +90,7 @@ int runSweep(const ToolShell& shell, const EvalArgs& a, const Protocol& pr) {
       "| pipeline (1-NN; mean of %zu split%s) | euclidean | intersection | chi2 "
       "|\n|---|---|---|---|\n",
       pr.splits.size(), pr.splits.size() == 1 ? "" : "s");
-  auto run = [&](const TextonParams& p, const std::string& label, const Tiles* given = nullptr) {
+  auto run = [&](const TextonSettings& p, const std::string& label, const Tiles* given = nullptr) {
     const double t0 = nowMs();
     Tiles own;
     if (!given) own = prepare(p, a.input, pr);
@@ -98,7 +98,7 @@ int runSweep(const ToolShell& shell, const EvalArgs& a, const Protocol& pr) {
     if (multi) {
       printRow(label + ", single view", rowRates(p, tiles, pr, true));
       for (Fusion f : {Fusion::Average, Fusion::Minimum, Fusion::Subtraction}) {
-        TextonParams q = p;
+        TextonSettings q = p;
         q.fusion = f;
         printRow(label + ", 2 views " + toString(f), rowRates(q, tiles, pr, false));
       }
@@ -108,7 +108,7 @@ int runSweep(const ToolShell& shell, const EvalArgs& a, const Protocol& pr) {
     if (!shell.quiet()) std::fprintf(stderr, "[done, %.0f ms : %s]\n", nowMs() - t0, label.c_str());
   };
   for (const auto& b : splitList(a.banks)) {
-    TextonParams p = base;
+    TextonSettings p = base;
     p.bank = fromStringOrThrow<BankType>(b);
     const Tiles tiles = prepare(p, a.input, pr);  // hard and soft share the filtering
     for (BinMode m : {BinMode::Hard, BinMode::Soft}) {
@@ -122,7 +122,7 @@ int runSweep(const ToolShell& shell, const EvalArgs& a, const Protocol& pr) {
     }
   }
   // Ablations of the base towards the seed's recipe, one change at a time.
-  TextonParams p = base;
+  TextonSettings p = base;
   p.weber = false;
   run(p, std::string(toString(p.bank)) + ", no Weber");
   p = base;
@@ -131,7 +131,7 @@ int runSweep(const ToolShell& shell, const EvalArgs& a, const Protocol& pr) {
     p.bins = m;
     run(p, std::string(toString(p.bank)) + ", 10 textons per class, " + toString(m));
   }
-  p = TextonParams::seedRecipe();
+  p = TextonSettings::seedRecipe();
   p.downsample = base.downsample;  // --max-side / --downsample already fix the scale
   run(p, "seed recipe (no normalisation, 100 shared, soft)");
   if (a.lbp) {

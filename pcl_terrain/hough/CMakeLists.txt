@@ -1,6 +1,6 @@
 pcl_terrain_add_module(hough
   SOURCES
-    src/hough_space_parameters.cpp
+    src/hough_space_settings.cpp
     src/decision_thresholds.cpp
     src/terrain_classification.cpp
     src/hough_decision.cpp
@@ -27,4 +27,4 @@ set_source_files_properties(src/vote_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2
 set_source_files_properties(src/refine_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mpopcnt")
 set_source_files_properties(src/vote_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vl;-mavx2;-mbmi2")
 # File-local names that clash with another file's in a unity batch (pcl_terrain_batch_sources).
-set_source_files_properties(src/dominant_plane.cpp src/hough_space_parameters.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+set_source_files_properties(src/dominant_plane.cpp src/hough_space_settings.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

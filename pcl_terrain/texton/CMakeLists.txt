@@ -34,13 +34,13 @@ pcl_terrain_add_module(texton
     src/texton_histogram.cpp
     src/histogram_distance.cpp
     src/view_fusion.cpp
-    src/texton_params.cpp
+    src/texton_settings.cpp
     src/kernel_map.cpp
     src/linear_svm.cpp
     src/feature_classifier.cpp
     src/vlad.cpp
     src/texton_features.cpp
-    src/textonboost_params.cpp
+    src/textonboost_settings.cpp
     src/winn_bank.cpp
     src/texture_layout.cpp
     src/joint_boost.cpp

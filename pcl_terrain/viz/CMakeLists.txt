@@ -24,7 +24,7 @@ pcl_terrain_add_module(viz
     src/axis_ticks.cpp
     src/image_io.cpp
     src/display.cpp
-    src/view_options.cpp
+    src/view_settings.cpp
     src/decision_overlay.cpp
     src/color_bar.cpp
     src/histogram_view.cpp

@@ -158,7 +158,7 @@ void BM_GroundMemoryOver1000Scans(benchmark::State& state) {
 
 /// \brief The Hough classifier (9 deg, the KITTI distance axis) on the same scan.
 void BM_ClassifyWholeScan(benchmark::State& state) {
-  HoughClassifierParameters p;
+  HoughClassifierSettings p;
   p.mount.height = kHeight;
   p.space.d_min = -2.5;
   p.space.d_max = 0.5;

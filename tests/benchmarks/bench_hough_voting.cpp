@@ -68,8 +68,8 @@ const Frame& frame(int scene) {
   return frames.emplace(scene, std::move(f)).first->second;
 }
 
-HoughSpaceParameters spaceAt(double deg) {
-  HoughSpaceParameters p;  // seed defaults: rho_x [-45, 18], rho_y [-45, 45], d [-1, 2) at 0.1 m
+HoughSpaceSettings spaceAt(double deg) {
+  HoughSpaceSettings p;  // seed defaults: rho_x [-45, 18], rho_y [-45, 45], d [-1, 2) at 0.1 m
   p.angular_resolution = deg2rad(deg);
   return p;
 }
@@ -136,7 +136,7 @@ void BM_RansacPlane(benchmark::State& state) {
 /// a preset ("paper": the seed's tree; "extended": plus the obstacle check and ramp typing).
 void classifyAt(benchmark::State& state, double resolution_deg, const char* preset = "paper") {
   const Frame& f = frame(static_cast<int>(state.range(0)));
-  HoughClassifierParameters params = HoughClassifierParameters::preset(preset);
+  HoughClassifierSettings params = HoughClassifierSettings::preset(preset);
   params.space = spaceAt(resolution_deg);
   params.mount.height = 0.5;
   params.mount.pitch = deg2rad(frameSensor().pitch_deg);

@@ -60,7 +60,7 @@ const TextonClassifier& model(BankType bank) {
   static std::map<BankType, std::unique_ptr<TextonClassifier>> cache;
   auto& c = cache[bank];
   if (!c) {
-    TextonParams p = TextonParams::grayHistogram();
+    TextonSettings p = TextonSettings::grayHistogram();
     p.bank = bank;
     c = std::make_unique<TextonClassifier>(p);
     c->train(trainingSet(16, 128));
@@ -169,7 +169,7 @@ void assignment(benchmark::State& state) {
 // iterations), then one histogram per image.
 void trainOn200Images(benchmark::State& state, int size) {
   const std::vector<TextonSample> set = trainingSet(200, size);
-  TextonParams p = TextonParams::grayHistogram();
+  TextonSettings p = TextonSettings::grayHistogram();
   p.bank = bankArg(state);
   for (auto _ : state) {
     TextonClassifier c(p);
@@ -205,11 +205,11 @@ std::vector<TextonSample> colourSet(int count, int size) {
   return s;
 }
 
-// The default pipeline (TextonParams(): Lab colour textons + gray seed15 textons, histograms,
+// The default pipeline (TextonSettings(): Lab colour textons + gray seed15 textons, histograms,
 // VLAD, chi2 kernel map) on one 500x500 colour photo: photo -> the SVM's input feature.
 void defaultImageToFeature(benchmark::State& state) {
   static const TextonClassifier c = [] {
-    TextonClassifier m{TextonParams()};
+    TextonClassifier m{TextonSettings()};
     m.train(colourSet(16, 128));
     return m;
   }();

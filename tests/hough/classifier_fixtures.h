@@ -15,9 +15,9 @@ inline synthetic::SensorSpec tofSensor() {
   return s;
 }
 
-inline HoughClassifierParameters paramsFor(float height, double resolution_deg,
-                                           const synthetic::SensorSpec& s = tofSensor()) {
-  HoughClassifierParameters p;
+inline HoughClassifierSettings paramsFor(float height, double resolution_deg,
+                                         const synthetic::SensorSpec& s = tofSensor()) {
+  HoughClassifierSettings p;
   p.space.angular_resolution = deg2rad(resolution_deg);
   p.mount.height = height;
   p.mount.pitch = deg2rad(s.pitch_deg);

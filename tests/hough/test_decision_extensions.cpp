@@ -30,7 +30,7 @@ TerrainClassification classifyWith(const syn::HeightField& scene, const std::str
                                    double resolution_deg, const ObstacleCheck* check = nullptr) {
   const syn::SensorSpec s = tofSensor();
   auto cloud = syn::renderHeightField(scene, s, kSeed, /*sensor_frame=*/true).makeShared();
-  HoughClassifierParameters p = HoughClassifierParameters::preset(preset);
+  HoughClassifierSettings p = HoughClassifierSettings::preset(preset);
   p.space.angular_resolution = deg2rad(resolution_deg);
   p.mount.height = kHeight;
   p.mount.pitch = deg2rad(s.pitch_deg);
@@ -61,7 +61,7 @@ using namespace extensions_test;
 
 TEST(ObstacleCheck, BoxOnTheFloorIsFloorForThePaperAndObstacleForTheCheck) {
   const syn::HeightField scene = boxOnFloor(0.6f, 1.4f, 0.6f);
-  const ObstacleCheck extended_check = HoughClassifierParameters::preset("extended").obstacle_check;
+  const ObstacleCheck extended_check = HoughClassifierSettings::preset("extended").obstacle_check;
   const double expected_share =
       shareAboveFloor(scene, extended_check.look_ahead, extended_check.min_height);
   ASSERT_GT(expected_share, 0.3) << "the box must cover a good part of the view, seed " << kSeed;
@@ -93,7 +93,7 @@ TEST(ObstacleCheck, ABoxLowerThanTheCheckHeightStaysFloor) {
 
 TEST(ObstacleCheck, PointsBeyondTheLookAheadDoNotCount) {
   const syn::HeightField scene = boxOnFloor(0.6f, 1.4f, 0.6f);
-  ObstacleCheck check = HoughClassifierParameters::preset("extended").obstacle_check;
+  ObstacleCheck check = HoughClassifierSettings::preset("extended").obstacle_check;
   check.look_ahead = 1.3;  // ends before the box (1.4 m ahead)
   const TerrainClassification near = classifyWith(scene, "extended", 9.0, &check);
   EXPECT_EQ(near.terrain_class, TerrainClass::Floor);
@@ -196,8 +196,8 @@ namespace extensions_test {
 
 // Paper constants at resolution_deg with the test sensor's mount; the caller switches departures
 // on.
-HoughClassifierParameters paperAt(double resolution_deg) {
-  HoughClassifierParameters p = HoughClassifierParameters::preset("paper");
+HoughClassifierSettings paperAt(double resolution_deg) {
+  HoughClassifierSettings p = HoughClassifierSettings::preset("paper");
   p.space.angular_resolution = deg2rad(resolution_deg);
   p.mount.height = kHeight;
   p.mount.pitch = deg2rad(tofSensor().pitch_deg);
@@ -205,7 +205,7 @@ HoughClassifierParameters paperAt(double resolution_deg) {
 }
 
 TerrainClassification classifyWithParams(const syn::HeightField& scene,
-                                         const HoughClassifierParameters& p) {
+                                         const HoughClassifierSettings& p) {
   auto cloud =
       syn::renderHeightField(scene, tofSensor(), kSeed, /*sensor_frame=*/true).makeShared();
   HoughPlaneClassifier<pcl::PointXYZ> classifier(p);
@@ -227,14 +227,14 @@ std::size_t pointsWithin(const syn::HeightField& scene, double reach) {
 
 TEST(ExtendedPreset, PaperAndPlanetaryKeepTheSeedsTreeExactly) {
   for (const char* name : {"paper", "planetary"}) {
-    const HoughClassifierParameters p = HoughClassifierParameters::preset(name);
+    const HoughClassifierSettings p = HoughClassifierSettings::preset(name);
     EXPECT_FALSE(p.obstacle_check.enabled) << name;
     EXPECT_FALSE(p.ramp_from_refined_plane) << name;
     EXPECT_DOUBLE_EQ(p.max_range, 0.0) << name;
     EXPECT_FALSE(p.floor_must_lead) << name;
     EXPECT_DOUBLE_EQ(p.dominant_share, 0.0) << name;
   }
-  const HoughClassifierParameters e = HoughClassifierParameters::preset("extended");
+  const HoughClassifierSettings e = HoughClassifierSettings::preset("extended");
   EXPECT_TRUE(e.obstacle_check.enabled);
   EXPECT_TRUE(e.ramp_from_refined_plane);
   EXPECT_DOUBLE_EQ(e.max_range, 4.0);
@@ -249,11 +249,11 @@ TEST(ExtendedPreset, PaperAndPlanetaryKeepTheSeedsTreeExactly) {
 }
 
 TEST(ExtendedPreset, AddExtensionsGivesAnyPresetTheDeparturesAndKeepsItsThresholds) {
-  HoughClassifierParameters planetary = HoughClassifierParameters::preset("planetary");
+  HoughClassifierSettings planetary = HoughClassifierSettings::preset("planetary");
   const DecisionThresholds seed001 = planetary.thresholds;
   planetary.mount.height = 0.45;
   planetary.addExtensions();
-  const HoughClassifierParameters e = HoughClassifierParameters::preset("extended");
+  const HoughClassifierSettings e = HoughClassifierSettings::preset("extended");
   EXPECT_TRUE(planetary.obstacle_check.enabled);
   EXPECT_TRUE(planetary.ramp_from_refined_plane);
   EXPECT_TRUE(planetary.floor_must_lead);
@@ -274,7 +274,7 @@ TEST(ExtendedPreset, AddExtensionsGivesAnyPresetTheDeparturesAndKeepsItsThreshol
 TEST(MaxRange, OnlyPointsWithinTheRangeVote) {
   // Floor with a 3 m wall at 5 m: beyond 4 m nothing votes.
   const syn::HeightField scene = syn::wallScene(kHeight, 5.0f);
-  HoughClassifierParameters p = paperAt(9.0);
+  HoughClassifierSettings p = paperAt(9.0);
   const TerrainClassification all = classifyWithParams(scene, p);
   p.max_range = 4.0;
   const TerrainClassification near = classifyWithParams(scene, p);
@@ -289,7 +289,7 @@ TEST(MaxRange, OnlyPointsWithinTheRangeVote) {
 TEST(MaxRange, FewPointsInRangeStillPassTheValidPixelTest) {
   // 1 m range: few of the frame's pixels vote, but the sensor saw a valid frame (all pixels
   // finite).
-  HoughClassifierParameters p = paperAt(9.0);
+  HoughClassifierSettings p = paperAt(9.0);
   p.max_range = 1.0;
   p.requirements.min_valid_fraction = 0.5;
   const std::size_t expected = pointsWithin(syn::floorScene(kHeight), 1.0);
@@ -308,7 +308,7 @@ TEST(FloorMustLead, ARampCoveringMostOfTheViewIsARampNotFloor) {
   int checked = 0;
   for (float x0 : {1.0f, 1.05f, 1.1f}) {
     const syn::HeightField scene = syn::rampScene(kHeight, x0, 18.f);
-    HoughClassifierParameters p = paperAt(9.0);
+    HoughClassifierSettings p = paperAt(9.0);
     const TerrainClassification paper = classifyWithParams(scene, p);
     ASSERT_EQ(paper.status, Status::Ok) << paper.error;
     if (!(paper.floor_hits > paper.points / 3 && paper.max_hits > paper.floor_hits))
@@ -329,7 +329,7 @@ TEST(FloorMustLead, ARampCoveringMostOfTheViewIsARampNotFloor) {
 }
 
 TEST(FloorMustLead, APlainFloorStaysFloor) {
-  HoughClassifierParameters p = paperAt(9.0);
+  HoughClassifierSettings p = paperAt(9.0);
   p.floor_must_lead = true;
   const TerrainClassification r = classifyWithParams(syn::floorScene(kHeight), p);
   ASSERT_EQ(r.status, Status::Ok) << r.error;
@@ -341,7 +341,7 @@ TEST(DominantShare, ADominantBinIsOnePlaneWhateverThePeakCount) {
   // t_n = 1 makes the seed's peak test fail always (bin_max itself is a peak): obstacle. A bin_max
   // holding more than the dominant share is one plane: the ramp.
   const syn::HeightField scene = syn::rampScene(kHeight, 0.3f, 18.f);
-  HoughClassifierParameters p = paperAt(9.0);
+  HoughClassifierSettings p = paperAt(9.0);
   p.thresholds.t_n = 1;
   const TerrainClassification seed_rule = classifyWithParams(scene, p);
   ASSERT_EQ(seed_rule.status, Status::Ok) << seed_rule.error;
@@ -356,10 +356,10 @@ TEST(DominantShare, ADominantBinIsOnePlaneWhateverThePeakCount) {
 }
 
 TEST(ExtendedPreset, RejectsImpossibleDepartures) {
-  HoughClassifierParameters p = HoughClassifierParameters::preset("extended");
+  HoughClassifierSettings p = HoughClassifierSettings::preset("extended");
   p.dominant_share = 1.5;
   EXPECT_THROW(p.validate(), std::invalid_argument);
-  p = HoughClassifierParameters::preset("extended");
+  p = HoughClassifierSettings::preset("extended");
   p.max_range = -1.0;
   EXPECT_THROW(p.validate(), std::invalid_argument);
   p.max_range = std::numeric_limits<double>::infinity();
@@ -371,7 +371,7 @@ TEST(ObstacleCheck, ACurbTopBeyondTheFloorIsTerrainNotAnObstacle) {
   // the curb top stands 0.15 m off it. Without the plane test those points make an obstacle; they
   // fit one horizontal plane (noise 1 cm at 1 m), so with it they are terrain.
   const syn::HeightField scene = syn::stepScene(kHeight, 1.2f, 0.15f);
-  HoughClassifierParameters p = paperAt(45.0);
+  HoughClassifierSettings p = paperAt(45.0);
   p.obstacle_check.enabled = true;
   p.obstacle_check.min_height = 0.1;
   const TerrainClassification plain = classifyWithParams(scene, p);
@@ -393,7 +393,7 @@ TEST(ObstacleCheck, ACurbTopBeyondTheFloorIsTerrainNotAnObstacle) {
 TEST(ObstacleCheck, AWallIsNoTerrainPlaneEvenIfFlat) {
   // A wall at 1.5 m: its points fit one plane perfectly, but vertical, steeper than the 35 deg
   // limit.
-  HoughClassifierParameters p = paperAt(9.0);
+  HoughClassifierSettings p = paperAt(9.0);
   p.obstacle_check.enabled = true;
   p.obstacle_check.max_terrain_rms = 0.03;
   const TerrainClassification r = classifyWithParams(syn::wallScene(kHeight, 1.5f), p);

@@ -26,8 +26,8 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr floorWithBoxCloud() {
       .makeShared();
 }
 
-HoughClassifierParameters levelParams() {
-  HoughClassifierParameters p;
+HoughClassifierSettings levelParams() {
+  HoughClassifierSettings p;
   p.mount.height = 0.5;
   return p;
 }

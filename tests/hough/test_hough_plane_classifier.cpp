@@ -118,7 +118,7 @@ namespace {
 TerrainClassification classifyFloorWith(const DecisionThresholds& t) {
   const syn::SensorSpec s = tofSensor();
   auto cloud = syn::renderHeightField(syn::floorScene(0.5f), s, kSeed, true).makeShared();
-  HoughClassifierParameters p = paramsFor(0.5f, 9.0);
+  HoughClassifierSettings p = paramsFor(0.5f, 9.0);
   p.thresholds = t;
   HoughPlaneClassifier<pcl::PointXYZ> classifier(p);
   classifier.setInputCloud(cloud);
@@ -180,24 +180,44 @@ TEST(DecisionTree, PeakBinsCountBinsStrictlyAboveTmTimesMax) {
 }
 
 TEST(DecisionTree, Presets) {
-  const auto paper = HoughClassifierParameters::preset("paper").thresholds;
+  const auto paper = HoughClassifierSettings::preset("paper").thresholds;
   EXPECT_DOUBLE_EQ(paper.t_m, 2.0 / 3.0);
   EXPECT_DOUBLE_EQ(paper.t_h, 1.0 / 3.0);
   EXPECT_EQ(paper.t_n, 7);
   EXPECT_DOUBLE_EQ(paper.t_p, 0.2);
-  const auto planetary = HoughClassifierParameters::preset("planetary").thresholds;
+  const auto planetary = HoughClassifierSettings::preset("planetary").thresholds;
   EXPECT_DOUBLE_EQ(planetary.t_m, 0.667);
   EXPECT_DOUBLE_EQ(planetary.t_h, 0.15);
   EXPECT_EQ(planetary.t_n, 6);
   EXPECT_DOUBLE_EQ(planetary.t_p, 0.125);
-  EXPECT_THROW(HoughClassifierParameters::preset("mars"), std::invalid_argument);
+  EXPECT_THROW(HoughClassifierSettings::preset("mars"), std::invalid_argument);
+}
+
+TEST(DecisionTree, PresetNamesComeFromOneTable) {
+  // --preset's check, the eval tables and this message all read enumNameTable(HoughPreset).
+  EXPECT_EQ(enumNames<HoughPreset>(), (std::vector<std::string>{"paper", "planetary", "extended"}));
+  try {
+    HoughClassifierSettings::preset("mars");
+    FAIL() << "an unknown preset was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown preset 'mars' (paper, planetary, extended)");
+  }
+  for (const HoughPreset p : {HoughPreset::Paper, HoughPreset::Planetary, HoughPreset::Extended}) {
+    const HoughClassifierSettings by_value = HoughClassifierSettings::preset(p),
+                                  by_name = HoughClassifierSettings::preset(toString(p));
+    EXPECT_EQ(by_value.thresholds.t_h, by_name.thresholds.t_h) << toString(p);
+    EXPECT_EQ(by_value.obstacle_check.enabled, by_name.obstacle_check.enabled) << toString(p);
+    EXPECT_EQ(by_value.requirements.min_points, by_name.requirements.min_points) << toString(p);
+  }
+  EXPECT_TRUE(HoughClassifierSettings::preset(HoughPreset::Extended).obstacle_check.enabled);
+  EXPECT_EQ(HoughClassifierSettings::preset(HoughPreset::Planetary).requirements.min_points, 50u);
 }
 
 TEST(DecisionTree, PassabilityLimitsAreSettable) {
   const syn::SensorSpec s = tofSensor();
   auto cloud =
       syn::renderHeightField(syn::stepScene(0.5f, 0.7f, 0.1f), s, kSeed, true).makeShared();
-  HoughClassifierParameters p = paramsFor(0.5f, 9.0);
+  HoughClassifierSettings p = paramsFor(0.5f, 9.0);
   p.limits.max_step = 0.05;
   HoughPlaneClassifier<pcl::PointXYZ> classifier(p);
   classifier.setInputCloud(cloud);
@@ -211,7 +231,7 @@ TEST(DecisionTree, PassabilityLimitsAreSettable) {
 TEST(HoughPlaneClassifier, PitchLevelsTheCloud) {
   const syn::SensorSpec s = tofSensor();
   auto cloud = syn::renderHeightField(syn::floorScene(0.5f), s, kSeed, true).makeShared();
-  HoughClassifierParameters p = paramsFor(0.5f, 9.0);
+  HoughClassifierSettings p = paramsFor(0.5f, 9.0);
   p.mount.pitch = 0.0;  // ignore the 20 deg tilt: the floor now looks like a ramp
   HoughPlaneClassifier<pcl::PointXYZ> untilted(p);
   untilted.setInputCloud(cloud);
@@ -243,7 +263,7 @@ TEST(HoughPlaneClassifier, RollIsLevelledToo) {
   syn::SensorSpec s = tofSensor();
   s.roll_deg = 12.0;
   auto cloud = syn::renderHeightField(syn::floorScene(0.5f), s, kSeed, true).makeShared();
-  HoughClassifierParameters p = paramsFor(0.5f, 9.0, s);
+  HoughClassifierSettings p = paramsFor(0.5f, 9.0, s);
   p.mount.roll = deg2rad(12.0);
   HoughPlaneClassifier<pcl::PointXYZ> classifier(p);
   classifier.setInputCloud(cloud);
@@ -328,10 +348,10 @@ TEST(HoughPlaneClassifier, InsufficientData) {
 }
 
 TEST(HoughPlaneClassifier, RejectsImpossibleParameters) {
-  HoughClassifierParameters p;
+  HoughClassifierSettings p;
   p.thresholds.t_m = 1.5;
   EXPECT_THROW(HoughPlaneClassifier<pcl::PointXYZ>{p}, std::invalid_argument);
-  p = HoughClassifierParameters();
+  p = HoughClassifierSettings();
   p.mount.pitch = deg2rad(95.0);
   EXPECT_THROW(HoughPlaneClassifier<pcl::PointXYZ>{p}, std::invalid_argument);
   HoughPlaneClassifier<pcl::PointXYZ> c;
@@ -339,9 +359,9 @@ TEST(HoughPlaneClassifier, RejectsImpossibleParameters) {
 }
 
 TEST(HoughPlaneClassifier, FloorBinIsCentredOnTheFloorUnlessDisabled) {
-  HoughClassifierParameters p;
+  HoughClassifierSettings p;
   p.mount.height = 0.5;  // on a bin edge of the seed's grid
-  const HoughSpaceParameters centred = p.effectiveSpace();
+  const HoughSpaceSettings centred = p.effectiveSpace();
   EXPECT_NEAR(centred.d_min, -1.05, 1e-12);
   EXPECT_NEAR(centred.d_max, 1.95, 1e-12);
   p.center_floor_bin = false;
@@ -349,7 +369,7 @@ TEST(HoughPlaneClassifier, FloorBinIsCentredOnTheFloorUnlessDisabled) {
   // With the seed's grid the floor's hits split over two bins.
   const syn::SensorSpec s = tofSensor();
   auto cloud = syn::renderHeightField(syn::floorScene(0.5f), s, kSeed, true).makeShared();
-  HoughClassifierParameters seed_grid = paramsFor(0.5f, 9.0);
+  HoughClassifierSettings seed_grid = paramsFor(0.5f, 9.0);
   seed_grid.center_floor_bin = false;
   HoughPlaneClassifier<pcl::PointXYZ> classifier(seed_grid);
   classifier.setInputCloud(cloud);

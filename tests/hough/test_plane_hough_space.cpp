@@ -8,7 +8,7 @@
 using namespace pcl_terrain;
 
 TEST(PlaneHoughSpace, SeedDefaultsGiveTheSeedsAxes) {
-  HoughSpaceParameters p;  // 9 deg, rho_x [-45, 18], rho_y [-45, 45], d [-1, 2) at 0.1
+  HoughSpaceSettings p;  // 9 deg, rho_x [-45, 18], rho_y [-45, 45], d [-1, 2) at 0.1
   PlaneHoughSpace space(p);
   EXPECT_EQ(space.numRhoX(), 8);   // -45 ... 18 in 9 deg steps
   EXPECT_EQ(space.numRhoY(), 11);  // -45 ... 45
@@ -22,14 +22,14 @@ TEST(PlaneHoughSpace, SeedDefaultsGiveTheSeedsAxes) {
 
 TEST(PlaneHoughSpace, ZeroIsAlwaysASample) {
   for (double res : {1.0, 7.0, 13.0, 15.0, 45.0}) {
-    HoughSpaceParameters p;
+    HoughSpaceSettings p;
     p.angular_resolution = deg2rad(res);
     PlaneHoughSpace space(p);
     ASSERT_GE(space.rhoXIndex(0.0), 0) << res;
     EXPECT_NEAR(space.rhoX(space.rhoXIndex(0.0)), 0.0, 1e-12) << res;
     ASSERT_GE(space.rhoYIndex(0.0), 0) << res;
   }
-  HoughSpaceParameters p;
+  HoughSpaceSettings p;
   p.angular_resolution = deg2rad(45.0);
   PlaneHoughSpace coarse(p);
   EXPECT_EQ(coarse.numRhoX(), 2);  // -45, 0 (18 is not a multiple of 45)
@@ -77,17 +77,17 @@ TEST(PlaneHoughSpace, FloorPointsPeakInTheFloorBin) {
 }
 
 TEST(PlaneHoughSpace, RejectsImpossibleParameters) {
-  HoughSpaceParameters p;
+  HoughSpaceSettings p;
   p.angular_resolution = 0.0;
   EXPECT_THROW(PlaneHoughSpace{p}, std::invalid_argument);
-  p = HoughSpaceParameters();
+  p = HoughSpaceSettings();
   p.d_min = 2.0;
   p.d_max = -1.0;
   EXPECT_THROW(PlaneHoughSpace{p}, std::invalid_argument);
-  p = HoughSpaceParameters();
+  p = HoughSpaceSettings();
   p.rho_x_max = deg2rad(95.0);
   EXPECT_THROW(PlaneHoughSpace{p}, std::invalid_argument);
-  p = HoughSpaceParameters();
+  p = HoughSpaceSettings();
   p.rho_x_min = deg2rad(3.0);
   p.rho_x_max = deg2rad(5.0);  // no multiple of 9 deg inside
   EXPECT_THROW(PlaneHoughSpace{p}, std::invalid_argument);

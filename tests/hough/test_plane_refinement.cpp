@@ -49,8 +49,8 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr tiltedRoad(double tilt_deg, double sigma, do
   return cloud;
 }
 
-HoughClassifierParameters kittiDistanceAxis() {
-  HoughClassifierParameters p;  // paper preset, 9 deg
+HoughClassifierSettings kittiDistanceAxis() {
+  HoughClassifierSettings p;  // paper preset, 9 deg
   p.mount.height = 1.73;
   p.space.d_min = -2.5;
   p.space.d_max = 0.5;

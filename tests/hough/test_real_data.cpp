@@ -36,8 +36,8 @@ struct ScanCase {
 // of the disk without returns around the sensor, found by a 0.25 m grid search over that area.
 const ScanCase kScans[] = {{"000750", 0.f, 0.f}, {"000700", 1.5f, -99.75f}};
 
-HoughClassifierParameters kittiParameters() {
-  HoughClassifierParameters p;
+HoughClassifierSettings kittiParameters() {
+  HoughClassifierSettings p;
   p.mount.height = 1.73;  // KITTI's Velodyne above the road
   p.space.d_min = -2.5;   // the seed's [-1, 2) m range is for a sensor < 1 m up
   p.space.d_max = 0.5;

@@ -116,7 +116,7 @@ bool sameBits(double a, double b) {
 // the most votes and the floor bin, at two band widths.
 void expectIdentical(const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud, double resolution_deg,
                      const std::string& what) {
-  HoughClassifierParameters p;
+  HoughClassifierSettings p;
   p.space.angular_resolution = deg2rad(resolution_deg);
   p.mount.height = 0.5;
   p.mount.pitch = deg2rad(20.0);

@@ -38,7 +38,7 @@ TEST(RefinementOnKitti, RoadTiltAgreesWithRansac) {
       p.y -= s.dy;
       if (p.x >= 2.f && p.x <= 20.f && std::abs(p.y) <= 4.f) road->push_back(p);
     }
-    HoughClassifierParameters params;  // paper preset, 9 deg, KITTI's distance axis
+    HoughClassifierSettings params;  // paper preset, 9 deg, KITTI's distance axis
     params.mount.height = 1.73;
     params.space.d_min = -2.5;
     params.space.d_max = 0.5;

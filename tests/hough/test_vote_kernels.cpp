@@ -39,7 +39,7 @@ Soa toSoa(const pcl::PointCloud<pcl::PointXYZ>& c) {
   return s;
 }
 
-std::vector<std::uint32_t> countsWith(VoteKernel k, const HoughSpaceParameters& p, const Soa& s) {
+std::vector<std::uint32_t> countsWith(VoteKernel k, const HoughSpaceSettings& p, const Soa& s) {
   PlaneHoughSpace space(p);
   space.vote(s.x.data(), s.y.data(), s.z.data(), s.size(), k);
   return space.counts();
@@ -69,7 +69,7 @@ const VoteKernel kFastKernels[] = {VoteKernel::Portable, VoteKernel::Avx2, VoteK
 
 /// \brief Compares every supported fast kernel with the reference on one case; returns the
 /// reference.
-std::vector<std::uint32_t> expectAllKernelsMatch(const HoughSpaceParameters& p, const Soa& s,
+std::vector<std::uint32_t> expectAllKernelsMatch(const HoughSpaceSettings& p, const Soa& s,
                                                  const std::string& what) {
   const std::vector<std::uint32_t> want = countsWith(VoteKernel::Reference, p, s);
   for (VoteKernel k : kFastKernels) {
@@ -79,8 +79,8 @@ std::vector<std::uint32_t> expectAllKernelsMatch(const HoughSpaceParameters& p, 
   return want;
 }
 
-HoughSpaceParameters atResolution(double deg) {
-  HoughSpaceParameters p;
+HoughSpaceSettings atResolution(double deg) {
+  HoughSpaceSettings p;
   p.angular_resolution = deg2rad(deg);
   return p;
 }
@@ -137,7 +137,7 @@ TEST_P(VoteKernelEquality, MatchesTheLiteralReference) {
   const std::uint32_t seed = 11;
   const Soa cloud = toSoa(synthetic::randomCloud(3001, seed));
   for (double res : {45.0, 15.0, 9.0, 4.0}) {
-    const HoughSpaceParameters p = atResolution(res);
+    const HoughSpaceSettings p = atResolution(res);
     EXPECT_TRUE(
         sameCounts(countsWith(kernel, p, cloud), countsWith(VoteKernel::Reference, p, cloud)))
         << toString(kernel) << " at " << res << " deg, seed " << seed;
@@ -214,7 +214,7 @@ TEST(VoteKernels, NonFinitePointsCastNoVote) {
   const Soa clean = toSoa(synthetic::randomCloud(500, seed, 2.f));
   const Soa dirty = spoil(clean, {std::numeric_limits<float>::quiet_NaN(), inf, -inf}, seed);
   for (double res : {45.0, 9.0}) {
-    const HoughSpaceParameters p = atResolution(res);
+    const HoughSpaceSettings p = atResolution(res);
     const auto want = expectAllKernelsMatch(p, dirty, describe("nan/inf", seed, res, dirty.size()));
     EXPECT_TRUE(sameCounts(want, countsWith(VoteKernel::Reference, p, clean)))
         << "a NaN or inf point voted, seed " << seed << ", " << res << " deg";
@@ -241,7 +241,7 @@ TEST(VoteKernels, ExactBinEdges) {
   // With x = y = 0 every pair sees d = nz * z, and the floor pair (0, 0) has nz == 1 exactly.
   // A bin width of 0.125 m is exact in binary, so z = d_min + k * 0.125 lands exactly on edge k.
   for (double res_d : {0.125, 0.1}) {
-    HoughSpaceParameters p = atResolution(9.0);
+    HoughSpaceSettings p = atResolution(9.0);
     p.d_resolution = res_d;
     PlaneHoughSpace shape(p);
     const int nbins = shape.numDistanceBins();
@@ -298,7 +298,7 @@ TEST(VoteKernels, CountsBeyondOneTileDoNotOverflow) {
   std::mt19937 rng(51);
   std::uniform_real_distribution<float> u(-1.f, 1.f);
   for (int i = 0; i < 40000; ++i) floor.push(1.f + u(rng), u(rng), -0.45f);
-  const HoughSpaceParameters p = atResolution(45.0);
+  const HoughSpaceSettings p = atResolution(45.0);
   const auto want = expectAllKernelsMatch(p, floor, "40000 floor points, seed 51");
   PlaneHoughSpace shape(p);
   const HoughBin floor_bin{shape.rhoXIndex(0.0), shape.rhoYIndex(0.0), shape.distanceBin(-0.45f)};
@@ -314,7 +314,7 @@ TEST(VoteKernels, MoreThan32DistanceBins) {
   // 120 bins (4 passes, the last partial), 33, 64 (exactly two passes), 32, 31 and a single bin.
   for (const Range r : {Range{-3.0, 3.0, 0.05}, Range{-1.0, 2.3, 0.1}, Range{-3.2, 3.2, 0.1},
                         Range{-1.6, 1.6, 0.1}, Range{-1.0, 2.1, 0.1}, Range{-0.5, 0.5, 1.0}}) {
-    HoughSpaceParameters p = atResolution(9.0);
+    HoughSpaceSettings p = atResolution(9.0);
     p.d_min = r.lo;
     p.d_max = r.hi;
     p.d_resolution = r.res;
@@ -331,7 +331,7 @@ TEST(VoteKernels, AnyNumberOfAnglePairs) {
   // rho_x fixed at 0 and rho_y over k samples: 1, 3, 7, 8, 9, 15, 16, 17, 31, 33 pairs (the SIMD
   // kernels pad to 16 lanes with NaN normals that must cast no vote and never be written).
   for (int pairs : {1, 3, 7, 8, 9, 15, 16, 17, 31, 33}) {
-    HoughSpaceParameters p;
+    HoughSpaceSettings p;
     p.angular_resolution = deg2rad(2.0);
     p.rho_x_min = p.rho_x_max = 0.0;
     p.rho_y_min = deg2rad(-2.0 * (pairs / 2));
@@ -346,7 +346,7 @@ TEST(VoteKernels, VotesAddUpOverCalls) {
   // vote() adds to the counts until reset(): two halves must equal the whole, for every kernel.
   const std::uint32_t seed = 81;
   const Soa cloud = toSoa(synthetic::randomCloud(777, seed, 2.f));
-  const HoughSpaceParameters p = atResolution(9.0);
+  const HoughSpaceSettings p = atResolution(9.0);
   const auto whole = countsWith(VoteKernel::Reference, p, cloud);
   for (VoteKernel k : kFastKernels) {
     if (!voteKernelSupported(k)) continue;
@@ -395,7 +395,7 @@ TEST(VoteKernels, NeverTouchMemoryPastTheAccumulator) {
   const VotePoints pts{cloud.x.data(), cloud.y.data(), cloud.z.data(), cloud.size()};
   for (int pairs : {1, 7, 17}) {
     for (double d_max : {2.0, 2.3}) {  // 30 and 33 distance bins
-      HoughSpaceParameters p;
+      HoughSpaceSettings p;
       p.angular_resolution = deg2rad(5.0);
       p.rho_x_min = p.rho_x_max = 0.0;
       p.rho_y_min = 0.0;

@@ -38,7 +38,7 @@ std::vector<TextonSample> samples(std::uint32_t first_seed, int per_class, int s
   return out;
 }
 
-TextonParams small(TextonParams p) {
+TextonSettings small(TextonSettings p) {
   p.textons = 16;
   p.colour_textons = 8;
   p.samples_per_image = 300;
@@ -60,19 +60,19 @@ double rate(const TextonClassifier& clf, const std::vector<TextonSample>& test) 
 
 TEST(ColourTextons, DefaultPipelineTellsTintsApartGrayCannot) {
   const auto train = samples(1, 4), test = samples(50000, 8);
-  TextonClassifier colour(small(TextonParams()));
+  TextonClassifier colour(small(TextonSettings()));
   ASSERT_TRUE(colour.train(train));
   EXPECT_EQ(colour.classifier().classes().size(), 4u);
   EXPECT_GE(rate(colour, test), 0.96) << "train seeds from 1, test seeds from 50000";
   // Gray: the two tints of a texture differ only in brightness, which contrast normalisation
   // removes, so at most the texture is right: about half.
-  TextonClassifier gray(small(TextonParams::grayHistogram()));
+  TextonClassifier gray(small(TextonSettings::grayHistogram()));
   ASSERT_TRUE(gray.train(train));
   EXPECT_LE(rate(gray, test), 0.75);
 }
 
 TEST(ColourTextons, TileVoteOfPatchTrainedModel) {
-  TextonParams p = small(TextonParams());
+  TextonSettings p = small(TextonSettings());
   p.patch = 24;
   p.patches_per_image = 4;
   TextonClassifier clf(p);
@@ -86,13 +86,13 @@ TEST(ColourTextons, TileVoteOfPatchTrainedModel) {
 
 TEST(ColourTextons, NearestClassMeanAndOtherSvmKernel) {
   const auto train = samples(3, 4), test = samples(70000, 6);
-  TextonParams ncm = small(TextonParams());
+  TextonSettings ncm = small(TextonSettings());
   ncm.classifier = ClassifierType::NearestClassMean;
   ncm.vlad = false;
   TextonClassifier a(ncm);
   ASSERT_TRUE(a.train(train));
   EXPECT_GE(rate(a, test), 0.9);
-  TextonParams hi = small(TextonParams());
+  TextonSettings hi = small(TextonSettings());
   hi.svm_kernel = KernelType::Intersection;
   TextonClassifier b(hi);
   ASSERT_TRUE(b.train(train));

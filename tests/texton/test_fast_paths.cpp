@@ -32,7 +32,7 @@ float maxResponseDiff(const ResponseImage& a, const ResponseImage& b) {
 }
 
 TextonDictionary fastPathDictionary(const ResponseImage& r, int k) {
-  KMeansParams km;
+  KMeansSettings km;
   km.k = k;
   km.max_iterations = 10;
   TextonDictionary d;

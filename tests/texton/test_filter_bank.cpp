@@ -6,6 +6,7 @@
 #include <pcl_terrain/texton/kernel_map.h>
 #include <pcl_terrain/texton/texton_histogram.h>
 #include <pcl_terrain/texton/texton_kernel.h>
+#include <pcl_terrain/texton/texton_settings.h>
 #include <pcl_terrain/texton/view_fusion.h>
 
 #include "support/thrown_message.h"
@@ -97,6 +98,14 @@ TEST(TextonNames, EveryOptionRoundTripsAndRefusesTheUnknown) {
   EXPECT_EQ(pcl_terrain::enumNames<BankType>(), (Names{"seed15", "lm", "schmid", "mr8"}));
   EXPECT_EQ(pcl_terrain::enumNames<ColourSpace>(), (Names{"gray", "opponent", "lab"}));
   EXPECT_EQ(pcl_terrain::enumNames<Fusion>(), (Names{"average", "minimum", "subtraction"}));
+  EXPECT_EQ(pcl_terrain::enumNames<TextonPreset>(), (Names{"default", "gray", "seed"}));
+  // --preset reads the same table: each name gives its recipe.
+  EXPECT_EQ(TextonSettings::preset(TextonPreset::Gray).textons,
+            TextonSettings::grayHistogram().textons);
+  EXPECT_EQ(TextonSettings::preset(TextonPreset::Seed).downsample,
+            TextonSettings::seedRecipe().downsample);
+  EXPECT_EQ(TextonSettings::preset(TextonPreset::Default).colour, TextonSettings().colour);
+  EXPECT_NE(TextonSettings::preset(TextonPreset::Seed).downsample, TextonSettings().downsample);
   EXPECT_EQ(pcl_terrain::enumNames<DistanceType>(), (Names{"euclidean", "intersection", "chi2"}));
   EXPECT_EQ(pcl_terrain::enumNames<ClassifierType>(), (Names{"nn", "ncm", "svm"}));
   EXPECT_EQ(pcl_terrain::enumNames<BinMode>(), (Names{"hard", "soft"}));

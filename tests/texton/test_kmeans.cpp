@@ -27,7 +27,7 @@ std::vector<float> clusters(std::uint32_t seed, int per_cluster) {
 
 TEST(KMeans, SameSeedSameCentres) {
   const auto data = clusters(3, 200);
-  KMeansParams p;
+  KMeansSettings p;
   p.k = 6;
   p.seed = 42;
   const auto a = kmeans(data, 2, p), b = kmeans(data, 2, p);
@@ -37,7 +37,7 @@ TEST(KMeans, SameSeedSameCentres) {
 
 TEST(KMeans, FindsSeparatedClusters) {
   const auto data = clusters(5, 100);
-  KMeansParams p;
+  KMeansSettings p;
   p.k = 4;
   p.seed = 1;
   const auto c = kmeans(data, 2, p);
@@ -52,7 +52,7 @@ TEST(KMeans, FindsSeparatedClusters) {
 
 TEST(KMeans, FewerDistinctPointsThanK) {
   const std::vector<float> data = {1, 1, 1, 1, 2, 2};
-  KMeansParams p;
+  KMeansSettings p;
   p.k = 5;
   const auto c = kmeans(data, 2, p);
   EXPECT_EQ(c.size(), 4u);  // only two distinct points: two centres
@@ -60,7 +60,7 @@ TEST(KMeans, FewerDistinctPointsThanK) {
 
 TEST(KMeans, IterationCapIsHonoured) {
   const auto data = clusters(9, 50);
-  KMeansParams p;
+  KMeansSettings p;
   p.k = 4;
   p.max_iterations = 1;
   EXPECT_EQ(kmeans(data, 2, p).size(), 8u);

@@ -62,7 +62,7 @@ TEST(LinearSvm, RefusesBadInput) {
   EXPECT_FALSE(svm.train({{1.0f}, {2.0f}}, {0, 2}, 2));        // label out of range
   EXPECT_FALSE(svm.train({{1.0f}, {2.0f}}, {0, 0}, 2));        // class 1 has no row
   EXPECT_TRUE(svm.scores({1.0f}).empty());
-  LinearSvmParams p;
+  LinearSvmSettings p;
   p.c = 0.0;
   try {
     p.validate();

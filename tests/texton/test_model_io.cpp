@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 TextonClassifier trainedSmall() {
-  TextonParams p;
+  TextonSettings p;
   p.samples_per_image = 200;
   p.textons_per_class = 5;
   p.kmeans_iterations = 10;
@@ -50,7 +50,7 @@ TEST(ModelIo, RoundTripGivesIdenticalClassifications) {
   EXPECT_EQ(b.features().colourDictionary().centres(), a.features().colourDictionary().centres());
   EXPECT_EQ(b.classifier().svm().weights(), a.classifier().svm().weights());
   EXPECT_EQ(b.classifier().classes(), a.classifier().classes());
-  EXPECT_EQ(b.params().bins, BinMode::Soft);
+  EXPECT_EQ(b.settings().bins, BinMode::Soft);
   const auto classes = test::textureClasses();
   for (std::size_t c = 0; c < 4; ++c)
     for (int i = 0; i < 3; ++i) {
@@ -102,10 +102,10 @@ TEST(ModelIo, VersionOneModelsStillLoadAsGrayNearestNeighbour) {
                    << std::string("0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1,1,1,1,1,1,1,1,1,1,1,1,1,1,1")
                    << R"(],"labels":["dark","bright"],"histograms":[[1,0],[0,1]]})";
   const TextonClassifier c = loadModel(p.string());
-  EXPECT_EQ(c.params().classifier, ClassifierType::NearestNeighbour);
-  EXPECT_FALSE(c.params().usesColour());
-  EXPECT_FALSE(c.params().vlad);
-  EXPECT_EQ(c.params().distance, DistanceType::ChiSquared);
+  EXPECT_EQ(c.settings().classifier, ClassifierType::NearestNeighbour);
+  EXPECT_FALSE(c.settings().usesColour());
+  EXPECT_FALSE(c.settings().vlad);
+  EXPECT_EQ(c.settings().distance, DistanceType::ChiSquared);
   ASSERT_EQ(c.dictionary().size(), 2);
   // A histogram all in texton 1 is the "bright" training histogram: distance 0.
   const TextonResult r = c.classifyFeature({0.0f, 1.0f});

@@ -40,7 +40,7 @@ TEST(RealTextures, JpegAndPngRead) {
 TEST(RealTextures, CcZeroTexturesRightHalvesTrainLeftHalvesTest) {
   const fs::path d = dataDir() / "skimage_cc0_textures";
   if (dataDir().empty() || !fs::exists(d / "brick.png")) GTEST_SKIP() << "no shared texture data";
-  TextonParams p = TextonParams::grayHistogram();
+  TextonSettings p = TextonSettings::grayHistogram();
   p.downsample = 2.0;
   p.samples_per_image = 300;
   p.textons_per_class = 8;
@@ -76,7 +76,7 @@ void loadPavements(const fs::path& dir, int per_class, int side, std::vector<Tex
   }
 }
 
-double splitRate(const TextonParams& p, const std::vector<TextonSample>& all,
+double splitRate(const TextonSettings& p, const std::vector<TextonSample>& all,
                  const std::vector<bool>& is_train) {
   std::vector<TextonSample> train, test;
   for (std::size_t i = 0; i < all.size(); ++i) (is_train[i] ? train : test).push_back(all[i]);
@@ -103,8 +103,8 @@ TEST(RealTextures, DeepPavementsPhotoDisjointDefaultBeatsGray) {
   std::vector<std::string> labels;
   for (const auto& s : all) labels.push_back(s.label);
   const std::vector<bool> is_train = randomSplit(labels, 8, 42);
-  const double def = splitRate(TextonParams(), all, is_train);
-  const double gray = splitRate(TextonParams::grayHistogram(), all, is_train);
+  const double def = splitRate(TextonSettings(), all, is_train);
+  const double gray = splitRate(TextonSettings::grayHistogram(), all, is_train);
   std::printf(
       "[ rate     ] deep_pavements_dev 8/8 per class at 128 px: default %.1f %%, gray %.1f %%\n",
       100.0 * def, 100.0 * gray);

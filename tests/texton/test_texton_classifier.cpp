@@ -35,18 +35,18 @@ double recognitionRate(const TextonClassifier& clf, const std::vector<TextonSamp
   int ok = 0;
   for (const auto& s : test) {
     const TextonResult r = clf.classify(s.views);
-    ok += r.ok && r.label == s.label;
+    ok += r.status == pcl_terrain::Status::Ok && r.label == s.label;
   }
   const double rate = static_cast<double>(ok) / test.size();
   std::printf("[ rate     ] %s %s: %d / %zu = %.2f %%\n",
               ::testing::UnitTest::GetInstance()->current_test_info()->name(),
-              toString(clf.params().distance), ok, test.size(), 100.0 * rate);
+              toString(clf.settings().distance), ok, test.size(), 100.0 * rate);
   return rate;
 }
 
 // Issue 7's gray 1-NN pipeline with a smaller dictionary and sample so that the suite stays fast.
-TextonParams smallParams() {
-  TextonParams p = TextonParams::grayHistogram();
+TextonSettings smallParams() {
+  TextonSettings p = TextonSettings::grayHistogram();
   p.samples_per_image = 300;
   p.textons_per_class = 6;
   p.kmeans_iterations = 15;
@@ -73,7 +73,7 @@ TEST(TextonClassifier, SyntheticSingleViewDefaultPipelineAtLeast98Percent) {
 // 91.25 % here when written (2026-12-13): it is kept as a preset, not as the default. The bound
 // guards against regressions without pretending it reaches the default's 98 %.
 TEST(TextonClassifier, SyntheticSingleViewSharedDictionaryAtLeast98Percent) {
-  TextonParams p = smallParams();
+  TextonSettings p = smallParams();
   p.textons_per_class = 0;  // the default's one shared dictionary of 100 textons
   p.textons = 100;
   TextonClassifier clf(p);
@@ -82,7 +82,7 @@ TEST(TextonClassifier, SyntheticSingleViewSharedDictionaryAtLeast98Percent) {
 }
 
 TEST(TextonClassifier, SyntheticSeedRecipeSoftBinsSharedDictionary) {
-  TextonParams p = TextonParams::seedRecipe();
+  TextonSettings p = TextonSettings::seedRecipe();
   p.downsample = 1.0;  // the synthetic images are already small
   p.samples_per_image = 300;
   p.textons = 32;
@@ -93,7 +93,7 @@ TEST(TextonClassifier, SyntheticSeedRecipeSoftBinsSharedDictionary) {
 }
 
 TEST(TextonClassifier, SyntheticTwoViewsAverageFusion) {
-  TextonParams p = smallParams();
+  TextonSettings p = smallParams();
   p.fusion = Fusion::Average;
   TextonClassifier clf(p);
   ASSERT_TRUE(clf.train(makeSamples(1, kTrainPerClass, 2)));
@@ -105,7 +105,7 @@ TEST(TextonClassifier, ResultHasBestAndSecondClass) {
   ASSERT_TRUE(clf.train(makeSamples(1, 2)));
   const auto s = makeSamples(900000, 1);
   const TextonResult r = clf.classify(s[0].views);
-  ASSERT_TRUE(r.ok);
+  ASSERT_EQ(r.status, pcl_terrain::Status::Ok);
   EXPECT_NE(r.second_label, r.label);
   EXPECT_FALSE(r.second_label.empty());
   EXPECT_LE(r.best_distance, r.second_distance);
@@ -116,11 +116,11 @@ TEST(TextonClassifier, BadTrainingInputFailsCleanly) {
   EXPECT_FALSE(clf.train({}));
   EXPECT_FALSE(clf.train({TextonSample{"grass", {GrayImage()}}}));
   EXPECT_FALSE(clf.trained());
-  EXPECT_FALSE(clf.classify({GrayImage(20, 20)}).ok);
-  TextonParams bad;
+  EXPECT_EQ(clf.classify({GrayImage(20, 20)}).status, pcl_terrain::Status::InsufficientData);
+  TextonSettings bad;
   bad.downsample = 0.0;
   EXPECT_THROW(TextonClassifier{bad}, std::invalid_argument);
-  TextonParams vlad_nn;  // VLAD residuals have no histogram distance
+  TextonSettings vlad_nn;  // VLAD residuals have no histogram distance
   vlad_nn.classifier = ClassifierType::NearestNeighbour;
   EXPECT_THROW(TextonClassifier{vlad_nn}, std::invalid_argument);
 }

@@ -12,8 +12,8 @@ using namespace pcl_terrain::texton;
 
 namespace {
 
-TextonParams small() {
-  TextonParams p;  // the default: colour, VLAD, SVM
+TextonSettings small() {
+  TextonSettings p;  // the default: colour, VLAD, SVM
   p.textons = 6;
   p.colour_textons = 4;
   p.samples_per_image = 200;
@@ -27,7 +27,7 @@ const float kBrown[3] = {0.6f, 0.4f, 0.2f};
 }  // namespace
 
 TEST(TextonFeatures, LayoutIsColourThenTextonsPerScaleThenVlad) {
-  TextonParams p = small();
+  TextonSettings p = small();
   p.scales = {1.0, 2.0};
   TextonFeatures f(p);
   const auto classes = test::textureClasses();
@@ -53,7 +53,7 @@ TEST(TextonFeatures, LayoutIsColourThenTextonsPerScaleThenVlad) {
 }
 
 TEST(TextonFeatures, CropsMapEveryScaleAndFusingEqualViewsChangesNothing) {
-  TextonParams p = small();
+  TextonSettings p = small();
   p.scales = {1.0, 4.0};
   TextonFeatures f(p);
   const FeatureMaps m = f.maps(test::tint(test::textureClasses()[1].make(48, 3), kGreen));
@@ -87,6 +87,6 @@ TEST(TextonFeatures, GrayPhotoInAColourModelHasNoChroma) {
     EXPECT_NEAR(mc.texture[0].data[i], m.texture[0].data[i], 1e-5);
   for (std::size_t i = 0; i < m.colour.data.size(); ++i)
     EXPECT_NEAR(mc.colour.data[i], m.colour.data[i], 1e-4);
-  TextonFeatures gray(TextonParams::grayHistogram());
+  TextonFeatures gray(TextonSettings::grayHistogram());
   EXPECT_EQ(gray.maps(g).colour.pixels(), 0u);
 }

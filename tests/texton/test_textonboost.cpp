@@ -31,8 +31,8 @@ ColourImage tbPhoto(int cls, int size, std::uint32_t seed) {
 }
 const char* kTbNames[3] = {"grass", "earth", "paving"};
 
-TextonBoostParams boostSmall() {
-  TextonBoostParams p;
+TextonBoostSettings boostSmall() {
+  TextonBoostSettings p;
   p.max_side = 48;
   p.textons = 12;
   p.samples_per_image = 200;
@@ -86,7 +86,7 @@ TEST(JointBoost, FitsSeparableClassesAndSharesStumps) {
     values[i] = static_cast<std::uint8_t>(labels[i] == 0 ? 10 + rng() % 6 : rng() % 6);
     values[n + i] = static_cast<std::uint8_t>(labels[i] == 1 ? 10 + rng() % 6 : rng() % 6);
   }
-  JointBoostParams p;
+  JointBoostSettings p;
   p.rounds = 20;
   p.candidates = 4;
   const auto learners = trainJointBoost(values, 2, levels, labels, 3, p);
@@ -184,7 +184,7 @@ TEST(TextonBoost, PixelLabelMapsTrainAndModelsRoundTrip) {
   EXPECT_FALSE(TextonBoostClassifier(boostSmall()).train({bad}));
   EXPECT_FALSE(TextonBoostClassifier(boostSmall())
                    .train({{"grass", tbPhoto(0, 32, 1), {}}, {"grass", tbPhoto(0, 32, 2), {}}}));
-  TextonBoostParams p = boostSmall();
+  TextonBoostSettings p = boostSmall();
   p.levels = 300;
   EXPECT_THROW(TextonBoostClassifier{p}, std::invalid_argument);
 }

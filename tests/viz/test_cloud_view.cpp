@@ -32,7 +32,7 @@ TEST(CloudView, PlanePointsAreGreenAndSitBelowTheObstacle) {
     cloud.push_back(p);
   }
   ASSERT_GT(plane, 1000u);
-  ViewOptions o;
+  ViewSettings o;
   o.width = 800;
   o.height = 560;
   o.title = "synthetic wall";
@@ -59,7 +59,7 @@ TEST(CloudView, PlanePointsAreGreenAndSitBelowTheObstacle) {
 
 TEST(CloudView, EmptyCloudStillDrawsAxes) {
   pcl::PointCloud<pcl::PointXYZL> empty;
-  ViewOptions o;
+  ViewSettings o;
   const Canvas c = renderCloudView(empty, o, false);
   EXPECT_EQ(c.width(), o.width);
   EXPECT_EQ(c.height(), o.height);

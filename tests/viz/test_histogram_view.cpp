@@ -18,7 +18,7 @@ class HistogramView : public ::testing::TestWithParam<const char*> {};
 TEST_P(HistogramView, WhiteCellsAreTheBinsAboveTmAndTheFloorBinIsFramed) {
   const std::string scene = GetParam();
   const PlaneHoughSpace space = test::sceneSpace(scene);
-  const ViewOptions o = test::sceneOptions(space, scene);
+  const ViewSettings o = test::sceneOptions(space, scene);
   const Canvas c = renderHistogram(space, o);
   ASSERT_EQ(c.width(), 1024);
   ASSERT_EQ(c.height(), 640);
@@ -60,7 +60,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HistogramView, ::testing::Values("floor", "ramp
 
 TEST(HistogramViewLayout, DistanceRunsDownAndRhoXFastest) {
   const PlaneHoughSpace space = test::sceneSpace("floor");
-  const ViewOptions o = test::sceneOptions(space, "floor");
+  const ViewSettings o = test::sceneOptions(space, "floor");
   const HistogramLayout L = histogramLayout(space, o);
   const Rect a = L.cell(space, {0, 0, 0}), b = L.cell(space, {1, 0, 0}),
              d = L.cell(space, {0, 0, 1});
@@ -74,7 +74,7 @@ TEST(HistogramViewLayout, DistanceRunsDownAndRhoXFastest) {
 
 TEST(HistogramViewLayout, EmptySpaceIsAllBlackAndTooSmallThrows) {
   PlaneHoughSpace space;
-  ViewOptions o;
+  ViewSettings o;
   const Canvas c = renderHistogram(space, o);
   const HistogramLayout L = histogramLayout(space, o);
   EXPECT_EQ(c.pixel(L.plot.cx(), L.plot.cy()), (Rgb{0, 0, 0}));
@@ -85,7 +85,7 @@ TEST(HistogramViewLayout, EmptySpaceIsAllBlackAndTooSmallThrows) {
 
 TEST(HistogramViewLayout, SizeFollowsTheOptionAndPngRoundTrips) {
   const PlaneHoughSpace space = test::sceneSpace("floor");
-  const ViewOptions o = test::sceneOptions(space, "floor", 640, 400);
+  const ViewSettings o = test::sceneOptions(space, "floor", 640, 400);
   const Canvas c = renderHistogram(space, o);
   const std::string path = test::outputDir() + "/histogram_small.png";
   ASSERT_TRUE(writePng(c.image(), path));

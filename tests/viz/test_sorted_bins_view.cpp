@@ -33,7 +33,7 @@ class SortedBinsView : public ::testing::TestWithParam<const char*> {};
 TEST_P(SortedBinsView, BarsDescendAndPeakBarsMatchBinsAbove) {
   const std::string scene = GetParam();
   const PlaneHoughSpace space = test::sceneSpace(scene);
-  const ViewOptions o = test::sceneOptions(space, scene, 900, 500);
+  const ViewSettings o = test::sceneOptions(space, scene, 900, 500);
   const Canvas c = renderSortedBins(space, o);
   ASSERT_EQ(c.width(), 900);
   ASSERT_EQ(c.height(), 500);

@@ -59,8 +59,8 @@ const Stepfield& stepfield() {
   return s;
 }
 
-ViewOptions options(const std::string& title) {
-  ViewOptions o;
+ViewSettings options(const std::string& title) {
+  ViewSettings o;
   o.title = title;
   return sizedForField(o, stepfield().field);
 }
@@ -96,7 +96,7 @@ Rect boundingBox(const Canvas& c, const Rect& r, Rgb colour) {
 
 TEST(StepfieldViews, HeightfieldShowsEveryUnobservedCellInItsOwnColour) {
   const Stepfield& s = stepfield();
-  const ViewOptions o = options("synthetic 18 deg");
+  const ViewSettings o = options("synthetic 18 deg");
   const Canvas c = renderHeightfield(s.field, o);
   EXPECT_EQ(c.width(), o.width);
   EXPECT_EQ(c.height(), o.height);
@@ -119,7 +119,7 @@ TEST(StepfieldViews, HeightfieldShowsEveryUnobservedCellInItsOwnColour) {
 
 TEST(StepfieldViews, EdgeImageWhiteCellsAreTheEdgeCells) {
   const Stepfield& s = stepfield();
-  const ViewOptions o = options("synthetic 18 deg");
+  const ViewSettings o = options("synthetic 18 deg");
   const Canvas c = renderEdges(s.field, s.edges, s.threshold, o);
   EXPECT_EQ(c.width(), o.width);
   const GridMapLayout L = gridMapLayout(s.field, o);
@@ -133,7 +133,7 @@ TEST(StepfieldViews, EdgeImageWhiteCellsAreTheEdgeCells) {
 
 TEST(StepfieldViews, AccumulatorFramesTheTransformMaximum) {
   const Stepfield& s = stepfield();
-  ViewOptions o;
+  ViewSettings o;
   o.title = "synthetic 18 deg";
   o.width = 1280;
   o.height = 640;
@@ -172,7 +172,7 @@ TEST(StepfieldViews, AccumulatorFramesTheTransformMaximum) {
 
 TEST(StepfieldViews, TopViewHasOneRegionPerBlock) {
   const Stepfield& s = stepfield();
-  const ViewOptions o = options("synthetic 18 deg");
+  const ViewSettings o = options("synthetic 18 deg");
   const HeightLevels levels;
   const Canvas c = renderBlocks(s.field, s.blocks, levels, o);
   const GridMapLayout L = gridMapLayout(s.field, o);
@@ -218,15 +218,15 @@ TEST(StepfieldViews, TopViewHasOneRegionPerBlock) {
 }
 
 TEST(StepfieldViews, TooSmallOrEmptyInputsThrow) {
-  ViewOptions tiny;
+  ViewSettings tiny;
   tiny.width = 200;
   tiny.height = 100;
   EXPECT_THROW(renderHeightfield(stepfield().field, tiny), std::invalid_argument);
-  EXPECT_THROW(renderHeightfield(Heightfield(), ViewOptions()), std::invalid_argument);
+  EXPECT_THROW(renderHeightfield(Heightfield(), ViewSettings()), std::invalid_argument);
   EXPECT_THROW(renderAccumulator(*stepfield().transform, tiny), std::invalid_argument);
   // An empty accumulator still draws (all black, no frame).
   GridRadonTransform empty;
-  ViewOptions o;
+  ViewSettings o;
   o.width = 1280;
   const Canvas c = renderAccumulator(empty, o);
   EXPECT_EQ(boundingBox(c, {0, 0, c.width(), c.height()}, palette::kWinnerCell).empty(), false)

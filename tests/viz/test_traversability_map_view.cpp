@@ -47,7 +47,7 @@ TraversabilityMap patchMap() {
 
 TEST(TraversabilityMapView, PictureHasCellsPathAndLegend) {
   const TraversabilityMap map = patchMap();
-  viz::TraversabilityMapViewOptions o;
+  viz::TraversabilityMapViewSettings o;
   o.title = "test map";
   o.max_side = 600;
   const viz::Canvas c = viz::renderTraversabilityMap(map, o);

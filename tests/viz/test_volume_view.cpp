@@ -43,7 +43,7 @@ TEST_P(VolumeViewRender, RendersANonBlankImageOfTheRequestedSize) {
   if (!openGlAvailable()) GTEST_SKIP() << "DISPLAY is set but no X server answers";
   const std::string scene = GetParam();
   const PlaneHoughSpace space = test::sceneSpace(scene);
-  ViewOptions o = test::sceneOptions(space, scene, 800, 600);
+  ViewSettings o = test::sceneOptions(space, scene, 800, 600);
   std::string error;
   vtkSmartPointer<vtkImageData> img = renderVolume(space, o, &error);
   ASSERT_TRUE(img) << error;

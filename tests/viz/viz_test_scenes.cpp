@@ -51,8 +51,8 @@ PlaneHoughSpace sceneSpace(const std::string& name) {
   return space;
 }
 
-ViewOptions sceneOptions(const PlaneHoughSpace& space, const std::string& name, int w, int h) {
-  ViewOptions o;
+ViewSettings sceneOptions(const PlaneHoughSpace& space, const std::string& name, int w, int h) {
+  ViewSettings o;
   o.width = w;
   o.height = h;
   o.title = "synthetic " + name;

@@ -4,7 +4,7 @@
 // on the classifier's decisions.
 #include <pcl_terrain/hough/plane_hough_space.h>
 #include <pcl_terrain/sim/simulator.h>
-#include <pcl_terrain/viz/view_options.h>
+#include <pcl_terrain/viz/view_settings.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -25,8 +25,8 @@ pcl::PointCloud<pcl::PointXYZ> sceneCloud(const std::string& name);
 /// A seed-default space with the scene's votes.
 PlaneHoughSpace sceneSpace(const std::string& name);
 /// View options with the scene's title and floor bin.
-ViewOptions sceneOptions(const PlaneHoughSpace& space, const std::string& name, int w = 1024,
-                         int h = 640);
+ViewSettings sceneOptions(const PlaneHoughSpace& space, const std::string& name, int w = 1024,
+                          int h = 640);
 /// Where test images go (under the build tree's working directory, removed by nobody: small).
 std::string outputDir();
 

@@ -11,9 +11,9 @@ namespace pcl_terrain {
 
 namespace detail {
 
-HoughSpaceParameters symmetricSpaceParameters(double angle_range, double angle_step, double d_min,
-                                              double d_max, double d_resolution) {
-  HoughSpaceParameters p;
+HoughSpaceSettings symmetricSpaceParameters(double angle_range, double angle_step, double d_min,
+                                            double d_max, double d_resolution) {
+  HoughSpaceSettings p;
   p.rho_x_min = p.rho_y_min = -angle_range;
   p.rho_x_max = p.rho_y_max = angle_range;
   p.angular_resolution = angle_step;
@@ -23,7 +23,7 @@ HoughSpaceParameters symmetricSpaceParameters(double angle_range, double angle_s
   return p;
 }
 
-HoughSpaceParameters cellSpaceParameters(const GroundCellVoteSettings& vote) {
+HoughSpaceSettings cellSpaceParameters(const GroundCellVoteSettings& vote) {
   return symmetricSpaceParameters(vote.angle_range, vote.angle_step, -vote.below,
                                   -vote.below + kCellBins * vote.bin_size, vote.bin_size);
 }

@@ -3,7 +3,7 @@
 /// \brief Private to GroundSegmenter's files: point tags and the two Hough spaces it votes in.
 
 #include <pcl_terrain/ground/ground_segmentation_settings.h>
-#include <pcl_terrain/hough/hough_space_parameters.h>
+#include <pcl_terrain/hough/hough_space_settings.h>
 
 #include <cstdint>
 
@@ -29,14 +29,14 @@ constexpr std::size_t kMaxSeedPoints = 16384;
 
 /// \brief Heights from d_min to d_max in bins of d_resolution [m], both angles in +-angle_range
 /// at angle_step [rad]: the seed's and the cells' spaces differ only in their heights.
-HoughSpaceParameters symmetricSpaceParameters(double angle_range, double angle_step, double d_min,
-                                              double d_max, double d_resolution);
+HoughSpaceSettings symmetricSpaceParameters(double angle_range, double angle_step, double d_min,
+                                            double d_max, double d_resolution);
 /// \brief The cells' space: angles +-angle_range relative to the predicted ground, heights from
 /// -below in kCellBins bins of bin_size above it.
-HoughSpaceParameters cellSpaceParameters(const GroundCellVoteSettings& vote);
+HoughSpaceSettings cellSpaceParameters(const GroundCellVoteSettings& vote);
 /// \brief The seed's space: angles +-angle_range around the mount's level, heights +-height_window
 /// (twice that when the height is estimated) around the expected ground, 0.1 m bins.
-HoughSpaceParameters seedSpaceParameters(const GroundSeedSettings& seed);
+HoughSpaceSettings seedSpaceParameters(const GroundSeedSettings& seed);
 
 }  // namespace pcl_terrain::detail
 

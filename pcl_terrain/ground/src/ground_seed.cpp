@@ -12,7 +12,7 @@ namespace pcl_terrain {
 
 namespace detail {
 
-HoughSpaceParameters seedSpaceParameters(const GroundSeedSettings& seed) {
+HoughSpaceSettings seedSpaceParameters(const GroundSeedSettings& seed) {
   const double window = seed.estimate_height ? 2.0 * seed.height_window : seed.height_window;
   return symmetricSpaceParameters(seed.angle_range, seed.angle_step, -window, window, 0.1);
 }

@@ -40,23 +40,28 @@ void ObstacleCheck::validate() const {
           "obstacle check support incline must be in [0, 90] deg");
 }
 
-HoughClassifierParameters HoughClassifierParameters::preset(const std::string& name) {
-  HoughClassifierParameters p;
-  if (name == "paper") return p;
-  if (name == "planetary") {
-    p.thresholds = DecisionThresholds::planetary();
-    // Seed 001's clouds hold 800-1,700 points: keep the minimum well below that.
-    p.requirements.min_points = 50;
-    return p;
+HoughClassifierSettings HoughClassifierSettings::preset(HoughPreset preset) {
+  HoughClassifierSettings p;
+  switch (preset) {
+    case HoughPreset::Paper:
+      break;
+    case HoughPreset::Planetary:
+      p.thresholds = DecisionThresholds::planetary();
+      // Seed 001's clouds hold 800-1,700 points: keep the minimum well below that.
+      p.requirements.min_points = 50;
+      break;
+    case HoughPreset::Extended:
+      p.addExtensions();
+      break;
   }
-  if (name == "extended") {
-    p.addExtensions();
-    return p;
-  }
-  throw std::invalid_argument("unknown preset '" + name + "' (use paper, planetary or extended)");
+  return p;
 }
 
-void HoughClassifierParameters::addExtensions() {
+HoughClassifierSettings HoughClassifierSettings::preset(const std::string& name) {
+  return preset(fromStringOrThrow<HoughPreset>(name));
+}
+
+void HoughClassifierSettings::addExtensions() {
   obstacle_check.enabled = true;
   ramp_from_refined_plane = true;
   // The robot's look-ahead, as the obstacle check's: the ground ahead decides, not a far backdrop.
@@ -71,8 +76,8 @@ void HoughClassifierParameters::addExtensions() {
   obstacle_check.max_share = 0.2;
 }
 
-HoughSpaceParameters HoughClassifierParameters::effectiveSpace() const {
-  HoughSpaceParameters s = space;
+HoughSpaceSettings HoughClassifierSettings::effectiveSpace() const {
+  HoughSpaceSettings s = space;
   if (!center_floor_bin) return s;
   const double res = s.d_resolution;
   const double bins = std::ceil((s.d_max - s.d_min) / res - 1e-9);
@@ -84,7 +89,7 @@ HoughSpaceParameters HoughClassifierParameters::effectiveSpace() const {
   return s;
 }
 
-void HoughClassifierParameters::validate() const {
+void HoughClassifierSettings::validate() const {
   space.validate();
   thresholds.validate();
   limits.validate();

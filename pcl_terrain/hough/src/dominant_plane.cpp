@@ -170,7 +170,7 @@ DominantPlane findDominantPlane(const float* x, const float* y, const float* z, 
       ly[k] = static_cast<float>(q.y());
       lz[k] = static_cast<float>(q.z());
     }
-    HoughSpaceParameters sp;
+    HoughSpaceSettings sp;
     sp.rho_x_min = -search.max_rho_x;
     sp.rho_x_max = search.max_rho_x;
     sp.rho_y_min = -search.max_rho_y;

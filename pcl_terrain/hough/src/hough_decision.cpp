@@ -399,7 +399,7 @@ bool applyObstacleCheck(TerrainClassification& result, double max_share) {
 }
 
 void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
-                        const HoughClassifierParameters& parameters, TerrainClassification& result,
+                        const HoughClassifierSettings& parameters, TerrainClassification& result,
                         std::size_t finite_points) {
   const DecisionThresholds& t = parameters.thresholds;
   if (finite_points == static_cast<std::size_t>(-1)) finite_points = pts.size;
@@ -427,7 +427,7 @@ void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
     const Eigen::Vector3d n = result.plane.normal();
     return n.z() > 1e-9 ? result.plane.d / n.z() + height : mean_z + height;
   };
-  // Departures (optional, see HoughClassifierParameters): the floor must also be bin_max; a bin_max
+  // Departures (optional, see HoughClassifierSettings): the floor must also be bin_max; a bin_max
   // holding a dominant share is one plane whatever the number of peaks.
   const bool floor_leads = !parameters.floor_must_lead || result.floor_hits >= result.max_hits;
   const bool dominant =

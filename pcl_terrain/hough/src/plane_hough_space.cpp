@@ -32,7 +32,7 @@ int nearestSample(const std::vector<double>& samples, double angle, double step)
 }
 }  // namespace
 
-PlaneHoughSpace::PlaneHoughSpace(const HoughSpaceParameters& parameters) : parameters_(parameters) {
+PlaneHoughSpace::PlaneHoughSpace(const HoughSpaceSettings& parameters) : parameters_(parameters) {
   parameters_.validate();
   const double res = parameters_.angular_resolution;
   rho_x_ = angleSamples(parameters_.rho_x_min, parameters_.rho_x_max, res);

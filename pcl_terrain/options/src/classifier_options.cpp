@@ -10,7 +10,7 @@
 namespace pcl_terrain::options {
 
 void addClassifierOptions(CLI::App& app, ClassifierOptions& o) {
-  const HoughClassifierParameters d;  // the defaults, for the help text
+  const HoughClassifierSettings d;  // the defaults, for the help text
   auto deg = [](double rad) {
     std::ostringstream s;
     s << rad2deg(rad);
@@ -21,7 +21,7 @@ void addClassifierOptions(CLI::App& app, ClassifierOptions& o) {
                  "tp 1/5), planetary (seed 001: tm 0.667, th 0.15, tn 6, tp 0.125) or extended "
                  "(paper plus the obstacle check and ramps from the refined plane)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"paper", "planetary", "extended"}));
+      ->check(CLI::IsMember(enumNames<HoughPreset>()));
   app.add_option("--angle-resolution", o.angle_resolution_deg,
                  "Angular bin size of rho_x and rho_y [deg] (seed: 45, 15 or 9; default " +
                      deg(d.space.angular_resolution) + ")");
@@ -79,7 +79,7 @@ bool DepartureOptions::any() const {
          floor_must_lead;
 }
 
-void DepartureOptions::applyTo(HoughClassifierParameters& p) const {
+void DepartureOptions::applyTo(HoughClassifierSettings& p) const {
   if (max_range) p.max_range = *max_range;
   if (obstacle_share) {
     p.obstacle_check.enabled = true;
@@ -93,8 +93,8 @@ void DepartureOptions::applyTo(HoughClassifierParameters& p) const {
 
 void addDepartureOptions(CLI::App& app, DepartureOptions& o, const std::string& prefix) {
   // Help values read from the presets, so the text cannot drift from what the presets do.
-  const HoughClassifierParameters d;
-  const HoughClassifierParameters e = HoughClassifierParameters::preset("extended");
+  const HoughClassifierSettings d;
+  const HoughClassifierSettings e = HoughClassifierSettings::preset("extended");
   auto num = [](double v) {
     std::ostringstream s;
     s << v;
@@ -135,8 +135,8 @@ void addDepartureOptions(CLI::App& app, DepartureOptions& o, const std::string& 
           (e.floor_must_lead ? "true" : "false") + in_extended);
 }
 
-HoughClassifierParameters toParameters(const ClassifierOptions& o, const SensorMount& mount) {
-  HoughClassifierParameters p = HoughClassifierParameters::preset(o.preset);
+HoughClassifierSettings toParameters(const ClassifierOptions& o, const SensorMount& mount) {
+  HoughClassifierSettings p = HoughClassifierSettings::preset(o.preset);
   if (o.angle_resolution_deg) p.space.angular_resolution = deg2rad(*o.angle_resolution_deg);
   if (!o.rho_x_range.empty()) {
     p.space.rho_x_min = deg2rad(o.rho_x_range[0]);

@@ -45,7 +45,7 @@ std::string joined(const std::vector<double>& v) {
 }  // namespace
 
 void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
-  const TextonParams d, g = TextonParams::grayHistogram(), s = TextonParams::seedRecipe();
+  const TextonSettings d, g = TextonSettings::grayHistogram(), s = TextonSettings::seedRecipe();
   cmd->add_option("--preset", o.preset,
                   "default (best measured on real outdoor photos: Lab colour textons + gray seed15 "
                   "textons, histograms "
@@ -54,7 +54,7 @@ void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
                   "textons, hard, intersection, 1-NN) or seed (the thesis: seed15, no "
                   "normalisation, downsample 4, "
                   "100 shared textons, soft bins, intersection, 1-NN)")
-      ->check(CLI::IsMember({"default", "gray", "seed"}))
+      ->check(CLI::IsMember(enumNames<TextonPreset>()))
       ->capture_default_str();
   cmd->add_option(
          "--bank", o.bank,
@@ -142,7 +142,7 @@ void addPipelineOptions(CLI::App* cmd, PipelineOptions& o) {
 }
 
 void addBoostOptions(CLI::App* cmd, BoostOptions& o) {
-  const TextonBoostParams d;
+  const TextonBoostSettings d;
   const auto opt = [&](const char* name, int& field, const std::string& what, int def) {
     cmd->add_option(name, field, "TextonBoost: " + what + " [" + std::to_string(def) + "]");
   };
@@ -161,8 +161,8 @@ void addBoostOptions(CLI::App* cmd, BoostOptions& o) {
                   "TextonBoost: seed of sampling, k-means++, feature pool and candidates [1]");
 }
 
-TextonBoostParams resolveBoostParams(const BoostOptions& o) {
-  TextonBoostParams p;
+TextonBoostSettings resolveBoostParams(const BoostOptions& o) {
+  TextonBoostSettings p;
   for (auto [value, field] : {std::pair<int, int*>{o.max_side, &p.max_side},
                               {o.textons, &p.textons},
                               {o.rounds, &p.rounds},
@@ -192,10 +192,8 @@ void addInputOptions(CLI::App* cmd, InputOptions& in) {
                 "consecutive tiles of one image form one two-view sample (pseudo-views)");
 }
 
-TextonParams resolveParams(const PipelineOptions& o) {
-  TextonParams p = o.preset == "seed"   ? TextonParams::seedRecipe()
-                   : o.preset == "gray" ? TextonParams::grayHistogram()
-                                        : TextonParams();
+TextonSettings resolveParams(const PipelineOptions& o) {
+  TextonSettings p = TextonSettings::preset(fromStringOrThrow<TextonPreset>(o.preset));
   if (!o.bank.empty()) p.bank = fromStringOrThrow<BankType>(o.bank);
   if (!o.bins.empty()) p.bins = fromStringOrThrow<BinMode>(o.bins);
   if (!o.classifier.empty()) p.classifier = fromStringOrThrow<ClassifierType>(o.classifier);
@@ -211,7 +209,7 @@ TextonParams resolveParams(const PipelineOptions& o) {
   if (o.colour_textons >= 0) p.colour_textons = o.colour_textons;
   // A colour space on a gray preset needs colour textons to mean anything.
   if (p.colour != ColourSpace::Gray && p.colour_textons == 0 && o.colour_textons < 0)
-    p.colour_textons = TextonParams().colour_textons;
+    p.colour_textons = TextonSettings().colour_textons;
   if (o.colour_weight >= 0) p.colour_weight = o.colour_weight;
   if (o.colour_sigma >= 0) p.colour_sigma = o.colour_sigma;
   if (!o.scales.empty()) p.scales = parseScales(o.scales);
@@ -255,7 +253,7 @@ void applyMaxSide(const InputOptions& in, ColourImage& img) {
     plane = downsample(plane, static_cast<double>(longest) / in.max_side);
 }
 
-nlohmann::json textonResultFields(const TextonResult& r, const TextonParams& params) {
+nlohmann::json textonResultFields(const TextonResult& r, const TextonSettings& params) {
   const auto finiteOrNull = [](double v) {
     return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
   };

@@ -195,7 +195,7 @@ void bindTexton(py::module_& m) {
                   {labels[i], toViews(samples[i], "sample " + std::to_string(i), c.input)});
             // A fresh classifier, so that retraining forgets the old model (params copied first:
             // emplace destroys the old object before it constructs the new one).
-            const texton::TextonParams params = c.classifier->params();
+            const texton::TextonSettings params = c.classifier->settings();
             c.classifier.emplace(params);
             const bool ok = withoutGil([&] { return c.classifier->train(set); });
             if (!ok) throw py::value_error("train: training failed (see the message above)");
@@ -210,9 +210,9 @@ void bindTexton(py::module_& m) {
             const texton::TextonClassifier& clf = c.trained();
             const std::vector<ColourImage> views = toViews(sample, "image", c.input);
             const texton::TextonResult r = withoutGil([&] { return clf.classify(views); });
-            if (!r.ok) throw py::value_error("image: could not be classified");
+            if (r.status != Status::Ok) throw py::value_error("image: could not be classified");
             nlohmann::json j = io::newRecord(kClassifySchema);
-            j.update(options::textonResultFields(r, clf.params()));
+            j.update(options::textonResultFields(r, clf.settings()));
             return toPython(j);
           },
           py::arg("image"),
@@ -254,7 +254,7 @@ void bindTexton(py::module_& m) {
       .def_property_readonly(
           "params",
           [](const PyTextonClassifier& c) {
-            nlohmann::json j = c.classifier->params();
+            nlohmann::json j = c.classifier->settings();
             j["max_side"] = c.input.max_side;
             return toPython(j);
           },

@@ -22,7 +22,7 @@ TextonResult resultFromClassDistances(const std::vector<std::string>& classes,
       res.second_distance = d;
     }
   }
-  res.ok = true;
+  res.status = Status::Ok;
   return res;
 }
 

@@ -60,7 +60,7 @@ void fitThreshold(const std::vector<double>& ap, const std::vector<double>& wp,
 
 std::vector<WeakLearner> trainJointBoost(const std::vector<std::uint8_t>& values, int features,
                                          int levels, const std::vector<int>& labels, int classes,
-                                         const JointBoostParams& params) {
+                                         const JointBoostSettings& params) {
   const std::size_t n = labels.size();
   if (features < 1 || levels < 2 || classes < 2 || n == 0 || values.size() != n * features)
     return {};

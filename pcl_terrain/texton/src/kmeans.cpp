@@ -41,7 +41,7 @@ int nearestCentre(const float* point, const std::vector<float>& centres, int dim
   return best;
 }
 
-std::vector<float> kmeans(const std::vector<float>& data, int dims, const KMeansParams& params) {
+std::vector<float> kmeans(const std::vector<float>& data, int dims, const KMeansSettings& params) {
   if (dims <= 0 || params.k <= 0)
     throw std::invalid_argument("kmeans: dims and k must be positive");
   const std::size_t n = data.size() / dims;

@@ -8,14 +8,14 @@
 
 namespace pcl_terrain::texton {
 
-void LinearSvmParams::validate() const {
+void LinearSvmSettings::validate() const {
   if (!(c > 0.0) || !std::isfinite(c)) throw std::invalid_argument("svm c must be finite and > 0");
   if (max_epochs < 1) throw std::invalid_argument("svm max_epochs must be >= 1");
   if (!(tolerance > 0.0)) throw std::invalid_argument("svm tolerance must be > 0");
 }
 
 bool LinearSvm::train(const std::vector<std::vector<float>>& x, const std::vector<int>& y,
-                      int classes, const LinearSvmParams& params) {
+                      int classes, const LinearSvmSettings& params) {
   params.validate();
   weights_.clear();
   if (x.empty() || x.size() != y.size() || classes < 1) return false;

@@ -28,7 +28,7 @@ TextonDictionary dictionaryFromJson(const nlohmann::json& j) {
 
 // Version 1 (issue 7): one gray dictionary and the training histograms of a 1-NN classifier.
 TextonClassifier fromVersion1(const nlohmann::json& j) {
-  TextonParams p = TextonParams::grayHistogram();
+  TextonSettings p = TextonSettings::grayHistogram();
   from_json(j.at("params"),
             p);  // version-1 fields only: the colour, VLAD and SVM fields keep the gray values
   TextonClassifier c(p);
@@ -90,12 +90,12 @@ void saveModel(const TextonClassifier& c, const std::string& path, const nlohman
   nlohmann::json j;
   j["format"] = kTextonModelFormat;
   j["version"] = kModelVersion;
-  j["params"] = c.params();
+  j["params"] = c.settings();
   j["textons"] = nlohmann::json::array();
   for (const auto& d : c.features().textureDictionaries())
     j["textons"].push_back(dictionaryJson(d));
-  j["colour_textons"] =
-      c.params().usesColour() ? dictionaryJson(c.features().colourDictionary()) : nlohmann::json();
+  j["colour_textons"] = c.settings().usesColour() ? dictionaryJson(c.features().colourDictionary())
+                                                  : nlohmann::json();
   j["classifier"] = {{"feature_dims", fc.featureDims()},
                      {"histogram_dims", fc.histogramDims()},
                      {"classes", fc.classes()},
@@ -118,7 +118,7 @@ TextonClassifier loadModel(const std::string& path, nlohmann::json* tool) {
                                  std::to_string(kModelVersion));
     if (tool) *tool = j.value("tool", nlohmann::json::object());
     if (version == 1) return fromVersion1(j);
-    TextonParams p;
+    TextonSettings p;
     from_json(j.at("params"), p);
     TextonClassifier c(p);
     std::vector<TextonDictionary> texture;

@@ -19,10 +19,10 @@ std::vector<std::pair<int, int>> tileGrid(int w, int h, int tile, int stride) {
   return out;
 }
 
-TextonClassifier::TextonClassifier(const TextonParams& params)
-    : params_(params), features_(params) {}
+TextonClassifier::TextonClassifier(const TextonSettings& params)
+    : settings_(params), features_(params) {}
 
-FeatureClassifierSettings classifierSettings(const TextonParams& params) {
+FeatureClassifierSettings classifierSettings(const TextonSettings& params) {
   FeatureClassifierSettings s;
   s.type = params.classifier;
   s.distance = params.distance;
@@ -33,7 +33,7 @@ FeatureClassifierSettings classifierSettings(const TextonParams& params) {
 }
 
 void TextonClassifier::setDistance(DistanceType d) {
-  params_.distance = d;
+  settings_.distance = d;
   classifier_.setDistance(d);
 }
 
@@ -86,13 +86,13 @@ bool TextonClassifier::trainMaps(const std::vector<std::vector<FeatureMaps>>& sa
   // One feature per sample, or random patches of each single-view sample.
   std::vector<std::vector<float>> x;
   std::vector<std::string> y;
-  std::mt19937 rng(params_.seed + 2000u);
+  std::mt19937 rng(settings_.seed + 2000u);
   for (std::size_t s = 0; s < samples.size(); ++s) {
     const auto& views = samples[s];
-    if (params_.patch > 0 && views.size() == 1) {
+    if (settings_.patch > 0 && views.size() == 1) {
       const FeatureMaps& m = views[0];
-      const int pw = std::min(params_.patch, m.width), ph = std::min(params_.patch, m.height);
-      for (int k = 0; k < params_.patches_per_image; ++k) {
+      const int pw = std::min(settings_.patch, m.width), ph = std::min(settings_.patch, m.height);
+      for (int k = 0; k < settings_.patches_per_image; ++k) {
         const int px = static_cast<int>(rng() % static_cast<unsigned>(m.width - pw + 1));
         const int py = static_cast<int>(rng() % static_cast<unsigned>(m.height - ph + 1));
         x.push_back(features_.feature(cropMaps(m, px, py, pw, ph)));
@@ -109,9 +109,9 @@ bool TextonClassifier::trainMaps(const std::vector<std::vector<FeatureMaps>>& sa
                 getClassName().c_str());
       return false;
     }
-  if (!classifier_.train(x, y, features_.histogramDims(), classifierSettings(params_))) {
+  if (!classifier_.train(x, y, features_.histogramDims(), classifierSettings(settings_))) {
     PCL_ERROR("[pcl_terrain::%s::train] the %s classifier could not be trained\n",
-              getClassName().c_str(), toString(params_.classifier));
+              getClassName().c_str(), toString(settings_.classifier));
     return false;
   }
   return true;
@@ -151,15 +151,15 @@ TextonResult TextonClassifier::classifyMaps(const std::vector<FeatureMaps>& view
     PCL_ERROR("[pcl_terrain::%s::classify] no usable view\n", getClassName().c_str());
     return {};
   }
-  if (params_.patch <= 0 || views.size() > 1) return classifyFeature(featureOfMaps(views));
+  if (settings_.patch <= 0 || views.size() > 1) return classifyFeature(featureOfMaps(views));
   // Tile vote: the class with the smallest summed class distance over the tiles (for the SVM the
   // largest summed decision value); reported distances are means over the tiles.
   const FeatureMaps& m = views[0];
-  const auto grid = tileGrid(m.width, m.height, params_.patch, std::max(1, params_.patch / 2));
+  const auto grid = tileGrid(m.width, m.height, settings_.patch, std::max(1, settings_.patch / 2));
   std::vector<double> sum;
   for (const auto& [x, y] : grid) {
     const std::vector<double> d = classifier_.classDistances(
-        features_.feature(cropMaps(m, x, y, params_.patch, params_.patch)));
+        features_.feature(cropMaps(m, x, y, settings_.patch, settings_.patch)));
     if (d.empty()) return {};
     if (sum.empty()) sum.assign(d.size(), 0.0);
     for (std::size_t c = 0; c < d.size(); ++c) sum[c] += d[c] / grid.size();
@@ -190,7 +190,7 @@ std::vector<int> TextonClassifier::textonMap(const ColourImage& photo, int* widt
 
 void TextonClassifier::setModel(std::vector<TextonDictionary> texture, TextonDictionary colour,
                                 FeatureClassifier classifier) {
-  TextonFeatures f(params_);
+  TextonFeatures f(settings_);
   f.setDictionaries(std::move(texture), std::move(colour));
   if (classifier.featureDims() != f.featureDims() ||
       classifier.histogramDims() != f.histogramDims())

@@ -68,47 +68,47 @@ FeatureMaps cropMaps(const FeatureMaps& maps, int x0, int y0, int w, int h) {
   return out;
 }
 
-TextonFeatures::TextonFeatures(const TextonParams& params)
-    : params_(params), bank_((params.validate(), params.bank), params.mr8_abs_edge) {}
+TextonFeatures::TextonFeatures(const TextonSettings& params)
+    : settings_(params), bank_((params.validate(), params.bank), params.mr8_abs_edge) {}
 
 FeatureMaps TextonFeatures::mapsOfGray(const GrayImage& gray) const {
   FeatureMaps m;
   m.width = gray.width;
   m.height = gray.height;
-  m.scales = params_.scales;
-  for (double s : params_.scales) {
+  m.scales = settings_.scales;
+  for (double s : settings_.scales) {
     GrayImage g = s > 1.0 ? downsample(gray, s) : gray;
-    if (params_.normalise_contrast) g = normaliseContrast(g);
-    m.texture.push_back(bank_.apply(g, params_.weber));
+    if (settings_.normalise_contrast) g = normaliseContrast(g);
+    m.texture.push_back(bank_.apply(g, settings_.weber));
   }
   return m;
 }
 
 FeatureMaps TextonFeatures::maps(const GrayImage& photo) const {
   if (photo.empty()) return {};
-  const GrayImage gray = downsample(photo, params_.downsample);
+  const GrayImage gray = downsample(photo, settings_.downsample);
   FeatureMaps m = mapsOfGray(gray);
-  if (params_.usesColour()) {
+  if (settings_.usesColour()) {
     // A gray photo in a colour model: intensity as the colour space defines it, zero chroma
     // (blurring zero planes changes nothing, so only the intensity is blurred).
-    std::vector<GrayImage> planes = convertColour(ColourImage(gray), params_.colour);
-    planes[0] = gaussianBlur(planes[0], params_.colour_sigma);
+    std::vector<GrayImage> planes = convertColour(ColourImage(gray), settings_.colour);
+    planes[0] = gaussianBlur(planes[0], settings_.colour_sigma);
     m.colour = interleave(planes[0], planes[1], planes[2],
-                          static_cast<float>(params_.colour_intensity_weight));
+                          static_cast<float>(settings_.colour_intensity_weight));
   }
   return m;
 }
 
 FeatureMaps TextonFeatures::maps(const ColourImage& photo) const {
   if (photo.empty()) return {};
-  if (!params_.usesColour()) return maps(toGray(photo));
+  if (!settings_.usesColour()) return maps(toGray(photo));
   ColourImage small;
-  for (int c = 0; c < 3; ++c) small.rgb[c] = downsample(photo.rgb[c], params_.downsample);
+  for (int c = 0; c < 3; ++c) small.rgb[c] = downsample(photo.rgb[c], settings_.downsample);
   FeatureMaps m = mapsOfGray(toGray(small));
-  std::vector<GrayImage> planes = convertColour(small, params_.colour);
-  for (auto& p : planes) p = gaussianBlur(p, params_.colour_sigma);
+  std::vector<GrayImage> planes = convertColour(small, settings_.colour);
+  for (auto& p : planes) p = gaussianBlur(p, settings_.colour_sigma);
   m.colour = interleave(planes[0], planes[1], planes[2],
-                        static_cast<float>(params_.colour_intensity_weight));
+                        static_cast<float>(settings_.colour_intensity_weight));
   return m;
 }
 
@@ -121,39 +121,39 @@ bool TextonFeatures::learn(const std::vector<const FeatureMaps*>& maps,
               getClassName().c_str());
     return false;
   }
-  const std::size_t scales = params_.scales.size();
+  const std::size_t scales = settings_.scales.size();
   const int dims = bank_.responseCount();
   for (std::size_t i = 0; i < maps.size(); ++i) {
     const FeatureMaps* m = maps[i];
     bool ok = m && !m->empty() && m->texture.size() == scales && !labels[i].empty();
     for (std::size_t s = 0; ok && s < scales; ++s)
       ok = m->texture[s].pixels() > 0 && m->texture[s].dims == dims;
-    if (ok && params_.usesColour()) ok = m->colour.pixels() > 0 && m->colour.dims == 3;
+    if (ok && settings_.usesColour()) ok = m->colour.pixels() > 0 && m->colour.dims == 3;
     if (!ok) {
       PCL_ERROR("[pcl_terrain::%s::learn] sample %zu has empty or foreign maps, or no label\n",
                 getClassName().c_str(), i);
       return false;
     }
   }
-  KMeansParams km;
-  km.max_iterations = params_.kmeans_iterations;
-  km.seed = params_.seed;
+  KMeansSettings km;
+  km.max_iterations = settings_.kmeans_iterations;
+  km.seed = settings_.seed;
   // Pass 1: sample responses per class (the split matters only for per-class dictionaries); the
   // draws are those of the single-scale pipeline of issue 7, so its dictionaries are unchanged.
   for (std::size_t s = 0; s < scales; ++s) {
     std::map<std::string, std::vector<float>> pool;
-    std::mt19937 rng(params_.seed + static_cast<std::uint32_t>(s));
+    std::mt19937 rng(settings_.seed + static_cast<std::uint32_t>(s));
     for (std::size_t i = 0; i < maps.size(); ++i) {
       const ResponseImage& r = maps[i]->texture[s];
       auto& dst = pool[labels[i]];
-      for (int k = 0; k < params_.samples_per_image; ++k) {
+      for (int k = 0; k < settings_.samples_per_image; ++k) {
         const std::size_t p = rng() % r.pixels();
         dst.insert(dst.end(), r.pixel(p), r.pixel(p) + dims);
       }
     }
     std::vector<float> centres;
-    if (params_.textons_per_class > 0) {
-      km.k = params_.textons_per_class;
+    if (settings_.textons_per_class > 0) {
+      km.k = settings_.textons_per_class;
       for (const auto& [label, data] : pool) {
         const std::vector<float> c = kmeans(data, dims, km);
         centres.insert(centres.end(), c.begin(), c.end());
@@ -161,51 +161,51 @@ bool TextonFeatures::learn(const std::vector<const FeatureMaps*>& maps,
     } else {
       std::vector<float> all;
       for (const auto& [label, data] : pool) all.insert(all.end(), data.begin(), data.end());
-      km.k = params_.textons;
+      km.k = settings_.textons;
       centres = kmeans(all, dims, km);
     }
     texture_.emplace_back();
     texture_.back().setCentres(std::move(centres), dims);
   }
-  if (params_.usesColour()) {
+  if (settings_.usesColour()) {
     // One shared colour dictionary: colour classes overlap (gray asphalt, gray concrete), and a
     // shared vocabulary keeps the histogram comparable across them.
-    std::mt19937 rng(params_.seed + 1000u);
+    std::mt19937 rng(settings_.seed + 1000u);
     std::vector<float> pool;
     for (const FeatureMaps* m : maps)
-      for (int k = 0; k < params_.samples_per_image; ++k) {
+      for (int k = 0; k < settings_.samples_per_image; ++k) {
         const std::size_t p = rng() % m->colour.pixels();
         pool.insert(pool.end(), m->colour.pixel(p), m->colour.pixel(p) + 3);
       }
-    km.k = params_.colour_textons;
+    km.k = settings_.colour_textons;
     colour_.setCentres(kmeans(pool, 3, km), 3);
   }
   return true;
 }
 
 int TextonFeatures::histogramDims() const {
-  int n = params_.usesColour() ? colour_.size() : 0;
+  int n = settings_.usesColour() ? colour_.size() : 0;
   for (const auto& d : texture_) n += d.size();
   return n;
 }
 
 int TextonFeatures::featureDims() const {
   int n = histogramDims();
-  if (params_.vlad)
+  if (settings_.vlad)
     for (const auto& d : texture_) n += d.size() * d.dims();
   return n;
 }
 
 std::vector<float> TextonFeatures::feature(const FeatureMaps& m) const {
   if (!trained() || m.texture.size() != texture_.size()) return {};
-  if (params_.usesColour() && (m.colour.pixels() == 0 || m.colour.dims != 3)) return {};
+  if (settings_.usesColour() && (m.colour.pixels() == 0 || m.colour.dims != 3)) return {};
   std::vector<float> f;
   f.reserve(featureDims());
   std::vector<int> idx;
   std::vector<float> d2;
-  if (params_.usesColour()) {
+  if (settings_.usesColour()) {
     colour_.nearest(m.colour, 1, idx, d2);
-    appendCounts(idx, colour_.size(), static_cast<float>(params_.colour_weight), f);
+    appendCounts(idx, colour_.size(), static_cast<float>(settings_.colour_weight), f);
   }
   // Each scale's histogram sums to 1 / scales, so the texture part weighs 1 whatever the scales.
   const float w = 1.0f / static_cast<float>(texture_.size());
@@ -213,16 +213,16 @@ std::vector<float> TextonFeatures::feature(const FeatureMaps& m) const {
   for (std::size_t s = 0; s < texture_.size(); ++s) {
     const ResponseImage& r = m.texture[s];
     if (r.pixels() == 0 || r.dims != texture_[s].dims()) return {};
-    if (params_.bins == BinMode::Hard) {
+    if (settings_.bins == BinMode::Hard) {
       texture_[s].nearest(r, 1, nearest[s], d2);
       appendCounts(nearest[s], texture_[s].size(), w, f);
     } else {
-      for (float v : textonHistogram(texture_[s], r, params_.bins, params_.soft_neighbours))
+      for (float v : textonHistogram(texture_[s], r, settings_.bins, settings_.soft_neighbours))
         f.push_back(w * v);
-      if (params_.vlad) texture_[s].nearest(r, 1, nearest[s], d2);
+      if (settings_.vlad) texture_[s].nearest(r, 1, nearest[s], d2);
     }
   }
-  if (params_.vlad) {
+  if (settings_.vlad) {
     const float vw =
         1.0f / std::sqrt(static_cast<float>(texture_.size()));  // the VLAD part has unit norm
     for (std::size_t s = 0; s < texture_.size(); ++s)
@@ -244,7 +244,7 @@ std::vector<float> TextonFeatures::fuse(const std::vector<std::vector<float>>& v
     hist_blocks.emplace_back(at, at + size);
     at += size;
   };
-  if (params_.usesColour()) block(colour_.size());
+  if (settings_.usesColour()) block(colour_.size());
   for (const auto& d : texture_) block(d.size());
   std::vector<float> out(dims, 0.0f);
   for (const auto& [b, e] : hist_blocks) {
@@ -255,7 +255,7 @@ std::vector<float> TextonFeatures::fuse(const std::vector<std::vector<float>>& v
       for (std::size_t i = b; i < e; ++i) weight += v[i];
     }
     weight /= views.size();  // the block's sum (its weight), restored after fuseViews renormalises
-    std::vector<float> fused = fuseViews(parts, params_.fusion);
+    std::vector<float> fused = fuseViews(parts, settings_.fusion);
     double sum = 0.0;
     for (float x : fused) sum += x;
     for (std::size_t i = 0; i < fused.size(); ++i)
@@ -271,16 +271,16 @@ std::vector<float> TextonFeatures::fuse(const std::vector<std::vector<float>>& v
 
 void TextonFeatures::setDictionaries(std::vector<TextonDictionary> texture,
                                      TextonDictionary colour) {
-  if (texture.size() != params_.scales.size())
+  if (texture.size() != settings_.scales.size())
     throw std::invalid_argument("model has " + std::to_string(texture.size()) +
                                 " texton dictionaries for " +
-                                std::to_string(params_.scales.size()) + " scales");
+                                std::to_string(settings_.scales.size()) + " scales");
   for (const auto& d : texture)
     if (d.size() == 0 || d.dims() != bank_.responseCount())
       throw std::invalid_argument("texton dimension " + std::to_string(d.dims()) +
                                   " does not match the bank's " +
                                   std::to_string(bank_.responseCount()));
-  if (params_.usesColour() != (colour.size() > 0) || (colour.size() > 0 && colour.dims() != 3))
+  if (settings_.usesColour() != (colour.size() > 0) || (colour.size() > 0 && colour.dims() != 3))
     throw std::invalid_argument("colour textons do not match the settings' colour features");
   texture_ = std::move(texture);
   colour_ = std::move(colour);

@@ -39,14 +39,15 @@ std::vector<int> resampleLabels(const LabelMap& m, int w, int h) {
 
 }  // namespace
 
-TextonBoostClassifier::TextonBoostClassifier(const TextonBoostParams& params) : params_(params) {
-  params_.validate();
+TextonBoostClassifier::TextonBoostClassifier(const TextonBoostSettings& params)
+    : settings_(params) {
+  settings_.validate();
 }
 
 ColourImage TextonBoostClassifier::workingSize(const ColourImage& photo) const {
   const int longest = std::max(photo.width(), photo.height());
-  if (longest <= params_.max_side) return photo;
-  const double f = static_cast<double>(longest) / params_.max_side;
+  if (longest <= settings_.max_side) return photo;
+  const double f = static_cast<double>(longest) / settings_.max_side;
   ColourImage out;
   for (int c = 0; c < 3; ++c) out.rgb[c] = downsample(photo.rgb[c], f);
   return out;
@@ -108,10 +109,10 @@ bool TextonBoostClassifier::train(const std::vector<TextonBoostSample>& samples)
   // 1. Responses at the working size; whitening statistics and k-means from sampled pixels.
   std::vector<ResponseImage> responses;
   for (const auto& smp : samples) responses.push_back(winnResponses(workingSize(smp.image)));
-  std::mt19937 rng(params_.seed);
+  std::mt19937 rng(settings_.seed);
   std::vector<float> pool;
   for (const auto& r : responses)
-    for (int k = 0; k < params_.samples_per_image; ++k) {
+    for (int k = 0; k < settings_.samples_per_image; ++k) {
       const std::size_t p = rng() % r.pixels();
       pool.insert(pool.end(), r.pixel(p), r.pixel(p) + kWinnDims);
     }
@@ -133,18 +134,18 @@ bool TextonBoostClassifier::train(const std::vector<TextonBoostSample>& samples)
   for (std::size_t i = 0; i < n_pool; ++i)
     for (int d = 0; d < kWinnDims; ++d)
       pool[i * kWinnDims + d] = (pool[i * kWinnDims + d] - mean_[d]) * scale_[d];
-  KMeansParams km;
-  km.k = params_.textons;
-  km.max_iterations = params_.kmeans_iterations;
-  km.seed = params_.seed;
+  KMeansSettings km;
+  km.k = settings_.textons;
+  km.max_iterations = settings_.kmeans_iterations;
+  km.seed = settings_.seed;
   dictionary_.setCentres(kmeans(pool, kWinnDims, km), kWinnDims);
   const int textons = dictionary_.size();
 
   // 2. A pool of random texture-layout features and their quantised values at the training pixels.
   std::vector<TextureLayoutFeature> pool_features;
-  std::mt19937 frng(params_.seed + 1u);
-  for (int f = 0; f < params_.pool; ++f)
-    pool_features.push_back(randomFeature(textons, params_.box, frng));
+  std::mt19937 frng(settings_.seed + 1u);
+  for (int f = 0; f < settings_.pool; ++f)
+    pool_features.push_back(randomFeature(textons, settings_.box, frng));
   std::vector<int> labels;                           // class of each training pixel
   std::vector<std::vector<std::uint8_t>> per_image;  // per image: pool x its pixels
   std::vector<std::size_t> image_pixels;
@@ -173,7 +174,7 @@ bool TextonBoostClassifier::train(const std::vector<TextonBoostSample>& samples)
                                classes.begin())
             : -1;
     std::vector<std::pair<int, int>> pts;
-    for (const auto& [x, y] : grid(r.width, r.height, params_.train_stride)) {
+    for (const auto& [x, y] : grid(r.width, r.height, settings_.train_stride)) {
       const int c = whole >= 0 ? whole : pixel_class[static_cast<std::size_t>(y) * r.width + x];
       if (c < 0) continue;
       pts.push_back({x, y});
@@ -183,7 +184,7 @@ bool TextonBoostClassifier::train(const std::vector<TextonBoostSample>& samples)
     for (std::size_t f = 0; f < pool_features.size(); ++f)
       for (std::size_t i = 0; i < pts.size(); ++i)
         vals[f * pts.size() + i] = static_cast<std::uint8_t>(quantiseShare(
-            integral.value(pool_features[f], pts[i].first, pts[i].second), params_.levels));
+            integral.value(pool_features[f], pts[i].first, pts[i].second), settings_.levels));
     per_image.push_back(std::move(vals));
     image_pixels.push_back(pts.size());
     r = ResponseImage();  // the responses are no longer needed
@@ -202,12 +203,12 @@ bool TextonBoostClassifier::train(const std::vector<TextonBoostSample>& samples)
   }
 
   // 3. JointBoost; keep only the features that the learners use.
-  JointBoostParams jb;
-  jb.rounds = params_.rounds;
-  jb.candidates = params_.candidates;
-  jb.seed = params_.seed + 2u;
+  JointBoostSettings jb;
+  jb.rounds = settings_.rounds;
+  jb.candidates = settings_.candidates;
+  jb.seed = settings_.seed + 2u;
   std::vector<WeakLearner> learners =
-      trainJointBoost(values, static_cast<int>(pool_features.size()), params_.levels, labels,
+      trainJointBoost(values, static_cast<int>(pool_features.size()), settings_.levels, labels,
                       static_cast<int>(classes.size()), jb);
   if (learners.empty()) {
     PCL_ERROR("[pcl_terrain::%s::train] boosting failed (%zu training pixels)\n",
@@ -252,7 +253,7 @@ PixelLabels TextonBoostClassifier::labelPixels(const ColourImage& photo) const {
   out.shares.assign(classes, 0.0);
   out.label.assign(static_cast<std::size_t>(w) * h, 0);
   // Classified grid: stride s; every pixel takes the label of the grid pixel of its cell.
-  const int s = params_.test_stride;
+  const int s = settings_.test_stride;
   const int gw = (w + s - 1) / s, gh = (h + s - 1) / s;
   std::vector<int> cell(static_cast<std::size_t>(gw) * gh, 0);
   std::vector<double> H(classes);
@@ -261,7 +262,7 @@ PixelLabels TextonBoostClassifier::labelPixels(const ColourImage& photo) const {
       const int x = std::min(gx * s + s / 2, w - 1), y = std::min(gy * s + s / 2, h - 1);
       std::fill(H.begin(), H.end(), 0.0);
       for (const auto& l : learners_) {
-        const int q = quantiseShare(integral.value(features_[l.feature], x, y), params_.levels);
+        const int q = quantiseShare(integral.value(features_[l.feature], x, y), settings_.levels);
         for (int c = 0; c < classes; ++c) H[c] += l.vote(c, q);
       }
       const int best = static_cast<int>(std::max_element(H.begin(), H.end()) - H.begin());
@@ -313,7 +314,7 @@ void TextonBoostClassifier::setModel(std::vector<std::string> classes, std::vect
   for (const auto& l : learners)
     if (l.feature < 0 || l.feature >= static_cast<int>(features.size()) ||
         l.shared.size() != classes.size() || l.k.size() != classes.size() || l.threshold < 0 ||
-        l.threshold >= params_.levels)
+        l.threshold >= settings_.levels)
       throw std::invalid_argument("weak learner does not fit the classes, features or levels");
   classes_ = std::move(classes);
   mean_ = std::move(mean);

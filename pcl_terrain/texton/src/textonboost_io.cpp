@@ -10,7 +10,7 @@ void saveTextonBoost(const TextonBoostClassifier& c, const std::string& path,
   nlohmann::json j;
   j["format"] = kTextonBoostModelFormat;
   j["version"] = kTextonBoostModelVersion;
-  j["params"] = c.params();
+  j["params"] = c.settings();
   j["classes"] = c.classes();
   j["mean"] = c.responseMean();
   j["scale"] = c.responseScale();
@@ -39,7 +39,7 @@ TextonBoostClassifier loadTextonBoost(const std::string& path, nlohmann::json* t
       throw ModelError(path, "TextonBoost model version " + std::to_string(version) +
                                  ", this build reads version " +
                                  std::to_string(kTextonBoostModelVersion));
-    TextonBoostParams p;
+    TextonBoostSettings p;
     from_json(j.at("params"), p);
     TextonBoostClassifier c(p);
     TextonDictionary d;

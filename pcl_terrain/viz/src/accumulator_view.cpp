@@ -40,7 +40,7 @@ Rect AccumulatorLayout::entry(int it, int ix, int iy) const {
           s.y0 + (ix + 1) * entry_px};
 }
 
-AccumulatorLayout accumulatorLayout(const GridRadonTransform& t, const ViewOptions& o) {
+AccumulatorLayout accumulatorLayout(const GridRadonTransform& t, const ViewSettings& o) {
   AccumulatorLayout L;
   L.offsets = t.numOffsets();
   L.label_h = kLabelH;
@@ -70,7 +70,7 @@ AccumulatorLayout accumulatorLayout(const GridRadonTransform& t, const ViewOptio
   return L;
 }
 
-Canvas renderAccumulator(const GridRadonTransform& t, const ViewOptions& o) {
+Canvas renderAccumulator(const GridRadonTransform& t, const ViewSettings& o) {
   const AccumulatorLayout L = accumulatorLayout(t, o);
   Canvas c(o.width, o.height, palette::kBackground);
   const GridRadonPeak peak = t.peak();

@@ -35,7 +35,7 @@ double brightness(float range, float r0, float r1) {
 
 }  // namespace
 
-Canvas renderCloudView(const pcl::PointCloud<pcl::PointXYZL>& cloud, const ViewOptions& o,
+Canvas renderCloudView(const pcl::PointCloud<pcl::PointXYZL>& cloud, const ViewSettings& o,
                        bool passable, CloudViewLayout* out_layout) {
   const int top = headerHeight(o) + kTopGap;
   const int w = o.width - kLeft - kRight, h = o.height - top - kBottom;

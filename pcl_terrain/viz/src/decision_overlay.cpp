@@ -28,8 +28,8 @@ TextStyle overlayStyle(bool holds) {
 
 std::vector<OverlayLine> overlayLines(const DecisionSummary& d) {
   std::vector<OverlayLine> lines;
-  if (d.status != "ok") {
-    lines.push_back({"status: " + d.status + " (no class)", false});
+  if (d.status != Status::Ok) {
+    lines.push_back({std::string("status: ") + toString(d.status) + " (no class)", false});
   } else {
     lines.push_back(
         {"class: " + d.terrain_class + "   passable: " + (d.passable ? "yes" : "no"), d.passable});
@@ -49,7 +49,7 @@ std::vector<OverlayLine> overlayLines(const DecisionSummary& d) {
   return lines;
 }
 
-int headerHeight(const ViewOptions& o) {
+int headerHeight(const ViewSettings& o) {
   const int titles = kPad + kTitleSize + 6 + kSubtitleSize + kPad;
   if (!o.decision) return titles;
   const int overlay =
@@ -68,7 +68,7 @@ void fitText(const Canvas& c, std::string& text, TextStyle& style, int max_width
 
 }  // namespace
 
-Rect drawHeader(Canvas& c, const ViewOptions& o, const std::string& view_name,
+Rect drawHeader(Canvas& c, const ViewSettings& o, const std::string& view_name,
                 const std::string& subtitle) {
   const Rect band{0, 0, c.width(), headerHeight(o)};
   int overlay_width = 0;

@@ -23,14 +23,14 @@ Eigen::Vector2d GridMapLayout::toPixel(double x, double y) const {
           plot.y1 - (y - origin_y) / resolution * px_per_cell};
 }
 
-GridMapLayout gridMapLayout(const Heightfield& field, const ViewOptions& o) {
+GridMapLayout gridMapLayout(const Heightfield& field, const ViewSettings& o) {
   if (field.empty()) throw std::invalid_argument("stepfield view: empty heightfield");
   return gridMapLayout(field.originX(), field.originY(), field.cols(), field.rows(),
                        field.getResolution(), o);
 }
 
 GridMapLayout gridMapLayout(double origin_x, double origin_y, int cols, int rows, double resolution,
-                            const ViewOptions& o) {
+                            const ViewSettings& o) {
   if (cols < 1 || rows < 1 || !(resolution > 0))
     throw std::invalid_argument("stepfield view: empty map extent");
   GridMapLayout L;
@@ -56,7 +56,7 @@ GridMapLayout gridMapLayout(double origin_x, double origin_y, int cols, int rows
   return L;
 }
 
-ViewOptions sizedForField(ViewOptions o, const Heightfield& field, int max_plot_px) {
+ViewSettings sizedForField(ViewSettings o, const Heightfield& field, int max_plot_px) {
   if (field.empty()) return o;
   const int longer = std::max(field.cols(), field.rows());
   const int p = std::clamp(max_plot_px / std::max(1, longer), 1, 8);

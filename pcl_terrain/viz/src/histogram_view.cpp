@@ -147,7 +147,7 @@ Rect HistogramLayout::cell(const PlaneHoughSpace& space, const HoughBin& b) cons
           edge(plot.y0, plot.height(), rows, b.distance_index + 1)};
 }
 
-HistogramLayout histogramLayout(const PlaneHoughSpace& space, const ViewOptions& o) {
+HistogramLayout histogramLayout(const PlaneHoughSpace& space, const ViewSettings& o) {
   HistogramLayout L;
   L.columns = static_cast<int>(space.numAnglePairs());
   L.rows = space.numDistanceBins();
@@ -164,7 +164,7 @@ HistogramLayout histogramLayout(const PlaneHoughSpace& space, const ViewOptions&
   return L;
 }
 
-Canvas renderHistogram(const PlaneHoughSpace& s, const ViewOptions& o) {
+Canvas renderHistogram(const PlaneHoughSpace& s, const ViewSettings& o) {
   const HistogramLayout L = histogramLayout(s, o);
   Canvas c(o.width, o.height, palette::kBackground);
   const HoughBin max_bin = s.maxBin();

@@ -39,7 +39,7 @@ std::vector<std::uint32_t> sortedCounts(const PlaneHoughSpace& space) {
   return v;
 }
 
-SortedBinsLayout sortedBinsLayout(const PlaneHoughSpace& space, const ViewOptions& o,
+SortedBinsLayout sortedBinsLayout(const PlaneHoughSpace& space, const ViewSettings& o,
                                   int max_bars) {
   SortedBinsLayout L;
   const int top = headerHeight(o) + kTopGap;
@@ -64,7 +64,7 @@ SortedBinsLayout sortedBinsLayout(const PlaneHoughSpace& space, const ViewOption
   return L;
 }
 
-Canvas renderSortedBins(const PlaneHoughSpace& s, const ViewOptions& o, int max_bars) {
+Canvas renderSortedBins(const PlaneHoughSpace& s, const ViewSettings& o, int max_bars) {
   const SortedBinsLayout L = sortedBinsLayout(s, o, max_bars);
   Canvas c(o.width, o.height, palette::kBackground);
   const std::vector<std::uint32_t> v = sortedCounts(s);

@@ -105,7 +105,7 @@ const char* statisticName(CellStatistic s) {
 
 }  // namespace
 
-Canvas renderHeightfield(const Heightfield& f, const ViewOptions& o, CellStatistic stat) {
+Canvas renderHeightfield(const Heightfield& f, const ViewSettings& o, CellStatistic stat) {
   const GridMapLayout L = gridMapLayout(f, o);
   Canvas c(o.width, o.height, palette::kBackground);
   const std::vector<float>& h = f.heights(stat);
@@ -137,7 +137,7 @@ Canvas renderHeightfield(const Heightfield& f, const ViewOptions& o, CellStatist
 }
 
 Canvas renderEdges(const Heightfield& f, const EdgeImage& e, double threshold,
-                   const ViewOptions& o) {
+                   const ViewSettings& o) {
   const GridMapLayout L = gridMapLayout(f, o);
   if (e.cols != f.cols() || e.rows != f.rows() || e.strength.size() != f.size() ||
       e.edge.size() != f.size())
@@ -211,7 +211,7 @@ int drawLevelLegend(Canvas& c, const GridMapLayout& L, const HeightLevels& level
 }  // namespace
 
 Canvas renderBlocks(const Heightfield& f, const std::vector<Block>& blocks,
-                    const HeightLevels& levels, const ViewOptions& o) {
+                    const HeightLevels& levels, const ViewSettings& o) {
   const GridMapLayout L = gridMapLayout(f, o);
   Canvas c(o.width, o.height, palette::kBackground);
   // Observed cells as a faint backdrop: where the sensor saw, and so where blocks could be.
@@ -234,7 +234,7 @@ Canvas renderBlocks(const Heightfield& f, const std::vector<Block>& blocks,
 }
 
 Canvas renderBlockMap(const std::vector<Block>& blocks, const HeightLevels& levels,
-                      const std::vector<Eigen::Vector3d>& path, const ViewOptions& o) {
+                      const std::vector<Eigen::Vector3d>& path, const ViewSettings& o) {
   // The extent of the blocks and the path, a block's side around them, on a tenth-of-a-block grid.
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0, cell = 0.09;
   bool any = false;

@@ -37,7 +37,7 @@ Rgb costColour(float cost) {
 }
 
 Canvas renderTraversabilityMap(const TraversabilityMap& map,
-                               const TraversabilityMapViewOptions& o) {
+                               const TraversabilityMapViewSettings& o) {
   if (o.max_side < 100) throw std::invalid_argument("map view: max_side must be at least 100 px");
   const int cols = map.cols(), rows = map.rows();
   const double px_per_cell = static_cast<double>(o.max_side) / std::max(cols, rows);

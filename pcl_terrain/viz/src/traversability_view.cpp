@@ -61,7 +61,7 @@ Rgb traversabilityColour(const GroundCell& g) {
 }
 
 Canvas renderTraversabilityGrid(const TraversabilityGrid& grid,
-                                const TraversabilityViewOptions& o) {
+                                const TraversabilityViewSettings& o) {
   if (o.map_size < 100)
     throw std::invalid_argument("traversability view: map_size must be at least 100 px");
   const int top = 56, left = 16, legend = 250;

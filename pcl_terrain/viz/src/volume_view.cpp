@@ -205,7 +205,7 @@ std::vector<int> volumeSlices(const PlaneHoughSpace& s, int max_planes) {
   return out;
 }
 
-vtkSmartPointer<vtkImageData> renderVolume(const PlaneHoughSpace& s, const ViewOptions& o,
+vtkSmartPointer<vtkImageData> renderVolume(const PlaneHoughSpace& s, const ViewSettings& o,
                                            std::string* error) {
   std::string why;
   if (!openGlAvailable(&why)) {

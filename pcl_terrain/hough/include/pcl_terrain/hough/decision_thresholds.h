@@ -2,8 +2,9 @@
 /// \file decision_thresholds.h
 /// \brief The constants of the decision tree (seed 000, Algorithm 3) and of passability.
 
+#include <pcl_terrain/common/enum_names.h>
 #include <pcl_terrain/common/sensor_mount.h>
-#include <pcl_terrain/hough/hough_space_parameters.h>
+#include <pcl_terrain/hough/hough_space_settings.h>
 
 #include <string>
 
@@ -69,9 +70,19 @@ struct ObstacleCheck {
   void validate() const;
 };
 
+/// \brief The classifier's named settings: Paper (seed 000's Algorithm 3 exactly), Planetary (seed
+/// 001's constants), Extended (the paper's constants plus every departure: obstacle check, ramps
+/// from the refined plane, 4 m range, floor must lead, dominant share 0.4).
+enum class HoughPreset { Paper, Planetary, Extended };
+
+/// \brief The preset names of --preset, the eval tables and the Python keywords.
+constexpr auto enumNameTable(HoughPreset) {
+  return makeEnumNames<HoughPreset>("preset", "?", {"paper", "planetary", "extended"});
+}
+
 /// \brief Every setting of the Hough classifier.
-struct HoughClassifierParameters {
-  HoughSpaceParameters space;     ///< \brief discretisation of the Hough space
+struct HoughClassifierSettings {
+  HoughSpaceSettings space;       ///< \brief discretisation of the Hough space
   DecisionThresholds thresholds;  ///< \brief Algorithm 3 constants
   PassabilityLimits limits;       ///< \brief what is passable
   SensorMount mount;  ///< \brief where the sensor sits on the robot (common/sensor_mount.h)
@@ -107,13 +118,13 @@ struct HoughClassifierParameters {
   double dominant_share = 0.0;
 
   /// \brief The Hough space actually used: space, shifted if center_floor_bin.
-  HoughSpaceParameters effectiveSpace() const;
+  HoughSpaceSettings effectiveSpace() const;
 
-  /// \brief "paper" (seed 000's Algorithm 3 exactly), "planetary" (seed 001's constants) or
-  /// "extended" (the paper's constants plus every departure above: obstacle check, ramps from the
-  /// refined plane, 4 m range, floor must lead, dominant share 0.4); throws std::invalid_argument
-  /// otherwise.
-  static HoughClassifierParameters preset(const std::string& name);
+  /// \brief The settings of a preset (HoughPreset).
+  static HoughClassifierSettings preset(HoughPreset preset);
+  /// \brief The settings of a preset by name ("paper", "planetary", "extended"); throws
+  /// std::invalid_argument "unknown preset 'NAME' (paper, planetary, extended)" otherwise.
+  static HoughClassifierSettings preset(const std::string& name);
   /// \brief Turns on the departures of the "extended" preset (the obstacle check with its height,
   /// share and terrain rms, ramps from the refined plane, range = the check's look-ahead, floor
   /// must lead, dominant share 0.4) and keeps everything else (thresholds, mount, space):

@@ -24,12 +24,12 @@ class DrivableGroundFilter : public pcl::FilterIndices<PointT> {
   explicit DrivableGroundFilter(bool extract_removed_indices = false);
 
   /// \brief Classifier settings; throws std::invalid_argument if impossible.
-  void setClassifierParameters(const HoughClassifierParameters& parameters) {
+  void setClassifierParameters(const HoughClassifierSettings& parameters) {
     classifier_.setParameters(parameters);
     mount_given_ = true;
   }
   /// \brief Classifier settings.
-  const HoughClassifierParameters& getClassifierParameters() const {
+  const HoughClassifierSettings& getClassifierParameters() const {
     return classifier_.getParameters();
   }
   /// \brief Where the sensor sits on the robot (height [m], pitch, roll, yaw [rad]); without it the

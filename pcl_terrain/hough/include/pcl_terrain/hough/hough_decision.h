@@ -16,7 +16,7 @@ namespace pcl_terrain {
 /// \param result receives everything but time_ms and space
 /// \param num_points #PC, the finite points among pts (default: all of pts)
 void decideTerrainClass(const PlaneHoughSpace& space, const VotePoints& pts,
-                        const HoughClassifierParameters& parameters, TerrainClassification& result,
+                        const HoughClassifierSettings& parameters, TerrainClassification& result,
                         std::size_t num_points = static_cast<std::size_t>(-1));
 
 /// \brief Least-squares plane through the points that voted for bin, refined once more from the

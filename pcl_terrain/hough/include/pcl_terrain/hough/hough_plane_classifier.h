@@ -46,7 +46,7 @@ struct LevelledPoints {
 /// type(bin_max): horizontal at the floor's distance -> floor, horizontal above -> plateau, below
 /// -> canyon, inclined -> ramp. Optional departures (the "extended" preset, all off in "paper" and
 /// "planetary"; docs/HOUGH.md): voting range, floor must lead, dominant share
-/// (HoughClassifierParameters), ramps typed by the refined plane (setRampFromRefinedPlane) and the
+/// (HoughClassifierSettings), ramps typed by the refined plane (setRampFromRefinedPlane) and the
 /// obstacle check (setObstacleCheck).
 template <typename PointT>
 class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
@@ -59,12 +59,12 @@ class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
   HoughPlaneClassifier();
   /// \brief Builds a classifier with the given parameters; throws std::invalid_argument if
   /// impossible.
-  explicit HoughPlaneClassifier(const HoughClassifierParameters& parameters);
+  explicit HoughPlaneClassifier(const HoughClassifierSettings& parameters);
 
   /// \brief Replaces all parameters; throws std::invalid_argument if impossible.
-  void setParameters(const HoughClassifierParameters& parameters);
+  void setParameters(const HoughClassifierSettings& parameters);
   /// \brief All parameters.
-  const HoughClassifierParameters& getParameters() const { return parameters_; }
+  const HoughClassifierSettings& getParameters() const { return parameters_; }
   /// \brief Where the sensor sits on the robot (height [m], forward [m], pitch, roll, yaw [rad], or
   /// a full transform); throws std::invalid_argument if impossible.
   void setSensorMount(const SensorMount& mount);
@@ -132,14 +132,14 @@ class HoughPlaneClassifier : public pcl::PCLBase<PointT> {
   /// rebuilt).
   template <typename Edit>
   void editParameters(const Edit& edit) {
-    HoughClassifierParameters p = parameters_;
+    HoughClassifierSettings p = parameters_;
     edit(p);
     setParameters(p);
   }
   /// \brief Recomputes voting_from_input_ from the mount and the input frame.
   void updateVotingTransform();
 
-  HoughClassifierParameters parameters_;
+  HoughClassifierSettings parameters_;
   PlaneHoughSpace::Ptr space_;  // reused between calls unless a result still holds it
   LevelledPoints levelled_;     // reused between calls: no allocation or zeroing per frame
   Eigen::Affine3f voting_from_input_ =

@@ -109,9 +109,9 @@ class HoughPlaneSegmentation : public pcl::PCLBase<PointT> {
 
   /// \brief Ground-plane mode: Hough space and sensor mount of the classifier; throws
   /// std::invalid_argument if impossible.
-  void setParameters(const HoughClassifierParameters& parameters);
+  void setParameters(const HoughClassifierSettings& parameters);
   /// \brief The classifier's parameters (used in ground-plane mode).
-  const HoughClassifierParameters& getParameters() const { return classifier_.getParameters(); }
+  const HoughClassifierSettings& getParameters() const { return classifier_.getParameters(); }
   /// \brief Ground-plane mode with this mount (height [m], pitch, roll, yaw [rad]).
   void setSensorMount(const SensorMount& mount);
   /// \brief Ground-plane mode with a sensor this high above the robot's floor [m].

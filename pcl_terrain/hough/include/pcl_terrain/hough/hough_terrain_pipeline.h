@@ -13,7 +13,7 @@ namespace pcl_terrain {
 
 /// \brief Every setting of the frame -> decision chain of pcl_terrain_classify.
 struct HoughTerrainSettings {
-  HoughClassifierParameters
+  HoughClassifierSettings
       classifier;  ///< \brief Hough space, Algorithm 3, departures, sensor mount
   CloudFrame input_frame = CloudFrame::Sensor;  ///< \brief frame of the input clouds
   std::optional<RobotRegion>

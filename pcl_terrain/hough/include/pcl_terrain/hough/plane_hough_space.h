@@ -2,7 +2,7 @@
 /// \file plane_hough_space.h
 /// \brief The discretised plane parameter space and its accumulator (seed 000, Algorithm 2).
 
-#include <pcl_terrain/hough/hough_space_parameters.h>
+#include <pcl_terrain/hough/hough_space_settings.h>
 #include <pcl_terrain/hough/vote_kernel.h>
 
 #include <Eigen/Core>
@@ -47,7 +47,7 @@ class PlaneHoughSpace {
   using ConstPtr = std::shared_ptr<const PlaneHoughSpace>;
 
   /// \brief Builds the axes and the normal table; throws std::invalid_argument on bad parameters.
-  explicit PlaneHoughSpace(const HoughSpaceParameters& parameters = HoughSpaceParameters());
+  explicit PlaneHoughSpace(const HoughSpaceSettings& parameters = HoughSpaceSettings());
   /// \brief Copies axes, normal table and counts (the kernel geometry points at the copy's own
   /// tables).
   PlaneHoughSpace(const PlaneHoughSpace& other);
@@ -55,7 +55,7 @@ class PlaneHoughSpace {
   PlaneHoughSpace& operator=(const PlaneHoughSpace& other);
 
   /// \brief The discretisation this space was built with.
-  const HoughSpaceParameters& parameters() const { return parameters_; }
+  const HoughSpaceSettings& parameters() const { return parameters_; }
   /// \brief Number of samples on the rho_x axis.
   int numRhoX() const { return static_cast<int>(rho_x_.size()); }
   /// \brief Number of samples on the rho_y axis.
@@ -128,7 +128,7 @@ class PlaneHoughSpace {
  private:
   void bindGeometry();  // points geometry_ at this object's own tables
 
-  HoughSpaceParameters parameters_;
+  HoughSpaceSettings parameters_;
   std::vector<double> rho_x_;
   std::vector<double> rho_y_;
   int num_distance_bins_ = 0;

@@ -27,7 +27,7 @@ struct DepartureOptions {
   /// \brief Whether any of them is set.
   bool any() const;
   /// \brief Writes the set ones into p.
-  void applyTo(HoughClassifierParameters& p) const;
+  void applyTo(HoughClassifierSettings& p) const;
 };
 
 /// \brief Registers --max-range, --obstacle-share, --obstacle-height, --terrain-rms,
@@ -59,6 +59,6 @@ void addClassifierOptions(CLI::App& app, ClassifierOptions& options);
 
 /// \brief Turns the typed options and the mount into parameters; throws std::invalid_argument with
 /// a message naming the option if a value is malformed or impossible.
-HoughClassifierParameters toParameters(const ClassifierOptions& options, const SensorMount& mount);
+HoughClassifierSettings toParameters(const ClassifierOptions& options, const SensorMount& mount);
 
 }  // namespace pcl_terrain::options

@@ -6,8 +6,8 @@
 #include <pcl_terrain/options/cli_fwd.h>
 #include <pcl_terrain/texton/colour_image.h>
 #include <pcl_terrain/texton/feature_classifier.h>
-#include <pcl_terrain/texton/texton_params.h>
-#include <pcl_terrain/texton/textonboost_params.h>
+#include <pcl_terrain/texton/texton_settings.h>
+#include <pcl_terrain/texton/textonboost_settings.h>
 
 #include <nlohmann/json.hpp>
 
@@ -17,8 +17,8 @@
 
 namespace pcl_terrain::options {
 
-using texton::TextonBoostParams;
-using texton::TextonParams;
+using texton::TextonBoostSettings;
+using texton::TextonSettings;
 
 /// How files become samples (stored in the model's "tool" block so classify repeats it).
 struct InputOptions {
@@ -49,14 +49,14 @@ struct BoostOptions {
 /// Adds --tb-rounds, --tb-textons, ... to cmd.
 void addBoostOptions(CLI::App* cmd, BoostOptions& o);
 /// The TextonBoost defaults with the explicit options applied. Throws std::invalid_argument.
-TextonBoostParams resolveBoostParams(const BoostOptions& o);
+TextonBoostSettings resolveBoostParams(const BoostOptions& o);
 
 /// Adds --preset, --bank, ... to cmd.
 void addPipelineOptions(CLI::App* cmd, PipelineOptions& o);
 /// Adds --max-side, --tile, --views, --pair-tiles to cmd.
 void addInputOptions(CLI::App* cmd, InputOptions& in);
 /// The preset with the explicit options applied. Throws std::invalid_argument naming the option.
-TextonParams resolveParams(const PipelineOptions& o);
+TextonSettings resolveParams(const PipelineOptions& o);
 
 nlohmann::json toJson(const InputOptions& in);
 InputOptions inputFromJson(const nlohmann::json& j);
@@ -68,12 +68,12 @@ void applyMaxSide(const InputOptions& in, texton::ColourImage& img);
 /// \brief The fields a texton-classify/1 record gives a classified sample: status "ok", label,
 /// best_distance, second_label, second_distance (null when not finite) and distance (what the
 /// distances measure: the nn/ncm histogram distance, or "svm" for minus the decision value).
-nlohmann::json textonResultFields(const texton::TextonResult& r, const TextonParams& params);
+nlohmann::json textonResultFields(const texton::TextonResult& r, const TextonSettings& params);
 
 /// \brief What a script's keywords set: the pipeline and the input options.
 struct TextonKeywordOptions {
-  TextonParams params;  ///< \brief the preset with the given options applied (validated)
-  InputOptions input;   ///< \brief max_side only: tiles and views are the caller's arrays
+  TextonSettings params;  ///< \brief the preset with the given options applied (validated)
+  InputOptions input;     ///< \brief max_side only: tiles and views are the caller's arrays
 };
 
 /// \brief The pipeline (and --max-side) from (option name, value) pairs as a script gives them:

@@ -5,6 +5,7 @@
 /// SVMs.
 
 #include <pcl_terrain/common/enum_names.h>
+#include <pcl_terrain/common/status.h>
 #include <pcl_terrain/texton/histogram_distance.h>
 #include <pcl_terrain/texton/kernel_map.h>
 #include <pcl_terrain/texton/linear_svm.h>
@@ -29,7 +30,9 @@ constexpr auto enumNameTable(ClassifierType) {
 
 /// \brief What a classification returns.
 struct TextonResult {
-  bool ok = false;    ///< \brief false when the input could not be classified
+  /// \brief ok, or insufficient_data when the input could not be classified (nothing trained, no
+  /// feature)
+  Status status = Status::InsufficientData;
   std::string label;  ///< \brief the winning class
   /// \brief The winner's dissimilarity: the histogram distance (nn, ncm) or minus the SVM
   /// decision value (svm); smaller is better for every classifier.
@@ -56,7 +59,7 @@ struct FeatureClassifierSettings {
   ClassifierType type = ClassifierType::Svm;         ///< \brief which classifier
   DistanceType distance = DistanceType::ChiSquared;  ///< \brief histogram distance of nn and ncm
   KernelType kernel = KernelType::Chi2;  ///< \brief kernel the SVM's feature map approximates
-  LinearSvmParams svm;                   ///< \brief SVM training settings
+  LinearSvmSettings svm;                 ///< \brief SVM training settings
 };
 
 /// \brief Trained on labelled feature vectors whose first histogram_dims entries are histograms

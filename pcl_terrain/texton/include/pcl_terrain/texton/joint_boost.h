@@ -25,7 +25,7 @@ struct WeakLearner {
 };
 
 /// \brief Training settings.
-struct JointBoostParams {
+struct JointBoostSettings {
   int rounds = 300;        ///< \brief weak learners to fit
   int candidates = 60;     ///< \brief features drawn (with replacement) and tried per round
   std::uint32_t seed = 1;  ///< \brief seed of the candidate draws (std::mt19937)
@@ -39,6 +39,6 @@ struct JointBoostParams {
 /// \return empty for inconsistent sizes or fewer than two classes.
 std::vector<WeakLearner> trainJointBoost(const std::vector<std::uint8_t>& values, int features,
                                          int levels, const std::vector<int>& labels, int classes,
-                                         const JointBoostParams& params);
+                                         const JointBoostSettings& params);
 
 }  // namespace pcl_terrain::texton

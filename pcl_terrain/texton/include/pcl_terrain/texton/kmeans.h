@@ -8,7 +8,7 @@
 namespace pcl_terrain::texton {
 
 /// \brief k-means settings.
-struct KMeansParams {
+struct KMeansSettings {
   /// \brief clusters wanted (fewer are returned when there are fewer distinct points)
   int k = 100;
   /// \brief Lloyd iterations at most; stops earlier when no assignment changes
@@ -23,7 +23,7 @@ struct KMeansParams {
 /// FLANN's hierarchicalClustering: it returns (b - 1) K + 1 centres, not any k (per-class
 /// dictionaries of 10 need exact counts). Single-threaded, so equal inputs give equal centres
 /// on every run. Empty clusters are re-seeded with the point farthest from its centre.
-std::vector<float> kmeans(const std::vector<float>& data, int dims, const KMeansParams& params);
+std::vector<float> kmeans(const std::vector<float>& data, int dims, const KMeansSettings& params);
 
 /// \brief Index of the centre nearest to point (squared Euclidean), brute force; the k-means
 /// oracle.

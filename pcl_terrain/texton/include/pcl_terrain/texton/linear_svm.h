@@ -9,7 +9,7 @@
 namespace pcl_terrain::texton {
 
 /// \brief Training settings.
-struct LinearSvmParams {
+struct LinearSvmSettings {
   double c = 10.0;  ///< \brief cost of margin violations (> 0): larger fits the training set harder
   int max_epochs = 200;  ///< \brief passes over the training set at most
   /// \brief stop when the largest projected gradient of a pass is below this
@@ -27,7 +27,7 @@ class LinearSvm {
   /// classes). \return false for no rows, rows of different length, a label out of range or a class
   /// with no row.
   bool train(const std::vector<std::vector<float>>& x, const std::vector<int>& y, int classes,
-             const LinearSvmParams& params = LinearSvmParams());
+             const LinearSvmSettings& params = LinearSvmSettings());
   /// \brief Decision value w_c . [x, 1] per class (larger = more likely); empty when untrained or
   /// x has the wrong length.
   std::vector<double> scores(const std::vector<float>& x) const;

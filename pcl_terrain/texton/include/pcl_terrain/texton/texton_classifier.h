@@ -7,7 +7,7 @@
 #include <pcl_terrain/texton/colour_image.h>
 #include <pcl_terrain/texton/feature_classifier.h>
 #include <pcl_terrain/texton/texton_features.h>
-#include <pcl_terrain/texton/texton_params.h>
+#include <pcl_terrain/texton/texton_settings.h>
 
 #include <memory>
 #include <string>
@@ -29,17 +29,17 @@ class TextonClassifier {
   using ConstPtr = std::shared_ptr<const TextonClassifier>;
 
   /// \brief Classifier with the given settings. \throws std::invalid_argument for impossible ones.
-  explicit TextonClassifier(const TextonParams& params = TextonParams());
+  explicit TextonClassifier(const TextonSettings& params = TextonSettings());
 
   /// \brief The settings.
-  const TextonParams& params() const { return params_; }
+  const TextonSettings& settings() const { return settings_; }
   /// \brief Changes the nn/ncm distance; safe after training because the stored features do not
   /// depend on it (bins and fusion do, so they have no setter). No effect on an SVM.
   void setDistance(DistanceType d);
 
   /// \brief Learns the dictionaries from all samples' views, then the classifier from one fused
   /// feature per sample (or patches_per_image random patches per single-view sample when
-  /// params().patch > 0). \return false (with PCL_ERROR) for no samples, an empty view, or a
+  /// settings().patch > 0). \return false (with PCL_ERROR) for no samples, an empty view, or a
   /// classifier that cannot train.
   bool train(const std::vector<TextonSample>& samples);
   /// \brief The same from precomputed maps (one vector of views per sample), e.g. tiles cut from
@@ -57,7 +57,7 @@ class TextonClassifier {
   std::vector<float> featureOfMaps(const std::vector<FeatureMaps>& views) const;
   /// \brief Labels a feature.
   TextonResult classifyFeature(const std::vector<float>& feature) const;
-  /// \brief Labels a sample (views fused with params().fusion; with params().patch > 0 and one
+  /// \brief Labels a sample (views fused with settings().fusion; with settings().patch > 0 and one
   /// view, by the summed class distances of the view's tiles).
   TextonResult classify(const std::vector<ColourImage>& views) const;
   /// \brief The same from precomputed maps.
@@ -84,13 +84,13 @@ class TextonClassifier {
   std::string getClassName() const { return "TextonClassifier"; }
 
  private:
-  TextonParams params_;
+  TextonSettings settings_;
   TextonFeatures features_;
   FeatureClassifier classifier_;
 };
 
 /// \brief The classifier settings that params implies (type, distance, kernel, C, seed).
-FeatureClassifierSettings classifierSettings(const TextonParams& params);
+FeatureClassifierSettings classifierSettings(const TextonSettings& params);
 
 /// \brief Top-left corners of the tile x tile tiles [px] of a w x h image at the given stride,
 /// row by row; the tile is clipped to the image, so a small image gives one tile at (0, 0).

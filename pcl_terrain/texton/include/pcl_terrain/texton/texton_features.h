@@ -7,7 +7,7 @@
 #include <pcl_terrain/texton/colour_image.h>
 #include <pcl_terrain/texton/filter_bank.h>
 #include <pcl_terrain/texton/texton_dictionary.h>
-#include <pcl_terrain/texton/texton_params.h>
+#include <pcl_terrain/texton/texton_settings.h>
 
 #include <string>
 #include <vector>
@@ -17,8 +17,8 @@ namespace pcl_terrain::texton {
 /// \brief Everything per pixel that a feature needs, computed once per photo so that its patches
 /// and tiles are crops of it (each photo is filtered once).
 struct FeatureMaps {
-  int width = 0;               ///< \brief columns of the photo after TextonParams::downsample [px]
-  int height = 0;              ///< \brief rows of the photo after TextonParams::downsample [px]
+  int width = 0;   ///< \brief columns of the photo after TextonSettings::downsample [px]
+  int height = 0;  ///< \brief rows of the photo after TextonSettings::downsample [px]
   std::vector<double> scales;  ///< \brief factor of each texture map relative to width x height
   std::vector<ResponseImage>
       texture;  ///< \brief filter responses per scale (about width / scale wide)
@@ -39,15 +39,15 @@ FeatureMaps cropMaps(const FeatureMaps& maps, int x0, int y0, int w, int h);
 class TextonFeatures {
  public:
   /// \brief Features with the given settings. \throws std::invalid_argument for impossible ones.
-  explicit TextonFeatures(const TextonParams& params = TextonParams());
+  explicit TextonFeatures(const TextonSettings& params = TextonSettings());
 
   /// \brief The settings.
-  const TextonParams& params() const { return params_; }
+  const TextonSettings& settings() const { return settings_; }
   /// \brief The filter bank.
   const FilterBank& bank() const { return bank_; }
 
   /// \brief Maps of a colour photo: downsample, gray (mean of R, G, B) -> per scale: shrink,
-  /// contrast normalisation, bank, Weber; colour planes in params().colour, blurred.
+  /// contrast normalisation, bank, Weber; colour planes in settings().colour, blurred.
   FeatureMaps maps(const ColourImage& photo) const;
   /// \brief Maps of a gray photo (its chroma is zero; no colour conversion is spent on it).
   FeatureMaps maps(const GrayImage& photo) const;
@@ -61,8 +61,8 @@ class TextonFeatures {
 
   /// \brief The feature of maps (or of a crop of them); empty before learning or for foreign maps.
   std::vector<float> feature(const FeatureMaps& maps) const;
-  /// \brief One feature for several views: histogram blocks fused with params().fusion (each block
-  /// renormalised to its weight), VLAD blocks averaged (a minimum or difference of signed
+  /// \brief One feature for several views: histogram blocks fused with settings().fusion (each
+  /// block renormalised to its weight), VLAD blocks averaged (a minimum or difference of signed
   /// residuals means nothing). One view is returned unchanged.
   std::vector<float> fuse(const std::vector<std::vector<float>>& views) const;
 
@@ -85,7 +85,7 @@ class TextonFeatures {
 
  private:
   FeatureMaps mapsOfGray(const GrayImage& gray) const;
-  TextonParams params_;
+  TextonSettings settings_;
   FilterBank bank_;
   std::vector<TextonDictionary> texture_;
   TextonDictionary colour_;

@@ -10,7 +10,7 @@
 #include <pcl_terrain/texton/joint_boost.h>
 #include <pcl_terrain/texton/texton_dictionary.h>
 #include <pcl_terrain/texton/texture_layout.h>
-#include <pcl_terrain/texton/textonboost_params.h>
+#include <pcl_terrain/texton/textonboost_settings.h>
 
 #include <memory>
 #include <string>
@@ -49,10 +49,10 @@ class TextonBoostClassifier {
   using ConstPtr = std::shared_ptr<const TextonBoostClassifier>;
 
   /// \brief Classifier with the given settings. \throws std::invalid_argument for impossible ones.
-  explicit TextonBoostClassifier(const TextonBoostParams& params = TextonBoostParams());
+  explicit TextonBoostClassifier(const TextonBoostSettings& params = TextonBoostSettings());
 
   /// \brief The settings.
-  const TextonBoostParams& params() const { return params_; }
+  const TextonBoostSettings& settings() const { return settings_; }
 
   /// \brief Learns whitening, textons, then the boosted classifier from the training pixels of
   /// every sample (a grid of train_stride px). \return false (with PCL_ERROR) for no samples, an
@@ -101,7 +101,7 @@ class TextonBoostClassifier {
  private:
   ColourImage workingSize(const ColourImage& photo) const;
   ResponseImage whitened(const ColourImage& small) const;
-  TextonBoostParams params_;
+  TextonBoostSettings settings_;
   std::vector<std::string> classes_;
   std::vector<float> mean_, scale_;
   TextonDictionary dictionary_;

@@ -7,7 +7,7 @@
 /// shaded by range so the geometry stays readable; axes are azimuth (left positive) and elevation.
 
 #include <pcl_terrain/viz/canvas.h>
-#include <pcl_terrain/viz/view_options.h>
+#include <pcl_terrain/viz/view_settings.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -30,7 +30,7 @@ struct CloudViewLayout {
 };
 
 /// \brief Renders the labelled cloud (sensor frame [m]); plane_passable picks the plane's colour.
-Canvas renderCloudView(const pcl::PointCloud<pcl::PointXYZL>& cloud, const ViewOptions& options,
+Canvas renderCloudView(const pcl::PointCloud<pcl::PointXYZL>& cloud, const ViewSettings& options,
                        bool plane_passable, CloudViewLayout* layout = nullptr);
 
 }  // namespace pcl_terrain::viz

@@ -10,7 +10,7 @@
 
 #include <pcl_terrain/hough/plane_hough_space.h>
 #include <pcl_terrain/viz/canvas.h>
-#include <pcl_terrain/viz/view_options.h>
+#include <pcl_terrain/viz/view_settings.h>
 
 namespace pcl_terrain::viz {
 
@@ -26,8 +26,8 @@ struct HistogramLayout {
 
 /// \brief Computes the layout (deterministic, so tests can find pixels); throws
 /// std::invalid_argument if the image is too small to hold the axes.
-HistogramLayout histogramLayout(const PlaneHoughSpace& space, const ViewOptions& options);
+HistogramLayout histogramLayout(const PlaneHoughSpace& space, const ViewSettings& options);
 /// \brief Renders the view into memory.
-Canvas renderHistogram(const PlaneHoughSpace& space, const ViewOptions& options);
+Canvas renderHistogram(const PlaneHoughSpace& space, const ViewSettings& options);
 
 }  // namespace pcl_terrain::viz

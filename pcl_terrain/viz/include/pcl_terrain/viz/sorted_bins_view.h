@@ -8,7 +8,7 @@
 
 #include <pcl_terrain/hough/plane_hough_space.h>
 #include <pcl_terrain/viz/canvas.h>
-#include <pcl_terrain/viz/view_options.h>
+#include <pcl_terrain/viz/view_settings.h>
 
 #include <cstdint>
 #include <vector>
@@ -29,9 +29,10 @@ struct SortedBinsLayout {
 /// \brief Counts in descending order.
 std::vector<std::uint32_t> sortedCounts(const PlaneHoughSpace& space);
 /// \brief Layout for the options; max_bars caps the ranks shown (0: choose from t_n and the width).
-SortedBinsLayout sortedBinsLayout(const PlaneHoughSpace& space, const ViewOptions& options,
+SortedBinsLayout sortedBinsLayout(const PlaneHoughSpace& space, const ViewSettings& options,
                                   int max_bars = 0);
 /// \brief Renders the view into memory.
-Canvas renderSortedBins(const PlaneHoughSpace& space, const ViewOptions& options, int max_bars = 0);
+Canvas renderSortedBins(const PlaneHoughSpace& space, const ViewSettings& options,
+                        int max_bars = 0);
 
 }  // namespace pcl_terrain::viz

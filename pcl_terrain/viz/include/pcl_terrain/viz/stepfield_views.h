@@ -13,7 +13,7 @@
 #include <pcl_terrain/stepfield/heightfield.h>
 #include <pcl_terrain/stepfield/masked_sobel.h>
 #include <pcl_terrain/viz/canvas.h>
-#include <pcl_terrain/viz/view_options.h>
+#include <pcl_terrain/viz/view_settings.h>
 
 #include <Eigen/Core>
 
@@ -37,22 +37,22 @@ struct GridMapLayout {
 
 /// \brief Layout of a map of the field's grid; throws std::invalid_argument on an empty field or
 /// an image too small for the axes.
-GridMapLayout gridMapLayout(const Heightfield& field, const ViewOptions& options);
+GridMapLayout gridMapLayout(const Heightfield& field, const ViewSettings& options);
 /// \brief Layout of a map of cols x rows cells of resolution [m] from (origin_x, origin_y) [m].
 GridMapLayout gridMapLayout(double origin_x, double origin_y, int cols, int rows, double resolution,
-                            const ViewOptions& options);
+                            const ViewSettings& options);
 /// \brief Options sized so that the map gets a whole number of pixels per cell and at most about
 /// max_plot_px pixels along its longer side (the tool's default image size).
-ViewOptions sizedForField(ViewOptions options, const Heightfield& field, int max_plot_px = 900);
+ViewSettings sizedForField(ViewSettings options, const Heightfield& field, int max_plot_px = 900);
 
 /// \brief (a) Heightfield colour map of statistic s: height ramp over the observed range, legend in
 /// mm, unobserved cells palette::kUnobserved.
-Canvas renderHeightfield(const Heightfield& field, const ViewOptions& options,
+Canvas renderHeightfield(const Heightfield& field, const ViewSettings& options,
                          CellStatistic s = CellStatistic::Max);
 /// \brief (b) Masked Sobel edge image: strength below threshold [m] in the histogram's grey scale,
 /// edge cells white, unobserved cells palette::kUnobserved.
 Canvas renderEdges(const Heightfield& field, const EdgeImage& edges, double threshold,
-                   const ViewOptions& options);
+                   const ViewSettings& options);
 
 /// \brief Where the accumulator slices go: a mosaic of numTheta() slices, theta increasing row by
 /// row; inside a slice X_grid runs downward and Y_grid to the right (the slice() order).
@@ -74,23 +74,23 @@ struct AccumulatorLayout {
 /// \brief Mosaic layout with the largest whole entry size that fits; throws std::invalid_argument
 /// if the image cannot give every entry a pixel.
 AccumulatorLayout accumulatorLayout(const GridRadonTransform& transform,
-                                    const ViewOptions& options);
+                                    const ViewSettings& options);
 /// \brief (c) The accumulator as in seed 003 Fig. 5: one linear grey scale for all slices (black 0,
 /// light grey the maximum), the winning slice framed palette::kWinnerSlice and its winning entry
 /// palette::kWinnerCell, each slice titled with its theta [deg].
-Canvas renderAccumulator(const GridRadonTransform& transform, const ViewOptions& options);
+Canvas renderAccumulator(const GridRadonTransform& transform, const ViewSettings& options);
 
 /// \brief (d) Top view of the blocks over the field's extent: each block a square of its side
 /// rotated by its theta, coloured by its nearest level (palette::levelColour), over the observed
 /// cells in palette::kObserved; a legend of the levels with their block counts. Blocks are drawn a
 /// pixel short of their side so that neighbours stay apart.
 Canvas renderBlocks(const Heightfield& field, const std::vector<Block>& blocks,
-                    const HeightLevels& levels, const ViewOptions& options);
+                    const HeightLevels& levels, const ViewSettings& options);
 
 /// \brief Top view of a block map (pcl_terrain_map --map): the map's blocks (map frame) coloured by
 /// their nearest level as in renderBlocks, the robot's path through the frames as a line with a dot
 /// per frame and the last pose as an arrow, a legend of the levels with their block counts.
 Canvas renderBlockMap(const std::vector<Block>& blocks, const HeightLevels& levels,
-                      const std::vector<Eigen::Vector3d>& path, const ViewOptions& options);
+                      const std::vector<Eigen::Vector3d>& path, const ViewSettings& options);
 
 }  // namespace pcl_terrain::viz

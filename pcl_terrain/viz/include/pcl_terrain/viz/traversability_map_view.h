@@ -11,7 +11,7 @@
 namespace pcl_terrain::viz {
 
 /// \brief What to draw besides the cells.
-struct TraversabilityMapViewOptions {
+struct TraversabilityMapViewSettings {
   int max_side = 900;    ///< \brief longer side of the map area [px]; cells are scaled to fit
   std::string title;     ///< \brief first caption line
   std::string subtitle;  ///< \brief second caption line (counts)
@@ -20,7 +20,7 @@ struct TraversabilityMapViewOptions {
 /// \brief Draws the map north up (map +x to the right, +y up). Throws std::invalid_argument if
 /// max_side is below 100 px.
 Canvas renderTraversabilityMap(const TraversabilityMap& map,
-                               const TraversabilityMapViewOptions& options);
+                               const TraversabilityMapViewSettings& options);
 
 /// \brief Colour of a cost in [0, 1]: green (free) through yellow to red (lethal); grey for NaN.
 Rgb costColour(float cost);

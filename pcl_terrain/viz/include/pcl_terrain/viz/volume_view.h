@@ -4,7 +4,7 @@
 /// Fig. 10/11), from an oblique camera. The one view that needs OpenGL, hence an X display.
 
 #include <pcl_terrain/hough/plane_hough_space.h>
-#include <pcl_terrain/viz/view_options.h>
+#include <pcl_terrain/viz/view_settings.h>
 
 #include <vtkImageData.h>
 #include <vtkSmartPointer.h>
@@ -20,7 +20,8 @@ std::vector<int> volumeSlices(const PlaneHoughSpace& space, int max_planes = 6);
 
 /// \brief Renders off screen into an RGB image of options.width x options.height [px].
 /// Returns nullptr and sets *error to kNoDisplayMessage when no X display answers (never crashes).
-vtkSmartPointer<vtkImageData> renderVolume(const PlaneHoughSpace& space, const ViewOptions& options,
+vtkSmartPointer<vtkImageData> renderVolume(const PlaneHoughSpace& space,
+                                           const ViewSettings& options,
                                            std::string* error = nullptr);
 
 }  // namespace pcl_terrain::viz

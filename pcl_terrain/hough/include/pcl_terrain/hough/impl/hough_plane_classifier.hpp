@@ -17,15 +17,15 @@ namespace pcl_terrain {
 
 template <typename PointT>
 HoughPlaneClassifier<PointT>::HoughPlaneClassifier()
-    : HoughPlaneClassifier(HoughClassifierParameters()) {}
+    : HoughPlaneClassifier(HoughClassifierSettings()) {}
 
 template <typename PointT>
-HoughPlaneClassifier<PointT>::HoughPlaneClassifier(const HoughClassifierParameters& parameters) {
+HoughPlaneClassifier<PointT>::HoughPlaneClassifier(const HoughClassifierSettings& parameters) {
   setParameters(parameters);
 }
 
 template <typename PointT>
-void HoughPlaneClassifier<PointT>::setParameters(const HoughClassifierParameters& parameters) {
+void HoughPlaneClassifier<PointT>::setParameters(const HoughClassifierSettings& parameters) {
   parameters.validate();
   parameters_ = parameters;
   space_ = std::make_shared<PlaneHoughSpace>(parameters_.effectiveSpace());
@@ -42,12 +42,12 @@ void HoughPlaneClassifier<PointT>::updateVotingTransform() {
 
 template <typename PointT>
 void HoughPlaneClassifier<PointT>::setSensorMount(const SensorMount& mount) {
-  editParameters([&](HoughClassifierParameters& p) { p.mount = mount; });
+  editParameters([&](HoughClassifierSettings& p) { p.mount = mount; });
 }
 
 template <typename PointT>
 void HoughPlaneClassifier<PointT>::setSensorHeight(double height) {
-  editParameters([&](HoughClassifierParameters& p) {
+  editParameters([&](HoughClassifierSettings& p) {
     p.mount.transform.reset();
     p.mount.height = height;
   });
@@ -55,7 +55,7 @@ void HoughPlaneClassifier<PointT>::setSensorHeight(double height) {
 
 template <typename PointT>
 void HoughPlaneClassifier<PointT>::setSensorAttitude(double pitch, double roll) {
-  editParameters([&](HoughClassifierParameters& p) {
+  editParameters([&](HoughClassifierSettings& p) {
     p.mount.transform.reset();
     p.mount.pitch = pitch;
     p.mount.roll = roll;
@@ -84,12 +84,12 @@ void HoughPlaneClassifier<PointT>::setRegionOfInterest(const std::optional<Robot
 
 template <typename PointT>
 void HoughPlaneClassifier<PointT>::setObstacleCheck(const ObstacleCheck& check) {
-  editParameters([&](HoughClassifierParameters& p) { p.obstacle_check = check; });
+  editParameters([&](HoughClassifierSettings& p) { p.obstacle_check = check; });
 }
 
 template <typename PointT>
 void HoughPlaneClassifier<PointT>::setRampFromRefinedPlane(bool enabled, double min_incline) {
-  editParameters([&](HoughClassifierParameters& p) {
+  editParameters([&](HoughClassifierSettings& p) {
     p.ramp_from_refined_plane = enabled;
     p.ramp_min_incline = min_incline;
   });

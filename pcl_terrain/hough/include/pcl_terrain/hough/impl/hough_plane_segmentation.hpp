@@ -87,7 +87,7 @@ void HoughPlaneSegmentation<PointT>::setAngularResolution(double resolution) {
 }
 
 template <typename PointT>
-void HoughPlaneSegmentation<PointT>::setParameters(const HoughClassifierParameters& parameters) {
+void HoughPlaneSegmentation<PointT>::setParameters(const HoughClassifierSettings& parameters) {
   classifier_.setParameters(parameters);
   ground_mode_ = true;
 }

@@ -1,5 +1,5 @@
 #pragma once
-/// \file textonboost_params.h
+/// \file textonboost_settings.h
 /// \brief Settings of the TextonBoost baseline (Shotton et al., ECCV 2006 / IJCV 2009): textons of
 /// Winn's 17-D colour filter bank, texture-layout features, JointBoost.
 
@@ -12,7 +12,7 @@ namespace pcl_terrain::texton {
 /// \brief TextonBoost settings. Shotton et al. used 400 textons, 5000 rounds and 320 x 213 px
 /// images; these defaults are scaled down so that 200 training photos train in 15-30 s on one
 /// core (measured on deep_pavements_dev; docs/TEXTON.md gives the times beside the rates).
-struct TextonBoostParams {
+struct TextonBoostSettings {
   /// \brief [px] photos are shrunk (anti-aliased) so that their longer side is at most this
   int max_side = 160;
   int textons = 64;             ///< \brief k-means textons of the whitened 17-D responses
@@ -37,9 +37,9 @@ struct TextonBoostParams {
 };
 
 /// \brief Serialises every field by name.
-void to_json(nlohmann::json& j, const TextonBoostParams& p);
+void to_json(nlohmann::json& j, const TextonBoostSettings& p);
 /// \brief Reads the fields of to_json; missing ones keep their values. \throws
 /// std::invalid_argument.
-void from_json(const nlohmann::json& j, TextonBoostParams& p);
+void from_json(const nlohmann::json& j, TextonBoostSettings& p);
 
 }  // namespace pcl_terrain::texton

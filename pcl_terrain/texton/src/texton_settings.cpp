@@ -1,4 +1,4 @@
-#include <pcl_terrain/texton/texton_params.h>
+#include <pcl_terrain/texton/texton_settings.h>
 
 #include <pcl_terrain/common/json_number.h>
 
@@ -9,7 +9,7 @@ namespace pcl_terrain::texton {
 namespace {
 
 // The fields that make a pipeline "gray histogram + 1-NN" (the seed's and issue 7's).
-void grayNearestNeighbour(TextonParams& p) {
+void grayNearestNeighbour(TextonSettings& p) {
   p.colour = ColourSpace::Gray;
   p.colour_textons = 0;
   p.vlad = false;
@@ -21,8 +21,8 @@ void grayNearestNeighbour(TextonParams& p) {
 
 }  // namespace
 
-TextonParams TextonParams::seedRecipe() {
-  TextonParams p;
+TextonSettings TextonSettings::seedRecipe() {
+  TextonSettings p;
   grayNearestNeighbour(p);
   p.bank = BankType::Seed15;
   p.normalise_contrast = false;
@@ -37,15 +37,27 @@ TextonParams TextonParams::seedRecipe() {
   return p;
 }
 
-TextonParams TextonParams::grayHistogram() {
-  TextonParams p;
+TextonSettings TextonSettings::preset(TextonPreset preset) {
+  switch (preset) {
+    case TextonPreset::Gray:
+      return grayHistogram();
+    case TextonPreset::Seed:
+      return seedRecipe();
+    case TextonPreset::Default:
+      break;
+  }
+  return TextonSettings();
+}
+
+TextonSettings TextonSettings::grayHistogram() {
+  TextonSettings p;
   grayNearestNeighbour(p);
   p.textons = 100;
   p.bins = BinMode::Hard;
   return p;
 }
 
-void TextonParams::validate() const {
+void TextonSettings::validate() const {
   if (!(downsample >= 1.0)) throw std::invalid_argument("downsample must be >= 1");
   if (scales.empty()) throw std::invalid_argument("scales must hold at least one factor");
   for (double s : scales)
@@ -74,7 +86,7 @@ void TextonParams::validate() const {
   if (patches_per_image < 1) throw std::invalid_argument("patches_per_image must be >= 1");
 }
 
-void to_json(nlohmann::json& j, const TextonParams& p) {
+void to_json(nlohmann::json& j, const TextonSettings& p) {
   j = {{"bank", toString(p.bank)},
        {"mr8_abs_edge", p.mr8_abs_edge},
        {"normalise_contrast", p.normalise_contrast},
@@ -103,7 +115,7 @@ void to_json(nlohmann::json& j, const TextonParams& p) {
        {"patches_per_image", p.patches_per_image}};
 }
 
-void from_json(const nlohmann::json& j, TextonParams& p) {
+void from_json(const nlohmann::json& j, TextonSettings& p) {
   if (j.contains("bank")) p.bank = fromStringOrThrow<BankType>(j.at("bank").get<std::string>());
   io::readField(j, "mr8_abs_edge", p.mr8_abs_edge);
   io::readField(j, "normalise_contrast", p.normalise_contrast);

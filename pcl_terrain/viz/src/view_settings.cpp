@@ -1,10 +1,10 @@
-#include <pcl_terrain/viz/view_options.h>
+#include <pcl_terrain/viz/view_settings.h>
 
 namespace pcl_terrain::viz {
 
 DecisionSummary summarize(const TerrainClassification& r, const DecisionThresholds& t) {
   DecisionSummary s;
-  s.status = toString(r.status);
+  s.status = r.status;
   s.terrain_class = toString(r.terrain_class);
   s.passable = r.passable;
   const double n = r.points > 0 ? static_cast<double>(r.points) : 1.0;

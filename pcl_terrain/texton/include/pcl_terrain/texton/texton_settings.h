@@ -1,5 +1,5 @@
 #pragma once
-/// \file texton_params.h
+/// \file texton_settings.h
 /// \brief Every setting of the texton pipeline, the default (best measured on real outdoor
 /// photos), the previous gray default and the seed's recipe.
 
@@ -17,12 +17,22 @@
 
 namespace pcl_terrain::texton {
 
+/// \brief The pipeline's named settings: Default (the best measured on real outdoor photos), Gray
+/// (issue 7's gray-histogram default, TextonSettings::grayHistogram()), Seed (the thesis,
+/// TextonSettings::seedRecipe()).
+enum class TextonPreset { Default, Gray, Seed };
+
+/// \brief The preset names of --preset and the Python keywords.
+constexpr auto enumNameTable(TextonPreset) {
+  return makeEnumNames<TextonPreset>("preset", "?", {"default", "gray", "seed"});
+}
+
 /// \brief Pipeline settings. The defaults are the variant that measured best on photo-disjoint
 /// splits of real outdoor ground photos (docs/TEXTON.md, deep_pavements_dev): Lab colour textons
 /// beside 128 gray seed15 textons, their histograms and the textons' VLAD residuals, linear SVMs
 /// on the chi-squared kernel map. grayHistogram() is the previous default (issue 7),
 /// seedRecipe() the thesis.
-struct TextonParams {
+struct TextonSettings {
   // --- image and filters
   /// \brief filter bank (run on the gray image: mean of R, G, B)
   BankType bank = BankType::Seed15;
@@ -78,10 +88,12 @@ struct TextonParams {
   /// \brief The thesis: 19x19 bank with 15 responses on gray, no contrast or Weber normalisation,
   /// 1/4 downsampling, 1000 pixels per image, 100 shared textons, 8-neighbour soft bins,
   /// histogram intersection, 1-NN, averaged views; no colour, no VLAD.
-  static TextonParams seedRecipe();
+  static TextonSettings seedRecipe();
   /// \brief The default of issue 7, before colour: gray seed15 with contrast and Weber
   /// normalisation, 100 shared textons, hard counts, histogram intersection, 1-NN.
-  static TextonParams grayHistogram();
+  static TextonSettings grayHistogram();
+  /// \brief The settings of a preset.
+  static TextonSettings preset(TextonPreset preset);
 
   /// \brief True when colour textons are part of the feature.
   bool usesColour() const { return colour != ColourSpace::Gray && colour_textons > 0; }
@@ -90,9 +102,9 @@ struct TextonParams {
 };
 
 /// \brief Serialises every field by name.
-void to_json(nlohmann::json& j, const TextonParams& p);
+void to_json(nlohmann::json& j, const TextonSettings& p);
 /// \brief Reads the fields written by to_json; missing fields keep the values p already has.
 /// \throws std::invalid_argument or nlohmann::json::exception for bad values.
-void from_json(const nlohmann::json& j, TextonParams& p);
+void from_json(const nlohmann::json& j, TextonSettings& p);
 
 }  // namespace pcl_terrain::texton

@@ -1,5 +1,5 @@
 #pragma once
-/// \file hough_space_parameters.h
+/// \file hough_space_settings.h
 /// \brief Discretisation of the plane parameter space (rho_x, rho_y, d) of seed 000, section 2.4.
 
 #include <pcl_terrain/common/angles.h>
@@ -13,7 +13,7 @@ namespace pcl_terrain {
 /// the resolution, as all of the seed's settings are, and aligning to zero guarantees that the
 /// floor, rho = 0, is always a sample whatever resolution a user picks). Distances are binned on
 /// [d_min, d_max) in steps of d_resolution; votes outside are dropped.
-struct HoughSpaceParameters {
+struct HoughSpaceSettings {
   double rho_x_min = deg2rad(-45.0);  ///< \brief smallest pitch-like angle [rad]
   double rho_x_max = deg2rad(18.0);   ///< \brief largest pitch-like angle, > 0 is downhill [rad]
   double rho_y_min = deg2rad(-45.0);  ///< \brief smallest roll-like angle [rad]

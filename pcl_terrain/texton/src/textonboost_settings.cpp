@@ -1,4 +1,4 @@
-#include <pcl_terrain/texton/textonboost_params.h>
+#include <pcl_terrain/texton/textonboost_settings.h>
 
 #include <pcl_terrain/common/json_number.h>
 
@@ -16,7 +16,7 @@ void atLeast(int v, int lo, const char* name) {
 
 }  // namespace
 
-void TextonBoostParams::validate() const {
+void TextonBoostSettings::validate() const {
   atLeast(max_side, 16, "max_side");
   atLeast(textons, 2, "textons");
   atLeast(samples_per_image, 1, "samples_per_image");
@@ -32,7 +32,7 @@ void TextonBoostParams::validate() const {
   atLeast(test_stride, 1, "test_stride");
 }
 
-void to_json(nlohmann::json& j, const TextonBoostParams& p) {
+void to_json(nlohmann::json& j, const TextonBoostSettings& p) {
   j = {{"max_side", p.max_side},
        {"textons", p.textons},
        {"samples_per_image", p.samples_per_image},
@@ -47,7 +47,7 @@ void to_json(nlohmann::json& j, const TextonBoostParams& p) {
        {"seed", p.seed}};
 }
 
-void from_json(const nlohmann::json& j, TextonBoostParams& p) {
+void from_json(const nlohmann::json& j, TextonBoostSettings& p) {
   for (auto [name, field] : {std::pair<const char*, int*>{"max_side", &p.max_side},
                              {"textons", &p.textons},
                              {"samples_per_image", &p.samples_per_image},

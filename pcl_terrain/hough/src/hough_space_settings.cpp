@@ -1,4 +1,4 @@
-#include "pcl_terrain/hough/hough_space_parameters.h"
+#include "pcl_terrain/hough/hough_space_settings.h"
 
 #include <stdexcept>
 #include <string>
@@ -7,14 +7,14 @@ namespace pcl_terrain {
 
 namespace {
 void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("HoughSpaceParameters: " + what);
+  if (!ok) throw std::invalid_argument("HoughSpaceSettings: " + what);
 }
 bool holdsSample(double lo, double hi, double step) {
   return std::floor(hi / step + 1e-9) >= std::ceil(lo / step - 1e-9);
 }
 }  // namespace
 
-void HoughSpaceParameters::validate() const {
+void HoughSpaceSettings::validate() const {
   const double limit = deg2rad(90.0) - 1e-9;
   require(std::isfinite(angular_resolution) && angular_resolution > 0.0,
           "angular resolution must be > 0");
