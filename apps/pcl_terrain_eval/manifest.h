@@ -1,35 +1,32 @@
 #pragma once
 // Ground truth of a simulated dataset (pcl_terrain_simulate --dataset manifest.jsonl) and the
 // predictions made for each snapshot.
+#include <pcl_terrain/common/status.h>
 #include <pcl_terrain/common/sensor_mount.h>
 #include <pcl_terrain/common/terrain_class.h>
+#include <pcl_terrain/sim/manifest_record.h>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace pcl_terrain::apps {
 
-/// One snapshot's truth, as the manifest line gives it.
-struct Truth {
-  std::string path;  // resolved against the manifest's directory
-  std::string file;  // as written in the manifest
-  std::string dataset, scene, tag, sensor;
-  bool valid = false;  // the simulator saw enough to label it
-  TerrainClass terrain_class = TerrainClass::Obstacle;
-  bool passable = false;
-  double sensor_height = 0.5;   // [m]
-  double sensor_forward = 0.0;  // [m]
-  double pitch_deg = 0.0, roll_deg = 0.0, yaw_deg = 0.0;
-  bool robot_frame = true;
+/// One snapshot's truth: its manifest line (the simulator's one record, sim/manifest_record.h) and
+/// where its cloud is.
+struct Truth : sim::ManifestEntry {
+  std::string path;  // file resolved against the manifest's directory
 };
 
-/// The snapshot's sensor mount (height, forward offset, pitch, roll and yaw from the manifest).
-SensorMount truthMount(const Truth& truth);
+/// The snapshot's sensor mount.
+inline const SensorMount& truthMount(const Truth& truth) {
+  return truth.mount;
+}
 
 /// What one method said about one snapshot.
 struct Prediction {
-  std::string status = "missing";  // ok, insufficient_data, error, missing
+  std::optional<Status> status;  // how the method went; none: it gave nothing (missing)
   TerrainClass terrain_class = TerrainClass::Obstacle;
   bool passable = false;
   double time_ms = 0.0;
@@ -41,7 +38,9 @@ struct Prediction {
   double inclination_deg = 0.0, step_m = 0.0, off_plane_share = 0.0;
   bool by_check = false;
   std::string error;
-  bool ok() const { return status == "ok"; }
+  bool ok() const { return status == Status::Ok; }
+  /// The status as the CSV writes it: ok, insufficient_data, error or missing.
+  std::string statusName() const { return status ? toString(*status) : "missing"; }
 };
 
 /// A snapshot with the predictions of every method run on it ("hough@45", "ransac", "given", ...).

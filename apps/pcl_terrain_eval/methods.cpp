@@ -19,9 +19,9 @@ bool HoughVariant::departs(const std::string& preset) const {
   return extensions || preset == "extended" || departures.any();
 }
 
-HoughClassifierParameters houghParametersFor(const Truth& truth, const std::string& preset,
-                                             double resolution_deg, const HoughVariant& variant) {
-  HoughClassifierParameters params = HoughClassifierParameters::preset(preset);
+HoughClassifierSettings houghParametersFor(const Truth& truth, const std::string& preset,
+                                           double resolution_deg, const HoughVariant& variant) {
+  HoughClassifierSettings params = HoughClassifierSettings::preset(preset);
   if (variant.extensions) params.addExtensions();
   variant.departures.applyTo(params);
   params.space.angular_resolution = deg2rad(resolution_deg);
@@ -43,7 +43,7 @@ Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const
     classifier.setInputCloud(cloud);
     TerrainClassification result;
     classifier.classify(result);
-    p.status = toString(result.status);
+    p.status = result.status;
     p.terrain_class = result.terrain_class;
     p.passable = result.passable;
     p.time_ms = result.time_ms;
@@ -58,7 +58,7 @@ Prediction runHough(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const
     p.off_plane_share = result.off_plane_share;
     p.by_check = result.obstacle_by_check;
   } catch (const std::exception& e) {
-    p.status = "error";
+    p.status = Status::Error;
     p.error = e.what();
   }
   return p;
@@ -80,7 +80,7 @@ Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, cons
     }
   p.points = pts->size();
   if (pts->size() < 100) {
-    p.status = "insufficient_data";
+    p.status = Status::InsufficientData;
     return p;
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -96,7 +96,7 @@ Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, cons
   seg.segment(inliers, coeff);
   p.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  p.status = "ok";
+  p.status = Status::Ok;
   p.terrain_class = TerrainClass::Obstacle;
   p.passable = false;
   if (coeff.values.size() != 4) return p;  // no plane at all: obstacle

@@ -290,7 +290,7 @@ std::string toCsv(const std::vector<Record>& records, const ReportSpec& spec) {
       const Prediction p = it == r.predictions.end() ? Prediction{} : it->second;
       o << r.truth.file << "," << r.truth.dataset << "," << r.truth.scene << ",\"" << r.truth.tag
         << "\"," << r.truth.sensor << "," << r.truth.valid << "," << toString(r.truth.terrain_class)
-        << "," << r.truth.passable << "," << m << "," << p.status << ","
+        << "," << r.truth.passable << "," << m << "," << p.statusName() << ","
         << (p.ok() ? toString(p.terrain_class) : "") << "," << p.passable << "," << p.time_ms << ","
         << p.points << "," << p.floor_share << "," << p.max_share << "," << p.peak_bins << ","
         << p.inclination_deg << "," << p.step_m << "," << p.off_plane_share << "," << p.by_check

@@ -4,6 +4,7 @@
 #include <pcl_terrain/common/cloud_io.h>
 
 #include <pcl_terrain/common/pcd_writer.h>
+#include <pcl_terrain/sim/manifest_record.h>
 
 #include <cmath>
 #include <filesystem>
@@ -61,23 +62,27 @@ nlohmann::json describe(const SnapshotInfo& info, const sim::Scene& scene,
 }
 
 nlohmann::json manifestLine(const std::string& name, const nlohmann::json& meta) {
-  return {{"file", name},
-          {"dataset", meta["dataset"]},
-          {"scene", meta["scene"]},
-          {"tag", meta["tag"]},
-          {"class", meta["class"]},
-          {"passable", meta["passable"]},
-          {"valid", meta["valid"]},
-          {"sensor", meta["sensor"]},
-          {"frame", meta["frame"]},
-          {"sensor_height_m", meta["mount"]["height_m"]},
-          {"sensor_forward_m", meta["mount"]["forward_m"]},
-          {"pitch_deg", meta["mount"]["pitch_deg"]},
-          {"roll_deg", meta["mount"]["roll_deg"]},
-          {"yaw_deg", meta["mount"]["yaw_deg"]},
-          {"points", meta["points"]},
-          {"seed", meta["seed"]},
-          {"sunlight", meta["sunlight"]}};
+  // The side file's fields, as the one manifest record (sim/manifest_record.h) names them.
+  sim::ManifestEntry e;
+  e.file = name;
+  e.dataset = meta.at("dataset").get<std::string>();
+  e.scene = meta.at("scene").get<std::string>();
+  e.tag = meta.at("tag").get<std::string>();
+  e.sensor = meta.at("sensor").get<std::string>();
+  e.valid = meta.at("valid").get<bool>();
+  if (e.valid) e.terrain_class = fromStringOrThrow<TerrainClass>(meta.at("class"));
+  e.passable = meta.at("passable").get<bool>();
+  e.robot_frame = meta.at("frame") == "robot";
+  const nlohmann::json& m = meta.at("mount");
+  e.mount.height = m.at("height_m").get<double>();
+  e.mount.forward = m.at("forward_m").get<double>();
+  e.mount.pitch = deg2rad(m.at("pitch_deg").get<double>());
+  e.mount.roll = deg2rad(m.at("roll_deg").get<double>());
+  e.mount.yaw = deg2rad(m.at("yaw_deg").get<double>());
+  e.points = meta.at("points").get<std::size_t>();
+  e.seed = meta.at("seed").get<std::uint64_t>();
+  e.sunlight = meta.at("sunlight").get<double>();
+  return sim::toManifestLine(e);
 }
 
 void writeSnapshot(const std::string& pcd_path, const nlohmann::json& meta,

@@ -5,6 +5,7 @@ pcl_terrain_add_module(sim
     src/dem_io.cpp
     src/dem_truth.cpp
     src/height_field.cpp
+    src/manifest_record.cpp
     src/primitive.cpp
     src/scene.cpp
     src/scene_label.cpp
