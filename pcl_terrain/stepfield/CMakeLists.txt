@@ -7,6 +7,7 @@ pcl_terrain_add_module(stepfield
     src/heightfield.cpp
     src/masked_sobel.cpp
     src/grid_pose.cpp
+    src/offset_binner.cpp
     src/grid_radon_transform.cpp
     src/grid_regions.cpp
     src/grid_radon_segmenter.cpp

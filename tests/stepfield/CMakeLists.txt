@@ -9,6 +9,7 @@ pcl_terrain_add_test(test_stepfield
     test_heightfield.cpp
     test_masked_sobel.cpp
     test_grid_radon_transform.cpp
+    test_offset_binner.cpp
     test_grid_radon_segmenter.cpp
     test_block_terrain_model.cpp
     test_block_matcher.cpp

@@ -26,32 +26,34 @@ GridRadonTransform::GridRadonTransform(double cell, double step, double theta_st
     cos_.push_back(static_cast<float>(std::cos(theta(it))));
     sin_.push_back(static_cast<float>(std::sin(theta(it))));
   }
+  binner_ = OffsetBinner(cell_, step_, num_offsets_);
   rows_.assign(static_cast<std::size_t>(num_theta_) * num_offsets_, 0u);
   cols_.assign(rows_.size(), 0u);
 }
 
 Eigen::Vector2d GridRadonTransform::wrapped(const Eigen::Vector2f& p, int it) const {
-  const double x = cos_[it] * p.x() + sin_[it] * p.y();
-  const double y = -sin_[it] * p.x() + cos_[it] * p.y();
-  return {wrapPositive(x, cell_), wrapPositive(y, cell_)};
-}
-
-int GridRadonTransform::bin(double w) const {
-  const int b = static_cast<int>(std::floor(w / step_ + 1e-9));
-  return std::min(std::max(b, 0), num_offsets_ - 1);
+  const Eigen::Vector2f r = rotated(p, it);
+  return {wrapPositive(r.x(), cell_), wrapPositive(r.y(), cell_)};
 }
 
 void GridRadonTransform::compute(const std::vector<Eigen::Vector2f>& points) {
   points_ = points;
   std::fill(rows_.begin(), rows_.end(), 0u);
   std::fill(cols_.begin(), cols_.end(), 0u);
+  // |x|, |y| <= |p.x| + |p.y| at every angle; the float rounding of x and y adds 2^-22 at most.
+  double bound = 0.0;
+  for (const Eigen::Vector2f& p : points_) {
+    const double a = std::abs(double(p.x())) + std::abs(double(p.y()));
+    if (!(a <= bound)) bound = a;  // a NaN stays and turns the fast bins off
+  }
+  binner_.setBound(1.001 * bound);
   for (int it = 0; it < num_theta_; ++it) {
     std::uint32_t* row = rows_.data() + static_cast<std::size_t>(it) * num_offsets_;
     std::uint32_t* col = cols_.data() + static_cast<std::size_t>(it) * num_offsets_;
     for (const Eigen::Vector2f& p : points_) {
-      const Eigen::Vector2d w = wrapped(p, it);
-      ++row[bin(w.x())];
-      ++col[bin(w.y())];
+      const Eigen::Vector2f r = rotated(p, it);
+      ++row[binner_.bin(r.x())];
+      ++col[binner_.bin(r.y())];
     }
   }
 }
@@ -93,8 +95,8 @@ std::vector<int> GridRadonTransform::voters(int it, int ix, int iy) const {
   std::vector<int> ids;
   if (it < 0 || it >= num_theta_) return ids;
   for (std::size_t k = 0; k < points_.size(); ++k) {
-    const Eigen::Vector2d w = wrapped(points_[k], it);
-    if (bin(w.x()) == ix || bin(w.y()) == iy) ids.push_back(static_cast<int>(k));
+    const Eigen::Vector2f r = rotated(points_[k], it);
+    if (binner_.bin(r.x()) == ix || binner_.bin(r.y()) == iy) ids.push_back(static_cast<int>(k));
   }
   return ids;
 }

@@ -3,6 +3,8 @@
 /// \brief The seed's modified Radon transform for a square grid of unknown pose (section III B,
 /// Fig. 4/5).
 
+#include <pcl_terrain/stepfield/offset_binner.h>
+
 #include <Eigen/Core>
 
 #include <cmath>
@@ -79,11 +81,17 @@ class GridRadonTransform {
   /// \brief x and y of point p at angle it, each wrapped into [0, cell) [m].
   Eigen::Vector2d wrapped(const Eigen::Vector2f& p, int it) const;
   /// \brief Offset bin of a wrapped coordinate in [0, cell).
-  int bin(double wrapped) const;
+  int bin(double wrapped) const { return binner_.binOfWrapped(wrapped); }
 
  private:
+  /// \brief x and y of p at angle it before wrapping, in float as the votes use them [m].
+  Eigen::Vector2f rotated(const Eigen::Vector2f& p, int it) const {
+    return {cos_[it] * p.x() + sin_[it] * p.y(), -sin_[it] * p.x() + cos_[it] * p.y()};
+  }
+
   double cell_, step_, theta_step_;
   int num_theta_ = 0, num_offsets_ = 0;
+  OffsetBinner binner_{1.0, 1.0, 1};
   std::vector<float> cos_, sin_;
   std::vector<std::uint32_t> rows_, cols_;
   std::vector<Eigen::Vector2f> points_;
