@@ -19,3 +19,7 @@ pcl_terrain_add_module(stepfield
     src/block_terrain_extractor.cpp
   PUBLIC_DEPENDS pcl_terrain::common ${PCL_FILTERS_LIBRARIES}
   PKGCONFIG_REQUIRES pcl_terrain_common pcl_filters)
+# The Radon transform's fast bins are written branch-free so that they vectorise; GCC does so only
+# when a speculated float comparison may not trap. The flag changes no computed value.
+set_source_files_properties(src/grid_radon_transform.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")

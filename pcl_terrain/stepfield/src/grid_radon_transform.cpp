@@ -36,24 +36,61 @@ Eigen::Vector2d GridRadonTransform::wrapped(const Eigen::Vector2f& p, int it) co
   return {wrapPositive(r.x(), cell_), wrapPositive(r.y(), cell_)};
 }
 
+namespace {
+// Fast bins of x and y of every point at one angle (-1 where only the reference can tell), in a
+// loop without branches or calls that the compiler turns into SIMD. The binner is a local copy:
+// the int outputs could otherwise alias its members and keep the loop scalar.
+void fastBins(const OffsetBinner& shared, float c, float s, const float* px, const float* py,
+              std::size_t n, int* bx, int* by) {
+  const OffsetBinner binner = shared;
+  for (std::size_t k = 0; k < n; ++k) {
+    // The same float expressions as rotated(), in the same order: the votes stay bit-identical.
+    const float x = c * px[k] + s * py[k];
+    const float y = -s * px[k] + c * py[k];
+    bx[k] = binner.fastBin(x);
+    by[k] = binner.fastBin(y);
+  }
+}
+}  // namespace
+
 void GridRadonTransform::compute(const std::vector<Eigen::Vector2f>& points) {
   points_ = points;
   std::fill(rows_.begin(), rows_.end(), 0u);
   std::fill(cols_.begin(), cols_.end(), 0u);
-  // |x|, |y| <= |p.x| + |p.y| at every angle; the float rounding of x and y adds 2^-22 at most.
+  const std::size_t n = points_.size();
+  // Coordinates apart (for SIMD) in buffers kept across calls, and |x|, |y| <= |p.x| + |p.y| at
+  // every angle; the float rounding of x and y adds 2^-22 at most.
+  xs_.resize(n);
+  ys_.resize(n);
+  bin_x_.resize(n);
+  bin_y_.resize(n);
   double bound = 0.0;
-  for (const Eigen::Vector2f& p : points_) {
-    const double a = std::abs(double(p.x())) + std::abs(double(p.y()));
+  for (std::size_t k = 0; k < n; ++k) {
+    xs_[k] = points_[k].x();
+    ys_[k] = points_[k].y();
+    const double a = std::abs(double(xs_[k])) + std::abs(double(ys_[k]));
     if (!(a <= bound)) bound = a;  // a NaN stays and turns the fast bins off
   }
-  binner_.setBound(1.001 * bound);
+  const bool fast = binner_.setBound(1.001 * bound);
   for (int it = 0; it < num_theta_; ++it) {
     std::uint32_t* row = rows_.data() + static_cast<std::size_t>(it) * num_offsets_;
     std::uint32_t* col = cols_.data() + static_cast<std::size_t>(it) * num_offsets_;
-    for (const Eigen::Vector2f& p : points_) {
-      const Eigen::Vector2f r = rotated(p, it);
-      ++row[binner_.bin(r.x())];
-      ++col[binner_.bin(r.y())];
+    if (fast)
+      fastBins(binner_, cos_[it], sin_[it], xs_.data(), ys_.data(), n, bin_x_.data(),
+               bin_y_.data());
+    else {
+      std::fill(bin_x_.begin(), bin_x_.end(), -1);
+      std::fill(bin_y_.begin(), bin_y_.end(), -1);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      int bx = bin_x_[k], by = bin_y_[k];
+      if (bx < 0 || by < 0) {
+        const Eigen::Vector2f r = rotated(points_[k], it);
+        if (bx < 0) bx = binner_.exactBin(r.x());
+        if (by < 0) by = binner_.exactBin(r.y());
+      }
+      ++row[bx];
+      ++col[by];
     }
   }
 }

@@ -95,6 +95,9 @@ class GridRadonTransform {
   std::vector<float> cos_, sin_;
   std::vector<std::uint32_t> rows_, cols_;
   std::vector<Eigen::Vector2f> points_;
+  // compute()'s work buffers, kept to spare the allocations: coordinates apart, bins of one angle.
+  std::vector<float> xs_, ys_;
+  std::vector<int> bin_x_, bin_y_;
 };
 
 }  // namespace pcl_terrain

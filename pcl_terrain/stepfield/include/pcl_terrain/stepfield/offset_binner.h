@@ -47,14 +47,16 @@ class OffsetBinner {
   /// \brief Bin of v [m] with |v| <= the bound, or -1 where only the reference can tell.
   int fastBin(double v) const {
     const double q = v * inv_cell_;
-    // Integer part, one less for negative v: floor but on whole multiples, where the estimate
-    // lands at the cell's end and is declined below.
-    const int k = static_cast<int>(q) - (q < 0.0 ? 1 : 0);
+    // floor(q); were it one off, t would fall outside (0, ratio) and be declined.
+    // Everything in double, selects rather than branches: loops over fastBin() become SIMD.
+    double k = static_cast<int>(q);
+    k = k > q ? k - 1.0 : k;
     const double t = (v - k * cell_) * inv_step_;
     const double z = t + 1e-9;
-    const int b = static_cast<int>(z);
-    const bool clear = t > margin_ && t < top_ && z - b > margin_ && (b + 1) - z > margin_;
-    return clear && b < bins_ ? b : -1;
+    const double b = static_cast<int>(z);
+    const bool clear =
+        (t > margin_) & (t < top_) & (z - b > margin_) & ((b + 1.0) - z > margin_) & (b < bins_);
+    return static_cast<int>(clear ? b : -1.0);
   }
   /// \brief Bin of v [m]: fastBin() where it answers, else the reference (same answer always).
   int bin(double v) const {
