@@ -1,4 +1,5 @@
 #include <pcl_terrain/stepfield/block_terrain_model.h>
+#include <pcl_terrain/stepfield/grid_frame.h>
 
 #include <algorithm>
 #include <cmath>
@@ -39,11 +40,12 @@ std::size_t BlockTerrainModel::compute(const Heightfield& field, const GridPose&
   auto weight = [this](double f) {
     return edge_weight_ + (1.0 - edge_weight_) * (1.0 - std::abs(2.0 * f - 1.0));
   };
+  const GridFrame frame(grid);
   for (int iy = 0; iy < field.rows(); ++iy) {
     for (int ix = 0; ix < field.cols(); ++ix) {
       const std::size_t c = field.index(ix, iy);
       if (!field.observed(c) || (labels && (*labels)[c] != label)) continue;
-      const Eigen::Vector2d uv = grid.toGrid(field.cellCentre(ix, iy));
+      const Eigen::Vector2d uv = frame.toGrid(field.cellCentre(ix, iy));
       const double fu = (uv.x() - grid.offset_x) / grid.cell,
                    fv = (uv.y() - grid.offset_y) / grid.cell;
       const int a = static_cast<int>(std::floor(fu)), b = static_cast<int>(std::floor(fv));

@@ -1,3 +1,4 @@
+#include <pcl_terrain/stepfield/grid_frame.h>
 #include <pcl_terrain/stepfield/grid_pose.h>
 
 #include <algorithm>
@@ -12,8 +13,7 @@ double wrapPositive(double v, double m) {
 }
 
 Eigen::Vector2d GridPose::toGrid(const Eigen::Vector2d& p) const {
-  const double c = std::cos(theta), s = std::sin(theta);
-  return {c * p.x() + s * p.y(), -s * p.x() + c * p.y()};
+  return GridFrame(*this).toGrid(p);
 }
 
 Eigen::Vector2d GridPose::fromGrid(const Eigen::Vector2d& uv) const {
@@ -22,9 +22,7 @@ Eigen::Vector2d GridPose::fromGrid(const Eigen::Vector2d& uv) const {
 }
 
 Eigen::Vector2i GridPose::cellOf(const Eigen::Vector2d& p) const {
-  const Eigen::Vector2d uv = toGrid(p);
-  return {static_cast<int>(std::floor((uv.x() - offset_x) / cell)),
-          static_cast<int>(std::floor((uv.y() - offset_y) / cell))};
+  return GridFrame(*this).cellOf(p);
 }
 
 Eigen::Vector2d GridPose::cellCentre(int a, int b) const {

@@ -15,12 +15,18 @@ double lineDistance(double w, double cell) {
 
 double supportDistance(const Eigen::Vector2f& p, float direction, const GridPose& g,
                        double tolerance, double angle_tolerance) {
+  return supportDistance(p, direction, GridFrame(g), tolerance, angle_tolerance);
+}
+
+double supportDistance(const Eigen::Vector2f& p, float direction, const GridFrame& frame,
+                       double tolerance, double angle_tolerance) {
+  const GridPose& g = frame.pose();
   // Angle between a gradient and an axis, modulo half a turn, in [0, pi/2].
   auto off_axis = [](double a, double axis) {
     const double d = wrapPositive(a - axis, M_PI);
     return std::min(d, M_PI - d);
   };
-  const Eigen::Vector2d uv = g.toGrid(p.cast<double>());
+  const Eigen::Vector2d uv = frame.toGrid(p.cast<double>());
   const double du = lineDistance(wrapPositive(uv.x() - g.offset_x, g.cell), g.cell);
   const double dv = lineDistance(wrapPositive(uv.y() - g.offset_y, g.cell), g.cell);
   const bool check = std::isfinite(direction);
@@ -39,9 +45,10 @@ std::vector<int> supportingPoints(const std::vector<Eigen::Vector2f>& points, co
                                   double angle_tolerance) {
   std::vector<int> ids;
   const float nan = std::numeric_limits<float>::quiet_NaN();
+  const GridFrame frame(g);
   for (std::size_t k = 0; k < points.size(); ++k)
-    if (std::isfinite(supportDistance(points[k], directions ? (*directions)[k] : nan, g, tolerance,
-                                      angle_tolerance)))
+    if (std::isfinite(supportDistance(points[k], directions ? (*directions)[k] : nan, frame,
+                                      tolerance, angle_tolerance)))
       ids.push_back(static_cast<int>(k));
   return ids;
 }
@@ -49,8 +56,9 @@ std::vector<int> supportingPoints(const std::vector<Eigen::Vector2f>& points, co
 GridCellCounts borderSupport(const std::vector<Eigen::Vector2f>& points,
                              const std::vector<int>& support, const GridPose& g, double tolerance) {
   GridCellCounts counts;
+  const GridFrame frame(g);
   for (int k : support) {
-    const Eigen::Vector2d uv = g.toGrid(points[k].cast<double>());
+    const Eigen::Vector2d uv = frame.toGrid(points[k].cast<double>());
     const double fu = (uv.x() - g.offset_x) / g.cell, fv = (uv.y() - g.offset_y) / g.cell;
     // Nearest line index on each axis and the cell row/column the point runs along.
     const int lu = static_cast<int>(std::lround(fu)), lv = static_cast<int>(std::lround(fv));

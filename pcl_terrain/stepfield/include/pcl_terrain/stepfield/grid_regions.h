@@ -2,6 +2,7 @@
 /// \file grid_regions.h
 /// \brief Which edge points lie on a found grid, and which grid cells those edges outline.
 
+#include <pcl_terrain/stepfield/grid_frame.h>
 #include <pcl_terrain/stepfield/grid_pose.h>
 #include <pcl_terrain/stepfield/grid_radon_transform.h>
 
@@ -36,6 +37,9 @@ std::vector<int> supportingPoints(const std::vector<Eigen::Vector2f>& points, co
 /// \brief Distance [m] of point p (gradient direction [rad], or NaN to skip the check) to the
 /// nearest line of g that it supports, +inf if it supports none (see supportingPoints).
 double supportDistance(const Eigen::Vector2f& p, float direction, const GridPose& g,
+                       double tolerance, double angle_tolerance);
+/// \brief supportDistance() for loops over many points: the grid's rotation evaluated once [m].
+double supportDistance(const Eigen::Vector2f& p, float direction, const GridFrame& g,
                        double tolerance, double angle_tolerance);
 
 /// \brief For each grid cell, how many supporting points lie on its border: a point on a u

@@ -2,6 +2,7 @@
 /// \file grid_radon_segmenter.hpp
 /// \brief Template body of GridRadonSegmenter.
 
+#include <pcl_terrain/stepfield/grid_frame.h>
 #include <pcl_terrain/stepfield/grid_radon_segmenter.h>
 #include <pcl_terrain/stepfield/grid_regions.h>
 
@@ -139,12 +140,12 @@ bool GridRadonSegmenter<PointT>::segment(std::vector<pcl::PointIndices>& regions
     for (const auto& kv : border)
       if (kv.second >= min_cell_border_) core.insert(kv);
     if (core.empty()) break;
+    const GridFrame frame(hyp.heightfield_pose);
     for (int iy = 0; iy < heightfield_.rows(); ++iy) {
       for (int ix = 0; ix < heightfield_.cols(); ++ix) {
         const std::size_t c = heightfield_.index(ix, iy);
         if (!heightfield_.observed(c) || cell_labels_[c] >= 0) continue;
-        const Eigen::Vector2i ab =
-            hyp.heightfield_pose.cellOf({(ix + 0.5) * res, (iy + 0.5) * res});
+        const Eigen::Vector2i ab = frame.cellOf({(ix + 0.5) * res, (iy + 0.5) * res});
         if (core.count(packCell(ab.x(), ab.y()))) {
           cell_labels_[c] = g;
           ++hyp.region_cells;
@@ -176,13 +177,15 @@ bool GridRadonSegmenter<PointT>::segment(std::vector<pcl::PointIndices>& regions
   // Final regions, fair to every grid: each edge supports only the grid whose line it lies
   // nearest to, each grid's core is the grid cells its own edges outline, and a heightfield
   // cell in several cores goes to the grid with the most edges around that cell.
+  std::vector<GridFrame> frames;
+  for (const GridHypothesis& g : grids_) frames.emplace_back(g.heightfield_pose);
   std::vector<std::vector<int>> own(grids_.size());
   for (std::size_t k = 0; k < all_points.size(); ++k) {
     int best = -1;
     double best_d = std::numeric_limits<double>::infinity();
     for (std::size_t g = 0; g < grids_.size(); ++g) {
-      const double d = supportDistance(all_points[k], all_dir[k], grids_[g].heightfield_pose,
-                                       line_tolerance_, direction_tolerance_);
+      const double d = supportDistance(all_points[k], all_dir[k], frames[g], line_tolerance_,
+                                       direction_tolerance_);
       if (d < best_d) {
         best_d = d;
         best = static_cast<int>(g);
@@ -205,8 +208,7 @@ bool GridRadonSegmenter<PointT>::segment(std::vector<pcl::PointIndices>& regions
       if (!heightfield_.observed(c)) continue;
       int best = -1, best_n = 0;
       for (std::size_t g = 0; g < grids_.size(); ++g) {
-        const Eigen::Vector2i ab =
-            grids_[g].heightfield_pose.cellOf({(ix + 0.5) * res, (iy + 0.5) * res});
+        const Eigen::Vector2i ab = frames[g].cellOf({(ix + 0.5) * res, (iy + 0.5) * res});
         const auto it = cores[g].find(packCell(ab.x(), ab.y()));
         if (it != cores[g].end() && it->second > best_n) {
           best = static_cast<int>(g);
@@ -229,8 +231,7 @@ bool GridRadonSegmenter<PointT>::segment(std::vector<pcl::PointIndices>& regions
       if (!heightfield_.observed(c) || cell_labels_[c] >= 0) continue;
       int best = -1, best_count = 0;
       for (std::size_t g = 0; g < grids_.size(); ++g) {
-        const Eigen::Vector2i ab =
-            grids_[g].heightfield_pose.cellOf({(ix + 0.5) * res, (iy + 0.5) * res});
+        const Eigen::Vector2i ab = frames[g].cellOf({(ix + 0.5) * res, (iy + 0.5) * res});
         int n = 0;
         for (int da = -1; da <= 1; ++da)
           for (int db = -1; db <= 1; ++db)
