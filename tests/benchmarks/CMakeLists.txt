@@ -26,6 +26,10 @@ endif()
 # Block terrain map: brute-force matching of two 20x20 block models plus merge (issue 6).
 if(TARGET pcl_terrain_stepfield)
   pcl_terrain_add_benchmark(bench_block_map SOURCES bench_block_map.cpp DEPENDS pcl_terrain::stepfield)
+  # One stepfield frame of samples/map, the drive into a block map, and the Radon transform beside
+  # its pre-issue-28 reference (issue 28); samples/map is read beside the source.
+  pcl_terrain_add_benchmark(bench_stepfield SOURCES bench_stepfield.cpp DEPENDS pcl_terrain::stepfield)
+  target_compile_definitions(bench_stepfield PRIVATE PCL_TERRAIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 # The C++ half of the Python overhead measurement (bench_python_call.py runs it beside the Python call).
 pcl_terrain_add_benchmark(bench_python_call SOURCES bench_python_call.cpp DEPENDS pcl_terrain::hough)
