@@ -70,20 +70,6 @@ bool Heightfield::allocate(double min_x, double min_y, double max_x, double max_
   return true;
 }
 
-bool Heightfield::cellOf(double x, double y, int& ix, int& iy) const {
-  double fx = std::floor((x - origin_x_) / resolution_);
-  double fy = std::floor((y - origin_y_) / resolution_);
-  // Points exactly on the far border of a fitted extent belong to the last cell.
-  if (fx == cols_ && auto_extent_) fx -= 1;
-  if (fy == rows_ && auto_extent_) fy -= 1;
-  // Compared as doubles before the cast: a point far outside a fixed extent (1e30 m) would
-  // overflow int, which is undefined (UBSan, fuzz_bin). NaN fails every comparison.
-  if (!(fx >= 0 && fy >= 0 && fx < cols_ && fy < rows_)) return false;
-  ix = static_cast<int>(fx);
-  iy = static_cast<int>(fy);
-  return true;
-}
-
 std::vector<std::uint8_t> Heightfield::observedMask() const {
   std::vector<std::uint8_t> mask(count_.size());
   for (std::size_t i = 0; i < count_.size(); ++i) mask[i] = count_[i] > 0;

@@ -26,6 +26,29 @@ inline std::int64_t packCell(int a, int b) {
       static_cast<std::uint32_t>(b));
 }
 
+/// \brief The last grid cell asked about and the answer for it: neighbouring heightfield cells
+/// mostly fall in the same grid cell (15 x 15 of them share one), so a loop over them in order
+/// skips most of its hash lookups, with the same answers.
+template <typename Value>
+class LastCellMemo {
+ public:
+  /// \brief The answer for key (a packCell()), from lookup() unless key was the last one asked.
+  template <typename Lookup>
+  Value get(std::int64_t key, const Lookup& lookup) {
+    if (!valid_ || key != key_) {
+      key_ = key;
+      value_ = lookup();
+      valid_ = true;
+    }
+    return value_;
+  }
+
+ private:
+  std::int64_t key_ = 0;
+  Value value_{};
+  bool valid_ = false;
+};
+
 /// \brief Indices of the points lying within tolerance [m] of a line of grid g (same frame as g).
 /// With directions (gradient direction per point [rad]) a point must also have its gradient
 /// within angle_tolerance [rad] of the normal of that line: an edge crossing the line at an angle

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -120,6 +121,22 @@ class Heightfield {
   std::vector<float> max_, mean_, min_, mid_;
   std::vector<int> point_cell_;
 };
+
+// Inline: compute() asks for every point, and an exported member of a shared library is not
+// inlined into its own library's callers (it could be interposed).
+inline bool Heightfield::cellOf(double x, double y, int& ix, int& iy) const {
+  double fx = std::floor((x - origin_x_) / resolution_);
+  double fy = std::floor((y - origin_y_) / resolution_);
+  // Points exactly on the far border of a fitted extent belong to the last cell.
+  if (fx == cols_ && auto_extent_) fx -= 1;
+  if (fy == rows_ && auto_extent_) fy -= 1;
+  // Compared as doubles before the cast: a point far outside a fixed extent (1e30 m) would
+  // overflow int, which is undefined (UBSan, fuzz_bin). NaN fails every comparison.
+  if (!(fx >= 0 && fy >= 0 && fx < cols_ && fy < rows_)) return false;
+  ix = static_cast<int>(fx);
+  iy = static_cast<int>(fy);
+  return true;
+}
 
 }  // namespace pcl_terrain
 

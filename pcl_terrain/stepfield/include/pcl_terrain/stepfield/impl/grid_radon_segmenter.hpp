@@ -141,12 +141,14 @@ bool GridRadonSegmenter<PointT>::segment(std::vector<pcl::PointIndices>& regions
       if (kv.second >= min_cell_border_) core.insert(kv);
     if (core.empty()) break;
     const GridFrame frame(hyp.heightfield_pose);
+    LastCellMemo<bool> in_core;
     for (int iy = 0; iy < heightfield_.rows(); ++iy) {
       for (int ix = 0; ix < heightfield_.cols(); ++ix) {
         const std::size_t c = heightfield_.index(ix, iy);
         if (!heightfield_.observed(c) || cell_labels_[c] >= 0) continue;
         const Eigen::Vector2i ab = frame.cellOf({(ix + 0.5) * res, (iy + 0.5) * res});
-        if (core.count(packCell(ab.x(), ab.y()))) {
+        const std::int64_t key = packCell(ab.x(), ab.y());
+        if (in_core.get(key, [&] { return core.count(key) > 0; })) {
           cell_labels_[c] = g;
           ++hyp.region_cells;
         }
@@ -202,6 +204,8 @@ bool GridRadonSegmenter<PointT>::segment(std::vector<pcl::PointIndices>& regions
     grids_[g].region_cells = 0;
   }
   std::fill(cell_labels_.begin(), cell_labels_.end(), -1);
+  // Per grid: the core count of the last grid cell, -1 outside the core (never the best).
+  std::vector<LastCellMemo<int>> core_count(grids_.size());
   for (int iy = 0; iy < heightfield_.rows(); ++iy) {
     for (int ix = 0; ix < heightfield_.cols(); ++ix) {
       const std::size_t c = heightfield_.index(ix, iy);
@@ -209,10 +213,14 @@ bool GridRadonSegmenter<PointT>::segment(std::vector<pcl::PointIndices>& regions
       int best = -1, best_n = 0;
       for (std::size_t g = 0; g < grids_.size(); ++g) {
         const Eigen::Vector2i ab = frames[g].cellOf({(ix + 0.5) * res, (iy + 0.5) * res});
-        const auto it = cores[g].find(packCell(ab.x(), ab.y()));
-        if (it != cores[g].end() && it->second > best_n) {
+        const std::int64_t key = packCell(ab.x(), ab.y());
+        const int n = core_count[g].get(key, [&] {
+          const auto it = cores[g].find(key);
+          return it != cores[g].end() ? it->second : -1;
+        });
+        if (n > best_n) {
           best = static_cast<int>(g);
-          best_n = it->second;
+          best_n = n;
         }
       }
       if (best >= 0) {
@@ -225,6 +233,7 @@ bool GridRadonSegmenter<PointT>::segment(std::vector<pcl::PointIndices>& regions
   // Grow each region by one grid cell into unclaimed cells: flat runs of equal posts have no
   // edges between them, yet belong to the grid around them. Where two regions could grow into
   // the same cell, the one with more core cells around it takes it.
+  std::vector<LastCellMemo<int>> cores_around(grids_.size());
   for (int iy = 0; iy < heightfield_.rows(); ++iy) {
     for (int ix = 0; ix < heightfield_.cols(); ++ix) {
       const std::size_t c = heightfield_.index(ix, iy);
@@ -232,10 +241,13 @@ bool GridRadonSegmenter<PointT>::segment(std::vector<pcl::PointIndices>& regions
       int best = -1, best_count = 0;
       for (std::size_t g = 0; g < grids_.size(); ++g) {
         const Eigen::Vector2i ab = frames[g].cellOf({(ix + 0.5) * res, (iy + 0.5) * res});
-        int n = 0;
-        for (int da = -1; da <= 1; ++da)
-          for (int db = -1; db <= 1; ++db)
-            n += cores[g].count(packCell(ab.x() + da, ab.y() + db)) > 0;
+        const int n = cores_around[g].get(packCell(ab.x(), ab.y()), [&] {
+          int around = 0;
+          for (int da = -1; da <= 1; ++da)
+            for (int db = -1; db <= 1; ++db)
+              around += cores[g].count(packCell(ab.x() + da, ab.y() + db)) > 0;
+          return around;
+        });
         if (n > best_count) {
           best = static_cast<int>(g);
           best_count = n;
