@@ -39,9 +39,13 @@ Eigen::Vector2d GridRadonTransform::wrapped(const Eigen::Vector2f& p, int it) co
 namespace {
 // Fast bins of x and y of every point at one angle (-1 where only the reference can tell), in a
 // loop without branches or calls that the compiler turns into SIMD. The binner is a local copy:
-// the int outputs could otherwise alias its members and keep the loop scalar.
-void fastBins(const OffsetBinner& shared, float c, float s, const float* px, const float* py,
-              std::size_t n, int* bx, int* by) {
+// the int outputs could otherwise alias its members and keep the loop scalar. An AVX2 clone
+// (4 doubles a lane, chosen at load time where the CPU has it) halves the SSE2 baseline's work;
+// neither uses FMA, so both give the same bits.
+__attribute__((target_clones("avx2", "default"))) void fastBins(const OffsetBinner& shared, float c,
+                                                                float s, const float* px,
+                                                                const float* py, std::size_t n,
+                                                                int* bx, int* by) {
   const OffsetBinner binner = shared;
   for (std::size_t k = 0; k < n; ++k) {
     // The same float expressions as rotated(), in the same order: the votes stay bit-identical.
