@@ -41,6 +41,8 @@ std::size_t BlockTerrainModel::compute(const Heightfield& field, const GridPose&
     return edge_weight_ + (1.0 - edge_weight_) * (1.0 - std::abs(2.0 * f - 1.0));
   };
   const GridFrame frame(grid);
+  Sums* last = nullptr;
+  int last_a = 0, last_b = 0;
   for (int iy = 0; iy < field.rows(); ++iy) {
     for (int ix = 0; ix < field.cols(); ++ix) {
       const std::size_t c = field.index(ix, iy);
@@ -50,7 +52,14 @@ std::size_t BlockTerrainModel::compute(const Heightfield& field, const GridPose&
                    fv = (uv.y() - grid.offset_y) / grid.cell;
       const int a = static_cast<int>(std::floor(fu)), b = static_cast<int>(std::floor(fv));
       const double w = weight(fu - a) * weight(fv - b);
-      Sums& s = cells[{a, b}];
+      // Cells along a row mostly fall in the block before them: the map is searched only on a
+      // change of block (map entries do not move, so the pointer stays valid).
+      if (!last || a != last_a || b != last_b) {
+        last = &cells[{a, b}];
+        last_a = a;
+        last_b = b;
+      }
+      Sums& s = *last;
       s.w += w;
       s.wh += w * h[c];
       s.whh += w * h[c] * h[c];
