@@ -95,3 +95,16 @@ TEST(GridRadonTransform, VotesEqualTheWrappedAndBinnedReference) {
     }
   }
 }
+
+TEST(GridRadonTransform, BinsEqualWrappedAndBinnedAlsoBeyondTheVotedPoints) {
+  GridRadonTransform t;
+  t.compute({{0.1f, 0.2f}, {0.5f, 0.3f}});  // fast bins valid up to |x|, |y| of about 0.8 m
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-500.f, 500.f);
+  for (int k = 0; k < 20000; ++k) {
+    const Eigen::Vector2f p(u(rng), u(rng));
+    const int it = k % t.numTheta();
+    const Eigen::Vector2d w = t.wrapped(p, it);
+    ASSERT_EQ(t.bins(p, it), Eigen::Vector2i(t.bin(w.x()), t.bin(w.y())));
+  }
+}

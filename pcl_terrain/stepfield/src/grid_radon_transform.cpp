@@ -40,7 +40,7 @@ namespace {
 // Fast bins of x and y of every point at one angle (-1 where only the reference can tell), in a
 // loop without branches or calls that the compiler turns into SIMD. The binner is a local copy:
 // the int outputs could otherwise alias its members and keep the loop scalar. An AVX2 clone
-// (4 doubles a lane, chosen at load time where the CPU has it) halves the SSE2 baseline's work;
+// (4 doubles a vector, chosen at load time where the CPU has it) halves the SSE2 baseline's work;
 // neither uses FMA, so both give the same bits.
 __attribute__((target_clones("avx2", "default"))) void fastBins(const OffsetBinner& shared, float c,
                                                                 float s, const float* px,
@@ -136,8 +136,8 @@ std::vector<int> GridRadonTransform::voters(int it, int ix, int iy) const {
   std::vector<int> ids;
   if (it < 0 || it >= num_theta_) return ids;
   for (std::size_t k = 0; k < points_.size(); ++k) {
-    const Eigen::Vector2f r = rotated(points_[k], it);
-    if (binner_.bin(r.x()) == ix || binner_.bin(r.y()) == iy) ids.push_back(static_cast<int>(k));
+    const Eigen::Vector2i b = bins(points_[k], it);
+    if (b.x() == ix || b.y() == iy) ids.push_back(static_cast<int>(k));
   }
   return ids;
 }

@@ -106,14 +106,14 @@ Eigen::Vector2d refineOffsets(const GridRadonTransform& t, const GridRadonPeak& 
     return std::min(d, n - d) <= 1;
   };
   for (const Eigen::Vector2f& p : t.points()) {
-    const Eigen::Vector2d w = t.wrapped(p, peak.theta_index);
+    const Eigen::Vector2i b = t.bins(p, peak.theta_index);
     // Coordinates at the refined angle (a circular mean needs no wrapping).
     const double x = ct * p.x() + st * p.y(), y = -st * p.x() + ct * p.y();
-    if (near(t.bin(w.x()), peak.x_index)) {
+    if (near(b.x(), peak.x_index)) {
       cx += std::cos(2 * M_PI * x / cell);
       sx += std::sin(2 * M_PI * x / cell);
     }
-    if (near(t.bin(w.y()), peak.y_index)) {
+    if (near(b.y(), peak.y_index)) {
       cy += std::cos(2 * M_PI * y / cell);
       sy += std::sin(2 * M_PI * y / cell);
     }

@@ -6,6 +6,7 @@ namespace pcl_terrain {
 
 bool OffsetBinner::setBound(double bound) {
   fast_valid_ = std::isfinite(bound) && bound >= 0.0 && bound <= 1e6 * cell_;
+  bound_ = fast_valid_ ? bound : 0.0;
   // Worst rounding, in steps, between the estimate, the reference and the exact remainder; each
   // operation errs by at most half an ulp (2^-53 relative): k * cell and the subtraction
   // (|v| + 3 cell) / step; the product by 1 / step and 1 / step itself 4 ratio; the reference's

@@ -82,6 +82,11 @@ class GridRadonTransform {
   Eigen::Vector2d wrapped(const Eigen::Vector2f& p, int it) const;
   /// \brief Offset bin of a wrapped coordinate in [0, cell).
   int bin(double wrapped) const { return binner_.binOfWrapped(wrapped); }
+  /// \brief (bin(wrapped(p, it).x()), bin(wrapped(p, it).y())), mostly without fmod.
+  Eigen::Vector2i bins(const Eigen::Vector2f& p, int it) const {
+    const Eigen::Vector2f r = rotated(p, it);
+    return {binner_.bin(r.x()), binner_.bin(r.y())};
+  }
 
  private:
   /// \brief x and y of p at angle it before wrapping, in float as the votes use them [m].

@@ -58,9 +58,10 @@ class OffsetBinner {
         (t > margin_) & (t < top_) & (z - b > margin_) & ((b + 1.0) - z > margin_) & (b < bins_);
     return static_cast<int>(clear ? b : -1.0);
   }
-  /// \brief Bin of v [m]: fastBin() where it answers, else the reference (same answer always).
+  /// \brief Bin of any v [m]: fastBin() where it answers (|v| within the bound), else the
+  /// reference; the same answer always.
   int bin(double v) const {
-    const int b = fast_valid_ ? fastBin(v) : -1;
+    const int b = fast_valid_ && std::abs(v) <= bound_ ? fastBin(v) : -1;
     return b >= 0 ? b : exactBin(v);
   }
 
@@ -68,7 +69,7 @@ class OffsetBinner {
   double cell_, step_;
   int bins_;
   double inv_cell_, inv_step_, ratio_;
-  double margin_ = 0.0, top_ = 0.0;
+  double bound_ = 0.0, margin_ = 0.0, top_ = 0.0;
   bool fast_valid_ = false;
 };
 
