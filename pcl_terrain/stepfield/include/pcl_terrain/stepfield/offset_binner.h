@@ -13,10 +13,10 @@ namespace pcl_terrain {
 /// + 1e-9), clamped to [0, bins).
 ///
 /// fmod costs a loop per call in glibc; the Radon transform asks for 2 bins per point and angle.
-/// fastBin() instead takes v - k cell with k the integer part of v / cell, which is rounded, and
-/// answers only when that estimate lies further from every bin border (and from the cell's ends,
-/// where fmod's wrap decides) than its worst rounding error: there the reference gives the same
-/// bin. Near a border it declines (-1) and bin() asks the reference, so the result never differs.
+/// fastBin() instead takes v - k cell in doubles, k = floor of the rounded v / cell, and answers
+/// only when that estimate lies further from every bin border (and from the cell's ends, where
+/// fmod's wrap decides) than its worst rounding error: there the reference gives the same bin.
+/// Near a border it declines (-1) and bin() asks the reference, so the result never differs.
 class OffsetBinner {
  public:
   /// \brief Bins of width step [m] over [0, cell) [m], `bins` of them (cell / step, rounded).
@@ -47,8 +47,9 @@ class OffsetBinner {
   /// \brief Bin of v [m] with |v| <= the bound, or -1 where only the reference can tell.
   int fastBin(double v) const {
     const double q = v * inv_cell_;
-    // floor(q); were it one off, t would fall outside (0, ratio) and be declined.
-    // Everything in double, selects rather than branches: loops over fastBin() become SIMD.
+    // k = floor(q); were it one off floor(v / cell) (q is rounded), t would fall outside
+    // (0, ratio) and be declined. Everything in double, selects rather than branches: loops over
+    // fastBin() become SIMD.
     double k = static_cast<int>(q);
     k = k > q ? k - 1.0 : k;
     const double t = (v - k * cell_) * inv_step_;
