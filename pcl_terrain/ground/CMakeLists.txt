@@ -12,6 +12,9 @@ pcl_terrain_add_module(ground
     src/ground_cell_classes.cpp
     src/ground_segmenter.cpp
     src/ground_height_grid.cpp
+    src/ground_grid_fill.cpp
+    src/ground_grid_opening.cpp
+    src/ground_morphology.cpp
     src/hough_ground_segmentation.cpp
     src/ground_record.cpp
     src/traversability_map_settings.cpp
@@ -27,7 +30,7 @@ pcl_terrain_add_module(ground
 # so that they vectorise; GCC does so only when sqrt need not set errno and a speculated float
 # operation may not trap. Neither flag changes a computed value.
 set_source_files_properties(src/ground_segmenter.cpp src/ground_surface.cpp src/ground_cell_fit.cpp
-  src/map_fusion.cpp
+  src/map_fusion.cpp src/ground_grid_opening.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 # File-local names that clash with another file's in a unity batch (pcl_terrain_batch_sources).
 set_source_files_properties(src/map_fusion.cpp src/traversability_map.cpp src/traversability_map_settings.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -119,3 +119,14 @@ bool refineSurface(const PlaneHoughSpace& space, const SurfacePick& pick, const 
                    SurfaceFit& fit);
 
 }  // namespace pcl_terrain::detail
+
+namespace pcl_terrain::detail {
+
+/// \brief Grey-level opening (erosion, then dilation) of a row-major grid of nx x ny heights [m]
+/// by a square window of radius r squares (side 2 r + 1), clipped at the borders, in O(nx ny)
+/// whatever r (van Herk / Gil-Werman). in holds no NaN; out must not alias in; a, b, c, d are
+/// scratch of nx x ny floats each.
+void openSquares(const float* in, float* out, int nx, int ny, int r, float* a, float* b, float* c,
+                 float* d);
+
+}  // namespace pcl_terrain::detail

@@ -1,5 +1,6 @@
 #include "pcl_terrain/ground/ground_segmentation_settings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -105,6 +106,25 @@ void GroundSurfaceSettings::validate() const {
   require(!std::isnan(below) && below >= 0.0, "surface.below must be >= 0 m (or infinity)");
 }
 
+void GroundMorphologySettings::validate() const {
+  require(finite(max_window) && max_window >= 0.0 && max_window <= 1000.0,
+          "morphology.max_window must be in [0, 1000] m");
+  require(finite(cell_size) && cell_size >= 0.1 && cell_size <= 100.0,
+          "morphology.cell_size must be in [0.1, 100] m");
+  require(finite(window_step) && window_step > 0.0,
+          "morphology.window_step must be a finite value > 0 m");
+  // At most 1000 openings (each one a sweep over the grid).
+  require(max_window / std::max(window_step, cell_size) <= 1000.0,
+          "morphology.max_window / window_step must be at most 1000 (openings)");
+  for (const auto& [value, name] : {std::pair{slope, "slope"},
+                                    {threshold, "threshold"},
+                                    {ground_threshold, "ground_threshold"},
+                                    {scalar, "scalar"}})
+    require(finite(value) && value >= 0.0,
+            std::string("morphology.") + name + " must be a finite value >= 0");
+  require(!std::isnan(below) && below >= 0.0, "morphology.below must be >= 0 m (or infinity)");
+}
+
 void GroundSegmentationSettings::validate() const {
   mount.validate();
   zones.validate();
@@ -112,6 +132,7 @@ void GroundSegmentationSettings::validate() const {
   seed.validate();
   decision.validate();
   surface.validate();
+  morphology.validate();
   require(decision.above + vote.below < 22 * vote.bin_size,
           "decision.above + vote.below must fit in the 24 height bins of the cell space");
 }

@@ -406,6 +406,7 @@ bool GroundSegmenter::segment(const float* x, const float* y, const float* z, st
     checkNeighbours();
     labelPoints();
     if (settings_.surface.passes > 0) relabelBySurface();
+    if (settings_.morphology.max_window > 0.0) relabelByMorphology();
     classifyCells();
     result.status = Status::Ok;
   }

@@ -132,6 +132,36 @@ struct GroundSurfaceSettings {
   void validate() const;
 };
 
+/// \brief A last step for survey clouds after Pingel et al. (2013)'s simple morphological filter
+/// (SMRF): a grid of the lowest point per square, empty squares filled, is opened with square
+/// windows of growing radius; squares an opening lowers by more than `slope` x its radius stand on
+/// something (roofs, canopies, shrubs). The surface of the other squares, filled again, is
+/// interpolated at every point, and a point is ground when it lies at most `threshold` plus
+/// `scalar` x the surface's local slope above it (`ground_threshold` for the points steps (1)-(6)
+/// already call ground): it takes the low vegetation and low roofs the cells' 2 m band keeps, and
+/// gives back the steep broken terrain whose cells are refused. Off (max_window 0) for LiDAR scans
+/// and indoors; on in the "survey" preset (docs/GROUND.md).
+struct GroundMorphologySettings {
+  /// \brief largest radius of the opening window (half its side) [m]; 0 turns the step off
+  double max_window = 0.0;
+  double cell_size = 1.0;  ///< \brief side of a square of the minimum-height grid [m]
+  /// \brief the radius grows by this each opening (at least one square) [m]
+  double window_step = 1.0;
+  /// \brief a square is an object when an opening of radius r lowers it by more than slope x r
+  /// [m/m]
+  double slope = 0.15;
+  /// \brief highest ground over the provisional surface for points the cells call non-ground [m]
+  double threshold = 0.5;
+  /// \brief ... for points the cells call ground [m]
+  double ground_threshold = 0.5;
+  /// \brief both thresholds grow by this times the surface's slope at the point [m per m/m]
+  double scalar = 1.25;
+  /// \brief deepest ground under the surface (infinity: every point under it) [m]
+  double below = 0.5;
+  /// \brief Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
 /// \brief Every setting of HoughGroundSegmentation.
 struct GroundSegmentationSettings {
   SensorMount mount;  ///< \brief where the sensor sits (height [m], pitch, roll [rad])
@@ -141,6 +171,8 @@ struct GroundSegmentationSettings {
   GroundSeedSettings seed;                      ///< \brief the ground near the vehicle
   GroundDecisionSettings decision;              ///< \brief ground, classes and passability
   GroundSurfaceSettings surface;                ///< \brief the final relabelling by a height grid
+  /// \brief the morphological relabelling after it (survey clouds)
+  GroundMorphologySettings morphology;
   bool use_priors = false;  ///< \brief carry cell planes over to the next scan (a sequence)
   /// \brief Throws std::invalid_argument naming the first impossible field.
   void validate() const;

@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -55,6 +56,38 @@ struct ColumnGrid {
   }
 };
 
+/// \brief A row-major grid of squares over the voted points (levelled frame), for the height grid
+/// and the morphological surface.
+struct SquareGrid {
+  float x0 = 0.f, y0 = 0.f;  ///< \brief corner of the first square [m]
+  float size = 1.f;          ///< \brief side of a square [m]
+  int nx = 0, ny = 0;        ///< \brief squares per row and rows [count]
+  /// \brief Number of squares [count].
+  std::size_t squares() const { return static_cast<std::size_t>(nx) * ny; }
+  /// \brief Square of a horizontal position inside the extent [m] (clamped at the far borders).
+  std::size_t of(float x, float y) const {
+    const float inv = 1.f / size;
+    const int ix = std::min(static_cast<int>((x - x0) * inv), nx - 1);
+    const int iy = std::min(static_cast<int>((y - y0) * inv), ny - 1);
+    return static_cast<std::size_t>(iy) * nx + ix;
+  }
+  /// \brief values (one per square, none NaN) interpolated bilinearly between the squares' centres
+  /// at a horizontal position [m], clamped at the borders.
+  float bilinear(const float* values, float x, float y) const {
+    const float inv = 1.f / size;
+    const auto at = [&](int i, int j) {
+      i = std::clamp(i, 0, nx - 1);
+      j = std::clamp(j, 0, ny - 1);
+      return values[static_cast<std::size_t>(j) * nx + i];
+    };
+    const float fx = (x - x0) * inv - 0.5f, fy = (y - y0) * inv - 0.5f;
+    const int ix = static_cast<int>(std::floor(fx)), iy = static_cast<int>(std::floor(fy));
+    const float ax = fx - static_cast<float>(ix), ay = fy - static_cast<float>(iy);
+    return (1.f - ay) * ((1.f - ax) * at(ix, iy) + ax * at(ix + 1, iy)) +
+           ay * ((1.f - ax) * at(ix, iy + 1) + ax * at(ix + 1, iy + 1));
+  }
+};
+
 /// \brief CPU time used by the calling thread so far [ms] (CLOCK_THREAD_CPUTIME_ID).
 double threadCpuMs();
 
@@ -70,7 +103,9 @@ constexpr std::uint8_t kGroundLabel = 1;
 /// squares and rejects it if rough (vegetation) or above the prediction (roofs); (4) neighbouring
 /// cells are compared at their boundaries (steps, isolated raised cells); (5) points within a band
 /// of their cell's plane are ground; (6) if settings().surface.passes, every voted point is
-/// relabelled by its height over a grid of ground heights built from those labels.
+/// relabelled by its height over a grid of ground heights built from those labels; (7) if
+/// settings().morphology.max_window, every voted point is relabelled by its height over a
+/// morphologically opened minimum surface (survey clouds).
 class GroundSegmenter {
  public:
   /// \brief A segmenter with the given settings; throws std::invalid_argument if impossible.
@@ -131,8 +166,12 @@ class GroundSegmenter {
   void labelCell(std::uint32_t cell);
   void labelPoints();
   void relabelBySurface();
-  void layOutHeightGrid();
+  SquareGrid layOutSquares(double size) const;
   bool buildHeightGrid();
+  void fillEmptySquares(std::vector<float>& values, const SquareGrid& grid);
+  void relabelByMorphology();
+  void openProgressively();
+  void countCellGround();
   void classifyCells();
   void planesToRobotFrame();
 
@@ -179,8 +218,13 @@ class GroundSegmenter {
   std::vector<float> height_grid_, height_next_, square_z_;
   std::vector<std::uint32_t> square_begin_, square_cursor_, ring_, next_ring_;
   std::vector<std::uint8_t> queued_;
-  int grid_nx_ = 0, grid_ny_ = 0;
-  float grid_x0_ = 0.f, grid_y0_ = 0.f, grid_size_ = 1.f;
+  SquareGrid height_squares_;
+  // relabelByMorphology: the minimum-height grid, its opened surface, the squares standing on
+  // something, the provisional surface and its slope, and the openings' scratch.
+  SquareGrid morph_squares_;
+  std::vector<float> morph_min_, morph_open_, morph_surface_, morph_slope_, morph_a_, morph_b_,
+      morph_c_, morph_d_;
+  std::vector<std::uint8_t> morph_object_;
   HeightPlane seed_plane_;  // ground near the sensor in the levelled frame
   bool has_seed_plane_ = false;
   double sensor_height_ = 0.0;  // as used [m]
