@@ -68,14 +68,15 @@ void transpose(const float* in, float* out, int w, int h) {
     for (int x0 = 0; x0 < w; x0 += kTile) {
       const int y1 = std::min(h, y0 + kTile), x1 = std::min(w, x0 + kTile);
       for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) out[static_cast<std::size_t>(x) * h + y] = in[y * std::size_t(w) + x];
+        for (int x = x0; x < x1; ++x)
+          out[static_cast<std::size_t>(x) * h + y] = in[y * std::size_t(w) + x];
     }
 }
 
 }  // namespace
 
-void openSquares(const float* in, float* out, int nx, int ny, int r, float* a, float* b,
-                 float* c, float* d) {
+void openSquares(const float* in, float* out, int nx, int ny, int r, float* a, float* b, float* c,
+                 float* d) {
   const auto lower = [](float p, float q) { return q < p ? q : p; };
   const auto higher = [](float p, float q) { return q > p ? q : p; };
   // A square window is separable: erode along y, then x, dilate along x, then y; the passes along

@@ -184,10 +184,26 @@ GroundSegmentationSettings GroundSegmentationSettings::preset(const std::string&
     // Hillsides bend within a 5-20 m cell and its plane leaves their points off the band (type I
     // errors on samp52/53): the height grid of the labelled ground follows them. Chosen on the
     // same eight samples, checked on the other seven (docs/GROUND.md).
-    s.surface.passes = 3;
+    s.surface.passes = 2;
     s.surface.cell_size = 5.0;
-    s.surface.above = 0.8;
+    s.surface.above = 0.5;
     s.surface.below = std::numeric_limits<double>::infinity();  // nothing stands under the ground
+    // Then the morphological surface (step 7): the cells' 2 m band and the height grid still take
+    // low vegetation and low roofs as ground (type II 5-16 %) and lose the ground of refused cells
+    // on steep broken terrain (type I 15 % on samp11/53); the opened minimum surface follows the
+    // terrain under both. Pingel et al.'s defaults but for the slope (0.15 -> 0.2) and scalar
+    // (1.25 -> 1); the cells' labels pick the threshold (0.7 m for their ground, 0.3 m for the
+    // rest), and nothing is cut below the surface. Chosen on the ISPRS chosen-on half only
+    // (coordinate descent, docs/GROUND.md; with it the height grid's `above` 0.8 -> 0.5 m and its
+    // passes 3 -> 2, which also pays for part of the step's time).
+    s.morphology.max_window = 18.0;
+    s.morphology.cell_size = 1.0;
+    s.morphology.window_step = 1.0;
+    s.morphology.slope = 0.2;
+    s.morphology.threshold = 0.3;
+    s.morphology.ground_threshold = 0.7;
+    s.morphology.scalar = 1.0;
+    s.morphology.below = std::numeric_limits<double>::infinity();
     return s;
   }
   if (name == "indoor") {

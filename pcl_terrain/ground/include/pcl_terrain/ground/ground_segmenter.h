@@ -218,6 +218,7 @@ class GroundSegmenter {
   std::vector<float> height_grid_, height_next_, square_z_;
   std::vector<std::uint32_t> square_begin_, square_cursor_, ring_, next_ring_;
   std::vector<std::uint8_t> queued_;
+  std::vector<float> fill_values_;  // fillEmptySquares: the grid with a border of one square
   SquareGrid height_squares_;
   // relabelByMorphology: the minimum-height grid, its opened surface, the squares standing on
   // something, the provisional surface and its slope, and the openings' scratch.
