@@ -152,15 +152,15 @@ TEST(GroundIsprs, AirborneSamplesAreAcceptedAndSegmented) {
         "[ ground ] ISPRS samp%s: type I %.2f %% type II %.2f %% total %.2f %% (%zu points, %.1f "
         "ms)\n",
         s, 100 * e.type1, 100 * e.type2, 100 * e.total, cloud->size(), r.time_ms);
-    EXPECT_LT(e.total, 0.165) << "samp" << s;  // 15.2 % at most (samp53), docs/GROUND.md
+    EXPECT_LT(e.total, 0.105) << "samp" << s;  // 9.9 % at most (samp11), docs/GROUND.md
     total += e.total;
   }
   const double mean = total / std::size(kIsprsSamples);
   std::printf("[ ground ] ISPRS mean total error %.2f %%\n", 100 * mean);
-  EXPECT_LT(mean, 0.068)
-      << "the survey preset's measured level (6.4 %, settings chosen on the chosen-on half; 6.8 % "
-         "with those chosen on all 15, 11.9 % before the height grid; PCL's PMF: 8.3 %, "
-         "docs/GROUND.md)";
+  EXPECT_LT(mean, 0.046)
+      << "the survey preset's measured level (4.39 % with the morphological step (7), chosen on "
+         "the chosen-on half; 6.4 % before it, 11.9 % before the height grid; PDAL's SMRF: 4.8 %, "
+         "PCL's PMF: 8.3 %, docs/GROUND.md)";
 }
 
 TEST(GroundOuster, NoReturnsNeverVoteAndTheGroundIsFound) {

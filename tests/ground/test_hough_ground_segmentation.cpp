@@ -15,6 +15,7 @@
 
 #include <sys/resource.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <random>
@@ -518,16 +519,23 @@ TEST(GroundSegmentationSurvey, RoofsLargerThanACellAreNotGround) {
   // A roof of many cells is one surface whose every neighbour lies metres below: the island test
   // (decision.island_step) rejects it; the single-cell test alone keeps its inner cells.
   const AirborneScene scene = airborneWithRoofs();
-  GroundSegmentationSettings with = GroundSegmentationSettings::preset("survey");
+  // Step (7) removes these roofs too (the whole preset is checked last), so it is off here, where
+  // the island test is measured alone.
+  const GroundSegmentationSettings preset = GroundSegmentationSettings::preset("survey");
+  GroundSegmentationSettings with = preset;
+  with.morphology.max_window = 0.0;
   GroundSegmentationSettings without = with;
   without.decision.island_step = 0.0;
   const auto [terrain_on, roof_on] = groundShares(scene, with);
   const auto [terrain_off, roof_off] = groundShares(scene, without);
+  const auto [terrain_all, roof_all] = groundShares(scene, preset);
   std::printf("[ survey ] roofs as ground %.3f (off %.3f), terrain as ground %.3f (off %.3f)\n",
               roof_on, roof_off, terrain_on, terrain_off);
   EXPECT_LT(roof_on, 0.05) << "share of roof points called ground";
   EXPECT_GT(terrain_on, 0.97) << "share of terrain points called ground";
   EXPECT_GT(roof_off, 0.3) << "precondition: without the island test the roofs are ground";
+  EXPECT_LT(roof_all, 0.05) << "the whole survey preset: share of roof points called ground";
+  EXPECT_GT(terrain_all, 0.97) << "the whole survey preset: share of terrain points called ground";
 }
 
 namespace {
@@ -559,21 +567,32 @@ TEST(GroundSegmentationSurvey, HeightGridRecoversTheTerrainUnderACanopyOnASlope)
   // cell planes alone already find 98-99 % (measured while writing this test), so a canopy it must
   // be.
   const AirborneScene scene = woodedHillside();
-  GroundSegmentationSettings with = GroundSegmentationSettings::preset("survey");
-  ASSERT_GT(with.surface.passes, 0) << "the survey preset relabels by the height grid";
+  // Step (7) recovers this terrain too (the whole preset is checked last), so it is off here,
+  // where the height grid is measured alone, with the settings it had as the preset's last step
+  // (above 0.8 m, 3 passes; the preset now takes 0.5 m and 2 passes before step (7)).
+  const GroundSegmentationSettings preset = GroundSegmentationSettings::preset("survey");
+  ASSERT_GT(preset.surface.passes, 0) << "the survey preset relabels by the height grid";
+  GroundSegmentationSettings with = preset;
+  with.morphology.max_window = 0.0;
+  with.surface.above = 0.8;
+  with.surface.passes = 3;
   GroundSegmentationSettings without = with;
   without.surface.passes = 0;
   const auto [terrain_with, canopy_with] = groundShares(scene, with);
   const auto [terrain_without, canopy_without] = groundShares(scene, without);
+  const auto [terrain_all, canopy_all] = groundShares(scene, preset);
   std::printf(
       "[ survey ] wooded hillside: terrain as ground %.3f, canopy %.3f (without the height "
       "grid %.3f, %.3f)\n",
       terrain_with, canopy_with, terrain_without, canopy_without);
-  // Measured 0.953 / 0.011 with the grid, 0.878 / 0.009 without (seed 20261224).
+  // Measured 0.959 / 0.004 with the grid, 0.838 / 0.000 without, 0.995 / 0.000 with the whole
+  // preset (step (7) on; seed 20261224).
   EXPECT_GT(terrain_with, 0.94) << "terrain points called ground";
   EXPECT_LT(canopy_with, 0.02) << "canopy points called ground";
   EXPECT_LT(terrain_without, terrain_with - 0.05)
       << "precondition: the cell planes alone miss some";
+  EXPECT_GT(terrain_all, 0.94) << "the whole survey preset: terrain points called ground";
+  EXPECT_LT(canopy_all, 0.02) << "the whole survey preset: canopy points called ground";
 }
 
 TEST(GroundSegmentationSurvey, HeightGridSettingsAreValidated) {
@@ -623,4 +642,131 @@ TEST(GroundSegmentationSurvey, HeightGridStaysSmallAndFastOnASparseCloudKilometr
   ASSERT_TRUE(seg.segment(labels, r)) << r.error;
   EXPECT_EQ(r.ground_points, cloud->size()) << "both patches are flat ground";
   EXPECT_LT(r.time_ms, 20000.0) << "CPU time of the segmentation [ms]";
+}
+
+namespace {
+/// A survey cloud (1 point per m^2, 0.05 m noise, fixed seed) of rolling terrain (a 3 % slope and
+/// 2 m swells over 90 m) with what the cells' 2 m band takes as ground on the ISPRS samples: six
+/// patches of shrubs 16 x 16 m whose tops (85 % of the pulses there) stand 0.8-1.8 m over the
+/// terrain, and a low building 20 x 24 m with a flat roof 1.6 m over the highest terrain under it
+/// (1.6-3.5 m over the rest).
+/// kind: 0 terrain, 1 shrub, 2 roof.
+struct LowObjectsScene {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+  std::vector<std::uint8_t> kind;
+};
+LowObjectsScene terrainWithLowObjects() {
+  LowObjectsScene s;
+  std::mt19937 rng(20261225);
+  std::uniform_real_distribution<float> jitter(-0.5f, 0.5f), u01(0.f, 1.f), shrub(0.8f, 1.8f);
+  std::normal_distribution<float> noise(0.f, 0.05f);
+  auto terrain = [](float x, float y) {
+    return 0.03f * x + 2.f * std::sin(x / 14.3f) * std::cos(y / 13.1f);
+  };
+  const float patches[6][2] = {{-70, -60}, {-20, 45}, {40, -70}, {55, 10}, {-60, 30}, {10, -25}};
+  float roof = -1e9f;  // the shed's roof stands 1.8 m over the highest terrain under it
+  for (float x = -45.f; x <= -25.f; x += 0.5f)
+    for (float y = -30.f; y <= -6.f; y += 0.5f) roof = std::max(roof, terrain(x, y) + 1.6f);
+  for (int i = -100; i < 100; ++i)
+    for (int j = -100; j < 100; ++j) {
+      const float x = static_cast<float>(i) + jitter(rng), y = static_cast<float>(j) + jitter(rng);
+      float z = terrain(x, y);
+      std::uint8_t kind = 0;
+      for (const auto& p : patches)
+        if (std::abs(x - p[0]) < 8.f && std::abs(y - p[1]) < 8.f && u01(rng) < 0.85f) {
+          z += shrub(rng);
+          kind = 1;
+        }
+      if (x > -45.f && x < -25.f && y > -30.f && y < -6.f) {
+        z = roof;
+        kind = 2;
+      }
+      s.cloud->push_back(pcl::PointXYZ(x, y, z + noise(rng)));
+      s.kind.push_back(kind);
+    }
+  return s;
+}
+
+/// Per kind (terrain, shrub, roof), the share of its points called ground.
+std::array<double, 3> groundSharesByKind(const LowObjectsScene& scene,
+                                         const GroundSegmentationSettings& s) {
+  HoughGroundSegmentation<pcl::PointXYZ> seg(s);
+  seg.setInputCloud(scene.cloud);
+  pcl::PointCloud<pcl::PointXYZL> labels;
+  GroundSegmentationResult r;
+  EXPECT_TRUE(seg.segment(labels, r)) << r.error;
+  std::array<double, 3> all{}, ground{};
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    all[scene.kind[i]] += 1.0;
+    ground[scene.kind[i]] += labels[i].label;
+  }
+  std::size_t in_cells = 0;  // the grid's ground counts follow the labels
+  for (const GroundCell& g : seg.getGrid().cells) in_cells += g.ground_points;
+  EXPECT_EQ(in_cells, r.ground_points);
+  return {ground[0] / all[0], ground[1] / all[1], ground[2] / all[2]};
+}
+}  // namespace
+
+TEST(GroundSegmentationSurvey, MorphologyTakesLowShrubsAndALowRoofOffTheGround) {
+  // Step (7), the opened minimum surface: shrubs and a shed roof within 2 m of the terrain lie in
+  // the cells' band and under the height grid's reach, so steps (1)-(6) call them ground (the type
+  // II errors of every ISPRS sample); over the opened surface they stand out.
+  const LowObjectsScene scene = terrainWithLowObjects();
+  GroundSegmentationSettings with = GroundSegmentationSettings::preset("survey");
+  ASSERT_GT(with.morphology.max_window, 0.0) << "the survey preset runs step (7)";
+  GroundSegmentationSettings without = with;
+  without.morphology.max_window = 0.0;
+  const auto on = groundSharesByKind(scene, with);
+  const auto off = groundSharesByKind(scene, without);
+  std::printf(
+      "[ survey ] low objects: terrain as ground %.3f, shrubs %.3f, roof %.3f (without step (7) "
+      "%.3f, %.3f, %.3f)\n",
+      on[0], on[1], on[2], off[0], off[1], off[2]);
+  // Measured 1.000 / 0.130 / 0.253 with the step, 1.000 / 0.355 / 0.455 without (seed 20261225).
+  // A roof this wide and this low is where the step stops: its squares drop by less than slope x
+  // the radius that removes them (0.2 x 10-12 m), so only its edges are flagged.
+  EXPECT_GT(on[0], 0.98) << "terrain points called ground";
+  EXPECT_LT(on[1], 0.18) << "shrub points called ground";
+  EXPECT_LT(on[2], 0.33) << "roof points called ground";
+  EXPECT_GT(off[1], 0.30) << "precondition: without step (7) a third of the shrubs are ground";
+  EXPECT_GT(off[2], 0.40) << "precondition: without step (7) the roof is mostly ground";
+}
+
+TEST(GroundSegmentationSurvey, MorphologySettingsAreValidatedAndOffOutsideTheSurveyPreset) {
+  auto message = [](GroundSegmentationSettings t) {
+    try {
+      t.validate();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const GroundSegmentationSettings s = GroundSegmentationSettings::preset("survey");
+  EXPECT_EQ(message(s), "");
+  GroundSegmentationSettings t = s;
+  t.morphology.max_window = -1.0;
+  EXPECT_EQ(message(t), "morphology.max_window must be in [0, 1000] m");
+  t = s;
+  t.morphology.cell_size = 0.05;
+  EXPECT_EQ(message(t), "morphology.cell_size must be in [0.1, 100] m");
+  t = s;
+  t.morphology.window_step = 0.0;
+  EXPECT_EQ(message(t), "morphology.window_step must be a finite value > 0 m");
+  t = s;
+  t.morphology.max_window = 1000.0;
+  t.morphology.cell_size = 0.5;
+  t.morphology.window_step = 0.5;
+  EXPECT_EQ(message(t), "morphology.max_window / window_step must be at most 1000 (openings)");
+  t = s;
+  t.morphology.slope = std::nan("");
+  EXPECT_EQ(message(t), "morphology.slope must be a finite value >= 0");
+  t = s;
+  t.morphology.ground_threshold = -0.1;
+  EXPECT_EQ(message(t), "morphology.ground_threshold must be a finite value >= 0");
+  t = s;
+  t.morphology.below = std::nan("");
+  EXPECT_EQ(message(t), "morphology.below must be >= 0 m (or infinity)");
+  for (const char* name : {"lidar", "indoor"})
+    EXPECT_EQ(GroundSegmentationSettings::preset(name).morphology.max_window, 0.0)
+        << name << ": off, so that the KITTI / Ouster / indoor figures do not change";
 }

@@ -33,6 +33,7 @@ SquareGrid GroundSegmenter::layOutSquares(double size) const {
   if (squares > kMaxSquares) size *= std::sqrt(squares / kMaxSquares) * 1.01;
   SquareGrid grid;
   grid.size = static_cast<float>(size);
+  grid.inv = 1.f / grid.size;
   grid.x0 = x0;
   grid.y0 = y0;
   grid.nx = static_cast<int>(span_x / size) + 1;
@@ -45,7 +46,7 @@ bool GroundSegmenter::buildHeightGrid() {
   const auto isGround = [&](std::size_t i) {
     return cell_of_[i] < cells && labels_[i] == kGroundLabel;
   };
-  const SquareGrid& grid = height_squares_;
+  const SquareGrid grid = height_squares_;  // a copy: the label stores cannot alias it
   const std::size_t n_squares = grid.squares();
   const auto squareOf = [&](std::size_t i) { return grid.of(lx_[i], ly_[i]); };
   // The ground heights sorted by square (counting sort), then each square's median.
@@ -77,11 +78,13 @@ void GroundSegmenter::relabelBySurface() {
   const float above = static_cast<float>(surface.above);
   const float below = static_cast<float>(-std::min(surface.below, 1e30));
   height_squares_ = layOutSquares(surface.cell_size);
+  const SquareGrid grid = height_squares_;  // a copy: the label stores cannot alias it
   for (int pass = 0; pass < surface.passes; ++pass) {
     if (!buildHeightGrid()) break;
+    const float* heights = height_grid_.data();
     for (std::size_t i = 0; i < cell_of_.size(); ++i) {
       if (cell_of_[i] >= cells) continue;
-      const float d = lz_[i] - height_squares_.bilinear(height_grid_.data(), lx_[i], ly_[i]);
+      const float d = lz_[i] - grid.bilinear(heights, lx_[i], ly_[i]);
       labels_[i] = d <= above && d >= below ? kGroundLabel : 0;
     }
   }

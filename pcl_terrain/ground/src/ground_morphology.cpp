@@ -42,7 +42,7 @@ void GroundSegmenter::relabelByMorphology() {
   const GroundMorphologySettings& m = settings_.morphology;
   const std::uint32_t cells = layout_.numCells();
   morph_squares_ = layOutSquares(m.cell_size);
-  const SquareGrid& grid = morph_squares_;
+  const SquareGrid grid = morph_squares_;  // a copy: the label stores cannot alias it
   const std::size_t n = grid.squares();
   const float nan = std::numeric_limits<float>::quiet_NaN();
   // The lowest voted point of every square; empty squares are filled from their neighbours.
@@ -89,11 +89,13 @@ void GroundSegmenter::relabelByMorphology() {
               above_ground = static_cast<float>(m.ground_threshold),
               scalar = static_cast<float>(m.scalar),
               below = static_cast<float>(-std::min(m.below, 1e30));
+  const float* surface = morph_surface_.data();
+  const float* slope = morph_slope_.data();
   for (std::size_t i = 0; i < cell_of_.size(); ++i) {
     if (cell_of_[i] >= cells) continue;
-    const float d = lz_[i] - grid.bilinear(morph_surface_.data(), lx_[i], ly_[i]);
+    const float d = lz_[i] - grid.bilinear(surface, lx_[i], ly_[i]);
     const float above = (labels_[i] == kGroundLabel ? above_ground : above_object) +
-                        scalar * morph_slope_[grid.of(lx_[i], ly_[i])];
+                        scalar * slope[grid.of(lx_[i], ly_[i])];
     labels_[i] = d <= above && d >= below ? kGroundLabel : 0;
   }
   countCellGround();

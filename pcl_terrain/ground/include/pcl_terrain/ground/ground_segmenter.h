@@ -61,12 +61,13 @@ struct ColumnGrid {
 struct SquareGrid {
   float x0 = 0.f, y0 = 0.f;  ///< \brief corner of the first square [m]
   float size = 1.f;          ///< \brief side of a square [m]
-  int nx = 0, ny = 0;        ///< \brief squares per row and rows [count]
+  /// \brief 1 / size, kept so that the per-point lookups need no division [1/m]
+  float inv = 1.f;
+  int nx = 0, ny = 0;  ///< \brief squares per row and rows [count]
   /// \brief Number of squares [count].
   std::size_t squares() const { return static_cast<std::size_t>(nx) * ny; }
   /// \brief Square of a horizontal position inside the extent [m] (clamped at the far borders).
   std::size_t of(float x, float y) const {
-    const float inv = 1.f / size;
     const int ix = std::min(static_cast<int>((x - x0) * inv), nx - 1);
     const int iy = std::min(static_cast<int>((y - y0) * inv), ny - 1);
     return static_cast<std::size_t>(iy) * nx + ix;
@@ -74,7 +75,6 @@ struct SquareGrid {
   /// \brief values (one per square, none NaN) interpolated bilinearly between the squares' centres
   /// at a horizontal position [m], clamped at the borders.
   float bilinear(const float* values, float x, float y) const {
-    const float inv = 1.f / size;
     const auto at = [&](int i, int j) {
       i = std::clamp(i, 0, nx - 1);
       j = std::clamp(j, 0, ny - 1);
