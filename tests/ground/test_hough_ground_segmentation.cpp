@@ -492,26 +492,34 @@ AirborneScene airborneWithRoofs() {
   return s;
 }
 
-/// Shares of the terrain and of the other points called ground.
-std::pair<double, double> groundShares(const AirborneScene& scene,
-                                       const GroundSegmentationSettings& s) {
+/// Per kind k < K of scene.truth, the share of its points called ground; the grid's ground counts
+/// must follow the labels.
+template <std::size_t K>
+std::array<double, K> groundSharesByKind(const AirborneScene& scene,
+                                         const GroundSegmentationSettings& s) {
   HoughGroundSegmentation<pcl::PointXYZ> seg(s);
   seg.setInputCloud(scene.cloud);
   pcl::PointCloud<pcl::PointXYZL> labels;
   GroundSegmentationResult r;
   EXPECT_TRUE(seg.segment(labels, r)) << r.error;
-  std::size_t terrain = 0, terrain_ground = 0, other = 0, other_ground = 0;
+  std::array<double, K> all{}, ground{};
   for (std::size_t i = 0; i < labels.size(); ++i) {
-    (scene.truth[i] ? terrain : other) += 1;
-    (scene.truth[i] ? terrain_ground : other_ground) += labels[i].label;
+    all[scene.truth[i]] += 1.0;
+    ground[scene.truth[i]] += labels[i].label;
   }
-  // The grid's ground counts follow the labels.
   std::size_t in_cells = 0;
   for (const GroundCell& g : seg.getGrid().cells) in_cells += g.ground_points;
   EXPECT_EQ(in_cells, r.ground_points);
-  return {
-      static_cast<double>(terrain_ground) / static_cast<double>(std::max<std::size_t>(terrain, 1)),
-      static_cast<double>(other_ground) / static_cast<double>(std::max<std::size_t>(other, 1))};
+  std::array<double, K> shares{};
+  for (std::size_t k = 0; k < K; ++k) shares[k] = ground[k] / std::max(all[k], 1.0);
+  return shares;
+}
+
+/// Shares of the terrain (truth 1) and of the other points (truth 0) called ground.
+std::pair<double, double> groundShares(const AirborneScene& scene,
+                                       const GroundSegmentationSettings& s) {
+  const std::array<double, 2> shares = groundSharesByKind<2>(scene, s);
+  return {shares[1], shares[0]};
 }
 }  // namespace
 
@@ -650,13 +658,9 @@ namespace {
 /// patches of shrubs 16 x 16 m whose tops (85 % of the pulses there) stand 0.8-1.8 m over the
 /// terrain, and a low building 20 x 24 m with a flat roof 1.6 m over the highest terrain under it
 /// (1.6-3.5 m over the rest).
-/// kind: 0 terrain, 1 shrub, 2 roof.
-struct LowObjectsScene {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  std::vector<std::uint8_t> kind;
-};
-LowObjectsScene terrainWithLowObjects() {
-  LowObjectsScene s;
+/// truth: 0 terrain, 1 shrub, 2 roof.
+AirborneScene terrainWithLowObjects() {
+  AirborneScene s;
   std::mt19937 rng(20261225);
   std::uniform_real_distribution<float> jitter(-0.5f, 0.5f), u01(0.f, 1.f), shrub(0.8f, 1.8f);
   std::normal_distribution<float> noise(0.f, 0.05f);
@@ -682,42 +686,24 @@ LowObjectsScene terrainWithLowObjects() {
         kind = 2;
       }
       s.cloud->push_back(pcl::PointXYZ(x, y, z + noise(rng)));
-      s.kind.push_back(kind);
+      s.truth.push_back(kind);
     }
   return s;
 }
 
-/// Per kind (terrain, shrub, roof), the share of its points called ground.
-std::array<double, 3> groundSharesByKind(const LowObjectsScene& scene,
-                                         const GroundSegmentationSettings& s) {
-  HoughGroundSegmentation<pcl::PointXYZ> seg(s);
-  seg.setInputCloud(scene.cloud);
-  pcl::PointCloud<pcl::PointXYZL> labels;
-  GroundSegmentationResult r;
-  EXPECT_TRUE(seg.segment(labels, r)) << r.error;
-  std::array<double, 3> all{}, ground{};
-  for (std::size_t i = 0; i < labels.size(); ++i) {
-    all[scene.kind[i]] += 1.0;
-    ground[scene.kind[i]] += labels[i].label;
-  }
-  std::size_t in_cells = 0;  // the grid's ground counts follow the labels
-  for (const GroundCell& g : seg.getGrid().cells) in_cells += g.ground_points;
-  EXPECT_EQ(in_cells, r.ground_points);
-  return {ground[0] / all[0], ground[1] / all[1], ground[2] / all[2]};
-}
 }  // namespace
 
 TEST(GroundSegmentationSurvey, MorphologyTakesLowShrubsAndALowRoofOffTheGround) {
   // Step (7), the opened minimum surface: shrubs and a shed roof within 2 m of the terrain lie in
   // the cells' band and under the height grid's reach, so steps (1)-(6) call them ground (the type
   // II errors of every ISPRS sample); over the opened surface they stand out.
-  const LowObjectsScene scene = terrainWithLowObjects();
+  const AirborneScene scene = terrainWithLowObjects();
   GroundSegmentationSettings with = GroundSegmentationSettings::preset("survey");
   ASSERT_GT(with.morphology.max_window, 0.0) << "the survey preset runs step (7)";
   GroundSegmentationSettings without = with;
   without.morphology.max_window = 0.0;
-  const auto on = groundSharesByKind(scene, with);
-  const auto off = groundSharesByKind(scene, without);
+  const auto on = groundSharesByKind<3>(scene, with);
+  const auto off = groundSharesByKind<3>(scene, without);
   std::printf(
       "[ survey ] low objects: terrain as ground %.3f, shrubs %.3f, roof %.3f (without step (7) "
       "%.3f, %.3f, %.3f)\n",
