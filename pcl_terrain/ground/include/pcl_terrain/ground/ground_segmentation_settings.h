@@ -147,8 +147,7 @@ struct GroundMorphologySettings {
   double cell_size = 1.0;  ///< \brief side of a square of the minimum-height grid [m]
   /// \brief the radius grows by this each opening (at least one square) [m]
   double window_step = 1.0;
-  /// \brief a square is an object when an opening of radius r lowers it by more than slope x r
-  /// [m/m]
+  /// \brief an opening of radius r lowering a square by over slope x r makes it an object [m/m]
   double slope = 0.15;
   /// \brief highest ground over the provisional surface for points the cells call non-ground [m]
   double threshold = 0.5;
@@ -170,7 +169,7 @@ struct GroundSegmentationSettings {
   GroundCellVoteSettings vote;                  ///< \brief the per-cell Hough space
   GroundSeedSettings seed;                      ///< \brief the ground near the vehicle
   GroundDecisionSettings decision;              ///< \brief ground, classes and passability
-  GroundSurfaceSettings surface;                ///< \brief the final relabelling by a height grid
+  GroundSurfaceSettings surface;                ///< \brief the relabelling by a height grid
   /// \brief the morphological relabelling after it (survey clouds)
   GroundMorphologySettings morphology;
   bool use_priors = false;  ///< \brief carry cell planes over to the next scan (a sequence)
