@@ -82,10 +82,11 @@ void GroundSegmenter::relabelBySurface() {
   for (int pass = 0; pass < surface.passes; ++pass) {
     if (!buildHeightGrid()) break;
     const float* heights = height_grid_.data();
-    for (std::size_t i = 0; i < cell_of_.size(); ++i) {
-      if (cell_of_[i] >= cells) continue;
-      const float d = lz_[i] - grid.bilinear(heights, lx_[i], ly_[i]);
-      labels_[i] = d <= above && d >= below ? kGroundLabel : 0;
+    const PointView p = pointView();
+    for (std::size_t i = 0; i < p.n; ++i) {
+      if (p.cell[i] >= cells) continue;
+      const float d = p.z[i] - grid.bilinear(heights, p.x[i], p.y[i]);
+      p.label[i] = d <= above && d >= below ? kGroundLabel : 0;
     }
   }
   countCellGround();

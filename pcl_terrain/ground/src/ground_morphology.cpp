@@ -91,12 +91,13 @@ void GroundSegmenter::relabelByMorphology() {
               below = static_cast<float>(-std::min(m.below, 1e30));
   const float* surface = morph_surface_.data();
   const float* slope = morph_slope_.data();
-  for (std::size_t i = 0; i < cell_of_.size(); ++i) {
-    if (cell_of_[i] >= cells) continue;
-    const float d = lz_[i] - grid.bilinear(surface, lx_[i], ly_[i]);
-    const float above = (labels_[i] == kGroundLabel ? above_ground : above_object) +
-                        scalar * slope[grid.of(lx_[i], ly_[i])];
-    labels_[i] = d <= above && d >= below ? kGroundLabel : 0;
+  const PointView p = pointView();
+  for (std::size_t i = 0; i < p.n; ++i) {
+    if (p.cell[i] >= cells) continue;
+    const float d = p.z[i] - grid.bilinear(surface, p.x[i], p.y[i]);
+    const float above = (p.label[i] == kGroundLabel ? above_ground : above_object) +
+                        scalar * slope[grid.of(p.x[i], p.y[i])];
+    p.label[i] = d <= above && d >= below ? kGroundLabel : 0;
   }
   countCellGround();
 }

@@ -165,6 +165,17 @@ class GroundSegmenter {
   void measureCell(std::uint32_t cell);
   void labelCell(std::uint32_t cell);
   void labelPoints();
+  /// The per-point arrays as plain pointers, for the relabelling loops: through the vectors, every
+  /// label store (a byte, which may alias anything) made the compiler reload their data pointers.
+  struct PointView {
+    const float *x, *y, *z;     // levelled coordinates [m]
+    const std::uint32_t* cell;  // cell or tag
+    std::uint8_t* label;        // kGroundLabel or 0
+    std::size_t n;              // points
+  };
+  PointView pointView() {
+    return {lx_.data(), ly_.data(), lz_.data(), cell_of_.data(), labels_.data(), cell_of_.size()};
+  }
   void relabelBySurface();
   SquareGrid layOutSquares(double size) const;
   bool buildHeightGrid();
