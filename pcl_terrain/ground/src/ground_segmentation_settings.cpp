@@ -1,5 +1,6 @@
 #include "pcl_terrain/ground/ground_segmentation_settings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -105,6 +106,25 @@ void GroundSurfaceSettings::validate() const {
   require(!std::isnan(below) && below >= 0.0, "surface.below must be >= 0 m (or infinity)");
 }
 
+void GroundMorphologySettings::validate() const {
+  require(finite(max_window) && max_window >= 0.0 && max_window <= 1000.0,
+          "morphology.max_window must be in [0, 1000] m");
+  require(finite(cell_size) && cell_size >= 0.1 && cell_size <= 100.0,
+          "morphology.cell_size must be in [0.1, 100] m");
+  require(finite(window_step) && window_step > 0.0,
+          "morphology.window_step must be a finite value > 0 m");
+  // At most 1000 openings (each one a sweep over the grid).
+  require(max_window / std::max(window_step, cell_size) <= 1000.0,
+          "morphology.max_window / window_step must be at most 1000 (openings)");
+  for (const auto& [value, name] : {std::pair{slope, "slope"},
+                                    {threshold, "threshold"},
+                                    {ground_threshold, "ground_threshold"},
+                                    {scalar, "scalar"}})
+    require(finite(value) && value >= 0.0,
+            std::string("morphology.") + name + " must be a finite value >= 0");
+  require(!std::isnan(below) && below >= 0.0, "morphology.below must be >= 0 m (or infinity)");
+}
+
 void GroundSegmentationSettings::validate() const {
   mount.validate();
   zones.validate();
@@ -112,6 +132,7 @@ void GroundSegmentationSettings::validate() const {
   seed.validate();
   decision.validate();
   surface.validate();
+  morphology.validate();
   require(decision.above + vote.below < 22 * vote.bin_size,
           "decision.above + vote.below must fit in the 24 height bins of the cell space");
 }
@@ -163,10 +184,26 @@ GroundSegmentationSettings GroundSegmentationSettings::preset(const std::string&
     // Hillsides bend within a 5-20 m cell and its plane leaves their points off the band (type I
     // errors on samp52/53): the height grid of the labelled ground follows them. Chosen on the
     // same eight samples, checked on the other seven (docs/GROUND.md).
-    s.surface.passes = 3;
+    s.surface.passes = 2;
     s.surface.cell_size = 5.0;
-    s.surface.above = 0.8;
+    s.surface.above = 0.5;
     s.surface.below = std::numeric_limits<double>::infinity();  // nothing stands under the ground
+    // Then the morphological surface (step 7): the cells' 2 m band and the height grid still take
+    // low vegetation and low roofs as ground (type II 5-16 %) and lose the ground of refused cells
+    // on steep broken terrain (type I 15 % on samp11/53); the opened minimum surface follows the
+    // terrain under both. Pingel et al.'s defaults but for the slope (0.15 -> 0.2) and scalar
+    // (1.25 -> 1); the cells' labels pick the threshold (0.7 m for their ground, 0.3 m for the
+    // rest), and nothing is cut below the surface. Chosen on the ISPRS chosen-on half only
+    // (coordinate descent, docs/GROUND.md; with it the height grid's `above` 0.8 -> 0.5 m and its
+    // passes 3 -> 2, which also pays for part of the step's time).
+    s.morphology.max_window = 18.0;
+    s.morphology.cell_size = 1.0;
+    s.morphology.window_step = 1.0;
+    s.morphology.slope = 0.2;
+    s.morphology.threshold = 0.3;
+    s.morphology.ground_threshold = 0.7;
+    s.morphology.scalar = 1.0;
+    s.morphology.below = std::numeric_limits<double>::infinity();
     return s;
   }
   if (name == "indoor") {
