@@ -756,3 +756,23 @@ TEST(GroundSegmentationSurvey, MorphologySettingsAreValidatedAndOffOutsideTheSur
     EXPECT_EQ(GroundSegmentationSettings::preset(name).morphology.max_window, 0.0)
         << name << ": off, so that the KITTI / Ouster / indoor figures do not change";
 }
+
+TEST(GroundSegmentationSettingsPresets, NamesComeFromOneTable) {
+  // --preset's check, Python's keyword and this message read enumNameTable(GroundPreset).
+  EXPECT_EQ(enumNames<GroundPreset>(), (std::vector<std::string>{"lidar", "survey", "indoor"}));
+  try {
+    GroundSegmentationSettings::preset("forest");
+    FAIL() << "an unknown preset was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown ground preset 'forest' (lidar, survey, indoor)");
+  }
+  for (const GroundPreset p : {GroundPreset::Lidar, GroundPreset::Survey, GroundPreset::Indoor}) {
+    const GroundSegmentationSettings by_value = GroundSegmentationSettings::preset(p),
+                                     by_name = GroundSegmentationSettings::preset(toString(p));
+    EXPECT_EQ(by_value.zones.cell_size, by_name.zones.cell_size) << toString(p);
+    EXPECT_EQ(by_value.morphology.max_window, by_name.morphology.max_window) << toString(p);
+    EXPECT_EQ(by_value.seed.estimate_height, by_name.seed.estimate_height) << toString(p);
+  }
+  EXPECT_GT(GroundSegmentationSettings::preset(GroundPreset::Survey).morphology.max_window, 0.0);
+  EXPECT_EQ(GroundSegmentationSettings::preset(GroundPreset::Indoor).zones.cell_size, 0.5);
+}

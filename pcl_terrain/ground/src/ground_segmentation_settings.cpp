@@ -138,86 +138,93 @@ void GroundSegmentationSettings::validate() const {
 }
 
 GroundSegmentationSettings GroundSegmentationSettings::preset(const std::string& name) {
+  return preset(fromStringOrThrow<GroundPreset>(name));
+}
+
+GroundSegmentationSettings GroundSegmentationSettings::preset(GroundPreset preset) {
   GroundSegmentationSettings s;
-  if (name == "lidar") return s;
-  if (name == "survey") {
-    // Airborne and mapping clouds are levelled and have no vehicle; the "sensor" is the re-centred
-    // cloud's centre, so the height is searched for and the rings start at it. About 1 point per
-    // m^2: cells of 5 m hold tens of points at every range, and buildings are larger than the
-    // seed's reach.
-    s.seed.estimate_attitude = false;
-    s.seed.estimate_height = true;
-    s.seed.range = 40.0;
-    s.zones.min_range = 0.0;
-    s.zones.max_range = 1000.0;
-    s.zones.cell_size = 5.0;
-    s.zones.growth = 0.0;
-    s.zones.max_sectors = 1024;
-    s.zones.fit_to_cloud = true;
-    s.zones.points_per_cell = 25.0;
-    // Terrain, not roads: cells of 10-20 m on hills change slope and height by metres from one to
-    // the next, and airborne heights are noisier (decimetres), so the cell space is steeper and
-    // taller, the bands wider. Chosen on the ISPRS chosen-on half only (samples 11 21 23 31 42 52
-    // 54 71; coordinate descent over these and the surface settings below, issue 31) and reported
-    // on the check half (12 22 24 41 51 53 61) in docs/GROUND.md; before, they were chosen on all
-    // 15.
-    s.vote.angle_range = deg2rad(24.0);
-    s.vote.angle_step = deg2rad(6.0);
-    s.vote.bin_size = 0.4;
-    s.vote.below = 3.0;
-    s.decision.above = 5.0;
-    s.decision.max_rise = 3.0;
-    s.decision.band_above = 2.0;
-    s.decision.fit_band = 0.3;
-    s.decision.max_roughness = 1.0;
-    // Nothing stands below the ground in an airborne cloud (low outliers are rare): a point as far
-    // below its cell's plane as the cell space searches is ground, where the plane of a 5-20 m
-    // cell on a slope rides above its lowest points.
-    s.decision.band_below = s.vote.below;
-    // Terrain cells of 5-20 m step by metres on hills, so a roof is told by a larger step all
-    // round. Chosen on eight of the ISPRS samples and checked on the other seven (docs/GROUND.md).
-    s.decision.island_step = 3.0;
-    // No wall feet or bush columns to cut: from above, walls are not seen and trees stand over
-    // ground.
-    s.decision.column_height = 0.0;
-    s.decision.wall_rms = 0.0;
-    // Hillsides bend within a 5-20 m cell and its plane leaves their points off the band (type I
-    // errors on samp52/53): the height grid of the labelled ground follows them. Chosen on the
-    // same eight samples, checked on the other seven (docs/GROUND.md).
-    s.surface.passes = 2;
-    s.surface.cell_size = 5.0;
-    s.surface.above = 0.5;
-    s.surface.below = std::numeric_limits<double>::infinity();  // nothing stands under the ground
-    // Then the morphological surface (step 7): the cells' 2 m band and the height grid still take
-    // low vegetation and low roofs as ground (type II 5-16 %) and lose the ground of refused cells
-    // on steep broken terrain (type I 15 % on samp11/53); the opened minimum surface follows the
-    // terrain under both. Pingel et al.'s defaults but for the slope (0.15 -> 0.2) and scalar
-    // (1.25 -> 1); the cells' labels pick the threshold (0.7 m for their ground, 0.3 m for the
-    // rest), and nothing is cut below the surface. Chosen on the ISPRS chosen-on half only
-    // (coordinate descent, docs/GROUND.md; with it the height grid's `above` 0.8 -> 0.5 m and its
-    // passes 3 -> 2, which also pays for part of the step's time).
-    s.morphology.max_window = 18.0;
-    s.morphology.cell_size = 1.0;
-    s.morphology.window_step = 1.0;
-    s.morphology.slope = 0.2;
-    s.morphology.threshold = 0.3;
-    s.morphology.ground_threshold = 0.7;
-    s.morphology.scalar = 1.0;
-    s.morphology.below = std::numeric_limits<double>::infinity();
-    return s;
+  switch (preset) {
+    case GroundPreset::Lidar:
+      return s;
+    case GroundPreset::Survey: {
+      // Airborne and mapping clouds are levelled and have no vehicle; the "sensor" is the
+      // re-centred cloud's centre, so the height is searched for and the rings start at it. About 1
+      // point per m^2: cells of 5 m hold tens of points at every range, and buildings are larger
+      // than the seed's reach.
+      s.seed.estimate_attitude = false;
+      s.seed.estimate_height = true;
+      s.seed.range = 40.0;
+      s.zones.min_range = 0.0;
+      s.zones.max_range = 1000.0;
+      s.zones.cell_size = 5.0;
+      s.zones.growth = 0.0;
+      s.zones.max_sectors = 1024;
+      s.zones.fit_to_cloud = true;
+      s.zones.points_per_cell = 25.0;
+      // Terrain, not roads: cells of 10-20 m on hills change slope and height by metres from one to
+      // the next, and airborne heights are noisier (decimetres), so the cell space is steeper and
+      // taller, the bands wider. Chosen on the ISPRS chosen-on half only (samples 11 21 23 31 42 52
+      // 54 71; coordinate descent over these and the surface settings below, issue 31) and reported
+      // on the check half (12 22 24 41 51 53 61) in docs/GROUND.md; before, they were chosen on all
+      // 15.
+      s.vote.angle_range = deg2rad(24.0);
+      s.vote.angle_step = deg2rad(6.0);
+      s.vote.bin_size = 0.4;
+      s.vote.below = 3.0;
+      s.decision.above = 5.0;
+      s.decision.max_rise = 3.0;
+      s.decision.band_above = 2.0;
+      s.decision.fit_band = 0.3;
+      s.decision.max_roughness = 1.0;
+      // Nothing stands below the ground in an airborne cloud (low outliers are rare): a point as
+      // far below its cell's plane as the cell space searches is ground, where the plane of a 5-20
+      // m cell on a slope rides above its lowest points.
+      s.decision.band_below = s.vote.below;
+      // Terrain cells of 5-20 m step by metres on hills, so a roof is told by a larger step all
+      // round. Chosen on eight of the ISPRS samples and checked on the other seven
+      // (docs/GROUND.md).
+      s.decision.island_step = 3.0;
+      // No wall feet or bush columns to cut: from above, walls are not seen and trees stand over
+      // ground.
+      s.decision.column_height = 0.0;
+      s.decision.wall_rms = 0.0;
+      // Hillsides bend within a 5-20 m cell and its plane leaves their points off the band (type I
+      // errors on samp52/53): the height grid of the labelled ground follows them. Chosen on the
+      // same eight samples, checked on the other seven (docs/GROUND.md).
+      s.surface.passes = 2;
+      s.surface.cell_size = 5.0;
+      s.surface.above = 0.5;
+      s.surface.below = std::numeric_limits<double>::infinity();  // nothing stands under the ground
+      // Then the morphological surface (step 7): the cells' 2 m band and the height grid still take
+      // low vegetation and low roofs as ground (type II 5-16 %) and lose the ground of refused
+      // cells on steep broken terrain (type I 15 % on samp11/53); the opened minimum surface
+      // follows the terrain under both. Pingel et al.'s defaults but for the slope (0.15 -> 0.2)
+      // and scalar (1.25 -> 1); the cells' labels pick the threshold (0.7 m for their ground, 0.3 m
+      // for the rest), and nothing is cut below the surface. Chosen on the ISPRS chosen-on half
+      // only (coordinate descent, docs/GROUND.md; with it the height grid's `above` 0.8 -> 0.5 m
+      // and its passes 3 -> 2, which also pays for part of the step's time).
+      s.morphology.max_window = 18.0;
+      s.morphology.cell_size = 1.0;
+      s.morphology.window_step = 1.0;
+      s.morphology.slope = 0.2;
+      s.morphology.threshold = 0.3;
+      s.morphology.ground_threshold = 0.7;
+      s.morphology.scalar = 1.0;
+      s.morphology.below = std::numeric_limits<double>::infinity();
+      return s;
+    }
+    case GroundPreset::Indoor: {
+      // Room scans and RGB-D frames: the floor within a few metres, dense, the height not known.
+      s.seed.estimate_height = true;
+      s.seed.range = 6.0;
+      s.zones.min_range = 0.2;
+      s.zones.max_range = 20.0;
+      s.zones.cell_size = 0.5;
+      s.zones.growth = 0.05;
+      return s;
+    }
   }
-  if (name == "indoor") {
-    // Room scans and RGB-D frames: the floor within a few metres, dense, the height not known.
-    s.seed.estimate_height = true;
-    s.seed.range = 6.0;
-    s.zones.min_range = 0.2;
-    s.zones.max_range = 20.0;
-    s.zones.cell_size = 0.5;
-    s.zones.growth = 0.05;
-    return s;
-  }
-  throw std::invalid_argument("unknown ground preset '" + name +
-                              "' (known: lidar, survey, indoor)");
+  return s;
 }
 
 }  // namespace pcl_terrain

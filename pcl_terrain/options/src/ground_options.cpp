@@ -31,7 +31,8 @@ void addGroundOptions(CLI::App& app, GroundOptions& o) {
                  "airborne/mapping clouds: levelled, height searched, uniform 5 m cells, range to "
                  "the cloud's extent, points relabelled by a 5 m grid of ground heights), "
                  "indoor (room scans, RGB-D: 0.5 m cells, 20 m, height searched)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::IsMember(enumNames<GroundPreset>()));
   app.add_option("--attitude", o.attitude,
                  "auto: level the scan by the ground around the sensor unless --sensor-pitch or "
                  "--sensor-roll is "

@@ -3,6 +3,7 @@
 /// \brief Every setting of HoughGroundSegmentation, with its default, in one place
 /// (docs/GROUND.md).
 
+#include <pcl_terrain/common/enum_names.h>
 #include <pcl_terrain/common/sensor_mount.h>
 #include <pcl_terrain/hough/decision_thresholds.h>
 #include <pcl_terrain/hough/vote_kernel.h>
@@ -161,6 +162,17 @@ struct GroundMorphologySettings {
   void validate() const;
 };
 
+/// \brief The kinds of data the segmentation has settings for: Lidar (the defaults: a spinning
+/// LiDAR on a vehicle), Survey (georeferenced airborne or mapping clouds: levelled, no vehicle, the
+/// ground height unknown, uniform cells), Indoor (room scans and RGB-D frames: small cells, short
+/// range, the height unknown).
+enum class GroundPreset { Lidar, Survey, Indoor };
+
+/// \brief The preset names of pcl_terrain_ground --preset and the Python keywords.
+constexpr auto enumNameTable(GroundPreset) {
+  return makeEnumNames<GroundPreset>("ground preset", "?", {"lidar", "survey", "indoor"});
+}
+
 /// \brief Every setting of HoughGroundSegmentation.
 struct GroundSegmentationSettings {
   SensorMount mount;  ///< \brief where the sensor sits (height [m], pitch, roll [rad])
@@ -176,10 +188,10 @@ struct GroundSegmentationSettings {
   /// \brief Throws std::invalid_argument naming the first impossible field.
   void validate() const;
 
-  /// \brief Settings for a kind of data: "lidar" (the defaults: a spinning LiDAR on a vehicle),
-  /// "survey" (georeferenced airborne or mapping clouds: levelled, no vehicle, the ground height
-  /// unknown, uniform cells) or "indoor" (room scans and RGB-D frames: small cells, short range,
-  /// the height unknown). Throws std::invalid_argument for another name.
+  /// \brief The settings for a kind of data (GroundPreset).
+  static GroundSegmentationSettings preset(GroundPreset preset);
+  /// \brief The settings for a preset by name ("lidar", "survey", "indoor"); throws
+  /// std::invalid_argument "unknown ground preset 'NAME' (lidar, survey, indoor)" otherwise.
   static GroundSegmentationSettings preset(const std::string& name);
 };
 
