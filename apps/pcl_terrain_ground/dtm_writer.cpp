@@ -11,19 +11,7 @@
 
 namespace pcl_terrain::apps {
 
-std::string lasCrs(const std::string& input) {
-  if (!isLasPath(input)) return "";
-  io::LasFile las;
-  std::string error;
-  // The file was read once already; a failure here leaves the DTM without a CRS, not the file
-  // failed.
-  if (!io::readLas(input, las, error)) return "";
-  const std::string wkt = las.crsWkt();
-  if (!wkt.empty()) return wkt;
-  return las.epsg() > 0 ? "EPSG:" + std::to_string(las.epsg()) : std::string();
-}
-
-bool writeDtm(const std::string& input, const std::string& output,
+bool writeDtm(const std::string& crs, const std::string& output,
               const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Vector3d& offset,
               const pcl::Indices& ground, double resolution, std::string& error) {
   std::vector<Eigen::Vector3d> points;
@@ -40,8 +28,7 @@ bool writeDtm(const std::string& input, const std::string& output,
   double gt[6];
   dtm.geotransform(gt);
   return io::writeGeoTiff(output, {io::GeoTiffBand{"ground_height", dtm.heights.data()}}, dtm.width,
-                          dtm.height, gt, lasCrs(input), std::numeric_limits<double>::quiet_NaN(),
-                          error);
+                          dtm.height, gt, crs, std::numeric_limits<double>::quiet_NaN(), error);
 }
 
 }  // namespace pcl_terrain::apps

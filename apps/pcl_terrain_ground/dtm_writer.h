@@ -9,16 +9,12 @@
 
 namespace pcl_terrain::apps {
 
-/// \brief The CRS of a LAS input as io::writeGeoTiff takes it: its OGC WKT VLR, else "EPSG:n" from
-/// its GeoKeyDirectory; empty for other inputs or a LAS without one.
-std::string lasCrs(const std::string& input);
-
 /// \brief Writes \a output (atomically): one Float32 band "ground_height" [m], north up, at
 /// \a resolution [m], NaN nodata where no ground point is within 3 cells, in the input's
-/// coordinates (cloud + offset, double) and CRS (lasCrs()).
+/// coordinates (cloud + offset, double) and \a crs (io::LasFile::crs() of a LAS input; "" none).
 /// \param[in] ground indices of the ground points in \a cloud
 /// \return false with the reason (no ground, a raster too large, GDAL's error)
-bool writeDtm(const std::string& input, const std::string& output,
+bool writeDtm(const std::string& crs, const std::string& output,
               const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Vector3d& offset,
               const pcl::Indices& ground, double resolution, std::string& error);
 

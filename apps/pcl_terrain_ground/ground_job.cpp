@@ -23,10 +23,10 @@ HoughGroundSegmentation<pcl::PointXYZ>& segmentation(const GroundJob& job) {
 
 }  // namespace
 
-bool writeScanOutputs(const std::string& path, const std::string& stem, const GroundJob& job,
-                      const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Vector3d& offset,
-                      const pcl::Indices& ground, const TraversabilityGrid& grid,
-                      GroundOutcome& o) {
+bool writeScanOutputs(const std::string& path, const io::LasFile& las, const std::string& stem,
+                      const GroundJob& job, const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                      const Eigen::Vector3d& offset, const pcl::Indices& ground,
+                      const TraversabilityGrid& grid, GroundOutcome& o) {
   std::string error;
   const auto fail = [&](const std::string& why) {
     o = failed(o, why);
@@ -52,13 +52,13 @@ bool writeScanOutputs(const std::string& path, const std::string& stem, const Gr
   }
   if (!job.classified_dir.empty()) {
     const std::string file = outPath(job.classified_dir, ".las");
-    if (!writeClassifiedCopy(path, file, ground, job.nonground_class, error))
+    if (!writeClassifiedCopy(path, las, file, ground, job.nonground_class, error))
       return fail("cannot write classified LAS: " + error);
     o.written.push_back(file);
   }
   if (!job.dtm_dir.empty()) {
     const std::string file = outPath(job.dtm_dir, ".dtm.tif");
-    if (!writeDtm(path, file, cloud, offset, ground, job.dtm_resolution, error))
+    if (!writeDtm(las.crs(), file, cloud, offset, ground, job.dtm_resolution, error))
       return fail("cannot write DTM: " + error);
     o.written.push_back(file);
   }
@@ -87,7 +87,8 @@ GroundOutcome segmentFile(const std::string& path, const std::string& stem, cons
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     std::string error;
     Eigen::Vector3d offset;
-    if (!io::loadCheckedCloud(path, *cloud, offset, error)) return failed(o, error);
+    io::LasFile las;  // a LAS input as read: --classified copies it, --dtm takes its CRS
+    if (!io::loadCheckedCloud(path, *cloud, offset, error, las)) return failed(o, error);
     HoughGroundSegmentation<pcl::PointXYZ>& seg = segmentation(job);
     if (!job.sequence) seg.resetPriors();
     seg.setInputCloud(cloud);
@@ -97,7 +98,7 @@ GroundOutcome segmentFile(const std::string& path, const std::string& stem, cons
     o.result.origin_offset =
         offset;  // the loader re-centred; the segmentation saw small coordinates
     if (o.result.status == Status::Error) return o;
-    writeScanOutputs(path, stem, job, *cloud, offset, ground, seg.getGrid(), o);
+    writeScanOutputs(path, las, stem, job, *cloud, offset, ground, seg.getGrid(), o);
   } catch (const std::exception& e) {
     return failed(o, std::string("internal error: ") + e.what());
   }

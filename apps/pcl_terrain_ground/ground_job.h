@@ -1,6 +1,7 @@
 #pragma once
 // One input file through pcl_terrain::HoughGroundSegmentation: load (re-centring georeferenced
 // clouds), segment, and write the label, split and grid files asked for.
+#include <pcl_terrain/common/las_file.h>
 #include <pcl_terrain/ground/hough_ground_segmentation.h>
 
 #include <string>
@@ -31,10 +32,13 @@ struct GroundOutcome {
 
 /// Writes the outputs the job asks for of one segmented scan (labels, split, classified LAS, DTM,
 /// grid and its picture), each named by stem and listed in o.written; on the first failure o
-/// becomes that failure ("cannot write labels: <why>") and the result is false.
-bool writeScanOutputs(const std::string& path, const std::string& stem, const GroundJob& job,
-                      const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Vector3d& offset,
-                      const pcl::Indices& ground, const TraversabilityGrid& grid, GroundOutcome& o);
+/// becomes that failure ("cannot write labels: <why>") and the result is false. las: the input
+/// as io::loadCheckedCloud read it when it is a LAS (the classified copy's records, the DTM's CRS),
+/// empty otherwise.
+bool writeScanOutputs(const std::string& path, const io::LasFile& las, const std::string& stem,
+                      const GroundJob& job, const pcl::PointCloud<pcl::PointXYZ>& cloud,
+                      const Eigen::Vector3d& offset, const pcl::Indices& ground,
+                      const TraversabilityGrid& grid, GroundOutcome& o);
 
 /// One file; never throws: every failure becomes status Error with a reason. output_stem names the
 /// output files (unique within the batch). Each thread keeps its own segmentation between files, so

@@ -37,15 +37,14 @@ int parseNongroundClass(const std::string& text) {
   return value;
 }
 
-bool writeClassifiedCopy(const std::string& input, const std::string& output,
-                         const pcl::Indices& ground, int nonground_class, std::string& error) {
+bool writeClassifiedCopy(const std::string& input, const io::LasFile& las,
+                         const std::string& output, const pcl::Indices& ground, int nonground_class,
+                         std::string& error) {
   if (!isLasPath(input)) {
     // Only a LAS has records to give back byte for byte; a PCD or PLY has no classes to keep.
     error = "--classified needs a LAS input (this is not a .las file)";
     return false;
   }
-  io::LasFile las;
-  if (!io::readLas(input, las, error)) return false;
   std::vector<std::uint8_t> classes(las.size());
   for (std::size_t i = 0; i < las.size(); ++i)
     classes[i] =

@@ -1,5 +1,7 @@
 #pragma once
 // pcl_terrain_ground --classified: the input LAS given back with the ground's class.
+#include <pcl_terrain/common/las_file.h>
+
 #include <pcl/types.h>
 
 #include <string>
@@ -17,11 +19,12 @@ bool isLasPath(const std::string& path);
 /// format holds it); throws std::invalid_argument naming the option otherwise.
 int parseNongroundClass(const std::string& text);
 
-/// \brief Writes \a output (atomically): the LAS \a input byte for byte except each point's class,
-/// 2 (ASPRS ground) at \a ground, \a nonground_class (or the point's own with kKeepClass)
-/// elsewhere. \param[in] ground indices into the input's points (io::loadCloud reads one per
-/// record, in order) \return false with the reason: not a LAS input, unreadable, a write error
-bool writeClassifiedCopy(const std::string& input, const std::string& output,
-                         const pcl::Indices& ground, int nonground_class, std::string& error);
+/// \brief Writes \a output (atomically): the LAS \a input (as read, \a las) byte for byte except
+/// each point's class, 2 (ASPRS ground) at \a ground, \a nonground_class (or the point's own with
+/// kKeepClass) elsewhere. \param[in] ground indices into the input's points (io::loadCloud reads
+/// one per record, in order) \return false with the reason: not a LAS input, a write error
+bool writeClassifiedCopy(const std::string& input, const io::LasFile& las,
+                         const std::string& output, const pcl::Indices& ground, int nonground_class,
+                         std::string& error);
 
 }  // namespace pcl_terrain::apps

@@ -204,7 +204,8 @@ int runMap(const std::vector<std::string>& files, const std::vector<std::string>
     outcome.file = files[i];
     auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
     Eigen::Vector3d offset;
-    if (!io::loadCheckedCloud(files[i], *cloud, offset, error)) {
+    io::LasFile las;
+    if (!io::loadCheckedCloud(files[i], *cloud, offset, error, las)) {
       outcome = failed(outcome, error);
     } else {
       seg.setInputCloud(cloud);
@@ -216,7 +217,7 @@ int runMap(const std::vector<std::string>& files, const std::vector<std::string>
       // tile: mapped in its own coordinates and CRS, over its own extent unless one was given.
       if (poses.empty() && !offset.isZero() && !georeferenced) {
         georeferenced = true;
-        crs = lasCrs(files[i]);
+        crs = las.crs();
         if (o.extent.empty() && o.size == 0.0) {
           try {
             map = std::make_unique<TraversabilityMap>(surveyTileSettings(o, *cloud, offset));
@@ -228,7 +229,8 @@ int runMap(const std::vector<std::string>& files, const std::vector<std::string>
         }
       }
       if (outcome.result.status != Status::Error)
-        writeScanOutputs(files[i], stems[i], job, *cloud, offset, ground, seg.getGrid(), outcome);
+        writeScanOutputs(files[i], las, stems[i], job, *cloud, offset, ground, seg.getGrid(),
+                         outcome);
       if (outcome.result.status == Status::Ok) {
         const Eigen::Isometry3d pose = !poses.empty()  ? poses[i]
                                        : georeferenced ? Eigen::Isometry3d::Identity()

@@ -203,6 +203,42 @@ TEST_F(LasIo, GeoKeyDirectoryGivesTheEpsgCode) {
   EXPECT_EQ(las.geoKeys(), keys);
   EXPECT_EQ(las.epsg(), 32632);
   EXPECT_EQ(las.crsWkt(), "");
+  EXPECT_EQ(las.crs(), "EPSG:32632") << "no WKT: the GeoKeyDirectory's code";
+}
+
+TEST_F(LasIo, TheCheckedLoadHandsBackTheFileItRead) {
+  // One read of a LAS input serves the cloud, the classified copy's records and the DTM's CRS.
+  const LasHeader h = knownHeader(4, 6);
+  const auto points = randomPoints(300, h, 77);
+  std::string error;
+  ASSERT_TRUE(writeLas(path("tile.las"), h,
+                       {textVlr("LASF_Projection", 2112, kWkt + std::string(1, '\0'))}, points,
+                       error))
+      << error;
+  pcl::PointCloud<pcl::PointXYZ> cloud, plain;
+  Eigen::Vector3d offset, plain_offset;
+  LasFile las;
+  ASSERT_TRUE(pcl_terrain::io::loadCheckedCloud(path("tile.las"), cloud, offset, error, las))
+      << error;
+  ASSERT_TRUE(pcl_terrain::io::loadCheckedCloud(path("tile.las"), plain, plain_offset, error));
+  EXPECT_EQ(std::string(las.bytes().begin(), las.bytes().end()), readBytes(path("tile.las")))
+      << "the file as read, every byte";
+  EXPECT_EQ(las.crs(), kWkt);
+  ASSERT_EQ(las.size(), points.size());
+  ASSERT_EQ(cloud.size(), plain.size());
+  EXPECT_EQ(offset, plain_offset);
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    ASSERT_EQ(cloud[i].getVector3fMap(), plain[i].getVector3fMap()) << i;
+  // Another format leaves it empty; a refused file too.
+  pcl::PointCloud<pcl::PointXYZ> pcd;
+  pcd.push_back({1.0f, 2.0f, 3.0f});
+  ASSERT_TRUE(pcl_terrain::io::savePcdAtomically(path("p.pcd"), pcd, error)) << error;
+  ASSERT_TRUE(pcl_terrain::io::loadCheckedCloud(path("p.pcd"), cloud, offset, error, las));
+  EXPECT_EQ(las.size(), 0u);
+  EXPECT_TRUE(las.bytes().empty());
+  pcl_terrain::test::writeBytes(path("bad.las"), std::string(50, '\0'));
+  EXPECT_FALSE(pcl_terrain::io::loadCheckedCloud(path("bad.las"), cloud, offset, error, las));
+  EXPECT_EQ(las.size(), 0u);
 }
 
 TEST_F(LasIo, UtmTileLoadsRecentredToTheMillimetre) {

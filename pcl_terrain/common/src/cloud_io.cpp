@@ -4,6 +4,8 @@
 
 #include "pcl_terrain/common/cloud_io.h"
 
+#include <pcl_terrain/common/las_file.h>
+
 #include "io_detail.h"
 
 #include <pcl/PCLPointField.h>
@@ -107,8 +109,11 @@ bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, s
   return loadCloud(path, cloud, error, nullptr);
 }
 
-bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
-               Eigen::Vector3d* offset) {
+namespace {
+
+// loadCloud() with, for a LAS input, the file read kept in *las (when las is given).
+bool loadAnyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                  std::string& error, Eigen::Vector3d* offset, LasFile* las) {
   using namespace detail;
   cloud.clear();
   if (offset) offset->setZero();
@@ -130,7 +135,7 @@ bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, s
     } else if (endsWith(name, ".npy")) {
       ok = loadNpyCloud(path, cloud, error, offset);
     } else if (endsWith(name, ".las") || endsWith(name, ".laz")) {
-      ok = loadLasCloud(path, cloud, error, offset);  // readLas() refuses .laz with the reason
+      ok = loadLasCloud(path, cloud, error, offset, las);  // readLas() refuses .laz, saying why
     } else {
       const std::string ext = std::filesystem::path(name).extension().string();
       error = ext.empty() ? "no file extension (need .pcd, .ply, .bin, .pcd.bin, .npy or .las)"
@@ -145,9 +150,18 @@ bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, s
   return ok;
 }
 
-bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
-                      Eigen::Vector3d& offset, std::string& error) {
-  if (!loadCloud(path, cloud, error, &offset)) return false;
+}  // namespace
+
+bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, std::string& error,
+               Eigen::Vector3d* offset) {
+  return loadAnyCloud(path, cloud, error, offset, nullptr);
+}
+
+namespace {
+
+// loadCheckedCloud()'s checks on a loaded cloud.
+bool checkLoadedCloud(pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Vector3d& offset,
+                      std::string& error) {
   CoordinateRange
       world;  // the file's own coordinates: a re-centred cloud may still lie beyond the Earth
   for (std::size_t i = 0; i < cloud.size(); ++i)
@@ -161,6 +175,24 @@ bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& c
     error = "empty cloud (0 points)";
   if (!error.empty()) cloud.clear();
   return error.empty();
+}
+
+}  // namespace
+
+bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                      Eigen::Vector3d& offset, std::string& error) {
+  return loadAnyCloud(path, cloud, error, &offset, nullptr) &&
+         checkLoadedCloud(cloud, offset, error);
+}
+
+bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                      Eigen::Vector3d& offset, std::string& error, LasFile& las) {
+  las = LasFile();
+  if (!loadAnyCloud(path, cloud, error, &offset, &las) || !checkLoadedCloud(cloud, offset, error)) {
+    las = LasFile();
+    return false;
+  }
+  return true;
 }
 
 bool loadFrameCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,

@@ -3,6 +3,7 @@
 /// \brief Helpers shared by the reader files of cloud_io; not installed, not part of the API.
 
 #include <pcl_terrain/common/coordinate_range.h>
+#include <pcl_terrain/common/las_file.h>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/point_cloud.h>
@@ -147,9 +148,9 @@ bool loadPlyCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud
                   std::string& error, Eigen::Vector3d* offset = nullptr);
 
 /// \brief Loads an uncompressed LAS file as a cloud (readLas(), scale and offset in double, then
-/// storeXYZ()).
+/// storeXYZ()); with \a kept, the file read stays there (its records, VLRs and CRS).
 bool loadLasCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
-                  std::string& error, Eigen::Vector3d* offset = nullptr);
+                  std::string& error, Eigen::Vector3d* offset = nullptr, LasFile* kept = nullptr);
 
 /// \brief Parses a whole string as an unsigned decimal integer; false on sign, junk or overflow.
 bool parseUnsigned(const std::string& text, std::uint64_t& value);

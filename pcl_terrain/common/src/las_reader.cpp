@@ -154,6 +154,12 @@ std::string LasFile::crsWkt() const {
   return "";
 }
 
+std::string LasFile::crs() const {
+  const std::string wkt = crsWkt();
+  if (!wkt.empty()) return wkt;
+  return epsg() > 0 ? "EPSG:" + std::to_string(epsg()) : std::string();
+}
+
 int LasFile::epsg() const {
   // GeoKeyDirectory: version, revision, minor, key count, then (id, location, count, value).
   // Location 0 means the value is the short itself, as it is for EPSG codes.
@@ -172,8 +178,9 @@ int LasFile::epsg() const {
 namespace detail {
 
 bool loadLasCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
-                  std::string& error, Eigen::Vector3d* offset) {
-  LasFile las;
+                  std::string& error, Eigen::Vector3d* offset, LasFile* kept) {
+  LasFile own;
+  LasFile& las = kept ? *kept : own;
   if (!readLas(path, las, error)) return false;
   const auto get = [&las](std::size_t i, double* v) {
     v[0] = las.x(i);

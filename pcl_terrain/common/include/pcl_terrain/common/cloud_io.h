@@ -27,6 +27,8 @@
 namespace pcl_terrain {
 namespace io {
 
+class LasFile;
+
 /// \brief Largest point count any loader accepts (a header claiming more is rejected before
 /// allocation).
 constexpr std::uint64_t kMaxPoints = 200000000ULL;
@@ -106,6 +108,12 @@ bool loadCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud, s
 /// (degenerate_cloud.h), not bad files.
 bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
                       Eigen::Vector3d& offset, std::string& error);
+
+/// \brief loadCheckedCloud() that hands back, for a LAS input, the file it read (records, VLRs,
+/// CRS) in \a las, so that outputs made from it (a classified copy, a raster's CRS) do not read the
+/// file again; \a las is left empty for other formats.
+bool loadCheckedCloud(const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud,
+                      Eigen::Vector3d& offset, std::string& error, LasFile& las);
 
 /// \brief The load of the frame-by-frame tools (stepfield, map): loadCloud() without re-centring,
 /// then false with "absurd coordinates: ..." for a coordinate beyond kAbsurdCoordinate. A frame

@@ -106,6 +106,8 @@ class LasFile {
   /// \brief EPSG code of ProjectedCSTypeGeoKey (3072), else GeographicTypeGeoKey (2048), from
   /// the GeoKeyDirectory; 0 if neither is there or it is user-defined (32767).
   int epsg() const;
+  /// \brief The file's CRS as GDAL takes it: crsWkt(), else "EPSG:<epsg()>", else "" (none).
+  std::string crs() const;
 
   /// \brief All bytes of the file as read: header, VLRs, points, then whatever follows them.
   const std::vector<std::uint8_t>& bytes() const { return bytes_; }
