@@ -11,7 +11,9 @@ scripts/setup.sh
 cmake --build build -j "$(nproc)"
 cd build
 if command -v xvfb-run >/dev/null; then
-  xvfb-run -a ctest --output-on-failure -j "$(nproc)" --timeout 600
+  # -noreset: Xvfb otherwise resets whenever its last client leaves, refusing connections for a
+  # moment; with tests in parallel one test's connect can fall into another's last close.
+  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --output-on-failure -j "$(nproc)" --timeout 600
 else
   ctest --output-on-failure -j "$(nproc)" --timeout 600
 fi

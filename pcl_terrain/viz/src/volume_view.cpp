@@ -28,7 +28,7 @@
 #include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
 
-#include <X11/Xlib.h>
+#include "x_display.h"
 
 #include <algorithm>
 #include <cmath>
@@ -169,7 +169,7 @@ void addBinMarker(vtkRenderer* ren, const PlaneHoughSpace& s, const World& w, co
 // and a server can vanish between a check and VTK's connect (two `xvfb-run -a` racing for :99).
 // Declared before the window so that it closes after the window is gone.
 struct XConnection {
-  Display* display = XOpenDisplay(nullptr);
+  Display* display = detail::openXDisplay();
   ~XConnection() {
     if (display) XCloseDisplay(display);
   }
