@@ -9,6 +9,9 @@ find_package(ZLIB REQUIRED)  # hand_made_images.cpp writes PNGs with valid CRCs
 find_package(JPEG REQUIRED)  # and encodes JPEGs (baseline and progressive) with known pixels
 target_link_libraries(pcl_terrain_test_support PUBLIC pcl_terrain::common PRIVATE ZLIB::ZLIB JPEG::JPEG)
 target_compile_options(pcl_terrain_test_support PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+# sharedDataPath()'s fallback when PCL_TERRAIN_SOURCE_DIR is not set (a benchmark run by hand).
+set_source_files_properties(support/test_files.cpp PROPERTIES
+  COMPILE_DEFINITIONS PCL_TERRAIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Regenerates samples/classify/*.pcd (not run by the build).
 add_executable(make_classify_samples support/make_classify_samples.cpp)

@@ -48,8 +48,7 @@ if(TARGET pcl_terrain_sim)
             ../ground/ground_scenes.cpp
     DEPENDS pcl_terrain::ground pcl_terrain::sim)
   target_include_directories(bench_map PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-  # The Mars-yard DEM is read from ../shared/data beside the source (PCL_TERRAIN_SOURCE_DIR overrides).
-  target_compile_definitions(bench_map PRIVATE PCL_TERRAIN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The Mars-yard DEM is read in place from ../shared/data (test::sharedDataPath).
 endif()
 # The ISPRS airborne samples: the survey preset beside PCL's ProgressiveMorphologicalFilter (issue 12).
 pcl_terrain_add_benchmark(bench_ground_isprs

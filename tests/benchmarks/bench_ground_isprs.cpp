@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include "support/test_files.h"
 
 using namespace pcl_terrain;
 
@@ -31,9 +32,7 @@ struct Sample {
 const Sample* sample(int k) {
   static std::map<int, Sample> cache;
   if (auto it = cache.find(k); it != cache.end()) return &it->second;
-  const char* src = std::getenv("PCL_TERRAIN_SOURCE_DIR");
-  const std::string dir =
-      std::string(src ? src : ".") + "/../shared/data/pointclouds/isprs_filtertest_pcd/samp";
+  const std::string dir = test::sharedDataPath("pointclouds/isprs_filtertest_pcd/samp");
   Sample s;
   s.cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   pcl::PointCloud<pcl::PointXYZ> ground;

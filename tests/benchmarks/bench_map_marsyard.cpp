@@ -17,6 +17,7 @@
 
 #include "ground/ground_scenes.h"
 #include "ground/map_drive.h"
+#include "support/test_files.h"
 
 #include <benchmark/benchmark.h>
 
@@ -34,9 +35,8 @@ constexpr double kSensorHeight = 0.8;  // [m] above the rover's ground
 constexpr double kReach = 20.0;        // cells scored within this of the path [m]
 
 std::shared_ptr<const sim::HeightField> marsYard(std::string& error) {
-  const char* src = std::getenv("PCL_TERRAIN_SOURCE_DIR");
-  const std::string path = std::string(src ? src : PCL_TERRAIN_SOURCE_DIR) +
-                           "/../shared/data/terrain/erc_marsyard2021_dem/marsyard_terrain_hm.tif";
+  const std::string path =
+      test::sharedDataPath("terrain/erc_marsyard2021_dem/marsyard_terrain_hm.tif");
   auto field = std::make_shared<sim::HeightField>();
   if (!sim::demGeoTiffSupported()) {
     error = "built without GDAL";

@@ -39,7 +39,7 @@ using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
 constexpr int kFrames = 6;
 
-// samples/map beside the source (PCL_TERRAIN_SOURCE_DIR overrides, as in bench_map).
+// samples/map beside the source (PCL_TERRAIN_SOURCE_DIR overrides).
 Cloud::ConstPtr loadFrame(int i) {
   const char* src = std::getenv("PCL_TERRAIN_SOURCE_DIR");
   const std::string path = std::string(src ? src : PCL_TERRAIN_SOURCE_DIR) +

@@ -7,15 +7,14 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include "support/test_files.h"
 
 namespace {
 
 /// The shared data folder next to the source tree, or empty if it is not there.
 std::string sharedData() {
-  const char* src = std::getenv("PCL_TERRAIN_SOURCE_DIR");
-  if (!src) return {};
-  const auto dir = std::filesystem::path(src) / ".." / "shared" / "data" / "pointclouds";
-  return std::filesystem::is_directory(dir) ? dir.string() : std::string();
+  const std::string dir = pcl_terrain::test::sharedDataPath("pointclouds");
+  return std::filesystem::is_directory(dir) ? dir : std::string();
 }
 
 #define REQUIRE_SHARED_DATA(dir)        \

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <cstdio>
 #include <iostream>
+#include "support/test_files.h"
 
 using namespace pcl_terrain;
 using namespace pcl_terrain::test;
@@ -31,8 +32,7 @@ void PrintTo(const KittiScan& scan, std::ostream* os) {
 
 namespace {
 std::string sharedData() {
-  const char* src = std::getenv("PCL_TERRAIN_SOURCE_DIR");
-  return std::string(src ? src : ".") + "/../shared/data/pointclouds";
+  return test::sharedDataPath("pointclouds");
 }
 
 const KittiScan kKitti[] = {{"000750", 0.f, 0.f, 0.984, 0.969},

@@ -9,13 +9,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include "support/test_files.h"
 
 using namespace pcl_terrain;
 
 namespace {
 std::string dataDir() {
-  const char* src = std::getenv("PCL_TERRAIN_SOURCE_DIR");
-  return std::string(src ? src : ".") + "/../shared/data/pointclouds/semantickitti_open3dml_demo";
+  return pcl_terrain::test::sharedDataPath("pointclouds/semantickitti_open3dml_demo");
 }
 
 bool isGround(int label) {

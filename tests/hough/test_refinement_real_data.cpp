@@ -14,13 +14,13 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include "support/test_files.h"
 
 using namespace pcl_terrain;
 
 TEST(RefinementOnKitti, RoadTiltAgreesWithRansac) {
-  const char* src = std::getenv("PCL_TERRAIN_SOURCE_DIR");
-  const std::string dir = std::string(src ? src : ".") +
-                          "/../shared/data/pointclouds/semantickitti_open3dml_demo/points/";
+  const std::string dir =
+      pcl_terrain::test::sharedDataPath("pointclouds/semantickitti_open3dml_demo/points/");
   // Scan 000700 is not sensor-centred (tests/apps/test_real_data.cpp).
   const struct {
     const char* name;

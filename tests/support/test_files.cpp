@@ -3,11 +3,17 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace pcl_terrain::test {
+
+std::string sharedDataPath(const std::string& relative) {
+  const char* src = std::getenv("PCL_TERRAIN_SOURCE_DIR");
+  return std::string(src ? src : PCL_TERRAIN_SOURCE_DIR) + "/../shared/data/" + relative;
+}
 
 std::string makeTempDir(const std::string& tag) {
   // The process id and a counter: two test runs at once (two builds, ctest -j) never share one.

@@ -15,6 +15,7 @@
 #include <string>
 #include <unistd.h>
 #include <vector>
+#include "support/test_files.h"
 
 // Named, not anonymous: the unity build puts this file beside test_simulate_eval_tools.cpp.
 namespace dem_tool_test {
@@ -137,9 +138,8 @@ TEST_F(SimulateDem, BadDemsExitOneNamingTheFileAndTheReason) {
 }
 
 TEST_F(SimulateDem, ErcMarsyardGeoTiffWhenThereAndReadable) {
-  const char* src = std::getenv("PCL_TERRAIN_SOURCE_DIR");  // read in place, never copied
-  const fs::path tif = fs::path(src ? src : ".") /
-                       "../shared/data/terrain/erc_marsyard2021_dem/marsyard_terrain_hm.tif";
+  const fs::path tif = pcl_terrain::test::sharedDataPath(  // read in place, never copied
+      "terrain/erc_marsyard2021_dem/marsyard_terrain_hm.tif");
   if (!fs::exists(tif)) GTEST_SKIP() << "no " << tif;
   if (run(kSim, "--help").out.find("read through GDAL") == std::string::npos)
     GTEST_SKIP() << "built without GDAL";
