@@ -23,10 +23,10 @@ HoughGroundSegmentation<pcl::PointXYZ>& segmentation(const GroundJob& job) {
 
 }  // namespace
 
-bool writeScanOutputs(const std::string& path, const io::LasFile& las, const std::string& stem,
-                      const GroundJob& job, const pcl::PointCloud<pcl::PointXYZ>& cloud,
-                      const Eigen::Vector3d& offset, const pcl::Indices& ground,
-                      const TraversabilityGrid& grid, GroundOutcome& o) {
+bool writeScanOutputs(const io::LasFile& las, const std::string& stem, const GroundJob& job,
+                      const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Vector3d& offset,
+                      const pcl::Indices& ground, const TraversabilityGrid& grid,
+                      GroundOutcome& o) {
   std::string error;
   const auto fail = [&](const std::string& why) {
     o = failed(o, why);
@@ -52,7 +52,7 @@ bool writeScanOutputs(const std::string& path, const io::LasFile& las, const std
   }
   if (!job.classified_dir.empty()) {
     const std::string file = outPath(job.classified_dir, ".las");
-    if (!writeClassifiedCopy(path, las, file, ground, job.nonground_class, error))
+    if (!writeClassifiedCopy(las, file, ground, job.nonground_class, error))
       return fail("cannot write classified LAS: " + error);
     o.written.push_back(file);
   }
@@ -98,7 +98,7 @@ GroundOutcome segmentFile(const std::string& path, const std::string& stem, cons
     o.result.origin_offset =
         offset;  // the loader re-centred; the segmentation saw small coordinates
     if (o.result.status == Status::Error) return o;
-    writeScanOutputs(path, las, stem, job, *cloud, offset, ground, seg.getGrid(), o);
+    writeScanOutputs(las, stem, job, *cloud, offset, ground, seg.getGrid(), o);
   } catch (const std::exception& e) {
     return failed(o, std::string("internal error: ") + e.what());
   }

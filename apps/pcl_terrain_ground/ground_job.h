@@ -35,10 +35,9 @@ struct GroundOutcome {
 /// becomes that failure ("cannot write labels: <why>") and the result is false. las: the input
 /// as io::loadCheckedCloud read it when it is a LAS (the classified copy's records, the DTM's CRS),
 /// empty otherwise.
-bool writeScanOutputs(const std::string& path, const io::LasFile& las, const std::string& stem,
-                      const GroundJob& job, const pcl::PointCloud<pcl::PointXYZ>& cloud,
-                      const Eigen::Vector3d& offset, const pcl::Indices& ground,
-                      const TraversabilityGrid& grid, GroundOutcome& o);
+bool writeScanOutputs(const io::LasFile& las, const std::string& stem, const GroundJob& job,
+                      const pcl::PointCloud<pcl::PointXYZ>& cloud, const Eigen::Vector3d& offset,
+                      const pcl::Indices& ground, const TraversabilityGrid& grid, GroundOutcome& o);
 
 /// One file; never throws: every failure becomes status Error with a reason. output_stem names the
 /// output files (unique within the batch). Each thread keeps its own segmentation between files, so

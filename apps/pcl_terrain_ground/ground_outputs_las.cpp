@@ -2,8 +2,6 @@
 
 #include <pcl_terrain/common/las_file.h>
 
-#include <algorithm>
-#include <cctype>
 #include <cstdint>
 #include <stdexcept>
 #include <vector>
@@ -14,13 +12,6 @@ namespace {
 // ASPRS class of bare earth.
 constexpr std::uint8_t kGroundClass = 2;
 }  // namespace
-
-bool isLasPath(const std::string& path) {
-  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : std::string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".las";
-}
 
 int parseNongroundClass(const std::string& text) {
   if (text == "keep") return kKeepClass;
@@ -37,11 +28,11 @@ int parseNongroundClass(const std::string& text) {
   return value;
 }
 
-bool writeClassifiedCopy(const std::string& input, const io::LasFile& las,
-                         const std::string& output, const pcl::Indices& ground, int nonground_class,
-                         std::string& error) {
-  if (!isLasPath(input)) {
-    // Only a LAS has records to give back byte for byte; a PCD or PLY has no classes to keep.
+bool writeClassifiedCopy(const io::LasFile& las, const std::string& output,
+                         const pcl::Indices& ground, int nonground_class, std::string& error) {
+  if (las.bytes().empty()) {
+    // Only a LAS has records to give back byte for byte; a PCD or PLY has no classes to keep (the
+    // loader hands a LAS input back, and leaves las empty for every other format).
     error = "--classified needs a LAS input (this is not a .las file)";
     return false;
   }

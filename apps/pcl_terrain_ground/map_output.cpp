@@ -229,8 +229,7 @@ int runMap(const std::vector<std::string>& files, const std::vector<std::string>
         }
       }
       if (outcome.result.status != Status::Error)
-        writeScanOutputs(files[i], las, stems[i], job, *cloud, offset, ground, seg.getGrid(),
-                         outcome);
+        writeScanOutputs(las, stems[i], job, *cloud, offset, ground, seg.getGrid(), outcome);
       if (outcome.result.status == Status::Ok) {
         const Eigen::Isometry3d pose = !poses.empty()  ? poses[i]
                                        : georeferenced ? Eigen::Isometry3d::Identity()
