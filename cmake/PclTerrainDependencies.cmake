@@ -6,6 +6,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(TBB QUIET)
+# FLANN's headers call LZ4 (its index serialisation); the hough module compiles PCL's KdTreeFLANN
+# from those headers instead of loading libpcl_kdtree (see hough/src/terrain_feature_estimation.cpp).
+find_library(PCL_TERRAIN_LZ4_LIBRARY NAMES lz4 REQUIRED)
 # Optional: GeoTIFF DEMs in the simulator (pcl_terrain_simulate --dem file.tif).
 find_package(GDAL QUIET)
 if(GDAL_FOUND)

@@ -21,6 +21,7 @@ pcl_terrain_add_module(hough
     src/vote_avx2.cpp
     src/vote_avx512.cpp
   PUBLIC_DEPENDS pcl_terrain::common ${PCL_FILTERS_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_FEATURES_LIBRARIES}
+  PRIVATE_DEPENDS ${PCL_TERRAIN_LZ4_LIBRARY}
   PKGCONFIG_REQUIRES pcl_terrain_common pcl_filters pcl_sample_consensus pcl_features)
 # SIMD kernels are compiled for their instruction sets alone and chosen at run time.
 set_source_files_properties(src/vote_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mbmi2")

@@ -1,7 +1,9 @@
 // What each tool loads before it does anything (issue 28): the shared libraries the dynamic loader
 // maps at start-up, read with ldd. GDAL (some 110 libraries) is loaded only when a GeoTIFF is
 // read or written, pcl_io (VTK, OpenNI, libpcap) never, and VTK's rendering only by the tools
-// that draw pictures.
+// that draw pictures. PCL's algorithm libraries (filters, sample_consensus, search, kdtree, octree,
+// segmentation, features, ml: 46,000 relocations that Debian's BIND_NOW resolves before main) only
+// by eval, whose RANSAC baseline is PCL's SACSegmentation.
 #include "tool_runner.h"
 
 #include <gtest/gtest.h>
@@ -16,8 +18,9 @@ namespace {
 
 struct StartupCase {
   std::string tool;
-  bool may_load_vtk;            // any libvtk* at all
-  bool may_load_vtk_rendering;  // libvtkRendering*, libGL, libX11
+  bool may_load_vtk;             // any libvtk* at all
+  bool may_load_vtk_rendering;   // libvtkRendering*, libGL, libX11
+  bool may_load_pcl_algorithms;  // libpcl_* but for libpcl_common
 };
 
 void PrintTo(const StartupCase& c, std::ostream* os) {
@@ -56,6 +59,10 @@ TEST_P(ToolStartup, LoadsOnlyWhatEveryRunNeeds) {
     if (!c.may_load_vtk) {
       EXPECT_FALSE(startsWith(lib, "libvtk")) << c.tool << " loads " << lib;
     }
+    if (!c.may_load_pcl_algorithms && startsWith(lib, "libpcl_") &&
+        !startsWith(lib, "libpcl_terrain")) {
+      EXPECT_TRUE(startsWith(lib, "libpcl_common")) << c.tool << " loads " << lib;
+    }
     if (!c.may_load_vtk_rendering) {
       EXPECT_FALSE(startsWith(lib, "libvtkRendering")) << c.tool << " loads " << lib;
       EXPECT_FALSE(startsWith(lib, "libGL")) << c.tool << " loads " << lib;
@@ -67,14 +74,15 @@ TEST_P(ToolStartup, LoadsOnlyWhatEveryRunNeeds) {
 // The ground, map and stepfield tools draw their optional pictures through plugins loaded on
 // demand; only pcl_terrain_render, whose every run draws, links VTK's rendering.
 INSTANTIATE_TEST_SUITE_P(EveryTool, ToolStartup,
-                         ::testing::Values(StartupCase{"pcl_terrain_classify", false, false},
-                                           StartupCase{"pcl_terrain_simulate", false, false},
-                                           StartupCase{"pcl_terrain_eval", false, false},
-                                           StartupCase{"pcl_terrain_texton", false, false},
-                                           StartupCase{"pcl_terrain_ground", false, false},
-                                           StartupCase{"pcl_terrain_map", false, false},
-                                           StartupCase{"pcl_terrain_stepfield", false, false},
-                                           StartupCase{"pcl_terrain_render", true, true}),
+                         ::testing::Values(StartupCase{"pcl_terrain_classify", false, false, false},
+                                           StartupCase{"pcl_terrain_simulate", false, false, false},
+                                           StartupCase{"pcl_terrain_eval", false, false, true},
+                                           StartupCase{"pcl_terrain_texton", false, false, false},
+                                           StartupCase{"pcl_terrain_ground", false, false, false},
+                                           StartupCase{"pcl_terrain_map", false, false, false},
+                                           StartupCase{"pcl_terrain_stepfield", false, false,
+                                                       false},
+                                           StartupCase{"pcl_terrain_render", true, true, false}),
                          [](const auto& info) { return info.param.tool.substr(12); });
 
 }  // namespace

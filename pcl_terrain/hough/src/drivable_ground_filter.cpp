@@ -3,6 +3,10 @@
 #include <pcl_terrain/hough/drivable_ground_filter.h>
 #include <pcl_terrain/hough/impl/drivable_ground_filter.hpp>
 
+// PCL's own template bodies, compiled here: Debian links PCL with BIND_NOW, so a tool that loaded
+// libpcl_filters, _sample_consensus and _search for these few members resolved their 46,000
+// relocations before main (~25 ms of a 33 ms --version; docs/PERFORMANCE.md, start-up).
+#include <pcl/filters/impl/filter_indices.hpp>
 #include <pcl/impl/instantiate.hpp>
 
 #define PCL_INSTANTIATE_DrivableGroundFilter(T) template class pcl_terrain::DrivableGroundFilter<T>;

@@ -4,6 +4,13 @@
 #include <pcl_terrain/hough/impl/terrain_feature_estimation.hpp>
 #include <pcl_terrain/hough/terrain_feature_estimation.h>
 
+// PCL's own template bodies, compiled here: Debian links PCL with BIND_NOW, so a tool that loaded
+// libpcl_filters, _sample_consensus and _search for these few members resolved their 46,000
+// relocations before main (~25 ms of a 33 ms --version; docs/PERFORMANCE.md, start-up).
+#include <pcl/kdtree/impl/kdtree_flann.hpp>
+#include <pcl/search/impl/kdtree.hpp>
+#include <pcl/search/impl/organized.hpp>
+#include <pcl/search/impl/search.hpp>
 #include <pcl/impl/instantiate.hpp>
 
 #include <cmath>
