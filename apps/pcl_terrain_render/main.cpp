@@ -6,7 +6,6 @@
 
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/common/input_files.h>
-#include <pcl_terrain/viz/display.h>
 
 #include <pcl/console/print.h>
 
@@ -67,8 +66,9 @@ int runRender(int argc, char** argv) {
 
   // Checked before any work: VTK aborts the process on a failed X connection, we never try.
   bool display_missing = false;
-  if (request.volume && !viz::openGlAvailable()) {
-    shell.note(std::string(viz::kNoDisplayMessage) + " (--volume needs OpenGL)");
+  std::string no_display;
+  if (request.volume && !volumeDisplayAvailable(no_display)) {
+    shell.note(no_display + " (--volume needs OpenGL)");
     display_missing = true;
     if (!request.histogram && !request.sorted && !request.cloud && !request.export_vti &&
         !request.export_csv)

@@ -1,4 +1,8 @@
+// The drawing half of pcl_terrain_render, built into its picture plugin
+// (libpcl_terrain_render_pictures.so); the tool calls it through render_pictures.cpp.
 #include "render_job.h"
+
+#include <pcl_terrain/viz/display.h>
 
 #include <pcl_terrain/common/cloud_io.h>
 #include <pcl_terrain/hough/hough_plane_classifier.h>
@@ -34,10 +38,8 @@ pcl::PointCloud<pcl::PointXYZL> labelled(const pcl::PointCloud<pcl::PointXYZ>& c
   return HoughTerrainPipeline<pcl::PointXYZ>::labelCloud(cloud, inliers);
 }
 
-}  // namespace
-
-JobReport renderOne(const std::string& path, const std::string& stem, const RenderRequest& r,
-                    bool volume_allowed) {
+JobReport renderWithViz(const std::string& path, const std::string& stem, const RenderRequest& r,
+                        bool volume_allowed) {
   JobReport rep;
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   Eigen::Vector3d offset;  // re-centring of georeferenced input
@@ -122,4 +124,19 @@ JobReport renderOne(const std::string& path, const std::string& stem, const Rend
   return rep;
 }
 
+}  // namespace
+
 }  // namespace pcl_terrain::apps
+
+// The plugin's entry points (render_pictures.cpp).
+extern "C" void pcl_terrain_render_one(const std::string& path, const std::string& stem,
+                                       const pcl_terrain::apps::RenderRequest& request,
+                                       bool volume_allowed, pcl_terrain::apps::JobReport& report) {
+  report = pcl_terrain::apps::renderWithViz(path, stem, request, volume_allowed);
+}
+
+extern "C" bool pcl_terrain_render_display_available(std::string& message) {
+  if (pcl_terrain::viz::openGlAvailable()) return true;
+  message = pcl_terrain::viz::kNoDisplayMessage;
+  return false;
+}

@@ -23,9 +23,14 @@ struct JobReport {
   std::vector<std::pair<std::string, double>> stage_ms;  // per view/export [ms], for --verbose
 };
 
-/// Processes one input file. stem names the outputs (OUT_DIR/<stem>_<view>.png ...);
-/// volume_allowed is false when no X display answers (then --volume is skipped, not attempted).
+/// \brief Processes one input file through the picture plugin. stem names the outputs
+///        (OUT_DIR/<stem>_<view>.png ...); volume_allowed is false when no X display answers (then
+///        --volume is skipped, not attempted). A plugin that cannot be loaded fails the input.
 JobReport renderOne(const std::string& path, const std::string& stem, const RenderRequest& request,
                     bool volume_allowed);
+
+/// \brief True if an X server answers for --volume's OpenGL view; else \a message says why (no
+///        display, or the picture plugin could not be loaded).
+bool volumeDisplayAvailable(std::string& message);
 
 }  // namespace pcl_terrain::apps

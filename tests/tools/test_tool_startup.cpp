@@ -1,9 +1,9 @@
 // What each tool loads before it does anything (issue 28): the shared libraries the dynamic loader
 // maps at start-up, read with ldd. GDAL (some 110 libraries) is loaded only when a GeoTIFF is
-// read or written, pcl_io (VTK, OpenNI, libpcap) never, and VTK's rendering only by the tools
-// that draw pictures. PCL's algorithm libraries (filters, sample_consensus, search, kdtree, octree,
-// segmentation, features, ml: 46,000 relocations that Debian's BIND_NOW resolves before main) only
-// by eval, whose RANSAC baseline is PCL's SACSegmentation.
+// read or written, pcl_io (VTK, OpenNI, libpcap) never, and VTK only by the picture plugins, when
+// a picture is asked for. PCL's algorithm libraries (filters, sample_consensus, search, kdtree,
+// octree, segmentation, features, ml: 46,000 relocations that Debian's BIND_NOW resolves before
+// main) only by eval, whose RANSAC baseline is PCL's SACSegmentation.
 #include "tool_runner.h"
 
 #include <gtest/gtest.h>
@@ -72,7 +72,8 @@ TEST_P(ToolStartup, LoadsOnlyWhatEveryRunNeeds) {
 }
 
 // The ground, map and stepfield tools draw their optional pictures through plugins loaded on
-// demand; only pcl_terrain_render, whose every run draws, links VTK's rendering.
+// demand; pcl_terrain_render, whose every run draws, loads its plugin for the first input, so its
+// --help and --version load no VTK either.
 INSTANTIATE_TEST_SUITE_P(EveryTool, ToolStartup,
                          ::testing::Values(StartupCase{"pcl_terrain_classify", false, false, false},
                                            StartupCase{"pcl_terrain_simulate", false, false, false},
@@ -82,7 +83,7 @@ INSTANTIATE_TEST_SUITE_P(EveryTool, ToolStartup,
                                            StartupCase{"pcl_terrain_map", false, false, false},
                                            StartupCase{"pcl_terrain_stepfield", false, false,
                                                        false},
-                                           StartupCase{"pcl_terrain_render", true, true, false}),
+                                           StartupCase{"pcl_terrain_render", false, false, false}),
                          [](const auto& info) { return info.param.tool.substr(12); });
 
 }  // namespace
