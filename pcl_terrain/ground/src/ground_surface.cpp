@@ -21,14 +21,19 @@ SurfacePick pickLowestSurface(const PlaneHoughSpace& space, const std::uint32_t*
   // The orientation: the angle pair of the best slab. Lower surfaces are looked for at that
   // orientation and its neighbours only: at a strongly tilted orientation the ground itself spreads
   // over many bins and its lowest tail would pass for a surface.
+  // The best slab of each row first (a max reduction, which vectorises), then the first row that
+  // holds the overall best: the pair a scan of every (pair, bin) in order would pick.
   std::size_t top_pair = 0;
   std::uint32_t top = 0;
-  for (std::size_t k = 0; k < pairs; ++k)
-    for (int b = 0; b <= max_bin; ++b)
-      if (slab(k, b) > top) {
-        top = slab(k, b);
-        top_pair = k;
-      }
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const std::uint32_t* row = counts + k * static_cast<std::size_t>(bins);
+    std::uint32_t row_top = 0;
+    for (int b = 0; b <= max_bin; ++b) row_top = std::max(row_top, row[b] + row[b + 1]);
+    if (row_top > top) {
+      top = row_top;
+      top_pair = k;
+    }
+  }
   const double threshold = std::max(static_cast<double>(min_support), share * top);
   if (top == 0 || top < threshold) return best;
   const int nx = space.numRhoX(), ny = space.numRhoY();
