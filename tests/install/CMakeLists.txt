@@ -13,7 +13,10 @@ add_test(NAME install_and_build_downstream
     -DSAMPLES=${PROJECT_SOURCE_DIR}/samples
     -DWITH_DRIVING=$<IF:$<TARGET_EXISTS:pcl_terrain_driving>,ON,OFF>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
-set_tests_properties(install_and_build_downstream PROPERTIES LABELS install TIMEOUT 600)
+# COST: the two slowest tests of the suite (30 s each) start first, so that a fresh build's ctest,
+# which has no timing history, does not end waiting on them alone.
+set_tests_properties(install_and_build_downstream PROPERTIES LABELS install TIMEOUT 600
+  COST 1000 RESOURCE_LOCK pcl_terrain_install)
 
 # The Debian package (cpack -G DEB) installs with dpkg and a downstream project builds against it.
 add_test(NAME deb_package_installs_and_builds_downstream
@@ -24,6 +27,8 @@ add_test(NAME deb_package_installs_and_builds_downstream
     -DWITH_DRIVING=$<IF:$<TARGET_EXISTS:pcl_terrain_driving>,ON,OFF>
     -DWITH_PYTHON=$<IF:$<TARGET_EXISTS:_pcl_terrain>,ON,OFF>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_deb_test.cmake)
-# Not at the same time as the prefix install test: both install the build tree.
+# Not at the same time as the prefix install test (both install the build tree): a lock, not
+# RUN_SERIAL, so that the other tests go on beside it (they run from the build tree, whose
+# binaries, plugins and Python module are found before anything installed in /usr).
 set_tests_properties(deb_package_installs_and_builds_downstream PROPERTIES LABELS install TIMEOUT 900
-  SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+  SKIP_RETURN_CODE 77 COST 900 RESOURCE_LOCK pcl_terrain_install)
