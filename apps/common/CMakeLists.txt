@@ -7,7 +7,8 @@ add_library(pcl_terrain_cli STATIC
   src/batch_runner.cpp
   src/cloud_outputs.cpp
   src/progress_bar.cpp
-  src/picture_plugin.cpp)
+  src/picture_plugin.cpp
+  src/tool_allocator.cpp)
 target_include_directories(pcl_terrain_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Not in unity batches: a tool links only the objects of this static library it calls, and with
 # one object per batch pcl_terrain_stepfield pulled the ground code and the ground module's

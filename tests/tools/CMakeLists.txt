@@ -18,8 +18,8 @@ if(NOT _built_tools OR NOT TARGET pcl_terrain_sim)
 endif()
 
 set(_sources tool_runner.cpp tool_inputs.cpp test_tool_conventions.cpp test_hostile_inputs.cpp hostile_corpus.cpp
-             test_input_races.cpp test_kill_during_write.cpp test_tool_startup.cpp)
-set(_depends pcl_terrain::sim nlohmann_json::nlohmann_json)
+             test_input_races.cpp test_kill_during_write.cpp test_tool_startup.cpp test_tool_allocator.cpp)
+set(_depends pcl_terrain::sim pcl_terrain_cli nlohmann_json::nlohmann_json)
 # A tool's own tests, and the libraries they call, join the executable when the tool is built.
 macro(_pt_tests_of_tool tool)
   cmake_parse_arguments(_pt "" "" "SOURCES;DEPENDS" ${ARGN})

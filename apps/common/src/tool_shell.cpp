@@ -1,4 +1,5 @@
 #include <pcl_terrain/apps/printable_text.h>
+#include <pcl_terrain/apps/tool_allocator.h>
 #include <pcl_terrain/apps/tool_shell.h>
 
 #include <pcl_terrain/common/cloud_io.h>
@@ -150,6 +151,7 @@ std::string OutputNames::claim(const std::string& path) {
 }
 
 int runGuarded(const std::string& tool, const std::function<int()>& body) {
+  configureToolAllocator();
   try {
     return body();
   } catch (const std::exception& e) {
