@@ -18,7 +18,7 @@ const char* const kKinds[] = {"floor", "ramp", "step", "obstacle"};
 
 // Drivability and class agreement of one method (prediction key) over the records.
 json rates(const std::vector<const Record*>& rs, const std::string& key) {
-  std::size_t n = 0, ok = 0, cls = 0;
+  std::size_t n = 0, ok = 0, cls = 0, whole = 0;
   std::vector<double> ms, points;
   for (const Record* r : rs) {
     const auto it = r->predictions.find(key);
@@ -26,18 +26,16 @@ json rates(const std::vector<const Record*>& rs, const std::string& key) {
     ++n;
     ok += it->second.passable == r->truth.passable ? 1 : 0;
     cls += it->second.terrain_class == r->truth.terrain_class ? 1 : 0;
+    whole += it->second.whole_view ? 1 : 0;
     ms.push_back(it->second.time_ms);
     points.push_back(static_cast<double>(it->second.points));
   }
   const auto [lo, hi] = wilsonInterval(ok, n);
   const double d = n ? static_cast<double>(n) : 1.0;
-  return {{"snapshots", rs.size()},
-          {"evaluated", n},
-          {"success", ok / d},
-          {"ci95", {lo, hi}},
-          {"class_rate", cls / d},
-          {"median_ms", median(ms)},
-          {"median_points", median(points)}};
+  return {{"snapshots", rs.size()},  {"evaluated", n},
+          {"success", ok / d},       {"ci95", {lo, hi}},
+          {"class_rate", cls / d},   {"whole_view", whole},
+          {"median_ms", median(ms)}, {"median_points", median(points)}};
 }
 
 json entry(const std::vector<const Record*>& dem, const std::string& method,
@@ -49,7 +47,8 @@ json entry(const std::vector<const Record*>& dem, const std::string& method,
             {"evaluated", all["evaluated"]},
             {"drivability_accuracy", all["success"]},
             {"ci95", all["ci95"]},
-            {"class_accuracy", all["class_rate"]}};
+            {"class_accuracy", all["class_rate"]},
+            {"whole_view", all["whole_view"]}};
   for (const char* kind : kKinds) {
     std::vector<const Record*> rs;
     for (const Record* r : dem)
@@ -94,15 +93,16 @@ std::pair<double, double> wilsonInterval(std::size_t k, std::size_t n) {
 }
 
 json demReport(const std::vector<Record>& records, const std::vector<std::string>& hough_methods,
-               bool baseline) {
+               bool baseline, const std::string& tag, bool plane) {
   std::vector<const Record*> dem;
   for (const auto& r : records)
     if (isDemRecord(r)) dem.push_back(&r);
   json out = json::array();
   if (dem.empty()) return out;
   for (const auto& m : hough_methods)
-    for (const auto& p : demPresets()) out.push_back(entry(dem, m, p, demMethodKey(m, p)));
-  if (baseline) out.push_back(entry(dem, "ransac", "", "ransac"));
+    for (const auto& p : demPresets()) out.push_back(entry(dem, m, p + tag, demMethodKey(m, p)));
+  if (baseline) out.push_back(entry(dem, "ransac", tag, "ransac"));
+  if (plane) out.push_back(entry(dem, "plane", tag, "plane"));
   return out;
 }
 
@@ -128,7 +128,7 @@ std::string demMarkdown(const json& dem, const std::string& fine_method) {
   // Seed 001's Table 1 layout: one row per terrain kind, at the finest resolution (as the seed's
   // Table 1) for each preset, and the baseline.
   for (const auto& e : dem) {
-    if (e["method"] != fine_method && e["method"] != "ransac") continue;
+    if (e["method"] != fine_method && e["method"] != "ransac" && e["method"] != "plane") continue;
     o << "\n### Table 1 layout (seed 001), " << e["method"].get<std::string>()
       << (e["preset"].get<std::string>().empty() ? "" : " " + e["preset"].get<std::string>())
       << "\n\n| terrain | n | correctness [%] | 95 % CI [%] | median time [msec] | median "

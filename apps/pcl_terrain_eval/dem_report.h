@@ -27,10 +27,14 @@ std::pair<double, double> wilsonInterval(std::size_t k, std::size_t n);
 
 /// The report's `dem` list: one entry per Hough method (each resolution x demPresets()) and the
 /// RANSAC baseline (if in methods): method, preset, snapshots, evaluated, drivability_accuracy,
-/// ci95, class_accuracy, per_kind {floor, ramp, step, obstacle: evaluated, success, ci95,
-/// median_ms, median_points}. Empty if there is no DEM snapshot.
+/// ci95, class_accuracy, whole_view (snapshots judged on the whole view by --corridor-fallback),
+/// per_kind {floor, ramp, step, obstacle: evaluated, success, ci95, median_ms, median_points}.
+/// Empty if there is no DEM snapshot. A non-empty tag ("+corridor": the run voted only inside
+/// --corridor) is appended to every entry's preset, the baseline's too; plane adds the corridor
+/// plane check's entry (method "plane", methods.h) last.
 nlohmann::json demReport(const std::vector<Record>& records,
-                         const std::vector<std::string>& hough_methods, bool baseline);
+                         const std::vector<std::string>& hough_methods, bool baseline,
+                         const std::string& tag = "", bool plane = false);
 
 /// Markdown of demReport(): the drivability table, and Table 1's layout per kind for the entries of
 /// fine_method ("hough@9") and the baseline.

@@ -14,6 +14,7 @@
 
 #include <pcl/console/print.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -74,6 +75,22 @@ int runEval(int argc, char** argv) {
                "plane) to any preset");
   HoughVariant variant;
   options::addDepartureOptions(app, variant.departures, "--run: ");
+  std::vector<double> corridor;
+  app.add_option(
+         "--corridor", corridor,
+         "--run: not in the seed: only points with robot-frame x in [NEAR, FAR] and |y| <= "
+         "HALF_WIDTH vote, for the Hough presets and RANSAC alike: NEAR,FAR,HALF_WIDTH [m] "
+         "(the DEM truth's corridor is 1,3,0.3); the DEM table names the presets "
+         "'<preset>+corridor' and adds the corridor plane check ('plane': the least-squares "
+         "plane of the corridor's points, obstacle if a point lies more than 0.2 m off it, "
+         "a ramp up to 35 deg passable; at least 30 points)")
+      ->delimiter(',')
+      ->expected(3)
+      ->allow_extra_args(false);
+  app.add_flag("--corridor-fallback", variant.corridor_fallback,
+               "--run, with --corridor: a snapshot whose corridor holds too few points (the "
+               "preset's minimum; RANSAC: 100) is judged on the whole view instead of being "
+               "excluded");
   app.add_flag("--no-baseline", no_baseline, "--run: skip the RANSAC-plane baseline");
   app.add_flag("--fit", fit,
                "--run: search t_m, t_h, t_n, t_p at the finest resolution on a train split (even "
@@ -93,6 +110,16 @@ int runEval(int argc, char** argv) {
   if (run == !results.empty())
     return shell.usageError("give exactly one of --run or --results FILE");
   variant.extensions = extensions;
+  if (!corridor.empty()) {
+    if (corridor.size() != 3 || !(corridor[0] < corridor[1]) || !(corridor[2] > 0) ||
+        !std::isfinite(corridor[0]) || !std::isfinite(corridor[1]) || !std::isfinite(corridor[2]))
+      return shell.usageError(
+          "--corridor needs NEAR,FAR,HALF_WIDTH [m], finite, NEAR < FAR and "
+          "HALF_WIDTH > 0");
+    variant.corridor = RobotRegion{corridor[0], corridor[1], -corridor[2], corridor[2]};
+  } else if (variant.corridor_fallback) {
+    return shell.usageError("--corridor-fallback needs --corridor");
+  }
   if (every == 0 || resolutions.empty())
     return shell.usageError("--every must be >= 1 and --angle-resolution non-empty");
   for (double r : resolutions)
@@ -122,8 +149,15 @@ int runEval(int argc, char** argv) {
       spec.baseline = "ransac";
       spec.methods.push_back("ransac");
     }
+    CorridorPlaneRule plane_rule;
+    if (variant.corridor) {
+      plane_rule.corridor = *variant.corridor;
+      spec.methods.push_back("plane");
+    }
     const auto progress = shell.progress(records.size());
-    const RansacRule rule;
+    RansacRule rule;
+    rule.corridor = variant.corridor;
+    rule.corridor_fallback = variant.corridor_fallback;
     ThresholdFit fitter;
     const double finest = *std::min_element(resolutions.begin(), resolutions.end());
     for (std::size_t i = 0; i < records.size(); ++i) {
@@ -148,6 +182,7 @@ int runEval(int argc, char** argv) {
             r.predictions[demMethodKey(resolutionName(res), dp)] =
                 runHough(cloud, r.truth, dp, res, variant);
       if (!no_baseline) r.predictions["ransac"] = runRansac(cloud, r.truth, rule);
+      if (variant.corridor) r.predictions["plane"] = runCorridorPlane(cloud, r.truth, plane_rule);
       if (fit) fitter.add(cloud, r.truth, p, finest, variant, inTrainSplit(r.truth.file));
     }
     progress->clear();
@@ -158,7 +193,9 @@ int runEval(int argc, char** argv) {
   if (run) {
     std::vector<std::string> hough;
     for (double r : resolutions) hough.push_back(resolutionName(r));
-    const nlohmann::json dem = demReport(records, hough, !no_baseline);
+    const nlohmann::json dem =
+        demReport(records, hough, !no_baseline, variant.corridor ? "+corridor" : "",
+                  variant.corridor.has_value());
     if (!dem.empty()) report["dem"] = dem;
   }
   // Every file through a temporary and a rename: an interrupted run never leaves half a report.

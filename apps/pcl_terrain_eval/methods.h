@@ -3,12 +3,14 @@
 // baseline.
 #include "manifest.h"
 
+#include <pcl_terrain/common/robot_region.h>
 #include <pcl_terrain/options/classifier_options.h>
 #include <pcl_terrain/hough/decision_thresholds.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <optional>
 #include <string>
 
 namespace pcl_terrain::apps {
@@ -18,6 +20,13 @@ namespace pcl_terrain::apps {
 struct HoughVariant {
   bool extensions = false;
   options::DepartureOptions departures;  // single departures set on the command line
+  /// \brief Not in the seed (--corridor): only points inside this rectangle of the robot frame vote
+  /// and count in #PC, the ground the rover will drive over (docs/DEM.md); unset: the whole view
+  /// [m].
+  std::optional<RobotRegion> corridor;
+  /// \brief --corridor-fallback: a snapshot whose corridor holds too few points (the requirements'
+  /// min_points) is judged on the whole view instead of being excluded
+  bool corridor_fallback = false;
   /// Whether any departure is in force for this preset.
   bool departs(const std::string& preset) const;
 };
@@ -45,10 +54,32 @@ struct RansacRule {
   double max_step = 0.2;              // passable plateau/canyon [m]
   double max_incline_deg = 35;        // passable ramp [deg]
   double max_plane_incline_deg = 45;  // a steeper largest plane is a wall: obstacle
+  /// \brief only points inside this rectangle of the robot frame are fitted (unset: all) [m]
+  std::optional<RobotRegion> corridor;
+  /// \brief too few points (< 100) in the corridor: fit the whole view instead
+  bool corridor_fallback = false;
 };
 
 /// pcl::SACSegmentation plane: the largest plane's inlier share, incline and height decide.
 Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
                      const RansacRule& rule);
+
+/// \brief Not in any seed (--corridor, docs/DEM.md): the robot's limits applied to the sensed
+/// points of the corridor it will drive.
+struct CorridorPlaneRule {
+  /// \brief the points judged, a rectangle of the robot frame [m]
+  RobotRegion corridor{1.0, 3.0, -0.3, 0.3};
+  std::size_t min_points = 30;  ///< \brief fewer points in the corridor: insufficient data [count]
+  double max_step = 0.2;        ///< \brief a point farther from the plane: obstacle [m]
+  double max_incline_deg = 35;  ///< \brief a steeper plane is an impassable ramp [deg]
+  double ramp_incline_deg = 5;  ///< \brief a plane this steep or steeper is a ramp [deg]
+};
+
+/// \brief The corridor plane check: the least-squares plane z = a x + b y + c of the finite points
+/// inside rule.corridor (robot frame); obstacle if a point lies more than max_step above or below
+/// it, else ramp (incline >= ramp_incline_deg, passable up to max_incline_deg) or floor.
+/// inclination_deg and step_m of the prediction are the plane's incline and the largest residual.
+Prediction runCorridorPlane(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud,
+                            const Truth& truth, const CorridorPlaneRule& rule);
 
 }  // namespace pcl_terrain::apps

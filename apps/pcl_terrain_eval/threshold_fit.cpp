@@ -43,6 +43,7 @@ void ThresholdFit::add(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, co
   params.obstacle_check.max_share = 1.0;
   HoughPlaneClassifier<pcl::PointXYZ> classifier(params);
   classifier.setInputFrame(truthFrame(truth));
+  classifier.setRegionOfInterest(variant.corridor);
   classifier.setInputCloud(cloud);
   TerrainClassification first;
   if (!classifier.classify(first) || !first.space)

@@ -5,12 +5,17 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <pcl/io/pcd_io.h>
+#include <pcl/point_types.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
+#include <map>
+#include <random>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -159,6 +164,159 @@ TEST_F(SimulateDem, ErcMarsyardGeoTiffWhenThereAndReadable) {
   EXPECT_LT(meta["pose"]["y_m"].get<double>(), 21.5);
   EXPECT_GT(meta["pose"]["z_m"].get<double>(), -1.0);
   EXPECT_LT(meta["pose"]["z_m"].get<double>(), 5.6);
+}
+
+// A robot-frame snapshot on a 5 cm grid over x 0.8 .. 6 m, |y| <= 2 m: height(x, y) [m] plus
+// Gaussian noise of 1 cm (fixed seed); points where height is NaN are left out (unseen ground).
+void writeSnapshot(const fs::path& path, const std::function<double(double, double)>& height,
+                   unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<float> noise(0.0f, 0.01f);
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  for (int i = 0; i <= 104; ++i)
+    for (int j = -40; j <= 40; ++j) {
+      const double x = 0.8 + 0.05 * i, y = 0.05 * j, z = height(x, y);
+      if (std::isnan(z)) continue;
+      cloud.push_back(pcl::PointXYZ(static_cast<float>(x), static_cast<float>(y),
+                                    static_cast<float>(z) + noise(rng)));
+    }
+  ASSERT_EQ(pcl::io::savePCDFileBinary(path.string(), cloud), 0);
+}
+
+// One manifest line of a DEM snapshot in the robot frame with its truth.
+std::string demLine(const std::string& file, const std::string& kind, const std::string& cls,
+                    bool passable) {
+  nlohmann::json l = {{"class", cls},
+                      {"dataset", "dem"},
+                      {"file", file},
+                      {"frame", "robot"},
+                      {"passable", passable},
+                      {"pitch_deg", 2.0},
+                      {"roll_deg", 0.0},
+                      {"yaw_deg", 0.0},
+                      {"scene", "dem"},
+                      {"sensor", "usarsim_tof"},
+                      {"sensor_forward_m", 0.0},
+                      {"sensor_height_m", 0.45},
+                      {"tag", kind},
+                      {"valid", true},
+                      {"seed", 1},
+                      {"sunlight", 0.0},
+                      {"points", 1}};
+  return l.dump() + "\n";
+}
+
+// file -> method -> {status, class, passable} from pcl_terrain_eval --csv.
+std::map<std::string, std::map<std::string, std::vector<std::string>>> readCsv(
+    const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header: file,...,truth_passable,method,status,class,passable,...
+  std::map<std::string, std::map<std::string, std::vector<std::string>>> out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::string cell;
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"')
+        quoted = !quoted;
+      else if (c == ',' && !quoted) {
+        f.push_back(cell);
+        cell.clear();
+      } else {
+        cell += c;
+      }
+    }
+    f.push_back(cell);
+    if (f.size() > 11) out[f[0]][f[8]] = {f[9], f[10], f[11]};
+  }
+  return out;
+}
+
+// --corridor (docs/DEM.md, "Choosing on fresh seeds"): the classifier and the plane check judge
+// the points of the corridor ahead, as the DEM truth does, not the whole view.
+TEST_F(SimulateDem, CorridorJudgesTheGroundAheadNotTheWholeView) {
+  const fs::path d = dir_;
+  fs::create_directories(d / "dem");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double t15 = std::tan(15.0 * M_PI / 180), t40 = std::tan(40.0 * M_PI / 180);
+  // A rough rock, 0.4 .. 0.8 m high (no plane within the obstacle check's terrain rms).
+  const auto rock = [](double x, double y) {
+    return 0.6 + 0.2 * std::sin(20 * x) * std::sin(20 * y);
+  };
+  // Rock left of the corridor over a third of the view; the corridor itself is flat.
+  writeSnapshot(
+      d / "dem" / "side_rock.pcd",
+      [&](double x, double y) { return (x > 1.2 && x < 4.0 && y > 0.5) ? rock(x, y) : 0.0; }, 1);
+  // Rock across the corridor at x 1.6 .. 2.6 m: 6 % of the view within 4 m, half the corridor.
+  writeSnapshot(
+      d / "dem" / "block.pcd",
+      [&](double x, double y) {
+        return (x > 1.6 && x < 2.6 && std::abs(y) < 0.4) ? rock(x, y) : 0.0;
+      },
+      2);
+  // Ramps rising along x from the robot's ground: 15 deg (passable) and 40 deg (not).
+  writeSnapshot(
+      d / "dem" / "ramp15.pcd", [&](double x, double) { return t15 * (x - 0.8); }, 3);
+  writeSnapshot(
+      d / "dem" / "ramp40.pcd", [&](double x, double) { return t40 * (x - 0.8); }, 4);
+  // The corridor out of sight (a dip ahead): ground only beyond 3.5 m.
+  writeSnapshot(
+      d / "dem" / "unseen.pcd", [&](double x, double) { return x < 3.5 ? nan : 0.0; }, 5);
+  std::ofstream(d / "manifest.jsonl") << demLine("dem/side_rock.pcd", "floor", "floor", true)
+                                      << demLine("dem/block.pcd", "obstacle", "obstacle", false)
+                                      << demLine("dem/ramp15.pcd", "ramp", "ramp", true)
+                                      << demLine("dem/ramp40.pcd", "ramp", "ramp", false)
+                                      << demLine("dem/unseen.pcd", "floor", "floor", true);
+  const std::string m = (d / "manifest.jsonl").string();
+  const ToolRun whole = run(kEval, m + " --run --preset extended --csv " + (d / "w.csv").string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const ToolRun crop =
+      run(kEval, m + " --run --preset extended --corridor 1,3,0.3 --csv " + (d / "c.csv").string() +
+                     " --json-file " + (d / "c.json").string());
+  ASSERT_EQ(crop.exit_code, 0) << crop.err;
+  const ToolRun fallback =
+      run(kEval, m + " --run --preset extended --corridor 1,3,0.3 --corridor-fallback --csv " +
+                     (d / "f.csv").string() + " --json-file " + (d / "f.json").string());
+  ASSERT_EQ(fallback.exit_code, 0) << fallback.err;
+  const auto w = readCsv(d / "w.csv"), c = readCsv(d / "c.csv"), f = readCsv(d / "f.csv");
+  using V = std::vector<std::string>;
+  // The whole view: the rock beside the corridor makes the flat corridor an obstacle, and the
+  // rock in it is outvoted by the floor around.
+  EXPECT_EQ(w.at("dem/side_rock.pcd").at("hough@9"), (V{"ok", "obstacle", "0"}));
+  EXPECT_EQ(w.at("dem/block.pcd").at("hough@9"), (V{"ok", "floor", "1"}));
+  // The corridor: what the truth says.
+  EXPECT_EQ(c.at("dem/side_rock.pcd").at("hough@9"), (V{"ok", "floor", "1"}));
+  EXPECT_EQ(c.at("dem/block.pcd").at("hough@9"), (V{"ok", "obstacle", "0"}));
+  EXPECT_EQ(c.at("dem/ramp15.pcd").at("hough@9"), (V{"ok", "ramp", "1"}));
+  EXPECT_EQ(c.at("dem/ramp40.pcd").at("hough@9").at(2), "0");
+  // The plane check on the same corridor.
+  EXPECT_EQ(c.at("dem/side_rock.pcd").at("plane"), (V{"ok", "floor", "1"}));
+  EXPECT_EQ(c.at("dem/block.pcd").at("plane"), (V{"ok", "obstacle", "0"}));
+  EXPECT_EQ(c.at("dem/ramp15.pcd").at("plane"), (V{"ok", "ramp", "1"}));
+  EXPECT_EQ(c.at("dem/ramp40.pcd").at("plane"), (V{"ok", "ramp", "0"}));
+  // No point in the corridor: excluded, unless the fallback judges the whole view (flat: floor).
+  EXPECT_EQ(c.at("dem/unseen.pcd").at("hough@9").at(0), "insufficient_data");
+  EXPECT_EQ(c.at("dem/unseen.pcd").at("plane").at(0), "insufficient_data");
+  EXPECT_EQ(c.at("dem/unseen.pcd").at("ransac").at(0), "insufficient_data");
+  EXPECT_EQ(f.at("dem/unseen.pcd").at("hough@9"), (V{"ok", "floor", "1"}));
+  EXPECT_EQ(f.at("dem/unseen.pcd").at("ransac").at(2), "1");
+  EXPECT_EQ(f.at("dem/unseen.pcd").at("plane").at(0), "insufficient_data");
+  std::ifstream fin(d / "f.json");
+  for (const auto& en : nlohmann::json::parse(fin)["dem"])  // every Hough row and RANSAC
+    EXPECT_EQ(en["whole_view"], en["method"] == "plane" ? 0 : 1) << en["method"] << en["preset"];
+  // The DEM table names the cropped presets and adds the plane check: 3 x 3 + RANSAC + plane.
+  std::ifstream rin(d / "c.json");
+  const auto report = nlohmann::json::parse(rin);
+  ASSERT_EQ(report["dem"].size(), 11u);
+  EXPECT_EQ(report["dem"][0]["preset"], "planetary+corridor");
+  EXPECT_EQ(report["dem"][10]["method"], "plane");
+  EXPECT_EQ(report["dem"][10]["evaluated"], 4);
+  EXPECT_DOUBLE_EQ(report["dem"][10]["drivability_accuracy"].get<double>(), 1.0);
+  // Impossible corridors are usage errors.
+  EXPECT_EQ(run(kEval, m + " --run --corridor 3,1,0.3").exit_code, 2);
+  EXPECT_EQ(run(kEval, m + " --run --corridor 1,3,0").exit_code, 2);
+  EXPECT_EQ(run(kEval, m + " --run --corridor-fallback").exit_code, 2);
 }
 
 }  // namespace dem_tool_test
