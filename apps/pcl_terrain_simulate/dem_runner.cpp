@@ -9,6 +9,7 @@
 #include <pcl_terrain/sim/simulator.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -41,11 +42,16 @@ DemPose drawPose(const sim::HeightField& f, const sim::Scene& scene, const sim::
   if (!(x1 > x0) || !(y1 > y0))
     throw std::runtime_error("the DEM is smaller than the robot's reach (" + std::to_string(reach) +
                              " m from the border)");
+  // --pose-x-range: the part of the DEM the poses are drawn from (whole DEM: the same draws).
+  const double px0 = std::max(x0, o.pose_x_min), px1 = std::min(x1, o.pose_x_max);
+  if (!(px1 > px0))
+    throw std::runtime_error("--pose-x-range leaves no room for a pose (the DEM's poses lie in x " +
+                             std::to_string(x0) + " .. " + std::to_string(x1) + " m)");
   sim::Rng rng(o.seed, 0xDE3u, n);
   std::string last;
   for (int draw = 0; draw < kMaxDraws; ++draw) {
     DemPose p;
-    const double x = rng.uniform(x0, x1), y = rng.uniform(y0, y1), yaw = rng.uniform(-M_PI, M_PI);
+    const double x = rng.uniform(px0, px1), y = rng.uniform(y0, y1), yaw = rng.uniform(-M_PI, M_PI);
     p.place = sim::placeRobot(f, x, y, yaw, o.robot);
     if (!p.place.valid) {
       last = p.place.reason;

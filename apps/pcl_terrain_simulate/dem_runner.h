@@ -6,6 +6,7 @@
 #include <pcl_terrain/sim/dem_truth.h>
 
 #include <cstdint>
+#include <limits>
 #include <string>
 
 namespace pcl_terrain::apps {
@@ -22,6 +23,11 @@ struct DemOptions {
   bool robot_frame = true;
   double sunlight = 0.0;  // ToF bright-sunlight corruption [0, 1]
   sim::DemRobot robot;
+  /// \brief --pose-x-range: poses are drawn only with world x in [pose_x_min, pose_x_max] (a
+  /// spatial split of the DEM); unset: the whole DEM [m]
+  double pose_x_min = -std::numeric_limits<double>::infinity();
+  /// \brief upper end of --pose-x-range [m]
+  double pose_x_max = std::numeric_limits<double>::infinity();
   /// The planetary mount of samples/datasets/planetary.json: 0.45 m up, 2 deg down.
   static SensorMount seedMount() {
     SensorMount m;

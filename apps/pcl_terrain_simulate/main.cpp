@@ -18,6 +18,7 @@
 #include <iostream>
 #include <map>
 #include <stdexcept>
+#include <vector>
 
 using namespace pcl_terrain;
 using namespace pcl_terrain::apps;
@@ -107,6 +108,14 @@ int runSimulate(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--ahead-far", dem.robot.ahead_far, "--dem truth: corridor end ahead [m]")
       ->capture_default_str();
+  std::vector<double> pose_x_range;
+  app.add_option(
+         "--pose-x-range", pose_x_range,
+         "--dem: draw poses only with world x in MIN,MAX [m] (a spatial split: choose on one "
+         "part of the DEM, check on another); default the whole DEM")
+      ->delimiter(',')
+      ->expected(2)
+      ->allow_extra_args(false);
   app.add_flag("--list-scenes", list_scenes, "print the scene kinds and their parameters");
   app.add_flag("--list-sensors", list_sensors, "print the sensor names");
   if (const std::optional<int> exit_code = shell.parse(argc, argv)) return *exit_code;
@@ -123,6 +132,12 @@ int runSimulate(int argc, char** argv) {
       if (output.empty()) return shell.usageError("--dem needs -o <directory>");
       if (!dataset.empty() || !scene_name.empty())
         return shell.usageError("--dem goes without --scene and --dataset");
+      if (!pose_x_range.empty()) {
+        if (pose_x_range.size() != 2 || !(pose_x_range[0] < pose_x_range[1]))
+          return shell.usageError("--pose-x-range needs MIN,MAX [m] with MIN < MAX");
+        dem.pose_x_min = pose_x_range[0];
+        dem.pose_x_max = pose_x_range[1];
+      }
       dem.seed = seed;
       dem.out_dir = output;
       dem.robot_frame = frame == "robot";

@@ -319,4 +319,32 @@ TEST_F(SimulateDem, CorridorJudgesTheGroundAheadNotTheWholeView) {
   EXPECT_EQ(run(kEval, m + " --run --corridor-fallback").exit_code, 2);
 }
 
+// --pose-x-range: the spatial split of docs/DEM.md ("Choosing on fresh seeds"): every pose lies in
+// the range, the whole DEM gives the same draws as before, an empty range is refused.
+TEST_F(SimulateDem, PoseXRangeDrawsPosesOnlyThere) {
+  const fs::path d = dir_;
+  const fs::path dem = writeGrid(d / "flat.npy", 201, 201, 0.f);  // x 0 .. 20 m at 0.1 m
+  const std::string base = "--dem " + dem.string() + " --dem-resolution 0.1 --snapshots 12 -q ";
+  ASSERT_EQ(run(kSim, base + "--seed 7 -o " + (d / "all").string()).exit_code, 0);
+  ASSERT_EQ(
+      run(kSim, base + "--seed 7 --pose-x-range -100,100 -o " + (d / "wide").string()).exit_code,
+      0);
+  EXPECT_EQ(slurp(d / "all" / "manifest.jsonl"), slurp(d / "wide" / "manifest.jsonl"));
+  const ToolRun east = run(kSim, base + "--seed 7 --pose-x-range 12,15 -o " + (d / "e").string());
+  ASSERT_EQ(east.exit_code, 0) << east.err;
+  const auto lines = readLines(d / "e" / "manifest.jsonl");
+  ASSERT_EQ(lines.size(), 12u);
+  for (const auto& l : lines) {
+    std::ifstream side(d / "e" / fs::path(l["file"].get<std::string>()).replace_extension(".json"));
+    const double x = nlohmann::json::parse(side)["pose"]["x_m"].get<double>();
+    EXPECT_GE(x, 12.0);
+    EXPECT_LE(x, 15.0);
+  }
+  // Beyond the robot's reach of the border (3.1 m): no room; MIN >= MAX: a usage error.
+  const ToolRun none = run(kSim, base + "--pose-x-range 17.5,30 -o " + (d / "n").string());
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_NE(none.err.find("--pose-x-range leaves no room"), std::string::npos) << none.err;
+  EXPECT_EQ(run(kSim, base + "--pose-x-range 5,5 -o " + (d / "n").string()).exit_code, 2);
+}
+
 }  // namespace dem_tool_test
