@@ -16,7 +16,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <limits>
 
 namespace {
 constexpr const char* kTool = "pcl_terrain_eval";
@@ -33,6 +36,17 @@ constexpr const char* kJsonHelp =
 // whatever the order of the records or --every.
 bool inTrainSplit(const std::string& file) {
   return pcl_terrain::sim::mix64(std::hash<std::string>{}(file)) % 2 == 0;
+}
+
+// The rover's world x in a DEM snapshot's sidecar (pose.x_m, pcl_terrain_simulate --dem); NaN if
+// the sidecar is missing or has none.
+double demPoseX(const std::string& cloud_path) {
+  std::ifstream in(std::filesystem::path(cloud_path).replace_extension(".json"));
+  const nlohmann::json side = nlohmann::json::parse(in, nullptr, false);
+  if (side.is_discarded() || !side.contains("pose") || !side["pose"].contains("x_m") ||
+      !side["pose"]["x_m"].is_number())
+    return std::numeric_limits<double>::quiet_NaN();
+  return side["pose"]["x_m"].get<double>();
 }
 
 std::string resolutionName(double r) {
@@ -101,6 +115,13 @@ int runEval(int argc, char** argv) {
                  "report the test half for settings chosen on the train half")
       ->check(CLI::IsMember({"all", "train", "test"}))
       ->capture_default_str();
+  std::vector<double> pose_x_range;
+  app.add_option("--pose-x-range", pose_x_range,
+                 "evaluate only the DEM snapshots whose rover stood at world x in MIN,MAX [m] (the "
+                 "sidecar's pose; a spatial split of the DEM); other snapshots are dropped")
+      ->delimiter(',')
+      ->expected(2)
+      ->allow_extra_args(false);
   app.add_option("--every", every, "evaluate every k-th snapshot only (quick runs)")
       ->capture_default_str();
   app.add_option("--json-file", json_path, "also write the report as JSON to this file");
@@ -120,6 +141,8 @@ int runEval(int argc, char** argv) {
   } else if (variant.corridor_fallback) {
     return shell.usageError("--corridor-fallback needs --corridor");
   }
+  if (!pose_x_range.empty() && (pose_x_range.size() != 2 || !(pose_x_range[0] < pose_x_range[1])))
+    return shell.usageError("--pose-x-range needs MIN,MAX [m] with MIN < MAX");
   if (every == 0 || resolutions.empty())
     return shell.usageError("--every must be >= 1 and --angle-resolution non-empty");
   for (double r : resolutions)
@@ -131,8 +154,13 @@ int runEval(int argc, char** argv) {
   for (const auto& m : manifests) {
     auto part = readManifest(m, errors);
     for (std::size_t i = 0; i < part.size(); i += every)
-      if (split == "all" || inTrainSplit(part[i].truth.file) == (split == "train"))
+      if (split == "all" || inTrainSplit(part[i].truth.file) == (split == "train")) {
+        if (!pose_x_range.empty()) {
+          const double x = demPoseX(part[i].truth.path);  // NaN (no pose): outside every range
+          if (!(x >= pose_x_range[0] && x <= pose_x_range[1])) continue;
+        }
         records.push_back(std::move(part[i]));
+      }
   }
   ReportSpec spec;
   nlohmann::json fit_result;

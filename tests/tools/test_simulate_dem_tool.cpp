@@ -320,7 +320,8 @@ TEST_F(SimulateDem, CorridorJudgesTheGroundAheadNotTheWholeView) {
 }
 
 // --pose-x-range: the spatial split of docs/DEM.md ("Choosing on fresh seeds"): every pose lies in
-// the range, the whole DEM gives the same draws as before, an empty range is refused.
+// the range, the whole DEM gives the same draws as before, an empty range is refused; the
+// evaluation's --pose-x-range keeps the snapshots of a range.
 TEST_F(SimulateDem, PoseXRangeDrawsPosesOnlyThere) {
   const fs::path d = dir_;
   const fs::path dem = writeGrid(d / "flat.npy", 201, 201, 0.f);  // x 0 .. 20 m at 0.1 m
@@ -340,6 +341,19 @@ TEST_F(SimulateDem, PoseXRangeDrawsPosesOnlyThere) {
     EXPECT_GE(x, 12.0);
     EXPECT_LE(x, 15.0);
   }
+  // pcl_terrain_eval --pose-x-range keeps the snapshots by the sidecar's pose.
+  const std::string m = (d / "e" / "manifest.jsonl").string();
+  const auto demSnapshots = [&](const std::string& range) -> int {
+    const ToolRun e = run(kEval, m + " --run --no-baseline --angle-resolution 45 --pose-x-range " +
+                                     range + " --json-file " + (d / "r.json").string());
+    EXPECT_EQ(e.exit_code, 0) << e.err;
+    std::ifstream rin(d / "r.json");
+    const auto report = nlohmann::json::parse(rin);
+    return report.contains("dem") ? report["dem"][0]["snapshots"].get<int>() : 0;
+  };
+  EXPECT_EQ(demSnapshots("12,15"), 12);
+  EXPECT_EQ(demSnapshots("0,11.9"), 0);
+  EXPECT_EQ(run(kEval, m + " --run --pose-x-range 3,1").exit_code, 2);
   // Beyond the robot's reach of the border (3.1 m): no room; MIN >= MAX: a usage error.
   const ToolRun none = run(kSim, base + "--pose-x-range 17.5,30 -o " + (d / "n").string());
   EXPECT_EQ(none.exit_code, 1);
