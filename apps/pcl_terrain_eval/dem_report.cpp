@@ -18,7 +18,7 @@ const char* const kKinds[] = {"floor", "ramp", "step", "obstacle"};
 
 // Drivability and class agreement of one method (prediction key) over the records.
 json rates(const std::vector<const Record*>& rs, const std::string& key) {
-  std::size_t n = 0, ok = 0, cls = 0, whole = 0;
+  std::size_t n = 0, ok = 0, cls = 0, whole = 0, drivable = 0;
   std::vector<double> ms, points;
   for (const Record* r : rs) {
     const auto it = r->predictions.find(key);
@@ -27,15 +27,21 @@ json rates(const std::vector<const Record*>& rs, const std::string& key) {
     ok += it->second.passable == r->truth.passable ? 1 : 0;
     cls += it->second.terrain_class == r->truth.terrain_class ? 1 : 0;
     whole += it->second.whole_view ? 1 : 0;
+    drivable += r->truth.passable ? 1 : 0;
     ms.push_back(it->second.time_ms);
     points.push_back(static_cast<double>(it->second.points));
   }
   const auto [lo, hi] = wilsonInterval(ok, n);
   const double d = n ? static_cast<double>(n) : 1.0;
-  return {{"snapshots", rs.size()},  {"evaluated", n},
-          {"success", ok / d},       {"ci95", {lo, hi}},
-          {"class_rate", cls / d},   {"whole_view", whole},
-          {"median_ms", median(ms)}, {"median_points", median(points)}};
+  return {{"snapshots", rs.size()},
+          {"evaluated", n},
+          {"success", ok / d},
+          {"ci95", {lo, hi}},
+          {"class_rate", cls / d},
+          {"whole_view", whole},
+          {"all_drivable", drivable / d},
+          {"median_ms", median(ms)},
+          {"median_points", median(points)}};
 }
 
 json entry(const std::vector<const Record*>& dem, const std::string& method,
@@ -48,7 +54,8 @@ json entry(const std::vector<const Record*>& dem, const std::string& method,
             {"drivability_accuracy", all["success"]},
             {"ci95", all["ci95"]},
             {"class_accuracy", all["class_rate"]},
-            {"whole_view", all["whole_view"]}};
+            {"whole_view", all["whole_view"]},
+            {"all_drivable", all["all_drivable"]}};
   for (const char* kind : kKinds) {
     std::vector<const Record*> rs;
     for (const Record* r : dem)
@@ -110,14 +117,14 @@ std::string demMarkdown(const json& dem, const std::string& fine_method) {
   if (!dem.is_array() || dem.empty()) return "";
   std::ostringstream o;
   o << "\n## DEM snapshots (docs/DEM.md): drivability against the DEM truth\n\n"
-       "| method | preset | n | drivability [%] | 95 % CI [%] | 5-class [%] |";
+       "| method | preset | n | drivability [%] | 95 % CI [%] | all drivable [%] | 5-class [%] |";
   for (const char* k : kKinds) o << " " << k << " [%] (n) |";
-  o << "\n|---|---|---|---|---|---|---|---|---|---|\n";
+  o << "\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& e : dem) {
     o << "| " << e["method"].get<std::string>() << " | " << e["preset"].get<std::string>() << " | "
       << e["evaluated"] << " | " << percent(e["drivability_accuracy"]) << " | "
       << percent(e["ci95"][0]) << "-" << percent(e["ci95"][1]) << " | "
-      << percent(e["class_accuracy"]) << " |";
+      << percent(e["all_drivable"]) << " | " << percent(e["class_accuracy"]) << " |";
     for (const char* k : kKinds) {
       const auto& s = e["per_kind"][k];
       o << " " << (s["evaluated"].get<std::size_t>() ? percent(s["success"]) : std::string("-"))

@@ -28,6 +28,7 @@ std::pair<double, double> wilsonInterval(std::size_t k, std::size_t n);
 /// The report's `dem` list: one entry per Hough method (each resolution x demPresets()) and the
 /// RANSAC baseline (if in methods): method, preset, snapshots, evaluated, drivability_accuracy,
 /// ci95, class_accuracy, whole_view (snapshots judged on the whole view by --corridor-fallback),
+/// all_drivable (the drivability accuracy of calling every evaluated snapshot drivable),
 /// per_kind {floor, ramp, step, obstacle: evaluated, success, ci95, median_ms, median_points}.
 /// Empty if there is no DEM snapshot. A non-empty tag ("+corridor": the run voted only inside
 /// --corridor) is appended to every entry's preset, the baseline's too; plane adds the corridor

@@ -313,6 +313,7 @@ TEST_F(SimulateDem, CorridorJudgesTheGroundAheadNotTheWholeView) {
   EXPECT_EQ(report["dem"][10]["method"], "plane");
   EXPECT_EQ(report["dem"][10]["evaluated"], 4);
   EXPECT_DOUBLE_EQ(report["dem"][10]["drivability_accuracy"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(report["dem"][10]["all_drivable"].get<double>(), 0.5);  // 2 of the 4 seen
   // Impossible corridors are usage errors.
   EXPECT_EQ(run(kEval, m + " --run --corridor 3,1,0.3").exit_code, 2);
   EXPECT_EQ(run(kEval, m + " --run --corridor 1,3,0").exit_code, 2);
