@@ -37,7 +37,7 @@ struct Prediction {
   std::size_t peak_bins = 0;
   double inclination_deg = 0.0, step_m = 0.0, off_plane_share = 0.0;
   bool by_check = false;
-  /// \brief --corridor-fallback: the corridor held too few points, so the whole view was judged
+  /// \brief --corridor-fallback judged the whole view (too few corridor points) [flag]
   bool whole_view = false;
   std::string error;
   bool ok() const { return status == Status::Ok; }

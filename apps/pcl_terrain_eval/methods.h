@@ -20,12 +20,11 @@ namespace pcl_terrain::apps {
 struct HoughVariant {
   bool extensions = false;
   options::DepartureOptions departures;  // single departures set on the command line
-  /// \brief Not in the seed (--corridor): only points inside this rectangle of the robot frame vote
-  /// and count in #PC, the ground the rover will drive over (docs/DEM.md); unset: the whole view
-  /// [m].
+  /// \brief --corridor: only points in this robot-frame rectangle vote (unset: all) [m]
+  ///
+  /// Not in the seed: the ground the rover will drive over, as the DEM truth (docs/DEM.md).
   std::optional<RobotRegion> corridor;
-  /// \brief --corridor-fallback: a snapshot whose corridor holds too few points (the requirements'
-  /// min_points) is judged on the whole view instead of being excluded
+  /// \brief --corridor-fallback: judge the whole view if the corridor has < min_points [flag]
   bool corridor_fallback = false;
   /// Whether any departure is in force for this preset.
   bool departs(const std::string& preset) const;
@@ -56,7 +55,7 @@ struct RansacRule {
   double max_plane_incline_deg = 45;  // a steeper largest plane is a wall: obstacle
   /// \brief only points inside this rectangle of the robot frame are fitted (unset: all) [m]
   std::optional<RobotRegion> corridor;
-  /// \brief too few points (< 100) in the corridor: fit the whole view instead
+  /// \brief too few points (< 100) in the corridor: fit the whole view instead [flag]
   bool corridor_fallback = false;
 };
 
@@ -64,8 +63,9 @@ struct RansacRule {
 Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, const Truth& truth,
                      const RansacRule& rule);
 
-/// \brief Not in any seed (--corridor, docs/DEM.md): the robot's limits applied to the sensed
-/// points of the corridor it will drive.
+/// \brief The corridor plane check's settings: the robot's limits on the corridor's points.
+///
+/// Not in any seed (--corridor, docs/DEM.md).
 struct CorridorPlaneRule {
   /// \brief the points judged, a rectangle of the robot frame [m]
   RobotRegion corridor{1.0, 3.0, -0.3, 0.3};
@@ -75,10 +75,13 @@ struct CorridorPlaneRule {
   double ramp_incline_deg = 5;  ///< \brief a plane this steep or steeper is a ramp [deg]
 };
 
-/// \brief The corridor plane check: the least-squares plane z = a x + b y + c of the finite points
-/// inside rule.corridor (robot frame); obstacle if a point lies more than max_step above or below
-/// it, else ramp (incline >= ramp_incline_deg, passable up to max_incline_deg) or floor.
-/// inclination_deg and step_m of the prediction are the plane's incline and the largest residual.
+/// \brief The corridor plane check: floor, ramp or obstacle from one plane of the corridor's
+/// points.
+///
+/// The least-squares plane z = a x + b y + c of the finite points inside rule.corridor (robot
+/// frame); obstacle if a point lies more than max_step above or below it, else ramp (incline >=
+/// ramp_incline_deg, passable up to max_incline_deg) or floor. inclination_deg [deg] and step_m
+/// [m] of the prediction are the plane's incline and the largest residual.
 Prediction runCorridorPlane(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud,
                             const Truth& truth, const CorridorPlaneRule& rule);
 

@@ -23,8 +23,7 @@ struct DemOptions {
   bool robot_frame = true;
   double sunlight = 0.0;  // ToF bright-sunlight corruption [0, 1]
   sim::DemRobot robot;
-  /// \brief --pose-x-range: poses are drawn only with world x in [pose_x_min, pose_x_max] (a
-  /// spatial split of the DEM); unset: the whole DEM [m]
+  /// \brief --pose-x-range: lowest world x of a drawn pose (a spatial split; default none) [m]
   double pose_x_min = -std::numeric_limits<double>::infinity();
   /// \brief upper end of --pose-x-range [m]
   double pose_x_max = std::numeric_limits<double>::infinity();
