@@ -14,8 +14,12 @@
 
 #include <pcl/console/print.h>
 
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <limits>
 
 namespace {
 constexpr const char* kTool = "pcl_terrain_eval";
@@ -32,6 +36,17 @@ constexpr const char* kJsonHelp =
 // whatever the order of the records or --every.
 bool inTrainSplit(const std::string& file) {
   return pcl_terrain::sim::mix64(std::hash<std::string>{}(file)) % 2 == 0;
+}
+
+// The rover's world x in a DEM snapshot's sidecar (pose.x_m, pcl_terrain_simulate --dem); NaN if
+// the sidecar is missing or has none.
+double demPoseX(const std::string& cloud_path) {
+  std::ifstream in(std::filesystem::path(cloud_path).replace_extension(".json"));
+  const nlohmann::json side = nlohmann::json::parse(in, nullptr, false);
+  if (side.is_discarded() || !side.contains("pose") || !side["pose"].contains("x_m") ||
+      !side["pose"]["x_m"].is_number())
+    return std::numeric_limits<double>::quiet_NaN();
+  return side["pose"]["x_m"].get<double>();
 }
 
 std::string resolutionName(double r) {
@@ -74,6 +89,22 @@ int runEval(int argc, char** argv) {
                "plane) to any preset");
   HoughVariant variant;
   options::addDepartureOptions(app, variant.departures, "--run: ");
+  std::vector<double> corridor;
+  app.add_option(
+         "--corridor", corridor,
+         "--run: not in the seed: only points with robot-frame x in [NEAR, FAR] and |y| <= "
+         "HALF_WIDTH vote, for the Hough presets and RANSAC alike: NEAR,FAR,HALF_WIDTH [m] "
+         "(the DEM truth's corridor is 1,3,0.3); the DEM table names the presets "
+         "'<preset>+corridor' and adds the corridor plane check ('plane': the least-squares "
+         "plane of the corridor's points, obstacle if a point lies more than 0.2 m off it, "
+         "a ramp up to 35 deg passable; at least 30 points)")
+      ->delimiter(',')
+      ->expected(3)
+      ->allow_extra_args(false);
+  app.add_flag("--corridor-fallback", variant.corridor_fallback,
+               "--run, with --corridor: a snapshot whose corridor holds too few points (the "
+               "preset's minimum; RANSAC: 100) is judged on the whole view instead of being "
+               "excluded");
   app.add_flag("--no-baseline", no_baseline, "--run: skip the RANSAC-plane baseline");
   app.add_flag("--fit", fit,
                "--run: search t_m, t_h, t_n, t_p at the finest resolution on a train split (even "
@@ -84,6 +115,13 @@ int runEval(int argc, char** argv) {
                  "report the test half for settings chosen on the train half")
       ->check(CLI::IsMember({"all", "train", "test"}))
       ->capture_default_str();
+  std::vector<double> pose_x_range;
+  app.add_option("--pose-x-range", pose_x_range,
+                 "evaluate only the DEM snapshots whose rover stood at world x in MIN,MAX [m] (the "
+                 "sidecar's pose; a spatial split of the DEM); other snapshots are dropped")
+      ->delimiter(',')
+      ->expected(2)
+      ->allow_extra_args(false);
   app.add_option("--every", every, "evaluate every k-th snapshot only (quick runs)")
       ->capture_default_str();
   app.add_option("--json-file", json_path, "also write the report as JSON to this file");
@@ -93,6 +131,18 @@ int runEval(int argc, char** argv) {
   if (run == !results.empty())
     return shell.usageError("give exactly one of --run or --results FILE");
   variant.extensions = extensions;
+  if (!corridor.empty()) {
+    if (corridor.size() != 3 || !(corridor[0] < corridor[1]) || !(corridor[2] > 0) ||
+        !std::isfinite(corridor[0]) || !std::isfinite(corridor[1]) || !std::isfinite(corridor[2]))
+      return shell.usageError(
+          "--corridor needs NEAR,FAR,HALF_WIDTH [m], finite, NEAR < FAR and "
+          "HALF_WIDTH > 0");
+    variant.corridor = RobotRegion{corridor[0], corridor[1], -corridor[2], corridor[2]};
+  } else if (variant.corridor_fallback) {
+    return shell.usageError("--corridor-fallback needs --corridor");
+  }
+  if (!pose_x_range.empty() && (pose_x_range.size() != 2 || !(pose_x_range[0] < pose_x_range[1])))
+    return shell.usageError("--pose-x-range needs MIN,MAX [m] with MIN < MAX");
   if (every == 0 || resolutions.empty())
     return shell.usageError("--every must be >= 1 and --angle-resolution non-empty");
   for (double r : resolutions)
@@ -104,8 +154,13 @@ int runEval(int argc, char** argv) {
   for (const auto& m : manifests) {
     auto part = readManifest(m, errors);
     for (std::size_t i = 0; i < part.size(); i += every)
-      if (split == "all" || inTrainSplit(part[i].truth.file) == (split == "train"))
+      if (split == "all" || inTrainSplit(part[i].truth.file) == (split == "train")) {
+        if (!pose_x_range.empty()) {
+          const double x = demPoseX(part[i].truth.path);  // NaN (no pose): outside every range
+          if (!(x >= pose_x_range[0] && x <= pose_x_range[1])) continue;
+        }
         records.push_back(std::move(part[i]));
+      }
   }
   ReportSpec spec;
   nlohmann::json fit_result;
@@ -122,8 +177,15 @@ int runEval(int argc, char** argv) {
       spec.baseline = "ransac";
       spec.methods.push_back("ransac");
     }
+    CorridorPlaneRule plane_rule;
+    if (variant.corridor) {
+      plane_rule.corridor = *variant.corridor;
+      spec.methods.push_back("plane");
+    }
     const auto progress = shell.progress(records.size());
-    const RansacRule rule;
+    RansacRule rule;
+    rule.corridor = variant.corridor;
+    rule.corridor_fallback = variant.corridor_fallback;
     ThresholdFit fitter;
     const double finest = *std::min_element(resolutions.begin(), resolutions.end());
     for (std::size_t i = 0; i < records.size(); ++i) {
@@ -148,6 +210,7 @@ int runEval(int argc, char** argv) {
             r.predictions[demMethodKey(resolutionName(res), dp)] =
                 runHough(cloud, r.truth, dp, res, variant);
       if (!no_baseline) r.predictions["ransac"] = runRansac(cloud, r.truth, rule);
+      if (variant.corridor) r.predictions["plane"] = runCorridorPlane(cloud, r.truth, plane_rule);
       if (fit) fitter.add(cloud, r.truth, p, finest, variant, inTrainSplit(r.truth.file));
     }
     progress->clear();
@@ -158,7 +221,9 @@ int runEval(int argc, char** argv) {
   if (run) {
     std::vector<std::string> hough;
     for (double r : resolutions) hough.push_back(resolutionName(r));
-    const nlohmann::json dem = demReport(records, hough, !no_baseline);
+    const nlohmann::json dem =
+        demReport(records, hough, !no_baseline, variant.corridor ? "+corridor" : "",
+                  variant.corridor.has_value());
     if (!dem.empty()) report["dem"] = dem;
   }
   // Every file through a temporary and a rename: an interrupted run never leaves half a report.
