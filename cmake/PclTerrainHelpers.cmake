@@ -59,16 +59,35 @@ function(pcl_terrain_add_module name)
     COMPONENT dev)
 endfunction()
 
+# pcl_terrain_add_tool_plugin(TOOL BINARY SUFFIX SOURCES ... DEPENDS ...)
+# What only some runs of TOOL need: a plugin lib<BINARY>_<SUFFIX>.so beside the tool (installed in
+# <libdir>/pcl_terrain), which the tool dlopens the first time it is needed (apps/common
+# tool_plugin.h). The tool's own headers and the DEPENDS; --no-undefined: every symbol resolved at
+# link time, none expected from the executable (which exports none).
+function(pcl_terrain_add_tool_plugin tool binary suffix)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  set(_plugin ${tool}_${suffix})
+  add_library(${_plugin} MODULE ${ARG_SOURCES})
+  target_compile_options(${_plugin} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+  target_include_directories(${_plugin} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${_plugin} PRIVATE ${ARG_DEPENDS})
+  target_link_options(${_plugin} PRIVATE -Wl,--no-undefined)
+  set_target_properties(${_plugin} PROPERTIES OUTPUT_NAME ${binary}_${suffix}
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_dependencies(${tool} ${_plugin})
+  install(TARGETS ${_plugin} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/pcl_terrain COMPONENT tools)
+endfunction()
+
 # pcl_terrain_add_app(NAME SOURCES ... DEPENDS ... [OUTPUT_NAME binary]
 #                     [VIZ_DEFINITION MACRO [VIZ_SOURCES ...]])
 # OUTPUT_NAME: the installed binary's name where the target cannot take it (a module's library owns
 # it). VIZ_DEFINITION: pictures that need the optional viz module; when it is built the tool is
 # compiled with MACRO defined, else it builds without pictures and says so in its --help.
 # VIZ_SOURCES: the drawing code, built into the tool's picture plugin lib<binary>_pictures.so
-# (beside the tool; installed in <libdir>/pcl_terrain), which alone links viz and VTK's rendering.
-# The tool loads it (apps/common picture_plugin.h) only when a picture is asked for: linked, VTK's
-# rendering, OpenGL and X11 were loaded on every run (issue 28). The plugin registers VTK's object
-# factories (FreeType text, the off-screen window), which the pictures' labels need.
+# (pcl_terrain_add_tool_plugin), which alone links viz and VTK's rendering, loaded only when a
+# picture is asked for: linked, VTK's rendering, OpenGL and X11 were loaded on every run (issue
+# 28). The plugin registers VTK's object factories (FreeType text, the off-screen window), which
+# the pictures' labels need.
 function(pcl_terrain_add_app name)
   cmake_parse_arguments(ARG "" "OUTPUT_NAME;VIZ_DEFINITION" "SOURCES;DEPENDS;VIZ_SOURCES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -86,20 +105,10 @@ function(pcl_terrain_add_app name)
   if(ARG_VIZ_DEFINITION AND TARGET pcl_terrain_viz)
     target_compile_definitions(${name} PRIVATE ${ARG_VIZ_DEFINITION})
     if(ARG_VIZ_SOURCES)
-      set(_plugin ${name}_pictures)
-      add_library(${_plugin} MODULE ${ARG_VIZ_SOURCES})
-      target_compile_options(${_plugin} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
-      target_compile_definitions(${_plugin} PRIVATE ${ARG_VIZ_DEFINITION})
-      # The tool's own headers and libraries; --no-undefined: every symbol resolved at link time,
-      # none expected from the executable (which exports none).
-      target_include_directories(${_plugin} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-      target_link_libraries(${_plugin} PRIVATE ${ARG_DEPENDS} pcl_terrain::viz)
-      target_link_options(${_plugin} PRIVATE -Wl,--no-undefined)
-      set_target_properties(${_plugin} PROPERTIES OUTPUT_NAME ${_binary}_pictures
-        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-      vtk_module_autoinit(TARGETS ${_plugin} MODULES ${VTK_LIBRARIES})
-      add_dependencies(${name} ${_plugin})
-      install(TARGETS ${_plugin} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/pcl_terrain COMPONENT tools)
+      pcl_terrain_add_tool_plugin(${name} ${_binary} pictures
+        SOURCES ${ARG_VIZ_SOURCES} DEPENDS ${ARG_DEPENDS} pcl_terrain::viz)
+      target_compile_definitions(${name}_pictures PRIVATE ${ARG_VIZ_DEFINITION})
+      vtk_module_autoinit(TARGETS ${name}_pictures MODULES ${VTK_LIBRARIES})
     endif()
   endif()
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)

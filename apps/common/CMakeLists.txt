@@ -1,5 +1,5 @@
 # Pieces every command-line tool shares: the tool shell (--version, --json, -q, failures, exit
-# codes), ordered parallel batches, output files, the progress bar, picture plugins. The options
+# codes), ordered parallel batches, output files, the progress bar, tool plugins. The options
 # themselves are the option layer's (pcl_terrain/options), shared with the Python module.
 # Not installed: tools link it statically.
 add_library(pcl_terrain_cli STATIC
@@ -7,7 +7,7 @@ add_library(pcl_terrain_cli STATIC
   src/batch_runner.cpp
   src/cloud_outputs.cpp
   src/progress_bar.cpp
-  src/picture_plugin.cpp
+  src/tool_plugin.cpp
   src/tool_allocator.cpp)
 target_include_directories(pcl_terrain_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Not in unity batches: a tool links only the objects of this static library it calls, and with

@@ -1,12 +1,7 @@
 #include "methods.h"
+#include "ransac_baseline.h"
 
 #include <pcl_terrain/hough/hough_plane_classifier.h>
-
-#include <pcl/ModelCoefficients.h>
-#include <pcl/PointIndices.h>
-#include <pcl/sample_consensus/method_types.h>
-#include <pcl/sample_consensus/model_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
 
 #include <Eigen/Geometry>
 
@@ -102,32 +97,30 @@ Prediction runRansac(const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud, cons
     p.status = Status::InsufficientData;
     return p;
   }
+  // The plugin is loaded before the clock starts: its first load is not the baseline's time.
+  const FitRansacPlaneFn fit_plane = ransacPlaneFitter(p.error);
+  if (!fit_plane) {
+    p.status = Status::Error;
+    return p;
+  }
   const auto t0 = std::chrono::steady_clock::now();
-  pcl::SACSegmentation<pcl::PointXYZ> seg;
-  seg.setOptimizeCoefficients(true);
-  seg.setModelType(pcl::SACMODEL_PLANE);
-  seg.setMethodType(pcl::SAC_RANSAC);
-  seg.setDistanceThreshold(rule.distance);
-  seg.setMaxIterations(rule.iterations);
-  seg.setInputCloud(pts);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients coeff;
-  seg.segment(inliers, coeff);
+  RansacPlaneFit fit;
+  fit_plane(pts, rule.distance, rule.iterations, fit);
   p.time_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   p.status = Status::Ok;
   p.terrain_class = TerrainClass::Obstacle;
   p.passable = false;
-  if (coeff.values.size() != 4) return p;  // no plane at all: obstacle
-  double a = coeff.values[0], b = coeff.values[1], c = coeff.values[2], d = coeff.values[3];
+  const std::vector<float>& coeff = fit.coefficients;
+  if (coeff.size() != 4) return p;  // no plane at all: obstacle
+  double a = coeff[0], b = coeff[1], c = coeff[2], d = coeff[3];
   if (c < 0) {
     a = -a;
     b = -b;
     c = -c;
     d = -d;
   }
-  const double share =
-      static_cast<double>(inliers.indices.size()) / static_cast<double>(pts->size());
+  const double share = static_cast<double>(fit.inliers) / static_cast<double>(pts->size());
   const double incline = rad2deg(std::acos(std::min(1.0, c / std::sqrt(a * a + b * b + c * c))));
   if (share < rule.min_share || incline > rule.max_plane_incline_deg) return p;
   if (incline >= rule.ramp_incline_deg) {

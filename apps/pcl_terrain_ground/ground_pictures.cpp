@@ -3,7 +3,7 @@
 #include "ground_png.h"
 #include "map_png.h"
 
-#include <pcl_terrain/apps/picture_plugin.h>
+#include <pcl_terrain/apps/tool_plugin.h>
 
 namespace pcl_terrain::apps {
 
@@ -32,7 +32,7 @@ bool writeGridPng(const TraversabilityGrid& grid, const GroundOutcome& outcome,
   }
   using Draw =
       bool (*)(const TraversabilityGrid&, const GroundOutcome&, const std::string&, std::string&);
-  const Draw draw = picturePluginFunction<Draw>(kPlugin, "pcl_terrain_ground_grid_png", error);
+  const Draw draw = toolPluginFunction<Draw>(kPlugin, "pcl_terrain_ground_grid_png", error);
   return draw && draw(grid, outcome, path, error);
 }
 
@@ -42,7 +42,7 @@ bool writeMapPng(const TraversabilityMap& map, const std::string& path, std::str
     return false;
   }
   using Draw = bool (*)(const TraversabilityMap&, const std::string&, std::string&);
-  const Draw draw = picturePluginFunction<Draw>(kPlugin, "pcl_terrain_ground_map_png", error);
+  const Draw draw = toolPluginFunction<Draw>(kPlugin, "pcl_terrain_ground_map_png", error);
   return draw && draw(map, path, error);
 }
 

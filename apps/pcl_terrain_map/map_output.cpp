@@ -1,6 +1,6 @@
 #include "map_output.h"
 
-#include <pcl_terrain/apps/picture_plugin.h>
+#include <pcl_terrain/apps/tool_plugin.h>
 #include <pcl_terrain/common/pcd_writer.h>
 
 #include <filesystem>
@@ -22,7 +22,7 @@ bool writeMapFiles(const BlockTerrainMap& map, const HeightLevels& levels,
   using Draw = bool (*)(const BlockTerrainMap&, const HeightLevels&,
                         const std::vector<Eigen::Vector3d>&, const std::string&, std::string&);
   const Draw draw =
-      picturePluginFunction<Draw>("pcl_terrain_map_pictures", "pcl_terrain_map_png", error);
+      toolPluginFunction<Draw>("pcl_terrain_map_pictures", "pcl_terrain_map_png", error);
   if (!draw || !draw(map, levels, path, png, error)) return false;
   written.push_back(png);
 #endif

@@ -3,7 +3,7 @@
 // and a usage error load no VTK (issue 28: 72 libraries and 30,000 relocations at start-up).
 #include "render_job.h"
 
-#include <pcl_terrain/apps/picture_plugin.h>
+#include <pcl_terrain/apps/tool_plugin.h>
 
 namespace pcl_terrain::apps {
 
@@ -16,7 +16,7 @@ JobReport renderOne(const std::string& path, const std::string& stem, const Rend
   JobReport rep;
   using Render =
       void (*)(const std::string&, const std::string&, const RenderRequest&, bool, JobReport&);
-  const Render render = picturePluginFunction<Render>(kPlugin, "pcl_terrain_render_one", rep.error);
+  const Render render = toolPluginFunction<Render>(kPlugin, "pcl_terrain_render_one", rep.error);
   if (render) render(path, stem, request, volume_allowed, rep);
   return rep;
 }
@@ -24,7 +24,7 @@ JobReport renderOne(const std::string& path, const std::string& stem, const Rend
 bool volumeDisplayAvailable(std::string& message) {
   using Probe = bool (*)(std::string&);
   const Probe probe =
-      picturePluginFunction<Probe>(kPlugin, "pcl_terrain_render_display_available", message);
+      toolPluginFunction<Probe>(kPlugin, "pcl_terrain_render_display_available", message);
   return probe && probe(message);
 }
 

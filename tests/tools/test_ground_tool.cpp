@@ -469,11 +469,10 @@ TEST_F(GroundTool, MissingPicturePluginFailsThePictureWithAReason) {
   EXPECT_EQ(run.exit_code, 1) << run.err;
   const json j = run.jsonLines().at(0);
   EXPECT_EQ(j["status"], "error");
-  EXPECT_NE(
-      j["error"].get<std::string>().find(
-          "the picture plugin libpcl_terrain_ground_pictures.so is not installed (looked for " +
-          path("bin/libpcl_terrain_ground_pictures.so")),
-      std::string::npos)
+  EXPECT_NE(j["error"].get<std::string>().find(
+                "the plugin libpcl_terrain_ground_pictures.so is not installed (looked for " +
+                path("bin/libpcl_terrain_ground_pictures.so")),
+            std::string::npos)
       << j.dump();
   EXPECT_TRUE(fs::exists(path("out/scan.grid.pcd")));
 }

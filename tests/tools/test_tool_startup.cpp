@@ -77,7 +77,7 @@ TEST_P(ToolStartup, LoadsOnlyWhatEveryRunNeeds) {
 INSTANTIATE_TEST_SUITE_P(EveryTool, ToolStartup,
                          ::testing::Values(StartupCase{"pcl_terrain_classify", false, false, false},
                                            StartupCase{"pcl_terrain_simulate", false, false, false},
-                                           StartupCase{"pcl_terrain_eval", false, false, true},
+                                           StartupCase{"pcl_terrain_eval", false, false, false},
                                            StartupCase{"pcl_terrain_texton", false, false, false},
                                            StartupCase{"pcl_terrain_ground", false, false, false},
                                            StartupCase{"pcl_terrain_map", false, false, false},

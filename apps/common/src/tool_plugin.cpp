@@ -1,4 +1,4 @@
-#include "pcl_terrain/apps/picture_plugin.h"
+#include "pcl_terrain/apps/tool_plugin.h"
 
 #include <dlfcn.h>
 
@@ -22,8 +22,7 @@ std::vector<std::filesystem::path> pluginFolders() {
 
 }  // namespace
 
-void* picturePluginSymbol(const std::string& library, const std::string& symbol,
-                          std::string& error) {
+void* toolPluginSymbol(const std::string& library, const std::string& symbol, std::string& error) {
   static std::mutex mutex;
   static std::map<std::string, void*> handles;  // loaded once, kept for the process
   std::lock_guard<std::mutex> lock(mutex);
@@ -40,18 +39,18 @@ void* picturePluginSymbol(const std::string& library, const std::string& symbol,
       handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
       if (!handle) {
         const char* why = dlerror();
-        error = "cannot load the picture plugin '" + file.string() + "': " + (why ? why : "?");
+        error = "cannot load the plugin '" + file.string() + "': " + (why ? why : "?");
         return nullptr;
       }
       break;
     }
   }
   if (!handle) {
-    error = "the picture plugin lib" + library + ".so is not installed (looked for " + tried + ")";
+    error = "the plugin lib" + library + ".so is not installed (looked for " + tried + ")";
     return nullptr;
   }
   void* address = dlsym(handle, symbol.c_str());
-  if (!address) error = "the picture plugin lib" + library + ".so has no " + symbol;
+  if (!address) error = "the plugin lib" + library + ".so has no " + symbol;
   return address;
 }
 
