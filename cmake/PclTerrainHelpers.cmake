@@ -120,7 +120,10 @@ function(pcl_terrain_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   pcl_terrain_batch_sources(${name})
-  target_compile_options(${name} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS})
+  # Test code is built for the compiler's time, not its speed: -O1 (after Release's -O3, so it
+  # wins) halves what GoogleTest's macros and the test fixtures cost to optimise; the libraries
+  # and tools under test keep their own flags, and no test is timed (issue 28).
+  target_compile_options(${name} PRIVATE ${PCL_TERRAIN_COMPILE_OPTIONS} -O1)
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} pcl_terrain_test_support GTest::gtest_main)
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
