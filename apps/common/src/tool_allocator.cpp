@@ -16,8 +16,9 @@ constexpr std::uintptr_t kHugePage = 2u << 20;  // x86-64 transparent huge page 
 
 void configureToolAllocator() {
   // Measured on samp53 (34,378 points, --preset survey, perf stat -r 9, 2026-12-25): 6,433 page
-  // faults and 48.9 ms CPU by default; 375 faults and 34.9 ms with the settings below (the same as
-  // GLIBC_TUNABLES=glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=...:glibc.malloc.top_pad=...).
+  // faults and 48.9 ms CPU by default, 889 faults and 39.3 ms with the settings below. (The same
+  // values as GLIBC_TUNABLES, glibc.malloc.hugetlb=1 with the thresholds, read before main: 375
+  // faults, 34.9 ms; glibc then also advises each later growth of the heap.)
   mallopt(M_MMAP_THRESHOLD, 256 * kMiB);
   mallopt(M_TRIM_THRESHOLD, 256 * kMiB);
   mallopt(M_TOP_PAD, 64 * kMiB);
