@@ -145,14 +145,17 @@ def isprs(build, reps):
         print("  (ISPRS samples not found beside the checkout: skipped)")
         return
     exe = tool(build, "pcl_terrain_ground")
-    worst = 0.0
-    for f in sorted(os.listdir(folder)):
-        if f.endswith("-utm.pcd"):
-            t = process_cpu_ms(pin() + [exe, "--preset", "survey", "--json", "-q", os.path.join(folder, f)],
-                               runs=max(reps, 5))
-            worst = max(worst, t)
+    worst, worst_split = 0.0, 0.0
+    with tempfile.TemporaryDirectory() as out:
+        for f in sorted(os.listdir(folder)):
+            if f.endswith("-utm.pcd"):
+                cmd = pin() + [exe, "--preset", "survey", "--json", "-q", os.path.join(folder, f)]
+                worst = max(worst, process_cpu_ms(cmd, runs=max(reps, 5)))
+                # With the outputs issue 31 counts: the ground and non-ground clouds written.
+                worst_split = max(worst_split, process_cpu_ms(cmd + ["--split", out], runs=max(reps, 5)))
     row("ground --preset survey, one ISPRS sample end to end (worst)", worst, "ms", goal="<= 50 ms",
         met=worst <= 50.0)
+    row("  the same with --split DIR (worst)", worst_split, "ms", goal="<= 50 ms", met=worst_split <= 50.0)
 
 
 def batch(build, reps):
