@@ -3,9 +3,9 @@
 #include <pcl_terrain/ground/hough_ground_segmentation.h>
 #include <pcl_terrain/ground/impl/hough_ground_segmentation.hpp>
 
-// PCL's own template bodies, compiled here: Debian links PCL with BIND_NOW, so a tool that loaded
-// libpcl_filters, _sample_consensus and _search for these few members resolved their 46,000
-// relocations before main (~25 ms of a 33 ms --version; docs/PERFORMANCE.md, start-up).
+// PCL's bodies of the members used here, compiled in rather than loaded with libpcl_filters,
+// _sample_consensus or _search at start-up (docs/ARCHITECTURE.md, "A tool loads only what every run
+// needs").
 #include <pcl/filters/impl/filter_indices.hpp>
 #include <pcl/impl/instantiate.hpp>
 

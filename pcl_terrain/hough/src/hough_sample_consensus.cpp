@@ -3,9 +3,9 @@
 #include <pcl_terrain/hough/hough_sample_consensus.h>
 #include <pcl_terrain/hough/impl/hough_sample_consensus.hpp>
 
-// PCL's own template bodies, compiled here: Debian links PCL with BIND_NOW, so a tool that loaded
-// libpcl_filters, _sample_consensus and _search for these few members resolved their 46,000
-// relocations before main (~25 ms of a 33 ms --version; docs/PERFORMANCE.md, start-up).
+// PCL's bodies of the members used here, compiled in rather than loaded with libpcl_filters,
+// _sample_consensus or _search at start-up (docs/ARCHITECTURE.md, "A tool loads only what every run
+// needs").
 #include <pcl/sample_consensus/impl/sac_model_parallel_plane.hpp>
 #include <pcl/sample_consensus/impl/sac_model_perpendicular_plane.hpp>
 #include <pcl/sample_consensus/impl/sac_model_plane.hpp>

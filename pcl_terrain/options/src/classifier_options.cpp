@@ -63,8 +63,7 @@ void addClassifierOptions(CLI::App& app, ClassifierOptions& o) {
                      std::to_string(d.obstacle_check.look_ahead).substr(0, 3) + ")");
   app.add_option("--ramp-from-plane", o.ramp_from_plane,
                  "true/false: a horizontal winning bin whose refined plane is inclined >= 5 deg is "
-                 "a ramp (not in "
-                 "the seed; true in the extended preset)");
+                 "a ramp (not in the seed; true in the extended preset)");
   addDepartureOptions(app, o.departures);
   app.add_option("--min-points", o.min_points,
                  "Fewest finite points to classify, else insufficient_data (default " +

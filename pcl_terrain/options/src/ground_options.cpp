@@ -46,8 +46,7 @@ void addGroundOptions(CLI::App& app, GroundOptions& o) {
                "Inputs are in a camera's optical frame: x right, y down, z forward");
   app.add_option("--min-range", o.min_range,
                  "Points horizontally nearer to the sensor never vote (vehicle body; no-returns at "
-                 "the origin never "
-                 "do) [m] (lidar: " +
+                 "the origin never do) [m] (lidar: " +
                      std::to_string(GroundSegmentationSettings().zones.min_range).substr(0, 4) +
                      ")");
   app.add_option("--max-range", o.max_range,
